@@ -1,0 +1,58 @@
+"""Reference interpreter for registered kernels: walks the steps exactly as
+the emitters do, in mpmath at any precision (tests use 50 digits)."""
+from functools import lru_cache
+
+import mpmath
+import sympy as sp
+
+from .registry import Call, Cases, Let
+
+
+def _compile(args, expr):
+    return sp.lambdify(args, expr, modules="mpmath")
+
+
+class Interpreter:
+    def __init__(self, registry, precision="f64", dps=50):
+        self.reg, self.precision, self.dps = registry, precision, dps
+        self._cache = {}
+
+    def _fn(self, kernel, expr):
+        key = (kernel.name, expr)
+        if key not in self._cache:
+            syms = sorted(sp.sympify(expr).free_symbols, key=str)
+            self._cache[key] = (syms, _compile(syms, expr))
+        return self._cache[key]
+
+    def _eval(self, kernel, expr, env):
+        syms, f = self._fn(kernel, expr)
+        return f(*[env[s] for s in syms])
+
+    def run(self, name, *inputs):
+        """inputs: one flat sequence per kernel input (row-major); returns a
+        dict output name -> list of mpf."""
+        with mpmath.workdps(self.dps):
+            return self._run(self.reg[name], inputs)
+
+    def _run(self, k, inputs):
+        env = {s: mpmath.mpf(v) for s, v in zip(k.thresholds, [vals[self.precision] for vals in k.thresholds.values()])}
+        for arg, val in zip(k.inputs, inputs):
+            vals = list(val) if arg.shape else [val]
+            env.update({s: mpmath.mpf(x) for s, x in zip(arg.symbols(), vals)})
+        for st in k.steps:
+            if isinstance(st, Let):
+                env.update({t: self._eval(k, e, env) for t, e in zip(st.targets, st.exprs)})
+            elif isinstance(st, Cases):
+                br = next(b for b in st.branches if b.cond is sp.true or bool(self._eval(k, b.cond, env)))
+                env.update({t: self._eval(k, e, env) for t, e in zip(st.targets, br.exprs)})
+            elif isinstance(st, Call):
+                callee = self.reg[st.kernel]
+                flat_args = [self._eval(k, a, env) for a in st.args]
+                chunks, i = [], 0
+                for arg in callee.inputs:
+                    chunks.append(flat_args[i:i + arg.size] if arg.shape else flat_args[i])
+                    i += arg.size
+                out = self._run(callee, chunks)
+                flat_out = [x for a in callee.outputs for x in out[a.name]]
+                env.update(dict(zip(st.targets, flat_out)))
+        return {name: [self._eval(k, e, env) for e in exprs] for name, exprs in k.results.items()}

@@ -1,0 +1,348 @@
+"""Turn the derived expressions into registered kernels (the code generator's
+input).  Evaluation forms that differ from the textbook ones (absorbed
+factors of two, half-angle coefficients, Shepperd branches, half-sum/half-
+difference Euler extraction) are each proven equal to the derived formula
+here before they are registered."""
+import sympy as sp
+
+from . import euler as E
+from .proof import LEDGER as L, prove
+from .registry import Arg, Branch, Call, Cases, Kernel, Let, Registry, let
+from .series import ATANC, HALF_COS, HALF_SINC
+from .so3 import skew, vec
+
+HAMILTON = "Hamilton, scalar-first [w, x, y, z]"
+ACTIVE = "active rotation, R = C_b^n (v_n = R v_b), row-major"
+LOCK_TOL = {"f64": 2.0**-52, "f32": 2.0**-23}   # |M|/|P| below one ulp: gimbal lock
+
+q_in, p_in = Arg("q", (4,), "unit quaternion [w, x, y, z]"), Arg("p", (4,), "unit quaternion [w, x, y, z]")
+R_in = Arg("R", (3, 3), "rotation matrix, row-major")
+phi_in = Arg("phi", (3,), "rotation vector theta*axis")
+k_in, th_in = Arg("k", (3,), "unit rotation axis"), Arg("theta", (), "rotation angle [rad]")
+v_in = Arg("v", (3,), "vector")
+ang_in = Arg("angles", (3,), "Euler angles in sequence order [rad]")
+q_out, R_out = Arg("q", (4,), "quaternion [w, x, y, z], w >= 0"), Arg("R", (3, 3), "rotation matrix")
+
+
+def flat(m):
+    return list(sp.Matrix(m))
+
+
+def syms(arg):
+    return arg.symbols()
+
+
+def _threshold(name, values):
+    return sp.Symbol(f"THR_{name}", positive=True), values
+
+
+# ---------------------------------------------------------------- basics
+def k_skew():
+    v = syms(v_in)
+    return Kernel("skew", [v_in], [Arg("S", (3, 3), "[v]x")], [], {"S": flat(skew(sp.Matrix(v)))},
+                  "Skew-symmetric cross-product matrix, [v]x b = v x b.", "41", "all v", convention=ACTIVE)
+
+
+def k_rodrigues_rotate(geo):
+    k, v = sp.Matrix(syms(k_in)), sp.Matrix(syms(v_in))
+    th = syms(th_in)[0]
+    # the derived v_rot, collected as (10): c v + (1 - c)(k.v) k + s k x v
+    st, (c, s) = let(["c", "s"], [sp.cos(th), sp.sin(th)])
+    st2, (d,) = let(["d"], [(1 - c) * k.dot(v)])
+    out = c * v + d * k + s * k.cross(v)
+    prove("rodrigues_rotate evaluation form", out.subs({d: (1 - c) * k.dot(v)}).subs({c: sp.cos(th), s: sp.sin(th)}),
+          geo["v_rot"], eq=10, constraints=[k.dot(k) - 1], gens=list(k))
+    return Kernel("rodrigues_rotate", [k_in, th_in, v_in], [Arg("v_rot", (3,), "rotated vector")],
+                  [st, st2], {"v_rot": flat(out)},
+                  "Rotate v by theta about the unit axis k (Rodrigues).", "1, 10", "|k| = 1", convention=ACTIVE)
+
+
+def k_axis_angle_to_dcm(geo):
+    k = sp.Matrix(syms(k_in))
+    th = syms(th_in)[0]
+    st, (c, s) = let(["c", "s"], [sp.cos(th), sp.sin(th)])
+    st2, (oc,) = let(["oc"], [1 - c])
+    R = geo["R"].subs({sp.Symbol(f"k{i}", real=True): k[i] for i in range(3)})
+    R = R.subs({1 - sp.cos(th): oc}).subs({sp.cos(th): c, sp.sin(th): s})
+    return Kernel("axis_angle_to_dcm", [k_in, th_in], [R_out], [st, st2], {"R": flat(R.applyfunc(sp.expand))},
+                  "DCM of the rotation by theta about the unit axis k.", "2", "|k| = 1", convention=ACTIVE)
+
+
+def k_axis_angle_to_quat():
+    k = syms(k_in)
+    th = syms(th_in)[0]
+    st, (c, s) = let(["c", "s"], [sp.cos(th / 2), sp.sin(th / 2)])
+    return Kernel("axis_angle_to_quat", [k_in, th_in], [Arg("q", (4,), "unit quaternion")], [st],
+                  {"q": [c, s * k[0], s * k[1], s * k[2]]},
+                  "Quaternion cos(theta/2) + k sin(theta/2).", "29, 30", "|k| = 1", convention=HAMILTON)
+
+
+# ---------------------------------------------------------------- quaternions
+def _absorb_twos(expr, doubled):
+    """Rewrite every monomial 2*a*b as a*(2b) with b the later variable, so the
+    doubled components t_b = 2 q_b carry the factors of two."""
+    out = 0
+    for term in sp.Add.make_args(sp.expand(expr)):
+        coeff, rest = term.as_coeff_Mul()
+        factors = [f for f in rest.as_ordered_factors()]
+        pw = sp.Mul(*factors).as_powers_dict()
+        if coeff % 2 == 0 and pw:
+            b = max(pw, key=lambda s: str(s))
+            pw = dict(pw)
+            pw[b] -= 1
+            term = coeff / 2 * doubled[b] * sp.Mul(*[s ** e for s, e in pw.items()])
+        out += term
+    return out
+
+
+def k_quat_to_dcm(R_inhom):
+    q = syms(q_in)
+    st, t = let(["t1", "t2", "t3"], [2 * q[1], 2 * q[2], 2 * q[3]])
+    doubled = dict(zip(q[1:], t))
+    R = R_inhom.applyfunc(lambda e: _absorb_twos(e, doubled))
+    prove("quat_to_dcm with doubled components", R.subs(dict(zip(t, [2 * x for x in q[1:]]))), R_inhom, eq=31)
+    return Kernel("quat_to_dcm", [q_in], [R_out], [st], {"R": flat(R)},
+                  "DCM of a unit quaternion (form 1 - 2(y^2+z^2) on the diagonal).",
+                  "31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1))", "|q| = 1")
+
+
+def k_quat_multiply(product):
+    p, q = syms(p_in), syms(q_in)
+    sub = {sp.Symbol(f"p{i}", real=True): p[i] for i in range(4)}
+    return Kernel("quat_multiply", [p_in, q_in], [Arg("r", (4,), "p (x) q")], [],
+                  {"r": flat(product.subs(sub))}, "Hamilton product p (x) q.", "32", "all p, q",
+                  convention=HAMILTON)
+
+
+def k_quat_conjugate():
+    q = syms(q_in)
+    return Kernel("quat_conjugate", [q_in], [Arg("qc", (4,), "q*")], [], {"qc": [q[0], -q[1], -q[2], -q[3]]},
+                  "Conjugate q* = [w, -x, -y, -z] (the inverse for unit q).", "33", "all q", convention=HAMILTON)
+
+
+def k_quat_normalize():
+    q = syms(q_in)
+    st, (inv,) = let(["inv"], [1 / sp.sqrt(sum(x * x for x in q))])
+    return Kernel("quat_normalize", [Arg("q", (4,), "non-zero quaternion")], [Arg("qn", (4,), "q / |q|")],
+                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0", convention=HAMILTON)
+
+
+def k_quat_rotate(R_hom):
+    q, v = syms(q_in), sp.Matrix(syms(v_in))
+    u = sp.Matrix(q[1:])
+    st, u2 = let(["u2x", "u2y", "u2z"], list(2 * u))
+    st2, tt = let(["tx", "ty", "tz"], list(sp.Matrix(u2).cross(v)))
+    out = v + q[0] * sp.Matrix(tt) + u.cross(sp.Matrix(tt))
+    full = out.subs(dict(zip(tt, sp.Matrix(u2).cross(v)))).subs(dict(zip(u2, 2 * u)))
+    prove("v + 2w(u x v) + 2u x (u x v) = R(q) v", full.applyfunc(sp.expand), R_hom * v,
+          eq=33, constraints=[sp.Matrix(q).dot(sp.Matrix(q)) - 1], gens=q)
+    return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2],
+                  {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.",
+                  "33", "|q| = 1", double_as_add=True)
+
+
+def k_dcm_to_quat(R_hom):
+    """Shepperd's method, derived: combinations of R(q) entries that are 4 q_i q_j."""
+    q = sp.Matrix(syms(q_in))
+    unit = [q.dot(q) - 1]
+    Rs = sp.Matrix(3, 3, syms(R_in))
+    diag_signs = [(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)]
+    cand = [1 + sum(sg * Rs[i, i] for i, sg in enumerate(signs)) for signs in diag_signs]
+    for i, c in enumerate(cand):                 # 1 + s.diag(R) = 4 q_i^2
+        prove(f"dcm_to_quat candidate {i} = 4 q{i}^2", c.subs(dict(zip(Rs, R_hom))), 4 * q[i] ** 2,
+              eq=31, constraints=unit, gens=list(q))
+    # off-diagonal sums and differences: which is 4 q_i q_j ?
+    combos = {}
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        for sgn in (1, -1):
+            e = Rs[b, a] + sgn * Rs[a, b]
+            val = sp.factor(sp.expand(e.subs(dict(zip(Rs, R_hom)))))
+            i, j = sorted(int(str(s)[1]) for s in val.free_symbols)
+            sign = sp.simplify(val / (4 * q[i] * q[j]))      # +1 or -1
+            combos[(i, j)] = sign * e
+            prove(f"dcm_to_quat combo q{i} q{j}", sign * val, 4 * q[i] * q[j], eq=31)
+    st, t = let(["t0", "t1", "t2", "t3"], cand)
+    raw = sp.symbols("qw qx qy qz", real=True)
+    branches = []
+    for i in range(4):
+        r = sp.sqrt(t[i])
+        comps = [r / 2 if j == i else combos[tuple(sorted((i, j)))] / (2 * r) for j in range(4)]
+        cond = sp.And(*[t[i] >= t[j] for j in range(i + 1, 4)]) if i < 3 else sp.true
+        branches.append(Branch(cond, tuple(comps), f"q{i} largest", ((t[i], sp.Integer(1)),)))
+    flip_t = sp.symbols("w x y z", real=True)
+    flip = Cases(flip_t, (Branch(raw[0] < 0, tuple(-c for c in raw), "w < 0"),
+                          Branch(sp.true, tuple(raw), "w >= 0")))
+    return Kernel("dcm_to_quat", [R_in], [q_out], [st, Cases(raw, tuple(branches)), flip],
+                  {"q": list(flip_t)},
+                  "Unit quaternion of a rotation matrix (Shepperd: branch on the largest of "
+                  "4w^2, 4x^2, 4y^2, 4z^2), w >= 0; exact at 180 degrees.", "31 (inverted)",
+                  "R orthonormal, det R = 1")
+
+
+def k_rotvec_to_quat():
+    phi = syms(phi_in)
+    st, (t2,) = let(["t2"], [sum(x * x for x in phi)])
+    thr, vals = _threshold("rotvec_small", {p: min(HALF_COS.thresholds[p], HALF_SINC.thresholds[p])
+                                            for p in ("f64", "f32")})
+    w, s = sp.symbols("w s", real=True)
+    cases = Cases((w, s), (
+        Branch(t2 < thr, (HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
+        Branch(sp.true, (HALF_COS.closed_in(t2), HALF_SINC.closed_in(t2)), "closed form",
+               ((t2, sp.Integer(1)),))))
+    return Kernel("rotvec_to_quat", [phi_in], [q_out], [st, cases], {"q": [w, s * phi[0], s * phi[1], s * phi[2]]},
+                  "Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], "
+                  "Taylor form below the derived switch point.", "29, 23", "all phi",
+                  thresholds={thr: vals})
+
+
+def k_rotvec_to_dcm():
+    phi = syms(phi_in)
+    qs = sp.symbols("qw qx qy qz", real=True)
+    Rt = sp.symbols("r0:9", real=True)
+    return Kernel("rotvec_to_dcm", [phi_in], [R_out],
+                  [Call("rotvec_to_quat", tuple(phi), qs), Call("quat_to_dcm", qs, Rt)], {"R": list(Rt)},
+                  "DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, "
+                  "evaluated as R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).",
+                  "22, 24, 37", "all phi")
+
+
+def k_rotvec_to_dcm_small():
+    phi = sp.Matrix(syms(phi_in))
+    return Kernel("rotvec_to_dcm_small", [phi_in], [R_out], [], {"R": flat(sp.eye(3) + skew(phi))},
+                  "First-order approximation I + [phi]x (not orthogonal; error 1/2 [phi]x^2).",
+                  "25 (approximation)", "small |phi|")
+
+
+def k_quat_to_rotvec():
+    q = syms(q_in)
+    a = sp.symbols("a0:4", real=True)
+    sign = Cases(a, (Branch(q[0] < 0, tuple(-x for x in q), "w < 0"), Branch(sp.true, tuple(q), "w >= 0")))
+    st, (s2,) = let(["s2"], [a[1] ** 2 + a[2] ** 2 + a[3] ** 2])
+    thr = sp.Symbol("THR_atan_small", positive=True)
+    f = sp.Symbol("f", real=True)
+    small = 2 / a[0] * ATANC.poly(s2 / a[0] ** 2)
+    closed = 2 * sp.atan2(sp.sqrt(s2), a[0]) / sp.sqrt(s2)
+    cases = Cases((f,), (Branch(s2 < thr * a[0] ** 2, (small,), "Taylor", ((a[0], sp.Integer(1)),)),
+                         Branch(sp.true, (closed,), "closed form", ((s2, sp.Integer(1)),))))
+    return Kernel("quat_to_rotvec", [q_in], [Arg("phi", (3,), "rotation vector, |phi| <= pi")],
+                  [sign, st, cases], {"phi": [f * a[1], f * a[2], f * a[3]]},
+                  "Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate "
+                  "near 0 and pi; Taylor form of atan(u)/u below the derived switch point).",
+                  "29, 30 (inverted)", "q != 0", thresholds={thr: dict(ATANC.thresholds)})
+
+
+def k_dcm_to_rotvec():
+    qs = sp.symbols("qw qx qy qz", real=True)
+    ph = sp.symbols("p0:3", real=True)
+    return Kernel("dcm_to_rotvec", [R_in], [Arg("phi", (3,), "rotation vector, |phi| <= pi")],
+                  [Call("dcm_to_quat", tuple(syms(R_in)), qs), Call("quat_to_rotvec", qs, ph)],
+                  {"phi": list(ph)}, "Rotation vector of a DCM, via the branch-safe quaternion.",
+                  "24 (inverted)", "R orthonormal, det R = 1")
+
+
+# ---------------------------------------------------------------- Euler
+def _ang_sub():
+    return dict(zip(E.ANGLES, syms(ang_in)))
+
+
+def k_euler_to_dcm(seq, R):
+    return Kernel(f"euler_{seq}_to_dcm", [ang_in], [R_out], [], {"R": flat(R.subs(_ang_sub()))},
+                  f"DCM of intrinsic {seq}: R_{seq[0]}(a1) R_{seq[1]}(a2) R_{seq[2]}(a3).",
+                  "35" if seq == "zxy" else "- (IV)", "all angles")
+
+
+def k_euler_to_quat(seq, q):
+    return Kernel(f"euler_{seq}_to_quat", [ang_in], [Arg("q", (4,), "unit quaternion")], [],
+                  {"q": flat(q.subs(_ang_sub()))},
+                  f"Quaternion of intrinsic {seq}: q_{seq[0]}(a1) (x) q_{seq[1]}(a2) (x) q_{seq[2]}(a3).",
+                  "36" if seq == "zxy" else "- (IV)", "all angles")
+
+
+def _wrap(x, target):
+    return Cases((target,), (Branch(x > sp.pi, (x - 2 * sp.pi,), "> pi"),
+                             Branch(x <= -sp.pi, (x + 2 * sp.pi,), "<= -pi"),
+                             Branch(sp.true, (x,), "in range")))
+
+
+def k_quat_to_euler(seq):
+    q = syms(q_in)
+    P, M, eps = E.extraction_pairs(seq, q)
+    proper = E.is_proper(seq)
+    st, (P1, P2, M1, M2) = let(["P1", "P2", "M1", "M2"], [*P, *M])
+    st2, (nP, nM) = let(["nP", "nM"], [sp.sqrt(P1**2 + P2**2), sp.sqrt(M1**2 + M2**2)])
+    mid = 2 * sp.atan2(nM, nP) if proper else 2 * sp.atan2(nP, nM) - sp.pi / 2
+    st3, (e2,) = let(["e2"], [mid])
+    thr = sp.Symbol("THR_lock", positive=True)
+    sig, dl = sp.symbols("sigma delta", real=True)
+    aP, aM = sp.atan2(P2, P1), sp.atan2(M2, M1)
+    one, zero = sp.Integer(1), sp.Integer(0)
+    lock = Cases((sig, dl), (
+        Branch(nM <= thr * nP, (aP, aP), "lock: |M| = 0, third angle 0", ((P1, one), (P2, zero))),
+        Branch(nP <= thr * nM, (aM, aM), "lock: |P| = 0, third angle 0", ((M1, one), (M2, zero))),
+        Branch(sp.true, (aP, aM), "regular", ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
+    s3 = 1 if proper else eps
+    st4, (r1, r3) = let(["r1", "r3"], [sig + dl, s3 * (sig - dl)])
+    e1, e3 = sp.symbols("e1 e3", real=True)
+    mid_rng = "[0, pi]" if proper else "[-pi/2, pi/2]"
+    return Kernel(f"quat_to_euler_{seq}", [q_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
+                  [st, st2, st3, lock, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
+                  f"Intrinsic {seq} Euler angles of q: first/third in (-pi, pi], middle in {mid_rng}; "
+                  "half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.",
+                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0",
+                  thresholds={thr: dict(LOCK_TOL)})
+
+
+def k_dcm_to_euler(seq):
+    qs = sp.symbols("qw qx qy qz", real=True)
+    an = sp.symbols("e0:3", real=True)
+    return Kernel(f"dcm_to_euler_{seq}", [R_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
+                  [Call("dcm_to_quat", tuple(syms(R_in)), qs), Call(f"quat_to_euler_{seq}", qs, an)],
+                  {"angles": list(an)}, f"Intrinsic {seq} Euler angles of a DCM (via the quaternion: "
+                  "accurate at and near gimbal lock).", "35 (inverted)" if seq == "zxy" else "- (IV)",
+                  "R orthonormal, det R = 1")
+
+
+def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq):
+    """Kernel that calls `callee` with permuted inputs/outputs (rpy, att orderings)."""
+    ins = [s for a in inputs for s in a.symbols()]
+    tmp = sp.symbols(f"c0:{outputs[0].size}", real=True)
+    return Kernel(name, inputs, outputs, [Call(callee, tuple(ins[i] for i in arg_perm), tmp)],
+                  {outputs[0].name: [tmp[i] for i in out_perm]}, doc, eq, "see callee")
+
+
+def aliases():
+    rpy = Arg("rpy", (3,), "[roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll)")
+    att = Arg("att", (3,), "[pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma)")
+    rev, ident = (2, 1, 0), None
+    ks = [
+        _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)"),
+        _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [q_out], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)"),
+        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)"),
+        _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34"),
+        _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35"),
+        _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)"),
+    ]
+    return ks
+
+
+def build(results):
+    """results: dict from the derivation stage. Returns the filled Registry."""
+    L.section("Evaluation forms of the generated functions",
+              "Each rewrite below is proven equal to the derived formula before it is registered.")
+    reg = Registry()
+    R_hom, R_inhom = results["quat"]["R_hom"], results["quat"]["R_inhom"]
+    for k in [k_skew(), k_rodrigues_rotate(results["geo"]), k_axis_angle_to_dcm(results["geo"]),
+              k_axis_angle_to_quat(), k_quat_to_dcm(R_inhom), k_quat_multiply(results["prod"]["product"]),
+              k_quat_conjugate(), k_quat_normalize(), k_quat_rotate(R_hom), k_dcm_to_quat(R_hom),
+              k_rotvec_to_quat(), k_rotvec_to_dcm(), k_rotvec_to_dcm_small(), k_quat_to_rotvec(),
+              k_dcm_to_rotvec()]:
+        reg.add(k)
+        L.step(k.seed_eq, f"`{k.name}` registered")
+    for seq in E.SEQUENCES:
+        d = results["euler"][seq]
+        for k in (k_euler_to_dcm(seq, d["R"]), k_euler_to_quat(seq, d["q"]), k_quat_to_euler(seq),
+                  k_dcm_to_euler(seq)):
+            reg.add(k)
+    for k in aliases():
+        reg.add(k)
+    return reg
