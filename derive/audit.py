@@ -373,7 +373,7 @@ def e12():
         must(12, "R of (2) satisfies R^T R = I", R2.T * R2, I3, ["k"]),
         must(12, "det R of (2) = 1", R2.det(), 1, ["k"]),
         must(12, "the reflection diag(1,1,-1) is orthogonal", F.T * F, I3)])
-        + f" but has det = {F.det()} (excluded by det R = 1).")
+        + f" Its det is {F.det()}, so det R = 1 excludes it.")
 
 
 def e13():
@@ -425,7 +425,7 @@ def e16():
 
 
 def e17():
-    names = ["(w^)^4", "(w^)^2 (w^)^2", "(-I + w^ w^T^)(-I + w^ w^T^)", "-I + w^ w^T^"]
+    names = ["(w^)^4", "(w^)^2 (w^)^2", "(-I + w^ (w^)^T)(-I + w^ (w^)^T)", "-I + w^ (w^)^T"]
     r = chain(17, names, [W**4, W**2 * W**2, SEED16 * SEED16, SEED16], ["w"], E_Z)
     r.append(check(17, "claim (w^)^4 = -I + w^ (w^)^T", W**4, SEED16, ["w"], E_Z))
     alt = check(17, "even with (16) read as -I + w w^T: (-I + w w^T)^2 = -I + w w^T",
@@ -433,7 +433,7 @@ def e17():
     vd, d = verdict(r, [alt[1]])
     return res(vd, d, corrected=r"{\omega^\wedge}^4 = {\omega^\wedge}^2{\omega^\wedge}^2 = "
                r"(-\mathbf{I} + \omega\omega^T)^2 = \mathbf{I} - \omega\omega^T = -{\omega^\wedge}^2",
-               _verify=" ".join(r[1] for r in chain(17, ["a", "b", "c", "d"],
+               _verify=" ".join(r[1] for r in chain(17, ["(w^)^4", "(-I + w w^T)^2", "I - w w^T", "-(w^)^2"],
                                 [W**4, (-I3 + WWT)**2, I3 - WWT, -W**2], ["w"])))
 
 
@@ -464,7 +464,8 @@ def e19():
                         + " So the final claim is right but the intermediate step is wrong."])
     return res(vd, d, corrected=r"{\omega^\wedge}^3 = (-\mathbf{I} + \omega\omega^T)\omega^\wedge"
                r" = -\omega^\wedge",
-               _verify=" ".join(x[1] for x in chain(19, ["a", "b", "c"], [W**3, (-I3 + WWT) * W, -W], ["w"])))
+               _verify=" ".join(x[1] for x in chain(19, ["(w^)^3", "(-I + w w^T) w^", "-w^"],
+                                                    [W**3, (-I3 + WWT) * W, -W], ["w"])))
 
 
 def e20():
@@ -488,7 +489,7 @@ def e21():
                "signs are those of the true powers (-1)^j w^ and (-1)^(j+1) (w^)^2 (see corrected "
                "(18), (20)); " + exp_check(21, R21, W, ["w"])
                + f" Note: (21) does NOT follow from (18)/(20) as written, which would give "
-               f"I + ({s_odd}) w^ + ({s_even}) (w^)^2 instead.")
+               f"I + {fmt(s_odd)} w^ + {fmt(s_even)} (w^)^2 instead (not a rotation).")
 
 
 def e22():
@@ -682,11 +683,14 @@ def e34():
              (2 * (q0 * q2 - q1 * q3), st, -Rz[2, 0], "arcsin argument"),
              (2 * (q0 * q3 + q1 * q2), ct * sp.sin(psi), Rz[1, 0], "yaw numerator"),
              (q0**2 + q1**2 - q2**2 - q3**2, ct * sp.cos(psi), Rz[0, 0], "yaw denominator")]
-    d = []
     for e, want, entry, name in parts:
-        d.append(must(34, f"{name} at q = qz(psi) qy(theta) qx(phi)", e, want))
-        d.append(must(34, f"{name} = its entry of Rz(psi) Ry(theta) Rx(phi)", entry, want))
-    d.append(must(34, "DCM of that q = Rz(psi) Ry(theta) Rx(phi)", RQ.xreplace(dict(zip(q, qz))), Rz))
+        must(34, f"{name} at q = qz(psi) qy(theta) qx(phi)", e, want)
+        must(34, f"{name} = its entry of Rz(psi) Ry(theta) Rx(phi)", entry, want)
+    d = ["At q = qz(psi) (x) qy(theta) (x) qx(phi) (so3.axis_quat, Hamilton) the two numerators, two "
+         "denominators and the arcsin argument reduce (modulo the half-angle relations) to "
+         "cos(theta)sin(phi), cos(theta)cos(phi), sin(theta), cos(theta)sin(psi), cos(theta)cos(psi), "
+         "which are the entries R32, R33, -R31, R21, R11 of Rz(psi) Ry(theta) Rx(phi) (expanded).",
+         must(34, "DCM of that q = Rz(psi) Ry(theta) Rx(phi)", RQ.xreplace(dict(zip(q, qz))), Rz)]
     ang = (2.5, 0.3, -2.0)                          # roll, pitch, yaw
     qn = _num_zyx(ang)
     seed = _euler34(qn, lambda y, x: math.atan(y / x))
@@ -734,6 +738,7 @@ def seed35():
 def e35():
     S = seed35()
     names = {t: "theta", gam: "gamma", psi: "psi"}
+    role = {t: "pitch", gam: "roll", psi: "yaw"}
     pt = {t: sp.Rational(3, 10), gam: sp.Rational(-7, 10), psi: sp.Rational(11, 10)}
     Sn = S.xreplace(pt).evalf(30)
     hits = [(seq, perm) for seq in SEQS for perm in permutations((t, gam, psi))
@@ -746,7 +751,7 @@ def e35():
     return res("holds" if ok else "fails",
                f"Numerical screen of all 12 intrinsic sequences x 6 angle orders at {fmt_point(pt)}: "
                f"only {seq} with angles ({', '.join(names[x] for x in perm)}) matches. Then exactly: "
-               + d + f" So C_b^n = R{seq[0]}(yaw) R{seq[1]}(pitch) R{seq[2]}(roll), intrinsic "
+               + d + f" So C_b^n = " + " ".join(f"R{ax}({role[x]})" for ax, x in zip(seq, perm)) + ", intrinsic "
                f"{'-'.join(seq)}, with A = [theta (pitch), gamma (roll), psi (yaw)].")
 
 
@@ -882,26 +887,31 @@ def run_audit():
     return out
 
 
-INTRO = """\
-# Audit of the seed equations (1)-(43)
+INTRO = r"""# Audit of the seed equations (1)-(43)
 
 Generated by `derive/audit.py` (do not edit by hand). Every numbered equation of
 the seed document *Summary of Attitude Transformation* is checked **as written**
-by a SymPy computation: the difference of the two sides is expanded and reduced
-to a Groebner-basis normal form modulo the stated side conditions (unit axis
-|k| = 1, l^2+m^2+n^2 = 1, |q| = 1, and cos^2 + sin^2 = 1 / double-angle formulas
-after replacing sin and cos by symbols). Verdicts:
+by a SymPy computation: the difference of the two sides is expanded and its
+numerator reduced to a Groebner-basis normal form modulo the side conditions
+that apply ($|\mathbf{k}| = 1$, $l^2+m^2+n^2 = 1$, $|\mathbf{q}| = 1$,
+$\theta^2 = |\phi|^2$, and $\cos^2 + \sin^2 = 1$ plus the double-angle formulas
+after replacing $\sin$, $\cos$ by symbols), so each check is a decidable ideal
+membership test. Verdicts:
 
-* **holds** - every equality reduces to 0;
-* **fails** - some equality does not reduce to 0 and a concrete test point gives
-  unequal sides (the counterexample is quoted); a corrected form is given and
-  verified the same way;
+* **holds** - every equality reduces to $0$;
+* **fails** - some equality does not reduce to $0$ *and* a concrete test point
+  gives unequal sides (the counterexample is quoted); a corrected form is given
+  and verified the same way;
 * **approximation** - a truncation; the leading error term is derived with
   `sympy.series`;
 * **definition** - introduces notation; whatever can be checked about it is.
 
-Conventions: Hamilton quaternions, scalar first q = [q0, q1, q2, q3]; active
-rotations, R = C_b^n maps body to reference coordinates, v_rot = R v = q (x) v (x) q*.
+Conventions used: Hamilton quaternions, scalar first $\mathbf{q} = [q_0, q_1, q_2, q_3]$;
+active rotations $\mathbf{R} = \mathbf{C}_b^n$ (body $\to$ reference, $\mathbf{v}_n = \mathbf{R}\mathbf{v}_b$),
+$\mathbf{v}_{rot} = \mathbf{q} \otimes \mathbf{v} \otimes \mathbf{q}^*$; $\omega^\wedge = [\omega]_\times$.
+The seed's double superscripts such as `\omega^\wedge^2` are bracketed
+(${\omega^\wedge}^2$) so that the LaTeX renders; nothing else is changed.
+In the plain-text checks `w^` stands for $\omega^\wedge$ and `[phi]x` for $[\phi]_\times$.
 """
 
 

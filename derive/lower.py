@@ -1,0 +1,144 @@
+"""Lowering: a registered Kernel -> a small target-independent program
+(common-subexpression-eliminated assignments, if/else chains, calls) for one
+precision.  Every emitter prints this; the op counter counts it.
+
+Program  = list of statements
+Assign(target, expr)                      target = expr
+Select(targets, arms)                     if/else-if/else; each Arm has its own
+                                          body (CSE'd Assigns), the values of the
+                                          targets, and the CasADi `safe` map
+CallK(kernel, args, targets)              call another generated function
+The program ends with `outputs`: output name -> list of expressions.
+"""
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .registry import Call, Cases, Let
+
+
+@dataclass(frozen=True)
+class Assign:
+    target: sp.Symbol
+    expr: sp.Expr
+
+
+@dataclass(frozen=True)
+class Arm:
+    cond: object
+    body: tuple
+    values: tuple
+    safe: tuple
+    label: str
+
+
+@dataclass(frozen=True)
+class Select:
+    targets: tuple
+    arms: tuple
+
+
+@dataclass(frozen=True)
+class CallK:
+    kernel: str
+    args: tuple
+    targets: tuple
+
+
+@dataclass
+class Program:
+    name: str
+    stmts: list
+    outputs: dict
+
+
+class _Names:
+    """Fresh, stable CSE temporaries per kernel: zt0, zt1, ... (named to sort
+    after every kernel symbol: SymPy's cse result depends on argument order)."""
+
+    def __init__(self):
+        self.n = 0
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        s = sp.Symbol(f"zt{self.n}", real=True)
+        self.n += 1
+        return s
+
+
+def _toposort(repl):
+    """Order (symbol, expr) pairs so each comes after the temporaries it uses."""
+    pending, done, out = list(repl), set(), []
+    temps = {s for s, _ in repl}
+    while pending:
+        for i, (s, e) in enumerate(pending):
+            if not (e.free_symbols & temps) - done:
+                out.append(pending.pop(i))
+                done.add(s)
+                break
+        else:
+            raise RuntimeError("cyclic CSE replacements")
+    return out
+
+
+def _cse(exprs, names):
+    """CSE over a list of expressions -> (assigns, reduced expressions).
+    SymPy's cse can miss a product shared by two sums that also share another
+    term; re-running it on its own output until nothing changes finds those."""
+    if not exprs:
+        return [], []
+    repl, reduced = sp.cse(list(exprs), symbols=names, order="canonical")
+    while True:
+        n = len(repl)
+        more, red2 = sp.cse([e for _, e in repl] + list(reduced), symbols=names,
+                            order="canonical")
+        if not more:
+            break
+        repl = _toposort(more + [(s, e) for (s, _), e in zip(repl, red2[:n])])
+        reduced = red2[n:]
+    return [Assign(s, e) for s, e in repl], list(reduced)
+
+
+def _straight(targets, exprs, names):
+    assigns, reduced = _cse(exprs, names)
+    return assigns + [Assign(t, e) for t, e in zip(targets, reduced)]
+
+
+def lower(kernel, precision):
+    """Lower `kernel` for precision 'f64' or 'f32' (thresholds become numbers)."""
+    thr = {s: sp.Float(v[precision], 17) for s, v in kernel.thresholds.items()}
+    sub = lambda e: sp.sympify(e).xreplace(thr)
+    names = _Names()
+    stmts, pend_t, pend_e = [], [], []
+
+    def flush():
+        if pend_t:
+            stmts.extend(_straight(pend_t, pend_e, names))
+            pend_t.clear()
+            pend_e.clear()
+
+    for st in kernel.steps:
+        if isinstance(st, Let):
+            pend_t.extend(st.targets)
+            pend_e.extend(sub(e) for e in st.exprs)
+            continue
+        flush()
+        if isinstance(st, Call):
+            stmts.append(CallK(st.kernel, tuple(sub(a) for a in st.args), st.targets))
+        elif isinstance(st, Cases):
+            arms = []
+            for b in st.branches:
+                body, vals = _cse([sub(e) for e in b.exprs], names)
+                arms.append(Arm(sub(b.cond), tuple(body), tuple(vals), b.safe, b.label))
+            stmts.append(Select(st.targets, tuple(arms)))
+    flush()
+    flat = [sub(e) for a in kernel.outputs for e in kernel.results[a.name]]
+    assigns, reduced = _cse(flat, names)
+    stmts.extend(assigns)
+    outputs, i = {}, 0
+    for a in kernel.outputs:
+        outputs[a.name] = reduced[i:i + a.size]
+        i += a.size
+    return Program(kernel.name, stmts, outputs)
