@@ -161,7 +161,13 @@ def k_dcm_to_quat(R_hom):
             sign = sp.simplify(val / (4 * q[i] * q[j]))      # +1 or -1
             combos[(i, j)] = sign * e
             prove(f"dcm_to_quat combo q{i} q{j}", sign * val, 4 * q[i] * q[j], eq=31)
-    st, t = let(["t0", "t1", "t2", "t3"], cand)
+    # 1 + R00 +- (R11 + R22) and 1 - R00 +- (R11 - R22): 8 additions for all four
+    st_h, (hp, hs, hm, hd) = let(["hp", "hs", "hm", "hd"],
+                                 [1 + Rs[0, 0], Rs[1, 1] + Rs[2, 2], 1 - Rs[0, 0], Rs[1, 1] - Rs[2, 2]])
+    st, t = let(["t0", "t1", "t2", "t3"], [hp + hs, hp - hs, hm + hd, hm - hd])
+    halves = {hp: 1 + Rs[0, 0], hs: Rs[1, 1] + Rs[2, 2], hm: 1 - Rs[0, 0], hd: Rs[1, 1] - Rs[2, 2]}
+    prove("dcm_to_quat candidates from sums and differences",
+          sp.Matrix(st.exprs).subs(halves), sp.Matrix(cand), eq=31)
     raw = sp.symbols("qw qx qy qz", real=True)
     branches = []
     for i in range(4):
@@ -172,7 +178,7 @@ def k_dcm_to_quat(R_hom):
     flip_t = sp.symbols("w x y z", real=True)
     flip = Cases(flip_t, (Branch(raw[0] < 0, tuple(-c for c in raw), "w < 0"),
                           Branch(sp.true, tuple(raw), "w >= 0")))
-    return Kernel("dcm_to_quat", [R_in], [q_out], [st, Cases(raw, tuple(branches)), flip],
+    return Kernel("dcm_to_quat", [R_in], [q_out], [st_h, st, Cases(raw, tuple(branches)), flip],
                   {"q": list(flip_t)},
                   "Unit quaternion of a rotation matrix (Shepperd: branch on the largest of "
                   "4w^2, 4x^2, 4y^2, 4z^2), w >= 0; exact at 180 degrees.", "31 (inverted)",
@@ -189,7 +195,8 @@ def k_rotvec_to_quat():
         Branch(t2 < thr, (HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
         Branch(sp.true, (HALF_COS.closed_in(t2), HALF_SINC.closed_in(t2)), "closed form",
                ((t2, sp.Integer(1)),))))
-    return Kernel("rotvec_to_quat", [phi_in], [q_out], [st, cases], {"q": [w, s * phi[0], s * phi[1], s * phi[2]]},
+    q_rv = Arg("q", (4,), "unit quaternion [w, x, y, z], w = cos(|phi|/2)")
+    return Kernel("rotvec_to_quat", [phi_in], [q_rv], [st, cases], {"q": [w, s * phi[0], s * phi[1], s * phi[2]]},
                   "Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], "
                   "Taylor form below the derived switch point.", "29, 23", "all phi",
                   thresholds={thr: vals})
@@ -302,12 +309,12 @@ def k_dcm_to_euler(seq):
                   "R orthonormal, det R = 1")
 
 
-def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq):
+def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq, domain):
     """Kernel that calls `callee` with permuted inputs/outputs (rpy, att orderings)."""
     ins = [s for a in inputs for s in a.symbols()]
     tmp = sp.symbols(f"c0:{outputs[0].size}", real=True)
     return Kernel(name, inputs, outputs, [Call(callee, tuple(ins[i] for i in arg_perm), tmp)],
-                  {outputs[0].name: [tmp[i] for i in out_perm]}, doc, eq, "see callee")
+                  {outputs[0].name: [tmp[i] for i in out_perm]}, doc, eq, domain)
 
 
 def aliases():
@@ -315,12 +322,12 @@ def aliases():
     att = Arg("att", (3,), "[pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma)")
     rev, ident = (2, 1, 0), None
     ks = [
-        _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)"),
-        _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [q_out], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)"),
-        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)"),
-        _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34"),
-        _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35"),
-        _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)"),
+        _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)", "all angles"),
+        _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [Arg("q", (4,), "unit quaternion")], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)", "all angles"),
+        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0"),
+        _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34", "R orthonormal, det R = 1"),
+        _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35", "all angles"),
+        _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)", "R orthonormal, det R = 1"),
     ]
     return ks
 

@@ -1,0 +1,229 @@
+"""CasADi emitter: generated/python/attitude/casadi.py (readable Python source
+calling casadi functions) and generated/casadi/NAME.casadi (serialised SX
+Functions built from that module).
+
+Selects become casadi.if_else chains in which every arm is evaluated; each
+arm's `safe` symbols are replaced by if_else(taken, symbol, safe value) inside
+that arm, so an untaken arm is always finite and first and second derivatives
+are exact at the singular points.  CallK inlines the callee's scalar body:
+on SX this is the same graph a Function call would expand to (MX arguments
+call the whole kernel's SX Function instead: one call node).
+
+Function.save of an SX Function is a pure function of the graph (no
+timestamps or addresses): the .casadi files are byte-for-byte reproducible;
+tests/test_casadi.py checks this across processes and hash seeds.
+"""
+import importlib.util
+import keyword
+import re
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.str import StrPrinter
+
+from .lower import Assign, CallK, Select, lower
+
+ROOT = Path(__file__).resolve().parents[1]
+PRECISION = "f64"
+FUNCS = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
+         "atan2": "atan2", "exp": "exp", "log": "log", "Abs": "fabs", "sign": "sign"}
+RESERVED = {"ca", "np", "Path", "lru_cache"}          # module-level names of the output
+GENERATED = re.compile(r"^(cond|taken)\d+_\d+$|_safe\d+_\d+$")  # names _select_lines makes
+
+
+class CasadiPrinter(StrPrinter):
+    """SymPy -> Python source over casadi scalars (SX, MX or DM elements)."""
+
+    def _print_Function(self, e):
+        name = type(e).__name__
+        if name not in FUNCS:
+            raise NotImplementedError(f"no casadi function for {name}")
+        return f"ca.{FUNCS[name]}({self.stringify(e.args, ', ')})"
+
+    _print_Abs = _print_Function
+
+    def _print_Pow(self, e, rational=False):
+        if e.exp == sp.S.Half:
+            return f"ca.sqrt({self._print(e.base)})"
+        if e.exp == -sp.S.Half:
+            return f"1/ca.sqrt({self._print(e.base)})"
+        return super()._print_Pow(e, rational)
+
+    def _print_Float(self, e):
+        return repr(float(e))
+
+    def _print_Pi(self, e):
+        return "ca.pi"
+
+    def _print_NumberSymbol(self, e):
+        raise NotImplementedError(f"constant {e}")
+
+    def _print_Relational(self, e):
+        return f"({self._print(e.lhs)} {e.rel_op} {self._print(e.rhs)})"
+
+    def _logic(self, op, args):
+        out = self._print(args[-1])
+        for a in reversed(args[:-1]):
+            out = f"ca.{op}({self._print(a)}, {out})"
+        return out
+
+    def _print_And(self, e):
+        return self._logic("logic_and", e.args)
+
+    def _print_Or(self, e):
+        return self._logic("logic_or", e.args)
+
+    def _print_Not(self, e):
+        return f"ca.logic_not({self._print(e.args[0])})"
+
+    def _print_BooleanTrue(self, e):
+        return "True"
+
+    def _print_BooleanFalse(self, e):
+        return "False"
+
+
+def _any(conds):
+    out = conds[-1]
+    for c in reversed(conds[:-1]):
+        out = f"ca.logic_or({c}, {out})"
+    return out
+
+
+def _taken(i, conds, n_arms):
+    """Source of 'arm i is taken': its condition and no earlier one."""
+    if i == 0:
+        return conds[0] if conds else "True"
+    none_before = f"ca.logic_not({_any(conds[:i])})"
+    return none_before if i == n_arms - 1 else f"ca.logic_and({conds[i]}, {none_before})"
+
+
+def _select_lines(idx, st, pr):
+    arms, lines = st.arms, []
+    lines.append(f"# select {', '.join(map(str, st.targets))}: " + " | ".join(a.label for a in arms))
+    conds = []
+    for i, arm in enumerate(arms[:-1]):
+        conds.append(f"cond{idx}_{i}")
+        lines.append(f"{conds[-1]} = {pr.doprint(arm.cond)}  # {arm.label}")
+    values = []
+    for i, arm in enumerate(arms):
+        sub = {}
+        if arm.safe:
+            taken = _taken(i, conds, len(arms))
+            if i > 0:
+                lines.append(f"taken{idx}_{i} = {taken}  # {arm.label}")
+                taken = f"taken{idx}_{i}"
+            for sym, val in arm.safe:
+                safe = sp.Symbol(f"{sym}_safe{idx}_{i}", real=True)
+                lines.append(f"{safe} = ca.if_else({taken}, {sym}, {pr.doprint(val)})")
+                sub[sym] = safe
+        for a in arm.body:
+            lines.append(f"{a.target} = {pr.doprint(a.expr.xreplace(sub))}")
+        values.append([pr.doprint(sp.sympify(v).xreplace(sub)) for v in arm.values])
+    for j, t in enumerate(st.targets):
+        src = values[-1][j]
+        for i in reversed(range(len(arms) - 1)):
+            src = f"ca.if_else({conds[i]}, {values[i][j]}, {src})"
+        lines.append(f"{t} = {src}")
+    return lines
+
+
+def _targets(items):
+    return ", ".join(map(str, items)) + ("," if len(items) == 1 else "")
+
+
+def body_lines(prog, pr=None):
+    """Python statements of the scalar body of a lowered Program."""
+    pr = pr or CasadiPrinter()
+    lines, n_select = [], 0
+    for st in prog.stmts:
+        if isinstance(st, Assign):
+            lines.append(f"{st.target} = {pr.doprint(st.expr)}")
+        elif isinstance(st, CallK):
+            args = ", ".join(pr.doprint(a) for a in st.args)
+            lines.append(f"{_targets(st.targets)} = _{st.kernel}({args})")
+        elif isinstance(st, Select):
+            lines.extend(_select_lines(n_select, st, pr))
+            n_select += 1
+        else:
+            raise TypeError(f"unknown statement {st!r}")
+    outs = [pr.doprint(e) for exprs in prog.outputs.values() for e in exprs]
+    lines.append(f"return ({_targets(outs)})")
+    return lines
+
+
+def _shape(arg):
+    """CasADi shape: scalars 1x1, vectors n x 1 columns, matrices as they are."""
+    if not arg.shape:
+        return (1, 1)
+    return (arg.shape[0], 1) if len(arg.shape) == 1 else tuple(arg.shape)
+
+
+def _shape_doc(arg):
+    r, c = _shape(arg)
+    kind = "scalar" if (r, c) == (1, 1) else "column vector" if c == 1 else "matrix, row-major semantics"
+    return f"{r}x{c} {kind}"
+
+
+def _check_names(kernel):
+    """Kernel symbols become Python locals: they must not shadow anything."""
+    bad = sorted(n for n in map(str, kernel.bound_symbols())
+                 if not n.isidentifier() or keyword.iskeyword(n) or n.startswith("_")
+                 or n in RESERVED or GENERATED.search(n))
+    if bad:
+        raise ValueError(f"{kernel.name}: symbol names unusable as Python locals: {bad}")
+
+
+def _context(kernel):
+    _check_names(kernel)
+    for text in (kernel.doc, kernel.domain, kernel.seed_eq, kernel.convention):
+        if '"""' in text:
+            raise ValueError(f"{kernel.name}: docstring text contains triple quotes")
+    prog = lower(kernel, PRECISION)
+    return {
+        "name": kernel.name,
+        "params": ", ".join(str(s) for s in kernel.input_symbols()),
+        "args": ", ".join(a.name for a in kernel.inputs),
+        "body": body_lines(prog),
+        "doc": kernel.doc,
+        "convention": kernel.convention,
+        "domain": kernel.domain,
+        "seed_eq": kernel.seed_eq,
+        "inputs": [{"name": a.name, "shape": _shape(a), "shape_doc": _shape_doc(a), "doc": a.doc}
+                   for a in kernel.inputs],
+        "outputs": [{"name": a.name, "shape": _shape(a), "shape_doc": _shape_doc(a), "doc": a.doc}
+                    for a in kernel.outputs],
+    }
+
+
+def render(registry):
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(ROOT / "templates")),
+                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                             undefined=jinja2.StrictUndefined)
+    kernels = [_context(k) for k in registry]
+    return env.get_template("casadi/module.py.j2").render(kernels=kernels, precision=PRECISION)
+
+
+def _import(path):
+    spec = importlib.util.spec_from_file_location("_attitude_casadi_emitted", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def emit(registry, out_dir):
+    out_dir = Path(out_dir)
+    py = out_dir / "python" / "attitude" / "casadi.py"
+    py.parent.mkdir(parents=True, exist_ok=True)
+    py.write_text(render(registry))
+    mod = _import(py)
+    fdir = out_dir / "casadi"
+    fdir.mkdir(parents=True, exist_ok=True)
+    sizes = {}
+    for k in registry:
+        f = mod.build_function(k.name)
+        f.save(str(fdir / f"{k.name}.casadi"))
+        sizes[k.name] = f.n_instructions()
+    return {"module": str(py.relative_to(out_dir)), "functions": len(sizes),
+            "n_instructions": sizes}

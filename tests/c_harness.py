@@ -1,0 +1,118 @@
+"""Build the generated C library and call its functions from Python.
+
+* compile_library: cc with the project's strict flags into a shared object;
+* CFunction: a ctypes wrapper of att_NAME_PREC driven by the kernel's Arg
+  shapes (arrays as pointers, scalars by value, outputs last);
+* count_ops / function_bodies: re-count the operations in the printed C text
+  (cross-check of derive/opcount.py)."""
+import ctypes
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion",
+          "-Wdouble-promotion", "-Wfloat-conversion", "-Wshadow", "-Werror"]
+DTYPE = {"f64": np.float64, "f32": np.float32}
+CTYPE = {"f64": ctypes.c_double, "f32": ctypes.c_float}
+
+
+def find_compiler():
+    for cc in ("cc", "gcc", "clang"):
+        path = shutil.which(cc)
+        if path:
+            return path
+    return None
+
+
+def compile_library(source, out_dir, compiler=None):
+    """Compile `source` into out_dir/libattitude.so; returns (path, compiler output)."""
+    cc = compiler or find_compiler()
+    lib = Path(out_dir) / "libattitude.so"
+    cmd = [cc, *CFLAGS, "-o", str(lib), str(source), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr}")
+    return lib, res.stderr
+
+
+class CFunction:
+    """att_<kernel>_<precision> of a loaded library, called with NumPy inputs."""
+
+    def __init__(self, lib, kernel, precision):
+        self.kernel, self.dtype = kernel, DTYPE[precision]
+        ct = CTYPE[precision]
+        self.ptr = ctypes.POINTER(ct)
+        self.fn = getattr(lib, f"att_{kernel.name}_{precision}")
+        self.fn.restype = None
+        self.fn.argtypes = ([self.ptr if a.shape else ct for a in kernel.inputs]
+                            + [self.ptr for _ in kernel.outputs])
+
+    def __call__(self, *inputs):
+        keep, args = [], []
+        for arg, x in zip(self.kernel.inputs, inputs, strict=True):
+            if arg.shape:
+                arr = np.ascontiguousarray(np.asarray(x, dtype=self.dtype).reshape(arg.size))
+                keep.append(arr)
+                args.append(arr.ctypes.data_as(self.ptr))
+            else:
+                args.append(float(x))
+        outs = [np.full(a.size, np.nan, dtype=self.dtype) for a in self.kernel.outputs]
+        self.fn(*args, *[o.ctypes.data_as(self.ptr) for o in outs])
+        return {a.name: o for a, o in zip(self.kernel.outputs, outs)}
+
+
+_TOKEN = re.compile(r"""
+    (?P<num>(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?[fF]?)
+  | (?P<id>[A-Za-z_]\w*)
+  | (?P<op>&&|\|\||<=|>=|==|!=|[-+*/<>=!(){}\[\],;&])
+  | (?P<ws>\s+)
+""", re.VERBOSE)
+_FUNCS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log"}
+_TYPES = {"double", "float", "const", "void"}
+
+
+def count_ops(text):
+    """Operations in C statements as written: * / binary + -, unary minus
+    (not before a literal), sqrt, transcendental calls, comparisons, if."""
+    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+    counts = dict.fromkeys(("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call"), 0)
+    toks = [(m.lastgroup, m.group()) for m in _TOKEN.finditer(text) if m.lastgroup != "ws"]
+    prev = None
+    for i, (kind, tok) in enumerate(toks):
+        nxt = toks[i + 1] if i + 1 < len(toks) else (None, None)
+        if kind == "op" and tok in "+-" and len(tok) == 1:
+            binary = prev is not None and (prev[0] in ("num", "id") or prev[1] in (")", "]"))
+            if binary:
+                counts["add"] += 1
+            elif tok == "-" and nxt[0] != "num":
+                counts["neg"] += 1
+        elif kind == "op" and tok == "*" and prev is not None and (
+                prev[0] == "num" or prev[1] in (")", "]") or prev[0] == "id" and prev[1] not in _TYPES):
+            counts["mul"] += 1
+        elif kind == "op" and tok == "/":
+            counts["div"] += 1
+        elif kind == "op" and tok in ("<", "<=", ">", ">=", "==", "!="):
+            counts["cmp"] += 1
+        elif kind == "id" and nxt[1] == "(":
+            base = tok[:-1] if tok.endswith("f") and tok[:-1] in _FUNCS | {"sqrt"} else tok
+            if base == "sqrt":
+                counts["sqrt"] += 1
+            elif base in _FUNCS:
+                counts["trans"] += 1
+            elif base == "if":
+                counts["branch"] += 1
+            elif base.startswith("att_"):
+                counts["call"] += 1
+        prev = (kind, tok)
+    return counts
+
+
+def function_bodies(source):
+    """{C function name: body text} of a generated .c file."""
+    out = {}
+    for m in re.finditer(r"^void (att_\w+)\(.*?\)\n\{\n(.*?)^\}", source, flags=re.S | re.M):
+        out[m.group(1)] = m.group(2)
+    return out

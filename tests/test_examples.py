@@ -1,0 +1,71 @@
+"""The optimal-control user's path: the examples solve, derivatives stay
+finite through the identity, and CasADi's own C code generation of a
+generated Function (with its Jacobian) compiles and agrees."""
+import ctypes
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "examples"))
+
+import slew_ocp  # noqa: E402
+import wahba  # noqa: E402
+import attitude.casadi as att  # noqa: E402
+
+
+@pytest.mark.parametrize("axis, angle", [([1, 1, 0], np.pi / 2), ([0.2, -0.4, 1.0], np.pi)],
+                         ids=["90deg", "180deg"])
+def test_slew_converges_to_target(axis, angle):
+    r = slew_ocp.solve_slew(slew_ocp.axis_angle_quat(axis, angle), n=12, t_final=20.0)
+    assert r["success"], r["status"]
+    assert r["final_error"] < 1e-8
+    assert r["derivatives_finite"]
+    assert np.abs(r["U"]).max() <= slew_ocp.TAU_MAX + 1e-9
+    np.testing.assert_allclose(r["X"][4:, -1], 0, atol=1e-9)       # at rest
+
+
+def test_naive_rotvec_has_nan_derivative_at_identity():
+    """Why the generated function matters: 2 acos(w) v / |v| has no finite Jacobian at q = 1."""
+    q = ca.SX.sym("q", 4)
+    naive = 2 * ca.acos(q[0]) * q[1:] / ca.norm_2(q[1:])
+    ident = ca.DM([1, 0, 0, 0])
+    J_naive = ca.Function("jn", [q], [ca.jacobian(naive, q)])(ident)
+    J_ours = ca.Function("jo", [q], [ca.jacobian(att.quat_to_rotvec(q), q)])(ident)
+    assert not np.all(np.isfinite(np.array(J_naive)))
+    np.testing.assert_allclose(np.array(J_ours), np.c_[np.zeros(3), 2 * np.eye(3)], atol=1e-15)
+
+
+def test_wahba_from_zero_matches_svd():
+    r, b, w, R_true = wahba.observations()
+    phi, R, stats = wahba.solve_wahba(r, b, w)
+    assert stats["success"]
+    np.testing.assert_allclose(R, wahba.svd_solution(r, b, w), atol=1e-10)
+    assert np.abs(R - R_true).max() < 5e-3                     # noise level 1e-3
+
+
+@pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
+def test_casadi_codegen_of_function_and_jacobian(tmp_path):
+    f = ca.Function.load(str(ROOT / "generated" / "casadi" / "quat_to_rotvec.casadi"))
+    jf = f.jacobian()
+    cg = ca.CodeGenerator("qrv.c", {"with_header": True})
+    cg.add(f)
+    cg.add(jf)
+    cg.generate(str(tmp_path) + "/")
+    lib = tmp_path / "qrv.so"
+    subprocess.run(["cc", "-O2", "-fPIC", "-shared", str(tmp_path / "qrv.c"), "-o", str(lib), "-lm"], check=True)
+    ext = ca.external(f.name(), str(lib))
+    ext_j = ca.external(jf.name(), str(lib))
+    rng = np.random.default_rng(5)
+    points = [np.array([1.0, 0, 0, 0]), np.array([0.0, 0.6, 0.0, 0.8])]
+    points += [q / np.linalg.norm(q) for q in rng.normal(size=(5, 4))]
+    for q in points:
+        np.testing.assert_allclose(np.array(ext(q)), np.array(f(q)), rtol=0, atol=1e-15)
+        out = np.array(ext_j(q, f(q)))
+        np.testing.assert_allclose(out, np.array(jf(q, f(q))), rtol=0, atol=1e-14)
+        assert np.all(np.isfinite(out))
