@@ -124,7 +124,7 @@ def k_quat_normalize():
     q = syms(q_in)
     st, (inv,) = let(["inv"], [1 / sp.sqrt(sum(x * x for x in q))])
     return Kernel("quat_normalize", [Arg("q", (4,), "non-zero quaternion")], [Arg("qn", (4,), "q / |q|")],
-                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0", convention=HAMILTON)
+                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0, 1e-150 < |q| < 1e150", convention=HAMILTON)
 
 
 def k_quat_rotate(R_hom):
@@ -235,7 +235,7 @@ def k_quat_to_rotvec():
                   [sign, st, cases], {"phi": [f * a[1], f * a[2], f * a[3]]},
                   "Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate "
                   "near 0 and pi; Taylor form of atan(u)/u below the derived switch point).",
-                  "29, 30 (inverted)", "q != 0", thresholds={thr: dict(ATANC.thresholds)})
+                  "29, 30 (inverted)", "q != 0, 1e-150 < |q| < 1e150", thresholds={thr: dict(ATANC.thresholds)})
 
 
 def k_dcm_to_rotvec():
@@ -295,7 +295,7 @@ def k_quat_to_euler(seq):
                   [st, st2, st3, lock, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
                   f"Intrinsic {seq} Euler angles of q: first/third in (-pi, pi], middle in {mid_rng}; "
                   "half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.",
-                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0",
+                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0, 1e-150 < |q| < 1e150",
                   thresholds={thr: dict(LOCK_TOL)})
 
 

@@ -1,0 +1,337 @@
+"""NumPy emitter: generated/python/attitude/{__init__.py, _numpy.py}.
+
+Every kernel becomes a public function `NAME(...)` (validation, batching over
+leading dimensions, dtype policy) plus private flat implementations printed
+from the lowered Program:
+
+* `_NAME_f64` / `_NAME_f32`: one (n,) NumPy array per input element; a Select
+  evaluates each arm only on the rows that take it (gather, compute,
+  scatter), so an untaken arm never sees the inputs it is unsafe for;
+* `_NAME_py`: the same program over Python floats (if / elif / else, `math`),
+  the fast path for a single float64 rotation.
+
+CallK calls the callee's flat implementation of the same kind.  An f32
+implementation that prints exactly like the f64 one (no thresholds) is an
+alias of it; so is `_NAME_py` when it prints like `_NAME_f64`.
+"""
+import re
+import textwrap
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import PRECEDENCE
+from sympy.printing.pycode import PythonCodePrinter
+
+from .lower import Assign, CallK, Select, lower
+from .registry import Call
+
+ROOT = Path(__file__).resolve().parents[1]
+GATHERED = "_s"        # suffix of an arm's gathered copy of an outer variable
+F32_TOL, F64_TOL = 1e-4, 1e-6
+
+
+# ---------------------------------------------------------------- printers
+class _Numbers:
+    """Shared by both printers: float literals, x**2 as x*x, infix comparisons."""
+    double_as_add = False
+    sqrt = "sqrt"
+
+    def _print_Rational(self, e):
+        return repr(float(e))
+
+    _print_Half = _print_Rational
+
+    def _print_Integer(self, e):
+        return str(int(e))
+
+    def _print_Float(self, e):
+        return repr(float(e))
+
+    def _print_NumberSymbol(self, e):
+        return repr(float(e))
+
+    _print_Pi = _print_NumberSymbol
+
+    def _print_Pow(self, e, rational=False):
+        base, ex = e.base, e.exp
+        if ex == sp.S.Half:
+            return f"{self.sqrt}({self._print(base)})"
+        if ex == -sp.S.Half:
+            return f"(1/{self.sqrt}({self._print(base)}))"
+        if ex.is_Integer and 1 <= abs(ex) <= 4:
+            b = self.parenthesize(base, PRECEDENCE["Mul"], strict=True)
+            p = "*".join([b] * abs(int(ex)))
+            return f"({p})" if ex > 0 else f"(1/({p}))"
+        return super()._print_Pow(e, rational=rational)
+
+    def _print_Relational(self, e):
+        return f"({self._print(e.lhs)} {e.rel_op} {self._print(e.rhs)})"
+
+    def _print_Mul(self, e):
+        if self.double_as_add and len(e.args) == 2 and e.args[0] == 2:
+            s = self.parenthesize(e.args[1], PRECEDENCE["Add"], strict=True)
+            return f"({s} + {s})"
+        return super()._print_Mul(e)
+
+
+class ArrayPrinter(_Numbers, NumPyPrinter):
+    """SymPy -> NumPy source over (n,) arrays (np.sin, np.arctan2, ...)."""
+    sqrt = "np.sqrt"
+
+    def _module_format(self, fqn, register=True):
+        return "np." + fqn[len("numpy."):] if fqn.startswith("numpy.") else fqn
+
+    def _print_And(self, e):
+        return " & ".join(self._print(a) for a in e.args)
+
+    def _print_Or(self, e):
+        return "(" + " | ".join(self._print(a) for a in e.args) + ")"
+
+    def _print_Not(self, e):
+        return f"(~{self._print(e.args[0])})"
+
+
+class ScalarPrinter(_Numbers, PythonCodePrinter):
+    """SymPy -> Python source over floats (math.sin, math.atan2, ...)."""
+    sqrt = "math.sqrt"
+
+
+def _fold(e):
+    """Constants -> float literals: pi/2, 2*pi, 1/384 each become one Float
+    (exponents stay exact, so x**(1/2) still prints as sqrt)."""
+    e = sp.sympify(e)
+    if isinstance(e, sp.Expr) and e.is_number:
+        return e if e.is_Integer else sp.Float(e.evalf(30), 30)
+    if isinstance(e, sp.Pow):
+        return sp.Pow(_fold(e.base), e.exp)
+    if not e.args:
+        return e
+    return e.func(*[_fold(a) for a in e.args])
+
+
+# ---------------------------------------------------------------- program -> source
+class _Body:
+    """Prints one lowered Program as the body of a flat implementation."""
+
+    def __init__(self, kernel, kind, impl_name, array_ref):
+        self.kind = kind                      # "array" or "scalar"
+        self.impl_name = impl_name            # callee name -> implementation name
+        self.ref = array_ref                  # an input column: shape and dtype of every array
+        p = ArrayPrinter() if kind == "array" else ScalarPrinter()
+        p.double_as_add = kernel.double_as_add
+        self.printer = p
+        self.lines = []
+
+    def expr(self, e):
+        return self.printer.doprint(_fold(e))
+
+    def emit(self, stmts, ind="    "):
+        for st in stmts:
+            if isinstance(st, Assign):
+                self.lines.append(f"{ind}{st.target} = {self.expr(st.expr)}")
+            elif isinstance(st, CallK):
+                targets = ", ".join(map(str, st.targets)) + ("," if len(st.targets) == 1 else "")
+                args = ", ".join(self.expr(a) for a in st.args)
+                self.lines.append(f"{ind}{targets} = {self.impl_name(st.kernel)}({args})")
+            elif isinstance(st, Select):
+                (self._select_array if self.kind == "array" else self._select_scalar)(st, ind)
+            else:
+                raise TypeError(f"unknown statement {st!r}")
+
+    def _select_scalar(self, st, ind):
+        for i, arm in enumerate(st.arms):
+            last = i == len(st.arms) - 1
+            head = "else:" if last else f"{'if' if i == 0 else 'elif'} {self.expr(arm.cond)}:"
+            self.lines.append(f"{ind}{head}" + (f"  # {arm.label}" if arm.label else ""))
+            self.emit(arm.body, ind + "    ")
+            for t, v in zip(st.targets, arm.values):
+                self.lines.append(f"{ind}    {t} = {self.expr(v)}")
+
+    def _select_array(self, st, ind):
+        conds = ", ".join(self.expr(a.cond) for a in st.arms[:-1])
+        labels = " | ".join(a.label or "-" for a in st.arms)
+        self.lines.append(f"{ind}# {', '.join(map(str, st.targets))}: {labels}")
+        self.lines.append(f"{ind}_arm = _arms({conds},)")
+        for t in st.targets:
+            self.lines.append(f"{ind}{t} = np.empty_like({self.ref})")
+        for i, arm in enumerate(st.arms):
+            local = {a.target for a in arm.body}
+            used = set().union(*(sp.sympify(e).free_symbols for e in
+                                 [*(a.expr for a in arm.body), *arm.values]))
+            outer = sorted(used - local, key=str)
+            ren = {s: sp.Symbol(f"{s}{GATHERED}", real=True) for s in outer}
+            self.lines.append(f"{ind}_m = _arm[{i}]" + (f"  # {arm.label}" if arm.label else ""))
+            self.lines.append(f"{ind}if _m is not None:")
+            for s in outer:
+                self.lines.append(f"{ind}    {ren[s]} = {s}[_m]")
+            body = [Assign(a.target, sp.sympify(a.expr).xreplace(ren)) for a in arm.body]
+            self.emit(body, ind + "    ")
+            for t, v in zip(st.targets, arm.values):
+                self.lines.append(f"{ind}    {t}[_m] = {self.expr(sp.sympify(v).xreplace(ren))}")
+
+    def outputs(self, program):
+        vals = []
+        for exprs in program.outputs.values():
+            for e in exprs:
+                s = self.expr(e)
+                if self.kind == "array" and not sp.sympify(e).free_symbols:
+                    s = f"np.full_like({self.ref}, {s})"
+                vals.append(s)
+        return vals
+
+
+def _function(kernel, program, kind, suffix, impl_name):
+    args = [str(s) for s in kernel.input_symbols()]
+    body = _Body(kernel, kind, impl_name, args[0])
+    body.emit(program.stmts)
+    outs = body.outputs(program)
+    names = {str(s) for s in kernel.bound_symbols()}
+    if any(n.endswith(GATHERED) for n in names):
+        raise ValueError(f"{kernel.name}: a symbol name ends in {GATHERED!r}")
+    ret = f"    return ({', '.join(outs)},)"
+    if len(ret) > 100:
+        ret = "\n".join(["    return (", *(f"        {o}," for o in outs), "    )"])
+    lines = [f"def _{kernel.name}_{suffix}({', '.join(args)}):", *body.lines, ret]
+    return "\n".join(lines)
+
+
+def _implementations(registry):
+    """name -> source blocks (a definition or an alias each) of _NAME_f64,
+    _NAME_f32, _NAME_py."""
+    resolved = {}                      # (name, suffix) -> suffix of the defined function
+    out = {}
+    for k in registry:
+        blocks = []
+        texts = {}
+        for suffix, kind, prec in (("f64", "array", "f64"), ("f32", "array", "f32"), ("py", "scalar", "f64")):
+            prog = lower(k, prec)
+            impl = lambda callee, s=suffix: f"_{callee}_{resolved[(callee, s)]}"
+            text = _function(k, prog, kind, "@", impl)
+            alias = next((s for s, t in texts.items() if t == text), None)
+            texts[suffix] = text
+            if alias is not None:
+                resolved[(k.name, suffix)] = resolved[(k.name, alias)]
+                blocks.append(f"_{k.name}_{suffix} = _{k.name}_{resolved[(k.name, alias)]}")
+            else:
+                resolved[(k.name, suffix)] = suffix
+                blocks.append(text.replace("_@(", f"_{suffix}(", 1))
+        out[k.name] = blocks
+    return out
+
+
+# ---------------------------------------------------------------- domain checks
+def _domain(registry, k):
+    """(domain text, nonzero input indices, rotation input indices); 'see callee'
+    takes the callee's checks, mapped onto the inputs that feed it unchanged."""
+    if k.domain != "see callee":
+        nonzero = [i for i, a in enumerate(k.inputs)
+                   if re.search(rf"(^|[\s,]){re.escape(a.name)} != 0\b", k.domain)]
+        rotation = [i for i, a in enumerate(k.inputs)
+                    if a.shape == (3, 3) and re.search(rf"\b{re.escape(a.name)} orthonormal", k.domain)]
+        return k.domain, nonzero, rotation
+    texts, nonzero, rotation = [], [], []
+    for st in k.steps:
+        if not isinstance(st, Call):
+            continue
+        callee = registry[st.kernel]
+        dom, nz, rot = _domain(registry, callee)
+        texts.append(f"{dom} (from {callee.name})")
+        offs = [0]
+        for a in callee.inputs:
+            offs.append(offs[-1] + a.size)
+        for idx_list, exact, dest in ((nz, False, nonzero), (rot, True, rotation)):
+            for j in idx_list:
+                fed = list(st.args[offs[j]:offs[j + 1]])
+                for i, a in enumerate(k.inputs):
+                    syms = a.symbols()
+                    if (fed == syms) if exact else (set(fed) == set(syms) and len(fed) == len(syms)):
+                        dest.append(i)
+    return "; ".join(texts) or k.domain, sorted(set(nonzero)), sorted(set(rotation))
+
+
+# ---------------------------------------------------------------- docstrings
+def _shape_text(shape):
+    return "(" + ", ".join(["...", *map(str, shape)]) + ")" if shape else "(...)"
+
+
+def _fill(text, indent=""):
+    return textwrap.fill(text, width=84, initial_indent=indent, subsequent_indent=indent,
+                         break_long_words=False, break_on_hyphens=False)
+
+
+def _docstring(k, domain, nonzero, rotation):
+    ins = [(f"{a.name} : array_like, shape {_shape_text(a.shape)}", a.doc) for a in k.inputs]
+    if rotation:
+        ins.append(("tol : float, optional", "largest accepted ||R^T R - I||_F (default "
+                    f"{F64_TOL:g} for float64, {F32_TOL:g} for float32 inputs)."))
+    outs = [(f"{a.name} : ndarray, shape {_shape_text(a.shape)}", a.doc) for a in k.outputs]
+    bad = ["wrong trailing shape, leading shapes that do not broadcast, non-finite values"]
+    bad += [f"zero {k.inputs[i].name} (|{k.inputs[i].name}|^2 = 0)" for i in nonzero]
+    bad += [f"{k.inputs[i].name} not a rotation (det {k.inputs[i].name} <= 0 or "
+            f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]
+    raises = [("TypeError", "an input is not real-valued numeric."), ("ValueError", "; ".join(bad) + ".")]
+    if nonzero or rotation:
+        domain += " (checked" + (", to tol" if rotation else "") + ")"
+    elif not domain.startswith("all"):
+        domain += " (assumed, not checked)"
+    section = lambda title, items: [title, "-" * len(title)] + [
+        ln for head, body in items for ln in (head, _fill(body, "    "))]
+    text = "\n".join([
+        _fill(k.doc), "",
+        _fill(f"Convention: {k.convention}."),
+        _fill(f"Domain: {domain}."),
+        _fill(f"Seed equation: {k.seed_eq}."),
+        "",
+        "Batched over leading dimensions (broadcast between inputs); float32 inputs",
+        "give float32 results (float32 switch points), any other input float64.", "",
+        *section("Parameters", ins), "",
+        *section("Returns", outs), "",
+        *section("Raises", raises),
+    ])
+    text = text.replace("\\", "\\\\").replace('"""', '\\"\\"\\"')
+    return "\n".join(("    " + ln).rstrip() if ln else "" for ln in text.splitlines())
+
+
+# ---------------------------------------------------------------- emit
+def _env():
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(ROOT / "templates")),
+                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                              undefined=jinja2.StrictUndefined)
+
+
+def render(registry):
+    """-> {"__init__.py": source, "_numpy.py": source}."""
+    impls = _implementations(registry)
+    kernels = []
+    for k in registry:
+        domain, nonzero, rotation = _domain(registry, k)
+        kernels.append({
+            "name": k.name,
+            "args": [a.name for a in k.inputs],
+            "tol": bool(rotation),
+            "inputs": repr(tuple((a.name, tuple(a.shape)) for a in k.inputs)),
+            "outputs": repr(tuple((a.name, tuple(a.shape)) for a in k.outputs)),
+            "nonzero": repr(tuple(nonzero)),
+            "rotation": repr(tuple(rotation)),
+            "impls": impls[k.name],
+            "doc": _docstring(k, domain, nonzero, rotation),
+        })
+    env = _env()
+    conventions = sorted({k.convention for k in registry})
+    ctx = {"kernels": kernels, "names": sorted(k.name for k in registry), "conventions": conventions,
+           "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL)}
+    return {"__init__.py": env.get_template("python/init.py.j2").render(**ctx),
+            "_numpy.py": env.get_template("python/numpy_module.py.j2").render(**ctx)}
+
+
+def emit(registry, out_dir):
+    pkg = Path(out_dir) / "python" / "attitude"
+    pkg.mkdir(parents=True, exist_ok=True)
+    files = render(registry)
+    for name, text in files.items():
+        (pkg / name).write_text(text)
+    src = files["_numpy.py"]
+    return {"files": [f"python/attitude/{n}" for n in files], "functions": len(registry.names()),
+            "lines": src.count("\n"), "aliases": len(re.findall(r"^_\w+ = _\w+$", src, re.M))}

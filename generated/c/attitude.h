@@ -1,0 +1,2307 @@
+/*
+ * attitude.h - 3-D attitude transformations in C99 (double: _f64, float: _f32).
+ *
+ * GENERATED FILE: written by `python -m derive` from the SymPy derivations in
+ * derive/. Do not edit; change the derivation and regenerate.
+ *
+ * Conventions (docs/conventions.md): Hamilton quaternions, scalar first
+ * q = [w, x, y, z]; active DCM R = C_b^n (v_n = R v_b), stored row-major
+ * (R[3*i + j] = R_ij); rotation vector phi = theta * axis; Euler angles in
+ * sequence order of the intrinsic rotation.
+ *
+ * Every function takes its inputs first (arrays as const pointers, scalars by
+ * value) and writes its outputs last; outputs may alias inputs. No allocation,
+ * no global state, no recursion; needs <math.h> only (link with -lm).
+ */
+#ifndef ATTITUDE_H
+#define ATTITUDE_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * @brief Skew-symmetric cross-product matrix, [v]x b = v x b.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all v.
+ * Seed equation: 41.
+ *
+ * @param[in]  v  vector; double[3]
+ * @param[out] S  [v]x; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_skew_f64(const double v[3], double S[9]);
+
+/**
+ * @brief Skew-symmetric cross-product matrix, [v]x b = v x b.
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all v.
+ * Seed equation: 41.
+ *
+ * @param[in]  v  vector; float[3]
+ * @param[out] S  [v]x; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_skew_f32(const float v[3], float S[9]);
+
+/**
+ * @brief Rotate v by theta about the unit axis k (Rodrigues).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[in]  v      vector; double[3]
+ * @param[out] v_rot  rotated vector; double[3]
+ *
+ * @par Operations: 19 mul, 12 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_f64(const double k[3], double theta, const double v[3], double v_rot[3]);
+
+/**
+ * @brief Rotate v by theta about the unit axis k (Rodrigues).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[in]  v      vector; float[3]
+ * @param[out] v_rot  rotated vector; float[3]
+ *
+ * @par Operations: 19 mul, 12 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], float v_rot[3]);
+
+/**
+ * @brief DCM of the rotation by theta about the unit axis k.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] R      rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 14 mul, 11 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_f64(const double k[3], double theta, double R[9]);
+
+/**
+ * @brief DCM of the rotation by theta about the unit axis k.
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] R      rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 14 mul, 11 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_f32(const float k[3], float theta, float R[9]);
+
+/**
+ * @brief Quaternion cos(theta/2) + k sin(theta/2).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] q      unit quaternion; double[4]
+ *
+ * @par Operations: 4 mul, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_f64(const double k[3], double theta, double q[4]);
+
+/**
+ * @brief Quaternion cos(theta/2) + k sin(theta/2).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] q      unit quaternion; float[4]
+ *
+ * @par Operations: 4 mul, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_f32(const float k[3], float theta, float q[4]);
+
+/**
+ * @brief DCM of a unit quaternion (form 1 - 2(y^2+z^2) on the diagonal).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] R  rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 11 add, 2 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_f64(const double q[4], double R[9]);
+
+/**
+ * @brief DCM of a unit quaternion (form 1 - 2(y^2+z^2) on the diagonal).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] R  rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 11 add, 2 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_f32(const float q[4], float R[9]);
+
+/**
+ * @brief Hamilton product p (x) q.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] r  p (x) q; double[4]
+ *
+ * @par Operations: 16 mul, 12 add
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_f64(const double p[4], const double q[4], double r[4]);
+
+/**
+ * @brief Hamilton product p (x) q.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] r  p (x) q; float[4]
+ *
+ * @par Operations: 16 mul, 12 add
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_f32(const float p[4], const float q[4], float r[4]);
+
+/**
+ * @brief Conjugate q* = [w, -x, -y, -z] (the inverse for unit q).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q.
+ * Seed equation: 33.
+ *
+ * @param[in]  q   unit quaternion [w, x, y, z]; double[4]
+ * @param[out] qc  q*; double[4]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_conjugate_f64(const double q[4], double qc[4]);
+
+/**
+ * @brief Conjugate q* = [w, -x, -y, -z] (the inverse for unit q).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q.
+ * Seed equation: 33.
+ *
+ * @param[in]  q   unit quaternion [w, x, y, z]; float[4]
+ * @param[out] qc  q*; float[4]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_conjugate_f32(const float q[4], float qc[4]);
+
+/**
+ * @brief q / |q|.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 30.
+ *
+ * @param[in]  q   non-zero quaternion; double[4]
+ * @param[out] qn  q / |q|; double[4]
+ *
+ * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * (worst-case path, called functions included)
+ */
+void att_quat_normalize_f64(const double q[4], double qn[4]);
+
+/**
+ * @brief q / |q|.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 30.
+ *
+ * @param[in]  q   non-zero quaternion; float[4]
+ * @param[out] qn  q / |q|; float[4]
+ *
+ * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * (worst-case path, called functions included)
+ */
+void att_quat_normalize_f32(const float q[4], float qn[4]);
+
+/**
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  v      vector; double[3]
+ * @param[out] v_rot  q (x) v (x) q*; double[3]
+ *
+ * @par Operations: 15 mul, 15 add
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3]);
+
+/**
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  v      vector; float[3]
+ * @param[out] v_rot  q (x) v (x) q*; float[3]
+ *
+ * @par Operations: 15 mul, 15 add
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3]);
+
+/**
+ * @brief Unit quaternion of a rotation matrix (Shepperd: branch on the largest of 4w^2, 4x^2,
+ * 4y^2, 4z^2), w >= 0; exact at 180 degrees.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 31 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] q  quaternion [w, x, y, z], w >= 0; double[4]
+ *
+ * @par Operations: 4 mul, 11 add, 4 neg, 1 div, 1 sqrt, 7 cmp, 4 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_quat_f64(const double R[9], double q[4]);
+
+/**
+ * @brief Unit quaternion of a rotation matrix (Shepperd: branch on the largest of 4w^2, 4x^2,
+ * 4y^2, 4z^2), w >= 0; exact at 180 degrees.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 31 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] q  quaternion [w, x, y, z], w >= 0; float[4]
+ *
+ * @par Operations: 4 mul, 11 add, 4 neg, 1 div, 1 sqrt, 7 cmp, 4 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_quat_f32(const float R[9], float q[4]);
+
+/**
+ * @brief Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor
+ * form below the derived switch point.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all phi.
+ * Seed equation: 29, 23.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); double[4]
+ *
+ * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_quat_f64(const double phi[3], double q[4]);
+
+/**
+ * @brief Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor
+ * form below the derived switch point.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all phi.
+ * Seed equation: 29, 23.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); float[4]
+ *
+ * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
+
+/**
+ * @brief DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, evaluated as
+ * R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all phi.
+ * Seed equation: 22, 24, 37.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
+
+/**
+ * @brief DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, evaluated as
+ * R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all phi.
+ * Seed equation: 22, 24, 37.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_f32(const float phi[3], float R[9]);
+
+/**
+ * @brief First-order approximation I + [phi]x (not orthogonal; error 1/2 [phi]x^2).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: small |phi|.
+ * Seed equation: 25 (approximation).
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_small_f64(const double phi[3], double R[9]);
+
+/**
+ * @brief First-order approximation I + [phi]x (not orthogonal; error 1/2 [phi]x^2).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: small |phi|.
+ * Seed equation: 25 (approximation).
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_small_f32(const float phi[3], float R[9]);
+
+/**
+ * @brief Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0
+ * and pi; Taylor form of atan(u)/u below the derived switch point).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
+ * @param[out] phi  rotation vector, |phi| <= pi; double[3]
+ *
+ * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
+
+/**
+ * @brief Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0
+ * and pi; Taylor form of atan(u)/u below the derived switch point).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
+ * @param[out] phi  rotation vector, |phi| <= pi; float[3]
+ *
+ * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
+
+/**
+ * @brief Rotation vector of a DCM, via the branch-safe quaternion.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 24 (inverted).
+ *
+ * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] phi  rotation vector, |phi| <= pi; double[3]
+ *
+ * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
+
+/**
+ * @brief Rotation vector of a DCM, via the branch-safe quaternion.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 24 (inverted).
+ *
+ * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] phi  rotation vector, |phi| <= pi; float[3]
+ *
+ * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rotvec_f32(const float R[9], float phi[3]);
+
+/**
+ * @brief DCM of intrinsic xyz: R_x(a1) R_y(a2) R_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic xyz: R_x(a1) R_y(a2) R_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic xyz: q_x(a1) (x) q_y(a2) (x) q_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic xyz: q_x(a1) (x) q_y(a2) (x) q_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic xyz angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic xyz angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xyz angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xyz angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic xzy: R_x(a1) R_z(a2) R_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic xzy: R_x(a1) R_z(a2) R_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic xzy: q_x(a1) (x) q_z(a2) (x) q_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic xzy: q_x(a1) (x) q_z(a2) (x) q_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic xzy angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic xzy angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xzy angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xzy angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic yxz: R_y(a1) R_x(a2) R_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic yxz: R_y(a1) R_x(a2) R_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic yxz: q_y(a1) (x) q_x(a2) (x) q_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic yxz: q_y(a1) (x) q_x(a2) (x) q_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic yxz angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic yxz angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yxz angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yxz angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic yzx: R_y(a1) R_z(a2) R_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic yzx: R_y(a1) R_z(a2) R_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic yzx: q_y(a1) (x) q_z(a2) (x) q_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic yzx: q_y(a1) (x) q_z(a2) (x) q_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic yzx angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic yzx angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yzx angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yzx angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic zxy: R_z(a1) R_x(a2) R_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic zxy: R_z(a1) R_x(a2) R_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic zxy: q_z(a1) (x) q_x(a2) (x) q_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 36.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic zxy: q_z(a1) (x) q_x(a2) (x) q_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 36.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic zxy angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic zxy angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zxy angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zxy angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic zyx: R_z(a1) R_y(a2) R_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic zyx: R_z(a1) R_y(a2) R_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic zyx: q_z(a1) (x) q_y(a2) (x) q_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 15 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic zyx: q_z(a1) (x) q_y(a2) (x) q_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 15 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic zyx angles; double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic zyx angles; float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zyx angles; double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zyx angles; float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic xyx: R_x(a1) R_y(a2) R_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic xyx: R_x(a1) R_y(a2) R_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic xyx: q_x(a1) (x) q_y(a2) (x) q_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic xyx: q_x(a1) (x) q_y(a2) (x) q_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic xyx angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic xyx angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xyx angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xyx angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic xzx: R_x(a1) R_z(a2) R_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic xzx: R_x(a1) R_z(a2) R_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic xzx: q_x(a1) (x) q_z(a2) (x) q_x(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic xzx: q_x(a1) (x) q_z(a2) (x) q_x(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic xzx angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic xzx angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xzx angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic xzx angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic yxy: R_y(a1) R_x(a2) R_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic yxy: R_y(a1) R_x(a2) R_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic yxy: q_y(a1) (x) q_x(a2) (x) q_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic yxy: q_y(a1) (x) q_x(a2) (x) q_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic yxy angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic yxy angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yxy angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yxy angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic yzy: R_y(a1) R_z(a2) R_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic yzy: R_y(a1) R_z(a2) R_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic yzy: q_y(a1) (x) q_z(a2) (x) q_y(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic yzy: q_y(a1) (x) q_z(a2) (x) q_y(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic yzy angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic yzy angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yzy angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic yzy angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic zxz: R_z(a1) R_x(a2) R_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic zxz: R_z(a1) R_x(a2) R_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic zxz: q_z(a1) (x) q_x(a2) (x) q_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic zxz: q_z(a1) (x) q_x(a2) (x) q_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 16 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic zxz angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic zxz angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zxz angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zxz angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of intrinsic zyz: R_z(a1) R_y(a2) R_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] R       rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_dcm_f64(const double angles[3], double R[9]);
+
+/**
+ * @brief DCM of intrinsic zyz: R_z(a1) R_y(a2) R_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] R       rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 13 mul, 4 add, 2 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_dcm_f32(const float angles[3], float R[9]);
+
+/**
+ * @brief Quaternion of intrinsic zyz: q_z(a1) (x) q_y(a2) (x) q_z(a3).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] q       unit quaternion; double[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_quat_f64(const double angles[3], double q[4]);
+
+/**
+ * @brief Quaternion of intrinsic zyz: q_z(a1) (x) q_y(a2) (x) q_z(a3).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] q       unit quaternion; float[4]
+ *
+ * @par Operations: 17 mul, 4 add, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_quat_f32(const float angles[3], float q[4]);
+
+/**
+ * @brief Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angles  intrinsic zyz angles; double[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
+
+/**
+ * @brief Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
+ * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angles  intrinsic zyz angles; float[3]
+ *
+ * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
+
+/**
+ * @brief Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zyz angles; double[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
+
+/**
+ * @brief Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
+ * lock).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angles  intrinsic zyz angles; float[3]
+ *
+ * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
+
+/**
+ * @brief DCM of roll, pitch, yaw (intrinsic zyx).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_dcm_f64(const double rpy[3], double R[9]);
+
+/**
+ * @brief DCM of roll, pitch, yaw (intrinsic zyx).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 1 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_dcm_f32(const float rpy[3], float R[9]);
+
+/**
+ * @brief Quaternion of roll, pitch, yaw.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[out] q    unit quaternion; double[4]
+ *
+ * @par Operations: 15 mul, 4 add, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_quat_f64(const double rpy[3], double q[4]);
+
+/**
+ * @brief Quaternion of roll, pitch, yaw.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[out] q    unit quaternion; float[4]
+ *
+ * @par Operations: 15 mul, 4 add, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
+
+/**
+ * @brief Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0.
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
+ * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
+
+/**
+ * @brief Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0.
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
+ * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ *
+ * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
+
+/**
+ * @brief Roll, pitch, yaw of a DCM.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 34.
+ *
+ * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
+
+/**
+ * @brief Roll, pitch, yaw of a DCM.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 34.
+ *
+ * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
+
+/**
+ * @brief C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  double[3]
+ * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_att_to_dcm_f64(const double att[3], double R[9]);
+
+/**
+ * @brief C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  float[3]
+ * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 12 mul, 4 add, 2 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_att_to_dcm_f32(const float att[3], float R[9]);
+
+/**
+ * @brief Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  double[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_att_f64(const double R[9], double att[3]);
+
+/**
+ * @brief Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  float[3]
+ *
+ * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_att_f32(const float R[9], float att[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ATTITUDE_H */
