@@ -245,7 +245,7 @@ def _in_range(kernel, y):
     if o == "phi":
         return np.linalg.norm(y) <= np.pi * (1 + 2 * EPS)
     if o == "q":
-        w_ok = y[0] >= 0 or "w >= 0" not in kernel.outputs[0].doc or kernel.name in DOC_ISSUES
+        w_ok = y[0] >= 0 or "w >= 0" not in kernel.outputs[0].doc
         return w_ok and abs(np.linalg.norm(y) - 1) < 4 * EPS
     if o in ANGLE_OUTS:
         seq = kernel_seq(kernel)
@@ -258,17 +258,27 @@ def _in_range(kernel, y):
 
 # Kernels whose output documentation ("w >= 0", the shared q_out Arg) claims more
 # than the kernel delivers, with an input that shows it (reported to the lead).
-DOC_ISSUES = {
+# inputs where w = cos(|phi|/2) resp. the zyx quaternion is negative: these kernels
+# must not document w >= 0 (they did once; the doc is now "w = cos(|phi|/2)")
+NEGATIVE_W = {
     "rotvec_to_quat": np.pi * edges.AXES[5],          # |phi| = pi about -[1,1,1]: w = -1.6e-16
     "rpy_to_quat": np.array([3.04202302, 1.30394065, -0.43670477]),   # w = -0.093
 }
 
 
-@pytest.mark.xfail(strict=True, reason="q_out says 'w >= 0' but these kernels return w = cos(..) of either sign")
-@pytest.mark.parametrize("name", sorted(DOC_ISSUES))
-def test_documented_w_nonnegative(registry, name):
-    assert "w >= 0" in registry[name].outputs[0].doc
-    assert flat(getattr(C, name)(DOC_ISSUES[name]))[0] >= 0
+@pytest.mark.parametrize("name", sorted(NEGATIVE_W))
+def test_negative_w_not_documented_as_nonnegative(registry, name):
+    assert flat(getattr(C, name)(NEGATIVE_W[name]))[0] < 0
+    assert "w >= 0" not in registry[name].outputs[0].doc
+
+
+def test_documented_w_nonnegative_holds(registry):
+    """Every kernel whose output says w >= 0 returns w >= 0 on all edge inputs."""
+    names = [k.name for k in registry if "w >= 0" in k.outputs[0].doc]
+    assert "dcm_to_quat" in names
+    for name in names:
+        for (x,) in kernel_inputs(registry[name], n_random=16, seed=9):
+            assert flat(getattr(C, name)(x))[0] >= 0, (name, x)
 
 
 def test_output_ranges(registry):
