@@ -273,7 +273,8 @@ def _docstring(k, domain, nonzero, rotation):
             f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]
     raises = [("TypeError", "an input is not real-valued numeric."), ("ValueError", "; ".join(bad) + ".")]
     if nonzero or rotation:
-        domain += " (checked" + (", to tol" if rotation else "") + ")"
+        what = [f"{k.inputs[i].name} != 0" for i in nonzero] + [f"{k.inputs[i].name} a rotation, to tol" for i in rotation]
+        domain += f" ({', '.join(what)} checked)"
     elif not domain.startswith("all"):
         domain += " (assumed, not checked)"
     section = lambda title, items: [title, "-" * len(title)] + [

@@ -324,7 +324,7 @@ def aliases():
     ks = [
         _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)", "all angles"),
         _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [Arg("q", (4,), "unit quaternion")], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)", "all angles"),
-        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0"),
+        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0, 1e-150 < |q| < 1e150"),
         _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34", "R orthonormal, det R = 1"),
         _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35", "all angles"),
         _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)", "R orthonormal, det R = 1"),

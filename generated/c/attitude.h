@@ -2173,7 +2173,7 @@ void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
@@ -2189,7 +2189,7 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0.
+ * Domain: q != 0, 1e-150 < |q| < 1e150.
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]

@@ -2272,7 +2272,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0.  Seed equation: 34 (corrected: atan2).
+    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: 34 (corrected: atan2).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
