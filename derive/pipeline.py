@@ -7,6 +7,7 @@ from .so3 import vec
 
 
 def derive_all():
+    LEDGER.reset()
     geo = rodrigues.geometric()
     alg = rodrigues.algebraic()
     erv = rodrigues.rotation_vector()
@@ -35,7 +36,7 @@ def verify(results):
     dcms = [("Rodrigues (2)", results["geo"]["R"].subs({sp.cos(th): cs, sp.sin(th): sn}),
              [k.dot(k) - 1, cs**2 + sn**2 - 1], [*k, cs, sn]),
             ("quaternion (31 corrected)", results["quat"]["R_inhom"], [q.dot(q) - 1], list(q))]
-    for seq in ("zyx", "zxy", "xyz", "zxz"):
+    for seq in euler.SEQUENCES:
         dcms.append((f"Euler {seq}", results["euler"][seq]["R"].subs(trig_sub), trig_cons, [*c, *s]))
     rodrigues.group_properties(dcms)
     LEDGER.section("Consistency of the seed's section IV (eq. 35-37)")

@@ -40,6 +40,9 @@ class Ledger:
     """Collects sections (for the docs) and proven identities (for the report)."""
 
     def __init__(self):
+        self.reset()
+
+    def reset(self):
         self.sections = []
         self.identities = []
 

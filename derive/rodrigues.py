@@ -155,5 +155,15 @@ def group_properties(named_dcms):
     W = skew(vec("a"))
     prove("[a]x is skew-symmetric", W.T, -W, eq=13)
     a, b = vec("a"), vec("b")
+    e = sp.symbols("e_i e_j e_k")
+    det = sp.Matrix([list(e), list(a), list(b)]).det()
+    prove("a x b is the determinant expansion", sp.Matrix([det.coeff(x) for x in e]), a.cross(b), eq=40)
+    nb = sp.sqrt(b.dot(b))
+    prove("projection (a.b/|b|) b/|b| = (a.b^) b^", (a.dot(b) / nb) * b / nb, a.dot(b / nb) * (b / nb), eq=38)
+    prove("a x b is orthogonal to a and b", sp.Matrix([a.dot(a.cross(b)), b.dot(a.cross(b))]), sp.zeros(2, 1), eq=39)
+    prove("|a x b|^2 = |a|^2 |b|^2 - (a.b)^2 (so |a x b| = |a||b| sin)", sp.Matrix([a.cross(b).dot(a.cross(b))]),
+          sp.Matrix([a.dot(a) * b.dot(b) - a.dot(b) ** 2]), eq=39)
+    L.step("38-41", "Appendix: projection, cross product as determinant and as $[a]_\\times b$, "
+                    "orthogonality and Lagrange's identity $|a\\times b|^2 = |a|^2|b|^2 - (a\\cdot b)^2$ proven")
     prove("a x b = [a]x b = [b]x^T a", a.cross(b), skew(a) * b, eq=41)
     prove("[b]x^T a = a x b", skew(b).T * a, a.cross(b), eq=41)
