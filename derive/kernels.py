@@ -124,7 +124,7 @@ def k_quat_normalize():
     q = syms(q_in)
     st, (inv,) = let(["inv"], [1 / sp.sqrt(sum(x * x for x in q))])
     return Kernel("quat_normalize", [Arg("q", (4,), "non-zero quaternion")], [Arg("qn", (4,), "q / |q|")],
-                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0, 1e-150 < |q| < 1e150", convention=HAMILTON)
+                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0, |q|^2 without overflow or underflow", convention=HAMILTON)
 
 
 def k_quat_rotate(R_hom):
@@ -235,7 +235,7 @@ def k_quat_to_rotvec():
                   [sign, st, cases], {"phi": [f * a[1], f * a[2], f * a[3]]},
                   "Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate "
                   "near 0 and pi; Taylor form of atan(u)/u below the derived switch point).",
-                  "29, 30 (inverted)", "q != 0, 1e-150 < |q| < 1e150", thresholds={thr: dict(ATANC.thresholds)})
+                  "29, 30 (inverted)", "q != 0, |q|^2 without overflow or underflow", thresholds={thr: dict(ATANC.thresholds)})
 
 
 def k_dcm_to_rotvec():
@@ -295,7 +295,7 @@ def k_quat_to_euler(seq):
                   [st, st2, st3, lock, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
                   f"Intrinsic {seq} Euler angles of q: first/third in (-pi, pi], middle in {mid_rng}; "
                   "half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.",
-                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0, 1e-150 < |q| < 1e150",
+                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0, |q|^2 without overflow or underflow",
                   thresholds={thr: dict(LOCK_TOL)})
 
 
@@ -324,7 +324,7 @@ def aliases():
     ks = [
         _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)", "all angles"),
         _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [Arg("q", (4,), "unit quaternion")], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)", "all angles"),
-        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0, 1e-150 < |q| < 1e150"),
+        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0, |q|^2 without overflow or underflow"),
         _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34", "R orthonormal, det R = 1"),
         _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35", "all angles"),
         _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)", "R orthonormal, det R = 1"),

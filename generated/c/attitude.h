@@ -259,7 +259,7 @@ void att_quat_conjugate_f32(const float q[4], float qc[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; double[4]
@@ -275,7 +275,7 @@ void att_quat_normalize_f64(const double q[4], double qn[4]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; float[4]
@@ -460,7 +460,7 @@ void att_rotvec_to_dcm_small_f32(const float phi[3], float R[9]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
@@ -477,7 +477,7 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
@@ -590,7 +590,7 @@ void att_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -607,7 +607,7 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -722,7 +722,7 @@ void att_euler_xzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -739,7 +739,7 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -854,7 +854,7 @@ void att_euler_yxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -871,7 +871,7 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -986,7 +986,7 @@ void att_euler_yzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1003,7 +1003,7 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1118,7 +1118,7 @@ void att_euler_zxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1135,7 +1135,7 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1250,7 +1250,7 @@ void att_euler_zyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1267,7 +1267,7 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1382,7 +1382,7 @@ void att_euler_xyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1399,7 +1399,7 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1514,7 +1514,7 @@ void att_euler_xzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1531,7 +1531,7 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1646,7 +1646,7 @@ void att_euler_yxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1663,7 +1663,7 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1778,7 +1778,7 @@ void att_euler_yzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1795,7 +1795,7 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -1910,7 +1910,7 @@ void att_euler_zxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -1927,7 +1927,7 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -2042,7 +2042,7 @@ void att_euler_zyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
@@ -2059,7 +2059,7 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
@@ -2173,7 +2173,7 @@ void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
@@ -2189,7 +2189,7 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, 1e-150 < |q| < 1e150.
+ * Domain: q != 0, |q|^2 without overflow or underflow.
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]

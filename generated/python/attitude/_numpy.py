@@ -668,7 +668,7 @@ def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: 30.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -1284,7 +1284,7 @@ def quat_to_rotvec(q):
     near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: 29, 30 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -1724,7 +1724,7 @@ def quat_to_euler_xyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -2167,7 +2167,7 @@ def quat_to_euler_xzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -2610,7 +2610,7 @@ def quat_to_euler_yxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3051,7 +3051,7 @@ def quat_to_euler_yzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3494,7 +3494,7 @@ def quat_to_euler_zxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3929,7 +3929,7 @@ def quat_to_euler_zyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: 34 (generalised).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -4370,7 +4370,7 @@ def quat_to_euler_xyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -4811,7 +4811,7 @@ def quat_to_euler_xzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -5252,7 +5252,7 @@ def quat_to_euler_yxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -5693,7 +5693,7 @@ def quat_to_euler_yzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6136,7 +6136,7 @@ def quat_to_euler_zxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6575,7 +6575,7 @@ def quat_to_euler_zyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6788,7 +6788,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150 (q != 0 checked).
+    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
     Seed equation: 34 (corrected: atan2).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs

@@ -289,7 +289,7 @@ def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: 30.
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 30.
 
     Args:
         q: 4x1 column vector, non-zero quaternion.
@@ -486,7 +486,7 @@ def quat_to_rotvec(q):
     """Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: 29, 30 (inverted).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 29, 30 (inverted).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -627,7 +627,7 @@ def quat_to_euler_xyz(q):
     """Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -769,7 +769,7 @@ def quat_to_euler_xzy(q):
     """Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -911,7 +911,7 @@ def quat_to_euler_yxz(q):
     """Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1052,7 +1052,7 @@ def quat_to_euler_yzx(q):
     """Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1194,7 +1194,7 @@ def quat_to_euler_zxy(q):
     """Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1337,7 +1337,7 @@ def quat_to_euler_zyx(q):
     """Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: 34 (generalised).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (generalised).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1478,7 +1478,7 @@ def quat_to_euler_xyx(q):
     """Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1619,7 +1619,7 @@ def quat_to_euler_xzx(q):
     """Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1760,7 +1760,7 @@ def quat_to_euler_yxy(q):
     """Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1901,7 +1901,7 @@ def quat_to_euler_yzy(q):
     """Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2043,7 +2043,7 @@ def quat_to_euler_zxz(q):
     """Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2183,7 +2183,7 @@ def quat_to_euler_zyz(q):
     """Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: - (IV).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2272,7 +2272,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, 1e-150 < |q| < 1e150.  Seed equation: 34 (corrected: atan2).
+    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (corrected: atan2).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
