@@ -266,9 +266,19 @@ def k_euler_to_quat(seq, q):
 
 
 def _wrap(x, target):
-    return Cases((target,), (Branch(x > sp.pi, (x - 2 * sp.pi,), "> pi"),
-                             Branch(x <= -sp.pi, (x + 2 * sp.pi,), "<= -pi"),
+    """atan2 results are in [-pi, pi]: map -pi to pi (range (-pi, pi])."""
+    return Cases((target,), (Branch(x <= -sp.pi, (x + 2 * sp.pi,), "-pi -> pi"),
                              Branch(sp.true, (x,), "in range")))
+
+
+def _prove_angle_products(seq, pm, yx, s3):
+    """With P = rP (cos s, sin s), M = rM (cos d, sin d): the atan2 arguments are
+    rP rM (sin, cos) of s + d and of s3 (s - d)."""
+    rP, rM, sg, dl = sp.symbols("r_P r_M sigma delta", positive=True)
+    polar = dict(zip(pm, [rP * sp.cos(sg), rP * sp.sin(sg), rM * sp.cos(dl), rM * sp.sin(dl)]))
+    got = sp.Matrix(yx).subs(polar)
+    want = rP * rM * sp.Matrix([sp.sin(sg + dl), sp.cos(sg + dl), sp.sin(s3 * (sg - dl)), sp.cos(s3 * (sg - dl))])
+    prove(f"{seq}: first/third angle atan2 arguments", got, want, eq=34)
 
 
 def k_quat_to_euler(seq):
@@ -280,19 +290,25 @@ def k_quat_to_euler(seq):
     mid = 2 * sp.atan2(nM, nP) if proper else 2 * sp.atan2(nP, nM) - sp.pi / 2
     st3, (e2,) = let(["e2"], [mid])
     thr = sp.Symbol("THR_lock", positive=True)
-    sig, dl = sp.symbols("sigma delta", real=True)
-    aP, aM = sp.atan2(P2, P1), sp.atan2(M2, M1)
-    one, zero = sp.Integer(1), sp.Integer(0)
-    lock = Cases((sig, dl), (
-        Branch(nM <= thr * nP, (aP, aP), "lock: |M| = 0, third angle 0", ((P1, one), (P2, zero))),
-        Branch(nP <= thr * nM, (aM, aM), "lock: |P| = 0, third angle 0", ((M1, one), (M2, zero))),
-        Branch(sp.true, (aP, aM), "regular", ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
     s3 = 1 if proper else eps
-    st4, (r1, r3) = let(["r1", "r3"], [sig + dl, s3 * (sig - dl)])
+    # sigma + delta and s3 (sigma - delta) as single atan2s of P M and conj(P) M (complex
+    # products): no sum of two angles of size pi, so no 2 pi wrap rounding.
+    y1, x1 = P2 * M1 + P1 * M2, P1 * M1 - P2 * M2
+    y3, x3 = s3 * (P2 * M1 - P1 * M2), P1 * M1 + P2 * M2
+    _prove_angle_products(seq, (P1, P2, M1, M2), (y1, x1, y3, x3), s3)
+    r1, r3 = sp.symbols("r1 r3", real=True)
+    one, zero = sp.Integer(1), sp.Integer(0)
+    lock = Cases((r1, r3), (
+        Branch(nM <= thr * nP, (sp.atan2(2 * P1 * P2, P1**2 - P2**2), zero),
+               "lock: |M| = 0, first = 2 sigma, third 0", ((P1, one), (P2, zero))),
+        Branch(nP <= thr * nM, (sp.atan2(2 * M1 * M2, M1**2 - M2**2), zero),
+               "lock: |P| = 0, first = 2 delta, third 0", ((M1, one), (M2, zero))),
+        Branch(sp.true, (sp.atan2(y1, x1), sp.atan2(y3, x3)), "regular",
+               ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
     e1, e3 = sp.symbols("e1 e3", real=True)
     mid_rng = "[0, pi]" if proper else "[-pi/2, pi/2]"
     return Kernel(f"quat_to_euler_{seq}", [q_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
-                  [st, st2, st3, lock, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
+                  [st, st2, st3, lock, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
                   f"Intrinsic {seq} Euler angles of q: first/third in (-pi, pi], middle in {mid_rng}; "
                   "half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.",
                   "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0, |q|^2 without overflow or underflow",

@@ -857,34 +857,30 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -911,34 +907,30 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -1091,34 +1083,30 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt3 = M2*P1;
+        const double zt0 = M1*P2;
+        const double zt1 = M1*P1;
+        const double zt2 = M2*P2;
+        r1 = atan2(zt0 + zt3, zt1 - zt2);
+        r3 = atan2(zt3 - zt0, zt1 + zt2);
     }
-    const double r1 = delta + sigma;
-    const double r3 = delta - sigma;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -1145,34 +1133,30 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt3 = M2*P1;
+        const float zt0 = M1*P2;
+        const float zt1 = M1*P1;
+        const float zt2 = M2*P2;
+        r1 = atan2f(zt0 + zt3, zt1 - zt2);
+        r3 = atan2f(zt3 - zt0, zt1 + zt2);
     }
-    const float r1 = delta + sigma;
-    const float r3 = delta - sigma;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -1325,34 +1309,30 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt3 = M2*P1;
+        const double zt0 = M1*P2;
+        const double zt1 = M1*P1;
+        const double zt2 = M2*P2;
+        r1 = atan2(zt0 + zt3, zt1 - zt2);
+        r3 = atan2(zt3 - zt0, zt1 + zt2);
     }
-    const double r1 = delta + sigma;
-    const double r3 = delta - sigma;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -1379,34 +1359,30 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt3 = M2*P1;
+        const float zt0 = M1*P2;
+        const float zt1 = M1*P1;
+        const float zt2 = M2*P2;
+        r1 = atan2f(zt0 + zt3, zt1 - zt2);
+        r3 = atan2f(zt3 - zt0, zt1 + zt2);
     }
-    const float r1 = delta + sigma;
-    const float r3 = delta - sigma;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -1557,34 +1533,30 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -1611,34 +1583,30 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -1791,34 +1759,30 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -1845,34 +1809,30 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -2027,34 +1987,30 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt3 = M2*P1;
+        const double zt0 = M1*P2;
+        const double zt1 = M1*P1;
+        const double zt2 = M2*P2;
+        r1 = atan2(zt0 + zt3, zt1 - zt2);
+        r3 = atan2(zt3 - zt0, zt1 + zt2);
     }
-    const double r1 = delta + sigma;
-    const double r3 = delta - sigma;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -2081,34 +2037,30 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt3 = M2*P1;
+        const float zt0 = M1*P2;
+        const float zt1 = M1*P1;
+        const float zt2 = M2*P2;
+        r1 = atan2f(zt0 + zt3, zt1 - zt2);
+        r3 = atan2f(zt3 - zt0, zt1 + zt2);
     }
-    const float r1 = delta + sigma;
-    const float r3 = delta - sigma;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -2259,34 +2211,30 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -2313,34 +2261,30 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -2491,34 +2435,30 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -2545,34 +2485,30 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -2723,34 +2659,30 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -2777,34 +2709,30 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -2955,34 +2883,30 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -3009,34 +2933,30 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -3189,34 +3109,30 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -3243,34 +3159,30 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;
@@ -3419,34 +3331,30 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
     const double nP = sqrt(P1*P1 + P2*P2);
     const double nM = sqrt(M1*M1 + M2*M2);
     const double e2 = 2.0*atan2(nM, nP);
-    double sigma;
-    double delta;
-    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, third angle 0 */
-        const double zt0 = atan2(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, third angle 0 */
-        const double zt1 = atan2(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    double r1;
+    double r3;
+    if (nM <= 2.2204460492503131e-16*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0;
+    } else if (nP <= 2.2204460492503131e-16*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0;
     } else {  /* regular */
-        sigma = atan2(P2, P1);
-        delta = atan2(M2, M1);
+        const double zt0 = M1*P2;
+        const double zt1 = M2*P1;
+        const double zt2 = M1*P1;
+        const double zt3 = M2*P2;
+        r1 = atan2(zt0 + zt1, zt2 - zt3);
+        r3 = atan2(zt0 - zt1, zt2 + zt3);
     }
-    const double r1 = delta + sigma;
-    const double r3 = sigma - delta;
     double e1;
-    if (r1 > 3.1415926535897931) {  /* > pi */
-        e1 = r1 - 6.2831853071795862;
-    } else if (r1 <= -3.1415926535897931) {  /* <= -pi */
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
         e1 = r1 + 6.2831853071795862;
     } else {  /* in range */
         e1 = r1;
     }
     double e3;
-    if (r3 > 3.1415926535897931) {  /* > pi */
-        e3 = r3 - 6.2831853071795862;
-    } else if (r3 <= -3.1415926535897931) {  /* <= -pi */
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
         e3 = r3 + 6.2831853071795862;
     } else {  /* in range */
         e3 = r3;
@@ -3473,34 +3381,30 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     const float nP = sqrtf(P1*P1 + P2*P2);
     const float nM = sqrtf(M1*M1 + M2*M2);
     const float e2 = 2.0F*atan2f(nM, nP);
-    float sigma;
-    float delta;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, third angle 0 */
-        const float zt0 = atan2f(P2, P1);
-        sigma = zt0;
-        delta = zt0;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, third angle 0 */
-        const float zt1 = atan2f(M2, M1);
-        sigma = zt1;
-        delta = zt1;
+    float r1;
+    float r3;
+    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r3 = 0.0F;
+    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r3 = 0.0F;
     } else {  /* regular */
-        sigma = atan2f(P2, P1);
-        delta = atan2f(M2, M1);
+        const float zt0 = M1*P2;
+        const float zt1 = M2*P1;
+        const float zt2 = M1*P1;
+        const float zt3 = M2*P2;
+        r1 = atan2f(zt0 + zt1, zt2 - zt3);
+        r3 = atan2f(zt0 - zt1, zt2 + zt3);
     }
-    const float r1 = delta + sigma;
-    const float r3 = sigma - delta;
     float e1;
-    if (r1 > 3.14159274F) {  /* > pi */
-        e1 = r1 - 6.28318548F;
-    } else if (r1 <= -3.14159274F) {  /* <= -pi */
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
         e1 = r1 + 6.28318548F;
     } else {  /* in range */
         e1 = r1;
     }
     float e3;
-    if (r3 > 3.14159274F) {  /* > pi */
-        e3 = r3 - 6.28318548F;
-    } else if (r3 <= -3.14159274F) {  /* <= -pi */
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
         e3 = r3 + 6.28318548F;
     } else {  /* in range */
         e3 = r3;

@@ -596,7 +596,7 @@ void att_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
@@ -613,7 +613,7 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
@@ -630,7 +630,7 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
@@ -647,7 +647,7 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
@@ -728,7 +728,7 @@ void att_euler_xzy_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
@@ -745,7 +745,7 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
@@ -762,7 +762,7 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
@@ -779,7 +779,7 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
@@ -860,7 +860,7 @@ void att_euler_yxz_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
@@ -877,7 +877,7 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
@@ -894,7 +894,7 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
@@ -911,7 +911,7 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
@@ -992,7 +992,7 @@ void att_euler_yzx_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
@@ -1009,7 +1009,7 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
@@ -1026,7 +1026,7 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
@@ -1043,7 +1043,7 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
@@ -1124,7 +1124,7 @@ void att_euler_zxy_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
@@ -1141,7 +1141,7 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
@@ -1158,7 +1158,7 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
@@ -1175,7 +1175,7 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
@@ -1256,7 +1256,7 @@ void att_euler_zyx_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
@@ -1273,7 +1273,7 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
@@ -1290,7 +1290,7 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
@@ -1307,7 +1307,7 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
@@ -1388,7 +1388,7 @@ void att_euler_xyx_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
@@ -1405,7 +1405,7 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
@@ -1422,7 +1422,7 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
@@ -1439,7 +1439,7 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
@@ -1520,7 +1520,7 @@ void att_euler_xzx_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
@@ -1537,7 +1537,7 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
@@ -1554,7 +1554,7 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
@@ -1571,7 +1571,7 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
@@ -1652,7 +1652,7 @@ void att_euler_yxy_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
@@ -1669,7 +1669,7 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
@@ -1686,7 +1686,7 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
@@ -1703,7 +1703,7 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
@@ -1784,7 +1784,7 @@ void att_euler_yzy_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
@@ -1801,7 +1801,7 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
@@ -1818,7 +1818,7 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
@@ -1835,7 +1835,7 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
@@ -1916,7 +1916,7 @@ void att_euler_zxz_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
@@ -1933,7 +1933,7 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
@@ -1950,7 +1950,7 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
@@ -1967,7 +1967,7 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
@@ -2048,7 +2048,7 @@ void att_euler_zyz_to_quat_f32(const float angles[3], float q[4]);
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
@@ -2065,7 +2065,7 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 7 mul, 6 add, 1 neg, 2 sqrt, 3 trans, 6 cmp, 6 branch
+ * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
@@ -2082,7 +2082,7 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
@@ -2099,7 +2099,7 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 11 mul, 17 add, 5 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 2 call
+ * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
@@ -2179,7 +2179,7 @@ void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch, 1 call
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
@@ -2195,7 +2195,7 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 7 mul, 11 add, 2 sqrt, 3 trans, 6 cmp, 6 branch, 1 call
+ * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
@@ -2211,7 +2211,7 @@ void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
@@ -2227,7 +2227,7 @@ void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
@@ -2278,7 +2278,7 @@ void att_att_to_dcm_f32(const float att[3], float R[9]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  double[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f64(const double R[9], double att[3]);
@@ -2295,7 +2295,7 @@ void att_dcm_to_att_f64(const double R[9], double att[3]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  float[3]
  *
- * @par Operations: 11 mul, 22 add, 4 neg, 1 div, 3 sqrt, 3 trans, 13 cmp, 10 branch, 3 call
+ * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f32(const float R[9], float att[3]);

@@ -1546,61 +1546,53 @@ def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -1615,61 +1607,53 @@ def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -1684,28 +1668,24 @@ def _quat_to_euler_xyz_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -1989,61 +1969,53 @@ def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -2058,61 +2030,53 @@ def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -2127,28 +2091,24 @@ def _quat_to_euler_xzy_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt3 = M2*P1
+        zt0 = M1*P2
+        zt1 = M1*P1
+        zt2 = M2*P2
+        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
+        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -2432,61 +2392,53 @@ def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -2501,61 +2453,53 @@ def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -2570,28 +2514,24 @@ def _quat_to_euler_yxz_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt3 = M2*P1
+        zt0 = M1*P2
+        zt1 = M1*P1
+        zt2 = M2*P2
+        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
+        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -2873,61 +2813,53 @@ def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -2942,61 +2874,53 @@ def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -3011,28 +2935,24 @@ def _quat_to_euler_yzx_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -3316,61 +3236,53 @@ def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -3385,61 +3297,53 @@ def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -3454,28 +3358,24 @@ def _quat_to_euler_zxy_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -3751,61 +3651,53 @@ def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -3820,61 +3712,53 @@ def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt3 = M2_s*P1_s
+        zt0 = M1_s*P2_s
+        zt1 = M1_s*P1_s
+        zt2 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
+        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -3889,28 +3773,24 @@ def _quat_to_euler_zyx_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = delta - sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt3 = M2*P1
+        zt0 = M1*P2
+        zt1 = M1*P1
+        zt2 = M2*P2
+        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
+        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -4192,61 +4072,53 @@ def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -4261,61 +4133,53 @@ def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -4330,28 +4194,24 @@ def _quat_to_euler_xyx_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -4633,61 +4493,53 @@ def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -4702,61 +4554,53 @@ def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -4771,28 +4615,24 @@ def _quat_to_euler_xzx_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -5074,61 +4914,53 @@ def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -5143,61 +4975,53 @@ def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -5212,28 +5036,24 @@ def _quat_to_euler_yxy_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -5515,61 +5335,53 @@ def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -5584,61 +5396,53 @@ def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -5653,28 +5457,24 @@ def _quat_to_euler_yzy_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -5958,61 +5758,53 @@ def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -6027,61 +5819,53 @@ def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -6096,28 +5880,24 @@ def _quat_to_euler_zxz_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3
@@ -6397,61 +6177,53 @@ def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -6466,61 +6238,53 @@ def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
     nP = np.sqrt((P1*P1) + (P2*P2))
     nM = np.sqrt((M1*M1) + (M2*M2))
     e2 = 2*np.arctan2(nM, nP)
-    # sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
+    # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
-    sigma = np.empty_like(q0)
-    delta = np.empty_like(q0)
-    _m = _arm[0]  # lock: |M| = 0, third angle 0
+    r1 = np.empty_like(q0)
+    r3 = np.empty_like(q0)
+    _m = _arm[0]  # lock: |M| = 0, first = 2 sigma, third 0
     if _m is not None:
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = np.arctan2(P2_s, P1_s)
-        sigma[_m] = zt0
-        delta[_m] = zt0
-    _m = _arm[1]  # lock: |P| = 0, third angle 0
+        r1[_m] = np.arctan2(2*P1_s*P2_s, (P1_s*P1_s) - (P2_s*P2_s))
+        r3[_m] = 0
+    _m = _arm[1]  # lock: |P| = 0, first = 2 delta, third 0
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
-        zt1 = np.arctan2(M2_s, M1_s)
-        sigma[_m] = zt1
-        delta[_m] = zt1
+        r1[_m] = np.arctan2(2*M1_s*M2_s, (M1_s*M1_s) - (M2_s*M2_s))
+        r3[_m] = 0
     _m = _arm[2]  # regular
     if _m is not None:
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        sigma[_m] = np.arctan2(P2_s, P1_s)
-        delta[_m] = np.arctan2(M2_s, M1_s)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # e1: > pi | <= -pi | in range
-    _arm = _arms((r1 > 3.141592653589793), (r1 <= -3.141592653589793),)
+        zt0 = M1_s*P2_s
+        zt1 = M2_s*P1_s
+        zt2 = M1_s*P1_s
+        zt3 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
+        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r1_s = r1[_m]
-        e1[_m] = r1_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r1_s = r1[_m]
         e1[_m] = r1_s
-    # e3: > pi | <= -pi | in range
-    _arm = _arms((r3 > 3.141592653589793), (r3 <= -3.141592653589793),)
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
     e3 = np.empty_like(q0)
-    _m = _arm[0]  # > pi
-    if _m is not None:
-        r3_s = r3[_m]
-        e3[_m] = r3_s - 6.283185307179586
-    _m = _arm[1]  # <= -pi
+    _m = _arm[0]  # -pi -> pi
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s + 6.283185307179586
-    _m = _arm[2]  # in range
+    _m = _arm[1]  # in range
     if _m is not None:
         r3_s = r3[_m]
         e3[_m] = r3_s
@@ -6535,28 +6299,24 @@ def _quat_to_euler_zyz_py(q0, q1, q2, q3):
     nP = math.sqrt((P1*P1) + (P2*P2))
     nM = math.sqrt((M1*M1) + (M2*M2))
     e2 = 2*math.atan2(nM, nP)
-    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, third angle 0
-        zt0 = math.atan2(P2, P1)
-        sigma = zt0
-        delta = zt0
-    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, third angle 0
-        zt1 = math.atan2(M2, M1)
-        sigma = zt1
-        delta = zt1
+    if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
+        r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
+        r3 = 0
+    elif (nP <= 2.220446049250313e-16*nM):  # lock: |P| = 0, first = 2 delta, third 0
+        r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
+        r3 = 0
     else:  # regular
-        sigma = math.atan2(P2, P1)
-        delta = math.atan2(M2, M1)
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    if (r1 > 3.141592653589793):  # > pi
-        e1 = r1 - 6.283185307179586
-    elif (r1 <= -3.141592653589793):  # <= -pi
+        zt0 = M1*P2
+        zt1 = M2*P1
+        zt2 = M1*P1
+        zt3 = M2*P2
+        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
+        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
         e1 = r1
-    if (r3 > 3.141592653589793):  # > pi
-        e3 = r3 - 6.283185307179586
-    elif (r3 <= -3.141592653589793):  # <= -pi
+    if (r3 <= -3.141592653589793):  # -pi -> pi
         e3 = r3 + 6.283185307179586
     else:  # in range
         e3 = r3

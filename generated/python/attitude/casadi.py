@@ -593,33 +593,31 @@ def _quat_to_euler_xyz(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -735,33 +733,31 @@ def _quat_to_euler_xzy(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt3 = M2_safe0_2*P1_safe0_2
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M1_safe0_2*P1_safe0_2
+    zt2 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -877,33 +873,31 @@ def _quat_to_euler_yxz(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt3 = M2_safe0_2*P1_safe0_2
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M1_safe0_2*P1_safe0_2
+    zt2 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1018,33 +1012,31 @@ def _quat_to_euler_yzx(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1160,33 +1152,31 @@ def _quat_to_euler_zxy(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1303,33 +1293,31 @@ def _quat_to_euler_zyx(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = delta - sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt3 = M2_safe0_2*P1_safe0_2
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M1_safe0_2*P1_safe0_2
+    zt2 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1444,33 +1432,31 @@ def _quat_to_euler_xyx(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1585,33 +1571,31 @@ def _quat_to_euler_xzx(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1726,33 +1710,31 @@ def _quat_to_euler_yxy(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1867,33 +1849,31 @@ def _quat_to_euler_yzy(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2009,33 +1989,31 @@ def _quat_to_euler_zxz(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2149,33 +2127,31 @@ def _quat_to_euler_zyz(q0, q1, q2, q3):
     nP = ca.sqrt(P1**2 + P2**2)
     nM = ca.sqrt(M1**2 + M2**2)
     e2 = 2*ca.atan2(nM, nP)
-    # select sigma, delta: lock: |M| = 0, third angle 0 | lock: |P| = 0, third angle 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, third angle 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, third angle 0
+    # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
     P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
     P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    zt0 = ca.atan2(P2_safe0_0, P1_safe0_0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, third angle 0
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
     M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
     M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    zt1 = ca.atan2(M2_safe0_1, M1_safe0_1)
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
     P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
     P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
     M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
     M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    sigma = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(P2_safe0_2, P1_safe0_2)))
-    delta = ca.if_else(cond0_0, zt0, ca.if_else(cond0_1, zt1, ca.atan2(M2_safe0_2, M1_safe0_2)))
-    r1 = delta + sigma
-    r3 = -delta + sigma
-    # select e1: > pi | <= -pi | in range
-    cond1_0 = (r1 > ca.pi)  # > pi
-    cond1_1 = (r1 <= -ca.pi)  # <= -pi
-    e1 = ca.if_else(cond1_0, r1 - 2*ca.pi, ca.if_else(cond1_1, r1 + 2*ca.pi, r1))
-    # select e3: > pi | <= -pi | in range
-    cond2_0 = (r3 > ca.pi)  # > pi
-    cond2_1 = (r3 <= -ca.pi)  # <= -pi
-    e3 = ca.if_else(cond2_0, r3 - 2*ca.pi, ca.if_else(cond2_1, r3 + 2*ca.pi, r3))
+    zt0 = M1_safe0_2*P2_safe0_2
+    zt1 = M2_safe0_2*P1_safe0_2
+    zt2 = M1_safe0_2*P1_safe0_2
+    zt3 = M2_safe0_2*P2_safe0_2
+    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
