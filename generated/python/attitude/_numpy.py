@@ -149,14 +149,15 @@ def _run_many(spec, arrays, dt, lead, tol):
         a = a.astype(dt, copy=False)
         if not np.isfinite(a).all():
             raise ValueError(f"{name} must be finite (contains nan or inf)")
-        mats.append(np.broadcast_to(a, lead + shape).reshape(n, size))
+        # one contiguous (size, n) block per input: each element column is contiguous
+        mats.append(np.ascontiguousarray(np.broadcast_to(a, lead + shape).reshape(n, size).T))
     if spec.rotation:
         tol = _check_tol(tol, dt)
     impl = spec.f32 if dt is _F32 else spec.f64
-    out = np.empty((n, sum(spec.out_sizes)), dt)
+    out_t = np.empty((sum(spec.out_sizes), n), dt)      # contiguous rows, transposed once at the end
     for start in range(0, n, _CHUNK):
         stop = min(start + _CHUNK, n)
-        blocks = [m[start:stop].T for m in mats]
+        blocks = [m[:, start:stop] for m in mats]
         if spec.nonzero or spec.rotation:
             with np.errstate(under="ignore"):       # squares of tiny entries: harmless here
                 for i in spec.nonzero:
@@ -166,8 +167,9 @@ def _run_many(spec, arrays, dt, lead, tol):
                         raise ValueError(_zero_message(spec.inputs[i][0], bad, lead, start))
                 for i in spec.rotation:
                     _check_rotation(spec.inputs[i][0], list(blocks[i]), lead, tol, start)
-        np.stack(impl(*[c for b in blocks for c in b]), axis=-1, out=out[start:stop], casting="no")
-    return _split(spec, out, lead)
+        for j, col in enumerate(impl(*[c for b in blocks for c in b])):
+            np.copyto(out_t[j, start:stop], col, casting="no")
+    return _split(spec, out_t.T, lead)
 
 
 def _split(spec, out, lead):
