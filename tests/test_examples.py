@@ -69,3 +69,33 @@ def test_casadi_codegen_of_function_and_jacobian(tmp_path):
         out = np.array(ext_j(q, f(q)))
         np.testing.assert_allclose(out, np.array(jf(q, f(q))), rtol=0, atol=1e-14)
         assert np.all(np.isfinite(out))
+
+
+CPP_LOADER = r"""
+#include <casadi/casadi.hpp>
+#include <cmath>
+#include <cstdio>
+int main(int argc, char** argv) {
+    casadi::Function f = casadi::Function::load(argv[1]);
+    std::vector<casadi::DM> out = f(std::vector<casadi::DM>{casadi::DM({0.0, 0.0, M_PI / 2})});
+    std::vector<double> R = out.at(0).get_elements();      // column-major 3x3
+    std::printf("%s %.17g %.17g %.17g\n", f.name().c_str(), R[0], R[1], R[3]);
+    return 0;
+}
+"""
+
+
+@pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")
+def test_saved_function_loads_from_cpp(tmp_path):
+    """generated/casadi/rotvec_to_dcm.casadi loads in C++ (casadi's own library from the wheel)."""
+    base = Path(ca.__file__).parent
+    src = tmp_path / "load.cpp"
+    src.write_text(CPP_LOADER)
+    exe = tmp_path / "load"
+    subprocess.run(["g++", "-std=c++17", str(src), "-I", str(base / "include"), "-L", str(base),
+                    "-lcasadi", f"-Wl,-rpath,{base}", "-o", str(exe)], check=True)
+    out = subprocess.run([str(exe), str(ROOT / "generated" / "casadi" / "rotvec_to_dcm.casadi")],
+                         capture_output=True, text=True, check=True).stdout.split()
+    assert out[0] == "rotvec_to_dcm"
+    # 90 deg about z: R00 = 0, R10 = 1, R01 = -1 (column-major elements 0, 1, 3)
+    np.testing.assert_allclose([float(x) for x in out[1:]], [0.0, 1.0, -1.0], atol=1e-15)
