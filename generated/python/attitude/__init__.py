@@ -26,7 +26,8 @@ Arrays
 Inputs have the trailing shapes documented per function and any leading
 shape (broadcast between inputs); a single rotation (e.g. q of shape (4,))
 gives a single result (e.g. R of shape (3, 3)).  float32 inputs give float32
-results computed with float32 switch points; any other input (float64,
+results: batches are computed in float32 with the float32 switch points, a
+single rotation in double, rounded once to float32; any other input (float64,
 float16, integers, lists, float32 mixed with float64) gives float64; Python
 scalars (theta) do not change the precision.
 Wrong shapes and non-finite inputs raise ValueError, non-numeric inputs

@@ -114,13 +114,15 @@ def _zero_message(name, bad, lead, start=0):
 
 def _run(spec, args, tol=None):
     arrays, dt, lead = _load(spec, args)
-    if dt is _F64 and math.prod(lead) == 1:
-        return _run_one(spec, arrays, lead, tol)
+    if math.prod(lead) == 1:
+        return _run_one(spec, arrays, lead, tol, dt)
     return _run_many(spec, arrays, dt, lead, tol)
 
 
-def _run_one(spec, arrays, lead, tol):
-    """A single float64 rotation: Python floats through `_NAME_py`."""
+def _run_one(spec, arrays, lead, tol, dt):
+    """A single rotation: Python floats (double) through `_NAME_py`; a float32
+    result is the double result rounded once (at least as accurate as float32
+    arithmetic, and without the array machinery)."""
     flat = []
     for (name, _), a in zip(spec.inputs, arrays):
         vals = (a if a.dtype == _F64 else a.astype(_F64)).ravel().tolist()
@@ -131,13 +133,13 @@ def _run_one(spec, arrays, lead, tol):
         if sum(v * v for v in flat[i]) == 0:
             raise ValueError(_zero_message(spec.inputs[i][0], True, ()))
     if spec.rotation:
-        tol = _check_tol(tol, _F64)
+        tol = _check_tol(tol, dt)
         for i in spec.rotation:
             _check_rotation(spec.inputs[i][0], flat[i], (), tol)
-    res = spec.py(*[v for vals in flat for v in vals])
+    res = np.array(spec.py(*[v for vals in flat for v in vals]), _F64).astype(dt, copy=False)
     if len(spec.outputs) == 1:
-        return np.array(res, _F64).reshape(lead + spec.outputs[0][1])
-    return _split(spec, np.array(res, _F64)[None, :], lead)
+        return res.reshape(lead + spec.outputs[0][1])
+    return _split(spec, res[None, :], lead)
 
 
 def _run_many(spec, arrays, dt, lead, tol):
@@ -240,7 +242,8 @@ def skew(v):
     Seed equation: 41.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -302,7 +305,8 @@ def rodrigues_rotate(k, theta, v):
     Seed equation: 1, 10.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -396,7 +400,8 @@ def axis_angle_to_dcm(k, theta):
     Seed equation: 2.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -452,7 +457,8 @@ def axis_angle_to_quat(k, theta):
     Seed equation: 29, 30.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -523,7 +529,8 @@ def quat_to_dcm(q):
     Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -575,7 +582,8 @@ def quat_multiply(p, q):
     Seed equation: 32.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -624,7 +632,8 @@ def quat_conjugate(q):
     Seed equation: 33.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -674,7 +683,8 @@ def quat_normalize(q):
     Seed equation: 30.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -728,7 +738,8 @@ def quat_rotate(q, v):
     Seed equation: 33.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -925,7 +936,8 @@ def dcm_to_quat(R, *, tol=None):
     Seed equation: 31 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1022,7 +1034,8 @@ def rotvec_to_quat(phi):
     Seed equation: 29, 23.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1078,7 +1091,8 @@ def rotvec_to_dcm(phi):
     Seed equation: 22, 24, 37.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1136,7 +1150,8 @@ def rotvec_to_dcm_small(phi):
     Seed equation: 25 (approximation).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1290,7 +1305,8 @@ def quat_to_rotvec(q):
     Seed equation: 29, 30 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1346,7 +1362,8 @@ def dcm_to_rotvec(R, *, tol=None):
     Seed equation: 24 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1438,7 +1455,8 @@ def euler_xyz_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1518,7 +1536,8 @@ def euler_xyz_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1710,7 +1729,8 @@ def quat_to_euler_xyz(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1767,7 +1787,8 @@ def dcm_to_euler_xyz(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1859,7 +1880,8 @@ def euler_xzy_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -1941,7 +1963,8 @@ def euler_xzy_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2133,7 +2156,8 @@ def quat_to_euler_xzy(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2190,7 +2214,8 @@ def dcm_to_euler_xzy(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2282,7 +2307,8 @@ def euler_yxz_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2364,7 +2390,8 @@ def euler_yxz_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2556,7 +2583,8 @@ def quat_to_euler_yxz(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2613,7 +2641,8 @@ def dcm_to_euler_yxz(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2705,7 +2734,8 @@ def euler_yzx_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2785,7 +2815,8 @@ def euler_yzx_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -2977,7 +3008,8 @@ def quat_to_euler_yzx(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3034,7 +3066,8 @@ def dcm_to_euler_yzx(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3126,7 +3159,8 @@ def euler_zxy_to_dcm(angles):
     Seed equation: 35.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3208,7 +3242,8 @@ def euler_zxy_to_quat(angles):
     Seed equation: 36.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3400,7 +3435,8 @@ def quat_to_euler_zxy(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3457,7 +3493,8 @@ def dcm_to_euler_zxy(R, *, tol=None):
     Seed equation: 35 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3549,7 +3586,8 @@ def euler_zyx_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3623,7 +3661,8 @@ def euler_zyx_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3815,7 +3854,8 @@ def quat_to_euler_zyx(q):
     Seed equation: 34 (generalised).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3872,7 +3912,8 @@ def dcm_to_euler_zyx(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -3962,7 +4003,8 @@ def euler_xyx_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4044,7 +4086,8 @@ def euler_xyx_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4236,7 +4279,8 @@ def quat_to_euler_xyx(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4293,7 +4337,8 @@ def dcm_to_euler_xyx(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4383,7 +4428,8 @@ def euler_xzx_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4465,7 +4511,8 @@ def euler_xzx_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4657,7 +4704,8 @@ def quat_to_euler_xzx(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4714,7 +4762,8 @@ def dcm_to_euler_xzx(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4806,7 +4855,8 @@ def euler_yxy_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -4886,7 +4936,8 @@ def euler_yxy_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5078,7 +5129,8 @@ def quat_to_euler_yxy(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5135,7 +5187,8 @@ def dcm_to_euler_yxy(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5225,7 +5278,8 @@ def euler_yzy_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5307,7 +5361,8 @@ def euler_yzy_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5499,7 +5554,8 @@ def quat_to_euler_yzy(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5556,7 +5612,8 @@ def dcm_to_euler_yzy(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5648,7 +5705,8 @@ def euler_zxz_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5730,7 +5788,8 @@ def euler_zxz_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5922,7 +5981,8 @@ def quat_to_euler_zxz(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -5979,7 +6039,8 @@ def dcm_to_euler_zxz(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6069,7 +6130,8 @@ def euler_zyz_to_dcm(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6149,7 +6211,8 @@ def euler_zyz_to_quat(angles):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6341,7 +6404,8 @@ def quat_to_euler_zyz(q):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6398,7 +6462,8 @@ def dcm_to_euler_zyz(R, *, tol=None):
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6452,7 +6517,8 @@ def rpy_to_dcm(rpy):
     Seed equation: 34 (inverse).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6502,7 +6568,8 @@ def rpy_to_quat(rpy):
     Seed equation: 34 (inverse).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6554,7 +6621,8 @@ def quat_to_rpy(q):
     Seed equation: 34 (corrected: atan2).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6607,7 +6675,8 @@ def dcm_to_rpy(R, *, tol=None):
     Seed equation: 34.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6661,7 +6730,8 @@ def att_to_dcm(att):
     Seed equation: 35.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
@@ -6713,7 +6783,8 @@ def dcm_to_att(R, *, tol=None):
     Seed equation: 35 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
-    give float32 results (float32 switch points), any other input float64.
+    give float32 results (batches in float32 arithmetic with the float32 switch
+    points, a single rotation in double, rounded once), any other input float64.
 
     Parameters
     ----------
