@@ -24,7 +24,7 @@ from functools import lru_cache
 from itertools import permutations
 
 import numpy as np
-import scipy.linalg
+import mpmath
 import sympy as sp
 
 from derive.so3 import (axis_quat, elementary_rotation, pure, quat_conj,
@@ -388,12 +388,14 @@ def e13():
 def e14():
     pt = {w[0]: sp.Rational(2, 7), w[1]: sp.Rational(3, 7), w[2]: sp.Rational(6, 7), t: sp.Rational(6, 5)}
     num = np.array(R21.xreplace(pt).evalf(), dtype=float)
-    ref = scipy.linalg.expm(float(pt[t]) * np.array(W.xreplace(pt), dtype=float))
+    with mpmath.workdps(30):
+        A = mpmath.matrix((pt[t] * W.xreplace(pt)).evalf(30).tolist())
+        ref = np.array(mpmath.expm(A).tolist(), dtype=float)
     if not np.abs(num - ref).max() < 1e-12:
-        raise AuditError("eq. (14): closed form (21) disagrees with scipy expm")
+        raise AuditError("eq. (14): closed form (21) disagrees with mpmath expm")
     return res("definition", "Definition of the exponential map. Checked: "
                + exp_check(14, R21, W, ["w"])
-               + f" Numerically, at {fmt_point(pt)}, (21) matches scipy.linalg.expm(theta w^) "
+               + f" Numerically, at {fmt_point(pt)}, (21) matches mpmath.expm(theta w^) "
                "to < 1e-12.")
 
 
