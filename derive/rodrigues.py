@@ -68,9 +68,11 @@ def algebraic():
     W2 = (W * W).applyfunc(sp.expand)
     prove("W^2 = -I + w w^T", W2, -I3 + w * w.T, eq=16, constraints=unit, gens=w)
     prove("W^3 = -W", W2 * W, -W, eq=19, constraints=unit, gens=w)
-    L.step(16, "Square of the skew matrix (holds with $\\omega\\omega^T$, not "
-               "$\\omega^\\wedge\\omega^{\\wedge T}$)", -I3 + w * w.T, "W^2")
-    L.step(19, "Cube, reduced with $\\omega^T\\omega=1$", -W, "W^3")
+    L.step(16, "Square of the skew matrix, computed; proven equal to $-I + \\omega\\omega^T$ "
+               "modulo $\\omega^T\\omega = 1$ (not $-I + \\omega^\\wedge\\omega^{\\wedge T}$ as the seed writes)",
+           W2, "W^2")
+    L.step(19, "Cube, computed; proven equal to $-W$ modulo $\\omega^T\\omega=1$",
+           (W2 * W).applyfunc(sp.factor), "W^3")
     # closed forms for every power: W^(n+2) = -W^n gives, by induction from n = 1, 2,
     n = sp.Symbol("n", integer=True, positive=True)
     j = sp.Symbol("j", integer=True, nonnegative=True)
