@@ -223,32 +223,35 @@ def _implementations(registry):
 
 # ---------------------------------------------------------------- domain checks
 def _domain(registry, k):
-    """(domain text, nonzero input indices, rotation input indices); 'see callee'
+    """(domain text, nonzero, unit, rotation input indices); 'see callee'
     takes the callee's checks, mapped onto the inputs that feed it unchanged."""
     if k.domain != "see callee":
         nonzero = [i for i, a in enumerate(k.inputs)
                    if re.search(rf"(^|[\s,]){re.escape(a.name)} != 0\b", k.domain)]
+        unit = [i for i, a in enumerate(k.inputs)
+                if a.shape and re.search(rf"\|{re.escape(a.name)}\| = 1\b", k.domain)]
         rotation = [i for i, a in enumerate(k.inputs)
                     if a.shape == (3, 3) and re.search(rf"\b{re.escape(a.name)} orthonormal", k.domain)]
-        return k.domain, nonzero, rotation
-    texts, nonzero, rotation = [], [], []
+        return k.domain, nonzero, unit, rotation
+    texts, nonzero, unit, rotation = [], [], [], []
     for st in k.steps:
         if not isinstance(st, Call):
             continue
         callee = registry[st.kernel]
-        dom, nz, rot = _domain(registry, callee)
+        dom, nz, un, rot = _domain(registry, callee)
         texts.append(f"{dom} (from {callee.name})")
         offs = [0]
         for a in callee.inputs:
             offs.append(offs[-1] + a.size)
-        for idx_list, exact, dest in ((nz, False, nonzero), (rot, True, rotation)):
+        for idx_list, exact, dest in ((nz, False, nonzero), (un, False, unit), (rot, True, rotation)):
             for j in idx_list:
                 fed = list(st.args[offs[j]:offs[j + 1]])
                 for i, a in enumerate(k.inputs):
                     syms = a.symbols()
                     if (fed == syms) if exact else (set(fed) == set(syms) and len(fed) == len(syms)):
                         dest.append(i)
-    return "; ".join(texts) or k.domain, sorted(set(nonzero)), sorted(set(rotation))
+    return ("; ".join(texts) or k.domain, sorted(set(nonzero)), sorted(set(unit)),
+            sorted(set(rotation)))
 
 
 # ---------------------------------------------------------------- docstrings
@@ -261,19 +264,23 @@ def _fill(text, indent=""):
                          break_long_words=False, break_on_hyphens=False)
 
 
-def _docstring(k, domain, nonzero, rotation):
+def _docstring(k, domain, nonzero, unit, rotation):
     ins = [(f"{a.name} : array_like, shape {_shape_text(a.shape)}", a.doc) for a in k.inputs]
-    if rotation:
-        ins.append(("tol : float, optional", "largest accepted ||R^T R - I||_F (default "
+    if rotation or unit:
+        what = " and ".join([f"||{k.inputs[i].name}| - 1|" for i in unit]
+                            + [f"||{k.inputs[i].name}^T {k.inputs[i].name} - I||_F" for i in rotation])
+        ins.append(("tol : float, optional", f"largest accepted {what} (default "
                     f"{F64_TOL:g} for float64, {F32_TOL:g} for float32 inputs)."))
     outs = [(f"{a.name} : ndarray, shape {_shape_text(a.shape)}", a.doc) for a in k.outputs]
     bad = ["wrong trailing shape, leading shapes that do not broadcast, non-finite values"]
     bad += [f"zero {k.inputs[i].name} (|{k.inputs[i].name}|^2 = 0)" for i in nonzero]
+    bad += [f"{k.inputs[i].name} not of unit norm (||{k.inputs[i].name}| - 1| > tol)" for i in unit]
     bad += [f"{k.inputs[i].name} not a rotation (det {k.inputs[i].name} <= 0 or "
             f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]
     raises = [("TypeError", "an input is not real-valued numeric."), ("ValueError", "; ".join(bad) + ".")]
-    if nonzero or rotation:
-        what = [f"{k.inputs[i].name} != 0" for i in nonzero] + [f"{k.inputs[i].name} a rotation, to tol" for i in rotation]
+    if nonzero or unit or rotation:
+        what = ([f"{k.inputs[i].name} != 0" for i in nonzero] + [f"|{k.inputs[i].name}| = 1 to tol" for i in unit]
+                + [f"{k.inputs[i].name} a rotation, to tol" for i in rotation])
         domain += f" ({', '.join(what)} checked)"
     elif not domain.startswith("all"):
         domain += " (assumed, not checked)"
@@ -308,17 +315,18 @@ def render(registry):
     impls = _implementations(registry)
     kernels = []
     for k in registry:
-        domain, nonzero, rotation = _domain(registry, k)
+        domain, nonzero, unit, rotation = _domain(registry, k)
         kernels.append({
             "name": k.name,
             "args": [a.name for a in k.inputs],
-            "tol": bool(rotation),
+            "tol": bool(rotation or unit),
             "inputs": repr(tuple((a.name, tuple(a.shape)) for a in k.inputs)),
             "outputs": repr(tuple((a.name, tuple(a.shape)) for a in k.outputs)),
             "nonzero": repr(tuple(nonzero)),
+            "unit": repr(tuple(unit)),
             "rotation": repr(tuple(rotation)),
             "impls": impls[k.name],
-            "doc": _docstring(k, domain, nonzero, rotation),
+            "doc": _docstring(k, domain, nonzero, unit, rotation),
         })
     env = _env()
     conventions = sorted({k.convention for k in registry})

@@ -510,8 +510,11 @@ def test_zero_quaternion(registry):
             for x in (zero, zero.astype(np.float32), np.stack([[1.0, 0, 0, 0], zero])):
                 with pytest.raises(ValueError, match=r"q must be a non-zero quaternion \(domain q != 0\)"):
                     fn(x)
+        elif "|q| = 1" in k.domain:
+            with pytest.raises(ValueError, match=r"q must have unit norm"):
+                fn(zero)
         else:
-            assert np.all(np.isfinite(fn(zero))), k.name           # all q / |q| = 1 (not checked)
+            assert np.all(np.isfinite(fn(zero))), k.name           # domain "all q"
     batch = np.tile([1.0, 0, 0, 0], (2, 3, 1))
     batch[1, 2] = 0
     with pytest.raises(ValueError, match=re.escape("at index (1, 2)")):
@@ -637,3 +640,20 @@ def test_docstrings(registry):
             assert f"Domain: {k.domain}" in doc
     assert "tol : float" in A.dcm_to_quat.__doc__
     assert "Hamilton" in A.__doc__
+
+
+def test_unit_norm_inputs_are_checked_to_tol():
+    """Functions whose domain is |q| = 1 / |k| = 1 reject other norms (no silent
+    non-orthogonal DCM), point at the offending row, and accept within tol."""
+    with pytest.raises(ValueError, match=r"q must have unit norm .*\|\|q\| - 1\| = 0.00499 > tol = 1e-06"):
+        A.quat_to_dcm([1.0, 0.0, 0.0, 0.1])
+    batch = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0.5, 0]])
+    with pytest.raises(ValueError, match=r"at index \(2,\)"):
+        A.quat_rotate(batch, np.ones(3))
+    with pytest.raises(ValueError, match=r"k must have unit norm"):
+        A.rodrigues_rotate([0.0, 0.0, 2.0], 1.0, [1.0, 0.0, 0.0])
+    q = np.array([1.0, 0, 0, 1e-4])                      # |q| - 1 = 5e-9
+    np.testing.assert_allclose(A.quat_to_dcm(q, tol=1e-8)[0, 0], 1 - 2e-8, rtol=1e-12)
+    q32 = (q / np.linalg.norm(q)).astype(np.float32)
+    assert A.quat_to_dcm(np.stack([q32] * 3)).dtype == np.float32   # float32 rounding is within 1e-4
+    A.quat_multiply([2.0, 0, 0, 0], [1.0, 0, 0, 0])                # |q| is free for the product

@@ -21,11 +21,11 @@ _CHUNK = 8192             # rows per pass: the temporaries of a pass stay in cac
 class _Spec:
     """What a public function needs to know about its kernel."""
 
-    def __init__(self, inputs, outputs, nonzero, rotation, py, f64, f32):
+    def __init__(self, inputs, outputs, nonzero, unit, rotation, py, f64, f32):
         self.inputs, self.outputs = inputs, outputs
         self.sizes = [math.prod(s) for _, s in inputs]
         self.out_sizes = [math.prod(s) for _, s in outputs]
-        self.nonzero, self.rotation = nonzero, rotation
+        self.nonzero, self.unit, self.rotation = nonzero, unit, rotation
         self.py, self.f64, self.f32 = py, f64, f32
 
 
@@ -107,6 +107,16 @@ def _check_rotation(name, cols, lead, tol, start=0):
                          f"> tol = {tol:g}{_at(bad, lead, start)}")
 
 
+def _check_unit(name, sq, lead, tol, start=0):
+    """Reject inputs whose norm differs from 1 by more than tol (sq = |x|^2)."""
+    dev = np.abs(np.sqrt(np.asarray(sq, dtype=float).reshape(-1)) - 1)
+    bad = ~(dev <= tol)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"{name} must have unit norm (domain |{name}| = 1): ||{name}| - 1| = "
+                         f"{dev[i]:.3g} > tol = {tol:g}{_at(bad, lead, start)}; normalize it first")
+
+
 def _zero_message(name, bad, lead, start=0):
     return (f"{name} must be a non-zero quaternion (domain {name} != 0), got |{name}|^2 = 0"
             f"{_at(bad, lead, start)}")
@@ -132,8 +142,10 @@ def _run_one(spec, arrays, lead, tol, dt):
     for i in spec.nonzero:
         if sum(v * v for v in flat[i]) == 0:
             raise ValueError(_zero_message(spec.inputs[i][0], True, ()))
-    if spec.rotation:
+    if spec.rotation or spec.unit:
         tol = _check_tol(tol, dt)
+        for i in spec.unit:
+            _check_unit(spec.inputs[i][0], sum(v * v for v in flat[i]), (), tol)
         for i in spec.rotation:
             _check_rotation(spec.inputs[i][0], flat[i], (), tol)
     res = np.array(spec.py(*[v for vals in flat for v in vals]), _F64).astype(dt, copy=False)
@@ -153,20 +165,23 @@ def _run_many(spec, arrays, dt, lead, tol):
             raise ValueError(f"{name} must be finite (contains nan or inf)")
         # one contiguous (size, n) block per input: each element column is contiguous
         mats.append(np.ascontiguousarray(np.broadcast_to(a, lead + shape).reshape(n, size).T))
-    if spec.rotation:
+    if spec.rotation or spec.unit:
         tol = _check_tol(tol, dt)
     impl = spec.f32 if dt is _F32 else spec.f64
     out_t = np.empty((sum(spec.out_sizes), n), dt)      # contiguous rows, transposed once at the end
     for start in range(0, n, _CHUNK):
         stop = min(start + _CHUNK, n)
         blocks = [m[:, start:stop] for m in mats]
-        if spec.nonzero or spec.rotation:
+        if spec.nonzero or spec.unit or spec.rotation:
             with np.errstate(under="ignore"):       # squares of tiny entries: harmless here
                 for i in spec.nonzero:
                     c = blocks[i]
                     bad = np.einsum("ji,ji->i", c, c) == 0
                     if bad.any():
                         raise ValueError(_zero_message(spec.inputs[i][0], bad, lead, start))
+                for i in spec.unit:
+                    c = blocks[i]
+                    _check_unit(spec.inputs[i][0], np.einsum("ji,ji->i", c, c), lead, tol, start)
                 for i in spec.rotation:
                     _check_rotation(spec.inputs[i][0], list(blocks[i]), lead, tol, start)
         for j, col in enumerate(impl(*[c for b in blocks for c in b])):
@@ -230,7 +245,7 @@ def _skew_py(v0, v1, v2):
 _SPEC_skew = _Spec(
     inputs=(('v', (3,)),),
     outputs=(('S', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_skew_py, f64=_skew_f64, f32=_skew_f32)
 
 
@@ -293,15 +308,15 @@ def _rodrigues_rotate_py(k0, k1, k2, theta, v0, v1, v2):
 _SPEC_rodrigues_rotate = _Spec(
     inputs=(('k', (3,)), ('theta', ()), ('v', (3,))),
     outputs=(('v_rot', (3,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(0,), rotation=(),
     py=_rodrigues_rotate_py, f64=_rodrigues_rotate_f64, f32=_rodrigues_rotate_f32)
 
 
-def rodrigues_rotate(k, theta, v):
+def rodrigues_rotate(k, theta, v, *, tol=None):
     """Rotate v by theta about the unit axis k (Rodrigues).
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
-    Domain: |k| = 1 (assumed, not checked).
+    Domain: |k| = 1 (|k| = 1 to tol checked).
     Seed equation: 1, 10.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -316,6 +331,9 @@ def rodrigues_rotate(k, theta, v):
         rotation angle [rad]
     v : array_like, shape (..., 3)
         vector
+    tol : float, optional
+        largest accepted ||k| - 1| (default 1e-06 for float64, 0.0001 for float32
+        inputs).
 
     Returns
     -------
@@ -327,9 +345,10 @@ def rodrigues_rotate(k, theta, v):
     TypeError
         an input is not real-valued numeric.
     ValueError
-        wrong trailing shape, leading shapes that do not broadcast, non-finite values.
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values; k
+        not of unit norm (||k| - 1| > tol).
     """
-    return _run(_SPEC_rodrigues_rotate, (k, theta, v,))
+    return _run(_SPEC_rodrigues_rotate, (k, theta, v,), tol)
 
 
 def _axis_angle_to_dcm_f64(k0, k1, k2, theta):
@@ -388,15 +407,15 @@ def _axis_angle_to_dcm_py(k0, k1, k2, theta):
 _SPEC_axis_angle_to_dcm = _Spec(
     inputs=(('k', (3,)), ('theta', ())),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(0,), rotation=(),
     py=_axis_angle_to_dcm_py, f64=_axis_angle_to_dcm_f64, f32=_axis_angle_to_dcm_f32)
 
 
-def axis_angle_to_dcm(k, theta):
+def axis_angle_to_dcm(k, theta, *, tol=None):
     """DCM of the rotation by theta about the unit axis k.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
-    Domain: |k| = 1 (assumed, not checked).
+    Domain: |k| = 1 (|k| = 1 to tol checked).
     Seed equation: 2.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -409,6 +428,9 @@ def axis_angle_to_dcm(k, theta):
         unit rotation axis
     theta : array_like, shape (...)
         rotation angle [rad]
+    tol : float, optional
+        largest accepted ||k| - 1| (default 1e-06 for float64, 0.0001 for float32
+        inputs).
 
     Returns
     -------
@@ -420,9 +442,10 @@ def axis_angle_to_dcm(k, theta):
     TypeError
         an input is not real-valued numeric.
     ValueError
-        wrong trailing shape, leading shapes that do not broadcast, non-finite values.
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values; k
+        not of unit norm (||k| - 1| > tol).
     """
-    return _run(_SPEC_axis_angle_to_dcm, (k, theta,))
+    return _run(_SPEC_axis_angle_to_dcm, (k, theta,), tol)
 
 
 def _axis_angle_to_quat_f64(k0, k1, k2, theta):
@@ -445,15 +468,15 @@ def _axis_angle_to_quat_py(k0, k1, k2, theta):
 _SPEC_axis_angle_to_quat = _Spec(
     inputs=(('k', (3,)), ('theta', ())),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(0,), rotation=(),
     py=_axis_angle_to_quat_py, f64=_axis_angle_to_quat_f64, f32=_axis_angle_to_quat_f32)
 
 
-def axis_angle_to_quat(k, theta):
+def axis_angle_to_quat(k, theta, *, tol=None):
     """Quaternion cos(theta/2) + k sin(theta/2).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: |k| = 1 (assumed, not checked).
+    Domain: |k| = 1 (|k| = 1 to tol checked).
     Seed equation: 29, 30.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -466,6 +489,9 @@ def axis_angle_to_quat(k, theta):
         unit rotation axis
     theta : array_like, shape (...)
         rotation angle [rad]
+    tol : float, optional
+        largest accepted ||k| - 1| (default 1e-06 for float64, 0.0001 for float32
+        inputs).
 
     Returns
     -------
@@ -477,9 +503,10 @@ def axis_angle_to_quat(k, theta):
     TypeError
         an input is not real-valued numeric.
     ValueError
-        wrong trailing shape, leading shapes that do not broadcast, non-finite values.
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values; k
+        not of unit norm (||k| - 1| > tol).
     """
-    return _run(_SPEC_axis_angle_to_quat, (k, theta,))
+    return _run(_SPEC_axis_angle_to_quat, (k, theta,), tol)
 
 
 def _quat_to_dcm_f64(q0, q1, q2, q3):
@@ -517,15 +544,15 @@ _quat_to_dcm_py = _quat_to_dcm_f64
 _SPEC_quat_to_dcm = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(0,), rotation=(),
     py=_quat_to_dcm_py, f64=_quat_to_dcm_f64, f32=_quat_to_dcm_f32)
 
 
-def quat_to_dcm(q):
+def quat_to_dcm(q, *, tol=None):
     """DCM of a unit quaternion (form 1 - 2(y^2+z^2) on the diagonal).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: |q| = 1 (assumed, not checked).
+    Domain: |q| = 1 (|q| = 1 to tol checked).
     Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -536,6 +563,9 @@ def quat_to_dcm(q):
     ----------
     q : array_like, shape (..., 4)
         unit quaternion [w, x, y, z]
+    tol : float, optional
+        largest accepted ||q| - 1| (default 1e-06 for float64, 0.0001 for float32
+        inputs).
 
     Returns
     -------
@@ -547,9 +577,10 @@ def quat_to_dcm(q):
     TypeError
         an input is not real-valued numeric.
     ValueError
-        wrong trailing shape, leading shapes that do not broadcast, non-finite values.
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values; q
+        not of unit norm (||q| - 1| > tol).
     """
-    return _run(_SPEC_quat_to_dcm, (q,))
+    return _run(_SPEC_quat_to_dcm, (q,), tol)
 
 
 def _quat_multiply_f64(p0, p1, p2, p3, q0, q1, q2, q3):
@@ -570,7 +601,7 @@ _quat_multiply_py = _quat_multiply_f64
 _SPEC_quat_multiply = _Spec(
     inputs=(('p', (4,)), ('q', (4,))),
     outputs=(('r', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_quat_multiply_py, f64=_quat_multiply_f64, f32=_quat_multiply_f32)
 
 
@@ -620,7 +651,7 @@ _quat_conjugate_py = _quat_conjugate_f64
 _SPEC_quat_conjugate = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('qc', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_quat_conjugate_py, f64=_quat_conjugate_f64, f32=_quat_conjugate_f32)
 
 
@@ -671,7 +702,7 @@ def _quat_normalize_py(q0, q1, q2, q3):
 _SPEC_quat_normalize = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('qn', (4,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_normalize_py, f64=_quat_normalize_f64, f32=_quat_normalize_f32)
 
 
@@ -726,15 +757,15 @@ _quat_rotate_py = _quat_rotate_f64
 _SPEC_quat_rotate = _Spec(
     inputs=(('q', (4,)), ('v', (3,))),
     outputs=(('v_rot', (3,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(0,), rotation=(),
     py=_quat_rotate_py, f64=_quat_rotate_f64, f32=_quat_rotate_f32)
 
 
-def quat_rotate(q, v):
+def quat_rotate(q, v, *, tol=None):
     """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: |q| = 1 (assumed, not checked).
+    Domain: |q| = 1 (|q| = 1 to tol checked).
     Seed equation: 33.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -747,6 +778,9 @@ def quat_rotate(q, v):
         unit quaternion [w, x, y, z]
     v : array_like, shape (..., 3)
         vector
+    tol : float, optional
+        largest accepted ||q| - 1| (default 1e-06 for float64, 0.0001 for float32
+        inputs).
 
     Returns
     -------
@@ -758,9 +792,10 @@ def quat_rotate(q, v):
     TypeError
         an input is not real-valued numeric.
     ValueError
-        wrong trailing shape, leading shapes that do not broadcast, non-finite values.
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values; q
+        not of unit norm (||q| - 1| > tol).
     """
-    return _run(_SPEC_quat_rotate, (q, v,))
+    return _run(_SPEC_quat_rotate, (q, v,), tol)
 
 
 def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
@@ -923,7 +958,7 @@ def _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_quat = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_quat_py, f64=_dcm_to_quat_f64, f32=_dcm_to_quat_f32)
 
 
@@ -1021,7 +1056,7 @@ def _rotvec_to_quat_py(phi0, phi1, phi2):
 _SPEC_rotvec_to_quat = _Spec(
     inputs=(('phi', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_rotvec_to_quat_py, f64=_rotvec_to_quat_f64, f32=_rotvec_to_quat_f32)
 
 
@@ -1078,7 +1113,7 @@ def _rotvec_to_dcm_py(phi0, phi1, phi2):
 _SPEC_rotvec_to_dcm = _Spec(
     inputs=(('phi', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_rotvec_to_dcm_py, f64=_rotvec_to_dcm_f64, f32=_rotvec_to_dcm_f32)
 
 
@@ -1138,7 +1173,7 @@ def _rotvec_to_dcm_small_py(phi0, phi1, phi2):
 _SPEC_rotvec_to_dcm_small = _Spec(
     inputs=(('phi', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_rotvec_to_dcm_small_py, f64=_rotvec_to_dcm_small_f64, f32=_rotvec_to_dcm_small_f32)
 
 
@@ -1292,7 +1327,7 @@ def _quat_to_rotvec_py(q0, q1, q2, q3):
 _SPEC_quat_to_rotvec = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('phi', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_rotvec_py, f64=_quat_to_rotvec_f64, f32=_quat_to_rotvec_f32)
 
 
@@ -1350,7 +1385,7 @@ def _dcm_to_rotvec_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_rotvec = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('phi', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_rotvec_py, f64=_dcm_to_rotvec_f64, f32=_dcm_to_rotvec_f32)
 
 
@@ -1443,7 +1478,7 @@ def _euler_xyz_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_xyz_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xyz_to_dcm_py, f64=_euler_xyz_to_dcm_f64, f32=_euler_xyz_to_dcm_f32)
 
 
@@ -1524,7 +1559,7 @@ def _euler_xyz_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_xyz_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xyz_to_quat_py, f64=_euler_xyz_to_quat_f64, f32=_euler_xyz_to_quat_f32)
 
 
@@ -1716,7 +1751,7 @@ def _quat_to_euler_xyz_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_xyz = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_xyz_py, f64=_quat_to_euler_xyz_f64, f32=_quat_to_euler_xyz_f32)
 
 
@@ -1774,7 +1809,7 @@ def _dcm_to_euler_xyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_xyz = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_xyz_py, f64=_dcm_to_euler_xyz_f64, f32=_dcm_to_euler_xyz_f32)
 
 
@@ -1868,7 +1903,7 @@ def _euler_xzy_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_xzy_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xzy_to_dcm_py, f64=_euler_xzy_to_dcm_f64, f32=_euler_xzy_to_dcm_f32)
 
 
@@ -1951,7 +1986,7 @@ def _euler_xzy_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_xzy_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xzy_to_quat_py, f64=_euler_xzy_to_quat_f64, f32=_euler_xzy_to_quat_f32)
 
 
@@ -2143,7 +2178,7 @@ def _quat_to_euler_xzy_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_xzy = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_xzy_py, f64=_quat_to_euler_xzy_f64, f32=_quat_to_euler_xzy_f32)
 
 
@@ -2201,7 +2236,7 @@ def _dcm_to_euler_xzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_xzy = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_xzy_py, f64=_dcm_to_euler_xzy_f64, f32=_dcm_to_euler_xzy_f32)
 
 
@@ -2295,7 +2330,7 @@ def _euler_yxz_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_yxz_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yxz_to_dcm_py, f64=_euler_yxz_to_dcm_f64, f32=_euler_yxz_to_dcm_f32)
 
 
@@ -2378,7 +2413,7 @@ def _euler_yxz_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_yxz_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yxz_to_quat_py, f64=_euler_yxz_to_quat_f64, f32=_euler_yxz_to_quat_f32)
 
 
@@ -2570,7 +2605,7 @@ def _quat_to_euler_yxz_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_yxz = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_yxz_py, f64=_quat_to_euler_yxz_f64, f32=_quat_to_euler_yxz_f32)
 
 
@@ -2628,7 +2663,7 @@ def _dcm_to_euler_yxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_yxz = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_yxz_py, f64=_dcm_to_euler_yxz_f64, f32=_dcm_to_euler_yxz_f32)
 
 
@@ -2722,7 +2757,7 @@ def _euler_yzx_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_yzx_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yzx_to_dcm_py, f64=_euler_yzx_to_dcm_f64, f32=_euler_yzx_to_dcm_f32)
 
 
@@ -2803,7 +2838,7 @@ def _euler_yzx_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_yzx_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yzx_to_quat_py, f64=_euler_yzx_to_quat_f64, f32=_euler_yzx_to_quat_f32)
 
 
@@ -2995,7 +3030,7 @@ def _quat_to_euler_yzx_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_yzx = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_yzx_py, f64=_quat_to_euler_yzx_f64, f32=_quat_to_euler_yzx_f32)
 
 
@@ -3053,7 +3088,7 @@ def _dcm_to_euler_yzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_yzx = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_yzx_py, f64=_dcm_to_euler_yzx_f64, f32=_dcm_to_euler_yzx_f32)
 
 
@@ -3147,7 +3182,7 @@ def _euler_zxy_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_zxy_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zxy_to_dcm_py, f64=_euler_zxy_to_dcm_f64, f32=_euler_zxy_to_dcm_f32)
 
 
@@ -3230,7 +3265,7 @@ def _euler_zxy_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_zxy_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zxy_to_quat_py, f64=_euler_zxy_to_quat_f64, f32=_euler_zxy_to_quat_f32)
 
 
@@ -3422,7 +3457,7 @@ def _quat_to_euler_zxy_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_zxy = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_zxy_py, f64=_quat_to_euler_zxy_f64, f32=_quat_to_euler_zxy_f32)
 
 
@@ -3480,7 +3515,7 @@ def _dcm_to_euler_zxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_zxy = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_zxy_py, f64=_dcm_to_euler_zxy_f64, f32=_dcm_to_euler_zxy_f32)
 
 
@@ -3574,7 +3609,7 @@ def _euler_zyx_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_zyx_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zyx_to_dcm_py, f64=_euler_zyx_to_dcm_f64, f32=_euler_zyx_to_dcm_f32)
 
 
@@ -3649,7 +3684,7 @@ def _euler_zyx_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_zyx_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zyx_to_quat_py, f64=_euler_zyx_to_quat_f64, f32=_euler_zyx_to_quat_f32)
 
 
@@ -3841,7 +3876,7 @@ def _quat_to_euler_zyx_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_zyx = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_zyx_py, f64=_quat_to_euler_zyx_f64, f32=_quat_to_euler_zyx_f32)
 
 
@@ -3899,7 +3934,7 @@ def _dcm_to_euler_zyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_zyx = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_zyx_py, f64=_dcm_to_euler_zyx_f64, f32=_dcm_to_euler_zyx_f32)
 
 
@@ -3991,7 +4026,7 @@ def _euler_xyx_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_xyx_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xyx_to_dcm_py, f64=_euler_xyx_to_dcm_f64, f32=_euler_xyx_to_dcm_f32)
 
 
@@ -4074,7 +4109,7 @@ def _euler_xyx_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_xyx_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xyx_to_quat_py, f64=_euler_xyx_to_quat_f64, f32=_euler_xyx_to_quat_f32)
 
 
@@ -4266,7 +4301,7 @@ def _quat_to_euler_xyx_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_xyx = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_xyx_py, f64=_quat_to_euler_xyx_f64, f32=_quat_to_euler_xyx_f32)
 
 
@@ -4324,7 +4359,7 @@ def _dcm_to_euler_xyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_xyx = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_xyx_py, f64=_dcm_to_euler_xyx_f64, f32=_dcm_to_euler_xyx_f32)
 
 
@@ -4416,7 +4451,7 @@ def _euler_xzx_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_xzx_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xzx_to_dcm_py, f64=_euler_xzx_to_dcm_f64, f32=_euler_xzx_to_dcm_f32)
 
 
@@ -4499,7 +4534,7 @@ def _euler_xzx_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_xzx_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_xzx_to_quat_py, f64=_euler_xzx_to_quat_f64, f32=_euler_xzx_to_quat_f32)
 
 
@@ -4691,7 +4726,7 @@ def _quat_to_euler_xzx_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_xzx = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_xzx_py, f64=_quat_to_euler_xzx_f64, f32=_quat_to_euler_xzx_f32)
 
 
@@ -4749,7 +4784,7 @@ def _dcm_to_euler_xzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_xzx = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_xzx_py, f64=_dcm_to_euler_xzx_f64, f32=_dcm_to_euler_xzx_f32)
 
 
@@ -4843,7 +4878,7 @@ def _euler_yxy_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_yxy_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yxy_to_dcm_py, f64=_euler_yxy_to_dcm_f64, f32=_euler_yxy_to_dcm_f32)
 
 
@@ -4924,7 +4959,7 @@ def _euler_yxy_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_yxy_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yxy_to_quat_py, f64=_euler_yxy_to_quat_f64, f32=_euler_yxy_to_quat_f32)
 
 
@@ -5116,7 +5151,7 @@ def _quat_to_euler_yxy_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_yxy = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_yxy_py, f64=_quat_to_euler_yxy_f64, f32=_quat_to_euler_yxy_f32)
 
 
@@ -5174,7 +5209,7 @@ def _dcm_to_euler_yxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_yxy = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_yxy_py, f64=_dcm_to_euler_yxy_f64, f32=_dcm_to_euler_yxy_f32)
 
 
@@ -5266,7 +5301,7 @@ def _euler_yzy_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_yzy_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yzy_to_dcm_py, f64=_euler_yzy_to_dcm_f64, f32=_euler_yzy_to_dcm_f32)
 
 
@@ -5349,7 +5384,7 @@ def _euler_yzy_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_yzy_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_yzy_to_quat_py, f64=_euler_yzy_to_quat_f64, f32=_euler_yzy_to_quat_f32)
 
 
@@ -5541,7 +5576,7 @@ def _quat_to_euler_yzy_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_yzy = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_yzy_py, f64=_quat_to_euler_yzy_f64, f32=_quat_to_euler_yzy_f32)
 
 
@@ -5599,7 +5634,7 @@ def _dcm_to_euler_yzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_yzy = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_yzy_py, f64=_dcm_to_euler_yzy_f64, f32=_dcm_to_euler_yzy_f32)
 
 
@@ -5693,7 +5728,7 @@ def _euler_zxz_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_zxz_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zxz_to_dcm_py, f64=_euler_zxz_to_dcm_f64, f32=_euler_zxz_to_dcm_f32)
 
 
@@ -5776,7 +5811,7 @@ def _euler_zxz_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_zxz_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zxz_to_quat_py, f64=_euler_zxz_to_quat_f64, f32=_euler_zxz_to_quat_f32)
 
 
@@ -5968,7 +6003,7 @@ def _quat_to_euler_zxz_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_zxz = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_zxz_py, f64=_quat_to_euler_zxz_f64, f32=_quat_to_euler_zxz_f32)
 
 
@@ -6026,7 +6061,7 @@ def _dcm_to_euler_zxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_zxz = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_zxz_py, f64=_dcm_to_euler_zxz_f64, f32=_dcm_to_euler_zxz_f32)
 
 
@@ -6118,7 +6153,7 @@ def _euler_zyz_to_dcm_py(angles0, angles1, angles2):
 _SPEC_euler_zyz_to_dcm = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zyz_to_dcm_py, f64=_euler_zyz_to_dcm_f64, f32=_euler_zyz_to_dcm_f32)
 
 
@@ -6199,7 +6234,7 @@ def _euler_zyz_to_quat_py(angles0, angles1, angles2):
 _SPEC_euler_zyz_to_quat = _Spec(
     inputs=(('angles', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_euler_zyz_to_quat_py, f64=_euler_zyz_to_quat_f64, f32=_euler_zyz_to_quat_f32)
 
 
@@ -6391,7 +6426,7 @@ def _quat_to_euler_zyz_py(q0, q1, q2, q3):
 _SPEC_quat_to_euler_zyz = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('angles', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_euler_zyz_py, f64=_quat_to_euler_zyz_f64, f32=_quat_to_euler_zyz_f32)
 
 
@@ -6449,7 +6484,7 @@ def _dcm_to_euler_zyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_euler_zyz = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('angles', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_euler_zyz_py, f64=_dcm_to_euler_zyz_f64, f32=_dcm_to_euler_zyz_f32)
 
 
@@ -6505,7 +6540,7 @@ def _rpy_to_dcm_py(rpy0, rpy1, rpy2):
 _SPEC_rpy_to_dcm = _Spec(
     inputs=(('rpy', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_rpy_to_dcm_py, f64=_rpy_to_dcm_f64, f32=_rpy_to_dcm_f32)
 
 
@@ -6556,7 +6591,7 @@ def _rpy_to_quat_py(rpy0, rpy1, rpy2):
 _SPEC_rpy_to_quat = _Spec(
     inputs=(('rpy', (3,)),),
     outputs=(('q', (4,)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_rpy_to_quat_py, f64=_rpy_to_quat_f64, f32=_rpy_to_quat_f32)
 
 
@@ -6609,7 +6644,7 @@ def _quat_to_rpy_py(q0, q1, q2, q3):
 _SPEC_quat_to_rpy = _Spec(
     inputs=(('q', (4,)),),
     outputs=(('rpy', (3,)),),
-    nonzero=(0,), rotation=(),
+    nonzero=(0,), unit=(), rotation=(),
     py=_quat_to_rpy_py, f64=_quat_to_rpy_f64, f32=_quat_to_rpy_f32)
 
 
@@ -6663,7 +6698,7 @@ def _dcm_to_rpy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_rpy = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('rpy', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_rpy_py, f64=_dcm_to_rpy_f64, f32=_dcm_to_rpy_f32)
 
 
@@ -6718,7 +6753,7 @@ def _att_to_dcm_py(att0, att1, att2):
 _SPEC_att_to_dcm = _Spec(
     inputs=(('att', (3,)),),
     outputs=(('R', (3, 3)),),
-    nonzero=(), rotation=(),
+    nonzero=(), unit=(), rotation=(),
     py=_att_to_dcm_py, f64=_att_to_dcm_f64, f32=_att_to_dcm_f32)
 
 
@@ -6771,7 +6806,7 @@ def _dcm_to_att_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 _SPEC_dcm_to_att = _Spec(
     inputs=(('R', (3, 3)),),
     outputs=(('att', (3,)),),
-    nonzero=(), rotation=(0,),
+    nonzero=(), unit=(), rotation=(0,),
     py=_dcm_to_att_py, f64=_dcm_to_att_f64, f32=_dcm_to_att_f32)
 
 
