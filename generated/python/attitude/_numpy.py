@@ -108,13 +108,15 @@ def _check_rotation(name, cols, lead, tol, start=0):
 
 
 def _check_unit(name, sq, lead, tol, start=0):
-    """Reject inputs whose norm differs from 1 by more than tol (sq = |x|^2)."""
-    dev = np.abs(np.sqrt(np.asarray(sq, dtype=float).reshape(-1)) - 1)
-    bad = ~(dev <= tol)
+    """Reject inputs whose norm differs from 1 by more than tol (sq = |x|^2;
+    compared as max(0, 1 - tol)^2 <= sq <= (1 + tol)^2, no square root per row)."""
+    sq = np.asarray(sq, dtype=float).reshape(-1)
+    bad = ~((sq >= max(0.0, 1 - tol) ** 2) & (sq <= (1 + tol) ** 2))
     if bad.any():
         i = int(np.argmax(bad))
+        dev = abs(math.sqrt(sq[i]) - 1)
         raise ValueError(f"{name} must have unit norm (domain |{name}| = 1): ||{name}| - 1| = "
-                         f"{dev[i]:.3g} > tol = {tol:g}{_at(bad, lead, start)}; normalize it first")
+                         f"{dev:.3g} > tol = {tol:g}{_at(bad, lead, start)}; normalize it first")
 
 
 def _zero_message(name, bad, lead, start=0):
