@@ -753,7 +753,7 @@ def e35():
     return res("holds" if ok else "fails",
                f"Numerical screen of all 12 intrinsic sequences x 6 angle orders at {fmt_point(pt)}: "
                f"only {seq} with angles ({', '.join(names[x] for x in perm)}) matches. Then exactly: "
-               + d + f" So C_b^n = " + " ".join(f"R{ax}({role[x]})" for ax, x in zip(seq, perm)) + ", intrinsic "
+               + d + " So C_b^n = " + " ".join(f"R{ax}({role[x]})" for ax, x in zip(seq, perm)) + ", intrinsic "
                f"{'-'.join(seq)}, with A = [theta (pitch), gamma (roll), psi (yaw)].")
 
 

@@ -1,5 +1,4 @@
 """Render the derivation ledger and the registry to docs/derivations.md."""
-from .series import ALL as SAFE
 
 
 def _step_md(st):

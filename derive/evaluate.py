@@ -1,7 +1,5 @@
 """Reference interpreter for registered kernels: walks the steps exactly as
 the emitters do, in mpmath at any precision (tests use 50 digits)."""
-from functools import lru_cache
-
 import mpmath
 import sympy as sp
 

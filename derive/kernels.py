@@ -7,9 +7,9 @@ import sympy as sp
 
 from . import euler as E
 from .proof import LEDGER as L, prove
-from .registry import Arg, Branch, Call, Cases, Kernel, Let, Registry, let
+from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
 from .series import ATANC, HALF_COS, HALF_SINC
-from .so3 import skew, vec
+from .so3 import skew
 
 HAMILTON = "Hamilton, scalar-first [w, x, y, z]"
 ACTIVE = "active rotation, R = C_b^n (v_n = R v_b), row-major"
@@ -107,7 +107,7 @@ def k_quat_to_dcm(R_inhom):
 
 
 def k_quat_multiply(product):
-    p, q = syms(p_in), syms(q_in)
+    p = syms(p_in)
     sub = {sp.Symbol(f"p{i}", real=True): p[i] for i in range(4)}
     return Kernel("quat_multiply", [p_in, q_in], [Arg("r", (4,), "p (x) q")], [],
                   {"r": flat(product.subs(sub))}, "Hamilton product p (x) q.", "32", "all p, q",
@@ -336,7 +336,7 @@ def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq, domain):
 def aliases():
     rpy = Arg("rpy", (3,), "[roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll)")
     att = Arg("att", (3,), "[pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma)")
-    rev, ident = (2, 1, 0), None
+    rev = (2, 1, 0)
     ks = [
         _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)", "all angles"),
         _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [Arg("q", (4,), "unit quaternion")], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)", "all angles"),

@@ -74,7 +74,6 @@ def algebraic():
     L.step(19, "Cube, computed; proven equal to $-W$ modulo $\\omega^T\\omega=1$",
            (W2 * W).applyfunc(sp.factor), "W^3")
     # closed forms for every power: W^(n+2) = -W^n gives, by induction from n = 1, 2,
-    n = sp.Symbol("n", integer=True, positive=True)
     j = sp.Symbol("j", integer=True, nonnegative=True)
     even = lambda m: (-1) ** (m + 1) * W2        # W^(2m), m >= 1
     odd = lambda m: (-1) ** m * W                # W^(2m+1), m >= 0
@@ -123,7 +122,6 @@ def rotation_vector():
            "R = I + \\frac{\\sin\\theta}{\\theta}[\\phi]_\\times + \\frac{1-\\cos\\theta}{\\theta^2}[\\phi]_\\times^2")
     eps = sp.Symbol("epsilon", positive=True)
     # R(eps*phi) as a series in eps: the small-angle truncation (25) and its error
-    a = sp.Symbol("a", positive=True)       # a = theta^2 after scaling by eps
     f1 = (sp.sin(t_series) / t_series).series(t_series, 0, 6).removeO()
     f2 = ((1 - sp.cos(t_series)) / t_series**2).series(t_series, 0, 6).removeO()
     Rs = I3 + f1.subs(t_series, eps * th) * eps * P + f2.subs(t_series, eps * th) * eps**2 * P * P

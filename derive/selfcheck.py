@@ -5,7 +5,6 @@ construction (quaternion sandwich product).  Fails naming the function."""
 import importlib.util
 import sys
 
-import mpmath
 import numpy as np
 
 from .evaluate import Interpreter

@@ -3,7 +3,7 @@ of the design card (tiny angles, near and at pi, near and at gimbal lock)."""
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from derive.euler import SEQUENCES, is_proper
+from derive.euler import is_proper
 
 AXES = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3], [-1, -1, -1]], float)
 AXES /= np.linalg.norm(AXES, axis=1, keepdims=True)

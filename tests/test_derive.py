@@ -62,7 +62,6 @@ def conversions(registry):
 
 
 def test_every_conversion_matches_scipy(reference):
-    from derive.pipeline import build_registry  # noqa: F401 (fixture builds it)
     ref = reference["f64"]
     names = list(conversions(ref.reg))
     assert len(names) >= 60

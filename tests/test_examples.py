@@ -1,7 +1,6 @@
 """The optimal-control user's path: the examples solve, derivatives stay
 finite through the identity, and CasADi's own C code generation of a
 generated Function (with its Jacobian) compiles and agrees."""
-import ctypes
 import shutil
 import subprocess
 import sys
