@@ -13,7 +13,6 @@ Function.save of an SX Function is a pure function of the graph (no
 timestamps or addresses): the .casadi files are byte-for-byte reproducible;
 tests/test_casadi.py checks this across processes and hash seeds.
 """
-import importlib.util
 import keyword
 import re
 from pathlib import Path
@@ -22,6 +21,7 @@ import jinja2
 import sympy as sp
 from sympy.printing.str import StrPrinter
 
+from . import sourceload
 from .lower import Assign, CallK, Select, lower
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -205,25 +205,20 @@ def render(registry):
     return env.get_template("casadi/module.py.j2").render(kernels=kernels, precision=PRECISION)
 
 
-def _import(path):
-    spec = importlib.util.spec_from_file_location("_attitude_casadi_emitted", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 def emit(registry, out_dir):
+    """Write casadi.py and the saved Functions; returns the files written (relative)."""
     out_dir = Path(out_dir)
     py = out_dir / "python" / "attitude" / "casadi.py"
     py.parent.mkdir(parents=True, exist_ok=True)
     py.write_text(render(registry))
-    mod = _import(py)
+    mod = sourceload.load_module(py, "_attitude_casadi_emitted")   # no __pycache__ in out_dir
     fdir = out_dir / "casadi"
     fdir.mkdir(parents=True, exist_ok=True)
-    sizes = {}
+    files, sizes = [py], {}
     for k in registry:
         f = mod.build_function(k.name)
-        f.save(str(fdir / f"{k.name}.casadi"))
+        files.append(fdir / f"{k.name}.casadi")
+        f.save(str(files[-1]))
         sizes[k.name] = f.n_instructions()
     return {"module": str(py.relative_to(out_dir)), "functions": len(sizes),
-            "n_instructions": sizes}
+            "files": [p.relative_to(out_dir).as_posix() for p in files], "n_instructions": sizes}

@@ -2,11 +2,9 @@
 random points of each function's domain, must agree with the 40-digit mpmath
 interpretation of the registry, and a few conversions with an independent
 construction (quaternion sandwich product).  Fails naming the function."""
-import importlib.util
-import sys
-
 import numpy as np
 
+from . import sourceload
 from .evaluate import Interpreter
 from .proof import DerivationError
 
@@ -43,18 +41,16 @@ def sample(arg, rng):
 
 
 def load_package(gen_dir):
-    """Import gen_dir/python/attitude as a fresh, uniquely named module."""
-    name = "_attitude_selfcheck"
-    init = gen_dir / "python" / "attitude" / "__init__.py"
-    spec = importlib.util.spec_from_file_location(name, init, submodule_search_locations=[str(init.parent)])
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
-    return mod
+    """Import gen_dir/python/attitude as a fresh, uniquely named module (no byte-code)."""
+    return sourceload.load_package(gen_dir / "python" / "attitude" / "__init__.py", "_attitude_selfcheck")
 
 
 def run(registry, gen_dir):
-    pkg = load_package(gen_dir)
+    with sourceload.no_bytecode():      # also any lazy import while checking
+        return _check(load_package(gen_dir), registry)
+
+
+def _check(pkg, registry):
     ref = Interpreter(registry, "f64", dps=40)
     rng = np.random.default_rng(20261212)
     eps = np.finfo(np.float64).eps

@@ -409,19 +409,25 @@ def _files(d):
     return {p.relative_to(d).as_posix(): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()}
 
 
-def test_emission_is_deterministic_and_up_to_date(registry, tmp_path):
-    emit_casadi.emit(registry, tmp_path / "a")
+def test_emission_is_deterministic_and_up_to_date(registry, tmp_path, monkeypatch):
+    """Byte-for-byte the same in another process and hash seed, equal to generated/,
+    and nothing but the files the emitter owns (no __pycache__ from loading casadi.py)
+    whether or not PYTHONDONTWRITEBYTECODE is set."""
+    monkeypatch.setattr(sys, "dont_write_bytecode", False)
+    owned = emit_casadi.emit(registry, tmp_path / "a")["files"]
     pkl = tmp_path / "reg.pkl"
     pkl.write_bytes(pickle.dumps(registry))
     code = ("import pickle, sys; from pathlib import Path; from derive import emit_casadi; "
             f"emit_casadi.emit(pickle.loads(Path({str(pkl)!r}).read_bytes()), Path({str(tmp_path / 'b')!r}))")
     env = dict(os.environ, PYTHONHASHSEED="12345", PYTHONPATH=str(ROOT))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     subprocess.run([sys.executable, "-c", code], check=True, env=env, cwd=ROOT)
     a, b = _files(tmp_path / "a"), _files(tmp_path / "b")
-    assert a == b and len(a) == len(registry.names()) + 1
+    assert sorted(a) == sorted(owned) == sorted(b), "emission left files it does not own"
+    assert a == b and len(owned) == len(registry.names()) + 1
     gen = ROOT / "generated"
-    for rel, data in a.items():
-        assert (gen / rel).read_bytes() == data, f"generated/{rel} is stale: regenerate"
+    for rel in owned:
+        assert (gen / rel).read_bytes() == a[rel], f"generated/{rel} is stale: regenerate"
 
 
 def test_mx_call_is_one_node_and_sx_inline_equals_function_call():
