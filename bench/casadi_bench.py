@@ -1,5 +1,5 @@
 """CasADi: our generated Functions (attitude.casadi.function(NAME), loaded from
-generated/casadi/NAME.casadi) against a straightforward hand-written CasADi
+attitude/casadi_functions/NAME.casadi) against a straightforward hand-written CasADi
 expression of the same formula: evaluation time (one numeric DM call, and per
 evaluation inside f.map(N)), the same for f.jacobian(), graph sizes
 (n_instructions), and whether value or Jacobian is NaN / inf at the special

@@ -276,7 +276,7 @@ def casadi_section(cs):
                             f"{sh['value']} / {sh['jacobian']}"])
     return "\n".join([
         "## CasADi", "",
-        f"Our generated Functions (`attitude.casadi.function(NAME)`, i.e. `generated/casadi/NAME.casadi`) "
+        f"Our generated Functions (`attitude.casadi.function(NAME)`, i.e. `attitude/casadi_functions/NAME.casadi`) "
         f"against a straightforward hand-written SX expression of the same formula. Cells are ours / "
         f"hand-written. Instructions = `Function.n_instructions()` of f and of `f.jacobian()`; DM call = one "
         f"numeric call from Python (dominated by CasADi's call overhead); per evaluation = time of "

@@ -1,6 +1,6 @@
 """CasADi emitter: generated/python/attitude/casadi.py (readable Python source
-calling casadi functions) and generated/casadi/NAME.casadi (serialised SX
-Functions built from that module).
+calling casadi functions) and generated/python/attitude/casadi_functions/NAME.casadi
+(serialised SX Functions built from that module; package data of attitude).
 
 Selects become casadi.if_else chains in which every arm is evaluated; each
 arm's `safe` symbols are replaced by if_else(taken, symbol, safe value) inside
@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PRECISION = "f64"
 FUNCS = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
          "atan2": "atan2", "exp": "exp", "log": "log", "Abs": "fabs", "sign": "sign"}
-RESERVED = {"ca", "np", "Path", "lru_cache"}          # module-level names of the output
+RESERVED = {"ca", "np", "resources", "lru_cache"}          # module-level names of the output
 GENERATED = re.compile(r"^(cond|taken)\d+_\d+$|_safe\d+_\d+$")  # names _select_lines makes
 
 
@@ -212,7 +212,7 @@ def emit(registry, out_dir):
     py.parent.mkdir(parents=True, exist_ok=True)
     py.write_text(render(registry))
     mod = sourceload.load_module(py, "_attitude_casadi_emitted")   # no __pycache__ in out_dir
-    fdir = out_dir / "casadi"
+    fdir = py.parent / mod.FUNCTIONS_DIR
     fdir.mkdir(parents=True, exist_ok=True)
     files, sizes = [py], {}
     for k in registry:

@@ -1,4 +1,5 @@
-"""The CasADi target: generated/python/attitude/casadi.py and generated/casadi/*.casadi.
+"""The CasADi target: generated/python/attitude/casadi.py and the saved Functions
+generated/python/attitude/casadi_functions/*.casadi (package data).
 
 * values: every function, evaluated on DM, against the 50-digit mpmath reference;
   error in units of eps = 2^-52 relative to the largest entry of the exact output
@@ -176,7 +177,7 @@ def test_every_kernel_emitted(registry):
     assert list(C.KERNELS) == registry.names()
     for k in registry:
         assert getattr(C, k.name).__doc__.startswith(k.doc)
-        assert (C.DATA_DIR / f"{k.name}.casadi").is_file()
+        assert C.function_path(k.name).is_file()
 
 
 def test_against_reference(registry, reference):
@@ -393,7 +394,9 @@ def test_wrong_scalar_shape_raises():
 
 # ---------------------------------------------------------------- saved Functions
 def test_saved_functions_load_and_agree(registry):
-    assert C.DATA_DIR == ROOT / "generated" / "casadi"
+    assert C.function_path("skew") == ROOT / "generated" / "python" / "attitude" / "casadi_functions" / "skew.casadi"
+    with pytest.raises(KeyError, match="unknown kernel"):
+        C.function_path("no_such_kernel")
     for k in registry:
         f = C.function(k.name)
         assert f.name() == k.name

@@ -50,7 +50,7 @@ def test_wahba_from_zero_matches_svd():
 
 @pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
 def test_casadi_codegen_of_function_and_jacobian(tmp_path):
-    f = ca.Function.load(str(ROOT / "generated" / "casadi" / "quat_to_rotvec.casadi"))
+    f = ca.Function.load(str(att.function_path("quat_to_rotvec")))
     jf = f.jacobian()
     cg = ca.CodeGenerator("qrv.c", {"with_header": True})
     cg.add(f)
@@ -86,14 +86,14 @@ int main(int argc, char** argv) {
 
 @pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")
 def test_saved_function_loads_from_cpp(tmp_path):
-    """generated/casadi/rotvec_to_dcm.casadi loads in C++ (casadi's own library from the wheel)."""
+    """attitude/casadi_functions/rotvec_to_dcm.casadi loads in C++ (casadi's own library from the wheel)."""
     base = Path(ca.__file__).parent
     src = tmp_path / "load.cpp"
     src.write_text(CPP_LOADER)
     exe = tmp_path / "load"
     subprocess.run(["g++", "-std=c++17", str(src), "-I", str(base / "include"), "-L", str(base),
                     "-lcasadi", f"-Wl,-rpath,{base}", "-o", str(exe)], check=True)
-    out = subprocess.run([str(exe), str(ROOT / "generated" / "casadi" / "rotvec_to_dcm.casadi")],
+    out = subprocess.run([str(exe), str(att.function_path("rotvec_to_dcm"))],
                          capture_output=True, text=True, check=True).stdout.split()
     assert out[0] == "rotvec_to_dcm"
     # 90 deg about z: R00 = 0, R10 = 1, R01 = -1 (column-major elements 0, 1, 3)

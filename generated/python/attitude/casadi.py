@@ -15,24 +15,32 @@ Precision: f64 (series switch points and gimbal-lock tolerances of doubles).
 Conventions: Hamilton quaternions [w, x, y, z]; active DCM R = C_b^n (v_n = R v_b);
 rotation vector phi = theta * axis.
 
-function(name) loads the saved Function generated/casadi/NAME.casadi (the same
-graph as build_function(name), also loadable from C++ and MATLAB).
+function(name) loads the saved Function NAME.casadi, package data of attitude
+(attitude/casadi_functions/, found with importlib.resources): the same graph as
+build_function(name), also loadable from C++ and MATLAB (function_path(name)).
 """
 from functools import lru_cache
-from pathlib import Path
+from importlib import resources
 
 import casadi as ca
 import numpy as np
 
 PRECISION = "f64"
-DATA_DIR = Path(__file__).resolve().parents[2] / "casadi"
+FUNCTIONS_DIR = "casadi_functions"     # package data: attitude/casadi_functions/NAME.casadi
+
+
+def function_path(name):
+    """The saved Function `name` as an importlib.resources Traversable (a
+    pathlib.Path for an installation from a directory or wheel)."""
+    if name not in _SPECS:
+        raise KeyError(f"unknown kernel {name!r}")
+    return resources.files(__package__) / FUNCTIONS_DIR / f"{name}.casadi"
 
 
 def function(name):
-    """Load the saved casadi.Function `name` from DATA_DIR/name.casadi."""
-    if name not in _SPECS:
-        raise KeyError(f"unknown kernel {name!r}")
-    return ca.Function.load(str(DATA_DIR / f"{name}.casadi"))
+    """Load the saved casadi.Function `name` (see function_path)."""
+    with resources.as_file(function_path(name)) as path:
+        return ca.Function.load(str(path))
 
 
 @lru_cache(maxsize=None)
