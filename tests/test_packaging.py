@@ -1,0 +1,136 @@
+"""The wheel: what it installs, and that an installed copy works outside the clone.
+
+A wheel is built from a fresh copy of the source tree (no stale build/
+directory, nothing written into this tree), without network access
+(setuptools from the test extra).  Its file list must hold only the package
+`attitude` (with every saved Function as package data) and its metadata must ask
+for NumPy only.  It is then installed into a new virtual environment and used
+from an unrelated directory in isolated mode (-I: no PYTHONPATH, no cwd on
+sys.path): `import attitude` with CasADi blocked, then attitude.casadi and a
+saved Function, checked against scipy.  NumPy and CasADi come from this
+interpreter's environment through a .pth path entry (paths only: its own .pth
+files, e.g. an editable install of this project, are not processed), so the
+venv's own site-packages, which holds the wheel's copy, comes first.
+"""
+import json
+import shutil
+import subprocess
+import sys
+import venv
+import zipfile
+from email.parser import Parser
+from pathlib import Path
+
+import casadi
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import attitude.casadi as C
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "generated" / "python" / "attitude"
+EPS = 2.0 ** -52
+
+
+SKIP = shutil.ignore_patterns("__pycache__", "*.egg-info", ".*")
+
+
+def _copy_source(dst):
+    """The clone's files as the build sees them, minus build products, hidden
+    entries (.git, caches) and virtual environments (a user's .venv)."""
+    for f in ROOT.iterdir():
+        if f.name.startswith(".") or f.name in ("build", "dist") or f.name.endswith(".egg-info"):
+            continue
+        if f.is_file():
+            shutil.copy2(f, dst)
+        elif not (f / "pyvenv.cfg").exists():
+            shutil.copytree(f, dst / f.name, ignore=SKIP)
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory):
+    src = tmp_path_factory.mktemp("src")
+    _copy_source(src)
+    out = tmp_path_factory.mktemp("dist")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", str(src), "--no-deps", "--no-build-isolation",
+                    "--no-index", "--disable-pip-version-check", "-q", "-w", str(out)],
+                   check=True, cwd=out)
+    (whl,) = out.glob("attitude_codegen-*.whl")
+    return whl
+
+
+def test_wheel_ships_only_attitude_with_saved_functions(wheel):
+    names = zipfile.ZipFile(wheel).namelist()
+    dist_info = {n.split("/")[0] for n in names if n.split("/")[0].endswith(".dist-info")}
+    assert {n.split("/")[0] for n in names} - dist_info == {"attitude"}   # no derive/, templates/
+    shipped = {n for n in names if n.startswith("attitude/")}
+    sources = {"attitude/" + p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*")
+               if p.is_file() and "__pycache__" not in p.parts}
+    assert shipped == sources
+    saved = {n.removeprefix("attitude/casadi_functions/").removesuffix(".casadi")
+             for n in shipped if n.endswith(".casadi")}
+    assert saved == set(C.KERNELS)
+
+
+def test_wheel_requires_numpy_only(wheel):
+    z = zipfile.ZipFile(wheel)
+    (meta,) = [n for n in z.namelist() if n.endswith(".dist-info/METADATA")]
+    reqs = Parser().parsestr(z.read(meta).decode()).get_all("Requires-Dist")
+    assert [r for r in reqs if "extra ==" not in r] == ["numpy>=1.24"]
+    assert 'casadi>=3.8.2; extra == "casadi"' in reqs
+    assert 'sympy==1.14.0; extra == "derive"' in reqs and 'casadi==3.8.2; extra == "derive"' in reqs
+
+
+USE = r"""
+import json, sys
+sys.modules["casadi"] = None                 # import attitude must not need CasADi
+import numpy as np
+import attitude
+qs = np.array(json.loads(sys.argv[1]))
+R = attitude.quat_to_dcm(qs)
+del sys.modules["casadi"]
+import attitude.casadi as C
+f = C.function("quat_to_rotvec")
+print(json.dumps({
+    "files": [attitude.__file__, C.__file__, str(C.function_path("quat_to_rotvec"))],
+    "R": R.tolist(),
+    "rotvec": [np.array(C.quat_to_rotvec(q)).ravel().tolist() for q in qs],
+    "saved": [np.array(f(q)).ravel().tolist() for q in qs],
+    "saved_names": [f.name(), f.name_in(), f.name_out()],
+}))
+"""
+
+
+def _venv_with(wheel, where):
+    env_dir = where / "venv"
+    venv.create(env_dir, with_pip=True)
+    py = env_dir / "bin" / "python"
+    site = Path(subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"],
+                               check=True, capture_output=True, text=True).stdout.strip())
+    deps = sorted({str(Path(m.__file__).resolve().parents[1]) for m in (np, casadi)})
+    (site / "_base_env_deps.pth").write_text("".join(d + "\n" for d in deps))
+    subprocess.run([str(py), "-m", "pip", "install", "--no-deps", "--no-index", "--disable-pip-version-check",
+                    "-q", str(wheel)], check=True, cwd=where)
+    return py, site
+
+
+def test_installed_wheel_serves_attitude_and_saved_functions(wheel, tmp_path):
+    py, site = _venv_with(wheel, tmp_path)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    rng = np.random.default_rng(8)
+    qs = np.vstack([[1.0, 0, 0, 0], [0.0, 0, 0, 1], rng.normal(size=(6, 4))])
+    qs /= np.linalg.norm(qs, axis=1, keepdims=True)
+    res = subprocess.run([str(py), "-I", "-c", USE, json.dumps(qs.tolist())], cwd=elsewhere,
+                         capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"})
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    for f in out["files"]:                        # the wheel's copy, not this source tree
+        assert Path(f).resolve().is_relative_to(site.resolve()), f
+    assert out["saved_names"] == ["quat_to_rotvec", ["q"], ["phi"]]
+    ref = Rotation.from_quat(qs[:, [1, 2, 3, 0]])  # scipy: scalar last
+    np.testing.assert_allclose(out["R"], ref.as_matrix(), rtol=0, atol=4 * EPS)
+    want = ref.as_rotvec()
+    for key in ("rotvec", "saved"):
+        np.testing.assert_allclose(out[key], want, rtol=0, atol=8 * EPS * np.pi, err_msg=key)
