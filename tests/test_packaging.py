@@ -16,6 +16,7 @@ import json
 import shutil
 import subprocess
 import sys
+import tarfile
 import venv
 import zipfile
 from email.parser import Parser
@@ -58,6 +59,22 @@ def wheel(tmp_path_factory):
                    check=True, cwd=out)
     (whl,) = out.glob("attitude_codegen-*.whl")
     return whl
+
+
+def test_sdist_is_the_whole_source_tree(tmp_path):
+    """Generator, templates and tests travel in the sdist (MANIFEST.in), so an
+    unpacked sdist can regenerate and test; nothing is left out of the copy."""
+    src = tmp_path / "src"
+    src.mkdir()
+    _copy_source(src)
+    code = f"from setuptools import build_meta; print(build_meta.build_sdist({str(tmp_path)!r}))"
+    name = subprocess.run([sys.executable, "-c", code], check=True, cwd=src, capture_output=True,
+                          text=True).stdout.split()[-1]
+    with tarfile.open(tmp_path / name) as tar:
+        members = {m.name.split("/", 1)[1] for m in tar.getmembers() if m.isfile()}
+    tree = {p.relative_to(src).as_posix() for p in src.rglob("*") if p.is_file() and ".egg-info" not in str(p)}
+    assert tree - members == set()
+    assert {"derive/__main__.py", "templates/casadi/module.py.j2", "tests/conftest.py"} <= members
 
 
 def test_wheel_ships_only_attitude_with_saved_functions(wheel):
