@@ -1,4 +1,5 @@
-"""The wheel: what it installs, and that an installed copy works outside the clone.
+"""The wheel: what it installs, and that an installed copy works outside the clone;
+the sdist: the whole source tree.
 
 A wheel is built from a fresh copy of the source tree (no stale build/
 directory, nothing written into this tree), without network access
