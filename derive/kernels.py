@@ -6,6 +6,7 @@ here before they are registered."""
 import sympy as sp
 
 from . import euler as E
+from .dcm_euler import k_dcm_to_euler
 from .proof import LEDGER as L, prove
 from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
 from .series import ATANC, HALF_COS, HALF_SINC
@@ -315,16 +316,6 @@ def k_quat_to_euler(seq):
                   thresholds={thr: dict(LOCK_TOL)})
 
 
-def k_dcm_to_euler(seq):
-    qs = sp.symbols("qw qx qy qz", real=True)
-    an = sp.symbols("e0:3", real=True)
-    return Kernel(f"dcm_to_euler_{seq}", [R_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
-                  [Call("dcm_to_quat", tuple(syms(R_in)), qs), Call(f"quat_to_euler_{seq}", qs, an)],
-                  {"angles": list(an)}, f"Intrinsic {seq} Euler angles of a DCM (via the quaternion: "
-                  "accurate at and near gimbal lock).", "35 (inverted)" if seq == "zxy" else "- (IV)",
-                  "R orthonormal, det R = 1")
-
-
 def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq, domain):
     """Kernel that calls `callee` with permuted inputs/outputs (rpy, att orderings)."""
     ins = [s for a in inputs for s in a.symbols()]
@@ -364,7 +355,7 @@ def build(results):
     for seq in E.SEQUENCES:
         d = results["euler"][seq]
         for k in (k_euler_to_dcm(seq, d["R"]), k_euler_to_quat(seq, d["q"]), k_quat_to_euler(seq),
-                  k_dcm_to_euler(seq)):
+                  k_dcm_to_euler(seq, R_in, LOCK_TOL)):
             reg.add(k)
     for k in aliases():
         reg.add(k)

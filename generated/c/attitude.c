@@ -940,28 +940,112 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_xyz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = -R01;
+    const double x3 = R00;
+    const double y1_ = -R12;
+    const double x1 = R22;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(R02, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R20*s3 + R21*c3, R10*s3 + R11*c3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xyz_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = -R01;
+    const float x3 = R00;
+    const float y1_ = -R12;
+    const float x1 = R22;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(R02, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R20*s3 + R21*c3, R10*s3 + R11*c3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic xzy: R_x(a1) R_z(a2) R_y(a3). */
@@ -1166,28 +1250,112 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_xzy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R02;
+    const double x3 = R00;
+    const double y1_ = R21;
+    const double x1 = R11;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(-R01, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R10*s3 - R12*c3, R22*c3 - R20*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xzy_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R02;
+    const float x3 = R00;
+    const float y1_ = R21;
+    const float x1 = R11;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(-R01, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R10*s3 - R12*c3, R22*c3 - R20*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic yxz: R_y(a1) R_x(a2) R_z(a3). */
@@ -1392,28 +1560,112 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_yxz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R10;
+    const double x3 = R11;
+    const double y1_ = R02;
+    const double x1 = R22;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(-R12, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R21*s3 - R20*c3, R00*c3 - R01*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yxz_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R10;
+    const float x3 = R11;
+    const float y1_ = R02;
+    const float x1 = R22;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(-R12, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R21*s3 - R20*c3, R00*c3 - R01*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic yzx: R_y(a1) R_z(a2) R_x(a3). */
@@ -1616,28 +1868,112 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_yzx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = -R12;
+    const double x3 = R11;
+    const double y1_ = -R20;
+    const double x1 = R00;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(R10, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R01*s3 + R02*c3, R21*s3 + R22*c3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yzx_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = -R12;
+    const float x3 = R11;
+    const float y1_ = -R20;
+    const float x1 = R00;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(R10, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R01*s3 + R02*c3, R21*s3 + R22*c3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic zxy: R_z(a1) R_x(a2) R_y(a3). */
@@ -1842,28 +2178,112 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_zxy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = -R20;
+    const double x3 = R22;
+    const double y1_ = -R01;
+    const double x1 = R11;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(R21, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R10*c3 + R12*s3, R00*c3 + R02*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zxy_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = -R20;
+    const float x3 = R22;
+    const float y1_ = -R01;
+    const float x1 = R11;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(R21, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R10*c3 + R12*s3, R00*c3 + R02*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic zyx: R_z(a1) R_y(a2) R_x(a3). */
@@ -2070,28 +2490,112 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_zyx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R21;
+    const double x3 = R22;
+    const double y1_ = R10;
+    const double x1 = R00;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(-R20, n1);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R02*s3 - R01*c3, R11*c3 - R12*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zyx_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R21;
+    const float x3 = R22;
+    const float y1_ = R10;
+    const float x1 = R00;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(-R20, n1);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R02*s3 - R01*c3, R11*c3 - R12*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic xyx: R_x(a1) R_y(a2) R_x(a3). */
@@ -2294,28 +2798,112 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_xyx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R01;
+    const double x3 = R02;
+    const double y1_ = R10;
+    const double x1 = -R20;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R00);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R21*c3 - R22*s3, R11*c3 - R12*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xyx_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R01;
+    const float x3 = R02;
+    const float y1_ = R10;
+    const float x1 = -R20;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R00);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R21*c3 - R22*s3, R11*c3 - R12*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic xzx: R_x(a1) R_z(a2) R_x(a3). */
@@ -2518,28 +3106,112 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_xzx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R02;
+    const double x3 = -R01;
+    const double y1_ = R20;
+    const double x1 = R10;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R00);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xzx_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R02;
+    const float x3 = -R01;
+    const float y1_ = R20;
+    const float x1 = R10;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R00);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(-R11*s3 - R12*c3, R21*s3 + R22*c3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic yxy: R_y(a1) R_x(a2) R_y(a3). */
@@ -2742,28 +3414,112 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_yxy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R10;
+    const double x3 = -R12;
+    const double y1_ = R01;
+    const double x1 = R21;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R11);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yxy_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R10;
+    const float x3 = -R12;
+    const float y1_ = R01;
+    const float x1 = R21;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R11);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(-R20*c3 - R22*s3, R00*c3 + R02*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic yzy: R_y(a1) R_z(a2) R_y(a3). */
@@ -2966,28 +3722,112 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_yzy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R12;
+    const double x3 = R10;
+    const double y1_ = R21;
+    const double x1 = -R01;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R11);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R02*c3 - R00*s3, R22*c3 - R20*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yzy_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R12;
+    const float x3 = R10;
+    const float y1_ = R21;
+    const float x1 = -R01;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R11);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R02*c3 - R00*s3, R22*c3 - R20*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic zxz: R_z(a1) R_x(a2) R_z(a3). */
@@ -3192,28 +4032,112 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_zxz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R20;
+    const double x3 = R21;
+    const double y1_ = R02;
+    const double x1 = -R12;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R22);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(R10*c3 - R11*s3, R00*c3 - R01*s3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zxz_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R20;
+    const float x3 = R21;
+    const float y1_ = R02;
+    const float x1 = -R12;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R22);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(R10*c3 - R11*s3, R00*c3 - R01*s3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of intrinsic zyz: R_z(a1) R_y(a2) R_z(a3). */
@@ -3414,28 +4338,112 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     angles[2] = e3;
 }
 
-/* Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
 {
-    double out_q[4];
-    att_dcm_to_quat_f64(R, out_q);
-    double out_angles[3];
-    att_quat_to_euler_zyz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    const double y3 = R21;
+    const double x3 = -R20;
+    const double y1_ = R12;
+    const double x1 = R02;
+    const double n3 = sqrt(x3*x3 + y3*y3);
+    const double n1 = sqrt(x1*x1 + y1_*y1_);
+    const double e2 = atan2(n1, R22);
+    double r3;
+    double c3;
+    double s3;
+    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0;
+        c3 = 1.0;
+        s3 = 0.0;
+    } else {  /* regular */
+        const double zt0 = 1.0/n3;
+        r3 = atan2(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const double r1 = atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3);
+    double e1;
+    if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
+        e1 = r1 + 6.2831853071795862;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    double e3;
+    if (r3 <= -3.1415926535897931) {  /* -pi -> pi */
+        e3 = r3 + 6.2831853071795862;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
-/* Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
+/*
+ * Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the
+ * entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
+ */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3])
 {
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zyz_f32(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float y3 = R21;
+    const float x3 = -R20;
+    const float y1_ = R12;
+    const float x1 = R02;
+    const float n3 = sqrtf(x3*x3 + y3*y3);
+    const float n1 = sqrtf(x1*x1 + y1_*y1_);
+    const float e2 = atan2f(n1, R22);
+    float r3;
+    float c3;
+    float s3;
+    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+        r3 = 0.0F;
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else {  /* regular */
+        const float zt0 = 1.0F/n3;
+        r3 = atan2f(y3, x3);
+        c3 = x3*zt0;
+        s3 = y3*zt0;
+    }
+    const float r1 = atan2f(-R00*s3 - R01*c3, R10*s3 + R11*c3);
+    float e1;
+    if (r1 <= -3.14159274F) {  /* -pi -> pi */
+        e1 = r1 + 6.28318548F;
+    } else {  /* in range */
+        e1 = r1;
+    }
+    float e3;
+    if (r3 <= -3.14159274F) {  /* -pi -> pi */
+        e3 = r3 + 6.28318548F;
+    } else {  /* in range */
+        e3 = r3;
+    }
+    angles[0] = e1;
+    angles[1] = e2;
+    angles[2] = e3;
 }
 
 /* DCM of roll, pitch, yaw (intrinsic zyx). */

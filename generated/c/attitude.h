@@ -619,8 +619,9 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -630,16 +631,17 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -647,7 +649,7 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
@@ -751,8 +753,9 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -762,16 +765,17 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -779,7 +783,7 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
@@ -883,8 +887,9 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -894,16 +899,17 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -911,7 +917,7 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
@@ -1015,8 +1021,9 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1026,16 +1033,17 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1043,7 +1051,7 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
@@ -1147,8 +1155,9 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1158,16 +1167,17 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: 35 (inverted).
@@ -1175,7 +1185,7 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
@@ -1279,8 +1289,9 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1290,16 +1301,17 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2];
+ * atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the
+ * first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1307,7 +1319,7 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
@@ -1411,8 +1423,9 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1422,16 +1435,17 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1439,7 +1453,7 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
@@ -1543,8 +1557,9 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1554,16 +1569,17 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1571,7 +1587,7 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
@@ -1675,8 +1691,9 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1686,16 +1703,17 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1703,7 +1721,7 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
@@ -1807,8 +1825,9 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1818,16 +1837,17 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1835,7 +1855,7 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
@@ -1939,8 +1959,9 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -1950,16 +1971,17 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -1967,7 +1989,7 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
@@ -2071,8 +2093,9 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
 void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
 
 /**
- * @brief Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -2082,16 +2105,17 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
 
 /**
- * @brief Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
- * lock).
+ * @brief Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2
+ * of the entries that carry the outer angles (full relative precision near gimbal lock), the first
+ * angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
  * Domain: R orthonormal, det R = 1.
  * Seed equation: - (IV).
@@ -2099,7 +2123,7 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
@@ -2211,7 +2235,7 @@ void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
@@ -2227,7 +2251,7 @@ void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
@@ -2278,7 +2302,7 @@ void att_att_to_dcm_f32(const float att[3], float R[9]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f64(const double R[9], double att[3]);
@@ -2295,7 +2319,7 @@ void att_dcm_to_att_f64(const double R[9], double att[3]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f32(const float R[9], float att[3]);

@@ -1791,21 +1791,138 @@ def quat_to_euler_xyz(q):
 
 
 def _dcm_to_euler_xyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyz_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R01
+    x3 = R00
+    y1 = -R12
+    x1 = R22
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R02, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyz_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R01
+    x3 = R00
+    y1 = -R12
+    x1 = R22
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R02, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyz_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R01
+    x3 = R00
+    y1 = -R12
+    x1 = R22
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(R02, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_xyz = _Spec(
@@ -1816,8 +1933,10 @@ _SPEC_dcm_to_euler_xyz = _Spec(
 
 
 def dcm_to_euler_xyz(R, *, tol=None):
-    """Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -2218,21 +2337,138 @@ def quat_to_euler_xzy(q):
 
 
 def _dcm_to_euler_xzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzy_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = R00
+    y1 = R21
+    x1 = R11
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R01, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzy_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = R00
+    y1 = R21
+    x1 = R11
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R01, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzy_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = R00
+    y1 = R21
+    x1 = R11
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(-R01, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_xzy = _Spec(
@@ -2243,8 +2479,10 @@ _SPEC_dcm_to_euler_xzy = _Spec(
 
 
 def dcm_to_euler_xzy(R, *, tol=None):
-    """Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -2645,21 +2883,138 @@ def quat_to_euler_yxz(q):
 
 
 def _dcm_to_euler_yxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxz_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = R11
+    y1 = R02
+    x1 = R22
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R12, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxz_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = R11
+    y1 = R02
+    x1 = R22
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R12, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxz_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = R11
+    y1 = R02
+    x1 = R22
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(-R12, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_yxz = _Spec(
@@ -2670,8 +3025,10 @@ _SPEC_dcm_to_euler_yxz = _Spec(
 
 
 def dcm_to_euler_yxz(R, *, tol=None):
-    """Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -3070,21 +3427,138 @@ def quat_to_euler_yzx(q):
 
 
 def _dcm_to_euler_yzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzx_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R12
+    x3 = R11
+    y1 = -R20
+    x1 = R00
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R10, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzx_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R12
+    x3 = R11
+    y1 = -R20
+    x1 = R00
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R10, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzx_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R12
+    x3 = R11
+    y1 = -R20
+    x1 = R00
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(R10, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_yzx = _Spec(
@@ -3095,8 +3569,10 @@ _SPEC_dcm_to_euler_yzx = _Spec(
 
 
 def dcm_to_euler_yzx(R, *, tol=None):
-    """Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -3497,21 +3973,138 @@ def quat_to_euler_zxy(q):
 
 
 def _dcm_to_euler_zxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxy_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R20
+    x3 = R22
+    y1 = -R01
+    x1 = R11
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R21, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxy_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R20
+    x3 = R22
+    y1 = -R01
+    x1 = R11
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(R21, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxy_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = -R20
+    x3 = R22
+    y1 = -R01
+    x1 = R11
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(R21, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_zxy = _Spec(
@@ -3522,8 +4115,10 @@ _SPEC_dcm_to_euler_zxy = _Spec(
 
 
 def dcm_to_euler_zxy(R, *, tol=None):
-    """Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -3916,21 +4511,138 @@ def quat_to_euler_zyx(q):
 
 
 def _dcm_to_euler_zyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyx_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = R22
+    y1 = R10
+    x1 = R00
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R20, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyx_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = R22
+    y1 = R10
+    x1 = R00
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(-R20, n1)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyx_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = R22
+    y1 = R10
+    x1 = R00
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(-R20, n1)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_zyx = _Spec(
@@ -3941,8 +4653,10 @@ _SPEC_dcm_to_euler_zyx = _Spec(
 
 
 def dcm_to_euler_zyx(R, *, tol=None):
-    """Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2,
+    pi/2]; atan2 of the entries that carry the outer angles (full relative precision
+    near gimbal lock), the first angle from R R_3(-third) (consistent with the third),
+    third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -4341,21 +5055,138 @@ def quat_to_euler_xyx(q):
 
 
 def _dcm_to_euler_xyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyx_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R01
+    x3 = R02
+    y1 = R10
+    x1 = -R20
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R00)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyx_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R01
+    x3 = R02
+    y1 = R10
+    x1 = -R20
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R00)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyx_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R01
+    x3 = R02
+    y1 = R10
+    x1 = -R20
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R00)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_xyx = _Spec(
@@ -4366,8 +5197,10 @@ _SPEC_dcm_to_euler_xyx = _Spec(
 
 
 def dcm_to_euler_xyx(R, *, tol=None):
-    """Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -4766,21 +5599,138 @@ def quat_to_euler_xzx(q):
 
 
 def _dcm_to_euler_xzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzx_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = -R01
+    y1 = R20
+    x1 = R10
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R00)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzx_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = -R01
+    y1 = R20
+    x1 = R10
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R00)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_xzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzx_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R02
+    x3 = -R01
+    y1 = R20
+    x1 = R10
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R00)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_xzx = _Spec(
@@ -4791,8 +5741,10 @@ _SPEC_dcm_to_euler_xzx = _Spec(
 
 
 def dcm_to_euler_xzx(R, *, tol=None):
-    """Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -5191,21 +6143,138 @@ def quat_to_euler_yxy(q):
 
 
 def _dcm_to_euler_yxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxy_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = -R12
+    y1 = R01
+    x1 = R21
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R11)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxy_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = -R12
+    y1 = R01
+    x1 = R21
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R11)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxy_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R10
+    x3 = -R12
+    y1 = R01
+    x1 = R21
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R11)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_yxy = _Spec(
@@ -5216,8 +6285,10 @@ _SPEC_dcm_to_euler_yxy = _Spec(
 
 
 def dcm_to_euler_yxy(R, *, tol=None):
-    """Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -5616,21 +6687,138 @@ def quat_to_euler_yzy(q):
 
 
 def _dcm_to_euler_yzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzy_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R12
+    x3 = R10
+    y1 = R21
+    x1 = -R01
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R11)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzy_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R12
+    x3 = R10
+    y1 = R21
+    x1 = -R01
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R11)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_yzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzy_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R12
+    x3 = R10
+    y1 = R21
+    x1 = -R01
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R11)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_yzy = _Spec(
@@ -5641,8 +6829,10 @@ _SPEC_dcm_to_euler_yzy = _Spec(
 
 
 def dcm_to_euler_yzy(R, *, tol=None):
-    """Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -6043,21 +7233,138 @@ def quat_to_euler_zxz(q):
 
 
 def _dcm_to_euler_zxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxz_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R20
+    x3 = R21
+    y1 = R02
+    x1 = -R12
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R22)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxz_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R20
+    x3 = R21
+    y1 = R02
+    x1 = -R12
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R22)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxz_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R20
+    x3 = R21
+    y1 = R02
+    x1 = -R12
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R22)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_zxz = _Spec(
@@ -6068,8 +7375,10 @@ _SPEC_dcm_to_euler_zxz = _Spec(
 
 
 def dcm_to_euler_zxz(R, *, tol=None):
-    """Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -6466,21 +7775,138 @@ def quat_to_euler_zyz(q):
 
 
 def _dcm_to_euler_zyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyz_f64(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = -R20
+    y1 = R12
+    x1 = R02
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R22)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyz_f32(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = -R20
+    y1 = R12
+    x1 = R02
+    n3 = np.sqrt((x3*x3) + (y3*y3))
+    n1 = np.sqrt((x1*x1) + (y1*y1))
+    e2 = np.arctan2(n1, R22)
+    # r3, c3, s3: lock: n = 0, third angle 0 | regular
+    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    r3 = np.empty_like(R00)
+    c3 = np.empty_like(R00)
+    s3 = np.empty_like(R00)
+    _m = _arm[0]  # lock: n = 0, third angle 0
+    if _m is not None:
+        r3[_m] = 0
+        c3[_m] = 1
+        s3[_m] = 0
+    _m = _arm[1]  # regular
+    if _m is not None:
+        n3_s = n3[_m]
+        x3_s = x3[_m]
+        y3_s = y3[_m]
+        zt0 = (1/(n3_s))
+        r3[_m] = np.arctan2(y3_s, x3_s)
+        c3[_m] = x3_s*zt0
+        s3[_m] = y3_s*zt0
+    r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
+    # e1: -pi -> pi | in range
+    _arm = _arms((r1 <= -3.141592653589793),)
+    e1 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r1_s = r1[_m]
+        e1[_m] = r1_s
+    # e3: -pi -> pi | in range
+    _arm = _arms((r3 <= -3.141592653589793),)
+    e3 = np.empty_like(R00)
+    _m = _arm[0]  # -pi -> pi
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s + 6.283185307179586
+    _m = _arm[1]  # in range
+    if _m is not None:
+        r3_s = r3[_m]
+        e3[_m] = r3_s
+    return (e1, e2, e3,)
 
 
 def _dcm_to_euler_zyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
-    qw, qx, qy, qz = _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyz_py(qw, qx, qy, qz)
-    return (e0, e1, e2,)
+    y3 = R21
+    x3 = -R20
+    y1 = R12
+    x1 = R02
+    n3 = math.sqrt((x3*x3) + (y3*y3))
+    n1 = math.sqrt((x1*x1) + (y1*y1))
+    e2 = math.atan2(n1, R22)
+    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+        r3 = 0
+        c3 = 1
+        s3 = 0
+    else:  # regular
+        zt0 = (1/(n3))
+        r3 = math.atan2(y3, x3)
+        c3 = x3*zt0
+        s3 = y3*zt0
+    r1 = math.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
+    if (r1 <= -3.141592653589793):  # -pi -> pi
+        e1 = r1 + 6.283185307179586
+    else:  # in range
+        e1 = r1
+    if (r3 <= -3.141592653589793):  # -pi -> pi
+        e3 = r3 + 6.283185307179586
+    else:  # in range
+        e3 = r3
+    return (e1, e2, e3,)
 
 
 _SPEC_dcm_to_euler_zyz = _Spec(
@@ -6491,8 +7917,10 @@ _SPEC_dcm_to_euler_zyz = _Spec(
 
 
 def dcm_to_euler_zyz(R, *, tol=None):
-    """Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal
-    lock).
+    """Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi];
+    atan2 of the entries that carry the outer angles (full relative precision near
+    gimbal lock), the first angle from R R_3(-third) (consistent with the third), third
+    angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).

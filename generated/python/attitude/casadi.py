@@ -639,13 +639,35 @@ def quat_to_euler_xyz(q):
 # ---------------------------------------------------------------- dcm_to_euler_xyz
 def _dcm_to_euler_xyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xyz: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyz(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = -R01
+    x3 = R00
+    y1 = -R12
+    x1 = R22
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(R02, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_xyz(R):
-    """Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic xyz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -779,13 +801,35 @@ def quat_to_euler_xzy(q):
 # ---------------------------------------------------------------- dcm_to_euler_xzy
 def _dcm_to_euler_xzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xzy: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzy(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R02
+    x3 = R00
+    y1 = R21
+    x1 = R11
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(-R01, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_xzy(R):
-    """Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic xzy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -919,13 +963,35 @@ def quat_to_euler_yxz(q):
 # ---------------------------------------------------------------- dcm_to_euler_yxz
 def _dcm_to_euler_yxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yxz: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxz(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R10
+    x3 = R11
+    y1 = R02
+    x1 = R22
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(-R12, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_yxz(R):
-    """Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic yxz Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1058,13 +1124,35 @@ def quat_to_euler_yzx(q):
 # ---------------------------------------------------------------- dcm_to_euler_yzx
 def _dcm_to_euler_yzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yzx: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzx(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = -R12
+    x3 = R11
+    y1 = -R20
+    x1 = R00
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(R10, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_yzx(R):
-    """Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic yzx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1198,13 +1286,35 @@ def quat_to_euler_zxy(q):
 # ---------------------------------------------------------------- dcm_to_euler_zxy
 def _dcm_to_euler_zxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zxy: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxy(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = -R20
+    x3 = R22
+    y1 = -R01
+    x1 = R11
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(R21, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_zxy(R):
-    """Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic zxy Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: 35 (inverted).
@@ -1339,13 +1449,35 @@ def quat_to_euler_zyx(q):
 # ---------------------------------------------------------------- dcm_to_euler_zyx
 def _dcm_to_euler_zyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zyx: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyx(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R21
+    x3 = R22
+    y1 = R10
+    x1 = R00
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(-R20, n1)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_zyx(R):
-    """Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic zyx Euler angles of a DCM: first/third in (-pi, pi], middle in [-pi/2, pi/2]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1478,13 +1610,35 @@ def quat_to_euler_xyx(q):
 # ---------------------------------------------------------------- dcm_to_euler_xyx
 def _dcm_to_euler_xyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xyx: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xyx(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R01
+    x3 = R02
+    y1 = R10
+    x1 = -R20
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R00)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_xyx(R):
-    """Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic xyx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1617,13 +1771,35 @@ def quat_to_euler_xzx(q):
 # ---------------------------------------------------------------- dcm_to_euler_xzx
 def _dcm_to_euler_xzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xzx: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_xzx(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R02
+    x3 = -R01
+    y1 = R20
+    x1 = R10
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R00)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_xzx(R):
-    """Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic xzx Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1756,13 +1932,35 @@ def quat_to_euler_yxy(q):
 # ---------------------------------------------------------------- dcm_to_euler_yxy
 def _dcm_to_euler_yxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yxy: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yxy(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R10
+    x3 = -R12
+    y1 = R01
+    x1 = R21
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R11)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_yxy(R):
-    """Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic yxy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -1895,13 +2093,35 @@ def quat_to_euler_yzy(q):
 # ---------------------------------------------------------------- dcm_to_euler_yzy
 def _dcm_to_euler_yzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yzy: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_yzy(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R12
+    x3 = R10
+    y1 = R21
+    x1 = -R01
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R11)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_yzy(R):
-    """Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic yzy Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -2035,13 +2255,35 @@ def quat_to_euler_zxz(q):
 # ---------------------------------------------------------------- dcm_to_euler_zxz
 def _dcm_to_euler_zxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zxz: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zxz(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R20
+    x3 = R21
+    y1 = R02
+    x1 = -R12
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R22)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_zxz(R):
-    """Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic zxz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -2173,13 +2415,35 @@ def quat_to_euler_zyz(q):
 # ---------------------------------------------------------------- dcm_to_euler_zyz
 def _dcm_to_euler_zyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zyz: row-major input entries -> row-major outputs."""
-    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
-    e0, e1, e2 = _quat_to_euler_zyz(qw, qx, qy, qz)
-    return (e0, e1, e2)
+    y3 = R21
+    x3 = -R20
+    y1 = R12
+    x1 = R02
+    n3 = ca.sqrt(x3**2 + y3**2)
+    n1 = ca.sqrt(x1**2 + y1**2)
+    e2 = ca.atan2(n1, R22)
+    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
+    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    taken0_1 = ca.logic_not(cond0_0)  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
+    zt0 = 1/n3_safe0_1
+    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    r1 = ca.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
+    # select e1: -pi -> pi | in range
+    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    # select e3: -pi -> pi | in range
+    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    return (e1, e2, e3)
 
 
 def dcm_to_euler_zyz(R):
-    """Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock).
+    """Intrinsic zyz Euler angles of a DCM: first/third in (-pi, pi], middle in [0, pi]; atan2 of the entries that carry the outer angles (full relative precision near gimbal lock), the first angle from R R_3(-third) (consistent with the third), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
