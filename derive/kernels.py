@@ -129,17 +129,22 @@ def k_quat_normalize():
 
 
 def k_quat_rotate(R_hom):
+    """v + 2 s, s = w (u x v) + u x (u x v), summed as (v + s) + s: every intermediate
+    is bounded by |v| (|s| = |R v - v| / 2, |v + s| = |R v + v| / 2), so nothing
+    overflows when the result is representable (2 s or 2 u x v can)."""
     q, v = syms(q_in), sp.Matrix(syms(v_in))
     u = sp.Matrix(q[1:])
-    st, u2 = let(["u2x", "u2y", "u2z"], list(2 * u))
-    st2, tt = let(["tx", "ty", "tz"], list(sp.Matrix(u2).cross(v)))
-    out = v + q[0] * sp.Matrix(tt) + u.cross(sp.Matrix(tt))
-    full = out.subs(dict(zip(tt, sp.Matrix(u2).cross(v)))).subs(dict(zip(u2, 2 * u)))
-    prove("v + 2w(u x v) + 2u x (u x v) = R(q) v", full.applyfunc(sp.expand), R_hom * v,
+    st, tt = let(["tx", "ty", "tz"], list(u.cross(v)))
+    t = sp.Matrix(tt)
+    st2, ss = let(["sx", "sy", "sz"], list(q[0] * t + u.cross(t)))
+    st3, hh = let(["hx", "hy", "hz"], list(v + sp.Matrix(ss)))
+    out = sp.Matrix(hh) + sp.Matrix(ss)
+    full = out.subs(dict(zip(hh, v + sp.Matrix(ss)))).subs(dict(zip(ss, st2.exprs))).subs(dict(zip(tt, u.cross(v))))
+    prove("(v + s) + s, s = w (u x v) + u x (u x v), is R(q) v", full.applyfunc(sp.expand), R_hom * v,
           eq=33, constraints=[sp.Matrix(q).dot(sp.Matrix(q)) - 1], gens=q)
-    return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2],
-                  {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.",
-                  "33", "|q| = 1", double_as_add=True)
+    return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2, st3],
+                  {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as "
+                  "v + 2 s summed (v + s) + s (no intermediate overflow).", "33", "|q| = 1")
 
 
 def k_dcm_to_quat(R_hom):

@@ -310,7 +310,10 @@ void att_quat_normalize_f32(const float q[4], float qn[4])
     qn[3] = inv*q3;
 }
 
-/* Rotate v by the unit quaternion q: q (x) [0, v] (x) q*. */
+/*
+ * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
+ * intermediate overflow).
+ */
 void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3])
 {
     const double q0 = q[0];
@@ -320,18 +323,24 @@ void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3])
     const double v0 = v[0];
     const double v1 = v[1];
     const double v2 = v[2];
-    const double u2x = q1 + q1;
-    const double u2y = q2 + q2;
-    const double u2z = q3 + q3;
-    const double tx = u2y*v2 - u2z*v1;
-    const double ty = u2z*v0 - u2x*v2;
-    const double tz = u2x*v1 - u2y*v0;
-    v_rot[0] = q0*tx + q2*tz + v0 - q3*ty;
-    v_rot[1] = q0*ty + q3*tx + v1 - q1*tz;
-    v_rot[2] = q0*tz + q1*ty + v2 - q2*tx;
+    const double tx = q2*v2 - q3*v1;
+    const double ty = q3*v0 - q1*v2;
+    const double tz = q1*v1 - q2*v0;
+    const double sx = q0*tx + q2*tz - q3*ty;
+    const double sy = q0*ty + q3*tx - q1*tz;
+    const double sz = q0*tz + q1*ty - q2*tx;
+    const double hx = sx + v0;
+    const double hy = sy + v1;
+    const double hz = sz + v2;
+    v_rot[0] = hx + sx;
+    v_rot[1] = hy + sy;
+    v_rot[2] = hz + sz;
 }
 
-/* Rotate v by the unit quaternion q: q (x) [0, v] (x) q*. */
+/*
+ * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
+ * intermediate overflow).
+ */
 void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3])
 {
     const float q0 = q[0];
@@ -341,15 +350,18 @@ void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3])
     const float v0 = v[0];
     const float v1 = v[1];
     const float v2 = v[2];
-    const float u2x = q1 + q1;
-    const float u2y = q2 + q2;
-    const float u2z = q3 + q3;
-    const float tx = u2y*v2 - u2z*v1;
-    const float ty = u2z*v0 - u2x*v2;
-    const float tz = u2x*v1 - u2y*v0;
-    v_rot[0] = q0*tx + q2*tz + v0 - q3*ty;
-    v_rot[1] = q0*ty + q3*tx + v1 - q1*tz;
-    v_rot[2] = q0*tz + q1*ty + v2 - q2*tx;
+    const float tx = q2*v2 - q3*v1;
+    const float ty = q3*v0 - q1*v2;
+    const float tz = q1*v1 - q2*v0;
+    const float sx = q0*tx + q2*tz - q3*ty;
+    const float sy = q0*ty + q3*tx - q1*tz;
+    const float sz = q0*tz + q1*ty - q2*tx;
+    const float hx = sx + v0;
+    const float hy = sy + v1;
+    const float hz = sz + v2;
+    v_rot[0] = hx + sx;
+    v_rot[1] = hy + sy;
+    v_rot[2] = hz + sz;
 }
 
 /*

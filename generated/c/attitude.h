@@ -287,7 +287,8 @@ void att_quat_normalize_f64(const double q[4], double qn[4]);
 void att_quat_normalize_f32(const float q[4], float qn[4]);
 
 /**
- * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
+ * intermediate overflow).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -304,7 +305,8 @@ void att_quat_normalize_f32(const float q[4], float qn[4]);
 void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3]);
 
 /**
- * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
+ * intermediate overflow).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.

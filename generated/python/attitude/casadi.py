@@ -303,17 +303,20 @@ def quat_normalize(q):
 # ---------------------------------------------------------------- quat_rotate
 def _quat_rotate(q0, q1, q2, q3, v0, v1, v2):
     """Scalar body of quat_rotate: row-major input entries -> row-major outputs."""
-    u2x = 2*q1
-    u2y = 2*q2
-    u2z = 2*q3
-    tx = u2y*v2 - u2z*v1
-    ty = -u2x*v2 + u2z*v0
-    tz = u2x*v1 - u2y*v0
-    return (q0*tx + q2*tz - q3*ty + v0, q0*ty - q1*tz + q3*tx + v1, q0*tz + q1*ty - q2*tx + v2)
+    tx = q2*v2 - q3*v1
+    ty = -q1*v2 + q3*v0
+    tz = q1*v1 - q2*v0
+    sx = q0*tx + q2*tz - q3*ty
+    sy = q0*ty - q1*tz + q3*tx
+    sz = q0*tz + q1*ty - q2*tx
+    hx = sx + v0
+    hy = sy + v1
+    hz = sz + v2
+    return (hx + sx, hy + sy, hz + sz)
 
 
 def quat_rotate(q, v):
-    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.
+    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no intermediate overflow).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1.  Seed equation: 33.
