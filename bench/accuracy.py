@@ -33,11 +33,13 @@ from . import cspeed, env, refs
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
 DTYPE = {"f64": np.float64, "f32": np.float32}
 LD = np.longdouble
-SETS = ("tiny", "near_pi", "lock", "random")
+SETS = ("tiny", "near_pi", "lock", "lock_angles", "random")
+ANGLE_SET_MIN = 64        # lock_angles: rows at least this many eps (of the precision) from lock
 SEQUENCES = ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")
 AXES = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3], [-1, -1, -1]], float)
 AXES /= np.linalg.norm(AXES, axis=1, keepdims=True)
-IMPLS = ("C f64", "C f32", "NumPy f64", "NumPy f32", "CasADi", "scipy", "Eigen f64", "Eigen f32", "textbook C f64")
+IMPLS = ("C f64", "C f32", "NumPy f64", "NumPy f32", "CasADi", "scipy", "transforms3d", "Eigen f64", "Eigen f32",
+         "textbook C f64")
 OURS = ("C f64", "C f32", "NumPy f64", "NumPy f32", "CasADi")
 PREC = {"C f32": "f32", "NumPy f32": "f32", "Eigen f32": "f32"}
 ANGLE_NAMES = {"angles", "rpy", "att"}
@@ -84,7 +86,8 @@ def set_role(k):
 
 
 def edge_sets(k):
-    return [s for s in SETS if s != "lock" or sequence(k.name)]
+    """Edge sets with their own inputs (lock_angles reuses the lock inputs)."""
+    return [s for s in SETS if s != "lock_angles" and (s != "lock" or sequence(k.name))]
 
 
 # ---------------------------------------------------------------- inputs
@@ -286,20 +289,20 @@ def _exact_rows(kname, names, arrays):
 
 
 def _ref_job(job):
-    """job = (kernel name, input names, arrays in the precision, euler output?)
-    -> (N, out size) hi and lo doubles of the reference (or of R_true)."""
-    kname, names, arrays, euler = job
+    """job = (kernel name, input names, arrays in the precision, euler output?, reference
+    angles too?) -> (N, out size) hi and lo doubles of the reference (or of R_true), and
+    the reference angles (N, 3) or None."""
+    kname, names, arrays, euler, want_angles = job
     rows = _exact_rows(kname, names, arrays)
-    vals = []
+    vals, angles = [], []
     with mpmath.workdps(refs.DPS):
         for args, rot in rows:
-            if euler:
-                vals.append(rot)
-            else:
-                res = _INTERP.run(kname, *args)
-                vals.append(next(iter(res.values())))
+            res = next(iter(_INTERP.run(kname, *args).values())) if want_angles or not euler else None
+            vals.append(rot if euler else res)
+            angles.append(res)
     pairs = np.array([[refs.split(x) for x in row] for row in vals])
-    return pairs[..., 0], pairs[..., 1]
+    ang = np.array([[float(x) for x in row] for row in angles]) if euler and want_angles else None
+    return pairs[..., 0], pairs[..., 1], ang
 
 
 def references(jobs, workers, log=print):
@@ -416,6 +419,55 @@ def scipy_fn(name):
     return None
 
 
+def _rowwise(f):
+    """Apply a one-rotation function of transforms3d to every row of the inputs."""
+    def call(*arrays):
+        return np.array([np.ravel(f(*row)) for row in zip(*arrays)], dtype=np.float64)
+    return call
+
+
+def _rotvec_axangle(phi):
+    t = float(np.sqrt(np.dot(phi, phi)))
+    return (phi / t if t > 0 else np.array([1.0, 0.0, 0.0])), t
+
+
+def t3d_fn(name):
+    """transforms3d (one rotation per call, double) doing the same conversion, or None."""
+    from transforms3d import axangles, euler, quaternions as tq
+
+    def q2rotvec(q):
+        ax, t = tq.quat2axangle(q if q[0] >= 0 else -q)     # angle in [0, pi] like ours
+        return np.asarray(ax) * t
+
+    fns = {
+        "quat_to_dcm": tq.quat2mat, "dcm_to_quat": tq.mat2quat, "quat_multiply": tq.qmult,
+        "quat_conjugate": tq.qconjugate, "quat_normalize": lambda q: q / tq.qnorm(q),
+        "quat_rotate": lambda q, v: tq.rotate_vector(v, q),
+        "rotvec_to_quat": lambda phi: tq.axangle2quat(*_rotvec_axangle(phi)),
+        "rotvec_to_dcm": lambda phi: axangles.axangle2mat(*_rotvec_axangle(phi)),
+        "quat_to_rotvec": q2rotvec, "dcm_to_rotvec": lambda R: q2rotvec(tq.mat2quat(R)),
+        "axis_angle_to_dcm": lambda k, t: axangles.axangle2mat(k, t),
+        "axis_angle_to_quat": lambda k, t: tq.axangle2quat(k, t),
+        "rodrigues_rotate": lambda k, t, v: axangles.axangle2mat(k, t) @ v,
+    }
+    seq = sequence(name)
+    if name in fns:
+        return _rowwise(fns[name])
+    if not seq:
+        return None
+    ax = "r" + seq
+    fwd, back = (lambda a: to_seq_order(name, a)), (lambda a: from_seq_order(name, np.asarray(a)))
+    if name.endswith("_to_dcm"):
+        return _rowwise(lambda a: euler.euler2mat(*fwd(a), axes=ax))
+    if name.endswith("_to_quat"):
+        return _rowwise(lambda a: euler.euler2quat(*fwd(a), axes=ax))
+    if name.startswith("quat_to_"):
+        return _rowwise(lambda q: back(euler.quat2euler(q, axes=ax)))
+    if name.startswith("dcm_to_"):
+        return _rowwise(lambda R: back(euler.mat2euler(R, axes=ax)))
+    return None
+
+
 # ---------------------------------------------------------------- errors
 def _elem(axis, a):
     c, s = np.cos(a), np.sin(a)
@@ -473,7 +525,7 @@ def run_impl(impl, k, clib, arrays):
         return numpy_call(k, prec, arrays)
     if impl == "CasADi":
         return casadi_call(k, arrays)
-    fn = scipy_fn(k.name)
+    fn = scipy_fn(k.name) if impl == "scipy" else t3d_fn(k.name)
     if fn is None:
         return None
     with warnings.catch_warnings():
@@ -499,10 +551,10 @@ def measure(build, quick=False, workers=None, log=print):
                 arrays = [np.asarray(a, dtype=DTYPE[prec]) for a in arrays64]
                 cases.append({"k": k, "set": s, "prec": prec, "arrays": arrays, "param": param})
     log(f"[bench] accuracy: {len(cases)} reference jobs on {workers} processes ...")
-    jobs = [(c["k"].name, [a.name for a in c["k"].inputs], c["arrays"], out_kind(c["k"]) == "euler")
-            for c in cases]
-    for c, (hi, lo) in zip(cases, references(jobs, workers, log)):
-        c["hi"], c["lo"] = hi, lo
+    jobs = [(c["k"].name, [a.name for a in c["k"].inputs], c["arrays"], out_kind(c["k"]) == "euler",
+             c["set"] == "lock") for c in cases]
+    for c, (hi, lo, ang) in zip(cases, references(jobs, workers, log)):
+        c["hi"], c["lo"], c["ref_angles"] = hi, lo, ang
     log("[bench] accuracy: running the implementations ...")
     table, curves = {}, {}
     for c in cases:
@@ -520,6 +572,8 @@ def measure(build, quick=False, workers=None, log=print):
             if impl in OURS:
                 entry["worst_input"] = [np.asarray(a[worst], dtype=np.float64).ravel().tolist() for a in c["arrays"]]
             table.setdefault(k.name, {}).setdefault(c["set"], {})[impl] = entry
+            if c["set"] == "lock" and c["ref_angles"] is not None:
+                _angle_entry(table, k, c, impl, got)
             if k.name in PLOTTED and c["set"] in ("tiny", "near_pi", "lock"):
                 curves.setdefault(k.name, {}).setdefault(c["set"], {})[impl] = _curve(c["param"], err)
     info = {"settings": st, "workers": workers, "longdouble_eps": float(np.finfo(LD).eps),
@@ -528,6 +582,47 @@ def measure(build, quick=False, workers=None, log=print):
             "rows": {s: [min(n), max(n)] for s in SETS
                      for n in [[len(c["param"]) for c in cases if c["set"] == s and c["prec"] == "f64"]] if n}}
     return {"info": info, "table": table, "curves": curves}
+
+
+def canonical_angles(seq, a):
+    """Angles in sequence order mapped to our ranges (middle in [0, pi] resp.
+    [-pi/2, pi/2]); the outer ones are compared mod 2 pi."""
+    a = np.array(a, dtype=np.float64)
+    if seq[0] == seq[2]:
+        flip = a[:, 1] < 0
+        a[flip, 1] = -a[flip, 1]
+    else:
+        flip = np.abs(a[:, 1]) > np.pi / 2
+        a[flip, 1] = np.sign(a[flip, 1]) * np.pi - a[flip, 1]
+    a[flip, 0] += np.pi
+    a[flip, 2] += np.pi
+    return a
+
+
+def angle_errors(k, prec, got, ref):
+    """Per-row max over the three angles of |got - ref| mod 2 pi, in eps (long double)."""
+    seq = sequence(k.name)
+    g = canonical_angles(seq, to_seq_order(k.name, got)).astype(LD)
+    r = to_seq_order(k.name, ref).astype(LD)
+    d = g - r
+    d -= 2 * LD(np.pi) * np.round(d / (2 * LD(np.pi)))
+    err = (np.max(np.abs(d), axis=1) / LD(EPS[prec])).astype(np.float64)
+    err[~np.all(np.isfinite(got), axis=1)] = np.inf
+    return err
+
+
+def _angle_entry(table, k, c, impl, got):
+    """lock_angles: each angle against the reference angles, on the lock rows at least
+    ANGLE_SET_MIN eps from lock (near, not at: there the angles are defined)."""
+    keep = c["param"] >= ANGLE_SET_MIN * EPS[c["prec"]]
+    if not np.any(keep):
+        return
+    err = angle_errors(k, c["prec"], got[keep], c["ref_angles"][keep])
+    worst = int(np.argmax(err))
+    entry = {"max": float(err[worst]), "p99": float(np.quantile(err, 0.99, method="higher")), "n": len(err)}
+    if impl in OURS:
+        entry["worst_input"] = [np.asarray(a[keep][worst], dtype=np.float64).ravel().tolist() for a in c["arrays"]]
+    table.setdefault(k.name, {}).setdefault("lock_angles", {})[impl] = entry
 
 
 def numpy_vs_libm(n=20000):

@@ -16,7 +16,7 @@ PY_MODULES = {  # module: how to get it
     "numpy": 'pip install -e ".[test]"', "scipy": 'pip install -e ".[test]"',
     "mpmath": 'pip install -e ".[test]"', "sympy": 'pip install -e ".[test]"',
     "casadi": 'pip install -e ".[test]"', "jinja2": 'pip install -e ".[test]"',
-    "matplotlib": "pip install matplotlib",
+    "matplotlib": "pip install matplotlib", "transforms3d": "pip install transforms3d",
 }
 DEBIAN = "apt-get install libeigen3-dev valgrind g++"
 
@@ -113,7 +113,7 @@ def git_state():
 def machine():
     """Everything the report states about the machine and the software."""
     mods = {}
-    for mod in ("numpy", "scipy", "casadi", "mpmath", "sympy", "matplotlib"):
+    for mod in ("numpy", "scipy", "casadi", "mpmath", "sympy", "matplotlib", "transforms3d"):
         try:
             mods[mod] = importlib.import_module(mod).__version__
         except ImportError:

@@ -71,12 +71,12 @@ def c_goal(c):
 
 def accuracy_comparisons(acc, worse=False):
     """[(conversion, edge set, our target, ours max, bound, bound's source)] where a
-    competitor exists: f64 targets vs min(scipy, Eigen f64) (worse: max), f32
-    targets vs Eigen f32."""
+    competitor exists: f64 targets vs min(scipy, transforms3d, Eigen f64) (worse: max),
+    f32 targets vs Eigen f32."""
     out = []
     for name, sets in acc["table"].items():
         for s, impls in sets.items():
-            for targets, comps in ((OURS_F64, ("scipy", "Eigen f64")), (OURS_F32, ("Eigen f32",))):
+            for targets, comps in ((OURS_F64, ("scipy", "transforms3d", "Eigen f64")), (OURS_F32, ("Eigen f32",))):
                 have = [(impls[c]["max"], c) for c in comps if c in impls]
                 if not have:
                     continue
@@ -128,10 +128,10 @@ def goals_section(res):
         big = [m for m in miss if m[3] > 2 * m[4] and m[3] - m[4] > 1.0]
         worse = accuracy_comparisons(acc, worse=True)
         miss_w = [c for c in worse if c[3] > c[4]]
-        text = (f"Accuracy at or below scipy's and Eigen's worst error on every edge set: {len(comps) - len(miss)} "
-                f"of {len(comps)} (conversion, edge set, target) comparisons at or below the better of scipy's "
-                f"and Eigen's max error (float targets: Eigen float), {len(miss)} above; {len(big)} of these by "
-                f"more than 1 eps and more than 2x. Against the worse of scipy / Eigen: {len(worse) - len(miss_w)} "
+        text = (f"Accuracy at or below the best of scipy, transforms3d and Eigen on every edge set: "
+                f"{len(comps) - len(miss)} of {len(comps)} (conversion, edge set, target) comparisons at or below "
+                f"the best of scipy's, transforms3d's and Eigen's max error (float targets: Eigen float), {len(miss)} above; {len(big)} of these by "
+                f"more than 1 eps and more than 2x. Against the worst of scipy / transforms3d / Eigen: {len(worse) - len(miss_w)} "
                 f"of {len(worse)} at or below.")
         if miss:
             text += (f" Largest excess: {miss[0][0]} ({miss[0][1]}, {miss[0][2]}) {f_eps(miss[0][3])} eps vs "
@@ -341,7 +341,10 @@ def accuracy_section(acc, img):
         "2^-23), computed in long double: DCMs / vectors / quaternions (up to sign) max |got - ref| / "
         "max(1, max |ref|); rotation vectors relative to |phi| (antipode allowed at pi); Euler angles as the "
         "recomposed rotation max |R(angles) - R(input)| (angles are not unique at lock, and Eigen returns "
-        "other ranges). NaN outputs count as NaN. scipy works in double only; textbook = `bench/c/textbook.c`.",
+        "other ranges); **lock_angles**: the lock inputs at least "
+        f"{accuracy.ANGLE_SET_MIN} eps of the precision from lock, each angle against the reference angles "
+        "(mod 2 pi, after mapping other ranges to ours), max over the three. NaN outputs count as NaN. scipy "
+        "and transforms3d work in double only; textbook = `bench/c/textbook.c`.",
         "",
         "NumPy f64 and C f64 run the same formulas but not the same elementary functions: the batched NumPy "
         "code uses NumPy's own vectorised loops, whose results differ from the C library's on this machine for "
@@ -377,7 +380,7 @@ def accuracy_section(acc, img):
         rows.append([f"`{n}`", s_, ", ".join(f"{t} {f_eps(v)}" for t, v, _, _ in items), "; ".join(bounds),
                      f"`{f_input(tab[n][s_][worst[0]]['worst_input'])}` ({worst[0]})"])
     lines += [
-        "### Where ours is above the better of scipy / Eigen", "",
+        "### Where ours is above the best of scipy / transforms3d / Eigen", "",
         f"{len(miss)} of {len(comps)} comparisons, in {len(groups)} (conversion, edge set) pairs (float targets "
         "against Eigen float). The 30 pairs with the largest excess, with the input that gives the largest "
         "excess:", "",
