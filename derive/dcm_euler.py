@@ -69,6 +69,10 @@ def extraction(seq):
     prove(f"{seq}: middle entry", sub(ex["mid"]), sp.cos(a2) if E.is_proper(seq) else sp.sin(a2), eq=35)
     prove(f"{seq}: column {seq[1]} of R R_{seq[2]}(-a3) is (sin a1, cos a1)",
           sp.Matrix([sub(ex["yq"]), sub(ex["xq"])]).subs(trig), sp.Matrix([sp.sin(a1), sp.cos(a1)]), eq=35)
+    nn = sp.Symbol("n_", positive=True)
+    scaled = sp.Matrix([ex["yq"], ex["xq"]]).subs({c3: nn * c3, s3: nn * s3}, simultaneous=True)
+    prove(f"{seq}: those arguments scale with (c3, s3), so n (cos a3, sin a3) gives the same atan2",
+          scaled, nn * sp.Matrix([ex["yq"], ex["xq"]]), eq=35)
     return Rs, (c3, s3), ex
 
 
@@ -83,15 +87,17 @@ def k_dcm_to_euler(seq, R_in, lock_tol):
     to_in = dict(zip(Rs, R_in.symbols()))
     ex = {k: v.xreplace(to_in) for k, v in ex.items()}
     st, (y3, x3, y1, x1) = let(["y3", "x3", "y1", "x1"], [ex["y3"], ex["x3"], ex["y1"], ex["x1"]])
-    st2, (n3, n1) = let(["n3", "n1"], [sp.sqrt(y3**2 + x3**2), sp.sqrt(y1**2 + x1**2)])
+    st2, (n1,) = let(["n1"], [sp.sqrt(y1**2 + x1**2)])
     mid = sp.atan2(n1, ex["mid"]) if E.is_proper(seq) else sp.atan2(ex["mid"], n1)
     st3, (e2,) = let(["e2"], [mid])
-    thr = sp.Symbol("THR_lock", positive=True)
+    thr2 = sp.Symbol("THR_lock2", positive=True)
     r3, cc, ss = sp.symbols("r3 c3 s3", real=True)
     one, zero = sp.Integer(1), sp.Integer(0)
+    # (c3, s3) = n (cos, sin) of alpha3: the common factor n >= 0 leaves the atan2 below
+    # unchanged, so no division; lock when n^2 = x3^2 + y3^2 is below one ulp squared
     third = Cases((r3, cc, ss), (
-        Branch(n3 <= thr, (zero, one, zero), "lock: n = 0, third angle 0"),
-        Branch(sp.true, (sp.atan2(y3, x3), x3 / n3, y3 / n3), "regular", ((y3, zero), (x3, one), (n3, one)))))
+        Branch(y3**2 + x3**2 <= thr2, (zero, one, zero), "lock: n = 0, third angle 0"),
+        Branch(sp.true, (sp.atan2(y3, x3), x3, y3), "regular", ((y3, zero), (x3, one)))))
     st4, (r1,) = let(["r1"], [sp.atan2(ex["yq"], ex["xq"]).xreplace({c3: cc, s3: ss})])
     e1, e3 = sp.symbols("e1 e3", real=True)
     mid_rng = "[0, pi]" if E.is_proper(seq) else "[-pi/2, pi/2]"
@@ -101,4 +107,4 @@ def k_dcm_to_euler(seq, R_in, lock_tol):
                   "atan2 of the entries that carry the outer angles (full relative precision near "
                   "gimbal lock), the first angle from R R_3(-third) (consistent with the third), "
                   "third angle 0 at gimbal lock.", "35 (inverted)" if seq == "zxy" else "- (IV)",
-                  "R orthonormal, det R = 1", thresholds={thr: dict(lock_tol)})
+                  "R orthonormal, det R = 1", thresholds={thr2: {p: v * v for p, v in lock_tol.items()}})

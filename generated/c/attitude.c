@@ -972,21 +972,19 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
     const double x3 = R00;
     const double y1_ = -R12;
     const double x1 = R22;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(R02, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R20*s3 + R21*c3, R10*s3 + R11*c3);
     double e1;
@@ -1026,21 +1024,19 @@ void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3])
     const float x3 = R00;
     const float y1_ = -R12;
     const float x1 = R22;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(R02, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R20*s3 + R21*c3, R10*s3 + R11*c3);
     float e1;
@@ -1282,21 +1278,19 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
     const double x3 = R00;
     const double y1_ = R21;
     const double x1 = R11;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(-R01, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R10*s3 - R12*c3, R22*c3 - R20*s3);
     double e1;
@@ -1336,21 +1330,19 @@ void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3])
     const float x3 = R00;
     const float y1_ = R21;
     const float x1 = R11;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(-R01, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R10*s3 - R12*c3, R22*c3 - R20*s3);
     float e1;
@@ -1592,21 +1584,19 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
     const double x3 = R11;
     const double y1_ = R02;
     const double x1 = R22;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(-R12, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R21*s3 - R20*c3, R00*c3 - R01*s3);
     double e1;
@@ -1646,21 +1636,19 @@ void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3])
     const float x3 = R11;
     const float y1_ = R02;
     const float x1 = R22;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(-R12, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R21*s3 - R20*c3, R00*c3 - R01*s3);
     float e1;
@@ -1900,21 +1888,19 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
     const double x3 = R11;
     const double y1_ = -R20;
     const double x1 = R00;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(R10, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R01*s3 + R02*c3, R21*s3 + R22*c3);
     double e1;
@@ -1954,21 +1940,19 @@ void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3])
     const float x3 = R11;
     const float y1_ = -R20;
     const float x1 = R00;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(R10, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R01*s3 + R02*c3, R21*s3 + R22*c3);
     float e1;
@@ -2210,21 +2194,19 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
     const double x3 = R22;
     const double y1_ = -R01;
     const double x1 = R11;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(R21, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R10*c3 + R12*s3, R00*c3 + R02*s3);
     double e1;
@@ -2264,21 +2246,19 @@ void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3])
     const float x3 = R22;
     const float y1_ = -R01;
     const float x1 = R11;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(R21, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R10*c3 + R12*s3, R00*c3 + R02*s3);
     float e1;
@@ -2522,21 +2502,19 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
     const double x3 = R22;
     const double y1_ = R10;
     const double x1 = R00;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(-R20, n1);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R02*s3 - R01*c3, R11*c3 - R12*s3);
     double e1;
@@ -2576,21 +2554,19 @@ void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3])
     const float x3 = R22;
     const float y1_ = R10;
     const float x1 = R00;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(-R20, n1);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R02*s3 - R01*c3, R11*c3 - R12*s3);
     float e1;
@@ -2830,21 +2806,19 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
     const double x3 = R02;
     const double y1_ = R10;
     const double x1 = -R20;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R00);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R21*c3 - R22*s3, R11*c3 - R12*s3);
     double e1;
@@ -2884,21 +2858,19 @@ void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3])
     const float x3 = R02;
     const float y1_ = R10;
     const float x1 = -R20;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R00);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R21*c3 - R22*s3, R11*c3 - R12*s3);
     float e1;
@@ -3138,21 +3110,19 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
     const double x3 = -R01;
     const double y1_ = R20;
     const double x1 = R10;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R00);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     double e1;
@@ -3192,21 +3162,19 @@ void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3])
     const float x3 = -R01;
     const float y1_ = R20;
     const float x1 = R10;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R00);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     float e1;
@@ -3446,21 +3414,19 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
     const double x3 = -R12;
     const double y1_ = R01;
     const double x1 = R21;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R11);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     double e1;
@@ -3500,21 +3466,19 @@ void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3])
     const float x3 = -R12;
     const float y1_ = R01;
     const float x1 = R21;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R11);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     float e1;
@@ -3754,21 +3718,19 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
     const double x3 = R10;
     const double y1_ = R21;
     const double x1 = -R01;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R11);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R02*c3 - R00*s3, R22*c3 - R20*s3);
     double e1;
@@ -3808,21 +3770,19 @@ void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3])
     const float x3 = R10;
     const float y1_ = R21;
     const float x1 = -R01;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R11);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R02*c3 - R00*s3, R22*c3 - R20*s3);
     float e1;
@@ -4064,21 +4024,19 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
     const double x3 = R21;
     const double y1_ = R02;
     const double x1 = -R12;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R22);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(R10*c3 - R11*s3, R00*c3 - R01*s3);
     double e1;
@@ -4118,21 +4076,19 @@ void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3])
     const float x3 = R21;
     const float y1_ = R02;
     const float x1 = -R12;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R22);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(R10*c3 - R11*s3, R00*c3 - R01*s3);
     float e1;
@@ -4370,21 +4326,19 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
     const double x3 = -R20;
     const double y1_ = R12;
     const double x1 = R02;
-    const double n3 = sqrt(x3*x3 + y3*y3);
     const double n1 = sqrt(x1*x1 + y1_*y1_);
     const double e2 = atan2(n1, R22);
     double r3;
     double c3;
     double s3;
-    if (n3 <= 2.2204460492503131e-16) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
     } else {  /* regular */
-        const double zt0 = 1.0/n3;
         r3 = atan2(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const double r1 = atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     double e1;
@@ -4424,21 +4378,19 @@ void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3])
     const float x3 = -R20;
     const float y1_ = R12;
     const float x1 = R02;
-    const float n3 = sqrtf(x3*x3 + y3*y3);
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
     const float e2 = atan2f(n1, R22);
     float r3;
     float c3;
     float s3;
-    if (n3 <= 1.1920929e-07F) {  /* lock: n = 0, third angle 0 */
+    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = 1.0F/n3;
         r3 = atan2f(y3, x3);
-        c3 = x3*zt0;
-        s3 = y3*zt0;
+        c3 = x3;
+        s3 = y3;
     }
     const float r1 = atan2f(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     float e1;

@@ -633,7 +633,7 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
@@ -651,7 +651,7 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
@@ -767,7 +767,7 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
@@ -785,7 +785,7 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
@@ -901,7 +901,7 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
@@ -919,7 +919,7 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
@@ -1035,7 +1035,7 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
@@ -1053,7 +1053,7 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
@@ -1169,7 +1169,7 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
@@ -1187,7 +1187,7 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
@@ -1303,7 +1303,7 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
@@ -1321,7 +1321,7 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
@@ -1437,7 +1437,7 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
@@ -1455,7 +1455,7 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
@@ -1571,7 +1571,7 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
@@ -1589,7 +1589,7 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
@@ -1705,7 +1705,7 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
@@ -1723,7 +1723,7 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
@@ -1839,7 +1839,7 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
@@ -1857,7 +1857,7 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
@@ -1973,7 +1973,7 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
@@ -1991,7 +1991,7 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
@@ -2107,7 +2107,7 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
@@ -2125,7 +2125,7 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
@@ -2237,7 +2237,7 @@ void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
@@ -2253,7 +2253,7 @@ void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 10 mul, 6 add, 1 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
@@ -2304,7 +2304,7 @@ void att_att_to_dcm_f32(const float att[3], float R[9]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  double[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f64(const double R[9], double att[3]);
@@ -2321,7 +2321,7 @@ void att_dcm_to_att_f64(const double R[9], double att[3]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  float[3]
  *
- * @par Operations: 10 mul, 6 add, 2 neg, 1 div, 2 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f32(const float R[9], float att[3]);

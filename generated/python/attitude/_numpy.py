@@ -1799,11 +1799,10 @@ def _dcm_to_euler_xyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = -R12
     x1 = R22
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R02, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -1814,13 +1813,11 @@ def _dcm_to_euler_xyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -1852,11 +1849,10 @@ def _dcm_to_euler_xyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = -R12
     x1 = R22
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R02, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -1867,13 +1863,11 @@ def _dcm_to_euler_xyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -1905,18 +1899,16 @@ def _dcm_to_euler_xyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = -R12
     x1 = R22
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(R02, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -2345,11 +2337,10 @@ def _dcm_to_euler_xzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = R21
     x1 = R11
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R01, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -2360,13 +2351,11 @@ def _dcm_to_euler_xzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2398,11 +2387,10 @@ def _dcm_to_euler_xzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = R21
     x1 = R11
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R01, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -2413,13 +2401,11 @@ def _dcm_to_euler_xzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2451,18 +2437,16 @@ def _dcm_to_euler_xzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = R21
     x1 = R11
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(-R01, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -2891,11 +2875,10 @@ def _dcm_to_euler_yxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = R02
     x1 = R22
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R12, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -2906,13 +2889,11 @@ def _dcm_to_euler_yxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2944,11 +2925,10 @@ def _dcm_to_euler_yxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = R02
     x1 = R22
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R12, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -2959,13 +2939,11 @@ def _dcm_to_euler_yxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2997,18 +2975,16 @@ def _dcm_to_euler_yxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = R02
     x1 = R22
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(-R12, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -3435,11 +3411,10 @@ def _dcm_to_euler_yzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = -R20
     x1 = R00
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R10, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -3450,13 +3425,11 @@ def _dcm_to_euler_yzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -3488,11 +3461,10 @@ def _dcm_to_euler_yzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = -R20
     x1 = R00
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R10, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -3503,13 +3475,11 @@ def _dcm_to_euler_yzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -3541,18 +3511,16 @@ def _dcm_to_euler_yzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = -R20
     x1 = R00
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(R10, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -3981,11 +3949,10 @@ def _dcm_to_euler_zxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = -R01
     x1 = R11
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R21, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -3996,13 +3963,11 @@ def _dcm_to_euler_zxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4034,11 +3999,10 @@ def _dcm_to_euler_zxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = -R01
     x1 = R11
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(R21, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -4049,13 +4013,11 @@ def _dcm_to_euler_zxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4087,18 +4049,16 @@ def _dcm_to_euler_zxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = -R01
     x1 = R11
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(R21, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -4519,11 +4479,10 @@ def _dcm_to_euler_zyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = R10
     x1 = R00
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R20, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -4534,13 +4493,11 @@ def _dcm_to_euler_zyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4572,11 +4529,10 @@ def _dcm_to_euler_zyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = R10
     x1 = R00
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(-R20, n1)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -4587,13 +4543,11 @@ def _dcm_to_euler_zyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4625,18 +4579,16 @@ def _dcm_to_euler_zyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = R10
     x1 = R00
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(-R20, n1)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -5063,11 +5015,10 @@ def _dcm_to_euler_xyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R02
     y1 = R10
     x1 = -R20
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R00)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -5078,13 +5029,11 @@ def _dcm_to_euler_xyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5116,11 +5065,10 @@ def _dcm_to_euler_xyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R02
     y1 = R10
     x1 = -R20
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R00)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -5131,13 +5079,11 @@ def _dcm_to_euler_xyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5169,18 +5115,16 @@ def _dcm_to_euler_xyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R02
     y1 = R10
     x1 = -R20
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R00)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -5607,11 +5551,10 @@ def _dcm_to_euler_xzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R01
     y1 = R20
     x1 = R10
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R00)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -5622,13 +5565,11 @@ def _dcm_to_euler_xzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5660,11 +5601,10 @@ def _dcm_to_euler_xzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R01
     y1 = R20
     x1 = R10
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R00)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -5675,13 +5615,11 @@ def _dcm_to_euler_xzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5713,18 +5651,16 @@ def _dcm_to_euler_xzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R01
     y1 = R20
     x1 = R10
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R00)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -6151,11 +6087,10 @@ def _dcm_to_euler_yxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R12
     y1 = R01
     x1 = R21
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R11)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -6166,13 +6101,11 @@ def _dcm_to_euler_yxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6204,11 +6137,10 @@ def _dcm_to_euler_yxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R12
     y1 = R01
     x1 = R21
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R11)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -6219,13 +6151,11 @@ def _dcm_to_euler_yxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6257,18 +6187,16 @@ def _dcm_to_euler_yxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R12
     y1 = R01
     x1 = R21
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R11)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -6695,11 +6623,10 @@ def _dcm_to_euler_yzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R10
     y1 = R21
     x1 = -R01
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R11)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -6710,13 +6637,11 @@ def _dcm_to_euler_yzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6748,11 +6673,10 @@ def _dcm_to_euler_yzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R10
     y1 = R21
     x1 = -R01
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R11)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -6763,13 +6687,11 @@ def _dcm_to_euler_yzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6801,18 +6723,16 @@ def _dcm_to_euler_yzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R10
     y1 = R21
     x1 = -R01
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R11)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -7241,11 +7161,10 @@ def _dcm_to_euler_zxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R21
     y1 = R02
     x1 = -R12
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R22)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -7256,13 +7175,11 @@ def _dcm_to_euler_zxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7294,11 +7211,10 @@ def _dcm_to_euler_zxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R21
     y1 = R02
     x1 = -R12
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R22)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -7309,13 +7225,11 @@ def _dcm_to_euler_zxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7347,18 +7261,16 @@ def _dcm_to_euler_zxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R21
     y1 = R02
     x1 = -R12
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R22)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -7783,11 +7695,10 @@ def _dcm_to_euler_zyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R20
     y1 = R12
     x1 = R02
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R22)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 2.220446049250313e-16),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -7798,13 +7709,11 @@ def _dcm_to_euler_zyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7836,11 +7745,10 @@ def _dcm_to_euler_zyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R20
     y1 = R12
     x1 = R02
-    n3 = np.sqrt((x3*x3) + (y3*y3))
     n1 = np.sqrt((x1*x1) + (y1*y1))
     e2 = np.arctan2(n1, R22)
     # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms((n3 <= 1.1920928955078125e-07),)
+    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
@@ -7851,13 +7759,11 @@ def _dcm_to_euler_zyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         s3[_m] = 0
     _m = _arm[1]  # regular
     if _m is not None:
-        n3_s = n3[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
-        zt0 = (1/(n3_s))
         r3[_m] = np.arctan2(y3_s, x3_s)
-        c3[_m] = x3_s*zt0
-        s3[_m] = y3_s*zt0
+        c3[_m] = x3_s
+        s3[_m] = y3_s
     r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7889,18 +7795,16 @@ def _dcm_to_euler_zyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R20
     y1 = R12
     x1 = R02
-    n3 = math.sqrt((x3*x3) + (y3*y3))
     n1 = math.sqrt((x1*x1) + (y1*y1))
     e2 = math.atan2(n1, R22)
-    if (n3 <= 2.220446049250313e-16):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
     else:  # regular
-        zt0 = (1/(n3))
         r3 = math.atan2(y3, x3)
-        c3 = x3*zt0
-        s3 = y3*zt0
+        c3 = x3
+        s3 = y3
     r1 = math.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586

@@ -646,19 +646,16 @@ def _dcm_to_euler_xyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = -R12
     x1 = R22
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(R02, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -808,19 +805,16 @@ def _dcm_to_euler_xzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R00
     y1 = R21
     x1 = R11
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(-R01, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -970,19 +964,16 @@ def _dcm_to_euler_yxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = R02
     x1 = R22
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(-R12, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1131,19 +1122,16 @@ def _dcm_to_euler_yzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R11
     y1 = -R20
     x1 = R00
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(R10, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1293,19 +1281,16 @@ def _dcm_to_euler_zxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = -R01
     x1 = R11
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(R21, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1456,19 +1441,16 @@ def _dcm_to_euler_zyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R22
     y1 = R10
     x1 = R00
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(-R20, n1)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1617,19 +1599,16 @@ def _dcm_to_euler_xyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R02
     y1 = R10
     x1 = -R20
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R00)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1778,19 +1757,16 @@ def _dcm_to_euler_xzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R01
     y1 = R20
     x1 = R10
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R00)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1939,19 +1915,16 @@ def _dcm_to_euler_yxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R12
     y1 = R01
     x1 = R21
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R11)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2100,19 +2073,16 @@ def _dcm_to_euler_yzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R10
     y1 = R21
     x1 = -R01
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R11)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2262,19 +2232,16 @@ def _dcm_to_euler_zxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = R21
     y1 = R02
     x1 = -R12
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R22)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2422,19 +2389,16 @@ def _dcm_to_euler_zyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     x3 = -R20
     y1 = R12
     x1 = R02
-    n3 = ca.sqrt(x3**2 + y3**2)
     n1 = ca.sqrt(x1**2 + y1**2)
     e2 = ca.atan2(n1, R22)
     # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (n3 <= 2.220446049250313e-16)  # lock: n = 0, third angle 0
+    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
     taken0_1 = ca.logic_not(cond0_0)  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    n3_safe0_1 = ca.if_else(taken0_1, n3, 1)
-    zt0 = 1/n3_safe0_1
     r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1*zt0)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1*zt0)
+    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
+    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
     r1 = ca.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
