@@ -138,3 +138,20 @@ def test_quat_rotate_no_intermediate_overflow(lib, registry, prec):
             if not np.all(np.isfinite(got)) or err > 8:
                 bad.append((impl, q.tolist(), v.tolist(), got.tolist(), err))
     assert not bad, bad[:3]
+
+
+@pytest.mark.parametrize("seq", ["zyx", "xyz", "zxz", "yxy"])
+def test_dcm_to_euler_angles_describe_a_slightly_non_orthogonal_R(lib, registry, seq):
+    """Near lock the outer angles of a DCM with orthogonality error delta are only known
+    to ~delta/d each, but the rotation they describe must stay within ~delta of R (the
+    first angle is read consistently with the third, not from the small entries alone)."""
+    fn = CFunction(lib, registry[f"dcm_to_euler_{seq}"], "f64")
+    r = np.random.default_rng(2)
+    delta = 1e-10
+    for R, _ in near_lock_cases(seq, "f64", n_outer=2):
+        noisy = R + r.uniform(-delta, delta, 9)
+        a = fn(noisy)["angles"]
+        with mpmath.workdps(30):
+            m = _elementary(seq[0], a[0]) * _elementary(seq[1], a[1]) * _elementary(seq[2], a[2])
+        err = max(abs(float(m[i, j]) - noisy[3 * i + j]) for i in range(3) for j in range(3))
+        assert err < 10 * delta, (seq, noisy.tolist(), a.tolist(), err)
