@@ -6,6 +6,7 @@ here before they are registered."""
 import sympy as sp
 
 from . import euler as E
+from .dcm_euler import k_dcm_to_euler
 from .proof import LEDGER as L, prove
 from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
 from .series import ATANC, HALF_COS, HALF_SINC
@@ -128,17 +129,22 @@ def k_quat_normalize():
 
 
 def k_quat_rotate(R_hom):
+    """v + 2 s, s = w (u x v) + u x (u x v), summed as (v + s) + s: every intermediate
+    is bounded by |v| (|s| = |R v - v| / 2, |v + s| = |R v + v| / 2), so nothing
+    overflows when the result is representable (2 s or 2 u x v can)."""
     q, v = syms(q_in), sp.Matrix(syms(v_in))
     u = sp.Matrix(q[1:])
-    st, u2 = let(["u2x", "u2y", "u2z"], list(2 * u))
-    st2, tt = let(["tx", "ty", "tz"], list(sp.Matrix(u2).cross(v)))
-    out = v + q[0] * sp.Matrix(tt) + u.cross(sp.Matrix(tt))
-    full = out.subs(dict(zip(tt, sp.Matrix(u2).cross(v)))).subs(dict(zip(u2, 2 * u)))
-    prove("v + 2w(u x v) + 2u x (u x v) = R(q) v", full.applyfunc(sp.expand), R_hom * v,
+    st, tt = let(["tx", "ty", "tz"], list(u.cross(v)))
+    t = sp.Matrix(tt)
+    st2, ss = let(["sx", "sy", "sz"], list(q[0] * t + u.cross(t)))
+    st3, hh = let(["hx", "hy", "hz"], list(v + sp.Matrix(ss)))
+    out = sp.Matrix(hh) + sp.Matrix(ss)
+    full = out.subs(dict(zip(hh, v + sp.Matrix(ss)))).subs(dict(zip(ss, st2.exprs))).subs(dict(zip(tt, u.cross(v))))
+    prove("(v + s) + s, s = w (u x v) + u x (u x v), is R(q) v", full.applyfunc(sp.expand), R_hom * v,
           eq=33, constraints=[sp.Matrix(q).dot(sp.Matrix(q)) - 1], gens=q)
-    return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2],
-                  {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*.",
-                  "33", "|q| = 1", double_as_add=True)
+    return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2, st3],
+                  {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as "
+                  "v + 2 s summed (v + s) + s (no intermediate overflow).", "33", "|q| = 1")
 
 
 def k_dcm_to_quat(R_hom):
@@ -315,16 +321,6 @@ def k_quat_to_euler(seq):
                   thresholds={thr: dict(LOCK_TOL)})
 
 
-def k_dcm_to_euler(seq):
-    qs = sp.symbols("qw qx qy qz", real=True)
-    an = sp.symbols("e0:3", real=True)
-    return Kernel(f"dcm_to_euler_{seq}", [R_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
-                  [Call("dcm_to_quat", tuple(syms(R_in)), qs), Call(f"quat_to_euler_{seq}", qs, an)],
-                  {"angles": list(an)}, f"Intrinsic {seq} Euler angles of a DCM (via the quaternion: "
-                  "accurate at and near gimbal lock).", "35 (inverted)" if seq == "zxy" else "- (IV)",
-                  "R orthonormal, det R = 1")
-
-
 def _alias(name, callee, inputs, outputs, arg_perm, out_perm, doc, eq, domain):
     """Kernel that calls `callee` with permuted inputs/outputs (rpy, att orderings)."""
     ins = [s for a in inputs for s in a.symbols()]
@@ -364,7 +360,7 @@ def build(results):
     for seq in E.SEQUENCES:
         d = results["euler"][seq]
         for k in (k_euler_to_dcm(seq, d["R"]), k_euler_to_quat(seq, d["q"]), k_quat_to_euler(seq),
-                  k_dcm_to_euler(seq)):
+                  k_dcm_to_euler(seq, R_in, LOCK_TOL)):
             reg.add(k)
     for k in aliases():
         reg.add(k)
