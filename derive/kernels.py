@@ -129,22 +129,24 @@ def k_quat_normalize():
 
 
 def k_quat_rotate(R_hom):
-    """v + 2 s, s = w (u x v) + u x (u x v), summed as (v + s) + s: every intermediate
-    is bounded by |v| (|s| = |R v - v| / 2, |v + s| = |R v + v| / 2), so nothing
-    overflows when the result is representable (2 s or 2 u x v can)."""
+    """v + 2 s, s = w (u x v) + u x (u x v), evaluated as 2 g with g = v/2 + s: one
+    rounding (halving and doubling are exact) and every intermediate is bounded by
+    |v| (|s| = |R v - v| / 2, |g| = |R v| / 2), so nothing overflows when the result
+    is representable (2 s or 2 u x v can)."""
     q, v = syms(q_in), sp.Matrix(syms(v_in))
     u = sp.Matrix(q[1:])
     st, tt = let(["tx", "ty", "tz"], list(u.cross(v)))
     t = sp.Matrix(tt)
     st2, ss = let(["sx", "sy", "sz"], list(q[0] * t + u.cross(t)))
-    st3, hh = let(["hx", "hy", "hz"], list(v + sp.Matrix(ss)))
-    out = sp.Matrix(hh) + sp.Matrix(ss)
-    full = out.subs(dict(zip(hh, v + sp.Matrix(ss)))).subs(dict(zip(ss, st2.exprs))).subs(dict(zip(tt, u.cross(v))))
-    prove("(v + s) + s, s = w (u x v) + u x (u x v), is R(q) v", full.applyfunc(sp.expand), R_hom * v,
+    st3, gg = let(["gx", "gy", "gz"], list(v / 2 + sp.Matrix(ss)))
+    out = 2 * sp.Matrix(gg)
+    full = out.subs(dict(zip(gg, st3.exprs))).subs(dict(zip(ss, st2.exprs))).subs(dict(zip(tt, u.cross(v))))
+    prove("2 g, g = v/2 + w (u x v) + u x (u x v), is R(q) v", full.applyfunc(sp.expand), R_hom * v,
           eq=33, constraints=[sp.Matrix(q).dot(sp.Matrix(q)) - 1], gens=q)
     return Kernel("quat_rotate", [q_in, v_in], [Arg("v_rot", (3,), "q (x) v (x) q*")], [st, st2, st3],
                   {"v_rot": flat(out)}, "Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as "
-                  "v + 2 s summed (v + s) + s (no intermediate overflow).", "33", "|q| = 1")
+                  "2 (v/2 + s), s = w (u x v) + u x (u x v) (one rounding, no intermediate overflow).",
+                  "33", "|q| = 1", double_as_add=True)
 
 
 def k_dcm_to_quat(R_hom):

@@ -155,3 +155,28 @@ def test_dcm_to_euler_angles_describe_a_slightly_non_orthogonal_R(lib, registry,
             m = _elementary(seq[0], a[0]) * _elementary(seq[1], a[1]) * _elementary(seq[2], a[2])
         err = max(abs(float(m[i, j]) - noisy[3 * i + j]) for i in range(3) for j in range(3))
         assert err < 10 * delta, (seq, noisy.tolist(), a.tolist(), err)
+
+
+def tiny_rotation_cases(prec, n=400, seed=11):
+    r = np.random.default_rng(seed)
+    out = []
+    for a in 10.0 ** -r.uniform(3, 12, n):
+        k = r.normal(size=3)
+        k /= np.linalg.norm(k)
+        q = np.r_[np.cos(a / 2), np.sin(a / 2) * k]
+        out.append((q.astype(DTYPE[prec]), r.normal(size=3).astype(DTYPE[prec])))
+    return out
+
+
+@pytest.mark.parametrize("prec", ["f64", "f32"])
+def test_quat_rotate_tiny_rotations_round_once(lib, registry, prec):
+    """R v = v + O(angle): the result is one rounding of v + 2 s (0.5 ulp); summing
+    (v + s) + s rounds twice (measured up to 0.9 eps, above Eigen's 0.64)."""
+    fn = CFunction(lib, registry["quat_rotate"], prec)
+    worst = 0.0
+    for q, v in tiny_rotation_cases(prec):
+        ref = _rotated_exact(q, v)
+        scale = max(abs(float(c)) for c in ref)
+        got = fn(q, v)["v_rot"]
+        worst = max(worst, max(abs(float(mpmath.mpf(float(g)) - r)) for g, r in zip(got, ref)) / scale / EPS[prec])
+    assert worst <= 0.6, worst

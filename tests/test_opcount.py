@@ -28,7 +28,9 @@ def textbook_trans(name):
 def test_hand_written_bars(prec):
     q2d, rot, mul = OPS["quat_to_dcm"][prec], OPS["quat_rotate"][prec], OPS["quat_multiply"][prec]
     assert q2d["mul"] <= 12 and q2d["add"] <= 12
-    assert rot["mul"] <= 15 and rot["add"] <= 15
+    # Eigen's form is 15 mul + 15 add; ours adds 3 exact halvings (g = v/2 + s, result
+    # g + g) for one rounding and no intermediate overflow (tests/test_accuracy_fixes.py)
+    assert rot["mul"] <= 18 and rot["add"] <= 15
     assert (mul["mul"], mul["add"]) == (16, 12)
     for c in (q2d, rot, mul):
         assert c["div"] == c["sqrt"] == c["trans"] == c["branch"] == 0

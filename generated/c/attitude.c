@@ -311,8 +311,8 @@ void att_quat_normalize_f32(const float q[4], float qn[4])
 }
 
 /*
- * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
- * intermediate overflow).
+ * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x v) + u x (u
+ * x v) (one rounding, no intermediate overflow).
  */
 void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3])
 {
@@ -329,17 +329,17 @@ void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3])
     const double sx = q0*tx + q2*tz - q3*ty;
     const double sy = q0*ty + q3*tx - q1*tz;
     const double sz = q0*tz + q1*ty - q2*tx;
-    const double hx = sx + v0;
-    const double hy = sy + v1;
-    const double hz = sz + v2;
-    v_rot[0] = hx + sx;
-    v_rot[1] = hy + sy;
-    v_rot[2] = hz + sz;
+    const double gx = sx + 0.5*v0;
+    const double gy = sy + 0.5*v1;
+    const double gz = sz + 0.5*v2;
+    v_rot[0] = gx + gx;
+    v_rot[1] = gy + gy;
+    v_rot[2] = gz + gz;
 }
 
 /*
- * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
- * intermediate overflow).
+ * Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x v) + u x (u
+ * x v) (one rounding, no intermediate overflow).
  */
 void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3])
 {
@@ -356,12 +356,12 @@ void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3])
     const float sx = q0*tx + q2*tz - q3*ty;
     const float sy = q0*ty + q3*tx - q1*tz;
     const float sz = q0*tz + q1*ty - q2*tx;
-    const float hx = sx + v0;
-    const float hy = sy + v1;
-    const float hz = sz + v2;
-    v_rot[0] = hx + sx;
-    v_rot[1] = hy + sy;
-    v_rot[2] = hz + sz;
+    const float gx = sx + 0.5F*v0;
+    const float gy = sy + 0.5F*v1;
+    const float gz = sz + 0.5F*v2;
+    v_rot[0] = gx + gx;
+    v_rot[1] = gy + gy;
+    v_rot[2] = gz + gz;
 }
 
 /*

@@ -287,8 +287,8 @@ void att_quat_normalize_f64(const double q[4], double qn[4]);
 void att_quat_normalize_f32(const float q[4], float qn[4]);
 
 /**
- * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
- * intermediate overflow).
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x v) + u
+ * x (u x v) (one rounding, no intermediate overflow).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -299,14 +299,14 @@ void att_quat_normalize_f32(const float q[4], float qn[4]);
  * @param[in]  v      vector; double[3]
  * @param[out] v_rot  q (x) v (x) q*; double[3]
  *
- * @par Operations: 15 mul, 15 add
+ * @par Operations: 18 mul, 15 add
  * (worst-case path, called functions included)
  */
 void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3]);
 
 /**
- * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no
- * intermediate overflow).
+ * @brief Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x v) + u
+ * x (u x v) (one rounding, no intermediate overflow).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -317,7 +317,7 @@ void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3]);
  * @param[in]  v      vector; float[3]
  * @param[out] v_rot  q (x) v (x) q*; float[3]
  *
- * @par Operations: 15 mul, 15 add
+ * @par Operations: 18 mul, 15 add
  * (worst-case path, called functions included)
  */
 void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3]);

@@ -747,10 +747,10 @@ def _quat_rotate_f64(q0, q1, q2, q3, v0, v1, v2):
     sx = q0*tx + q2*tz - q3*ty
     sy = q0*ty - q1*tz + q3*tx
     sz = q0*tz + q1*ty - q2*tx
-    hx = sx + v0
-    hy = sy + v1
-    hz = sz + v2
-    return (hx + sx, hy + sy, hz + sz,)
+    gx = sx + 0.5*v0
+    gy = sy + 0.5*v1
+    gz = sz + 0.5*v2
+    return ((gx + gx), (gy + gy), (gz + gz),)
 
 
 _quat_rotate_f32 = _quat_rotate_f64
@@ -767,8 +767,8 @@ _SPEC_quat_rotate = _Spec(
 
 
 def quat_rotate(q, v, *, tol=None):
-    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) +
-    s (no intermediate overflow).
+    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x
+    v) + u x (u x v) (one rounding, no intermediate overflow).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1 (|q| = 1 to tol checked).

@@ -317,14 +317,14 @@ def _quat_rotate(q0, q1, q2, q3, v0, v1, v2):
     sx = q0*tx + q2*tz - q3*ty
     sy = q0*ty - q1*tz + q3*tx
     sz = q0*tz + q1*ty - q2*tx
-    hx = sx + v0
-    hy = sy + v1
-    hz = sz + v2
-    return (hx + sx, hy + sy, hz + sz)
+    gx = sx + v0/2
+    gy = sy + v1/2
+    gz = sz + v2/2
+    return (2*gx, 2*gy, 2*gz)
 
 
 def quat_rotate(q, v):
-    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as v + 2 s summed (v + s) + s (no intermediate overflow).
+    """Rotate v by the unit quaternion q: q (x) [0, v] (x) q*, as 2 (v/2 + s), s = w (u x v) + u x (u x v) (one rounding, no intermediate overflow).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1.  Seed equation: 33.
