@@ -1,9 +1,14 @@
-# attitude: the generated C99 attitude library (generated/c/attitude.{h,c}).
+# attitude: the generated C99 attitude library (generated/c/attitude.h with
+# attitude_f64.c and attitude_f32.c).
 #
 # Use from another project (no Python needed, the C files are committed):
 #
 #   add_subdirectory(path/to/attitude-codegen attitude)   # binary dir needed if outside your tree
 #   target_link_libraries(app PRIVATE attitude)           # or attitude::attitude
+#
+# Targets: attitude::f32 (attitude_f32.c only: the float functions, no double
+# code compiled), attitude::f64 (attitude_f64.c only), attitude / attitude::attitude
+# (both).
 #
 # Options:
 #   ATTITUDE_LINK_LIBM     link the C math library (-lm) (default ON, OFF for MSVC)
@@ -27,17 +32,22 @@ option(ATTITUDE_LINK_LIBM "Link the C math library (-lm) with attitude" ${_attit
 option(ATTITUDE_BUILD_TESTS "Build the C test program (tests/c) and register it with CTest"
        ${_attitude_top_level})
 
-add_library(attitude "${CMAKE_CURRENT_SOURCE_DIR}/generated/c/attitude.c")
+foreach(_prec f64 f32)
+  add_library(attitude_${_prec} "${CMAKE_CURRENT_SOURCE_DIR}/generated/c/attitude_${_prec}.c")
+  add_library(attitude::${_prec} ALIAS attitude_${_prec})
+  target_include_directories(attitude_${_prec} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/generated/c")
+  set_target_properties(attitude_${_prec} PROPERTIES
+    C_STANDARD 99
+    C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF)
+  if(ATTITUDE_LINK_LIBM)
+    # Plain "m" (not a full path), so cross compilers pick their own multilib libm.
+    target_link_libraries(attitude_${_prec} PUBLIC m)
+  endif()
+endforeach()
+add_library(attitude INTERFACE)
 add_library(attitude::attitude ALIAS attitude)
-target_include_directories(attitude PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/generated/c")
-set_target_properties(attitude PROPERTIES
-  C_STANDARD 99
-  C_STANDARD_REQUIRED ON
-  C_EXTENSIONS OFF)
-if(ATTITUDE_LINK_LIBM)
-  # Plain "m" (not a full path), so cross compilers pick their own multilib libm.
-  target_link_libraries(attitude PUBLIC m)
-endif()
+target_link_libraries(attitude INTERFACE attitude_f64 attitude_f32)
 
 if(ATTITUDE_BUILD_TESTS)
   enable_testing()

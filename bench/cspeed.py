@@ -3,7 +3,7 @@
 textbook C (bench/c/textbook.c).
 
 The loop of each case is generated into cases.c, the callee lives in its own
-translation unit (attitude.c / eigen_impl.cpp / textbook.c), nothing is
+translation unit (attitude_f64.c + attitude_f32.c / eigen_impl.cpp / textbook.c), nothing is
 compiled with LTO, so every call is a real call."""
 import re
 import statistics
@@ -14,7 +14,7 @@ from . import env
 
 HERE = Path(__file__).resolve().parent
 CSRC = HERE / "c"
-ATTITUDE_C = env.GENERATED / "c" / "attitude.c"
+ATTITUDE_C = [env.GENERATED / "c" / f"attitude_{p}.c" for p in ("f64", "f32")]
 ATTITUDE_H = env.GENERATED / "c" / "attitude.h"
 
 CFLAGS = ["-std=c99", "-O2"]
@@ -73,7 +73,9 @@ def compile_objects(build, pic=False):
     tag = "pic" if pic else "exe"
     objs = {"ours": build / f"attitude.{tag}.o", "textbook": build / f"textbook.{tag}.o",
             "eigen": build / f"eigen_impl.{tag}.o"}
-    run_parallel([[cc, *CFLAGS, *extra, "-c", ATTITUDE_C, "-o", objs["ours"]],
+    ours = build / "attitude_both.c"     # one object of both precisions, as before the split
+    ours.write_text("".join(f'#include "{f}"\n' for f in ATTITUDE_C))
+    run_parallel([[cc, *CFLAGS, *extra, "-c", ours, "-o", objs["ours"]],
                   [cc, *CFLAGS, *extra, "-c", CSRC / "textbook.c", "-o", objs["textbook"]],
                   [cxx, *CXXFLAGS, *extra, f"-I{inc}", "-c", CSRC / "eigen_impl.cpp", "-o", objs["eigen"]]])
     return objs

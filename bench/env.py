@@ -69,7 +69,7 @@ def missing():
         out.append(f"<valgrind/callgrind.h> not found by the C compiler  ->  {DEBIAN}")
     if not shutil.which("nm"):
         out.append("nm (binutils) not on PATH  ->  apt-get install binutils")
-    for f in ("c/attitude.c", "c/attitude.h", "python/attitude/__init__.py", "casadi/quat_to_dcm.casadi"):
+    for f in ("c/attitude_f64.c", "c/attitude_f32.c", "c/attitude.h", "python/attitude/__init__.py", "casadi/quat_to_dcm.casadi"):
         if not (GENERATED / f).is_file():
             out.append(f"generated/{f} missing  ->  python -m derive")
     return out

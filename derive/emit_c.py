@@ -1,4 +1,5 @@
-"""C99 emitter: generated/c/attitude.h, generated/c/attitude.c and
+"""C99 emitter: generated/c/attitude.h (both precisions), generated/c/attitude_f64.c,
+generated/c/attitude_f32.c (one precision each, so firmware can build only one) and
 generated/opcount.json.
 
 Every kernel becomes `void att_NAME_f64(const double in[N], ..., double out[M])`
@@ -136,6 +137,11 @@ class AttitudeCPrinter(C99CodePrinter):
 
     def _print_Not(self, expr):
         return f"!({self._print(expr.args[0])})"
+
+
+def source_name(precision):
+    """The generated C file of one precision."""
+    return f"attitude_{precision}.c"
 
 
 def c_name(kernel_name, precision):
@@ -352,8 +358,11 @@ def emit(registry, out_dir):
     (out_dir / "c").mkdir(parents=True, exist_ok=True)
     funcs, counts = functions(registry)
     env = _env()
-    files = {"attitude.h": env.get_template("c/attitude.h.j2").render(functions=funcs),
-             "attitude.c": env.get_template("c/attitude.c.j2").render(functions=funcs)}
+    files = {"attitude.h": env.get_template("c/attitude.h.j2").render(functions=funcs)}
+    for p in PRECISIONS:
+        files[source_name(p)] = env.get_template("c/attitude_prec.c.j2").render(
+            functions=[f for f in funcs if f["name"].endswith(f"_{p}")], precision=p,
+            ctype=CTYPE[p], file=source_name(p), other=" and ".join(source_name(o) for o in PRECISIONS if o != p))
     for name, text in files.items():
         (out_dir / "c" / name).write_text(text)
     (out_dir / "opcount.json").write_text(json.dumps(counts, sort_keys=True, indent=1) + "\n")

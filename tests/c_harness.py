@@ -1,17 +1,19 @@
 """Build the generated C library and call its functions from Python.
 
-* compile_library: cc with the project's strict flags into a shared object;
+* compile_library: the host C compiler (tests/toolchain.py) with the project's
+  strict flags into a shared object;
 * CFunction: a ctypes wrapper of att_NAME_PREC driven by the kernel's Arg
   shapes (arrays as pointers, scalars by value, outputs last);
 * count_ops / function_bodies: re-count the operations in the printed C text
   (cross-check of derive/opcount.py)."""
 import ctypes
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
 import numpy as np
+
+from toolchain import host_cc
 
 CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion",
           "-Wdouble-promotion", "-Wfloat-conversion", "-Wshadow", "-Werror"]
@@ -20,18 +22,17 @@ CTYPE = {"f64": ctypes.c_double, "f32": ctypes.c_float}
 
 
 def find_compiler():
-    for cc in ("cc", "gcc", "clang"):
-        path = shutil.which(cc)
-        if path:
-            return path
-    return None
+    """A host C compiler command (list): cc, gcc or clang, else the ziglang package's clang."""
+    return host_cc()
 
 
-def compile_library(source, out_dir, compiler=None):
-    """Compile `source` into out_dir/libattitude.so; returns (path, compiler output)."""
+def compile_library(sources, out_dir, compiler=None):
+    """Compile `sources` (a path or paths) into out_dir/libattitude.so; returns
+    (path, compiler output)."""
     cc = compiler or find_compiler()
+    sources = [sources] if isinstance(sources, (str, Path)) else list(sources)
     lib = Path(out_dir) / "libattitude.so"
-    cmd = [cc, *CFLAGS, "-o", str(lib), str(source), "-lm"]
+    cmd = [*cc, *CFLAGS, "-o", str(lib), *map(str, sources), "-lm"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr}")

@@ -1,4 +1,4 @@
-"""The C99 library generated/c/attitude.c: compiles cleanly under strict
+"""The C99 library generated/c/attitude_{f64,f32}.c: compiles cleanly under strict
 warnings, and every function in both precisions agrees with the 50-digit
 mpmath reference, with scipy's Rotation, and keeps its documented ranges on
 random inputs and on the edge sets of tests/edges.py.
@@ -11,7 +11,6 @@ got, with the thresholds of that precision.  Bounds per function family:
 import ctypes
 import json
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -22,6 +21,7 @@ from scipy.spatial.transform import Rotation
 
 import edges as E
 from c_harness import CFunction, compile_library, count_ops, find_compiler, function_bodies
+from toolchain import which, zig
 
 # ---------------------------------------------------------------- bounds (eps units)
 BOUNDS = {            # family: {precision: max error vs the 50-digit reference}
@@ -43,7 +43,8 @@ LOCK_SCALE, LOCK_MIN = 0.1, 1e-6       # dcm -> angles: see weight()
 EPS = {"f64": float(np.finfo(np.float64).eps), "f32": float(np.finfo(np.float32).eps)}
 
 ROOT = Path(__file__).resolve().parents[1]
-SOURCE = ROOT / "generated" / "c" / "attitude.c"
+C_DIR = ROOT / "generated" / "c"
+SOURCES = {p: C_DIR / f"attitude_{p}.c" for p in ("f64", "f32")}
 OPCOUNT = ROOT / "generated" / "opcount.json"
 NAMES = sorted(json.loads(OPCOUNT.read_text())) if OPCOUNT.exists() else []   # test_names_match_registry
 PRECISIONS = ("f64", "f32")
@@ -73,8 +74,8 @@ def family(name):
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
     if find_compiler() is None:
-        pytest.skip("no C compiler (cc, gcc or clang) on PATH")
-    path, warnings = compile_library(SOURCE, tmp_path_factory.mktemp("c"))
+        pytest.skip("no C compiler (cc, gcc, clang or the ziglang package of the test extra)")
+    path, warnings = compile_library(SOURCES.values(), tmp_path_factory.mktemp("c"))
     assert warnings.strip() == "", warnings
     return ctypes.CDLL(str(path))
 
@@ -404,14 +405,17 @@ def test_float_pitch_at_lock_with_norm_slightly_above_one(lib, registry, pitch):
 
 
 # ---------------------------------------------------------------- generated text
-C_TEXT = SOURCE.read_text() if SOURCE.exists() else ""
-H_TEXT = SOURCE.with_suffix(".h").read_text() if SOURCE.with_suffix(".h").exists() else ""
+C_TEXTS = {p: f.read_text() if f.exists() else "" for p, f in SOURCES.items()}
+C_TEXT = "\n".join(C_TEXTS.values())
+H_TEXT = (C_DIR / "attitude.h").read_text() if (C_DIR / "attitude.h").exists() else ""
 
 
 def test_files_are_what_the_emitter_writes(registry, tmp_path):
     from derive import emit_c
     emit_c.emit(registry, tmp_path)
-    assert (tmp_path / "c" / "attitude.c").read_text() == C_TEXT, "generated/c/attitude.c is stale"
+    assert sorted(f.name for f in (tmp_path / "c").iterdir()) == ["attitude.h", "attitude_f32.c", "attitude_f64.c"]
+    for p, f in SOURCES.items():
+        assert (tmp_path / "c" / f.name).read_text() == C_TEXTS[p], f"generated/c/{f.name} is stale"
     assert (tmp_path / "c" / "attitude.h").read_text() == H_TEXT, "generated/c/attitude.h is stale"
     committed = OPCOUNT.read_text()
     assert (tmp_path / "opcount.json").read_text() == committed, "generated/opcount.json is stale"
@@ -422,7 +426,12 @@ def test_header_is_self_contained_and_marked_generated():
     assert 'extern "C" {' in H_TEXT
     for text in (H_TEXT, C_TEXT):
         assert "python -m derive" in text and "Do not edit" in text
-    assert re.findall(r"#include\s+(\S+)", C_TEXT) == ['"attitude.h"', "<math.h>"]
+    for p, text in C_TEXTS.items():
+        assert re.findall(r"#include\s+(\S+)", text) == ['"attitude.h"', "<math.h>"]
+        other = "f32" if p == "f64" else "f64"
+        defined = set(re.findall(r"^void (att_\w+)\(", text, flags=re.M))
+        assert defined and all(n.endswith(f"_{p}") for n in defined), f"attitude_{p}.c: {p} functions only"
+        assert f"_{other}(" not in text and f"_{other}[" not in text, f"attitude_{p}.c refers to {other} code"
     assert "#include" not in H_TEXT
     for banned in ("pow(", "pow" + "f(", "M_PI", "malloc", "static "):
         assert banned not in C_TEXT, banned
@@ -443,15 +452,17 @@ int main() {
 
 def test_header_links_from_cpp(tmp_path):
     """extern "C": a C++ program includes the header and links the C object."""
-    cc, cxx = find_compiler(), shutil.which("c++") or shutil.which("g++") or shutil.which("clang++")
+    cc = find_compiler()
+    cxx = next(([p] for p in map(which, ("c++", "g++", "clang++")) if p), None) or zig("c++")
     if cc is None or cxx is None:
-        pytest.skip("needs a C and a C++ compiler")
+        pytest.skip("needs a C and a C++ compiler (system, or the ziglang package of the test extra)")
     (tmp_path / "main.cpp").write_text(CPP_MAIN)
-    steps = [[cc, "-std=c99", "-O2", "-c", str(SOURCE), "-o", str(tmp_path / "att.o")],
-             [cxx, "-Wall", "-Wextra", "-Werror", "-I", str(SOURCE.parent), "-c", str(tmp_path / "main.cpp"),
-              "-o", str(tmp_path / "main.o")],
-             [cxx, str(tmp_path / "main.o"), str(tmp_path / "att.o"), "-lm", "-o", str(tmp_path / "main")],
-             [str(tmp_path / "main")]]
+    objs = [str(tmp_path / f"att_{p}.o") for p in SOURCES]
+    steps = [[*cc, "-std=c99", "-O2", "-c", str(src), "-o", obj] for src, obj in zip(SOURCES.values(), objs)]
+    steps += [[*cxx, "-Wall", "-Wextra", "-Werror", "-I", str(C_DIR), "-c", str(tmp_path / "main.cpp"),
+               "-o", str(tmp_path / "main.o")],
+              [*cxx, str(tmp_path / "main.o"), *objs, "-lm", "-o", str(tmp_path / "main")],
+              [str(tmp_path / "main")]]
     for cmd in steps:
         res = subprocess.run(cmd, capture_output=True, text=True)
         assert res.returncode == 0, f"{' '.join(cmd)}: {res.stderr}"

@@ -22,8 +22,8 @@ def clib(tmp_path_factory):
     from pathlib import Path
     if find_compiler() is None:
         pytest.skip("no C compiler")
-    src = Path(__file__).resolve().parents[1] / "generated" / "c" / "attitude.c"
-    lib, _ = compile_library(src, tmp_path_factory.mktemp("xlib"))
+    c_dir = Path(__file__).resolve().parents[1] / "generated" / "c"
+    lib, _ = compile_library([c_dir / "attitude_f64.c", c_dir / "attitude_f32.c"], tmp_path_factory.mktemp("xlib"))
     return ctypes.CDLL(str(lib))
 
 

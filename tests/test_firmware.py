@@ -1,69 +1,43 @@
-"""The generated C library as a firmware team uses it.
+"""The generated C library as a firmware team uses it (Cortex-M4F checks:
+tests/test_cortex_m4.py).
 
-* strict compiles: gcc and clang, C99 and C11, every warning an error; the
-  header from C++17;
-* Cortex-M4F (arm-none-eabi-gcc, FPv4-SP): no att_*_f32 function references
-  double-precision code (soft-double helpers, double libm, _f64 functions),
-  read from the relocations of each function section; a planted double use is
-  caught, so the check cannot pass vacuously;
+* strict compiles: gcc and clang, C99 and C11, every warning an error, each of
+  attitude_f64.c and attitude_f32.c on its own; the header from C++17;
 * tests/c/test_attitude.c (known vectors, round trips, both precisions) under
   AddressSanitizer + UBSan, with clang, and cross-built for ARM Linux (VFPv3,
   and VFPv4 with fused multiply-add contraction), run under qemu-arm;
-* CMake: add_subdirectory consumer, and the top-level build with CTest;
+* CMake: add_subdirectory consumer (both precisions, and f32 only), and the
+  top-level build with CTest;
 * docs/c.md: its example compiles and prints what the page says, its function
-  table lists exactly the generated functions; docs/c-size.md is up to date.
+  table lists exactly the generated functions.
 
-Tools come from .ci/install-debian-packages.sh; a test skips (naming the tool)
-only when one is missing.
+Tools: tests/toolchain.py (cmake, ninja and the ziglang clang come from the
+test extra; the others from .ci/install-debian-packages.sh, and a test skips
+naming the Debian package only when one is missing).
 """
-import importlib.util
 import json
 import os
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
+from toolchain import clang, cmake_generator, cxx, firmware_report, host_cc, need, run
+
 ROOT = Path(__file__).resolve().parents[1]
 C_DIR = ROOT / "generated" / "c"
-SOURCE = C_DIR / "attitude.c"
+SOURCES = [C_DIR / "attitude_f64.c", C_DIR / "attitude_f32.c"]
+F32_SOURCE = C_DIR / "attitude_f32.c"
 HEADER = C_DIR / "attitude.h"
 TEST_PROGRAM = ROOT / "tests" / "c" / "test_attitude.c"
 DOC = ROOT / "docs" / "c.md"
-SIZE_DOC = ROOT / "docs" / "c-size.md"
 NAMES = sorted(json.loads((ROOT / "generated" / "opcount.json").read_text()))
 SEQUENCES = ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")
 TEST_PROGRAM_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion",
                       "-Wdouble-promotion", "-Wshadow", "-Werror"]
 SUMMARY = re.compile(r"^(\d+) passed, (\d+) failed$")
 MIN_CHECKS = 500   # tests/c/test_attitude.c runs ~870 checks; guards against an empty run
-
-
-def _load_report():
-    spec = importlib.util.spec_from_file_location("firmware_report", ROOT / "tools" / "firmware_report.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-report = _load_report()
-WARNINGS = report.WARNINGS
-
-
-def need(*tools):
-    missing = [t for t in tools if shutil.which(t) is None]
-    if missing:
-        pytest.skip(f"{', '.join(missing)} not installed (.ci/install-debian-packages.sh installs it)")
-
-
-def run(cmd, cwd=None, env=None, check=True, timeout=120):
-    res = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True,
-                         timeout=timeout)
-    if check:
-        assert res.returncode == 0, f"{' '.join(map(str, cmd))} -> {res.returncode}\n{res.stdout}{res.stderr}"
-    return res
+WARNINGS = firmware_report().WARNINGS
 
 
 def assert_summary(stdout):
@@ -78,9 +52,13 @@ def assert_summary(stdout):
 @pytest.mark.parametrize("std", ["c99", "c11"])
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
 def test_strict_compile(cc, std, tmp_path):
-    need(cc)
-    res = run([cc, f"-std={std}", "-O2", *WARNINGS, "-c", SOURCE, "-o", tmp_path / "attitude.o"])
-    assert res.stderr.strip() == ""
+    """Each precision's file compiles on its own (so a firmware build may take one)."""
+    cmd = need("gcc") if cc == "gcc" else clang()   # clang: the system's, else the ziglang package's
+    if cmd is None:
+        need("clang", "ziglang")
+    for src in SOURCES:
+        res = run([*cmd, f"-std={std}", "-O2", *WARNINGS, "-c", src, "-o", tmp_path / f"{src.stem}.o"])
+        assert res.stderr.strip() == ""
 
 
 CXX_MAIN = r"""
@@ -103,83 +81,19 @@ int main()
 
 
 def test_header_from_cxx17(tmp_path):
-    need("gcc", "g++")
-    obj = tmp_path / "attitude.o"
-    run(["gcc", "-std=c99", "-O2", *WARNINGS, "-c", SOURCE, "-o", obj])
+    cc, cxx_cmd = host_cc(), cxx()
+    if cc is None or cxx_cmd is None:
+        need("gcc", "g++", "ziglang")
+    objs = []
+    for src in SOURCES:
+        objs.append(tmp_path / f"{src.stem}.o")
+        run([*cc, "-std=c99", "-O2", *WARNINGS, "-c", src, "-o", objs[-1]])
     (tmp_path / "main.cpp").write_text(CXX_MAIN)
     exe = tmp_path / "app"
-    res = run(["g++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", C_DIR,
-               tmp_path / "main.cpp", obj, "-lm", "-o", exe])
+    res = run([*cxx_cmd, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", C_DIR,
+               tmp_path / "main.cpp", *objs, "-lm", "-o", exe])
     assert res.stderr.strip() == ""
     assert run([exe]).stdout.strip() == "1 -1 -1|0 0 0 1"
-
-
-# ---------------------------------------------------------------- Cortex-M4F
-@pytest.fixture(scope="module")
-def m4():
-    need(report.CC, report.SIZE, report.OBJDUMP)
-    return report.analyse()
-
-
-def test_cortex_m4_compiles_cleanly(m4):
-    assert m4["diagnostics"] == ""
-    expected = {f"att_{n}_{p}" for n in NAMES for p in ("f64", "f32")}
-    assert set(m4["sizes"]) == expected     # one section per function: the scan covers all
-
-
-def test_cortex_m4_f32_uses_no_double(m4):
-    refs = m4["refs"]
-    assert m4["bad"] == {}, f"f32 functions using double precision: {m4['bad']}"
-    # the scan sees real calls: float libm in f32 code, soft-double helpers in f64 code
-    f32_calls = {s for n, syms in refs.items() if n.endswith("_f32") for s in syms}
-    f64_calls = {s for n, syms in refs.items() if n.endswith("_f64") for s in syms}
-    assert {"sinf", "cosf", "atan2f"} <= f32_calls
-    assert {"__aeabi_dmul", "__aeabi_dadd", "atan2"} <= f64_calls
-    assert all(report.is_double_symbol(s) for s in ("__aeabi_dmul", "__aeabi_f2d", "__aeabi_d2f",
-                                                    "sin", "atan2", "sqrt", "att_skew_f64"))
-
-
-PLANTED = r"""
-#include <math.h>
-void att_good_f32(const float x[1], float y[1]);
-void att_widened_f32(const float x[1], float y[1]);
-void att_libm_f32(const float x[1], float y[1]);
-void att_calls_f64_f32(const float x[1], float y[1]);
-void att_skew_f64(const double v[3], double S[9]);
-
-void att_good_f32(const float x[1], float y[1]) { y[0] = sinf(x[0]) * 2.0F; }
-void att_widened_f32(const float x[1], float y[1]) { y[0] = (float)((double)x[0] * 1.000001); }
-void att_libm_f32(const float x[1], float y[1]) { y[0] = (float)atan2((double)x[0], 3.0); }
-void att_calls_f64_f32(const float x[1], float y[1])
-{
-    const double v[3] = {(double)x[0], 0.0, 0.0};
-    double S[9];
-    att_skew_f64(v, S);
-    y[0] = (float)S[7];
-}
-"""
-
-
-def test_double_check_catches_planted_double_use(tmp_path):
-    need(report.CC, report.OBJDUMP)
-    (tmp_path / "planted.c").write_text(PLANTED)
-    obj = tmp_path / "planted.o"
-    assert report.compile_m4(tmp_path / "planted.c", obj).strip() == ""
-    bad = report.double_check(report.references(obj))
-    assert set(bad) == {"att_widened_f32", "att_libm_f32", "att_calls_f64_f32"}
-    assert "__aeabi_dmul" in bad["att_widened_f32"] and "__aeabi_f2d" in bad["att_widened_f32"]
-    assert "atan2" in bad["att_libm_f32"]
-    assert "att_skew_f64" in bad["att_calls_f64_f32"]
-
-
-def test_size_report_is_current(m4):
-    fresh = report.render(m4)
-    assert "**PASS**" in fresh
-    committed = SIZE_DOC.read_text() if SIZE_DOC.exists() else ""
-    if f"`{m4['version']}`" in committed:   # sizes are only comparable for the same compiler
-        assert committed == fresh, "docs/c-size.md is stale: run python tools/firmware_report.py"
-    else:
-        assert "## Per function" in committed, "docs/c-size.md missing: run tools/firmware_report.py"
 
 
 # ---------------------------------------------------------------- the C test program
@@ -188,7 +102,7 @@ def test_c_program_with_sanitizers(tmp_path):
     exe = tmp_path / "test_attitude"
     run(["gcc", *TEST_PROGRAM_FLAGS, "-O1", "-g", "-fsanitize=address,undefined",
          "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-I", C_DIR,
-         TEST_PROGRAM, SOURCE, "-lm", "-o", exe])
+         TEST_PROGRAM, *SOURCES, "-lm", "-o", exe])
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=0:abort_on_error=0",
                UBSAN_OPTIONS="print_stacktrace=1")
     res = run([exe], env=env, check=False)
@@ -198,9 +112,11 @@ def test_c_program_with_sanitizers(tmp_path):
 
 
 def test_c_program_clang(tmp_path):
-    need("clang")
+    cmd = clang()
+    if cmd is None:
+        need("clang", "ziglang")
     exe = tmp_path / "test_attitude"
-    run(["clang", *TEST_PROGRAM_FLAGS, "-O2", "-I", C_DIR, TEST_PROGRAM, SOURCE, "-lm", "-o", exe])
+    run([*cmd, *TEST_PROGRAM_FLAGS, "-O2", "-I", C_DIR, TEST_PROGRAM, *SOURCES, "-lm", "-o", exe])
     assert_summary(run([exe]).stdout)
 
 
@@ -212,7 +128,7 @@ def test_c_program_on_arm_linux_under_qemu(fpu, tmp_path):
     need("arm-linux-gnueabihf-gcc", "qemu-arm")
     exe = tmp_path / "test_attitude_armhf"
     run(["arm-linux-gnueabihf-gcc", *TEST_PROGRAM_FLAGS, *fpu, "-O2", "-static", "-mfloat-abi=hard",
-         "-I", C_DIR, TEST_PROGRAM, SOURCE, "-lm", "-o", exe])
+         "-I", C_DIR, TEST_PROGRAM, *SOURCES, "-lm", "-o", exe])
     res = run(["qemu-arm", exe], check=False)
     assert res.returncode == 0, res.stdout[-4000:] + res.stderr[-4000:]
     assert_summary(res.stdout)
@@ -223,7 +139,7 @@ CONSUMER_CMAKE = """cmake_minimum_required(VERSION 3.13)
 project(consumer C)
 add_subdirectory("{root}" attitude)
 add_executable(app main.c)
-target_link_libraries(app PRIVATE attitude)
+target_link_libraries(app PRIVATE {target})
 """
 CONSUMER_MAIN = r"""#include <stdio.h>
 #include "attitude.h"
@@ -231,34 +147,66 @@ CONSUMER_MAIN = r"""#include <stdio.h>
 int main(void)
 {
     const double phi[3] = {0.0, 0.0, 3.141592653589793};   /* 180 deg about z */
+    const float phi_f[3] = {0.0F, 1.5707964F, 0.0F};       /* 90 deg about y */
     double q[4];
+    float qf[4];
     att_rotvec_to_quat_f64(phi, q);
-    printf("%.3f %.3f %.3f %.3f\n", q[0], q[1], q[2], q[3]);
+    att_rotvec_to_quat_f32(phi_f, qf);
+    printf("%.3f %.3f %.3f %.3f|%.3f %.3f %.3f %.3f\n", q[0], q[1], q[2], q[3],
+           (double)qf[0], (double)qf[1], (double)qf[2], (double)qf[3]);
+    return 0;
+}
+"""
+CONSUMER_MAIN_F32 = r"""#include <stdio.h>
+#include "attitude.h"
+
+int main(void)
+{
+    const float phi[3] = {1.5707964F, 0.0F, 0.0F};         /* 90 deg about x */
+    float q[4];
+    att_rotvec_to_quat_f32(phi, q);
+    printf("%.3f %.3f %.3f %.3f\n", (double)q[0], (double)q[1], (double)q[2], (double)q[3]);
     return 0;
 }
 """
 
 
-def _cmake_build(src, build):
-    run(["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release"])
-    run(["cmake", "--build", build, "-j", "2"])
+def _cmake_build(src, build, *build_args):
+    cmake, = need("cmake")
+    run([cmake, *cmake_generator(), "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release"])
+    run([cmake, "--build", build, "-j", "2", *build_args])
+
+
+def _consumer(tmp_path, target, main, *build_args):
+    need("gcc")
+    src = tmp_path / "consumer"
+    src.mkdir()
+    (src / "CMakeLists.txt").write_text(CONSUMER_CMAKE.format(root=ROOT.as_posix(), target=target))
+    (src / "main.c").write_text(main)
+    _cmake_build(src, tmp_path / "build", *build_args)
+    assert not list((tmp_path / "build").rglob("test_attitude")), "tests built in a consumer"
+    return tmp_path / "build"
 
 
 def test_cmake_add_subdirectory_consumer(tmp_path):
-    need("cmake", "gcc")
-    src = tmp_path / "consumer"
-    src.mkdir()
-    (src / "CMakeLists.txt").write_text(CONSUMER_CMAKE.format(root=ROOT.as_posix()))
-    (src / "main.c").write_text(CONSUMER_MAIN)
-    _cmake_build(src, tmp_path / "build")
-    assert run([tmp_path / "build" / "app"]).stdout.strip() == "0.000 0.000 0.000 1.000"
-    assert not list((tmp_path / "build").rglob("test_attitude")), "tests built in a consumer"
+    build = _consumer(tmp_path, "attitude", CONSUMER_MAIN)
+    assert run([build / "app"]).stdout.strip() == "0.000 0.000 0.000 1.000|0.707 0.000 0.707 0.000"
+
+
+def test_cmake_consumer_of_one_precision(tmp_path):
+    """An app linking attitude::f32 needs attitude_f32.c only: no double function is compiled."""
+    build = _consumer(tmp_path, "attitude::f32", CONSUMER_MAIN_F32, "--target", "app")
+    assert run([build / "app"]).stdout.strip() == "0.707 0.707 0.000 0.000"
+    objects = sorted(p.name for p in build.rglob("*.o"))
+    assert any("attitude_f32.c" in o for o in objects), objects
+    assert not any("attitude_f64.c" in o for o in objects), f"f64 code compiled: {objects}"
 
 
 def test_cmake_top_level_ctest(tmp_path):
-    need("cmake", "ctest", "gcc")
+    need("gcc")
     _cmake_build(ROOT, tmp_path / "build")
-    res = run(["ctest", "--test-dir", tmp_path / "build", "--output-on-failure"])
+    ctest, = need("ctest")
+    res = run([ctest, "--test-dir", tmp_path / "build", "--output-on-failure"])
     assert "100% tests passed" in res.stdout
 
 
@@ -274,7 +222,7 @@ def test_doc_example_compiles_and_prints_documented_output(tmp_path):
     (tmp_path / "example.c").write_text(_doc_block("c", "## Example"))
     exe = tmp_path / "example"
     run(["gcc", *TEST_PROGRAM_FLAGS, "-Wfloat-conversion", "-I", C_DIR, tmp_path / "example.c",
-         SOURCE, "-lm", "-o", exe])
+         *SOURCES, "-lm", "-o", exe])
     assert run([exe]).stdout == _doc_block("text", "## Example")
 
 
@@ -295,7 +243,7 @@ def test_outputs_written_after_inputs_read():
     output (directly or through a callee). Bodies are straight-line code with
     if/else, so line order is execution order."""
     signatures = dict(re.findall(r"^void (att_\w+)\((.*?)\);", HEADER.read_text(), flags=re.M))
-    bodies = dict(re.findall(r"^void (att_\w+)\(.*?\)\n\{\n(.*?)^\}", SOURCE.read_text(), flags=re.S | re.M))
+    bodies = dict(re.findall(r"^void (att_\w+)\(.*?\)\n\{\n(.*?)^\}", "".join(f.read_text() for f in SOURCES), flags=re.S | re.M))
     assert set(bodies) == set(signatures) and len(bodies) == 2 * len(NAMES)
     for name, body in bodies.items():
         params = [p.strip() for p in signatures[name].split(",")]

@@ -12,6 +12,10 @@
  * Every function takes its inputs first (arrays as const pointers, scalars by
  * value) and writes its outputs last; outputs may alias inputs. No allocation,
  * no global state, no recursion; needs <math.h> only (link with -lm).
+ *
+ * Definitions: attitude_f64.c (the _f64 functions) and attitude_f32.c (the
+ * _f32 functions). Each is self-contained: compile only the precision you call
+ * (e.g. attitude_f32.c alone on a single-precision FPU), or both.
  */
 #ifndef ATTITUDE_H
 #define ATTITUDE_H

@@ -1,8 +1,13 @@
 /*
- * attitude.c - 3-D attitude transformations in C99 (see attitude.h).
+ * attitude_f64.c - 3-D attitude transformations in C99, the double functions
+ * att_*_f64 (declared in attitude.h).
  *
  * GENERATED FILE: written by `python -m derive` from the SymPy derivations in
  * derive/. Do not edit; change the derivation and regenerate.
+ *
+ * Self-contained: the functions here call only each other and <math.h>, so a
+ * build that needs one precision compiles this file alone (attitude_f32.c holds
+ * the other precision).
  */
 #include "attitude.h"
 
@@ -25,23 +30,6 @@ void att_skew_f64(const double v[3], double S[9])
     S[8] = 0.0;
 }
 
-/* Skew-symmetric cross-product matrix, [v]x b = v x b. */
-void att_skew_f32(const float v[3], float S[9])
-{
-    const float v0 = v[0];
-    const float v1 = v[1];
-    const float v2 = v[2];
-    S[0] = 0.0F;
-    S[1] = -v2;
-    S[2] = v1;
-    S[3] = v2;
-    S[4] = 0.0F;
-    S[5] = -v0;
-    S[6] = -v1;
-    S[7] = v0;
-    S[8] = 0.0F;
-}
-
 /* Rotate v by theta about the unit axis k (Rodrigues). */
 void att_rodrigues_rotate_f64(const double k[3], double theta, const double v[3], double v_rot[3])
 {
@@ -54,23 +42,6 @@ void att_rodrigues_rotate_f64(const double k[3], double theta, const double v[3]
     const double c = cos(theta);
     const double s = sin(theta);
     const double d = (1.0 - c)*(k0*v0 + k1*v1 + k2*v2);
-    v_rot[0] = c*v0 + d*k0 + s*(k1*v2 - k2*v1);
-    v_rot[1] = c*v1 + d*k1 + s*(k2*v0 - k0*v2);
-    v_rot[2] = c*v2 + d*k2 + s*(k0*v1 - k1*v0);
-}
-
-/* Rotate v by theta about the unit axis k (Rodrigues). */
-void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], float v_rot[3])
-{
-    const float k0 = k[0];
-    const float k1 = k[1];
-    const float k2 = k[2];
-    const float v0 = v[0];
-    const float v1 = v[1];
-    const float v2 = v[2];
-    const float c = cosf(theta);
-    const float s = sinf(theta);
-    const float d = (1.0F - c)*(k0*v0 + k1*v1 + k2*v2);
     v_rot[0] = c*v0 + d*k0 + s*(k1*v2 - k2*v1);
     v_rot[1] = c*v1 + d*k1 + s*(k2*v0 - k0*v2);
     v_rot[2] = c*v2 + d*k2 + s*(k0*v1 - k1*v0);
@@ -104,34 +75,6 @@ void att_axis_angle_to_dcm_f64(const double k[3], double theta, double R[9])
     R[8] = oc*k2*k2 + zt0;
 }
 
-/* DCM of the rotation by theta about the unit axis k. */
-void att_axis_angle_to_dcm_f32(const float k[3], float theta, float R[9])
-{
-    const float k0 = k[0];
-    const float k1 = k[1];
-    const float k2 = k[2];
-    const float c = cosf(theta);
-    const float s = sinf(theta);
-    const float oc = 1.0F - c;
-    const float zt7 = k1*k2*oc;
-    const float zt0 = 1.0F - oc;
-    const float zt1 = k2*s;
-    const float zt2 = k0*oc;
-    const float zt3 = k1*zt2;
-    const float zt4 = k1*s;
-    const float zt5 = k2*zt2;
-    const float zt6 = k0*s;
-    R[0] = oc*k0*k0 + zt0;
-    R[1] = zt3 - zt1;
-    R[2] = zt4 + zt5;
-    R[3] = zt1 + zt3;
-    R[4] = oc*k1*k1 + zt0;
-    R[5] = zt7 - zt6;
-    R[6] = zt5 - zt4;
-    R[7] = zt6 + zt7;
-    R[8] = oc*k2*k2 + zt0;
-}
-
 /* Quaternion cos(theta/2) + k sin(theta/2). */
 void att_axis_angle_to_quat_f64(const double k[3], double theta, double q[4])
 {
@@ -141,21 +84,6 @@ void att_axis_angle_to_quat_f64(const double k[3], double theta, double q[4])
     const double zt0 = 0.5*theta;
     const double c = cos(zt0);
     const double s = sin(zt0);
-    q[0] = c;
-    q[1] = k0*s;
-    q[2] = k1*s;
-    q[3] = k2*s;
-}
-
-/* Quaternion cos(theta/2) + k sin(theta/2). */
-void att_axis_angle_to_quat_f32(const float k[3], float theta, float q[4])
-{
-    const float k0 = k[0];
-    const float k1 = k[1];
-    const float k2 = k[2];
-    const float zt0 = 0.5F*theta;
-    const float c = cosf(zt0);
-    const float s = sinf(zt0);
     q[0] = c;
     q[1] = k0*s;
     q[2] = k1*s;
@@ -192,36 +120,6 @@ void att_quat_to_dcm_f64(const double q[4], double R[9])
     R[8] = 1.0 - zt0 - zt4;
 }
 
-/* DCM of a unit quaternion (form 1 - 2(y^2+z^2) on the diagonal). */
-void att_quat_to_dcm_f32(const float q[4], float R[9])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float t1 = 2.0F*q1;
-    const float t2 = 2.0F*q2;
-    const float t3 = 2.0F*q3;
-    const float zt6 = q1*t2;
-    const float zt7 = q1*t3;
-    const float zt8 = q2*t3;
-    const float zt0 = q2*t2;
-    const float zt1 = q3*t3 - 1.0F;
-    const float zt2 = q0*t3;
-    const float zt3 = q0*t2;
-    const float zt4 = q1*t1;
-    const float zt5 = q0*t1;
-    R[0] = -zt0 - zt1;
-    R[1] = zt6 - zt2;
-    R[2] = zt3 + zt7;
-    R[3] = zt2 + zt6;
-    R[4] = -zt1 - zt4;
-    R[5] = zt8 - zt5;
-    R[6] = zt7 - zt3;
-    R[7] = zt5 + zt8;
-    R[8] = 1.0F - zt0 - zt4;
-}
-
 /* Hamilton product p (x) q. */
 void att_quat_multiply_f64(const double p[4], const double q[4], double r[4])
 {
@@ -233,23 +131,6 @@ void att_quat_multiply_f64(const double p[4], const double q[4], double r[4])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    r[0] = p0*q0 - p1*q1 - p2*q2 - p3*q3;
-    r[1] = p0*q1 + p1*q0 + p2*q3 - p3*q2;
-    r[2] = p0*q2 + p2*q0 + p3*q1 - p1*q3;
-    r[3] = p0*q3 + p1*q2 + p3*q0 - p2*q1;
-}
-
-/* Hamilton product p (x) q. */
-void att_quat_multiply_f32(const float p[4], const float q[4], float r[4])
-{
-    const float p0 = p[0];
-    const float p1 = p[1];
-    const float p2 = p[2];
-    const float p3 = p[3];
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
     r[0] = p0*q0 - p1*q1 - p2*q2 - p3*q3;
     r[1] = p0*q1 + p1*q0 + p2*q3 - p3*q2;
     r[2] = p0*q2 + p2*q0 + p3*q1 - p1*q3;
@@ -269,19 +150,6 @@ void att_quat_conjugate_f64(const double q[4], double qc[4])
     qc[3] = -q3;
 }
 
-/* Conjugate q* = [w, -x, -y, -z] (the inverse for unit q). */
-void att_quat_conjugate_f32(const float q[4], float qc[4])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    qc[0] = q0;
-    qc[1] = -q1;
-    qc[2] = -q2;
-    qc[3] = -q3;
-}
-
 /* q / |q|. */
 void att_quat_normalize_f64(const double q[4], double qn[4])
 {
@@ -290,20 +158,6 @@ void att_quat_normalize_f64(const double q[4], double qn[4])
     const double q2 = q[2];
     const double q3 = q[3];
     const double inv = 1.0/sqrt(q0*q0 + q1*q1 + q2*q2 + q3*q3);
-    qn[0] = inv*q0;
-    qn[1] = inv*q1;
-    qn[2] = inv*q2;
-    qn[3] = inv*q3;
-}
-
-/* q / |q|. */
-void att_quat_normalize_f32(const float q[4], float qn[4])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float inv = 1.0F/sqrtf(q0*q0 + q1*q1 + q2*q2 + q3*q3);
     qn[0] = inv*q0;
     qn[1] = inv*q1;
     qn[2] = inv*q2;
@@ -326,27 +180,6 @@ void att_quat_rotate_f64(const double q[4], const double v[3], double v_rot[3])
     const double tx = u2y*v2 - u2z*v1;
     const double ty = u2z*v0 - u2x*v2;
     const double tz = u2x*v1 - u2y*v0;
-    v_rot[0] = q0*tx + q2*tz + v0 - q3*ty;
-    v_rot[1] = q0*ty + q3*tx + v1 - q1*tz;
-    v_rot[2] = q0*tz + q1*ty + v2 - q2*tx;
-}
-
-/* Rotate v by the unit quaternion q: q (x) [0, v] (x) q*. */
-void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float v0 = v[0];
-    const float v1 = v[1];
-    const float v2 = v[2];
-    const float u2x = q1 + q1;
-    const float u2y = q2 + q2;
-    const float u2z = q3 + q3;
-    const float tx = u2y*v2 - u2z*v1;
-    const float ty = u2z*v0 - u2x*v2;
-    const float tz = u2x*v1 - u2y*v0;
     v_rot[0] = q0*tx + q2*tz + v0 - q3*ty;
     v_rot[1] = q0*ty + q3*tx + v1 - q1*tz;
     v_rot[2] = q0*tz + q1*ty + v2 - q2*tx;
@@ -430,83 +263,6 @@ void att_dcm_to_quat_f64(const double R[9], double q[4])
 }
 
 /*
- * Unit quaternion of a rotation matrix (Shepperd: branch on the largest of 4w^2, 4x^2, 4y^2,
- * 4z^2), w >= 0; exact at 180 degrees.
- */
-void att_dcm_to_quat_f32(const float R[9], float q[4])
-{
-    const float R00 = R[0];
-    const float R01 = R[1];
-    const float R02 = R[2];
-    const float R10 = R[3];
-    const float R11 = R[4];
-    const float R12 = R[5];
-    const float R20 = R[6];
-    const float R21 = R[7];
-    const float R22 = R[8];
-    const float hp = R00 + 1.0F;
-    const float hs = R11 + R22;
-    const float hm = 1.0F - R00;
-    const float hd = R11 - R22;
-    const float t0 = hp + hs;
-    const float t1 = hp - hs;
-    const float t2 = hd + hm;
-    const float t3 = hm - hd;
-    float qw;
-    float qx;
-    float qy;
-    float qz;
-    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
-        const float zt0 = sqrtf(t0);
-        const float zt1 = 0.5F/zt0;
-        qw = 0.5F*zt0;
-        qx = zt1*(R21 - R12);
-        qy = zt1*(R02 - R20);
-        qz = zt1*(R10 - R01);
-    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
-        const float zt2 = sqrtf(t1);
-        const float zt3 = 0.5F/zt2;
-        qw = zt3*(R21 - R12);
-        qx = 0.5F*zt2;
-        qy = zt3*(R01 + R10);
-        qz = zt3*(R02 + R20);
-    } else if (t2 >= t3) {  /* q2 largest */
-        const float zt4 = sqrtf(t2);
-        const float zt5 = 0.5F/zt4;
-        qw = zt5*(R02 - R20);
-        qx = zt5*(R01 + R10);
-        qy = 0.5F*zt4;
-        qz = zt5*(R12 + R21);
-    } else {  /* q3 largest */
-        const float zt6 = sqrtf(t3);
-        const float zt7 = 0.5F/zt6;
-        qw = zt7*(R10 - R01);
-        qx = zt7*(R02 + R20);
-        qy = zt7*(R12 + R21);
-        qz = 0.5F*zt6;
-    }
-    float w;
-    float x;
-    float y;
-    float z;
-    if (qw < 0.0F) {  /* w < 0 */
-        w = -qw;
-        x = -qx;
-        y = -qy;
-        z = -qz;
-    } else {  /* w >= 0 */
-        w = qw;
-        x = qx;
-        y = qy;
-        z = qz;
-    }
-    q[0] = w;
-    q[1] = x;
-    q[2] = y;
-    q[3] = z;
-}
-
-/*
  * Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor form
  * below the derived switch point.
  */
@@ -526,33 +282,6 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4])
         const double zt1 = 0.5*zt0;
         w = cos(zt1);
         s = sin(zt1)/zt0;
-    }
-    q[0] = w;
-    q[1] = phi0*s;
-    q[2] = phi1*s;
-    q[3] = phi2*s;
-}
-
-/*
- * Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor form
- * below the derived switch point.
- */
-void att_rotvec_to_quat_f32(const float phi[3], float q[4])
-{
-    const float phi0 = phi[0];
-    const float phi1 = phi[1];
-    const float phi2 = phi[2];
-    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
-    float w;
-    float s;
-    if (t2 < 0.140000001F) {  /* Taylor */
-        w = t2*(0.00260416674F*t2 - 0.125F) + 1.0F;
-        s = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
-    } else {  /* closed form */
-        const float zt0 = sqrtf(t2);
-        const float zt1 = 0.5F*zt0;
-        w = cosf(zt1);
-        s = sinf(zt1)/zt0;
     }
     q[0] = w;
     q[1] = phi0*s;
@@ -581,27 +310,6 @@ void att_rotvec_to_dcm_f64(const double phi[3], double R[9])
     R[8] = out_R[8];
 }
 
-/*
- * DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, evaluated as
- * R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).
- */
-void att_rotvec_to_dcm_f32(const float phi[3], float R[9])
-{
-    float out_q[4];
-    att_rotvec_to_quat_f32(phi, out_q);
-    float out_R[9];
-    att_quat_to_dcm_f32(out_q, out_R);
-    R[0] = out_R[0];
-    R[1] = out_R[1];
-    R[2] = out_R[2];
-    R[3] = out_R[3];
-    R[4] = out_R[4];
-    R[5] = out_R[5];
-    R[6] = out_R[6];
-    R[7] = out_R[7];
-    R[8] = out_R[8];
-}
-
 /* First-order approximation I + [phi]x (not orthogonal; error 1/2 [phi]x^2). */
 void att_rotvec_to_dcm_small_f64(const double phi[3], double R[9])
 {
@@ -617,23 +325,6 @@ void att_rotvec_to_dcm_small_f64(const double phi[3], double R[9])
     R[6] = -phi1;
     R[7] = phi0;
     R[8] = 1.0;
-}
-
-/* First-order approximation I + [phi]x (not orthogonal; error 1/2 [phi]x^2). */
-void att_rotvec_to_dcm_small_f32(const float phi[3], float R[9])
-{
-    const float phi0 = phi[0];
-    const float phi1 = phi[1];
-    const float phi2 = phi[2];
-    R[0] = 1.0F;
-    R[1] = -phi2;
-    R[2] = phi1;
-    R[3] = phi2;
-    R[4] = 1.0F;
-    R[5] = -phi0;
-    R[6] = -phi1;
-    R[7] = phi0;
-    R[8] = 1.0F;
 }
 
 /*
@@ -676,46 +367,6 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3])
     phi[2] = a3*f;
 }
 
-/*
- * Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0 and
- * pi; Taylor form of atan(u)/u below the derived switch point).
- */
-void att_quat_to_rotvec_f32(const float q[4], float phi[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    float a0;
-    float a1;
-    float a2;
-    float a3;
-    if (q0 < 0.0F) {  /* w < 0 */
-        a0 = -q0;
-        a1 = -q1;
-        a2 = -q2;
-        a3 = -q3;
-    } else {  /* w >= 0 */
-        a0 = q0;
-        a1 = q1;
-        a2 = q2;
-        a3 = q3;
-    }
-    const float s2 = a1*a1 + a2*a2 + a3*a3;
-    float f;
-    if (s2 < 0.00747000007F*a0*a0) {  /* Taylor */
-        const float zt0 = 1.0F/(a0*a0);
-        const float zt1 = s2*zt0;
-        f = 2.0F*(zt1*(0.200000003F*zt1 - 0.333333343F) + 1.0F)/a0;
-    } else {  /* closed form */
-        const float zt2 = sqrtf(s2);
-        f = 2.0F*atan2f(zt2, a0)/zt2;
-    }
-    phi[0] = a1*f;
-    phi[1] = a2*f;
-    phi[2] = a3*f;
-}
-
 /* Rotation vector of a DCM, via the branch-safe quaternion. */
 void att_dcm_to_rotvec_f64(const double R[9], double phi[3])
 {
@@ -723,18 +374,6 @@ void att_dcm_to_rotvec_f64(const double R[9], double phi[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_phi[3];
     att_quat_to_rotvec_f64(out_q, out_phi);
-    phi[0] = out_phi[0];
-    phi[1] = out_phi[1];
-    phi[2] = out_phi[2];
-}
-
-/* Rotation vector of a DCM, via the branch-safe quaternion. */
-void att_dcm_to_rotvec_f32(const float R[9], float phi[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_phi[3];
-    att_quat_to_rotvec_f32(out_q, out_phi);
     phi[0] = out_phi[0];
     phi[1] = out_phi[1];
     phi[2] = out_phi[2];
@@ -767,33 +406,6 @@ void att_euler_xyz_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt0*zt4;
 }
 
-/* DCM of intrinsic xyz: R_x(a1) R_y(a2) R_z(a3). */
-void att_euler_xyz_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles1);
-    const float zt1 = cosf(angles2);
-    const float zt2 = sinf(angles2);
-    const float zt3 = sinf(angles1);
-    const float zt4 = cosf(angles0);
-    const float zt9 = zt1*zt4;
-    const float zt5 = zt2*zt4;
-    const float zt6 = sinf(angles0);
-    const float zt7 = zt1*zt6;
-    const float zt8 = zt2*zt6;
-    R[0] = zt0*zt1;
-    R[1] = -zt0*zt2;
-    R[2] = zt3;
-    R[3] = zt3*zt7 + zt5;
-    R[4] = zt9 - zt3*zt8;
-    R[5] = -zt0*zt6;
-    R[6] = zt8 - zt3*zt9;
-    R[7] = zt3*zt5 + zt7;
-    R[8] = zt0*zt4;
-}
-
 /* Quaternion of intrinsic xyz: q_x(a1) (x) q_y(a2) (x) q_z(a3). */
 void att_euler_xyz_to_quat_f64(const double angles[3], double q[4])
 {
@@ -811,29 +423,6 @@ void att_euler_xyz_to_quat_f64(const double angles[3], double q[4])
     const double zt8 = cos(zt2);
     const double zt9 = cos(zt4);
     const double zt10 = zt5*zt8;
-    q[0] = zt7*zt8*zt9 - zt1*zt6;
-    q[1] = zt1*zt8*zt9 + zt6*zt7;
-    q[2] = zt3*zt7*zt9 - zt1*zt10;
-    q[3] = zt1*zt3*zt9 + zt10*zt7;
-}
-
-/* Quaternion of intrinsic xyz: q_x(a1) (x) q_y(a2) (x) q_z(a3). */
-void att_euler_xyz_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles0;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles1;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt0);
-    const float zt8 = cosf(zt2);
-    const float zt9 = cosf(zt4);
-    const float zt10 = zt5*zt8;
     q[0] = zt7*zt8*zt9 - zt1*zt6;
     q[1] = zt1*zt8*zt9 + zt6*zt7;
     q[2] = zt3*zt7*zt9 - zt1*zt10;
@@ -890,56 +479,6 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q1 + q3;
-    const float M1 = q0 - q2;
-    const float M2 = q1 - q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
 {
@@ -947,18 +486,6 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_xyz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic xyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xyz_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -991,33 +518,6 @@ void att_euler_xzy_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt2*zt5 + zt7;
 }
 
-/* DCM of intrinsic xzy: R_x(a1) R_z(a2) R_y(a3). */
-void att_euler_xzy_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles1);
-    const float zt1 = cosf(angles2);
-    const float zt2 = sinf(angles1);
-    const float zt3 = sinf(angles2);
-    const float zt4 = sinf(angles0);
-    const float zt5 = zt3*zt4;
-    const float zt6 = cosf(angles0);
-    const float zt9 = zt3*zt6;
-    const float zt7 = zt1*zt6;
-    const float zt8 = zt1*zt4;
-    R[0] = zt0*zt1;
-    R[1] = -zt2;
-    R[2] = zt0*zt3;
-    R[3] = zt2*zt7 + zt5;
-    R[4] = zt0*zt6;
-    R[5] = zt2*zt9 - zt8;
-    R[6] = zt2*zt8 - zt9;
-    R[7] = zt0*zt4;
-    R[8] = zt2*zt5 + zt7;
-}
-
 /* Quaternion of intrinsic xzy: q_x(a1) (x) q_z(a2) (x) q_y(a3). */
 void att_euler_xzy_to_quat_f64(const double angles[3], double q[4])
 {
@@ -1036,30 +536,6 @@ void att_euler_xzy_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = cos(zt4);
     const double zt10 = zt8*zt9;
     const double zt11 = zt3*zt9;
-    q[0] = zt1*zt6 + zt10*zt7;
-    q[1] = zt1*zt10 - zt6*zt7;
-    q[2] = zt5*zt7*zt8 - zt1*zt11;
-    q[3] = zt1*zt5*zt8 + zt11*zt7;
-}
-
-/* Quaternion of intrinsic xzy: q_x(a1) (x) q_z(a2) (x) q_y(a3). */
-void att_euler_xzy_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles0;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles1;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt0);
-    const float zt8 = cosf(zt2);
-    const float zt9 = cosf(zt4);
-    const float zt10 = zt8*zt9;
-    const float zt11 = zt3*zt9;
     q[0] = zt1*zt6 + zt10*zt7;
     q[1] = zt1*zt10 - zt6*zt7;
     q[2] = zt5*zt7*zt8 - zt1*zt11;
@@ -1116,56 +592,6 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 - q2;
-    const float M1 = q0 - q3;
-    const float M2 = q1 + q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
 {
@@ -1173,18 +599,6 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_xzy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic xzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xzy_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -1217,33 +631,6 @@ void att_euler_yxz_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt0*zt8;
 }
 
-/* DCM of intrinsic yxz: R_y(a1) R_x(a2) R_z(a3). */
-void att_euler_yxz_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles2);
-    const float zt2 = zt0*zt1;
-    const float zt3 = sinf(angles1);
-    const float zt4 = sinf(angles0);
-    const float zt5 = sinf(angles2);
-    const float zt9 = zt0*zt5;
-    const float zt6 = zt4*zt5;
-    const float zt7 = zt1*zt4;
-    const float zt8 = cosf(angles1);
-    R[0] = zt2 + zt3*zt6;
-    R[1] = zt3*zt7 - zt9;
-    R[2] = zt4*zt8;
-    R[3] = zt5*zt8;
-    R[4] = zt1*zt8;
-    R[5] = -zt3;
-    R[6] = zt3*zt9 - zt7;
-    R[7] = zt2*zt3 + zt6;
-    R[8] = zt0*zt8;
-}
-
 /* Quaternion of intrinsic yxz: q_y(a1) (x) q_x(a2) (x) q_z(a3). */
 void att_euler_yxz_to_quat_f64(const double angles[3], double q[4])
 {
@@ -1262,30 +649,6 @@ void att_euler_yxz_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = cos(zt4);
     const double zt10 = zt8*zt9;
     const double zt11 = zt3*zt9;
-    q[0] = zt1*zt6 + zt10*zt7;
-    q[1] = zt1*zt10 + zt6*zt7;
-    q[2] = zt11*zt7 - zt1*zt5*zt8;
-    q[3] = zt5*zt7*zt8 - zt1*zt11;
-}
-
-/* Quaternion of intrinsic yxz: q_y(a1) (x) q_x(a2) (x) q_z(a3). */
-void att_euler_yxz_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles1;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt0);
-    const float zt8 = cosf(zt2);
-    const float zt9 = cosf(zt4);
-    const float zt10 = zt8*zt9;
-    const float zt11 = zt3*zt9;
     q[0] = zt1*zt6 + zt10*zt7;
     q[1] = zt1*zt10 + zt6*zt7;
     q[2] = zt11*zt7 - zt1*zt5*zt8;
@@ -1342,56 +705,6 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 - q3;
-    const float M1 = q0 - q1;
-    const float M2 = q2 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
 {
@@ -1399,18 +712,6 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_yxz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic yxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yxz_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -1443,33 +744,6 @@ void att_euler_yzx_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt9 - zt4*zt5;
 }
 
-/* DCM of intrinsic yzx: R_y(a1) R_z(a2) R_x(a3). */
-void att_euler_yzx_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles1);
-    const float zt2 = sinf(angles0);
-    const float zt3 = sinf(angles2);
-    const float zt4 = zt2*zt3;
-    const float zt5 = sinf(angles1);
-    const float zt6 = cosf(angles2);
-    const float zt9 = zt0*zt6;
-    const float zt7 = zt2*zt6;
-    const float zt8 = zt0*zt3;
-    R[0] = zt0*zt1;
-    R[1] = zt4 - zt5*zt9;
-    R[2] = zt5*zt8 + zt7;
-    R[3] = zt5;
-    R[4] = zt1*zt6;
-    R[5] = -zt1*zt3;
-    R[6] = -zt1*zt2;
-    R[7] = zt5*zt7 + zt8;
-    R[8] = zt9 - zt4*zt5;
-}
-
 /* Quaternion of intrinsic yzx: q_y(a1) (x) q_z(a2) (x) q_x(a3). */
 void att_euler_yzx_to_quat_f64(const double angles[3], double q[4])
 {
@@ -1487,29 +761,6 @@ void att_euler_yzx_to_quat_f64(const double angles[3], double q[4])
     const double zt8 = cos(zt4);
     const double zt9 = cos(zt0);
     const double zt10 = zt3*zt8;
-    q[0] = zt7*zt8*zt9 - zt1*zt6;
-    q[1] = zt1*zt7*zt8 + zt6*zt9;
-    q[2] = zt1*zt5*zt7 + zt10*zt9;
-    q[3] = zt5*zt7*zt9 - zt1*zt10;
-}
-
-/* Quaternion of intrinsic yzx: q_y(a1) (x) q_z(a2) (x) q_x(a3). */
-void att_euler_yzx_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles2;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles1;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt2);
-    const float zt8 = cosf(zt4);
-    const float zt9 = cosf(zt0);
-    const float zt10 = zt3*zt8;
     q[0] = zt7*zt8*zt9 - zt1*zt6;
     q[1] = zt1*zt7*zt8 + zt6*zt9;
     q[2] = zt1*zt5*zt7 + zt10*zt9;
@@ -1566,56 +817,6 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 + q2;
-    const float M1 = q0 - q3;
-    const float M2 = q2 - q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
 {
@@ -1623,18 +824,6 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_yzx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic yzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yzx_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -1667,33 +856,6 @@ void att_euler_zxy_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt1*zt6;
 }
 
-/* DCM of intrinsic zxy: R_z(a1) R_x(a2) R_y(a3). */
-void att_euler_zxy_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles2);
-    const float zt9 = zt0*zt1;
-    const float zt2 = sinf(angles1);
-    const float zt3 = sinf(angles0);
-    const float zt4 = sinf(angles2);
-    const float zt5 = zt3*zt4;
-    const float zt6 = cosf(angles1);
-    const float zt7 = zt0*zt4;
-    const float zt8 = zt1*zt3;
-    R[0] = zt9 - zt2*zt5;
-    R[1] = -zt3*zt6;
-    R[2] = zt2*zt8 + zt7;
-    R[3] = zt2*zt7 + zt8;
-    R[4] = zt0*zt6;
-    R[5] = zt5 - zt2*zt9;
-    R[6] = -zt4*zt6;
-    R[7] = zt2;
-    R[8] = zt1*zt6;
-}
-
 /* Quaternion of intrinsic zxy: q_z(a1) (x) q_x(a2) (x) q_y(a3). */
 void att_euler_zxy_to_quat_f64(const double angles[3], double q[4])
 {
@@ -1712,30 +874,6 @@ void att_euler_zxy_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = cos(zt4);
     const double zt10 = zt3*zt9;
     const double zt11 = zt5*zt7;
-    q[0] = zt7*zt8*zt9 - zt1*zt6;
-    q[1] = zt1*zt7*zt9 - zt6*zt8;
-    q[2] = zt1*zt10 + zt11*zt8;
-    q[3] = zt1*zt11 + zt10*zt8;
-}
-
-/* Quaternion of intrinsic zxy: q_z(a1) (x) q_x(a2) (x) q_y(a3). */
-void att_euler_zxy_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles1;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt2);
-    const float zt8 = cosf(zt0);
-    const float zt9 = cosf(zt4);
-    const float zt10 = zt3*zt9;
-    const float zt11 = zt5*zt7;
     q[0] = zt7*zt8*zt9 - zt1*zt6;
     q[1] = zt1*zt7*zt9 - zt6*zt8;
     q[2] = zt1*zt10 + zt11*zt8;
@@ -1792,56 +930,6 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 + q3;
-    const float M1 = q0 - q1;
-    const float M2 = q3 - q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
 {
@@ -1849,18 +937,6 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_zxy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic zxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zxy_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -1893,33 +969,6 @@ void att_euler_zyx_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt1*zt3;
 }
 
-/* DCM of intrinsic zyx: R_z(a1) R_y(a2) R_x(a3). */
-void att_euler_zyx_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles1);
-    const float zt2 = sinf(angles0);
-    const float zt3 = cosf(angles2);
-    const float zt4 = zt2*zt3;
-    const float zt5 = sinf(angles1);
-    const float zt6 = sinf(angles2);
-    const float zt9 = zt0*zt6;
-    const float zt7 = zt2*zt6;
-    const float zt8 = zt0*zt3;
-    R[0] = zt0*zt1;
-    R[1] = zt5*zt9 - zt4;
-    R[2] = zt5*zt8 + zt7;
-    R[3] = zt1*zt2;
-    R[4] = zt5*zt7 + zt8;
-    R[5] = zt4*zt5 - zt9;
-    R[6] = -zt5;
-    R[7] = zt1*zt6;
-    R[8] = zt1*zt3;
-}
-
 /* Quaternion of intrinsic zyx: q_z(a1) (x) q_y(a2) (x) q_x(a3). */
 void att_euler_zyx_to_quat_f64(const double angles[3], double q[4])
 {
@@ -1939,31 +988,6 @@ void att_euler_zyx_to_quat_f64(const double angles[3], double q[4])
     const double zt12 = zt8*zt9;
     const double zt10 = zt3*zt9;
     const double zt11 = zt5*zt8;
-    q[0] = zt1*zt6 + zt12*zt7;
-    q[1] = zt1*zt12 - zt6*zt7;
-    q[2] = zt1*zt10 + zt11*zt7;
-    q[3] = zt10*zt7 - zt1*zt11;
-}
-
-/* Quaternion of intrinsic zyx: q_z(a1) (x) q_y(a2) (x) q_x(a3). */
-void att_euler_zyx_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles2;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles1;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt0);
-    const float zt8 = cosf(zt2);
-    const float zt9 = cosf(zt4);
-    const float zt12 = zt8*zt9;
-    const float zt10 = zt3*zt9;
-    const float zt11 = zt5*zt8;
     q[0] = zt1*zt6 + zt12*zt7;
     q[1] = zt1*zt12 - zt6*zt7;
     q[2] = zt1*zt10 + zt11*zt7;
@@ -2020,56 +1044,6 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q3 - q1;
-    const float M1 = q0 - q2;
-    const float M2 = q1 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
 {
@@ -2077,18 +1051,6 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_zyx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic zyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zyx_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -2120,32 +1082,6 @@ void att_euler_xyx_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt0*zt3*zt5 - zt6;
 }
 
-/* DCM of intrinsic xyx: R_x(a1) R_y(a2) R_x(a3). */
-void att_euler_xyx_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles1);
-    const float zt1 = sinf(angles1);
-    const float zt2 = sinf(angles2);
-    const float zt3 = cosf(angles2);
-    const float zt4 = sinf(angles0);
-    const float zt5 = cosf(angles0);
-    const float zt6 = zt2*zt4;
-    const float zt7 = zt2*zt5;
-    const float zt8 = zt3*zt4;
-    R[0] = zt0;
-    R[1] = zt1*zt2;
-    R[2] = zt1*zt3;
-    R[3] = zt1*zt4;
-    R[4] = zt3*zt5 - zt0*zt6;
-    R[5] = -zt0*zt8 - zt7;
-    R[6] = -zt1*zt5;
-    R[7] = zt0*zt7 + zt8;
-    R[8] = zt0*zt3*zt5 - zt6;
-}
-
 /* Quaternion of intrinsic xyx: q_x(a1) (x) q_y(a2) (x) q_x(a3). */
 void att_euler_xyx_to_quat_f64(const double angles[3], double q[4])
 {
@@ -2164,30 +1100,6 @@ void att_euler_xyx_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = sin(zt2);
     const double zt10 = zt1*zt9;
     const double zt11 = zt8*zt9;
-    q[0] = zt3*zt7*zt8 - zt1*zt6;
-    q[1] = zt1*zt3*zt7 + zt6*zt8;
-    q[2] = zt10*zt5 + zt11*zt7;
-    q[3] = zt11*zt5 - zt10*zt7;
-}
-
-/* Quaternion of intrinsic xyx: q_x(a1) (x) q_y(a2) (x) q_x(a3). */
-void att_euler_xyx_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles2;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles1;
-    const float zt3 = cosf(zt2);
-    const float zt4 = 0.5F*angles0;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt4);
-    const float zt8 = cosf(zt0);
-    const float zt9 = sinf(zt2);
-    const float zt10 = zt1*zt9;
-    const float zt11 = zt8*zt9;
     q[0] = zt3*zt7*zt8 - zt1*zt6;
     q[1] = zt1*zt3*zt7 + zt6*zt8;
     q[2] = zt10*zt5 + zt11*zt7;
@@ -2244,56 +1156,6 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q2;
-    const float M2 = q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
 {
@@ -2301,18 +1163,6 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_xyx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic xyx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xyx_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -2344,32 +1194,6 @@ void att_euler_xzx_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt2*zt4 - zt0*zt6;
 }
 
-/* DCM of intrinsic xzx: R_x(a1) R_z(a2) R_x(a3). */
-void att_euler_xzx_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles1);
-    const float zt1 = sinf(angles1);
-    const float zt2 = cosf(angles2);
-    const float zt3 = sinf(angles2);
-    const float zt4 = cosf(angles0);
-    const float zt5 = sinf(angles0);
-    const float zt6 = zt3*zt5;
-    const float zt7 = zt2*zt5;
-    const float zt8 = zt3*zt4;
-    R[0] = zt0;
-    R[1] = -zt1*zt2;
-    R[2] = zt1*zt3;
-    R[3] = zt1*zt4;
-    R[4] = zt0*zt2*zt4 - zt6;
-    R[5] = -zt0*zt8 - zt7;
-    R[6] = zt1*zt5;
-    R[7] = zt0*zt7 + zt8;
-    R[8] = zt2*zt4 - zt0*zt6;
-}
-
 /* Quaternion of intrinsic xzx: q_x(a1) (x) q_z(a2) (x) q_x(a3). */
 void att_euler_xzx_to_quat_f64(const double angles[3], double q[4])
 {
@@ -2388,30 +1212,6 @@ void att_euler_xzx_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = sin(zt2);
     const double zt11 = zt7*zt9;
     const double zt10 = zt5*zt9;
-    q[0] = zt3*zt7*zt8 - zt1*zt6;
-    q[1] = zt1*zt3*zt7 + zt6*zt8;
-    q[2] = zt1*zt11 - zt10*zt8;
-    q[3] = zt1*zt10 + zt11*zt8;
-}
-
-/* Quaternion of intrinsic xzx: q_x(a1) (x) q_z(a2) (x) q_x(a3). */
-void att_euler_xzx_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles2;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles1;
-    const float zt3 = cosf(zt2);
-    const float zt4 = 0.5F*angles0;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt4);
-    const float zt8 = cosf(zt0);
-    const float zt9 = sinf(zt2);
-    const float zt11 = zt7*zt9;
-    const float zt10 = zt5*zt9;
     q[0] = zt3*zt7*zt8 - zt1*zt6;
     q[1] = zt1*zt3*zt7 + zt6*zt8;
     q[2] = zt1*zt11 - zt10*zt8;
@@ -2468,56 +1268,6 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q3;
-    const float M2 = -q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
 {
@@ -2525,18 +1275,6 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_xzx_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic xzx Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_xzx_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -2569,33 +1307,6 @@ void att_euler_yxy_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt2*zt9 - zt5;
 }
 
-/* DCM of intrinsic yxy: R_y(a1) R_x(a2) R_y(a3). */
-void att_euler_yxy_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles2);
-    const float zt9 = zt0*zt1;
-    const float zt2 = cosf(angles1);
-    const float zt3 = sinf(angles0);
-    const float zt4 = sinf(angles2);
-    const float zt5 = zt3*zt4;
-    const float zt6 = sinf(angles1);
-    const float zt7 = zt0*zt4;
-    const float zt8 = zt1*zt3;
-    R[0] = zt9 - zt2*zt5;
-    R[1] = zt3*zt6;
-    R[2] = zt2*zt8 + zt7;
-    R[3] = zt4*zt6;
-    R[4] = zt2;
-    R[5] = -zt1*zt6;
-    R[6] = -zt2*zt7 - zt8;
-    R[7] = zt0*zt6;
-    R[8] = zt2*zt9 - zt5;
-}
-
 /* Quaternion of intrinsic yxy: q_y(a1) (x) q_x(a2) (x) q_y(a3). */
 void att_euler_yxy_to_quat_f64(const double angles[3], double q[4])
 {
@@ -2613,29 +1324,6 @@ void att_euler_yxy_to_quat_f64(const double angles[3], double q[4])
     const double zt8 = cos(zt4);
     const double zt9 = sin(zt0);
     const double zt10 = zt3*zt8;
-    q[0] = zt1*zt7*zt8 - zt1*zt6;
-    q[1] = zt6*zt9 + zt7*zt8*zt9;
-    q[2] = zt1*zt10 + zt1*zt5*zt7;
-    q[3] = zt5*zt7*zt9 - zt10*zt9;
-}
-
-/* Quaternion of intrinsic yxy: q_y(a1) (x) q_x(a2) (x) q_y(a3). */
-void att_euler_yxy_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles1;
-    const float zt1 = cosf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt2);
-    const float zt8 = cosf(zt4);
-    const float zt9 = sinf(zt0);
-    const float zt10 = zt3*zt8;
     q[0] = zt1*zt7*zt8 - zt1*zt6;
     q[1] = zt6*zt9 + zt7*zt8*zt9;
     q[2] = zt1*zt10 + zt1*zt5*zt7;
@@ -2692,56 +1380,6 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q1;
-    const float M2 = -q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
 {
@@ -2749,18 +1387,6 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_yxy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic yxy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yxy_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -2792,32 +1418,6 @@ void att_euler_yzy_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt3*zt5 - zt2*zt4;
 }
 
-/* DCM of intrinsic yzy: R_y(a1) R_z(a2) R_y(a3). */
-void att_euler_yzy_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = sinf(angles0);
-    const float zt1 = sinf(angles2);
-    const float zt2 = zt0*zt1;
-    const float zt3 = cosf(angles0);
-    const float zt4 = cosf(angles1);
-    const float zt5 = cosf(angles2);
-    const float zt6 = sinf(angles1);
-    const float zt7 = zt0*zt5;
-    const float zt8 = zt1*zt3;
-    R[0] = zt3*zt4*zt5 - zt2;
-    R[1] = -zt3*zt6;
-    R[2] = zt4*zt8 + zt7;
-    R[3] = zt5*zt6;
-    R[4] = zt4;
-    R[5] = zt1*zt6;
-    R[6] = -zt4*zt7 - zt8;
-    R[7] = zt0*zt6;
-    R[8] = zt3*zt5 - zt2*zt4;
-}
-
 /* Quaternion of intrinsic yzy: q_y(a1) (x) q_z(a2) (x) q_y(a3). */
 void att_euler_yzy_to_quat_f64(const double angles[3], double q[4])
 {
@@ -2836,30 +1436,6 @@ void att_euler_yzy_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = sin(zt2);
     const double zt10 = zt8*zt9;
     const double zt11 = zt1*zt9;
-    q[0] = zt3*zt7*zt8 - zt1*zt6;
-    q[1] = zt10*zt5 - zt11*zt7;
-    q[2] = zt1*zt3*zt7 + zt6*zt8;
-    q[3] = zt10*zt7 + zt11*zt5;
-}
-
-/* Quaternion of intrinsic yzy: q_y(a1) (x) q_z(a2) (x) q_y(a3). */
-void att_euler_yzy_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles2;
-    const float zt1 = sinf(zt0);
-    const float zt2 = 0.5F*angles1;
-    const float zt3 = cosf(zt2);
-    const float zt4 = 0.5F*angles0;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt4);
-    const float zt8 = cosf(zt0);
-    const float zt9 = sinf(zt2);
-    const float zt10 = zt8*zt9;
-    const float zt11 = zt1*zt9;
     q[0] = zt3*zt7*zt8 - zt1*zt6;
     q[1] = zt10*zt5 - zt11*zt7;
     q[2] = zt1*zt3*zt7 + zt6*zt8;
@@ -2916,56 +1492,6 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q3;
-    const float M2 = q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
 {
@@ -2973,18 +1499,6 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_yzy_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic yzy Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_yzy_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -3017,33 +1531,6 @@ void att_euler_zxz_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt2;
 }
 
-/* DCM of intrinsic zxz: R_z(a1) R_x(a2) R_z(a3). */
-void att_euler_zxz_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = cosf(angles0);
-    const float zt1 = cosf(angles2);
-    const float zt9 = zt0*zt1;
-    const float zt2 = cosf(angles1);
-    const float zt3 = sinf(angles0);
-    const float zt4 = sinf(angles2);
-    const float zt5 = zt3*zt4;
-    const float zt6 = zt0*zt4;
-    const float zt7 = zt1*zt3;
-    const float zt8 = sinf(angles1);
-    R[0] = zt9 - zt2*zt5;
-    R[1] = -zt2*zt7 - zt6;
-    R[2] = zt3*zt8;
-    R[3] = zt2*zt6 + zt7;
-    R[4] = zt2*zt9 - zt5;
-    R[5] = -zt0*zt8;
-    R[6] = zt4*zt8;
-    R[7] = zt1*zt8;
-    R[8] = zt2;
-}
-
 /* Quaternion of intrinsic zxz: q_z(a1) (x) q_x(a2) (x) q_z(a3). */
 void att_euler_zxz_to_quat_f64(const double angles[3], double q[4])
 {
@@ -3062,30 +1549,6 @@ void att_euler_zxz_to_quat_f64(const double angles[3], double q[4])
     const double zt9 = sin(zt0);
     const double zt10 = zt3*zt8;
     const double zt11 = zt5*zt7;
-    q[0] = zt1*zt7*zt8 - zt1*zt6;
-    q[1] = zt6*zt9 + zt7*zt8*zt9;
-    q[2] = zt10*zt9 - zt11*zt9;
-    q[3] = zt1*zt10 + zt1*zt11;
-}
-
-/* Quaternion of intrinsic zxz: q_z(a1) (x) q_x(a2) (x) q_z(a3). */
-void att_euler_zxz_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles1;
-    const float zt1 = cosf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt2);
-    const float zt8 = cosf(zt4);
-    const float zt9 = sinf(zt0);
-    const float zt10 = zt3*zt8;
-    const float zt11 = zt5*zt7;
     q[0] = zt1*zt7*zt8 - zt1*zt6;
     q[1] = zt6*zt9 + zt7*zt8*zt9;
     q[2] = zt10*zt9 - zt11*zt9;
@@ -3142,56 +1605,6 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q1;
-    const float M2 = q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
 {
@@ -3199,18 +1612,6 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_zxz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic zxz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zxz_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -3242,32 +1643,6 @@ void att_euler_zyz_to_dcm_f64(const double angles[3], double R[9])
     R[8] = zt4;
 }
 
-/* DCM of intrinsic zyz: R_z(a1) R_y(a2) R_z(a3). */
-void att_euler_zyz_to_dcm_f32(const float angles[3], float R[9])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = sinf(angles0);
-    const float zt1 = sinf(angles2);
-    const float zt2 = zt0*zt1;
-    const float zt3 = cosf(angles0);
-    const float zt4 = cosf(angles1);
-    const float zt5 = cosf(angles2);
-    const float zt6 = zt0*zt5;
-    const float zt7 = zt1*zt3;
-    const float zt8 = sinf(angles1);
-    R[0] = zt3*zt4*zt5 - zt2;
-    R[1] = -zt4*zt7 - zt6;
-    R[2] = zt3*zt8;
-    R[3] = zt4*zt6 + zt7;
-    R[4] = zt3*zt5 - zt2*zt4;
-    R[5] = zt0*zt8;
-    R[6] = -zt5*zt8;
-    R[7] = zt1*zt8;
-    R[8] = zt4;
-}
-
 /* Quaternion of intrinsic zyz: q_z(a1) (x) q_y(a2) (x) q_z(a3). */
 void att_euler_zyz_to_quat_f64(const double angles[3], double q[4])
 {
@@ -3285,29 +1660,6 @@ void att_euler_zyz_to_quat_f64(const double angles[3], double q[4])
     const double zt8 = cos(zt4);
     const double zt9 = sin(zt0);
     const double zt10 = zt3*zt8;
-    q[0] = zt1*zt7*zt8 - zt1*zt6;
-    q[1] = zt5*zt7*zt9 - zt10*zt9;
-    q[2] = zt6*zt9 + zt7*zt8*zt9;
-    q[3] = zt1*zt10 + zt1*zt5*zt7;
-}
-
-/* Quaternion of intrinsic zyz: q_z(a1) (x) q_y(a2) (x) q_z(a3). */
-void att_euler_zyz_to_quat_f32(const float angles[3], float q[4])
-{
-    const float angles0 = angles[0];
-    const float angles1 = angles[1];
-    const float angles2 = angles[2];
-    const float zt0 = 0.5F*angles1;
-    const float zt1 = cosf(zt0);
-    const float zt2 = 0.5F*angles0;
-    const float zt3 = sinf(zt2);
-    const float zt4 = 0.5F*angles2;
-    const float zt5 = sinf(zt4);
-    const float zt6 = zt3*zt5;
-    const float zt7 = cosf(zt2);
-    const float zt8 = cosf(zt4);
-    const float zt9 = sinf(zt0);
-    const float zt10 = zt3*zt8;
     q[0] = zt1*zt7*zt8 - zt1*zt6;
     q[1] = zt5*zt7*zt9 - zt10*zt9;
     q[2] = zt6*zt9 + zt7*zt8*zt9;
@@ -3364,56 +1716,6 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
     angles[2] = e3;
 }
 
-/*
- * Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi];
- * half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
- */
-void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
-{
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q2;
-    const float M2 = -q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
-    const float e2 = 2.0F*atan2f(nM, nP);
-    float r1;
-    float r3;
-    if (nM <= 1.1920929e-07F*nP) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
-        r3 = 0.0F;
-    } else if (nP <= 1.1920929e-07F*nM) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
-        r3 = 0.0F;
-    } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
-    }
-    float e1;
-    if (r1 <= -3.14159274F) {  /* -pi -> pi */
-        e1 = r1 + 6.28318548F;
-    } else {  /* in range */
-        e1 = r1;
-    }
-    float e3;
-    if (r3 <= -3.14159274F) {  /* -pi -> pi */
-        e3 = r3 + 6.28318548F;
-    } else {  /* in range */
-        e3 = r3;
-    }
-    angles[0] = e1;
-    angles[1] = e2;
-    angles[2] = e3;
-}
-
 /* Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
 {
@@ -3421,18 +1723,6 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
     att_dcm_to_quat_f64(R, out_q);
     double out_angles[3];
     att_quat_to_euler_zyz_f64(out_q, out_angles);
-    angles[0] = out_angles[0];
-    angles[1] = out_angles[1];
-    angles[2] = out_angles[2];
-}
-
-/* Intrinsic zyz Euler angles of a DCM (via the quaternion: accurate at and near gimbal lock). */
-void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3])
-{
-    float out_q[4];
-    att_dcm_to_quat_f32(R, out_q);
-    float out_angles[3];
-    att_quat_to_euler_zyz_f32(out_q, out_angles);
     angles[0] = out_angles[0];
     angles[1] = out_angles[1];
     angles[2] = out_angles[2];
@@ -3447,26 +1737,6 @@ void att_rpy_to_dcm_f64(const double rpy[3], double R[9])
     const double in_angles[3] = {rpy2, rpy1, rpy0};
     double out_R[9];
     att_euler_zyx_to_dcm_f64(in_angles, out_R);
-    R[0] = out_R[0];
-    R[1] = out_R[1];
-    R[2] = out_R[2];
-    R[3] = out_R[3];
-    R[4] = out_R[4];
-    R[5] = out_R[5];
-    R[6] = out_R[6];
-    R[7] = out_R[7];
-    R[8] = out_R[8];
-}
-
-/* DCM of roll, pitch, yaw (intrinsic zyx). */
-void att_rpy_to_dcm_f32(const float rpy[3], float R[9])
-{
-    const float rpy0 = rpy[0];
-    const float rpy1 = rpy[1];
-    const float rpy2 = rpy[2];
-    const float in_angles[3] = {rpy2, rpy1, rpy0};
-    float out_R[9];
-    att_euler_zyx_to_dcm_f32(in_angles, out_R);
     R[0] = out_R[0];
     R[1] = out_R[1];
     R[2] = out_R[2];
@@ -3493,21 +1763,6 @@ void att_rpy_to_quat_f64(const double rpy[3], double q[4])
     q[3] = out_q[3];
 }
 
-/* Quaternion of roll, pitch, yaw. */
-void att_rpy_to_quat_f32(const float rpy[3], float q[4])
-{
-    const float rpy0 = rpy[0];
-    const float rpy1 = rpy[1];
-    const float rpy2 = rpy[2];
-    const float in_angles[3] = {rpy2, rpy1, rpy0};
-    float out_q[4];
-    att_euler_zyx_to_quat_f32(in_angles, out_q);
-    q[0] = out_q[0];
-    q[1] = out_q[1];
-    q[2] = out_q[2];
-    q[3] = out_q[3];
-}
-
 /* Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]). */
 void att_quat_to_rpy_f64(const double q[4], double rpy[3])
 {
@@ -3518,31 +1773,11 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3])
     rpy[2] = out_angles[0];
 }
 
-/* Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]). */
-void att_quat_to_rpy_f32(const float q[4], float rpy[3])
-{
-    float out_angles[3];
-    att_quat_to_euler_zyx_f32(q, out_angles);
-    rpy[0] = out_angles[2];
-    rpy[1] = out_angles[1];
-    rpy[2] = out_angles[0];
-}
-
 /* Roll, pitch, yaw of a DCM. */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3])
 {
     double out_angles[3];
     att_dcm_to_euler_zyx_f64(R, out_angles);
-    rpy[0] = out_angles[2];
-    rpy[1] = out_angles[1];
-    rpy[2] = out_angles[0];
-}
-
-/* Roll, pitch, yaw of a DCM. */
-void att_dcm_to_rpy_f32(const float R[9], float rpy[3])
-{
-    float out_angles[3];
-    att_dcm_to_euler_zyx_f32(R, out_angles);
     rpy[0] = out_angles[2];
     rpy[1] = out_angles[1];
     rpy[2] = out_angles[0];
@@ -3568,41 +1803,11 @@ void att_att_to_dcm_f64(const double att[3], double R[9])
     R[8] = out_R[8];
 }
 
-/* C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy). */
-void att_att_to_dcm_f32(const float att[3], float R[9])
-{
-    const float att0 = att[0];
-    const float att1 = att[1];
-    const float att2 = att[2];
-    const float in_angles[3] = {att2, att0, att1};
-    float out_R[9];
-    att_euler_zxy_to_dcm_f32(in_angles, out_R);
-    R[0] = out_R[0];
-    R[1] = out_R[1];
-    R[2] = out_R[2];
-    R[3] = out_R[3];
-    R[4] = out_R[4];
-    R[5] = out_R[5];
-    R[6] = out_R[6];
-    R[7] = out_R[7];
-    R[8] = out_R[8];
-}
-
 /* Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2]. */
 void att_dcm_to_att_f64(const double R[9], double att[3])
 {
     double out_angles[3];
     att_dcm_to_euler_zxy_f64(R, out_angles);
-    att[0] = out_angles[1];
-    att[1] = out_angles[2];
-    att[2] = out_angles[0];
-}
-
-/* Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2]. */
-void att_dcm_to_att_f32(const float R[9], float att[3])
-{
-    float out_angles[3];
-    att_dcm_to_euler_zxy_f32(R, out_angles);
     att[0] = out_angles[1];
     att[1] = out_angles[2];
     att[2] = out_angles[0];
