@@ -4,7 +4,7 @@ accuracy of every target vs the 50-digit reference next to scipy and Eigen,
 generation stage times) in one run, and write docs/benchmarks.md with PNG
 plots in docs/img/ from the measured data (raw data: bench/results.json).
 
---quick runs reduced sizes (< 60 s) into a temporary directory unless --out
+--quick runs reduced sizes (1-2 minutes on 2 idle cores) into a temporary directory unless --out
 is given, so it never overwrites the committed report."""
 import argparse
 import datetime
@@ -28,7 +28,7 @@ def _paths():
 
 def parse(argv):
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="reduced sizes, < 60 s (default output: a temp dir)")
+    ap.add_argument("--quick", action="store_true", help="reduced sizes, 1-2 minutes on 2 idle cores (default output: a temp dir)")
     ap.add_argument("--out", type=Path, help="directory for benchmarks.md, img/ and results.json "
                                              "(default: docs/ and bench/results.json; --quick: a temp dir)")
     ap.add_argument("--only", default=",".join(SECTIONS),

@@ -16,6 +16,7 @@ sys.path.insert(0, str(ROOT / "examples"))
 import slew_ocp  # noqa: E402
 import wahba  # noqa: E402
 import attitude.casadi as att  # noqa: E402
+from toolchain import host_cc  # noqa: E402
 
 
 @pytest.mark.parametrize("axis, angle", [([1, 1, 0], np.pi / 2), ([0.2, -0.4, 1.0], np.pi)],
@@ -48,7 +49,7 @@ def test_wahba_from_zero_matches_svd():
     assert np.abs(R - R_true).max() < 5e-3                     # noise level 1e-3
 
 
-@pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
+@pytest.mark.skipif(host_cc() is None, reason="no C compiler (system, or the ziglang package of the test extra)")
 def test_casadi_codegen_of_function_and_jacobian(tmp_path):
     f = ca.Function.load(str(ROOT / "generated" / "casadi" / "quat_to_rotvec.casadi"))
     jf = f.jacobian()
@@ -57,7 +58,7 @@ def test_casadi_codegen_of_function_and_jacobian(tmp_path):
     cg.add(jf)
     cg.generate(str(tmp_path) + "/")
     lib = tmp_path / "qrv.so"
-    subprocess.run(["cc", "-O2", "-fPIC", "-shared", str(tmp_path / "qrv.c"), "-o", str(lib), "-lm"], check=True)
+    subprocess.run([*host_cc(), "-O2", "-fPIC", "-shared", str(tmp_path / "qrv.c"), "-o", str(lib), "-lm"], check=True)
     ext = ca.external(f.name(), str(lib))
     ext_j = ca.external(jf.name(), str(lib))
     rng = np.random.default_rng(5)
@@ -84,14 +85,17 @@ int main(int argc, char** argv) {
 """
 
 
-@pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")
+CXX = shutil.which("c++") or shutil.which("g++") or shutil.which("clang++")   # libstdc++, as libcasadi
+
+
+@pytest.mark.skipif(CXX is None, reason="no C++ compiler (Debian package g++ or clang)")
 def test_saved_function_loads_from_cpp(tmp_path):
     """generated/casadi/rotvec_to_dcm.casadi loads in C++ (casadi's own library from the wheel)."""
     base = Path(ca.__file__).parent
     src = tmp_path / "load.cpp"
     src.write_text(CPP_LOADER)
     exe = tmp_path / "load"
-    subprocess.run(["g++", "-std=c++17", str(src), "-I", str(base / "include"), "-L", str(base),
+    subprocess.run([CXX, "-std=c++17", str(src), "-I", str(base / "include"), "-L", str(base),
                     "-lcasadi", f"-Wl,-rpath,{base}", "-o", str(exe)], check=True)
     out = subprocess.run([str(exe), str(ROOT / "generated" / "casadi" / "rotvec_to_dcm.casadi")],
                          capture_output=True, text=True, check=True).stdout.split()
