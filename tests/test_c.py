@@ -21,7 +21,7 @@ from scipy.spatial.transform import Rotation
 
 import edges as E
 from c_harness import CFunction, compile_library, count_ops, find_compiler, function_bodies
-from toolchain import which, zig
+from toolchain import cxx
 
 # ---------------------------------------------------------------- bounds (eps units)
 BOUNDS = {            # family: {precision: max error vs the 50-digit reference}
@@ -452,16 +452,16 @@ int main() {
 
 def test_header_links_from_cpp(tmp_path):
     """extern "C": a C++ program includes the header and links the C object."""
-    cc = find_compiler()
-    cxx = next(([p] for p in map(which, ("c++", "g++", "clang++")) if p), None) or zig("c++")
-    if cc is None or cxx is None:
+    cc, cpp = find_compiler(), cxx()
+    if cc is None or cpp is None:
         pytest.skip("needs a C and a C++ compiler (system, or the ziglang package of the test extra)")
+    (compile_cxx, link_cxx) = cpp
     (tmp_path / "main.cpp").write_text(CPP_MAIN)
     objs = [str(tmp_path / f"att_{p}.o") for p in SOURCES]
     steps = [[*cc, "-std=c99", "-O2", "-c", str(src), "-o", obj] for src, obj in zip(SOURCES.values(), objs)]
-    steps += [[*cxx, "-Wall", "-Wextra", "-Werror", "-I", str(C_DIR), "-c", str(tmp_path / "main.cpp"),
+    steps += [[*compile_cxx, "-Wall", "-Wextra", "-Werror", "-I", str(C_DIR), "-c", str(tmp_path / "main.cpp"),
                "-o", str(tmp_path / "main.o")],
-              [*cxx, str(tmp_path / "main.o"), *objs, "-lm", "-o", str(tmp_path / "main")],
+              [*link_cxx, str(tmp_path / "main.o"), *objs, "-lm", "-o", str(tmp_path / "main")],
               [str(tmp_path / "main")]]
     for cmd in steps:
         res = subprocess.run(cmd, capture_output=True, text=True)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from toolchain import firmware_report, need, run
+from toolchain import firmware_report, need, run, why_missing
 
 ROOT = Path(__file__).resolve().parents[1]
 C_DIR = ROOT / "generated" / "c"
@@ -30,7 +30,7 @@ NAMES = report.function_order()
 def m4_compiler():
     cc = report.compiler()
     if cc is None:
-        need("arm-none-eabi-gcc", "ziglang")
+        pytest.skip(why_missing("arm-none-eabi-gcc", "ziglang"))
     return cc
 
 

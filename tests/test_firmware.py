@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from toolchain import clang, cmake_generator, cxx, firmware_report, host_cc, need, run
+from toolchain import clang, cmake_generator, cxx, firmware_report, host_cc, need, run, which, why_missing
 
 ROOT = Path(__file__).resolve().parents[1]
 C_DIR = ROOT / "generated" / "c"
@@ -55,7 +55,7 @@ def test_strict_compile(cc, std, tmp_path):
     """Each precision's file compiles on its own (so a firmware build may take one)."""
     cmd = need("gcc") if cc == "gcc" else clang()   # clang: the system's, else the ziglang package's
     if cmd is None:
-        need("clang", "ziglang")
+        pytest.skip(why_missing("clang", "ziglang"))
     for src in SOURCES:
         res = run([*cmd, f"-std={std}", "-O2", *WARNINGS, "-c", src, "-o", tmp_path / f"{src.stem}.o"])
         assert res.stderr.strip() == ""
@@ -81,26 +81,29 @@ int main()
 
 
 def test_header_from_cxx17(tmp_path):
-    cc, cxx_cmd = host_cc(), cxx()
-    if cc is None or cxx_cmd is None:
-        need("gcc", "g++", "ziglang")
-    objs = []
+    cc, cpp = host_cc(), cxx()
+    if cc is None or cpp is None:
+        pytest.skip(why_missing("gcc", "g++", "ziglang"))
+    (compile_cxx, link_cxx), objs = cpp, []
     for src in SOURCES:
         objs.append(tmp_path / f"{src.stem}.o")
         run([*cc, "-std=c99", "-O2", *WARNINGS, "-c", src, "-o", objs[-1]])
     (tmp_path / "main.cpp").write_text(CXX_MAIN)
-    exe = tmp_path / "app"
-    res = run([*cxx_cmd, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", C_DIR,
-               tmp_path / "main.cpp", *objs, "-lm", "-o", exe])
+    res = run([*compile_cxx, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", C_DIR,
+               "-c", tmp_path / "main.cpp", "-o", tmp_path / "main.o"])
     assert res.stderr.strip() == ""
+    exe = tmp_path / "app"
+    run([*link_cxx, tmp_path / "main.o", *objs, "-lm", "-o", exe])
     assert run([exe]).stdout.strip() == "1 -1 -1|0 0 0 1"
 
 
 # ---------------------------------------------------------------- the C test program
 def test_c_program_with_sanitizers(tmp_path):
-    need("gcc")
+    cc = which("gcc") or which("clang")     # both have AddressSanitizer and UBSan
+    if cc is None:
+        pytest.skip(why_missing("gcc", "clang"))
     exe = tmp_path / "test_attitude"
-    run(["gcc", *TEST_PROGRAM_FLAGS, "-O1", "-g", "-fsanitize=address,undefined",
+    run([cc, *TEST_PROGRAM_FLAGS, "-O1", "-g", "-fsanitize=address,undefined",
          "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-I", C_DIR,
          TEST_PROGRAM, *SOURCES, "-lm", "-o", exe])
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=0:abort_on_error=0",
@@ -114,7 +117,7 @@ def test_c_program_with_sanitizers(tmp_path):
 def test_c_program_clang(tmp_path):
     cmd = clang()
     if cmd is None:
-        need("clang", "ziglang")
+        pytest.skip(why_missing("clang", "ziglang"))
     exe = tmp_path / "test_attitude"
     run([*cmd, *TEST_PROGRAM_FLAGS, "-O2", "-I", C_DIR, TEST_PROGRAM, *SOURCES, "-lm", "-o", exe])
     assert_summary(run([exe]).stdout)
@@ -177,8 +180,13 @@ def _cmake_build(src, build, *build_args):
     run([cmake, "--build", build, "-j", "2", *build_args])
 
 
+def _need_system_cc():
+    if not (which("cc") or which("gcc") or which("clang")):
+        pytest.skip(why_missing("gcc"))
+
+
 def _consumer(tmp_path, target, main, *build_args):
-    need("gcc")
+    _need_system_cc()
     src = tmp_path / "consumer"
     src.mkdir()
     (src / "CMakeLists.txt").write_text(CONSUMER_CMAKE.format(root=ROOT.as_posix(), target=target))
@@ -203,7 +211,7 @@ def test_cmake_consumer_of_one_precision(tmp_path):
 
 
 def test_cmake_top_level_ctest(tmp_path):
-    need("gcc")
+    _need_system_cc()
     _cmake_build(ROOT, tmp_path / "build")
     ctest, = need("ctest")
     res = run([ctest, "--test-dir", tmp_path / "build", "--output-on-failure"])
@@ -218,10 +226,12 @@ def _doc_block(lang, after):
 
 
 def test_doc_example_compiles_and_prints_documented_output(tmp_path):
-    need("gcc")
+    cc = host_cc()
+    if cc is None:
+        pytest.skip(why_missing("gcc", "ziglang"))
     (tmp_path / "example.c").write_text(_doc_block("c", "## Example"))
     exe = tmp_path / "example"
-    run(["gcc", *TEST_PROGRAM_FLAGS, "-Wfloat-conversion", "-I", C_DIR, tmp_path / "example.c",
+    run([*cc, *TEST_PROGRAM_FLAGS, "-Wfloat-conversion", "-I", C_DIR, tmp_path / "example.c",
          *SOURCES, "-lm", "-o", exe])
     assert run([exe]).stdout == _doc_block("text", "## Example")
 

@@ -52,10 +52,16 @@ def clang():
     return [path] if path else zig("cc")
 
 
-def why_missing(tool):
-    if tool in PIP:
-        return f"{tool} not found: it comes with the test extra (pip install {PIP[tool]})"
-    return f"{tool} not installed (Debian package {DEBIAN.get(tool, tool)}; bash .ci/install-debian-packages.sh)"
+def why_missing(*tools):
+    """Skip reason for missing tools: the pip or Debian packages that provide them."""
+    pip = sorted({PIP[t] for t in tools if t in PIP})
+    debian = sorted({DEBIAN.get(t, t) for t in tools if t not in PIP})
+    parts = []
+    if pip:
+        parts.append(f"not found although the test extra provides them (pip install {' '.join(pip)})")
+    if debian:
+        parts.append(f"Debian packages {', '.join(debian)} (bash .ci/install-debian-packages.sh)")
+    return f"{', '.join(tools)} not installed: " + "; ".join(parts)
 
 
 def need(*tools):
@@ -63,7 +69,7 @@ def need(*tools):
     paths = [which(t) for t in tools]
     missing = [t for t, p in zip(tools, paths) if p is None]
     if missing:
-        pytest.skip("; ".join(why_missing(t) for t in missing))
+        pytest.skip(why_missing(*missing))
     return paths
 
 
@@ -78,11 +84,16 @@ def cmake_generator():
 
 
 def cxx():
-    """A C++ compiler command: c++, g++ or clang++ from the system, else zig's clang++."""
+    """(compile, link) commands of a C++ compiler: c++, g++ or clang++ from the
+    system, else zig's clang++ without the C++ runtime (a program that needs
+    only the C library: zig would build libc++ from source to link it), linked
+    by zig's clang; None if neither."""
     for name in ("c++", "g++", "clang++"):
         if path := which(name):
-            return [path]
-    return zig("c++")
+            return [path], [path]
+    if zig() is None:
+        return None
+    return [*zig("c++"), "-fno-exceptions", "-fno-rtti"], zig("cc")
 
 
 def run(cmd, cwd=None, env=None, check=True, timeout=120):
