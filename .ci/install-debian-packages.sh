@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Install the Debian packages the tests and benchmarks need: host C/C++
-# compilers, CMake, the Cortex-M (bare metal) and ARM Linux cross toolchains,
-# qemu-user, valgrind and Eigen. Idempotent: installs only what is missing and
+# compilers, the Cortex-M (bare metal) and ARM Linux cross toolchains,
+# qemu-user, valgrind and Eigen. (cmake, ninja and the ziglang clang come from
+# the Python test extra; see the README's "What the tests need".) Idempotent: installs only what is missing and
 # runs `apt-get update` only then. No-op without apt-get (non-Debian hosts).
 set -euo pipefail
 
 packages=(
-  gcc g++ clang cmake make
+  gcc g++ clang make
   gcc-arm-none-eabi libnewlib-arm-none-eabi
   gcc-arm-linux-gnueabihf libc6-dev-armhf-cross qemu-user
   valgrind libeigen3-dev

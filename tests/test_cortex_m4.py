@@ -163,3 +163,16 @@ def test_size_report_is_current(m4_report):
         assert committed == fresh, "docs/c-size.md is stale: run python tools/firmware_report.py"
     else:
         assert "## Per function" in committed, "docs/c-size.md missing: run tools/firmware_report.py"
+
+
+def test_doc_loop_numbers_match_the_measurement(m4_report):
+    """docs/c.md's rounded sizes of the 400 Hz loop are those of docs/c-size.md."""
+    prose = " ".join(DOC.read_text().split())
+    small = re.search(r"about (\d+) kB with no soft-double call", prose)
+    large = re.search(r"about (\d+) kB with some ([\d,]+) soft-double calls", prose)
+    assert small and large, "docs/c.md: the gyro-loop sentence changed"
+    loop = m4_report["loop"]
+    both = loop[("attitude_f64.c attitude_f32.c", False)]
+    assert abs(int(small.group(1)) * 1000 - loop[("attitude_f32.c", True)]["bytes"]) < 1000
+    assert abs(int(large.group(1)) * 1000 - both["bytes"]) < 1000
+    assert abs(int(large.group(2).replace(",", "")) - both["double_calls"]) <= 100
