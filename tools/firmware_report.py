@@ -14,7 +14,7 @@ attitude_f32.c alone (with and without --gc-sections), and writes docs/c-size.md
 
 The report needs arm-none-eabi-gcc with newlib (Debian: gcc-arm-none-eabi
 libnewlib-arm-none-eabi). The object-code checks also run with the clang of the
-`ziglang` package (ZIG, no libc: compile only), which tests/test_firmware.py
+`ziglang` package (class Zig, no libc: compile only), which tests/test_cortex_m4.py
 uses where arm-none-eabi-gcc is missing. The output depends only on the source
 and the compiler (no dates, no paths).
 """
@@ -325,7 +325,7 @@ def render(a):
         "Written by `python tools/firmware_report.py` from `generated/c/attitude_f64.c` and",
         "`generated/c/attitude_f32.c`; do not edit. Every number here comes from the compiler",
         "below (arm-none-eabi-gcc with newlib-nano).",
-        "Checked in CI by `tests/test_firmware.py`.",
+        "Checked in CI by `tests/test_cortex_m4.py`.",
         "",
         f"* Compiler: `{a['version']}`",
         f"* Flags: `{' '.join(M4_FLAGS)}` plus `{' '.join(WARNINGS)}`"
