@@ -30,8 +30,8 @@ def lib(tmp_path_factory):
     if find_compiler() is None:
         pytest.skip("no C compiler (cc, gcc or clang) on PATH")
     from pathlib import Path
-    src = Path(__file__).resolve().parents[1] / "generated" / "c" / "attitude.c"
-    path, _ = compile_library(src, tmp_path_factory.mktemp("c-acc"))
+    c_dir = Path(__file__).resolve().parents[1] / "generated" / "c"
+    path, _ = compile_library(sorted(c_dir.glob("attitude_f*.c")), tmp_path_factory.mktemp("c-acc"))
     return ctypes.CDLL(str(path))
 
 

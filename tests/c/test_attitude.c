@@ -8,7 +8,7 @@
  * the generator. The checks are written once in attitude_cases.inc and
  * instantiated for double (_f64) and float (_f32).
  *
- * Build: cc -std=c99 -I generated/c tests/c/test_attitude.c generated/c/attitude.c -lm
+ * Build: cc -std=c99 -I generated/c tests/c/test_attitude.c generated/c/attitude_f64.c generated/c/attitude_f32.c -lm
  * Run:   ./a.out [-v]     (-v prints every check with its error in eps)
  * Last line of output: "N passed, M failed"; exit status 1 if M > 0.
  */
