@@ -16,7 +16,7 @@ PY_MODULES = {  # module: how to get it
     "numpy": 'pip install -e ".[test]"', "scipy": 'pip install -e ".[test]"',
     "mpmath": 'pip install -e ".[test]"', "sympy": 'pip install -e ".[test]"',
     "casadi": 'pip install -e ".[test]"', "jinja2": 'pip install -e ".[test]"',
-    "matplotlib": "pip install matplotlib", "transforms3d": "pip install transforms3d",
+    "matplotlib": 'pip install -e ".[bench]"', "transforms3d": 'pip install -e ".[bench]"',
 }
 DEBIAN = "apt-get install libeigen3-dev valgrind g++"
 
