@@ -1,23 +1,36 @@
-"""python -m derive [--check]: derive -> verify -> audit -> emit -> check.
+"""python -m derive [--check] [--out DIR]: derive -> verify -> audit -> emit -> check.
 
-Writes generated/ (atomically: a temporary tree, then swapped in) and the
-generated docs (docs/derivations.md, docs/seed-audit.md).  --check builds
-everything in a temporary place and fails if anything differs from the
-committed files.  Any failed identity or check exits 1 naming it.
+Builds generated/ and the generated docs (docs/derivations.md,
+docs/seed-audit.md) in a staging tree, checks what it emitted (NumPy, the C
+compiled with strict flags, CasADi module and saved Functions, all against
+the registry's mpmath interpretation) and only then installs it atomically
+(derive/install.py) into the source tree, or into DIR with --out.  From an
+installed package (no source tree) it refuses unless --out is given.
+--check builds the same way and fails if anything differs from the target.
+Any failed identity, check or template exits 1 naming it; SIGTERM/SIGINT
+remove the staging tree and exit 143/130.
 """
 import argparse
 import filecmp
 import json
-import os
 import shutil
+import signal
 import sys
-import tempfile
 import time
+import traceback
 from pathlib import Path
+
+from . import install as inst
 
 ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "generated"
-DOCS = {"derivations.md", "seed-audit.md"}
+DOCS = set(inst.DOCS)
+
+
+class Terminated(BaseException):
+    def __init__(self, signum):
+        super().__init__(f"terminated by signal {signum}")
+        self.code = 128 + signum
 
 
 class Stages:
@@ -28,22 +41,39 @@ class Stages:
         t = time.perf_counter()
         out = fn(*a)
         self.times[name] = time.perf_counter() - t
-        print(f"[derive] {name:<10} {self.times[name]:6.2f} s", flush=True)
+        print(f"[derive] {name:<11} {self.times[name]:6.2f} s", flush=True)
         return out
 
 
-def build(out_root):
-    """Everything into out_root/generated and out_root/docs. Returns stage times."""
-    from . import audit, docs, emit_c, emit_casadi, emit_numpy, selfcheck
-    from .pipeline import derive_all, verify
+def source_root():
+    """ROOT when derive/ runs from this project's source tree, else None."""
+    py = ROOT / "pyproject.toml"
+    if py.is_file() and (ROOT / "templates").is_dir() and "attitude" in py.read_text():
+        return ROOT
+    return None
+
+
+def symbolic(st):
+    """The symbolic half: (registry, audit entries, derivations.md text)."""
+    from . import audit, docs
     from .kernels import build as build_kernels
+    from .pipeline import derive_all, verify
     from .proof import LEDGER
 
-    st = Stages()
     results = st.run("derive", derive_all)
     st.run("verify", verify, results)
     registry = st.run("registry", build_kernels, results)
+    derivations = docs.derivations_md(LEDGER, registry)
     entries = st.run("audit", audit.run_audit)
+    return registry, entries, derivations
+
+
+def build(out_root, st=None):
+    """Everything into out_root/generated and out_root/docs. Returns stage times."""
+    from . import audit, emit_c, emit_casadi, emit_numpy, selfcheck
+
+    st = st or Stages()
+    registry, entries, derivations = symbolic(st)
     gen, doc = out_root / "generated", out_root / "docs"
     gen.mkdir(parents=True)
     doc.mkdir(parents=True)
@@ -52,68 +82,116 @@ def build(out_root):
     st.run("emit C", emit_c.emit, registry, gen)
     st.run("emit NumPy", emit_numpy.emit, registry, gen)
     st.run("emit CasADi", emit_casadi.emit, registry, gen)
-    st.run("check", selfcheck.run, registry, gen)
-    (doc / "derivations.md").write_text(docs.derivations_md(LEDGER, registry))
+    selfcheck.run(registry, gen, st.run)
+    for cache in gen.rglob("__pycache__"):        # only the generator's files are installed
+        shutil.rmtree(cache)
+    (doc / "derivations.md").write_text(derivations)
     return st.times
 
 
 def _tree(d):
     return sorted(p.relative_to(d).as_posix() for p in d.rglob("*")
-                  if p.is_file() and "__pycache__" not in p.parts)
+                  if p.is_file() and "__pycache__" not in p.parts) if d.exists() else []
 
 
-def differences(new_root):
+def differences(new_root, target=ROOT):
     diffs = []
-    new_files, old_files = _tree(new_root / "generated"), _tree(GENERATED) if GENERATED.exists() else []
+    new_gen, old_gen = new_root / "generated", target / "generated"
+    new_files, old_files = _tree(new_gen), _tree(old_gen)
     for f in sorted(set(new_files) ^ set(old_files)):
         diffs.append(f"generated/{f}: {'missing from' if f in new_files else 'not produced by'} the committed tree")
     for f in sorted(set(new_files) & set(old_files)):
-        if not filecmp.cmp(new_root / "generated" / f, GENERATED / f, shallow=False):
+        if not filecmp.cmp(new_gen / f, old_gen / f, shallow=False):
             diffs.append(f"generated/{f} differs")
     for f in sorted(DOCS):
-        old = ROOT / "docs" / f
+        old = target / "docs" / f
         if not old.exists() or not filecmp.cmp(new_root / "docs" / f, old, shallow=False):
             diffs.append(f"docs/{f} differs")
     return diffs
 
 
-def install(new_root):
-    """Swap the new generated/ in (rename, not copy-over) and replace the docs."""
-    old = ROOT / f".generated-old-{os.getpid()}"
-    if GENERATED.exists():
-        GENERATED.rename(old)
-    shutil.move(str(new_root / "generated"), GENERATED)
-    shutil.rmtree(old, ignore_errors=True)
-    (ROOT / "docs").mkdir(exist_ok=True)
-    for f in sorted(DOCS):
-        tmp = ROOT / "docs" / f".{f}.tmp"
-        shutil.copyfile(new_root / "docs" / f, tmp)
-        os.replace(tmp, ROOT / "docs" / f)
+def describe(e):
+    """One line naming the failure; template errors name the template file and line."""
+    import jinja2
+    if isinstance(e, jinja2.TemplateSyntaxError):
+        return f"template {e.filename or e.name}:{e.lineno}: {type(e).__name__}: {e.message}"
+    if isinstance(e, jinja2.TemplateError):
+        frames = [f for f in traceback.extract_tb(e.__traceback__) if f.filename.endswith(".j2")]
+        if frames:
+            return f"template {frames[-1].filename}:{frames[-1].lineno}: {type(e).__name__}: {e}"
+    from .proof import DerivationError
+    return str(e) if isinstance(e, DerivationError) else f"{type(e).__name__}: {e}"
+
+
+def _on_signal(signum, frame):
+    raise Terminated(signum)
+
+
+class _Deferred:
+    """Block SIGTERM/SIGINT during the install: it is short and must not be torn."""
+    SIGNALS = {signal.SIGTERM, signal.SIGINT}
+
+    def __enter__(self):
+        if hasattr(signal, "pthread_sigmask"):
+            signal.pthread_sigmask(signal.SIG_BLOCK, self.SIGNALS)
+
+    def __exit__(self, *exc):
+        if hasattr(signal, "pthread_sigmask"):
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, self.SIGNALS)
+
+
+def _parse(argv):
+    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true", help="fail if generated/ or the generated docs are stale")
+    ap.add_argument("--out", metavar="DIR", type=Path,
+                    help="write (or with --check, compare) DIR/generated and DIR/docs instead of the source tree")
+    return ap.parse_args(argv)
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__.splitlines()[0])
-    ap.add_argument("--check", action="store_true", help="fail if generated/ or the generated docs are stale")
-    args = ap.parse_args(argv)
-    from .proof import DerivationError
+    args = _parse(argv)
+    target = args.out.resolve() if args.out else source_root()
+    if target is None:
+        print(f"[derive] refusing: {ROOT} is not a source tree of attitude-codegen (derive is installed as a "
+              "package), and writing generated/ and docs/ there would change an installed package. "
+              "Run it from a source checkout, or pass --out DIR to write DIR/generated and DIR/docs.",
+              file=sys.stderr)
+        return 2
+    old = {s: signal.signal(s, _on_signal) for s in _Deferred.SIGNALS}
+    try:
+        return _run(args, target)
+    except Terminated as e:
+        print(f"[derive] {e}; nothing installed", file=sys.stderr)
+        return e.code
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def _run(args, target):
     t0 = time.perf_counter()
-    with tempfile.TemporaryDirectory(prefix=".derive-", dir=ROOT) as tmp:
+    target.mkdir(parents=True, exist_ok=True)
+    with _Deferred():
+        inst.recover(target)
+    staging = inst.new_staging(target)
+    try:
         try:
-            build(Path(tmp))
-        except DerivationError as e:
-            print(f"[derive] FAILED: {e}", file=sys.stderr)
-            return 1
-        except Exception as e:  # a check that raised: name it, leave generated/ untouched
-            print(f"[derive] FAILED: {type(e).__name__}: {e}", file=sys.stderr)
+            build(staging)
+        except Exception as e:        # a failed identity, check or template: name it, install nothing
+            print(f"[derive] FAILED: {describe(e)}", file=sys.stderr)
             return 1
         if args.check:
-            diffs = differences(Path(tmp))
+            diffs = differences(staging, target)
             for d in diffs:
                 print(f"[derive] stale: {d}", file=sys.stderr)
             print(f"[derive] --check: {'FAILED' if diffs else 'up to date'} ({time.perf_counter() - t0:.1f} s)")
             return 1 if diffs else 0
-        install(Path(tmp))
-    print(f"[derive] done in {time.perf_counter() - t0:.1f} s")
+        with _Deferred():
+            inst.install(target, staging)
+    finally:
+        with _Deferred():
+            inst.discard(target, staging)
+    print(f"[derive] installed into {target} in {time.perf_counter() - t0:.1f} s")
     return 0
 
 

@@ -3,7 +3,8 @@ from the so(3) exponential series (eq. 12-22); the rotation vector (23-25)."""
 import sympy as sp
 
 from .proof import LEDGER as L, DerivationError, prove
-from .series import ALL as SAFE_COEFFS, t as t_series
+from . import series
+from .series import t as t_series
 from .so3 import skew, vec
 
 theta = sp.Symbol("theta", real=True)
@@ -130,16 +131,7 @@ def rotation_vector():
     L.step(25, "Series of $R(\\epsilon\\phi) - (I + \\epsilon[\\phi]_\\times)$ in $\\epsilon$: the "
                "small-angle form is first order, its error is second order",
            "R - (I + [\\phi]_\\times) = \\tfrac12 [\\phi]_\\times^2 + O(\\theta^3)")
-    rows = []
-    for c in SAFE_COEFFS:
-        rows.append(f"| ${sp.latex(c.closed)}$ | ${sp.latex(c.poly(t_series**2))}$ | "
-                    f"${sp.latex(c.truncation())}$ | {c.thresholds['f64']**0.5:.4g} | "
-                    f"{c.thresholds['f32']**0.5:.4g} |")
-    table = ("| $f(\\theta)$ | polynomial used below the switch | first omitted term | "
-             "switch $\\theta$, f64 | switch $\\theta$, f32 |\n|---|---|---|---|---|\n" + "\n".join(rows))
-    L.step(25, "Safe evaluation of the coefficient functions: Maclaurin series by SymPy, "
-               "switch where the first omitted term is below half an ulp of $f(0)$ "
-               "($2^{-53}$ resp. $2^{-24}$ relative)", table)
+    series.record(L, prove)
     return {"R": R24}
 
 

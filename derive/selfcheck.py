@@ -1,17 +1,31 @@
-"""Stage 'check' of python -m derive: the freshly emitted NumPy code, run on
-random points of each function's domain, must agree with the 40-digit mpmath
-interpretation of the registry, and a few conversions with an independent
-construction (quaternion sandwich product).  Fails naming the function."""
+"""Stage 'check' of python -m derive: what was just emitted, before anything is
+installed, must agree with the 40-digit mpmath interpretation of the registry
+at random points of each function's domain:
+
+* the NumPy package (imported from the staging tree, no byte-code written),
+  plus an independent construction (quaternion sandwich product);
+* the C: every generated/c/*.c compiled with strict flags (derive/cbuild.py)
+  into a shared library, each att_NAME_f64 and att_NAME_f32 called through
+  ctypes (f32 against the reference at the float32-rounded inputs and the
+  float switch points);
+* the CasADi module and every saved Function it loads (function(name)).
+Fails naming the target and function."""
+import contextlib
+import importlib
 import importlib.util
 import sys
+import tempfile
 
 import numpy as np
 
+from .cbuild import CFunction, compile_shared
 from .evaluate import Interpreter
 from .proof import DerivationError
 
 TOL_EPS = 64        # generous: this is a smoke check; the tests state tight bounds
 N_POINTS = 3
+EPS = {"f64": np.finfo(np.float64).eps, "f32": float(np.finfo(np.float32).eps)}
+PKG = "_attitude_selfcheck"
 
 
 def _unit_quat(rng):
@@ -42,38 +56,107 @@ def sample(arg, rng):
     return rng.uniform(-2, 2, arg.shape)
 
 
+@contextlib.contextmanager
+def _no_bytecode():
+    old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
+    try:
+        yield
+    finally:
+        sys.dont_write_bytecode = old
+
+
 def load_package(gen_dir):
     """Import gen_dir/python/attitude as a fresh, uniquely named module."""
-    name = "_attitude_selfcheck"
+    for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
+        del sys.modules[name]
     init = gen_dir / "python" / "attitude" / "__init__.py"
-    spec = importlib.util.spec_from_file_location(name, init, submodule_search_locations=[str(init.parent)])
+    spec = importlib.util.spec_from_file_location(PKG, init, submodule_search_locations=[str(init.parent)])
     mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
+    sys.modules[PKG] = mod
+    with _no_bytecode():
+        spec.loader.exec_module(mod)
     return mod
 
 
-def run(registry, gen_dir):
-    pkg = load_package(gen_dir)
-    ref = Interpreter(registry, "f64", dps=40)
-    rng = np.random.default_rng(20261212)
-    eps = np.finfo(np.float64).eps
-    worst = {}
+def _reference(registry, rng):
+    """{name: [(inputs f64, ref f64, inputs f32, ref f32), ...]}"""
+    ref = {p: Interpreter(registry, p, dps=40) for p in EPS}
+    out = {}
     for k in registry:
-        fn = getattr(pkg, k.name)
+        rows = []
         for _ in range(N_POINTS):
-            xs = [sample(a, rng) for a in k.inputs]
-            got = np.ravel(fn(*xs))
-            exp = np.array([float(v) for v in next(iter(ref.run(k.name, *[np.ravel(x) if np.ndim(x) else x for x in xs]).values()))])
-            err = np.max(np.abs(got - exp) / np.maximum(1.0, np.abs(exp))) / eps
-            worst[k.name] = max(worst.get(k.name, 0.0), float(err))
-            if not np.all(np.isfinite(got)) or err > TOL_EPS:
-                raise DerivationError(f"check '{k.name}' at {xs}: error {err:.1f} eps vs mpmath (> {TOL_EPS})")
-    # independent: R(q) v equals the quaternion sandwich product
-    q, v = _unit_quat(rng), rng.normal(size=3)
+            x64 = [sample(a, rng) for a in k.inputs]
+            x32 = [np.float32(x) if np.ndim(x) == 0 else np.asarray(x, np.float32) for x in x64]
+            rows.append((x64, _run(ref["f64"], k, x64), x32, _run(ref["f32"], k, x32)))
+        out[k.name] = rows
+    return out
+
+
+def _run(interp, k, xs):
+    flat = [np.ravel(x).astype(float) if np.ndim(x) else float(x) for x in xs]
+    res = interp.run(k.name, *flat)
+    return np.array([float(v) for a in k.outputs for v in res[a.name]])
+
+
+def _compare(target, name, xs, got, exp, precision, worst):
+    got = np.ravel(np.asarray(got, dtype=float))
+    err = float(np.max(np.abs(got - exp) / np.maximum(1.0, np.abs(exp))) / EPS[precision]) \
+        if got.shape == exp.shape else np.inf
+    worst[(target, name)] = max(worst.get((target, name), 0.0), err)
+    if not np.all(np.isfinite(got)) or not err <= TOL_EPS:
+        raise DerivationError(f"check {target} '{name}' at {[np.asarray(x).tolist() for x in xs]}: "
+                              f"got {got.tolist()}, mpmath {exp.tolist()} ({err:.1f} eps > {TOL_EPS})")
+
+
+def check_numpy(registry, gen_dir, points, worst):
+    pkg = load_package(gen_dir)
+    for k in registry:
+        for x64, r64, _, _ in points[k.name]:
+            _compare("NumPy", k.name, x64, getattr(pkg, k.name)(*x64), r64, "f64", worst)
+    rng = np.random.default_rng(7)
+    q, v = _unit_quat(rng), rng.normal(size=3)       # independent: R(q) v = q (x) v (x) q*
     qv = pkg.quat_multiply(pkg.quat_multiply(q, np.r_[0.0, v]), pkg.quat_conjugate(q))[1:]
     if not np.allclose(pkg.quat_to_dcm(q) @ v, qv, atol=1e-14) or not np.allclose(pkg.quat_rotate(q, v), qv, atol=1e-14):
-        raise DerivationError("check 'quat_to_dcm(q) v = q (x) v (x) q*' failed")
-    print(f"[derive] check: {len(worst)} functions vs mpmath, worst {max(worst.values()):.1f} eps "
-          f"({max(worst, key=worst.get)})")
+        raise DerivationError("check NumPy 'quat_to_dcm(q) v = q (x) v (x) q*' failed")
+
+
+def check_c(registry, gen_dir, points, worst):
+    import ctypes
+    with tempfile.TemporaryDirectory(prefix="derive-cc-") as tmp:
+        lib = ctypes.CDLL(str(compile_shared(gen_dir, tmp)))
+        for k in registry:
+            fns = {p: CFunction(lib, k, p) for p in EPS}
+            for x64, r64, x32, r32 in points[k.name]:
+                for p, xs, ref in (("f64", x64, r64), ("f32", x32, r32)):
+                    out = fns[p](*xs)
+                    _compare(f"C {p}", k.name, xs, np.concatenate([out[a.name] for a in k.outputs]), ref, p, worst)
+
+
+def check_casadi(registry, gen_dir, points, worst):
+    import casadi as ca
+    load_package(gen_dir)
+    with _no_bytecode():
+        mod = importlib.import_module(PKG + ".casadi")
+    for k in registry:
+        saved = mod.function(k.name)
+        for x64, r64, _, _ in points[k.name]:
+            res = saved(*[ca.DM(np.asarray(x, dtype=float)) for x in x64])
+            res = res if isinstance(res, (list, tuple)) else [res]
+            _compare("CasADi saved Function", k.name, x64, np.concatenate([np.asarray(r).ravel() for r in res]),
+                     r64, "f64", worst)
+            _compare("CasADi", k.name, x64, np.asarray(getattr(mod, k.name)(*x64)), r64, "f64", worst)
+
+
+def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a)):
+    points = stage("check ref", _reference, registry, np.random.default_rng(20261212))
+    worst = {}
+    try:
+        for name, fn in (("check NumPy", check_numpy), ("check C", check_c), ("check CasADi", check_casadi)):
+            stage(name, fn, registry, gen_dir, points, worst)
+    finally:
+        for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
+            del sys.modules[name]
+    target, fname = max(worst, key=worst.get)
+    print(f"[derive] check: {len({f for _, f in worst})} functions x {len({t for t, _ in worst})} targets vs mpmath, "
+          f"worst {worst[(target, fname)]:.1f} eps ({target} {fname})")
     return worst

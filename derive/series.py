@@ -1,30 +1,56 @@
 """Safe evaluation of coefficient functions that look singular at 0.
 
 For an even function f(t) (sin t / t, (1 - cos t)/t^2, sin(t/2)/t, ...) we
-take its Maclaurin series in t^2 with SymPy, keep N terms, and compute the
-switch point below which the first omitted term is under half an ulp of f(0)
-in the target precision.  Below the threshold the polynomial is used, above
-it the closed form (which is then free of 0/0 and of cancellation).
+take its Maclaurin series in t^2 with SymPy and keep N terms.  The switch
+point u_s (on u = t^2) is the largest u, rounded down to 3 significant
+digits, at which the first omitted term is at most half an ulp OF THE VALUE
+(the binade of the smallest |f| on [0, u_s], not that of f(0)); the actual
+truncation error there is checked in mpmath.  Below the switch the
+polynomial is used; above it an evaluation form of f that is free of
+cancellation (derive/rounding.py): the closed form itself when it is, else
+an equal form that is (2 sin^2(t/2)/t^2 for (1 - cos t)/t^2, proven equal
+during the derivation).  Both bounds per switch (truncation + Horner
+rounding below, rounding of the evaluation form above) are tabulated in
+docs/derivations.md; a form with cancellation is a DerivationError.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
+import mpmath
 import sympy as sp
 
-# half an ulp of 1.0, relative: 2^-53 (double) and 2^-24 (float)
-HALF_ULP = {"f64": sp.Rational(1, 2**53), "f32": sp.Rational(1, 2**24)}
+from .proof import DerivationError
+from .rounding import BITS, CANCELLATION_LIMIT, RoundingModel, half_ulp, ulp
+
 N_TERMS = 3   # keep t^0, t^2, t^4: exact first and second derivatives at 0
+DPS = 60
 
 t = sp.Symbol("t", positive=True)
 u = sp.Symbol("u", nonnegative=True)   # u = t^2
 
 
 @dataclass(frozen=True)
+class SwitchBounds:
+    truncation: float      # |f - poly| at the switch, ulps of f
+    poly: float            # rounding of the Horner polynomial on [u_s/256, u_s], ulps
+    form: float            # rounding of the evaluation form on [u_s, min(1, 256 u_s)], ulps
+    amplification: float   # largest amplification of one rounding error in the form
+    closed: float          # rounding of the closed form (differs from `form` if it was rejected)
+    closed_amplification: float
+
+
+@dataclass(frozen=True)
 class SafeCoefficient:
     name: str
-    closed: sp.Expr          # f(t)
+    closed: sp.Expr          # f(t), the definition
     coeffs: tuple            # c_0 .. c_N  (c_N is the first omitted term)
     thresholds: dict         # precision -> threshold on u = t^2 (float)
+    form: sp.Expr = None     # evaluation form above the switch (None: the closed form)
+    _bounds: dict = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def evaluation_form(self):
+        return self.closed if self.form is None else self.form
 
     def poly(self, x2):
         """Taylor polynomial in x2 = t^2 (Horner form, N terms)."""
@@ -34,11 +60,31 @@ class SafeCoefficient:
         return acc
 
     def closed_in(self, x2):
-        return self.closed.subs(t, sp.sqrt(x2))
+        """The evaluation form used above the switch, in x2 = t^2."""
+        return self.evaluation_form.subs(t, sp.sqrt(x2))
 
     def truncation(self):
         """Leading truncation term c_N t^(2N)."""
         return self.coeffs[-1] * t ** (2 * (len(self.coeffs) - 1))
+
+    def value(self, x2):
+        """f at u = x2 in mpmath (DPS digits)."""
+        with mpmath.workdps(DPS):
+            x2 = mpmath.mpf(x2)
+            if x2 == 0:
+                return mpmath.mpf(sp.N(self.coeffs[0], DPS))
+            return sp.lambdify(t, self.closed, "mpmath")(mpmath.sqrt(x2))
+
+    def truncation_error(self, x2):
+        """|f(x2) - poly(x2)| in mpmath."""
+        with mpmath.workdps(DPS):
+            p = sp.lambdify(u, self.poly(u), "mpmath")(mpmath.mpf(x2))
+            return abs(self.value(x2) - p)
+
+    def bounds(self, precision):
+        if precision not in self._bounds:
+            self._bounds[precision] = _bounds(self, precision)
+        return self._bounds[precision]
 
 
 def _even_coeffs(f, n):
@@ -50,32 +96,110 @@ def _even_coeffs(f, n):
     return coeffs
 
 
-def switch_threshold(coeffs, precision):
-    """Largest u = t^2 with |c_N| u^N <= half_ulp * |c_0|, rounded down to
-    3 significant digits (stable text in generated code)."""
-    n = len(coeffs) - 1
-    bound = HALF_ULP[precision] * abs(coeffs[0]) / abs(coeffs[-1])
-    u_max = float(bound) ** (1.0 / n)
-    digits = f"{u_max:.2e}"
-    mant, exp = digits.split("e")
+def _round_down(x, digits=3):
+    """x rounded down to `digits` significant digits (stable text in generated code)."""
+    mant, exp = f"{x:.{digits - 1}e}".split("e")
     val = Fraction(mant) * Fraction(10) ** int(exp)
-    if float(val) > u_max:
-        val -= Fraction(1, 100) * Fraction(10) ** int(exp)
-    out = float(val)
-    assert abs(coeffs[-1]) * out ** n <= float(bound) * (1 + 1e-12)
-    return out
+    if float(val) > x:
+        val -= Fraction(1, 10 ** (digits - 1)) * Fraction(10) ** int(exp)
+    return float(val)
 
 
-def safe_coefficient(name, closed, n_terms=N_TERMS):
-    coeffs = tuple(_even_coeffs(closed, n_terms))
-    ths = {p: switch_threshold(coeffs, p) for p in HALF_ULP}
-    return SafeCoefficient(name, closed, coeffs, ths)
+def switch_threshold(coef, precision):
+    """Largest u (3 significant digits) with |c_N| u^N <= half an ulp of every
+    value of f on [0, u] (f is monotone there: c_1 != 0)."""
+    n, c_n = len(coef.coeffs) - 1, abs(coef.coeffs[-1])
+    smallest = abs(coef.value(0))
+    for _ in range(4):
+        h = half_ulp(smallest, precision)
+        with mpmath.workdps(DPS):
+            u_s = _round_down(float(mpmath.root(h / mpmath.mpf(sp.N(c_n, DPS)), n)))
+        smallest_now = min(abs(coef.value(0)), abs(coef.value(u_s)))
+        if half_ulp(smallest_now, precision) == h:
+            break
+        smallest = smallest_now
+    else:
+        raise DerivationError(f"switch point of {coef.name} ({precision}) does not settle")
+    for x in (u_s, u_s / 2, u_s / 16):
+        if coef.truncation_error(x) > h:
+            raise DerivationError(f"{coef.name}: truncation {coef.truncation_error(x)} > half ulp {h} at u = {x}")
+    return u_s
+
+
+def safe_coefficient(name, closed, form=None, n_terms=N_TERMS):
+    coef = SafeCoefficient(name, closed, tuple(_even_coeffs(closed, n_terms)), {}, form)
+    coef.thresholds.update({p: switch_threshold(coef, p) for p in BITS})
+    return coef
+
+
+def _grid(lo, hi):
+    pts = [lo]
+    while pts[-1] * 2 <= hi:
+        pts.append(pts[-1] * 2)
+    return pts
+
+
+def _bounds(coef, precision):
+    u_s = coef.thresholds[precision]
+    trunc = coef.truncation_error(u_s) / ulp(coef.value(u_s), precision)
+    below = RoundingModel(coef.poly(u), u, precision).worst(_grid(u_s / 256, u_s))
+    above_pts = _grid(u_s, min(1.0, 256 * u_s))
+    form = RoundingModel(coef.closed_in(u), u, precision).worst(above_pts)
+    closed = form if coef.form is None else \
+        RoundingModel(coef.closed.subs(t, sp.sqrt(u)), u, precision).worst(above_pts)
+    return SwitchBounds(float(trunc), below.ulps, form.ulps, form.amplification,
+                        closed.ulps, closed.amplification)
 
 
 # The coefficient functions the kernels need (t = rotation angle).
 SINC = safe_coefficient("sin(t)/t", sp.sin(t) / t)
-COSC = safe_coefficient("(1-cos(t))/t^2", (1 - sp.cos(t)) / t**2)
+COSC = safe_coefficient("(1-cos(t))/t^2", (1 - sp.cos(t)) / t**2, form=2 * sp.sin(t / 2) ** 2 / t**2)
 HALF_SINC = safe_coefficient("sin(t/2)/t", sp.sin(t / 2) / t)
 HALF_COS = safe_coefficient("cos(t/2)", sp.cos(t / 2))
 ATANC = safe_coefficient("atan(t)/t", sp.atan(t) / t)
 ALL = (SINC, COSC, HALF_SINC, HALF_COS, ATANC)
+
+
+def record(ledger, prove):
+    """Prove the evaluation forms, reject any with cancellation, and add the
+    switch-point tables to the ledger (seed eq. 25)."""
+    for c in ALL:
+        if c.form is not None:
+            prove(f"{c.name} = {sp.sstr(c.form)} (evaluation form above the switch)", c.form, c.closed, eq=25)
+        for p in BITS:
+            b = c.bounds(p)
+            if b.amplification > CANCELLATION_LIMIT:
+                raise DerivationError(f"{c.name}: the evaluation form {c.evaluation_form} amplifies a rounding "
+                                      f"error {b.amplification:.3g}x above the {p} switch (cancellation); "
+                                      "use an equal form without cancellation")
+    ledger.step(25, "Safe evaluation of the coefficient functions: Maclaurin series by SymPy, "
+                    "switch where the first omitted term is at most half an ulp of the value "
+                    "(of the smallest $|f|$ below the switch), rounded down to 3 digits", _switch_table())
+    ledger.step(25, "Error bounds at each switch (first-order rounding analysis, `derive/rounding.py`: "
+                    "$+ - \\times / \\sqrt{}$ correctly rounded, libm within 1 ulp; ulps of the value). "
+                    "Below: truncation (mpmath) and Horner rounding; above: rounding of the evaluation "
+                    f"form and the largest amplification of one rounding error (at most {CANCELLATION_LIMIT}: "
+                    "no cancellation). A closed form that cancels is replaced by a proven-equal form "
+                    "(last column: the closed form's own bound)", _bounds_table())
+
+
+def _switch_table():
+    rows = [f"| ${sp.latex(c.closed)}$ | ${sp.latex(c.evaluation_form)}$ | ${sp.latex(c.poly(t**2))}$ | "
+            f"${sp.latex(c.truncation())}$ | {c.thresholds['f64']**0.5:.4g} | {c.thresholds['f32']**0.5:.4g} |"
+            for c in ALL]
+    return ("| $f(\\theta)$ | evaluated above the switch as | polynomial used below the switch | "
+            "first omitted term | switch $\\theta$, f64 | switch $\\theta$, f32 |\n"
+            "|---|---|---|---|---|---|\n" + "\n".join(rows))
+
+
+def _bounds_table():
+    rows = []
+    for c in ALL:
+        for p in BITS:
+            b = c.bounds(p)
+            closed = "(same)" if c.form is None else f"{b.closed:.3g} (amplification {b.closed_amplification:.3g})"
+            rows.append(f"| ${sp.latex(c.closed)}$ | {p} | {c.thresholds[p]**0.5:.4g} | {b.truncation:.3f} | "
+                        f"{b.poly:.3f} | {b.form:.3f} | {b.amplification:.3g} | {closed} |")
+    return ("| $f(\\theta)$ | precision | switch $\\theta$ | truncation below | Horner rounding below | "
+            "evaluation form above | amplification above | closed form above |\n"
+            "|---|---|---|---|---|---|---|---|\n" + "\n".join(rows))

@@ -8,7 +8,6 @@ import sympy as sp
 from scipy.spatial.transform import Rotation
 
 from derive import euler, proof
-from derive.series import ALL as SAFE_COEFFS, HALF_ULP
 
 RNG = np.random.default_rng(7)
 TOL = 1e-13          # 50-digit evaluation: only the conversion to float64 rounds
@@ -96,22 +95,6 @@ def test_small_angle_form_error_is_second_order(reference):
         approx = np.array([float(x) for x in ref.run("rotvec_to_dcm_small", phi)["R"]]).reshape(3, 3)
         err = np.abs(approx - Rotation.from_rotvec(phi).as_matrix()).max()
         assert 0.3 * t**2 < err < 0.6 * t**2       # leading term 1/2 [phi]x^2
-
-
-@pytest.mark.parametrize("coef", SAFE_COEFFS, ids=lambda c: c.name)
-@pytest.mark.parametrize("prec", ["f64", "f32"])
-def test_switch_threshold_truncation_below_half_ulp(coef, prec):
-    """At the derived switch point the Taylor polynomial is within half an ulp
-    of the closed form (50 digits), and at 4x the point it no longer is."""
-    t = sp.Symbol("t", positive=True)
-    f = sp.lambdify(t, coef.closed, "mpmath")
-    u_sym = sp.Symbol("u")
-    poly = sp.lambdify(u_sym, coef.poly(u_sym), "mpmath")
-    half_ulp = mpmath.mpf(float(HALF_ULP[prec])) * abs(mpmath.mpf(float(coef.coeffs[0])))
-    with mpmath.workdps(50):
-        u = mpmath.mpf(coef.thresholds[prec])
-        assert abs(poly(u) - f(mpmath.sqrt(u))) <= half_ulp
-        assert abs(poly(4 * u) - f(mpmath.sqrt(4 * u))) > half_ulp
 
 
 def test_broken_identity_fails_with_its_name():

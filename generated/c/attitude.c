@@ -518,7 +518,7 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4])
     const double t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
     double w;
     double s;
-    if (t2 < 0.00017200000000000001) {  /* Taylor */
+    if (t2 < 0.000136) {  /* Taylor */
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1.0;
         s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5;
     } else {  /* closed form */
@@ -545,7 +545,7 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4])
     const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
     float w;
     float s;
-    if (t2 < 0.140000001F) {  /* Taylor */
+    if (t2 < 0.111000001F) {  /* Taylor */
         w = t2*(0.00260416674F*t2 - 0.125F) + 1.0F;
         s = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
     } else {  /* closed form */
@@ -663,7 +663,7 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3])
     }
     const double s2 = a1*a1 + a2*a2 + a3*a3;
     double f;
-    if (s2 < 9.1900000000000001e-06*a0*a0) {  /* Taylor */
+    if (s2 < 7.2899999999999997e-06*a0*a0) {  /* Taylor */
         const double zt0 = 1.0/(a0*a0);
         const double zt1 = s2*zt0;
         f = 2.0*(zt1*(0.20000000000000001*zt1 - 0.33333333333333331) + 1.0)/a0;
@@ -703,7 +703,7 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3])
     }
     const float s2 = a1*a1 + a2*a2 + a3*a3;
     float f;
-    if (s2 < 0.00747000007F*a0*a0) {  /* Taylor */
+    if (s2 < 0.00592999998F*a0*a0) {  /* Taylor */
         const float zt0 = 1.0F/(a0*a0);
         const float zt1 = s2*zt0;
         f = 2.0F*(zt1*(0.200000003F*zt1 - 0.333333343F) + 1.0F)/a0;

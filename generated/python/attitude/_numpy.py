@@ -1003,7 +1003,7 @@ def dcm_to_quat(R, *, tol=None):
 def _rotvec_to_quat_f64(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
     # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.000172),)
+    _arm = _arms((t2 < 0.000136),)
     w = np.empty_like(phi0)
     s = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
@@ -1024,7 +1024,7 @@ def _rotvec_to_quat_f64(phi0, phi1, phi2):
 def _rotvec_to_quat_f32(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
     # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.14),)
+    _arm = _arms((t2 < 0.111),)
     w = np.empty_like(phi0)
     s = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
@@ -1044,7 +1044,7 @@ def _rotvec_to_quat_f32(phi0, phi1, phi2):
 
 def _rotvec_to_quat_py(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
-    if (t2 < 0.000172):  # Taylor
+    if (t2 < 0.000136):  # Taylor
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1
         s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5
     else:  # closed form
@@ -1239,7 +1239,7 @@ def _quat_to_rotvec_f64(q0, q1, q2, q3):
         a3[_m] = q3_s
     s2 = (a1*a1) + (a2*a2) + (a3*a3)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 9.19e-06*(a0*a0)),)
+    _arm = _arms((s2 < 7.29e-06*(a0*a0)),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
@@ -1286,7 +1286,7 @@ def _quat_to_rotvec_f32(q0, q1, q2, q3):
         a3[_m] = q3_s
     s2 = (a1*a1) + (a2*a2) + (a3*a3)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 0.00747*(a0*a0)),)
+    _arm = _arms((s2 < 0.00593*(a0*a0)),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
@@ -1316,7 +1316,7 @@ def _quat_to_rotvec_py(q0, q1, q2, q3):
         a2 = q2
         a3 = q3
     s2 = (a1*a1) + (a2*a2) + (a3*a3)
-    if (s2 < 9.19e-06*(a0*a0)):  # Taylor
+    if (s2 < 7.29e-06*(a0*a0)):  # Taylor
         zt0 = (1/(a0*a0))
         zt1 = s2*zt0
         f = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0

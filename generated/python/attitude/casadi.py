@@ -391,7 +391,7 @@ def _rotvec_to_quat(phi0, phi1, phi2):
     """Scalar body of rotvec_to_quat: row-major input entries -> row-major outputs."""
     t2 = phi0**2 + phi1**2 + phi2**2
     # select w, s: Taylor | closed form
-    cond0_0 = (t2 < 0.000172)  # Taylor
+    cond0_0 = (t2 < 0.000136)  # Taylor
     taken0_1 = ca.logic_not(cond0_0)  # closed form
     t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
     zt0 = ca.sqrt(t2_safe0_1)
@@ -471,7 +471,7 @@ def _quat_to_rotvec(q0, q1, q2, q3):
     a3 = ca.if_else(cond0_0, -q3, q3)
     s2 = a1**2 + a2**2 + a3**2
     # select f: Taylor | closed form
-    cond1_0 = (s2 < 9.19e-06*a0**2)  # Taylor
+    cond1_0 = (s2 < 7.29e-06*a0**2)  # Taylor
     a0_safe1_0 = ca.if_else(cond1_0, a0, 1)
     zt0 = a0_safe1_0**(-2)
     zt1 = s2*zt0
