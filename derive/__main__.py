@@ -115,10 +115,9 @@ def describe(e):
     import jinja2
     if isinstance(e, jinja2.TemplateSyntaxError):
         return f"template {e.filename or e.name}:{e.lineno}: {type(e).__name__}: {e.message}"
-    if isinstance(e, jinja2.TemplateError):
-        frames = [f for f in traceback.extract_tb(e.__traceback__) if f.filename.endswith(".j2")]
-        if frames:
-            return f"template {frames[-1].filename}:{frames[-1].lineno}: {type(e).__name__}: {e}"
+    frames = [f for f in traceback.extract_tb(e.__traceback__) if f.filename.endswith(".j2")]
+    if frames:                  # raised while rendering: Jinja maps the frame to the template line
+        return f"template {frames[-1].filename}:{frames[-1].lineno}: {type(e).__name__}: {e}"
     from .proof import DerivationError
     return str(e) if isinstance(e, DerivationError) else f"{type(e).__name__}: {e}"
 
