@@ -160,7 +160,7 @@ def main(argv=None):
     try:
         return _run(args, target)
     except Terminated as e:
-        print(f"[derive] {e}; nothing installed", file=sys.stderr)
+        print(f"[derive] {e}; temporary files removed", file=sys.stderr)
         return e.code
     finally:
         for s, h in old.items():
