@@ -16,6 +16,7 @@ import json
 import shutil
 import signal
 import sys
+import threading
 import time
 import traceback
 from pathlib import Path
@@ -156,7 +157,8 @@ def main(argv=None):
               "Run it from a source checkout, or pass --out DIR to write DIR/generated and DIR/docs.",
               file=sys.stderr)
         return 2
-    old = {s: signal.signal(s, _on_signal) for s in _Deferred.SIGNALS}
+    main_thread = threading.current_thread() is threading.main_thread()
+    old = {s: signal.signal(s, _on_signal) for s in _Deferred.SIGNALS} if main_thread else {}
     try:
         return _run(args, target)
     except Terminated as e:

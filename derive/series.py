@@ -174,7 +174,9 @@ def record(ledger, prove):
                                       "use an equal form without cancellation")
     ledger.step(25, "Safe evaluation of the coefficient functions: Maclaurin series by SymPy, "
                     "switch where the first omitted term is at most half an ulp of the value "
-                    "(of the smallest $|f|$ below the switch), rounded down to 3 digits", _switch_table())
+                    "(of the smallest $|f|$ below the switch), rounded down to 3 digits. `rotvec_to_quat` "
+                    "switches $\\cos(\\theta/2)$ and $\\sin(\\theta/2)/\\theta$ together at the smaller of "
+                    "their points, `quat_to_rotvec` uses $\\operatorname{atan}(t)/t$ with $t = |v|/w$", _switch_table())
     ledger.step(25, "Error bounds at each switch (first-order rounding analysis, `derive/rounding.py`: "
                     "$+ - \\times / \\sqrt{}$ correctly rounded, libm within 1 ulp; ulps of the value). "
                     "Below: truncation (mpmath) and Horner rounding; above: rounding of the evaluation "

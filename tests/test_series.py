@@ -23,8 +23,10 @@ def _errors_ulp(coef, expr, xs, prec):
     fn = sp.lambdify(u, expr, "numpy")
     out = []
     for x in xs:
-        got = fn(DTYPE[prec](x))
-        exact = coef.value(float(DTYPE[prec](x)))
+        arg = np.array([x], dtype=DTYPE[prec])     # arrays keep float32 under NumPy 1 and 2 casting
+        got = fn(arg)
+        assert got.dtype == DTYPE[prec]
+        got, exact = got[0], coef.value(float(arg[0]))
         out.append(abs(mpmath.mpf(float(got)) - exact) / rounding.ulp(exact, prec))
     return np.array([float(e) for e in out])
 
