@@ -108,6 +108,16 @@ def _compare(target, name, xs, got, exp, precision, worst):
                               f"got {got.tolist()}, mpmath {exp.tolist()} ({err:.1f} eps > {TOL_EPS})")
 
 
+def _quiet(check):
+    """Run a check without writing byte-code (also for lazy imports while it runs)."""
+    def run(*a):
+        with _no_bytecode():
+            return check(*a)
+    run.__name__, run.__doc__ = check.__name__, check.__doc__
+    return run
+
+
+@_quiet
 def check_numpy(registry, gen_dir, points, worst):
     pkg = load_package(gen_dir)
     for k in registry:
@@ -120,6 +130,7 @@ def check_numpy(registry, gen_dir, points, worst):
         raise DerivationError("check NumPy 'quat_to_dcm(q) v = q (x) v (x) q*' failed")
 
 
+@_quiet
 def check_c(registry, gen_dir, points, worst):
     import ctypes
     with tempfile.TemporaryDirectory(prefix="derive-cc-") as tmp:
@@ -132,11 +143,11 @@ def check_c(registry, gen_dir, points, worst):
                     _compare(f"C {p}", k.name, xs, np.concatenate([out[a.name] for a in k.outputs]), ref, p, worst)
 
 
+@_quiet
 def check_casadi(registry, gen_dir, points, worst):
     import casadi as ca
     load_package(gen_dir)
-    with _no_bytecode():
-        mod = importlib.import_module(PKG + ".casadi")
+    mod = importlib.import_module(PKG + ".casadi")
     for k in registry:
         saved = mod.function(k.name)
         for x64, r64, _, _ in points[k.name]:

@@ -197,14 +197,14 @@ def _swap_text(files, a, b):
 
 def test_check_runs_the_compiled_c(registry, points, tmp_path):
     """A library whose att_euler_xyz_to_dcm_f64 computes zyx fails the check, naming it."""
-    gen = shutil.copytree(ROOT / "generated", tmp_path / "generated")
+    gen = _copy_tree(tmp_path / "tree", ("generated",)) / "generated"
     _swap_text(sorted((gen / "c").glob("*")), "att_euler_xyz_to_dcm_f64(", "att_euler_zyx_to_dcm_f64(")
     with pytest.raises(DerivationError, match=r"check C f64 'euler_(xyz|zyx)_to_dcm'"):
         selfcheck.check_c(registry, gen, points, {})
 
 
 def test_check_loads_the_saved_casadi_functions(registry, points, tmp_path):
-    gen = shutil.copytree(ROOT / "generated", tmp_path / "generated")
+    gen = _copy_tree(tmp_path / "tree", ("generated",)) / "generated"
     selfcheck.check_casadi(registry, gen, points, {})
     xyz, zyx = (next(gen.rglob(f"euler_{s}_to_dcm.casadi")) for s in ("xyz", "zyx"))
     data = xyz.read_bytes()
