@@ -8,14 +8,21 @@ from the lowered Program:
   evaluates each arm only on the rows that take it (gather, compute,
   scatter), so an untaken arm never sees the inputs it is unsafe for;
 * `_NAME_py`: the same program over Python floats (if / elif / else, `math`),
-  the fast path for a single float64 rotation.
+  the fast path for a single float64 rotation;
+* `_NAME_py32`: the f32 program over np.float32 scalars, the fast path for a
+  single float32 rotation: every + - * / is a float32 operation, every
+  literal a float32 constant `_K_...`, every `math` call rounded once to
+  float32, so it takes the branches of `_NAME_f32` and C `_f32`.
 
 CallK calls the callee's flat implementation of the same kind.  An f32
 implementation that prints exactly like the f64 one (no thresholds) is an
-alias of it; so is `_NAME_py` when it prints like `_NAME_f64`.
+alias of it; so is `_NAME_py` when it prints like `_NAME_f64` (and
+`_NAME_py32` when it prints like an earlier one: no literal, no function).
 """
+import io
 import re
 import textwrap
+import tokenize
 from pathlib import Path
 
 import jinja2
@@ -29,14 +36,22 @@ from .registry import Call
 
 ROOT = Path(__file__).resolve().parents[1]
 GATHERED = "_s"        # suffix of an arm's gathered copy of an outer variable
-F32_TOL, F64_TOL = 1e-4, 1e-6
+F32_TOL, F64_TOL = 1e-4, 1e-6   # default ||R^T R - I||_F accepted as is (float32, float64)
+RUNTIME_ONLY = ("dcm_orthonormalize",)   # public NumPy functions that are not registry kernels
+UNIT_TOL = 1e-3                 # default ||q| - 1| accepted (and normalised): 3-decimal data
 
 
 # ---------------------------------------------------------------- printers
 class _Numbers:
-    """Shared by both printers: float literals, x**2 as x*x, infix comparisons."""
+    """Shared by the printers: float literals, x**2 as x*x, infix comparisons."""
     double_as_add = False
     sqrt = "sqrt"
+
+    def _sqrt(self, arg):
+        return f"{self.sqrt}({arg})"
+
+    def _one(self):
+        return "1"
 
     def _print_Rational(self, e):
         return repr(float(e))
@@ -57,13 +72,13 @@ class _Numbers:
     def _print_Pow(self, e, rational=False):
         base, ex = e.base, e.exp
         if ex == sp.S.Half:
-            return f"{self.sqrt}({self._print(base)})"
+            return self._sqrt(self._print(base))
         if ex == -sp.S.Half:
-            return f"(1/{self.sqrt}({self._print(base)}))"
+            return f"({self._one()}/{self._sqrt(self._print(base))})"
         if ex.is_Integer and 1 <= abs(ex) <= 4:
             b = self.parenthesize(base, PRECEDENCE["Mul"], strict=True)
             p = "*".join([b] * abs(int(ex)))
-            return f"({p})" if ex > 0 else f"(1/({p}))"
+            return f"({p})" if ex > 0 else f"({self._one()}/({p}))"
         return super()._print_Pow(e, rational=rational)
 
     def _print_Relational(self, e):
@@ -93,9 +108,71 @@ class ArrayPrinter(_Numbers, NumPyPrinter):
         return f"(~{self._print(e.args[0])})"
 
 
+TRANSCENDENTAL = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log"}
+
+
+class Float32ArrayPrinter(ArrayPrinter):
+    """ArrayPrinter for float32 columns: transcendental functions are evaluated in
+    double and rounded once (np.arctan2(y, x, dtype=_F64).astype(_F32)), as a
+    correctly rounded atan2f / sinf would give; NumPy's own float32 loops can be
+    an ulp off and differ between CPUs, which moves a result across the -pi wrap."""
+
+    def _print(self, expr, **kwargs):
+        text = super()._print(expr, **kwargs)
+        if isinstance(expr, sp.Function) and type(expr).__name__ in TRANSCENDENTAL:
+            assert text.endswith(")"), text
+            return f"{text[:-1]}, dtype=_F64).astype(_F32)"
+        return text
+
+
 class ScalarPrinter(_Numbers, PythonCodePrinter):
     """SymPy -> Python source over floats (math.sin, math.atan2, ...)."""
     sqrt = "math.sqrt"
+
+
+def const_name(value):
+    """Module-level name of the float32 constant of a literal: _K_m3_14159..."""
+    text = repr(float(value)).replace("-", "m").replace("+", "p").replace(".", "_")
+    return "_K_" + text
+
+
+class Float32ScalarPrinter(ScalarPrinter):
+    """SymPy -> Python source over np.float32 scalars: literals become the float32
+    constants `_K_...` (recorded in `consts`, literal -> name), `math` calls and
+    square roots are rounded once to float32 by `_f32(...)`; the arithmetic
+    between np.float32 scalars is float32 arithmetic in every NumPy version."""
+
+    def __init__(self, consts):
+        super().__init__()
+        self.consts = consts
+
+    def _number(self, e):
+        value = float(e)
+        self.consts[repr(value)] = const_name(value)
+        return const_name(value)
+
+    _print_Rational = _print_Half = _print_Integer = _print_Float = _number
+    _print_Zero = _print_One = _print_NegativeOne = _number
+    _print_NumberSymbol = _print_Pi = _print_Exp1 = _number
+
+    def _one(self):
+        return self._number(sp.S.One)
+
+    def _sqrt(self, arg):
+        return f"_f32(math.sqrt({arg}))"
+
+    def _print(self, expr, **kwargs):
+        text = super()._print(expr, **kwargs)
+        return f"_f32({text})" if isinstance(expr, sp.Function) else text
+
+
+def _check_float32_source(name, text):
+    """A py32 implementation may hold no bare number (it would promote to float64
+    under NumPy 1.x value-based casting): every literal is a _K_ constant."""
+    toks = tokenize.generate_tokens(io.StringIO(text).readline)
+    bare = [t.string for t in toks if t.type == tokenize.NUMBER]
+    if bare:
+        raise ValueError(f"{name}: bare literals {bare} in a float32 scalar implementation")
 
 
 def _fold(e):
@@ -115,11 +192,12 @@ def _fold(e):
 class _Body:
     """Prints one lowered Program as the body of a flat implementation."""
 
-    def __init__(self, kernel, kind, impl_name, array_ref):
-        self.kind = kind                      # "array" or "scalar"
+    def __init__(self, kernel, kind, impl_name, array_ref, consts):
+        self.kind = kind                      # "array", "array32", "scalar" or "scalar32"
         self.impl_name = impl_name            # callee name -> implementation name
         self.ref = array_ref                  # an input column: shape and dtype of every array
-        p = ArrayPrinter() if kind == "array" else ScalarPrinter()
+        p = {"array": ArrayPrinter, "array32": Float32ArrayPrinter, "scalar": ScalarPrinter}.get(kind)
+        p = p() if p else Float32ScalarPrinter(consts)
         p.double_as_add = kernel.double_as_add
         self.printer = p
         self.lines = []
@@ -136,7 +214,7 @@ class _Body:
                 args = ", ".join(self.expr(a) for a in st.args)
                 self.lines.append(f"{ind}{targets} = {self.impl_name(st.kernel)}({args})")
             elif isinstance(st, Select):
-                (self._select_array if self.kind == "array" else self._select_scalar)(st, ind)
+                (self._select_array if self.kind.startswith("array") else self._select_scalar)(st, ind)
             else:
                 raise TypeError(f"unknown statement {st!r}")
 
@@ -176,15 +254,15 @@ class _Body:
         for exprs in program.outputs.values():
             for e in exprs:
                 s = self.expr(e)
-                if self.kind == "array" and not sp.sympify(e).free_symbols:
+                if self.kind.startswith("array") and not sp.sympify(e).free_symbols:
                     s = f"np.full_like({self.ref}, {s})"
                 vals.append(s)
         return vals
 
 
-def _function(kernel, program, kind, suffix, impl_name):
+def _function(kernel, program, kind, suffix, impl_name, consts):
     args = [str(s) for s in kernel.input_symbols()]
-    body = _Body(kernel, kind, impl_name, args[0])
+    body = _Body(kernel, kind, impl_name, args[0], consts)
     body.emit(program.stmts)
     outs = body.outputs(program)
     names = {str(s) for s in kernel.bound_symbols()}
@@ -197,18 +275,24 @@ def _function(kernel, program, kind, suffix, impl_name):
     return "\n".join(lines)
 
 
-def _implementations(registry):
+IMPLEMENTATIONS = (("f64", "array", "f64"), ("f32", "array32", "f32"), ("py", "scalar", "f64"),
+                   ("py32", "scalar32", "f32"))
+
+
+def _implementations(registry, consts):
     """name -> source blocks (a definition or an alias each) of _NAME_f64,
-    _NAME_f32, _NAME_py."""
+    _NAME_f32, _NAME_py, _NAME_py32; the float32 literals go into `consts`."""
     resolved = {}                      # (name, suffix) -> suffix of the defined function
     out = {}
     for k in registry:
         blocks = []
         texts = {}
-        for suffix, kind, prec in (("f64", "array", "f64"), ("f32", "array", "f32"), ("py", "scalar", "f64")):
+        for suffix, kind, prec in IMPLEMENTATIONS:
             prog = lower(k, prec)
             impl = lambda callee, s=suffix: f"_{callee}_{resolved[(callee, s)]}"
-            text = _function(k, prog, kind, "@", impl)
+            text = _function(k, prog, kind, "@", impl, consts)
+            if kind == "scalar32":
+                _check_float32_source(k.name, text)
             alias = next((s for s, t in texts.items() if t == text), None)
             texts[suffix] = text
             if alias is not None:
@@ -266,20 +350,29 @@ def _fill(text, indent=""):
 
 def _docstring(k, domain, nonzero, unit, rotation):
     ins = [(f"{a.name} : array_like, shape {_shape_text(a.shape)}", a.doc) for a in k.inputs]
-    if rotation or unit:
-        what = " and ".join([f"||{k.inputs[i].name}| - 1|" for i in unit]
-                            + [f"||{k.inputs[i].name}^T {k.inputs[i].name} - I||_F" for i in rotation])
-        ins.append(("tol : float, optional", f"largest accepted {what} (default "
-                    f"{F64_TOL:g} for float64, {F32_TOL:g} for float32 inputs)."))
+    for i in unit:
+        x = k.inputs[i].name
+        ins.append(("tol : float, optional", f"largest accepted ||{x}| - 1|, 0 <= tol < 1 (default "
+                    f"{UNIT_TOL:g}); an accepted {x} is used as {x} / |{x}|."))
+    for i in rotation:
+        x = k.inputs[i].name
+        ins.append(("tol : float, optional", f"largest accepted ||{x}^T {x} - I||_F, 0 <= tol < 1 "
+                    f"(default {F64_TOL:g} for float64, {F32_TOL:g} for float32 inputs); an "
+                    f"accepted {x} is used as it is (dcm_orthonormalize gives the nearest rotation)."))
     outs = [(f"{a.name} : ndarray, shape {_shape_text(a.shape)}", a.doc) for a in k.outputs]
-    bad = ["wrong trailing shape, leading shapes that do not broadcast, non-finite values"]
+    bad = ["wrong trailing shape, leading shapes that do not broadcast, non-finite values"
+           " (naming the first bad row)"]
+    if unit or rotation:
+        bad.append("tol not in [0, 1)")
     bad += [f"zero {k.inputs[i].name} (|{k.inputs[i].name}|^2 = 0)" for i in nonzero]
     bad += [f"{k.inputs[i].name} not of unit norm (||{k.inputs[i].name}| - 1| > tol)" for i in unit]
     bad += [f"{k.inputs[i].name} not a rotation (det {k.inputs[i].name} <= 0 or "
             f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]
-    raises = [("TypeError", "an input is not real-valued numeric."), ("ValueError", "; ".join(bad) + ".")]
+    raises = [("TypeError", "an input is not real-valued numeric, or a masked array"
+                            + ("; tol is not a real number." if unit or rotation else ".")),
+              ("ValueError", "; ".join(bad) + ".")]
     if nonzero or unit or rotation:
-        what = ([f"{k.inputs[i].name} != 0" for i in nonzero] + [f"|{k.inputs[i].name}| = 1 to tol" for i in unit]
+        what = ([f"{k.inputs[i].name} != 0" for i in nonzero] + [f"||{k.inputs[i].name}| - 1| <= tol, then normalised" for i in unit]
                 + [f"{k.inputs[i].name} a rotation, to tol" for i in rotation])
         domain += f" ({', '.join(what)} checked)"
     elif not domain.startswith("all"):
@@ -292,9 +385,9 @@ def _docstring(k, domain, nonzero, unit, rotation):
         _fill(f"Domain: {domain}."),
         _fill(f"Seed equation: {k.seed_eq}."),
         "",
-        "Batched over leading dimensions (broadcast between inputs); float32 inputs",
-        "give float32 results (batches in float32 arithmetic with the float32 switch",
-        "points, a single rotation in double, rounded once), any other input float64.", "",
+        "Batched over leading dimensions (broadcast between inputs), C-contiguous",
+        "results; float32 inputs give float32 results (float32 arithmetic and switch",
+        "points, batched or single, as C _f32), any other input float64.", "",
         *section("Parameters", ins), "",
         *section("Returns", outs), "",
         *section("Raises", raises),
@@ -311,8 +404,9 @@ def _env():
 
 
 def render(registry):
-    """-> {"__init__.py": source, "_numpy.py": source}."""
-    impls = _implementations(registry)
+    """-> {"__init__.py": source, "_numpy.py": source, "_orthonormalize.py": source}."""
+    consts = {}
+    impls = _implementations(registry, consts)
     kernels = []
     for k in registry:
         domain, nonzero, unit, rotation = _domain(registry, k)
@@ -330,10 +424,14 @@ def render(registry):
         })
     env = _env()
     conventions = sorted({k.convention for k in registry})
-    ctx = {"kernels": kernels, "names": sorted(k.name for k in registry), "conventions": conventions,
-           "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL)}
+    names = sorted(k.name for k in registry)
+    ctx = {"kernels": kernels, "names": names, "all_names": sorted(names + list(RUNTIME_ONLY)),
+           "conventions": conventions,
+           "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
+           "f32_consts": sorted(consts.items(), key=lambda kv: kv[1])}
     return {"__init__.py": env.get_template("python/init.py.j2").render(**ctx),
-            "_numpy.py": env.get_template("python/numpy_module.py.j2").render(**ctx)}
+            "_numpy.py": env.get_template("python/numpy_module.py.j2").render(**ctx),
+            "_orthonormalize.py": env.get_template("python/orthonormalize.py.j2").render(**ctx)}
 
 
 def emit(registry, out_dir):

@@ -239,7 +239,7 @@ def _angle_error(k, ref, r, y):
 
 def test_every_kernel_is_exported_and_classified(registry):
     names = registry.names()
-    assert sorted(A.__all__) == A.__all__ == sorted(names)
+    assert sorted(A.__all__) == A.__all__ == sorted([*names, "dcm_orthonormalize"])
     for n in names:
         assert callable(getattr(A, n)), n
         assert family(n) in BOUNDS
@@ -546,7 +546,7 @@ def test_rotation_checks(registry):
     batch[1, 0] *= 1.1
     with pytest.raises(ValueError, match=re.escape("at index (1, 0)")):
         A.dcm_to_quat(batch)
-    with pytest.raises(ValueError, match="tol must be positive"):
+    with pytest.raises(ValueError, match=re.escape("tol must be finite with 0 <= tol < 1")):
         A.dcm_to_quat(np.eye(3), tol=-1.0)
 
 
@@ -623,7 +623,8 @@ def test_roundtrip_rotvec(axis, angle):
 def test_generated_files_are_emitter_output(registry, tmp_path):
     from derive import emit_numpy
     emit_numpy.emit(registry, tmp_path)
-    for name in ("__init__.py", "_numpy.py"):
+    assert set(emit_numpy.render(registry)) <= {p.name for p in GENERATED.glob("*.py")}
+    for name in emit_numpy.render(registry):
         new = (tmp_path / "python" / "attitude" / name).read_text()
         assert (GENERATED / name).read_text() == new, f"generated/python/attitude/{name} is stale"
     src = (tmp_path / "python" / "attitude" / "_numpy.py").read_text()
@@ -645,7 +646,7 @@ def test_docstrings(registry):
 def test_unit_norm_inputs_are_checked_to_tol():
     """Functions whose domain is |q| = 1 / |k| = 1 reject other norms (no silent
     non-orthogonal DCM), point at the offending row, and accept within tol."""
-    with pytest.raises(ValueError, match=r"q must have unit norm .*\|\|q\| - 1\| = 0.00499 > tol = 1e-06"):
+    with pytest.raises(ValueError, match=r"q must have unit norm .*\|\|q\| - 1\| = 0.00499 > tol = 0.001"):
         A.quat_to_dcm([1.0, 0.0, 0.0, 0.1])
     batch = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0.5, 0]])
     with pytest.raises(ValueError, match=r"at index \(2,\)"):

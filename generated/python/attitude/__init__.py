@@ -25,15 +25,26 @@ Arrays
 ------
 Inputs have the trailing shapes documented per function and any leading
 shape (broadcast between inputs); a single rotation (e.g. q of shape (4,))
-gives a single result (e.g. R of shape (3, 3)).  float32 inputs give float32
-results: batches are computed in float32 with the float32 switch points, a
-single rotation in double, rounded once to float32; any other input (float64,
+gives a single result (e.g. R of shape (3, 3)); results are C-contiguous.
+float32 inputs give float32 results computed in float32 arithmetic with the
+float32 switch points, whether batched or single, as the C `_f32` functions
+(sin, cos, atan2 rounded once from double); any other input (float64,
 float16, integers, lists, float32 mixed with float64) gives float64; Python
-scalars (theta) do not change the precision.
-Wrong shapes and non-finite inputs raise ValueError, non-numeric inputs
-TypeError; functions whose domain is q != 0 reject zero quaternions, and
-dcm_to_* functions reject reflections and matrices whose ||R^T R - I||
-exceeds `tol` (default 1e-06 for float64, 0.0001 for float32).
+scalars (theta) do not change the precision (one beyond the float32 range
+beside float32 inputs is an error).  Returned angles lie in their ranges as
+rounded: first/third in (-fl(pi), fl(pi)], fl = rounding to the precision.
+
+Errors
+------
+Wrong shapes, non-finite inputs (the message names the first bad row) and a
+bad `tol` raise ValueError, non-numeric and masked inputs TypeError;
+functions whose domain is q != 0 reject zero quaternions.  Unit-norm inputs
+(q of quat_to_dcm and quat_rotate, axes k) with ||q| - 1| <= tol (default
+0.001: quaternions rounded to 3 decimals) are accepted and used as q / |q|;
+others are rejected, naming quat_normalize.  dcm_to_* functions reject
+reflections and matrices whose ||R^T R - I|| exceeds `tol` (default 1e-06
+for float64, 0.0001 for float32), naming dcm_orthonormalize, the nearest
+rotation (SVD).
 """
 from ._numpy import (
     att_to_dcm,
@@ -106,11 +117,13 @@ from ._numpy import (
     rpy_to_quat,
     skew,
 )
+from ._orthonormalize import dcm_orthonormalize
 
 __all__ = [
     "att_to_dcm",
     "axis_angle_to_dcm",
     "axis_angle_to_quat",
+    "dcm_orthonormalize",
     "dcm_to_att",
     "dcm_to_euler_xyx",
     "dcm_to_euler_xyz",
