@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PRECISION = "f64"
 FUNCS = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
          "atan2": "atan2", "exp": "exp", "log": "log", "Abs": "fabs", "sign": "sign"}
-RESERVED = {"ca", "np", "Path", "lru_cache"}          # module-level names of the output
+RESERVED = {"ca", "np", "sys", "Path", "lru_cache"}        # module-level names of the output
 GENERATED = re.compile(r"^(cond|taken)\d+_\d+$|_safe\d+_\d+$")  # names _select_lines makes
 
 

@@ -391,6 +391,32 @@ def test_wrong_scalar_shape_raises():
         C.axis_angle_to_quat([0, 0, 1], [0.1, 0.2])
 
 
+@pytest.mark.parametrize("bad", [
+    [1j, 0, 0, 0], np.array([1 + 0.5j, 0, 0, 0]), "abcd", ["1", "0", "0", "0"], [True, False, False, False],
+    np.array([1, 0, 0, 0], dtype=bool), True, None, {"w": 1}, np.ma.array([0.6, 0.8, 0, 0], mask=[0, 1, 0, 0]),
+])
+def test_non_real_inputs_raise_type_error(bad):
+    """As the NumPy target: no silent float() of complex (imaginary part dropped),
+    booleans or strings; masked arrays are rejected, not used unmasked."""
+    with pytest.raises(TypeError, match="argument 'q'"):
+        C.quat_to_dcm(bad)
+    with pytest.raises(TypeError, match="argument 'theta'"):
+        C.axis_angle_to_quat([0, 0, 1], 0.5j)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((1, 4, 1)), np.zeros((2, 2, 4)), [[1, 0], [0, 1, 2]]])
+def test_wrong_dimensions_raise_value_error(bad):
+    with pytest.raises(ValueError):
+        C.quat_to_dcm(bad)
+
+
+def test_real_numeric_inputs_are_converted():
+    want = np.array(C.quat_to_dcm([0.6, 0.8, 0.0, 0.0]))
+    for x in (np.float32([0.6, 0.8, 0, 0]), (0.6, 0.8, 0, 0), ca.DM([0.6, 0.8, 0, 0])):
+        np.testing.assert_allclose(np.array(C.quat_to_dcm(x)), want, atol=1e-7)
+    assert np.array_equal(np.array(C.quat_to_dcm(np.array([1, 0, 0, 0], np.int8))), np.eye(3))
+
+
 # ---------------------------------------------------------------- saved Functions
 def test_saved_functions_load_and_agree(registry):
     assert C.DATA_DIR == ROOT / "generated" / "casadi"

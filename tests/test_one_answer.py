@@ -1,0 +1,134 @@
+"""One answer per input (issue 9 item 3): a single rotation, a batch and the C
+function of the same precision take the same branches and agree to a few ulp,
+and returned angles lie in their documented ranges *as rounded* to the output
+precision: first/third angle in (-fl(pi), fl(pi)], middle in [-fl(pi/2),
+fl(pi/2)] (Tait-Bryan) or [0, fl(pi)] (proper), fl = round to nearest in that
+precision (fl32(pi) = 3.1415927 > pi, so -3.1415927 is out of range in float32).
+
+Inputs: the edge and random sets of test_numpy.kernel_inputs, the issue's
+quaternion, quaternions whose first angle is within 1e-12 of +-pi, and the
+PX4-style Euler -> DCM -> Euler round trip at pitch +-90 deg in float32."""
+import ctypes
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import attitude as A
+import edges
+from c_harness import CFunction, compile_library, find_compiler
+from derive.euler import SEQUENCES, is_proper
+from test_numpy import ANGLE_OUTS, kernel_inputs, sequence, to_sequence_order
+
+pytestmark = pytest.mark.filterwarnings("error")
+
+DTYPE = {"f64": np.float64, "f32": np.float32}
+EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
+AGREE_EPS = 4                 # |a - b| <= 4 eps max(1, |a|), compared directly (no mod 2 pi)
+ISSUE_Q = [-0.51711505651474, -5.3324488244075804e-14, 0.855915904045105, 1.8868805443886943e-13]
+
+
+@pytest.fixture(scope="module")
+def clib(tmp_path_factory):
+    if find_compiler() is None:
+        pytest.skip("no C compiler (cc, gcc or clang) on PATH")
+    src = Path(__file__).resolve().parents[1] / "generated" / "c" / "attitude.c"
+    lib, _ = compile_library(src, tmp_path_factory.mktemp("one_answer"))
+    return ctypes.CDLL(str(lib))
+
+
+def _three_ways(clib, k, prec, arrays):
+    """(single-rotation calls, one batch call, C calls), each (n, output size)."""
+    arrays = [np.asarray(a, DTYPE[prec]) for a in arrays]
+    n, fn = len(arrays[0]), getattr(A, k.name)
+    batch = np.asarray(fn(*arrays)).reshape(n, -1)
+    single = np.array([np.asarray(fn(*[a[i] for a in arrays])).ravel() for i in range(n)])
+    c = CFunction(clib, k, prec)
+    cout = np.array([c(*[a[i] for a in arrays])[k.outputs[0].name] for i in range(n)])
+    return single, batch, cout
+
+
+def _ulps(a, b, prec):
+    return float(np.max(np.abs(a - b) / np.maximum(1, np.abs(a)), initial=0)) / EPS[prec]
+
+
+def _ranges(name, prec):
+    """(lo, hi, lo_open) per angle in sequence order, as rounded to `prec`."""
+    fl = DTYPE[prec]
+    pi, half = fl(np.pi), fl(np.pi / 2)
+    outer = (-pi, pi, True)
+    mid = (fl(0), pi, False) if is_proper(sequence(name)) else (-half, half, False)
+    return outer, mid, outer
+
+
+def _assert_in_range(name, prec, out):
+    a = to_sequence_order(name, np.asarray(out).reshape(-1, 3))
+    for j, (lo, hi, lo_open) in enumerate(_ranges(name, prec)):
+        above = a[:, j] > lo if lo_open else a[:, j] >= lo
+        bad = ~(above & (a[:, j] <= hi))
+        assert not bad.any(), (name, prec, j, a[bad][:3].tolist())
+
+
+def _near_wrap_quats(seq, n=64):
+    """Unit quaternions whose first angle is within 1e-12 of +-pi."""
+    r = edges.rng(11)
+    ang = np.column_stack([np.pi * np.sign(r.uniform(-1, 1, n)) + r.uniform(-1e-12, 1e-12, n),
+                           r.uniform(0.1, 1.4, n) if not is_proper(seq) else r.uniform(0.2, 2.9, n),
+                           r.uniform(-3, 3, n)])
+    return Rotation.from_euler(edges.scipy_seq(seq), ang).as_quat(scalar_first=True)
+
+
+def test_issue_quaternion_float32(clib, registry):
+    """The issue's float32 quaternion: single, batch and C all return +fl32(pi)."""
+    q = np.float32(ISSUE_Q)
+    k = registry["quat_to_euler_zyx"]
+    single, batch, c = _three_ways(clib, k, "f32", [np.stack([q, q])])
+    assert single[0, 0] == batch[0, 0] == c[0, 0] == np.float32(np.pi), (single[0], batch[0], c[0])
+    assert A.quat_to_euler_zyx(q)[0] == np.float32(np.pi)
+
+
+PX4_ROLL, PX4_YAW = (-120, -60, 0, 60, 120, 180), (-90, 0, 90)
+
+
+@pytest.mark.parametrize("pitch", [90, -90])
+def test_px4_roundtrip_at_gimbal_lock_float32(clib, registry, pitch):
+    """rpy_to_dcm -> dcm_to_rpy in float32 at pitch +-90 deg (18 cases each, 36 in
+    all): single, batch and C take the lock branch (roll = third angle = 0), agree
+    to a few ulp, and give back the same DCM."""
+    rpy = np.deg2rad([[r, pitch, y] for r in PX4_ROLL for y in PX4_YAW]).astype(np.float32)
+    R = A.rpy_to_dcm(rpy)
+    outs = _three_ways(clib, registry["dcm_to_rpy"], "f32", [R])
+    for name, got in zip(("single", "batch", "C"), outs):
+        assert np.all(got[:, 0] == 0), (name, got[got[:, 0] != 0][:3].tolist())
+        assert _ulps(got, outs[1], "f32") <= AGREE_EPS, name
+        np.testing.assert_allclose(A.rpy_to_dcm(got), R, rtol=0, atol=8 * EPS["f32"], err_msg=name)
+        _assert_in_range("dcm_to_rpy", "f32", got)
+
+
+@pytest.mark.parametrize("prec", ["f32", "f64"])
+def test_single_batch_and_c_agree(clib, registry, prec):
+    """Every function on the edge and random sets: same branch (values compared
+    directly, so a 2 pi jump at the wrap fails) and a few ulp."""
+    worst = {}
+    for k in registry:
+        single, batch, c = _three_ways(clib, k, prec, kernel_inputs(k))
+        worst[k.name] = (_ulps(batch, single, prec), _ulps(batch, c, prec))
+    bad = {n: w for n, w in worst.items() if max(w) > AGREE_EPS}
+    assert not bad, bad
+
+
+@pytest.mark.parametrize("prec", ["f32", "f64"])
+def test_angles_in_range_as_rounded(clib, registry, prec):
+    """Angle outputs of every path lie in the documented ranges after rounding,
+    also for inputs whose first angle is within 1e-12 of +-pi."""
+    for k in registry:
+        if k.outputs[0].name not in ANGLE_OUTS or k.name.endswith("_to_dcm"):
+            continue
+        seq = sequence(k.name)
+        sets = [kernel_inputs(k)]
+        if k.inputs[0].name == "q" and seq in SEQUENCES:
+            sets.append([_near_wrap_quats(seq)])
+        for arrays in sets:
+            for got in _three_ways(clib, k, prec, arrays):
+                _assert_in_range(k.name, prec, got)
