@@ -108,18 +108,19 @@ class ArrayPrinter(_Numbers, NumPyPrinter):
         return f"(~{self._print(e.args[0])})"
 
 
-TRANSCENDENTAL = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log"}
+ANGLE_FUNCTIONS = {"atan2", "atan", "asin", "acos"}     # results compared with -pi (the wrap)
 
 
 class Float32ArrayPrinter(ArrayPrinter):
-    """ArrayPrinter for float32 columns: transcendental functions are evaluated in
-    double and rounded once (np.arctan2(y, x, dtype=_F64).astype(_F32)), as a
-    correctly rounded atan2f / sinf would give; NumPy's own float32 loops can be
-    an ulp off and differ between CPUs, which moves a result across the -pi wrap."""
+    """ArrayPrinter for float32 columns: inverse trigonometric functions are
+    evaluated in double and rounded once (np.arctan2(y, x, dtype=_F64).astype(_F32)),
+    as a correctly rounded atan2f gives; NumPy's own float32 atan2 can be an ulp
+    off (and differs between CPUs), which moves an angle across the -pi wrap.
+    sin and cos stay float32 loops (no branch follows them; double costs 30x)."""
 
     def _print(self, expr, **kwargs):
         text = super()._print(expr, **kwargs)
-        if isinstance(expr, sp.Function) and type(expr).__name__ in TRANSCENDENTAL:
+        if isinstance(expr, sp.Function) and type(expr).__name__ in ANGLE_FUNCTIONS:
             assert text.endswith(")"), text
             return f"{text[:-1]}, dtype=_F64).astype(_F32)"
         return text

@@ -28,7 +28,7 @@ shape (broadcast between inputs); a single rotation (e.g. q of shape (4,))
 gives a single result (e.g. R of shape (3, 3)); results are C-contiguous.
 float32 inputs give float32 results computed in float32 arithmetic with the
 float32 switch points, whether batched or single, as the C `_f32` functions
-(sin, cos, atan2 rounded once from double); any other input (float64,
+(atan2 rounded once from double); any other input (float64,
 float16, integers, lists, float32 mixed with float64) gives float64; Python
 scalars (theta) do not change the precision (one beyond the float32 range
 beside float32 inputs is an error).  Returned angles lie in their ranges as

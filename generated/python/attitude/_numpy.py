@@ -142,6 +142,8 @@ def _check_rotation(name, cols, lead, tol, start=0):
     det, sq = _rotation_errors(*cols)
     if isinstance(det, float):
         det, sq = np.array([det]), np.array([sq])
+    if det.min(initial=1.0) > 0 and sq.max(initial=0.0) <= tol * tol:
+        return                                      # the common case: two reductions
     bad = det <= 0
     if bad.any():
         i = int(np.argmax(bad))
@@ -165,8 +167,11 @@ def _normalize_hint(name):
 def _check_unit(name, sq, lead, tol, start=0):
     """Reject inputs whose norm differs from 1 by more than tol (sq = |x|^2;
     compared as max(0, 1 - tol)^2 <= sq <= (1 + tol)^2, no square root per row)."""
-    sq = np.asarray(sq, dtype=float).reshape(-1)
-    bad = ~((sq >= (1 - tol) ** 2) & (sq <= (1 + tol) ** 2))
+    sq = np.asarray(sq).reshape(-1)
+    lo, hi = (1 - tol) ** 2, (1 + tol) ** 2
+    if sq.min(initial=1.0) >= lo and sq.max(initial=1.0) <= hi:
+        return                                      # the common case: two reductions
+    bad = ~((sq >= lo) & (sq <= hi))
     if bad.any():
         i = int(np.argmax(bad))
         dev = abs(math.sqrt(sq[i]) - 1)
@@ -198,9 +203,10 @@ def _unit_row32(vals):
 
 def _unit_block(block, sq, dt):
     """Columns (size, rows) of accepted unit-norm inputs as x / |x|."""
-    fix = np.abs(sq - 1) > _ROUNDING[dt]
-    if not fix.any():
+    r = _ROUNDING[dt]
+    if sq.min(initial=1.0) >= 1 - r and sq.max(initial=1.0) <= 1 + r:
         return block
+    fix = np.abs(sq - 1) > r
     block = block.copy()
     block[:, fix] /= np.sqrt(sq[fix])
     return block
@@ -405,15 +411,7 @@ def _rodrigues_rotate_f64(k0, k1, k2, theta, v0, v1, v2):
     )
 
 
-def _rodrigues_rotate_f32(k0, k1, k2, theta, v0, v1, v2):
-    c = np.cos(theta, dtype=_F64).astype(_F32)
-    s = np.sin(theta, dtype=_F64).astype(_F32)
-    d = (1 - c)*(k0*v0 + k1*v1 + k2*v2)
-    return (
-        c*v0 + d*k0 + s*(k1*v2 - k2*v1),
-        c*v1 + d*k1 + s*(-k0*v2 + k2*v0),
-        c*v2 + d*k2 + s*(k0*v1 - k1*v0),
-    )
+_rodrigues_rotate_f32 = _rodrigues_rotate_f64
 
 
 def _rodrigues_rotate_py(k0, k1, k2, theta, v0, v1, v2):
@@ -511,29 +509,7 @@ def _axis_angle_to_dcm_f64(k0, k1, k2, theta):
     )
 
 
-def _axis_angle_to_dcm_f32(k0, k1, k2, theta):
-    c = np.cos(theta, dtype=_F64).astype(_F32)
-    s = np.sin(theta, dtype=_F64).astype(_F32)
-    oc = 1 - c
-    zt7 = k1*k2*oc
-    zt0 = 1 - oc
-    zt1 = k2*s
-    zt2 = k0*oc
-    zt3 = k1*zt2
-    zt4 = k1*s
-    zt5 = k2*zt2
-    zt6 = k0*s
-    return (
-        (k0*k0)*oc + zt0,
-        -zt1 + zt3,
-        zt4 + zt5,
-        zt1 + zt3,
-        (k1*k1)*oc + zt0,
-        -zt6 + zt7,
-        -zt4 + zt5,
-        zt6 + zt7,
-        (k2*k2)*oc + zt0,
-    )
+_axis_angle_to_dcm_f32 = _axis_angle_to_dcm_f64
 
 
 def _axis_angle_to_dcm_py(k0, k1, k2, theta):
@@ -639,11 +615,7 @@ def _axis_angle_to_quat_f64(k0, k1, k2, theta):
     return (c, k0*s, k1*s, k2*s,)
 
 
-def _axis_angle_to_quat_f32(k0, k1, k2, theta):
-    zt0 = 0.5*theta
-    c = np.cos(zt0, dtype=_F64).astype(_F32)
-    s = np.sin(zt0, dtype=_F64).astype(_F32)
-    return (c, k0*s, k1*s, k2*s,)
+_axis_angle_to_quat_f32 = _axis_angle_to_quat_f64
 
 
 def _axis_angle_to_quat_py(k0, k1, k2, theta):
@@ -1331,8 +1303,8 @@ def _rotvec_to_quat_f32(phi0, phi1, phi2):
         t2_s = t2[_m]
         zt0 = np.sqrt(t2_s)
         zt1 = 0.5*zt0
-        w[_m] = np.cos(zt1, dtype=_F64).astype(_F32)
-        s[_m] = np.sin(zt1, dtype=_F64).astype(_F32)/zt0
+        w[_m] = np.cos(zt1)
+        s[_m] = np.sin(zt1)/zt0
     return (w, phi0*s, phi1*s, phi2*s,)
 
 
@@ -1801,28 +1773,7 @@ def _euler_xyz_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xyz_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt2 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt4 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt9 = zt1*zt4
-    zt5 = zt2*zt4
-    zt6 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt7 = zt1*zt6
-    zt8 = zt2*zt6
-    return (
-        zt0*zt1,
-        -zt0*zt2,
-        zt3,
-        zt3*zt7 + zt5,
-        -zt3*zt8 + zt9,
-        -zt0*zt6,
-        -zt3*zt9 + zt8,
-        zt3*zt5 + zt7,
-        zt0*zt4,
-    )
+_euler_xyz_to_dcm_f32 = _euler_xyz_to_dcm_f64
 
 
 def _euler_xyz_to_dcm_py(angles0, angles1, angles2):
@@ -1932,24 +1883,7 @@ def _euler_xyz_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xyz_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles0
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles1
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt10 = zt5*zt8
-    return (
-        -zt1*zt6 + zt7*zt8*zt9,
-        zt1*zt8*zt9 + zt6*zt7,
-        -zt1*zt10 + zt3*zt7*zt9,
-        zt1*zt3*zt9 + zt10*zt7,
-    )
+_euler_xyz_to_quat_f32 = _euler_xyz_to_quat_f64
 
 
 def _euler_xyz_to_quat_py(angles0, angles1, angles2):
@@ -2351,28 +2285,7 @@ def _euler_xzy_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xzy_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt2 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt5 = zt3*zt4
-    zt6 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt9 = zt3*zt6
-    zt7 = zt1*zt6
-    zt8 = zt1*zt4
-    return (
-        zt0*zt1,
-        -zt2,
-        zt0*zt3,
-        zt2*zt7 + zt5,
-        zt0*zt6,
-        zt2*zt9 - zt8,
-        zt2*zt8 - zt9,
-        zt0*zt4,
-        zt2*zt5 + zt7,
-    )
+_euler_xzy_to_dcm_f32 = _euler_xzy_to_dcm_f64
 
 
 def _euler_xzy_to_dcm_py(angles0, angles1, angles2):
@@ -2483,25 +2396,7 @@ def _euler_xzy_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xzy_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles0
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles1
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt10 = zt8*zt9
-    zt11 = zt3*zt9
-    return (
-        zt1*zt6 + zt10*zt7,
-        zt1*zt10 - zt6*zt7,
-        -zt1*zt11 + zt5*zt7*zt8,
-        zt1*zt5*zt8 + zt11*zt7,
-    )
+_euler_xzy_to_quat_f32 = _euler_xzy_to_quat_f64
 
 
 def _euler_xzy_to_quat_py(angles0, angles1, angles2):
@@ -2905,28 +2800,7 @@ def _euler_yxz_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yxz_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt2 = zt0*zt1
-    zt3 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt5 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt5
-    zt6 = zt4*zt5
-    zt7 = zt1*zt4
-    zt8 = np.cos(angles1, dtype=_F64).astype(_F32)
-    return (
-        zt2 + zt3*zt6,
-        zt3*zt7 - zt9,
-        zt4*zt8,
-        zt5*zt8,
-        zt1*zt8,
-        -zt3,
-        zt3*zt9 - zt7,
-        zt2*zt3 + zt6,
-        zt0*zt8,
-    )
+_euler_yxz_to_dcm_f32 = _euler_yxz_to_dcm_f64
 
 
 def _euler_yxz_to_dcm_py(angles0, angles1, angles2):
@@ -3037,25 +2911,7 @@ def _euler_yxz_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yxz_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles1
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt10 = zt8*zt9
-    zt11 = zt3*zt9
-    return (
-        zt1*zt6 + zt10*zt7,
-        zt1*zt10 + zt6*zt7,
-        -zt1*zt5*zt8 + zt11*zt7,
-        -zt1*zt11 + zt5*zt7*zt8,
-    )
+_euler_yxz_to_quat_f32 = _euler_yxz_to_quat_f64
 
 
 def _euler_yxz_to_quat_py(angles0, angles1, angles2):
@@ -3459,28 +3315,7 @@ def _euler_yzx_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yzx_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt2 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt4 = zt2*zt3
-    zt5 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt6 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt6
-    zt7 = zt2*zt6
-    zt8 = zt0*zt3
-    return (
-        zt0*zt1,
-        zt4 - zt5*zt9,
-        zt5*zt8 + zt7,
-        zt5,
-        zt1*zt6,
-        -zt1*zt3,
-        -zt1*zt2,
-        zt5*zt7 + zt8,
-        -zt4*zt5 + zt9,
-    )
+_euler_yzx_to_dcm_f32 = _euler_yzx_to_dcm_f64
 
 
 def _euler_yzx_to_dcm_py(angles0, angles1, angles2):
@@ -3590,24 +3425,7 @@ def _euler_yzx_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yzx_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles2
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles1
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt10 = zt3*zt8
-    return (
-        -zt1*zt6 + zt7*zt8*zt9,
-        zt1*zt7*zt8 + zt6*zt9,
-        zt1*zt5*zt7 + zt10*zt9,
-        -zt1*zt10 + zt5*zt7*zt9,
-    )
+_euler_yzx_to_quat_f32 = _euler_yzx_to_quat_f64
 
 
 def _euler_yzx_to_quat_py(angles0, angles1, angles2):
@@ -4009,28 +3827,7 @@ def _euler_zxy_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zxy_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt1
-    zt2 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt5 = zt3*zt4
-    zt6 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt7 = zt0*zt4
-    zt8 = zt1*zt3
-    return (
-        -zt2*zt5 + zt9,
-        -zt3*zt6,
-        zt2*zt8 + zt7,
-        zt2*zt7 + zt8,
-        zt0*zt6,
-        -zt2*zt9 + zt5,
-        -zt4*zt6,
-        zt2,
-        zt1*zt6,
-    )
+_euler_zxy_to_dcm_f32 = _euler_zxy_to_dcm_f64
 
 
 def _euler_zxy_to_dcm_py(angles0, angles1, angles2):
@@ -4141,25 +3938,7 @@ def _euler_zxy_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zxy_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles1
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt10 = zt3*zt9
-    zt11 = zt5*zt7
-    return (
-        -zt1*zt6 + zt7*zt8*zt9,
-        zt1*zt7*zt9 - zt6*zt8,
-        zt1*zt10 + zt11*zt8,
-        zt1*zt11 + zt10*zt8,
-    )
+_euler_zxy_to_quat_f32 = _euler_zxy_to_quat_f64
 
 
 def _euler_zxy_to_quat_py(angles0, angles1, angles2):
@@ -4563,28 +4342,7 @@ def _euler_zyx_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zyx_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt2 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt3 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt4 = zt2*zt3
-    zt5 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt6 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt6
-    zt7 = zt2*zt6
-    zt8 = zt0*zt3
-    return (
-        zt0*zt1,
-        -zt4 + zt5*zt9,
-        zt5*zt8 + zt7,
-        zt1*zt2,
-        zt5*zt7 + zt8,
-        zt4*zt5 - zt9,
-        -zt5,
-        zt1*zt6,
-        zt1*zt3,
-    )
+_euler_zyx_to_dcm_f32 = _euler_zyx_to_dcm_f64
 
 
 def _euler_zyx_to_dcm_py(angles0, angles1, angles2):
@@ -4691,21 +4449,7 @@ def _euler_zyx_to_quat_f64(angles0, angles1, angles2):
     return (zt1*zt6 + zt12*zt7, zt1*zt12 - zt6*zt7, zt1*zt10 + zt11*zt7, -zt1*zt11 + zt10*zt7,)
 
 
-def _euler_zyx_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles2
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles1
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt9 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt12 = zt8*zt9
-    zt10 = zt3*zt9
-    zt11 = zt5*zt8
-    return (zt1*zt6 + zt12*zt7, zt1*zt12 - zt6*zt7, zt1*zt10 + zt11*zt7, -zt1*zt11 + zt10*zt7,)
+_euler_zyx_to_quat_f32 = _euler_zyx_to_quat_f64
 
 
 def _euler_zyx_to_quat_py(angles0, angles1, angles2):
@@ -5100,27 +4844,7 @@ def _euler_xyx_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xyx_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt1 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt2 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt3 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt5 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt6 = zt2*zt4
-    zt7 = zt2*zt5
-    zt8 = zt3*zt4
-    return (
-        zt0,
-        zt1*zt2,
-        zt1*zt3,
-        zt1*zt4,
-        -zt0*zt6 + zt3*zt5,
-        -zt0*zt8 - zt7,
-        -zt1*zt5,
-        zt0*zt7 + zt8,
-        zt0*zt3*zt5 - zt6,
-    )
+_euler_xyx_to_dcm_f32 = _euler_xyx_to_dcm_f64
 
 
 def _euler_xyx_to_dcm_py(angles0, angles1, angles2):
@@ -5229,25 +4953,7 @@ def _euler_xyx_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xyx_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles2
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles1
-    zt3 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles0
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt10 = zt1*zt9
-    zt11 = zt8*zt9
-    return (
-        -zt1*zt6 + zt3*zt7*zt8,
-        zt1*zt3*zt7 + zt6*zt8,
-        zt10*zt5 + zt11*zt7,
-        -zt10*zt7 + zt11*zt5,
-    )
+_euler_xyx_to_quat_f32 = _euler_xyx_to_quat_f64
 
 
 def _euler_xyx_to_quat_py(angles0, angles1, angles2):
@@ -5650,27 +5356,7 @@ def _euler_xzx_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xzx_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt1 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt2 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt4 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt5 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = zt2*zt5
-    zt8 = zt3*zt4
-    return (
-        zt0,
-        -zt1*zt2,
-        zt1*zt3,
-        zt1*zt4,
-        zt0*zt2*zt4 - zt6,
-        -zt0*zt8 - zt7,
-        zt1*zt5,
-        zt0*zt7 + zt8,
-        -zt0*zt6 + zt2*zt4,
-    )
+_euler_xzx_to_dcm_f32 = _euler_xzx_to_dcm_f64
 
 
 def _euler_xzx_to_dcm_py(angles0, angles1, angles2):
@@ -5779,25 +5465,7 @@ def _euler_xzx_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_xzx_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles2
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles1
-    zt3 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles0
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt11 = zt7*zt9
-    zt10 = zt5*zt9
-    return (
-        -zt1*zt6 + zt3*zt7*zt8,
-        zt1*zt3*zt7 + zt6*zt8,
-        zt1*zt11 - zt10*zt8,
-        zt1*zt10 + zt11*zt8,
-    )
+_euler_xzx_to_quat_f32 = _euler_xzx_to_quat_f64
 
 
 def _euler_xzx_to_quat_py(angles0, angles1, angles2):
@@ -6201,28 +5869,7 @@ def _euler_yxy_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yxy_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt1
-    zt2 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt5 = zt3*zt4
-    zt6 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt7 = zt0*zt4
-    zt8 = zt1*zt3
-    return (
-        -zt2*zt5 + zt9,
-        zt3*zt6,
-        zt2*zt8 + zt7,
-        zt4*zt6,
-        zt2,
-        -zt1*zt6,
-        -zt2*zt7 - zt8,
-        zt0*zt6,
-        zt2*zt9 - zt5,
-    )
+_euler_yxy_to_dcm_f32 = _euler_yxy_to_dcm_f64
 
 
 def _euler_yxy_to_dcm_py(angles0, angles1, angles2):
@@ -6332,24 +5979,7 @@ def _euler_yxy_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yxy_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles1
-    zt1 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt10 = zt3*zt8
-    return (
-        -zt1*zt6 + zt1*zt7*zt8,
-        zt6*zt9 + zt7*zt8*zt9,
-        zt1*zt10 + zt1*zt5*zt7,
-        -zt10*zt9 + zt5*zt7*zt9,
-    )
+_euler_yxy_to_quat_f32 = _euler_yxy_to_quat_f64
 
 
 def _euler_yxy_to_quat_py(angles0, angles1, angles2):
@@ -6750,27 +6380,7 @@ def _euler_yzy_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yzy_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt2 = zt0*zt1
-    zt3 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt4 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt5 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt6 = np.sin(angles1, dtype=_F64).astype(_F32)
-    zt7 = zt0*zt5
-    zt8 = zt1*zt3
-    return (
-        -zt2 + zt3*zt4*zt5,
-        -zt3*zt6,
-        zt4*zt8 + zt7,
-        zt5*zt6,
-        zt4,
-        zt1*zt6,
-        -zt4*zt7 - zt8,
-        zt0*zt6,
-        -zt2*zt4 + zt3*zt5,
-    )
+_euler_yzy_to_dcm_f32 = _euler_yzy_to_dcm_f64
 
 
 def _euler_yzy_to_dcm_py(angles0, angles1, angles2):
@@ -6879,25 +6489,7 @@ def _euler_yzy_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_yzy_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles2
-    zt1 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles1
-    zt3 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles0
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt10 = zt8*zt9
-    zt11 = zt1*zt9
-    return (
-        -zt1*zt6 + zt3*zt7*zt8,
-        zt10*zt5 - zt11*zt7,
-        zt1*zt3*zt7 + zt6*zt8,
-        zt10*zt7 + zt11*zt5,
-    )
+_euler_yzy_to_quat_f32 = _euler_yzy_to_quat_f64
 
 
 def _euler_yzy_to_quat_py(angles0, angles1, angles2):
@@ -7301,28 +6893,7 @@ def _euler_zxz_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zxz_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt9 = zt0*zt1
-    zt2 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt3 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt4 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt5 = zt3*zt4
-    zt6 = zt0*zt4
-    zt7 = zt1*zt3
-    zt8 = np.sin(angles1, dtype=_F64).astype(_F32)
-    return (
-        -zt2*zt5 + zt9,
-        -zt2*zt7 - zt6,
-        zt3*zt8,
-        zt2*zt6 + zt7,
-        zt2*zt9 - zt5,
-        -zt0*zt8,
-        zt4*zt8,
-        zt1*zt8,
-        zt2,
-    )
+_euler_zxz_to_dcm_f32 = _euler_zxz_to_dcm_f64
 
 
 def _euler_zxz_to_dcm_py(angles0, angles1, angles2):
@@ -7433,25 +7004,7 @@ def _euler_zxz_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zxz_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles1
-    zt1 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt10 = zt3*zt8
-    zt11 = zt5*zt7
-    return (
-        -zt1*zt6 + zt1*zt7*zt8,
-        zt6*zt9 + zt7*zt8*zt9,
-        zt10*zt9 - zt11*zt9,
-        zt1*zt10 + zt1*zt11,
-    )
+_euler_zxz_to_quat_f32 = _euler_zxz_to_quat_f64
 
 
 def _euler_zxz_to_quat_py(angles0, angles1, angles2):
@@ -7854,27 +7407,7 @@ def _euler_zyz_to_dcm_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zyz_to_dcm_f32(angles0, angles1, angles2):
-    zt0 = np.sin(angles0, dtype=_F64).astype(_F32)
-    zt1 = np.sin(angles2, dtype=_F64).astype(_F32)
-    zt2 = zt0*zt1
-    zt3 = np.cos(angles0, dtype=_F64).astype(_F32)
-    zt4 = np.cos(angles1, dtype=_F64).astype(_F32)
-    zt5 = np.cos(angles2, dtype=_F64).astype(_F32)
-    zt6 = zt0*zt5
-    zt7 = zt1*zt3
-    zt8 = np.sin(angles1, dtype=_F64).astype(_F32)
-    return (
-        -zt2 + zt3*zt4*zt5,
-        -zt4*zt7 - zt6,
-        zt3*zt8,
-        zt4*zt6 + zt7,
-        -zt2*zt4 + zt3*zt5,
-        zt0*zt8,
-        -zt5*zt8,
-        zt1*zt8,
-        zt4,
-    )
+_euler_zyz_to_dcm_f32 = _euler_zyz_to_dcm_f64
 
 
 def _euler_zyz_to_dcm_py(angles0, angles1, angles2):
@@ -7982,24 +7515,7 @@ def _euler_zyz_to_quat_f64(angles0, angles1, angles2):
     )
 
 
-def _euler_zyz_to_quat_f32(angles0, angles1, angles2):
-    zt0 = 0.5*angles1
-    zt1 = np.cos(zt0, dtype=_F64).astype(_F32)
-    zt2 = 0.5*angles0
-    zt3 = np.sin(zt2, dtype=_F64).astype(_F32)
-    zt4 = 0.5*angles2
-    zt5 = np.sin(zt4, dtype=_F64).astype(_F32)
-    zt6 = zt3*zt5
-    zt7 = np.cos(zt2, dtype=_F64).astype(_F32)
-    zt8 = np.cos(zt4, dtype=_F64).astype(_F32)
-    zt9 = np.sin(zt0, dtype=_F64).astype(_F32)
-    zt10 = zt3*zt8
-    return (
-        -zt1*zt6 + zt1*zt7*zt8,
-        -zt10*zt9 + zt5*zt7*zt9,
-        zt6*zt9 + zt7*zt8*zt9,
-        zt1*zt10 + zt1*zt5*zt7,
-    )
+_euler_zyz_to_quat_f32 = _euler_zyz_to_quat_f64
 
 
 def _euler_zyz_to_quat_py(angles0, angles1, angles2):
@@ -8382,9 +7898,7 @@ def _rpy_to_dcm_f64(rpy0, rpy1, rpy2):
     return (c0, c1, c2, c3, c4, c5, c6, c7, c8,)
 
 
-def _rpy_to_dcm_f32(rpy0, rpy1, rpy2):
-    c0, c1, c2, c3, c4, c5, c6, c7, c8 = _euler_zyx_to_dcm_f32(rpy2, rpy1, rpy0)
-    return (c0, c1, c2, c3, c4, c5, c6, c7, c8,)
+_rpy_to_dcm_f32 = _rpy_to_dcm_f64
 
 
 def _rpy_to_dcm_py(rpy0, rpy1, rpy2):
@@ -8441,9 +7955,7 @@ def _rpy_to_quat_f64(rpy0, rpy1, rpy2):
     return (c0, c1, c2, c3,)
 
 
-def _rpy_to_quat_f32(rpy0, rpy1, rpy2):
-    c0, c1, c2, c3 = _euler_zyx_to_quat_f32(rpy2, rpy1, rpy0)
-    return (c0, c1, c2, c3,)
+_rpy_to_quat_f32 = _rpy_to_quat_f64
 
 
 def _rpy_to_quat_py(rpy0, rpy1, rpy2):
@@ -8624,9 +8136,7 @@ def _att_to_dcm_f64(att0, att1, att2):
     return (c0, c1, c2, c3, c4, c5, c6, c7, c8,)
 
 
-def _att_to_dcm_f32(att0, att1, att2):
-    c0, c1, c2, c3, c4, c5, c6, c7, c8 = _euler_zxy_to_dcm_f32(att2, att0, att1)
-    return (c0, c1, c2, c3, c4, c5, c6, c7, c8,)
+_att_to_dcm_f32 = _att_to_dcm_f64
 
 
 def _att_to_dcm_py(att0, att1, att2):
