@@ -254,7 +254,7 @@ def _check_against_reference(registry, reference, prec):
         assert got.dtype == DTYPE[prec], k.name
         assert got.shape == (len(arrays[0]), *k.outputs[0].shape), k.name
         errs = row_errors(k, reference[prec], prec, arrays, got)
-        # the single-rotation path (Python floats in f64, n = 1 arrays in f32)
+        # the single-rotation path (Python floats in f64, np.float32 scalars in f32)
         pick = np.arange(0, len(arrays[0]), 7)
         single = np.array([_call(k, [a[i] for a in arrays]) for i in pick])
         assert single.dtype == DTYPE[prec]

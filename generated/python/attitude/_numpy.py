@@ -230,12 +230,13 @@ def _run_one(spec, arrays, lead, tol, dt):
     arithmetic, float32 switch points: the result of the float32 batch)."""
     flat, args = [], []
     for (name, _), a in zip(spec.inputs, arrays):
-        a = a.astype(dt, copy=False).ravel()
-        vals = a.tolist()
+        if a.dtype is not dt:
+            a = a.astype(dt)
+        vals = a.ravel().tolist()
         if not all(map(math.isfinite, vals)):
             raise ValueError(f"{name} must be finite, got {vals}")
         flat.append(vals)
-        args.append(vals if dt is _F64 else list(a))
+        args.append(vals if dt is _F64 else list(a.ravel()))
     for i in spec.nonzero:
         if sum(v * v for v in flat[i]) == 0:
             raise ValueError(_zero_message(spec.inputs[i][0], True, ()))
@@ -249,6 +250,8 @@ def _run_one(spec, arrays, lead, tol, dt):
             _check_rotation(spec.inputs[i][0], flat[i], (), rotation_tol)
     impl = spec.py if dt is _F64 else spec.py32
     res = np.array(impl(*[v for vals in args for v in vals]), dt)
+    if len(spec.outputs) == 1:
+        return res.reshape(lead + spec.outputs[0][1])
     parts, i = [], 0
     for (_, shape), size in zip(spec.outputs, spec.out_sizes):
         parts.append(res[i:i + size].reshape(lead + shape))
