@@ -16,6 +16,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import attitude as A
+import attitude.casadi as C
 import edges
 from c_harness import CFunction, compile_library, find_compiler
 from derive.euler import SEQUENCES, is_proper
@@ -120,8 +121,8 @@ def test_single_batch_and_c_agree(clib, registry, prec):
 
 @pytest.mark.parametrize("prec", ["f32", "f64"])
 def test_angles_in_range_as_rounded(clib, registry, prec):
-    """Angle outputs of every path lie in the documented ranges after rounding,
-    also for inputs whose first angle is within 1e-12 of +-pi."""
+    """Angle outputs of every path (and CasADi, in double) lie in the documented
+    ranges after rounding, also for inputs whose first angle is within 1e-12 of +-pi."""
     for k in registry:
         if k.outputs[0].name not in ANGLE_OUTS or k.name.endswith("_to_dcm"):
             continue
@@ -132,3 +133,7 @@ def test_angles_in_range_as_rounded(clib, registry, prec):
         for arrays in sets:
             for got in _three_ways(clib, k, prec, arrays):
                 _assert_in_range(k.name, prec, got)
+            if prec == "f64":                              # CasADi (double precision only)
+                fn = getattr(C, k.name)
+                _assert_in_range(k.name, prec, np.array([np.array(fn(*[a[i] for a in arrays])).ravel()
+                                                         for i in range(len(arrays[0]))]))
