@@ -19,6 +19,8 @@ CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Wpedantic
           "-Wdouble-promotion", "-Wfloat-conversion", "-Wshadow", "-Werror"]
 DTYPE = {"f64": np.float64, "f32": np.float32}
 CTYPE = {"f64": ctypes.c_double, "f32": ctypes.c_float}
+C_DIR = Path(__file__).resolve().parents[1] / "generated" / "c"
+GENERATED_SOURCES = [C_DIR / "attitude_f64.c", C_DIR / "attitude_f32.c"]   # share attitude.h
 
 
 def find_compiler():

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import attitude as A
-from c_harness import CFunction, compile_library, find_compiler
+from c_harness import GENERATED_SOURCES, CFunction, compile_library, find_compiler
 from derive.euler import SEQUENCES, is_proper
 
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
@@ -29,9 +29,7 @@ ANGLE_BOUND = 4      # eps, every angle, every distance
 def lib(tmp_path_factory):
     if find_compiler() is None:
         pytest.skip("no C compiler (cc, gcc or clang) on PATH")
-    from pathlib import Path
-    c_dir = Path(__file__).resolve().parents[1] / "generated" / "c"
-    path, _ = compile_library(sorted(c_dir.glob("attitude_f*.c")), tmp_path_factory.mktemp("c-acc"))
+    path, _ = compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("c-acc"))
     return ctypes.CDLL(str(path))
 
 

@@ -9,7 +9,6 @@ Inputs: the edge and random sets of test_numpy.kernel_inputs, the issue's
 quaternion, quaternions whose first angle is within 1e-12 of +-pi, and the
 PX4-style Euler -> DCM -> Euler round trip at pitch +-90 deg in float32."""
 import ctypes
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,7 +17,7 @@ from scipy.spatial.transform import Rotation
 import attitude as A
 import attitude.casadi as C
 import edges
-from c_harness import CFunction, compile_library, find_compiler
+from c_harness import GENERATED_SOURCES, CFunction, compile_library, find_compiler
 from derive.euler import SEQUENCES, is_proper
 from test_numpy import ANGLE_OUTS, kernel_inputs, sequence, to_sequence_order
 
@@ -34,8 +33,7 @@ ISSUE_Q = [-0.51711505651474, -5.3324488244075804e-14, 0.855915904045105, 1.8868
 def clib(tmp_path_factory):
     if find_compiler() is None:
         pytest.skip("no C compiler (cc, gcc or clang) on PATH")
-    src = Path(__file__).resolve().parents[1] / "generated" / "c" / "attitude.c"
-    lib, _ = compile_library(src, tmp_path_factory.mktemp("one_answer"))
+    lib, _ = compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("one_answer"))
     return ctypes.CDLL(str(lib))
 
 
