@@ -117,6 +117,16 @@ class AttitudeCPrinter(C99CodePrinter):
             raise ValueError(f"no C function for {expr}")
         return f"{name}{self.suffix}({', '.join(self._print(a) for a in expr.args)})"
 
+    def _print_Abs(self, expr):
+        return f"fabs{self.suffix}({self._print(expr.args[0])})"
+
+    def _print_Max(self, expr):
+        args = [self._print(a) for a in expr.args]
+        out = args[-1]
+        for a in reversed(args[:-1]):
+            out = f"fmax{self.suffix}({a}, {out})"
+        return out
+
     _print_sin = _print_cos = _print_tan = _print_asin = _print_acos = _print_Function
     _print_atan = _print_atan2 = _print_exp = _print_log = _print_Function
 

@@ -43,6 +43,12 @@ class CasadiPrinter(StrPrinter):
 
     _print_Abs = _print_Function
 
+    def _print_Max(self, e):
+        out = self._print(e.args[-1])
+        for a in reversed(e.args[:-1]):
+            out = f"ca.fmax({self._print(a)}, {out})"
+        return out
+
     def _print_Pow(self, e, rational=False):
         if e.exp == sp.S.Half:
             return f"ca.sqrt({self._print(e.base)})"

@@ -92,6 +92,15 @@ class ArrayPrinter(_Numbers, NumPyPrinter):
     def _print_Not(self, e):
         return f"(~{self._print(e.args[0])})"
 
+    def _print_Abs(self, e):
+        return f"np.abs({self._print(e.args[0])})"
+
+    def _print_Max(self, e):
+        out = self._print(e.args[-1])
+        for a in reversed(e.args[:-1]):
+            out = f"np.maximum({self._print(a)}, {out})"
+        return out
+
 
 class ScalarPrinter(_Numbers, PythonCodePrinter):
     """SymPy -> Python source over floats (math.sin, math.atan2, ...)."""
@@ -273,7 +282,7 @@ def _docstring(k, domain, nonzero, unit, rotation):
                     f"{F64_TOL:g} for float64, {F32_TOL:g} for float32 inputs)."))
     outs = [(f"{a.name} : ndarray, shape {_shape_text(a.shape)}", a.doc) for a in k.outputs]
     bad = ["wrong trailing shape, leading shapes that do not broadcast, non-finite values"]
-    bad += [f"zero {k.inputs[i].name} (|{k.inputs[i].name}|^2 = 0)" for i in nonzero]
+    bad += [f"zero {k.inputs[i].name} (all entries 0)" for i in nonzero]
     bad += [f"{k.inputs[i].name} not of unit norm (||{k.inputs[i].name}| - 1| > tol)" for i in unit]
     bad += [f"{k.inputs[i].name} not a rotation (det {k.inputs[i].name} <= 0 or "
             f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]

@@ -8,6 +8,7 @@ import sympy as sp
 from . import euler as E
 from .proof import LEDGER as L, prove
 from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
+from .scaling import FINITE, FINITE_RANGE, abs_scale, prove_rescaled, rescale
 from .series import ATANC, HALF_COS, HALF_SINC
 from .so3 import skew
 
@@ -122,9 +123,16 @@ def k_quat_conjugate():
 
 def k_quat_normalize():
     q = syms(q_in)
-    st, (inv,) = let(["inv"], [1 / sp.sqrt(sum(x * x for x in q))])
+    st, (n2r,) = let(["n2r"], [sum(x * x for x in q)])
+    b = sp.symbols("b0:4", real=True)
+    n2 = sp.Symbol("n2", real=True)
+    squares = lambda x: [*x, sum(y * y for y in x)]
+    scale, thr = rescale((*b, n2), q, (*q, n2r), squares, n2r)
+    st2, (inv,) = let(["inv"], [1 / sp.sqrt(n2)])
+    prove_rescaled("quat_normalize", q, squares, (1, 1, 1, 1, 2), (*b, n2), [x / sp.sqrt(n2) for x in b])
     return Kernel("quat_normalize", [Arg("q", (4,), "non-zero quaternion")], [Arg("qn", (4,), "q / |q|")],
-                  [st], {"qn": [x * inv for x in q]}, "q / |q|.", "30", "q != 0, |q|^2 without overflow or underflow", convention=HAMILTON)
+                  [st, *scale, st2], {"qn": [x * inv for x in b]}, "q / |q|.", "30",
+                  "q != 0 (any finite scale)", convention=HAMILTON, thresholds=thr)
 
 
 def k_quat_rotate(R_hom):
@@ -185,21 +193,52 @@ def k_dcm_to_quat(R_hom):
                   "R orthonormal, det R = 1")
 
 
+def _rotvec_scaled(phi, t2):
+    """u = phi / m (m = sum |phi_i| / 4) and m/2, for the arm where |phi|^2 overflows."""
+    u, mh = sp.symbols("u0:3", real=True), sp.Symbol("mh", real=True)
+    m = abs_scale(phi)
+    safe = tuple(zip(phi, (sp.Integer(1), sp.Integer(0), sp.Integer(0))))
+    zero = (sp.Integer(0),) * 4
+    step = Cases((*u, mh), (Branch(t2 <= FINITE, zero, "|phi|^2 finite: unused"),
+                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)))
+    return step, u, mh
+
+
+def _rotvec_huge_arm(phi, u, mh, closed):
+    """|phi| = 2 mh |u| with u = phi / m, mh = m / 2: no product above m.
+    Proven equal to the closed form (m > 0 stands for the scale)."""
+    mp, rs = sp.Symbol("m", positive=True), sp.Symbol("r", positive=True)
+    r = sp.sqrt(sum(x * x for x in u))
+    h = mh * rs
+    vals = sp.Matrix([sp.cos(h), *[sp.sin(h) / rs * x for x in u]])
+    scaled = {**{x: p / mp for x, p in zip(u, phi)}, mh: mp / 2}
+    norm = sp.sqrt(sum(x * x for x in phi))
+    prove("rotvec_to_quat: 2 mh |u| = |phi|", (2 * mh * r).xreplace(scaled), norm)
+    t2 = next(iter(sp.Matrix(closed).free_symbols - set(phi)))
+    prove("rotvec_to_quat: overflow-safe arm = closed form",
+          vals.xreplace({rs: sp.sqrt(t2) / mp}).xreplace(scaled), sp.Matrix(closed))
+    return tuple(vals.xreplace({rs: r}))
+
+
 def k_rotvec_to_quat():
     phi = syms(phi_in)
     st, (t2,) = let(["t2"], [sum(x * x for x in phi)])
     thr, vals = _threshold("rotvec_small", {p: min(HALF_COS.thresholds[p], HALF_SINC.thresholds[p])
                                             for p in ("f64", "f32")})
-    w, s = sp.symbols("w s", real=True)
-    cases = Cases((w, s), (
-        Branch(t2 < thr, (HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
-        Branch(sp.true, (HALF_COS.closed_in(t2), HALF_SINC.closed_in(t2)), "closed form",
-               ((t2, sp.Integer(1)),))))
+    q = sp.symbols("w x y z", real=True)
+    quat = lambda c, s: (c, *[s * x for x in phi])
+    closed = quat(HALF_COS.closed_in(t2), HALF_SINC.closed_in(t2))
+    scaled, u, mh = _rotvec_scaled(phi, t2)
+    cases = Cases(q, (
+        Branch(t2 < thr, quat(HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
+        Branch(t2 <= FINITE, closed, "closed form", ((t2, sp.Integer(1)),)),
+        Branch(sp.true, _rotvec_huge_arm(phi, u, mh, closed), "|phi|^2 overflows (also NaN, inf)",
+               ((u[0], sp.Integer(1)), (mh, sp.Integer(1))))))
     q_rv = Arg("q", (4,), "unit quaternion [w, x, y, z], w = cos(|phi|/2)")
-    return Kernel("rotvec_to_quat", [phi_in], [q_rv], [st, cases], {"q": [w, s * phi[0], s * phi[1], s * phi[2]]},
+    return Kernel("rotvec_to_quat", [phi_in], [q_rv], [st, scaled, cases], {"q": list(q)},
                   "Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], "
-                  "Taylor form below the derived switch point.", "29, 23", "all phi",
-                  thresholds={thr: vals})
+                  "Taylor form below the derived switch point.", "29, 23", "all finite phi",
+                  thresholds={thr: vals, **FINITE_RANGE})
 
 
 def k_rotvec_to_dcm():
@@ -224,18 +263,25 @@ def k_quat_to_rotvec():
     q = syms(q_in)
     a = sp.symbols("a0:4", real=True)
     sign = Cases(a, (Branch(q[0] < 0, tuple(-x for x in q), "w < 0"), Branch(sp.true, tuple(q), "w >= 0")))
-    st, (s2,) = let(["s2"], [a[1] ** 2 + a[2] ** 2 + a[3] ** 2])
+    st, (ww, vv) = let(["ww", "vv"], [a[0] ** 2, a[1] ** 2 + a[2] ** 2 + a[3] ** 2])
+    b, (w2, s2) = sp.symbols("b0:4", real=True), sp.symbols("w2 s2", real=True)
+    parts = lambda x: [*x, x[0] ** 2, x[1] ** 2 + x[2] ** 2 + x[3] ** 2]
+    st_n2, (n2r,) = let(["n2r"], [ww + vv])
+    scale, sthr = rescale((*b, w2, s2), a, (*a, ww, vv), parts, n2r)
     thr = sp.Symbol("THR_atan_small", positive=True)
     f = sp.Symbol("f", real=True)
-    small = 2 / a[0] * ATANC.poly(s2 / a[0] ** 2)
-    closed = 2 * sp.atan2(sp.sqrt(s2), a[0]) / sp.sqrt(s2)
-    cases = Cases((f,), (Branch(s2 < thr * a[0] ** 2, (small,), "Taylor", ((a[0], sp.Integer(1)),)),
+    small = 2 / b[0] * ATANC.poly(s2 / w2)
+    closed = 2 * sp.atan2(sp.sqrt(s2), b[0]) / sp.sqrt(s2)
+    prove_rescaled("quat_to_rotvec", a, parts, (1, 1, 1, 1, 2, 2), (*b, w2, s2),
+                   [b[i] * e for e in (small, closed) for i in (1, 2, 3)], [s2 < thr * w2])
+    cases = Cases((f,), (Branch(s2 < thr * w2, (small,), "Taylor", ((b[0], sp.Integer(1)), (w2, sp.Integer(1)))),
                          Branch(sp.true, (closed,), "closed form", ((s2, sp.Integer(1)),))))
     return Kernel("quat_to_rotvec", [q_in], [Arg("phi", (3,), "rotation vector, |phi| <= pi")],
-                  [sign, st, cases], {"phi": [f * a[1], f * a[2], f * a[3]]},
+                  [sign, st, st_n2, *scale, cases], {"phi": [f * b[1], f * b[2], f * b[3]]},
                   "Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate "
                   "near 0 and pi; Taylor form of atan(u)/u below the derived switch point).",
-                  "29, 30 (inverted)", "q != 0, |q|^2 without overflow or underflow", thresholds={thr: dict(ATANC.thresholds)})
+                  "29, 30 (inverted)", "q != 0 (any finite scale)",
+                  thresholds={thr: dict(ATANC.thresholds), **sthr})
 
 
 def k_dcm_to_rotvec():
@@ -281,12 +327,31 @@ def _prove_angle_products(seq, pm, yx, s3):
     prove(f"{seq}: first/third angle atan2 arguments", got, want, eq=34)
 
 
+def _pairs_and_squares(seq):
+    def quantities(x):
+        P, M, _ = E.extraction_pairs(seq, x)
+        return [*P, *M, P[0]**2 + P[1]**2, M[0]**2 + M[1]**2]
+    return quantities
+
+
+def _prove_euler_rescaled(seq, q, targets, norms, exprs, lock):
+    """The angles of q / max|q_i| are those of q (every arm, every condition)."""
+    down = [sp.sympify(e).xreplace(norms) for e in exprs]
+    down += [sp.sympify(v).xreplace(norms) for b in lock.branches for v in b.exprs]
+    conds = [b.cond.xreplace(norms) for b in lock.branches if b.cond is not sp.true]
+    prove_rescaled(f"quat_to_euler_{seq}", q, _pairs_and_squares(seq), (1, 1, 1, 1, 2, 2), targets, down, conds)
+
+
 def k_quat_to_euler(seq):
     q = syms(q_in)
     P, M, eps = E.extraction_pairs(seq, q)
     proper = E.is_proper(seq)
-    st, (P1, P2, M1, M2) = let(["P1", "P2", "M1", "M2"], [*P, *M])
-    st2, (nP, nM) = let(["nP", "nM"], [sp.sqrt(P1**2 + P2**2), sp.sqrt(M1**2 + M2**2)])
+    st, raw = let(["p1", "p2", "m1", "m2"], [*P, *M])
+    st_sq, raw_sq = let(["sPr", "sMr"], [raw[0]**2 + raw[1]**2, raw[2]**2 + raw[3]**2])
+    st_n2, (n2r,) = let(["n2r"], [sum(raw_sq)])
+    P1, P2, M1, M2, sP, sM = sp.symbols("P1 P2 M1 M2 sP sM", real=True)
+    scale, sthr = rescale((P1, P2, M1, M2, sP, sM), q, (*raw, *raw_sq), _pairs_and_squares(seq), n2r)
+    st2, (nP, nM) = let(["nP", "nM"], [sp.sqrt(sP), sp.sqrt(sM)])
     mid = 2 * sp.atan2(nM, nP) if proper else 2 * sp.atan2(nP, nM) - sp.pi / 2
     st3, (e2,) = let(["e2"], [mid])
     thr = sp.Symbol("THR_lock", positive=True)
@@ -305,14 +370,15 @@ def k_quat_to_euler(seq):
                "lock: |P| = 0, first = 2 delta, third 0", ((M1, one), (M2, zero))),
         Branch(sp.true, (sp.atan2(y1, x1), sp.atan2(y3, x3)), "regular",
                ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
+    _prove_euler_rescaled(seq, q, (P1, P2, M1, M2, sP, sM), {nP: sp.sqrt(sP), nM: sp.sqrt(sM)}, [mid], lock)
     e1, e3 = sp.symbols("e1 e3", real=True)
     mid_rng = "[0, pi]" if proper else "[-pi/2, pi/2]"
     return Kernel(f"quat_to_euler_{seq}", [q_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
-                  [st, st2, st3, lock, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
+                  [st, st_sq, st_n2, *scale, st2, st3, lock, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
                   f"Intrinsic {seq} Euler angles of q: first/third in (-pi, pi], middle in {mid_rng}; "
                   "half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.",
-                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0, |q|^2 without overflow or underflow",
-                  thresholds={thr: dict(LOCK_TOL)})
+                  "34 (generalised)" if seq == "zyx" else "- (IV)", "q != 0 (any finite scale)",
+                  thresholds={thr: dict(LOCK_TOL), **sthr})
 
 
 def k_dcm_to_euler(seq):
@@ -340,7 +406,7 @@ def aliases():
     ks = [
         _alias("rpy_to_dcm", "euler_zyx_to_dcm", [rpy], [R_out], rev, range(9), "DCM of roll, pitch, yaw (intrinsic zyx).", "34 (inverse)", "all angles"),
         _alias("rpy_to_quat", "euler_zyx_to_quat", [rpy], [Arg("q", (4,), "unit quaternion")], rev, range(4), "Quaternion of roll, pitch, yaw.", "34 (inverse)", "all angles"),
-        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0, |q|^2 without overflow or underflow"),
+        _alias("quat_to_rpy", "quat_to_euler_zyx", [q_in], [rpy], range(4), rev, "Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).", "34 (corrected: atan2)", "q != 0 (any finite scale)"),
         _alias("dcm_to_rpy", "dcm_to_euler_zyx", [R_in], [rpy], range(9), rev, "Roll, pitch, yaw of a DCM.", "34", "R orthonormal, det R = 1"),
         _alias("att_to_dcm", "euler_zxy_to_dcm", [att], [R_out], (2, 0, 1), range(9), "C_b^n of the seed's section IV attitude [pitch, roll, yaw] (intrinsic zxy).", "35", "all angles"),
         _alias("dcm_to_att", "dcm_to_euler_zxy", [R_in], [att], range(9), (1, 2, 0), "Seed section IV attitude [pitch, roll, yaw] of a DCM; pitch in [-pi/2, pi/2].", "35 (inverted)", "R orthonormal, det R = 1"),

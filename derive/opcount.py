@@ -27,11 +27,12 @@ import sympy as sp
 
 from .lower import Assign, CallK, Select, lower
 
-KEYS = ("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call")
+KEYS = ("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call", "abs")
 MEANING = {"mul": "multiplications", "add": "additions and subtractions (binary + -)",
            "neg": "negations (unary -)", "div": "divisions", "sqrt": "square roots",
            "trans": "transcendental calls (sin, cos, atan2, ...)", "cmp": "comparisons in conditions",
-           "branch": "if / else-if conditions", "call": "calls of other generated functions"}
+           "branch": "if / else-if conditions", "call": "calls of other generated functions",
+           "abs": "absolute values (fabs)"}
 TRANSCENDENTAL = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log"}
 RELATIONS = (sp.StrictLessThan, sp.LessThan, sp.StrictGreaterThan, sp.GreaterThan)
 
@@ -122,6 +123,9 @@ def _count(e, daa, c):
     elif isinstance(e, (sp.And, sp.Or, sp.Not)):
         for a in e.args:
             _count(a, daa, c)
+    elif isinstance(e, sp.Abs):
+        c["abs"] += 1
+        _count(e.args[0], daa, c)
     elif isinstance(e, sp.Function) and e.func.__name__ in TRANSCENDENTAL:
         c["trans"] += 1
         for a in e.args:

@@ -78,7 +78,7 @@ def count_ops(text):
     """Operations in C statements as written: * / binary + -, unary minus
     (not before a literal), sqrt, transcendental calls, comparisons, if."""
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
-    counts = dict.fromkeys(("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call"), 0)
+    counts = dict.fromkeys(("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call", "abs"), 0)
     toks = [(m.lastgroup, m.group()) for m in _TOKEN.finditer(text) if m.lastgroup != "ws"]
     prev = None
     for i, (kind, tok) in enumerate(toks):
@@ -98,7 +98,9 @@ def count_ops(text):
             counts["cmp"] += 1
         elif kind == "id" and nxt[1] == "(":
             base = tok[:-1] if tok.endswith("f") and tok[:-1] in _FUNCS | {"sqrt"} else tok
-            if base == "sqrt":
+            if base.rstrip("f") == "fabs":
+                counts["abs"] += 1
+            elif base == "sqrt":
                 counts["sqrt"] += 1
             elif base in _FUNCS:
                 counts["trans"] += 1

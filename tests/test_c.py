@@ -507,6 +507,7 @@ def test_opcount_json_and_doc_comments(registry):
         assert set(per) == set(PRECISIONS) and set(per["f64"]) == set(opcount.KEYS)
         for p, n in per.items():
             doc = H_TEXT.split(f"att_{name}_{p}(")[0].rsplit("/**", 1)[1]
+            doc = " ".join(doc.replace("\n * ", " ").split())      # wrapped comment lines joined
             assert f"@par Operations: {opcount.describe(n)}" in doc, (name, p)
     assert counts["quat_multiply"]["f64"]["mul"] == 16 and counts["quat_multiply"]["f64"]["add"] == 12
     assert counts["quat_to_dcm"]["f64"]["mul"] <= 12 and counts["quat_to_dcm"]["f64"]["add"] <= 12

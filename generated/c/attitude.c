@@ -289,11 +289,52 @@ void att_quat_normalize_f64(const double q[4], double qn[4])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double inv = 1.0/sqrt(q0*q0 + q1*q1 + q2*q2 + q3*q3);
-    qn[0] = inv*q0;
-    qn[1] = inv*q1;
-    qn[2] = inv*q2;
-    qn[3] = inv*q3;
+    const double n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double b0;
+    double b1;
+    double b2;
+    double b3;
+    double n2;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
+    }
+    const double inv = 1.0/sqrt(n2);
+    qn[0] = b0*inv;
+    qn[1] = b1*inv;
+    qn[2] = b2*inv;
+    qn[3] = b3*inv;
 }
 
 /* q / |q|. */
@@ -303,11 +344,52 @@ void att_quat_normalize_f32(const float q[4], float qn[4])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float inv = 1.0F/sqrtf(q0*q0 + q1*q1 + q2*q2 + q3*q3);
-    qn[0] = inv*q0;
-    qn[1] = inv*q1;
-    qn[2] = inv*q2;
-    qn[3] = inv*q3;
+    const float n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float n2;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
+    }
+    const float inv = 1.0F/sqrtf(n2);
+    qn[0] = b0*inv;
+    qn[1] = b1*inv;
+    qn[2] = b2*inv;
+    qn[3] = b3*inv;
 }
 
 /* Rotate v by the unit quaternion q: q (x) [0, v] (x) q*. */
@@ -516,21 +598,56 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4])
     const double phi1 = phi[1];
     const double phi2 = phi[2];
     const double t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    double u0;
+    double u1;
+    double u2;
+    double mh;
+    if (t2 <= 1.7976931348623157e+308) {  /* |phi|^2 finite: unused */
+        u0 = 0.0;
+        u1 = 0.0;
+        u2 = 0.0;
+        mh = 0.0;
+    } else {  /* |phi|^2 overflows */
+        const double zt0 = fabs(phi0);
+        const double zt1 = fabs(phi1);
+        const double zt2 = fabs(phi2);
+        const double zt3 = 1.0/(0.25*zt0 + 0.25*zt1 + 0.25*zt2);
+        u0 = phi0*zt3;
+        u1 = phi1*zt3;
+        u2 = phi2*zt3;
+        mh = 0.125*zt0 + 0.125*zt1 + 0.125*zt2;
+    }
     double w;
-    double s;
+    double x;
+    double y;
+    double z;
     if (t2 < 0.00017200000000000001) {  /* Taylor */
+        const double zt4 = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5;
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1.0;
-        s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5;
-    } else {  /* closed form */
-        const double zt0 = sqrt(t2);
-        const double zt1 = 0.5*zt0;
-        w = cos(zt1);
-        s = sin(zt1)/zt0;
+        x = phi0*zt4;
+        y = phi1*zt4;
+        z = phi2*zt4;
+    } else if (t2 <= 1.7976931348623157e+308) {  /* closed form */
+        const double zt5 = sqrt(t2);
+        const double zt6 = 0.5*zt5;
+        const double zt7 = sin(zt6)/zt5;
+        w = cos(zt6);
+        x = phi0*zt7;
+        y = phi1*zt7;
+        z = phi2*zt7;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        const double zt8 = sqrt(u0*u0 + u1*u1 + u2*u2);
+        const double zt9 = mh*zt8;
+        const double zt10 = sin(zt9)/zt8;
+        w = cos(zt9);
+        x = u0*zt10;
+        y = u1*zt10;
+        z = u2*zt10;
     }
     q[0] = w;
-    q[1] = phi0*s;
-    q[2] = phi1*s;
-    q[3] = phi2*s;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
 }
 
 /*
@@ -543,21 +660,56 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4])
     const float phi1 = phi[1];
     const float phi2 = phi[2];
     const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    float u0;
+    float u1;
+    float u2;
+    float mh;
+    if (t2 <= 3.40282347e+38F) {  /* |phi|^2 finite: unused */
+        u0 = 0.0F;
+        u1 = 0.0F;
+        u2 = 0.0F;
+        mh = 0.0F;
+    } else {  /* |phi|^2 overflows */
+        const float zt0 = fabsf(phi0);
+        const float zt1 = fabsf(phi1);
+        const float zt2 = fabsf(phi2);
+        const float zt3 = 1.0F/(0.25F*zt0 + 0.25F*zt1 + 0.25F*zt2);
+        u0 = phi0*zt3;
+        u1 = phi1*zt3;
+        u2 = phi2*zt3;
+        mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
+    }
     float w;
-    float s;
+    float x;
+    float y;
+    float z;
     if (t2 < 0.140000001F) {  /* Taylor */
+        const float zt4 = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
         w = t2*(0.00260416674F*t2 - 0.125F) + 1.0F;
-        s = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
-    } else {  /* closed form */
-        const float zt0 = sqrtf(t2);
-        const float zt1 = 0.5F*zt0;
-        w = cosf(zt1);
-        s = sinf(zt1)/zt0;
+        x = phi0*zt4;
+        y = phi1*zt4;
+        z = phi2*zt4;
+    } else if (t2 <= 3.40282347e+38F) {  /* closed form */
+        const float zt5 = sqrtf(t2);
+        const float zt6 = 0.5F*zt5;
+        const float zt7 = sinf(zt6)/zt5;
+        w = cosf(zt6);
+        x = phi0*zt7;
+        y = phi1*zt7;
+        z = phi2*zt7;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        const float zt8 = sqrtf(u0*u0 + u1*u1 + u2*u2);
+        const float zt9 = mh*zt8;
+        const float zt10 = sinf(zt9)/zt8;
+        w = cosf(zt9);
+        x = u0*zt10;
+        y = u1*zt10;
+        z = u2*zt10;
     }
     q[0] = w;
-    q[1] = phi0*s;
-    q[2] = phi1*s;
-    q[3] = phi2*s;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
 }
 
 /*
@@ -661,19 +813,63 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3])
         a2 = q2;
         a3 = q3;
     }
-    const double s2 = a1*a1 + a2*a2 + a3*a3;
-    double f;
-    if (s2 < 9.1900000000000001e-06*a0*a0) {  /* Taylor */
-        const double zt0 = 1.0/(a0*a0);
-        const double zt1 = s2*zt0;
-        f = 2.0*(zt1*(0.20000000000000001*zt1 - 0.33333333333333331) + 1.0)/a0;
-    } else {  /* closed form */
-        const double zt2 = sqrt(s2);
-        f = 2.0*atan2(zt2, a0)/zt2;
+    const double ww = a0*a0;
+    const double vv = a1*a1 + a2*a2 + a3*a3;
+    const double n2r = vv + ww;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = a0;
+        u1 = a1;
+        u2 = a2;
+        u3 = a3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(a0) + 2251799813685248.0*fabs(a1) + 2251799813685248.0*fabs(a2) + 2251799813685248.0*fabs(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(a0) + 0.25*fabs(a1) + 0.25*fabs(a2) + 0.25*fabs(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
-    phi[0] = a1*f;
-    phi[1] = a2*f;
-    phi[2] = a3*f;
+    double b0;
+    double b1;
+    double b2;
+    double b3;
+    double w2;
+    double s2;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        b0 = a0;
+        b1 = a1;
+        b2 = a2;
+        b3 = a3;
+        w2 = ww;
+        s2 = vv;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        w2 = u0*u0;
+        s2 = u1*u1 + u2*u2 + u3*u3;
+    }
+    double f;
+    if (s2 < 9.1900000000000001e-06*w2) {  /* Taylor */
+        const double zt2 = s2/w2;
+        f = 2.0*(zt2*(0.20000000000000001*zt2 - 0.33333333333333331) + 1.0)/b0;
+    } else {  /* closed form */
+        const double zt3 = sqrt(s2);
+        f = 2.0*atan2(zt3, b0)/zt3;
+    }
+    phi[0] = b1*f;
+    phi[1] = b2*f;
+    phi[2] = b3*f;
 }
 
 /*
@@ -701,19 +897,63 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3])
         a2 = q2;
         a3 = q3;
     }
-    const float s2 = a1*a1 + a2*a2 + a3*a3;
-    float f;
-    if (s2 < 0.00747000007F*a0*a0) {  /* Taylor */
-        const float zt0 = 1.0F/(a0*a0);
-        const float zt1 = s2*zt0;
-        f = 2.0F*(zt1*(0.200000003F*zt1 - 0.333333343F) + 1.0F)/a0;
-    } else {  /* closed form */
-        const float zt2 = sqrtf(s2);
-        f = 2.0F*atan2f(zt2, a0)/zt2;
+    const float ww = a0*a0;
+    const float vv = a1*a1 + a2*a2 + a3*a3;
+    const float n2r = vv + ww;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = a0;
+        u1 = a1;
+        u2 = a2;
+        u3 = a3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
-    phi[0] = a1*f;
-    phi[1] = a2*f;
-    phi[2] = a3*f;
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float w2;
+    float s2;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        b0 = a0;
+        b1 = a1;
+        b2 = a2;
+        b3 = a3;
+        w2 = ww;
+        s2 = vv;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        w2 = u0*u0;
+        s2 = u1*u1 + u2*u2 + u3*u3;
+    }
+    float f;
+    if (s2 < 0.00747000007F*w2) {  /* Taylor */
+        const float zt2 = s2/w2;
+        f = 2.0F*(zt2*(0.200000003F*zt2 - 0.333333343F) + 1.0F)/b0;
+    } else {  /* closed form */
+        const float zt3 = sqrtf(s2);
+        f = 2.0F*atan2f(zt3, b0)/zt3;
+    }
+    phi[0] = b1*f;
+    phi[1] = b2*f;
+    phi[2] = b3*f;
 }
 
 /* Rotation vector of a DCM, via the branch-safe quaternion. */
@@ -850,12 +1090,62 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q2;
-    const double P2 = q1 + q3;
-    const double M1 = q0 - q2;
-    const double M2 = q1 - q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q2;
+    const double p2 = q1 + q3;
+    const double m1 = q0 - q2;
+    const double m2 = q1 - q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u2;
+        const double zt3 = u1 + u3;
+        const double zt4 = u0 - u2;
+        const double zt5 = u1 - u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -866,12 +1156,12 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -900,12 +1190,62 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q1 + q3;
-    const float M1 = q0 - q2;
-    const float M2 = q1 - q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q2;
+    const float p2 = q1 + q3;
+    const float m1 = q0 - q2;
+    const float m2 = q1 - q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u2;
+        const float zt3 = u1 + u3;
+        const float zt4 = u0 - u2;
+        const float zt5 = u1 - u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -916,12 +1256,12 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1076,12 +1416,62 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q3;
-    const double P2 = q1 - q2;
-    const double M1 = q0 - q3;
-    const double M2 = q1 + q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q3;
+    const double p2 = q1 - q2;
+    const double m1 = q0 - q3;
+    const double m2 = q1 + q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u3;
+        const double zt3 = u1 - u2;
+        const double zt4 = u0 - u3;
+        const double zt5 = u1 + u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1092,12 +1482,12 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1126,12 +1516,62 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 - q2;
-    const float M1 = q0 - q3;
-    const float M2 = q1 + q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q3;
+    const float p2 = q1 - q2;
+    const float m1 = q0 - q3;
+    const float m2 = q1 + q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u3;
+        const float zt3 = u1 - u2;
+        const float zt4 = u0 - u3;
+        const float zt5 = u1 + u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1142,12 +1582,12 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1302,12 +1742,62 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q1;
-    const double P2 = q2 - q3;
-    const double M1 = q0 - q1;
-    const double M2 = q2 + q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q1;
+    const double p2 = q2 - q3;
+    const double m1 = q0 - q1;
+    const double m2 = q2 + q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u1;
+        const double zt3 = u2 - u3;
+        const double zt4 = u0 - u1;
+        const double zt5 = u2 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1318,12 +1808,12 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1352,12 +1842,62 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 - q3;
-    const float M1 = q0 - q1;
-    const float M2 = q2 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q1;
+    const float p2 = q2 - q3;
+    const float m1 = q0 - q1;
+    const float m2 = q2 + q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u1;
+        const float zt3 = u2 - u3;
+        const float zt4 = u0 - u1;
+        const float zt5 = u2 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1368,12 +1908,12 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1526,12 +2066,62 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q3;
-    const double P2 = q1 + q2;
-    const double M1 = q0 - q3;
-    const double M2 = q2 - q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q3;
+    const double p2 = q1 + q2;
+    const double m1 = q0 - q3;
+    const double m2 = q2 - q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u3;
+        const double zt3 = u1 + u2;
+        const double zt4 = u0 - u3;
+        const double zt5 = u2 - u1;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1542,12 +2132,12 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1576,12 +2166,62 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 + q2;
-    const float M1 = q0 - q3;
-    const float M2 = q2 - q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q3;
+    const float p2 = q1 + q2;
+    const float m1 = q0 - q3;
+    const float m2 = q2 - q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u3;
+        const float zt3 = u1 + u2;
+        const float zt4 = u0 - u3;
+        const float zt5 = u2 - u1;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1592,12 +2232,12 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1752,12 +2392,62 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q1;
-    const double P2 = q2 + q3;
-    const double M1 = q0 - q1;
-    const double M2 = q3 - q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q1;
+    const double p2 = q2 + q3;
+    const double m1 = q0 - q1;
+    const double m2 = q3 - q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u1;
+        const double zt3 = u2 + u3;
+        const double zt4 = u0 - u1;
+        const double zt5 = u3 - u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1768,12 +2458,12 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1802,12 +2492,62 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 + q3;
-    const float M1 = q0 - q1;
-    const float M2 = q3 - q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q1;
+    const float p2 = q2 + q3;
+    const float m1 = q0 - q1;
+    const float m2 = q3 - q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u1;
+        const float zt3 = u2 + u3;
+        const float zt4 = u0 - u1;
+        const float zt5 = u3 - u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1818,12 +2558,12 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1980,12 +2720,62 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q2;
-    const double P2 = q3 - q1;
-    const double M1 = q0 - q2;
-    const double M2 = q1 + q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q2;
+    const double p2 = q3 - q1;
+    const double m1 = q0 - q2;
+    const double m2 = q1 + q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u2;
+        const double zt3 = u3 - u1;
+        const double zt4 = u0 - u2;
+        const double zt5 = u1 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1996,12 +2786,12 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2030,12 +2820,62 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q3 - q1;
-    const float M1 = q0 - q2;
-    const float M2 = q1 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q2;
+    const float p2 = q3 - q1;
+    const float m1 = q0 - q2;
+    const float m2 = q1 + q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u2;
+        const float zt3 = u3 - u1;
+        const float zt4 = u0 - u2;
+        const float zt5 = u1 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -2046,12 +2886,12 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2204,12 +3044,58 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q1;
-    const double M1 = q2;
-    const double M2 = q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q1;
+    const double m1 = q2;
+    const double m2 = q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u2;
+        M2 = u3;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -2220,12 +3106,12 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2254,12 +3140,58 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q2;
-    const float M2 = q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q2;
+    const float m2 = q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u2;
+        M2 = u3;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -2270,12 +3202,12 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2428,12 +3360,58 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q1;
-    const double M1 = q3;
-    const double M2 = -q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q1;
+    const double m1 = q3;
+    const double m2 = -q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u3;
+        M2 = -u2;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -2444,12 +3422,12 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2478,12 +3456,58 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q3;
-    const float M2 = -q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q3;
+    const float m2 = -q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u3;
+        M2 = -u2;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -2494,12 +3518,12 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2652,12 +3676,58 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q2;
-    const double M1 = q1;
-    const double M2 = -q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q2;
+    const double m1 = q1;
+    const double m2 = -q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u1;
+        M2 = -u3;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -2668,12 +3738,12 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2702,12 +3772,58 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q1;
-    const float M2 = -q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q1;
+    const float m2 = -q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u1;
+        M2 = -u3;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -2718,12 +3834,12 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2876,12 +3992,58 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q2;
-    const double M1 = q3;
-    const double M2 = q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q2;
+    const double m1 = q3;
+    const double m2 = q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u3;
+        M2 = u1;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -2892,12 +4054,12 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2926,12 +4088,58 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q3;
-    const float M2 = q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q3;
+    const float m2 = q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u3;
+        M2 = u1;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -2942,12 +4150,12 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -3102,12 +4310,58 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q3;
-    const double M1 = q1;
-    const double M2 = q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q3;
+    const double m1 = q1;
+    const double m2 = q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u1;
+        M2 = u2;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -3118,12 +4372,12 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -3152,12 +4406,58 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q1;
-    const float M2 = q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q1;
+    const float m2 = q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u1;
+        M2 = u2;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -3168,12 +4468,12 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -3324,12 +4624,58 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q3;
-    const double M1 = q2;
-    const double M2 = -q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q3;
+    const double m1 = q2;
+    const double m2 = -q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u2;
+        M2 = -u1;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -3340,12 +4686,12 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -3374,12 +4720,58 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q2;
-    const float M2 = -q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q2;
+    const float m2 = -q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u2;
+        M2 = -u1;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -3390,12 +4782,12 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */

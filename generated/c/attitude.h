@@ -259,13 +259,13 @@ void att_quat_conjugate_f32(const float q[4], float qc[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; double[4]
  * @param[out] qn  q / |q|; double[4]
  *
- * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * @par Operations: 20 mul, 9 add, 2 div, 1 sqrt, 5 cmp, 3 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_f64(const double q[4], double qn[4]);
@@ -273,15 +273,15 @@ void att_quat_normalize_f64(const double q[4], double qn[4]);
 /**
  * @brief q / |q|.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; float[4]
  * @param[out] qn  q / |q|; float[4]
  *
- * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * @par Operations: 20 mul, 9 add, 2 div, 1 sqrt, 5 cmp, 3 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_f32(const float q[4], float qn[4]);
@@ -360,13 +360,13 @@ void att_dcm_to_quat_f32(const float R[9], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 29, 23.
  *
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); double[4]
  *
- * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * @par Operations: 19 mul, 10 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_f64(const double phi[3], double q[4]);
@@ -377,13 +377,13 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 29, 23.
  *
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); float[4]
  *
- * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * @par Operations: 19 mul, 10 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
@@ -400,7 +400,7 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * @par Operations: 31 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
@@ -417,7 +417,7 @@ void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * @par Operations: 31 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_f32(const float phi[3], float R[9]);
@@ -460,13 +460,13 @@ void att_rotvec_to_dcm_small_f32(const float phi[3], float R[9]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
  * @param[out] phi  rotation vector, |phi| <= pi; double[3]
  *
- * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * @par Operations: 23 mul, 10 add, 4 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
@@ -477,13 +477,13 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
  * @param[out] phi  rotation vector, |phi| <= pi; float[3]
  *
- * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * @par Operations: 23 mul, 10 add, 4 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
@@ -499,7 +499,7 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; double[3]
  *
- * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
@@ -515,7 +515,7 @@ void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; float[3]
  *
- * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f32(const float R[9], float phi[3]);
@@ -590,13 +590,13 @@ void att_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
@@ -607,13 +607,13 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
@@ -630,7 +630,7 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
@@ -647,7 +647,7 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
@@ -722,13 +722,13 @@ void att_euler_xzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
@@ -739,13 +739,13 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
@@ -762,7 +762,7 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
@@ -779,7 +779,7 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
@@ -854,13 +854,13 @@ void att_euler_yxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
@@ -871,13 +871,13 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
@@ -894,7 +894,7 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
@@ -911,7 +911,7 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
@@ -986,13 +986,13 @@ void att_euler_yzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
@@ -1003,13 +1003,13 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
@@ -1026,7 +1026,7 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
@@ -1043,7 +1043,7 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
@@ -1118,13 +1118,13 @@ void att_euler_zxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
@@ -1135,13 +1135,13 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
@@ -1158,7 +1158,7 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
@@ -1175,7 +1175,7 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
@@ -1250,13 +1250,13 @@ void att_euler_zyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
@@ -1267,13 +1267,13 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
@@ -1290,7 +1290,7 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
@@ -1307,7 +1307,7 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
@@ -1382,13 +1382,13 @@ void att_euler_xyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
@@ -1399,13 +1399,13 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
@@ -1422,7 +1422,7 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
@@ -1439,7 +1439,7 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
@@ -1514,13 +1514,13 @@ void att_euler_xzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
@@ -1531,13 +1531,13 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
@@ -1554,7 +1554,7 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
@@ -1571,7 +1571,7 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
@@ -1646,13 +1646,13 @@ void att_euler_yxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
@@ -1663,13 +1663,13 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
@@ -1686,7 +1686,7 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
@@ -1703,7 +1703,7 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
@@ -1778,13 +1778,13 @@ void att_euler_yzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
@@ -1795,13 +1795,13 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
@@ -1818,7 +1818,7 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
@@ -1835,7 +1835,7 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
@@ -1910,13 +1910,13 @@ void att_euler_zxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
@@ -1927,13 +1927,13 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
@@ -1950,7 +1950,7 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
@@ -1967,7 +1967,7 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
@@ -2042,13 +2042,13 @@ void att_euler_zyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
@@ -2059,13 +2059,13 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
@@ -2082,7 +2082,7 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
@@ -2099,7 +2099,7 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 15 mul, 19 add, 5 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 2 call
+ * @par Operations: 27 mul, 25 add, 6 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
@@ -2173,13 +2173,13 @@ void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
@@ -2189,13 +2189,13 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
@@ -2211,7 +2211,7 @@ void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 3 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
@@ -2227,7 +2227,7 @@ void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 3 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
@@ -2278,7 +2278,7 @@ void att_att_to_dcm_f32(const float att[3], float R[9]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  double[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 3 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f64(const double R[9], double att[3]);
@@ -2295,7 +2295,7 @@ void att_dcm_to_att_f64(const double R[9], double att[3]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  float[3]
  *
- * @par Operations: 15 mul, 24 add, 4 neg, 1 div, 3 sqrt, 3 trans, 11 cmp, 8 branch, 3 call
+ * @par Operations: 27 mul, 34 add, 4 neg, 2 div, 3 sqrt, 3 trans, 16 cmp, 11 branch, 3 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f32(const float R[9], float att[3]);

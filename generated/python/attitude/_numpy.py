@@ -120,7 +120,7 @@ def _check_unit(name, sq, lead, tol, start=0):
 
 
 def _zero_message(name, bad, lead, start=0):
-    return (f"{name} must be a non-zero quaternion (domain {name} != 0), got |{name}|^2 = 0"
+    return (f"{name} must be a non-zero quaternion (domain {name} != 0), got {name} = 0"
             f"{_at(bad, lead, start)}")
 
 
@@ -142,7 +142,7 @@ def _run_one(spec, arrays, lead, tol, dt):
             raise ValueError(f"{name} must be finite, got {vals}")
         flat.append(vals)
     for i in spec.nonzero:
-        if sum(v * v for v in flat[i]) == 0:
+        if not any(flat[i]):
             raise ValueError(_zero_message(spec.inputs[i][0], True, ()))
     if spec.rotation or spec.unit:
         tol = _check_tol(tol, dt)
@@ -177,8 +177,7 @@ def _run_many(spec, arrays, dt, lead, tol):
         if spec.nonzero or spec.unit or spec.rotation:
             with np.errstate(under="ignore"):       # squares of tiny entries: harmless here
                 for i in spec.nonzero:
-                    c = blocks[i]
-                    bad = np.einsum("ji,ji->i", c, c) == 0
+                    bad = ~blocks[i].any(axis=0)
                     if bad.any():
                         raise ValueError(_zero_message(spec.inputs[i][0], bad, lead, start))
                 for i in spec.unit:
@@ -186,7 +185,9 @@ def _run_many(spec, arrays, dt, lead, tol):
                     _check_unit(spec.inputs[i][0], np.einsum("ji,ji->i", c, c), lead, tol, start)
                 for i in spec.rotation:
                     _check_rotation(spec.inputs[i][0], list(blocks[i]), lead, tol, start)
-        for j, col in enumerate(impl(*[c for b in blocks for c in b])):
+        with np.errstate(over="ignore", under="ignore"):   # |x|^2 out of range: the kernels rescale
+            cols = impl(*[c for b in blocks for c in b])
+        for j, col in enumerate(cols):
             np.copyto(out_t[j, start:stop], col, casting="no")
     return _split(spec, out_t.T, lead)
 
@@ -689,16 +690,186 @@ def quat_conjugate(q):
 
 
 def _quat_normalize_f64(q0, q1, q2, q3):
-    inv = (1/np.sqrt((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)))
-    return (inv*q0, inv*q1, inv*q2, inv*q3,)
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    n2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        n2r_s = n2r[_m]
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        b0[_m] = q0_s
+        b1[_m] = q1_s
+        b2[_m] = q2_s
+        b3[_m] = q3_s
+        n2[_m] = n2r_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
+    inv = (1/np.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
-_quat_normalize_f32 = _quat_normalize_f64
+def _quat_normalize_f32(q0, q1, q2, q3):
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    n2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        n2r_s = n2r[_m]
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        b0[_m] = q0_s
+        b1[_m] = q1_s
+        b2[_m] = q2_s
+        b3[_m] = q3_s
+        n2[_m] = n2r_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
+    inv = (1/np.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
 def _quat_normalize_py(q0, q1, q2, q3):
-    inv = (1/math.sqrt((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)))
-    return (inv*q0, inv*q1, inv*q2, inv*q3,)
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        b0 = q0
+        b1 = q1
+        b2 = q2
+        b3 = q3
+        n2 = n2r
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        n2 = (u0*u0) + (u1*u1) + (u2*u2) + (u3*u3)
+    inv = (1/math.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
 _SPEC_quat_normalize = _Spec(
@@ -712,7 +883,7 @@ def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 30.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -735,7 +906,7 @@ def quat_normalize(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_normalize, (q,))
 
@@ -1002,57 +1173,189 @@ def dcm_to_quat(R, *, tol=None):
 
 def _rotvec_to_quat_f64(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
-    # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.000172),)
+    # u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
+    _arm = _arms((t2 <= 1.7976931348623157e+308),)
+    u0 = np.empty_like(phi0)
+    u1 = np.empty_like(phi0)
+    u2 = np.empty_like(phi0)
+    mh = np.empty_like(phi0)
+    _m = _arm[0]  # |phi|^2 finite: unused
+    if _m is not None:
+        u0[_m] = 0
+        u1[_m] = 0
+        u2[_m] = 0
+        mh[_m] = 0
+    _m = _arm[1]  # |phi|^2 overflows
+    if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
+        zt0 = np.abs(phi0_s)
+        zt1 = np.abs(phi1_s)
+        zt2 = np.abs(phi2_s)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0[_m] = phi0_s*zt3
+        u1[_m] = phi1_s*zt3
+        u2[_m] = phi2_s*zt3
+        mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
+    # w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    _arm = _arms((t2 < 0.000172), (t2 <= 1.7976931348623157e+308),)
     w = np.empty_like(phi0)
-    s = np.empty_like(phi0)
+    x = np.empty_like(phi0)
+    y = np.empty_like(phi0)
+    z = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
+        zt4 = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
         w[_m] = t2_s*(0.0026041666666666665*t2_s - 0.125) + 1
-        s[_m] = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
+        x[_m] = phi0_s*zt4
+        y[_m] = phi1_s*zt4
+        z[_m] = phi2_s*zt4
     _m = _arm[1]  # closed form
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
-        zt0 = np.sqrt(t2_s)
-        zt1 = 0.5*zt0
-        w[_m] = np.cos(zt1)
-        s[_m] = np.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        zt5 = np.sqrt(t2_s)
+        zt6 = 0.5*zt5
+        zt7 = np.sin(zt6)/zt5
+        w[_m] = np.cos(zt6)
+        x[_m] = phi0_s*zt7
+        y[_m] = phi1_s*zt7
+        z[_m] = phi2_s*zt7
+    _m = _arm[2]  # |phi|^2 overflows (also NaN, inf)
+    if _m is not None:
+        mh_s = mh[_m]
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        zt8 = np.sqrt((u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s))
+        zt9 = mh_s*zt8
+        zt10 = np.sin(zt9)/zt8
+        w[_m] = np.cos(zt9)
+        x[_m] = u0_s*zt10
+        y[_m] = u1_s*zt10
+        z[_m] = u2_s*zt10
+    return (w, x, y, z,)
 
 
 def _rotvec_to_quat_f32(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
-    # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.14),)
+    # u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
+    _arm = _arms((t2 <= 3.4028234663852886e+38),)
+    u0 = np.empty_like(phi0)
+    u1 = np.empty_like(phi0)
+    u2 = np.empty_like(phi0)
+    mh = np.empty_like(phi0)
+    _m = _arm[0]  # |phi|^2 finite: unused
+    if _m is not None:
+        u0[_m] = 0
+        u1[_m] = 0
+        u2[_m] = 0
+        mh[_m] = 0
+    _m = _arm[1]  # |phi|^2 overflows
+    if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
+        zt0 = np.abs(phi0_s)
+        zt1 = np.abs(phi1_s)
+        zt2 = np.abs(phi2_s)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0[_m] = phi0_s*zt3
+        u1[_m] = phi1_s*zt3
+        u2[_m] = phi2_s*zt3
+        mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
+    # w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    _arm = _arms((t2 < 0.14), (t2 <= 3.4028234663852886e+38),)
     w = np.empty_like(phi0)
-    s = np.empty_like(phi0)
+    x = np.empty_like(phi0)
+    y = np.empty_like(phi0)
+    z = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
+        zt4 = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
         w[_m] = t2_s*(0.0026041666666666665*t2_s - 0.125) + 1
-        s[_m] = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
+        x[_m] = phi0_s*zt4
+        y[_m] = phi1_s*zt4
+        z[_m] = phi2_s*zt4
     _m = _arm[1]  # closed form
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
-        zt0 = np.sqrt(t2_s)
-        zt1 = 0.5*zt0
-        w[_m] = np.cos(zt1)
-        s[_m] = np.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        zt5 = np.sqrt(t2_s)
+        zt6 = 0.5*zt5
+        zt7 = np.sin(zt6)/zt5
+        w[_m] = np.cos(zt6)
+        x[_m] = phi0_s*zt7
+        y[_m] = phi1_s*zt7
+        z[_m] = phi2_s*zt7
+    _m = _arm[2]  # |phi|^2 overflows (also NaN, inf)
+    if _m is not None:
+        mh_s = mh[_m]
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        zt8 = np.sqrt((u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s))
+        zt9 = mh_s*zt8
+        zt10 = np.sin(zt9)/zt8
+        w[_m] = np.cos(zt9)
+        x[_m] = u0_s*zt10
+        y[_m] = u1_s*zt10
+        z[_m] = u2_s*zt10
+    return (w, x, y, z,)
 
 
 def _rotvec_to_quat_py(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    if (t2 <= 1.7976931348623157e+308):  # |phi|^2 finite: unused
+        u0 = 0
+        u1 = 0
+        u2 = 0
+        mh = 0
+    else:  # |phi|^2 overflows
+        zt0 = abs(phi0)
+        zt1 = abs(phi1)
+        zt2 = abs(phi2)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0 = phi0*zt3
+        u1 = phi1*zt3
+        u2 = phi2*zt3
+        mh = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
     if (t2 < 0.000172):  # Taylor
+        zt4 = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1
-        s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5
-    else:  # closed form
-        zt0 = math.sqrt(t2)
-        zt1 = 0.5*zt0
-        w = math.cos(zt1)
-        s = math.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        x = phi0*zt4
+        y = phi1*zt4
+        z = phi2*zt4
+    elif (t2 <= 1.7976931348623157e+308):  # closed form
+        zt5 = math.sqrt(t2)
+        zt6 = 0.5*zt5
+        zt7 = math.sin(zt6)/zt5
+        w = math.cos(zt6)
+        x = phi0*zt7
+        y = phi1*zt7
+        z = phi2*zt7
+    else:  # |phi|^2 overflows (also NaN, inf)
+        zt8 = math.sqrt((u0*u0) + (u1*u1) + (u2*u2))
+        zt9 = mh*zt8
+        zt10 = math.sin(zt9)/zt8
+        w = math.cos(zt9)
+        x = u0*zt10
+        y = u1*zt10
+        z = u2*zt10
+    return (w, x, y, z,)
 
 
 _SPEC_rotvec_to_quat = _Spec(
@@ -1067,7 +1370,7 @@ def rotvec_to_quat(phi):
     Taylor form below the derived switch point.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.
+    Domain: all finite phi.
     Seed equation: 29, 23.
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -1237,24 +1540,98 @@ def _quat_to_rotvec_f64(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        u0[_m] = a0_s
+        u1[_m] = a1_s
+        u2[_m] = a2_s
+        u3[_m] = a3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    w2 = np.empty_like(q0)
+    s2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        vv_s = vv[_m]
+        ww_s = ww[_m]
+        b0[_m] = a0_s
+        b1[_m] = a1_s
+        b2[_m] = a2_s
+        b3[_m] = a3_s
+        w2[_m] = ww_s
+        s2[_m] = vv_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        w2[_m] = (u0_s*u0_s)
+        s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 9.19e-06*(a0*a0)),)
+    _arm = _arms((s2 < 9.19e-06*w2),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt0 = (1/(a0_s*a0_s))
-        zt1 = s2_s*zt0
-        f[_m] = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0_s
+        w2_s = w2[_m]
+        zt2 = s2_s/w2_s
+        f[_m] = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0_s
     _m = _arm[1]  # closed form
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt2 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt2, a0_s)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt3, b0_s)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 def _quat_to_rotvec_f32(q0, q1, q2, q3):
@@ -1284,24 +1661,98 @@ def _quat_to_rotvec_f32(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        u0[_m] = a0_s
+        u1[_m] = a1_s
+        u2[_m] = a2_s
+        u3[_m] = a3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt0 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    w2 = np.empty_like(q0)
+    s2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        vv_s = vv[_m]
+        ww_s = ww[_m]
+        b0[_m] = a0_s
+        b1[_m] = a1_s
+        b2[_m] = a2_s
+        b3[_m] = a3_s
+        w2[_m] = ww_s
+        s2[_m] = vv_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        w2[_m] = (u0_s*u0_s)
+        s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 0.00747*(a0*a0)),)
+    _arm = _arms((s2 < 0.00747*w2),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt0 = (1/(a0_s*a0_s))
-        zt1 = s2_s*zt0
-        f[_m] = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0_s
+        w2_s = w2[_m]
+        zt2 = s2_s/w2_s
+        f[_m] = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0_s
     _m = _arm[1]  # closed form
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt2 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt2, a0_s)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt3, b0_s)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 def _quat_to_rotvec_py(q0, q1, q2, q3):
@@ -1315,15 +1766,47 @@ def _quat_to_rotvec_py(q0, q1, q2, q3):
         a1 = q1
         a2 = q2
         a3 = q3
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
-    if (s2 < 9.19e-06*(a0*a0)):  # Taylor
-        zt0 = (1/(a0*a0))
-        zt1 = s2*zt0
-        f = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = a0
+        u1 = a1
+        u2 = a2
+        u3 = a3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
+        u0 = a0*zt0
+        u1 = a1*zt0
+        u2 = a2*zt0
+        u3 = a3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
+        u0 = a0*zt1
+        u1 = a1*zt1
+        u2 = a2*zt1
+        u3 = a3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        b0 = a0
+        b1 = a1
+        b2 = a2
+        b3 = a3
+        w2 = ww
+        s2 = vv
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        w2 = (u0*u0)
+        s2 = (u1*u1) + (u2*u2) + (u3*u3)
+    if (s2 < 9.19e-06*w2):  # Taylor
+        zt2 = s2/w2
+        f = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0
     else:  # closed form
-        zt2 = math.sqrt(s2)
-        f = 2*math.atan2(zt2, a0)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = math.sqrt(s2)
+        f = 2*math.atan2(zt3, b0)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 _SPEC_quat_to_rotvec = _Spec(
@@ -1338,7 +1821,7 @@ def quat_to_rotvec(q):
     near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 29, 30 (inverted).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -1361,7 +1844,7 @@ def quat_to_rotvec(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_rotvec, (q,))
 
@@ -1597,12 +2080,91 @@ def euler_xyz_to_quat(angles):
 
 
 def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s - u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -1626,12 +2188,12 @@ def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -1658,12 +2220,91 @@ def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s - u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -1687,12 +2328,12 @@ def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -1719,12 +2360,50 @@ def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyz_py(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 - u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -1733,12 +2412,12 @@ def _quat_to_euler_xyz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -1762,7 +2441,7 @@ def quat_to_euler_xyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -1785,7 +2464,7 @@ def quat_to_euler_xyz(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xyz, (q,))
 
@@ -2024,12 +2703,91 @@ def euler_xzy_to_quat(angles):
 
 
 def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s - u2_s
+        zt4 = u0_s - u3_s
+        zt5 = u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -2053,12 +2811,12 @@ def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2085,12 +2843,91 @@ def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s - u2_s
+        zt4 = u0_s - u3_s
+        zt5 = u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -2114,12 +2951,12 @@ def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2146,12 +2983,50 @@ def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzy_py(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 - u2
+        zt4 = u0 - u3
+        zt5 = u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -2160,12 +3035,12 @@ def _quat_to_euler_xzy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -2189,7 +3064,7 @@ def quat_to_euler_xzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -2212,7 +3087,7 @@ def quat_to_euler_xzy(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xzy, (q,))
 
@@ -2451,12 +3326,91 @@ def euler_yxz_to_quat(angles):
 
 
 def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s - u3_s
+        zt4 = u0_s - u1_s
+        zt5 = u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -2480,12 +3434,12 @@ def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2512,12 +3466,91 @@ def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s - u3_s
+        zt4 = u0_s - u1_s
+        zt5 = u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -2541,12 +3574,12 @@ def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2573,12 +3606,50 @@ def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxz_py(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 - u3
+        zt4 = u0 - u1
+        zt5 = u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -2587,12 +3658,12 @@ def _quat_to_euler_yxz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -2616,7 +3687,7 @@ def quat_to_euler_yxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -2639,7 +3710,7 @@ def quat_to_euler_yxz(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yxz, (q,))
 
@@ -2876,12 +3947,91 @@ def euler_yzx_to_quat(angles):
 
 
 def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s + u2_s
+        zt4 = u0_s - u3_s
+        zt5 = -u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -2905,12 +4055,12 @@ def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2937,12 +4087,91 @@ def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s + u2_s
+        zt4 = u0_s - u3_s
+        zt5 = -u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -2966,12 +4195,12 @@ def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2998,12 +4227,50 @@ def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzx_py(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 + u2
+        zt4 = u0 - u3
+        zt5 = -u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -3012,12 +4279,12 @@ def _quat_to_euler_yzx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -3041,7 +4308,7 @@ def quat_to_euler_yzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3064,7 +4331,7 @@ def quat_to_euler_yzx(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yzx, (q,))
 
@@ -3303,12 +4570,91 @@ def euler_zxy_to_quat(angles):
 
 
 def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s + u3_s
+        zt4 = u0_s - u1_s
+        zt5 = -u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -3332,12 +4678,12 @@ def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3364,12 +4710,91 @@ def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s + u3_s
+        zt4 = u0_s - u1_s
+        zt5 = -u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -3393,12 +4818,12 @@ def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3425,12 +4850,50 @@ def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxy_py(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 + u3
+        zt4 = u0 - u1
+        zt5 = -u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -3439,12 +4902,12 @@ def _quat_to_euler_zxy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -3468,7 +4931,7 @@ def quat_to_euler_zxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3491,7 +4954,7 @@ def quat_to_euler_zxy(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zxy, (q,))
 
@@ -3722,12 +5185,91 @@ def euler_zyx_to_quat(angles):
 
 
 def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = -u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -3751,12 +5293,12 @@ def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3783,12 +5325,91 @@ def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = -u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -3812,12 +5433,12 @@ def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3844,12 +5465,50 @@ def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyx_py(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = -u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -3858,12 +5517,12 @@ def _quat_to_euler_zyx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -3887,7 +5546,7 @@ def quat_to_euler_zyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 34 (generalised).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -3910,7 +5569,7 @@ def quat_to_euler_zyx(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zyx, (q,))
 
@@ -4147,12 +5806,87 @@ def euler_xyx_to_quat(angles):
 
 
 def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u2_s
+        M2[_m] = u3_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -4176,12 +5910,12 @@ def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4208,12 +5942,87 @@ def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u2_s
+        M2[_m] = u3_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -4237,12 +6046,12 @@ def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4269,12 +6078,46 @@ def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyx_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u2
+        M2 = u3
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -4283,12 +6126,12 @@ def _quat_to_euler_xyx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -4312,7 +6155,7 @@ def quat_to_euler_xyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -4335,7 +6178,7 @@ def quat_to_euler_xyx(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xyx, (q,))
 
@@ -4572,12 +6415,87 @@ def euler_xzx_to_quat(angles):
 
 
 def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u3_s
+        M2[_m] = -u2_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -4601,12 +6519,12 @@ def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4633,12 +6551,87 @@ def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u3_s
+        M2[_m] = -u2_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -4662,12 +6655,12 @@ def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4694,12 +6687,46 @@ def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzx_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u3
+        M2 = -u2
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -4708,12 +6735,12 @@ def _quat_to_euler_xzx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -4737,7 +6764,7 @@ def quat_to_euler_xzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -4760,7 +6787,7 @@ def quat_to_euler_xzx(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xzx, (q,))
 
@@ -4997,12 +7024,87 @@ def euler_yxy_to_quat(angles):
 
 
 def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u1_s
+        M2[_m] = -u3_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -5026,12 +7128,12 @@ def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5058,12 +7160,87 @@ def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u1_s
+        M2[_m] = -u3_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -5087,12 +7264,12 @@ def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5119,12 +7296,46 @@ def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxy_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u1
+        M2 = -u3
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -5133,12 +7344,12 @@ def _quat_to_euler_yxy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -5162,7 +7373,7 @@ def quat_to_euler_yxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -5185,7 +7396,7 @@ def quat_to_euler_yxy(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yxy, (q,))
 
@@ -5422,12 +7633,87 @@ def euler_yzy_to_quat(angles):
 
 
 def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u3_s
+        M2[_m] = u1_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -5451,12 +7737,12 @@ def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5483,12 +7769,87 @@ def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u3_s
+        M2[_m] = u1_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -5512,12 +7873,12 @@ def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5544,12 +7905,46 @@ def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzy_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u3
+        M2 = u1
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -5558,12 +7953,12 @@ def _quat_to_euler_yzy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -5587,7 +7982,7 @@ def quat_to_euler_yzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -5610,7 +8005,7 @@ def quat_to_euler_yzy(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yzy, (q,))
 
@@ -5849,12 +8244,87 @@ def euler_zxz_to_quat(angles):
 
 
 def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u1_s
+        M2[_m] = u2_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -5878,12 +8348,12 @@ def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5910,12 +8380,87 @@ def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u1_s
+        M2[_m] = u2_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -5939,12 +8484,12 @@ def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5971,12 +8516,46 @@ def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxz_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u1
+        M2 = u2
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -5985,12 +8564,12 @@ def _quat_to_euler_zxz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -6014,7 +8593,7 @@ def quat_to_euler_zxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6037,7 +8616,7 @@ def quat_to_euler_zxz(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zxz, (q,))
 
@@ -6272,12 +8851,87 @@ def euler_zyz_to_quat(angles):
 
 
 def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u2_s
+        M2[_m] = -u1_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -6301,12 +8955,12 @@ def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -6333,12 +8987,87 @@ def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u2_s
+        M2[_m] = -u1_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -6362,12 +9091,12 @@ def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -6394,12 +9123,46 @@ def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyz_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u2
+        M2 = -u1
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -6408,12 +9171,12 @@ def _quat_to_euler_zyz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -6437,7 +9200,7 @@ def quat_to_euler_zyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6460,7 +9223,7 @@ def quat_to_euler_zyz(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zyz, (q,))
 
@@ -6654,7 +9417,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 34 (corrected: atan2).
 
     Batched over leading dimensions (broadcast between inputs); float32 inputs
@@ -6677,7 +9440,7 @@ def quat_to_rpy(q):
         an input is not real-valued numeric.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values;
-        zero q (|q|^2 = 0).
+        zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_rpy, (q,))
 

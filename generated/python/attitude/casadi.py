@@ -281,15 +281,42 @@ def quat_conjugate(q):
 # ---------------------------------------------------------------- quat_normalize
 def _quat_normalize(q0, q1, q2, q3):
     """Scalar body of quat_normalize: row-major input entries -> row-major outputs."""
-    inv = 1/ca.sqrt(q0**2 + q1**2 + q2**2 + q3**2)
-    return (inv*q0, inv*q1, inv*q2, inv*q3)
+    n2r = q0**2 + q1**2 + q2**2 + q3**2
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    b0 = ca.if_else(cond1_0, q0, u0)
+    b1 = ca.if_else(cond1_0, q1, u1)
+    b2 = ca.if_else(cond1_0, q2, u2)
+    b3 = ca.if_else(cond1_0, q3, u3)
+    n2 = ca.if_else(cond1_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
+    inv = 1/ca.sqrt(n2)
+    return (b0*inv, b1*inv, b2*inv, b3*inv)
 
 
 def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 30.
+    Domain: q != 0 (any finite scale).  Seed equation: 30.
 
     Args:
         q: 4x1 column vector, non-zero quaternion.
@@ -390,22 +417,47 @@ def dcm_to_quat(R):
 def _rotvec_to_quat(phi0, phi1, phi2):
     """Scalar body of rotvec_to_quat: row-major input entries -> row-major outputs."""
     t2 = phi0**2 + phi1**2 + phi2**2
-    # select w, s: Taylor | closed form
-    cond0_0 = (t2 < 0.000172)  # Taylor
-    taken0_1 = ca.logic_not(cond0_0)  # closed form
-    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
-    zt0 = ca.sqrt(t2_safe0_1)
-    zt1 = zt0/2
-    w = ca.if_else(cond0_0, t2*(t2/384 - 1/8) + 1, ca.cos(zt1))
-    s = ca.if_else(cond0_0, t2*(t2/3840 - 1/48) + 1/2, ca.sin(zt1)/zt0)
-    return (w, phi0*s, phi1*s, phi2*s)
+    # select u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
+    cond0_0 = (t2 <= 1.7976931348623157e+308)  # |phi|^2 finite: unused
+    taken0_1 = ca.logic_not(cond0_0)  # |phi|^2 overflows
+    phi0_safe0_1 = ca.if_else(taken0_1, phi0, 1)
+    phi1_safe0_1 = ca.if_else(taken0_1, phi1, 0)
+    phi2_safe0_1 = ca.if_else(taken0_1, phi2, 0)
+    zt0 = ca.fabs(phi0_safe0_1)
+    zt1 = ca.fabs(phi1_safe0_1)
+    zt2 = ca.fabs(phi2_safe0_1)
+    zt3 = 1/(zt0/4 + zt1/4 + zt2/4)
+    u0 = ca.if_else(cond0_0, 0, phi0_safe0_1*zt3)
+    u1 = ca.if_else(cond0_0, 0, phi1_safe0_1*zt3)
+    u2 = ca.if_else(cond0_0, 0, phi2_safe0_1*zt3)
+    mh = ca.if_else(cond0_0, 0, zt0/8 + zt1/8 + zt2/8)
+    # select w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    cond1_0 = (t2 < 0.000172)  # Taylor
+    cond1_1 = (t2 <= 1.7976931348623157e+308)  # closed form
+    zt4 = t2*(t2/3840 - 1/48) + 1/2
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # closed form
+    t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
+    zt5 = ca.sqrt(t2_safe1_1)
+    zt6 = zt5/2
+    zt7 = ca.sin(zt6)/zt5
+    taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # |phi|^2 overflows (also NaN, inf)
+    u0_safe1_2 = ca.if_else(taken1_2, u0, 1)
+    mh_safe1_2 = ca.if_else(taken1_2, mh, 1)
+    zt8 = ca.sqrt(u0_safe1_2**2 + u1**2 + u2**2)
+    zt9 = mh_safe1_2*zt8
+    zt10 = ca.sin(zt9)/zt8
+    w = ca.if_else(cond1_0, t2*(t2/384 - 1/8) + 1, ca.if_else(cond1_1, ca.cos(zt6), ca.cos(zt9)))
+    x = ca.if_else(cond1_0, phi0*zt4, ca.if_else(cond1_1, phi0*zt7, u0_safe1_2*zt10))
+    y = ca.if_else(cond1_0, phi1*zt4, ca.if_else(cond1_1, phi1*zt7, u1*zt10))
+    z = ca.if_else(cond1_0, phi2*zt4, ca.if_else(cond1_1, phi2*zt7, u2*zt10))
+    return (w, x, y, z)
 
 
 def rotvec_to_quat(phi):
     """Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor form below the derived switch point.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.  Seed equation: 29, 23.
+    Domain: all finite phi.  Seed equation: 29, 23.
 
     Args:
         phi: 3x1 column vector, rotation vector theta*axis.
@@ -469,24 +521,53 @@ def _quat_to_rotvec(q0, q1, q2, q3):
     a1 = ca.if_else(cond0_0, -q1, q1)
     a2 = ca.if_else(cond0_0, -q2, q2)
     a3 = ca.if_else(cond0_0, -q3, q3)
-    s2 = a1**2 + a2**2 + a3**2
+    ww = a0**2
+    vv = a1**2 + a2**2 + a3**2
+    n2r = vv + ww
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond1_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # tiny (also 0): x / (2^p m)
+    a0_safe1_1 = ca.if_else(taken1_1, a0, 1)
+    a1_safe1_1 = ca.if_else(taken1_1, a1, 0)
+    a2_safe1_1 = ca.if_else(taken1_1, a2, 0)
+    a3_safe1_1 = ca.if_else(taken1_1, a3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(a0_safe1_1) + 2251799813685248.0*ca.fabs(a1_safe1_1) + 2251799813685248.0*ca.fabs(a2_safe1_1) + 2251799813685248.0*ca.fabs(a3_safe1_1))
+    taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # huge (also NaN, inf): x / m
+    a0_safe1_2 = ca.if_else(taken1_2, a0, 1)
+    a1_safe1_2 = ca.if_else(taken1_2, a1, 0)
+    a2_safe1_2 = ca.if_else(taken1_2, a2, 0)
+    a3_safe1_2 = ca.if_else(taken1_2, a3, 0)
+    zt1 = 1/(ca.fabs(a0_safe1_2)/4 + ca.fabs(a1_safe1_2)/4 + ca.fabs(a2_safe1_2)/4 + ca.fabs(a3_safe1_2)/4)
+    u0 = ca.if_else(cond1_0, a0, ca.if_else(cond1_1, a0_safe1_1*zt0, a0_safe1_2*zt1))
+    u1 = ca.if_else(cond1_0, a1, ca.if_else(cond1_1, a1_safe1_1*zt0, a1_safe1_2*zt1))
+    u2 = ca.if_else(cond1_0, a2, ca.if_else(cond1_1, a2_safe1_1*zt0, a2_safe1_2*zt1))
+    u3 = ca.if_else(cond1_0, a3, ca.if_else(cond1_1, a3_safe1_1*zt0, a3_safe1_2*zt1))
+    # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    b0 = ca.if_else(cond2_0, a0, u0)
+    b1 = ca.if_else(cond2_0, a1, u1)
+    b2 = ca.if_else(cond2_0, a2, u2)
+    b3 = ca.if_else(cond2_0, a3, u3)
+    w2 = ca.if_else(cond2_0, ww, u0**2)
+    s2 = ca.if_else(cond2_0, vv, u1**2 + u2**2 + u3**2)
     # select f: Taylor | closed form
-    cond1_0 = (s2 < 9.19e-06*a0**2)  # Taylor
-    a0_safe1_0 = ca.if_else(cond1_0, a0, 1)
-    zt0 = a0_safe1_0**(-2)
-    zt1 = s2*zt0
-    taken1_1 = ca.logic_not(cond1_0)  # closed form
-    s2_safe1_1 = ca.if_else(taken1_1, s2, 1)
-    zt2 = ca.sqrt(s2_safe1_1)
-    f = ca.if_else(cond1_0, 2*(zt1*(zt1/5 - 1/3) + 1)/a0_safe1_0, 2*ca.atan2(zt2, a0)/zt2)
-    return (a1*f, a2*f, a3*f)
+    cond3_0 = (s2 < 9.19e-06*w2)  # Taylor
+    b0_safe3_0 = ca.if_else(cond3_0, b0, 1)
+    w2_safe3_0 = ca.if_else(cond3_0, w2, 1)
+    zt2 = s2/w2_safe3_0
+    taken3_1 = ca.logic_not(cond3_0)  # closed form
+    s2_safe3_1 = ca.if_else(taken3_1, s2, 1)
+    zt3 = ca.sqrt(s2_safe3_1)
+    f = ca.if_else(cond3_0, 2*(zt2*(zt2/5 - 1/3) + 1)/b0_safe3_0, 2*ca.atan2(zt3, b0)/zt3)
+    return (b1*f, b2*f, b3*f)
 
 
 def quat_to_rotvec(q):
     """Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 29, 30 (inverted).
+    Domain: q != 0 (any finite scale).  Seed equation: 29, 30 (inverted).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -586,38 +667,72 @@ def euler_xyz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xyz
 def _quat_to_euler_xyz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xyz: row-major input entries -> row-major outputs."""
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u2
+    zt3 = u1 + u3
+    zt4 = u0 - u2
+    zt5 = u1 - u3
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -625,7 +740,7 @@ def quat_to_euler_xyz(q):
     """Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -726,38 +841,72 @@ def euler_xzy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xzy
 def _quat_to_euler_xzy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xzy: row-major input entries -> row-major outputs."""
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u3
+    zt3 = u1 - u2
+    zt4 = u0 - u3
+    zt5 = u1 + u2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -765,7 +914,7 @@ def quat_to_euler_xzy(q):
     """Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -866,38 +1015,72 @@ def euler_yxz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yxz
 def _quat_to_euler_yxz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yxz: row-major input entries -> row-major outputs."""
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u1
+    zt3 = u2 - u3
+    zt4 = u0 - u1
+    zt5 = u2 + u3
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -905,7 +1088,7 @@ def quat_to_euler_yxz(q):
     """Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1005,38 +1188,72 @@ def euler_yzx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yzx
 def _quat_to_euler_yzx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yzx: row-major input entries -> row-major outputs."""
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u3
+    zt3 = u1 + u2
+    zt4 = u0 - u3
+    zt5 = -u1 + u2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1044,7 +1261,7 @@ def quat_to_euler_yzx(q):
     """Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1145,38 +1362,72 @@ def euler_zxy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zxy
 def _quat_to_euler_zxy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zxy: row-major input entries -> row-major outputs."""
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u1
+    zt3 = u2 + u3
+    zt4 = u0 - u1
+    zt5 = -u2 + u3
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1184,7 +1435,7 @@ def quat_to_euler_zxy(q):
     """Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1286,38 +1537,72 @@ def euler_zyx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zyx
 def _quat_to_euler_zyx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zyx: row-major input entries -> row-major outputs."""
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    zt2 = u0 + u2
+    zt3 = -u1 + u3
+    zt4 = u0 - u2
+    zt5 = u1 + u3
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1325,7 +1610,7 @@ def quat_to_euler_zyx(q):
     """Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (generalised).
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1425,38 +1710,68 @@ def euler_xyx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xyx
 def _quat_to_euler_xyx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xyx: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u1)
+    M1 = ca.if_else(cond1_0, m1, u2)
+    M2 = ca.if_else(cond1_0, m2, u3)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1464,7 +1779,7 @@ def quat_to_euler_xyx(q):
     """Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1564,38 +1879,68 @@ def euler_xzx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xzx
 def _quat_to_euler_xzx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xzx: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u1)
+    M1 = ca.if_else(cond1_0, m1, u3)
+    M2 = ca.if_else(cond1_0, m2, -u2)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1603,7 +1948,7 @@ def quat_to_euler_xzx(q):
     """Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1703,38 +2048,68 @@ def euler_yxy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yxy
 def _quat_to_euler_yxy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yxy: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u2)
+    M1 = ca.if_else(cond1_0, m1, u1)
+    M2 = ca.if_else(cond1_0, m2, -u3)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1742,7 +2117,7 @@ def quat_to_euler_yxy(q):
     """Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1842,38 +2217,68 @@ def euler_yzy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yzy
 def _quat_to_euler_yzy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yzy: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u2)
+    M1 = ca.if_else(cond1_0, m1, u3)
+    M2 = ca.if_else(cond1_0, m2, u1)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1881,7 +2286,7 @@ def quat_to_euler_yzy(q):
     """Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1982,38 +2387,68 @@ def euler_zxz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zxz
 def _quat_to_euler_zxz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zxz: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u3)
+    M1 = ca.if_else(cond1_0, m1, u1)
+    M2 = ca.if_else(cond1_0, m2, u2)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2021,7 +2456,7 @@ def quat_to_euler_zxz(q):
     """Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2120,38 +2555,68 @@ def euler_zyz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zyz
 def _quat_to_euler_zyz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zyz: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
+    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
+    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
+    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
+    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
+    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
+    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
+    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
+    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
+    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
+    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
+    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
+    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
+    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
+    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u3)
+    M1 = ca.if_else(cond1_0, m1, u2)
+    M2 = ca.if_else(cond1_0, m2, -u1)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2159,7 +2624,7 @@ def quat_to_euler_zyz(q):
     """Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2248,7 +2713,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (corrected: atan2).
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].

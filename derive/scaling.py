@@ -1,0 +1,125 @@
+"""Overflow- and underflow-safe kernels, and NaN for non-finite input.
+
+A kernel whose result does not depend on the scale of its input x (q / |q|,
+angles or rotation vector of q) squares x.  Squares overflow for
+|x| > 2^(emax/2) and lose precision (subnormal) for |x| < 2^(emin/2); at
+|x|^2 = 0 or inf a plausible but wrong answer comes out.  `rescale` puts
+Cases in front of such a kernel, all on n2 = |x|^2 (a sum the kernel
+computes anyway):
+
+* LO <= n2 <= HI (the usual case: two comparisons): the quantities from x,
+  as before;
+* otherwise: the same quantities from u = x / m, m = sum |x_i| / 4 (then
+  1 <= max|u_i| <= 4), or, if n2 < LO, m = 2^p sum |x_i| / 4 (normal even for
+  subnormal x; max|u_i| ~ 2^-p, squares still normal): no square over- or
+  underflows, no reciprocal overflows.  The downstream
+  formulas are positively homogeneous of degree 0, so the result is
+  unchanged; this is proven (`prove_rescaled`), not assumed.
+
+The second arm is also where every non-finite or zero input goes (NaN fails
+every comparison; inf and 0 are out of range), and there u is NaN: inf * 0,
+0 * inf and NaN propagate, so the kernel returns NaN instead of an attitude,
+with no extra branch on the usual path.  (m is a sum of fabs, not an fmax:
+fabs inlines, fmax is a library call that would cost a stack frame on the
+usual path too.)
+"""
+import sympy as sp
+
+from .proof import LEDGER as L, prove
+from .registry import Branch, Cases
+
+# precision -> (significand bits p, emin, emax) of the IEEE binary format
+FORMAT = {"f64": (53, -1022, 1023), "f32": (24, -126, 127)}
+
+
+def square_range(precision):
+    """[LO, HI] of |x|^2 on which the kernels run unscaled.
+    HI = 2^(emax - 3): every square, product of two components and sum of up
+    to 8 of them stays finite.  LO = 2^(emin + 2p): every term at least
+    eps^2 |x|^2 (all a result of p bits depends on) is a normal number."""
+    p, emin, emax = FORMAT[precision]
+    return 2.0 ** (emin + 2 * p), 2.0 ** (emax - 3)
+
+
+def largest_finite(precision):
+    p, _, emax = FORMAT[precision]
+    return (2.0 - 2.0 ** (1 - p)) * 2.0 ** emax
+
+
+LO = sp.Symbol("THR_sq_lo", positive=True)
+HI = sp.Symbol("THR_sq_hi", positive=True)
+RANGE = {LO: {p: square_range(p)[0] for p in FORMAT}, HI: {p: square_range(p)[1] for p in FORMAT}}
+TINY_SCALE = sp.Symbol("THR_tiny_scale", positive=True)
+TINY = {TINY_SCALE: {p: 2.0 ** FORMAT[p][0] for p in FORMAT}}
+FINITE = sp.Symbol("THR_finite", positive=True)
+FINITE_RANGE = {FINITE: {p: largest_finite(p) for p in FORMAT}}
+
+
+def abs_scale(xs, factor=sp.Rational(1, 4)):
+    """m = factor * sum |x_i|, each term scaled first (no overflow).  With
+    factor 1/4: between max|x_i| / 4 and max|x_i| (n <= 4).  NaN if an x_i is
+    NaN, inf if one is infinite, 0 only for x = 0."""
+    assert len(xs) <= 4
+    return sum(factor * sp.Abs(x) for x in xs)
+
+
+def rescale(targets, xs, raw, quantities, n2):
+    """Two Cases on the condition LO <= n2 <= HI.  The first binds u = xs (in
+    range), xs / (2^p m) (tiny: 2^p m is normal even for subnormal x, so the
+    reciprocal is finite) or xs / m (huge, NaN, inf); the second binds
+    `targets` to `raw` (= quantities(xs), already computed) in range, else to
+    quantities(u).  (u are symbols: no square of an unscaled x_i is formed.)
+    Returns (steps, thresholds)."""
+    u = tuple(sp.Symbol(f"u{i}", real=True) for i in range(len(xs)))
+    in_range = sp.And(n2 >= LO, n2 <= HI)
+    safe = tuple((x, sp.Integer(1 if i == 0 else 0)) for i, x in enumerate(xs))
+    tiny, huge = abs_scale(xs, TINY_SCALE / 4), abs_scale(xs)
+    scaled = Cases(u, (Branch(in_range, tuple(xs), "|x|^2 in range"),
+                       Branch(n2 < LO, tuple(x / tiny for x in xs), "tiny (also 0): x / (2^p m)", safe),
+                       Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe)))
+    picked = Cases(tuple(targets), (Branch(in_range, tuple(raw), "|x|^2 in range"),
+                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")))
+    return [scaled, picked], {**RANGE, **TINY}
+
+
+def _divide_atan2(e, c):
+    """atan2(y, x) = atan2(y/c^k, x/c^k) for c > 0, with k the power of c
+    common to y and x, applied to every atan2 in e."""
+    def power(a):
+        return sp.factor(a).as_powers_dict().get(c, 0)
+
+    def divide(f):
+        k = min(power(a) for a in f.args)
+        return sp.atan2(*[sp.simplify(a / c**k) for a in f.args])
+    return e.replace(lambda f: isinstance(f, sp.atan2), divide)
+
+
+def _degree(e, sub, c):
+    """k with e(scaled) = c^k e, or None."""
+    ratio = sp.powsimp(sp.simplify(sp.sympify(e).xreplace(sub) / e))
+    if ratio == 1:
+        return 0
+    base, ex = ratio.as_base_exp()
+    return int(ex) if base == c and ex.is_Integer else None
+
+
+def prove_rescaled(name, xs, quantities, degrees, targets, downstream, conditions=(), eq="-"):
+    """Proves (1) quantities(x / m) = quantities(x) / m^d (m > 0, degrees d) and
+    (2) every downstream expression (over `targets`) is unchanged when the
+    targets are multiplied by c^d (c > 0), and every condition lhs op rhs has
+    lhs and rhs of one common degree (so the same arm is taken)."""
+    m = sp.Symbol("m", positive=True)
+    got = sp.Matrix(quantities([x / m for x in xs]))
+    want = sp.Matrix([qt / m**d for qt, d in zip(quantities(xs), degrees)])
+    prove(f"{name}: quantities of x / m", got, want)
+    c = sp.Symbol("c", positive=True)
+    sub = {t: t * c**d for t, d in zip(targets, degrees)}
+    for e in downstream:
+        scaled = _divide_atan2(sp.sympify(e).xreplace(sub), c)
+        prove(f"{name}: result independent of the scale", scaled, e)
+    for cond in conditions:
+        dl, dr = _degree(cond.lhs, sub, c), _degree(cond.rhs, sub, c)
+        if dl is None or dl != dr:
+            raise RuntimeError(f"{name}: condition {cond} is not homogeneous ({dl}, {dr})")
+    L.step(eq, f"`{name}`: overflow/underflow-safe arm (x / m) proven equal; "
+           "NaN, inf and 0 give NaN")
