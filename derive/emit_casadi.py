@@ -16,6 +16,7 @@ tests/test_casadi.py checks this across processes and hash seeds.
 import importlib.util
 import keyword
 import re
+import sys
 from pathlib import Path
 
 import jinja2
@@ -212,9 +213,15 @@ def render(registry):
 
 
 def _import(path):
+    """Import the emitted module without writing __pycache__ into the output
+    tree (the .pyc would carry a timestamp: output no longer reproducible)."""
     spec = importlib.util.spec_from_file_location("_attitude_casadi_emitted", path)
     mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    saved, sys.dont_write_bytecode = sys.dont_write_bytecode, True
+    try:
+        spec.loader.exec_module(mod)
+    finally:
+        sys.dont_write_bytecode = saved
     return mod
 
 
