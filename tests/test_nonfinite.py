@@ -33,6 +33,7 @@ from scipy.spatial.transform import Rotation
 import attitude as A
 import attitude.casadi as C
 from c_harness import CFunction, compile_library, find_compiler
+from derive.euler import SEQUENCES
 
 PRECISIONS = ("f64", "f32")
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
@@ -157,13 +158,18 @@ def test_numpy_nonfinite_input_raises(registry, batch):
 
 
 def scale_invariant(registry):
-    return [k for k in registry if SCALE_INVARIANT in k.domain]
+    """The functions of q whose result does not depend on |q| (their documented
+    domain says so; the numeric checks below do not rely on that text)."""
+    want = {"quat_normalize", "quat_to_rotvec", "quat_to_rpy"} | {f"quat_to_euler_{s}" for s in SEQUENCES}
+    return [k for k in registry if k.name in want]
+
+
+def test_scale_invariant_domain_documented(registry):
+    assert {k.name for k in registry if SCALE_INVARIANT in k.domain} == {k.name for k in scale_invariant(registry)}
 
 
 def test_zero_quaternion_gives_nan(registry, clib):
-    ks = scale_invariant(registry)
-    assert {"quat_normalize", "quat_to_rotvec", "quat_to_euler_xyz", "quat_to_rpy"} <= {k.name for k in ks}
-    for k in ks:
+    for k in scale_invariant(registry):
         for call in (c_caller(clib, k, "f64"), c_caller(clib, k, "f32"), casadi_caller(k)):
             with np.errstate(all="ignore"):
                 assert np.isnan(call([np.zeros(4)])).all(), k.name
