@@ -8,7 +8,8 @@ import sympy as sp
 from . import euler as E
 from .proof import LEDGER as L, prove
 from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
-from .scaling import FINITE, FINITE_RANGE, abs_scale, prove_rescaled, rescale
+from .scaling import (FINITE, FINITE_RANGE, pairs_and_squares, prove_euler_rescaled, prove_rescaled,
+                      rescale, rotvec_huge_arm, rotvec_scaled)
 from .series import ATANC, HALF_COS, HALF_SINC
 from .so3 import skew
 
@@ -193,33 +194,6 @@ def k_dcm_to_quat(R_hom):
                   "R orthonormal, det R = 1")
 
 
-def _rotvec_scaled(phi, t2):
-    """u = phi / m (m = sum |phi_i| / 4) and m/2, for the arm where |phi|^2 overflows."""
-    u, mh = sp.symbols("u0:3", real=True), sp.Symbol("mh", real=True)
-    m = abs_scale(phi)
-    safe = tuple(zip(phi, (sp.Integer(1), sp.Integer(0), sp.Integer(0))))
-    zero = (sp.Integer(0),) * 4
-    step = Cases((*u, mh), (Branch(t2 <= FINITE, zero, "|phi|^2 finite: unused"),
-                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)))
-    return step, u, mh
-
-
-def _rotvec_huge_arm(phi, u, mh, closed):
-    """|phi| = 2 mh |u| with u = phi / m, mh = m / 2: no product above m.
-    Proven equal to the closed form (m > 0 stands for the scale)."""
-    mp, rs = sp.Symbol("m", positive=True), sp.Symbol("r", positive=True)
-    r = sp.sqrt(sum(x * x for x in u))
-    h = mh * rs
-    vals = sp.Matrix([sp.cos(h), *[sp.sin(h) / rs * x for x in u]])
-    scaled = {**{x: p / mp for x, p in zip(u, phi)}, mh: mp / 2}
-    norm = sp.sqrt(sum(x * x for x in phi))
-    prove("rotvec_to_quat: 2 mh |u| = |phi|", (2 * mh * r).xreplace(scaled), norm)
-    t2 = next(iter(sp.Matrix(closed).free_symbols - set(phi)))
-    prove("rotvec_to_quat: overflow-safe arm = closed form",
-          vals.xreplace({rs: sp.sqrt(t2) / mp}).xreplace(scaled), sp.Matrix(closed))
-    return tuple(vals.xreplace({rs: r}))
-
-
 def k_rotvec_to_quat():
     phi = syms(phi_in)
     st, (t2,) = let(["t2"], [sum(x * x for x in phi)])
@@ -228,11 +202,11 @@ def k_rotvec_to_quat():
     q = sp.symbols("w x y z", real=True)
     quat = lambda c, s: (c, *[s * x for x in phi])
     closed = quat(HALF_COS.closed_in(t2), HALF_SINC.closed_in(t2))
-    scaled, u, mh = _rotvec_scaled(phi, t2)
+    scaled, u, mh = rotvec_scaled(phi, t2)
     cases = Cases(q, (
         Branch(t2 < thr, quat(HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
         Branch(t2 <= FINITE, closed, "closed form", ((t2, sp.Integer(1)),)),
-        Branch(sp.true, _rotvec_huge_arm(phi, u, mh, closed), "|phi|^2 overflows (also NaN, inf)",
+        Branch(sp.true, rotvec_huge_arm(phi, u, mh, closed), "|phi|^2 overflows (also NaN, inf)",
                ((u[0], sp.Integer(1)), (mh, sp.Integer(1))))))
     q_rv = Arg("q", (4,), "unit quaternion [w, x, y, z], w = cos(|phi|/2)")
     return Kernel("rotvec_to_quat", [phi_in], [q_rv], [st, scaled, cases], {"q": list(q)},
@@ -327,21 +301,6 @@ def _prove_angle_products(seq, pm, yx, s3):
     prove(f"{seq}: first/third angle atan2 arguments", got, want, eq=34)
 
 
-def _pairs_and_squares(seq):
-    def quantities(x):
-        P, M, _ = E.extraction_pairs(seq, x)
-        return [*P, *M, P[0]**2 + P[1]**2, M[0]**2 + M[1]**2]
-    return quantities
-
-
-def _prove_euler_rescaled(seq, q, targets, norms, exprs, lock):
-    """The angles of q / max|q_i| are those of q (every arm, every condition)."""
-    down = [sp.sympify(e).xreplace(norms) for e in exprs]
-    down += [sp.sympify(v).xreplace(norms) for b in lock.branches for v in b.exprs]
-    conds = [b.cond.xreplace(norms) for b in lock.branches if b.cond is not sp.true]
-    prove_rescaled(f"quat_to_euler_{seq}", q, _pairs_and_squares(seq), (1, 1, 1, 1, 2, 2), targets, down, conds)
-
-
 def k_quat_to_euler(seq):
     q = syms(q_in)
     P, M, eps = E.extraction_pairs(seq, q)
@@ -350,7 +309,7 @@ def k_quat_to_euler(seq):
     st_sq, raw_sq = let(["sPr", "sMr"], [raw[0]**2 + raw[1]**2, raw[2]**2 + raw[3]**2])
     st_n2, (n2r,) = let(["n2r"], [sum(raw_sq)])
     P1, P2, M1, M2, sP, sM = sp.symbols("P1 P2 M1 M2 sP sM", real=True)
-    scale, sthr = rescale((P1, P2, M1, M2, sP, sM), q, (*raw, *raw_sq), _pairs_and_squares(seq), n2r)
+    scale, sthr = rescale((P1, P2, M1, M2, sP, sM), q, (*raw, *raw_sq), pairs_and_squares(seq), n2r)
     st2, (nP, nM) = let(["nP", "nM"], [sp.sqrt(sP), sp.sqrt(sM)])
     mid = 2 * sp.atan2(nM, nP) if proper else 2 * sp.atan2(nP, nM) - sp.pi / 2
     st3, (e2,) = let(["e2"], [mid])
@@ -370,7 +329,7 @@ def k_quat_to_euler(seq):
                "lock: |P| = 0, first = 2 delta, third 0", ((M1, one), (M2, zero))),
         Branch(sp.true, (sp.atan2(y1, x1), sp.atan2(y3, x3)), "regular",
                ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
-    _prove_euler_rescaled(seq, q, (P1, P2, M1, M2, sP, sM), {nP: sp.sqrt(sP), nM: sp.sqrt(sM)}, [mid], lock)
+    prove_euler_rescaled(seq, q, (P1, P2, M1, M2, sP, sM), {nP: sp.sqrt(sP), nM: sp.sqrt(sM)}, [mid], lock)
     e1, e3 = sp.symbols("e1 e3", real=True)
     mid_rng = "[0, pi]" if proper else "[-pi/2, pi/2]"
     return Kernel(f"quat_to_euler_{seq}", [q_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],

@@ -25,6 +25,7 @@ usual path too.)
 """
 import sympy as sp
 
+from . import euler as E
 from .proof import LEDGER as L, prove
 from .registry import Branch, Cases
 
@@ -123,3 +124,47 @@ def prove_rescaled(name, xs, quantities, degrees, targets, downstream, condition
             raise RuntimeError(f"{name}: condition {cond} is not homogeneous ({dl}, {dr})")
     L.step(eq, f"`{name}`: overflow/underflow-safe arm (x / m) proven equal; "
            "NaN, inf and 0 give NaN")
+
+
+# ---------------------------------------------------------------- users
+def pairs_and_squares(seq):
+    """quantities(x) of quat_to_euler_SEQ: the pairs P, M and |P|^2, |M|^2."""
+    def quantities(x):
+        P, M, _ = E.extraction_pairs(seq, x)
+        return [*P, *M, P[0]**2 + P[1]**2, M[0]**2 + M[1]**2]
+    return quantities
+
+
+def prove_euler_rescaled(seq, q, targets, norms, exprs, lock):
+    """The angles of q / m are those of q (every arm, every condition)."""
+    down = [sp.sympify(e).xreplace(norms) for e in exprs]
+    down += [sp.sympify(v).xreplace(norms) for b in lock.branches for v in b.exprs]
+    conds = [b.cond.xreplace(norms) for b in lock.branches if b.cond is not sp.true]
+    prove_rescaled(f"quat_to_euler_{seq}", q, pairs_and_squares(seq), (1, 1, 1, 1, 2, 2), targets, down, conds)
+
+
+def rotvec_scaled(phi, t2):
+    """u = phi / m (m = sum |phi_i| / 4) and m/2, for the arm where |phi|^2 overflows."""
+    u, mh = sp.symbols("u0:3", real=True), sp.Symbol("mh", real=True)
+    m = abs_scale(phi)
+    safe = tuple(zip(phi, (sp.Integer(1), sp.Integer(0), sp.Integer(0))))
+    zero = (sp.Integer(0),) * 4
+    step = Cases((*u, mh), (Branch(t2 <= FINITE, zero, "|phi|^2 finite: unused"),
+                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)))
+    return step, u, mh
+
+
+def rotvec_huge_arm(phi, u, mh, closed):
+    """|phi| = 2 mh |u| with u = phi / m, mh = m / 2: no product above m.
+    Proven equal to the closed form (m > 0 stands for the scale)."""
+    mp, rs = sp.Symbol("m", positive=True), sp.Symbol("r", positive=True)
+    r = sp.sqrt(sum(x * x for x in u))
+    h = mh * rs
+    vals = sp.Matrix([sp.cos(h), *[sp.sin(h) / rs * x for x in u]])
+    scaled = {**{x: p / mp for x, p in zip(u, phi)}, mh: mp / 2}
+    norm = sp.sqrt(sum(x * x for x in phi))
+    prove("rotvec_to_quat: 2 mh |u| = |phi|", (2 * mh * r).xreplace(scaled), norm)
+    t2 = next(iter(sp.Matrix(closed).free_symbols - set(phi)))
+    prove("rotvec_to_quat: overflow-safe arm = closed form",
+          vals.xreplace({rs: sp.sqrt(t2) / mp}).xreplace(scaled), sp.Matrix(closed))
+    return tuple(vals.xreplace({rs: r}))
