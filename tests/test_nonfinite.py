@@ -189,6 +189,8 @@ def scaled_quats(prec, n, seed):
     q = g.normal(size=(n, 4))
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     s = 10.0 ** g.uniform(*SCALE_EXP[prec], n)
+    lo, hi = SCALE_EXP[prec]
+    s[:4] = [10.0 ** lo, 10.0 ** (lo + 2), 10.0 ** (lo + 15), 10.0 ** hi]    # subnormal .. near the maximum
     out = (q * s[:, None]).astype(DTYPE[prec])
     return out[np.any(out != 0, axis=1)]
 
