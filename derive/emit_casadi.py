@@ -5,7 +5,10 @@ Functions built from that module).
 Selects become casadi.if_else chains in which every arm is evaluated; each
 arm's `safe` symbols are replaced by if_else(taken, symbol, safe value) inside
 that arm, so an untaken arm is always finite and first and second derivatives
-are exact at the singular points.  CallK inlines the callee's scalar body:
+are exact at the singular points.  A Cases may name the arms CasADi emits
+(`casadi_arms`, e.g. only the rescaled arm of derive/scaling.py, which is
+right for every input it supports: evaluating the fast arms too would only
+add instructions).  CallK inlines the callee's scalar body:
 on SX this is the same graph a Function call would expand to (MX arguments
 call the whole kernel's SX Function instead: one call node).
 
@@ -17,6 +20,7 @@ import importlib.util
 import keyword
 import re
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import jinja2
@@ -108,6 +112,10 @@ def _taken(i, conds, n_arms):
 
 def _select_lines(idx, st, pr):
     arms, lines = st.arms, []
+    if st.casadi_arms:
+        arms = tuple(arms[i] for i in st.casadi_arms)
+        if len(arms) == 1:          # always taken: no condition, no safe values
+            arms = (replace(arms[0], safe=()),)
     lines.append(f"# select {', '.join(map(str, st.targets))}: " + " | ".join(a.label for a in arms))
     conds = []
     for i, arm in enumerate(arms[:-1]):

@@ -36,6 +36,7 @@ class Arm:
 class Select:
     targets: tuple
     arms: tuple
+    casadi_arms: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -132,7 +133,7 @@ def lower(kernel, precision):
             for b in st.branches:
                 body, vals = _cse([sub(e) for e in b.exprs], names)
                 arms.append(Arm(sub(b.cond), tuple(body), tuple(vals), b.safe, b.label))
-            stmts.append(Select(st.targets, tuple(arms)))
+            stmts.append(Select(st.targets, tuple(arms), st.casadi_arms))
     flush()
     flat = [sub(e) for a in kernel.outputs for e in kernel.results[a.name]]
     assigns, reduced = _cse(flat, names)

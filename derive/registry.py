@@ -64,6 +64,8 @@ class Branch:
 class Cases:
     targets: tuple
     branches: tuple
+    casadi_arms: tuple = ()   # arms CasADi emits (it evaluates every arm): () = all;
+    #                           the last one kept acts as the 'else'
 
 
 @dataclass(frozen=True)

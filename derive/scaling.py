@@ -70,16 +70,21 @@ def rescale(targets, xs, raw, quantities, n2):
     reciprocal is finite) or xs / m (huge, NaN, inf); the second binds
     `targets` to `raw` (= quantities(xs), already computed) in range, else to
     quantities(u).  (u are symbols: no square of an unscaled x_i is formed.)
-    Returns (steps, thresholds)."""
+    Returns (steps, thresholds).  CasADi (which evaluates every arm, so the
+    fast arm would only add instructions) emits only the huge arm: right for
+    every q except one whose entries are all subnormal (1/m overflows; the
+    result then contains NaN)."""
     u = tuple(sp.Symbol(f"u{i}", real=True) for i in range(len(xs)))
     in_range = sp.And(n2 >= LO, n2 <= HI)
     safe = tuple((x, sp.Integer(1 if i == 0 else 0)) for i, x in enumerate(xs))
     tiny, huge = abs_scale(xs, TINY_SCALE / 4), abs_scale(xs)
     scaled = Cases(u, (Branch(in_range, tuple(xs), "|x|^2 in range"),
                        Branch(n2 < LO, tuple(x / tiny for x in xs), "tiny (also 0): x / (2^p m)", safe),
-                       Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe)))
+                       Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe)),
+                   casadi_arms=(2,))
     picked = Cases(tuple(targets), (Branch(in_range, tuple(raw), "|x|^2 in range"),
-                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")))
+                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")),
+                   casadi_arms=(1,))
     return [scaled, picked], {**RANGE, **TINY}
 
 
@@ -150,7 +155,8 @@ def rotvec_scaled(phi, t2):
     safe = tuple(zip(phi, (sp.Integer(1), sp.Integer(0), sp.Integer(0))))
     zero = (sp.Integer(0),) * 4
     step = Cases((*u, mh), (Branch(t2 <= FINITE, zero, "|phi|^2 finite: unused"),
-                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)))
+                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)),
+                 casadi_arms=(0,))
     return step, u, mh
 
 

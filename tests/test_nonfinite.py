@@ -20,7 +20,8 @@ Scale (fuzz): q = s * (random unit quaternion), s = 10^U(-320, 305) (f64) /
 scale") in C, CasADi and NumPy, against the 50-digit reference on q / |q|
 (computed in mpmath); rotation vectors of length 10^U(-300, 300) against
 cos, sin at enough digits, bound 4 + 4 |phi| eps (the rounding of |phi| alone
-moves the angle by |phi| eps).
+moves the angle by |phi| eps).  CasADi: NaN for
+|phi|^2 > DBL_MAX and a NaN in the output for all-subnormal q (documented).
 """
 import ctypes
 import math
@@ -181,6 +182,9 @@ def test_casadi_zero_quaternion_euler_issue_example():
 
 # ---------------------------------------------------------------- scale fuzz
 SCALE_EXP = {"f64": (-320, 305), "f32": (-45, 38)}
+# CasADi evaluates every arm, so it emits one arm (docs/conventions.md): |phi|^2 > DBL_MAX
+# gives NaN, a quaternion of subnormal entries an output containing NaN
+CASADI_SMALLEST, CASADI_LARGEST = 2.0 ** -1022, 2.0 ** 511
 DTYPE = {"f64": np.float64, "f32": np.float32}
 
 
@@ -230,6 +234,9 @@ def test_scale_invariant_exact_at_every_scale(registry, reference, clib, prec):
         for i, q in enumerate(qs):
             ref = unit_reference(reference, prec, k, q)
             for target, call in calls.items():
+                if target == "casadi" and np.abs(q).max() < CASADI_SMALLEST:
+                    assert np.isnan(call([q.astype(float)])).any()      # documented: contains NaN
+                    continue
                 got = call([q.astype(float) if target != "C" else q.astype(float)])
                 worst[(k.name, target)] = max(worst.get((k.name, target), 0), err(k, got, ref, prec))
             worst[(k.name, "batch")] = max(worst.get((k.name, "batch"), 0), err(k, batch[i], ref, prec))
@@ -264,6 +271,9 @@ def test_rotvec_to_quat_every_finite_length(registry, clib, prec):
         ref, t = rotvec_reference(phi)
         for target, call in calls.items():
             got = call([phi.astype(float)])
+            if target == "casadi" and t > CASADI_LARGEST:
+                assert np.isnan(got).all()      # documented: CasADi has no overflow arm
+                continue
             e = max(float(abs(mpmath.mpf(float(a)) - b)) for a, b in zip(got, ref)) / EPS[prec]
             if not (np.isfinite(got).all() and abs(np.linalg.norm(got) - 1) < 8 * EPS[prec] and e <= 4 + 4 * t):
                 bad.append((target, phi, got, e))

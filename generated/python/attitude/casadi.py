@@ -282,32 +282,18 @@ def quat_conjugate(q):
 def _quat_normalize(q0, q1, q2, q3):
     """Scalar body of quat_normalize: row-major input entries -> row-major outputs."""
     n2r = q0**2 + q1**2 + q2**2 + q3**2
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    b0 = ca.if_else(cond1_0, q0, u0)
-    b1 = ca.if_else(cond1_0, q1, u1)
-    b2 = ca.if_else(cond1_0, q2, u2)
-    b3 = ca.if_else(cond1_0, q3, u3)
-    n2 = ca.if_else(cond1_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select b0, b1, b2, b3, n2: from the rescaled x
+    b0 = u0
+    b1 = u1
+    b2 = u2
+    b3 = u3
+    n2 = u0**2 + u1**2 + u2**2 + u3**2
     inv = 1/ca.sqrt(n2)
     return (b0*inv, b1*inv, b2*inv, b3*inv)
 
@@ -417,39 +403,23 @@ def dcm_to_quat(R):
 def _rotvec_to_quat(phi0, phi1, phi2):
     """Scalar body of rotvec_to_quat: row-major input entries -> row-major outputs."""
     t2 = phi0**2 + phi1**2 + phi2**2
-    # select u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
-    cond0_0 = (t2 <= 1.7976931348623157e+308)  # |phi|^2 finite: unused
-    taken0_1 = ca.logic_not(cond0_0)  # |phi|^2 overflows
-    phi0_safe0_1 = ca.if_else(taken0_1, phi0, 1)
-    phi1_safe0_1 = ca.if_else(taken0_1, phi1, 0)
-    phi2_safe0_1 = ca.if_else(taken0_1, phi2, 0)
-    zt0 = ca.fabs(phi0_safe0_1)
-    zt1 = ca.fabs(phi1_safe0_1)
-    zt2 = ca.fabs(phi2_safe0_1)
-    zt3 = 1/(zt0/4 + zt1/4 + zt2/4)
-    u0 = ca.if_else(cond0_0, 0, phi0_safe0_1*zt3)
-    u1 = ca.if_else(cond0_0, 0, phi1_safe0_1*zt3)
-    u2 = ca.if_else(cond0_0, 0, phi2_safe0_1*zt3)
-    mh = ca.if_else(cond0_0, 0, zt0/8 + zt1/8 + zt2/8)
-    # select w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    # select u0, u1, u2, mh: |phi|^2 finite: unused
+    u0 = 0
+    u1 = 0
+    u2 = 0
+    mh = 0
+    # select w, x, y, z: Taylor | closed form
     cond1_0 = (t2 < 0.000172)  # Taylor
-    cond1_1 = (t2 <= 1.7976931348623157e+308)  # closed form
     zt4 = t2*(t2/3840 - 1/48) + 1/2
-    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # closed form
+    taken1_1 = ca.logic_not(cond1_0)  # closed form
     t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
     zt5 = ca.sqrt(t2_safe1_1)
     zt6 = zt5/2
     zt7 = ca.sin(zt6)/zt5
-    taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # |phi|^2 overflows (also NaN, inf)
-    u0_safe1_2 = ca.if_else(taken1_2, u0, 1)
-    mh_safe1_2 = ca.if_else(taken1_2, mh, 1)
-    zt8 = ca.sqrt(u0_safe1_2**2 + u1**2 + u2**2)
-    zt9 = mh_safe1_2*zt8
-    zt10 = ca.sin(zt9)/zt8
-    w = ca.if_else(cond1_0, t2*(t2/384 - 1/8) + 1, ca.if_else(cond1_1, ca.cos(zt6), ca.cos(zt9)))
-    x = ca.if_else(cond1_0, phi0*zt4, ca.if_else(cond1_1, phi0*zt7, u0_safe1_2*zt10))
-    y = ca.if_else(cond1_0, phi1*zt4, ca.if_else(cond1_1, phi1*zt7, u1*zt10))
-    z = ca.if_else(cond1_0, phi2*zt4, ca.if_else(cond1_1, phi2*zt7, u2*zt10))
+    w = ca.if_else(cond1_0, t2*(t2/384 - 1/8) + 1, ca.cos(zt6))
+    x = ca.if_else(cond1_0, phi0*zt4, phi0*zt7)
+    y = ca.if_else(cond1_0, phi1*zt4, phi1*zt7)
+    z = ca.if_else(cond1_0, phi2*zt4, phi2*zt7)
     return (w, x, y, z)
 
 
@@ -524,33 +494,19 @@ def _quat_to_rotvec(q0, q1, q2, q3):
     ww = a0**2
     vv = a1**2 + a2**2 + a3**2
     n2r = vv + ww
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond1_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # tiny (also 0): x / (2^p m)
-    a0_safe1_1 = ca.if_else(taken1_1, a0, 1)
-    a1_safe1_1 = ca.if_else(taken1_1, a1, 0)
-    a2_safe1_1 = ca.if_else(taken1_1, a2, 0)
-    a3_safe1_1 = ca.if_else(taken1_1, a3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(a0_safe1_1) + 2251799813685248.0*ca.fabs(a1_safe1_1) + 2251799813685248.0*ca.fabs(a2_safe1_1) + 2251799813685248.0*ca.fabs(a3_safe1_1))
-    taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # huge (also NaN, inf): x / m
-    a0_safe1_2 = ca.if_else(taken1_2, a0, 1)
-    a1_safe1_2 = ca.if_else(taken1_2, a1, 0)
-    a2_safe1_2 = ca.if_else(taken1_2, a2, 0)
-    a3_safe1_2 = ca.if_else(taken1_2, a3, 0)
-    zt1 = 1/(ca.fabs(a0_safe1_2)/4 + ca.fabs(a1_safe1_2)/4 + ca.fabs(a2_safe1_2)/4 + ca.fabs(a3_safe1_2)/4)
-    u0 = ca.if_else(cond1_0, a0, ca.if_else(cond1_1, a0_safe1_1*zt0, a0_safe1_2*zt1))
-    u1 = ca.if_else(cond1_0, a1, ca.if_else(cond1_1, a1_safe1_1*zt0, a1_safe1_2*zt1))
-    u2 = ca.if_else(cond1_0, a2, ca.if_else(cond1_1, a2_safe1_1*zt0, a2_safe1_2*zt1))
-    u3 = ca.if_else(cond1_0, a3, ca.if_else(cond1_1, a3_safe1_1*zt0, a3_safe1_2*zt1))
-    # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
-    cond2_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    b0 = ca.if_else(cond2_0, a0, u0)
-    b1 = ca.if_else(cond2_0, a1, u1)
-    b2 = ca.if_else(cond2_0, a2, u2)
-    b3 = ca.if_else(cond2_0, a3, u3)
-    w2 = ca.if_else(cond2_0, ww, u0**2)
-    s2 = ca.if_else(cond2_0, vv, u1**2 + u2**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    u0 = a0*zt1
+    u1 = a1*zt1
+    u2 = a2*zt1
+    u3 = a3*zt1
+    # select b0, b1, b2, b3, w2, s2: from the rescaled x
+    b0 = u0
+    b1 = u1
+    b2 = u2
+    b3 = u3
+    w2 = u0**2
+    s2 = u1**2 + u2**2 + u3**2
     # select f: Taylor | closed form
     cond3_0 = (s2 < 9.19e-06*w2)  # Taylor
     b0_safe3_0 = ca.if_else(cond3_0, b0, 1)
@@ -674,37 +630,23 @@ def _quat_to_euler_xyz(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u2
     zt3 = u1 + u3
     zt4 = u0 - u2
     zt5 = u1 - u3
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -848,37 +790,23 @@ def _quat_to_euler_xzy(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u3
     zt3 = u1 - u2
     zt4 = u0 - u3
     zt5 = u1 + u2
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1022,37 +950,23 @@ def _quat_to_euler_yxz(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u1
     zt3 = u2 - u3
     zt4 = u0 - u1
     zt5 = u2 + u3
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1195,37 +1109,23 @@ def _quat_to_euler_yzx(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u3
     zt3 = u1 + u2
     zt4 = u0 - u3
     zt5 = -u1 + u2
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1369,37 +1269,23 @@ def _quat_to_euler_zxy(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u1
     zt3 = u2 + u3
     zt4 = u0 - u1
     zt5 = -u2 + u3
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1544,37 +1430,23 @@ def _quat_to_euler_zyx(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
     zt2 = u0 + u2
     zt3 = -u1 + u3
     zt4 = u0 - u2
     zt5 = u1 + u3
-    P1 = ca.if_else(cond1_0, p1, zt2)
-    P2 = ca.if_else(cond1_0, p2, zt3)
-    M1 = ca.if_else(cond1_0, m1, zt4)
-    M2 = ca.if_else(cond1_0, m2, zt5)
-    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
-    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1717,33 +1589,19 @@ def _quat_to_euler_xyx(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u1)
-    M1 = ca.if_else(cond1_0, m1, u2)
-    M2 = ca.if_else(cond1_0, m2, u3)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
-    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u1
+    M1 = u2
+    M2 = u3
+    sP = u0**2 + u1**2
+    sM = u2**2 + u3**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -1886,33 +1744,19 @@ def _quat_to_euler_xzx(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u1)
-    M1 = ca.if_else(cond1_0, m1, u3)
-    M2 = ca.if_else(cond1_0, m2, -u2)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
-    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u1
+    M1 = u3
+    M2 = -u2
+    sP = u0**2 + u1**2
+    sM = u2**2 + u3**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2055,33 +1899,19 @@ def _quat_to_euler_yxy(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u2)
-    M1 = ca.if_else(cond1_0, m1, u1)
-    M2 = ca.if_else(cond1_0, m2, -u3)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
-    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u2
+    M1 = u1
+    M2 = -u3
+    sP = u0**2 + u2**2
+    sM = u1**2 + u3**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2224,33 +2054,19 @@ def _quat_to_euler_yzy(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u2)
-    M1 = ca.if_else(cond1_0, m1, u3)
-    M2 = ca.if_else(cond1_0, m2, u1)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
-    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u2
+    M1 = u3
+    M2 = u1
+    sP = u0**2 + u2**2
+    sM = u1**2 + u3**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2394,33 +2210,19 @@ def _quat_to_euler_zxz(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u3)
-    M1 = ca.if_else(cond1_0, m1, u1)
-    M2 = ca.if_else(cond1_0, m2, u2)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
-    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u3
+    M1 = u1
+    M2 = u2
+    sP = u0**2 + u3**2
+    sM = u1**2 + u2**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2562,33 +2364,19 @@ def _quat_to_euler_zyz(q0, q1, q2, q3):
     sPr = p1**2 + p2**2
     sMr = m1**2 + m2**2
     n2r = sMr + sPr
-    # select u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
-    cond0_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    cond0_1 = (n2r < 1.8051943758648296e-276)  # tiny (also 0): x / (2^p m)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # tiny (also 0): x / (2^p m)
-    q0_safe0_1 = ca.if_else(taken0_1, q0, 1)
-    q1_safe0_1 = ca.if_else(taken0_1, q1, 0)
-    q2_safe0_1 = ca.if_else(taken0_1, q2, 0)
-    q3_safe0_1 = ca.if_else(taken0_1, q3, 0)
-    zt0 = 1/(2251799813685248.0*ca.fabs(q0_safe0_1) + 2251799813685248.0*ca.fabs(q1_safe0_1) + 2251799813685248.0*ca.fabs(q2_safe0_1) + 2251799813685248.0*ca.fabs(q3_safe0_1))
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # huge (also NaN, inf): x / m
-    q0_safe0_2 = ca.if_else(taken0_2, q0, 1)
-    q1_safe0_2 = ca.if_else(taken0_2, q1, 0)
-    q2_safe0_2 = ca.if_else(taken0_2, q2, 0)
-    q3_safe0_2 = ca.if_else(taken0_2, q3, 0)
-    zt1 = 1/(ca.fabs(q0_safe0_2)/4 + ca.fabs(q1_safe0_2)/4 + ca.fabs(q2_safe0_2)/4 + ca.fabs(q3_safe0_2)/4)
-    u0 = ca.if_else(cond0_0, q0, ca.if_else(cond0_1, q0_safe0_1*zt0, q0_safe0_2*zt1))
-    u1 = ca.if_else(cond0_0, q1, ca.if_else(cond0_1, q1_safe0_1*zt0, q1_safe0_2*zt1))
-    u2 = ca.if_else(cond0_0, q2, ca.if_else(cond0_1, q2_safe0_1*zt0, q2_safe0_2*zt1))
-    u3 = ca.if_else(cond0_0, q3, ca.if_else(cond0_1, q3_safe0_1*zt0, q3_safe0_2*zt1))
-    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
-    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
-    P1 = ca.if_else(cond1_0, p1, u0)
-    P2 = ca.if_else(cond1_0, p2, u3)
-    M1 = ca.if_else(cond1_0, m1, u2)
-    M2 = ca.if_else(cond1_0, m2, -u1)
-    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
-    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u3
+    M1 = u2
+    M2 = -u1
+    sP = u0**2 + u3**2
+    sM = u1**2 + u2**2
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
