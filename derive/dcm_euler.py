@@ -89,20 +89,24 @@ def k_dcm_to_euler(seq, R_in, lock_tol):
     st, (y3, x3, y1, x1) = let(["y3", "x3", "y1", "x1"], [ex["y3"], ex["x3"], ex["y1"], ex["x1"]])
     st2, (n1,) = let(["n1"], [sp.sqrt(y1**2 + x1**2)])
     mid = sp.atan2(n1, ex["mid"]) if E.is_proper(seq) else sp.atan2(ex["mid"], n1)
-    st3, (e2,) = let(["e2"], [mid])
     thr2 = sp.Symbol("THR_lock2", positive=True)
-    r3, cc, ss = sp.symbols("r3 c3 s3", real=True)
+    r3, cc, ss, e2 = sp.symbols("r3 c3 s3 e2", real=True)
     one, zero = sp.Integer(1), sp.Integer(0)
     # (c3, s3) = n (cos, sin) of alpha3: the common factor n >= 0 leaves the atan2 below
     # unchanged, so no division; lock when n^2 = x3^2 + y3^2 is below one ulp squared
-    third = Cases((r3, cc, ss), (
-        Branch(y3**2 + x3**2 <= thr2, (zero, one, zero), "lock: n = 0, third angle 0"),
-        Branch(sp.true, (sp.atan2(y3, x3), x3, y3), "regular", ((y3, zero), (x3, one)))))
+    # a NaN/Inf entry must not give a plausible attitude: the sum of all nine entries
+    # (|sum| <= 3 for a rotation) is NaN or infinite then, and the NaN arm is taken
+    st0, (total,) = let(["sum9"], [sum(R_in.symbols())])
+    finite = sp.Abs(total) <= 9            # False for NaN and Inf: the last arm is taken
+    third = Cases((r3, cc, ss, e2), (
+        Branch(sp.And(finite, y3**2 + x3**2 <= thr2), (zero, one, zero, mid), "lock: n = 0, third angle 0"),
+        Branch(finite, (sp.atan2(y3, x3), x3, y3, mid), "regular", ((y3, zero), (x3, one))),
+        Branch(sp.true, (sp.nan,) * 4, "non-finite entry: NaN")))
     st4, (r1,) = let(["r1"], [sp.atan2(ex["yq"], ex["xq"]).xreplace({c3: cc, s3: ss})])
     e1, e3 = sp.symbols("e1 e3", real=True)
     mid_rng = "[0, pi]" if E.is_proper(seq) else "[-pi/2, pi/2]"
     return Kernel(f"dcm_to_euler_{seq}", [R_in], [Arg("angles", (3,), f"intrinsic {seq} angles")],
-                  [st, st2, st3, third, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
+                  [st0, st, st2, third, st4, _wrap(r1, e1), _wrap(r3, e3)], {"angles": [e1, e2, e3]},
                   f"Intrinsic {seq} Euler angles of a DCM: first/third in (-pi, pi], middle in {mid_rng}; "
                   "atan2 of the entries that carry the outer angles (full relative precision near "
                   "gimbal lock), the first angle from R R_3(-third) (consistent with the third), "

@@ -5,7 +5,10 @@ calling casadi functions) and generated/python/attitude/casadi_functions/NAME.ca
 Selects become casadi.if_else chains in which every arm is evaluated; each
 arm's `safe` symbols are replaced by if_else(taken, symbol, safe value) inside
 that arm, so an untaken arm is always finite and first and second derivatives
-are exact at the singular points.  CallK inlines the callee's scalar body:
+are exact at the singular points.  A Cases may name the arms CasADi emits
+(`casadi_arms`, e.g. only the rescaled arm of derive/scaling.py, which is
+right for every input it supports: evaluating the fast arms too would only
+add instructions).  CallK inlines the callee's scalar body:
 on SX this is the same graph a Function call would expand to (MX arguments
 call the whole kernel's SX Function instead: one call node).
 
@@ -15,6 +18,7 @@ tests/test_casadi.py checks this across processes and hash seeds.
 """
 import keyword
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import jinja2
@@ -43,6 +47,12 @@ class CasadiPrinter(StrPrinter):
 
     _print_Abs = _print_Function
 
+    def _print_Max(self, e):
+        out = self._print(e.args[-1])
+        for a in reversed(e.args[:-1]):
+            out = f"ca.fmax({self._print(a)}, {out})"
+        return out
+
     def _print_Pow(self, e, rational=False):
         if e.exp == sp.S.Half:
             return f"ca.sqrt({self._print(e.base)})"
@@ -55,6 +65,9 @@ class CasadiPrinter(StrPrinter):
 
     def _print_Pi(self, e):
         return "ca.pi"
+
+    def _print_NaN(self, e):
+        return "float(\"nan\")"
 
     def _print_NumberSymbol(self, e):
         raise NotImplementedError(f"constant {e}")
@@ -101,6 +114,10 @@ def _taken(i, conds, n_arms):
 
 def _select_lines(idx, st, pr):
     arms, lines = st.arms, []
+    if st.casadi_arms:
+        arms = tuple(arms[i] for i in st.casadi_arms)
+        if len(arms) == 1:          # always taken: no condition, no safe values
+            arms = (replace(arms[0], safe=()),)
     lines.append(f"# select {', '.join(map(str, st.targets))}: " + " | ".join(a.label for a in arms))
     conds = []
     for i, arm in enumerate(arms[:-1]):

@@ -215,7 +215,7 @@ def _docstring(k, domain, nonzero, unit, rotation):
            " (naming the first bad row)"]
     if unit or rotation:
         bad.append("tol not in [0, 1)")
-    bad += [f"zero {k.inputs[i].name} (|{k.inputs[i].name}|^2 = 0)" for i in nonzero]
+    bad += [f"zero {k.inputs[i].name} (all entries 0)" for i in nonzero]
     bad += [f"{k.inputs[i].name} not of unit norm (||{k.inputs[i].name}| - 1| > tol)" for i in unit]
     bad += [f"{k.inputs[i].name} not a rotation (det {k.inputs[i].name} <= 0 or "
             f"||{k.inputs[i].name}^T {k.inputs[i].name} - I|| > tol)" for i in rotation]

@@ -84,6 +84,15 @@ class ArrayPrinter(_Numbers, NumPyPrinter):
     def _print_Not(self, e):
         return f"(~{self._print(e.args[0])})"
 
+    def _print_Abs(self, e):
+        return f"np.abs({self._print(e.args[0])})"
+
+    def _print_Max(self, e):
+        out = self._print(e.args[-1])
+        for a in reversed(e.args[:-1]):
+            out = f"np.maximum({self._print(a)}, {out})"
+        return out
+
 
 ANGLE_FUNCTIONS = {"atan2", "atan", "asin", "acos"}     # results compared with -pi (the wrap)
 
@@ -158,7 +167,7 @@ def fold(e):
     (exponents stay exact, so x**(1/2) still prints as sqrt)."""
     e = sp.sympify(e)
     if isinstance(e, sp.Expr) and e.is_number:
-        return e if e.is_Integer else sp.Float(e.evalf(30), 30)
+        return e if e.is_Integer or e is sp.nan else sp.Float(e.evalf(30), 30)
     if isinstance(e, sp.Pow):
         return sp.Pow(fold(e.base), e.exp)
     if not e.args:

@@ -263,13 +263,13 @@ void att_quat_conjugate_f32(const float q[4], float qc[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; double[4]
  * @param[out] qn  q / |q|; double[4]
  *
- * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * @par Operations: 20 mul, 9 add, 2 div, 1 sqrt, 5 cmp, 3 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_f64(const double q[4], double qn[4]);
@@ -277,15 +277,15 @@ void att_quat_normalize_f64(const double q[4], double qn[4]);
 /**
  * @brief q / |q|.
  *
- * Precision: float.
+ * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 30.
  *
  * @param[in]  q   non-zero quaternion; float[4]
  * @param[out] qn  q / |q|; float[4]
  *
- * @par Operations: 8 mul, 3 add, 1 div, 1 sqrt
+ * @par Operations: 20 mul, 9 add, 2 div, 1 sqrt, 5 cmp, 3 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_f32(const float q[4], float qn[4]);
@@ -366,13 +366,13 @@ void att_dcm_to_quat_f32(const float R[9], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 29, 23.
  *
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); double[4]
  *
- * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * @par Operations: 19 mul, 10 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_f64(const double phi[3], double q[4]);
@@ -383,13 +383,13 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 29, 23.
  *
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] q    unit quaternion [w, x, y, z], w = cos(|phi|/2); float[4]
  *
- * @par Operations: 10 mul, 6 add, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch
+ * @par Operations: 19 mul, 10 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
@@ -406,7 +406,7 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] R    rotation matrix; double[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * @par Operations: 31 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
@@ -423,7 +423,7 @@ void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] R    rotation matrix; float[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 22 mul, 17 add, 2 neg, 1 div, 1 sqrt, 2 trans, 1 cmp, 1 branch, 2 call
+ * @par Operations: 31 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_f32(const float phi[3], float R[9]);
@@ -466,13 +466,13 @@ void att_rotvec_to_dcm_small_f32(const float phi[3], float R[9]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
  * @param[out] phi  rotation vector, |phi| <= pi; double[3]
  *
- * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * @par Operations: 23 mul, 10 add, 4 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
@@ -483,13 +483,13 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 29, 30 (inverted).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
  * @param[out] phi  rotation vector, |phi| <= pi; float[3]
  *
- * @par Operations: 13 mul, 4 add, 4 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * @par Operations: 23 mul, 10 add, 4 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
@@ -505,7 +505,7 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; double[3]
  *
- * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
@@ -521,7 +521,7 @@ void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; float[3]
  *
- * @par Operations: 17 mul, 15 add, 8 neg, 3 div, 2 sqrt, 1 trans, 9 cmp, 6 branch, 2 call
+ * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f32(const float R[9], float phi[3]);
@@ -596,13 +596,13 @@ void att_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
@@ -613,13 +613,13 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
@@ -637,7 +637,7 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
@@ -655,7 +655,7 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyz angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3]);
@@ -730,13 +730,13 @@ void att_euler_xzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
@@ -747,13 +747,13 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
@@ -771,7 +771,7 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
@@ -789,7 +789,7 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzy angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3]);
@@ -864,13 +864,13 @@ void att_euler_yxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
@@ -881,13 +881,13 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
@@ -905,7 +905,7 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
@@ -923,7 +923,7 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxz angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3]);
@@ -998,13 +998,13 @@ void att_euler_yzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
@@ -1015,13 +1015,13 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
@@ -1039,7 +1039,7 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
@@ -1057,7 +1057,7 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzx angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3]);
@@ -1132,13 +1132,13 @@ void att_euler_zxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
@@ -1149,13 +1149,13 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
@@ -1173,7 +1173,7 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
@@ -1191,7 +1191,7 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxy angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3]);
@@ -1266,13 +1266,13 @@ void att_euler_zyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
@@ -1283,13 +1283,13 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (generalised).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
@@ -1307,7 +1307,7 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
@@ -1325,7 +1325,7 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyx angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3]);
@@ -1400,13 +1400,13 @@ void att_euler_xyx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
@@ -1417,13 +1417,13 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
@@ -1441,7 +1441,7 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
@@ -1459,7 +1459,7 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xyx angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3]);
@@ -1534,13 +1534,13 @@ void att_euler_xzx_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
@@ -1551,13 +1551,13 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
@@ -1575,7 +1575,7 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
@@ -1593,7 +1593,7 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic xzx angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3]);
@@ -1668,13 +1668,13 @@ void att_euler_yxy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
@@ -1685,13 +1685,13 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
@@ -1709,7 +1709,7 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
@@ -1727,7 +1727,7 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yxy angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3]);
@@ -1802,13 +1802,13 @@ void att_euler_yzy_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
@@ -1819,13 +1819,13 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
@@ -1843,7 +1843,7 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
@@ -1861,7 +1861,7 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic yzy angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3]);
@@ -1936,13 +1936,13 @@ void att_euler_zxz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
@@ -1953,13 +1953,13 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
@@ -1977,7 +1977,7 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
@@ -1995,7 +1995,7 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zxz angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3]);
@@ -2070,13 +2070,13 @@ void att_euler_zyz_to_quat_f32(const float angles[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
@@ -2087,13 +2087,13 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3]);
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: - (IV).
  *
  * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 11 mul, 8 add, 1 neg, 2 sqrt, 3 trans, 4 cmp, 4 branch
+ * @par Operations: 23 mul, 14 add, 2 neg, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
@@ -2111,7 +2111,7 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3]);
  * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
@@ -2129,7 +2129,7 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3]);
  * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angles  intrinsic zyz angles; float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3]);
@@ -2203,13 +2203,13 @@ void att_rpy_to_quat_f32(const float rpy[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; double[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
@@ -2219,13 +2219,13 @@ void att_quat_to_rpy_f64(const double q[4], double rpy[3]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: q != 0, |q|^2 without overflow or underflow.
+ * Domain: q != 0 (any finite scale).
  * Seed equation: 34 (corrected: atan2).
  *
  * @param[in]  q    unit quaternion [w, x, y, z]; float[4]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 11 mul, 13 add, 2 sqrt, 3 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 23 mul, 23 add, 1 div, 2 sqrt, 3 trans, 9 cmp, 7 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
@@ -2241,7 +2241,7 @@ void att_quat_to_rpy_f32(const float q[4], float rpy[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
@@ -2257,7 +2257,7 @@ void att_dcm_to_rpy_f64(const double R[9], double rpy[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
  *
- * @par Operations: 8 mul, 6 add, 1 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 14 add, 1 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_f32(const float R[9], float rpy[3]);
@@ -2308,7 +2308,7 @@ void att_att_to_dcm_f32(const float att[3], float R[9]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  double[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f64(const double R[9], double att[3]);
@@ -2325,7 +2325,7 @@ void att_dcm_to_att_f64(const double R[9], double att[3]);
  * @param[out] att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
  *                  float[3]
  *
- * @par Operations: 8 mul, 6 add, 2 neg, 1 sqrt, 3 trans, 3 cmp, 3 branch, 1 call
+ * @par Operations: 8 mul, 14 add, 2 neg, 1 sqrt, 3 trans, 5 cmp, 4 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_f32(const float R[9], float att[3]);

@@ -157,11 +157,52 @@ void att_quat_normalize_f32(const float q[4], float qn[4])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float inv = 1.0F/sqrtf(q0*q0 + q1*q1 + q2*q2 + q3*q3);
-    qn[0] = inv*q0;
-    qn[1] = inv*q1;
-    qn[2] = inv*q2;
-    qn[3] = inv*q3;
+    const float n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float n2;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
+    }
+    const float inv = 1.0F/sqrtf(n2);
+    qn[0] = b0*inv;
+    qn[1] = b1*inv;
+    qn[2] = b2*inv;
+    qn[3] = b3*inv;
 }
 
 /*
@@ -278,21 +319,56 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4])
     const float phi1 = phi[1];
     const float phi2 = phi[2];
     const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    float u0;
+    float u1;
+    float u2;
+    float mh;
+    if (t2 <= 3.40282347e+38F) {  /* |phi|^2 finite: unused */
+        u0 = 0.0F;
+        u1 = 0.0F;
+        u2 = 0.0F;
+        mh = 0.0F;
+    } else {  /* |phi|^2 overflows */
+        const float zt0 = fabsf(phi0);
+        const float zt1 = fabsf(phi1);
+        const float zt2 = fabsf(phi2);
+        const float zt3 = 1.0F/(0.25F*zt0 + 0.25F*zt1 + 0.25F*zt2);
+        u0 = phi0*zt3;
+        u1 = phi1*zt3;
+        u2 = phi2*zt3;
+        mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
+    }
     float w;
-    float s;
+    float x;
+    float y;
+    float z;
     if (t2 < 0.111000001F) {  /* Taylor */
+        const float zt4 = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
         w = t2*(0.00260416674F*t2 - 0.125F) + 1.0F;
-        s = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
-    } else {  /* closed form */
-        const float zt0 = sqrtf(t2);
-        const float zt1 = 0.5F*zt0;
-        w = cosf(zt1);
-        s = sinf(zt1)/zt0;
+        x = phi0*zt4;
+        y = phi1*zt4;
+        z = phi2*zt4;
+    } else if (t2 <= 3.40282347e+38F) {  /* closed form */
+        const float zt5 = sqrtf(t2);
+        const float zt6 = 0.5F*zt5;
+        const float zt7 = sinf(zt6)/zt5;
+        w = cosf(zt6);
+        x = phi0*zt7;
+        y = phi1*zt7;
+        z = phi2*zt7;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        const float zt8 = sqrtf(u0*u0 + u1*u1 + u2*u2);
+        const float zt9 = mh*zt8;
+        const float zt10 = sinf(zt9)/zt8;
+        w = cosf(zt9);
+        x = u0*zt10;
+        y = u1*zt10;
+        z = u2*zt10;
     }
     q[0] = w;
-    q[1] = phi0*s;
-    q[2] = phi1*s;
-    q[3] = phi2*s;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
 }
 
 /*
@@ -358,19 +434,63 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3])
         a2 = q2;
         a3 = q3;
     }
-    const float s2 = a1*a1 + a2*a2 + a3*a3;
-    float f;
-    if (s2 < 0.00592999998F*a0*a0) {  /* Taylor */
-        const float zt0 = 1.0F/(a0*a0);
-        const float zt1 = s2*zt0;
-        f = 2.0F*(zt1*(0.200000003F*zt1 - 0.333333343F) + 1.0F)/a0;
-    } else {  /* closed form */
-        const float zt2 = sqrtf(s2);
-        f = 2.0F*atan2f(zt2, a0)/zt2;
+    const float ww = a0*a0;
+    const float vv = a1*a1 + a2*a2 + a3*a3;
+    const float n2r = vv + ww;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = a0;
+        u1 = a1;
+        u2 = a2;
+        u3 = a3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
-    phi[0] = a1*f;
-    phi[1] = a2*f;
-    phi[2] = a3*f;
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float w2;
+    float s2;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        b0 = a0;
+        b1 = a1;
+        b2 = a2;
+        b3 = a3;
+        w2 = ww;
+        s2 = vv;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        w2 = u0*u0;
+        s2 = u1*u1 + u2*u2 + u3*u3;
+    }
+    float f;
+    if (s2 < 0.00592999998F*w2) {  /* Taylor */
+        const float zt2 = s2/w2;
+        f = 2.0F*(zt2*(0.200000003F*zt2 - 0.333333343F) + 1.0F)/b0;
+    } else {  /* closed form */
+        const float zt3 = sqrtf(s2);
+        f = 2.0F*atan2f(zt3, b0)/zt3;
+    }
+    phi[0] = b1*f;
+    phi[1] = b2*f;
+    phi[2] = b3*f;
 }
 
 /* Rotation vector of a DCM, via the branch-safe quaternion. */
@@ -445,12 +565,62 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q1 + q3;
-    const float M1 = q0 - q2;
-    const float M2 = q1 - q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q2;
+    const float p2 = q1 + q3;
+    const float m1 = q0 - q2;
+    const float m2 = q1 - q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u2;
+        const float zt3 = u1 + u3;
+        const float zt4 = u0 - u2;
+        const float zt5 = u1 - u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -461,12 +631,12 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -501,23 +671,31 @@ void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = -R01;
     const float x3 = R00;
     const float y1_ = -R12;
     const float x1 = R22;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(R02, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(R02, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(R02, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R20*s3 + R21*c3, R10*s3 + R11*c3);
     float e1;
@@ -598,12 +776,62 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 - q2;
-    const float M1 = q0 - q3;
-    const float M2 = q1 + q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q3;
+    const float p2 = q1 - q2;
+    const float m1 = q0 - q3;
+    const float m2 = q1 + q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u3;
+        const float zt3 = u1 - u2;
+        const float zt4 = u0 - u3;
+        const float zt5 = u1 + u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -614,12 +842,12 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -654,23 +882,31 @@ void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R02;
     const float x3 = R00;
     const float y1_ = R21;
     const float x1 = R11;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(-R01, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(-R01, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(-R01, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R10*s3 - R12*c3, R22*c3 - R20*s3);
     float e1;
@@ -751,12 +987,62 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 - q3;
-    const float M1 = q0 - q1;
-    const float M2 = q2 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q1;
+    const float p2 = q2 - q3;
+    const float m1 = q0 - q1;
+    const float m2 = q2 + q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u1;
+        const float zt3 = u2 - u3;
+        const float zt4 = u0 - u1;
+        const float zt5 = u2 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -767,12 +1053,12 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -807,23 +1093,31 @@ void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R10;
     const float x3 = R11;
     const float y1_ = R02;
     const float x1 = R22;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(-R12, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(-R12, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(-R12, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R21*s3 - R20*c3, R00*c3 - R01*s3);
     float e1;
@@ -903,12 +1197,62 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q3;
-    const float P2 = q1 + q2;
-    const float M1 = q0 - q3;
-    const float M2 = q2 - q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q3;
+    const float p2 = q1 + q2;
+    const float m1 = q0 - q3;
+    const float m2 = q2 - q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u3;
+        const float zt3 = u1 + u2;
+        const float zt4 = u0 - u3;
+        const float zt5 = u2 - u1;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -919,12 +1263,12 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -959,23 +1303,31 @@ void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = -R12;
     const float x3 = R11;
     const float y1_ = -R20;
     const float x1 = R00;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(R10, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(R10, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(R10, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R01*s3 + R02*c3, R21*s3 + R22*c3);
     float e1;
@@ -1056,12 +1408,62 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q1;
-    const float P2 = q2 + q3;
-    const float M1 = q0 - q1;
-    const float M2 = q3 - q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q1;
+    const float p2 = q2 + q3;
+    const float m1 = q0 - q1;
+    const float m2 = q3 - q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u1;
+        const float zt3 = u2 + u3;
+        const float zt4 = u0 - u1;
+        const float zt5 = u3 - u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1072,12 +1474,12 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt6 = M1*P2;
+        const float zt7 = M2*P1;
+        const float zt8 = M1*P1;
+        const float zt9 = M2*P2;
+        r1 = atan2f(zt6 + zt7, zt8 - zt9);
+        r3 = atan2f(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1112,23 +1514,31 @@ void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = -R20;
     const float x3 = R22;
     const float y1_ = -R01;
     const float x1 = R11;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(R21, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(R21, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(R21, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R10*c3 + R12*s3, R00*c3 + R02*s3);
     float e1;
@@ -1210,12 +1620,62 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0 + q2;
-    const float P2 = q3 - q1;
-    const float M1 = q0 - q2;
-    const float M2 = q1 + q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0 + q2;
+    const float p2 = q3 - q1;
+    const float m1 = q0 - q2;
+    const float m2 = q1 + q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt2 = u0 + u2;
+        const float zt3 = u3 - u1;
+        const float zt4 = u0 - u2;
+        const float zt5 = u1 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nP, nM) - 1.57079637F;
     float r1;
     float r3;
@@ -1226,12 +1686,12 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt3 = M2*P1;
-        const float zt0 = M1*P2;
-        const float zt1 = M1*P1;
-        const float zt2 = M2*P2;
-        r1 = atan2f(zt0 + zt3, zt1 - zt2);
-        r3 = atan2f(zt3 - zt0, zt1 + zt2);
+        const float zt9 = M2*P1;
+        const float zt6 = M1*P2;
+        const float zt7 = M1*P1;
+        const float zt8 = M2*P2;
+        r1 = atan2f(zt6 + zt9, zt7 - zt8);
+        r3 = atan2f(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1266,23 +1726,31 @@ void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R21;
     const float x3 = R22;
     const float y1_ = R10;
     const float x1 = R00;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(-R20, n1);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(-R20, n1);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(-R20, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R02*s3 - R01*c3, R11*c3 - R12*s3);
     float e1;
@@ -1362,12 +1830,58 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q2;
-    const float M2 = q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q2;
+    const float m2 = q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u2;
+        M2 = u3;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -1378,12 +1892,12 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1418,23 +1932,31 @@ void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R01;
     const float x3 = R02;
     const float y1_ = R10;
     const float x1 = -R20;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R00);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R00);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R00);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R21*c3 - R22*s3, R11*c3 - R12*s3);
     float e1;
@@ -1514,12 +2036,58 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q1;
-    const float M1 = q3;
-    const float M2 = -q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q3;
+    const float m2 = -q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u3;
+        M2 = -u2;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -1530,12 +2098,12 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1570,23 +2138,31 @@ void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R02;
     const float x3 = -R01;
     const float y1_ = R20;
     const float x1 = R10;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R00);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R00);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R00);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     float e1;
@@ -1666,12 +2242,58 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q1;
-    const float M2 = -q3;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q1;
+    const float m2 = -q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u1;
+        M2 = -u3;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -1682,12 +2304,12 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1722,23 +2344,31 @@ void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R10;
     const float x3 = -R12;
     const float y1_ = R01;
     const float x1 = R21;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R11);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R11);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R11);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     float e1;
@@ -1818,12 +2448,58 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q2;
-    const float M1 = q3;
-    const float M2 = q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q3;
+    const float m2 = q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u3;
+        M2 = u1;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -1834,12 +2510,12 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -1874,23 +2550,31 @@ void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R12;
     const float x3 = R10;
     const float y1_ = R21;
     const float x1 = -R01;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R11);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R11);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R11);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R02*c3 - R00*s3, R22*c3 - R20*s3);
     float e1;
@@ -1971,12 +2655,58 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q1;
-    const float M2 = q2;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q1;
+    const float m2 = q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u1;
+        M2 = u2;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -1987,12 +2717,12 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2027,23 +2757,31 @@ void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R20;
     const float x3 = R21;
     const float y1_ = R02;
     const float x1 = -R12;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R22);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R22);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R22);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(R10*c3 - R11*s3, R00*c3 - R01*s3);
     float e1;
@@ -2122,12 +2860,58 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     const float q1 = q[1];
     const float q2 = q[2];
     const float q3 = q[3];
-    const float P1 = q0;
-    const float P2 = q3;
-    const float M1 = q2;
-    const float M2 = -q1;
-    const float nP = sqrtf(P1*P1 + P2*P2);
-    const float nM = sqrtf(M1*M1 + M2*M2);
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q2;
+    const float m2 = -q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 3.30872245e-24F) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= 3.30872245e-24F) && (n2r <= 2.12676479e+37F)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u2;
+        M2 = -u1;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const float nP = sqrtf(sP);
+    const float nM = sqrtf(sM);
     const float e2 = 2.0F*atan2f(nM, nP);
     float r1;
     float r3;
@@ -2138,12 +2922,12 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
         r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
-        const float zt0 = M1*P2;
-        const float zt1 = M2*P1;
-        const float zt2 = M1*P1;
-        const float zt3 = M2*P2;
-        r1 = atan2f(zt0 + zt1, zt2 - zt3);
-        r3 = atan2f(zt0 - zt1, zt2 + zt3);
+        const float zt2 = M1*P2;
+        const float zt3 = M2*P1;
+        const float zt4 = M1*P1;
+        const float zt5 = M2*P2;
+        r1 = atan2f(zt2 + zt3, zt4 - zt5);
+        r3 = atan2f(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.14159274F) {  /* -pi -> pi */
@@ -2178,23 +2962,31 @@ void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const float y3 = R21;
     const float x3 = -R20;
     const float y1_ = R12;
     const float x1 = R02;
     const float n1 = sqrtf(x1*x1 + y1_*y1_);
-    const float e2 = atan2f(n1, R22);
     float r3;
     float c3;
     float s3;
-    if (x3*x3 + y3*y3 <= 1.42108547e-14F) {  /* lock: n = 0, third angle 0 */
+    float e2;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= 1.42108547e-14F)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-    } else {  /* regular */
+        e2 = atan2f(n1, R22);
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
         r3 = atan2f(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2f(n1, R22);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const float r1 = atan2f(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     float e1;

@@ -157,11 +157,52 @@ void att_quat_normalize_f64(const double q[4], double qn[4])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double inv = 1.0/sqrt(q0*q0 + q1*q1 + q2*q2 + q3*q3);
-    qn[0] = inv*q0;
-    qn[1] = inv*q1;
-    qn[2] = inv*q2;
-    qn[3] = inv*q3;
+    const double n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double b0;
+    double b1;
+    double b2;
+    double b3;
+    double n2;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
+    }
+    const double inv = 1.0/sqrt(n2);
+    qn[0] = b0*inv;
+    qn[1] = b1*inv;
+    qn[2] = b2*inv;
+    qn[3] = b3*inv;
 }
 
 /*
@@ -278,21 +319,56 @@ void att_rotvec_to_quat_f64(const double phi[3], double q[4])
     const double phi1 = phi[1];
     const double phi2 = phi[2];
     const double t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    double u0;
+    double u1;
+    double u2;
+    double mh;
+    if (t2 <= 1.7976931348623157e+308) {  /* |phi|^2 finite: unused */
+        u0 = 0.0;
+        u1 = 0.0;
+        u2 = 0.0;
+        mh = 0.0;
+    } else {  /* |phi|^2 overflows */
+        const double zt0 = fabs(phi0);
+        const double zt1 = fabs(phi1);
+        const double zt2 = fabs(phi2);
+        const double zt3 = 1.0/(0.25*zt0 + 0.25*zt1 + 0.25*zt2);
+        u0 = phi0*zt3;
+        u1 = phi1*zt3;
+        u2 = phi2*zt3;
+        mh = 0.125*zt0 + 0.125*zt1 + 0.125*zt2;
+    }
     double w;
-    double s;
+    double x;
+    double y;
+    double z;
     if (t2 < 0.000136) {  /* Taylor */
+        const double zt4 = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5;
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1.0;
-        s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5;
-    } else {  /* closed form */
-        const double zt0 = sqrt(t2);
-        const double zt1 = 0.5*zt0;
-        w = cos(zt1);
-        s = sin(zt1)/zt0;
+        x = phi0*zt4;
+        y = phi1*zt4;
+        z = phi2*zt4;
+    } else if (t2 <= 1.7976931348623157e+308) {  /* closed form */
+        const double zt5 = sqrt(t2);
+        const double zt6 = 0.5*zt5;
+        const double zt7 = sin(zt6)/zt5;
+        w = cos(zt6);
+        x = phi0*zt7;
+        y = phi1*zt7;
+        z = phi2*zt7;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        const double zt8 = sqrt(u0*u0 + u1*u1 + u2*u2);
+        const double zt9 = mh*zt8;
+        const double zt10 = sin(zt9)/zt8;
+        w = cos(zt9);
+        x = u0*zt10;
+        y = u1*zt10;
+        z = u2*zt10;
     }
     q[0] = w;
-    q[1] = phi0*s;
-    q[2] = phi1*s;
-    q[3] = phi2*s;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
 }
 
 /*
@@ -358,19 +434,63 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3])
         a2 = q2;
         a3 = q3;
     }
-    const double s2 = a1*a1 + a2*a2 + a3*a3;
-    double f;
-    if (s2 < 7.2899999999999997e-06*a0*a0) {  /* Taylor */
-        const double zt0 = 1.0/(a0*a0);
-        const double zt1 = s2*zt0;
-        f = 2.0*(zt1*(0.20000000000000001*zt1 - 0.33333333333333331) + 1.0)/a0;
-    } else {  /* closed form */
-        const double zt2 = sqrt(s2);
-        f = 2.0*atan2(zt2, a0)/zt2;
+    const double ww = a0*a0;
+    const double vv = a1*a1 + a2*a2 + a3*a3;
+    const double n2r = vv + ww;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = a0;
+        u1 = a1;
+        u2 = a2;
+        u3 = a3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(a0) + 2251799813685248.0*fabs(a1) + 2251799813685248.0*fabs(a2) + 2251799813685248.0*fabs(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(a0) + 0.25*fabs(a1) + 0.25*fabs(a2) + 0.25*fabs(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
-    phi[0] = a1*f;
-    phi[1] = a2*f;
-    phi[2] = a3*f;
+    double b0;
+    double b1;
+    double b2;
+    double b3;
+    double w2;
+    double s2;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        b0 = a0;
+        b1 = a1;
+        b2 = a2;
+        b3 = a3;
+        w2 = ww;
+        s2 = vv;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        w2 = u0*u0;
+        s2 = u1*u1 + u2*u2 + u3*u3;
+    }
+    double f;
+    if (s2 < 7.2899999999999997e-06*w2) {  /* Taylor */
+        const double zt2 = s2/w2;
+        f = 2.0*(zt2*(0.20000000000000001*zt2 - 0.33333333333333331) + 1.0)/b0;
+    } else {  /* closed form */
+        const double zt3 = sqrt(s2);
+        f = 2.0*atan2(zt3, b0)/zt3;
+    }
+    phi[0] = b1*f;
+    phi[1] = b2*f;
+    phi[2] = b3*f;
 }
 
 /* Rotation vector of a DCM, via the branch-safe quaternion. */
@@ -445,12 +565,62 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q2;
-    const double P2 = q1 + q3;
-    const double M1 = q0 - q2;
-    const double M2 = q1 - q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q2;
+    const double p2 = q1 + q3;
+    const double m1 = q0 - q2;
+    const double m2 = q1 - q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u2;
+        const double zt3 = u1 + u3;
+        const double zt4 = u0 - u2;
+        const double zt5 = u1 - u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -461,12 +631,12 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -501,23 +671,31 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = -R01;
     const double x3 = R00;
     const double y1_ = -R12;
     const double x1 = R22;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(R02, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(R02, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(R02, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R20*s3 + R21*c3, R10*s3 + R11*c3);
     double e1;
@@ -598,12 +776,62 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q3;
-    const double P2 = q1 - q2;
-    const double M1 = q0 - q3;
-    const double M2 = q1 + q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q3;
+    const double p2 = q1 - q2;
+    const double m1 = q0 - q3;
+    const double m2 = q1 + q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u3;
+        const double zt3 = u1 - u2;
+        const double zt4 = u0 - u3;
+        const double zt5 = u1 + u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -614,12 +842,12 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -654,23 +882,31 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R02;
     const double x3 = R00;
     const double y1_ = R21;
     const double x1 = R11;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(-R01, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(-R01, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(-R01, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R10*s3 - R12*c3, R22*c3 - R20*s3);
     double e1;
@@ -751,12 +987,62 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q1;
-    const double P2 = q2 - q3;
-    const double M1 = q0 - q1;
-    const double M2 = q2 + q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q1;
+    const double p2 = q2 - q3;
+    const double m1 = q0 - q1;
+    const double m2 = q2 + q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u1;
+        const double zt3 = u2 - u3;
+        const double zt4 = u0 - u1;
+        const double zt5 = u2 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -767,12 +1053,12 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -807,23 +1093,31 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R10;
     const double x3 = R11;
     const double y1_ = R02;
     const double x1 = R22;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(-R12, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(-R12, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(-R12, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R21*s3 - R20*c3, R00*c3 - R01*s3);
     double e1;
@@ -903,12 +1197,62 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q3;
-    const double P2 = q1 + q2;
-    const double M1 = q0 - q3;
-    const double M2 = q2 - q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q3;
+    const double p2 = q1 + q2;
+    const double m1 = q0 - q3;
+    const double m2 = q2 - q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u3;
+        const double zt3 = u1 + u2;
+        const double zt4 = u0 - u3;
+        const double zt5 = u2 - u1;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -919,12 +1263,12 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -959,23 +1303,31 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = -R12;
     const double x3 = R11;
     const double y1_ = -R20;
     const double x1 = R00;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(R10, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(R10, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(R10, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R01*s3 + R02*c3, R21*s3 + R22*c3);
     double e1;
@@ -1056,12 +1408,62 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q1;
-    const double P2 = q2 + q3;
-    const double M1 = q0 - q1;
-    const double M2 = q3 - q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q1;
+    const double p2 = q2 + q3;
+    const double m1 = q0 - q1;
+    const double m2 = q3 - q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u1;
+        const double zt3 = u2 + u3;
+        const double zt4 = u0 - u1;
+        const double zt5 = u3 - u2;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1072,12 +1474,12 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt6 = M1*P2;
+        const double zt7 = M2*P1;
+        const double zt8 = M1*P1;
+        const double zt9 = M2*P2;
+        r1 = atan2(zt6 + zt7, zt8 - zt9);
+        r3 = atan2(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1112,23 +1514,31 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = -R20;
     const double x3 = R22;
     const double y1_ = -R01;
     const double x1 = R11;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(R21, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(R21, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(R21, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R10*c3 + R12*s3, R00*c3 + R02*s3);
     double e1;
@@ -1210,12 +1620,62 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0 + q2;
-    const double P2 = q3 - q1;
-    const double M1 = q0 - q2;
-    const double M2 = q1 + q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0 + q2;
+    const double p2 = q3 - q1;
+    const double m1 = q0 - q2;
+    const double m2 = q1 + q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const double zt2 = u0 + u2;
+        const double zt3 = u3 - u1;
+        const double zt4 = u0 - u2;
+        const double zt5 = u1 + u3;
+        P1 = zt2;
+        P2 = zt3;
+        M1 = zt4;
+        M2 = zt5;
+        sP = zt2*zt2 + zt3*zt3;
+        sM = zt4*zt4 + zt5*zt5;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
@@ -1226,12 +1686,12 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt3 = M2*P1;
-        const double zt0 = M1*P2;
-        const double zt1 = M1*P1;
-        const double zt2 = M2*P2;
-        r1 = atan2(zt0 + zt3, zt1 - zt2);
-        r3 = atan2(zt3 - zt0, zt1 + zt2);
+        const double zt9 = M2*P1;
+        const double zt6 = M1*P2;
+        const double zt7 = M1*P1;
+        const double zt8 = M2*P2;
+        r1 = atan2(zt6 + zt9, zt7 - zt8);
+        r3 = atan2(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1266,23 +1726,31 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R21;
     const double x3 = R22;
     const double y1_ = R10;
     const double x1 = R00;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(-R20, n1);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(-R20, n1);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(-R20, n1);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R02*s3 - R01*c3, R11*c3 - R12*s3);
     double e1;
@@ -1362,12 +1830,58 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q1;
-    const double M1 = q2;
-    const double M2 = q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q1;
+    const double m1 = q2;
+    const double m2 = q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u2;
+        M2 = u3;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -1378,12 +1892,12 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1418,23 +1932,31 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R01;
     const double x3 = R02;
     const double y1_ = R10;
     const double x1 = -R20;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R00);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R00);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R00);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R21*c3 - R22*s3, R11*c3 - R12*s3);
     double e1;
@@ -1514,12 +2036,58 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q1;
-    const double M1 = q3;
-    const double M2 = -q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q1;
+    const double m1 = q3;
+    const double m2 = -q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u3;
+        M2 = -u2;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -1530,12 +2098,12 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1570,23 +2138,31 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R02;
     const double x3 = -R01;
     const double y1_ = R20;
     const double x1 = R10;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R00);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R00);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R00);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     double e1;
@@ -1666,12 +2242,58 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q2;
-    const double M1 = q1;
-    const double M2 = -q3;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q2;
+    const double m1 = q1;
+    const double m2 = -q3;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u1;
+        M2 = -u3;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -1682,12 +2304,12 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1722,23 +2344,31 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R10;
     const double x3 = -R12;
     const double y1_ = R01;
     const double x1 = R21;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R11);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R11);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R11);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     double e1;
@@ -1818,12 +2448,58 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q2;
-    const double M1 = q3;
-    const double M2 = q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q2;
+    const double m1 = q3;
+    const double m2 = q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u3;
+        M2 = u1;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -1834,12 +2510,12 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -1874,23 +2550,31 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R12;
     const double x3 = R10;
     const double y1_ = R21;
     const double x1 = -R01;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R11);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R11);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R11);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R02*c3 - R00*s3, R22*c3 - R20*s3);
     double e1;
@@ -1971,12 +2655,58 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q3;
-    const double M1 = q1;
-    const double M2 = q2;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q3;
+    const double m1 = q1;
+    const double m2 = q2;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u1;
+        M2 = u2;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -1987,12 +2717,12 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2027,23 +2757,31 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R20;
     const double x3 = R21;
     const double y1_ = R02;
     const double x1 = -R12;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R22);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R22);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R22);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(R10*c3 - R11*s3, R00*c3 - R01*s3);
     double e1;
@@ -2122,12 +2860,58 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double P1 = q0;
-    const double P2 = q3;
-    const double M1 = q2;
-    const double M2 = -q1;
-    const double nP = sqrt(P1*P1 + P2*P2);
-    const double nM = sqrt(M1*M1 + M2*M2);
+    const double p1 = q0;
+    const double p2 = q3;
+    const double m1 = q2;
+    const double m2 = -q1;
+    const double sPr = p1*p1 + p2*p2;
+    const double sMr = m1*m1 + m2*m2;
+    const double n2r = sMr + sPr;
+    double u0;
+    double u1;
+    double u2;
+    double u3;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < 1.8051943758648296e-276) {  /* tiny (also 0): x / (2^p m) */
+        const double zt0 = 1.0/(2251799813685248.0*fabs(q0) + 2251799813685248.0*fabs(q1) + 2251799813685248.0*fabs(q2) + 2251799813685248.0*fabs(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const double zt1 = 1.0/(0.25*fabs(q0) + 0.25*fabs(q1) + 0.25*fabs(q2) + 0.25*fabs(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    double P1;
+    double P2;
+    double M1;
+    double M2;
+    double sP;
+    double sM;
+    if ((n2r >= 1.8051943758648296e-276) && (n2r <= 1.1235582092889474e+307)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u2;
+        M2 = -u1;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    const double nP = sqrt(sP);
+    const double nM = sqrt(sM);
     const double e2 = 2.0*atan2(nM, nP);
     double r1;
     double r3;
@@ -2138,12 +2922,12 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
         r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
-        const double zt0 = M1*P2;
-        const double zt1 = M2*P1;
-        const double zt2 = M1*P1;
-        const double zt3 = M2*P2;
-        r1 = atan2(zt0 + zt1, zt2 - zt3);
-        r3 = atan2(zt0 - zt1, zt2 + zt3);
+        const double zt2 = M1*P2;
+        const double zt3 = M2*P1;
+        const double zt4 = M1*P1;
+        const double zt5 = M2*P2;
+        r1 = atan2(zt2 + zt3, zt4 - zt5);
+        r3 = atan2(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.1415926535897931) {  /* -pi -> pi */
@@ -2178,23 +2962,31 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
     const double y3 = R21;
     const double x3 = -R20;
     const double y1_ = R12;
     const double x1 = R02;
     const double n1 = sqrt(x1*x1 + y1_*y1_);
-    const double e2 = atan2(n1, R22);
     double r3;
     double c3;
     double s3;
-    if (x3*x3 + y3*y3 <= 4.9303806576313238e-32) {  /* lock: n = 0, third angle 0 */
+    double e2;
+    if ((fabs(sum9) <= 9.0) && (x3*x3 + y3*y3 <= 4.9303806576313238e-32)) {  /* lock: n = 0, third angle 0 */
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-    } else {  /* regular */
+        e2 = atan2(n1, R22);
+    } else if (fabs(sum9) <= 9.0) {  /* regular */
         r3 = atan2(y3, x3);
         c3 = x3;
         s3 = y3;
+        e2 = atan2(n1, R22);
+    } else {  /* non-finite entry: NaN */
+        r3 = NAN;
+        c3 = NAN;
+        s3 = NAN;
+        e2 = NAN;
     }
     const double r1 = atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     double e1;

@@ -213,7 +213,7 @@ def _unit_block(block, sq, dt):
 
 
 def _zero_message(name, bad, lead, start=0):
-    return (f"{name} must be a non-zero quaternion (domain {name} != 0), got |{name}|^2 = 0"
+    return (f"{name} must be a non-zero quaternion (domain {name} != 0), got {name} = 0"
             f"{_at(bad, lead, start)}")
 
 
@@ -238,7 +238,7 @@ def _run_one(spec, arrays, lead, tol, dt):
         flat.append(vals)
         args.append(vals if dt is _F64 else list(a.ravel()))
     for i in spec.nonzero:
-        if sum(v * v for v in flat[i]) == 0:
+        if not any(flat[i]):
             raise ValueError(_zero_message(spec.inputs[i][0], True, ()))
     if spec.rotation or spec.unit:
         unit_tol, rotation_tol = _tols(tol, dt)
@@ -281,8 +281,7 @@ def _run_many(spec, arrays, dt, lead, tol):
         if spec.nonzero or spec.unit or spec.rotation:
             with np.errstate(under="ignore"):       # squares of tiny entries: harmless here
                 for i in spec.nonzero:
-                    c = blocks[i]
-                    bad = np.einsum("ji,ji->i", c, c) == 0
+                    bad = ~blocks[i].any(axis=0)
                     if bad.any():
                         raise ValueError(_zero_message(spec.inputs[i][0], bad, lead, start))
                 for i in spec.unit:
@@ -291,7 +290,9 @@ def _run_many(spec, arrays, dt, lead, tol):
                     blocks[i] = _unit_block(blocks[i], sq, dt)
                 for i in spec.rotation:
                     _check_rotation(spec.inputs[i][0], list(blocks[i]), lead, rotation_tol, start)
-        for out, col in zip(columns, impl(*[c for b in blocks for c in b])):
+        with np.errstate(over="ignore", under="ignore"):   # |x|^2 out of range: the kernels rescale
+            cols = impl(*[c for b in blocks for c in b])
+        for out, col in zip(columns, cols):
             np.copyto(out[start:stop], col, casting="no")
     parts = tuple(o.reshape(lead + shape) for o, (_, shape) in zip(outs, spec.outputs))
     return parts[0] if len(parts) == 1 else parts
@@ -322,13 +323,20 @@ _K_0_00026041666666666666 = _f32(0.00026041666666666666)
 _K_0_0026041666666666665 = _f32(0.0026041666666666665)
 _K_0_00593 = _f32(0.00593)
 _K_0_111 = _f32(0.111)
+_K_0_125 = _f32(0.125)
 _K_0_2 = _f32(0.2)
+_K_0_25 = _f32(0.25)
 _K_0_5 = _f32(0.5)
 _K_1_0 = _f32(1.0)
 _K_1_1920928955078125em07 = _f32(1.1920928955078125e-07)
 _K_1_4210854715202004em14 = _f32(1.4210854715202004e-14)
 _K_2_0 = _f32(2.0)
+_K_2_1267647932558654ep37 = _f32(2.1267647932558654e+37)
+_K_3_308722450212111em24 = _f32(3.308722450212111e-24)
+_K_3_4028234663852886ep38 = _f32(3.4028234663852886e+38)
+_K_4194304_0 = _f32(4194304.0)
 _K_6_283185307179586 = _f32(6.283185307179586)
+_K_9_0 = _f32(9.0)
 _K_m0_020833333333333332 = _f32(-0.020833333333333332)
 _K_m0_125 = _f32(-0.125)
 _K_m0_3333333333333333 = _f32(-0.3333333333333333)
@@ -896,21 +904,221 @@ def quat_conjugate(q):
 
 
 def _quat_normalize_f64(q0, q1, q2, q3):
-    inv = (1/np.sqrt((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)))
-    return (inv*q0, inv*q1, inv*q2, inv*q3,)
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    n2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        n2r_s = n2r[_m]
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        b0[_m] = q0_s
+        b1[_m] = q1_s
+        b2[_m] = q2_s
+        b3[_m] = q3_s
+        n2[_m] = n2r_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
+    inv = (1/np.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
-_quat_normalize_f32 = _quat_normalize_f64
+def _quat_normalize_f32(q0, q1, q2, q3):
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    n2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        n2r_s = n2r[_m]
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        b0[_m] = q0_s
+        b1[_m] = q1_s
+        b2[_m] = q2_s
+        b3[_m] = q3_s
+        n2[_m] = n2r_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
+    inv = (1/np.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
 def _quat_normalize_py(q0, q1, q2, q3):
-    inv = (1/math.sqrt((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)))
-    return (inv*q0, inv*q1, inv*q2, inv*q3,)
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        b0 = q0
+        b1 = q1
+        b2 = q2
+        b3 = q3
+        n2 = n2r
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        n2 = (u0*u0) + (u1*u1) + (u2*u2) + (u3*u3)
+    inv = (1/math.sqrt(n2))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
 def _quat_normalize_py32(q0, q1, q2, q3):
-    inv = (_K_1_0/_f32(math.sqrt((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3))))
-    return (inv*q0, inv*q1, inv*q2, inv*q3,)
+    n2r = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3)
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        b0 = q0
+        b1 = q1
+        b2 = q2
+        b3 = q3
+        n2 = n2r
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        n2 = (u0*u0) + (u1*u1) + (u2*u2) + (u3*u3)
+    inv = (_K_1_0/_f32(math.sqrt(n2)))
+    return (b0*inv, b1*inv, b2*inv, b3*inv,)
 
 
 _SPEC_quat_normalize = _Spec(
@@ -924,7 +1132,7 @@ def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 30.
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -947,7 +1155,7 @@ def quat_normalize(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_normalize, (q,))
 
@@ -1286,70 +1494,230 @@ def dcm_to_quat(R, *, tol=None):
 
 def _rotvec_to_quat_f64(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
-    # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.000136),)
+    # u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
+    _arm = _arms((t2 <= 1.7976931348623157e+308),)
+    u0 = np.empty_like(phi0)
+    u1 = np.empty_like(phi0)
+    u2 = np.empty_like(phi0)
+    mh = np.empty_like(phi0)
+    _m = _arm[0]  # |phi|^2 finite: unused
+    if _m is not None:
+        u0[_m] = 0
+        u1[_m] = 0
+        u2[_m] = 0
+        mh[_m] = 0
+    _m = _arm[1]  # |phi|^2 overflows
+    if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
+        zt0 = np.abs(phi0_s)
+        zt1 = np.abs(phi1_s)
+        zt2 = np.abs(phi2_s)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0[_m] = phi0_s*zt3
+        u1[_m] = phi1_s*zt3
+        u2[_m] = phi2_s*zt3
+        mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
+    # w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    _arm = _arms((t2 < 0.000136), (t2 <= 1.7976931348623157e+308),)
     w = np.empty_like(phi0)
-    s = np.empty_like(phi0)
+    x = np.empty_like(phi0)
+    y = np.empty_like(phi0)
+    z = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
+        zt4 = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
         w[_m] = t2_s*(0.0026041666666666665*t2_s - 0.125) + 1
-        s[_m] = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
+        x[_m] = phi0_s*zt4
+        y[_m] = phi1_s*zt4
+        z[_m] = phi2_s*zt4
     _m = _arm[1]  # closed form
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
-        zt0 = np.sqrt(t2_s)
-        zt1 = 0.5*zt0
-        w[_m] = np.cos(zt1)
-        s[_m] = np.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        zt5 = np.sqrt(t2_s)
+        zt6 = 0.5*zt5
+        zt7 = np.sin(zt6)/zt5
+        w[_m] = np.cos(zt6)
+        x[_m] = phi0_s*zt7
+        y[_m] = phi1_s*zt7
+        z[_m] = phi2_s*zt7
+    _m = _arm[2]  # |phi|^2 overflows (also NaN, inf)
+    if _m is not None:
+        mh_s = mh[_m]
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        zt8 = np.sqrt((u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s))
+        zt9 = mh_s*zt8
+        zt10 = np.sin(zt9)/zt8
+        w[_m] = np.cos(zt9)
+        x[_m] = u0_s*zt10
+        y[_m] = u1_s*zt10
+        z[_m] = u2_s*zt10
+    return (w, x, y, z,)
 
 
 def _rotvec_to_quat_f32(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
-    # w, s: Taylor | closed form
-    _arm = _arms((t2 < 0.111),)
+    # u0, u1, u2, mh: |phi|^2 finite: unused | |phi|^2 overflows
+    _arm = _arms((t2 <= 3.4028234663852886e+38),)
+    u0 = np.empty_like(phi0)
+    u1 = np.empty_like(phi0)
+    u2 = np.empty_like(phi0)
+    mh = np.empty_like(phi0)
+    _m = _arm[0]  # |phi|^2 finite: unused
+    if _m is not None:
+        u0[_m] = 0
+        u1[_m] = 0
+        u2[_m] = 0
+        mh[_m] = 0
+    _m = _arm[1]  # |phi|^2 overflows
+    if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
+        zt0 = np.abs(phi0_s)
+        zt1 = np.abs(phi1_s)
+        zt2 = np.abs(phi2_s)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0[_m] = phi0_s*zt3
+        u1[_m] = phi1_s*zt3
+        u2[_m] = phi2_s*zt3
+        mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
+    # w, x, y, z: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
+    _arm = _arms((t2 < 0.111), (t2 <= 3.4028234663852886e+38),)
     w = np.empty_like(phi0)
-    s = np.empty_like(phi0)
+    x = np.empty_like(phi0)
+    y = np.empty_like(phi0)
+    z = np.empty_like(phi0)
     _m = _arm[0]  # Taylor
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
+        zt4 = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
         w[_m] = t2_s*(0.0026041666666666665*t2_s - 0.125) + 1
-        s[_m] = t2_s*(0.00026041666666666666*t2_s - 0.020833333333333332) + 0.5
+        x[_m] = phi0_s*zt4
+        y[_m] = phi1_s*zt4
+        z[_m] = phi2_s*zt4
     _m = _arm[1]  # closed form
     if _m is not None:
+        phi0_s = phi0[_m]
+        phi1_s = phi1[_m]
+        phi2_s = phi2[_m]
         t2_s = t2[_m]
-        zt0 = np.sqrt(t2_s)
-        zt1 = 0.5*zt0
-        w[_m] = np.cos(zt1)
-        s[_m] = np.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        zt5 = np.sqrt(t2_s)
+        zt6 = 0.5*zt5
+        zt7 = np.sin(zt6)/zt5
+        w[_m] = np.cos(zt6)
+        x[_m] = phi0_s*zt7
+        y[_m] = phi1_s*zt7
+        z[_m] = phi2_s*zt7
+    _m = _arm[2]  # |phi|^2 overflows (also NaN, inf)
+    if _m is not None:
+        mh_s = mh[_m]
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        zt8 = np.sqrt((u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s))
+        zt9 = mh_s*zt8
+        zt10 = np.sin(zt9)/zt8
+        w[_m] = np.cos(zt9)
+        x[_m] = u0_s*zt10
+        y[_m] = u1_s*zt10
+        z[_m] = u2_s*zt10
+    return (w, x, y, z,)
 
 
 def _rotvec_to_quat_py(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    if (t2 <= 1.7976931348623157e+308):  # |phi|^2 finite: unused
+        u0 = 0
+        u1 = 0
+        u2 = 0
+        mh = 0
+    else:  # |phi|^2 overflows
+        zt0 = abs(phi0)
+        zt1 = abs(phi1)
+        zt2 = abs(phi2)
+        zt3 = (1/((0.25*zt0 + 0.25*zt1 + 0.25*zt2)))
+        u0 = phi0*zt3
+        u1 = phi1*zt3
+        u2 = phi2*zt3
+        mh = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
     if (t2 < 0.000136):  # Taylor
+        zt4 = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5
         w = t2*(0.0026041666666666665*t2 - 0.125) + 1
-        s = t2*(0.00026041666666666666*t2 - 0.020833333333333332) + 0.5
-    else:  # closed form
-        zt0 = math.sqrt(t2)
-        zt1 = 0.5*zt0
-        w = math.cos(zt1)
-        s = math.sin(zt1)/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        x = phi0*zt4
+        y = phi1*zt4
+        z = phi2*zt4
+    elif (t2 <= 1.7976931348623157e+308):  # closed form
+        zt5 = math.sqrt(t2)
+        zt6 = 0.5*zt5
+        zt7 = math.sin(zt6)/zt5
+        w = math.cos(zt6)
+        x = phi0*zt7
+        y = phi1*zt7
+        z = phi2*zt7
+    else:  # |phi|^2 overflows (also NaN, inf)
+        zt8 = math.sqrt((u0*u0) + (u1*u1) + (u2*u2))
+        zt9 = mh*zt8
+        zt10 = math.sin(zt9)/zt8
+        w = math.cos(zt9)
+        x = u0*zt10
+        y = u1*zt10
+        z = u2*zt10
+    return (w, x, y, z,)
 
 
 def _rotvec_to_quat_py32(phi0, phi1, phi2):
     t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    if (t2 <= _K_3_4028234663852886ep38):  # |phi|^2 finite: unused
+        u0 = _K_0_0
+        u1 = _K_0_0
+        u2 = _K_0_0
+        mh = _K_0_0
+    else:  # |phi|^2 overflows
+        zt0 = _f32(abs(phi0))
+        zt1 = _f32(abs(phi1))
+        zt2 = _f32(abs(phi2))
+        zt3 = (_K_1_0/((_K_0_25*zt0 + _K_0_25*zt1 + _K_0_25*zt2)))
+        u0 = phi0*zt3
+        u1 = phi1*zt3
+        u2 = phi2*zt3
+        mh = _K_0_125*zt0 + _K_0_125*zt1 + _K_0_125*zt2
     if (t2 < _K_0_111):  # Taylor
+        zt4 = t2*(_K_0_00026041666666666666*t2 + _K_m0_020833333333333332) + _K_0_5
         w = t2*(_K_0_0026041666666666665*t2 + _K_m0_125) + _K_1_0
-        s = t2*(_K_0_00026041666666666666*t2 + _K_m0_020833333333333332) + _K_0_5
-    else:  # closed form
-        zt0 = _f32(math.sqrt(t2))
-        zt1 = _K_0_5*zt0
-        w = _f32(math.cos(zt1))
-        s = _f32(math.sin(zt1))/zt0
-    return (w, phi0*s, phi1*s, phi2*s,)
+        x = phi0*zt4
+        y = phi1*zt4
+        z = phi2*zt4
+    elif (t2 <= _K_3_4028234663852886ep38):  # closed form
+        zt5 = _f32(math.sqrt(t2))
+        zt6 = _K_0_5*zt5
+        zt7 = _f32(math.sin(zt6))/zt5
+        w = _f32(math.cos(zt6))
+        x = phi0*zt7
+        y = phi1*zt7
+        z = phi2*zt7
+    else:  # |phi|^2 overflows (also NaN, inf)
+        zt8 = _f32(math.sqrt((u0*u0) + (u1*u1) + (u2*u2)))
+        zt9 = mh*zt8
+        zt10 = _f32(math.sin(zt9))/zt8
+        w = _f32(math.cos(zt9))
+        x = u0*zt10
+        y = u1*zt10
+        z = u2*zt10
+    return (w, x, y, z,)
 
 
 _SPEC_rotvec_to_quat = _Spec(
@@ -1364,7 +1732,7 @@ def rotvec_to_quat(phi):
     Taylor form below the derived switch point.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.
+    Domain: all finite phi.
     Seed equation: 29, 23.
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -1547,24 +1915,98 @@ def _quat_to_rotvec_f64(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        u0[_m] = a0_s
+        u1[_m] = a1_s
+        u2[_m] = a2_s
+        u3[_m] = a3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    w2 = np.empty_like(q0)
+    s2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        vv_s = vv[_m]
+        ww_s = ww[_m]
+        b0[_m] = a0_s
+        b1[_m] = a1_s
+        b2[_m] = a2_s
+        b3[_m] = a3_s
+        w2[_m] = ww_s
+        s2[_m] = vv_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        w2[_m] = (u0_s*u0_s)
+        s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 7.29e-06*(a0*a0)),)
+    _arm = _arms((s2 < 7.29e-06*w2),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt0 = (1/(a0_s*a0_s))
-        zt1 = s2_s*zt0
-        f[_m] = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0_s
+        w2_s = w2[_m]
+        zt2 = s2_s/w2_s
+        f[_m] = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0_s
     _m = _arm[1]  # closed form
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt2 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt2, a0_s)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt3, b0_s)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 def _quat_to_rotvec_f32(q0, q1, q2, q3):
@@ -1594,24 +2036,98 @@ def _quat_to_rotvec_f32(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        u0[_m] = a0_s
+        u1[_m] = a1_s
+        u2[_m] = a2_s
+        u3[_m] = a3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt0 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    b0 = np.empty_like(q0)
+    b1 = np.empty_like(q0)
+    b2 = np.empty_like(q0)
+    b3 = np.empty_like(q0)
+    w2 = np.empty_like(q0)
+    s2 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        a0_s = a0[_m]
+        a1_s = a1[_m]
+        a2_s = a2[_m]
+        a3_s = a3[_m]
+        vv_s = vv[_m]
+        ww_s = ww[_m]
+        b0[_m] = a0_s
+        b1[_m] = a1_s
+        b2[_m] = a2_s
+        b3[_m] = a3_s
+        w2[_m] = ww_s
+        s2[_m] = vv_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        b0[_m] = u0_s
+        b1[_m] = u1_s
+        b2[_m] = u2_s
+        b3[_m] = u3_s
+        w2[_m] = (u0_s*u0_s)
+        s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
     # f: Taylor | closed form
-    _arm = _arms((s2 < 0.00593*(a0*a0)),)
+    _arm = _arms((s2 < 0.00593*w2),)
     f = np.empty_like(q0)
     _m = _arm[0]  # Taylor
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt0 = (1/(a0_s*a0_s))
-        zt1 = s2_s*zt0
-        f[_m] = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0_s
+        w2_s = w2[_m]
+        zt2 = s2_s/w2_s
+        f[_m] = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0_s
     _m = _arm[1]  # closed form
     if _m is not None:
-        a0_s = a0[_m]
+        b0_s = b0[_m]
         s2_s = s2[_m]
-        zt2 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt2, a0_s, dtype=_F64).astype(_F32)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt3, b0_s, dtype=_F64).astype(_F32)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 def _quat_to_rotvec_py(q0, q1, q2, q3):
@@ -1625,15 +2141,47 @@ def _quat_to_rotvec_py(q0, q1, q2, q3):
         a1 = q1
         a2 = q2
         a3 = q3
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
-    if (s2 < 7.29e-06*(a0*a0)):  # Taylor
-        zt0 = (1/(a0*a0))
-        zt1 = s2*zt0
-        f = 2*(zt1*(0.2*zt1 - 0.3333333333333333) + 1)/a0
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = a0
+        u1 = a1
+        u2 = a2
+        u3 = a3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
+        u0 = a0*zt0
+        u1 = a1*zt0
+        u2 = a2*zt0
+        u3 = a3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
+        u0 = a0*zt1
+        u1 = a1*zt1
+        u2 = a2*zt1
+        u3 = a3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        b0 = a0
+        b1 = a1
+        b2 = a2
+        b3 = a3
+        w2 = ww
+        s2 = vv
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        w2 = (u0*u0)
+        s2 = (u1*u1) + (u2*u2) + (u3*u3)
+    if (s2 < 7.29e-06*w2):  # Taylor
+        zt2 = s2/w2
+        f = 2*(zt2*(0.2*zt2 - 0.3333333333333333) + 1)/b0
     else:  # closed form
-        zt2 = math.sqrt(s2)
-        f = 2*math.atan2(zt2, a0)/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = math.sqrt(s2)
+        f = 2*math.atan2(zt3, b0)/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 def _quat_to_rotvec_py32(q0, q1, q2, q3):
@@ -1647,15 +2195,47 @@ def _quat_to_rotvec_py32(q0, q1, q2, q3):
         a1 = q1
         a2 = q2
         a3 = q3
-    s2 = (a1*a1) + (a2*a2) + (a3*a3)
-    if (s2 < _K_0_00593*(a0*a0)):  # Taylor
-        zt0 = (_K_1_0/(a0*a0))
-        zt1 = s2*zt0
-        f = _K_2_0*(zt1*(_K_0_2*zt1 + _K_m0_3333333333333333) + _K_1_0)/a0
+    ww = (a0*a0)
+    vv = (a1*a1) + (a2*a2) + (a3*a3)
+    n2r = vv + ww
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = a0
+        u1 = a1
+        u2 = a2
+        u3 = a3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(a0)) + _K_4194304_0*_f32(abs(a1)) + _K_4194304_0*_f32(abs(a2)) + _K_4194304_0*_f32(abs(a3)))))
+        u0 = a0*zt0
+        u1 = a1*zt0
+        u2 = a2*zt0
+        u3 = a3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2)) + _K_0_25*_f32(abs(a3)))))
+        u0 = a0*zt1
+        u1 = a1*zt1
+        u2 = a2*zt1
+        u3 = a3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        b0 = a0
+        b1 = a1
+        b2 = a2
+        b3 = a3
+        w2 = ww
+        s2 = vv
+    else:  # from the rescaled x
+        b0 = u0
+        b1 = u1
+        b2 = u2
+        b3 = u3
+        w2 = (u0*u0)
+        s2 = (u1*u1) + (u2*u2) + (u3*u3)
+    if (s2 < _K_0_00593*w2):  # Taylor
+        zt2 = s2/w2
+        f = _K_2_0*(zt2*(_K_0_2*zt2 + _K_m0_3333333333333333) + _K_1_0)/b0
     else:  # closed form
-        zt2 = _f32(math.sqrt(s2))
-        f = _K_2_0*_f32(math.atan2(zt2, a0))/zt2
-    return (a1*f, a2*f, a3*f,)
+        zt3 = _f32(math.sqrt(s2))
+        f = _K_2_0*_f32(math.atan2(zt3, b0))/zt3
+    return (b1*f, b2*f, b3*f,)
 
 
 _SPEC_quat_to_rotvec = _Spec(
@@ -1670,7 +2250,7 @@ def quat_to_rotvec(q):
     near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 29, 30 (inverted).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -1693,7 +2273,7 @@ def quat_to_rotvec(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_rotvec, (q,))
 
@@ -1984,12 +2564,91 @@ def euler_xyz_to_quat(angles):
 
 
 def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s - u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -2013,12 +2672,12 @@ def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2045,12 +2704,91 @@ def _quat_to_euler_xyz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s - u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -2074,12 +2812,12 @@ def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2106,12 +2844,50 @@ def _quat_to_euler_xyz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyz_py(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 - u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -2120,12 +2896,12 @@ def _quat_to_euler_xyz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -2138,12 +2914,50 @@ def _quat_to_euler_xyz_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyz_py32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 - u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -2152,12 +2966,12 @@ def _quat_to_euler_xyz_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt7, zt8 - zt9))
+        r3 = _f32(math.atan2(zt6 - zt7, zt8 + zt9))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -2181,7 +2995,7 @@ def quat_to_euler_xyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -2204,35 +3018,48 @@ def quat_to_euler_xyz(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xyz, (q,))
 
 
 def _dcm_to_euler_xyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R01
     x3 = R00
     y1 = -R12
     x1 = R22
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R02, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R02_s = R02[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R02_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R02_s = R02[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R02_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2260,29 +3087,42 @@ def _dcm_to_euler_xyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R01
     x3 = R00
     y1 = -R12
     x1 = R22
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R02, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R02_s = R02[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R02_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R02_s = R02[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R02_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R20*s3 + R21*c3, R10*s3 + R11*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2310,20 +3150,27 @@ def _dcm_to_euler_xyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R01
     x3 = R00
     y1 = -R12
     x1 = R22
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(R02, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(R02, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(R02, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -2337,20 +3184,27 @@ def _dcm_to_euler_xyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyz_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R01
     x3 = R00
     y1 = -R12
     x1 = R22
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(R02, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(R02, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(R02, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -2631,12 +3485,91 @@ def euler_xzy_to_quat(angles):
 
 
 def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s - u2_s
+        zt4 = u0_s - u3_s
+        zt5 = u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -2660,12 +3593,12 @@ def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2692,12 +3625,91 @@ def _quat_to_euler_xzy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s - u2_s
+        zt4 = u0_s - u3_s
+        zt5 = u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -2721,12 +3733,12 @@ def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2, dtype=_F64).astype(_F32)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -2753,12 +3765,50 @@ def _quat_to_euler_xzy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzy_py(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 - u2
+        zt4 = u0 - u3
+        zt5 = u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -2767,12 +3817,12 @@ def _quat_to_euler_xzy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -2785,12 +3835,50 @@ def _quat_to_euler_xzy_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzy_py32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 - u2
+        zt4 = u0 - u3
+        zt5 = u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -2799,12 +3887,12 @@ def _quat_to_euler_xzy_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt3, zt1 - zt2))
-        r3 = _f32(math.atan2(-zt0 + zt3, zt1 + zt2))
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt9, zt7 - zt8))
+        r3 = _f32(math.atan2(-zt6 + zt9, zt7 + zt8))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -2828,7 +3916,7 @@ def quat_to_euler_xzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -2851,35 +3939,48 @@ def quat_to_euler_xzy(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xzy, (q,))
 
 
 def _dcm_to_euler_xzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = R00
     y1 = R21
     x1 = R11
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R01, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R01_s = R01[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R01_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R01_s = R01[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R01_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2907,29 +4008,42 @@ def _dcm_to_euler_xzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = R00
     y1 = R21
     x1 = R11
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R01, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R01_s = R01[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R01_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R01_s = R01[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R01_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*s3 - R12*c3, -R20*s3 + R22*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -2957,20 +4071,27 @@ def _dcm_to_euler_xzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = R00
     y1 = R21
     x1 = R11
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(-R01, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(-R01, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(-R01, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -2984,20 +4105,27 @@ def _dcm_to_euler_xzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzy_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = R00
     y1 = R21
     x1 = R11
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(-R01, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(-R01, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(-R01, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -3278,12 +4406,91 @@ def euler_yxz_to_quat(angles):
 
 
 def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s - u3_s
+        zt4 = u0_s - u1_s
+        zt5 = u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -3307,12 +4514,12 @@ def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3339,12 +4546,91 @@ def _quat_to_euler_yxz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s - u3_s
+        zt4 = u0_s - u1_s
+        zt5 = u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -3368,12 +4654,12 @@ def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2, dtype=_F64).astype(_F32)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3400,12 +4686,50 @@ def _quat_to_euler_yxz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxz_py(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 - u3
+        zt4 = u0 - u1
+        zt5 = u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -3414,12 +4738,12 @@ def _quat_to_euler_yxz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -3432,12 +4756,50 @@ def _quat_to_euler_yxz_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxz_py32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 - u3
+        zt4 = u0 - u1
+        zt5 = u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -3446,12 +4808,12 @@ def _quat_to_euler_yxz_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt3, zt1 - zt2))
-        r3 = _f32(math.atan2(-zt0 + zt3, zt1 + zt2))
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt9, zt7 - zt8))
+        r3 = _f32(math.atan2(-zt6 + zt9, zt7 + zt8))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -3475,7 +4837,7 @@ def quat_to_euler_yxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -3498,35 +4860,48 @@ def quat_to_euler_yxz(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yxz, (q,))
 
 
 def _dcm_to_euler_yxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = R11
     y1 = R02
     x1 = R22
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R12, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R12_s = R12[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R12_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R12_s = R12[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R12_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -3554,29 +4929,42 @@ def _dcm_to_euler_yxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = R11
     y1 = R02
     x1 = R22
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R12, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R12_s = R12[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R12_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R12_s = R12[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R12_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R20*c3 + R21*s3, R00*c3 - R01*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -3604,20 +4992,27 @@ def _dcm_to_euler_yxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = R11
     y1 = R02
     x1 = R22
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(-R12, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(-R12, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(-R12, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -3631,20 +5026,27 @@ def _dcm_to_euler_yxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxz_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = R11
     y1 = R02
     x1 = R22
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(-R12, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(-R12, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(-R12, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -3922,12 +5324,91 @@ def euler_yzx_to_quat(angles):
 
 
 def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s + u2_s
+        zt4 = u0_s - u3_s
+        zt5 = -u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -3951,12 +5432,12 @@ def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -3983,12 +5464,91 @@ def _quat_to_euler_yzx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u3_s
+        zt3 = u1_s + u2_s
+        zt4 = u0_s - u3_s
+        zt5 = -u1_s + u2_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -4012,12 +5572,12 @@ def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4044,12 +5604,50 @@ def _quat_to_euler_yzx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzx_py(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 + u2
+        zt4 = u0 - u3
+        zt5 = -u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -4058,12 +5656,12 @@ def _quat_to_euler_yzx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -4076,12 +5674,50 @@ def _quat_to_euler_yzx_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzx_py32(q0, q1, q2, q3):
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u3
+        zt3 = u1 + u2
+        zt4 = u0 - u3
+        zt5 = -u1 + u2
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -4090,12 +5726,12 @@ def _quat_to_euler_yzx_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt7, zt8 - zt9))
+        r3 = _f32(math.atan2(zt6 - zt7, zt8 + zt9))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -4119,7 +5755,7 @@ def quat_to_euler_yzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -4142,35 +5778,48 @@ def quat_to_euler_yzx(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yzx, (q,))
 
 
 def _dcm_to_euler_yzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R12
     x3 = R11
     y1 = -R20
     x1 = R00
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R10, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R10_s = R10[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R10_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R10_s = R10[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R10_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4198,29 +5847,42 @@ def _dcm_to_euler_yzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R12
     x3 = R11
     y1 = -R20
     x1 = R00
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R10, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R10_s = R10[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R10_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R10_s = R10[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R10_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R01*s3 + R02*c3, R21*s3 + R22*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4248,20 +5910,27 @@ def _dcm_to_euler_yzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R12
     x3 = R11
     y1 = -R20
     x1 = R00
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(R10, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(R10, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(R10, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -4275,20 +5944,27 @@ def _dcm_to_euler_yzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzx_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R12
     x3 = R11
     y1 = -R20
     x1 = R00
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(R10, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(R10, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(R10, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -4569,12 +6245,91 @@ def euler_zxy_to_quat(angles):
 
 
 def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s + u3_s
+        zt4 = u0_s - u1_s
+        zt5 = -u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -4598,12 +6353,12 @@ def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4630,12 +6385,91 @@ def _quat_to_euler_zxy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u1_s
+        zt3 = u2_s + u3_s
+        zt4 = u0_s - u1_s
+        zt5 = -u2_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -4659,12 +6493,12 @@ def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt6 = M1_s*P2_s
+        zt7 = M2_s*P1_s
+        zt8 = M1_s*P1_s
+        zt9 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt7, zt8 - zt9, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt6 - zt7, zt8 + zt9, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -4691,12 +6525,50 @@ def _quat_to_euler_zxy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxy_py(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 + u3
+        zt4 = u0 - u1
+        zt5 = -u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -4705,12 +6577,12 @@ def _quat_to_euler_zxy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = math.atan2(zt6 + zt7, zt8 - zt9)
+        r3 = math.atan2(zt6 - zt7, zt8 + zt9)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -4723,12 +6595,50 @@ def _quat_to_euler_zxy_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxy_py32(q0, q1, q2, q3):
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u1
+        zt3 = u2 + u3
+        zt4 = u0 - u1
+        zt5 = -u2 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -4737,12 +6647,12 @@ def _quat_to_euler_zxy_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt6 = M1*P2
+        zt7 = M2*P1
+        zt8 = M1*P1
+        zt9 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt7, zt8 - zt9))
+        r3 = _f32(math.atan2(zt6 - zt7, zt8 + zt9))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -4766,7 +6676,7 @@ def quat_to_euler_zxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -4789,35 +6699,48 @@ def quat_to_euler_zxy(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zxy, (q,))
 
 
 def _dcm_to_euler_zxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R20
     x3 = R22
     y1 = -R01
     x1 = R11
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R21, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R21_s = R21[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R21_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R21_s = R21[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R21_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4845,29 +6768,42 @@ def _dcm_to_euler_zxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R20
     x3 = R22
     y1 = -R01
     x1 = R11
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(R21, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R21_s = R21[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(R21_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R21_s = R21[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(R21_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*c3 + R12*s3, R00*c3 + R02*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -4895,20 +6831,27 @@ def _dcm_to_euler_zxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R20
     x3 = R22
     y1 = -R01
     x1 = R11
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(R21, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(R21, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(R21, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -4922,20 +6865,27 @@ def _dcm_to_euler_zxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxy_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R20
     x3 = R22
     y1 = -R01
     x1 = R11
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(R21, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(R21, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(R21, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -5204,12 +7154,91 @@ def euler_zyx_to_quat(angles):
 
 
 def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = -u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -5233,12 +7262,12 @@ def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5265,12 +7294,91 @@ def _quat_to_euler_zyx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        zt2 = u0_s + u2_s
+        zt3 = -u1_s + u3_s
+        zt4 = u0_s - u2_s
+        zt5 = u1_s + u3_s
+        P1[_m] = zt2
+        P2[_m] = zt3
+        M1[_m] = zt4
+        M2[_m] = zt5
+        sP[_m] = (zt2*zt2) + (zt3*zt3)
+        sM[_m] = (zt4*zt4) + (zt5*zt5)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nP, nM, dtype=_F64).astype(_F32) - 1.5707963267948966
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -5294,12 +7402,12 @@ def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt3 = M2_s*P1_s
-        zt0 = M1_s*P2_s
-        zt1 = M1_s*P1_s
-        zt2 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt3, zt1 - zt2, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(-zt0 + zt3, zt1 + zt2, dtype=_F64).astype(_F32)
+        zt9 = M2_s*P1_s
+        zt6 = M1_s*P2_s
+        zt7 = M1_s*P1_s
+        zt8 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt6 + zt9, zt7 - zt8, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(-zt6 + zt9, zt7 + zt8, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5326,12 +7434,50 @@ def _quat_to_euler_zyx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyx_py(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = -u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nP, nM) - 1.5707963267948966
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -5340,12 +7486,12 @@ def _quat_to_euler_zyx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = math.atan2(zt0 + zt3, zt1 - zt2)
-        r3 = math.atan2(-zt0 + zt3, zt1 + zt2)
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = math.atan2(zt6 + zt9, zt7 - zt8)
+        r3 = math.atan2(-zt6 + zt9, zt7 + zt8)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -5358,12 +7504,50 @@ def _quat_to_euler_zyx_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyx_py32(q0, q1, q2, q3):
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        zt2 = u0 + u2
+        zt3 = -u1 + u3
+        zt4 = u0 - u2
+        zt5 = u1 + u3
+        P1 = zt2
+        P2 = zt3
+        M1 = zt4
+        M2 = zt5
+        sP = (zt2*zt2) + (zt3*zt3)
+        sM = (zt4*zt4) + (zt5*zt5)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nP, nM)) + _K_m1_5707963267948966
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -5372,12 +7556,12 @@ def _quat_to_euler_zyx_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt3 = M2*P1
-        zt0 = M1*P2
-        zt1 = M1*P1
-        zt2 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt3, zt1 - zt2))
-        r3 = _f32(math.atan2(-zt0 + zt3, zt1 + zt2))
+        zt9 = M2*P1
+        zt6 = M1*P2
+        zt7 = M1*P1
+        zt8 = M2*P2
+        r1 = _f32(math.atan2(zt6 + zt9, zt7 - zt8))
+        r3 = _f32(math.atan2(-zt6 + zt9, zt7 + zt8))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -5401,7 +7585,7 @@ def quat_to_euler_zyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 34 (generalised).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -5424,35 +7608,48 @@ def quat_to_euler_zyx(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zyx, (q,))
 
 
 def _dcm_to_euler_zyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = R22
     y1 = R10
     x1 = R00
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R20, n1)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R20_s = R20[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R20_s, n1_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R20_s = R20[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R20_s, n1_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5480,29 +7677,42 @@ def _dcm_to_euler_zyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = R22
     y1 = R10
     x1 = R00
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(-R20, n1, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R20_s = R20[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(-R20_s, n1_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R20_s = R20[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(-R20_s, n1_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R01*c3 + R02*s3, R11*c3 - R12*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -5530,20 +7740,27 @@ def _dcm_to_euler_zyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = R22
     y1 = R10
     x1 = R00
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(-R20, n1)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(-R20, n1)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(-R20, n1)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -5557,20 +7774,27 @@ def _dcm_to_euler_zyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyx_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = R22
     y1 = R10
     x1 = R00
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(-R20, n1))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(-R20, n1))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(-R20, n1))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -5848,12 +8072,87 @@ def euler_xyx_to_quat(angles):
 
 
 def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u2_s
+        M2[_m] = u3_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -5877,12 +8176,12 @@ def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5909,12 +8208,87 @@ def _quat_to_euler_xyx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u2_s
+        M2[_m] = u3_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -5938,12 +8312,12 @@ def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -5970,12 +8344,46 @@ def _quat_to_euler_xyx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyx_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u2
+        M2 = u3
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -5984,12 +8392,12 @@ def _quat_to_euler_xyx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -6002,12 +8410,46 @@ def _quat_to_euler_xyx_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xyx_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u2
+        M2 = u3
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -6016,12 +8458,12 @@ def _quat_to_euler_xyx_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -6045,7 +8487,7 @@ def quat_to_euler_xyx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -6068,35 +8510,48 @@ def quat_to_euler_xyx(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xyx, (q,))
 
 
 def _dcm_to_euler_xyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R01
     x3 = R02
     y1 = R10
     x1 = -R20
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R00)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R00_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R00_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6124,29 +8579,42 @@ def _dcm_to_euler_xyx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R01
     x3 = R02
     y1 = R10
     x1 = -R20
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R00, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R00_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R00_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R21*c3 - R22*s3, R11*c3 - R12*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6174,20 +8642,27 @@ def _dcm_to_euler_xyx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R01
     x3 = R02
     y1 = R10
     x1 = -R20
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R00)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R00)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R00)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -6201,20 +8676,27 @@ def _dcm_to_euler_xyx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xyx_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R01
     x3 = R02
     y1 = R10
     x1 = -R20
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R00))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R00))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R00))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -6492,12 +8974,87 @@ def euler_xzx_to_quat(angles):
 
 
 def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u3_s
+        M2[_m] = -u2_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -6521,12 +9078,12 @@ def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -6553,12 +9110,87 @@ def _quat_to_euler_xzx_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u1_s
+        M1[_m] = u3_s
+        M2[_m] = -u2_s
+        sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
+        sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -6582,12 +9214,12 @@ def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -6614,12 +9246,46 @@ def _quat_to_euler_xzx_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzx_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u3
+        M2 = -u2
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -6628,12 +9294,12 @@ def _quat_to_euler_xzx_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -6646,12 +9312,46 @@ def _quat_to_euler_xzx_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_xzx_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u1
+        M1 = u3
+        M2 = -u2
+        sP = (u0*u0) + (u1*u1)
+        sM = (u2*u2) + (u3*u3)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -6660,12 +9360,12 @@ def _quat_to_euler_xzx_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -6689,7 +9389,7 @@ def quat_to_euler_xzx(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -6712,35 +9412,48 @@ def quat_to_euler_xzx(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_xzx, (q,))
 
 
 def _dcm_to_euler_xzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = -R01
     y1 = R20
     x1 = R10
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R00)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R00_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R00_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6768,29 +9481,42 @@ def _dcm_to_euler_xzx_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = -R01
     y1 = R20
     x1 = R10
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R00, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R00_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R00_s = R00[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R00_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R11*s3 - R12*c3, R21*s3 + R22*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -6818,20 +9544,27 @@ def _dcm_to_euler_xzx_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = -R01
     y1 = R20
     x1 = R10
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R00)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R00)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R00)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -6845,20 +9578,27 @@ def _dcm_to_euler_xzx_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_xzx_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = -R01
     y1 = R20
     x1 = R10
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R00))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R00))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R00))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -7136,12 +9876,87 @@ def euler_yxy_to_quat(angles):
 
 
 def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u1_s
+        M2[_m] = -u3_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -7165,12 +9980,12 @@ def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -7197,12 +10012,87 @@ def _quat_to_euler_yxy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u1_s
+        M2[_m] = -u3_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -7226,12 +10116,12 @@ def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -7258,12 +10148,46 @@ def _quat_to_euler_yxy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxy_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u1
+        M2 = -u3
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -7272,12 +10196,12 @@ def _quat_to_euler_yxy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -7290,12 +10214,46 @@ def _quat_to_euler_yxy_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yxy_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u1
+        M2 = -u3
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -7304,12 +10262,12 @@ def _quat_to_euler_yxy_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -7333,7 +10291,7 @@ def quat_to_euler_yxy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -7356,35 +10314,48 @@ def quat_to_euler_yxy(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yxy, (q,))
 
 
 def _dcm_to_euler_yxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = -R12
     y1 = R01
     x1 = R21
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R11)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R11_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R11_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7412,29 +10383,42 @@ def _dcm_to_euler_yxy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = -R12
     y1 = R01
     x1 = R21
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R11, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R11_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R11_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R20*c3 - R22*s3, R00*c3 + R02*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -7462,20 +10446,27 @@ def _dcm_to_euler_yxy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = -R12
     y1 = R01
     x1 = R21
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R11)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R11)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R11)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -7489,20 +10480,27 @@ def _dcm_to_euler_yxy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yxy_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = -R12
     y1 = R01
     x1 = R21
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R11))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R11))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R11))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -7780,12 +10778,87 @@ def euler_yzy_to_quat(angles):
 
 
 def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u3_s
+        M2[_m] = u1_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -7809,12 +10882,12 @@ def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -7841,12 +10914,87 @@ def _quat_to_euler_yzy_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u2_s
+        M1[_m] = u3_s
+        M2[_m] = u1_s
+        sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
+        sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -7870,12 +11018,12 @@ def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -7902,12 +11050,46 @@ def _quat_to_euler_yzy_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzy_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u3
+        M2 = u1
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -7916,12 +11098,12 @@ def _quat_to_euler_yzy_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -7934,12 +11116,46 @@ def _quat_to_euler_yzy_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_yzy_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u2
+        M1 = u3
+        M2 = u1
+        sP = (u0*u0) + (u2*u2)
+        sM = (u1*u1) + (u3*u3)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -7948,12 +11164,12 @@ def _quat_to_euler_yzy_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -7977,7 +11193,7 @@ def quat_to_euler_yzy(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -8000,35 +11216,48 @@ def quat_to_euler_yzy(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_yzy, (q,))
 
 
 def _dcm_to_euler_yzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R12
     x3 = R10
     y1 = R21
     x1 = -R01
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R11)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R11_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R11_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -8056,29 +11285,42 @@ def _dcm_to_euler_yzy_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R12
     x3 = R10
     y1 = R21
     x1 = -R01
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R11, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R11_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R11_s = R11[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R11_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -8106,20 +11348,27 @@ def _dcm_to_euler_yzy_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R12
     x3 = R10
     y1 = R21
     x1 = -R01
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R11)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R11)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R11)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -8133,20 +11382,27 @@ def _dcm_to_euler_yzy_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_yzy_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R12
     x3 = R10
     y1 = R21
     x1 = -R01
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R11))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R11))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R11))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -8427,12 +11683,87 @@ def euler_zxz_to_quat(angles):
 
 
 def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u1_s
+        M2[_m] = u2_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -8456,12 +11787,12 @@ def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -8488,12 +11819,87 @@ def _quat_to_euler_zxz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u1_s
+        M2[_m] = u2_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -8517,12 +11923,12 @@ def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -8549,12 +11955,46 @@ def _quat_to_euler_zxz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxz_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u1
+        M2 = u2
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -8563,12 +12003,12 @@ def _quat_to_euler_zxz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -8581,12 +12021,46 @@ def _quat_to_euler_zxz_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zxz_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u1
+        M2 = u2
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -8595,12 +12069,12 @@ def _quat_to_euler_zxz_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -8624,7 +12098,7 @@ def quat_to_euler_zxz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -8647,35 +12121,48 @@ def quat_to_euler_zxz(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zxz, (q,))
 
 
 def _dcm_to_euler_zxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R20
     x3 = R21
     y1 = R02
     x1 = -R12
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R22)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R22_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R22_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -8703,29 +12190,42 @@ def _dcm_to_euler_zxz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R20
     x3 = R21
     y1 = R02
     x1 = -R12
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R22, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R22_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R22_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(R10*c3 - R11*s3, R00*c3 - R01*s3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -8753,20 +12253,27 @@ def _dcm_to_euler_zxz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R20
     x3 = R21
     y1 = R02
     x1 = -R12
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R22)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R22)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R22)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -8780,20 +12287,27 @@ def _dcm_to_euler_zxz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zxz_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R20
     x3 = R21
     y1 = R02
     x1 = -R12
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R22))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R22))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R22))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -9068,12 +12582,87 @@ def euler_zyz_to_quat(angles):
 
 
 def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307), (n2r < 1.8051943758648296e-276),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 1.8051943758648296e-276) & (n2r <= 1.1235582092889474e+307),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u2_s
+        M2[_m] = -u1_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 2.220446049250313e-16*nP), (nP <= 2.220446049250313e-16*nM),)
@@ -9097,12 +12686,12 @@ def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -9129,12 +12718,87 @@ def _quat_to_euler_zyz_f64(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = np.sqrt((P1*P1) + (P2*P2))
-    nM = np.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37), (n2r < 3.308722450212111e-24),)
+    u0 = np.empty_like(q0)
+    u1 = np.empty_like(q0)
+    u2 = np.empty_like(q0)
+    u3 = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        u0[_m] = q0_s
+        u1[_m] = q1_s
+        u2[_m] = q2_s
+        u3[_m] = q3_s
+    _m = _arm[1]  # tiny (also 0): x / (2^p m)
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt0 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
+        u0[_m] = q0_s*zt0
+        u1[_m] = q1_s*zt0
+        u2[_m] = q2_s*zt0
+        u3[_m] = q3_s*zt0
+    _m = _arm[2]  # huge (also NaN, inf): x / m
+    if _m is not None:
+        q0_s = q0[_m]
+        q1_s = q1[_m]
+        q2_s = q2[_m]
+        q3_s = q3[_m]
+        zt1 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
+        u0[_m] = q0_s*zt1
+        u1[_m] = q1_s*zt1
+        u2[_m] = q2_s*zt1
+        u3[_m] = q3_s*zt1
+    # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    _arm = _arms((n2r >= 3.308722450212111e-24) & (n2r <= 2.1267647932558654e+37),)
+    P1 = np.empty_like(q0)
+    P2 = np.empty_like(q0)
+    M1 = np.empty_like(q0)
+    M2 = np.empty_like(q0)
+    sP = np.empty_like(q0)
+    sM = np.empty_like(q0)
+    _m = _arm[0]  # |x|^2 in range
+    if _m is not None:
+        m1_s = m1[_m]
+        m2_s = m2[_m]
+        p1_s = p1[_m]
+        p2_s = p2[_m]
+        sMr_s = sMr[_m]
+        sPr_s = sPr[_m]
+        P1[_m] = p1_s
+        P2[_m] = p2_s
+        M1[_m] = m1_s
+        M2[_m] = m2_s
+        sP[_m] = sPr_s
+        sM[_m] = sMr_s
+    _m = _arm[1]  # from the rescaled x
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        u3_s = u3[_m]
+        P1[_m] = u0_s
+        P2[_m] = u3_s
+        M1[_m] = u2_s
+        M2[_m] = -u1_s
+        sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
+        sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
+    nP = np.sqrt(sP)
+    nM = np.sqrt(sM)
     e2 = 2*np.arctan2(nM, nP, dtype=_F64).astype(_F32)
     # r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= 1.1920928955078125e-07*nP), (nP <= 1.1920928955078125e-07*nM),)
@@ -9158,12 +12822,12 @@ def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt0 = M1_s*P2_s
-        zt1 = M2_s*P1_s
-        zt2 = M1_s*P1_s
-        zt3 = M2_s*P2_s
-        r1[_m] = np.arctan2(zt0 + zt1, zt2 - zt3, dtype=_F64).astype(_F32)
-        r3[_m] = np.arctan2(zt0 - zt1, zt2 + zt3, dtype=_F64).astype(_F32)
+        zt2 = M1_s*P2_s
+        zt3 = M2_s*P1_s
+        zt4 = M1_s*P1_s
+        zt5 = M2_s*P2_s
+        r1[_m] = np.arctan2(zt2 + zt3, zt4 - zt5, dtype=_F64).astype(_F32)
+        r3[_m] = np.arctan2(zt2 - zt3, zt4 + zt5, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
     e1 = np.empty_like(q0)
@@ -9190,12 +12854,46 @@ def _quat_to_euler_zyz_f32(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyz_py(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = math.sqrt((P1*P1) + (P2*P2))
-    nM = math.sqrt((M1*M1) + (M2*M2))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < 1.8051943758648296e-276):  # tiny (also 0): x / (2^p m)
+        zt0 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= 1.8051943758648296e-276) and (n2r <= 1.1235582092889474e+307):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u2
+        M2 = -u1
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = math.sqrt(sP)
+    nM = math.sqrt(sM)
     e2 = 2*math.atan2(nM, nP)
     if (nM <= 2.220446049250313e-16*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = math.atan2(2*P1*P2, (P1*P1) - (P2*P2))
@@ -9204,12 +12902,12 @@ def _quat_to_euler_zyz_py(q0, q1, q2, q3):
         r1 = math.atan2(2*M1*M2, (M1*M1) - (M2*M2))
         r3 = 0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = math.atan2(zt0 + zt1, zt2 - zt3)
-        r3 = math.atan2(zt0 - zt1, zt2 + zt3)
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = math.atan2(zt2 + zt3, zt4 - zt5)
+        r3 = math.atan2(zt2 - zt3, zt4 + zt5)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
     else:  # in range
@@ -9222,12 +12920,46 @@ def _quat_to_euler_zyz_py(q0, q1, q2, q3):
 
 
 def _quat_to_euler_zyz_py32(q0, q1, q2, q3):
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = _f32(math.sqrt((P1*P1) + (P2*P2)))
-    nM = _f32(math.sqrt((M1*M1) + (M2*M2)))
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = (p1*p1) + (p2*p2)
+    sMr = (m1*m1) + (m2*m2)
+    n2r = sMr + sPr
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        u0 = q0
+        u1 = q1
+        u2 = q2
+        u3 = q3
+    elif (n2r < _K_3_308722450212111em24):  # tiny (also 0): x / (2^p m)
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
+        u0 = q0*zt0
+        u1 = q1*zt0
+        u2 = q2*zt0
+        u3 = q3*zt0
+    else:  # huge (also NaN, inf): x / m
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
+        u0 = q0*zt1
+        u1 = q1*zt1
+        u2 = q2*zt1
+        u3 = q3*zt1
+    if (n2r >= _K_3_308722450212111em24) and (n2r <= _K_2_1267647932558654ep37):  # |x|^2 in range
+        P1 = p1
+        P2 = p2
+        M1 = m1
+        M2 = m2
+        sP = sPr
+        sM = sMr
+    else:  # from the rescaled x
+        P1 = u0
+        P2 = u3
+        M1 = u2
+        M2 = -u1
+        sP = (u0*u0) + (u3*u3)
+        sM = (u1*u1) + (u2*u2)
+    nP = _f32(math.sqrt(sP))
+    nM = _f32(math.sqrt(sM))
     e2 = _K_2_0*_f32(math.atan2(nM, nP))
     if (nM <= _K_1_1920928955078125em07*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         r1 = _f32(math.atan2(_K_2_0*P1*P2, (P1*P1) - (P2*P2)))
@@ -9236,12 +12968,12 @@ def _quat_to_euler_zyz_py32(q0, q1, q2, q3):
         r1 = _f32(math.atan2(_K_2_0*M1*M2, (M1*M1) - (M2*M2)))
         r3 = _K_0_0
     else:  # regular
-        zt0 = M1*P2
-        zt1 = M2*P1
-        zt2 = M1*P1
-        zt3 = M2*P2
-        r1 = _f32(math.atan2(zt0 + zt1, zt2 - zt3))
-        r3 = _f32(math.atan2(zt0 - zt1, zt2 + zt3))
+        zt2 = M1*P2
+        zt3 = M2*P1
+        zt4 = M1*P1
+        zt5 = M2*P2
+        r1 = _f32(math.atan2(zt2 + zt3, zt4 - zt5))
+        r3 = _f32(math.atan2(zt2 - zt3, zt4 + zt5))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
     else:  # in range
@@ -9265,7 +12997,7 @@ def quat_to_euler_zyz(q):
     half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: - (IV).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -9288,35 +13020,48 @@ def quat_to_euler_zyz(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_euler_zyz, (q,))
 
 
 def _dcm_to_euler_zyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = -R20
     y1 = R12
     x1 = R02
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R22)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 4.930380657631324e-32),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 4.930380657631324e-32), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R22_s)
     _m = _arm[1]  # regular
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R22_s)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -9344,29 +13089,42 @@ def _dcm_to_euler_zyz_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = -R20
     y1 = R12
     x1 = R02
     n1 = np.sqrt((x1*x1) + (y1*y1))
-    e2 = np.arctan2(n1, R22, dtype=_F64).astype(_F32)
-    # r3, c3, s3: lock: n = 0, third angle 0 | regular
-    _arm = _arms(((x3*x3) + (y3*y3) <= 1.4210854715202004e-14),)
+    # r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    _arm = _arms((np.abs(sum9) <= 9) & ((x3*x3) + (y3*y3) <= 1.4210854715202004e-14), (np.abs(sum9) <= 9),)
     r3 = np.empty_like(R00)
     c3 = np.empty_like(R00)
     s3 = np.empty_like(R00)
+    e2 = np.empty_like(R00)
     _m = _arm[0]  # lock: n = 0, third angle 0
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         r3[_m] = 0
         c3[_m] = 1
         s3[_m] = 0
+        e2[_m] = np.arctan2(n1_s, R22_s, dtype=_F64).astype(_F32)
     _m = _arm[1]  # regular
     if _m is not None:
+        R22_s = R22[_m]
+        n1_s = n1[_m]
         x3_s = x3[_m]
         y3_s = y3[_m]
         r3[_m] = np.arctan2(y3_s, x3_s, dtype=_F64).astype(_F32)
         c3[_m] = x3_s
         s3[_m] = y3_s
+        e2[_m] = np.arctan2(n1_s, R22_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        r3[_m] = np.nan
+        c3[_m] = np.nan
+        s3[_m] = np.nan
+        e2[_m] = np.nan
     r1 = np.arctan2(-R00*s3 - R01*c3, R10*s3 + R11*c3, dtype=_F64).astype(_F32)
     # e1: -pi -> pi | in range
     _arm = _arms((r1 <= -3.141592653589793),)
@@ -9394,20 +13152,27 @@ def _dcm_to_euler_zyz_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = -R20
     y1 = R12
     x1 = R02
     n1 = math.sqrt((x1*x1) + (y1*y1))
-    e2 = math.atan2(n1, R22)
-    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= 4.930380657631324e-32) and (abs(sum9) <= 9):  # lock: n = 0, third angle 0
         r3 = 0
         c3 = 1
         s3 = 0
-    else:  # regular
+        e2 = math.atan2(n1, R22)
+    elif (abs(sum9) <= 9):  # regular
         r3 = math.atan2(y3, x3)
         c3 = x3
         s3 = y3
+        e2 = math.atan2(n1, R22)
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = math.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     if (r1 <= -3.141592653589793):  # -pi -> pi
         e1 = r1 + 6.283185307179586
@@ -9421,20 +13186,27 @@ def _dcm_to_euler_zyz_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def _dcm_to_euler_zyz_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = -R20
     y1 = R12
     x1 = R02
     n1 = _f32(math.sqrt((x1*x1) + (y1*y1)))
-    e2 = _f32(math.atan2(n1, R22))
-    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14):  # lock: n = 0, third angle 0
+    if ((x3*x3) + (y3*y3) <= _K_1_4210854715202004em14) and (_f32(abs(sum9)) <= _K_9_0):  # lock: n = 0, third angle 0
         r3 = _K_0_0
         c3 = _K_1_0
         s3 = _K_0_0
-    else:  # regular
+        e2 = _f32(math.atan2(n1, R22))
+    elif (_f32(abs(sum9)) <= _K_9_0):  # regular
         r3 = _f32(math.atan2(y3, x3))
         c3 = x3
         s3 = y3
+        e2 = _f32(math.atan2(n1, R22))
+    else:  # non-finite entry: NaN
+        r3 = math.nan
+        c3 = math.nan
+        s3 = math.nan
+        e2 = math.nan
     r1 = _f32(math.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3))
     if (r1 <= _K_m3_141592653589793):  # -pi -> pi
         e1 = r1 + _K_6_283185307179586
@@ -9640,7 +13412,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow (q != 0 checked).
+    Domain: q != 0 (any finite scale) (q != 0 checked).
     Seed equation: 34 (corrected: atan2).
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -9663,7 +13435,7 @@ def quat_to_rpy(q):
         an input is not real-valued numeric, or a masked array.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row); zero q (|q|^2 = 0).
+        (naming the first bad row); zero q (all entries 0).
     """
     return _run(_SPEC_quat_to_rpy, (q,))
 

@@ -303,15 +303,28 @@ def quat_conjugate(q):
 # ---------------------------------------------------------------- quat_normalize
 def _quat_normalize(q0, q1, q2, q3):
     """Scalar body of quat_normalize: row-major input entries -> row-major outputs."""
-    inv = 1/ca.sqrt(q0**2 + q1**2 + q2**2 + q3**2)
-    return (inv*q0, inv*q1, inv*q2, inv*q3)
+    n2r = q0**2 + q1**2 + q2**2 + q3**2
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select b0, b1, b2, b3, n2: from the rescaled x
+    b0 = u0
+    b1 = u1
+    b2 = u2
+    b3 = u3
+    n2 = u0**2 + u1**2 + u2**2 + u3**2
+    inv = 1/ca.sqrt(n2)
+    return (b0*inv, b1*inv, b2*inv, b3*inv)
 
 
 def quat_normalize(q):
     """q / |q|.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 30.
+    Domain: q != 0 (any finite scale).  Seed equation: 30.
 
     Args:
         q: 4x1 column vector, non-zero quaternion.
@@ -415,22 +428,31 @@ def dcm_to_quat(R):
 def _rotvec_to_quat(phi0, phi1, phi2):
     """Scalar body of rotvec_to_quat: row-major input entries -> row-major outputs."""
     t2 = phi0**2 + phi1**2 + phi2**2
-    # select w, s: Taylor | closed form
-    cond0_0 = (t2 < 0.000136)  # Taylor
-    taken0_1 = ca.logic_not(cond0_0)  # closed form
-    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
-    zt0 = ca.sqrt(t2_safe0_1)
-    zt1 = zt0/2
-    w = ca.if_else(cond0_0, t2*(t2/384 - 1/8) + 1, ca.cos(zt1))
-    s = ca.if_else(cond0_0, t2*(t2/3840 - 1/48) + 1/2, ca.sin(zt1)/zt0)
-    return (w, phi0*s, phi1*s, phi2*s)
+    # select u0, u1, u2, mh: |phi|^2 finite: unused
+    u0 = 0
+    u1 = 0
+    u2 = 0
+    mh = 0
+    # select w, x, y, z: Taylor | closed form
+    cond1_0 = (t2 < 0.000136)  # Taylor
+    zt4 = t2*(t2/3840 - 1/48) + 1/2
+    taken1_1 = ca.logic_not(cond1_0)  # closed form
+    t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
+    zt5 = ca.sqrt(t2_safe1_1)
+    zt6 = zt5/2
+    zt7 = ca.sin(zt6)/zt5
+    w = ca.if_else(cond1_0, t2*(t2/384 - 1/8) + 1, ca.cos(zt6))
+    x = ca.if_else(cond1_0, phi0*zt4, phi0*zt7)
+    y = ca.if_else(cond1_0, phi1*zt4, phi1*zt7)
+    z = ca.if_else(cond1_0, phi2*zt4, phi2*zt7)
+    return (w, x, y, z)
 
 
 def rotvec_to_quat(phi):
     """Quaternion of the rotation vector phi: [cos(|phi|/2), phi sin(|phi|/2)/|phi|], Taylor form below the derived switch point.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.  Seed equation: 29, 23.
+    Domain: all finite phi.  Seed equation: 29, 23.
 
     Args:
         phi: 3x1 column vector, rotation vector theta*axis.
@@ -494,24 +516,39 @@ def _quat_to_rotvec(q0, q1, q2, q3):
     a1 = ca.if_else(cond0_0, -q1, q1)
     a2 = ca.if_else(cond0_0, -q2, q2)
     a3 = ca.if_else(cond0_0, -q3, q3)
-    s2 = a1**2 + a2**2 + a3**2
+    ww = a0**2
+    vv = a1**2 + a2**2 + a3**2
+    n2r = vv + ww
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    u0 = a0*zt1
+    u1 = a1*zt1
+    u2 = a2*zt1
+    u3 = a3*zt1
+    # select b0, b1, b2, b3, w2, s2: from the rescaled x
+    b0 = u0
+    b1 = u1
+    b2 = u2
+    b3 = u3
+    w2 = u0**2
+    s2 = u1**2 + u2**2 + u3**2
     # select f: Taylor | closed form
-    cond1_0 = (s2 < 7.29e-06*a0**2)  # Taylor
-    a0_safe1_0 = ca.if_else(cond1_0, a0, 1)
-    zt0 = a0_safe1_0**(-2)
-    zt1 = s2*zt0
-    taken1_1 = ca.logic_not(cond1_0)  # closed form
-    s2_safe1_1 = ca.if_else(taken1_1, s2, 1)
-    zt2 = ca.sqrt(s2_safe1_1)
-    f = ca.if_else(cond1_0, 2*(zt1*(zt1/5 - 1/3) + 1)/a0_safe1_0, 2*ca.atan2(zt2, a0)/zt2)
-    return (a1*f, a2*f, a3*f)
+    cond3_0 = (s2 < 7.29e-06*w2)  # Taylor
+    b0_safe3_0 = ca.if_else(cond3_0, b0, 1)
+    w2_safe3_0 = ca.if_else(cond3_0, w2, 1)
+    zt2 = s2/w2_safe3_0
+    taken3_1 = ca.logic_not(cond3_0)  # closed form
+    s2_safe3_1 = ca.if_else(taken3_1, s2, 1)
+    zt3 = ca.sqrt(s2_safe3_1)
+    f = ca.if_else(cond3_0, 2*(zt2*(zt2/5 - 1/3) + 1)/b0_safe3_0, 2*ca.atan2(zt3, b0)/zt3)
+    return (b1*f, b2*f, b3*f)
 
 
 def quat_to_rotvec(q):
     """Rotation vector of q: 2 atan2(|v|, w) v/|v| with w >= 0 (atan2, not acos: accurate near 0 and pi; Taylor form of atan(u)/u below the derived switch point).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 29, 30 (inverted).
+    Domain: q != 0 (any finite scale).  Seed equation: 29, 30 (inverted).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -611,38 +648,58 @@ def euler_xyz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xyz
 def _quat_to_euler_xyz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xyz: row-major input entries -> row-major outputs."""
-    P1 = q0 + q2
-    P2 = q1 + q3
-    M1 = q0 - q2
-    M2 = q1 - q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q2
+    p2 = q1 + q3
+    m1 = q0 - q2
+    m2 = q1 - q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u2
+    zt3 = u1 + u3
+    zt4 = u0 - u2
+    zt5 = u1 - u3
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -650,7 +707,7 @@ def quat_to_euler_xyz(q):
     """Intrinsic xyz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -664,20 +721,22 @@ def quat_to_euler_xyz(q):
 # ---------------------------------------------------------------- dcm_to_euler_xyz
 def _dcm_to_euler_xyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xyz: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R01
     x3 = R00
     y1 = -R12
     x1 = R22
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(R02, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(R02, n1), ca.if_else(cond0_1, ca.atan2(R02, n1), float("nan")))
     r1 = ca.atan2(R20*s3 + R21*c3, R10*s3 + R11*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -770,38 +829,58 @@ def euler_xzy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xzy
 def _quat_to_euler_xzy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xzy: row-major input entries -> row-major outputs."""
-    P1 = q0 + q3
-    P2 = q1 - q2
-    M1 = q0 - q3
-    M2 = q1 + q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q3
+    p2 = q1 - q2
+    m1 = q0 - q3
+    m2 = q1 + q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u3
+    zt3 = u1 - u2
+    zt4 = u0 - u3
+    zt5 = u1 + u2
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -809,7 +888,7 @@ def quat_to_euler_xzy(q):
     """Intrinsic xzy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -823,20 +902,22 @@ def quat_to_euler_xzy(q):
 # ---------------------------------------------------------------- dcm_to_euler_xzy
 def _dcm_to_euler_xzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xzy: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = R00
     y1 = R21
     x1 = R11
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(-R01, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(-R01, n1), ca.if_else(cond0_1, ca.atan2(-R01, n1), float("nan")))
     r1 = ca.atan2(R10*s3 - R12*c3, -R20*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -929,38 +1010,58 @@ def euler_yxz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yxz
 def _quat_to_euler_yxz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yxz: row-major input entries -> row-major outputs."""
-    P1 = q0 + q1
-    P2 = q2 - q3
-    M1 = q0 - q1
-    M2 = q2 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q1
+    p2 = q2 - q3
+    m1 = q0 - q1
+    m2 = q2 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u1
+    zt3 = u2 - u3
+    zt4 = u0 - u1
+    zt5 = u2 + u3
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -968,7 +1069,7 @@ def quat_to_euler_yxz(q):
     """Intrinsic yxz Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -982,20 +1083,22 @@ def quat_to_euler_yxz(q):
 # ---------------------------------------------------------------- dcm_to_euler_yxz
 def _dcm_to_euler_yxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yxz: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = R11
     y1 = R02
     x1 = R22
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(-R12, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(-R12, n1), ca.if_else(cond0_1, ca.atan2(-R12, n1), float("nan")))
     r1 = ca.atan2(-R20*c3 + R21*s3, R00*c3 - R01*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1087,38 +1190,58 @@ def euler_yzx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yzx
 def _quat_to_euler_yzx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yzx: row-major input entries -> row-major outputs."""
-    P1 = q0 + q3
-    P2 = q1 + q2
-    M1 = q0 - q3
-    M2 = -q1 + q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q3
+    p2 = q1 + q2
+    m1 = q0 - q3
+    m2 = -q1 + q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u3
+    zt3 = u1 + u2
+    zt4 = u0 - u3
+    zt5 = -u1 + u2
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1126,7 +1249,7 @@ def quat_to_euler_yzx(q):
     """Intrinsic yzx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1140,20 +1263,22 @@ def quat_to_euler_yzx(q):
 # ---------------------------------------------------------------- dcm_to_euler_yzx
 def _dcm_to_euler_yzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yzx: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R12
     x3 = R11
     y1 = -R20
     x1 = R00
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(R10, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(R10, n1), ca.if_else(cond0_1, ca.atan2(R10, n1), float("nan")))
     r1 = ca.atan2(R01*s3 + R02*c3, R21*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1246,38 +1371,58 @@ def euler_zxy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zxy
 def _quat_to_euler_zxy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zxy: row-major input entries -> row-major outputs."""
-    P1 = q0 + q1
-    P2 = q2 + q3
-    M1 = q0 - q1
-    M2 = -q2 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q1
+    p2 = q2 + q3
+    m1 = q0 - q1
+    m2 = -q2 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u1
+    zt3 = u2 + u3
+    zt4 = u0 - u1
+    zt5 = -u2 + u3
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M2_safe2_2*P1_safe2_2
+    zt8 = M1_safe2_2*P1_safe2_2
+    zt9 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt7, zt8 - zt9)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt6 - zt7, zt8 + zt9)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1285,7 +1430,7 @@ def quat_to_euler_zxy(q):
     """Intrinsic zxy Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1299,20 +1444,22 @@ def quat_to_euler_zxy(q):
 # ---------------------------------------------------------------- dcm_to_euler_zxy
 def _dcm_to_euler_zxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zxy: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = -R20
     x3 = R22
     y1 = -R01
     x1 = R11
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(R21, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(R21, n1), ca.if_else(cond0_1, ca.atan2(R21, n1), float("nan")))
     r1 = ca.atan2(R10*c3 + R12*s3, R00*c3 + R02*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1406,38 +1553,58 @@ def euler_zyx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zyx
 def _quat_to_euler_zyx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zyx: row-major input entries -> row-major outputs."""
-    P1 = q0 + q2
-    P2 = -q1 + q3
-    M1 = q0 - q2
-    M2 = q1 + q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0 + q2
+    p2 = -q1 + q3
+    m1 = q0 - q2
+    m2 = q1 + q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    zt2 = u0 + u2
+    zt3 = -u1 + u3
+    zt4 = u0 - u2
+    zt5 = u1 + u3
+    P1 = zt2
+    P2 = zt3
+    M1 = zt4
+    M2 = zt5
+    sP = zt2**2 + zt3**2
+    sM = zt4**2 + zt5**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt3 = M2_safe0_2*P1_safe0_2
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M1_safe0_2*P1_safe0_2
-    zt2 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt3, zt1 - zt2)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(-zt0 + zt3, zt1 + zt2)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt9 = M2_safe2_2*P1_safe2_2
+    zt6 = M1_safe2_2*P2_safe2_2
+    zt7 = M1_safe2_2*P1_safe2_2
+    zt8 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt6 + zt9, zt7 - zt8)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(-zt6 + zt9, zt7 + zt8)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1445,7 +1612,7 @@ def quat_to_euler_zyx(q):
     """Intrinsic zyx Euler angles of q: first/third in (-pi, pi], middle in [-pi/2, pi/2]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (generalised).
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1459,20 +1626,22 @@ def quat_to_euler_zyx(q):
 # ---------------------------------------------------------------- dcm_to_euler_zyx
 def _dcm_to_euler_zyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zyx: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = R22
     y1 = R10
     x1 = R00
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(-R20, n1)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(-R20, n1), ca.if_else(cond0_1, ca.atan2(-R20, n1), float("nan")))
     r1 = ca.atan2(-R01*c3 + R02*s3, R11*c3 - R12*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1564,38 +1733,54 @@ def euler_xyx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xyx
 def _quat_to_euler_xyx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xyx: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q1
-    M1 = q2
-    M2 = q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u1
+    M1 = u2
+    M2 = u3
+    sP = u0**2 + u1**2
+    sM = u2**2 + u3**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1603,7 +1788,7 @@ def quat_to_euler_xyx(q):
     """Intrinsic xyx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1617,20 +1802,22 @@ def quat_to_euler_xyx(q):
 # ---------------------------------------------------------------- dcm_to_euler_xyx
 def _dcm_to_euler_xyx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xyx: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R01
     x3 = R02
     y1 = R10
     x1 = -R20
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R00)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R00), ca.if_else(cond0_1, ca.atan2(n1, R00), float("nan")))
     r1 = ca.atan2(R21*c3 - R22*s3, R11*c3 - R12*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1722,38 +1909,54 @@ def euler_xzx_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_xzx
 def _quat_to_euler_xzx(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_xzx: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q1
-    M1 = q3
-    M2 = -q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u1
+    M1 = u3
+    M2 = -u2
+    sP = u0**2 + u1**2
+    sM = u2**2 + u3**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1761,7 +1964,7 @@ def quat_to_euler_xzx(q):
     """Intrinsic xzx Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1775,20 +1978,22 @@ def quat_to_euler_xzx(q):
 # ---------------------------------------------------------------- dcm_to_euler_xzx
 def _dcm_to_euler_xzx(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_xzx: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R02
     x3 = -R01
     y1 = R20
     x1 = R10
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R00)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R00), ca.if_else(cond0_1, ca.atan2(n1, R00), float("nan")))
     r1 = ca.atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -1880,38 +2085,54 @@ def euler_yxy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yxy
 def _quat_to_euler_yxy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yxy: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q2
-    M1 = q1
-    M2 = -q3
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u2
+    M1 = u1
+    M2 = -u3
+    sP = u0**2 + u2**2
+    sM = u1**2 + u3**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -1919,7 +2140,7 @@ def quat_to_euler_yxy(q):
     """Intrinsic yxy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -1933,20 +2154,22 @@ def quat_to_euler_yxy(q):
 # ---------------------------------------------------------------- dcm_to_euler_yxy
 def _dcm_to_euler_yxy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yxy: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R10
     x3 = -R12
     y1 = R01
     x1 = R21
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R11)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R11), ca.if_else(cond0_1, ca.atan2(n1, R11), float("nan")))
     r1 = ca.atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2038,38 +2261,54 @@ def euler_yzy_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_yzy
 def _quat_to_euler_yzy(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_yzy: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q2
-    M1 = q3
-    M2 = q1
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u2
+    M1 = u3
+    M2 = u1
+    sP = u0**2 + u2**2
+    sM = u1**2 + u3**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2077,7 +2316,7 @@ def quat_to_euler_yzy(q):
     """Intrinsic yzy Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2091,20 +2330,22 @@ def quat_to_euler_yzy(q):
 # ---------------------------------------------------------------- dcm_to_euler_yzy
 def _dcm_to_euler_yzy(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_yzy: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R12
     x3 = R10
     y1 = R21
     x1 = -R01
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R11)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R11), ca.if_else(cond0_1, ca.atan2(n1, R11), float("nan")))
     r1 = ca.atan2(-R00*s3 + R02*c3, -R20*s3 + R22*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2197,38 +2438,54 @@ def euler_zxz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zxz
 def _quat_to_euler_zxz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zxz: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q3
-    M1 = q1
-    M2 = q2
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u3
+    M1 = u1
+    M2 = u2
+    sP = u0**2 + u3**2
+    sM = u1**2 + u2**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2236,7 +2493,7 @@ def quat_to_euler_zxz(q):
     """Intrinsic zxz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2250,20 +2507,22 @@ def quat_to_euler_zxz(q):
 # ---------------------------------------------------------------- dcm_to_euler_zxz
 def _dcm_to_euler_zxz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zxz: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R20
     x3 = R21
     y1 = R02
     x1 = -R12
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R22)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R22), ca.if_else(cond0_1, ca.atan2(n1, R22), float("nan")))
     r1 = ca.atan2(R10*c3 - R11*s3, R00*c3 - R01*s3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2354,38 +2613,54 @@ def euler_zyz_to_quat(angles):
 # ---------------------------------------------------------------- quat_to_euler_zyz
 def _quat_to_euler_zyz(q0, q1, q2, q3):
     """Scalar body of quat_to_euler_zyz: row-major input entries -> row-major outputs."""
-    P1 = q0
-    P2 = q3
-    M1 = q2
-    M2 = -q1
-    nP = ca.sqrt(P1**2 + P2**2)
-    nM = ca.sqrt(M1**2 + M2**2)
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    P1 = u0
+    P2 = u3
+    M1 = u2
+    M2 = -u1
+    sP = u0**2 + u3**2
+    sM = u1**2 + u2**2
+    nP = ca.sqrt(sP)
+    nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
     # select r1, r3: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
-    cond0_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
-    cond0_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
-    P1_safe0_0 = ca.if_else(cond0_0, P1, 1)
-    P2_safe0_0 = ca.if_else(cond0_0, P2, 0)
-    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # lock: |P| = 0, first = 2 delta, third 0
-    M1_safe0_1 = ca.if_else(taken0_1, M1, 1)
-    M2_safe0_1 = ca.if_else(taken0_1, M2, 0)
-    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # regular
-    P1_safe0_2 = ca.if_else(taken0_2, P1, 1)
-    P2_safe0_2 = ca.if_else(taken0_2, P2, 0)
-    M1_safe0_2 = ca.if_else(taken0_2, M1, 1)
-    M2_safe0_2 = ca.if_else(taken0_2, M2, 0)
-    zt0 = M1_safe0_2*P2_safe0_2
-    zt1 = M2_safe0_2*P1_safe0_2
-    zt2 = M1_safe0_2*P1_safe0_2
-    zt3 = M2_safe0_2*P2_safe0_2
-    r1 = ca.if_else(cond0_0, ca.atan2(2*P1_safe0_0*P2_safe0_0, P1_safe0_0**2 - P2_safe0_0**2), ca.if_else(cond0_1, ca.atan2(2*M1_safe0_1*M2_safe0_1, M1_safe0_1**2 - M2_safe0_1**2), ca.atan2(zt0 + zt1, zt2 - zt3)))
-    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 0, ca.atan2(zt0 - zt1, zt2 + zt3)))
+    cond2_0 = (nM <= 2.220446049250313e-16*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond2_1 = (nP <= 2.220446049250313e-16*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    P1_safe2_0 = ca.if_else(cond2_0, P1, 1)
+    P2_safe2_0 = ca.if_else(cond2_0, P2, 0)
+    taken2_1 = ca.logic_and(cond2_1, ca.logic_not(cond2_0))  # lock: |P| = 0, first = 2 delta, third 0
+    M1_safe2_1 = ca.if_else(taken2_1, M1, 1)
+    M2_safe2_1 = ca.if_else(taken2_1, M2, 0)
+    taken2_2 = ca.logic_not(ca.logic_or(cond2_0, cond2_1))  # regular
+    P1_safe2_2 = ca.if_else(taken2_2, P1, 1)
+    P2_safe2_2 = ca.if_else(taken2_2, P2, 0)
+    M1_safe2_2 = ca.if_else(taken2_2, M1, 1)
+    M2_safe2_2 = ca.if_else(taken2_2, M2, 0)
+    zt2 = M1_safe2_2*P2_safe2_2
+    zt3 = M2_safe2_2*P1_safe2_2
+    zt4 = M1_safe2_2*P1_safe2_2
+    zt5 = M2_safe2_2*P2_safe2_2
+    r1 = ca.if_else(cond2_0, ca.atan2(2*P1_safe2_0*P2_safe2_0, P1_safe2_0**2 - P2_safe2_0**2), ca.if_else(cond2_1, ca.atan2(2*M1_safe2_1*M2_safe2_1, M1_safe2_1**2 - M2_safe2_1**2), ca.atan2(zt2 + zt3, zt4 - zt5)))
+    r3 = ca.if_else(cond2_0, 0, ca.if_else(cond2_1, 0, ca.atan2(zt2 - zt3, zt4 + zt5)))
     # select e1: -pi -> pi | in range
-    cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
-    e1 = ca.if_else(cond1_0, r1 + 2*ca.pi, r1)
+    cond3_0 = (r1 <= -ca.pi)  # -pi -> pi
+    e1 = ca.if_else(cond3_0, r1 + 2*ca.pi, r1)
     # select e3: -pi -> pi | in range
-    cond2_0 = (r3 <= -ca.pi)  # -pi -> pi
-    e3 = ca.if_else(cond2_0, r3 + 2*ca.pi, r3)
+    cond4_0 = (r3 <= -ca.pi)  # -pi -> pi
+    e3 = ca.if_else(cond4_0, r3 + 2*ca.pi, r3)
     return (e1, e2, e3)
 
 
@@ -2393,7 +2668,7 @@ def quat_to_euler_zyz(q):
     """Intrinsic zyz Euler angles of q: first/third in (-pi, pi], middle in [0, pi]; half-sum/half-difference atan2 extraction (no asin), third angle 0 at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: - (IV).
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -2407,20 +2682,22 @@ def quat_to_euler_zyz(q):
 # ---------------------------------------------------------------- dcm_to_euler_zyz
 def _dcm_to_euler_zyz(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_euler_zyz: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
     y3 = R21
     x3 = -R20
     y1 = R12
     x1 = R02
     n1 = ca.sqrt(x1**2 + y1**2)
-    e2 = ca.atan2(n1, R22)
-    # select r3, c3, s3: lock: n = 0, third angle 0 | regular
-    cond0_0 = (x3**2 + y3**2 <= 4.930380657631324e-32)  # lock: n = 0, third angle 0
-    taken0_1 = ca.logic_not(cond0_0)  # regular
+    # select r3, c3, s3, e2: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= 4.930380657631324e-32))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
     y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
     x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
-    r3 = ca.if_else(cond0_0, 0, ca.atan2(y3_safe0_1, x3_safe0_1))
-    c3 = ca.if_else(cond0_0, 1, x3_safe0_1)
-    s3 = ca.if_else(cond0_0, 0, y3_safe0_1)
+    r3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, ca.atan2(y3_safe0_1, x3_safe0_1), float("nan")))
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    e2 = ca.if_else(cond0_0, ca.atan2(n1, R22), ca.if_else(cond0_1, ca.atan2(n1, R22), float("nan")))
     r1 = ca.atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3)
     # select e1: -pi -> pi | in range
     cond1_0 = (r1 <= -ca.pi)  # -pi -> pi
@@ -2501,7 +2778,7 @@ def quat_to_rpy(q):
     """Roll, pitch, yaw of q (eq. 34 with atan2; pitch in [-pi/2, pi/2]).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: q != 0, |q|^2 without overflow or underflow.  Seed equation: 34 (corrected: atan2).
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).
 
     Args:
         q: 4x1 column vector, unit quaternion [w, x, y, z].
