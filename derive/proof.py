@@ -1,14 +1,15 @@
 """Proving identities and recording the derivation for docs/derivations.md.
 
-`prove` is the only way a derivation asserts something: it simplifies
-lhs - rhs (optionally modulo polynomial side conditions such as |k| = 1 or
-c^2 + s^2 = 1, via a Groebner-basis reduction) and raises DerivationError,
-naming the identity, when the difference is not identically zero.
+`prove` is the only way a derivation asserts something: it decides
+lhs - rhs = 0 (optionally modulo polynomial side conditions such as |k| = 1)
+with the decision procedure of derive/ideal.py, the one the seed audit uses,
+and raises DerivationError, naming the identity, when it does not hold.
 """
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import sympy as sp
+
+from . import ideal
 
 
 class DerivationError(RuntimeError):
@@ -63,59 +64,17 @@ class Ledger:
 LEDGER = Ledger()
 
 
-@lru_cache(maxsize=None)
-def _basis(constraints, gens):
-    return list(sp.groebner(constraints, *gens, order="grevlex").exprs)
-
-
-def _trig_to_poly(e):
-    """Replace sin/cos of rational multiples of each angle symbol by
-    polynomials in S = sin(y), C = cos(y) of a common sub-angle y; returns
-    (expr, constraints, gens).  None if other functions are present."""
-    atoms = e.atoms(sp.sin, sp.cos)
-    if not atoms or e.atoms(sp.Function) - atoms:
-        return None
-    angles = {}
-    for f in atoms:
-        arg = f.args[0]
-        syms = arg.free_symbols
-        if len(syms) != 1:
-            return None
-        a = next(iter(syms))
-        coeff = sp.simplify(arg / a)
-        if not coeff.is_Rational:
-            return None
-        angles.setdefault(a, set()).add(coeff.q)
-    cons, gens = [], []
-    for a, dens in sorted(angles.items(), key=lambda kv: str(kv[0])):
-        y = sp.Dummy(f"y_{a}")
-        S, C = sp.symbols(f"S_{a} C_{a}", real=True)
-        e = e.subs(a, sp.ilcm(1, *dens) * y)
-        e = sp.expand_trig(e).subs({sp.sin(y): S, sp.cos(y): C})
-        cons.append(S**2 + C**2 - 1)
-        gens += [S, C]
-    return e, cons, gens
-
-
 def _is_zero(e, constraints, gens):
+    """The ideal-membership decision (derive/ideal.py); expressions outside its
+    polynomial class (atan2, sqrt, ...) fall back to SymPy's simplify."""
     e = sp.sympify(e)
     if e == 0:
         return True
-    poly = _trig_to_poly(sp.expand(e))
-    if poly is not None:
-        e, tc, tg = poly
-        constraints, gens = list(constraints) + tc, list(gens) + tg
-    if constraints:
-        num = sp.expand(sp.numer(sp.together(sp.expand(e))))
-        basis = _basis(tuple(constraints), tuple(gens))
-        rem = sp.reduced(num, basis, *gens, order="grevlex")[1]
-        return sp.simplify(rem) == 0 if rem != 0 else True
-    if e.has(sp.sin, sp.cos, sp.tan, sp.atan2, sp.atan, sp.asin, sp.acos):
-        e2 = sp.trigsimp(sp.expand_trig(sp.expand(e)))
-        if e2 == 0:
-            return True
-        return sp.simplify(e2) == 0
-    return sp.simplify(e) == 0
+    try:
+        rem = ideal.normal_forms([e], [ideal.Relation("", g) for g in constraints], gens).remainders[0]
+    except ideal.IdealError:
+        return sp.simplify(sp.trigsimp(sp.expand_trig(sp.expand(e)))) == 0
+    return rem == 0 or sp.simplify(rem) == 0
 
 
 def prove(name, lhs, rhs, *, eq="-", constraints=(), gens=(), ledger=LEDGER):
@@ -135,16 +94,3 @@ def prove(name, lhs, rhs, *, eq="-", constraints=(), gens=(), ledger=LEDGER):
                 f"simplifies to {sp.simplify(d)}")
     ledger.identities.append(Identity(name, str(eq), f"{sp.latex(lhs)} = {sp.latex(rhs)}"))
     return True
-
-
-def first_failure(lhs, rhs, constraints=(), gens=()):
-    """None if lhs == rhs identically, else (index, simplified difference).
-    Used by the audit, which reports failures instead of raising."""
-    lhs_m = lhs if isinstance(lhs, sp.MatrixBase) else sp.Matrix([lhs])
-    rhs_m = rhs if isinstance(rhs, sp.MatrixBase) else sp.Matrix([rhs])
-    if lhs_m.shape != rhs_m.shape:
-        return ("shape", f"{lhs_m.shape} vs {rhs_m.shape}")
-    for idx, d in enumerate(lhs_m - rhs_m):
-        if not _is_zero(d, list(constraints), list(gens)):
-            return (idx, sp.simplify(d))
-    return None

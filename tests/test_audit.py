@@ -1,4 +1,4 @@
-"""Tests for derive/audit.py: the verdicts checked by hand, the structure of the
+"""Tests for derive/audit/: the verdicts checked by hand, the structure of the
 report, and an independent numeric counterexample for the seed's eq. (31)."""
 import json
 
@@ -70,7 +70,7 @@ def test_undecidable_check_raises():
     with pytest.raises(audit.AuditError, match=r"\(99\)"):
         audit.check(99, "x^2 - x = 0", x**2 - x, 0, (), {x: 1})  # non-zero, but 0 at x = 1
     with pytest.raises(audit.AuditError):
-        audit.must(99, "x = 0", x, 0)
+        audit.must_hold(99, "x = 0", x, 0)
 
 
 # --- independent numeric counterexample for (31), plain numpy -----------------
