@@ -1,5 +1,9 @@
 """Seed sections I.B and II, Rodrigues' formula as the exponential map and the
-rotation vector: equations (12)-(25)."""
+rotation vector: equations (12)-(25).
+
+Inside a check the seed's letters are bound locally to the shared symbols
+(`k, v = AXIS_K, VEC_V`), so the formulas read as in the seed.
+"""
 import mpmath
 import numpy as np
 import sympy as sp
@@ -12,8 +16,8 @@ from .symbols import (COS_T, EYE3, OMEGA, OMEGA_EZ, PHI_VEC, R_EQ2, R_EQ21, SIN_
                       ZERO3, rodrigues)
 
 
-@equation(12, 'SO(3)')
-def special_orthogonal_group():
+@equation(12, "SO(3)")
+def rotation_group():
     F = sp.diag(1, 1, -1)
     return result("definition", "Definition of SO(3). Checked: " + " ".join([
         must_hold(12, "R of (2) satisfies R^T R = I", R_EQ2.T * R_EQ2, EYE3, ["k"]),
@@ -22,173 +26,188 @@ def special_orthogonal_group():
         + f" Its det is {F.det()}, so det R = 1 excludes it.")
 
 
-@equation(13, 'so(3)')
-def skew_symmetric_algebra():
+@equation(13, "so(3)")
+def skew_algebra():
+    W = SKEW_W
     M = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"M{i}{j}", real=True))
     A = (M - M.T) / 2
     return result("definition", "Definition of so(3). Checked: " + " ".join([
-        must_hold(13, "(w^)^T = -w^", SKEW_W.T, -SKEW_W),
+        must_hold(13, "(w^)^T = -w^", W.T, -W),
         must_hold(13, "a general skew A = (M - M^T)/2 equals w^ with w = (A32, A13, A21)",
-             A, skew(unskew(A)))]))
+                  A, skew(unskew(A)))]))
 
 
-@equation(14, 'Exponential map')
+@equation(14, "Exponential map")
 def exponential_map():
-    pt = {OMEGA[0]: sp.Rational(2, 7), OMEGA[1]: sp.Rational(3, 7), OMEGA[2]: sp.Rational(6, 7), THETA: sp.Rational(6, 5)}
+    w, t, W = OMEGA, THETA, SKEW_W
+    pt = {w[0]: sp.Rational(2, 7), w[1]: sp.Rational(3, 7), w[2]: sp.Rational(6, 7), t: sp.Rational(6, 5)}
     num = np.array(R_EQ21.xreplace(pt).evalf(), dtype=float)
     with mpmath.workdps(30):
-        A = mpmath.matrix((pt[THETA] * SKEW_W.xreplace(pt)).evalf(30).tolist())
+        A = mpmath.matrix((pt[t] * W.xreplace(pt)).evalf(30).tolist())
         ref = np.array(mpmath.expm(A).tolist(), dtype=float)
     if not np.abs(num - ref).max() < 1e-12:
         raise AuditError("eq. (14): closed form (21) disagrees with mpmath expm")
     return result("definition", "Definition of the exponential map. Checked: "
-               + exp_check(14, R_EQ21, SKEW_W, ["w"])
-               + f" Numerically, at {fmt_point(pt)}, (21) matches mpmath.expm(theta w^) "
-               "to < 1e-12.")
+                  + exp_check(14, R_EQ21, W, ["w"])
+                  + f" Numerically, at {fmt_point(pt)}, (21) matches mpmath.expm(theta w^) "
+                  "to < 1e-12.")
 
 
-@equation(15, 'Maclaurin series of exp')
-def maclaurin_series_of_exp():
+@equation(15, "Maclaurin series of exp")
+def maclaurin_series():
+    t, W = THETA, SKEW_W
     out = []
     for j in range(9):
-        sj = sp.diff(SIN_T, THETA, j).subs(THETA, 0) / sp.factorial(j)
-        cj = sp.diff(1 - COS_T, THETA, j).subs(THETA, 0) / sp.factorial(j)
-        out.append(check(15, f"theta^{j} coefficient", (EYE3 if j == 0 else ZERO3) + sj * SKEW_W + cj * SKEW_W**2,
-                         SKEW_W**j / sp.factorial(j), ["w"]))
+        sj = sp.diff(SIN_T, t, j).subs(t, 0) / sp.factorial(j)
+        cj = sp.diff(1 - COS_T, t, j).subs(t, 0) / sp.factorial(j)
+        out.append(check(15, f"theta^{j} coefficient", (EYE3 if j == 0 else ZERO3) + sj * W + cj * W**2,
+                         W**j / sp.factorial(j), ["w"]))
     if not all(o[0] for o in out):
         raise AuditError("eq. (15): Taylor coefficients disagree")
     return result("holds", "The displayed terms are the k = 0..3 terms of sum (theta w^)^k/k! "
-               "(the series defining exp). Cross-check: the Taylor coefficients of the closed "
-               "form I + sin(theta) w^ + (1-cos(theta)) (w^)^2 at theta = 0 equal (w^)^j/j! "
-               "for j = 0..8, each reducing to 0 modulo |w|=1.")
+                  "(the series defining exp). Cross-check: the Taylor coefficients of the closed "
+                  "form I + sin(theta) w^ + (1-cos(theta)) (w^)^2 at theta = 0 equal (w^)^j/j! "
+                  "for j = 0..8, each reducing to 0 modulo |w|=1.")
 
 
 OMEGA_OMEGA_T = OMEGA * OMEGA.T
+
+
 RHS_EQ16 = -EYE3 + SKEW_W * SKEW_W.T          # as written: w^ times the transpose of w^
 
 
-@equation(16, 'Square of the skew matrix')
-def square_of_the_skew_matrix():
-    ok, d = check(16, "(w^)^2 = -I + w^ (w^)^T", SKEW_W**2, RHS_EQ16, ["w"], OMEGA_EZ)
+@equation(16, "Square of the skew matrix")
+def skew_square():
+    W = SKEW_W
+    ok, d = check(16, "(w^)^2 = -I + w^ (w^)^T", W**2, RHS_EQ16, ["w"], OMEGA_EZ)
     return result("holds" if ok else "fails", " ".join([
-        must_hold(16, "as written w^ (w^)^T = I - w w^T, so the right side is -w w^T", SKEW_W * SKEW_W.T, EYE3 - OMEGA_OMEGA_T, ["w"]),
+        must_hold(16, "as written w^ (w^)^T = I - w w^T, so the right side is -w w^T", W * W.T, EYE3 - OMEGA_OMEGA_T, ["w"]),
         d]), corrected=r"{\omega^\wedge}^2 = -\mathbf{I} + \omega\omega^T",
-        _verify=must_hold(16, "corrected (w^)^2 = -I + w w^T", SKEW_W**2, -EYE3 + OMEGA_OMEGA_T, ["w"]))
+        _verify=must_hold(16, "corrected (w^)^2 = -I + w w^T", W**2, -EYE3 + OMEGA_OMEGA_T, ["w"]))
 
 
-@equation(17, 'Fourth power')
-def fourth_power():
+@equation(17, "Fourth power")
+def skew_fourth_power():
+    W = SKEW_W
     names = ["(w^)^4", "(w^)^2 (w^)^2", "(-I + w^ (w^)^T)(-I + w^ (w^)^T)", "-I + w^ (w^)^T"]
-    r = check_chain(17, names, [SKEW_W**4, SKEW_W**2 * SKEW_W**2, RHS_EQ16 * RHS_EQ16, RHS_EQ16], ["w"], OMEGA_EZ)
-    r.append(check(17, "claim (w^)^4 = -I + w^ (w^)^T", SKEW_W**4, RHS_EQ16, ["w"], OMEGA_EZ))
+    r = check_chain(17, names, [W**4, W**2 * W**2, RHS_EQ16 * RHS_EQ16, RHS_EQ16], ["w"], OMEGA_EZ)
+    r.append(check(17, "claim (w^)^4 = -I + w^ (w^)^T", W**4, RHS_EQ16, ["w"], OMEGA_EZ))
     alt = check(17, "even with (16) read as -I + w w^T: (-I + w w^T)^2 = -I + w w^T",
                 (-EYE3 + OMEGA_OMEGA_T)**2, -EYE3 + OMEGA_OMEGA_T, ["w"], OMEGA_EZ)
     vd, d = verdict(r, [alt[1]])
     return result(vd, d, corrected=r"{\omega^\wedge}^4 = {\omega^\wedge}^2{\omega^\wedge}^2 = "
-               r"(-\mathbf{I} + \omega\omega^T)^2 = \mathbf{I} - \omega\omega^T = -{\omega^\wedge}^2",
-               _verify=" ".join(r[1] for r in check_chain(17, ["(w^)^4", "(-I + w w^T)^2", "I - w w^T", "-(w^)^2"],
-                                [SKEW_W**4, (-EYE3 + OMEGA_OMEGA_T)**2, EYE3 - OMEGA_OMEGA_T, -SKEW_W**2], ["w"])))
+                  r"(-\mathbf{I} + \omega\omega^T)^2 = \mathbf{I} - \omega\omega^T = -{\omega^\wedge}^2",
+                  _verify=" ".join(r[1] for r in check_chain(17, ["(w^)^4", "(-I + w w^T)^2", "I - w w^T", "-(w^)^2"],
+                                                             [W**4, (-EYE3 + OMEGA_OMEGA_T)**2, EYE3 - OMEGA_OMEGA_T, -W**2], ["w"])))
 
 
 def powers_text(eq, odd):
     """Closed forms (w^)^(2j) = (-1)^(j+1) (w^)^2, (w^)^(2j+1) = (-1)^j w^: the
     induction step rests on (w^)^4 = -(w^)^2 resp. (w^)^3 = -w^; base + n <= 9."""
-    step = must_hold(eq, "induction step uses (w^)^4 = -(w^)^2", SKEW_W**4, -SKEW_W**2, ["w"]) if not odd else \
-        must_hold(eq, "induction step uses (w^)^3 = -w^", SKEW_W**3, -SKEW_W, ["w"])
-    base = [must_hold(eq, f"n={2 * j + odd}", SKEW_W**(2 * j + odd),
-                 (-1)**(j + (0 if odd else 1)) * (SKEW_W if odd else SKEW_W**2), ["w"]) for j in range(1, 5)]
+    W = SKEW_W
+    step = must_hold(eq, "induction step uses (w^)^4 = -(w^)^2", W**4, -W**2, ["w"]) if not odd else \
+        must_hold(eq, "induction step uses (w^)^3 = -w^", W**3, -W, ["w"])
+    base = [must_hold(eq, f"n={2 * j + odd}", W**(2 * j + odd),
+                      (-1)**(j + (0 if odd else 1)) * (W if odd else W**2), ["w"]) for j in range(1, 5)]
     return step + " Explicit powers: " + " ".join(base)
 
 
-@equation(18, 'Even powers')
-def even_powers():
-    r = [check(18, "(w^)^(2k) = (w^)^2 at k=2", SKEW_W**4, SKEW_W**2, ["w"], OMEGA_EZ),
-         check(18, "(w^)^2 = -I + w^ (w^)^T", SKEW_W**2, RHS_EQ16, ["w"], OMEGA_EZ)]
+@equation(18, "Even powers")
+def skew_even_powers():
+    W = SKEW_W
+    r = [check(18, "(w^)^(2k) = (w^)^2 at k=2", W**4, W**2, ["w"], OMEGA_EZ),
+         check(18, "(w^)^2 = -I + w^ (w^)^T", W**2, RHS_EQ16, ["w"], OMEGA_EZ)]
     vd, d = verdict(r)
     return result(vd, d + " Holds only for k = 1.",
-               corrected=r"{\omega^\wedge}^{2k} = (-1)^{k+1}{\omega^\wedge}^2 = (-1)^{k+1}"
-               r"(-\mathbf{I} + \omega\omega^T),\ k \ge 1", _verify=powers_text(18, 0))
+                  corrected=r"{\omega^\wedge}^{2k} = (-1)^{k+1}{\omega^\wedge}^2 = (-1)^{k+1}"
+                  r"(-\mathbf{I} + \omega\omega^T),\ k \ge 1", _verify=powers_text(18, 0))
 
 
-@equation(19, 'Third power')
-def third_power():
-    mid = RHS_EQ16 * SKEW_W
-    r = check_chain(19, ["(w^)^3", "(-I + w^ (w^)^T) w^", "-w^"], [SKEW_W**3, mid, -SKEW_W], ["w"], OMEGA_EZ)
-    r.append(check(19, "final claim (w^)^3 = -w^", SKEW_W**3, -SKEW_W, ["w"], OMEGA_EZ))
+@equation(19, "Third power")
+def skew_third_power():
+    W = SKEW_W
+    mid = RHS_EQ16 * W
+    r = check_chain(19, ["(w^)^3", "(-I + w^ (w^)^T) w^", "-w^"], [W**3, mid, -W], ["w"], OMEGA_EZ)
+    r.append(check(19, "final claim (w^)^3 = -w^", W**3, -W, ["w"], OMEGA_EZ))
     vd, d = verdict(r, [must_hold(19, "the middle expression as written is the zero matrix", mid, ZERO3, ["w"])
                         + " So the final claim is right but the intermediate step is wrong."])
     return result(vd, d, corrected=r"{\omega^\wedge}^3 = (-\mathbf{I} + \omega\omega^T)\omega^\wedge"
-               r" = -\omega^\wedge",
-               _verify=" ".join(x[1] for x in check_chain(19, ["(w^)^3", "(-I + w w^T) w^", "-w^"],
-                                                    [SKEW_W**3, (-EYE3 + OMEGA_OMEGA_T) * SKEW_W, -SKEW_W], ["w"])))
+                  r" = -\omega^\wedge",
+                  _verify=" ".join(x[1] for x in check_chain(19, ["(w^)^3", "(-I + w w^T) w^", "-w^"],
+                                                             [W**3, (-EYE3 + OMEGA_OMEGA_T) * W, -W], ["w"])))
 
 
-@equation(20, 'Odd powers')
-def odd_powers():
-    vd, d = verdict([check(20, "(w^)^(2k+1) = -w^ at k=2", SKEW_W**5, -SKEW_W, ["w"], OMEGA_EZ)])
+@equation(20, "Odd powers")
+def skew_odd_powers():
+    W = SKEW_W
+    vd, d = verdict([check(20, "(w^)^(2k+1) = -w^ at k=2", W**5, -W, ["w"], OMEGA_EZ)])
     return result(vd, d + " Holds only for k = 1.",
-               corrected=r"{\omega^\wedge}^{2k+1} = (-1)^k\omega^\wedge,\ k \ge 0",
-               _verify=powers_text(20, 1))
+                  corrected=r"{\omega^\wedge}^{2k+1} = (-1)^k\omega^\wedge,\ k \ge 0",
+                  _verify=powers_text(20, 1))
 
 
-@equation(21, 'Series summation to Rodrigues')
-def series_summation_to_rodrigues():
+@equation(21, "Series summation to Rodrigues")
+def series_summation():
+    t = THETA
     j = sp.Symbol("j", integer=True, nonnegative=True)
-    odd = sp.simplify(sp.summation((-1)**j * THETA**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 0, sp.oo)))
-    even = sp.simplify(sp.summation((-1)**j * THETA**(2 * j + 2) / sp.factorial(2 * j + 2), (j, 0, sp.oo)))
+    odd = sp.simplify(sp.summation((-1)**j * t**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 0, sp.oo)))
+    even = sp.simplify(sp.summation((-1)**j * t**(2 * j + 2) / sp.factorial(2 * j + 2), (j, 0, sp.oo)))
     if sp.simplify(odd - SIN_T) != 0 or sp.simplify(even - (1 - COS_T)) != 0:
         raise AuditError("eq. (21): series sums")
     # what the seed's (18)/(20) would have given instead
-    s_odd = sp.simplify(THETA - sp.summation(THETA**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 1, sp.oo)))
-    s_even = sp.simplify(sp.summation(THETA**(2 * j + 2) / sp.factorial(2 * j + 2), (j, 0, sp.oo)))
+    s_odd = sp.simplify(t - sp.summation(t**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 1, sp.oo)))
+    s_even = sp.simplify(sp.summation(t**(2 * j + 2) / sp.factorial(2 * j + 2), (j, 0, sp.oo)))
     return result("holds", f"sum_j (-1)^j theta^(2j+1)/(2j+1)! = {fmt(odd)} and "
-               f"sum_j (-1)^j theta^(2j+2)/(2j+2)! = {fmt(even)} (sympy.summation). The alternating "
-               "signs are those of the true powers (-1)^j w^ and (-1)^(j+1) (w^)^2 (see corrected "
-               "(18), (20)); " + exp_check(21, R_EQ21, SKEW_W, ["w"])
-               + f" Note: (21) does NOT follow from (18)/(20) as written, which would give "
-               f"I + {fmt(s_odd)} w^ + {fmt(s_even)} (w^)^2 instead (not a rotation).")
+                  f"sum_j (-1)^j theta^(2j+2)/(2j+2)! = {fmt(even)} (sympy.summation). The alternating "
+                  "signs are those of the true powers (-1)^j w^ and (-1)^(j+1) (w^)^2 (see corrected "
+                  "(18), (20)); " + exp_check(21, R_EQ21, SKEW_W, ["w"])
+                  + f" Note: (21) does NOT follow from (18)/(20) as written, which would give "
+                  f"I + {fmt(s_odd)} w^ + {fmt(s_even)} (w^)^2 instead (not a rotation).")
 
 
-@equation(22, 'Rodrigues in the rotation vector')
-def rodrigues_in_the_rotation_vector():
-    SKEW_PHI = THETA * SKEW_W
-    lhs = EYE3 + SIN_T / THETA * SKEW_PHI + (1 - COS_T) / THETA**2 * SKEW_PHI**2
+@equation(22, "Rodrigues in the rotation vector")
+def rodrigues_in_rotation_vector():
+    t = THETA
+    P = t * SKEW_W
+    lhs = EYE3 + SIN_T / t * P + (1 - COS_T) / t**2 * P**2
     return result(*verdict([check(22, "(22) with [phi]x = theta w^ (theta != 0) vs (21)", lhs, R_EQ21)]))
 
 
-# --------------------------------------------------------------------------
-# II. rotation vector (23)-(25)
-# --------------------------------------------------------------------------
 SKEW_PHI = skew(PHI_VEC)
+
+
 R_EQ24 = EYE3 + SIN_T / THETA * SKEW_PHI + (1 - COS_T) / THETA**2 * SKEW_PHI**2
 
 
-@equation(23, 'Rotation vector')
+@equation(23, "Rotation vector")
 def rotation_vector():
-    lhs, rhs = PHI_VEC, THETA * SKEW_W
+    w, t, W = OMEGA, THETA, SKEW_W
+    lhs, rhs = PHI_VEC, t * W
     if lhs.shape == rhs.shape:
         raise AuditError("eq. (23): expected a shape mismatch")
     return result("fails", f"As written, the left side phi = [phi_x, phi_y, phi_z]^T has shape {lhs.shape} "
-               f"while theta w^ (w^ is the 3x3 skew matrix in the seed's own notation, (13)/(27)) has "
-               f"shape {rhs.shape}: a vector is equated with a matrix. The text ('w^ is unit rotation "
-               "axis') shows the intended meaning phi = theta w.",
-               corrected=r"\phi = \theta\,\omega,\quad [\phi]_\times = \theta\,\omega^\wedge,\quad "
-               r"\theta = \|\phi\|",
-               _verify=" ".join([must_hold(23, "[theta w]x = theta w^", skew(THETA * OMEGA), THETA * SKEW_W),
-                                 must_hold(23, "|theta w|^2 = theta^2", (THETA * OMEGA).dot(THETA * OMEGA), THETA**2, ["w"])]))
+                  f"while theta w^ (w^ is the 3x3 skew matrix in the seed's own notation, (13)/(27)) has "
+                  f"shape {rhs.shape}: a vector is equated with a matrix. The text ('w^ is unit rotation "
+                  "axis') shows the intended meaning phi = theta w.",
+                  corrected=r"\phi = \theta\,\omega,\quad [\phi]_\times = \theta\,\omega^\wedge,\quad "
+                  r"\theta = \|\phi\|",
+                  _verify=" ".join([must_hold(23, "[theta w]x = theta w^", skew(t * w), t * W),
+                                    must_hold(23, "|theta w|^2 = theta^2", (t * w).dot(t * w), t**2, ["w"])]))
 
 
-@equation(24, 'DCM from rotation vector')
+@equation(24, "DCM from rotation vector")
 def dcm_from_rotation_vector():
-    pt = {PHI_VEC[0]: sp.Rational(2, 7), PHI_VEC[1]: sp.Rational(3, 7), PHI_VEC[2]: sp.Rational(6, 7), THETA: 1}
-    r = [check(24, "(24) vs (2) with k = phi/theta", R_EQ24, rodrigues(PHI_VEC / THETA, COS_T, SIN_T), ["phi"], pt),
-         check(24, "R phi = phi", R_EQ24 * PHI_VEC, PHI_VEC, ["phi"], pt),
+    ph, t = PHI_VEC, THETA
+    pt = {ph[0]: sp.Rational(2, 7), ph[1]: sp.Rational(3, 7), ph[2]: sp.Rational(6, 7), t: 1}
+    r = [check(24, "(24) vs (2) with k = phi/theta", R_EQ24, rodrigues(ph / t, COS_T, SIN_T), ["phi"], pt),
+         check(24, "R phi = phi", R_EQ24 * ph, ph, ["phi"], pt),
          check(24, "R^T R = I", R_EQ24.T * R_EQ24, EYE3, ["phi"], pt)]
     return result(*verdict(r, ["Valid for theta = |phi| != 0 (removable singularity at 0)."]))
 
 
-@equation(25, 'Small-angle approximation')
+@equation(25, "Small-angle approximation")
 def small_angle_approximation():
+    t, P = THETA, SKEW_PHI
     x = sp.Symbol("theta", positive=True)
     A = sp.series(sp.sin(x) / x, x, 0, 4).removeO()
     B = sp.series((1 - sp.cos(x)) / x**2, x, 0, 4).removeO()
@@ -196,20 +215,20 @@ def small_angle_approximation():
     lim = sp.limit((1 - sp.cos(x)) / x**2, x, 0)
     if (a0, lim) != (1, b0) or b0 == 0:
         raise AuditError("eq. (25): series")
-    err = R_EQ24 - (EYE3 + SKEW_PHI)
+    err = R_EQ24 - (EYE3 + P)
     d = [must_hold(25, "R - (I + [phi]x) = (sin(theta)/theta - 1)[phi]x + (1-cos(theta))/theta^2 [phi]x^2",
-              err, (SIN_T / THETA - 1) * SKEW_PHI + (1 - COS_T) / THETA**2 * SKEW_PHI**2),
-         must_hold(25, "[phi]x^3 = -theta^2 [phi]x", SKEW_PHI**3, -THETA**2 * SKEW_PHI, ["phi"]),
+                   err, (SIN_T / t - 1) * P + (1 - COS_T) / t**2 * P**2),
+         must_hold(25, "[phi]x^3 = -theta^2 [phi]x", P**3, -t**2 * P, ["phi"]),
          must_hold(25, "(I + [phi]x)^T (I + [phi]x) - I = -[phi]x^2 (orthogonality defect)",
-              (EYE3 + SKEW_PHI).T * (EYE3 + SKEW_PHI) - EYE3, -SKEW_PHI**2)]
+                   (EYE3 + P).T * (EYE3 + P) - EYE3, -P**2)]
     c3 = -a2  # a2 theta^2 [phi]x = -a2 [phi]x^3
     return result("approximation",
-               f"sympy.series: sin(theta)/theta = {fmt(A)} + O(theta^4), (1-cos(theta))/theta^2 = "
-               f"{fmt(B)} + O(theta^4). The seed's 'first-order' value sin(theta)/theta = 1 is right, "
-               f"but (1-cos(theta))/theta^2 -> {lim} (limit), not 0: dropping it leaves the second-order "
-               f"error {b0} [phi]x^2, which is O(theta^2) (its trace is -|phi|^2). So I + [phi]x is a "
-               "first-order approximation of R (and is orthogonal only to first order). " + " ".join(d),
-               error_term=(rf"\mathbf{{R}} - (\mathbf{{I}} + [\phi]_\times) = {sp.latex(b0)}[\phi]_\times^2"
-                           rf" + {sp.latex(c3)}[\phi]_\times^3 + O(\theta^4) = O(\theta^2),"
-                           rf"\quad \frac{{1-\cos\theta}}{{\theta^2}} = {sp.latex(b0)} {sp.latex(b2)}"
-                           r"\theta^2 + O(\theta^4)").replace("+ -", "- "))
+                  f"sympy.series: sin(theta)/theta = {fmt(A)} + O(theta^4), (1-cos(theta))/theta^2 = "
+                  f"{fmt(B)} + O(theta^4). The seed's 'first-order' value sin(theta)/theta = 1 is right, "
+                  f"but (1-cos(theta))/theta^2 -> {lim} (limit), not 0: dropping it leaves the second-order "
+                  f"error {b0} [phi]x^2, which is O(theta^2) (its trace is -|phi|^2). So I + [phi]x is a "
+                  "first-order approximation of R (and is orthogonal only to first order). " + " ".join(d),
+                  error_term=(rf"\mathbf{{R}} - (\mathbf{{I}} + [\phi]_\times) = {sp.latex(b0)}[\phi]_\times^2"
+                              rf" + {sp.latex(c3)}[\phi]_\times^3 + O(\theta^4) = O(\theta^2),"
+                              rf"\quad \frac{{1-\cos\theta}}{{\theta^2}} = {sp.latex(b0)} {sp.latex(b2)}"
+                              r"\theta^2 + O(\theta^4)").replace("+ -", "- "))
