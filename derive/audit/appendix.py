@@ -29,7 +29,8 @@ def cross_product_geometric():
                   "form (40): " + " ".join([
                       must_hold(39, "|a x b|^2 = |a|^2|b|^2 - (a.b)^2 = |a|^2|b|^2 sin^2(theta) (Lagrange)",
                                 c.dot(c), a.dot(a) * b.dot(b) - a.dot(b)**2),
-                      must_hold(39, "(a x b).a = 0", c.dot(a), 0), must_hold(39, "(a x b).b = 0", c.dot(b), 0),
+                      must_hold(39, "(a x b).a = 0", c.dot(a), 0),
+                      must_hold(39, "(a x b).b = 0", c.dot(b), 0),
                       must_hold(39, "det[a, b, a x b] = |a x b|^2 >= 0 (right-handed)",
                                 sp.Matrix.hstack(a, b, c).det(), c.dot(c))]))
 
@@ -72,5 +73,6 @@ def cross_product_decomposition():
 
 @equation(43, "Perpendicular component (appendix)")
 def perpendicular_component_appendix():
-    k = AXIS_K
-    return result(*verdict([check(43, "v_perp = -k x (k x v)", V_PERP, -k.cross(k.cross(VEC_V)), ["k"], POINT_K)]))
+    k, v = AXIS_K, VEC_V
+    return result(*verdict([check(43, "v_perp = -k x (k x v)", V_PERP, -k.cross(k.cross(v)), ["k"],
+                                  POINT_K)]))

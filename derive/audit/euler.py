@@ -46,7 +46,8 @@ def dcm_from_euler_angles():
     return result("holds" if ok else "fails",
                   f"Numerical screen of all 12 intrinsic sequences x 6 angle orders at {fmt_point(pt)}: "
                   f"only {seq} with angles ({', '.join(names[x] for x in perm)}) matches. Then exactly: "
-                  + d + " So C_b^n = " + " ".join(f"R{ax}({role[x]})" for ax, x in zip(seq, perm)) + ", intrinsic "
+                  + d + " So C_b^n = " + " ".join(f"R{ax}({role[x]})" for ax, x in zip(seq, perm))
+                  + ", intrinsic "
                   f"{'-'.join(seq)}, with A = [theta (pitch), gamma (roll), psi (yaw)].")
 
 
@@ -66,14 +67,14 @@ def quaternion_dcm_section4():
 
 @equation(37, "DCM from rotation vector (section IV)")
 def dcm_from_rotation_vector_section4():
-    u, t, phi = AXIS_U, THETA, PHI
+    u, q, t, phi = AXIS_U, QUAT, THETA, PHI
     Phi = phi * u
     rod_u = EYE3 + skew(u) * sp.sin(phi) + skew(u)**2 * (1 - sp.cos(phi))
     first = EYE3 + sp.sin(phi) / phi * skew(Phi) + (1 - sp.cos(phi)) / phi**2 * skew(Phi)**2
     qu = sp.Matrix([sp.cos(phi / 2)]).col_join(u * sp.sin(phi / 2))
     r = [check(37, "middle (theta -> phi, [phi]x -> [Phi]x) = right side", first, rod_u),
          check(37, "C_b^n (corrected (36) at q = cos(phi/2) + u sin(phi/2)) = right side",
-               fixed_dcm().xreplace(dict(zip(QUAT, qu))), rod_u, ["u"])]
+               fixed_dcm().xreplace(dict(zip(q, qu))), rod_u, ["u"])]
     lit = EYE3 + sp.sin(t) / t * skew(Phi) + (1 - sp.cos(t)) / t**2 * skew(Phi)**2
     pt = {u[0]: 0, u[1]: 0, u[2]: 1, phi: sp.pi / 2, t: sp.pi / 3}
     bad = check(37, "literal reading with theta = pitch of A", lit, rod_u, ["u"], pt)

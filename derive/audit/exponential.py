@@ -55,11 +55,11 @@ def exponential_map():
 
 @equation(15, "Maclaurin series of exp")
 def maclaurin_series():
-    t, W = THETA, SKEW_W
+    t, W, ct, st = THETA, SKEW_W, COS_T, SIN_T
     out = []
     for j in range(9):
-        sj = sp.diff(SIN_T, t, j).subs(t, 0) / sp.factorial(j)
-        cj = sp.diff(1 - COS_T, t, j).subs(t, 0) / sp.factorial(j)
+        sj = sp.diff(st, t, j).subs(t, 0) / sp.factorial(j)
+        cj = sp.diff(1 - ct, t, j).subs(t, 0) / sp.factorial(j)
         out.append(check(15, f"theta^{j} coefficient", (EYE3 if j == 0 else ZERO3) + sj * W + cj * W**2,
                          W**j / sp.factorial(j), ["w"]))
     if not all(o[0] for o in out):
@@ -81,7 +81,8 @@ def skew_square():
     W = SKEW_W
     ok, d = check(16, "(w^)^2 = -I + w^ (w^)^T", W**2, RHS_EQ16, ["w"], OMEGA_EZ)
     return result("holds" if ok else "fails", " ".join([
-        must_hold(16, "as written w^ (w^)^T = I - w w^T, so the right side is -w w^T", W * W.T, EYE3 - OMEGA_OMEGA_T, ["w"]),
+        must_hold(16, "as written w^ (w^)^T = I - w w^T, so the right side is -w w^T", W * W.T,
+                  EYE3 - OMEGA_OMEGA_T, ["w"]),
         d]), corrected=r"{\omega^\wedge}^2 = -\mathbf{I} + \omega\omega^T",
         _verify=must_hold(16, "corrected (w^)^2 = -I + w w^T", W**2, -EYE3 + OMEGA_OMEGA_T, ["w"]))
 
@@ -97,8 +98,9 @@ def skew_fourth_power():
     vd, d = verdict(r, [alt[1]])
     return result(vd, d, corrected=r"{\omega^\wedge}^4 = {\omega^\wedge}^2{\omega^\wedge}^2 = "
                   r"(-\mathbf{I} + \omega\omega^T)^2 = \mathbf{I} - \omega\omega^T = -{\omega^\wedge}^2",
-                  _verify=" ".join(r[1] for r in check_chain(17, ["(w^)^4", "(-I + w w^T)^2", "I - w w^T", "-(w^)^2"],
-                                                             [W**4, (-EYE3 + OMEGA_OMEGA_T)**2, EYE3 - OMEGA_OMEGA_T, -W**2], ["w"])))
+                  _verify=" ".join(r[1] for r in check_chain(
+                      17, ["(w^)^4", "(-I + w w^T)^2", "I - w w^T", "-(w^)^2"],
+                      [W**4, (-EYE3 + OMEGA_OMEGA_T)**2, EYE3 - OMEGA_OMEGA_T, -W**2], ["w"])))
 
 
 def powers_text(eq, odd):
@@ -129,7 +131,8 @@ def skew_third_power():
     mid = RHS_EQ16 * W
     r = check_chain(19, ["(w^)^3", "(-I + w^ (w^)^T) w^", "-w^"], [W**3, mid, -W], ["w"], OMEGA_EZ)
     r.append(check(19, "final claim (w^)^3 = -w^", W**3, -W, ["w"], OMEGA_EZ))
-    vd, d = verdict(r, [must_hold(19, "the middle expression as written is the zero matrix", mid, ZERO3, ["w"])
+    vd, d = verdict(r, [must_hold(19, "the middle expression as written is the zero matrix", mid, ZERO3,
+                                  ["w"])
                         + " So the final claim is right but the intermediate step is wrong."])
     return result(vd, d, corrected=r"{\omega^\wedge}^3 = (-\mathbf{I} + \omega\omega^T)\omega^\wedge"
                   r" = -\omega^\wedge",
@@ -148,11 +151,11 @@ def skew_odd_powers():
 
 @equation(21, "Series summation to Rodrigues")
 def series_summation():
-    t = THETA
+    t, W, ct, st = THETA, SKEW_W, COS_T, SIN_T
     j = sp.Symbol("j", integer=True, nonnegative=True)
     odd = sp.simplify(sp.summation((-1)**j * t**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 0, sp.oo)))
     even = sp.simplify(sp.summation((-1)**j * t**(2 * j + 2) / sp.factorial(2 * j + 2), (j, 0, sp.oo)))
-    if sp.simplify(odd - SIN_T) != 0 or sp.simplify(even - (1 - COS_T)) != 0:
+    if sp.simplify(odd - st) != 0 or sp.simplify(even - (1 - ct)) != 0:
         raise AuditError("eq. (21): series sums")
     # what the seed's (18)/(20) would have given instead
     s_odd = sp.simplify(t - sp.summation(t**(2 * j + 1) / sp.factorial(2 * j + 1), (j, 1, sp.oo)))
@@ -160,16 +163,16 @@ def series_summation():
     return result("holds", f"sum_j (-1)^j theta^(2j+1)/(2j+1)! = {fmt(odd)} and "
                   f"sum_j (-1)^j theta^(2j+2)/(2j+2)! = {fmt(even)} (sympy.summation). The alternating "
                   "signs are those of the true powers (-1)^j w^ and (-1)^(j+1) (w^)^2 (see corrected "
-                  "(18), (20)); " + exp_check(21, R_EQ21, SKEW_W, ["w"])
+                  "(18), (20)); " + exp_check(21, R_EQ21, W, ["w"])
                   + f" Note: (21) does NOT follow from (18)/(20) as written, which would give "
                   f"I + {fmt(s_odd)} w^ + {fmt(s_even)} (w^)^2 instead (not a rotation).")
 
 
 @equation(22, "Rodrigues in the rotation vector")
 def rodrigues_in_rotation_vector():
-    t = THETA
-    P = t * SKEW_W
-    lhs = EYE3 + SIN_T / t * P + (1 - COS_T) / t**2 * P**2
+    t, W, ct, st = THETA, SKEW_W, COS_T, SIN_T
+    P = t * W
+    lhs = EYE3 + st / t * P + (1 - ct) / t**2 * P**2
     return result(*verdict([check(22, "(22) with [phi]x = theta w^ (theta != 0) vs (21)", lhs, R_EQ21)]))
 
 
@@ -181,8 +184,8 @@ R_EQ24 = EYE3 + SIN_T / THETA * SKEW_PHI + (1 - COS_T) / THETA**2 * SKEW_PHI**2
 
 @equation(23, "Rotation vector")
 def rotation_vector():
-    w, t, W = OMEGA, THETA, SKEW_W
-    lhs, rhs = PHI_VEC, t * W
+    w, ph, t, W = OMEGA, PHI_VEC, THETA, SKEW_W
+    lhs, rhs = ph, t * W
     if lhs.shape == rhs.shape:
         raise AuditError("eq. (23): expected a shape mismatch")
     return result("fails", f"As written, the left side phi = [phi_x, phi_y, phi_z]^T has shape {lhs.shape} "
@@ -197,9 +200,9 @@ def rotation_vector():
 
 @equation(24, "DCM from rotation vector")
 def dcm_from_rotation_vector():
-    ph, t = PHI_VEC, THETA
+    ph, t, ct, st = PHI_VEC, THETA, COS_T, SIN_T
     pt = {ph[0]: sp.Rational(2, 7), ph[1]: sp.Rational(3, 7), ph[2]: sp.Rational(6, 7), t: 1}
-    r = [check(24, "(24) vs (2) with k = phi/theta", R_EQ24, rodrigues(ph / t, COS_T, SIN_T), ["phi"], pt),
+    r = [check(24, "(24) vs (2) with k = phi/theta", R_EQ24, rodrigues(ph / t, ct, st), ["phi"], pt),
          check(24, "R phi = phi", R_EQ24 * ph, ph, ["phi"], pt),
          check(24, "R^T R = I", R_EQ24.T * R_EQ24, EYE3, ["phi"], pt)]
     return result(*verdict(r, ["Valid for theta = |phi| != 0 (removable singularity at 0)."]))
@@ -207,7 +210,7 @@ def dcm_from_rotation_vector():
 
 @equation(25, "Small-angle approximation")
 def small_angle_approximation():
-    t, P = THETA, SKEW_PHI
+    t, ct, st, P = THETA, COS_T, SIN_T, SKEW_PHI
     x = sp.Symbol("theta", positive=True)
     A = sp.series(sp.sin(x) / x, x, 0, 4).removeO()
     B = sp.series((1 - sp.cos(x)) / x**2, x, 0, 4).removeO()
@@ -217,7 +220,7 @@ def small_angle_approximation():
         raise AuditError("eq. (25): series")
     err = R_EQ24 - (EYE3 + P)
     d = [must_hold(25, "R - (I + [phi]x) = (sin(theta)/theta - 1)[phi]x + (1-cos(theta))/theta^2 [phi]x^2",
-                   err, (SIN_T / t - 1) * P + (1 - COS_T) / t**2 * P**2),
+                   err, (st / t - 1) * P + (1 - ct) / t**2 * P**2),
          must_hold(25, "[phi]x^3 = -theta^2 [phi]x", P**3, -t**2 * P, ["phi"]),
          must_hold(25, "(I + [phi]x)^T (I + [phi]x) - I = -[phi]x^2 (orthogonality defect)",
                    (EYE3 + P).T * (EYE3 + P) - EYE3, -P**2)]

@@ -25,8 +25,9 @@ def rotation_matrix_action():
 
 @equation(27, "Half-angle Rodrigues")
 def half_angle_rodrigues():
-    WL = SKEW_LMN
-    r = [check(27, "line 1 = line 2 (half-angle formulas)", EYE3 + SIN_T * WL + (1 - COS_T) * WL**2, R_EQ27, ["lmn"])]
+    WL, ct, st = SKEW_LMN, COS_T, SIN_T
+    r = [check(27, "line 1 = line 2 (half-angle formulas)", EYE3 + st * WL + (1 - ct) * WL**2, R_EQ27,
+               ["lmn"])]
     return result(*verdict(r))
 
 
@@ -40,11 +41,11 @@ def seed28_matrices():
 
 @equation(28, "Half-angle DCM (expanded)")
 def half_angle_dcm():
-    l, m, n, WL, ch, sh = DIR_L, DIR_M, DIR_N, SKEW_LMN, COS_HALF, SIN_HALF
+    l, m, n, t, WL, ct, st, ch, sh = DIR_L, DIR_M, DIR_N, THETA, SKEW_LMN, COS_T, SIN_T, COS_HALF, SIN_HALF
     S1, S2 = seed28_matrices()
     F2 = sh**2 * sp.Matrix([[-(m**2 + n**2), l * m, l * n], [l * m, -(l**2 + n**2), m * n],
                             [l * n, m * n, -(m**2 + l**2)]])
-    pt = {l: 1, m: 0, n: 0, THETA: sp.pi}
+    pt = {l: 1, m: 0, n: 0, t: sp.pi}
     r = [check(28, "first matrix: 2cos(theta/2)[...] = 2 sin(theta/2)cos(theta/2) w^", 2 * ch * S1,
                2 * sh * ch * WL),
          check(28, "second matrix: 2[...] = 2 sin^2(theta/2) (w w^T - I)", 2 * S2,
@@ -57,13 +58,14 @@ def half_angle_dcm():
                                     + "+ 2" + sp.latex(F2)),
                   _verify=" ".join([must_hold(28, "corrected vs (27)", corr, R_EQ27, ["lmn"]),
                                     must_hold(28, "corrected vs line 1 of (27)", corr,
-                                              EYE3 + SIN_T * WL + (1 - COS_T) * WL**2, ["lmn"])]))
+                                              EYE3 + st * WL + (1 - ct) * WL**2, ["lmn"])]))
 
 
 @equation(29, "Quaternion from axis-angle")
 def quaternion_from_axis_angle():
     return result("definition", "Defines q from the axis (l, m, n) and the angle theta. Checked: "
-                  + must_hold(29, "q0^2+q1^2+q2^2+q3^2 = 1 (the line after (29))", Q_EQ29.dot(Q_EQ29), 1, ["lmn"]))
+                  + must_hold(29, "q0^2+q1^2+q2^2+q3^2 = 1 (the line after (29))", Q_EQ29.dot(Q_EQ29), 1,
+                              ["lmn"]))
 
 
 @equation(30, "Quaternion as scalar + vector")
@@ -82,15 +84,18 @@ def audit_quaternion_dcm(eq):
     S = seed_dcm()
     pt29 = {DIR_L: 1, DIR_M: 0, DIR_N: 0, THETA: sp.pi / 2}
     r = [check(eq, "as written vs the DCM of q (x) v (x) q* (Hamilton)", S, R_SANDWICH, ["q"], Q_X90),
-         check(eq, "as written with (29) vs Rodrigues (27)", S.xreplace(Q_FROM_AXIS_ANGLE), R_EQ27, ["lmn"], pt29)]
+         check(eq, "as written with (29) vs Rodrigues (27)", S.xreplace(Q_FROM_AXIS_ANGLE), R_EQ27,
+               ["lmn"], pt29)]
     det = sp.simplify(S.xreplace(Q_X90).det())
     vd, d = verdict(r, [f"At that q (90 deg about x) the matrix as written has det = {det}: "
                         "a reflection, not a rotation. Entry (2,3) must be 2(q2 q3 - q0 q1)."])
     F = fixed_dcm()
     return result(vd, d, corrected=r"\mathbf{R}_b^R = " + sp.latex(F) if eq == 31 else
                   r"\mathbf{C}_b^n = " + sp.latex(F),
-                  _verify=" ".join([must_hold(eq, "corrected = DCM of q (x) v (x) q* (no constraint needed)", F, R_SANDWICH),
-                                    must_hold(eq, "corrected with (29) = (27)", F.xreplace(Q_FROM_AXIS_ANGLE), R_EQ27, ["lmn"])]))
+                  _verify=" ".join([
+                      must_hold(eq, "corrected = DCM of q (x) v (x) q* (no constraint needed)", F, R_SANDWICH),
+                      must_hold(eq, "corrected with (29) = (27)", F.xreplace(Q_FROM_AXIS_ANGLE), R_EQ27,
+                                ["lmn"])]))
 
 
 @equation(31, "Quaternion DCM")
@@ -117,7 +122,8 @@ def quaternion_sandwich():
     sw = quat_mul(quat_mul(Q_EQ29, pure(v)), quat_conj(Q_EQ29))
     r = [check(33, "scalar part of Q (x) r_b (x) Q* = 0", sw[0], 0),
          check(33, "vector part = R r_b with R from (27)", sw[1:, 0], R_EQ27 * v, ["lmn"]),
-         check(33, "vector part = corrected (31) R(Q) r_b", sw[1:, 0], fixed_dcm().xreplace(Q_FROM_AXIS_ANGLE) * v)]
+         check(33, "vector part = corrected (31) R(Q) r_b", sw[1:, 0],
+               fixed_dcm().xreplace(Q_FROM_AXIS_ANGLE) * v)]
     return result(*verdict(r, ["(r_b is written v here.)"]))
 
 
@@ -135,13 +141,13 @@ def zyx_quat_numeric(angles):
 
 @equation(34, "Euler angles from quaternion")
 def euler_from_quaternion():
-    t, phi, psi, ct = THETA, PHI, PSI, COS_T
+    q, t, phi, psi, ct, st = QUAT, THETA, PHI, PSI, COS_T, SIN_T
     qz = sequence_quat("zyx", (psi, t, phi))
     q0, q1, q2, q3 = qz
     Rz = sequence_dcm("zyx", (psi, t, phi))
     parts = [(2 * (q0 * q1 + q2 * q3), ct * sp.sin(phi), Rz[2, 1], "roll numerator"),
              (q0**2 - q1**2 - q2**2 + q3**2, ct * sp.cos(phi), Rz[2, 2], "roll denominator"),
-             (2 * (q0 * q2 - q1 * q3), SIN_T, -Rz[2, 0], "arcsin argument"),
+             (2 * (q0 * q2 - q1 * q3), st, -Rz[2, 0], "arcsin argument"),
              (2 * (q0 * q3 + q1 * q2), ct * sp.sin(psi), Rz[1, 0], "yaw numerator"),
              (q0**2 + q1**2 - q2**2 - q3**2, ct * sp.cos(psi), Rz[0, 0], "yaw denominator")]
     for e, want, entry, name in parts:
@@ -151,7 +157,8 @@ def euler_from_quaternion():
          "denominators and the arcsin argument reduce (modulo the half-angle relations) to "
          "cos(theta)sin(phi), cos(theta)cos(phi), sin(theta), cos(theta)sin(psi), cos(theta)cos(psi), "
          "which are the entries R32, R33, -R31, R21, R11 of Rz(psi) Ry(theta) Rx(phi) (expanded).",
-         must_hold(34, "DCM of that q = Rz(psi) Ry(theta) Rx(phi)", R_SANDWICH.xreplace(dict(zip(QUAT, qz))), Rz)]
+         must_hold(34, "DCM of that q = Rz(psi) Ry(theta) Rx(phi)", R_SANDWICH.xreplace(dict(zip(q, qz))),
+                   Rz)]
     ang = (2.5, 0.3, -2.0)                          # roll, pitch, yaw
     qn = zyx_quat_numeric(ang)
     seed = seed34_angles(qn, lambda y, x: math.atan(y / x))
@@ -160,7 +167,8 @@ def euler_from_quaternion():
     dist = np.abs(R(seed) - R(ang)).max()
     grid = [(r_, p_, y_) for r_ in np.linspace(-3.0, 3.0, 7) for p_ in (-1.2, 0.0, 1.2)
             for y_ in np.linspace(-3.0, 3.0, 7)]
-    worst = max(max(abs(a_ - b_) for a_, b_ in zip(seed34_angles(zyx_quat_numeric(g), math.atan2), g)) for g in grid)
+    worst = max(max(abs(got - want) for got, want in zip(seed34_angles(zyx_quat_numeric(g), math.atan2), g))
+                for g in grid)
     if not (dist > 0.1 and worst < 1e-12):
         raise AuditError("eq. (34): numeric check")
     f6 = lambda xs: "(" + ", ".join(f"{x:.6f}" for x in xs) + ")"

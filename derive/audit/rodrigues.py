@@ -28,10 +28,10 @@ def rodrigues_matrix_form():
 
 @equation(3, "Parallel/perpendicular decomposition")
 def decomposition():
-    k = AXIS_K
+    k, v = AXIS_K, VEC_V
     return result("definition", "Defines the split v = v_par + v_perp with v_par = (v.k)k, "
                   "v_perp = v - v_par (4),(5). " + " ".join([
-                      must_hold(3, "v_par + v_perp = v", V_PAR + V_PERP, VEC_V),
+                      must_hold(3, "v_par + v_perp = v", V_PAR + V_PERP, v),
                       must_hold(3, "k x v_par = 0 (parallel)", k.cross(V_PAR), sp.zeros(3, 1)),
                       must_hold(3, "k . v_perp = 0 (orthogonal)", k.dot(V_PERP), 0, ["k"])]))
 
@@ -60,45 +60,50 @@ def parallel_invariant():
 
 @equation(7, "Rotation of the perpendicular component")
 def perpendicular_rotation():
-    k = AXIS_K
+    k, v, ct, st = AXIS_K, VEC_V, COS_T, SIN_T
     r = [check(7, "R v_perp = cos(theta) v_perp + sin(theta) k x v_perp", R_EQ2 * V_PERP,
-               COS_T * V_PERP + SIN_T * k.cross(V_PERP), ["k"], POINT_K),
-         check(7, "k x v_perp = k x v", k.cross(V_PERP), k.cross(VEC_V), (), POINT_K)]
+               ct * V_PERP + st * k.cross(V_PERP), ["k"], POINT_K),
+         check(7, "k x v_perp = k x v", k.cross(V_PERP), k.cross(v), (), POINT_K)]
     return result(*verdict(r))
 
 
-LINES_EQ8 = [R_EQ2 * V_PAR + R_EQ2 * V_PERP, V_PAR + COS_T * V_PERP + SIN_T * AXIS_K.cross(VEC_V),
-             V_PAR + COS_T * (VEC_V - V_PAR) + SIN_T * AXIS_K.cross(VEC_V), COS_T * VEC_V + (1 - COS_T) * V_PAR + SIN_T * AXIS_K.cross(VEC_V),
-             V_ROT_EQ1]
-
-
-LINES_EQ9 = LINES_EQ8[:2] + [VEC_V - V_PERP + COS_T * V_PERP + SIN_T * AXIS_K.cross(VEC_V),
-                             VEC_V + SIN_T * AXIS_K.cross(VEC_V) + (COS_T - 1) * V_PERP,
-                             VEC_V + SIN_T * AXIS_K.cross(VEC_V) + (1 - COS_T) * AXIS_K.cross(AXIS_K.cross(VEC_V))]
+def derivation_lines():
+    """The five lines of (8) and of (9), each as a vector."""
+    k, v, ct, st = AXIS_K, VEC_V, COS_T, SIN_T
+    eq8 = [R_EQ2 * V_PAR + R_EQ2 * V_PERP, V_PAR + ct * V_PERP + st * k.cross(v),
+           V_PAR + ct * (v - V_PAR) + st * k.cross(v), ct * v + (1 - ct) * V_PAR + st * k.cross(v),
+           V_ROT_EQ1]
+    eq9 = eq8[:2] + [v - V_PERP + ct * V_PERP + st * k.cross(v),
+                     v + st * k.cross(v) + (ct - 1) * V_PERP,
+                     v + st * k.cross(v) + (1 - ct) * k.cross(k.cross(v))]
+    return eq8, eq9
 
 
 @equation(8, "Derivation of (1)")
 def derivation_of_eq1():
+    lines = derivation_lines()[0]
     names = [f"line {i + 1}" for i in range(5)]
-    r = [check(8, "v_par,rot + v_perp,rot = R v", LINES_EQ8[0], R_EQ2 * VEC_V, (), POINT_K)]
-    return result(*verdict(r + check_chain(8, names, LINES_EQ8, ["k"], POINT_K)))
+    r = [check(8, "v_par,rot + v_perp,rot = R v", lines[0], R_EQ2 * VEC_V, (), POINT_K)]
+    return result(*verdict(r + check_chain(8, names, lines, ["k"], POINT_K)))
 
 
 @equation(9, "Derivation of (11)")
 def derivation_of_eq11():
     names = [f"line {i + 1}" for i in range(5)]
-    return result(*verdict(check_chain(9, names, LINES_EQ9, ["k"], POINT_K)))
+    return result(*verdict(check_chain(9, names, derivation_lines()[1], ["k"], POINT_K)))
 
 
 @equation(10, "Rodrigues, cos form")
 def rodrigues_cos_form():
-    k, v, ct = AXIS_K, VEC_V, COS_T
-    lhs = ct * v + (1 - ct) * v.dot(k) * k + SIN_T * k.cross(v)
-    return result(*verdict([check(10, "(10) vs R v, R = exp(theta k^) from (2)", lhs, R_EQ2 * v, (), POINT_K)]))
+    k, v, ct, st = AXIS_K, VEC_V, COS_T, SIN_T
+    lhs = ct * v + (1 - ct) * v.dot(k) * k + st * k.cross(v)
+    return result(*verdict([check(10, "(10) vs R v, R = exp(theta k^) from (2)", lhs, R_EQ2 * v, (),
+                                  POINT_K)]))
 
 
 @equation(11, "Rodrigues, cross form")
 def rodrigues_cross_form():
-    k, v = AXIS_K, VEC_V
-    lhs = v + SIN_T * k.cross(v) + (1 - COS_T) * k.cross(k.cross(v))
-    return result(*verdict([check(11, "(11) vs R v, R = exp(theta k^) from (2)", lhs, R_EQ2 * v, ["k"], POINT_K)]))
+    k, v, ct, st = AXIS_K, VEC_V, COS_T, SIN_T
+    lhs = v + st * k.cross(v) + (1 - ct) * k.cross(k.cross(v))
+    return result(*verdict([check(11, "(11) vs R v, R = exp(theta k^) from (2)", lhs, R_EQ2 * v, ["k"],
+                                  POINT_K)]))
