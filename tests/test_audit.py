@@ -73,6 +73,52 @@ def test_undecidable_check_raises():
         audit.must_hold(99, "x = 0", x, 0)
 
 
+SECTIONS = {"rodrigues": range(1, 12), "exponential": range(12, 26), "quaternion": range(26, 35),
+            "euler": range(35, 38), "appendix": range(38, 44)}
+
+
+def test_every_seed_equation_has_exactly_one_registered_check():
+    assert sorted(audit.SEED) == sorted(audit.CHECKS) == list(range(1, 44))
+    for eq, registered in audit.CHECKS.items():
+        assert registered.equation == eq and registered.title
+        section = registered.run.__module__.rsplit(".", 1)[1]
+        assert eq in SECTIONS[section], (eq, section)
+    planted = dict(audit.CHECKS)
+    with pytest.raises(audit.AuditError, match=r"\(35\) has two checks"):
+        audit.equation(35, "a second check of (35)", registry=planted)(lambda: None)
+
+
+def _planted(eq, run):
+    checks = dict(audit.CHECKS)
+    del checks[eq]
+    audit.equation(eq, "planted", registry=checks)(run)
+    return checks
+
+
+def test_planted_wrong_check_raises_naming_the_equation():
+    x = sp.Symbol("x", real=True)
+    wrong_identity = _planted(5, lambda: {"verdict": "holds",
+                                          "detail": audit.must_hold(5, "x = x + 1", x, x + 1)})
+    with pytest.raises(audit.AuditError, match=r"\(5\)"):
+        audit.run_audit(wrong_identity)
+    unnamed_error = _planted(7, lambda: audit.must_hold(99, "x^2 = x", x**2, x))
+    with pytest.raises(audit.AuditError, match=r"eq\. \(7\) planted: .*\(99\)"):
+        audit.run_audit(unnamed_error)
+    fails_uncorrected = _planted(12, lambda: {"verdict": "fails", "detail": "no corrected form"})
+    with pytest.raises(audit.AuditError, match=r"\(12\): fails without a corrected form"):
+        audit.run_audit(fails_uncorrected)
+    missing = dict(audit.CHECKS)
+    del missing[40]
+    with pytest.raises(audit.AuditError, match=r"missing \[40\]"):
+        audit.run_audit(missing)
+
+
+def test_check_outside_the_polynomial_class_names_the_equation():
+    x, y = sp.symbols("x y", real=True)
+    with pytest.raises(audit.AuditError, match=r"eq\. \(98\): cannot turn atan2"):
+        audit.check(98, "atan2", sp.atan2(y, x), 0)
+
+
 # --- independent numeric counterexample for (31), plain numpy -----------------
 def hamilton(p, q):
     p0, pv, q0, qv = p[0], p[1:], q[0], q[1:]
