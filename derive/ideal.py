@@ -99,8 +99,8 @@ def normal_forms(exprs, relations=(), gens=None):
     polynomial variables (plus the trig symbols); None means every free symbol.
     Other symbols are coefficients."""
     polys, trig, trig_labels, inverse = trig_to_poly(exprs)
+    labels = [r.label for r in relations if r.label] + trig_labels
     relations = list(relations) + trig
-    labels = [r.label for r in relations[:len(relations) - len(trig)] if r.label] + trig_labels
     nums = [sp.expand(sp.numer(sp.together(e))) for e in polys]
     if not relations:
         return NormalForms(nums, labels, inverse)
