@@ -72,8 +72,8 @@ class AttitudeCPrinter(C99CodePrinter):
         self.printed = set()      # symbols that occur in the printed text
 
     def _print(self, expr, **kw):
-        if expr is sp.nan:
-            return "NAN"                  # <math.h>: a float constant expression (C99 7.12)
+        if expr is sp.nan:                # <math.h> NAN is a float constant expression (C99 7.12)
+            return "NAN" if self.precision == "f32" else "(double)NAN"
         if opcount.is_literal(expr):
             return literal(expr, self.precision)
         return super()._print(expr, **kw)

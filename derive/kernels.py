@@ -232,7 +232,7 @@ def k_rotvec_to_dcm():
                   [Call("rotvec_to_quat", tuple(phi), qs), Call("quat_to_dcm", qs, Rt)], {"R": list(Rt)},
                   "DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, "
                   "evaluated as R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).",
-                  "22, 24, 37", "all phi")
+                  "22, 24, 37", "all finite phi")
 
 
 def k_rotvec_to_dcm_small():

@@ -20,10 +20,10 @@ from toolchain import run, which
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "casadi.md"
 DOMAIN_ROWS = {        # docs/casadi.md row -> registry domain
-    "all inputs": ("all v", "all p, q", "all q", "all phi", "all angles"),
+    "all inputs": ("all v", "all p, q", "all q", "all finite phi", "all angles"),
     "small `|phi|` (first order)": ("small |phi|",),
     "unit quaternion, `|q| = 1`": ("|q| = 1",),
-    "any `q != 0` (scale-invariant)": ("q != 0, |q|^2 without overflow or underflow",),
+    "any `q != 0` (scale-invariant)": ("q != 0 (any finite scale)",),
     "unit axis, `|k| = 1`": ("|k| = 1",),
     "orthonormal `R`, `det R = +1`": ("R orthonormal, det R = 1",),
 }

@@ -400,7 +400,7 @@ void att_rotvec_to_quat_f32(const float phi[3], float q[4]);
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 22, 24, 37.
  *
  * @param[in]  phi  rotation vector theta*axis; double[3]
@@ -417,7 +417,7 @@ void att_rotvec_to_dcm_f64(const double phi[3], double R[9]);
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
- * Domain: all phi.
+ * Domain: all finite phi.
  * Seed equation: 22, 24, 37.
  *
  * @param[in]  phi  rotation vector theta*axis; float[3]

@@ -692,10 +692,10 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(R02, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R20*s3 + R21*c3, R10*s3 + R11*c3);
     double e1;
@@ -903,10 +903,10 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(-R01, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R10*s3 - R12*c3, R22*c3 - R20*s3);
     double e1;
@@ -1114,10 +1114,10 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(-R12, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R21*s3 - R20*c3, R00*c3 - R01*s3);
     double e1;
@@ -1324,10 +1324,10 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(R10, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R01*s3 + R02*c3, R21*s3 + R22*c3);
     double e1;
@@ -1535,10 +1535,10 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(R21, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R10*c3 + R12*s3, R00*c3 + R02*s3);
     double e1;
@@ -1747,10 +1747,10 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(-R20, n1);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R02*s3 - R01*c3, R11*c3 - R12*s3);
     double e1;
@@ -1953,10 +1953,10 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R00);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R21*c3 - R22*s3, R11*c3 - R12*s3);
     double e1;
@@ -2159,10 +2159,10 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R00);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     double e1;
@@ -2365,10 +2365,10 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R11);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     double e1;
@@ -2571,10 +2571,10 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R11);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R02*c3 - R00*s3, R22*c3 - R20*s3);
     double e1;
@@ -2778,10 +2778,10 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R22);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(R10*c3 - R11*s3, R00*c3 - R01*s3);
     double e1;
@@ -2983,10 +2983,10 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
         s3 = y3;
         e2 = atan2(n1, R22);
     } else {  /* non-finite entry: NaN */
-        r3 = NAN;
-        c3 = NAN;
-        s3 = NAN;
-        e2 = NAN;
+        r3 = (double)NAN;
+        c3 = (double)NAN;
+        s3 = (double)NAN;
+        e2 = (double)NAN;
     }
     const double r1 = atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     double e1;

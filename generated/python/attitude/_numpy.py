@@ -1796,7 +1796,7 @@ def rotvec_to_dcm(phi):
     evaluated as R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.
+    Domain: all finite phi.
     Seed equation: 22, 24, 37.
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous

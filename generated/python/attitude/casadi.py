@@ -475,7 +475,7 @@ def rotvec_to_dcm(phi):
     """DCM of the rotation vector phi: I + sin t/t [phi]x + (1-cos t)/t^2 [phi]x^2, evaluated as R(q(phi)) with the half-angle coefficients (no 0/0, no cancellation).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
-    Domain: all phi.  Seed equation: 22, 24, 37.
+    Domain: all finite phi.  Seed equation: 22, 24, 37.
 
     Args:
         phi: 3x1 column vector, rotation vector theta*axis.
