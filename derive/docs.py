@@ -4,9 +4,9 @@
 def _step_md(st):
     eq = f"**({st.eq})** " if st.eq not in ("-", "") else ""
     out = f"- {eq}{st.text}"
+    if st.table:
+        return out + "\n\n" + st.table + "\n"
     if st.latex:
-        if st.latex.lstrip().startswith("|"):          # a Markdown table
-            return out + "\n\n" + st.latex + "\n"
         out += f"\n\n  $$ {st.latex} $$\n"
     return out
 
@@ -14,7 +14,8 @@ def _step_md(st):
 def derivations_md(ledger, registry):
     parts = ["# Derivations\n",
              "Written by `python -m derive` from the SymPy computations in `derive/`; every "
-             "formula below is a SymPy result, every identity was proven by the same run "
+             "displayed formula below is `sympy.latex` of the object the derivation computed "
+             "(the ledger takes no LaTeX text), every identity was proven by the same run "
              "(list at the end). Bold numbers are the seed's equation numbers. Conventions: "
              "[conventions.md](conventions.md); what the seed gets wrong: "
              "[seed-audit.md](seed-audit.md).\n"]

@@ -84,8 +84,8 @@ def derive_all():
         R, q = dcm(seq), quat(seq)
         rP, rM = prove_extraction(seq)
         out[seq] = {"R": R, "q": q}
-        L.step("35", f"Sequence {seq}: DCM", R, f"R_{{{seq}}}")
-        L.step("-", f"Sequence {seq}: quaternion", q.T, f"q_{{{seq}}}^T")
+        L.step("35", f"Sequence {seq}: DCM", R, sp.MatrixSymbol(f"R_{{{seq}}}", 3, 3))
+        L.step("-", f"Sequence {seq}: quaternion", q.T, sp.MatrixSymbol(f"q_{{{seq}}}", 4, 1).T)
     L.step("-", "Extraction (all 12 proven by SymPy): with the pairs $P$, $M$ of "
                 "`extraction_pairs`, $P = r_P(\\cos\\sigma, \\sin\\sigma)$, "
                 "$M = r_M(\\cos\\delta, \\sin\\delta)$, $\\sigma, \\delta$ the half sum and half "

@@ -17,9 +17,31 @@ class DerivationError(RuntimeError):
 
 @dataclass
 class Step:
+    """One line of the derivation.  A displayed formula is kept as the SymPy
+    objects it is rendered from (`lhs`, `rhs`), never as typed LaTeX; `table`
+    is a Markdown table of computed values."""
     eq: str            # seed equation label, e.g. "21" or "-"
     text: str
-    latex: str = ""
+    lhs: object = None
+    rhs: object = None
+    table: str = ""
+
+    @property
+    def latex(self):
+        return render(self.lhs, self.rhs)
+
+
+def _is_sympy(obj):
+    return isinstance(obj, (sp.Basic, sp.MatrixBase))
+
+
+def render(lhs, rhs):
+    """LaTeX of `lhs = rhs`; rhs may be a tuple of terms (e.g. a matrix and an O term)."""
+    if rhs is None:
+        return ""
+    terms = rhs if isinstance(rhs, tuple) else (rhs,)
+    body = " + ".join(sp.latex(t) for t in terms)
+    return f"{sp.latex(lhs)} = {body}" if lhs is not None else body
 
 
 @dataclass
@@ -51,12 +73,17 @@ class Ledger:
         return self
 
     def step(self, eq, text, expr=None, lhs=None):
-        body = ""
-        if expr is not None:
-            body = sp.latex(expr) if not isinstance(expr, str) else expr
-            if lhs:
-                body = f"{lhs} = {body}"
-        self.sections[-1].steps.append(Step(str(eq), text, body))
+        """Record a step; `expr` (and `lhs`) must be SymPy objects (a tuple of
+        them for a sum of terms), or `expr` a Markdown table string."""
+        if isinstance(expr, str):
+            if not expr.lstrip().startswith("|"):
+                raise TypeError(f"step '{text[:40]}': a displayed formula must be a SymPy object, not LaTeX text")
+            self.sections[-1].steps.append(Step(str(eq), text, table=expr))
+            return expr
+        parts = (expr if isinstance(expr, tuple) else (expr,)) if expr is not None else ()
+        if not all(_is_sympy(o) for o in (*parts, *([lhs] if lhs is not None else []))):
+            raise TypeError(f"step '{text[:40]}': lhs and expr must be SymPy objects")
+        self.sections[-1].steps.append(Step(str(eq), text, lhs, expr))
         return expr
 
 
