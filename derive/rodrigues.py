@@ -109,15 +109,16 @@ def _exp_general_axis():
     return E.subs({sp.sqrt(s): 1, sp.sqrt(-s): sp.I}).subs(s, 1).applyfunc(sp.expand_complex)
 
 
-def check_exp(R, axis):
+def check_exp(R, axis, ledger=L):
     """Prove that R (a matrix in `axis` and theta) equals exp(theta [axis]x) for
     every unit axis: against SymPy's Matrix.exp, and as the solution of
     R' = [axis]x R, R(0) = I (which determines the exponential)."""
     Rk = R.subs(dict(zip(axis, k)))
     prove("exp(theta [k]x) (SymPy Matrix.exp, general unit axis) equals (21)", _exp_general_axis(), Rk,
-          eq=14, constraints=UNIT_K, gens=k)
-    prove("(21) solves R' = [k]x R", Rk.diff(theta), skew(k) * Rk, eq=14, constraints=UNIT_K, gens=k)
-    prove("(21) at theta = 0 is I", Rk.subs(theta, 0), I3, eq=14)
+          eq=14, constraints=UNIT_K, gens=k, ledger=ledger)
+    prove("(21) solves R' = [k]x R", Rk.diff(theta), skew(k) * Rk, eq=14, constraints=UNIT_K, gens=k,
+          ledger=ledger)
+    prove("(21) at theta = 0 is I", Rk.subs(theta, 0), I3, eq=14, ledger=ledger)
 
 
 def algebraic():
