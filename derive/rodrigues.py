@@ -20,16 +20,6 @@ WS, PS = sp.symbols("W_s P_s", commutative=True)    # stand-ins for W and [phi]x
 POWERS = 9                                           # powers of W computed explicitly
 
 
-def _collect_trig(M, angle):
-    """Split M = A0 + cos(angle) A1 + sin(angle) A2 (M linear in cos, sin)."""
-    c, s = sp.Symbol("c_"), sp.Symbol("s_")
-    Mc = M.subs({sp.cos(angle): c, sp.sin(angle): s}).applyfunc(sp.expand)
-    A1 = Mc.applyfunc(lambda e: e.coeff(c))
-    A2 = Mc.applyfunc(lambda e: e.coeff(s))
-    A0 = (Mc - c * A1 - s * A2).applyfunc(sp.expand)
-    return A0, A1, A2
-
-
 def _msym(name, rows=3, cols=3):
     """A named matrix for display; its entries are never used."""
     return sp.MatrixSymbol(name, rows, cols)
@@ -52,17 +42,18 @@ def geometric():
     v_perp_rot = sp.cos(theta) * v_perp + sp.sin(theta) * b2
     v_rot = (v_par + v_perp_rot).applyfunc(sp.expand)          # eq. 8
     L.step(7, "Perpendicular part turned by $\\theta$ in its plane", v_perp_rot, _msym("v_{\\perp,rot}", 3, 1))
-    form10 = sp.cos(theta) * v + (1 - sp.cos(theta)) * k.dot(v) * k + sp.sin(theta) * k.cross(v)
-    form11 = v + sp.sin(theta) * k.cross(v) + (1 - sp.cos(theta)) * k.cross(k.cross(v))
-    prove("Rodrigues vector form (10)", v_rot, form10, eq=10, constraints=UNIT_K, gens=k)
-    prove("Rodrigues vector form (11)", v_rot, form11, eq=11, constraints=UNIT_K, gens=k)
-    L.step(10, "Collected, this is eq. (10) = (1)", form10, _msym("v_{rot}", 3, 1))
-    L.step(11, "and, with $v_\\perp = -k\\times(k\\times v)$, eq. (11)", form11, _msym("v_{rot}", 3, 1))
+    # coordinates of v_rot over the vectors of (10) and of (11), solved for modulo |k| = 1
+    Km, Vm, Kx = _msym("k", 3, 1), _msym("v", 3, 1), _msym("[k]_\\times")
+    shown = {10: [Vm, Km * Km.T * Vm, Kx * Vm], 11: [Vm, Kx * Vm, Kx * Kx * Vm]}
+    for eq, basis, text in ((10, [v, k.dot(v) * k, k.cross(v)], "Collected, this is eq. (10) = (1)"),
+                            (11, [v, k.cross(v), k.cross(k.cross(v))],
+                             "and, with $v_\\perp = -k\\times(k\\times v)$, eq. (11)")):
+        c = decompose(v_rot, basis, UNIT_K, [*k, *v])
+        prove(f"Rodrigues vector form ({eq})", v_rot, sum((ci * b for ci, b in zip(c, basis)), sp.zeros(3, 1)),
+              eq=eq, constraints=UNIT_K, gens=k)
+        L.step(eq, f"{text}; coordinates solved for", sp.MatAdd(*[ci * b for ci, b in zip(c, shown[eq])]),
+               _msym("v_{rot}", 3, 1))
     R = v_rot.jacobian(v)                                      # v_rot is linear in v
-    A0, A1, A2 = _collect_trig(R, theta)
-    prove("constant part of R is k k^T", A0, k * k.T, eq=2)
-    prove("cos part of R is I - k k^T", A1, I3 - k * k.T, eq=2)
-    prove("sin part of R is [k]x", A2, skew(k), eq=2)
     basis = [I3, k * k.T, skew(k)]
     c = decompose(R, basis, UNIT_K, k)                         # coordinates of R, computed
     R2 = c[0] * I3 + c[1] * k * k.T + c[2] * skew(k)
