@@ -249,7 +249,8 @@ def _run_one(spec, arrays, lead, tol, dt):
         for i in spec.rotation:
             _check_rotation(spec.inputs[i][0], flat[i], (), rotation_tol)
     impl = spec.py if dt is _F64 else spec.py32
-    res = np.array(impl(*[v for vals in args for v in vals]), dt)
+    with np.errstate(over="ignore", under="ignore"):   # float32 scalars: the kernels rescale
+        res = np.array(impl(*[v for vals in args for v in vals]), dt)
     if len(spec.outputs) == 1:
         return res.reshape(lead + spec.outputs[0][1])
     parts, i = [], 0
