@@ -70,10 +70,12 @@ def rescale(targets, xs, raw, quantities, n2):
     reciprocal is finite) or xs / m (huge, NaN, inf); the second binds
     `targets` to `raw` (= quantities(xs), already computed) in range, else to
     quantities(u).  (u are symbols: no square of an unscaled x_i is formed.)
-    Returns (steps, thresholds).  CasADi (which evaluates every arm, so the
-    fast arm would only add instructions) emits only the huge arm: right for
-    every q except one whose entries are all subnormal (1/m overflows; the
-    result then contains NaN)."""
+    Returns (steps, thresholds).  CasADi (which evaluates every arm) emits only
+    the huge arm of the first step, and both arms of the second: in range it
+    uses the raw quantities (x / m is rounded, and near gimbal lock the small
+    differences of those rounded components would lose their accuracy), out of
+    range the rescaled ones, right for every q except one whose entries are all
+    subnormal (1/m overflows; the result then contains NaN)."""
     u = tuple(sp.Symbol(f"u{i}", real=True) for i in range(len(xs)))
     in_range = sp.And(n2 >= LO, n2 <= HI)
     safe = tuple((x, sp.Integer(1 if i == 0 else 0)) for i, x in enumerate(xs))
@@ -83,8 +85,7 @@ def rescale(targets, xs, raw, quantities, n2):
                        Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe)),
                    casadi_arms=(2,))
     picked = Cases(tuple(targets), (Branch(in_range, tuple(raw), "|x|^2 in range"),
-                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")),
-                   casadi_arms=(1,))
+                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")))
     return [scaled, picked], {**RANGE, **TINY}
 
 

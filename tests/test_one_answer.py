@@ -135,3 +135,23 @@ def test_angles_in_range_as_rounded(clib, registry, prec):
                 fn = getattr(C, k.name)
                 _assert_in_range(k.name, prec, np.array([np.array(fn(*[a[i] for a in arrays])).ravel()
                                                          for i in range(len(arrays[0]))]))
+
+
+@pytest.mark.parametrize("seq", SEQUENCES)
+def test_casadi_agrees_with_c_near_gimbal_lock(clib, registry, seq):
+    """Near (not at) lock the first and third angle of a quaternion hang on small
+    differences of its components: CasADi must form them from q itself, as C and
+    NumPy do, not from a rescaled q/m whose rounding they would inherit (a
+    previous version differed by 1.6e-3 rad on
+    [-0.41775865909275817, 0.5705065317356286, 0.5705065317356216, 0.41775865909277937])."""
+    rng = np.random.default_rng(3)
+    lock = np.pi / 2 if not is_proper(seq) else 0.0
+    fn = CFunction(clib, registry[f"quat_to_euler_{seq}"], "f64")
+    worst = 0.0
+    for d in 10.0 ** -np.arange(4, 14):
+        angles = [rng.uniform(-3, 3), lock - d if lock else d, rng.uniform(-3, 3)]
+        q = Rotation.from_euler(seq.upper(), angles).as_quat(scalar_first=True)
+        want = fn(q)["angles"]
+        got = np.array(getattr(C, f"quat_to_euler_{seq}")(q)).ravel()
+        worst = max(worst, float(np.max(np.abs(got - want))))
+    assert worst <= 1e-13, worst

@@ -310,12 +310,13 @@ def _quat_normalize(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select b0, b1, b2, b3, n2: from the rescaled x
-    b0 = u0
-    b1 = u1
-    b2 = u2
-    b3 = u3
-    n2 = u0**2 + u1**2 + u2**2 + u3**2
+    # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    b0 = ca.if_else(cond1_0, q0, u0)
+    b1 = ca.if_else(cond1_0, q1, u1)
+    b2 = ca.if_else(cond1_0, q2, u2)
+    b3 = ca.if_else(cond1_0, q3, u3)
+    n2 = ca.if_else(cond1_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
     inv = 1/ca.sqrt(n2)
     return (b0*inv, b1*inv, b2*inv, b3*inv)
 
@@ -525,13 +526,14 @@ def _quat_to_rotvec(q0, q1, q2, q3):
     u1 = a1*zt1
     u2 = a2*zt1
     u3 = a3*zt1
-    # select b0, b1, b2, b3, w2, s2: from the rescaled x
-    b0 = u0
-    b1 = u1
-    b2 = u2
-    b3 = u3
-    w2 = u0**2
-    s2 = u1**2 + u2**2 + u3**2
+    # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    b0 = ca.if_else(cond2_0, a0, u0)
+    b1 = ca.if_else(cond2_0, a1, u1)
+    b2 = ca.if_else(cond2_0, a2, u2)
+    b3 = ca.if_else(cond2_0, a3, u3)
+    w2 = ca.if_else(cond2_0, ww, u0**2)
+    s2 = ca.if_else(cond2_0, vv, u1**2 + u2**2 + u3**2)
     # select f: Taylor | closed form
     cond3_0 = (s2 < 7.29e-06*w2)  # Taylor
     b0_safe3_0 = ca.if_else(cond3_0, b0, 1)
@@ -661,17 +663,18 @@ def _quat_to_euler_xyz(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u2
     zt3 = u1 + u3
     zt4 = u0 - u2
     zt5 = u1 - u3
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -842,17 +845,18 @@ def _quat_to_euler_xzy(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u3
     zt3 = u1 - u2
     zt4 = u0 - u3
     zt5 = u1 + u2
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1023,17 +1027,18 @@ def _quat_to_euler_yxz(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u1
     zt3 = u2 - u3
     zt4 = u0 - u1
     zt5 = u2 + u3
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1203,17 +1208,18 @@ def _quat_to_euler_yzx(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u3
     zt3 = u1 + u2
     zt4 = u0 - u3
     zt5 = -u1 + u2
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1384,17 +1390,18 @@ def _quat_to_euler_zxy(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u1
     zt3 = u2 + u3
     zt4 = u0 - u1
     zt5 = -u2 + u3
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1566,17 +1573,18 @@ def _quat_to_euler_zyx(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
     zt2 = u0 + u2
     zt3 = -u1 + u3
     zt4 = u0 - u2
     zt5 = u1 + u3
-    P1 = zt2
-    P2 = zt3
-    M1 = zt4
-    M2 = zt5
-    sP = zt2**2 + zt3**2
-    sM = zt4**2 + zt5**2
+    P1 = ca.if_else(cond1_0, p1, zt2)
+    P2 = ca.if_else(cond1_0, p2, zt3)
+    M1 = ca.if_else(cond1_0, m1, zt4)
+    M2 = ca.if_else(cond1_0, m2, zt5)
+    sP = ca.if_else(cond1_0, sPr, zt2**2 + zt3**2)
+    sM = ca.if_else(cond1_0, sMr, zt4**2 + zt5**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nP, nM) - ca.pi/2
@@ -1746,13 +1754,14 @@ def _quat_to_euler_xyx(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u1
-    M1 = u2
-    M2 = u3
-    sP = u0**2 + u1**2
-    sM = u2**2 + u3**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u1)
+    M1 = ca.if_else(cond1_0, m1, u2)
+    M2 = ca.if_else(cond1_0, m2, u3)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -1922,13 +1931,14 @@ def _quat_to_euler_xzx(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u1
-    M1 = u3
-    M2 = -u2
-    sP = u0**2 + u1**2
-    sM = u2**2 + u3**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u1)
+    M1 = ca.if_else(cond1_0, m1, u3)
+    M2 = ca.if_else(cond1_0, m2, -u2)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond1_0, sMr, u2**2 + u3**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2098,13 +2108,14 @@ def _quat_to_euler_yxy(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u2
-    M1 = u1
-    M2 = -u3
-    sP = u0**2 + u2**2
-    sM = u1**2 + u3**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u2)
+    M1 = ca.if_else(cond1_0, m1, u1)
+    M2 = ca.if_else(cond1_0, m2, -u3)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2274,13 +2285,14 @@ def _quat_to_euler_yzy(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u2
-    M1 = u3
-    M2 = u1
-    sP = u0**2 + u2**2
-    sM = u1**2 + u3**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u2)
+    M1 = ca.if_else(cond1_0, m1, u3)
+    M2 = ca.if_else(cond1_0, m2, u1)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u3**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2451,13 +2463,14 @@ def _quat_to_euler_zxz(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u3
-    M1 = u1
-    M2 = u2
-    sP = u0**2 + u3**2
-    sM = u1**2 + u2**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u3)
+    M1 = ca.if_else(cond1_0, m1, u1)
+    M2 = ca.if_else(cond1_0, m2, u2)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
@@ -2626,13 +2639,14 @@ def _quat_to_euler_zyz(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select P1, P2, M1, M2, sP, sM: from the rescaled x
-    P1 = u0
-    P2 = u3
-    M1 = u2
-    M2 = -u1
-    sP = u0**2 + u3**2
-    sM = u1**2 + u2**2
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond1_0 = ca.logic_and((n2r >= 1.8051943758648296e-276), (n2r <= 1.1235582092889474e+307))  # |x|^2 in range
+    P1 = ca.if_else(cond1_0, p1, u0)
+    P2 = ca.if_else(cond1_0, p2, u3)
+    M1 = ca.if_else(cond1_0, m1, u2)
+    M2 = ca.if_else(cond1_0, m2, -u1)
+    sP = ca.if_else(cond1_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond1_0, sMr, u1**2 + u2**2)
     nP = ca.sqrt(sP)
     nM = ca.sqrt(sM)
     e2 = 2*ca.atan2(nM, nP)
