@@ -10,14 +10,13 @@ at random points of each function's domain:
   float switch points);
 * the CasADi module and every saved Function it loads (function(name)).
 Fails naming the target and function."""
-import contextlib
 import importlib
-import importlib.util
 import sys
 import tempfile
 
 import numpy as np
 
+from . import sourceload
 from .cbuild import CFunction, compile_shared
 from .evaluate import Interpreter
 from .proof import DerivationError
@@ -56,26 +55,11 @@ def sample(arg, rng):
     return rng.uniform(-2, 2, arg.shape)
 
 
-@contextlib.contextmanager
-def _no_bytecode():
-    old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
-    try:
-        yield
-    finally:
-        sys.dont_write_bytecode = old
-
-
 def load_package(gen_dir):
     """Import gen_dir/python/attitude as a fresh, uniquely named module."""
     for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
         del sys.modules[name]
-    init = gen_dir / "python" / "attitude" / "__init__.py"
-    spec = importlib.util.spec_from_file_location(PKG, init, submodule_search_locations=[str(init.parent)])
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[PKG] = mod
-    with _no_bytecode():
-        spec.loader.exec_module(mod)
-    return mod
+    return sourceload.load_package(gen_dir / "python" / "attitude" / "__init__.py", PKG)
 
 
 def _reference(registry, rng):
@@ -111,7 +95,7 @@ def _compare(target, name, xs, got, exp, precision, worst):
 def _quiet(check):
     """Run a check without writing byte-code (also for lazy imports while it runs)."""
     def run(*a):
-        with _no_bytecode():
+        with sourceload.no_bytecode():
             return check(*a)
     run.__name__, run.__doc__ = check.__name__, check.__doc__
     return run

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from derive.cbuild import CFunction  # noqa: F401  (re-exported for the tests)
 from toolchain import host_cc
 
 CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion",
@@ -39,32 +40,6 @@ def compile_library(sources, out_dir, compiler=None):
     if res.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr}")
     return lib, res.stderr
-
-
-class CFunction:
-    """att_<kernel>_<precision> of a loaded library, called with NumPy inputs."""
-
-    def __init__(self, lib, kernel, precision):
-        self.kernel, self.dtype = kernel, DTYPE[precision]
-        ct = CTYPE[precision]
-        self.ptr = ctypes.POINTER(ct)
-        self.fn = getattr(lib, f"att_{kernel.name}_{precision}")
-        self.fn.restype = None
-        self.fn.argtypes = ([self.ptr if a.shape else ct for a in kernel.inputs]
-                            + [self.ptr for _ in kernel.outputs])
-
-    def __call__(self, *inputs):
-        keep, args = [], []
-        for arg, x in zip(self.kernel.inputs, inputs, strict=True):
-            if arg.shape:
-                arr = np.ascontiguousarray(np.asarray(x, dtype=self.dtype).reshape(arg.size))
-                keep.append(arr)
-                args.append(arr.ctypes.data_as(self.ptr))
-            else:
-                args.append(float(x))
-        outs = [np.full(a.size, np.nan, dtype=self.dtype) for a in self.kernel.outputs]
-        self.fn(*args, *[o.ctypes.data_as(self.ptr) for o in outs])
-        return {a.name: o for a, o in zip(self.kernel.outputs, outs)}
 
 
 _TOKEN = re.compile(r"""
