@@ -16,6 +16,7 @@ import sympy as sp
 from . import euler as E
 from .proof import prove
 from .registry import Arg, Branch, Cases, Kernel, let
+from .scaling import finite_guard
 from .so3 import AXES, elementary_rotation
 
 
@@ -96,8 +97,7 @@ def k_dcm_to_euler(seq, R_in, lock_tol):
     # unchanged, so no division; lock when n^2 = x3^2 + y3^2 is below one ulp squared
     # a NaN/Inf entry must not give a plausible attitude: the sum of all nine entries
     # (|sum| <= 3 for a rotation) is NaN or infinite then, and the NaN arm is taken
-    st0, (total,) = let(["sum9"], [sum(R_in.symbols())])
-    finite = sp.Abs(total) <= 9            # False for NaN and Inf: the last arm is taken
+    st0, finite = finite_guard(R_in.symbols(), 9, "sum9")
     third = Cases((r3, cc, ss, e2), (
         Branch(sp.And(finite, y3**2 + x3**2 <= thr2), (zero, one, zero, mid), "lock: n = 0, third angle 0"),
         Branch(finite, (sp.atan2(y3, x3), x3, y3, mid), "regular", ((y3, zero), (x3, one))),

@@ -9,7 +9,7 @@ from . import euler as E
 from .dcm_euler import k_dcm_to_euler
 from .proof import LEDGER as L, prove
 from .registry import Arg, Branch, Call, Cases, Kernel, Registry, let
-from .scaling import (FINITE, FINITE_RANGE, pairs_and_squares, prove_euler_rescaled, prove_rescaled,
+from .scaling import (FINITE, FINITE_RANGE, finite_guard, pairs_and_squares, prove_euler_rescaled, prove_rescaled,
                       rescale, rotvec_huge_arm, rotvec_scaled)
 from .series import ATANC, HALF_COS, HALF_SINC
 from .so3 import skew
@@ -193,9 +193,12 @@ def k_dcm_to_quat(R_hom):
         cond = sp.And(*[t[i] >= t[j] for j in range(i + 1, 4)]) if i < 3 else sp.true
         branches.append(Branch(cond, tuple(comps), f"q{i} largest", ((t[i], sp.Integer(1)),)))
     flip_t = sp.symbols("w x y z", real=True)
-    flip = Cases(flip_t, (Branch(raw[0] < 0, tuple(-c for c in raw), "w < 0"),
-                          Branch(sp.true, tuple(raw), "w >= 0")))
-    return Kernel("dcm_to_quat", [R_in], [q_out], [st_h, st, Cases(raw, tuple(branches)), flip],
+    # NaN/Inf entries: NaN, not a quaternion with an infinite component (|sum R_ij| <= 3)
+    st_fin, finite = finite_guard(syms(R_in), 9, "sum9")
+    flip = Cases(flip_t, (Branch(sp.And(finite, raw[0] < 0), tuple(-c for c in raw), "w < 0"),
+                          Branch(finite, tuple(raw), "w >= 0"),
+                          Branch(sp.true, (sp.nan,) * 4, "non-finite entry: NaN")))
+    return Kernel("dcm_to_quat", [R_in], [q_out], [st_fin, st_h, st, Cases(raw, tuple(branches)), flip],
                   {"q": list(flip_t)},
                   "Unit quaternion of a rotation matrix (Shepperd: branch on the largest of "
                   "4w^2, 4x^2, 4y^2, 4z^2), w >= 0; exact at 180 degrees.", "31 (inverted)",

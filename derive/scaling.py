@@ -27,7 +27,7 @@ import sympy as sp
 
 from . import euler as E
 from .proof import LEDGER as L, prove
-from .registry import Branch, Cases
+from .registry import Branch, Cases, let
 
 # precision -> (significand bits p, emin, emax) of the IEEE binary format
 FORMAT = {"f64": (53, -1022, 1023), "f32": (24, -126, 127)}
@@ -175,3 +175,13 @@ def rotvec_huge_arm(phi, u, mh, closed):
     prove("rotvec_to_quat: overflow-safe arm = closed form",
           vals.xreplace({rs: sp.sqrt(t2) / mp}).xreplace(scaled), sp.Matrix(closed))
     return tuple(vals.xreplace({rs: r}))
+
+
+def finite_guard(xs, bound, name):
+    """(step, condition): `name` = the sum of xs, and |sum| <= bound, which is
+    False when any x is NaN or infinite (a NaN/Inf makes the sum NaN or
+    infinite).  A Cases whose arms require the condition and whose last arm is
+    NaN then gives NaN outputs for non-finite input, at the cost of the sum."""
+    step, (total,) = let([name], [sum(xs)])
+    return step, sp.Abs(total) <= bound
+

@@ -7,8 +7,8 @@ C f64, C f32 and CasADi (DM):
 
 * extraction functions (EXTRACTION: output angles, rotation vector or q/|q|,
   and rotvec_to_quat / rotvec_to_dcm): every output element is NaN;
-* dcm_to_quat: the output is not finite (NaN, or +-inf where an infinite
-  entry is the largest candidate), so anything downstream of it is NaN;
+* dcm_to_quat: every output element is NaN (a guard on the sum of the nine
+  entries), so anything downstream of it is NaN too;
 * every other function (polynomial in the input, or sin/cos of an angle):
   every output element that depends on the non-finite element is non-finite
   (NaN for a NaN input); the others are unchanged.
@@ -115,7 +115,7 @@ def violations(kernel, call):
                 if is_extraction(kernel):
                     ok = np.isnan(out).all()
                 elif kernel.name == "dcm_to_quat":
-                    ok = not np.isfinite(out).all() and (not math.isnan(v) or np.isnan(out).any())
+                    ok = np.isnan(out).all()
                 else:
                     want = np.isnan(out[dep]) if math.isnan(v) else ~np.isfinite(out[dep])
                     ok = dep.any() and want.all() and (out[~dep] == base[~dep]).all()

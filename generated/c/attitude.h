@@ -338,7 +338,7 @@ void att_quat_rotate_f32(const float q[4], const float v[3], float v_rot[3]);
  * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] q  quaternion [w, x, y, z], w >= 0; double[4]
  *
- * @par Operations: 4 mul, 11 add, 4 neg, 1 div, 1 sqrt, 7 cmp, 4 branch
+ * @par Operations: 4 mul, 18 add, 4 neg, 1 div, 1 sqrt, 9 cmp, 5 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_quat_f64(const double R[9], double q[4]);
@@ -355,7 +355,7 @@ void att_dcm_to_quat_f64(const double R[9], double q[4]);
  * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] q  quaternion [w, x, y, z], w >= 0; float[4]
  *
- * @par Operations: 4 mul, 11 add, 4 neg, 1 div, 1 sqrt, 7 cmp, 4 branch
+ * @par Operations: 4 mul, 18 add, 4 neg, 1 div, 1 sqrt, 9 cmp, 5 branch, 2 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_quat_f32(const float R[9], float q[4]);
@@ -505,7 +505,7 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3]);
  * @param[in]  R    rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; double[3]
  *
- * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
+ * @par Operations: 27 mul, 28 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 2 call, 6 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
@@ -521,7 +521,7 @@ void att_dcm_to_rotvec_f64(const double R[9], double phi[3]);
  * @param[in]  R    rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] phi  rotation vector, |phi| <= pi; float[3]
  *
- * @par Operations: 27 mul, 21 add, 8 neg, 4 div, 2 sqrt, 1 trans, 14 cmp, 9 branch, 2 call, 4 abs
+ * @par Operations: 27 mul, 28 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 2 call, 6 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rotvec_f32(const float R[9], float phi[3]);

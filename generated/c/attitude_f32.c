@@ -247,8 +247,10 @@ void att_dcm_to_quat_f32(const float R[9], float q[4])
     const float R20 = R[6];
     const float R21 = R[7];
     const float R22 = R[8];
+    const float zt0 = R11 + R22;
+    const float sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0;
     const float hp = R00 + 1.0F;
-    const float hs = R11 + R22;
+    const float hs = zt0;
     const float hm = 1.0F - R00;
     const float hd = R11 - R22;
     const float t0 = hp + hs;
@@ -260,48 +262,53 @@ void att_dcm_to_quat_f32(const float R[9], float q[4])
     float qy;
     float qz;
     if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
-        const float zt0 = sqrtf(t0);
-        const float zt1 = 0.5F/zt0;
-        qw = 0.5F*zt0;
-        qx = zt1*(R21 - R12);
-        qy = zt1*(R02 - R20);
-        qz = zt1*(R10 - R01);
+        const float zt1 = sqrtf(t0);
+        const float zt2 = 0.5F/zt1;
+        qw = 0.5F*zt1;
+        qx = zt2*(R21 - R12);
+        qy = zt2*(R02 - R20);
+        qz = zt2*(R10 - R01);
     } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
-        const float zt2 = sqrtf(t1);
-        const float zt3 = 0.5F/zt2;
-        qw = zt3*(R21 - R12);
-        qx = 0.5F*zt2;
-        qy = zt3*(R01 + R10);
-        qz = zt3*(R02 + R20);
+        const float zt3 = sqrtf(t1);
+        const float zt4 = 0.5F/zt3;
+        qw = zt4*(R21 - R12);
+        qx = 0.5F*zt3;
+        qy = zt4*(R01 + R10);
+        qz = zt4*(R02 + R20);
     } else if (t2 >= t3) {  /* q2 largest */
-        const float zt4 = sqrtf(t2);
-        const float zt5 = 0.5F/zt4;
-        qw = zt5*(R02 - R20);
-        qx = zt5*(R01 + R10);
-        qy = 0.5F*zt4;
-        qz = zt5*(R12 + R21);
+        const float zt5 = sqrtf(t2);
+        const float zt6 = 0.5F/zt5;
+        qw = zt6*(R02 - R20);
+        qx = zt6*(R01 + R10);
+        qy = 0.5F*zt5;
+        qz = zt6*(R12 + R21);
     } else {  /* q3 largest */
-        const float zt6 = sqrtf(t3);
-        const float zt7 = 0.5F/zt6;
-        qw = zt7*(R10 - R01);
-        qx = zt7*(R02 + R20);
-        qy = zt7*(R12 + R21);
-        qz = 0.5F*zt6;
+        const float zt7 = sqrtf(t3);
+        const float zt8 = 0.5F/zt7;
+        qw = zt8*(R10 - R01);
+        qx = zt8*(R02 + R20);
+        qy = zt8*(R12 + R21);
+        qz = 0.5F*zt7;
     }
     float w;
     float x;
     float y;
     float z;
-    if (qw < 0.0F) {  /* w < 0 */
+    if ((qw < 0.0F) && (fabsf(sum9) <= 9.0F)) {  /* w < 0 */
         w = -qw;
         x = -qx;
         y = -qy;
         z = -qz;
-    } else {  /* w >= 0 */
+    } else if (fabsf(sum9) <= 9.0F) {  /* w >= 0 */
         w = qw;
         x = qx;
         y = qy;
         z = qz;
+    } else {  /* non-finite entry: NaN */
+        w = NAN;
+        x = NAN;
+        y = NAN;
+        z = NAN;
     }
     q[0] = w;
     q[1] = x;

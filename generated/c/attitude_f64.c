@@ -247,8 +247,10 @@ void att_dcm_to_quat_f64(const double R[9], double q[4])
     const double R20 = R[6];
     const double R21 = R[7];
     const double R22 = R[8];
+    const double zt0 = R11 + R22;
+    const double sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0;
     const double hp = R00 + 1.0;
-    const double hs = R11 + R22;
+    const double hs = zt0;
     const double hm = 1.0 - R00;
     const double hd = R11 - R22;
     const double t0 = hp + hs;
@@ -260,48 +262,53 @@ void att_dcm_to_quat_f64(const double R[9], double q[4])
     double qy;
     double qz;
     if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
-        const double zt0 = sqrt(t0);
-        const double zt1 = 0.5/zt0;
-        qw = 0.5*zt0;
-        qx = zt1*(R21 - R12);
-        qy = zt1*(R02 - R20);
-        qz = zt1*(R10 - R01);
+        const double zt1 = sqrt(t0);
+        const double zt2 = 0.5/zt1;
+        qw = 0.5*zt1;
+        qx = zt2*(R21 - R12);
+        qy = zt2*(R02 - R20);
+        qz = zt2*(R10 - R01);
     } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
-        const double zt2 = sqrt(t1);
-        const double zt3 = 0.5/zt2;
-        qw = zt3*(R21 - R12);
-        qx = 0.5*zt2;
-        qy = zt3*(R01 + R10);
-        qz = zt3*(R02 + R20);
+        const double zt3 = sqrt(t1);
+        const double zt4 = 0.5/zt3;
+        qw = zt4*(R21 - R12);
+        qx = 0.5*zt3;
+        qy = zt4*(R01 + R10);
+        qz = zt4*(R02 + R20);
     } else if (t2 >= t3) {  /* q2 largest */
-        const double zt4 = sqrt(t2);
-        const double zt5 = 0.5/zt4;
-        qw = zt5*(R02 - R20);
-        qx = zt5*(R01 + R10);
-        qy = 0.5*zt4;
-        qz = zt5*(R12 + R21);
+        const double zt5 = sqrt(t2);
+        const double zt6 = 0.5/zt5;
+        qw = zt6*(R02 - R20);
+        qx = zt6*(R01 + R10);
+        qy = 0.5*zt5;
+        qz = zt6*(R12 + R21);
     } else {  /* q3 largest */
-        const double zt6 = sqrt(t3);
-        const double zt7 = 0.5/zt6;
-        qw = zt7*(R10 - R01);
-        qx = zt7*(R02 + R20);
-        qy = zt7*(R12 + R21);
-        qz = 0.5*zt6;
+        const double zt7 = sqrt(t3);
+        const double zt8 = 0.5/zt7;
+        qw = zt8*(R10 - R01);
+        qx = zt8*(R02 + R20);
+        qy = zt8*(R12 + R21);
+        qz = 0.5*zt7;
     }
     double w;
     double x;
     double y;
     double z;
-    if (qw < 0.0) {  /* w < 0 */
+    if ((qw < 0.0) && (fabs(sum9) <= 9.0)) {  /* w < 0 */
         w = -qw;
         x = -qx;
         y = -qy;
         z = -qz;
-    } else {  /* w >= 0 */
+    } else if (fabs(sum9) <= 9.0) {  /* w >= 0 */
         w = qw;
         x = qx;
         y = qy;
         z = qz;
+    } else {  /* non-finite entry: NaN */
+        w = (double)NAN;
+        x = (double)NAN;
+        y = (double)NAN;
+        z = (double)NAN;
     }
     q[0] = w;
     q[1] = x;

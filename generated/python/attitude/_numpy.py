@@ -1241,8 +1241,10 @@ def quat_rotate(q, v, *, tol=None):
 
 
 def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    zt0 = R11 + R22
+    sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0
     hp = R00 + 1
-    hs = R11 + R22
+    hs = zt0
     hm = 1 - R00
     hd = R11 - R22
     t0 = hp + hs
@@ -1264,12 +1266,12 @@ def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         R20_s = R20[_m]
         R21_s = R21[_m]
         t0_s = t0[_m]
-        zt0 = np.sqrt(t0_s)
-        zt1 = 0.5/zt0
-        qw[_m] = 0.5*zt0
-        qx[_m] = zt1*(-R12_s + R21_s)
-        qy[_m] = zt1*(R02_s - R20_s)
-        qz[_m] = zt1*(-R01_s + R10_s)
+        zt1 = np.sqrt(t0_s)
+        zt2 = 0.5/zt1
+        qw[_m] = 0.5*zt1
+        qx[_m] = zt2*(-R12_s + R21_s)
+        qy[_m] = zt2*(R02_s - R20_s)
+        qz[_m] = zt2*(-R01_s + R10_s)
     _m = _arm[1]  # q1 largest
     if _m is not None:
         R01_s = R01[_m]
@@ -1279,12 +1281,12 @@ def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         R20_s = R20[_m]
         R21_s = R21[_m]
         t1_s = t1[_m]
-        zt2 = np.sqrt(t1_s)
-        zt3 = 0.5/zt2
-        qw[_m] = zt3*(-R12_s + R21_s)
-        qx[_m] = 0.5*zt2
-        qy[_m] = zt3*(R01_s + R10_s)
-        qz[_m] = zt3*(R02_s + R20_s)
+        zt3 = np.sqrt(t1_s)
+        zt4 = 0.5/zt3
+        qw[_m] = zt4*(-R12_s + R21_s)
+        qx[_m] = 0.5*zt3
+        qy[_m] = zt4*(R01_s + R10_s)
+        qz[_m] = zt4*(R02_s + R20_s)
     _m = _arm[2]  # q2 largest
     if _m is not None:
         R01_s = R01[_m]
@@ -1294,12 +1296,12 @@ def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         R20_s = R20[_m]
         R21_s = R21[_m]
         t2_s = t2[_m]
-        zt4 = np.sqrt(t2_s)
-        zt5 = 0.5/zt4
-        qw[_m] = zt5*(R02_s - R20_s)
-        qx[_m] = zt5*(R01_s + R10_s)
-        qy[_m] = 0.5*zt4
-        qz[_m] = zt5*(R12_s + R21_s)
+        zt5 = np.sqrt(t2_s)
+        zt6 = 0.5/zt5
+        qw[_m] = zt6*(R02_s - R20_s)
+        qx[_m] = zt6*(R01_s + R10_s)
+        qy[_m] = 0.5*zt5
+        qz[_m] = zt6*(R12_s + R21_s)
     _m = _arm[3]  # q3 largest
     if _m is not None:
         R01_s = R01[_m]
@@ -1309,14 +1311,14 @@ def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         R20_s = R20[_m]
         R21_s = R21[_m]
         t3_s = t3[_m]
-        zt6 = np.sqrt(t3_s)
-        zt7 = 0.5/zt6
-        qw[_m] = zt7*(-R01_s + R10_s)
-        qx[_m] = zt7*(R02_s + R20_s)
-        qy[_m] = zt7*(R12_s + R21_s)
-        qz[_m] = 0.5*zt6
-    # w, x, y, z: w < 0 | w >= 0
-    _arm = _arms((qw < 0),)
+        zt7 = np.sqrt(t3_s)
+        zt8 = 0.5/zt7
+        qw[_m] = zt8*(-R01_s + R10_s)
+        qx[_m] = zt8*(R02_s + R20_s)
+        qy[_m] = zt8*(R12_s + R21_s)
+        qz[_m] = 0.5*zt7
+    # w, x, y, z: w < 0 | w >= 0 | non-finite entry: NaN
+    _arm = _arms((qw < 0) & (np.abs(sum9) <= 9), (np.abs(sum9) <= 9),)
     w = np.empty_like(R00)
     x = np.empty_like(R00)
     y = np.empty_like(R00)
@@ -1341,6 +1343,12 @@ def _dcm_to_quat_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         x[_m] = qx_s
         y[_m] = qy_s
         z[_m] = qz_s
+    _m = _arm[2]  # non-finite entry: NaN
+    if _m is not None:
+        w[_m] = np.nan
+        x[_m] = np.nan
+        y[_m] = np.nan
+        z[_m] = np.nan
     return (w, x, y, z,)
 
 
@@ -1348,8 +1356,10 @@ _dcm_to_quat_f32 = _dcm_to_quat_f64
 
 
 def _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    zt0 = R11 + R22
+    sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0
     hp = R00 + 1
-    hs = R11 + R22
+    hs = zt0
     hm = 1 - R00
     hd = R11 - R22
     t0 = hp + hs
@@ -1357,49 +1367,56 @@ def _dcm_to_quat_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     t2 = hd + hm
     t3 = -hd + hm
     if (t0 >= t1) and (t0 >= t2) and (t0 >= t3):  # q0 largest
-        zt0 = math.sqrt(t0)
-        zt1 = 0.5/zt0
-        qw = 0.5*zt0
-        qx = zt1*(-R12 + R21)
-        qy = zt1*(R02 - R20)
-        qz = zt1*(-R01 + R10)
+        zt1 = math.sqrt(t0)
+        zt2 = 0.5/zt1
+        qw = 0.5*zt1
+        qx = zt2*(-R12 + R21)
+        qy = zt2*(R02 - R20)
+        qz = zt2*(-R01 + R10)
     elif (t1 >= t2) and (t1 >= t3):  # q1 largest
-        zt2 = math.sqrt(t1)
-        zt3 = 0.5/zt2
-        qw = zt3*(-R12 + R21)
-        qx = 0.5*zt2
-        qy = zt3*(R01 + R10)
-        qz = zt3*(R02 + R20)
+        zt3 = math.sqrt(t1)
+        zt4 = 0.5/zt3
+        qw = zt4*(-R12 + R21)
+        qx = 0.5*zt3
+        qy = zt4*(R01 + R10)
+        qz = zt4*(R02 + R20)
     elif (t2 >= t3):  # q2 largest
-        zt4 = math.sqrt(t2)
-        zt5 = 0.5/zt4
-        qw = zt5*(R02 - R20)
-        qx = zt5*(R01 + R10)
-        qy = 0.5*zt4
-        qz = zt5*(R12 + R21)
+        zt5 = math.sqrt(t2)
+        zt6 = 0.5/zt5
+        qw = zt6*(R02 - R20)
+        qx = zt6*(R01 + R10)
+        qy = 0.5*zt5
+        qz = zt6*(R12 + R21)
     else:  # q3 largest
-        zt6 = math.sqrt(t3)
-        zt7 = 0.5/zt6
-        qw = zt7*(-R01 + R10)
-        qx = zt7*(R02 + R20)
-        qy = zt7*(R12 + R21)
-        qz = 0.5*zt6
-    if (qw < 0):  # w < 0
+        zt7 = math.sqrt(t3)
+        zt8 = 0.5/zt7
+        qw = zt8*(-R01 + R10)
+        qx = zt8*(R02 + R20)
+        qy = zt8*(R12 + R21)
+        qz = 0.5*zt7
+    if (abs(sum9) <= 9) and (qw < 0):  # w < 0
         w = -qw
         x = -qx
         y = -qy
         z = -qz
-    else:  # w >= 0
+    elif (abs(sum9) <= 9):  # w >= 0
         w = qw
         x = qx
         y = qy
         z = qz
+    else:  # non-finite entry: NaN
+        w = math.nan
+        x = math.nan
+        y = math.nan
+        z = math.nan
     return (w, x, y, z,)
 
 
 def _dcm_to_quat_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    zt0 = R11 + R22
+    sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0
     hp = R00 + _K_1_0
-    hs = R11 + R22
+    hs = zt0
     hm = _K_1_0 - R00
     hd = R11 - R22
     t0 = hp + hs
@@ -1407,43 +1424,48 @@ def _dcm_to_quat_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     t2 = hd + hm
     t3 = -hd + hm
     if (t0 >= t1) and (t0 >= t2) and (t0 >= t3):  # q0 largest
-        zt0 = _f32(math.sqrt(t0))
-        zt1 = _K_0_5/zt0
-        qw = _K_0_5*zt0
-        qx = zt1*(-R12 + R21)
-        qy = zt1*(R02 - R20)
-        qz = zt1*(-R01 + R10)
+        zt1 = _f32(math.sqrt(t0))
+        zt2 = _K_0_5/zt1
+        qw = _K_0_5*zt1
+        qx = zt2*(-R12 + R21)
+        qy = zt2*(R02 - R20)
+        qz = zt2*(-R01 + R10)
     elif (t1 >= t2) and (t1 >= t3):  # q1 largest
-        zt2 = _f32(math.sqrt(t1))
-        zt3 = _K_0_5/zt2
-        qw = zt3*(-R12 + R21)
-        qx = _K_0_5*zt2
-        qy = zt3*(R01 + R10)
-        qz = zt3*(R02 + R20)
+        zt3 = _f32(math.sqrt(t1))
+        zt4 = _K_0_5/zt3
+        qw = zt4*(-R12 + R21)
+        qx = _K_0_5*zt3
+        qy = zt4*(R01 + R10)
+        qz = zt4*(R02 + R20)
     elif (t2 >= t3):  # q2 largest
-        zt4 = _f32(math.sqrt(t2))
-        zt5 = _K_0_5/zt4
-        qw = zt5*(R02 - R20)
-        qx = zt5*(R01 + R10)
-        qy = _K_0_5*zt4
-        qz = zt5*(R12 + R21)
+        zt5 = _f32(math.sqrt(t2))
+        zt6 = _K_0_5/zt5
+        qw = zt6*(R02 - R20)
+        qx = zt6*(R01 + R10)
+        qy = _K_0_5*zt5
+        qz = zt6*(R12 + R21)
     else:  # q3 largest
-        zt6 = _f32(math.sqrt(t3))
-        zt7 = _K_0_5/zt6
-        qw = zt7*(-R01 + R10)
-        qx = zt7*(R02 + R20)
-        qy = zt7*(R12 + R21)
-        qz = _K_0_5*zt6
-    if (qw < _K_0_0):  # w < 0
+        zt7 = _f32(math.sqrt(t3))
+        zt8 = _K_0_5/zt7
+        qw = zt8*(-R01 + R10)
+        qx = zt8*(R02 + R20)
+        qy = zt8*(R12 + R21)
+        qz = _K_0_5*zt7
+    if (_f32(abs(sum9)) <= _K_9_0) and (qw < _K_0_0):  # w < 0
         w = -qw
         x = -qx
         y = -qy
         z = -qz
-    else:  # w >= 0
+    elif (_f32(abs(sum9)) <= _K_9_0):  # w >= 0
         w = qw
         x = qx
         y = qy
         z = qz
+    else:  # non-finite entry: NaN
+        w = math.nan
+        x = math.nan
+        y = math.nan
+        z = math.nan
     return (w, x, y, z,)
 
 

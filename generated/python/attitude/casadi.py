@@ -370,8 +370,10 @@ def quat_rotate(q, v):
 # ---------------------------------------------------------------- dcm_to_quat
 def _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     """Scalar body of dcm_to_quat: row-major input entries -> row-major outputs."""
+    zt0 = R11 + R22
+    sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0
     hp = R00 + 1
-    hs = R11 + R22
+    hs = zt0
     hm = 1 - R00
     hd = R11 - R22
     t0 = hp + hs
@@ -383,30 +385,31 @@ def _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     cond0_1 = ca.logic_and((t1 >= t2), (t1 >= t3))  # q1 largest
     cond0_2 = (t2 >= t3)  # q2 largest
     t0_safe0_0 = ca.if_else(cond0_0, t0, 1)
-    zt0 = ca.sqrt(t0_safe0_0)
-    zt1 = 1/(2*zt0)
+    zt1 = ca.sqrt(t0_safe0_0)
+    zt2 = 1/(2*zt1)
     taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # q1 largest
     t1_safe0_1 = ca.if_else(taken0_1, t1, 1)
-    zt2 = ca.sqrt(t1_safe0_1)
-    zt3 = 1/(2*zt2)
+    zt3 = ca.sqrt(t1_safe0_1)
+    zt4 = 1/(2*zt3)
     taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # q2 largest
     t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
-    zt4 = ca.sqrt(t2_safe0_2)
-    zt5 = 1/(2*zt4)
+    zt5 = ca.sqrt(t2_safe0_2)
+    zt6 = 1/(2*zt5)
     taken0_3 = ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2)))  # q3 largest
     t3_safe0_3 = ca.if_else(taken0_3, t3, 1)
-    zt6 = ca.sqrt(t3_safe0_3)
-    zt7 = 1/(2*zt6)
-    qw = ca.if_else(cond0_0, zt0/2, ca.if_else(cond0_1, zt3*(-R12 + R21), ca.if_else(cond0_2, zt5*(R02 - R20), zt7*(-R01 + R10))))
-    qx = ca.if_else(cond0_0, zt1*(-R12 + R21), ca.if_else(cond0_1, zt2/2, ca.if_else(cond0_2, zt5*(R01 + R10), zt7*(R02 + R20))))
-    qy = ca.if_else(cond0_0, zt1*(R02 - R20), ca.if_else(cond0_1, zt3*(R01 + R10), ca.if_else(cond0_2, zt4/2, zt7*(R12 + R21))))
-    qz = ca.if_else(cond0_0, zt1*(-R01 + R10), ca.if_else(cond0_1, zt3*(R02 + R20), ca.if_else(cond0_2, zt5*(R12 + R21), zt6/2)))
-    # select w, x, y, z: w < 0 | w >= 0
-    cond1_0 = (qw < 0)  # w < 0
-    w = ca.if_else(cond1_0, -qw, qw)
-    x = ca.if_else(cond1_0, -qx, qx)
-    y = ca.if_else(cond1_0, -qy, qy)
-    z = ca.if_else(cond1_0, -qz, qz)
+    zt7 = ca.sqrt(t3_safe0_3)
+    zt8 = 1/(2*zt7)
+    qw = ca.if_else(cond0_0, zt1/2, ca.if_else(cond0_1, zt4*(-R12 + R21), ca.if_else(cond0_2, zt6*(R02 - R20), zt8*(-R01 + R10))))
+    qx = ca.if_else(cond0_0, zt2*(-R12 + R21), ca.if_else(cond0_1, zt3/2, ca.if_else(cond0_2, zt6*(R01 + R10), zt8*(R02 + R20))))
+    qy = ca.if_else(cond0_0, zt2*(R02 - R20), ca.if_else(cond0_1, zt4*(R01 + R10), ca.if_else(cond0_2, zt5/2, zt8*(R12 + R21))))
+    qz = ca.if_else(cond0_0, zt2*(-R01 + R10), ca.if_else(cond0_1, zt4*(R02 + R20), ca.if_else(cond0_2, zt6*(R12 + R21), zt7/2)))
+    # select w, x, y, z: w < 0 | w >= 0 | non-finite entry: NaN
+    cond1_0 = ca.logic_and((qw < 0), (ca.fabs(sum9) <= 9))  # w < 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # w >= 0
+    w = ca.if_else(cond1_0, -qw, ca.if_else(cond1_1, qw, float("nan")))
+    x = ca.if_else(cond1_0, -qx, ca.if_else(cond1_1, qx, float("nan")))
+    y = ca.if_else(cond1_0, -qy, ca.if_else(cond1_1, qy, float("nan")))
+    z = ca.if_else(cond1_0, -qz, ca.if_else(cond1_1, qz, float("nan")))
     return (w, x, y, z)
 
 
