@@ -21,3 +21,15 @@ def reference(registry):
     """mpmath interpreters of the registry at 50 digits, per precision."""
     from derive.evaluate import Interpreter
     return {p: Interpreter(registry, p, dps=50) for p in ("f64", "f32")}
+
+
+@pytest.fixture(scope="session")
+def clib(tmp_path_factory):
+    """The generated C (both precisions) built once with the strict flags, loaded."""
+    import ctypes
+    from c_harness import GENERATED_SOURCES, compile_library, find_compiler
+    if find_compiler() is None:
+        pytest.skip("no C compiler (cc, gcc or clang) on PATH, and no ziglang")
+    path, _ = compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("clib"))
+    return ctypes.CDLL(str(path))
+

@@ -7,14 +7,13 @@ independently of the registry in mpmath at 50 digits:
   out in mpmath, then rounded), in eps of the precision;
 * quat_rotate with |v| near the largest finite value: the result is
   representable and must come out finite and accurate (no intermediate 2 v)."""
-import ctypes
 
 import mpmath
 import numpy as np
 import pytest
 
 import attitude as A
-from c_harness import GENERATED_SOURCES, CFunction, compile_library, find_compiler
+from c_harness import CFunction
 from derive.euler import SEQUENCES, is_proper
 
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
@@ -23,14 +22,6 @@ BIG = {"f64": 2.0 ** 1023, "f32": 2.0 ** 127}
 # distances of the middle angle from lock: well above one ulp (the lock switch)
 NEAR_LOCK = {"f64": 10.0 ** -np.arange(2, 14), "f32": 10.0 ** -np.arange(2, 6)}
 ANGLE_BOUND = 4      # eps, every angle, every distance
-
-
-@pytest.fixture(scope="module")
-def lib(tmp_path_factory):
-    if find_compiler() is None:
-        pytest.skip("no C compiler (cc, gcc or clang) on PATH")
-    path, _ = compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("c-acc"))
-    return ctypes.CDLL(str(path))
 
 
 def _elementary(axis, a):
@@ -71,9 +62,9 @@ def angle_errors(got, exact, prec):
 
 @pytest.mark.parametrize("prec", ["f64", "f32"])
 @pytest.mark.parametrize("seq", SEQUENCES)
-def test_dcm_to_euler_each_angle_accurate_near_lock(lib, registry, seq, prec):
+def test_dcm_to_euler_each_angle_accurate_near_lock(clib, registry, seq, prec):
     name = f"dcm_to_euler_{seq}"
-    c_fn = CFunction(lib, registry[name], prec)
+    c_fn = CFunction(clib, registry[name], prec)
     np_fn = getattr(A, name)
     worst, where = 0.0, None
     for R, exact in near_lock_cases(seq, prec):
@@ -125,8 +116,8 @@ def overflow_cases(prec, n=40, seed=4):
 
 
 @pytest.mark.parametrize("prec", ["f64", "f32"])
-def test_quat_rotate_no_intermediate_overflow(lib, registry, prec):
-    fn = CFunction(lib, registry["quat_rotate"], prec)
+def test_quat_rotate_no_intermediate_overflow(clib, registry, prec):
+    fn = CFunction(clib, registry["quat_rotate"], prec)
     bad = []
     for q, v in overflow_cases(prec):
         ref = _rotated_exact(q, v)
@@ -139,11 +130,11 @@ def test_quat_rotate_no_intermediate_overflow(lib, registry, prec):
 
 
 @pytest.mark.parametrize("seq", ["zyx", "xyz", "zxz", "yxy"])
-def test_dcm_to_euler_angles_describe_a_slightly_non_orthogonal_R(lib, registry, seq):
+def test_dcm_to_euler_angles_describe_a_slightly_non_orthogonal_R(clib, registry, seq):
     """Near lock the outer angles of a DCM with orthogonality error delta are only known
     to ~delta/d each, but the rotation they describe must stay within ~delta of R (the
     first angle is read consistently with the third, not from the small entries alone)."""
-    fn = CFunction(lib, registry[f"dcm_to_euler_{seq}"], "f64")
+    fn = CFunction(clib, registry[f"dcm_to_euler_{seq}"], "f64")
     r = np.random.default_rng(2)
     delta = 1e-10
     for R, _ in near_lock_cases(seq, "f64", n_outer=2):
@@ -167,10 +158,10 @@ def tiny_rotation_cases(prec, n=400, seed=11):
 
 
 @pytest.mark.parametrize("prec", ["f64", "f32"])
-def test_quat_rotate_tiny_rotations_round_once(lib, registry, prec):
+def test_quat_rotate_tiny_rotations_round_once(clib, registry, prec):
     """R v = v + O(angle): the result is one rounding of v + 2 s (0.5 ulp); summing
     (v + s) + s rounds twice (measured up to 0.9 eps, above Eigen's 0.64)."""
-    fn = CFunction(lib, registry["quat_rotate"], prec)
+    fn = CFunction(clib, registry["quat_rotate"], prec)
     worst = 0.0
     for q, v in tiny_rotation_cases(prec):
         ref = _rotated_exact(q, v)

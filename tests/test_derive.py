@@ -1,7 +1,6 @@
 """The derivation core: registry expressions (mpmath, 50 digits) against
 scipy at random points, the safe-branch thresholds, and the verifier failing
 loudly on a broken identity."""
-import mpmath
 import numpy as np
 import pytest
 import sympy as sp

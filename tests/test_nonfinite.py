@@ -23,7 +23,6 @@ cos, sin at enough digits, bound 4 + 4 |phi| eps (the rounding of |phi| alone
 moves the angle by |phi| eps).  CasADi: NaN for
 |phi|^2 > DBL_MAX and a NaN in the output for all-subnormal q (documented).
 """
-import ctypes
 import math
 
 import mpmath
@@ -33,7 +32,7 @@ from scipy.spatial.transform import Rotation
 
 import attitude as A
 import attitude.casadi as C
-from c_harness import GENERATED_SOURCES, CFunction, compile_library, find_compiler
+from c_harness import CFunction
 from derive.euler import SEQUENCES
 
 PRECISIONS = ("f64", "f32")
@@ -73,13 +72,6 @@ def inputs_with(kernel, pos, j, value):
 
 def positions(kernel):
     return [(i, j) for i, a in enumerate(kernel.inputs) for j in range(a.size)]
-
-
-@pytest.fixture(scope="module")
-def clib(tmp_path_factory):
-    if find_compiler() is None:
-        pytest.skip("no C compiler")
-    return ctypes.CDLL(str(compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("nf"))[0]))
 
 
 def c_caller(clib, kernel, prec):

@@ -8,7 +8,6 @@ precision (fl32(pi) = 3.1415927 > pi, so -3.1415927 is out of range in float32).
 Inputs: the edge and random sets of test_numpy.kernel_inputs, the issue's
 quaternion, quaternions whose first angle is within 1e-12 of +-pi, and the
 PX4-style Euler -> DCM -> Euler round trip at pitch +-90 deg in float32."""
-import ctypes
 
 import numpy as np
 import pytest
@@ -17,7 +16,7 @@ from scipy.spatial.transform import Rotation
 import attitude as A
 import attitude.casadi as C
 import edges
-from c_harness import GENERATED_SOURCES, CFunction, compile_library, find_compiler
+from c_harness import CFunction
 from derive.euler import SEQUENCES, is_proper
 from test_numpy import ANGLE_OUTS, kernel_inputs, sequence, to_sequence_order
 
@@ -27,14 +26,6 @@ DTYPE = {"f64": np.float64, "f32": np.float32}
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
 AGREE_EPS = 4                 # |a - b| <= 4 eps max(1, |a|), compared directly (no mod 2 pi)
 ISSUE_Q = [-0.51711505651474, -5.3324488244075804e-14, 0.855915904045105, 1.8868805443886943e-13]
-
-
-@pytest.fixture(scope="module")
-def clib(tmp_path_factory):
-    if find_compiler() is None:
-        pytest.skip("no C compiler (cc, gcc or clang) on PATH")
-    lib, _ = compile_library(GENERATED_SOURCES, tmp_path_factory.mktemp("one_answer"))
-    return ctypes.CDLL(str(lib))
 
 
 def _three_ways(clib, k, prec, arrays):
