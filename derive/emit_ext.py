@@ -18,6 +18,7 @@ _compiled.py carry one hash of the C they were generated from, so a stale
 build is detected and the package falls back to NumPy.
 """
 import hashlib
+import re
 from pathlib import Path
 
 
@@ -53,8 +54,9 @@ def _operands(k):
                 rest //= d
             terms = [f"{i}*s{s}" if i > 1 else f"s{s}" for i, s in zip(reversed(idx), strides) if i]
             addrs.append(" + ".join([f"p{j}", *terms]))
+        used = [s for s in strides if any(re.search(rf"\bs{s}\b", ad) for ad in addrs)]    # a length-1 axis: none
         ops.append({"name": a.name, "size": a.size, "ndim": len(a.shape), "shape": list(a.shape) or [1],
-                    "strides": strides, "addrs": addrs, "scalar": not a.shape, "index": j})
+                    "strides": used, "addrs": addrs, "scalar": not a.shape, "index": j})
     return ops
 
 

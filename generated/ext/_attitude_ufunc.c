@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 0e28f42fff3d2bbe
+ * Source hash (checked by attitude/_compiled.py): 1acee9496245cef0
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "0e28f42fff3d2bbe"
+#define ATT_SOURCE_HASH "1acee9496245cef0"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -54,6 +54,8 @@ static ATT_TLS double att_tol_override = -1.0;
 static PyObject *DomainError;
 
 /* ------------------------------------------------------------ fused checks */
+typedef struct { double unit, rotation; } att_tols;
+
 #define ATT_CHECKS(T, P, SQRT, FABS, ROUNDING)                                        \
 static int att_finite_##P(const T *x, int n)                                          \
 {                                                                                     \
@@ -69,14 +71,25 @@ static int att_zero_##P(const T *x, int n)                                      
         if (x[i] != 0) return 0;                                                      \
     return 1;                                                                         \
 }                                                                                     \
+/* the bounds below in T, rounded once per loop (not per row, where the FP    */ \
+/* operations could not be hoisted past the branches)                          */ \
+typedef struct { T lo2, hi2, rot2; } att_lim_##P;                                     \
+static att_lim_##P att_lim_of_##P(att_tols tol)                                       \
+{                                                                                     \
+    att_lim_##P lim;                                                                  \
+    lim.lo2 = (T)((1.0 - tol.unit) * (1.0 - tol.unit));                               \
+    lim.hi2 = (T)((1.0 + tol.unit) * (1.0 + tol.unit));                               \
+    lim.rot2 = (T)(tol.rotation * tol.rotation);                                      \
+    return lim;                                                                       \
+}                                                                                     \
 /* 0 if (1 - tol)^2 <= |x|^2 <= (1 + tol)^2, then x / |x| unless |x|^2 is 1 to    */ \
 /* rounding (the NumPy package's _check_unit and _unit_block)                     */ \
-static int att_unit_##P(T *x, int n, double tol)                                      \
+static int att_unit_##P(T *x, int n, const att_lim_##P *lim)                          \
 {                                                                                     \
     int i;                                                                            \
     T sq = x[0] * x[0];                                                               \
     for (i = 1; i < n; i++) sq = sq + x[i] * x[i];                                    \
-    if (!(sq >= (T)((1.0 - tol) * (1.0 - tol)) && sq <= (T)((1.0 + tol) * (1.0 + tol)))) \
+    if (!(sq >= lim->lo2 && sq <= lim->hi2))                                          \
         return 1;                                                                     \
     if (FABS(sq - (T)1) > (T)ROUNDING) {                                              \
         const T nrm = SQRT(sq);                                                       \
@@ -85,7 +98,7 @@ static int att_unit_##P(T *x, int n, double tol)                                
     return 0;                                                                         \
 }                                                                                     \
 /* 0 if det R > 0 and ||R^T R - I||_F^2 <= tol^2 (_rotation_errors, same order)   */ \
-static int att_rotation_##P(const T *r, double tol)                                   \
+static int att_rotation_##P(const T *r, const att_lim_##P *lim)                       \
 {                                                                                     \
     const T det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) \
                 + r[2] * (r[3] * r[7] - r[4] * r[6]);                                 \
@@ -97,13 +110,11 @@ static int att_rotation_##P(const T *r, double tol)                             
     const T g12 = r[1] * r[2] + r[4] * r[5] + r[7] * r[8];                            \
     const T sq = g00 * g00 + g11 * g11 + g22 * g22                                    \
                + (T)2 * (g01 * g01 + g02 * g02 + g12 * g12);                          \
-    return !(det > 0 && sq <= (T)(tol * tol));                                        \
+    return !(det > 0 && sq <= lim->rot2);                                             \
 }
 
 ATT_CHECKS(double, f64, sqrt, fabs, 0x1.0000000000000p-50)
 ATT_CHECKS(float, f32, sqrtf, fabsf, 0x1.0000000000000p-21f)
-
-typedef struct { double unit, rotation; } att_tols;
 
 static att_tols att_tols_f64(void)
 {
@@ -168,10 +179,10 @@ static void att_fail_skew(int code, int which, att_tols tol)
 }
 
 /* skew (3)->(3,3), double */
-static inline int chk_skew_f64(double *x0, att_tols tol, int *which)
+static inline int chk_skew_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -179,6 +190,7 @@ static void loop_skew_f64(char **args, const npy_intp *dims, const npy_intp *ste
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -193,7 +205,7 @@ static void loop_skew_f64(char **args, const npy_intp *dims, const npy_intp *ste
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_skew_f64(x0, tol, &which);
+        code = chk_skew_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_skew(code, which, tol);
             return;
@@ -218,17 +230,18 @@ static void loop_skew_f64(char **args, const npy_intp *dims, const npy_intp *ste
 static int one_skew_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_skew_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_skew_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_skew_f64(x[0], y);
     return ATT_OK;
 }
 
 /* skew (3)->(3,3), float */
-static inline int chk_skew_f32(float *x0, att_tols tol, int *which)
+static inline int chk_skew_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -236,6 +249,7 @@ static void loop_skew_f32(char **args, const npy_intp *dims, const npy_intp *ste
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -250,7 +264,7 @@ static void loop_skew_f32(char **args, const npy_intp *dims, const npy_intp *ste
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_skew_f32(x0, tol, &which);
+        code = chk_skew_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_skew(code, which, tol);
             return;
@@ -275,7 +289,8 @@ static void loop_skew_f32(char **args, const npy_intp *dims, const npy_intp *ste
 static int one_skew_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_skew_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_skew_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_skew_f32(x[0], y);
     return ATT_OK;
@@ -288,13 +303,13 @@ static void att_fail_rodrigues_rotate(int code, int which, att_tols tol)
 }
 
 /* rodrigues_rotate (3),(),(3)->(3), double */
-static inline int chk_rodrigues_rotate_f64(double *x0, double *x1, double *x2, att_tols tol, int *which)
+static inline int chk_rodrigues_rotate_f64(double *x0, double *x1, double *x2, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f64(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -302,6 +317,7 @@ static void loop_rodrigues_rotate_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     char *p1 = args[1];
@@ -324,7 +340,7 @@ static void loop_rodrigues_rotate_f64(char **args, const npy_intp *dims, const n
         x2[0] = ATT_LD(double, p2);
         x2[1] = ATT_LD(double, p2 + s5);
         x2[2] = ATT_LD(double, p2 + 2*s5);
-        code = chk_rodrigues_rotate_f64(x0, x1, x2, tol, &which);
+        code = chk_rodrigues_rotate_f64(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rodrigues_rotate(code, which, tol);
             return;
@@ -345,20 +361,21 @@ static void loop_rodrigues_rotate_f64(char **args, const npy_intp *dims, const n
 static int one_rodrigues_rotate_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rodrigues_rotate_f64(x[0], x[1], x[2], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rodrigues_rotate_f64(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_rodrigues_rotate_f64(x[0], *x[1], x[2], y);
     return ATT_OK;
 }
 
 /* rodrigues_rotate (3),(),(3)->(3), float */
-static inline int chk_rodrigues_rotate_f32(float *x0, float *x1, float *x2, att_tols tol, int *which)
+static inline int chk_rodrigues_rotate_f32(float *x0, float *x1, float *x2, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -366,6 +383,7 @@ static void loop_rodrigues_rotate_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     char *p1 = args[1];
@@ -388,7 +406,7 @@ static void loop_rodrigues_rotate_f32(char **args, const npy_intp *dims, const n
         x2[0] = ATT_LD(float, p2);
         x2[1] = ATT_LD(float, p2 + s5);
         x2[2] = ATT_LD(float, p2 + 2*s5);
-        code = chk_rodrigues_rotate_f32(x0, x1, x2, tol, &which);
+        code = chk_rodrigues_rotate_f32(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rodrigues_rotate(code, which, tol);
             return;
@@ -409,7 +427,8 @@ static void loop_rodrigues_rotate_f32(char **args, const npy_intp *dims, const n
 static int one_rodrigues_rotate_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rodrigues_rotate_f32(x[0], x[1], x[2], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rodrigues_rotate_f32(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_rodrigues_rotate_f32(x[0], *x[1], x[2], y);
     return ATT_OK;
@@ -422,12 +441,12 @@ static void att_fail_axis_angle_to_dcm(int code, int which, att_tols tol)
 }
 
 /* axis_angle_to_dcm (3),()->(3,3), double */
-static inline int chk_axis_angle_to_dcm_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_axis_angle_to_dcm_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -435,6 +454,7 @@ static void loop_axis_angle_to_dcm_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -452,7 +472,7 @@ static void loop_axis_angle_to_dcm_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s3);
         x0[2] = ATT_LD(double, p0 + 2*s3);
         x1[0] = ATT_LD(double, p1);
-        code = chk_axis_angle_to_dcm_f64(x0, x1, tol, &which);
+        code = chk_axis_angle_to_dcm_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_axis_angle_to_dcm(code, which, tol);
             return;
@@ -478,19 +498,20 @@ static void loop_axis_angle_to_dcm_f64(char **args, const npy_intp *dims, const 
 static int one_axis_angle_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_axis_angle_to_dcm_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_axis_angle_to_dcm_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_axis_angle_to_dcm_f64(x[0], *x[1], y);
     return ATT_OK;
 }
 
 /* axis_angle_to_dcm (3),()->(3,3), float */
-static inline int chk_axis_angle_to_dcm_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_axis_angle_to_dcm_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -498,6 +519,7 @@ static void loop_axis_angle_to_dcm_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -515,7 +537,7 @@ static void loop_axis_angle_to_dcm_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s3);
         x0[2] = ATT_LD(float, p0 + 2*s3);
         x1[0] = ATT_LD(float, p1);
-        code = chk_axis_angle_to_dcm_f32(x0, x1, tol, &which);
+        code = chk_axis_angle_to_dcm_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_axis_angle_to_dcm(code, which, tol);
             return;
@@ -541,7 +563,8 @@ static void loop_axis_angle_to_dcm_f32(char **args, const npy_intp *dims, const 
 static int one_axis_angle_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_axis_angle_to_dcm_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_axis_angle_to_dcm_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_axis_angle_to_dcm_f32(x[0], *x[1], y);
     return ATT_OK;
@@ -554,12 +577,12 @@ static void att_fail_axis_angle_to_quat(int code, int which, att_tols tol)
 }
 
 /* axis_angle_to_quat (3),()->(4), double */
-static inline int chk_axis_angle_to_quat_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_axis_angle_to_quat_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -567,6 +590,7 @@ static void loop_axis_angle_to_quat_f64(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -583,7 +607,7 @@ static void loop_axis_angle_to_quat_f64(char **args, const npy_intp *dims, const
         x0[1] = ATT_LD(double, p0 + s3);
         x0[2] = ATT_LD(double, p0 + 2*s3);
         x1[0] = ATT_LD(double, p1);
-        code = chk_axis_angle_to_quat_f64(x0, x1, tol, &which);
+        code = chk_axis_angle_to_quat_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_axis_angle_to_quat(code, which, tol);
             return;
@@ -604,19 +628,20 @@ static void loop_axis_angle_to_quat_f64(char **args, const npy_intp *dims, const
 static int one_axis_angle_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_axis_angle_to_quat_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_axis_angle_to_quat_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_axis_angle_to_quat_f64(x[0], *x[1], y);
     return ATT_OK;
 }
 
 /* axis_angle_to_quat (3),()->(4), float */
-static inline int chk_axis_angle_to_quat_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_axis_angle_to_quat_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -624,6 +649,7 @@ static void loop_axis_angle_to_quat_f32(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -640,7 +666,7 @@ static void loop_axis_angle_to_quat_f32(char **args, const npy_intp *dims, const
         x0[1] = ATT_LD(float, p0 + s3);
         x0[2] = ATT_LD(float, p0 + 2*s3);
         x1[0] = ATT_LD(float, p1);
-        code = chk_axis_angle_to_quat_f32(x0, x1, tol, &which);
+        code = chk_axis_angle_to_quat_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_axis_angle_to_quat(code, which, tol);
             return;
@@ -661,7 +687,8 @@ static void loop_axis_angle_to_quat_f32(char **args, const npy_intp *dims, const
 static int one_axis_angle_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_axis_angle_to_quat_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_axis_angle_to_quat_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_axis_angle_to_quat_f32(x[0], *x[1], y);
     return ATT_OK;
@@ -674,11 +701,11 @@ static void att_fail_quat_to_dcm(int code, int which, att_tols tol)
 }
 
 /* quat_to_dcm (4)->(3,3), double */
-static inline int chk_quat_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -686,6 +713,7 @@ static void loop_quat_to_dcm_f64(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -701,7 +729,7 @@ static void loop_quat_to_dcm_f64(char **args, const npy_intp *dims, const npy_in
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_dcm_f64(x0, tol, &which);
+        code = chk_quat_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_dcm(code, which, tol);
             return;
@@ -726,18 +754,19 @@ static void loop_quat_to_dcm_f64(char **args, const npy_intp *dims, const npy_in
 static int one_quat_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_dcm (4)->(3,3), float */
-static inline int chk_quat_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -745,6 +774,7 @@ static void loop_quat_to_dcm_f32(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -760,7 +790,7 @@ static void loop_quat_to_dcm_f32(char **args, const npy_intp *dims, const npy_in
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_dcm_f32(x0, tol, &which);
+        code = chk_quat_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_dcm(code, which, tol);
             return;
@@ -785,7 +815,8 @@ static void loop_quat_to_dcm_f32(char **args, const npy_intp *dims, const npy_in
 static int one_quat_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -798,11 +829,11 @@ static void att_fail_quat_multiply(int code, int which, att_tols tol)
 }
 
 /* quat_multiply (4),(4)->(4), double */
-static inline int chk_quat_multiply_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_quat_multiply_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -810,6 +841,7 @@ static void loop_quat_multiply_f64(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -831,7 +863,7 @@ static void loop_quat_multiply_f64(char **args, const npy_intp *dims, const npy_
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
         x1[3] = ATT_LD(double, p1 + 3*s4);
-        code = chk_quat_multiply_f64(x0, x1, tol, &which);
+        code = chk_quat_multiply_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_multiply(code, which, tol);
             return;
@@ -852,18 +884,19 @@ static void loop_quat_multiply_f64(char **args, const npy_intp *dims, const npy_
 static int one_quat_multiply_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_multiply_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_multiply_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_multiply_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* quat_multiply (4),(4)->(4), float */
-static inline int chk_quat_multiply_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_quat_multiply_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -871,6 +904,7 @@ static void loop_quat_multiply_f32(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -892,7 +926,7 @@ static void loop_quat_multiply_f32(char **args, const npy_intp *dims, const npy_
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
         x1[3] = ATT_LD(float, p1 + 3*s4);
-        code = chk_quat_multiply_f32(x0, x1, tol, &which);
+        code = chk_quat_multiply_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_multiply(code, which, tol);
             return;
@@ -913,7 +947,8 @@ static void loop_quat_multiply_f32(char **args, const npy_intp *dims, const npy_
 static int one_quat_multiply_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_multiply_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_multiply_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_multiply_f32(x[0], x[1], y);
     return ATT_OK;
@@ -926,10 +961,10 @@ static void att_fail_quat_conjugate(int code, int which, att_tols tol)
 }
 
 /* quat_conjugate (4)->(4), double */
-static inline int chk_quat_conjugate_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_conjugate_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -937,6 +972,7 @@ static void loop_quat_conjugate_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -951,7 +987,7 @@ static void loop_quat_conjugate_f64(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_conjugate_f64(x0, tol, &which);
+        code = chk_quat_conjugate_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_conjugate(code, which, tol);
             return;
@@ -971,17 +1007,18 @@ static void loop_quat_conjugate_f64(char **args, const npy_intp *dims, const npy
 static int one_quat_conjugate_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_conjugate_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_conjugate_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_conjugate_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_conjugate (4)->(4), float */
-static inline int chk_quat_conjugate_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_conjugate_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -989,6 +1026,7 @@ static void loop_quat_conjugate_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1003,7 +1041,7 @@ static void loop_quat_conjugate_f32(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_conjugate_f32(x0, tol, &which);
+        code = chk_quat_conjugate_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_conjugate(code, which, tol);
             return;
@@ -1023,7 +1061,8 @@ static void loop_quat_conjugate_f32(char **args, const npy_intp *dims, const npy
 static int one_quat_conjugate_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_conjugate_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_conjugate_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_conjugate_f32(x[0], y);
     return ATT_OK;
@@ -1036,11 +1075,11 @@ static void att_fail_quat_normalize(int code, int which, att_tols tol)
 }
 
 /* quat_normalize (4)->(4), double */
-static inline int chk_quat_normalize_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_normalize_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1048,6 +1087,7 @@ static void loop_quat_normalize_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1062,7 +1102,7 @@ static void loop_quat_normalize_f64(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_normalize_f64(x0, tol, &which);
+        code = chk_quat_normalize_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_normalize(code, which, tol);
             return;
@@ -1082,18 +1122,19 @@ static void loop_quat_normalize_f64(char **args, const npy_intp *dims, const npy
 static int one_quat_normalize_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_normalize_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_normalize_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_normalize_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_normalize (4)->(4), float */
-static inline int chk_quat_normalize_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_normalize_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1101,6 +1142,7 @@ static void loop_quat_normalize_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1115,7 +1157,7 @@ static void loop_quat_normalize_f32(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_normalize_f32(x0, tol, &which);
+        code = chk_quat_normalize_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_normalize(code, which, tol);
             return;
@@ -1135,7 +1177,8 @@ static void loop_quat_normalize_f32(char **args, const npy_intp *dims, const npy
 static int one_quat_normalize_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_normalize_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_normalize_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_normalize_f32(x[0], y);
     return ATT_OK;
@@ -1148,12 +1191,12 @@ static void att_fail_quat_rotate(int code, int which, att_tols tol)
 }
 
 /* quat_rotate (4),(3)->(3), double */
-static inline int chk_quat_rotate_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_quat_rotate_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1161,6 +1204,7 @@ static void loop_quat_rotate_f64(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -1181,7 +1225,7 @@ static void loop_quat_rotate_f64(char **args, const npy_intp *dims, const npy_in
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_quat_rotate_f64(x0, x1, tol, &which);
+        code = chk_quat_rotate_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_rotate(code, which, tol);
             return;
@@ -1201,19 +1245,20 @@ static void loop_quat_rotate_f64(char **args, const npy_intp *dims, const npy_in
 static int one_quat_rotate_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_rotate_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_rotate_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_rotate_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* quat_rotate (4),(3)->(3), float */
-static inline int chk_quat_rotate_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_quat_rotate_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1221,6 +1266,7 @@ static void loop_quat_rotate_f32(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -1241,7 +1287,7 @@ static void loop_quat_rotate_f32(char **args, const npy_intp *dims, const npy_in
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_quat_rotate_f32(x0, x1, tol, &which);
+        code = chk_quat_rotate_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_rotate(code, which, tol);
             return;
@@ -1261,7 +1307,8 @@ static void loop_quat_rotate_f32(char **args, const npy_intp *dims, const npy_in
 static int one_quat_rotate_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_rotate_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_rotate_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_rotate_f32(x[0], x[1], y);
     return ATT_OK;
@@ -1274,11 +1321,11 @@ static void att_fail_dcm_to_quat(int code, int which, att_tols tol)
 }
 
 /* dcm_to_quat (3,3)->(4), double */
-static inline int chk_dcm_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1286,6 +1333,7 @@ static void loop_dcm_to_quat_f64(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -1306,7 +1354,7 @@ static void loop_dcm_to_quat_f64(char **args, const npy_intp *dims, const npy_in
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_quat_f64(x0, tol, &which);
+        code = chk_dcm_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_quat(code, which, tol);
             return;
@@ -1326,18 +1374,19 @@ static void loop_dcm_to_quat_f64(char **args, const npy_intp *dims, const npy_in
 static int one_dcm_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_quat (3,3)->(4), float */
-static inline int chk_dcm_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1345,6 +1394,7 @@ static void loop_dcm_to_quat_f32(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -1365,7 +1415,7 @@ static void loop_dcm_to_quat_f32(char **args, const npy_intp *dims, const npy_in
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_quat_f32(x0, tol, &which);
+        code = chk_dcm_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_quat(code, which, tol);
             return;
@@ -1385,7 +1435,8 @@ static void loop_dcm_to_quat_f32(char **args, const npy_intp *dims, const npy_in
 static int one_dcm_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -1398,10 +1449,10 @@ static void att_fail_rotvec_to_quat(int code, int which, att_tols tol)
 }
 
 /* rotvec_to_quat (3)->(4), double */
-static inline int chk_rotvec_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1409,6 +1460,7 @@ static void loop_rotvec_to_quat_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1422,7 +1474,7 @@ static void loop_rotvec_to_quat_f64(char **args, const npy_intp *dims, const npy
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_rotvec_to_quat_f64(x0, tol, &which);
+        code = chk_rotvec_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_quat(code, which, tol);
             return;
@@ -1442,17 +1494,18 @@ static void loop_rotvec_to_quat_f64(char **args, const npy_intp *dims, const npy
 static int one_rotvec_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rotvec_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* rotvec_to_quat (3)->(4), float */
-static inline int chk_rotvec_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1460,6 +1513,7 @@ static void loop_rotvec_to_quat_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1473,7 +1527,7 @@ static void loop_rotvec_to_quat_f32(char **args, const npy_intp *dims, const npy
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_rotvec_to_quat_f32(x0, tol, &which);
+        code = chk_rotvec_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_quat(code, which, tol);
             return;
@@ -1493,7 +1547,8 @@ static void loop_rotvec_to_quat_f32(char **args, const npy_intp *dims, const npy
 static int one_rotvec_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rotvec_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -1506,10 +1561,10 @@ static void att_fail_rotvec_to_dcm(int code, int which, att_tols tol)
 }
 
 /* rotvec_to_dcm (3)->(3,3), double */
-static inline int chk_rotvec_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1517,6 +1572,7 @@ static void loop_rotvec_to_dcm_f64(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1531,7 +1587,7 @@ static void loop_rotvec_to_dcm_f64(char **args, const npy_intp *dims, const npy_
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_rotvec_to_dcm_f64(x0, tol, &which);
+        code = chk_rotvec_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_dcm(code, which, tol);
             return;
@@ -1556,17 +1612,18 @@ static void loop_rotvec_to_dcm_f64(char **args, const npy_intp *dims, const npy_
 static int one_rotvec_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rotvec_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* rotvec_to_dcm (3)->(3,3), float */
-static inline int chk_rotvec_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1574,6 +1631,7 @@ static void loop_rotvec_to_dcm_f32(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1588,7 +1646,7 @@ static void loop_rotvec_to_dcm_f32(char **args, const npy_intp *dims, const npy_
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_rotvec_to_dcm_f32(x0, tol, &which);
+        code = chk_rotvec_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_dcm(code, which, tol);
             return;
@@ -1613,7 +1671,8 @@ static void loop_rotvec_to_dcm_f32(char **args, const npy_intp *dims, const npy_
 static int one_rotvec_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rotvec_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -1626,10 +1685,10 @@ static void att_fail_rotvec_to_dcm_small(int code, int which, att_tols tol)
 }
 
 /* rotvec_to_dcm_small (3)->(3,3), double */
-static inline int chk_rotvec_to_dcm_small_f64(double *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_dcm_small_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1637,6 +1696,7 @@ static void loop_rotvec_to_dcm_small_f64(char **args, const npy_intp *dims, cons
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1651,7 +1711,7 @@ static void loop_rotvec_to_dcm_small_f64(char **args, const npy_intp *dims, cons
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_rotvec_to_dcm_small_f64(x0, tol, &which);
+        code = chk_rotvec_to_dcm_small_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_dcm_small(code, which, tol);
             return;
@@ -1676,17 +1736,18 @@ static void loop_rotvec_to_dcm_small_f64(char **args, const npy_intp *dims, cons
 static int one_rotvec_to_dcm_small_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_dcm_small_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rotvec_to_dcm_small_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_dcm_small_f64(x[0], y);
     return ATT_OK;
 }
 
 /* rotvec_to_dcm_small (3)->(3,3), float */
-static inline int chk_rotvec_to_dcm_small_f32(float *x0, att_tols tol, int *which)
+static inline int chk_rotvec_to_dcm_small_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1694,6 +1755,7 @@ static void loop_rotvec_to_dcm_small_f32(char **args, const npy_intp *dims, cons
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1708,7 +1770,7 @@ static void loop_rotvec_to_dcm_small_f32(char **args, const npy_intp *dims, cons
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_rotvec_to_dcm_small_f32(x0, tol, &which);
+        code = chk_rotvec_to_dcm_small_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_to_dcm_small(code, which, tol);
             return;
@@ -1733,7 +1795,8 @@ static void loop_rotvec_to_dcm_small_f32(char **args, const npy_intp *dims, cons
 static int one_rotvec_to_dcm_small_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_to_dcm_small_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rotvec_to_dcm_small_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_to_dcm_small_f32(x[0], y);
     return ATT_OK;
@@ -1746,11 +1809,11 @@ static void att_fail_quat_to_rotvec(int code, int which, att_tols tol)
 }
 
 /* quat_to_rotvec (4)->(3), double */
-static inline int chk_quat_to_rotvec_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_rotvec_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1758,6 +1821,7 @@ static void loop_quat_to_rotvec_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1772,7 +1836,7 @@ static void loop_quat_to_rotvec_f64(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_rotvec_f64(x0, tol, &which);
+        code = chk_quat_to_rotvec_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_rotvec(code, which, tol);
             return;
@@ -1791,18 +1855,19 @@ static void loop_quat_to_rotvec_f64(char **args, const npy_intp *dims, const npy
 static int one_quat_to_rotvec_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_rotvec_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_rotvec_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_rotvec_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_rotvec (4)->(3), float */
-static inline int chk_quat_to_rotvec_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_rotvec_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1810,6 +1875,7 @@ static void loop_quat_to_rotvec_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -1824,7 +1890,7 @@ static void loop_quat_to_rotvec_f32(char **args, const npy_intp *dims, const npy
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_rotvec_f32(x0, tol, &which);
+        code = chk_quat_to_rotvec_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_rotvec(code, which, tol);
             return;
@@ -1843,7 +1909,8 @@ static void loop_quat_to_rotvec_f32(char **args, const npy_intp *dims, const npy
 static int one_quat_to_rotvec_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_rotvec_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_rotvec_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_rotvec_f32(x[0], y);
     return ATT_OK;
@@ -1856,11 +1923,11 @@ static void att_fail_dcm_to_rotvec(int code, int which, att_tols tol)
 }
 
 /* dcm_to_rotvec (3,3)->(3), double */
-static inline int chk_dcm_to_rotvec_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_rotvec_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1868,6 +1935,7 @@ static void loop_dcm_to_rotvec_f64(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -1888,7 +1956,7 @@ static void loop_dcm_to_rotvec_f64(char **args, const npy_intp *dims, const npy_
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_rotvec_f64(x0, tol, &which);
+        code = chk_dcm_to_rotvec_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_rotvec(code, which, tol);
             return;
@@ -1907,18 +1975,19 @@ static void loop_dcm_to_rotvec_f64(char **args, const npy_intp *dims, const npy_
 static int one_dcm_to_rotvec_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_rotvec_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_rotvec_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_rotvec_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_rotvec (3,3)->(3), float */
-static inline int chk_dcm_to_rotvec_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_rotvec_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1926,6 +1995,7 @@ static void loop_dcm_to_rotvec_f32(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -1946,7 +2016,7 @@ static void loop_dcm_to_rotvec_f32(char **args, const npy_intp *dims, const npy_
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_rotvec_f32(x0, tol, &which);
+        code = chk_dcm_to_rotvec_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_rotvec(code, which, tol);
             return;
@@ -1965,7 +2035,8 @@ static void loop_dcm_to_rotvec_f32(char **args, const npy_intp *dims, const npy_
 static int one_dcm_to_rotvec_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_rotvec_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_rotvec_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_rotvec_f32(x[0], y);
     return ATT_OK;
@@ -1978,10 +2049,10 @@ static void att_fail_euler_xyz_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_xyz_to_dcm (3)->(3,3), double */
-static inline int chk_euler_xyz_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xyz_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -1989,6 +2060,7 @@ static void loop_euler_xyz_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2003,7 +2075,7 @@ static void loop_euler_xyz_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xyz_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_xyz_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_to_dcm(code, which, tol);
             return;
@@ -2028,17 +2100,18 @@ static void loop_euler_xyz_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_xyz_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyz_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xyz_to_dcm (3)->(3,3), float */
-static inline int chk_euler_xyz_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xyz_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2046,6 +2119,7 @@ static void loop_euler_xyz_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2060,7 +2134,7 @@ static void loop_euler_xyz_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xyz_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_xyz_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_to_dcm(code, which, tol);
             return;
@@ -2085,7 +2159,8 @@ static void loop_euler_xyz_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_xyz_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyz_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -2098,10 +2173,10 @@ static void att_fail_euler_xyz_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_xyz_to_quat (3)->(4), double */
-static inline int chk_euler_xyz_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xyz_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2109,6 +2184,7 @@ static void loop_euler_xyz_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2122,7 +2198,7 @@ static void loop_euler_xyz_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xyz_to_quat_f64(x0, tol, &which);
+        code = chk_euler_xyz_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_to_quat(code, which, tol);
             return;
@@ -2142,17 +2218,18 @@ static void loop_euler_xyz_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_xyz_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyz_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xyz_to_quat (3)->(4), float */
-static inline int chk_euler_xyz_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xyz_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2160,6 +2237,7 @@ static void loop_euler_xyz_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2173,7 +2251,7 @@ static void loop_euler_xyz_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xyz_to_quat_f32(x0, tol, &which);
+        code = chk_euler_xyz_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_to_quat(code, which, tol);
             return;
@@ -2193,7 +2271,8 @@ static void loop_euler_xyz_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_xyz_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyz_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -2206,11 +2285,11 @@ static void att_fail_quat_to_euler_xyz(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_xyz (4)->(3), double */
-static inline int chk_quat_to_euler_xyz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xyz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2218,6 +2297,7 @@ static void loop_quat_to_euler_xyz_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2232,7 +2312,7 @@ static void loop_quat_to_euler_xyz_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_xyz_f64(x0, tol, &which);
+        code = chk_quat_to_euler_xyz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xyz(code, which, tol);
             return;
@@ -2251,18 +2331,19 @@ static void loop_quat_to_euler_xyz_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xyz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xyz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_xyz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xyz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_xyz (4)->(3), float */
-static inline int chk_quat_to_euler_xyz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2270,6 +2351,7 @@ static void loop_quat_to_euler_xyz_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2284,7 +2366,7 @@ static void loop_quat_to_euler_xyz_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_xyz_f32(x0, tol, &which);
+        code = chk_quat_to_euler_xyz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xyz(code, which, tol);
             return;
@@ -2303,7 +2385,8 @@ static void loop_quat_to_euler_xyz_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xyz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xyz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_xyz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xyz_f32(x[0], y);
     return ATT_OK;
@@ -2316,11 +2399,11 @@ static void att_fail_dcm_to_euler_xyz(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_xyz (3,3)->(3), double */
-static inline int chk_dcm_to_euler_xyz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xyz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2328,6 +2411,7 @@ static void loop_dcm_to_euler_xyz_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -2348,7 +2432,7 @@ static void loop_dcm_to_euler_xyz_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xyz_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_xyz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xyz(code, which, tol);
             return;
@@ -2367,18 +2451,19 @@ static void loop_dcm_to_euler_xyz_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xyz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xyz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_xyz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xyz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_xyz (3,3)->(3), float */
-static inline int chk_dcm_to_euler_xyz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2386,6 +2471,7 @@ static void loop_dcm_to_euler_xyz_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -2406,7 +2492,7 @@ static void loop_dcm_to_euler_xyz_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xyz_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_xyz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xyz(code, which, tol);
             return;
@@ -2425,7 +2511,8 @@ static void loop_dcm_to_euler_xyz_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xyz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xyz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_xyz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xyz_f32(x[0], y);
     return ATT_OK;
@@ -2438,10 +2525,10 @@ static void att_fail_euler_xzy_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_xzy_to_dcm (3)->(3,3), double */
-static inline int chk_euler_xzy_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xzy_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2449,6 +2536,7 @@ static void loop_euler_xzy_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2463,7 +2551,7 @@ static void loop_euler_xzy_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xzy_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_xzy_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_to_dcm(code, which, tol);
             return;
@@ -2488,17 +2576,18 @@ static void loop_euler_xzy_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_xzy_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzy_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xzy_to_dcm (3)->(3,3), float */
-static inline int chk_euler_xzy_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xzy_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2506,6 +2595,7 @@ static void loop_euler_xzy_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2520,7 +2610,7 @@ static void loop_euler_xzy_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xzy_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_xzy_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_to_dcm(code, which, tol);
             return;
@@ -2545,7 +2635,8 @@ static void loop_euler_xzy_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_xzy_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzy_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -2558,10 +2649,10 @@ static void att_fail_euler_xzy_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_xzy_to_quat (3)->(4), double */
-static inline int chk_euler_xzy_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xzy_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2569,6 +2660,7 @@ static void loop_euler_xzy_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2582,7 +2674,7 @@ static void loop_euler_xzy_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xzy_to_quat_f64(x0, tol, &which);
+        code = chk_euler_xzy_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_to_quat(code, which, tol);
             return;
@@ -2602,17 +2694,18 @@ static void loop_euler_xzy_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_xzy_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzy_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xzy_to_quat (3)->(4), float */
-static inline int chk_euler_xzy_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xzy_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2620,6 +2713,7 @@ static void loop_euler_xzy_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2633,7 +2727,7 @@ static void loop_euler_xzy_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xzy_to_quat_f32(x0, tol, &which);
+        code = chk_euler_xzy_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_to_quat(code, which, tol);
             return;
@@ -2653,7 +2747,8 @@ static void loop_euler_xzy_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_xzy_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzy_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -2666,11 +2761,11 @@ static void att_fail_quat_to_euler_xzy(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_xzy (4)->(3), double */
-static inline int chk_quat_to_euler_xzy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xzy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2678,6 +2773,7 @@ static void loop_quat_to_euler_xzy_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2692,7 +2788,7 @@ static void loop_quat_to_euler_xzy_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_xzy_f64(x0, tol, &which);
+        code = chk_quat_to_euler_xzy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xzy(code, which, tol);
             return;
@@ -2711,18 +2807,19 @@ static void loop_quat_to_euler_xzy_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xzy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xzy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_xzy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xzy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_xzy (4)->(3), float */
-static inline int chk_quat_to_euler_xzy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2730,6 +2827,7 @@ static void loop_quat_to_euler_xzy_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2744,7 +2842,7 @@ static void loop_quat_to_euler_xzy_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_xzy_f32(x0, tol, &which);
+        code = chk_quat_to_euler_xzy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xzy(code, which, tol);
             return;
@@ -2763,7 +2861,8 @@ static void loop_quat_to_euler_xzy_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xzy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xzy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_xzy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xzy_f32(x[0], y);
     return ATT_OK;
@@ -2776,11 +2875,11 @@ static void att_fail_dcm_to_euler_xzy(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_xzy (3,3)->(3), double */
-static inline int chk_dcm_to_euler_xzy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xzy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2788,6 +2887,7 @@ static void loop_dcm_to_euler_xzy_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -2808,7 +2908,7 @@ static void loop_dcm_to_euler_xzy_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xzy_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_xzy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xzy(code, which, tol);
             return;
@@ -2827,18 +2927,19 @@ static void loop_dcm_to_euler_xzy_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xzy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xzy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_xzy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xzy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_xzy (3,3)->(3), float */
-static inline int chk_dcm_to_euler_xzy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2846,6 +2947,7 @@ static void loop_dcm_to_euler_xzy_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -2866,7 +2968,7 @@ static void loop_dcm_to_euler_xzy_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xzy_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_xzy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xzy(code, which, tol);
             return;
@@ -2885,7 +2987,8 @@ static void loop_dcm_to_euler_xzy_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xzy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xzy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_xzy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xzy_f32(x[0], y);
     return ATT_OK;
@@ -2898,10 +3001,10 @@ static void att_fail_euler_yxz_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_yxz_to_dcm (3)->(3,3), double */
-static inline int chk_euler_yxz_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yxz_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2909,6 +3012,7 @@ static void loop_euler_yxz_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2923,7 +3027,7 @@ static void loop_euler_yxz_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yxz_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_yxz_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_to_dcm(code, which, tol);
             return;
@@ -2948,17 +3052,18 @@ static void loop_euler_yxz_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_yxz_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxz_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yxz_to_dcm (3)->(3,3), float */
-static inline int chk_euler_yxz_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yxz_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -2966,6 +3071,7 @@ static void loop_euler_yxz_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -2980,7 +3086,7 @@ static void loop_euler_yxz_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yxz_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_yxz_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_to_dcm(code, which, tol);
             return;
@@ -3005,7 +3111,8 @@ static void loop_euler_yxz_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_yxz_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxz_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -3018,10 +3125,10 @@ static void att_fail_euler_yxz_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_yxz_to_quat (3)->(4), double */
-static inline int chk_euler_yxz_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yxz_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3029,6 +3136,7 @@ static void loop_euler_yxz_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3042,7 +3150,7 @@ static void loop_euler_yxz_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yxz_to_quat_f64(x0, tol, &which);
+        code = chk_euler_yxz_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_to_quat(code, which, tol);
             return;
@@ -3062,17 +3170,18 @@ static void loop_euler_yxz_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_yxz_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxz_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yxz_to_quat (3)->(4), float */
-static inline int chk_euler_yxz_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yxz_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3080,6 +3189,7 @@ static void loop_euler_yxz_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3093,7 +3203,7 @@ static void loop_euler_yxz_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yxz_to_quat_f32(x0, tol, &which);
+        code = chk_euler_yxz_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_to_quat(code, which, tol);
             return;
@@ -3113,7 +3223,8 @@ static void loop_euler_yxz_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_yxz_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxz_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -3126,11 +3237,11 @@ static void att_fail_quat_to_euler_yxz(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_yxz (4)->(3), double */
-static inline int chk_quat_to_euler_yxz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yxz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3138,6 +3249,7 @@ static void loop_quat_to_euler_yxz_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3152,7 +3264,7 @@ static void loop_quat_to_euler_yxz_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_yxz_f64(x0, tol, &which);
+        code = chk_quat_to_euler_yxz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yxz(code, which, tol);
             return;
@@ -3171,18 +3283,19 @@ static void loop_quat_to_euler_yxz_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yxz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yxz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_yxz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yxz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_yxz (4)->(3), float */
-static inline int chk_quat_to_euler_yxz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3190,6 +3303,7 @@ static void loop_quat_to_euler_yxz_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3204,7 +3318,7 @@ static void loop_quat_to_euler_yxz_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_yxz_f32(x0, tol, &which);
+        code = chk_quat_to_euler_yxz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yxz(code, which, tol);
             return;
@@ -3223,7 +3337,8 @@ static void loop_quat_to_euler_yxz_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yxz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yxz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_yxz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yxz_f32(x[0], y);
     return ATT_OK;
@@ -3236,11 +3351,11 @@ static void att_fail_dcm_to_euler_yxz(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_yxz (3,3)->(3), double */
-static inline int chk_dcm_to_euler_yxz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yxz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3248,6 +3363,7 @@ static void loop_dcm_to_euler_yxz_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -3268,7 +3384,7 @@ static void loop_dcm_to_euler_yxz_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yxz_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_yxz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yxz(code, which, tol);
             return;
@@ -3287,18 +3403,19 @@ static void loop_dcm_to_euler_yxz_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yxz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yxz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_yxz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yxz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_yxz (3,3)->(3), float */
-static inline int chk_dcm_to_euler_yxz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3306,6 +3423,7 @@ static void loop_dcm_to_euler_yxz_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -3326,7 +3444,7 @@ static void loop_dcm_to_euler_yxz_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yxz_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_yxz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yxz(code, which, tol);
             return;
@@ -3345,7 +3463,8 @@ static void loop_dcm_to_euler_yxz_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yxz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yxz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_yxz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yxz_f32(x[0], y);
     return ATT_OK;
@@ -3358,10 +3477,10 @@ static void att_fail_euler_yzx_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_yzx_to_dcm (3)->(3,3), double */
-static inline int chk_euler_yzx_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yzx_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3369,6 +3488,7 @@ static void loop_euler_yzx_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3383,7 +3503,7 @@ static void loop_euler_yzx_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yzx_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_yzx_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_to_dcm(code, which, tol);
             return;
@@ -3408,17 +3528,18 @@ static void loop_euler_yzx_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_yzx_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzx_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yzx_to_dcm (3)->(3,3), float */
-static inline int chk_euler_yzx_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yzx_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3426,6 +3547,7 @@ static void loop_euler_yzx_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3440,7 +3562,7 @@ static void loop_euler_yzx_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yzx_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_yzx_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_to_dcm(code, which, tol);
             return;
@@ -3465,7 +3587,8 @@ static void loop_euler_yzx_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_yzx_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzx_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -3478,10 +3601,10 @@ static void att_fail_euler_yzx_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_yzx_to_quat (3)->(4), double */
-static inline int chk_euler_yzx_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yzx_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3489,6 +3612,7 @@ static void loop_euler_yzx_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3502,7 +3626,7 @@ static void loop_euler_yzx_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yzx_to_quat_f64(x0, tol, &which);
+        code = chk_euler_yzx_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_to_quat(code, which, tol);
             return;
@@ -3522,17 +3646,18 @@ static void loop_euler_yzx_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_yzx_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzx_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yzx_to_quat (3)->(4), float */
-static inline int chk_euler_yzx_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yzx_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3540,6 +3665,7 @@ static void loop_euler_yzx_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3553,7 +3679,7 @@ static void loop_euler_yzx_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yzx_to_quat_f32(x0, tol, &which);
+        code = chk_euler_yzx_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_to_quat(code, which, tol);
             return;
@@ -3573,7 +3699,8 @@ static void loop_euler_yzx_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_yzx_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzx_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -3586,11 +3713,11 @@ static void att_fail_quat_to_euler_yzx(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_yzx (4)->(3), double */
-static inline int chk_quat_to_euler_yzx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yzx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3598,6 +3725,7 @@ static void loop_quat_to_euler_yzx_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3612,7 +3740,7 @@ static void loop_quat_to_euler_yzx_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_yzx_f64(x0, tol, &which);
+        code = chk_quat_to_euler_yzx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yzx(code, which, tol);
             return;
@@ -3631,18 +3759,19 @@ static void loop_quat_to_euler_yzx_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yzx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yzx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_yzx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yzx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_yzx (4)->(3), float */
-static inline int chk_quat_to_euler_yzx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3650,6 +3779,7 @@ static void loop_quat_to_euler_yzx_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3664,7 +3794,7 @@ static void loop_quat_to_euler_yzx_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_yzx_f32(x0, tol, &which);
+        code = chk_quat_to_euler_yzx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yzx(code, which, tol);
             return;
@@ -3683,7 +3813,8 @@ static void loop_quat_to_euler_yzx_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yzx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yzx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_yzx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yzx_f32(x[0], y);
     return ATT_OK;
@@ -3696,11 +3827,11 @@ static void att_fail_dcm_to_euler_yzx(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_yzx (3,3)->(3), double */
-static inline int chk_dcm_to_euler_yzx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yzx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3708,6 +3839,7 @@ static void loop_dcm_to_euler_yzx_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -3728,7 +3860,7 @@ static void loop_dcm_to_euler_yzx_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yzx_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_yzx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yzx(code, which, tol);
             return;
@@ -3747,18 +3879,19 @@ static void loop_dcm_to_euler_yzx_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yzx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yzx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_yzx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yzx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_yzx (3,3)->(3), float */
-static inline int chk_dcm_to_euler_yzx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3766,6 +3899,7 @@ static void loop_dcm_to_euler_yzx_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -3786,7 +3920,7 @@ static void loop_dcm_to_euler_yzx_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yzx_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_yzx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yzx(code, which, tol);
             return;
@@ -3805,7 +3939,8 @@ static void loop_dcm_to_euler_yzx_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yzx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yzx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_yzx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yzx_f32(x[0], y);
     return ATT_OK;
@@ -3818,10 +3953,10 @@ static void att_fail_euler_zxy_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_zxy_to_dcm (3)->(3,3), double */
-static inline int chk_euler_zxy_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zxy_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3829,6 +3964,7 @@ static void loop_euler_zxy_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3843,7 +3979,7 @@ static void loop_euler_zxy_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zxy_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_zxy_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_to_dcm(code, which, tol);
             return;
@@ -3868,17 +4004,18 @@ static void loop_euler_zxy_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_zxy_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxy_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zxy_to_dcm (3)->(3,3), float */
-static inline int chk_euler_zxy_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zxy_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3886,6 +4023,7 @@ static void loop_euler_zxy_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3900,7 +4038,7 @@ static void loop_euler_zxy_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zxy_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_zxy_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_to_dcm(code, which, tol);
             return;
@@ -3925,7 +4063,8 @@ static void loop_euler_zxy_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_zxy_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxy_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -3938,10 +4077,10 @@ static void att_fail_euler_zxy_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_zxy_to_quat (3)->(4), double */
-static inline int chk_euler_zxy_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zxy_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -3949,6 +4088,7 @@ static void loop_euler_zxy_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -3962,7 +4102,7 @@ static void loop_euler_zxy_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zxy_to_quat_f64(x0, tol, &which);
+        code = chk_euler_zxy_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_to_quat(code, which, tol);
             return;
@@ -3982,17 +4122,18 @@ static void loop_euler_zxy_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_zxy_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxy_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zxy_to_quat (3)->(4), float */
-static inline int chk_euler_zxy_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zxy_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4000,6 +4141,7 @@ static void loop_euler_zxy_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4013,7 +4155,7 @@ static void loop_euler_zxy_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zxy_to_quat_f32(x0, tol, &which);
+        code = chk_euler_zxy_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_to_quat(code, which, tol);
             return;
@@ -4033,7 +4175,8 @@ static void loop_euler_zxy_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_zxy_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxy_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -4046,11 +4189,11 @@ static void att_fail_quat_to_euler_zxy(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_zxy (4)->(3), double */
-static inline int chk_quat_to_euler_zxy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zxy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4058,6 +4201,7 @@ static void loop_quat_to_euler_zxy_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4072,7 +4216,7 @@ static void loop_quat_to_euler_zxy_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_zxy_f64(x0, tol, &which);
+        code = chk_quat_to_euler_zxy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zxy(code, which, tol);
             return;
@@ -4091,18 +4235,19 @@ static void loop_quat_to_euler_zxy_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zxy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zxy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_zxy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zxy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_zxy (4)->(3), float */
-static inline int chk_quat_to_euler_zxy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4110,6 +4255,7 @@ static void loop_quat_to_euler_zxy_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4124,7 +4270,7 @@ static void loop_quat_to_euler_zxy_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_zxy_f32(x0, tol, &which);
+        code = chk_quat_to_euler_zxy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zxy(code, which, tol);
             return;
@@ -4143,7 +4289,8 @@ static void loop_quat_to_euler_zxy_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zxy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zxy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_zxy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zxy_f32(x[0], y);
     return ATT_OK;
@@ -4156,11 +4303,11 @@ static void att_fail_dcm_to_euler_zxy(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_zxy (3,3)->(3), double */
-static inline int chk_dcm_to_euler_zxy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zxy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4168,6 +4315,7 @@ static void loop_dcm_to_euler_zxy_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -4188,7 +4336,7 @@ static void loop_dcm_to_euler_zxy_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zxy_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_zxy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zxy(code, which, tol);
             return;
@@ -4207,18 +4355,19 @@ static void loop_dcm_to_euler_zxy_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zxy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zxy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_zxy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zxy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_zxy (3,3)->(3), float */
-static inline int chk_dcm_to_euler_zxy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4226,6 +4375,7 @@ static void loop_dcm_to_euler_zxy_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -4246,7 +4396,7 @@ static void loop_dcm_to_euler_zxy_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zxy_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_zxy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zxy(code, which, tol);
             return;
@@ -4265,7 +4415,8 @@ static void loop_dcm_to_euler_zxy_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zxy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zxy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_zxy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zxy_f32(x[0], y);
     return ATT_OK;
@@ -4278,10 +4429,10 @@ static void att_fail_euler_zyx_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_zyx_to_dcm (3)->(3,3), double */
-static inline int chk_euler_zyx_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zyx_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4289,6 +4440,7 @@ static void loop_euler_zyx_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4303,7 +4455,7 @@ static void loop_euler_zyx_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zyx_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_zyx_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_to_dcm(code, which, tol);
             return;
@@ -4328,17 +4480,18 @@ static void loop_euler_zyx_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_zyx_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyx_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zyx_to_dcm (3)->(3,3), float */
-static inline int chk_euler_zyx_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zyx_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4346,6 +4499,7 @@ static void loop_euler_zyx_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4360,7 +4514,7 @@ static void loop_euler_zyx_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zyx_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_zyx_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_to_dcm(code, which, tol);
             return;
@@ -4385,7 +4539,8 @@ static void loop_euler_zyx_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_zyx_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyx_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -4398,10 +4553,10 @@ static void att_fail_euler_zyx_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_zyx_to_quat (3)->(4), double */
-static inline int chk_euler_zyx_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zyx_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4409,6 +4564,7 @@ static void loop_euler_zyx_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4422,7 +4578,7 @@ static void loop_euler_zyx_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zyx_to_quat_f64(x0, tol, &which);
+        code = chk_euler_zyx_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_to_quat(code, which, tol);
             return;
@@ -4442,17 +4598,18 @@ static void loop_euler_zyx_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_zyx_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyx_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zyx_to_quat (3)->(4), float */
-static inline int chk_euler_zyx_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zyx_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4460,6 +4617,7 @@ static void loop_euler_zyx_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4473,7 +4631,7 @@ static void loop_euler_zyx_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zyx_to_quat_f32(x0, tol, &which);
+        code = chk_euler_zyx_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_to_quat(code, which, tol);
             return;
@@ -4493,7 +4651,8 @@ static void loop_euler_zyx_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_zyx_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyx_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -4506,11 +4665,11 @@ static void att_fail_quat_to_euler_zyx(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_zyx (4)->(3), double */
-static inline int chk_quat_to_euler_zyx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zyx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4518,6 +4677,7 @@ static void loop_quat_to_euler_zyx_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4532,7 +4692,7 @@ static void loop_quat_to_euler_zyx_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_zyx_f64(x0, tol, &which);
+        code = chk_quat_to_euler_zyx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zyx(code, which, tol);
             return;
@@ -4551,18 +4711,19 @@ static void loop_quat_to_euler_zyx_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zyx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zyx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_zyx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zyx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_zyx (4)->(3), float */
-static inline int chk_quat_to_euler_zyx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4570,6 +4731,7 @@ static void loop_quat_to_euler_zyx_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4584,7 +4746,7 @@ static void loop_quat_to_euler_zyx_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_zyx_f32(x0, tol, &which);
+        code = chk_quat_to_euler_zyx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zyx(code, which, tol);
             return;
@@ -4603,7 +4765,8 @@ static void loop_quat_to_euler_zyx_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zyx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zyx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_zyx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zyx_f32(x[0], y);
     return ATT_OK;
@@ -4616,11 +4779,11 @@ static void att_fail_dcm_to_euler_zyx(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_zyx (3,3)->(3), double */
-static inline int chk_dcm_to_euler_zyx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zyx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4628,6 +4791,7 @@ static void loop_dcm_to_euler_zyx_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -4648,7 +4812,7 @@ static void loop_dcm_to_euler_zyx_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zyx_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_zyx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zyx(code, which, tol);
             return;
@@ -4667,18 +4831,19 @@ static void loop_dcm_to_euler_zyx_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zyx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zyx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_zyx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zyx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_zyx (3,3)->(3), float */
-static inline int chk_dcm_to_euler_zyx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4686,6 +4851,7 @@ static void loop_dcm_to_euler_zyx_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -4706,7 +4872,7 @@ static void loop_dcm_to_euler_zyx_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zyx_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_zyx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zyx(code, which, tol);
             return;
@@ -4725,7 +4891,8 @@ static void loop_dcm_to_euler_zyx_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zyx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zyx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_zyx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zyx_f32(x[0], y);
     return ATT_OK;
@@ -4738,10 +4905,10 @@ static void att_fail_euler_xyx_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_xyx_to_dcm (3)->(3,3), double */
-static inline int chk_euler_xyx_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xyx_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4749,6 +4916,7 @@ static void loop_euler_xyx_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4763,7 +4931,7 @@ static void loop_euler_xyx_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xyx_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_xyx_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_to_dcm(code, which, tol);
             return;
@@ -4788,17 +4956,18 @@ static void loop_euler_xyx_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_xyx_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyx_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xyx_to_dcm (3)->(3,3), float */
-static inline int chk_euler_xyx_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xyx_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4806,6 +4975,7 @@ static void loop_euler_xyx_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4820,7 +4990,7 @@ static void loop_euler_xyx_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xyx_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_xyx_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_to_dcm(code, which, tol);
             return;
@@ -4845,7 +5015,8 @@ static void loop_euler_xyx_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_xyx_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyx_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -4858,10 +5029,10 @@ static void att_fail_euler_xyx_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_xyx_to_quat (3)->(4), double */
-static inline int chk_euler_xyx_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xyx_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4869,6 +5040,7 @@ static void loop_euler_xyx_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4882,7 +5054,7 @@ static void loop_euler_xyx_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xyx_to_quat_f64(x0, tol, &which);
+        code = chk_euler_xyx_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_to_quat(code, which, tol);
             return;
@@ -4902,17 +5074,18 @@ static void loop_euler_xyx_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_xyx_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyx_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xyx_to_quat (3)->(4), float */
-static inline int chk_euler_xyx_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xyx_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4920,6 +5093,7 @@ static void loop_euler_xyx_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4933,7 +5107,7 @@ static void loop_euler_xyx_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xyx_to_quat_f32(x0, tol, &which);
+        code = chk_euler_xyx_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_to_quat(code, which, tol);
             return;
@@ -4953,7 +5127,8 @@ static void loop_euler_xyx_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_xyx_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyx_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -4966,11 +5141,11 @@ static void att_fail_quat_to_euler_xyx(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_xyx (4)->(3), double */
-static inline int chk_quat_to_euler_xyx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xyx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -4978,6 +5153,7 @@ static void loop_quat_to_euler_xyx_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -4992,7 +5168,7 @@ static void loop_quat_to_euler_xyx_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_xyx_f64(x0, tol, &which);
+        code = chk_quat_to_euler_xyx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xyx(code, which, tol);
             return;
@@ -5011,18 +5187,19 @@ static void loop_quat_to_euler_xyx_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xyx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xyx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_xyx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xyx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_xyx (4)->(3), float */
-static inline int chk_quat_to_euler_xyx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5030,6 +5207,7 @@ static void loop_quat_to_euler_xyx_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5044,7 +5222,7 @@ static void loop_quat_to_euler_xyx_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_xyx_f32(x0, tol, &which);
+        code = chk_quat_to_euler_xyx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xyx(code, which, tol);
             return;
@@ -5063,7 +5241,8 @@ static void loop_quat_to_euler_xyx_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xyx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xyx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_xyx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xyx_f32(x[0], y);
     return ATT_OK;
@@ -5076,11 +5255,11 @@ static void att_fail_dcm_to_euler_xyx(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_xyx (3,3)->(3), double */
-static inline int chk_dcm_to_euler_xyx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xyx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5088,6 +5267,7 @@ static void loop_dcm_to_euler_xyx_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -5108,7 +5288,7 @@ static void loop_dcm_to_euler_xyx_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xyx_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_xyx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xyx(code, which, tol);
             return;
@@ -5127,18 +5307,19 @@ static void loop_dcm_to_euler_xyx_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xyx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xyx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_xyx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xyx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_xyx (3,3)->(3), float */
-static inline int chk_dcm_to_euler_xyx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5146,6 +5327,7 @@ static void loop_dcm_to_euler_xyx_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -5166,7 +5348,7 @@ static void loop_dcm_to_euler_xyx_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xyx_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_xyx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xyx(code, which, tol);
             return;
@@ -5185,7 +5367,8 @@ static void loop_dcm_to_euler_xyx_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xyx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xyx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_xyx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xyx_f32(x[0], y);
     return ATT_OK;
@@ -5198,10 +5381,10 @@ static void att_fail_euler_xzx_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_xzx_to_dcm (3)->(3,3), double */
-static inline int chk_euler_xzx_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xzx_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5209,6 +5392,7 @@ static void loop_euler_xzx_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5223,7 +5407,7 @@ static void loop_euler_xzx_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xzx_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_xzx_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_to_dcm(code, which, tol);
             return;
@@ -5248,17 +5432,18 @@ static void loop_euler_xzx_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_xzx_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzx_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xzx_to_dcm (3)->(3,3), float */
-static inline int chk_euler_xzx_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xzx_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5266,6 +5451,7 @@ static void loop_euler_xzx_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5280,7 +5466,7 @@ static void loop_euler_xzx_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xzx_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_xzx_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_to_dcm(code, which, tol);
             return;
@@ -5305,7 +5491,8 @@ static void loop_euler_xzx_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_xzx_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzx_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -5318,10 +5505,10 @@ static void att_fail_euler_xzx_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_xzx_to_quat (3)->(4), double */
-static inline int chk_euler_xzx_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_xzx_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5329,6 +5516,7 @@ static void loop_euler_xzx_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5342,7 +5530,7 @@ static void loop_euler_xzx_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_xzx_to_quat_f64(x0, tol, &which);
+        code = chk_euler_xzx_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_to_quat(code, which, tol);
             return;
@@ -5362,17 +5550,18 @@ static void loop_euler_xzx_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_xzx_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzx_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_xzx_to_quat (3)->(4), float */
-static inline int chk_euler_xzx_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_xzx_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5380,6 +5569,7 @@ static void loop_euler_xzx_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5393,7 +5583,7 @@ static void loop_euler_xzx_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_xzx_to_quat_f32(x0, tol, &which);
+        code = chk_euler_xzx_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_to_quat(code, which, tol);
             return;
@@ -5413,7 +5603,8 @@ static void loop_euler_xzx_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_xzx_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzx_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -5426,11 +5617,11 @@ static void att_fail_quat_to_euler_xzx(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_xzx (4)->(3), double */
-static inline int chk_quat_to_euler_xzx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xzx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5438,6 +5629,7 @@ static void loop_quat_to_euler_xzx_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5452,7 +5644,7 @@ static void loop_quat_to_euler_xzx_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_xzx_f64(x0, tol, &which);
+        code = chk_quat_to_euler_xzx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xzx(code, which, tol);
             return;
@@ -5471,18 +5663,19 @@ static void loop_quat_to_euler_xzx_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xzx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xzx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_xzx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xzx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_xzx (4)->(3), float */
-static inline int chk_quat_to_euler_xzx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_xzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5490,6 +5683,7 @@ static void loop_quat_to_euler_xzx_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5504,7 +5698,7 @@ static void loop_quat_to_euler_xzx_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_xzx_f32(x0, tol, &which);
+        code = chk_quat_to_euler_xzx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_xzx(code, which, tol);
             return;
@@ -5523,7 +5717,8 @@ static void loop_quat_to_euler_xzx_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_xzx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_xzx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_xzx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_xzx_f32(x[0], y);
     return ATT_OK;
@@ -5536,11 +5731,11 @@ static void att_fail_dcm_to_euler_xzx(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_xzx (3,3)->(3), double */
-static inline int chk_dcm_to_euler_xzx_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xzx_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5548,6 +5743,7 @@ static void loop_dcm_to_euler_xzx_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -5568,7 +5764,7 @@ static void loop_dcm_to_euler_xzx_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xzx_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_xzx_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xzx(code, which, tol);
             return;
@@ -5587,18 +5783,19 @@ static void loop_dcm_to_euler_xzx_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xzx_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xzx_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_xzx_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xzx_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_xzx (3,3)->(3), float */
-static inline int chk_dcm_to_euler_xzx_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_xzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5606,6 +5803,7 @@ static void loop_dcm_to_euler_xzx_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -5626,7 +5824,7 @@ static void loop_dcm_to_euler_xzx_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_xzx_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_xzx_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_xzx(code, which, tol);
             return;
@@ -5645,7 +5843,8 @@ static void loop_dcm_to_euler_xzx_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_xzx_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_xzx_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_xzx_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_xzx_f32(x[0], y);
     return ATT_OK;
@@ -5658,10 +5857,10 @@ static void att_fail_euler_yxy_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_yxy_to_dcm (3)->(3,3), double */
-static inline int chk_euler_yxy_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yxy_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5669,6 +5868,7 @@ static void loop_euler_yxy_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5683,7 +5883,7 @@ static void loop_euler_yxy_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yxy_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_yxy_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_to_dcm(code, which, tol);
             return;
@@ -5708,17 +5908,18 @@ static void loop_euler_yxy_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_yxy_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxy_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yxy_to_dcm (3)->(3,3), float */
-static inline int chk_euler_yxy_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yxy_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5726,6 +5927,7 @@ static void loop_euler_yxy_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5740,7 +5942,7 @@ static void loop_euler_yxy_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yxy_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_yxy_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_to_dcm(code, which, tol);
             return;
@@ -5765,7 +5967,8 @@ static void loop_euler_yxy_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_yxy_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxy_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -5778,10 +5981,10 @@ static void att_fail_euler_yxy_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_yxy_to_quat (3)->(4), double */
-static inline int chk_euler_yxy_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yxy_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5789,6 +5992,7 @@ static void loop_euler_yxy_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5802,7 +6006,7 @@ static void loop_euler_yxy_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yxy_to_quat_f64(x0, tol, &which);
+        code = chk_euler_yxy_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_to_quat(code, which, tol);
             return;
@@ -5822,17 +6026,18 @@ static void loop_euler_yxy_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_yxy_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxy_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yxy_to_quat (3)->(4), float */
-static inline int chk_euler_yxy_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yxy_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5840,6 +6045,7 @@ static void loop_euler_yxy_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5853,7 +6059,7 @@ static void loop_euler_yxy_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yxy_to_quat_f32(x0, tol, &which);
+        code = chk_euler_yxy_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_to_quat(code, which, tol);
             return;
@@ -5873,7 +6079,8 @@ static void loop_euler_yxy_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_yxy_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxy_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -5886,11 +6093,11 @@ static void att_fail_quat_to_euler_yxy(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_yxy (4)->(3), double */
-static inline int chk_quat_to_euler_yxy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yxy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5898,6 +6105,7 @@ static void loop_quat_to_euler_yxy_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5912,7 +6120,7 @@ static void loop_quat_to_euler_yxy_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_yxy_f64(x0, tol, &which);
+        code = chk_quat_to_euler_yxy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yxy(code, which, tol);
             return;
@@ -5931,18 +6139,19 @@ static void loop_quat_to_euler_yxy_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yxy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yxy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_yxy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yxy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_yxy (4)->(3), float */
-static inline int chk_quat_to_euler_yxy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -5950,6 +6159,7 @@ static void loop_quat_to_euler_yxy_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -5964,7 +6174,7 @@ static void loop_quat_to_euler_yxy_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_yxy_f32(x0, tol, &which);
+        code = chk_quat_to_euler_yxy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yxy(code, which, tol);
             return;
@@ -5983,7 +6193,8 @@ static void loop_quat_to_euler_yxy_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yxy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yxy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_yxy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yxy_f32(x[0], y);
     return ATT_OK;
@@ -5996,11 +6207,11 @@ static void att_fail_dcm_to_euler_yxy(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_yxy (3,3)->(3), double */
-static inline int chk_dcm_to_euler_yxy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yxy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6008,6 +6219,7 @@ static void loop_dcm_to_euler_yxy_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -6028,7 +6240,7 @@ static void loop_dcm_to_euler_yxy_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yxy_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_yxy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yxy(code, which, tol);
             return;
@@ -6047,18 +6259,19 @@ static void loop_dcm_to_euler_yxy_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yxy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yxy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_yxy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yxy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_yxy (3,3)->(3), float */
-static inline int chk_dcm_to_euler_yxy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6066,6 +6279,7 @@ static void loop_dcm_to_euler_yxy_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -6086,7 +6300,7 @@ static void loop_dcm_to_euler_yxy_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yxy_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_yxy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yxy(code, which, tol);
             return;
@@ -6105,7 +6319,8 @@ static void loop_dcm_to_euler_yxy_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yxy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yxy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_yxy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yxy_f32(x[0], y);
     return ATT_OK;
@@ -6118,10 +6333,10 @@ static void att_fail_euler_yzy_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_yzy_to_dcm (3)->(3,3), double */
-static inline int chk_euler_yzy_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yzy_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6129,6 +6344,7 @@ static void loop_euler_yzy_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6143,7 +6359,7 @@ static void loop_euler_yzy_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yzy_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_yzy_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_to_dcm(code, which, tol);
             return;
@@ -6168,17 +6384,18 @@ static void loop_euler_yzy_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_yzy_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzy_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yzy_to_dcm (3)->(3,3), float */
-static inline int chk_euler_yzy_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yzy_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6186,6 +6403,7 @@ static void loop_euler_yzy_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6200,7 +6418,7 @@ static void loop_euler_yzy_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yzy_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_yzy_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_to_dcm(code, which, tol);
             return;
@@ -6225,7 +6443,8 @@ static void loop_euler_yzy_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_yzy_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzy_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -6238,10 +6457,10 @@ static void att_fail_euler_yzy_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_yzy_to_quat (3)->(4), double */
-static inline int chk_euler_yzy_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_yzy_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6249,6 +6468,7 @@ static void loop_euler_yzy_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6262,7 +6482,7 @@ static void loop_euler_yzy_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_yzy_to_quat_f64(x0, tol, &which);
+        code = chk_euler_yzy_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_to_quat(code, which, tol);
             return;
@@ -6282,17 +6502,18 @@ static void loop_euler_yzy_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_yzy_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzy_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_yzy_to_quat (3)->(4), float */
-static inline int chk_euler_yzy_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_yzy_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6300,6 +6521,7 @@ static void loop_euler_yzy_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6313,7 +6535,7 @@ static void loop_euler_yzy_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_yzy_to_quat_f32(x0, tol, &which);
+        code = chk_euler_yzy_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_to_quat(code, which, tol);
             return;
@@ -6333,7 +6555,8 @@ static void loop_euler_yzy_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_yzy_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzy_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -6346,11 +6569,11 @@ static void att_fail_quat_to_euler_yzy(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_yzy (4)->(3), double */
-static inline int chk_quat_to_euler_yzy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yzy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6358,6 +6581,7 @@ static void loop_quat_to_euler_yzy_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6372,7 +6596,7 @@ static void loop_quat_to_euler_yzy_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_yzy_f64(x0, tol, &which);
+        code = chk_quat_to_euler_yzy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yzy(code, which, tol);
             return;
@@ -6391,18 +6615,19 @@ static void loop_quat_to_euler_yzy_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yzy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yzy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_yzy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yzy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_yzy (4)->(3), float */
-static inline int chk_quat_to_euler_yzy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_yzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6410,6 +6635,7 @@ static void loop_quat_to_euler_yzy_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6424,7 +6650,7 @@ static void loop_quat_to_euler_yzy_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_yzy_f32(x0, tol, &which);
+        code = chk_quat_to_euler_yzy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_yzy(code, which, tol);
             return;
@@ -6443,7 +6669,8 @@ static void loop_quat_to_euler_yzy_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_yzy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_yzy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_yzy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_yzy_f32(x[0], y);
     return ATT_OK;
@@ -6456,11 +6683,11 @@ static void att_fail_dcm_to_euler_yzy(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_yzy (3,3)->(3), double */
-static inline int chk_dcm_to_euler_yzy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yzy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6468,6 +6695,7 @@ static void loop_dcm_to_euler_yzy_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -6488,7 +6716,7 @@ static void loop_dcm_to_euler_yzy_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yzy_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_yzy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yzy(code, which, tol);
             return;
@@ -6507,18 +6735,19 @@ static void loop_dcm_to_euler_yzy_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yzy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yzy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_yzy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yzy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_yzy (3,3)->(3), float */
-static inline int chk_dcm_to_euler_yzy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_yzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6526,6 +6755,7 @@ static void loop_dcm_to_euler_yzy_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -6546,7 +6776,7 @@ static void loop_dcm_to_euler_yzy_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_yzy_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_yzy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_yzy(code, which, tol);
             return;
@@ -6565,7 +6795,8 @@ static void loop_dcm_to_euler_yzy_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_yzy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_yzy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_yzy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_yzy_f32(x[0], y);
     return ATT_OK;
@@ -6578,10 +6809,10 @@ static void att_fail_euler_zxz_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_zxz_to_dcm (3)->(3,3), double */
-static inline int chk_euler_zxz_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zxz_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6589,6 +6820,7 @@ static void loop_euler_zxz_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6603,7 +6835,7 @@ static void loop_euler_zxz_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zxz_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_zxz_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_to_dcm(code, which, tol);
             return;
@@ -6628,17 +6860,18 @@ static void loop_euler_zxz_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_zxz_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxz_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zxz_to_dcm (3)->(3,3), float */
-static inline int chk_euler_zxz_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zxz_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6646,6 +6879,7 @@ static void loop_euler_zxz_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6660,7 +6894,7 @@ static void loop_euler_zxz_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zxz_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_zxz_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_to_dcm(code, which, tol);
             return;
@@ -6685,7 +6919,8 @@ static void loop_euler_zxz_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_zxz_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxz_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -6698,10 +6933,10 @@ static void att_fail_euler_zxz_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_zxz_to_quat (3)->(4), double */
-static inline int chk_euler_zxz_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zxz_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6709,6 +6944,7 @@ static void loop_euler_zxz_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6722,7 +6958,7 @@ static void loop_euler_zxz_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zxz_to_quat_f64(x0, tol, &which);
+        code = chk_euler_zxz_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_to_quat(code, which, tol);
             return;
@@ -6742,17 +6978,18 @@ static void loop_euler_zxz_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_zxz_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxz_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zxz_to_quat (3)->(4), float */
-static inline int chk_euler_zxz_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zxz_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6760,6 +6997,7 @@ static void loop_euler_zxz_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6773,7 +7011,7 @@ static void loop_euler_zxz_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zxz_to_quat_f32(x0, tol, &which);
+        code = chk_euler_zxz_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_to_quat(code, which, tol);
             return;
@@ -6793,7 +7031,8 @@ static void loop_euler_zxz_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_zxz_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxz_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -6806,11 +7045,11 @@ static void att_fail_quat_to_euler_zxz(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_zxz (4)->(3), double */
-static inline int chk_quat_to_euler_zxz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zxz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6818,6 +7057,7 @@ static void loop_quat_to_euler_zxz_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6832,7 +7072,7 @@ static void loop_quat_to_euler_zxz_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_zxz_f64(x0, tol, &which);
+        code = chk_quat_to_euler_zxz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zxz(code, which, tol);
             return;
@@ -6851,18 +7091,19 @@ static void loop_quat_to_euler_zxz_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zxz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zxz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_zxz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zxz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_zxz (4)->(3), float */
-static inline int chk_quat_to_euler_zxz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6870,6 +7111,7 @@ static void loop_quat_to_euler_zxz_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -6884,7 +7126,7 @@ static void loop_quat_to_euler_zxz_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_zxz_f32(x0, tol, &which);
+        code = chk_quat_to_euler_zxz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zxz(code, which, tol);
             return;
@@ -6903,7 +7145,8 @@ static void loop_quat_to_euler_zxz_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zxz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zxz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_zxz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zxz_f32(x[0], y);
     return ATT_OK;
@@ -6916,11 +7159,11 @@ static void att_fail_dcm_to_euler_zxz(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_zxz (3,3)->(3), double */
-static inline int chk_dcm_to_euler_zxz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zxz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6928,6 +7171,7 @@ static void loop_dcm_to_euler_zxz_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -6948,7 +7192,7 @@ static void loop_dcm_to_euler_zxz_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zxz_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_zxz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zxz(code, which, tol);
             return;
@@ -6967,18 +7211,19 @@ static void loop_dcm_to_euler_zxz_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zxz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zxz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_zxz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zxz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_zxz (3,3)->(3), float */
-static inline int chk_dcm_to_euler_zxz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -6986,6 +7231,7 @@ static void loop_dcm_to_euler_zxz_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -7006,7 +7252,7 @@ static void loop_dcm_to_euler_zxz_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zxz_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_zxz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zxz(code, which, tol);
             return;
@@ -7025,7 +7271,8 @@ static void loop_dcm_to_euler_zxz_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zxz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zxz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_zxz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zxz_f32(x[0], y);
     return ATT_OK;
@@ -7038,10 +7285,10 @@ static void att_fail_euler_zyz_to_dcm(int code, int which, att_tols tol)
 }
 
 /* euler_zyz_to_dcm (3)->(3,3), double */
-static inline int chk_euler_zyz_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zyz_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7049,6 +7296,7 @@ static void loop_euler_zyz_to_dcm_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7063,7 +7311,7 @@ static void loop_euler_zyz_to_dcm_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zyz_to_dcm_f64(x0, tol, &which);
+        code = chk_euler_zyz_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_to_dcm(code, which, tol);
             return;
@@ -7088,17 +7336,18 @@ static void loop_euler_zyz_to_dcm_f64(char **args, const npy_intp *dims, const n
 static int one_euler_zyz_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyz_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zyz_to_dcm (3)->(3,3), float */
-static inline int chk_euler_zyz_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zyz_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7106,6 +7355,7 @@ static void loop_euler_zyz_to_dcm_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7120,7 +7370,7 @@ static void loop_euler_zyz_to_dcm_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zyz_to_dcm_f32(x0, tol, &which);
+        code = chk_euler_zyz_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_to_dcm(code, which, tol);
             return;
@@ -7145,7 +7395,8 @@ static void loop_euler_zyz_to_dcm_f32(char **args, const npy_intp *dims, const n
 static int one_euler_zyz_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyz_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -7158,10 +7409,10 @@ static void att_fail_euler_zyz_to_quat(int code, int which, att_tols tol)
 }
 
 /* euler_zyz_to_quat (3)->(4), double */
-static inline int chk_euler_zyz_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_euler_zyz_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7169,6 +7420,7 @@ static void loop_euler_zyz_to_quat_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7182,7 +7434,7 @@ static void loop_euler_zyz_to_quat_f64(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_euler_zyz_to_quat_f64(x0, tol, &which);
+        code = chk_euler_zyz_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_to_quat(code, which, tol);
             return;
@@ -7202,17 +7454,18 @@ static void loop_euler_zyz_to_quat_f64(char **args, const npy_intp *dims, const 
 static int one_euler_zyz_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyz_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* euler_zyz_to_quat (3)->(4), float */
-static inline int chk_euler_zyz_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_euler_zyz_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7220,6 +7473,7 @@ static void loop_euler_zyz_to_quat_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7233,7 +7487,7 @@ static void loop_euler_zyz_to_quat_f32(char **args, const npy_intp *dims, const 
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_euler_zyz_to_quat_f32(x0, tol, &which);
+        code = chk_euler_zyz_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_to_quat(code, which, tol);
             return;
@@ -7253,7 +7507,8 @@ static void loop_euler_zyz_to_quat_f32(char **args, const npy_intp *dims, const 
 static int one_euler_zyz_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyz_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -7266,11 +7521,11 @@ static void att_fail_quat_to_euler_zyz(int code, int which, att_tols tol)
 }
 
 /* quat_to_euler_zyz (4)->(3), double */
-static inline int chk_quat_to_euler_zyz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zyz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7278,6 +7533,7 @@ static void loop_quat_to_euler_zyz_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7292,7 +7548,7 @@ static void loop_quat_to_euler_zyz_f64(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_euler_zyz_f64(x0, tol, &which);
+        code = chk_quat_to_euler_zyz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zyz(code, which, tol);
             return;
@@ -7311,18 +7567,19 @@ static void loop_quat_to_euler_zyz_f64(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zyz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zyz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_euler_zyz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zyz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_euler_zyz (4)->(3), float */
-static inline int chk_quat_to_euler_zyz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_euler_zyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7330,6 +7587,7 @@ static void loop_quat_to_euler_zyz_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7344,7 +7602,7 @@ static void loop_quat_to_euler_zyz_f32(char **args, const npy_intp *dims, const 
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_euler_zyz_f32(x0, tol, &which);
+        code = chk_quat_to_euler_zyz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_euler_zyz(code, which, tol);
             return;
@@ -7363,7 +7621,8 @@ static void loop_quat_to_euler_zyz_f32(char **args, const npy_intp *dims, const 
 static int one_quat_to_euler_zyz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_euler_zyz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_euler_zyz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_euler_zyz_f32(x[0], y);
     return ATT_OK;
@@ -7376,11 +7635,11 @@ static void att_fail_dcm_to_euler_zyz(int code, int which, att_tols tol)
 }
 
 /* dcm_to_euler_zyz (3,3)->(3), double */
-static inline int chk_dcm_to_euler_zyz_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zyz_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7388,6 +7647,7 @@ static void loop_dcm_to_euler_zyz_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -7408,7 +7668,7 @@ static void loop_dcm_to_euler_zyz_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zyz_f64(x0, tol, &which);
+        code = chk_dcm_to_euler_zyz_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zyz(code, which, tol);
             return;
@@ -7427,18 +7687,19 @@ static void loop_dcm_to_euler_zyz_f64(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zyz_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zyz_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_euler_zyz_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zyz_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_euler_zyz (3,3)->(3), float */
-static inline int chk_dcm_to_euler_zyz_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_euler_zyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7446,6 +7707,7 @@ static void loop_dcm_to_euler_zyz_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -7466,7 +7728,7 @@ static void loop_dcm_to_euler_zyz_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_euler_zyz_f32(x0, tol, &which);
+        code = chk_dcm_to_euler_zyz_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_euler_zyz(code, which, tol);
             return;
@@ -7485,7 +7747,8 @@ static void loop_dcm_to_euler_zyz_f32(char **args, const npy_intp *dims, const n
 static int one_dcm_to_euler_zyz_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_euler_zyz_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_euler_zyz_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_euler_zyz_f32(x[0], y);
     return ATT_OK;
@@ -7498,10 +7761,10 @@ static void att_fail_rpy_to_dcm(int code, int which, att_tols tol)
 }
 
 /* rpy_to_dcm (3)->(3,3), double */
-static inline int chk_rpy_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_rpy_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7509,6 +7772,7 @@ static void loop_rpy_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7523,7 +7787,7 @@ static void loop_rpy_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_rpy_to_dcm_f64(x0, tol, &which);
+        code = chk_rpy_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_to_dcm(code, which, tol);
             return;
@@ -7548,17 +7812,18 @@ static void loop_rpy_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
 static int one_rpy_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rpy_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* rpy_to_dcm (3)->(3,3), float */
-static inline int chk_rpy_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_rpy_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7566,6 +7831,7 @@ static void loop_rpy_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7580,7 +7846,7 @@ static void loop_rpy_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_rpy_to_dcm_f32(x0, tol, &which);
+        code = chk_rpy_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_to_dcm(code, which, tol);
             return;
@@ -7605,7 +7871,8 @@ static void loop_rpy_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
 static int one_rpy_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rpy_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -7618,10 +7885,10 @@ static void att_fail_rpy_to_quat(int code, int which, att_tols tol)
 }
 
 /* rpy_to_quat (3)->(4), double */
-static inline int chk_rpy_to_quat_f64(double *x0, att_tols tol, int *which)
+static inline int chk_rpy_to_quat_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7629,6 +7896,7 @@ static void loop_rpy_to_quat_f64(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7642,7 +7910,7 @@ static void loop_rpy_to_quat_f64(char **args, const npy_intp *dims, const npy_in
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_rpy_to_quat_f64(x0, tol, &which);
+        code = chk_rpy_to_quat_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_to_quat(code, which, tol);
             return;
@@ -7662,17 +7930,18 @@ static void loop_rpy_to_quat_f64(char **args, const npy_intp *dims, const npy_in
 static int one_rpy_to_quat_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_to_quat_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rpy_to_quat_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_to_quat_f64(x[0], y);
     return ATT_OK;
 }
 
 /* rpy_to_quat (3)->(4), float */
-static inline int chk_rpy_to_quat_f32(float *x0, att_tols tol, int *which)
+static inline int chk_rpy_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7680,6 +7949,7 @@ static void loop_rpy_to_quat_f32(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7693,7 +7963,7 @@ static void loop_rpy_to_quat_f32(char **args, const npy_intp *dims, const npy_in
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_rpy_to_quat_f32(x0, tol, &which);
+        code = chk_rpy_to_quat_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_to_quat(code, which, tol);
             return;
@@ -7713,7 +7983,8 @@ static void loop_rpy_to_quat_f32(char **args, const npy_intp *dims, const npy_in
 static int one_rpy_to_quat_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_to_quat_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rpy_to_quat_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_to_quat_f32(x[0], y);
     return ATT_OK;
@@ -7726,11 +7997,11 @@ static void att_fail_quat_to_rpy(int code, int which, att_tols tol)
 }
 
 /* quat_to_rpy (4)->(3), double */
-static inline int chk_quat_to_rpy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_quat_to_rpy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f64(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7738,6 +8009,7 @@ static void loop_quat_to_rpy_f64(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7752,7 +8024,7 @@ static void loop_quat_to_rpy_f64(char **args, const npy_intp *dims, const npy_in
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
         x0[3] = ATT_LD(double, p0 + 3*s2);
-        code = chk_quat_to_rpy_f64(x0, tol, &which);
+        code = chk_quat_to_rpy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_rpy(code, which, tol);
             return;
@@ -7771,18 +8043,19 @@ static void loop_quat_to_rpy_f64(char **args, const npy_intp *dims, const npy_in
 static int one_quat_to_rpy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_rpy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_to_rpy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_rpy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* quat_to_rpy (4)->(3), float */
-static inline int chk_quat_to_rpy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_quat_to_rpy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7790,6 +8063,7 @@ static void loop_quat_to_rpy_f32(char **args, const npy_intp *dims, const npy_in
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7804,7 +8078,7 @@ static void loop_quat_to_rpy_f32(char **args, const npy_intp *dims, const npy_in
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
         x0[3] = ATT_LD(float, p0 + 3*s2);
-        code = chk_quat_to_rpy_f32(x0, tol, &which);
+        code = chk_quat_to_rpy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_to_rpy(code, which, tol);
             return;
@@ -7823,7 +8097,8 @@ static void loop_quat_to_rpy_f32(char **args, const npy_intp *dims, const npy_in
 static int one_quat_to_rpy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_to_rpy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_to_rpy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_to_rpy_f32(x[0], y);
     return ATT_OK;
@@ -7836,11 +8111,11 @@ static void att_fail_dcm_to_rpy(int code, int which, att_tols tol)
 }
 
 /* dcm_to_rpy (3,3)->(3), double */
-static inline int chk_dcm_to_rpy_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_rpy_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7848,6 +8123,7 @@ static void loop_dcm_to_rpy_f64(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -7868,7 +8144,7 @@ static void loop_dcm_to_rpy_f64(char **args, const npy_intp *dims, const npy_int
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_rpy_f64(x0, tol, &which);
+        code = chk_dcm_to_rpy_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_rpy(code, which, tol);
             return;
@@ -7887,18 +8163,19 @@ static void loop_dcm_to_rpy_f64(char **args, const npy_intp *dims, const npy_int
 static int one_dcm_to_rpy_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_rpy_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_rpy_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_rpy_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_rpy (3,3)->(3), float */
-static inline int chk_dcm_to_rpy_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_rpy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7906,6 +8183,7 @@ static void loop_dcm_to_rpy_f32(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -7926,7 +8204,7 @@ static void loop_dcm_to_rpy_f32(char **args, const npy_intp *dims, const npy_int
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_rpy_f32(x0, tol, &which);
+        code = chk_dcm_to_rpy_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_rpy(code, which, tol);
             return;
@@ -7945,7 +8223,8 @@ static void loop_dcm_to_rpy_f32(char **args, const npy_intp *dims, const npy_int
 static int one_dcm_to_rpy_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_rpy_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_rpy_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_rpy_f32(x[0], y);
     return ATT_OK;
@@ -7958,10 +8237,10 @@ static void att_fail_att_to_dcm(int code, int which, att_tols tol)
 }
 
 /* att_to_dcm (3)->(3,3), double */
-static inline int chk_att_to_dcm_f64(double *x0, att_tols tol, int *which)
+static inline int chk_att_to_dcm_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -7969,6 +8248,7 @@ static void loop_att_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -7983,7 +8263,7 @@ static void loop_att_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s2);
         x0[2] = ATT_LD(double, p0 + 2*s2);
-        code = chk_att_to_dcm_f64(x0, tol, &which);
+        code = chk_att_to_dcm_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_att_to_dcm(code, which, tol);
             return;
@@ -8008,17 +8288,18 @@ static void loop_att_to_dcm_f64(char **args, const npy_intp *dims, const npy_int
 static int one_att_to_dcm_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_att_to_dcm_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_att_to_dcm_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_att_to_dcm_f64(x[0], y);
     return ATT_OK;
 }
 
 /* att_to_dcm (3)->(3,3), float */
-static inline int chk_att_to_dcm_f32(float *x0, att_tols tol, int *which)
+static inline int chk_att_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8026,6 +8307,7 @@ static void loop_att_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     char *p1 = args[1];
@@ -8040,7 +8322,7 @@ static void loop_att_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s2);
         x0[2] = ATT_LD(float, p0 + 2*s2);
-        code = chk_att_to_dcm_f32(x0, tol, &which);
+        code = chk_att_to_dcm_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_att_to_dcm(code, which, tol);
             return;
@@ -8065,7 +8347,8 @@ static void loop_att_to_dcm_f32(char **args, const npy_intp *dims, const npy_int
 static int one_att_to_dcm_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_att_to_dcm_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_att_to_dcm_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_att_to_dcm_f32(x[0], y);
     return ATT_OK;
@@ -8078,11 +8361,11 @@ static void att_fail_dcm_to_att(int code, int which, att_tols tol)
 }
 
 /* dcm_to_att (3,3)->(3), double */
-static inline int chk_dcm_to_att_f64(double *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_att_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8090,6 +8373,7 @@ static void loop_dcm_to_att_f64(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -8110,7 +8394,7 @@ static void loop_dcm_to_att_f64(char **args, const npy_intp *dims, const npy_int
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_att_f64(x0, tol, &which);
+        code = chk_dcm_to_att_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_att(code, which, tol);
             return;
@@ -8129,18 +8413,19 @@ static void loop_dcm_to_att_f64(char **args, const npy_intp *dims, const npy_int
 static int one_dcm_to_att_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_att_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_to_att_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_att_f64(x[0], y);
     return ATT_OK;
 }
 
 /* dcm_to_att (3,3)->(3), float */
-static inline int chk_dcm_to_att_f32(float *x0, att_tols tol, int *which)
+static inline int chk_dcm_to_att_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8148,6 +8433,7 @@ static void loop_dcm_to_att_f32(char **args, const npy_intp *dims, const npy_int
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -8168,7 +8454,7 @@ static void loop_dcm_to_att_f32(char **args, const npy_intp *dims, const npy_int
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_dcm_to_att_f32(x0, tol, &which);
+        code = chk_dcm_to_att_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_to_att(code, which, tol);
             return;
@@ -8187,7 +8473,8 @@ static void loop_dcm_to_att_f32(char **args, const npy_intp *dims, const npy_int
 static int one_dcm_to_att_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_to_att_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_to_att_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_to_att_f32(x[0], y);
     return ATT_OK;
@@ -8200,11 +8487,11 @@ static void att_fail_quat_derivative(int code, int which, att_tols tol)
 }
 
 /* quat_derivative (4),(3)->(4), double */
-static inline int chk_quat_derivative_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_quat_derivative_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8212,6 +8499,7 @@ static void loop_quat_derivative_f64(char **args, const npy_intp *dims, const np
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8232,7 +8520,7 @@ static void loop_quat_derivative_f64(char **args, const npy_intp *dims, const np
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_quat_derivative_f64(x0, x1, tol, &which);
+        code = chk_quat_derivative_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_derivative(code, which, tol);
             return;
@@ -8253,18 +8541,19 @@ static void loop_quat_derivative_f64(char **args, const npy_intp *dims, const np
 static int one_quat_derivative_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_derivative_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_derivative_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_derivative_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* quat_derivative (4),(3)->(4), float */
-static inline int chk_quat_derivative_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_quat_derivative_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8272,6 +8561,7 @@ static void loop_quat_derivative_f32(char **args, const npy_intp *dims, const np
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8292,7 +8582,7 @@ static void loop_quat_derivative_f32(char **args, const npy_intp *dims, const np
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_quat_derivative_f32(x0, x1, tol, &which);
+        code = chk_quat_derivative_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_derivative(code, which, tol);
             return;
@@ -8313,7 +8603,8 @@ static void loop_quat_derivative_f32(char **args, const npy_intp *dims, const np
 static int one_quat_derivative_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_derivative_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_derivative_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_derivative_f32(x[0], x[1], y);
     return ATT_OK;
@@ -8326,11 +8617,11 @@ static void att_fail_dcm_derivative(int code, int which, att_tols tol)
 }
 
 /* dcm_derivative (3,3),(3)->(3,3), double */
-static inline int chk_dcm_derivative_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_dcm_derivative_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8338,6 +8629,7 @@ static void loop_dcm_derivative_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     const npy_intp s4 = steps[4];
@@ -8365,7 +8657,7 @@ static void loop_dcm_derivative_f64(char **args, const npy_intp *dims, const npy
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s5);
         x1[2] = ATT_LD(double, p1 + 2*s5);
-        code = chk_dcm_derivative_f64(x0, x1, tol, &which);
+        code = chk_dcm_derivative_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_derivative(code, which, tol);
             return;
@@ -8391,18 +8683,19 @@ static void loop_dcm_derivative_f64(char **args, const npy_intp *dims, const npy
 static int one_dcm_derivative_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_derivative_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_derivative_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_derivative_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* dcm_derivative (3,3),(3)->(3,3), float */
-static inline int chk_dcm_derivative_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_dcm_derivative_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8410,6 +8703,7 @@ static void loop_dcm_derivative_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     const npy_intp s4 = steps[4];
@@ -8437,7 +8731,7 @@ static void loop_dcm_derivative_f32(char **args, const npy_intp *dims, const npy
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s5);
         x1[2] = ATT_LD(float, p1 + 2*s5);
-        code = chk_dcm_derivative_f32(x0, x1, tol, &which);
+        code = chk_dcm_derivative_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_derivative(code, which, tol);
             return;
@@ -8463,7 +8757,8 @@ static void loop_dcm_derivative_f32(char **args, const npy_intp *dims, const npy
 static int one_dcm_derivative_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_derivative_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_derivative_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_derivative_f32(x[0], x[1], y);
     return ATT_OK;
@@ -8476,13 +8771,13 @@ static void att_fail_quat_integrate(int code, int which, att_tols tol)
 }
 
 /* quat_integrate (4),(3),()->(4), double */
-static inline int chk_quat_integrate_f64(double *x0, double *x1, double *x2, att_tols tol, int *which)
+static inline int chk_quat_integrate_f64(double *x0, double *x1, double *x2, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f64(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f64(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8490,6 +8785,7 @@ static void loop_quat_integrate_f64(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     char *p1 = args[1];
@@ -8513,7 +8809,7 @@ static void loop_quat_integrate_f64(char **args, const npy_intp *dims, const npy
         x1[1] = ATT_LD(double, p1 + s5);
         x1[2] = ATT_LD(double, p1 + 2*s5);
         x2[0] = ATT_LD(double, p2);
-        code = chk_quat_integrate_f64(x0, x1, x2, tol, &which);
+        code = chk_quat_integrate_f64(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_integrate(code, which, tol);
             return;
@@ -8535,20 +8831,21 @@ static void loop_quat_integrate_f64(char **args, const npy_intp *dims, const npy
 static int one_quat_integrate_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_integrate_f64(x[0], x[1], x[2], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_quat_integrate_f64(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_integrate_f64(x[0], x[1], *x[2], y);
     return ATT_OK;
 }
 
 /* quat_integrate (4),(3),()->(4), float */
-static inline int chk_quat_integrate_f32(float *x0, float *x1, float *x2, att_tols tol, int *which)
+static inline int chk_quat_integrate_f32(float *x0, float *x1, float *x2, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
-    (void)tol;
+    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8556,6 +8853,7 @@ static void loop_quat_integrate_f32(char **args, const npy_intp *dims, const npy
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     char *p1 = args[1];
@@ -8579,7 +8877,7 @@ static void loop_quat_integrate_f32(char **args, const npy_intp *dims, const npy
         x1[1] = ATT_LD(float, p1 + s5);
         x1[2] = ATT_LD(float, p1 + 2*s5);
         x2[0] = ATT_LD(float, p2);
-        code = chk_quat_integrate_f32(x0, x1, x2, tol, &which);
+        code = chk_quat_integrate_f32(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_quat_integrate(code, which, tol);
             return;
@@ -8601,7 +8899,8 @@ static void loop_quat_integrate_f32(char **args, const npy_intp *dims, const npy
 static int one_quat_integrate_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_quat_integrate_f32(x[0], x[1], x[2], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_quat_integrate_f32(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_quat_integrate_f32(x[0], x[1], *x[2], y);
     return ATT_OK;
@@ -8614,13 +8913,13 @@ static void att_fail_dcm_integrate(int code, int which, att_tols tol)
 }
 
 /* dcm_integrate (3,3),(3),()->(3,3), double */
-static inline int chk_dcm_integrate_f64(double *x0, double *x1, double *x2, att_tols tol, int *which)
+static inline int chk_dcm_integrate_f64(double *x0, double *x1, double *x2, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f64(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f64(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8628,6 +8927,7 @@ static void loop_dcm_integrate_f64(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     const npy_intp s5 = steps[5];
@@ -8658,7 +8958,7 @@ static void loop_dcm_integrate_f64(char **args, const npy_intp *dims, const npy_
         x1[1] = ATT_LD(double, p1 + s6);
         x1[2] = ATT_LD(double, p1 + 2*s6);
         x2[0] = ATT_LD(double, p2);
-        code = chk_dcm_integrate_f64(x0, x1, x2, tol, &which);
+        code = chk_dcm_integrate_f64(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_integrate(code, which, tol);
             return;
@@ -8685,20 +8985,21 @@ static void loop_dcm_integrate_f64(char **args, const npy_intp *dims, const npy_
 static int one_dcm_integrate_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_integrate_f64(x[0], x[1], x[2], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_dcm_integrate_f64(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_integrate_f64(x[0], x[1], *x[2], y);
     return ATT_OK;
 }
 
 /* dcm_integrate (3,3),(3),()->(3,3), float */
-static inline int chk_dcm_integrate_f32(float *x0, float *x1, float *x2, att_tols tol, int *which)
+static inline int chk_dcm_integrate_f32(float *x0, float *x1, float *x2, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
-    (void)tol;
+    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8706,6 +9007,7 @@ static void loop_dcm_integrate_f32(char **args, const npy_intp *dims, const npy_
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s4 = steps[4];
     const npy_intp s5 = steps[5];
@@ -8736,7 +9038,7 @@ static void loop_dcm_integrate_f32(char **args, const npy_intp *dims, const npy_
         x1[1] = ATT_LD(float, p1 + s6);
         x1[2] = ATT_LD(float, p1 + 2*s6);
         x2[0] = ATT_LD(float, p2);
-        code = chk_dcm_integrate_f32(x0, x1, x2, tol, &which);
+        code = chk_dcm_integrate_f32(x0, x1, x2, &lim, &which);
         if (code != ATT_OK) {
             att_fail_dcm_integrate(code, which, tol);
             return;
@@ -8763,7 +9065,8 @@ static void loop_dcm_integrate_f32(char **args, const npy_intp *dims, const npy_
 static int one_dcm_integrate_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_dcm_integrate_f32(x[0], x[1], x[2], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_dcm_integrate_f32(x[0], x[1], x[2], &lim, &which);
     if (code != ATT_OK) return code;
     att_dcm_integrate_f32(x[0], x[1], *x[2], y);
     return ATT_OK;
@@ -8776,11 +9079,11 @@ static void att_fail_euler_xyz_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_xyz_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_xyz_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_xyz_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8788,6 +9091,7 @@ static void loop_euler_xyz_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8807,7 +9111,7 @@ static void loop_euler_xyz_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_xyz_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_xyz_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_rates_to_omega(code, which, tol);
             return;
@@ -8827,18 +9131,19 @@ static void loop_euler_xyz_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_xyz_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyz_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_xyz_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_xyz_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_xyz_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8846,6 +9151,7 @@ static void loop_euler_xyz_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8865,7 +9171,7 @@ static void loop_euler_xyz_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_xyz_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_xyz_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyz_rates_to_omega(code, which, tol);
             return;
@@ -8885,7 +9191,8 @@ static void loop_euler_xyz_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_xyz_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyz_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyz_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyz_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -8898,11 +9205,11 @@ static void att_fail_omega_to_euler_xyz_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_xyz_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_xyz_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xyz_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8910,6 +9217,7 @@ static void loop_omega_to_euler_xyz_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8929,7 +9237,7 @@ static void loop_omega_to_euler_xyz_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_xyz_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xyz_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xyz_rates(code, which, tol);
             return;
@@ -8949,18 +9257,19 @@ static void loop_omega_to_euler_xyz_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xyz_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xyz_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_xyz_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xyz_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_xyz_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_xyz_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xyz_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -8968,6 +9277,7 @@ static void loop_omega_to_euler_xyz_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -8987,7 +9297,7 @@ static void loop_omega_to_euler_xyz_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_xyz_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xyz_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xyz_rates(code, which, tol);
             return;
@@ -9007,7 +9317,8 @@ static void loop_omega_to_euler_xyz_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xyz_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xyz_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_xyz_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xyz_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9020,11 +9331,11 @@ static void att_fail_euler_xzy_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_xzy_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_xzy_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_xzy_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9032,6 +9343,7 @@ static void loop_euler_xzy_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9051,7 +9363,7 @@ static void loop_euler_xzy_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_xzy_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_xzy_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_rates_to_omega(code, which, tol);
             return;
@@ -9071,18 +9383,19 @@ static void loop_euler_xzy_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_xzy_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzy_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_xzy_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_xzy_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_xzy_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9090,6 +9403,7 @@ static void loop_euler_xzy_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9109,7 +9423,7 @@ static void loop_euler_xzy_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_xzy_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_xzy_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzy_rates_to_omega(code, which, tol);
             return;
@@ -9129,7 +9443,8 @@ static void loop_euler_xzy_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_xzy_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzy_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzy_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzy_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9142,11 +9457,11 @@ static void att_fail_omega_to_euler_xzy_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_xzy_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_xzy_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xzy_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9154,6 +9469,7 @@ static void loop_omega_to_euler_xzy_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9173,7 +9489,7 @@ static void loop_omega_to_euler_xzy_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_xzy_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xzy_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xzy_rates(code, which, tol);
             return;
@@ -9193,18 +9509,19 @@ static void loop_omega_to_euler_xzy_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xzy_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xzy_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_xzy_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xzy_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_xzy_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_xzy_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xzy_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9212,6 +9529,7 @@ static void loop_omega_to_euler_xzy_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9231,7 +9549,7 @@ static void loop_omega_to_euler_xzy_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_xzy_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xzy_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xzy_rates(code, which, tol);
             return;
@@ -9251,7 +9569,8 @@ static void loop_omega_to_euler_xzy_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xzy_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xzy_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_xzy_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xzy_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9264,11 +9583,11 @@ static void att_fail_euler_yxz_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_yxz_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_yxz_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_yxz_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9276,6 +9595,7 @@ static void loop_euler_yxz_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9295,7 +9615,7 @@ static void loop_euler_yxz_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_yxz_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_yxz_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_rates_to_omega(code, which, tol);
             return;
@@ -9315,18 +9635,19 @@ static void loop_euler_yxz_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_yxz_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxz_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_yxz_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_yxz_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_yxz_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9334,6 +9655,7 @@ static void loop_euler_yxz_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9353,7 +9675,7 @@ static void loop_euler_yxz_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_yxz_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_yxz_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxz_rates_to_omega(code, which, tol);
             return;
@@ -9373,7 +9695,8 @@ static void loop_euler_yxz_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_yxz_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxz_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxz_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxz_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9386,11 +9709,11 @@ static void att_fail_omega_to_euler_yxz_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_yxz_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_yxz_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yxz_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9398,6 +9721,7 @@ static void loop_omega_to_euler_yxz_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9417,7 +9741,7 @@ static void loop_omega_to_euler_yxz_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_yxz_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yxz_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yxz_rates(code, which, tol);
             return;
@@ -9437,18 +9761,19 @@ static void loop_omega_to_euler_yxz_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yxz_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yxz_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_yxz_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yxz_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_yxz_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_yxz_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yxz_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9456,6 +9781,7 @@ static void loop_omega_to_euler_yxz_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9475,7 +9801,7 @@ static void loop_omega_to_euler_yxz_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_yxz_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yxz_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yxz_rates(code, which, tol);
             return;
@@ -9495,7 +9821,8 @@ static void loop_omega_to_euler_yxz_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yxz_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yxz_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_yxz_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yxz_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9508,11 +9835,11 @@ static void att_fail_euler_yzx_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_yzx_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_yzx_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_yzx_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9520,6 +9847,7 @@ static void loop_euler_yzx_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9539,7 +9867,7 @@ static void loop_euler_yzx_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_yzx_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_yzx_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_rates_to_omega(code, which, tol);
             return;
@@ -9559,18 +9887,19 @@ static void loop_euler_yzx_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_yzx_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzx_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_yzx_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_yzx_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_yzx_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9578,6 +9907,7 @@ static void loop_euler_yzx_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9597,7 +9927,7 @@ static void loop_euler_yzx_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_yzx_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_yzx_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzx_rates_to_omega(code, which, tol);
             return;
@@ -9617,7 +9947,8 @@ static void loop_euler_yzx_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_yzx_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzx_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzx_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzx_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9630,11 +9961,11 @@ static void att_fail_omega_to_euler_yzx_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_yzx_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_yzx_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yzx_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9642,6 +9973,7 @@ static void loop_omega_to_euler_yzx_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9661,7 +9993,7 @@ static void loop_omega_to_euler_yzx_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_yzx_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yzx_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yzx_rates(code, which, tol);
             return;
@@ -9681,18 +10013,19 @@ static void loop_omega_to_euler_yzx_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yzx_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yzx_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_yzx_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yzx_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_yzx_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_yzx_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yzx_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9700,6 +10033,7 @@ static void loop_omega_to_euler_yzx_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9719,7 +10053,7 @@ static void loop_omega_to_euler_yzx_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_yzx_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yzx_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yzx_rates(code, which, tol);
             return;
@@ -9739,7 +10073,8 @@ static void loop_omega_to_euler_yzx_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yzx_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yzx_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_yzx_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yzx_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9752,11 +10087,11 @@ static void att_fail_euler_zxy_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_zxy_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_zxy_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_zxy_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9764,6 +10099,7 @@ static void loop_euler_zxy_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9783,7 +10119,7 @@ static void loop_euler_zxy_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_zxy_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_zxy_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_rates_to_omega(code, which, tol);
             return;
@@ -9803,18 +10139,19 @@ static void loop_euler_zxy_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_zxy_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxy_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_zxy_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_zxy_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_zxy_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9822,6 +10159,7 @@ static void loop_euler_zxy_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9841,7 +10179,7 @@ static void loop_euler_zxy_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_zxy_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_zxy_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxy_rates_to_omega(code, which, tol);
             return;
@@ -9861,7 +10199,8 @@ static void loop_euler_zxy_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_zxy_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxy_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxy_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxy_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9874,11 +10213,11 @@ static void att_fail_omega_to_euler_zxy_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_zxy_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_zxy_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zxy_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9886,6 +10225,7 @@ static void loop_omega_to_euler_zxy_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9905,7 +10245,7 @@ static void loop_omega_to_euler_zxy_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_zxy_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zxy_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zxy_rates(code, which, tol);
             return;
@@ -9925,18 +10265,19 @@ static void loop_omega_to_euler_zxy_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zxy_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zxy_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_zxy_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zxy_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_zxy_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_zxy_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zxy_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -9944,6 +10285,7 @@ static void loop_omega_to_euler_zxy_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -9963,7 +10305,7 @@ static void loop_omega_to_euler_zxy_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_zxy_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zxy_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zxy_rates(code, which, tol);
             return;
@@ -9983,7 +10325,8 @@ static void loop_omega_to_euler_zxy_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zxy_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zxy_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_zxy_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zxy_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -9996,11 +10339,11 @@ static void att_fail_euler_zyx_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_zyx_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_zyx_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_zyx_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10008,6 +10351,7 @@ static void loop_euler_zyx_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10027,7 +10371,7 @@ static void loop_euler_zyx_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_zyx_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_zyx_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_rates_to_omega(code, which, tol);
             return;
@@ -10047,18 +10391,19 @@ static void loop_euler_zyx_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_zyx_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyx_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_zyx_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_zyx_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_zyx_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10066,6 +10411,7 @@ static void loop_euler_zyx_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10085,7 +10431,7 @@ static void loop_euler_zyx_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_zyx_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_zyx_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyx_rates_to_omega(code, which, tol);
             return;
@@ -10105,7 +10451,8 @@ static void loop_euler_zyx_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_zyx_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyx_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyx_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyx_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10118,11 +10465,11 @@ static void att_fail_omega_to_euler_zyx_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_zyx_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_zyx_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zyx_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10130,6 +10477,7 @@ static void loop_omega_to_euler_zyx_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10149,7 +10497,7 @@ static void loop_omega_to_euler_zyx_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_zyx_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zyx_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zyx_rates(code, which, tol);
             return;
@@ -10169,18 +10517,19 @@ static void loop_omega_to_euler_zyx_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zyx_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zyx_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_zyx_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zyx_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_zyx_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_zyx_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zyx_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10188,6 +10537,7 @@ static void loop_omega_to_euler_zyx_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10207,7 +10557,7 @@ static void loop_omega_to_euler_zyx_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_zyx_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zyx_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zyx_rates(code, which, tol);
             return;
@@ -10227,7 +10577,8 @@ static void loop_omega_to_euler_zyx_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zyx_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zyx_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_zyx_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zyx_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10240,11 +10591,11 @@ static void att_fail_euler_xyx_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_xyx_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_xyx_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_xyx_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10252,6 +10603,7 @@ static void loop_euler_xyx_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10271,7 +10623,7 @@ static void loop_euler_xyx_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_xyx_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_xyx_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_rates_to_omega(code, which, tol);
             return;
@@ -10291,18 +10643,19 @@ static void loop_euler_xyx_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_xyx_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xyx_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_xyx_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_xyx_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_xyx_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10310,6 +10663,7 @@ static void loop_euler_xyx_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10329,7 +10683,7 @@ static void loop_euler_xyx_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_xyx_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_xyx_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xyx_rates_to_omega(code, which, tol);
             return;
@@ -10349,7 +10703,8 @@ static void loop_euler_xyx_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_xyx_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xyx_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xyx_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xyx_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10362,11 +10717,11 @@ static void att_fail_omega_to_euler_xyx_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_xyx_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_xyx_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xyx_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10374,6 +10729,7 @@ static void loop_omega_to_euler_xyx_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10393,7 +10749,7 @@ static void loop_omega_to_euler_xyx_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_xyx_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xyx_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xyx_rates(code, which, tol);
             return;
@@ -10413,18 +10769,19 @@ static void loop_omega_to_euler_xyx_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xyx_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xyx_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_xyx_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xyx_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_xyx_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_xyx_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xyx_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10432,6 +10789,7 @@ static void loop_omega_to_euler_xyx_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10451,7 +10809,7 @@ static void loop_omega_to_euler_xyx_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_xyx_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xyx_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xyx_rates(code, which, tol);
             return;
@@ -10471,7 +10829,8 @@ static void loop_omega_to_euler_xyx_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xyx_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xyx_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_xyx_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xyx_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10484,11 +10843,11 @@ static void att_fail_euler_xzx_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_xzx_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_xzx_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_xzx_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10496,6 +10855,7 @@ static void loop_euler_xzx_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10515,7 +10875,7 @@ static void loop_euler_xzx_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_xzx_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_xzx_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_rates_to_omega(code, which, tol);
             return;
@@ -10535,18 +10895,19 @@ static void loop_euler_xzx_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_xzx_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_xzx_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_xzx_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_xzx_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_xzx_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10554,6 +10915,7 @@ static void loop_euler_xzx_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10573,7 +10935,7 @@ static void loop_euler_xzx_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_xzx_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_xzx_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_xzx_rates_to_omega(code, which, tol);
             return;
@@ -10593,7 +10955,8 @@ static void loop_euler_xzx_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_xzx_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_xzx_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_xzx_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_xzx_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10606,11 +10969,11 @@ static void att_fail_omega_to_euler_xzx_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_xzx_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_xzx_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xzx_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10618,6 +10981,7 @@ static void loop_omega_to_euler_xzx_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10637,7 +11001,7 @@ static void loop_omega_to_euler_xzx_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_xzx_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xzx_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xzx_rates(code, which, tol);
             return;
@@ -10657,18 +11021,19 @@ static void loop_omega_to_euler_xzx_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xzx_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xzx_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_xzx_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xzx_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_xzx_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_xzx_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_xzx_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10676,6 +11041,7 @@ static void loop_omega_to_euler_xzx_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10695,7 +11061,7 @@ static void loop_omega_to_euler_xzx_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_xzx_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_xzx_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_xzx_rates(code, which, tol);
             return;
@@ -10715,7 +11081,8 @@ static void loop_omega_to_euler_xzx_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_xzx_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_xzx_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_xzx_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_xzx_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10728,11 +11095,11 @@ static void att_fail_euler_yxy_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_yxy_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_yxy_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_yxy_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10740,6 +11107,7 @@ static void loop_euler_yxy_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10759,7 +11127,7 @@ static void loop_euler_yxy_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_yxy_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_yxy_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_rates_to_omega(code, which, tol);
             return;
@@ -10779,18 +11147,19 @@ static void loop_euler_yxy_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_yxy_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yxy_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_yxy_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_yxy_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_yxy_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10798,6 +11167,7 @@ static void loop_euler_yxy_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10817,7 +11187,7 @@ static void loop_euler_yxy_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_yxy_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_yxy_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yxy_rates_to_omega(code, which, tol);
             return;
@@ -10837,7 +11207,8 @@ static void loop_euler_yxy_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_yxy_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yxy_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yxy_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yxy_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10850,11 +11221,11 @@ static void att_fail_omega_to_euler_yxy_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_yxy_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_yxy_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yxy_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10862,6 +11233,7 @@ static void loop_omega_to_euler_yxy_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10881,7 +11253,7 @@ static void loop_omega_to_euler_yxy_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_yxy_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yxy_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yxy_rates(code, which, tol);
             return;
@@ -10901,18 +11273,19 @@ static void loop_omega_to_euler_yxy_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yxy_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yxy_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_yxy_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yxy_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_yxy_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_yxy_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yxy_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10920,6 +11293,7 @@ static void loop_omega_to_euler_yxy_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -10939,7 +11313,7 @@ static void loop_omega_to_euler_yxy_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_yxy_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yxy_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yxy_rates(code, which, tol);
             return;
@@ -10959,7 +11333,8 @@ static void loop_omega_to_euler_yxy_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yxy_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yxy_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_yxy_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yxy_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -10972,11 +11347,11 @@ static void att_fail_euler_yzy_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_yzy_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_yzy_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_yzy_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -10984,6 +11359,7 @@ static void loop_euler_yzy_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11003,7 +11379,7 @@ static void loop_euler_yzy_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_yzy_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_yzy_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_rates_to_omega(code, which, tol);
             return;
@@ -11023,18 +11399,19 @@ static void loop_euler_yzy_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_yzy_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_yzy_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_yzy_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_yzy_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_yzy_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11042,6 +11419,7 @@ static void loop_euler_yzy_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11061,7 +11439,7 @@ static void loop_euler_yzy_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_yzy_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_yzy_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_yzy_rates_to_omega(code, which, tol);
             return;
@@ -11081,7 +11459,8 @@ static void loop_euler_yzy_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_yzy_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_yzy_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_yzy_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_yzy_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11094,11 +11473,11 @@ static void att_fail_omega_to_euler_yzy_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_yzy_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_yzy_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yzy_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11106,6 +11485,7 @@ static void loop_omega_to_euler_yzy_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11125,7 +11505,7 @@ static void loop_omega_to_euler_yzy_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_yzy_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yzy_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yzy_rates(code, which, tol);
             return;
@@ -11145,18 +11525,19 @@ static void loop_omega_to_euler_yzy_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yzy_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yzy_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_yzy_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yzy_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_yzy_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_yzy_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_yzy_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11164,6 +11545,7 @@ static void loop_omega_to_euler_yzy_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11183,7 +11565,7 @@ static void loop_omega_to_euler_yzy_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_yzy_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_yzy_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_yzy_rates(code, which, tol);
             return;
@@ -11203,7 +11585,8 @@ static void loop_omega_to_euler_yzy_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_yzy_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_yzy_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_yzy_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_yzy_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11216,11 +11599,11 @@ static void att_fail_euler_zxz_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_zxz_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_zxz_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_zxz_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11228,6 +11611,7 @@ static void loop_euler_zxz_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11247,7 +11631,7 @@ static void loop_euler_zxz_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_zxz_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_zxz_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_rates_to_omega(code, which, tol);
             return;
@@ -11267,18 +11651,19 @@ static void loop_euler_zxz_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_zxz_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zxz_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_zxz_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_zxz_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_zxz_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11286,6 +11671,7 @@ static void loop_euler_zxz_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11305,7 +11691,7 @@ static void loop_euler_zxz_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_zxz_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_zxz_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zxz_rates_to_omega(code, which, tol);
             return;
@@ -11325,7 +11711,8 @@ static void loop_euler_zxz_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_zxz_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zxz_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zxz_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zxz_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11338,11 +11725,11 @@ static void att_fail_omega_to_euler_zxz_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_zxz_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_zxz_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zxz_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11350,6 +11737,7 @@ static void loop_omega_to_euler_zxz_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11369,7 +11757,7 @@ static void loop_omega_to_euler_zxz_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_zxz_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zxz_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zxz_rates(code, which, tol);
             return;
@@ -11389,18 +11777,19 @@ static void loop_omega_to_euler_zxz_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zxz_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zxz_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_zxz_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zxz_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_zxz_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_zxz_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zxz_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11408,6 +11797,7 @@ static void loop_omega_to_euler_zxz_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11427,7 +11817,7 @@ static void loop_omega_to_euler_zxz_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_zxz_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zxz_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zxz_rates(code, which, tol);
             return;
@@ -11447,7 +11837,8 @@ static void loop_omega_to_euler_zxz_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zxz_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zxz_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_zxz_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zxz_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11460,11 +11851,11 @@ static void att_fail_euler_zyz_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* euler_zyz_rates_to_omega (3),(3)->(3), double */
-static inline int chk_euler_zyz_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_euler_zyz_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11472,6 +11863,7 @@ static void loop_euler_zyz_rates_to_omega_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11491,7 +11883,7 @@ static void loop_euler_zyz_rates_to_omega_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_euler_zyz_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_euler_zyz_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_rates_to_omega(code, which, tol);
             return;
@@ -11511,18 +11903,19 @@ static void loop_euler_zyz_rates_to_omega_f64(char **args, const npy_intp *dims,
 static int one_euler_zyz_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_euler_zyz_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* euler_zyz_rates_to_omega (3),(3)->(3), float */
-static inline int chk_euler_zyz_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_euler_zyz_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11530,6 +11923,7 @@ static void loop_euler_zyz_rates_to_omega_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11549,7 +11943,7 @@ static void loop_euler_zyz_rates_to_omega_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_euler_zyz_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_euler_zyz_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_euler_zyz_rates_to_omega(code, which, tol);
             return;
@@ -11569,7 +11963,8 @@ static void loop_euler_zyz_rates_to_omega_f32(char **args, const npy_intp *dims,
 static int one_euler_zyz_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_euler_zyz_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_euler_zyz_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_euler_zyz_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11582,11 +11977,11 @@ static void att_fail_omega_to_euler_zyz_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_euler_zyz_rates (3),(3)->(3), double */
-static inline int chk_omega_to_euler_zyz_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zyz_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11594,6 +11989,7 @@ static void loop_omega_to_euler_zyz_rates_f64(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11613,7 +12009,7 @@ static void loop_omega_to_euler_zyz_rates_f64(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_euler_zyz_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zyz_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zyz_rates(code, which, tol);
             return;
@@ -11633,18 +12029,19 @@ static void loop_omega_to_euler_zyz_rates_f64(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zyz_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zyz_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_euler_zyz_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zyz_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_euler_zyz_rates (3),(3)->(3), float */
-static inline int chk_omega_to_euler_zyz_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_euler_zyz_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11652,6 +12049,7 @@ static void loop_omega_to_euler_zyz_rates_f32(char **args, const npy_intp *dims,
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11671,7 +12069,7 @@ static void loop_omega_to_euler_zyz_rates_f32(char **args, const npy_intp *dims,
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_euler_zyz_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_euler_zyz_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_euler_zyz_rates(code, which, tol);
             return;
@@ -11691,7 +12089,8 @@ static void loop_omega_to_euler_zyz_rates_f32(char **args, const npy_intp *dims,
 static int one_omega_to_euler_zyz_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_euler_zyz_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_euler_zyz_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_euler_zyz_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11704,11 +12103,11 @@ static void att_fail_rpy_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* rpy_rates_to_omega (3),(3)->(3), double */
-static inline int chk_rpy_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_rpy_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11716,6 +12115,7 @@ static void loop_rpy_rates_to_omega_f64(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11735,7 +12135,7 @@ static void loop_rpy_rates_to_omega_f64(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_rpy_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_rpy_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_rates_to_omega(code, which, tol);
             return;
@@ -11755,18 +12155,19 @@ static void loop_rpy_rates_to_omega_f64(char **args, const npy_intp *dims, const
 static int one_rpy_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rpy_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* rpy_rates_to_omega (3),(3)->(3), float */
-static inline int chk_rpy_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_rpy_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11774,6 +12175,7 @@ static void loop_rpy_rates_to_omega_f32(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11793,7 +12195,7 @@ static void loop_rpy_rates_to_omega_f32(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_rpy_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_rpy_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rpy_rates_to_omega(code, which, tol);
             return;
@@ -11813,7 +12215,8 @@ static void loop_rpy_rates_to_omega_f32(char **args, const npy_intp *dims, const
 static int one_rpy_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rpy_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rpy_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_rpy_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11826,11 +12229,11 @@ static void att_fail_omega_to_rpy_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_rpy_rates (3),(3)->(3), double */
-static inline int chk_omega_to_rpy_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_rpy_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11838,6 +12241,7 @@ static void loop_omega_to_rpy_rates_f64(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11857,7 +12261,7 @@ static void loop_omega_to_rpy_rates_f64(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_rpy_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_rpy_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_rpy_rates(code, which, tol);
             return;
@@ -11877,18 +12281,19 @@ static void loop_omega_to_rpy_rates_f64(char **args, const npy_intp *dims, const
 static int one_omega_to_rpy_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_rpy_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_rpy_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_rpy_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_rpy_rates (3),(3)->(3), float */
-static inline int chk_omega_to_rpy_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_rpy_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11896,6 +12301,7 @@ static void loop_omega_to_rpy_rates_f32(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11915,7 +12321,7 @@ static void loop_omega_to_rpy_rates_f32(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_rpy_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_rpy_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_rpy_rates(code, which, tol);
             return;
@@ -11935,7 +12341,8 @@ static void loop_omega_to_rpy_rates_f32(char **args, const npy_intp *dims, const
 static int one_omega_to_rpy_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_rpy_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_rpy_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_rpy_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -11948,11 +12355,11 @@ static void att_fail_att_rates_to_omega(int code, int which, att_tols tol)
 }
 
 /* att_rates_to_omega (3),(3)->(3), double */
-static inline int chk_att_rates_to_omega_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_att_rates_to_omega_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -11960,6 +12367,7 @@ static void loop_att_rates_to_omega_f64(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -11979,7 +12387,7 @@ static void loop_att_rates_to_omega_f64(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_att_rates_to_omega_f64(x0, x1, tol, &which);
+        code = chk_att_rates_to_omega_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_att_rates_to_omega(code, which, tol);
             return;
@@ -11999,18 +12407,19 @@ static void loop_att_rates_to_omega_f64(char **args, const npy_intp *dims, const
 static int one_att_rates_to_omega_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_att_rates_to_omega_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_att_rates_to_omega_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_att_rates_to_omega_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* att_rates_to_omega (3),(3)->(3), float */
-static inline int chk_att_rates_to_omega_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_att_rates_to_omega_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12018,6 +12427,7 @@ static void loop_att_rates_to_omega_f32(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -12037,7 +12447,7 @@ static void loop_att_rates_to_omega_f32(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_att_rates_to_omega_f32(x0, x1, tol, &which);
+        code = chk_att_rates_to_omega_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_att_rates_to_omega(code, which, tol);
             return;
@@ -12057,7 +12467,8 @@ static void loop_att_rates_to_omega_f32(char **args, const npy_intp *dims, const
 static int one_att_rates_to_omega_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_att_rates_to_omega_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_att_rates_to_omega_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_att_rates_to_omega_f32(x[0], x[1], y);
     return ATT_OK;
@@ -12070,11 +12481,11 @@ static void att_fail_omega_to_att_rates(int code, int which, att_tols tol)
 }
 
 /* omega_to_att_rates (3),(3)->(3), double */
-static inline int chk_omega_to_att_rates_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_omega_to_att_rates_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12082,6 +12493,7 @@ static void loop_omega_to_att_rates_f64(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -12101,7 +12513,7 @@ static void loop_omega_to_att_rates_f64(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_omega_to_att_rates_f64(x0, x1, tol, &which);
+        code = chk_omega_to_att_rates_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_att_rates(code, which, tol);
             return;
@@ -12121,18 +12533,19 @@ static void loop_omega_to_att_rates_f64(char **args, const npy_intp *dims, const
 static int one_omega_to_att_rates_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_att_rates_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_omega_to_att_rates_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_att_rates_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* omega_to_att_rates (3),(3)->(3), float */
-static inline int chk_omega_to_att_rates_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_omega_to_att_rates_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12140,6 +12553,7 @@ static void loop_omega_to_att_rates_f32(char **args, const npy_intp *dims, const
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -12159,7 +12573,7 @@ static void loop_omega_to_att_rates_f32(char **args, const npy_intp *dims, const
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_omega_to_att_rates_f32(x0, x1, tol, &which);
+        code = chk_omega_to_att_rates_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_omega_to_att_rates(code, which, tol);
             return;
@@ -12179,7 +12593,8 @@ static void loop_omega_to_att_rates_f32(char **args, const npy_intp *dims, const
 static int one_omega_to_att_rates_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_omega_to_att_rates_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_omega_to_att_rates_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_omega_to_att_rates_f32(x[0], x[1], y);
     return ATT_OK;
@@ -12192,11 +12607,11 @@ static void att_fail_rotvec_derivative(int code, int which, att_tols tol)
 }
 
 /* rotvec_derivative (3),(3)->(3), double */
-static inline int chk_rotvec_derivative_f64(double *x0, double *x1, att_tols tol, int *which)
+static inline int chk_rotvec_derivative_f64(double *x0, double *x1, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12204,6 +12619,7 @@ static void loop_rotvec_derivative_f64(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -12223,7 +12639,7 @@ static void loop_rotvec_derivative_f64(char **args, const npy_intp *dims, const 
         x1[0] = ATT_LD(double, p1);
         x1[1] = ATT_LD(double, p1 + s4);
         x1[2] = ATT_LD(double, p1 + 2*s4);
-        code = chk_rotvec_derivative_f64(x0, x1, tol, &which);
+        code = chk_rotvec_derivative_f64(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_derivative(code, which, tol);
             return;
@@ -12243,18 +12659,19 @@ static void loop_rotvec_derivative_f64(char **args, const npy_intp *dims, const 
 static int one_rotvec_derivative_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_derivative_f64(x[0], x[1], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_rotvec_derivative_f64(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_derivative_f64(x[0], x[1], y);
     return ATT_OK;
 }
 
 /* rotvec_derivative (3),(3)->(3), float */
-static inline int chk_rotvec_derivative_f32(float *x0, float *x1, att_tols tol, int *which)
+static inline int chk_rotvec_derivative_f32(float *x0, float *x1, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12262,6 +12679,7 @@ static void loop_rotvec_derivative_f32(char **args, const npy_intp *dims, const 
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
@@ -12281,7 +12699,7 @@ static void loop_rotvec_derivative_f32(char **args, const npy_intp *dims, const 
         x1[0] = ATT_LD(float, p1);
         x1[1] = ATT_LD(float, p1 + s4);
         x1[2] = ATT_LD(float, p1 + 2*s4);
-        code = chk_rotvec_derivative_f32(x0, x1, tol, &which);
+        code = chk_rotvec_derivative_f32(x0, x1, &lim, &which);
         if (code != ATT_OK) {
             att_fail_rotvec_derivative(code, which, tol);
             return;
@@ -12301,7 +12719,8 @@ static void loop_rotvec_derivative_f32(char **args, const npy_intp *dims, const 
 static int one_rotvec_derivative_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_rotvec_derivative_f32(x[0], x[1], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_rotvec_derivative_f32(x[0], x[1], &lim, &which);
     if (code != ATT_OK) return code;
     att_rotvec_derivative_f32(x[0], x[1], y);
     return ATT_OK;
@@ -12314,10 +12733,10 @@ static void att_fail_coning_rotvec_n1(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n1 (1,3)->(3), double */
-static inline int chk_coning_rotvec_n1_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n1_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12325,8 +12744,8 @@ static void loop_coning_rotvec_n1_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
-    const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
     const npy_intp s4 = steps[4];
@@ -12339,7 +12758,7 @@ static void loop_coning_rotvec_n1_f64(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(double, p0);
         x0[1] = ATT_LD(double, p0 + s3);
         x0[2] = ATT_LD(double, p0 + 2*s3);
-        code = chk_coning_rotvec_n1_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n1_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n1(code, which, tol);
             return;
@@ -12358,17 +12777,18 @@ static void loop_coning_rotvec_n1_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n1_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n1_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n1_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n1_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n1 (1,3)->(3), float */
-static inline int chk_coning_rotvec_n1_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n1_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12376,8 +12796,8 @@ static void loop_coning_rotvec_n1_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
-    const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
     char *p1 = args[1];
     const npy_intp s4 = steps[4];
@@ -12390,7 +12810,7 @@ static void loop_coning_rotvec_n1_f32(char **args, const npy_intp *dims, const n
         x0[0] = ATT_LD(float, p0);
         x0[1] = ATT_LD(float, p0 + s3);
         x0[2] = ATT_LD(float, p0 + 2*s3);
-        code = chk_coning_rotvec_n1_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n1_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n1(code, which, tol);
             return;
@@ -12409,7 +12829,8 @@ static void loop_coning_rotvec_n1_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n1_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n1_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n1_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n1_f32(x[0], y);
     return ATT_OK;
@@ -12422,10 +12843,10 @@ static void att_fail_coning_rotvec_n2(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n2 (2,3)->(3), double */
-static inline int chk_coning_rotvec_n2_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n2_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 6)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12433,6 +12854,7 @@ static void loop_coning_rotvec_n2_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12450,7 +12872,7 @@ static void loop_coning_rotvec_n2_f64(char **args, const npy_intp *dims, const n
         x0[3] = ATT_LD(double, p0 + s2);
         x0[4] = ATT_LD(double, p0 + s2 + s3);
         x0[5] = ATT_LD(double, p0 + s2 + 2*s3);
-        code = chk_coning_rotvec_n2_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n2_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n2(code, which, tol);
             return;
@@ -12469,17 +12891,18 @@ static void loop_coning_rotvec_n2_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n2_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n2_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n2_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n2_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n2 (2,3)->(3), float */
-static inline int chk_coning_rotvec_n2_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n2_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 6)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12487,6 +12910,7 @@ static void loop_coning_rotvec_n2_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12504,7 +12928,7 @@ static void loop_coning_rotvec_n2_f32(char **args, const npy_intp *dims, const n
         x0[3] = ATT_LD(float, p0 + s2);
         x0[4] = ATT_LD(float, p0 + s2 + s3);
         x0[5] = ATT_LD(float, p0 + s2 + 2*s3);
-        code = chk_coning_rotvec_n2_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n2_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n2(code, which, tol);
             return;
@@ -12523,7 +12947,8 @@ static void loop_coning_rotvec_n2_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n2_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n2_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n2_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n2_f32(x[0], y);
     return ATT_OK;
@@ -12536,10 +12961,10 @@ static void att_fail_coning_rotvec_n3(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n3 (3,3)->(3), double */
-static inline int chk_coning_rotvec_n3_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n3_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12547,6 +12972,7 @@ static void loop_coning_rotvec_n3_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12567,7 +12993,7 @@ static void loop_coning_rotvec_n3_f64(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(double, p0 + 2*s2);
         x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
-        code = chk_coning_rotvec_n3_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n3_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n3(code, which, tol);
             return;
@@ -12586,17 +13012,18 @@ static void loop_coning_rotvec_n3_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n3_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n3_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n3_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n3_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n3 (3,3)->(3), float */
-static inline int chk_coning_rotvec_n3_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n3_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12604,6 +13031,7 @@ static void loop_coning_rotvec_n3_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12624,7 +13052,7 @@ static void loop_coning_rotvec_n3_f32(char **args, const npy_intp *dims, const n
         x0[6] = ATT_LD(float, p0 + 2*s2);
         x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
         x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
-        code = chk_coning_rotvec_n3_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n3_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n3(code, which, tol);
             return;
@@ -12643,7 +13071,8 @@ static void loop_coning_rotvec_n3_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n3_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n3_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n3_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n3_f32(x[0], y);
     return ATT_OK;
@@ -12656,10 +13085,10 @@ static void att_fail_coning_rotvec_n4(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n4 (4,3)->(3), double */
-static inline int chk_coning_rotvec_n4_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n4_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 12)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12667,6 +13096,7 @@ static void loop_coning_rotvec_n4_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12690,7 +13120,7 @@ static void loop_coning_rotvec_n4_f64(char **args, const npy_intp *dims, const n
         x0[9] = ATT_LD(double, p0 + 3*s2);
         x0[10] = ATT_LD(double, p0 + 3*s2 + s3);
         x0[11] = ATT_LD(double, p0 + 3*s2 + 2*s3);
-        code = chk_coning_rotvec_n4_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n4_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n4(code, which, tol);
             return;
@@ -12709,17 +13139,18 @@ static void loop_coning_rotvec_n4_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n4_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n4_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n4_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n4_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n4 (4,3)->(3), float */
-static inline int chk_coning_rotvec_n4_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n4_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 12)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12727,6 +13158,7 @@ static void loop_coning_rotvec_n4_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12750,7 +13182,7 @@ static void loop_coning_rotvec_n4_f32(char **args, const npy_intp *dims, const n
         x0[9] = ATT_LD(float, p0 + 3*s2);
         x0[10] = ATT_LD(float, p0 + 3*s2 + s3);
         x0[11] = ATT_LD(float, p0 + 3*s2 + 2*s3);
-        code = chk_coning_rotvec_n4_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n4_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n4(code, which, tol);
             return;
@@ -12769,7 +13201,8 @@ static void loop_coning_rotvec_n4_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n4_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n4_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n4_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n4_f32(x[0], y);
     return ATT_OK;
@@ -12782,10 +13215,10 @@ static void att_fail_coning_rotvec_n5(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n5 (5,3)->(3), double */
-static inline int chk_coning_rotvec_n5_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n5_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 15)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12793,6 +13226,7 @@ static void loop_coning_rotvec_n5_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12819,7 +13253,7 @@ static void loop_coning_rotvec_n5_f64(char **args, const npy_intp *dims, const n
         x0[12] = ATT_LD(double, p0 + 4*s2);
         x0[13] = ATT_LD(double, p0 + 4*s2 + s3);
         x0[14] = ATT_LD(double, p0 + 4*s2 + 2*s3);
-        code = chk_coning_rotvec_n5_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n5_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n5(code, which, tol);
             return;
@@ -12838,17 +13272,18 @@ static void loop_coning_rotvec_n5_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n5_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n5_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n5_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n5_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n5 (5,3)->(3), float */
-static inline int chk_coning_rotvec_n5_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n5_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 15)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12856,6 +13291,7 @@ static void loop_coning_rotvec_n5_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12882,7 +13318,7 @@ static void loop_coning_rotvec_n5_f32(char **args, const npy_intp *dims, const n
         x0[12] = ATT_LD(float, p0 + 4*s2);
         x0[13] = ATT_LD(float, p0 + 4*s2 + s3);
         x0[14] = ATT_LD(float, p0 + 4*s2 + 2*s3);
-        code = chk_coning_rotvec_n5_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n5_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n5(code, which, tol);
             return;
@@ -12901,7 +13337,8 @@ static void loop_coning_rotvec_n5_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n5_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n5_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n5_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n5_f32(x[0], y);
     return ATT_OK;
@@ -12914,10 +13351,10 @@ static void att_fail_coning_rotvec_n6(int code, int which, att_tols tol)
 }
 
 /* coning_rotvec_n6 (6,3)->(3), double */
-static inline int chk_coning_rotvec_n6_f64(double *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n6_f64(double *x0, const att_lim_f64 *lim, int *which)
 {
     if (!att_finite_f64(x0, 18)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12925,6 +13362,7 @@ static void loop_coning_rotvec_n6_f64(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f64();
+    const att_lim_f64 lim = att_lim_of_f64(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -12954,7 +13392,7 @@ static void loop_coning_rotvec_n6_f64(char **args, const npy_intp *dims, const n
         x0[15] = ATT_LD(double, p0 + 5*s2);
         x0[16] = ATT_LD(double, p0 + 5*s2 + s3);
         x0[17] = ATT_LD(double, p0 + 5*s2 + 2*s3);
-        code = chk_coning_rotvec_n6_f64(x0, tol, &which);
+        code = chk_coning_rotvec_n6_f64(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n6(code, which, tol);
             return;
@@ -12973,17 +13411,18 @@ static void loop_coning_rotvec_n6_f64(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n6_f64(double **x, double *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n6_f64(x[0], tol, &which);
+    const att_lim_f64 lim = att_lim_of_f64(tol);
+    const int code = chk_coning_rotvec_n6_f64(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n6_f64(x[0], y);
     return ATT_OK;
 }
 
 /* coning_rotvec_n6 (6,3)->(3), float */
-static inline int chk_coning_rotvec_n6_f32(float *x0, att_tols tol, int *which)
+static inline int chk_coning_rotvec_n6_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 18)) { *which = 0; return ATT_NONFINITE; }
-    (void)tol;
+    (void)lim;
     return ATT_OK;
 }
 
@@ -12991,6 +13430,7 @@ static void loop_coning_rotvec_n6_f32(char **args, const npy_intp *dims, const n
 {
     const npy_intp n = dims[0];
     const att_tols tol = att_tols_f32();
+    const att_lim_f32 lim = att_lim_of_f32(tol);
     char *p0 = args[0];
     const npy_intp s2 = steps[2];
     const npy_intp s3 = steps[3];
@@ -13020,7 +13460,7 @@ static void loop_coning_rotvec_n6_f32(char **args, const npy_intp *dims, const n
         x0[15] = ATT_LD(float, p0 + 5*s2);
         x0[16] = ATT_LD(float, p0 + 5*s2 + s3);
         x0[17] = ATT_LD(float, p0 + 5*s2 + 2*s3);
-        code = chk_coning_rotvec_n6_f32(x0, tol, &which);
+        code = chk_coning_rotvec_n6_f32(x0, &lim, &which);
         if (code != ATT_OK) {
             att_fail_coning_rotvec_n6(code, which, tol);
             return;
@@ -13039,7 +13479,8 @@ static void loop_coning_rotvec_n6_f32(char **args, const npy_intp *dims, const n
 static int one_coning_rotvec_n6_f32(float **x, float *y, att_tols tol)
 {
     int which = 0;
-    const int code = chk_coning_rotvec_n6_f32(x[0], tol, &which);
+    const att_lim_f32 lim = att_lim_of_f32(tol);
+    const int code = chk_coning_rotvec_n6_f32(x[0], &lim, &which);
     if (code != ATT_OK) return code;
     att_coning_rotvec_n6_f32(x[0], y);
     return ATT_OK;
