@@ -4,10 +4,17 @@ scipy.spatial.transform.Rotation and SymForce's `sym` runtime (Rot3), measured
 in one run, written to docs/ufunc-benchmarks.md (raw data:
 bench/ufunc_results.json; --quick: reduced sizes into a temp directory).
 
-* single rotation: ns per call (timeit, interleaved repeats, the best repeat);
+* single rotation: ns per call (timeit; every repeat is one round over all
+  cases and backends, so a loaded stretch of the shared machine hits every
+  case alike; the best repeat);
 * batch: rows per second at 10^5 and 10^7 rows (--quick: 10^5 and 10^6),
   float64 and float32 (ours), float64 (scipy; NumPy fallback at the small size),
-  the best of interleaved repeats;
+  and the raw gufunc writing into a preallocated, already touched `out=`
+  (what the computation costs without the first touch of a fresh output's
+  pages), the best of interleaved repeats;
+* C floor (bench/ufunc_bound.py): at the small size, ns per row of the
+  extension's inner loop and of the bare att_NAME call on the same rows, timed
+  in C;
 * memory: peak traced allocation during one call (tracemalloc: NumPy reports
   its buffers to it) minus the result's size, relative to the result's size.
 The scipy calls are those of bench/pyspeed.py (same inputs, same cases)."""
@@ -24,7 +31,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from . import env, pyspeed
+from . import env, pyspeed, ufunc_bound
 
 SIZES, QUICK_SIZES = (10 ** 5, 10 ** 7), (10 ** 5, 10 ** 6)
 MEMORY_ROWS = 10 ** 6
@@ -95,6 +102,35 @@ def _peak_extra(fn):
     return peak - size, size
 
 
+def _raw(label, x):
+    """(gufunc, inputs) of a pyspeed case: attitude.gufuncs.NAME and its input arrays."""
+    from attitude import gufuncs
+    name = label.split(" ")[0]
+    if name in ("quat_multiply", "quat_rotate"):
+        keys = ["p", "q"] if name == "quat_multiply" else ["q", "v"]
+    elif name.startswith("euler_"):
+        seq = name.split("_")[1]
+        keys = ["angles_p" if seq[0] == seq[2] else "angles"]
+    else:
+        keys = [{"quat": "q", "dcm": "R", "rotvec": "phi"}[name.split("_")[0]]]
+    return getattr(gufuncs, name), [x[k] for k in keys]
+
+
+def _floor(rows, x, log):
+    """rows[label]['floor']: C ns per row of the inner loop and of the bare kernel (f64, f32)."""
+    from attitude._compiled import SIGNATURES
+    names = sorted({label.split(" ")[0] for label in rows})
+    lib = ufunc_bound.build(names, SIGNATURES)
+    if lib is None:
+        log("[bench] no C compiler: no C floor")
+        return
+    for label, row in rows.items():
+        gufunc, args = _raw(label, x)
+        shape = ufunc_bound._shapes(SIGNATURES[gufunc.__name__])[-1]
+        row["floor"] = ufunc_bound.measure(lib, gufunc.__name__, args, shape)
+        log(f"[bench] ufunc floor {label}: " + ", ".join(f"{k} {v * 1e9:.1f} ns" for k, v in row["floor"].items()))
+
+
 def measure(quick=False, log=print):
     ours, fallback, _ = _backends()
     sym_cases = _sym_cases()
@@ -104,12 +140,17 @@ def measure(quick=False, log=print):
     compiled_cases = {c[0]: c for c in pyspeed.cases(ours)}
     numpy_cases = {c[0]: c for c in pyspeed.cases(fallback)}
     rows = {label: {"case": label} for label in compiled_cases}
+    fns = {}
     for label, (_, f, scipy_f) in compiled_cases.items():
-        fns = {"compiled": lambda f=f: f(single), "numpy": lambda g=numpy_cases[label][1]: g(single),
-               "scipy": lambda s=scipy_f: s(single)}
+        fns[label, "compiled"] = lambda f=f: f(single)
+        fns[label, "numpy"] = lambda g=numpy_cases[label][1]: g(single)
+        fns[label, "scipy"] = lambda s=scipy_f: s(single)
         if label in sym_cases:
-            fns["sym"] = lambda s=sym_cases[label]: s(single)
-        rows[label]["single"] = _interleaved(fns, repeats, target)
+            fns[label, "sym"] = lambda s=sym_cases[label]: s(single)
+    best = _interleaved(fns, repeats, target)
+    for (label, key), t in best.items():
+        rows[label].setdefault("single", {})[key] = t
+    for label in rows:
         log(f"[bench] ufunc single {label}: " + ", ".join(f"{k} {v * 1e9:.0f} ns" for k, v in
                                                           rows[label]["single"].items()))
     for n in (QUICK_SIZES if quick else SIZES):
@@ -117,7 +158,10 @@ def measure(quick=False, log=print):
         x32 = {k: v.astype(np.float32) for k, v in x64.items()}
         reps = 3 if n > 10 ** 6 else 11
         for label, (_, f, scipy_f) in compiled_cases.items():
+            gufunc, args = _raw(label, x64)
+            out = gufunc(*args)                          # allocated and touched before timing
             fns = {"compiled": lambda f=f: f(x64), "compiled_f32": lambda f=f: f(x32),
+                   "compiled_out": lambda g=gufunc, a=args, o=out: g(*a, out=o),
                    "scipy": lambda s=scipy_f: s(x64)}
             if n <= 10 ** 6:
                 fns["numpy"] = lambda g=numpy_cases[label][1]: g(x64)
@@ -125,7 +169,9 @@ def measure(quick=False, log=print):
             rows[label][f"batch_{n}"] = {k: n / v for k, v in t.items()}     # rows per second
             log(f"[bench] ufunc batch {n} {label}: " + ", ".join(f"{k} {v / 1e6:.1f} Mrow/s" for k, v in
                                                                 rows[label][f"batch_{n}"].items()))
-        del x64, x32
+        if n == (QUICK_SIZES if quick else SIZES)[0]:
+            _floor(rows, x64, log)
+        del x64, x32, out, fns
     xm = pyspeed._inputs(MEMORY_ROWS)
     for label, (_, f, scipy_f) in compiled_cases.items():
         mem = {}
@@ -149,6 +195,10 @@ def _table(header, rows):
                       *("| " + " | ".join(map(str, r)) + " |" for r in rows)])
 
 
+def _out_ratio(b):
+    return f"{b['compiled_out'] / b['scipy']:.1f}" if "compiled_out" in b else "-"
+
+
 def report(res):
     info, rows, meta = res["ufunc"]["info"], res["ufunc"]["rows"], res["meta"]
     m = meta["machine"]
@@ -163,8 +213,14 @@ def report(res):
         b1, b2 = r[f"batch_{small}"], r[f"batch_{big}"]
         batch.append([r["case"], f"{b1['compiled'] / 1e6:.1f}", f"{b1['compiled'] / b1['scipy']:.1f}",
                       f"{b1['compiled'] / b1['numpy']:.1f}", f"{b2['compiled'] / 1e6:.1f}",
-                      f"{b2['compiled'] / b2['scipy']:.1f}", f"{b1['compiled_f32'] / b1['compiled']:.2f}",
-                      f"{b2['compiled_f32'] / b2['compiled']:.2f}"])
+                      f"{b2['compiled'] / b2['scipy']:.1f}", _out_ratio(b2),
+                      f"{b1['compiled_f32'] / b1['compiled']:.2f}", f"{b2['compiled_f32'] / b2['compiled']:.2f}"])
+    floor = [[r["case"], *(f"{r['floor'][k] * 1e9:.1f}" for k in ("loop_f64", "bare_f64")),
+              f"{1e9 / r[f'batch_{small}']['scipy'] / 3:.1f}",
+              "yes" if r["floor"]["bare_f64"] * r[f"batch_{small}"]["scipy"] <= 1 / 3 else "**no**",
+              *(f"{r['floor'][k] * 1e9:.1f}" for k in ("loop_f32", "bare_f32")),
+              f"{r['floor']['bare_f64'] / r['floor']['bare_f32']:.2f}"]
+             for r in rows if "floor" in r]
     mem = [[r["case"], f"{r['memory']['compiled']:.3f}", f"{r['memory']['numpy']:.2f}",
             f"{r['memory']['scipy']:.2f}"] for r in rows]
     worst = lambda vals: max(vals) if vals else float("nan")
@@ -205,9 +261,18 @@ def report(res):
         f"(float64), over the NumPy fallback (float64, at {small:.0e} rows), float32 over float64. "
         "Each call allocates its result: at the large size the first touch of its pages (720 MB for "
         "10^7 float64 DCMs) can cost seconds on a loaded virtual machine and is part of every "
-        "backend's time; the raw gufunc with a preallocated `out=` avoids it.", "",
+        "backend's time; the column 'ours into out=' is the raw gufunc writing into a preallocated, "
+        "already touched array (the computation without that first touch) over scipy's ordinary call.", "",
         _table(["case", f"Mrow/s {small:.0e}", "x scipy", "x NumPy", f"Mrow/s {big:.0e}", "x scipy",
-                f"f32/f64 {small:.0e}", f"f32/f64 {big:.0e}"], batch), "",
+                "x scipy, ours into out=", f"f32/f64 {small:.0e}", f"f32/f64 {big:.0e}"], batch), "",
+        f"## What the C itself costs ({small:.0e} rows)", "",
+        "ns per row timed in C on the same random rows (bench/ufunc_bound.py): the extension's inner loop "
+        "(gather, fused check, kernel, store) and the bare `att_NAME` call alone, against a third of scipy's "
+        "time per row (the budget of the 3x goal). Where the bare kernel is above that budget, no change of "
+        "the loop can reach 3x: only faster kernels (elementary functions, branches) can. Last column: "
+        "bare float64 time over bare float32 time (the f32/f64 throughput the C kernels allow).", "",
+        _table(["case", "loop f64", "bare f64", "scipy / 3", "bare f64 within", "loop f32", "bare f32",
+                "f32 speed-up of the bare kernel"], floor), "",
         f"## Extra peak memory ({info['memory_rows']:.0e} rows, float64)", "",
         "Peak traced allocation during one call minus the result's size, as a fraction of the result's size "
         "(the inputs exist before the call and are not counted).", "",

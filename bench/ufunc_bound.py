@@ -1,0 +1,113 @@
+"""What the C itself costs on the batch rows: the extension's gufunc inner loop
+(gather, fused check, kernel, store) against the bare att_NAME_f64/_f32 call
+over the same contiguous random rows, both timed in C (no Python, no output
+allocation: the output buffer is written once before timing).
+
+A harness translation unit #includes generated/ext/_attitude_ufunc.c (so the
+static loops and the inlined att_* are those of the extension, compiled with
+the extension's flags, COMPILE_FLAGS below = setup.py's) and exports one
+function per (kernel, precision); it is built as a shared object and called
+through ctypes from the running interpreter (its Python symbols resolve
+there).  The bare kernel time is the floor of any loop around it: if it is
+above a third of scipy's time per row, no change to the loop reaches 3x."""
+import ctypes
+import subprocess
+import sysconfig
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from . import env
+
+# setup.py's extra_compile_args after Python's own -O3 -fwrapv (kept equal by hand)
+COMPILE_FLAGS = ["-O3", "-fwrapv", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math",
+                 "-fno-math-errno", "-g0"]
+CTYPE = {"f64": "double", "f32": "float"}
+
+_FUNC = """
+double bound_{name}_{p}(int bare, int reps, npy_intp n, {params}char *y)
+{{
+    char *args[] = {{{args}y}};
+    const npy_intp dims[1] = {{n}};
+    const npy_intp steps[] = {{{steps}}};
+    double best = 1e30;
+    int r;
+    npy_intp i;
+    for (r = 0; r < reps; r++) {{
+        const double t0 = bound_now();
+        if (bare)
+            for (i = 0; i < n; i++)
+                att_{name}_{p}({calls}({T} *)y + i * {out_size});
+        else
+            loop_{name}_{p}(args, dims, steps, NULL);
+        const double t = bound_now() - t0;
+        if (t < best) best = t;
+    }}
+    return best;
+}}
+"""
+
+
+def _function(name, shapes, p):
+    """C source of bound_NAME_P: inputs of the given core shapes, one output."""
+    T, size = CTYPE[p], np.dtype(np.float64 if p == "f64" else np.float32).itemsize
+    ins, out = shapes[:-1], shapes[-1]
+    n_el = lambda s: int(np.prod(s)) if s else 1
+    outer = [n_el(s) * size for s in shapes]
+    core = [st for s in shapes for st in ([size * n_el(s[1:]), size][:len(s)] if len(s) == 2 else [size] * len(s))]
+    return _FUNC.format(
+        name=name, p=p, T=T, out_size=n_el(out),
+        params="".join(f"char *x{j}, " for j in range(len(ins))),
+        args="".join(f"x{j}, " for j in range(len(ins))),
+        steps=", ".join(map(str, outer + core)),
+        calls="".join((f"(({T} *)x{j})[i], " if not s else f"({T} *)x{j} + i * {n_el(s)}, ")
+                      for j, s in enumerate(ins)))
+
+
+def _shapes(signature):
+    """'(3,3),(3)->(4)' -> [(3, 3), (3,), (4,)]."""
+    parts = signature.replace("->", ",").replace("),(", ");(").replace(",(", ";(").split(";")
+    return [tuple(int(d) for d in part.strip("()").split(",") if d) for part in parts]
+
+
+def build(names, signatures):
+    """ctypes library with bound_NAME_f64/_f32 for the given kernels, or None (no compiler)."""
+    cc = env.c_compiler()
+    if cc is None:
+        return None
+    src = ["#include \"_attitude_ufunc.c\"", "#include <time.h>",
+           "static double bound_now(void) { struct timespec t; clock_gettime(CLOCK_MONOTONIC, &t); "
+           "return t.tv_sec + 1e-9 * t.tv_nsec; }"]
+    src += [_function(n, _shapes(signatures[n]), p) for n in names for p in ("f64", "f32")]
+    tmp = Path(tempfile.mkdtemp(prefix="attitude-bound-"))
+    (tmp / "bound.c").write_text("\n".join(src))
+    inc = [env.GENERATED / "ext", env.GENERATED / "c", np.get_include(), sysconfig.get_paths()["include"]]
+    cmd = [cc, *COMPILE_FLAGS, *(f"-I{d}" for d in inc), str(tmp / "bound.c"), "-o", str(tmp / "bound.so"), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise RuntimeError(f"[bench] bound harness did not compile:\n{res.stderr[-2000:]}")
+    lib = ctypes.CDLL(str(tmp / "bound.so"))
+    for n in names:
+        for p in ("f64", "f32"):
+            fn = getattr(lib, f"bound_{n}_{p}")
+            fn.restype = ctypes.c_double
+    return lib
+
+
+def measure(lib, name, inputs, out_shape, rounds=15):
+    """{'loop_f64', 'bare_f64', 'loop_f32', 'bare_f32'}: best seconds per row
+    over rounds in which the four runs alternate (a loaded stretch of the
+    machine hits all four alike)."""
+    calls = {}
+    for p, dt in (("f64", np.float64), ("f32", np.float32)):
+        xs = [np.ascontiguousarray(x, dtype=dt) for x in inputs]
+        y = np.ones((len(xs[0]), *out_shape), dtype=dt)          # pages touched before timing
+        ptrs = [ctypes.c_void_p(x.ctypes.data) for x in xs] + [ctypes.c_void_p(y.ctypes.data)]
+        for key, bare in (("loop", 0), ("bare", 1)):
+            calls[f"{key}_{p}"] = (getattr(lib, f"bound_{name}_{p}"), bare, len(xs[0]), ptrs, xs, y)
+    best = {k: float("inf") for k in calls}
+    for _ in range(rounds):
+        for k, (fn, bare, n, ptrs, _, _) in calls.items():
+            best[k] = min(best[k], fn(ctypes.c_int(bare), ctypes.c_int(1), ctypes.c_ssize_t(n), *ptrs) / n)
+    return best
