@@ -454,6 +454,9 @@ def write_plots(res, img_dir):
 
 KINEMATICS_LINK = ("Kinematics and strapdown kernels (issue 11) against textbook C, with a 400 Hz gyro-loop step: "
                    "[kinematics-benchmarks.md](kinematics-benchmarks.md) (`python -m bench.kinematics_bench`).")
+UFUNC_LINK = ("The compiled backend (issue 13: NumPy gufuncs over the generated C) against the NumPy fallback, scipy "
+              "and SymForce's `sym`, with the issue's goals and which of them are met: "
+              "[ufunc-benchmarks.md](ufunc-benchmarks.md) (`python -m bench.ufunc_bench`).")
 
 
 def write(res, md_path, img_dir):
@@ -466,7 +469,7 @@ def write(res, md_path, img_dir):
         "do not edit by hand. " + ("**Quick run (reduced sizes): numbers are indicative only.** "
                                    if res["meta"]["quick"] else "")
         + f"Measured {res['meta']['started']}.", "",
-        KINEMATICS_LINK, "",
+        KINEMATICS_LINK, "", UFUNC_LINK, "",
         machine_section(res), "",
         goals_section(res), "",
     ]
