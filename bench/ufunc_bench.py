@@ -124,6 +124,7 @@ def _floor(rows, x, log):
     if lib is None:
         log("[bench] no C compiler: no C floor")
         return
+    rows[next(iter(rows))]["libm_ns"] = ufunc_bound.libm(lib)
     for label, row in rows.items():
         gufunc, args = _raw(label, x)
         shape = ufunc_bound._shapes(SIGNATURES[gufunc.__name__])[-1]
@@ -193,6 +194,23 @@ def _ns(s):
 def _table(header, rows):
     return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header),
                       *("| " + " | ".join(map(str, r)) + " |" for r in rows)])
+
+
+def _floor_when(info):
+    m = info.get("floor_meta")
+    return [f"This section was measured again with `--floor` on {m['started']} (load average {m['load']} "
+            "at its start), after the run above; the scipy column is that run's.", ""] if m else []
+
+
+def _libm_lines(rows):
+    ns = next((r["libm_ns"] for r in rows if "libm_ns" in r), None)
+    if ns is None:
+        return []
+    return ["The C library's elementary functions, ns per call in the same harness (4096 arguments in "
+            "[-1, 1), best of 200 passes): " + ", ".join(f"`{k}` {v:.1f}" for k, v in ns.items()) +
+            ". `att_quat_to_euler_*` and `att_dcm_to_euler_*` call `atan2` three times per row; where "
+            "`atan2f` costs as much as `atan2`, their float32 loops cannot be 1.5x faster than the float64 ones.",
+            ""]
 
 
 def _out_ratio(b):
@@ -271,8 +289,10 @@ def report(res):
         "time per row (the budget of the 3x goal). Where the bare kernel is above that budget, no change of "
         "the loop can reach 3x: only faster kernels (elementary functions, branches) can. Last column: "
         "bare float64 time over bare float32 time (the f32/f64 throughput the C kernels allow).", "",
+        *_floor_when(res["ufunc"]),
         _table(["case", "loop f64", "bare f64", "scipy / 3", "bare f64 within", "loop f32", "bare f32",
                 "f32 speed-up of the bare kernel"], floor), "",
+        *_libm_lines(rows),
         f"## Extra peak memory ({info['memory_rows']:.0e} rows, float64)", "",
         "Peak traced allocation during one call minus the result's size, as a fraction of the result's size "
         "(the inputs exist before the call and are not counted).", "",
@@ -280,11 +300,24 @@ def report(res):
     ])
 
 
+def _remeasure_floor(res):
+    rows = {r["case"]: r for r in res["ufunc"]["rows"]}
+    n = res["ufunc"]["info"]["sizes"][0]
+    for r in rows.values():
+        r.pop("libm_ns", None)
+    res["ufunc"]["floor_meta"] = {
+        "started": datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
+        "load": " / ".join(f"{v:.1f}" for v in os.getloadavg()) if hasattr(os, "getloadavg") else "?"}
+    _floor(rows, pyspeed._inputs(n), print)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m bench.ufunc_bench", description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="10^5 and 10^6 rows, fewer repeats; into a temp dir")
     ap.add_argument("--out", type=Path, help="directory for ufunc-benchmarks.md and ufunc_results.json")
     ap.add_argument("--report-only", type=Path, metavar="RESULTS_JSON", help="rewrite the report, measure nothing")
+    ap.add_argument("--floor", type=Path, metavar="RESULTS_JSON",
+                    help="measure the C floor again (the report says when and at which load) and rewrite")
     args = ap.parse_args(argv)
     for p in (env.ROOT, env.GENERATED / "python"):
         if str(p) not in sys.path:
@@ -294,6 +327,10 @@ def main(argv=None):
     js = out / "ufunc_results.json" if out else env.ROOT / "bench" / "ufunc_results.json"
     if args.report_only:
         res = json.loads(args.report_only.read_text())
+    elif args.floor:
+        res = json.loads(args.floor.read_text())
+        _remeasure_floor(res)
+        args.floor.write_text(json.dumps(res, indent=1) + "\n")
     else:
         t0 = time.perf_counter()
         load = " / ".join(f"{v:.1f}" for v in os.getloadavg()) if hasattr(os, "getloadavg") else "?"

@@ -49,6 +49,49 @@ double bound_{name}_{p}(int bare, int reps, npy_intp n, {params}char *y)
 """
 
 
+_LIBM = """
+/* best seconds of n calls of libm function f (0 atan2, 1 atan2f, 2 sin, 3 sinf, 4 cos,
+   5 cosf, 6 sqrt, 7 sqrtf) over arguments a, b in [-1, 1) */
+double bound_libm(int f, int reps, npy_intp n, const double *a, const double *b, double *o, float *of)
+{
+    double best = 1e30;
+    int r;
+    npy_intp i;
+    for (r = 0; r < reps; r++) {
+        const double t0 = bound_now();
+        switch (f) {
+        case 0: for (i = 0; i < n; i++) o[i] = atan2(a[i], b[i]); break;
+        case 1: for (i = 0; i < n; i++) of[i] = atan2f((float)a[i], (float)b[i]); break;
+        case 2: for (i = 0; i < n; i++) o[i] = sin(3 * a[i]); break;
+        case 3: for (i = 0; i < n; i++) of[i] = sinf(3 * (float)a[i]); break;
+        case 4: for (i = 0; i < n; i++) o[i] = cos(3 * a[i]); break;
+        case 5: for (i = 0; i < n; i++) of[i] = cosf(3 * (float)a[i]); break;
+        case 6: for (i = 0; i < n; i++) o[i] = sqrt(a[i] * a[i]); break;
+        default: for (i = 0; i < n; i++) of[i] = sqrtf((float)a[i] * (float)a[i]);
+        }
+        {
+            const double t = bound_now() - t0;
+            if (t < best) best = t;
+        }
+    }
+    return best;
+}
+"""
+LIBM = ("atan2", "atan2f", "sin", "sinf", "cos", "cosf", "sqrt", "sqrtf")
+
+
+def libm(lib, n=4096, rounds=200):
+    """{function: best ns per call} of the C library's elementary functions (the float
+    conversions of the f variants included: a few tenths of a ns)."""
+    rng = np.random.default_rng(5)
+    a, b = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+    o, of = np.empty(n), np.empty(n, np.float32)
+    args = [ctypes.c_void_p(x.ctypes.data) for x in (a, b, o, of)]
+    fn = lib.bound_libm
+    return {name: fn(ctypes.c_int(i), ctypes.c_int(rounds), ctypes.c_ssize_t(n), *args) / n * 1e9
+            for i, name in enumerate(LIBM)}
+
+
 def _function(name, shapes, p):
     """C source of bound_NAME_P: inputs of the given core shapes, one output."""
     T, size = CTYPE[p], np.dtype(np.float64 if p == "f64" else np.float32).itemsize
@@ -79,7 +122,7 @@ def build(names, signatures):
     src = ["#include \"_attitude_ufunc.c\"", "#include <time.h>",
            "static double bound_now(void) { struct timespec t; clock_gettime(CLOCK_MONOTONIC, &t); "
            "return t.tv_sec + 1e-9 * t.tv_nsec; }"]
-    src += [_function(n, _shapes(signatures[n]), p) for n in names for p in ("f64", "f32")]
+    src += [_LIBM] + [_function(n, _shapes(signatures[n]), p) for n in names for p in ("f64", "f32")]
     tmp = Path(tempfile.mkdtemp(prefix="attitude-bound-"))
     (tmp / "bound.c").write_text("\n".join(src))
     inc = [env.GENERATED / "ext", env.GENERATED / "c", np.get_include(), sysconfig.get_paths()["include"]]
@@ -90,8 +133,8 @@ def build(names, signatures):
     lib = ctypes.CDLL(str(tmp / "bound.so"))
     for n in names:
         for p in ("f64", "f32"):
-            fn = getattr(lib, f"bound_{n}_{p}")
-            fn.restype = ctypes.c_double
+            getattr(lib, f"bound_{n}_{p}").restype = ctypes.c_double
+    lib.bound_libm.restype = ctypes.c_double
     return lib
 
 
