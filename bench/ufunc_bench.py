@@ -196,6 +196,22 @@ def _table(header, rows):
                       *("| " + " | ".join(map(str, r)) + " |" for r in rows)])
 
 
+def _missing(ratio, goal, unit):
+    """'worst 1.2x; below: a 1.2x, b 2.1x' over {case: ratio}."""
+    below = sorted((v, k) for k, v in ratio.items() if v < goal)
+    worst = min(ratio.values())
+    return f"worst {worst:.2f}{unit}" + (f"; {len(below)} below: " + ", ".join(f"{k} {v:.2f}{unit}" for v, k in below)
+                                         if below else "")
+
+
+def _over_floor(rows, ratio, n):
+    """Cases below 3x whose bare C kernel alone takes more than a third of scipy's time per row."""
+    over = [r["case"] for r in rows if ratio[r["case"]] < 3 and "floor" in r
+            and r["floor"]["bare_f64"] * r[f"batch_{n}"]["scipy"] > 1 / 3]
+    return f"; of these the bare C kernel alone is above scipy's time / 3 for {len(over)}: {', '.join(over)}" \
+        if over else ""
+
+
 def _floor_when(info):
     m = info.get("floor_meta")
     return [f"This section was measured again with `--floor` on {m['started']} (load average {m['load']} "
@@ -244,7 +260,9 @@ def report(res):
     worst = lambda vals: max(vals) if vals else float("nan")
     goals = [
         ("single-rotation call <= 1 us", worst([r["single"]["compiled"] for r in rows]) <= 1e-6,
-         f"slowest {worst([r['single']['compiled'] for r in rows]) * 1e9:.0f} ns"),
+         f"slowest {worst([r['single']['compiled'] for r in rows]) * 1e9:.0f} ns"
+         + "".join(f"; {r['case']} {r['single']['compiled'] * 1e9:.0f} ns" for r in rows
+                   if r["single"]["compiled"] > 1e-6)),
         ("single-rotation <= 0.1x scipy", worst([r["single"]["compiled"] / r["single"]["scipy"] for r in rows]) <= 0.1,
          f"worst {worst([r['single']['compiled'] / r['single']['scipy'] for r in rows]):.3f}x"),
         ("single-rotation <= 0.5x sym", worst([r["single"]["compiled"] / r["single"]["sym"] for r in rows
@@ -252,10 +270,12 @@ def report(res):
          f"worst {worst([r['single']['compiled'] / r['single']['sym'] for r in rows if 'sym' in r['single']]):.2f}x"),
     ]
     for n in info["sizes"]:
-        w = min(r[f"batch_{n}"]["compiled"] / r[f"batch_{n}"]["scipy"] for r in rows)
-        goals.append((f"batch >= 3x scipy at {n:.0e} rows", w >= 3, f"worst {w:.1f}x"))
-    w32 = min(r[f"batch_{n}"]["compiled_f32"] / r[f"batch_{n}"]["compiled"] for r in rows for n in info["sizes"])
-    goals.append(("float32 >= 1.5x float64 throughput", w32 >= 1.5, f"worst {w32:.2f}x"))
+        ratio = {r["case"]: r[f"batch_{n}"]["compiled"] / r[f"batch_{n}"]["scipy"] for r in rows}
+        goals.append((f"batch >= 3x scipy at {n:.0e} rows", min(ratio.values()) >= 3,
+                      _missing(ratio, 3, "x") + (_over_floor(rows, ratio, small) if n == small else "")))
+    f32 = {f"{r['case']} ({n:.0e})": r[f"batch_{n}"]["compiled_f32"] / r[f"batch_{n}"]["compiled"]
+           for r in rows for n in info["sizes"]}
+    goals.append(("float32 >= 1.5x float64 throughput", min(f32.values()) >= 1.5, _missing(f32, 1.5, "x")))
     wm = worst([r["memory"]["compiled"] for r in rows])
     goals.append(("extra peak memory <= 0.1x the output (peak <= 1.1x output)", wm <= 0.1, f"worst {wm:.3f}x"))
     return "\n".join([
