@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 1acee9496245cef0
+ * Source hash (checked by attitude/_compiled.py): fc64ff2972fbf4d5
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "1acee9496245cef0"
+#define ATT_SOURCE_HASH "fc64ff2972fbf4d5"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -13972,18 +13972,27 @@ static int att_core_array(PyObject *o, const att_kernel *k, int j, int *strong, 
     return 1;
 }
 
+/* the input's elements in C order into dst (contiguous: one pass, no index arithmetic) */
 #define ATT_GATHER(T, dst, a, k, j)                                                   \
     do {                                                                              \
         const char *base = PyArray_BYTES(a);                                          \
-        const int is64 = PyArray_TYPE(a) == NPY_DOUBLE;                               \
-        int e;                                                                        \
-        for (e = 0; e < (k)->in_size[j]; e++) {                                       \
-            const int cols = (k)->in_ndim[j] == 2 ? (k)->in_shape[j][1] : 1;          \
-            npy_intp off = 0;                                                         \
-            if ((k)->in_ndim[j] == 1) off = e * PyArray_STRIDE(a, 0);                 \
-            else if ((k)->in_ndim[j] == 2)                                            \
-                off = (e / cols) * PyArray_STRIDE(a, 0) + (e % cols) * PyArray_STRIDE(a, 1); \
-            (dst)[e] = is64 ? (T)ATT_LD(double, base + off) : (T)ATT_LD(float, base + off); \
+        const int is64 = PyArray_TYPE(a) == NPY_DOUBLE, size = (k)->in_size[j];       \
+        int e, r, c;                                                                  \
+        if (PyArray_IS_C_CONTIGUOUS(a)) {                                             \
+            if (is64) for (e = 0; e < size; e++) (dst)[e] = (T)((const double *)base)[e]; \
+            else for (e = 0; e < size; e++) (dst)[e] = (T)((const float *)base)[e];   \
+        } else if ((k)->in_ndim[j] == 2) {                                            \
+            const int rows = (k)->in_shape[j][0], cols = (k)->in_shape[j][1];         \
+            for (r = 0; r < rows; r++)                                                \
+                for (c = 0; c < cols; c++) {                                          \
+                    const char *at = base + r * PyArray_STRIDE(a, 0) + c * PyArray_STRIDE(a, 1); \
+                    (dst)[r * cols + c] = is64 ? (T)ATT_LD(double, at) : (T)ATT_LD(float, at); \
+                }                                                                     \
+        } else {                                                                      \
+            for (e = 0; e < size; e++) {                                              \
+                const char *at = base + e * PyArray_STRIDE(a, 0);                     \
+                (dst)[e] = is64 ? (T)ATT_LD(double, at) : (T)ATT_LD(float, at);       \
+            }                                                                         \
         }                                                                             \
     } while (0)
 

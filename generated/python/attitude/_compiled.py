@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "1acee9496245cef0"
+SOURCE_HASH = "fc64ff2972fbf4d5"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
