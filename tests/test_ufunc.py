@@ -214,7 +214,9 @@ def test_gil_is_released_during_a_large_batch(ext):
 
 def _run_python(code, extra_path=(), **env):
     path = os.pathsep.join([*map(str, extra_path), str(ROOT / "generated" / "python")])
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+    # cwd: the extension's own directory, so a stale in-place build at ROOT ('' on sys.path) is not picked up
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=extra_path[0] if extra_path else ROOT,
                           env={**os.environ, "PYTHONPATH": path, "PYTHONDONTWRITEBYTECODE": "1", **env})
 
 
