@@ -24,6 +24,9 @@ SENTENCES = {
            "zxy sequence: R = Rz(psi) Rx(theta) Ry(gamma).",
     "body_rate": "omega is the body angular velocity, in the body frame [rad/s]: dR/dt = R [omega]x, "
                  "dq/dt = 1/2 q (x) [0, omega].",
+    "tangent": "Perturbations are right (body-frame) increments: q boxplus dtheta = q (x) exp(dtheta/2), "
+               "R boxplus dtheta = R exp([dtheta]x), q1 boxminus q0 = log(q0* (x) q1) (|dtheta| <= pi); "
+               "tangent Jacobians are d/d dtheta of these, row-major (outputs x inputs).",
 }
 
 # Short forms printed on each function's `Convention:` line (today's text).

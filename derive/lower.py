@@ -113,8 +113,11 @@ def _cse(exprs, names):
 
 
 def _straight(targets, exprs, names):
+    """CSE over consecutive Lets; a temporary that uses an earlier Let's target
+    is placed after it (dependency order; otherwise temporaries come first)."""
     assigns, reduced = _cse(exprs, names)
-    return assigns + [Assign(t, e) for t, e in zip(targets, reduced)]
+    pairs = [(a.target, a.expr) for a in assigns] + list(zip(targets, reduced))
+    return [Assign(t, e) for t, e in _toposort(pairs)]
 
 
 def lower(kernel, precision):

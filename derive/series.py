@@ -129,6 +129,8 @@ def switch_threshold(coef, precision):
         smallest = smallest_now
     else:
         raise DerivationError(f"switch point of {coef.name} ({precision}) does not settle")
+    while coef.truncation_error(u_s) > h:     # a same-sign tail outweighs the first omitted term
+        u_s = _round_down(u_s * 0.99)
     for x in (u_s, u_s / 2, u_s / 16):
         if coef.truncation_error(x) > h:
             raise DerivationError(f"{coef.name}: truncation {coef.truncation_error(x)} > half ulp {h} at u = {x}")
@@ -204,17 +206,25 @@ def record(ledger, prove):
 
 
 def _switch_table():
+    return switch_table(ALL)
+
+
+def _bounds_table():
+    return bounds_table(ALL)
+
+
+def switch_table(coefficients):
     rows = [f"| ${sp.latex(c.closed)}$ | ${sp.latex(c.evaluation_form)}$ | ${sp.latex(c.poly(t**2))}$ | "
             f"${sp.latex(c.truncation())}$ | {c.thresholds['f64']**0.5:.4g} | {c.thresholds['f32']**0.5:.4g} |"
-            for c in ALL]
+            for c in coefficients]
     return ("| $f(\\theta)$ | evaluated above the switch as | polynomial used below the switch | "
             "first omitted term | switch $\\theta$, f64 | switch $\\theta$, f32 |\n"
             "|---|---|---|---|---|---|\n" + "\n".join(rows))
 
 
-def _bounds_table():
+def bounds_table(coefficients):
     rows = []
-    for c in ALL:
+    for c in coefficients:
         for p in BITS:
             b = c.bounds(p)
             closed = "(same)" if c.form is None else f"{b.closed:.3g} (amplification {b.closed_amplification:.3g})"

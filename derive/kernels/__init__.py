@@ -14,7 +14,9 @@ registration order, callees first; `results` is the dict of derive_all):
     rotvec.py      rotation vector <-> quaternion / DCM;
     euler.py       the 12 Euler sequences and the rpy / att aliases;
     kinematics.py  derivatives, constant-rate updates, Euler-angle rates;
-    coning.py      the Bortz equation and N-sample coning compensation.
+    coning.py      the Bortz equation and N-sample coning compensation;
+    so3.py         SO(3) Jacobians Jr, Jl and inverses, boxplus / boxminus;
+    so3_tools.py   slerp, geodesic angles, inverse rotation, two-vector alignment.
 
 A new family (e.g. modified Rodrigues parameters) is one module here with a
 `kernels(results)` function and one entry in FAMILIES; its derivation lives in
@@ -24,13 +26,13 @@ kernels by name.
 """
 from ..proof import LEDGER as L
 from ..registry import Registry
-from . import axis_angle, coning, euler, kinematics, quaternion, rotvec
+from . import axis_angle, coning, euler, kinematics, quaternion, rotvec, so3, so3_tools
 
 # Families whose registrations docs/derivations.md lists one line each (as it
 # always has); the "Registered functions" table there lists every kernel.
 LISTED = (axis_angle, quaternion, rotvec)
 # Every family, in registration order: append a new family module here.
-FAMILIES = (*LISTED, euler, kinematics, coning)
+FAMILIES = (*LISTED, euler, kinematics, coning, so3, so3_tools)
 
 
 def build(results):

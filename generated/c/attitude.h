@@ -3881,6 +3881,562 @@ void att_coning_rotvec_n6_f64(const double dtheta[18], double phi[3]);
  */
 void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3]);
 
+/**
+ * @brief Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x +
+ * (t-sin t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin
+ * t/t I + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta)
+ * is the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is
+ * rotvec_to_dcm(-dtheta)).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] Jr   right Jacobian, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_so3_right_jacobian_f64(const double phi[3], double Jr[9]);
+
+/**
+ * @brief Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x +
+ * (t-sin t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin
+ * t/t I + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta)
+ * is the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is
+ * rotvec_to_dcm(-dtheta)).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] Jr   right Jacobian, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_so3_right_jacobian_f32(const float phi[3], float Jr[9]);
+
+/**
+ * @brief Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) =
+ * exp(Jl d) exp(phi) + O(d^2).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] Jl   Left Jacobian of SO(3), row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_so3_left_jacobian_f64(const double phi[3], double Jl[9]);
+
+/**
+ * @brief Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) =
+ * exp(Jl d) exp(phi) + O(d^2).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] Jl   Left Jacobian of SO(3), row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_so3_left_jacobian_f32(const float phi[3], float Jl[9]);
+
+/**
+ * @brief Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2
+ * [phi]x^2, t = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I
+ * + (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2
+ * pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is
+ * inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi with |phi| < 2 pi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi     rotation vector theta*axis; double[3]
+ * @param[out] Jr_inv  inverse right Jacobian, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 31 mul, 25 add, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_so3_right_jacobian_inv_f64(const double phi[3], double Jr_inv[9]);
+
+/**
+ * @brief Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2
+ * [phi]x^2, t = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I
+ * + (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2
+ * pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is
+ * inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi with |phi| < 2 pi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi     rotation vector theta*axis; float[3]
+ * @param[out] Jr_inv  inverse right Jacobian, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 31 mul, 25 add, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_so3_right_jacobian_inv_f32(const float phi[3], float Jr_inv[9]);
+
+/**
+ * @brief Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 +
+ * (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi with |phi| < 2 pi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi     rotation vector theta*axis; double[3]
+ * @param[out] Jl_inv  Inverse left Jacobian of SO(3), row-major; double[9], element (i, j) at [3*i
+ *                     + j]
+ *
+ * @par Operations: 31 mul, 25 add, 3 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_so3_left_jacobian_inv_f64(const double phi[3], double Jl_inv[9]);
+
+/**
+ * @brief Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 +
+ * (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite phi with |phi| < 2 pi.
+ * Seed equation: -.
+ *
+ * @param[in]  phi     rotation vector theta*axis; float[3]
+ * @param[out] Jl_inv  Inverse left Jacobian of SO(3), row-major; float[9], element (i, j) at [3*i
+ *                     + j]
+ *
+ * @par Operations: 31 mul, 25 add, 3 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_so3_left_jacobian_inv_f32(const float phi[3], float Jl_inv[9]);
+
+/**
+ * @brief q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the
+ * result is not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian),
+ * rotvec_to_dcm(-dtheta) w.r.t. q.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all finite dtheta, |q| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  dtheta  rotation vector increment (body frame); double[3]
+ * @param[out] qp      q (x) exp(dtheta/2); double[4]
+ *
+ * @par Operations: 35 mul, 22 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxplus_f64(const double q[4], const double dtheta[3], double qp[4]);
+
+/**
+ * @brief q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the
+ * result is not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian),
+ * rotvec_to_dcm(-dtheta) w.r.t. q.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all finite dtheta, |q| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q       unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  dtheta  rotation vector increment (body frame); float[3]
+ * @param[out] qp      q (x) exp(dtheta/2); float[4]
+ *
+ * @par Operations: 35 mul, 22 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxplus_f32(const float q[4], const float dtheta[3], float qp[4]);
+
+/**
+ * @brief q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0
+ * boxplus dtheta = +-q1.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q0      unit quaternion [w, x, y, z]; double[4]
+ * @param[out] dtheta  log(q0* (x) q1), |dtheta| <= pi; double[3]
+ *
+ * @par Operations: 39 mul, 22 add, 7 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 2 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_f64(const double q1[4], const double q0[4], double dtheta[3]);
+
+/**
+ * @brief q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0
+ * boxplus dtheta = +-q1.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q0      unit quaternion [w, x, y, z]; float[4]
+ * @param[out] dtheta  log(q0* (x) q1), |dtheta| <= pi; float[3]
+ *
+ * @par Operations: 39 mul, 22 add, 7 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 2 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_f32(const float q1[4], const float q0[4], float dtheta[3]);
+
+/**
+ * @brief R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite dtheta, R orthonormal, det R = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R       rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  dtheta  rotation vector increment (body frame); double[3]
+ * @param[out] Rp      R exp([dtheta]x); double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 58 mul, 39 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_boxplus_f64(const double R[9], const double dtheta[3], double Rp[9]);
+
+/**
+ * @brief R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite dtheta, R orthonormal, det R = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R       rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  dtheta  rotation vector increment (body frame); float[3]
+ * @param[out] Rp      R exp([dtheta]x); float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 58 mul, 39 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_boxplus_f32(const float R[9], const float dtheta[3], float Rp[9]);
+
+/**
+ * @brief R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the
+ * branch-safe quaternion (dcm_to_rotvec).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: R1 orthonormal, det R1 = 1, R0 orthonormal, det R0 = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R1      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  R0      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] dtheta  log(R0^T R1), |dtheta| <= pi; double[3]
+ *
+ * @par Operations: 54 mul, 46 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 3 call, 6 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_boxminus_f64(const double R1[9], const double R0[9], double dtheta[3]);
+
+/**
+ * @brief R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the
+ * branch-safe quaternion (dcm_to_rotvec).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: R1 orthonormal, det R1 = 1, R0 orthonormal, det R0 = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R1      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  R0      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] dtheta  log(R0^T R1), |dtheta| <= pi; float[3]
+ *
+ * @par Operations: 54 mul, 46 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 3 call, 6 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_boxminus_f32(const float R1[9], const float R0[9], float dtheta[3]);
+
+/**
+ * @brief d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the
+ * same for dcm_boxminus).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J   tangent Jacobian, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 70 mul, 47 add, 7 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 4 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_jacobian_q1_f64(const double q1[4], const double q0[4], double J[9]);
+
+/**
+ * @brief d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the
+ * same for dcm_boxminus).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J   tangent Jacobian, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 70 mul, 47 add, 7 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 4 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_jacobian_q1_f32(const float q1[4], const float q0[4], float J[9]);
+
+/**
+ * @brief d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the
+ * same for dcm_boxminus).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J   tangent Jacobian, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 70 mul, 47 add, 19 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 5 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_jacobian_q0_f64(const double q1[4], const double q0[4], double J[9]);
+
+/**
+ * @brief d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the
+ * same for dcm_boxminus).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q1| = 1, |q0| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q1  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J   tangent Jacobian, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 70 mul, 47 add, 19 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 5 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_boxminus_jacobian_q0_f32(const float q1[4], const float q0[4], float J[9]);
+
+/**
+ * @brief Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b =
+ * C_n^b v_n).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q| = 1.
+ * Seed equation: 33 (inverse).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  v      vector; double[3]
+ * @param[out] v_rot  R(q)^T v = q* (x) v (x) q; double[3]
+ *
+ * @par Operations: 18 mul, 15 add, 3 neg, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_inverse_rotate_f64(const double q[4], const double v[3], double v_rot[3]);
+
+/**
+ * @brief Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b =
+ * C_n^b v_n).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q| = 1.
+ * Seed equation: 33 (inverse).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  v      vector; float[3]
+ * @param[out] v_rot  R(q)^T v = q* (x) v (x) q; float[3]
+ *
+ * @par Operations: 18 mul, 15 add, 3 neg, 2 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot[3]);
+
+/**
+ * @brief Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a
+ * dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q0| = 1, |q1| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q0     unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q1     unit quaternion [w, x, y, z]; double[4]
+ * @param[out] angle  geodesic distance [rad], in [0, pi]; double
+ *
+ * @par Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
+
+/**
+ * @brief Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a
+ * dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |q0| = 1, |q1| = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  q0     unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q1     unit quaternion [w, x, y, z]; float[4]
+ * @param[out] angle  geodesic distance [rad], in [0, pi]; float
+ *
+ * @par Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle);
+
+/**
+ * @brief Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and
+ * 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R0     rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  R1     rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] angle  geodesic distance [rad], in [0, pi]; double
+ *
+ * @par Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle);
+
+/**
+ * @brief Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and
+ * 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.
+ * Seed equation: -.
+ *
+ * @param[in]  R0     rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  R1     rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] angle  geodesic distance [rad], in [0, pi]; float
+ *
+ * @par Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle);
+
+/**
+ * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
+ * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q1, all q0, all finite t.
+ * Seed equation: -.
+ *
+ * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q1  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  t   interpolation parameter (0: q0, 1: q1; outside extrapolates); double
+ * @param[out] q   unit quaternion [w, x, y, z]; double[4]
+ *
+ * @par Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_slerp_f64(const double q0[4], const double q1[4], double t, double q[4]);
+
+/**
+ * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
+ * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q1, all q0, all finite t.
+ * Seed equation: -.
+ *
+ * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q1  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  t   interpolation parameter (0: q0, 1: q1; outside extrapolates); float
+ * @param[out] q   unit quaternion [w, x, y, z]; float[4]
+ *
+ * @par Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_slerp_f32(const float q0[4], const float q1[4], float t, float q[4]);
+
+/**
+ * @brief Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|,
+ * a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0
+ * and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c <
+ * 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by sum
+ * |x_i| / 4 first (any finite scale down to the smallest normal numbers).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: a != 0 (any finite scale), b != 0 (any finite scale).
+ * Seed equation: -.
+ *
+ * @param[in]  a  non-zero vector; double[3]
+ * @param[in]  b  non-zero vector; double[3]
+ * @param[out] q  unit quaternion [w, x, y, z], w >= 0, R(q) a/|a| = b/|b|; double[4]
+ *
+ * @par Operations: 43 mul, 18 add, 1 neg, 7 div, 5 sqrt, 6 cmp, 4 branch, 12 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_from_two_vectors_f64(const double a[3], const double b[3], double q[4]);
+
+/**
+ * @brief Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|,
+ * a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0
+ * and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c <
+ * 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by sum
+ * |x_i| / 4 first (any finite scale down to the smallest normal numbers).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: a != 0 (any finite scale), b != 0 (any finite scale).
+ * Seed equation: -.
+ *
+ * @param[in]  a  non-zero vector; float[3]
+ * @param[in]  b  non-zero vector; float[3]
+ * @param[out] q  unit quaternion [w, x, y, z], w >= 0, R(q) a/|a| = b/|b|; float[4]
+ *
+ * @par Operations: 43 mul, 18 add, 1 neg, 7 div, 5 sqrt, 6 cmp, 4 branch, 12 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4]);
+
 #ifdef __cplusplus
 }
 #endif

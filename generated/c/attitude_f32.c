@@ -38,6 +38,20 @@
 /* |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
  * f32), 3 digits rounded down (derive/series.py) */
 #define ATT_BORTZ_SMALL_F32 11.9F
+/* |phi|^2: first omitted term of sin(t)/t and (1-cos(t))/t^2 at most half an ulp of the value
+ * (f64 / f32), 3 digits rounded down (derive/series.py) */
+#define ATT_JR_SMALL_F32 0.0531F
+/* |phi|^2: first omitted term of (t-sin(t))/t^3 at most half an ulp of the value (f64 / f32), 3
+ * digits rounded down (derive/series.py) */
+#define ATT_JR_SERIES_F32 17.9F
+/* |phi|^2: first omitted term of (t/2)cot(t/2) at most half an ulp of the value (f64 / f32), 3
+ * digits rounded down (derive/series.py) */
+#define ATT_JRINV_SMALL_F32 0.0965F
+/* |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
+ * f32), 3 digits rounded down (derive/series.py) */
+#define ATT_JRINV_SERIES_F32 10.7F
+/* two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data */
+#define ATT_ANTIPARALLEL_F32 1.4210855e-14F
 
 /*
  * Skew-symmetric cross-product matrix, [v]x b = v x b.
@@ -4624,4 +4638,513 @@ void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3])
     phi[0] = cy*dtheta52 + dtheta00 + dtheta10 + dtheta20 + dtheta30 + dtheta40 + dtheta50 - cz*dtheta51;
     phi[1] = cz*dtheta50 + dtheta01 + dtheta11 + dtheta21 + dtheta31 + dtheta41 + dtheta51 - cx*dtheta52;
     phi[2] = cx*dtheta51 + dtheta02 + dtheta12 + dtheta22 + dtheta32 + dtheta42 + dtheta52 - cy*dtheta50;
+}
+
+/*
+ * Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x + (t-sin
+ * t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin t/t I
+ * + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta) is
+ * the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is
+ * rotvec_to_dcm(-dtheta)).
+ * Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch (worst-case path, called
+ * functions included).
+ */
+void att_so3_right_jacobian_f32(const float phi[3], float Jr[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float tn = sqrtf(t2);
+    float s;
+    float a;
+    float b;
+    if (t2 < ATT_JR_SMALL_F32) {  /* Taylor */
+        s = t2*(0.008333334F*t2 - 0.16666667F) + 1.0F;
+        a = t2*(0.0013888889F*t2 - 0.041666668F) + 0.5F;
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F) + 0.16666667F;
+    } else if (t2 < ATT_JR_SERIES_F32) {  /* closed form, Taylor */
+        s = sinf(tn)/tn;
+        a = 2.0F*sinf(0.5F*tn)*sinf(0.5F*tn)/(tn*tn);
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F) + 0.16666667F;
+    } else {  /* closed form */
+        const float zt0 = sinf(tn);
+        s = zt0/tn;
+        a = 2.0F*sinf(0.5F*tn)*sinf(0.5F*tn)/(tn*tn);
+        b = (tn - zt0)/(tn*tn*tn);
+    }
+    const float zt5 = b*phi0;
+    const float zt6 = b*phi1*phi2;
+    const float zt1 = a*phi2;
+    const float zt2 = zt5;
+    const float zt3 = a*phi1;
+    const float zt4 = a*phi0;
+    Jr[0] = b*phi0*phi0 + s;
+    Jr[1] = phi1*zt2 + zt1;
+    Jr[2] = phi2*zt5 - zt3;
+    Jr[3] = phi1*zt5 - zt1;
+    Jr[4] = b*phi1*phi1 + s;
+    Jr[5] = zt4 + zt6;
+    Jr[6] = phi2*zt2 + zt3;
+    Jr[7] = zt6 - zt4;
+    Jr[8] = b*phi2*phi2 + s;
+}
+
+/*
+ * Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) =
+ * exp(Jl d) exp(phi) + O(d^2).
+ * Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call (worst-case
+ * path, called functions included).
+ */
+void att_so3_left_jacobian_f32(const float phi[3], float Jl[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float in_phi[3] = {-phi0, -phi1, -phi2};
+    float out_Jr[9];
+    att_so3_right_jacobian_f32(in_phi, out_Jr);
+    Jl[0] = out_Jr[0];
+    Jl[1] = out_Jr[1];
+    Jl[2] = out_Jr[2];
+    Jl[3] = out_Jr[3];
+    Jl[4] = out_Jr[4];
+    Jl[5] = out_Jr[5];
+    Jl[6] = out_Jr[6];
+    Jl[7] = out_Jr[7];
+    Jl[8] = out_Jr[8];
+}
+
+/*
+ * Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2, t
+ * = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I +
+ * (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2
+ * pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is
+ * inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+ * Operations: 31 mul, 25 add, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch (worst-case path, called
+ * functions included).
+ */
+void att_so3_right_jacobian_inv_f32(const float phi[3], float Jr_inv[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float tn = sqrtf(t2);
+    float g;
+    float c;
+    if (t2 < ATT_JRINV_SMALL_F32) {  /* Taylor */
+        g = t2*(-0.083333336F - 0.0013888889F*t2) + 1.0F;
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+    } else if (t2 < ATT_JRINV_SERIES_F32) {  /* closed form, Taylor */
+        const float zt0 = 0.5F*tn;
+        g = zt0/tanf(zt0);
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+    } else {  /* closed form */
+        const float zt1 = 0.5F*tn;
+        const float zt2 = zt1/tanf(zt1);
+        g = zt2;
+        c = (1.0F - zt2)/(tn*tn);
+    }
+    const float zt3 = 0.5F*phi2;
+    const float zt4 = c*phi0;
+    const float zt5 = phi1*zt4;
+    const float zt6 = 0.5F*phi1;
+    const float zt7 = phi2*zt4;
+    const float zt8 = 0.5F*phi0;
+    const float zt9 = c*phi1*phi2;
+    Jr_inv[0] = c*phi0*phi0 + g;
+    Jr_inv[1] = zt5 - zt3;
+    Jr_inv[2] = zt6 + zt7;
+    Jr_inv[3] = zt3 + zt5;
+    Jr_inv[4] = c*phi1*phi1 + g;
+    Jr_inv[5] = zt9 - zt8;
+    Jr_inv[6] = zt7 - zt6;
+    Jr_inv[7] = zt8 + zt9;
+    Jr_inv[8] = c*phi2*phi2 + g;
+}
+
+/*
+ * Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 +
+ * (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.
+ * Operations: 31 mul, 25 add, 3 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch, 1 call (worst-case
+ * path, called functions included).
+ */
+void att_so3_left_jacobian_inv_f32(const float phi[3], float Jl_inv[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float in_phi[3] = {-phi0, -phi1, -phi2};
+    float out_Jr_inv[9];
+    att_so3_right_jacobian_inv_f32(in_phi, out_Jr_inv);
+    Jl_inv[0] = out_Jr_inv[0];
+    Jl_inv[1] = out_Jr_inv[1];
+    Jl_inv[2] = out_Jr_inv[2];
+    Jl_inv[3] = out_Jr_inv[3];
+    Jl_inv[4] = out_Jr_inv[4];
+    Jl_inv[5] = out_Jr_inv[5];
+    Jl_inv[6] = out_Jr_inv[6];
+    Jl_inv[7] = out_Jr_inv[7];
+    Jl_inv[8] = out_Jr_inv[8];
+}
+
+/*
+ * q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the result is
+ * not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian),
+ * rotvec_to_dcm(-dtheta) w.r.t. q.
+ * Operations: 35 mul, 22 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs (worst-case
+ * path, called functions included).
+ */
+void att_quat_boxplus_f32(const float q[4], const float dtheta[3], float qp[4])
+{
+    float out_q[4];
+    att_rotvec_to_quat_f32(dtheta, out_q);
+    float out_r[4];
+    att_quat_multiply_f32(q, out_q, out_r);
+    qp[0] = out_r[0];
+    qp[1] = out_r[1];
+    qp[2] = out_r[2];
+    qp[3] = out_r[3];
+}
+
+/*
+ * q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0
+ * boxplus dtheta = +-q1.
+ * Operations: 39 mul, 22 add, 7 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 2 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_f32(const float q1[4], const float q0[4], float dtheta[3])
+{
+    const float q00 = q0[0];
+    const float q01 = q0[1];
+    const float q02 = q0[2];
+    const float q03 = q0[3];
+    const float in_p[4] = {q00, -q01, -q02, -q03};
+    float out_r[4];
+    att_quat_multiply_f32(in_p, q1, out_r);
+    float out_phi[3];
+    att_quat_to_rotvec_f32(out_r, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
+}
+
+/*
+ * R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+ * Operations: 58 mul, 39 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_boxplus_f32(const float R[9], const float dtheta[3], float Rp[9])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    float out_R[9];
+    att_rotvec_to_dcm_f32(dtheta, out_R);
+    Rp[0] = R00*out_R[0] + R01*out_R[3] + R02*out_R[6];
+    Rp[1] = R00*out_R[1] + R01*out_R[4] + R02*out_R[7];
+    Rp[2] = R00*out_R[2] + R01*out_R[5] + R02*out_R[8];
+    Rp[3] = R10*out_R[0] + R11*out_R[3] + R12*out_R[6];
+    Rp[4] = R10*out_R[1] + R11*out_R[4] + R12*out_R[7];
+    Rp[5] = R10*out_R[2] + R11*out_R[5] + R12*out_R[8];
+    Rp[6] = R20*out_R[0] + R21*out_R[3] + R22*out_R[6];
+    Rp[7] = R20*out_R[1] + R21*out_R[4] + R22*out_R[7];
+    Rp[8] = R20*out_R[2] + R21*out_R[5] + R22*out_R[8];
+}
+
+/*
+ * R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the
+ * branch-safe quaternion (dcm_to_rotvec).
+ * Operations: 54 mul, 46 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 3 call, 6 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_boxminus_f32(const float R1[9], const float R0[9], float dtheta[3])
+{
+    const float R100 = R1[0];
+    const float R101 = R1[1];
+    const float R102 = R1[2];
+    const float R110 = R1[3];
+    const float R111 = R1[4];
+    const float R112 = R1[5];
+    const float R120 = R1[6];
+    const float R121 = R1[7];
+    const float R122 = R1[8];
+    const float R000 = R0[0];
+    const float R001 = R0[1];
+    const float R002 = R0[2];
+    const float R010 = R0[3];
+    const float R011 = R0[4];
+    const float R012 = R0[5];
+    const float R020 = R0[6];
+    const float R021 = R0[7];
+    const float R022 = R0[8];
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_phi[3];
+    att_dcm_to_rotvec_f32(in_R, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
+}
+
+/*
+ * d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the same
+ * for dcm_boxminus).
+ * Operations: 70 mul, 47 add, 7 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 4 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_jacobian_q1_f32(const float q1[4], const float q0[4], float J[9])
+{
+    float out_dtheta[3];
+    att_quat_boxminus_f32(q1, q0, out_dtheta);
+    float out_Jr_inv[9];
+    att_so3_right_jacobian_inv_f32(out_dtheta, out_Jr_inv);
+    J[0] = out_Jr_inv[0];
+    J[1] = out_Jr_inv[1];
+    J[2] = out_Jr_inv[2];
+    J[3] = out_Jr_inv[3];
+    J[4] = out_Jr_inv[4];
+    J[5] = out_Jr_inv[5];
+    J[6] = out_Jr_inv[6];
+    J[7] = out_Jr_inv[7];
+    J[8] = out_Jr_inv[8];
+}
+
+/*
+ * d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the same
+ * for dcm_boxminus).
+ * Operations: 70 mul, 47 add, 19 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 5 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_jacobian_q0_f32(const float q1[4], const float q0[4], float J[9])
+{
+    float out_dtheta[3];
+    att_quat_boxminus_f32(q1, q0, out_dtheta);
+    float out_Jl_inv[9];
+    att_so3_left_jacobian_inv_f32(out_dtheta, out_Jl_inv);
+    J[0] = -out_Jl_inv[0];
+    J[1] = -out_Jl_inv[1];
+    J[2] = -out_Jl_inv[2];
+    J[3] = -out_Jl_inv[3];
+    J[4] = -out_Jl_inv[4];
+    J[5] = -out_Jl_inv[5];
+    J[6] = -out_Jl_inv[6];
+    J[7] = -out_Jl_inv[7];
+    J[8] = -out_Jl_inv[8];
+}
+
+/*
+ * Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b =
+ * C_n^b v_n).
+ * Operations: 18 mul, 15 add, 3 neg, 2 call (worst-case path, called functions included).
+ */
+void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot[3])
+{
+    float out_qc[4];
+    att_quat_conjugate_f32(q, out_qc);
+    float out_v_rot[3];
+    att_quat_rotate_f32(out_qc, v, out_v_rot);
+    v_rot[0] = out_v_rot[0];
+    v_rot[1] = out_v_rot[1];
+    v_rot[2] = out_v_rot[2];
+}
+
+/*
+ * Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot
+ * product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ * Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs (worst-case
+ * path, called functions included).
+ */
+void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
+{
+    const float q00 = q0[0];
+    const float q01 = q0[1];
+    const float q02 = q0[2];
+    const float q03 = q0[3];
+    const float q10 = q1[0];
+    const float q11 = q1[1];
+    const float q12 = q1[2];
+    const float q13 = q1[3];
+    const float sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13;
+    const float in_p[4] = {q00, -q01, -q02, -q03};
+    float out_r[4];
+    att_quat_multiply_f32(in_p, q1, out_r);
+    const float s = sqrtf(out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3]);
+    float ang;
+    if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
+        ang = 2.0F*atan2f(s, fabsf(out_r[0]));
+    } else {  /* non-finite input: NaN */
+        ang = NAN;
+    }
+    *angle = ang;
+}
+
+/*
+ * Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2
+ * cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ * Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle)
+{
+    const float R000 = R0[0];
+    const float R001 = R0[1];
+    const float R002 = R0[2];
+    const float R010 = R0[3];
+    const float R011 = R0[4];
+    const float R012 = R0[5];
+    const float R020 = R0[6];
+    const float R021 = R0[7];
+    const float R022 = R0[8];
+    const float R100 = R1[0];
+    const float R101 = R1[1];
+    const float R102 = R1[2];
+    const float R110 = R1[3];
+    const float R111 = R1[4];
+    const float R112 = R1[5];
+    const float R120 = R1[6];
+    const float R121 = R1[7];
+    const float R122 = R1[8];
+    const float sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122;
+    const float y0_ = R002*R101 + R012*R111 + R022*R121 - R001*R102 - R011*R112 - R021*R122;
+    const float y1_ = R000*R102 + R010*R112 + R020*R122 - R002*R100 - R012*R110 - R022*R120;
+    const float y2 = R001*R100 + R011*R110 + R021*R120 - R000*R101 - R010*R111 - R020*R121;
+    const float x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1.0F;
+    const float y = sqrtf(y0_*y0_ + y1_*y1_ + y2*y2);
+    float ang;
+    if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
+        ang = atan2f(y, x);
+    } else {  /* non-finite input: NaN */
+        ang = NAN;
+    }
+    *angle = ang;
+}
+
+/*
+ * Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log
+ * taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_slerp_f32(const float q0[4], const float q1[4], float t, float q[4])
+{
+    const float q00 = q0[0];
+    const float q01 = q0[1];
+    const float q02 = q0[2];
+    const float q03 = q0[3];
+    const float in_p[4] = {q00, -q01, -q02, -q03};
+    float out_r[4];
+    att_quat_multiply_f32(in_p, q1, out_r);
+    float out_phi[3];
+    att_quat_to_rotvec_f32(out_r, out_phi);
+    const float in_phi[3] = {out_phi[0]*t, out_phi[1]*t, out_phi[2]*t};
+    float out_q[4];
+    att_rotvec_to_quat_f32(in_phi, out_q);
+    float out_r2[4];
+    att_quat_multiply_f32(q0, out_q, out_r2);
+    q[0] = out_r2[0];
+    q[1] = out_r2[1];
+    q[2] = out_r2[2];
+    q[3] = out_r2[3];
+}
+
+/*
+ * Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|,
+ * a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0
+ * and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c
+ * < 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by
+ * sum |x_i| / 4 first (any finite scale down to the smallest normal numbers).
+ * Operations: 43 mul, 18 add, 1 neg, 7 div, 5 sqrt, 6 cmp, 4 branch, 12 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4])
+{
+    const float a0 = a[0];
+    const float a1 = a[1];
+    const float a2 = a[2];
+    const float b0 = b[0];
+    const float b1 = b[1];
+    const float b2 = b[2];
+    const float ma = 0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2);
+    const float zt0 = 1.0F/ma;
+    const float mb = 0.25F*fabsf(b0) + 0.25F*fabsf(b1) + 0.25F*fabsf(b2);
+    const float zt1 = 1.0F/mb;
+    const float sa0 = a0*zt0;
+    const float sa1 = a1*zt0;
+    const float sa2 = a2*zt0;
+    const float sb0 = b0*zt1;
+    const float sb1 = b1*zt1;
+    const float sb2 = b2*zt1;
+    const float ia = 1.0F/sqrtf(sa0*sa0 + sa1*sa1 + sa2*sa2);
+    const float ib = 1.0F/sqrtf(sb0*sb0 + sb1*sb1 + sb2*sb2);
+    const float u0 = ia*sa0;
+    const float u1 = ia*sa1;
+    const float u2 = ia*sa2;
+    const float w0 = ib*sb0;
+    const float w1 = ib*sb1;
+    const float w2 = ib*sb2;
+    const float x0 = u1*w2 - u2*w1;
+    const float x1 = u2*w0 - u0*w2;
+    const float x2 = u0*w1 - u1*w0;
+    const float c = u0*w0 + u1*w1 + u2*w2;
+    const float s2 = x0*x0 + x1*x1 + x2*x2;
+    float n0;
+    float n1;
+    float n2;
+    if ((fabsf(u0) <= fabsf(u1)) && (fabsf(u0) <= fabsf(u2))) {  /* x smallest */
+        n0 = 0.0F;
+        n1 = u2;
+        n2 = -u1;
+    } else if (fabsf(u1) <= fabsf(u2)) {  /* y smallest */
+        n0 = -u2;
+        n1 = 0.0F;
+        n2 = u0;
+    } else {  /* z smallest */
+        n0 = u1;
+        n1 = -u0;
+        n2 = 0.0F;
+    }
+    const float pn = 1.0F/sqrtf(n0*n0 + n1*n1 + n2*n2);
+    float qw;
+    if (c >= 0.0F) {  /* angle <= 90 degrees */
+        qw = sqrtf(0.5F*c + 0.5F);
+    } else {  /* angle > 90 degrees */
+        qw = sqrtf(s2)/sqrtf(2.0F - 2.0F*c);
+    }
+    float qa0;
+    float qa1;
+    float qa2;
+    float qa3;
+    if ((c < 0.0F) && (s2 < ATT_ANTIPARALLEL_F32)) {  /* antiparallel */
+        qa0 = 0.0F;
+        qa1 = n0*pn;
+        qa2 = n1*pn;
+        qa3 = n2*pn;
+    } else {  /* general */
+        const float zt2 = 0.5F/qw;
+        qa0 = qw;
+        qa1 = x0*zt2;
+        qa2 = x1*zt2;
+        qa3 = x2*zt2;
+    }
+    q[0] = qa0;
+    q[1] = qa1;
+    q[2] = qa2;
+    q[3] = qa3;
 }

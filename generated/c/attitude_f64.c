@@ -38,6 +38,20 @@
 /* |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
  * f32), 3 digits rounded down (derive/series.py) */
 #define ATT_BORTZ_SMALL_F64 2.89
+/* |phi|^2: first omitted term of sin(t)/t and (1-cos(t))/t^2 at most half an ulp of the value
+ * (f64 / f32), 3 digits rounded down (derive/series.py) */
+#define ATT_JR_SMALL_F64 6.54e-05
+/* |phi|^2: first omitted term of (t-sin(t))/t^3 at most half an ulp of the value (f64 / f32), 3
+ * digits rounded down (derive/series.py) */
+#define ATT_JR_SERIES_F64 2.07
+/* |phi|^2: first omitted term of (t/2)cot(t/2) at most half an ulp of the value (f64 / f32), 3
+ * digits rounded down (derive/series.py) */
+#define ATT_JRINV_SMALL_F64 0.000118
+/* |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
+ * f32), 3 digits rounded down (derive/series.py) */
+#define ATT_JRINV_SERIES_F64 2.34
+/* two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data */
+#define ATT_ANTIPARALLEL_F64 4.930380657631324e-32
 
 /*
  * Skew-symmetric cross-product matrix, [v]x b = v x b.
@@ -4624,4 +4638,513 @@ void att_coning_rotvec_n6_f64(const double dtheta[18], double phi[3])
     phi[0] = cy*dtheta52 + dtheta00 + dtheta10 + dtheta20 + dtheta30 + dtheta40 + dtheta50 - cz*dtheta51;
     phi[1] = cz*dtheta50 + dtheta01 + dtheta11 + dtheta21 + dtheta31 + dtheta41 + dtheta51 - cx*dtheta52;
     phi[2] = cx*dtheta51 + dtheta02 + dtheta12 + dtheta22 + dtheta32 + dtheta42 + dtheta52 - cy*dtheta50;
+}
+
+/*
+ * Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x + (t-sin
+ * t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin t/t I
+ * + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta) is
+ * the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is
+ * rotvec_to_dcm(-dtheta)).
+ * Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch (worst-case path, called
+ * functions included).
+ */
+void att_so3_right_jacobian_f64(const double phi[3], double Jr[9])
+{
+    const double phi0 = phi[0];
+    const double phi1 = phi[1];
+    const double phi2 = phi[2];
+    const double t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const double tn = sqrt(t2);
+    double s;
+    double a;
+    double b;
+    if (t2 < ATT_JR_SMALL_F64) {  /* Taylor */
+        s = t2*(0.008333333333333333*t2 - 0.16666666666666666) + 1.0;
+        a = t2*(0.001388888888888889*t2 - 0.041666666666666664) + 0.5;
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666;
+    } else if (t2 < ATT_JR_SERIES_F64) {  /* closed form, Taylor */
+        s = sin(tn)/tn;
+        a = 2.0*sin(0.5*tn)*sin(0.5*tn)/(tn*tn);
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666;
+    } else {  /* closed form */
+        const double zt0 = sin(tn);
+        s = zt0/tn;
+        a = 2.0*sin(0.5*tn)*sin(0.5*tn)/(tn*tn);
+        b = (tn - zt0)/(tn*tn*tn);
+    }
+    const double zt5 = b*phi0;
+    const double zt6 = b*phi1*phi2;
+    const double zt1 = a*phi2;
+    const double zt2 = zt5;
+    const double zt3 = a*phi1;
+    const double zt4 = a*phi0;
+    Jr[0] = b*phi0*phi0 + s;
+    Jr[1] = phi1*zt2 + zt1;
+    Jr[2] = phi2*zt5 - zt3;
+    Jr[3] = phi1*zt5 - zt1;
+    Jr[4] = b*phi1*phi1 + s;
+    Jr[5] = zt4 + zt6;
+    Jr[6] = phi2*zt2 + zt3;
+    Jr[7] = zt6 - zt4;
+    Jr[8] = b*phi2*phi2 + s;
+}
+
+/*
+ * Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) =
+ * exp(Jl d) exp(phi) + O(d^2).
+ * Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call (worst-case
+ * path, called functions included).
+ */
+void att_so3_left_jacobian_f64(const double phi[3], double Jl[9])
+{
+    const double phi0 = phi[0];
+    const double phi1 = phi[1];
+    const double phi2 = phi[2];
+    const double in_phi[3] = {-phi0, -phi1, -phi2};
+    double out_Jr[9];
+    att_so3_right_jacobian_f64(in_phi, out_Jr);
+    Jl[0] = out_Jr[0];
+    Jl[1] = out_Jr[1];
+    Jl[2] = out_Jr[2];
+    Jl[3] = out_Jr[3];
+    Jl[4] = out_Jr[4];
+    Jl[5] = out_Jr[5];
+    Jl[6] = out_Jr[6];
+    Jl[7] = out_Jr[7];
+    Jl[8] = out_Jr[8];
+}
+
+/*
+ * Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2, t
+ * = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I +
+ * (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2
+ * pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is
+ * inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+ * Operations: 31 mul, 25 add, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch (worst-case path, called
+ * functions included).
+ */
+void att_so3_right_jacobian_inv_f64(const double phi[3], double Jr_inv[9])
+{
+    const double phi0 = phi[0];
+    const double phi1 = phi[1];
+    const double phi2 = phi[2];
+    const double t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const double tn = sqrt(t2);
+    double g;
+    double c;
+    if (t2 < ATT_JRINV_SMALL_F64) {  /* Taylor */
+        g = t2*(-0.08333333333333333 - 0.001388888888888889*t2) + 1.0;
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333;
+    } else if (t2 < ATT_JRINV_SERIES_F64) {  /* closed form, Taylor */
+        const double zt0 = 0.5*tn;
+        g = zt0/tan(zt0);
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333;
+    } else {  /* closed form */
+        const double zt1 = 0.5*tn;
+        const double zt2 = zt1/tan(zt1);
+        g = zt2;
+        c = (1.0 - zt2)/(tn*tn);
+    }
+    const double zt3 = 0.5*phi2;
+    const double zt4 = c*phi0;
+    const double zt5 = phi1*zt4;
+    const double zt6 = 0.5*phi1;
+    const double zt7 = phi2*zt4;
+    const double zt8 = 0.5*phi0;
+    const double zt9 = c*phi1*phi2;
+    Jr_inv[0] = c*phi0*phi0 + g;
+    Jr_inv[1] = zt5 - zt3;
+    Jr_inv[2] = zt6 + zt7;
+    Jr_inv[3] = zt3 + zt5;
+    Jr_inv[4] = c*phi1*phi1 + g;
+    Jr_inv[5] = zt9 - zt8;
+    Jr_inv[6] = zt7 - zt6;
+    Jr_inv[7] = zt8 + zt9;
+    Jr_inv[8] = c*phi2*phi2 + g;
+}
+
+/*
+ * Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 +
+ * (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.
+ * Operations: 31 mul, 25 add, 3 neg, 2 div, 1 sqrt, 1 trans, 2 cmp, 2 branch, 1 call (worst-case
+ * path, called functions included).
+ */
+void att_so3_left_jacobian_inv_f64(const double phi[3], double Jl_inv[9])
+{
+    const double phi0 = phi[0];
+    const double phi1 = phi[1];
+    const double phi2 = phi[2];
+    const double in_phi[3] = {-phi0, -phi1, -phi2};
+    double out_Jr_inv[9];
+    att_so3_right_jacobian_inv_f64(in_phi, out_Jr_inv);
+    Jl_inv[0] = out_Jr_inv[0];
+    Jl_inv[1] = out_Jr_inv[1];
+    Jl_inv[2] = out_Jr_inv[2];
+    Jl_inv[3] = out_Jr_inv[3];
+    Jl_inv[4] = out_Jr_inv[4];
+    Jl_inv[5] = out_Jr_inv[5];
+    Jl_inv[6] = out_Jr_inv[6];
+    Jl_inv[7] = out_Jr_inv[7];
+    Jl_inv[8] = out_Jr_inv[8];
+}
+
+/*
+ * q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the result is
+ * not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian),
+ * rotvec_to_dcm(-dtheta) w.r.t. q.
+ * Operations: 35 mul, 22 add, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs (worst-case
+ * path, called functions included).
+ */
+void att_quat_boxplus_f64(const double q[4], const double dtheta[3], double qp[4])
+{
+    double out_q[4];
+    att_rotvec_to_quat_f64(dtheta, out_q);
+    double out_r[4];
+    att_quat_multiply_f64(q, out_q, out_r);
+    qp[0] = out_r[0];
+    qp[1] = out_r[1];
+    qp[2] = out_r[2];
+    qp[3] = out_r[3];
+}
+
+/*
+ * q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0
+ * boxplus dtheta = +-q1.
+ * Operations: 39 mul, 22 add, 7 neg, 3 div, 1 sqrt, 1 trans, 7 cmp, 5 branch, 2 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_f64(const double q1[4], const double q0[4], double dtheta[3])
+{
+    const double q00 = q0[0];
+    const double q01 = q0[1];
+    const double q02 = q0[2];
+    const double q03 = q0[3];
+    const double in_p[4] = {q00, -q01, -q02, -q03};
+    double out_r[4];
+    att_quat_multiply_f64(in_p, q1, out_r);
+    double out_phi[3];
+    att_quat_to_rotvec_f64(out_r, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
+}
+
+/*
+ * R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+ * Operations: 58 mul, 39 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_boxplus_f64(const double R[9], const double dtheta[3], double Rp[9])
+{
+    const double R00 = R[0];
+    const double R01 = R[1];
+    const double R02 = R[2];
+    const double R10 = R[3];
+    const double R11 = R[4];
+    const double R12 = R[5];
+    const double R20 = R[6];
+    const double R21 = R[7];
+    const double R22 = R[8];
+    double out_R[9];
+    att_rotvec_to_dcm_f64(dtheta, out_R);
+    Rp[0] = R00*out_R[0] + R01*out_R[3] + R02*out_R[6];
+    Rp[1] = R00*out_R[1] + R01*out_R[4] + R02*out_R[7];
+    Rp[2] = R00*out_R[2] + R01*out_R[5] + R02*out_R[8];
+    Rp[3] = R10*out_R[0] + R11*out_R[3] + R12*out_R[6];
+    Rp[4] = R10*out_R[1] + R11*out_R[4] + R12*out_R[7];
+    Rp[5] = R10*out_R[2] + R11*out_R[5] + R12*out_R[8];
+    Rp[6] = R20*out_R[0] + R21*out_R[3] + R22*out_R[6];
+    Rp[7] = R20*out_R[1] + R21*out_R[4] + R22*out_R[7];
+    Rp[8] = R20*out_R[2] + R21*out_R[5] + R22*out_R[8];
+}
+
+/*
+ * R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the
+ * branch-safe quaternion (dcm_to_rotvec).
+ * Operations: 54 mul, 46 add, 8 neg, 4 div, 2 sqrt, 1 trans, 16 cmp, 10 branch, 3 call, 6 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_boxminus_f64(const double R1[9], const double R0[9], double dtheta[3])
+{
+    const double R100 = R1[0];
+    const double R101 = R1[1];
+    const double R102 = R1[2];
+    const double R110 = R1[3];
+    const double R111 = R1[4];
+    const double R112 = R1[5];
+    const double R120 = R1[6];
+    const double R121 = R1[7];
+    const double R122 = R1[8];
+    const double R000 = R0[0];
+    const double R001 = R0[1];
+    const double R002 = R0[2];
+    const double R010 = R0[3];
+    const double R011 = R0[4];
+    const double R012 = R0[5];
+    const double R020 = R0[6];
+    const double R021 = R0[7];
+    const double R022 = R0[8];
+    const double m0 = R000*R100 + R010*R110 + R020*R120;
+    const double m1 = R000*R101 + R010*R111 + R020*R121;
+    const double m2 = R000*R102 + R010*R112 + R020*R122;
+    const double m3 = R001*R100 + R011*R110 + R021*R120;
+    const double m4 = R001*R101 + R011*R111 + R021*R121;
+    const double m5 = R001*R102 + R011*R112 + R021*R122;
+    const double m6 = R002*R100 + R012*R110 + R022*R120;
+    const double m7 = R002*R101 + R012*R111 + R022*R121;
+    const double m8 = R002*R102 + R012*R112 + R022*R122;
+    const double in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    double out_phi[3];
+    att_dcm_to_rotvec_f64(in_R, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
+}
+
+/*
+ * d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the same
+ * for dcm_boxminus).
+ * Operations: 70 mul, 47 add, 7 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 4 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_jacobian_q1_f64(const double q1[4], const double q0[4], double J[9])
+{
+    double out_dtheta[3];
+    att_quat_boxminus_f64(q1, q0, out_dtheta);
+    double out_Jr_inv[9];
+    att_so3_right_jacobian_inv_f64(out_dtheta, out_Jr_inv);
+    J[0] = out_Jr_inv[0];
+    J[1] = out_Jr_inv[1];
+    J[2] = out_Jr_inv[2];
+    J[3] = out_Jr_inv[3];
+    J[4] = out_Jr_inv[4];
+    J[5] = out_Jr_inv[5];
+    J[6] = out_Jr_inv[6];
+    J[7] = out_Jr_inv[7];
+    J[8] = out_Jr_inv[8];
+}
+
+/*
+ * d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the same
+ * for dcm_boxminus).
+ * Operations: 70 mul, 47 add, 19 neg, 5 div, 2 sqrt, 2 trans, 9 cmp, 7 branch, 5 call, 4 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_boxminus_jacobian_q0_f64(const double q1[4], const double q0[4], double J[9])
+{
+    double out_dtheta[3];
+    att_quat_boxminus_f64(q1, q0, out_dtheta);
+    double out_Jl_inv[9];
+    att_so3_left_jacobian_inv_f64(out_dtheta, out_Jl_inv);
+    J[0] = -out_Jl_inv[0];
+    J[1] = -out_Jl_inv[1];
+    J[2] = -out_Jl_inv[2];
+    J[3] = -out_Jl_inv[3];
+    J[4] = -out_Jl_inv[4];
+    J[5] = -out_Jl_inv[5];
+    J[6] = -out_Jl_inv[6];
+    J[7] = -out_Jl_inv[7];
+    J[8] = -out_Jl_inv[8];
+}
+
+/*
+ * Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b =
+ * C_n^b v_n).
+ * Operations: 18 mul, 15 add, 3 neg, 2 call (worst-case path, called functions included).
+ */
+void att_quat_inverse_rotate_f64(const double q[4], const double v[3], double v_rot[3])
+{
+    double out_qc[4];
+    att_quat_conjugate_f64(q, out_qc);
+    double out_v_rot[3];
+    att_quat_rotate_f64(out_qc, v, out_v_rot);
+    v_rot[0] = out_v_rot[0];
+    v_rot[1] = out_v_rot[1];
+    v_rot[2] = out_v_rot[2];
+}
+
+/*
+ * Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot
+ * product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ * Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs (worst-case
+ * path, called functions included).
+ */
+void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle)
+{
+    const double q00 = q0[0];
+    const double q01 = q0[1];
+    const double q02 = q0[2];
+    const double q03 = q0[3];
+    const double q10 = q1[0];
+    const double q11 = q1[1];
+    const double q12 = q1[2];
+    const double q13 = q1[3];
+    const double sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13;
+    const double in_p[4] = {q00, -q01, -q02, -q03};
+    double out_r[4];
+    att_quat_multiply_f64(in_p, q1, out_r);
+    const double s = sqrt(out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3]);
+    double ang;
+    if (fabs(sum8) <= ATT_FINITE_F64) {  /* finite input */
+        ang = 2.0*atan2(s, fabs(out_r[0]));
+    } else {  /* non-finite input: NaN */
+        ang = (double)NAN;
+    }
+    *angle = ang;
+}
+
+/*
+ * Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2
+ * cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ * Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle)
+{
+    const double R000 = R0[0];
+    const double R001 = R0[1];
+    const double R002 = R0[2];
+    const double R010 = R0[3];
+    const double R011 = R0[4];
+    const double R012 = R0[5];
+    const double R020 = R0[6];
+    const double R021 = R0[7];
+    const double R022 = R0[8];
+    const double R100 = R1[0];
+    const double R101 = R1[1];
+    const double R102 = R1[2];
+    const double R110 = R1[3];
+    const double R111 = R1[4];
+    const double R112 = R1[5];
+    const double R120 = R1[6];
+    const double R121 = R1[7];
+    const double R122 = R1[8];
+    const double sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122;
+    const double y0_ = R002*R101 + R012*R111 + R022*R121 - R001*R102 - R011*R112 - R021*R122;
+    const double y1_ = R000*R102 + R010*R112 + R020*R122 - R002*R100 - R012*R110 - R022*R120;
+    const double y2 = R001*R100 + R011*R110 + R021*R120 - R000*R101 - R010*R111 - R020*R121;
+    const double x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1.0;
+    const double y = sqrt(y0_*y0_ + y1_*y1_ + y2*y2);
+    double ang;
+    if (fabs(sum18) <= ATT_FINITE_F64) {  /* finite input */
+        ang = atan2(y, x);
+    } else {  /* non-finite input: NaN */
+        ang = (double)NAN;
+    }
+    *angle = ang;
+}
+
+/*
+ * Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log
+ * taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_slerp_f64(const double q0[4], const double q1[4], double t, double q[4])
+{
+    const double q00 = q0[0];
+    const double q01 = q0[1];
+    const double q02 = q0[2];
+    const double q03 = q0[3];
+    const double in_p[4] = {q00, -q01, -q02, -q03};
+    double out_r[4];
+    att_quat_multiply_f64(in_p, q1, out_r);
+    double out_phi[3];
+    att_quat_to_rotvec_f64(out_r, out_phi);
+    const double in_phi[3] = {out_phi[0]*t, out_phi[1]*t, out_phi[2]*t};
+    double out_q[4];
+    att_rotvec_to_quat_f64(in_phi, out_q);
+    double out_r2[4];
+    att_quat_multiply_f64(q0, out_q, out_r2);
+    q[0] = out_r2[0];
+    q[1] = out_r2[1];
+    q[2] = out_r2[2];
+    q[3] = out_r2[3];
+}
+
+/*
+ * Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|,
+ * a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0
+ * and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c
+ * < 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by
+ * sum |x_i| / 4 first (any finite scale down to the smallest normal numbers).
+ * Operations: 43 mul, 18 add, 1 neg, 7 div, 5 sqrt, 6 cmp, 4 branch, 12 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_from_two_vectors_f64(const double a[3], const double b[3], double q[4])
+{
+    const double a0 = a[0];
+    const double a1 = a[1];
+    const double a2 = a[2];
+    const double b0 = b[0];
+    const double b1 = b[1];
+    const double b2 = b[2];
+    const double ma = 0.25*fabs(a0) + 0.25*fabs(a1) + 0.25*fabs(a2);
+    const double zt0 = 1.0/ma;
+    const double mb = 0.25*fabs(b0) + 0.25*fabs(b1) + 0.25*fabs(b2);
+    const double zt1 = 1.0/mb;
+    const double sa0 = a0*zt0;
+    const double sa1 = a1*zt0;
+    const double sa2 = a2*zt0;
+    const double sb0 = b0*zt1;
+    const double sb1 = b1*zt1;
+    const double sb2 = b2*zt1;
+    const double ia = 1.0/sqrt(sa0*sa0 + sa1*sa1 + sa2*sa2);
+    const double ib = 1.0/sqrt(sb0*sb0 + sb1*sb1 + sb2*sb2);
+    const double u0 = ia*sa0;
+    const double u1 = ia*sa1;
+    const double u2 = ia*sa2;
+    const double w0 = ib*sb0;
+    const double w1 = ib*sb1;
+    const double w2 = ib*sb2;
+    const double x0 = u1*w2 - u2*w1;
+    const double x1 = u2*w0 - u0*w2;
+    const double x2 = u0*w1 - u1*w0;
+    const double c = u0*w0 + u1*w1 + u2*w2;
+    const double s2 = x0*x0 + x1*x1 + x2*x2;
+    double n0;
+    double n1;
+    double n2;
+    if ((fabs(u0) <= fabs(u1)) && (fabs(u0) <= fabs(u2))) {  /* x smallest */
+        n0 = 0.0;
+        n1 = u2;
+        n2 = -u1;
+    } else if (fabs(u1) <= fabs(u2)) {  /* y smallest */
+        n0 = -u2;
+        n1 = 0.0;
+        n2 = u0;
+    } else {  /* z smallest */
+        n0 = u1;
+        n1 = -u0;
+        n2 = 0.0;
+    }
+    const double pn = 1.0/sqrt(n0*n0 + n1*n1 + n2*n2);
+    double qw;
+    if (c >= 0.0) {  /* angle <= 90 degrees */
+        qw = sqrt(0.5*c + 0.5);
+    } else {  /* angle > 90 degrees */
+        qw = sqrt(s2)/sqrt(2.0 - 2.0*c);
+    }
+    double qa0;
+    double qa1;
+    double qa2;
+    double qa3;
+    if ((c < 0.0) && (s2 < ATT_ANTIPARALLEL_F64)) {  /* antiparallel */
+        qa0 = 0.0;
+        qa1 = n0*pn;
+        qa2 = n1*pn;
+        qa3 = n2*pn;
+    } else {  /* general */
+        const double zt2 = 0.5/qw;
+        qa0 = qw;
+        qa1 = x0*zt2;
+        qa2 = x1*zt2;
+        qa3 = x2*zt2;
+    }
+    q[0] = qa0;
+    q[1] = qa1;
+    q[2] = qa2;
+    q[3] = qa3;
 }

@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 0e28f42fff3d2bbe
+ * Source hash (checked by attitude/_compiled.py): 4a5ca253092f492f
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "0e28f42fff3d2bbe"
+#define ATT_SOURCE_HASH "4a5ca253092f492f"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -13045,6 +13045,2002 @@ static int one_coning_rotvec_n6_f32(float **x, float *y, att_tols tol)
     return ATT_OK;
 }
 
+static void att_fail_so3_right_jacobian(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "phi", };
+    att_raise("so3_right_jacobian", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* so3_right_jacobian (3)->(3,3), double */
+static inline int chk_so3_right_jacobian_f64(double *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_right_jacobian_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[3];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s2);
+        x0[2] = ATT_LD(double, p0 + 2*s2);
+        code = chk_so3_right_jacobian_f64(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_right_jacobian(code, which, tol);
+            return;
+        }
+        att_so3_right_jacobian_f64(x0, y0);
+        ATT_ST(double, p1, y0[0]);
+        ATT_ST(double, p1 + s4, y0[1]);
+        ATT_ST(double, p1 + 2*s4, y0[2]);
+        ATT_ST(double, p1 + s3, y0[3]);
+        ATT_ST(double, p1 + s3 + s4, y0[4]);
+        ATT_ST(double, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(double, p1 + 2*s3, y0[6]);
+        ATT_ST(double, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(double, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_right_jacobian_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_right_jacobian_f64(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_right_jacobian_f64(x[0], y);
+    return ATT_OK;
+}
+
+/* so3_right_jacobian (3)->(3,3), float */
+static inline int chk_so3_right_jacobian_f32(float *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_right_jacobian_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[3];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s2);
+        x0[2] = ATT_LD(float, p0 + 2*s2);
+        code = chk_so3_right_jacobian_f32(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_right_jacobian(code, which, tol);
+            return;
+        }
+        att_so3_right_jacobian_f32(x0, y0);
+        ATT_ST(float, p1, y0[0]);
+        ATT_ST(float, p1 + s4, y0[1]);
+        ATT_ST(float, p1 + 2*s4, y0[2]);
+        ATT_ST(float, p1 + s3, y0[3]);
+        ATT_ST(float, p1 + s3 + s4, y0[4]);
+        ATT_ST(float, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(float, p1 + 2*s3, y0[6]);
+        ATT_ST(float, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(float, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_right_jacobian_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_right_jacobian_f32(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_right_jacobian_f32(x[0], y);
+    return ATT_OK;
+}
+
+static void att_fail_so3_left_jacobian(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "phi", };
+    att_raise("so3_left_jacobian", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* so3_left_jacobian (3)->(3,3), double */
+static inline int chk_so3_left_jacobian_f64(double *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_left_jacobian_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[3];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s2);
+        x0[2] = ATT_LD(double, p0 + 2*s2);
+        code = chk_so3_left_jacobian_f64(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_left_jacobian(code, which, tol);
+            return;
+        }
+        att_so3_left_jacobian_f64(x0, y0);
+        ATT_ST(double, p1, y0[0]);
+        ATT_ST(double, p1 + s4, y0[1]);
+        ATT_ST(double, p1 + 2*s4, y0[2]);
+        ATT_ST(double, p1 + s3, y0[3]);
+        ATT_ST(double, p1 + s3 + s4, y0[4]);
+        ATT_ST(double, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(double, p1 + 2*s3, y0[6]);
+        ATT_ST(double, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(double, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_left_jacobian_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_left_jacobian_f64(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_left_jacobian_f64(x[0], y);
+    return ATT_OK;
+}
+
+/* so3_left_jacobian (3)->(3,3), float */
+static inline int chk_so3_left_jacobian_f32(float *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_left_jacobian_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[3];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s2);
+        x0[2] = ATT_LD(float, p0 + 2*s2);
+        code = chk_so3_left_jacobian_f32(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_left_jacobian(code, which, tol);
+            return;
+        }
+        att_so3_left_jacobian_f32(x0, y0);
+        ATT_ST(float, p1, y0[0]);
+        ATT_ST(float, p1 + s4, y0[1]);
+        ATT_ST(float, p1 + 2*s4, y0[2]);
+        ATT_ST(float, p1 + s3, y0[3]);
+        ATT_ST(float, p1 + s3 + s4, y0[4]);
+        ATT_ST(float, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(float, p1 + 2*s3, y0[6]);
+        ATT_ST(float, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(float, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_left_jacobian_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_left_jacobian_f32(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_left_jacobian_f32(x[0], y);
+    return ATT_OK;
+}
+
+static void att_fail_so3_right_jacobian_inv(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "phi", };
+    att_raise("so3_right_jacobian_inv", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* so3_right_jacobian_inv (3)->(3,3), double */
+static inline int chk_so3_right_jacobian_inv_f64(double *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_right_jacobian_inv_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[3];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s2);
+        x0[2] = ATT_LD(double, p0 + 2*s2);
+        code = chk_so3_right_jacobian_inv_f64(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_right_jacobian_inv(code, which, tol);
+            return;
+        }
+        att_so3_right_jacobian_inv_f64(x0, y0);
+        ATT_ST(double, p1, y0[0]);
+        ATT_ST(double, p1 + s4, y0[1]);
+        ATT_ST(double, p1 + 2*s4, y0[2]);
+        ATT_ST(double, p1 + s3, y0[3]);
+        ATT_ST(double, p1 + s3 + s4, y0[4]);
+        ATT_ST(double, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(double, p1 + 2*s3, y0[6]);
+        ATT_ST(double, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(double, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_right_jacobian_inv_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_right_jacobian_inv_f64(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_right_jacobian_inv_f64(x[0], y);
+    return ATT_OK;
+}
+
+/* so3_right_jacobian_inv (3)->(3,3), float */
+static inline int chk_so3_right_jacobian_inv_f32(float *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_right_jacobian_inv_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[3];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s2);
+        x0[2] = ATT_LD(float, p0 + 2*s2);
+        code = chk_so3_right_jacobian_inv_f32(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_right_jacobian_inv(code, which, tol);
+            return;
+        }
+        att_so3_right_jacobian_inv_f32(x0, y0);
+        ATT_ST(float, p1, y0[0]);
+        ATT_ST(float, p1 + s4, y0[1]);
+        ATT_ST(float, p1 + 2*s4, y0[2]);
+        ATT_ST(float, p1 + s3, y0[3]);
+        ATT_ST(float, p1 + s3 + s4, y0[4]);
+        ATT_ST(float, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(float, p1 + 2*s3, y0[6]);
+        ATT_ST(float, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(float, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_right_jacobian_inv_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_right_jacobian_inv_f32(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_right_jacobian_inv_f32(x[0], y);
+    return ATT_OK;
+}
+
+static void att_fail_so3_left_jacobian_inv(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "phi", };
+    att_raise("so3_left_jacobian_inv", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* so3_left_jacobian_inv (3)->(3,3), double */
+static inline int chk_so3_left_jacobian_inv_f64(double *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_left_jacobian_inv_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[3];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s2);
+        x0[2] = ATT_LD(double, p0 + 2*s2);
+        code = chk_so3_left_jacobian_inv_f64(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_left_jacobian_inv(code, which, tol);
+            return;
+        }
+        att_so3_left_jacobian_inv_f64(x0, y0);
+        ATT_ST(double, p1, y0[0]);
+        ATT_ST(double, p1 + s4, y0[1]);
+        ATT_ST(double, p1 + 2*s4, y0[2]);
+        ATT_ST(double, p1 + s3, y0[3]);
+        ATT_ST(double, p1 + s3 + s4, y0[4]);
+        ATT_ST(double, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(double, p1 + 2*s3, y0[6]);
+        ATT_ST(double, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(double, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_left_jacobian_inv_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_left_jacobian_inv_f64(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_left_jacobian_inv_f64(x[0], y);
+    return ATT_OK;
+}
+
+/* so3_left_jacobian_inv (3)->(3,3), float */
+static inline int chk_so3_left_jacobian_inv_f32(float *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_so3_left_jacobian_inv_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    char *p1 = args[1];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[3];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s2);
+        x0[2] = ATT_LD(float, p0 + 2*s2);
+        code = chk_so3_left_jacobian_inv_f32(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_so3_left_jacobian_inv(code, which, tol);
+            return;
+        }
+        att_so3_left_jacobian_inv_f32(x0, y0);
+        ATT_ST(float, p1, y0[0]);
+        ATT_ST(float, p1 + s4, y0[1]);
+        ATT_ST(float, p1 + 2*s4, y0[2]);
+        ATT_ST(float, p1 + s3, y0[3]);
+        ATT_ST(float, p1 + s3 + s4, y0[4]);
+        ATT_ST(float, p1 + s3 + 2*s4, y0[5]);
+        ATT_ST(float, p1 + 2*s3, y0[6]);
+        ATT_ST(float, p1 + 2*s3 + s4, y0[7]);
+        ATT_ST(float, p1 + 2*s3 + 2*s4, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_so3_left_jacobian_inv_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_so3_left_jacobian_inv_f32(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_so3_left_jacobian_inv_f32(x[0], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_boxplus(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q", "dtheta", };
+    att_raise("quat_boxplus", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_boxplus (4),(3)->(4), double */
+static inline int chk_quat_boxplus_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxplus_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[3];
+        double y0[4];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        code = chk_quat_boxplus_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxplus(code, which, tol);
+            return;
+        }
+        att_quat_boxplus_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s5, y0[1]);
+        ATT_ST(double, p2 + 2*s5, y0[2]);
+        ATT_ST(double, p2 + 3*s5, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxplus_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxplus_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxplus_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_boxplus (4),(3)->(4), float */
+static inline int chk_quat_boxplus_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxplus_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[3];
+        float y0[4];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        code = chk_quat_boxplus_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxplus(code, which, tol);
+            return;
+        }
+        att_quat_boxplus_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s5, y0[1]);
+        ATT_ST(float, p2 + 2*s5, y0[2]);
+        ATT_ST(float, p2 + 3*s5, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxplus_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxplus_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxplus_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_boxminus(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q1", "q0", };
+    att_raise("quat_boxminus", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_boxminus (4),(4)->(3), double */
+static inline int chk_quat_boxminus_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f64(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[4];
+        double y0[3];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        x1[3] = ATT_LD(double, p1 + 3*s4);
+        code = chk_quat_boxminus_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s5, y0[1]);
+        ATT_ST(double, p2 + 2*s5, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_boxminus (4),(4)->(3), float */
+static inline int chk_quat_boxminus_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f32(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[4];
+        float y0[3];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        x1[3] = ATT_LD(float, p1 + 3*s4);
+        code = chk_quat_boxminus_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s5, y0[1]);
+        ATT_ST(float, p2 + 2*s5, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_dcm_boxplus(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "R", "dtheta", };
+    att_raise("dcm_boxplus", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* dcm_boxplus (3,3),(3)->(3,3), double */
+static inline int chk_dcm_boxplus_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_boxplus_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    char *p2 = args[2];
+    const npy_intp s6 = steps[6];
+    const npy_intp s7 = steps[7];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[9];
+        double x1[3];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s4);
+        x0[2] = ATT_LD(double, p0 + 2*s4);
+        x0[3] = ATT_LD(double, p0 + s3);
+        x0[4] = ATT_LD(double, p0 + s3 + s4);
+        x0[5] = ATT_LD(double, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(double, p0 + 2*s3);
+        x0[7] = ATT_LD(double, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(double, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s5);
+        x1[2] = ATT_LD(double, p1 + 2*s5);
+        code = chk_dcm_boxplus_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_boxplus(code, which, tol);
+            return;
+        }
+        att_dcm_boxplus_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s7, y0[1]);
+        ATT_ST(double, p2 + 2*s7, y0[2]);
+        ATT_ST(double, p2 + s6, y0[3]);
+        ATT_ST(double, p2 + s6 + s7, y0[4]);
+        ATT_ST(double, p2 + s6 + 2*s7, y0[5]);
+        ATT_ST(double, p2 + 2*s6, y0[6]);
+        ATT_ST(double, p2 + 2*s6 + s7, y0[7]);
+        ATT_ST(double, p2 + 2*s6 + 2*s7, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_boxplus_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_boxplus_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_boxplus_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* dcm_boxplus (3,3),(3)->(3,3), float */
+static inline int chk_dcm_boxplus_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_boxplus_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    char *p2 = args[2];
+    const npy_intp s6 = steps[6];
+    const npy_intp s7 = steps[7];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[9];
+        float x1[3];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s4);
+        x0[2] = ATT_LD(float, p0 + 2*s4);
+        x0[3] = ATT_LD(float, p0 + s3);
+        x0[4] = ATT_LD(float, p0 + s3 + s4);
+        x0[5] = ATT_LD(float, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(float, p0 + 2*s3);
+        x0[7] = ATT_LD(float, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(float, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s5);
+        x1[2] = ATT_LD(float, p1 + 2*s5);
+        code = chk_dcm_boxplus_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_boxplus(code, which, tol);
+            return;
+        }
+        att_dcm_boxplus_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s7, y0[1]);
+        ATT_ST(float, p2 + 2*s7, y0[2]);
+        ATT_ST(float, p2 + s6, y0[3]);
+        ATT_ST(float, p2 + s6 + s7, y0[4]);
+        ATT_ST(float, p2 + s6 + 2*s7, y0[5]);
+        ATT_ST(float, p2 + 2*s6, y0[6]);
+        ATT_ST(float, p2 + 2*s6 + s7, y0[7]);
+        ATT_ST(float, p2 + 2*s6 + 2*s7, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_boxplus_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_boxplus_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_boxplus_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_dcm_boxminus(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "R1", "R0", };
+    att_raise("dcm_boxminus", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* dcm_boxminus (3,3),(3,3)->(3), double */
+static inline int chk_dcm_boxminus_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 9)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (att_rotation_f64(x1, tol.rotation)) { *which = 1; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_boxminus_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    char *p2 = args[2];
+    const npy_intp s7 = steps[7];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[9];
+        double x1[9];
+        double y0[3];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s4);
+        x0[2] = ATT_LD(double, p0 + 2*s4);
+        x0[3] = ATT_LD(double, p0 + s3);
+        x0[4] = ATT_LD(double, p0 + s3 + s4);
+        x0[5] = ATT_LD(double, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(double, p0 + 2*s3);
+        x0[7] = ATT_LD(double, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(double, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s6);
+        x1[2] = ATT_LD(double, p1 + 2*s6);
+        x1[3] = ATT_LD(double, p1 + s5);
+        x1[4] = ATT_LD(double, p1 + s5 + s6);
+        x1[5] = ATT_LD(double, p1 + s5 + 2*s6);
+        x1[6] = ATT_LD(double, p1 + 2*s5);
+        x1[7] = ATT_LD(double, p1 + 2*s5 + s6);
+        x1[8] = ATT_LD(double, p1 + 2*s5 + 2*s6);
+        code = chk_dcm_boxminus_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_boxminus(code, which, tol);
+            return;
+        }
+        att_dcm_boxminus_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s7, y0[1]);
+        ATT_ST(double, p2 + 2*s7, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_boxminus_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_boxminus_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_boxminus_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* dcm_boxminus (3,3),(3,3)->(3), float */
+static inline int chk_dcm_boxminus_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (att_rotation_f32(x1, tol.rotation)) { *which = 1; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_boxminus_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    char *p2 = args[2];
+    const npy_intp s7 = steps[7];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[9];
+        float x1[9];
+        float y0[3];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s4);
+        x0[2] = ATT_LD(float, p0 + 2*s4);
+        x0[3] = ATT_LD(float, p0 + s3);
+        x0[4] = ATT_LD(float, p0 + s3 + s4);
+        x0[5] = ATT_LD(float, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(float, p0 + 2*s3);
+        x0[7] = ATT_LD(float, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(float, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s6);
+        x1[2] = ATT_LD(float, p1 + 2*s6);
+        x1[3] = ATT_LD(float, p1 + s5);
+        x1[4] = ATT_LD(float, p1 + s5 + s6);
+        x1[5] = ATT_LD(float, p1 + s5 + 2*s6);
+        x1[6] = ATT_LD(float, p1 + 2*s5);
+        x1[7] = ATT_LD(float, p1 + 2*s5 + s6);
+        x1[8] = ATT_LD(float, p1 + 2*s5 + 2*s6);
+        code = chk_dcm_boxminus_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_boxminus(code, which, tol);
+            return;
+        }
+        att_dcm_boxminus_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s7, y0[1]);
+        ATT_ST(float, p2 + 2*s7, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_boxminus_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_boxminus_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_boxminus_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_boxminus_jacobian_q1(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q1", "q0", };
+    att_raise("quat_boxminus_jacobian_q1", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_boxminus_jacobian_q1 (4),(4)->(3,3), double */
+static inline int chk_quat_boxminus_jacobian_q1_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f64(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_jacobian_q1_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[4];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        x1[3] = ATT_LD(double, p1 + 3*s4);
+        code = chk_quat_boxminus_jacobian_q1_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus_jacobian_q1(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_jacobian_q1_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s6, y0[1]);
+        ATT_ST(double, p2 + 2*s6, y0[2]);
+        ATT_ST(double, p2 + s5, y0[3]);
+        ATT_ST(double, p2 + s5 + s6, y0[4]);
+        ATT_ST(double, p2 + s5 + 2*s6, y0[5]);
+        ATT_ST(double, p2 + 2*s5, y0[6]);
+        ATT_ST(double, p2 + 2*s5 + s6, y0[7]);
+        ATT_ST(double, p2 + 2*s5 + 2*s6, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_jacobian_q1_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_jacobian_q1_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_jacobian_q1_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_boxminus_jacobian_q1 (4),(4)->(3,3), float */
+static inline int chk_quat_boxminus_jacobian_q1_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f32(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_jacobian_q1_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[4];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        x1[3] = ATT_LD(float, p1 + 3*s4);
+        code = chk_quat_boxminus_jacobian_q1_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus_jacobian_q1(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_jacobian_q1_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s6, y0[1]);
+        ATT_ST(float, p2 + 2*s6, y0[2]);
+        ATT_ST(float, p2 + s5, y0[3]);
+        ATT_ST(float, p2 + s5 + s6, y0[4]);
+        ATT_ST(float, p2 + s5 + 2*s6, y0[5]);
+        ATT_ST(float, p2 + 2*s5, y0[6]);
+        ATT_ST(float, p2 + 2*s5 + s6, y0[7]);
+        ATT_ST(float, p2 + 2*s5 + 2*s6, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_jacobian_q1_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_jacobian_q1_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_jacobian_q1_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_boxminus_jacobian_q0(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q1", "q0", };
+    att_raise("quat_boxminus_jacobian_q0", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_boxminus_jacobian_q0 (4),(4)->(3,3), double */
+static inline int chk_quat_boxminus_jacobian_q0_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f64(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_jacobian_q0_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[4];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        x1[3] = ATT_LD(double, p1 + 3*s4);
+        code = chk_quat_boxminus_jacobian_q0_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus_jacobian_q0(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_jacobian_q0_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s6, y0[1]);
+        ATT_ST(double, p2 + 2*s6, y0[2]);
+        ATT_ST(double, p2 + s5, y0[3]);
+        ATT_ST(double, p2 + s5 + s6, y0[4]);
+        ATT_ST(double, p2 + s5 + 2*s6, y0[5]);
+        ATT_ST(double, p2 + 2*s5, y0[6]);
+        ATT_ST(double, p2 + 2*s5 + s6, y0[7]);
+        ATT_ST(double, p2 + 2*s5 + 2*s6, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_jacobian_q0_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_jacobian_q0_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_jacobian_q0_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_boxminus_jacobian_q0 (4),(4)->(3,3), float */
+static inline int chk_quat_boxminus_jacobian_q0_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f32(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_boxminus_jacobian_q0_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[4];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        x1[3] = ATT_LD(float, p1 + 3*s4);
+        code = chk_quat_boxminus_jacobian_q0_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_boxminus_jacobian_q0(code, which, tol);
+            return;
+        }
+        att_quat_boxminus_jacobian_q0_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s6, y0[1]);
+        ATT_ST(float, p2 + 2*s6, y0[2]);
+        ATT_ST(float, p2 + s5, y0[3]);
+        ATT_ST(float, p2 + s5 + s6, y0[4]);
+        ATT_ST(float, p2 + s5 + 2*s6, y0[5]);
+        ATT_ST(float, p2 + 2*s5, y0[6]);
+        ATT_ST(float, p2 + 2*s5 + s6, y0[7]);
+        ATT_ST(float, p2 + 2*s5 + 2*s6, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_boxminus_jacobian_q0_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_boxminus_jacobian_q0_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_boxminus_jacobian_q0_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_inverse_rotate(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q", "v", };
+    att_raise("quat_inverse_rotate", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_inverse_rotate (4),(3)->(3), double */
+static inline int chk_quat_inverse_rotate_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_inverse_rotate_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[3];
+        double y0[3];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        code = chk_quat_inverse_rotate_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_inverse_rotate(code, which, tol);
+            return;
+        }
+        att_quat_inverse_rotate_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s5, y0[1]);
+        ATT_ST(double, p2 + 2*s5, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_inverse_rotate_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_inverse_rotate_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_inverse_rotate_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_inverse_rotate (4),(3)->(3), float */
+static inline int chk_quat_inverse_rotate_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_inverse_rotate_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[3];
+        float y0[3];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        code = chk_quat_inverse_rotate_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_inverse_rotate(code, which, tol);
+            return;
+        }
+        att_quat_inverse_rotate_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s5, y0[1]);
+        ATT_ST(float, p2 + 2*s5, y0[2]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_inverse_rotate_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_inverse_rotate_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_inverse_rotate_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_angle(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q0", "q1", };
+    att_raise("quat_angle", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_angle (4),(4)->(), double */
+static inline int chk_quat_angle_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f64(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_angle_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[4];
+        double y0[1];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + 3*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        x1[3] = ATT_LD(double, p1 + 3*s4);
+        code = chk_quat_angle_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_angle(code, which, tol);
+            return;
+        }
+        att_quat_angle_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_angle_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_angle_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_angle_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_angle (4),(4)->(), float */
+static inline int chk_quat_angle_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f32(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_angle_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[4];
+        float y0[1];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + 3*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        x1[3] = ATT_LD(float, p1 + 3*s4);
+        code = chk_quat_angle_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_angle(code, which, tol);
+            return;
+        }
+        att_quat_angle_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_angle_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_angle_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_angle_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_dcm_angle(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "R0", "R1", };
+    att_raise("dcm_angle", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* dcm_angle (3,3),(3,3)->(), double */
+static inline int chk_dcm_angle_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 9)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f64(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (att_rotation_f64(x1, tol.rotation)) { *which = 1; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_angle_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    char *p2 = args[2];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[9];
+        double x1[9];
+        double y0[1];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s4);
+        x0[2] = ATT_LD(double, p0 + 2*s4);
+        x0[3] = ATT_LD(double, p0 + s3);
+        x0[4] = ATT_LD(double, p0 + s3 + s4);
+        x0[5] = ATT_LD(double, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(double, p0 + 2*s3);
+        x0[7] = ATT_LD(double, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(double, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s6);
+        x1[2] = ATT_LD(double, p1 + 2*s6);
+        x1[3] = ATT_LD(double, p1 + s5);
+        x1[4] = ATT_LD(double, p1 + s5 + s6);
+        x1[5] = ATT_LD(double, p1 + s5 + 2*s6);
+        x1[6] = ATT_LD(double, p1 + 2*s5);
+        x1[7] = ATT_LD(double, p1 + 2*s5 + s6);
+        x1[8] = ATT_LD(double, p1 + 2*s5 + 2*s6);
+        code = chk_dcm_angle_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_angle(code, which, tol);
+            return;
+        }
+        att_dcm_angle_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_angle_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_angle_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_angle_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* dcm_angle (3,3),(3,3)->(), float */
+static inline int chk_dcm_angle_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
+    if (att_rotation_f32(x0, tol.rotation)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (att_rotation_f32(x1, tol.rotation)) { *which = 1; return ATT_NOT_ROTATION; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_angle_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    const npy_intp s6 = steps[6];
+    char *p2 = args[2];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[9];
+        float x1[9];
+        float y0[1];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s4);
+        x0[2] = ATT_LD(float, p0 + 2*s4);
+        x0[3] = ATT_LD(float, p0 + s3);
+        x0[4] = ATT_LD(float, p0 + s3 + s4);
+        x0[5] = ATT_LD(float, p0 + s3 + 2*s4);
+        x0[6] = ATT_LD(float, p0 + 2*s3);
+        x0[7] = ATT_LD(float, p0 + 2*s3 + s4);
+        x0[8] = ATT_LD(float, p0 + 2*s3 + 2*s4);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s6);
+        x1[2] = ATT_LD(float, p1 + 2*s6);
+        x1[3] = ATT_LD(float, p1 + s5);
+        x1[4] = ATT_LD(float, p1 + s5 + s6);
+        x1[5] = ATT_LD(float, p1 + s5 + 2*s6);
+        x1[6] = ATT_LD(float, p1 + 2*s5);
+        x1[7] = ATT_LD(float, p1 + 2*s5 + s6);
+        x1[8] = ATT_LD(float, p1 + 2*s5 + 2*s6);
+        code = chk_dcm_angle_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_angle(code, which, tol);
+            return;
+        }
+        att_dcm_angle_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_angle_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_angle_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_angle_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_slerp(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "q0", "q1", "t", };
+    att_raise("quat_slerp", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_slerp (4),(4),()->(4), double */
+static inline int chk_quat_slerp_f64(double *x0, double *x1, double *x2, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (!att_finite_f64(x2, 1)) { *which = 2; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_slerp_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    char *p2 = args[2];
+    char *p3 = args[3];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[4];
+        double x1[4];
+        double x2[1];
+        double y0[4];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s4);
+        x0[2] = ATT_LD(double, p0 + 2*s4);
+        x0[3] = ATT_LD(double, p0 + 3*s4);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s5);
+        x1[2] = ATT_LD(double, p1 + 2*s5);
+        x1[3] = ATT_LD(double, p1 + 3*s5);
+        x2[0] = ATT_LD(double, p2);
+        code = chk_quat_slerp_f64(x0, x1, x2, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_slerp(code, which, tol);
+            return;
+        }
+        att_quat_slerp_f64(x0, x1, *x2, y0);
+        ATT_ST(double, p3, y0[0]);
+        ATT_ST(double, p3 + s6, y0[1]);
+        ATT_ST(double, p3 + 2*s6, y0[2]);
+        ATT_ST(double, p3 + 3*s6, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+        p3 += steps[3];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_slerp_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_slerp_f64(x[0], x[1], x[2], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_slerp_f64(x[0], x[1], *x[2], y);
+    return ATT_OK;
+}
+
+/* quat_slerp (4),(4),()->(4), float */
+static inline int chk_quat_slerp_f32(float *x0, float *x1, float *x2, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
+    if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_slerp_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s4 = steps[4];
+    char *p1 = args[1];
+    const npy_intp s5 = steps[5];
+    char *p2 = args[2];
+    char *p3 = args[3];
+    const npy_intp s6 = steps[6];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[4];
+        float x1[4];
+        float x2[1];
+        float y0[4];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s4);
+        x0[2] = ATT_LD(float, p0 + 2*s4);
+        x0[3] = ATT_LD(float, p0 + 3*s4);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s5);
+        x1[2] = ATT_LD(float, p1 + 2*s5);
+        x1[3] = ATT_LD(float, p1 + 3*s5);
+        x2[0] = ATT_LD(float, p2);
+        code = chk_quat_slerp_f32(x0, x1, x2, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_slerp(code, which, tol);
+            return;
+        }
+        att_quat_slerp_f32(x0, x1, *x2, y0);
+        ATT_ST(float, p3, y0[0]);
+        ATT_ST(float, p3 + s6, y0[1]);
+        ATT_ST(float, p3 + 2*s6, y0[2]);
+        ATT_ST(float, p3 + 3*s6, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+        p3 += steps[3];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_slerp_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_slerp_f32(x[0], x[1], x[2], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_slerp_f32(x[0], x[1], *x[2], y);
+    return ATT_OK;
+}
+
+static void att_fail_quat_from_two_vectors(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "a", "b", };
+    att_raise("quat_from_two_vectors", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* quat_from_two_vectors (3),(3)->(4), double */
+static inline int chk_quat_from_two_vectors_f64(double *x0, double *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f64(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_zero_f64(x0, 3)) { *which = 0; return ATT_ZERO; }
+    if (att_zero_f64(x1, 3)) { *which = 1; return ATT_ZERO; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_from_two_vectors_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[3];
+        double x1[3];
+        double y0[4];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x1[0] = ATT_LD(double, p1);
+        x1[1] = ATT_LD(double, p1 + s4);
+        x1[2] = ATT_LD(double, p1 + 2*s4);
+        code = chk_quat_from_two_vectors_f64(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_from_two_vectors(code, which, tol);
+            return;
+        }
+        att_quat_from_two_vectors_f64(x0, x1, y0);
+        ATT_ST(double, p2, y0[0]);
+        ATT_ST(double, p2 + s5, y0[1]);
+        ATT_ST(double, p2 + 2*s5, y0[2]);
+        ATT_ST(double, p2 + 3*s5, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_from_two_vectors_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_from_two_vectors_f64(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_from_two_vectors_f64(x[0], x[1], y);
+    return ATT_OK;
+}
+
+/* quat_from_two_vectors (3),(3)->(4), float */
+static inline int chk_quat_from_two_vectors_f32(float *x0, float *x1, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
+    if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
+    if (att_zero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
+    if (att_zero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_quat_from_two_vectors_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    char *p2 = args[2];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[3];
+        float x1[3];
+        float y0[4];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x1[0] = ATT_LD(float, p1);
+        x1[1] = ATT_LD(float, p1 + s4);
+        x1[2] = ATT_LD(float, p1 + 2*s4);
+        code = chk_quat_from_two_vectors_f32(x0, x1, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_quat_from_two_vectors(code, which, tol);
+            return;
+        }
+        att_quat_from_two_vectors_f32(x0, x1, y0);
+        ATT_ST(float, p2, y0[0]);
+        ATT_ST(float, p2 + s5, y0[1]);
+        ATT_ST(float, p2 + 2*s5, y0[2]);
+        ATT_ST(float, p2 + 3*s5, y0[3]);
+        p0 += steps[0];
+        p1 += steps[1];
+        p2 += steps[2];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_quat_from_two_vectors_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_quat_from_two_vectors_f32(x[0], x[1], tol, &which);
+    if (code != ATT_OK) return code;
+    att_quat_from_two_vectors_f32(x[0], x[1], y);
+    return ATT_OK;
+}
+
 /* ------------------------------------------------------------ tables */
 typedef int (*att_one_f64)(double **, double *, att_tols);
 typedef int (*att_one_f32)(float **, float *, att_tols);
@@ -13492,6 +15488,66 @@ static const att_kernel KERNELS[] = {
      1, { 2, }, { { 6, 3 }, },
      { 18, }, 1, { 3 },
      {loop_coning_rotvec_n6_f64, loop_coning_rotvec_n6_f32}, one_coning_rotvec_n6_f64, one_coning_rotvec_n6_f32},
+    {"so3_right_jacobian", "(3)->(3,3)", "Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x + (t-sin t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin t/t I + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta) is the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is rotvec_to_dcm(-dtheta)).",
+     1, { 1, }, { { 3 }, },
+     { 3, }, 2, { 3, 3 },
+     {loop_so3_right_jacobian_f64, loop_so3_right_jacobian_f32}, one_so3_right_jacobian_f64, one_so3_right_jacobian_f32},
+    {"so3_left_jacobian", "(3)->(3,3)", "Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) = exp(Jl d) exp(phi) + O(d^2).",
+     1, { 1, }, { { 3 }, },
+     { 3, }, 2, { 3, 3 },
+     {loop_so3_left_jacobian_f64, loop_so3_left_jacobian_f32}, one_so3_left_jacobian_f64, one_so3_left_jacobian_f32},
+    {"so3_right_jacobian_inv", "(3)->(3,3)", "Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2, t = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I + (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2 pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).",
+     1, { 1, }, { { 3 }, },
+     { 3, }, 2, { 3, 3 },
+     {loop_so3_right_jacobian_inv_f64, loop_so3_right_jacobian_inv_f32}, one_so3_right_jacobian_inv_f64, one_so3_right_jacobian_inv_f32},
+    {"so3_left_jacobian_inv", "(3)->(3,3)", "Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.",
+     1, { 1, }, { { 3 }, },
+     { 3, }, 2, { 3, 3 },
+     {loop_so3_left_jacobian_inv_f64, loop_so3_left_jacobian_inv_f32}, one_so3_left_jacobian_inv_f64, one_so3_left_jacobian_inv_f32},
+    {"quat_boxplus", "(4),(3)->(4)", "q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the result is not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian), rotvec_to_dcm(-dtheta) w.r.t. q.",
+     2, { 1, 1, }, { { 4 }, { 3 }, },
+     { 4, 3, }, 1, { 4 },
+     {loop_quat_boxplus_f64, loop_quat_boxplus_f32}, one_quat_boxplus_f64, one_quat_boxplus_f32},
+    {"quat_boxminus", "(4),(4)->(3)", "q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0 boxplus dtheta = +-q1.",
+     2, { 1, 1, }, { { 4 }, { 4 }, },
+     { 4, 4, }, 1, { 3 },
+     {loop_quat_boxminus_f64, loop_quat_boxminus_f32}, one_quat_boxminus_f64, one_quat_boxminus_f32},
+    {"dcm_boxplus", "(3,3),(3)->(3,3)", "R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).",
+     2, { 2, 1, }, { { 3, 3 }, { 3 }, },
+     { 9, 3, }, 2, { 3, 3 },
+     {loop_dcm_boxplus_f64, loop_dcm_boxplus_f32}, one_dcm_boxplus_f64, one_dcm_boxplus_f32},
+    {"dcm_boxminus", "(3,3),(3,3)->(3)", "R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the branch-safe quaternion (dcm_to_rotvec).",
+     2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
+     { 9, 9, }, 1, { 3 },
+     {loop_dcm_boxminus_f64, loop_dcm_boxminus_f32}, one_dcm_boxminus_f64, one_dcm_boxminus_f32},
+    {"quat_boxminus_jacobian_q1", "(4),(4)->(3,3)", "d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the same for dcm_boxminus).",
+     2, { 1, 1, }, { { 4 }, { 4 }, },
+     { 4, 4, }, 2, { 3, 3 },
+     {loop_quat_boxminus_jacobian_q1_f64, loop_quat_boxminus_jacobian_q1_f32}, one_quat_boxminus_jacobian_q1_f64, one_quat_boxminus_jacobian_q1_f32},
+    {"quat_boxminus_jacobian_q0", "(4),(4)->(3,3)", "d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the same for dcm_boxminus).",
+     2, { 1, 1, }, { { 4 }, { 4 }, },
+     { 4, 4, }, 2, { 3, 3 },
+     {loop_quat_boxminus_jacobian_q0_f64, loop_quat_boxminus_jacobian_q0_f32}, one_quat_boxminus_jacobian_q0_f64, one_quat_boxminus_jacobian_q0_f32},
+    {"quat_inverse_rotate", "(4),(3)->(3)", "Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b = C_n^b v_n).",
+     2, { 1, 1, }, { { 4 }, { 3 }, },
+     { 4, 3, }, 1, { 3 },
+     {loop_quat_inverse_rotate_f64, loop_quat_inverse_rotate_f32}, one_quat_inverse_rotate_f64, one_quat_inverse_rotate_f32},
+    {"quat_angle", "(4),(4)->()", "Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.",
+     2, { 1, 1, }, { { 4 }, { 4 }, },
+     { 4, 4, }, 0, { 1 },
+     {loop_quat_angle_f64, loop_quat_angle_f32}, one_quat_angle_f64, one_quat_angle_f32},
+    {"dcm_angle", "(3,3),(3,3)->()", "Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.",
+     2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
+     { 9, 9, }, 0, { 1 },
+     {loop_dcm_angle_f64, loop_dcm_angle_f32}, one_dcm_angle_f64, one_dcm_angle_f32},
+    {"quat_slerp", "(4),(4),()->(4)", "Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.",
+     3, { 1, 1, 0, }, { { 4 }, { 4 }, { 1 }, },
+     { 4, 4, 1, }, 1, { 4 },
+     {loop_quat_slerp_f64, loop_quat_slerp_f32}, one_quat_slerp_f64, one_quat_slerp_f32},
+    {"quat_from_two_vectors", "(3),(3)->(4)", "Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|, a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0 and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c < 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by sum |x_i| / 4 first (any finite scale down to the smallest normal numbers).",
+     2, { 1, 1, }, { { 3 }, { 3 }, },
+     { 3, 3, }, 1, { 4 },
+     {loop_quat_from_two_vectors_f64, loop_quat_from_two_vectors_f32}, one_quat_from_two_vectors_f64, one_quat_from_two_vectors_f32},
 };
 
 #define ATT_NKERNELS ((int)(sizeof KERNELS / sizeof KERNELS[0]))

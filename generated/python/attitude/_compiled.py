@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "0e28f42fff3d2bbe"
+SOURCE_HASH = "4a5ca253092f492f"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
@@ -129,6 +129,21 @@ SIGNATURES = {
     "coning_rotvec_n4": "(4,3)->(3)",
     "coning_rotvec_n5": "(5,3)->(3)",
     "coning_rotvec_n6": "(6,3)->(3)",
+    "so3_right_jacobian": "(3)->(3,3)",
+    "so3_left_jacobian": "(3)->(3,3)",
+    "so3_right_jacobian_inv": "(3)->(3,3)",
+    "so3_left_jacobian_inv": "(3)->(3,3)",
+    "quat_boxplus": "(4),(3)->(4)",
+    "quat_boxminus": "(4),(4)->(3)",
+    "dcm_boxplus": "(3,3),(3)->(3,3)",
+    "dcm_boxminus": "(3,3),(3,3)->(3)",
+    "quat_boxminus_jacobian_q1": "(4),(4)->(3,3)",
+    "quat_boxminus_jacobian_q0": "(4),(4)->(3,3)",
+    "quat_inverse_rotate": "(4),(3)->(3)",
+    "quat_angle": "(4),(4)->()",
+    "dcm_angle": "(3,3),(3,3)->()",
+    "quat_slerp": "(4),(4),()->(4)",
+    "quat_from_two_vectors": "(3),(3)->(4)",
 }
 
 
@@ -914,6 +929,111 @@ def wrappers(ext):
             r = general(_numpy._SPEC_coning_rotvec_n6, ext.coning_rotvec_n6, _numpy.coning_rotvec_n6, (dtheta,), None, False)
         return r
     out["coning_rotvec_n6"] = coning_rotvec_n6
+
+    def so3_right_jacobian(phi):
+        r = one(108, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_so3_right_jacobian, ext.so3_right_jacobian, _numpy.so3_right_jacobian, (phi,), None, False)
+        return r
+    out["so3_right_jacobian"] = so3_right_jacobian
+
+    def so3_left_jacobian(phi):
+        r = one(109, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_so3_left_jacobian, ext.so3_left_jacobian, _numpy.so3_left_jacobian, (phi,), None, False)
+        return r
+    out["so3_left_jacobian"] = so3_left_jacobian
+
+    def so3_right_jacobian_inv(phi):
+        r = one(110, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_so3_right_jacobian_inv, ext.so3_right_jacobian_inv, _numpy.so3_right_jacobian_inv, (phi,), None, False)
+        return r
+    out["so3_right_jacobian_inv"] = so3_right_jacobian_inv
+
+    def so3_left_jacobian_inv(phi):
+        r = one(111, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_so3_left_jacobian_inv, ext.so3_left_jacobian_inv, _numpy.so3_left_jacobian_inv, (phi,), None, False)
+        return r
+    out["so3_left_jacobian_inv"] = so3_left_jacobian_inv
+
+    def quat_boxplus(q, dtheta, *, tol=None):
+        r = one(112, tol, q, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_boxplus, ext.quat_boxplus, _numpy.quat_boxplus, (q, dtheta,), tol, True)
+        return r
+    out["quat_boxplus"] = quat_boxplus
+
+    def quat_boxminus(q1, q0, *, tol=None):
+        r = one(113, tol, q1, q0)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_boxminus, ext.quat_boxminus, _numpy.quat_boxminus, (q1, q0,), tol, True)
+        return r
+    out["quat_boxminus"] = quat_boxminus
+
+    def dcm_boxplus(R, dtheta, *, tol=None):
+        r = one(114, tol, R, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_boxplus, ext.dcm_boxplus, _numpy.dcm_boxplus, (R, dtheta,), tol, True)
+        return r
+    out["dcm_boxplus"] = dcm_boxplus
+
+    def dcm_boxminus(R1, R0, *, tol=None):
+        r = one(115, tol, R1, R0)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_boxminus, ext.dcm_boxminus, _numpy.dcm_boxminus, (R1, R0,), tol, True)
+        return r
+    out["dcm_boxminus"] = dcm_boxminus
+
+    def quat_boxminus_jacobian_q1(q1, q0, *, tol=None):
+        r = one(116, tol, q1, q0)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_boxminus_jacobian_q1, ext.quat_boxminus_jacobian_q1, _numpy.quat_boxminus_jacobian_q1, (q1, q0,), tol, True)
+        return r
+    out["quat_boxminus_jacobian_q1"] = quat_boxminus_jacobian_q1
+
+    def quat_boxminus_jacobian_q0(q1, q0, *, tol=None):
+        r = one(117, tol, q1, q0)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_boxminus_jacobian_q0, ext.quat_boxminus_jacobian_q0, _numpy.quat_boxminus_jacobian_q0, (q1, q0,), tol, True)
+        return r
+    out["quat_boxminus_jacobian_q0"] = quat_boxminus_jacobian_q0
+
+    def quat_inverse_rotate(q, v, *, tol=None):
+        r = one(118, tol, q, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_inverse_rotate, ext.quat_inverse_rotate, _numpy.quat_inverse_rotate, (q, v,), tol, True)
+        return r
+    out["quat_inverse_rotate"] = quat_inverse_rotate
+
+    def quat_angle(q0, q1, *, tol=None):
+        r = one(119, tol, q0, q1)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_angle, ext.quat_angle, _numpy.quat_angle, (q0, q1,), tol, True)
+        return r
+    out["quat_angle"] = quat_angle
+
+    def dcm_angle(R0, R1, *, tol=None):
+        r = one(120, tol, R0, R1)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_angle, ext.dcm_angle, _numpy.dcm_angle, (R0, R1,), tol, True)
+        return r
+    out["dcm_angle"] = dcm_angle
+
+    def quat_slerp(q0, q1, t):
+        r = one(121, None, q0, q1, t)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_slerp, ext.quat_slerp, _numpy.quat_slerp, (q0, q1, t,), None, False)
+        return r
+    out["quat_slerp"] = quat_slerp
+
+    def quat_from_two_vectors(a, b):
+        r = one(122, None, a, b)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_from_two_vectors, ext.quat_from_two_vectors, _numpy.quat_from_two_vectors, (a, b,), None, False)
+        return r
+    out["quat_from_two_vectors"] = quat_from_two_vectors
     for name, f in out.items():
         f.__doc__ = getattr(_numpy, name).__doc__
         f.__module__ = "attitude"

@@ -323,11 +323,14 @@ def _arms(*conds):
 # ---------------------------------------------------------------- float32 constants
 # of the _NAME_py32 implementations: each literal rounded once to float32
 _K_0_0 = _f32(0.0)
+_K_0_0001984126984126984 = _f32(0.0001984126984126984)
 _K_0_00026041666666666666 = _f32(0.00026041666666666666)
 _K_0_001388888888888889 = _f32(0.001388888888888889)
 _K_0_0026041666666666665 = _f32(0.0026041666666666665)
+_K_0_008333333333333333 = _f32(0.008333333333333333)
 _K_0_08333333333333333 = _f32(0.08333333333333333)
 _K_0_125 = _f32(0.125)
+_K_0_16666666666666666 = _f32(0.16666666666666666)
 _K_0_2 = _f32(0.2)
 _K_0_25 = _f32(0.25)
 _K_0_45 = _f32(0.45)
@@ -350,6 +353,7 @@ _K_2_0 = _f32(2.0)
 _K_2_038095238095238 = _f32(2.038095238095238)
 _K_2_08767569878681em08 = _f32(2.08767569878681e-08)
 _K_2_174868698558062em16 = _f32(2.174868698558062e-16)
+_K_2_505210838544172em08 = _f32(2.505210838544172e-08)
 _K_2_7281746031746033 = _f32(2.7281746031746033)
 _K_3_306878306878307em05 = _f32(3.306878306878307e-05)
 _K_3_3896802963225827em13 = _f32(3.3896802963225827e-13)
@@ -359,15 +363,24 @@ _K_4194304_0 = _f32(4194304.0)
 _K_5_284190138687493em10 = _f32(5.284190138687493e-10)
 _K_5_5090028283602295em18 = _f32(5.5090028283602295e-18)
 _K_6_283185307179586 = _f32(6.283185307179586)
+_K_7_647163731819816em13 = _f32(7.647163731819816e-13)
+_K_8_22063524662433em18 = _f32(8.22063524662433e-18)
 _K_8_267195767195768em07 = _f32(8.267195767195768e-07)
 _K_8_586062056277845em15 = _f32(8.586062056277845e-15)
 _K_8_953517427037546em23 = _f32(8.953517427037546e-23)
 _K_9_0 = _f32(9.0)
+_K_m0_008333333333333333 = _f32(-0.008333333333333333)
 _K_m0_020833333333333332 = _f32(-0.020833333333333332)
+_K_m0_041666666666666664 = _f32(-0.041666666666666664)
+_K_m0_08333333333333333 = _f32(-0.08333333333333333)
 _K_m0_125 = _f32(-0.125)
+_K_m0_16666666666666666 = _f32(-0.16666666666666666)
 _K_m0_3333333333333333 = _f32(-0.3333333333333333)
 _K_m1_0 = _f32(-1.0)
 _K_m1_5707963267948966 = _f32(-1.5707963267948966)
+_K_m1_6059043836821613em10 = _f32(-1.6059043836821613e-10)
+_K_m2_7557319223985893em06 = _f32(-2.7557319223985893e-06)
+_K_m2_8114572543455206em15 = _f32(-2.8114572543455206e-15)
 _K_m3_141592653589793 = _f32(-3.141592653589793)
 
 
@@ -404,6 +417,25 @@ _RATE_LOCK_F32 = _f32(1.1920929e-07)
 # f32), 3 digits rounded down (derive/series.py)
 _BORTZ_SMALL_F64 = 2.89
 _BORTZ_SMALL_F32 = _f32(11.9)
+# |phi|^2: first omitted term of sin(t)/t and (1-cos(t))/t^2 at most half an ulp of the value
+# (f64 / f32), 3 digits rounded down (derive/series.py)
+_JR_SMALL_F64 = 6.54e-05
+_JR_SMALL_F32 = _f32(0.0531)
+# |phi|^2: first omitted term of (t-sin(t))/t^3 at most half an ulp of the value (f64 / f32), 3
+# digits rounded down (derive/series.py)
+_JR_SERIES_F64 = 2.07
+_JR_SERIES_F32 = _f32(17.9)
+# |phi|^2: first omitted term of (t/2)cot(t/2) at most half an ulp of the value (f64 / f32), 3
+# digits rounded down (derive/series.py)
+_JRINV_SMALL_F64 = 0.000118
+_JRINV_SMALL_F32 = _f32(0.0965)
+# |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
+# f32), 3 digits rounded down (derive/series.py)
+_JRINV_SERIES_F64 = 2.34
+_JRINV_SERIES_F32 = _f32(10.7)
+# two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data
+_ANTIPARALLEL_F64 = 4.930380657631324e-32
+_ANTIPARALLEL_F32 = _f32(1.4210855e-14)
 
 
 # ---------------------------------------------------------------- kernels
@@ -18363,3 +18395,1771 @@ def coning_rotvec_n6(dtheta):
         (naming the first bad row).
     """
     return _run(_SPEC_coning_rotvec_n6, (dtheta,))
+
+
+def _so3_right_jacobian_f64(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = np.sqrt(t2)
+    # s, a, b: Taylor | closed form, Taylor | closed form
+    _arm = _arms((t2 < _JR_SMALL_F64), (t2 < _JR_SERIES_F64),)
+    s = np.empty_like(phi0)
+    a = np.empty_like(phi0)
+    b = np.empty_like(phi0)
+    _m = _arm[0]  # Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        s[_m] = t2_s*(0.008333333333333333*t2_s - 0.16666666666666666) + 1
+        a[_m] = t2_s*(0.001388888888888889*t2_s - 0.041666666666666664) + 0.5
+        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    _m = _arm[1]  # closed form, Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        tn_s = tn[_m]
+        s[_m] = np.sin(tn_s)/tn_s
+        a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
+        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    _m = _arm[2]  # closed form
+    if _m is not None:
+        tn_s = tn[_m]
+        zt0 = np.sin(tn_s)
+        s[_m] = zt0/tn_s
+        a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
+        b[_m] = (tn_s - zt0)/(tn_s*tn_s*tn_s)
+    zt5 = b*phi0
+    zt6 = b*phi1*phi2
+    zt1 = a*phi2
+    zt2 = zt5
+    zt3 = a*phi1
+    zt4 = a*phi0
+    return (
+        b*(phi0*phi0) + s,
+        phi1*zt2 + zt1,
+        phi2*zt5 - zt3,
+        phi1*zt5 - zt1,
+        b*(phi1*phi1) + s,
+        zt4 + zt6,
+        phi2*zt2 + zt3,
+        -zt4 + zt6,
+        b*(phi2*phi2) + s,
+    )
+
+
+def _so3_right_jacobian_f32(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = np.sqrt(t2)
+    # s, a, b: Taylor | closed form, Taylor | closed form
+    _arm = _arms((t2 < _JR_SMALL_F32), (t2 < _JR_SERIES_F32),)
+    s = np.empty_like(phi0)
+    a = np.empty_like(phi0)
+    b = np.empty_like(phi0)
+    _m = _arm[0]  # Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        s[_m] = t2_s*(0.008333333333333333*t2_s - 0.16666666666666666) + 1
+        a[_m] = t2_s*(0.001388888888888889*t2_s - 0.041666666666666664) + 0.5
+        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    _m = _arm[1]  # closed form, Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        tn_s = tn[_m]
+        s[_m] = np.sin(tn_s)/tn_s
+        a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
+        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    _m = _arm[2]  # closed form
+    if _m is not None:
+        tn_s = tn[_m]
+        zt0 = np.sin(tn_s)
+        s[_m] = zt0/tn_s
+        a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
+        b[_m] = (tn_s - zt0)/(tn_s*tn_s*tn_s)
+    zt5 = b*phi0
+    zt6 = b*phi1*phi2
+    zt1 = a*phi2
+    zt2 = zt5
+    zt3 = a*phi1
+    zt4 = a*phi0
+    return (
+        b*(phi0*phi0) + s,
+        phi1*zt2 + zt1,
+        phi2*zt5 - zt3,
+        phi1*zt5 - zt1,
+        b*(phi1*phi1) + s,
+        zt4 + zt6,
+        phi2*zt2 + zt3,
+        -zt4 + zt6,
+        b*(phi2*phi2) + s,
+    )
+
+
+def _so3_right_jacobian_py(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = math.sqrt(t2)
+    if (t2 < _JR_SMALL_F64):  # Taylor
+        s = t2*(0.008333333333333333*t2 - 0.16666666666666666) + 1
+        a = t2*(0.001388888888888889*t2 - 0.041666666666666664) + 0.5
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    elif (t2 < _JR_SERIES_F64):  # closed form, Taylor
+        s = math.sin(tn)/tn
+        a = 2*(math.sin(0.5*tn)*math.sin(0.5*tn))/(tn*tn)
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+    else:  # closed form
+        zt0 = math.sin(tn)
+        s = zt0/tn
+        a = 2*(math.sin(0.5*tn)*math.sin(0.5*tn))/(tn*tn)
+        b = (tn - zt0)/(tn*tn*tn)
+    zt5 = b*phi0
+    zt6 = b*phi1*phi2
+    zt1 = a*phi2
+    zt2 = zt5
+    zt3 = a*phi1
+    zt4 = a*phi0
+    return (
+        b*(phi0*phi0) + s,
+        phi1*zt2 + zt1,
+        phi2*zt5 - zt3,
+        phi1*zt5 - zt1,
+        b*(phi1*phi1) + s,
+        zt4 + zt6,
+        phi2*zt2 + zt3,
+        -zt4 + zt6,
+        b*(phi2*phi2) + s,
+    )
+
+
+def _so3_right_jacobian_py32(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = _f32(math.sqrt(t2))
+    if (t2 < _JR_SMALL_F32):  # Taylor
+        s = t2*(_K_0_008333333333333333*t2 + _K_m0_16666666666666666) + _K_1_0
+        a = t2*(_K_0_001388888888888889*t2 + _K_m0_041666666666666664) + _K_0_5
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_0_16666666666666666
+    elif (t2 < _JR_SERIES_F32):  # closed form, Taylor
+        s = _f32(math.sin(tn))/tn
+        a = _K_2_0*(_f32(math.sin(_K_0_5*tn))*_f32(math.sin(_K_0_5*tn)))/(tn*tn)
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_0_16666666666666666
+    else:  # closed form
+        zt0 = _f32(math.sin(tn))
+        s = zt0/tn
+        a = _K_2_0*(_f32(math.sin(_K_0_5*tn))*_f32(math.sin(_K_0_5*tn)))/(tn*tn)
+        b = (tn - zt0)/(tn*tn*tn)
+    zt5 = b*phi0
+    zt6 = b*phi1*phi2
+    zt1 = a*phi2
+    zt2 = zt5
+    zt3 = a*phi1
+    zt4 = a*phi0
+    return (
+        b*(phi0*phi0) + s,
+        phi1*zt2 + zt1,
+        phi2*zt5 - zt3,
+        phi1*zt5 - zt1,
+        b*(phi1*phi1) + s,
+        zt4 + zt6,
+        phi2*zt2 + zt3,
+        -zt4 + zt6,
+        b*(phi2*phi2) + s,
+    )
+
+
+_SPEC_so3_right_jacobian = _Spec(
+    inputs=(('phi', (3,)),),
+    outputs=(('Jr', (3, 3)),),
+    nonzero=(), unit=(), rotation=(),
+    py=_so3_right_jacobian_py, py32=_so3_right_jacobian_py32, f64=_so3_right_jacobian_f64, f32=_so3_right_jacobian_f32)
+
+
+def so3_right_jacobian(phi):
+    """Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x
+    + (t-sin t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2).
+    Evaluated as sin t/t I + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived
+    Taylor branches. Jr(dtheta) is the tangent Jacobian of q boxplus dtheta w.r.t.
+    dtheta (that w.r.t. q is rotvec_to_dcm(-dtheta)).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi.
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    phi : array_like, shape (..., 3)
+        rotation vector theta*axis
+
+    Returns
+    -------
+    Jr : ndarray, shape (..., 3, 3)
+        right Jacobian, row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row).
+    """
+    return _run(_SPEC_so3_right_jacobian, (phi,))
+
+
+def _so3_left_jacobian_f64(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_f64(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_f32(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_f32(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_py(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_py(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_py32(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_py32(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+_SPEC_so3_left_jacobian = _Spec(
+    inputs=(('phi', (3,)),),
+    outputs=(('Jl', (3, 3)),),
+    nonzero=(), unit=(), rotation=(),
+    py=_so3_left_jacobian_py, py32=_so3_left_jacobian_py32, f64=_so3_left_jacobian_f64, f32=_so3_left_jacobian_f32)
+
+
+def so3_left_jacobian(phi):
+    """Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi +
+    d) = exp(Jl d) exp(phi) + O(d^2).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi.
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    phi : array_like, shape (..., 3)
+        rotation vector theta*axis
+
+    Returns
+    -------
+    Jl : ndarray, shape (..., 3, 3)
+        Left Jacobian of SO(3), row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row).
+    """
+    return _run(_SPEC_so3_left_jacobian, (phi,))
+
+
+def _so3_right_jacobian_inv_f64(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = np.sqrt(t2)
+    # g, c: Taylor | closed form, Taylor | closed form
+    _arm = _arms((t2 < _JRINV_SMALL_F64), (t2 < _JRINV_SERIES_F64),)
+    g = np.empty_like(phi0)
+    c = np.empty_like(phi0)
+    _m = _arm[0]  # Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        g[_m] = t2_s*(-0.001388888888888889*t2_s - 0.08333333333333333) + 1
+        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    _m = _arm[1]  # closed form, Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        tn_s = tn[_m]
+        zt0 = 0.5*tn_s
+        g[_m] = zt0/np.tan(zt0)
+        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    _m = _arm[2]  # closed form
+    if _m is not None:
+        tn_s = tn[_m]
+        zt1 = 0.5*tn_s
+        zt2 = zt1/np.tan(zt1)
+        g[_m] = zt2
+        c[_m] = (1 - zt2)/(tn_s*tn_s)
+    zt3 = 0.5*phi2
+    zt4 = c*phi0
+    zt5 = phi1*zt4
+    zt6 = 0.5*phi1
+    zt7 = phi2*zt4
+    zt8 = 0.5*phi0
+    zt9 = c*phi1*phi2
+    return (
+        c*(phi0*phi0) + g,
+        -zt3 + zt5,
+        zt6 + zt7,
+        zt3 + zt5,
+        c*(phi1*phi1) + g,
+        -zt8 + zt9,
+        -zt6 + zt7,
+        zt8 + zt9,
+        c*(phi2*phi2) + g,
+    )
+
+
+def _so3_right_jacobian_inv_f32(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = np.sqrt(t2)
+    # g, c: Taylor | closed form, Taylor | closed form
+    _arm = _arms((t2 < _JRINV_SMALL_F32), (t2 < _JRINV_SERIES_F32),)
+    g = np.empty_like(phi0)
+    c = np.empty_like(phi0)
+    _m = _arm[0]  # Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        g[_m] = t2_s*(-0.001388888888888889*t2_s - 0.08333333333333333) + 1
+        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    _m = _arm[1]  # closed form, Taylor
+    if _m is not None:
+        t2_s = t2[_m]
+        tn_s = tn[_m]
+        zt0 = 0.5*tn_s
+        g[_m] = zt0/np.tan(zt0)
+        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    _m = _arm[2]  # closed form
+    if _m is not None:
+        tn_s = tn[_m]
+        zt1 = 0.5*tn_s
+        zt2 = zt1/np.tan(zt1)
+        g[_m] = zt2
+        c[_m] = (1 - zt2)/(tn_s*tn_s)
+    zt3 = 0.5*phi2
+    zt4 = c*phi0
+    zt5 = phi1*zt4
+    zt6 = 0.5*phi1
+    zt7 = phi2*zt4
+    zt8 = 0.5*phi0
+    zt9 = c*phi1*phi2
+    return (
+        c*(phi0*phi0) + g,
+        -zt3 + zt5,
+        zt6 + zt7,
+        zt3 + zt5,
+        c*(phi1*phi1) + g,
+        -zt8 + zt9,
+        -zt6 + zt7,
+        zt8 + zt9,
+        c*(phi2*phi2) + g,
+    )
+
+
+def _so3_right_jacobian_inv_py(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = math.sqrt(t2)
+    if (t2 < _JRINV_SMALL_F64):  # Taylor
+        g = t2*(-0.001388888888888889*t2 - 0.08333333333333333) + 1
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    elif (t2 < _JRINV_SERIES_F64):  # closed form, Taylor
+        zt0 = 0.5*tn
+        g = zt0/math.tan(zt0)
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+    else:  # closed form
+        zt1 = 0.5*tn
+        zt2 = zt1/math.tan(zt1)
+        g = zt2
+        c = (1 - zt2)/(tn*tn)
+    zt3 = 0.5*phi2
+    zt4 = c*phi0
+    zt5 = phi1*zt4
+    zt6 = 0.5*phi1
+    zt7 = phi2*zt4
+    zt8 = 0.5*phi0
+    zt9 = c*phi1*phi2
+    return (
+        c*(phi0*phi0) + g,
+        -zt3 + zt5,
+        zt6 + zt7,
+        zt3 + zt5,
+        c*(phi1*phi1) + g,
+        -zt8 + zt9,
+        -zt6 + zt7,
+        zt8 + zt9,
+        c*(phi2*phi2) + g,
+    )
+
+
+def _so3_right_jacobian_inv_py32(phi0, phi1, phi2):
+    t2 = (phi0*phi0) + (phi1*phi1) + (phi2*phi2)
+    tn = _f32(math.sqrt(t2))
+    if (t2 < _JRINV_SMALL_F32):  # Taylor
+        g = t2*(-_K_0_001388888888888889*t2 + _K_m0_08333333333333333) + _K_1_0
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18) + _K_2_174868698558062em16) + _K_8_586062056277845em15) + _K_3_3896802963225827em13) + _K_1_3382536530684679em11) + _K_5_284190138687493em10) + _K_2_08767569878681em08) + _K_8_267195767195768em07) + _K_3_306878306878307em05) + _K_0_001388888888888889) + _K_0_08333333333333333
+    elif (t2 < _JRINV_SERIES_F32):  # closed form, Taylor
+        zt0 = _K_0_5*tn
+        g = zt0/_f32(math.tan(zt0))
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18) + _K_2_174868698558062em16) + _K_8_586062056277845em15) + _K_3_3896802963225827em13) + _K_1_3382536530684679em11) + _K_5_284190138687493em10) + _K_2_08767569878681em08) + _K_8_267195767195768em07) + _K_3_306878306878307em05) + _K_0_001388888888888889) + _K_0_08333333333333333
+    else:  # closed form
+        zt1 = _K_0_5*tn
+        zt2 = zt1/_f32(math.tan(zt1))
+        g = zt2
+        c = (_K_1_0 - zt2)/(tn*tn)
+    zt3 = _K_0_5*phi2
+    zt4 = c*phi0
+    zt5 = phi1*zt4
+    zt6 = _K_0_5*phi1
+    zt7 = phi2*zt4
+    zt8 = _K_0_5*phi0
+    zt9 = c*phi1*phi2
+    return (
+        c*(phi0*phi0) + g,
+        -zt3 + zt5,
+        zt6 + zt7,
+        zt3 + zt5,
+        c*(phi1*phi1) + g,
+        -zt8 + zt9,
+        -zt6 + zt7,
+        zt8 + zt9,
+        c*(phi2*phi2) + g,
+    )
+
+
+_SPEC_so3_right_jacobian_inv = _Spec(
+    inputs=(('phi', (3,)),),
+    outputs=(('Jr_inv', (3, 3)),),
+    nonzero=(), unit=(), rotation=(),
+    py=_so3_right_jacobian_inv_py, py32=_so3_right_jacobian_inv_py32, f64=_so3_right_jacobian_inv_f64, f32=_so3_right_jacobian_inv_f32)
+
+
+def so3_right_jacobian_inv(phi):
+    """Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2
+    [phi]x^2, t = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as
+    (t/2)cot(t/2) I + (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor
+    branches. Meant for |phi| < 2 pi (boxminus results have |phi| <= pi): it grows like
+    1/(2 pi - |phi|) towards 2 pi and is inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi with |phi| < 2 pi.
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    phi : array_like, shape (..., 3)
+        rotation vector theta*axis
+
+    Returns
+    -------
+    Jr_inv : ndarray, shape (..., 3, 3)
+        inverse right Jacobian, row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row).
+    """
+    return _run(_SPEC_so3_right_jacobian_inv, (phi,))
+
+
+def _so3_left_jacobian_inv_f64(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_f64(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_inv_f32(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_f32(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_inv_py(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_py(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _so3_left_jacobian_inv_py32(phi0, phi1, phi2):
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_py32(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+_SPEC_so3_left_jacobian_inv = _Spec(
+    inputs=(('phi', (3,)),),
+    outputs=(('Jl_inv', (3, 3)),),
+    nonzero=(), unit=(), rotation=(),
+    py=_so3_left_jacobian_inv_py, py32=_so3_left_jacobian_inv_py32, f64=_so3_left_jacobian_inv_f64, f32=_so3_left_jacobian_inv_f32)
+
+
+def so3_left_jacobian_inv(phi):
+    """Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 +
+    (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k,
+    k >= 1.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi with |phi| < 2 pi.
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    phi : array_like, shape (..., 3)
+        rotation vector theta*axis
+
+    Returns
+    -------
+    Jl_inv : ndarray, shape (..., 3, 3)
+        Inverse left Jacobian of SO(3), row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row).
+    """
+    return _run(_SPEC_so3_left_jacobian_inv, (phi,))
+
+
+def _quat_boxplus_f64(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3 = _rotvec_to_quat_f64(dtheta0, dtheta1, dtheta2)
+    r0, r1, r2, r3 = _quat_multiply_f64(q0, q1, q2, q3, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_boxplus_f32(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3 = _rotvec_to_quat_f32(dtheta0, dtheta1, dtheta2)
+    r0, r1, r2, r3 = _quat_multiply_f64(q0, q1, q2, q3, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_boxplus_py(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3 = _rotvec_to_quat_py(dtheta0, dtheta1, dtheta2)
+    r0, r1, r2, r3 = _quat_multiply_f64(q0, q1, q2, q3, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_boxplus_py32(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3 = _rotvec_to_quat_py32(dtheta0, dtheta1, dtheta2)
+    r0, r1, r2, r3 = _quat_multiply_f64(q0, q1, q2, q3, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+_SPEC_quat_boxplus = _Spec(
+    inputs=(('q', (4,)), ('dtheta', (3,))),
+    outputs=(('qp', (4,)),),
+    nonzero=(), unit=(0,), rotation=(),
+    py=_quat_boxplus_py, py32=_quat_boxplus_py32, f64=_quat_boxplus_f64, f32=_quat_boxplus_f32)
+
+
+def quat_boxplus(q, dtheta, *, tol=None):
+    """q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the
+    result is not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta
+    (so3_right_jacobian), rotvec_to_dcm(-dtheta) w.r.t. q.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all finite dtheta, |q| = 1 (||q| - 1| <= tol, then normalised checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    dtheta : array_like, shape (..., 3)
+        rotation vector increment (body frame)
+    tol : float, optional
+        largest accepted ||q| - 1|, 0 <= tol < 1 (default 0.001); an accepted q is used
+        as q / |q|.
+
+    Returns
+    -------
+    qp : ndarray, shape (..., 4)
+        q (x) exp(dtheta/2)
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q not of unit norm (||q| - 1| >
+        tol).
+    """
+    return _run(_SPEC_quat_boxplus, (q, dtheta,), tol)
+
+
+def _quat_boxminus_f64(q10, q11, q12, q13, q00, q01, q02, q03):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_f64(d0, d1, d2, d3)
+    return (p0, p1, p2,)
+
+
+def _quat_boxminus_f32(q10, q11, q12, q13, q00, q01, q02, q03):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_f32(d0, d1, d2, d3)
+    return (p0, p1, p2,)
+
+
+def _quat_boxminus_py(q10, q11, q12, q13, q00, q01, q02, q03):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_py(d0, d1, d2, d3)
+    return (p0, p1, p2,)
+
+
+def _quat_boxminus_py32(q10, q11, q12, q13, q00, q01, q02, q03):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_py32(d0, d1, d2, d3)
+    return (p0, p1, p2,)
+
+
+_SPEC_quat_boxminus = _Spec(
+    inputs=(('q1', (4,)), ('q0', (4,))),
+    outputs=(('dtheta', (3,)),),
+    nonzero=(), unit=(0, 1), rotation=(),
+    py=_quat_boxminus_py, py32=_quat_boxminus_py32, f64=_quat_boxminus_f64, f32=_quat_boxminus_f32)
+
+
+def quat_boxminus(q1, q0, *, tol=None):
+    """q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with
+    q0 boxplus dtheta = +-q1.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1 (||q1| - 1| <= tol, then normalised, ||q0| - 1| <= tol,
+    then normalised checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q1 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    q0 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    tol : float, optional
+        largest accepted ||q1| - 1|, 0 <= tol < 1 (default 0.001); an accepted q1 is
+        used as q1 / |q1|.
+    tol : float, optional
+        largest accepted ||q0| - 1|, 0 <= tol < 1 (default 0.001); an accepted q0 is
+        used as q0 / |q0|.
+
+    Returns
+    -------
+    dtheta : ndarray, shape (..., 3)
+        log(q0* (x) q1), |dtheta| <= pi
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q1 not of unit norm (||q1| - 1| >
+        tol); q0 not of unit norm (||q0| - 1| > tol).
+    """
+    return _run(_SPEC_quat_boxminus, (q1, q0,), tol)
+
+
+def _dcm_boxplus_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = _rotvec_to_dcm_f64(dtheta0, dtheta1, dtheta2)
+    return (
+        R00*e0 + R01*e3 + R02*e6,
+        R00*e1 + R01*e4 + R02*e7,
+        R00*e2 + R01*e5 + R02*e8,
+        R10*e0 + R11*e3 + R12*e6,
+        R10*e1 + R11*e4 + R12*e7,
+        R10*e2 + R11*e5 + R12*e8,
+        R20*e0 + R21*e3 + R22*e6,
+        R20*e1 + R21*e4 + R22*e7,
+        R20*e2 + R21*e5 + R22*e8,
+    )
+
+
+def _dcm_boxplus_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = _rotvec_to_dcm_f32(dtheta0, dtheta1, dtheta2)
+    return (
+        R00*e0 + R01*e3 + R02*e6,
+        R00*e1 + R01*e4 + R02*e7,
+        R00*e2 + R01*e5 + R02*e8,
+        R10*e0 + R11*e3 + R12*e6,
+        R10*e1 + R11*e4 + R12*e7,
+        R10*e2 + R11*e5 + R12*e8,
+        R20*e0 + R21*e3 + R22*e6,
+        R20*e1 + R21*e4 + R22*e7,
+        R20*e2 + R21*e5 + R22*e8,
+    )
+
+
+def _dcm_boxplus_py(R00, R01, R02, R10, R11, R12, R20, R21, R22, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = _rotvec_to_dcm_py(dtheta0, dtheta1, dtheta2)
+    return (
+        R00*e0 + R01*e3 + R02*e6,
+        R00*e1 + R01*e4 + R02*e7,
+        R00*e2 + R01*e5 + R02*e8,
+        R10*e0 + R11*e3 + R12*e6,
+        R10*e1 + R11*e4 + R12*e7,
+        R10*e2 + R11*e5 + R12*e8,
+        R20*e0 + R21*e3 + R22*e6,
+        R20*e1 + R21*e4 + R22*e7,
+        R20*e2 + R21*e5 + R22*e8,
+    )
+
+
+def _dcm_boxplus_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22, dtheta0, dtheta1, dtheta2):
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = _rotvec_to_dcm_py32(dtheta0, dtheta1, dtheta2)
+    return (
+        R00*e0 + R01*e3 + R02*e6,
+        R00*e1 + R01*e4 + R02*e7,
+        R00*e2 + R01*e5 + R02*e8,
+        R10*e0 + R11*e3 + R12*e6,
+        R10*e1 + R11*e4 + R12*e7,
+        R10*e2 + R11*e5 + R12*e8,
+        R20*e0 + R21*e3 + R22*e6,
+        R20*e1 + R21*e4 + R22*e7,
+        R20*e2 + R21*e5 + R22*e8,
+    )
+
+
+_SPEC_dcm_boxplus = _Spec(
+    inputs=(('R', (3, 3)), ('dtheta', (3,))),
+    outputs=(('Rp', (3, 3)),),
+    nonzero=(), unit=(), rotation=(0,),
+    py=_dcm_boxplus_py, py32=_dcm_boxplus_py32, f64=_dcm_boxplus_f64, f32=_dcm_boxplus_f32)
+
+
+def dcm_boxplus(R, dtheta, *, tol=None):
+    """R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite dtheta, R orthonormal, det R = 1 (R a rotation, to tol checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        rotation matrix, row-major
+    dtheta : array_like, shape (..., 3)
+        rotation vector increment (body frame)
+    tol : float, optional
+        largest accepted ||R^T R - I||_F, 0 <= tol < 1 (default 1e-06 for float64,
+        0.0001 for float32 inputs); an accepted R is used as it is (dcm_orthonormalize
+        gives the nearest rotation).
+
+    Returns
+    -------
+    Rp : ndarray, shape (..., 3, 3)
+        R exp([dtheta]x)
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); R not a rotation (det R <= 0 or
+        ||R^T R - I|| > tol).
+    """
+    return _run(_SPEC_dcm_boxplus, (R, dtheta,), tol)
+
+
+def _dcm_boxminus_f64(R100, R101, R102, R110, R111, R112, R120, R121, R122, R000, R001, R002, R010, R011, R012, R020, R021, R022):
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    p0, p1, p2 = _dcm_to_rotvec_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    return (p0, p1, p2,)
+
+
+def _dcm_boxminus_f32(R100, R101, R102, R110, R111, R112, R120, R121, R122, R000, R001, R002, R010, R011, R012, R020, R021, R022):
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    p0, p1, p2 = _dcm_to_rotvec_f32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    return (p0, p1, p2,)
+
+
+def _dcm_boxminus_py(R100, R101, R102, R110, R111, R112, R120, R121, R122, R000, R001, R002, R010, R011, R012, R020, R021, R022):
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    p0, p1, p2 = _dcm_to_rotvec_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    return (p0, p1, p2,)
+
+
+def _dcm_boxminus_py32(R100, R101, R102, R110, R111, R112, R120, R121, R122, R000, R001, R002, R010, R011, R012, R020, R021, R022):
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    p0, p1, p2 = _dcm_to_rotvec_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    return (p0, p1, p2,)
+
+
+_SPEC_dcm_boxminus = _Spec(
+    inputs=(('R1', (3, 3)), ('R0', (3, 3))),
+    outputs=(('dtheta', (3,)),),
+    nonzero=(), unit=(), rotation=(0, 1),
+    py=_dcm_boxminus_py, py32=_dcm_boxminus_py32, f64=_dcm_boxminus_f64, f32=_dcm_boxminus_f32)
+
+
+def dcm_boxminus(R1, R0, *, tol=None):
+    """R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via
+    the branch-safe quaternion (dcm_to_rotvec).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: R1 orthonormal, det R1 = 1, R0 orthonormal, det R0 = 1 (R1 a rotation, to
+    tol, R0 a rotation, to tol checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    R1 : array_like, shape (..., 3, 3)
+        rotation matrix, row-major
+    R0 : array_like, shape (..., 3, 3)
+        rotation matrix, row-major
+    tol : float, optional
+        largest accepted ||R1^T R1 - I||_F, 0 <= tol < 1 (default 1e-06 for float64,
+        0.0001 for float32 inputs); an accepted R1 is used as it is (dcm_orthonormalize
+        gives the nearest rotation).
+    tol : float, optional
+        largest accepted ||R0^T R0 - I||_F, 0 <= tol < 1 (default 1e-06 for float64,
+        0.0001 for float32 inputs); an accepted R0 is used as it is (dcm_orthonormalize
+        gives the nearest rotation).
+
+    Returns
+    -------
+    dtheta : ndarray, shape (..., 3)
+        log(R0^T R1), |dtheta| <= pi
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); R1 not a rotation (det R1 <= 0 or
+        ||R1^T R1 - I|| > tol); R0 not a rotation (det R0 <= 0 or ||R0^T R0 - I|| >
+        tol).
+    """
+    return _run(_SPEC_dcm_boxminus, (R1, R0,), tol)
+
+
+def _quat_boxminus_jacobian_q1_f64(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_f64(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_f64(b0, b1, b2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _quat_boxminus_jacobian_q1_f32(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_f32(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_f32(b0, b1, b2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _quat_boxminus_jacobian_q1_py(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_py(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_py(b0, b1, b2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+def _quat_boxminus_jacobian_q1_py32(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_py32(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv_py32(b0, b1, b2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8,)
+
+
+_SPEC_quat_boxminus_jacobian_q1 = _Spec(
+    inputs=(('q1', (4,)), ('q0', (4,))),
+    outputs=(('J', (3, 3)),),
+    nonzero=(), unit=(0, 1), rotation=(),
+    py=_quat_boxminus_jacobian_q1_py, py32=_quat_boxminus_jacobian_q1_py32, f64=_quat_boxminus_jacobian_q1_f64, f32=_quat_boxminus_jacobian_q1_f32)
+
+
+def quat_boxminus_jacobian_q1(q1, q0, *, tol=None):
+    """d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian;
+    the same for dcm_boxminus).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1 (||q1| - 1| <= tol, then normalised, ||q0| - 1| <= tol,
+    then normalised checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q1 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    q0 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    tol : float, optional
+        largest accepted ||q1| - 1|, 0 <= tol < 1 (default 0.001); an accepted q1 is
+        used as q1 / |q1|.
+    tol : float, optional
+        largest accepted ||q0| - 1|, 0 <= tol < 1 (default 0.001); an accepted q0 is
+        used as q0 / |q0|.
+
+    Returns
+    -------
+    J : ndarray, shape (..., 3, 3)
+        tangent Jacobian, row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q1 not of unit norm (||q1| - 1| >
+        tol); q0 not of unit norm (||q0| - 1| > tol).
+    """
+    return _run(_SPEC_quat_boxminus_jacobian_q1, (q1, q0,), tol)
+
+
+def _quat_boxminus_jacobian_q0_f64(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_f64(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_left_jacobian_inv_f64(b0, b1, b2)
+    return (-j0, -j1, -j2, -j3, -j4, -j5, -j6, -j7, -j8,)
+
+
+def _quat_boxminus_jacobian_q0_f32(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_f32(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_left_jacobian_inv_f32(b0, b1, b2)
+    return (-j0, -j1, -j2, -j3, -j4, -j5, -j6, -j7, -j8,)
+
+
+def _quat_boxminus_jacobian_q0_py(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_py(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_left_jacobian_inv_py(b0, b1, b2)
+    return (-j0, -j1, -j2, -j3, -j4, -j5, -j6, -j7, -j8,)
+
+
+def _quat_boxminus_jacobian_q0_py32(q10, q11, q12, q13, q00, q01, q02, q03):
+    b0, b1, b2 = _quat_boxminus_py32(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_left_jacobian_inv_py32(b0, b1, b2)
+    return (-j0, -j1, -j2, -j3, -j4, -j5, -j6, -j7, -j8,)
+
+
+_SPEC_quat_boxminus_jacobian_q0 = _Spec(
+    inputs=(('q1', (4,)), ('q0', (4,))),
+    outputs=(('J', (3, 3)),),
+    nonzero=(), unit=(0, 1), rotation=(),
+    py=_quat_boxminus_jacobian_q0_py, py32=_quat_boxminus_jacobian_q0_py32, f64=_quat_boxminus_jacobian_q0_f64, f32=_quat_boxminus_jacobian_q0_f32)
+
+
+def quat_boxminus_jacobian_q0(q1, q0, *, tol=None):
+    """d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian;
+    the same for dcm_boxminus).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1 (||q1| - 1| <= tol, then normalised, ||q0| - 1| <= tol,
+    then normalised checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q1 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    q0 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    tol : float, optional
+        largest accepted ||q1| - 1|, 0 <= tol < 1 (default 0.001); an accepted q1 is
+        used as q1 / |q1|.
+    tol : float, optional
+        largest accepted ||q0| - 1|, 0 <= tol < 1 (default 0.001); an accepted q0 is
+        used as q0 / |q0|.
+
+    Returns
+    -------
+    J : ndarray, shape (..., 3, 3)
+        tangent Jacobian, row-major
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q1 not of unit norm (||q1| - 1| >
+        tol); q0 not of unit norm (||q0| - 1| > tol).
+    """
+    return _run(_SPEC_quat_boxminus_jacobian_q0, (q1, q0,), tol)
+
+
+def _quat_inverse_rotate_f64(q0, q1, q2, q3, v0, v1, v2):
+    c0, c1, c2, c3 = _quat_conjugate_f64(q0, q1, q2, q3)
+    o0, o1, o2 = _quat_rotate_f64(c0, c1, c2, c3, v0, v1, v2)
+    return (o0, o1, o2,)
+
+
+_quat_inverse_rotate_f32 = _quat_inverse_rotate_f64
+
+
+_quat_inverse_rotate_py = _quat_inverse_rotate_f64
+
+
+def _quat_inverse_rotate_py32(q0, q1, q2, q3, v0, v1, v2):
+    c0, c1, c2, c3 = _quat_conjugate_f64(q0, q1, q2, q3)
+    o0, o1, o2 = _quat_rotate_py32(c0, c1, c2, c3, v0, v1, v2)
+    return (o0, o1, o2,)
+
+
+_SPEC_quat_inverse_rotate = _Spec(
+    inputs=(('q', (4,)), ('v', (3,))),
+    outputs=(('v_rot', (3,)),),
+    nonzero=(), unit=(0,), rotation=(),
+    py=_quat_inverse_rotate_py, py32=_quat_inverse_rotate_py32, f64=_quat_inverse_rotate_f64, f32=_quat_inverse_rotate_f32)
+
+
+def quat_inverse_rotate(q, v, *, tol=None):
+    """Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform
+    v_b = C_n^b v_n).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q| = 1 (||q| - 1| <= tol, then normalised checked).
+    Seed equation: 33 (inverse).
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    v : array_like, shape (..., 3)
+        vector
+    tol : float, optional
+        largest accepted ||q| - 1|, 0 <= tol < 1 (default 0.001); an accepted q is used
+        as q / |q|.
+
+    Returns
+    -------
+    v_rot : ndarray, shape (..., 3)
+        R(q)^T v = q* (x) v (x) q
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q not of unit norm (||q| - 1| >
+        tol).
+    """
+    return _run(_SPEC_quat_inverse_rotate, (q, v,), tol)
+
+
+def _quat_angle_f64(q00, q01, q02, q03, q10, q11, q12, q13):
+    sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    s = np.sqrt((d1*d1) + (d2*d2) + (d3*d3))
+    # ang: finite input | non-finite input: NaN
+    _arm = _arms((np.abs(sum8) <= _FINITE_F64),)
+    ang = np.empty_like(q00)
+    _m = _arm[0]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        s_s = s[_m]
+        ang[_m] = 2*np.arctan2(s_s, np.abs(d0_s))
+    _m = _arm[1]  # non-finite input: NaN
+    if _m is not None:
+        ang[_m] = np.nan
+    return (ang,)
+
+
+def _quat_angle_f32(q00, q01, q02, q03, q10, q11, q12, q13):
+    sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    s = np.sqrt((d1*d1) + (d2*d2) + (d3*d3))
+    # ang: finite input | non-finite input: NaN
+    _arm = _arms((np.abs(sum8) <= _FINITE_F32),)
+    ang = np.empty_like(q00)
+    _m = _arm[0]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        s_s = s[_m]
+        ang[_m] = 2*np.arctan2(s_s, np.abs(d0_s), dtype=_F64).astype(_F32)
+    _m = _arm[1]  # non-finite input: NaN
+    if _m is not None:
+        ang[_m] = np.nan
+    return (ang,)
+
+
+def _quat_angle_py(q00, q01, q02, q03, q10, q11, q12, q13):
+    sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    s = math.sqrt((d1*d1) + (d2*d2) + (d3*d3))
+    if (abs(sum8) <= _FINITE_F64):  # finite input
+        ang = 2*math.atan2(s, abs(d0))
+    else:  # non-finite input: NaN
+        ang = math.nan
+    return (ang,)
+
+
+def _quat_angle_py32(q00, q01, q02, q03, q10, q11, q12, q13):
+    sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    s = _f32(math.sqrt((d1*d1) + (d2*d2) + (d3*d3)))
+    if (_f32(abs(sum8)) <= _FINITE_F32):  # finite input
+        ang = _K_2_0*_f32(math.atan2(s, _f32(abs(d0))))
+    else:  # non-finite input: NaN
+        ang = math.nan
+    return (ang,)
+
+
+_SPEC_quat_angle = _Spec(
+    inputs=(('q0', (4,)), ('q1', (4,))),
+    outputs=(('angle', ()),),
+    nonzero=(), unit=(0, 1), rotation=(),
+    py=_quat_angle_py, py32=_quat_angle_py32, f64=_quat_angle_f64, f32=_quat_angle_f32)
+
+
+def quat_angle(q0, q1, *, tol=None):
+    """Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos
+    of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for
+    non-finite input.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
+    then normalised checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q0 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    q1 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    tol : float, optional
+        largest accepted ||q0| - 1|, 0 <= tol < 1 (default 0.001); an accepted q0 is
+        used as q0 / |q0|.
+    tol : float, optional
+        largest accepted ||q1| - 1|, 0 <= tol < 1 (default 0.001); an accepted q1 is
+        used as q1 / |q1|.
+
+    Returns
+    -------
+    angle : ndarray, shape (...)
+        geodesic distance [rad], in [0, pi]
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); q0 not of unit norm (||q0| - 1| >
+        tol); q1 not of unit norm (||q1| - 1| > tol).
+    """
+    return _run(_SPEC_quat_angle, (q0, q1,), tol)
+
+
+def _dcm_angle_f64(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
+    sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
+    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
+    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
+    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
+    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
+    y = np.sqrt((y0*y0) + (y1*y1) + (y2*y2))
+    # ang: finite input | non-finite input: NaN
+    _arm = _arms((np.abs(sum18) <= _FINITE_F64),)
+    ang = np.empty_like(R000)
+    _m = _arm[0]  # finite input
+    if _m is not None:
+        x_s = x[_m]
+        y_s = y[_m]
+        ang[_m] = np.arctan2(y_s, x_s)
+    _m = _arm[1]  # non-finite input: NaN
+    if _m is not None:
+        ang[_m] = np.nan
+    return (ang,)
+
+
+def _dcm_angle_f32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
+    sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
+    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
+    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
+    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
+    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
+    y = np.sqrt((y0*y0) + (y1*y1) + (y2*y2))
+    # ang: finite input | non-finite input: NaN
+    _arm = _arms((np.abs(sum18) <= _FINITE_F32),)
+    ang = np.empty_like(R000)
+    _m = _arm[0]  # finite input
+    if _m is not None:
+        x_s = x[_m]
+        y_s = y[_m]
+        ang[_m] = np.arctan2(y_s, x_s, dtype=_F64).astype(_F32)
+    _m = _arm[1]  # non-finite input: NaN
+    if _m is not None:
+        ang[_m] = np.nan
+    return (ang,)
+
+
+def _dcm_angle_py(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
+    sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
+    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
+    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
+    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
+    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
+    y = math.sqrt((y0*y0) + (y1*y1) + (y2*y2))
+    if (abs(sum18) <= _FINITE_F64):  # finite input
+        ang = math.atan2(y, x)
+    else:  # non-finite input: NaN
+        ang = math.nan
+    return (ang,)
+
+
+def _dcm_angle_py32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
+    sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
+    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
+    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
+    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
+    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 + _K_m1_0
+    y = _f32(math.sqrt((y0*y0) + (y1*y1) + (y2*y2)))
+    if (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
+        ang = _f32(math.atan2(y, x))
+    else:  # non-finite input: NaN
+        ang = math.nan
+    return (ang,)
+
+
+_SPEC_dcm_angle = _Spec(
+    inputs=(('R0', (3, 3)), ('R1', (3, 3))),
+    outputs=(('angle', ()),),
+    nonzero=(), unit=(), rotation=(0, 1),
+    py=_dcm_angle_py, py32=_dcm_angle_py32, f64=_dcm_angle_f64, f32=_dcm_angle_f32)
+
+
+def dcm_angle(R0, R1, *, tol=None):
+    """Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2
+    sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for
+    non-finite input.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1 (R0 a rotation, to
+    tol, R1 a rotation, to tol checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    R0 : array_like, shape (..., 3, 3)
+        rotation matrix, row-major
+    R1 : array_like, shape (..., 3, 3)
+        rotation matrix, row-major
+    tol : float, optional
+        largest accepted ||R0^T R0 - I||_F, 0 <= tol < 1 (default 1e-06 for float64,
+        0.0001 for float32 inputs); an accepted R0 is used as it is (dcm_orthonormalize
+        gives the nearest rotation).
+    tol : float, optional
+        largest accepted ||R1^T R1 - I||_F, 0 <= tol < 1 (default 1e-06 for float64,
+        0.0001 for float32 inputs); an accepted R1 is used as it is (dcm_orthonormalize
+        gives the nearest rotation).
+
+    Returns
+    -------
+    angle : ndarray, shape (...)
+        geodesic distance [rad], in [0, pi]
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); tol not in [0, 1); R0 not a rotation (det R0 <= 0 or
+        ||R0^T R0 - I|| > tol); R1 not a rotation (det R1 <= 0 or ||R1^T R1 - I|| >
+        tol).
+    """
+    return _run(_SPEC_dcm_angle, (R0, R1,), tol)
+
+
+def _quat_slerp_f64(q00, q01, q02, q03, q10, q11, q12, q13, t):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_f64(d0, d1, d2, d3)
+    e0, e1, e2, e3 = _rotvec_to_quat_f64(p0*t, p1*t, p2*t)
+    r0, r1, r2, r3 = _quat_multiply_f64(q00, q01, q02, q03, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_slerp_f32(q00, q01, q02, q03, q10, q11, q12, q13, t):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_f32(d0, d1, d2, d3)
+    e0, e1, e2, e3 = _rotvec_to_quat_f32(p0*t, p1*t, p2*t)
+    r0, r1, r2, r3 = _quat_multiply_f64(q00, q01, q02, q03, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_slerp_py(q00, q01, q02, q03, q10, q11, q12, q13, t):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_py(d0, d1, d2, d3)
+    e0, e1, e2, e3 = _rotvec_to_quat_py(p0*t, p1*t, p2*t)
+    r0, r1, r2, r3 = _quat_multiply_f64(q00, q01, q02, q03, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+def _quat_slerp_py32(q00, q01, q02, q03, q10, q11, q12, q13, t):
+    d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec_py32(d0, d1, d2, d3)
+    e0, e1, e2, e3 = _rotvec_to_quat_py32(p0*t, p1*t, p2*t)
+    r0, r1, r2, r3 = _quat_multiply_f64(q00, q01, q02, q03, e0, e1, e2, e3)
+    return (r0, r1, r2, r3,)
+
+
+_SPEC_quat_slerp = _Spec(
+    inputs=(('q0', (4,)), ('q1', (4,)), ('t', ())),
+    outputs=(('q', (4,)),),
+    nonzero=(), unit=(), rotation=(),
+    py=_quat_slerp_py, py32=_quat_slerp_py32, f64=_quat_slerp_f64, f32=_quat_slerp_f32)
+
+
+def quat_slerp(q0, q1, t):
+    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)),
+    the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for
+    tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t
+    outside [0, 1] extrapolates.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all q1, all q0, all finite t.
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    q0 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    q1 : array_like, shape (..., 4)
+        unit quaternion [w, x, y, z]
+    t : array_like, shape (...)
+        interpolation parameter (0: q0, 1: q1; outside extrapolates)
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        unit quaternion [w, x, y, z]
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row).
+    """
+    return _run(_SPEC_quat_slerp, (q0, q1, t,))
+
+
+def _quat_from_two_vectors_f64(a0, a1, a2, b0, b1, b2):
+    ma = 0.25*np.abs(a0) + 0.25*np.abs(a1) + 0.25*np.abs(a2)
+    zt0 = (1/(ma))
+    mb = 0.25*np.abs(b0) + 0.25*np.abs(b1) + 0.25*np.abs(b2)
+    zt1 = (1/(mb))
+    sa0 = a0*zt0
+    sa1 = a1*zt0
+    sa2 = a2*zt0
+    sb0 = b0*zt1
+    sb1 = b1*zt1
+    sb2 = b2*zt1
+    ia = (1/np.sqrt((sa0*sa0) + (sa1*sa1) + (sa2*sa2)))
+    ib = (1/np.sqrt((sb0*sb0) + (sb1*sb1) + (sb2*sb2)))
+    u0 = ia*sa0
+    u1 = ia*sa1
+    u2 = ia*sa2
+    w0 = ib*sb0
+    w1 = ib*sb1
+    w2 = ib*sb2
+    x0 = u1*w2 - u2*w1
+    x1 = -u0*w2 + u2*w0
+    x2 = u0*w1 - u1*w0
+    c = u0*w0 + u1*w1 + u2*w2
+    s2 = (x0*x0) + (x1*x1) + (x2*x2)
+    # n0, n1, n2: x smallest | y smallest | z smallest
+    _arm = _arms((np.abs(u0) <= np.abs(u1)) & (np.abs(u0) <= np.abs(u2)), (np.abs(u1) <= np.abs(u2)),)
+    n0 = np.empty_like(a0)
+    n1 = np.empty_like(a0)
+    n2 = np.empty_like(a0)
+    _m = _arm[0]  # x smallest
+    if _m is not None:
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        n0[_m] = 0
+        n1[_m] = u2_s
+        n2[_m] = -u1_s
+    _m = _arm[1]  # y smallest
+    if _m is not None:
+        u0_s = u0[_m]
+        u2_s = u2[_m]
+        n0[_m] = -u2_s
+        n1[_m] = 0
+        n2[_m] = u0_s
+    _m = _arm[2]  # z smallest
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        n0[_m] = u1_s
+        n1[_m] = -u0_s
+        n2[_m] = 0
+    pn = (1/np.sqrt((n0*n0) + (n1*n1) + (n2*n2)))
+    # qw: angle <= 90 degrees | angle > 90 degrees
+    _arm = _arms((c >= 0),)
+    qw = np.empty_like(a0)
+    _m = _arm[0]  # angle <= 90 degrees
+    if _m is not None:
+        c_s = c[_m]
+        qw[_m] = np.sqrt(0.5*c_s + 0.5)
+    _m = _arm[1]  # angle > 90 degrees
+    if _m is not None:
+        c_s = c[_m]
+        s2_s = s2[_m]
+        qw[_m] = np.sqrt(s2_s)/np.sqrt(2 - 2*c_s)
+    # qa0, qa1, qa2, qa3: antiparallel | general
+    _arm = _arms((c < 0) & (s2 < _ANTIPARALLEL_F64),)
+    qa0 = np.empty_like(a0)
+    qa1 = np.empty_like(a0)
+    qa2 = np.empty_like(a0)
+    qa3 = np.empty_like(a0)
+    _m = _arm[0]  # antiparallel
+    if _m is not None:
+        n0_s = n0[_m]
+        n1_s = n1[_m]
+        n2_s = n2[_m]
+        pn_s = pn[_m]
+        qa0[_m] = 0
+        qa1[_m] = n0_s*pn_s
+        qa2[_m] = n1_s*pn_s
+        qa3[_m] = n2_s*pn_s
+    _m = _arm[1]  # general
+    if _m is not None:
+        qw_s = qw[_m]
+        x0_s = x0[_m]
+        x1_s = x1[_m]
+        x2_s = x2[_m]
+        zt2 = 0.5/qw_s
+        qa0[_m] = qw_s
+        qa1[_m] = x0_s*zt2
+        qa2[_m] = x1_s*zt2
+        qa3[_m] = x2_s*zt2
+    return (qa0, qa1, qa2, qa3,)
+
+
+def _quat_from_two_vectors_f32(a0, a1, a2, b0, b1, b2):
+    ma = 0.25*np.abs(a0) + 0.25*np.abs(a1) + 0.25*np.abs(a2)
+    zt0 = (1/(ma))
+    mb = 0.25*np.abs(b0) + 0.25*np.abs(b1) + 0.25*np.abs(b2)
+    zt1 = (1/(mb))
+    sa0 = a0*zt0
+    sa1 = a1*zt0
+    sa2 = a2*zt0
+    sb0 = b0*zt1
+    sb1 = b1*zt1
+    sb2 = b2*zt1
+    ia = (1/np.sqrt((sa0*sa0) + (sa1*sa1) + (sa2*sa2)))
+    ib = (1/np.sqrt((sb0*sb0) + (sb1*sb1) + (sb2*sb2)))
+    u0 = ia*sa0
+    u1 = ia*sa1
+    u2 = ia*sa2
+    w0 = ib*sb0
+    w1 = ib*sb1
+    w2 = ib*sb2
+    x0 = u1*w2 - u2*w1
+    x1 = -u0*w2 + u2*w0
+    x2 = u0*w1 - u1*w0
+    c = u0*w0 + u1*w1 + u2*w2
+    s2 = (x0*x0) + (x1*x1) + (x2*x2)
+    # n0, n1, n2: x smallest | y smallest | z smallest
+    _arm = _arms((np.abs(u0) <= np.abs(u1)) & (np.abs(u0) <= np.abs(u2)), (np.abs(u1) <= np.abs(u2)),)
+    n0 = np.empty_like(a0)
+    n1 = np.empty_like(a0)
+    n2 = np.empty_like(a0)
+    _m = _arm[0]  # x smallest
+    if _m is not None:
+        u1_s = u1[_m]
+        u2_s = u2[_m]
+        n0[_m] = 0
+        n1[_m] = u2_s
+        n2[_m] = -u1_s
+    _m = _arm[1]  # y smallest
+    if _m is not None:
+        u0_s = u0[_m]
+        u2_s = u2[_m]
+        n0[_m] = -u2_s
+        n1[_m] = 0
+        n2[_m] = u0_s
+    _m = _arm[2]  # z smallest
+    if _m is not None:
+        u0_s = u0[_m]
+        u1_s = u1[_m]
+        n0[_m] = u1_s
+        n1[_m] = -u0_s
+        n2[_m] = 0
+    pn = (1/np.sqrt((n0*n0) + (n1*n1) + (n2*n2)))
+    # qw: angle <= 90 degrees | angle > 90 degrees
+    _arm = _arms((c >= 0),)
+    qw = np.empty_like(a0)
+    _m = _arm[0]  # angle <= 90 degrees
+    if _m is not None:
+        c_s = c[_m]
+        qw[_m] = np.sqrt(0.5*c_s + 0.5)
+    _m = _arm[1]  # angle > 90 degrees
+    if _m is not None:
+        c_s = c[_m]
+        s2_s = s2[_m]
+        qw[_m] = np.sqrt(s2_s)/np.sqrt(2 - 2*c_s)
+    # qa0, qa1, qa2, qa3: antiparallel | general
+    _arm = _arms((c < 0) & (s2 < _ANTIPARALLEL_F32),)
+    qa0 = np.empty_like(a0)
+    qa1 = np.empty_like(a0)
+    qa2 = np.empty_like(a0)
+    qa3 = np.empty_like(a0)
+    _m = _arm[0]  # antiparallel
+    if _m is not None:
+        n0_s = n0[_m]
+        n1_s = n1[_m]
+        n2_s = n2[_m]
+        pn_s = pn[_m]
+        qa0[_m] = 0
+        qa1[_m] = n0_s*pn_s
+        qa2[_m] = n1_s*pn_s
+        qa3[_m] = n2_s*pn_s
+    _m = _arm[1]  # general
+    if _m is not None:
+        qw_s = qw[_m]
+        x0_s = x0[_m]
+        x1_s = x1[_m]
+        x2_s = x2[_m]
+        zt2 = 0.5/qw_s
+        qa0[_m] = qw_s
+        qa1[_m] = x0_s*zt2
+        qa2[_m] = x1_s*zt2
+        qa3[_m] = x2_s*zt2
+    return (qa0, qa1, qa2, qa3,)
+
+
+def _quat_from_two_vectors_py(a0, a1, a2, b0, b1, b2):
+    ma = 0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2)
+    zt0 = (1/(ma))
+    mb = 0.25*abs(b0) + 0.25*abs(b1) + 0.25*abs(b2)
+    zt1 = (1/(mb))
+    sa0 = a0*zt0
+    sa1 = a1*zt0
+    sa2 = a2*zt0
+    sb0 = b0*zt1
+    sb1 = b1*zt1
+    sb2 = b2*zt1
+    ia = (1/math.sqrt((sa0*sa0) + (sa1*sa1) + (sa2*sa2)))
+    ib = (1/math.sqrt((sb0*sb0) + (sb1*sb1) + (sb2*sb2)))
+    u0 = ia*sa0
+    u1 = ia*sa1
+    u2 = ia*sa2
+    w0 = ib*sb0
+    w1 = ib*sb1
+    w2 = ib*sb2
+    x0 = u1*w2 - u2*w1
+    x1 = -u0*w2 + u2*w0
+    x2 = u0*w1 - u1*w0
+    c = u0*w0 + u1*w1 + u2*w2
+    s2 = (x0*x0) + (x1*x1) + (x2*x2)
+    if (abs(u0) <= abs(u1)) and (abs(u0) <= abs(u2)):  # x smallest
+        n0 = 0
+        n1 = u2
+        n2 = -u1
+    elif (abs(u1) <= abs(u2)):  # y smallest
+        n0 = -u2
+        n1 = 0
+        n2 = u0
+    else:  # z smallest
+        n0 = u1
+        n1 = -u0
+        n2 = 0
+    pn = (1/math.sqrt((n0*n0) + (n1*n1) + (n2*n2)))
+    if (c >= 0):  # angle <= 90 degrees
+        qw = math.sqrt(0.5*c + 0.5)
+    else:  # angle > 90 degrees
+        qw = math.sqrt(s2)/math.sqrt(2 - 2*c)
+    if (c < 0) and (s2 < _ANTIPARALLEL_F64):  # antiparallel
+        qa0 = 0
+        qa1 = n0*pn
+        qa2 = n1*pn
+        qa3 = n2*pn
+    else:  # general
+        zt2 = 0.5/qw
+        qa0 = qw
+        qa1 = x0*zt2
+        qa2 = x1*zt2
+        qa3 = x2*zt2
+    return (qa0, qa1, qa2, qa3,)
+
+
+def _quat_from_two_vectors_py32(a0, a1, a2, b0, b1, b2):
+    ma = _K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2))
+    zt0 = (_K_1_0/(ma))
+    mb = _K_0_25*_f32(abs(b0)) + _K_0_25*_f32(abs(b1)) + _K_0_25*_f32(abs(b2))
+    zt1 = (_K_1_0/(mb))
+    sa0 = a0*zt0
+    sa1 = a1*zt0
+    sa2 = a2*zt0
+    sb0 = b0*zt1
+    sb1 = b1*zt1
+    sb2 = b2*zt1
+    ia = (_K_1_0/_f32(math.sqrt((sa0*sa0) + (sa1*sa1) + (sa2*sa2))))
+    ib = (_K_1_0/_f32(math.sqrt((sb0*sb0) + (sb1*sb1) + (sb2*sb2))))
+    u0 = ia*sa0
+    u1 = ia*sa1
+    u2 = ia*sa2
+    w0 = ib*sb0
+    w1 = ib*sb1
+    w2 = ib*sb2
+    x0 = u1*w2 - u2*w1
+    x1 = -u0*w2 + u2*w0
+    x2 = u0*w1 - u1*w0
+    c = u0*w0 + u1*w1 + u2*w2
+    s2 = (x0*x0) + (x1*x1) + (x2*x2)
+    if (_f32(abs(u0)) <= _f32(abs(u1))) and (_f32(abs(u0)) <= _f32(abs(u2))):  # x smallest
+        n0 = _K_0_0
+        n1 = u2
+        n2 = -u1
+    elif (_f32(abs(u1)) <= _f32(abs(u2))):  # y smallest
+        n0 = -u2
+        n1 = _K_0_0
+        n2 = u0
+    else:  # z smallest
+        n0 = u1
+        n1 = -u0
+        n2 = _K_0_0
+    pn = (_K_1_0/_f32(math.sqrt((n0*n0) + (n1*n1) + (n2*n2))))
+    if (c >= _K_0_0):  # angle <= 90 degrees
+        qw = _f32(math.sqrt(_K_0_5*c + _K_0_5))
+    else:  # angle > 90 degrees
+        qw = _f32(math.sqrt(s2))/_f32(math.sqrt(_K_2_0 - _K_2_0*c))
+    if (c < _K_0_0) and (s2 < _ANTIPARALLEL_F32):  # antiparallel
+        qa0 = _K_0_0
+        qa1 = n0*pn
+        qa2 = n1*pn
+        qa3 = n2*pn
+    else:  # general
+        zt2 = _K_0_5/qw
+        qa0 = qw
+        qa1 = x0*zt2
+        qa2 = x1*zt2
+        qa3 = x2*zt2
+    return (qa0, qa1, qa2, qa3,)
+
+
+_SPEC_quat_from_two_vectors = _Spec(
+    inputs=(('a', (3,)), ('b', (3,))),
+    outputs=(('q', (4,)),),
+    nonzero=(0, 1), unit=(), rotation=(),
+    py=_quat_from_two_vectors_py, py32=_quat_from_two_vectors_py32, f64=_quat_from_two_vectors_f64, f32=_quat_from_two_vectors_f32)
+
+
+def quat_from_two_vectors(a, b):
+    """Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a
+    x b|, a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2)
+    for c = u.w >= 0 and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation);
+    antiparallel (|u x w| below one ulp, c < 0): the half-turn about u x e_i, e_i the
+    axis of the smallest |u_i|. a and b are divided by sum |x_i| / 4 first (any finite
+    scale down to the smallest normal numbers).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: a != 0 (any finite scale), b != 0 (any finite scale) (a != 0, b != 0
+    checked).
+    Seed equation: -.
+
+    Batched over leading dimensions (broadcast between inputs), C-contiguous
+    results; float32 inputs give float32 results (float32 arithmetic and switch
+    points, batched or single, as C _f32), any other input float64.
+
+    Parameters
+    ----------
+    a : array_like, shape (..., 3)
+        non-zero vector
+    b : array_like, shape (..., 3)
+        non-zero vector
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        unit quaternion [w, x, y, z], w >= 0, R(q) a/|a| = b/|b|
+
+    Raises
+    ------
+    TypeError
+        an input is not real-valued numeric, or a masked array.
+    ValueError
+        wrong trailing shape, leading shapes that do not broadcast, non-finite values
+        (naming the first bad row); zero a (all entries 0); zero b (all entries 0).
+    """
+    return _run(_SPEC_quat_from_two_vectors, (a, b,))

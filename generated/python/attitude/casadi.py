@@ -149,6 +149,20 @@ _RATE_LOCK_F64 = 2.220446049250313e-16
 # |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
 # f32), 3 digits rounded down (derive/series.py)
 _BORTZ_SMALL_F64 = 2.89
+# |phi|^2: first omitted term of sin(t)/t and (1-cos(t))/t^2 at most half an ulp of the value
+# (f64 / f32), 3 digits rounded down (derive/series.py)
+_JR_SMALL_F64 = 6.54e-05
+# |phi|^2: first omitted term of (t-sin(t))/t^3 at most half an ulp of the value (f64 / f32), 3
+# digits rounded down (derive/series.py)
+_JR_SERIES_F64 = 2.07
+# |phi|^2: first omitted term of (t/2)cot(t/2) at most half an ulp of the value (f64 / f32), 3
+# digits rounded down (derive/series.py)
+_JRINV_SMALL_F64 = 0.000118
+# |phi|^2: first omitted term of (1-(t/2)cot(t/2))/t^2 at most half an ulp of the value (f64 /
+# f32), 3 digits rounded down (derive/series.py)
+_JRINV_SERIES_F64 = 2.34
+# two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data
+_ANTIPARALLEL_F64 = 4.930380657631324e-32
 
 
 # ---------------------------------------------------------------- skew
@@ -4088,6 +4102,465 @@ def coning_rotvec_n6(dtheta):
     return _run("coning_rotvec_n6", (dtheta,))
 
 
+# ---------------------------------------------------------------- so3_right_jacobian
+def _so3_right_jacobian(phi0, phi1, phi2):
+    """Scalar body of so3_right_jacobian: row-major input entries -> row-major outputs."""
+    t2 = phi0**2 + phi1**2 + phi2**2
+    tn = ca.sqrt(t2)
+    # select s, a, b: Taylor | closed form, Taylor | closed form
+    cond0_0 = (t2 < _JR_SMALL_F64)  # Taylor
+    cond0_1 = (t2 < _JR_SERIES_F64)  # closed form, Taylor
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # closed form, Taylor
+    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
+    tn_safe0_1 = ca.if_else(taken0_1, tn, 1)
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # closed form
+    t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
+    tn_safe0_2 = ca.if_else(taken0_2, tn, 1)
+    zt0 = ca.sin(tn_safe0_2)
+    s = ca.if_else(cond0_0, t2*(t2/120 - 1/6) + 1, ca.if_else(cond0_1, ca.sin(tn_safe0_1)/tn_safe0_1, zt0/tn_safe0_2))
+    a = ca.if_else(cond0_0, t2*(t2/720 - 1/24) + 1/2, ca.if_else(cond0_1, 2*ca.sin(tn_safe0_1/2)**2/tn_safe0_1**2, 2*ca.sin(tn_safe0_2/2)**2/tn_safe0_2**2))
+    b = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6, ca.if_else(cond0_1, t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6, (tn_safe0_2 - zt0)/tn_safe0_2**3))
+    zt5 = b*phi0
+    zt6 = b*phi1*phi2
+    zt1 = a*phi2
+    zt2 = zt5
+    zt3 = a*phi1
+    zt4 = a*phi0
+    return (b*phi0**2 + s, phi1*zt2 + zt1, phi2*zt5 - zt3, phi1*zt5 - zt1, b*phi1**2 + s, zt4 + zt6, phi2*zt2 + zt3, -zt4 + zt6, b*phi2**2 + s)
+
+
+def so3_right_jacobian(phi):
+    """Right Jacobian of SO(3), Jr(phi) = sum (-[phi]x)^n/(n+1)! = I - (1-cos t)/t^2 [phi]x + (t-sin t)/t^3 [phi]x^2, t = |phi|; exp(phi + d) = exp(phi) exp(Jr d) + O(d^2). Evaluated as sin t/t I + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta) is the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is rotvec_to_dcm(-dtheta)).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi.  Seed equation: -.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        Jr: 3x3 matrix, row-major semantics, right Jacobian, row-major.
+    """
+    return _run("so3_right_jacobian", (phi,))
+
+
+# ---------------------------------------------------------------- so3_left_jacobian
+def _so3_left_jacobian(phi0, phi1, phi2):
+    """Scalar body of so3_left_jacobian: row-major input entries -> row-major outputs."""
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8)
+
+
+def so3_left_jacobian(phi):
+    """Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) = exp(Jl d) exp(phi) + O(d^2).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi.  Seed equation: -.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        Jl: 3x3 matrix, row-major semantics, Left Jacobian of SO(3), row-major.
+    """
+    return _run("so3_left_jacobian", (phi,))
+
+
+# ---------------------------------------------------------------- so3_right_jacobian_inv
+def _so3_right_jacobian_inv(phi0, phi1, phi2):
+    """Scalar body of so3_right_jacobian_inv: row-major input entries -> row-major outputs."""
+    t2 = phi0**2 + phi1**2 + phi2**2
+    tn = ca.sqrt(t2)
+    # select g, c: Taylor | closed form, Taylor | closed form
+    cond0_0 = (t2 < _JRINV_SMALL_F64)  # Taylor
+    cond0_1 = (t2 < _JRINV_SERIES_F64)  # closed form, Taylor
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # closed form, Taylor
+    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
+    tn_safe0_1 = ca.if_else(taken0_1, tn, 1)
+    zt0 = tn_safe0_1/2
+    taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # closed form
+    t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
+    tn_safe0_2 = ca.if_else(taken0_2, tn, 1)
+    zt1 = tn_safe0_2/2
+    zt2 = zt1/ca.tan(zt1)
+    g = ca.if_else(cond0_0, t2*(-t2/720 - 1/12) + 1, ca.if_else(cond0_1, zt0/ca.tan(zt0), zt2))
+    c = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(657931*t2/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, ca.if_else(cond0_1, t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(657931*t2_safe0_1/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, (1 - zt2)/tn_safe0_2**2))
+    zt3 = phi2/2
+    zt4 = c*phi0
+    zt5 = phi1*zt4
+    zt6 = phi1/2
+    zt7 = phi2*zt4
+    zt8 = phi0/2
+    zt9 = c*phi1*phi2
+    return (c*phi0**2 + g, -zt3 + zt5, zt6 + zt7, zt3 + zt5, c*phi1**2 + g, -zt8 + zt9, -zt6 + zt7, zt8 + zt9, c*phi2**2 + g)
+
+
+def so3_right_jacobian_inv(phi):
+    """Inverse right Jacobian of SO(3), Jr(phi)^-1 = I + [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2, t = |phi| (solved for symbolically; proven Jr Jr^-1 = I). Evaluated as (t/2)cot(t/2) I + (1-(t/2)cot(t/2))/t^2 phi phi^T + [phi]x/2 with derived Taylor branches. Meant for |phi| < 2 pi (boxminus results have |phi| <= pi): it grows like 1/(2 pi - |phi|) towards 2 pi and is inf/NaN at |phi| = 2 pi k, k >= 1 (det Jr = 0).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi with |phi| < 2 pi.  Seed equation: -.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        Jr_inv: 3x3 matrix, row-major semantics, inverse right Jacobian, row-major.
+    """
+    return _run("so3_right_jacobian_inv", (phi,))
+
+
+# ---------------------------------------------------------------- so3_left_jacobian_inv
+def _so3_left_jacobian_inv(phi0, phi1, phi2):
+    """Scalar body of so3_left_jacobian_inv: row-major input entries -> row-major outputs."""
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv(-phi0, -phi1, -phi2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8)
+
+
+def so3_left_jacobian_inv(phi):
+    """Inverse left Jacobian of SO(3), Jl(phi)^-1 = Jr(-phi)^-1 (proven) = I - [phi]x/2 + (1-(t/2)cot(t/2))/t^2 [phi]x^2; meant for |phi| < 2 pi, singular at |phi| = 2 pi k, k >= 1.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite phi with |phi| < 2 pi.  Seed equation: -.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        Jl_inv: 3x3 matrix, row-major semantics, Inverse left Jacobian of SO(3), row-major.
+    """
+    return _run("so3_left_jacobian_inv", (phi,))
+
+
+# ---------------------------------------------------------------- quat_boxplus
+def _quat_boxplus(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
+    """Scalar body of quat_boxplus: row-major input entries -> row-major outputs."""
+    e0, e1, e2, e3 = _rotvec_to_quat(dtheta0, dtheta1, dtheta2)
+    r0, r1, r2, r3 = _quat_multiply(q0, q1, q2, q3, e0, e1, e2, e3)
+    return (r0, r1, r2, r3)
+
+
+def quat_boxplus(q, dtheta):
+    """q boxplus dtheta = q (x) exp(dtheta/2) (right, body-frame increment; the sign of the result is not normalised). Its tangent Jacobians: Jr(dtheta) w.r.t. dtheta (so3_right_jacobian), rotvec_to_dcm(-dtheta) w.r.t. q.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all finite dtheta, |q| = 1.  Seed equation: -.
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        dtheta: 3x1 column vector, rotation vector increment (body frame).
+
+    Returns:
+        qp: 4x1 column vector, q (x) exp(dtheta/2).
+    """
+    return _run("quat_boxplus", (q, dtheta,))
+
+
+# ---------------------------------------------------------------- quat_boxminus
+def _quat_boxminus(q10, q11, q12, q13, q00, q01, q02, q03):
+    """Scalar body of quat_boxminus: row-major input entries -> row-major outputs."""
+    d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec(d0, d1, d2, d3)
+    return (p0, p1, p2)
+
+
+def quat_boxminus(q1, q0):
+    """q1 boxminus q0 = log(q0* (x) q1), the shortest rotation vector (|dtheta| <= pi) with q0 boxplus dtheta = +-q1.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1.  Seed equation: -.
+
+    Args:
+        q1: 4x1 column vector, unit quaternion [w, x, y, z].
+        q0: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        dtheta: 3x1 column vector, log(q0* (x) q1), |dtheta| <= pi.
+    """
+    return _run("quat_boxminus", (q1, q0,))
+
+
+# ---------------------------------------------------------------- dcm_boxplus
+def _dcm_boxplus(R00, R01, R02, R10, R11, R12, R20, R21, R22, dtheta0, dtheta1, dtheta2):
+    """Scalar body of dcm_boxplus: row-major input entries -> row-major outputs."""
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = _rotvec_to_dcm(dtheta0, dtheta1, dtheta2)
+    return (R00*e0 + R01*e3 + R02*e6, R00*e1 + R01*e4 + R02*e7, R00*e2 + R01*e5 + R02*e8, R10*e0 + R11*e3 + R12*e6, R10*e1 + R11*e4 + R12*e7, R10*e2 + R11*e5 + R12*e8, R20*e0 + R21*e3 + R22*e6, R20*e1 + R21*e4 + R22*e7, R20*e2 + R21*e5 + R22*e8)
+
+
+def dcm_boxplus(R, dtheta):
+    """R boxplus dtheta = R exp([dtheta]x) (right, body-frame increment).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite dtheta, R orthonormal, det R = 1.  Seed equation: -.
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        dtheta: 3x1 column vector, rotation vector increment (body frame).
+
+    Returns:
+        Rp: 3x3 matrix, row-major semantics, R exp([dtheta]x).
+    """
+    return _run("dcm_boxplus", (R, dtheta,))
+
+
+# ---------------------------------------------------------------- dcm_boxminus
+def _dcm_boxminus(R100, R101, R102, R110, R111, R112, R120, R121, R122, R000, R001, R002, R010, R011, R012, R020, R021, R022):
+    """Scalar body of dcm_boxminus: row-major input entries -> row-major outputs."""
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    p0, p1, p2 = _dcm_to_rotvec(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    return (p0, p1, p2)
+
+
+def dcm_boxminus(R1, R0):
+    """R1 boxminus R0 = log(R0^T R1), the shortest rotation vector (|dtheta| <= pi), via the branch-safe quaternion (dcm_to_rotvec).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: R1 orthonormal, det R1 = 1, R0 orthonormal, det R0 = 1.  Seed equation: -.
+
+    Args:
+        R1: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        R0: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        dtheta: 3x1 column vector, log(R0^T R1), |dtheta| <= pi.
+    """
+    return _run("dcm_boxminus", (R1, R0,))
+
+
+# ---------------------------------------------------------------- quat_boxminus_jacobian_q1
+def _quat_boxminus_jacobian_q1(q10, q11, q12, q13, q00, q01, q02, q03):
+    """Scalar body of quat_boxminus_jacobian_q1: row-major input entries -> row-major outputs."""
+    b0, b1, b2 = _quat_boxminus(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_right_jacobian_inv(b0, b1, b2)
+    return (j0, j1, j2, j3, j4, j5, j6, j7, j8)
+
+
+def quat_boxminus_jacobian_q1(q1, q0):
+    """d((q1 boxplus e) boxminus q0)/de at e = 0: Jr^-1(q1 boxminus q0) (tangent Jacobian; the same for dcm_boxminus).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1.  Seed equation: -.
+
+    Args:
+        q1: 4x1 column vector, unit quaternion [w, x, y, z].
+        q0: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, tangent Jacobian, row-major.
+    """
+    return _run("quat_boxminus_jacobian_q1", (q1, q0,))
+
+
+# ---------------------------------------------------------------- quat_boxminus_jacobian_q0
+def _quat_boxminus_jacobian_q0(q10, q11, q12, q13, q00, q01, q02, q03):
+    """Scalar body of quat_boxminus_jacobian_q0: row-major input entries -> row-major outputs."""
+    b0, b1, b2 = _quat_boxminus(q10, q11, q12, q13, q00, q01, q02, q03)
+    j0, j1, j2, j3, j4, j5, j6, j7, j8 = _so3_left_jacobian_inv(b0, b1, b2)
+    return (-j0, -j1, -j2, -j3, -j4, -j5, -j6, -j7, -j8)
+
+
+def quat_boxminus_jacobian_q0(q1, q0):
+    """d(q1 boxminus (q0 boxplus e))/de at e = 0: -Jl^-1(q1 boxminus q0) (tangent Jacobian; the same for dcm_boxminus).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q1| = 1, |q0| = 1.  Seed equation: -.
+
+    Args:
+        q1: 4x1 column vector, unit quaternion [w, x, y, z].
+        q0: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, tangent Jacobian, row-major.
+    """
+    return _run("quat_boxminus_jacobian_q0", (q1, q0,))
+
+
+# ---------------------------------------------------------------- quat_inverse_rotate
+def _quat_inverse_rotate(q0, q1, q2, q3, v0, v1, v2):
+    """Scalar body of quat_inverse_rotate: row-major input entries -> row-major outputs."""
+    c0, c1, c2, c3 = _quat_conjugate(q0, q1, q2, q3)
+    o0, o1, o2 = _quat_rotate(c0, c1, c2, c3, v0, v1, v2)
+    return (o0, o1, o2)
+
+
+def quat_inverse_rotate(q, v):
+    """Rotate v by the inverse of q: R(q)^T v (= quat_rotate(q*, v); the passive transform v_b = C_n^b v_n).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q| = 1.  Seed equation: 33 (inverse).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        v_rot: 3x1 column vector, R(q)^T v = q* (x) v (x) q.
+    """
+    return _run("quat_inverse_rotate", (q, v,))
+
+
+# ---------------------------------------------------------------- quat_angle
+def _quat_angle(q00, q01, q02, q03, q10, q11, q12, q13):
+    """Scalar body of quat_angle: row-major input entries -> row-major outputs."""
+    sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
+    d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    s = ca.sqrt(d1**2 + d2**2 + d3**2)
+    # select ang: finite input | non-finite input: NaN
+    cond0_0 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    ang = ca.if_else(cond0_0, 2*ca.atan2(s, ca.fabs(d0)), float("nan"))
+    return (ang,)
+
+
+def quat_angle(q0, q1):
+    """Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
+
+    Args:
+        q0: 4x1 column vector, unit quaternion [w, x, y, z].
+        q1: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        angle: 1x1 scalar, geodesic distance [rad], in [0, pi].
+    """
+    return _run("quat_angle", (q0, q1,))
+
+
+# ---------------------------------------------------------------- dcm_angle
+def _dcm_angle(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
+    """Scalar body of dcm_angle: row-major input entries -> row-major outputs."""
+    sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
+    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
+    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
+    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
+    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
+    y = ca.sqrt(y0**2 + y1**2 + y2**2)
+    # select ang: finite input | non-finite input: NaN
+    cond0_0 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
+    ang = ca.if_else(cond0_0, ca.atan2(y, x), float("nan"))
+    return (ang,)
+
+
+def dcm_angle(R0, R1):
+    """Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.  Seed equation: -.
+
+    Args:
+        R0: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        R1: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        angle: 1x1 scalar, geodesic distance [rad], in [0, pi].
+    """
+    return _run("dcm_angle", (R0, R1,))
+
+
+# ---------------------------------------------------------------- quat_slerp
+def _quat_slerp(q00, q01, q02, q03, q10, q11, q12, q13, t):
+    """Scalar body of quat_slerp: row-major input entries -> row-major outputs."""
+    d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
+    p0, p1, p2 = _quat_to_rotvec(d0, d1, d2, d3)
+    e0, e1, e2, e3 = _rotvec_to_quat(p0*t, p1*t, p2*t)
+    r0, r1, r2, r3 = _quat_multiply(q00, q01, q02, q03, e0, e1, e2, e3)
+    return (r0, r1, r2, r3)
+
+
+def quat_slerp(q0, q1, t):
+    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all q1, all q0, all finite t.  Seed equation: -.
+
+    Args:
+        q0: 4x1 column vector, unit quaternion [w, x, y, z].
+        q1: 4x1 column vector, unit quaternion [w, x, y, z].
+        t: 1x1 scalar, interpolation parameter (0: q0, 1: q1; outside extrapolates).
+
+    Returns:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+    """
+    return _run("quat_slerp", (q0, q1, t,))
+
+
+# ---------------------------------------------------------------- quat_from_two_vectors
+def _quat_from_two_vectors(a0, a1, a2, b0, b1, b2):
+    """Scalar body of quat_from_two_vectors: row-major input entries -> row-major outputs."""
+    ma = ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4
+    zt0 = 1/ma
+    mb = ca.fabs(b0)/4 + ca.fabs(b1)/4 + ca.fabs(b2)/4
+    zt1 = 1/mb
+    sa0 = a0*zt0
+    sa1 = a1*zt0
+    sa2 = a2*zt0
+    sb0 = b0*zt1
+    sb1 = b1*zt1
+    sb2 = b2*zt1
+    ia = 1/ca.sqrt(sa0**2 + sa1**2 + sa2**2)
+    ib = 1/ca.sqrt(sb0**2 + sb1**2 + sb2**2)
+    u0 = ia*sa0
+    u1 = ia*sa1
+    u2 = ia*sa2
+    w0 = ib*sb0
+    w1 = ib*sb1
+    w2 = ib*sb2
+    x0 = u1*w2 - u2*w1
+    x1 = -u0*w2 + u2*w0
+    x2 = u0*w1 - u1*w0
+    c = u0*w0 + u1*w1 + u2*w2
+    s2 = x0**2 + x1**2 + x2**2
+    # select n0, n1, n2: x smallest | y smallest | z smallest
+    cond0_0 = ca.logic_and((ca.fabs(u0) <= ca.fabs(u1)), (ca.fabs(u0) <= ca.fabs(u2)))  # x smallest
+    cond0_1 = (ca.fabs(u1) <= ca.fabs(u2))  # y smallest
+    n0 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, -u2, u1))
+    n1 = ca.if_else(cond0_0, u2, ca.if_else(cond0_1, 0, -u0))
+    n2 = ca.if_else(cond0_0, -u1, ca.if_else(cond0_1, u0, 0))
+    pn = 1/ca.sqrt(n0**2 + n1**2 + n2**2)
+    # select qw: angle <= 90 degrees | angle > 90 degrees
+    cond1_0 = (c >= 0)  # angle <= 90 degrees
+    c_safe1_0 = ca.if_else(cond1_0, c, 1)
+    taken1_1 = ca.logic_not(cond1_0)  # angle > 90 degrees
+    c_safe1_1 = ca.if_else(taken1_1, c, -1)
+    s2_safe1_1 = ca.if_else(taken1_1, s2, 1)
+    qw = ca.if_else(cond1_0, ca.sqrt(c_safe1_0/2 + 1/2), ca.sqrt(s2_safe1_1)/ca.sqrt(2 - 2*c_safe1_1))
+    # select qa0, qa1, qa2, qa3: antiparallel | general
+    cond2_0 = ca.logic_and((c < 0), (s2 < _ANTIPARALLEL_F64))  # antiparallel
+    taken2_1 = ca.logic_not(cond2_0)  # general
+    qw_safe2_1 = ca.if_else(taken2_1, qw, 1)
+    zt2 = 1/(2*qw_safe2_1)
+    qa0 = ca.if_else(cond2_0, 0, qw_safe2_1)
+    qa1 = ca.if_else(cond2_0, n0*pn, x0*zt2)
+    qa2 = ca.if_else(cond2_0, n1*pn, x1*zt2)
+    qa3 = ca.if_else(cond2_0, n2*pn, x2*zt2)
+    return (qa0, qa1, qa2, qa3)
+
+
+def quat_from_two_vectors(a, b):
+    """Minimal rotation taking the direction of a to that of b: axis a x b, angle atan2(|a x b|, a.b), as [qw, u x w/(2 qw)] (u, w the unit vectors) with qw = sqrt((1 + c)/2) for c = u.w >= 0 and |u x w|/sqrt(2(1 - c)) otherwise (no cancellation); antiparallel (|u x w| below one ulp, c < 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by sum |x_i| / 4 first (any finite scale down to the smallest normal numbers).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: a != 0 (any finite scale), b != 0 (any finite scale).  Seed equation: -.
+
+    Args:
+        a: 3x1 column vector, non-zero vector.
+        b: 3x1 column vector, non-zero vector.
+
+    Returns:
+        q: 4x1 column vector, unit quaternion [w, x, y, z], w >= 0, R(q) a/|a| = b/|b|.
+    """
+    return _run("quat_from_two_vectors", (a, b,))
+
+
 _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...))
     "skew": (_skew, (("v", (3, 1)),), (("S", (3, 3)),)),
     "rodrigues_rotate": (_rodrigues_rotate, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("v_rot", (3, 1)),)),
@@ -4197,5 +4670,20 @@ _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...
     "coning_rotvec_n4": (_coning_rotvec_n4, (("dtheta", (4, 3)),), (("phi", (3, 1)),)),
     "coning_rotvec_n5": (_coning_rotvec_n5, (("dtheta", (5, 3)),), (("phi", (3, 1)),)),
     "coning_rotvec_n6": (_coning_rotvec_n6, (("dtheta", (6, 3)),), (("phi", (3, 1)),)),
+    "so3_right_jacobian": (_so3_right_jacobian, (("phi", (3, 1)),), (("Jr", (3, 3)),)),
+    "so3_left_jacobian": (_so3_left_jacobian, (("phi", (3, 1)),), (("Jl", (3, 3)),)),
+    "so3_right_jacobian_inv": (_so3_right_jacobian_inv, (("phi", (3, 1)),), (("Jr_inv", (3, 3)),)),
+    "so3_left_jacobian_inv": (_so3_left_jacobian_inv, (("phi", (3, 1)),), (("Jl_inv", (3, 3)),)),
+    "quat_boxplus": (_quat_boxplus, (("q", (4, 1)), ("dtheta", (3, 1)),), (("qp", (4, 1)),)),
+    "quat_boxminus": (_quat_boxminus, (("q1", (4, 1)), ("q0", (4, 1)),), (("dtheta", (3, 1)),)),
+    "dcm_boxplus": (_dcm_boxplus, (("R", (3, 3)), ("dtheta", (3, 1)),), (("Rp", (3, 3)),)),
+    "dcm_boxminus": (_dcm_boxminus, (("R1", (3, 3)), ("R0", (3, 3)),), (("dtheta", (3, 1)),)),
+    "quat_boxminus_jacobian_q1": (_quat_boxminus_jacobian_q1, (("q1", (4, 1)), ("q0", (4, 1)),), (("J", (3, 3)),)),
+    "quat_boxminus_jacobian_q0": (_quat_boxminus_jacobian_q0, (("q1", (4, 1)), ("q0", (4, 1)),), (("J", (3, 3)),)),
+    "quat_inverse_rotate": (_quat_inverse_rotate, (("q", (4, 1)), ("v", (3, 1)),), (("v_rot", (3, 1)),)),
+    "quat_angle": (_quat_angle, (("q0", (4, 1)), ("q1", (4, 1)),), (("angle", (1, 1)),)),
+    "dcm_angle": (_dcm_angle, (("R0", (3, 3)), ("R1", (3, 3)),), (("angle", (1, 1)),)),
+    "quat_slerp": (_quat_slerp, (("q0", (4, 1)), ("q1", (4, 1)), ("t", (1, 1)),), (("q", (4, 1)),)),
+    "quat_from_two_vectors": (_quat_from_two_vectors, (("a", (3, 1)), ("b", (3, 1)),), (("q", (4, 1)),)),
 }
 KERNELS = tuple(_SPECS)

@@ -129,6 +129,21 @@ coning_rotvec_n3 = _ext.coning_rotvec_n3
 coning_rotvec_n4 = _ext.coning_rotvec_n4
 coning_rotvec_n5 = _ext.coning_rotvec_n5
 coning_rotvec_n6 = _ext.coning_rotvec_n6
+so3_right_jacobian = _ext.so3_right_jacobian
+so3_left_jacobian = _ext.so3_left_jacobian
+so3_right_jacobian_inv = _ext.so3_right_jacobian_inv
+so3_left_jacobian_inv = _ext.so3_left_jacobian_inv
+quat_boxplus = _ext.quat_boxplus
+quat_boxminus = _ext.quat_boxminus
+dcm_boxplus = _ext.dcm_boxplus
+dcm_boxminus = _ext.dcm_boxminus
+quat_boxminus_jacobian_q1 = _ext.quat_boxminus_jacobian_q1
+quat_boxminus_jacobian_q0 = _ext.quat_boxminus_jacobian_q0
+quat_inverse_rotate = _ext.quat_inverse_rotate
+quat_angle = _ext.quat_angle
+dcm_angle = _ext.dcm_angle
+quat_slerp = _ext.quat_slerp
+quat_from_two_vectors = _ext.quat_from_two_vectors
 
 __all__ = ["DomainError", "SIGNATURES",
            "skew",
@@ -239,4 +254,19 @@ __all__ = ["DomainError", "SIGNATURES",
            "coning_rotvec_n4",
            "coning_rotvec_n5",
            "coning_rotvec_n6",
+           "so3_right_jacobian",
+           "so3_left_jacobian",
+           "so3_right_jacobian_inv",
+           "so3_left_jacobian_inv",
+           "quat_boxplus",
+           "quat_boxminus",
+           "dcm_boxplus",
+           "dcm_boxminus",
+           "quat_boxminus_jacobian_q1",
+           "quat_boxminus_jacobian_q0",
+           "quat_inverse_rotate",
+           "quat_angle",
+           "dcm_angle",
+           "quat_slerp",
+           "quat_from_two_vectors",
            ]
