@@ -40,7 +40,10 @@ _RT = sourceload.load_module(TEMPLATES / RUNTIME, "_attitude_numpy_runtime")
 F64_TOL, F32_TOL = (_RT._ROTATION_TOL[np.dtype(t)] for t in (np.float64, np.float32))  # ||R^T R - I||_F
 UNIT_TOL = _RT._UNIT_TOL        # default ||q| - 1| accepted (and normalised): 3-decimal data
 ROUNDING = {p: _RT._ROUNDING[np.dtype(t)] for p, t in (("f64", np.float64), ("f32", np.float32))}
-RUNTIME_ONLY = ("dcm_orthonormalize", "coning_rotvec")   # public NumPy functions that are not registry kernels
+RUNTIME_ONLY = ("coning_rotvec",)   # public NumPy functions that are not registry kernels
+# registry kernels whose public NumPy function is a wrapper (templates/python/): it
+# replaces the generated one (and the compiled one) in the package namespace
+WRAPPED = ("dcm_orthonormalize",)
 
 
 # ---------------------------------------------------------------- program -> source

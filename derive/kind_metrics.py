@@ -1,8 +1,8 @@
 """The error metric per output Kind (in eps of the precision), for derive/kinds.py:
 quaternions of a rotation up to sign; rotation vectors relative to |phi| with
 the antipode at pi; Euler angles as the rotation they describe (plus their
-documented ranges: out_of_range); matrices and vectors relative to their
-largest entry.  `error` is one result in mpmath; `Reference` the same for many
+documented ranges: out_of_range); angles absolute below 1 rad; matrices and
+vectors relative to their largest entry.  `error` is one result in mpmath; `Reference` the same for many
 rows at once in float64 hi + lo pairs."""
 import mpmath
 import numpy as np
@@ -54,7 +54,7 @@ def error(arg, got, ref, precision, dps=50):
         if arg.kind is Kind.UNIT_QUAT:                 # q and -q: the same rotation
             d = min(d, [abs(a + b) for a, b in zip(y, r)], key=max)
             err = max(d) / max(1, max(abs(v) for v in r))
-        elif arg.kind is Kind.ROTATION:
+        elif arg.kind in (Kind.ROTATION, Kind.ANGLE):   # angles: absolute below 1 rad
             err = max(d) / max(1, max(abs(v) for v in r))
         elif arg.kind is Kind.ROTVEC:
             err = _rotvec_error(y, r, d)
@@ -123,7 +123,7 @@ class Reference:
             if kind is Kind.ROTVEC:
                 d = np.minimum(d, np.abs((got - self.alt[0]) - self.alt[1]).max(axis=1))
                 scale = row_norms(hi)
-            elif kind in (Kind.UNIT_QUAT, Kind.ROTATION):
+            elif kind in (Kind.UNIT_QUAT, Kind.ROTATION, Kind.ANGLE):
                 scale = np.maximum(1.0, np.abs(hi).max(axis=1))
             else:
                 scale = np.abs(hi).max(axis=1)

@@ -8,8 +8,8 @@ argument's Euler sequence, w < 0, and huge / tiny scales for quaternions the
 domain lets have any scale.  Metrics (in eps of the precision): quaternions of
 a rotation up to sign; rotation vectors relative to |phi| with the antipode at
 pi; Euler angles as the rotation they describe (ranges: out_of_range);
-matrices and vectors relative to their largest entry (derive/kind_metrics.py,
-re-exported here: one module to import)."""
+angles absolute below 1 rad; matrices and vectors relative to their largest
+entry (derive/kind_metrics.py, re-exported here: one module to import)."""
 import numpy as np
 
 from .kind_metrics import (EPS, Reference, error, is_proper, mp_euler_dcm, mp_rotation,  # noqa: F401
@@ -223,7 +223,19 @@ def samples(kernel, arg, n=N_RANDOM, seed=0, edges=True, precision="f64"):
         if arg.shape != (3,):             # (N, 3) gyro angle increments: small, as sampled at 100 Hz+
             return r.normal(size=(n, *arg.shape)) * 0.05
         v = r.normal(size=(n, 3)) * 3
-        return np.concatenate([v, np.zeros((1, 3)), 1e-300 * AXES[:1]]) if edges else v
+        if not edges:
+            return v
+        if kernel.domain.any_scale(arg.name):      # v != 0: any finite scale instead of the zero vector
+            lo, hi = SCALES[precision][[0, -1]]
+            return np.concatenate([v, lo * AXES[:2], hi * AXES[4:]])
+        return np.concatenate([v, np.zeros((1, 3)), 1e-300 * AXES[:1]])
+    if kind is Kind.MATRIX:             # near rotations (dcm_orthonormalize): noisy, rounded, scaled, stretched
+        R = quat_dcm(random_quats(n, seed))
+        if not edges:
+            return R + r.normal(scale=1e-3, size=R.shape)
+        return np.concatenate([R + r.normal(scale=1e-3, size=R.shape), np.round(R, 2), R * 2.5,
+                               R @ np.diag([1.2, 0.9, 0.7]), R @ np.diag([4.0, 1.0, 0.4]), exact_quarter_turns(),
+                               [np.eye(3)]])
     if kind is Kind.SCALAR:
         x = r.uniform(-1, 2, n)
         return np.concatenate([x, [0.0, 1e-300, 1e-8, 1.0, 10.0]]) if edges else x

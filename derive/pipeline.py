@@ -1,7 +1,7 @@
 """derive -> verify -> (audit) -> registry: the symbolic half of the pipeline."""
 import sympy as sp
 
-from . import euler, kernels, kinematics, quaternion, rodrigues, so3_jacobians, so3_toolkit
+from . import euler, kernels, kinematics, quaternion, polar, rodrigues, so3_jacobians, so3_toolkit
 from .proof import LEDGER, prove
 from .so3 import vec
 
@@ -19,7 +19,9 @@ def derive_all():
     kin = kinematics.derive_all(quat["R_inhom"], quat["R_hom"])
     so3 = so3_jacobians.derive()
     so3_toolkit.derive(quat["R_hom"])
-    return {"geo": geo, "alg": alg, "erv": erv, "quat": quat, "prod": prod, "euler": eul, "kin": kin, "so3": so3}
+    pol = polar.derive(quat["R_hom"])
+    return {"geo": geo, "alg": alg, "erv": erv, "quat": quat, "prod": prod, "euler": eul, "kin": kin, "so3": so3,
+            "polar": pol}
 
 
 def verify(results):

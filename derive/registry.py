@@ -106,6 +106,7 @@ CLAUSE_TEXT = {
     "unit": lambda n: f"|{n}| = 1",
     "nonzero": lambda n: f"{n} != 0 (any finite scale)",
     "rotation": lambda n: f"{n} orthonormal, det {n} = 1",
+    "positive_det": lambda n: f"all finite {n} with det {n} > 0",
 }
 
 

@@ -45,6 +45,43 @@ def hamilton(p, q):
     return [w, *v]
 
 
+def conj(q):
+    return [q[0], -q[1], -q[2], -q[3]]
+
+
+def matrix3(x):
+    return mpmath.matrix([x[0:3], x[3:6], x[6:9]])
+
+
+def quat_exp(phi):
+    """[cos(t/2), sin(t/2) phi / t], t = |phi|."""
+    t = mpmath.sqrt(dot(phi, phi))
+    return [mpf(1), mpf(0), mpf(0), mpf(0)] if t == 0 else [mpmath.cos(t / 2), *[mpmath.sin(t / 2) / t * c for c in phi]]
+
+
+def geodesic(q):
+    """Rotation angle of q (any scale) in [0, pi]: 2 atan2(|v|, |w|)."""
+    return 2 * mpmath.atan2(mpmath.sqrt(dot(q[1:], q[1:])), abs(q[0]))
+
+
+def polar_svd(A):
+    """U V^T of mpmath's SVD A = U S V (the orthogonal polar factor)."""
+    U, _, V = mpmath.svd_r(A)
+    return U * V
+
+
+def two_vector_quat(a, b):
+    """Half-way construction: q = [1 + u.w, u x w] / |.| (u, w the unit directions);
+    for (near-)antiparallel directions the half-turn about u x e_i (smallest |u_i|)."""
+    u, w = [c / mpmath.sqrt(dot(a, a)) for c in a], [c / mpmath.sqrt(dot(b, b)) for c in b]
+    q = [1 + dot(u, w), *cross(u, w)]
+    if abs(q[0]) < mpf(10) ** (-DPS // 2):
+        i = min(range(3), key=lambda k: abs(u[k]))
+        q = [mpf(0), *cross(u, [mpf(k == i) for k in range(3)])]
+    n = mpmath.sqrt(dot(q, q))
+    return [c / n for c in q]
+
+
 def quat_dcm(q, normalize=True):
     """R(q / |q|), or for a unit-norm input (domain |q| = 1) R(q) as given."""
     n = mpmath.sqrt(dot(q, q)) if normalize else 1
@@ -157,6 +194,14 @@ FORMULAS = {   # kernels that are not conversions between two rotation kinds
     "quat_normalize": lambda q: [c / mpmath.sqrt(dot(q, q)) for c in q],
     "quat_rotate": lambda q, v: list(quat_dcm(q, normalize=False) * mpmath.matrix(v)),
     "rotvec_to_dcm_small": lambda phi: flat(mpmath.eye(3) + skew(phi)),
+    # SO(3) toolkit (issue 12); boxminus, slerp (error grows with |t|) and the Jacobians: tests/test_so3_*.py
+    "quat_inverse_rotate": lambda q, v: list(quat_dcm(q, normalize=False).T * mpmath.matrix(v)),
+    "quat_boxplus": lambda q, d: hamilton(q, quat_exp(d)),
+    "dcm_boxplus": lambda R, d: flat(matrix3(R) * rodrigues(d)),
+    "quat_angle": lambda q0, q1: [geodesic(hamilton(conj(q0), q1))],
+    "dcm_angle": lambda R0, R1: [geodesic(shepperd(nearest_rotation(matrix3(R0).T * matrix3(R1))))],
+    "quat_from_two_vectors": lambda a, b: two_vector_quat(a, b),
+    "dcm_orthonormalize": lambda R: flat(polar_svd(matrix3(R))),
 }
 
 
@@ -175,7 +220,7 @@ def reference(kernel, xs):
     """{output name: flat list of mpf} for one row of inputs (float64 values)."""
     with mpmath.workdps(DPS):
         if kernel.name in FORMULAS:
-            args = [vec(x) if getattr(x, "ndim", 0) else mpf(float(x)) for x in xs]
+            args = [vec(x.ravel()) if getattr(x, "ndim", 0) else mpf(float(x)) for x in xs]
             out = FORMULAS[kernel.name](*args)
         elif convertible(kernel):
             out = as_kind(kernel.outputs[0], rotation_of(kernel.inputs[0], list(xs[0].ravel())))

@@ -25,6 +25,7 @@ BOUNDS = {    # output kind: {precision: bound}      measured max f64 / f32, all
     Kind.ROTVEC: {"f64": 2, "f32": 2},        # 1.48 / 1.57
     Kind.EULER: {"f64": 3.5, "f32": 3.5},     # 2.75 / 2.82 (as rotations)
     Kind.VECTOR: {"f64": 3.5, "f32": 2.5},    # 2.85 / 1.87 (quat_rotate)
+    Kind.ANGLE: {"f64": 2, "f32": 2},         # quat_angle, dcm_angle (absolute below 1 rad)
 }
 # Rotations from a rotation vector of size |phi| carry ~|phi| eps/2 of rounding
 # in |phi| itself (t = sqrt(phi . phi)): the 3 pi samples set the ROTATION and
@@ -89,7 +90,7 @@ def test_every_kernel_has_an_independent_reference(registry):
     family's own test module, which names it (or its SEQ pattern)."""
     from pathlib import Path
     here = Path(__file__).parent
-    own = "".join(p.read_text() for p in here.glob("test_kinematics*.py"))
+    own = "".join(p.read_text() for pattern in ("test_kinematics*.py", "test_so3*.py") for p in here.glob(pattern))
     for k in registry:
         if not closed_forms.has(k):
             seq = kinds.sequence_of(k)

@@ -258,14 +258,15 @@ def test_outputs_written_after_inputs_read():
     for name, body in bodies.items():
         params = [p.strip() for p in signatures[name].split(",")]
         inputs = [re.findall(r"\w+", p)[-2 if "[" in p else -1] for p in params
-                  if p.startswith("const") or "[" not in p]
-        output = [re.findall(r"\w+", p)[-2] for p in params if not p.startswith("const") and "[" in p]
+                  if p.startswith("const") or "[" not in p and "*" not in p]
+        output = [re.findall(r"\w+", p)[-2 if "[" in p else -1] for p in params
+                  if not p.startswith("const") and ("[" in p or "*" in p)]   # arrays, or *x for a scalar
         assert len(output) == 1, name
         lines = body.splitlines()
         reads = [i for i, line in enumerate(lines)
                  if any(re.search(rf"\b{x}\b", line.split(" = ", 1)[-1]) for x in inputs)]
         writes = [i for i, line in enumerate(lines)
-                  if re.match(rf"\s*{output[0]}\[\d+\] = ", line)
+                  if re.match(rf"\s*({output[0]}\[\d+\]|\*{output[0]}) = ", line)
                   or re.search(rf"att_\w+\(.*\b{output[0]}\b.*\);", line)]
         assert writes, name
         assert not reads or max(reads) < min(writes), f"{name}: output written before an input is read"

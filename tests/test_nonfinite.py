@@ -34,12 +34,14 @@ import attitude as A
 import attitude.casadi as C
 from c_harness import CFunction
 from derive.euler import SEQUENCES
+from derive.registry import Kind
 
 PRECISIONS = ("f64", "f32")
 EPS = {"f64": 2.0 ** -52, "f32": 2.0 ** -23}
 VALUES = (math.nan, math.inf, -math.inf)
 ANGLE_OUTS = {"angles", "rpy", "att"}
 SCALE_INVARIANT = "any finite scale"
+SECOND = ("p", "q0", "R0", "b")     # second operands: another base point (no symmetry hides a dependence)
 
 
 def nan_at_lock(kernel):
@@ -51,17 +53,19 @@ def is_extraction(k):
     outs = {a.name for a in k.outputs}
     if k.name.startswith("coning_rotvec"):          # a sum and cross products: elementwise propagation
         return False
-    return bool(outs & (ANGLE_OUTS | {"phi", "qn"})) or k.name in ("rotvec_to_quat", "rotvec_to_dcm")
+    return bool(outs & (ANGLE_OUTS | {"phi", "qn", "dtheta", "angle"})) or \
+        k.name in ("rotvec_to_quat", "rotvec_to_dcm", "quat_from_two_vectors")   # the last: a / sum |a_i|
 
 
 def base_input(arg):
     """A generic point: no zero, no symmetry that hides a dependence."""
-    g = np.random.default_rng(len(arg.name) + arg.size)
-    if arg.name in ("q", "p"):
-        q = np.array([0.62, -0.31, 0.47, 0.54]) if arg.name == "q" else np.array([0.4, 0.52, -0.61, 0.45])
+    g = np.random.default_rng(len(arg.name) + arg.size + (arg.name in SECOND))
+    if arg.kind in (Kind.QUAT, Kind.UNIT_QUAT):
+        q = np.array([0.4, 0.52, -0.61, 0.45]) if arg.name in SECOND else np.array([0.62, -0.31, 0.47, 0.54])
         return q / np.linalg.norm(q)
-    if arg.name == "R":
-        return Rotation.from_quat([0.31, -0.47, 0.54, 0.62], scalar_first=True).as_matrix().ravel()
+    if arg.kind is Kind.ROTATION:
+        q = [0.4, 0.52, -0.61, 0.45] if arg.name in SECOND else [0.31, -0.47, 0.54, 0.62]
+        return Rotation.from_quat(q, scalar_first=True).as_matrix().ravel()
     if arg.name == "k":
         k = np.array([0.36, -0.64, 0.68])
         return k / np.linalg.norm(k)
@@ -163,7 +167,8 @@ def scale_invariant(registry):
 
 
 def test_scale_invariant_domain_documented(registry):
-    assert {k.name for k in registry if SCALE_INVARIANT in k.domain.text} == {k.name for k in scale_invariant(registry)}
+    documented = {k.name for k in registry if SCALE_INVARIANT in k.domain.text and k.inputs[0].shape == (4,)}
+    assert documented == {k.name for k in scale_invariant(registry)}      # of quaternions (not a, b of two vectors)
 
 
 def test_zero_quaternion_gives_nan(registry, clib):

@@ -234,7 +234,7 @@ def test_dcm_orthonormalize_against_50_digit_polar():
         err = max(abs(ref[i, j] - Qi[i, j]) for i in range(3) for j in range(3))
         worst = max(worst, float(err) / EPS[np.float64])
     print(f"\n[dcm_orthonormalize] max error vs the 50-digit polar factor: {worst:.2f} eps")
-    assert worst <= 2                                # measured 0.82 (an SVD: 4.7)
+    assert worst <= 2                                # measured 1.38 (the derived kernel; an SVD: 4.7)
     np.testing.assert_allclose(np.einsum("nji,njk->nik", Q, Q), np.broadcast_to(np.eye(3), Q.shape),
                                rtol=0, atol=4 * EPS[np.float64])
     np.testing.assert_allclose(np.linalg.det(Q), 1, rtol=0, atol=4 * EPS[np.float64])

@@ -39,8 +39,16 @@ def _three_ways(clib, k, prec, arrays):
     return single, batch, cout
 
 
-def _ulps(a, b, prec):
-    return float(np.max(np.abs(a - b) / np.maximum(1, np.abs(a)), initial=0)) / EPS[prec]
+def _ulps(a, b, prec, gain=1):
+    """gain (per row): a scalar input multiplying an angle (slerp's t) multiplies
+    a 1-ulp difference of that angle (libm sin/cos/atan2 differ by an ulp)."""
+    return float(np.max(np.abs(a - b) / np.maximum(1, np.abs(a)) / gain, initial=0)) / EPS[prec]
+
+
+def _gain(k, arrays):
+    """max(1, |t|) per row for kernels with a scalar multiplier input (slerp's t)."""
+    scalars = [np.abs(np.asarray(a, float)) for a, arg in zip(arrays, k.inputs) if arg.kind is Kind.SCALAR]
+    return np.maximum(1, np.max(scalars, axis=0))[:, None] if scalars else 1
 
 
 def _ranges(arg, prec):
@@ -103,8 +111,9 @@ def test_single_batch_and_c_agree(clib, registry, prec):
     directly, so a 2 pi jump at the wrap fails) and a few ulp."""
     worst = {}
     for k in registry:
-        single, batch, c = _three_ways(clib, k, prec, kinds.kernel_inputs(k, precision=prec))
-        worst[k.name] = (_ulps(batch, single, prec), _ulps(batch, c, prec))
+        xs = kinds.kernel_inputs(k, precision=prec)
+        single, batch, c = _three_ways(clib, k, prec, xs)
+        worst[k.name] = (_ulps(batch, single, prec), _ulps(batch, c, prec, _gain(k, xs)))
     bad = {n: w for n, w in worst.items() if max(w) > AGREE_EPS}
     assert not bad, bad
 

@@ -19,10 +19,13 @@ def textbook_trans(kernel):
         return 6
     if E in outs:
         return 3
+    if outs == (Kind.MATRIX,):      # SO(3) Jacobians: no textbook bar here (bench/so3_bench.py)
+        return None
     if ins == (Kind.ROTVEC,):
         return 2
-    if outs == (Kind.ROTVEC,):
-        return {(Kind.QUAT,): 1, (Kind.UNIT_QUAT,): 1, (Kind.ROTATION,): 2, (Kind.VECTOR,): 0}[ins]  # coning: none
+    if outs == (Kind.ROTVEC,):      # coning: none; boxminus: as quat/dcm -> rotvec
+        return {(Kind.QUAT,): 1, (Kind.UNIT_QUAT,): 1, (Kind.ROTATION,): 2, (Kind.VECTOR,): 0,
+                (Kind.UNIT_QUAT,) * 2: 1, (Kind.ROTATION,) * 2: 2}[ins]
     return None
 
 

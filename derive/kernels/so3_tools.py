@@ -4,6 +4,7 @@ inverse, geodesic angles, slerp, the minimal rotation between two vectors
 kernels where that is the best form."""
 import sympy as sp
 
+from ..polar import cofactor
 from ..proof import prove
 from ..registry import Arg, Branch, Call, Cases, Domain, Kernel, Kind, let, threshold
 from ..scaling import FINITE, FORMAT, abs_scale, finite_guard, one_ulp
@@ -139,7 +140,47 @@ def k_quat_from_two_vectors():
                   thresholds=(ANTIPARALLEL,))
 
 
+def _newton_step(X, k):
+    """X_(k+1) = (X + cof(X) / det X) / 2 as three Let steps; returns (steps, X_(k+1))."""
+    st_c, cof = let([f"c{k}_{i}" for i in range(9)], flat(cofactor(X)))
+    C = sp.Matrix(3, 3, cof)
+    st_d, (d,) = let([f"d{k}"], [X.row(0).dot(C.row(0))])
+    nxt = (X + C / d) / 2
+    st_x, xs = let([f"x{k + 1}_{i}" for i in range(9)], flat(nxt))
+    return [st_c, st_d, st_x], sp.Matrix(3, 3, xs)
+
+
+def k_dcm_orthonormalize(pol):
+    R = Arg("R", (3, 3), Kind.MATRIX, "matrix near a rotation, row-major, det R > 0")
+    Rm = sp.Matrix(3, 3, R.symbols())
+    st_n, (nf2,) = let(["nf2"], [sum(x**2 for x in Rm)])
+    st_x, xr = let([f"xr{i}" for i in range(9)], flat(sp.sqrt(3 / nf2) * Rm))
+    st_d, (d0,) = let(["det0"], [cofactor(sp.Matrix(3, 3, xr)).row(0).dot(sp.Matrix(3, 3, xr).row(0))])
+    x0 = sp.symbols("x0_0:9", real=True)
+    guard = Cases(x0, (Branch(d0 > 0, tuple(xr), "det R > 0"),
+                       Branch(sp.true, (sp.nan,) * 9, "det R <= 0 (or non-finite): NaN")))
+    X, steps = sp.Matrix(3, 3, x0), [st_n, st_x, st_d, guard]
+    Y = sp.Matrix(3, 3, sp.symbols("y0:9", real=True))
+    prove("Newton step: X^T (X + cof(X)/det X) det X = (X^T X + I) det X, i.e. cof(X)/det X = X^-T",
+          (Y.T * (Y * Y.det() + cofactor(Y))).applyfunc(sp.expand), ((Y.T * Y + sp.eye(3)) * Y.det()).applyfunc(sp.expand))
+    for k in range(pol.steps):
+        more, X = _newton_step(X, k)
+        steps += more
+    return Kernel(name="dcm_orthonormalize", inputs=[R],
+                  outputs=[Arg("Q", (3, 3), Kind.ROTATION, "nearest rotation matrix, row-major")],
+                  steps=steps, results={"Q": flat(X)},
+                  doc=f"Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of "
+                      f"the SVD). Method: X0 = sqrt(3) R / ||R||_F, then {pol.steps} Newton steps X <- (X + cof(X) / det X) "
+                      f"/ 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= "
+                      f"{pol.kappa} converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); "
+                      "a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. "
+                      "det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN; "
+                      "||R||_F^2 must not overflow or underflow.",
+                  seed_eq=EQ, domain=Domain.of("positive_det", "R"), conventions=("dcm",))
+
+
 def kernels(results):
     """Callees first: quat_conjugate, quat_rotate, quat_multiply, quat_to_rotvec,
     rotvec_to_quat are registered by the families before."""
-    return [k_quat_inverse_rotate(), k_quat_angle(), k_dcm_angle(), k_quat_slerp(), k_quat_from_two_vectors()]
+    return [k_quat_inverse_rotate(), k_quat_angle(), k_dcm_angle(), k_quat_slerp(), k_quat_from_two_vectors(),
+            k_dcm_orthonormalize(results["polar"])]

@@ -4437,6 +4437,52 @@ void att_quat_from_two_vectors_f64(const double a[3], const double b[3], double 
  */
 void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4]);
 
+/**
+ * @brief Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U
+ * V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X)
+ * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
+ * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
+ * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN;
+ * ||R||_F^2 must not overflow or underflow.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; double[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] Q  nearest rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_f64(const double R[9], double Q[9]);
+
+/**
+ * @brief Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U
+ * V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X)
+ * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
+ * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
+ * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN;
+ * ||R||_F^2 must not overflow or underflow.
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; float[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] Q  nearest rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_f32(const float R[9], float Q[9]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 4a5ca253092f492f
+ * Source hash (checked by attitude/_compiled.py): 89a39731012c952e
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "4a5ca253092f492f"
+#define ATT_SOURCE_HASH "89a39731012c952e"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -15041,6 +15041,140 @@ static int one_quat_from_two_vectors_f32(float **x, float *y, att_tols tol)
     return ATT_OK;
 }
 
+static void att_fail_dcm_orthonormalize(int code, int which, att_tols tol)
+{
+    static const char *const names[] = { "R", };
+    att_raise("dcm_orthonormalize", names[which], code, code == ATT_NOT_UNIT ? tol.unit : tol.rotation);
+}
+
+/* dcm_orthonormalize (3,3)->(3,3), double */
+static inline int chk_dcm_orthonormalize_f64(double *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f64(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_orthonormalize_f64(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f64();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        double x0[9];
+        double y0[9];
+        x0[0] = ATT_LD(double, p0);
+        x0[1] = ATT_LD(double, p0 + s3);
+        x0[2] = ATT_LD(double, p0 + 2*s3);
+        x0[3] = ATT_LD(double, p0 + s2);
+        x0[4] = ATT_LD(double, p0 + s2 + s3);
+        x0[5] = ATT_LD(double, p0 + s2 + 2*s3);
+        x0[6] = ATT_LD(double, p0 + 2*s2);
+        x0[7] = ATT_LD(double, p0 + 2*s2 + s3);
+        x0[8] = ATT_LD(double, p0 + 2*s2 + 2*s3);
+        code = chk_dcm_orthonormalize_f64(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_orthonormalize(code, which, tol);
+            return;
+        }
+        att_dcm_orthonormalize_f64(x0, y0);
+        ATT_ST(double, p1, y0[0]);
+        ATT_ST(double, p1 + s5, y0[1]);
+        ATT_ST(double, p1 + 2*s5, y0[2]);
+        ATT_ST(double, p1 + s4, y0[3]);
+        ATT_ST(double, p1 + s4 + s5, y0[4]);
+        ATT_ST(double, p1 + s4 + 2*s5, y0[5]);
+        ATT_ST(double, p1 + 2*s4, y0[6]);
+        ATT_ST(double, p1 + 2*s4 + s5, y0[7]);
+        ATT_ST(double, p1 + 2*s4 + 2*s5, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_orthonormalize_f64(double **x, double *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_orthonormalize_f64(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_orthonormalize_f64(x[0], y);
+    return ATT_OK;
+}
+
+/* dcm_orthonormalize (3,3)->(3,3), float */
+static inline int chk_dcm_orthonormalize_f32(float *x0, att_tols tol, int *which)
+{
+    if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
+    (void)tol;
+    return ATT_OK;
+}
+
+static void loop_dcm_orthonormalize_f32(char **args, const npy_intp *dims, const npy_intp *steps, void *data)
+{
+    const npy_intp n = dims[0];
+    const att_tols tol = att_tols_f32();
+    char *p0 = args[0];
+    const npy_intp s2 = steps[2];
+    const npy_intp s3 = steps[3];
+    char *p1 = args[1];
+    const npy_intp s4 = steps[4];
+    const npy_intp s5 = steps[5];
+    npy_intp i;
+    (void)data;
+    for (i = 0; i < n; i++) {
+        int which = 0, code;
+        float x0[9];
+        float y0[9];
+        x0[0] = ATT_LD(float, p0);
+        x0[1] = ATT_LD(float, p0 + s3);
+        x0[2] = ATT_LD(float, p0 + 2*s3);
+        x0[3] = ATT_LD(float, p0 + s2);
+        x0[4] = ATT_LD(float, p0 + s2 + s3);
+        x0[5] = ATT_LD(float, p0 + s2 + 2*s3);
+        x0[6] = ATT_LD(float, p0 + 2*s2);
+        x0[7] = ATT_LD(float, p0 + 2*s2 + s3);
+        x0[8] = ATT_LD(float, p0 + 2*s2 + 2*s3);
+        code = chk_dcm_orthonormalize_f32(x0, tol, &which);
+        if (code != ATT_OK) {
+            att_fail_dcm_orthonormalize(code, which, tol);
+            return;
+        }
+        att_dcm_orthonormalize_f32(x0, y0);
+        ATT_ST(float, p1, y0[0]);
+        ATT_ST(float, p1 + s5, y0[1]);
+        ATT_ST(float, p1 + 2*s5, y0[2]);
+        ATT_ST(float, p1 + s4, y0[3]);
+        ATT_ST(float, p1 + s4 + s5, y0[4]);
+        ATT_ST(float, p1 + s4 + 2*s5, y0[5]);
+        ATT_ST(float, p1 + 2*s4, y0[6]);
+        ATT_ST(float, p1 + 2*s4 + s5, y0[7]);
+        ATT_ST(float, p1 + 2*s4 + 2*s5, y0[8]);
+        p0 += steps[0];
+        p1 += steps[1];
+    }
+    att_clear_range_flags();
+}
+
+/* one rotation, no ufunc machinery: check (in place), compute; 0 or the check's code */
+static int one_dcm_orthonormalize_f32(float **x, float *y, att_tols tol)
+{
+    int which = 0;
+    const int code = chk_dcm_orthonormalize_f32(x[0], tol, &which);
+    if (code != ATT_OK) return code;
+    att_dcm_orthonormalize_f32(x[0], y);
+    return ATT_OK;
+}
+
 /* ------------------------------------------------------------ tables */
 typedef int (*att_one_f64)(double **, double *, att_tols);
 typedef int (*att_one_f32)(float **, float *, att_tols);
@@ -15548,6 +15682,10 @@ static const att_kernel KERNELS[] = {
      2, { 1, 1, }, { { 3 }, { 3 }, },
      { 3, 3, }, 1, { 4 },
      {loop_quat_from_two_vectors_f64, loop_quat_from_two_vectors_f32}, one_quat_from_two_vectors_f64, one_quat_from_two_vectors_f32},
+    {"dcm_orthonormalize", "(3,3)->(3,3)", "Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN; ||R||_F^2 must not overflow or underflow.",
+     1, { 2, }, { { 3, 3 }, },
+     { 9, }, 2, { 3, 3 },
+     {loop_dcm_orthonormalize_f64, loop_dcm_orthonormalize_f32}, one_dcm_orthonormalize_f64, one_dcm_orthonormalize_f32},
 };
 
 #define ATT_NKERNELS ((int)(sizeof KERNELS / sizeof KERNELS[0]))

@@ -53,7 +53,7 @@ functions whose domain is q != 0 reject zero quaternions.  Unit-norm inputs
 others are rejected, naming quat_normalize.  dcm_to_* functions reject
 reflections and matrices whose ||R^T R - I|| exceeds `tol` (default 1e-06
 for float64, 0.0001 for float32), naming dcm_orthonormalize, the nearest
-rotation (SVD).
+rotation (polar factor).
 """
 from ._numpy import (
     att_rates_to_omega,
@@ -71,6 +71,7 @@ from ._numpy import (
     dcm_boxplus,
     dcm_derivative,
     dcm_integrate,
+    dcm_orthonormalize,
     dcm_to_att,
     dcm_to_euler_xyx,
     dcm_to_euler_xyz,
@@ -180,7 +181,6 @@ from ._numpy import (
     so3_right_jacobian,
     so3_right_jacobian_inv,
 )
-from ._orthonormalize import dcm_orthonormalize
 from ._coning import coning_rotvec
 
 from ._backend import select as _select
@@ -189,6 +189,8 @@ from ._backend import select as _select
 # or "numpy" (the code above); ATTITUDE_BACKEND=numpy forces the latter
 backend, backend_reason, _compiled_functions = _select()
 globals().update(_compiled_functions)
+# the one public dcm_orthonormalize: det R > 0 checked (ValueError), then the generated kernel
+from ._orthonormalize import dcm_orthonormalize  # noqa: E402
 
 __all__ = [
     "att_rates_to_omega",

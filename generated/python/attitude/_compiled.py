@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "4a5ca253092f492f"
+SOURCE_HASH = "89a39731012c952e"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
@@ -144,6 +144,7 @@ SIGNATURES = {
     "dcm_angle": "(3,3),(3,3)->()",
     "quat_slerp": "(4),(4),()->(4)",
     "quat_from_two_vectors": "(3),(3)->(4)",
+    "dcm_orthonormalize": "(3,3)->(3,3)",
 }
 
 
@@ -1034,6 +1035,13 @@ def wrappers(ext):
             r = general(_numpy._SPEC_quat_from_two_vectors, ext.quat_from_two_vectors, _numpy.quat_from_two_vectors, (a, b,), None, False)
         return r
     out["quat_from_two_vectors"] = quat_from_two_vectors
+
+    def dcm_orthonormalize(R):
+        r = one(123, None, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_orthonormalize, ext.dcm_orthonormalize, _numpy.dcm_orthonormalize, (R,), None, False)
+        return r
+    out["dcm_orthonormalize"] = dcm_orthonormalize
     for name, f in out.items():
         f.__doc__ = getattr(_numpy, name).__doc__
         f.__module__ = "attitude"

@@ -4561,6 +4561,210 @@ def quat_from_two_vectors(a, b):
     return _run("quat_from_two_vectors", (a, b,))
 
 
+# ---------------------------------------------------------------- dcm_orthonormalize
+def _dcm_orthonormalize(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_orthonormalize: row-major input entries -> row-major outputs."""
+    nf2 = R00**2 + R01**2 + R02**2 + R10**2 + R11**2 + R12**2 + R20**2 + R21**2 + R22**2
+    zt0 = ca.sqrt(3)*ca.sqrt(1/nf2)
+    xr0 = R00*zt0
+    xr1 = R01*zt0
+    xr2 = R02*zt0
+    xr3 = R10*zt0
+    xr4 = R11*zt0
+    xr5 = R12*zt0
+    xr6 = R20*zt0
+    xr7 = R21*zt0
+    xr8 = R22*zt0
+    det0 = xr0*(xr4*xr8 - xr5*xr7) + xr1*(-xr3*xr8 + xr5*xr6) + xr2*(xr3*xr7 - xr4*xr6)
+    # select x0_0, x0_1, x0_2, x0_3, x0_4, x0_5, x0_6, x0_7, x0_8: det R > 0 | det R <= 0 (or non-finite): NaN
+    cond0_0 = (det0 > 0)  # det R > 0
+    x0_0 = ca.if_else(cond0_0, xr0, float("nan"))
+    x0_1 = ca.if_else(cond0_0, xr1, float("nan"))
+    x0_2 = ca.if_else(cond0_0, xr2, float("nan"))
+    x0_3 = ca.if_else(cond0_0, xr3, float("nan"))
+    x0_4 = ca.if_else(cond0_0, xr4, float("nan"))
+    x0_5 = ca.if_else(cond0_0, xr5, float("nan"))
+    x0_6 = ca.if_else(cond0_0, xr6, float("nan"))
+    x0_7 = ca.if_else(cond0_0, xr7, float("nan"))
+    x0_8 = ca.if_else(cond0_0, xr8, float("nan"))
+    c0_0 = x0_4*x0_8 - x0_5*x0_7
+    c0_1 = -x0_3*x0_8 + x0_5*x0_6
+    c0_2 = x0_3*x0_7 - x0_4*x0_6
+    c0_3 = -x0_1*x0_8 + x0_2*x0_7
+    c0_4 = x0_0*x0_8 - x0_2*x0_6
+    c0_5 = -x0_0*x0_7 + x0_1*x0_6
+    c0_6 = x0_1*x0_5 - x0_2*x0_4
+    c0_7 = -x0_0*x0_5 + x0_2*x0_3
+    c0_8 = x0_0*x0_4 - x0_1*x0_3
+    d0 = c0_0*x0_0 + c0_1*x0_1 + c0_2*x0_2
+    zt1 = 1/(2*d0)
+    x1_0 = c0_0*zt1 + x0_0/2
+    x1_1 = c0_1*zt1 + x0_1/2
+    x1_2 = c0_2*zt1 + x0_2/2
+    x1_3 = c0_3*zt1 + x0_3/2
+    x1_4 = c0_4*zt1 + x0_4/2
+    x1_5 = c0_5*zt1 + x0_5/2
+    x1_6 = c0_6*zt1 + x0_6/2
+    x1_7 = c0_7*zt1 + x0_7/2
+    x1_8 = c0_8*zt1 + x0_8/2
+    c1_0 = x1_4*x1_8 - x1_5*x1_7
+    c1_1 = -x1_3*x1_8 + x1_5*x1_6
+    c1_2 = x1_3*x1_7 - x1_4*x1_6
+    c1_3 = -x1_1*x1_8 + x1_2*x1_7
+    c1_4 = x1_0*x1_8 - x1_2*x1_6
+    c1_5 = -x1_0*x1_7 + x1_1*x1_6
+    c1_6 = x1_1*x1_5 - x1_2*x1_4
+    c1_7 = -x1_0*x1_5 + x1_2*x1_3
+    c1_8 = x1_0*x1_4 - x1_1*x1_3
+    d1 = c1_0*x1_0 + c1_1*x1_1 + c1_2*x1_2
+    zt2 = 1/(2*d1)
+    x2_0 = c1_0*zt2 + x1_0/2
+    x2_1 = c1_1*zt2 + x1_1/2
+    x2_2 = c1_2*zt2 + x1_2/2
+    x2_3 = c1_3*zt2 + x1_3/2
+    x2_4 = c1_4*zt2 + x1_4/2
+    x2_5 = c1_5*zt2 + x1_5/2
+    x2_6 = c1_6*zt2 + x1_6/2
+    x2_7 = c1_7*zt2 + x1_7/2
+    x2_8 = c1_8*zt2 + x1_8/2
+    c2_0 = x2_4*x2_8 - x2_5*x2_7
+    c2_1 = -x2_3*x2_8 + x2_5*x2_6
+    c2_2 = x2_3*x2_7 - x2_4*x2_6
+    c2_3 = -x2_1*x2_8 + x2_2*x2_7
+    c2_4 = x2_0*x2_8 - x2_2*x2_6
+    c2_5 = -x2_0*x2_7 + x2_1*x2_6
+    c2_6 = x2_1*x2_5 - x2_2*x2_4
+    c2_7 = -x2_0*x2_5 + x2_2*x2_3
+    c2_8 = x2_0*x2_4 - x2_1*x2_3
+    d2 = c2_0*x2_0 + c2_1*x2_1 + c2_2*x2_2
+    zt3 = 1/(2*d2)
+    x3_0 = c2_0*zt3 + x2_0/2
+    x3_1 = c2_1*zt3 + x2_1/2
+    x3_2 = c2_2*zt3 + x2_2/2
+    x3_3 = c2_3*zt3 + x2_3/2
+    x3_4 = c2_4*zt3 + x2_4/2
+    x3_5 = c2_5*zt3 + x2_5/2
+    x3_6 = c2_6*zt3 + x2_6/2
+    x3_7 = c2_7*zt3 + x2_7/2
+    x3_8 = c2_8*zt3 + x2_8/2
+    c3_0 = x3_4*x3_8 - x3_5*x3_7
+    c3_1 = -x3_3*x3_8 + x3_5*x3_6
+    c3_2 = x3_3*x3_7 - x3_4*x3_6
+    c3_3 = -x3_1*x3_8 + x3_2*x3_7
+    c3_4 = x3_0*x3_8 - x3_2*x3_6
+    c3_5 = -x3_0*x3_7 + x3_1*x3_6
+    c3_6 = x3_1*x3_5 - x3_2*x3_4
+    c3_7 = -x3_0*x3_5 + x3_2*x3_3
+    c3_8 = x3_0*x3_4 - x3_1*x3_3
+    d3 = c3_0*x3_0 + c3_1*x3_1 + c3_2*x3_2
+    zt4 = 1/(2*d3)
+    x4_0 = c3_0*zt4 + x3_0/2
+    x4_1 = c3_1*zt4 + x3_1/2
+    x4_2 = c3_2*zt4 + x3_2/2
+    x4_3 = c3_3*zt4 + x3_3/2
+    x4_4 = c3_4*zt4 + x3_4/2
+    x4_5 = c3_5*zt4 + x3_5/2
+    x4_6 = c3_6*zt4 + x3_6/2
+    x4_7 = c3_7*zt4 + x3_7/2
+    x4_8 = c3_8*zt4 + x3_8/2
+    c4_0 = x4_4*x4_8 - x4_5*x4_7
+    c4_1 = -x4_3*x4_8 + x4_5*x4_6
+    c4_2 = x4_3*x4_7 - x4_4*x4_6
+    c4_3 = -x4_1*x4_8 + x4_2*x4_7
+    c4_4 = x4_0*x4_8 - x4_2*x4_6
+    c4_5 = -x4_0*x4_7 + x4_1*x4_6
+    c4_6 = x4_1*x4_5 - x4_2*x4_4
+    c4_7 = -x4_0*x4_5 + x4_2*x4_3
+    c4_8 = x4_0*x4_4 - x4_1*x4_3
+    d4 = c4_0*x4_0 + c4_1*x4_1 + c4_2*x4_2
+    zt5 = 1/(2*d4)
+    x5_0 = c4_0*zt5 + x4_0/2
+    x5_1 = c4_1*zt5 + x4_1/2
+    x5_2 = c4_2*zt5 + x4_2/2
+    x5_3 = c4_3*zt5 + x4_3/2
+    x5_4 = c4_4*zt5 + x4_4/2
+    x5_5 = c4_5*zt5 + x4_5/2
+    x5_6 = c4_6*zt5 + x4_6/2
+    x5_7 = c4_7*zt5 + x4_7/2
+    x5_8 = c4_8*zt5 + x4_8/2
+    c5_0 = x5_4*x5_8 - x5_5*x5_7
+    c5_1 = -x5_3*x5_8 + x5_5*x5_6
+    c5_2 = x5_3*x5_7 - x5_4*x5_6
+    c5_3 = -x5_1*x5_8 + x5_2*x5_7
+    c5_4 = x5_0*x5_8 - x5_2*x5_6
+    c5_5 = -x5_0*x5_7 + x5_1*x5_6
+    c5_6 = x5_1*x5_5 - x5_2*x5_4
+    c5_7 = -x5_0*x5_5 + x5_2*x5_3
+    c5_8 = x5_0*x5_4 - x5_1*x5_3
+    d5 = c5_0*x5_0 + c5_1*x5_1 + c5_2*x5_2
+    zt6 = 1/(2*d5)
+    x6_0 = c5_0*zt6 + x5_0/2
+    x6_1 = c5_1*zt6 + x5_1/2
+    x6_2 = c5_2*zt6 + x5_2/2
+    x6_3 = c5_3*zt6 + x5_3/2
+    x6_4 = c5_4*zt6 + x5_4/2
+    x6_5 = c5_5*zt6 + x5_5/2
+    x6_6 = c5_6*zt6 + x5_6/2
+    x6_7 = c5_7*zt6 + x5_7/2
+    x6_8 = c5_8*zt6 + x5_8/2
+    c6_0 = x6_4*x6_8 - x6_5*x6_7
+    c6_1 = -x6_3*x6_8 + x6_5*x6_6
+    c6_2 = x6_3*x6_7 - x6_4*x6_6
+    c6_3 = -x6_1*x6_8 + x6_2*x6_7
+    c6_4 = x6_0*x6_8 - x6_2*x6_6
+    c6_5 = -x6_0*x6_7 + x6_1*x6_6
+    c6_6 = x6_1*x6_5 - x6_2*x6_4
+    c6_7 = -x6_0*x6_5 + x6_2*x6_3
+    c6_8 = x6_0*x6_4 - x6_1*x6_3
+    d6 = c6_0*x6_0 + c6_1*x6_1 + c6_2*x6_2
+    zt7 = 1/(2*d6)
+    x7_0 = c6_0*zt7 + x6_0/2
+    x7_1 = c6_1*zt7 + x6_1/2
+    x7_2 = c6_2*zt7 + x6_2/2
+    x7_3 = c6_3*zt7 + x6_3/2
+    x7_4 = c6_4*zt7 + x6_4/2
+    x7_5 = c6_5*zt7 + x6_5/2
+    x7_6 = c6_6*zt7 + x6_6/2
+    x7_7 = c6_7*zt7 + x6_7/2
+    x7_8 = c6_8*zt7 + x6_8/2
+    c7_0 = x7_4*x7_8 - x7_5*x7_7
+    c7_1 = -x7_3*x7_8 + x7_5*x7_6
+    c7_2 = x7_3*x7_7 - x7_4*x7_6
+    c7_3 = -x7_1*x7_8 + x7_2*x7_7
+    c7_4 = x7_0*x7_8 - x7_2*x7_6
+    c7_5 = -x7_0*x7_7 + x7_1*x7_6
+    c7_6 = x7_1*x7_5 - x7_2*x7_4
+    c7_7 = -x7_0*x7_5 + x7_2*x7_3
+    c7_8 = x7_0*x7_4 - x7_1*x7_3
+    d7 = c7_0*x7_0 + c7_1*x7_1 + c7_2*x7_2
+    zt8 = 1/(2*d7)
+    x8_0 = c7_0*zt8 + x7_0/2
+    x8_1 = c7_1*zt8 + x7_1/2
+    x8_2 = c7_2*zt8 + x7_2/2
+    x8_3 = c7_3*zt8 + x7_3/2
+    x8_4 = c7_4*zt8 + x7_4/2
+    x8_5 = c7_5*zt8 + x7_5/2
+    x8_6 = c7_6*zt8 + x7_6/2
+    x8_7 = c7_7*zt8 + x7_7/2
+    x8_8 = c7_8*zt8 + x7_8/2
+    return (x8_0, x8_1, x8_2, x8_3, x8_4, x8_5, x8_6, x8_7, x8_8)
+
+
+def dcm_orthonormalize(R):
+    """Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN; ||R||_F^2 must not overflow or underflow.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite R with det R > 0.  Seed equation: -.
+
+    Args:
+        R: 3x3 matrix, row-major semantics, matrix near a rotation, row-major, det R > 0.
+
+    Returns:
+        Q: 3x3 matrix, row-major semantics, nearest rotation matrix, row-major.
+    """
+    return _run("dcm_orthonormalize", (R,))
+
+
 _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...))
     "skew": (_skew, (("v", (3, 1)),), (("S", (3, 3)),)),
     "rodrigues_rotate": (_rodrigues_rotate, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("v_rot", (3, 1)),)),
@@ -4685,5 +4889,6 @@ _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...
     "dcm_angle": (_dcm_angle, (("R0", (3, 3)), ("R1", (3, 3)),), (("angle", (1, 1)),)),
     "quat_slerp": (_quat_slerp, (("q0", (4, 1)), ("q1", (4, 1)), ("t", (1, 1)),), (("q", (4, 1)),)),
     "quat_from_two_vectors": (_quat_from_two_vectors, (("a", (3, 1)), ("b", (3, 1)),), (("q", (4, 1)),)),
+    "dcm_orthonormalize": (_dcm_orthonormalize, (("R", (3, 3)),), (("Q", (3, 3)),)),
 }
 KERNELS = tuple(_SPECS)

@@ -144,6 +144,7 @@ quat_angle = _ext.quat_angle
 dcm_angle = _ext.dcm_angle
 quat_slerp = _ext.quat_slerp
 quat_from_two_vectors = _ext.quat_from_two_vectors
+dcm_orthonormalize = _ext.dcm_orthonormalize
 
 __all__ = ["DomainError", "SIGNATURES",
            "skew",
@@ -269,4 +270,5 @@ __all__ = ["DomainError", "SIGNATURES",
            "dcm_angle",
            "quat_slerp",
            "quat_from_two_vectors",
+           "dcm_orthonormalize",
            ]
