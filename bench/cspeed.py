@@ -28,7 +28,7 @@ POOLS = {"q": ("Q", 4, 0), "p": ("Q", 4, 517), "R": ("R", 9, 0), "phi": ("PHI", 
          "angles": ("ANG", 3, 0), "rpy": ("ANG", 3, 0), "att": ("ANG", 3, 0),
          "k": ("K", 3, 0), "theta": ("TH", 1, 0), "v": ("V", 3, 0)}
 _PROTO = re.compile(r"^void att_(\w+)_(f64|f32)\((.*)\);$", re.M)
-_PARAM = re.compile(r"^(const )?(double|float) (\w+)(\[(\d+)\])?$")
+_PARAM = re.compile(r"^(const )?(double|float) (?:\*)?(\w+)(\[(\d+)\])?$")
 
 
 class Param:
@@ -37,7 +37,7 @@ class Param:
         if not m:
             raise ValueError(f"cannot parse parameter {text!r}")
         self.const, self.ctype, self.name = bool(m.group(1)), m.group(2), m.group(3)
-        self.array = m.group(4) is not None
+        self.array = m.group(4) is not None or "*" in text     # double *angle: a scalar output
         self.kind = "s" if not self.array else ("a" if self.const else "o")
 
 

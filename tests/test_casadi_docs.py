@@ -32,6 +32,14 @@ DOMAIN_ROWS = {        # docs/casadi.md row -> registry domain
         "|q| = 1, all finite omega, dt", "R orthonormal, det R = 1, all finite omega, dt"),
     "Euler rates: all angles (inverse: NaN at gimbal lock)": (
         "all angles, all rates", "all angles, all rpy_rates", "all angles, all att_rates", "all angles, all omega"),
+    "SO(3) inverse Jacobians: `|phi| < 2 pi` (pole at `2 pi`)": ("all finite phi with |phi| < 2 pi",),
+    "toolkit: unit quaternions `q`, `q0`, `q1`": ("all finite dtheta, |q| = 1", "|q1| = 1, |q0| = 1", "|q| = 1",
+                                                 "|q0| = 1, |q1| = 1", "|q0| = 1, |q1| = 1, all finite t"),
+    "toolkit: orthonormal `R`, `R0`, `R1`": ("all finite dtheta, R orthonormal, det R = 1",
+                                            "R1 orthonormal, det R1 = 1, R0 orthonormal, det R0 = 1",
+                                            "R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1"),
+    "non-zero vectors `a`, `b` (any finite scale)": ("a != 0 (any finite scale), b != 0 (any finite scale)",),
+    "`det R > 0` (nearest rotation; NaN otherwise)": ("all finite R with det R > 0",),
 }
 
 

@@ -87,7 +87,8 @@ def k_quat_slerp():
                   doc="Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the "
                       "log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and "
                       "near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] "
-                      "extrapolates.", seed_eq=EQ, domain=Domain.of("finite", "t"), conventions=HAMILTON)
+                      "extrapolates (the error grows with |t|).", seed_eq=EQ, domain=UNIT01 & Domain.of("finite", "t"),
+                  conventions=HAMILTON)
 
 
 def _perpendicular(u):
