@@ -4358,11 +4358,12 @@ void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle);
 /**
  * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
  * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
@@ -4378,11 +4379,12 @@ void att_quat_slerp_f64(const double q0[4], const double q1[4], double t, double
 /**
  * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
  * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]

@@ -5038,7 +5038,8 @@ void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle)
 /*
  * Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log
  * taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  * Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
  * (worst-case path, called functions included).
  */

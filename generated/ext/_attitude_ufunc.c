@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 89a39731012c952e
+ * Source hash (checked by attitude/_compiled.py): 51e1dda3ad790e66
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "89a39731012c952e"
+#define ATT_SOURCE_HASH "51e1dda3ad790e66"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -14787,6 +14787,8 @@ static inline int chk_quat_slerp_f64(double *x0, double *x1, double *x2, att_tol
     if (!att_finite_f64(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f64(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f64(x2, 1)) { *which = 2; return ATT_NONFINITE; }
+    if (att_unit_f64(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f64(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
     (void)tol;
     return ATT_OK;
 }
@@ -14853,6 +14855,8 @@ static inline int chk_quat_slerp_f32(float *x0, float *x1, float *x2, att_tols t
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
+    if (att_unit_f32(x0, 4, tol.unit)) { *which = 0; return ATT_NOT_UNIT; }
+    if (att_unit_f32(x1, 4, tol.unit)) { *which = 1; return ATT_NOT_UNIT; }
     (void)tol;
     return ATT_OK;
 }
@@ -15674,7 +15678,7 @@ static const att_kernel KERNELS[] = {
      2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
      { 9, 9, }, 0, { 1 },
      {loop_dcm_angle_f64, loop_dcm_angle_f32}, one_dcm_angle_f64, one_dcm_angle_f32},
-    {"quat_slerp", "(4),(4),()->(4)", "Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.",
+    {"quat_slerp", "(4),(4),()->(4)", "Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates (the error grows with |t|).",
      3, { 1, 1, 0, }, { { 4 }, { 4 }, { 1 }, },
      { 4, 4, 1, }, 1, { 4 },
      {loop_quat_slerp_f64, loop_quat_slerp_f32}, one_quat_slerp_f64, one_quat_slerp_f32},

@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "89a39731012c952e"
+SOURCE_HASH = "51e1dda3ad790e66"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
@@ -1022,10 +1022,10 @@ def wrappers(ext):
         return r
     out["dcm_angle"] = dcm_angle
 
-    def quat_slerp(q0, q1, t):
-        r = one(121, None, q0, q1, t)
+    def quat_slerp(q0, q1, t, *, tol=None):
+        r = one(121, tol, q0, q1, t)
         if r is NotImplemented:
-            r = general(_numpy._SPEC_quat_slerp, ext.quat_slerp, _numpy.quat_slerp, (q0, q1, t,), None, False)
+            r = general(_numpy._SPEC_quat_slerp, ext.quat_slerp, _numpy.quat_slerp, (q0, q1, t,), tol, True)
         return r
     out["quat_slerp"] = quat_slerp
 

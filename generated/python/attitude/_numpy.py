@@ -19780,18 +19780,19 @@ def _quat_slerp_py32(q00, q01, q02, q03, q10, q11, q12, q13, t):
 _SPEC_quat_slerp = _Spec(
     inputs=(('q0', (4,)), ('q1', (4,)), ('t', ())),
     outputs=(('q', (4,)),),
-    nonzero=(), unit=(), rotation=(),
+    nonzero=(), unit=(0, 1), rotation=(),
     py=_quat_slerp_py, py32=_quat_slerp_py32, f64=_quat_slerp_f64, f32=_quat_slerp_f32)
 
 
-def quat_slerp(q0, q1, t):
+def quat_slerp(q0, q1, t, *, tol=None):
     """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)),
     the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for
     tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t
-    outside [0, 1] extrapolates.
+    outside [0, 1] extrapolates (the error grows with |t|).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.
+    Domain: |q0| = 1, |q1| = 1, all finite t (||q0| - 1| <= tol, then normalised, ||q1|
+    - 1| <= tol, then normalised checked).
     Seed equation: -.
 
     Batched over leading dimensions (broadcast between inputs), C-contiguous
@@ -19806,6 +19807,12 @@ def quat_slerp(q0, q1, t):
         unit quaternion [w, x, y, z]
     t : array_like, shape (...)
         interpolation parameter (0: q0, 1: q1; outside extrapolates)
+    tol : float, optional
+        largest accepted ||q0| - 1|, 0 <= tol < 1 (default 0.001); an accepted q0 is
+        used as q0 / |q0|.
+    tol : float, optional
+        largest accepted ||q1| - 1|, 0 <= tol < 1 (default 0.001); an accepted q1 is
+        used as q1 / |q1|.
 
     Returns
     -------
@@ -19815,12 +19822,14 @@ def quat_slerp(q0, q1, t):
     Raises
     ------
     TypeError
-        an input is not real-valued numeric, or a masked array.
+        an input is not real-valued numeric, or a masked array; tol is not a real
+        number.
     ValueError
         wrong trailing shape, leading shapes that do not broadcast, non-finite values
-        (naming the first bad row).
+        (naming the first bad row); tol not in [0, 1); q0 not of unit norm (||q0| - 1| >
+        tol); q1 not of unit norm (||q1| - 1| > tol).
     """
-    return _run(_SPEC_quat_slerp, (q0, q1, t,))
+    return _run(_SPEC_quat_slerp, (q0, q1, t,), tol)
 
 
 def _quat_from_two_vectors_f64(a0, a1, a2, b0, b1, b2):

@@ -4477,10 +4477,10 @@ def _quat_slerp(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp(q0, q1, t):
-    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates (the error grows with |t|).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.  Seed equation: -.
+    Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
 
     Args:
         q0: 4x1 column vector, unit quaternion [w, x, y, z].
