@@ -4445,8 +4445,10 @@ void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4
  * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
  * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
  * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
- * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN;
- * ||R||_F^2 must not overflow or underflow.
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected:
+ * NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64
+ * first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or
+ * underflow.
  *
  * Precision: double.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -4468,8 +4470,10 @@ void att_dcm_orthonormalize_f64(const double R[9], double Q[9]);
  * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
  * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
  * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
- * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN;
- * ||R||_F^2 must not overflow or underflow.
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected:
+ * NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64
+ * first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or
+ * underflow.
  *
  * Precision: float.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.

@@ -5156,8 +5156,10 @@ void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4
  * 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
  * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
  * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T.
- * det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN;
- * ||R||_F^2 must not overflow or underflow.
+ * det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are
+ * rejected: NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R
+ * in float64 first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not
+ * overflow or underflow.
  * Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch (worst-case path, called
  * functions included).
  */

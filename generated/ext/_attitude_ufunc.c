@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 51e1dda3ad790e66
+ * Source hash (checked by attitude/_compiled.py): 3dd893397362724d
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "51e1dda3ad790e66"
+#define ATT_SOURCE_HASH "3dd893397362724d"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -15686,7 +15686,7 @@ static const att_kernel KERNELS[] = {
      2, { 1, 1, }, { { 3 }, { 3 }, },
      { 3, 3, }, 1, { 4 },
      {loop_quat_from_two_vectors_f64, loop_quat_from_two_vectors_f32}, one_quat_from_two_vectors_f64, one_quat_from_two_vectors_f32},
-    {"dcm_orthonormalize", "(3,3)->(3,3)", "Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN; ||R||_F^2 must not overflow or underflow.",
+    {"dcm_orthonormalize", "(3,3)->(3,3)", "Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected: NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64 first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or underflow.",
      1, { 2, }, { { 3, 3 }, },
      { 9, }, 2, { 3, 3 },
      {loop_dcm_orthonormalize_f64, loop_dcm_orthonormalize_f32}, one_dcm_orthonormalize_f64, one_dcm_orthonormalize_f32},

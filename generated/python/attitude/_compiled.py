@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "51e1dda3ad790e66"
+SOURCE_HASH = "3dd893397362724d"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",

@@ -20802,8 +20802,10 @@ def dcm_orthonormalize(R):
     sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular
     value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4.
     Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or
-    singular matrix has no nearby rotation) and non-finite R give NaN; ||R||_F^2 must
-    not overflow or underflow.
+    singular matrix has no nearby rotation) and non-finite R are rejected: NaN in C and
+    CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64
+    first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not
+    overflow or underflow.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: all finite R with det R > 0.

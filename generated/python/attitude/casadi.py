@@ -4751,7 +4751,7 @@ def _dcm_orthonormalize(R00, R01, R02, R10, R11, R12, R20, R21, R22):
 
 
 def dcm_orthonormalize(R):
-    """Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R give NaN; ||R||_F^2 must not overflow or underflow.
+    """Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected: NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64 first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or underflow.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: all finite R with det R > 0.  Seed equation: -.
