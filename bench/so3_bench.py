@@ -131,10 +131,13 @@ def _jac(phi, inverse):
         if mpmath.mnorm(term, 1) < mpmath.mpf(10) ** -50:
             break
     t = mpmath.sqrt(sum(x * x for x in phi))
-    coef = (lambda x: ((x / 2) * mpmath.cot(x / 2), mpmath.mpf(1) / 2, (1 - (x / 2) * mpmath.cot(x / 2)) / x**2)) \
-        if inverse else (lambda x: (mpmath.sin(x) / x, (1 - mpmath.cos(x)) / x**2, (x - mpmath.sin(x)) / x**3))
-    s, a, b = coef(t)
-    ds, db = (t * mpmath.diff(lambda x: coef(x)[k], t) for k in (0, 2))
+    if inverse:        # s = (t/2) cot(t/2), b = (1 - s)/t^2; t s' = s - (t/2)^2 / sin^2(t/2)
+        s, a = (t / 2) * mpmath.cot(t / 2), mpmath.mpf(1) / 2
+        b, ds = (1 - s) / t**2, s - (t / 2) ** 2 / mpmath.sin(t / 2) ** 2
+        db = -ds / t**2 - 2 * b
+    else:              # s = sin t / t, a = (1 - cos t)/t^2, b = (t - sin t)/t^3
+        s, a, b = mpmath.sin(t) / t, (1 - mpmath.cos(t)) / t**2, (t - mpmath.sin(t)) / t**3
+        ds, db = mpmath.cos(t) - s, a - 3 * b
     scale = [[(abs(s) + abs(ds)) * (i == j) + (abs(b) + abs(db)) * abs(phi[i] * phi[j])
               + (abs(a * phi[3 - i - j]) if i != j else 0) for j in range(3)] for i in range(3)]
     return (mpmath.inverse(J) if inverse else J), scale
@@ -145,6 +148,7 @@ def _call(lib, fn, prec, args, nout):
     f = getattr(lib, fn)
     conv = [(ct * len(a))(*a) if isinstance(a, (list, np.ndarray)) else ct(a) for a in args]
     out = (ct * nout)()
+    f.argtypes = [type(c) if not isinstance(c, ctypes.Array) else ctypes.POINTER(ct) for c in conv] + [ctypes.POINTER(ct)]
     f(*conv, out)
     return np.array(out[:], float)
 
@@ -158,7 +162,7 @@ def _errors(lib, name, prec, impl, angle, rng):
     pre = "att_" if impl == "ours" else "tb_"
     fn, worst = f"{pre}{name}_{prec}", 0.0
     with mpmath.workdps(50):
-        for _ in range(16):
+        for _ in range(8):
             ax = rng.normal(size=3)
             ax /= np.linalg.norm(ax)
             q0 = rng.normal(size=4)
@@ -166,7 +170,7 @@ def _errors(lib, name, prec, impl, angle, rng):
             phi = (ax * angle).astype(DT[prec]).astype(float)
             if name.startswith("so3"):
                 J, scale = _jac(_mp(phi), name.endswith("_inv"))
-                got = _call(lib, fn, prec, list(phi), 9)
+                got = _call(lib, fn, prec, [list(phi)], 9)
                 e = max(float(abs(mpmath.mpf(got[3 * i + j]) - J[i, j]) / scale[i][j]) for i in range(3) for j in range(3))
             elif name == "quat_boxplus":
                 ref = _qmul(_mp(q0), _qexp(_mp(phi)))

@@ -1,9 +1,27 @@
 """Markdown report of bench/so3_bench.py (docs/so3-benchmarks.md)."""
 from pathlib import Path
 
-from .kinematics_report import HEAD, _accuracy, _row
+import math
+
+from .kinematics_report import HEAD, _eps, _row
 
 ORDER = ("so3_right_jacobian", "so3_right_jacobian_inv", "quat_boxplus", "quat_boxminus", "quat_slerp")
+
+
+def _label(a):
+    d = math.pi - a
+    return f"π−{d:.0e}" if 0 < d < 0.1 else f"{a:g}"
+
+
+def _accuracy(rows):
+    angles = sorted({a["angle"] for a in rows})
+    out = ["| function | precision | impl | " + " | ".join(map(_label, angles)) + " |",
+           "|---|---|---|" + "---:|" * len(angles)]
+    val = {(a["fn"], a["prec"], a["impl"], a["angle"]): a["max_eps"] for a in rows}
+    keys = dict.fromkeys((a["fn"], a["prec"], a["impl"]) for a in rows)
+    for fn, prec, impl in sorted(keys, key=lambda k: (ORDER.index(k[0]), k[1] != "f64", k[2])):
+        out.append(f"| `{fn}` | {prec} | {impl} | " + " | ".join(_eps(val.get((fn, prec, impl, a))) for a in angles) + " |")
+    return out
 
 
 def _key(r):
@@ -48,7 +66,7 @@ def write_report(res, path):
         "empty function; libm included)" + ("." if info["valgrind"] else ": **no valgrind in this run**."), "",
         "## Ours vs hand code", "", *HEAD, *map(_row, rows), "", *_summary(rows), "",
         "## Accuracy at small and near-π angles", "",
-        "Max error in eps of the precision (f64 2.2e-16, f32 1.2e-7) over 16 random cases per angle (columns, "
+        "Max error in eps of the precision (f64 2.2e-16, f32 1.2e-7) over 8 random cases per angle (columns, "
         "rad: |φ| for the Jacobians and boxplus, the separation of q0 and q1 for boxminus and slerp), against "
         "mpmath at 50 digits on the inputs as rounded to the precision. Jacobians: each entry relative to its "
         "scale (|s| + |t ds/dt| + (|b| + |t db/dt|)|φᵢφⱼ| + |a φₖ| of s I + b φφᵀ + a[φ]×, as in "
@@ -56,8 +74,14 @@ def write_report(res, path):
         "shortest results accepted within rounding of 180°. Values above 10⁴ eps in bold.", "",
         *_accuracy(res["accuracy"]), "",
         "Where the hand code loses accuracy: the Jacobians' (1 − cos θ)/θ² and (θ − sin θ)/θ³ cancel for small θ "
-        "above the 1e-10 guard (and the first-order fallback below it drops the θ² term), the inverse's "
-        "1/θ² − (1 + cos θ)/(2θ sin θ) cancels for small θ; slerp's acos of a dot product near 1 loses half the "
-        "digits of a small separation. Ours use the derived Taylor branches and cancellation-free forms "
-        "(docs/derivations.md).", ""]
+        "above the 1e-10 guard; below it the first-order fallback I ∓ W/2 drops the φφᵀ term (about θ²/6 "
+        "absolute, negligible against the matrix but wrong relative to the off-diagonal entries it belongs to, "
+        "hence the 10⁹ eps at 1e-8 in this entry-wise metric); the inverse's "
+        "1/θ² − (1 + cos θ)/(2θ sin θ) cancels for small θ and, near π, divides by the rounded sin θ. "
+        "boxplus, boxminus and slerp agree to a few eps in this absolute metric (Eigen's slerp blends the "
+        "quaternions themselves, so its acos conditioning does not show in q; its cost is one acos and three "
+        "sin). Ours use the derived Taylor branches and cancellation-free forms (docs/derivations.md); our "
+        "slerp is a composition of four registered kernels (q0* ⊗ q1, log with atan2, exp, product): 2-3x the "
+        "time of Eigen's, for the same accuracy here and a log/exp that is finite and accurate at every "
+        "separation.", ""]
     Path(path).write_text("\n".join(lines))

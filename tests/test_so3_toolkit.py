@@ -7,7 +7,9 @@ own scale), quat_boxminus, dcm_boxminus (absolute below 1 rad: the inputs fix
 the relative rotation only to rounding), quat_boxminus_jacobian_q1 and
 quat_boxminus_jacobian_q0 (central differences, and Jr^-1 / -Jl^-1 of the
 mpmath log), quat_slerp (q0 exp(t log(q0* q1)) in mpmath, bound scaled by
-max(1, |t|): t multiplies the rounding of the angle).  The others are also in
+max(1, |t|): t multiplies the rounding of the angle).  dcm_orthonormalize is in
+closed_forms (mpmath SVD); here its C rejection (NaN for det R <= 0) and the
+edge of the derived convergence region (cond(R) = 10).  The others are also in
 closed_forms; here their edges: tiny and near-180 degree separations,
 antiparallel and parallel vectors, angles near 0 and pi.  Edge sets from
 derive.kinds; errors in eps of the precision (derive.kinds.EPS)."""
@@ -19,6 +21,7 @@ import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
 import attitude
+import closed_forms
 from derive import kinds
 from derive.cbuild import CFunction
 
@@ -441,6 +444,33 @@ def test_quat_from_two_vectors_numpy_and_casadi():
     assert np.allclose(np.asarray(C.quat_from_two_vectors(a[0], b[0])).ravel(), q[0], atol=1e-15)
     with pytest.raises(ValueError):
         attitude.quat_from_two_vectors(np.zeros(3), b[0])
+
+
+@pytest.mark.parametrize("prec", ["f64", "f32"])
+def test_dcm_orthonormalize_c_polar_factor_and_rejection(cfun, prec):
+    """C: the polar factor (mpmath's SVD at 50 digits; scipy.linalg.polar loosely) of noisy, rounded, scaled and
+    stretched rotations up to cond(R) = 10 (the derived convergence region); NaN for
+    det R <= 0 (a reflection, a singular matrix); CasADi agrees."""
+    import scipy.linalg
+    import attitude.casadi as C
+    f = cfun("dcm_orthonormalize", prec)
+    R0 = kinds.quat_dcm(kinds.random_quats(6, 30))
+    mats = np.concatenate([R0 + kinds.rng(31).normal(scale=1e-3, size=R0.shape), np.round(R0, 2), 1e-3 * R0,
+                           R0 @ np.diag([10.0, 1.0, 1.0]), R0 @ np.diag([1.0, 0.1, 0.1]), R0 @ np.diag([3.0, 1.0, 0.3])])
+    for R in mats:
+        x = kinds.rounded(R, prec)
+        Q = f(x.astype(DT[prec]))["Q"].reshape(3, 3).astype(float)
+        with mpmath.workdps(50):
+            ref = np.array(closed_forms.polar_svd(mpmath.matrix(x.tolist())).tolist(), float)
+        assert record(("dcm_orthonormalize", "C", prec), float(np.abs(Q - ref).max()) / EPS[prec]) <= GOAL
+        assert np.abs(Q - scipy.linalg.polar(x)[0]).max() <= 16 * EPS[prec]       # scipy's SVD: up to 10 eps
+        if prec == "f64":
+            assert np.abs(np.asarray(C.dcm_orthonormalize(x)).reshape(3, 3) - Q).max() <= 4 * EPS[prec]
+    for bad in (np.diag([1.0, 1.0, -1.0]), np.zeros((3, 3)), np.outer([1.0, 2, 3], [1.0, 0, 1])):
+        with np.errstate(all="ignore"):
+            assert np.isnan(f(bad.astype(DT[prec]))["Q"]).all()
+    with pytest.raises(ValueError, match="det R"):
+        attitude.dcm_orthonormalize(np.diag([1.0, 1.0, -1.0]))
 
 
 def test_report_worst_errors():
