@@ -150,8 +150,8 @@ def test_documented_w_nonnegative_holds(registry):
     names = [k.name for k in registry if "w >= 0" in k.outputs[0].doc]
     assert "dcm_to_quat" in names
     for name in names:
-        for (x,) in kernel_inputs(registry[name], n_random=16, seed=9):
-            assert flat(getattr(C, name)(x))[0] >= 0, (name, x)
+        for xs in kernel_inputs(registry[name], n_random=16, seed=9):      # quat_from_two_vectors: two
+            assert flat(getattr(C, name)(*xs))[0] >= 0, (name, xs)
 
 
 def test_output_ranges(registry):
