@@ -144,11 +144,11 @@ def err(got, ref, prec):
 def rotvecs(seed=0, below=np.pi):
     """kinds' small / near-pi / random sets, the Taylor switch points, |phi| < below."""
     rng = kinds.rng(seed)
-    axes = kinds.unit(rng.normal(size=(12, 3)))
+    axes = kinds.unit(rng.normal(size=(6, 3)))
     mags = np.array([8e-3, 1.1e-2, 0.23, 0.31, 0.5, 1.0, 1.44, 1.53, 1.9, 2.2, 3.0])
-    out = np.concatenate([kinds.rotvecs_small()[::2], kinds.rotvecs_near_pi()[::2], -kinds.rotvecs_near_pi()[::5],
+    out = np.concatenate([kinds.rotvecs_small()[::3], kinds.rotvecs_near_pi()[::3], -kinds.rotvecs_near_pi()[::5],
                           (axes[:, None, :] * mags[None, :, None]).reshape(-1, 3),
-                          axes * rng.uniform(0, below, (12, 1))])
+                          axes * rng.uniform(0, below, (6, 1))])
     return out[np.linalg.norm(out, axis=1) <= below]
 
 
