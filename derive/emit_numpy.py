@@ -41,9 +41,8 @@ F64_TOL, F32_TOL = (_RT._ROTATION_TOL[np.dtype(t)] for t in (np.float64, np.floa
 UNIT_TOL = _RT._UNIT_TOL        # default ||q| - 1| accepted (and normalised): 3-decimal data
 ROUNDING = {p: _RT._ROUNDING[np.dtype(t)] for p, t in (("f64", np.float64), ("f32", np.float32))}
 RUNTIME_ONLY = ("coning_rotvec",)   # public NumPy functions that are not registry kernels
-# registry kernels whose public NumPy function is a wrapper (templates/python/): it
-# replaces the generated one (and the compiled one) in the package namespace
-WRAPPED = ("dcm_orthonormalize",)
+# (dcm_orthonormalize is a kernel whose public NumPy function is the wrapper of
+# templates/python/orthonormalize.py.j2, imported last in __init__.py)
 
 
 # ---------------------------------------------------------------- program -> source
