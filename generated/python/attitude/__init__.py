@@ -53,7 +53,7 @@ functions whose domain is q != 0 reject zero quaternions.  Unit-norm inputs
 others are rejected, naming quat_normalize.  dcm_to_* functions reject
 reflections and matrices whose ||R^T R - I|| exceeds `tol` (default 1e-06
 for float64, 0.0001 for float32), naming dcm_orthonormalize, the nearest
-rotation (SVD).
+rotation (polar factor).
 """
 from ._numpy import (
     att_rates_to_omega,
@@ -66,8 +66,12 @@ from ._numpy import (
     coning_rotvec_n4,
     coning_rotvec_n5,
     coning_rotvec_n6,
+    dcm_angle,
+    dcm_boxminus,
+    dcm_boxplus,
     dcm_derivative,
     dcm_integrate,
+    dcm_orthonormalize,
     dcm_to_att,
     dcm_to_euler_xyx,
     dcm_to_euler_xyz,
@@ -134,12 +138,20 @@ from ._numpy import (
     omega_to_euler_zyx_rates,
     omega_to_euler_zyz_rates,
     omega_to_rpy_rates,
+    quat_angle,
+    quat_boxminus,
+    quat_boxminus_jacobian_q0,
+    quat_boxminus_jacobian_q1,
+    quat_boxplus,
     quat_conjugate,
     quat_derivative,
+    quat_from_two_vectors,
     quat_integrate,
+    quat_inverse_rotate,
     quat_multiply,
     quat_normalize,
     quat_rotate,
+    quat_slerp,
     quat_to_dcm,
     quat_to_euler_xyx,
     quat_to_euler_xyz,
@@ -164,8 +176,11 @@ from ._numpy import (
     rpy_to_dcm,
     rpy_to_quat,
     skew,
+    so3_left_jacobian,
+    so3_left_jacobian_inv,
+    so3_right_jacobian,
+    so3_right_jacobian_inv,
 )
-from ._orthonormalize import dcm_orthonormalize
 from ._coning import coning_rotvec
 
 from ._backend import select as _select
@@ -174,6 +189,8 @@ from ._backend import select as _select
 # or "numpy" (the code above); ATTITUDE_BACKEND=numpy forces the latter
 backend, backend_reason, _compiled_functions = _select()
 globals().update(_compiled_functions)
+# the one public dcm_orthonormalize: det R > 0 checked (ValueError), then the generated kernel
+from ._orthonormalize import dcm_orthonormalize  # noqa: E402
 
 __all__ = [
     "att_rates_to_omega",
@@ -187,6 +204,9 @@ __all__ = [
     "coning_rotvec_n4",
     "coning_rotvec_n5",
     "coning_rotvec_n6",
+    "dcm_angle",
+    "dcm_boxminus",
+    "dcm_boxplus",
     "dcm_derivative",
     "dcm_integrate",
     "dcm_orthonormalize",
@@ -256,12 +276,20 @@ __all__ = [
     "omega_to_euler_zyx_rates",
     "omega_to_euler_zyz_rates",
     "omega_to_rpy_rates",
+    "quat_angle",
+    "quat_boxminus",
+    "quat_boxminus_jacobian_q0",
+    "quat_boxminus_jacobian_q1",
+    "quat_boxplus",
     "quat_conjugate",
     "quat_derivative",
+    "quat_from_two_vectors",
     "quat_integrate",
+    "quat_inverse_rotate",
     "quat_multiply",
     "quat_normalize",
     "quat_rotate",
+    "quat_slerp",
     "quat_to_dcm",
     "quat_to_euler_xyx",
     "quat_to_euler_xyz",
@@ -286,4 +314,8 @@ __all__ = [
     "rpy_to_dcm",
     "rpy_to_quat",
     "skew",
+    "so3_left_jacobian",
+    "so3_left_jacobian_inv",
+    "so3_right_jacobian",
+    "so3_right_jacobian_inv",
 ]
