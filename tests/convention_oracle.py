@@ -310,13 +310,15 @@ class Convention:
     # error metrics
     def as_rotation(self, kind, x):
         x = [mpf(float(c)) for c in x]
-        if kind in ("rotvec", "rotvec_sum"):
+        if kind == "rotvec":
             return cf.rodrigues(x)
         return euler_dcm(sequence_of(kind)[0], self.angles_in(kind, x))
 
     def error(self, kind, got, want, eps):
         """max error in eps: quaternions up to sign, Euler angles and rotation
         vectors as rotations, other results relative to max(1, max |want|)."""
+        if not all(mpmath.isfinite(float(c)) for c in got):
+            return float("inf")
         with mpmath.workdps(cf.DPS):
             got = [mpf(float(c)) for c in got]
             if kind == "quat":
