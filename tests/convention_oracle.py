@@ -14,8 +14,8 @@ below; the convention is applied here, by hand, from the contract of issue 14:
   is C_n^b v in JPL (C_b^n v in Hamilton);
 * dcm: every DCM argument / result is C_b^n or its transpose C_n^b (also the
   derivative and the small-angle DCM: d/dt C_n^b = -[omega]x C_n^b);
-* matrix_storage: row- or column-major flattening of every 3x3 matrix (DCMs,
-  their derivatives, skew);
+* matrix_storage: row- or column-major flattening of every matrix (DCMs,
+  their derivatives, skew, the N x 3 gyro increments of coning_rotvec_nN);
 * euler_angle_order: sequence-order angles (and their rates) stored as given or
   reversed; the rpy / att aliases keep their own order.
 
@@ -211,6 +211,9 @@ class Convention:
             return self.matrix_in(x)
         if kind.startswith(("euler", "rates", "rpy", "att")):
             return self.angles_in(kind, x)
+        if kind.startswith("dtheta") and self.c["matrix_storage"] == "column_major":
+            n = int(kind.split(":")[1])           # an N x 3 matrix: element (i, j) at [j N + i]
+            return [x[j * n + i] for i in range(n) for j in range(3)]
         return x
 
     def write(self, kind, v):
@@ -223,6 +226,9 @@ class Convention:
             return self.matrix_out(v)
         if kind.startswith(("euler", "rates", "rpy", "att")):
             return self.angles_out(kind, v)
+        if kind.startswith("dtheta") and self.c["matrix_storage"] == "column_major":
+            n = int(kind.split(":")[1])
+            return [v[3 * i + j] for j in range(3) for i in range(n)]
         return list(v)
 
     def store(self, kind, v):

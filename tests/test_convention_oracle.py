@@ -195,3 +195,23 @@ def test_eigen_memory(tmp_path):
     np.testing.assert_allclose(got[:9], floats(c.expected("quat_to_dcm", qa)), atol=4 * EPS)
     np.testing.assert_allclose(got[9:13], floats(c.expected("quat_multiply", qa, qb)), atol=4 * EPS)
     np.testing.assert_allclose(got[13:], floats(c.expected("quat_rotate", qa, v)), atol=8 * EPS)
+
+
+def test_matlab_aerospace_examples():
+    """MATLAB Aerospace Toolbox documentation examples (scalar first): quatmultiply([1 0 1 0],
+    [1 0.5 0.5 0.75]) = [0.5 1.25 1.5 0.25] (help/aerotbx/ug/quatmultiply.html, Hamilton), and
+    quat2dcm([1 0 1 0]) = [0 0 -1; 0 1 0; 1 0 0], "inertial axes to body axes" (quat2dcm.html):
+    our quat_to_dcm with dcm = reference_to_body."""
+    c = Convention({"dcm": "reference_to_body"})
+    assert floats(c.expected("quat_multiply", [1, 0, 1, 0], [1, 0.5, 0.5, 0.75])).tolist() == [0.5, 1.25, 1.5, 0.25]
+    np.testing.assert_allclose(mat(c.expected("quat_to_dcm", [1, 0, 1, 0])), [[0, 0, -1], [0, 1, 0], [1, 0, 0]],
+                               atol=4 * EPS)
+
+
+def test_coning_increments_follow_the_matrix_storage():
+    """dtheta of coning_rotvec_nN is an N x 3 matrix (row i = increment i): column-major
+    storage reads element (i, j) at [j N + i]; the result does not depend on the storage."""
+    d = RNG.normal(size=(3, 3)) * 0.01
+    row, col = Convention(), Convention({"matrix_storage": "column_major"})
+    assert row.expected("coning_rotvec_n3", d.ravel()) == col.expected("coning_rotvec_n3", d.ravel(order="F"))
+    assert row.expected("coning_rotvec_n3", d.ravel()) != col.expected("coning_rotvec_n3", d.ravel())
