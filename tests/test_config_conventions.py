@@ -19,6 +19,7 @@ import itertools
 import os
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -33,12 +34,11 @@ SUBSET = ["quat_multiply", "quat_rotate", "quat_to_dcm", "dcm_to_quat", "rotvec_
 KEYS = ("quaternion_order", "quaternion_algebra", "dcm", "matrix_storage")
 COMBOS = list(itertools.product(("wxyz", "xyzw"), ("hamilton", "jpl"), ("body_to_reference", "reference_to_body"),
                                 ("row_major", "column_major")))
+EXAMPLES = ROOT / "examples" / "config"          # the configurations of docs/conventions-guide.md
 FULL = {
     "default": {"prefix": "dflt_", "python_package": "attitude_dflt"},
-    "ros": {"prefix": "ros_", "python_package": "attitude_ros", "quaternion_order": "xyzw",
-            "matrix_storage": "column_major"},
-    "msckf": {"prefix": "msckf_", "python_package": "attitude_msckf", "quaternion_order": "xyzw",
-              "quaternion_algebra": "jpl", "dcm": "reference_to_body"},
+    "ros": tomllib.loads((EXAMPLES / "ros_eigen.toml").read_text()),
+    "msckf": tomllib.loads((EXAMPLES / "msckf.toml").read_text()),
 }
 BOUND = 8      # eps: the conversions are within 4 eps of mpmath in the default convention
 # combo{i}: i = 8 order + 4 algebra + 2 dcm + storage (0: wxyz, hamilton, body_to_reference, row_major)
@@ -303,3 +303,51 @@ def test_bad_config_exits_2_naming_the_key(tmp_path, text, key):
     assert res.returncode == 2, (res.returncode, res.stderr[-2000:])
     assert key in res.stderr + res.stdout
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
+# ------------------------------------------------------------------ the guide's examples
+GUIDE = ROOT / "docs" / "conventions-guide.md"
+
+
+def guide_block(lang, marker):
+    import re
+    blocks = [b for b in re.findall(rf"```{lang}\n(.*?)```", GUIDE.read_text(), flags=re.S) if marker in b]
+    assert len(blocks) == 1, (lang, marker, len(blocks))
+    return blocks[0]
+
+
+def test_guide_config_blocks_are_the_example_files():
+    for name, path in (("ros", "ros_eigen.toml"), ("msckf", "msckf.toml")):
+        block = guide_block("toml", f'prefix = "{CONFIGS[name]["prefix"]}"')
+        assert tomllib.loads(block) == tomllib.loads((EXAMPLES / path).read_text()) == CONFIGS[name]
+
+
+def test_guide_eigen_example_runs(generated, tmp_path):
+    """The ROS/Eigen program of the guide, built against the generated ros_ library and Eigen."""
+    from toolchain import cxx, host_cc
+    out = generated("ros") / "c"
+    src = tmp_path / "ros.cpp"
+    src.write_text(guide_block("cpp", "ros_attitude.h"))
+    obj = tmp_path / "lib.o"
+    subprocess.run([*host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-c",
+                    str(out / "ros_attitude_f64.c"), "-o", str(obj)], check=True)
+    compile_cmd, _ = cxx()
+    exe = tmp_path / "ros"
+    res = subprocess.run([*compile_cmd, "-std=c++14", "-I/usr/include/eigen3", f"-I{out}", str(src), str(obj),
+                          "-o", str(exe), "-lm"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_guide_msckf_example_runs(generated, tmp_path):
+    """The JPL/MSCKF program of the guide: i j = -k, the error quaternion on the left."""
+    from toolchain import host_cc
+    out = generated("msckf") / "c"
+    src = tmp_path / "msckf.c"
+    src.write_text(guide_block("c", "msckf_attitude.h"))
+    exe = tmp_path / "msckf"
+    res = subprocess.run([*host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{out}",
+                          str(src), str(out / "msckf_attitude_f64.c"), "-o", str(exe), "-lm"], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    assert subprocess.run([str(exe)]).returncode == 0
