@@ -11,6 +11,7 @@ outputs.  Expressions print in the operation-counted form of derive/opcount.py.
 import json
 import re
 import textwrap
+from dataclasses import dataclass
 from pathlib import Path
 
 import mpmath
@@ -22,6 +23,12 @@ from . import opcount
 from .emit_common import ProgramWalker, comment_lines, constant_base, constants, describe, render
 from .lower import lower_all
 from .registry import PRECISIONS
+
+DEFAULT_CONVENTIONS = (
+    "Conventions (docs/conventions.md): Hamilton quaternions, scalar first",
+    "q = [w, x, y, z]; active DCM R = C_b^n (v_n = R v_b), stored row-major",
+    "(R[3*i + j] = R_ij); rotation vector phi = theta * axis; Euler angles in",
+    "sequence order of the intrinsic rotation.")
 
 CTYPE = {"f64": "double", "f32": "float"}
 BITS = {"f64": 53, "f32": 24}
@@ -163,28 +170,53 @@ class AttitudeCPrinter(C99CodePrinter):
         return f"!({self._print(expr.args[0])})"
 
 
+@dataclass(frozen=True)
+class CStyle:
+    """How the library is named and laid out (python -m derive --config); the
+    default is generated/c/ as it has always been."""
+    prefix: str = "att_"                 # symbol prefix; constants take it upper-cased
+    precisions: tuple = PRECISIONS
+    header_only: bool = False            # static inline definitions in the header, no .c files
+    files_prefix: str = ""               # file names: {files_prefix}attitude.h, ..._f64.c
+    conventions: tuple = DEFAULT_CONVENTIONS    # the header's Conventions paragraph (lines)
+
+    @property
+    def header(self):
+        return f"{self.files_prefix}attitude.h"
+
+    @property
+    def guard(self):
+        return re.sub(r"\W", "_", self.header).upper()
+
+    def source(self, precision):
+        return f"{self.files_prefix}{source_name(precision)}"
+
+
+DEFAULT = CStyle()
+
+
 def source_name(precision):
     """The generated C file of one precision."""
     return f"attitude_{precision}.c"
 
 
-def c_name(kernel_name, precision):
-    return f"att_{kernel_name}_{precision}"
+def c_name(kernel_name, precision, style=None):
+    return f"{(style or DEFAULT).prefix}{kernel_name}_{precision}"
 
 
-def const_name(symbol, precision):
+def const_name(symbol, precision, style=None):
     """The #define of a threshold: THR_rotvec_small -> ATT_ROTVEC_SMALL_F64."""
-    return f"ATT_{constant_base(symbol)}_{precision.upper()}"
+    return f"{(style or DEFAULT).prefix.upper()}{constant_base(symbol)}_{precision.upper()}"
 
 
-def switch_point_defines(registry, lowered, precision):
+def switch_point_defines(registry, lowered, precision, style=None):
     """The #define lines (each after its one-line origin) of every threshold."""
     lines = []
     for c in constants(registry, lowered, precision):
         text = comment_lines(_comment(c.origin), " * ")
         text[0] = "/*" + text[0][2:]
         text[-1] += " */"
-        lines += [*text, f"#define {const_name(c.symbol, precision)} {literal(sp.Float(c.value), precision)}"]
+        lines += [*text, f"#define {const_name(c.symbol, precision, style)} {literal(sp.Float(c.value), precision)}"]
     return lines
 
 
@@ -199,6 +231,8 @@ def _shape_doc(arg, precision):
         return t
     if len(arg.shape) == 2:
         r, c = arg.shape
+        if getattr(arg, "layout", "row_major") == "column_major":
+            return f"{t}[{r * c}], element (i, j) at [i + {r}*j]"
         return f"{t}[{r * c}], element (i, j) at [{c}*i + j]"
     return f"{t}[{arg.shape[0]}]"
 
@@ -212,25 +246,27 @@ def _wrap(line, width=96):
     return textwrap.wrap(line, width, subsequent_indent=indent, break_on_hyphens=False)
 
 
-def signature(kernel, precision):
+def signature(kernel, precision, style=None):
     t = CTYPE[precision]
     params = [f"const {t} {a.name}[{a.size}]" if a.shape else f"{t} {a.name}" for a in kernel.inputs]
     params += [f"{t} {a.name}[{a.size}]" if a.shape else f"{t} *{a.name}" for a in kernel.outputs]
-    return f"void {c_name(kernel.name, precision)}({', '.join(params)})"
+    static = "static inline " if style is not None and style.header_only else ""
+    return f"{static}void {c_name(kernel.name, precision, style)}({', '.join(params)})"
 
 
 class FunctionBody(ProgramWalker):
     """C statements of one lowered Program (hooks return lists of lines)."""
 
-    def __init__(self, kernel, program, registry, precision):
+    def __init__(self, kernel, program, registry, precision, style=None):
         self.k, self.prog, self.reg, self.precision = kernel, program, registry, precision
+        self.style = style or DEFAULT
         self.t = CTYPE[precision]
         self.names = {}
         self.taken = {a.name for a in (*kernel.inputs, *kernel.outputs)}
         self.arrays = {}          # tuple of element symbols -> C array name
         self.used_arrays = set()   # input arrays passed on to a call
         self.printer = AttitudeCPrinter(precision, self.names, kernel.double_as_add)
-        self.names.update({s: const_name(s, precision) for s in program.constants})
+        self.names.update({s: const_name(s, precision, self.style) for s in program.constants})
 
     def local(self, sym):
         """Bind `sym` to a fresh C identifier: its own name unless that is
@@ -340,7 +376,7 @@ class FunctionBody(ProgramWalker):
                 self.bind(s, f"{name}[{j}]")
             self.arrays[chunk] = name
             args.append(name)
-        out.append(f"{c_name(callee.name, self.precision)}({', '.join(args)});")
+        out.append(f"{c_name(callee.name, self.precision, self.style)}({', '.join(args)});")
         return out
 
 
@@ -370,28 +406,34 @@ def brief_comment(kernel, counts):
     return ["/*"] + [f" * {x}" for x in lines] + [" */"]
 
 
-def functions(registry, lowered):
+def functions(registry, lowered, style=None):
     """Per kernel and precision: signature, doc lines, body lines; and the counts."""
+    style = style or DEFAULT
     counts = opcount.count_all(registry, lowered)
     out = []
     for k in registry:
-        for p in PRECISIONS:
-            out.append({"name": c_name(k.name, p), "signature": signature(k, p),
+        for p in style.precisions:
+            out.append({"name": c_name(k.name, p, style), "signature": signature(k, p, style), "precision": p,
                         "doc": doc_comment(k, p, counts[k.name][p]), "brief": brief_comment(k, counts[k.name][p]),
-                        "body": FunctionBody(k, lowered[(k.name, p)], registry, p).build()})
+                        "body": FunctionBody(k, lowered[(k.name, p)], registry, p, style).build()})
     return out, counts
 
 
-def emit(registry, out_dir, lowered=None):
+def emit(registry, out_dir, lowered=None, style=None):
+    style = style or DEFAULT
     out_dir = Path(out_dir)
     (out_dir / "c").mkdir(parents=True, exist_ok=True)
-    lowered = lowered or lower_all(registry)
-    funcs, counts = functions(registry, lowered)
-    files = {"attitude.h": render("c/attitude.h.j2", functions=funcs)}
-    for p in PRECISIONS:
-        files[source_name(p)] = render(
-            "c/attitude_prec.c.j2", functions=[f for f in funcs if f["name"].endswith(f"_{p}")], precision=p,
-            ctype=CTYPE[p], file=source_name(p), defines=switch_point_defines(registry, lowered, p), other=" and ".join(source_name(o) for o in PRECISIONS if o != p))
+    lowered = lowered or lower_all(registry, style.precisions)
+    funcs, counts = functions(registry, lowered, style)
+    defines = {p: switch_point_defines(registry, lowered, p, style) for p in style.precisions}
+    files = {style.header: render("c/attitude.h.j2", functions=funcs, style=style, ctype=CTYPE,
+                                  defines=defines if style.header_only else {},
+                                  sources=[style.source(p) for p in style.precisions])}
+    for p in ([] if style.header_only else style.precisions):
+        files[style.source(p)] = render(
+            "c/attitude_prec.c.j2", functions=[f for f in funcs if f["precision"] == p], precision=p, style=style,
+            ctype=CTYPE[p], file=style.source(p), defines=defines[p],
+            other=" and ".join(style.source(o) for o in PRECISIONS if o != p))
     for name, text in files.items():
         (out_dir / "c" / name).write_text(text)
     (out_dir / "opcount.json").write_text(json.dumps(counts, sort_keys=True, indent=1) + "\n")

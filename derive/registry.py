@@ -60,6 +60,7 @@ class Arg:
     doc: str = ""
     sequence: str = None    # EULER: intrinsic axis sequence, e.g. "zyx"
     order: tuple = None     # EULER: stored[i] is angle order[i] of the sequence; None = (0, 1, 2)
+    layout: str = "row_major"   # 2-D: flat storage, "row_major" or "column_major" (derive/convention_map.py)
 
     def __post_init__(self):
         if not isinstance(self.kind, Kind):
@@ -77,12 +78,15 @@ class Arg:
         return self.order or (0, 1, 2)
 
     def symbols(self):
-        """Element symbols in row-major order."""
+        """Element symbols in storage order (2-D: row-major unless `layout` says
+        column-major); a 2-D symbol is named by its (row, column)."""
         if self.shape == ():
             return [sp.Symbol(self.name, real=True)]
         if len(self.shape) == 1:
             return [sp.Symbol(f"{self.name}{i}", real=True) for i in range(self.shape[0])]
         r, c = self.shape
+        if self.layout == "column_major":
+            return [sp.Symbol(f"{self.name}{i}{j}", real=True) for j in range(c) for i in range(r)]
         return [sp.Symbol(f"{self.name}{i}{j}", real=True) for i in range(r) for j in range(c)]
 
 
