@@ -248,10 +248,10 @@ def render(registry, lowered=None):
                            runtime=runtime(RUNTIME), switch_points=switch_point_lines(registry, lowered))
 
 
-def emit(registry, out_dir, lowered=None):
+def emit(registry, out_dir, lowered=None, package="attitude"):
     """Write casadi.py and the saved Functions; returns the files written (relative)."""
     out_dir = Path(out_dir)
-    py = out_dir / "python" / "attitude" / "casadi.py"
+    py = out_dir / "python" / package / "casadi.py"
     py.parent.mkdir(parents=True, exist_ok=True)
     py.write_text(render(registry, lowered))
     mod = sourceload.load_module(py, "_attitude_casadi_emitted")   # no __pycache__ in out_dir

@@ -86,6 +86,7 @@ class Param:
     size: int
     doc: str
     kind: object
+    layout: str = "row_major"      # 2-D: flat storage order
 
 
 @dataclass(frozen=True)
@@ -117,8 +118,8 @@ def switch_points(kernel, precision):
 
 
 def describe(kernel, precision, ops=None):
-    params = lambda args: tuple(Param(a.name, tuple(a.shape), a.size, a.doc, getattr(a, "kind", None))
-                                for a in args)
+    params = lambda args: tuple(Param(a.name, tuple(a.shape), a.size, a.doc, getattr(a, "kind", None),
+                                      getattr(a, "layout", "row_major")) for a in args)
     return KernelDoc(kernel.name, precision, kernel.doc, kernel.convention, kernel.domain.text,
                      kernel.seed_eq, params(kernel.inputs), params(kernel.outputs),
                      switch_points(kernel, precision), ops)

@@ -41,6 +41,19 @@ F64_TOL, F32_TOL = (_RT._ROTATION_TOL[np.dtype(t)] for t in (np.float64, np.floa
 UNIT_TOL = _RT._UNIT_TOL        # default ||q| - 1| accepted (and normalised): 3-decimal data
 ROUNDING = {p: _RT._ROUNDING[np.dtype(t)] for p, t in (("f64", np.float64), ("f32", np.float32))}
 RUNTIME_ONLY = ("dcm_orthonormalize", "coning_rotvec")   # public NumPy functions that are not registry kernels
+# the package docstring's Conventions section (a configured library renders its own: emit(conventions=))
+PACKAGE_CONVENTIONS = (
+    '* Quaternions: Hamilton algebra, scalar first q = [w, x, y, z]; q and -q are',
+    '  the same rotation; dcm_to_quat returns w >= 0.',
+    '* DCMs: active rotations R = C_b^n (v_n = R v_b), shape (..., 3, 3).',
+    '* Rotation vectors: phi = theta * axis; returned with |phi| <= pi.',
+    '* Euler angles: intrinsic sequences a1 a2 a3, R = R_a1(alpha1) R_a2(alpha2)',
+    '  R_a3(alpha3), angles in sequence order; returned first/third angles in',
+    '  (-pi, pi], middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler);',
+    '  at gimbal lock the third angle is 0.',
+    '* rpy = [roll, pitch, yaw], R = Rz(yaw) Ry(pitch) Rx(roll) (seed eq. 34);',
+    '  att = [pitch, roll, yaw], R = Rz(psi) Rx(theta) Ry(gamma) (seed eq. 35).',
+)
 
 
 # ---------------------------------------------------------------- program -> source
@@ -246,8 +259,9 @@ def switch_point_lines(registry, lowered):
 
 
 # ---------------------------------------------------------------- emit
-def render(registry, lowered=None):
-    """-> {"__init__.py": source, "_numpy.py": source, "_orthonormalize.py": source}."""
+def render(registry, lowered=None, package="attitude", conventions=PACKAGE_CONVENTIONS):
+    """-> {"__init__.py": source, "_numpy.py": source, "_orthonormalize.py": source, "_coning.py": source}
+    (no _coning.py when the registry has no coning kernels)."""
     consts = {}
     lowered = lowered or lower_all(registry)
     impls = _implementations(registry, consts, lowered)
@@ -268,24 +282,29 @@ def render(registry, lowered=None):
         })
     conventions = sorted({k.convention for k in registry})
     names = sorted(k.name for k in registry)
-    ctx = {"kernels": kernels, "names": names, "all_names": sorted(names + list(RUNTIME_ONLY)),
+    coning_ns = sorted(int(m[1]) for n in names if (m := re.fullmatch(r"coning_rotvec_n(\d+)", n)))
+    runtime_only = [n for n in RUNTIME_ONLY if n != "coning_rotvec" or coning_ns]
+    ctx = {"kernels": kernels, "names": names, "all_names": sorted(names + runtime_only),
+           "package": package, "package_conventions": list(conventions),
            "conventions": conventions,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "f32_consts": sorted(consts.items(), key=lambda kv: kv[1]), "runtime": runtime(RUNTIME),
            "switch_points": switch_point_lines(registry, lowered),
-           "coning_ns": sorted(int(m[1]) for n in names if (m := re.fullmatch(r"coning_rotvec_n(\d+)", n)))}
-    return {"__init__.py": render_template("python/init.py.j2", **ctx),
-            "_numpy.py": render_template("python/numpy_module.py.j2", **ctx),
-            "_orthonormalize.py": render_template("python/orthonormalize.py.j2", **ctx),
-            "_coning.py": render_template("python/coning.py.j2", **ctx)}
+           "coning_ns": coning_ns}
+    files = {"__init__.py": render_template("python/init.py.j2", **ctx),
+             "_numpy.py": render_template("python/numpy_module.py.j2", **ctx),
+             "_orthonormalize.py": render_template("python/orthonormalize.py.j2", **ctx)}
+    if coning_ns:
+        files["_coning.py"] = render_template("python/coning.py.j2", **ctx)
+    return files
 
 
-def emit(registry, out_dir, lowered=None):
-    pkg = Path(out_dir) / "python" / "attitude"
+def emit(registry, out_dir, lowered=None, package="attitude", conventions=PACKAGE_CONVENTIONS):
+    pkg = Path(out_dir) / "python" / package
     pkg.mkdir(parents=True, exist_ok=True)
-    files = render(registry, lowered)
+    files = render(registry, lowered, package, conventions)
     for name, text in files.items():
         (pkg / name).write_text(text)
     src = files["_numpy.py"]
-    return {"files": [f"python/attitude/{n}" for n in files], "functions": len(registry.names()),
+    return {"files": [f"python/{package}/{n}" for n in files], "functions": len(registry.names()),
             "lines": src.count("\n"), "aliases": len(re.findall(r"^_\w+ = _\w+$", src, re.M))}
