@@ -1,4 +1,4 @@
-"""python -m derive [--check] [--out DIR]: derive -> verify -> audit -> emit -> check.
+"""python -m derive [--check] [--out DIR] [--config FILE --out DIR]: derive -> verify -> audit -> emit -> check.
 
 Builds generated/ and the generated docs (docs/derivations.md,
 docs/seed-audit.md) in a staging tree, checks what it emitted (NumPy, the C
@@ -9,6 +9,9 @@ installed package (no source tree) it refuses unless --out is given.
 --check builds the same way and fails if anything differs from the target.
 Any failed identity, check or template exits 1 naming it; SIGTERM/SIGINT
 remove the staging tree and exit 143/130.
+--config FILE (TOML, derive/config.py) with --out DIR builds a library in the
+configured convention into DIR instead (derive/configured.py); a bad
+configuration exits 2 naming the key, a failed proof or test 1.
 """
 import argparse
 import filecmp
@@ -148,11 +151,15 @@ def _parse(argv):
     ap.add_argument("--check", action="store_true", help="fail if generated/ or the generated docs are stale")
     ap.add_argument("--out", metavar="DIR", type=Path,
                     help="write (or with --check, compare) DIR/generated and DIR/docs instead of the source tree")
+    ap.add_argument("--config", metavar="FILE", type=Path,
+                    help="build a library in the convention of this TOML file into DIR (needs --out)")
     return ap.parse_args(argv)
 
 
 def main(argv=None):
     args = _parse(argv)
+    if args.config is not None:
+        return _main_config(args)
     target = args.out.resolve() if args.out else source_root()
     if target is None:
         print(f"[derive] refusing: {ROOT} is not a source tree of attitude-codegen (derive is installed as a "
@@ -170,6 +177,48 @@ def main(argv=None):
     finally:
         for s, h in old.items():
             signal.signal(s, h)
+
+
+def _main_config(args):
+    from . import config as cfgmod
+    from . import configured
+    if args.out is None or args.check:
+        print("[derive] --config needs --out DIR (and no --check)", file=sys.stderr)
+        return 2
+    try:
+        cfg = cfgmod.load(args.config)
+        out = args.out.resolve()
+        configured.check_target(out)
+    except (cfgmod.ConfigError, configured.OutError) as e:
+        print(f"[derive] {args.config}: {e}" if isinstance(e, cfgmod.ConfigError) else f"[derive] {e}",
+              file=sys.stderr)
+        return 2
+    main_thread = threading.current_thread() is threading.main_thread()
+    old = {s: signal.signal(s, _on_signal) for s in _Deferred.SIGNALS} if main_thread else {}
+    t0 = time.perf_counter()
+    staging = configured.new_staging(out)
+    try:
+        try:
+            summary = configured.build(staging, cfg, Stages())
+        except cfgmod.ConfigError as e:      # e.g. a functions pattern that matches nothing
+            print(f"[derive] {args.config}: {e}", file=sys.stderr)
+            return 2
+        except Exception as e:
+            print(f"[derive] FAILED: {describe(e)}", file=sys.stderr)
+            return 1
+        with _Deferred():
+            configured.install(out, staging)
+    except Terminated as e:
+        print(f"[derive] {e}; temporary files removed", file=sys.stderr)
+        return e.code
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+        for s, h in old.items():
+            signal.signal(s, h)
+    worst = max(summary["worst"].values(), default=0.0)
+    print(f"[derive] {summary['functions']} functions in the configured convention installed into {out} "
+          f"(C test: worst {worst:.2f} eps) in {time.perf_counter() - t0:.1f} s")
+    return 0
 
 
 def _run(args, target):

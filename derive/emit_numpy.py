@@ -259,7 +259,7 @@ def switch_point_lines(registry, lowered):
 
 
 # ---------------------------------------------------------------- emit
-def render(registry, lowered=None, package="attitude", conventions=PACKAGE_CONVENTIONS):
+def render(registry, lowered=None, package="attitude", package_conventions=PACKAGE_CONVENTIONS):
     """-> {"__init__.py": source, "_numpy.py": source, "_orthonormalize.py": source, "_coning.py": source}
     (no _coning.py when the registry has no coning kernels)."""
     consts = {}
@@ -285,7 +285,7 @@ def render(registry, lowered=None, package="attitude", conventions=PACKAGE_CONVE
     coning_ns = sorted(int(m[1]) for n in names if (m := re.fullmatch(r"coning_rotvec_n(\d+)", n)))
     runtime_only = [n for n in RUNTIME_ONLY if n != "coning_rotvec" or coning_ns]
     ctx = {"kernels": kernels, "names": names, "all_names": sorted(names + runtime_only),
-           "package": package, "package_conventions": list(conventions),
+           "package": package, "package_conventions": list(package_conventions),
            "conventions": conventions,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "f32_consts": sorted(consts.items(), key=lambda kv: kv[1]), "runtime": runtime(RUNTIME),
@@ -299,10 +299,10 @@ def render(registry, lowered=None, package="attitude", conventions=PACKAGE_CONVE
     return files
 
 
-def emit(registry, out_dir, lowered=None, package="attitude", conventions=PACKAGE_CONVENTIONS):
+def emit(registry, out_dir, lowered=None, package="attitude", package_conventions=PACKAGE_CONVENTIONS):
     pkg = Path(out_dir) / "python" / package
     pkg.mkdir(parents=True, exist_ok=True)
-    files = render(registry, lowered, package, conventions)
+    files = render(registry, lowered, package, package_conventions)
     for name, text in files.items():
         (pkg / name).write_text(text)
     src = files["_numpy.py"]
