@@ -115,6 +115,9 @@ def generated(tmp_path_factory):
             out = root / name / "out"
             if name == CLI:
                 log, _ = proc.communicate(timeout=900)
+                if proc.returncode in (128 + 15, -15, -9):       # killed from outside (not a failure): once more
+                    res = run_derive(toml(CONFIGS[CLI]), out, root)
+                    log, proc.returncode = res.stdout + res.stderr, res.returncode
                 assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{log[-4000:]}"
                 assert "installed into" in log, log[-2000:]
             else:
@@ -196,6 +199,15 @@ def test_jpl_product_and_composition(clibs, name):
         Cqp = lib.call("quat_to_dcm", "f64", [lib.call("quat_multiply", "f64", [q, p])[0]])[0].reshape(3, 3, order=order)
         same = cfg.get("dcm") == "reference_to_body"
         np.testing.assert_allclose(Cqp, C["q"] @ C["p"] if same else C["p"] @ C["q"], atol=1e-14)
+
+
+@pytest.mark.parametrize("a, b", [("combo0", "combo3"), ("combo4", "combo7")])
+def test_transposed_column_major_shares_the_memory(clibs, a, b):
+    """C_n^b column-major is C_b^n row-major: the two libraries agree bit for bit (guide)."""
+    rng, conv = np.random.default_rng(9), Convention(CONFIGS[a])
+    for name in SUBSET:
+        for row in stored_rows(conv, name, "f64", rng, n=3):
+            np.testing.assert_array_equal(clibs(a).call(name, "f64", row)[0], clibs(b).call(name, "f64", row)[0])
 
 
 def test_precisions_f32_only(generated, clibs):
@@ -331,12 +343,9 @@ def test_casadi_module(generated, name):
 
 
 # ------------------------------------------------------------------ bad configurations
-@pytest.mark.parametrize("text, key", [('quaternion_order = "zyxw"\n', "quaternion_order"),
-                                       ('quaternion_algebra = "shuster"\n', "quaternion_algebra"),
-                                       ('dcm = "passive"\n', "dcm"), ('matrix_storage = "diagonal"\n', "matrix_storage"),
-                                       ('euler_angle_order = "random"\n', "euler_angle_order"),
-                                       ('c_style = "macro"\n', "c_style"), ('precisions = ["f16"]\n', "precisions"),
-                                       ('quaternion_ordr = "xyzw"\n', "quaternion_ordr")])
+@pytest.mark.parametrize("text, key", [('quaternion_algebra = "shuster"\n', "quaternion_algebra"),
+                                       ('matrix_storage = "diagonal"\n', "matrix_storage"),
+                                       ('quaternion_ordr = "xyzw"\n', "quaternion_ordr")])   # all keys: test_config.py
 def test_bad_config_exits_2_naming_the_key(tmp_path, text, key):
     res = run_derive(text, tmp_path / "out", tmp_path)
     assert res.returncode == 2, (res.returncode, res.stderr[-2000:])
