@@ -33,14 +33,20 @@ class OutError(RuntimeError):
 
 
 def _c_style(cfg):
-    from .emit_c import CStyle
+    from .emit_c import DEFAULT_CONVENTIONS, CStyle
+    base = CStyle(prefix=cfg.prefix, precisions=cfg.precisions, header_only=cfg.c_style == "header_only",
+                  files_prefix=cfg.prefix)
+    if cfg.convention.is_default:               # today's text: the files equal generated/c/ but for their names
+        return replace(base, conventions=DEFAULT_CONVENTIONS)
     s = T.sentences(cfg.convention)
     text = "Conventions (docs/conventions.md): " + " ".join(s[k] for k in ("quaternion", "dcm", "rotvec", "euler"))
-    return CStyle(prefix=cfg.prefix, precisions=cfg.precisions, header_only=cfg.c_style == "header_only",
-                  files_prefix=cfg.prefix, conventions=tuple(textwrap.wrap(text, 76, break_on_hyphens=False)))
+    return replace(base, conventions=tuple(textwrap.wrap(text, 76, break_on_hyphens=False)))
 
 
 def _package_conventions(conv):
+    from .emit_numpy import PACKAGE_CONVENTIONS
+    if conv.is_default:
+        return PACKAGE_CONVENTIONS
     s = T.sentences(conv)
     out = []
     for key in ("quaternion", "rotation", "dcm", "rotvec", "euler", "rpy", "att"):
