@@ -241,19 +241,24 @@ def _context(kernel, prog):
     }
 
 
-def render(registry, lowered=None):
+# the module docstring's conventions (a configured library renders its own: emit(conventions=))
+CONVENTIONS = ("Conventions: Hamilton quaternions [w, x, y, z]; active DCM R = C_b^n (v_n = R v_b);",
+               "rotation vector phi = theta * axis.")
+
+
+def render(registry, lowered=None, conventions=CONVENTIONS):
     lowered = lowered or lower_all(registry, (PRECISION,))
     kernels = [_context(k, lowered[(k.name, PRECISION)]) for k in registry]
-    return render_template("casadi/module.py.j2", kernels=kernels, precision=PRECISION,
+    return render_template("casadi/module.py.j2", kernels=kernels, precision=PRECISION, conventions=conventions,
                            runtime=runtime(RUNTIME), switch_points=switch_point_lines(registry, lowered))
 
 
-def emit(registry, out_dir, lowered=None, package="attitude"):
+def emit(registry, out_dir, lowered=None, package="attitude", conventions=CONVENTIONS):
     """Write casadi.py and the saved Functions; returns the files written (relative)."""
     out_dir = Path(out_dir)
     py = out_dir / "python" / package / "casadi.py"
     py.parent.mkdir(parents=True, exist_ok=True)
-    py.write_text(render(registry, lowered))
+    py.write_text(render(registry, lowered, conventions))
     mod = sourceload.load_module(py, "_attitude_casadi_emitted")   # no __pycache__ in out_dir
     fdir = py.parent / mod.FUNCTIONS_DIR
     fdir.mkdir(parents=True, exist_ok=True)
