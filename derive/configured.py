@@ -26,6 +26,9 @@ from . import convention_text as T
 from .install import exchange
 
 MARKER = "config.toml"
+# registry -> registry passes run on the mapped registry before emission (e.g. Jacobians of every
+# kernel, issue 12): each sees the kernels in the user's convention
+POST_PASSES = []
 
 
 class OutError(RuntimeError):
@@ -106,6 +109,8 @@ def symbolic(st, cfg):
     if py_conv != conv:
         checked += CC.numeric(reg_py, reg, py_conv, native, names)
     trips = CC.round_trip(reg_c, conv)
+    for p in POST_PASSES:
+        reg_c, reg_py = p(reg_c), p(reg_py)
     return {"reg_c": reg_c, "reg_py": reg_py, "ledger": ledger, "native": native, "checked": checked,
             "trips": trips, "names": names}
 

@@ -155,13 +155,15 @@ def _to_user(k, arg, y, S):
 
 
 def _expected_algebra(name, xs, S, native):
-    """JPL quat_multiply / quat_rotate by the native (table) algebra, in mpmath."""
+    """JPL quat_multiply / quat_rotate / quat_inverse_rotate by the native (table) algebra, in mpmath."""
     n = native["native"]
     a, b = sp.symbols("a0:4", real=True), sp.symbols("b0:4", real=True)
     if name == "quat_multiply":
         f = sp.lambdify([a, b], list(n.mul(sp.Matrix(a), sp.Matrix(b))), "mpmath")
         return [S.stored(f(S.components(xs[0]), S.components(xs[1])))]
-    sw = n.mul(n.mul(sp.Matrix(a), pure(b[:3])), quat_conj(sp.Matrix(a)))
+    x, xc = sp.Matrix(a), quat_conj(sp.Matrix(a))
+    left, right = (xc, x) if name == "quat_inverse_rotate" else (x, xc)     # q* v q, else q v q*
+    sw = n.mul(n.mul(left, pure(b[:3])), right)
     f = sp.lambdify([a, b[:3]], list(sw[1:]), "mpmath")
     return [f(S.components(xs[0]), list(xs[1]))]
 
@@ -192,7 +194,7 @@ def numeric(mapped, canonical, conv, native, names, n_points=2, seed=14):
                       for a, c in zip(k.inputs, cols)]
                 got = im.run(name, *xs)
                 got = [got[a.name] for a in k.outputs]
-                if conv.jpl and name in ALGEBRA and name != "quat_inverse_rotate":
+                if conv.jpl and name in ALGEBRA:
                     want = _expected_algebra(name, xs, S, native)
                 else:
                     ins = [_to_canonical(kc, a, x, S) if a.shape else x for a, x in zip(kc.inputs, xs)]

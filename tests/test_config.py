@@ -196,6 +196,19 @@ def test_against_scipy(jpl_pkg):
     np.testing.assert_allclose(jpl_pkg.euler_zyx_to_dcm(ypr[:, ::-1]), np.swapaxes(R, 1, 2), atol=1e-15)
 
 
+def test_composite_kernel_keeps_its_physical_meaning(jpl_pkg):
+    """quat_integrate calls quat_multiply: in JPL its call is mapped so the attitude still moves
+    in the body frame, C_b^n(t + dt) = C_b^n(t) exp([omega dt]x) (scipy: R * from_rotvec)."""
+    from scipy.spatial.transform import Rotation
+    rng = np.random.default_rng(9)
+    q = rng.normal(size=(10, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    w, dt = rng.normal(size=(10, 3)), 0.3
+    want = (Rotation.from_quat(q) * Rotation.from_rotvec(w * dt)).as_quat()
+    got = jpl_pkg.quat_integrate(q, w, dt)
+    np.testing.assert_allclose(got * np.sign(np.sum(got * want, axis=1, keepdims=True)), want, atol=1e-14)
+
+
 def test_header_only_c_compiles_and_agrees(jpl_lib, tmp_path):
     """A caller of the static inline header, strict flags; column-major C_n^b of quat_to_dcm."""
     from derive.cbuild import find_compiler
