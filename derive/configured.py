@@ -7,6 +7,9 @@ DIR/c/{prefix}attitude.h (+ {prefix}attitude_f64.c / _f32.c for c_style =
 casadi_functions/), DIR/docs/conventions.md, DIR/test/ (C test program,
 vectors, mpmath references), DIR/config.toml (the resolved configuration).
 
+In-process (tests building many libraries): `generate(cfg, out, base=canonical(st))`
+with one canonical derivation shared by every call.
+
 Stages: derive and verify (the canonical derivation, derive/pipeline.py), the
 registry, the derivation and proofs in the convention (convention_proofs),
 the mapped registry (convention_map) and its proofs (convention_check), emit,
@@ -88,17 +91,22 @@ def select():
 '''
 
 
-def symbolic(st, cfg):
+def canonical(st):
+    """(results, registry) of the canonical derivation (derive -> verify -> kernels)."""
+    from .kernels import build as build_kernels
+    from .pipeline import derive_all, verify
+    results = st.run("derive", derive_all)
+    st.run("verify", verify, results)
+    return results, st.run("registry", build_kernels, results)
+
+
+def symbolic(st, cfg, base=None):
     from . import convention_check as CC
     from . import convention_proofs as CP
     from .convention_map import convention_registry, subset
-    from .kernels import build as build_kernels
-    from .pipeline import derive_all, verify
 
     conv = cfg.convention
-    results = st.run("derive", derive_all)
-    st.run("verify", verify, results)
-    reg = st.run("registry", build_kernels, results)
+    results, reg = base or canonical(st)
     names = cfgmod.select(reg, cfg.functions)
     ledger, native = st.run("convention", CP.derive, results, conv)
     reg_c = subset(convention_registry(reg, conv), names)
@@ -115,13 +123,14 @@ def symbolic(st, cfg):
             "trips": trips, "names": names}
 
 
-def build(staging, cfg, st):
-    """Everything into staging; returns a summary dict."""
+def build(staging, cfg, st, base=None):
+    """Everything into staging; returns a summary dict.  base: (results, registry) of an
+    earlier canonical derivation (`canonical`), to build several libraries in one process."""
     from . import ctest, emit_c, emit_casadi, emit_numpy
     from .docs_conventions import render as render_docs
     from .lower import lower_all
 
-    sym = symbolic(st, cfg)
+    sym = symbolic(st, cfg, base)
     reg_c, reg_py = sym["reg_c"], sym["reg_py"]
     style = _c_style(cfg)
     st.run("emit C", emit_c.emit, reg_c, staging, lower_all(reg_c, cfg.precisions), style)
@@ -173,6 +182,21 @@ def check_python(reg, pkg_dir):
         for m in [m for m in sys.modules if m == name or m.startswith(name + ".")]:
             del sys.modules[m]
     return worst
+
+
+def generate(cfg, out, base=None, st=None):
+    """Build the library of `cfg` and install it into `out` (the CLI without its signal
+    handling); returns build()'s summary.  OutError if `out` cannot be replaced."""
+    from .__main__ import Stages
+    out = Path(out).resolve()
+    check_target(out)
+    staging = new_staging(out)
+    try:
+        summary = build(staging, cfg, st or Stages(), base)
+        install(out, staging)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return summary
 
 
 # ---------------------------------------------------------------- atomic install of DIR

@@ -17,7 +17,7 @@ from . import euler as E
 from . import kinds
 from .evaluate import Interpreter
 from .proof import DerivationError
-from .registry import Cases, Call, Kind, Let
+from .registry import Kind, Let
 from .so3 import pure, quat_conj, skew
 
 DPS = 30

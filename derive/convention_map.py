@@ -128,10 +128,6 @@ class KernelMap:
     inputs: list        # canonical flat input i = sign * user flat input index
     outputs: list       # canonical flat output i is user flat output index (sign +1)
 
-    @property
-    def identity(self):
-        return all(j == i and s == 1 for i, (j, s) in enumerate(self.inputs + self.outputs))
-
 
 def kernel_map(kernel, conv):
     ins = _concat(kernel, kernel.inputs, conv)
@@ -165,12 +161,20 @@ def _sub_step(st, sub, maps):
         return Let(st.targets, tuple(x(e) for e in st.exprs))
     if isinstance(st, Cases):
         return replace(st, branches=tuple(
-            Branch(x(b.cond), tuple(x(e) for e in b.exprs), b.label, tuple((s, x(v)) for s, v in b.safe))
-            for b in st.branches))
+            Branch(x(b.cond), tuple(x(e) for e in b.exprs), b.label,
+                   tuple((_safe_key(s, x), x(v)) for s, v in b.safe)) for b in st.branches))
     if isinstance(st, Call):
         cmap = maps[st.kernel]
         return Call(st.kernel, tuple(to_user(cmap, [x(a) for a in st.args])), tuple(_permute_out(cmap, st.targets)))
     raise TypeError(f"unknown step {st!r}")
+
+
+def _safe_key(sym, x):
+    """A CasADi safe substitution keyed by an input symbol follows its permutation."""
+    new = x(sym)
+    if not isinstance(new, sp.Symbol):
+        raise ValueError(f"safe value of {sym}: the mapped input is {new}, not a symbol")
+    return new
 
 
 def map_kernel(kernel, conv, maps):

@@ -108,9 +108,11 @@ def _configured_dcm(n, R_s, sandwich_is_b2n):
     C = R_s if sandwich_is_b2n == want_b2n else R_s.T
     label = "C_n^b" if conv.r2b else "C_b^n"
     L.section(f"The configured DCM {label}(q)",
-              f"dcm = {conv.dcm}: " + ("the sandwich matrix itself." if C is R_s else "the transpose of the sandwich matrix."))
+              f"dcm = {conv.dcm}: " + ("the sandwich matrix itself." if C is R_s
+                                       else "the transpose of the sandwich matrix."))
     L.step("-", f"${label}(q)$", C, sp.MatrixSymbol(f"{label}(q)", 3, 3))
-    n.prove(f"{label}(q)^T {label}(q) = |q|^4 I", (C.T * C).applyfunc(sp.expand), (q.dot(q) ** 2 * sp.eye(3)).applyfunc(sp.expand))
+    n.prove(f"{label}(q)^T {label}(q) = |q|^4 I", (C.T * C).applyfunc(sp.expand),
+            (q.dot(q) ** 2 * sp.eye(3)).applyfunc(sp.expand))
     n.prove(f"det {label}(q) = |q|^6", sp.expand(C.det()), sp.expand(q.dot(q) ** 3))
     Cqp = C.subs(dict(zip(q, n.mul(q, p))), simultaneous=True).applyfunc(sp.expand)
     Cp = C.subs(dict(zip(q, p)), simultaneous=True)

@@ -18,7 +18,6 @@ naming the function.
 """
 import math
 import subprocess
-from pathlib import Path
 
 import mpmath
 import numpy as np
@@ -92,7 +91,7 @@ def _runner(k, p, style):
 
 def program(reg, style):
     """The C source of the test program."""
-    lines = [f"/* Test program of a configured attitude library (python -m derive --config): reads",
+    lines = ["/* Test program of a configured attitude library (python -m derive --config): reads",
              " * vectors_PREC.txt (argv[1]) and prints every function's outputs as hex floats. */",
              "#include <stdio.h>", "#include <stdlib.h>", "#include <string.h>", "",
              f'#include "{style.header}"', ""]

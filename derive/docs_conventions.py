@@ -40,7 +40,7 @@ def render(cfg, sym, worst):
     lines += ["", "## Storage", "", "| argument | layout |", "|---|---|"]
     lines += [f"| {a} | {b} |" for a, b in _storage_rows(cfg)]
     label = T.dcm_name(conv)
-    lines += ["", f"## The DCM of a quaternion", "",
+    lines += ["", "## The DCM of a quaternion", "",
               f"Derived from the {'JPL' if conv.jpl else 'Hamilton'} sandwich product "
               f"({'the transpose of ' if (conv.jpl != conv.r2b) else ''}the sandwich matrix), components "
               "$q = [w, x, y, z] = [q_0, q_1, q_2, q_3]$ (whatever the storage order):", "",
