@@ -138,6 +138,9 @@ functions = ["quat_integrate", "quat_to_dcm", "quat_rotate", "euler_zyx_to_dcm"]
 
 @pytest.fixture(scope="module")
 def jpl_lib(tmp_path_factory):
+    from derive.cbuild import find_compiler
+    if find_compiler() is None:
+        pytest.skip("no C compiler: the command compiles and runs its C test")
     tmp = tmp_path_factory.mktemp("cfg")
     (tmp / "jpl.toml").write_text(JPL)
     res = _cli("--config", tmp / "jpl.toml", "--out", tmp / "lib")
