@@ -92,6 +92,7 @@ def arg_doc(kernel, arg, conv):
         doc = doc.replace("in sequence order", "in reversed sequence order [a3, a2, a1]")
         if arg.kind is Kind.EULER and "reversed" not in doc:
             doc += ", stored reversed [a3, a2, a1]"
+    doc = toolkit_text(kernel.name, doc, conv)
     if conv.jpl and kernel.name == "quat_multiply" and arg.name == "r":
         doc = "p (x) q (JPL)"
     if conv.jpl and kernel.name == "quat_rotate" and arg.name == "v_rot":
@@ -110,6 +111,30 @@ JPL_DOCS = {
 }
 
 
+# the SO(3) toolkit's formulas in the configured algebra / DCM direction (same numbers: physical operations)
+JPL_TEXT = {
+    "quat_boxplus": [("q (x) exp(dtheta/2) (right,", "exp(dtheta/2) (x) q in the JPL algebra (the Hamilton product of q and exp(dtheta/2), in that order;"),
+                     ("q (x) exp(dtheta/2)", "exp(dtheta/2) (x) q (JPL)")],
+    "quat_boxminus": [("log(q0* (x) q1)", "log(q1 (x) q0*) (JPL)")],
+    "quat_slerp": [("q0 (x) exp(t log(q0* (x) q1))", "exp(t log(q1 (x) q0*)) (x) q0 (JPL algebra)")],
+    "quat_angle": [("q0* (x) q1", "q1 (x) q0* (JPL)")],
+}
+R2B_TEXT = {
+    "dcm_boxplus": [("R exp([dtheta]x) (right,", "exp(-[dtheta]x) R (C_n^b;"), ("R exp([dtheta]x)", "exp(-[dtheta]x) R")],
+    "dcm_boxminus": [("log(R0^T R1)", "log(R0 R1^T)")],
+    "dcm_angle": [("R0^T R1", "R0 R1^T")],
+    "quat_from_two_vectors": [("R(q) a/|a| = b/|b|", "C_b^n(q) a/|a| = b/|b| (R(q)^T a/|a| = b/|b| for R(q) = C_n^b)"),
+                              ("Minimal rotation taking", "Minimal rotation (C_b^n) taking")],
+}
+
+
+def toolkit_text(name, text, conv):
+    for table, on in ((JPL_TEXT, conv.jpl), (R2B_TEXT, conv.r2b)):
+        for old, new in table.get(name, []) if on else []:
+            text = text.replace(old, new)
+    return text
+
+
 def kernel_doc(kernel, conv):
     doc = kernel.doc
     if conv.jpl and kernel.name in JPL_DOCS:
@@ -117,7 +142,7 @@ def kernel_doc(kernel, conv):
     elif conv.jpl:
         doc = doc.replace("q (x) q(omega dt)", "q(omega dt) (x) q (JPL)")
         doc = doc.replace("Hamilton", "JPL")
-    doc = _common(doc, conv)
+    doc = toolkit_text(kernel.name, _common(doc, conv), conv)
     has_dcm = any(is_dcm_arg(kernel, a) for a in (*kernel.inputs, *kernel.outputs))
     if conv.r2b and has_dcm:
         doc = doc.replace("Rdot = R [omega]x", "Rdot = -[omega]x R").replace(

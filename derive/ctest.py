@@ -17,6 +17,7 @@ derive.kind_metrics.error (eps of the precision) against BOUNDS; it fails
 naming the function.
 """
 import math
+from dataclasses import replace
 import subprocess
 
 import mpmath
@@ -35,7 +36,7 @@ DPS = 40
 # eps per output kind: tests/test_accuracy.py's bounds (independent closed forms), with
 # room for the kinematics kernels it does not cover (their mpmath tests: test_kinematics*)
 BOUNDS = {Kind.UNIT_QUAT: 4, Kind.QUAT: 2, Kind.ROTATION: 7.5, Kind.MATRIX: 4, Kind.ROTVEC: 2,
-          Kind.EULER: 3.5, Kind.VECTOR: 16, Kind.SCALAR: 4}
+          Kind.EULER: 3.5, Kind.VECTOR: 16, Kind.SCALAR: 4, Kind.ANGLE: 4}
 
 
 def _rows(k, precision):
@@ -138,12 +139,23 @@ def write(test_dir, reg, style, vecs):
         (test_dir / f"reference_{p}.txt").write_text("\n".join(vref) + "\n")
 
 
-def _error(arg, got, ref, p):
+def _difference(kernel):
+    """A rotation vector between two attitudes (boxminus): its vector part comes from a
+    product of O(1) numbers, so it is accurate absolutely (below 1 rad), not relative to |phi|."""
+    rotations = sum(a.kind in (Kind.UNIT_QUAT, Kind.QUAT, Kind.ROTATION) for a in kernel.inputs)
+    return rotations >= 2 and any(a.kind is Kind.ROTVEC for a in kernel.outputs)
+
+
+def _error(arg, got, ref, p, kernel=None):
     """kind_metrics.error; where the reference has NaN/inf elements (gimbal lock, the non-finite
     arm), C must have the same there and the finite rest to 1e-5."""
     special = [not mpmath.isfinite(r) for r in ref]
     if not any(special):
-        return kind_metrics.error(arg, got, ref, p, dps=DPS)
+        err = kind_metrics.error(arg, got, ref, p, dps=DPS)
+        if kernel is not None and arg.kind is Kind.ROTVEC and _difference(kernel):
+            absolute = kind_metrics.error(replace(arg, kind=Kind.ANGLE), got, ref, p, dps=DPS)
+            err = min(err, absolute)
+        return err
     for g, r, s in zip(got, ref, special):
         ok = (math.isnan(g) if mpmath.isnan(r) else g == float(r)) if s else math.isclose(g, float(r), rel_tol=1e-5)
         if not ok:
@@ -191,7 +203,7 @@ def check(reg, vecs, outputs):
             for (xs, ref), got in zip(rows, got_rows):
                 i = 0
                 for a in k.outputs:
-                    err = _error(a, got[i:i + a.size], ref[a.name], p)
+                    err = _error(a, got[i:i + a.size], ref[a.name], p, k)
                     i += a.size
                     worst[(name, p)] = max(worst.get((name, p), 0.0), err)
                     if not err <= BOUNDS[a.kind]:

@@ -21,19 +21,24 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-fPIC"
 CTYPE = {"f64": ctypes.c_double, "f32": ctypes.c_float}
 DTYPE = {"f64": np.float64, "f32": np.float32}
 EPS = {"f64": float(np.finfo(np.float64).eps), "f32": float(np.finfo(np.float32).eps)}
-ARG = re.compile(r"(const\s+)?(double|float)\s+(\w+)(?:\[(\d+)\])?")
+ARG = re.compile(r"(const\s+)?(double|float)\s*(\*?)\s*(\w+)(?:\[(\d+)\])?")
 
 
 def prototypes(header_text, prefix, precision):
-    """{NAME: [(arg name, size or None for a scalar, is_output)]} of the header."""
+    """{NAME: [(arg name, size or None for a scalar input, is_output)]} of the header
+    (a scalar output `double *x` is an output of size 1)."""
     ctype = "double" if precision == "f64" else "float"
     found = {}
     pattern = rf"void\s+{re.escape(prefix)}(\w+)_{precision}\s*\(([^)]*)\)\s*[;{{]"
     for name, args in re.findall(pattern, header_text):
         parsed = []
-        for const, t, arg, size in ARG.findall(args):
+        for const, t, star, arg, size in ARG.findall(args):
             assert t == ctype, (name, args)
+            if star:
+                parsed.append((arg, 1, True))
+                continue
             parsed.append((arg, int(size) if size else None, not const and bool(size)))
+        assert len(parsed) == args.count(",") + 1, (name, args)
         found[name] = parsed
     return found
 
@@ -132,8 +137,8 @@ def canonical_samples(kind, name, rng, n):
         return [0.02 * rng.normal(size=3 * int(kind.split(":")[1])) for _ in range(n)]
     if kind == "axis":
         return [v / np.linalg.norm(v) for v in rng.normal(size=(n, 3))]
-    if kind == "scalar":
-        return list(rng.uniform(-4, 4, size=n))
+    if kind == "scalar":      # slerp's t: its error grows with |t| (tests/test_so3_toolkit.py)
+        return list(rng.uniform(-1, 2, size=n) if name == "quat_slerp" else rng.uniform(-4, 4, size=n))
     return list(rng.normal(size=(n, 3)))          # vec, rates
 
 

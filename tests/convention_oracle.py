@@ -141,7 +141,66 @@ def signatures():
     s["rpy_to_quat"], s["quat_to_rpy"] = (("rpy",), "quat"), (("anyquat",), "rpy")
     for n in PSINS_CS:
         s[f"coning_rotvec_n{n}"] = ((f"dtheta:{n}",), "rotvec_sum")
+    s.update(TOOLKIT)
     return s
+
+
+# the SO(3) toolkit (issue 12): physical operations, so only storage and the DCM direction apply
+TOOLKIT = {
+    "so3_right_jacobian": (("rotvec",), "matrix"), "so3_left_jacobian": (("rotvec",), "matrix"),
+    "so3_right_jacobian_inv": (("rotvec",), "matrix"), "so3_left_jacobian_inv": (("rotvec",), "matrix"),
+    "quat_boxplus": (("quat", "vec"), "quat"), "quat_boxminus": (("quat", "quat"), "rotvec"),
+    "dcm_boxplus": (("dcm", "vec"), "dcm"), "dcm_boxminus": (("dcm", "dcm"), "rotvec"),
+    "quat_boxminus_jacobian_q1": (("quat", "quat"), "matrix"),
+    "quat_boxminus_jacobian_q0": (("quat", "quat"), "matrix"),
+    "quat_slerp": (("quat", "quat", "scalar"), "quat"), "quat_angle": (("quat", "quat"), "scalar"),
+    "dcm_angle": (("dcm", "dcm"), "scalar"), "quat_from_two_vectors": (("vec", "vec"), "quat"),
+    "dcm_orthonormalize": (("anydcm",), "dcm"),
+}
+
+
+def right_jacobian(phi):
+    """Jr(phi) = I - (1 - cos t)/t^2 [phi]x + (t - sin t)/t^3 [phi]x^2, t = |phi| (Jr(0) = I)."""
+    t = mpmath.sqrt(cf.dot(phi, phi))
+    if t == 0:
+        return mpmath.eye(3)
+    K = cf.skew(phi)
+    return mpmath.eye(3) - (1 - mpmath.cos(t)) / t ** 2 * K + (t - mpmath.sin(t)) / t ** 3 * K * K
+
+
+def log_quat(q):
+    """Shortest rotation vector of q (w >= 0 representative)."""
+    return cf.quat_rotvec(q if q[0] >= 0 else [-c for c in q])
+
+
+def toolkit(name, args):
+    """Canonical results of the SO(3) toolkit, from textbook forms (Sola 2018, Barfoot 2017)."""
+    neg = lambda v: [-c for c in v]
+    if name.startswith("so3_"):
+        phi = args[0] if "right" in name else neg(args[0])     # Jl(phi) = Jr(-phi)
+        J = right_jacobian(phi)
+        return mpmath.inverse(J) if name.endswith("_inv") else J
+    if name == "quat_boxplus":
+        return cf.hamilton(args[0], cf.quat_exp(args[1]))
+    if name == "dcm_boxplus":
+        return args[0] * cf.rodrigues(args[1])
+    if name.startswith("quat_boxminus"):
+        d = log_quat(cf.hamilton(cf.conj(args[1]), args[0]))
+        if name == "quat_boxminus":
+            return d
+        return mpmath.inverse(right_jacobian(d)) if name.endswith("_q1") else -mpmath.inverse(right_jacobian(neg(d)))
+    if name == "dcm_boxminus":
+        return log_quat(cf.shepperd(args[1].T * args[0]))
+    if name == "quat_slerp":
+        q0, q1, t = args
+        return cf.hamilton(q0, cf.quat_exp([t * c for c in log_quat(cf.hamilton(cf.conj(q0), q1))]))
+    if name == "quat_angle":
+        return [cf.geodesic(cf.hamilton(cf.conj(args[0]), args[1]))]
+    if name == "dcm_angle":
+        return [cf.geodesic(cf.shepperd(args[0].T * args[1]))]
+    if name == "quat_from_two_vectors":
+        return cf.two_vector_quat(*args)
+    return cf.polar_svd(args[0])          # dcm_orthonormalize
 
 
 SIGNATURES = signatures()
@@ -254,6 +313,8 @@ class Convention:
         if name == "quat_inverse_rotate":
             q, v = args
             return self.rotate([q[0], -q[1], -q[2], -q[3]], v)
+        if name in TOOLKIT:
+            return toolkit(name, args)
         if name in cf.FORMULAS and name not in ("rotvec_to_dcm_small", "axis_angle_to_dcm", "skew"):
             return cf.FORMULAS[name](*args)
         if name == "skew":

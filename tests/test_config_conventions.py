@@ -115,9 +115,6 @@ def generated(tmp_path_factory):
             out = root / name / "out"
             if name == CLI:
                 log, _ = proc.communicate(timeout=900)
-                if proc.returncode in (128 + 15, -15, -9):       # killed from outside (not a failure): once more
-                    res = run_derive(toml(CONFIGS[CLI]), out, root)
-                    log, proc.returncode = res.stdout + res.stderr, res.returncode
                 assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{log[-4000:]}"
                 assert "installed into" in log, log[-2000:]
             else:
@@ -228,6 +225,16 @@ def test_prefix_package_and_layout(generated):
     assert list((out / "test").iterdir()), "no C test program in DIR/test"
     text = (out / "c" / f"{cfg['prefix']}attitude.h").read_text()
     assert "att_quat_to_dcm_f64" not in text and f"{cfg['prefix']}quat_to_dcm_f64" in text
+
+
+def test_toolkit_docs_in_the_convention(generated):
+    """The SO(3) toolkit's formulas are written in the library's algebra and DCM direction (MSCKF:
+    JPL, C_n^b): boxplus is exp(dtheta/2) (x) q there, dcm_boxplus exp(-[dtheta]x) R."""
+    cfg = CONFIGS["msckf"]
+    text = " ".join((generated("msckf") / "c" / f"{cfg['prefix']}attitude.h").read_text().replace("*", " ").split())
+    assert "qp exp(dtheta/2) (x) q (JPL)" in text and "log(q1 (x) q0 ) (JPL)" in text
+    assert "Rp exp(-[dtheta]x) R" in text and "log(R0 R1^T)" in text
+    assert "R(q) a/|a| = b/|b|;" not in text
 
 
 def test_functions_glob_and_callees(generated, clibs):
