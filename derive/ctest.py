@@ -45,7 +45,18 @@ def _rows(k, precision):
     full = kinds.kernel_inputs(k, n=1, seed=3, edges=True, precision=precision)
     step = max(1, len(full[0]) // N_EDGE)
     cols = [np.concatenate([r, f[::step][:N_EDGE]]) for r, f in zip(rand, full)]
+    cols = _off_the_pole(k, cols)
     return [[np.ravel(kinds.rounded(c[i], precision)).tolist() for c in cols] for i in range(len(cols[0]))]
+
+
+def _off_the_pole(k, cols):
+    """Rows whose |phi| < 2 pi argument is within 0.2 pi of the pole dropped (the inverse SO(3)
+    Jacobians and the Bortz coefficient grow like 1 / (2 pi - |phi|) there: docs/c.md)."""
+    keep = np.ones(len(cols[0]), bool)
+    for a, c in zip(k.inputs, cols):
+        if any(cl.what == "below_2pi" and a.name in cl.names for cl in k.domain.clauses):
+            keep &= np.linalg.norm(np.reshape(c, (len(c), -1)), axis=1) < 1.8 * np.pi
+    return [c[keep] for c in cols]
 
 
 def _hex(x):

@@ -181,10 +181,9 @@ def dcms(kernel, n, seed, edges):
     return np.concatenate(parts + ([exact_lock_dcms(seq)] if seq else []))
 
 
-def rotvecs(n, seed, edges, below_2pi=False):
-    """|phi| uniform up to 3 pi (up to 1.8 pi where the domain is |phi| < 2 pi: off the pole)."""
+def rotvecs(n, seed, edges):
     r = rng(seed)
-    rand = unit(r.normal(size=(n, 3))) * r.uniform(0, (1.8 if below_2pi else 3) * np.pi, (n, 1))
+    rand = unit(r.normal(size=(n, 3))) * r.uniform(0, 3 * np.pi, (n, 1))
     return np.concatenate([rand, rotvecs_small(), rotvecs_near_pi(), -rotvecs_near_pi()[::5]]) if edges else rand
 
 
@@ -213,8 +212,7 @@ def samples(kernel, arg, n=N_RANDOM, seed=0, edges=True, precision="f64"):
     if kind is Kind.ROTATION:
         return dcms(kernel, n, seed, edges)
     if kind is Kind.ROTVEC:
-        return rotvecs(n, seed, edges, any(c.what == "below_2pi" and arg.name in c.names
-                                           for c in kernel.domain.clauses))
+        return rotvecs(n, seed, edges)
     if kind is Kind.EULER:
         return euler(arg, n, seed, edges)
     if kind is Kind.AXIS:
