@@ -1,0 +1,199 @@
+"""Reference Jacobians of the generated functions (issue 12 item 1), shared by
+tests/test_jacobians_casadi.py and tests/test_ekf_examples.py.
+
+A Jacobian is taken of a base kernel's outputs (flattened row-major, all
+outputs in order) with respect to one of its inputs (row-major), each side
+either *ambient* (the flat entries) or *tangent* (3 coordinates of a rotation):
+
+* tangent input:  q -> q (x) exp(d/2),  R -> R exp([d]x)  (right, body frame);
+* tangent output: y -> 2 vec(y0* (x) y)  /  vee(skew(Y0^T Y))  (right), or
+  2 vec(y (x) y0*) / vee(skew(Y Y0^T)) (left: so3_left_jacobian).
+
+`casadi_jacobian` differentiates the SX Function of attitude.casadi (CasADi's
+AD, exact); `central_difference` perturbs any NumPy-callable implementation
+(the C through ctypes) with the same maps.  `spec_of` reads which base, input
+and modes a `*_jacobian*` kernel of the registry stands for, from its name and
+the shape of its output (no table of the Jacobian kernels)."""
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from derive import kinds
+from derive.registry import Kind
+
+ROTATIONS = (Kind.UNIT_QUAT, Kind.QUAT, Kind.ROTATION)
+_NAME = re.compile(r"^(?P<base>.+?)_(?P<tangent>tangent_)?jacobian(?:_(?P<arg>[A-Za-z]\w*))?$")
+# SO(3) Jacobians are the tangent Jacobians of exp: Jr(phi) of rotvec_to_quat (right), Jl (left)
+SO3 = {"so3_right_jacobian": ("rotvec_to_quat", "phi", "right", False),
+       "so3_left_jacobian": ("rotvec_to_quat", "phi", "left", False),
+       "so3_right_jacobian_inv": ("rotvec_to_quat", "phi", "right", True),
+       "so3_left_jacobian_inv": ("rotvec_to_quat", "phi", "left", True)}
+
+
+@dataclass(frozen=True)
+class Spec:
+    kernel: object          # the Jacobian kernel (None: a reference-only spec)
+    base: object            # the kernel differentiated
+    arg: str                # its input
+    rows: str               # "ambient", "right" or "left"
+    cols: str               # "ambient" or "tangent"
+    inverse: bool = False   # the kernel is the matrix inverse of the Jacobian
+
+    @property
+    def input(self):
+        return next(a for a in self.base.inputs if a.name == self.arg)
+
+    def shape(self):
+        m = 3 if self.rows != "ambient" else sum(a.size for a in self.base.outputs)
+        return m, 3 if self.cols == "tangent" else self.input.size
+
+
+def _row_modes(base):
+    kinds_out = {a.kind for a in base.outputs}
+    return ["ambient"] + (["right"] if len(base.outputs) == 1 and kinds_out <= set(ROTATIONS) else [])
+
+
+def spec_of(kernel, by_name):
+    """The Spec of a Jacobian kernel, or None if its name names no base kernel."""
+    if kernel.name in SO3:
+        base, arg, rows, inv = SO3[kernel.name]
+        return Spec(kernel, by_name[base], arg, rows, "ambient", inv) if base in by_name else None
+    m = _NAME.match(kernel.name)
+    if not m or m["base"] not in by_name:
+        return None
+    base = by_name[m["base"]]
+    names = [a.name for a in base.inputs]
+    arg = m["arg"] or ("q" if m["tangent"] and "q" in names else names[0] if len(names) == 1 else None)
+    if arg not in names:
+        return None
+    size = kernel.outputs[0].size
+    cols = ["tangent"] if m["tangent"] else ["ambient", "tangent"]
+    for rows in _row_modes(base):
+        for c in cols:
+            s = Spec(kernel, base, arg, rows, c)
+            if c == "tangent" and s.input.kind not in ROTATIONS:
+                continue
+            if np.prod(s.shape()) == size:
+                return s
+    raise AssertionError(f"{kernel.name}: output size {size} fits no Jacobian of {base.name} w.r.t. {arg}")
+
+
+# ---------------------------------------------------------------- CasADi (exact AD)
+def _as_matrix(ca, arg, flat):
+    return ca.reshape(flat, arg.shape[1], arg.shape[0]).T if len(arg.shape) == 2 else flat
+
+
+def _flat(ca, y):
+    return ca.reshape(y.T, -1, 1)            # row-major
+
+
+def _qmul(ca, p, q):
+    w1, v1, w2, v2 = p[0], p[1:4], q[0], q[1:4]
+    return ca.vertcat(w1 * w2 - ca.dot(v1, v2), w1 * v2 + w2 * v1 + ca.cross(v1, v2))
+
+
+def _skew(ca, v):
+    return ca.vertcat(ca.horzcat(0, -v[2], v[1]), ca.horzcat(v[2], 0, -v[0]), ca.horzcat(-v[1], v[0], 0))
+
+
+def _conj(ca, q):
+    return ca.vertcat(q[0], -q[1:4])
+
+
+def _vee_skew(ca, M):
+    return ca.vertcat(M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]) / 2
+
+
+def _tangent_in(ca, arg, x, d):
+    if arg.shape == (4,):
+        return _qmul(ca, x, ca.vertcat(1, d / 2))          # first order of q (x) exp(d/2)
+    R = _as_matrix(ca, arg, x)
+    return _flat(ca, R @ (ca.DM.eye(3) + _skew(ca, d)))
+
+
+def _tangent_out(ca, kind, y0, y, side):
+    if kind in (Kind.UNIT_QUAT, Kind.QUAT):
+        prod = _qmul(ca, _conj(ca, y0), y) if side == "right" else _qmul(ca, y, _conj(ca, y0))
+        return 2 * prod[1:4]
+    Y0, Y = ca.reshape(y0, 3, 3).T, ca.reshape(y, 3, 3).T
+    return _vee_skew(ca, Y0.T @ Y if side == "right" else Y @ Y0.T)
+
+
+def casadi_function(spec):
+    """casadi.Function(flat inputs..., d, y0) -> J (m x n) of attitude.casadi's SX Function."""
+    import casadi as ca
+    import attitude.casadi as C
+    base, arg = spec.base, spec.input
+    flats = [ca.SX.sym(a.name, a.size) for a in base.inputs]
+    d, i = ca.SX.sym("d", 3), [a.name for a in base.inputs].index(arg.name)
+    x = flats[i] if spec.cols == "ambient" else _tangent_in(ca, arg, flats[i], d)
+    mats = [_as_matrix(ca, a, x if j == i else f) for j, (a, f) in enumerate(zip(base.inputs, flats))]
+    outs = C.build_function(base.name)(*mats)
+    y = ca.vertcat(*[_flat(ca, o) for o in (outs if isinstance(outs, (list, tuple)) else [outs])])
+    y0, flat = ca.SX.sym("y0", y.numel()), y
+    if spec.rows != "ambient":
+        y = _tangent_out(ca, base.outputs[0].kind, y0, y, spec.rows)
+    J = ca.jacobian(y, flats[i] if spec.cols == "ambient" else d)
+    return ca.Function(f"J_{spec.base.name}", [*flats, d, y0], [J, flat])
+
+
+def casadi_jacobian(spec, xs):
+    """(N, m, n) Jacobians at the rows of xs (one (N, *shape) array per base input)."""
+    n_pts, (m, n) = len(xs[0]), spec.shape()
+    cols = [np.asarray(x, float).reshape(n_pts, -1).T for x in xs]
+    F = casadi_function(spec).map(n_pts)
+    size = sum(a.size for a in spec.base.outputs)
+    J, y = F(*cols, np.zeros((3, n_pts)), np.zeros((size, n_pts)))
+    if spec.rows != "ambient":
+        J, _ = F(*cols, np.zeros((3, n_pts)), y)
+    out = np.array(J, float).reshape(m, n_pts, n).transpose(1, 0, 2)
+    return np.linalg.inv(out) if spec.inverse else out
+
+
+# ---------------------------------------------------------------- central differences (NumPy)
+def _perturb(arg, x, mode, j, h):
+    if mode == "ambient":
+        x = x.copy()
+        x.flat[j] += h
+        return x
+    d = np.zeros(3)
+    d[j] = h
+    if arg.shape == (4,):
+        return kinds.quat_mul(x, kinds.rotvec_quat(d))
+    return (x.reshape(3, 3) @ kinds.quat_dcm(kinds.rotvec_quat(d))).reshape(x.shape)
+
+
+def _np_tangent_out(kind, y0, y, side):
+    if kind in (Kind.UNIT_QUAT, Kind.QUAT):
+        c0 = y0 * np.array([1, -1, -1, -1])
+        return 2 * (kinds.quat_mul(c0, y) if side == "right" else kinds.quat_mul(y, c0))[1:]
+    Y0, Y = y0.reshape(3, 3), y.reshape(3, 3)
+    M = Y0.T @ Y if side == "right" else Y @ Y0.T
+    return np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]]) / 2
+
+
+def central_difference(spec, f, row, h=1e-6):
+    """(m, n) central-difference Jacobian of f(*row) -> flat outputs at one point."""
+    i = [a.name for a in spec.base.inputs].index(spec.arg)
+    arg, x = spec.input, np.asarray(row[i], float)
+    size = float(np.abs(x).max())           # quaternions of any scale: a step relative to |q|
+    scale = size if arg.kind in ROTATIONS and size > 0 else max(1.0, size)
+    step = h * scale if spec.cols == "ambient" else h
+    y0 = f(*row)
+
+    def g(xp):
+        y = f(*[xp if k == i else r for k, r in enumerate(row)])
+        return y if spec.rows == "ambient" else _np_tangent_out(spec.base.outputs[0].kind, y0, y, spec.rows)
+    n = spec.shape()[1]
+    cols = [(g(_perturb(arg, x, spec.cols, j, step)) - g(_perturb(arg, x, spec.cols, j, -step))) / (2 * step)
+            for j in range(n)]
+    J = np.stack(cols, axis=-1)
+    return np.linalg.inv(J) if spec.inverse else J
+
+
+def error_eps(J, ref, eps=kinds.EPS["f64"]):
+    """Per point: max |J - ref| over the matrix, in eps of its largest reference entry."""
+    J, ref = np.asarray(J, float).reshape(len(ref), -1), np.asarray(ref, float).reshape(len(ref), -1)
+    scale = np.maximum(np.abs(ref).max(axis=1), np.finfo(float).tiny)
+    return np.abs(J - ref).max(axis=1) / (scale * eps)
