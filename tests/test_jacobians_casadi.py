@@ -15,7 +15,7 @@ gimbal lock) the C Jacobian must not be finite either."""
 import numpy as np
 import pytest
 
-import jacobian_modes as jm
+from bench import jacobian_modes as jm
 from derive import kinds
 from derive.cbuild import CFunction
 from targets import run_c

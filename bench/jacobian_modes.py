@@ -1,5 +1,5 @@
 """Reference Jacobians of the generated functions (issue 12 item 1), shared by
-tests/test_jacobians_casadi.py and tests/test_ekf_examples.py.
+tests/test_jacobians_casadi.py and bench/jacobian_bench.py.
 
 A Jacobian is taken of a base kernel's outputs (flattened row-major, all
 outputs in order) with respect to one of its inputs (row-major), each side
@@ -11,7 +11,8 @@ either *ambient* (the flat entries) or *tangent* (3 coordinates of a rotation):
 
 `casadi_jacobian` differentiates the SX Function of attitude.casadi (CasADi's
 AD, exact); `central_difference` perturbs any NumPy-callable implementation
-(the C through ctypes) with the same maps.  `spec_of` reads which base, input
+(the C through ctypes) with the same maps; `codegen_function` is the Jacobian
+as a CasADi user would code-generate it (d = 0 and y0 = y substituted).  `spec_of` reads which base, input
 and modes a `*_jacobian*` kernel of the registry stands for, from its name and
 the shape of its output (no table of the Jacobian kernels)."""
 import re
@@ -136,6 +137,19 @@ def casadi_function(spec):
         y = _tangent_out(ca, base.outputs[0].kind, y0, y, spec.rows)
     J = ca.jacobian(y, flats[i] if spec.cols == "ambient" else d)
     return ca.Function(f"J_{spec.base.name}", [*flats, d, y0], [J, flat])
+
+
+def codegen_function(spec, name):
+    """casadi.Function(name, the Jacobian kernel's inputs (flat), [J flat row-major])."""
+    import casadi as ca
+    f = casadi_function(spec)
+    flats = [ca.SX.sym(a.name, a.size) for a in spec.base.inputs]
+    d0, y_flat = ca.DM.zeros(3), f(*flats, ca.DM.zeros(3), ca.DM.zeros(f.size1_in(f.n_in() - 1)))[1]
+    J = f(*flats, d0, y_flat)[0]
+    J = ca.inv(J) if spec.inverse else J
+    keep = [a.name for a in spec.kernel.inputs]
+    return ca.Function(name, [x for a, x in zip(spec.base.inputs, flats) if a.name in keep], [_flat(ca, J)],
+                       keep, ["J"], {"cse": True})
 
 
 def casadi_jacobian(spec, xs):
