@@ -454,6 +454,8 @@ def write_plots(res, img_dir):
 
 KINEMATICS_LINK = ("Kinematics and strapdown kernels (issue 11) against textbook C, with a 400 Hz gyro-loop step: "
                    "[kinematics-benchmarks.md](kinematics-benchmarks.md) (`python -m bench.kinematics_bench`).")
+JACOBIAN_LINK = ("Jacobians (issue 12) against CasADi-generated C and hand-written manif-style forms: "
+                 "[jacobian-benchmarks.md](jacobian-benchmarks.md) (`python -m bench.jacobian_bench`).")
 
 
 def write(res, md_path, img_dir):
@@ -466,7 +468,7 @@ def write(res, md_path, img_dir):
         "do not edit by hand. " + ("**Quick run (reduced sizes): numbers are indicative only.** "
                                    if res["meta"]["quick"] else "")
         + f"Measured {res['meta']['started']}.", "",
-        KINEMATICS_LINK, "",
+        KINEMATICS_LINK, JACOBIAN_LINK, "",
         machine_section(res), "",
         goals_section(res), "",
     ]

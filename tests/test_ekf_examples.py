@@ -139,3 +139,20 @@ def test_casadi_filter_and_batch_tilt_converge(ekf_ca):
     assert np.degrees(err[0]) > 50 and np.degrees(err[-1]) < 0.15
     qb, ok = ekf_ca.batch_tilt(q0, samples)
     assert ok and tilt_deg(qb, q_true) < 0.05
+
+
+# ---------------------------------------------------------------- docs
+DOC_EXAMPLES = {"c.md": EXAMPLE, "python.md": ROOT / "examples" / "ekf_gravity_update.py",
+                "casadi.md": ROOT / "examples" / "ekf_gravity_casadi.py"}
+
+
+@pytest.mark.parametrize("page", sorted(DOC_EXAMPLES))
+def test_docs_jacobians_section_shows_the_tested_example(page):
+    """Every code block of the page's "Jacobians" section is a verbatim excerpt of the example run above."""
+    text = (ROOT / "docs" / page).read_text()
+    section = re.search(r"^## Jacobians\n(.*?)(?=^## |\Z)", text, flags=re.S | re.M)
+    assert section, f"docs/{page} has no '## Jacobians' section"
+    blocks = re.findall(r"```\w*\n(.*?)```", section[1], flags=re.S)
+    source = DOC_EXAMPLES[page].read_text()
+    assert blocks and all(b in source for b in blocks), [b for b in blocks if b not in source]
+    assert DOC_EXAMPLES[page].relative_to(ROOT).as_posix() in section[1]
