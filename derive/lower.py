@@ -114,7 +114,23 @@ def _cse(exprs, names):
 
 def _straight(targets, exprs, names):
     assigns, reduced = _cse(exprs, names)
-    return assigns + [Assign(t, e) for t, e in zip(targets, reduced)]
+    return _stable_order(assigns + [Assign(t, e) for t, e in zip(targets, reduced)])
+
+
+def _stable_order(assigns):
+    """Temporaries first, then the targets, unless a temporary uses a target of
+    the same run of Lets (a later Let's expression over an earlier target):
+    then each assignment moves just after what it uses (same order otherwise)."""
+    bound = {a.target for a in assigns}
+    done, out, pending = set(), [], list(assigns)
+    while pending:
+        i = next((i for i, a in enumerate(pending) if not (a.expr.free_symbols & bound) - done), None)
+        if i is None:
+            raise RuntimeError("cyclic assignments")
+        a = pending.pop(i)
+        out.append(a)
+        done.add(a.target)
+    return out
 
 
 def lower(kernel, precision):

@@ -50,6 +50,7 @@ class Kind(Enum):
     VECTOR = "vector"                   # any 3-vector
     ANGLE = "angle"                     # radians
     SCALAR = "scalar"
+    JACOBIAN = "Jacobian matrix"        # (m, n): d(all outputs, flat) / d(one input, flat), row-major
 
 
 @dataclass(frozen=True)
@@ -194,6 +195,7 @@ class Branch:
     exprs: tuple          # one expression per Cases target
     label: str = ""
     safe: tuple = ()      # ((symbol, safe value), ...) used when not taken
+    singular: bool = False   # a true singularity (gimbal lock): derivatives are NaN in this arm
 
 
 @dataclass(frozen=True)
@@ -224,6 +226,8 @@ class Kernel:
     conventions: tuple = C.DEFAULT   # keys of derive/conventions.py
     thresholds: dict = field(default_factory=dict)   # Symbol -> Threshold (or an iterable of Threshold)
     double_as_add: bool = False   # print 2*s as s + s (hand-optimisation hint)
+    nan_at: str = ""       # where the result is NaN by design (e.g. "gimbal lock"); callers inherit it
+    jacobian_of: tuple = None     # (kernel name, input name, "ambient" or "tangent") for a derivative
 
     def __post_init__(self):
         if not isinstance(self.thresholds, dict):
@@ -268,6 +272,7 @@ class Registry:
         domain = self._domain(kernel)
         self._check_thresholds(kernel)
         kernel.domain = domain
+        kernel.nan_at = kernel.nan_at or next((self[d].nan_at for d in kernel.called() if self[d].nan_at), "")
         self._kernels[kernel.name] = kernel
         self._thresholds.update({t.name: t for t in kernel.thresholds.values()})
         return kernel

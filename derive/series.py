@@ -40,6 +40,9 @@ class SwitchBounds:
     closed_amplification: float
 
 
+KNOWN = {}   # name -> SafeCoefficient, every one made (derive/jacobian_series.py finds their polynomials)
+
+
 @dataclass(frozen=True)
 class SafeCoefficient:
     name: str
@@ -49,6 +52,9 @@ class SafeCoefficient:
     form: sp.Expr = None     # evaluation form above the switch (None: the closed form)
     _bounds: dict = field(default_factory=dict, compare=False, repr=False)
     _mpmath: dict = field(default_factory=dict, compare=False, repr=False)   # lambdified once
+
+    def __post_init__(self):
+        KNOWN[self.name] = self
 
     def _mp(self, which):
         """f (closed form in t) or its Taylor polynomial (in u), as an mpmath function."""

@@ -14,7 +14,8 @@ registration order, callees first; `results` is the dict of derive_all):
     rotvec.py      rotation vector <-> quaternion / DCM;
     euler.py       the 12 Euler sequences and the rpy / att aliases;
     kinematics.py  derivatives, constant-rate updates, Euler-angle rates;
-    coning.py      the Bortz equation and N-sample coning compensation.
+    coning.py      the Bortz equation and N-sample coning compensation;
+    jacobians.py   a final pass: the Jacobian of every kernel (add_jacobians).
 
 A new family (e.g. modified Rodrigues parameters) is one module here with a
 `kernels(results)` function and one entry in FAMILIES; its derivation lives in
@@ -24,7 +25,7 @@ kernels by name.
 """
 from ..proof import LEDGER as L
 from ..registry import Registry
-from . import axis_angle, coning, euler, kinematics, quaternion, rotvec
+from . import axis_angle, coning, euler, jacobians, kinematics, quaternion, rotvec
 
 # Families whose registrations docs/derivations.md lists one line each (as it
 # always has); the "Registered functions" table there lists every kernel.
@@ -45,4 +46,4 @@ def build(results):
     for family in FAMILIES[len(LISTED):]:
         for k in family.kernels(results):
             reg.add(k)
-    return reg
+    return jacobians.add_jacobians(reg)     # after every family (also those merged later)

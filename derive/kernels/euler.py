@@ -61,9 +61,9 @@ def _lock_cases(targets, P1, P2, M1, M2, nP, nM, yx):
     one, zero = sp.Integer(1), sp.Integer(0)
     return Cases(targets, (
         Branch(nM <= LOCK * nP, (sp.atan2(2 * P1 * P2, P1**2 - P2**2), zero),
-               "lock: |M| = 0, first = 2 sigma, third 0", ((P1, one), (P2, zero))),
+               "lock: |M| = 0, first = 2 sigma, third 0", ((P1, one), (P2, zero)), singular=True),
         Branch(nP <= LOCK * nM, (sp.atan2(2 * M1 * M2, M1**2 - M2**2), zero),
-               "lock: |P| = 0, first = 2 delta, third 0", ((M1, one), (M2, zero))),
+               "lock: |P| = 0, first = 2 delta, third 0", ((M1, one), (M2, zero)), singular=True),
         Branch(sp.true, (sp.atan2(y1, x1), sp.atan2(y3, x3)), "regular",
                ((P1, one), (P2, zero), (M1, one), (M2, zero)))))
 
@@ -115,7 +115,7 @@ def k_dcm_to_euler(seq):
     total, finite = finite_guard(R_in.symbols(), 9, "sum9")
     third = Cases((r3, cc, ss, e2), (
         Branch(sp.And(finite, y3**2 + x3**2 <= LOCK_SQ), (zero, one, zero, mid),
-               "lock: n = 0, third angle 0"),
+               "lock: n = 0, third angle 0", singular=True),
         Branch(finite, (sp.atan2(y3, x3), x3, y3, mid), "regular", ((y3, zero), (x3, one))),
         Branch(sp.true, (sp.nan,) * 4, "non-finite entry: NaN")))
     first, (r1,) = let(["r1"], [sp.atan2(ex["yq"], ex["xq"]).xreplace({c3: cc, s3: ss})])

@@ -142,7 +142,7 @@ def k_omega_to_rates(seq, r):
                   "same NaN arm; CasADi derivatives there are 0, finite elsewhere).",
                   seed_eq="35 (extension)" if seq == "zxy" else "- (IV extension)",
                   domain=Domain.of("angles") & Domain.of("any", "omega"), conventions=R_BODY,
-                  thresholds=(RATE_LOCK, FINITE))   # |det J| <= one ulp of 1: lock
+                  thresholds=(RATE_LOCK, FINITE), nan_at="gimbal lock")   # |det J| <= one ulp of 1: lock
 
 
 def rate_aliases():

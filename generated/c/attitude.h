@@ -3881,6 +3881,6920 @@ void att_coning_rotvec_n6_f64(const double dtheta[18], double phi[3]);
  */
 void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3]);
 
+/**
+ * @brief Jacobian of skew with respect to v: J[i, j] = d out_i / d v_j, rows = S (9) flattened
+ * row-major, columns = v flattened row-major; d/dv in R^3. Derived from skew's steps (same
+ * branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all v.
+ * Seed equation: 41.
+ *
+ * @param[in]  v  vector; double[3]
+ * @param[out] J  d(S) / dv, row-major (9 outputs x 3 inputs); double[27], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_skew_jacobian_f64(const double v[3], double J[27]);
+
+/**
+ * @brief Jacobian of skew with respect to v: J[i, j] = d out_i / d v_j, rows = S (9) flattened
+ * row-major, columns = v flattened row-major; d/dv in R^3. Derived from skew's steps (same
+ * branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all v.
+ * Seed equation: 41.
+ *
+ * @param[in]  v  vector; float[3]
+ * @param[out] J  d(S) / dv, row-major (9 outputs x 3 inputs); float[27], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_skew_jacobian_f32(const float v[3], float J[27]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to k: J[i, j] = d out_i / d k_j, rows = v_rot
+ * (3) flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from rodrigues_rotate's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[in]  v      vector; double[3]
+ * @param[out] J      d(v_rot) / dk, row-major (3 outputs x 3 inputs); double[9], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 19 mul, 12 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_k_f64(const double k[3], double theta, const double v[3], double J[9]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to k: J[i, j] = d out_i / d k_j, rows = v_rot
+ * (3) flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from rodrigues_rotate's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[in]  v      vector; float[3]
+ * @param[out] J      d(v_rot) / dk, row-major (3 outputs x 3 inputs); float[9], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 19 mul, 12 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const float v[3], float J[9]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to theta: J[i, j] = d out_i / d theta_j, rows =
+ * v_rot (3) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[in]  v      vector; double[3]
+ * @param[out] J      d(v_rot) / dtheta, row-major (3 outputs x 1 inputs); double[3], element (i,
+ *                    j) at [1*i + j]
+ *
+ * @par Operations: 19 mul, 11 add, 2 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_theta_f64(const double k[3], double theta, const double v[3], double J[3]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to theta: J[i, j] = d out_i / d theta_j, rows =
+ * v_rot (3) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[in]  v      vector; float[3]
+ * @param[out] J      d(v_rot) / dtheta, row-major (3 outputs x 1 inputs); float[3], element (i, j)
+ *                    at [1*i + j]
+ *
+ * @par Operations: 19 mul, 11 add, 2 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, const float v[3], float J[3]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot
+ * (3) flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[in]  v      vector; double[3]
+ * @param[out] J      d(v_rot) / dv, row-major (3 outputs x 3 inputs); double[9], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 15 mul, 10 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_v_f64(const double k[3], double theta, const double v[3], double J[9]);
+
+/**
+ * @brief Jacobian of rodrigues_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot
+ * (3) flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 1, 10.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[in]  v      vector; float[3]
+ * @param[out] J      d(v_rot) / dv, row-major (3 outputs x 3 inputs); float[9], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 15 mul, 10 add, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const float v[3], float J[9]);
+
+/**
+ * @brief Jacobian of axis_angle_to_dcm with respect to k: J[i, j] = d out_i / d k_j, rows = R (9)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_dcm's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] J      d(R) / dk, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 6 mul, 1 add, 1 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_jacobian_k_f64(const double k[3], double theta, double J[27]);
+
+/**
+ * @brief Jacobian of axis_angle_to_dcm with respect to k: J[i, j] = d out_i / d k_j, rows = R (9)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_dcm's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] J      d(R) / dk, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 6 mul, 1 add, 1 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J[27]);
+
+/**
+ * @brief Jacobian of axis_angle_to_dcm with respect to theta: J[i, j] = d out_i / d theta_j, rows
+ * = R (9) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] J      d(R) / dtheta, row-major (9 outputs x 1 inputs); double[9], element (i, j) at
+ *                    [1*i + j]
+ *
+ * @par Operations: 14 mul, 9 add, 2 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_jacobian_theta_f64(const double k[3], double theta, double J[9]);
+
+/**
+ * @brief Jacobian of axis_angle_to_dcm with respect to theta: J[i, j] = d out_i / d theta_j, rows
+ * = R (9) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: |k| = 1.
+ * Seed equation: 2.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] J      d(R) / dtheta, row-major (9 outputs x 1 inputs); float[9], element (i, j) at
+ *                    [1*i + j]
+ *
+ * @par Operations: 14 mul, 9 add, 2 neg, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_dcm_jacobian_theta_f32(const float k[3], float theta, float J[9]);
+
+/**
+ * @brief Jacobian of axis_angle_to_quat with respect to k: J[i, j] = d out_i / d k_j, rows = q (4)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_quat's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] J      d(q) / dk, row-major (4 outputs x 3 inputs); double[12], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 1 mul, 1 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_jacobian_k_f64(const double k[3], double theta, double J[12]);
+
+/**
+ * @brief Jacobian of axis_angle_to_quat with respect to k: J[i, j] = d out_i / d k_j, rows = q (4)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_quat's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] J      d(q) / dk, row-major (4 outputs x 3 inputs); float[12], element (i, j) at
+ *                    [3*i + j]
+ *
+ * @par Operations: 1 mul, 1 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_jacobian_k_f32(const float k[3], float theta, float J[12]);
+
+/**
+ * @brief Jacobian of axis_angle_to_quat with respect to theta: J[i, j] = d out_i / d theta_j, rows
+ * = q (4) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; double[3]
+ * @param[in]  theta  rotation angle [rad]; double
+ * @param[out] J      d(q) / dtheta, row-major (4 outputs x 1 inputs); double[4], element (i, j) at
+ *                    [1*i + j]
+ *
+ * @par Operations: 6 mul, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_jacobian_theta_f64(const double k[3], double theta, double J[4]);
+
+/**
+ * @brief Jacobian of axis_angle_to_quat with respect to theta: J[i, j] = d out_i / d theta_j, rows
+ * = q (4) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: |k| = 1.
+ * Seed equation: 29, 30.
+ *
+ * @param[in]  k      unit rotation axis; float[3]
+ * @param[in]  theta  rotation angle [rad]; float
+ * @param[out] J      d(q) / dtheta, row-major (4 outputs x 1 inputs); float[4], element (i, j) at
+ *                    [1*i + j]
+ *
+ * @par Operations: 6 mul, 2 trans
+ * (worst-case path, called functions included)
+ */
+void att_axis_angle_to_quat_jacobian_theta_f32(const float k[3], float theta, float J[4]);
+
+/**
+ * @brief Jacobian of quat_to_dcm with respect to q: J[i, j] = d out_i / d q_j, rows = R (9)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_to_dcm_tangent_jacobian. Derived from quat_to_dcm's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(R) / dq, row-major (9 outputs x 4 inputs); double[36], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 7 mul, 3 add, 6 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_jacobian_f64(const double q[4], double J[36]);
+
+/**
+ * @brief Jacobian of quat_to_dcm with respect to q: J[i, j] = d out_i / d q_j, rows = R (9)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_to_dcm_tangent_jacobian. Derived from quat_to_dcm's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(R) / dq, row-major (9 outputs x 4 inputs); float[36], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 7 mul, 3 add, 6 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_jacobian_f32(const float q[4], float J[36]);
+
+/**
+ * @brief Jacobian of quat_multiply with respect to p: J[i, j] = d out_i / d p_j, rows = r (4)
+ * flattened row-major, columns = p flattened row-major; d/dp in R^4. Derived from quat_multiply's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(r) / dp, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_jacobian_p_f64(const double p[4], const double q[4], double J[16]);
+
+/**
+ * @brief Jacobian of quat_multiply with respect to p: J[i, j] = d out_i / d p_j, rows = r (4)
+ * flattened row-major, columns = p flattened row-major; d/dp in R^4. Derived from quat_multiply's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(r) / dp, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_jacobian_p_f32(const float p[4], const float q[4], float J[16]);
+
+/**
+ * @brief Jacobian of quat_multiply with respect to q: J[i, j] = d out_i / d q_j, rows = r (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_multiply's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(r) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_jacobian_q_f64(const double p[4], const double q[4], double J[16]);
+
+/**
+ * @brief Jacobian of quat_multiply with respect to q: J[i, j] = d out_i / d q_j, rows = r (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_multiply's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all p, q.
+ * Seed equation: 32.
+ *
+ * @param[in]  p  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(r) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_multiply_jacobian_q_f32(const float p[4], const float q[4], float J[16]);
+
+/**
+ * @brief Jacobian of quat_conjugate with respect to q: J[i, j] = d out_i / d q_j, rows = qc (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_conjugate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(qc) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_quat_conjugate_jacobian_f64(const double q[4], double J[16]);
+
+/**
+ * @brief Jacobian of quat_conjugate with respect to q: J[i, j] = d out_i / d q_j, rows = qc (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_conjugate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: all q.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(qc) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_quat_conjugate_jacobian_f32(const float q[4], float J[16]);
+
+/**
+ * @brief Jacobian of quat_normalize with respect to q: J[i, j] = d out_i / d q_j, rows = qn (4)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 30.
+ *
+ * @param[in]  q  non-zero quaternion; double[4]
+ * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_normalize_jacobian_f64(const double q[4], double J[16]);
+
+/**
+ * @brief Jacobian of quat_normalize with respect to q: J[i, j] = d out_i / d q_j, rows = qn (4)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z].
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 30.
+ *
+ * @param[in]  q  non-zero quaternion; float[4]
+ * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
+ *                j]
+ *
+ * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_normalize_jacobian_f32(const float q[4], float J[16]);
+
+/**
+ * @brief Jacobian of quat_rotate with respect to q: J[i, j] = d out_i / d q_j, rows = v_rot (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_rotate_tangent_jacobian_q. Derived from quat_rotate's steps (same branches; Taylor arms
+ * with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  v  vector; double[3]
+ * @param[out] J  d(v_rot) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 33 mul, 18 add, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_jacobian_q_f64(const double q[4], const double v[3], double J[12]);
+
+/**
+ * @brief Jacobian of quat_rotate with respect to q: J[i, j] = d out_i / d q_j, rows = v_rot (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_rotate_tangent_jacobian_q. Derived from quat_rotate's steps (same branches; Taylor arms
+ * with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  v  vector; float[3]
+ * @param[out] J  d(v_rot) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 33 mul, 18 add, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_jacobian_q_f32(const float q[4], const float v[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3)
+ * flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from quat_rotate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  v  vector; double[3]
+ * @param[out] J  d(v_rot) / dv, row-major (3 outputs x 3 inputs); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 27 mul, 12 add, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_jacobian_v_f64(const double q[4], const double v[3], double J[9]);
+
+/**
+ * @brief Jacobian of quat_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3)
+ * flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from quat_rotate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  v  vector; float[3]
+ * @param[out] J  d(v_rot) / dv, row-major (3 outputs x 3 inputs); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 27 mul, 12 add, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_jacobian_v_f32(const float q[4], const float v[3], float J[9]);
+
+/**
+ * @brief Jacobian of dcm_to_quat with respect to R: J[i, j] = d out_i / d R_j, rows = q (4)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_quat's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 31 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(q) / dR, row-major (4 outputs x 9 inputs); double[36], element (i, j) at [9*i +
+ *                j]
+ *
+ * @par Operations: 8 mul, 19 add, 41 neg, 3 div, 1 sqrt, 15 cmp, 8 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_quat_jacobian_f64(const double R[9], double J[36]);
+
+/**
+ * @brief Jacobian of dcm_to_quat with respect to R: J[i, j] = d out_i / d R_j, rows = q (4)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_quat's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 31 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(q) / dR, row-major (4 outputs x 9 inputs); float[36], element (i, j) at [9*i +
+ *                j]
+ *
+ * @par Operations: 8 mul, 19 add, 41 neg, 3 div, 1 sqrt, 15 cmp, 8 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36]);
+
+/**
+ * @brief Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi.
+ * Seed equation: 29, 23.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); double[12], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_quat_jacobian_f64(const double phi[3], double J[12]);
+
+/**
+ * @brief Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi.
+ * Seed equation: 29, 23.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); float[12], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
+
+/**
+ * @brief Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi.
+ * Seed equation: 22, 24, 37.
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_jacobian_f64(const double phi[3], double J[27]);
+
+/**
+ * @brief Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi.
+ * Seed equation: 22, 24, 37.
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27]);
+
+/**
+ * @brief Jacobian of rotvec_to_dcm_small with respect to phi: J[i, j] = d out_i / d phi_j, rows =
+ * R (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm_small's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: small |phi|.
+ * Seed equation: 25 (approximation).
+ *
+ * @param[in]  phi  rotation vector theta*axis; double[3]
+ * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_small_jacobian_f64(const double phi[3], double J[27]);
+
+/**
+ * @brief Jacobian of rotvec_to_dcm_small with respect to phi: J[i, j] = d out_i / d phi_j, rows =
+ * R (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm_small's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: small |phi|.
+ * Seed equation: 25 (approximation).
+ *
+ * @param[in]  phi  rotation vector theta*axis; float[3]
+ * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27]);
+
+/**
+ * @brief Jacobian of quat_to_rotvec with respect to q: J[i, j] = d out_i / d q_j, rows = phi (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_rotvec with respect to q: J[i, j] = d out_i / d q_j, rows = phi (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_rotvec with respect to R: J[i, j] = d out_i / d R_j, rows = phi (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rotvec's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 24 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * 12 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rotvec_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_rotvec with respect to R: J[i, j] = d out_i / d R_j, rows = phi (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rotvec's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 24 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * 12 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_xyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_xyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyz_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_xzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_xzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzy_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_yxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_yxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxz_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 22 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_yzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 22 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_yzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzx_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_zxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 36.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_zxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 36.
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 3 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxy_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_zyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_zyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyx_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_xyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_xyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyx_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_xzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_xzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_xzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_xzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzx_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzx_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_yxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_yxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxy_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_yzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_yzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_yzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_yzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzy_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 19 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzy_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_zxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_zxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxz_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); double[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_dcm_jacobian_f64(const double angles[3], double J[27]);
+
+/**
+ * @brief Jacobian of euler_zyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows
+ * = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived
+ * from euler_zyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(R) / dangles, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 9 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_dcm_jacobian_f32(const float angles[3], float J[27]);
+
+/**
+ * @brief Jacobian of euler_zyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); double[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_quat_jacobian_f64(const double angles[3], double J[12]);
+
+/**
+ * @brief Jacobian of euler_zyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyz_to_quat's steps (same branches; Taylor arms with their own derived
+ * series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[out] J       d(q) / dangles, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 4 neg, 6 trans
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
+ * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
+ *                [4*i + j]
+ *
+ * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyz_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles
+ * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: - (IV).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
+ *                [9*i + j]
+ *
+ * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of rpy_to_dcm with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = R (9)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from rpy_to_dcm's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[out] J    d(R) / drpy, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_dcm_jacobian_f64(const double rpy[3], double J[27]);
+
+/**
+ * @brief Jacobian of rpy_to_dcm with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = R (9)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from rpy_to_dcm's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[out] J    d(R) / drpy, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_dcm_jacobian_f32(const float rpy[3], float J[27]);
+
+/**
+ * @brief Jacobian of rpy_to_quat with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = q (4)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[out] J    d(q) / drpy, row-major (4 outputs x 3 inputs); double[12], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_quat_jacobian_f64(const double rpy[3], double J[12]);
+
+/**
+ * @brief Jacobian of rpy_to_quat with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = q (4)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 34 (inverse).
+ *
+ * @param[in]  rpy  [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[out] J    d(q) / drpy, row-major (4 outputs x 3 inputs); float[12], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 18 mul, 8 add, 5 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12]);
+
+/**
+ * @brief Jacobian of quat_to_rpy with respect to q: J[i, j] = d out_i / d q_j, rows = rpy (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_jacobian_f64(const double q[4], double J[12]);
+
+/**
+ * @brief Jacobian of quat_to_rpy with respect to q: J[i, j] = d out_i / d q_j, rows = rpy (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor
+ * arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
+ *                + j]
+ *
+ * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_to_rpy with respect to R: J[i, j] = d out_i / d R_j, rows = rpy (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rpy's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 34.
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(rpy) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rpy_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_rpy with respect to R: J[i, j] = d out_i / d R_j, rows = rpy (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rpy's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 34.
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(rpy) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_rpy_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of att_to_dcm with respect to att: J[i, j] = d out_i / d att_j, rows = R (9)
+ * flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from att_to_dcm's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  double[3]
+ * @param[out] J    d(R) / datt, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_att_to_dcm_jacobian_f64(const double att[3], double J[27]);
+
+/**
+ * @brief Jacobian of att_to_dcm with respect to att: J[i, j] = d out_i / d att_j, rows = R (9)
+ * flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from att_to_dcm's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all angles.
+ * Seed equation: 35.
+ *
+ * @param[in]  att  [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                  float[3]
+ * @param[out] J    d(R) / datt, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
+ *                  [3*i + j]
+ *
+ * @par Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_att_to_dcm_jacobian_f32(const float att[3], float J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_att with respect to R: J[i, j] = d out_i / d R_j, rows = att (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_att's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(att) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_att_jacobian_f64(const double R[9], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_to_att with respect to R: J[i, j] = d out_i / d R_j, rows = att (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_att's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: R orthonormal, det R = 1.
+ * Seed equation: 35 (inverted).
+ *
+ * @param[in]  R  rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[out] J  d(att) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
+ *                + j]
+ *
+ * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_to_att_jacobian_f32(const float R[9], float J[27]);
+
+/**
+ * @brief Jacobian of quat_derivative with respect to q: J[i, j] = d out_i / d q_j, rows = qdot (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: all q, omega.
+ * Seed equation: - (32 applied).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(qdot) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at
+ *                    [4*i + j]
+ *
+ * @par Operations: 3 mul, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_derivative_jacobian_q_f64(const double q[4], const double omega[3], double J[16]);
+
+/**
+ * @brief Jacobian of quat_derivative with respect to q: J[i, j] = d out_i / d q_j, rows = qdot (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: all q, omega.
+ * Seed equation: - (32 applied).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(qdot) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at
+ *                    [4*i + j]
+ *
+ * @par Operations: 3 mul, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_derivative_jacobian_q_f32(const float q[4], const float omega[3], float J[16]);
+
+/**
+ * @brief Jacobian of quat_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * qdot (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: all q, omega.
+ * Seed equation: - (32 applied).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(qdot) / domega, row-major (4 outputs x 3 inputs); double[12], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_derivative_jacobian_omega_f64(const double q[4], const double omega[3], double J[12]);
+
+/**
+ * @brief Jacobian of quat_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * qdot (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: all q, omega.
+ * Seed equation: - (32 applied).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(qdot) / domega, row-major (4 outputs x 3 inputs); float[12], element (i, j)
+ *                    at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_quat_derivative_jacobian_omega_f32(const float q[4], const float omega[3], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_derivative with respect to R: J[i, j] = d out_i / d R_j, rows = Rdot (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from dcm_derivative's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all R, omega.
+ * Seed equation: - (21 applied).
+ *
+ * @param[in]  R      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(Rdot) / dR, row-major (9 outputs x 9 inputs); double[81], element (i, j) at
+ *                    [9*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_dcm_derivative_jacobian_R_f64(const double R[9], const double omega[3], double J[81]);
+
+/**
+ * @brief Jacobian of dcm_derivative with respect to R: J[i, j] = d out_i / d R_j, rows = Rdot (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from dcm_derivative's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all R, omega.
+ * Seed equation: - (21 applied).
+ *
+ * @param[in]  R      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(Rdot) / dR, row-major (9 outputs x 9 inputs); float[81], element (i, j) at
+ *                    [9*i + j]
+ *
+ * @par Operations: 3 neg
+ * (worst-case path, called functions included)
+ */
+void att_dcm_derivative_jacobian_R_f32(const float R[9], const float omega[3], float J[81]);
+
+/**
+ * @brief Jacobian of dcm_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * Rdot (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all R, omega.
+ * Seed equation: - (21 applied).
+ *
+ * @param[in]  R      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(Rdot) / domega, row-major (9 outputs x 3 inputs); double[27], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 9 neg
+ * (worst-case path, called functions included)
+ */
+void att_dcm_derivative_jacobian_omega_f64(const double R[9], const double omega[3], double J[27]);
+
+/**
+ * @brief Jacobian of dcm_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * Rdot (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all R, omega.
+ * Seed equation: - (21 applied).
+ *
+ * @param[in]  R      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(Rdot) / domega, row-major (9 outputs x 3 inputs); float[27], element (i, j)
+ *                    at [3*i + j]
+ *
+ * @par Operations: 9 neg
+ * (worst-case path, called functions included)
+ */
+void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3], float J[27]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next
+ * (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j)
+ *                    at [4*i + j]
+ *
+ * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_q_f64(const double q[4], const double omega[3], double dt, double J[16]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next
+ * (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
+ * (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j)
+ *                    at [4*i + j]
+ *
+ * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * q_next (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); double[12], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * 17 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_omega_f64(const double q[4], const double omega[3], double dt, double J[12]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * q_next (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); float[12], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * 17 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next
+ * (4) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); double[4], element (i, j)
+ *                    at [1*i + j]
+ *
+ * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * 17 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_dt_f64(const double q[4], const double omega[3], double dt, double J[4]);
+
+/**
+ * @brief Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next
+ * (4) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
+ * [rad/s].
+ * Domain: |q| = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  q      unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); float[4], element (i, j)
+ *                    at [1*i + j]
+ *
+ * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * 17 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to R: J[i, j] = d out_i / d R_j, rows = R_next (9)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(R_next) / dR, row-major (9 outputs x 9 inputs); double[81], element (i, j)
+ *                    at [9*i + j]
+ *
+ * @par Operations: 34 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_R_f64(const double R[9], const double omega[3], double dt, double J[81]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to R: J[i, j] = d out_i / d R_j, rows = R_next (9)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(R_next) / dR, row-major (9 outputs x 9 inputs); float[81], element (i, j)
+ *                    at [9*i + j]
+ *
+ * @par Operations: 34 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], float dt, float J[81]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * R_next (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); double[27], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_omega_f64(const double R[9], const double omega[3], double dt, double J[27]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * R_next (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); float[27], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next
+ * (9) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[in]  dt     time step [s]; double
+ * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); double[9], element (i, j)
+ *                    at [1*i + j]
+ *
+ * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_dt_f64(const double R[9], const double omega[3], double dt, double J[9]);
+
+/**
+ * @brief Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next
+ * (9) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: R orthonormal, det R = 1, all finite omega, dt.
+ * Seed equation: 25 (extension: exact, not first order).
+ *
+ * @param[in]  R      rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[in]  dt     time step [s]; float
+ * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); float[9], element (i, j)
+ *                    at [1*i + j]
+ *
+ * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included)
+ */
+void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9]);
+
+/**
+ * @brief Jacobian of euler_xyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyz_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyz_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzy_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzy_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxz_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxz_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzx_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzx_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxy_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxy_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyx_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyx_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xyx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyx_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyx_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xyx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xyx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_xzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_xzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_xzx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzx_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzx_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzx_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_xzx_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_xzx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yxy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxy_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxy_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yxy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yxy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_yzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_yzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_yzy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzy_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzy_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzy_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_yzy_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_yzy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zxz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxz_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxz_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zxz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zxz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_rates_to_omega_jacobian_angles_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of euler_zyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; double[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_rates_to_omega_jacobian_rates_f64(const double angles[3], const double rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of euler_zyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d
+ * rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in
+ * R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rates.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  rates   Euler angle rates in sequence order [rad/s]; float[3]
+ * @param[out] J       d(omega) / drates, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_euler_zyz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyz_rates_jacobian_angles_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyz_rates with respect to angles: J[i, j] = d out_i / d
+ * angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles
+ * in R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / dangles, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; double[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyz_rates_jacobian_omega_f64(const double angles[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_euler_zyz_rates with respect to omega: J[i, j] = d out_i / d
+ * omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in
+ * R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: - (IV extension).
+ *
+ * @param[in]  angles  Euler angles in sequence order [rad]; float[3]
+ * @param[in]  omega   body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J       d(rates) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_euler_zyz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of rpy_rates_to_omega with respect to rpy: J[i, j] = d out_i / d rpy_j, rows =
+ * omega (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rpy_rates.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy        [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[in]  rpy_rates  [roll rate, pitch rate, yaw rate] [rad/s]; double[3]
+ * @param[out] J          d(omega) / drpy, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                        j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_f64(const double rpy[3], const double rpy_rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of rpy_rates_to_omega with respect to rpy: J[i, j] = d out_i / d rpy_j, rows =
+ * omega (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rpy_rates.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy        [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[in]  rpy_rates  [roll rate, pitch rate, yaw rate] [rad/s]; float[3]
+ * @param[out] J          d(omega) / drpy, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                        j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_f32(const float rpy[3], const float rpy_rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of rpy_rates_to_omega with respect to rpy_rates: J[i, j] = d out_i / d
+ * rpy_rates_j, rows = omega (3) flattened row-major, columns = rpy_rates flattened row-major;
+ * d/drpy_rates in R^3. Derived from rpy_rates_to_omega's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rpy_rates.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy        [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[in]  rpy_rates  [roll rate, pitch rate, yaw rate] [rad/s]; double[3]
+ * @param[out] J          d(omega) / drpy_rates, row-major (3 outputs x 3 inputs); double[9],
+ *                        element (i, j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_rates_f64(const double rpy[3], const double rpy_rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of rpy_rates_to_omega with respect to rpy_rates: J[i, j] = d out_i / d
+ * rpy_rates_j, rows = omega (3) flattened row-major, columns = rpy_rates flattened row-major;
+ * d/drpy_rates in R^3. Derived from rpy_rates_to_omega's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all rpy_rates.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy        [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[in]  rpy_rates  [roll rate, pitch rate, yaw rate] [rad/s]; float[3]
+ * @param[out] J          d(omega) / drpy_rates, row-major (3 outputs x 3 inputs); float[9],
+ *                        element (i, j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_rates_f32(const float rpy[3], const float rpy_rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_rpy_rates with respect to rpy: J[i, j] = d out_i / d rpy_j, rows =
+ * rpy_rates (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived
+ * from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived series). NaN
+ * at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy    [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(rpy_rates) / drpy, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_rpy_rates_jacobian_rpy_f64(const double rpy[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_rpy_rates with respect to rpy: J[i, j] = d out_i / d rpy_j, rows =
+ * rpy_rates (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived
+ * from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived series). NaN
+ * at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy    [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(rpy_rates) / drpy, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_rpy_rates_jacobian_rpy_f32(const float rpy[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_rpy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = rpy_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy    [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); double[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(rpy_rates) / domega, row-major (3 outputs x 3 inputs); double[9], element
+ *                    (i, j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_rpy_rates_jacobian_omega_f64(const double rpy[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_rpy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = rpy_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: -.
+ *
+ * @param[in]  rpy    [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll); float[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(rpy_rates) / domega, row-major (3 outputs x 3 inputs); float[9], element
+ *                    (i, j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_rpy_rates_jacobian_omega_f32(const float rpy[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of att_rates_to_omega with respect to att: J[i, j] = d out_i / d att_j, rows =
+ * omega (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from
+ * att_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all att_rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att        [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta)
+ *                        Ry(gamma); double[3]
+ * @param[in]  att_rates  [pitch rate, roll rate, yaw rate] [rad/s]; double[3]
+ * @param[out] J          d(omega) / datt, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                        j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_att_rates_to_omega_jacobian_att_f64(const double att[3], const double att_rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of att_rates_to_omega with respect to att: J[i, j] = d out_i / d att_j, rows =
+ * omega (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from
+ * att_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all att_rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att        [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta)
+ *                        Ry(gamma); float[3]
+ * @param[in]  att_rates  [pitch rate, roll rate, yaw rate] [rad/s]; float[3]
+ * @param[out] J          d(omega) / datt, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                        j) at [3*i + j]
+ *
+ * @par Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_att_rates_to_omega_jacobian_att_f32(const float att[3], const float att_rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of att_rates_to_omega with respect to att_rates: J[i, j] = d out_i / d
+ * att_rates_j, rows = omega (3) flattened row-major, columns = att_rates flattened row-major;
+ * d/datt_rates in R^3. Derived from att_rates_to_omega's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all att_rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att        [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta)
+ *                        Ry(gamma); double[3]
+ * @param[in]  att_rates  [pitch rate, roll rate, yaw rate] [rad/s]; double[3]
+ * @param[out] J          d(omega) / datt_rates, row-major (3 outputs x 3 inputs); double[9],
+ *                        element (i, j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_att_rates_to_omega_jacobian_att_rates_f64(const double att[3], const double att_rates[3], double J[9]);
+
+/**
+ * @brief Jacobian of att_rates_to_omega with respect to att_rates: J[i, j] = d out_i / d
+ * att_rates_j, rows = omega (3) flattened row-major, columns = att_rates flattened row-major;
+ * d/datt_rates in R^3. Derived from att_rates_to_omega's steps (same branches; Taylor arms with
+ * their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all att_rates.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att        [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta)
+ *                        Ry(gamma); float[3]
+ * @param[in]  att_rates  [pitch rate, roll rate, yaw rate] [rad/s]; float[3]
+ * @param[out] J          d(omega) / datt_rates, row-major (3 outputs x 3 inputs); float[9],
+ *                        element (i, j) at [3*i + j]
+ *
+ * @par Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs
+ * (worst-case path, called functions included)
+ */
+void att_att_rates_to_omega_jacobian_att_rates_f32(const float att[3], const float att_rates[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_att_rates with respect to att: J[i, j] = d out_i / d att_j, rows =
+ * att_rates (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived
+ * from omega_to_att_rates's steps (same branches; Taylor arms with their own derived series). NaN
+ * at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att    [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                    double[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(att_rates) / datt, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_att_rates_jacobian_att_f64(const double att[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_att_rates with respect to att: J[i, j] = d out_i / d att_j, rows =
+ * att_rates (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived
+ * from omega_to_att_rates's steps (same branches; Taylor arms with their own derived series). NaN
+ * at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att    [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                    float[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(att_rates) / datt, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_att_rates_jacobian_att_f32(const float att[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of omega_to_att_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = att_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_att_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att    [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                    double[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; double[3]
+ * @param[out] J      d(att_rates) / domega, row-major (3 outputs x 3 inputs); double[9], element
+ *                    (i, j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_att_rates_jacobian_omega_f64(const double att[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of omega_to_att_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = att_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_att_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity
+ * (body frame) [rad/s].
+ * Domain: all angles, all omega.
+ * Seed equation: 35 (extension).
+ *
+ * @param[in]  att    [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma);
+ *                    float[3]
+ * @param[in]  omega  body angular velocity [rad/s], body frame; float[3]
+ * @param[out] J      d(att_rates) / domega, row-major (3 outputs x 3 inputs); float[9], element
+ *                    (i, j) at [3*i + j]
+ *
+ * @par Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs
+ * (worst-case path, called functions included)
+ */
+void att_omega_to_att_rates_jacobian_omega_f32(const float att[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of rotvec_derivative with respect to phi: J[i, j] = d out_i / d phi_j, rows =
+ * phi_dot (3) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi with |phi| < 2 pi, all omega.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  phi    rotation vector theta*axis, |phi| < 2 pi; double[3]
+ * @param[in]  omega  body angular rate [rad/s] (R^T dR/dt = [omega]x); double[3]
+ * @param[out] J      d(phi_dot) / dphi, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 83 mul, 61 add, 3 neg, 7 div, 2 sqrt, 2 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_derivative_jacobian_phi_f64(const double phi[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of rotvec_derivative with respect to phi: J[i, j] = d out_i / d phi_j, rows =
+ * phi_dot (3) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi with |phi| < 2 pi, all omega.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  phi    rotation vector theta*axis, |phi| < 2 pi; float[3]
+ * @param[in]  omega  body angular rate [rad/s] (R^T dR/dt = [omega]x); float[3]
+ * @param[out] J      d(phi_dot) / dphi, row-major (3 outputs x 3 inputs); float[9], element (i, j)
+ *                    at [3*i + j]
+ *
+ * @par Operations: 83 mul, 61 add, 3 neg, 7 div, 2 sqrt, 2 trans, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_derivative_jacobian_phi_f32(const float phi[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of rotvec_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = phi_dot (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi with |phi| < 2 pi, all omega.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  phi    rotation vector theta*axis, |phi| < 2 pi; double[3]
+ * @param[in]  omega  body angular rate [rad/s] (R^T dR/dt = [omega]x); double[3]
+ * @param[out] J      d(phi_dot) / domega, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 40 mul, 27 add, 3 neg, 2 div, 1 sqrt, 1 trans, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_derivative_jacobian_omega_f64(const double phi[3], const double omega[3], double J[9]);
+
+/**
+ * @brief Jacobian of rotvec_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows
+ * = phi_dot (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float; switch points derived for float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite phi with |phi| < 2 pi, all omega.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  phi    rotation vector theta*axis, |phi| < 2 pi; float[3]
+ * @param[in]  omega  body angular rate [rad/s] (R^T dR/dt = [omega]x); float[3]
+ * @param[out] J      d(phi_dot) / domega, row-major (3 outputs x 3 inputs); float[9], element (i,
+ *                    j) at [3*i + j]
+ *
+ * @par Operations: 40 mul, 27 add, 3 neg, 2 div, 1 sqrt, 1 trans, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_rotvec_derivative_jacobian_omega_f32(const float phi[3], const float omega[3], float J[9]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n1 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived
+ * from coning_rotvec_n1's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  1 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[3], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 3 inputs); double[9], element (i,
+ *                     j) at [3*i + j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n1_jacobian_f64(const double dtheta[3], double J[9]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n1 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived
+ * from coning_rotvec_n1's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  1 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[3], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 3 inputs); float[9], element (i, j)
+ *                     at [3*i + j]
+ *
+ * @par Operations: none
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n1_jacobian_f32(const float dtheta[3], float J[9]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n2 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^6. Derived
+ * from coning_rotvec_n2's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  2 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[6], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 6 inputs); double[18], element (i,
+ *                     j) at [6*i + j]
+ *
+ * @par Operations: 6 mul, 6 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n2_jacobian_f64(const double dtheta[6], double J[18]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n2 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^6. Derived
+ * from coning_rotvec_n2's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  2 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[6], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 6 inputs); float[18], element (i,
+ *                     j) at [6*i + j]
+ *
+ * @par Operations: 6 mul, 6 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n2_jacobian_f32(const float dtheta[6], float J[18]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n3 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^9. Derived
+ * from coning_rotvec_n3's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  3 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[9], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 9 inputs); double[27], element (i,
+ *                     j) at [9*i + j]
+ *
+ * @par Operations: 12 mul, 3 add, 9 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n3_jacobian_f64(const double dtheta[9], double J[27]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n3 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^9. Derived
+ * from coning_rotvec_n3's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  3 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[9], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 9 inputs); float[27], element (i,
+ *                     j) at [9*i + j]
+ *
+ * @par Operations: 12 mul, 3 add, 9 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n3_jacobian_f32(const float dtheta[9], float J[27]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n4 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^12. Derived
+ * from coning_rotvec_n4's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  4 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[12], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 12 inputs); double[36], element (i,
+ *                     j) at [12*i + j]
+ *
+ * @par Operations: 18 mul, 6 add, 12 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n4_jacobian_f64(const double dtheta[12], double J[36]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n4 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^12. Derived
+ * from coning_rotvec_n4's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  4 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[12], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 12 inputs); float[36], element (i,
+ *                     j) at [12*i + j]
+ *
+ * @par Operations: 18 mul, 6 add, 12 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n4_jacobian_f32(const float dtheta[12], float J[36]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n5 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^15. Derived
+ * from coning_rotvec_n5's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  5 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[15], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 15 inputs); double[45], element (i,
+ *                     j) at [15*i + j]
+ *
+ * @par Operations: 24 mul, 9 add, 15 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n5_jacobian_f64(const double dtheta[15], double J[45]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n5 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^15. Derived
+ * from coning_rotvec_n5's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  5 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[15], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 15 inputs); float[45], element (i,
+ *                     j) at [15*i + j]
+ *
+ * @par Operations: 24 mul, 9 add, 15 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n5_jacobian_f32(const float dtheta[15], float J[45]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n6 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^18. Derived
+ * from coning_rotvec_n6's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  6 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); double[18], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 18 inputs); double[54], element (i,
+ *                     j) at [18*i + j]
+ *
+ * @par Operations: 30 mul, 12 add, 18 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n6_jacobian_f64(const double dtheta[18], double J[54]);
+
+/**
+ * @brief Jacobian of coning_rotvec_n6 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows
+ * = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^18. Derived
+ * from coning_rotvec_n6's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: all finite dtheta.
+ * Seed equation: - (extends 25).
+ *
+ * @param[in]  dtheta  6 gyro angle increments over equal subintervals [rad], row i = increment i
+ *                     (oldest first); float[18], element (i, j) at [3*i + j]
+ * @param[out] J       d(phi) / ddtheta, row-major (3 outputs x 18 inputs); float[54], element (i,
+ *                     j) at [18*i + j]
+ *
+ * @par Operations: 30 mul, 12 add, 18 neg
+ * (worst-case path, called functions included)
+ */
+void att_coning_rotvec_n6_jacobian_f32(const float dtheta[18], float J[54]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q
+ * (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(R) / d dtheta, row-major (9 outputs x 3); double[27], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 169 mul, 84 add, 6 neg, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_tangent_jacobian_f64(const double q[4], double J[27]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q
+ * (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(R) / d dtheta, row-major (9 outputs x 3); float[27], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 169 mul, 84 add, 6 neg, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E
+ * = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[in]  v  vector; double[3]
+ * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 87 mul, 45 add, 3 neg, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E
+ * = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: |q| = 1.
+ * Seed equation: 33.
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[in]  v  vector; float[3]
+ * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 87 mul, 45 add, 3 neg, 1 call
+ * (worst-case path, called functions included)
+ */
+void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_rotvec: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian
+ * times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_rotvec: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian
+ * times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 29, 30 (inverted).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (generalised).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
+ *                [3*i + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
+ * and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: - (IV).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
+ *                + j]
+ *
+ * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: double.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; double[4]
+ * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
+
+/**
+ * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ *
+ * Precision: float.
+ * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+ * Domain: q != 0 (any finite scale).
+ * Seed equation: 34 (corrected: atan2).
+ *
+ * @param[in]  q  unit quaternion [w, x, y, z]; float[4]
+ * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
+ *                j]
+ *
+ * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * (worst-case path, called functions included)
+ */
+void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9]);
+
 #ifdef __cplusplus
 }
 #endif

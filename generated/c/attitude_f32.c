@@ -4625,3 +4625,15570 @@ void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3])
     phi[1] = cz*dtheta50 + dtheta01 + dtheta11 + dtheta21 + dtheta31 + dtheta41 + dtheta51 - cx*dtheta52;
     phi[2] = cx*dtheta51 + dtheta02 + dtheta12 + dtheta22 + dtheta32 + dtheta42 + dtheta52 - cy*dtheta50;
 }
+
+/*
+ * Jacobian of skew with respect to v: J[i, j] = d out_i / d v_j, rows = S (9) flattened
+ * row-major, columns = v flattened row-major; d/dv in R^3. Derived from skew's steps (same
+ * branches; Taylor arms with their own derived series).
+ * Operations: none (worst-case path, called functions included).
+ */
+void att_skew_jacobian_f32(const float v[3], float J[27])
+{
+    (void)v;
+    J[0] = 0.0F;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = 0.0F;
+    J[5] = -1.0F;
+    J[6] = 0.0F;
+    J[7] = 1.0F;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = 0.0F;
+    J[11] = 1.0F;
+    J[12] = 0.0F;
+    J[13] = 0.0F;
+    J[14] = 0.0F;
+    J[15] = -1.0F;
+    J[16] = 0.0F;
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = -1.0F;
+    J[20] = 0.0F;
+    J[21] = 1.0F;
+    J[22] = 0.0F;
+    J[23] = 0.0F;
+    J[24] = 0.0F;
+    J[25] = 0.0F;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of rodrigues_rotate with respect to k: J[i, j] = d out_i / d k_j, rows = v_rot (3)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from rodrigues_rotate's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 19 mul, 12 add, 2 trans (worst-case path, called functions included).
+ */
+void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const float v[3], float J[9])
+{
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float v0 = v[0];
+    const float v1 = v[1];
+    const float v2 = v[2];
+    const float c = cosf(theta);
+    const float zt0 = 1.0F - c;
+    const float s = sinf(theta);
+    const float d = zt0*(k0*v0 + k1*v1 + k2*v2);
+    const float D_d_0 = v0*zt0;
+    const float D_d_1 = v1*zt0;
+    const float D_d_2 = v2*zt0;
+    const float zt1 = s*v2;
+    const float zt2 = s*v1;
+    const float zt3 = s*v0;
+    J[0] = D_d_0*k0 + d;
+    J[1] = D_d_1*k0 + zt1;
+    J[2] = D_d_2*k0 - zt2;
+    J[3] = D_d_0*k1 - zt1;
+    J[4] = D_d_1*k1 + d;
+    J[5] = D_d_2*k1 + zt3;
+    J[6] = D_d_0*k2 + zt2;
+    J[7] = D_d_1*k2 - zt3;
+    J[8] = D_d_2*k2 + d;
+}
+
+/*
+ * Jacobian of rodrigues_rotate with respect to theta: J[i, j] = d out_i / d theta_j, rows =
+ * v_rot (3) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 19 mul, 11 add, 2 neg, 2 trans (worst-case path, called functions included).
+ */
+void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, const float v[3], float J[3])
+{
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float v0 = v[0];
+    const float v1 = v[1];
+    const float v2 = v[2];
+    const float D_c_0 = -sinf(theta);
+    const float D_s_0 = cosf(theta);
+    const float D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2);
+    J[0] = D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1);
+    J[1] = D_c_0*v1 + D_d_0*k1 + D_s_0*(k2*v0 - k0*v2);
+    J[2] = D_c_0*v2 + D_d_0*k2 + D_s_0*(k0*v1 - k1*v0);
+}
+
+/*
+ * Jacobian of rodrigues_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3)
+ * flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from
+ * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 15 mul, 10 add, 2 trans (worst-case path, called functions included).
+ */
+void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const float v[3], float J[9])
+{
+    (void)v;
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float c = cosf(theta);
+    const float zt0 = 1.0F - c;
+    const float s = sinf(theta);
+    const float D_d_0 = k0*zt0;
+    const float D_d_1 = k1*zt0;
+    const float D_d_2 = k2*zt0;
+    const float zt1 = k2*s;
+    const float zt2 = k1*s;
+    const float zt3 = k0*s;
+    J[0] = D_d_0*k0 + c;
+    J[1] = D_d_1*k0 - zt1;
+    J[2] = D_d_2*k0 + zt2;
+    J[3] = D_d_0*k1 + zt1;
+    J[4] = D_d_1*k1 + c;
+    J[5] = D_d_2*k1 - zt3;
+    J[6] = D_d_0*k2 - zt2;
+    J[7] = D_d_1*k2 + zt3;
+    J[8] = D_d_2*k2 + c;
+}
+
+/*
+ * Jacobian of axis_angle_to_dcm with respect to k: J[i, j] = d out_i / d k_j, rows = R (9)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_dcm's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 6 mul, 1 add, 1 neg, 2 trans (worst-case path, called functions included).
+ */
+void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J[27])
+{
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float c = cosf(theta);
+    const float s = sinf(theta);
+    const float oc = 1.0F - c;
+    const float zt0 = k0*oc;
+    const float zt1 = k1*oc;
+    const float zt2 = -s;
+    const float zt3 = k2*oc;
+    J[0] = 2.0F*zt0;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = zt1;
+    J[4] = zt0;
+    J[5] = zt2;
+    J[6] = zt3;
+    J[7] = s;
+    J[8] = zt0;
+    J[9] = zt1;
+    J[10] = zt0;
+    J[11] = s;
+    J[12] = 0.0F;
+    J[13] = 2.0F*zt1;
+    J[14] = 0.0F;
+    J[15] = zt2;
+    J[16] = zt3;
+    J[17] = zt1;
+    J[18] = zt3;
+    J[19] = zt2;
+    J[20] = zt0;
+    J[21] = s;
+    J[22] = zt3;
+    J[23] = zt1;
+    J[24] = 0.0F;
+    J[25] = 0.0F;
+    J[26] = 2.0F*zt3;
+}
+
+/*
+ * Jacobian of axis_angle_to_dcm with respect to theta: J[i, j] = d out_i / d theta_j, rows = R
+ * (9) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 14 mul, 9 add, 2 neg, 2 trans (worst-case path, called functions included).
+ */
+void att_axis_angle_to_dcm_jacobian_theta_f32(const float k[3], float theta, float J[9])
+{
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float D_c_0 = -sinf(theta);
+    const float D_s_0 = cosf(theta);
+    const float D_oc_0 = -D_c_0;
+    const float zt0 = D_s_0*k2;
+    const float zt1 = D_oc_0*k0;
+    const float zt2 = k1*zt1;
+    const float zt3 = D_s_0*k1;
+    const float zt4 = k2*zt1;
+    const float zt5 = D_s_0*k0;
+    const float zt6 = D_oc_0*k1*k2;
+    J[0] = D_oc_0*(k0*k0 - 1.0F);
+    J[1] = zt2 - zt0;
+    J[2] = zt3 + zt4;
+    J[3] = zt0 + zt2;
+    J[4] = D_oc_0*(k1*k1 - 1.0F);
+    J[5] = zt6 - zt5;
+    J[6] = zt4 - zt3;
+    J[7] = zt5 + zt6;
+    J[8] = D_oc_0*(k2*k2 - 1.0F);
+}
+
+/*
+ * Jacobian of axis_angle_to_quat with respect to k: J[i, j] = d out_i / d k_j, rows = q (4)
+ * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
+ * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_quat's
+ * steps (same branches; Taylor arms with their own derived series).
+ * Operations: 1 mul, 1 trans (worst-case path, called functions included).
+ */
+void att_axis_angle_to_quat_jacobian_k_f32(const float k[3], float theta, float J[12])
+{
+    (void)k;
+    const float s = sinf(0.5F*theta);
+    J[0] = 0.0F;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = s;
+    J[4] = 0.0F;
+    J[5] = 0.0F;
+    J[6] = 0.0F;
+    J[7] = s;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = 0.0F;
+    J[11] = s;
+}
+
+/*
+ * Jacobian of axis_angle_to_quat with respect to theta: J[i, j] = d out_i / d theta_j, rows = q
+ * (4) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
+ * axis_angle_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 6 mul, 2 trans (worst-case path, called functions included).
+ */
+void att_axis_angle_to_quat_jacobian_theta_f32(const float k[3], float theta, float J[4])
+{
+    const float k0 = k[0];
+    const float k1 = k[1];
+    const float k2 = k[2];
+    const float zt0 = 0.5F*theta;
+    const float D_c_0 = -0.5F*sinf(zt0);
+    const float D_s_0 = 0.5F*cosf(zt0);
+    J[0] = D_c_0;
+    J[1] = D_s_0*k0;
+    J[2] = D_s_0*k1;
+    J[3] = D_s_0*k2;
+}
+
+/*
+ * Jacobian of quat_to_dcm with respect to q: J[i, j] = d out_i / d q_j, rows = R (9) flattened
+ * row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form
+ * extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_to_dcm_tangent_jacobian. Derived from quat_to_dcm's steps (same branches; Taylor arms
+ * with their own derived series).
+ * Operations: 7 mul, 3 add, 6 neg (worst-case path, called functions included).
+ */
+void att_quat_to_dcm_jacobian_f32(const float q[4], float J[36])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float t1 = 2.0F*q1;
+    const float t2 = 2.0F*q2;
+    const float t3 = 2.0F*q3;
+    const float zt0 = 2.0F*q2;
+    const float zt1 = -t2 - zt0;
+    const float zt2 = -2.0F*q3 - t3;
+    const float zt3 = 2.0F*q1;
+    const float zt4 = 2.0F*q0;
+    const float zt5 = -zt4;
+    const float zt6 = -t1 - zt3;
+    J[0] = 0.0F;
+    J[1] = 0.0F;
+    J[2] = zt1;
+    J[3] = zt2;
+    J[4] = -t3;
+    J[5] = t2;
+    J[6] = zt3;
+    J[7] = zt5;
+    J[8] = t2;
+    J[9] = t3;
+    J[10] = zt4;
+    J[11] = zt3;
+    J[12] = t3;
+    J[13] = t2;
+    J[14] = zt3;
+    J[15] = zt4;
+    J[16] = 0.0F;
+    J[17] = zt6;
+    J[18] = 0.0F;
+    J[19] = zt2;
+    J[20] = -t1;
+    J[21] = zt5;
+    J[22] = t3;
+    J[23] = zt0;
+    J[24] = -t2;
+    J[25] = t3;
+    J[26] = zt5;
+    J[27] = zt3;
+    J[28] = t1;
+    J[29] = zt4;
+    J[30] = t3;
+    J[31] = zt0;
+    J[32] = 0.0F;
+    J[33] = zt6;
+    J[34] = zt1;
+    J[35] = 0.0F;
+}
+
+/*
+ * Jacobian of quat_multiply with respect to p: J[i, j] = d out_i / d p_j, rows = r (4) flattened
+ * row-major, columns = p flattened row-major; d/dp in R^4. Derived from quat_multiply's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 3 neg (worst-case path, called functions included).
+ */
+void att_quat_multiply_jacobian_p_f32(const float p[4], const float q[4], float J[16])
+{
+    (void)p;
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float zt0 = -q1;
+    const float zt1 = -q2;
+    const float zt2 = -q3;
+    J[0] = q0;
+    J[1] = zt0;
+    J[2] = zt1;
+    J[3] = zt2;
+    J[4] = q1;
+    J[5] = q0;
+    J[6] = q3;
+    J[7] = zt1;
+    J[8] = q2;
+    J[9] = zt2;
+    J[10] = q0;
+    J[11] = q1;
+    J[12] = q3;
+    J[13] = q2;
+    J[14] = zt0;
+    J[15] = q0;
+}
+
+/*
+ * Jacobian of quat_multiply with respect to q: J[i, j] = d out_i / d q_j, rows = r (4) flattened
+ * row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_multiply's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 3 neg (worst-case path, called functions included).
+ */
+void att_quat_multiply_jacobian_q_f32(const float p[4], const float q[4], float J[16])
+{
+    (void)q;
+    const float p0 = p[0];
+    const float p1 = p[1];
+    const float p2 = p[2];
+    const float p3 = p[3];
+    const float zt0 = -p1;
+    const float zt1 = -p2;
+    const float zt2 = -p3;
+    J[0] = p0;
+    J[1] = zt0;
+    J[2] = zt1;
+    J[3] = zt2;
+    J[4] = p1;
+    J[5] = p0;
+    J[6] = zt2;
+    J[7] = p2;
+    J[8] = p2;
+    J[9] = p3;
+    J[10] = p0;
+    J[11] = zt0;
+    J[12] = p3;
+    J[13] = zt1;
+    J[14] = p1;
+    J[15] = p0;
+}
+
+/*
+ * Jacobian of quat_conjugate with respect to q: J[i, j] = d out_i / d q_j, rows = qc (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from
+ * quat_conjugate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: none (worst-case path, called functions included).
+ */
+void att_quat_conjugate_jacobian_f32(const float q[4], float J[16])
+{
+    (void)q;
+    J[0] = 1.0F;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = 0.0F;
+    J[5] = -1.0F;
+    J[6] = 0.0F;
+    J[7] = 0.0F;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = -1.0F;
+    J[11] = 0.0F;
+    J[12] = 0.0F;
+    J[13] = 0.0F;
+    J[14] = 0.0F;
+    J[15] = -1.0F;
+}
+
+/*
+ * Jacobian of quat_normalize with respect to q: J[i, j] = d out_i / d q_j, rows = qn (4)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    const float D_n2r_0 = 2.0F*q0;
+    const float D_n2r_1 = 2.0F*q1;
+    const float D_n2r_2 = 2.0F*q2;
+    const float D_n2r_3 = 2.0F*q3;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float n2;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
+    }
+    float D_b0_0;
+    float D_b0_1;
+    float D_b0_2;
+    float D_b0_3;
+    float D_b1_0;
+    float D_b1_1;
+    float D_b1_2;
+    float D_b1_3;
+    float D_b2_0;
+    float D_b2_1;
+    float D_b2_2;
+    float D_b2_3;
+    float D_b3_0;
+    float D_b3_1;
+    float D_b3_2;
+    float D_b3_3;
+    float D_n2_0;
+    float D_n2_1;
+    float D_n2_2;
+    float D_n2_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_b0_0 = 1.0F;
+        D_b0_1 = 0.0F;
+        D_b0_2 = 0.0F;
+        D_b0_3 = 0.0F;
+        D_b1_0 = 0.0F;
+        D_b1_1 = 1.0F;
+        D_b1_2 = 0.0F;
+        D_b1_3 = 0.0F;
+        D_b2_0 = 0.0F;
+        D_b2_1 = 0.0F;
+        D_b2_2 = 1.0F;
+        D_b2_3 = 0.0F;
+        D_b3_0 = 0.0F;
+        D_b3_1 = 0.0F;
+        D_b3_2 = 0.0F;
+        D_b3_3 = 1.0F;
+        D_n2_0 = D_n2r_0;
+        D_n2_1 = D_n2r_1;
+        D_n2_2 = D_n2r_2;
+        D_n2_3 = D_n2r_3;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u1;
+        const float zt6 = 2.0F*u2;
+        const float zt7 = 2.0F*u3;
+        D_b0_0 = D_u0_0;
+        D_b0_1 = D_u0_1;
+        D_b0_2 = D_u0_2;
+        D_b0_3 = D_u0_3;
+        D_b1_0 = D_u1_0;
+        D_b1_1 = D_u1_1;
+        D_b1_2 = D_u1_2;
+        D_b1_3 = D_u1_3;
+        D_b2_0 = D_u2_0;
+        D_b2_1 = D_u2_1;
+        D_b2_2 = D_u2_2;
+        D_b2_3 = D_u2_3;
+        D_b3_0 = D_u3_0;
+        D_b3_1 = D_u3_1;
+        D_b3_2 = D_u3_2;
+        D_b3_3 = D_u3_3;
+        D_n2_0 = D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7;
+        D_n2_1 = D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7;
+        D_n2_2 = D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7;
+        D_n2_3 = D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7;
+    }
+    const float inv = 1.0F/sqrtf(n2);
+    const float zt8 = 0.5F*inv/n2;
+    const float D_inv_0 = -D_n2_0*zt8;
+    const float D_inv_1 = -D_n2_1*zt8;
+    const float D_inv_2 = -D_n2_2*zt8;
+    const float D_inv_3 = -D_n2_3*zt8;
+    J[0] = D_b0_0*inv + D_inv_0*b0;
+    J[1] = D_b0_1*inv + D_inv_1*b0;
+    J[2] = D_b0_2*inv + D_inv_2*b0;
+    J[3] = D_b0_3*inv + D_inv_3*b0;
+    J[4] = D_b1_0*inv + D_inv_0*b1;
+    J[5] = D_b1_1*inv + D_inv_1*b1;
+    J[6] = D_b1_2*inv + D_inv_2*b1;
+    J[7] = D_b1_3*inv + D_inv_3*b1;
+    J[8] = D_b2_0*inv + D_inv_0*b2;
+    J[9] = D_b2_1*inv + D_inv_1*b2;
+    J[10] = D_b2_2*inv + D_inv_2*b2;
+    J[11] = D_b2_3*inv + D_inv_3*b2;
+    J[12] = D_b3_0*inv + D_inv_0*b3;
+    J[13] = D_b3_1*inv + D_inv_1*b3;
+    J[14] = D_b3_2*inv + D_inv_2*b3;
+    J[15] = D_b3_3*inv + D_inv_3*b3;
+}
+
+/*
+ * Jacobian of quat_rotate with respect to q: J[i, j] = d out_i / d q_j, rows = v_rot (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous); the attitude-error form is
+ * quat_rotate_tangent_jacobian_q. Derived from quat_rotate's steps (same branches; Taylor arms
+ * with their own derived series).
+ * Operations: 33 mul, 18 add, 3 neg (worst-case path, called functions included).
+ */
+void att_quat_rotate_jacobian_q_f32(const float q[4], const float v[3], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float v0 = v[0];
+    const float v1 = v[1];
+    const float v2 = v[2];
+    const float zt0 = q2*v2;
+    const float zt1 = q3*v0;
+    const float zt2 = q1*v1;
+    const float tx = zt0 - q3*v1;
+    const float ty = zt1 - q1*v2;
+    const float tz = zt2 - q2*v0;
+    const float D_tx_3 = -v1;
+    const float D_ty_1 = -v2;
+    const float D_tz_2 = -v0;
+    const float D_sx_1 = q2*v1 - D_ty_1*q3;
+    const float D_sx_2 = D_tz_2*q2 + q0*v2 + tz;
+    const float D_sx_3 = D_tx_3*q0 - ty - zt1;
+    const float D_sy_1 = D_ty_1*q0 - tz - zt2;
+    const float D_sy_2 = q3*v2 - D_tz_2*q1;
+    const float D_sy_3 = D_tx_3*q3 + q0*v0 + tx;
+    const float D_sz_1 = D_ty_1*q1 + q0*v1 + ty;
+    const float D_sz_2 = D_tz_2*q0 - tx - zt0;
+    const float D_sz_3 = q1*v0 - D_tx_3*q2;
+    J[0] = 2.0F*tx;
+    J[1] = 2.0F*D_sx_1;
+    J[2] = 2.0F*D_sx_2;
+    J[3] = 2.0F*D_sx_3;
+    J[4] = 2.0F*ty;
+    J[5] = 2.0F*D_sy_1;
+    J[6] = 2.0F*D_sy_2;
+    J[7] = 2.0F*D_sy_3;
+    J[8] = 2.0F*tz;
+    J[9] = 2.0F*D_sz_1;
+    J[10] = 2.0F*D_sz_2;
+    J[11] = 2.0F*D_sz_3;
+}
+
+/*
+ * Jacobian of quat_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3)
+ * flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from quat_rotate's
+ * steps (same branches; Taylor arms with their own derived series).
+ * Operations: 27 mul, 12 add, 3 neg (worst-case path, called functions included).
+ */
+void att_quat_rotate_jacobian_v_f32(const float q[4], const float v[3], float J[9])
+{
+    (void)v;
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float D_tx_1 = -q3;
+    const float D_ty_2 = -q1;
+    const float D_tz_0 = -q2;
+    const float D_sx_0 = D_tz_0*q2 - q3*q3;
+    const float D_sx_1 = D_tx_1*q0 + q1*q2;
+    const float D_sx_2 = q0*q2 - D_ty_2*q3;
+    const float D_sy_0 = q0*q3 - D_tz_0*q1;
+    const float D_sy_1 = D_tx_1*q3 - q1*q1;
+    const float D_sy_2 = D_ty_2*q0 + q2*q3;
+    const float D_sz_0 = D_tz_0*q0 + q1*q3;
+    const float D_sz_1 = q0*q1 - D_tx_1*q2;
+    const float D_sz_2 = D_ty_2*q1 - q2*q2;
+    const float D_gx_0 = D_sx_0 + 0.5F;
+    const float D_gy_1 = D_sy_1 + 0.5F;
+    const float D_gz_2 = D_sz_2 + 0.5F;
+    J[0] = 2.0F*D_gx_0;
+    J[1] = 2.0F*D_sx_1;
+    J[2] = 2.0F*D_sx_2;
+    J[3] = 2.0F*D_sy_0;
+    J[4] = 2.0F*D_gy_1;
+    J[5] = 2.0F*D_sy_2;
+    J[6] = 2.0F*D_sz_0;
+    J[7] = 2.0F*D_sz_1;
+    J[8] = 2.0F*D_gz_2;
+}
+
+/*
+ * Jacobian of dcm_to_quat with respect to R: J[i, j] = d out_i / d R_j, rows = q (4) flattened
+ * row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as
+ * written off the rotations (it depends on the branch taken there); only J applied to tangent
+ * directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_quat's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 8 mul, 19 add, 41 neg, 3 div, 1 sqrt, 15 cmp, 8 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float zt0 = R11 + R22;
+    const float sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0;
+    const float hp = R00 + 1.0F;
+    const float hs = zt0;
+    const float hm = 1.0F - R00;
+    const float hd = R11 - R22;
+    const float t0 = hp + hs;
+    const float t1 = hp - hs;
+    const float t2 = hd + hm;
+    const float t3 = hm - hd;
+    float qw;
+    float D_root0;
+    float D_root1;
+    float D_root2;
+    float D_root3;
+    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
+        const float zt1 = sqrtf(t0);
+        qw = 0.5F*zt1;
+        D_root0 = zt1;
+        D_root1 = 1.0F;
+        D_root2 = 1.0F;
+        D_root3 = 1.0F;
+    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
+        const float zt2 = sqrtf(t1);
+        qw = 0.5F*(R21 - R12)/zt2;
+        D_root0 = 1.0F;
+        D_root1 = zt2;
+        D_root2 = 1.0F;
+        D_root3 = 1.0F;
+    } else if (t2 >= t3) {  /* q2 largest */
+        const float zt3 = sqrtf(t2);
+        qw = 0.5F*(R02 - R20)/zt3;
+        D_root0 = 1.0F;
+        D_root1 = 1.0F;
+        D_root2 = zt3;
+        D_root3 = 1.0F;
+    } else {  /* q3 largest */
+        const float zt4 = sqrtf(t3);
+        qw = 0.5F*(R10 - R01)/zt4;
+        D_root0 = 1.0F;
+        D_root1 = 1.0F;
+        D_root2 = 1.0F;
+        D_root3 = zt4;
+    }
+    float D_qw_0;
+    float D_qw_1;
+    float D_qw_2;
+    float D_qw_3;
+    float D_qw_4;
+    float D_qw_5;
+    float D_qw_6;
+    float D_qw_7;
+    float D_qw_8;
+    float D_qx_0;
+    float D_qx_1;
+    float D_qx_2;
+    float D_qx_3;
+    float D_qx_4;
+    float D_qx_5;
+    float D_qx_6;
+    float D_qx_7;
+    float D_qx_8;
+    float D_qy_0;
+    float D_qy_1;
+    float D_qy_2;
+    float D_qy_3;
+    float D_qy_4;
+    float D_qy_5;
+    float D_qy_6;
+    float D_qy_7;
+    float D_qy_8;
+    float D_qz_0;
+    float D_qz_1;
+    float D_qz_2;
+    float D_qz_3;
+    float D_qz_4;
+    float D_qz_5;
+    float D_qz_6;
+    float D_qz_7;
+    float D_qz_8;
+    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
+        const float zt5 = 1.0F/D_root0;
+        const float zt6 = 0.25F*zt5;
+        const float zt7 = 0.25F/(D_root0*D_root0*D_root0);
+        const float zt8 = -zt7*(R21 - R12);
+        const float zt9 = 0.5F*zt5;
+        const float zt10 = -zt9;
+        const float zt11 = -zt7*(R02 - R20);
+        const float zt12 = -zt7*(R10 - R01);
+        D_qw_0 = zt6;
+        D_qw_1 = 0.0F;
+        D_qw_2 = 0.0F;
+        D_qw_3 = 0.0F;
+        D_qw_4 = zt6;
+        D_qw_5 = 0.0F;
+        D_qw_6 = 0.0F;
+        D_qw_7 = 0.0F;
+        D_qw_8 = zt6;
+        D_qx_0 = zt8;
+        D_qx_1 = 0.0F;
+        D_qx_2 = 0.0F;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt8;
+        D_qx_5 = zt10;
+        D_qx_6 = 0.0F;
+        D_qx_7 = zt9;
+        D_qx_8 = zt8;
+        D_qy_0 = zt11;
+        D_qy_1 = 0.0F;
+        D_qy_2 = zt9;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt11;
+        D_qy_5 = 0.0F;
+        D_qy_6 = zt10;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt11;
+        D_qz_0 = zt12;
+        D_qz_1 = zt10;
+        D_qz_2 = 0.0F;
+        D_qz_3 = zt9;
+        D_qz_4 = zt12;
+        D_qz_5 = 0.0F;
+        D_qz_6 = 0.0F;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt12;
+    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
+        const float zt13 = 0.25F/(D_root1*D_root1*D_root1);
+        const float zt14 = zt13*(R21 - R12);
+        const float zt15 = 1.0F/D_root1;
+        const float zt16 = 0.5F*zt15;
+        const float zt17 = 0.25F*zt15;
+        const float zt18 = -zt17;
+        const float zt19 = zt13*(R01 + R10);
+        const float zt20 = zt13*(R02 + R20);
+        D_qw_0 = -zt14;
+        D_qw_1 = 0.0F;
+        D_qw_2 = 0.0F;
+        D_qw_3 = 0.0F;
+        D_qw_4 = zt14;
+        D_qw_5 = -zt16;
+        D_qw_6 = 0.0F;
+        D_qw_7 = zt16;
+        D_qw_8 = zt14;
+        D_qx_0 = zt17;
+        D_qx_1 = 0.0F;
+        D_qx_2 = 0.0F;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt18;
+        D_qx_5 = 0.0F;
+        D_qx_6 = 0.0F;
+        D_qx_7 = 0.0F;
+        D_qx_8 = zt18;
+        D_qy_0 = -zt19;
+        D_qy_1 = zt16;
+        D_qy_2 = 0.0F;
+        D_qy_3 = zt16;
+        D_qy_4 = zt19;
+        D_qy_5 = 0.0F;
+        D_qy_6 = 0.0F;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt19;
+        D_qz_0 = -zt20;
+        D_qz_1 = 0.0F;
+        D_qz_2 = zt16;
+        D_qz_3 = 0.0F;
+        D_qz_4 = zt20;
+        D_qz_5 = 0.0F;
+        D_qz_6 = zt16;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt20;
+    } else if (t2 >= t3) {  /* q2 largest */
+        const float zt21 = 0.25F/(D_root2*D_root2*D_root2);
+        const float zt22 = zt21*(R02 - R20);
+        const float zt23 = 1.0F/D_root2;
+        const float zt24 = 0.5F*zt23;
+        const float zt25 = zt21*(R01 + R10);
+        const float zt26 = 0.25F*zt23;
+        const float zt27 = -zt26;
+        const float zt28 = zt21*(R12 + R21);
+        D_qw_0 = zt22;
+        D_qw_1 = 0.0F;
+        D_qw_2 = zt24;
+        D_qw_3 = 0.0F;
+        D_qw_4 = -zt22;
+        D_qw_5 = 0.0F;
+        D_qw_6 = -zt24;
+        D_qw_7 = 0.0F;
+        D_qw_8 = zt22;
+        D_qx_0 = zt25;
+        D_qx_1 = zt24;
+        D_qx_2 = 0.0F;
+        D_qx_3 = zt24;
+        D_qx_4 = -zt25;
+        D_qx_5 = 0.0F;
+        D_qx_6 = 0.0F;
+        D_qx_7 = 0.0F;
+        D_qx_8 = zt25;
+        D_qy_0 = zt27;
+        D_qy_1 = 0.0F;
+        D_qy_2 = 0.0F;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt26;
+        D_qy_5 = 0.0F;
+        D_qy_6 = 0.0F;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt27;
+        D_qz_0 = zt28;
+        D_qz_1 = 0.0F;
+        D_qz_2 = 0.0F;
+        D_qz_3 = 0.0F;
+        D_qz_4 = -zt28;
+        D_qz_5 = zt24;
+        D_qz_6 = 0.0F;
+        D_qz_7 = zt24;
+        D_qz_8 = zt28;
+    } else {  /* q3 largest */
+        const float zt29 = 0.25F/(D_root3*D_root3*D_root3);
+        const float zt30 = zt29*(R10 - R01);
+        const float zt31 = 1.0F/D_root3;
+        const float zt32 = 0.5F*zt31;
+        const float zt33 = zt29*(R02 + R20);
+        const float zt34 = zt29*(R12 + R21);
+        const float zt35 = 0.25F*zt31;
+        const float zt36 = -zt35;
+        D_qw_0 = zt30;
+        D_qw_1 = -zt32;
+        D_qw_2 = 0.0F;
+        D_qw_3 = zt32;
+        D_qw_4 = zt30;
+        D_qw_5 = 0.0F;
+        D_qw_6 = 0.0F;
+        D_qw_7 = 0.0F;
+        D_qw_8 = -zt30;
+        D_qx_0 = zt33;
+        D_qx_1 = 0.0F;
+        D_qx_2 = zt32;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt33;
+        D_qx_5 = 0.0F;
+        D_qx_6 = zt32;
+        D_qx_7 = 0.0F;
+        D_qx_8 = -zt33;
+        D_qy_0 = zt34;
+        D_qy_1 = 0.0F;
+        D_qy_2 = 0.0F;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt34;
+        D_qy_5 = zt32;
+        D_qy_6 = 0.0F;
+        D_qy_7 = zt32;
+        D_qy_8 = -zt34;
+        D_qz_0 = zt36;
+        D_qz_1 = 0.0F;
+        D_qz_2 = 0.0F;
+        D_qz_3 = 0.0F;
+        D_qz_4 = zt36;
+        D_qz_5 = 0.0F;
+        D_qz_6 = 0.0F;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt35;
+    }
+    float D_w_0;
+    float D_w_1;
+    float D_w_2;
+    float D_w_3;
+    float D_w_4;
+    float D_w_5;
+    float D_w_6;
+    float D_w_7;
+    float D_w_8;
+    float D_x_0;
+    float D_x_1;
+    float D_x_2;
+    float D_x_3;
+    float D_x_4;
+    float D_x_5;
+    float D_x_6;
+    float D_x_7;
+    float D_x_8;
+    float D_y_0;
+    float D_y_1;
+    float D_y_2;
+    float D_y_3;
+    float D_y_4;
+    float D_y_5;
+    float D_y_6;
+    float D_y_7;
+    float D_y_8;
+    float D_z_0;
+    float D_z_1;
+    float D_z_2;
+    float D_z_3;
+    float D_z_4;
+    float D_z_5;
+    float D_z_6;
+    float D_z_7;
+    float D_z_8;
+    if ((qw < 0.0F) && (fabsf(sum9) <= 9.0F)) {  /* w < 0 */
+        D_w_0 = -D_qw_0;
+        D_w_1 = -D_qw_1;
+        D_w_2 = -D_qw_2;
+        D_w_3 = -D_qw_3;
+        D_w_4 = -D_qw_4;
+        D_w_5 = -D_qw_5;
+        D_w_6 = -D_qw_6;
+        D_w_7 = -D_qw_7;
+        D_w_8 = -D_qw_8;
+        D_x_0 = -D_qx_0;
+        D_x_1 = -D_qx_1;
+        D_x_2 = -D_qx_2;
+        D_x_3 = -D_qx_3;
+        D_x_4 = -D_qx_4;
+        D_x_5 = -D_qx_5;
+        D_x_6 = -D_qx_6;
+        D_x_7 = -D_qx_7;
+        D_x_8 = -D_qx_8;
+        D_y_0 = -D_qy_0;
+        D_y_1 = -D_qy_1;
+        D_y_2 = -D_qy_2;
+        D_y_3 = -D_qy_3;
+        D_y_4 = -D_qy_4;
+        D_y_5 = -D_qy_5;
+        D_y_6 = -D_qy_6;
+        D_y_7 = -D_qy_7;
+        D_y_8 = -D_qy_8;
+        D_z_0 = -D_qz_0;
+        D_z_1 = -D_qz_1;
+        D_z_2 = -D_qz_2;
+        D_z_3 = -D_qz_3;
+        D_z_4 = -D_qz_4;
+        D_z_5 = -D_qz_5;
+        D_z_6 = -D_qz_6;
+        D_z_7 = -D_qz_7;
+        D_z_8 = -D_qz_8;
+    } else if (fabsf(sum9) <= 9.0F) {  /* w >= 0 */
+        D_w_0 = D_qw_0;
+        D_w_1 = D_qw_1;
+        D_w_2 = D_qw_2;
+        D_w_3 = D_qw_3;
+        D_w_4 = D_qw_4;
+        D_w_5 = D_qw_5;
+        D_w_6 = D_qw_6;
+        D_w_7 = D_qw_7;
+        D_w_8 = D_qw_8;
+        D_x_0 = D_qx_0;
+        D_x_1 = D_qx_1;
+        D_x_2 = D_qx_2;
+        D_x_3 = D_qx_3;
+        D_x_4 = D_qx_4;
+        D_x_5 = D_qx_5;
+        D_x_6 = D_qx_6;
+        D_x_7 = D_qx_7;
+        D_x_8 = D_qx_8;
+        D_y_0 = D_qy_0;
+        D_y_1 = D_qy_1;
+        D_y_2 = D_qy_2;
+        D_y_3 = D_qy_3;
+        D_y_4 = D_qy_4;
+        D_y_5 = D_qy_5;
+        D_y_6 = D_qy_6;
+        D_y_7 = D_qy_7;
+        D_y_8 = D_qy_8;
+        D_z_0 = D_qz_0;
+        D_z_1 = D_qz_1;
+        D_z_2 = D_qz_2;
+        D_z_3 = D_qz_3;
+        D_z_4 = D_qz_4;
+        D_z_5 = D_qz_5;
+        D_z_6 = D_qz_6;
+        D_z_7 = D_qz_7;
+        D_z_8 = D_qz_8;
+    } else {  /* non-finite entry: NaN */
+        D_w_0 = NAN;
+        D_w_1 = NAN;
+        D_w_2 = NAN;
+        D_w_3 = NAN;
+        D_w_4 = NAN;
+        D_w_5 = NAN;
+        D_w_6 = NAN;
+        D_w_7 = NAN;
+        D_w_8 = NAN;
+        D_x_0 = NAN;
+        D_x_1 = NAN;
+        D_x_2 = NAN;
+        D_x_3 = NAN;
+        D_x_4 = NAN;
+        D_x_5 = NAN;
+        D_x_6 = NAN;
+        D_x_7 = NAN;
+        D_x_8 = NAN;
+        D_y_0 = NAN;
+        D_y_1 = NAN;
+        D_y_2 = NAN;
+        D_y_3 = NAN;
+        D_y_4 = NAN;
+        D_y_5 = NAN;
+        D_y_6 = NAN;
+        D_y_7 = NAN;
+        D_y_8 = NAN;
+        D_z_0 = NAN;
+        D_z_1 = NAN;
+        D_z_2 = NAN;
+        D_z_3 = NAN;
+        D_z_4 = NAN;
+        D_z_5 = NAN;
+        D_z_6 = NAN;
+        D_z_7 = NAN;
+        D_z_8 = NAN;
+    }
+    J[0] = D_w_0;
+    J[1] = D_w_1;
+    J[2] = D_w_2;
+    J[3] = D_w_3;
+    J[4] = D_w_4;
+    J[5] = D_w_5;
+    J[6] = D_w_6;
+    J[7] = D_w_7;
+    J[8] = D_w_8;
+    J[9] = D_x_0;
+    J[10] = D_x_1;
+    J[11] = D_x_2;
+    J[12] = D_x_3;
+    J[13] = D_x_4;
+    J[14] = D_x_5;
+    J[15] = D_x_6;
+    J[16] = D_x_7;
+    J[17] = D_x_8;
+    J[18] = D_y_0;
+    J[19] = D_y_1;
+    J[20] = D_y_2;
+    J[21] = D_y_3;
+    J[22] = D_y_4;
+    J[23] = D_y_5;
+    J[24] = D_y_6;
+    J[25] = D_y_7;
+    J[26] = D_y_8;
+    J[27] = D_z_0;
+    J[28] = D_z_1;
+    J[29] = D_z_2;
+    J[30] = D_z_3;
+    J[31] = D_z_4;
+    J[32] = D_z_5;
+    J[33] = D_z_6;
+    J[34] = D_z_7;
+    J[35] = D_z_8;
+}
+
+/*
+ * Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs (worst-case
+ * path, called functions included).
+ */
+void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float D_t2_0 = 2.0F*phi0;
+    const float D_t2_1 = 2.0F*phi1;
+    const float D_t2_2 = 2.0F*phi2;
+    float u0;
+    float u1;
+    float u2;
+    float mh;
+    if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
+        u0 = 0.0F;
+        u1 = 0.0F;
+        u2 = 0.0F;
+        mh = 0.0F;
+    } else {  /* |phi|^2 overflows */
+        const float zt0 = fabsf(phi0);
+        const float zt1 = fabsf(phi1);
+        const float zt2 = fabsf(phi2);
+        const float zt3 = 1.0F/(0.25F*zt0 + 0.25F*zt1 + 0.25F*zt2);
+        u0 = phi0*zt3;
+        u1 = phi1*zt3;
+        u2 = phi2*zt3;
+        mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
+        D_u0_0 = 0.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 0.0F;
+        D_u1_2 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 0.0F;
+    } else {  /* |phi|^2 overflows */
+        const float zt4 = 1.0F/(0.25F*fabsf(phi0) + 0.25F*fabsf(phi1) + 0.25F*fabsf(phi2));
+        D_u0_0 = zt4;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt4;
+        D_u1_2 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt4;
+    }
+    float D_root0;
+    float D_root1;
+    if (t2 < ATT_ROTVEC_SMALL_F32) {  /* Taylor */
+        D_root0 = 1.0F;
+        D_root1 = 1.0F;
+    } else if (t2 <= ATT_FINITE_F32) {  /* closed form */
+        D_root0 = sqrtf(t2);
+        D_root1 = 1.0F;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        D_root0 = 1.0F;
+        D_root1 = sqrtf(u0*u0 + u1*u1 + u2*u2);
+    }
+    float D_w_0;
+    float D_w_1;
+    float D_w_2;
+    float D_x_0;
+    float D_x_1;
+    float D_x_2;
+    float D_y_0;
+    float D_y_1;
+    float D_y_2;
+    float D_z_0;
+    float D_z_1;
+    float D_z_2;
+    if (t2 < ATT_ROTVEC_SMALL_F32) {  /* Taylor */
+        const float zt5 = t2*(0.0052083335F - 6.510417e-05F*t2) - 0.125F;
+        const float zt6 = t2*(0.00052083336F - 4.650298e-06F*t2) - 0.020833334F;
+        const float zt7 = phi0*zt6;
+        const float zt8 = t2*(0.00026041668F*t2 - 0.020833334F) + 0.5F;
+        const float zt9 = phi1*zt6;
+        const float zt10 = phi2*zt6;
+        D_w_0 = D_t2_0*zt5;
+        D_w_1 = D_t2_1*zt5;
+        D_w_2 = D_t2_2*zt5;
+        D_x_0 = D_t2_0*zt7 + zt8;
+        D_x_1 = D_t2_1*zt7;
+        D_x_2 = D_t2_2*zt7;
+        D_y_0 = D_t2_0*zt9;
+        D_y_1 = D_t2_1*zt9 + zt8;
+        D_y_2 = D_t2_2*zt9;
+        D_z_0 = D_t2_0*zt10;
+        D_z_1 = D_t2_1*zt10;
+        D_z_2 = D_t2_2*zt10 + zt8;
+    } else if (t2 <= ATT_FINITE_F32) {  /* closed form */
+        const float zt11 = 0.5F*D_root0;
+        const float zt12 = sinf(zt11);
+        const float zt13 = zt12/D_root0;
+        const float zt14 = 0.25F*zt13;
+        const float zt15 = 0.5F*zt12/(D_root0*D_root0*D_root0);
+        const float zt16 = 0.25F*cosf(zt11)/t2;
+        const float zt17 = phi0*zt16 - phi0*zt15;
+        const float zt18 = phi1*zt16 - phi1*zt15;
+        const float zt19 = phi2*zt16 - phi2*zt15;
+        D_w_0 = -D_t2_0*zt14;
+        D_w_1 = -D_t2_1*zt14;
+        D_w_2 = -D_t2_2*zt14;
+        D_x_0 = D_t2_0*zt17 + zt13;
+        D_x_1 = D_t2_1*zt17;
+        D_x_2 = D_t2_2*zt17;
+        D_y_0 = D_t2_0*zt18;
+        D_y_1 = D_t2_1*zt18 + zt13;
+        D_y_2 = D_t2_2*zt18;
+        D_z_0 = D_t2_0*zt19;
+        D_z_1 = D_t2_1*zt19;
+        D_z_2 = D_t2_2*zt19 + zt13;
+    } else {  /* |phi|^2 overflows (also NaN, inf) */
+        const float zt20 = D_root1*mh;
+        const float zt21 = sinf(zt20);
+        const float zt22 = zt21/D_root1;
+        const float zt23 = mh*zt22;
+        const float zt24 = u0*zt23;
+        const float zt25 = u1*zt23;
+        const float zt26 = u2*zt23;
+        const float zt27 = zt21/(D_root1*D_root1*D_root1);
+        const float zt28 = u0*zt27;
+        const float zt29 = u0*u0;
+        const float zt30 = u1*u1;
+        const float zt31 = u2*u2;
+        const float zt32 = mh*cosf(zt20)/(zt29 + zt30 + zt31);
+        const float zt33 = u0*zt32;
+        const float zt34 = u1*zt33 - u1*zt28;
+        const float zt35 = u2*zt33 - u2*zt28;
+        const float zt36 = zt22 + zt29*zt32 - zt27*zt29;
+        const float zt37 = u1*u2;
+        const float zt38 = zt32*zt37 - zt27*zt37;
+        const float zt39 = zt22 + zt30*zt32 - zt27*zt30;
+        const float zt40 = zt22 + zt31*zt32 - zt27*zt31;
+        D_w_0 = -D_u0_0*zt24 - D_u1_0*zt25 - D_u2_0*zt26;
+        D_w_1 = -D_u0_1*zt24 - D_u1_1*zt25 - D_u2_1*zt26;
+        D_w_2 = -D_u0_2*zt24 - D_u1_2*zt25 - D_u2_2*zt26;
+        D_x_0 = D_u0_0*zt36 + D_u1_0*zt34 + D_u2_0*zt35;
+        D_x_1 = D_u0_1*zt36 + D_u1_1*zt34 + D_u2_1*zt35;
+        D_x_2 = D_u0_2*zt36 + D_u1_2*zt34 + D_u2_2*zt35;
+        D_y_0 = D_u0_0*zt34 + D_u1_0*zt39 + D_u2_0*zt38;
+        D_y_1 = D_u0_1*zt34 + D_u1_1*zt39 + D_u2_1*zt38;
+        D_y_2 = D_u0_2*zt34 + D_u1_2*zt39 + D_u2_2*zt38;
+        D_z_0 = D_u0_0*zt35 + D_u1_0*zt38 + D_u2_0*zt40;
+        D_z_1 = D_u0_1*zt35 + D_u1_1*zt38 + D_u2_1*zt40;
+        D_z_2 = D_u0_2*zt35 + D_u1_2*zt38 + D_u2_2*zt40;
+    }
+    J[0] = D_w_0;
+    J[1] = D_w_1;
+    J[2] = D_w_2;
+    J[3] = D_x_0;
+    J[4] = D_x_1;
+    J[5] = D_x_2;
+    J[6] = D_y_0;
+    J[7] = D_y_1;
+    J[8] = D_y_2;
+    J[9] = D_z_0;
+    J[10] = D_z_1;
+    J[11] = D_z_2;
+}
+
+/*
+ * Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * (worst-case path, called functions included).
+ */
+void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27])
+{
+    float out_q[4];
+    att_rotvec_to_quat_f32(phi, out_q);
+    float out_J[12];
+    att_rotvec_to_quat_jacobian_f32(phi, out_J);
+    float out_J2[36];
+    att_quat_to_dcm_jacobian_f32(out_q, out_J2);
+    const float D_r0_0 = out_J[0]*out_J2[0] + out_J[3]*out_J2[1] + out_J[6]*out_J2[2] + out_J[9]*out_J2[3];
+    const float D_r0_1 = out_J[1]*out_J2[0] + out_J[4]*out_J2[1] + out_J[7]*out_J2[2] + out_J[10]*out_J2[3];
+    const float D_r0_2 = out_J[2]*out_J2[0] + out_J[5]*out_J2[1] + out_J[8]*out_J2[2] + out_J[11]*out_J2[3];
+    const float D_r1_0 = out_J[0]*out_J2[4] + out_J[3]*out_J2[5] + out_J[6]*out_J2[6] + out_J[9]*out_J2[7];
+    const float D_r1_1 = out_J[1]*out_J2[4] + out_J[4]*out_J2[5] + out_J[7]*out_J2[6] + out_J[10]*out_J2[7];
+    const float D_r1_2 = out_J[2]*out_J2[4] + out_J[5]*out_J2[5] + out_J[8]*out_J2[6] + out_J[11]*out_J2[7];
+    const float D_r2_0 = out_J[0]*out_J2[8] + out_J[3]*out_J2[9] + out_J[6]*out_J2[10] + out_J[9]*out_J2[11];
+    const float D_r2_1 = out_J[1]*out_J2[8] + out_J[4]*out_J2[9] + out_J[7]*out_J2[10] + out_J[10]*out_J2[11];
+    const float D_r2_2 = out_J[2]*out_J2[8] + out_J[5]*out_J2[9] + out_J[8]*out_J2[10] + out_J[11]*out_J2[11];
+    const float D_r3_0 = out_J[0]*out_J2[12] + out_J[3]*out_J2[13] + out_J[6]*out_J2[14] + out_J[9]*out_J2[15];
+    const float D_r3_1 = out_J[1]*out_J2[12] + out_J[4]*out_J2[13] + out_J[7]*out_J2[14] + out_J[10]*out_J2[15];
+    const float D_r3_2 = out_J[2]*out_J2[12] + out_J[5]*out_J2[13] + out_J[8]*out_J2[14] + out_J[11]*out_J2[15];
+    const float D_r4_0 = out_J[0]*out_J2[16] + out_J[3]*out_J2[17] + out_J[6]*out_J2[18] + out_J[9]*out_J2[19];
+    const float D_r4_1 = out_J[1]*out_J2[16] + out_J[4]*out_J2[17] + out_J[7]*out_J2[18] + out_J[10]*out_J2[19];
+    const float D_r4_2 = out_J[2]*out_J2[16] + out_J[5]*out_J2[17] + out_J[8]*out_J2[18] + out_J[11]*out_J2[19];
+    const float D_r5_0 = out_J[0]*out_J2[20] + out_J[3]*out_J2[21] + out_J[6]*out_J2[22] + out_J[9]*out_J2[23];
+    const float D_r5_1 = out_J[1]*out_J2[20] + out_J[4]*out_J2[21] + out_J[7]*out_J2[22] + out_J[10]*out_J2[23];
+    const float D_r5_2 = out_J[2]*out_J2[20] + out_J[5]*out_J2[21] + out_J[8]*out_J2[22] + out_J[11]*out_J2[23];
+    const float D_r6_0 = out_J[0]*out_J2[24] + out_J[3]*out_J2[25] + out_J[6]*out_J2[26] + out_J[9]*out_J2[27];
+    const float D_r6_1 = out_J[1]*out_J2[24] + out_J[4]*out_J2[25] + out_J[7]*out_J2[26] + out_J[10]*out_J2[27];
+    const float D_r6_2 = out_J[2]*out_J2[24] + out_J[5]*out_J2[25] + out_J[8]*out_J2[26] + out_J[11]*out_J2[27];
+    const float D_r7_0 = out_J[0]*out_J2[28] + out_J[3]*out_J2[29] + out_J[6]*out_J2[30] + out_J[9]*out_J2[31];
+    const float D_r7_1 = out_J[1]*out_J2[28] + out_J[4]*out_J2[29] + out_J[7]*out_J2[30] + out_J[10]*out_J2[31];
+    const float D_r7_2 = out_J[2]*out_J2[28] + out_J[5]*out_J2[29] + out_J[8]*out_J2[30] + out_J[11]*out_J2[31];
+    const float D_r8_0 = out_J[0]*out_J2[32] + out_J[3]*out_J2[33] + out_J[6]*out_J2[34] + out_J[9]*out_J2[35];
+    const float D_r8_1 = out_J[1]*out_J2[32] + out_J[4]*out_J2[33] + out_J[7]*out_J2[34] + out_J[10]*out_J2[35];
+    const float D_r8_2 = out_J[2]*out_J2[32] + out_J[5]*out_J2[33] + out_J[8]*out_J2[34] + out_J[11]*out_J2[35];
+    J[0] = D_r0_0;
+    J[1] = D_r0_1;
+    J[2] = D_r0_2;
+    J[3] = D_r1_0;
+    J[4] = D_r1_1;
+    J[5] = D_r1_2;
+    J[6] = D_r2_0;
+    J[7] = D_r2_1;
+    J[8] = D_r2_2;
+    J[9] = D_r3_0;
+    J[10] = D_r3_1;
+    J[11] = D_r3_2;
+    J[12] = D_r4_0;
+    J[13] = D_r4_1;
+    J[14] = D_r4_2;
+    J[15] = D_r5_0;
+    J[16] = D_r5_1;
+    J[17] = D_r5_2;
+    J[18] = D_r6_0;
+    J[19] = D_r6_1;
+    J[20] = D_r6_2;
+    J[21] = D_r7_0;
+    J[22] = D_r7_1;
+    J[23] = D_r7_2;
+    J[24] = D_r8_0;
+    J[25] = D_r8_1;
+    J[26] = D_r8_2;
+}
+
+/*
+ * Jacobian of rotvec_to_dcm_small with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
+ * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_to_dcm_small's steps (same branches; Taylor arms with their own derived series).
+ * Operations: none (worst-case path, called functions included).
+ */
+void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27])
+{
+    (void)phi;
+    J[0] = 0.0F;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = 0.0F;
+    J[5] = -1.0F;
+    J[6] = 0.0F;
+    J[7] = 1.0F;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = 0.0F;
+    J[11] = 1.0F;
+    J[12] = 0.0F;
+    J[13] = 0.0F;
+    J[14] = 0.0F;
+    J[15] = -1.0F;
+    J[16] = 0.0F;
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = -1.0F;
+    J[20] = 0.0F;
+    J[21] = 1.0F;
+    J[22] = 0.0F;
+    J[23] = 0.0F;
+    J[24] = 0.0F;
+    J[25] = 0.0F;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of quat_to_rotvec with respect to q: J[i, j] = d out_i / d q_j, rows = phi (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float a0;
+    float a1;
+    float a2;
+    float a3;
+    if (q0 < 0.0F) {  /* w < 0 */
+        a0 = -q0;
+        a1 = -q1;
+        a2 = -q2;
+        a3 = -q3;
+    } else {  /* w >= 0 */
+        a0 = q0;
+        a1 = q1;
+        a2 = q2;
+        a3 = q3;
+    }
+    float D_a0_0;
+    float D_a0_1;
+    float D_a0_2;
+    float D_a0_3;
+    float D_a1_0;
+    float D_a1_1;
+    float D_a1_2;
+    float D_a1_3;
+    float D_a2_0;
+    float D_a2_1;
+    float D_a2_2;
+    float D_a2_3;
+    float D_a3_0;
+    float D_a3_1;
+    float D_a3_2;
+    float D_a3_3;
+    if (q0 < 0.0F) {  /* w < 0 */
+        D_a0_0 = -1.0F;
+        D_a0_1 = 0.0F;
+        D_a0_2 = 0.0F;
+        D_a0_3 = 0.0F;
+        D_a1_0 = 0.0F;
+        D_a1_1 = -1.0F;
+        D_a1_2 = 0.0F;
+        D_a1_3 = 0.0F;
+        D_a2_0 = 0.0F;
+        D_a2_1 = 0.0F;
+        D_a2_2 = -1.0F;
+        D_a2_3 = 0.0F;
+        D_a3_0 = 0.0F;
+        D_a3_1 = 0.0F;
+        D_a3_2 = 0.0F;
+        D_a3_3 = -1.0F;
+    } else {  /* w >= 0 */
+        D_a0_0 = 1.0F;
+        D_a0_1 = 0.0F;
+        D_a0_2 = 0.0F;
+        D_a0_3 = 0.0F;
+        D_a1_0 = 0.0F;
+        D_a1_1 = 1.0F;
+        D_a1_2 = 0.0F;
+        D_a1_3 = 0.0F;
+        D_a2_0 = 0.0F;
+        D_a2_1 = 0.0F;
+        D_a2_2 = 1.0F;
+        D_a2_3 = 0.0F;
+        D_a3_0 = 0.0F;
+        D_a3_1 = 0.0F;
+        D_a3_2 = 0.0F;
+        D_a3_3 = 1.0F;
+    }
+    const float zt0 = 2.0F*a0;
+    const float zt1 = 2.0F*a1;
+    const float zt2 = 2.0F*a2;
+    const float zt3 = 2.0F*a3;
+    const float ww = a0*a0;
+    const float vv = a1*a1 + a2*a2 + a3*a3;
+    const float D_ww_0 = D_a0_0*zt0;
+    const float D_ww_1 = D_a0_1*zt0;
+    const float D_ww_2 = D_a0_2*zt0;
+    const float D_ww_3 = D_a0_3*zt0;
+    const float D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3;
+    const float D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3;
+    const float D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3;
+    const float D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3;
+    const float n2r = vv + ww;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = a0;
+        u1 = a1;
+        u2 = a2;
+        u3 = a3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        u0 = a0*zt4;
+        u1 = a1*zt4;
+        u2 = a2*zt4;
+        u3 = a3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        u0 = a0*zt5;
+        u1 = a1*zt5;
+        u2 = a2*zt5;
+        u3 = a3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = D_a0_0;
+        D_u0_1 = D_a0_1;
+        D_u0_2 = D_a0_2;
+        D_u0_3 = D_a0_3;
+        D_u1_0 = D_a1_0;
+        D_u1_1 = D_a1_1;
+        D_u1_2 = D_a1_2;
+        D_u1_3 = D_a1_3;
+        D_u2_0 = D_a2_0;
+        D_u2_1 = D_a2_1;
+        D_u2_2 = D_a2_2;
+        D_u2_3 = D_a2_3;
+        D_u3_0 = D_a3_0;
+        D_u3_1 = D_a3_1;
+        D_u3_2 = D_a3_2;
+        D_u3_3 = D_a3_3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt6;
+        D_u0_1 = D_a0_1*zt6;
+        D_u0_2 = D_a0_2*zt6;
+        D_u0_3 = D_a0_3*zt6;
+        D_u1_0 = D_a1_0*zt6;
+        D_u1_1 = D_a1_1*zt6;
+        D_u1_2 = D_a1_2*zt6;
+        D_u1_3 = D_a1_3*zt6;
+        D_u2_0 = D_a2_0*zt6;
+        D_u2_1 = D_a2_1*zt6;
+        D_u2_2 = D_a2_2*zt6;
+        D_u2_3 = D_a2_3*zt6;
+        D_u3_0 = D_a3_0*zt6;
+        D_u3_1 = D_a3_1*zt6;
+        D_u3_2 = D_a3_2*zt6;
+        D_u3_3 = D_a3_3*zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt7;
+        D_u0_1 = D_a0_1*zt7;
+        D_u0_2 = D_a0_2*zt7;
+        D_u0_3 = D_a0_3*zt7;
+        D_u1_0 = D_a1_0*zt7;
+        D_u1_1 = D_a1_1*zt7;
+        D_u1_2 = D_a1_2*zt7;
+        D_u1_3 = D_a1_3*zt7;
+        D_u2_0 = D_a2_0*zt7;
+        D_u2_1 = D_a2_1*zt7;
+        D_u2_2 = D_a2_2*zt7;
+        D_u2_3 = D_a2_3*zt7;
+        D_u3_0 = D_a3_0*zt7;
+        D_u3_1 = D_a3_1*zt7;
+        D_u3_2 = D_a3_2*zt7;
+        D_u3_3 = D_a3_3*zt7;
+    }
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float w2;
+    float s2;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        b0 = a0;
+        b1 = a1;
+        b2 = a2;
+        b3 = a3;
+        w2 = ww;
+        s2 = vv;
+    } else {  /* from the rescaled x */
+        b0 = u0;
+        b1 = u1;
+        b2 = u2;
+        b3 = u3;
+        w2 = u0*u0;
+        s2 = u1*u1 + u2*u2 + u3*u3;
+    }
+    float D_b0_0;
+    float D_b0_1;
+    float D_b0_2;
+    float D_b0_3;
+    float D_b1_0;
+    float D_b1_1;
+    float D_b1_2;
+    float D_b1_3;
+    float D_b2_0;
+    float D_b2_1;
+    float D_b2_2;
+    float D_b2_3;
+    float D_b3_0;
+    float D_b3_1;
+    float D_b3_2;
+    float D_b3_3;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    float D_w2_3;
+    float D_s2_0;
+    float D_s2_1;
+    float D_s2_2;
+    float D_s2_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_b0_0 = D_a0_0;
+        D_b0_1 = D_a0_1;
+        D_b0_2 = D_a0_2;
+        D_b0_3 = D_a0_3;
+        D_b1_0 = D_a1_0;
+        D_b1_1 = D_a1_1;
+        D_b1_2 = D_a1_2;
+        D_b1_3 = D_a1_3;
+        D_b2_0 = D_a2_0;
+        D_b2_1 = D_a2_1;
+        D_b2_2 = D_a2_2;
+        D_b2_3 = D_a2_3;
+        D_b3_0 = D_a3_0;
+        D_b3_1 = D_a3_1;
+        D_b3_2 = D_a3_2;
+        D_b3_3 = D_a3_3;
+        D_w2_0 = D_ww_0;
+        D_w2_1 = D_ww_1;
+        D_w2_2 = D_ww_2;
+        D_w2_3 = D_ww_3;
+        D_s2_0 = D_vv_0;
+        D_s2_1 = D_vv_1;
+        D_s2_2 = D_vv_2;
+        D_s2_3 = D_vv_3;
+    } else {  /* from the rescaled x */
+        const float zt8 = 2.0F*u0;
+        const float zt9 = 2.0F*u1;
+        const float zt10 = 2.0F*u2;
+        const float zt11 = 2.0F*u3;
+        D_b0_0 = D_u0_0;
+        D_b0_1 = D_u0_1;
+        D_b0_2 = D_u0_2;
+        D_b0_3 = D_u0_3;
+        D_b1_0 = D_u1_0;
+        D_b1_1 = D_u1_1;
+        D_b1_2 = D_u1_2;
+        D_b1_3 = D_u1_3;
+        D_b2_0 = D_u2_0;
+        D_b2_1 = D_u2_1;
+        D_b2_2 = D_u2_2;
+        D_b2_3 = D_u2_3;
+        D_b3_0 = D_u3_0;
+        D_b3_1 = D_u3_1;
+        D_b3_2 = D_u3_2;
+        D_b3_3 = D_u3_3;
+        D_w2_0 = D_u0_0*zt8;
+        D_w2_1 = D_u0_1*zt8;
+        D_w2_2 = D_u0_2*zt8;
+        D_w2_3 = D_u0_3*zt8;
+        D_s2_0 = D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11;
+        D_s2_1 = D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11;
+        D_s2_2 = D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11;
+        D_s2_3 = D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11;
+    }
+    float f;
+    float D_root0;
+    if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
+        const float zt12 = s2/w2;
+        f = 2.0F*(zt12*(0.2F*zt12 - 0.33333334F) + 1.0F)/b0;
+        D_root0 = 1.0F;
+    } else {  /* closed form */
+        const float zt13 = sqrtf(s2);
+        f = 2.0F*atan2f(zt13, b0)/zt13;
+        D_root0 = zt13;
+    }
+    float D_f_0;
+    float D_f_1;
+    float D_f_2;
+    float D_f_3;
+    if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
+        const float zt14 = 1.0F/w2;
+        const float zt15 = s2*zt14;
+        const float zt16 = 2.0F*(zt15*(0.2F*zt15 - 0.33333334F) + 1.0F)/(b0*b0);
+        const float zt17 = 1.0F/b0;
+        const float zt18 = zt15*(zt15*(0.44444445F*zt15 - 0.42857143F) + 0.4F) - 0.33333334F;
+        const float zt19 = 2.0F*s2*zt17*zt18/(w2*w2);
+        D_f_0 = 2.0F*D_s2_0*zt14*zt17*zt18 - D_b0_0*zt16 - D_w2_0*zt19;
+        D_f_1 = 2.0F*D_s2_1*zt14*zt17*zt18 - D_b0_1*zt16 - D_w2_1*zt19;
+        D_f_2 = 2.0F*D_s2_2*zt14*zt17*zt18 - D_b0_2*zt16 - D_w2_2*zt19;
+        D_f_3 = 2.0F*D_s2_3*zt14*zt17*zt18 - D_b0_3*zt16 - D_w2_3*zt19;
+    } else {  /* closed form */
+        const float zt20 = 1.0F/(b0*b0 + s2);
+        const float zt21 = 2.0F*zt20;
+        const float zt22 = b0*zt20/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
+        D_f_0 = D_s2_0*zt22 - D_b0_0*zt21;
+        D_f_1 = D_s2_1*zt22 - D_b0_1*zt21;
+        D_f_2 = D_s2_2*zt22 - D_b0_2*zt21;
+        D_f_3 = D_s2_3*zt22 - D_b0_3*zt21;
+    }
+    J[0] = D_b1_0*f + D_f_0*b1;
+    J[1] = D_b1_1*f + D_f_1*b1;
+    J[2] = D_b1_2*f + D_f_2*b1;
+    J[3] = D_b1_3*f + D_f_3*b1;
+    J[4] = D_b2_0*f + D_f_0*b2;
+    J[5] = D_b2_1*f + D_f_1*b2;
+    J[6] = D_b2_2*f + D_f_2*b2;
+    J[7] = D_b2_3*f + D_f_3*b2;
+    J[8] = D_b3_0*f + D_f_0*b3;
+    J[9] = D_b3_1*f + D_f_1*b3;
+    J[10] = D_b3_2*f + D_f_2*b3;
+    J[11] = D_b3_3*f + D_f_3*b3;
+}
+
+/*
+ * Jacobian of dcm_to_rotvec with respect to R: J[i, j] = d out_i / d R_j, rows = phi (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_rotvec's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call, 12
+ * abs (worst-case path, called functions included).
+ */
+void att_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27])
+{
+    float out_q[4];
+    att_dcm_to_quat_f32(R, out_q);
+    float out_J[36];
+    att_dcm_to_quat_jacobian_f32(R, out_J);
+    float out_J2[12];
+    att_quat_to_rotvec_jacobian_f32(out_q, out_J2);
+    const float D_p0_0 = out_J[0]*out_J2[0] + out_J[9]*out_J2[1] + out_J[18]*out_J2[2] + out_J[27]*out_J2[3];
+    const float D_p0_1 = out_J[1]*out_J2[0] + out_J[10]*out_J2[1] + out_J[19]*out_J2[2] + out_J[28]*out_J2[3];
+    const float D_p0_2 = out_J[2]*out_J2[0] + out_J[11]*out_J2[1] + out_J[20]*out_J2[2] + out_J[29]*out_J2[3];
+    const float D_p0_3 = out_J[3]*out_J2[0] + out_J[12]*out_J2[1] + out_J[21]*out_J2[2] + out_J[30]*out_J2[3];
+    const float D_p0_4 = out_J[4]*out_J2[0] + out_J[13]*out_J2[1] + out_J[22]*out_J2[2] + out_J[31]*out_J2[3];
+    const float D_p0_5 = out_J[5]*out_J2[0] + out_J[14]*out_J2[1] + out_J[23]*out_J2[2] + out_J[32]*out_J2[3];
+    const float D_p0_6 = out_J[6]*out_J2[0] + out_J[15]*out_J2[1] + out_J[24]*out_J2[2] + out_J[33]*out_J2[3];
+    const float D_p0_7 = out_J[7]*out_J2[0] + out_J[16]*out_J2[1] + out_J[25]*out_J2[2] + out_J[34]*out_J2[3];
+    const float D_p0_8 = out_J[8]*out_J2[0] + out_J[17]*out_J2[1] + out_J[26]*out_J2[2] + out_J[35]*out_J2[3];
+    const float D_p1_0 = out_J[0]*out_J2[4] + out_J[9]*out_J2[5] + out_J[18]*out_J2[6] + out_J[27]*out_J2[7];
+    const float D_p1_1 = out_J[1]*out_J2[4] + out_J[10]*out_J2[5] + out_J[19]*out_J2[6] + out_J[28]*out_J2[7];
+    const float D_p1_2 = out_J[2]*out_J2[4] + out_J[11]*out_J2[5] + out_J[20]*out_J2[6] + out_J[29]*out_J2[7];
+    const float D_p1_3 = out_J[3]*out_J2[4] + out_J[12]*out_J2[5] + out_J[21]*out_J2[6] + out_J[30]*out_J2[7];
+    const float D_p1_4 = out_J[4]*out_J2[4] + out_J[13]*out_J2[5] + out_J[22]*out_J2[6] + out_J[31]*out_J2[7];
+    const float D_p1_5 = out_J[5]*out_J2[4] + out_J[14]*out_J2[5] + out_J[23]*out_J2[6] + out_J[32]*out_J2[7];
+    const float D_p1_6 = out_J[6]*out_J2[4] + out_J[15]*out_J2[5] + out_J[24]*out_J2[6] + out_J[33]*out_J2[7];
+    const float D_p1_7 = out_J[7]*out_J2[4] + out_J[16]*out_J2[5] + out_J[25]*out_J2[6] + out_J[34]*out_J2[7];
+    const float D_p1_8 = out_J[8]*out_J2[4] + out_J[17]*out_J2[5] + out_J[26]*out_J2[6] + out_J[35]*out_J2[7];
+    const float D_p2_0 = out_J[0]*out_J2[8] + out_J[9]*out_J2[9] + out_J[18]*out_J2[10] + out_J[27]*out_J2[11];
+    const float D_p2_1 = out_J[1]*out_J2[8] + out_J[10]*out_J2[9] + out_J[19]*out_J2[10] + out_J[28]*out_J2[11];
+    const float D_p2_2 = out_J[2]*out_J2[8] + out_J[11]*out_J2[9] + out_J[20]*out_J2[10] + out_J[29]*out_J2[11];
+    const float D_p2_3 = out_J[3]*out_J2[8] + out_J[12]*out_J2[9] + out_J[21]*out_J2[10] + out_J[30]*out_J2[11];
+    const float D_p2_4 = out_J[4]*out_J2[8] + out_J[13]*out_J2[9] + out_J[22]*out_J2[10] + out_J[31]*out_J2[11];
+    const float D_p2_5 = out_J[5]*out_J2[8] + out_J[14]*out_J2[9] + out_J[23]*out_J2[10] + out_J[32]*out_J2[11];
+    const float D_p2_6 = out_J[6]*out_J2[8] + out_J[15]*out_J2[9] + out_J[24]*out_J2[10] + out_J[33]*out_J2[11];
+    const float D_p2_7 = out_J[7]*out_J2[8] + out_J[16]*out_J2[9] + out_J[25]*out_J2[10] + out_J[34]*out_J2[11];
+    const float D_p2_8 = out_J[8]*out_J2[8] + out_J[17]*out_J2[9] + out_J[26]*out_J2[10] + out_J[35]*out_J2[11];
+    J[0] = D_p0_0;
+    J[1] = D_p0_1;
+    J[2] = D_p0_2;
+    J[3] = D_p0_3;
+    J[4] = D_p0_4;
+    J[5] = D_p0_5;
+    J[6] = D_p0_6;
+    J[7] = D_p0_7;
+    J[8] = D_p0_8;
+    J[9] = D_p1_0;
+    J[10] = D_p1_1;
+    J[11] = D_p1_2;
+    J[12] = D_p1_3;
+    J[13] = D_p1_4;
+    J[14] = D_p1_5;
+    J[15] = D_p1_6;
+    J[16] = D_p1_7;
+    J[17] = D_p1_8;
+    J[18] = D_p2_0;
+    J[19] = D_p2_1;
+    J[20] = D_p2_2;
+    J[21] = D_p2_3;
+    J[22] = D_p2_4;
+    J[23] = D_p2_5;
+    J[24] = D_p2_6;
+    J[25] = D_p2_7;
+    J[26] = D_p2_8;
+}
+
+/*
+ * Jacobian of euler_xyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xyz_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt14 = zt0*zt1;
+    const float zt2 = zt14;
+    const float zt3 = sinf(angles2);
+    const float zt4 = cosf(angles1);
+    const float zt5 = zt3*zt4;
+    const float zt6 = zt0*zt3;
+    const float zt7 = zt1*zt4;
+    const float zt8 = sinf(angles0);
+    const float zt9 = cosf(angles0);
+    const float zt10 = zt14*zt9 - zt3*zt8;
+    const float zt11 = zt1*zt9 - zt6*zt8;
+    const float zt12 = zt1*zt8 + zt6*zt9;
+    const float zt13 = zt2*zt8 + zt3*zt9;
+    J[0] = 0.0F;
+    J[1] = -zt2;
+    J[2] = -zt5;
+    J[3] = 0.0F;
+    J[4] = zt6;
+    J[5] = -zt7;
+    J[6] = 0.0F;
+    J[7] = zt4;
+    J[8] = 0.0F;
+    J[9] = zt10;
+    J[10] = zt7*zt8;
+    J[11] = zt11;
+    J[12] = -zt12;
+    J[13] = -zt5*zt8;
+    J[14] = -zt13;
+    J[15] = -zt4*zt9;
+    J[16] = zt0*zt8;
+    J[17] = 0.0F;
+    J[18] = zt13;
+    J[19] = -zt7*zt9;
+    J[20] = zt12;
+    J[21] = zt11;
+    J[22] = zt5*zt9;
+    J[23] = zt10;
+    J[24] = -zt4*zt8;
+    J[25] = -zt0*zt9;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of euler_xyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xyz_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 3 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles1;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = 0.5F*sinf(zt0);
+    const float zt10 = cosf(zt5);
+    const float zt26 = zt10*zt4;
+    const float zt11 = sinf(zt3);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = -zt13 - zt8;
+    const float zt15 = zt7*zt9;
+    const float zt16 = zt12*zt2;
+    const float zt17 = zt11*zt6;
+    const float zt18 = zt17*zt2;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = -zt18 - zt20;
+    const float zt22 = zt17*zt9;
+    const float zt23 = zt25*zt26 - zt22;
+    const float zt24 = zt16 - zt15;
+    J[0] = zt14;
+    J[1] = -zt15 - zt16;
+    J[2] = zt21;
+    J[3] = zt23;
+    J[4] = zt20 - zt18;
+    J[5] = zt24;
+    J[6] = zt21;
+    J[7] = zt19*zt2 + zt22;
+    J[8] = zt14;
+    J[9] = zt24;
+    J[10] = zt8 - zt13;
+    J[11] = zt23;
+}
+
+/*
+ * Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q2;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q1 + q3;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q2;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q1 - q3;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = zt1;
+    const float D_sPr_2 = zt0;
+    const float D_sPr_3 = zt1;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = zt3;
+    const float D_sMr_2 = -zt2;
+    const float D_sMr_3 = -zt3;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u2;
+        const float zt9 = u1 + u3;
+        const float zt10 = u0 - u2;
+        const float zt11 = u1 - u3;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 1.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 1.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 1.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = -1.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 1.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = -1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u2;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u1;
+        const float zt16 = 2.0F*u3;
+        const float zt17 = zt15 + zt16;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 - zt16;
+        const float zt20 = -zt18;
+        const float zt21 = -zt19;
+        D_P1_0 = D_u0_0 + D_u2_0;
+        D_P1_1 = D_u0_1 + D_u2_1;
+        D_P1_2 = D_u0_2 + D_u2_2;
+        D_P1_3 = D_u0_3 + D_u2_3;
+        D_P2_0 = D_u1_0 + D_u3_0;
+        D_P2_1 = D_u1_1 + D_u3_1;
+        D_P2_2 = D_u1_2 + D_u3_2;
+        D_P2_3 = D_u1_3 + D_u3_3;
+        D_M1_0 = D_u0_0 - D_u2_0;
+        D_M1_1 = D_u0_1 - D_u2_1;
+        D_M1_2 = D_u0_2 - D_u2_2;
+        D_M1_3 = D_u0_3 - D_u2_3;
+        D_M2_0 = D_u1_0 - D_u3_0;
+        D_M2_1 = D_u1_1 - D_u3_1;
+        D_M2_2 = D_u1_2 - D_u3_2;
+        D_M2_3 = D_u1_3 - D_u3_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
+        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
+        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
+        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = zt42*zt44;
+        const float zt46 = -zt43;
+        const float zt47 = zt44*zt46;
+        const float zt48 = P1*zt47 + P2*zt45;
+        const float zt49 = M1*zt45 + M2*zt47;
+        const float zt50 = P2*zt44*zt46 - P1*zt45;
+        const float zt51 = M1*zt47 - M2*zt45;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
+        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
+        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
+        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = -R01;
+    const float x3 = R00;
+    const float y1_ = -R12;
+    const float x1 = R22;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_5 = -y1_*zt1;
+    const float D_n1_8 = x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R02*R02 + n1*n1);
+        const float zt4 = R02*zt3;
+        D_r3_0 = -y3*zt2;
+        D_r3_1 = -x3*zt2;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 1.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = -1.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = 0.0F;
+        D_e2_2 = n1*zt3;
+        D_e2_3 = 0.0F;
+        D_e2_4 = 0.0F;
+        D_e2_5 = -D_n1_5*zt4;
+        D_e2_6 = 0.0F;
+        D_e2_7 = 0.0F;
+        D_e2_8 = -D_n1_8*zt4;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R10*s3 + R11*c3;
+    const float zt6 = R20*s3 + R21*c3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt5*zt7;
+    const float zt9 = -zt6*zt7;
+    const float zt10 = R11*zt9 + R21*zt8;
+    const float zt11 = R10*zt9 + R20*zt8;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + s3*zt9;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 + c3*zt9;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_xzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xzy_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = zt0*zt1;
+    const float zt3 = sinf(angles2);
+    const float zt4 = cosf(angles1);
+    const float zt5 = zt3*zt4;
+    const float zt6 = zt0*zt3;
+    const float zt7 = zt1*zt4;
+    const float zt8 = cosf(angles0);
+    const float zt9 = sinf(angles0);
+    const float zt10 = zt2*zt9 - zt3*zt8;
+    const float zt11 = zt1*zt9 - zt6*zt8;
+    const float zt12 = -zt1*zt8 - zt6*zt9;
+    const float zt13 = zt2*zt8 + zt3*zt9;
+    J[0] = 0.0F;
+    J[1] = -zt2;
+    J[2] = -zt5;
+    J[3] = 0.0F;
+    J[4] = -zt4;
+    J[5] = 0.0F;
+    J[6] = 0.0F;
+    J[7] = -zt6;
+    J[8] = zt7;
+    J[9] = -zt10;
+    J[10] = zt7*zt8;
+    J[11] = zt11;
+    J[12] = -zt4*zt9;
+    J[13] = -zt0*zt8;
+    J[14] = 0.0F;
+    J[15] = zt12;
+    J[16] = zt5*zt8;
+    J[17] = zt13;
+    J[18] = zt13;
+    J[19] = zt7*zt9;
+    J[20] = zt12;
+    J[21] = zt4*zt8;
+    J[22] = -zt0*zt9;
+    J[23] = 0.0F;
+    J[24] = -zt11;
+    J[25] = zt5*zt9;
+    J[26] = zt10;
+}
+
+/*
+ * Jacobian of euler_xzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xzy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 5 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = zt1*zt3;
+    const float zt5 = 0.5F*angles2;
+    const float zt6 = cosf(zt5);
+    const float zt25 = 0.5F*zt6;
+    const float zt7 = zt25;
+    const float zt8 = zt4*zt7;
+    const float zt9 = 0.5F*sinf(zt5);
+    const float zt10 = cosf(zt2);
+    const float zt26 = zt1*zt10;
+    const float zt11 = sinf(zt0);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = zt8 - zt13;
+    const float zt15 = zt4*zt9;
+    const float zt16 = zt12*zt7;
+    const float zt17 = zt11*zt3;
+    const float zt18 = zt17*zt7;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = zt18 - zt20;
+    const float zt22 = zt17*zt9;
+    const float zt23 = zt19*zt7 + zt22;
+    const float zt24 = -zt15 - zt16;
+    J[0] = -zt14;
+    J[1] = zt15 - zt16;
+    J[2] = zt21;
+    J[3] = zt23;
+    J[4] = -zt18 - zt20;
+    J[5] = zt24;
+    J[6] = zt24;
+    J[7] = -zt13 - zt8;
+    J[8] = zt23;
+    J[9] = -zt21;
+    J[10] = zt25*zt26 - zt22;
+    J[11] = zt14;
+}
+
+/*
+ * Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q3;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q1 - q2;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q3;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q1 + q2;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = zt1;
+    const float D_sPr_2 = -zt1;
+    const float D_sPr_3 = zt0;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = zt3;
+    const float D_sMr_2 = zt3;
+    const float D_sMr_3 = -zt2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u3;
+        const float zt9 = u1 - u2;
+        const float zt10 = u0 - u3;
+        const float zt11 = u1 + u2;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 1.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 1.0F;
+        D_P2_2 = -1.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = -1.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 1.0F;
+        D_M2_2 = 1.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u3;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u1;
+        const float zt16 = 2.0F*u2;
+        const float zt17 = zt15 - zt16;
+        const float zt18 = -zt17;
+        const float zt19 = zt12 - zt13;
+        const float zt20 = zt15 + zt16;
+        const float zt21 = -zt19;
+        D_P1_0 = D_u0_0 + D_u3_0;
+        D_P1_1 = D_u0_1 + D_u3_1;
+        D_P1_2 = D_u0_2 + D_u3_2;
+        D_P1_3 = D_u0_3 + D_u3_3;
+        D_P2_0 = D_u1_0 - D_u2_0;
+        D_P2_1 = D_u1_1 - D_u2_1;
+        D_P2_2 = D_u1_2 - D_u2_2;
+        D_P2_3 = D_u1_3 - D_u2_3;
+        D_M1_0 = D_u0_0 - D_u3_0;
+        D_M1_1 = D_u0_1 - D_u3_1;
+        D_M1_2 = D_u0_2 - D_u3_2;
+        D_M1_3 = D_u0_3 - D_u3_3;
+        D_M2_0 = D_u1_0 + D_u2_0;
+        D_M2_1 = D_u1_1 + D_u2_1;
+        D_M2_2 = D_u1_2 + D_u2_2;
+        D_M2_3 = D_u1_3 + D_u2_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21;
+        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21;
+        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21;
+        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = P1*zt44;
+        const float zt46 = P2*zt44;
+        const float zt47 = zt42*zt45 + zt43*zt46;
+        const float zt48 = zt42*zt44;
+        const float zt49 = M1*zt43*zt44 + M2*zt48;
+        const float zt50 = zt43*zt45 - zt42*zt46;
+        const float zt51 = M2*zt43*zt44 - M1*zt48;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
+        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
+        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
+        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R02;
+    const float x3 = R00;
+    const float y1_ = R21;
+    const float x1 = R11;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_4 = x1*zt1;
+    const float D_n1_7 = y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R01*R01 + n1*n1);
+        const float zt4 = R01*zt3;
+        D_r3_0 = -y3*zt2;
+        D_r3_1 = 0.0F;
+        D_r3_2 = x3*zt2;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 1.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 1.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = -n1*zt3;
+        D_e2_2 = 0.0F;
+        D_e2_3 = 0.0F;
+        D_e2_4 = D_n1_4*zt4;
+        D_e2_5 = 0.0F;
+        D_e2_6 = 0.0F;
+        D_e2_7 = D_n1_7*zt4;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R10*s3 - R12*c3;
+    const float zt6 = R22*c3 - R20*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = -zt5;
+    const float zt10 = R22*zt7*zt9 - R12*zt8;
+    const float zt11 = zt7*zt9;
+    const float zt12 = R10*zt8 - R20*zt11;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt12;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt12;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt12;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt12 + s3*zt8;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt12;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt12 - c3*zt8;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_yxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yxz_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles2);
+    const float zt2 = zt0*zt1;
+    const float zt3 = sinf(angles1);
+    const float zt4 = sinf(angles2);
+    const float zt5 = cosf(angles0);
+    const float zt14 = zt4*zt5;
+    const float zt6 = zt2 - zt14*zt3;
+    const float zt7 = cosf(angles1);
+    const float zt8 = zt0*zt4;
+    const float zt9 = zt14;
+    const float zt10 = zt2*zt3 - zt9;
+    const float zt11 = zt1*zt5;
+    const float zt12 = zt11*zt3 + zt8;
+    const float zt13 = -zt11 - zt3*zt8;
+    J[0] = -zt6;
+    J[1] = zt7*zt8;
+    J[2] = zt10;
+    J[3] = zt12;
+    J[4] = zt2*zt7;
+    J[5] = zt13;
+    J[6] = zt5*zt7;
+    J[7] = -zt0*zt3;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = -zt3*zt4;
+    J[11] = zt1*zt7;
+    J[12] = 0.0F;
+    J[13] = -zt1*zt3;
+    J[14] = -zt4*zt7;
+    J[15] = 0.0F;
+    J[16] = -zt7;
+    J[17] = 0.0F;
+    J[18] = zt13;
+    J[19] = zt7*zt9;
+    J[20] = zt12;
+    J[21] = -zt10;
+    J[22] = zt11*zt7;
+    J[23] = zt6;
+    J[24] = -zt0*zt7;
+    J[25] = -zt3*zt5;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of euler_yxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yxz_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 5 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = zt1*zt3;
+    const float zt5 = 0.5F*angles2;
+    const float zt6 = cosf(zt5);
+    const float zt25 = 0.5F*zt6;
+    const float zt7 = zt25;
+    const float zt8 = zt4*zt7;
+    const float zt9 = 0.5F*sinf(zt5);
+    const float zt10 = cosf(zt2);
+    const float zt26 = zt1*zt10;
+    const float zt11 = sinf(zt0);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = zt8 - zt13;
+    const float zt15 = zt4*zt9;
+    const float zt16 = zt12*zt7;
+    const float zt17 = zt11*zt3;
+    const float zt18 = zt17*zt7;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = zt18 - zt20;
+    const float zt22 = zt17*zt9;
+    const float zt23 = zt19*zt7 + zt22;
+    const float zt24 = -zt15 - zt16;
+    J[0] = -zt14;
+    J[1] = zt15 - zt16;
+    J[2] = zt21;
+    J[3] = -zt21;
+    J[4] = zt25*zt26 - zt22;
+    J[5] = zt14;
+    J[6] = zt23;
+    J[7] = -zt18 - zt20;
+    J[8] = zt24;
+    J[9] = zt24;
+    J[10] = -zt13 - zt8;
+    J[11] = zt23;
+}
+
+/*
+ * Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q1;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q2 - q3;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q1;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q2 + q3;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = zt0;
+    const float D_sPr_2 = zt1;
+    const float D_sPr_3 = -zt1;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = -zt2;
+    const float D_sMr_2 = zt3;
+    const float D_sMr_3 = zt3;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u1;
+        const float zt9 = u2 - u3;
+        const float zt10 = u0 - u1;
+        const float zt11 = u2 + u3;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 1.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 1.0F;
+        D_P2_3 = -1.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = -1.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = 1.0F;
+        D_M2_3 = 1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u2;
+        const float zt16 = 2.0F*u3;
+        const float zt17 = zt15 - zt16;
+        const float zt18 = -zt17;
+        const float zt19 = zt12 - zt13;
+        const float zt20 = -zt19;
+        const float zt21 = zt15 + zt16;
+        D_P1_0 = D_u0_0 + D_u1_0;
+        D_P1_1 = D_u0_1 + D_u1_1;
+        D_P1_2 = D_u0_2 + D_u1_2;
+        D_P1_3 = D_u0_3 + D_u1_3;
+        D_P2_0 = D_u2_0 - D_u3_0;
+        D_P2_1 = D_u2_1 - D_u3_1;
+        D_P2_2 = D_u2_2 - D_u3_2;
+        D_P2_3 = D_u2_3 - D_u3_3;
+        D_M1_0 = D_u0_0 - D_u1_0;
+        D_M1_1 = D_u0_1 - D_u1_1;
+        D_M1_2 = D_u0_2 - D_u1_2;
+        D_M1_3 = D_u0_3 - D_u1_3;
+        D_M2_0 = D_u2_0 + D_u3_0;
+        D_M2_1 = D_u2_1 + D_u3_1;
+        D_M2_2 = D_u2_2 + D_u3_2;
+        D_M2_3 = D_u2_3 + D_u3_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18;
+        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21;
+        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21;
+        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21;
+        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = P1*zt44;
+        const float zt46 = P2*zt44;
+        const float zt47 = zt42*zt45 + zt43*zt46;
+        const float zt48 = zt42*zt44;
+        const float zt49 = M1*zt43*zt44 + M2*zt48;
+        const float zt50 = zt43*zt45 - zt42*zt46;
+        const float zt51 = M2*zt43*zt44 - M1*zt48;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
+        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
+        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
+        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R10;
+    const float x3 = R11;
+    const float y1_ = R02;
+    const float x1 = R22;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_2 = y1_*zt1;
+    const float D_n1_8 = x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R12*R12 + n1*n1);
+        const float zt4 = R12*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = x3*zt2;
+        D_r3_4 = -y3*zt2;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 1.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 1.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = 0.0F;
+        D_e2_2 = D_n1_2*zt4;
+        D_e2_3 = 0.0F;
+        D_e2_4 = 0.0F;
+        D_e2_5 = -n1*zt3;
+        D_e2_6 = 0.0F;
+        D_e2_7 = 0.0F;
+        D_e2_8 = D_n1_8*zt4;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R00*c3 - R01*s3;
+    const float zt6 = R20*c3 - R21*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R00*zt8 - R20*zt9;
+    const float zt11 = R21*zt5*zt7 - R01*zt8;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 - s3*zt8;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_yzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 22 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yzx_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles1);
+    const float zt2 = zt0*zt1;
+    const float zt3 = sinf(angles1);
+    const float zt4 = cosf(angles0);
+    const float zt5 = zt3*zt4;
+    const float zt6 = sinf(angles2);
+    const float zt7 = zt4*zt6;
+    const float zt8 = cosf(angles2);
+    const float zt9 = zt0*zt8;
+    const float zt10 = zt3*zt9 + zt7;
+    const float zt11 = zt5*zt6 + zt9;
+    const float zt12 = zt0*zt6;
+    const float zt13 = zt4*zt8 - zt12*zt3;
+    const float zt14 = zt3*zt4*zt8 - zt12;
+    J[0] = -zt2;
+    J[1] = -zt5;
+    J[2] = 0.0F;
+    J[3] = zt10;
+    J[4] = -zt1*zt4*zt8;
+    J[5] = zt11;
+    J[6] = zt13;
+    J[7] = zt1*zt7;
+    J[8] = zt14;
+    J[9] = 0.0F;
+    J[10] = zt1;
+    J[11] = 0.0F;
+    J[12] = 0.0F;
+    J[13] = -zt3*zt8;
+    J[14] = -zt1*zt6;
+    J[15] = 0.0F;
+    J[16] = zt3*zt6;
+    J[17] = -zt1*zt8;
+    J[18] = -zt1*zt4;
+    J[19] = zt0*zt3;
+    J[20] = 0.0F;
+    J[21] = zt14;
+    J[22] = zt2*zt8;
+    J[23] = zt13;
+    J[24] = -zt11;
+    J[25] = -zt2*zt6;
+    J[26] = -zt10;
+}
+
+/*
+ * Jacobian of euler_yzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yzx_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 3 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles1;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = 0.5F*sinf(zt0);
+    const float zt10 = cosf(zt5);
+    const float zt26 = zt10*zt4;
+    const float zt11 = sinf(zt3);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = -zt13 - zt8;
+    const float zt15 = zt7*zt9;
+    const float zt16 = zt12*zt2;
+    const float zt17 = zt11*zt6;
+    const float zt18 = zt17*zt2;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = -zt18 - zt20;
+    const float zt22 = zt16 - zt15;
+    const float zt23 = zt17*zt9;
+    const float zt24 = zt25*zt26 - zt23;
+    J[0] = zt14;
+    J[1] = -zt15 - zt16;
+    J[2] = zt21;
+    J[3] = zt22;
+    J[4] = zt8 - zt13;
+    J[5] = zt24;
+    J[6] = zt24;
+    J[7] = zt20 - zt18;
+    J[8] = zt22;
+    J[9] = zt21;
+    J[10] = zt19*zt2 + zt23;
+    J[11] = zt14;
+}
+
+/*
+ * Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q3;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q1 + q2;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q3;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q2 - q1;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = zt1;
+    const float D_sPr_2 = zt1;
+    const float D_sPr_3 = zt0;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = -zt3;
+    const float D_sMr_2 = zt3;
+    const float D_sMr_3 = -zt2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u3;
+        const float zt9 = u1 + u2;
+        const float zt10 = u0 - u3;
+        const float zt11 = u2 - u1;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 1.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 1.0F;
+        D_P2_2 = 1.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = -1.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = -1.0F;
+        D_M2_2 = 1.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u3;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u1;
+        const float zt16 = 2.0F*u2;
+        const float zt17 = zt15 + zt16;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 - zt16;
+        const float zt20 = -zt19;
+        const float zt21 = -zt18;
+        D_P1_0 = D_u0_0 + D_u3_0;
+        D_P1_1 = D_u0_1 + D_u3_1;
+        D_P1_2 = D_u0_2 + D_u3_2;
+        D_P1_3 = D_u0_3 + D_u3_3;
+        D_P2_0 = D_u1_0 + D_u2_0;
+        D_P2_1 = D_u1_1 + D_u2_1;
+        D_P2_2 = D_u1_2 + D_u2_2;
+        D_P2_3 = D_u1_3 + D_u2_3;
+        D_M1_0 = D_u0_0 - D_u3_0;
+        D_M1_1 = D_u0_1 - D_u3_1;
+        D_M1_2 = D_u0_2 - D_u3_2;
+        D_M1_3 = D_u0_3 - D_u3_3;
+        D_M2_0 = D_u2_0 - D_u1_0;
+        D_M2_1 = D_u2_1 - D_u1_1;
+        D_M2_2 = D_u2_2 - D_u1_2;
+        D_M2_3 = D_u2_3 - D_u1_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
+        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
+        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
+        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = zt42*zt44;
+        const float zt46 = -zt43;
+        const float zt47 = zt44*zt46;
+        const float zt48 = P1*zt47 + P2*zt45;
+        const float zt49 = M1*zt45 + M2*zt47;
+        const float zt50 = P2*zt44*zt46 - P1*zt45;
+        const float zt51 = M1*zt47 - M2*zt45;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
+        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
+        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
+        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = -R12;
+    const float x3 = R11;
+    const float y1_ = -R20;
+    const float x1 = R00;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_0 = x1*zt1;
+    const float D_n1_6 = -y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R10*R10 + n1*n1);
+        const float zt4 = R10*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = -y3*zt2;
+        D_r3_5 = -x3*zt2;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 1.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = -1.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = -D_n1_0*zt4;
+        D_e2_1 = 0.0F;
+        D_e2_2 = 0.0F;
+        D_e2_3 = n1*zt3;
+        D_e2_4 = 0.0F;
+        D_e2_5 = 0.0F;
+        D_e2_6 = -D_n1_6*zt4;
+        D_e2_7 = 0.0F;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R01*s3 + R02*c3;
+    const float zt6 = R21*s3 + R22*c3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = -zt5*zt7;
+    const float zt10 = R02*zt8 + R22*zt9;
+    const float zt11 = R01*zt8 + R21*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 + s3*zt8;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + c3*zt8;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_zxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zxy_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles2);
+    const float zt2 = zt0*zt1;
+    const float zt3 = sinf(angles1);
+    const float zt4 = sinf(angles2);
+    const float zt5 = cosf(angles0);
+    const float zt15 = zt1*zt5;
+    const float zt6 = zt4*zt5;
+    const float zt7 = zt2 + zt3*zt6;
+    const float zt8 = cosf(angles1);
+    const float zt9 = zt0*zt4;
+    const float zt10 = zt2*zt3 + zt6;
+    const float zt11 = zt5*zt8;
+    const float zt12 = zt0*zt3;
+    const float zt13 = zt15*zt3 - zt9;
+    const float zt14 = zt15 - zt12*zt4;
+    J[0] = -zt7;
+    J[1] = -zt8*zt9;
+    J[2] = -zt10;
+    J[3] = -zt11;
+    J[4] = zt12;
+    J[5] = 0.0F;
+    J[6] = zt13;
+    J[7] = zt2*zt8;
+    J[8] = zt14;
+    J[9] = zt14;
+    J[10] = zt6*zt8;
+    J[11] = zt13;
+    J[12] = -zt0*zt8;
+    J[13] = -zt3*zt5;
+    J[14] = 0.0F;
+    J[15] = zt10;
+    J[16] = -zt1*zt11;
+    J[17] = zt7;
+    J[18] = 0.0F;
+    J[19] = zt3*zt4;
+    J[20] = -zt1*zt8;
+    J[21] = 0.0F;
+    J[22] = zt8;
+    J[23] = 0.0F;
+    J[24] = 0.0F;
+    J[25] = -zt1*zt3;
+    J[26] = -zt4*zt8;
+}
+
+/*
+ * Jacobian of euler_zxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zxy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 3 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles1;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = 0.5F*sinf(zt0);
+    const float zt10 = cosf(zt5);
+    const float zt26 = zt10*zt4;
+    const float zt11 = sinf(zt3);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = -zt13 - zt8;
+    const float zt15 = zt7*zt9;
+    const float zt16 = zt12*zt2;
+    const float zt17 = zt11*zt6;
+    const float zt18 = zt17*zt2;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = -zt18 - zt20;
+    const float zt22 = zt17*zt9;
+    const float zt23 = zt16 - zt15;
+    const float zt24 = zt25*zt26 - zt22;
+    J[0] = zt14;
+    J[1] = -zt15 - zt16;
+    J[2] = zt21;
+    J[3] = zt21;
+    J[4] = zt19*zt2 + zt22;
+    J[5] = zt14;
+    J[6] = zt23;
+    J[7] = zt8 - zt13;
+    J[8] = zt24;
+    J[9] = zt24;
+    J[10] = zt20 - zt18;
+    J[11] = zt23;
+}
+
+/*
+ * Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q1;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q2 + q3;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q1;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q3 - q2;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = zt0;
+    const float D_sPr_2 = zt1;
+    const float D_sPr_3 = zt1;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = -zt2;
+    const float D_sMr_2 = -zt3;
+    const float D_sMr_3 = zt3;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u1;
+        const float zt9 = u2 + u3;
+        const float zt10 = u0 - u1;
+        const float zt11 = u3 - u2;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 1.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 1.0F;
+        D_P2_3 = 1.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = -1.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = -1.0F;
+        D_M2_3 = 1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u2;
+        const float zt16 = 2.0F*u3;
+        const float zt17 = zt15 + zt16;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = -zt18;
+        const float zt20 = zt15 - zt16;
+        const float zt21 = -zt20;
+        D_P1_0 = D_u0_0 + D_u1_0;
+        D_P1_1 = D_u0_1 + D_u1_1;
+        D_P1_2 = D_u0_2 + D_u1_2;
+        D_P1_3 = D_u0_3 + D_u1_3;
+        D_P2_0 = D_u2_0 + D_u3_0;
+        D_P2_1 = D_u2_1 + D_u3_1;
+        D_P2_2 = D_u2_2 + D_u3_2;
+        D_P2_3 = D_u2_3 + D_u3_3;
+        D_M1_0 = D_u0_0 - D_u1_0;
+        D_M1_1 = D_u0_1 - D_u1_1;
+        D_M1_2 = D_u0_2 - D_u1_2;
+        D_M1_3 = D_u0_3 - D_u1_3;
+        D_M2_0 = D_u3_0 - D_u2_0;
+        D_M2_1 = D_u3_1 - D_u2_1;
+        D_M2_2 = D_u3_2 - D_u2_2;
+        D_M2_3 = D_u3_3 - D_u2_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
+        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
+        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
+        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = zt42*zt44;
+        const float zt46 = -zt43;
+        const float zt47 = zt44*zt46;
+        const float zt48 = P1*zt47 + P2*zt45;
+        const float zt49 = M1*zt45 + M2*zt47;
+        const float zt50 = P2*zt44*zt46 - P1*zt45;
+        const float zt51 = M1*zt47 - M2*zt45;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
+        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
+        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
+        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = -R20;
+    const float x3 = R22;
+    const float y1_ = -R01;
+    const float x1 = R11;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_1 = -y1_*zt1;
+    const float D_n1_4 = x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R21*R21 + n1*n1);
+        const float zt4 = R21*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = -x3*zt2;
+        D_r3_7 = 0.0F;
+        D_r3_8 = -y3*zt2;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 1.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = -1.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = -D_n1_1*zt4;
+        D_e2_2 = 0.0F;
+        D_e2_3 = 0.0F;
+        D_e2_4 = -D_n1_4*zt4;
+        D_e2_5 = 0.0F;
+        D_e2_6 = 0.0F;
+        D_e2_7 = n1*zt3;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R00*c3 + R02*s3;
+    const float zt6 = R10*c3 + R12*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = -zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R00*zt8 + R10*zt9;
+    const float zt11 = R02*zt8 + R12*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + s3*zt8;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + c3*zt9;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11 + s3*zt9;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_zyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zyx_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles1);
+    const float zt2 = zt0*zt1;
+    const float zt3 = sinf(angles1);
+    const float zt4 = cosf(angles0);
+    const float zt5 = zt3*zt4;
+    const float zt6 = cosf(angles2);
+    const float zt7 = zt4*zt6;
+    const float zt8 = sinf(angles2);
+    const float zt15 = zt4*zt8;
+    const float zt9 = zt0*zt8;
+    const float zt10 = -zt3*zt9 - zt7;
+    const float zt11 = zt5*zt6 + zt9;
+    const float zt12 = zt0*zt6;
+    const float zt13 = zt12*zt3 - zt15;
+    const float zt14 = zt12 - zt5*zt8;
+    J[0] = -zt2;
+    J[1] = -zt5;
+    J[2] = 0.0F;
+    J[3] = zt10;
+    J[4] = zt1*zt15;
+    J[5] = zt11;
+    J[6] = -zt13;
+    J[7] = zt1*zt7;
+    J[8] = zt14;
+    J[9] = zt1*zt4;
+    J[10] = -zt0*zt3;
+    J[11] = 0.0F;
+    J[12] = -zt14;
+    J[13] = zt2*zt8;
+    J[14] = zt13;
+    J[15] = zt11;
+    J[16] = zt2*zt6;
+    J[17] = zt10;
+    J[18] = 0.0F;
+    J[19] = -zt1;
+    J[20] = 0.0F;
+    J[21] = 0.0F;
+    J[22] = -zt3*zt8;
+    J[23] = zt1*zt6;
+    J[24] = 0.0F;
+    J[25] = -zt3*zt6;
+    J[26] = -zt1*zt8;
+}
+
+/*
+ * Jacobian of euler_zyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zyx_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 5 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = zt1*zt3;
+    const float zt5 = 0.5F*angles2;
+    const float zt6 = cosf(zt5);
+    const float zt25 = 0.5F*zt6;
+    const float zt7 = zt25;
+    const float zt8 = zt4*zt7;
+    const float zt9 = 0.5F*sinf(zt5);
+    const float zt10 = cosf(zt2);
+    const float zt26 = zt1*zt10;
+    const float zt11 = sinf(zt0);
+    const float zt12 = zt10*zt11;
+    const float zt13 = zt12*zt9;
+    const float zt14 = zt8 - zt13;
+    const float zt15 = zt4*zt9;
+    const float zt16 = zt12*zt7;
+    const float zt17 = zt11*zt3;
+    const float zt18 = zt17*zt7;
+    const float zt19 = zt26;
+    const float zt20 = zt19*zt9;
+    const float zt21 = zt18 - zt20;
+    const float zt22 = -zt15 - zt16;
+    const float zt23 = zt17*zt9;
+    const float zt24 = zt19*zt7 + zt23;
+    J[0] = -zt14;
+    J[1] = zt15 - zt16;
+    J[2] = zt21;
+    J[3] = zt22;
+    J[4] = -zt13 - zt8;
+    J[5] = zt24;
+    J[6] = -zt21;
+    J[7] = zt25*zt26 - zt23;
+    J[8] = zt14;
+    J[9] = zt24;
+    J[10] = -zt18 - zt20;
+    J[11] = zt22;
+}
+
+/*
+ * Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0 + q2;
+    const float zt0 = 2.0F*p1;
+    const float p2 = q3 - q1;
+    const float zt1 = 2.0F*p2;
+    const float m1 = q0 - q2;
+    const float zt2 = 2.0F*m1;
+    const float m2 = q1 + q3;
+    const float zt3 = 2.0F*m2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = zt0;
+    const float D_sPr_1 = -zt1;
+    const float D_sPr_2 = zt0;
+    const float D_sPr_3 = zt1;
+    const float D_sMr_0 = zt2;
+    const float D_sMr_1 = zt3;
+    const float D_sMr_2 = -zt2;
+    const float D_sMr_3 = zt3;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt4 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt4;
+        u1 = q1*zt4;
+        u2 = q2*zt4;
+        u3 = q3*zt4;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt5 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt5;
+        u1 = q1*zt5;
+        u2 = q2*zt5;
+        u3 = q3*zt5;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt6;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt6;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt6;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt6;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt7;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt7;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt7;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt7;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        const float zt8 = u0 + u2;
+        const float zt9 = u3 - u1;
+        const float zt10 = u0 - u2;
+        const float zt11 = u1 + u3;
+        P1 = zt8;
+        P2 = zt9;
+        M1 = zt10;
+        M2 = zt11;
+        sP = zt8*zt8 + zt9*zt9;
+        sM = zt10*zt10 + zt11*zt11;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 1.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = -1.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 1.0F;
+        D_M1_0 = 1.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = -1.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 1.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = 1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = D_sMr_0;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt12 = 2.0F*u0;
+        const float zt13 = 2.0F*u2;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 2.0F*u1;
+        const float zt16 = 2.0F*u3;
+        const float zt17 = zt15 - zt16;
+        const float zt18 = -zt17;
+        const float zt19 = zt12 - zt13;
+        const float zt20 = zt15 + zt16;
+        const float zt21 = -zt19;
+        D_P1_0 = D_u0_0 + D_u2_0;
+        D_P1_1 = D_u0_1 + D_u2_1;
+        D_P1_2 = D_u0_2 + D_u2_2;
+        D_P1_3 = D_u0_3 + D_u2_3;
+        D_P2_0 = D_u3_0 - D_u1_0;
+        D_P2_1 = D_u3_1 - D_u1_1;
+        D_P2_2 = D_u3_2 - D_u1_2;
+        D_P2_3 = D_u3_3 - D_u1_3;
+        D_M1_0 = D_u0_0 - D_u2_0;
+        D_M1_1 = D_u0_1 - D_u2_1;
+        D_M1_2 = D_u0_2 - D_u2_2;
+        D_M1_3 = D_u0_3 - D_u2_3;
+        D_M2_0 = D_u1_0 + D_u3_0;
+        D_M2_1 = D_u1_1 + D_u3_1;
+        D_M2_2 = D_u1_2 + D_u3_2;
+        D_M2_3 = D_u1_3 + D_u3_3;
+        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18;
+        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18;
+        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18;
+        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18;
+        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20;
+        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20;
+        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20;
+        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20;
+    }
+    const float nP = sqrtf(sP);
+    const float zt22 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt23 = 0.5F*nM/sM;
+    const float zt24 = 1.0F/(nM*nM + nP*nP);
+    const float zt25 = 2.0F*nP*zt24;
+    const float D_nP_0 = D_sP_0*zt22;
+    const float D_nP_1 = D_sP_1*zt22;
+    const float D_nP_2 = D_sP_2*zt22;
+    const float D_nP_3 = D_sP_3*zt22;
+    const float D_nM_0 = D_sM_0*zt23;
+    const float D_nM_1 = D_sM_1*zt23;
+    const float D_nM_2 = D_sM_2*zt23;
+    const float D_nM_3 = D_sM_3*zt23;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt26 = M1*P1;
+        const float zt27 = M2*P2;
+        const float zt28 = zt26 - zt27;
+        const float zt29 = M1*P2;
+        const float zt30 = M2*P1;
+        const float zt31 = zt29 + zt30;
+        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
+        const float zt33 = P2*zt32;
+        const float zt34 = -zt31;
+        const float zt35 = P1*zt32;
+        const float zt36 = zt28*zt33 + zt34*zt35;
+        const float zt37 = M2*zt32;
+        const float zt38 = M1*zt32;
+        const float zt39 = zt28*zt37 + zt34*zt38;
+        const float zt40 = zt28*zt35 - zt33*zt34;
+        const float zt41 = zt28*zt38 - zt34*zt37;
+        const float zt42 = zt26 + zt27;
+        const float zt43 = zt29 - zt30;
+        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
+        const float zt45 = P1*zt44;
+        const float zt46 = P2*zt44;
+        const float zt47 = zt42*zt45 + zt43*zt46;
+        const float zt48 = zt42*zt44;
+        const float zt49 = M1*zt43*zt44 + M2*zt48;
+        const float zt50 = zt43*zt45 - zt42*zt46;
+        const float zt51 = M2*zt43*zt44 - M1*zt48;
+        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
+        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
+        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
+        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
+        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
+        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
+        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
+        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R21;
+    const float x3 = R22;
+    const float y1_ = R10;
+    const float x1 = R00;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_0 = x1*zt1;
+    const float D_n1_3 = y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R20*R20 + n1*n1);
+        const float zt4 = R20*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = x3*zt2;
+        D_r3_8 = -y3*zt2;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 1.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 1.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = D_n1_0*zt4;
+        D_e2_1 = 0.0F;
+        D_e2_2 = 0.0F;
+        D_e2_3 = D_n1_3*zt4;
+        D_e2_4 = 0.0F;
+        D_e2_5 = 0.0F;
+        D_e2_6 = -n1*zt3;
+        D_e2_7 = 0.0F;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R01*c3 - R02*s3;
+    const float zt6 = R11*c3 - R12*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = R11*zt5*zt7 - R01*zt8;
+    const float zt10 = zt5*zt7;
+    const float zt11 = R02*zt8 - R12*zt10;
+    const float D_r1_0 = D_c3_0*zt9 + D_s3_0*zt11;
+    const float D_r1_1 = D_c3_1*zt9 + D_s3_1*zt11 - c3*zt8;
+    const float D_r1_2 = D_c3_2*zt9 + D_s3_2*zt11 + s3*zt8;
+    const float D_r1_3 = D_c3_3*zt9 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt9 + D_s3_4*zt11 + c3*zt10;
+    const float D_r1_5 = D_c3_5*zt9 + D_s3_5*zt11 - s3*zt10;
+    const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11;
+    const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11;
+    const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_xyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xyx_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles1);
+    const float zt1 = sinf(angles2);
+    const float zt2 = cosf(angles1);
+    const float zt3 = zt1*zt2;
+    const float zt4 = cosf(angles2);
+    const float zt5 = zt0*zt4;
+    const float zt6 = zt2*zt4;
+    const float zt7 = zt0*zt1;
+    const float zt8 = cosf(angles0);
+    const float zt9 = sinf(angles0);
+    const float zt10 = -zt3*zt8 - zt4*zt9;
+    const float zt11 = -zt1*zt8 - zt6*zt9;
+    const float zt12 = zt1*zt9 - zt6*zt8;
+    const float zt13 = zt3*zt9 - zt4*zt8;
+    J[0] = 0.0F;
+    J[1] = -zt0;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = zt3;
+    J[5] = zt5;
+    J[6] = 0.0F;
+    J[7] = zt6;
+    J[8] = -zt7;
+    J[9] = zt0*zt8;
+    J[10] = zt2*zt9;
+    J[11] = 0.0F;
+    J[12] = zt10;
+    J[13] = zt7*zt9;
+    J[14] = zt11;
+    J[15] = zt12;
+    J[16] = zt5*zt9;
+    J[17] = zt13;
+    J[18] = zt0*zt9;
+    J[19] = -zt2*zt8;
+    J[20] = 0.0F;
+    J[21] = -zt13;
+    J[22] = -zt7*zt8;
+    J[23] = -zt12;
+    J[24] = zt11;
+    J[25] = -zt5*zt8;
+    J[26] = zt10;
+}
+
+/*
+ * Jacobian of euler_xyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xyx_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 19 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = 0.5F*angles1;
+    const float zt5 = cosf(zt4);
+    const float zt25 = 0.5F*zt5;
+    const float zt6 = zt25;
+    const float zt7 = zt3*zt6;
+    const float zt8 = zt1*zt7;
+    const float zt9 = sinf(zt0);
+    const float zt10 = cosf(zt2);
+    const float zt11 = zt10*zt6;
+    const float zt12 = zt11*zt9;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt4);
+    const float zt15 = zt14*zt9;
+    const float zt16 = zt15*zt3;
+    const float zt17 = zt1*zt14;
+    const float zt18 = zt10*zt17;
+    const float zt19 = zt7*zt9;
+    const float zt20 = zt1*zt10*zt25 - zt19;
+    const float zt21 = zt17*zt3;
+    const float zt22 = zt10*zt15;
+    const float zt23 = zt21 - zt22;
+    const float zt24 = zt16 + zt18;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = zt20;
+    J[4] = -zt21 - zt22;
+    J[5] = zt20;
+    J[6] = -zt23;
+    J[7] = zt1*zt11 + zt19;
+    J[8] = zt23;
+    J[9] = zt24;
+    J[10] = zt8 - zt12;
+    J[11] = -zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q2;
+    const float m2 = q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_1 = 2.0F*p2;
+    const float D_sMr_2 = 2.0F*m1;
+    const float D_sMr_3 = 2.0F*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u2;
+        M2 = u3;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 1.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 1.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = 1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = 0.0F;
+        D_sP_3 = 0.0F;
+        D_sM_0 = 0.0F;
+        D_sM_1 = 0.0F;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u1;
+        const float zt6 = 2.0F*u2;
+        const float zt7 = 2.0F*u3;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u1_0;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = D_u1_2;
+        D_P2_3 = D_u1_3;
+        D_M1_0 = D_u2_0;
+        D_M1_1 = D_u2_1;
+        D_M1_2 = D_u2_2;
+        D_M1_3 = D_u2_3;
+        D_M2_0 = D_u3_0;
+        D_M2_1 = D_u3_1;
+        D_M2_2 = D_u3_2;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
+        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
+        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
+        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
+        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R01;
+    const float x3 = R02;
+    const float y1_ = R10;
+    const float x1 = -R20;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_3 = y1_*zt1;
+    const float D_n1_6 = -x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R00*R00 + n1*n1);
+        const float zt4 = R00*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = x3*zt2;
+        D_r3_2 = -y3*zt2;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 1.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 1.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = -n1*zt3;
+        D_e2_1 = 0.0F;
+        D_e2_2 = 0.0F;
+        D_e2_3 = D_n1_3*zt4;
+        D_e2_4 = 0.0F;
+        D_e2_5 = 0.0F;
+        D_e2_6 = D_n1_6*zt4;
+        D_e2_7 = 0.0F;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R11*c3 - R12*s3;
+    const float zt6 = R21*c3 - R22*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = -zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R11*zt8 + R21*zt9;
+    const float zt11 = -R12*zt8 - R22*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 + c3*zt8;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11 - s3*zt8;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_xzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xzx_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = zt1*zt2;
+    const float zt4 = sinf(angles2);
+    const float zt5 = zt0*zt4;
+    const float zt6 = zt1*zt4;
+    const float zt7 = zt0*zt2;
+    const float zt8 = sinf(angles0);
+    const float zt9 = cosf(angles0);
+    const float zt10 = -zt3*zt8 - zt4*zt9;
+    const float zt11 = -zt2*zt8 - zt6*zt9;
+    const float zt12 = zt6*zt8 - zt2*zt9;
+    const float zt13 = zt4*zt8 - zt3*zt9;
+    J[0] = 0.0F;
+    J[1] = -zt0;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = -zt3;
+    J[5] = zt5;
+    J[6] = 0.0F;
+    J[7] = zt6;
+    J[8] = zt7;
+    J[9] = -zt0*zt8;
+    J[10] = zt1*zt9;
+    J[11] = 0.0F;
+    J[12] = zt10;
+    J[13] = -zt7*zt9;
+    J[14] = zt11;
+    J[15] = zt12;
+    J[16] = zt5*zt9;
+    J[17] = zt13;
+    J[18] = zt0*zt9;
+    J[19] = zt1*zt8;
+    J[20] = 0.0F;
+    J[21] = -zt13;
+    J[22] = -zt7*zt8;
+    J[23] = -zt12;
+    J[24] = zt11;
+    J[25] = zt5*zt8;
+    J[26] = zt10;
+}
+
+/*
+ * Jacobian of euler_xzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_xzx_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 19 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = 0.5F*angles1;
+    const float zt5 = cosf(zt4);
+    const float zt25 = 0.5F*zt5;
+    const float zt6 = zt25;
+    const float zt7 = zt3*zt6;
+    const float zt8 = zt1*zt7;
+    const float zt9 = sinf(zt0);
+    const float zt10 = cosf(zt2);
+    const float zt11 = zt10*zt6;
+    const float zt12 = zt11*zt9;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt4);
+    const float zt15 = zt14*zt9;
+    const float zt16 = zt15*zt3;
+    const float zt17 = zt1*zt14;
+    const float zt18 = zt10*zt17;
+    const float zt19 = zt7*zt9;
+    const float zt20 = zt1*zt10*zt25 - zt19;
+    const float zt21 = zt17*zt3;
+    const float zt22 = zt10*zt15;
+    const float zt23 = zt16 + zt18;
+    const float zt24 = zt21 - zt22;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = zt20;
+    J[4] = -zt21 - zt22;
+    J[5] = zt20;
+    J[6] = -zt23;
+    J[7] = zt12 - zt8;
+    J[8] = zt23;
+    J[9] = -zt24;
+    J[10] = zt1*zt11 + zt19;
+    J[11] = zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q1;
+    const float m1 = q3;
+    const float m2 = -q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_1 = 2.0F*p2;
+    const float D_sMr_2 = -2.0F*m2;
+    const float D_sMr_3 = 2.0F*m1;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u1;
+        M1 = u3;
+        M2 = -u2;
+        sP = u0*u0 + u1*u1;
+        sM = u2*u2 + u3*u3;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 1.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 1.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = -1.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = D_sPr_1;
+        D_sP_2 = 0.0F;
+        D_sP_3 = 0.0F;
+        D_sM_0 = 0.0F;
+        D_sM_1 = 0.0F;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u1;
+        const float zt6 = 2.0F*u2;
+        const float zt7 = 2.0F*u3;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u1_0;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = D_u1_2;
+        D_P2_3 = D_u1_3;
+        D_M1_0 = D_u3_0;
+        D_M1_1 = D_u3_1;
+        D_M1_2 = D_u3_2;
+        D_M1_3 = D_u3_3;
+        D_M2_0 = -D_u2_0;
+        D_M2_1 = -D_u2_1;
+        D_M2_2 = -D_u2_2;
+        D_M2_3 = -D_u2_3;
+        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
+        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
+        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
+        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
+        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R02;
+    const float x3 = -R01;
+    const float y1_ = R20;
+    const float x1 = R10;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_3 = x1*zt1;
+    const float D_n1_6 = y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R00*R00 + n1*n1);
+        const float zt4 = R00*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = y3*zt2;
+        D_r3_2 = x3*zt2;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = -1.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 1.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = -n1*zt3;
+        D_e2_1 = 0.0F;
+        D_e2_2 = 0.0F;
+        D_e2_3 = D_n1_3*zt4;
+        D_e2_4 = 0.0F;
+        D_e2_5 = 0.0F;
+        D_e2_6 = D_n1_6*zt4;
+        D_e2_7 = 0.0F;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R21*s3 + R22*c3;
+    const float zt6 = R11*s3 + R12*c3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt5*zt7;
+    const float zt9 = R22*zt6*zt7 - R12*zt8;
+    const float zt10 = R21*zt6*zt7 - R11*zt8;
+    const float zt11 = zt6*zt7;
+    const float D_r1_0 = D_c3_0*zt9 + D_s3_0*zt10;
+    const float D_r1_1 = D_c3_1*zt9 + D_s3_1*zt10;
+    const float D_r1_2 = D_c3_2*zt9 + D_s3_2*zt10;
+    const float D_r1_3 = D_c3_3*zt9 + D_s3_3*zt10;
+    const float D_r1_4 = D_c3_4*zt9 + D_s3_4*zt10 - s3*zt8;
+    const float D_r1_5 = D_c3_5*zt9 + D_s3_5*zt10 - c3*zt8;
+    const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
+    const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11;
+    const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_yxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yxy_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles2);
+    const float zt2 = zt0*zt1;
+    const float zt3 = cosf(angles1);
+    const float zt4 = sinf(angles2);
+    const float zt5 = cosf(angles0);
+    const float zt15 = zt1*zt5;
+    const float zt6 = zt4*zt5;
+    const float zt7 = -zt2 - zt3*zt6;
+    const float zt8 = sinf(angles1);
+    const float zt9 = zt0*zt4;
+    const float zt10 = -zt2*zt3 - zt6;
+    const float zt11 = zt5*zt8;
+    const float zt12 = zt0*zt3;
+    const float zt13 = zt9 - zt15*zt3;
+    const float zt14 = zt12*zt4 - zt15;
+    J[0] = zt7;
+    J[1] = zt8*zt9;
+    J[2] = zt10;
+    J[3] = zt11;
+    J[4] = zt12;
+    J[5] = 0.0F;
+    J[6] = -zt13;
+    J[7] = -zt2*zt8;
+    J[8] = -zt14;
+    J[9] = 0.0F;
+    J[10] = zt3*zt4;
+    J[11] = zt1*zt8;
+    J[12] = 0.0F;
+    J[13] = -zt8;
+    J[14] = 0.0F;
+    J[15] = 0.0F;
+    J[16] = -zt1*zt3;
+    J[17] = zt4*zt8;
+    J[18] = zt14;
+    J[19] = zt6*zt8;
+    J[20] = zt13;
+    J[21] = -zt0*zt8;
+    J[22] = zt3*zt5;
+    J[23] = 0.0F;
+    J[24] = zt10;
+    J[25] = -zt1*zt11;
+    J[26] = zt7;
+}
+
+/*
+ * Jacobian of euler_yxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yxy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles2;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = cosf(zt5);
+    const float zt26 = zt4*zt9;
+    const float zt10 = sinf(zt3);
+    const float zt11 = zt10*zt9;
+    const float zt12 = zt11*zt2;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt0);
+    const float zt15 = zt10*zt6;
+    const float zt16 = zt14*zt15;
+    const float zt17 = zt26;
+    const float zt18 = zt14*zt17;
+    const float zt19 = zt14*zt7;
+    const float zt20 = zt11*zt14;
+    const float zt21 = zt19 - zt20;
+    const float zt22 = zt15*zt2;
+    const float zt23 = zt25*zt26 - zt22;
+    const float zt24 = zt16 + zt18;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = -zt21;
+    J[4] = zt17*zt2 + zt22;
+    J[5] = zt21;
+    J[6] = zt23;
+    J[7] = -zt19 - zt20;
+    J[8] = zt23;
+    J[9] = -zt24;
+    J[10] = zt12 - zt8;
+    J[11] = zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q1;
+    const float m2 = -q3;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_2 = 2.0F*p2;
+    const float D_sMr_1 = 2.0F*m1;
+    const float D_sMr_3 = -2.0F*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u1;
+        M2 = -u3;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 1.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 1.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = -1.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = 0.0F;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = 0.0F;
+        D_sM_0 = 0.0F;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = 0.0F;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u2;
+        const float zt6 = 2.0F*u1;
+        const float zt7 = 2.0F*u3;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u2_0;
+        D_P2_1 = D_u2_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = D_u2_3;
+        D_M1_0 = D_u1_0;
+        D_M1_1 = D_u1_1;
+        D_M1_2 = D_u1_2;
+        D_M1_3 = D_u1_3;
+        D_M2_0 = -D_u3_0;
+        D_M2_1 = -D_u3_1;
+        D_M2_2 = -D_u3_2;
+        D_M2_3 = -D_u3_3;
+        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
+        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
+        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
+        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
+        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R10;
+    const float x3 = -R12;
+    const float y1_ = R01;
+    const float x1 = R21;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_1 = y1_*zt1;
+    const float D_n1_7 = x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R11*R11 + n1*n1);
+        const float zt4 = R11*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = x3*zt2;
+        D_r3_4 = 0.0F;
+        D_r3_5 = y3*zt2;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = -1.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 1.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = D_n1_1*zt4;
+        D_e2_2 = 0.0F;
+        D_e2_3 = 0.0F;
+        D_e2_4 = -n1*zt3;
+        D_e2_5 = 0.0F;
+        D_e2_6 = 0.0F;
+        D_e2_7 = D_n1_7*zt4;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R00*c3 + R02*s3;
+    const float zt6 = R20*c3 + R22*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R00*zt8 - R20*zt9;
+    const float zt11 = R02*zt8 - R22*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + s3*zt8;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_yzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yzy_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles2);
+    const float zt1 = cosf(angles0);
+    const float zt2 = zt0*zt1;
+    const float zt3 = cosf(angles1);
+    const float zt4 = sinf(angles0);
+    const float zt5 = cosf(angles2);
+    const float zt14 = zt1*zt5;
+    const float zt6 = zt4*zt5;
+    const float zt7 = -zt2 - zt3*zt6;
+    const float zt8 = sinf(angles1);
+    const float zt9 = -zt2*zt3 - zt6;
+    const float zt10 = zt4*zt8;
+    const float zt11 = zt0*zt4;
+    const float zt12 = zt11*zt3 - zt14;
+    const float zt13 = zt11 - zt14*zt3;
+    J[0] = zt7;
+    J[1] = -zt14*zt8;
+    J[2] = zt9;
+    J[3] = zt10;
+    J[4] = -zt1*zt3;
+    J[5] = 0.0F;
+    J[6] = -zt12;
+    J[7] = -zt2*zt8;
+    J[8] = -zt13;
+    J[9] = 0.0F;
+    J[10] = zt3*zt5;
+    J[11] = -zt0*zt8;
+    J[12] = 0.0F;
+    J[13] = -zt8;
+    J[14] = 0.0F;
+    J[15] = 0.0F;
+    J[16] = zt0*zt3;
+    J[17] = zt5*zt8;
+    J[18] = zt13;
+    J[19] = zt6*zt8;
+    J[20] = zt12;
+    J[21] = zt1*zt8;
+    J[22] = zt3*zt4;
+    J[23] = 0.0F;
+    J[24] = zt9;
+    J[25] = zt0*zt10;
+    J[26] = zt7;
+}
+
+/*
+ * Jacobian of euler_yzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_yzy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 19 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles2;
+    const float zt1 = cosf(zt0);
+    const float zt2 = 0.5F*angles0;
+    const float zt3 = sinf(zt2);
+    const float zt4 = 0.5F*angles1;
+    const float zt5 = cosf(zt4);
+    const float zt25 = 0.5F*zt5;
+    const float zt6 = zt25;
+    const float zt7 = zt3*zt6;
+    const float zt8 = zt1*zt7;
+    const float zt9 = sinf(zt0);
+    const float zt10 = cosf(zt2);
+    const float zt11 = zt10*zt6;
+    const float zt12 = zt11*zt9;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt4);
+    const float zt15 = zt14*zt9;
+    const float zt16 = zt15*zt3;
+    const float zt17 = zt1*zt14;
+    const float zt18 = zt10*zt17;
+    const float zt19 = zt16 + zt18;
+    const float zt20 = zt7*zt9;
+    const float zt21 = zt1*zt10*zt25 - zt20;
+    const float zt22 = zt17*zt3;
+    const float zt23 = zt10*zt15;
+    const float zt24 = zt22 - zt23;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = zt19;
+    J[4] = zt8 - zt12;
+    J[5] = -zt19;
+    J[6] = zt21;
+    J[7] = -zt22 - zt23;
+    J[8] = zt21;
+    J[9] = -zt24;
+    J[10] = zt1*zt11 + zt20;
+    J[11] = zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q2;
+    const float m1 = q3;
+    const float m2 = q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_2 = 2.0F*p2;
+    const float D_sMr_1 = 2.0F*m2;
+    const float D_sMr_3 = 2.0F*m1;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u2;
+        M1 = u3;
+        M2 = u1;
+        sP = u0*u0 + u2*u2;
+        sM = u1*u1 + u3*u3;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 1.0F;
+        D_P2_3 = 0.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 1.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 1.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = 0.0F;
+        D_sP_2 = D_sPr_2;
+        D_sP_3 = 0.0F;
+        D_sM_0 = 0.0F;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = 0.0F;
+        D_sM_3 = D_sMr_3;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u2;
+        const float zt6 = 2.0F*u1;
+        const float zt7 = 2.0F*u3;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u2_0;
+        D_P2_1 = D_u2_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = D_u2_3;
+        D_M1_0 = D_u3_0;
+        D_M1_1 = D_u3_1;
+        D_M1_2 = D_u3_2;
+        D_M1_3 = D_u3_3;
+        D_M2_0 = D_u1_0;
+        D_M2_1 = D_u1_1;
+        D_M2_2 = D_u1_2;
+        D_M2_3 = D_u1_3;
+        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
+        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
+        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
+        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
+        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R12;
+    const float x3 = R10;
+    const float y1_ = R21;
+    const float x1 = -R01;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_1 = -x1*zt1;
+    const float D_n1_7 = y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R11*R11 + n1*n1);
+        const float zt4 = R11*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = -y3*zt2;
+        D_r3_4 = 0.0F;
+        D_r3_5 = x3*zt2;
+        D_r3_6 = 0.0F;
+        D_r3_7 = 0.0F;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 1.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 1.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = D_n1_1*zt4;
+        D_e2_2 = 0.0F;
+        D_e2_3 = 0.0F;
+        D_e2_4 = -n1*zt3;
+        D_e2_5 = 0.0F;
+        D_e2_6 = 0.0F;
+        D_e2_7 = D_n1_7*zt4;
+        D_e2_8 = 0.0F;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R00*s3 - R02*c3;
+    const float zt6 = R22*c3 - R20*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R02*zt8 + R22*zt9;
+    const float zt11 = -R00*zt8 - R20*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 - s3*zt8;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + c3*zt8;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_zxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zxz_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles0);
+    const float zt1 = cosf(angles2);
+    const float zt2 = zt0*zt1;
+    const float zt3 = cosf(angles1);
+    const float zt4 = sinf(angles2);
+    const float zt5 = cosf(angles0);
+    const float zt6 = zt4*zt5;
+    const float zt7 = -zt2 - zt3*zt6;
+    const float zt8 = sinf(angles1);
+    const float zt9 = zt0*zt4;
+    const float zt10 = -zt2*zt3 - zt6;
+    const float zt11 = zt1*zt5;
+    const float zt12 = zt9 - zt11*zt3;
+    const float zt13 = zt3*zt9 - zt11;
+    J[0] = zt7;
+    J[1] = zt8*zt9;
+    J[2] = zt10;
+    J[3] = zt12;
+    J[4] = zt2*zt8;
+    J[5] = zt13;
+    J[6] = zt5*zt8;
+    J[7] = zt0*zt3;
+    J[8] = 0.0F;
+    J[9] = -zt13;
+    J[10] = -zt6*zt8;
+    J[11] = -zt12;
+    J[12] = zt10;
+    J[13] = -zt11*zt8;
+    J[14] = zt7;
+    J[15] = zt0*zt8;
+    J[16] = -zt3*zt5;
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = zt3*zt4;
+    J[20] = zt1*zt8;
+    J[21] = 0.0F;
+    J[22] = zt1*zt3;
+    J[23] = -zt4*zt8;
+    J[24] = 0.0F;
+    J[25] = -zt8;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of euler_zxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zxz_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles2;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = cosf(zt5);
+    const float zt26 = zt4*zt9;
+    const float zt10 = sinf(zt3);
+    const float zt11 = zt10*zt9;
+    const float zt12 = zt11*zt2;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt0);
+    const float zt15 = zt10*zt6;
+    const float zt16 = zt14*zt15;
+    const float zt17 = zt26;
+    const float zt18 = zt14*zt17;
+    const float zt19 = zt14*zt7;
+    const float zt20 = zt11*zt14;
+    const float zt21 = zt19 - zt20;
+    const float zt22 = zt15*zt2;
+    const float zt23 = zt16 + zt18;
+    const float zt24 = zt25*zt26 - zt22;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = -zt21;
+    J[4] = zt17*zt2 + zt22;
+    J[5] = zt21;
+    J[6] = zt23;
+    J[7] = zt8 - zt12;
+    J[8] = -zt23;
+    J[9] = zt24;
+    J[10] = -zt19 - zt20;
+    J[11] = zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q1;
+    const float m2 = q2;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_3 = 2.0F*p2;
+    const float D_sMr_1 = 2.0F*m1;
+    const float D_sMr_2 = 2.0F*m2;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u1;
+        M2 = u2;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 1.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 1.0F;
+        D_M1_2 = 0.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = 0.0F;
+        D_M2_2 = 1.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = 0.0F;
+        D_sP_2 = 0.0F;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = 0.0F;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = 0.0F;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u3;
+        const float zt6 = 2.0F*u1;
+        const float zt7 = 2.0F*u2;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u3_0;
+        D_P2_1 = D_u3_1;
+        D_P2_2 = D_u3_2;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u1_0;
+        D_M1_1 = D_u1_1;
+        D_M1_2 = D_u1_2;
+        D_M1_3 = D_u1_3;
+        D_M2_0 = D_u2_0;
+        D_M2_1 = D_u2_1;
+        D_M2_2 = D_u2_2;
+        D_M2_3 = D_u2_3;
+        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
+        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
+        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
+        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
+        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R20;
+    const float x3 = R21;
+    const float y1_ = R02;
+    const float x1 = -R12;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_2 = y1_*zt1;
+    const float D_n1_5 = -x1*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R22*R22 + n1*n1);
+        const float zt4 = R22*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = x3*zt2;
+        D_r3_7 = -y3*zt2;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = 0.0F;
+        D_c3_7 = 1.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 1.0F;
+        D_s3_7 = 0.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = 0.0F;
+        D_e2_2 = D_n1_2*zt4;
+        D_e2_3 = 0.0F;
+        D_e2_4 = 0.0F;
+        D_e2_5 = D_n1_5*zt4;
+        D_e2_6 = 0.0F;
+        D_e2_7 = 0.0F;
+        D_e2_8 = -n1*zt3;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R00*c3 - R01*s3;
+    const float zt6 = R10*c3 - R11*s3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = -zt6*zt7;
+    const float zt9 = zt5*zt7;
+    const float zt10 = R00*zt8 + R10*zt9;
+    const float zt11 = -R01*zt8 - R11*zt9;
+    const float D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8;
+    const float D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 - s3*zt8;
+    const float D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11;
+    const float D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + c3*zt9;
+    const float D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 - s3*zt9;
+    const float D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11;
+    const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
+    const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
+    const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of euler_zyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R
+ * (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 9 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zyz_to_dcm_jacobian_f32(const float angles[3], float J[27])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = sinf(angles2);
+    const float zt1 = cosf(angles0);
+    const float zt2 = zt0*zt1;
+    const float zt3 = cosf(angles1);
+    const float zt4 = sinf(angles0);
+    const float zt5 = cosf(angles2);
+    const float zt6 = zt4*zt5;
+    const float zt7 = -zt2 - zt3*zt6;
+    const float zt8 = sinf(angles1);
+    const float zt9 = zt1*zt5;
+    const float zt10 = -zt2*zt3 - zt6;
+    const float zt11 = zt0*zt4;
+    const float zt12 = zt11*zt3 - zt9;
+    const float zt13 = zt11 - zt3*zt9;
+    J[0] = zt7;
+    J[1] = -zt8*zt9;
+    J[2] = zt10;
+    J[3] = zt12;
+    J[4] = zt2*zt8;
+    J[5] = zt13;
+    J[6] = -zt4*zt8;
+    J[7] = zt1*zt3;
+    J[8] = 0.0F;
+    J[9] = -zt13;
+    J[10] = -zt6*zt8;
+    J[11] = -zt12;
+    J[12] = zt10;
+    J[13] = zt11*zt8;
+    J[14] = zt7;
+    J[15] = zt1*zt8;
+    J[16] = zt3*zt4;
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = -zt3*zt5;
+    J[20] = zt0*zt8;
+    J[21] = 0.0F;
+    J[22] = zt0*zt3;
+    J[23] = zt5*zt8;
+    J[24] = 0.0F;
+    J[25] = -zt8;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of euler_zyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q
+ * (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from
+ * euler_zyz_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 4 neg, 6 trans (worst-case path, called functions included).
+ */
+void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float zt0 = 0.5F*angles1;
+    const float zt1 = cosf(zt0);
+    const float zt25 = 0.5F*zt1;
+    const float zt2 = zt25;
+    const float zt3 = 0.5F*angles2;
+    const float zt4 = cosf(zt3);
+    const float zt5 = 0.5F*angles0;
+    const float zt6 = sinf(zt5);
+    const float zt7 = zt4*zt6;
+    const float zt8 = zt2*zt7;
+    const float zt9 = cosf(zt5);
+    const float zt26 = zt4*zt9;
+    const float zt10 = sinf(zt3);
+    const float zt11 = zt10*zt9;
+    const float zt12 = zt11*zt2;
+    const float zt13 = -zt12 - zt8;
+    const float zt14 = 0.5F*sinf(zt0);
+    const float zt15 = zt10*zt6;
+    const float zt16 = zt14*zt15;
+    const float zt17 = zt26;
+    const float zt18 = zt14*zt17;
+    const float zt19 = zt16 + zt18;
+    const float zt20 = zt14*zt7;
+    const float zt21 = zt11*zt14;
+    const float zt22 = zt20 - zt21;
+    const float zt23 = zt15*zt2;
+    const float zt24 = zt25*zt26 - zt23;
+    J[0] = zt13;
+    J[1] = zt16 - zt18;
+    J[2] = zt13;
+    J[3] = -zt19;
+    J[4] = zt12 - zt8;
+    J[5] = zt19;
+    J[6] = -zt22;
+    J[7] = zt17*zt2 + zt23;
+    J[8] = zt22;
+    J[9] = zt24;
+    J[10] = -zt20 - zt21;
+    J[11] = zt24;
+}
+
+/*
+ * Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
+ * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
+ * Taylor arms with their own derived series).
+ * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * called functions included).
+ */
+void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float p1 = q0;
+    const float p2 = q3;
+    const float m1 = q2;
+    const float m2 = -q1;
+    const float sPr = p1*p1 + p2*p2;
+    const float sMr = m1*m1 + m2*m2;
+    const float D_sPr_0 = 2.0F*p1;
+    const float D_sPr_3 = 2.0F*p2;
+    const float D_sMr_1 = -2.0F*m2;
+    const float D_sMr_2 = 2.0F*m1;
+    const float n2r = sMr + sPr;
+    float u0;
+    float u1;
+    float u2;
+    float u3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        u0 = q0;
+        u1 = q1;
+        u2 = q2;
+        u3 = q3;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        u0 = q0*zt0;
+        u1 = q1*zt0;
+        u2 = q2*zt0;
+        u3 = q3*zt0;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        u0 = q0*zt1;
+        u1 = q1*zt1;
+        u2 = q2*zt1;
+        u3 = q3*zt1;
+    }
+    float D_u0_0;
+    float D_u0_1;
+    float D_u0_2;
+    float D_u0_3;
+    float D_u1_0;
+    float D_u1_1;
+    float D_u1_2;
+    float D_u1_3;
+    float D_u2_0;
+    float D_u2_1;
+    float D_u2_2;
+    float D_u2_3;
+    float D_u3_0;
+    float D_u3_1;
+    float D_u3_2;
+    float D_u3_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_u0_0 = 1.0F;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = 1.0F;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = 1.0F;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = 1.0F;
+    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
+        const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
+        D_u0_0 = zt2;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt2;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt2;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt2;
+    } else {  /* huge (also NaN, inf): x / m */
+        const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
+        D_u0_0 = zt3;
+        D_u0_1 = 0.0F;
+        D_u0_2 = 0.0F;
+        D_u0_3 = 0.0F;
+        D_u1_0 = 0.0F;
+        D_u1_1 = zt3;
+        D_u1_2 = 0.0F;
+        D_u1_3 = 0.0F;
+        D_u2_0 = 0.0F;
+        D_u2_1 = 0.0F;
+        D_u2_2 = zt3;
+        D_u2_3 = 0.0F;
+        D_u3_0 = 0.0F;
+        D_u3_1 = 0.0F;
+        D_u3_2 = 0.0F;
+        D_u3_3 = zt3;
+    }
+    float P1;
+    float P2;
+    float M1;
+    float M2;
+    float sP;
+    float sM;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        P1 = p1;
+        P2 = p2;
+        M1 = m1;
+        M2 = m2;
+        sP = sPr;
+        sM = sMr;
+    } else {  /* from the rescaled x */
+        P1 = u0;
+        P2 = u3;
+        M1 = u2;
+        M2 = -u1;
+        sP = u0*u0 + u3*u3;
+        sM = u1*u1 + u2*u2;
+    }
+    float D_P1_0;
+    float D_P1_1;
+    float D_P1_2;
+    float D_P1_3;
+    float D_P2_0;
+    float D_P2_1;
+    float D_P2_2;
+    float D_P2_3;
+    float D_M1_0;
+    float D_M1_1;
+    float D_M1_2;
+    float D_M1_3;
+    float D_M2_0;
+    float D_M2_1;
+    float D_M2_2;
+    float D_M2_3;
+    float D_sP_0;
+    float D_sP_1;
+    float D_sP_2;
+    float D_sP_3;
+    float D_sM_0;
+    float D_sM_1;
+    float D_sM_2;
+    float D_sM_3;
+    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+        D_P1_0 = 1.0F;
+        D_P1_1 = 0.0F;
+        D_P1_2 = 0.0F;
+        D_P1_3 = 0.0F;
+        D_P2_0 = 0.0F;
+        D_P2_1 = 0.0F;
+        D_P2_2 = 0.0F;
+        D_P2_3 = 1.0F;
+        D_M1_0 = 0.0F;
+        D_M1_1 = 0.0F;
+        D_M1_2 = 1.0F;
+        D_M1_3 = 0.0F;
+        D_M2_0 = 0.0F;
+        D_M2_1 = -1.0F;
+        D_M2_2 = 0.0F;
+        D_M2_3 = 0.0F;
+        D_sP_0 = D_sPr_0;
+        D_sP_1 = 0.0F;
+        D_sP_2 = 0.0F;
+        D_sP_3 = D_sPr_3;
+        D_sM_0 = 0.0F;
+        D_sM_1 = D_sMr_1;
+        D_sM_2 = D_sMr_2;
+        D_sM_3 = 0.0F;
+    } else {  /* from the rescaled x */
+        const float zt4 = 2.0F*u0;
+        const float zt5 = 2.0F*u3;
+        const float zt6 = 2.0F*u1;
+        const float zt7 = 2.0F*u2;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u0_1;
+        D_P1_2 = D_u0_2;
+        D_P1_3 = D_u0_3;
+        D_P2_0 = D_u3_0;
+        D_P2_1 = D_u3_1;
+        D_P2_2 = D_u3_2;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u2_0;
+        D_M1_1 = D_u2_1;
+        D_M1_2 = D_u2_2;
+        D_M1_3 = D_u2_3;
+        D_M2_0 = -D_u1_0;
+        D_M2_1 = -D_u1_1;
+        D_M2_2 = -D_u1_2;
+        D_M2_3 = -D_u1_3;
+        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
+        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
+        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
+        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
+        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
+        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
+        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
+        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+    }
+    const float nP = sqrtf(sP);
+    const float zt8 = 0.5F*nP/sP;
+    const float nM = sqrtf(sM);
+    const float zt9 = 0.5F*nM/sM;
+    const float zt10 = 2.0F/(nM*nM + nP*nP);
+    const float zt11 = nP*zt10;
+    const float zt12 = nM*zt10;
+    const float D_nP_0 = D_sP_0*zt8;
+    const float D_nP_1 = D_sP_1*zt8;
+    const float D_nP_2 = D_sP_2*zt8;
+    const float D_nP_3 = D_sP_3*zt8;
+    const float D_nM_0 = D_sM_0*zt9;
+    const float D_nM_1 = D_sM_1*zt9;
+    const float D_nM_2 = D_sM_2*zt9;
+    const float D_nM_3 = D_sM_3*zt9;
+    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
+    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
+    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
+    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r1_3;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_lock0;
+    if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r1_3 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_lock0 = NAN;
+    } else {  /* regular */
+        const float zt13 = M1*P1;
+        const float zt14 = M2*P2;
+        const float zt15 = zt13 - zt14;
+        const float zt16 = M1*P2;
+        const float zt17 = M2*P1;
+        const float zt18 = zt16 + zt17;
+        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
+        const float zt20 = P2*zt19;
+        const float zt21 = -zt18;
+        const float zt22 = P1*zt19;
+        const float zt23 = zt15*zt20 + zt21*zt22;
+        const float zt24 = M2*zt19;
+        const float zt25 = M1*zt19;
+        const float zt26 = zt15*zt24 + zt21*zt25;
+        const float zt27 = zt15*zt22 - zt20*zt21;
+        const float zt28 = zt15*zt25 - zt21*zt24;
+        const float zt29 = zt13 + zt14;
+        const float zt30 = zt16 - zt17;
+        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
+        const float zt32 = zt29*zt31;
+        const float zt33 = -zt30;
+        const float zt34 = zt31*zt33;
+        const float zt35 = P1*zt34 + P2*zt32;
+        const float zt36 = M1*zt32 + M2*zt34;
+        const float zt37 = P2*zt31*zt33 - P1*zt32;
+        const float zt38 = M1*zt34 - M2*zt32;
+        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
+        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
+        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
+        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
+        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
+        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
+        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
+        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        D_lock0 = 0.0F;
+    }
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e2_0 + D_lock0;
+    J[5] = D_e2_1 + D_lock0;
+    J[6] = D_e2_2 + D_lock0;
+    J[7] = D_e2_3 + D_lock0;
+    J[8] = D_e3_0 + D_lock0;
+    J[9] = D_e3_1 + D_lock0;
+    J[10] = D_e3_2 + D_lock0;
+    J[11] = D_e3_3 + D_lock0;
+}
+
+/*
+ * Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
+ * called functions included).
+ */
+void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22;
+    const float y3 = R21;
+    const float x3 = -R20;
+    const float y1_ = R12;
+    const float x1 = R02;
+    const float zt0 = x1*x1 + y1_*y1_;
+    const float n1 = sqrtf(zt0);
+    const float zt1 = n1/zt0;
+    const float D_n1_2 = x1*zt1;
+    const float D_n1_5 = y1_*zt1;
+    float c3;
+    float s3;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        c3 = 1.0F;
+        s3 = 0.0F;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        c3 = x3;
+        s3 = y3;
+    } else {  /* non-finite entry: NaN */
+        c3 = NAN;
+        s3 = NAN;
+    }
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    float D_r3_3;
+    float D_r3_4;
+    float D_r3_5;
+    float D_r3_6;
+    float D_r3_7;
+    float D_r3_8;
+    float D_c3_0;
+    float D_c3_1;
+    float D_c3_2;
+    float D_c3_3;
+    float D_c3_4;
+    float D_c3_5;
+    float D_c3_6;
+    float D_c3_7;
+    float D_c3_8;
+    float D_s3_0;
+    float D_s3_1;
+    float D_s3_2;
+    float D_s3_3;
+    float D_s3_4;
+    float D_s3_5;
+    float D_s3_6;
+    float D_s3_7;
+    float D_s3_8;
+    float D_e2_0;
+    float D_e2_1;
+    float D_e2_2;
+    float D_e2_3;
+    float D_e2_4;
+    float D_e2_5;
+    float D_e2_6;
+    float D_e2_7;
+    float D_e2_8;
+    float D_lock0;
+    if ((fabsf(sum9) <= 9.0F) && (x3*x3 + y3*y3 <= ATT_GIMBAL_LOCK_SQ_F32)) {  /* lock: n = 0, third angle 0 */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = NAN;
+    } else if (fabsf(sum9) <= 9.0F) {  /* regular */
+        const float zt2 = 1.0F/(x3*x3 + y3*y3);
+        const float zt3 = 1.0F/(R22*R22 + n1*n1);
+        const float zt4 = R22*zt3;
+        D_r3_0 = 0.0F;
+        D_r3_1 = 0.0F;
+        D_r3_2 = 0.0F;
+        D_r3_3 = 0.0F;
+        D_r3_4 = 0.0F;
+        D_r3_5 = 0.0F;
+        D_r3_6 = y3*zt2;
+        D_r3_7 = x3*zt2;
+        D_r3_8 = 0.0F;
+        D_c3_0 = 0.0F;
+        D_c3_1 = 0.0F;
+        D_c3_2 = 0.0F;
+        D_c3_3 = 0.0F;
+        D_c3_4 = 0.0F;
+        D_c3_5 = 0.0F;
+        D_c3_6 = -1.0F;
+        D_c3_7 = 0.0F;
+        D_c3_8 = 0.0F;
+        D_s3_0 = 0.0F;
+        D_s3_1 = 0.0F;
+        D_s3_2 = 0.0F;
+        D_s3_3 = 0.0F;
+        D_s3_4 = 0.0F;
+        D_s3_5 = 0.0F;
+        D_s3_6 = 0.0F;
+        D_s3_7 = 1.0F;
+        D_s3_8 = 0.0F;
+        D_e2_0 = 0.0F;
+        D_e2_1 = 0.0F;
+        D_e2_2 = D_n1_2*zt4;
+        D_e2_3 = 0.0F;
+        D_e2_4 = 0.0F;
+        D_e2_5 = D_n1_5*zt4;
+        D_e2_6 = 0.0F;
+        D_e2_7 = 0.0F;
+        D_e2_8 = -n1*zt3;
+        D_lock0 = 0.0F;
+    } else {  /* non-finite entry: NaN */
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+        D_r3_3 = NAN;
+        D_r3_4 = NAN;
+        D_r3_5 = NAN;
+        D_r3_6 = NAN;
+        D_r3_7 = NAN;
+        D_r3_8 = NAN;
+        D_c3_0 = NAN;
+        D_c3_1 = NAN;
+        D_c3_2 = NAN;
+        D_c3_3 = NAN;
+        D_c3_4 = NAN;
+        D_c3_5 = NAN;
+        D_c3_6 = NAN;
+        D_c3_7 = NAN;
+        D_c3_8 = NAN;
+        D_s3_0 = NAN;
+        D_s3_1 = NAN;
+        D_s3_2 = NAN;
+        D_s3_3 = NAN;
+        D_s3_4 = NAN;
+        D_s3_5 = NAN;
+        D_s3_6 = NAN;
+        D_s3_7 = NAN;
+        D_s3_8 = NAN;
+        D_e2_0 = NAN;
+        D_e2_1 = NAN;
+        D_e2_2 = NAN;
+        D_e2_3 = NAN;
+        D_e2_4 = NAN;
+        D_e2_5 = NAN;
+        D_e2_6 = NAN;
+        D_e2_7 = NAN;
+        D_e2_8 = NAN;
+        D_lock0 = 0.0F;
+    }
+    const float zt5 = R10*s3 + R11*c3;
+    const float zt6 = R00*s3 + R01*c3;
+    const float zt7 = 1.0F/(zt5*zt5 + zt6*zt6);
+    const float zt8 = zt5*zt7;
+    const float zt9 = R11*zt6*zt7 - R01*zt8;
+    const float zt10 = R10*zt6*zt7 - R00*zt8;
+    const float zt11 = zt6*zt7;
+    const float D_r1_0 = D_c3_0*zt9 + D_s3_0*zt10 - s3*zt8;
+    const float D_r1_1 = D_c3_1*zt9 + D_s3_1*zt10 - c3*zt8;
+    const float D_r1_2 = D_c3_2*zt9 + D_s3_2*zt10;
+    const float D_r1_3 = D_c3_3*zt9 + D_s3_3*zt10 + s3*zt11;
+    const float D_r1_4 = D_c3_4*zt9 + D_s3_4*zt10 + c3*zt11;
+    const float D_r1_5 = D_c3_5*zt9 + D_s3_5*zt10;
+    const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
+    const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10;
+    const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10;
+    const float D_e1_0 = D_r1_0;
+    const float D_e1_1 = D_r1_1;
+    const float D_e1_2 = D_r1_2;
+    const float D_e1_3 = D_r1_3;
+    const float D_e1_4 = D_r1_4;
+    const float D_e1_5 = D_r1_5;
+    const float D_e1_6 = D_r1_6;
+    const float D_e1_7 = D_r1_7;
+    const float D_e1_8 = D_r1_8;
+    const float D_e3_0 = D_r3_0;
+    const float D_e3_1 = D_r3_1;
+    const float D_e3_2 = D_r3_2;
+    const float D_e3_3 = D_r3_3;
+    const float D_e3_4 = D_r3_4;
+    const float D_e3_5 = D_r3_5;
+    const float D_e3_6 = D_r3_6;
+    const float D_e3_7 = D_r3_7;
+    const float D_e3_8 = D_r3_8;
+    J[0] = D_e1_0 + D_lock0;
+    J[1] = D_e1_1 + D_lock0;
+    J[2] = D_e1_2 + D_lock0;
+    J[3] = D_e1_3 + D_lock0;
+    J[4] = D_e1_4 + D_lock0;
+    J[5] = D_e1_5 + D_lock0;
+    J[6] = D_e1_6 + D_lock0;
+    J[7] = D_e1_7 + D_lock0;
+    J[8] = D_e1_8 + D_lock0;
+    J[9] = D_e2_0 + D_lock0;
+    J[10] = D_e2_1 + D_lock0;
+    J[11] = D_e2_2 + D_lock0;
+    J[12] = D_e2_3 + D_lock0;
+    J[13] = D_e2_4 + D_lock0;
+    J[14] = D_e2_5 + D_lock0;
+    J[15] = D_e2_6 + D_lock0;
+    J[16] = D_e2_7 + D_lock0;
+    J[17] = D_e2_8 + D_lock0;
+    J[18] = D_e3_0 + D_lock0;
+    J[19] = D_e3_1 + D_lock0;
+    J[20] = D_e3_2 + D_lock0;
+    J[21] = D_e3_3 + D_lock0;
+    J[22] = D_e3_4 + D_lock0;
+    J[23] = D_e3_5 + D_lock0;
+    J[24] = D_e3_6 + D_lock0;
+    J[25] = D_e3_7 + D_lock0;
+    J[26] = D_e3_8 + D_lock0;
+}
+
+/*
+ * Jacobian of rpy_to_dcm with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = R (9)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call (worst-case path, called functions
+ * included).
+ */
+void att_rpy_to_dcm_jacobian_f32(const float rpy[3], float J[27])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    float out_J[27];
+    att_euler_zyx_to_dcm_jacobian_f32(in_angles, out_J);
+    J[0] = out_J[2];
+    J[1] = out_J[1];
+    J[2] = out_J[0];
+    J[3] = out_J[5];
+    J[4] = out_J[4];
+    J[5] = out_J[3];
+    J[6] = out_J[8];
+    J[7] = out_J[7];
+    J[8] = out_J[6];
+    J[9] = out_J[11];
+    J[10] = out_J[10];
+    J[11] = out_J[9];
+    J[12] = out_J[14];
+    J[13] = out_J[13];
+    J[14] = out_J[12];
+    J[15] = out_J[17];
+    J[16] = out_J[16];
+    J[17] = out_J[15];
+    J[18] = out_J[20];
+    J[19] = out_J[19];
+    J[20] = out_J[18];
+    J[21] = out_J[23];
+    J[22] = out_J[22];
+    J[23] = out_J[21];
+    J[24] = out_J[26];
+    J[25] = out_J[25];
+    J[26] = out_J[24];
+}
+
+/*
+ * Jacobian of rpy_to_quat with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = q (4)
+ * flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_to_quat's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 8 add, 5 neg, 6 trans, 1 call (worst-case path, called functions
+ * included).
+ */
+void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    float out_J[12];
+    att_euler_zyx_to_quat_jacobian_f32(in_angles, out_J);
+    J[0] = out_J[2];
+    J[1] = out_J[1];
+    J[2] = out_J[0];
+    J[3] = out_J[5];
+    J[4] = out_J[4];
+    J[5] = out_J[3];
+    J[6] = out_J[8];
+    J[7] = out_J[7];
+    J[8] = out_J[6];
+    J[9] = out_J[11];
+    J[10] = out_J[10];
+    J[11] = out_J[9];
+}
+
+/*
+ * Jacobian of quat_to_rpy with respect to q: J[i, j] = d out_i / d q_j, rows = rpy (3) flattened
+ * row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of
+ * degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor arms with their
+ * own derived series).
+ * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12])
+{
+    float out_J[12];
+    att_quat_to_euler_zyx_jacobian_f32(q, out_J);
+    J[0] = out_J[8];
+    J[1] = out_J[9];
+    J[2] = out_J[10];
+    J[3] = out_J[11];
+    J[4] = out_J[4];
+    J[5] = out_J[5];
+    J[6] = out_J[6];
+    J[7] = out_J[7];
+    J[8] = out_J[0];
+    J[9] = out_J[1];
+    J[10] = out_J[2];
+    J[11] = out_J[3];
+}
+
+/*
+ * Jacobian of dcm_to_rpy with respect to R: J[i, j] = d out_i / d R_j, rows = rpy (3) flattened
+ * row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as
+ * written off the rotations (it depends on the branch taken there); only J applied to tangent
+ * directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rpy's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs (worst-case
+ * path, called functions included).
+ */
+void att_dcm_to_rpy_jacobian_f32(const float R[9], float J[27])
+{
+    float out_J[27];
+    att_dcm_to_euler_zyx_jacobian_f32(R, out_J);
+    J[0] = out_J[18];
+    J[1] = out_J[19];
+    J[2] = out_J[20];
+    J[3] = out_J[21];
+    J[4] = out_J[22];
+    J[5] = out_J[23];
+    J[6] = out_J[24];
+    J[7] = out_J[25];
+    J[8] = out_J[26];
+    J[9] = out_J[9];
+    J[10] = out_J[10];
+    J[11] = out_J[11];
+    J[12] = out_J[12];
+    J[13] = out_J[13];
+    J[14] = out_J[14];
+    J[15] = out_J[15];
+    J[16] = out_J[16];
+    J[17] = out_J[17];
+    J[18] = out_J[0];
+    J[19] = out_J[1];
+    J[20] = out_J[2];
+    J[21] = out_J[3];
+    J[22] = out_J[4];
+    J[23] = out_J[5];
+    J[24] = out_J[6];
+    J[25] = out_J[7];
+    J[26] = out_J[8];
+}
+
+/*
+ * Jacobian of att_to_dcm with respect to att: J[i, j] = d out_i / d att_j, rows = R (9)
+ * flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from
+ * att_to_dcm's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 20 mul, 4 add, 10 neg, 6 trans, 1 call (worst-case path, called functions
+ * included).
+ */
+void att_att_to_dcm_jacobian_f32(const float att[3], float J[27])
+{
+    const float att0 = att[0];
+    const float att1 = att[1];
+    const float att2 = att[2];
+    const float in_angles[3] = {att2, att0, att1};
+    float out_J[27];
+    att_euler_zxy_to_dcm_jacobian_f32(in_angles, out_J);
+    J[0] = out_J[1];
+    J[1] = out_J[2];
+    J[2] = out_J[0];
+    J[3] = out_J[4];
+    J[4] = out_J[5];
+    J[5] = out_J[3];
+    J[6] = out_J[7];
+    J[7] = out_J[8];
+    J[8] = out_J[6];
+    J[9] = out_J[10];
+    J[10] = out_J[11];
+    J[11] = out_J[9];
+    J[12] = out_J[13];
+    J[13] = out_J[14];
+    J[14] = out_J[12];
+    J[15] = out_J[16];
+    J[16] = out_J[17];
+    J[17] = out_J[15];
+    J[18] = out_J[19];
+    J[19] = out_J[20];
+    J[20] = out_J[18];
+    J[21] = out_J[22];
+    J[22] = out_J[23];
+    J[23] = out_J[21];
+    J[24] = out_J[25];
+    J[25] = out_J[26];
+    J[26] = out_J[24];
+}
+
+/*
+ * Jacobian of dcm_to_att with respect to R: J[i, j] = d out_i / d R_j, rows = att (3) flattened
+ * row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as
+ * written off the rotations (it depends on the branch taken there); only J applied to tangent
+ * directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_att's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs (worst-case
+ * path, called functions included).
+ */
+void att_dcm_to_att_jacobian_f32(const float R[9], float J[27])
+{
+    float out_J[27];
+    att_dcm_to_euler_zxy_jacobian_f32(R, out_J);
+    J[0] = out_J[9];
+    J[1] = out_J[10];
+    J[2] = out_J[11];
+    J[3] = out_J[12];
+    J[4] = out_J[13];
+    J[5] = out_J[14];
+    J[6] = out_J[15];
+    J[7] = out_J[16];
+    J[8] = out_J[17];
+    J[9] = out_J[18];
+    J[10] = out_J[19];
+    J[11] = out_J[20];
+    J[12] = out_J[21];
+    J[13] = out_J[22];
+    J[14] = out_J[23];
+    J[15] = out_J[24];
+    J[16] = out_J[25];
+    J[17] = out_J[26];
+    J[18] = out_J[0];
+    J[19] = out_J[1];
+    J[20] = out_J[2];
+    J[21] = out_J[3];
+    J[22] = out_J[4];
+    J[23] = out_J[5];
+    J[24] = out_J[6];
+    J[25] = out_J[7];
+    J[26] = out_J[8];
+}
+
+/*
+ * Jacobian of quat_derivative with respect to q: J[i, j] = d out_i / d q_j, rows = qdot (4)
+ * flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 3 mul, 3 neg (worst-case path, called functions included).
+ */
+void att_quat_derivative_jacobian_q_f32(const float q[4], const float omega[3], float J[16])
+{
+    (void)q;
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float hx = 0.5F*omega0;
+    const float hy = 0.5F*omega1;
+    const float hz = 0.5F*omega2;
+    const float zt0 = -hx;
+    const float zt1 = -hy;
+    const float zt2 = -hz;
+    J[0] = 0.0F;
+    J[1] = zt0;
+    J[2] = zt1;
+    J[3] = zt2;
+    J[4] = hx;
+    J[5] = 0.0F;
+    J[6] = hz;
+    J[7] = zt1;
+    J[8] = hy;
+    J[9] = zt2;
+    J[10] = 0.0F;
+    J[11] = hx;
+    J[12] = hz;
+    J[13] = hy;
+    J[14] = zt0;
+    J[15] = 0.0F;
+}
+
+/*
+ * Jacobian of quat_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows = qdot
+ * (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * quat_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 4 mul, 3 neg (worst-case path, called functions included).
+ */
+void att_quat_derivative_jacobian_omega_f32(const float q[4], const float omega[3], float J[12])
+{
+    (void)omega;
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float zt0 = 0.5F*q1;
+    const float zt1 = -zt0;
+    const float zt2 = 0.5F*q2;
+    const float zt3 = -zt2;
+    const float zt4 = 0.5F*q3;
+    const float zt5 = -zt4;
+    const float zt6 = 0.5F*q0;
+    J[0] = zt1;
+    J[1] = zt3;
+    J[2] = zt5;
+    J[3] = zt6;
+    J[4] = zt5;
+    J[5] = zt2;
+    J[6] = zt4;
+    J[7] = zt6;
+    J[8] = zt1;
+    J[9] = zt3;
+    J[10] = zt0;
+    J[11] = zt6;
+}
+
+/*
+ * Jacobian of dcm_derivative with respect to R: J[i, j] = d out_i / d R_j, rows = Rdot (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from
+ * dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 3 neg (worst-case path, called functions included).
+ */
+void att_dcm_derivative_jacobian_R_f32(const float R[9], const float omega[3], float J[81])
+{
+    (void)R;
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float zt0 = -omega1;
+    const float zt1 = -omega2;
+    const float zt2 = -omega0;
+    J[0] = 0.0F;
+    J[1] = omega2;
+    J[2] = zt0;
+    J[3] = 0.0F;
+    J[4] = 0.0F;
+    J[5] = 0.0F;
+    J[6] = 0.0F;
+    J[7] = 0.0F;
+    J[8] = 0.0F;
+    J[9] = zt1;
+    J[10] = 0.0F;
+    J[11] = omega0;
+    J[12] = 0.0F;
+    J[13] = 0.0F;
+    J[14] = 0.0F;
+    J[15] = 0.0F;
+    J[16] = 0.0F;
+    J[17] = 0.0F;
+    J[18] = omega1;
+    J[19] = zt2;
+    J[20] = 0.0F;
+    J[21] = 0.0F;
+    J[22] = 0.0F;
+    J[23] = 0.0F;
+    J[24] = 0.0F;
+    J[25] = 0.0F;
+    J[26] = 0.0F;
+    J[27] = 0.0F;
+    J[28] = 0.0F;
+    J[29] = 0.0F;
+    J[30] = 0.0F;
+    J[31] = omega2;
+    J[32] = zt0;
+    J[33] = 0.0F;
+    J[34] = 0.0F;
+    J[35] = 0.0F;
+    J[36] = 0.0F;
+    J[37] = 0.0F;
+    J[38] = 0.0F;
+    J[39] = zt1;
+    J[40] = 0.0F;
+    J[41] = omega0;
+    J[42] = 0.0F;
+    J[43] = 0.0F;
+    J[44] = 0.0F;
+    J[45] = 0.0F;
+    J[46] = 0.0F;
+    J[47] = 0.0F;
+    J[48] = omega1;
+    J[49] = zt2;
+    J[50] = 0.0F;
+    J[51] = 0.0F;
+    J[52] = 0.0F;
+    J[53] = 0.0F;
+    J[54] = 0.0F;
+    J[55] = 0.0F;
+    J[56] = 0.0F;
+    J[57] = 0.0F;
+    J[58] = 0.0F;
+    J[59] = 0.0F;
+    J[60] = 0.0F;
+    J[61] = omega2;
+    J[62] = zt0;
+    J[63] = 0.0F;
+    J[64] = 0.0F;
+    J[65] = 0.0F;
+    J[66] = 0.0F;
+    J[67] = 0.0F;
+    J[68] = 0.0F;
+    J[69] = zt1;
+    J[70] = 0.0F;
+    J[71] = omega0;
+    J[72] = 0.0F;
+    J[73] = 0.0F;
+    J[74] = 0.0F;
+    J[75] = 0.0F;
+    J[76] = 0.0F;
+    J[77] = 0.0F;
+    J[78] = omega1;
+    J[79] = zt2;
+    J[80] = 0.0F;
+}
+
+/*
+ * Jacobian of dcm_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows = Rdot
+ * (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 9 neg (worst-case path, called functions included).
+ */
+void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3], float J[27])
+{
+    (void)omega;
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    J[0] = 0.0F;
+    J[1] = -R02;
+    J[2] = R01;
+    J[3] = R02;
+    J[4] = 0.0F;
+    J[5] = -R00;
+    J[6] = -R01;
+    J[7] = R00;
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = -R12;
+    J[11] = R11;
+    J[12] = R12;
+    J[13] = 0.0F;
+    J[14] = -R10;
+    J[15] = -R11;
+    J[16] = R10;
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = -R22;
+    J[20] = R21;
+    J[21] = R22;
+    J[22] = 0.0F;
+    J[23] = -R20;
+    J[24] = -R21;
+    J[25] = R20;
+    J[26] = 0.0F;
+}
+
+/*
+ * Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4)
+ * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
+ * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
+ * (same branches; Taylor arms with their own derived series).
+ * Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    att_rotvec_to_quat_f32(in_phi, out_q);
+    float out_r[4];
+    att_quat_multiply_f32(q, out_q, out_r);
+    float out_J[16];
+    att_quat_multiply_jacobian_p_f32(q, out_q, out_J);
+    float out_J2[16];
+    att_quat_normalize_jacobian_f32(out_r, out_J2);
+    const float D_qn0_0 = out_J[0]*out_J2[0] + out_J[4]*out_J2[1] + out_J[8]*out_J2[2] + out_J[12]*out_J2[3];
+    const float D_qn0_1 = out_J[1]*out_J2[0] + out_J[5]*out_J2[1] + out_J[9]*out_J2[2] + out_J[13]*out_J2[3];
+    const float D_qn0_2 = out_J[2]*out_J2[0] + out_J[6]*out_J2[1] + out_J[10]*out_J2[2] + out_J[14]*out_J2[3];
+    const float D_qn0_3 = out_J[3]*out_J2[0] + out_J[7]*out_J2[1] + out_J[11]*out_J2[2] + out_J[15]*out_J2[3];
+    const float D_qn1_0 = out_J[0]*out_J2[4] + out_J[4]*out_J2[5] + out_J[8]*out_J2[6] + out_J[12]*out_J2[7];
+    const float D_qn1_1 = out_J[1]*out_J2[4] + out_J[5]*out_J2[5] + out_J[9]*out_J2[6] + out_J[13]*out_J2[7];
+    const float D_qn1_2 = out_J[2]*out_J2[4] + out_J[6]*out_J2[5] + out_J[10]*out_J2[6] + out_J[14]*out_J2[7];
+    const float D_qn1_3 = out_J[3]*out_J2[4] + out_J[7]*out_J2[5] + out_J[11]*out_J2[6] + out_J[15]*out_J2[7];
+    const float D_qn2_0 = out_J[0]*out_J2[8] + out_J[4]*out_J2[9] + out_J[8]*out_J2[10] + out_J[12]*out_J2[11];
+    const float D_qn2_1 = out_J[1]*out_J2[8] + out_J[5]*out_J2[9] + out_J[9]*out_J2[10] + out_J[13]*out_J2[11];
+    const float D_qn2_2 = out_J[2]*out_J2[8] + out_J[6]*out_J2[9] + out_J[10]*out_J2[10] + out_J[14]*out_J2[11];
+    const float D_qn2_3 = out_J[3]*out_J2[8] + out_J[7]*out_J2[9] + out_J[11]*out_J2[10] + out_J[15]*out_J2[11];
+    const float D_qn3_0 = out_J[0]*out_J2[12] + out_J[4]*out_J2[13] + out_J[8]*out_J2[14] + out_J[12]*out_J2[15];
+    const float D_qn3_1 = out_J[1]*out_J2[12] + out_J[5]*out_J2[13] + out_J[9]*out_J2[14] + out_J[13]*out_J2[15];
+    const float D_qn3_2 = out_J[2]*out_J2[12] + out_J[6]*out_J2[13] + out_J[10]*out_J2[14] + out_J[14]*out_J2[15];
+    const float D_qn3_3 = out_J[3]*out_J2[12] + out_J[7]*out_J2[13] + out_J[11]*out_J2[14] + out_J[15]*out_J2[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn0_1;
+    J[2] = D_qn0_2;
+    J[3] = D_qn0_3;
+    J[4] = D_qn1_0;
+    J[5] = D_qn1_1;
+    J[6] = D_qn1_2;
+    J[7] = D_qn1_3;
+    J[8] = D_qn2_0;
+    J[9] = D_qn2_1;
+    J[10] = D_qn2_2;
+    J[11] = D_qn2_3;
+    J[12] = D_qn3_0;
+    J[13] = D_qn3_1;
+    J[14] = D_qn3_2;
+    J[15] = D_qn3_3;
+}
+
+/*
+ * Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = q_next
+ * (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * quat_integrate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs (worst-case path, called functions included).
+ */
+void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    att_rotvec_to_quat_f32(in_phi, out_q);
+    const float in_phi2[3] = {phi0, phi1, phi2};
+    float out_J[12];
+    att_rotvec_to_quat_jacobian_f32(in_phi2, out_J);
+    const float D_d0_0 = out_J[0]*dt;
+    const float D_d0_1 = out_J[1]*dt;
+    const float D_d0_2 = out_J[2]*dt;
+    const float D_d1_0 = out_J[3]*dt;
+    const float D_d1_1 = out_J[4]*dt;
+    const float D_d1_2 = out_J[5]*dt;
+    const float D_d2_0 = out_J[6]*dt;
+    const float D_d2_1 = out_J[7]*dt;
+    const float D_d2_2 = out_J[8]*dt;
+    const float D_d3_0 = out_J[9]*dt;
+    const float D_d3_1 = out_J[10]*dt;
+    const float D_d3_2 = out_J[11]*dt;
+    float out_r[4];
+    att_quat_multiply_f32(q, out_q, out_r);
+    float out_J2[16];
+    att_quat_multiply_jacobian_q_f32(q, out_q, out_J2);
+    const float D_r0_0 = D_d0_0*out_J2[0] + D_d1_0*out_J2[1] + D_d2_0*out_J2[2] + D_d3_0*out_J2[3];
+    const float D_r0_1 = D_d0_1*out_J2[0] + D_d1_1*out_J2[1] + D_d2_1*out_J2[2] + D_d3_1*out_J2[3];
+    const float D_r0_2 = D_d0_2*out_J2[0] + D_d1_2*out_J2[1] + D_d2_2*out_J2[2] + D_d3_2*out_J2[3];
+    const float D_r1_0 = D_d0_0*out_J2[4] + D_d1_0*out_J2[5] + D_d2_0*out_J2[6] + D_d3_0*out_J2[7];
+    const float D_r1_1 = D_d0_1*out_J2[4] + D_d1_1*out_J2[5] + D_d2_1*out_J2[6] + D_d3_1*out_J2[7];
+    const float D_r1_2 = D_d0_2*out_J2[4] + D_d1_2*out_J2[5] + D_d2_2*out_J2[6] + D_d3_2*out_J2[7];
+    const float D_r2_0 = D_d0_0*out_J2[8] + D_d1_0*out_J2[9] + D_d2_0*out_J2[10] + D_d3_0*out_J2[11];
+    const float D_r2_1 = D_d0_1*out_J2[8] + D_d1_1*out_J2[9] + D_d2_1*out_J2[10] + D_d3_1*out_J2[11];
+    const float D_r2_2 = D_d0_2*out_J2[8] + D_d1_2*out_J2[9] + D_d2_2*out_J2[10] + D_d3_2*out_J2[11];
+    const float D_r3_0 = D_d0_0*out_J2[12] + D_d1_0*out_J2[13] + D_d2_0*out_J2[14] + D_d3_0*out_J2[15];
+    const float D_r3_1 = D_d0_1*out_J2[12] + D_d1_1*out_J2[13] + D_d2_1*out_J2[14] + D_d3_1*out_J2[15];
+    const float D_r3_2 = D_d0_2*out_J2[12] + D_d1_2*out_J2[13] + D_d2_2*out_J2[14] + D_d3_2*out_J2[15];
+    float out_J3[16];
+    att_quat_normalize_jacobian_f32(out_r, out_J3);
+    const float D_qn0_0 = D_r0_0*out_J3[0] + D_r1_0*out_J3[1] + D_r2_0*out_J3[2] + D_r3_0*out_J3[3];
+    const float D_qn0_1 = D_r0_1*out_J3[0] + D_r1_1*out_J3[1] + D_r2_1*out_J3[2] + D_r3_1*out_J3[3];
+    const float D_qn0_2 = D_r0_2*out_J3[0] + D_r1_2*out_J3[1] + D_r2_2*out_J3[2] + D_r3_2*out_J3[3];
+    const float D_qn1_0 = D_r0_0*out_J3[4] + D_r1_0*out_J3[5] + D_r2_0*out_J3[6] + D_r3_0*out_J3[7];
+    const float D_qn1_1 = D_r0_1*out_J3[4] + D_r1_1*out_J3[5] + D_r2_1*out_J3[6] + D_r3_1*out_J3[7];
+    const float D_qn1_2 = D_r0_2*out_J3[4] + D_r1_2*out_J3[5] + D_r2_2*out_J3[6] + D_r3_2*out_J3[7];
+    const float D_qn2_0 = D_r0_0*out_J3[8] + D_r1_0*out_J3[9] + D_r2_0*out_J3[10] + D_r3_0*out_J3[11];
+    const float D_qn2_1 = D_r0_1*out_J3[8] + D_r1_1*out_J3[9] + D_r2_1*out_J3[10] + D_r3_1*out_J3[11];
+    const float D_qn2_2 = D_r0_2*out_J3[8] + D_r1_2*out_J3[9] + D_r2_2*out_J3[10] + D_r3_2*out_J3[11];
+    const float D_qn3_0 = D_r0_0*out_J3[12] + D_r1_0*out_J3[13] + D_r2_0*out_J3[14] + D_r3_0*out_J3[15];
+    const float D_qn3_1 = D_r0_1*out_J3[12] + D_r1_1*out_J3[13] + D_r2_1*out_J3[14] + D_r3_1*out_J3[15];
+    const float D_qn3_2 = D_r0_2*out_J3[12] + D_r1_2*out_J3[13] + D_r2_2*out_J3[14] + D_r3_2*out_J3[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn0_1;
+    J[2] = D_qn0_2;
+    J[3] = D_qn1_0;
+    J[4] = D_qn1_1;
+    J[5] = D_qn1_2;
+    J[6] = D_qn2_0;
+    J[7] = D_qn2_1;
+    J[8] = D_qn2_2;
+    J[9] = D_qn3_0;
+    J[10] = D_qn3_1;
+    J[11] = D_qn3_2;
+}
+
+/*
+ * Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next (4)
+ * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ * Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs (worst-case path, called functions included).
+ */
+void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    att_rotvec_to_quat_f32(in_phi, out_q);
+    const float in_phi2[3] = {phi0, phi1, phi2};
+    float out_J[12];
+    att_rotvec_to_quat_jacobian_f32(in_phi2, out_J);
+    const float D_d0_0 = out_J[0]*omega0 + out_J[1]*omega1 + out_J[2]*omega2;
+    const float D_d1_0 = out_J[3]*omega0 + out_J[4]*omega1 + out_J[5]*omega2;
+    const float D_d2_0 = out_J[6]*omega0 + out_J[7]*omega1 + out_J[8]*omega2;
+    const float D_d3_0 = out_J[9]*omega0 + out_J[10]*omega1 + out_J[11]*omega2;
+    float out_r[4];
+    att_quat_multiply_f32(q, out_q, out_r);
+    float out_J2[16];
+    att_quat_multiply_jacobian_q_f32(q, out_q, out_J2);
+    const float D_r0_0 = D_d0_0*out_J2[0] + D_d1_0*out_J2[1] + D_d2_0*out_J2[2] + D_d3_0*out_J2[3];
+    const float D_r1_0 = D_d0_0*out_J2[4] + D_d1_0*out_J2[5] + D_d2_0*out_J2[6] + D_d3_0*out_J2[7];
+    const float D_r2_0 = D_d0_0*out_J2[8] + D_d1_0*out_J2[9] + D_d2_0*out_J2[10] + D_d3_0*out_J2[11];
+    const float D_r3_0 = D_d0_0*out_J2[12] + D_d1_0*out_J2[13] + D_d2_0*out_J2[14] + D_d3_0*out_J2[15];
+    float out_J3[16];
+    att_quat_normalize_jacobian_f32(out_r, out_J3);
+    const float D_qn0_0 = D_r0_0*out_J3[0] + D_r1_0*out_J3[1] + D_r2_0*out_J3[2] + D_r3_0*out_J3[3];
+    const float D_qn1_0 = D_r0_0*out_J3[4] + D_r1_0*out_J3[5] + D_r2_0*out_J3[6] + D_r3_0*out_J3[7];
+    const float D_qn2_0 = D_r0_0*out_J3[8] + D_r1_0*out_J3[9] + D_r2_0*out_J3[10] + D_r3_0*out_J3[11];
+    const float D_qn3_0 = D_r0_0*out_J3[12] + D_r1_0*out_J3[13] + D_r2_0*out_J3[14] + D_r3_0*out_J3[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn1_0;
+    J[2] = D_qn2_0;
+    J[3] = D_qn3_0;
+}
+
+/*
+ * Jacobian of dcm_integrate with respect to R: J[i, j] = d out_i / d R_j, rows = R_next (9)
+ * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
+ * form as written off the rotations (it depends on the branch taken there); only J applied to
+ * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
+ * dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 34 mul, 21 add, 2 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 3 call, 3 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], float dt, float J[81])
+{
+    (void)R;
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_R[9];
+    att_rotvec_to_dcm_f32(in_phi, out_R);
+    J[0] = out_R[0];
+    J[1] = out_R[3];
+    J[2] = out_R[6];
+    J[3] = 0.0F;
+    J[4] = 0.0F;
+    J[5] = 0.0F;
+    J[6] = 0.0F;
+    J[7] = 0.0F;
+    J[8] = 0.0F;
+    J[9] = out_R[1];
+    J[10] = out_R[4];
+    J[11] = out_R[7];
+    J[12] = 0.0F;
+    J[13] = 0.0F;
+    J[14] = 0.0F;
+    J[15] = 0.0F;
+    J[16] = 0.0F;
+    J[17] = 0.0F;
+    J[18] = out_R[2];
+    J[19] = out_R[5];
+    J[20] = out_R[8];
+    J[21] = 0.0F;
+    J[22] = 0.0F;
+    J[23] = 0.0F;
+    J[24] = 0.0F;
+    J[25] = 0.0F;
+    J[26] = 0.0F;
+    J[27] = 0.0F;
+    J[28] = 0.0F;
+    J[29] = 0.0F;
+    J[30] = out_R[0];
+    J[31] = out_R[3];
+    J[32] = out_R[6];
+    J[33] = 0.0F;
+    J[34] = 0.0F;
+    J[35] = 0.0F;
+    J[36] = 0.0F;
+    J[37] = 0.0F;
+    J[38] = 0.0F;
+    J[39] = out_R[1];
+    J[40] = out_R[4];
+    J[41] = out_R[7];
+    J[42] = 0.0F;
+    J[43] = 0.0F;
+    J[44] = 0.0F;
+    J[45] = 0.0F;
+    J[46] = 0.0F;
+    J[47] = 0.0F;
+    J[48] = out_R[2];
+    J[49] = out_R[5];
+    J[50] = out_R[8];
+    J[51] = 0.0F;
+    J[52] = 0.0F;
+    J[53] = 0.0F;
+    J[54] = 0.0F;
+    J[55] = 0.0F;
+    J[56] = 0.0F;
+    J[57] = 0.0F;
+    J[58] = 0.0F;
+    J[59] = 0.0F;
+    J[60] = out_R[0];
+    J[61] = out_R[3];
+    J[62] = out_R[6];
+    J[63] = 0.0F;
+    J[64] = 0.0F;
+    J[65] = 0.0F;
+    J[66] = 0.0F;
+    J[67] = 0.0F;
+    J[68] = 0.0F;
+    J[69] = out_R[1];
+    J[70] = out_R[4];
+    J[71] = out_R[7];
+    J[72] = 0.0F;
+    J[73] = 0.0F;
+    J[74] = 0.0F;
+    J[75] = 0.0F;
+    J[76] = 0.0F;
+    J[77] = 0.0F;
+    J[78] = out_R[2];
+    J[79] = out_R[5];
+    J[80] = out_R[8];
+}
+
+/*
+ * Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = R_next
+ * (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
+ * dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_J[27];
+    att_rotvec_to_dcm_jacobian_f32(in_phi, out_J);
+    const float D_D0_0 = out_J[0]*dt;
+    const float D_D0_1 = out_J[1]*dt;
+    const float D_D0_2 = out_J[2]*dt;
+    const float D_D1_0 = out_J[3]*dt;
+    const float D_D1_1 = out_J[4]*dt;
+    const float D_D1_2 = out_J[5]*dt;
+    const float D_D2_0 = out_J[6]*dt;
+    const float D_D2_1 = out_J[7]*dt;
+    const float D_D2_2 = out_J[8]*dt;
+    const float D_D3_0 = out_J[9]*dt;
+    const float D_D3_1 = out_J[10]*dt;
+    const float D_D3_2 = out_J[11]*dt;
+    const float D_D4_0 = out_J[12]*dt;
+    const float D_D4_1 = out_J[13]*dt;
+    const float D_D4_2 = out_J[14]*dt;
+    const float D_D5_0 = out_J[15]*dt;
+    const float D_D5_1 = out_J[16]*dt;
+    const float D_D5_2 = out_J[17]*dt;
+    const float D_D6_0 = out_J[18]*dt;
+    const float D_D6_1 = out_J[19]*dt;
+    const float D_D6_2 = out_J[20]*dt;
+    const float D_D7_0 = out_J[21]*dt;
+    const float D_D7_1 = out_J[22]*dt;
+    const float D_D7_2 = out_J[23]*dt;
+    const float D_D8_0 = out_J[24]*dt;
+    const float D_D8_1 = out_J[25]*dt;
+    const float D_D8_2 = out_J[26]*dt;
+    J[0] = D_D0_0*R00 + D_D3_0*R01 + D_D6_0*R02;
+    J[1] = D_D0_1*R00 + D_D3_1*R01 + D_D6_1*R02;
+    J[2] = D_D0_2*R00 + D_D3_2*R01 + D_D6_2*R02;
+    J[3] = D_D1_0*R00 + D_D4_0*R01 + D_D7_0*R02;
+    J[4] = D_D1_1*R00 + D_D4_1*R01 + D_D7_1*R02;
+    J[5] = D_D1_2*R00 + D_D4_2*R01 + D_D7_2*R02;
+    J[6] = D_D2_0*R00 + D_D5_0*R01 + D_D8_0*R02;
+    J[7] = D_D2_1*R00 + D_D5_1*R01 + D_D8_1*R02;
+    J[8] = D_D2_2*R00 + D_D5_2*R01 + D_D8_2*R02;
+    J[9] = D_D0_0*R10 + D_D3_0*R11 + D_D6_0*R12;
+    J[10] = D_D0_1*R10 + D_D3_1*R11 + D_D6_1*R12;
+    J[11] = D_D0_2*R10 + D_D3_2*R11 + D_D6_2*R12;
+    J[12] = D_D1_0*R10 + D_D4_0*R11 + D_D7_0*R12;
+    J[13] = D_D1_1*R10 + D_D4_1*R11 + D_D7_1*R12;
+    J[14] = D_D1_2*R10 + D_D4_2*R11 + D_D7_2*R12;
+    J[15] = D_D2_0*R10 + D_D5_0*R11 + D_D8_0*R12;
+    J[16] = D_D2_1*R10 + D_D5_1*R11 + D_D8_1*R12;
+    J[17] = D_D2_2*R10 + D_D5_2*R11 + D_D8_2*R12;
+    J[18] = D_D0_0*R20 + D_D3_0*R21 + D_D6_0*R22;
+    J[19] = D_D0_1*R20 + D_D3_1*R21 + D_D6_1*R22;
+    J[20] = D_D0_2*R20 + D_D3_2*R21 + D_D6_2*R22;
+    J[21] = D_D1_0*R20 + D_D4_0*R21 + D_D7_0*R22;
+    J[22] = D_D1_1*R20 + D_D4_1*R21 + D_D7_1*R22;
+    J[23] = D_D1_2*R20 + D_D4_2*R21 + D_D7_2*R22;
+    J[24] = D_D2_0*R20 + D_D5_0*R21 + D_D8_0*R22;
+    J[25] = D_D2_1*R20 + D_D5_1*R21 + D_D8_1*R22;
+    J[26] = D_D2_2*R20 + D_D5_2*R21 + D_D8_2*R22;
+}
+
+/*
+ * Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next (9)
+ * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's
+ * steps (same branches; Taylor arms with their own derived series).
+ * Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * (worst-case path, called functions included).
+ */
+void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_J[27];
+    att_rotvec_to_dcm_jacobian_f32(in_phi, out_J);
+    const float D_D0_0 = out_J[0]*omega0 + out_J[1]*omega1 + out_J[2]*omega2;
+    const float D_D1_0 = out_J[3]*omega0 + out_J[4]*omega1 + out_J[5]*omega2;
+    const float D_D2_0 = out_J[6]*omega0 + out_J[7]*omega1 + out_J[8]*omega2;
+    const float D_D3_0 = out_J[9]*omega0 + out_J[10]*omega1 + out_J[11]*omega2;
+    const float D_D4_0 = out_J[12]*omega0 + out_J[13]*omega1 + out_J[14]*omega2;
+    const float D_D5_0 = out_J[15]*omega0 + out_J[16]*omega1 + out_J[17]*omega2;
+    const float D_D6_0 = out_J[18]*omega0 + out_J[19]*omega1 + out_J[20]*omega2;
+    const float D_D7_0 = out_J[21]*omega0 + out_J[22]*omega1 + out_J[23]*omega2;
+    const float D_D8_0 = out_J[24]*omega0 + out_J[25]*omega1 + out_J[26]*omega2;
+    J[0] = D_D0_0*R00 + D_D3_0*R01 + D_D6_0*R02;
+    J[1] = D_D1_0*R00 + D_D4_0*R01 + D_D7_0*R02;
+    J[2] = D_D2_0*R00 + D_D5_0*R01 + D_D8_0*R02;
+    J[3] = D_D0_0*R10 + D_D3_0*R11 + D_D6_0*R12;
+    J[4] = D_D1_0*R10 + D_D4_0*R11 + D_D7_0*R12;
+    J[5] = D_D2_0*R10 + D_D5_0*R11 + D_D8_0*R12;
+    J[6] = D_D0_0*R20 + D_D3_0*R21 + D_D6_0*R22;
+    J[7] = D_D1_0*R20 + D_D4_0*R21 + D_D7_0*R22;
+    J[8] = D_D2_0*R20 + D_D5_0*R21 + D_D8_0*R22;
+}
+
+/*
+ * Jacobian of euler_xyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_xyz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = c3*zt3;
+        D_w0_2 = D_c3_2*zt4 + D_s3_2*rates1;
+        D_w1_0 = 0.0F;
+        D_w1_1 = -s3*zt3;
+        D_w1_2 = D_c3_2*rates1 - D_s3_2*zt4;
+        D_w2_0 = 0.0F;
+        D_w2_1 = D_s2_1*rates0;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_xyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_xyz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c2*c3;
+        D_w0_1 = s3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = -c2*s3;
+        D_w1_1 = c3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = s2;
+        D_w2_1 = 0.0F;
+        D_w2_2 = 1.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xyz_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_xyz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt9 = omega1*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt10 = zt4*zt9;
+        const float zt5 = c3*omega0;
+        const float zt6 = zt4*zt5;
+        const float zt7 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega1*zt7;
+        const float zt8 = D_c3_2*omega0*zt7;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(zt10 - zt6);
+        D_r1_2 = zt8 - zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega1 + D_s3_2*omega0;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(s2*zt6 - s2*zt10) + D_s2_1*(zt7*zt9 - zt5*zt7);
+        D_r3_2 = s2*zt11 - s2*zt8;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xyz_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_xyz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = -zt2;
+        D_r1_2 = 0.0F;
+        D_r2_0 = s3;
+        D_r2_1 = c3;
+        D_r2_2 = 0.0F;
+        D_r3_0 = -s2*zt1;
+        D_r3_1 = s2*zt2;
+        D_r3_2 = 1.0F;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_xzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_xzy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = c3*zt3;
+        D_w0_2 = D_c3_2*zt4 - D_s3_2*rates1;
+        D_w1_0 = 0.0F;
+        D_w1_1 = -D_s2_1*rates0;
+        D_w1_2 = 0.0F;
+        D_w2_0 = 0.0F;
+        D_w2_1 = s3*zt3;
+        D_w2_2 = D_c3_2*rates1 + D_s3_2*zt4;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_xzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_xzy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c2*c3;
+        D_w0_1 = -s3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = -s2;
+        D_w1_1 = 0.0F;
+        D_w1_2 = 1.0F;
+        D_w2_0 = c2*s3;
+        D_w2_1 = c3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xzy_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_xzy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega0;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega2*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega0*zt9;
+        const float zt11 = D_s3_2*omega2*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega2 - D_s3_2*omega0;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9);
+        D_r3_2 = s2*zt10 + s2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xzy_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_xzy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = 0.0F;
+        D_r1_2 = zt2;
+        D_r2_0 = -s3;
+        D_r2_1 = 0.0F;
+        D_r2_2 = c3;
+        D_r3_0 = s2*zt1;
+        D_r3_1 = 1.0F;
+        D_r3_2 = s2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_yxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_yxz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = s3*zt3;
+        D_w0_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w1_0 = 0.0F;
+        D_w1_1 = c3*zt3;
+        D_w1_2 = D_c3_2*zt4 - D_s3_2*rates1;
+        D_w2_0 = 0.0F;
+        D_w2_1 = -D_s2_1*rates0;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_yxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_yxz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c2*s3;
+        D_w0_1 = c3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = c2*c3;
+        D_w1_1 = -s3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = -s2;
+        D_w2_1 = 0.0F;
+        D_w2_2 = 1.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yxz_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_yxz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega1;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega0*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega1*zt9;
+        const float zt11 = D_s3_2*omega0*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega0 - D_s3_2*omega1;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9);
+        D_r3_2 = s2*zt10 + s2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yxz_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_yxz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = zt2;
+        D_r1_2 = 0.0F;
+        D_r2_0 = c3;
+        D_r2_1 = -s3;
+        D_r2_2 = 0.0F;
+        D_r3_0 = s2*zt1;
+        D_r3_1 = s2*zt2;
+        D_r3_2 = 1.0F;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_yzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_yzx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = D_s2_1*rates0;
+        D_w0_2 = 0.0F;
+        D_w1_0 = 0.0F;
+        D_w1_1 = c3*zt3;
+        D_w1_2 = D_c3_2*zt4 + D_s3_2*rates1;
+        D_w2_0 = 0.0F;
+        D_w2_1 = -s3*zt3;
+        D_w2_2 = D_c3_2*rates1 - D_s3_2*zt4;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_yzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_yzx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = s2;
+        D_w0_1 = 0.0F;
+        D_w0_2 = 1.0F;
+        D_w1_0 = c2*c3;
+        D_w1_1 = s3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = -c2*s3;
+        D_w2_1 = c3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yzx_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_yzx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt9 = omega2*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt10 = zt4*zt9;
+        const float zt5 = c3*omega1;
+        const float zt6 = zt4*zt5;
+        const float zt7 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega2*zt7;
+        const float zt8 = D_c3_2*omega1*zt7;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(zt10 - zt6);
+        D_r1_2 = zt8 - zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega2 + D_s3_2*omega1;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(s2*zt6 - s2*zt10) + D_s2_1*(zt7*zt9 - zt5*zt7);
+        D_r3_2 = s2*zt11 - s2*zt8;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yzx_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_yzx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = 0.0F;
+        D_r1_1 = zt1;
+        D_r1_2 = -zt2;
+        D_r2_0 = 0.0F;
+        D_r2_1 = s3;
+        D_r2_2 = c3;
+        D_r3_0 = 1.0F;
+        D_r3_1 = -s2*zt1;
+        D_r3_2 = s2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_zxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_zxy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = -s3*zt3;
+        D_w0_2 = D_c3_2*rates1 - D_s3_2*zt4;
+        D_w1_0 = 0.0F;
+        D_w1_1 = D_s2_1*rates0;
+        D_w1_2 = 0.0F;
+        D_w2_0 = 0.0F;
+        D_w2_1 = c3*zt3;
+        D_w2_2 = D_c3_2*zt4 + D_s3_2*rates1;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_zxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_zxy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = -c2*s3;
+        D_w0_1 = c3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = s2;
+        D_w1_1 = 0.0F;
+        D_w1_2 = 1.0F;
+        D_w2_0 = c2*c3;
+        D_w2_1 = s3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zxy_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_zxy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt9 = omega0*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt10 = zt4*zt9;
+        const float zt5 = c3*omega2;
+        const float zt6 = zt4*zt5;
+        const float zt7 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega0*zt7;
+        const float zt8 = D_c3_2*omega2*zt7;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(zt10 - zt6);
+        D_r1_2 = zt8 - zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega0 + D_s3_2*omega2;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(s2*zt6 - s2*zt10) + D_s2_1*(zt7*zt9 - zt5*zt7);
+        D_r3_2 = s2*zt11 - s2*zt8;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zxy_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_zxy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = -zt1;
+        D_r1_1 = 0.0F;
+        D_r1_2 = zt2;
+        D_r2_0 = c3;
+        D_r2_1 = 0.0F;
+        D_r2_2 = s3;
+        D_r3_0 = s2*zt1;
+        D_r3_1 = 1.0F;
+        D_r3_2 = -s2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_zyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_zyx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float c2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -sinf(angles1);
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_c2_1*rates0;
+        const float zt4 = c2*rates0;
+        D_w0_0 = 0.0F;
+        D_w0_1 = -D_s2_1*rates0;
+        D_w0_2 = 0.0F;
+        D_w1_0 = 0.0F;
+        D_w1_1 = s3*zt3;
+        D_w1_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w2_0 = 0.0F;
+        D_w2_1 = c3*zt3;
+        D_w2_2 = D_c3_2*zt4 - D_s3_2*rates1;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_zyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_zyx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = -s2;
+        D_w0_1 = 0.0F;
+        D_w0_2 = 1.0F;
+        D_w1_0 = c2*s3;
+        D_w1_1 = c3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = c2*c3;
+        D_w2_1 = -s3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zyx_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_zyx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega2;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega1*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega2*zt9;
+        const float zt11 = D_s3_2*omega1*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_c2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega1 - D_s3_2*omega2;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9);
+        D_r3_2 = s2*zt10 + s2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zyx_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_zyx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = c2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = 0.0F;
+        D_r1_1 = zt1;
+        D_r1_2 = zt2;
+        D_r2_0 = 0.0F;
+        D_r2_1 = c3;
+        D_r2_2 = -s3;
+        D_r3_0 = 1.0F;
+        D_r3_1 = s2*zt1;
+        D_r3_2 = s2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_xyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_xyx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = D_c2_1*rates0;
+        D_w0_2 = 0.0F;
+        D_w1_0 = 0.0F;
+        D_w1_1 = s3*zt3;
+        D_w1_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w2_0 = 0.0F;
+        D_w2_1 = c3*zt3;
+        D_w2_2 = D_c3_2*zt4 - D_s3_2*rates1;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_xyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_xyx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c2;
+        D_w0_1 = 0.0F;
+        D_w0_2 = 1.0F;
+        D_w1_0 = s2*s3;
+        D_w1_1 = c3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = c3*s2;
+        D_w2_1 = -s3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xyx_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_xyx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega2;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega1*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega2*zt9;
+        const float zt11 = D_s3_2*omega1*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega1 - D_s3_2*omega2;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8);
+        D_r3_2 = -c2*zt10 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xyx_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_xyx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = 0.0F;
+        D_r1_1 = zt1;
+        D_r1_2 = zt2;
+        D_r2_0 = 0.0F;
+        D_r2_1 = c3;
+        D_r2_2 = -s3;
+        D_r3_0 = 1.0F;
+        D_r3_1 = -c2*zt1;
+        D_r3_2 = -c2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_xzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_xzx_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = D_c2_1*rates0;
+        D_w0_2 = 0.0F;
+        D_w1_0 = 0.0F;
+        D_w1_1 = -c3*zt3;
+        D_w1_2 = D_s3_2*rates1 - D_c3_2*zt4;
+        D_w2_0 = 0.0F;
+        D_w2_1 = s3*zt3;
+        D_w2_2 = D_c3_2*rates1 + D_s3_2*zt4;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_xzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_xzx_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c2;
+        D_w0_1 = 0.0F;
+        D_w0_2 = 1.0F;
+        D_w1_0 = -c3*s2;
+        D_w1_1 = s3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = s2*s3;
+        D_w2_1 = c3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xzx_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_xzx_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt10 = omega2*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega1;
+        const float zt6 = zt4*zt5;
+        const float zt7 = zt10;
+        const float zt8 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega2*zt8;
+        const float zt9 = D_c3_2*omega1*zt8;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(zt6 - zt4*zt7);
+        D_r1_2 = zt11 - zt9;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega2 + D_s3_2*omega1;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6);
+        D_r3_2 = c2*zt9 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_xzx_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_xzx_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = 0.0F;
+        D_r1_1 = -zt1;
+        D_r1_2 = zt2;
+        D_r2_0 = 0.0F;
+        D_r2_1 = s3;
+        D_r2_2 = c3;
+        D_r3_0 = 1.0F;
+        D_r3_1 = c2*zt1;
+        D_r3_2 = -c2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_yxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_yxy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = s3*zt3;
+        D_w0_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w1_0 = 0.0F;
+        D_w1_1 = D_c2_1*rates0;
+        D_w1_2 = 0.0F;
+        D_w2_0 = 0.0F;
+        D_w2_1 = -c3*zt3;
+        D_w2_2 = D_s3_2*rates1 - D_c3_2*zt4;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_yxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_yxy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = s2*s3;
+        D_w0_1 = c3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = c2;
+        D_w1_1 = 0.0F;
+        D_w1_2 = 1.0F;
+        D_w2_0 = -c3*s2;
+        D_w2_1 = s3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yxy_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_yxy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt10 = omega0*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega2;
+        const float zt6 = zt4*zt5;
+        const float zt7 = zt10;
+        const float zt8 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega0*zt8;
+        const float zt9 = D_c3_2*omega2*zt8;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(zt6 - zt4*zt7);
+        D_r1_2 = zt11 - zt9;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega0 + D_s3_2*omega2;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6);
+        D_r3_2 = c2*zt9 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yxy_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_yxy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = 0.0F;
+        D_r1_2 = -zt2;
+        D_r2_0 = c3;
+        D_r2_1 = 0.0F;
+        D_r2_2 = s3;
+        D_r3_0 = -c2*zt1;
+        D_r3_1 = 1.0F;
+        D_r3_2 = c2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_yzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_yzy_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = c3*zt3;
+        D_w0_2 = D_c3_2*zt4 - D_s3_2*rates1;
+        D_w1_0 = 0.0F;
+        D_w1_1 = D_c2_1*rates0;
+        D_w1_2 = 0.0F;
+        D_w2_0 = 0.0F;
+        D_w2_1 = s3*zt3;
+        D_w2_2 = D_c3_2*rates1 + D_s3_2*zt4;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_yzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_yzy_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = c3*s2;
+        D_w0_1 = -s3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = c2;
+        D_w1_1 = 0.0F;
+        D_w1_2 = 1.0F;
+        D_w2_0 = s2*s3;
+        D_w2_1 = c3;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yzy_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_yzy_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega2 = omega[2];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega0;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega2*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega0*zt9;
+        const float zt11 = D_s3_2*omega2*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega2 - D_s3_2*omega0;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8);
+        D_r3_2 = -c2*zt10 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_yzy_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_yzy_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = 0.0F;
+        D_r1_2 = zt2;
+        D_r2_0 = -s3;
+        D_r2_1 = 0.0F;
+        D_r2_2 = c3;
+        D_r3_0 = -c2*zt1;
+        D_r3_1 = 1.0F;
+        D_r3_2 = -c2*zt2;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_zxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 2 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_zxz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = s3*zt3;
+        D_w0_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w1_0 = 0.0F;
+        D_w1_1 = c3*zt3;
+        D_w1_2 = D_c3_2*zt4 - D_s3_2*rates1;
+        D_w2_0 = 0.0F;
+        D_w2_1 = D_c2_1*rates0;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_zxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_zxz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = s2*s3;
+        D_w0_1 = c3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = c3*s2;
+        D_w1_1 = -s3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = c2;
+        D_w2_1 = 0.0F;
+        D_w2_2 = 1.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zxz_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 5 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_zxz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega1;
+        const float zt6 = zt4*zt5;
+        const float zt7 = omega0*s3;
+        const float zt8 = zt4*zt7;
+        const float zt9 = 1.0F/dj;
+        const float zt10 = D_c3_2*omega1*zt9;
+        const float zt11 = D_s3_2*omega0*zt9;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(-zt6 - zt8);
+        D_r1_2 = zt10 + zt11;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega0 - D_s3_2*omega1;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8);
+        D_r3_2 = -c2*zt10 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zxz_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 3 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_zxz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = s3*zt0;
+        const float zt2 = c3*zt0;
+        D_r1_0 = zt1;
+        D_r1_1 = zt2;
+        D_r1_2 = 0.0F;
+        D_r2_0 = c3;
+        D_r2_1 = -s3;
+        D_r2_2 = 0.0F;
+        D_r3_0 = -c2*zt1;
+        D_r3_1 = -c2*zt2;
+        D_r3_2 = 1.0F;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of euler_zyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_euler_zyz_rates_to_omega_jacobian_angles_f32(const float angles[3], const float rates[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float rates0 = rates[0];
+    const float rates1 = rates[1];
+    const float zt0 = sinf(angles1);
+    const float zt1 = cosf(angles2);
+    const float zt2 = sinf(angles2);
+    const float s2 = zt0;
+    const float c3 = zt1;
+    const float s3 = zt2;
+    const float D_c2_1 = -zt0;
+    const float D_s2_1 = cosf(angles1);
+    const float D_c3_2 = -zt2;
+    const float D_s3_2 = zt1;
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        const float zt3 = D_s2_1*rates0;
+        const float zt4 = rates0*s2;
+        D_w0_0 = 0.0F;
+        D_w0_1 = -c3*zt3;
+        D_w0_2 = D_s3_2*rates1 - D_c3_2*zt4;
+        D_w1_0 = 0.0F;
+        D_w1_1 = s3*zt3;
+        D_w1_2 = D_c3_2*rates1 + D_s3_2*zt4;
+        D_w2_0 = 0.0F;
+        D_w2_1 = D_c2_1*rates0;
+        D_w2_2 = 0.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of euler_zyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j,
+ * rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3.
+ * Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called functions
+ * included).
+ */
+void att_euler_zyz_rates_to_omega_jacobian_rates_f32(const float angles[3], const float rates[3], float J[9])
+{
+    (void)rates;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    float D_w0_0;
+    float D_w0_1;
+    float D_w0_2;
+    float D_w1_0;
+    float D_w1_1;
+    float D_w1_2;
+    float D_w2_0;
+    float D_w2_1;
+    float D_w2_2;
+    if (fabsf(angles0) <= ATT_FINITE_F32) {  /* first angle finite */
+        D_w0_0 = -c3*s2;
+        D_w0_1 = s3;
+        D_w0_2 = 0.0F;
+        D_w1_0 = s2*s3;
+        D_w1_1 = c3;
+        D_w1_2 = 0.0F;
+        D_w2_0 = c2;
+        D_w2_1 = 0.0F;
+        D_w2_2 = 1.0F;
+    } else {  /* non-finite first angle: NaN */
+        D_w0_0 = NAN;
+        D_w0_1 = NAN;
+        D_w0_2 = NAN;
+        D_w1_0 = NAN;
+        D_w1_1 = NAN;
+        D_w1_2 = NAN;
+        D_w2_0 = NAN;
+        D_w2_1 = NAN;
+        D_w2_2 = NAN;
+    }
+    J[0] = D_w0_0;
+    J[1] = D_w0_1;
+    J[2] = D_w0_2;
+    J[3] = D_w1_0;
+    J[4] = D_w1_1;
+    J[5] = D_w1_2;
+    J[6] = D_w2_0;
+    J[7] = D_w2_1;
+    J[8] = D_w2_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zyz_rates with respect to angles: J[i, j] = d out_i / d angles_j,
+ * rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3.
+ * Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 21 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_euler_zyz_rates_jacobian_angles_f32(const float angles[3], const float omega[3], float J[9])
+{
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float zt0 = cosf(angles1);
+    const float zt1 = sinf(angles1);
+    const float zt2 = cosf(angles2);
+    const float zt3 = sinf(angles2);
+    const float c2 = zt0;
+    const float s2 = zt1;
+    const float c3 = zt2;
+    const float s3 = zt3;
+    const float D_c2_1 = -zt1;
+    const float D_s2_1 = zt0;
+    const float D_c3_2 = -zt3;
+    const float D_s3_2 = zt2;
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt10 = omega1*s3;
+        const float zt4 = 1.0F/(dj*dj);
+        const float zt5 = c3*omega0;
+        const float zt6 = zt4*zt5;
+        const float zt7 = zt10;
+        const float zt8 = 1.0F/dj;
+        const float zt11 = D_s3_2*omega1*zt8;
+        const float zt9 = D_c3_2*omega0*zt8;
+        D_r1_0 = 0.0F;
+        D_r1_1 = D_s2_1*(zt6 - zt4*zt7);
+        D_r1_2 = zt11 - zt9;
+        D_r2_0 = 0.0F;
+        D_r2_1 = 0.0F;
+        D_r2_2 = D_c3_2*omega1 + D_s3_2*omega0;
+        D_r3_0 = 0.0F;
+        D_r3_1 = D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6);
+        D_r3_2 = c2*zt9 - c2*zt11;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of omega_to_euler_zyz_rates with respect to omega: J[i, j] = d out_i / d omega_j,
+ * rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own
+ * derived series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 2 abs (worst-case path, called
+ * functions included).
+ */
+void att_omega_to_euler_zyz_rates_jacobian_omega_f32(const float angles[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float angles0 = angles[0];
+    const float angles1 = angles[1];
+    const float angles2 = angles[2];
+    const float c2 = cosf(angles1);
+    const float s2 = sinf(angles1);
+    const float c3 = cosf(angles2);
+    const float s3 = sinf(angles2);
+    const float dj = s2;
+    float D_r1_0;
+    float D_r1_1;
+    float D_r1_2;
+    float D_r2_0;
+    float D_r2_1;
+    float D_r2_2;
+    float D_r3_0;
+    float D_r3_1;
+    float D_r3_2;
+    if ((fabsf(angles0) <= ATT_FINITE_F32) && (fabsf(dj) > ATT_RATE_LOCK_F32)) {  /* regular */
+        const float zt0 = 1.0F/dj;
+        const float zt1 = c3*zt0;
+        const float zt2 = s3*zt0;
+        D_r1_0 = -zt1;
+        D_r1_1 = zt2;
+        D_r1_2 = 0.0F;
+        D_r2_0 = s3;
+        D_r2_1 = c3;
+        D_r2_2 = 0.0F;
+        D_r3_0 = c2*zt1;
+        D_r3_1 = -c2*zt2;
+        D_r3_2 = 1.0F;
+    } else {  /* gimbal lock (or non-finite input): NaN */
+        D_r1_0 = NAN;
+        D_r1_1 = NAN;
+        D_r1_2 = NAN;
+        D_r2_0 = NAN;
+        D_r2_1 = NAN;
+        D_r2_2 = NAN;
+        D_r3_0 = NAN;
+        D_r3_1 = NAN;
+        D_r3_2 = NAN;
+    }
+    J[0] = D_r1_0;
+    J[1] = D_r1_1;
+    J[2] = D_r1_2;
+    J[3] = D_r2_0;
+    J[4] = D_r2_1;
+    J[5] = D_r2_2;
+    J[6] = D_r3_0;
+    J[7] = D_r3_1;
+    J[8] = D_r3_2;
+}
+
+/*
+ * Jacobian of rpy_rates_to_omega with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = omega
+ * (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from
+ * rpy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs (worst-case path,
+ * called functions included).
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_f32(const float rpy[3], const float rpy_rates[3], float J[9])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float rpy_rates0 = rpy_rates[0];
+    const float rpy_rates1 = rpy_rates[1];
+    const float rpy_rates2 = rpy_rates[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    const float in_rates[3] = {rpy_rates2, rpy_rates1, rpy_rates0};
+    float out_J[9];
+    att_euler_zyx_rates_to_omega_jacobian_angles_f32(in_angles, in_rates, out_J);
+    J[0] = out_J[2];
+    J[1] = out_J[1];
+    J[2] = out_J[0];
+    J[3] = out_J[5];
+    J[4] = out_J[4];
+    J[5] = out_J[3];
+    J[6] = out_J[8];
+    J[7] = out_J[7];
+    J[8] = out_J[6];
+}
+
+/*
+ * Jacobian of rpy_rates_to_omega with respect to rpy_rates: J[i, j] = d out_i / d rpy_rates_j,
+ * rows = omega (3) flattened row-major, columns = rpy_rates flattened row-major; d/drpy_rates in
+ * R^3. Derived from rpy_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 2 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_rpy_rates_to_omega_jacobian_rpy_rates_f32(const float rpy[3], const float rpy_rates[3], float J[9])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float rpy_rates0 = rpy_rates[0];
+    const float rpy_rates1 = rpy_rates[1];
+    const float rpy_rates2 = rpy_rates[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    const float in_rates[3] = {rpy_rates2, rpy_rates1, rpy_rates0};
+    float out_J[9];
+    att_euler_zyx_rates_to_omega_jacobian_rates_f32(in_angles, in_rates, out_J);
+    J[0] = out_J[2];
+    J[1] = out_J[1];
+    J[2] = out_J[0];
+    J[3] = out_J[5];
+    J[4] = out_J[4];
+    J[5] = out_J[3];
+    J[6] = out_J[8];
+    J[7] = out_J[7];
+    J[8] = out_J[6];
+}
+
+/*
+ * Jacobian of omega_to_rpy_rates with respect to rpy: J[i, j] = d out_i / d rpy_j, rows =
+ * rpy_rates (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived
+ * from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived series).
+ * NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 4 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs (worst-case
+ * path, called functions included).
+ */
+void att_omega_to_rpy_rates_jacobian_rpy_f32(const float rpy[3], const float omega[3], float J[9])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    float out_J[9];
+    att_omega_to_euler_zyx_rates_jacobian_angles_f32(in_angles, omega, out_J);
+    J[0] = out_J[8];
+    J[1] = out_J[7];
+    J[2] = out_J[6];
+    J[3] = out_J[5];
+    J[4] = out_J[4];
+    J[5] = out_J[3];
+    J[6] = out_J[2];
+    J[7] = out_J[1];
+    J[8] = out_J[0];
+}
+
+/*
+ * Jacobian of omega_to_rpy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * rpy_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 1 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_rpy_rates_jacobian_omega_f32(const float rpy[3], const float omega[3], float J[9])
+{
+    const float rpy0 = rpy[0];
+    const float rpy1 = rpy[1];
+    const float rpy2 = rpy[2];
+    const float in_angles[3] = {rpy2, rpy1, rpy0};
+    float out_J[9];
+    att_omega_to_euler_zyx_rates_jacobian_omega_f32(in_angles, omega, out_J);
+    J[0] = out_J[6];
+    J[1] = out_J[7];
+    J[2] = out_J[8];
+    J[3] = out_J[3];
+    J[4] = out_J[4];
+    J[5] = out_J[5];
+    J[6] = out_J[0];
+    J[7] = out_J[1];
+    J[8] = out_J[2];
+}
+
+/*
+ * Jacobian of att_rates_to_omega with respect to att: J[i, j] = d out_i / d att_j, rows = omega
+ * (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from
+ * att_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 9 mul, 2 add, 3 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs (worst-case path,
+ * called functions included).
+ */
+void att_att_rates_to_omega_jacobian_att_f32(const float att[3], const float att_rates[3], float J[9])
+{
+    const float att0 = att[0];
+    const float att1 = att[1];
+    const float att2 = att[2];
+    const float att_rates0 = att_rates[0];
+    const float att_rates1 = att_rates[1];
+    const float att_rates2 = att_rates[2];
+    const float in_angles[3] = {att2, att0, att1};
+    const float in_rates[3] = {att_rates2, att_rates0, att_rates1};
+    float out_J[9];
+    att_euler_zxy_rates_to_omega_jacobian_angles_f32(in_angles, in_rates, out_J);
+    J[0] = out_J[1];
+    J[1] = out_J[2];
+    J[2] = out_J[0];
+    J[3] = out_J[4];
+    J[4] = out_J[5];
+    J[5] = out_J[3];
+    J[6] = out_J[7];
+    J[7] = out_J[8];
+    J[8] = out_J[6];
+}
+
+/*
+ * Jacobian of att_rates_to_omega with respect to att_rates: J[i, j] = d out_i / d att_rates_j,
+ * rows = omega (3) flattened row-major, columns = att_rates flattened row-major; d/datt_rates in
+ * R^3. Derived from att_rates_to_omega's steps (same branches; Taylor arms with their own
+ * derived series).
+ * Operations: 2 mul, 1 neg, 4 trans, 1 cmp, 1 branch, 1 call, 1 abs (worst-case path, called
+ * functions included).
+ */
+void att_att_rates_to_omega_jacobian_att_rates_f32(const float att[3], const float att_rates[3], float J[9])
+{
+    const float att0 = att[0];
+    const float att1 = att[1];
+    const float att2 = att[2];
+    const float att_rates0 = att_rates[0];
+    const float att_rates1 = att_rates[1];
+    const float att_rates2 = att_rates[2];
+    const float in_angles[3] = {att2, att0, att1};
+    const float in_rates[3] = {att_rates2, att_rates0, att_rates1};
+    float out_J[9];
+    att_euler_zxy_rates_to_omega_jacobian_rates_f32(in_angles, in_rates, out_J);
+    J[0] = out_J[1];
+    J[1] = out_J[2];
+    J[2] = out_J[0];
+    J[3] = out_J[4];
+    J[4] = out_J[5];
+    J[5] = out_J[3];
+    J[6] = out_J[7];
+    J[7] = out_J[8];
+    J[8] = out_J[6];
+}
+
+/*
+ * Jacobian of omega_to_att_rates with respect to att: J[i, j] = d out_i / d att_j, rows =
+ * att_rates (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived
+ * from omega_to_att_rates's steps (same branches; Taylor arms with their own derived series).
+ * NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 20 mul, 7 add, 2 neg, 2 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs (worst-case
+ * path, called functions included).
+ */
+void att_omega_to_att_rates_jacobian_att_f32(const float att[3], const float omega[3], float J[9])
+{
+    const float att0 = att[0];
+    const float att1 = att[1];
+    const float att2 = att[2];
+    const float in_angles[3] = {att2, att0, att1};
+    float out_J[9];
+    att_omega_to_euler_zxy_rates_jacobian_angles_f32(in_angles, omega, out_J);
+    J[0] = out_J[4];
+    J[1] = out_J[5];
+    J[2] = out_J[3];
+    J[3] = out_J[7];
+    J[4] = out_J[8];
+    J[5] = out_J[6];
+    J[6] = out_J[1];
+    J[7] = out_J[2];
+    J[8] = out_J[0];
+}
+
+/*
+ * Jacobian of omega_to_att_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * att_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3.
+ * Derived from omega_to_att_rates's steps (same branches; Taylor arms with their own derived
+ * series). NaN at gimbal lock (the derivative does not exist there).
+ * Operations: 4 mul, 2 neg, 1 div, 4 trans, 2 cmp, 1 branch, 1 call, 2 abs (worst-case path,
+ * called functions included).
+ */
+void att_omega_to_att_rates_jacobian_omega_f32(const float att[3], const float omega[3], float J[9])
+{
+    const float att0 = att[0];
+    const float att1 = att[1];
+    const float att2 = att[2];
+    const float in_angles[3] = {att2, att0, att1};
+    float out_J[9];
+    att_omega_to_euler_zxy_rates_jacobian_omega_f32(in_angles, omega, out_J);
+    J[0] = out_J[3];
+    J[1] = out_J[4];
+    J[2] = out_J[5];
+    J[3] = out_J[6];
+    J[4] = out_J[7];
+    J[5] = out_J[8];
+    J[6] = out_J[0];
+    J[7] = out_J[1];
+    J[8] = out_J[2];
+}
+
+/*
+ * Jacobian of rotvec_derivative with respect to phi: J[i, j] = d out_i / d phi_j, rows = phi_dot
+ * (3) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
+ * rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 83 mul, 61 add, 3 neg, 7 div, 2 sqrt, 2 trans, 2 cmp, 2 branch (worst-case path,
+ * called functions included).
+ */
+void att_rotvec_derivative_jacobian_phi_f32(const float phi[3], const float omega[3], float J[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float cx = omega2*phi1 - omega1*phi2;
+    const float cy = omega0*phi2 - omega2*phi0;
+    const float cz = omega1*phi0 - omega0*phi1;
+    const float D_t2_0 = 2.0F*phi0;
+    const float D_t2_1 = 2.0F*phi1;
+    const float D_t2_2 = 2.0F*phi2;
+    const float D_cx_2 = -omega1;
+    const float D_cy_0 = -omega2;
+    const float D_cz_1 = -omega0;
+    float dc;
+    if (t2 < ATT_BORTZ_SMALL_F32) {  /* Taylor */
+        dc = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.9535176e-23F*t2 + 3.534707e-21F) + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+    } else {  /* closed form */
+        const float zt0 = 0.5F*sqrtf(t2);
+        dc = (1.0F - zt0/tanf(zt0))/t2;
+    }
+    float D_dc_0;
+    float D_dc_1;
+    float D_dc_2;
+    if (t2 < ATT_BORTZ_SMALL_F32) {  /* Taylor */
+        const float zt1 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(6.266191e-28F*t2 + 2.328276e-26F) + 8.617186e-25F) + 3.1751336e-23F) + 1.1639572e-21F) + 4.2416484e-20F) + 1.5349911e-18F) + 5.5090027e-17F) + 1.9573818e-15F) + 6.86885e-14F) + 2.3727762e-12F) + 8.029522e-11F) + 2.642095e-09F) + 8.3507025e-08F) + 2.4801586e-06F) + 6.613757e-05F) + 0.0013888889F;
+        D_dc_0 = D_t2_0*zt1;
+        D_dc_1 = D_t2_1*zt1;
+        D_dc_2 = D_t2_2*zt1;
+    } else {  /* closed form */
+        const float zt2 = sqrtf(t2);
+        const float zt3 = 0.5F*zt2;
+        const float zt4 = tanf(zt3);
+        const float zt5 = 1.0F/zt4;
+        const float zt6 = zt4*zt4;
+        const float zt7 = (0.125F*(zt6 + 1.0F)/zt6 - 0.25F*zt5/zt2)/t2 - (1.0F - zt3*zt5)/(t2*t2);
+        D_dc_0 = D_t2_0*zt7;
+        D_dc_1 = D_t2_1*zt7;
+        D_dc_2 = D_t2_2*zt7;
+    }
+    const float zt8 = dc*phi1;
+    const float zt9 = dc*phi2;
+    const float zt10 = cz*phi1 - cy*phi2;
+    const float zt11 = cz*dc;
+    const float zt12 = cy*dc;
+    const float zt13 = dc*phi0;
+    const float zt14 = cx*phi2 - cz*phi0;
+    const float zt15 = cx*dc;
+    const float zt16 = cy*phi0 - cx*phi1;
+    J[0] = D_dc_0*zt10 + omega1*zt8 - D_cy_0*zt9;
+    J[1] = D_cz_1*zt8 + D_dc_1*zt10 + 0.5F*omega2 + zt11;
+    J[2] = 0.5F*D_cx_2 + D_dc_2*zt10 - omega0*zt9 - zt12;
+    J[3] = 0.5F*D_cy_0 + D_dc_0*zt14 - omega1*zt13 - zt11;
+    J[4] = D_dc_1*zt14 + omega2*zt9 - D_cz_1*zt13;
+    J[5] = D_cx_2*zt9 + D_dc_2*zt14 + 0.5F*omega0 + zt15;
+    J[6] = D_cy_0*zt13 + D_dc_0*zt16 + 0.5F*omega1 + zt12;
+    J[7] = 0.5F*D_cz_1 + D_dc_1*zt16 - omega2*zt8 - zt15;
+    J[8] = D_dc_2*zt16 + omega0*zt13 - D_cx_2*zt8;
+}
+
+/*
+ * Jacobian of rotvec_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows =
+ * phi_dot (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived
+ * from rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 40 mul, 27 add, 3 neg, 2 div, 1 sqrt, 1 trans, 1 cmp, 1 branch (worst-case path,
+ * called functions included).
+ */
+void att_rotvec_derivative_jacobian_omega_f32(const float phi[3], const float omega[3], float J[9])
+{
+    (void)omega;
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float D_cx_1 = -phi2;
+    const float D_cy_2 = -phi0;
+    const float D_cz_0 = -phi1;
+    float dc;
+    if (t2 < ATT_BORTZ_SMALL_F32) {  /* Taylor */
+        dc = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.9535176e-23F*t2 + 3.534707e-21F) + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+    } else {  /* closed form */
+        const float zt0 = 0.5F*sqrtf(t2);
+        dc = (1.0F - zt0/tanf(zt0))/t2;
+    }
+    const float zt1 = dc*phi1;
+    const float zt2 = dc*phi2;
+    const float zt3 = dc*phi0;
+    J[0] = D_cz_0*zt1 + 1.0F - dc*phi2*phi2;
+    J[1] = 0.5F*D_cx_1 + phi0*zt1;
+    J[2] = 0.5F*phi1 - D_cy_2*zt2;
+    J[3] = 0.5F*phi2 - D_cz_0*zt3;
+    J[4] = D_cx_1*zt2 + 1.0F - dc*phi0*phi0;
+    J[5] = 0.5F*D_cy_2 + phi2*zt1;
+    J[6] = 0.5F*D_cz_0 + phi0*zt2;
+    J[7] = 0.5F*phi0 - D_cx_1*zt1;
+    J[8] = D_cy_2*zt3 + 1.0F - dc*phi1*phi1;
+}
+
+/*
+ * Jacobian of coning_rotvec_n1 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived
+ * from coning_rotvec_n1's steps (same branches; Taylor arms with their own derived series).
+ * Operations: none (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n1_jacobian_f32(const float dtheta[3], float J[9])
+{
+    (void)dtheta;
+    J[0] = 1.0F;
+    J[1] = 0.0F;
+    J[2] = 0.0F;
+    J[3] = 0.0F;
+    J[4] = 1.0F;
+    J[5] = 0.0F;
+    J[6] = 0.0F;
+    J[7] = 0.0F;
+    J[8] = 1.0F;
+}
+
+/*
+ * Jacobian of coning_rotvec_n2 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^6. Derived
+ * from coning_rotvec_n2's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 6 mul, 6 neg (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n2_jacobian_f32(const float dtheta[6], float J[18])
+{
+    const float dtheta00 = dtheta[0];
+    const float dtheta01 = dtheta[1];
+    const float dtheta02 = dtheta[2];
+    const float dtheta10 = dtheta[3];
+    const float dtheta11 = dtheta[4];
+    const float dtheta12 = dtheta[5];
+    const float cx = 0.6666667F*dtheta00;
+    const float cy = 0.6666667F*dtheta01;
+    const float cz = 0.6666667F*dtheta02;
+    const float zt0 = 0.6666667F*dtheta12;
+    const float zt1 = 0.6666667F*dtheta11;
+    const float zt2 = 0.6666667F*dtheta10;
+    J[0] = 1.0F;
+    J[1] = zt0;
+    J[2] = -zt1;
+    J[3] = 1.0F;
+    J[4] = -cz;
+    J[5] = cy;
+    J[6] = -zt0;
+    J[7] = 1.0F;
+    J[8] = zt2;
+    J[9] = cz;
+    J[10] = 1.0F;
+    J[11] = -cx;
+    J[12] = zt1;
+    J[13] = -zt2;
+    J[14] = 1.0F;
+    J[15] = -cy;
+    J[16] = cx;
+    J[17] = 1.0F;
+}
+
+/*
+ * Jacobian of coning_rotvec_n3 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^9. Derived
+ * from coning_rotvec_n3's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 12 mul, 3 add, 9 neg (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n3_jacobian_f32(const float dtheta[9], float J[27])
+{
+    const float dtheta00 = dtheta[0];
+    const float dtheta01 = dtheta[1];
+    const float dtheta02 = dtheta[2];
+    const float dtheta10 = dtheta[3];
+    const float dtheta11 = dtheta[4];
+    const float dtheta12 = dtheta[5];
+    const float dtheta20 = dtheta[6];
+    const float dtheta21 = dtheta[7];
+    const float dtheta22 = dtheta[8];
+    const float cx = 0.45F*dtheta00 + 1.35F*dtheta10;
+    const float cy = 0.45F*dtheta01 + 1.35F*dtheta11;
+    const float cz = 0.45F*dtheta02 + 1.35F*dtheta12;
+    const float zt0 = 0.45F*dtheta22;
+    const float zt1 = 0.45F*dtheta21;
+    const float zt2 = 1.35F*dtheta22;
+    const float zt3 = 1.35F*dtheta21;
+    const float zt4 = 0.45F*dtheta20;
+    const float zt5 = 1.35F*dtheta20;
+    J[0] = 1.0F;
+    J[1] = zt0;
+    J[2] = -zt1;
+    J[3] = 1.0F;
+    J[4] = zt2;
+    J[5] = -zt3;
+    J[6] = 1.0F;
+    J[7] = -cz;
+    J[8] = cy;
+    J[9] = -zt0;
+    J[10] = 1.0F;
+    J[11] = zt4;
+    J[12] = -zt2;
+    J[13] = 1.0F;
+    J[14] = zt5;
+    J[15] = cz;
+    J[16] = 1.0F;
+    J[17] = -cx;
+    J[18] = zt1;
+    J[19] = -zt4;
+    J[20] = 1.0F;
+    J[21] = zt3;
+    J[22] = -zt5;
+    J[23] = 1.0F;
+    J[24] = -cy;
+    J[25] = cx;
+    J[26] = 1.0F;
+}
+
+/*
+ * Jacobian of coning_rotvec_n4 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^12. Derived
+ * from coning_rotvec_n4's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 18 mul, 6 add, 12 neg (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n4_jacobian_f32(const float dtheta[12], float J[36])
+{
+    const float dtheta00 = dtheta[0];
+    const float dtheta01 = dtheta[1];
+    const float dtheta02 = dtheta[2];
+    const float dtheta10 = dtheta[3];
+    const float dtheta11 = dtheta[4];
+    const float dtheta12 = dtheta[5];
+    const float dtheta20 = dtheta[6];
+    const float dtheta21 = dtheta[7];
+    const float dtheta22 = dtheta[8];
+    const float dtheta30 = dtheta[9];
+    const float dtheta31 = dtheta[10];
+    const float dtheta32 = dtheta[11];
+    const float cx = 0.51428574F*dtheta00 + 0.8761905F*dtheta10 + 2.0380952F*dtheta20;
+    const float cy = 0.51428574F*dtheta01 + 0.8761905F*dtheta11 + 2.0380952F*dtheta21;
+    const float cz = 0.51428574F*dtheta02 + 0.8761905F*dtheta12 + 2.0380952F*dtheta22;
+    const float zt0 = 0.51428574F*dtheta32;
+    const float zt1 = 0.51428574F*dtheta31;
+    const float zt2 = 0.8761905F*dtheta32;
+    const float zt3 = 0.8761905F*dtheta31;
+    const float zt4 = 2.0380952F*dtheta32;
+    const float zt5 = 2.0380952F*dtheta31;
+    const float zt6 = 0.51428574F*dtheta30;
+    const float zt7 = 0.8761905F*dtheta30;
+    const float zt8 = 2.0380952F*dtheta30;
+    J[0] = 1.0F;
+    J[1] = zt0;
+    J[2] = -zt1;
+    J[3] = 1.0F;
+    J[4] = zt2;
+    J[5] = -zt3;
+    J[6] = 1.0F;
+    J[7] = zt4;
+    J[8] = -zt5;
+    J[9] = 1.0F;
+    J[10] = -cz;
+    J[11] = cy;
+    J[12] = -zt0;
+    J[13] = 1.0F;
+    J[14] = zt6;
+    J[15] = -zt2;
+    J[16] = 1.0F;
+    J[17] = zt7;
+    J[18] = -zt4;
+    J[19] = 1.0F;
+    J[20] = zt8;
+    J[21] = cz;
+    J[22] = 1.0F;
+    J[23] = -cx;
+    J[24] = zt1;
+    J[25] = -zt6;
+    J[26] = 1.0F;
+    J[27] = zt3;
+    J[28] = -zt7;
+    J[29] = 1.0F;
+    J[30] = zt5;
+    J[31] = -zt8;
+    J[32] = 1.0F;
+    J[33] = -cy;
+    J[34] = cx;
+    J[35] = 1.0F;
+}
+
+/*
+ * Jacobian of coning_rotvec_n5 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^15. Derived
+ * from coning_rotvec_n5's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 24 mul, 9 add, 15 neg (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n5_jacobian_f32(const float dtheta[15], float J[45])
+{
+    const float dtheta00 = dtheta[0];
+    const float dtheta01 = dtheta[1];
+    const float dtheta02 = dtheta[2];
+    const float dtheta10 = dtheta[3];
+    const float dtheta11 = dtheta[4];
+    const float dtheta12 = dtheta[5];
+    const float dtheta20 = dtheta[6];
+    const float dtheta21 = dtheta[7];
+    const float dtheta22 = dtheta[8];
+    const float dtheta30 = dtheta[9];
+    const float dtheta31 = dtheta[10];
+    const float dtheta32 = dtheta[11];
+    const float dtheta40 = dtheta[12];
+    const float dtheta41 = dtheta[13];
+    const float dtheta42 = dtheta[14];
+    const float cx = 0.49603173F*dtheta00 + 1.0416666F*dtheta10 + 1.2896825F*dtheta20 + 2.7281747F*dtheta30;
+    const float cy = 0.49603173F*dtheta01 + 1.0416666F*dtheta11 + 1.2896825F*dtheta21 + 2.7281747F*dtheta31;
+    const float cz = 0.49603173F*dtheta02 + 1.0416666F*dtheta12 + 1.2896825F*dtheta22 + 2.7281747F*dtheta32;
+    const float zt0 = 0.49603173F*dtheta42;
+    const float zt1 = 0.49603173F*dtheta41;
+    const float zt2 = 1.0416666F*dtheta42;
+    const float zt3 = 1.0416666F*dtheta41;
+    const float zt4 = 1.2896825F*dtheta42;
+    const float zt5 = 1.2896825F*dtheta41;
+    const float zt6 = 2.7281747F*dtheta42;
+    const float zt7 = 2.7281747F*dtheta41;
+    const float zt8 = 0.49603173F*dtheta40;
+    const float zt9 = 1.0416666F*dtheta40;
+    const float zt10 = 1.2896825F*dtheta40;
+    const float zt11 = 2.7281747F*dtheta40;
+    J[0] = 1.0F;
+    J[1] = zt0;
+    J[2] = -zt1;
+    J[3] = 1.0F;
+    J[4] = zt2;
+    J[5] = -zt3;
+    J[6] = 1.0F;
+    J[7] = zt4;
+    J[8] = -zt5;
+    J[9] = 1.0F;
+    J[10] = zt6;
+    J[11] = -zt7;
+    J[12] = 1.0F;
+    J[13] = -cz;
+    J[14] = cy;
+    J[15] = -zt0;
+    J[16] = 1.0F;
+    J[17] = zt8;
+    J[18] = -zt2;
+    J[19] = 1.0F;
+    J[20] = zt9;
+    J[21] = -zt4;
+    J[22] = 1.0F;
+    J[23] = zt10;
+    J[24] = -zt6;
+    J[25] = 1.0F;
+    J[26] = zt11;
+    J[27] = cz;
+    J[28] = 1.0F;
+    J[29] = -cx;
+    J[30] = zt1;
+    J[31] = -zt8;
+    J[32] = 1.0F;
+    J[33] = zt3;
+    J[34] = -zt9;
+    J[35] = 1.0F;
+    J[36] = zt5;
+    J[37] = -zt10;
+    J[38] = 1.0F;
+    J[39] = zt7;
+    J[40] = -zt11;
+    J[41] = 1.0F;
+    J[42] = -cy;
+    J[43] = cx;
+    J[44] = 1.0F;
+}
+
+/*
+ * Jacobian of coning_rotvec_n6 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows =
+ * phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^18. Derived
+ * from coning_rotvec_n6's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 30 mul, 12 add, 18 neg (worst-case path, called functions included).
+ */
+void att_coning_rotvec_n6_jacobian_f32(const float dtheta[18], float J[54])
+{
+    const float dtheta00 = dtheta[0];
+    const float dtheta01 = dtheta[1];
+    const float dtheta02 = dtheta[2];
+    const float dtheta10 = dtheta[3];
+    const float dtheta11 = dtheta[4];
+    const float dtheta12 = dtheta[5];
+    const float dtheta20 = dtheta[6];
+    const float dtheta21 = dtheta[7];
+    const float dtheta22 = dtheta[8];
+    const float dtheta30 = dtheta[9];
+    const float dtheta31 = dtheta[10];
+    const float dtheta32 = dtheta[11];
+    const float dtheta40 = dtheta[12];
+    const float dtheta41 = dtheta[13];
+    const float dtheta42 = dtheta[14];
+    const float dtheta50 = dtheta[15];
+    const float dtheta51 = dtheta[16];
+    const float dtheta52 = dtheta[17];
+    const float cx = 0.50108224F*dtheta00 + 0.9865801F*dtheta10 + 1.5792208F*dtheta20 + 1.695671F*dtheta30 + 3.419264F*dtheta40;
+    const float cy = 0.50108224F*dtheta01 + 0.9865801F*dtheta11 + 1.5792208F*dtheta21 + 1.695671F*dtheta31 + 3.419264F*dtheta41;
+    const float cz = 0.50108224F*dtheta02 + 0.9865801F*dtheta12 + 1.5792208F*dtheta22 + 1.695671F*dtheta32 + 3.419264F*dtheta42;
+    const float zt0 = 0.50108224F*dtheta52;
+    const float zt1 = 0.50108224F*dtheta51;
+    const float zt2 = 0.9865801F*dtheta52;
+    const float zt3 = 0.9865801F*dtheta51;
+    const float zt4 = 1.5792208F*dtheta52;
+    const float zt5 = 1.5792208F*dtheta51;
+    const float zt6 = 1.695671F*dtheta52;
+    const float zt7 = 1.695671F*dtheta51;
+    const float zt8 = 3.419264F*dtheta52;
+    const float zt9 = 3.419264F*dtheta51;
+    const float zt10 = 0.50108224F*dtheta50;
+    const float zt11 = 0.9865801F*dtheta50;
+    const float zt12 = 1.5792208F*dtheta50;
+    const float zt13 = 1.695671F*dtheta50;
+    const float zt14 = 3.419264F*dtheta50;
+    J[0] = 1.0F;
+    J[1] = zt0;
+    J[2] = -zt1;
+    J[3] = 1.0F;
+    J[4] = zt2;
+    J[5] = -zt3;
+    J[6] = 1.0F;
+    J[7] = zt4;
+    J[8] = -zt5;
+    J[9] = 1.0F;
+    J[10] = zt6;
+    J[11] = -zt7;
+    J[12] = 1.0F;
+    J[13] = zt8;
+    J[14] = -zt9;
+    J[15] = 1.0F;
+    J[16] = -cz;
+    J[17] = cy;
+    J[18] = -zt0;
+    J[19] = 1.0F;
+    J[20] = zt10;
+    J[21] = -zt2;
+    J[22] = 1.0F;
+    J[23] = zt11;
+    J[24] = -zt4;
+    J[25] = 1.0F;
+    J[26] = zt12;
+    J[27] = -zt6;
+    J[28] = 1.0F;
+    J[29] = zt13;
+    J[30] = -zt8;
+    J[31] = 1.0F;
+    J[32] = zt14;
+    J[33] = cz;
+    J[34] = 1.0F;
+    J[35] = -cx;
+    J[36] = zt1;
+    J[37] = -zt10;
+    J[38] = 1.0F;
+    J[39] = zt3;
+    J[40] = -zt11;
+    J[41] = 1.0F;
+    J[42] = zt5;
+    J[43] = -zt12;
+    J[44] = 1.0F;
+    J[45] = zt7;
+    J[46] = -zt13;
+    J[47] = 1.0F;
+    J[48] = zt9;
+    J[49] = -zt14;
+    J[50] = 1.0F;
+    J[51] = -cy;
+    J[52] = cx;
+    J[53] = 1.0F;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0
+ * of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E =
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * Operations: 169 mul, 84 add, 6 neg, 1 call (worst-case path, called functions included).
+ */
+void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[36];
+    att_quat_to_dcm_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+    J[9] = 0.5F*out_J[13]*q0 + 0.5F*out_J[14]*q3 - out_J[12]*zt0 - out_J[15]*zt1;
+    J[10] = 0.5F*out_J[14]*q0 + 0.5F*out_J[15]*q1 - out_J[12]*zt1 - out_J[13]*zt2;
+    J[11] = 0.5F*out_J[13]*q2 + 0.5F*out_J[15]*q0 - out_J[12]*zt2 - out_J[14]*zt0;
+    J[12] = 0.5F*out_J[17]*q0 + 0.5F*out_J[18]*q3 - out_J[16]*zt0 - out_J[19]*zt1;
+    J[13] = 0.5F*out_J[18]*q0 + 0.5F*out_J[19]*q1 - out_J[16]*zt1 - out_J[17]*zt2;
+    J[14] = 0.5F*out_J[17]*q2 + 0.5F*out_J[19]*q0 - out_J[16]*zt2 - out_J[18]*zt0;
+    J[15] = 0.5F*out_J[21]*q0 + 0.5F*out_J[22]*q3 - out_J[20]*zt0 - out_J[23]*zt1;
+    J[16] = 0.5F*out_J[22]*q0 + 0.5F*out_J[23]*q1 - out_J[20]*zt1 - out_J[21]*zt2;
+    J[17] = 0.5F*out_J[21]*q2 + 0.5F*out_J[23]*q0 - out_J[20]*zt2 - out_J[22]*zt0;
+    J[18] = 0.5F*out_J[25]*q0 + 0.5F*out_J[26]*q3 - out_J[24]*zt0 - out_J[27]*zt1;
+    J[19] = 0.5F*out_J[26]*q0 + 0.5F*out_J[27]*q1 - out_J[24]*zt1 - out_J[25]*zt2;
+    J[20] = 0.5F*out_J[25]*q2 + 0.5F*out_J[27]*q0 - out_J[24]*zt2 - out_J[26]*zt0;
+    J[21] = 0.5F*out_J[29]*q0 + 0.5F*out_J[30]*q3 - out_J[28]*zt0 - out_J[31]*zt1;
+    J[22] = 0.5F*out_J[30]*q0 + 0.5F*out_J[31]*q1 - out_J[28]*zt1 - out_J[29]*zt2;
+    J[23] = 0.5F*out_J[29]*q2 + 0.5F*out_J[31]*q0 - out_J[28]*zt2 - out_J[30]*zt0;
+    J[24] = 0.5F*out_J[33]*q0 + 0.5F*out_J[34]*q3 - out_J[32]*zt0 - out_J[35]*zt1;
+    J[25] = 0.5F*out_J[34]*q0 + 0.5F*out_J[35]*q1 - out_J[32]*zt1 - out_J[33]*zt2;
+    J[26] = 0.5F*out_J[33]*q2 + 0.5F*out_J[35]*q0 - out_J[32]*zt2 - out_J[34]*zt0;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0
+ * of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times
+ * E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * Operations: 87 mul, 45 add, 3 neg, 1 call (worst-case path, called functions included).
+ */
+void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_rotate_jacobian_q_f32(q, v, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_rotvec: J[i, j] = d out_i / d dtheta_j at dtheta
+ * = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian times
+ * E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_rotvec_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_xyz_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_xzy_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_yxz_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_yzx_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_zxy_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_zyx_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_xyx_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_xzx_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_yxy_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_yzy_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_zxz_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at
+ * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
+ * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
+ * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
+ * quat_multiply and rotvec_to_quat).
+ * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_euler_zyz_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
+/*
+ * Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0
+ * of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
+ * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * (worst-case path, called functions included).
+ */
+void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    att_quat_to_rpy_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}

@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "0e28f42fff3d2bbe"
+SOURCE_HASH = "18c0296f2731acb9"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
@@ -129,6 +129,171 @@ SIGNATURES = {
     "coning_rotvec_n4": "(4,3)->(3)",
     "coning_rotvec_n5": "(5,3)->(3)",
     "coning_rotvec_n6": "(6,3)->(3)",
+    "skew_jacobian": "(3)->(9,3)",
+    "rodrigues_rotate_jacobian_k": "(3),(),(3)->(3,3)",
+    "rodrigues_rotate_jacobian_theta": "(3),(),(3)->(3,1)",
+    "rodrigues_rotate_jacobian_v": "(3),(),(3)->(3,3)",
+    "axis_angle_to_dcm_jacobian_k": "(3),()->(9,3)",
+    "axis_angle_to_dcm_jacobian_theta": "(3),()->(9,1)",
+    "axis_angle_to_quat_jacobian_k": "(3),()->(4,3)",
+    "axis_angle_to_quat_jacobian_theta": "(3),()->(4,1)",
+    "quat_to_dcm_jacobian": "(4)->(9,4)",
+    "quat_multiply_jacobian_p": "(4),(4)->(4,4)",
+    "quat_multiply_jacobian_q": "(4),(4)->(4,4)",
+    "quat_conjugate_jacobian": "(4)->(4,4)",
+    "quat_normalize_jacobian": "(4)->(4,4)",
+    "quat_rotate_jacobian_q": "(4),(3)->(3,4)",
+    "quat_rotate_jacobian_v": "(4),(3)->(3,3)",
+    "dcm_to_quat_jacobian": "(3,3)->(4,9)",
+    "rotvec_to_quat_jacobian": "(3)->(4,3)",
+    "rotvec_to_dcm_jacobian": "(3)->(9,3)",
+    "rotvec_to_dcm_small_jacobian": "(3)->(9,3)",
+    "quat_to_rotvec_jacobian": "(4)->(3,4)",
+    "dcm_to_rotvec_jacobian": "(3,3)->(3,9)",
+    "euler_xyz_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_xyz_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_xyz_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_xyz_jacobian": "(3,3)->(3,9)",
+    "euler_xzy_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_xzy_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_xzy_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_xzy_jacobian": "(3,3)->(3,9)",
+    "euler_yxz_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_yxz_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_yxz_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_yxz_jacobian": "(3,3)->(3,9)",
+    "euler_yzx_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_yzx_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_yzx_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_yzx_jacobian": "(3,3)->(3,9)",
+    "euler_zxy_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_zxy_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_zxy_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_zxy_jacobian": "(3,3)->(3,9)",
+    "euler_zyx_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_zyx_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_zyx_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_zyx_jacobian": "(3,3)->(3,9)",
+    "euler_xyx_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_xyx_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_xyx_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_xyx_jacobian": "(3,3)->(3,9)",
+    "euler_xzx_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_xzx_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_xzx_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_xzx_jacobian": "(3,3)->(3,9)",
+    "euler_yxy_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_yxy_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_yxy_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_yxy_jacobian": "(3,3)->(3,9)",
+    "euler_yzy_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_yzy_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_yzy_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_yzy_jacobian": "(3,3)->(3,9)",
+    "euler_zxz_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_zxz_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_zxz_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_zxz_jacobian": "(3,3)->(3,9)",
+    "euler_zyz_to_dcm_jacobian": "(3)->(9,3)",
+    "euler_zyz_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_euler_zyz_jacobian": "(4)->(3,4)",
+    "dcm_to_euler_zyz_jacobian": "(3,3)->(3,9)",
+    "rpy_to_dcm_jacobian": "(3)->(9,3)",
+    "rpy_to_quat_jacobian": "(3)->(4,3)",
+    "quat_to_rpy_jacobian": "(4)->(3,4)",
+    "dcm_to_rpy_jacobian": "(3,3)->(3,9)",
+    "att_to_dcm_jacobian": "(3)->(9,3)",
+    "dcm_to_att_jacobian": "(3,3)->(3,9)",
+    "quat_derivative_jacobian_q": "(4),(3)->(4,4)",
+    "quat_derivative_jacobian_omega": "(4),(3)->(4,3)",
+    "dcm_derivative_jacobian_R": "(3,3),(3)->(9,9)",
+    "dcm_derivative_jacobian_omega": "(3,3),(3)->(9,3)",
+    "quat_integrate_jacobian_q": "(4),(3),()->(4,4)",
+    "quat_integrate_jacobian_omega": "(4),(3),()->(4,3)",
+    "quat_integrate_jacobian_dt": "(4),(3),()->(4,1)",
+    "dcm_integrate_jacobian_R": "(3,3),(3),()->(9,9)",
+    "dcm_integrate_jacobian_omega": "(3,3),(3),()->(9,3)",
+    "dcm_integrate_jacobian_dt": "(3,3),(3),()->(9,1)",
+    "euler_xyz_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_xyz_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_xyz_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_xyz_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_xzy_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_xzy_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_xzy_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_xzy_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_yxz_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_yxz_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_yxz_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_yxz_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_yzx_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_yzx_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_yzx_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_yzx_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_zxy_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_zxy_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_zxy_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_zxy_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_zyx_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_zyx_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_zyx_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_zyx_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_xyx_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_xyx_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_xyx_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_xyx_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_xzx_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_xzx_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_xzx_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_xzx_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_yxy_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_yxy_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_yxy_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_yxy_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_yzy_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_yzy_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_yzy_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_yzy_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_zxz_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_zxz_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_zxz_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_zxz_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "euler_zyz_rates_to_omega_jacobian_angles": "(3),(3)->(3,3)",
+    "euler_zyz_rates_to_omega_jacobian_rates": "(3),(3)->(3,3)",
+    "omega_to_euler_zyz_rates_jacobian_angles": "(3),(3)->(3,3)",
+    "omega_to_euler_zyz_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "rpy_rates_to_omega_jacobian_rpy": "(3),(3)->(3,3)",
+    "rpy_rates_to_omega_jacobian_rpy_rates": "(3),(3)->(3,3)",
+    "omega_to_rpy_rates_jacobian_rpy": "(3),(3)->(3,3)",
+    "omega_to_rpy_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "att_rates_to_omega_jacobian_att": "(3),(3)->(3,3)",
+    "att_rates_to_omega_jacobian_att_rates": "(3),(3)->(3,3)",
+    "omega_to_att_rates_jacobian_att": "(3),(3)->(3,3)",
+    "omega_to_att_rates_jacobian_omega": "(3),(3)->(3,3)",
+    "rotvec_derivative_jacobian_phi": "(3),(3)->(3,3)",
+    "rotvec_derivative_jacobian_omega": "(3),(3)->(3,3)",
+    "coning_rotvec_n1_jacobian": "(1,3)->(3,3)",
+    "coning_rotvec_n2_jacobian": "(2,3)->(3,6)",
+    "coning_rotvec_n3_jacobian": "(3,3)->(3,9)",
+    "coning_rotvec_n4_jacobian": "(4,3)->(3,12)",
+    "coning_rotvec_n5_jacobian": "(5,3)->(3,15)",
+    "coning_rotvec_n6_jacobian": "(6,3)->(3,18)",
+    "quat_to_dcm_tangent_jacobian": "(4)->(9,3)",
+    "quat_rotate_tangent_jacobian_q": "(4),(3)->(3,3)",
+    "quat_to_rotvec_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_xyz_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_xzy_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_yxz_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_yzx_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_zxy_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_zyx_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_xyx_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_xzx_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_yxy_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_yzy_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_zxz_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_euler_zyz_tangent_jacobian": "(4)->(3,3)",
+    "quat_to_rpy_tangent_jacobian": "(4)->(3,3)",
 }
 
 
@@ -914,6 +1079,1161 @@ def wrappers(ext):
             r = general(_numpy._SPEC_coning_rotvec_n6, ext.coning_rotvec_n6, _numpy.coning_rotvec_n6, (dtheta,), None, False)
         return r
     out["coning_rotvec_n6"] = coning_rotvec_n6
+
+    def skew_jacobian(v):
+        r = one(108, None, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_skew_jacobian, ext.skew_jacobian, _numpy.skew_jacobian, (v,), None, False)
+        return r
+    out["skew_jacobian"] = skew_jacobian
+
+    def rodrigues_rotate_jacobian_k(k, theta, v, *, tol=None):
+        r = one(109, tol, k, theta, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rodrigues_rotate_jacobian_k, ext.rodrigues_rotate_jacobian_k, _numpy.rodrigues_rotate_jacobian_k, (k, theta, v,), tol, True)
+        return r
+    out["rodrigues_rotate_jacobian_k"] = rodrigues_rotate_jacobian_k
+
+    def rodrigues_rotate_jacobian_theta(k, theta, v, *, tol=None):
+        r = one(110, tol, k, theta, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rodrigues_rotate_jacobian_theta, ext.rodrigues_rotate_jacobian_theta, _numpy.rodrigues_rotate_jacobian_theta, (k, theta, v,), tol, True)
+        return r
+    out["rodrigues_rotate_jacobian_theta"] = rodrigues_rotate_jacobian_theta
+
+    def rodrigues_rotate_jacobian_v(k, theta, v, *, tol=None):
+        r = one(111, tol, k, theta, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rodrigues_rotate_jacobian_v, ext.rodrigues_rotate_jacobian_v, _numpy.rodrigues_rotate_jacobian_v, (k, theta, v,), tol, True)
+        return r
+    out["rodrigues_rotate_jacobian_v"] = rodrigues_rotate_jacobian_v
+
+    def axis_angle_to_dcm_jacobian_k(k, theta, *, tol=None):
+        r = one(112, tol, k, theta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_axis_angle_to_dcm_jacobian_k, ext.axis_angle_to_dcm_jacobian_k, _numpy.axis_angle_to_dcm_jacobian_k, (k, theta,), tol, True)
+        return r
+    out["axis_angle_to_dcm_jacobian_k"] = axis_angle_to_dcm_jacobian_k
+
+    def axis_angle_to_dcm_jacobian_theta(k, theta, *, tol=None):
+        r = one(113, tol, k, theta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_axis_angle_to_dcm_jacobian_theta, ext.axis_angle_to_dcm_jacobian_theta, _numpy.axis_angle_to_dcm_jacobian_theta, (k, theta,), tol, True)
+        return r
+    out["axis_angle_to_dcm_jacobian_theta"] = axis_angle_to_dcm_jacobian_theta
+
+    def axis_angle_to_quat_jacobian_k(k, theta, *, tol=None):
+        r = one(114, tol, k, theta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_axis_angle_to_quat_jacobian_k, ext.axis_angle_to_quat_jacobian_k, _numpy.axis_angle_to_quat_jacobian_k, (k, theta,), tol, True)
+        return r
+    out["axis_angle_to_quat_jacobian_k"] = axis_angle_to_quat_jacobian_k
+
+    def axis_angle_to_quat_jacobian_theta(k, theta, *, tol=None):
+        r = one(115, tol, k, theta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_axis_angle_to_quat_jacobian_theta, ext.axis_angle_to_quat_jacobian_theta, _numpy.axis_angle_to_quat_jacobian_theta, (k, theta,), tol, True)
+        return r
+    out["axis_angle_to_quat_jacobian_theta"] = axis_angle_to_quat_jacobian_theta
+
+    def quat_to_dcm_jacobian(q, *, tol=None):
+        r = one(116, tol, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_dcm_jacobian, ext.quat_to_dcm_jacobian, _numpy.quat_to_dcm_jacobian, (q,), tol, True)
+        return r
+    out["quat_to_dcm_jacobian"] = quat_to_dcm_jacobian
+
+    def quat_multiply_jacobian_p(p, q):
+        r = one(117, None, p, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_multiply_jacobian_p, ext.quat_multiply_jacobian_p, _numpy.quat_multiply_jacobian_p, (p, q,), None, False)
+        return r
+    out["quat_multiply_jacobian_p"] = quat_multiply_jacobian_p
+
+    def quat_multiply_jacobian_q(p, q):
+        r = one(118, None, p, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_multiply_jacobian_q, ext.quat_multiply_jacobian_q, _numpy.quat_multiply_jacobian_q, (p, q,), None, False)
+        return r
+    out["quat_multiply_jacobian_q"] = quat_multiply_jacobian_q
+
+    def quat_conjugate_jacobian(q):
+        r = one(119, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_conjugate_jacobian, ext.quat_conjugate_jacobian, _numpy.quat_conjugate_jacobian, (q,), None, False)
+        return r
+    out["quat_conjugate_jacobian"] = quat_conjugate_jacobian
+
+    def quat_normalize_jacobian(q):
+        r = one(120, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_normalize_jacobian, ext.quat_normalize_jacobian, _numpy.quat_normalize_jacobian, (q,), None, False)
+        return r
+    out["quat_normalize_jacobian"] = quat_normalize_jacobian
+
+    def quat_rotate_jacobian_q(q, v, *, tol=None):
+        r = one(121, tol, q, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_rotate_jacobian_q, ext.quat_rotate_jacobian_q, _numpy.quat_rotate_jacobian_q, (q, v,), tol, True)
+        return r
+    out["quat_rotate_jacobian_q"] = quat_rotate_jacobian_q
+
+    def quat_rotate_jacobian_v(q, v, *, tol=None):
+        r = one(122, tol, q, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_rotate_jacobian_v, ext.quat_rotate_jacobian_v, _numpy.quat_rotate_jacobian_v, (q, v,), tol, True)
+        return r
+    out["quat_rotate_jacobian_v"] = quat_rotate_jacobian_v
+
+    def dcm_to_quat_jacobian(R, *, tol=None):
+        r = one(123, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_quat_jacobian, ext.dcm_to_quat_jacobian, _numpy.dcm_to_quat_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_quat_jacobian"] = dcm_to_quat_jacobian
+
+    def rotvec_to_quat_jacobian(phi):
+        r = one(124, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rotvec_to_quat_jacobian, ext.rotvec_to_quat_jacobian, _numpy.rotvec_to_quat_jacobian, (phi,), None, False)
+        return r
+    out["rotvec_to_quat_jacobian"] = rotvec_to_quat_jacobian
+
+    def rotvec_to_dcm_jacobian(phi):
+        r = one(125, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rotvec_to_dcm_jacobian, ext.rotvec_to_dcm_jacobian, _numpy.rotvec_to_dcm_jacobian, (phi,), None, False)
+        return r
+    out["rotvec_to_dcm_jacobian"] = rotvec_to_dcm_jacobian
+
+    def rotvec_to_dcm_small_jacobian(phi):
+        r = one(126, None, phi)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rotvec_to_dcm_small_jacobian, ext.rotvec_to_dcm_small_jacobian, _numpy.rotvec_to_dcm_small_jacobian, (phi,), None, False)
+        return r
+    out["rotvec_to_dcm_small_jacobian"] = rotvec_to_dcm_small_jacobian
+
+    def quat_to_rotvec_jacobian(q):
+        r = one(127, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_rotvec_jacobian, ext.quat_to_rotvec_jacobian, _numpy.quat_to_rotvec_jacobian, (q,), None, False)
+        return r
+    out["quat_to_rotvec_jacobian"] = quat_to_rotvec_jacobian
+
+    def dcm_to_rotvec_jacobian(R, *, tol=None):
+        r = one(128, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_rotvec_jacobian, ext.dcm_to_rotvec_jacobian, _numpy.dcm_to_rotvec_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_rotvec_jacobian"] = dcm_to_rotvec_jacobian
+
+    def euler_xyz_to_dcm_jacobian(angles):
+        r = one(129, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyz_to_dcm_jacobian, ext.euler_xyz_to_dcm_jacobian, _numpy.euler_xyz_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_xyz_to_dcm_jacobian"] = euler_xyz_to_dcm_jacobian
+
+    def euler_xyz_to_quat_jacobian(angles):
+        r = one(130, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyz_to_quat_jacobian, ext.euler_xyz_to_quat_jacobian, _numpy.euler_xyz_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_xyz_to_quat_jacobian"] = euler_xyz_to_quat_jacobian
+
+    def quat_to_euler_xyz_jacobian(q):
+        r = one(131, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xyz_jacobian, ext.quat_to_euler_xyz_jacobian, _numpy.quat_to_euler_xyz_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xyz_jacobian"] = quat_to_euler_xyz_jacobian
+
+    def dcm_to_euler_xyz_jacobian(R, *, tol=None):
+        r = one(132, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_xyz_jacobian, ext.dcm_to_euler_xyz_jacobian, _numpy.dcm_to_euler_xyz_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_xyz_jacobian"] = dcm_to_euler_xyz_jacobian
+
+    def euler_xzy_to_dcm_jacobian(angles):
+        r = one(133, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzy_to_dcm_jacobian, ext.euler_xzy_to_dcm_jacobian, _numpy.euler_xzy_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_xzy_to_dcm_jacobian"] = euler_xzy_to_dcm_jacobian
+
+    def euler_xzy_to_quat_jacobian(angles):
+        r = one(134, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzy_to_quat_jacobian, ext.euler_xzy_to_quat_jacobian, _numpy.euler_xzy_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_xzy_to_quat_jacobian"] = euler_xzy_to_quat_jacobian
+
+    def quat_to_euler_xzy_jacobian(q):
+        r = one(135, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xzy_jacobian, ext.quat_to_euler_xzy_jacobian, _numpy.quat_to_euler_xzy_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xzy_jacobian"] = quat_to_euler_xzy_jacobian
+
+    def dcm_to_euler_xzy_jacobian(R, *, tol=None):
+        r = one(136, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_xzy_jacobian, ext.dcm_to_euler_xzy_jacobian, _numpy.dcm_to_euler_xzy_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_xzy_jacobian"] = dcm_to_euler_xzy_jacobian
+
+    def euler_yxz_to_dcm_jacobian(angles):
+        r = one(137, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxz_to_dcm_jacobian, ext.euler_yxz_to_dcm_jacobian, _numpy.euler_yxz_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_yxz_to_dcm_jacobian"] = euler_yxz_to_dcm_jacobian
+
+    def euler_yxz_to_quat_jacobian(angles):
+        r = one(138, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxz_to_quat_jacobian, ext.euler_yxz_to_quat_jacobian, _numpy.euler_yxz_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_yxz_to_quat_jacobian"] = euler_yxz_to_quat_jacobian
+
+    def quat_to_euler_yxz_jacobian(q):
+        r = one(139, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yxz_jacobian, ext.quat_to_euler_yxz_jacobian, _numpy.quat_to_euler_yxz_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yxz_jacobian"] = quat_to_euler_yxz_jacobian
+
+    def dcm_to_euler_yxz_jacobian(R, *, tol=None):
+        r = one(140, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_yxz_jacobian, ext.dcm_to_euler_yxz_jacobian, _numpy.dcm_to_euler_yxz_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_yxz_jacobian"] = dcm_to_euler_yxz_jacobian
+
+    def euler_yzx_to_dcm_jacobian(angles):
+        r = one(141, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzx_to_dcm_jacobian, ext.euler_yzx_to_dcm_jacobian, _numpy.euler_yzx_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_yzx_to_dcm_jacobian"] = euler_yzx_to_dcm_jacobian
+
+    def euler_yzx_to_quat_jacobian(angles):
+        r = one(142, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzx_to_quat_jacobian, ext.euler_yzx_to_quat_jacobian, _numpy.euler_yzx_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_yzx_to_quat_jacobian"] = euler_yzx_to_quat_jacobian
+
+    def quat_to_euler_yzx_jacobian(q):
+        r = one(143, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yzx_jacobian, ext.quat_to_euler_yzx_jacobian, _numpy.quat_to_euler_yzx_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yzx_jacobian"] = quat_to_euler_yzx_jacobian
+
+    def dcm_to_euler_yzx_jacobian(R, *, tol=None):
+        r = one(144, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_yzx_jacobian, ext.dcm_to_euler_yzx_jacobian, _numpy.dcm_to_euler_yzx_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_yzx_jacobian"] = dcm_to_euler_yzx_jacobian
+
+    def euler_zxy_to_dcm_jacobian(angles):
+        r = one(145, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxy_to_dcm_jacobian, ext.euler_zxy_to_dcm_jacobian, _numpy.euler_zxy_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_zxy_to_dcm_jacobian"] = euler_zxy_to_dcm_jacobian
+
+    def euler_zxy_to_quat_jacobian(angles):
+        r = one(146, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxy_to_quat_jacobian, ext.euler_zxy_to_quat_jacobian, _numpy.euler_zxy_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_zxy_to_quat_jacobian"] = euler_zxy_to_quat_jacobian
+
+    def quat_to_euler_zxy_jacobian(q):
+        r = one(147, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zxy_jacobian, ext.quat_to_euler_zxy_jacobian, _numpy.quat_to_euler_zxy_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zxy_jacobian"] = quat_to_euler_zxy_jacobian
+
+    def dcm_to_euler_zxy_jacobian(R, *, tol=None):
+        r = one(148, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_zxy_jacobian, ext.dcm_to_euler_zxy_jacobian, _numpy.dcm_to_euler_zxy_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_zxy_jacobian"] = dcm_to_euler_zxy_jacobian
+
+    def euler_zyx_to_dcm_jacobian(angles):
+        r = one(149, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyx_to_dcm_jacobian, ext.euler_zyx_to_dcm_jacobian, _numpy.euler_zyx_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_zyx_to_dcm_jacobian"] = euler_zyx_to_dcm_jacobian
+
+    def euler_zyx_to_quat_jacobian(angles):
+        r = one(150, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyx_to_quat_jacobian, ext.euler_zyx_to_quat_jacobian, _numpy.euler_zyx_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_zyx_to_quat_jacobian"] = euler_zyx_to_quat_jacobian
+
+    def quat_to_euler_zyx_jacobian(q):
+        r = one(151, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zyx_jacobian, ext.quat_to_euler_zyx_jacobian, _numpy.quat_to_euler_zyx_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zyx_jacobian"] = quat_to_euler_zyx_jacobian
+
+    def dcm_to_euler_zyx_jacobian(R, *, tol=None):
+        r = one(152, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_zyx_jacobian, ext.dcm_to_euler_zyx_jacobian, _numpy.dcm_to_euler_zyx_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_zyx_jacobian"] = dcm_to_euler_zyx_jacobian
+
+    def euler_xyx_to_dcm_jacobian(angles):
+        r = one(153, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyx_to_dcm_jacobian, ext.euler_xyx_to_dcm_jacobian, _numpy.euler_xyx_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_xyx_to_dcm_jacobian"] = euler_xyx_to_dcm_jacobian
+
+    def euler_xyx_to_quat_jacobian(angles):
+        r = one(154, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyx_to_quat_jacobian, ext.euler_xyx_to_quat_jacobian, _numpy.euler_xyx_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_xyx_to_quat_jacobian"] = euler_xyx_to_quat_jacobian
+
+    def quat_to_euler_xyx_jacobian(q):
+        r = one(155, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xyx_jacobian, ext.quat_to_euler_xyx_jacobian, _numpy.quat_to_euler_xyx_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xyx_jacobian"] = quat_to_euler_xyx_jacobian
+
+    def dcm_to_euler_xyx_jacobian(R, *, tol=None):
+        r = one(156, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_xyx_jacobian, ext.dcm_to_euler_xyx_jacobian, _numpy.dcm_to_euler_xyx_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_xyx_jacobian"] = dcm_to_euler_xyx_jacobian
+
+    def euler_xzx_to_dcm_jacobian(angles):
+        r = one(157, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzx_to_dcm_jacobian, ext.euler_xzx_to_dcm_jacobian, _numpy.euler_xzx_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_xzx_to_dcm_jacobian"] = euler_xzx_to_dcm_jacobian
+
+    def euler_xzx_to_quat_jacobian(angles):
+        r = one(158, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzx_to_quat_jacobian, ext.euler_xzx_to_quat_jacobian, _numpy.euler_xzx_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_xzx_to_quat_jacobian"] = euler_xzx_to_quat_jacobian
+
+    def quat_to_euler_xzx_jacobian(q):
+        r = one(159, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xzx_jacobian, ext.quat_to_euler_xzx_jacobian, _numpy.quat_to_euler_xzx_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xzx_jacobian"] = quat_to_euler_xzx_jacobian
+
+    def dcm_to_euler_xzx_jacobian(R, *, tol=None):
+        r = one(160, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_xzx_jacobian, ext.dcm_to_euler_xzx_jacobian, _numpy.dcm_to_euler_xzx_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_xzx_jacobian"] = dcm_to_euler_xzx_jacobian
+
+    def euler_yxy_to_dcm_jacobian(angles):
+        r = one(161, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxy_to_dcm_jacobian, ext.euler_yxy_to_dcm_jacobian, _numpy.euler_yxy_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_yxy_to_dcm_jacobian"] = euler_yxy_to_dcm_jacobian
+
+    def euler_yxy_to_quat_jacobian(angles):
+        r = one(162, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxy_to_quat_jacobian, ext.euler_yxy_to_quat_jacobian, _numpy.euler_yxy_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_yxy_to_quat_jacobian"] = euler_yxy_to_quat_jacobian
+
+    def quat_to_euler_yxy_jacobian(q):
+        r = one(163, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yxy_jacobian, ext.quat_to_euler_yxy_jacobian, _numpy.quat_to_euler_yxy_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yxy_jacobian"] = quat_to_euler_yxy_jacobian
+
+    def dcm_to_euler_yxy_jacobian(R, *, tol=None):
+        r = one(164, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_yxy_jacobian, ext.dcm_to_euler_yxy_jacobian, _numpy.dcm_to_euler_yxy_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_yxy_jacobian"] = dcm_to_euler_yxy_jacobian
+
+    def euler_yzy_to_dcm_jacobian(angles):
+        r = one(165, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzy_to_dcm_jacobian, ext.euler_yzy_to_dcm_jacobian, _numpy.euler_yzy_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_yzy_to_dcm_jacobian"] = euler_yzy_to_dcm_jacobian
+
+    def euler_yzy_to_quat_jacobian(angles):
+        r = one(166, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzy_to_quat_jacobian, ext.euler_yzy_to_quat_jacobian, _numpy.euler_yzy_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_yzy_to_quat_jacobian"] = euler_yzy_to_quat_jacobian
+
+    def quat_to_euler_yzy_jacobian(q):
+        r = one(167, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yzy_jacobian, ext.quat_to_euler_yzy_jacobian, _numpy.quat_to_euler_yzy_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yzy_jacobian"] = quat_to_euler_yzy_jacobian
+
+    def dcm_to_euler_yzy_jacobian(R, *, tol=None):
+        r = one(168, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_yzy_jacobian, ext.dcm_to_euler_yzy_jacobian, _numpy.dcm_to_euler_yzy_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_yzy_jacobian"] = dcm_to_euler_yzy_jacobian
+
+    def euler_zxz_to_dcm_jacobian(angles):
+        r = one(169, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxz_to_dcm_jacobian, ext.euler_zxz_to_dcm_jacobian, _numpy.euler_zxz_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_zxz_to_dcm_jacobian"] = euler_zxz_to_dcm_jacobian
+
+    def euler_zxz_to_quat_jacobian(angles):
+        r = one(170, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxz_to_quat_jacobian, ext.euler_zxz_to_quat_jacobian, _numpy.euler_zxz_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_zxz_to_quat_jacobian"] = euler_zxz_to_quat_jacobian
+
+    def quat_to_euler_zxz_jacobian(q):
+        r = one(171, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zxz_jacobian, ext.quat_to_euler_zxz_jacobian, _numpy.quat_to_euler_zxz_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zxz_jacobian"] = quat_to_euler_zxz_jacobian
+
+    def dcm_to_euler_zxz_jacobian(R, *, tol=None):
+        r = one(172, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_zxz_jacobian, ext.dcm_to_euler_zxz_jacobian, _numpy.dcm_to_euler_zxz_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_zxz_jacobian"] = dcm_to_euler_zxz_jacobian
+
+    def euler_zyz_to_dcm_jacobian(angles):
+        r = one(173, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyz_to_dcm_jacobian, ext.euler_zyz_to_dcm_jacobian, _numpy.euler_zyz_to_dcm_jacobian, (angles,), None, False)
+        return r
+    out["euler_zyz_to_dcm_jacobian"] = euler_zyz_to_dcm_jacobian
+
+    def euler_zyz_to_quat_jacobian(angles):
+        r = one(174, None, angles)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyz_to_quat_jacobian, ext.euler_zyz_to_quat_jacobian, _numpy.euler_zyz_to_quat_jacobian, (angles,), None, False)
+        return r
+    out["euler_zyz_to_quat_jacobian"] = euler_zyz_to_quat_jacobian
+
+    def quat_to_euler_zyz_jacobian(q):
+        r = one(175, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zyz_jacobian, ext.quat_to_euler_zyz_jacobian, _numpy.quat_to_euler_zyz_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zyz_jacobian"] = quat_to_euler_zyz_jacobian
+
+    def dcm_to_euler_zyz_jacobian(R, *, tol=None):
+        r = one(176, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_euler_zyz_jacobian, ext.dcm_to_euler_zyz_jacobian, _numpy.dcm_to_euler_zyz_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_euler_zyz_jacobian"] = dcm_to_euler_zyz_jacobian
+
+    def rpy_to_dcm_jacobian(rpy):
+        r = one(177, None, rpy)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rpy_to_dcm_jacobian, ext.rpy_to_dcm_jacobian, _numpy.rpy_to_dcm_jacobian, (rpy,), None, False)
+        return r
+    out["rpy_to_dcm_jacobian"] = rpy_to_dcm_jacobian
+
+    def rpy_to_quat_jacobian(rpy):
+        r = one(178, None, rpy)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rpy_to_quat_jacobian, ext.rpy_to_quat_jacobian, _numpy.rpy_to_quat_jacobian, (rpy,), None, False)
+        return r
+    out["rpy_to_quat_jacobian"] = rpy_to_quat_jacobian
+
+    def quat_to_rpy_jacobian(q):
+        r = one(179, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_rpy_jacobian, ext.quat_to_rpy_jacobian, _numpy.quat_to_rpy_jacobian, (q,), None, False)
+        return r
+    out["quat_to_rpy_jacobian"] = quat_to_rpy_jacobian
+
+    def dcm_to_rpy_jacobian(R, *, tol=None):
+        r = one(180, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_rpy_jacobian, ext.dcm_to_rpy_jacobian, _numpy.dcm_to_rpy_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_rpy_jacobian"] = dcm_to_rpy_jacobian
+
+    def att_to_dcm_jacobian(att):
+        r = one(181, None, att)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_att_to_dcm_jacobian, ext.att_to_dcm_jacobian, _numpy.att_to_dcm_jacobian, (att,), None, False)
+        return r
+    out["att_to_dcm_jacobian"] = att_to_dcm_jacobian
+
+    def dcm_to_att_jacobian(R, *, tol=None):
+        r = one(182, tol, R)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_to_att_jacobian, ext.dcm_to_att_jacobian, _numpy.dcm_to_att_jacobian, (R,), tol, True)
+        return r
+    out["dcm_to_att_jacobian"] = dcm_to_att_jacobian
+
+    def quat_derivative_jacobian_q(q, omega):
+        r = one(183, None, q, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_derivative_jacobian_q, ext.quat_derivative_jacobian_q, _numpy.quat_derivative_jacobian_q, (q, omega,), None, False)
+        return r
+    out["quat_derivative_jacobian_q"] = quat_derivative_jacobian_q
+
+    def quat_derivative_jacobian_omega(q, omega):
+        r = one(184, None, q, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_derivative_jacobian_omega, ext.quat_derivative_jacobian_omega, _numpy.quat_derivative_jacobian_omega, (q, omega,), None, False)
+        return r
+    out["quat_derivative_jacobian_omega"] = quat_derivative_jacobian_omega
+
+    def dcm_derivative_jacobian_R(R, omega):
+        r = one(185, None, R, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_derivative_jacobian_R, ext.dcm_derivative_jacobian_R, _numpy.dcm_derivative_jacobian_R, (R, omega,), None, False)
+        return r
+    out["dcm_derivative_jacobian_R"] = dcm_derivative_jacobian_R
+
+    def dcm_derivative_jacobian_omega(R, omega):
+        r = one(186, None, R, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_derivative_jacobian_omega, ext.dcm_derivative_jacobian_omega, _numpy.dcm_derivative_jacobian_omega, (R, omega,), None, False)
+        return r
+    out["dcm_derivative_jacobian_omega"] = dcm_derivative_jacobian_omega
+
+    def quat_integrate_jacobian_q(q, omega, dt, *, tol=None):
+        r = one(187, tol, q, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_integrate_jacobian_q, ext.quat_integrate_jacobian_q, _numpy.quat_integrate_jacobian_q, (q, omega, dt,), tol, True)
+        return r
+    out["quat_integrate_jacobian_q"] = quat_integrate_jacobian_q
+
+    def quat_integrate_jacobian_omega(q, omega, dt, *, tol=None):
+        r = one(188, tol, q, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_integrate_jacobian_omega, ext.quat_integrate_jacobian_omega, _numpy.quat_integrate_jacobian_omega, (q, omega, dt,), tol, True)
+        return r
+    out["quat_integrate_jacobian_omega"] = quat_integrate_jacobian_omega
+
+    def quat_integrate_jacobian_dt(q, omega, dt, *, tol=None):
+        r = one(189, tol, q, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_integrate_jacobian_dt, ext.quat_integrate_jacobian_dt, _numpy.quat_integrate_jacobian_dt, (q, omega, dt,), tol, True)
+        return r
+    out["quat_integrate_jacobian_dt"] = quat_integrate_jacobian_dt
+
+    def dcm_integrate_jacobian_R(R, omega, dt, *, tol=None):
+        r = one(190, tol, R, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_integrate_jacobian_R, ext.dcm_integrate_jacobian_R, _numpy.dcm_integrate_jacobian_R, (R, omega, dt,), tol, True)
+        return r
+    out["dcm_integrate_jacobian_R"] = dcm_integrate_jacobian_R
+
+    def dcm_integrate_jacobian_omega(R, omega, dt, *, tol=None):
+        r = one(191, tol, R, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_integrate_jacobian_omega, ext.dcm_integrate_jacobian_omega, _numpy.dcm_integrate_jacobian_omega, (R, omega, dt,), tol, True)
+        return r
+    out["dcm_integrate_jacobian_omega"] = dcm_integrate_jacobian_omega
+
+    def dcm_integrate_jacobian_dt(R, omega, dt, *, tol=None):
+        r = one(192, tol, R, omega, dt)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_dcm_integrate_jacobian_dt, ext.dcm_integrate_jacobian_dt, _numpy.dcm_integrate_jacobian_dt, (R, omega, dt,), tol, True)
+        return r
+    out["dcm_integrate_jacobian_dt"] = dcm_integrate_jacobian_dt
+
+    def euler_xyz_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(193, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyz_rates_to_omega_jacobian_angles, ext.euler_xyz_rates_to_omega_jacobian_angles, _numpy.euler_xyz_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_xyz_rates_to_omega_jacobian_angles"] = euler_xyz_rates_to_omega_jacobian_angles
+
+    def euler_xyz_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(194, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyz_rates_to_omega_jacobian_rates, ext.euler_xyz_rates_to_omega_jacobian_rates, _numpy.euler_xyz_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_xyz_rates_to_omega_jacobian_rates"] = euler_xyz_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_xyz_rates_jacobian_angles(angles, omega):
+        r = one(195, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xyz_rates_jacobian_angles, ext.omega_to_euler_xyz_rates_jacobian_angles, _numpy.omega_to_euler_xyz_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xyz_rates_jacobian_angles"] = omega_to_euler_xyz_rates_jacobian_angles
+
+    def omega_to_euler_xyz_rates_jacobian_omega(angles, omega):
+        r = one(196, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xyz_rates_jacobian_omega, ext.omega_to_euler_xyz_rates_jacobian_omega, _numpy.omega_to_euler_xyz_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xyz_rates_jacobian_omega"] = omega_to_euler_xyz_rates_jacobian_omega
+
+    def euler_xzy_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(197, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzy_rates_to_omega_jacobian_angles, ext.euler_xzy_rates_to_omega_jacobian_angles, _numpy.euler_xzy_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_xzy_rates_to_omega_jacobian_angles"] = euler_xzy_rates_to_omega_jacobian_angles
+
+    def euler_xzy_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(198, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzy_rates_to_omega_jacobian_rates, ext.euler_xzy_rates_to_omega_jacobian_rates, _numpy.euler_xzy_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_xzy_rates_to_omega_jacobian_rates"] = euler_xzy_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_xzy_rates_jacobian_angles(angles, omega):
+        r = one(199, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xzy_rates_jacobian_angles, ext.omega_to_euler_xzy_rates_jacobian_angles, _numpy.omega_to_euler_xzy_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xzy_rates_jacobian_angles"] = omega_to_euler_xzy_rates_jacobian_angles
+
+    def omega_to_euler_xzy_rates_jacobian_omega(angles, omega):
+        r = one(200, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xzy_rates_jacobian_omega, ext.omega_to_euler_xzy_rates_jacobian_omega, _numpy.omega_to_euler_xzy_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xzy_rates_jacobian_omega"] = omega_to_euler_xzy_rates_jacobian_omega
+
+    def euler_yxz_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(201, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxz_rates_to_omega_jacobian_angles, ext.euler_yxz_rates_to_omega_jacobian_angles, _numpy.euler_yxz_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_yxz_rates_to_omega_jacobian_angles"] = euler_yxz_rates_to_omega_jacobian_angles
+
+    def euler_yxz_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(202, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxz_rates_to_omega_jacobian_rates, ext.euler_yxz_rates_to_omega_jacobian_rates, _numpy.euler_yxz_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_yxz_rates_to_omega_jacobian_rates"] = euler_yxz_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_yxz_rates_jacobian_angles(angles, omega):
+        r = one(203, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yxz_rates_jacobian_angles, ext.omega_to_euler_yxz_rates_jacobian_angles, _numpy.omega_to_euler_yxz_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yxz_rates_jacobian_angles"] = omega_to_euler_yxz_rates_jacobian_angles
+
+    def omega_to_euler_yxz_rates_jacobian_omega(angles, omega):
+        r = one(204, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yxz_rates_jacobian_omega, ext.omega_to_euler_yxz_rates_jacobian_omega, _numpy.omega_to_euler_yxz_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yxz_rates_jacobian_omega"] = omega_to_euler_yxz_rates_jacobian_omega
+
+    def euler_yzx_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(205, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzx_rates_to_omega_jacobian_angles, ext.euler_yzx_rates_to_omega_jacobian_angles, _numpy.euler_yzx_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_yzx_rates_to_omega_jacobian_angles"] = euler_yzx_rates_to_omega_jacobian_angles
+
+    def euler_yzx_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(206, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzx_rates_to_omega_jacobian_rates, ext.euler_yzx_rates_to_omega_jacobian_rates, _numpy.euler_yzx_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_yzx_rates_to_omega_jacobian_rates"] = euler_yzx_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_yzx_rates_jacobian_angles(angles, omega):
+        r = one(207, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yzx_rates_jacobian_angles, ext.omega_to_euler_yzx_rates_jacobian_angles, _numpy.omega_to_euler_yzx_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yzx_rates_jacobian_angles"] = omega_to_euler_yzx_rates_jacobian_angles
+
+    def omega_to_euler_yzx_rates_jacobian_omega(angles, omega):
+        r = one(208, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yzx_rates_jacobian_omega, ext.omega_to_euler_yzx_rates_jacobian_omega, _numpy.omega_to_euler_yzx_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yzx_rates_jacobian_omega"] = omega_to_euler_yzx_rates_jacobian_omega
+
+    def euler_zxy_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(209, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxy_rates_to_omega_jacobian_angles, ext.euler_zxy_rates_to_omega_jacobian_angles, _numpy.euler_zxy_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_zxy_rates_to_omega_jacobian_angles"] = euler_zxy_rates_to_omega_jacobian_angles
+
+    def euler_zxy_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(210, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxy_rates_to_omega_jacobian_rates, ext.euler_zxy_rates_to_omega_jacobian_rates, _numpy.euler_zxy_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_zxy_rates_to_omega_jacobian_rates"] = euler_zxy_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_zxy_rates_jacobian_angles(angles, omega):
+        r = one(211, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zxy_rates_jacobian_angles, ext.omega_to_euler_zxy_rates_jacobian_angles, _numpy.omega_to_euler_zxy_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zxy_rates_jacobian_angles"] = omega_to_euler_zxy_rates_jacobian_angles
+
+    def omega_to_euler_zxy_rates_jacobian_omega(angles, omega):
+        r = one(212, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zxy_rates_jacobian_omega, ext.omega_to_euler_zxy_rates_jacobian_omega, _numpy.omega_to_euler_zxy_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zxy_rates_jacobian_omega"] = omega_to_euler_zxy_rates_jacobian_omega
+
+    def euler_zyx_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(213, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyx_rates_to_omega_jacobian_angles, ext.euler_zyx_rates_to_omega_jacobian_angles, _numpy.euler_zyx_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_zyx_rates_to_omega_jacobian_angles"] = euler_zyx_rates_to_omega_jacobian_angles
+
+    def euler_zyx_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(214, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyx_rates_to_omega_jacobian_rates, ext.euler_zyx_rates_to_omega_jacobian_rates, _numpy.euler_zyx_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_zyx_rates_to_omega_jacobian_rates"] = euler_zyx_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_zyx_rates_jacobian_angles(angles, omega):
+        r = one(215, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zyx_rates_jacobian_angles, ext.omega_to_euler_zyx_rates_jacobian_angles, _numpy.omega_to_euler_zyx_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zyx_rates_jacobian_angles"] = omega_to_euler_zyx_rates_jacobian_angles
+
+    def omega_to_euler_zyx_rates_jacobian_omega(angles, omega):
+        r = one(216, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zyx_rates_jacobian_omega, ext.omega_to_euler_zyx_rates_jacobian_omega, _numpy.omega_to_euler_zyx_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zyx_rates_jacobian_omega"] = omega_to_euler_zyx_rates_jacobian_omega
+
+    def euler_xyx_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(217, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyx_rates_to_omega_jacobian_angles, ext.euler_xyx_rates_to_omega_jacobian_angles, _numpy.euler_xyx_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_xyx_rates_to_omega_jacobian_angles"] = euler_xyx_rates_to_omega_jacobian_angles
+
+    def euler_xyx_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(218, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xyx_rates_to_omega_jacobian_rates, ext.euler_xyx_rates_to_omega_jacobian_rates, _numpy.euler_xyx_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_xyx_rates_to_omega_jacobian_rates"] = euler_xyx_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_xyx_rates_jacobian_angles(angles, omega):
+        r = one(219, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xyx_rates_jacobian_angles, ext.omega_to_euler_xyx_rates_jacobian_angles, _numpy.omega_to_euler_xyx_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xyx_rates_jacobian_angles"] = omega_to_euler_xyx_rates_jacobian_angles
+
+    def omega_to_euler_xyx_rates_jacobian_omega(angles, omega):
+        r = one(220, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xyx_rates_jacobian_omega, ext.omega_to_euler_xyx_rates_jacobian_omega, _numpy.omega_to_euler_xyx_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xyx_rates_jacobian_omega"] = omega_to_euler_xyx_rates_jacobian_omega
+
+    def euler_xzx_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(221, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzx_rates_to_omega_jacobian_angles, ext.euler_xzx_rates_to_omega_jacobian_angles, _numpy.euler_xzx_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_xzx_rates_to_omega_jacobian_angles"] = euler_xzx_rates_to_omega_jacobian_angles
+
+    def euler_xzx_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(222, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_xzx_rates_to_omega_jacobian_rates, ext.euler_xzx_rates_to_omega_jacobian_rates, _numpy.euler_xzx_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_xzx_rates_to_omega_jacobian_rates"] = euler_xzx_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_xzx_rates_jacobian_angles(angles, omega):
+        r = one(223, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xzx_rates_jacobian_angles, ext.omega_to_euler_xzx_rates_jacobian_angles, _numpy.omega_to_euler_xzx_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xzx_rates_jacobian_angles"] = omega_to_euler_xzx_rates_jacobian_angles
+
+    def omega_to_euler_xzx_rates_jacobian_omega(angles, omega):
+        r = one(224, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_xzx_rates_jacobian_omega, ext.omega_to_euler_xzx_rates_jacobian_omega, _numpy.omega_to_euler_xzx_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_xzx_rates_jacobian_omega"] = omega_to_euler_xzx_rates_jacobian_omega
+
+    def euler_yxy_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(225, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxy_rates_to_omega_jacobian_angles, ext.euler_yxy_rates_to_omega_jacobian_angles, _numpy.euler_yxy_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_yxy_rates_to_omega_jacobian_angles"] = euler_yxy_rates_to_omega_jacobian_angles
+
+    def euler_yxy_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(226, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yxy_rates_to_omega_jacobian_rates, ext.euler_yxy_rates_to_omega_jacobian_rates, _numpy.euler_yxy_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_yxy_rates_to_omega_jacobian_rates"] = euler_yxy_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_yxy_rates_jacobian_angles(angles, omega):
+        r = one(227, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yxy_rates_jacobian_angles, ext.omega_to_euler_yxy_rates_jacobian_angles, _numpy.omega_to_euler_yxy_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yxy_rates_jacobian_angles"] = omega_to_euler_yxy_rates_jacobian_angles
+
+    def omega_to_euler_yxy_rates_jacobian_omega(angles, omega):
+        r = one(228, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yxy_rates_jacobian_omega, ext.omega_to_euler_yxy_rates_jacobian_omega, _numpy.omega_to_euler_yxy_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yxy_rates_jacobian_omega"] = omega_to_euler_yxy_rates_jacobian_omega
+
+    def euler_yzy_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(229, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzy_rates_to_omega_jacobian_angles, ext.euler_yzy_rates_to_omega_jacobian_angles, _numpy.euler_yzy_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_yzy_rates_to_omega_jacobian_angles"] = euler_yzy_rates_to_omega_jacobian_angles
+
+    def euler_yzy_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(230, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_yzy_rates_to_omega_jacobian_rates, ext.euler_yzy_rates_to_omega_jacobian_rates, _numpy.euler_yzy_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_yzy_rates_to_omega_jacobian_rates"] = euler_yzy_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_yzy_rates_jacobian_angles(angles, omega):
+        r = one(231, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yzy_rates_jacobian_angles, ext.omega_to_euler_yzy_rates_jacobian_angles, _numpy.omega_to_euler_yzy_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yzy_rates_jacobian_angles"] = omega_to_euler_yzy_rates_jacobian_angles
+
+    def omega_to_euler_yzy_rates_jacobian_omega(angles, omega):
+        r = one(232, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_yzy_rates_jacobian_omega, ext.omega_to_euler_yzy_rates_jacobian_omega, _numpy.omega_to_euler_yzy_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_yzy_rates_jacobian_omega"] = omega_to_euler_yzy_rates_jacobian_omega
+
+    def euler_zxz_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(233, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxz_rates_to_omega_jacobian_angles, ext.euler_zxz_rates_to_omega_jacobian_angles, _numpy.euler_zxz_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_zxz_rates_to_omega_jacobian_angles"] = euler_zxz_rates_to_omega_jacobian_angles
+
+    def euler_zxz_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(234, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zxz_rates_to_omega_jacobian_rates, ext.euler_zxz_rates_to_omega_jacobian_rates, _numpy.euler_zxz_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_zxz_rates_to_omega_jacobian_rates"] = euler_zxz_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_zxz_rates_jacobian_angles(angles, omega):
+        r = one(235, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zxz_rates_jacobian_angles, ext.omega_to_euler_zxz_rates_jacobian_angles, _numpy.omega_to_euler_zxz_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zxz_rates_jacobian_angles"] = omega_to_euler_zxz_rates_jacobian_angles
+
+    def omega_to_euler_zxz_rates_jacobian_omega(angles, omega):
+        r = one(236, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zxz_rates_jacobian_omega, ext.omega_to_euler_zxz_rates_jacobian_omega, _numpy.omega_to_euler_zxz_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zxz_rates_jacobian_omega"] = omega_to_euler_zxz_rates_jacobian_omega
+
+    def euler_zyz_rates_to_omega_jacobian_angles(angles, rates):
+        r = one(237, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyz_rates_to_omega_jacobian_angles, ext.euler_zyz_rates_to_omega_jacobian_angles, _numpy.euler_zyz_rates_to_omega_jacobian_angles, (angles, rates,), None, False)
+        return r
+    out["euler_zyz_rates_to_omega_jacobian_angles"] = euler_zyz_rates_to_omega_jacobian_angles
+
+    def euler_zyz_rates_to_omega_jacobian_rates(angles, rates):
+        r = one(238, None, angles, rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_euler_zyz_rates_to_omega_jacobian_rates, ext.euler_zyz_rates_to_omega_jacobian_rates, _numpy.euler_zyz_rates_to_omega_jacobian_rates, (angles, rates,), None, False)
+        return r
+    out["euler_zyz_rates_to_omega_jacobian_rates"] = euler_zyz_rates_to_omega_jacobian_rates
+
+    def omega_to_euler_zyz_rates_jacobian_angles(angles, omega):
+        r = one(239, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zyz_rates_jacobian_angles, ext.omega_to_euler_zyz_rates_jacobian_angles, _numpy.omega_to_euler_zyz_rates_jacobian_angles, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zyz_rates_jacobian_angles"] = omega_to_euler_zyz_rates_jacobian_angles
+
+    def omega_to_euler_zyz_rates_jacobian_omega(angles, omega):
+        r = one(240, None, angles, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_euler_zyz_rates_jacobian_omega, ext.omega_to_euler_zyz_rates_jacobian_omega, _numpy.omega_to_euler_zyz_rates_jacobian_omega, (angles, omega,), None, False)
+        return r
+    out["omega_to_euler_zyz_rates_jacobian_omega"] = omega_to_euler_zyz_rates_jacobian_omega
+
+    def rpy_rates_to_omega_jacobian_rpy(rpy, rpy_rates):
+        r = one(241, None, rpy, rpy_rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rpy_rates_to_omega_jacobian_rpy, ext.rpy_rates_to_omega_jacobian_rpy, _numpy.rpy_rates_to_omega_jacobian_rpy, (rpy, rpy_rates,), None, False)
+        return r
+    out["rpy_rates_to_omega_jacobian_rpy"] = rpy_rates_to_omega_jacobian_rpy
+
+    def rpy_rates_to_omega_jacobian_rpy_rates(rpy, rpy_rates):
+        r = one(242, None, rpy, rpy_rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rpy_rates_to_omega_jacobian_rpy_rates, ext.rpy_rates_to_omega_jacobian_rpy_rates, _numpy.rpy_rates_to_omega_jacobian_rpy_rates, (rpy, rpy_rates,), None, False)
+        return r
+    out["rpy_rates_to_omega_jacobian_rpy_rates"] = rpy_rates_to_omega_jacobian_rpy_rates
+
+    def omega_to_rpy_rates_jacobian_rpy(rpy, omega):
+        r = one(243, None, rpy, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_rpy_rates_jacobian_rpy, ext.omega_to_rpy_rates_jacobian_rpy, _numpy.omega_to_rpy_rates_jacobian_rpy, (rpy, omega,), None, False)
+        return r
+    out["omega_to_rpy_rates_jacobian_rpy"] = omega_to_rpy_rates_jacobian_rpy
+
+    def omega_to_rpy_rates_jacobian_omega(rpy, omega):
+        r = one(244, None, rpy, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_rpy_rates_jacobian_omega, ext.omega_to_rpy_rates_jacobian_omega, _numpy.omega_to_rpy_rates_jacobian_omega, (rpy, omega,), None, False)
+        return r
+    out["omega_to_rpy_rates_jacobian_omega"] = omega_to_rpy_rates_jacobian_omega
+
+    def att_rates_to_omega_jacobian_att(att, att_rates):
+        r = one(245, None, att, att_rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_att_rates_to_omega_jacobian_att, ext.att_rates_to_omega_jacobian_att, _numpy.att_rates_to_omega_jacobian_att, (att, att_rates,), None, False)
+        return r
+    out["att_rates_to_omega_jacobian_att"] = att_rates_to_omega_jacobian_att
+
+    def att_rates_to_omega_jacobian_att_rates(att, att_rates):
+        r = one(246, None, att, att_rates)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_att_rates_to_omega_jacobian_att_rates, ext.att_rates_to_omega_jacobian_att_rates, _numpy.att_rates_to_omega_jacobian_att_rates, (att, att_rates,), None, False)
+        return r
+    out["att_rates_to_omega_jacobian_att_rates"] = att_rates_to_omega_jacobian_att_rates
+
+    def omega_to_att_rates_jacobian_att(att, omega):
+        r = one(247, None, att, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_att_rates_jacobian_att, ext.omega_to_att_rates_jacobian_att, _numpy.omega_to_att_rates_jacobian_att, (att, omega,), None, False)
+        return r
+    out["omega_to_att_rates_jacobian_att"] = omega_to_att_rates_jacobian_att
+
+    def omega_to_att_rates_jacobian_omega(att, omega):
+        r = one(248, None, att, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_omega_to_att_rates_jacobian_omega, ext.omega_to_att_rates_jacobian_omega, _numpy.omega_to_att_rates_jacobian_omega, (att, omega,), None, False)
+        return r
+    out["omega_to_att_rates_jacobian_omega"] = omega_to_att_rates_jacobian_omega
+
+    def rotvec_derivative_jacobian_phi(phi, omega):
+        r = one(249, None, phi, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rotvec_derivative_jacobian_phi, ext.rotvec_derivative_jacobian_phi, _numpy.rotvec_derivative_jacobian_phi, (phi, omega,), None, False)
+        return r
+    out["rotvec_derivative_jacobian_phi"] = rotvec_derivative_jacobian_phi
+
+    def rotvec_derivative_jacobian_omega(phi, omega):
+        r = one(250, None, phi, omega)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_rotvec_derivative_jacobian_omega, ext.rotvec_derivative_jacobian_omega, _numpy.rotvec_derivative_jacobian_omega, (phi, omega,), None, False)
+        return r
+    out["rotvec_derivative_jacobian_omega"] = rotvec_derivative_jacobian_omega
+
+    def coning_rotvec_n1_jacobian(dtheta):
+        r = one(251, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n1_jacobian, ext.coning_rotvec_n1_jacobian, _numpy.coning_rotvec_n1_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n1_jacobian"] = coning_rotvec_n1_jacobian
+
+    def coning_rotvec_n2_jacobian(dtheta):
+        r = one(252, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n2_jacobian, ext.coning_rotvec_n2_jacobian, _numpy.coning_rotvec_n2_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n2_jacobian"] = coning_rotvec_n2_jacobian
+
+    def coning_rotvec_n3_jacobian(dtheta):
+        r = one(253, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n3_jacobian, ext.coning_rotvec_n3_jacobian, _numpy.coning_rotvec_n3_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n3_jacobian"] = coning_rotvec_n3_jacobian
+
+    def coning_rotvec_n4_jacobian(dtheta):
+        r = one(254, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n4_jacobian, ext.coning_rotvec_n4_jacobian, _numpy.coning_rotvec_n4_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n4_jacobian"] = coning_rotvec_n4_jacobian
+
+    def coning_rotvec_n5_jacobian(dtheta):
+        r = one(255, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n5_jacobian, ext.coning_rotvec_n5_jacobian, _numpy.coning_rotvec_n5_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n5_jacobian"] = coning_rotvec_n5_jacobian
+
+    def coning_rotvec_n6_jacobian(dtheta):
+        r = one(256, None, dtheta)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_coning_rotvec_n6_jacobian, ext.coning_rotvec_n6_jacobian, _numpy.coning_rotvec_n6_jacobian, (dtheta,), None, False)
+        return r
+    out["coning_rotvec_n6_jacobian"] = coning_rotvec_n6_jacobian
+
+    def quat_to_dcm_tangent_jacobian(q, *, tol=None):
+        r = one(257, tol, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_dcm_tangent_jacobian, ext.quat_to_dcm_tangent_jacobian, _numpy.quat_to_dcm_tangent_jacobian, (q,), tol, True)
+        return r
+    out["quat_to_dcm_tangent_jacobian"] = quat_to_dcm_tangent_jacobian
+
+    def quat_rotate_tangent_jacobian_q(q, v, *, tol=None):
+        r = one(258, tol, q, v)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_rotate_tangent_jacobian_q, ext.quat_rotate_tangent_jacobian_q, _numpy.quat_rotate_tangent_jacobian_q, (q, v,), tol, True)
+        return r
+    out["quat_rotate_tangent_jacobian_q"] = quat_rotate_tangent_jacobian_q
+
+    def quat_to_rotvec_tangent_jacobian(q):
+        r = one(259, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_rotvec_tangent_jacobian, ext.quat_to_rotvec_tangent_jacobian, _numpy.quat_to_rotvec_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_rotvec_tangent_jacobian"] = quat_to_rotvec_tangent_jacobian
+
+    def quat_to_euler_xyz_tangent_jacobian(q):
+        r = one(260, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xyz_tangent_jacobian, ext.quat_to_euler_xyz_tangent_jacobian, _numpy.quat_to_euler_xyz_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xyz_tangent_jacobian"] = quat_to_euler_xyz_tangent_jacobian
+
+    def quat_to_euler_xzy_tangent_jacobian(q):
+        r = one(261, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xzy_tangent_jacobian, ext.quat_to_euler_xzy_tangent_jacobian, _numpy.quat_to_euler_xzy_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xzy_tangent_jacobian"] = quat_to_euler_xzy_tangent_jacobian
+
+    def quat_to_euler_yxz_tangent_jacobian(q):
+        r = one(262, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yxz_tangent_jacobian, ext.quat_to_euler_yxz_tangent_jacobian, _numpy.quat_to_euler_yxz_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yxz_tangent_jacobian"] = quat_to_euler_yxz_tangent_jacobian
+
+    def quat_to_euler_yzx_tangent_jacobian(q):
+        r = one(263, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yzx_tangent_jacobian, ext.quat_to_euler_yzx_tangent_jacobian, _numpy.quat_to_euler_yzx_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yzx_tangent_jacobian"] = quat_to_euler_yzx_tangent_jacobian
+
+    def quat_to_euler_zxy_tangent_jacobian(q):
+        r = one(264, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zxy_tangent_jacobian, ext.quat_to_euler_zxy_tangent_jacobian, _numpy.quat_to_euler_zxy_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zxy_tangent_jacobian"] = quat_to_euler_zxy_tangent_jacobian
+
+    def quat_to_euler_zyx_tangent_jacobian(q):
+        r = one(265, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zyx_tangent_jacobian, ext.quat_to_euler_zyx_tangent_jacobian, _numpy.quat_to_euler_zyx_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zyx_tangent_jacobian"] = quat_to_euler_zyx_tangent_jacobian
+
+    def quat_to_euler_xyx_tangent_jacobian(q):
+        r = one(266, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xyx_tangent_jacobian, ext.quat_to_euler_xyx_tangent_jacobian, _numpy.quat_to_euler_xyx_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xyx_tangent_jacobian"] = quat_to_euler_xyx_tangent_jacobian
+
+    def quat_to_euler_xzx_tangent_jacobian(q):
+        r = one(267, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_xzx_tangent_jacobian, ext.quat_to_euler_xzx_tangent_jacobian, _numpy.quat_to_euler_xzx_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_xzx_tangent_jacobian"] = quat_to_euler_xzx_tangent_jacobian
+
+    def quat_to_euler_yxy_tangent_jacobian(q):
+        r = one(268, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yxy_tangent_jacobian, ext.quat_to_euler_yxy_tangent_jacobian, _numpy.quat_to_euler_yxy_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yxy_tangent_jacobian"] = quat_to_euler_yxy_tangent_jacobian
+
+    def quat_to_euler_yzy_tangent_jacobian(q):
+        r = one(269, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_yzy_tangent_jacobian, ext.quat_to_euler_yzy_tangent_jacobian, _numpy.quat_to_euler_yzy_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_yzy_tangent_jacobian"] = quat_to_euler_yzy_tangent_jacobian
+
+    def quat_to_euler_zxz_tangent_jacobian(q):
+        r = one(270, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zxz_tangent_jacobian, ext.quat_to_euler_zxz_tangent_jacobian, _numpy.quat_to_euler_zxz_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zxz_tangent_jacobian"] = quat_to_euler_zxz_tangent_jacobian
+
+    def quat_to_euler_zyz_tangent_jacobian(q):
+        r = one(271, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_euler_zyz_tangent_jacobian, ext.quat_to_euler_zyz_tangent_jacobian, _numpy.quat_to_euler_zyz_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_euler_zyz_tangent_jacobian"] = quat_to_euler_zyz_tangent_jacobian
+
+    def quat_to_rpy_tangent_jacobian(q):
+        r = one(272, None, q)
+        if r is NotImplemented:
+            r = general(_numpy._SPEC_quat_to_rpy_tangent_jacobian, ext.quat_to_rpy_tangent_jacobian, _numpy.quat_to_rpy_tangent_jacobian, (q,), None, False)
+        return r
+    out["quat_to_rpy_tangent_jacobian"] = quat_to_rpy_tangent_jacobian
     for name, f in out.items():
         f.__doc__ = getattr(_numpy, name).__doc__
         f.__module__ = "attitude"

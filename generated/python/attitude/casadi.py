@@ -4088,6 +4088,9050 @@ def coning_rotvec_n6(dtheta):
     return _run("coning_rotvec_n6", (dtheta,))
 
 
+# ---------------------------------------------------------------- skew_jacobian
+def _skew_jacobian(v0, v1, v2):
+    """Scalar body of skew_jacobian: row-major input entries -> row-major outputs."""
+    return (0, 0, 0, 0, 0, -1, 0, 1, 0, 0, 0, 1, 0, 0, 0, -1, 0, 0, 0, -1, 0, 1, 0, 0, 0, 0, 0)
+
+
+def skew_jacobian(v):
+    """Jacobian of skew with respect to v: J[i, j] = d out_i / d v_j, rows = S (9) flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from skew's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all v.  Seed equation: 41.
+
+    Args:
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(S) / dv, row-major (9 outputs x 3 inputs).
+    """
+    return _run("skew_jacobian", (v,))
+
+
+# ---------------------------------------------------------------- rodrigues_rotate_jacobian_k
+def _rodrigues_rotate_jacobian_k(k0, k1, k2, theta, v0, v1, v2):
+    """Scalar body of rodrigues_rotate_jacobian_k: row-major input entries -> row-major outputs."""
+    c = ca.cos(theta)
+    zt0 = 1 - c
+    s = ca.sin(theta)
+    d = zt0*(k0*v0 + k1*v1 + k2*v2)
+    D_d_0 = v0*zt0
+    D_d_1 = v1*zt0
+    D_d_2 = v2*zt0
+    zt1 = s*v2
+    zt2 = s*v1
+    zt3 = s*v0
+    return (D_d_0*k0 + d, D_d_1*k0 + zt1, D_d_2*k0 - zt2, D_d_0*k1 - zt1, D_d_1*k1 + d, D_d_2*k1 + zt3, D_d_0*k2 + zt2, D_d_1*k2 - zt3, D_d_2*k2 + d)
+
+
+def rodrigues_rotate_jacobian_k(k, theta, v):
+    """Jacobian of rodrigues_rotate with respect to k: J[i, j] = d out_i / d k_j, rows = v_rot (3) flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation form extended off |k| = 1 as written (not homogeneous). Derived from rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: |k| = 1.  Seed equation: 1, 10.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(v_rot) / dk, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rodrigues_rotate_jacobian_k", (k, theta, v,))
+
+
+# ---------------------------------------------------------------- rodrigues_rotate_jacobian_theta
+def _rodrigues_rotate_jacobian_theta(k0, k1, k2, theta, v0, v1, v2):
+    """Scalar body of rodrigues_rotate_jacobian_theta: row-major input entries -> row-major outputs."""
+    D_c_0 = -ca.sin(theta)
+    D_s_0 = ca.cos(theta)
+    D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2)
+    return (D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1), D_c_0*v1 + D_d_0*k1 + D_s_0*(-k0*v2 + k2*v0), D_c_0*v2 + D_d_0*k2 + D_s_0*(k0*v1 - k1*v0))
+
+
+def rodrigues_rotate_jacobian_theta(k, theta, v):
+    """Jacobian of rodrigues_rotate with respect to theta: J[i, j] = d out_i / d theta_j, rows = v_rot (3) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: |k| = 1.  Seed equation: 1, 10.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x1 column vector, d(v_rot) / dtheta, row-major (3 outputs x 1 inputs).
+    """
+    return _run("rodrigues_rotate_jacobian_theta", (k, theta, v,))
+
+
+# ---------------------------------------------------------------- rodrigues_rotate_jacobian_v
+def _rodrigues_rotate_jacobian_v(k0, k1, k2, theta, v0, v1, v2):
+    """Scalar body of rodrigues_rotate_jacobian_v: row-major input entries -> row-major outputs."""
+    c = ca.cos(theta)
+    zt0 = 1 - c
+    s = ca.sin(theta)
+    D_d_0 = k0*zt0
+    D_d_1 = k1*zt0
+    D_d_2 = k2*zt0
+    zt1 = k2*s
+    zt2 = k1*s
+    zt3 = k0*s
+    return (D_d_0*k0 + c, D_d_1*k0 - zt1, D_d_2*k0 + zt2, D_d_0*k1 + zt1, D_d_1*k1 + c, D_d_2*k1 - zt3, D_d_0*k2 - zt2, D_d_1*k2 + zt3, D_d_2*k2 + c)
+
+
+def rodrigues_rotate_jacobian_v(k, theta, v):
+    """Jacobian of rodrigues_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3) flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: |k| = 1.  Seed equation: 1, 10.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(v_rot) / dv, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rodrigues_rotate_jacobian_v", (k, theta, v,))
+
+
+# ---------------------------------------------------------------- axis_angle_to_dcm_jacobian_k
+def _axis_angle_to_dcm_jacobian_k(k0, k1, k2, theta):
+    """Scalar body of axis_angle_to_dcm_jacobian_k: row-major input entries -> row-major outputs."""
+    c = ca.cos(theta)
+    s = ca.sin(theta)
+    oc = 1 - c
+    zt0 = k0*oc
+    zt1 = k1*oc
+    zt2 = -s
+    zt3 = k2*oc
+    return (2*zt0, 0, 0, zt1, zt0, zt2, zt3, s, zt0, zt1, zt0, s, 0, 2*zt1, 0, zt2, zt3, zt1, zt3, zt2, zt0, s, zt3, zt1, 0, 0, 2*zt3)
+
+
+def axis_angle_to_dcm_jacobian_k(k, theta):
+    """Jacobian of axis_angle_to_dcm with respect to k: J[i, j] = d out_i / d k_j, rows = R (9) flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: |k| = 1.  Seed equation: 2.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dk, row-major (9 outputs x 3 inputs).
+    """
+    return _run("axis_angle_to_dcm_jacobian_k", (k, theta,))
+
+
+# ---------------------------------------------------------------- axis_angle_to_dcm_jacobian_theta
+def _axis_angle_to_dcm_jacobian_theta(k0, k1, k2, theta):
+    """Scalar body of axis_angle_to_dcm_jacobian_theta: row-major input entries -> row-major outputs."""
+    D_c_0 = -ca.sin(theta)
+    D_s_0 = ca.cos(theta)
+    D_oc_0 = -D_c_0
+    zt0 = D_s_0*k2
+    zt1 = D_oc_0*k0
+    zt2 = k1*zt1
+    zt3 = D_s_0*k1
+    zt4 = k2*zt1
+    zt5 = D_s_0*k0
+    zt6 = D_oc_0*k1*k2
+    return (D_oc_0*(k0**2 - 1), -zt0 + zt2, zt3 + zt4, zt0 + zt2, D_oc_0*(k1**2 - 1), -zt5 + zt6, -zt3 + zt4, zt5 + zt6, D_oc_0*(k2**2 - 1))
+
+
+def axis_angle_to_dcm_jacobian_theta(k, theta):
+    """Jacobian of axis_angle_to_dcm with respect to theta: J[i, j] = d out_i / d theta_j, rows = R (9) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: |k| = 1.  Seed equation: 2.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+
+    Returns:
+        J: 9x1 column vector, d(R) / dtheta, row-major (9 outputs x 1 inputs).
+    """
+    return _run("axis_angle_to_dcm_jacobian_theta", (k, theta,))
+
+
+# ---------------------------------------------------------------- axis_angle_to_quat_jacobian_k
+def _axis_angle_to_quat_jacobian_k(k0, k1, k2, theta):
+    """Scalar body of axis_angle_to_quat_jacobian_k: row-major input entries -> row-major outputs."""
+    s = ca.sin(theta/2)
+    return (0, 0, 0, s, 0, 0, 0, s, 0, 0, 0, s)
+
+
+def axis_angle_to_quat_jacobian_k(k, theta):
+    """Jacobian of axis_angle_to_quat with respect to k: J[i, j] = d out_i / d k_j, rows = q (4) flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |k| = 1.  Seed equation: 29, 30.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dk, row-major (4 outputs x 3 inputs).
+    """
+    return _run("axis_angle_to_quat_jacobian_k", (k, theta,))
+
+
+# ---------------------------------------------------------------- axis_angle_to_quat_jacobian_theta
+def _axis_angle_to_quat_jacobian_theta(k0, k1, k2, theta):
+    """Scalar body of axis_angle_to_quat_jacobian_theta: row-major input entries -> row-major outputs."""
+    zt0 = theta/2
+    D_c_0 = -ca.sin(zt0)/2
+    D_s_0 = ca.cos(zt0)/2
+    return (D_c_0, D_s_0*k0, D_s_0*k1, D_s_0*k2)
+
+
+def axis_angle_to_quat_jacobian_theta(k, theta):
+    """Jacobian of axis_angle_to_quat with respect to theta: J[i, j] = d out_i / d theta_j, rows = q (4) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from axis_angle_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: |k| = 1.  Seed equation: 29, 30.
+
+    Args:
+        k: 3x1 column vector, unit rotation axis.
+        theta: 1x1 scalar, rotation angle [rad].
+
+    Returns:
+        J: 4x1 column vector, d(q) / dtheta, row-major (4 outputs x 1 inputs).
+    """
+    return _run("axis_angle_to_quat_jacobian_theta", (k, theta,))
+
+
+# ---------------------------------------------------------------- quat_to_dcm_jacobian
+def _quat_to_dcm_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    t1 = 2*q1
+    t2 = 2*q2
+    t3 = 2*q3
+    zt0 = 2*q2
+    zt1 = -t2 - zt0
+    zt2 = -2*q3 - t3
+    zt3 = 2*q1
+    zt4 = 2*q0
+    zt5 = -zt4
+    zt6 = -t1 - zt3
+    return (0, 0, zt1, zt2, -t3, t2, zt3, zt5, t2, t3, zt4, zt3, t3, t2, zt3, zt4, 0, zt6, 0, zt2, -t1, zt5, t3, zt0, -t2, t3, zt5, zt3, t1, zt4, t3, zt0, 0, zt6, zt1, 0)
+
+
+def quat_to_dcm_jacobian(q):
+    """Jacobian of quat_to_dcm with respect to q: J[i, j] = d out_i / d q_j, rows = R (9) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous); the attitude-error form is quat_to_dcm_tangent_jacobian. Derived from quat_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: |q| = 1.  Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 9x4 matrix, row-major semantics, d(R) / dq, row-major (9 outputs x 4 inputs).
+    """
+    return _run("quat_to_dcm_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_multiply_jacobian_p
+def _quat_multiply_jacobian_p(p0, p1, p2, p3, q0, q1, q2, q3):
+    """Scalar body of quat_multiply_jacobian_p: row-major input entries -> row-major outputs."""
+    zt0 = -q1
+    zt1 = -q2
+    zt2 = -q3
+    return (q0, zt0, zt1, zt2, q1, q0, q3, zt1, q2, zt2, q0, q1, q3, q2, zt0, q0)
+
+
+def quat_multiply_jacobian_p(p, q):
+    """Jacobian of quat_multiply with respect to p: J[i, j] = d out_i / d p_j, rows = r (4) flattened row-major, columns = p flattened row-major; d/dp in R^4. Derived from quat_multiply's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all p, q.  Seed equation: 32.
+
+    Args:
+        p: 4x1 column vector, unit quaternion [w, x, y, z].
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(r) / dp, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_multiply_jacobian_p", (p, q,))
+
+
+# ---------------------------------------------------------------- quat_multiply_jacobian_q
+def _quat_multiply_jacobian_q(p0, p1, p2, p3, q0, q1, q2, q3):
+    """Scalar body of quat_multiply_jacobian_q: row-major input entries -> row-major outputs."""
+    zt0 = -p1
+    zt1 = -p2
+    zt2 = -p3
+    return (p0, zt0, zt1, zt2, p1, p0, zt2, p2, p2, p3, p0, zt0, p3, zt1, p1, p0)
+
+
+def quat_multiply_jacobian_q(p, q):
+    """Jacobian of quat_multiply with respect to q: J[i, j] = d out_i / d q_j, rows = r (4) flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_multiply's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all p, q.  Seed equation: 32.
+
+    Args:
+        p: 4x1 column vector, unit quaternion [w, x, y, z].
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(r) / dq, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_multiply_jacobian_q", (p, q,))
+
+
+# ---------------------------------------------------------------- quat_conjugate_jacobian
+def _quat_conjugate_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_conjugate_jacobian: row-major input entries -> row-major outputs."""
+    return (1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1)
+
+
+def quat_conjugate_jacobian(q):
+    """Jacobian of quat_conjugate with respect to q: J[i, j] = d out_i / d q_j, rows = qc (4) flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_conjugate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: all q.  Seed equation: 33.
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(qc) / dq, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_conjugate_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_normalize_jacobian
+def _quat_normalize_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_normalize_jacobian: row-major input entries -> row-major outputs."""
+    n2r = q0**2 + q1**2 + q2**2 + q3**2
+    D_n2r_0 = 2*q0
+    D_n2r_1 = 2*q1
+    D_n2r_2 = 2*q2
+    D_n2r_3 = 2*q3
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    b0 = ca.if_else(cond2_0, q0, u0)
+    b1 = ca.if_else(cond2_0, q1, u1)
+    b2 = ca.if_else(cond2_0, q2, u2)
+    b3 = ca.if_else(cond2_0, q3, u3)
+    n2 = ca.if_else(cond2_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
+    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u1
+    zt6 = 2*u2
+    zt7 = 2*u3
+    D_b0_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_b0_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_b0_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_b0_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_b1_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_b1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_b1_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_b1_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_b2_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_b2_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_b2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_b2_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_b3_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_b3_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_b3_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_b3_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_n2_0 = ca.if_else(cond3_0, D_n2r_0, D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7)
+    D_n2_1 = ca.if_else(cond3_0, D_n2r_1, D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7)
+    D_n2_2 = ca.if_else(cond3_0, D_n2r_2, D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7)
+    D_n2_3 = ca.if_else(cond3_0, D_n2r_3, D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7)
+    inv = 1/ca.sqrt(n2)
+    zt8 = inv/(2*n2)
+    D_inv_0 = -D_n2_0*zt8
+    D_inv_1 = -D_n2_1*zt8
+    D_inv_2 = -D_n2_2*zt8
+    D_inv_3 = -D_n2_3*zt8
+    return (D_b0_0*inv + D_inv_0*b0, D_b0_1*inv + D_inv_1*b0, D_b0_2*inv + D_inv_2*b0, D_b0_3*inv + D_inv_3*b0, D_b1_0*inv + D_inv_0*b1, D_b1_1*inv + D_inv_1*b1, D_b1_2*inv + D_inv_2*b1, D_b1_3*inv + D_inv_3*b1, D_b2_0*inv + D_inv_0*b2, D_b2_1*inv + D_inv_1*b2, D_b2_2*inv + D_inv_2*b2, D_b2_3*inv + D_inv_3*b2, D_b3_0*inv + D_inv_0*b3, D_b3_1*inv + D_inv_1*b3, D_b3_2*inv + D_inv_2*b3, D_b3_3*inv + D_inv_3*b3)
+
+
+def quat_normalize_jacobian(q):
+    """Jacobian of quat_normalize with respect to q: J[i, j] = d out_i / d q_j, rows = qn (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z].
+    Domain: q != 0 (any finite scale).  Seed equation: 30.
+
+    Args:
+        q: 4x1 column vector, non-zero quaternion.
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(qn) / dq, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_normalize_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_rotate_jacobian_q
+def _quat_rotate_jacobian_q(q0, q1, q2, q3, v0, v1, v2):
+    """Scalar body of quat_rotate_jacobian_q: row-major input entries -> row-major outputs."""
+    zt0 = q2*v2
+    zt1 = q3*v0
+    zt2 = q1*v1
+    tx = -q3*v1 + zt0
+    ty = -q1*v2 + zt1
+    tz = -q2*v0 + zt2
+    D_tx_3 = -v1
+    D_ty_1 = -v2
+    D_tz_2 = -v0
+    D_sx_1 = -D_ty_1*q3 + q2*v1
+    D_sx_2 = D_tz_2*q2 + q0*v2 + tz
+    D_sx_3 = D_tx_3*q0 - ty - zt1
+    D_sy_1 = D_ty_1*q0 - tz - zt2
+    D_sy_2 = -D_tz_2*q1 + q3*v2
+    D_sy_3 = D_tx_3*q3 + q0*v0 + tx
+    D_sz_1 = D_ty_1*q1 + q0*v1 + ty
+    D_sz_2 = D_tz_2*q0 - tx - zt0
+    D_sz_3 = -D_tx_3*q2 + q1*v0
+    return (2*tx, 2*D_sx_1, 2*D_sx_2, 2*D_sx_3, 2*ty, 2*D_sy_1, 2*D_sy_2, 2*D_sy_3, 2*tz, 2*D_sz_1, 2*D_sz_2, 2*D_sz_3)
+
+
+def quat_rotate_jacobian_q(q, v):
+    """Jacobian of quat_rotate with respect to q: J[i, j] = d out_i / d q_j, rows = v_rot (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous); the attitude-error form is quat_rotate_tangent_jacobian_q. Derived from quat_rotate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: |q| = 1.  Seed equation: 33.
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(v_rot) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_rotate_jacobian_q", (q, v,))
+
+
+# ---------------------------------------------------------------- quat_rotate_jacobian_v
+def _quat_rotate_jacobian_v(q0, q1, q2, q3, v0, v1, v2):
+    """Scalar body of quat_rotate_jacobian_v: row-major input entries -> row-major outputs."""
+    D_tx_1 = -q3
+    D_ty_2 = -q1
+    D_tz_0 = -q2
+    D_sx_0 = D_tz_0*q2 - q3**2
+    D_sx_1 = D_tx_1*q0 + q1*q2
+    D_sx_2 = -D_ty_2*q3 + q0*q2
+    D_sy_0 = -D_tz_0*q1 + q0*q3
+    D_sy_1 = D_tx_1*q3 - q1**2
+    D_sy_2 = D_ty_2*q0 + q2*q3
+    D_sz_0 = D_tz_0*q0 + q1*q3
+    D_sz_1 = -D_tx_1*q2 + q0*q1
+    D_sz_2 = D_ty_2*q1 - q2**2
+    D_gx_0 = D_sx_0 + 1/2
+    D_gy_1 = D_sy_1 + 1/2
+    D_gz_2 = D_sz_2 + 1/2
+    return (2*D_gx_0, 2*D_sx_1, 2*D_sx_2, 2*D_sy_0, 2*D_gy_1, 2*D_sy_2, 2*D_sz_0, 2*D_sz_1, 2*D_gz_2)
+
+
+def quat_rotate_jacobian_v(q, v):
+    """Jacobian of quat_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3) flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from quat_rotate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: |q| = 1.  Seed equation: 33.
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(v_rot) / dv, row-major (3 outputs x 3 inputs).
+    """
+    return _run("quat_rotate_jacobian_v", (q, v,))
+
+
+# ---------------------------------------------------------------- dcm_to_quat_jacobian
+def _dcm_to_quat_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = R11 + R22
+    sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0
+    hp = R00 + 1
+    hs = zt0
+    hm = 1 - R00
+    hd = R11 - R22
+    t0 = hp + hs
+    t1 = hp - hs
+    t2 = hd + hm
+    t3 = -hd + hm
+    # select qw, D_root0, D_root1, D_root2, D_root3: q0 largest | q1 largest | q2 largest | q3 largest
+    cond0_0 = ca.logic_and((t0 >= t1), ca.logic_and((t0 >= t2), (t0 >= t3)))  # q0 largest
+    cond0_1 = ca.logic_and((t1 >= t2), (t1 >= t3))  # q1 largest
+    cond0_2 = (t2 >= t3)  # q2 largest
+    t0_safe0_0 = ca.if_else(cond0_0, t0, 1)
+    zt1 = ca.sqrt(t0_safe0_0)
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # q1 largest
+    t1_safe0_1 = ca.if_else(taken0_1, t1, 1)
+    zt2 = ca.sqrt(t1_safe0_1)
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # q2 largest
+    t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
+    zt3 = ca.sqrt(t2_safe0_2)
+    taken0_3 = ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2)))  # q3 largest
+    t3_safe0_3 = ca.if_else(taken0_3, t3, 1)
+    zt4 = ca.sqrt(t3_safe0_3)
+    qw = ca.if_else(cond0_0, zt1/2, ca.if_else(cond0_1, (-R12 + R21)/(2*zt2), ca.if_else(cond0_2, (R02 - R20)/(2*zt3), (-R01 + R10)/(2*zt4))))
+    D_root0 = ca.if_else(cond0_0, zt1, ca.if_else(cond0_1, 1, ca.if_else(cond0_2, 1, 1)))
+    D_root1 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, zt2, ca.if_else(cond0_2, 1, 1)))
+    D_root2 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, 1, ca.if_else(cond0_2, zt3, 1)))
+    D_root3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, 1, ca.if_else(cond0_2, 1, zt4)))
+    # select D_qw_0, D_qw_1, D_qw_2, D_qw_3, D_qw_4, D_qw_5, D_qw_6, D_qw_7, D_qw_8, D_qx_0, D_qx_1, D_qx_2, D_qx_3, D_qx_4, D_qx_5, D_qx_6, D_qx_7, D_qx_8, D_qy_0, D_qy_1, D_qy_2, D_qy_3, D_qy_4, D_qy_5, D_qy_6, D_qy_7, D_qy_8, D_qz_0, D_qz_1, D_qz_2, D_qz_3, D_qz_4, D_qz_5, D_qz_6, D_qz_7, D_qz_8: q0 largest | q1 largest | q2 largest | q3 largest
+    cond1_0 = ca.logic_and((t0 >= t1), ca.logic_and((t0 >= t2), (t0 >= t3)))  # q0 largest
+    cond1_1 = ca.logic_and((t1 >= t2), (t1 >= t3))  # q1 largest
+    cond1_2 = (t2 >= t3)  # q2 largest
+    zt5 = 1/D_root0
+    zt6 = zt5/4
+    zt7 = 1/(4*D_root0**3)
+    zt8 = -zt7*(-R12 + R21)
+    zt9 = zt5/2
+    zt10 = -zt9
+    zt11 = -zt7*(R02 - R20)
+    zt12 = -zt7*(-R01 + R10)
+    zt13 = 1/(4*D_root1**3)
+    zt14 = zt13*(-R12 + R21)
+    zt15 = 1/D_root1
+    zt16 = zt15/2
+    zt17 = zt15/4
+    zt18 = -zt17
+    zt19 = zt13*(R01 + R10)
+    zt20 = zt13*(R02 + R20)
+    zt21 = 1/(4*D_root2**3)
+    zt22 = zt21*(R02 - R20)
+    zt23 = 1/D_root2
+    zt24 = zt23/2
+    zt25 = zt21*(R01 + R10)
+    zt26 = zt23/4
+    zt27 = -zt26
+    zt28 = zt21*(R12 + R21)
+    zt29 = 1/(4*D_root3**3)
+    zt30 = zt29*(-R01 + R10)
+    zt31 = 1/D_root3
+    zt32 = zt31/2
+    zt33 = zt29*(R02 + R20)
+    zt34 = zt29*(R12 + R21)
+    zt35 = zt31/4
+    zt36 = -zt35
+    D_qw_0 = ca.if_else(cond1_0, zt6, ca.if_else(cond1_1, -zt14, ca.if_else(cond1_2, zt22, zt30)))
+    D_qw_1 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, -zt32)))
+    D_qw_2 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, zt24, 0)))
+    D_qw_3 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, zt32)))
+    D_qw_4 = ca.if_else(cond1_0, zt6, ca.if_else(cond1_1, zt14, ca.if_else(cond1_2, -zt22, zt30)))
+    D_qw_5 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, -zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qw_6 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, -zt24, 0)))
+    D_qw_7 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qw_8 = ca.if_else(cond1_0, zt6, ca.if_else(cond1_1, zt14, ca.if_else(cond1_2, zt22, -zt30)))
+    D_qx_0 = ca.if_else(cond1_0, zt8, ca.if_else(cond1_1, zt17, ca.if_else(cond1_2, zt25, zt33)))
+    D_qx_1 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, zt24, 0)))
+    D_qx_2 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, zt32)))
+    D_qx_3 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, zt24, 0)))
+    D_qx_4 = ca.if_else(cond1_0, zt8, ca.if_else(cond1_1, zt18, ca.if_else(cond1_2, -zt25, zt33)))
+    D_qx_5 = ca.if_else(cond1_0, zt10, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qx_6 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, zt32)))
+    D_qx_7 = ca.if_else(cond1_0, zt9, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qx_8 = ca.if_else(cond1_0, zt8, ca.if_else(cond1_1, zt18, ca.if_else(cond1_2, zt25, -zt33)))
+    D_qy_0 = ca.if_else(cond1_0, zt11, ca.if_else(cond1_1, -zt19, ca.if_else(cond1_2, zt27, zt34)))
+    D_qy_1 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qy_2 = ca.if_else(cond1_0, zt9, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qy_3 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qy_4 = ca.if_else(cond1_0, zt11, ca.if_else(cond1_1, zt19, ca.if_else(cond1_2, zt26, zt34)))
+    D_qy_5 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, zt32)))
+    D_qy_6 = ca.if_else(cond1_0, zt10, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qy_7 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, zt32)))
+    D_qy_8 = ca.if_else(cond1_0, zt11, ca.if_else(cond1_1, zt19, ca.if_else(cond1_2, zt27, -zt34)))
+    D_qz_0 = ca.if_else(cond1_0, zt12, ca.if_else(cond1_1, -zt20, ca.if_else(cond1_2, zt28, zt36)))
+    D_qz_1 = ca.if_else(cond1_0, zt10, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qz_2 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qz_3 = ca.if_else(cond1_0, zt9, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, 0, 0)))
+    D_qz_4 = ca.if_else(cond1_0, zt12, ca.if_else(cond1_1, zt20, ca.if_else(cond1_2, -zt28, zt36)))
+    D_qz_5 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, zt24, 0)))
+    D_qz_6 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, zt16, ca.if_else(cond1_2, 0, 0)))
+    D_qz_7 = ca.if_else(cond1_0, 0, ca.if_else(cond1_1, 0, ca.if_else(cond1_2, zt24, 0)))
+    D_qz_8 = ca.if_else(cond1_0, zt12, ca.if_else(cond1_1, zt20, ca.if_else(cond1_2, zt28, zt35)))
+    # select D_w_0, D_w_1, D_w_2, D_w_3, D_w_4, D_w_5, D_w_6, D_w_7, D_w_8, D_x_0, D_x_1, D_x_2, D_x_3, D_x_4, D_x_5, D_x_6, D_x_7, D_x_8, D_y_0, D_y_1, D_y_2, D_y_3, D_y_4, D_y_5, D_y_6, D_y_7, D_y_8, D_z_0, D_z_1, D_z_2, D_z_3, D_z_4, D_z_5, D_z_6, D_z_7, D_z_8: w < 0 | w >= 0 | non-finite entry: NaN
+    cond2_0 = ca.logic_and((qw < 0), (ca.fabs(sum9) <= 9))  # w < 0
+    cond2_1 = (ca.fabs(sum9) <= 9)  # w >= 0
+    D_w_0 = ca.if_else(cond2_0, -D_qw_0, ca.if_else(cond2_1, D_qw_0, float("nan")))
+    D_w_1 = ca.if_else(cond2_0, -D_qw_1, ca.if_else(cond2_1, D_qw_1, float("nan")))
+    D_w_2 = ca.if_else(cond2_0, -D_qw_2, ca.if_else(cond2_1, D_qw_2, float("nan")))
+    D_w_3 = ca.if_else(cond2_0, -D_qw_3, ca.if_else(cond2_1, D_qw_3, float("nan")))
+    D_w_4 = ca.if_else(cond2_0, -D_qw_4, ca.if_else(cond2_1, D_qw_4, float("nan")))
+    D_w_5 = ca.if_else(cond2_0, -D_qw_5, ca.if_else(cond2_1, D_qw_5, float("nan")))
+    D_w_6 = ca.if_else(cond2_0, -D_qw_6, ca.if_else(cond2_1, D_qw_6, float("nan")))
+    D_w_7 = ca.if_else(cond2_0, -D_qw_7, ca.if_else(cond2_1, D_qw_7, float("nan")))
+    D_w_8 = ca.if_else(cond2_0, -D_qw_8, ca.if_else(cond2_1, D_qw_8, float("nan")))
+    D_x_0 = ca.if_else(cond2_0, -D_qx_0, ca.if_else(cond2_1, D_qx_0, float("nan")))
+    D_x_1 = ca.if_else(cond2_0, -D_qx_1, ca.if_else(cond2_1, D_qx_1, float("nan")))
+    D_x_2 = ca.if_else(cond2_0, -D_qx_2, ca.if_else(cond2_1, D_qx_2, float("nan")))
+    D_x_3 = ca.if_else(cond2_0, -D_qx_3, ca.if_else(cond2_1, D_qx_3, float("nan")))
+    D_x_4 = ca.if_else(cond2_0, -D_qx_4, ca.if_else(cond2_1, D_qx_4, float("nan")))
+    D_x_5 = ca.if_else(cond2_0, -D_qx_5, ca.if_else(cond2_1, D_qx_5, float("nan")))
+    D_x_6 = ca.if_else(cond2_0, -D_qx_6, ca.if_else(cond2_1, D_qx_6, float("nan")))
+    D_x_7 = ca.if_else(cond2_0, -D_qx_7, ca.if_else(cond2_1, D_qx_7, float("nan")))
+    D_x_8 = ca.if_else(cond2_0, -D_qx_8, ca.if_else(cond2_1, D_qx_8, float("nan")))
+    D_y_0 = ca.if_else(cond2_0, -D_qy_0, ca.if_else(cond2_1, D_qy_0, float("nan")))
+    D_y_1 = ca.if_else(cond2_0, -D_qy_1, ca.if_else(cond2_1, D_qy_1, float("nan")))
+    D_y_2 = ca.if_else(cond2_0, -D_qy_2, ca.if_else(cond2_1, D_qy_2, float("nan")))
+    D_y_3 = ca.if_else(cond2_0, -D_qy_3, ca.if_else(cond2_1, D_qy_3, float("nan")))
+    D_y_4 = ca.if_else(cond2_0, -D_qy_4, ca.if_else(cond2_1, D_qy_4, float("nan")))
+    D_y_5 = ca.if_else(cond2_0, -D_qy_5, ca.if_else(cond2_1, D_qy_5, float("nan")))
+    D_y_6 = ca.if_else(cond2_0, -D_qy_6, ca.if_else(cond2_1, D_qy_6, float("nan")))
+    D_y_7 = ca.if_else(cond2_0, -D_qy_7, ca.if_else(cond2_1, D_qy_7, float("nan")))
+    D_y_8 = ca.if_else(cond2_0, -D_qy_8, ca.if_else(cond2_1, D_qy_8, float("nan")))
+    D_z_0 = ca.if_else(cond2_0, -D_qz_0, ca.if_else(cond2_1, D_qz_0, float("nan")))
+    D_z_1 = ca.if_else(cond2_0, -D_qz_1, ca.if_else(cond2_1, D_qz_1, float("nan")))
+    D_z_2 = ca.if_else(cond2_0, -D_qz_2, ca.if_else(cond2_1, D_qz_2, float("nan")))
+    D_z_3 = ca.if_else(cond2_0, -D_qz_3, ca.if_else(cond2_1, D_qz_3, float("nan")))
+    D_z_4 = ca.if_else(cond2_0, -D_qz_4, ca.if_else(cond2_1, D_qz_4, float("nan")))
+    D_z_5 = ca.if_else(cond2_0, -D_qz_5, ca.if_else(cond2_1, D_qz_5, float("nan")))
+    D_z_6 = ca.if_else(cond2_0, -D_qz_6, ca.if_else(cond2_1, D_qz_6, float("nan")))
+    D_z_7 = ca.if_else(cond2_0, -D_qz_7, ca.if_else(cond2_1, D_qz_7, float("nan")))
+    D_z_8 = ca.if_else(cond2_0, -D_qz_8, ca.if_else(cond2_1, D_qz_8, float("nan")))
+    return (D_w_0, D_w_1, D_w_2, D_w_3, D_w_4, D_w_5, D_w_6, D_w_7, D_w_8, D_x_0, D_x_1, D_x_2, D_x_3, D_x_4, D_x_5, D_x_6, D_x_7, D_x_8, D_y_0, D_y_1, D_y_2, D_y_3, D_y_4, D_y_5, D_y_6, D_y_7, D_y_8, D_z_0, D_z_1, D_z_2, D_z_3, D_z_4, D_z_5, D_z_6, D_z_7, D_z_8)
+
+
+def dcm_to_quat_jacobian(R):
+    """Jacobian of dcm_to_quat with respect to R: J[i, j] = d out_i / d R_j, rows = q (4) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: 31 (inverted).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 4x9 matrix, row-major semantics, d(q) / dR, row-major (4 outputs x 9 inputs).
+    """
+    return _run("dcm_to_quat_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- rotvec_to_quat_jacobian
+def _rotvec_to_quat_jacobian(phi0, phi1, phi2):
+    """Scalar body of rotvec_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    t2 = phi0**2 + phi1**2 + phi2**2
+    D_t2_0 = 2*phi0
+    D_t2_1 = 2*phi1
+    D_t2_2 = 2*phi2
+    # select u0, u1, u2, mh: |phi|^2 finite: unused
+    u0 = 0
+    u1 = 0
+    u2 = 0
+    mh = 0
+    # select D_u0_0, D_u0_1, D_u0_2, D_u1_0, D_u1_1, D_u1_2, D_u2_0, D_u2_1, D_u2_2: |phi|^2 finite: unused
+    D_u0_0 = 0
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u1_0 = 0
+    D_u1_1 = 0
+    D_u1_2 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = 0
+    # select D_root0, D_root1: Taylor | closed form
+    cond2_0 = (t2 < _ROTVEC_SMALL_F64)  # Taylor
+    taken2_1 = ca.logic_not(cond2_0)  # closed form
+    t2_safe2_1 = ca.if_else(taken2_1, t2, 1)
+    D_root0 = ca.if_else(cond2_0, 1, ca.sqrt(t2_safe2_1))
+    D_root1 = ca.if_else(cond2_0, 1, 1)
+    # select D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2: Taylor | closed form
+    cond3_0 = (t2 < _ROTVEC_SMALL_F64)  # Taylor
+    zt5 = t2*(1/192 - t2/15360) - 1/8
+    zt6 = t2*(1/1920 - t2/215040) - 1/48
+    zt7 = phi0*zt6
+    zt8 = t2*(t2/3840 - 1/48) + 1/2
+    zt9 = phi1*zt6
+    zt10 = phi2*zt6
+    taken3_1 = ca.logic_not(cond3_0)  # closed form
+    t2_safe3_1 = ca.if_else(taken3_1, t2, 1)
+    zt11 = D_root0/2
+    zt12 = ca.sin(zt11)
+    zt13 = zt12/D_root0
+    zt14 = zt13/4
+    zt15 = zt12/(2*D_root0**3)
+    zt16 = ca.cos(zt11)/(4*t2_safe3_1)
+    zt17 = -phi0*zt15 + phi0*zt16
+    zt18 = -phi1*zt15 + phi1*zt16
+    zt19 = -phi2*zt15 + phi2*zt16
+    D_w_0 = ca.if_else(cond3_0, D_t2_0*zt5, -D_t2_0*zt14)
+    D_w_1 = ca.if_else(cond3_0, D_t2_1*zt5, -D_t2_1*zt14)
+    D_w_2 = ca.if_else(cond3_0, D_t2_2*zt5, -D_t2_2*zt14)
+    D_x_0 = ca.if_else(cond3_0, D_t2_0*zt7 + zt8, D_t2_0*zt17 + zt13)
+    D_x_1 = ca.if_else(cond3_0, D_t2_1*zt7, D_t2_1*zt17)
+    D_x_2 = ca.if_else(cond3_0, D_t2_2*zt7, D_t2_2*zt17)
+    D_y_0 = ca.if_else(cond3_0, D_t2_0*zt9, D_t2_0*zt18)
+    D_y_1 = ca.if_else(cond3_0, D_t2_1*zt9 + zt8, D_t2_1*zt18 + zt13)
+    D_y_2 = ca.if_else(cond3_0, D_t2_2*zt9, D_t2_2*zt18)
+    D_z_0 = ca.if_else(cond3_0, D_t2_0*zt10, D_t2_0*zt19)
+    D_z_1 = ca.if_else(cond3_0, D_t2_1*zt10, D_t2_1*zt19)
+    D_z_2 = ca.if_else(cond3_0, D_t2_2*zt10 + zt8, D_t2_2*zt19 + zt13)
+    return (D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2)
+
+
+def rotvec_to_quat_jacobian(phi):
+    """Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite phi.  Seed equation: 29, 23.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dphi, row-major (4 outputs x 3 inputs).
+    """
+    return _run("rotvec_to_quat_jacobian", (phi,))
+
+
+# ---------------------------------------------------------------- rotvec_to_dcm_jacobian
+def _rotvec_to_dcm_jacobian(phi0, phi1, phi2):
+    """Scalar body of rotvec_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    qw, qx, qy, qz = _rotvec_to_quat(phi0, phi1, phi2)
+    J1phi_0_0, J1phi_0_1, J1phi_0_2, J1phi_1_0, J1phi_1_1, J1phi_1_2, J1phi_2_0, J1phi_2_1, J1phi_2_2, J1phi_3_0, J1phi_3_1, J1phi_3_2 = _rotvec_to_quat_jacobian(phi0, phi1, phi2)
+    J3q_0_0, J3q_0_1, J3q_0_2, J3q_0_3, J3q_1_0, J3q_1_1, J3q_1_2, J3q_1_3, J3q_2_0, J3q_2_1, J3q_2_2, J3q_2_3, J3q_3_0, J3q_3_1, J3q_3_2, J3q_3_3, J3q_4_0, J3q_4_1, J3q_4_2, J3q_4_3, J3q_5_0, J3q_5_1, J3q_5_2, J3q_5_3, J3q_6_0, J3q_6_1, J3q_6_2, J3q_6_3, J3q_7_0, J3q_7_1, J3q_7_2, J3q_7_3, J3q_8_0, J3q_8_1, J3q_8_2, J3q_8_3 = _quat_to_dcm_jacobian(qw, qx, qy, qz)
+    D_r0_0 = J1phi_0_0*J3q_0_0 + J1phi_1_0*J3q_0_1 + J1phi_2_0*J3q_0_2 + J1phi_3_0*J3q_0_3
+    D_r0_1 = J1phi_0_1*J3q_0_0 + J1phi_1_1*J3q_0_1 + J1phi_2_1*J3q_0_2 + J1phi_3_1*J3q_0_3
+    D_r0_2 = J1phi_0_2*J3q_0_0 + J1phi_1_2*J3q_0_1 + J1phi_2_2*J3q_0_2 + J1phi_3_2*J3q_0_3
+    D_r1_0 = J1phi_0_0*J3q_1_0 + J1phi_1_0*J3q_1_1 + J1phi_2_0*J3q_1_2 + J1phi_3_0*J3q_1_3
+    D_r1_1 = J1phi_0_1*J3q_1_0 + J1phi_1_1*J3q_1_1 + J1phi_2_1*J3q_1_2 + J1phi_3_1*J3q_1_3
+    D_r1_2 = J1phi_0_2*J3q_1_0 + J1phi_1_2*J3q_1_1 + J1phi_2_2*J3q_1_2 + J1phi_3_2*J3q_1_3
+    D_r2_0 = J1phi_0_0*J3q_2_0 + J1phi_1_0*J3q_2_1 + J1phi_2_0*J3q_2_2 + J1phi_3_0*J3q_2_3
+    D_r2_1 = J1phi_0_1*J3q_2_0 + J1phi_1_1*J3q_2_1 + J1phi_2_1*J3q_2_2 + J1phi_3_1*J3q_2_3
+    D_r2_2 = J1phi_0_2*J3q_2_0 + J1phi_1_2*J3q_2_1 + J1phi_2_2*J3q_2_2 + J1phi_3_2*J3q_2_3
+    D_r3_0 = J1phi_0_0*J3q_3_0 + J1phi_1_0*J3q_3_1 + J1phi_2_0*J3q_3_2 + J1phi_3_0*J3q_3_3
+    D_r3_1 = J1phi_0_1*J3q_3_0 + J1phi_1_1*J3q_3_1 + J1phi_2_1*J3q_3_2 + J1phi_3_1*J3q_3_3
+    D_r3_2 = J1phi_0_2*J3q_3_0 + J1phi_1_2*J3q_3_1 + J1phi_2_2*J3q_3_2 + J1phi_3_2*J3q_3_3
+    D_r4_0 = J1phi_0_0*J3q_4_0 + J1phi_1_0*J3q_4_1 + J1phi_2_0*J3q_4_2 + J1phi_3_0*J3q_4_3
+    D_r4_1 = J1phi_0_1*J3q_4_0 + J1phi_1_1*J3q_4_1 + J1phi_2_1*J3q_4_2 + J1phi_3_1*J3q_4_3
+    D_r4_2 = J1phi_0_2*J3q_4_0 + J1phi_1_2*J3q_4_1 + J1phi_2_2*J3q_4_2 + J1phi_3_2*J3q_4_3
+    D_r5_0 = J1phi_0_0*J3q_5_0 + J1phi_1_0*J3q_5_1 + J1phi_2_0*J3q_5_2 + J1phi_3_0*J3q_5_3
+    D_r5_1 = J1phi_0_1*J3q_5_0 + J1phi_1_1*J3q_5_1 + J1phi_2_1*J3q_5_2 + J1phi_3_1*J3q_5_3
+    D_r5_2 = J1phi_0_2*J3q_5_0 + J1phi_1_2*J3q_5_1 + J1phi_2_2*J3q_5_2 + J1phi_3_2*J3q_5_3
+    D_r6_0 = J1phi_0_0*J3q_6_0 + J1phi_1_0*J3q_6_1 + J1phi_2_0*J3q_6_2 + J1phi_3_0*J3q_6_3
+    D_r6_1 = J1phi_0_1*J3q_6_0 + J1phi_1_1*J3q_6_1 + J1phi_2_1*J3q_6_2 + J1phi_3_1*J3q_6_3
+    D_r6_2 = J1phi_0_2*J3q_6_0 + J1phi_1_2*J3q_6_1 + J1phi_2_2*J3q_6_2 + J1phi_3_2*J3q_6_3
+    D_r7_0 = J1phi_0_0*J3q_7_0 + J1phi_1_0*J3q_7_1 + J1phi_2_0*J3q_7_2 + J1phi_3_0*J3q_7_3
+    D_r7_1 = J1phi_0_1*J3q_7_0 + J1phi_1_1*J3q_7_1 + J1phi_2_1*J3q_7_2 + J1phi_3_1*J3q_7_3
+    D_r7_2 = J1phi_0_2*J3q_7_0 + J1phi_1_2*J3q_7_1 + J1phi_2_2*J3q_7_2 + J1phi_3_2*J3q_7_3
+    D_r8_0 = J1phi_0_0*J3q_8_0 + J1phi_1_0*J3q_8_1 + J1phi_2_0*J3q_8_2 + J1phi_3_0*J3q_8_3
+    D_r8_1 = J1phi_0_1*J3q_8_0 + J1phi_1_1*J3q_8_1 + J1phi_2_1*J3q_8_2 + J1phi_3_1*J3q_8_3
+    D_r8_2 = J1phi_0_2*J3q_8_0 + J1phi_1_2*J3q_8_1 + J1phi_2_2*J3q_8_2 + J1phi_3_2*J3q_8_3
+    return (D_r0_0, D_r0_1, D_r0_2, D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2, D_r4_0, D_r4_1, D_r4_2, D_r5_0, D_r5_1, D_r5_2, D_r6_0, D_r6_1, D_r6_2, D_r7_0, D_r7_1, D_r7_2, D_r8_0, D_r8_1, D_r8_2)
+
+
+def rotvec_to_dcm_jacobian(phi):
+    """Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite phi.  Seed equation: 22, 24, 37.
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dphi, row-major (9 outputs x 3 inputs).
+    """
+    return _run("rotvec_to_dcm_jacobian", (phi,))
+
+
+# ---------------------------------------------------------------- rotvec_to_dcm_small_jacobian
+def _rotvec_to_dcm_small_jacobian(phi0, phi1, phi2):
+    """Scalar body of rotvec_to_dcm_small_jacobian: row-major input entries -> row-major outputs."""
+    return (0, 0, 0, 0, 0, -1, 0, 1, 0, 0, 0, 1, 0, 0, 0, -1, 0, 0, 0, -1, 0, 1, 0, 0, 0, 0, 0)
+
+
+def rotvec_to_dcm_small_jacobian(phi):
+    """Jacobian of rotvec_to_dcm_small with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from rotvec_to_dcm_small's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: small |phi|.  Seed equation: 25 (approximation).
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis.
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dphi, row-major (9 outputs x 3 inputs).
+    """
+    return _run("rotvec_to_dcm_small_jacobian", (phi,))
+
+
+# ---------------------------------------------------------------- quat_to_rotvec_jacobian
+def _quat_to_rotvec_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_rotvec_jacobian: row-major input entries -> row-major outputs."""
+    # select a0, a1, a2, a3: w < 0 | w >= 0
+    cond0_0 = (q0 < 0)  # w < 0
+    a0 = ca.if_else(cond0_0, -q0, q0)
+    a1 = ca.if_else(cond0_0, -q1, q1)
+    a2 = ca.if_else(cond0_0, -q2, q2)
+    a3 = ca.if_else(cond0_0, -q3, q3)
+    # select D_a0_0, D_a0_1, D_a0_2, D_a0_3, D_a1_0, D_a1_1, D_a1_2, D_a1_3, D_a2_0, D_a2_1, D_a2_2, D_a2_3, D_a3_0, D_a3_1, D_a3_2, D_a3_3: w < 0 | w >= 0
+    cond1_0 = (q0 < 0)  # w < 0
+    D_a0_0 = ca.if_else(cond1_0, -1, 1)
+    D_a0_1 = ca.if_else(cond1_0, 0, 0)
+    D_a0_2 = ca.if_else(cond1_0, 0, 0)
+    D_a0_3 = ca.if_else(cond1_0, 0, 0)
+    D_a1_0 = ca.if_else(cond1_0, 0, 0)
+    D_a1_1 = ca.if_else(cond1_0, -1, 1)
+    D_a1_2 = ca.if_else(cond1_0, 0, 0)
+    D_a1_3 = ca.if_else(cond1_0, 0, 0)
+    D_a2_0 = ca.if_else(cond1_0, 0, 0)
+    D_a2_1 = ca.if_else(cond1_0, 0, 0)
+    D_a2_2 = ca.if_else(cond1_0, -1, 1)
+    D_a2_3 = ca.if_else(cond1_0, 0, 0)
+    D_a3_0 = ca.if_else(cond1_0, 0, 0)
+    D_a3_1 = ca.if_else(cond1_0, 0, 0)
+    D_a3_2 = ca.if_else(cond1_0, 0, 0)
+    D_a3_3 = ca.if_else(cond1_0, -1, 1)
+    zt0 = 2*a0
+    zt1 = 2*a1
+    zt2 = 2*a2
+    zt3 = 2*a3
+    ww = a0**2
+    vv = a1**2 + a2**2 + a3**2
+    D_ww_0 = D_a0_0*zt0
+    D_ww_1 = D_a0_1*zt0
+    D_ww_2 = D_a0_2*zt0
+    D_ww_3 = D_a0_3*zt0
+    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
+    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
+    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
+    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    n2r = vv + ww
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    u0 = a0*zt5
+    u1 = a1*zt5
+    u2 = a2*zt5
+    u3 = a3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    D_u0_0 = D_a0_0*zt7
+    D_u0_1 = D_a0_1*zt7
+    D_u0_2 = D_a0_2*zt7
+    D_u0_3 = D_a0_3*zt7
+    D_u1_0 = D_a1_0*zt7
+    D_u1_1 = D_a1_1*zt7
+    D_u1_2 = D_a1_2*zt7
+    D_u1_3 = D_a1_3*zt7
+    D_u2_0 = D_a2_0*zt7
+    D_u2_1 = D_a2_1*zt7
+    D_u2_2 = D_a2_2*zt7
+    D_u2_3 = D_a2_3*zt7
+    D_u3_0 = D_a3_0*zt7
+    D_u3_1 = D_a3_1*zt7
+    D_u3_2 = D_a3_2*zt7
+    D_u3_3 = D_a3_3*zt7
+    # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
+    cond4_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    b0 = ca.if_else(cond4_0, a0, u0)
+    b1 = ca.if_else(cond4_0, a1, u1)
+    b2 = ca.if_else(cond4_0, a2, u2)
+    b3 = ca.if_else(cond4_0, a3, u3)
+    w2 = ca.if_else(cond4_0, ww, u0**2)
+    s2 = ca.if_else(cond4_0, vv, u1**2 + u2**2 + u3**2)
+    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_w2_0, D_w2_1, D_w2_2, D_w2_3, D_s2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
+    cond5_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = 2*u0
+    zt9 = 2*u1
+    zt10 = 2*u2
+    zt11 = 2*u3
+    D_b0_0 = ca.if_else(cond5_0, D_a0_0, D_u0_0)
+    D_b0_1 = ca.if_else(cond5_0, D_a0_1, D_u0_1)
+    D_b0_2 = ca.if_else(cond5_0, D_a0_2, D_u0_2)
+    D_b0_3 = ca.if_else(cond5_0, D_a0_3, D_u0_3)
+    D_b1_0 = ca.if_else(cond5_0, D_a1_0, D_u1_0)
+    D_b1_1 = ca.if_else(cond5_0, D_a1_1, D_u1_1)
+    D_b1_2 = ca.if_else(cond5_0, D_a1_2, D_u1_2)
+    D_b1_3 = ca.if_else(cond5_0, D_a1_3, D_u1_3)
+    D_b2_0 = ca.if_else(cond5_0, D_a2_0, D_u2_0)
+    D_b2_1 = ca.if_else(cond5_0, D_a2_1, D_u2_1)
+    D_b2_2 = ca.if_else(cond5_0, D_a2_2, D_u2_2)
+    D_b2_3 = ca.if_else(cond5_0, D_a2_3, D_u2_3)
+    D_b3_0 = ca.if_else(cond5_0, D_a3_0, D_u3_0)
+    D_b3_1 = ca.if_else(cond5_0, D_a3_1, D_u3_1)
+    D_b3_2 = ca.if_else(cond5_0, D_a3_2, D_u3_2)
+    D_b3_3 = ca.if_else(cond5_0, D_a3_3, D_u3_3)
+    D_w2_0 = ca.if_else(cond5_0, D_ww_0, D_u0_0*zt8)
+    D_w2_1 = ca.if_else(cond5_0, D_ww_1, D_u0_1*zt8)
+    D_w2_2 = ca.if_else(cond5_0, D_ww_2, D_u0_2*zt8)
+    D_w2_3 = ca.if_else(cond5_0, D_ww_3, D_u0_3*zt8)
+    D_s2_0 = ca.if_else(cond5_0, D_vv_0, D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11)
+    D_s2_1 = ca.if_else(cond5_0, D_vv_1, D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11)
+    D_s2_2 = ca.if_else(cond5_0, D_vv_2, D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11)
+    D_s2_3 = ca.if_else(cond5_0, D_vv_3, D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11)
+    # select f, D_root0: Taylor | closed form
+    cond6_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
+    b0_safe6_0 = ca.if_else(cond6_0, b0, 1)
+    w2_safe6_0 = ca.if_else(cond6_0, w2, 1)
+    zt12 = s2/w2_safe6_0
+    taken6_1 = ca.logic_not(cond6_0)  # closed form
+    s2_safe6_1 = ca.if_else(taken6_1, s2, 1)
+    zt13 = ca.sqrt(s2_safe6_1)
+    f = ca.if_else(cond6_0, 2*(zt12*(zt12/5 - 1/3) + 1)/b0_safe6_0, 2*ca.atan2(zt13, b0)/zt13)
+    D_root0 = ca.if_else(cond6_0, 1, zt13)
+    # select D_f_0, D_f_1, D_f_2, D_f_3: Taylor | closed form
+    cond7_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
+    b0_safe7_0 = ca.if_else(cond7_0, b0, 1)
+    w2_safe7_0 = ca.if_else(cond7_0, w2, 1)
+    zt14 = 1/w2_safe7_0
+    zt15 = s2*zt14
+    zt16 = 2*(zt15*(zt15/5 - 1/3) + 1)/b0_safe7_0**2
+    zt17 = 1/b0_safe7_0
+    zt18 = zt15*(zt15*(4*zt15/9 - 3/7) + 2/5) - 1/3
+    zt19 = 2*s2*zt17*zt18/w2_safe7_0**2
+    taken7_1 = ca.logic_not(cond7_0)  # closed form
+    s2_safe7_1 = ca.if_else(taken7_1, s2, 1)
+    zt20 = 1/(b0**2 + s2_safe7_1)
+    zt21 = 2*zt20
+    zt22 = b0*zt20/s2_safe7_1 - ca.atan2(D_root0, b0)/D_root0**3
+    D_f_0 = ca.if_else(cond7_0, -D_b0_0*zt16 + 2*D_s2_0*zt14*zt17*zt18 - D_w2_0*zt19, -D_b0_0*zt21 + D_s2_0*zt22)
+    D_f_1 = ca.if_else(cond7_0, -D_b0_1*zt16 + 2*D_s2_1*zt14*zt17*zt18 - D_w2_1*zt19, -D_b0_1*zt21 + D_s2_1*zt22)
+    D_f_2 = ca.if_else(cond7_0, -D_b0_2*zt16 + 2*D_s2_2*zt14*zt17*zt18 - D_w2_2*zt19, -D_b0_2*zt21 + D_s2_2*zt22)
+    D_f_3 = ca.if_else(cond7_0, -D_b0_3*zt16 + 2*D_s2_3*zt14*zt17*zt18 - D_w2_3*zt19, -D_b0_3*zt21 + D_s2_3*zt22)
+    return (D_b1_0*f + D_f_0*b1, D_b1_1*f + D_f_1*b1, D_b1_2*f + D_f_2*b1, D_b1_3*f + D_f_3*b1, D_b2_0*f + D_f_0*b2, D_b2_1*f + D_f_1*b2, D_b2_2*f + D_f_2*b2, D_b2_3*f + D_f_3*b2, D_b3_0*f + D_f_0*b3, D_b3_1*f + D_f_1*b3, D_b3_2*f + D_f_2*b3, D_b3_3*f + D_f_3*b3)
+
+
+def quat_to_rotvec_jacobian(q):
+    """Jacobian of quat_to_rotvec with respect to q: J[i, j] = d out_i / d q_j, rows = phi (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 29, 30 (inverted).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(phi) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_rotvec_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_rotvec_jacobian
+def _dcm_to_rotvec_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_rotvec_jacobian: row-major input entries -> row-major outputs."""
+    qw, qx, qy, qz = _dcm_to_quat(R00, R01, R02, R10, R11, R12, R20, R21, R22)
+    J1R_0_0, J1R_0_1, J1R_0_2, J1R_0_3, J1R_0_4, J1R_0_5, J1R_0_6, J1R_0_7, J1R_0_8, J1R_1_0, J1R_1_1, J1R_1_2, J1R_1_3, J1R_1_4, J1R_1_5, J1R_1_6, J1R_1_7, J1R_1_8, J1R_2_0, J1R_2_1, J1R_2_2, J1R_2_3, J1R_2_4, J1R_2_5, J1R_2_6, J1R_2_7, J1R_2_8, J1R_3_0, J1R_3_1, J1R_3_2, J1R_3_3, J1R_3_4, J1R_3_5, J1R_3_6, J1R_3_7, J1R_3_8 = _dcm_to_quat_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22)
+    J3q_0_0, J3q_0_1, J3q_0_2, J3q_0_3, J3q_1_0, J3q_1_1, J3q_1_2, J3q_1_3, J3q_2_0, J3q_2_1, J3q_2_2, J3q_2_3 = _quat_to_rotvec_jacobian(qw, qx, qy, qz)
+    D_p0_0 = J1R_0_0*J3q_0_0 + J1R_1_0*J3q_0_1 + J1R_2_0*J3q_0_2 + J1R_3_0*J3q_0_3
+    D_p0_1 = J1R_0_1*J3q_0_0 + J1R_1_1*J3q_0_1 + J1R_2_1*J3q_0_2 + J1R_3_1*J3q_0_3
+    D_p0_2 = J1R_0_2*J3q_0_0 + J1R_1_2*J3q_0_1 + J1R_2_2*J3q_0_2 + J1R_3_2*J3q_0_3
+    D_p0_3 = J1R_0_3*J3q_0_0 + J1R_1_3*J3q_0_1 + J1R_2_3*J3q_0_2 + J1R_3_3*J3q_0_3
+    D_p0_4 = J1R_0_4*J3q_0_0 + J1R_1_4*J3q_0_1 + J1R_2_4*J3q_0_2 + J1R_3_4*J3q_0_3
+    D_p0_5 = J1R_0_5*J3q_0_0 + J1R_1_5*J3q_0_1 + J1R_2_5*J3q_0_2 + J1R_3_5*J3q_0_3
+    D_p0_6 = J1R_0_6*J3q_0_0 + J1R_1_6*J3q_0_1 + J1R_2_6*J3q_0_2 + J1R_3_6*J3q_0_3
+    D_p0_7 = J1R_0_7*J3q_0_0 + J1R_1_7*J3q_0_1 + J1R_2_7*J3q_0_2 + J1R_3_7*J3q_0_3
+    D_p0_8 = J1R_0_8*J3q_0_0 + J1R_1_8*J3q_0_1 + J1R_2_8*J3q_0_2 + J1R_3_8*J3q_0_3
+    D_p1_0 = J1R_0_0*J3q_1_0 + J1R_1_0*J3q_1_1 + J1R_2_0*J3q_1_2 + J1R_3_0*J3q_1_3
+    D_p1_1 = J1R_0_1*J3q_1_0 + J1R_1_1*J3q_1_1 + J1R_2_1*J3q_1_2 + J1R_3_1*J3q_1_3
+    D_p1_2 = J1R_0_2*J3q_1_0 + J1R_1_2*J3q_1_1 + J1R_2_2*J3q_1_2 + J1R_3_2*J3q_1_3
+    D_p1_3 = J1R_0_3*J3q_1_0 + J1R_1_3*J3q_1_1 + J1R_2_3*J3q_1_2 + J1R_3_3*J3q_1_3
+    D_p1_4 = J1R_0_4*J3q_1_0 + J1R_1_4*J3q_1_1 + J1R_2_4*J3q_1_2 + J1R_3_4*J3q_1_3
+    D_p1_5 = J1R_0_5*J3q_1_0 + J1R_1_5*J3q_1_1 + J1R_2_5*J3q_1_2 + J1R_3_5*J3q_1_3
+    D_p1_6 = J1R_0_6*J3q_1_0 + J1R_1_6*J3q_1_1 + J1R_2_6*J3q_1_2 + J1R_3_6*J3q_1_3
+    D_p1_7 = J1R_0_7*J3q_1_0 + J1R_1_7*J3q_1_1 + J1R_2_7*J3q_1_2 + J1R_3_7*J3q_1_3
+    D_p1_8 = J1R_0_8*J3q_1_0 + J1R_1_8*J3q_1_1 + J1R_2_8*J3q_1_2 + J1R_3_8*J3q_1_3
+    D_p2_0 = J1R_0_0*J3q_2_0 + J1R_1_0*J3q_2_1 + J1R_2_0*J3q_2_2 + J1R_3_0*J3q_2_3
+    D_p2_1 = J1R_0_1*J3q_2_0 + J1R_1_1*J3q_2_1 + J1R_2_1*J3q_2_2 + J1R_3_1*J3q_2_3
+    D_p2_2 = J1R_0_2*J3q_2_0 + J1R_1_2*J3q_2_1 + J1R_2_2*J3q_2_2 + J1R_3_2*J3q_2_3
+    D_p2_3 = J1R_0_3*J3q_2_0 + J1R_1_3*J3q_2_1 + J1R_2_3*J3q_2_2 + J1R_3_3*J3q_2_3
+    D_p2_4 = J1R_0_4*J3q_2_0 + J1R_1_4*J3q_2_1 + J1R_2_4*J3q_2_2 + J1R_3_4*J3q_2_3
+    D_p2_5 = J1R_0_5*J3q_2_0 + J1R_1_5*J3q_2_1 + J1R_2_5*J3q_2_2 + J1R_3_5*J3q_2_3
+    D_p2_6 = J1R_0_6*J3q_2_0 + J1R_1_6*J3q_2_1 + J1R_2_6*J3q_2_2 + J1R_3_6*J3q_2_3
+    D_p2_7 = J1R_0_7*J3q_2_0 + J1R_1_7*J3q_2_1 + J1R_2_7*J3q_2_2 + J1R_3_7*J3q_2_3
+    D_p2_8 = J1R_0_8*J3q_2_0 + J1R_1_8*J3q_2_1 + J1R_2_8*J3q_2_2 + J1R_3_8*J3q_2_3
+    return (D_p0_0, D_p0_1, D_p0_2, D_p0_3, D_p0_4, D_p0_5, D_p0_6, D_p0_7, D_p0_8, D_p1_0, D_p1_1, D_p1_2, D_p1_3, D_p1_4, D_p1_5, D_p1_6, D_p1_7, D_p1_8, D_p2_0, D_p2_1, D_p2_2, D_p2_3, D_p2_4, D_p2_5, D_p2_6, D_p2_7, D_p2_8)
+
+
+def dcm_to_rotvec_jacobian(R):
+    """Jacobian of dcm_to_rotvec with respect to R: J[i, j] = d out_i / d R_j, rows = phi (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rotvec's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: 24 (inverted).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(phi) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_rotvec_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_xyz_to_dcm_jacobian
+def _euler_xyz_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xyz_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt14 = zt0*zt1
+    zt2 = zt14
+    zt3 = ca.sin(angles2)
+    zt4 = ca.cos(angles1)
+    zt5 = zt3*zt4
+    zt6 = zt0*zt3
+    zt7 = zt1*zt4
+    zt8 = ca.sin(angles0)
+    zt9 = ca.cos(angles0)
+    zt10 = zt14*zt9 - zt3*zt8
+    zt11 = zt1*zt9 - zt6*zt8
+    zt12 = zt1*zt8 + zt6*zt9
+    zt13 = zt2*zt8 + zt3*zt9
+    return (0, -zt2, -zt5, 0, zt6, -zt7, 0, zt4, 0, zt10, zt7*zt8, zt11, -zt12, -zt5*zt8, -zt13, -zt4*zt9, zt0*zt8, 0, zt13, -zt7*zt9, zt12, zt11, zt5*zt9, zt10, -zt4*zt8, -zt0*zt9, 0)
+
+
+def euler_xyz_to_dcm_jacobian(angles):
+    """Jacobian of euler_xyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_xyz_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_xyz_to_quat_jacobian
+def _euler_xyz_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xyz_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles1/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.sin(zt0)/2
+    zt10 = ca.cos(zt5)
+    zt26 = zt10*zt4
+    zt11 = ca.sin(zt3)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 - zt8
+    zt15 = zt7*zt9
+    zt16 = zt12*zt2
+    zt17 = zt11*zt6
+    zt18 = zt17*zt2
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = -zt18 - zt20
+    zt22 = zt17*zt9
+    zt23 = -zt22 + zt25*zt26
+    zt24 = -zt15 + zt16
+    return (zt14, -zt15 - zt16, zt21, zt23, -zt18 + zt20, zt24, zt21, zt19*zt2 + zt22, zt14, zt24, -zt13 + zt8, zt23)
+
+
+def euler_xyz_to_quat_jacobian(angles):
+    """Jacobian of euler_xyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyz_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_xyz_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xyz_jacobian
+def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xyz_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q2
+    zt0 = 2*p1
+    p2 = q1 + q3
+    zt1 = 2*p2
+    m1 = q0 - q2
+    zt2 = 2*m1
+    m2 = q1 - q3
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = zt1
+    D_sPr_2 = zt0
+    D_sPr_3 = zt1
+    D_sMr_0 = zt2
+    D_sMr_1 = zt3
+    D_sMr_2 = -zt2
+    D_sMr_3 = -zt3
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u2
+    zt9 = u1 + u3
+    zt10 = u0 - u2
+    zt11 = u1 - u3
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u2
+    zt14 = zt12 + zt13
+    zt15 = 2*u1
+    zt16 = 2*u3
+    zt17 = zt15 + zt16
+    zt18 = zt12 - zt13
+    zt19 = zt15 - zt16
+    zt20 = -zt18
+    zt21 = -zt19
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
+    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 - D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, -1, D_u1_3 - D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = zt42*zt44
+    zt46 = -zt43
+    zt47 = zt44*zt46
+    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
+    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
+    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
+    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_xyz_jacobian(q):
+    """Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_xyz_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_xyz_jacobian
+def _dcm_to_euler_xyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_xyz_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = -R01
+    x3 = R00
+    y1 = -R12
+    x1 = R22
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_5 = -y1*zt1
+    D_n1_8 = x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R02**2 + n1**2)
+    zt4 = R02*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -x3_safe1_1*zt2, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, n1*zt3, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_5*zt4, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_8*zt4, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R10*s3 + R11*c3
+    zt6 = R20*s3 + R21*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt5*zt7
+    zt9 = -zt6*zt7
+    zt10 = R11*zt9 + R21*zt8
+    zt11 = R10*zt9 + R20*zt8
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + s3*zt9
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 + c3*zt9
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_xyz_jacobian(R):
+    """Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_xyz_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_xzy_to_dcm_jacobian
+def _euler_xzy_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xzy_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = zt0*zt1
+    zt3 = ca.sin(angles2)
+    zt4 = ca.cos(angles1)
+    zt5 = zt3*zt4
+    zt6 = zt0*zt3
+    zt7 = zt1*zt4
+    zt8 = ca.cos(angles0)
+    zt9 = ca.sin(angles0)
+    zt10 = zt2*zt9 - zt3*zt8
+    zt11 = zt1*zt9 - zt6*zt8
+    zt12 = -zt1*zt8 - zt6*zt9
+    zt13 = zt2*zt8 + zt3*zt9
+    return (0, -zt2, -zt5, 0, -zt4, 0, 0, -zt6, zt7, -zt10, zt7*zt8, zt11, -zt4*zt9, -zt0*zt8, 0, zt12, zt5*zt8, zt13, zt13, zt7*zt9, zt12, zt4*zt8, -zt0*zt9, 0, -zt11, zt5*zt9, zt10)
+
+
+def euler_xzy_to_dcm_jacobian(angles):
+    """Jacobian of euler_xzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_xzy_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_xzy_to_quat_jacobian
+def _euler_xzy_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xzy_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = zt1*zt3
+    zt5 = angles2/2
+    zt6 = ca.cos(zt5)
+    zt25 = zt6/2
+    zt7 = zt25
+    zt8 = zt4*zt7
+    zt9 = ca.sin(zt5)/2
+    zt10 = ca.cos(zt2)
+    zt26 = zt1*zt10
+    zt11 = ca.sin(zt0)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 + zt8
+    zt15 = zt4*zt9
+    zt16 = zt12*zt7
+    zt17 = zt11*zt3
+    zt18 = zt17*zt7
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = zt18 - zt20
+    zt22 = zt17*zt9
+    zt23 = zt19*zt7 + zt22
+    zt24 = -zt15 - zt16
+    return (-zt14, zt15 - zt16, zt21, zt23, -zt18 - zt20, zt24, zt24, -zt13 - zt8, zt23, -zt21, -zt22 + zt25*zt26, zt14)
+
+
+def euler_xzy_to_quat_jacobian(angles):
+    """Jacobian of euler_xzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzy_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_xzy_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xzy_jacobian
+def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xzy_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q3
+    zt0 = 2*p1
+    p2 = q1 - q2
+    zt1 = 2*p2
+    m1 = q0 - q3
+    zt2 = 2*m1
+    m2 = q1 + q2
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = zt1
+    D_sPr_2 = -zt1
+    D_sPr_3 = zt0
+    D_sMr_0 = zt2
+    D_sMr_1 = zt3
+    D_sMr_2 = zt3
+    D_sMr_3 = -zt2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u3
+    zt9 = u1 - u2
+    zt10 = u0 - u3
+    zt11 = u1 + u2
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u3
+    zt14 = zt12 + zt13
+    zt15 = 2*u1
+    zt16 = 2*u2
+    zt17 = zt15 - zt16
+    zt18 = -zt17
+    zt19 = zt12 - zt13
+    zt20 = zt15 + zt16
+    zt21 = -zt19
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u2_0)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u2_1)
+    D_P2_2 = ca.if_else(cond3_0, -1, D_u1_2 - D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 - D_u2_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
+    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = P1_safe4_2*zt44
+    zt46 = P2_safe4_2*zt44
+    zt47 = zt42*zt45 + zt43*zt46
+    zt48 = zt42*zt44
+    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
+    zt50 = -zt42*zt46 + zt43*zt45
+    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_xzy_jacobian(q):
+    """Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_xzy_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_xzy_jacobian
+def _dcm_to_euler_xzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_xzy_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R02
+    x3 = R00
+    y1 = R21
+    x1 = R11
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_4 = x1*zt1
+    D_n1_7 = y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R01**2 + n1**2)
+    zt4 = R01*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_4*zt4, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_7*zt4, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R10*s3 - R12*c3
+    zt6 = -R20*s3 + R22*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = -zt5
+    zt10 = -R12*zt8 + R22*zt7*zt9
+    zt11 = zt7*zt9
+    zt12 = R10*zt8 - R20*zt11
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt12
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt12
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt12
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt12 + s3*zt8
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt12
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt12 - c3*zt8
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_xzy_jacobian(R):
+    """Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_xzy_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_yxz_to_dcm_jacobian
+def _euler_yxz_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yxz_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles2)
+    zt2 = zt0*zt1
+    zt3 = ca.sin(angles1)
+    zt4 = ca.sin(angles2)
+    zt5 = ca.cos(angles0)
+    zt14 = zt4*zt5
+    zt6 = -zt14*zt3 + zt2
+    zt7 = ca.cos(angles1)
+    zt8 = zt0*zt4
+    zt9 = zt14
+    zt10 = zt2*zt3 - zt9
+    zt11 = zt1*zt5
+    zt12 = zt11*zt3 + zt8
+    zt13 = -zt11 - zt3*zt8
+    return (-zt6, zt7*zt8, zt10, zt12, zt2*zt7, zt13, zt5*zt7, -zt0*zt3, 0, 0, -zt3*zt4, zt1*zt7, 0, -zt1*zt3, -zt4*zt7, 0, -zt7, 0, zt13, zt7*zt9, zt12, -zt10, zt11*zt7, zt6, -zt0*zt7, -zt3*zt5, 0)
+
+
+def euler_yxz_to_dcm_jacobian(angles):
+    """Jacobian of euler_yxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_yxz_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_yxz_to_quat_jacobian
+def _euler_yxz_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yxz_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = zt1*zt3
+    zt5 = angles2/2
+    zt6 = ca.cos(zt5)
+    zt25 = zt6/2
+    zt7 = zt25
+    zt8 = zt4*zt7
+    zt9 = ca.sin(zt5)/2
+    zt10 = ca.cos(zt2)
+    zt26 = zt1*zt10
+    zt11 = ca.sin(zt0)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 + zt8
+    zt15 = zt4*zt9
+    zt16 = zt12*zt7
+    zt17 = zt11*zt3
+    zt18 = zt17*zt7
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = zt18 - zt20
+    zt22 = zt17*zt9
+    zt23 = zt19*zt7 + zt22
+    zt24 = -zt15 - zt16
+    return (-zt14, zt15 - zt16, zt21, -zt21, -zt22 + zt25*zt26, zt14, zt23, -zt18 - zt20, zt24, zt24, -zt13 - zt8, zt23)
+
+
+def euler_yxz_to_quat_jacobian(angles):
+    """Jacobian of euler_yxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxz_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_yxz_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yxz_jacobian
+def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yxz_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q1
+    zt0 = 2*p1
+    p2 = q2 - q3
+    zt1 = 2*p2
+    m1 = q0 - q1
+    zt2 = 2*m1
+    m2 = q2 + q3
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = zt0
+    D_sPr_2 = zt1
+    D_sPr_3 = -zt1
+    D_sMr_0 = zt2
+    D_sMr_1 = -zt2
+    D_sMr_2 = zt3
+    D_sMr_3 = zt3
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u1
+    zt9 = u2 - u3
+    zt10 = u0 - u1
+    zt11 = u2 + u3
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u1
+    zt14 = zt12 + zt13
+    zt15 = 2*u2
+    zt16 = 2*u3
+    zt17 = zt15 - zt16
+    zt18 = -zt17
+    zt19 = zt12 - zt13
+    zt20 = -zt19
+    zt21 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 - D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 - D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 - D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, -1, D_u2_3 - D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = P1_safe4_2*zt44
+    zt46 = P2_safe4_2*zt44
+    zt47 = zt42*zt45 + zt43*zt46
+    zt48 = zt42*zt44
+    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
+    zt50 = -zt42*zt46 + zt43*zt45
+    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_yxz_jacobian(q):
+    """Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_yxz_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_yxz_jacobian
+def _dcm_to_euler_yxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_yxz_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R10
+    x3 = R11
+    y1 = R02
+    x1 = R22
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_2 = y1*zt1
+    D_n1_8 = x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R12**2 + n1**2)
+    zt4 = R12*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_2*zt4, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_8*zt4, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R00*c3 - R01*s3
+    zt6 = R20*c3 - R21*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R00*zt8 - R20*zt9
+    zt11 = -R01*zt8 + R21*zt5*zt7
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 - s3*zt8
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_yxz_jacobian(R):
+    """Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_yxz_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_yzx_to_dcm_jacobian
+def _euler_yzx_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yzx_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles1)
+    zt2 = zt0*zt1
+    zt3 = ca.sin(angles1)
+    zt4 = ca.cos(angles0)
+    zt5 = zt3*zt4
+    zt6 = ca.sin(angles2)
+    zt7 = zt4*zt6
+    zt8 = ca.cos(angles2)
+    zt9 = zt0*zt8
+    zt10 = zt3*zt9 + zt7
+    zt11 = zt5*zt6 + zt9
+    zt12 = zt0*zt6
+    zt13 = -zt12*zt3 + zt4*zt8
+    zt14 = -zt12 + zt3*zt4*zt8
+    return (-zt2, -zt5, 0, zt10, -zt1*zt4*zt8, zt11, zt13, zt1*zt7, zt14, 0, zt1, 0, 0, -zt3*zt8, -zt1*zt6, 0, zt3*zt6, -zt1*zt8, -zt1*zt4, zt0*zt3, 0, zt14, zt2*zt8, zt13, -zt11, -zt2*zt6, -zt10)
+
+
+def euler_yzx_to_dcm_jacobian(angles):
+    """Jacobian of euler_yzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_yzx_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_yzx_to_quat_jacobian
+def _euler_yzx_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yzx_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles1/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.sin(zt0)/2
+    zt10 = ca.cos(zt5)
+    zt26 = zt10*zt4
+    zt11 = ca.sin(zt3)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 - zt8
+    zt15 = zt7*zt9
+    zt16 = zt12*zt2
+    zt17 = zt11*zt6
+    zt18 = zt17*zt2
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = -zt18 - zt20
+    zt22 = -zt15 + zt16
+    zt23 = zt17*zt9
+    zt24 = -zt23 + zt25*zt26
+    return (zt14, -zt15 - zt16, zt21, zt22, -zt13 + zt8, zt24, zt24, -zt18 + zt20, zt22, zt21, zt19*zt2 + zt23, zt14)
+
+
+def euler_yzx_to_quat_jacobian(angles):
+    """Jacobian of euler_yzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzx_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_yzx_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yzx_jacobian
+def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yzx_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q3
+    zt0 = 2*p1
+    p2 = q1 + q2
+    zt1 = 2*p2
+    m1 = q0 - q3
+    zt2 = 2*m1
+    m2 = -q1 + q2
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = zt1
+    D_sPr_2 = zt1
+    D_sPr_3 = zt0
+    D_sMr_0 = zt2
+    D_sMr_1 = -zt3
+    D_sMr_2 = zt3
+    D_sMr_3 = -zt2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u3
+    zt9 = u1 + u2
+    zt10 = u0 - u3
+    zt11 = -u1 + u2
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u3
+    zt14 = zt12 + zt13
+    zt15 = 2*u1
+    zt16 = 2*u2
+    zt17 = zt15 + zt16
+    zt18 = zt12 - zt13
+    zt19 = zt15 - zt16
+    zt20 = -zt19
+    zt21 = -zt18
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
+    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u2_0)
+    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u2_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, -D_u1_2 + D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3 + D_u2_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = zt42*zt44
+    zt46 = -zt43
+    zt47 = zt44*zt46
+    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
+    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
+    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
+    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_yzx_jacobian(q):
+    """Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_yzx_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_yzx_jacobian
+def _dcm_to_euler_yzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_yzx_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = -R12
+    x3 = R11
+    y1 = -R20
+    x1 = R00
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_0 = x1*zt1
+    D_n1_6 = -y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R10**2 + n1**2)
+    zt4 = R10*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -x3_safe1_1*zt2, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_0*zt4, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, n1*zt3, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_6*zt4, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R01*s3 + R02*c3
+    zt6 = R21*s3 + R22*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = -zt5*zt7
+    zt10 = R02*zt8 + R22*zt9
+    zt11 = R01*zt8 + R21*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 + s3*zt8
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + c3*zt8
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_yzx_jacobian(R):
+    """Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_yzx_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_zxy_to_dcm_jacobian
+def _euler_zxy_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zxy_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles2)
+    zt2 = zt0*zt1
+    zt3 = ca.sin(angles1)
+    zt4 = ca.sin(angles2)
+    zt5 = ca.cos(angles0)
+    zt15 = zt1*zt5
+    zt6 = zt4*zt5
+    zt7 = zt2 + zt3*zt6
+    zt8 = ca.cos(angles1)
+    zt9 = zt0*zt4
+    zt10 = zt2*zt3 + zt6
+    zt11 = zt5*zt8
+    zt12 = zt0*zt3
+    zt13 = zt15*zt3 - zt9
+    zt14 = -zt12*zt4 + zt15
+    return (-zt7, -zt8*zt9, -zt10, -zt11, zt12, 0, zt13, zt2*zt8, zt14, zt14, zt6*zt8, zt13, -zt0*zt8, -zt3*zt5, 0, zt10, -zt1*zt11, zt7, 0, zt3*zt4, -zt1*zt8, 0, zt8, 0, 0, -zt1*zt3, -zt4*zt8)
+
+
+def euler_zxy_to_dcm_jacobian(angles):
+    """Jacobian of euler_zxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: 35.
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_zxy_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_zxy_to_quat_jacobian
+def _euler_zxy_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zxy_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles1/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.sin(zt0)/2
+    zt10 = ca.cos(zt5)
+    zt26 = zt10*zt4
+    zt11 = ca.sin(zt3)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 - zt8
+    zt15 = zt7*zt9
+    zt16 = zt12*zt2
+    zt17 = zt11*zt6
+    zt18 = zt17*zt2
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = -zt18 - zt20
+    zt22 = zt17*zt9
+    zt23 = -zt15 + zt16
+    zt24 = -zt22 + zt25*zt26
+    return (zt14, -zt15 - zt16, zt21, zt21, zt19*zt2 + zt22, zt14, zt23, -zt13 + zt8, zt24, zt24, -zt18 + zt20, zt23)
+
+
+def euler_zxy_to_quat_jacobian(angles):
+    """Jacobian of euler_zxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxy_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: 36.
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_zxy_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zxy_jacobian
+def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zxy_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q1
+    zt0 = 2*p1
+    p2 = q2 + q3
+    zt1 = 2*p2
+    m1 = q0 - q1
+    zt2 = 2*m1
+    m2 = -q2 + q3
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = zt0
+    D_sPr_2 = zt1
+    D_sPr_3 = zt1
+    D_sMr_0 = zt2
+    D_sMr_1 = -zt2
+    D_sMr_2 = -zt3
+    D_sMr_3 = zt3
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u1
+    zt9 = u2 + u3
+    zt10 = u0 - u1
+    zt11 = -u2 + u3
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u1
+    zt14 = zt12 + zt13
+    zt15 = 2*u2
+    zt16 = 2*u3
+    zt17 = zt15 + zt16
+    zt18 = zt12 - zt13
+    zt19 = -zt18
+    zt20 = zt15 - zt16
+    zt21 = -zt20
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0 + D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1 + D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2 + D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, -D_u2_3 + D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = zt42*zt44
+    zt46 = -zt43
+    zt47 = zt44*zt46
+    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
+    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
+    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
+    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_zxy_jacobian(q):
+    """Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_zxy_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_zxy_jacobian
+def _dcm_to_euler_zxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_zxy_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = -R20
+    x3 = R22
+    y1 = -R01
+    x1 = R11
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_1 = -y1*zt1
+    D_n1_4 = x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R21**2 + n1**2)
+    zt4 = R21*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -x3_safe1_1*zt2, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_1*zt4, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -D_n1_4*zt4, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, n1*zt3, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R00*c3 + R02*s3
+    zt6 = R10*c3 + R12*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = -zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R00*zt8 + R10*zt9
+    zt11 = R02*zt8 + R12*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + s3*zt8
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + c3*zt9
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11 + s3*zt9
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_zxy_jacobian(R):
+    """Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: 35 (inverted).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_zxy_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_zyx_to_dcm_jacobian
+def _euler_zyx_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zyx_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles1)
+    zt2 = zt0*zt1
+    zt3 = ca.sin(angles1)
+    zt4 = ca.cos(angles0)
+    zt5 = zt3*zt4
+    zt6 = ca.cos(angles2)
+    zt7 = zt4*zt6
+    zt8 = ca.sin(angles2)
+    zt15 = zt4*zt8
+    zt9 = zt0*zt8
+    zt10 = -zt3*zt9 - zt7
+    zt11 = zt5*zt6 + zt9
+    zt12 = zt0*zt6
+    zt13 = zt12*zt3 - zt15
+    zt14 = zt12 - zt5*zt8
+    return (-zt2, -zt5, 0, zt10, zt1*zt15, zt11, -zt13, zt1*zt7, zt14, zt1*zt4, -zt0*zt3, 0, -zt14, zt2*zt8, zt13, zt11, zt2*zt6, zt10, 0, -zt1, 0, 0, -zt3*zt8, zt1*zt6, 0, -zt3*zt6, -zt1*zt8)
+
+
+def euler_zyx_to_dcm_jacobian(angles):
+    """Jacobian of euler_zyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_zyx_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_zyx_to_quat_jacobian
+def _euler_zyx_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zyx_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = zt1*zt3
+    zt5 = angles2/2
+    zt6 = ca.cos(zt5)
+    zt25 = zt6/2
+    zt7 = zt25
+    zt8 = zt4*zt7
+    zt9 = ca.sin(zt5)/2
+    zt10 = ca.cos(zt2)
+    zt26 = zt1*zt10
+    zt11 = ca.sin(zt0)
+    zt12 = zt10*zt11
+    zt13 = zt12*zt9
+    zt14 = -zt13 + zt8
+    zt15 = zt4*zt9
+    zt16 = zt12*zt7
+    zt17 = zt11*zt3
+    zt18 = zt17*zt7
+    zt19 = zt26
+    zt20 = zt19*zt9
+    zt21 = zt18 - zt20
+    zt22 = -zt15 - zt16
+    zt23 = zt17*zt9
+    zt24 = zt19*zt7 + zt23
+    return (-zt14, zt15 - zt16, zt21, zt22, -zt13 - zt8, zt24, -zt21, -zt23 + zt25*zt26, zt14, zt24, -zt18 - zt20, zt22)
+
+
+def euler_zyx_to_quat_jacobian(angles):
+    """Jacobian of euler_zyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyx_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_zyx_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zyx_jacobian
+def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zyx_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0 + q2
+    zt0 = 2*p1
+    p2 = -q1 + q3
+    zt1 = 2*p2
+    m1 = q0 - q2
+    zt2 = 2*m1
+    m2 = q1 + q3
+    zt3 = 2*m2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = zt0
+    D_sPr_1 = -zt1
+    D_sPr_2 = zt0
+    D_sPr_3 = zt1
+    D_sMr_0 = zt2
+    D_sMr_1 = zt3
+    D_sMr_2 = -zt2
+    D_sMr_3 = zt3
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt5 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt5
+    u1 = q1*zt5
+    u2 = q2*zt5
+    u3 = q3*zt5
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt7
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt7
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt7
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt7
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt8 = u0 + u2
+    zt9 = -u1 + u3
+    zt10 = u0 - u2
+    zt11 = u1 + u3
+    P1 = ca.if_else(cond2_0, p1, zt8)
+    P2 = ca.if_else(cond2_0, p2, zt9)
+    M1 = ca.if_else(cond2_0, m1, zt10)
+    M2 = ca.if_else(cond2_0, m2, zt11)
+    sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
+    sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt12 = 2*u0
+    zt13 = 2*u2
+    zt14 = zt12 + zt13
+    zt15 = 2*u1
+    zt16 = 2*u3
+    zt17 = zt15 - zt16
+    zt18 = -zt17
+    zt19 = zt12 - zt13
+    zt20 = zt15 + zt16
+    zt21 = -zt19
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, -D_u1_2 + D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, -D_u1_3 + D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
+    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20)
+    nP = ca.sqrt(sP)
+    zt22 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt23 = nM/(2*sM)
+    zt24 = 1/(nM**2 + nP**2)
+    zt25 = 2*nP*zt24
+    D_nP_0 = D_sP_0*zt22
+    D_nP_1 = D_sP_1*zt22
+    D_nP_2 = D_sP_2*zt22
+    D_nP_3 = D_sP_3*zt22
+    D_nM_0 = D_sM_0*zt23
+    D_nM_1 = D_sM_1*zt23
+    D_nM_2 = D_sM_2*zt23
+    D_nM_3 = D_sM_3*zt23
+    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
+    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
+    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
+    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt26 = M1_safe4_2*P1_safe4_2
+    zt27 = M2_safe4_2*P2_safe4_2
+    zt28 = zt26 - zt27
+    zt29 = M1_safe4_2*P2_safe4_2
+    zt30 = M2_safe4_2*P1_safe4_2
+    zt31 = zt29 + zt30
+    zt32 = 1/(zt28**2 + zt31**2)
+    zt33 = P2_safe4_2*zt32
+    zt34 = -zt31
+    zt35 = P1_safe4_2*zt32
+    zt36 = zt28*zt33 + zt34*zt35
+    zt37 = M2_safe4_2*zt32
+    zt38 = M1_safe4_2*zt32
+    zt39 = zt28*zt37 + zt34*zt38
+    zt40 = zt28*zt35 - zt33*zt34
+    zt41 = zt28*zt38 - zt34*zt37
+    zt42 = zt26 + zt27
+    zt43 = zt29 - zt30
+    zt44 = 1/(zt42**2 + zt43**2)
+    zt45 = P1_safe4_2*zt44
+    zt46 = P2_safe4_2*zt44
+    zt47 = zt42*zt45 + zt43*zt46
+    zt48 = zt42*zt44
+    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
+    zt50 = -zt42*zt46 + zt43*zt45
+    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_zyx_jacobian(q):
+    """Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_zyx_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_zyx_jacobian
+def _dcm_to_euler_zyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_zyx_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R21
+    x3 = R22
+    y1 = R10
+    x1 = R00
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_0 = x1*zt1
+    D_n1_3 = y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R20**2 + n1**2)
+    zt4 = R20*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_0*zt4, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_3*zt4, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R01*c3 - R02*s3
+    zt6 = R11*c3 - R12*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = -R01*zt8 + R11*zt5*zt7
+    zt10 = zt5*zt7
+    zt11 = R02*zt8 - R12*zt10
+    D_r1_0 = D_c3_0*zt9 + D_s3_0*zt11
+    D_r1_1 = D_c3_1*zt9 + D_s3_1*zt11 - c3*zt8
+    D_r1_2 = D_c3_2*zt9 + D_s3_2*zt11 + s3*zt8
+    D_r1_3 = D_c3_3*zt9 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt9 + D_s3_4*zt11 + c3*zt10
+    D_r1_5 = D_c3_5*zt9 + D_s3_5*zt11 - s3*zt10
+    D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
+    D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
+    D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_zyx_jacobian(R):
+    """Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_zyx_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_xyx_to_dcm_jacobian
+def _euler_xyx_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xyx_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.sin(angles2)
+    zt2 = ca.cos(angles1)
+    zt3 = zt1*zt2
+    zt4 = ca.cos(angles2)
+    zt5 = zt0*zt4
+    zt6 = zt2*zt4
+    zt7 = zt0*zt1
+    zt8 = ca.cos(angles0)
+    zt9 = ca.sin(angles0)
+    zt10 = -zt3*zt8 - zt4*zt9
+    zt11 = -zt1*zt8 - zt6*zt9
+    zt12 = zt1*zt9 - zt6*zt8
+    zt13 = zt3*zt9 - zt4*zt8
+    return (0, -zt0, 0, 0, zt3, zt5, 0, zt6, -zt7, zt0*zt8, zt2*zt9, 0, zt10, zt7*zt9, zt11, zt12, zt5*zt9, zt13, zt0*zt9, -zt2*zt8, 0, -zt13, -zt7*zt8, -zt12, zt11, -zt5*zt8, zt10)
+
+
+def euler_xyx_to_dcm_jacobian(angles):
+    """Jacobian of euler_xyx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_xyx_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_xyx_to_quat_jacobian
+def _euler_xyx_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xyx_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = angles1/2
+    zt5 = ca.cos(zt4)
+    zt25 = zt5/2
+    zt6 = zt25
+    zt7 = zt3*zt6
+    zt8 = zt1*zt7
+    zt9 = ca.sin(zt0)
+    zt10 = ca.cos(zt2)
+    zt11 = zt10*zt6
+    zt12 = zt11*zt9
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt4)/2
+    zt15 = zt14*zt9
+    zt16 = zt15*zt3
+    zt17 = zt1*zt14
+    zt18 = zt10*zt17
+    zt19 = zt7*zt9
+    zt20 = zt1*zt10*zt25 - zt19
+    zt21 = zt17*zt3
+    zt22 = zt10*zt15
+    zt23 = zt21 - zt22
+    zt24 = zt16 + zt18
+    return (zt13, zt16 - zt18, zt13, zt20, -zt21 - zt22, zt20, -zt23, zt1*zt11 + zt19, zt23, zt24, -zt12 + zt8, -zt24)
+
+
+def euler_xyx_to_quat_jacobian(angles):
+    """Jacobian of euler_xyx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyx_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_xyx_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xyx_jacobian
+def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xyx_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q1
+    m1 = q2
+    m2 = q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_1 = 2*p2
+    D_sMr_2 = 2*m1
+    D_sMr_3 = 2*m2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u1)
+    M1 = ca.if_else(cond2_0, m1, u2)
+    M2 = ca.if_else(cond2_0, m2, u3)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u1
+    zt6 = 2*u2
+    zt7 = 2*u3
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_xyx_jacobian(q):
+    """Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_xyx_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_xyx_jacobian
+def _dcm_to_euler_xyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_xyx_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R01
+    x3 = R02
+    y1 = R10
+    x1 = -R20
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_3 = y1*zt1
+    D_n1_6 = -x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R00**2 + n1**2)
+    zt4 = R00*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_3*zt4, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_6*zt4, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R11*c3 - R12*s3
+    zt6 = R21*c3 - R22*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = -zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R11*zt8 + R21*zt9
+    zt11 = -R12*zt8 - R22*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 + c3*zt8
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11 - s3*zt8
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_xyx_jacobian(R):
+    """Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_xyx_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_xzx_to_dcm_jacobian
+def _euler_xzx_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xzx_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = zt1*zt2
+    zt4 = ca.sin(angles2)
+    zt5 = zt0*zt4
+    zt6 = zt1*zt4
+    zt7 = zt0*zt2
+    zt8 = ca.sin(angles0)
+    zt9 = ca.cos(angles0)
+    zt10 = -zt3*zt8 - zt4*zt9
+    zt11 = -zt2*zt8 - zt6*zt9
+    zt12 = -zt2*zt9 + zt6*zt8
+    zt13 = -zt3*zt9 + zt4*zt8
+    return (0, -zt0, 0, 0, -zt3, zt5, 0, zt6, zt7, -zt0*zt8, zt1*zt9, 0, zt10, -zt7*zt9, zt11, zt12, zt5*zt9, zt13, zt0*zt9, zt1*zt8, 0, -zt13, -zt7*zt8, -zt12, zt11, zt5*zt8, zt10)
+
+
+def euler_xzx_to_dcm_jacobian(angles):
+    """Jacobian of euler_xzx_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzx_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_xzx_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_xzx_to_quat_jacobian
+def _euler_xzx_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_xzx_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = angles1/2
+    zt5 = ca.cos(zt4)
+    zt25 = zt5/2
+    zt6 = zt25
+    zt7 = zt3*zt6
+    zt8 = zt1*zt7
+    zt9 = ca.sin(zt0)
+    zt10 = ca.cos(zt2)
+    zt11 = zt10*zt6
+    zt12 = zt11*zt9
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt4)/2
+    zt15 = zt14*zt9
+    zt16 = zt15*zt3
+    zt17 = zt1*zt14
+    zt18 = zt10*zt17
+    zt19 = zt7*zt9
+    zt20 = zt1*zt10*zt25 - zt19
+    zt21 = zt17*zt3
+    zt22 = zt10*zt15
+    zt23 = zt16 + zt18
+    zt24 = zt21 - zt22
+    return (zt13, zt16 - zt18, zt13, zt20, -zt21 - zt22, zt20, -zt23, zt12 - zt8, zt23, -zt24, zt1*zt11 + zt19, zt24)
+
+
+def euler_xzx_to_quat_jacobian(angles):
+    """Jacobian of euler_xzx_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzx_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_xzx_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xzx_jacobian
+def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xzx_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q1
+    m1 = q3
+    m2 = -q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_1 = 2*p2
+    D_sMr_2 = -2*m2
+    D_sMr_3 = 2*m1
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u1)
+    M1 = ca.if_else(cond2_0, m1, u3)
+    M2 = ca.if_else(cond2_0, m2, -u2)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
+    sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u1
+    zt6 = 2*u2
+    zt7 = 2*u3
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1)
+    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, -D_u2_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_xzx_jacobian(q):
+    """Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_xzx_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_xzx_jacobian
+def _dcm_to_euler_xzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_xzx_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R02
+    x3 = -R01
+    y1 = R20
+    x1 = R10
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_3 = x1*zt1
+    D_n1_6 = y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R00**2 + n1**2)
+    zt4 = R00*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, y3_safe1_1*zt2, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_3*zt4, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_6*zt4, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R21*s3 + R22*c3
+    zt6 = R11*s3 + R12*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt5*zt7
+    zt9 = -R12*zt8 + R22*zt6*zt7
+    zt10 = -R11*zt8 + R21*zt6*zt7
+    zt11 = zt6*zt7
+    D_r1_0 = D_c3_0*zt9 + D_s3_0*zt10
+    D_r1_1 = D_c3_1*zt9 + D_s3_1*zt10
+    D_r1_2 = D_c3_2*zt9 + D_s3_2*zt10
+    D_r1_3 = D_c3_3*zt9 + D_s3_3*zt10
+    D_r1_4 = D_c3_4*zt9 + D_s3_4*zt10 - s3*zt8
+    D_r1_5 = D_c3_5*zt9 + D_s3_5*zt10 - c3*zt8
+    D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
+    D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
+    D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_xzx_jacobian(R):
+    """Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_xzx_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_yxy_to_dcm_jacobian
+def _euler_yxy_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yxy_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles2)
+    zt2 = zt0*zt1
+    zt3 = ca.cos(angles1)
+    zt4 = ca.sin(angles2)
+    zt5 = ca.cos(angles0)
+    zt15 = zt1*zt5
+    zt6 = zt4*zt5
+    zt7 = -zt2 - zt3*zt6
+    zt8 = ca.sin(angles1)
+    zt9 = zt0*zt4
+    zt10 = -zt2*zt3 - zt6
+    zt11 = zt5*zt8
+    zt12 = zt0*zt3
+    zt13 = -zt15*zt3 + zt9
+    zt14 = zt12*zt4 - zt15
+    return (zt7, zt8*zt9, zt10, zt11, zt12, 0, -zt13, -zt2*zt8, -zt14, 0, zt3*zt4, zt1*zt8, 0, -zt8, 0, 0, -zt1*zt3, zt4*zt8, zt14, zt6*zt8, zt13, -zt0*zt8, zt3*zt5, 0, zt10, -zt1*zt11, zt7)
+
+
+def euler_yxy_to_dcm_jacobian(angles):
+    """Jacobian of euler_yxy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_yxy_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_yxy_to_quat_jacobian
+def _euler_yxy_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yxy_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles2/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.cos(zt5)
+    zt26 = zt4*zt9
+    zt10 = ca.sin(zt3)
+    zt11 = zt10*zt9
+    zt12 = zt11*zt2
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt0)/2
+    zt15 = zt10*zt6
+    zt16 = zt14*zt15
+    zt17 = zt26
+    zt18 = zt14*zt17
+    zt19 = zt14*zt7
+    zt20 = zt11*zt14
+    zt21 = zt19 - zt20
+    zt22 = zt15*zt2
+    zt23 = -zt22 + zt25*zt26
+    zt24 = zt16 + zt18
+    return (zt13, zt16 - zt18, zt13, -zt21, zt17*zt2 + zt22, zt21, zt23, -zt19 - zt20, zt23, -zt24, zt12 - zt8, zt24)
+
+
+def euler_yxy_to_quat_jacobian(angles):
+    """Jacobian of euler_yxy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxy_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_yxy_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yxy_jacobian
+def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yxy_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q2
+    m1 = q1
+    m2 = -q3
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_2 = 2*p2
+    D_sMr_1 = 2*m1
+    D_sMr_3 = -2*m2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u2)
+    M1 = ca.if_else(cond2_0, m1, u1)
+    M2 = ca.if_else(cond2_0, m2, -u3)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u2
+    zt6 = 2*u1
+    zt7 = 2*u3
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, -D_u3_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, -D_u3_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, -D_u3_2)
+    D_M2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_yxy_jacobian(q):
+    """Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_yxy_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_yxy_jacobian
+def _dcm_to_euler_yxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_yxy_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R10
+    x3 = -R12
+    y1 = R01
+    x1 = R21
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_1 = y1*zt1
+    D_n1_7 = x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R11**2 + n1**2)
+    zt4 = R11*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, y3_safe1_1*zt2, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_1*zt4, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_7*zt4, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R00*c3 + R02*s3
+    zt6 = R20*c3 + R22*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R00*zt8 - R20*zt9
+    zt11 = R02*zt8 - R22*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + s3*zt8
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_yxy_jacobian(R):
+    """Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_yxy_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_yzy_to_dcm_jacobian
+def _euler_yzy_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yzy_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles2)
+    zt1 = ca.cos(angles0)
+    zt2 = zt0*zt1
+    zt3 = ca.cos(angles1)
+    zt4 = ca.sin(angles0)
+    zt5 = ca.cos(angles2)
+    zt14 = zt1*zt5
+    zt6 = zt4*zt5
+    zt7 = -zt2 - zt3*zt6
+    zt8 = ca.sin(angles1)
+    zt9 = -zt2*zt3 - zt6
+    zt10 = zt4*zt8
+    zt11 = zt0*zt4
+    zt12 = zt11*zt3 - zt14
+    zt13 = zt11 - zt14*zt3
+    return (zt7, -zt14*zt8, zt9, zt10, -zt1*zt3, 0, -zt12, -zt2*zt8, -zt13, 0, zt3*zt5, -zt0*zt8, 0, -zt8, 0, 0, zt0*zt3, zt5*zt8, zt13, zt6*zt8, zt12, zt1*zt8, zt3*zt4, 0, zt9, zt0*zt10, zt7)
+
+
+def euler_yzy_to_dcm_jacobian(angles):
+    """Jacobian of euler_yzy_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_yzy_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_yzy_to_quat_jacobian
+def _euler_yzy_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_yzy_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles2/2
+    zt1 = ca.cos(zt0)
+    zt2 = angles0/2
+    zt3 = ca.sin(zt2)
+    zt4 = angles1/2
+    zt5 = ca.cos(zt4)
+    zt25 = zt5/2
+    zt6 = zt25
+    zt7 = zt3*zt6
+    zt8 = zt1*zt7
+    zt9 = ca.sin(zt0)
+    zt10 = ca.cos(zt2)
+    zt11 = zt10*zt6
+    zt12 = zt11*zt9
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt4)/2
+    zt15 = zt14*zt9
+    zt16 = zt15*zt3
+    zt17 = zt1*zt14
+    zt18 = zt10*zt17
+    zt19 = zt16 + zt18
+    zt20 = zt7*zt9
+    zt21 = zt1*zt10*zt25 - zt20
+    zt22 = zt17*zt3
+    zt23 = zt10*zt15
+    zt24 = zt22 - zt23
+    return (zt13, zt16 - zt18, zt13, zt19, -zt12 + zt8, -zt19, zt21, -zt22 - zt23, zt21, -zt24, zt1*zt11 + zt20, zt24)
+
+
+def euler_yzy_to_quat_jacobian(angles):
+    """Jacobian of euler_yzy_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzy_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_yzy_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yzy_jacobian
+def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yzy_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q2
+    m1 = q3
+    m2 = q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_2 = 2*p2
+    D_sMr_1 = 2*m2
+    D_sMr_3 = 2*m1
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u2)
+    M1 = ca.if_else(cond2_0, m1, u3)
+    M2 = ca.if_else(cond2_0, m2, u1)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
+    sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u2
+    zt6 = 2*u1
+    zt7 = 2*u3
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_yzy_jacobian(q):
+    """Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_yzy_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_yzy_jacobian
+def _dcm_to_euler_yzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_yzy_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R12
+    x3 = R10
+    y1 = R21
+    x1 = -R01
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_1 = -x1*zt1
+    D_n1_7 = y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R11**2 + n1**2)
+    zt4 = R11*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_1*zt4, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_7*zt4, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R00*s3 - R02*c3
+    zt6 = -R20*s3 + R22*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R02*zt8 + R22*zt9
+    zt11 = -R00*zt8 - R20*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 - s3*zt8
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11 + c3*zt8
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_yzy_jacobian(R):
+    """Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_yzy_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_zxz_to_dcm_jacobian
+def _euler_zxz_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zxz_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles0)
+    zt1 = ca.cos(angles2)
+    zt2 = zt0*zt1
+    zt3 = ca.cos(angles1)
+    zt4 = ca.sin(angles2)
+    zt5 = ca.cos(angles0)
+    zt6 = zt4*zt5
+    zt7 = -zt2 - zt3*zt6
+    zt8 = ca.sin(angles1)
+    zt9 = zt0*zt4
+    zt10 = -zt2*zt3 - zt6
+    zt11 = zt1*zt5
+    zt12 = -zt11*zt3 + zt9
+    zt13 = -zt11 + zt3*zt9
+    return (zt7, zt8*zt9, zt10, zt12, zt2*zt8, zt13, zt5*zt8, zt0*zt3, 0, -zt13, -zt6*zt8, -zt12, zt10, -zt11*zt8, zt7, zt0*zt8, -zt3*zt5, 0, 0, zt3*zt4, zt1*zt8, 0, zt1*zt3, -zt4*zt8, 0, -zt8, 0)
+
+
+def euler_zxz_to_dcm_jacobian(angles):
+    """Jacobian of euler_zxz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_zxz_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_zxz_to_quat_jacobian
+def _euler_zxz_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zxz_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles2/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.cos(zt5)
+    zt26 = zt4*zt9
+    zt10 = ca.sin(zt3)
+    zt11 = zt10*zt9
+    zt12 = zt11*zt2
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt0)/2
+    zt15 = zt10*zt6
+    zt16 = zt14*zt15
+    zt17 = zt26
+    zt18 = zt14*zt17
+    zt19 = zt14*zt7
+    zt20 = zt11*zt14
+    zt21 = zt19 - zt20
+    zt22 = zt15*zt2
+    zt23 = zt16 + zt18
+    zt24 = -zt22 + zt25*zt26
+    return (zt13, zt16 - zt18, zt13, -zt21, zt17*zt2 + zt22, zt21, zt23, -zt12 + zt8, -zt23, zt24, -zt19 - zt20, zt24)
+
+
+def euler_zxz_to_quat_jacobian(angles):
+    """Jacobian of euler_zxz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxz_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_zxz_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zxz_jacobian
+def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zxz_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q3
+    m1 = q1
+    m2 = q2
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_3 = 2*p2
+    D_sMr_1 = 2*m1
+    D_sMr_2 = 2*m2
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u3)
+    M1 = ca.if_else(cond2_0, m1, u1)
+    M2 = ca.if_else(cond2_0, m2, u2)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u3
+    zt6 = 2*u1
+    zt7 = 2*u2
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
+    D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_zxz_jacobian(q):
+    """Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_zxz_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_zxz_jacobian
+def _dcm_to_euler_zxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_zxz_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R20
+    x3 = R21
+    y1 = R02
+    x1 = -R12
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_2 = y1*zt1
+    D_n1_5 = -x1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R22**2 + n1**2)
+    zt4 = R22*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -y3_safe1_1*zt2, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_2*zt4, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_5*zt4, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R00*c3 - R01*s3
+    zt6 = R10*c3 - R11*s3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = -zt6*zt7
+    zt9 = zt5*zt7
+    zt10 = R00*zt8 + R10*zt9
+    zt11 = -R01*zt8 - R11*zt9
+    D_r1_0 = D_c3_0*zt10 + D_s3_0*zt11 + c3*zt8
+    D_r1_1 = D_c3_1*zt10 + D_s3_1*zt11 - s3*zt8
+    D_r1_2 = D_c3_2*zt10 + D_s3_2*zt11
+    D_r1_3 = D_c3_3*zt10 + D_s3_3*zt11 + c3*zt9
+    D_r1_4 = D_c3_4*zt10 + D_s3_4*zt11 - s3*zt9
+    D_r1_5 = D_c3_5*zt10 + D_s3_5*zt11
+    D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
+    D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
+    D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_zxz_jacobian(R):
+    """Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_zxz_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- euler_zyz_to_dcm_jacobian
+def _euler_zyz_to_dcm_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zyz_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles2)
+    zt1 = ca.cos(angles0)
+    zt2 = zt0*zt1
+    zt3 = ca.cos(angles1)
+    zt4 = ca.sin(angles0)
+    zt5 = ca.cos(angles2)
+    zt6 = zt4*zt5
+    zt7 = -zt2 - zt3*zt6
+    zt8 = ca.sin(angles1)
+    zt9 = zt1*zt5
+    zt10 = -zt2*zt3 - zt6
+    zt11 = zt0*zt4
+    zt12 = zt11*zt3 - zt9
+    zt13 = zt11 - zt3*zt9
+    return (zt7, -zt8*zt9, zt10, zt12, zt2*zt8, zt13, -zt4*zt8, zt1*zt3, 0, -zt13, -zt6*zt8, -zt12, zt10, zt11*zt8, zt7, zt1*zt8, zt3*zt4, 0, 0, -zt3*zt5, zt0*zt8, 0, zt0*zt3, zt5*zt8, 0, -zt8, 0)
+
+
+def euler_zyz_to_dcm_jacobian(angles):
+    """Jacobian of euler_zyz_to_dcm with respect to angles: J[i, j] = d out_i / d angles_j, rows = R (9) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyz_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / dangles, row-major (9 outputs x 3 inputs).
+    """
+    return _run("euler_zyz_to_dcm_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- euler_zyz_to_quat_jacobian
+def _euler_zyz_to_quat_jacobian(angles0, angles1, angles2):
+    """Scalar body of euler_zyz_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = angles1/2
+    zt1 = ca.cos(zt0)
+    zt25 = zt1/2
+    zt2 = zt25
+    zt3 = angles2/2
+    zt4 = ca.cos(zt3)
+    zt5 = angles0/2
+    zt6 = ca.sin(zt5)
+    zt7 = zt4*zt6
+    zt8 = zt2*zt7
+    zt9 = ca.cos(zt5)
+    zt26 = zt4*zt9
+    zt10 = ca.sin(zt3)
+    zt11 = zt10*zt9
+    zt12 = zt11*zt2
+    zt13 = -zt12 - zt8
+    zt14 = ca.sin(zt0)/2
+    zt15 = zt10*zt6
+    zt16 = zt14*zt15
+    zt17 = zt26
+    zt18 = zt14*zt17
+    zt19 = zt16 + zt18
+    zt20 = zt14*zt7
+    zt21 = zt11*zt14
+    zt22 = zt20 - zt21
+    zt23 = zt15*zt2
+    zt24 = -zt23 + zt25*zt26
+    return (zt13, zt16 - zt18, zt13, -zt19, zt12 - zt8, zt19, -zt22, zt17*zt2 + zt23, zt22, zt24, -zt20 - zt21, zt24)
+
+
+def euler_zyz_to_quat_jacobian(angles):
+    """Jacobian of euler_zyz_to_quat with respect to angles: J[i, j] = d out_i / d angles_j, rows = q (4) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyz_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: - (IV).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / dangles, row-major (4 outputs x 3 inputs).
+    """
+    return _run("euler_zyz_to_quat_jacobian", (angles,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zyz_jacobian
+def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zyz_jacobian: row-major input entries -> row-major outputs."""
+    p1 = q0
+    p2 = q3
+    m1 = q2
+    m2 = -q1
+    sPr = p1**2 + p2**2
+    sMr = m1**2 + m2**2
+    D_sPr_0 = 2*p1
+    D_sPr_3 = 2*p2
+    D_sMr_1 = -2*m2
+    D_sMr_2 = 2*m1
+    n2r = sMr + sPr
+    # select u0, u1, u2, u3: huge (also NaN, inf): x / m
+    zt1 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    u0 = q0*zt1
+    u1 = q1*zt1
+    u2 = q2*zt1
+    u3 = q3*zt1
+    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
+    D_u0_0 = zt3
+    D_u0_1 = 0
+    D_u0_2 = 0
+    D_u0_3 = 0
+    D_u1_0 = 0
+    D_u1_1 = zt3
+    D_u1_2 = 0
+    D_u1_3 = 0
+    D_u2_0 = 0
+    D_u2_1 = 0
+    D_u2_2 = zt3
+    D_u2_3 = 0
+    D_u3_0 = 0
+    D_u3_1 = 0
+    D_u3_2 = 0
+    D_u3_3 = zt3
+    # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
+    cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    P1 = ca.if_else(cond2_0, p1, u0)
+    P2 = ca.if_else(cond2_0, p2, u3)
+    M1 = ca.if_else(cond2_0, m1, u2)
+    M2 = ca.if_else(cond2_0, m2, -u1)
+    sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
+    sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
+    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
+    zt4 = 2*u0
+    zt5 = 2*u3
+    zt6 = 2*u1
+    zt7 = 2*u2
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
+    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
+    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
+    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
+    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
+    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
+    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
+    D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
+    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0)
+    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 0, -D_u1_2)
+    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
+    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
+    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
+    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
+    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    nP = ca.sqrt(sP)
+    zt8 = nP/(2*sP)
+    nM = ca.sqrt(sM)
+    zt9 = nM/(2*sM)
+    zt10 = 2/(nM**2 + nP**2)
+    zt11 = nP*zt10
+    zt12 = nM*zt10
+    D_nP_0 = D_sP_0*zt8
+    D_nP_1 = D_sP_1*zt8
+    D_nP_2 = D_sP_2*zt8
+    D_nP_3 = D_sP_3*zt8
+    D_nM_0 = D_sM_0*zt9
+    D_nM_1 = D_sM_1*zt9
+    D_nM_2 = D_sM_2*zt9
+    D_nM_3 = D_sM_3*zt9
+    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
+    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
+    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
+    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
+    cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
+    cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
+    taken4_2 = ca.logic_not(ca.logic_or(cond4_0, cond4_1))  # regular
+    P1_safe4_2 = ca.if_else(taken4_2, P1, 1)
+    P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
+    M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
+    M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
+    zt13 = M1_safe4_2*P1_safe4_2
+    zt14 = M2_safe4_2*P2_safe4_2
+    zt15 = zt13 - zt14
+    zt16 = M1_safe4_2*P2_safe4_2
+    zt17 = M2_safe4_2*P1_safe4_2
+    zt18 = zt16 + zt17
+    zt19 = 1/(zt15**2 + zt18**2)
+    zt20 = P2_safe4_2*zt19
+    zt21 = -zt18
+    zt22 = P1_safe4_2*zt19
+    zt23 = zt15*zt20 + zt21*zt22
+    zt24 = M2_safe4_2*zt19
+    zt25 = M1_safe4_2*zt19
+    zt26 = zt15*zt24 + zt21*zt25
+    zt27 = zt15*zt22 - zt20*zt21
+    zt28 = zt15*zt25 - zt21*zt24
+    zt29 = zt13 + zt14
+    zt30 = zt16 - zt17
+    zt31 = 1/(zt29**2 + zt30**2)
+    zt32 = zt29*zt31
+    zt33 = -zt30
+    zt34 = zt31*zt33
+    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
+    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
+    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+
+
+def quat_to_euler_zyz_jacobian(q):
+    """Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(angles) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_euler_zyz_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_euler_zyz_jacobian
+def _dcm_to_euler_zyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_euler_zyz_jacobian: row-major input entries -> row-major outputs."""
+    sum9 = R00 + R01 + R02 + R10 + R11 + R12 + R20 + R21 + R22
+    y3 = R21
+    x3 = -R20
+    y1 = R12
+    x1 = R02
+    zt0 = x1**2 + y1**2
+    n1 = ca.sqrt(zt0)
+    zt1 = n1/zt0
+    D_n1_2 = x1*zt1
+    D_n1_5 = y1*zt1
+    # select c3, s3: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond0_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond0_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # regular
+    y3_safe0_1 = ca.if_else(taken0_1, y3, 0)
+    x3_safe0_1 = ca.if_else(taken0_1, x3, 1)
+    c3 = ca.if_else(cond0_0, 1, ca.if_else(cond0_1, x3_safe0_1, float("nan")))
+    s3 = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, y3_safe0_1, float("nan")))
+    # select D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_r3_4, D_r3_5, D_r3_6, D_r3_7, D_r3_8, D_c3_0, D_c3_1, D_c3_2, D_c3_3, D_c3_4, D_c3_5, D_c3_6, D_c3_7, D_c3_8, D_s3_0, D_s3_1, D_s3_2, D_s3_3, D_s3_4, D_s3_5, D_s3_6, D_s3_7, D_s3_8, D_e2_0, D_e2_1, D_e2_2, D_e2_3, D_e2_4, D_e2_5, D_e2_6, D_e2_7, D_e2_8, D_lock0: lock: n = 0, third angle 0 | regular | non-finite entry: NaN
+    cond1_0 = ca.logic_and((ca.fabs(sum9) <= 9), (x3**2 + y3**2 <= _GIMBAL_LOCK_SQ_F64))  # lock: n = 0, third angle 0
+    cond1_1 = (ca.fabs(sum9) <= 9)  # regular
+    taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # regular
+    y3_safe1_1 = ca.if_else(taken1_1, y3, 0)
+    x3_safe1_1 = ca.if_else(taken1_1, x3, 1)
+    zt2 = 1/(x3_safe1_1**2 + y3_safe1_1**2)
+    zt3 = 1/(R22**2 + n1**2)
+    zt4 = R22*zt3
+    D_r3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_r3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, y3_safe1_1*zt2, float("nan")))
+    D_r3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, x3_safe1_1*zt2, float("nan")))
+    D_r3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -1, float("nan")))
+    D_c3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_c3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_s3_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 1, float("nan")))
+    D_s3_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_1 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_2 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_2*zt4, float("nan")))
+    D_e2_3 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_4 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_5 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, D_n1_5*zt4, float("nan")))
+    D_e2_6 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_7 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, float("nan")))
+    D_e2_8 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, -n1*zt3, float("nan")))
+    D_lock0 = ca.if_else(cond1_0, float("nan"), ca.if_else(cond1_1, 0, 0))
+    zt5 = R10*s3 + R11*c3
+    zt6 = R00*s3 + R01*c3
+    zt7 = 1/(zt5**2 + zt6**2)
+    zt8 = zt5*zt7
+    zt9 = -R01*zt8 + R11*zt6*zt7
+    zt10 = -R00*zt8 + R10*zt6*zt7
+    zt11 = zt6*zt7
+    D_r1_0 = D_c3_0*zt9 + D_s3_0*zt10 - s3*zt8
+    D_r1_1 = D_c3_1*zt9 + D_s3_1*zt10 - c3*zt8
+    D_r1_2 = D_c3_2*zt9 + D_s3_2*zt10
+    D_r1_3 = D_c3_3*zt9 + D_s3_3*zt10 + s3*zt11
+    D_r1_4 = D_c3_4*zt9 + D_s3_4*zt10 + c3*zt11
+    D_r1_5 = D_c3_5*zt9 + D_s3_5*zt10
+    D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
+    D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
+    D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
+    D_e1_0 = D_r1_0
+    D_e1_1 = D_r1_1
+    D_e1_2 = D_r1_2
+    D_e1_3 = D_r1_3
+    D_e1_4 = D_r1_4
+    D_e1_5 = D_r1_5
+    D_e1_6 = D_r1_6
+    D_e1_7 = D_r1_7
+    D_e1_8 = D_r1_8
+    D_e3_0 = D_r3_0
+    D_e3_1 = D_r3_1
+    D_e3_2 = D_r3_2
+    D_e3_3 = D_r3_3
+    D_e3_4 = D_r3_4
+    D_e3_5 = D_r3_5
+    D_e3_6 = D_r3_6
+    D_e3_7 = D_r3_7
+    D_e3_8 = D_r3_8
+    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+
+
+def dcm_to_euler_zyz_jacobian(R):
+    """Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(angles) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_euler_zyz_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- rpy_to_dcm_jacobian
+def _rpy_to_dcm_jacobian(rpy0, rpy1, rpy2):
+    """Scalar body of rpy_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2, J1angles_3_0, J1angles_3_1, J1angles_3_2, J1angles_4_0, J1angles_4_1, J1angles_4_2, J1angles_5_0, J1angles_5_1, J1angles_5_2, J1angles_6_0, J1angles_6_1, J1angles_6_2, J1angles_7_0, J1angles_7_1, J1angles_7_2, J1angles_8_0, J1angles_8_1, J1angles_8_2 = _euler_zyx_to_dcm_jacobian(rpy2, rpy1, rpy0)
+    return (J1angles_0_2, J1angles_0_1, J1angles_0_0, J1angles_1_2, J1angles_1_1, J1angles_1_0, J1angles_2_2, J1angles_2_1, J1angles_2_0, J1angles_3_2, J1angles_3_1, J1angles_3_0, J1angles_4_2, J1angles_4_1, J1angles_4_0, J1angles_5_2, J1angles_5_1, J1angles_5_0, J1angles_6_2, J1angles_6_1, J1angles_6_0, J1angles_7_2, J1angles_7_1, J1angles_7_0, J1angles_8_2, J1angles_8_1, J1angles_8_0)
+
+
+def rpy_to_dcm_jacobian(rpy):
+    """Jacobian of rpy_to_dcm with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = R (9) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from rpy_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: 34 (inverse).
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / drpy, row-major (9 outputs x 3 inputs).
+    """
+    return _run("rpy_to_dcm_jacobian", (rpy,))
+
+
+# ---------------------------------------------------------------- rpy_to_quat_jacobian
+def _rpy_to_quat_jacobian(rpy0, rpy1, rpy2):
+    """Scalar body of rpy_to_quat_jacobian: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2, J1angles_3_0, J1angles_3_1, J1angles_3_2 = _euler_zyx_to_quat_jacobian(rpy2, rpy1, rpy0)
+    return (J1angles_0_2, J1angles_0_1, J1angles_0_0, J1angles_1_2, J1angles_1_1, J1angles_1_0, J1angles_2_2, J1angles_2_1, J1angles_2_0, J1angles_3_2, J1angles_3_1, J1angles_3_0)
+
+
+def rpy_to_quat_jacobian(rpy):
+    """Jacobian of rpy_to_quat with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = q (4) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from rpy_to_quat's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: 34 (inverse).
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q) / drpy, row-major (4 outputs x 3 inputs).
+    """
+    return _run("rpy_to_quat_jacobian", (rpy,))
+
+
+# ---------------------------------------------------------------- quat_to_rpy_jacobian
+def _quat_to_rpy_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_rpy_jacobian: row-major input entries -> row-major outputs."""
+    J1q_0_0, J1q_0_1, J1q_0_2, J1q_0_3, J1q_1_0, J1q_1_1, J1q_1_2, J1q_1_3, J1q_2_0, J1q_2_1, J1q_2_2, J1q_2_3 = _quat_to_euler_zyx_jacobian(q0, q1, q2, q3)
+    return (J1q_2_0, J1q_2_1, J1q_2_2, J1q_2_3, J1q_1_0, J1q_1_1, J1q_1_2, J1q_1_3, J1q_0_0, J1q_0_1, J1q_0_2, J1q_0_3)
+
+
+def quat_to_rpy_jacobian(q):
+    """Jacobian of quat_to_rpy with respect to q: J[i, j] = d out_i / d q_j, rows = rpy (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x4 matrix, row-major semantics, d(rpy) / dq, row-major (3 outputs x 4 inputs).
+    """
+    return _run("quat_to_rpy_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- dcm_to_rpy_jacobian
+def _dcm_to_rpy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_rpy_jacobian: row-major input entries -> row-major outputs."""
+    J1R_0_0, J1R_0_1, J1R_0_2, J1R_0_3, J1R_0_4, J1R_0_5, J1R_0_6, J1R_0_7, J1R_0_8, J1R_1_0, J1R_1_1, J1R_1_2, J1R_1_3, J1R_1_4, J1R_1_5, J1R_1_6, J1R_1_7, J1R_1_8, J1R_2_0, J1R_2_1, J1R_2_2, J1R_2_3, J1R_2_4, J1R_2_5, J1R_2_6, J1R_2_7, J1R_2_8 = _dcm_to_euler_zyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22)
+    return (J1R_2_0, J1R_2_1, J1R_2_2, J1R_2_3, J1R_2_4, J1R_2_5, J1R_2_6, J1R_2_7, J1R_2_8, J1R_1_0, J1R_1_1, J1R_1_2, J1R_1_3, J1R_1_4, J1R_1_5, J1R_1_6, J1R_1_7, J1R_1_8, J1R_0_0, J1R_0_1, J1R_0_2, J1R_0_3, J1R_0_4, J1R_0_5, J1R_0_6, J1R_0_7, J1R_0_8)
+
+
+def dcm_to_rpy_jacobian(R):
+    """Jacobian of dcm_to_rpy with respect to R: J[i, j] = d out_i / d R_j, rows = rpy (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_rpy's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: 34.
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(rpy) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_rpy_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- att_to_dcm_jacobian
+def _att_to_dcm_jacobian(att0, att1, att2):
+    """Scalar body of att_to_dcm_jacobian: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2, J1angles_3_0, J1angles_3_1, J1angles_3_2, J1angles_4_0, J1angles_4_1, J1angles_4_2, J1angles_5_0, J1angles_5_1, J1angles_5_2, J1angles_6_0, J1angles_6_1, J1angles_6_2, J1angles_7_0, J1angles_7_1, J1angles_7_2, J1angles_8_0, J1angles_8_1, J1angles_8_2 = _euler_zxy_to_dcm_jacobian(att2, att0, att1)
+    return (J1angles_0_1, J1angles_0_2, J1angles_0_0, J1angles_1_1, J1angles_1_2, J1angles_1_0, J1angles_2_1, J1angles_2_2, J1angles_2_0, J1angles_3_1, J1angles_3_2, J1angles_3_0, J1angles_4_1, J1angles_4_2, J1angles_4_0, J1angles_5_1, J1angles_5_2, J1angles_5_0, J1angles_6_1, J1angles_6_2, J1angles_6_0, J1angles_7_1, J1angles_7_2, J1angles_7_0, J1angles_8_1, J1angles_8_2, J1angles_8_0)
+
+
+def att_to_dcm_jacobian(att):
+    """Jacobian of att_to_dcm with respect to att: J[i, j] = d out_i / d att_j, rows = R (9) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from att_to_dcm's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all angles.  Seed equation: 35.
+
+    Args:
+        att: 3x1 column vector, [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma).
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / datt, row-major (9 outputs x 3 inputs).
+    """
+    return _run("att_to_dcm_jacobian", (att,))
+
+
+# ---------------------------------------------------------------- dcm_to_att_jacobian
+def _dcm_to_att_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_to_att_jacobian: row-major input entries -> row-major outputs."""
+    J1R_0_0, J1R_0_1, J1R_0_2, J1R_0_3, J1R_0_4, J1R_0_5, J1R_0_6, J1R_0_7, J1R_0_8, J1R_1_0, J1R_1_1, J1R_1_2, J1R_1_3, J1R_1_4, J1R_1_5, J1R_1_6, J1R_1_7, J1R_1_8, J1R_2_0, J1R_2_1, J1R_2_2, J1R_2_3, J1R_2_4, J1R_2_5, J1R_2_6, J1R_2_7, J1R_2_8 = _dcm_to_euler_zxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22)
+    return (J1R_1_0, J1R_1_1, J1R_1_2, J1R_1_3, J1R_1_4, J1R_1_5, J1R_1_6, J1R_1_7, J1R_1_8, J1R_2_0, J1R_2_1, J1R_2_2, J1R_2_3, J1R_2_4, J1R_2_5, J1R_2_6, J1R_2_7, J1R_2_8, J1R_0_0, J1R_0_1, J1R_0_2, J1R_0_3, J1R_0_4, J1R_0_5, J1R_0_6, J1R_0_7, J1R_0_8)
+
+
+def dcm_to_att_jacobian(R):
+    """Jacobian of dcm_to_att with respect to R: J[i, j] = d out_i / d R_j, rows = att (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_att's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: R orthonormal, det R = 1.  Seed equation: 35 (inverted).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(att) / dR, row-major (3 outputs x 9 inputs).
+    """
+    return _run("dcm_to_att_jacobian", (R,))
+
+
+# ---------------------------------------------------------------- quat_derivative_jacobian_q
+def _quat_derivative_jacobian_q(q0, q1, q2, q3, omega0, omega1, omega2):
+    """Scalar body of quat_derivative_jacobian_q: row-major input entries -> row-major outputs."""
+    hx = omega0/2
+    hy = omega1/2
+    hz = omega2/2
+    zt0 = -hx
+    zt1 = -hy
+    zt2 = -hz
+    return (0, zt0, zt1, zt2, hx, 0, hz, zt1, hy, zt2, 0, hx, hz, hy, zt0, 0)
+
+
+def quat_derivative_jacobian_q(q, omega):
+    """Jacobian of quat_derivative with respect to q: J[i, j] = d out_i / d q_j, rows = qdot (4) flattened row-major, columns = q flattened row-major; d/dq in R^4. Derived from quat_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
+    Domain: all q, omega.  Seed equation: - (32 applied).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(qdot) / dq, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_derivative_jacobian_q", (q, omega,))
+
+
+# ---------------------------------------------------------------- quat_derivative_jacobian_omega
+def _quat_derivative_jacobian_omega(q0, q1, q2, q3, omega0, omega1, omega2):
+    """Scalar body of quat_derivative_jacobian_omega: row-major input entries -> row-major outputs."""
+    zt0 = q1/2
+    zt1 = -zt0
+    zt2 = q2/2
+    zt3 = -zt2
+    zt4 = q3/2
+    zt5 = -zt4
+    zt6 = q0/2
+    return (zt1, zt3, zt5, zt6, zt5, zt2, zt4, zt6, zt1, zt3, zt0, zt6)
+
+
+def quat_derivative_jacobian_omega(q, omega):
+    """Jacobian of quat_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows = qdot (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from quat_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
+    Domain: all q, omega.  Seed equation: - (32 applied).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(qdot) / domega, row-major (4 outputs x 3 inputs).
+    """
+    return _run("quat_derivative_jacobian_omega", (q, omega,))
+
+
+# ---------------------------------------------------------------- dcm_derivative_jacobian_R
+def _dcm_derivative_jacobian_R(R00, R01, R02, R10, R11, R12, R20, R21, R22, omega0, omega1, omega2):
+    """Scalar body of dcm_derivative_jacobian_R: row-major input entries -> row-major outputs."""
+    zt0 = -omega1
+    zt1 = -omega2
+    zt2 = -omega0
+    return (0, omega2, zt0, 0, 0, 0, 0, 0, 0, zt1, 0, omega0, 0, 0, 0, 0, 0, 0, omega1, zt2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, omega2, zt0, 0, 0, 0, 0, 0, 0, zt1, 0, omega0, 0, 0, 0, 0, 0, 0, omega1, zt2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, omega2, zt0, 0, 0, 0, 0, 0, 0, zt1, 0, omega0, 0, 0, 0, 0, 0, 0, omega1, zt2, 0)
+
+
+def dcm_derivative_jacobian_R(R, omega):
+    """Jacobian of dcm_derivative with respect to R: J[i, j] = d out_i / d R_j, rows = Rdot (9) flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all R, omega.  Seed equation: - (21 applied).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 9x9 matrix, row-major semantics, d(Rdot) / dR, row-major (9 outputs x 9 inputs).
+    """
+    return _run("dcm_derivative_jacobian_R", (R, omega,))
+
+
+# ---------------------------------------------------------------- dcm_derivative_jacobian_omega
+def _dcm_derivative_jacobian_omega(R00, R01, R02, R10, R11, R12, R20, R21, R22, omega0, omega1, omega2):
+    """Scalar body of dcm_derivative_jacobian_omega: row-major input entries -> row-major outputs."""
+    return (0, -R02, R01, R02, 0, -R00, -R01, R00, 0, 0, -R12, R11, R12, 0, -R10, -R11, R10, 0, 0, -R22, R21, R22, 0, -R20, -R21, R20, 0)
+
+
+def dcm_derivative_jacobian_omega(R, omega):
+    """Jacobian of dcm_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows = Rdot (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from dcm_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all R, omega.  Seed equation: - (21 applied).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(Rdot) / domega, row-major (9 outputs x 3 inputs).
+    """
+    return _run("dcm_derivative_jacobian_omega", (R, omega,))
+
+
+# ---------------------------------------------------------------- quat_integrate_jacobian_q
+def _quat_integrate_jacobian_q(q0, q1, q2, q3, omega0, omega1, omega2, dt):
+    """Scalar body of quat_integrate_jacobian_q: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    d0, d1, d2, d3 = _rotvec_to_quat(phi0, phi1, phi2)
+    r0, r1, r2, r3 = _quat_multiply(q0, q1, q2, q3, d0, d1, d2, d3)
+    J3p_0_0, J3p_0_1, J3p_0_2, J3p_0_3, J3p_1_0, J3p_1_1, J3p_1_2, J3p_1_3, J3p_2_0, J3p_2_1, J3p_2_2, J3p_2_3, J3p_3_0, J3p_3_1, J3p_3_2, J3p_3_3 = _quat_multiply_jacobian_p(q0, q1, q2, q3, d0, d1, d2, d3)
+    J5q_0_0, J5q_0_1, J5q_0_2, J5q_0_3, J5q_1_0, J5q_1_1, J5q_1_2, J5q_1_3, J5q_2_0, J5q_2_1, J5q_2_2, J5q_2_3, J5q_3_0, J5q_3_1, J5q_3_2, J5q_3_3 = _quat_normalize_jacobian(r0, r1, r2, r3)
+    D_qn0_0 = J3p_0_0*J5q_0_0 + J3p_1_0*J5q_0_1 + J3p_2_0*J5q_0_2 + J3p_3_0*J5q_0_3
+    D_qn0_1 = J3p_0_1*J5q_0_0 + J3p_1_1*J5q_0_1 + J3p_2_1*J5q_0_2 + J3p_3_1*J5q_0_3
+    D_qn0_2 = J3p_0_2*J5q_0_0 + J3p_1_2*J5q_0_1 + J3p_2_2*J5q_0_2 + J3p_3_2*J5q_0_3
+    D_qn0_3 = J3p_0_3*J5q_0_0 + J3p_1_3*J5q_0_1 + J3p_2_3*J5q_0_2 + J3p_3_3*J5q_0_3
+    D_qn1_0 = J3p_0_0*J5q_1_0 + J3p_1_0*J5q_1_1 + J3p_2_0*J5q_1_2 + J3p_3_0*J5q_1_3
+    D_qn1_1 = J3p_0_1*J5q_1_0 + J3p_1_1*J5q_1_1 + J3p_2_1*J5q_1_2 + J3p_3_1*J5q_1_3
+    D_qn1_2 = J3p_0_2*J5q_1_0 + J3p_1_2*J5q_1_1 + J3p_2_2*J5q_1_2 + J3p_3_2*J5q_1_3
+    D_qn1_3 = J3p_0_3*J5q_1_0 + J3p_1_3*J5q_1_1 + J3p_2_3*J5q_1_2 + J3p_3_3*J5q_1_3
+    D_qn2_0 = J3p_0_0*J5q_2_0 + J3p_1_0*J5q_2_1 + J3p_2_0*J5q_2_2 + J3p_3_0*J5q_2_3
+    D_qn2_1 = J3p_0_1*J5q_2_0 + J3p_1_1*J5q_2_1 + J3p_2_1*J5q_2_2 + J3p_3_1*J5q_2_3
+    D_qn2_2 = J3p_0_2*J5q_2_0 + J3p_1_2*J5q_2_1 + J3p_2_2*J5q_2_2 + J3p_3_2*J5q_2_3
+    D_qn2_3 = J3p_0_3*J5q_2_0 + J3p_1_3*J5q_2_1 + J3p_2_3*J5q_2_2 + J3p_3_3*J5q_2_3
+    D_qn3_0 = J3p_0_0*J5q_3_0 + J3p_1_0*J5q_3_1 + J3p_2_0*J5q_3_2 + J3p_3_0*J5q_3_3
+    D_qn3_1 = J3p_0_1*J5q_3_0 + J3p_1_1*J5q_3_1 + J3p_2_1*J5q_3_2 + J3p_3_1*J5q_3_3
+    D_qn3_2 = J3p_0_2*J5q_3_0 + J3p_1_2*J5q_3_1 + J3p_2_2*J5q_3_2 + J3p_3_2*J5q_3_3
+    D_qn3_3 = J3p_0_3*J5q_3_0 + J3p_1_3*J5q_3_1 + J3p_2_3*J5q_3_2 + J3p_3_3*J5q_3_3
+    return (D_qn0_0, D_qn0_1, D_qn0_2, D_qn0_3, D_qn1_0, D_qn1_1, D_qn1_2, D_qn1_3, D_qn2_0, D_qn2_1, D_qn2_2, D_qn2_3, D_qn3_0, D_qn3_1, D_qn3_2, D_qn3_3)
+
+
+def quat_integrate_jacobian_q(q, omega, dt):
+    """Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
+    Domain: |q| = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 4x4 matrix, row-major semantics, d(q_next) / dq, row-major (4 outputs x 4 inputs).
+    """
+    return _run("quat_integrate_jacobian_q", (q, omega, dt,))
+
+
+# ---------------------------------------------------------------- quat_integrate_jacobian_omega
+def _quat_integrate_jacobian_omega(q0, q1, q2, q3, omega0, omega1, omega2, dt):
+    """Scalar body of quat_integrate_jacobian_omega: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    d0, d1, d2, d3 = _rotvec_to_quat(phi0, phi1, phi2)
+    J2phi_0_0, J2phi_0_1, J2phi_0_2, J2phi_1_0, J2phi_1_1, J2phi_1_2, J2phi_2_0, J2phi_2_1, J2phi_2_2, J2phi_3_0, J2phi_3_1, J2phi_3_2 = _rotvec_to_quat_jacobian(phi0, phi1, phi2)
+    D_d0_0 = J2phi_0_0*dt
+    D_d0_1 = J2phi_0_1*dt
+    D_d0_2 = J2phi_0_2*dt
+    D_d1_0 = J2phi_1_0*dt
+    D_d1_1 = J2phi_1_1*dt
+    D_d1_2 = J2phi_1_2*dt
+    D_d2_0 = J2phi_2_0*dt
+    D_d2_1 = J2phi_2_1*dt
+    D_d2_2 = J2phi_2_2*dt
+    D_d3_0 = J2phi_3_0*dt
+    D_d3_1 = J2phi_3_1*dt
+    D_d3_2 = J2phi_3_2*dt
+    r0, r1, r2, r3 = _quat_multiply(q0, q1, q2, q3, d0, d1, d2, d3)
+    J5q_0_0, J5q_0_1, J5q_0_2, J5q_0_3, J5q_1_0, J5q_1_1, J5q_1_2, J5q_1_3, J5q_2_0, J5q_2_1, J5q_2_2, J5q_2_3, J5q_3_0, J5q_3_1, J5q_3_2, J5q_3_3 = _quat_multiply_jacobian_q(q0, q1, q2, q3, d0, d1, d2, d3)
+    D_r0_0 = D_d0_0*J5q_0_0 + D_d1_0*J5q_0_1 + D_d2_0*J5q_0_2 + D_d3_0*J5q_0_3
+    D_r0_1 = D_d0_1*J5q_0_0 + D_d1_1*J5q_0_1 + D_d2_1*J5q_0_2 + D_d3_1*J5q_0_3
+    D_r0_2 = D_d0_2*J5q_0_0 + D_d1_2*J5q_0_1 + D_d2_2*J5q_0_2 + D_d3_2*J5q_0_3
+    D_r1_0 = D_d0_0*J5q_1_0 + D_d1_0*J5q_1_1 + D_d2_0*J5q_1_2 + D_d3_0*J5q_1_3
+    D_r1_1 = D_d0_1*J5q_1_0 + D_d1_1*J5q_1_1 + D_d2_1*J5q_1_2 + D_d3_1*J5q_1_3
+    D_r1_2 = D_d0_2*J5q_1_0 + D_d1_2*J5q_1_1 + D_d2_2*J5q_1_2 + D_d3_2*J5q_1_3
+    D_r2_0 = D_d0_0*J5q_2_0 + D_d1_0*J5q_2_1 + D_d2_0*J5q_2_2 + D_d3_0*J5q_2_3
+    D_r2_1 = D_d0_1*J5q_2_0 + D_d1_1*J5q_2_1 + D_d2_1*J5q_2_2 + D_d3_1*J5q_2_3
+    D_r2_2 = D_d0_2*J5q_2_0 + D_d1_2*J5q_2_1 + D_d2_2*J5q_2_2 + D_d3_2*J5q_2_3
+    D_r3_0 = D_d0_0*J5q_3_0 + D_d1_0*J5q_3_1 + D_d2_0*J5q_3_2 + D_d3_0*J5q_3_3
+    D_r3_1 = D_d0_1*J5q_3_0 + D_d1_1*J5q_3_1 + D_d2_1*J5q_3_2 + D_d3_1*J5q_3_3
+    D_r3_2 = D_d0_2*J5q_3_0 + D_d1_2*J5q_3_1 + D_d2_2*J5q_3_2 + D_d3_2*J5q_3_3
+    J8q_0_0, J8q_0_1, J8q_0_2, J8q_0_3, J8q_1_0, J8q_1_1, J8q_1_2, J8q_1_3, J8q_2_0, J8q_2_1, J8q_2_2, J8q_2_3, J8q_3_0, J8q_3_1, J8q_3_2, J8q_3_3 = _quat_normalize_jacobian(r0, r1, r2, r3)
+    D_qn0_0 = D_r0_0*J8q_0_0 + D_r1_0*J8q_0_1 + D_r2_0*J8q_0_2 + D_r3_0*J8q_0_3
+    D_qn0_1 = D_r0_1*J8q_0_0 + D_r1_1*J8q_0_1 + D_r2_1*J8q_0_2 + D_r3_1*J8q_0_3
+    D_qn0_2 = D_r0_2*J8q_0_0 + D_r1_2*J8q_0_1 + D_r2_2*J8q_0_2 + D_r3_2*J8q_0_3
+    D_qn1_0 = D_r0_0*J8q_1_0 + D_r1_0*J8q_1_1 + D_r2_0*J8q_1_2 + D_r3_0*J8q_1_3
+    D_qn1_1 = D_r0_1*J8q_1_0 + D_r1_1*J8q_1_1 + D_r2_1*J8q_1_2 + D_r3_1*J8q_1_3
+    D_qn1_2 = D_r0_2*J8q_1_0 + D_r1_2*J8q_1_1 + D_r2_2*J8q_1_2 + D_r3_2*J8q_1_3
+    D_qn2_0 = D_r0_0*J8q_2_0 + D_r1_0*J8q_2_1 + D_r2_0*J8q_2_2 + D_r3_0*J8q_2_3
+    D_qn2_1 = D_r0_1*J8q_2_0 + D_r1_1*J8q_2_1 + D_r2_1*J8q_2_2 + D_r3_1*J8q_2_3
+    D_qn2_2 = D_r0_2*J8q_2_0 + D_r1_2*J8q_2_1 + D_r2_2*J8q_2_2 + D_r3_2*J8q_2_3
+    D_qn3_0 = D_r0_0*J8q_3_0 + D_r1_0*J8q_3_1 + D_r2_0*J8q_3_2 + D_r3_0*J8q_3_3
+    D_qn3_1 = D_r0_1*J8q_3_0 + D_r1_1*J8q_3_1 + D_r2_1*J8q_3_2 + D_r3_1*J8q_3_3
+    D_qn3_2 = D_r0_2*J8q_3_0 + D_r1_2*J8q_3_1 + D_r2_2*J8q_3_2 + D_r3_2*J8q_3_3
+    return (D_qn0_0, D_qn0_1, D_qn0_2, D_qn1_0, D_qn1_1, D_qn1_2, D_qn2_0, D_qn2_1, D_qn2_2, D_qn3_0, D_qn3_1, D_qn3_2)
+
+
+def quat_integrate_jacobian_omega(q, omega, dt):
+    """Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = q_next (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
+    Domain: |q| = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 4x3 matrix, row-major semantics, d(q_next) / domega, row-major (4 outputs x 3 inputs).
+    """
+    return _run("quat_integrate_jacobian_omega", (q, omega, dt,))
+
+
+# ---------------------------------------------------------------- quat_integrate_jacobian_dt
+def _quat_integrate_jacobian_dt(q0, q1, q2, q3, omega0, omega1, omega2, dt):
+    """Scalar body of quat_integrate_jacobian_dt: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    d0, d1, d2, d3 = _rotvec_to_quat(phi0, phi1, phi2)
+    J2phi_0_0, J2phi_0_1, J2phi_0_2, J2phi_1_0, J2phi_1_1, J2phi_1_2, J2phi_2_0, J2phi_2_1, J2phi_2_2, J2phi_3_0, J2phi_3_1, J2phi_3_2 = _rotvec_to_quat_jacobian(phi0, phi1, phi2)
+    D_d0_0 = J2phi_0_0*omega0 + J2phi_0_1*omega1 + J2phi_0_2*omega2
+    D_d1_0 = J2phi_1_0*omega0 + J2phi_1_1*omega1 + J2phi_1_2*omega2
+    D_d2_0 = J2phi_2_0*omega0 + J2phi_2_1*omega1 + J2phi_2_2*omega2
+    D_d3_0 = J2phi_3_0*omega0 + J2phi_3_1*omega1 + J2phi_3_2*omega2
+    r0, r1, r2, r3 = _quat_multiply(q0, q1, q2, q3, d0, d1, d2, d3)
+    J5q_0_0, J5q_0_1, J5q_0_2, J5q_0_3, J5q_1_0, J5q_1_1, J5q_1_2, J5q_1_3, J5q_2_0, J5q_2_1, J5q_2_2, J5q_2_3, J5q_3_0, J5q_3_1, J5q_3_2, J5q_3_3 = _quat_multiply_jacobian_q(q0, q1, q2, q3, d0, d1, d2, d3)
+    D_r0_0 = D_d0_0*J5q_0_0 + D_d1_0*J5q_0_1 + D_d2_0*J5q_0_2 + D_d3_0*J5q_0_3
+    D_r1_0 = D_d0_0*J5q_1_0 + D_d1_0*J5q_1_1 + D_d2_0*J5q_1_2 + D_d3_0*J5q_1_3
+    D_r2_0 = D_d0_0*J5q_2_0 + D_d1_0*J5q_2_1 + D_d2_0*J5q_2_2 + D_d3_0*J5q_2_3
+    D_r3_0 = D_d0_0*J5q_3_0 + D_d1_0*J5q_3_1 + D_d2_0*J5q_3_2 + D_d3_0*J5q_3_3
+    J8q_0_0, J8q_0_1, J8q_0_2, J8q_0_3, J8q_1_0, J8q_1_1, J8q_1_2, J8q_1_3, J8q_2_0, J8q_2_1, J8q_2_2, J8q_2_3, J8q_3_0, J8q_3_1, J8q_3_2, J8q_3_3 = _quat_normalize_jacobian(r0, r1, r2, r3)
+    D_qn0_0 = D_r0_0*J8q_0_0 + D_r1_0*J8q_0_1 + D_r2_0*J8q_0_2 + D_r3_0*J8q_0_3
+    D_qn1_0 = D_r0_0*J8q_1_0 + D_r1_0*J8q_1_1 + D_r2_0*J8q_1_2 + D_r3_0*J8q_1_3
+    D_qn2_0 = D_r0_0*J8q_2_0 + D_r1_0*J8q_2_1 + D_r2_0*J8q_2_2 + D_r3_0*J8q_2_3
+    D_qn3_0 = D_r0_0*J8q_3_0 + D_r1_0*J8q_3_1 + D_r2_0*J8q_3_2 + D_r3_0*J8q_3_3
+    return (D_qn0_0, D_qn1_0, D_qn2_0, D_qn3_0)
+
+
+def quat_integrate_jacobian_dt(q, omega, dt):
+    """Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next (4) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
+    Domain: |q| = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 4x1 column vector, d(q_next) / ddt, row-major (4 outputs x 1 inputs).
+    """
+    return _run("quat_integrate_jacobian_dt", (q, omega, dt,))
+
+
+# ---------------------------------------------------------------- dcm_integrate_jacobian_R
+def _dcm_integrate_jacobian_R(R00, R01, R02, R10, R11, R12, R20, R21, R22, omega0, omega1, omega2, dt):
+    """Scalar body of dcm_integrate_jacobian_R: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    D0, D1, D2, D3, D4, D5, D6, D7, D8 = _rotvec_to_dcm(phi0, phi1, phi2)
+    return (D0, D3, D6, 0, 0, 0, 0, 0, 0, D1, D4, D7, 0, 0, 0, 0, 0, 0, D2, D5, D8, 0, 0, 0, 0, 0, 0, 0, 0, 0, D0, D3, D6, 0, 0, 0, 0, 0, 0, D1, D4, D7, 0, 0, 0, 0, 0, 0, D2, D5, D8, 0, 0, 0, 0, 0, 0, 0, 0, 0, D0, D3, D6, 0, 0, 0, 0, 0, 0, D1, D4, D7, 0, 0, 0, 0, 0, 0, D2, D5, D8)
+
+
+def dcm_integrate_jacobian_R(R, omega, dt):
+    """Jacobian of dcm_integrate with respect to R: J[i, j] = d out_i / d R_j, rows = R_next (9) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: R orthonormal, det R = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 9x9 matrix, row-major semantics, d(R_next) / dR, row-major (9 outputs x 9 inputs).
+    """
+    return _run("dcm_integrate_jacobian_R", (R, omega, dt,))
+
+
+# ---------------------------------------------------------------- dcm_integrate_jacobian_omega
+def _dcm_integrate_jacobian_omega(R00, R01, R02, R10, R11, R12, R20, R21, R22, omega0, omega1, omega2, dt):
+    """Scalar body of dcm_integrate_jacobian_omega: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    J2phi_0_0, J2phi_0_1, J2phi_0_2, J2phi_1_0, J2phi_1_1, J2phi_1_2, J2phi_2_0, J2phi_2_1, J2phi_2_2, J2phi_3_0, J2phi_3_1, J2phi_3_2, J2phi_4_0, J2phi_4_1, J2phi_4_2, J2phi_5_0, J2phi_5_1, J2phi_5_2, J2phi_6_0, J2phi_6_1, J2phi_6_2, J2phi_7_0, J2phi_7_1, J2phi_7_2, J2phi_8_0, J2phi_8_1, J2phi_8_2 = _rotvec_to_dcm_jacobian(phi0, phi1, phi2)
+    D_D0_0 = J2phi_0_0*dt
+    D_D0_1 = J2phi_0_1*dt
+    D_D0_2 = J2phi_0_2*dt
+    D_D1_0 = J2phi_1_0*dt
+    D_D1_1 = J2phi_1_1*dt
+    D_D1_2 = J2phi_1_2*dt
+    D_D2_0 = J2phi_2_0*dt
+    D_D2_1 = J2phi_2_1*dt
+    D_D2_2 = J2phi_2_2*dt
+    D_D3_0 = J2phi_3_0*dt
+    D_D3_1 = J2phi_3_1*dt
+    D_D3_2 = J2phi_3_2*dt
+    D_D4_0 = J2phi_4_0*dt
+    D_D4_1 = J2phi_4_1*dt
+    D_D4_2 = J2phi_4_2*dt
+    D_D5_0 = J2phi_5_0*dt
+    D_D5_1 = J2phi_5_1*dt
+    D_D5_2 = J2phi_5_2*dt
+    D_D6_0 = J2phi_6_0*dt
+    D_D6_1 = J2phi_6_1*dt
+    D_D6_2 = J2phi_6_2*dt
+    D_D7_0 = J2phi_7_0*dt
+    D_D7_1 = J2phi_7_1*dt
+    D_D7_2 = J2phi_7_2*dt
+    D_D8_0 = J2phi_8_0*dt
+    D_D8_1 = J2phi_8_1*dt
+    D_D8_2 = J2phi_8_2*dt
+    return (D_D0_0*R00 + D_D3_0*R01 + D_D6_0*R02, D_D0_1*R00 + D_D3_1*R01 + D_D6_1*R02, D_D0_2*R00 + D_D3_2*R01 + D_D6_2*R02, D_D1_0*R00 + D_D4_0*R01 + D_D7_0*R02, D_D1_1*R00 + D_D4_1*R01 + D_D7_1*R02, D_D1_2*R00 + D_D4_2*R01 + D_D7_2*R02, D_D2_0*R00 + D_D5_0*R01 + D_D8_0*R02, D_D2_1*R00 + D_D5_1*R01 + D_D8_1*R02, D_D2_2*R00 + D_D5_2*R01 + D_D8_2*R02, D_D0_0*R10 + D_D3_0*R11 + D_D6_0*R12, D_D0_1*R10 + D_D3_1*R11 + D_D6_1*R12, D_D0_2*R10 + D_D3_2*R11 + D_D6_2*R12, D_D1_0*R10 + D_D4_0*R11 + D_D7_0*R12, D_D1_1*R10 + D_D4_1*R11 + D_D7_1*R12, D_D1_2*R10 + D_D4_2*R11 + D_D7_2*R12, D_D2_0*R10 + D_D5_0*R11 + D_D8_0*R12, D_D2_1*R10 + D_D5_1*R11 + D_D8_1*R12, D_D2_2*R10 + D_D5_2*R11 + D_D8_2*R12, D_D0_0*R20 + D_D3_0*R21 + D_D6_0*R22, D_D0_1*R20 + D_D3_1*R21 + D_D6_1*R22, D_D0_2*R20 + D_D3_2*R21 + D_D6_2*R22, D_D1_0*R20 + D_D4_0*R21 + D_D7_0*R22, D_D1_1*R20 + D_D4_1*R21 + D_D7_1*R22, D_D1_2*R20 + D_D4_2*R21 + D_D7_2*R22, D_D2_0*R20 + D_D5_0*R21 + D_D8_0*R22, D_D2_1*R20 + D_D5_1*R21 + D_D8_1*R22, D_D2_2*R20 + D_D5_2*R21 + D_D8_2*R22)
+
+
+def dcm_integrate_jacobian_omega(R, omega, dt):
+    """Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = R_next (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: R orthonormal, det R = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R_next) / domega, row-major (9 outputs x 3 inputs).
+    """
+    return _run("dcm_integrate_jacobian_omega", (R, omega, dt,))
+
+
+# ---------------------------------------------------------------- dcm_integrate_jacobian_dt
+def _dcm_integrate_jacobian_dt(R00, R01, R02, R10, R11, R12, R20, R21, R22, omega0, omega1, omega2, dt):
+    """Scalar body of dcm_integrate_jacobian_dt: row-major input entries -> row-major outputs."""
+    phi0 = dt*omega0
+    phi1 = dt*omega1
+    phi2 = dt*omega2
+    J2phi_0_0, J2phi_0_1, J2phi_0_2, J2phi_1_0, J2phi_1_1, J2phi_1_2, J2phi_2_0, J2phi_2_1, J2phi_2_2, J2phi_3_0, J2phi_3_1, J2phi_3_2, J2phi_4_0, J2phi_4_1, J2phi_4_2, J2phi_5_0, J2phi_5_1, J2phi_5_2, J2phi_6_0, J2phi_6_1, J2phi_6_2, J2phi_7_0, J2phi_7_1, J2phi_7_2, J2phi_8_0, J2phi_8_1, J2phi_8_2 = _rotvec_to_dcm_jacobian(phi0, phi1, phi2)
+    D_D0_0 = J2phi_0_0*omega0 + J2phi_0_1*omega1 + J2phi_0_2*omega2
+    D_D1_0 = J2phi_1_0*omega0 + J2phi_1_1*omega1 + J2phi_1_2*omega2
+    D_D2_0 = J2phi_2_0*omega0 + J2phi_2_1*omega1 + J2phi_2_2*omega2
+    D_D3_0 = J2phi_3_0*omega0 + J2phi_3_1*omega1 + J2phi_3_2*omega2
+    D_D4_0 = J2phi_4_0*omega0 + J2phi_4_1*omega1 + J2phi_4_2*omega2
+    D_D5_0 = J2phi_5_0*omega0 + J2phi_5_1*omega1 + J2phi_5_2*omega2
+    D_D6_0 = J2phi_6_0*omega0 + J2phi_6_1*omega1 + J2phi_6_2*omega2
+    D_D7_0 = J2phi_7_0*omega0 + J2phi_7_1*omega1 + J2phi_7_2*omega2
+    D_D8_0 = J2phi_8_0*omega0 + J2phi_8_1*omega1 + J2phi_8_2*omega2
+    return (D_D0_0*R00 + D_D3_0*R01 + D_D6_0*R02, D_D1_0*R00 + D_D4_0*R01 + D_D7_0*R02, D_D2_0*R00 + D_D5_0*R01 + D_D8_0*R02, D_D0_0*R10 + D_D3_0*R11 + D_D6_0*R12, D_D1_0*R10 + D_D4_0*R11 + D_D7_0*R12, D_D2_0*R10 + D_D5_0*R11 + D_D8_0*R12, D_D0_0*R20 + D_D3_0*R21 + D_D6_0*R22, D_D1_0*R20 + D_D4_0*R21 + D_D7_0*R22, D_D2_0*R20 + D_D5_0*R21 + D_D8_0*R22)
+
+
+def dcm_integrate_jacobian_dt(R, omega, dt):
+    """Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next (9) flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: R orthonormal, det R = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
+
+    Args:
+        R: 3x3 matrix, row-major semantics, rotation matrix, row-major.
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+        dt: 1x1 scalar, time step [s].
+
+    Returns:
+        J: 9x1 column vector, d(R_next) / ddt, row-major (9 outputs x 1 inputs).
+    """
+    return _run("dcm_integrate_jacobian_dt", (R, omega, dt,))
+
+
+# ---------------------------------------------------------------- euler_xyz_rates_to_omega_jacobian_angles
+def _euler_xyz_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xyz_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, -s3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*rates1 - D_s3_2*zt4, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, D_s2_1*rates0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xyz_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_xyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xyz_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_xyz_rates_to_omega_jacobian_rates
+def _euler_xyz_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xyz_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, -c2*s3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, s2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xyz_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_xyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_xyz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xyz_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xyz_rates_jacobian_angles
+def _omega_to_euler_xyz_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xyz_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt9 = omega1*s3
+    zt4 = dj_safe0_0**(-2)
+    zt10 = zt4*zt9
+    zt5 = c3*omega0
+    zt6 = zt4*zt5
+    zt7 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega1*zt7
+    zt8 = D_c3_2*omega0*zt7
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(zt10 - zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, -zt11 + zt8, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega1 + D_s3_2*omega0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt10 + s2*zt6) + D_s2_1*(-zt5*zt7 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt11 - s2*zt8, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xyz_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_xyz_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xyz_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xyz_rates_jacobian_omega
+def _omega_to_euler_xyz_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xyz_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, -zt2, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, -s2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, s2*zt2, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xyz_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_xyz_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_xyz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xyz_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_xzy_rates_to_omega_jacobian_angles
+def _euler_xzy_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xzy_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, -D_s2_1*rates0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xzy_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_xzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xzy_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_xzy_rates_to_omega_jacobian_rates
+def _euler_xzy_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xzy_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, -s2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c2*s3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xzy_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_xzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_xzy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xzy_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xzy_rates_jacobian_angles
+def _omega_to_euler_xzy_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xzy_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega0
+    zt6 = zt4*zt5
+    zt7 = omega2*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega0*zt9
+    zt11 = D_s3_2*omega2*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega2 - D_s3_2*omega0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt10 + s2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xzy_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_xzy_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xzy_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xzy_rates_jacobian_omega
+def _omega_to_euler_xzy_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xzy_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, s2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xzy_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_xzy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_xzy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xzy_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_yxz_rates_to_omega_jacobian_angles
+def _euler_yxz_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yxz_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, -D_s2_1*rates0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yxz_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_yxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yxz_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_yxz_rates_to_omega_jacobian_rates
+def _euler_yxz_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yxz_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c2*s3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, -s2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yxz_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_yxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_yxz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yxz_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yxz_rates_jacobian_angles
+def _omega_to_euler_yxz_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yxz_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega1
+    zt6 = zt4*zt5
+    zt7 = omega0*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega1*zt9
+    zt11 = D_s3_2*omega0*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega0 - D_s3_2*omega1, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt10 + s2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yxz_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_yxz_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yxz_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yxz_rates_jacobian_omega
+def _omega_to_euler_yxz_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yxz_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, s2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, s2*zt2, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yxz_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_yxz_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_yxz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yxz_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_yzx_rates_to_omega_jacobian_angles
+def _euler_yzx_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yzx_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, D_s2_1*rates0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, -s3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*rates1 - D_s3_2*zt4, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yzx_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_yzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yzx_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_yzx_rates_to_omega_jacobian_rates
+def _euler_yzx_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yzx_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, s2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, -c2*s3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yzx_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_yzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_yzx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yzx_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yzx_rates_jacobian_angles
+def _omega_to_euler_yzx_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yzx_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt9 = omega2*s3
+    zt4 = dj_safe0_0**(-2)
+    zt10 = zt4*zt9
+    zt5 = c3*omega1
+    zt6 = zt4*zt5
+    zt7 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega2*zt7
+    zt8 = D_c3_2*omega1*zt7
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(zt10 - zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, -zt11 + zt8, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega2 + D_s3_2*omega1, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt10 + s2*zt6) + D_s2_1*(-zt5*zt7 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt11 - s2*zt8, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yzx_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_yzx_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yzx_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yzx_rates_jacobian_omega
+def _omega_to_euler_yzx_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yzx_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, -zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, -s2*zt1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yzx_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_yzx_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_yzx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yzx_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_zxy_rates_to_omega_jacobian_angles
+def _euler_zxy_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zxy_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, -s3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*rates1 - D_s3_2*zt4, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, D_s2_1*rates0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zxy_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_zxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: 35 (extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zxy_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_zxy_rates_to_omega_jacobian_rates
+def _euler_zxy_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zxy_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, -c2*s3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, s2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zxy_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_zxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_zxy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: 35 (extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zxy_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zxy_rates_jacobian_angles
+def _omega_to_euler_zxy_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zxy_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt9 = omega0*s3
+    zt4 = dj_safe0_0**(-2)
+    zt10 = zt4*zt9
+    zt5 = c3*omega2
+    zt6 = zt4*zt5
+    zt7 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega0*zt7
+    zt8 = D_c3_2*omega2*zt7
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(zt10 - zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, -zt11 + zt8, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega0 + D_s3_2*omega2, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt10 + s2*zt6) + D_s2_1*(-zt5*zt7 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt11 - s2*zt8, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zxy_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_zxy_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: 35 (extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zxy_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zxy_rates_jacobian_omega
+def _omega_to_euler_zxy_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zxy_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, -zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, s2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -s2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zxy_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_zxy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_zxy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: 35 (extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zxy_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_zyx_rates_to_omega_jacobian_angles
+def _euler_zyx_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zyx_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    c2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -ca.sin(angles1)
+    D_s2_1 = zt0
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_c2_1*rates0
+    zt4 = c2*rates0
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, -D_s2_1*rates0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zyx_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_zyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zyx_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_zyx_rates_to_omega_jacobian_rates
+def _euler_zyx_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zyx_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, -s2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c2*s3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c2*c3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zyx_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_zyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_zyx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zyx_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zyx_rates_jacobian_angles
+def _omega_to_euler_zyx_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zyx_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega2
+    zt6 = zt4*zt5
+    zt7 = omega1*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega2*zt9
+    zt11 = D_s3_2*omega1*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_c2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega1 - D_s3_2*omega2, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-s2*zt6 - s2*zt8) + D_s2_1*(zt5*zt9 + zt7*zt9), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt10 + s2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zyx_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_zyx_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zyx_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zyx_rates_jacobian_omega
+def _omega_to_euler_zyx_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zyx_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = c2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, s2*zt1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, s2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zyx_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_zyx_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_zyx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zyx_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_xyx_rates_to_omega_jacobian_angles
+def _euler_xyx_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xyx_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xyx_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_xyx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xyx_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_xyx_rates_to_omega_jacobian_rates
+def _euler_xyx_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xyx_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c3*s2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xyx_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_xyx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_xyx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xyx_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xyx_rates_jacobian_angles
+def _omega_to_euler_xyx_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xyx_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega2
+    zt6 = zt4*zt5
+    zt7 = omega1*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega2*zt9
+    zt11 = D_s3_2*omega1*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega1 - D_s3_2*omega2, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt10 - c2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xyx_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_xyx_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xyx_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xyx_rates_jacobian_omega
+def _omega_to_euler_xyx_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xyx_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, -c2*zt1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xyx_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_xyx_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_xyx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xyx_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_xzx_rates_to_omega_jacobian_angles
+def _euler_xzx_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xzx_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, -c3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, -D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xzx_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_xzx_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xzx_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_xzx_rates_to_omega_jacobian_rates
+def _euler_xzx_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_xzx_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, -c3*s2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_xzx_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_xzx_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_xzx_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_xzx_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xzx_rates_jacobian_angles
+def _omega_to_euler_xzx_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xzx_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt10 = omega2*s3
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega1
+    zt6 = zt4*zt5
+    zt7 = zt10
+    zt8 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega2*zt8
+    zt9 = D_c3_2*omega1*zt8
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt4*zt7 + zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt11 - zt9, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega2 + D_s3_2*omega1, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt11 + c2*zt9, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xzx_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_xzx_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xzx_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_xzx_rates_jacobian_omega
+def _omega_to_euler_xzx_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_xzx_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, -zt1, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, c2*zt1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_xzx_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_xzx_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_xzx_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_xzx_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_yxy_rates_to_omega_jacobian_angles
+def _euler_yxy_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yxy_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, -c3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, -D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yxy_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_yxy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yxy_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_yxy_rates_to_omega_jacobian_rates
+def _euler_yxy_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yxy_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, -c3*s2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yxy_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_yxy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_yxy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yxy_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yxy_rates_jacobian_angles
+def _omega_to_euler_yxy_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yxy_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt10 = omega0*s3
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega2
+    zt6 = zt4*zt5
+    zt7 = zt10
+    zt8 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega0*zt8
+    zt9 = D_c3_2*omega2*zt8
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt4*zt7 + zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt11 - zt9, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega0 + D_s3_2*omega2, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt11 + c2*zt9, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yxy_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_yxy_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yxy_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yxy_rates_jacobian_omega
+def _omega_to_euler_yxy_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yxy_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, -zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, -c2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, c2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yxy_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_yxy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_yxy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yxy_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_yzy_rates_to_omega_jacobian_angles
+def _euler_yzy_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yzy_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yzy_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_yzy_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yzy_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_yzy_rates_to_omega_jacobian_rates
+def _euler_yzy_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_yzy_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, c3*s2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_yzy_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_yzy_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_yzy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_yzy_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yzy_rates_jacobian_angles
+def _omega_to_euler_yzy_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yzy_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega0
+    zt6 = zt4*zt5
+    zt7 = omega2*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega0*zt9
+    zt11 = D_s3_2*omega2*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega2 - D_s3_2*omega0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt10 - c2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yzy_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_yzy_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yzy_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_yzy_rates_jacobian_omega
+def _omega_to_euler_yzy_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_yzy_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, -c2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, 1, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt2, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_yzy_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_yzy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_yzy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_yzy_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_zxz_rates_to_omega_jacobian_angles
+def _euler_zxz_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zxz_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*zt4 - D_s3_2*rates1, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zxz_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_zxz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zxz_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_zxz_rates_to_omega_jacobian_rates
+def _euler_zxz_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zxz_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, c3*s2, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zxz_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_zxz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_zxz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zxz_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zxz_rates_jacobian_angles
+def _omega_to_euler_zxz_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zxz_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega1
+    zt6 = zt4*zt5
+    zt7 = omega0*s3
+    zt8 = zt4*zt7
+    zt9 = 1/dj_safe0_0
+    zt10 = D_c3_2*omega1*zt9
+    zt11 = D_s3_2*omega0*zt9
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt6 - zt8), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt10 + zt11, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega0 - D_s3_2*omega1, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(-zt5*zt9 - zt7*zt9) + D_s2_1*(c2*zt6 + c2*zt8), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt10 - c2*zt11, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zxz_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_zxz_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zxz_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zxz_rates_jacobian_omega
+def _omega_to_euler_zxz_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zxz_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = s3*zt0
+    zt2 = c3*zt0
+    D_r1_0 = ca.if_else(cond0_0, zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, -s3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, -c2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, -c2*zt2, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zxz_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_zxz_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_zxz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zxz_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- euler_zyz_rates_to_omega_jacobian_angles
+def _euler_zyz_rates_to_omega_jacobian_angles(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zyz_rates_to_omega_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.sin(angles1)
+    zt1 = ca.cos(angles2)
+    zt2 = ca.sin(angles2)
+    s2 = zt0
+    c3 = zt1
+    s3 = zt2
+    D_c2_1 = -zt0
+    D_s2_1 = ca.cos(angles1)
+    D_c3_2 = -zt2
+    D_s3_2 = zt1
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    zt3 = D_s2_1*rates0
+    zt4 = rates0*s2
+    D_w0_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, -c3*zt3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, -D_c3_2*zt4 + D_s3_2*rates1, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, s3*zt3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, D_c3_2*rates1 + D_s3_2*zt4, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, D_c2_1*rates0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zyz_rates_to_omega_jacobian_angles(angles, rates):
+    """Jacobian of euler_zyz_rates_to_omega with respect to angles: J[i, j] = d out_i / d angles_j, rows = omega (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zyz_rates_to_omega_jacobian_angles", (angles, rates,))
+
+
+# ---------------------------------------------------------------- euler_zyz_rates_to_omega_jacobian_rates
+def _euler_zyz_rates_to_omega_jacobian_rates(angles0, angles1, angles2, rates0, rates1, rates2):
+    """Scalar body of euler_zyz_rates_to_omega_jacobian_rates: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    # select D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2: first angle finite | non-finite first angle: NaN
+    cond0_0 = (ca.fabs(angles0) <= _FINITE_F64)  # first angle finite
+    D_w0_0 = ca.if_else(cond0_0, -c3*s2, float("nan"))
+    D_w0_1 = ca.if_else(cond0_0, s3, float("nan"))
+    D_w0_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w1_0 = ca.if_else(cond0_0, s2*s3, float("nan"))
+    D_w1_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_w1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_0 = ca.if_else(cond0_0, c2, float("nan"))
+    D_w2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_w2_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_w0_0, D_w0_1, D_w0_2, D_w1_0, D_w1_1, D_w1_2, D_w2_0, D_w2_1, D_w2_2)
+
+
+def euler_zyz_rates_to_omega_jacobian_rates(angles, rates):
+    """Jacobian of euler_zyz_rates_to_omega with respect to rates: J[i, j] = d out_i / d rates_j, rows = omega (3) flattened row-major, columns = rates flattened row-major; d/drates in R^3. Derived from euler_zyz_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rates.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        rates: 3x1 column vector, Euler angle rates in sequence order [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("euler_zyz_rates_to_omega_jacobian_rates", (angles, rates,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zyz_rates_jacobian_angles
+def _omega_to_euler_zyz_rates_jacobian_angles(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zyz_rates_jacobian_angles: row-major input entries -> row-major outputs."""
+    zt0 = ca.cos(angles1)
+    zt1 = ca.sin(angles1)
+    zt2 = ca.cos(angles2)
+    zt3 = ca.sin(angles2)
+    c2 = zt0
+    s2 = zt1
+    c3 = zt2
+    s3 = zt3
+    D_c2_1 = -zt1
+    D_s2_1 = zt0
+    D_c3_2 = -zt3
+    D_s3_2 = zt2
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt10 = omega1*s3
+    zt4 = dj_safe0_0**(-2)
+    zt5 = c3*omega0
+    zt6 = zt4*zt5
+    zt7 = zt10
+    zt8 = 1/dj_safe0_0
+    zt11 = D_s3_2*omega1*zt8
+    zt9 = D_c3_2*omega0*zt8
+    D_r1_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, D_s2_1*(-zt4*zt7 + zt6), float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, zt11 - zt9, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, D_c3_2*omega1 + D_s3_2*omega0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, D_c2_1*(zt5*zt8 - zt7*zt8) + D_s2_1*(c2*zt10*zt4 - c2*zt6), float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, -c2*zt11 + c2*zt9, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zyz_rates_jacobian_angles(angles, omega):
+    """Jacobian of omega_to_euler_zyz_rates with respect to angles: J[i, j] = d out_i / d angles_j, rows = rates (3) flattened row-major, columns = angles flattened row-major; d/dangles in R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / dangles, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zyz_rates_jacobian_angles", (angles, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_euler_zyz_rates_jacobian_omega
+def _omega_to_euler_zyz_rates_jacobian_omega(angles0, angles1, angles2, omega0, omega1, omega2):
+    """Scalar body of omega_to_euler_zyz_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    c2 = ca.cos(angles1)
+    s2 = ca.sin(angles1)
+    c3 = ca.cos(angles2)
+    s3 = ca.sin(angles2)
+    dj = s2
+    # select D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2: regular | gimbal lock (or non-finite input): NaN
+    cond0_0 = ca.logic_and((ca.fabs(angles0) <= _FINITE_F64), (ca.fabs(dj) > _RATE_LOCK_F64))  # regular
+    dj_safe0_0 = ca.if_else(cond0_0, dj, 1)
+    zt0 = 1/dj_safe0_0
+    zt1 = c3*zt0
+    zt2 = s3*zt0
+    D_r1_0 = ca.if_else(cond0_0, -zt1, float("nan"))
+    D_r1_1 = ca.if_else(cond0_0, zt2, float("nan"))
+    D_r1_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r2_0 = ca.if_else(cond0_0, s3, float("nan"))
+    D_r2_1 = ca.if_else(cond0_0, c3, float("nan"))
+    D_r2_2 = ca.if_else(cond0_0, 0, float("nan"))
+    D_r3_0 = ca.if_else(cond0_0, c2*zt1, float("nan"))
+    D_r3_1 = ca.if_else(cond0_0, -c2*zt2, float("nan"))
+    D_r3_2 = ca.if_else(cond0_0, 1, float("nan"))
+    return (D_r1_0, D_r1_1, D_r1_2, D_r2_0, D_r2_1, D_r2_2, D_r3_0, D_r3_1, D_r3_2)
+
+
+def omega_to_euler_zyz_rates_jacobian_omega(angles, omega):
+    """Jacobian of omega_to_euler_zyz_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_euler_zyz_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: - (IV extension).
+
+    Args:
+        angles: 3x1 column vector, Euler angles in sequence order [rad].
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_euler_zyz_rates_jacobian_omega", (angles, omega,))
+
+
+# ---------------------------------------------------------------- rpy_rates_to_omega_jacobian_rpy
+def _rpy_rates_to_omega_jacobian_rpy(rpy0, rpy1, rpy2, rpy_rates0, rpy_rates1, rpy_rates2):
+    """Scalar body of rpy_rates_to_omega_jacobian_rpy: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2 = _euler_zyx_rates_to_omega_jacobian_angles(rpy2, rpy1, rpy0, rpy_rates2, rpy_rates1, rpy_rates0)
+    return (J1angles_0_2, J1angles_0_1, J1angles_0_0, J1angles_1_2, J1angles_1_1, J1angles_1_0, J1angles_2_2, J1angles_2_1, J1angles_2_0)
+
+
+def rpy_rates_to_omega_jacobian_rpy(rpy, rpy_rates):
+    """Jacobian of rpy_rates_to_omega with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = omega (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from rpy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rpy_rates.  Seed equation: -.
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+        rpy_rates: 3x1 column vector, [roll rate, pitch rate, yaw rate] [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drpy, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rpy_rates_to_omega_jacobian_rpy", (rpy, rpy_rates,))
+
+
+# ---------------------------------------------------------------- rpy_rates_to_omega_jacobian_rpy_rates
+def _rpy_rates_to_omega_jacobian_rpy_rates(rpy0, rpy1, rpy2, rpy_rates0, rpy_rates1, rpy_rates2):
+    """Scalar body of rpy_rates_to_omega_jacobian_rpy_rates: row-major input entries -> row-major outputs."""
+    J1rates_0_0, J1rates_0_1, J1rates_0_2, J1rates_1_0, J1rates_1_1, J1rates_1_2, J1rates_2_0, J1rates_2_1, J1rates_2_2 = _euler_zyx_rates_to_omega_jacobian_rates(rpy2, rpy1, rpy0, rpy_rates2, rpy_rates1, rpy_rates0)
+    return (J1rates_0_2, J1rates_0_1, J1rates_0_0, J1rates_1_2, J1rates_1_1, J1rates_1_0, J1rates_2_2, J1rates_2_1, J1rates_2_0)
+
+
+def rpy_rates_to_omega_jacobian_rpy_rates(rpy, rpy_rates):
+    """Jacobian of rpy_rates_to_omega with respect to rpy_rates: J[i, j] = d out_i / d rpy_rates_j, rows = omega (3) flattened row-major, columns = rpy_rates flattened row-major; d/drpy_rates in R^3. Derived from rpy_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all rpy_rates.  Seed equation: -.
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+        rpy_rates: 3x1 column vector, [roll rate, pitch rate, yaw rate] [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / drpy_rates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rpy_rates_to_omega_jacobian_rpy_rates", (rpy, rpy_rates,))
+
+
+# ---------------------------------------------------------------- omega_to_rpy_rates_jacobian_rpy
+def _omega_to_rpy_rates_jacobian_rpy(rpy0, rpy1, rpy2, omega0, omega1, omega2):
+    """Scalar body of omega_to_rpy_rates_jacobian_rpy: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2 = _omega_to_euler_zyx_rates_jacobian_angles(rpy2, rpy1, rpy0, omega0, omega1, omega2)
+    return (J1angles_2_2, J1angles_2_1, J1angles_2_0, J1angles_1_2, J1angles_1_1, J1angles_1_0, J1angles_0_2, J1angles_0_1, J1angles_0_0)
+
+
+def omega_to_rpy_rates_jacobian_rpy(rpy, omega):
+    """Jacobian of omega_to_rpy_rates with respect to rpy: J[i, j] = d out_i / d rpy_j, rows = rpy_rates (3) flattened row-major, columns = rpy flattened row-major; d/drpy in R^3. Derived from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: -.
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rpy_rates) / drpy, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_rpy_rates_jacobian_rpy", (rpy, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_rpy_rates_jacobian_omega
+def _omega_to_rpy_rates_jacobian_omega(rpy0, rpy1, rpy2, omega0, omega1, omega2):
+    """Scalar body of omega_to_rpy_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    J1omega_0_0, J1omega_0_1, J1omega_0_2, J1omega_1_0, J1omega_1_1, J1omega_1_2, J1omega_2_0, J1omega_2_1, J1omega_2_2 = _omega_to_euler_zyx_rates_jacobian_omega(rpy2, rpy1, rpy0, omega0, omega1, omega2)
+    return (J1omega_2_0, J1omega_2_1, J1omega_2_2, J1omega_1_0, J1omega_1_1, J1omega_1_2, J1omega_0_0, J1omega_0_1, J1omega_0_2)
+
+
+def omega_to_rpy_rates_jacobian_omega(rpy, omega):
+    """Jacobian of omega_to_rpy_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = rpy_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_rpy_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: -.
+
+    Args:
+        rpy: 3x1 column vector, [roll, pitch, yaw] [rad], R = Rz(yaw) Ry(pitch) Rx(roll).
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rpy_rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_rpy_rates_jacobian_omega", (rpy, omega,))
+
+
+# ---------------------------------------------------------------- att_rates_to_omega_jacobian_att
+def _att_rates_to_omega_jacobian_att(att0, att1, att2, att_rates0, att_rates1, att_rates2):
+    """Scalar body of att_rates_to_omega_jacobian_att: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2 = _euler_zxy_rates_to_omega_jacobian_angles(att2, att0, att1, att_rates2, att_rates0, att_rates1)
+    return (J1angles_0_1, J1angles_0_2, J1angles_0_0, J1angles_1_1, J1angles_1_2, J1angles_1_0, J1angles_2_1, J1angles_2_2, J1angles_2_0)
+
+
+def att_rates_to_omega_jacobian_att(att, att_rates):
+    """Jacobian of att_rates_to_omega with respect to att: J[i, j] = d out_i / d att_j, rows = omega (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from att_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all att_rates.  Seed equation: 35 (extension).
+
+    Args:
+        att: 3x1 column vector, [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma).
+        att_rates: 3x1 column vector, [pitch rate, roll rate, yaw rate] [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / datt, row-major (3 outputs x 3 inputs).
+    """
+    return _run("att_rates_to_omega_jacobian_att", (att, att_rates,))
+
+
+# ---------------------------------------------------------------- att_rates_to_omega_jacobian_att_rates
+def _att_rates_to_omega_jacobian_att_rates(att0, att1, att2, att_rates0, att_rates1, att_rates2):
+    """Scalar body of att_rates_to_omega_jacobian_att_rates: row-major input entries -> row-major outputs."""
+    J1rates_0_0, J1rates_0_1, J1rates_0_2, J1rates_1_0, J1rates_1_1, J1rates_1_2, J1rates_2_0, J1rates_2_1, J1rates_2_2 = _euler_zxy_rates_to_omega_jacobian_rates(att2, att0, att1, att_rates2, att_rates0, att_rates1)
+    return (J1rates_0_1, J1rates_0_2, J1rates_0_0, J1rates_1_1, J1rates_1_2, J1rates_1_0, J1rates_2_1, J1rates_2_2, J1rates_2_0)
+
+
+def att_rates_to_omega_jacobian_att_rates(att, att_rates):
+    """Jacobian of att_rates_to_omega with respect to att_rates: J[i, j] = d out_i / d att_rates_j, rows = omega (3) flattened row-major, columns = att_rates flattened row-major; d/datt_rates in R^3. Derived from att_rates_to_omega's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all att_rates.  Seed equation: 35 (extension).
+
+    Args:
+        att: 3x1 column vector, [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma).
+        att_rates: 3x1 column vector, [pitch rate, roll rate, yaw rate] [rad/s].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(omega) / datt_rates, row-major (3 outputs x 3 inputs).
+    """
+    return _run("att_rates_to_omega_jacobian_att_rates", (att, att_rates,))
+
+
+# ---------------------------------------------------------------- omega_to_att_rates_jacobian_att
+def _omega_to_att_rates_jacobian_att(att0, att1, att2, omega0, omega1, omega2):
+    """Scalar body of omega_to_att_rates_jacobian_att: row-major input entries -> row-major outputs."""
+    J1angles_0_0, J1angles_0_1, J1angles_0_2, J1angles_1_0, J1angles_1_1, J1angles_1_2, J1angles_2_0, J1angles_2_1, J1angles_2_2 = _omega_to_euler_zxy_rates_jacobian_angles(att2, att0, att1, omega0, omega1, omega2)
+    return (J1angles_1_1, J1angles_1_2, J1angles_1_0, J1angles_2_1, J1angles_2_2, J1angles_2_0, J1angles_0_1, J1angles_0_2, J1angles_0_0)
+
+
+def omega_to_att_rates_jacobian_att(att, omega):
+    """Jacobian of omega_to_att_rates with respect to att: J[i, j] = d out_i / d att_j, rows = att_rates (3) flattened row-major, columns = att flattened row-major; d/datt in R^3. Derived from omega_to_att_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: 35 (extension).
+
+    Args:
+        att: 3x1 column vector, [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma).
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(att_rates) / datt, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_att_rates_jacobian_att", (att, omega,))
+
+
+# ---------------------------------------------------------------- omega_to_att_rates_jacobian_omega
+def _omega_to_att_rates_jacobian_omega(att0, att1, att2, omega0, omega1, omega2):
+    """Scalar body of omega_to_att_rates_jacobian_omega: row-major input entries -> row-major outputs."""
+    J1omega_0_0, J1omega_0_1, J1omega_0_2, J1omega_1_0, J1omega_1_1, J1omega_1_2, J1omega_2_0, J1omega_2_1, J1omega_2_2 = _omega_to_euler_zxy_rates_jacobian_omega(att2, att0, att1, omega0, omega1, omega2)
+    return (J1omega_1_0, J1omega_1_1, J1omega_1_2, J1omega_2_0, J1omega_2_1, J1omega_2_2, J1omega_0_0, J1omega_0_1, J1omega_0_2)
+
+
+def omega_to_att_rates_jacobian_omega(att, omega):
+    """Jacobian of omega_to_att_rates with respect to omega: J[i, j] = d out_i / d omega_j, rows = att_rates (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from omega_to_att_rates's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (the derivative does not exist there).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major; omega: body angular velocity (body frame) [rad/s].
+    Domain: all angles, all omega.  Seed equation: 35 (extension).
+
+    Args:
+        att: 3x1 column vector, [pitch theta, roll gamma, yaw psi] [rad], R = Rz(psi) Rx(theta) Ry(gamma).
+        omega: 3x1 column vector, body angular velocity [rad/s], body frame.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(att_rates) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("omega_to_att_rates_jacobian_omega", (att, omega,))
+
+
+# ---------------------------------------------------------------- rotvec_derivative_jacobian_phi
+def _rotvec_derivative_jacobian_phi(phi0, phi1, phi2, omega0, omega1, omega2):
+    """Scalar body of rotvec_derivative_jacobian_phi: row-major input entries -> row-major outputs."""
+    t2 = phi0**2 + phi1**2 + phi2**2
+    cx = -omega1*phi2 + omega2*phi1
+    cy = omega0*phi2 - omega2*phi0
+    cz = -omega0*phi1 + omega1*phi0
+    D_t2_0 = 2*phi0
+    D_t2_1 = 2*phi1
+    D_t2_2 = 2*phi2
+    D_cx_2 = -omega1
+    D_cy_0 = -omega2
+    D_cz_1 = -omega0
+    # select dc: Taylor | closed form
+    cond0_0 = (t2 < _BORTZ_SMALL_F64)  # Taylor
+    taken0_1 = ca.logic_not(cond0_0)  # closed form
+    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
+    zt0 = ca.sqrt(t2_safe0_1)/2
+    dc = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3392780147*t2/37893265687455865519472640000000 + 657931/186134520519971831808000000) + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, (-zt0/ca.tan(zt0) + 1)/t2_safe0_1)
+    # select D_dc_0, D_dc_1, D_dc_2: Taylor | closed form
+    cond1_0 = (t2 < _BORTZ_SMALL_F64)  # Taylor
+    zt1 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(26315271553053477373*t2/41995639578935912797200580052741259264000000000 + 151628697551/6512488214108914871638645800960000000) + 7709321041217/8946448455745580025685412413440000000) + 1723168255201/54270735117574290596988715008000000) + 3392780147/2914866591342758886113280000000) + 657931/15511210043330985984000000) + 236364091/153984012430158515404800000) + 77683/1410110003939180544000) + 174611/89206406966476800000) + 43867/638636777146368000) + 3617/1524374691840000) + 1/12454041600) + 691/261534873600) + 1/11975040) + 1/403200) + 1/15120) + 1/720
+    taken1_1 = ca.logic_not(cond1_0)  # closed form
+    t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
+    zt2 = ca.sqrt(t2_safe1_1)
+    zt3 = zt2/2
+    zt4 = ca.tan(zt3)
+    zt5 = 1/zt4
+    zt6 = zt4**2
+    zt7 = ((zt6 + 1)/(8*zt6) - zt5/(4*zt2))/t2_safe1_1 - (-zt3*zt5 + 1)/t2_safe1_1**2
+    D_dc_0 = ca.if_else(cond1_0, D_t2_0*zt1, D_t2_0*zt7)
+    D_dc_1 = ca.if_else(cond1_0, D_t2_1*zt1, D_t2_1*zt7)
+    D_dc_2 = ca.if_else(cond1_0, D_t2_2*zt1, D_t2_2*zt7)
+    zt8 = dc*phi1
+    zt9 = dc*phi2
+    zt10 = -cy*phi2 + cz*phi1
+    zt11 = cz*dc
+    zt12 = cy*dc
+    zt13 = dc*phi0
+    zt14 = cx*phi2 - cz*phi0
+    zt15 = cx*dc
+    zt16 = -cx*phi1 + cy*phi0
+    return (-D_cy_0*zt9 + D_dc_0*zt10 + omega1*zt8, D_cz_1*zt8 + D_dc_1*zt10 + omega2/2 + zt11, D_cx_2/2 + D_dc_2*zt10 - omega0*zt9 - zt12, D_cy_0/2 + D_dc_0*zt14 - omega1*zt13 - zt11, -D_cz_1*zt13 + D_dc_1*zt14 + omega2*zt9, D_cx_2*zt9 + D_dc_2*zt14 + omega0/2 + zt15, D_cy_0*zt13 + D_dc_0*zt16 + omega1/2 + zt12, D_cz_1/2 + D_dc_1*zt16 - omega2*zt8 - zt15, -D_cx_2*zt8 + D_dc_2*zt16 + omega0*zt13)
+
+
+def rotvec_derivative_jacobian_phi(phi, omega):
+    """Jacobian of rotvec_derivative with respect to phi: J[i, j] = d out_i / d phi_j, rows = phi_dot (3) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite phi with |phi| < 2 pi, all omega.  Seed equation: - (extends 25).
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis, |phi| < 2 pi.
+        omega: 3x1 column vector, body angular rate [rad/s] (R^T dR/dt = [omega]x).
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(phi_dot) / dphi, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rotvec_derivative_jacobian_phi", (phi, omega,))
+
+
+# ---------------------------------------------------------------- rotvec_derivative_jacobian_omega
+def _rotvec_derivative_jacobian_omega(phi0, phi1, phi2, omega0, omega1, omega2):
+    """Scalar body of rotvec_derivative_jacobian_omega: row-major input entries -> row-major outputs."""
+    t2 = phi0**2 + phi1**2 + phi2**2
+    D_cx_1 = -phi2
+    D_cy_2 = -phi0
+    D_cz_0 = -phi1
+    # select dc: Taylor | closed form
+    cond0_0 = (t2 < _BORTZ_SMALL_F64)  # Taylor
+    taken0_1 = ca.logic_not(cond0_0)  # closed form
+    t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
+    zt0 = ca.sqrt(t2_safe0_1)/2
+    dc = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3392780147*t2/37893265687455865519472640000000 + 657931/186134520519971831808000000) + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, (-zt0/ca.tan(zt0) + 1)/t2_safe0_1)
+    zt1 = dc*phi1
+    zt2 = dc*phi2
+    zt3 = dc*phi0
+    return (D_cz_0*zt1 - dc*phi2**2 + 1, D_cx_1/2 + phi0*zt1, -D_cy_2*zt2 + phi1/2, -D_cz_0*zt3 + phi2/2, D_cx_1*zt2 - dc*phi0**2 + 1, D_cy_2/2 + phi2*zt1, D_cz_0/2 + phi0*zt2, -D_cx_1*zt1 + phi0/2, D_cy_2*zt3 - dc*phi1**2 + 1)
+
+
+def rotvec_derivative_jacobian_omega(phi, omega):
+    """Jacobian of rotvec_derivative with respect to omega: J[i, j] = d out_i / d omega_j, rows = phi_dot (3) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from rotvec_derivative's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite phi with |phi| < 2 pi, all omega.  Seed equation: - (extends 25).
+
+    Args:
+        phi: 3x1 column vector, rotation vector theta*axis, |phi| < 2 pi.
+        omega: 3x1 column vector, body angular rate [rad/s] (R^T dR/dt = [omega]x).
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(phi_dot) / domega, row-major (3 outputs x 3 inputs).
+    """
+    return _run("rotvec_derivative_jacobian_omega", (phi, omega,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n1_jacobian
+def _coning_rotvec_n1_jacobian(dtheta00, dtheta01, dtheta02):
+    """Scalar body of coning_rotvec_n1_jacobian: row-major input entries -> row-major outputs."""
+    return (1, 0, 0, 0, 1, 0, 0, 0, 1)
+
+
+def coning_rotvec_n1_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n1 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived from coning_rotvec_n1's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 1x3 matrix, row-major semantics, 1 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 3 inputs).
+    """
+    return _run("coning_rotvec_n1_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n2_jacobian
+def _coning_rotvec_n2_jacobian(dtheta00, dtheta01, dtheta02, dtheta10, dtheta11, dtheta12):
+    """Scalar body of coning_rotvec_n2_jacobian: row-major input entries -> row-major outputs."""
+    cx = 2*dtheta00/3
+    cy = 2*dtheta01/3
+    cz = 2*dtheta02/3
+    zt0 = 2*dtheta12/3
+    zt1 = 2*dtheta11/3
+    zt2 = 2*dtheta10/3
+    return (1, zt0, -zt1, 1, -cz, cy, -zt0, 1, zt2, cz, 1, -cx, zt1, -zt2, 1, -cy, cx, 1)
+
+
+def coning_rotvec_n2_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n2 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^6. Derived from coning_rotvec_n2's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 2x3 matrix, row-major semantics, 2 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x6 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 6 inputs).
+    """
+    return _run("coning_rotvec_n2_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n3_jacobian
+def _coning_rotvec_n3_jacobian(dtheta00, dtheta01, dtheta02, dtheta10, dtheta11, dtheta12, dtheta20, dtheta21, dtheta22):
+    """Scalar body of coning_rotvec_n3_jacobian: row-major input entries -> row-major outputs."""
+    cx = 9*dtheta00/20 + 27*dtheta10/20
+    cy = 9*dtheta01/20 + 27*dtheta11/20
+    cz = 9*dtheta02/20 + 27*dtheta12/20
+    zt0 = 9*dtheta22/20
+    zt1 = 9*dtheta21/20
+    zt2 = 27*dtheta22/20
+    zt3 = 27*dtheta21/20
+    zt4 = 9*dtheta20/20
+    zt5 = 27*dtheta20/20
+    return (1, zt0, -zt1, 1, zt2, -zt3, 1, -cz, cy, -zt0, 1, zt4, -zt2, 1, zt5, cz, 1, -cx, zt1, -zt4, 1, zt3, -zt5, 1, -cy, cx, 1)
+
+
+def coning_rotvec_n3_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n3 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^9. Derived from coning_rotvec_n3's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 3x3 matrix, row-major semantics, 3 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x9 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 9 inputs).
+    """
+    return _run("coning_rotvec_n3_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n4_jacobian
+def _coning_rotvec_n4_jacobian(dtheta00, dtheta01, dtheta02, dtheta10, dtheta11, dtheta12, dtheta20, dtheta21, dtheta22, dtheta30, dtheta31, dtheta32):
+    """Scalar body of coning_rotvec_n4_jacobian: row-major input entries -> row-major outputs."""
+    cx = 18*dtheta00/35 + 92*dtheta10/105 + 214*dtheta20/105
+    cy = 18*dtheta01/35 + 92*dtheta11/105 + 214*dtheta21/105
+    cz = 18*dtheta02/35 + 92*dtheta12/105 + 214*dtheta22/105
+    zt0 = 18*dtheta32/35
+    zt1 = 18*dtheta31/35
+    zt2 = 92*dtheta32/105
+    zt3 = 92*dtheta31/105
+    zt4 = 214*dtheta32/105
+    zt5 = 214*dtheta31/105
+    zt6 = 18*dtheta30/35
+    zt7 = 92*dtheta30/105
+    zt8 = 214*dtheta30/105
+    return (1, zt0, -zt1, 1, zt2, -zt3, 1, zt4, -zt5, 1, -cz, cy, -zt0, 1, zt6, -zt2, 1, zt7, -zt4, 1, zt8, cz, 1, -cx, zt1, -zt6, 1, zt3, -zt7, 1, zt5, -zt8, 1, -cy, cx, 1)
+
+
+def coning_rotvec_n4_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n4 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^12. Derived from coning_rotvec_n4's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 4x3 matrix, row-major semantics, 4 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x12 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 12 inputs).
+    """
+    return _run("coning_rotvec_n4_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n5_jacobian
+def _coning_rotvec_n5_jacobian(dtheta00, dtheta01, dtheta02, dtheta10, dtheta11, dtheta12, dtheta20, dtheta21, dtheta22, dtheta30, dtheta31, dtheta32, dtheta40, dtheta41, dtheta42):
+    """Scalar body of coning_rotvec_n5_jacobian: row-major input entries -> row-major outputs."""
+    cx = 125*dtheta00/252 + 25*dtheta10/24 + 325*dtheta20/252 + 1375*dtheta30/504
+    cy = 125*dtheta01/252 + 25*dtheta11/24 + 325*dtheta21/252 + 1375*dtheta31/504
+    cz = 125*dtheta02/252 + 25*dtheta12/24 + 325*dtheta22/252 + 1375*dtheta32/504
+    zt0 = 125*dtheta42/252
+    zt1 = 125*dtheta41/252
+    zt2 = 25*dtheta42/24
+    zt3 = 25*dtheta41/24
+    zt4 = 325*dtheta42/252
+    zt5 = 325*dtheta41/252
+    zt6 = 1375*dtheta42/504
+    zt7 = 1375*dtheta41/504
+    zt8 = 125*dtheta40/252
+    zt9 = 25*dtheta40/24
+    zt10 = 325*dtheta40/252
+    zt11 = 1375*dtheta40/504
+    return (1, zt0, -zt1, 1, zt2, -zt3, 1, zt4, -zt5, 1, zt6, -zt7, 1, -cz, cy, -zt0, 1, zt8, -zt2, 1, zt9, -zt4, 1, zt10, -zt6, 1, zt11, cz, 1, -cx, zt1, -zt8, 1, zt3, -zt9, 1, zt5, -zt10, 1, zt7, -zt11, 1, -cy, cx, 1)
+
+
+def coning_rotvec_n5_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n5 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^15. Derived from coning_rotvec_n5's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 5x3 matrix, row-major semantics, 5 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x15 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 15 inputs).
+    """
+    return _run("coning_rotvec_n5_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- coning_rotvec_n6_jacobian
+def _coning_rotvec_n6_jacobian(dtheta00, dtheta01, dtheta02, dtheta10, dtheta11, dtheta12, dtheta20, dtheta21, dtheta22, dtheta30, dtheta31, dtheta32, dtheta40, dtheta41, dtheta42, dtheta50, dtheta51, dtheta52):
+    """Scalar body of coning_rotvec_n6_jacobian: row-major input entries -> row-major outputs."""
+    cx = 463*dtheta00/924 + 2279*dtheta10/2310 + 608*dtheta20/385 + 3917*dtheta30/2310 + 15797*dtheta40/4620
+    cy = 463*dtheta01/924 + 2279*dtheta11/2310 + 608*dtheta21/385 + 3917*dtheta31/2310 + 15797*dtheta41/4620
+    cz = 463*dtheta02/924 + 2279*dtheta12/2310 + 608*dtheta22/385 + 3917*dtheta32/2310 + 15797*dtheta42/4620
+    zt0 = 463*dtheta52/924
+    zt1 = 463*dtheta51/924
+    zt2 = 2279*dtheta52/2310
+    zt3 = 2279*dtheta51/2310
+    zt4 = 608*dtheta52/385
+    zt5 = 608*dtheta51/385
+    zt6 = 3917*dtheta52/2310
+    zt7 = 3917*dtheta51/2310
+    zt8 = 15797*dtheta52/4620
+    zt9 = 15797*dtheta51/4620
+    zt10 = 463*dtheta50/924
+    zt11 = 2279*dtheta50/2310
+    zt12 = 608*dtheta50/385
+    zt13 = 3917*dtheta50/2310
+    zt14 = 15797*dtheta50/4620
+    return (1, zt0, -zt1, 1, zt2, -zt3, 1, zt4, -zt5, 1, zt6, -zt7, 1, zt8, -zt9, 1, -cz, cy, -zt0, 1, zt10, -zt2, 1, zt11, -zt4, 1, zt12, -zt6, 1, zt13, -zt8, 1, zt14, cz, 1, -cx, zt1, -zt10, 1, zt3, -zt11, 1, zt5, -zt12, 1, zt7, -zt13, 1, zt9, -zt14, 1, -cy, cx, 1)
+
+
+def coning_rotvec_n6_jacobian(dtheta):
+    """Jacobian of coning_rotvec_n6 with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = phi (3) flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^18. Derived from coning_rotvec_n6's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: all finite dtheta.  Seed equation: - (extends 25).
+
+    Args:
+        dtheta: 6x3 matrix, row-major semantics, 6 gyro angle increments over equal subintervals [rad], row i = increment i (oldest first).
+
+    Returns:
+        J: 3x18 matrix, row-major semantics, d(phi) / ddtheta, row-major (3 outputs x 18 inputs).
+    """
+    return _run("coning_rotvec_n6_jacobian", (dtheta,))
+
+
+# ---------------------------------------------------------------- quat_to_dcm_tangent_jacobian
+def _quat_to_dcm_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_dcm_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11, Ja12, Ja13, Ja14, Ja15, Ja16, Ja17, Ja18, Ja19, Ja20, Ja21, Ja22, Ja23, Ja24, Ja25, Ja26, Ja27, Ja28, Ja29, Ja30, Ja31, Ja32, Ja33, Ja34, Ja35 = _quat_to_dcm_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2, -Ja12*zt0 + Ja13*q0/2 + Ja14*q3/2 - Ja15*zt1, -Ja12*zt1 - Ja13*zt2 + Ja14*q0/2 + Ja15*q1/2, -Ja12*zt2 + Ja13*q2/2 - Ja14*zt0 + Ja15*q0/2, -Ja16*zt0 + Ja17*q0/2 + Ja18*q3/2 - Ja19*zt1, -Ja16*zt1 - Ja17*zt2 + Ja18*q0/2 + Ja19*q1/2, -Ja16*zt2 + Ja17*q2/2 - Ja18*zt0 + Ja19*q0/2, -Ja20*zt0 + Ja21*q0/2 + Ja22*q3/2 - Ja23*zt1, -Ja20*zt1 - Ja21*zt2 + Ja22*q0/2 + Ja23*q1/2, -Ja20*zt2 + Ja21*q2/2 - Ja22*zt0 + Ja23*q0/2, -Ja24*zt0 + Ja25*q0/2 + Ja26*q3/2 - Ja27*zt1, -Ja24*zt1 - Ja25*zt2 + Ja26*q0/2 + Ja27*q1/2, -Ja24*zt2 + Ja25*q2/2 - Ja26*zt0 + Ja27*q0/2, -Ja28*zt0 + Ja29*q0/2 + Ja30*q3/2 - Ja31*zt1, -Ja28*zt1 - Ja29*zt2 + Ja30*q0/2 + Ja31*q1/2, -Ja28*zt2 + Ja29*q2/2 - Ja30*zt0 + Ja31*q0/2, -Ja32*zt0 + Ja33*q0/2 + Ja34*q3/2 - Ja35*zt1, -Ja32*zt1 - Ja33*zt2 + Ja34*q0/2 + Ja35*q1/2, -Ja32*zt2 + Ja33*q2/2 - Ja34*zt0 + Ja35*q0/2)
+
+
+def quat_to_dcm_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: |q| = 1.  Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 9x3 matrix, row-major semantics, d(R) / d dtheta, row-major (9 outputs x 3).
+    """
+    return _run("quat_to_dcm_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_rotate_tangent_jacobian_q
+def _quat_rotate_tangent_jacobian_q(q0, q1, q2, q3, v0, v1, v2):
+    """Scalar body of quat_rotate_tangent_jacobian_q: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_rotate_jacobian_q(q0, q1, q2, q3, v0, v1, v2)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_rotate_tangent_jacobian_q(q, v):
+    """Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: |q| = 1.  Seed equation: 33.
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+        v: 3x1 column vector, vector.
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(v_rot) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_rotate_tangent_jacobian_q", (q, v,))
+
+
+# ---------------------------------------------------------------- quat_to_rotvec_tangent_jacobian
+def _quat_to_rotvec_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_rotvec_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_rotvec_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_rotvec_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_rotvec: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 29, 30 (inverted).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(phi) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_rotvec_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xyz_tangent_jacobian
+def _quat_to_euler_xyz_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xyz_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_xyz_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_xyz_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_xyz_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xzy_tangent_jacobian
+def _quat_to_euler_xzy_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xzy_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_xzy_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_xzy_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_xzy_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yxz_tangent_jacobian
+def _quat_to_euler_yxz_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yxz_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_yxz_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_yxz_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_yxz_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yzx_tangent_jacobian
+def _quat_to_euler_yzx_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yzx_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_yzx_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_yzx_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_yzx_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zxy_tangent_jacobian
+def _quat_to_euler_zxy_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zxy_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_zxy_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_zxy_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_zxy_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zyx_tangent_jacobian
+def _quat_to_euler_zyx_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zyx_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_zyx_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_zyx_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_zyx_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xyx_tangent_jacobian
+def _quat_to_euler_xyx_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xyx_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_xyx_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_xyx_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_xyx_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_xzx_tangent_jacobian
+def _quat_to_euler_xzx_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_xzx_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_xzx_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_xzx_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_xzx_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yxy_tangent_jacobian
+def _quat_to_euler_yxy_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yxy_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_yxy_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_yxy_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_yxy_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_yzy_tangent_jacobian
+def _quat_to_euler_yzy_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_yzy_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_yzy_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_yzy_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_yzy_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zxz_tangent_jacobian
+def _quat_to_euler_zxz_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zxz_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_zxz_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_zxz_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_zxz_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_euler_zyz_tangent_jacobian
+def _quat_to_euler_zyz_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_euler_zyz_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_euler_zyz_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_euler_zyz_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: - (IV).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(angles) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_euler_zyz_tangent_jacobian", (q,))
+
+
+# ---------------------------------------------------------------- quat_to_rpy_tangent_jacobian
+def _quat_to_rpy_tangent_jacobian(q0, q1, q2, q3):
+    """Scalar body of quat_to_rpy_tangent_jacobian: row-major input entries -> row-major outputs."""
+    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_to_rpy_jacobian(q0, q1, q2, q3)
+    zt0 = q1/2
+    zt1 = q2/2
+    zt2 = q3/2
+    zt3 = q0/2
+    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+
+
+def quat_to_rpy_tangent_jacobian(q):
+    """Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+
+    Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
+    Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).
+
+    Args:
+        q: 4x1 column vector, unit quaternion [w, x, y, z].
+
+    Returns:
+        J: 3x3 matrix, row-major semantics, d(rpy) / d dtheta, row-major (3 outputs x 3).
+    """
+    return _run("quat_to_rpy_tangent_jacobian", (q,))
+
+
 _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...))
     "skew": (_skew, (("v", (3, 1)),), (("S", (3, 3)),)),
     "rodrigues_rotate": (_rodrigues_rotate, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("v_rot", (3, 1)),)),
@@ -4197,5 +13241,170 @@ _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...
     "coning_rotvec_n4": (_coning_rotvec_n4, (("dtheta", (4, 3)),), (("phi", (3, 1)),)),
     "coning_rotvec_n5": (_coning_rotvec_n5, (("dtheta", (5, 3)),), (("phi", (3, 1)),)),
     "coning_rotvec_n6": (_coning_rotvec_n6, (("dtheta", (6, 3)),), (("phi", (3, 1)),)),
+    "skew_jacobian": (_skew_jacobian, (("v", (3, 1)),), (("J", (9, 3)),)),
+    "rodrigues_rotate_jacobian_k": (_rodrigues_rotate_jacobian_k, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
+    "rodrigues_rotate_jacobian_theta": (_rodrigues_rotate_jacobian_theta, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("J", (3, 1)),)),
+    "rodrigues_rotate_jacobian_v": (_rodrigues_rotate_jacobian_v, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
+    "axis_angle_to_dcm_jacobian_k": (_axis_angle_to_dcm_jacobian_k, (("k", (3, 1)), ("theta", (1, 1)),), (("J", (9, 3)),)),
+    "axis_angle_to_dcm_jacobian_theta": (_axis_angle_to_dcm_jacobian_theta, (("k", (3, 1)), ("theta", (1, 1)),), (("J", (9, 1)),)),
+    "axis_angle_to_quat_jacobian_k": (_axis_angle_to_quat_jacobian_k, (("k", (3, 1)), ("theta", (1, 1)),), (("J", (4, 3)),)),
+    "axis_angle_to_quat_jacobian_theta": (_axis_angle_to_quat_jacobian_theta, (("k", (3, 1)), ("theta", (1, 1)),), (("J", (4, 1)),)),
+    "quat_to_dcm_jacobian": (_quat_to_dcm_jacobian, (("q", (4, 1)),), (("J", (9, 4)),)),
+    "quat_multiply_jacobian_p": (_quat_multiply_jacobian_p, (("p", (4, 1)), ("q", (4, 1)),), (("J", (4, 4)),)),
+    "quat_multiply_jacobian_q": (_quat_multiply_jacobian_q, (("p", (4, 1)), ("q", (4, 1)),), (("J", (4, 4)),)),
+    "quat_conjugate_jacobian": (_quat_conjugate_jacobian, (("q", (4, 1)),), (("J", (4, 4)),)),
+    "quat_normalize_jacobian": (_quat_normalize_jacobian, (("q", (4, 1)),), (("J", (4, 4)),)),
+    "quat_rotate_jacobian_q": (_quat_rotate_jacobian_q, (("q", (4, 1)), ("v", (3, 1)),), (("J", (3, 4)),)),
+    "quat_rotate_jacobian_v": (_quat_rotate_jacobian_v, (("q", (4, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
+    "dcm_to_quat_jacobian": (_dcm_to_quat_jacobian, (("R", (3, 3)),), (("J", (4, 9)),)),
+    "rotvec_to_quat_jacobian": (_rotvec_to_quat_jacobian, (("phi", (3, 1)),), (("J", (4, 3)),)),
+    "rotvec_to_dcm_jacobian": (_rotvec_to_dcm_jacobian, (("phi", (3, 1)),), (("J", (9, 3)),)),
+    "rotvec_to_dcm_small_jacobian": (_rotvec_to_dcm_small_jacobian, (("phi", (3, 1)),), (("J", (9, 3)),)),
+    "quat_to_rotvec_jacobian": (_quat_to_rotvec_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_rotvec_jacobian": (_dcm_to_rotvec_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_xyz_to_dcm_jacobian": (_euler_xyz_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_xyz_to_quat_jacobian": (_euler_xyz_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_xyz_jacobian": (_quat_to_euler_xyz_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_xyz_jacobian": (_dcm_to_euler_xyz_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_xzy_to_dcm_jacobian": (_euler_xzy_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_xzy_to_quat_jacobian": (_euler_xzy_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_xzy_jacobian": (_quat_to_euler_xzy_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_xzy_jacobian": (_dcm_to_euler_xzy_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_yxz_to_dcm_jacobian": (_euler_yxz_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_yxz_to_quat_jacobian": (_euler_yxz_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_yxz_jacobian": (_quat_to_euler_yxz_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_yxz_jacobian": (_dcm_to_euler_yxz_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_yzx_to_dcm_jacobian": (_euler_yzx_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_yzx_to_quat_jacobian": (_euler_yzx_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_yzx_jacobian": (_quat_to_euler_yzx_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_yzx_jacobian": (_dcm_to_euler_yzx_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_zxy_to_dcm_jacobian": (_euler_zxy_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_zxy_to_quat_jacobian": (_euler_zxy_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_zxy_jacobian": (_quat_to_euler_zxy_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_zxy_jacobian": (_dcm_to_euler_zxy_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_zyx_to_dcm_jacobian": (_euler_zyx_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_zyx_to_quat_jacobian": (_euler_zyx_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_zyx_jacobian": (_quat_to_euler_zyx_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_zyx_jacobian": (_dcm_to_euler_zyx_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_xyx_to_dcm_jacobian": (_euler_xyx_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_xyx_to_quat_jacobian": (_euler_xyx_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_xyx_jacobian": (_quat_to_euler_xyx_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_xyx_jacobian": (_dcm_to_euler_xyx_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_xzx_to_dcm_jacobian": (_euler_xzx_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_xzx_to_quat_jacobian": (_euler_xzx_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_xzx_jacobian": (_quat_to_euler_xzx_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_xzx_jacobian": (_dcm_to_euler_xzx_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_yxy_to_dcm_jacobian": (_euler_yxy_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_yxy_to_quat_jacobian": (_euler_yxy_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_yxy_jacobian": (_quat_to_euler_yxy_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_yxy_jacobian": (_dcm_to_euler_yxy_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_yzy_to_dcm_jacobian": (_euler_yzy_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_yzy_to_quat_jacobian": (_euler_yzy_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_yzy_jacobian": (_quat_to_euler_yzy_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_yzy_jacobian": (_dcm_to_euler_yzy_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_zxz_to_dcm_jacobian": (_euler_zxz_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_zxz_to_quat_jacobian": (_euler_zxz_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_zxz_jacobian": (_quat_to_euler_zxz_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_zxz_jacobian": (_dcm_to_euler_zxz_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "euler_zyz_to_dcm_jacobian": (_euler_zyz_to_dcm_jacobian, (("angles", (3, 1)),), (("J", (9, 3)),)),
+    "euler_zyz_to_quat_jacobian": (_euler_zyz_to_quat_jacobian, (("angles", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_euler_zyz_jacobian": (_quat_to_euler_zyz_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_euler_zyz_jacobian": (_dcm_to_euler_zyz_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "rpy_to_dcm_jacobian": (_rpy_to_dcm_jacobian, (("rpy", (3, 1)),), (("J", (9, 3)),)),
+    "rpy_to_quat_jacobian": (_rpy_to_quat_jacobian, (("rpy", (3, 1)),), (("J", (4, 3)),)),
+    "quat_to_rpy_jacobian": (_quat_to_rpy_jacobian, (("q", (4, 1)),), (("J", (3, 4)),)),
+    "dcm_to_rpy_jacobian": (_dcm_to_rpy_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "att_to_dcm_jacobian": (_att_to_dcm_jacobian, (("att", (3, 1)),), (("J", (9, 3)),)),
+    "dcm_to_att_jacobian": (_dcm_to_att_jacobian, (("R", (3, 3)),), (("J", (3, 9)),)),
+    "quat_derivative_jacobian_q": (_quat_derivative_jacobian_q, (("q", (4, 1)), ("omega", (3, 1)),), (("J", (4, 4)),)),
+    "quat_derivative_jacobian_omega": (_quat_derivative_jacobian_omega, (("q", (4, 1)), ("omega", (3, 1)),), (("J", (4, 3)),)),
+    "dcm_derivative_jacobian_R": (_dcm_derivative_jacobian_R, (("R", (3, 3)), ("omega", (3, 1)),), (("J", (9, 9)),)),
+    "dcm_derivative_jacobian_omega": (_dcm_derivative_jacobian_omega, (("R", (3, 3)), ("omega", (3, 1)),), (("J", (9, 3)),)),
+    "quat_integrate_jacobian_q": (_quat_integrate_jacobian_q, (("q", (4, 1)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (4, 4)),)),
+    "quat_integrate_jacobian_omega": (_quat_integrate_jacobian_omega, (("q", (4, 1)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (4, 3)),)),
+    "quat_integrate_jacobian_dt": (_quat_integrate_jacobian_dt, (("q", (4, 1)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (4, 1)),)),
+    "dcm_integrate_jacobian_R": (_dcm_integrate_jacobian_R, (("R", (3, 3)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (9, 9)),)),
+    "dcm_integrate_jacobian_omega": (_dcm_integrate_jacobian_omega, (("R", (3, 3)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (9, 3)),)),
+    "dcm_integrate_jacobian_dt": (_dcm_integrate_jacobian_dt, (("R", (3, 3)), ("omega", (3, 1)), ("dt", (1, 1)),), (("J", (9, 1)),)),
+    "euler_xyz_rates_to_omega_jacobian_angles": (_euler_xyz_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xyz_rates_to_omega_jacobian_rates": (_euler_xyz_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xyz_rates_jacobian_angles": (_omega_to_euler_xyz_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xyz_rates_jacobian_omega": (_omega_to_euler_xyz_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xzy_rates_to_omega_jacobian_angles": (_euler_xzy_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xzy_rates_to_omega_jacobian_rates": (_euler_xzy_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xzy_rates_jacobian_angles": (_omega_to_euler_xzy_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xzy_rates_jacobian_omega": (_omega_to_euler_xzy_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yxz_rates_to_omega_jacobian_angles": (_euler_yxz_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yxz_rates_to_omega_jacobian_rates": (_euler_yxz_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yxz_rates_jacobian_angles": (_omega_to_euler_yxz_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yxz_rates_jacobian_omega": (_omega_to_euler_yxz_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yzx_rates_to_omega_jacobian_angles": (_euler_yzx_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yzx_rates_to_omega_jacobian_rates": (_euler_yzx_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yzx_rates_jacobian_angles": (_omega_to_euler_yzx_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yzx_rates_jacobian_omega": (_omega_to_euler_yzx_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zxy_rates_to_omega_jacobian_angles": (_euler_zxy_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zxy_rates_to_omega_jacobian_rates": (_euler_zxy_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zxy_rates_jacobian_angles": (_omega_to_euler_zxy_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zxy_rates_jacobian_omega": (_omega_to_euler_zxy_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zyx_rates_to_omega_jacobian_angles": (_euler_zyx_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zyx_rates_to_omega_jacobian_rates": (_euler_zyx_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zyx_rates_jacobian_angles": (_omega_to_euler_zyx_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zyx_rates_jacobian_omega": (_omega_to_euler_zyx_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xyx_rates_to_omega_jacobian_angles": (_euler_xyx_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xyx_rates_to_omega_jacobian_rates": (_euler_xyx_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xyx_rates_jacobian_angles": (_omega_to_euler_xyx_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xyx_rates_jacobian_omega": (_omega_to_euler_xyx_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xzx_rates_to_omega_jacobian_angles": (_euler_xzx_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_xzx_rates_to_omega_jacobian_rates": (_euler_xzx_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xzx_rates_jacobian_angles": (_omega_to_euler_xzx_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_xzx_rates_jacobian_omega": (_omega_to_euler_xzx_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yxy_rates_to_omega_jacobian_angles": (_euler_yxy_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yxy_rates_to_omega_jacobian_rates": (_euler_yxy_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yxy_rates_jacobian_angles": (_omega_to_euler_yxy_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yxy_rates_jacobian_omega": (_omega_to_euler_yxy_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yzy_rates_to_omega_jacobian_angles": (_euler_yzy_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_yzy_rates_to_omega_jacobian_rates": (_euler_yzy_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yzy_rates_jacobian_angles": (_omega_to_euler_yzy_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_yzy_rates_jacobian_omega": (_omega_to_euler_yzy_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zxz_rates_to_omega_jacobian_angles": (_euler_zxz_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zxz_rates_to_omega_jacobian_rates": (_euler_zxz_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zxz_rates_jacobian_angles": (_omega_to_euler_zxz_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zxz_rates_jacobian_omega": (_omega_to_euler_zxz_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zyz_rates_to_omega_jacobian_angles": (_euler_zyz_rates_to_omega_jacobian_angles, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "euler_zyz_rates_to_omega_jacobian_rates": (_euler_zyz_rates_to_omega_jacobian_rates, (("angles", (3, 1)), ("rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zyz_rates_jacobian_angles": (_omega_to_euler_zyz_rates_jacobian_angles, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_euler_zyz_rates_jacobian_omega": (_omega_to_euler_zyz_rates_jacobian_omega, (("angles", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "rpy_rates_to_omega_jacobian_rpy": (_rpy_rates_to_omega_jacobian_rpy, (("rpy", (3, 1)), ("rpy_rates", (3, 1)),), (("J", (3, 3)),)),
+    "rpy_rates_to_omega_jacobian_rpy_rates": (_rpy_rates_to_omega_jacobian_rpy_rates, (("rpy", (3, 1)), ("rpy_rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_rpy_rates_jacobian_rpy": (_omega_to_rpy_rates_jacobian_rpy, (("rpy", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_rpy_rates_jacobian_omega": (_omega_to_rpy_rates_jacobian_omega, (("rpy", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "att_rates_to_omega_jacobian_att": (_att_rates_to_omega_jacobian_att, (("att", (3, 1)), ("att_rates", (3, 1)),), (("J", (3, 3)),)),
+    "att_rates_to_omega_jacobian_att_rates": (_att_rates_to_omega_jacobian_att_rates, (("att", (3, 1)), ("att_rates", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_att_rates_jacobian_att": (_omega_to_att_rates_jacobian_att, (("att", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "omega_to_att_rates_jacobian_omega": (_omega_to_att_rates_jacobian_omega, (("att", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "rotvec_derivative_jacobian_phi": (_rotvec_derivative_jacobian_phi, (("phi", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "rotvec_derivative_jacobian_omega": (_rotvec_derivative_jacobian_omega, (("phi", (3, 1)), ("omega", (3, 1)),), (("J", (3, 3)),)),
+    "coning_rotvec_n1_jacobian": (_coning_rotvec_n1_jacobian, (("dtheta", (1, 3)),), (("J", (3, 3)),)),
+    "coning_rotvec_n2_jacobian": (_coning_rotvec_n2_jacobian, (("dtheta", (2, 3)),), (("J", (3, 6)),)),
+    "coning_rotvec_n3_jacobian": (_coning_rotvec_n3_jacobian, (("dtheta", (3, 3)),), (("J", (3, 9)),)),
+    "coning_rotvec_n4_jacobian": (_coning_rotvec_n4_jacobian, (("dtheta", (4, 3)),), (("J", (3, 12)),)),
+    "coning_rotvec_n5_jacobian": (_coning_rotvec_n5_jacobian, (("dtheta", (5, 3)),), (("J", (3, 15)),)),
+    "coning_rotvec_n6_jacobian": (_coning_rotvec_n6_jacobian, (("dtheta", (6, 3)),), (("J", (3, 18)),)),
+    "quat_to_dcm_tangent_jacobian": (_quat_to_dcm_tangent_jacobian, (("q", (4, 1)),), (("J", (9, 3)),)),
+    "quat_rotate_tangent_jacobian_q": (_quat_rotate_tangent_jacobian_q, (("q", (4, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
+    "quat_to_rotvec_tangent_jacobian": (_quat_to_rotvec_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_xyz_tangent_jacobian": (_quat_to_euler_xyz_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_xzy_tangent_jacobian": (_quat_to_euler_xzy_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_yxz_tangent_jacobian": (_quat_to_euler_yxz_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_yzx_tangent_jacobian": (_quat_to_euler_yzx_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_zxy_tangent_jacobian": (_quat_to_euler_zxy_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_zyx_tangent_jacobian": (_quat_to_euler_zyx_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_xyx_tangent_jacobian": (_quat_to_euler_xyx_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_xzx_tangent_jacobian": (_quat_to_euler_xzx_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_yxy_tangent_jacobian": (_quat_to_euler_yxy_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_yzy_tangent_jacobian": (_quat_to_euler_yzy_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_zxz_tangent_jacobian": (_quat_to_euler_zxz_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_euler_zyz_tangent_jacobian": (_quat_to_euler_zyz_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
+    "quat_to_rpy_tangent_jacobian": (_quat_to_rpy_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),
 }
 KERNELS = tuple(_SPECS)

@@ -129,6 +129,171 @@ coning_rotvec_n3 = _ext.coning_rotvec_n3
 coning_rotvec_n4 = _ext.coning_rotvec_n4
 coning_rotvec_n5 = _ext.coning_rotvec_n5
 coning_rotvec_n6 = _ext.coning_rotvec_n6
+skew_jacobian = _ext.skew_jacobian
+rodrigues_rotate_jacobian_k = _ext.rodrigues_rotate_jacobian_k
+rodrigues_rotate_jacobian_theta = _ext.rodrigues_rotate_jacobian_theta
+rodrigues_rotate_jacobian_v = _ext.rodrigues_rotate_jacobian_v
+axis_angle_to_dcm_jacobian_k = _ext.axis_angle_to_dcm_jacobian_k
+axis_angle_to_dcm_jacobian_theta = _ext.axis_angle_to_dcm_jacobian_theta
+axis_angle_to_quat_jacobian_k = _ext.axis_angle_to_quat_jacobian_k
+axis_angle_to_quat_jacobian_theta = _ext.axis_angle_to_quat_jacobian_theta
+quat_to_dcm_jacobian = _ext.quat_to_dcm_jacobian
+quat_multiply_jacobian_p = _ext.quat_multiply_jacobian_p
+quat_multiply_jacobian_q = _ext.quat_multiply_jacobian_q
+quat_conjugate_jacobian = _ext.quat_conjugate_jacobian
+quat_normalize_jacobian = _ext.quat_normalize_jacobian
+quat_rotate_jacobian_q = _ext.quat_rotate_jacobian_q
+quat_rotate_jacobian_v = _ext.quat_rotate_jacobian_v
+dcm_to_quat_jacobian = _ext.dcm_to_quat_jacobian
+rotvec_to_quat_jacobian = _ext.rotvec_to_quat_jacobian
+rotvec_to_dcm_jacobian = _ext.rotvec_to_dcm_jacobian
+rotvec_to_dcm_small_jacobian = _ext.rotvec_to_dcm_small_jacobian
+quat_to_rotvec_jacobian = _ext.quat_to_rotvec_jacobian
+dcm_to_rotvec_jacobian = _ext.dcm_to_rotvec_jacobian
+euler_xyz_to_dcm_jacobian = _ext.euler_xyz_to_dcm_jacobian
+euler_xyz_to_quat_jacobian = _ext.euler_xyz_to_quat_jacobian
+quat_to_euler_xyz_jacobian = _ext.quat_to_euler_xyz_jacobian
+dcm_to_euler_xyz_jacobian = _ext.dcm_to_euler_xyz_jacobian
+euler_xzy_to_dcm_jacobian = _ext.euler_xzy_to_dcm_jacobian
+euler_xzy_to_quat_jacobian = _ext.euler_xzy_to_quat_jacobian
+quat_to_euler_xzy_jacobian = _ext.quat_to_euler_xzy_jacobian
+dcm_to_euler_xzy_jacobian = _ext.dcm_to_euler_xzy_jacobian
+euler_yxz_to_dcm_jacobian = _ext.euler_yxz_to_dcm_jacobian
+euler_yxz_to_quat_jacobian = _ext.euler_yxz_to_quat_jacobian
+quat_to_euler_yxz_jacobian = _ext.quat_to_euler_yxz_jacobian
+dcm_to_euler_yxz_jacobian = _ext.dcm_to_euler_yxz_jacobian
+euler_yzx_to_dcm_jacobian = _ext.euler_yzx_to_dcm_jacobian
+euler_yzx_to_quat_jacobian = _ext.euler_yzx_to_quat_jacobian
+quat_to_euler_yzx_jacobian = _ext.quat_to_euler_yzx_jacobian
+dcm_to_euler_yzx_jacobian = _ext.dcm_to_euler_yzx_jacobian
+euler_zxy_to_dcm_jacobian = _ext.euler_zxy_to_dcm_jacobian
+euler_zxy_to_quat_jacobian = _ext.euler_zxy_to_quat_jacobian
+quat_to_euler_zxy_jacobian = _ext.quat_to_euler_zxy_jacobian
+dcm_to_euler_zxy_jacobian = _ext.dcm_to_euler_zxy_jacobian
+euler_zyx_to_dcm_jacobian = _ext.euler_zyx_to_dcm_jacobian
+euler_zyx_to_quat_jacobian = _ext.euler_zyx_to_quat_jacobian
+quat_to_euler_zyx_jacobian = _ext.quat_to_euler_zyx_jacobian
+dcm_to_euler_zyx_jacobian = _ext.dcm_to_euler_zyx_jacobian
+euler_xyx_to_dcm_jacobian = _ext.euler_xyx_to_dcm_jacobian
+euler_xyx_to_quat_jacobian = _ext.euler_xyx_to_quat_jacobian
+quat_to_euler_xyx_jacobian = _ext.quat_to_euler_xyx_jacobian
+dcm_to_euler_xyx_jacobian = _ext.dcm_to_euler_xyx_jacobian
+euler_xzx_to_dcm_jacobian = _ext.euler_xzx_to_dcm_jacobian
+euler_xzx_to_quat_jacobian = _ext.euler_xzx_to_quat_jacobian
+quat_to_euler_xzx_jacobian = _ext.quat_to_euler_xzx_jacobian
+dcm_to_euler_xzx_jacobian = _ext.dcm_to_euler_xzx_jacobian
+euler_yxy_to_dcm_jacobian = _ext.euler_yxy_to_dcm_jacobian
+euler_yxy_to_quat_jacobian = _ext.euler_yxy_to_quat_jacobian
+quat_to_euler_yxy_jacobian = _ext.quat_to_euler_yxy_jacobian
+dcm_to_euler_yxy_jacobian = _ext.dcm_to_euler_yxy_jacobian
+euler_yzy_to_dcm_jacobian = _ext.euler_yzy_to_dcm_jacobian
+euler_yzy_to_quat_jacobian = _ext.euler_yzy_to_quat_jacobian
+quat_to_euler_yzy_jacobian = _ext.quat_to_euler_yzy_jacobian
+dcm_to_euler_yzy_jacobian = _ext.dcm_to_euler_yzy_jacobian
+euler_zxz_to_dcm_jacobian = _ext.euler_zxz_to_dcm_jacobian
+euler_zxz_to_quat_jacobian = _ext.euler_zxz_to_quat_jacobian
+quat_to_euler_zxz_jacobian = _ext.quat_to_euler_zxz_jacobian
+dcm_to_euler_zxz_jacobian = _ext.dcm_to_euler_zxz_jacobian
+euler_zyz_to_dcm_jacobian = _ext.euler_zyz_to_dcm_jacobian
+euler_zyz_to_quat_jacobian = _ext.euler_zyz_to_quat_jacobian
+quat_to_euler_zyz_jacobian = _ext.quat_to_euler_zyz_jacobian
+dcm_to_euler_zyz_jacobian = _ext.dcm_to_euler_zyz_jacobian
+rpy_to_dcm_jacobian = _ext.rpy_to_dcm_jacobian
+rpy_to_quat_jacobian = _ext.rpy_to_quat_jacobian
+quat_to_rpy_jacobian = _ext.quat_to_rpy_jacobian
+dcm_to_rpy_jacobian = _ext.dcm_to_rpy_jacobian
+att_to_dcm_jacobian = _ext.att_to_dcm_jacobian
+dcm_to_att_jacobian = _ext.dcm_to_att_jacobian
+quat_derivative_jacobian_q = _ext.quat_derivative_jacobian_q
+quat_derivative_jacobian_omega = _ext.quat_derivative_jacobian_omega
+dcm_derivative_jacobian_R = _ext.dcm_derivative_jacobian_R
+dcm_derivative_jacobian_omega = _ext.dcm_derivative_jacobian_omega
+quat_integrate_jacobian_q = _ext.quat_integrate_jacobian_q
+quat_integrate_jacobian_omega = _ext.quat_integrate_jacobian_omega
+quat_integrate_jacobian_dt = _ext.quat_integrate_jacobian_dt
+dcm_integrate_jacobian_R = _ext.dcm_integrate_jacobian_R
+dcm_integrate_jacobian_omega = _ext.dcm_integrate_jacobian_omega
+dcm_integrate_jacobian_dt = _ext.dcm_integrate_jacobian_dt
+euler_xyz_rates_to_omega_jacobian_angles = _ext.euler_xyz_rates_to_omega_jacobian_angles
+euler_xyz_rates_to_omega_jacobian_rates = _ext.euler_xyz_rates_to_omega_jacobian_rates
+omega_to_euler_xyz_rates_jacobian_angles = _ext.omega_to_euler_xyz_rates_jacobian_angles
+omega_to_euler_xyz_rates_jacobian_omega = _ext.omega_to_euler_xyz_rates_jacobian_omega
+euler_xzy_rates_to_omega_jacobian_angles = _ext.euler_xzy_rates_to_omega_jacobian_angles
+euler_xzy_rates_to_omega_jacobian_rates = _ext.euler_xzy_rates_to_omega_jacobian_rates
+omega_to_euler_xzy_rates_jacobian_angles = _ext.omega_to_euler_xzy_rates_jacobian_angles
+omega_to_euler_xzy_rates_jacobian_omega = _ext.omega_to_euler_xzy_rates_jacobian_omega
+euler_yxz_rates_to_omega_jacobian_angles = _ext.euler_yxz_rates_to_omega_jacobian_angles
+euler_yxz_rates_to_omega_jacobian_rates = _ext.euler_yxz_rates_to_omega_jacobian_rates
+omega_to_euler_yxz_rates_jacobian_angles = _ext.omega_to_euler_yxz_rates_jacobian_angles
+omega_to_euler_yxz_rates_jacobian_omega = _ext.omega_to_euler_yxz_rates_jacobian_omega
+euler_yzx_rates_to_omega_jacobian_angles = _ext.euler_yzx_rates_to_omega_jacobian_angles
+euler_yzx_rates_to_omega_jacobian_rates = _ext.euler_yzx_rates_to_omega_jacobian_rates
+omega_to_euler_yzx_rates_jacobian_angles = _ext.omega_to_euler_yzx_rates_jacobian_angles
+omega_to_euler_yzx_rates_jacobian_omega = _ext.omega_to_euler_yzx_rates_jacobian_omega
+euler_zxy_rates_to_omega_jacobian_angles = _ext.euler_zxy_rates_to_omega_jacobian_angles
+euler_zxy_rates_to_omega_jacobian_rates = _ext.euler_zxy_rates_to_omega_jacobian_rates
+omega_to_euler_zxy_rates_jacobian_angles = _ext.omega_to_euler_zxy_rates_jacobian_angles
+omega_to_euler_zxy_rates_jacobian_omega = _ext.omega_to_euler_zxy_rates_jacobian_omega
+euler_zyx_rates_to_omega_jacobian_angles = _ext.euler_zyx_rates_to_omega_jacobian_angles
+euler_zyx_rates_to_omega_jacobian_rates = _ext.euler_zyx_rates_to_omega_jacobian_rates
+omega_to_euler_zyx_rates_jacobian_angles = _ext.omega_to_euler_zyx_rates_jacobian_angles
+omega_to_euler_zyx_rates_jacobian_omega = _ext.omega_to_euler_zyx_rates_jacobian_omega
+euler_xyx_rates_to_omega_jacobian_angles = _ext.euler_xyx_rates_to_omega_jacobian_angles
+euler_xyx_rates_to_omega_jacobian_rates = _ext.euler_xyx_rates_to_omega_jacobian_rates
+omega_to_euler_xyx_rates_jacobian_angles = _ext.omega_to_euler_xyx_rates_jacobian_angles
+omega_to_euler_xyx_rates_jacobian_omega = _ext.omega_to_euler_xyx_rates_jacobian_omega
+euler_xzx_rates_to_omega_jacobian_angles = _ext.euler_xzx_rates_to_omega_jacobian_angles
+euler_xzx_rates_to_omega_jacobian_rates = _ext.euler_xzx_rates_to_omega_jacobian_rates
+omega_to_euler_xzx_rates_jacobian_angles = _ext.omega_to_euler_xzx_rates_jacobian_angles
+omega_to_euler_xzx_rates_jacobian_omega = _ext.omega_to_euler_xzx_rates_jacobian_omega
+euler_yxy_rates_to_omega_jacobian_angles = _ext.euler_yxy_rates_to_omega_jacobian_angles
+euler_yxy_rates_to_omega_jacobian_rates = _ext.euler_yxy_rates_to_omega_jacobian_rates
+omega_to_euler_yxy_rates_jacobian_angles = _ext.omega_to_euler_yxy_rates_jacobian_angles
+omega_to_euler_yxy_rates_jacobian_omega = _ext.omega_to_euler_yxy_rates_jacobian_omega
+euler_yzy_rates_to_omega_jacobian_angles = _ext.euler_yzy_rates_to_omega_jacobian_angles
+euler_yzy_rates_to_omega_jacobian_rates = _ext.euler_yzy_rates_to_omega_jacobian_rates
+omega_to_euler_yzy_rates_jacobian_angles = _ext.omega_to_euler_yzy_rates_jacobian_angles
+omega_to_euler_yzy_rates_jacobian_omega = _ext.omega_to_euler_yzy_rates_jacobian_omega
+euler_zxz_rates_to_omega_jacobian_angles = _ext.euler_zxz_rates_to_omega_jacobian_angles
+euler_zxz_rates_to_omega_jacobian_rates = _ext.euler_zxz_rates_to_omega_jacobian_rates
+omega_to_euler_zxz_rates_jacobian_angles = _ext.omega_to_euler_zxz_rates_jacobian_angles
+omega_to_euler_zxz_rates_jacobian_omega = _ext.omega_to_euler_zxz_rates_jacobian_omega
+euler_zyz_rates_to_omega_jacobian_angles = _ext.euler_zyz_rates_to_omega_jacobian_angles
+euler_zyz_rates_to_omega_jacobian_rates = _ext.euler_zyz_rates_to_omega_jacobian_rates
+omega_to_euler_zyz_rates_jacobian_angles = _ext.omega_to_euler_zyz_rates_jacobian_angles
+omega_to_euler_zyz_rates_jacobian_omega = _ext.omega_to_euler_zyz_rates_jacobian_omega
+rpy_rates_to_omega_jacobian_rpy = _ext.rpy_rates_to_omega_jacobian_rpy
+rpy_rates_to_omega_jacobian_rpy_rates = _ext.rpy_rates_to_omega_jacobian_rpy_rates
+omega_to_rpy_rates_jacobian_rpy = _ext.omega_to_rpy_rates_jacobian_rpy
+omega_to_rpy_rates_jacobian_omega = _ext.omega_to_rpy_rates_jacobian_omega
+att_rates_to_omega_jacobian_att = _ext.att_rates_to_omega_jacobian_att
+att_rates_to_omega_jacobian_att_rates = _ext.att_rates_to_omega_jacobian_att_rates
+omega_to_att_rates_jacobian_att = _ext.omega_to_att_rates_jacobian_att
+omega_to_att_rates_jacobian_omega = _ext.omega_to_att_rates_jacobian_omega
+rotvec_derivative_jacobian_phi = _ext.rotvec_derivative_jacobian_phi
+rotvec_derivative_jacobian_omega = _ext.rotvec_derivative_jacobian_omega
+coning_rotvec_n1_jacobian = _ext.coning_rotvec_n1_jacobian
+coning_rotvec_n2_jacobian = _ext.coning_rotvec_n2_jacobian
+coning_rotvec_n3_jacobian = _ext.coning_rotvec_n3_jacobian
+coning_rotvec_n4_jacobian = _ext.coning_rotvec_n4_jacobian
+coning_rotvec_n5_jacobian = _ext.coning_rotvec_n5_jacobian
+coning_rotvec_n6_jacobian = _ext.coning_rotvec_n6_jacobian
+quat_to_dcm_tangent_jacobian = _ext.quat_to_dcm_tangent_jacobian
+quat_rotate_tangent_jacobian_q = _ext.quat_rotate_tangent_jacobian_q
+quat_to_rotvec_tangent_jacobian = _ext.quat_to_rotvec_tangent_jacobian
+quat_to_euler_xyz_tangent_jacobian = _ext.quat_to_euler_xyz_tangent_jacobian
+quat_to_euler_xzy_tangent_jacobian = _ext.quat_to_euler_xzy_tangent_jacobian
+quat_to_euler_yxz_tangent_jacobian = _ext.quat_to_euler_yxz_tangent_jacobian
+quat_to_euler_yzx_tangent_jacobian = _ext.quat_to_euler_yzx_tangent_jacobian
+quat_to_euler_zxy_tangent_jacobian = _ext.quat_to_euler_zxy_tangent_jacobian
+quat_to_euler_zyx_tangent_jacobian = _ext.quat_to_euler_zyx_tangent_jacobian
+quat_to_euler_xyx_tangent_jacobian = _ext.quat_to_euler_xyx_tangent_jacobian
+quat_to_euler_xzx_tangent_jacobian = _ext.quat_to_euler_xzx_tangent_jacobian
+quat_to_euler_yxy_tangent_jacobian = _ext.quat_to_euler_yxy_tangent_jacobian
+quat_to_euler_yzy_tangent_jacobian = _ext.quat_to_euler_yzy_tangent_jacobian
+quat_to_euler_zxz_tangent_jacobian = _ext.quat_to_euler_zxz_tangent_jacobian
+quat_to_euler_zyz_tangent_jacobian = _ext.quat_to_euler_zyz_tangent_jacobian
+quat_to_rpy_tangent_jacobian = _ext.quat_to_rpy_tangent_jacobian
 
 __all__ = ["DomainError", "SIGNATURES",
            "skew",
@@ -239,4 +404,169 @@ __all__ = ["DomainError", "SIGNATURES",
            "coning_rotvec_n4",
            "coning_rotvec_n5",
            "coning_rotvec_n6",
+           "skew_jacobian",
+           "rodrigues_rotate_jacobian_k",
+           "rodrigues_rotate_jacobian_theta",
+           "rodrigues_rotate_jacobian_v",
+           "axis_angle_to_dcm_jacobian_k",
+           "axis_angle_to_dcm_jacobian_theta",
+           "axis_angle_to_quat_jacobian_k",
+           "axis_angle_to_quat_jacobian_theta",
+           "quat_to_dcm_jacobian",
+           "quat_multiply_jacobian_p",
+           "quat_multiply_jacobian_q",
+           "quat_conjugate_jacobian",
+           "quat_normalize_jacobian",
+           "quat_rotate_jacobian_q",
+           "quat_rotate_jacobian_v",
+           "dcm_to_quat_jacobian",
+           "rotvec_to_quat_jacobian",
+           "rotvec_to_dcm_jacobian",
+           "rotvec_to_dcm_small_jacobian",
+           "quat_to_rotvec_jacobian",
+           "dcm_to_rotvec_jacobian",
+           "euler_xyz_to_dcm_jacobian",
+           "euler_xyz_to_quat_jacobian",
+           "quat_to_euler_xyz_jacobian",
+           "dcm_to_euler_xyz_jacobian",
+           "euler_xzy_to_dcm_jacobian",
+           "euler_xzy_to_quat_jacobian",
+           "quat_to_euler_xzy_jacobian",
+           "dcm_to_euler_xzy_jacobian",
+           "euler_yxz_to_dcm_jacobian",
+           "euler_yxz_to_quat_jacobian",
+           "quat_to_euler_yxz_jacobian",
+           "dcm_to_euler_yxz_jacobian",
+           "euler_yzx_to_dcm_jacobian",
+           "euler_yzx_to_quat_jacobian",
+           "quat_to_euler_yzx_jacobian",
+           "dcm_to_euler_yzx_jacobian",
+           "euler_zxy_to_dcm_jacobian",
+           "euler_zxy_to_quat_jacobian",
+           "quat_to_euler_zxy_jacobian",
+           "dcm_to_euler_zxy_jacobian",
+           "euler_zyx_to_dcm_jacobian",
+           "euler_zyx_to_quat_jacobian",
+           "quat_to_euler_zyx_jacobian",
+           "dcm_to_euler_zyx_jacobian",
+           "euler_xyx_to_dcm_jacobian",
+           "euler_xyx_to_quat_jacobian",
+           "quat_to_euler_xyx_jacobian",
+           "dcm_to_euler_xyx_jacobian",
+           "euler_xzx_to_dcm_jacobian",
+           "euler_xzx_to_quat_jacobian",
+           "quat_to_euler_xzx_jacobian",
+           "dcm_to_euler_xzx_jacobian",
+           "euler_yxy_to_dcm_jacobian",
+           "euler_yxy_to_quat_jacobian",
+           "quat_to_euler_yxy_jacobian",
+           "dcm_to_euler_yxy_jacobian",
+           "euler_yzy_to_dcm_jacobian",
+           "euler_yzy_to_quat_jacobian",
+           "quat_to_euler_yzy_jacobian",
+           "dcm_to_euler_yzy_jacobian",
+           "euler_zxz_to_dcm_jacobian",
+           "euler_zxz_to_quat_jacobian",
+           "quat_to_euler_zxz_jacobian",
+           "dcm_to_euler_zxz_jacobian",
+           "euler_zyz_to_dcm_jacobian",
+           "euler_zyz_to_quat_jacobian",
+           "quat_to_euler_zyz_jacobian",
+           "dcm_to_euler_zyz_jacobian",
+           "rpy_to_dcm_jacobian",
+           "rpy_to_quat_jacobian",
+           "quat_to_rpy_jacobian",
+           "dcm_to_rpy_jacobian",
+           "att_to_dcm_jacobian",
+           "dcm_to_att_jacobian",
+           "quat_derivative_jacobian_q",
+           "quat_derivative_jacobian_omega",
+           "dcm_derivative_jacobian_R",
+           "dcm_derivative_jacobian_omega",
+           "quat_integrate_jacobian_q",
+           "quat_integrate_jacobian_omega",
+           "quat_integrate_jacobian_dt",
+           "dcm_integrate_jacobian_R",
+           "dcm_integrate_jacobian_omega",
+           "dcm_integrate_jacobian_dt",
+           "euler_xyz_rates_to_omega_jacobian_angles",
+           "euler_xyz_rates_to_omega_jacobian_rates",
+           "omega_to_euler_xyz_rates_jacobian_angles",
+           "omega_to_euler_xyz_rates_jacobian_omega",
+           "euler_xzy_rates_to_omega_jacobian_angles",
+           "euler_xzy_rates_to_omega_jacobian_rates",
+           "omega_to_euler_xzy_rates_jacobian_angles",
+           "omega_to_euler_xzy_rates_jacobian_omega",
+           "euler_yxz_rates_to_omega_jacobian_angles",
+           "euler_yxz_rates_to_omega_jacobian_rates",
+           "omega_to_euler_yxz_rates_jacobian_angles",
+           "omega_to_euler_yxz_rates_jacobian_omega",
+           "euler_yzx_rates_to_omega_jacobian_angles",
+           "euler_yzx_rates_to_omega_jacobian_rates",
+           "omega_to_euler_yzx_rates_jacobian_angles",
+           "omega_to_euler_yzx_rates_jacobian_omega",
+           "euler_zxy_rates_to_omega_jacobian_angles",
+           "euler_zxy_rates_to_omega_jacobian_rates",
+           "omega_to_euler_zxy_rates_jacobian_angles",
+           "omega_to_euler_zxy_rates_jacobian_omega",
+           "euler_zyx_rates_to_omega_jacobian_angles",
+           "euler_zyx_rates_to_omega_jacobian_rates",
+           "omega_to_euler_zyx_rates_jacobian_angles",
+           "omega_to_euler_zyx_rates_jacobian_omega",
+           "euler_xyx_rates_to_omega_jacobian_angles",
+           "euler_xyx_rates_to_omega_jacobian_rates",
+           "omega_to_euler_xyx_rates_jacobian_angles",
+           "omega_to_euler_xyx_rates_jacobian_omega",
+           "euler_xzx_rates_to_omega_jacobian_angles",
+           "euler_xzx_rates_to_omega_jacobian_rates",
+           "omega_to_euler_xzx_rates_jacobian_angles",
+           "omega_to_euler_xzx_rates_jacobian_omega",
+           "euler_yxy_rates_to_omega_jacobian_angles",
+           "euler_yxy_rates_to_omega_jacobian_rates",
+           "omega_to_euler_yxy_rates_jacobian_angles",
+           "omega_to_euler_yxy_rates_jacobian_omega",
+           "euler_yzy_rates_to_omega_jacobian_angles",
+           "euler_yzy_rates_to_omega_jacobian_rates",
+           "omega_to_euler_yzy_rates_jacobian_angles",
+           "omega_to_euler_yzy_rates_jacobian_omega",
+           "euler_zxz_rates_to_omega_jacobian_angles",
+           "euler_zxz_rates_to_omega_jacobian_rates",
+           "omega_to_euler_zxz_rates_jacobian_angles",
+           "omega_to_euler_zxz_rates_jacobian_omega",
+           "euler_zyz_rates_to_omega_jacobian_angles",
+           "euler_zyz_rates_to_omega_jacobian_rates",
+           "omega_to_euler_zyz_rates_jacobian_angles",
+           "omega_to_euler_zyz_rates_jacobian_omega",
+           "rpy_rates_to_omega_jacobian_rpy",
+           "rpy_rates_to_omega_jacobian_rpy_rates",
+           "omega_to_rpy_rates_jacobian_rpy",
+           "omega_to_rpy_rates_jacobian_omega",
+           "att_rates_to_omega_jacobian_att",
+           "att_rates_to_omega_jacobian_att_rates",
+           "omega_to_att_rates_jacobian_att",
+           "omega_to_att_rates_jacobian_omega",
+           "rotvec_derivative_jacobian_phi",
+           "rotvec_derivative_jacobian_omega",
+           "coning_rotvec_n1_jacobian",
+           "coning_rotvec_n2_jacobian",
+           "coning_rotvec_n3_jacobian",
+           "coning_rotvec_n4_jacobian",
+           "coning_rotvec_n5_jacobian",
+           "coning_rotvec_n6_jacobian",
+           "quat_to_dcm_tangent_jacobian",
+           "quat_rotate_tangent_jacobian_q",
+           "quat_to_rotvec_tangent_jacobian",
+           "quat_to_euler_xyz_tangent_jacobian",
+           "quat_to_euler_xzy_tangent_jacobian",
+           "quat_to_euler_yxz_tangent_jacobian",
+           "quat_to_euler_yzx_tangent_jacobian",
+           "quat_to_euler_zxy_tangent_jacobian",
+           "quat_to_euler_zyx_tangent_jacobian",
+           "quat_to_euler_xyx_tangent_jacobian",
+           "quat_to_euler_xzx_tangent_jacobian",
+           "quat_to_euler_yxy_tangent_jacobian",
+           "quat_to_euler_yzy_tangent_jacobian",
+           "quat_to_euler_zxz_tangent_jacobian",
+           "quat_to_euler_zyz_tangent_jacobian",
+           "quat_to_rpy_tangent_jacobian",
            ]
