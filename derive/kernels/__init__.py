@@ -16,7 +16,8 @@ registration order, callees first; `results` is the dict of derive_all):
     kinematics.py  derivatives, constant-rate updates, Euler-angle rates;
     coning.py      the Bortz equation and N-sample coning compensation;
     so3.py         SO(3) Jacobians Jr, Jl and inverses, boxplus / boxminus;
-    so3_tools.py   slerp, geodesic angles, inverse rotation, two-vector alignment.
+    so3_tools.py   slerp, geodesic angles, inverse rotation, two-vector alignment;
+    jacobians.py   a final pass: the Jacobian of every kernel (add_jacobians).
 
 A new family (e.g. modified Rodrigues parameters) is one module here with a
 `kernels(results)` function and one entry in FAMILIES; its derivation lives in
@@ -26,7 +27,7 @@ kernels by name.
 """
 from ..proof import LEDGER as L
 from ..registry import Registry
-from . import axis_angle, coning, euler, kinematics, quaternion, rotvec, so3, so3_tools
+from . import axis_angle, coning, euler, jacobians, kinematics, quaternion, rotvec, so3, so3_tools
 
 # Families whose registrations docs/derivations.md lists one line each (as it
 # always has); the "Registered functions" table there lists every kernel.
@@ -47,4 +48,4 @@ def build(results):
     for family in FAMILIES[len(LISTED):]:
         for k in family.kernels(results):
             reg.add(k)
-    return reg
+    return jacobians.add_jacobians(reg)     # after every family (also those merged later)
