@@ -14,7 +14,7 @@ AD, exact); `central_difference` perturbs any NumPy-callable implementation
 (the C through ctypes) with the same maps; `codegen_function` is the Jacobian
 as a CasADi user would code-generate it (d = 0 and y0 = y substituted).  `spec_of` reads which base, input
 and modes a `*_jacobian*` kernel of the registry stands for, from its name and
-the shape of its output (no table of the Jacobian kernels)."""
+the shape of its output, or from its `jacobian_of` (no table of the Jacobian kernels)."""
 import re
 from dataclasses import dataclass
 
@@ -60,16 +60,22 @@ def spec_of(kernel, by_name):
     if kernel.name in SO3:
         base, arg, rows, inv = SO3[kernel.name]
         return Spec(kernel, by_name[base], arg, rows, "ambient", inv) if base in by_name else None
-    m = _NAME.match(kernel.name)
-    if not m or m["base"] not in by_name:
+    declared = getattr(kernel, "jacobian_of", None)     # (base, input, "ambient" / "tangent")
+    if declared:
+        base_name, arg, cols = declared[0], declared[1], [declared[2]]
+    else:
+        m = _NAME.match(kernel.name)
+        if not m:
+            return None
+        base_name, arg, cols = m["base"], m["arg"], ["tangent"] if m["tangent"] else ["ambient", "tangent"]
+    if base_name not in by_name:
         return None
-    base = by_name[m["base"]]
+    base = by_name[base_name]
     names = [a.name for a in base.inputs]
-    arg = m["arg"] or ("q" if m["tangent"] and "q" in names else names[0] if len(names) == 1 else None)
+    arg = arg or ("q" if cols == ["tangent"] and "q" in names else names[0] if len(names) == 1 else None)
     if arg not in names:
         return None
     size = kernel.outputs[0].size
-    cols = ["tangent"] if m["tangent"] else ["ambient", "tangent"]
     for rows in _row_modes(base):
         for c in cols:
             s = Spec(kernel, base, arg, rows, c)
@@ -211,3 +217,88 @@ def error_eps(J, ref, eps=kinds.EPS["f64"]):
     J, ref = np.asarray(J, float).reshape(len(ref), -1), np.asarray(ref, float).reshape(len(ref), -1)
     scale = np.maximum(np.abs(ref).max(axis=1), np.finfo(float).tiny)
     return np.abs(J - ref).max(axis=1) / (scale * eps)
+
+
+# ---------------------------------------------------------------- mpmath (the arbiter)
+def _mp_qmul(p, q):
+    w1, v1, w2, v2 = p[0], p[1:], q[0], q[1:]
+    cross = [v1[1] * v2[2] - v1[2] * v2[1], v1[2] * v2[0] - v1[0] * v2[2], v1[0] * v2[1] - v1[1] * v2[0]]
+    return [w1 * w2 - sum(a * b for a, b in zip(v1, v2))] + [w1 * v2[i] + w2 * v1[i] + cross[i] for i in range(3)]
+
+
+def _mp_rot(j, h):
+    """exp([h e_j]x), row-major."""
+    import mpmath
+    c, s = mpmath.cos(h), mpmath.sin(h)
+    R = [[mpmath.mpf(int(a == b)) for b in range(3)] for a in range(3)]
+    k, m = (j + 1) % 3, (j + 2) % 3
+    R[k][k], R[k][m], R[m][k], R[m][m] = c, -s, s, c
+    return R
+
+
+def _mp_perturb(arg, x, mode, j, h):
+    import mpmath
+    if mode == "ambient":
+        return [v + h if i == j else v for i, v in enumerate(x)]
+    if arg.shape == (4,):
+        d = [mpmath.mpf(0)] * 3
+        d[j] = mpmath.sin(h / 2)
+        return _mp_qmul(x, [mpmath.cos(h / 2), *d])
+    E = _mp_rot(j, h)
+    return [sum(x[3 * r + k] * E[k][c] for k in range(3)) for r in range(3) for c in range(3)]
+
+
+def _mp_tangent_out(kind, y0, y, side):
+    if kind in (Kind.UNIT_QUAT, Kind.QUAT):
+        c0 = [y0[0], -y0[1], -y0[2], -y0[3]]
+        return [2 * v for v in (_mp_qmul(c0, y) if side == "right" else _mp_qmul(y, c0))[1:]]
+    Y0 = [y0[3 * r:3 * r + 3] for r in range(3)]
+    Y = [y[3 * r:3 * r + 3] for r in range(3)]
+    if side == "right":
+        M = [[sum(Y0[k][r] * Y[k][c] for k in range(3)) for c in range(3)] for r in range(3)]
+    else:
+        M = [[sum(Y[r][k] * Y0[c][k] for k in range(3)) for c in range(3)] for r in range(3)]
+    return [(M[2][1] - M[1][2]) / 2, (M[0][2] - M[2][0]) / 2, (M[1][0] - M[0][1]) / 2]
+
+
+def mp_jacobian(spec, interps, row, h=1e-20):
+    """(m, n) float64 Jacobian at one point by central differences of a 50-digit
+    interpreter of the base kernel: the first of `interps` that evaluates there
+    (closed-form thresholds first: no truncation error; at an exact zero where only
+    a Taylor arm is defined, the registered thresholds); None if none evaluates."""
+    for interp in interps:
+        try:
+            return _mp_jacobian(spec, interp, row, h)
+        except ZeroDivisionError:
+            continue
+    return None          # the formula divides by zero next to the point: no reference there
+
+
+def _mp_jacobian(spec, interp, row, h):
+    import mpmath
+    with mpmath.workdps(interp.dps):
+        i = [a.name for a in spec.base.inputs].index(spec.arg)
+        arg = spec.input
+        flat = [[mpmath.mpf(float(v)) for v in np.ravel(r)] if a.shape else mpmath.mpf(float(r))
+                for a, r in zip(spec.base.inputs, row)]
+        x = flat[i] if arg.shape else [flat[i]]
+        scale = max(abs(v) for v in x) if spec.cols == "ambient" else 1
+        step = mpmath.mpf(h) * (scale if scale != 0 else 1)
+
+        def y(xp):
+            args = [xp if (k == i and arg.shape) else xp[0] if k == i else f for k, f in enumerate(flat)]
+            out = interp.run(spec.base.name, *args)
+            return [v for a in spec.base.outputs for v in out[a.name]]
+        y0 = y(x)
+
+        def g(xp):
+            v = y(xp)
+            return v if spec.rows == "ambient" else _mp_tangent_out(spec.base.outputs[0].kind, y0, v, spec.rows)
+        n = spec.shape()[1]
+        cols = [[(a - b) / (2 * step) for a, b in zip(g(_mp_perturb(arg, x, spec.cols, j, step)),
+                                                        g(_mp_perturb(arg, x, spec.cols, j, -step)))]
+                for j in range(n)]
+        J = mpmath.matrix([[cols[j][r] for j in range(n)] for r in range(len(cols[0]))])
+        if spec.inverse:
+            J = J ** -1
+        return np.array(J.tolist(), dtype=float)

@@ -20,7 +20,7 @@ import attitude.casadi as att
 
 G_NAV = [0.0, 0.0, 9.81]
 SIGMA = 0.05
-TANGENT_JACOBIAN = "quat_inverse_rotate_tangent_jacobian"
+TANGENT_JACOBIAN = "quat_inverse_rotate_tangent_jacobian_q"
 
 
 def _as_3x3(J):

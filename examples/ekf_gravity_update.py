@@ -15,7 +15,7 @@ import attitude
 
 G_NAV = np.array([0.0, 0.0, 9.81])      # specific force at rest, z up [m/s^2]
 SIGMA = 0.05                            # accelerometer noise [m/s^2]
-TANGENT_JACOBIAN = "quat_inverse_rotate_tangent_jacobian"
+TANGENT_JACOBIAN = "quat_inverse_rotate_tangent_jacobian_q"
 
 
 def gravity_model(q):

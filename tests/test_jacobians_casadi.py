@@ -10,8 +10,13 @@ fails.  The reference machinery itself is checked first: CasADi's AD in every
 mode equals central differences of the C f64 functions.
 
 Error: max |J_C - J_AD| over the matrix, in eps (2^-52) of the largest entry of
-J_AD at that point.  Where CasADi's Jacobian is not finite (true singularities:
-gimbal lock) the C Jacobian must not be finite either."""
+J_AD at that point.  Where they differ by more than BOUND_EPS, or one is not
+finite, the 50-digit central difference of the base kernel's interpreter
+(closed-form thresholds, bench/jacobian_modes.mp_jacobian) decides: C must be
+within BOUND_EPS of it (CasADi's AD of a truncated Taylor arm or of a
+non-differentiable point may be the inaccurate one; those are printed), or NaN
+where the kernel documents NaN (gimbal lock) or the derivative does not exist.  Quaternions of extreme scale
+(|q| outside [1e-3, 1e3]) are a test of their own."""
 import numpy as np
 import pytest
 
@@ -22,7 +27,10 @@ from targets import run_c
 
 BOUND_EPS = 8            # closed form vs AD, f64, relative to the largest entry
 FD_BOUND = 1e-6          # central differences (h = 1e-6) vs AD, relative (measured 1.3e-7: Euler rates)
-MEASURED = {}
+SINGULAR = 1e10      # 50-digit difference quotients above this: no derivative at the point (NaN allowed)
+MEASURED = {}        # kernel: max C vs CasADi (eps) where both are finite
+CASADI_OFF = {}      # kernel: max error of CasADi's AD where C is the accurate one
+NAN_DOCUMENTED = {}  # kernel: points with NaN in C where it is documented or no derivative exists
 
 
 def is_jacobian(k):
@@ -43,7 +51,11 @@ def specs(registry, by_name):
 def report():
     yield
     for name, v in sorted(MEASURED.items()):
-        print(f"\n  {name:<40} max {v:6.2f} eps", end="")
+        print(f"\n  {name:<45} C vs AD max {v:9.3g} eps", end="")
+    for name, v in sorted(CASADI_OFF.items()):
+        print(f"\n  {name:<45} CasADi AD off by {v:9.3g} eps where C is within the bound", end="")
+    for name, v in sorted(NAN_DOCUMENTED.items()):
+        print(f"\n  {name:<45} {v} NaN points in C (documented or singular; CasADi finite)", end="")
 
 
 def test_every_jacobian_kernel_names_its_base(registry, by_name):
@@ -58,7 +70,7 @@ def test_spec_reads_names_and_shapes(by_name):
 
     class Fake:
         def __init__(self, name, size):
-            self.name, self.outputs = name, [Arg("J", (size,), Kind.MATRIX)]
+            self.name, self.outputs, self.jacobian_of = name, [Arg("J", (size,), Kind.MATRIX)], None
     cases = {("quat_rotate_jacobian_q", 12): ("quat_rotate", "q", "ambient", "ambient"),
              ("quat_rotate_jacobian_v", 9): ("quat_rotate", "v", "ambient", "ambient"),
              ("quat_rotate_tangent_jacobian", 9): ("quat_rotate", "q", "ambient", "tangent"),
@@ -99,35 +111,83 @@ def test_casadi_ad_equals_central_differences_of_c(registry, clib):
     assert not failures, "\n".join(failures)
 
 
-def _inputs(spec):
-    """The base's edge-set inputs, and those of the Jacobian kernel (a subset, by name)."""
+def _inputs(spec, extreme):
+    """The base's edge-set inputs (rows with a quaternion of |q| outside [1e-3, 1e3] if
+    `extreme`, else the others), and those of the Jacobian kernel (a subset, by name)."""
     xs = kinds.kernel_inputs(spec.base)
+    far = np.zeros(len(xs[0]), bool)
+    for a, x in zip(spec.base.inputs, xs):
+        if a.shape == (4,):
+            n = np.abs(x).max(axis=1)           # |q| to a factor 2, without overflow
+            far |= (n < 1e-3) | (n > 1e3)
+    xs = [x[far == extreme] for x in xs]
     named = dict(zip([a.name for a in spec.base.inputs], xs))
     missing = [a.name for a in spec.kernel.inputs if a.name not in named]
     assert not missing, f"{spec.kernel.name}: inputs {missing} are not inputs of {spec.base.name}"
     return xs, [named[a.name] for a in spec.kernel.inputs]
 
 
-def compare(spec, clib):
-    """[failure text] of one Jacobian kernel in C f64 against CasADi's AD."""
-    xs, kxs = _inputs(spec)
+def compare(spec, clib, interp, extreme=False):
+    """[failure text] of one Jacobian kernel in C f64 against CasADi's AD.  Where the two
+    differ (or one is not finite), the 50-digit derivative of the base kernel decides:
+    C within the bound of it passes (CasADi's AD is the inaccurate one there: recorded);
+    NaN in C passes where the kernel documents NaN (nan_at: gimbal lock) or where the
+    50-digit difference quotient exceeds SINGULAR (no derivative there)."""
+    xs, kxs = _inputs(spec, extreme)
+    if not len(xs[0]):
+        return []
     ref = jm.casadi_jacobian(spec, xs).reshape(len(xs[0]), -1)
     got = run_c(clib, spec.kernel, "f64", kxs)[spec.kernel.outputs[0].name]
     fin_ref, fin_got = np.isfinite(ref).all(axis=1), np.isfinite(got).all(axis=1)
-    out = [f"not finite in C, finite in CasADi at {[x[i].tolist() for x in xs]}"
-           for i in np.flatnonzero(fin_ref & ~fin_got)]
-    out += [f"finite in C ({got[i].tolist()}), not in CasADi at {[x[i].tolist() for x in xs]}"
-            for i in np.flatnonzero(~fin_ref & fin_got)]
+    err = np.full(len(ref), np.inf)
     both = fin_ref & fin_got
-    err = jm.error_eps(got[both], ref[both])
-    MEASURED[spec.kernel.name] = float(err.max(initial=0.0))
-    idx = np.flatnonzero(both)
-    out += [f"{err[j]:.1f} eps at {[x[idx[j]].tolist() for x in xs]}" for j in np.flatnonzero(err > BOUND_EPS)]
-    return [f"{spec.kernel.name}: {t}" for t in out]
+    err[both] = jm.error_eps(got[both], ref[both])
+    name, out = spec.kernel.name, []
+    for i in np.flatnonzero(~(err <= BOUND_EPS)):
+        row = [x[i] for x in xs]
+        if not fin_got[i] and spec.kernel.nan_at:
+            NAN_DOCUMENTED[name] = NAN_DOCUMENTED.get(name, 0) + 1
+            continue
+        exact = jm.mp_jacobian(spec, interp, row)
+        if exact is None:
+            out.append(f"{name}: C and CasADi differ ({err[i]:.3g} eps) where the 50-digit formula divides "
+                       f"by zero next to {[r.tolist() for r in row]}")
+            continue
+        exact = exact.reshape(1, -1)
+        if not fin_got[i] and not np.abs(exact).max() < SINGULAR:
+            NAN_DOCUMENTED[name] = NAN_DOCUMENTED.get(name, 0) + 1      # the derivative does not exist
+            continue
+        e = float(jm.error_eps(got[i:i + 1], exact)[0]) if fin_got[i] and np.isfinite(exact).all() else np.inf
+        if e <= BOUND_EPS:
+            CASADI_OFF[name] = max(CASADI_OFF.get(name, 0.0), float(jm.error_eps(ref[i:i + 1], exact)[0]))
+            continue
+        out.append(f"{name}: C {e:.3g} eps from the 50-digit derivative (CasADi {err[i]:.3g} eps from C) "
+                   f"at {[r.tolist() for r in row]}")
+    MEASURED[name] = max(MEASURED.get(name, 0.0), float(err[both].max(initial=0.0)))
+    return out
 
 
-def test_jacobian_kernels_equal_casadi_ad(specs, clib):
+@pytest.fixture(scope="module")
+def interp(registry):
+    from derive.evaluate import Interpreter
+    return Interpreter(registry, "f64", dps=50, thresholds="closed"), Interpreter(registry, "f64", dps=50)
+
+
+def _summary(failures):
+    per = {}
+    for t in failures:
+        per.setdefault(t.split(":")[0], []).append(t)
+    return "\n".join(f"{k}: {len(v)} points, e.g. {v[0]}" for k, v in per.items())
+
+
+def test_jacobian_kernels_equal_casadi_ad(specs, clib, interp):
     if not specs:
         pytest.fail("the registry has no Jacobian kernels (issue 12 item 1)")
-    failures = [t for s in specs for t in compare(s, clib)]
-    assert not failures, f"{len(failures)} failures\n" + "\n".join(failures[:15])
+    failures = [t for s in specs for t in compare(s, clib, interp)]
+    assert not failures, f"{len(failures)} failures\n" + _summary(failures)
+
+
+def test_jacobian_kernels_at_extreme_quaternion_scales(specs, clib, interp):
+    """The any-scale quaternion inputs (|q| = 1e-300 ... 1e300 of derive.kinds.SCALES)."""
+    failures = [t for s in specs for t in compare(s, clib, interp, extreme=True)]
+    assert not failures, f"{len(failures)} failures\n" + _summary(failures)

@@ -7,8 +7,8 @@
 #include <math.h>
 
 void hand_quat_rotate_jacobian_q_f64(const double q[4], const double v[3], double J[12]);
-void hand_quat_rotate_tangent_jacobian_f64(const double q[4], const double v[3], double J[9]);
-void hand_quat_inverse_rotate_tangent_jacobian_f64(const double q[4], const double v[3], double J[9]);
+void hand_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9]);
+void hand_quat_inverse_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9]);
 void hand_so3_right_jacobian_f64(const double phi[3], double J[9]);
 void hand_so3_right_jacobian_inv_f64(const double phi[3], double J[9]);
 
@@ -44,7 +44,7 @@ void hand_quat_rotate_jacobian_q_f64(const double q[4], const double v[3], doubl
 }
 
 /* d R(q exp(d/2)) v / dd = -R [v]x (manif: SO3::act, J_vout_R) */
-void hand_quat_rotate_tangent_jacobian_f64(const double q[4], const double v[3], double J[9])
+void hand_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9])
 {
     double R[9], S[9];
     rotation(q, R);
@@ -57,7 +57,7 @@ void hand_quat_rotate_tangent_jacobian_f64(const double q[4], const double v[3],
 }
 
 /* d R(q exp(d/2))^T v / dd = [R^T v]x */
-void hand_quat_inverse_rotate_tangent_jacobian_f64(const double q[4], const double v[3], double J[9])
+void hand_quat_inverse_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9])
 {
     double R[9], h[3];
     rotation(q, R);

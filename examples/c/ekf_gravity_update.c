@@ -38,7 +38,7 @@ typedef double real;
 #define SQRT sqrt
 #define ATAN2 atan2
 #endif
-#define EKF_TANGENT_JACOBIAN ATT(quat_inverse_rotate_tangent_jacobian)
+#define EKF_TANGENT_JACOBIAN ATT(quat_inverse_rotate_tangent_jacobian_q)
 
 #define UPDATES 200
 #define PRINT_EVERY 25
