@@ -33,7 +33,9 @@ sys.path.insert(0, str(env.ROOT / "tests"))
 from c_harness import count_ops  # noqa: E402  (the project's C operation counter)
 
 POOLS = {**cspeed.POOLS, "q1": ("Q", 4, 0), "q0": ("Q", 4, 517), "R1": ("R", 9, 0), "R0": ("R", 9, 517),
-         "dtheta": ("PHI", 3, 0), "t": ("TH", 1, 0), "a": ("V", 3, 0), "b": ("V", 3, 517)}
+         "dtheta": ("PHI", 3, 0), "t": ("TH", 1, 0), "a": ("V", 3, 0), "b": ("V", 3, 517),
+         "omega": ("V", 3, 0), "rates": ("V", 3, 0), "rpy_rates": ("V", 3, 0), "att_rates": ("V", 3, 0),
+         "dt": ("TH", 1, 0)}
 ARITH = ("mul", "add", "neg", "div", "sqrt", "trans", "abs")
 OUT_SIZE = 128
 
@@ -109,8 +111,20 @@ def _wrapper(name, f, params):
 def prototypes(names):
     """{name: [cspeed.Param]} of att_NAME_f64 for the given kernels (other prototypes not parsed)."""
     text = (env.GENERATED / "c" / "attitude.h").read_text()
-    return {m[1]: [cspeed.Param(p) for p in m[2].split(",")]
-            for m in re.finditer(r"^void att_(\w+)_f64\((.*)\);$", text, re.M) if m[1] in names}
+    out = {}
+    for m in re.finditer(r"^void att_(\w+)_f64\((.*)\);$", text, re.M):
+        if m[1] in names:
+            params = [cspeed.Param(p) for p in m[2].split(",")]
+            for p, t in zip(params, m[2].split(",")):
+                p.size = int(re.search(r"\[(\d+)\]", t)[1]) if "[" in t else 1
+            out[m[1]] = params
+    return out
+
+
+def timeable(params):
+    """Every input has a pool of its size (coning's 3N increments do not: counted, not timed)."""
+    ins = [p for p in params if p.kind != "o"]
+    return all(p.name in POOLS and POOLS[p.name][1] == p.size for p in ins)
 
 
 def write_cases(build, sps, cas, hand):
@@ -118,6 +132,8 @@ def write_cases(build, sps, cas, hand):
     decls, loops, table = ["typedef long long int casadi_int;\n", f"double JOUT[{OUT_SIZE}];\n"], [], []
     for s in sps:
         name, params = s.kernel.name, protos[s.kernel.name]
+        if not timeable(params):
+            continue
         f, sym, _ = cas[name]
         decls.append(f"int {sym}(const double **arg, double **res, casadi_int *iw, double *w, int mem);\n")
         loops.append(_wrapper(sym, f, params))
