@@ -44,6 +44,21 @@ def _row(r):
             f"| {_f(ns.get('hand'), '{:.2f}')} | {_ratio(ratio.get('hand'))} |")
 
 
+def _summary(rows):
+    import statistics
+    ops = [sum(r["ops_ours"].get(k, 0) for k in ARITH) / t for r in rows if r["ops_ours"] and r["ops_casadi"]
+           and (t := sum(r["ops_casadi"].get(k, 0) for k in ARITH))]
+    ns = [r["ratio"]["casadi"] for r in rows if "casadi" in r["ratio"]]
+    if not ops or not ns:
+        return []
+    return ["## Summary", "",
+            f"- {len(rows)} Jacobian kernels; operations ours/CasADi: median {statistics.median(ops):.2f} "
+            f"(range {min(ops):.2f} to {max(ops):.2f}, {len(ops)} kernels with a count).",
+            f"- ns per call ours/CasADi: median {statistics.median(ns):.2f} (range {min(ns):.2f} to "
+            f"{max(ns):.2f}); ours slower for {sum(x > 1 for x in ns)} of {len(ns)} timed kernels (bold below).",
+            ""]
+
+
 def write_report(res, path):
     info, rows = res["info"], res["rows"]
     m = info["machine"]
@@ -76,6 +91,7 @@ def write_report(res, path):
         "and counted). ns = median ns per call over 1024 precomputed valid inputs (unit quaternions, their DCMs, "
         f"|φ| < π, …) in {info['rounds']} interleaved rounds; ratio = median of per-round ours/other (< 1: ours "
         "faster; above 1 in bold).", "",
+        *_summary(rows),
         "## Ours vs CasADi-generated C and hand-written Jacobians (f64)", "",
         "| kernel | Jacobian of | ours ops | CasADi ops | ops ours/CasADi | ours ns | CasADi ns | ours/CasADi "
         "| hand ns | ours/hand |",
@@ -89,5 +105,9 @@ def write_report(res, path):
         lines += ["## Hand-written forms against ours", "",
                   "Max |hand − ours| / max |ours| over 64 random points of the kernel's domain:", "",
                   "| kernel | relative difference |", "|---|---:|",
-                  *[f"| `{r['name']}` | {r['hand_rel_diff']:.1e} |" for r in hand], ""]
+                  *[f"| `{r['name']}` | {r['hand_rel_diff']:.1e} |" for r in hand], "",
+                  "An ambient d/dq (`quat_rotate_jacobian_q`) depends on how the formula extends off |q| = 1: "
+                  "Sola's form differentiates q ⊗ v ⊗ q* (homogeneous of degree 2), ours the evaluation form as "
+                  "written (its doc says which), so they differ by design; applied to tangent directions (the "
+                  "`_tangent_jacobian` rows) they agree to rounding.", ""]
     Path(path).write_text("\n".join(lines))
