@@ -457,6 +457,8 @@ KINEMATICS_LINK = ("Kinematics and strapdown kernels (issue 11) against textbook
 UFUNC_LINK = ("The compiled backend (issue 13: NumPy gufuncs over the generated C) against the NumPy fallback, scipy "
               "and SymForce's `sym`, with the issue's goals and which of them are met: "
               "[ufunc-benchmarks.md](ufunc-benchmarks.md) (`python -m bench.ufunc_bench`).")
+JACOBIAN_LINK = ("Jacobians (issue 12) against CasADi-generated C and hand-written manif-style forms: "
+                 "[jacobian-benchmarks.md](jacobian-benchmarks.md) (`python -m bench.jacobian_bench`).")
 
 
 def write(res, md_path, img_dir):
@@ -469,7 +471,7 @@ def write(res, md_path, img_dir):
         "do not edit by hand. " + ("**Quick run (reduced sizes): numbers are indicative only.** "
                                    if res["meta"]["quick"] else "")
         + f"Measured {res['meta']['started']}.", "",
-        KINEMATICS_LINK, "", UFUNC_LINK, "",
+        KINEMATICS_LINK, JACOBIAN_LINK, "", UFUNC_LINK, "",
         machine_section(res), "",
         goals_section(res), "",
     ]

@@ -171,7 +171,8 @@ def _box_jacobian(name, box, callee, sign, doc):
     J = sp.symbols("j0:9", real=True)
     steps = [Call(box.name, tuple(s for a in box.inputs for s in a.symbols()), res), Call(callee, res, J)]
     return Kernel(name=name, inputs=box.inputs, outputs=[Arg("J", (3, 3), Kind.MATRIX, "tangent Jacobian, row-major")],
-                  steps=steps, results={"J": [sign * j for j in J]}, doc=doc, seed_eq=EQ, conventions=BOX)
+                  steps=steps, results={"J": [sign * j for j in J]}, doc=doc, seed_eq=EQ, conventions=BOX,
+                  jacobian_of=(box.name, name[-2:], "tangent"))
 
 
 def box_kernels():
