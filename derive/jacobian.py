@@ -23,6 +23,12 @@ derive/scaling.rescale; the result is homogeneous of degree 0 in the rescaled
 x (proven there), so by Euler's theorem its m-derivative term F'(u) u dm / m
 vanishes: m is differentiated as a constant (exact, and no sign()).  Dead
 primal steps are removed, and a Cases whose remaining arms agree becomes a Let.
+
+Limitation: an any-scale input with |x|^2 below SQ_LO (derive/scaling.py;
+|q| < ~1e-138 in f64, ~1e-12 in f32) takes the tiny arm, u = x / (2^p m), whose
+components are ~2^-p: the derivative chain there forms products beyond the
+range (1/u^2 times dx / (2^p m)), so J may be inf or NaN although J ~ 1/|x|
+itself is representable.  Normalise such inputs first.
 """
 import sympy as sp
 
@@ -55,8 +61,9 @@ class _Forward:
         self.used.add(s)
         return s
 
-    def grad(self, expr, itself=None):
-        """n expressions d expr / d arg_j (None if all zero); `itself` = the symbol bound to expr."""
+    def grad(self, expr, itself=None, taylor=False):
+        """n expressions d expr / d arg_j (None if all zero); `itself` = the symbol
+        bound to expr; taylor: look for Taylor polynomials (Cases arms)."""
         expr = sp.sympify(expr)
         if expr.has(NAN):
             return [NAN] * self.n
@@ -67,14 +74,14 @@ class _Forward:
         if not free:
             return None
         consts = {a: sp.Dummy() for a in expr.atoms(sp.Abs)}       # the rescaling factor m: constant
-        marked = TS.mark(expr.xreplace(consts))
+        marked = TS.mark(expr.xreplace(consts)) if taylor else expr.xreplace(consts)
         back = {v: k for k, v in consts.items()}
         out = [sp.Integer(0)] * self.n
         for s in free:
             p = sp.diff(marked, s)
             if p == 0:
                 continue
-            p = TS.unmark(p).xreplace(back)
+            p = (TS.unmark(p) if taylor else p).xreplace(back)
             if itself is not None:
                 p = p.xreplace({expr: itself})
             out = [o + p * ds for o, ds in zip(out, self.d[s])]
@@ -134,20 +141,37 @@ class _Forward:
         if not live and not singular:
             return
         zero = [sp.Integer(0)] * self.n
-        targets, cols = [], []
+        targets, cols, post = [], [], ([], [])
         for i in live:
             t = st.targets[i]
-            syms = [self.fresh(f"D_{t.name}_{j}") for j in range(self.n)]
-            self.d[t] = syms
-            targets += syms
-            cols.append([a[i] if a[i] is not None else zero for a in arms])
+            per_arm = [a[i] if a[i] is not None else zero for a in arms]
+            self.d[t] = [None] * self.n
+            for j in range(self.n):
+                vals = [v[j] for v in per_arm]
+                if all(v == vals[0] for v in vals) and not vals[0].has(NAN):   # (a lock still NaNs J)
+                    if vals[0].is_Atom:           # the same in every arm: no Cases entry
+                        self.d[t][j] = vals[0]
+                    else:
+                        s = self.fresh(f"D_{t.name}_{j}")
+                        post[0].append(s)
+                        post[1].append(vals[0])
+                        self.d[t][j] = s
+                    continue
+                s = self.fresh(f"D_{t.name}_{j}")
+                self.d[t][j] = s
+                targets.append(s)
+                cols.append(vals)
+        if not targets and not singular:
+            if post[0]:
+                self.steps.append(Let(tuple(post[0]), tuple(self.let_roots(post[1]))))
+            return
         if singular:
             flag = self.fresh(f"D_lock{len(self.nan_flags)}")
             self.nan_flags.append(flag)
             targets.append(flag)
         arm_vals, roots = [], {}
         for bi, b in enumerate(st.branches):
-            vals = [NAN if b.singular else v for c in cols for v in c[bi]]
+            vals = [NAN if b.singular else c[bi] for c in cols]
             if singular:
                 vals.append(NAN if b.singular else sp.Integer(0))
             vals, found = self.roots(vals)
@@ -162,9 +186,11 @@ class _Forward:
                                        for b, x in zip(st.branches, extra)), st.casadi_arms)
         branches = [Branch(b.cond, tuple(v), b.label, b.safe) for b, v in zip(st.branches, arm_vals)]
         self.steps.append(Cases(tuple(targets), tuple(branches), st.casadi_arms))
+        if post[0]:
+            self.steps.append(Let(tuple(post[0]), tuple(self.let_roots(post[1]))))
 
     def _arm_grad(self, branch, target, expr):
-        return self.grad(expr, target)
+        return self.grad(expr, target, taylor=True)
 
     def call(self, st, registry):
         self.steps.append(st)
@@ -251,8 +277,11 @@ def jacobian(registry, kernel, arg, doc, domain_of):
     jk = Kernel(name=jacobian_name(kernel, arg), inputs=list(kernel.inputs), outputs=[out],
                 steps=_prune(fw.steps, flat), results={"J": flat}, doc=doc, seed_eq=kernel.seed_eq,
                 conventions=kernel.conventions, thresholds=dict(kernel.thresholds),
-                nan_at=kernel.nan_at, jacobian_of=(kernel.name, arg.name, "ambient"))
+                nan_at=kernel.nan_at or ("gimbal lock" if fw.nan_flags else ""),
+                jacobian_of=(kernel.name, arg.name, "ambient"))
     jk.domain = domain_of(jk)
+    if jk.nan_at and "NaN at" not in doc:
+        jk.doc += f" NaN at {jk.nan_at} (within one ulp of it; the derivative does not exist there)."
     return jk
 
 

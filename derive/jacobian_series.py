@@ -14,16 +14,13 @@ small u (e.g. (t/2) cos(t/2) - sin(t/2)) multiplies factors of size u in
 every Jacobian entry it enters, so relative to the row scale it stays at the
 rounding level (measured in tests/test_jacobians.py).
 
-Recognition: a sub-expression of an arm equal (after expansion) to
-coef.poly(x) for a SafeCoefficient made anywhere (series.KNOWN) and an
-argument x taken from the arm (a sub-expression, or a ratio / product of two
-of its symbols) is replaced by `Taylor(x)` of that coefficient before
+Recognition: a sub-expression of a Cases arm of the Horner shape c0 + x (...)
+equal (after expansion) to coef.poly(x) for a SafeCoefficient made anywhere
+(series.KNOWN) is replaced by `Taylor(x)` of that coefficient before
 differentiating; its derivative is `TaylorDerivative(x)`; afterwards the two
 become P_N(x) and the derived series of g.
 """
 from functools import lru_cache
-from itertools import permutations
-
 import mpmath
 import sympy as sp
 
@@ -80,10 +77,16 @@ def _classes(name):
 _CLASSES = {}
 
 
-def _candidates(e):
-    subs = [s for s in sp.preorder_traversal(e) if not s.is_Number]
-    syms = sorted(e.free_symbols, key=str)
-    return subs + [a / b for a, b in permutations(syms, 2)] + [a * b for a, b in permutations(syms, 2)]
+def _argument(add):
+    """x of a Horner form c0 + x (c1 + ...): the non-sum factors of the second
+    term (None when the sum is not of that shape)."""
+    terms = add.as_coeff_Add()[1]
+    if not isinstance(terms, sp.Mul):
+        return None
+    sums = [f for f in terms.args if isinstance(f, sp.Add)]
+    if len(sums) != 1:
+        return None
+    return sp.Mul(*[f for f in terms.args if f is not sums[0]])
 
 
 def mark(expr):
@@ -92,12 +95,10 @@ def mark(expr):
         return expr
     if isinstance(expr, sp.Add):
         const = expr.as_coeff_Add()[0]
+        x = _argument(expr)
         for name, coef in sorted(KNOWN.items()):
-            if const != coef.coeffs[0]:
-                continue
-            for x in _candidates(expr):
-                if x != expr and sp.expand(coef.poly(x) - expr) == 0:
-                    return _classes(name)[0](mark(x))
+            if x is not None and const == coef.coeffs[0] and sp.expand(coef.poly(x) - expr) == 0:
+                return _classes(name)[0](mark(x))
     return expr.func(*[mark(a) for a in expr.args])
 
 
@@ -111,6 +112,13 @@ def unmark(expr):
     return expr
 
 
-def used():
-    """Names of the coefficients whose derivative series were derived so far."""
-    return sorted(derivative_coeffs.cache_info() and _CLASSES)
+def table():
+    """Markdown table of the derivative series derived so far (docs/derivations.md)."""
+    rows = []
+    for name in sorted(_CLASSES):
+        coef, cs = KNOWN[name], derivative_coeffs(name)
+        rows.append(f"| ${sp.latex(coef.closed)}$ | {len(coef.coeffs) - 1} | {len(coef.coeffs) - 2} | {len(cs)} | "
+                    f"${sp.latex(_horner(cs[:3], sp.Symbol('u')))} + \\ldots$ | "
+                    f"{coef.thresholds['f64']:.3g} | {coef.thresholds['f32']:.3g} |")
+    return ("| $f$ | terms of $f$ | terms of $P_N'$ | terms of $g = df/du$ used | $g$ (first terms) | "
+            "switch $u$, f64 | switch $u$, f32 |\n|---|---|---|---|---|---|---|\n" + "\n".join(rows))

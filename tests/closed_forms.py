@@ -10,6 +10,7 @@ iteration); out by Shepperd's quaternion (w >= 0), the rotation vector
 2 atan2(|v|, w) v / |v|, or the atan2 extraction of the Euler angles from the
 DCM entries (with the gimbal-lock case a3 = 0)."""
 import mpmath
+import numpy as np
 
 from derive.kinds import mp_euler_dcm, mp_rotation, sequence_order
 from derive.registry import Kind
@@ -20,7 +21,7 @@ mpf = mpmath.mpf
 
 
 def vec(x):
-    return [mpf(float(v)) for v in x]
+    return [v if isinstance(v, mpmath.mpf) else mpf(float(v)) for v in x]
 
 
 def cross(a, b):
@@ -175,10 +176,10 @@ def reference(kernel, xs):
     """{output name: flat list of mpf} for one row of inputs (float64 values)."""
     with mpmath.workdps(DPS):
         if kernel.name in FORMULAS:
-            args = [vec(x) if getattr(x, "ndim", 0) else mpf(float(x)) for x in xs]
+            args = [vec(x) if isinstance(x, list) or getattr(x, "ndim", 0) else mpf(x) for x in xs]
             out = FORMULAS[kernel.name](*args)
         elif convertible(kernel):
-            out = as_kind(kernel.outputs[0], rotation_of(kernel.inputs[0], list(xs[0].ravel())))
+            out = as_kind(kernel.outputs[0], rotation_of(kernel.inputs[0], list(np.ravel(xs[0]))))
         else:
             raise KeyError(f"{kernel.name}: no closed form in tests/closed_forms.py")
         return {kernel.outputs[0].name: [+v for v in out]}

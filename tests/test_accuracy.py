@@ -91,6 +91,8 @@ def test_every_kernel_has_an_independent_reference(registry):
     here = Path(__file__).parent
     own = "".join(p.read_text() for p in here.glob("test_kinematics*.py"))
     for k in registry:
+        if k.jacobian_of:       # every Jacobian: tests/test_jacobians.py (mpmath derivatives of the closed forms)
+            continue
         if not closed_forms.has(k):
             seq = kinds.sequence_of(k)
             patterns = {k.name, k.name.replace(seq, "{seq}") if seq else k.name, k.name.rstrip("0123456789") + "{n}"}

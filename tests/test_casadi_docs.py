@@ -52,7 +52,11 @@ def test_domain_table_matches_registry(registry):
     assert set(table) == set(DOMAIN_ROWS)
     for row, names in table.items():
         assert {registry[n].domain.text for n in names} <= set(DOMAIN_ROWS[row]), row
-    assert sorted(n for names in table.values() for n in names) == sorted(k.name for k in registry)
+    assert sorted(n for names in table.values() for n in names) == sorted(k.name for k in registry
+                                                                          if not k.jacobian_of)
+    for k in registry:           # "every Jacobian has the domain of its function" (the table's note)
+        if k.jacobian_of:
+            assert k.domain.text == registry[k.jacobian_of[0]].domain.text, k.name
 
 
 def _dm(f, *args):

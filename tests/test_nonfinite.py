@@ -43,8 +43,9 @@ SCALE_INVARIANT = "any finite scale"
 
 
 def nan_at_lock(kernel):
-    """The Euler-rate inverses (omega_to_*) return NaN at gimbal lock (documented)."""
-    return kernel.name.startswith("omega_to_")
+    """Kernels NaN at gimbal lock by design (Kernel.nan_at: the Euler-rate inverses
+    omega_to_*, the Jacobians of the Euler extractions)."""
+    return bool(kernel.nan_at)
 
 
 def is_extraction(k):

@@ -15,6 +15,8 @@ OPS = json.loads((Path(__file__).resolve().parents[1] / "generated" / "opcount.j
 # DCM -> rotvec: acos, sin
 def textbook_trans(kernel):
     (ins, outs), E = kernel.signature, Kind.EULER
+    if kernel.jacobian_of:       # derivatives: no textbook count (tests/test_jacobians.py)
+        return None
     if E in ins:
         return 6
     if E in outs:

@@ -142,7 +142,7 @@ def tangent(reg, k, E):
     Jt = J * E.xreplace(dict(zip(reg["quat_multiply"].inputs[0].symbols(), q.symbols())))
     name = f"{k.name}_tangent_jacobian" + ("" if len(k.inputs) == 1 else "_q")
     outs = " then ".join(f"{a.name} ({a.size})" for a in k.outputs)
-    nan = f" NaN at {k.nan_at}." if k.nan_at else ""
+    nan = f" NaN at {reg[jname].nan_at}." if reg[jname].nan_at else ""
     return Kernel(
         name=name, inputs=list(k.inputs),
         outputs=[Arg("J", (m, 3), Kind.JACOBIAN, f"d({', '.join(a.name for a in k.outputs)}) / d dtheta, "
@@ -193,6 +193,11 @@ def add_jacobians(reg):
         for k in tangents:
             reg.add(tangent(reg, k, E))
         _prove_tangents(reg)
+    from .. import jacobian_series as TS
+    L.step("-", "Taylor arms: the derivative of the N-term polynomial would truncate N c_N u^(N-1), about N/u_s "
+                "half-ulps of g = df/du at the switch u_s; the derivative arm uses SymPy's series of f "
+                "differentiated termwise, with as many terms as bring the truncation at the same switch "
+                "(both precisions) to half an ulp of g (checked in mpmath)", TS.table())
     L.step("-", f"Jacobians of {len(base)} kernels registered ({proven} straight-line ones proven equal to "
                 f"SymPy's diff of the flattened result); tangent Jacobians of {len(tangents)} "
                 "(d/d dtheta of NAME(q (x) exp(dtheta/2)) = J_q E)",

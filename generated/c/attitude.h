@@ -4386,7 +4386,7 @@ void att_quat_conjugate_jacobian_f32(const float q[4], float J[16]);
  * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * @par Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_jacobian_f64(const double q[4], double J[16]);
@@ -4406,7 +4406,7 @@ void att_quat_normalize_jacobian_f64(const double q[4], double J[16]);
  * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
  *                j]
  *
- * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * @par Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_jacobian_f32(const float q[4], float J[16]);
@@ -4551,7 +4551,7 @@ void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36]);
  * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); double[12], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * @par Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_jacobian_f64(const double phi[3], double J[12]);
@@ -4570,7 +4570,7 @@ void att_rotvec_to_quat_jacobian_f64(const double phi[3], double J[12]);
  * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); float[12], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * @par Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
@@ -4589,7 +4589,7 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
  * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_jacobian_f64(const double phi[3], double J[27]);
@@ -4608,7 +4608,7 @@ void att_rotvec_to_dcm_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27]);
@@ -4666,7 +4666,7 @@ void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * @par Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12]);
@@ -4686,7 +4686,7 @@ void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * @par Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
@@ -4707,7 +4707,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * @par Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -4729,7 +4729,7 @@ void att_dcm_to_rotvec_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * @par Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -4817,7 +4817,8 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -4828,7 +4829,7 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
@@ -4837,7 +4838,8 @@ void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -4848,7 +4850,7 @@ void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
@@ -4858,7 +4860,8 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -4879,7 +4882,8 @@ void att_dcm_to_euler_xyz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -4977,7 +4981,8 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -4988,7 +4993,7 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
@@ -4997,7 +5002,8 @@ void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5008,7 +5014,7 @@ void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
@@ -5018,7 +5024,8 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5039,7 +5046,8 @@ void att_dcm_to_euler_xzy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5137,7 +5145,8 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5148,7 +5157,7 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
@@ -5157,7 +5166,8 @@ void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5168,7 +5178,7 @@ void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
@@ -5178,7 +5188,8 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5199,7 +5210,8 @@ void att_dcm_to_euler_yxz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5297,7 +5309,8 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5308,7 +5321,7 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
@@ -5317,7 +5330,8 @@ void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5328,7 +5342,7 @@ void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
@@ -5338,7 +5352,8 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5359,7 +5374,8 @@ void att_dcm_to_euler_yzx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5457,7 +5473,8 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5468,7 +5485,7 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
@@ -5477,7 +5494,8 @@ void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5488,7 +5506,7 @@ void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
@@ -5498,7 +5516,8 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5519,7 +5538,8 @@ void att_dcm_to_euler_zxy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5617,7 +5637,8 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5628,7 +5649,7 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
@@ -5637,7 +5658,8 @@ void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5648,7 +5670,7 @@ void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
@@ -5658,7 +5680,8 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5679,7 +5702,8 @@ void att_dcm_to_euler_zyx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5777,7 +5801,8 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5788,7 +5813,7 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
@@ -5797,7 +5822,8 @@ void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5808,7 +5834,7 @@ void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
@@ -5818,7 +5844,8 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5839,7 +5866,8 @@ void att_dcm_to_euler_xyx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5937,7 +5965,8 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5948,7 +5977,7 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
@@ -5957,7 +5986,8 @@ void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5968,7 +5998,7 @@ void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
@@ -5978,7 +6008,8 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5999,7 +6030,8 @@ void att_dcm_to_euler_xzx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6097,7 +6129,8 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6108,7 +6141,7 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
@@ -6117,7 +6150,8 @@ void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6128,7 +6162,7 @@ void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
@@ -6138,7 +6172,8 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6159,7 +6194,8 @@ void att_dcm_to_euler_yxy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6257,7 +6293,8 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6268,7 +6305,7 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
@@ -6277,7 +6314,8 @@ void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6288,7 +6326,7 @@ void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
@@ -6298,7 +6336,8 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6319,7 +6358,8 @@ void att_dcm_to_euler_yzy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6417,7 +6457,8 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6428,7 +6469,7 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
@@ -6437,7 +6478,8 @@ void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6448,7 +6490,7 @@ void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
@@ -6458,7 +6500,8 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6479,7 +6522,8 @@ void att_dcm_to_euler_zxz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6577,7 +6621,8 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6588,7 +6633,7 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
@@ -6597,7 +6642,8 @@ void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6608,7 +6654,7 @@ void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
@@ -6618,7 +6664,8 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6639,7 +6686,8 @@ void att_dcm_to_euler_zyz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6746,7 +6794,7 @@ void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12]);
  * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_jacobian_f64(const double q[4], double J[12]);
@@ -6766,7 +6814,7 @@ void att_quat_to_rpy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12]);
@@ -7081,7 +7129,7 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
  * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j)
  *                    at [4*i + j]
  *
- * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * @par Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
  * abs
  * (worst-case path, called functions included)
  */
@@ -7105,7 +7153,7 @@ void att_quat_integrate_jacobian_q_f64(const double q[4], const double omega[3],
  * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j)
  *                    at [4*i + j]
  *
- * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * @par Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
  * abs
  * (worst-case path, called functions included)
  */
@@ -7128,7 +7176,7 @@ void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], f
  * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); double[12], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * @par Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
  * 17 abs
  * (worst-case path, called functions included)
  */
@@ -7151,7 +7199,7 @@ void att_quat_integrate_jacobian_omega_f64(const double q[4], const double omega
  * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); float[12], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * @par Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
  * 17 abs
  * (worst-case path, called functions included)
  */
@@ -7174,8 +7222,8 @@ void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3
  * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); double[4], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
- * 17 abs
+ * @par Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs
  * (worst-case path, called functions included)
  */
 void att_quat_integrate_jacobian_dt_f64(const double q[4], const double omega[3], double dt, double J[4]);
@@ -7197,8 +7245,8 @@ void att_quat_integrate_jacobian_dt_f64(const double q[4], const double omega[3]
  * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); float[4], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
- * 17 abs
+ * @par Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs
  * (worst-case path, called functions included)
  */
 void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4]);
@@ -7268,7 +7316,7 @@ void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], fl
  * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); double[27], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_omega_f64(const double R[9], const double omega[3], double dt, double J[27]);
@@ -7290,7 +7338,7 @@ void att_dcm_integrate_jacobian_omega_f64(const double R[9], const double omega[
  * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); float[27], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27]);
@@ -7312,7 +7360,7 @@ void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3]
  * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); double[9], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_dt_f64(const double R[9], const double omega[3], double dt, double J[9]);
@@ -7334,7 +7382,7 @@ void att_dcm_integrate_jacobian_dt_f64(const double R[9], const double omega[3],
  * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); float[9], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9]);
@@ -10224,7 +10272,7 @@ void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], 
  * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * @par Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
  * abs
  * (worst-case path, called functions included)
  */
@@ -10245,7 +10293,7 @@ void att_quat_to_rotvec_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * @par Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
  * abs
  * (worst-case path, called functions included)
  */
@@ -10256,7 +10304,7 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10267,7 +10315,7 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10277,7 +10325,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10288,7 +10336,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10298,7 +10346,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10309,7 +10357,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10319,7 +10367,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10330,7 +10378,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10340,7 +10388,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10351,7 +10399,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10361,7 +10409,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10372,7 +10420,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10382,7 +10430,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10393,7 +10441,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10403,7 +10451,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10414,7 +10462,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10424,7 +10472,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10435,7 +10483,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10445,7 +10493,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10456,7 +10504,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10466,7 +10514,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10477,7 +10525,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10487,7 +10535,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10498,7 +10546,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10508,7 +10556,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10519,7 +10567,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10529,7 +10577,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10540,7 +10588,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10550,7 +10598,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10561,7 +10609,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10571,7 +10619,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10582,7 +10630,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10592,7 +10640,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10603,7 +10651,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10613,7 +10661,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10624,7 +10672,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10634,7 +10682,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10645,7 +10693,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10655,7 +10703,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10666,7 +10714,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10676,7 +10724,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10687,7 +10735,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10697,7 +10745,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10708,7 +10756,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10718,7 +10766,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10729,7 +10777,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10739,7 +10787,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10750,7 +10798,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -10759,7 +10807,8 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10770,7 +10819,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -10779,7 +10828,8 @@ void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -10790,7 +10840,7 @@ void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9]);

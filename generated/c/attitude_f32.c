@@ -5041,7 +5041,7 @@ void att_quat_conjugate_jacobian_f32(const float q[4], float J[16])
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches;
  * Taylor arms with their own derived series).
- * Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs (worst-case path,
+ * Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
@@ -5078,73 +5078,25 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float b0;
@@ -5166,20 +5118,8 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
         n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
     }
     float D_b0_0;
-    float D_b0_1;
-    float D_b0_2;
-    float D_b0_3;
-    float D_b1_0;
     float D_b1_1;
-    float D_b1_2;
-    float D_b1_3;
-    float D_b2_0;
-    float D_b2_1;
     float D_b2_2;
-    float D_b2_3;
-    float D_b3_0;
-    float D_b3_1;
-    float D_b3_2;
     float D_b3_3;
     float D_n2_0;
     float D_n2_1;
@@ -5187,72 +5127,44 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
     float D_n2_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_b0_0 = 1.0F;
-        D_b0_1 = 0.0F;
-        D_b0_2 = 0.0F;
-        D_b0_3 = 0.0F;
-        D_b1_0 = 0.0F;
         D_b1_1 = 1.0F;
-        D_b1_2 = 0.0F;
-        D_b1_3 = 0.0F;
-        D_b2_0 = 0.0F;
-        D_b2_1 = 0.0F;
         D_b2_2 = 1.0F;
-        D_b2_3 = 0.0F;
-        D_b3_0 = 0.0F;
-        D_b3_1 = 0.0F;
-        D_b3_2 = 0.0F;
         D_b3_3 = 1.0F;
         D_n2_0 = D_n2r_0;
         D_n2_1 = D_n2r_1;
         D_n2_2 = D_n2r_2;
         D_n2_3 = D_n2r_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_b0_0 = D_u0_0;
-        D_b0_1 = D_u0_1;
-        D_b0_2 = D_u0_2;
-        D_b0_3 = D_u0_3;
-        D_b1_0 = D_u1_0;
         D_b1_1 = D_u1_1;
-        D_b1_2 = D_u1_2;
-        D_b1_3 = D_u1_3;
-        D_b2_0 = D_u2_0;
-        D_b2_1 = D_u2_1;
         D_b2_2 = D_u2_2;
-        D_b2_3 = D_u2_3;
-        D_b3_0 = D_u3_0;
-        D_b3_1 = D_u3_1;
-        D_b3_2 = D_u3_2;
         D_b3_3 = D_u3_3;
-        D_n2_0 = D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7;
-        D_n2_1 = D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7;
-        D_n2_2 = D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7;
-        D_n2_3 = D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7;
+        D_n2_0 = 2.0F*D_u0_0*u0;
+        D_n2_1 = 2.0F*D_u1_1*u1;
+        D_n2_2 = 2.0F*D_u2_2*u2;
+        D_n2_3 = 2.0F*D_u3_3*u3;
     }
     const float inv = 1.0F/sqrtf(n2);
-    const float zt8 = 0.5F*inv/n2;
-    const float D_inv_0 = -D_n2_0*zt8;
-    const float D_inv_1 = -D_n2_1*zt8;
-    const float D_inv_2 = -D_n2_2*zt8;
-    const float D_inv_3 = -D_n2_3*zt8;
+    const float zt4 = 0.5F*inv/n2;
+    const float D_inv_0 = -D_n2_0*zt4;
+    const float D_inv_1 = -D_n2_1*zt4;
+    const float D_inv_2 = -D_n2_2*zt4;
+    const float D_inv_3 = -D_n2_3*zt4;
     J[0] = D_b0_0*inv + D_inv_0*b0;
-    J[1] = D_b0_1*inv + D_inv_1*b0;
-    J[2] = D_b0_2*inv + D_inv_2*b0;
-    J[3] = D_b0_3*inv + D_inv_3*b0;
-    J[4] = D_b1_0*inv + D_inv_0*b1;
+    J[1] = D_inv_1*b0;
+    J[2] = D_inv_2*b0;
+    J[3] = D_inv_3*b0;
+    J[4] = D_inv_0*b1;
     J[5] = D_b1_1*inv + D_inv_1*b1;
-    J[6] = D_b1_2*inv + D_inv_2*b1;
-    J[7] = D_b1_3*inv + D_inv_3*b1;
-    J[8] = D_b2_0*inv + D_inv_0*b2;
-    J[9] = D_b2_1*inv + D_inv_1*b2;
+    J[6] = D_inv_2*b1;
+    J[7] = D_inv_3*b1;
+    J[8] = D_inv_0*b2;
+    J[9] = D_inv_1*b2;
     J[10] = D_b2_2*inv + D_inv_2*b2;
-    J[11] = D_b2_3*inv + D_inv_3*b2;
-    J[12] = D_b3_0*inv + D_inv_0*b3;
-    J[13] = D_b3_1*inv + D_inv_1*b3;
-    J[14] = D_b3_2*inv + D_inv_2*b3;
+    J[11] = D_inv_3*b2;
+    J[12] = D_inv_0*b3;
+    J[13] = D_inv_1*b3;
+    J[14] = D_inv_2*b3;
     J[15] = D_b3_3*inv + D_inv_3*b3;
 }
 
@@ -5815,7 +5727,7 @@ void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36])
  * Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
- * Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs (worst-case
+ * Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs (worst-case
  * path, called functions included).
  */
 void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
@@ -5847,34 +5759,16 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
     if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
         D_u0_0 = 0.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 0.0F;
-        D_u1_2 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 0.0F;
     } else {  /* |phi|^2 overflows */
         const float zt4 = 1.0F/(0.25F*fabsf(phi0) + 0.25F*fabsf(phi1) + 0.25F*fabsf(phi2));
         D_u0_0 = zt4;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt4;
-        D_u1_2 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt4;
     }
     float D_root0;
@@ -5947,35 +5841,29 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         const float zt21 = sinf(zt20);
         const float zt22 = zt21/D_root1;
         const float zt23 = mh*zt22;
-        const float zt24 = u0*zt23;
-        const float zt25 = u1*zt23;
-        const float zt26 = u2*zt23;
-        const float zt27 = zt21/(D_root1*D_root1*D_root1);
-        const float zt28 = u0*zt27;
-        const float zt29 = u0*u0;
-        const float zt30 = u1*u1;
-        const float zt31 = u2*u2;
-        const float zt32 = mh*cosf(zt20)/(zt29 + zt30 + zt31);
-        const float zt33 = u0*zt32;
-        const float zt34 = u1*zt33 - u1*zt28;
-        const float zt35 = u2*zt33 - u2*zt28;
-        const float zt36 = zt22 + zt29*zt32 - zt27*zt29;
-        const float zt37 = u1*u2;
-        const float zt38 = zt32*zt37 - zt27*zt37;
-        const float zt39 = zt22 + zt30*zt32 - zt27*zt30;
-        const float zt40 = zt22 + zt31*zt32 - zt27*zt31;
-        D_w_0 = -D_u0_0*zt24 - D_u1_0*zt25 - D_u2_0*zt26;
-        D_w_1 = -D_u0_1*zt24 - D_u1_1*zt25 - D_u2_1*zt26;
-        D_w_2 = -D_u0_2*zt24 - D_u1_2*zt25 - D_u2_2*zt26;
-        D_x_0 = D_u0_0*zt36 + D_u1_0*zt34 + D_u2_0*zt35;
-        D_x_1 = D_u0_1*zt36 + D_u1_1*zt34 + D_u2_1*zt35;
-        D_x_2 = D_u0_2*zt36 + D_u1_2*zt34 + D_u2_2*zt35;
-        D_y_0 = D_u0_0*zt34 + D_u1_0*zt39 + D_u2_0*zt38;
-        D_y_1 = D_u0_1*zt34 + D_u1_1*zt39 + D_u2_1*zt38;
-        D_y_2 = D_u0_2*zt34 + D_u1_2*zt39 + D_u2_2*zt38;
-        D_z_0 = D_u0_0*zt35 + D_u1_0*zt38 + D_u2_0*zt40;
-        D_z_1 = D_u0_1*zt35 + D_u1_1*zt38 + D_u2_1*zt40;
-        D_z_2 = D_u0_2*zt35 + D_u1_2*zt38 + D_u2_2*zt40;
+        const float zt24 = u0*u0;
+        const float zt25 = zt21/(D_root1*D_root1*D_root1);
+        const float zt26 = u1*u1;
+        const float zt27 = u2*u2;
+        const float zt28 = mh*cosf(zt20)/(zt24 + zt26 + zt27);
+        const float zt29 = u0*zt25;
+        const float zt30 = u0*zt28;
+        const float zt31 = u1*zt30 - u1*zt29;
+        const float zt32 = u2*zt30 - u2*zt29;
+        const float zt33 = u1*u2;
+        const float zt34 = zt28*zt33 - zt25*zt33;
+        D_w_0 = -D_u0_0*u0*zt23;
+        D_w_1 = -D_u1_1*u1*zt23;
+        D_w_2 = -D_u2_2*u2*zt23;
+        D_x_0 = D_u0_0*(zt22 + zt24*zt28 - zt24*zt25);
+        D_x_1 = D_u1_1*zt31;
+        D_x_2 = D_u2_2*zt32;
+        D_y_0 = D_u0_0*zt31;
+        D_y_1 = D_u1_1*(zt22 + zt26*zt28 - zt25*zt26);
+        D_y_2 = D_u2_2*zt34;
+        D_z_0 = D_u0_0*zt32;
+        D_z_1 = D_u1_1*zt34;
+        D_z_2 = D_u2_2*(zt22 + zt27*zt28 - zt25*zt27);
     }
     J[0] = D_w_0;
     J[1] = D_w_1;
@@ -5995,7 +5883,7 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
  * Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
- * Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27])
@@ -6105,7 +5993,7 @@ void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27])
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches;
  * Taylor arms with their own derived series).
- * Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included).
  */
 void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
@@ -6130,70 +6018,26 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         a3 = q3;
     }
     float D_a0_0;
-    float D_a0_1;
-    float D_a0_2;
-    float D_a0_3;
-    float D_a1_0;
     float D_a1_1;
-    float D_a1_2;
-    float D_a1_3;
-    float D_a2_0;
-    float D_a2_1;
     float D_a2_2;
-    float D_a2_3;
-    float D_a3_0;
-    float D_a3_1;
-    float D_a3_2;
     float D_a3_3;
     if (q0 < 0.0F) {  /* w < 0 */
         D_a0_0 = -1.0F;
-        D_a0_1 = 0.0F;
-        D_a0_2 = 0.0F;
-        D_a0_3 = 0.0F;
-        D_a1_0 = 0.0F;
         D_a1_1 = -1.0F;
-        D_a1_2 = 0.0F;
-        D_a1_3 = 0.0F;
-        D_a2_0 = 0.0F;
-        D_a2_1 = 0.0F;
         D_a2_2 = -1.0F;
-        D_a2_3 = 0.0F;
-        D_a3_0 = 0.0F;
-        D_a3_1 = 0.0F;
-        D_a3_2 = 0.0F;
         D_a3_3 = -1.0F;
     } else {  /* w >= 0 */
         D_a0_0 = 1.0F;
-        D_a0_1 = 0.0F;
-        D_a0_2 = 0.0F;
-        D_a0_3 = 0.0F;
-        D_a1_0 = 0.0F;
         D_a1_1 = 1.0F;
-        D_a1_2 = 0.0F;
-        D_a1_3 = 0.0F;
-        D_a2_0 = 0.0F;
-        D_a2_1 = 0.0F;
         D_a2_2 = 1.0F;
-        D_a2_3 = 0.0F;
-        D_a3_0 = 0.0F;
-        D_a3_1 = 0.0F;
-        D_a3_2 = 0.0F;
         D_a3_3 = 1.0F;
     }
-    const float zt0 = 2.0F*a0;
-    const float zt1 = 2.0F*a1;
-    const float zt2 = 2.0F*a2;
-    const float zt3 = 2.0F*a3;
     const float ww = a0*a0;
     const float vv = a1*a1 + a2*a2 + a3*a3;
-    const float D_ww_0 = D_a0_0*zt0;
-    const float D_ww_1 = D_a0_1*zt0;
-    const float D_ww_2 = D_a0_2*zt0;
-    const float D_ww_3 = D_a0_3*zt0;
-    const float D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3;
-    const float D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3;
-    const float D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3;
-    const float D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3;
+    const float D_ww_0 = 2.0F*D_a0_0*a0;
+    const float D_vv_1 = 2.0F*D_a1_1*a1;
+    const float D_vv_2 = 2.0F*D_a2_2*a2;
+    const float D_vv_3 = 2.0F*D_a3_3*a3;
     const float n2r = vv + ww;
     float u0;
     float u1;
@@ -6205,87 +6049,39 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         u2 = a2;
         u3 = a3;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt4 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        u0 = a0*zt4;
-        u1 = a1*zt4;
-        u2 = a2*zt4;
-        u3 = a3*zt4;
+        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
     } else {  /* huge (also NaN, inf): x / m */
-        const float zt5 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        u0 = a0*zt5;
-        u1 = a1*zt5;
-        u2 = a2*zt5;
-        u3 = a3*zt5;
+        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = D_a0_0;
-        D_u0_1 = D_a0_1;
-        D_u0_2 = D_a0_2;
-        D_u0_3 = D_a0_3;
-        D_u1_0 = D_a1_0;
         D_u1_1 = D_a1_1;
-        D_u1_2 = D_a1_2;
-        D_u1_3 = D_a1_3;
-        D_u2_0 = D_a2_0;
-        D_u2_1 = D_a2_1;
         D_u2_2 = D_a2_2;
-        D_u2_3 = D_a2_3;
-        D_u3_0 = D_a3_0;
-        D_u3_1 = D_a3_1;
-        D_u3_2 = D_a3_2;
         D_u3_3 = D_a3_3;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt6 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt6;
-        D_u0_1 = D_a0_1*zt6;
-        D_u0_2 = D_a0_2*zt6;
-        D_u0_3 = D_a0_3*zt6;
-        D_u1_0 = D_a1_0*zt6;
-        D_u1_1 = D_a1_1*zt6;
-        D_u1_2 = D_a1_2*zt6;
-        D_u1_3 = D_a1_3*zt6;
-        D_u2_0 = D_a2_0*zt6;
-        D_u2_1 = D_a2_1*zt6;
-        D_u2_2 = D_a2_2*zt6;
-        D_u2_3 = D_a2_3*zt6;
-        D_u3_0 = D_a3_0*zt6;
-        D_u3_1 = D_a3_1*zt6;
-        D_u3_2 = D_a3_2*zt6;
-        D_u3_3 = D_a3_3*zt6;
+        const float zt2 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt2;
+        D_u1_1 = D_a1_1*zt2;
+        D_u2_2 = D_a2_2*zt2;
+        D_u3_3 = D_a3_3*zt2;
     } else {  /* huge (also NaN, inf): x / m */
-        const float zt7 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt7;
-        D_u0_1 = D_a0_1*zt7;
-        D_u0_2 = D_a0_2*zt7;
-        D_u0_3 = D_a0_3*zt7;
-        D_u1_0 = D_a1_0*zt7;
-        D_u1_1 = D_a1_1*zt7;
-        D_u1_2 = D_a1_2*zt7;
-        D_u1_3 = D_a1_3*zt7;
-        D_u2_0 = D_a2_0*zt7;
-        D_u2_1 = D_a2_1*zt7;
-        D_u2_2 = D_a2_2*zt7;
-        D_u2_3 = D_a2_3*zt7;
-        D_u3_0 = D_a3_0*zt7;
-        D_u3_1 = D_a3_1*zt7;
-        D_u3_2 = D_a3_2*zt7;
-        D_u3_3 = D_a3_3*zt7;
+        const float zt3 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt3;
+        D_u1_1 = D_a1_1*zt3;
+        D_u2_2 = D_a2_2*zt3;
+        D_u3_3 = D_a3_3*zt3;
     }
     float b0;
     float b1;
@@ -6309,130 +6105,75 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         s2 = u1*u1 + u2*u2 + u3*u3;
     }
     float D_b0_0;
-    float D_b0_1;
-    float D_b0_2;
-    float D_b0_3;
-    float D_b1_0;
     float D_b1_1;
-    float D_b1_2;
-    float D_b1_3;
-    float D_b2_0;
-    float D_b2_1;
     float D_b2_2;
-    float D_b2_3;
-    float D_b3_0;
-    float D_b3_1;
-    float D_b3_2;
     float D_b3_3;
     float D_w2_0;
-    float D_w2_1;
-    float D_w2_2;
-    float D_w2_3;
-    float D_s2_0;
     float D_s2_1;
     float D_s2_2;
     float D_s2_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_b0_0 = D_a0_0;
-        D_b0_1 = D_a0_1;
-        D_b0_2 = D_a0_2;
-        D_b0_3 = D_a0_3;
-        D_b1_0 = D_a1_0;
         D_b1_1 = D_a1_1;
-        D_b1_2 = D_a1_2;
-        D_b1_3 = D_a1_3;
-        D_b2_0 = D_a2_0;
-        D_b2_1 = D_a2_1;
         D_b2_2 = D_a2_2;
-        D_b2_3 = D_a2_3;
-        D_b3_0 = D_a3_0;
-        D_b3_1 = D_a3_1;
-        D_b3_2 = D_a3_2;
         D_b3_3 = D_a3_3;
         D_w2_0 = D_ww_0;
-        D_w2_1 = D_ww_1;
-        D_w2_2 = D_ww_2;
-        D_w2_3 = D_ww_3;
-        D_s2_0 = D_vv_0;
         D_s2_1 = D_vv_1;
         D_s2_2 = D_vv_2;
         D_s2_3 = D_vv_3;
     } else {  /* from the rescaled x */
-        const float zt8 = 2.0F*u0;
-        const float zt9 = 2.0F*u1;
-        const float zt10 = 2.0F*u2;
-        const float zt11 = 2.0F*u3;
         D_b0_0 = D_u0_0;
-        D_b0_1 = D_u0_1;
-        D_b0_2 = D_u0_2;
-        D_b0_3 = D_u0_3;
-        D_b1_0 = D_u1_0;
         D_b1_1 = D_u1_1;
-        D_b1_2 = D_u1_2;
-        D_b1_3 = D_u1_3;
-        D_b2_0 = D_u2_0;
-        D_b2_1 = D_u2_1;
         D_b2_2 = D_u2_2;
-        D_b2_3 = D_u2_3;
-        D_b3_0 = D_u3_0;
-        D_b3_1 = D_u3_1;
-        D_b3_2 = D_u3_2;
         D_b3_3 = D_u3_3;
-        D_w2_0 = D_u0_0*zt8;
-        D_w2_1 = D_u0_1*zt8;
-        D_w2_2 = D_u0_2*zt8;
-        D_w2_3 = D_u0_3*zt8;
-        D_s2_0 = D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11;
-        D_s2_1 = D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11;
-        D_s2_2 = D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11;
-        D_s2_3 = D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11;
+        D_w2_0 = 2.0F*D_u0_0*u0;
+        D_s2_1 = 2.0F*D_u1_1*u1;
+        D_s2_2 = 2.0F*D_u2_2*u2;
+        D_s2_3 = 2.0F*D_u3_3*u3;
     }
     float f;
     float D_root0;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
-        const float zt12 = s2/w2;
-        f = 2.0F*(zt12*(0.2F*zt12 - 0.33333334F) + 1.0F)/b0;
+        const float zt4 = s2/w2;
+        f = 2.0F*(zt4*(0.2F*zt4 - 0.33333334F) + 1.0F)/b0;
         D_root0 = 1.0F;
     } else {  /* closed form */
-        const float zt13 = sqrtf(s2);
-        f = 2.0F*atan2f(zt13, b0)/zt13;
-        D_root0 = zt13;
+        const float zt5 = sqrtf(s2);
+        f = 2.0F*atan2f(zt5, b0)/zt5;
+        D_root0 = zt5;
     }
     float D_f_0;
     float D_f_1;
     float D_f_2;
     float D_f_3;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
-        const float zt14 = 1.0F/w2;
-        const float zt15 = s2*zt14;
-        const float zt16 = 2.0F*(zt15*(0.2F*zt15 - 0.33333334F) + 1.0F)/(b0*b0);
-        const float zt17 = 1.0F/b0;
-        const float zt18 = zt15*(zt15*(0.44444445F*zt15 - 0.42857143F) + 0.4F) - 0.33333334F;
-        const float zt19 = 2.0F*s2*zt17*zt18/(w2*w2);
-        D_f_0 = 2.0F*D_s2_0*zt14*zt17*zt18 - D_b0_0*zt16 - D_w2_0*zt19;
-        D_f_1 = 2.0F*D_s2_1*zt14*zt17*zt18 - D_b0_1*zt16 - D_w2_1*zt19;
-        D_f_2 = 2.0F*D_s2_2*zt14*zt17*zt18 - D_b0_2*zt16 - D_w2_2*zt19;
-        D_f_3 = 2.0F*D_s2_3*zt14*zt17*zt18 - D_b0_3*zt16 - D_w2_3*zt19;
+        const float zt6 = 1.0F/w2;
+        const float zt7 = s2*zt6;
+        const float zt8 = 2.0F*(zt7*(zt7*(0.44444445F*zt7 - 0.42857143F) + 0.4F) - 0.33333334F)/b0;
+        const float zt9 = zt6*zt8;
+        D_f_0 = -2.0F*D_b0_0*(zt7*(0.2F*zt7 - 0.33333334F) + 1.0F)/(b0*b0) - D_w2_0*s2*zt8/(w2*w2);
+        D_f_1 = D_s2_1*zt9;
+        D_f_2 = D_s2_2*zt9;
+        D_f_3 = D_s2_3*zt9;
     } else {  /* closed form */
-        const float zt20 = 1.0F/(b0*b0 + s2);
-        const float zt21 = 2.0F*zt20;
-        const float zt22 = b0*zt20/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
-        D_f_0 = D_s2_0*zt22 - D_b0_0*zt21;
-        D_f_1 = D_s2_1*zt22 - D_b0_1*zt21;
-        D_f_2 = D_s2_2*zt22 - D_b0_2*zt21;
-        D_f_3 = D_s2_3*zt22 - D_b0_3*zt21;
+        const float zt10 = 1.0F/(b0*b0 + s2);
+        const float zt11 = b0*zt10/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
+        D_f_0 = -2.0F*D_b0_0*zt10;
+        D_f_1 = D_s2_1*zt11;
+        D_f_2 = D_s2_2*zt11;
+        D_f_3 = D_s2_3*zt11;
     }
-    J[0] = D_b1_0*f + D_f_0*b1;
+    J[0] = D_f_0*b1;
     J[1] = D_b1_1*f + D_f_1*b1;
-    J[2] = D_b1_2*f + D_f_2*b1;
-    J[3] = D_b1_3*f + D_f_3*b1;
-    J[4] = D_b2_0*f + D_f_0*b2;
-    J[5] = D_b2_1*f + D_f_1*b2;
+    J[2] = D_f_2*b1;
+    J[3] = D_f_3*b1;
+    J[4] = D_f_0*b2;
+    J[5] = D_f_1*b2;
     J[6] = D_b2_2*f + D_f_2*b2;
-    J[7] = D_b2_3*f + D_f_3*b2;
-    J[8] = D_b3_0*f + D_f_0*b3;
-    J[9] = D_b3_1*f + D_f_1*b3;
-    J[10] = D_b3_2*f + D_f_2*b3;
+    J[7] = D_f_3*b2;
+    J[8] = D_f_0*b3;
+    J[9] = D_f_1*b3;
+    J[10] = D_f_2*b3;
     J[11] = D_b3_3*f + D_f_3*b3;
 }
 
@@ -6442,7 +6183,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
  * dcm_to_rotvec's steps (same branches; Taylor arms with their own derived series).
- * Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call, 12
+ * Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call, 12
  * abs (worst-case path, called functions included).
  */
 void att_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27])
@@ -6620,8 +6361,9 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
@@ -6672,73 +6414,25 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -6767,20 +6461,12 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
     float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
@@ -6792,20 +6478,12 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
         D_P1_2 = 1.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = -1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = -1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
@@ -6824,51 +6502,41 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
         const float zt19 = zt15 - zt16;
-        const float zt20 = -zt18;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u2_0;
-        D_P1_1 = D_u0_1 + D_u2_1;
-        D_P1_2 = D_u0_2 + D_u2_2;
-        D_P1_3 = D_u0_3 + D_u2_3;
-        D_P2_0 = D_u1_0 + D_u3_0;
-        D_P2_1 = D_u1_1 + D_u3_1;
-        D_P2_2 = D_u1_2 + D_u3_2;
-        D_P2_3 = D_u1_3 + D_u3_3;
-        D_M1_0 = D_u0_0 - D_u2_0;
-        D_M1_1 = D_u0_1 - D_u2_1;
-        D_M1_2 = D_u0_2 - D_u2_2;
-        D_M1_3 = D_u0_3 - D_u2_3;
-        D_M2_0 = D_u1_0 - D_u3_0;
-        D_M2_1 = D_u1_1 - D_u3_1;
-        D_M2_2 = D_u1_2 - D_u3_2;
-        D_M2_3 = D_u1_3 - D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        D_P1_0 = D_u0_0;
+        D_P1_2 = D_u2_2;
+        D_P2_1 = D_u1_1;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_2 = -D_u2_2;
+        D_M2_1 = D_u1_1;
+        D_M2_3 = -D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt14;
+        D_sP_3 = D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt18;
+        D_sM_3 = -D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -6899,62 +6567,51 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45;
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt44;
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -6962,7 +6619,8 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -7170,33 +6828,15 @@ void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -7206,15 +6846,15 @@ void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -7327,8 +6967,9 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
@@ -7379,73 +7020,25 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -7474,21 +7067,13 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
     float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
     float D_sP_2;
@@ -7499,21 +7084,13 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
         D_P1_3 = 1.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
         D_P2_2 = -1.0F;
-        D_P2_3 = 0.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = -1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
         D_sP_2 = D_sPr_2;
@@ -7529,53 +7106,43 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u1;
         const float zt16 = 2.0F*u2;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = zt15 + zt16;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u3_0;
-        D_P1_1 = D_u0_1 + D_u3_1;
-        D_P1_2 = D_u0_2 + D_u3_2;
-        D_P1_3 = D_u0_3 + D_u3_3;
-        D_P2_0 = D_u1_0 - D_u2_0;
-        D_P2_1 = D_u1_1 - D_u2_1;
-        D_P2_2 = D_u1_2 - D_u2_2;
-        D_P2_3 = D_u1_3 - D_u2_3;
-        D_M1_0 = D_u0_0 - D_u3_0;
-        D_M1_1 = D_u0_1 - D_u3_1;
-        D_M1_2 = D_u0_2 - D_u3_2;
-        D_M1_3 = D_u0_3 - D_u3_3;
-        D_M2_0 = D_u1_0 + D_u2_0;
-        D_M2_1 = D_u1_1 + D_u2_1;
-        D_M2_2 = D_u1_2 + D_u2_2;
-        D_M2_3 = D_u1_3 + D_u2_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_3 = D_u3_3;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = -D_u2_2;
+        D_M1_0 = D_u0_0;
+        D_M1_3 = -D_u3_3;
+        D_M2_1 = D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = -D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt18;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -7606,62 +7173,50 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45;
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45;
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt42;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -7669,7 +7224,8 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -7878,33 +7434,15 @@ void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -7914,15 +7452,15 @@ void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -8036,8 +7574,9 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
@@ -8088,73 +7627,25 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -8184,18 +7675,10 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
     }
     float D_P1_0;
     float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
     float D_P2_3;
     float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
     float D_M2_3;
     float D_sP_0;
@@ -8209,18 +7692,10 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
         D_P1_1 = 1.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
         D_P2_3 = -1.0F;
         D_M1_0 = 1.0F;
         D_M1_1 = -1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = 1.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
@@ -8238,53 +7713,43 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u2;
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = -zt19;
-        const float zt21 = zt15 + zt16;
-        D_P1_0 = D_u0_0 + D_u1_0;
-        D_P1_1 = D_u0_1 + D_u1_1;
-        D_P1_2 = D_u0_2 + D_u1_2;
-        D_P1_3 = D_u0_3 + D_u1_3;
-        D_P2_0 = D_u2_0 - D_u3_0;
-        D_P2_1 = D_u2_1 - D_u3_1;
-        D_P2_2 = D_u2_2 - D_u3_2;
-        D_P2_3 = D_u2_3 - D_u3_3;
-        D_M1_0 = D_u0_0 - D_u1_0;
-        D_M1_1 = D_u0_1 - D_u1_1;
-        D_M1_2 = D_u0_2 - D_u1_2;
-        D_M1_3 = D_u0_3 - D_u1_3;
-        D_M2_0 = D_u2_0 + D_u3_0;
-        D_M2_1 = D_u2_1 + D_u3_1;
-        D_M2_2 = D_u2_2 + D_u3_2;
-        D_M2_3 = D_u2_3 + D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = -D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_1 = -D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt14;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = -D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = -D_u1_1*zt18;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -8315,62 +7780,50 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt42;
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45;
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -8378,7 +7831,8 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -8586,33 +8040,15 @@ void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -8622,15 +8058,15 @@ void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -8744,8 +8180,9 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
@@ -8796,73 +8233,25 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -8891,21 +8280,13 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
     float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
     float D_sP_2;
@@ -8916,21 +8297,13 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
         D_P1_3 = 1.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = -1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = -1.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
         D_sP_2 = D_sPr_2;
@@ -8948,51 +8321,41 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
         const float zt19 = zt15 - zt16;
-        const float zt20 = -zt19;
-        const float zt21 = -zt18;
-        D_P1_0 = D_u0_0 + D_u3_0;
-        D_P1_1 = D_u0_1 + D_u3_1;
-        D_P1_2 = D_u0_2 + D_u3_2;
-        D_P1_3 = D_u0_3 + D_u3_3;
-        D_P2_0 = D_u1_0 + D_u2_0;
-        D_P2_1 = D_u1_1 + D_u2_1;
-        D_P2_2 = D_u1_2 + D_u2_2;
-        D_P2_3 = D_u1_3 + D_u2_3;
-        D_M1_0 = D_u0_0 - D_u3_0;
-        D_M1_1 = D_u0_1 - D_u3_1;
-        D_M1_2 = D_u0_2 - D_u3_2;
-        D_M1_3 = D_u0_3 - D_u3_3;
-        D_M2_0 = D_u2_0 - D_u1_0;
-        D_M2_1 = D_u2_1 - D_u1_1;
-        D_M2_2 = D_u2_2 - D_u1_2;
-        D_M2_3 = D_u2_3 - D_u1_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        D_P1_0 = D_u0_0;
+        D_P1_3 = D_u3_3;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_M1_0 = D_u0_0;
+        D_M1_3 = -D_u3_3;
+        D_M2_1 = -D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt18;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -9023,62 +8386,51 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45;
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45;
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt44;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -9086,7 +8438,8 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -9294,33 +8647,15 @@ void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -9330,15 +8665,15 @@ void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -9453,8 +8788,9 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
@@ -9505,73 +8841,25 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -9601,18 +8889,10 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
     }
     float D_P1_0;
     float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
     float D_P2_3;
     float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
     float D_M2_3;
     float D_sP_0;
@@ -9626,18 +8906,10 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
         D_P1_1 = 1.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
         D_M1_1 = -1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = -1.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
@@ -9656,52 +8928,42 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
-        const float zt19 = -zt18;
-        const float zt20 = zt15 - zt16;
-        const float zt21 = -zt20;
-        D_P1_0 = D_u0_0 + D_u1_0;
-        D_P1_1 = D_u0_1 + D_u1_1;
-        D_P1_2 = D_u0_2 + D_u1_2;
-        D_P1_3 = D_u0_3 + D_u1_3;
-        D_P2_0 = D_u2_0 + D_u3_0;
-        D_P2_1 = D_u2_1 + D_u3_1;
-        D_P2_2 = D_u2_2 + D_u3_2;
-        D_P2_3 = D_u2_3 + D_u3_3;
-        D_M1_0 = D_u0_0 - D_u1_0;
-        D_M1_1 = D_u0_1 - D_u1_1;
-        D_M1_2 = D_u0_2 - D_u1_2;
-        D_M1_3 = D_u0_3 - D_u1_3;
-        D_M2_0 = D_u3_0 - D_u2_0;
-        D_M2_1 = D_u3_1 - D_u2_1;
-        D_M2_2 = D_u3_2 - D_u2_2;
-        D_M2_3 = D_u3_3 - D_u2_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        const float zt19 = zt15 - zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_1 = -D_u1_1;
+        D_M2_2 = -D_u2_2;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt14;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = -D_u1_1*zt18;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -9732,62 +8994,51 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt44;
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45;
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -9795,7 +9046,8 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -10003,33 +9255,15 @@ void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -10039,15 +9273,15 @@ void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -10162,8 +9396,9 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
@@ -10214,73 +9449,25 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -10309,20 +9496,12 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
     float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
@@ -10334,20 +9513,12 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
         D_P1_2 = 1.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = -1.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = -1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
@@ -10364,53 +9535,43 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u1;
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = zt15 + zt16;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u2_0;
-        D_P1_1 = D_u0_1 + D_u2_1;
-        D_P1_2 = D_u0_2 + D_u2_2;
-        D_P1_3 = D_u0_3 + D_u2_3;
-        D_P2_0 = D_u3_0 - D_u1_0;
-        D_P2_1 = D_u3_1 - D_u1_1;
-        D_P2_2 = D_u3_2 - D_u1_2;
-        D_P2_3 = D_u3_3 - D_u1_3;
-        D_M1_0 = D_u0_0 - D_u2_0;
-        D_M1_1 = D_u0_1 - D_u2_1;
-        D_M1_2 = D_u0_2 - D_u2_2;
-        D_M1_3 = D_u0_3 - D_u2_3;
-        D_M2_0 = D_u1_0 + D_u3_0;
-        D_M2_1 = D_u1_1 + D_u3_1;
-        D_M2_2 = D_u1_2 + D_u3_2;
-        D_M2_3 = D_u1_3 + D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_2 = D_u2_2;
+        D_P2_1 = -D_u1_1;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_2 = -D_u2_2;
+        D_M2_1 = D_u1_1;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt14;
+        D_sP_3 = -D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt18;
+        D_sM_3 = D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -10441,62 +9602,50 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45;
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt42;
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -10504,7 +9653,8 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -10712,33 +9862,15 @@ void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -10748,15 +9880,15 @@ void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -10868,8 +10000,9 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
@@ -10912,73 +10045,25 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -11003,103 +10088,47 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         sM = u2*u2 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
-    float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
-    float D_sM_1;
     float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = 1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
-        D_sP_2 = 0.0F;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
-        D_sM_1 = 0.0F;
         D_sM_2 = D_sMr_2;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u1_0;
         D_P2_1 = D_u1_1;
-        D_P2_2 = D_u1_2;
-        D_P2_3 = D_u1_3;
-        D_M1_0 = D_u2_0;
-        D_M1_1 = D_u2_1;
         D_M1_2 = D_u2_2;
-        D_M1_3 = D_u2_3;
-        D_M2_0 = D_u3_0;
-        D_M2_1 = D_u3_1;
-        D_M2_2 = D_u3_2;
         D_M2_3 = D_u3_3;
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_1 = D_sP_1*zt4;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = -D_nP_1*zt7;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -11130,62 +10159,47 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P1;
+        const float zt10 = M2*P2;
+        const float zt11 = zt9 - zt10;
+        const float zt12 = M1*P2;
+        const float zt13 = M2*P1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = M2*zt15;
+        const float zt17 = -zt14;
+        const float zt18 = M1*zt15;
+        const float zt19 = P2*zt15;
+        const float zt20 = P1*zt15;
+        const float zt21 = zt12 - zt13;
+        const float zt22 = -zt21;
+        const float zt23 = zt10 + zt9;
+        const float zt24 = 1.0F/(zt21*zt21 + zt23*zt23);
+        const float zt25 = M1*zt24;
+        const float zt26 = M2*zt24;
+        const float zt27 = zt23*zt24;
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18);
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17);
+        D_r1_2 = D_M1_2*(zt11*zt19 + zt17*zt20);
+        D_r1_3 = D_M2_3*(zt11*zt20 - zt17*zt19);
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26);
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25);
+        D_r3_2 = D_M1_2*(P1*zt22*zt24 + P2*zt27);
+        D_r3_3 = D_M2_3*(P2*zt22*zt24 - P1*zt27);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -11193,7 +10207,8 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -11401,33 +10416,15 @@ void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -11437,15 +10434,15 @@ void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -11557,8 +10554,9 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
@@ -11601,73 +10599,25 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -11692,103 +10642,47 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         sM = u2*u2 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
-    float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
-    float D_sM_1;
     float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = 1.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = -1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
-        D_sP_2 = 0.0F;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
-        D_sM_1 = 0.0F;
         D_sM_2 = D_sMr_2;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u1_0;
         D_P2_1 = D_u1_1;
-        D_P2_2 = D_u1_2;
-        D_P2_3 = D_u1_3;
-        D_M1_0 = D_u3_0;
-        D_M1_1 = D_u3_1;
-        D_M1_2 = D_u3_2;
         D_M1_3 = D_u3_3;
-        D_M2_0 = -D_u2_0;
-        D_M2_1 = -D_u2_1;
         D_M2_2 = -D_u2_2;
-        D_M2_3 = -D_u2_3;
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_1 = D_sP_1*zt4;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = -D_nP_1*zt7;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -11819,62 +10713,47 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P1;
+        const float zt10 = M2*P2;
+        const float zt11 = zt9 - zt10;
+        const float zt12 = M1*P2;
+        const float zt13 = M2*P1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = M2*zt15;
+        const float zt17 = -zt14;
+        const float zt18 = M1*zt15;
+        const float zt19 = P1*zt15;
+        const float zt20 = P2*zt15;
+        const float zt21 = zt12 - zt13;
+        const float zt22 = -zt21;
+        const float zt23 = zt10 + zt9;
+        const float zt24 = 1.0F/(zt21*zt21 + zt23*zt23);
+        const float zt25 = M1*zt24;
+        const float zt26 = M2*zt24;
+        const float zt27 = zt23*zt24;
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18);
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17);
+        D_r1_2 = D_M2_2*(zt11*zt19 - zt17*zt20);
+        D_r1_3 = D_M1_3*(zt11*zt20 + zt17*zt19);
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26);
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25);
+        D_r3_2 = D_M2_2*(P2*zt22*zt24 - P1*zt27);
+        D_r3_3 = D_M1_3*(P1*zt22*zt24 + P2*zt27);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -11882,7 +10761,8 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -12090,33 +10970,15 @@ void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -12126,15 +10988,15 @@ void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -12249,8 +11111,9 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
@@ -12293,73 +11156,25 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -12384,103 +11199,47 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
     float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
-    float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
         D_M1_1 = 1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = -1.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
         D_sP_2 = D_sPr_2;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
-        D_sM_2 = 0.0F;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u2;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u2_0;
-        D_P2_1 = D_u2_1;
         D_P2_2 = D_u2_2;
-        D_P2_3 = D_u2_3;
-        D_M1_0 = D_u1_0;
         D_M1_1 = D_u1_1;
-        D_M1_2 = D_u1_2;
-        D_M1_3 = D_u1_3;
-        D_M2_0 = -D_u3_0;
-        D_M2_1 = -D_u3_1;
-        D_M2_2 = -D_u3_2;
         D_M2_3 = -D_u3_3;
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_2 = 2.0F*D_u2_2*u2;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_2 = D_sP_2*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = -D_nP_2*zt7;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -12511,62 +11270,43 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16);
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17);
+        D_r1_3 = D_M2_3*(P1*zt16 - P2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23);
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22);
+        D_r3_3 = D_M2_3*(P2*zt20*zt21 - P1*zt23);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -12574,7 +11314,8 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -12782,33 +11523,15 @@ void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -12818,15 +11541,15 @@ void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -12939,8 +11662,9 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
@@ -12983,73 +11707,25 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -13074,103 +11750,47 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
     float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
-    float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = 1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
         D_sP_2 = D_sPr_2;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
-        D_sM_2 = 0.0F;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u2;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u2_0;
-        D_P2_1 = D_u2_1;
         D_P2_2 = D_u2_2;
-        D_P2_3 = D_u2_3;
-        D_M1_0 = D_u3_0;
-        D_M1_1 = D_u3_1;
-        D_M1_2 = D_u3_2;
         D_M1_3 = D_u3_3;
-        D_M2_0 = D_u1_0;
         D_M2_1 = D_u1_1;
-        D_M2_2 = D_u1_2;
-        D_M2_3 = D_u1_3;
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_2 = 2.0F*D_u2_2*u2;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_2 = D_sP_2*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = -D_nP_2*zt7;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -13201,62 +11821,43 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17);
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17);
+        D_r1_3 = D_M1_3*(P1*zt17 + P2*zt16);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M2_1*(P2*zt20*zt21 - P1*zt23);
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22);
+        D_r3_3 = D_M1_3*(P1*zt22 + P2*zt23);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -13264,7 +11865,8 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -13472,33 +12074,15 @@ void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -13508,15 +12092,15 @@ void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -13629,8 +12213,9 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
@@ -13673,73 +12258,25 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -13764,103 +12301,47 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u2*u2;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
-    float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
-    float D_sP_2;
     float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
     float D_sM_2;
-    float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
-        D_M1_0 = 0.0F;
         D_M1_1 = 1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
-        D_sP_2 = 0.0F;
         D_sP_3 = D_sPr_3;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
         D_sM_2 = D_sMr_2;
-        D_sM_3 = 0.0F;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u3;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u2;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u3_0;
-        D_P2_1 = D_u3_1;
-        D_P2_2 = D_u3_2;
         D_P2_3 = D_u3_3;
-        D_M1_0 = D_u1_0;
         D_M1_1 = D_u1_1;
-        D_M1_2 = D_u1_2;
-        D_M1_3 = D_u1_3;
-        D_M2_0 = D_u2_0;
-        D_M2_1 = D_u2_1;
         D_M2_2 = D_u2_2;
-        D_M2_3 = D_u2_3;
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_3 = 2.0F*D_u3_3*u3;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_3 = D_sP_3*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = -D_nP_3*zt7;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -13891,62 +12372,43 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16);
+        D_r1_2 = D_M2_2*(P1*zt16 - P2*zt17);
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23);
+        D_r3_2 = D_M2_2*(P2*zt20*zt21 - P1*zt23);
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -13954,7 +12416,8 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -14162,33 +12625,15 @@ void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -14198,15 +12643,15 @@ void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -14319,8 +12764,9 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
@@ -14363,73 +12809,25 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -14454,103 +12852,47 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u2*u2;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
-    float D_sP_2;
     float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
     float D_sM_2;
-    float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = 1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = -1.0F;
-        D_M2_2 = 0.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
-        D_sP_2 = 0.0F;
         D_sP_3 = D_sPr_3;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
         D_sM_2 = D_sMr_2;
-        D_sM_3 = 0.0F;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u3;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u2;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u3_0;
-        D_P2_1 = D_u3_1;
-        D_P2_2 = D_u3_2;
         D_P2_3 = D_u3_3;
-        D_M1_0 = D_u2_0;
-        D_M1_1 = D_u2_1;
         D_M1_2 = D_u2_2;
-        D_M1_3 = D_u2_3;
-        D_M2_0 = -D_u1_0;
         D_M2_1 = -D_u1_1;
-        D_M2_2 = -D_u1_2;
-        D_M2_3 = -D_u1_3;
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_3 = 2.0F*D_u3_3*u3;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_3 = D_sP_3*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = -D_nP_3*zt7;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -14581,62 +12923,43 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17);
+        D_r1_2 = D_M1_2*(P1*zt17 + P2*zt16);
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M2_1*(P2*zt20*zt21 - P1*zt23);
+        D_r3_2 = D_M1_2*(P1*zt22 + P2*zt23);
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -14644,7 +12967,8 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -14852,33 +13176,15 @@ void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -14888,15 +13194,15 @@ void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -14977,8 +13283,8 @@ void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12])
  * row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of
  * degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor arms with their
  * own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12])
 {
@@ -15346,7 +13652,7 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
  * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
  * (same branches; Taylor arms with their own derived series).
- * Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
+ * Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
  * (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16])
@@ -15404,7 +13710,7 @@ void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], f
  * Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = q_next
  * (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
  * quat_integrate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
  * abs (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12])
@@ -15481,7 +13787,7 @@ void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3
  * Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next (4)
  * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's
  * steps (same branches; Taylor arms with their own derived series).
- * Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
  * abs (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4])
@@ -15630,7 +13936,7 @@ void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], fl
  * Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = R_next
  * (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
  * dcm_integrate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27])
@@ -15713,7 +14019,7 @@ void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3]
  * Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next (9)
  * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's
  * steps (same branches; Taylor arms with their own derived series).
- * Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9])
@@ -19752,7 +18058,7 @@ void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], 
  * = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian times
  * E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8 abs
+ * Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8 abs
  * (worst-case path, called functions included).
  */
 void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
@@ -19783,9 +18089,9 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19815,9 +18121,9 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19847,9 +18153,9 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19879,9 +18185,9 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19911,9 +18217,9 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19943,9 +18249,9 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -19975,9 +18281,9 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20007,9 +18313,9 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20039,9 +18345,9 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20071,9 +18377,9 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20103,9 +18409,9 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20135,9 +18441,9 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -20166,9 +18472,10 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9])
  * Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0
  * of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
- * (worst-case path, called functions included).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9])
 {

@@ -19741,41 +19741,17 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -19785,20 +19761,8 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -19808,20 +19772,8 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -19853,23 +19805,11 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
         b2[_m] = u2_s
         b3[_m] = u3_s
         n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
-    # D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
+    # D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_b0_0 = np.empty_like(q0)
-    D_b0_1 = np.empty_like(q0)
-    D_b0_2 = np.empty_like(q0)
-    D_b0_3 = np.empty_like(q0)
-    D_b1_0 = np.empty_like(q0)
     D_b1_1 = np.empty_like(q0)
-    D_b1_2 = np.empty_like(q0)
-    D_b1_3 = np.empty_like(q0)
-    D_b2_0 = np.empty_like(q0)
-    D_b2_1 = np.empty_like(q0)
     D_b2_2 = np.empty_like(q0)
-    D_b2_3 = np.empty_like(q0)
-    D_b3_0 = np.empty_like(q0)
-    D_b3_1 = np.empty_like(q0)
-    D_b3_2 = np.empty_like(q0)
     D_b3_3 = np.empty_like(q0)
     D_n2_0 = np.empty_like(q0)
     D_n2_1 = np.empty_like(q0)
@@ -19882,20 +19822,8 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
         D_n2r_2_s = D_n2r_2[_m]
         D_n2r_3_s = D_n2r_3[_m]
         D_b0_0[_m] = 1
-        D_b0_1[_m] = 0
-        D_b0_2[_m] = 0
-        D_b0_3[_m] = 0
-        D_b1_0[_m] = 0
         D_b1_1[_m] = 1
-        D_b1_2[_m] = 0
-        D_b1_3[_m] = 0
-        D_b2_0[_m] = 0
-        D_b2_1[_m] = 0
         D_b2_2[_m] = 1
-        D_b2_3[_m] = 0
-        D_b3_0[_m] = 0
-        D_b3_1[_m] = 0
-        D_b3_2[_m] = 0
         D_b3_3[_m] = 1
         D_n2_0[_m] = D_n2r_0_s
         D_n2_1[_m] = D_n2r_1_s
@@ -19904,71 +19832,43 @@ def _quat_normalize_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_b0_0[_m] = D_u0_0_s
-        D_b0_1[_m] = D_u0_1_s
-        D_b0_2[_m] = D_u0_2_s
-        D_b0_3[_m] = D_u0_3_s
-        D_b1_0[_m] = D_u1_0_s
         D_b1_1[_m] = D_u1_1_s
-        D_b1_2[_m] = D_u1_2_s
-        D_b1_3[_m] = D_u1_3_s
-        D_b2_0[_m] = D_u2_0_s
-        D_b2_1[_m] = D_u2_1_s
         D_b2_2[_m] = D_u2_2_s
-        D_b2_3[_m] = D_u2_3_s
-        D_b3_0[_m] = D_u3_0_s
-        D_b3_1[_m] = D_u3_1_s
-        D_b3_2[_m] = D_u3_2_s
         D_b3_3[_m] = D_u3_3_s
-        D_n2_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5 + D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_n2_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5 + D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_n2_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5 + D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_n2_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5 + D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_n2_0[_m] = 2*D_u0_0_s*u0_s
+        D_n2_1[_m] = 2*D_u1_1_s*u1_s
+        D_n2_2[_m] = 2*D_u2_2_s*u2_s
+        D_n2_3[_m] = 2*D_u3_3_s*u3_s
     inv = (1/np.sqrt(n2))
-    zt8 = 0.5*inv/n2
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
+    zt4 = 0.5*inv/n2
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
     return (
         D_b0_0*inv + D_inv_0*b0,
-        D_b0_1*inv + D_inv_1*b0,
-        D_b0_2*inv + D_inv_2*b0,
-        D_b0_3*inv + D_inv_3*b0,
-        D_b1_0*inv + D_inv_0*b1,
+        D_inv_1*b0,
+        D_inv_2*b0,
+        D_inv_3*b0,
+        D_inv_0*b1,
         D_b1_1*inv + D_inv_1*b1,
-        D_b1_2*inv + D_inv_2*b1,
-        D_b1_3*inv + D_inv_3*b1,
-        D_b2_0*inv + D_inv_0*b2,
-        D_b2_1*inv + D_inv_1*b2,
+        D_inv_2*b1,
+        D_inv_3*b1,
+        D_inv_0*b2,
+        D_inv_1*b2,
         D_b2_2*inv + D_inv_2*b2,
-        D_b2_3*inv + D_inv_3*b2,
-        D_b3_0*inv + D_inv_0*b3,
-        D_b3_1*inv + D_inv_1*b3,
-        D_b3_2*inv + D_inv_2*b3,
+        D_inv_3*b2,
+        D_inv_0*b3,
+        D_inv_1*b3,
+        D_inv_2*b3,
         D_b3_3*inv + D_inv_3*b3,
     )
 
@@ -20017,41 +19917,17 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -20061,20 +19937,8 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -20084,20 +19948,8 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -20129,23 +19981,11 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
         b2[_m] = u2_s
         b3[_m] = u3_s
         n2[_m] = (u0_s*u0_s) + (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
-    # D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
+    # D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_b0_0 = np.empty_like(q0)
-    D_b0_1 = np.empty_like(q0)
-    D_b0_2 = np.empty_like(q0)
-    D_b0_3 = np.empty_like(q0)
-    D_b1_0 = np.empty_like(q0)
     D_b1_1 = np.empty_like(q0)
-    D_b1_2 = np.empty_like(q0)
-    D_b1_3 = np.empty_like(q0)
-    D_b2_0 = np.empty_like(q0)
-    D_b2_1 = np.empty_like(q0)
     D_b2_2 = np.empty_like(q0)
-    D_b2_3 = np.empty_like(q0)
-    D_b3_0 = np.empty_like(q0)
-    D_b3_1 = np.empty_like(q0)
-    D_b3_2 = np.empty_like(q0)
     D_b3_3 = np.empty_like(q0)
     D_n2_0 = np.empty_like(q0)
     D_n2_1 = np.empty_like(q0)
@@ -20158,20 +19998,8 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
         D_n2r_2_s = D_n2r_2[_m]
         D_n2r_3_s = D_n2r_3[_m]
         D_b0_0[_m] = 1
-        D_b0_1[_m] = 0
-        D_b0_2[_m] = 0
-        D_b0_3[_m] = 0
-        D_b1_0[_m] = 0
         D_b1_1[_m] = 1
-        D_b1_2[_m] = 0
-        D_b1_3[_m] = 0
-        D_b2_0[_m] = 0
-        D_b2_1[_m] = 0
         D_b2_2[_m] = 1
-        D_b2_3[_m] = 0
-        D_b3_0[_m] = 0
-        D_b3_1[_m] = 0
-        D_b3_2[_m] = 0
         D_b3_3[_m] = 1
         D_n2_0[_m] = D_n2r_0_s
         D_n2_1[_m] = D_n2r_1_s
@@ -20180,71 +20008,43 @@ def _quat_normalize_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_b0_0[_m] = D_u0_0_s
-        D_b0_1[_m] = D_u0_1_s
-        D_b0_2[_m] = D_u0_2_s
-        D_b0_3[_m] = D_u0_3_s
-        D_b1_0[_m] = D_u1_0_s
         D_b1_1[_m] = D_u1_1_s
-        D_b1_2[_m] = D_u1_2_s
-        D_b1_3[_m] = D_u1_3_s
-        D_b2_0[_m] = D_u2_0_s
-        D_b2_1[_m] = D_u2_1_s
         D_b2_2[_m] = D_u2_2_s
-        D_b2_3[_m] = D_u2_3_s
-        D_b3_0[_m] = D_u3_0_s
-        D_b3_1[_m] = D_u3_1_s
-        D_b3_2[_m] = D_u3_2_s
         D_b3_3[_m] = D_u3_3_s
-        D_n2_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5 + D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_n2_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5 + D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_n2_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5 + D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_n2_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5 + D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_n2_0[_m] = 2*D_u0_0_s*u0_s
+        D_n2_1[_m] = 2*D_u1_1_s*u1_s
+        D_n2_2[_m] = 2*D_u2_2_s*u2_s
+        D_n2_3[_m] = 2*D_u3_3_s*u3_s
     inv = (1/np.sqrt(n2))
-    zt8 = 0.5*inv/n2
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
+    zt4 = 0.5*inv/n2
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
     return (
         D_b0_0*inv + D_inv_0*b0,
-        D_b0_1*inv + D_inv_1*b0,
-        D_b0_2*inv + D_inv_2*b0,
-        D_b0_3*inv + D_inv_3*b0,
-        D_b1_0*inv + D_inv_0*b1,
+        D_inv_1*b0,
+        D_inv_2*b0,
+        D_inv_3*b0,
+        D_inv_0*b1,
         D_b1_1*inv + D_inv_1*b1,
-        D_b1_2*inv + D_inv_2*b1,
-        D_b1_3*inv + D_inv_3*b1,
-        D_b2_0*inv + D_inv_0*b2,
-        D_b2_1*inv + D_inv_1*b2,
+        D_inv_2*b1,
+        D_inv_3*b1,
+        D_inv_0*b2,
+        D_inv_1*b2,
         D_b2_2*inv + D_inv_2*b2,
-        D_b2_3*inv + D_inv_3*b2,
-        D_b3_0*inv + D_inv_0*b3,
-        D_b3_1*inv + D_inv_1*b3,
-        D_b3_2*inv + D_inv_2*b3,
+        D_inv_3*b2,
+        D_inv_0*b3,
+        D_inv_1*b3,
+        D_inv_2*b3,
         D_b3_3*inv + D_inv_3*b3,
     )
 
@@ -20274,56 +20074,20 @@ def _quat_normalize_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         b0 = q0
@@ -20339,72 +20103,44 @@ def _quat_normalize_jacobian_py(q0, q1, q2, q3):
         n2 = (u0*u0) + (u1*u1) + (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_b0_0 = 1
-        D_b0_1 = 0
-        D_b0_2 = 0
-        D_b0_3 = 0
-        D_b1_0 = 0
         D_b1_1 = 1
-        D_b1_2 = 0
-        D_b1_3 = 0
-        D_b2_0 = 0
-        D_b2_1 = 0
         D_b2_2 = 1
-        D_b2_3 = 0
-        D_b3_0 = 0
-        D_b3_1 = 0
-        D_b3_2 = 0
         D_b3_3 = 1
         D_n2_0 = D_n2r_0
         D_n2_1 = D_n2r_1
         D_n2_2 = D_n2r_2
         D_n2_3 = D_n2r_3
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u1
-        zt6 = 2*u2
-        zt7 = 2*u3
         D_b0_0 = D_u0_0
-        D_b0_1 = D_u0_1
-        D_b0_2 = D_u0_2
-        D_b0_3 = D_u0_3
-        D_b1_0 = D_u1_0
         D_b1_1 = D_u1_1
-        D_b1_2 = D_u1_2
-        D_b1_3 = D_u1_3
-        D_b2_0 = D_u2_0
-        D_b2_1 = D_u2_1
         D_b2_2 = D_u2_2
-        D_b2_3 = D_u2_3
-        D_b3_0 = D_u3_0
-        D_b3_1 = D_u3_1
-        D_b3_2 = D_u3_2
         D_b3_3 = D_u3_3
-        D_n2_0 = D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7
-        D_n2_1 = D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7
-        D_n2_2 = D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7
-        D_n2_3 = D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7
+        D_n2_0 = 2*D_u0_0*u0
+        D_n2_1 = 2*D_u1_1*u1
+        D_n2_2 = 2*D_u2_2*u2
+        D_n2_3 = 2*D_u3_3*u3
     inv = (1/math.sqrt(n2))
-    zt8 = 0.5*inv/n2
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
+    zt4 = 0.5*inv/n2
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
     return (
         D_b0_0*inv + D_inv_0*b0,
-        D_b0_1*inv + D_inv_1*b0,
-        D_b0_2*inv + D_inv_2*b0,
-        D_b0_3*inv + D_inv_3*b0,
-        D_b1_0*inv + D_inv_0*b1,
+        D_inv_1*b0,
+        D_inv_2*b0,
+        D_inv_3*b0,
+        D_inv_0*b1,
         D_b1_1*inv + D_inv_1*b1,
-        D_b1_2*inv + D_inv_2*b1,
-        D_b1_3*inv + D_inv_3*b1,
-        D_b2_0*inv + D_inv_0*b2,
-        D_b2_1*inv + D_inv_1*b2,
+        D_inv_2*b1,
+        D_inv_3*b1,
+        D_inv_0*b2,
+        D_inv_1*b2,
         D_b2_2*inv + D_inv_2*b2,
-        D_b2_3*inv + D_inv_3*b2,
-        D_b3_0*inv + D_inv_0*b3,
-        D_b3_1*inv + D_inv_1*b3,
-        D_b3_2*inv + D_inv_2*b3,
+        D_inv_3*b2,
+        D_inv_0*b3,
+        D_inv_1*b3,
+        D_inv_2*b3,
         D_b3_3*inv + D_inv_3*b3,
     )
 
@@ -20434,56 +20170,20 @@ def _quat_normalize_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         b0 = q0
@@ -20499,72 +20199,44 @@ def _quat_normalize_jacobian_py32(q0, q1, q2, q3):
         n2 = (u0*u0) + (u1*u1) + (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_b0_0 = _K_1_0
-        D_b0_1 = _K_0_0
-        D_b0_2 = _K_0_0
-        D_b0_3 = _K_0_0
-        D_b1_0 = _K_0_0
         D_b1_1 = _K_1_0
-        D_b1_2 = _K_0_0
-        D_b1_3 = _K_0_0
-        D_b2_0 = _K_0_0
-        D_b2_1 = _K_0_0
         D_b2_2 = _K_1_0
-        D_b2_3 = _K_0_0
-        D_b3_0 = _K_0_0
-        D_b3_1 = _K_0_0
-        D_b3_2 = _K_0_0
         D_b3_3 = _K_1_0
         D_n2_0 = D_n2r_0
         D_n2_1 = D_n2r_1
         D_n2_2 = D_n2r_2
         D_n2_3 = D_n2r_3
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u1
-        zt6 = _K_2_0*u2
-        zt7 = _K_2_0*u3
         D_b0_0 = D_u0_0
-        D_b0_1 = D_u0_1
-        D_b0_2 = D_u0_2
-        D_b0_3 = D_u0_3
-        D_b1_0 = D_u1_0
         D_b1_1 = D_u1_1
-        D_b1_2 = D_u1_2
-        D_b1_3 = D_u1_3
-        D_b2_0 = D_u2_0
-        D_b2_1 = D_u2_1
         D_b2_2 = D_u2_2
-        D_b2_3 = D_u2_3
-        D_b3_0 = D_u3_0
-        D_b3_1 = D_u3_1
-        D_b3_2 = D_u3_2
         D_b3_3 = D_u3_3
-        D_n2_0 = D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7
-        D_n2_1 = D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7
-        D_n2_2 = D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7
-        D_n2_3 = D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7
+        D_n2_0 = _K_2_0*D_u0_0*u0
+        D_n2_1 = _K_2_0*D_u1_1*u1
+        D_n2_2 = _K_2_0*D_u2_2*u2
+        D_n2_3 = _K_2_0*D_u3_3*u3
     inv = (_K_1_0/_f32(math.sqrt(n2)))
-    zt8 = _K_0_5*inv/n2
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
+    zt4 = _K_0_5*inv/n2
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
     return (
         D_b0_0*inv + D_inv_0*b0,
-        D_b0_1*inv + D_inv_1*b0,
-        D_b0_2*inv + D_inv_2*b0,
-        D_b0_3*inv + D_inv_3*b0,
-        D_b1_0*inv + D_inv_0*b1,
+        D_inv_1*b0,
+        D_inv_2*b0,
+        D_inv_3*b0,
+        D_inv_0*b1,
         D_b1_1*inv + D_inv_1*b1,
-        D_b1_2*inv + D_inv_2*b1,
-        D_b1_3*inv + D_inv_3*b1,
-        D_b2_0*inv + D_inv_0*b2,
-        D_b2_1*inv + D_inv_1*b2,
+        D_inv_2*b1,
+        D_inv_3*b1,
+        D_inv_0*b2,
+        D_inv_1*b2,
         D_b2_2*inv + D_inv_2*b2,
-        D_b2_3*inv + D_inv_3*b2,
-        D_b3_0*inv + D_inv_0*b3,
-        D_b3_1*inv + D_inv_1*b3,
-        D_b3_2*inv + D_inv_2*b3,
+        D_inv_3*b2,
+        D_inv_0*b3,
+        D_inv_1*b3,
+        D_inv_2*b3,
         D_b3_3*inv + D_inv_3*b3,
     )
 
@@ -22246,27 +21918,15 @@ def _rotvec_to_quat_jacobian_f64(phi0, phi1, phi2):
         u1[_m] = phi1_s*zt3
         u2[_m] = phi2_s*zt3
         mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
-    # D_u0_0, D_u0_1, D_u0_2, D_u1_0, D_u1_1, D_u1_2, D_u2_0, D_u2_1, D_u2_2: |phi|^2 finite: unused | |phi|^2 overflows
+    # D_u0_0, D_u1_1, D_u2_2: |phi|^2 finite: unused | |phi|^2 overflows
     _arm = _arms((t2 <= _FINITE_F64),)
     D_u0_0 = np.empty_like(phi0)
-    D_u0_1 = np.empty_like(phi0)
-    D_u0_2 = np.empty_like(phi0)
-    D_u1_0 = np.empty_like(phi0)
     D_u1_1 = np.empty_like(phi0)
-    D_u1_2 = np.empty_like(phi0)
-    D_u2_0 = np.empty_like(phi0)
-    D_u2_1 = np.empty_like(phi0)
     D_u2_2 = np.empty_like(phi0)
     _m = _arm[0]  # |phi|^2 finite: unused
     if _m is not None:
         D_u0_0[_m] = 0
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 0
-        D_u1_2[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 0
     _m = _arm[1]  # |phi|^2 overflows
     if _m is not None:
@@ -22275,13 +21935,7 @@ def _rotvec_to_quat_jacobian_f64(phi0, phi1, phi2):
         phi2_s = phi2[_m]
         zt4 = (1/((0.25*np.abs(phi0_s) + 0.25*np.abs(phi1_s) + 0.25*np.abs(phi2_s))))
         D_u0_0[_m] = zt4
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt4
-        D_u1_2[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt4
     # D_root0, D_root1: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
     _arm = _arms((t2 < _ROTVEC_SMALL_F64), (t2 <= _FINITE_F64),)
@@ -22379,13 +22033,7 @@ def _rotvec_to_quat_jacobian_f64(phi0, phi1, phi2):
     if _m is not None:
         D_root1_s = D_root1[_m]
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
         mh_s = mh[_m]
         u0_s = u0[_m]
@@ -22395,35 +22043,29 @@ def _rotvec_to_quat_jacobian_f64(phi0, phi1, phi2):
         zt21 = np.sin(zt20)
         zt22 = zt21/D_root1_s
         zt23 = mh_s*zt22
-        zt24 = u0_s*zt23
-        zt25 = u1_s*zt23
-        zt26 = u2_s*zt23
-        zt27 = zt21/(D_root1_s*D_root1_s*D_root1_s)
-        zt28 = u0_s*zt27
-        zt29 = (u0_s*u0_s)
-        zt30 = (u1_s*u1_s)
-        zt31 = (u2_s*u2_s)
-        zt32 = mh_s*np.cos(zt20)/(zt29 + zt30 + zt31)
-        zt33 = u0_s*zt32
-        zt34 = -u1_s*zt28 + u1_s*zt33
-        zt35 = -u2_s*zt28 + u2_s*zt33
-        zt36 = zt22 - zt27*zt29 + zt29*zt32
-        zt37 = u1_s*u2_s
-        zt38 = -zt27*zt37 + zt32*zt37
-        zt39 = zt22 - zt27*zt30 + zt30*zt32
-        zt40 = zt22 - zt27*zt31 + zt31*zt32
-        D_w_0[_m] = -D_u0_0_s*zt24 - D_u1_0_s*zt25 - D_u2_0_s*zt26
-        D_w_1[_m] = -D_u0_1_s*zt24 - D_u1_1_s*zt25 - D_u2_1_s*zt26
-        D_w_2[_m] = -D_u0_2_s*zt24 - D_u1_2_s*zt25 - D_u2_2_s*zt26
-        D_x_0[_m] = D_u0_0_s*zt36 + D_u1_0_s*zt34 + D_u2_0_s*zt35
-        D_x_1[_m] = D_u0_1_s*zt36 + D_u1_1_s*zt34 + D_u2_1_s*zt35
-        D_x_2[_m] = D_u0_2_s*zt36 + D_u1_2_s*zt34 + D_u2_2_s*zt35
-        D_y_0[_m] = D_u0_0_s*zt34 + D_u1_0_s*zt39 + D_u2_0_s*zt38
-        D_y_1[_m] = D_u0_1_s*zt34 + D_u1_1_s*zt39 + D_u2_1_s*zt38
-        D_y_2[_m] = D_u0_2_s*zt34 + D_u1_2_s*zt39 + D_u2_2_s*zt38
-        D_z_0[_m] = D_u0_0_s*zt35 + D_u1_0_s*zt38 + D_u2_0_s*zt40
-        D_z_1[_m] = D_u0_1_s*zt35 + D_u1_1_s*zt38 + D_u2_1_s*zt40
-        D_z_2[_m] = D_u0_2_s*zt35 + D_u1_2_s*zt38 + D_u2_2_s*zt40
+        zt24 = (u0_s*u0_s)
+        zt25 = zt21/(D_root1_s*D_root1_s*D_root1_s)
+        zt26 = (u1_s*u1_s)
+        zt27 = (u2_s*u2_s)
+        zt28 = mh_s*np.cos(zt20)/(zt24 + zt26 + zt27)
+        zt29 = u0_s*zt25
+        zt30 = u0_s*zt28
+        zt31 = -u1_s*zt29 + u1_s*zt30
+        zt32 = -u2_s*zt29 + u2_s*zt30
+        zt33 = u1_s*u2_s
+        zt34 = -zt25*zt33 + zt28*zt33
+        D_w_0[_m] = -D_u0_0_s*u0_s*zt23
+        D_w_1[_m] = -D_u1_1_s*u1_s*zt23
+        D_w_2[_m] = -D_u2_2_s*u2_s*zt23
+        D_x_0[_m] = D_u0_0_s*(zt22 - zt24*zt25 + zt24*zt28)
+        D_x_1[_m] = D_u1_1_s*zt31
+        D_x_2[_m] = D_u2_2_s*zt32
+        D_y_0[_m] = D_u0_0_s*zt31
+        D_y_1[_m] = D_u1_1_s*(zt22 - zt25*zt26 + zt26*zt28)
+        D_y_2[_m] = D_u2_2_s*zt34
+        D_z_0[_m] = D_u0_0_s*zt32
+        D_z_1[_m] = D_u1_1_s*zt34
+        D_z_2[_m] = D_u2_2_s*(zt22 - zt25*zt27 + zt27*zt28)
     return (D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2,)
 
 
@@ -22457,27 +22099,15 @@ def _rotvec_to_quat_jacobian_f32(phi0, phi1, phi2):
         u1[_m] = phi1_s*zt3
         u2[_m] = phi2_s*zt3
         mh[_m] = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
-    # D_u0_0, D_u0_1, D_u0_2, D_u1_0, D_u1_1, D_u1_2, D_u2_0, D_u2_1, D_u2_2: |phi|^2 finite: unused | |phi|^2 overflows
+    # D_u0_0, D_u1_1, D_u2_2: |phi|^2 finite: unused | |phi|^2 overflows
     _arm = _arms((t2 <= _FINITE_F32),)
     D_u0_0 = np.empty_like(phi0)
-    D_u0_1 = np.empty_like(phi0)
-    D_u0_2 = np.empty_like(phi0)
-    D_u1_0 = np.empty_like(phi0)
     D_u1_1 = np.empty_like(phi0)
-    D_u1_2 = np.empty_like(phi0)
-    D_u2_0 = np.empty_like(phi0)
-    D_u2_1 = np.empty_like(phi0)
     D_u2_2 = np.empty_like(phi0)
     _m = _arm[0]  # |phi|^2 finite: unused
     if _m is not None:
         D_u0_0[_m] = 0
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 0
-        D_u1_2[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 0
     _m = _arm[1]  # |phi|^2 overflows
     if _m is not None:
@@ -22486,13 +22116,7 @@ def _rotvec_to_quat_jacobian_f32(phi0, phi1, phi2):
         phi2_s = phi2[_m]
         zt4 = (1/((0.25*np.abs(phi0_s) + 0.25*np.abs(phi1_s) + 0.25*np.abs(phi2_s))))
         D_u0_0[_m] = zt4
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt4
-        D_u1_2[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt4
     # D_root0, D_root1: Taylor | closed form | |phi|^2 overflows (also NaN, inf)
     _arm = _arms((t2 < _ROTVEC_SMALL_F32), (t2 <= _FINITE_F32),)
@@ -22590,13 +22214,7 @@ def _rotvec_to_quat_jacobian_f32(phi0, phi1, phi2):
     if _m is not None:
         D_root1_s = D_root1[_m]
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
         mh_s = mh[_m]
         u0_s = u0[_m]
@@ -22606,35 +22224,29 @@ def _rotvec_to_quat_jacobian_f32(phi0, phi1, phi2):
         zt21 = np.sin(zt20)
         zt22 = zt21/D_root1_s
         zt23 = mh_s*zt22
-        zt24 = u0_s*zt23
-        zt25 = u1_s*zt23
-        zt26 = u2_s*zt23
-        zt27 = zt21/(D_root1_s*D_root1_s*D_root1_s)
-        zt28 = u0_s*zt27
-        zt29 = (u0_s*u0_s)
-        zt30 = (u1_s*u1_s)
-        zt31 = (u2_s*u2_s)
-        zt32 = mh_s*np.cos(zt20)/(zt29 + zt30 + zt31)
-        zt33 = u0_s*zt32
-        zt34 = -u1_s*zt28 + u1_s*zt33
-        zt35 = -u2_s*zt28 + u2_s*zt33
-        zt36 = zt22 - zt27*zt29 + zt29*zt32
-        zt37 = u1_s*u2_s
-        zt38 = -zt27*zt37 + zt32*zt37
-        zt39 = zt22 - zt27*zt30 + zt30*zt32
-        zt40 = zt22 - zt27*zt31 + zt31*zt32
-        D_w_0[_m] = -D_u0_0_s*zt24 - D_u1_0_s*zt25 - D_u2_0_s*zt26
-        D_w_1[_m] = -D_u0_1_s*zt24 - D_u1_1_s*zt25 - D_u2_1_s*zt26
-        D_w_2[_m] = -D_u0_2_s*zt24 - D_u1_2_s*zt25 - D_u2_2_s*zt26
-        D_x_0[_m] = D_u0_0_s*zt36 + D_u1_0_s*zt34 + D_u2_0_s*zt35
-        D_x_1[_m] = D_u0_1_s*zt36 + D_u1_1_s*zt34 + D_u2_1_s*zt35
-        D_x_2[_m] = D_u0_2_s*zt36 + D_u1_2_s*zt34 + D_u2_2_s*zt35
-        D_y_0[_m] = D_u0_0_s*zt34 + D_u1_0_s*zt39 + D_u2_0_s*zt38
-        D_y_1[_m] = D_u0_1_s*zt34 + D_u1_1_s*zt39 + D_u2_1_s*zt38
-        D_y_2[_m] = D_u0_2_s*zt34 + D_u1_2_s*zt39 + D_u2_2_s*zt38
-        D_z_0[_m] = D_u0_0_s*zt35 + D_u1_0_s*zt38 + D_u2_0_s*zt40
-        D_z_1[_m] = D_u0_1_s*zt35 + D_u1_1_s*zt38 + D_u2_1_s*zt40
-        D_z_2[_m] = D_u0_2_s*zt35 + D_u1_2_s*zt38 + D_u2_2_s*zt40
+        zt24 = (u0_s*u0_s)
+        zt25 = zt21/(D_root1_s*D_root1_s*D_root1_s)
+        zt26 = (u1_s*u1_s)
+        zt27 = (u2_s*u2_s)
+        zt28 = mh_s*np.cos(zt20)/(zt24 + zt26 + zt27)
+        zt29 = u0_s*zt25
+        zt30 = u0_s*zt28
+        zt31 = -u1_s*zt29 + u1_s*zt30
+        zt32 = -u2_s*zt29 + u2_s*zt30
+        zt33 = u1_s*u2_s
+        zt34 = -zt25*zt33 + zt28*zt33
+        D_w_0[_m] = -D_u0_0_s*u0_s*zt23
+        D_w_1[_m] = -D_u1_1_s*u1_s*zt23
+        D_w_2[_m] = -D_u2_2_s*u2_s*zt23
+        D_x_0[_m] = D_u0_0_s*(zt22 - zt24*zt25 + zt24*zt28)
+        D_x_1[_m] = D_u1_1_s*zt31
+        D_x_2[_m] = D_u2_2_s*zt32
+        D_y_0[_m] = D_u0_0_s*zt31
+        D_y_1[_m] = D_u1_1_s*(zt22 - zt25*zt26 + zt26*zt28)
+        D_y_2[_m] = D_u2_2_s*zt34
+        D_z_0[_m] = D_u0_0_s*zt32
+        D_z_1[_m] = D_u1_1_s*zt34
+        D_z_2[_m] = D_u2_2_s*(zt22 - zt25*zt27 + zt27*zt28)
     return (D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2,)
 
 
@@ -22659,24 +22271,12 @@ def _rotvec_to_quat_jacobian_py(phi0, phi1, phi2):
         mh = 0.125*zt0 + 0.125*zt1 + 0.125*zt2
     if (t2 <= _FINITE_F64):  # |phi|^2 finite: unused
         D_u0_0 = 0
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u1_0 = 0
         D_u1_1 = 0
-        D_u1_2 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 0
     else:  # |phi|^2 overflows
         zt4 = (1/((0.25*abs(phi0) + 0.25*abs(phi1) + 0.25*abs(phi2))))
         D_u0_0 = zt4
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u1_0 = 0
         D_u1_1 = zt4
-        D_u1_2 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt4
     if (t2 < _ROTVEC_SMALL_F64):  # Taylor
         D_root0 = 1
@@ -22733,35 +22333,29 @@ def _rotvec_to_quat_jacobian_py(phi0, phi1, phi2):
         zt21 = math.sin(zt20)
         zt22 = zt21/D_root1
         zt23 = mh*zt22
-        zt24 = u0*zt23
-        zt25 = u1*zt23
-        zt26 = u2*zt23
-        zt27 = zt21/(D_root1*D_root1*D_root1)
-        zt28 = u0*zt27
-        zt29 = (u0*u0)
-        zt30 = (u1*u1)
-        zt31 = (u2*u2)
-        zt32 = mh*math.cos(zt20)/(zt29 + zt30 + zt31)
-        zt33 = u0*zt32
-        zt34 = -u1*zt28 + u1*zt33
-        zt35 = -u2*zt28 + u2*zt33
-        zt36 = zt22 - zt27*zt29 + zt29*zt32
-        zt37 = u1*u2
-        zt38 = -zt27*zt37 + zt32*zt37
-        zt39 = zt22 - zt27*zt30 + zt30*zt32
-        zt40 = zt22 - zt27*zt31 + zt31*zt32
-        D_w_0 = -D_u0_0*zt24 - D_u1_0*zt25 - D_u2_0*zt26
-        D_w_1 = -D_u0_1*zt24 - D_u1_1*zt25 - D_u2_1*zt26
-        D_w_2 = -D_u0_2*zt24 - D_u1_2*zt25 - D_u2_2*zt26
-        D_x_0 = D_u0_0*zt36 + D_u1_0*zt34 + D_u2_0*zt35
-        D_x_1 = D_u0_1*zt36 + D_u1_1*zt34 + D_u2_1*zt35
-        D_x_2 = D_u0_2*zt36 + D_u1_2*zt34 + D_u2_2*zt35
-        D_y_0 = D_u0_0*zt34 + D_u1_0*zt39 + D_u2_0*zt38
-        D_y_1 = D_u0_1*zt34 + D_u1_1*zt39 + D_u2_1*zt38
-        D_y_2 = D_u0_2*zt34 + D_u1_2*zt39 + D_u2_2*zt38
-        D_z_0 = D_u0_0*zt35 + D_u1_0*zt38 + D_u2_0*zt40
-        D_z_1 = D_u0_1*zt35 + D_u1_1*zt38 + D_u2_1*zt40
-        D_z_2 = D_u0_2*zt35 + D_u1_2*zt38 + D_u2_2*zt40
+        zt24 = (u0*u0)
+        zt25 = zt21/(D_root1*D_root1*D_root1)
+        zt26 = (u1*u1)
+        zt27 = (u2*u2)
+        zt28 = mh*math.cos(zt20)/(zt24 + zt26 + zt27)
+        zt29 = u0*zt25
+        zt30 = u0*zt28
+        zt31 = -u1*zt29 + u1*zt30
+        zt32 = -u2*zt29 + u2*zt30
+        zt33 = u1*u2
+        zt34 = -zt25*zt33 + zt28*zt33
+        D_w_0 = -D_u0_0*u0*zt23
+        D_w_1 = -D_u1_1*u1*zt23
+        D_w_2 = -D_u2_2*u2*zt23
+        D_x_0 = D_u0_0*(zt22 - zt24*zt25 + zt24*zt28)
+        D_x_1 = D_u1_1*zt31
+        D_x_2 = D_u2_2*zt32
+        D_y_0 = D_u0_0*zt31
+        D_y_1 = D_u1_1*(zt22 - zt25*zt26 + zt26*zt28)
+        D_y_2 = D_u2_2*zt34
+        D_z_0 = D_u0_0*zt32
+        D_z_1 = D_u1_1*zt34
+        D_z_2 = D_u2_2*(zt22 - zt25*zt27 + zt27*zt28)
     return (D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2,)
 
 
@@ -22786,24 +22380,12 @@ def _rotvec_to_quat_jacobian_py32(phi0, phi1, phi2):
         mh = _K_0_125*zt0 + _K_0_125*zt1 + _K_0_125*zt2
     if (t2 <= _FINITE_F32):  # |phi|^2 finite: unused
         D_u0_0 = _K_0_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_0_0
-        D_u1_2 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_0_0
     else:  # |phi|^2 overflows
         zt4 = (_K_1_0/((_K_0_25*_f32(abs(phi0)) + _K_0_25*_f32(abs(phi1)) + _K_0_25*_f32(abs(phi2)))))
         D_u0_0 = zt4
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt4
-        D_u1_2 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt4
     if (t2 < _ROTVEC_SMALL_F32):  # Taylor
         D_root0 = _K_1_0
@@ -22860,35 +22442,29 @@ def _rotvec_to_quat_jacobian_py32(phi0, phi1, phi2):
         zt21 = _f32(math.sin(zt20))
         zt22 = zt21/D_root1
         zt23 = mh*zt22
-        zt24 = u0*zt23
-        zt25 = u1*zt23
-        zt26 = u2*zt23
-        zt27 = zt21/(D_root1*D_root1*D_root1)
-        zt28 = u0*zt27
-        zt29 = (u0*u0)
-        zt30 = (u1*u1)
-        zt31 = (u2*u2)
-        zt32 = mh*_f32(math.cos(zt20))/(zt29 + zt30 + zt31)
-        zt33 = u0*zt32
-        zt34 = -u1*zt28 + u1*zt33
-        zt35 = -u2*zt28 + u2*zt33
-        zt36 = zt22 - zt27*zt29 + zt29*zt32
-        zt37 = u1*u2
-        zt38 = -zt27*zt37 + zt32*zt37
-        zt39 = zt22 - zt27*zt30 + zt30*zt32
-        zt40 = zt22 - zt27*zt31 + zt31*zt32
-        D_w_0 = -D_u0_0*zt24 - D_u1_0*zt25 - D_u2_0*zt26
-        D_w_1 = -D_u0_1*zt24 - D_u1_1*zt25 - D_u2_1*zt26
-        D_w_2 = -D_u0_2*zt24 - D_u1_2*zt25 - D_u2_2*zt26
-        D_x_0 = D_u0_0*zt36 + D_u1_0*zt34 + D_u2_0*zt35
-        D_x_1 = D_u0_1*zt36 + D_u1_1*zt34 + D_u2_1*zt35
-        D_x_2 = D_u0_2*zt36 + D_u1_2*zt34 + D_u2_2*zt35
-        D_y_0 = D_u0_0*zt34 + D_u1_0*zt39 + D_u2_0*zt38
-        D_y_1 = D_u0_1*zt34 + D_u1_1*zt39 + D_u2_1*zt38
-        D_y_2 = D_u0_2*zt34 + D_u1_2*zt39 + D_u2_2*zt38
-        D_z_0 = D_u0_0*zt35 + D_u1_0*zt38 + D_u2_0*zt40
-        D_z_1 = D_u0_1*zt35 + D_u1_1*zt38 + D_u2_1*zt40
-        D_z_2 = D_u0_2*zt35 + D_u1_2*zt38 + D_u2_2*zt40
+        zt24 = (u0*u0)
+        zt25 = zt21/(D_root1*D_root1*D_root1)
+        zt26 = (u1*u1)
+        zt27 = (u2*u2)
+        zt28 = mh*_f32(math.cos(zt20))/(zt24 + zt26 + zt27)
+        zt29 = u0*zt25
+        zt30 = u0*zt28
+        zt31 = -u1*zt29 + u1*zt30
+        zt32 = -u2*zt29 + u2*zt30
+        zt33 = u1*u2
+        zt34 = -zt25*zt33 + zt28*zt33
+        D_w_0 = -D_u0_0*u0*zt23
+        D_w_1 = -D_u1_1*u1*zt23
+        D_w_2 = -D_u2_2*u2*zt23
+        D_x_0 = D_u0_0*(zt22 - zt24*zt25 + zt24*zt28)
+        D_x_1 = D_u1_1*zt31
+        D_x_2 = D_u2_2*zt32
+        D_y_0 = D_u0_0*zt31
+        D_y_1 = D_u1_1*(zt22 - zt25*zt26 + zt26*zt28)
+        D_y_2 = D_u2_2*zt34
+        D_z_0 = D_u0_0*zt32
+        D_z_1 = D_u1_1*zt34
+        D_z_2 = D_u2_2*(zt22 - zt25*zt27 + zt27*zt28)
     return (D_w_0, D_w_1, D_w_2, D_x_0, D_x_1, D_x_2, D_y_0, D_y_1, D_y_2, D_z_0, D_z_1, D_z_2,)
 
 
@@ -23364,74 +22940,30 @@ def _quat_to_rotvec_jacobian_f64(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    # D_a0_0, D_a0_1, D_a0_2, D_a0_3, D_a1_0, D_a1_1, D_a1_2, D_a1_3, D_a2_0, D_a2_1, D_a2_2, D_a2_3, D_a3_0, D_a3_1, D_a3_2, D_a3_3: w < 0 | w >= 0
+    # D_a0_0, D_a1_1, D_a2_2, D_a3_3: w < 0 | w >= 0
     _arm = _arms((q0 < 0),)
     D_a0_0 = np.empty_like(q0)
-    D_a0_1 = np.empty_like(q0)
-    D_a0_2 = np.empty_like(q0)
-    D_a0_3 = np.empty_like(q0)
-    D_a1_0 = np.empty_like(q0)
     D_a1_1 = np.empty_like(q0)
-    D_a1_2 = np.empty_like(q0)
-    D_a1_3 = np.empty_like(q0)
-    D_a2_0 = np.empty_like(q0)
-    D_a2_1 = np.empty_like(q0)
     D_a2_2 = np.empty_like(q0)
-    D_a2_3 = np.empty_like(q0)
-    D_a3_0 = np.empty_like(q0)
-    D_a3_1 = np.empty_like(q0)
-    D_a3_2 = np.empty_like(q0)
     D_a3_3 = np.empty_like(q0)
     _m = _arm[0]  # w < 0
     if _m is not None:
         D_a0_0[_m] = -1
-        D_a0_1[_m] = 0
-        D_a0_2[_m] = 0
-        D_a0_3[_m] = 0
-        D_a1_0[_m] = 0
         D_a1_1[_m] = -1
-        D_a1_2[_m] = 0
-        D_a1_3[_m] = 0
-        D_a2_0[_m] = 0
-        D_a2_1[_m] = 0
         D_a2_2[_m] = -1
-        D_a2_3[_m] = 0
-        D_a3_0[_m] = 0
-        D_a3_1[_m] = 0
-        D_a3_2[_m] = 0
         D_a3_3[_m] = -1
     _m = _arm[1]  # w >= 0
     if _m is not None:
         D_a0_0[_m] = 1
-        D_a0_1[_m] = 0
-        D_a0_2[_m] = 0
-        D_a0_3[_m] = 0
-        D_a1_0[_m] = 0
         D_a1_1[_m] = 1
-        D_a1_2[_m] = 0
-        D_a1_3[_m] = 0
-        D_a2_0[_m] = 0
-        D_a2_1[_m] = 0
         D_a2_2[_m] = 1
-        D_a2_3[_m] = 0
-        D_a3_0[_m] = 0
-        D_a3_1[_m] = 0
-        D_a3_2[_m] = 0
         D_a3_3[_m] = 1
-    zt0 = 2*a0
-    zt1 = 2*a1
-    zt2 = 2*a2
-    zt3 = 2*a3
     ww = (a0*a0)
     vv = (a1*a1) + (a2*a2) + (a3*a3)
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = 2*D_a0_0*a0
+    D_vv_1 = 2*D_a1_1*a1
+    D_vv_2 = 2*D_a2_2*a2
+    D_vv_3 = 2*D_a3_3*a3
     n2r = vv + ww
     # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
@@ -23455,152 +22987,68 @@ def _quat_to_rotvec_jacobian_f64(q0, q1, q2, q3):
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt4 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
-        u0[_m] = a0_s*zt4
-        u1[_m] = a1_s*zt4
-        u2[_m] = a2_s*zt4
-        u3[_m] = a3_s*zt4
+        zt0 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt5 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
-        u0[_m] = a0_s*zt5
-        u1[_m] = a1_s*zt5
-        u2[_m] = a2_s*zt5
-        u3[_m] = a3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         D_u0_0[_m] = D_a0_0_s
-        D_u0_1[_m] = D_a0_1_s
-        D_u0_2[_m] = D_a0_2_s
-        D_u0_3[_m] = D_a0_3_s
-        D_u1_0[_m] = D_a1_0_s
         D_u1_1[_m] = D_a1_1_s
-        D_u1_2[_m] = D_a1_2_s
-        D_u1_3[_m] = D_a1_3_s
-        D_u2_0[_m] = D_a2_0_s
-        D_u2_1[_m] = D_a2_1_s
         D_u2_2[_m] = D_a2_2_s
-        D_u2_3[_m] = D_a2_3_s
-        D_u3_0[_m] = D_a3_0_s
-        D_u3_1[_m] = D_a3_1_s
-        D_u3_2[_m] = D_a3_2_s
         D_u3_3[_m] = D_a3_3_s
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt6 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
-        D_u0_0[_m] = D_a0_0_s*zt6
-        D_u0_1[_m] = D_a0_1_s*zt6
-        D_u0_2[_m] = D_a0_2_s*zt6
-        D_u0_3[_m] = D_a0_3_s*zt6
-        D_u1_0[_m] = D_a1_0_s*zt6
-        D_u1_1[_m] = D_a1_1_s*zt6
-        D_u1_2[_m] = D_a1_2_s*zt6
-        D_u1_3[_m] = D_a1_3_s*zt6
-        D_u2_0[_m] = D_a2_0_s*zt6
-        D_u2_1[_m] = D_a2_1_s*zt6
-        D_u2_2[_m] = D_a2_2_s*zt6
-        D_u2_3[_m] = D_a2_3_s*zt6
-        D_u3_0[_m] = D_a3_0_s*zt6
-        D_u3_1[_m] = D_a3_1_s*zt6
-        D_u3_2[_m] = D_a3_2_s*zt6
-        D_u3_3[_m] = D_a3_3_s*zt6
+        zt2 = (1/((2251799813685248.0*np.abs(a0_s) + 2251799813685248.0*np.abs(a1_s) + 2251799813685248.0*np.abs(a2_s) + 2251799813685248.0*np.abs(a3_s))))
+        D_u0_0[_m] = D_a0_0_s*zt2
+        D_u1_1[_m] = D_a1_1_s*zt2
+        D_u2_2[_m] = D_a2_2_s*zt2
+        D_u3_3[_m] = D_a3_3_s*zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt7 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
-        D_u0_0[_m] = D_a0_0_s*zt7
-        D_u0_1[_m] = D_a0_1_s*zt7
-        D_u0_2[_m] = D_a0_2_s*zt7
-        D_u0_3[_m] = D_a0_3_s*zt7
-        D_u1_0[_m] = D_a1_0_s*zt7
-        D_u1_1[_m] = D_a1_1_s*zt7
-        D_u1_2[_m] = D_a1_2_s*zt7
-        D_u1_3[_m] = D_a1_3_s*zt7
-        D_u2_0[_m] = D_a2_0_s*zt7
-        D_u2_1[_m] = D_a2_1_s*zt7
-        D_u2_2[_m] = D_a2_2_s*zt7
-        D_u2_3[_m] = D_a2_3_s*zt7
-        D_u3_0[_m] = D_a3_0_s*zt7
-        D_u3_1[_m] = D_a3_1_s*zt7
-        D_u3_2[_m] = D_a3_2_s*zt7
-        D_u3_3[_m] = D_a3_3_s*zt7
+        zt3 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        D_u0_0[_m] = D_a0_0_s*zt3
+        D_u1_1[_m] = D_a1_1_s*zt3
+        D_u2_2[_m] = D_a2_2_s*zt3
+        D_u3_3[_m] = D_a3_3_s*zt3
     # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     b0 = np.empty_like(q0)
@@ -23635,132 +23083,52 @@ def _quat_to_rotvec_jacobian_f64(q0, q1, q2, q3):
         b3[_m] = u3_s
         w2[_m] = (u0_s*u0_s)
         s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
-    # D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_w2_0, D_w2_1, D_w2_2, D_w2_3, D_s2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
+    # D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_w2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_b0_0 = np.empty_like(q0)
-    D_b0_1 = np.empty_like(q0)
-    D_b0_2 = np.empty_like(q0)
-    D_b0_3 = np.empty_like(q0)
-    D_b1_0 = np.empty_like(q0)
     D_b1_1 = np.empty_like(q0)
-    D_b1_2 = np.empty_like(q0)
-    D_b1_3 = np.empty_like(q0)
-    D_b2_0 = np.empty_like(q0)
-    D_b2_1 = np.empty_like(q0)
     D_b2_2 = np.empty_like(q0)
-    D_b2_3 = np.empty_like(q0)
-    D_b3_0 = np.empty_like(q0)
-    D_b3_1 = np.empty_like(q0)
-    D_b3_2 = np.empty_like(q0)
     D_b3_3 = np.empty_like(q0)
     D_w2_0 = np.empty_like(q0)
-    D_w2_1 = np.empty_like(q0)
-    D_w2_2 = np.empty_like(q0)
-    D_w2_3 = np.empty_like(q0)
-    D_s2_0 = np.empty_like(q0)
     D_s2_1 = np.empty_like(q0)
     D_s2_2 = np.empty_like(q0)
     D_s2_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
-        D_vv_0_s = D_vv_0[_m]
         D_vv_1_s = D_vv_1[_m]
         D_vv_2_s = D_vv_2[_m]
         D_vv_3_s = D_vv_3[_m]
         D_ww_0_s = D_ww_0[_m]
-        D_ww_1_s = D_ww_1[_m]
-        D_ww_2_s = D_ww_2[_m]
-        D_ww_3_s = D_ww_3[_m]
         D_b0_0[_m] = D_a0_0_s
-        D_b0_1[_m] = D_a0_1_s
-        D_b0_2[_m] = D_a0_2_s
-        D_b0_3[_m] = D_a0_3_s
-        D_b1_0[_m] = D_a1_0_s
         D_b1_1[_m] = D_a1_1_s
-        D_b1_2[_m] = D_a1_2_s
-        D_b1_3[_m] = D_a1_3_s
-        D_b2_0[_m] = D_a2_0_s
-        D_b2_1[_m] = D_a2_1_s
         D_b2_2[_m] = D_a2_2_s
-        D_b2_3[_m] = D_a2_3_s
-        D_b3_0[_m] = D_a3_0_s
-        D_b3_1[_m] = D_a3_1_s
-        D_b3_2[_m] = D_a3_2_s
         D_b3_3[_m] = D_a3_3_s
         D_w2_0[_m] = D_ww_0_s
-        D_w2_1[_m] = D_ww_1_s
-        D_w2_2[_m] = D_ww_2_s
-        D_w2_3[_m] = D_ww_3_s
-        D_s2_0[_m] = D_vv_0_s
         D_s2_1[_m] = D_vv_1_s
         D_s2_2[_m] = D_vv_2_s
         D_s2_3[_m] = D_vv_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt8 = 2*u0_s
-        zt9 = 2*u1_s
-        zt10 = 2*u2_s
-        zt11 = 2*u3_s
         D_b0_0[_m] = D_u0_0_s
-        D_b0_1[_m] = D_u0_1_s
-        D_b0_2[_m] = D_u0_2_s
-        D_b0_3[_m] = D_u0_3_s
-        D_b1_0[_m] = D_u1_0_s
         D_b1_1[_m] = D_u1_1_s
-        D_b1_2[_m] = D_u1_2_s
-        D_b1_3[_m] = D_u1_3_s
-        D_b2_0[_m] = D_u2_0_s
-        D_b2_1[_m] = D_u2_1_s
         D_b2_2[_m] = D_u2_2_s
-        D_b2_3[_m] = D_u2_3_s
-        D_b3_0[_m] = D_u3_0_s
-        D_b3_1[_m] = D_u3_1_s
-        D_b3_2[_m] = D_u3_2_s
         D_b3_3[_m] = D_u3_3_s
-        D_w2_0[_m] = D_u0_0_s*zt8
-        D_w2_1[_m] = D_u0_1_s*zt8
-        D_w2_2[_m] = D_u0_2_s*zt8
-        D_w2_3[_m] = D_u0_3_s*zt8
-        D_s2_0[_m] = D_u1_0_s*zt9 + D_u2_0_s*zt10 + D_u3_0_s*zt11
-        D_s2_1[_m] = D_u1_1_s*zt9 + D_u2_1_s*zt10 + D_u3_1_s*zt11
-        D_s2_2[_m] = D_u1_2_s*zt9 + D_u2_2_s*zt10 + D_u3_2_s*zt11
-        D_s2_3[_m] = D_u1_3_s*zt9 + D_u2_3_s*zt10 + D_u3_3_s*zt11
+        D_w2_0[_m] = 2*D_u0_0_s*u0_s
+        D_s2_1[_m] = 2*D_u1_1_s*u1_s
+        D_s2_2[_m] = 2*D_u2_2_s*u2_s
+        D_s2_3[_m] = 2*D_u3_3_s*u3_s
     # f, D_root0: Taylor | closed form
     _arm = _arms((s2 < _ATAN_SMALL_F64*w2),)
     f = np.empty_like(q0)
@@ -23770,16 +23138,16 @@ def _quat_to_rotvec_jacobian_f64(q0, q1, q2, q3):
         b0_s = b0[_m]
         s2_s = s2[_m]
         w2_s = w2[_m]
-        zt12 = s2_s/w2_s
-        f[_m] = 2*(zt12*(0.2*zt12 - 0.3333333333333333) + 1)/b0_s
+        zt4 = s2_s/w2_s
+        f[_m] = 2*(zt4*(0.2*zt4 - 0.3333333333333333) + 1)/b0_s
         D_root0[_m] = 1
     _m = _arm[1]  # closed form
     if _m is not None:
         b0_s = b0[_m]
         s2_s = s2[_m]
-        zt13 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt13, b0_s)/zt13
-        D_root0[_m] = zt13
+        zt5 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt5, b0_s)/zt5
+        D_root0[_m] = zt5
     # D_f_0, D_f_1, D_f_2, D_f_3: Taylor | closed form
     _arm = _arms((s2 < _ATAN_SMALL_F64*w2),)
     D_f_0 = np.empty_like(q0)
@@ -23789,62 +23157,48 @@ def _quat_to_rotvec_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[0]  # Taylor
     if _m is not None:
         D_b0_0_s = D_b0_0[_m]
-        D_b0_1_s = D_b0_1[_m]
-        D_b0_2_s = D_b0_2[_m]
-        D_b0_3_s = D_b0_3[_m]
-        D_s2_0_s = D_s2_0[_m]
         D_s2_1_s = D_s2_1[_m]
         D_s2_2_s = D_s2_2[_m]
         D_s2_3_s = D_s2_3[_m]
         D_w2_0_s = D_w2_0[_m]
-        D_w2_1_s = D_w2_1[_m]
-        D_w2_2_s = D_w2_2[_m]
-        D_w2_3_s = D_w2_3[_m]
         b0_s = b0[_m]
         s2_s = s2[_m]
         w2_s = w2[_m]
-        zt14 = (1/(w2_s))
-        zt15 = s2_s*zt14
-        zt16 = 2*(zt15*(0.2*zt15 - 0.3333333333333333) + 1)/(b0_s*b0_s)
-        zt17 = (1/(b0_s))
-        zt18 = zt15*(zt15*(0.4444444444444444*zt15 - 0.42857142857142855) + 0.4) - 0.3333333333333333
-        zt19 = 2*s2_s*zt17*zt18/(w2_s*w2_s)
-        D_f_0[_m] = -D_b0_0_s*zt16 + 2*D_s2_0_s*zt14*zt17*zt18 - D_w2_0_s*zt19
-        D_f_1[_m] = -D_b0_1_s*zt16 + 2*D_s2_1_s*zt14*zt17*zt18 - D_w2_1_s*zt19
-        D_f_2[_m] = -D_b0_2_s*zt16 + 2*D_s2_2_s*zt14*zt17*zt18 - D_w2_2_s*zt19
-        D_f_3[_m] = -D_b0_3_s*zt16 + 2*D_s2_3_s*zt14*zt17*zt18 - D_w2_3_s*zt19
+        zt6 = (1/(w2_s))
+        zt7 = s2_s*zt6
+        zt8 = 2*(zt7*(zt7*(0.4444444444444444*zt7 - 0.42857142857142855) + 0.4) - 0.3333333333333333)/b0_s
+        zt9 = zt6*zt8
+        D_f_0[_m] = -2*D_b0_0_s*(zt7*(0.2*zt7 - 0.3333333333333333) + 1)/(b0_s*b0_s) - D_w2_0_s*s2_s*zt8/(w2_s*w2_s)
+        D_f_1[_m] = D_s2_1_s*zt9
+        D_f_2[_m] = D_s2_2_s*zt9
+        D_f_3[_m] = D_s2_3_s*zt9
     _m = _arm[1]  # closed form
     if _m is not None:
         D_b0_0_s = D_b0_0[_m]
-        D_b0_1_s = D_b0_1[_m]
-        D_b0_2_s = D_b0_2[_m]
-        D_b0_3_s = D_b0_3[_m]
         D_root0_s = D_root0[_m]
-        D_s2_0_s = D_s2_0[_m]
         D_s2_1_s = D_s2_1[_m]
         D_s2_2_s = D_s2_2[_m]
         D_s2_3_s = D_s2_3[_m]
         b0_s = b0[_m]
         s2_s = s2[_m]
-        zt20 = (1/(((b0_s*b0_s) + s2_s)))
-        zt21 = 2*zt20
-        zt22 = b0_s*zt20/s2_s - np.arctan2(D_root0_s, b0_s)/(D_root0_s*D_root0_s*D_root0_s)
-        D_f_0[_m] = -D_b0_0_s*zt21 + D_s2_0_s*zt22
-        D_f_1[_m] = -D_b0_1_s*zt21 + D_s2_1_s*zt22
-        D_f_2[_m] = -D_b0_2_s*zt21 + D_s2_2_s*zt22
-        D_f_3[_m] = -D_b0_3_s*zt21 + D_s2_3_s*zt22
+        zt10 = (1/(((b0_s*b0_s) + s2_s)))
+        zt11 = b0_s*zt10/s2_s - np.arctan2(D_root0_s, b0_s)/(D_root0_s*D_root0_s*D_root0_s)
+        D_f_0[_m] = -2*D_b0_0_s*zt10
+        D_f_1[_m] = D_s2_1_s*zt11
+        D_f_2[_m] = D_s2_2_s*zt11
+        D_f_3[_m] = D_s2_3_s*zt11
     return (
-        D_b1_0*f + D_f_0*b1,
+        D_f_0*b1,
         D_b1_1*f + D_f_1*b1,
-        D_b1_2*f + D_f_2*b1,
-        D_b1_3*f + D_f_3*b1,
-        D_b2_0*f + D_f_0*b2,
-        D_b2_1*f + D_f_1*b2,
+        D_f_2*b1,
+        D_f_3*b1,
+        D_f_0*b2,
+        D_f_1*b2,
         D_b2_2*f + D_f_2*b2,
-        D_b2_3*f + D_f_3*b2,
-        D_b3_0*f + D_f_0*b3,
-        D_b3_1*f + D_f_1*b3,
-        D_b3_2*f + D_f_2*b3,
+        D_f_3*b2,
+        D_f_0*b3,
+        D_f_1*b3,
+        D_f_2*b3,
         D_b3_3*f + D_f_3*b3,
     )
 
@@ -23876,74 +23230,30 @@ def _quat_to_rotvec_jacobian_f32(q0, q1, q2, q3):
         a1[_m] = q1_s
         a2[_m] = q2_s
         a3[_m] = q3_s
-    # D_a0_0, D_a0_1, D_a0_2, D_a0_3, D_a1_0, D_a1_1, D_a1_2, D_a1_3, D_a2_0, D_a2_1, D_a2_2, D_a2_3, D_a3_0, D_a3_1, D_a3_2, D_a3_3: w < 0 | w >= 0
+    # D_a0_0, D_a1_1, D_a2_2, D_a3_3: w < 0 | w >= 0
     _arm = _arms((q0 < 0),)
     D_a0_0 = np.empty_like(q0)
-    D_a0_1 = np.empty_like(q0)
-    D_a0_2 = np.empty_like(q0)
-    D_a0_3 = np.empty_like(q0)
-    D_a1_0 = np.empty_like(q0)
     D_a1_1 = np.empty_like(q0)
-    D_a1_2 = np.empty_like(q0)
-    D_a1_3 = np.empty_like(q0)
-    D_a2_0 = np.empty_like(q0)
-    D_a2_1 = np.empty_like(q0)
     D_a2_2 = np.empty_like(q0)
-    D_a2_3 = np.empty_like(q0)
-    D_a3_0 = np.empty_like(q0)
-    D_a3_1 = np.empty_like(q0)
-    D_a3_2 = np.empty_like(q0)
     D_a3_3 = np.empty_like(q0)
     _m = _arm[0]  # w < 0
     if _m is not None:
         D_a0_0[_m] = -1
-        D_a0_1[_m] = 0
-        D_a0_2[_m] = 0
-        D_a0_3[_m] = 0
-        D_a1_0[_m] = 0
         D_a1_1[_m] = -1
-        D_a1_2[_m] = 0
-        D_a1_3[_m] = 0
-        D_a2_0[_m] = 0
-        D_a2_1[_m] = 0
         D_a2_2[_m] = -1
-        D_a2_3[_m] = 0
-        D_a3_0[_m] = 0
-        D_a3_1[_m] = 0
-        D_a3_2[_m] = 0
         D_a3_3[_m] = -1
     _m = _arm[1]  # w >= 0
     if _m is not None:
         D_a0_0[_m] = 1
-        D_a0_1[_m] = 0
-        D_a0_2[_m] = 0
-        D_a0_3[_m] = 0
-        D_a1_0[_m] = 0
         D_a1_1[_m] = 1
-        D_a1_2[_m] = 0
-        D_a1_3[_m] = 0
-        D_a2_0[_m] = 0
-        D_a2_1[_m] = 0
         D_a2_2[_m] = 1
-        D_a2_3[_m] = 0
-        D_a3_0[_m] = 0
-        D_a3_1[_m] = 0
-        D_a3_2[_m] = 0
         D_a3_3[_m] = 1
-    zt0 = 2*a0
-    zt1 = 2*a1
-    zt2 = 2*a2
-    zt3 = 2*a3
     ww = (a0*a0)
     vv = (a1*a1) + (a2*a2) + (a3*a3)
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = 2*D_a0_0*a0
+    D_vv_1 = 2*D_a1_1*a1
+    D_vv_2 = 2*D_a2_2*a2
+    D_vv_3 = 2*D_a3_3*a3
     n2r = vv + ww
     # u0, u1, u2, u3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
@@ -23967,152 +23277,68 @@ def _quat_to_rotvec_jacobian_f32(q0, q1, q2, q3):
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt4 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
-        u0[_m] = a0_s*zt4
-        u1[_m] = a1_s*zt4
-        u2[_m] = a2_s*zt4
-        u3[_m] = a3_s*zt4
+        zt0 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
+        u0[_m] = a0_s*zt0
+        u1[_m] = a1_s*zt0
+        u2[_m] = a2_s*zt0
+        u3[_m] = a3_s*zt0
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt5 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
-        u0[_m] = a0_s*zt5
-        u1[_m] = a1_s*zt5
-        u2[_m] = a2_s*zt5
-        u3[_m] = a3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+        zt1 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        u0[_m] = a0_s*zt1
+        u1[_m] = a1_s*zt1
+        u2[_m] = a2_s*zt1
+        u3[_m] = a3_s*zt1
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         D_u0_0[_m] = D_a0_0_s
-        D_u0_1[_m] = D_a0_1_s
-        D_u0_2[_m] = D_a0_2_s
-        D_u0_3[_m] = D_a0_3_s
-        D_u1_0[_m] = D_a1_0_s
         D_u1_1[_m] = D_a1_1_s
-        D_u1_2[_m] = D_a1_2_s
-        D_u1_3[_m] = D_a1_3_s
-        D_u2_0[_m] = D_a2_0_s
-        D_u2_1[_m] = D_a2_1_s
         D_u2_2[_m] = D_a2_2_s
-        D_u2_3[_m] = D_a2_3_s
-        D_u3_0[_m] = D_a3_0_s
-        D_u3_1[_m] = D_a3_1_s
-        D_u3_2[_m] = D_a3_2_s
         D_u3_3[_m] = D_a3_3_s
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt6 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
-        D_u0_0[_m] = D_a0_0_s*zt6
-        D_u0_1[_m] = D_a0_1_s*zt6
-        D_u0_2[_m] = D_a0_2_s*zt6
-        D_u0_3[_m] = D_a0_3_s*zt6
-        D_u1_0[_m] = D_a1_0_s*zt6
-        D_u1_1[_m] = D_a1_1_s*zt6
-        D_u1_2[_m] = D_a1_2_s*zt6
-        D_u1_3[_m] = D_a1_3_s*zt6
-        D_u2_0[_m] = D_a2_0_s*zt6
-        D_u2_1[_m] = D_a2_1_s*zt6
-        D_u2_2[_m] = D_a2_2_s*zt6
-        D_u2_3[_m] = D_a2_3_s*zt6
-        D_u3_0[_m] = D_a3_0_s*zt6
-        D_u3_1[_m] = D_a3_1_s*zt6
-        D_u3_2[_m] = D_a3_2_s*zt6
-        D_u3_3[_m] = D_a3_3_s*zt6
+        zt2 = (1/((4194304.0*np.abs(a0_s) + 4194304.0*np.abs(a1_s) + 4194304.0*np.abs(a2_s) + 4194304.0*np.abs(a3_s))))
+        D_u0_0[_m] = D_a0_0_s*zt2
+        D_u1_1[_m] = D_a1_1_s*zt2
+        D_u2_2[_m] = D_a2_2_s*zt2
+        D_u3_3[_m] = D_a3_3_s*zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
         a0_s = a0[_m]
         a1_s = a1[_m]
         a2_s = a2[_m]
         a3_s = a3[_m]
-        zt7 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
-        D_u0_0[_m] = D_a0_0_s*zt7
-        D_u0_1[_m] = D_a0_1_s*zt7
-        D_u0_2[_m] = D_a0_2_s*zt7
-        D_u0_3[_m] = D_a0_3_s*zt7
-        D_u1_0[_m] = D_a1_0_s*zt7
-        D_u1_1[_m] = D_a1_1_s*zt7
-        D_u1_2[_m] = D_a1_2_s*zt7
-        D_u1_3[_m] = D_a1_3_s*zt7
-        D_u2_0[_m] = D_a2_0_s*zt7
-        D_u2_1[_m] = D_a2_1_s*zt7
-        D_u2_2[_m] = D_a2_2_s*zt7
-        D_u2_3[_m] = D_a2_3_s*zt7
-        D_u3_0[_m] = D_a3_0_s*zt7
-        D_u3_1[_m] = D_a3_1_s*zt7
-        D_u3_2[_m] = D_a3_2_s*zt7
-        D_u3_3[_m] = D_a3_3_s*zt7
+        zt3 = (1/((0.25*np.abs(a0_s) + 0.25*np.abs(a1_s) + 0.25*np.abs(a2_s) + 0.25*np.abs(a3_s))))
+        D_u0_0[_m] = D_a0_0_s*zt3
+        D_u1_1[_m] = D_a1_1_s*zt3
+        D_u2_2[_m] = D_a2_2_s*zt3
+        D_u3_3[_m] = D_a3_3_s*zt3
     # b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     b0 = np.empty_like(q0)
@@ -24147,132 +23373,52 @@ def _quat_to_rotvec_jacobian_f32(q0, q1, q2, q3):
         b3[_m] = u3_s
         w2[_m] = (u0_s*u0_s)
         s2[_m] = (u1_s*u1_s) + (u2_s*u2_s) + (u3_s*u3_s)
-    # D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_w2_0, D_w2_1, D_w2_2, D_w2_3, D_s2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
+    # D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_w2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_b0_0 = np.empty_like(q0)
-    D_b0_1 = np.empty_like(q0)
-    D_b0_2 = np.empty_like(q0)
-    D_b0_3 = np.empty_like(q0)
-    D_b1_0 = np.empty_like(q0)
     D_b1_1 = np.empty_like(q0)
-    D_b1_2 = np.empty_like(q0)
-    D_b1_3 = np.empty_like(q0)
-    D_b2_0 = np.empty_like(q0)
-    D_b2_1 = np.empty_like(q0)
     D_b2_2 = np.empty_like(q0)
-    D_b2_3 = np.empty_like(q0)
-    D_b3_0 = np.empty_like(q0)
-    D_b3_1 = np.empty_like(q0)
-    D_b3_2 = np.empty_like(q0)
     D_b3_3 = np.empty_like(q0)
     D_w2_0 = np.empty_like(q0)
-    D_w2_1 = np.empty_like(q0)
-    D_w2_2 = np.empty_like(q0)
-    D_w2_3 = np.empty_like(q0)
-    D_s2_0 = np.empty_like(q0)
     D_s2_1 = np.empty_like(q0)
     D_s2_2 = np.empty_like(q0)
     D_s2_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_a0_0_s = D_a0_0[_m]
-        D_a0_1_s = D_a0_1[_m]
-        D_a0_2_s = D_a0_2[_m]
-        D_a0_3_s = D_a0_3[_m]
-        D_a1_0_s = D_a1_0[_m]
         D_a1_1_s = D_a1_1[_m]
-        D_a1_2_s = D_a1_2[_m]
-        D_a1_3_s = D_a1_3[_m]
-        D_a2_0_s = D_a2_0[_m]
-        D_a2_1_s = D_a2_1[_m]
         D_a2_2_s = D_a2_2[_m]
-        D_a2_3_s = D_a2_3[_m]
-        D_a3_0_s = D_a3_0[_m]
-        D_a3_1_s = D_a3_1[_m]
-        D_a3_2_s = D_a3_2[_m]
         D_a3_3_s = D_a3_3[_m]
-        D_vv_0_s = D_vv_0[_m]
         D_vv_1_s = D_vv_1[_m]
         D_vv_2_s = D_vv_2[_m]
         D_vv_3_s = D_vv_3[_m]
         D_ww_0_s = D_ww_0[_m]
-        D_ww_1_s = D_ww_1[_m]
-        D_ww_2_s = D_ww_2[_m]
-        D_ww_3_s = D_ww_3[_m]
         D_b0_0[_m] = D_a0_0_s
-        D_b0_1[_m] = D_a0_1_s
-        D_b0_2[_m] = D_a0_2_s
-        D_b0_3[_m] = D_a0_3_s
-        D_b1_0[_m] = D_a1_0_s
         D_b1_1[_m] = D_a1_1_s
-        D_b1_2[_m] = D_a1_2_s
-        D_b1_3[_m] = D_a1_3_s
-        D_b2_0[_m] = D_a2_0_s
-        D_b2_1[_m] = D_a2_1_s
         D_b2_2[_m] = D_a2_2_s
-        D_b2_3[_m] = D_a2_3_s
-        D_b3_0[_m] = D_a3_0_s
-        D_b3_1[_m] = D_a3_1_s
-        D_b3_2[_m] = D_a3_2_s
         D_b3_3[_m] = D_a3_3_s
         D_w2_0[_m] = D_ww_0_s
-        D_w2_1[_m] = D_ww_1_s
-        D_w2_2[_m] = D_ww_2_s
-        D_w2_3[_m] = D_ww_3_s
-        D_s2_0[_m] = D_vv_0_s
         D_s2_1[_m] = D_vv_1_s
         D_s2_2[_m] = D_vv_2_s
         D_s2_3[_m] = D_vv_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt8 = 2*u0_s
-        zt9 = 2*u1_s
-        zt10 = 2*u2_s
-        zt11 = 2*u3_s
         D_b0_0[_m] = D_u0_0_s
-        D_b0_1[_m] = D_u0_1_s
-        D_b0_2[_m] = D_u0_2_s
-        D_b0_3[_m] = D_u0_3_s
-        D_b1_0[_m] = D_u1_0_s
         D_b1_1[_m] = D_u1_1_s
-        D_b1_2[_m] = D_u1_2_s
-        D_b1_3[_m] = D_u1_3_s
-        D_b2_0[_m] = D_u2_0_s
-        D_b2_1[_m] = D_u2_1_s
         D_b2_2[_m] = D_u2_2_s
-        D_b2_3[_m] = D_u2_3_s
-        D_b3_0[_m] = D_u3_0_s
-        D_b3_1[_m] = D_u3_1_s
-        D_b3_2[_m] = D_u3_2_s
         D_b3_3[_m] = D_u3_3_s
-        D_w2_0[_m] = D_u0_0_s*zt8
-        D_w2_1[_m] = D_u0_1_s*zt8
-        D_w2_2[_m] = D_u0_2_s*zt8
-        D_w2_3[_m] = D_u0_3_s*zt8
-        D_s2_0[_m] = D_u1_0_s*zt9 + D_u2_0_s*zt10 + D_u3_0_s*zt11
-        D_s2_1[_m] = D_u1_1_s*zt9 + D_u2_1_s*zt10 + D_u3_1_s*zt11
-        D_s2_2[_m] = D_u1_2_s*zt9 + D_u2_2_s*zt10 + D_u3_2_s*zt11
-        D_s2_3[_m] = D_u1_3_s*zt9 + D_u2_3_s*zt10 + D_u3_3_s*zt11
+        D_w2_0[_m] = 2*D_u0_0_s*u0_s
+        D_s2_1[_m] = 2*D_u1_1_s*u1_s
+        D_s2_2[_m] = 2*D_u2_2_s*u2_s
+        D_s2_3[_m] = 2*D_u3_3_s*u3_s
     # f, D_root0: Taylor | closed form
     _arm = _arms((s2 < _ATAN_SMALL_F32*w2),)
     f = np.empty_like(q0)
@@ -24282,16 +23428,16 @@ def _quat_to_rotvec_jacobian_f32(q0, q1, q2, q3):
         b0_s = b0[_m]
         s2_s = s2[_m]
         w2_s = w2[_m]
-        zt12 = s2_s/w2_s
-        f[_m] = 2*(zt12*(0.2*zt12 - 0.3333333333333333) + 1)/b0_s
+        zt4 = s2_s/w2_s
+        f[_m] = 2*(zt4*(0.2*zt4 - 0.3333333333333333) + 1)/b0_s
         D_root0[_m] = 1
     _m = _arm[1]  # closed form
     if _m is not None:
         b0_s = b0[_m]
         s2_s = s2[_m]
-        zt13 = np.sqrt(s2_s)
-        f[_m] = 2*np.arctan2(zt13, b0_s, dtype=_F64).astype(_F32)/zt13
-        D_root0[_m] = zt13
+        zt5 = np.sqrt(s2_s)
+        f[_m] = 2*np.arctan2(zt5, b0_s, dtype=_F64).astype(_F32)/zt5
+        D_root0[_m] = zt5
     # D_f_0, D_f_1, D_f_2, D_f_3: Taylor | closed form
     _arm = _arms((s2 < _ATAN_SMALL_F32*w2),)
     D_f_0 = np.empty_like(q0)
@@ -24301,62 +23447,48 @@ def _quat_to_rotvec_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[0]  # Taylor
     if _m is not None:
         D_b0_0_s = D_b0_0[_m]
-        D_b0_1_s = D_b0_1[_m]
-        D_b0_2_s = D_b0_2[_m]
-        D_b0_3_s = D_b0_3[_m]
-        D_s2_0_s = D_s2_0[_m]
         D_s2_1_s = D_s2_1[_m]
         D_s2_2_s = D_s2_2[_m]
         D_s2_3_s = D_s2_3[_m]
         D_w2_0_s = D_w2_0[_m]
-        D_w2_1_s = D_w2_1[_m]
-        D_w2_2_s = D_w2_2[_m]
-        D_w2_3_s = D_w2_3[_m]
         b0_s = b0[_m]
         s2_s = s2[_m]
         w2_s = w2[_m]
-        zt14 = (1/(w2_s))
-        zt15 = s2_s*zt14
-        zt16 = 2*(zt15*(0.2*zt15 - 0.3333333333333333) + 1)/(b0_s*b0_s)
-        zt17 = (1/(b0_s))
-        zt18 = zt15*(zt15*(0.4444444444444444*zt15 - 0.42857142857142855) + 0.4) - 0.3333333333333333
-        zt19 = 2*s2_s*zt17*zt18/(w2_s*w2_s)
-        D_f_0[_m] = -D_b0_0_s*zt16 + 2*D_s2_0_s*zt14*zt17*zt18 - D_w2_0_s*zt19
-        D_f_1[_m] = -D_b0_1_s*zt16 + 2*D_s2_1_s*zt14*zt17*zt18 - D_w2_1_s*zt19
-        D_f_2[_m] = -D_b0_2_s*zt16 + 2*D_s2_2_s*zt14*zt17*zt18 - D_w2_2_s*zt19
-        D_f_3[_m] = -D_b0_3_s*zt16 + 2*D_s2_3_s*zt14*zt17*zt18 - D_w2_3_s*zt19
+        zt6 = (1/(w2_s))
+        zt7 = s2_s*zt6
+        zt8 = 2*(zt7*(zt7*(0.4444444444444444*zt7 - 0.42857142857142855) + 0.4) - 0.3333333333333333)/b0_s
+        zt9 = zt6*zt8
+        D_f_0[_m] = -2*D_b0_0_s*(zt7*(0.2*zt7 - 0.3333333333333333) + 1)/(b0_s*b0_s) - D_w2_0_s*s2_s*zt8/(w2_s*w2_s)
+        D_f_1[_m] = D_s2_1_s*zt9
+        D_f_2[_m] = D_s2_2_s*zt9
+        D_f_3[_m] = D_s2_3_s*zt9
     _m = _arm[1]  # closed form
     if _m is not None:
         D_b0_0_s = D_b0_0[_m]
-        D_b0_1_s = D_b0_1[_m]
-        D_b0_2_s = D_b0_2[_m]
-        D_b0_3_s = D_b0_3[_m]
         D_root0_s = D_root0[_m]
-        D_s2_0_s = D_s2_0[_m]
         D_s2_1_s = D_s2_1[_m]
         D_s2_2_s = D_s2_2[_m]
         D_s2_3_s = D_s2_3[_m]
         b0_s = b0[_m]
         s2_s = s2[_m]
-        zt20 = (1/(((b0_s*b0_s) + s2_s)))
-        zt21 = 2*zt20
-        zt22 = b0_s*zt20/s2_s - np.arctan2(D_root0_s, b0_s, dtype=_F64).astype(_F32)/(D_root0_s*D_root0_s*D_root0_s)
-        D_f_0[_m] = -D_b0_0_s*zt21 + D_s2_0_s*zt22
-        D_f_1[_m] = -D_b0_1_s*zt21 + D_s2_1_s*zt22
-        D_f_2[_m] = -D_b0_2_s*zt21 + D_s2_2_s*zt22
-        D_f_3[_m] = -D_b0_3_s*zt21 + D_s2_3_s*zt22
+        zt10 = (1/(((b0_s*b0_s) + s2_s)))
+        zt11 = b0_s*zt10/s2_s - np.arctan2(D_root0_s, b0_s, dtype=_F64).astype(_F32)/(D_root0_s*D_root0_s*D_root0_s)
+        D_f_0[_m] = -2*D_b0_0_s*zt10
+        D_f_1[_m] = D_s2_1_s*zt11
+        D_f_2[_m] = D_s2_2_s*zt11
+        D_f_3[_m] = D_s2_3_s*zt11
     return (
-        D_b1_0*f + D_f_0*b1,
+        D_f_0*b1,
         D_b1_1*f + D_f_1*b1,
-        D_b1_2*f + D_f_2*b1,
-        D_b1_3*f + D_f_3*b1,
-        D_b2_0*f + D_f_0*b2,
-        D_b2_1*f + D_f_1*b2,
+        D_f_2*b1,
+        D_f_3*b1,
+        D_f_0*b2,
+        D_f_1*b2,
         D_b2_2*f + D_f_2*b2,
-        D_b2_3*f + D_f_3*b2,
-        D_b3_0*f + D_f_0*b3,
-        D_b3_1*f + D_f_1*b3,
-        D_b3_2*f + D_f_2*b3,
+        D_f_3*b2,
+        D_f_0*b3,
+        D_f_1*b3,
+        D_f_2*b3,
         D_b3_3*f + D_f_3*b3,
     )
 
@@ -24374,52 +23506,20 @@ def _quat_to_rotvec_jacobian_py(q0, q1, q2, q3):
         a3 = q3
     if (q0 < 0):  # w < 0
         D_a0_0 = -1
-        D_a0_1 = 0
-        D_a0_2 = 0
-        D_a0_3 = 0
-        D_a1_0 = 0
         D_a1_1 = -1
-        D_a1_2 = 0
-        D_a1_3 = 0
-        D_a2_0 = 0
-        D_a2_1 = 0
         D_a2_2 = -1
-        D_a2_3 = 0
-        D_a3_0 = 0
-        D_a3_1 = 0
-        D_a3_2 = 0
         D_a3_3 = -1
     else:  # w >= 0
         D_a0_0 = 1
-        D_a0_1 = 0
-        D_a0_2 = 0
-        D_a0_3 = 0
-        D_a1_0 = 0
         D_a1_1 = 1
-        D_a1_2 = 0
-        D_a1_3 = 0
-        D_a2_0 = 0
-        D_a2_1 = 0
         D_a2_2 = 1
-        D_a2_3 = 0
-        D_a3_0 = 0
-        D_a3_1 = 0
-        D_a3_2 = 0
         D_a3_3 = 1
-    zt0 = 2*a0
-    zt1 = 2*a1
-    zt2 = 2*a2
-    zt3 = 2*a3
     ww = (a0*a0)
     vv = (a1*a1) + (a2*a2) + (a3*a3)
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = 2*D_a0_0*a0
+    D_vv_1 = 2*D_a1_1*a1
+    D_vv_2 = 2*D_a2_2*a2
+    D_vv_3 = 2*D_a3_3*a3
     n2r = vv + ww
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         u0 = a0
@@ -24427,70 +23527,34 @@ def _quat_to_rotvec_jacobian_py(q0, q1, q2, q3):
         u2 = a2
         u3 = a3
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
-        zt4 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
-        u0 = a0*zt4
-        u1 = a1*zt4
-        u2 = a2*zt4
-        u3 = a3*zt4
+        zt0 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
+        u0 = a0*zt0
+        u1 = a1*zt0
+        u2 = a2*zt0
+        u3 = a3*zt0
     else:  # huge (also NaN, inf): x / m
-        zt5 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
-        u0 = a0*zt5
-        u1 = a1*zt5
-        u2 = a2*zt5
-        u3 = a3*zt5
+        zt1 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
+        u0 = a0*zt1
+        u1 = a1*zt1
+        u2 = a2*zt1
+        u3 = a3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = D_a0_0
-        D_u0_1 = D_a0_1
-        D_u0_2 = D_a0_2
-        D_u0_3 = D_a0_3
-        D_u1_0 = D_a1_0
         D_u1_1 = D_a1_1
-        D_u1_2 = D_a1_2
-        D_u1_3 = D_a1_3
-        D_u2_0 = D_a2_0
-        D_u2_1 = D_a2_1
         D_u2_2 = D_a2_2
-        D_u2_3 = D_a2_3
-        D_u3_0 = D_a3_0
-        D_u3_1 = D_a3_1
-        D_u3_2 = D_a3_2
         D_u3_3 = D_a3_3
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
-        zt6 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
-        D_u0_0 = D_a0_0*zt6
-        D_u0_1 = D_a0_1*zt6
-        D_u0_2 = D_a0_2*zt6
-        D_u0_3 = D_a0_3*zt6
-        D_u1_0 = D_a1_0*zt6
-        D_u1_1 = D_a1_1*zt6
-        D_u1_2 = D_a1_2*zt6
-        D_u1_3 = D_a1_3*zt6
-        D_u2_0 = D_a2_0*zt6
-        D_u2_1 = D_a2_1*zt6
-        D_u2_2 = D_a2_2*zt6
-        D_u2_3 = D_a2_3*zt6
-        D_u3_0 = D_a3_0*zt6
-        D_u3_1 = D_a3_1*zt6
-        D_u3_2 = D_a3_2*zt6
-        D_u3_3 = D_a3_3*zt6
+        zt2 = (1/((2251799813685248.0*abs(a0) + 2251799813685248.0*abs(a1) + 2251799813685248.0*abs(a2) + 2251799813685248.0*abs(a3))))
+        D_u0_0 = D_a0_0*zt2
+        D_u1_1 = D_a1_1*zt2
+        D_u2_2 = D_a2_2*zt2
+        D_u3_3 = D_a3_3*zt2
     else:  # huge (also NaN, inf): x / m
-        zt7 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
-        D_u0_0 = D_a0_0*zt7
-        D_u0_1 = D_a0_1*zt7
-        D_u0_2 = D_a0_2*zt7
-        D_u0_3 = D_a0_3*zt7
-        D_u1_0 = D_a1_0*zt7
-        D_u1_1 = D_a1_1*zt7
-        D_u1_2 = D_a1_2*zt7
-        D_u1_3 = D_a1_3*zt7
-        D_u2_0 = D_a2_0*zt7
-        D_u2_1 = D_a2_1*zt7
-        D_u2_2 = D_a2_2*zt7
-        D_u2_3 = D_a2_3*zt7
-        D_u3_0 = D_a3_0*zt7
-        D_u3_1 = D_a3_1*zt7
-        D_u3_2 = D_a3_2*zt7
-        D_u3_3 = D_a3_3*zt7
+        zt3 = (1/((0.25*abs(a0) + 0.25*abs(a1) + 0.25*abs(a2) + 0.25*abs(a3))))
+        D_u0_0 = D_a0_0*zt3
+        D_u1_1 = D_a1_1*zt3
+        D_u2_2 = D_a2_2*zt3
+        D_u3_3 = D_a3_3*zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         b0 = a0
         b1 = a1
@@ -24507,97 +23571,58 @@ def _quat_to_rotvec_jacobian_py(q0, q1, q2, q3):
         s2 = (u1*u1) + (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_b0_0 = D_a0_0
-        D_b0_1 = D_a0_1
-        D_b0_2 = D_a0_2
-        D_b0_3 = D_a0_3
-        D_b1_0 = D_a1_0
         D_b1_1 = D_a1_1
-        D_b1_2 = D_a1_2
-        D_b1_3 = D_a1_3
-        D_b2_0 = D_a2_0
-        D_b2_1 = D_a2_1
         D_b2_2 = D_a2_2
-        D_b2_3 = D_a2_3
-        D_b3_0 = D_a3_0
-        D_b3_1 = D_a3_1
-        D_b3_2 = D_a3_2
         D_b3_3 = D_a3_3
         D_w2_0 = D_ww_0
-        D_w2_1 = D_ww_1
-        D_w2_2 = D_ww_2
-        D_w2_3 = D_ww_3
-        D_s2_0 = D_vv_0
         D_s2_1 = D_vv_1
         D_s2_2 = D_vv_2
         D_s2_3 = D_vv_3
     else:  # from the rescaled x
-        zt8 = 2*u0
-        zt9 = 2*u1
-        zt10 = 2*u2
-        zt11 = 2*u3
         D_b0_0 = D_u0_0
-        D_b0_1 = D_u0_1
-        D_b0_2 = D_u0_2
-        D_b0_3 = D_u0_3
-        D_b1_0 = D_u1_0
         D_b1_1 = D_u1_1
-        D_b1_2 = D_u1_2
-        D_b1_3 = D_u1_3
-        D_b2_0 = D_u2_0
-        D_b2_1 = D_u2_1
         D_b2_2 = D_u2_2
-        D_b2_3 = D_u2_3
-        D_b3_0 = D_u3_0
-        D_b3_1 = D_u3_1
-        D_b3_2 = D_u3_2
         D_b3_3 = D_u3_3
-        D_w2_0 = D_u0_0*zt8
-        D_w2_1 = D_u0_1*zt8
-        D_w2_2 = D_u0_2*zt8
-        D_w2_3 = D_u0_3*zt8
-        D_s2_0 = D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11
-        D_s2_1 = D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11
-        D_s2_2 = D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11
-        D_s2_3 = D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11
+        D_w2_0 = 2*D_u0_0*u0
+        D_s2_1 = 2*D_u1_1*u1
+        D_s2_2 = 2*D_u2_2*u2
+        D_s2_3 = 2*D_u3_3*u3
     if (s2 < _ATAN_SMALL_F64*w2):  # Taylor
-        zt12 = s2/w2
-        f = 2*(zt12*(0.2*zt12 - 0.3333333333333333) + 1)/b0
+        zt4 = s2/w2
+        f = 2*(zt4*(0.2*zt4 - 0.3333333333333333) + 1)/b0
         D_root0 = 1
     else:  # closed form
-        zt13 = math.sqrt(s2)
-        f = 2*math.atan2(zt13, b0)/zt13
-        D_root0 = zt13
+        zt5 = math.sqrt(s2)
+        f = 2*math.atan2(zt5, b0)/zt5
+        D_root0 = zt5
     if (s2 < _ATAN_SMALL_F64*w2):  # Taylor
-        zt14 = (1/(w2))
-        zt15 = s2*zt14
-        zt16 = 2*(zt15*(0.2*zt15 - 0.3333333333333333) + 1)/(b0*b0)
-        zt17 = (1/(b0))
-        zt18 = zt15*(zt15*(0.4444444444444444*zt15 - 0.42857142857142855) + 0.4) - 0.3333333333333333
-        zt19 = 2*s2*zt17*zt18/(w2*w2)
-        D_f_0 = -D_b0_0*zt16 + 2*D_s2_0*zt14*zt17*zt18 - D_w2_0*zt19
-        D_f_1 = -D_b0_1*zt16 + 2*D_s2_1*zt14*zt17*zt18 - D_w2_1*zt19
-        D_f_2 = -D_b0_2*zt16 + 2*D_s2_2*zt14*zt17*zt18 - D_w2_2*zt19
-        D_f_3 = -D_b0_3*zt16 + 2*D_s2_3*zt14*zt17*zt18 - D_w2_3*zt19
+        zt6 = (1/(w2))
+        zt7 = s2*zt6
+        zt8 = 2*(zt7*(zt7*(0.4444444444444444*zt7 - 0.42857142857142855) + 0.4) - 0.3333333333333333)/b0
+        zt9 = zt6*zt8
+        D_f_0 = -2*D_b0_0*(zt7*(0.2*zt7 - 0.3333333333333333) + 1)/(b0*b0) - D_w2_0*s2*zt8/(w2*w2)
+        D_f_1 = D_s2_1*zt9
+        D_f_2 = D_s2_2*zt9
+        D_f_3 = D_s2_3*zt9
     else:  # closed form
-        zt20 = (1/(((b0*b0) + s2)))
-        zt21 = 2*zt20
-        zt22 = b0*zt20/s2 - math.atan2(D_root0, b0)/(D_root0*D_root0*D_root0)
-        D_f_0 = -D_b0_0*zt21 + D_s2_0*zt22
-        D_f_1 = -D_b0_1*zt21 + D_s2_1*zt22
-        D_f_2 = -D_b0_2*zt21 + D_s2_2*zt22
-        D_f_3 = -D_b0_3*zt21 + D_s2_3*zt22
+        zt10 = (1/(((b0*b0) + s2)))
+        zt11 = b0*zt10/s2 - math.atan2(D_root0, b0)/(D_root0*D_root0*D_root0)
+        D_f_0 = -2*D_b0_0*zt10
+        D_f_1 = D_s2_1*zt11
+        D_f_2 = D_s2_2*zt11
+        D_f_3 = D_s2_3*zt11
     return (
-        D_b1_0*f + D_f_0*b1,
+        D_f_0*b1,
         D_b1_1*f + D_f_1*b1,
-        D_b1_2*f + D_f_2*b1,
-        D_b1_3*f + D_f_3*b1,
-        D_b2_0*f + D_f_0*b2,
-        D_b2_1*f + D_f_1*b2,
+        D_f_2*b1,
+        D_f_3*b1,
+        D_f_0*b2,
+        D_f_1*b2,
         D_b2_2*f + D_f_2*b2,
-        D_b2_3*f + D_f_3*b2,
-        D_b3_0*f + D_f_0*b3,
-        D_b3_1*f + D_f_1*b3,
-        D_b3_2*f + D_f_2*b3,
+        D_f_3*b2,
+        D_f_0*b3,
+        D_f_1*b3,
+        D_f_2*b3,
         D_b3_3*f + D_f_3*b3,
     )
 
@@ -24615,52 +23640,20 @@ def _quat_to_rotvec_jacobian_py32(q0, q1, q2, q3):
         a3 = q3
     if (q0 < _K_0_0):  # w < 0
         D_a0_0 = _K_m1_0
-        D_a0_1 = _K_0_0
-        D_a0_2 = _K_0_0
-        D_a0_3 = _K_0_0
-        D_a1_0 = _K_0_0
         D_a1_1 = _K_m1_0
-        D_a1_2 = _K_0_0
-        D_a1_3 = _K_0_0
-        D_a2_0 = _K_0_0
-        D_a2_1 = _K_0_0
         D_a2_2 = _K_m1_0
-        D_a2_3 = _K_0_0
-        D_a3_0 = _K_0_0
-        D_a3_1 = _K_0_0
-        D_a3_2 = _K_0_0
         D_a3_3 = _K_m1_0
     else:  # w >= 0
         D_a0_0 = _K_1_0
-        D_a0_1 = _K_0_0
-        D_a0_2 = _K_0_0
-        D_a0_3 = _K_0_0
-        D_a1_0 = _K_0_0
         D_a1_1 = _K_1_0
-        D_a1_2 = _K_0_0
-        D_a1_3 = _K_0_0
-        D_a2_0 = _K_0_0
-        D_a2_1 = _K_0_0
         D_a2_2 = _K_1_0
-        D_a2_3 = _K_0_0
-        D_a3_0 = _K_0_0
-        D_a3_1 = _K_0_0
-        D_a3_2 = _K_0_0
         D_a3_3 = _K_1_0
-    zt0 = _K_2_0*a0
-    zt1 = _K_2_0*a1
-    zt2 = _K_2_0*a2
-    zt3 = _K_2_0*a3
     ww = (a0*a0)
     vv = (a1*a1) + (a2*a2) + (a3*a3)
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = _K_2_0*D_a0_0*a0
+    D_vv_1 = _K_2_0*D_a1_1*a1
+    D_vv_2 = _K_2_0*D_a2_2*a2
+    D_vv_3 = _K_2_0*D_a3_3*a3
     n2r = vv + ww
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         u0 = a0
@@ -24668,70 +23661,34 @@ def _quat_to_rotvec_jacobian_py32(q0, q1, q2, q3):
         u2 = a2
         u3 = a3
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
-        zt4 = (_K_1_0/((_K_4194304_0*_f32(abs(a0)) + _K_4194304_0*_f32(abs(a1)) + _K_4194304_0*_f32(abs(a2)) + _K_4194304_0*_f32(abs(a3)))))
-        u0 = a0*zt4
-        u1 = a1*zt4
-        u2 = a2*zt4
-        u3 = a3*zt4
+        zt0 = (_K_1_0/((_K_4194304_0*_f32(abs(a0)) + _K_4194304_0*_f32(abs(a1)) + _K_4194304_0*_f32(abs(a2)) + _K_4194304_0*_f32(abs(a3)))))
+        u0 = a0*zt0
+        u1 = a1*zt0
+        u2 = a2*zt0
+        u3 = a3*zt0
     else:  # huge (also NaN, inf): x / m
-        zt5 = (_K_1_0/((_K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2)) + _K_0_25*_f32(abs(a3)))))
-        u0 = a0*zt5
-        u1 = a1*zt5
-        u2 = a2*zt5
-        u3 = a3*zt5
+        zt1 = (_K_1_0/((_K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2)) + _K_0_25*_f32(abs(a3)))))
+        u0 = a0*zt1
+        u1 = a1*zt1
+        u2 = a2*zt1
+        u3 = a3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = D_a0_0
-        D_u0_1 = D_a0_1
-        D_u0_2 = D_a0_2
-        D_u0_3 = D_a0_3
-        D_u1_0 = D_a1_0
         D_u1_1 = D_a1_1
-        D_u1_2 = D_a1_2
-        D_u1_3 = D_a1_3
-        D_u2_0 = D_a2_0
-        D_u2_1 = D_a2_1
         D_u2_2 = D_a2_2
-        D_u2_3 = D_a2_3
-        D_u3_0 = D_a3_0
-        D_u3_1 = D_a3_1
-        D_u3_2 = D_a3_2
         D_u3_3 = D_a3_3
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
-        zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(a0)) + _K_4194304_0*_f32(abs(a1)) + _K_4194304_0*_f32(abs(a2)) + _K_4194304_0*_f32(abs(a3)))))
-        D_u0_0 = D_a0_0*zt6
-        D_u0_1 = D_a0_1*zt6
-        D_u0_2 = D_a0_2*zt6
-        D_u0_3 = D_a0_3*zt6
-        D_u1_0 = D_a1_0*zt6
-        D_u1_1 = D_a1_1*zt6
-        D_u1_2 = D_a1_2*zt6
-        D_u1_3 = D_a1_3*zt6
-        D_u2_0 = D_a2_0*zt6
-        D_u2_1 = D_a2_1*zt6
-        D_u2_2 = D_a2_2*zt6
-        D_u2_3 = D_a2_3*zt6
-        D_u3_0 = D_a3_0*zt6
-        D_u3_1 = D_a3_1*zt6
-        D_u3_2 = D_a3_2*zt6
-        D_u3_3 = D_a3_3*zt6
+        zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(a0)) + _K_4194304_0*_f32(abs(a1)) + _K_4194304_0*_f32(abs(a2)) + _K_4194304_0*_f32(abs(a3)))))
+        D_u0_0 = D_a0_0*zt2
+        D_u1_1 = D_a1_1*zt2
+        D_u2_2 = D_a2_2*zt2
+        D_u3_3 = D_a3_3*zt2
     else:  # huge (also NaN, inf): x / m
-        zt7 = (_K_1_0/((_K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2)) + _K_0_25*_f32(abs(a3)))))
-        D_u0_0 = D_a0_0*zt7
-        D_u0_1 = D_a0_1*zt7
-        D_u0_2 = D_a0_2*zt7
-        D_u0_3 = D_a0_3*zt7
-        D_u1_0 = D_a1_0*zt7
-        D_u1_1 = D_a1_1*zt7
-        D_u1_2 = D_a1_2*zt7
-        D_u1_3 = D_a1_3*zt7
-        D_u2_0 = D_a2_0*zt7
-        D_u2_1 = D_a2_1*zt7
-        D_u2_2 = D_a2_2*zt7
-        D_u2_3 = D_a2_3*zt7
-        D_u3_0 = D_a3_0*zt7
-        D_u3_1 = D_a3_1*zt7
-        D_u3_2 = D_a3_2*zt7
-        D_u3_3 = D_a3_3*zt7
+        zt3 = (_K_1_0/((_K_0_25*_f32(abs(a0)) + _K_0_25*_f32(abs(a1)) + _K_0_25*_f32(abs(a2)) + _K_0_25*_f32(abs(a3)))))
+        D_u0_0 = D_a0_0*zt3
+        D_u1_1 = D_a1_1*zt3
+        D_u2_2 = D_a2_2*zt3
+        D_u3_3 = D_a3_3*zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         b0 = a0
         b1 = a1
@@ -24748,97 +23705,58 @@ def _quat_to_rotvec_jacobian_py32(q0, q1, q2, q3):
         s2 = (u1*u1) + (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_b0_0 = D_a0_0
-        D_b0_1 = D_a0_1
-        D_b0_2 = D_a0_2
-        D_b0_3 = D_a0_3
-        D_b1_0 = D_a1_0
         D_b1_1 = D_a1_1
-        D_b1_2 = D_a1_2
-        D_b1_3 = D_a1_3
-        D_b2_0 = D_a2_0
-        D_b2_1 = D_a2_1
         D_b2_2 = D_a2_2
-        D_b2_3 = D_a2_3
-        D_b3_0 = D_a3_0
-        D_b3_1 = D_a3_1
-        D_b3_2 = D_a3_2
         D_b3_3 = D_a3_3
         D_w2_0 = D_ww_0
-        D_w2_1 = D_ww_1
-        D_w2_2 = D_ww_2
-        D_w2_3 = D_ww_3
-        D_s2_0 = D_vv_0
         D_s2_1 = D_vv_1
         D_s2_2 = D_vv_2
         D_s2_3 = D_vv_3
     else:  # from the rescaled x
-        zt8 = _K_2_0*u0
-        zt9 = _K_2_0*u1
-        zt10 = _K_2_0*u2
-        zt11 = _K_2_0*u3
         D_b0_0 = D_u0_0
-        D_b0_1 = D_u0_1
-        D_b0_2 = D_u0_2
-        D_b0_3 = D_u0_3
-        D_b1_0 = D_u1_0
         D_b1_1 = D_u1_1
-        D_b1_2 = D_u1_2
-        D_b1_3 = D_u1_3
-        D_b2_0 = D_u2_0
-        D_b2_1 = D_u2_1
         D_b2_2 = D_u2_2
-        D_b2_3 = D_u2_3
-        D_b3_0 = D_u3_0
-        D_b3_1 = D_u3_1
-        D_b3_2 = D_u3_2
         D_b3_3 = D_u3_3
-        D_w2_0 = D_u0_0*zt8
-        D_w2_1 = D_u0_1*zt8
-        D_w2_2 = D_u0_2*zt8
-        D_w2_3 = D_u0_3*zt8
-        D_s2_0 = D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11
-        D_s2_1 = D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11
-        D_s2_2 = D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11
-        D_s2_3 = D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11
+        D_w2_0 = _K_2_0*D_u0_0*u0
+        D_s2_1 = _K_2_0*D_u1_1*u1
+        D_s2_2 = _K_2_0*D_u2_2*u2
+        D_s2_3 = _K_2_0*D_u3_3*u3
     if (s2 < _ATAN_SMALL_F32*w2):  # Taylor
-        zt12 = s2/w2
-        f = _K_2_0*(zt12*(_K_0_2*zt12 + _K_m0_3333333333333333) + _K_1_0)/b0
+        zt4 = s2/w2
+        f = _K_2_0*(zt4*(_K_0_2*zt4 + _K_m0_3333333333333333) + _K_1_0)/b0
         D_root0 = _K_1_0
     else:  # closed form
-        zt13 = _f32(math.sqrt(s2))
-        f = _K_2_0*_f32(math.atan2(zt13, b0))/zt13
-        D_root0 = zt13
+        zt5 = _f32(math.sqrt(s2))
+        f = _K_2_0*_f32(math.atan2(zt5, b0))/zt5
+        D_root0 = zt5
     if (s2 < _ATAN_SMALL_F32*w2):  # Taylor
-        zt14 = (_K_1_0/(w2))
-        zt15 = s2*zt14
-        zt16 = _K_2_0*(zt15*(_K_0_2*zt15 + _K_m0_3333333333333333) + _K_1_0)/(b0*b0)
-        zt17 = (_K_1_0/(b0))
-        zt18 = zt15*(zt15*(_K_0_4444444444444444*zt15 + _K_m0_42857142857142855) + _K_0_4) + _K_m0_3333333333333333
-        zt19 = _K_2_0*s2*zt17*zt18/(w2*w2)
-        D_f_0 = -D_b0_0*zt16 + _K_2_0*D_s2_0*zt14*zt17*zt18 - D_w2_0*zt19
-        D_f_1 = -D_b0_1*zt16 + _K_2_0*D_s2_1*zt14*zt17*zt18 - D_w2_1*zt19
-        D_f_2 = -D_b0_2*zt16 + _K_2_0*D_s2_2*zt14*zt17*zt18 - D_w2_2*zt19
-        D_f_3 = -D_b0_3*zt16 + _K_2_0*D_s2_3*zt14*zt17*zt18 - D_w2_3*zt19
+        zt6 = (_K_1_0/(w2))
+        zt7 = s2*zt6
+        zt8 = _K_2_0*(zt7*(zt7*(_K_0_4444444444444444*zt7 + _K_m0_42857142857142855) + _K_0_4) + _K_m0_3333333333333333)/b0
+        zt9 = zt6*zt8
+        D_f_0 = -_K_2_0*D_b0_0*(zt7*(_K_0_2*zt7 + _K_m0_3333333333333333) + _K_1_0)/(b0*b0) - D_w2_0*s2*zt8/(w2*w2)
+        D_f_1 = D_s2_1*zt9
+        D_f_2 = D_s2_2*zt9
+        D_f_3 = D_s2_3*zt9
     else:  # closed form
-        zt20 = (_K_1_0/(((b0*b0) + s2)))
-        zt21 = _K_2_0*zt20
-        zt22 = b0*zt20/s2 - _f32(math.atan2(D_root0, b0))/(D_root0*D_root0*D_root0)
-        D_f_0 = -D_b0_0*zt21 + D_s2_0*zt22
-        D_f_1 = -D_b0_1*zt21 + D_s2_1*zt22
-        D_f_2 = -D_b0_2*zt21 + D_s2_2*zt22
-        D_f_3 = -D_b0_3*zt21 + D_s2_3*zt22
+        zt10 = (_K_1_0/(((b0*b0) + s2)))
+        zt11 = b0*zt10/s2 - _f32(math.atan2(D_root0, b0))/(D_root0*D_root0*D_root0)
+        D_f_0 = -_K_2_0*D_b0_0*zt10
+        D_f_1 = D_s2_1*zt11
+        D_f_2 = D_s2_2*zt11
+        D_f_3 = D_s2_3*zt11
     return (
-        D_b1_0*f + D_f_0*b1,
+        D_f_0*b1,
         D_b1_1*f + D_f_1*b1,
-        D_b1_2*f + D_f_2*b1,
-        D_b1_3*f + D_f_3*b1,
-        D_b2_0*f + D_f_0*b2,
-        D_b2_1*f + D_f_1*b2,
+        D_f_2*b1,
+        D_f_3*b1,
+        D_f_0*b2,
+        D_f_1*b2,
         D_b2_2*f + D_f_2*b2,
-        D_b2_3*f + D_f_3*b2,
-        D_b3_0*f + D_f_0*b3,
-        D_b3_1*f + D_f_1*b3,
-        D_b3_2*f + D_f_2*b3,
+        D_f_3*b2,
+        D_f_0*b3,
+        D_f_1*b3,
+        D_f_2*b3,
         D_b3_3*f + D_f_3*b3,
     )
 
@@ -25604,41 +24522,17 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -25648,20 +24542,8 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -25671,20 +24553,8 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -25724,23 +24594,15 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
     D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
@@ -25761,20 +24623,12 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
         D_P1_2[_m] = 1
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
         D_M1_2[_m] = -1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
         D_M2_3[_m] = -1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
@@ -25787,20 +24641,8 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -25814,50 +24656,40 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt18
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u2_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u2_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u2_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u2_3_s
-        D_P2_0[_m] = D_u1_0_s + D_u3_0_s
-        D_P2_1[_m] = D_u1_1_s + D_u3_1_s
-        D_P2_2[_m] = D_u1_2_s + D_u3_2_s
-        D_P2_3[_m] = D_u1_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u2_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u2_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u2_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u2_3_s
-        D_M2_0[_m] = D_u1_0_s - D_u3_0_s
-        D_M2_1[_m] = D_u1_1_s - D_u3_1_s
-        D_M2_2[_m] = D_u1_2_s - D_u3_2_s
-        D_M2_3[_m] = D_u1_3_s - D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt14 + D_u3_0_s*zt17
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt14 + D_u3_1_s*zt17
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt14 + D_u3_2_s*zt17
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt14 + D_u3_3_s*zt17
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_2[_m] = D_u2_2_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_2[_m] = -D_u2_2_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_3[_m] = -D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt14
+        D_sP_3[_m] = D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt18
+        D_sM_3[_m] = -D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -25894,81 +24726,62 @@ def _quat_to_euler_xyz_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
         D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M1_2_s*zt33 + D_P1_2_s*zt34
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M2_1_s*zt46 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M1_2_s*zt43 + D_P1_2_s*zt44
+        D_r3_3[_m] = D_M2_3_s*zt46 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -26030,41 +24843,17 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -26074,20 +24863,8 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -26097,20 +24874,8 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -26150,23 +24915,15 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
     D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
@@ -26187,20 +24944,12 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
         D_P1_2[_m] = 1
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
         D_M1_2[_m] = -1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
         D_M2_3[_m] = -1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
@@ -26213,20 +24962,8 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -26240,50 +24977,40 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt18
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u2_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u2_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u2_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u2_3_s
-        D_P2_0[_m] = D_u1_0_s + D_u3_0_s
-        D_P2_1[_m] = D_u1_1_s + D_u3_1_s
-        D_P2_2[_m] = D_u1_2_s + D_u3_2_s
-        D_P2_3[_m] = D_u1_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u2_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u2_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u2_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u2_3_s
-        D_M2_0[_m] = D_u1_0_s - D_u3_0_s
-        D_M2_1[_m] = D_u1_1_s - D_u3_1_s
-        D_M2_2[_m] = D_u1_2_s - D_u3_2_s
-        D_M2_3[_m] = D_u1_3_s - D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt14 + D_u3_0_s*zt17
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt14 + D_u3_1_s*zt17
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt14 + D_u3_2_s*zt17
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt14 + D_u3_3_s*zt17
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_2[_m] = D_u2_2_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_2[_m] = -D_u2_2_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_3[_m] = -D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt14
+        D_sP_3[_m] = D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt18
+        D_sM_3[_m] = -D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -26320,81 +25047,62 @@ def _quat_to_euler_xyz_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
         D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M1_2_s*zt33 + D_P1_2_s*zt34
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M2_1_s*zt46 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M1_2_s*zt43 + D_P1_2_s*zt44
+        D_r3_3[_m] = D_M2_3_s*zt46 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -26437,56 +25145,20 @@ def _quat_to_euler_xyz_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -26508,20 +25180,12 @@ def _quat_to_euler_xyz_jacobian_py(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
         D_P1_2 = 1
-        D_P1_3 = 0
-        D_P2_0 = 0
         D_P2_1 = 1
-        D_P2_2 = 0
         D_P2_3 = 1
         D_M1_0 = 1
-        D_M1_1 = 0
         D_M1_2 = -1
-        D_M1_3 = 0
-        D_M2_0 = 0
         D_M2_1 = 1
-        D_M2_2 = 0
         D_M2_3 = -1
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
@@ -26540,50 +25204,40 @@ def _quat_to_euler_xyz_jacobian_py(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt18
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u2_0
-        D_P1_1 = D_u0_1 + D_u2_1
-        D_P1_2 = D_u0_2 + D_u2_2
-        D_P1_3 = D_u0_3 + D_u2_3
-        D_P2_0 = D_u1_0 + D_u3_0
-        D_P2_1 = D_u1_1 + D_u3_1
-        D_P2_2 = D_u1_2 + D_u3_2
-        D_P2_3 = D_u1_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u2_0
-        D_M1_1 = D_u0_1 - D_u2_1
-        D_M1_2 = D_u0_2 - D_u2_2
-        D_M1_3 = D_u0_3 - D_u2_3
-        D_M2_0 = D_u1_0 - D_u3_0
-        D_M2_1 = D_u1_1 - D_u3_1
-        D_M2_2 = D_u1_2 - D_u3_2
-        D_M2_3 = D_u1_3 - D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        D_P1_0 = D_u0_0
+        D_P1_2 = D_u2_2
+        D_P2_1 = D_u1_1
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_2 = -D_u2_2
+        D_M2_1 = D_u1_1
+        D_M2_3 = -D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt14
+        D_sP_3 = D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt18
+        D_sM_3 = -D_u3_3*zt19
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -26605,62 +25259,51 @@ def _quat_to_euler_xyz_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt44
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -26703,56 +25346,20 @@ def _quat_to_euler_xyz_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -26774,20 +25381,12 @@ def _quat_to_euler_xyz_jacobian_py32(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
         D_P1_2 = _K_1_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_1_0
-        D_P2_2 = _K_0_0
         D_P2_3 = _K_1_0
         D_M1_0 = _K_1_0
-        D_M1_1 = _K_0_0
         D_M1_2 = _K_m1_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_1_0
-        D_M2_2 = _K_0_0
         D_M2_3 = _K_m1_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
@@ -26806,50 +25405,40 @@ def _quat_to_euler_xyz_jacobian_py32(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt18
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u2_0
-        D_P1_1 = D_u0_1 + D_u2_1
-        D_P1_2 = D_u0_2 + D_u2_2
-        D_P1_3 = D_u0_3 + D_u2_3
-        D_P2_0 = D_u1_0 + D_u3_0
-        D_P2_1 = D_u1_1 + D_u3_1
-        D_P2_2 = D_u1_2 + D_u3_2
-        D_P2_3 = D_u1_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u2_0
-        D_M1_1 = D_u0_1 - D_u2_1
-        D_M1_2 = D_u0_2 - D_u2_2
-        D_M1_3 = D_u0_3 - D_u2_3
-        D_M2_0 = D_u1_0 - D_u3_0
-        D_M2_1 = D_u1_1 - D_u3_1
-        D_M2_2 = D_u1_2 - D_u3_2
-        D_M2_3 = D_u1_3 - D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        D_P1_0 = D_u0_0
+        D_P1_2 = D_u2_2
+        D_P2_1 = D_u1_1
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_2 = -D_u2_2
+        D_M2_1 = D_u1_1
+        D_M2_3 = -D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt14
+        D_sP_3 = D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt18
+        D_sM_3 = -D_u3_3*zt19
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -26871,62 +25460,51 @@ def _quat_to_euler_xyz_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt44
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -26942,7 +25520,8 @@ def quat_to_euler_xyz_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -27183,34 +25762,16 @@ def _dcm_to_euler_xyz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -27220,15 +25781,15 @@ def _dcm_to_euler_xyz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -27442,34 +26003,16 @@ def _dcm_to_euler_xyz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -27479,15 +26022,15 @@ def _dcm_to_euler_xyz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -27644,34 +26187,16 @@ def _dcm_to_euler_xyz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -27681,15 +26206,15 @@ def _dcm_to_euler_xyz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -27846,34 +26371,16 @@ def _dcm_to_euler_xyz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -27883,15 +26390,15 @@ def _dcm_to_euler_xyz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -27908,7 +26415,8 @@ def dcm_to_euler_xyz_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -28363,41 +26871,17 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -28407,20 +26891,8 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -28430,20 +26902,8 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -28483,24 +26943,16 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
     D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
@@ -28520,21 +26972,13 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
         D_P1_3[_m] = 1
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
         D_P2_2[_m] = -1
-        D_P2_3[_m] = 0
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = -1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
         D_sP_2[_m] = D_sPr_2_s
@@ -28546,20 +26990,8 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -28571,52 +27003,42 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
         zt15 = 2*u1_s
         zt16 = 2*u2_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u3_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u3_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u3_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u3_3_s
-        D_P2_0[_m] = D_u1_0_s - D_u2_0_s
-        D_P2_1[_m] = D_u1_1_s - D_u2_1_s
-        D_P2_2[_m] = D_u1_2_s - D_u2_2_s
-        D_P2_3[_m] = D_u1_3_s - D_u2_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u3_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u3_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u3_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u3_3_s
-        D_M2_0[_m] = D_u1_0_s + D_u2_0_s
-        D_M2_1[_m] = D_u1_1_s + D_u2_1_s
-        D_M2_2[_m] = D_u1_2_s + D_u2_2_s
-        D_M2_3[_m] = D_u1_3_s + D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt18 + D_u3_0_s*zt14
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt18 + D_u3_1_s*zt14
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt18 + D_u3_2_s*zt14
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt18 + D_u3_3_s*zt14
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_3[_m] = D_u3_3_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_2[_m] = -D_u2_2_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_3[_m] = -D_u3_3_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = -D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt14
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt18
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -28653,81 +27075,61 @@ def _quat_to_euler_xzy_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
         D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M1_3_s*zt33 + D_P1_3_s*zt34
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M2_1_s*zt44 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M2_2_s*zt44 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M1_3_s*zt43 + D_P1_3_s*zt42
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -28789,41 +27191,17 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -28833,20 +27211,8 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -28856,20 +27222,8 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -28909,24 +27263,16 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
     D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
@@ -28946,21 +27292,13 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
         D_P1_3[_m] = 1
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
         D_P2_2[_m] = -1
-        D_P2_3[_m] = 0
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = -1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
         D_sP_2[_m] = D_sPr_2_s
@@ -28972,20 +27310,8 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -28997,52 +27323,42 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
         zt15 = 2*u1_s
         zt16 = 2*u2_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u3_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u3_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u3_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u3_3_s
-        D_P2_0[_m] = D_u1_0_s - D_u2_0_s
-        D_P2_1[_m] = D_u1_1_s - D_u2_1_s
-        D_P2_2[_m] = D_u1_2_s - D_u2_2_s
-        D_P2_3[_m] = D_u1_3_s - D_u2_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u3_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u3_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u3_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u3_3_s
-        D_M2_0[_m] = D_u1_0_s + D_u2_0_s
-        D_M2_1[_m] = D_u1_1_s + D_u2_1_s
-        D_M2_2[_m] = D_u1_2_s + D_u2_2_s
-        D_M2_3[_m] = D_u1_3_s + D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt18 + D_u3_0_s*zt14
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt18 + D_u3_1_s*zt14
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt18 + D_u3_2_s*zt14
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt18 + D_u3_3_s*zt14
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_3[_m] = D_u3_3_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_2[_m] = -D_u2_2_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_3[_m] = -D_u3_3_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = -D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt14
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt18
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -29079,81 +27395,61 @@ def _quat_to_euler_xzy_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
         D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M1_3_s*zt33 + D_P1_3_s*zt34
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M2_1_s*zt44 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M2_2_s*zt44 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M1_3_s*zt43 + D_P1_3_s*zt42
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -29196,56 +27492,20 @@ def _quat_to_euler_xzy_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -29267,21 +27527,13 @@ def _quat_to_euler_xzy_jacobian_py(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
         D_P1_3 = 1
-        D_P2_0 = 0
         D_P2_1 = 1
         D_P2_2 = -1
-        D_P2_3 = 0
         D_M1_0 = 1
-        D_M1_1 = 0
-        D_M1_2 = 0
         D_M1_3 = -1
-        D_M2_0 = 0
         D_M2_1 = 1
         D_M2_2 = 1
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
         D_sP_2 = D_sPr_2
@@ -29297,52 +27549,42 @@ def _quat_to_euler_xzy_jacobian_py(q0, q1, q2, q3):
         zt15 = 2*u1
         zt16 = 2*u2
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u3_0
-        D_P1_1 = D_u0_1 + D_u3_1
-        D_P1_2 = D_u0_2 + D_u3_2
-        D_P1_3 = D_u0_3 + D_u3_3
-        D_P2_0 = D_u1_0 - D_u2_0
-        D_P2_1 = D_u1_1 - D_u2_1
-        D_P2_2 = D_u1_2 - D_u2_2
-        D_P2_3 = D_u1_3 - D_u2_3
-        D_M1_0 = D_u0_0 - D_u3_0
-        D_M1_1 = D_u0_1 - D_u3_1
-        D_M1_2 = D_u0_2 - D_u3_2
-        D_M1_3 = D_u0_3 - D_u3_3
-        D_M2_0 = D_u1_0 + D_u2_0
-        D_M2_1 = D_u1_1 + D_u2_1
-        D_M2_2 = D_u1_2 + D_u2_2
-        D_M2_3 = D_u1_3 + D_u2_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_3 = D_u3_3
+        D_P2_1 = D_u1_1
+        D_P2_2 = -D_u2_2
+        D_M1_0 = D_u0_0
+        D_M1_3 = -D_u3_3
+        D_M2_1 = D_u1_1
+        D_M2_2 = D_u2_2
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = -D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt14
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt18
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -29364,62 +27606,50 @@ def _quat_to_euler_xzy_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt42
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -29462,56 +27692,20 @@ def _quat_to_euler_xzy_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -29533,21 +27727,13 @@ def _quat_to_euler_xzy_jacobian_py32(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
         D_P1_3 = _K_1_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_1_0
         D_P2_2 = _K_m1_0
-        D_P2_3 = _K_0_0
         D_M1_0 = _K_1_0
-        D_M1_1 = _K_0_0
-        D_M1_2 = _K_0_0
         D_M1_3 = _K_m1_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_1_0
         D_M2_2 = _K_1_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
         D_sP_2 = D_sPr_2
@@ -29563,52 +27749,42 @@ def _quat_to_euler_xzy_jacobian_py32(q0, q1, q2, q3):
         zt15 = _K_2_0*u1
         zt16 = _K_2_0*u2
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u3_0
-        D_P1_1 = D_u0_1 + D_u3_1
-        D_P1_2 = D_u0_2 + D_u3_2
-        D_P1_3 = D_u0_3 + D_u3_3
-        D_P2_0 = D_u1_0 - D_u2_0
-        D_P2_1 = D_u1_1 - D_u2_1
-        D_P2_2 = D_u1_2 - D_u2_2
-        D_P2_3 = D_u1_3 - D_u2_3
-        D_M1_0 = D_u0_0 - D_u3_0
-        D_M1_1 = D_u0_1 - D_u3_1
-        D_M1_2 = D_u0_2 - D_u3_2
-        D_M1_3 = D_u0_3 - D_u3_3
-        D_M2_0 = D_u1_0 + D_u2_0
-        D_M2_1 = D_u1_1 + D_u2_1
-        D_M2_2 = D_u1_2 + D_u2_2
-        D_M2_3 = D_u1_3 + D_u2_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_3 = D_u3_3
+        D_P2_1 = D_u1_1
+        D_P2_2 = -D_u2_2
+        D_M1_0 = D_u0_0
+        D_M1_3 = -D_u3_3
+        D_M2_1 = D_u1_1
+        D_M2_2 = D_u2_2
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = -D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt14
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt18
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -29630,62 +27806,50 @@ def _quat_to_euler_xzy_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt42
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -29701,7 +27865,8 @@ def quat_to_euler_xzy_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -29943,34 +28108,16 @@ def _dcm_to_euler_xzy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -29980,15 +28127,15 @@ def _dcm_to_euler_xzy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -30203,34 +28350,16 @@ def _dcm_to_euler_xzy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -30240,15 +28369,15 @@ def _dcm_to_euler_xzy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -30406,34 +28535,16 @@ def _dcm_to_euler_xzy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -30443,15 +28554,15 @@ def _dcm_to_euler_xzy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -30609,34 +28720,16 @@ def _dcm_to_euler_xzy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -30646,15 +28739,15 @@ def _dcm_to_euler_xzy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -30671,7 +28764,8 @@ def dcm_to_euler_xzy_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -31129,41 +29223,17 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -31173,20 +29243,8 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -31196,20 +29254,8 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -31249,22 +29295,14 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
     D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
@@ -31287,18 +29325,10 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
         D_P1_1[_m] = 1
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
         D_P2_3[_m] = -1
         D_M1_0[_m] = 1
         D_M1_1[_m] = -1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = 1
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
@@ -31312,20 +29342,8 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -31337,52 +29355,42 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
         zt15 = 2*u2_s
         zt16 = 2*u3_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = -zt19
-        zt21 = zt15 + zt16
-        D_P1_0[_m] = D_u0_0_s + D_u1_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u1_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u1_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u1_3_s
-        D_P2_0[_m] = D_u2_0_s - D_u3_0_s
-        D_P2_1[_m] = D_u2_1_s - D_u3_1_s
-        D_P2_2[_m] = D_u2_2_s - D_u3_2_s
-        D_P2_3[_m] = D_u2_3_s - D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u1_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u1_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u1_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u1_3_s
-        D_M2_0[_m] = D_u2_0_s + D_u3_0_s
-        D_M2_1[_m] = D_u2_1_s + D_u3_1_s
-        D_M2_2[_m] = D_u2_2_s + D_u3_2_s
-        D_M2_3[_m] = D_u2_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt14 + D_u2_0_s*zt17 + D_u3_0_s*zt18
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt14 + D_u2_1_s*zt17 + D_u3_1_s*zt18
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt14 + D_u2_2_s*zt17 + D_u3_2_s*zt18
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt14 + D_u2_3_s*zt17 + D_u3_3_s*zt18
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt21 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt21 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt21 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt21 + D_u3_3_s*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_P2_3[_m] = -D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt14
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = -D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = -D_u1_1_s*zt18
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -31420,80 +29428,60 @@ def _quat_to_euler_yxz_jacobian_f64(q0, q1, q2, q3):
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
         D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M1_1_s*zt33 + D_P1_1_s*zt34
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M1_1_s*zt43 + D_P1_1_s*zt42
+        D_r3_2[_m] = D_M2_2_s*zt44 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M2_3_s*zt44 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -31555,41 +29543,17 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -31599,20 +29563,8 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -31622,20 +29574,8 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -31675,22 +29615,14 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
     D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
@@ -31713,18 +29645,10 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
         D_P1_1[_m] = 1
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
         D_P2_3[_m] = -1
         D_M1_0[_m] = 1
         D_M1_1[_m] = -1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = 1
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
@@ -31738,20 +29662,8 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -31763,52 +29675,42 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
         zt15 = 2*u2_s
         zt16 = 2*u3_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = -zt19
-        zt21 = zt15 + zt16
-        D_P1_0[_m] = D_u0_0_s + D_u1_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u1_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u1_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u1_3_s
-        D_P2_0[_m] = D_u2_0_s - D_u3_0_s
-        D_P2_1[_m] = D_u2_1_s - D_u3_1_s
-        D_P2_2[_m] = D_u2_2_s - D_u3_2_s
-        D_P2_3[_m] = D_u2_3_s - D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u1_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u1_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u1_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u1_3_s
-        D_M2_0[_m] = D_u2_0_s + D_u3_0_s
-        D_M2_1[_m] = D_u2_1_s + D_u3_1_s
-        D_M2_2[_m] = D_u2_2_s + D_u3_2_s
-        D_M2_3[_m] = D_u2_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt14 + D_u2_0_s*zt17 + D_u3_0_s*zt18
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt14 + D_u2_1_s*zt17 + D_u3_1_s*zt18
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt14 + D_u2_2_s*zt17 + D_u3_2_s*zt18
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt14 + D_u2_3_s*zt17 + D_u3_3_s*zt18
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt21 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt21 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt21 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt21 + D_u3_3_s*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_P2_3[_m] = -D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt14
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = -D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = -D_u1_1_s*zt18
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -31846,80 +29748,60 @@ def _quat_to_euler_yxz_jacobian_f32(q0, q1, q2, q3):
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
         D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M1_1_s*zt33 + D_P1_1_s*zt34
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M1_1_s*zt43 + D_P1_1_s*zt42
+        D_r3_2[_m] = D_M2_2_s*zt44 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M2_3_s*zt44 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -31962,56 +29844,20 @@ def _quat_to_euler_yxz_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -32034,18 +29880,10 @@ def _quat_to_euler_yxz_jacobian_py(q0, q1, q2, q3):
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
         D_P1_1 = 1
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
         D_P2_2 = 1
         D_P2_3 = -1
         D_M1_0 = 1
         D_M1_1 = -1
-        D_M1_2 = 0
-        D_M1_3 = 0
-        D_M2_0 = 0
-        D_M2_1 = 0
         D_M2_2 = 1
         D_M2_3 = 1
         D_sP_0 = D_sPr_0
@@ -32063,52 +29901,42 @@ def _quat_to_euler_yxz_jacobian_py(q0, q1, q2, q3):
         zt15 = 2*u2
         zt16 = 2*u3
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = -zt19
-        zt21 = zt15 + zt16
-        D_P1_0 = D_u0_0 + D_u1_0
-        D_P1_1 = D_u0_1 + D_u1_1
-        D_P1_2 = D_u0_2 + D_u1_2
-        D_P1_3 = D_u0_3 + D_u1_3
-        D_P2_0 = D_u2_0 - D_u3_0
-        D_P2_1 = D_u2_1 - D_u3_1
-        D_P2_2 = D_u2_2 - D_u3_2
-        D_P2_3 = D_u2_3 - D_u3_3
-        D_M1_0 = D_u0_0 - D_u1_0
-        D_M1_1 = D_u0_1 - D_u1_1
-        D_M1_2 = D_u0_2 - D_u1_2
-        D_M1_3 = D_u0_3 - D_u1_3
-        D_M2_0 = D_u2_0 + D_u3_0
-        D_M2_1 = D_u2_1 + D_u3_1
-        D_M2_2 = D_u2_2 + D_u3_2
-        D_M2_3 = D_u2_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_P2_3 = -D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_1 = -D_u1_1
+        D_M2_2 = D_u2_2
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt14
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = -D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = -D_u1_1*zt18
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = D_u3_3*zt19
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -32130,62 +29958,50 @@ def _quat_to_euler_yxz_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt42
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -32228,56 +30044,20 @@ def _quat_to_euler_yxz_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -32300,18 +30080,10 @@ def _quat_to_euler_yxz_jacobian_py32(q0, q1, q2, q3):
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
         D_P1_1 = _K_1_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
         D_P2_2 = _K_1_0
         D_P2_3 = _K_m1_0
         D_M1_0 = _K_1_0
         D_M1_1 = _K_m1_0
-        D_M1_2 = _K_0_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
         D_M2_2 = _K_1_0
         D_M2_3 = _K_1_0
         D_sP_0 = D_sPr_0
@@ -32329,52 +30101,42 @@ def _quat_to_euler_yxz_jacobian_py32(q0, q1, q2, q3):
         zt15 = _K_2_0*u2
         zt16 = _K_2_0*u3
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = -zt19
-        zt21 = zt15 + zt16
-        D_P1_0 = D_u0_0 + D_u1_0
-        D_P1_1 = D_u0_1 + D_u1_1
-        D_P1_2 = D_u0_2 + D_u1_2
-        D_P1_3 = D_u0_3 + D_u1_3
-        D_P2_0 = D_u2_0 - D_u3_0
-        D_P2_1 = D_u2_1 - D_u3_1
-        D_P2_2 = D_u2_2 - D_u3_2
-        D_P2_3 = D_u2_3 - D_u3_3
-        D_M1_0 = D_u0_0 - D_u1_0
-        D_M1_1 = D_u0_1 - D_u1_1
-        D_M1_2 = D_u0_2 - D_u1_2
-        D_M1_3 = D_u0_3 - D_u1_3
-        D_M2_0 = D_u2_0 + D_u3_0
-        D_M2_1 = D_u2_1 + D_u3_1
-        D_M2_2 = D_u2_2 + D_u3_2
-        D_M2_3 = D_u2_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_P2_3 = -D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_1 = -D_u1_1
+        D_M2_2 = D_u2_2
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt14
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = -D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = -D_u1_1*zt18
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = D_u3_3*zt19
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -32396,62 +30158,50 @@ def _quat_to_euler_yxz_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt42
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -32467,7 +30217,8 @@ def quat_to_euler_yxz_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -32708,34 +30459,16 @@ def _dcm_to_euler_yxz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -32745,15 +30478,15 @@ def _dcm_to_euler_yxz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -32967,34 +30700,16 @@ def _dcm_to_euler_yxz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -33004,15 +30719,15 @@ def _dcm_to_euler_yxz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -33169,34 +30884,16 @@ def _dcm_to_euler_yxz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -33206,15 +30903,15 @@ def _dcm_to_euler_yxz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -33371,34 +31068,16 @@ def _dcm_to_euler_yxz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -33408,15 +31087,15 @@ def _dcm_to_euler_yxz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -33433,7 +31112,8 @@ def dcm_to_euler_yxz_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -33891,41 +31571,17 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -33935,20 +31591,8 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -33958,20 +31602,8 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -34011,24 +31643,16 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
     D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
@@ -34048,21 +31672,13 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
         D_P1_3[_m] = 1
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = -1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = -1
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
         D_sP_2[_m] = D_sPr_2_s
@@ -34074,20 +31690,8 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -34101,50 +31705,40 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt19
-        zt21 = -zt18
-        D_P1_0[_m] = D_u0_0_s + D_u3_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u3_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u3_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u3_3_s
-        D_P2_0[_m] = D_u1_0_s + D_u2_0_s
-        D_P2_1[_m] = D_u1_1_s + D_u2_1_s
-        D_P2_2[_m] = D_u1_2_s + D_u2_2_s
-        D_P2_3[_m] = D_u1_3_s + D_u2_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u3_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u3_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u3_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u3_3_s
-        D_M2_0[_m] = -D_u1_0_s + D_u2_0_s
-        D_M2_1[_m] = -D_u1_1_s + D_u2_1_s
-        D_M2_2[_m] = -D_u1_2_s + D_u2_2_s
-        D_M2_3[_m] = -D_u1_3_s + D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt17 + D_u3_0_s*zt14
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt17 + D_u3_1_s*zt14
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt17 + D_u3_2_s*zt14
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt17 + D_u3_3_s*zt14
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_3[_m] = D_u3_3_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_3[_m] = -D_u3_3_s
+        D_M2_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt14
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt18
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -34181,81 +31775,62 @@ def _quat_to_euler_yzx_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
         D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M1_3_s*zt33 + D_P1_3_s*zt34
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M2_1_s*zt46 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M2_2_s*zt46 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M1_3_s*zt43 + D_P1_3_s*zt44
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -34317,41 +31892,17 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -34361,20 +31912,8 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -34384,20 +31923,8 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -34437,24 +31964,16 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
     D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
@@ -34474,21 +31993,13 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
         D_P1_3[_m] = 1
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = -1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = -1
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
         D_sP_2[_m] = D_sPr_2_s
@@ -34500,20 +32011,8 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -34527,50 +32026,40 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt19
-        zt21 = -zt18
-        D_P1_0[_m] = D_u0_0_s + D_u3_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u3_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u3_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u3_3_s
-        D_P2_0[_m] = D_u1_0_s + D_u2_0_s
-        D_P2_1[_m] = D_u1_1_s + D_u2_1_s
-        D_P2_2[_m] = D_u1_2_s + D_u2_2_s
-        D_P2_3[_m] = D_u1_3_s + D_u2_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u3_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u3_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u3_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u3_3_s
-        D_M2_0[_m] = -D_u1_0_s + D_u2_0_s
-        D_M2_1[_m] = -D_u1_1_s + D_u2_1_s
-        D_M2_2[_m] = -D_u1_2_s + D_u2_2_s
-        D_M2_3[_m] = -D_u1_3_s + D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt17 + D_u3_0_s*zt14
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt17 + D_u3_1_s*zt14
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt17 + D_u3_2_s*zt14
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt17 + D_u3_3_s*zt14
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_3[_m] = D_u3_3_s
+        D_P2_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_3[_m] = -D_u3_3_s
+        D_M2_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = D_u2_2_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt14
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt18
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -34607,81 +32096,62 @@ def _quat_to_euler_yzx_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
         D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M1_3_s*zt33 + D_P1_3_s*zt34
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M2_1_s*zt46 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M2_2_s*zt46 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M1_3_s*zt43 + D_P1_3_s*zt44
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -34724,56 +32194,20 @@ def _quat_to_euler_yzx_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -34795,21 +32229,13 @@ def _quat_to_euler_yzx_jacobian_py(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
         D_P1_3 = 1
-        D_P2_0 = 0
         D_P2_1 = 1
         D_P2_2 = 1
-        D_P2_3 = 0
         D_M1_0 = 1
-        D_M1_1 = 0
-        D_M1_2 = 0
         D_M1_3 = -1
-        D_M2_0 = 0
         D_M2_1 = -1
         D_M2_2 = 1
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
         D_sP_2 = D_sPr_2
@@ -34827,50 +32253,40 @@ def _quat_to_euler_yzx_jacobian_py(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt19
-        zt21 = -zt18
-        D_P1_0 = D_u0_0 + D_u3_0
-        D_P1_1 = D_u0_1 + D_u3_1
-        D_P1_2 = D_u0_2 + D_u3_2
-        D_P1_3 = D_u0_3 + D_u3_3
-        D_P2_0 = D_u1_0 + D_u2_0
-        D_P2_1 = D_u1_1 + D_u2_1
-        D_P2_2 = D_u1_2 + D_u2_2
-        D_P2_3 = D_u1_3 + D_u2_3
-        D_M1_0 = D_u0_0 - D_u3_0
-        D_M1_1 = D_u0_1 - D_u3_1
-        D_M1_2 = D_u0_2 - D_u3_2
-        D_M1_3 = D_u0_3 - D_u3_3
-        D_M2_0 = -D_u1_0 + D_u2_0
-        D_M2_1 = -D_u1_1 + D_u2_1
-        D_M2_2 = -D_u1_2 + D_u2_2
-        D_M2_3 = -D_u1_3 + D_u2_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        D_P1_0 = D_u0_0
+        D_P1_3 = D_u3_3
+        D_P2_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_M1_0 = D_u0_0
+        D_M1_3 = -D_u3_3
+        D_M2_1 = -D_u1_1
+        D_M2_2 = D_u2_2
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt14
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt18
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -34892,62 +32308,51 @@ def _quat_to_euler_yzx_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt44
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -34990,56 +32395,20 @@ def _quat_to_euler_yzx_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -35061,21 +32430,13 @@ def _quat_to_euler_yzx_jacobian_py32(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
         D_P1_3 = _K_1_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_1_0
         D_P2_2 = _K_1_0
-        D_P2_3 = _K_0_0
         D_M1_0 = _K_1_0
-        D_M1_1 = _K_0_0
-        D_M1_2 = _K_0_0
         D_M1_3 = _K_m1_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_m1_0
         D_M2_2 = _K_1_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
         D_sP_2 = D_sPr_2
@@ -35093,50 +32454,40 @@ def _quat_to_euler_yzx_jacobian_py32(q0, q1, q2, q3):
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
         zt19 = zt15 - zt16
-        zt20 = -zt19
-        zt21 = -zt18
-        D_P1_0 = D_u0_0 + D_u3_0
-        D_P1_1 = D_u0_1 + D_u3_1
-        D_P1_2 = D_u0_2 + D_u3_2
-        D_P1_3 = D_u0_3 + D_u3_3
-        D_P2_0 = D_u1_0 + D_u2_0
-        D_P2_1 = D_u1_1 + D_u2_1
-        D_P2_2 = D_u1_2 + D_u2_2
-        D_P2_3 = D_u1_3 + D_u2_3
-        D_M1_0 = D_u0_0 - D_u3_0
-        D_M1_1 = D_u0_1 - D_u3_1
-        D_M1_2 = D_u0_2 - D_u3_2
-        D_M1_3 = D_u0_3 - D_u3_3
-        D_M2_0 = -D_u1_0 + D_u2_0
-        D_M2_1 = -D_u1_1 + D_u2_1
-        D_M2_2 = -D_u1_2 + D_u2_2
-        D_M2_3 = -D_u1_3 + D_u2_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        D_P1_0 = D_u0_0
+        D_P1_3 = D_u3_3
+        D_P2_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_M1_0 = D_u0_0
+        D_M1_3 = -D_u3_3
+        D_M2_1 = -D_u1_1
+        D_M2_2 = D_u2_2
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt14
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt18
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -35158,62 +32509,51 @@ def _quat_to_euler_yzx_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt44
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -35229,7 +32569,8 @@ def quat_to_euler_yzx_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -35470,34 +32811,16 @@ def _dcm_to_euler_yzx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -35507,15 +32830,15 @@ def _dcm_to_euler_yzx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -35729,34 +33052,16 @@ def _dcm_to_euler_yzx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -35766,15 +33071,15 @@ def _dcm_to_euler_yzx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -35931,34 +33236,16 @@ def _dcm_to_euler_yzx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -35968,15 +33255,15 @@ def _dcm_to_euler_yzx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -36133,34 +33420,16 @@ def _dcm_to_euler_yzx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -36170,15 +33439,15 @@ def _dcm_to_euler_yzx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -36195,7 +33464,8 @@ def dcm_to_euler_yzx_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -36656,41 +33926,17 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -36700,20 +33946,8 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -36723,20 +33957,8 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -36776,22 +33998,14 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
     D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
@@ -36814,18 +34028,10 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
         D_P1_1[_m] = 1
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
         D_M1_1[_m] = -1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = -1
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
@@ -36839,20 +34045,8 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -36865,51 +34059,41 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
         zt16 = 2*u3_s
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
-        zt19 = -zt18
-        zt20 = zt15 - zt16
-        zt21 = -zt20
-        D_P1_0[_m] = D_u0_0_s + D_u1_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u1_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u1_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u1_3_s
-        D_P2_0[_m] = D_u2_0_s + D_u3_0_s
-        D_P2_1[_m] = D_u2_1_s + D_u3_1_s
-        D_P2_2[_m] = D_u2_2_s + D_u3_2_s
-        D_P2_3[_m] = D_u2_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u1_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u1_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u1_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u1_3_s
-        D_M2_0[_m] = -D_u2_0_s + D_u3_0_s
-        D_M2_1[_m] = -D_u2_1_s + D_u3_1_s
-        D_M2_2[_m] = -D_u2_2_s + D_u3_2_s
-        D_M2_3[_m] = -D_u2_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt14 + D_u2_0_s*zt17 + D_u3_0_s*zt17
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt14 + D_u2_1_s*zt17 + D_u3_1_s*zt17
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt14 + D_u2_2_s*zt17 + D_u3_2_s*zt17
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt14 + D_u2_3_s*zt17 + D_u3_3_s*zt17
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        zt19 = zt15 - zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = -D_u2_2_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt14
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = -D_u1_1_s*zt18
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -36947,80 +34131,61 @@ def _quat_to_euler_zxy_jacobian_f64(q0, q1, q2, q3):
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
         D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M1_1_s*zt33 + D_P1_1_s*zt34
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M1_1_s*zt43 + D_P1_1_s*zt44
+        D_r3_2[_m] = D_M2_2_s*zt46 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M2_3_s*zt46 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -37082,41 +34247,17 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -37126,20 +34267,8 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -37149,20 +34278,8 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -37202,22 +34319,14 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
     D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
@@ -37240,18 +34349,10 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
         D_P1_1[_m] = 1
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
         D_M1_1[_m] = -1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = -1
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
@@ -37265,20 +34366,8 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -37291,51 +34380,41 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
         zt16 = 2*u3_s
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
-        zt19 = -zt18
-        zt20 = zt15 - zt16
-        zt21 = -zt20
-        D_P1_0[_m] = D_u0_0_s + D_u1_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u1_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u1_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u1_3_s
-        D_P2_0[_m] = D_u2_0_s + D_u3_0_s
-        D_P2_1[_m] = D_u2_1_s + D_u3_1_s
-        D_P2_2[_m] = D_u2_2_s + D_u3_2_s
-        D_P2_3[_m] = D_u2_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u1_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u1_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u1_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u1_3_s
-        D_M2_0[_m] = -D_u2_0_s + D_u3_0_s
-        D_M2_1[_m] = -D_u2_1_s + D_u3_1_s
-        D_M2_2[_m] = -D_u2_2_s + D_u3_2_s
-        D_M2_3[_m] = -D_u2_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt14 + D_u2_0_s*zt17 + D_u3_0_s*zt17
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt14 + D_u2_1_s*zt17 + D_u3_1_s*zt17
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt14 + D_u2_2_s*zt17 + D_u3_2_s*zt17
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt14 + D_u2_3_s*zt17 + D_u3_3_s*zt17
-        D_sM_0[_m] = D_u0_0_s*zt18 + D_u1_0_s*zt19 + D_u2_0_s*zt20 + D_u3_0_s*zt21
-        D_sM_1[_m] = D_u0_1_s*zt18 + D_u1_1_s*zt19 + D_u2_1_s*zt20 + D_u3_1_s*zt21
-        D_sM_2[_m] = D_u0_2_s*zt18 + D_u1_2_s*zt19 + D_u2_2_s*zt20 + D_u3_2_s*zt21
-        D_sM_3[_m] = D_u0_3_s*zt18 + D_u1_3_s*zt19 + D_u2_3_s*zt20 + D_u3_3_s*zt21
+        zt19 = zt15 - zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_1[_m] = D_u1_1_s
+        D_P2_2[_m] = D_u2_2_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_1[_m] = -D_u1_1_s
+        D_M2_2[_m] = -D_u2_2_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt14
+        D_sP_2[_m] = D_u2_2_s*zt17
+        D_sP_3[_m] = D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = -D_u1_1_s*zt18
+        D_sM_2[_m] = D_u2_2_s*zt19
+        D_sM_3[_m] = -D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -37373,80 +34452,61 @@ def _quat_to_euler_zxy_jacobian_f32(q0, q1, q2, q3):
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
         D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1_s*zt47 + P2_s*zt45
-        zt49 = M1_s*zt45 + M2_s*zt47
-        zt50 = -P1_s*zt45 + P2_s*zt44*zt46
-        zt51 = M1_s*zt47 - M2_s*zt45
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt48 + D_M2_0_s*zt50 + D_P1_0_s*zt51 + D_P2_0_s*zt49
-        D_r3_1[_m] = D_M1_1_s*zt48 + D_M2_1_s*zt50 + D_P1_1_s*zt51 + D_P2_1_s*zt49
-        D_r3_2[_m] = D_M1_2_s*zt48 + D_M2_2_s*zt50 + D_P1_2_s*zt51 + D_P2_2_s*zt49
-        D_r3_3[_m] = D_M1_3_s*zt48 + D_M2_3_s*zt50 + D_P1_3_s*zt51 + D_P2_3_s*zt49
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1_s*zt42 + P2_s*zt40
+        zt44 = M1_s*zt42 - M2_s*zt40
+        zt45 = M1_s*zt40 + M2_s*zt42
+        zt46 = -P1_s*zt40 + P2_s*zt39*zt41
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M1_1_s*zt33 + D_P1_1_s*zt34
+        D_r1_2[_m] = D_M2_2_s*zt35 + D_P2_2_s*zt36
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt44
+        D_r3_1[_m] = D_M1_1_s*zt43 + D_P1_1_s*zt44
+        D_r3_2[_m] = D_M2_2_s*zt46 + D_P2_2_s*zt45
+        D_r3_3[_m] = D_M2_3_s*zt46 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -37489,56 +34549,20 @@ def _quat_to_euler_zxy_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -37561,18 +34585,10 @@ def _quat_to_euler_zxy_jacobian_py(q0, q1, q2, q3):
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
         D_P1_1 = 1
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
         D_P2_2 = 1
         D_P2_3 = 1
         D_M1_0 = 1
         D_M1_1 = -1
-        D_M1_2 = 0
-        D_M1_3 = 0
-        D_M2_0 = 0
-        D_M2_1 = 0
         D_M2_2 = -1
         D_M2_3 = 1
         D_sP_0 = D_sPr_0
@@ -37591,51 +34607,41 @@ def _quat_to_euler_zxy_jacobian_py(q0, q1, q2, q3):
         zt16 = 2*u3
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
-        zt19 = -zt18
-        zt20 = zt15 - zt16
-        zt21 = -zt20
-        D_P1_0 = D_u0_0 + D_u1_0
-        D_P1_1 = D_u0_1 + D_u1_1
-        D_P1_2 = D_u0_2 + D_u1_2
-        D_P1_3 = D_u0_3 + D_u1_3
-        D_P2_0 = D_u2_0 + D_u3_0
-        D_P2_1 = D_u2_1 + D_u3_1
-        D_P2_2 = D_u2_2 + D_u3_2
-        D_P2_3 = D_u2_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u1_0
-        D_M1_1 = D_u0_1 - D_u1_1
-        D_M1_2 = D_u0_2 - D_u1_2
-        D_M1_3 = D_u0_3 - D_u1_3
-        D_M2_0 = -D_u2_0 + D_u3_0
-        D_M2_1 = -D_u2_1 + D_u3_1
-        D_M2_2 = -D_u2_2 + D_u3_2
-        D_M2_3 = -D_u2_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        zt19 = zt15 - zt16
+        D_P1_0 = D_u0_0
+        D_P1_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_1 = -D_u1_1
+        D_M2_2 = -D_u2_2
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt14
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = -D_u1_1*zt18
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt19
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -37657,62 +34663,51 @@ def _quat_to_euler_zxy_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt44
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -37755,56 +34750,20 @@ def _quat_to_euler_zxy_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -37827,18 +34786,10 @@ def _quat_to_euler_zxy_jacobian_py32(q0, q1, q2, q3):
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
         D_P1_1 = _K_1_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
         D_P2_2 = _K_1_0
         D_P2_3 = _K_1_0
         D_M1_0 = _K_1_0
         D_M1_1 = _K_m1_0
-        D_M1_2 = _K_0_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
         D_M2_2 = _K_m1_0
         D_M2_3 = _K_1_0
         D_sP_0 = D_sPr_0
@@ -37857,51 +34808,41 @@ def _quat_to_euler_zxy_jacobian_py32(q0, q1, q2, q3):
         zt16 = _K_2_0*u3
         zt17 = zt15 + zt16
         zt18 = zt12 - zt13
-        zt19 = -zt18
-        zt20 = zt15 - zt16
-        zt21 = -zt20
-        D_P1_0 = D_u0_0 + D_u1_0
-        D_P1_1 = D_u0_1 + D_u1_1
-        D_P1_2 = D_u0_2 + D_u1_2
-        D_P1_3 = D_u0_3 + D_u1_3
-        D_P2_0 = D_u2_0 + D_u3_0
-        D_P2_1 = D_u2_1 + D_u3_1
-        D_P2_2 = D_u2_2 + D_u3_2
-        D_P2_3 = D_u2_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u1_0
-        D_M1_1 = D_u0_1 - D_u1_1
-        D_M1_2 = D_u0_2 - D_u1_2
-        D_M1_3 = D_u0_3 - D_u1_3
-        D_M2_0 = -D_u2_0 + D_u3_0
-        D_M2_1 = -D_u2_1 + D_u3_1
-        D_M2_2 = -D_u2_2 + D_u3_2
-        D_M2_3 = -D_u2_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21
+        zt19 = zt15 - zt16
+        D_P1_0 = D_u0_0
+        D_P1_1 = D_u1_1
+        D_P2_2 = D_u2_2
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_1 = -D_u1_1
+        D_M2_2 = -D_u2_2
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt14
+        D_sP_2 = D_u2_2*zt17
+        D_sP_3 = D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = -D_u1_1*zt18
+        D_sM_2 = D_u2_2*zt19
+        D_sM_3 = -D_u3_3*zt19
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -37923,62 +34864,51 @@ def _quat_to_euler_zxy_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = zt42*zt44
-        zt46 = -zt43
-        zt47 = zt44*zt46
-        zt48 = P1*zt47 + P2*zt45
-        zt49 = M1*zt45 + M2*zt47
-        zt50 = -P1*zt45 + P2*zt44*zt46
-        zt51 = M1*zt47 - M2*zt45
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = -zt38
+        zt42 = zt39*zt41
+        zt43 = P1*zt42 + P2*zt40
+        zt44 = M1*zt42 - M2*zt40
+        zt45 = M1*zt40 + M2*zt42
+        zt46 = -P1*zt40 + P2*zt39*zt41
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt44
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -37994,7 +34924,8 @@ def quat_to_euler_zxy_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -38235,34 +35166,16 @@ def _dcm_to_euler_zxy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -38272,15 +35185,15 @@ def _dcm_to_euler_zxy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -38494,34 +35407,16 @@ def _dcm_to_euler_zxy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -38531,15 +35426,15 @@ def _dcm_to_euler_zxy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -38696,34 +35591,16 @@ def _dcm_to_euler_zxy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -38733,15 +35610,15 @@ def _dcm_to_euler_zxy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -38898,34 +35775,16 @@ def _dcm_to_euler_zxy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -38935,15 +35794,15 @@ def _dcm_to_euler_zxy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -38960,7 +35819,8 @@ def dcm_to_euler_zxy_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -39421,41 +36281,17 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -39465,20 +36301,8 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -39488,20 +36312,8 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -39541,23 +36353,15 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
     D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
@@ -39578,20 +36382,12 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
         D_P1_2[_m] = 1
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = -1
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
         D_M1_2[_m] = -1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
@@ -39604,20 +36400,8 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -39629,52 +36413,42 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
         zt15 = 2*u1_s
         zt16 = 2*u3_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u2_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u2_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u2_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u2_3_s
-        D_P2_0[_m] = -D_u1_0_s + D_u3_0_s
-        D_P2_1[_m] = -D_u1_1_s + D_u3_1_s
-        D_P2_2[_m] = -D_u1_2_s + D_u3_2_s
-        D_P2_3[_m] = -D_u1_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u2_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u2_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u2_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u2_3_s
-        D_M2_0[_m] = D_u1_0_s + D_u3_0_s
-        D_M2_1[_m] = D_u1_1_s + D_u3_1_s
-        D_M2_2[_m] = D_u1_2_s + D_u3_2_s
-        D_M2_3[_m] = D_u1_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt14 + D_u3_0_s*zt18
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt14 + D_u3_1_s*zt18
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt14 + D_u3_2_s*zt18
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt14 + D_u3_3_s*zt18
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt21 + D_u3_0_s*zt20
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt21 + D_u3_1_s*zt20
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt21 + D_u3_2_s*zt20
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt21 + D_u3_3_s*zt20
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_2[_m] = D_u2_2_s
+        D_P2_1[_m] = -D_u1_1_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_2[_m] = -D_u2_2_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt14
+        D_sP_3[_m] = -D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt18
+        D_sM_3[_m] = D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -39711,81 +36485,61 @@ def _quat_to_euler_zyx_jacobian_f64(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
         D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M1_2_s*zt33 + D_P1_2_s*zt34
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M2_1_s*zt44 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M1_2_s*zt43 + D_P1_2_s*zt42
+        D_r3_3[_m] = D_M2_3_s*zt44 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -39847,41 +36601,17 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt5
         u2[_m] = q2_s*zt5
         u3[_m] = q3_s*zt5
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -39891,20 +36621,8 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt6 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt6
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt6
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt6
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt6
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -39914,20 +36632,8 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt7 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt7
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt7
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt7
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt7
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -39967,23 +36673,15 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = zt11
         sP[_m] = (zt8*zt8) + (zt9*zt9)
         sM[_m] = (zt10*zt10) + (zt11*zt11)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
     D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
     D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
@@ -40004,20 +36702,12 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         D_sPr_2_s = D_sPr_2[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
         D_P1_2[_m] = 1
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = -1
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
         D_M1_0[_m] = 1
-        D_M1_1[_m] = 0
         D_M1_2[_m] = -1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
@@ -40030,20 +36720,8 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
@@ -40055,52 +36733,42 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
         zt15 = 2*u1_s
         zt16 = 2*u3_s
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0[_m] = D_u0_0_s + D_u2_0_s
-        D_P1_1[_m] = D_u0_1_s + D_u2_1_s
-        D_P1_2[_m] = D_u0_2_s + D_u2_2_s
-        D_P1_3[_m] = D_u0_3_s + D_u2_3_s
-        D_P2_0[_m] = -D_u1_0_s + D_u3_0_s
-        D_P2_1[_m] = -D_u1_1_s + D_u3_1_s
-        D_P2_2[_m] = -D_u1_2_s + D_u3_2_s
-        D_P2_3[_m] = -D_u1_3_s + D_u3_3_s
-        D_M1_0[_m] = D_u0_0_s - D_u2_0_s
-        D_M1_1[_m] = D_u0_1_s - D_u2_1_s
-        D_M1_2[_m] = D_u0_2_s - D_u2_2_s
-        D_M1_3[_m] = D_u0_3_s - D_u2_3_s
-        D_M2_0[_m] = D_u1_0_s + D_u3_0_s
-        D_M2_1[_m] = D_u1_1_s + D_u3_1_s
-        D_M2_2[_m] = D_u1_2_s + D_u3_2_s
-        D_M2_3[_m] = D_u1_3_s + D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt14 + D_u1_0_s*zt17 + D_u2_0_s*zt14 + D_u3_0_s*zt18
-        D_sP_1[_m] = D_u0_1_s*zt14 + D_u1_1_s*zt17 + D_u2_1_s*zt14 + D_u3_1_s*zt18
-        D_sP_2[_m] = D_u0_2_s*zt14 + D_u1_2_s*zt17 + D_u2_2_s*zt14 + D_u3_2_s*zt18
-        D_sP_3[_m] = D_u0_3_s*zt14 + D_u1_3_s*zt17 + D_u2_3_s*zt14 + D_u3_3_s*zt18
-        D_sM_0[_m] = D_u0_0_s*zt19 + D_u1_0_s*zt20 + D_u2_0_s*zt21 + D_u3_0_s*zt20
-        D_sM_1[_m] = D_u0_1_s*zt19 + D_u1_1_s*zt20 + D_u2_1_s*zt21 + D_u3_1_s*zt20
-        D_sM_2[_m] = D_u0_2_s*zt19 + D_u1_2_s*zt20 + D_u2_2_s*zt21 + D_u3_2_s*zt20
-        D_sM_3[_m] = D_u0_3_s*zt19 + D_u1_3_s*zt20 + D_u2_3_s*zt21 + D_u3_3_s*zt20
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0[_m] = D_u0_0_s
+        D_P1_2[_m] = D_u2_2_s
+        D_P2_1[_m] = -D_u1_1_s
+        D_P2_3[_m] = D_u3_3_s
+        D_M1_0[_m] = D_u0_0_s
+        D_M1_2[_m] = -D_u2_2_s
+        D_M2_1[_m] = D_u1_1_s
+        D_M2_3[_m] = D_u3_3_s
+        D_sP_0[_m] = D_u0_0_s*zt14
+        D_sP_1[_m] = D_u1_1_s*zt17
+        D_sP_2[_m] = D_u2_2_s*zt14
+        D_sP_3[_m] = -D_u3_3_s*zt17
+        D_sM_0[_m] = D_u0_0_s*zt18
+        D_sM_1[_m] = D_u1_1_s*zt19
+        D_sM_2[_m] = -D_u2_2_s*zt18
+        D_sM_3[_m] = D_u3_3_s*zt19
     nP = np.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -40137,81 +36805,61 @@ def _quat_to_euler_zyx_jacobian_f32(q0, q1, q2, q3):
     _m = _arm[2]  # regular
     if _m is not None:
         D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
         D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt26 = M1_s*P1_s
-        zt27 = M2_s*P2_s
-        zt28 = zt26 - zt27
-        zt29 = M1_s*P2_s
-        zt30 = M2_s*P1_s
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2_s*zt32
-        zt34 = -zt31
-        zt35 = P1_s*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2_s*zt32
-        zt38 = M1_s*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1_s*zt44
-        zt46 = P2_s*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1_s*zt43*zt44 + M2_s*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1_s*zt48 + M2_s*zt43*zt44
-        D_r1_0[_m] = D_M1_0_s*zt36 + D_M2_0_s*zt40 + D_P1_0_s*zt39 + D_P2_0_s*zt41
-        D_r1_1[_m] = D_M1_1_s*zt36 + D_M2_1_s*zt40 + D_P1_1_s*zt39 + D_P2_1_s*zt41
-        D_r1_2[_m] = D_M1_2_s*zt36 + D_M2_2_s*zt40 + D_P1_2_s*zt39 + D_P2_2_s*zt41
-        D_r1_3[_m] = D_M1_3_s*zt36 + D_M2_3_s*zt40 + D_P1_3_s*zt39 + D_P2_3_s*zt41
-        D_r3_0[_m] = D_M1_0_s*zt50 + D_M2_0_s*zt47 + D_P1_0_s*zt49 + D_P2_0_s*zt51
-        D_r3_1[_m] = D_M1_1_s*zt50 + D_M2_1_s*zt47 + D_P1_1_s*zt49 + D_P2_1_s*zt51
-        D_r3_2[_m] = D_M1_2_s*zt50 + D_M2_2_s*zt47 + D_P1_2_s*zt49 + D_P2_2_s*zt51
-        D_r3_3[_m] = D_M1_3_s*zt50 + D_M2_3_s*zt47 + D_P1_3_s*zt49 + D_P2_3_s*zt51
+        zt24 = M1_s*P2_s
+        zt25 = M2_s*P1_s
+        zt26 = zt24 + zt25
+        zt27 = M1_s*P1_s
+        zt28 = M2_s*P2_s
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1_s*zt32 + P2_s*zt31
+        zt34 = M1_s*zt32 + M2_s*zt31
+        zt35 = P1_s*zt31 - P2_s*zt32
+        zt36 = M1_s*zt31 - M2_s*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1_s*zt41 + M2_s*zt40
+        zt43 = P1_s*zt41 - P2_s*zt40
+        zt44 = P1_s*zt40 + P2_s*zt41
+        zt45 = -M1_s*zt40 + M2_s*zt38*zt39
+        D_r1_0[_m] = D_M1_0_s*zt33 + D_P1_0_s*zt34
+        D_r1_1[_m] = D_M2_1_s*zt35 + D_P2_1_s*zt36
+        D_r1_2[_m] = D_M1_2_s*zt33 + D_P1_2_s*zt34
+        D_r1_3[_m] = D_M2_3_s*zt35 + D_P2_3_s*zt36
+        D_r3_0[_m] = D_M1_0_s*zt43 + D_P1_0_s*zt42
+        D_r3_1[_m] = D_M2_1_s*zt44 + D_P2_1_s*zt45
+        D_r3_2[_m] = D_M1_2_s*zt43 + D_P1_2_s*zt42
+        D_r3_3[_m] = D_M2_3_s*zt44 + D_P2_3_s*zt45
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -40254,56 +36902,20 @@ def _quat_to_euler_zyx_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt6 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt6
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt6
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt6
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt7
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt7
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt7
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -40325,20 +36937,12 @@ def _quat_to_euler_zyx_jacobian_py(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
         D_P1_2 = 1
-        D_P1_3 = 0
-        D_P2_0 = 0
         D_P2_1 = -1
-        D_P2_2 = 0
         D_P2_3 = 1
         D_M1_0 = 1
-        D_M1_1 = 0
         D_M1_2 = -1
-        D_M1_3 = 0
-        D_M2_0 = 0
         D_M2_1 = 1
-        D_M2_2 = 0
         D_M2_3 = 1
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
@@ -40355,52 +36959,42 @@ def _quat_to_euler_zyx_jacobian_py(q0, q1, q2, q3):
         zt15 = 2*u1
         zt16 = 2*u3
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u2_0
-        D_P1_1 = D_u0_1 + D_u2_1
-        D_P1_2 = D_u0_2 + D_u2_2
-        D_P1_3 = D_u0_3 + D_u2_3
-        D_P2_0 = -D_u1_0 + D_u3_0
-        D_P2_1 = -D_u1_1 + D_u3_1
-        D_P2_2 = -D_u1_2 + D_u3_2
-        D_P2_3 = -D_u1_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u2_0
-        D_M1_1 = D_u0_1 - D_u2_1
-        D_M1_2 = D_u0_2 - D_u2_2
-        D_M1_3 = D_u0_3 - D_u2_3
-        D_M2_0 = D_u1_0 + D_u3_0
-        D_M2_1 = D_u1_1 + D_u3_1
-        D_M2_2 = D_u1_2 + D_u3_2
-        D_M2_3 = D_u1_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_2 = D_u2_2
+        D_P2_1 = -D_u1_1
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_2 = -D_u2_2
+        D_M2_1 = D_u1_1
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt14
+        D_sP_3 = -D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt18
+        D_sM_3 = D_u3_3*zt19
     nP = math.sqrt(sP)
-    zt22 = 0.5*nP/sP
+    zt20 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt23 = 0.5*nM/sM
-    zt24 = (1/(((nM*nM) + (nP*nP))))
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = 0.5*nM/sM
+    zt22 = (1/(((nM*nM) + (nP*nP))))
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -40422,62 +37016,50 @@ def _quat_to_euler_zyx_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (1/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (1/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (1/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (1/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt42
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -40520,56 +37102,20 @@ def _quat_to_euler_zyx_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt5
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt6 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt6
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt6
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt6
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt6
     else:  # huge (also NaN, inf): x / m
         zt7 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt7
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt7
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt7
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt7
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -40591,20 +37137,12 @@ def _quat_to_euler_zyx_jacobian_py32(q0, q1, q2, q3):
         sM = (zt10*zt10) + (zt11*zt11)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
         D_P1_2 = _K_1_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_m1_0
-        D_P2_2 = _K_0_0
         D_P2_3 = _K_1_0
         D_M1_0 = _K_1_0
-        D_M1_1 = _K_0_0
         D_M1_2 = _K_m1_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_1_0
-        D_M2_2 = _K_0_0
         D_M2_3 = _K_1_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
@@ -40621,52 +37159,42 @@ def _quat_to_euler_zyx_jacobian_py32(q0, q1, q2, q3):
         zt15 = _K_2_0*u1
         zt16 = _K_2_0*u3
         zt17 = zt15 - zt16
-        zt18 = -zt17
-        zt19 = zt12 - zt13
-        zt20 = zt15 + zt16
-        zt21 = -zt19
-        D_P1_0 = D_u0_0 + D_u2_0
-        D_P1_1 = D_u0_1 + D_u2_1
-        D_P1_2 = D_u0_2 + D_u2_2
-        D_P1_3 = D_u0_3 + D_u2_3
-        D_P2_0 = -D_u1_0 + D_u3_0
-        D_P2_1 = -D_u1_1 + D_u3_1
-        D_P2_2 = -D_u1_2 + D_u3_2
-        D_P2_3 = -D_u1_3 + D_u3_3
-        D_M1_0 = D_u0_0 - D_u2_0
-        D_M1_1 = D_u0_1 - D_u2_1
-        D_M1_2 = D_u0_2 - D_u2_2
-        D_M1_3 = D_u0_3 - D_u2_3
-        D_M2_0 = D_u1_0 + D_u3_0
-        D_M2_1 = D_u1_1 + D_u3_1
-        D_M2_2 = D_u1_2 + D_u3_2
-        D_M2_3 = D_u1_3 + D_u3_3
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20
+        zt18 = zt12 - zt13
+        zt19 = zt15 + zt16
+        D_P1_0 = D_u0_0
+        D_P1_2 = D_u2_2
+        D_P2_1 = -D_u1_1
+        D_P2_3 = D_u3_3
+        D_M1_0 = D_u0_0
+        D_M1_2 = -D_u2_2
+        D_M2_1 = D_u1_1
+        D_M2_3 = D_u3_3
+        D_sP_0 = D_u0_0*zt14
+        D_sP_1 = D_u1_1*zt17
+        D_sP_2 = D_u2_2*zt14
+        D_sP_3 = -D_u3_3*zt17
+        D_sM_0 = D_u0_0*zt18
+        D_sM_1 = D_u1_1*zt19
+        D_sM_2 = -D_u2_2*zt18
+        D_sM_3 = D_u3_3*zt19
     nP = _f32(math.sqrt(sP))
-    zt22 = _K_0_5*nP/sP
+    zt20 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt23 = _K_0_5*nM/sM
-    zt24 = (_K_1_0/(((nM*nM) + (nP*nP))))
-    zt25 = _K_2_0*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + _K_2_0*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + _K_2_0*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + _K_2_0*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + _K_2_0*D_nP_3*nM*zt24
+    zt21 = _K_0_5*nM/sM
+    zt22 = (_K_1_0/(((nM*nM) + (nP*nP))))
+    zt23 = _K_2_0*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + _K_2_0*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + _K_2_0*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + _K_2_0*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + _K_2_0*D_nP_3*nM*zt22
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -40688,62 +37216,50 @@ def _quat_to_euler_zyx_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt26 = M1*P1
-        zt27 = M2*P2
-        zt28 = zt26 - zt27
-        zt29 = M1*P2
-        zt30 = M2*P1
-        zt31 = zt29 + zt30
-        zt32 = (_K_1_0/(((zt28*zt28) + (zt31*zt31))))
-        zt33 = P2*zt32
-        zt34 = -zt31
-        zt35 = P1*zt32
-        zt36 = zt28*zt33 + zt34*zt35
-        zt37 = M2*zt32
-        zt38 = M1*zt32
-        zt39 = zt28*zt37 + zt34*zt38
-        zt40 = zt28*zt35 - zt33*zt34
-        zt41 = zt28*zt38 - zt34*zt37
-        zt42 = zt26 + zt27
-        zt43 = zt29 - zt30
-        zt44 = (_K_1_0/(((zt42*zt42) + (zt43*zt43))))
-        zt45 = P1*zt44
-        zt46 = P2*zt44
-        zt47 = zt42*zt45 + zt43*zt46
-        zt48 = zt42*zt44
-        zt49 = M1*zt43*zt44 + M2*zt48
-        zt50 = -zt42*zt46 + zt43*zt45
-        zt51 = -M1*zt48 + M2*zt43*zt44
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51
+        zt24 = M1*P2
+        zt25 = M2*P1
+        zt26 = zt24 + zt25
+        zt27 = M1*P1
+        zt28 = M2*P2
+        zt29 = zt27 - zt28
+        zt30 = (_K_1_0/(((zt26*zt26) + (zt29*zt29))))
+        zt31 = zt29*zt30
+        zt32 = -zt26*zt30
+        zt33 = P1*zt32 + P2*zt31
+        zt34 = M1*zt32 + M2*zt31
+        zt35 = P1*zt31 - P2*zt32
+        zt36 = M1*zt31 - M2*zt32
+        zt37 = zt27 + zt28
+        zt38 = zt24 - zt25
+        zt39 = (_K_1_0/(((zt37*zt37) + (zt38*zt38))))
+        zt40 = zt37*zt39
+        zt41 = zt38*zt39
+        zt42 = M1*zt41 + M2*zt40
+        zt43 = P1*zt41 - P2*zt40
+        zt44 = P1*zt40 + P2*zt41
+        zt45 = -M1*zt40 + M2*zt38*zt39
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt42
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -40759,7 +37275,8 @@ def quat_to_euler_zyx_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -41000,34 +37517,16 @@ def _dcm_to_euler_zyx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -41037,15 +37536,15 @@ def _dcm_to_euler_zyx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -41259,34 +37758,16 @@ def _dcm_to_euler_zyx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -41296,15 +37777,15 @@ def _dcm_to_euler_zyx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -41461,34 +37942,16 @@ def _dcm_to_euler_zyx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -41498,15 +37961,15 @@ def _dcm_to_euler_zyx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -41663,34 +38126,16 @@ def _dcm_to_euler_zyx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -41700,15 +38145,15 @@ def _dcm_to_euler_zyx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -41725,7 +38170,8 @@ def dcm_to_euler_zyx_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -42169,41 +38615,17 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -42213,20 +38635,8 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -42236,20 +38646,8 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -42285,30 +38683,14 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = u3_s
         sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
         sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_1, D_M1_2, D_M2_3, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
-    D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
@@ -42318,98 +38700,46 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_1_s = D_sPr_1[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
         D_M1_2[_m] = 1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
-        D_M2_2[_m] = 0
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
-        D_sP_2[_m] = 0
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
-        D_sM_1[_m] = 0
         D_sM_2[_m] = D_sMr_2_s
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u1_0_s
         D_P2_1[_m] = D_u1_1_s
-        D_P2_2[_m] = D_u1_2_s
-        D_P2_3[_m] = D_u1_3_s
-        D_M1_0[_m] = D_u2_0_s
-        D_M1_1[_m] = D_u2_1_s
         D_M1_2[_m] = D_u2_2_s
-        D_M1_3[_m] = D_u2_3_s
-        D_M2_0[_m] = D_u3_0_s
-        D_M2_1[_m] = D_u3_1_s
-        D_M2_2[_m] = D_u3_2_s
         D_M2_3[_m] = D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5
-        D_sM_0[_m] = D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -42445,82 +38775,55 @@ def _quat_to_euler_xyx_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P1_s
+        zt10 = M2_s*P2_s
+        zt11 = -zt10 + zt9
+        zt12 = M1_s*P2_s
+        zt13 = M2_s*P1_s
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2_s*zt15
+        zt17 = -zt14
+        zt18 = M1_s*zt15
+        zt19 = P2_s*zt15
+        zt20 = P1_s*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1_s*zt24
+        zt26 = M2_s*zt24
+        zt27 = zt23*zt24
+        D_r1_0[_m] = D_P1_0_s*(zt11*zt16 + zt17*zt18)
+        D_r1_1[_m] = D_P2_1_s*(zt11*zt18 - zt16*zt17)
+        D_r1_2[_m] = D_M1_2_s*(zt11*zt19 + zt17*zt20)
+        D_r1_3[_m] = D_M2_3_s*(zt11*zt20 - zt17*zt19)
+        D_r3_0[_m] = D_P1_0_s*(zt22*zt25 - zt23*zt26)
+        D_r3_1[_m] = D_P2_1_s*(zt22*zt26 + zt23*zt25)
+        D_r3_2[_m] = D_M1_2_s*(P1_s*zt22*zt24 + P2_s*zt27)
+        D_r3_3[_m] = D_M2_3_s*(-P1_s*zt27 + P2_s*zt22*zt24)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -42574,41 +38877,17 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -42618,20 +38897,8 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -42641,20 +38908,8 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -42690,30 +38945,14 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = u3_s
         sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
         sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_1, D_M1_2, D_M2_3, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
-    D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
@@ -42723,98 +38962,46 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_1_s = D_sPr_1[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
         D_M1_2[_m] = 1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
-        D_M2_2[_m] = 0
         D_M2_3[_m] = 1
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
-        D_sP_2[_m] = 0
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
-        D_sM_1[_m] = 0
         D_sM_2[_m] = D_sMr_2_s
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u1_0_s
         D_P2_1[_m] = D_u1_1_s
-        D_P2_2[_m] = D_u1_2_s
-        D_P2_3[_m] = D_u1_3_s
-        D_M1_0[_m] = D_u2_0_s
-        D_M1_1[_m] = D_u2_1_s
         D_M1_2[_m] = D_u2_2_s
-        D_M1_3[_m] = D_u2_3_s
-        D_M2_0[_m] = D_u3_0_s
-        D_M2_1[_m] = D_u3_1_s
-        D_M2_2[_m] = D_u3_2_s
         D_M2_3[_m] = D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5
-        D_sM_0[_m] = D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -42850,82 +39037,55 @@ def _quat_to_euler_xyx_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P1_s
+        zt10 = M2_s*P2_s
+        zt11 = -zt10 + zt9
+        zt12 = M1_s*P2_s
+        zt13 = M2_s*P1_s
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2_s*zt15
+        zt17 = -zt14
+        zt18 = M1_s*zt15
+        zt19 = P2_s*zt15
+        zt20 = P1_s*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1_s*zt24
+        zt26 = M2_s*zt24
+        zt27 = zt23*zt24
+        D_r1_0[_m] = D_P1_0_s*(zt11*zt16 + zt17*zt18)
+        D_r1_1[_m] = D_P2_1_s*(zt11*zt18 - zt16*zt17)
+        D_r1_2[_m] = D_M1_2_s*(zt11*zt19 + zt17*zt20)
+        D_r1_3[_m] = D_M2_3_s*(zt11*zt20 - zt17*zt19)
+        D_r3_0[_m] = D_P1_0_s*(zt22*zt25 - zt23*zt26)
+        D_r3_1[_m] = D_P2_1_s*(zt22*zt26 + zt23*zt25)
+        D_r3_2[_m] = D_M1_2_s*(P1_s*zt22*zt24 + P2_s*zt27)
+        D_r3_3[_m] = D_M2_3_s*(-P1_s*zt27 + P2_s*zt22*zt24)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -42960,56 +39120,20 @@ def _quat_to_euler_xyx_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -43027,77 +39151,37 @@ def _quat_to_euler_xyx_jacobian_py(q0, q1, q2, q3):
         sM = (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
         D_P2_1 = 1
-        D_P2_2 = 0
-        D_P2_3 = 0
-        D_M1_0 = 0
-        D_M1_1 = 0
         D_M1_2 = 1
-        D_M1_3 = 0
-        D_M2_0 = 0
-        D_M2_1 = 0
-        D_M2_2 = 0
         D_M2_3 = 1
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
-        D_sP_2 = 0
-        D_sP_3 = 0
-        D_sM_0 = 0
-        D_sM_1 = 0
         D_sM_2 = D_sMr_2
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u1
-        zt6 = 2*u2
-        zt7 = 2*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u1_0
         D_P2_1 = D_u1_1
-        D_P2_2 = D_u1_2
-        D_P2_3 = D_u1_3
-        D_M1_0 = D_u2_0
-        D_M1_1 = D_u2_1
         D_M1_2 = D_u2_2
-        D_M1_3 = D_u2_3
-        D_M2_0 = D_u3_0
-        D_M2_1 = D_u3_1
-        D_M2_2 = D_u3_2
         D_M2_3 = D_u3_3
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_1 = 2*D_u1_1*u1
+        D_sM_2 = 2*D_u2_2*u2
+        D_sM_3 = 2*D_u3_3*u3
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -43119,62 +39203,47 @@ def _quat_to_euler_xyx_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P1
+        zt10 = M2*P2
+        zt11 = -zt10 + zt9
+        zt12 = M1*P2
+        zt13 = M2*P1
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2*zt15
+        zt17 = -zt14
+        zt18 = M1*zt15
+        zt19 = P2*zt15
+        zt20 = P1*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1*zt24
+        zt26 = M2*zt24
+        zt27 = zt23*zt24
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18)
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17)
+        D_r1_2 = D_M1_2*(zt11*zt19 + zt17*zt20)
+        D_r1_3 = D_M2_3*(zt11*zt20 - zt17*zt19)
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26)
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25)
+        D_r3_2 = D_M1_2*(P1*zt22*zt24 + P2*zt27)
+        D_r3_3 = D_M2_3*(-P1*zt27 + P2*zt22*zt24)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -43209,56 +39278,20 @@ def _quat_to_euler_xyx_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -43276,77 +39309,37 @@ def _quat_to_euler_xyx_jacobian_py32(q0, q1, q2, q3):
         sM = (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_1_0
-        D_P2_2 = _K_0_0
-        D_P2_3 = _K_0_0
-        D_M1_0 = _K_0_0
-        D_M1_1 = _K_0_0
         D_M1_2 = _K_1_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
-        D_M2_2 = _K_0_0
         D_M2_3 = _K_1_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
-        D_sP_2 = _K_0_0
-        D_sP_3 = _K_0_0
-        D_sM_0 = _K_0_0
-        D_sM_1 = _K_0_0
         D_sM_2 = D_sMr_2
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u1
-        zt6 = _K_2_0*u2
-        zt7 = _K_2_0*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u1_0
         D_P2_1 = D_u1_1
-        D_P2_2 = D_u1_2
-        D_P2_3 = D_u1_3
-        D_M1_0 = D_u2_0
-        D_M1_1 = D_u2_1
         D_M1_2 = D_u2_2
-        D_M1_3 = D_u2_3
-        D_M2_0 = D_u3_0
-        D_M2_1 = D_u3_1
-        D_M2_2 = D_u3_2
         D_M2_3 = D_u3_3
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_1 = _K_2_0*D_u1_1*u1
+        D_sM_2 = _K_2_0*D_u2_2*u2
+        D_sM_3 = _K_2_0*D_u3_3*u3
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -43368,62 +39361,47 @@ def _quat_to_euler_xyx_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P1
+        zt10 = M2*P2
+        zt11 = -zt10 + zt9
+        zt12 = M1*P2
+        zt13 = M2*P1
+        zt14 = zt12 + zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2*zt15
+        zt17 = -zt14
+        zt18 = M1*zt15
+        zt19 = P2*zt15
+        zt20 = P1*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (_K_1_0/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1*zt24
+        zt26 = M2*zt24
+        zt27 = zt23*zt24
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18)
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17)
+        D_r1_2 = D_M1_2*(zt11*zt19 + zt17*zt20)
+        D_r1_3 = D_M2_3*(zt11*zt20 - zt17*zt19)
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26)
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25)
+        D_r3_2 = D_M1_2*(P1*zt22*zt24 + P2*zt27)
+        D_r3_3 = D_M2_3*(-P1*zt27 + P2*zt22*zt24)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -43439,7 +39417,8 @@ def quat_to_euler_xyx_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -43680,34 +39659,16 @@ def _dcm_to_euler_xyx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -43717,15 +39678,15 @@ def _dcm_to_euler_xyx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -43939,34 +39900,16 @@ def _dcm_to_euler_xyx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -43976,15 +39919,15 @@ def _dcm_to_euler_xyx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -44141,34 +40084,16 @@ def _dcm_to_euler_xyx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -44178,15 +40103,15 @@ def _dcm_to_euler_xyx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -44343,34 +40268,16 @@ def _dcm_to_euler_xyx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -44380,15 +40287,15 @@ def _dcm_to_euler_xyx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -44405,7 +40312,8 @@ def dcm_to_euler_xyx_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -44849,41 +40757,17 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -44893,20 +40777,8 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -44916,20 +40788,8 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -44965,30 +40825,14 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = -u2_s
         sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
         sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_1, D_M1_3, D_M2_2, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
-    D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
@@ -44998,98 +40842,46 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_1_s = D_sPr_1[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = 1
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = -1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
-        D_sP_2[_m] = 0
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
-        D_sM_1[_m] = 0
         D_sM_2[_m] = D_sMr_2_s
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u1_0_s
         D_P2_1[_m] = D_u1_1_s
-        D_P2_2[_m] = D_u1_2_s
-        D_P2_3[_m] = D_u1_3_s
-        D_M1_0[_m] = D_u3_0_s
-        D_M1_1[_m] = D_u3_1_s
-        D_M1_2[_m] = D_u3_2_s
         D_M1_3[_m] = D_u3_3_s
-        D_M2_0[_m] = -D_u2_0_s
-        D_M2_1[_m] = -D_u2_1_s
         D_M2_2[_m] = -D_u2_2_s
-        D_M2_3[_m] = -D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5
-        D_sM_0[_m] = D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -45125,82 +40917,55 @@ def _quat_to_euler_xzx_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P1_s
+        zt10 = M2_s*P2_s
+        zt11 = -zt10 + zt9
+        zt12 = M1_s*P2_s
+        zt13 = M2_s*P1_s
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2_s*zt15
+        zt17 = -zt14
+        zt18 = M1_s*zt15
+        zt19 = P1_s*zt15
+        zt20 = P2_s*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1_s*zt24
+        zt26 = M2_s*zt24
+        zt27 = zt23*zt24
+        D_r1_0[_m] = D_P1_0_s*(zt11*zt16 + zt17*zt18)
+        D_r1_1[_m] = D_P2_1_s*(zt11*zt18 - zt16*zt17)
+        D_r1_2[_m] = D_M2_2_s*(zt11*zt19 - zt17*zt20)
+        D_r1_3[_m] = D_M1_3_s*(zt11*zt20 + zt17*zt19)
+        D_r3_0[_m] = D_P1_0_s*(zt22*zt25 - zt23*zt26)
+        D_r3_1[_m] = D_P2_1_s*(zt22*zt26 + zt23*zt25)
+        D_r3_2[_m] = D_M2_2_s*(-P1_s*zt27 + P2_s*zt22*zt24)
+        D_r3_3[_m] = D_M1_3_s*(P1_s*zt22*zt24 + P2_s*zt27)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -45254,41 +41019,17 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -45298,20 +41039,8 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -45321,20 +41050,8 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -45370,30 +41087,14 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = -u2_s
         sP[_m] = (u0_s*u0_s) + (u1_s*u1_s)
         sM[_m] = (u2_s*u2_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_1, D_M1_3, D_M2_2, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
     D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
     D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
-    D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
@@ -45403,98 +41104,46 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_1_s = D_sPr_1[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
         D_P2_1[_m] = 1
-        D_P2_2[_m] = 0
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = 1
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = -1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
         D_sP_1[_m] = D_sPr_1_s
-        D_sP_2[_m] = 0
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
-        D_sM_1[_m] = 0
         D_sM_2[_m] = D_sMr_2_s
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u1_s
-        zt6 = 2*u2_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u1_0_s
         D_P2_1[_m] = D_u1_1_s
-        D_P2_2[_m] = D_u1_2_s
-        D_P2_3[_m] = D_u1_3_s
-        D_M1_0[_m] = D_u3_0_s
-        D_M1_1[_m] = D_u3_1_s
-        D_M1_2[_m] = D_u3_2_s
         D_M1_3[_m] = D_u3_3_s
-        D_M2_0[_m] = -D_u2_0_s
-        D_M2_1[_m] = -D_u2_1_s
         D_M2_2[_m] = -D_u2_2_s
-        D_M2_3[_m] = -D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u1_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u1_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u1_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u1_3_s*zt5
-        D_sM_0[_m] = D_u2_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u2_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u2_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u2_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -45530,82 +41179,55 @@ def _quat_to_euler_xzx_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
         D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P1_s
+        zt10 = M2_s*P2_s
+        zt11 = -zt10 + zt9
+        zt12 = M1_s*P2_s
+        zt13 = M2_s*P1_s
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2_s*zt15
+        zt17 = -zt14
+        zt18 = M1_s*zt15
+        zt19 = P1_s*zt15
+        zt20 = P2_s*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1_s*zt24
+        zt26 = M2_s*zt24
+        zt27 = zt23*zt24
+        D_r1_0[_m] = D_P1_0_s*(zt11*zt16 + zt17*zt18)
+        D_r1_1[_m] = D_P2_1_s*(zt11*zt18 - zt16*zt17)
+        D_r1_2[_m] = D_M2_2_s*(zt11*zt19 - zt17*zt20)
+        D_r1_3[_m] = D_M1_3_s*(zt11*zt20 + zt17*zt19)
+        D_r3_0[_m] = D_P1_0_s*(zt22*zt25 - zt23*zt26)
+        D_r3_1[_m] = D_P2_1_s*(zt22*zt26 + zt23*zt25)
+        D_r3_2[_m] = D_M2_2_s*(-P1_s*zt27 + P2_s*zt22*zt24)
+        D_r3_3[_m] = D_M1_3_s*(P1_s*zt22*zt24 + P2_s*zt27)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -45640,56 +41262,20 @@ def _quat_to_euler_xzx_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -45707,77 +41293,37 @@ def _quat_to_euler_xzx_jacobian_py(q0, q1, q2, q3):
         sM = (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
         D_P2_1 = 1
-        D_P2_2 = 0
-        D_P2_3 = 0
-        D_M1_0 = 0
-        D_M1_1 = 0
-        D_M1_2 = 0
         D_M1_3 = 1
-        D_M2_0 = 0
-        D_M2_1 = 0
         D_M2_2 = -1
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
-        D_sP_2 = 0
-        D_sP_3 = 0
-        D_sM_0 = 0
-        D_sM_1 = 0
         D_sM_2 = D_sMr_2
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u1
-        zt6 = 2*u2
-        zt7 = 2*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u1_0
         D_P2_1 = D_u1_1
-        D_P2_2 = D_u1_2
-        D_P2_3 = D_u1_3
-        D_M1_0 = D_u3_0
-        D_M1_1 = D_u3_1
-        D_M1_2 = D_u3_2
         D_M1_3 = D_u3_3
-        D_M2_0 = -D_u2_0
-        D_M2_1 = -D_u2_1
         D_M2_2 = -D_u2_2
-        D_M2_3 = -D_u2_3
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_1 = 2*D_u1_1*u1
+        D_sM_2 = 2*D_u2_2*u2
+        D_sM_3 = 2*D_u3_3*u3
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -45799,62 +41345,47 @@ def _quat_to_euler_xzx_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P1
+        zt10 = M2*P2
+        zt11 = -zt10 + zt9
+        zt12 = M1*P2
+        zt13 = M2*P1
+        zt14 = zt12 + zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2*zt15
+        zt17 = -zt14
+        zt18 = M1*zt15
+        zt19 = P1*zt15
+        zt20 = P2*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (1/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1*zt24
+        zt26 = M2*zt24
+        zt27 = zt23*zt24
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18)
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17)
+        D_r1_2 = D_M2_2*(zt11*zt19 - zt17*zt20)
+        D_r1_3 = D_M1_3*(zt11*zt20 + zt17*zt19)
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26)
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25)
+        D_r3_2 = D_M2_2*(-P1*zt27 + P2*zt22*zt24)
+        D_r3_3 = D_M1_3*(P1*zt22*zt24 + P2*zt27)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -45889,56 +41420,20 @@ def _quat_to_euler_xzx_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -45956,77 +41451,37 @@ def _quat_to_euler_xzx_jacobian_py32(q0, q1, q2, q3):
         sM = (u2*u2) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
         D_P2_1 = _K_1_0
-        D_P2_2 = _K_0_0
-        D_P2_3 = _K_0_0
-        D_M1_0 = _K_0_0
-        D_M1_1 = _K_0_0
-        D_M1_2 = _K_0_0
         D_M1_3 = _K_1_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
         D_M2_2 = _K_m1_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
         D_sP_1 = D_sPr_1
-        D_sP_2 = _K_0_0
-        D_sP_3 = _K_0_0
-        D_sM_0 = _K_0_0
-        D_sM_1 = _K_0_0
         D_sM_2 = D_sMr_2
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u1
-        zt6 = _K_2_0*u2
-        zt7 = _K_2_0*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u1_0
         D_P2_1 = D_u1_1
-        D_P2_2 = D_u1_2
-        D_P2_3 = D_u1_3
-        D_M1_0 = D_u3_0
-        D_M1_1 = D_u3_1
-        D_M1_2 = D_u3_2
         D_M1_3 = D_u3_3
-        D_M2_0 = -D_u2_0
-        D_M2_1 = -D_u2_1
         D_M2_2 = -D_u2_2
-        D_M2_3 = -D_u2_3
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_1 = _K_2_0*D_u1_1*u1
+        D_sM_2 = _K_2_0*D_u2_2*u2
+        D_sM_3 = _K_2_0*D_u3_3*u3
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -46048,62 +41503,47 @@ def _quat_to_euler_xzx_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P1
+        zt10 = M2*P2
+        zt11 = -zt10 + zt9
+        zt12 = M1*P2
+        zt13 = M2*P1
+        zt14 = zt12 + zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = M2*zt15
+        zt17 = -zt14
+        zt18 = M1*zt15
+        zt19 = P1*zt15
+        zt20 = P2*zt15
+        zt21 = zt12 - zt13
+        zt22 = -zt21
+        zt23 = zt10 + zt9
+        zt24 = (_K_1_0/(((zt21*zt21) + (zt23*zt23))))
+        zt25 = M1*zt24
+        zt26 = M2*zt24
+        zt27 = zt23*zt24
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18)
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17)
+        D_r1_2 = D_M2_2*(zt11*zt19 - zt17*zt20)
+        D_r1_3 = D_M1_3*(zt11*zt20 + zt17*zt19)
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26)
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25)
+        D_r3_2 = D_M2_2*(-P1*zt27 + P2*zt22*zt24)
+        D_r3_3 = D_M1_3*(P1*zt22*zt24 + P2*zt27)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -46119,7 +41559,8 @@ def quat_to_euler_xzx_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -46360,34 +41801,16 @@ def _dcm_to_euler_xzx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -46397,15 +41820,15 @@ def _dcm_to_euler_xzx_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -46619,34 +42042,16 @@ def _dcm_to_euler_xzx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -46656,15 +42061,15 @@ def _dcm_to_euler_xzx_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -46821,34 +42226,16 @@ def _dcm_to_euler_xzx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -46858,15 +42245,15 @@ def _dcm_to_euler_xzx_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -47023,34 +42410,16 @@ def _dcm_to_euler_xzx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -47060,15 +42429,15 @@ def _dcm_to_euler_xzx_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -47085,7 +42454,8 @@ def dcm_to_euler_xzx_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -47538,41 +42908,17 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -47582,20 +42928,8 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -47605,20 +42939,8 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -47654,31 +42976,15 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = -u3_s
         sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
         sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_2, D_M1_1, D_M2_3, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
-    D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
@@ -47687,98 +42993,46 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_2_s = D_sPr_2[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
         D_M1_1[_m] = 1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
-        D_M2_2[_m] = 0
         D_M2_3[_m] = -1
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
         D_sP_2[_m] = D_sPr_2_s
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
-        D_sM_2[_m] = 0
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u2_s
-        zt6 = 2*u1_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u2_0_s
-        D_P2_1[_m] = D_u2_1_s
         D_P2_2[_m] = D_u2_2_s
-        D_P2_3[_m] = D_u2_3_s
-        D_M1_0[_m] = D_u1_0_s
         D_M1_1[_m] = D_u1_1_s
-        D_M1_2[_m] = D_u1_2_s
-        D_M1_3[_m] = D_u1_3_s
-        D_M2_0[_m] = -D_u3_0_s
-        D_M2_1[_m] = -D_u3_1_s
-        D_M2_2[_m] = -D_u3_2_s
         D_M2_3[_m] = -D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u2_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u2_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u2_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u2_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -47814,82 +43068,51 @@ def _quat_to_euler_yxy_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M1_1_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_2[_m] = D_P2_2_s*(M1_s*zt16 - M2_s*zt17)
+        D_r1_3[_m] = D_M2_3_s*(P1_s*zt16 - P2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M1_1_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_2[_m] = D_P2_2_s*(M1_s*zt23 + M2_s*zt22)
+        D_r3_3[_m] = D_M2_3_s*(-P1_s*zt23 + P2_s*zt20*zt21)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -47943,41 +43166,17 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -47987,20 +43186,8 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -48010,20 +43197,8 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -48059,31 +43234,15 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = -u3_s
         sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
         sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_2, D_M1_1, D_M2_3, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
     D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
-    D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
@@ -48092,98 +43251,46 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_2_s = D_sPr_2[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
         D_M1_1[_m] = 1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
-        D_M2_2[_m] = 0
         D_M2_3[_m] = -1
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
         D_sP_2[_m] = D_sPr_2_s
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
-        D_sM_2[_m] = 0
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u2_s
-        zt6 = 2*u1_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u2_0_s
-        D_P2_1[_m] = D_u2_1_s
         D_P2_2[_m] = D_u2_2_s
-        D_P2_3[_m] = D_u2_3_s
-        D_M1_0[_m] = D_u1_0_s
         D_M1_1[_m] = D_u1_1_s
-        D_M1_2[_m] = D_u1_2_s
-        D_M1_3[_m] = D_u1_3_s
-        D_M2_0[_m] = -D_u3_0_s
-        D_M2_1[_m] = -D_u3_1_s
-        D_M2_2[_m] = -D_u3_2_s
         D_M2_3[_m] = -D_u3_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u2_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u2_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u2_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u2_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -48219,82 +43326,51 @@ def _quat_to_euler_yxy_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
         D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M1_1_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_2[_m] = D_P2_2_s*(M1_s*zt16 - M2_s*zt17)
+        D_r1_3[_m] = D_M2_3_s*(P1_s*zt16 - P2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M1_1_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_2[_m] = D_P2_2_s*(M1_s*zt23 + M2_s*zt22)
+        D_r3_3[_m] = D_M2_3_s*(-P1_s*zt23 + P2_s*zt20*zt21)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -48329,56 +43405,20 @@ def _quat_to_euler_yxy_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -48396,77 +43436,37 @@ def _quat_to_euler_yxy_jacobian_py(q0, q1, q2, q3):
         sM = (u1*u1) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
         D_P2_2 = 1
-        D_P2_3 = 0
-        D_M1_0 = 0
         D_M1_1 = 1
-        D_M1_2 = 0
-        D_M1_3 = 0
-        D_M2_0 = 0
-        D_M2_1 = 0
-        D_M2_2 = 0
         D_M2_3 = -1
         D_sP_0 = D_sPr_0
-        D_sP_1 = 0
         D_sP_2 = D_sPr_2
-        D_sP_3 = 0
-        D_sM_0 = 0
         D_sM_1 = D_sMr_1
-        D_sM_2 = 0
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u2
-        zt6 = 2*u1
-        zt7 = 2*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u2_0
-        D_P2_1 = D_u2_1
         D_P2_2 = D_u2_2
-        D_P2_3 = D_u2_3
-        D_M1_0 = D_u1_0
         D_M1_1 = D_u1_1
-        D_M1_2 = D_u1_2
-        D_M1_3 = D_u1_3
-        D_M2_0 = -D_u3_0
-        D_M2_1 = -D_u3_1
-        D_M2_2 = -D_u3_2
         D_M2_3 = -D_u3_3
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_2 = 2*D_u2_2*u2
+        D_sM_1 = 2*D_u1_1*u1
+        D_sM_3 = 2*D_u3_3*u3
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -48488,62 +43488,43 @@ def _quat_to_euler_yxy_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16)
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17)
+        D_r1_3 = D_M2_3*(P1*zt16 - P2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23)
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22)
+        D_r3_3 = D_M2_3*(-P1*zt23 + P2*zt20*zt21)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -48578,56 +43559,20 @@ def _quat_to_euler_yxy_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -48645,77 +43590,37 @@ def _quat_to_euler_yxy_jacobian_py32(q0, q1, q2, q3):
         sM = (u1*u1) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
         D_P2_2 = _K_1_0
-        D_P2_3 = _K_0_0
-        D_M1_0 = _K_0_0
         D_M1_1 = _K_1_0
-        D_M1_2 = _K_0_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
-        D_M2_2 = _K_0_0
         D_M2_3 = _K_m1_0
         D_sP_0 = D_sPr_0
-        D_sP_1 = _K_0_0
         D_sP_2 = D_sPr_2
-        D_sP_3 = _K_0_0
-        D_sM_0 = _K_0_0
         D_sM_1 = D_sMr_1
-        D_sM_2 = _K_0_0
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u2
-        zt6 = _K_2_0*u1
-        zt7 = _K_2_0*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u2_0
-        D_P2_1 = D_u2_1
         D_P2_2 = D_u2_2
-        D_P2_3 = D_u2_3
-        D_M1_0 = D_u1_0
         D_M1_1 = D_u1_1
-        D_M1_2 = D_u1_2
-        D_M1_3 = D_u1_3
-        D_M2_0 = -D_u3_0
-        D_M2_1 = -D_u3_1
-        D_M2_2 = -D_u3_2
         D_M2_3 = -D_u3_3
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_2 = _K_2_0*D_u2_2*u2
+        D_sM_1 = _K_2_0*D_u1_1*u1
+        D_sM_3 = _K_2_0*D_u3_3*u3
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -48737,62 +43642,43 @@ def _quat_to_euler_yxy_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (_K_1_0/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16)
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17)
+        D_r1_3 = D_M2_3*(P1*zt16 - P2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23)
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22)
+        D_r3_3 = D_M2_3*(-P1*zt23 + P2*zt20*zt21)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -48808,7 +43694,8 @@ def quat_to_euler_yxy_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -49049,34 +43936,16 @@ def _dcm_to_euler_yxy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -49086,15 +43955,15 @@ def _dcm_to_euler_yxy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -49308,34 +44177,16 @@ def _dcm_to_euler_yxy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -49345,15 +44196,15 @@ def _dcm_to_euler_yxy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -49510,34 +44361,16 @@ def _dcm_to_euler_yxy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -49547,15 +44380,15 @@ def _dcm_to_euler_yxy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -49712,34 +44545,16 @@ def _dcm_to_euler_yxy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -49749,15 +44564,15 @@ def _dcm_to_euler_yxy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -49774,7 +44589,8 @@ def dcm_to_euler_yxy_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -50221,41 +45037,17 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -50265,20 +45057,8 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -50288,20 +45068,8 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -50337,31 +45105,15 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = u1_s
         sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
         sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_2, D_M1_3, D_M2_1, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
-    D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
@@ -50370,98 +45122,46 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_2_s = D_sPr_2[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = 1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
         D_sP_2[_m] = D_sPr_2_s
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
-        D_sM_2[_m] = 0
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u2_s
-        zt6 = 2*u1_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u2_0_s
-        D_P2_1[_m] = D_u2_1_s
         D_P2_2[_m] = D_u2_2_s
-        D_P2_3[_m] = D_u2_3_s
-        D_M1_0[_m] = D_u3_0_s
-        D_M1_1[_m] = D_u3_1_s
-        D_M1_2[_m] = D_u3_2_s
         D_M1_3[_m] = D_u3_3_s
-        D_M2_0[_m] = D_u1_0_s
         D_M2_1[_m] = D_u1_1_s
-        D_M2_2[_m] = D_u1_2_s
-        D_M2_3[_m] = D_u1_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u2_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u2_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u2_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u2_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -50497,82 +45197,51 @@ def _quat_to_euler_yzy_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M2_1_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_2[_m] = D_P2_2_s*(M1_s*zt16 - M2_s*zt17)
+        D_r1_3[_m] = D_M1_3_s*(P1_s*zt17 + P2_s*zt16)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M2_1_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_2[_m] = D_P2_2_s*(M1_s*zt23 + M2_s*zt22)
+        D_r3_3[_m] = D_M1_3_s*(P1_s*zt22 + P2_s*zt23)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -50626,41 +45295,17 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -50670,20 +45315,8 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -50693,20 +45326,8 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -50742,31 +45363,15 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = u1_s
         sP[_m] = (u0_s*u0_s) + (u2_s*u2_s)
         sM[_m] = (u1_s*u1_s) + (u3_s*u3_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_2, D_M1_3, D_M2_1, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
     D_P2_2 = np.empty_like(q0)
-    D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
     D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
     D_sP_2 = np.empty_like(q0)
-    D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
-    D_sM_2 = np.empty_like(q0)
     D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
@@ -50775,98 +45380,46 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_2_s = D_sPr_2[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
         D_P2_2[_m] = 1
-        D_P2_3[_m] = 0
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
-        D_M1_2[_m] = 0
         D_M1_3[_m] = 1
-        D_M2_0[_m] = 0
         D_M2_1[_m] = 1
-        D_M2_2[_m] = 0
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
         D_sP_2[_m] = D_sPr_2_s
-        D_sP_3[_m] = 0
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
-        D_sM_2[_m] = 0
         D_sM_3[_m] = D_sMr_3_s
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u2_s
-        zt6 = 2*u1_s
-        zt7 = 2*u3_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u2_0_s
-        D_P2_1[_m] = D_u2_1_s
         D_P2_2[_m] = D_u2_2_s
-        D_P2_3[_m] = D_u2_3_s
-        D_M1_0[_m] = D_u3_0_s
-        D_M1_1[_m] = D_u3_1_s
-        D_M1_2[_m] = D_u3_2_s
         D_M1_3[_m] = D_u3_3_s
-        D_M2_0[_m] = D_u1_0_s
         D_M2_1[_m] = D_u1_1_s
-        D_M2_2[_m] = D_u1_2_s
-        D_M2_3[_m] = D_u1_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u2_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u2_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u2_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u2_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u3_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u3_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u3_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u3_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_2[_m] = 2*D_u2_2_s*u2_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_3[_m] = 2*D_u3_3_s*u3_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -50902,82 +45455,51 @@ def _quat_to_euler_yzy_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
         D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
         D_P2_2_s = D_P2_2[_m]
-        D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M2_1_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_2[_m] = D_P2_2_s*(M1_s*zt16 - M2_s*zt17)
+        D_r1_3[_m] = D_M1_3_s*(P1_s*zt17 + P2_s*zt16)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M2_1_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_2[_m] = D_P2_2_s*(M1_s*zt23 + M2_s*zt22)
+        D_r3_3[_m] = D_M1_3_s*(P1_s*zt22 + P2_s*zt23)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -51012,56 +45534,20 @@ def _quat_to_euler_yzy_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -51079,77 +45565,37 @@ def _quat_to_euler_yzy_jacobian_py(q0, q1, q2, q3):
         sM = (u1*u1) + (u3*u3)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
         D_P2_2 = 1
-        D_P2_3 = 0
-        D_M1_0 = 0
-        D_M1_1 = 0
-        D_M1_2 = 0
         D_M1_3 = 1
-        D_M2_0 = 0
         D_M2_1 = 1
-        D_M2_2 = 0
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
-        D_sP_1 = 0
         D_sP_2 = D_sPr_2
-        D_sP_3 = 0
-        D_sM_0 = 0
         D_sM_1 = D_sMr_1
-        D_sM_2 = 0
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u2
-        zt6 = 2*u1
-        zt7 = 2*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u2_0
-        D_P2_1 = D_u2_1
         D_P2_2 = D_u2_2
-        D_P2_3 = D_u2_3
-        D_M1_0 = D_u3_0
-        D_M1_1 = D_u3_1
-        D_M1_2 = D_u3_2
         D_M1_3 = D_u3_3
-        D_M2_0 = D_u1_0
         D_M2_1 = D_u1_1
-        D_M2_2 = D_u1_2
-        D_M2_3 = D_u1_3
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_2 = 2*D_u2_2*u2
+        D_sM_1 = 2*D_u1_1*u1
+        D_sM_3 = 2*D_u3_3*u3
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -51171,62 +45617,43 @@ def _quat_to_euler_yzy_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17)
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17)
+        D_r1_3 = D_M1_3*(P1*zt17 + P2*zt16)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M2_1*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22)
+        D_r3_3 = D_M1_3*(P1*zt22 + P2*zt23)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -51261,56 +45688,20 @@ def _quat_to_euler_yzy_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -51328,77 +45719,37 @@ def _quat_to_euler_yzy_jacobian_py32(q0, q1, q2, q3):
         sM = (u1*u1) + (u3*u3)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
         D_P2_2 = _K_1_0
-        D_P2_3 = _K_0_0
-        D_M1_0 = _K_0_0
-        D_M1_1 = _K_0_0
-        D_M1_2 = _K_0_0
         D_M1_3 = _K_1_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_1_0
-        D_M2_2 = _K_0_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
-        D_sP_1 = _K_0_0
         D_sP_2 = D_sPr_2
-        D_sP_3 = _K_0_0
-        D_sM_0 = _K_0_0
         D_sM_1 = D_sMr_1
-        D_sM_2 = _K_0_0
         D_sM_3 = D_sMr_3
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u2
-        zt6 = _K_2_0*u1
-        zt7 = _K_2_0*u3
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u2_0
-        D_P2_1 = D_u2_1
         D_P2_2 = D_u2_2
-        D_P2_3 = D_u2_3
-        D_M1_0 = D_u3_0
-        D_M1_1 = D_u3_1
-        D_M1_2 = D_u3_2
         D_M1_3 = D_u3_3
-        D_M2_0 = D_u1_0
         D_M2_1 = D_u1_1
-        D_M2_2 = D_u1_2
-        D_M2_3 = D_u1_3
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_2 = _K_2_0*D_u2_2*u2
+        D_sM_1 = _K_2_0*D_u1_1*u1
+        D_sM_3 = _K_2_0*D_u3_3*u3
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -51420,62 +45771,43 @@ def _quat_to_euler_yzy_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (_K_1_0/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17)
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17)
+        D_r1_3 = D_M1_3*(P1*zt17 + P2*zt16)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M2_1*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22)
+        D_r3_3 = D_M1_3*(P1*zt22 + P2*zt23)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -51491,7 +45823,8 @@ def quat_to_euler_yzy_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -51732,34 +46065,16 @@ def _dcm_to_euler_yzy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -51769,15 +46084,15 @@ def _dcm_to_euler_yzy_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -51991,34 +46306,16 @@ def _dcm_to_euler_yzy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -52028,15 +46325,15 @@ def _dcm_to_euler_yzy_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -52193,34 +46490,16 @@ def _dcm_to_euler_yzy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -52230,15 +46509,15 @@ def _dcm_to_euler_yzy_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -52395,34 +46674,16 @@ def _dcm_to_euler_yzy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -52432,15 +46693,15 @@ def _dcm_to_euler_yzy_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -52457,7 +46718,8 @@ def dcm_to_euler_yzy_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -52904,41 +47166,17 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -52948,20 +47186,8 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -52971,20 +47197,8 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -53020,32 +47234,16 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = u2_s
         sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
         sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_3, D_M1_1, D_M2_2, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
     D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
-    D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_sMr_1_s = D_sMr_1[_m]
@@ -53053,98 +47251,46 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
-        D_M1_0[_m] = 0
         D_M1_1[_m] = 1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
-        D_sP_2[_m] = 0
         D_sP_3[_m] = D_sPr_3_s
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
         D_sM_2[_m] = D_sMr_2_s
-        D_sM_3[_m] = 0
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u3_s
-        zt6 = 2*u1_s
-        zt7 = 2*u2_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u3_0_s
-        D_P2_1[_m] = D_u3_1_s
-        D_P2_2[_m] = D_u3_2_s
         D_P2_3[_m] = D_u3_3_s
-        D_M1_0[_m] = D_u1_0_s
         D_M1_1[_m] = D_u1_1_s
-        D_M1_2[_m] = D_u1_2_s
-        D_M1_3[_m] = D_u1_3_s
-        D_M2_0[_m] = D_u2_0_s
-        D_M2_1[_m] = D_u2_1_s
         D_M2_2[_m] = D_u2_2_s
-        D_M2_3[_m] = D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u3_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u3_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u3_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u3_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u2_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u2_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u2_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u2_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_3[_m] = 2*D_u3_3_s*u3_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -53180,82 +47326,51 @@ def _quat_to_euler_zxz_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M1_1_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_2[_m] = D_M2_2_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_3[_m] = D_P2_3_s*(M1_s*zt16 - M2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M1_1_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_2[_m] = D_M2_2_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_3[_m] = D_P2_3_s*(M1_s*zt23 + M2_s*zt22)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -53309,41 +47424,17 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -53353,20 +47444,8 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -53376,20 +47455,8 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -53425,32 +47492,16 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = u2_s
         sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
         sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_3, D_M1_1, D_M2_2, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
     D_M1_1 = np.empty_like(q0)
-    D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
-    D_M2_1 = np.empty_like(q0)
     D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
     D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
-    D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_sMr_1_s = D_sMr_1[_m]
@@ -53458,98 +47509,46 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
-        D_M1_0[_m] = 0
         D_M1_1[_m] = 1
-        D_M1_2[_m] = 0
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
-        D_M2_1[_m] = 0
         D_M2_2[_m] = 1
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
-        D_sP_2[_m] = 0
         D_sP_3[_m] = D_sPr_3_s
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
         D_sM_2[_m] = D_sMr_2_s
-        D_sM_3[_m] = 0
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u3_s
-        zt6 = 2*u1_s
-        zt7 = 2*u2_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u3_0_s
-        D_P2_1[_m] = D_u3_1_s
-        D_P2_2[_m] = D_u3_2_s
         D_P2_3[_m] = D_u3_3_s
-        D_M1_0[_m] = D_u1_0_s
         D_M1_1[_m] = D_u1_1_s
-        D_M1_2[_m] = D_u1_2_s
-        D_M1_3[_m] = D_u1_3_s
-        D_M2_0[_m] = D_u2_0_s
-        D_M2_1[_m] = D_u2_1_s
         D_M2_2[_m] = D_u2_2_s
-        D_M2_3[_m] = D_u2_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u3_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u3_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u3_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u3_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u2_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u2_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u2_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u2_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_3[_m] = 2*D_u3_3_s*u3_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -53585,82 +47584,51 @@ def _quat_to_euler_zxz_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
         D_M1_1_s = D_M1_1[_m]
-        D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
-        D_M2_1_s = D_M2_1[_m]
         D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M1_1_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_2[_m] = D_M2_2_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_3[_m] = D_P2_3_s*(M1_s*zt16 - M2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M1_1_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_2[_m] = D_M2_2_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_3[_m] = D_P2_3_s*(M1_s*zt23 + M2_s*zt22)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -53695,56 +47663,20 @@ def _quat_to_euler_zxz_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -53762,77 +47694,37 @@ def _quat_to_euler_zxz_jacobian_py(q0, q1, q2, q3):
         sM = (u1*u1) + (u2*u2)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
-        D_P2_2 = 0
         D_P2_3 = 1
-        D_M1_0 = 0
         D_M1_1 = 1
-        D_M1_2 = 0
-        D_M1_3 = 0
-        D_M2_0 = 0
-        D_M2_1 = 0
         D_M2_2 = 1
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
-        D_sP_1 = 0
-        D_sP_2 = 0
         D_sP_3 = D_sPr_3
-        D_sM_0 = 0
         D_sM_1 = D_sMr_1
         D_sM_2 = D_sMr_2
-        D_sM_3 = 0
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u3
-        zt6 = 2*u1
-        zt7 = 2*u2
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u3_0
-        D_P2_1 = D_u3_1
-        D_P2_2 = D_u3_2
         D_P2_3 = D_u3_3
-        D_M1_0 = D_u1_0
         D_M1_1 = D_u1_1
-        D_M1_2 = D_u1_2
-        D_M1_3 = D_u1_3
-        D_M2_0 = D_u2_0
-        D_M2_1 = D_u2_1
         D_M2_2 = D_u2_2
-        D_M2_3 = D_u2_3
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_3 = 2*D_u3_3*u3
+        D_sM_1 = 2*D_u1_1*u1
+        D_sM_2 = 2*D_u2_2*u2
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -53854,62 +47746,43 @@ def _quat_to_euler_zxz_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16)
+        D_r1_2 = D_M2_2*(P1*zt16 - P2*zt17)
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23)
+        D_r3_2 = D_M2_2*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -53944,56 +47817,20 @@ def _quat_to_euler_zxz_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -54011,77 +47848,37 @@ def _quat_to_euler_zxz_jacobian_py32(q0, q1, q2, q3):
         sM = (u1*u1) + (u2*u2)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
-        D_P2_2 = _K_0_0
         D_P2_3 = _K_1_0
-        D_M1_0 = _K_0_0
         D_M1_1 = _K_1_0
-        D_M1_2 = _K_0_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
-        D_M2_1 = _K_0_0
         D_M2_2 = _K_1_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
-        D_sP_1 = _K_0_0
-        D_sP_2 = _K_0_0
         D_sP_3 = D_sPr_3
-        D_sM_0 = _K_0_0
         D_sM_1 = D_sMr_1
         D_sM_2 = D_sMr_2
-        D_sM_3 = _K_0_0
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u3
-        zt6 = _K_2_0*u1
-        zt7 = _K_2_0*u2
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u3_0
-        D_P2_1 = D_u3_1
-        D_P2_2 = D_u3_2
         D_P2_3 = D_u3_3
-        D_M1_0 = D_u1_0
         D_M1_1 = D_u1_1
-        D_M1_2 = D_u1_2
-        D_M1_3 = D_u1_3
-        D_M2_0 = D_u2_0
-        D_M2_1 = D_u2_1
         D_M2_2 = D_u2_2
-        D_M2_3 = D_u2_3
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_3 = _K_2_0*D_u3_3*u3
+        D_sM_1 = _K_2_0*D_u1_1*u1
+        D_sM_2 = _K_2_0*D_u2_2*u2
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -54103,62 +47900,43 @@ def _quat_to_euler_zxz_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (_K_1_0/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16)
+        D_r1_2 = D_M2_2*(P1*zt16 - P2*zt17)
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23)
+        D_r3_2 = D_M2_2*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -54174,7 +47952,8 @@ def quat_to_euler_zxz_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -54415,34 +48194,16 @@ def _dcm_to_euler_zxz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -54452,15 +48213,15 @@ def _dcm_to_euler_zxz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -54674,34 +48435,16 @@ def _dcm_to_euler_zxz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -54711,15 +48454,15 @@ def _dcm_to_euler_zxz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -54876,34 +48619,16 @@ def _dcm_to_euler_zxz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -54913,15 +48638,15 @@ def _dcm_to_euler_zxz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -55078,34 +48803,16 @@ def _dcm_to_euler_zxz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -55115,15 +48822,15 @@ def _dcm_to_euler_zxz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -55140,7 +48847,8 @@ def dcm_to_euler_zxz_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -55587,41 +49295,17 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64), (n2r < _SQ_LO_F64),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -55631,20 +49315,8 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((2251799813685248.0*np.abs(q0_s) + 2251799813685248.0*np.abs(q1_s) + 2251799813685248.0*np.abs(q2_s) + 2251799813685248.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -55654,20 +49326,8 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
@@ -55703,32 +49363,16 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         M2[_m] = -u1_s
         sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
         sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_3, D_M1_2, D_M2_1, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F64) & (n2r <= _SQ_HI_F64),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
     D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
-    D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_sMr_1_s = D_sMr_1[_m]
@@ -55736,98 +49380,46 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
         D_M1_2[_m] = 1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = -1
-        D_M2_2[_m] = 0
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
-        D_sP_2[_m] = 0
         D_sP_3[_m] = D_sPr_3_s
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
         D_sM_2[_m] = D_sMr_2_s
-        D_sM_3[_m] = 0
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u3_s
-        zt6 = 2*u1_s
-        zt7 = 2*u2_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u3_0_s
-        D_P2_1[_m] = D_u3_1_s
-        D_P2_2[_m] = D_u3_2_s
         D_P2_3[_m] = D_u3_3_s
-        D_M1_0[_m] = D_u2_0_s
-        D_M1_1[_m] = D_u2_1_s
         D_M1_2[_m] = D_u2_2_s
-        D_M1_3[_m] = D_u2_3_s
-        D_M2_0[_m] = -D_u1_0_s
         D_M2_1[_m] = -D_u1_1_s
-        D_M2_2[_m] = -D_u1_2_s
-        D_M2_3[_m] = -D_u1_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u3_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u3_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u3_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u3_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u2_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u2_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u2_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u2_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_3[_m] = 2*D_u3_3_s*u3_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F64*nP), (nP <= _GIMBAL_LOCK_F64*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -55863,82 +49455,51 @@ def _quat_to_euler_zyz_jacobian_f64(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M2_1_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_2[_m] = D_M1_2_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_3[_m] = D_P2_3_s*(M1_s*zt16 - M2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M2_1_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_2[_m] = D_M1_2_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_3[_m] = D_P2_3_s*(M1_s*zt23 + M2_s*zt22)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -55992,41 +49553,17 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         u1[_m] = q1_s*zt1
         u2[_m] = q2_s*zt1
         u3[_m] = q3_s*zt1
-    # D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
+    # D_u0_0, D_u1_1, D_u2_2, D_u3_3: |x|^2 in range | tiny (also 0): x / (2^p m) | huge (also NaN, inf): x / m
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32), (n2r < _SQ_LO_F32),)
     D_u0_0 = np.empty_like(q0)
-    D_u0_1 = np.empty_like(q0)
-    D_u0_2 = np.empty_like(q0)
-    D_u0_3 = np.empty_like(q0)
-    D_u1_0 = np.empty_like(q0)
     D_u1_1 = np.empty_like(q0)
-    D_u1_2 = np.empty_like(q0)
-    D_u1_3 = np.empty_like(q0)
-    D_u2_0 = np.empty_like(q0)
-    D_u2_1 = np.empty_like(q0)
     D_u2_2 = np.empty_like(q0)
-    D_u2_3 = np.empty_like(q0)
-    D_u3_0 = np.empty_like(q0)
-    D_u3_1 = np.empty_like(q0)
-    D_u3_2 = np.empty_like(q0)
     D_u3_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_u0_0[_m] = 1
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = 1
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = 1
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = 1
     _m = _arm[1]  # tiny (also 0): x / (2^p m)
     if _m is not None:
@@ -56036,20 +49573,8 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt2 = (1/((4194304.0*np.abs(q0_s) + 4194304.0*np.abs(q1_s) + 4194304.0*np.abs(q2_s) + 4194304.0*np.abs(q3_s))))
         D_u0_0[_m] = zt2
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt2
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt2
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt2
     _m = _arm[2]  # huge (also NaN, inf): x / m
     if _m is not None:
@@ -56059,20 +49584,8 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         q3_s = q3[_m]
         zt3 = (1/((0.25*np.abs(q0_s) + 0.25*np.abs(q1_s) + 0.25*np.abs(q2_s) + 0.25*np.abs(q3_s))))
         D_u0_0[_m] = zt3
-        D_u0_1[_m] = 0
-        D_u0_2[_m] = 0
-        D_u0_3[_m] = 0
-        D_u1_0[_m] = 0
         D_u1_1[_m] = zt3
-        D_u1_2[_m] = 0
-        D_u1_3[_m] = 0
-        D_u2_0[_m] = 0
-        D_u2_1[_m] = 0
         D_u2_2[_m] = zt3
-        D_u2_3[_m] = 0
-        D_u3_0[_m] = 0
-        D_u3_1[_m] = 0
-        D_u3_2[_m] = 0
         D_u3_3[_m] = zt3
     # P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
@@ -56108,32 +49621,16 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         M2[_m] = -u1_s
         sP[_m] = (u0_s*u0_s) + (u3_s*u3_s)
         sM[_m] = (u1_s*u1_s) + (u2_s*u2_s)
-    # D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # D_P1_0, D_P2_3, D_M1_2, D_M2_1, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     _arm = _arms((n2r >= _SQ_LO_F32) & (n2r <= _SQ_HI_F32),)
     D_P1_0 = np.empty_like(q0)
-    D_P1_1 = np.empty_like(q0)
-    D_P1_2 = np.empty_like(q0)
-    D_P1_3 = np.empty_like(q0)
-    D_P2_0 = np.empty_like(q0)
-    D_P2_1 = np.empty_like(q0)
-    D_P2_2 = np.empty_like(q0)
     D_P2_3 = np.empty_like(q0)
-    D_M1_0 = np.empty_like(q0)
-    D_M1_1 = np.empty_like(q0)
     D_M1_2 = np.empty_like(q0)
-    D_M1_3 = np.empty_like(q0)
-    D_M2_0 = np.empty_like(q0)
     D_M2_1 = np.empty_like(q0)
-    D_M2_2 = np.empty_like(q0)
-    D_M2_3 = np.empty_like(q0)
     D_sP_0 = np.empty_like(q0)
-    D_sP_1 = np.empty_like(q0)
-    D_sP_2 = np.empty_like(q0)
     D_sP_3 = np.empty_like(q0)
-    D_sM_0 = np.empty_like(q0)
     D_sM_1 = np.empty_like(q0)
     D_sM_2 = np.empty_like(q0)
-    D_sM_3 = np.empty_like(q0)
     _m = _arm[0]  # |x|^2 in range
     if _m is not None:
         D_sMr_1_s = D_sMr_1[_m]
@@ -56141,98 +49638,46 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         D_sPr_0_s = D_sPr_0[_m]
         D_sPr_3_s = D_sPr_3[_m]
         D_P1_0[_m] = 1
-        D_P1_1[_m] = 0
-        D_P1_2[_m] = 0
-        D_P1_3[_m] = 0
-        D_P2_0[_m] = 0
-        D_P2_1[_m] = 0
-        D_P2_2[_m] = 0
         D_P2_3[_m] = 1
-        D_M1_0[_m] = 0
-        D_M1_1[_m] = 0
         D_M1_2[_m] = 1
-        D_M1_3[_m] = 0
-        D_M2_0[_m] = 0
         D_M2_1[_m] = -1
-        D_M2_2[_m] = 0
-        D_M2_3[_m] = 0
         D_sP_0[_m] = D_sPr_0_s
-        D_sP_1[_m] = 0
-        D_sP_2[_m] = 0
         D_sP_3[_m] = D_sPr_3_s
-        D_sM_0[_m] = 0
         D_sM_1[_m] = D_sMr_1_s
         D_sM_2[_m] = D_sMr_2_s
-        D_sM_3[_m] = 0
     _m = _arm[1]  # from the rescaled x
     if _m is not None:
         D_u0_0_s = D_u0_0[_m]
-        D_u0_1_s = D_u0_1[_m]
-        D_u0_2_s = D_u0_2[_m]
-        D_u0_3_s = D_u0_3[_m]
-        D_u1_0_s = D_u1_0[_m]
         D_u1_1_s = D_u1_1[_m]
-        D_u1_2_s = D_u1_2[_m]
-        D_u1_3_s = D_u1_3[_m]
-        D_u2_0_s = D_u2_0[_m]
-        D_u2_1_s = D_u2_1[_m]
         D_u2_2_s = D_u2_2[_m]
-        D_u2_3_s = D_u2_3[_m]
-        D_u3_0_s = D_u3_0[_m]
-        D_u3_1_s = D_u3_1[_m]
-        D_u3_2_s = D_u3_2[_m]
         D_u3_3_s = D_u3_3[_m]
         u0_s = u0[_m]
         u1_s = u1[_m]
         u2_s = u2[_m]
         u3_s = u3[_m]
-        zt4 = 2*u0_s
-        zt5 = 2*u3_s
-        zt6 = 2*u1_s
-        zt7 = 2*u2_s
         D_P1_0[_m] = D_u0_0_s
-        D_P1_1[_m] = D_u0_1_s
-        D_P1_2[_m] = D_u0_2_s
-        D_P1_3[_m] = D_u0_3_s
-        D_P2_0[_m] = D_u3_0_s
-        D_P2_1[_m] = D_u3_1_s
-        D_P2_2[_m] = D_u3_2_s
         D_P2_3[_m] = D_u3_3_s
-        D_M1_0[_m] = D_u2_0_s
-        D_M1_1[_m] = D_u2_1_s
         D_M1_2[_m] = D_u2_2_s
-        D_M1_3[_m] = D_u2_3_s
-        D_M2_0[_m] = -D_u1_0_s
         D_M2_1[_m] = -D_u1_1_s
-        D_M2_2[_m] = -D_u1_2_s
-        D_M2_3[_m] = -D_u1_3_s
-        D_sP_0[_m] = D_u0_0_s*zt4 + D_u3_0_s*zt5
-        D_sP_1[_m] = D_u0_1_s*zt4 + D_u3_1_s*zt5
-        D_sP_2[_m] = D_u0_2_s*zt4 + D_u3_2_s*zt5
-        D_sP_3[_m] = D_u0_3_s*zt4 + D_u3_3_s*zt5
-        D_sM_0[_m] = D_u1_0_s*zt6 + D_u2_0_s*zt7
-        D_sM_1[_m] = D_u1_1_s*zt6 + D_u2_1_s*zt7
-        D_sM_2[_m] = D_u1_2_s*zt6 + D_u2_2_s*zt7
-        D_sM_3[_m] = D_u1_3_s*zt6 + D_u2_3_s*zt7
+        D_sP_0[_m] = 2*D_u0_0_s*u0_s
+        D_sP_3[_m] = 2*D_u3_3_s*u3_s
+        D_sM_1[_m] = 2*D_u1_1_s*u1_s
+        D_sM_2[_m] = 2*D_u2_2_s*u2_s
     nP = np.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = np.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     _arm = _arms((nM <= _GIMBAL_LOCK_F32*nP), (nP <= _GIMBAL_LOCK_F32*nM),)
     D_r1_0 = np.empty_like(q0)
@@ -56268,82 +49713,51 @@ def _quat_to_euler_zyz_jacobian_f32(q0, q1, q2, q3):
         D_lock0[_m] = np.nan
     _m = _arm[2]  # regular
     if _m is not None:
-        D_M1_0_s = D_M1_0[_m]
-        D_M1_1_s = D_M1_1[_m]
         D_M1_2_s = D_M1_2[_m]
-        D_M1_3_s = D_M1_3[_m]
-        D_M2_0_s = D_M2_0[_m]
         D_M2_1_s = D_M2_1[_m]
-        D_M2_2_s = D_M2_2[_m]
-        D_M2_3_s = D_M2_3[_m]
         D_P1_0_s = D_P1_0[_m]
-        D_P1_1_s = D_P1_1[_m]
-        D_P1_2_s = D_P1_2[_m]
-        D_P1_3_s = D_P1_3[_m]
-        D_P2_0_s = D_P2_0[_m]
-        D_P2_1_s = D_P2_1[_m]
-        D_P2_2_s = D_P2_2[_m]
         D_P2_3_s = D_P2_3[_m]
         M1_s = M1[_m]
         M2_s = M2[_m]
         P1_s = P1[_m]
         P2_s = P2[_m]
-        zt13 = M1_s*P1_s
-        zt14 = M2_s*P2_s
-        zt15 = zt13 - zt14
-        zt16 = M1_s*P2_s
-        zt17 = M2_s*P1_s
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2_s*zt19
-        zt21 = -zt18
-        zt22 = P1_s*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2_s*zt19
-        zt25 = M1_s*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1_s*zt34 + P2_s*zt32
-        zt36 = M1_s*zt32 + M2_s*zt34
-        zt37 = -P1_s*zt32 + P2_s*zt31*zt33
-        zt38 = M1_s*zt34 - M2_s*zt32
-        D_r1_0[_m] = D_M1_0_s*zt23 + D_M2_0_s*zt27 + D_P1_0_s*zt26 + D_P2_0_s*zt28
-        D_r1_1[_m] = D_M1_1_s*zt23 + D_M2_1_s*zt27 + D_P1_1_s*zt26 + D_P2_1_s*zt28
-        D_r1_2[_m] = D_M1_2_s*zt23 + D_M2_2_s*zt27 + D_P1_2_s*zt26 + D_P2_2_s*zt28
-        D_r1_3[_m] = D_M1_3_s*zt23 + D_M2_3_s*zt27 + D_P1_3_s*zt26 + D_P2_3_s*zt28
-        D_r3_0[_m] = D_M1_0_s*zt35 + D_M2_0_s*zt37 + D_P1_0_s*zt38 + D_P2_0_s*zt36
-        D_r3_1[_m] = D_M1_1_s*zt35 + D_M2_1_s*zt37 + D_P1_1_s*zt38 + D_P2_1_s*zt36
-        D_r3_2[_m] = D_M1_2_s*zt35 + D_M2_2_s*zt37 + D_P1_2_s*zt38 + D_P2_2_s*zt36
-        D_r3_3[_m] = D_M1_3_s*zt35 + D_M2_3_s*zt37 + D_P1_3_s*zt38 + D_P2_3_s*zt36
+        zt9 = M1_s*P2_s
+        zt10 = M2_s*P1_s
+        zt11 = zt10 + zt9
+        zt12 = M1_s*P1_s
+        zt13 = M2_s*P2_s
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0[_m] = D_P1_0_s*(M1_s*zt17 + M2_s*zt16)
+        D_r1_1[_m] = D_M2_1_s*(P1_s*zt16 - P2_s*zt17)
+        D_r1_2[_m] = D_M1_2_s*(P1_s*zt17 + P2_s*zt16)
+        D_r1_3[_m] = D_P2_3_s*(M1_s*zt16 - M2_s*zt17)
+        D_r3_0[_m] = D_P1_0_s*(M1_s*zt22 - M2_s*zt23)
+        D_r3_1[_m] = D_M2_1_s*(-P1_s*zt23 + P2_s*zt20*zt21)
+        D_r3_2[_m] = D_M1_2_s*(P1_s*zt22 + P2_s*zt23)
+        D_r3_3[_m] = D_P2_3_s*(M1_s*zt23 + M2_s*zt22)
         D_lock0[_m] = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -56378,56 +49792,20 @@ def _quat_to_euler_zyz_jacobian_py(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_u0_0 = 1
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = 1
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = 1
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = 1
     elif (n2r < _SQ_LO_F64):  # tiny (also 0): x / (2^p m)
         zt2 = (1/((2251799813685248.0*abs(q0) + 2251799813685248.0*abs(q1) + 2251799813685248.0*abs(q2) + 2251799813685248.0*abs(q3))))
         D_u0_0 = zt2
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt2
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt2
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (1/((0.25*abs(q0) + 0.25*abs(q1) + 0.25*abs(q2) + 0.25*abs(q3))))
         D_u0_0 = zt3
-        D_u0_1 = 0
-        D_u0_2 = 0
-        D_u0_3 = 0
-        D_u1_0 = 0
         D_u1_1 = zt3
-        D_u1_2 = 0
-        D_u1_3 = 0
-        D_u2_0 = 0
-        D_u2_1 = 0
         D_u2_2 = zt3
-        D_u2_3 = 0
-        D_u3_0 = 0
-        D_u3_1 = 0
-        D_u3_2 = 0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         P1 = p1
@@ -56445,77 +49823,37 @@ def _quat_to_euler_zyz_jacobian_py(q0, q1, q2, q3):
         sM = (u1*u1) + (u2*u2)
     if (n2r >= _SQ_LO_F64) and (n2r <= _SQ_HI_F64):  # |x|^2 in range
         D_P1_0 = 1
-        D_P1_1 = 0
-        D_P1_2 = 0
-        D_P1_3 = 0
-        D_P2_0 = 0
-        D_P2_1 = 0
-        D_P2_2 = 0
         D_P2_3 = 1
-        D_M1_0 = 0
-        D_M1_1 = 0
         D_M1_2 = 1
-        D_M1_3 = 0
-        D_M2_0 = 0
         D_M2_1 = -1
-        D_M2_2 = 0
-        D_M2_3 = 0
         D_sP_0 = D_sPr_0
-        D_sP_1 = 0
-        D_sP_2 = 0
         D_sP_3 = D_sPr_3
-        D_sM_0 = 0
         D_sM_1 = D_sMr_1
         D_sM_2 = D_sMr_2
-        D_sM_3 = 0
     else:  # from the rescaled x
-        zt4 = 2*u0
-        zt5 = 2*u3
-        zt6 = 2*u1
-        zt7 = 2*u2
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u3_0
-        D_P2_1 = D_u3_1
-        D_P2_2 = D_u3_2
         D_P2_3 = D_u3_3
-        D_M1_0 = D_u2_0
-        D_M1_1 = D_u2_1
         D_M1_2 = D_u2_2
-        D_M1_3 = D_u2_3
-        D_M2_0 = -D_u1_0
         D_M2_1 = -D_u1_1
-        D_M2_2 = -D_u1_2
-        D_M2_3 = -D_u1_3
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7
+        D_sP_0 = 2*D_u0_0*u0
+        D_sP_3 = 2*D_u3_3*u3
+        D_sM_1 = 2*D_u1_1*u1
+        D_sM_2 = 2*D_u2_2*u2
     nP = math.sqrt(sP)
-    zt8 = 0.5*nP/sP
+    zt4 = 0.5*nP/sP
     nM = math.sqrt(sM)
-    zt9 = 0.5*nM/sM
-    zt10 = 2/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = 0.5*nM/sM
+    zt6 = 2/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     if (nM <= _GIMBAL_LOCK_F64*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -56537,62 +49875,43 @@ def _quat_to_euler_zyz_jacobian_py(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (1/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (1/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (1/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (1/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17)
+        D_r1_2 = D_M1_2*(P1*zt17 + P2*zt16)
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M2_1*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_2 = D_M1_2*(P1*zt22 + P2*zt23)
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22)
         D_lock0 = 0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -56627,56 +49946,20 @@ def _quat_to_euler_zyz_jacobian_py32(q0, q1, q2, q3):
         u3 = q3*zt1
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_u0_0 = _K_1_0
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = _K_1_0
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = _K_1_0
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = _K_1_0
     elif (n2r < _SQ_LO_F32):  # tiny (also 0): x / (2^p m)
         zt2 = (_K_1_0/((_K_4194304_0*_f32(abs(q0)) + _K_4194304_0*_f32(abs(q1)) + _K_4194304_0*_f32(abs(q2)) + _K_4194304_0*_f32(abs(q3)))))
         D_u0_0 = zt2
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt2
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt2
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt2
     else:  # huge (also NaN, inf): x / m
         zt3 = (_K_1_0/((_K_0_25*_f32(abs(q0)) + _K_0_25*_f32(abs(q1)) + _K_0_25*_f32(abs(q2)) + _K_0_25*_f32(abs(q3)))))
         D_u0_0 = zt3
-        D_u0_1 = _K_0_0
-        D_u0_2 = _K_0_0
-        D_u0_3 = _K_0_0
-        D_u1_0 = _K_0_0
         D_u1_1 = zt3
-        D_u1_2 = _K_0_0
-        D_u1_3 = _K_0_0
-        D_u2_0 = _K_0_0
-        D_u2_1 = _K_0_0
         D_u2_2 = zt3
-        D_u2_3 = _K_0_0
-        D_u3_0 = _K_0_0
-        D_u3_1 = _K_0_0
-        D_u3_2 = _K_0_0
         D_u3_3 = zt3
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         P1 = p1
@@ -56694,77 +49977,37 @@ def _quat_to_euler_zyz_jacobian_py32(q0, q1, q2, q3):
         sM = (u1*u1) + (u2*u2)
     if (n2r >= _SQ_LO_F32) and (n2r <= _SQ_HI_F32):  # |x|^2 in range
         D_P1_0 = _K_1_0
-        D_P1_1 = _K_0_0
-        D_P1_2 = _K_0_0
-        D_P1_3 = _K_0_0
-        D_P2_0 = _K_0_0
-        D_P2_1 = _K_0_0
-        D_P2_2 = _K_0_0
         D_P2_3 = _K_1_0
-        D_M1_0 = _K_0_0
-        D_M1_1 = _K_0_0
         D_M1_2 = _K_1_0
-        D_M1_3 = _K_0_0
-        D_M2_0 = _K_0_0
         D_M2_1 = _K_m1_0
-        D_M2_2 = _K_0_0
-        D_M2_3 = _K_0_0
         D_sP_0 = D_sPr_0
-        D_sP_1 = _K_0_0
-        D_sP_2 = _K_0_0
         D_sP_3 = D_sPr_3
-        D_sM_0 = _K_0_0
         D_sM_1 = D_sMr_1
         D_sM_2 = D_sMr_2
-        D_sM_3 = _K_0_0
     else:  # from the rescaled x
-        zt4 = _K_2_0*u0
-        zt5 = _K_2_0*u3
-        zt6 = _K_2_0*u1
-        zt7 = _K_2_0*u2
         D_P1_0 = D_u0_0
-        D_P1_1 = D_u0_1
-        D_P1_2 = D_u0_2
-        D_P1_3 = D_u0_3
-        D_P2_0 = D_u3_0
-        D_P2_1 = D_u3_1
-        D_P2_2 = D_u3_2
         D_P2_3 = D_u3_3
-        D_M1_0 = D_u2_0
-        D_M1_1 = D_u2_1
         D_M1_2 = D_u2_2
-        D_M1_3 = D_u2_3
-        D_M2_0 = -D_u1_0
         D_M2_1 = -D_u1_1
-        D_M2_2 = -D_u1_2
-        D_M2_3 = -D_u1_3
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7
+        D_sP_0 = _K_2_0*D_u0_0*u0
+        D_sP_3 = _K_2_0*D_u3_3*u3
+        D_sM_1 = _K_2_0*D_u1_1*u1
+        D_sM_2 = _K_2_0*D_u2_2*u2
     nP = _f32(math.sqrt(sP))
-    zt8 = _K_0_5*nP/sP
+    zt4 = _K_0_5*nP/sP
     nM = _f32(math.sqrt(sM))
-    zt9 = _K_0_5*nM/sM
-    zt10 = _K_2_0/((nM*nM) + (nP*nP))
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = _K_0_5*nM/sM
+    zt6 = _K_2_0/((nM*nM) + (nP*nP))
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     if (nM <= _GIMBAL_LOCK_F32*nP):  # lock: |M| = 0, first = 2 sigma, third 0
         D_r1_0 = math.nan
         D_r1_1 = math.nan
@@ -56786,62 +50029,43 @@ def _quat_to_euler_zyz_jacobian_py32(q0, q1, q2, q3):
         D_r3_3 = math.nan
         D_lock0 = math.nan
     else:  # regular
-        zt13 = M1*P1
-        zt14 = M2*P2
-        zt15 = zt13 - zt14
-        zt16 = M1*P2
-        zt17 = M2*P1
-        zt18 = zt16 + zt17
-        zt19 = (_K_1_0/(((zt15*zt15) + (zt18*zt18))))
-        zt20 = P2*zt19
-        zt21 = -zt18
-        zt22 = P1*zt19
-        zt23 = zt15*zt20 + zt21*zt22
-        zt24 = M2*zt19
-        zt25 = M1*zt19
-        zt26 = zt15*zt24 + zt21*zt25
-        zt27 = zt15*zt22 - zt20*zt21
-        zt28 = zt15*zt25 - zt21*zt24
-        zt29 = zt13 + zt14
-        zt30 = zt16 - zt17
-        zt31 = (_K_1_0/(((zt29*zt29) + (zt30*zt30))))
-        zt32 = zt29*zt31
-        zt33 = -zt30
-        zt34 = zt31*zt33
-        zt35 = P1*zt34 + P2*zt32
-        zt36 = M1*zt32 + M2*zt34
-        zt37 = -P1*zt32 + P2*zt31*zt33
-        zt38 = M1*zt34 - M2*zt32
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36
+        zt9 = M1*P2
+        zt10 = M2*P1
+        zt11 = zt10 + zt9
+        zt12 = M1*P1
+        zt13 = M2*P2
+        zt14 = zt12 - zt13
+        zt15 = (_K_1_0/(((zt11*zt11) + (zt14*zt14))))
+        zt16 = zt14*zt15
+        zt17 = -zt11*zt15
+        zt18 = zt12 + zt13
+        zt19 = -zt10 + zt9
+        zt20 = (_K_1_0/(((zt18*zt18) + (zt19*zt19))))
+        zt21 = -zt19
+        zt22 = zt20*zt21
+        zt23 = zt18*zt20
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16)
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17)
+        D_r1_2 = D_M1_2*(P1*zt17 + P2*zt16)
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17)
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23)
+        D_r3_1 = D_M2_1*(-P1*zt23 + P2*zt20*zt21)
+        D_r3_2 = D_M1_2*(P1*zt22 + P2*zt23)
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22)
         D_lock0 = _K_0_0
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
         D_e2_3 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
     )
 
 
@@ -56857,7 +50081,8 @@ def quat_to_euler_zyz_jacobian(q):
     angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in
     R^4; the result is homogeneous of degree 0, so J q = 0. Derived from
     quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived
-    series).
+    series). NaN at gimbal lock (within one ulp of it; the derivative does not exist
+    there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -57098,34 +50323,16 @@ def _dcm_to_euler_zyz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -57135,15 +50342,15 @@ def _dcm_to_euler_zyz_jacobian_f64(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -57357,34 +50564,16 @@ def _dcm_to_euler_zyz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -57394,15 +50583,15 @@ def _dcm_to_euler_zyz_jacobian_f32(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -57559,34 +50748,16 @@ def _dcm_to_euler_zyz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -57596,15 +50767,15 @@ def _dcm_to_euler_zyz_jacobian_py(R00, R01, R02, R10, R11, R12, R20, R21, R22):
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -57761,34 +50932,16 @@ def _dcm_to_euler_zyz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
     return (
-        D_e1_0 + D_lock0,
-        D_e1_1 + D_lock0,
-        D_e1_2 + D_lock0,
-        D_e1_3 + D_lock0,
-        D_e1_4 + D_lock0,
-        D_e1_5 + D_lock0,
-        D_e1_6 + D_lock0,
-        D_e1_7 + D_lock0,
-        D_e1_8 + D_lock0,
+        D_lock0 + D_r1_0,
+        D_lock0 + D_r1_1,
+        D_lock0 + D_r1_2,
+        D_lock0 + D_r1_3,
+        D_lock0 + D_r1_4,
+        D_lock0 + D_r1_5,
+        D_lock0 + D_r1_6,
+        D_lock0 + D_r1_7,
+        D_lock0 + D_r1_8,
         D_e2_0 + D_lock0,
         D_e2_1 + D_lock0,
         D_e2_2 + D_lock0,
@@ -57798,15 +50951,15 @@ def _dcm_to_euler_zyz_jacobian_py32(R00, R01, R02, R10, R11, R12, R20, R21, R22)
         D_e2_6 + D_lock0,
         D_e2_7 + D_lock0,
         D_e2_8 + D_lock0,
-        D_e3_0 + D_lock0,
-        D_e3_1 + D_lock0,
-        D_e3_2 + D_lock0,
-        D_e3_3 + D_lock0,
-        D_e3_4 + D_lock0,
-        D_e3_5 + D_lock0,
-        D_e3_6 + D_lock0,
-        D_e3_7 + D_lock0,
-        D_e3_8 + D_lock0,
+        D_lock0 + D_r3_0,
+        D_lock0 + D_r3_1,
+        D_lock0 + D_r3_2,
+        D_lock0 + D_r3_3,
+        D_lock0 + D_r3_4,
+        D_lock0 + D_r3_5,
+        D_lock0 + D_r3_6,
+        D_lock0 + D_r3_7,
+        D_lock0 + D_r3_8,
     )
 
 
@@ -57823,7 +50976,8 @@ def dcm_to_euler_zyz_jacobian(R, *, tol=None):
     R^9 of the evaluation form as written off the rotations (it depends on the branch
     taken there); only J applied to tangent directions vec(R [e_i]x) is independent of
     that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms
-    with their own derived series).
+    with their own derived series). NaN at gimbal lock (within one ulp of it; the
+    derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1 (R a rotation, to tol checked).
@@ -74594,7 +67748,8 @@ def quat_to_euler_xyz_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -74713,7 +67868,8 @@ def quat_to_euler_xzy_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -74832,7 +67988,8 @@ def quat_to_euler_yxz_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -74951,7 +68108,8 @@ def quat_to_euler_yzx_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75070,7 +68228,8 @@ def quat_to_euler_zxy_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75189,7 +68348,8 @@ def quat_to_euler_zyx_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75308,7 +68468,8 @@ def quat_to_euler_xyx_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75427,7 +68588,8 @@ def quat_to_euler_xzx_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75546,7 +68708,8 @@ def quat_to_euler_yxy_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75665,7 +68828,8 @@ def quat_to_euler_yzy_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75784,7 +68948,8 @@ def quat_to_euler_zxz_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -75903,7 +69068,8 @@ def quat_to_euler_zyz_tangent_jacobian(q):
     dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = angles (3) flattened
     row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at
+    gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).
@@ -76022,7 +69188,7 @@ def quat_to_rpy_tangent_jacobian(q):
     dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
     vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as
     quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
-    quat_multiply and rotvec_to_quat).
+    quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale) (q != 0 checked).

@@ -4425,23 +4425,11 @@ def _quat_normalize_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -4450,39 +4438,23 @@ def _quat_normalize_jacobian(q0, q1, q2, q3):
     b2 = ca.if_else(cond2_0, q2, u2)
     b3 = ca.if_else(cond2_0, q3, u3)
     n2 = ca.if_else(cond2_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
-    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
+    # select D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_b0_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_b0_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_b0_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_b0_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_b1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_b1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_b1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_b1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_b2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_b2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_b2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_b2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_b3_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_b3_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_b3_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_b3_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_n2_0 = ca.if_else(cond3_0, D_n2r_0, D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7)
-    D_n2_1 = ca.if_else(cond3_0, D_n2r_1, D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7)
-    D_n2_2 = ca.if_else(cond3_0, D_n2r_2, D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7)
-    D_n2_3 = ca.if_else(cond3_0, D_n2r_3, D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7)
+    D_n2_0 = ca.if_else(cond3_0, D_n2r_0, 2*D_u0_0*u0)
+    D_n2_1 = ca.if_else(cond3_0, D_n2r_1, 2*D_u1_1*u1)
+    D_n2_2 = ca.if_else(cond3_0, D_n2r_2, 2*D_u2_2*u2)
+    D_n2_3 = ca.if_else(cond3_0, D_n2r_3, 2*D_u3_3*u3)
     inv = 1/ca.sqrt(n2)
-    zt8 = inv/(2*n2)
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
-    return (D_b0_0*inv + D_inv_0*b0, D_b0_1*inv + D_inv_1*b0, D_b0_2*inv + D_inv_2*b0, D_b0_3*inv + D_inv_3*b0, D_b1_0*inv + D_inv_0*b1, D_b1_1*inv + D_inv_1*b1, D_b1_2*inv + D_inv_2*b1, D_b1_3*inv + D_inv_3*b1, D_b2_0*inv + D_inv_0*b2, D_b2_1*inv + D_inv_1*b2, D_b2_2*inv + D_inv_2*b2, D_b2_3*inv + D_inv_3*b2, D_b3_0*inv + D_inv_0*b3, D_b3_1*inv + D_inv_1*b3, D_b3_2*inv + D_inv_2*b3, D_b3_3*inv + D_inv_3*b3)
+    zt4 = inv/(2*n2)
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
+    return (D_b0_0*inv + D_inv_0*b0, D_inv_1*b0, D_inv_2*b0, D_inv_3*b0, D_inv_0*b1, D_b1_1*inv + D_inv_1*b1, D_inv_2*b1, D_inv_3*b1, D_inv_0*b2, D_inv_1*b2, D_b2_2*inv + D_inv_2*b2, D_inv_3*b2, D_inv_0*b3, D_inv_1*b3, D_inv_2*b3, D_b3_3*inv + D_inv_3*b3)
 
 
 def quat_normalize_jacobian(q):
@@ -4751,15 +4723,9 @@ def _rotvec_to_quat_jacobian(phi0, phi1, phi2):
     u1 = 0
     u2 = 0
     mh = 0
-    # select D_u0_0, D_u0_1, D_u0_2, D_u1_0, D_u1_1, D_u1_2, D_u2_0, D_u2_1, D_u2_2: |phi|^2 finite: unused
+    # select D_u0_0, D_u1_1, D_u2_2: |phi|^2 finite: unused
     D_u0_0 = 0
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u1_0 = 0
     D_u1_1 = 0
-    D_u1_2 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = 0
     # select D_root0, D_root1: Taylor | closed form
     cond2_0 = (t2 < _ROTVEC_SMALL_F64)  # Taylor
@@ -4897,63 +4863,31 @@ def _quat_to_rotvec_jacobian(q0, q1, q2, q3):
     a1 = ca.if_else(cond0_0, -q1, q1)
     a2 = ca.if_else(cond0_0, -q2, q2)
     a3 = ca.if_else(cond0_0, -q3, q3)
-    # select D_a0_0, D_a0_1, D_a0_2, D_a0_3, D_a1_0, D_a1_1, D_a1_2, D_a1_3, D_a2_0, D_a2_1, D_a2_2, D_a2_3, D_a3_0, D_a3_1, D_a3_2, D_a3_3: w < 0 | w >= 0
+    # select D_a0_0, D_a1_1, D_a2_2, D_a3_3: w < 0 | w >= 0
     cond1_0 = (q0 < 0)  # w < 0
     D_a0_0 = ca.if_else(cond1_0, -1, 1)
-    D_a0_1 = ca.if_else(cond1_0, 0, 0)
-    D_a0_2 = ca.if_else(cond1_0, 0, 0)
-    D_a0_3 = ca.if_else(cond1_0, 0, 0)
-    D_a1_0 = ca.if_else(cond1_0, 0, 0)
     D_a1_1 = ca.if_else(cond1_0, -1, 1)
-    D_a1_2 = ca.if_else(cond1_0, 0, 0)
-    D_a1_3 = ca.if_else(cond1_0, 0, 0)
-    D_a2_0 = ca.if_else(cond1_0, 0, 0)
-    D_a2_1 = ca.if_else(cond1_0, 0, 0)
     D_a2_2 = ca.if_else(cond1_0, -1, 1)
-    D_a2_3 = ca.if_else(cond1_0, 0, 0)
-    D_a3_0 = ca.if_else(cond1_0, 0, 0)
-    D_a3_1 = ca.if_else(cond1_0, 0, 0)
-    D_a3_2 = ca.if_else(cond1_0, 0, 0)
     D_a3_3 = ca.if_else(cond1_0, -1, 1)
-    zt0 = 2*a0
-    zt1 = 2*a1
-    zt2 = 2*a2
-    zt3 = 2*a3
     ww = a0**2
     vv = a1**2 + a2**2 + a3**2
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = 2*D_a0_0*a0
+    D_vv_1 = 2*D_a1_1*a1
+    D_vv_2 = 2*D_a2_2*a2
+    D_vv_3 = 2*D_a3_3*a3
     n2r = vv + ww
     # select u0, u1, u2, u3: huge (also NaN, inf): x / m
-    zt5 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
-    u0 = a0*zt5
-    u1 = a1*zt5
-    u2 = a2*zt5
-    u3 = a3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
-    zt7 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
-    D_u0_0 = D_a0_0*zt7
-    D_u0_1 = D_a0_1*zt7
-    D_u0_2 = D_a0_2*zt7
-    D_u0_3 = D_a0_3*zt7
-    D_u1_0 = D_a1_0*zt7
-    D_u1_1 = D_a1_1*zt7
-    D_u1_2 = D_a1_2*zt7
-    D_u1_3 = D_a1_3*zt7
-    D_u2_0 = D_a2_0*zt7
-    D_u2_1 = D_a2_1*zt7
-    D_u2_2 = D_a2_2*zt7
-    D_u2_3 = D_a2_3*zt7
-    D_u3_0 = D_a3_0*zt7
-    D_u3_1 = D_a3_1*zt7
-    D_u3_2 = D_a3_2*zt7
-    D_u3_3 = D_a3_3*zt7
+    zt1 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    u0 = a0*zt1
+    u1 = a1*zt1
+    u2 = a2*zt1
+    u3 = a3*zt1
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    D_u0_0 = D_a0_0*zt3
+    D_u1_1 = D_a1_1*zt3
+    D_u2_2 = D_a2_2*zt3
+    D_u3_3 = D_a3_3*zt3
     # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
     cond4_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     b0 = ca.if_else(cond4_0, a0, u0)
@@ -4962,66 +4896,43 @@ def _quat_to_rotvec_jacobian(q0, q1, q2, q3):
     b3 = ca.if_else(cond4_0, a3, u3)
     w2 = ca.if_else(cond4_0, ww, u0**2)
     s2 = ca.if_else(cond4_0, vv, u1**2 + u2**2 + u3**2)
-    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_w2_0, D_w2_1, D_w2_2, D_w2_3, D_s2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
+    # select D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_w2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
     cond5_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt8 = 2*u0
-    zt9 = 2*u1
-    zt10 = 2*u2
-    zt11 = 2*u3
     D_b0_0 = ca.if_else(cond5_0, D_a0_0, D_u0_0)
-    D_b0_1 = ca.if_else(cond5_0, D_a0_1, D_u0_1)
-    D_b0_2 = ca.if_else(cond5_0, D_a0_2, D_u0_2)
-    D_b0_3 = ca.if_else(cond5_0, D_a0_3, D_u0_3)
-    D_b1_0 = ca.if_else(cond5_0, D_a1_0, D_u1_0)
     D_b1_1 = ca.if_else(cond5_0, D_a1_1, D_u1_1)
-    D_b1_2 = ca.if_else(cond5_0, D_a1_2, D_u1_2)
-    D_b1_3 = ca.if_else(cond5_0, D_a1_3, D_u1_3)
-    D_b2_0 = ca.if_else(cond5_0, D_a2_0, D_u2_0)
-    D_b2_1 = ca.if_else(cond5_0, D_a2_1, D_u2_1)
     D_b2_2 = ca.if_else(cond5_0, D_a2_2, D_u2_2)
-    D_b2_3 = ca.if_else(cond5_0, D_a2_3, D_u2_3)
-    D_b3_0 = ca.if_else(cond5_0, D_a3_0, D_u3_0)
-    D_b3_1 = ca.if_else(cond5_0, D_a3_1, D_u3_1)
-    D_b3_2 = ca.if_else(cond5_0, D_a3_2, D_u3_2)
     D_b3_3 = ca.if_else(cond5_0, D_a3_3, D_u3_3)
-    D_w2_0 = ca.if_else(cond5_0, D_ww_0, D_u0_0*zt8)
-    D_w2_1 = ca.if_else(cond5_0, D_ww_1, D_u0_1*zt8)
-    D_w2_2 = ca.if_else(cond5_0, D_ww_2, D_u0_2*zt8)
-    D_w2_3 = ca.if_else(cond5_0, D_ww_3, D_u0_3*zt8)
-    D_s2_0 = ca.if_else(cond5_0, D_vv_0, D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11)
-    D_s2_1 = ca.if_else(cond5_0, D_vv_1, D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11)
-    D_s2_2 = ca.if_else(cond5_0, D_vv_2, D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11)
-    D_s2_3 = ca.if_else(cond5_0, D_vv_3, D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11)
+    D_w2_0 = ca.if_else(cond5_0, D_ww_0, 2*D_u0_0*u0)
+    D_s2_1 = ca.if_else(cond5_0, D_vv_1, 2*D_u1_1*u1)
+    D_s2_2 = ca.if_else(cond5_0, D_vv_2, 2*D_u2_2*u2)
+    D_s2_3 = ca.if_else(cond5_0, D_vv_3, 2*D_u3_3*u3)
     # select f, D_root0: Taylor | closed form
     cond6_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
     b0_safe6_0 = ca.if_else(cond6_0, b0, 1)
     w2_safe6_0 = ca.if_else(cond6_0, w2, 1)
-    zt12 = s2/w2_safe6_0
+    zt4 = s2/w2_safe6_0
     taken6_1 = ca.logic_not(cond6_0)  # closed form
     s2_safe6_1 = ca.if_else(taken6_1, s2, 1)
-    zt13 = ca.sqrt(s2_safe6_1)
-    f = ca.if_else(cond6_0, 2*(zt12*(zt12/5 - 1/3) + 1)/b0_safe6_0, 2*ca.atan2(zt13, b0)/zt13)
-    D_root0 = ca.if_else(cond6_0, 1, zt13)
+    zt5 = ca.sqrt(s2_safe6_1)
+    f = ca.if_else(cond6_0, 2*(zt4*(zt4/5 - 1/3) + 1)/b0_safe6_0, 2*ca.atan2(zt5, b0)/zt5)
+    D_root0 = ca.if_else(cond6_0, 1, zt5)
     # select D_f_0, D_f_1, D_f_2, D_f_3: Taylor | closed form
     cond7_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
     b0_safe7_0 = ca.if_else(cond7_0, b0, 1)
     w2_safe7_0 = ca.if_else(cond7_0, w2, 1)
-    zt14 = 1/w2_safe7_0
-    zt15 = s2*zt14
-    zt16 = 2*(zt15*(zt15/5 - 1/3) + 1)/b0_safe7_0**2
-    zt17 = 1/b0_safe7_0
-    zt18 = zt15*(zt15*(4*zt15/9 - 3/7) + 2/5) - 1/3
-    zt19 = 2*s2*zt17*zt18/w2_safe7_0**2
+    zt6 = 1/w2_safe7_0
+    zt7 = s2*zt6
+    zt8 = 2*(zt7*(zt7*(4*zt7/9 - 3/7) + 2/5) - 1/3)/b0_safe7_0
+    zt9 = zt6*zt8
     taken7_1 = ca.logic_not(cond7_0)  # closed form
     s2_safe7_1 = ca.if_else(taken7_1, s2, 1)
-    zt20 = 1/(b0**2 + s2_safe7_1)
-    zt21 = 2*zt20
-    zt22 = b0*zt20/s2_safe7_1 - ca.atan2(D_root0, b0)/D_root0**3
-    D_f_0 = ca.if_else(cond7_0, -D_b0_0*zt16 + 2*D_s2_0*zt14*zt17*zt18 - D_w2_0*zt19, -D_b0_0*zt21 + D_s2_0*zt22)
-    D_f_1 = ca.if_else(cond7_0, -D_b0_1*zt16 + 2*D_s2_1*zt14*zt17*zt18 - D_w2_1*zt19, -D_b0_1*zt21 + D_s2_1*zt22)
-    D_f_2 = ca.if_else(cond7_0, -D_b0_2*zt16 + 2*D_s2_2*zt14*zt17*zt18 - D_w2_2*zt19, -D_b0_2*zt21 + D_s2_2*zt22)
-    D_f_3 = ca.if_else(cond7_0, -D_b0_3*zt16 + 2*D_s2_3*zt14*zt17*zt18 - D_w2_3*zt19, -D_b0_3*zt21 + D_s2_3*zt22)
-    return (D_b1_0*f + D_f_0*b1, D_b1_1*f + D_f_1*b1, D_b1_2*f + D_f_2*b1, D_b1_3*f + D_f_3*b1, D_b2_0*f + D_f_0*b2, D_b2_1*f + D_f_1*b2, D_b2_2*f + D_f_2*b2, D_b2_3*f + D_f_3*b2, D_b3_0*f + D_f_0*b3, D_b3_1*f + D_f_1*b3, D_b3_2*f + D_f_2*b3, D_b3_3*f + D_f_3*b3)
+    zt10 = 1/(b0**2 + s2_safe7_1)
+    zt11 = b0*zt10/s2_safe7_1 - ca.atan2(D_root0, b0)/D_root0**3
+    D_f_0 = ca.if_else(cond7_0, -2*D_b0_0*(zt7*(zt7/5 - 1/3) + 1)/b0_safe7_0**2 - D_w2_0*s2*zt8/w2_safe7_0**2, -2*D_b0_0*zt10)
+    D_f_1 = ca.if_else(cond7_0, D_s2_1*zt9, D_s2_1*zt11)
+    D_f_2 = ca.if_else(cond7_0, D_s2_2*zt9, D_s2_2*zt11)
+    D_f_3 = ca.if_else(cond7_0, D_s2_3*zt9, D_s2_3*zt11)
+    return (D_f_0*b1, D_b1_1*f + D_f_1*b1, D_f_2*b1, D_f_3*b1, D_f_0*b2, D_f_1*b2, D_b2_2*f + D_f_2*b2, D_f_3*b2, D_f_0*b3, D_f_1*b3, D_f_2*b3, D_b3_3*f + D_f_3*b3)
 
 
 def quat_to_rotvec_jacobian(q):
@@ -5202,23 +5113,11 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -5232,7 +5131,7 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u2
@@ -5242,50 +5141,40 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
     zt19 = zt15 - zt16
-    zt20 = -zt18
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
-    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
-    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 - D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, -1, D_u1_3 - D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt18)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -5294,54 +5183,43 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt33 + D_P1_2*zt34))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt46 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt43 + D_P1_2*zt44))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt46 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xyz_jacobian(q):
-    """Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -5438,29 +5316,11 @@ def _dcm_to_euler_xyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xyz_jacobian(R):
-    """Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -5585,23 +5445,11 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -5615,7 +5463,7 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u3
@@ -5623,52 +5471,42 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     zt15 = 2*u1
     zt16 = 2*u2
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = zt15 + zt16
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
-    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u2_1)
-    D_P2_2 = ca.if_else(cond3_0, -1, D_u1_2 - D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 - D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
-    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, -D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt18)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -5677,54 +5515,42 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt33 + D_P1_3*zt34))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt44 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt44 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt43 + D_P1_3*zt42))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xzy_jacobian(q):
-    """Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -5822,29 +5648,11 @@ def _dcm_to_euler_xzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xzy_jacobian(R):
-    """Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -5970,23 +5778,11 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6000,7 +5796,7 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u1
@@ -6008,52 +5804,42 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     zt15 = 2*u2
     zt16 = 2*u3
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = -zt19
-    zt21 = zt15 + zt16
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
-    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 - D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 - D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 - D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, -1, D_u2_3 - D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
-    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, -D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, -D_u1_1*zt18)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6062,54 +5848,42 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt33 + D_P1_1*zt34))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt43 + D_P1_1*zt42))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt44 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt44 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yxz_jacobian(q):
-    """Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -6206,29 +5980,11 @@ def _dcm_to_euler_yxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yxz_jacobian(R):
-    """Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -6354,23 +6110,11 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6384,7 +6128,7 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u3
@@ -6394,50 +6138,40 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
     zt19 = zt15 - zt16
-    zt20 = -zt19
-    zt21 = -zt18
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
-    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
-    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u2_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, -D_u1_2 + D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3 + D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt18)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6446,54 +6180,43 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt33 + D_P1_3*zt34))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt46 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt46 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt43 + D_P1_3*zt44))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yzx_jacobian(q):
-    """Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -6590,29 +6313,11 @@ def _dcm_to_euler_yzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yzx_jacobian(R):
-    """Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -6739,23 +6444,11 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6769,7 +6462,7 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u1
@@ -6778,51 +6471,41 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     zt16 = 2*u3
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
-    zt19 = -zt18
-    zt20 = zt15 - zt16
-    zt21 = -zt20
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
-    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
-    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, -D_u2_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    zt19 = zt15 - zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, -D_u1_1*zt18)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6831,54 +6514,43 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt33 + D_P1_1*zt34))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt43 + D_P1_1*zt44))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt46 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt46 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zxy_jacobian(q):
-    """Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -6975,29 +6647,11 @@ def _dcm_to_euler_zxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zxy_jacobian(R):
-    """Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: 35 (inverted).
@@ -7124,23 +6778,11 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7154,7 +6796,7 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u2
@@ -7162,52 +6804,42 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     zt15 = 2*u1
     zt16 = 2*u3
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = zt15 + zt16
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
-    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, -D_u1_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, -D_u1_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
-    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, -D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt18)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -7216,54 +6848,42 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt33 + D_P1_2*zt34))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt44 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt43 + D_P1_2*zt42))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt44 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zyx_jacobian(q):
-    """Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
@@ -7360,29 +6980,11 @@ def _dcm_to_euler_zyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zyx_jacobian(R):
-    """Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -7498,23 +7100,11 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7524,55 +7114,31 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u3)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
     sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_1, D_M1_2, D_M2_3, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -7581,54 +7147,39 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P1_safe4_2
+    zt10 = M2_safe4_2*P2_safe4_2
+    zt11 = -zt10 + zt9
+    zt12 = M1_safe4_2*P2_safe4_2
+    zt13 = M2_safe4_2*P1_safe4_2
+    zt14 = zt12 + zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = M2_safe4_2*zt15
+    zt17 = -zt14
+    zt18 = M1_safe4_2*zt15
+    zt19 = P2_safe4_2*zt15
+    zt20 = P1_safe4_2*zt15
+    zt21 = zt12 - zt13
+    zt22 = -zt21
+    zt23 = zt10 + zt9
+    zt24 = 1/(zt21**2 + zt23**2)
+    zt25 = M1_safe4_2*zt24
+    zt26 = M2_safe4_2*zt24
+    zt27 = zt23*zt24
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt11*zt16 + zt17*zt18)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt11*zt18 - zt16*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(zt11*zt19 + zt17*zt20)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(zt11*zt20 - zt17*zt19)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt22*zt25 - zt23*zt26)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt22*zt26 + zt23*zt25)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt22*zt24 + P2_safe4_2*zt27)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(-P1_safe4_2*zt27 + P2_safe4_2*zt22*zt24)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xyx_jacobian(q):
-    """Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -7725,29 +7276,11 @@ def _dcm_to_euler_xyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xyx_jacobian(R):
-    """Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -7863,23 +7396,11 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7889,55 +7410,31 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u2)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
     sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_1, D_M1_3, D_M2_2, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1)
     D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -7946,54 +7443,39 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P1_safe4_2
+    zt10 = M2_safe4_2*P2_safe4_2
+    zt11 = -zt10 + zt9
+    zt12 = M1_safe4_2*P2_safe4_2
+    zt13 = M2_safe4_2*P1_safe4_2
+    zt14 = zt12 + zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = M2_safe4_2*zt15
+    zt17 = -zt14
+    zt18 = M1_safe4_2*zt15
+    zt19 = P1_safe4_2*zt15
+    zt20 = P2_safe4_2*zt15
+    zt21 = zt12 - zt13
+    zt22 = -zt21
+    zt23 = zt10 + zt9
+    zt24 = 1/(zt21**2 + zt23**2)
+    zt25 = M1_safe4_2*zt24
+    zt26 = M2_safe4_2*zt24
+    zt27 = zt23*zt24
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt11*zt16 + zt17*zt18)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt11*zt18 - zt16*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(zt11*zt19 - zt17*zt20)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(zt11*zt20 + zt17*zt19)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt22*zt25 - zt23*zt26)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt22*zt26 + zt23*zt25)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(-P1_safe4_2*zt27 + P2_safe4_2*zt22*zt24)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt22*zt24 + P2_safe4_2*zt27)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xzx_jacobian(q):
-    """Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8090,29 +7572,11 @@ def _dcm_to_euler_xzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xzx_jacobian(R):
-    """Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -8231,23 +7695,11 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -8257,55 +7709,31 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u3)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_2, D_M1_1, D_M2_3, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u2
-    zt6 = 2*u1
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, -D_u3_2)
     D_M2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, 2*D_u2_2*u2)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -8314,54 +7742,35 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yxy_jacobian(q):
-    """Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8458,29 +7867,11 @@ def _dcm_to_euler_yxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yxy_jacobian(R):
-    """Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -8597,23 +7988,11 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -8623,55 +8002,31 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u1)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_2, D_M1_3, D_M2_1, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u2
-    zt6 = 2*u1
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, 2*D_u2_2*u2)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -8680,54 +8035,35 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yzy_jacobian(q):
-    """Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8824,29 +8160,11 @@ def _dcm_to_euler_yzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yzy_jacobian(R):
-    """Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -8963,23 +8281,11 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -8989,55 +8295,31 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u2)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_3, D_M1_1, D_M2_2, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u3
-    zt6 = 2*u1
-    zt7 = 2*u2
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, 2*D_u3_3*u3)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -9046,54 +8328,35 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zxz_jacobian(q):
-    """Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -9190,29 +8453,11 @@ def _dcm_to_euler_zxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zxz_jacobian(R):
-    """Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -9329,23 +8574,11 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -9355,55 +8588,31 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u1)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_3, D_M1_2, D_M2_1, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u3
-    zt6 = 2*u1
-    zt7 = 2*u2
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0)
     D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, -D_u1_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, 2*D_u3_3*u3)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -9412,54 +8621,35 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zyz_jacobian(q):
-    """Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -9556,29 +8746,11 @@ def _dcm_to_euler_zyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zyz_jacobian(R):
-    """Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -12806,7 +11978,7 @@ def _quat_to_euler_xyz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xyz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12832,7 +12004,7 @@ def _quat_to_euler_xzy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xzy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12858,7 +12030,7 @@ def _quat_to_euler_yxz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yxz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12884,7 +12056,7 @@ def _quat_to_euler_yzx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yzx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12910,7 +12082,7 @@ def _quat_to_euler_zxy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zxy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12936,7 +12108,7 @@ def _quat_to_euler_zyx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zyx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
@@ -12962,7 +12134,7 @@ def _quat_to_euler_xyx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xyx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -12988,7 +12160,7 @@ def _quat_to_euler_xzx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xzx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -13014,7 +12186,7 @@ def _quat_to_euler_yxy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yxy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -13040,7 +12212,7 @@ def _quat_to_euler_yzy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yzy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -13066,7 +12238,7 @@ def _quat_to_euler_zxz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zxz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -13092,7 +12264,7 @@ def _quat_to_euler_zyz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zyz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -13118,7 +12290,7 @@ def _quat_to_rpy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_rpy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).

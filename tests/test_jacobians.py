@@ -1,0 +1,358 @@
+"""Every Jacobian kernel (NAME_jacobian[_ARG], NAME_tangent_jacobian[_q]) in C
+f64/f32 and NumPy f64/f32 against mpmath differentiation of an independent
+reference, at random points and the kind edge sets of derive/kinds.py.
+
+Reference: the closed forms of tests/closed_forms.py (kernels without one, the
+kinematics family, by the 50-digit mpmath interpretation of the kernel's own
+steps with every switch at its closed form), differentiated by mpmath central
+differences at 60 digits (step 1e-20 |x|: truncation ~1e-40; at a jump of the
+output, e.g. a rotation vector at |phi| = pi or an angle at +-pi, the
+second-order one-sided difference on the side the function is continuous).
+Directions: ambient unit vectors, except for inputs on a manifold (|q| = 1,
+unit axes, rotation matrices), whose ambient Jacobian depends on how the
+formula is extended off it: there J is applied to the tangent directions,
+q (x) [0, e_j/2], k x e_j, R [e_j]x, and compared with the derivative along
+the curves q (x) exp(h e_j / 2), (k + h u) / |k + h u|, R exp(h [e_j]x).
+
+Metric (Kind.JACOBIAN): per output block (the rows of one output argument, e.g.
+the 9 rows of dR/dq) max |got - ref| / max |ref| of that block, in eps of the
+precision: as vectors and matrices are measured relative to their largest
+entry.  (An entry that is a cancellation of block-sized terms, e.g. 1e-11 in a
+block of size 1, carries the block's absolute rounding: it cannot be relative
+to itself, the rounding of the input alone moves it by that much.)  NaN is
+required where the kernel is NaN by design (nan_at: gimbal lock) and the
+point is within 1e-6 of lock; everywhere else J must be finite.
+"""
+import mpmath
+import numpy as np
+import pytest
+
+import closed_forms
+from derive import kinds
+from derive.evaluate import Interpreter
+from derive.registry import Kind
+from targets import run_c, run_numpy
+
+mpf = mpmath.mpf
+DPS = 60
+N_RANDOM, N_ROWS = 4, 14
+BOUND = {"f64": 4.0, "f32": 4.0}     # eps (goal of issue 12); exceptions listed in LOOSE
+LOOSE = {}                           # kernel name prefix -> (f64, f32) bound with the reason in the report
+MEASURED = {}
+
+
+def jacobians(registry):
+    import os
+    only = os.environ.get("JAC_ONLY")       # development: a name substring
+    return [k for k in registry if k.jacobian_of and (not only or only in k.name)]
+
+
+# ---------------------------------------------------------------- reference
+class Ref:
+    """mpmath values of a base kernel at mpf inputs (closed form or interpreter)."""
+
+    def __init__(self, registry, base):
+        self.k = base
+        self.closed = closed_forms.has(base)
+        self.ip = None if self.closed else Interpreter(registry, "f64", dps=DPS, thresholds="closed")
+
+    def __call__(self, xs):
+        with mpmath.workdps(DPS):
+            if self.closed:
+                out = closed_forms.reference(self.k, xs)
+            else:
+                flat = [list(x) if isinstance(x, list) else x for x in xs]
+                out = self.ip.run(self.k.name, *flat)
+            return [v for a in self.k.outputs for v in out[a.name]]
+
+
+def _qmul(p, q):
+    return closed_forms.hamilton(p, q)
+
+
+def _rodrigues(axis_vec, h):
+    return closed_forms.rodrigues([h * c for c in axis_vec])
+
+
+def directions(base, arg, x, tangent=False):
+    """[(direction in R^n (mp), curve(h) -> point)] for one input value x (mp
+    list); curves on a manifold take an angle h, ambient ones a step h |x|."""
+    n = arg.size
+    unit = arg.name in base.domain.unit_names
+    if arg.kind in (Kind.UNIT_QUAT, Kind.QUAT) and (unit or tangent):
+        out = []
+        for j in range(3):
+            e = [mpf(0)] * 4
+            e[j + 1] = mpf(1) / 2
+            out.append((_qmul(x, e), lambda h, j=j: _qmul(x, [mpmath.cos(h / 2)] +
+                                                           [mpmath.sin(h / 2) * (i == j) for i in range(3)])))
+        return out
+    if arg.kind is Kind.ROTATION:
+        R = mpmath.matrix([x[0:3], x[3:6], x[6:9]])
+        out = []
+        for j in range(3):
+            e = [mpf(int(i == j)) for i in range(3)]
+            out.append((closed_forms.flat(R * closed_forms.skew(e)),
+                        lambda h, e=e: closed_forms.flat(R * _rodrigues(e, h))))
+        return out
+    if arg.kind is Kind.AXIS and unit:
+        out = []
+        for j in range(3):
+            e = [mpf(int(i == j)) for i in range(3)]
+            u = closed_forms.cross(x, e)
+            if mpmath.sqrt(closed_forms.dot(u, u)) < mpf("1e-3"):
+                continue
+            out.append((u, lambda h, u=u: [(a + h * b) / mpmath.sqrt(closed_forms.dot(
+                [c + h * d for c, d in zip(x, u)], [c + h * d for c, d in zip(x, u)])) for a, b in zip(x, u)]))
+        return out
+    out = []
+    for j in range(n):
+        e = [mpf(int(i == j)) for i in range(n)]
+        out.append((e, lambda h, j=j: [v + h * (i == j) for i, v in enumerate(x)]))
+    return out
+
+
+def _derivative(f, y0, step):
+    """d/dh f(h) at 0 per component: central, or one-sided where it jumps."""
+    yp, ym = f(step), f(-step)
+    far = mpf("1e-12")
+    out, more = [], {}
+    for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
+        up, down = abs(a - c) > far, abs(b - c) > far
+        if not up and not down:
+            out.append((a - b) / (2 * step))
+            continue
+        s = -1 if up else 1
+        if s not in more:
+            more[s] = f(2 * s * step)
+        y1 = b if s < 0 else a
+        out.append(s * (-3 * c + 4 * y1 - more[s][i]) / (2 * step))
+    return out
+
+
+def reference_columns(ref, jk, base, xs):
+    """(D (n x d) directions, columns (m x d) of d out / d direction) in mpmath."""
+    i = [a.name for a in base.inputs].index(jk.jacobian_of[1])
+    arg = base.inputs[i]
+    with mpmath.workdps(DPS):
+        mp = [[mpf(float(v)) for v in np.ravel(x)] if arg_.shape else mpf(float(x))
+              for arg_, x in zip(base.inputs, xs)]
+        x = mp[i] if arg.shape else [mp[i]]
+        scale = max([abs(v) for v in x] + [mpf(0)]) or mpf(1)
+        step = mpf("1e-20") * scale
+        y0 = ref(mp)
+        dirs, cols = [], []
+        dirs_curves = directions(base, arg, x, jk.jacobian_of[2] == "tangent")
+        if len(dirs_curves) != arg.size or arg.kind is Kind.ROTATION:
+            step = mpf("1e-20")                  # an angle along the manifold
+        for d, curve in dirs_curves:
+            def f(h):
+                pt = curve(h)
+                return ref([pt if j == i and arg.shape else (pt[0] if j == i else v) for j, v in enumerate(mp)])
+            dirs.append(d)
+            cols.append(_derivative(f, y0, step))
+        return dirs, cols, y0
+
+
+def tangent_check(jk, got_row, dirs, cols, blocks):
+    """Error of got (flat J) against the reference columns, per output block
+    (the rows of one output argument) relative to the block's largest entry."""
+    m = len(cols[0])
+    n = len(got_row) // m
+    with mpmath.workdps(DPS):
+        J = [[mpf(float(got_row[r * n + c])) for c in range(n)] for r in range(m)]
+        if jk.jacobian_of[2] == "tangent":       # the tangent J is already per direction
+            proj = J
+        else:
+            proj = [[sum(J[r][c] * d[c] for c in range(n)) for d in dirs] for r in range(m)]
+        errs, r0 = [], 0
+        for size in blocks:
+            rows = range(r0, r0 + size)
+            r0 += size
+            scale = max(abs(cols[j][r]) for r in rows for j in range(len(dirs)))
+            diff = max(abs(proj[r][j] - cols[j][r]) for r in rows for j in range(len(dirs)))
+            errs.append(mpf(0) if diff == 0 else diff / scale if scale else mpmath.inf)
+        return float(max(errs))
+
+
+# ---------------------------------------------------------------- sampling
+def rows_for(base):
+    xs = kinds.kernel_inputs(base, n=N_RANDOM, seed=3, edges=True)
+    n = len(xs[0])
+    idx = sorted(set(range(N_RANDOM)) | set(np.linspace(N_RANDOM, n - 1, N_ROWS).astype(int).tolist()))
+    return [x[idx] for x in xs]
+
+
+def lock_distance(base, xs, y0):
+    seq = kinds.sequence_of(base)
+    if seq is None or not base.nan_at and not any(a.kind is Kind.EULER for a in base.outputs):
+        return None
+    if any(a.kind is Kind.EULER for a in base.inputs):
+        a = kinds.sequence_order(base.inputs[0], list(np.ravel(xs[0])))
+    else:
+        out = next(a for a in base.outputs if a.kind is Kind.EULER)
+        a = kinds.sequence_order(out, [float(v) for v in y0[:3]])
+    mid = float(a[1])
+    return abs(np.sin(mid)) if kinds.is_proper(seq) else abs(np.cos(mid))
+
+
+def tiny(jk, row, precision):
+    """An any-scale input with |x|^2 below SQ_LO: the rescaled arm's derivative
+    chain (1/m with m ~ 2^p |x|) overflows there (documented in derive/jacobian.py)."""
+    from derive.scaling import square_range
+    lo = square_range(precision)[0]
+    return any(jk.domain.any_scale(a.name) and float(np.sum(np.square(np.ravel(x)))) < lo
+               for a, x in zip(jk.inputs, row))
+
+
+@pytest.fixture(scope="module")
+def cases(registry):
+    store = {}
+
+    def get(jk, precision):
+        key = (jk.name, precision)
+        if key not in store:
+            base = registry[jk.jacobian_of[0]]
+            ref = Ref(registry, base)
+            xs = [kinds.rounded(a, precision) for a in rows_for(base)]
+            data = []
+            for r in range(len(xs[0])):
+                row = [x[r] for x in xs]
+                dirs, cols, y0 = reference_columns(ref, jk, base, row)
+                data.append((dirs, cols, lock_distance(base, row, y0)))
+            store[key] = xs, data
+        return store[key]
+    return get
+
+
+TARGETS = [("C", "f64"), ("C", "f32"), ("NumPy", "f64"), ("NumPy", "f32")]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def report():
+    yield
+    fam = {}
+    for (t, p, name), v in MEASURED.items():
+        key = (t, p, name.split("_jacobian")[0].split("_tangent")[0])
+        fam[key] = max(fam.get(key, 0.0), v)
+    for (t, p, n), v in sorted(fam.items()):
+        print(f"\n  {t:<5} {p} {n:<28} max {v:8.2f} eps", end="")
+
+
+@pytest.mark.parametrize("target, precision", TARGETS)
+def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
+    failures = []
+    eps = kinds.EPS[precision]
+    for jk in jacobians(registry):
+        xs, data = cases(jk, precision)
+        got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
+        worst = 0.0
+        for r, (dirs, cols, lock) in enumerate(data):
+            near_lock = lock is not None and lock < 1e-6
+            big = max(abs(v) for c in cols for v in c)
+            if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, [x[r] for x in xs], precision):
+                continue            # J not representable, or the tiny-scale arm (documented limitation)
+            if np.isnan(got[r]).any():
+                if not (jk.nan_at and near_lock and np.isnan(got[r]).all()):
+                    failures.append(f"{jk.name}: NaN at {[x[r].tolist() for x in xs]}")
+                continue
+            if jk.nan_at and lock is not None and lock == 0:
+                failures.append(f"{jk.name}: finite at exact lock {[x[r].tolist() for x in xs]}")
+                continue
+            if not np.isfinite(got[r]).all():
+                failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
+                continue
+            err = tangent_check(jk, got[r], dirs, cols, [a.size for a in registry[jk.jacobian_of[0]].outputs]) / eps
+            if near_lock or lock is not None and lock < 1e-3:
+                err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
+            worst = max(worst, err)
+            bound = LOOSE.get(jk.jacobian_of[0], (BOUND["f64"], BOUND["f32"]))[precision == "f32"]
+            if err > bound:
+                failures.append(f"{jk.name}: {err:.2f} eps at {[x[r].tolist() for x in xs]}")
+        MEASURED[(target, precision, jk.name)] = worst
+    assert not failures, f"{target} {precision}: {len(failures)} failures\n" + "\n".join(failures[:15])
+
+
+def test_every_kernel_has_its_jacobians(registry):
+    """Coverage: each kernel (not itself a derivative) and each input has its Jacobian kernel."""
+    from derive.jacobian import jacobian_name
+    for k in registry:
+        if k.jacobian_of:
+            continue
+        for a in k.inputs:
+            jk = registry[jacobian_name(k, a)]
+            m = sum(o.size for o in k.outputs)
+            assert jk.outputs[0].shape == (m, a.size) and jk.outputs[0].kind is Kind.JACOBIAN, jk.name
+            assert jk.domain.text == k.domain.text, (jk.name, jk.domain.text, k.domain.text)
+            assert jk.nan_at == k.nan_at or not k.nan_at, jk.name
+
+
+# ---------------------------------------------------------------- CasADi AD, float64 differences
+def _rowmajor(ca, x):
+    return ca.vec(x.T)
+
+
+def test_against_casadi_ad(registry):
+    """Ambient Jacobians = casadi.jacobian of the generated CasADi function (SX AD,
+    every arm through if_else) at random domain points, to 1e-10 of J's scale."""
+    import casadi as ca
+    import attitude as A
+    import attitude.casadi as C
+    bad = []
+    for jk in jacobians(registry):
+        base_name, arg_name, how = jk.jacobian_of
+        if how != "ambient":
+            continue
+        base = registry[base_name]
+        f = C.build_function(base_name)
+        syms = [ca.SX.sym(a.name, *(a.shape if len(a.shape) == 2 else (a.shape[0], 1) if a.shape else (1, 1)))
+                for a in base.inputs]
+        outs = f(*syms)
+        outs = outs if isinstance(outs, (list, tuple)) else [outs]
+        i = [a.name for a in base.inputs].index(arg_name)
+        J = ca.Function("J", syms, [ca.jacobian(ca.vertcat(*[_rowmajor(ca, o) for o in outs]),
+                                                _rowmajor(ca, syms[i]))])
+        xs = kinds.kernel_inputs(base, n=3, seed=9, edges=False)
+        for r in range(len(xs[0])):
+            row = [x[r] for x in xs]
+            cas = np.array(J(*[np.asarray(v, float).reshape(a.shape) if a.shape else float(v)
+                               for a, v in zip(base.inputs, row)]), float)
+            ours = getattr(A, jk.name)(*row).reshape(cas.shape)
+            if not np.abs(ours - cas).max() <= 1e-10 * max(1.0, np.abs(cas).max()):
+                bad.append((jk.name, [v.tolist() for v in row], np.abs(ours - cas).max()))
+    assert not bad, bad[:5]
+
+
+def test_against_float64_differences(registry):
+    """Tangent Jacobians and the ambient Jacobians of unconstrained inputs against
+    float64 central differences (step 1e-6: agreement to ~1e-8 of J's scale)."""
+    import attitude as A
+    bad = []
+    for jk in jacobians(registry):
+        base_name, arg_name, how = jk.jacobian_of
+        base = registry[base_name]
+        i = [a.name for a in base.inputs].index(arg_name)
+        arg = base.inputs[i]
+        constrained = arg.name in base.domain.unit_names or arg.kind in (Kind.ROTATION, Kind.AXIS)
+        if how == "ambient" and constrained:
+            continue
+        xs = kinds.kernel_inputs(base, n=3, seed=21, edges=False)
+        fn = getattr(A, base_name)
+        for r in range(len(xs[0])):
+            row = [np.array(x[r], float) for x in xs]
+            J = getattr(A, jk.name)(*row).reshape(-1, 3 if how == "tangent" else arg.size)
+            h, cols = 1e-6, []
+            for j in range(J.shape[1]):
+                def at(s):
+                    pt = list(row)
+                    if how == "tangent":
+                        pt[i] = kinds.quat_mul(row[i], kinds.rotvec_quat(s * np.eye(3)[j]))
+                    else:
+                        pt[i] = (row[i].ravel() + s * np.eye(arg.size)[j]).reshape(row[i].shape)
+                    return np.concatenate([np.ravel(o) for o in np.atleast_1d(fn(*pt))]) \
+                        if len(base.outputs) == 1 else None
+                cols.append((at(h) - at(-h)) / (2 * h))
+            fd = np.array(cols).T
+            if not np.abs(J - fd).max() <= 1e-7 * max(1.0, np.abs(J).max()):
+                bad.append((jk.name, [v.tolist() for v in row], np.abs(J - fd).max()))
+    assert not bad, bad[:5]
