@@ -45,6 +45,18 @@ class Interpreter:
         syms, f = self._fn(kernel, expr)
         return f(*[env[s] for s in syms])
 
+    def _eval_all(self, kernel, exprs, env):
+        """Several expressions through one lambdified function (one compile per step)."""
+        exprs = tuple(exprs)
+        if len(exprs) < 2:
+            return [self._eval(kernel, e, env) for e in exprs]
+        key = (kernel.name, exprs)
+        if key not in self._cache:
+            syms = sorted(set().union(*[sp.sympify(e).free_symbols for e in exprs]), key=str)
+            self._cache[key] = (syms, _compile(syms, list(exprs)))
+        syms, f = self._cache[key]
+        return list(f(*[env[s] for s in syms]))
+
     def run(self, name, *inputs):
         """inputs: one flat sequence per kernel input (row-major); returns a
         dict output name -> list of mpf."""
@@ -58,10 +70,10 @@ class Interpreter:
             env.update({s: mpmath.mpf(x) for s, x in zip(arg.symbols(), vals)})
         for st in k.steps:
             if isinstance(st, Let):
-                env.update({t: self._eval(k, e, env) for t, e in zip(st.targets, st.exprs)})
+                env.update(zip(st.targets, self._eval_all(k, st.exprs, env)))
             elif isinstance(st, Cases):
                 br = next(b for b in st.branches if b.cond is sp.true or bool(self._eval(k, b.cond, env)))
-                env.update({t: self._eval(k, e, env) for t, e in zip(st.targets, br.exprs)})
+                env.update(zip(st.targets, self._eval_all(k, br.exprs, env)))
             elif isinstance(st, Call):
                 callee = self.reg[st.kernel]
                 flat_args = [self._eval(k, a, env) for a in st.args]
@@ -72,4 +84,4 @@ class Interpreter:
                 out = self._run(callee, chunks)
                 flat_out = [x for a in callee.outputs for x in out[a.name]]
                 env.update(dict(zip(st.targets, flat_out)))
-        return {name: [self._eval(k, e, env) for e in exprs] for name, exprs in k.results.items()}
+        return {name: self._eval_all(k, exprs, env) for name, exprs in k.results.items()}

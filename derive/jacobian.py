@@ -18,10 +18,12 @@ It is the kernel's own program with, after each step, the tangent step:
                   so registered first): dT = sum_a J_a dA.
 
 Tangent seeds: one column per element of `arg` (d arg_j / d arg_k = delta_jk),
-zero for the other inputs.  |x| in a step is the rescaling factor m of
-derive/scaling.rescale; the result is homogeneous of degree 0 in the rescaled
-x (proven there), so by Euler's theorem its m-derivative term F'(u) u dm / m
-vanishes: m is differentiated as a constant (exact, and no sign()).  Dead
+zero for the other inputs.  |x| in a Cases arm is the rescaling factor m of
+derive/scaling.rescale / rotvec_scaled; the result is homogeneous of degree 0
+proven there to give the unscaled result for every m > 0, so the result does
+not depend on m and its m-derivative term vanishes (for rescale: F'(u) u dm / m
+= 0 by Euler's theorem, F of degree 0): m is differentiated as a constant
+(exact, and no sign()).  A kernel with |x| in a Let step is refused (it would need sign).  Dead
 primal steps are removed, and a Cases whose remaining arms agree becomes a Let.
 
 Limitation: an any-scale input with |x|^2 below SQ_LO (derive/scaling.py;
@@ -124,6 +126,9 @@ class _Forward:
 
     # ------------------------------------------------------------ steps
     def let(self, st):
+        if any(sp.sympify(e).has(sp.Abs) for e in st.exprs):
+            raise ValueError(f"{self.k.name}: |x| in a Let step; only the rescaling factor of a Cases arm "
+                             "(derive/scaling.py) is differentiated as a constant")
         self.steps.append(st)
         ts, es = [], []
         for t, e in zip(st.targets, st.exprs):

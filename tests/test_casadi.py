@@ -74,7 +74,7 @@ def test_dm_call_is_the_function(registry):
             got = outputs_flat(k, getattr(C, k.name)(*args))
             err = np.abs(got - want).max() / (EPS * max(1.0, np.abs(want).max()))
             worst = max(worst, err)
-            assert err <= 1, (k.name, args, err)
+            assert err <= (4 if k.jacobian_of else 1), (k.name, args, err)   # Jacobians: longer sums
 
 
 # ---------------------------------------------------------------- values vs scipy
@@ -320,7 +320,7 @@ def test_saved_functions_load_and_agree(registry):
         for args in kernel_inputs(k, n_random=3, seed=11, with_edges=False):
             want = outputs_flat(k, getattr(C, k.name)(*args))
             got = outputs_flat(k, f(*args))
-            assert np.abs(got - want).max() <= 2 * EPS * max(1.0, np.abs(want).max()), k.name
+            assert np.abs(got - want).max() <= (8 if k.jacobian_of else 2) * EPS * max(1.0, np.abs(want).max()), k.name
 
 
 def _files(d):

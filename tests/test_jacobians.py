@@ -51,8 +51,8 @@ def jacobians(registry):
 class Ref:
     """mpmath values of a base kernel at mpf inputs (closed form or interpreter)."""
 
-    def __init__(self, registry, base):
-        self.k = base
+    def __init__(self, registry, base, align=None):
+        self.k, self.align = base, align
         self.closed = closed_forms.has(base)
         self.ip = None if self.closed else Interpreter(registry, "f64", dps=DPS, thresholds="closed")
 
@@ -63,7 +63,13 @@ class Ref:
             else:
                 flat = [list(x) if isinstance(x, list) else x for x in xs]
                 out = self.ip.run(self.k.name, *flat)
-            return [v for a in self.k.outputs for v in out[a.name]]
+            ys = []
+            for a in self.k.outputs:
+                y = out[a.name]
+                if a.kind is Kind.UNIT_QUAT and self.align is not None:   # q and -q: the kernel's sign
+                    y = [-v for v in y] if sum(float(v) * w for v, w in zip(y, self.align)) < 0 else y
+                ys += y
+            return ys
 
 
 def _qmul(p, q):
@@ -102,7 +108,8 @@ def directions(base, arg, x, tangent=False):
             u = closed_forms.cross(x, e)
             if mpmath.sqrt(closed_forms.dot(u, u)) < mpf("1e-3"):
                 continue
-            out.append((u, lambda h, u=u: [(a + h * b) / mpmath.sqrt(closed_forms.dot(
+            n0 = mpmath.sqrt(closed_forms.dot(x, x))      # the curve keeps |k| (k(0) = k as rounded)
+            out.append((u, lambda h, u=u: [(a + h * b) * n0 / mpmath.sqrt(closed_forms.dot(
                 [c + h * d for c, d in zip(x, u)], [c + h * d for c, d in zip(x, u)])) for a, b in zip(x, u)]))
         return out
     out = []
@@ -176,10 +183,11 @@ def tangent_check(jk, got_row, dirs, cols, blocks):
 
 
 # ---------------------------------------------------------------- sampling
-def rows_for(base):
-    xs = kinds.kernel_inputs(base, n=N_RANDOM, seed=3, edges=True)
+def rows_for(base, precision):
+    xs = kinds.kernel_inputs(base, n=N_RANDOM, seed=3, edges=True, precision=precision)
     n = len(xs[0])
-    idx = sorted(set(range(N_RANDOM)) | set(np.linspace(N_RANDOM, n - 1, N_ROWS).astype(int).tolist()))
+    idx = sorted(i for i in set(range(N_RANDOM)) | set(np.linspace(N_RANDOM, n - 1, N_ROWS).astype(int).tolist())
+                 if i < n)
     return [x[idx] for x in xs]
 
 
@@ -213,11 +221,15 @@ def cases(registry):
         key = (jk.name, precision)
         if key not in store:
             base = registry[jk.jacobian_of[0]]
-            ref = Ref(registry, base)
-            xs = [kinds.rounded(a, precision) for a in rows_for(base)]
+            xs = [kinds.rounded(a, precision) for a in rows_for(base, precision)]
             data = []
+            import attitude
+            ref = Ref(registry, base)
             for r in range(len(xs[0])):
                 row = [x[r] for x in xs]
+                with np.errstate(all="ignore"):
+                    y = np.ravel(getattr(attitude, base.name)(*row))
+                ref.align = y if all(a.kind is Kind.UNIT_QUAT for a in base.outputs) else None
                 dirs, cols, y0 = reference_columns(ref, jk, base, row)
                 data.append((dirs, cols, lock_distance(base, row, y0)))
             store[key] = xs, data
@@ -315,6 +327,8 @@ def test_against_casadi_ad(registry):
         xs = kinds.kernel_inputs(base, n=3, seed=9, edges=False)
         for r in range(len(xs[0])):
             row = [x[r] for x in xs]
+            if tiny(jk, row, "f64"):
+                continue
             cas = np.array(J(*[np.asarray(v, float).reshape(a.shape) if a.shape else float(v)
                                for a, v in zip(base.inputs, row)]), float)
             ours = getattr(A, jk.name)(*row).reshape(cas.shape)
@@ -325,7 +339,8 @@ def test_against_casadi_ad(registry):
 
 def test_against_float64_differences(registry):
     """Tangent Jacobians and the ambient Jacobians of unconstrained inputs against
-    float64 central differences (step 1e-6: agreement to ~1e-8 of J's scale)."""
+    float64 central differences (step 1e-6 |x|, or 1e-6 rad along the tangent:
+    agreement to ~1e-8 of J's scale)."""
     import attitude as A
     bad = []
     for jk in jacobians(registry):
@@ -340,8 +355,10 @@ def test_against_float64_differences(registry):
         fn = getattr(A, base_name)
         for r in range(len(xs[0])):
             row = [np.array(x[r], float) for x in xs]
+            if tiny(jk, row, "f64"):
+                continue
             J = getattr(A, jk.name)(*row).reshape(-1, 3 if how == "tangent" else arg.size)
-            h, cols = 1e-6, []
+            h, cols = 1e-6 * (1.0 if how == "tangent" else max(1e-300, np.abs(row[i]).max())), []
             for j in range(J.shape[1]):
                 def at(s):
                     pt = list(row)

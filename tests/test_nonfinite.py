@@ -102,8 +102,12 @@ def casadi_caller(kernel):
 
 
 def violations(kernel, call):
-    """(input, element, value, output) for every broken promise of the docstring."""
+    """(input, element, value, output) for every broken promise of the docstring.
+    Jacobians (Kernel.jacobian_of) promise nothing here: an entry need not depend on
+    the element (d [v]x / dv is constant); NumPy rejects their non-finite input too."""
     bad = []
+    if kernel.jacobian_of:
+        return bad
     with np.errstate(all="ignore"):
         base = call(inputs_with(kernel, 0, 0, None))
         for i, j in positions(kernel):
@@ -164,7 +168,8 @@ def scale_invariant(registry):
 
 
 def test_scale_invariant_domain_documented(registry):
-    assert {k.name for k in registry if SCALE_INVARIANT in k.domain.text} == {k.name for k in scale_invariant(registry)}
+    assert {k.name for k in registry if SCALE_INVARIANT in k.domain.text and not k.jacobian_of} == \
+        {k.name for k in scale_invariant(registry)}
 
 
 def test_zero_quaternion_gives_nan(registry, clib):

@@ -336,7 +336,7 @@ def test_zero_quaternion(registry):
     assert NONZERO_DOMAIN <= {k.name for k in quat_in}
     for k in quat_in:
         fn = getattr(A, k.name)
-        if k.name in NONZERO_DOMAIN:
+        if k.name in NONZERO_DOMAIN or k.jacobian_of and k.jacobian_of[0] in NONZERO_DOMAIN:
             for x in (zero, zero.astype(np.float32), np.stack([[1.0, 0, 0, 0], zero])):
                 with pytest.raises(ValueError, match=r"q must be a non-zero quaternion \(domain q != 0\)"):
                     fn(x)
@@ -355,7 +355,7 @@ DCM_IN = {"dcm_to_quat", "dcm_to_rotvec", "dcm_to_rpy", "dcm_to_att", *(f"dcm_to
 
 
 def test_rotation_checks(registry):
-    assert DCM_IN == {k.name for k in registry if [a.kind for a in k.inputs] == [Kind.ROTATION]}
+    assert DCM_IN == {k.name for k in registry if [a.kind for a in k.inputs] == [Kind.ROTATION] and not k.jacobian_of}
     refl = np.diag([1.0, 1.0, -1.0])
     scaled = np.eye(3) * 1.001
     for name in sorted(DCM_IN):
