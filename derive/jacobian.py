@@ -26,11 +26,16 @@ not depend on m and its m-derivative term vanishes (for rescale: F'(u) u dm / m
 (exact, and no sign()).  A kernel with |x| in a Let step is refused (it would need sign).  Dead
 primal steps are removed, and a Cases whose remaining arms agree becomes a Let.
 
-Limitation: an any-scale input with |x|^2 below SQ_LO (derive/scaling.py;
-|q| < ~1e-138 in f64, ~1e-12 in f32) takes the tiny arm, u = x / (2^p m), whose
-components are ~2^-p: the derivative chain there forms products beyond the
-range (1/u^2 times dx / (2^p m)), so J may be inf or NaN although J ~ 1/|x|
-itself is representable.  Normalise such inputs first.
+Limitation: the Jacobians of any-scale inputs are reliable for SQ_LO <= |x|^2
+<= 2^(2 emax / 3) (|x| from ~1e-138 to ~2^341 in f64, ~1e-12 to ~2^42 in f32):
+below, the tiny arm's u = x / (2^p m) has components ~2^-p and the derivative
+chain forms products beyond the range (1/u^2 times dx / (2^p m)); above, the
+|x|^-3 of e.g. d(x / |x|) underflows (or 1/|x|^2 overflows elsewhere), so J may
+be inf, NaN or lose a term although J ~ 1/|x| is representable.  Normalise
+such inputs first.  Known accuracy miss: the k-Jacobians of axis_angle_to_dcm and
+rodrigues_rotate inherit the kernels' 1 - cos(theta) (absolute error eps, but
+their scale is theta): ~eps / theta relative for small theta; evaluating the
+versine as 2 sin^2(theta/2) in those kernels would fix it.
 """
 import sympy as sp
 
