@@ -64,7 +64,9 @@ class Ref:
         self.k, self.align = base, align
         self.closed = closed_forms.has(base)
         # 400 digits: a derivative of 1e-300 (dt = 1e-300) must survive the difference of O(1) values
-        self.ip = None if self.closed else Interpreter(registry, "f64", dps=400, thresholds="closed")
+        # series switches at 1e-60 (closed forms, no truncation of our own); guards (finite, locks) kept
+        small = {n: 1e-60 for n in registry.thresholds() if n.endswith("_small")}
+        self.ip = None if self.closed else Interpreter(registry, "f64", dps=400, thresholds=small)
 
     def __call__(self, xs):
         with mpmath.workdps(DPS):
@@ -287,6 +289,9 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
                 failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
                 continue
             err = tangent_check(jk, got[r], dirs, cols, [a.size for a in registry[jk.jacobian_of[0]].outputs]) / eps
+            if not np.isfinite(err):
+                failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")
+                continue
             if near_lock or lock is not None and lock < 1e-3:
                 err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
             worst = max(worst, err)
