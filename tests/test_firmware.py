@@ -242,6 +242,8 @@ def test_doc_function_table_lists_every_function():
     for name in rows:
         documented |= {name.replace("SEQ", s) for s in SEQUENCES} if "SEQ" in name else {name}
     declared = set(re.findall(r"^void att_(\w+)_f64\(", HEADER.read_text(), flags=re.M))
+    # the Jacobians section: every NAME has NAME_jacobian[_ARG] (and some NAME_tangent_jacobian[_q])
+    documented |= {n for n in NAMES if re.sub(r"_(tangent_)?jacobian(_\w+)?$", "", n) in documented}
     assert documented == set(NAMES) == declared
     prose = " ".join(DOC.read_text().split())
     assert f"{len(NAMES)} attitude functions" in prose and f"{2 * len(NAMES)} in all" in prose
