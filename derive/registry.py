@@ -233,6 +233,7 @@ class Kernel:
     double_as_add: bool = False   # print 2*s as s + s (hand-optimisation hint)
     nan_at: str = ""       # where the result is NaN by design (e.g. "gimbal lock"); callers inherit it
     jacobian_of: tuple = None     # (kernel name, input name, "ambient" or "tangent") for a derivative
+    scale_factors: tuple = ()     # Let targets (e.g. sum |x_i| / 4) the results are proven not to depend on
 
     def __post_init__(self):
         if not isinstance(self.thresholds, dict):

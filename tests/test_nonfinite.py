@@ -45,8 +45,9 @@ SECOND = ("p", "q0", "R0", "b")     # second operands: another base point (no sy
 
 
 def nan_at_lock(kernel):
-    """The Euler-rate inverses (omega_to_*) return NaN at gimbal lock (documented)."""
-    return kernel.name.startswith("omega_to_")
+    """Kernels NaN at gimbal lock by design (Kernel.nan_at: the Euler-rate inverses
+    omega_to_*, the Jacobians of the Euler extractions)."""
+    return bool(kernel.nan_at)
 
 
 def is_extraction(k):
@@ -105,8 +106,12 @@ def casadi_caller(kernel):
 
 
 def violations(kernel, call):
-    """(input, element, value, output) for every broken promise of the docstring."""
+    """(input, element, value, output) for every broken promise of the docstring.
+    Jacobians (Kernel.jacobian_of) promise nothing here: an entry need not depend on
+    the element (d [v]x / dv is constant); NumPy rejects their non-finite input too."""
     bad = []
+    if kernel.jacobian_of:
+        return bad
     with np.errstate(all="ignore"):
         base = call(inputs_with(kernel, 0, 0, None))
         for i, j in positions(kernel):
@@ -167,7 +172,8 @@ def scale_invariant(registry):
 
 
 def test_scale_invariant_domain_documented(registry):
-    documented = {k.name for k in registry if SCALE_INVARIANT in k.domain.text and k.inputs[0].shape == (4,)}
+    documented = {k.name for k in registry
+                  if SCALE_INVARIANT in k.domain.text and k.inputs[0].shape == (4,) and not k.jacobian_of}
     assert documented == {k.name for k in scale_invariant(registry)}      # of quaternions (not a, b of two vectors)
 
 

@@ -25,12 +25,14 @@ def _conj(q):
     return (q[0], -q[1], -q[2], -q[3])
 
 
-def _nan_unless_finite(xs, value):
+def _nan_unless_finite(xs, value, flipped=None):
     """(sum step, Cases): `value`, or NaN when an input is NaN or infinite
-    (atan2(inf, inf) would be a finite angle)."""
+    (atan2(inf, inf) would be a finite angle).  flipped: (condition, value) of
+    an arm before it (|w| as w or -w: differentiable branches, no |x|)."""
     st, finite = finite_guard(xs, FINITE.symbol, f"sum{len(xs)}")
     out = sp.Symbol("ang", real=True)
-    return st, Cases((out,), (Branch(finite, (value,), "finite input"),
+    arms = [Branch(sp.And(finite, flipped[0]), (flipped[1],), "finite input, w < 0")] if flipped else []
+    return st, Cases((out,), (*arms, Branch(finite, (value,), "finite input"),
                               Branch(sp.true, (sp.nan,), "non-finite input: NaN")))
 
 
@@ -49,7 +51,8 @@ def k_quat_angle():
     q0, q1 = _unit("q0"), _unit("q1")
     d = sp.symbols("d0:4", real=True)
     st, (s,) = let(["s"], [sp.sqrt(d[1]**2 + d[2]**2 + d[3]**2)])
-    st_fin, guard = _nan_unless_finite([*q0.symbols(), *q1.symbols()], 2 * sp.atan2(s, sp.Abs(d[0])))
+    st_fin, guard = _nan_unless_finite([*q0.symbols(), *q1.symbols()], 2 * sp.atan2(s, d[0]),
+                                       flipped=(d[0] < 0, 2 * sp.atan2(s, -d[0])))
     return Kernel(name="quat_angle", inputs=[q0, q1],
                   outputs=[Arg("angle", (), Kind.ANGLE, "geodesic distance [rad], in [0, pi]")],
                   steps=[st_fin, Call("quat_multiply", (*_conj(q0.symbols()), *q1.symbols()), d), st, guard],
@@ -106,16 +109,19 @@ def _unit_directions(a, b):
     overflow or underflow in |.|^2)."""
     A, B = sp.Matrix(a.symbols()), sp.Matrix(b.symbols())
     st_m, (ma, mb) = let(["ma", "mb"], [abs_scale(list(A)), abs_scale(list(B))])
+    M = sp.Symbol("M", positive=True)
+    prove("two-vector directions: (a / m) / |a / m| = a / |a| for every m > 0 (the scale factor is a constant "
+          "of the Jacobian)", A / M / sp.sqrt((A / M).dot(A / M)), A / sp.sqrt(A.dot(A)))
     st_s, sc = let(["sa0", "sa1", "sa2", "sb0", "sb1", "sb2"], [*(A / ma), *(B / mb)])
     As, Bs = sp.Matrix(sc[:3]), sp.Matrix(sc[3:])
     st_n, (ia, ib) = let(["ia", "ib"], [1 / sp.sqrt(As.dot(As)), 1 / sp.sqrt(Bs.dot(Bs))])
     st_u, uw = let(["u0", "u1", "u2", "w0", "w1", "w2"], [*(As * ia), *(Bs * ib)])
-    return [st_m, st_s, st_n, st_u], sp.Matrix(uw[:3]), sp.Matrix(uw[3:])
+    return [st_m, st_s, st_n, st_u], sp.Matrix(uw[:3]), sp.Matrix(uw[3:]), (ma, mb)
 
 
 def k_quat_from_two_vectors():
     a, b = (Arg(n, (3,), Kind.VECTOR, "non-zero vector") for n in "ab")
-    steps, u, w = _unit_directions(a, b)
+    steps, u, w, scale = _unit_directions(a, b)
     st_c, cc = let(["x0", "x1", "x2", "c"], [*u.cross(w), u.dot(w)])
     uc, c = sp.Matrix(cc[:3]), cc[3]
     st_s, (s2,) = let(["s2"], [uc.dot(uc)])
@@ -138,6 +144,7 @@ def k_quat_from_two_vectors():
                       "c < 0): the half-turn about u x e_i, e_i the axis of the smallest |u_i|. a and b are divided by "
                       "sum |x_i| / 4 first (any finite scale down to the smallest normal numbers).",
                   seed_eq=EQ, domain=Domain.of("nonzero", "a") & Domain.of("nonzero", "b"), conventions=HAMILTON,
+                  scale_factors=scale,
                   thresholds=(ANTIPARALLEL,))
 
 

@@ -4296,7 +4296,7 @@ void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot
  * @param[in]  q1     unit quaternion [w, x, y, z]; double[4]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; double
  *
- * @par Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs
+ * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
@@ -4314,7 +4314,7 @@ void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
  * @param[in]  q1     unit quaternion [w, x, y, z]; float[4]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; float
  *
- * @par Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs
+ * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle);
@@ -4358,11 +4358,12 @@ void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle);
 /**
  * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
  * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
@@ -4378,11 +4379,12 @@ void att_quat_slerp_f64(const double q0[4], const double q1[4], double t, double
 /**
  * @brief Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the
  * log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
@@ -4436,6 +4438,56 @@ void att_quat_from_two_vectors_f64(const double a[3], const double b[3], double 
  * (worst-case path, called functions included)
  */
 void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4]);
+
+/**
+ * @brief Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U
+ * V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X)
+ * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
+ * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
+ * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected:
+ * NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64
+ * first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or
+ * underflow.
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; double[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] Q  nearest rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_f64(const double R[9], double Q[9]);
+
+/**
+ * @brief Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U
+ * V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X)
+ * / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
+ * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
+ * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det
+ * R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected:
+ * NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64
+ * first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or
+ * underflow.
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; float[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] Q  nearest rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
+ *
+ * @par Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_f32(const float R[9], float Q[9]);
 
 /**
  * @brief Jacobian of skew with respect to v: J[i, j] = d out_i / d v_j, rows = S (9) flattened
@@ -4942,7 +4994,7 @@ void att_quat_conjugate_jacobian_f32(const float q[4], float J[16]);
  * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * @par Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_jacobian_f64(const double q[4], double J[16]);
@@ -4962,7 +5014,7 @@ void att_quat_normalize_jacobian_f64(const double q[4], double J[16]);
  * @param[out] J  d(qn) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i +
  *                j]
  *
- * @par Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
+ * @par Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_normalize_jacobian_f32(const float q[4], float J[16]);
@@ -5107,7 +5159,7 @@ void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36]);
  * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); double[12], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * @par Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_jacobian_f64(const double phi[3], double J[12]);
@@ -5126,7 +5178,7 @@ void att_rotvec_to_quat_jacobian_f64(const double phi[3], double J[12]);
  * @param[out] J    d(q) / dphi, row-major (4 outputs x 3 inputs); float[12], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
+ * @par Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
@@ -5145,7 +5197,7 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
  * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_jacobian_f64(const double phi[3], double J[27]);
@@ -5164,7 +5216,7 @@ void att_rotvec_to_dcm_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(R) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27]);
@@ -5222,7 +5274,7 @@ void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * @par Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12]);
@@ -5242,7 +5294,7 @@ void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(phi) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * @par Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
@@ -5263,7 +5315,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * @par Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -5285,7 +5337,7 @@ void att_dcm_to_rotvec_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(phi) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
+ * @par Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -5373,7 +5425,8 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5384,7 +5437,7 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
@@ -5393,7 +5446,8 @@ void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5404,7 +5458,7 @@ void att_quat_to_euler_xyz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
@@ -5414,7 +5468,8 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5435,7 +5490,8 @@ void att_dcm_to_euler_xyz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5533,7 +5589,8 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5544,7 +5601,7 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
@@ -5553,7 +5610,8 @@ void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5564,7 +5622,7 @@ void att_quat_to_euler_xzy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
@@ -5574,7 +5632,8 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5595,7 +5654,8 @@ void att_dcm_to_euler_xzy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5693,7 +5753,8 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5704,7 +5765,7 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
@@ -5713,7 +5774,8 @@ void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5724,7 +5786,7 @@ void att_quat_to_euler_yxz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
@@ -5734,7 +5796,8 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5755,7 +5818,8 @@ void att_dcm_to_euler_yxz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5853,7 +5917,8 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5864,7 +5929,7 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
@@ -5873,7 +5938,8 @@ void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5884,7 +5950,7 @@ void att_quat_to_euler_yzx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
@@ -5894,7 +5960,8 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -5915,7 +5982,8 @@ void att_dcm_to_euler_yzx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6013,7 +6081,8 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6024,7 +6093,7 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
@@ -6033,7 +6102,8 @@ void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6044,7 +6114,7 @@ void att_quat_to_euler_zxy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
@@ -6054,7 +6124,8 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6075,7 +6146,8 @@ void att_dcm_to_euler_zxy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6173,7 +6245,8 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6184,7 +6257,7 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
@@ -6193,7 +6266,8 @@ void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6204,7 +6278,7 @@ void att_quat_to_euler_zyx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
@@ -6214,7 +6288,8 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6235,7 +6310,8 @@ void att_dcm_to_euler_zyx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6333,7 +6409,8 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6344,7 +6421,7 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
@@ -6353,7 +6430,8 @@ void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6364,7 +6442,7 @@ void att_quat_to_euler_xyx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
@@ -6374,7 +6452,8 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6395,7 +6474,8 @@ void att_dcm_to_euler_xyx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6493,7 +6573,8 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6504,7 +6585,7 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
@@ -6513,7 +6594,8 @@ void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6524,7 +6606,7 @@ void att_quat_to_euler_xzx_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
@@ -6534,7 +6616,8 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6555,7 +6638,8 @@ void att_dcm_to_euler_xzx_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6653,7 +6737,8 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6664,7 +6749,7 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
@@ -6673,7 +6758,8 @@ void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6684,7 +6770,7 @@ void att_quat_to_euler_yxy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
@@ -6694,7 +6780,8 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6715,7 +6802,8 @@ void att_dcm_to_euler_yxy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6813,7 +6901,8 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6824,7 +6913,7 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
@@ -6833,7 +6922,8 @@ void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6844,7 +6934,7 @@ void att_quat_to_euler_yzy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
@@ -6854,7 +6944,8 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6875,7 +6966,8 @@ void att_dcm_to_euler_yzy_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6973,7 +7065,8 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -6984,7 +7077,7 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
@@ -6993,7 +7086,8 @@ void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7004,7 +7098,7 @@ void att_quat_to_euler_zxz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
@@ -7014,7 +7108,8 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7035,7 +7130,8 @@ void att_dcm_to_euler_zxz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7133,7 +7229,8 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7144,7 +7241,7 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
@@ -7153,7 +7250,8 @@ void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
  * @brief Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles
  * (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7164,7 +7262,7 @@ void att_quat_to_euler_zyz_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(angles) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at
  *                [4*i + j]
  *
- * @par Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
+ * @par Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
@@ -7174,7 +7272,8 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7195,7 +7294,8 @@ void att_dcm_to_euler_zyz_jacobian_f64(const double R[9], double J[27]);
  * (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -7302,7 +7402,7 @@ void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12]);
  * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); double[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_jacobian_f64(const double q[4], double J[12]);
@@ -7322,7 +7422,7 @@ void att_quat_to_rpy_jacobian_f64(const double q[4], double J[12]);
  * @param[out] J  d(rpy) / dq, row-major (3 outputs x 4 inputs); float[12], element (i, j) at [4*i
  *                + j]
  *
- * @par Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12]);
@@ -7637,7 +7737,7 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
  * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); double[16], element (i, j)
  *                    at [4*i + j]
  *
- * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * @par Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
  * abs
  * (worst-case path, called functions included)
  */
@@ -7661,7 +7761,7 @@ void att_quat_integrate_jacobian_q_f64(const double q[4], const double omega[3],
  * @param[out] J      d(q_next) / dq, row-major (4 outputs x 4 inputs); float[16], element (i, j)
  *                    at [4*i + j]
  *
- * @par Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
+ * @par Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11
  * abs
  * (worst-case path, called functions included)
  */
@@ -7684,7 +7784,7 @@ void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], f
  * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); double[12], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * @par Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
  * 17 abs
  * (worst-case path, called functions included)
  */
@@ -7707,7 +7807,7 @@ void att_quat_integrate_jacobian_omega_f64(const double q[4], const double omega
  * @param[out] J      d(q_next) / domega, row-major (4 outputs x 3 inputs); float[12], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
+ * @par Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
  * 17 abs
  * (worst-case path, called functions included)
  */
@@ -7730,8 +7830,8 @@ void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3
  * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); double[4], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
- * 17 abs
+ * @par Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs
  * (worst-case path, called functions included)
  */
 void att_quat_integrate_jacobian_dt_f64(const double q[4], const double omega[3], double dt, double J[4]);
@@ -7753,8 +7853,8 @@ void att_quat_integrate_jacobian_dt_f64(const double q[4], const double omega[3]
  * @param[out] J      d(q_next) / ddt, row-major (4 outputs x 1 inputs); float[4], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call,
- * 17 abs
+ * @par Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * abs
  * (worst-case path, called functions included)
  */
 void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4]);
@@ -7824,7 +7924,7 @@ void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], fl
  * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); double[27], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_omega_f64(const double R[9], const double omega[3], double dt, double J[27]);
@@ -7846,7 +7946,7 @@ void att_dcm_integrate_jacobian_omega_f64(const double R[9], const double omega[
  * @param[out] J      d(R_next) / domega, row-major (9 outputs x 3 inputs); float[27], element (i,
  *                    j) at [3*i + j]
  *
- * @par Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27]);
@@ -7868,7 +7968,7 @@ void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3]
  * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); double[9], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_dt_f64(const double R[9], const double omega[3], double dt, double J[9]);
@@ -7890,7 +7990,7 @@ void att_dcm_integrate_jacobian_dt_f64(const double R[9], const double omega[3],
  * @param[out] J      d(R_next) / ddt, row-major (9 outputs x 1 inputs); float[9], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9]);
@@ -10892,7 +10992,7 @@ void att_quat_boxplus_jacobian_q_f32(const float q[4], const float dtheta[3], fl
  * @param[out] J       d(qp) / ddtheta, row-major (4 outputs x 3 inputs); double[12], element (i,
  *                     j) at [3*i + j]
  *
- * @par Operations: 150 mul, 91 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 126 mul, 67 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_quat_boxplus_jacobian_dtheta_f64(const double q[4], const double dtheta[3], double J[12]);
@@ -10912,7 +11012,7 @@ void att_quat_boxplus_jacobian_dtheta_f64(const double q[4], const double dtheta
  * @param[out] J       d(qp) / ddtheta, row-major (4 outputs x 3 inputs); float[12], element (i, j)
  *                     at [3*i + j]
  *
- * @par Operations: 150 mul, 91 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * @par Operations: 126 mul, 67 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_quat_boxplus_jacobian_dtheta_f32(const float q[4], const float dtheta[3], float J[12]);
@@ -10976,7 +11076,7 @@ void att_dcm_boxplus_jacobian_R_f32(const float R[9], const float dtheta[3], flo
  * @param[out] J       d(Rp) / ddtheta, row-major (9 outputs x 3 inputs); double[27], element (i,
  *                     j) at [3*i + j]
  *
- * @par Operations: 298 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 274 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_boxplus_jacobian_dtheta_f64(const double R[9], const double dtheta[3], double J[27]);
@@ -10996,7 +11096,7 @@ void att_dcm_boxplus_jacobian_dtheta_f64(const double R[9], const double dtheta[
  * @param[out] J       d(Rp) / ddtheta, row-major (9 outputs x 3 inputs); float[27], element (i, j)
  *                     at [3*i + j]
  *
- * @par Operations: 298 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * @par Operations: 274 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3], float J[27]);
@@ -11018,7 +11118,7 @@ void att_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3]
  * @param[out] J   d(dtheta) / dR1, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
+ * @par Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -11041,7 +11141,7 @@ void att_dcm_boxminus_jacobian_R1_f64(const double R1[9], const double R0[9], do
  * @param[out] J   d(dtheta) / dR1, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
+ * @par Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -11064,7 +11164,7 @@ void att_dcm_boxminus_jacobian_R1_f32(const float R1[9], const float R0[9], floa
  * @param[out] J   d(dtheta) / dR0, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
+ * @par Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -11087,7 +11187,7 @@ void att_dcm_boxminus_jacobian_R0_f64(const double R1[9], const double R0[9], do
  * @param[out] J   d(dtheta) / dR0, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
+ * @par Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call,
  * 12 abs
  * (worst-case path, called functions included)
  */
@@ -11193,7 +11293,7 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
  * @param[out] J   d(angle) / dq0, row-major (1 outputs x 4 inputs); double[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 46 mul, 30 add, 18 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs
+ * @par Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], double J[4]);
@@ -11214,7 +11314,7 @@ void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(angle) / dq0, row-major (1 outputs x 4 inputs); float[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 46 mul, 30 add, 18 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs
+ * @par Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float J[4]);
@@ -11235,7 +11335,7 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
  * @param[out] J   d(angle) / dq1, row-major (1 outputs x 4 inputs); double[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 46 mul, 30 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs
+ * @par Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], double J[4]);
@@ -11256,7 +11356,7 @@ void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(angle) / dq1, row-major (1 outputs x 4 inputs); float[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 46 mul, 30 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs
+ * @par Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float J[4]);
@@ -11351,12 +11451,13 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
 
 /**
  * @brief Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4)
- * flattened row-major, columns = q0 flattened row-major; d/dq0 in R^4. Derived from quat_slerp's
- * steps (same branches; Taylor arms with their own derived series).
+ * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
+ * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
@@ -11365,7 +11466,7 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
  * @param[out] J   d(q) / dq0, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
  *                 + j]
  *
- * @par Operations: 460 mul, 263 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call,
+ * @par Operations: 372 mul, 207 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call,
  * 21 abs
  * (worst-case path, called functions included)
  */
@@ -11373,12 +11474,13 @@ void att_quat_slerp_jacobian_q0_f64(const double q0[4], const double q1[4], doub
 
 /**
  * @brief Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4)
- * flattened row-major, columns = q0 flattened row-major; d/dq0 in R^4. Derived from quat_slerp's
- * steps (same branches; Taylor arms with their own derived series).
+ * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
+ * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
@@ -11387,7 +11489,7 @@ void att_quat_slerp_jacobian_q0_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(q) / dq0, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i
  *                 + j]
  *
- * @par Operations: 460 mul, 263 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call,
+ * @par Operations: 372 mul, 207 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call,
  * 21 abs
  * (worst-case path, called functions included)
  */
@@ -11395,12 +11497,13 @@ void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 
 /**
  * @brief Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4)
- * flattened row-major, columns = q1 flattened row-major; d/dq1 in R^4. Derived from quat_slerp's
- * steps (same branches; Taylor arms with their own derived series).
+ * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
+ * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
@@ -11409,7 +11512,7 @@ void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float 
  * @param[out] J   d(q) / dq1, row-major (4 outputs x 4 inputs); double[16], element (i, j) at [4*i
  *                 + j]
  *
- * @par Operations: 460 mul, 247 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call,
+ * @par Operations: 372 mul, 191 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call,
  * 21 abs
  * (worst-case path, called functions included)
  */
@@ -11417,12 +11520,13 @@ void att_quat_slerp_jacobian_q1_f64(const double q0[4], const double q1[4], doub
 
 /**
  * @brief Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4)
- * flattened row-major, columns = q1 flattened row-major; d/dq1 in R^4. Derived from quat_slerp's
- * steps (same branches; Taylor arms with their own derived series).
+ * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
+ * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
@@ -11431,7 +11535,7 @@ void att_quat_slerp_jacobian_q1_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(q) / dq1, row-major (4 outputs x 4 inputs); float[16], element (i, j) at [4*i
  *                 + j]
  *
- * @par Operations: 460 mul, 247 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call,
+ * @par Operations: 372 mul, 191 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call,
  * 21 abs
  * (worst-case path, called functions included)
  */
@@ -11444,7 +11548,7 @@ void att_quat_slerp_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; double[4]
@@ -11453,7 +11557,7 @@ void att_quat_slerp_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  * @param[out] J   d(q) / dt, row-major (4 outputs x 1 inputs); double[4], element (i, j) at [1*i +
  *                 j]
  *
- * @par Operations: 175 mul, 97 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
+ * @par Operations: 151 mul, 73 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
  * abs
  * (worst-case path, called functions included)
  */
@@ -11466,7 +11570,7 @@ void att_quat_slerp_jacobian_t_f64(const double q0[4], const double q1[4], doubl
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
- * Domain: all q1, all q0, all finite t.
+ * Domain: |q0| = 1, |q1| = 1, all finite t.
  * Seed equation: -.
  *
  * @param[in]  q0  unit quaternion [w, x, y, z]; float[4]
@@ -11475,7 +11579,7 @@ void att_quat_slerp_jacobian_t_f64(const double q0[4], const double q1[4], doubl
  * @param[out] J   d(q) / dt, row-major (4 outputs x 1 inputs); float[4], element (i, j) at [1*i +
  *                 j]
  *
- * @par Operations: 175 mul, 97 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
+ * @par Operations: 151 mul, 73 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
  * abs
  * (worst-case path, called functions included)
  */
@@ -11564,6 +11668,46 @@ void att_quat_from_two_vectors_jacobian_b_f64(const double a[3], const double b[
  * (worst-case path, called functions included)
  */
 void att_quat_from_two_vectors_jacobian_b_f32(const float a[3], const float b[3], float J[12]);
+
+/**
+ * @brief Jacobian of dcm_orthonormalize with respect to R: J[i, j] = d out_i / d R_j, rows = Q (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from
+ * dcm_orthonormalize's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: double.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; double[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] J  d(Q) / dR, row-major (9 outputs x 9 inputs); double[81], element (i, j) at [9*i +
+ *                j]
+ *
+ * @par Operations: 5470 mul, 3773 add, 82 neg, 17 div, 1 sqrt, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_jacobian_f64(const double R[9], double J[81]);
+
+/**
+ * @brief Jacobian of dcm_orthonormalize with respect to R: J[i, j] = d out_i / d R_j, rows = Q (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from
+ * dcm_orthonormalize's steps (same branches; Taylor arms with their own derived series).
+ *
+ * Precision: float.
+ * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+ * Domain: all finite R with det R > 0.
+ * Seed equation: -.
+ *
+ * @param[in]  R  matrix near a rotation, row-major, det R > 0; float[9], element (i, j) at [3*i +
+ *                j]
+ * @param[out] J  d(Q) / dR, row-major (9 outputs x 9 inputs); float[81], element (i, j) at [9*i +
+ *                j]
+ *
+ * @par Operations: 5470 mul, 3773 add, 82 neg, 17 div, 1 sqrt, 2 cmp, 2 branch
+ * (worst-case path, called functions included)
+ */
+void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81]);
 
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
@@ -11662,7 +11806,7 @@ void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], 
  * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * @par Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
  * abs
  * (worst-case path, called functions included)
  */
@@ -11683,7 +11827,7 @@ void att_quat_to_rotvec_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(phi) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
+ * @par Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8
  * abs
  * (worst-case path, called functions included)
  */
@@ -11694,7 +11838,7 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11705,7 +11849,7 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11715,7 +11859,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11726,7 +11870,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11736,7 +11880,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11747,7 +11891,7 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11757,7 +11901,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11768,7 +11912,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11778,7 +11922,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11789,7 +11933,7 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11799,7 +11943,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11810,7 +11954,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11820,7 +11964,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11831,7 +11975,7 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11841,7 +11985,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11852,7 +11996,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11862,7 +12006,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11873,7 +12017,7 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11883,7 +12027,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11894,7 +12038,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11904,7 +12048,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11915,7 +12059,7 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11925,7 +12069,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11936,7 +12080,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11946,7 +12090,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11957,7 +12101,7 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -11967,7 +12111,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11978,7 +12122,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -11988,7 +12132,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11999,7 +12143,7 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12009,7 +12153,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12020,7 +12164,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -12030,7 +12174,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12041,7 +12185,7 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12051,7 +12195,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12062,7 +12206,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -12072,7 +12216,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12083,7 +12227,7 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12093,7 +12237,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12104,7 +12248,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -12114,7 +12258,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12125,7 +12269,7 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12135,7 +12279,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12146,7 +12290,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -12156,7 +12300,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12167,7 +12311,7 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at
  *                [3*i + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12177,7 +12321,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply
- * and rotvec_to_quat).
+ * and rotvec_to_quat). NaN at gimbal lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12188,7 +12332,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(angles) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
+ * @par Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
@@ -12197,7 +12341,8 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12208,7 +12353,7 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
@@ -12217,7 +12362,8 @@ void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @brief Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -12228,7 +12374,7 @@ void att_quat_to_rpy_tangent_jacobian_f64(const double q[4], double J[9]);
  * @param[out] J  d(rpy) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
+ * @par Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
  * (worst-case path, called functions included)
  */
 void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9]);

@@ -4967,7 +4967,7 @@ void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot
 /*
  * Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot
  * product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
- * Operations: 20 mul, 21 add, 3 neg, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 call, 2 abs (worst-case
+ * Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
@@ -4986,8 +4986,10 @@ void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
     att_quat_multiply_f32(in_p, q1, out_r);
     const float s = sqrtf(out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3]);
     float ang;
-    if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        ang = 2.0F*atan2f(s, fabsf(out_r[0]));
+    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        ang = 2.0F*atan2f(s, -out_r[0]);
+    } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
+        ang = 2.0F*atan2f(s, out_r[0]);
     } else {  /* non-finite input: NaN */
         ang = NAN;
     }
@@ -5038,7 +5040,8 @@ void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle)
 /*
  * Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log
  * taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180
- * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+ * degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates
+ * (the error grows with |t|).
  * Operations: 77 mul, 44 add, 7 neg, 5 div, 2 sqrt, 3 trans, 10 cmp, 8 branch, 4 call, 7 abs
  * (worst-case path, called functions included).
  */
@@ -5147,6 +5150,243 @@ void att_quat_from_two_vectors_f32(const float a[3], const float b[3], float q[4
     q[1] = qa1;
     q[2] = qa2;
     q[3] = qa3;
+}
+
+/*
+ * Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T
+ * of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) /
+ * 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10
+ * converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a
+ * drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T.
+ * det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are
+ * rejected: NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R
+ * in float64 first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not
+ * overflow or underflow.
+ * Operations: 340 mul, 173 add, 9 div, 1 sqrt, 1 cmp, 1 branch (worst-case path, called
+ * functions included).
+ */
+void att_dcm_orthonormalize_f32(const float R[9], float Q[9])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float nf2 = R00*R00 + R01*R01 + R02*R02 + R10*R10 + R11*R11 + R12*R12 + R20*R20 + R21*R21 + R22*R22;
+    const float zt0 = 1.7320508F*sqrtf(1.0F/nf2);
+    const float xr0 = R00*zt0;
+    const float xr1 = R01*zt0;
+    const float xr2 = R02*zt0;
+    const float xr3 = R10*zt0;
+    const float xr4 = R11*zt0;
+    const float xr5 = R12*zt0;
+    const float xr6 = R20*zt0;
+    const float xr7 = R21*zt0;
+    const float xr8 = R22*zt0;
+    const float det0 = xr0*(xr4*xr8 - xr5*xr7) + xr1*(xr5*xr6 - xr3*xr8) + xr2*(xr3*xr7 - xr4*xr6);
+    float x0_0;
+    float x0_1;
+    float x0_2;
+    float x0_3;
+    float x0_4;
+    float x0_5;
+    float x0_6;
+    float x0_7;
+    float x0_8;
+    if (det0 > 0.0F) {  /* det R > 0 */
+        x0_0 = xr0;
+        x0_1 = xr1;
+        x0_2 = xr2;
+        x0_3 = xr3;
+        x0_4 = xr4;
+        x0_5 = xr5;
+        x0_6 = xr6;
+        x0_7 = xr7;
+        x0_8 = xr8;
+    } else {  /* det R <= 0 (or non-finite): NaN */
+        x0_0 = NAN;
+        x0_1 = NAN;
+        x0_2 = NAN;
+        x0_3 = NAN;
+        x0_4 = NAN;
+        x0_5 = NAN;
+        x0_6 = NAN;
+        x0_7 = NAN;
+        x0_8 = NAN;
+    }
+    const float c0_0 = x0_4*x0_8 - x0_5*x0_7;
+    const float c0_1 = x0_5*x0_6 - x0_3*x0_8;
+    const float c0_2 = x0_3*x0_7 - x0_4*x0_6;
+    const float c0_3 = x0_2*x0_7 - x0_1*x0_8;
+    const float c0_4 = x0_0*x0_8 - x0_2*x0_6;
+    const float c0_5 = x0_1*x0_6 - x0_0*x0_7;
+    const float c0_6 = x0_1*x0_5 - x0_2*x0_4;
+    const float c0_7 = x0_2*x0_3 - x0_0*x0_5;
+    const float c0_8 = x0_0*x0_4 - x0_1*x0_3;
+    const float d0 = c0_0*x0_0 + c0_1*x0_1 + c0_2*x0_2;
+    const float zt1 = 0.5F/d0;
+    const float x1_0 = c0_0*zt1 + 0.5F*x0_0;
+    const float x1_1 = c0_1*zt1 + 0.5F*x0_1;
+    const float x1_2 = c0_2*zt1 + 0.5F*x0_2;
+    const float x1_3 = c0_3*zt1 + 0.5F*x0_3;
+    const float x1_4 = c0_4*zt1 + 0.5F*x0_4;
+    const float x1_5 = c0_5*zt1 + 0.5F*x0_5;
+    const float x1_6 = c0_6*zt1 + 0.5F*x0_6;
+    const float x1_7 = c0_7*zt1 + 0.5F*x0_7;
+    const float x1_8 = c0_8*zt1 + 0.5F*x0_8;
+    const float c1_0 = x1_4*x1_8 - x1_5*x1_7;
+    const float c1_1 = x1_5*x1_6 - x1_3*x1_8;
+    const float c1_2 = x1_3*x1_7 - x1_4*x1_6;
+    const float c1_3 = x1_2*x1_7 - x1_1*x1_8;
+    const float c1_4 = x1_0*x1_8 - x1_2*x1_6;
+    const float c1_5 = x1_1*x1_6 - x1_0*x1_7;
+    const float c1_6 = x1_1*x1_5 - x1_2*x1_4;
+    const float c1_7 = x1_2*x1_3 - x1_0*x1_5;
+    const float c1_8 = x1_0*x1_4 - x1_1*x1_3;
+    const float d1 = c1_0*x1_0 + c1_1*x1_1 + c1_2*x1_2;
+    const float zt2 = 0.5F/d1;
+    const float x2_0 = c1_0*zt2 + 0.5F*x1_0;
+    const float x2_1 = c1_1*zt2 + 0.5F*x1_1;
+    const float x2_2 = c1_2*zt2 + 0.5F*x1_2;
+    const float x2_3 = c1_3*zt2 + 0.5F*x1_3;
+    const float x2_4 = c1_4*zt2 + 0.5F*x1_4;
+    const float x2_5 = c1_5*zt2 + 0.5F*x1_5;
+    const float x2_6 = c1_6*zt2 + 0.5F*x1_6;
+    const float x2_7 = c1_7*zt2 + 0.5F*x1_7;
+    const float x2_8 = c1_8*zt2 + 0.5F*x1_8;
+    const float c2_0 = x2_4*x2_8 - x2_5*x2_7;
+    const float c2_1 = x2_5*x2_6 - x2_3*x2_8;
+    const float c2_2 = x2_3*x2_7 - x2_4*x2_6;
+    const float c2_3 = x2_2*x2_7 - x2_1*x2_8;
+    const float c2_4 = x2_0*x2_8 - x2_2*x2_6;
+    const float c2_5 = x2_1*x2_6 - x2_0*x2_7;
+    const float c2_6 = x2_1*x2_5 - x2_2*x2_4;
+    const float c2_7 = x2_2*x2_3 - x2_0*x2_5;
+    const float c2_8 = x2_0*x2_4 - x2_1*x2_3;
+    const float d2 = c2_0*x2_0 + c2_1*x2_1 + c2_2*x2_2;
+    const float zt3 = 0.5F/d2;
+    const float x3_0 = c2_0*zt3 + 0.5F*x2_0;
+    const float x3_1 = c2_1*zt3 + 0.5F*x2_1;
+    const float x3_2 = c2_2*zt3 + 0.5F*x2_2;
+    const float x3_3 = c2_3*zt3 + 0.5F*x2_3;
+    const float x3_4 = c2_4*zt3 + 0.5F*x2_4;
+    const float x3_5 = c2_5*zt3 + 0.5F*x2_5;
+    const float x3_6 = c2_6*zt3 + 0.5F*x2_6;
+    const float x3_7 = c2_7*zt3 + 0.5F*x2_7;
+    const float x3_8 = c2_8*zt3 + 0.5F*x2_8;
+    const float c3_0 = x3_4*x3_8 - x3_5*x3_7;
+    const float c3_1 = x3_5*x3_6 - x3_3*x3_8;
+    const float c3_2 = x3_3*x3_7 - x3_4*x3_6;
+    const float c3_3 = x3_2*x3_7 - x3_1*x3_8;
+    const float c3_4 = x3_0*x3_8 - x3_2*x3_6;
+    const float c3_5 = x3_1*x3_6 - x3_0*x3_7;
+    const float c3_6 = x3_1*x3_5 - x3_2*x3_4;
+    const float c3_7 = x3_2*x3_3 - x3_0*x3_5;
+    const float c3_8 = x3_0*x3_4 - x3_1*x3_3;
+    const float d3 = c3_0*x3_0 + c3_1*x3_1 + c3_2*x3_2;
+    const float zt4 = 0.5F/d3;
+    const float x4_0 = c3_0*zt4 + 0.5F*x3_0;
+    const float x4_1 = c3_1*zt4 + 0.5F*x3_1;
+    const float x4_2 = c3_2*zt4 + 0.5F*x3_2;
+    const float x4_3 = c3_3*zt4 + 0.5F*x3_3;
+    const float x4_4 = c3_4*zt4 + 0.5F*x3_4;
+    const float x4_5 = c3_5*zt4 + 0.5F*x3_5;
+    const float x4_6 = c3_6*zt4 + 0.5F*x3_6;
+    const float x4_7 = c3_7*zt4 + 0.5F*x3_7;
+    const float x4_8 = c3_8*zt4 + 0.5F*x3_8;
+    const float c4_0 = x4_4*x4_8 - x4_5*x4_7;
+    const float c4_1 = x4_5*x4_6 - x4_3*x4_8;
+    const float c4_2 = x4_3*x4_7 - x4_4*x4_6;
+    const float c4_3 = x4_2*x4_7 - x4_1*x4_8;
+    const float c4_4 = x4_0*x4_8 - x4_2*x4_6;
+    const float c4_5 = x4_1*x4_6 - x4_0*x4_7;
+    const float c4_6 = x4_1*x4_5 - x4_2*x4_4;
+    const float c4_7 = x4_2*x4_3 - x4_0*x4_5;
+    const float c4_8 = x4_0*x4_4 - x4_1*x4_3;
+    const float d4 = c4_0*x4_0 + c4_1*x4_1 + c4_2*x4_2;
+    const float zt5 = 0.5F/d4;
+    const float x5_0 = c4_0*zt5 + 0.5F*x4_0;
+    const float x5_1 = c4_1*zt5 + 0.5F*x4_1;
+    const float x5_2 = c4_2*zt5 + 0.5F*x4_2;
+    const float x5_3 = c4_3*zt5 + 0.5F*x4_3;
+    const float x5_4 = c4_4*zt5 + 0.5F*x4_4;
+    const float x5_5 = c4_5*zt5 + 0.5F*x4_5;
+    const float x5_6 = c4_6*zt5 + 0.5F*x4_6;
+    const float x5_7 = c4_7*zt5 + 0.5F*x4_7;
+    const float x5_8 = c4_8*zt5 + 0.5F*x4_8;
+    const float c5_0 = x5_4*x5_8 - x5_5*x5_7;
+    const float c5_1 = x5_5*x5_6 - x5_3*x5_8;
+    const float c5_2 = x5_3*x5_7 - x5_4*x5_6;
+    const float c5_3 = x5_2*x5_7 - x5_1*x5_8;
+    const float c5_4 = x5_0*x5_8 - x5_2*x5_6;
+    const float c5_5 = x5_1*x5_6 - x5_0*x5_7;
+    const float c5_6 = x5_1*x5_5 - x5_2*x5_4;
+    const float c5_7 = x5_2*x5_3 - x5_0*x5_5;
+    const float c5_8 = x5_0*x5_4 - x5_1*x5_3;
+    const float d5 = c5_0*x5_0 + c5_1*x5_1 + c5_2*x5_2;
+    const float zt6 = 0.5F/d5;
+    const float x6_0 = c5_0*zt6 + 0.5F*x5_0;
+    const float x6_1 = c5_1*zt6 + 0.5F*x5_1;
+    const float x6_2 = c5_2*zt6 + 0.5F*x5_2;
+    const float x6_3 = c5_3*zt6 + 0.5F*x5_3;
+    const float x6_4 = c5_4*zt6 + 0.5F*x5_4;
+    const float x6_5 = c5_5*zt6 + 0.5F*x5_5;
+    const float x6_6 = c5_6*zt6 + 0.5F*x5_6;
+    const float x6_7 = c5_7*zt6 + 0.5F*x5_7;
+    const float x6_8 = c5_8*zt6 + 0.5F*x5_8;
+    const float c6_0 = x6_4*x6_8 - x6_5*x6_7;
+    const float c6_1 = x6_5*x6_6 - x6_3*x6_8;
+    const float c6_2 = x6_3*x6_7 - x6_4*x6_6;
+    const float c6_3 = x6_2*x6_7 - x6_1*x6_8;
+    const float c6_4 = x6_0*x6_8 - x6_2*x6_6;
+    const float c6_5 = x6_1*x6_6 - x6_0*x6_7;
+    const float c6_6 = x6_1*x6_5 - x6_2*x6_4;
+    const float c6_7 = x6_2*x6_3 - x6_0*x6_5;
+    const float c6_8 = x6_0*x6_4 - x6_1*x6_3;
+    const float d6 = c6_0*x6_0 + c6_1*x6_1 + c6_2*x6_2;
+    const float zt7 = 0.5F/d6;
+    const float x7_0 = c6_0*zt7 + 0.5F*x6_0;
+    const float x7_1 = c6_1*zt7 + 0.5F*x6_1;
+    const float x7_2 = c6_2*zt7 + 0.5F*x6_2;
+    const float x7_3 = c6_3*zt7 + 0.5F*x6_3;
+    const float x7_4 = c6_4*zt7 + 0.5F*x6_4;
+    const float x7_5 = c6_5*zt7 + 0.5F*x6_5;
+    const float x7_6 = c6_6*zt7 + 0.5F*x6_6;
+    const float x7_7 = c6_7*zt7 + 0.5F*x6_7;
+    const float x7_8 = c6_8*zt7 + 0.5F*x6_8;
+    const float c7_0 = x7_4*x7_8 - x7_5*x7_7;
+    const float c7_1 = x7_5*x7_6 - x7_3*x7_8;
+    const float c7_2 = x7_3*x7_7 - x7_4*x7_6;
+    const float c7_3 = x7_2*x7_7 - x7_1*x7_8;
+    const float c7_4 = x7_0*x7_8 - x7_2*x7_6;
+    const float c7_5 = x7_1*x7_6 - x7_0*x7_7;
+    const float c7_6 = x7_1*x7_5 - x7_2*x7_4;
+    const float c7_7 = x7_2*x7_3 - x7_0*x7_5;
+    const float c7_8 = x7_0*x7_4 - x7_1*x7_3;
+    const float d7 = c7_0*x7_0 + c7_1*x7_1 + c7_2*x7_2;
+    const float zt8 = 0.5F/d7;
+    const float x8_0 = c7_0*zt8 + 0.5F*x7_0;
+    const float x8_1 = c7_1*zt8 + 0.5F*x7_1;
+    const float x8_2 = c7_2*zt8 + 0.5F*x7_2;
+    const float x8_3 = c7_3*zt8 + 0.5F*x7_3;
+    const float x8_4 = c7_4*zt8 + 0.5F*x7_4;
+    const float x8_5 = c7_5*zt8 + 0.5F*x7_5;
+    const float x8_6 = c7_6*zt8 + 0.5F*x7_6;
+    const float x8_7 = c7_7*zt8 + 0.5F*x7_7;
+    const float x8_8 = c7_8*zt8 + 0.5F*x7_8;
+    Q[0] = x8_0;
+    Q[1] = x8_1;
+    Q[2] = x8_2;
+    Q[3] = x8_3;
+    Q[4] = x8_4;
+    Q[5] = x8_5;
+    Q[6] = x8_6;
+    Q[7] = x8_7;
+    Q[8] = x8_8;
 }
 
 /*
@@ -5564,7 +5804,7 @@ void att_quat_conjugate_jacobian_f32(const float q[4], float J[16])
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_normalize's steps (same branches;
  * Taylor arms with their own derived series).
- * Operations: 81 mul, 40 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs (worst-case path,
+ * Operations: 57 mul, 16 add, 4 neg, 4 div, 1 sqrt, 10 cmp, 6 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
@@ -5601,73 +5841,25 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float b0;
@@ -5689,20 +5881,8 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
         n2 = u0*u0 + u1*u1 + u2*u2 + u3*u3;
     }
     float D_b0_0;
-    float D_b0_1;
-    float D_b0_2;
-    float D_b0_3;
-    float D_b1_0;
     float D_b1_1;
-    float D_b1_2;
-    float D_b1_3;
-    float D_b2_0;
-    float D_b2_1;
     float D_b2_2;
-    float D_b2_3;
-    float D_b3_0;
-    float D_b3_1;
-    float D_b3_2;
     float D_b3_3;
     float D_n2_0;
     float D_n2_1;
@@ -5710,72 +5890,44 @@ void att_quat_normalize_jacobian_f32(const float q[4], float J[16])
     float D_n2_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_b0_0 = 1.0F;
-        D_b0_1 = 0.0F;
-        D_b0_2 = 0.0F;
-        D_b0_3 = 0.0F;
-        D_b1_0 = 0.0F;
         D_b1_1 = 1.0F;
-        D_b1_2 = 0.0F;
-        D_b1_3 = 0.0F;
-        D_b2_0 = 0.0F;
-        D_b2_1 = 0.0F;
         D_b2_2 = 1.0F;
-        D_b2_3 = 0.0F;
-        D_b3_0 = 0.0F;
-        D_b3_1 = 0.0F;
-        D_b3_2 = 0.0F;
         D_b3_3 = 1.0F;
         D_n2_0 = D_n2r_0;
         D_n2_1 = D_n2r_1;
         D_n2_2 = D_n2r_2;
         D_n2_3 = D_n2r_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_b0_0 = D_u0_0;
-        D_b0_1 = D_u0_1;
-        D_b0_2 = D_u0_2;
-        D_b0_3 = D_u0_3;
-        D_b1_0 = D_u1_0;
         D_b1_1 = D_u1_1;
-        D_b1_2 = D_u1_2;
-        D_b1_3 = D_u1_3;
-        D_b2_0 = D_u2_0;
-        D_b2_1 = D_u2_1;
         D_b2_2 = D_u2_2;
-        D_b2_3 = D_u2_3;
-        D_b3_0 = D_u3_0;
-        D_b3_1 = D_u3_1;
-        D_b3_2 = D_u3_2;
         D_b3_3 = D_u3_3;
-        D_n2_0 = D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7;
-        D_n2_1 = D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7;
-        D_n2_2 = D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7;
-        D_n2_3 = D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7;
+        D_n2_0 = 2.0F*D_u0_0*u0;
+        D_n2_1 = 2.0F*D_u1_1*u1;
+        D_n2_2 = 2.0F*D_u2_2*u2;
+        D_n2_3 = 2.0F*D_u3_3*u3;
     }
     const float inv = 1.0F/sqrtf(n2);
-    const float zt8 = 0.5F*inv/n2;
-    const float D_inv_0 = -D_n2_0*zt8;
-    const float D_inv_1 = -D_n2_1*zt8;
-    const float D_inv_2 = -D_n2_2*zt8;
-    const float D_inv_3 = -D_n2_3*zt8;
+    const float zt4 = 0.5F*inv/n2;
+    const float D_inv_0 = -D_n2_0*zt4;
+    const float D_inv_1 = -D_n2_1*zt4;
+    const float D_inv_2 = -D_n2_2*zt4;
+    const float D_inv_3 = -D_n2_3*zt4;
     J[0] = D_b0_0*inv + D_inv_0*b0;
-    J[1] = D_b0_1*inv + D_inv_1*b0;
-    J[2] = D_b0_2*inv + D_inv_2*b0;
-    J[3] = D_b0_3*inv + D_inv_3*b0;
-    J[4] = D_b1_0*inv + D_inv_0*b1;
+    J[1] = D_inv_1*b0;
+    J[2] = D_inv_2*b0;
+    J[3] = D_inv_3*b0;
+    J[4] = D_inv_0*b1;
     J[5] = D_b1_1*inv + D_inv_1*b1;
-    J[6] = D_b1_2*inv + D_inv_2*b1;
-    J[7] = D_b1_3*inv + D_inv_3*b1;
-    J[8] = D_b2_0*inv + D_inv_0*b2;
-    J[9] = D_b2_1*inv + D_inv_1*b2;
+    J[6] = D_inv_2*b1;
+    J[7] = D_inv_3*b1;
+    J[8] = D_inv_0*b2;
+    J[9] = D_inv_1*b2;
     J[10] = D_b2_2*inv + D_inv_2*b2;
-    J[11] = D_b2_3*inv + D_inv_3*b2;
-    J[12] = D_b3_0*inv + D_inv_0*b3;
-    J[13] = D_b3_1*inv + D_inv_1*b3;
-    J[14] = D_b3_2*inv + D_inv_2*b3;
+    J[11] = D_inv_3*b2;
+    J[12] = D_inv_0*b3;
+    J[13] = D_inv_1*b3;
+    J[14] = D_inv_2*b3;
     J[15] = D_b3_3*inv + D_inv_3*b3;
 }
 
@@ -6338,7 +6490,7 @@ void att_dcm_to_quat_jacobian_f32(const float R[9], float J[36])
  * Jacobian of rotvec_to_quat with respect to phi: J[i, j] = d out_i / d phi_j, rows = q (4)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * rotvec_to_quat's steps (same branches; Taylor arms with their own derived series).
- * Operations: 83 mul, 45 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs (worst-case
+ * Operations: 59 mul, 21 add, 3 neg, 5 div, 1 sqrt, 2 trans, 6 cmp, 6 branch, 6 abs (worst-case
  * path, called functions included).
  */
 void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
@@ -6370,34 +6522,16 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
     if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
         D_u0_0 = 0.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 0.0F;
-        D_u1_2 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 0.0F;
     } else {  /* |phi|^2 overflows */
         const float zt4 = 1.0F/(0.25F*fabsf(phi0) + 0.25F*fabsf(phi1) + 0.25F*fabsf(phi2));
         D_u0_0 = zt4;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt4;
-        D_u1_2 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt4;
     }
     float D_root0;
@@ -6470,35 +6604,29 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         const float zt21 = sinf(zt20);
         const float zt22 = zt21/D_root1;
         const float zt23 = mh*zt22;
-        const float zt24 = u0*zt23;
-        const float zt25 = u1*zt23;
-        const float zt26 = u2*zt23;
-        const float zt27 = zt21/(D_root1*D_root1*D_root1);
-        const float zt28 = u0*zt27;
-        const float zt29 = u0*u0;
-        const float zt30 = u1*u1;
-        const float zt31 = u2*u2;
-        const float zt32 = mh*cosf(zt20)/(zt29 + zt30 + zt31);
-        const float zt33 = u0*zt32;
-        const float zt34 = u1*zt33 - u1*zt28;
-        const float zt35 = u2*zt33 - u2*zt28;
-        const float zt36 = zt22 + zt29*zt32 - zt27*zt29;
-        const float zt37 = u1*u2;
-        const float zt38 = zt32*zt37 - zt27*zt37;
-        const float zt39 = zt22 + zt30*zt32 - zt27*zt30;
-        const float zt40 = zt22 + zt31*zt32 - zt27*zt31;
-        D_w_0 = -D_u0_0*zt24 - D_u1_0*zt25 - D_u2_0*zt26;
-        D_w_1 = -D_u0_1*zt24 - D_u1_1*zt25 - D_u2_1*zt26;
-        D_w_2 = -D_u0_2*zt24 - D_u1_2*zt25 - D_u2_2*zt26;
-        D_x_0 = D_u0_0*zt36 + D_u1_0*zt34 + D_u2_0*zt35;
-        D_x_1 = D_u0_1*zt36 + D_u1_1*zt34 + D_u2_1*zt35;
-        D_x_2 = D_u0_2*zt36 + D_u1_2*zt34 + D_u2_2*zt35;
-        D_y_0 = D_u0_0*zt34 + D_u1_0*zt39 + D_u2_0*zt38;
-        D_y_1 = D_u0_1*zt34 + D_u1_1*zt39 + D_u2_1*zt38;
-        D_y_2 = D_u0_2*zt34 + D_u1_2*zt39 + D_u2_2*zt38;
-        D_z_0 = D_u0_0*zt35 + D_u1_0*zt38 + D_u2_0*zt40;
-        D_z_1 = D_u0_1*zt35 + D_u1_1*zt38 + D_u2_1*zt40;
-        D_z_2 = D_u0_2*zt35 + D_u1_2*zt38 + D_u2_2*zt40;
+        const float zt24 = u0*u0;
+        const float zt25 = zt21/(D_root1*D_root1*D_root1);
+        const float zt26 = u1*u1;
+        const float zt27 = u2*u2;
+        const float zt28 = mh*cosf(zt20)/(zt24 + zt26 + zt27);
+        const float zt29 = u0*zt25;
+        const float zt30 = u0*zt28;
+        const float zt31 = u1*zt30 - u1*zt29;
+        const float zt32 = u2*zt30 - u2*zt29;
+        const float zt33 = u1*u2;
+        const float zt34 = zt28*zt33 - zt25*zt33;
+        D_w_0 = -D_u0_0*u0*zt23;
+        D_w_1 = -D_u1_1*u1*zt23;
+        D_w_2 = -D_u2_2*u2*zt23;
+        D_x_0 = D_u0_0*(zt22 + zt24*zt28 - zt24*zt25);
+        D_x_1 = D_u1_1*zt31;
+        D_x_2 = D_u2_2*zt32;
+        D_y_0 = D_u0_0*zt31;
+        D_y_1 = D_u1_1*(zt22 + zt26*zt28 - zt25*zt26);
+        D_y_2 = D_u2_2*zt34;
+        D_z_0 = D_u0_0*zt32;
+        D_z_1 = D_u1_1*zt34;
+        D_z_2 = D_u2_2*(zt22 + zt27*zt28 - zt25*zt27);
     }
     J[0] = D_w_0;
     J[1] = D_w_1;
@@ -6518,7 +6646,7 @@ void att_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
  * Jacobian of rotvec_to_dcm with respect to phi: J[i, j] = d out_i / d phi_j, rows = R (9)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * rotvec_to_dcm's steps (same branches; Taylor arms with their own derived series).
- * Operations: 217 mul, 139 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * Operations: 193 mul, 115 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27])
@@ -6628,7 +6756,7 @@ void att_rotvec_to_dcm_small_jacobian_f32(const float phi[3], float J[27])
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_rotvec's steps (same branches;
  * Taylor arms with their own derived series).
- * Operations: 141 mul, 54 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
+ * Operations: 77 mul, 22 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 8 abs
  * (worst-case path, called functions included).
  */
 void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
@@ -6653,70 +6781,26 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         a3 = q3;
     }
     float D_a0_0;
-    float D_a0_1;
-    float D_a0_2;
-    float D_a0_3;
-    float D_a1_0;
     float D_a1_1;
-    float D_a1_2;
-    float D_a1_3;
-    float D_a2_0;
-    float D_a2_1;
     float D_a2_2;
-    float D_a2_3;
-    float D_a3_0;
-    float D_a3_1;
-    float D_a3_2;
     float D_a3_3;
     if (q0 < 0.0F) {  /* w < 0 */
         D_a0_0 = -1.0F;
-        D_a0_1 = 0.0F;
-        D_a0_2 = 0.0F;
-        D_a0_3 = 0.0F;
-        D_a1_0 = 0.0F;
         D_a1_1 = -1.0F;
-        D_a1_2 = 0.0F;
-        D_a1_3 = 0.0F;
-        D_a2_0 = 0.0F;
-        D_a2_1 = 0.0F;
         D_a2_2 = -1.0F;
-        D_a2_3 = 0.0F;
-        D_a3_0 = 0.0F;
-        D_a3_1 = 0.0F;
-        D_a3_2 = 0.0F;
         D_a3_3 = -1.0F;
     } else {  /* w >= 0 */
         D_a0_0 = 1.0F;
-        D_a0_1 = 0.0F;
-        D_a0_2 = 0.0F;
-        D_a0_3 = 0.0F;
-        D_a1_0 = 0.0F;
         D_a1_1 = 1.0F;
-        D_a1_2 = 0.0F;
-        D_a1_3 = 0.0F;
-        D_a2_0 = 0.0F;
-        D_a2_1 = 0.0F;
         D_a2_2 = 1.0F;
-        D_a2_3 = 0.0F;
-        D_a3_0 = 0.0F;
-        D_a3_1 = 0.0F;
-        D_a3_2 = 0.0F;
         D_a3_3 = 1.0F;
     }
-    const float zt0 = 2.0F*a0;
-    const float zt1 = 2.0F*a1;
-    const float zt2 = 2.0F*a2;
-    const float zt3 = 2.0F*a3;
     const float ww = a0*a0;
     const float vv = a1*a1 + a2*a2 + a3*a3;
-    const float D_ww_0 = D_a0_0*zt0;
-    const float D_ww_1 = D_a0_1*zt0;
-    const float D_ww_2 = D_a0_2*zt0;
-    const float D_ww_3 = D_a0_3*zt0;
-    const float D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3;
-    const float D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3;
-    const float D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3;
-    const float D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3;
+    const float D_ww_0 = 2.0F*D_a0_0*a0;
+    const float D_vv_1 = 2.0F*D_a1_1*a1;
+    const float D_vv_2 = 2.0F*D_a2_2*a2;
+    const float D_vv_3 = 2.0F*D_a3_3*a3;
     const float n2r = vv + ww;
     float u0;
     float u1;
@@ -6728,87 +6812,39 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         u2 = a2;
         u3 = a3;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt4 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        u0 = a0*zt4;
-        u1 = a1*zt4;
-        u2 = a2*zt4;
-        u3 = a3*zt4;
+        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        u0 = a0*zt0;
+        u1 = a1*zt0;
+        u2 = a2*zt0;
+        u3 = a3*zt0;
     } else {  /* huge (also NaN, inf): x / m */
-        const float zt5 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        u0 = a0*zt5;
-        u1 = a1*zt5;
-        u2 = a2*zt5;
-        u3 = a3*zt5;
+        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        u0 = a0*zt1;
+        u1 = a1*zt1;
+        u2 = a2*zt1;
+        u3 = a3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = D_a0_0;
-        D_u0_1 = D_a0_1;
-        D_u0_2 = D_a0_2;
-        D_u0_3 = D_a0_3;
-        D_u1_0 = D_a1_0;
         D_u1_1 = D_a1_1;
-        D_u1_2 = D_a1_2;
-        D_u1_3 = D_a1_3;
-        D_u2_0 = D_a2_0;
-        D_u2_1 = D_a2_1;
         D_u2_2 = D_a2_2;
-        D_u2_3 = D_a2_3;
-        D_u3_0 = D_a3_0;
-        D_u3_1 = D_a3_1;
-        D_u3_2 = D_a3_2;
         D_u3_3 = D_a3_3;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt6 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt6;
-        D_u0_1 = D_a0_1*zt6;
-        D_u0_2 = D_a0_2*zt6;
-        D_u0_3 = D_a0_3*zt6;
-        D_u1_0 = D_a1_0*zt6;
-        D_u1_1 = D_a1_1*zt6;
-        D_u1_2 = D_a1_2*zt6;
-        D_u1_3 = D_a1_3*zt6;
-        D_u2_0 = D_a2_0*zt6;
-        D_u2_1 = D_a2_1*zt6;
-        D_u2_2 = D_a2_2*zt6;
-        D_u2_3 = D_a2_3*zt6;
-        D_u3_0 = D_a3_0*zt6;
-        D_u3_1 = D_a3_1*zt6;
-        D_u3_2 = D_a3_2*zt6;
-        D_u3_3 = D_a3_3*zt6;
+        const float zt2 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt2;
+        D_u1_1 = D_a1_1*zt2;
+        D_u2_2 = D_a2_2*zt2;
+        D_u3_3 = D_a3_3*zt2;
     } else {  /* huge (also NaN, inf): x / m */
-        const float zt7 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt7;
-        D_u0_1 = D_a0_1*zt7;
-        D_u0_2 = D_a0_2*zt7;
-        D_u0_3 = D_a0_3*zt7;
-        D_u1_0 = D_a1_0*zt7;
-        D_u1_1 = D_a1_1*zt7;
-        D_u1_2 = D_a1_2*zt7;
-        D_u1_3 = D_a1_3*zt7;
-        D_u2_0 = D_a2_0*zt7;
-        D_u2_1 = D_a2_1*zt7;
-        D_u2_2 = D_a2_2*zt7;
-        D_u2_3 = D_a2_3*zt7;
-        D_u3_0 = D_a3_0*zt7;
-        D_u3_1 = D_a3_1*zt7;
-        D_u3_2 = D_a3_2*zt7;
-        D_u3_3 = D_a3_3*zt7;
+        const float zt3 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
+        D_u0_0 = D_a0_0*zt3;
+        D_u1_1 = D_a1_1*zt3;
+        D_u2_2 = D_a2_2*zt3;
+        D_u3_3 = D_a3_3*zt3;
     }
     float b0;
     float b1;
@@ -6832,130 +6868,75 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         s2 = u1*u1 + u2*u2 + u3*u3;
     }
     float D_b0_0;
-    float D_b0_1;
-    float D_b0_2;
-    float D_b0_3;
-    float D_b1_0;
     float D_b1_1;
-    float D_b1_2;
-    float D_b1_3;
-    float D_b2_0;
-    float D_b2_1;
     float D_b2_2;
-    float D_b2_3;
-    float D_b3_0;
-    float D_b3_1;
-    float D_b3_2;
     float D_b3_3;
     float D_w2_0;
-    float D_w2_1;
-    float D_w2_2;
-    float D_w2_3;
-    float D_s2_0;
     float D_s2_1;
     float D_s2_2;
     float D_s2_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_b0_0 = D_a0_0;
-        D_b0_1 = D_a0_1;
-        D_b0_2 = D_a0_2;
-        D_b0_3 = D_a0_3;
-        D_b1_0 = D_a1_0;
         D_b1_1 = D_a1_1;
-        D_b1_2 = D_a1_2;
-        D_b1_3 = D_a1_3;
-        D_b2_0 = D_a2_0;
-        D_b2_1 = D_a2_1;
         D_b2_2 = D_a2_2;
-        D_b2_3 = D_a2_3;
-        D_b3_0 = D_a3_0;
-        D_b3_1 = D_a3_1;
-        D_b3_2 = D_a3_2;
         D_b3_3 = D_a3_3;
         D_w2_0 = D_ww_0;
-        D_w2_1 = D_ww_1;
-        D_w2_2 = D_ww_2;
-        D_w2_3 = D_ww_3;
-        D_s2_0 = D_vv_0;
         D_s2_1 = D_vv_1;
         D_s2_2 = D_vv_2;
         D_s2_3 = D_vv_3;
     } else {  /* from the rescaled x */
-        const float zt8 = 2.0F*u0;
-        const float zt9 = 2.0F*u1;
-        const float zt10 = 2.0F*u2;
-        const float zt11 = 2.0F*u3;
         D_b0_0 = D_u0_0;
-        D_b0_1 = D_u0_1;
-        D_b0_2 = D_u0_2;
-        D_b0_3 = D_u0_3;
-        D_b1_0 = D_u1_0;
         D_b1_1 = D_u1_1;
-        D_b1_2 = D_u1_2;
-        D_b1_3 = D_u1_3;
-        D_b2_0 = D_u2_0;
-        D_b2_1 = D_u2_1;
         D_b2_2 = D_u2_2;
-        D_b2_3 = D_u2_3;
-        D_b3_0 = D_u3_0;
-        D_b3_1 = D_u3_1;
-        D_b3_2 = D_u3_2;
         D_b3_3 = D_u3_3;
-        D_w2_0 = D_u0_0*zt8;
-        D_w2_1 = D_u0_1*zt8;
-        D_w2_2 = D_u0_2*zt8;
-        D_w2_3 = D_u0_3*zt8;
-        D_s2_0 = D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11;
-        D_s2_1 = D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11;
-        D_s2_2 = D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11;
-        D_s2_3 = D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11;
+        D_w2_0 = 2.0F*D_u0_0*u0;
+        D_s2_1 = 2.0F*D_u1_1*u1;
+        D_s2_2 = 2.0F*D_u2_2*u2;
+        D_s2_3 = 2.0F*D_u3_3*u3;
     }
     float f;
     float D_root0;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
-        const float zt12 = s2/w2;
-        f = 2.0F*(zt12*(0.2F*zt12 - 0.33333334F) + 1.0F)/b0;
+        const float zt4 = s2/w2;
+        f = 2.0F*(zt4*(0.2F*zt4 - 0.33333334F) + 1.0F)/b0;
         D_root0 = 1.0F;
     } else {  /* closed form */
-        const float zt13 = sqrtf(s2);
-        f = 2.0F*atan2f(zt13, b0)/zt13;
-        D_root0 = zt13;
+        const float zt5 = sqrtf(s2);
+        f = 2.0F*atan2f(zt5, b0)/zt5;
+        D_root0 = zt5;
     }
     float D_f_0;
     float D_f_1;
     float D_f_2;
     float D_f_3;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
-        const float zt14 = 1.0F/w2;
-        const float zt15 = s2*zt14;
-        const float zt16 = 2.0F*(zt15*(0.2F*zt15 - 0.33333334F) + 1.0F)/(b0*b0);
-        const float zt17 = 1.0F/b0;
-        const float zt18 = zt15*(zt15*(0.44444445F*zt15 - 0.42857143F) + 0.4F) - 0.33333334F;
-        const float zt19 = 2.0F*s2*zt17*zt18/(w2*w2);
-        D_f_0 = 2.0F*D_s2_0*zt14*zt17*zt18 - D_b0_0*zt16 - D_w2_0*zt19;
-        D_f_1 = 2.0F*D_s2_1*zt14*zt17*zt18 - D_b0_1*zt16 - D_w2_1*zt19;
-        D_f_2 = 2.0F*D_s2_2*zt14*zt17*zt18 - D_b0_2*zt16 - D_w2_2*zt19;
-        D_f_3 = 2.0F*D_s2_3*zt14*zt17*zt18 - D_b0_3*zt16 - D_w2_3*zt19;
+        const float zt6 = 1.0F/w2;
+        const float zt7 = s2*zt6;
+        const float zt8 = 2.0F*(zt7*(zt7*(0.44444445F*zt7 - 0.42857143F) + 0.4F) - 0.33333334F)/b0;
+        const float zt9 = zt6*zt8;
+        D_f_0 = -2.0F*D_b0_0*(zt7*(0.2F*zt7 - 0.33333334F) + 1.0F)/(b0*b0) - D_w2_0*s2*zt8/(w2*w2);
+        D_f_1 = D_s2_1*zt9;
+        D_f_2 = D_s2_2*zt9;
+        D_f_3 = D_s2_3*zt9;
     } else {  /* closed form */
-        const float zt20 = 1.0F/(b0*b0 + s2);
-        const float zt21 = 2.0F*zt20;
-        const float zt22 = b0*zt20/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
-        D_f_0 = D_s2_0*zt22 - D_b0_0*zt21;
-        D_f_1 = D_s2_1*zt22 - D_b0_1*zt21;
-        D_f_2 = D_s2_2*zt22 - D_b0_2*zt21;
-        D_f_3 = D_s2_3*zt22 - D_b0_3*zt21;
+        const float zt10 = 1.0F/(b0*b0 + s2);
+        const float zt11 = b0*zt10/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
+        D_f_0 = -2.0F*D_b0_0*zt10;
+        D_f_1 = D_s2_1*zt11;
+        D_f_2 = D_s2_2*zt11;
+        D_f_3 = D_s2_3*zt11;
     }
-    J[0] = D_b1_0*f + D_f_0*b1;
+    J[0] = D_f_0*b1;
     J[1] = D_b1_1*f + D_f_1*b1;
-    J[2] = D_b1_2*f + D_f_2*b1;
-    J[3] = D_b1_3*f + D_f_3*b1;
-    J[4] = D_b2_0*f + D_f_0*b2;
-    J[5] = D_b2_1*f + D_f_1*b2;
+    J[2] = D_f_2*b1;
+    J[3] = D_f_3*b1;
+    J[4] = D_f_0*b2;
+    J[5] = D_f_1*b2;
     J[6] = D_b2_2*f + D_f_2*b2;
-    J[7] = D_b2_3*f + D_f_3*b2;
-    J[8] = D_b3_0*f + D_f_0*b3;
-    J[9] = D_b3_1*f + D_f_1*b3;
-    J[10] = D_b3_2*f + D_f_2*b3;
+    J[7] = D_f_3*b2;
+    J[8] = D_f_0*b3;
+    J[9] = D_f_1*b3;
+    J[10] = D_f_2*b3;
     J[11] = D_b3_3*f + D_f_3*b3;
 }
 
@@ -6965,7 +6946,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
  * dcm_to_rotvec's steps (same branches; Taylor arms with their own derived series).
- * Operations: 261 mul, 172 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call, 12
+ * Operations: 197 mul, 140 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 3 call, 12
  * abs (worst-case path, called functions included).
  */
 void att_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27])
@@ -7143,8 +7124,9 @@ void att_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
@@ -7195,73 +7177,25 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -7290,20 +7224,12 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
     float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
@@ -7315,20 +7241,12 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
         D_P1_2 = 1.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = -1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = -1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
@@ -7347,51 +7265,41 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
         const float zt19 = zt15 - zt16;
-        const float zt20 = -zt18;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u2_0;
-        D_P1_1 = D_u0_1 + D_u2_1;
-        D_P1_2 = D_u0_2 + D_u2_2;
-        D_P1_3 = D_u0_3 + D_u2_3;
-        D_P2_0 = D_u1_0 + D_u3_0;
-        D_P2_1 = D_u1_1 + D_u3_1;
-        D_P2_2 = D_u1_2 + D_u3_2;
-        D_P2_3 = D_u1_3 + D_u3_3;
-        D_M1_0 = D_u0_0 - D_u2_0;
-        D_M1_1 = D_u0_1 - D_u2_1;
-        D_M1_2 = D_u0_2 - D_u2_2;
-        D_M1_3 = D_u0_3 - D_u2_3;
-        D_M2_0 = D_u1_0 - D_u3_0;
-        D_M2_1 = D_u1_1 - D_u3_1;
-        D_M2_2 = D_u1_2 - D_u3_2;
-        D_M2_3 = D_u1_3 - D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        D_P1_0 = D_u0_0;
+        D_P1_2 = D_u2_2;
+        D_P2_1 = D_u1_1;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_2 = -D_u2_2;
+        D_M2_1 = D_u1_1;
+        D_M2_3 = -D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt14;
+        D_sP_3 = D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt18;
+        D_sM_3 = -D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -7422,62 +7330,51 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45;
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt44;
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -7485,7 +7382,8 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -7693,33 +7591,15 @@ void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -7729,15 +7609,15 @@ void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -7850,8 +7730,9 @@ void att_euler_xzy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
@@ -7902,73 +7783,25 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -7997,21 +7830,13 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
     float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
     float D_sP_2;
@@ -8022,21 +7847,13 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
         D_P1_3 = 1.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
         D_P2_2 = -1.0F;
-        D_P2_3 = 0.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = -1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
         D_sP_2 = D_sPr_2;
@@ -8052,53 +7869,43 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u1;
         const float zt16 = 2.0F*u2;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = zt15 + zt16;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u3_0;
-        D_P1_1 = D_u0_1 + D_u3_1;
-        D_P1_2 = D_u0_2 + D_u3_2;
-        D_P1_3 = D_u0_3 + D_u3_3;
-        D_P2_0 = D_u1_0 - D_u2_0;
-        D_P2_1 = D_u1_1 - D_u2_1;
-        D_P2_2 = D_u1_2 - D_u2_2;
-        D_P2_3 = D_u1_3 - D_u2_3;
-        D_M1_0 = D_u0_0 - D_u3_0;
-        D_M1_1 = D_u0_1 - D_u3_1;
-        D_M1_2 = D_u0_2 - D_u3_2;
-        D_M1_3 = D_u0_3 - D_u3_3;
-        D_M2_0 = D_u1_0 + D_u2_0;
-        D_M2_1 = D_u1_1 + D_u2_1;
-        D_M2_2 = D_u1_2 + D_u2_2;
-        D_M2_3 = D_u1_3 + D_u2_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_3 = D_u3_3;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = -D_u2_2;
+        D_M1_0 = D_u0_0;
+        D_M1_3 = -D_u3_3;
+        D_M2_1 = D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = -D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt18;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -8129,62 +7936,50 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45;
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45;
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt42;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -8192,7 +7987,8 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -8401,33 +8197,15 @@ void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -8437,15 +8215,15 @@ void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -8559,8 +8337,9 @@ void att_euler_yxz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
@@ -8611,73 +8390,25 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -8707,18 +8438,10 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
     }
     float D_P1_0;
     float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
     float D_P2_3;
     float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
     float D_M2_3;
     float D_sP_0;
@@ -8732,18 +8455,10 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
         D_P1_1 = 1.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
         D_P2_3 = -1.0F;
         D_M1_0 = 1.0F;
         D_M1_1 = -1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = 1.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
@@ -8761,53 +8476,43 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u2;
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = -zt19;
-        const float zt21 = zt15 + zt16;
-        D_P1_0 = D_u0_0 + D_u1_0;
-        D_P1_1 = D_u0_1 + D_u1_1;
-        D_P1_2 = D_u0_2 + D_u1_2;
-        D_P1_3 = D_u0_3 + D_u1_3;
-        D_P2_0 = D_u2_0 - D_u3_0;
-        D_P2_1 = D_u2_1 - D_u3_1;
-        D_P2_2 = D_u2_2 - D_u3_2;
-        D_P2_3 = D_u2_3 - D_u3_3;
-        D_M1_0 = D_u0_0 - D_u1_0;
-        D_M1_1 = D_u0_1 - D_u1_1;
-        D_M1_2 = D_u0_2 - D_u1_2;
-        D_M1_3 = D_u0_3 - D_u1_3;
-        D_M2_0 = D_u2_0 + D_u3_0;
-        D_M2_1 = D_u2_1 + D_u3_1;
-        D_M2_2 = D_u2_2 + D_u3_2;
-        D_M2_3 = D_u2_3 + D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = -D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_1 = -D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt14;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = -D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = -D_u1_1*zt18;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -8838,62 +8543,50 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt42;
+        D_r3_2 = D_M2_2*zt44 + D_P2_2*zt45;
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -8901,7 +8594,8 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -9109,33 +8803,15 @@ void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -9145,15 +8821,15 @@ void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -9267,8 +8943,9 @@ void att_euler_yzx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
@@ -9319,73 +8996,25 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -9414,21 +9043,13 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
     float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
     float D_sP_2;
@@ -9439,21 +9060,13 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
         D_P1_3 = 1.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = -1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = -1.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
         D_sP_2 = D_sPr_2;
@@ -9471,51 +9084,41 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
         const float zt19 = zt15 - zt16;
-        const float zt20 = -zt19;
-        const float zt21 = -zt18;
-        D_P1_0 = D_u0_0 + D_u3_0;
-        D_P1_1 = D_u0_1 + D_u3_1;
-        D_P1_2 = D_u0_2 + D_u3_2;
-        D_P1_3 = D_u0_3 + D_u3_3;
-        D_P2_0 = D_u1_0 + D_u2_0;
-        D_P2_1 = D_u1_1 + D_u2_1;
-        D_P2_2 = D_u1_2 + D_u2_2;
-        D_P2_3 = D_u1_3 + D_u2_3;
-        D_M1_0 = D_u0_0 - D_u3_0;
-        D_M1_1 = D_u0_1 - D_u3_1;
-        D_M1_2 = D_u0_2 - D_u3_2;
-        D_M1_3 = D_u0_3 - D_u3_3;
-        D_M2_0 = D_u2_0 - D_u1_0;
-        D_M2_1 = D_u2_1 - D_u1_1;
-        D_M2_2 = D_u2_2 - D_u1_2;
-        D_M2_3 = D_u2_3 - D_u1_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        D_P1_0 = D_u0_0;
+        D_P1_3 = D_u3_3;
+        D_P2_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_M1_0 = D_u0_0;
+        D_M1_3 = -D_u3_3;
+        D_M2_1 = -D_u1_1;
+        D_M2_2 = D_u2_2;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt14;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt18;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -9546,62 +9149,51 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M1_3*zt33 + D_P1_3*zt34;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M2_1*zt46 + D_P2_1*zt45;
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45;
+        D_r3_3 = D_M1_3*zt43 + D_P1_3*zt44;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -9609,7 +9201,8 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -9817,33 +9410,15 @@ void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -9853,15 +9428,15 @@ void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -9976,8 +9551,9 @@ void att_euler_zxy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 155 mul, 118 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
@@ -10028,73 +9604,25 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -10124,18 +9652,10 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
     }
     float D_P1_0;
     float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
     float D_P2_3;
     float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
     float D_M2_3;
     float D_sP_0;
@@ -10149,18 +9669,10 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
         D_P1_1 = 1.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
         D_M1_1 = -1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = -1.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
@@ -10179,52 +9691,42 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 + zt16;
         const float zt18 = zt12 - zt13;
-        const float zt19 = -zt18;
-        const float zt20 = zt15 - zt16;
-        const float zt21 = -zt20;
-        D_P1_0 = D_u0_0 + D_u1_0;
-        D_P1_1 = D_u0_1 + D_u1_1;
-        D_P1_2 = D_u0_2 + D_u1_2;
-        D_P1_3 = D_u0_3 + D_u1_3;
-        D_P2_0 = D_u2_0 + D_u3_0;
-        D_P2_1 = D_u2_1 + D_u3_1;
-        D_P2_2 = D_u2_2 + D_u3_2;
-        D_P2_3 = D_u2_3 + D_u3_3;
-        D_M1_0 = D_u0_0 - D_u1_0;
-        D_M1_1 = D_u0_1 - D_u1_1;
-        D_M1_2 = D_u0_2 - D_u1_2;
-        D_M1_3 = D_u0_3 - D_u1_3;
-        D_M2_0 = D_u3_0 - D_u2_0;
-        D_M2_1 = D_u3_1 - D_u2_1;
-        D_M2_2 = D_u3_2 - D_u2_2;
-        D_M2_3 = D_u3_3 - D_u2_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17;
-        D_sM_0 = D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21;
-        D_sM_1 = D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21;
-        D_sM_2 = D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21;
-        D_sM_3 = D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21;
+        const float zt19 = zt15 - zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_1 = D_u1_1;
+        D_P2_2 = D_u2_2;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_1 = -D_u1_1;
+        D_M2_2 = -D_u2_2;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt14;
+        D_sP_2 = D_u2_2*zt17;
+        D_sP_3 = D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = -D_u1_1*zt18;
+        D_sM_2 = D_u2_2*zt19;
+        D_sM_3 = -D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -10255,62 +9757,51 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = zt42*zt44;
-        const float zt46 = -zt43;
-        const float zt47 = zt44*zt46;
-        const float zt48 = P1*zt47 + P2*zt45;
-        const float zt49 = M1*zt45 + M2*zt47;
-        const float zt50 = P2*zt44*zt46 - P1*zt45;
-        const float zt51 = M1*zt47 - M2*zt45;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49;
-        D_r3_1 = D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49;
-        D_r3_2 = D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49;
-        D_r3_3 = D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = -zt38;
+        const float zt42 = zt39*zt41;
+        const float zt43 = P1*zt42 + P2*zt40;
+        const float zt44 = M1*zt42 - M2*zt40;
+        const float zt45 = M1*zt40 + M2*zt42;
+        const float zt46 = P2*zt39*zt41 - P1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M1_1*zt33 + D_P1_1*zt34;
+        D_r1_2 = D_M2_2*zt35 + D_P2_2*zt36;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt44;
+        D_r3_1 = D_M1_1*zt43 + D_P1_1*zt44;
+        D_r3_2 = D_M2_2*zt46 + D_P2_2*zt45;
+        D_r3_3 = D_M2_3*zt46 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -10318,7 +9809,8 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -10526,33 +10018,15 @@ void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -10562,15 +10036,15 @@ void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -10685,8 +10159,9 @@ void att_euler_zyx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
@@ -10737,73 +10212,25 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt5;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt6 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt6;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt6;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt6;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt6;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt7 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt7;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt7;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt7;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt7;
     }
     float P1;
@@ -10832,20 +10259,12 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         sM = zt10*zt10 + zt11*zt11;
     }
     float D_P1_0;
-    float D_P1_1;
     float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
     float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
@@ -10857,20 +10276,12 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
         D_P1_2 = 1.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = -1.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
         D_M1_0 = 1.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = -1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
@@ -10887,53 +10298,43 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         const float zt15 = 2.0F*u1;
         const float zt16 = 2.0F*u3;
         const float zt17 = zt15 - zt16;
-        const float zt18 = -zt17;
-        const float zt19 = zt12 - zt13;
-        const float zt20 = zt15 + zt16;
-        const float zt21 = -zt19;
-        D_P1_0 = D_u0_0 + D_u2_0;
-        D_P1_1 = D_u0_1 + D_u2_1;
-        D_P1_2 = D_u0_2 + D_u2_2;
-        D_P1_3 = D_u0_3 + D_u2_3;
-        D_P2_0 = D_u3_0 - D_u1_0;
-        D_P2_1 = D_u3_1 - D_u1_1;
-        D_P2_2 = D_u3_2 - D_u1_2;
-        D_P2_3 = D_u3_3 - D_u1_3;
-        D_M1_0 = D_u0_0 - D_u2_0;
-        D_M1_1 = D_u0_1 - D_u2_1;
-        D_M1_2 = D_u0_2 - D_u2_2;
-        D_M1_3 = D_u0_3 - D_u2_3;
-        D_M2_0 = D_u1_0 + D_u3_0;
-        D_M2_1 = D_u1_1 + D_u3_1;
-        D_M2_2 = D_u1_2 + D_u3_2;
-        D_M2_3 = D_u1_3 + D_u3_3;
-        D_sP_0 = D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18;
-        D_sP_1 = D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18;
-        D_sP_2 = D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18;
-        D_sP_3 = D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18;
-        D_sM_0 = D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20;
-        D_sM_1 = D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20;
-        D_sM_2 = D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20;
-        D_sM_3 = D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20;
+        const float zt18 = zt12 - zt13;
+        const float zt19 = zt15 + zt16;
+        D_P1_0 = D_u0_0;
+        D_P1_2 = D_u2_2;
+        D_P2_1 = -D_u1_1;
+        D_P2_3 = D_u3_3;
+        D_M1_0 = D_u0_0;
+        D_M1_2 = -D_u2_2;
+        D_M2_1 = D_u1_1;
+        D_M2_3 = D_u3_3;
+        D_sP_0 = D_u0_0*zt14;
+        D_sP_1 = D_u1_1*zt17;
+        D_sP_2 = D_u2_2*zt14;
+        D_sP_3 = -D_u3_3*zt17;
+        D_sM_0 = D_u0_0*zt18;
+        D_sM_1 = D_u1_1*zt19;
+        D_sM_2 = -D_u2_2*zt18;
+        D_sM_3 = D_u3_3*zt19;
     }
     const float nP = sqrtf(sP);
-    const float zt22 = 0.5F*nP/sP;
+    const float zt20 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt23 = 0.5F*nM/sM;
-    const float zt24 = 1.0F/(nM*nM + nP*nP);
-    const float zt25 = 2.0F*nP*zt24;
-    const float D_nP_0 = D_sP_0*zt22;
-    const float D_nP_1 = D_sP_1*zt22;
-    const float D_nP_2 = D_sP_2*zt22;
-    const float D_nP_3 = D_sP_3*zt22;
-    const float D_nM_0 = D_sM_0*zt23;
-    const float D_nM_1 = D_sM_1*zt23;
-    const float D_nM_2 = D_sM_2*zt23;
-    const float D_nM_3 = D_sM_3*zt23;
-    const float D_e2_0 = 2.0F*D_nP_0*nM*zt24 - D_nM_0*zt25;
-    const float D_e2_1 = 2.0F*D_nP_1*nM*zt24 - D_nM_1*zt25;
-    const float D_e2_2 = 2.0F*D_nP_2*nM*zt24 - D_nM_2*zt25;
-    const float D_e2_3 = 2.0F*D_nP_3*nM*zt24 - D_nM_3*zt25;
+    const float zt21 = 0.5F*nM/sM;
+    const float zt22 = 1.0F/(nM*nM + nP*nP);
+    const float zt23 = 2.0F*nP*zt22;
+    const float D_nP_0 = D_sP_0*zt20;
+    const float D_nP_1 = D_sP_1*zt20;
+    const float D_nP_2 = D_sP_2*zt20;
+    const float D_nP_3 = D_sP_3*zt20;
+    const float D_nM_0 = D_sM_0*zt21;
+    const float D_nM_1 = D_sM_1*zt21;
+    const float D_nM_2 = D_sM_2*zt21;
+    const float D_nM_3 = D_sM_3*zt21;
+    const float D_e2_0 = 2.0F*D_nP_0*nM*zt22 - D_nM_0*zt23;
+    const float D_e2_1 = 2.0F*D_nP_1*nM*zt22 - D_nM_1*zt23;
+    const float D_e2_2 = 2.0F*D_nP_2*nM*zt22 - D_nM_2*zt23;
+    const float D_e2_3 = 2.0F*D_nP_3*nM*zt22 - D_nM_3*zt23;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -10964,62 +10365,50 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt26 = M1*P1;
-        const float zt27 = M2*P2;
-        const float zt28 = zt26 - zt27;
-        const float zt29 = M1*P2;
-        const float zt30 = M2*P1;
-        const float zt31 = zt29 + zt30;
-        const float zt32 = 1.0F/(zt28*zt28 + zt31*zt31);
-        const float zt33 = P2*zt32;
-        const float zt34 = -zt31;
-        const float zt35 = P1*zt32;
-        const float zt36 = zt28*zt33 + zt34*zt35;
-        const float zt37 = M2*zt32;
-        const float zt38 = M1*zt32;
-        const float zt39 = zt28*zt37 + zt34*zt38;
-        const float zt40 = zt28*zt35 - zt33*zt34;
-        const float zt41 = zt28*zt38 - zt34*zt37;
-        const float zt42 = zt26 + zt27;
-        const float zt43 = zt29 - zt30;
-        const float zt44 = 1.0F/(zt42*zt42 + zt43*zt43);
-        const float zt45 = P1*zt44;
-        const float zt46 = P2*zt44;
-        const float zt47 = zt42*zt45 + zt43*zt46;
-        const float zt48 = zt42*zt44;
-        const float zt49 = M1*zt43*zt44 + M2*zt48;
-        const float zt50 = zt43*zt45 - zt42*zt46;
-        const float zt51 = M2*zt43*zt44 - M1*zt48;
-        D_r1_0 = D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41;
-        D_r1_1 = D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41;
-        D_r1_2 = D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41;
-        D_r1_3 = D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41;
-        D_r3_0 = D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51;
-        D_r3_1 = D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51;
-        D_r3_2 = D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51;
-        D_r3_3 = D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51;
+        const float zt24 = M1*P2;
+        const float zt25 = M2*P1;
+        const float zt26 = zt24 + zt25;
+        const float zt27 = M1*P1;
+        const float zt28 = M2*P2;
+        const float zt29 = zt27 - zt28;
+        const float zt30 = 1.0F/(zt26*zt26 + zt29*zt29);
+        const float zt31 = zt29*zt30;
+        const float zt32 = -zt26*zt30;
+        const float zt33 = P1*zt32 + P2*zt31;
+        const float zt34 = M1*zt32 + M2*zt31;
+        const float zt35 = P1*zt31 - P2*zt32;
+        const float zt36 = M1*zt31 - M2*zt32;
+        const float zt37 = zt27 + zt28;
+        const float zt38 = zt24 - zt25;
+        const float zt39 = 1.0F/(zt37*zt37 + zt38*zt38);
+        const float zt40 = zt37*zt39;
+        const float zt41 = zt38*zt39;
+        const float zt42 = M1*zt41 + M2*zt40;
+        const float zt43 = P1*zt41 - P2*zt40;
+        const float zt44 = P1*zt40 + P2*zt41;
+        const float zt45 = M2*zt38*zt39 - M1*zt40;
+        D_r1_0 = D_M1_0*zt33 + D_P1_0*zt34;
+        D_r1_1 = D_M2_1*zt35 + D_P2_1*zt36;
+        D_r1_2 = D_M1_2*zt33 + D_P1_2*zt34;
+        D_r1_3 = D_M2_3*zt35 + D_P2_3*zt36;
+        D_r3_0 = D_M1_0*zt43 + D_P1_0*zt42;
+        D_r3_1 = D_M2_1*zt44 + D_P2_1*zt45;
+        D_r3_2 = D_M1_2*zt43 + D_P1_2*zt42;
+        D_r3_3 = D_M2_3*zt44 + D_P2_3*zt45;
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -11027,7 +10416,8 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -11235,33 +10625,15 @@ void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -11271,15 +10643,15 @@ void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -11391,8 +10763,9 @@ void att_euler_xyx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 89 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
@@ -11435,73 +10808,25 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -11526,103 +10851,47 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         sM = u2*u2 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
     float D_sP_1;
-    float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
-    float D_sM_1;
     float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = 1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = 1.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
-        D_sP_2 = 0.0F;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
-        D_sM_1 = 0.0F;
         D_sM_2 = D_sMr_2;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u1_0;
         D_P2_1 = D_u1_1;
-        D_P2_2 = D_u1_2;
-        D_P2_3 = D_u1_3;
-        D_M1_0 = D_u2_0;
-        D_M1_1 = D_u2_1;
         D_M1_2 = D_u2_2;
-        D_M1_3 = D_u2_3;
-        D_M2_0 = D_u3_0;
-        D_M2_1 = D_u3_1;
-        D_M2_2 = D_u3_2;
         D_M2_3 = D_u3_3;
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_1 = D_sP_1*zt4;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = -D_nP_1*zt7;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -11653,62 +10922,47 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P1;
+        const float zt10 = M2*P2;
+        const float zt11 = zt9 - zt10;
+        const float zt12 = M1*P2;
+        const float zt13 = M2*P1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = M2*zt15;
+        const float zt17 = -zt14;
+        const float zt18 = M1*zt15;
+        const float zt19 = P2*zt15;
+        const float zt20 = P1*zt15;
+        const float zt21 = zt12 - zt13;
+        const float zt22 = -zt21;
+        const float zt23 = zt10 + zt9;
+        const float zt24 = 1.0F/(zt21*zt21 + zt23*zt23);
+        const float zt25 = M1*zt24;
+        const float zt26 = M2*zt24;
+        const float zt27 = zt23*zt24;
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18);
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17);
+        D_r1_2 = D_M1_2*(zt11*zt19 + zt17*zt20);
+        D_r1_3 = D_M2_3*(zt11*zt20 - zt17*zt19);
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26);
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25);
+        D_r3_2 = D_M1_2*(P1*zt22*zt24 + P2*zt27);
+        D_r3_3 = D_M2_3*(P2*zt22*zt24 - P1*zt27);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -11716,7 +10970,8 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -11924,33 +11179,15 @@ void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -11960,15 +11197,15 @@ void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -12080,8 +11317,9 @@ void att_euler_xzx_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 89 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
@@ -12124,73 +11362,25 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -12215,103 +11405,47 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         sM = u2*u2 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
     float D_P2_1;
-    float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
     float D_sP_1;
-    float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
-    float D_sM_1;
     float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
         D_P2_1 = 1.0F;
-        D_P2_2 = 0.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = 1.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = -1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
         D_sP_1 = D_sPr_1;
-        D_sP_2 = 0.0F;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
-        D_sM_1 = 0.0F;
         D_sM_2 = D_sMr_2;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u1;
-        const float zt6 = 2.0F*u2;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u1_0;
         D_P2_1 = D_u1_1;
-        D_P2_2 = D_u1_2;
-        D_P2_3 = D_u1_3;
-        D_M1_0 = D_u3_0;
-        D_M1_1 = D_u3_1;
-        D_M1_2 = D_u3_2;
         D_M1_3 = D_u3_3;
-        D_M2_0 = -D_u2_0;
-        D_M2_1 = -D_u2_1;
         D_M2_2 = -D_u2_2;
-        D_M2_3 = -D_u2_3;
-        D_sP_0 = D_u0_0*zt4 + D_u1_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u1_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u1_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u1_3*zt5;
-        D_sM_0 = D_u2_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u2_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u2_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u2_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_1 = D_sP_1*zt4;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = -D_nP_1*zt7;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -12342,62 +11476,47 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P1;
+        const float zt10 = M2*P2;
+        const float zt11 = zt9 - zt10;
+        const float zt12 = M1*P2;
+        const float zt13 = M2*P1;
+        const float zt14 = zt12 + zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = M2*zt15;
+        const float zt17 = -zt14;
+        const float zt18 = M1*zt15;
+        const float zt19 = P1*zt15;
+        const float zt20 = P2*zt15;
+        const float zt21 = zt12 - zt13;
+        const float zt22 = -zt21;
+        const float zt23 = zt10 + zt9;
+        const float zt24 = 1.0F/(zt21*zt21 + zt23*zt23);
+        const float zt25 = M1*zt24;
+        const float zt26 = M2*zt24;
+        const float zt27 = zt23*zt24;
+        D_r1_0 = D_P1_0*(zt11*zt16 + zt17*zt18);
+        D_r1_1 = D_P2_1*(zt11*zt18 - zt16*zt17);
+        D_r1_2 = D_M2_2*(zt11*zt19 - zt17*zt20);
+        D_r1_3 = D_M1_3*(zt11*zt20 + zt17*zt19);
+        D_r3_0 = D_P1_0*(zt22*zt25 - zt23*zt26);
+        D_r3_1 = D_P2_1*(zt22*zt26 + zt23*zt25);
+        D_r3_2 = D_M2_2*(P2*zt22*zt24 - P1*zt27);
+        D_r3_3 = D_M1_3*(P1*zt22*zt24 + P2*zt27);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -12405,7 +11524,8 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -12613,33 +11733,15 @@ void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -12649,15 +11751,15 @@ void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -12772,8 +11874,9 @@ void att_euler_yxy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
@@ -12816,73 +11919,25 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -12907,103 +11962,47 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
-    float D_M2_2;
     float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
     float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
-    float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
         D_M1_1 = 1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
-        D_M2_2 = 0.0F;
         D_M2_3 = -1.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
         D_sP_2 = D_sPr_2;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
-        D_sM_2 = 0.0F;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u2;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u2_0;
-        D_P2_1 = D_u2_1;
         D_P2_2 = D_u2_2;
-        D_P2_3 = D_u2_3;
-        D_M1_0 = D_u1_0;
         D_M1_1 = D_u1_1;
-        D_M1_2 = D_u1_2;
-        D_M1_3 = D_u1_3;
-        D_M2_0 = -D_u3_0;
-        D_M2_1 = -D_u3_1;
-        D_M2_2 = -D_u3_2;
         D_M2_3 = -D_u3_3;
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_2 = 2.0F*D_u2_2*u2;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_2 = D_sP_2*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = -D_nP_2*zt7;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -13034,62 +12033,43 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16);
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17);
+        D_r1_3 = D_M2_3*(P1*zt16 - P2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23);
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22);
+        D_r3_3 = D_M2_3*(P2*zt20*zt21 - P1*zt23);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -13097,7 +12077,8 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -13305,33 +12286,15 @@ void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -13341,15 +12304,15 @@ void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -13462,8 +12425,9 @@ void att_euler_yzy_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
@@ -13506,73 +12470,25 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -13597,103 +12513,47 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u3*u3;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
     float D_P2_2;
-    float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
-    float D_M1_2;
     float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
     float D_sP_2;
-    float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
-    float D_sM_2;
     float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
         D_P2_2 = 1.0F;
-        D_P2_3 = 0.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
-        D_M1_2 = 0.0F;
         D_M1_3 = 1.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = 1.0F;
-        D_M2_2 = 0.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
         D_sP_2 = D_sPr_2;
-        D_sP_3 = 0.0F;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
-        D_sM_2 = 0.0F;
         D_sM_3 = D_sMr_3;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u2;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u3;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u2_0;
-        D_P2_1 = D_u2_1;
         D_P2_2 = D_u2_2;
-        D_P2_3 = D_u2_3;
-        D_M1_0 = D_u3_0;
-        D_M1_1 = D_u3_1;
-        D_M1_2 = D_u3_2;
         D_M1_3 = D_u3_3;
-        D_M2_0 = D_u1_0;
         D_M2_1 = D_u1_1;
-        D_M2_2 = D_u1_2;
-        D_M2_3 = D_u1_3;
-        D_sP_0 = D_u0_0*zt4 + D_u2_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u2_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u2_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u2_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u3_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u3_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u3_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u3_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_2 = 2.0F*D_u2_2*u2;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_3 = 2.0F*D_u3_3*u3;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_2 = D_sP_2*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_3 = D_sM_3*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = -D_nP_2*zt7;
+    const float D_e2_3 = D_nM_3*zt8;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -13724,62 +12584,43 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17);
+        D_r1_2 = D_P2_2*(M1*zt16 - M2*zt17);
+        D_r1_3 = D_M1_3*(P1*zt17 + P2*zt16);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M2_1*(P2*zt20*zt21 - P1*zt23);
+        D_r3_2 = D_P2_2*(M1*zt23 + M2*zt22);
+        D_r3_3 = D_M1_3*(P1*zt22 + P2*zt23);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -13787,7 +12628,8 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -13995,33 +12837,15 @@ void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -14031,15 +12855,15 @@ void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -14152,8 +12976,9 @@ void att_euler_zxz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
@@ -14196,73 +13021,25 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -14287,103 +13064,47 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u2*u2;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
-    float D_M1_0;
     float D_M1_1;
-    float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
-    float D_M2_1;
     float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
-    float D_sP_2;
     float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
     float D_sM_2;
-    float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
-        D_M1_0 = 0.0F;
         D_M1_1 = 1.0F;
-        D_M1_2 = 0.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
-        D_M2_1 = 0.0F;
         D_M2_2 = 1.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
-        D_sP_2 = 0.0F;
         D_sP_3 = D_sPr_3;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
         D_sM_2 = D_sMr_2;
-        D_sM_3 = 0.0F;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u3;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u2;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u3_0;
-        D_P2_1 = D_u3_1;
-        D_P2_2 = D_u3_2;
         D_P2_3 = D_u3_3;
-        D_M1_0 = D_u1_0;
         D_M1_1 = D_u1_1;
-        D_M1_2 = D_u1_2;
-        D_M1_3 = D_u1_3;
-        D_M2_0 = D_u2_0;
-        D_M2_1 = D_u2_1;
         D_M2_2 = D_u2_2;
-        D_M2_3 = D_u2_3;
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_3 = 2.0F*D_u3_3*u3;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_3 = D_sP_3*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = -D_nP_3*zt7;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -14414,62 +13135,43 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M1_1*(P1*zt17 + P2*zt16);
+        D_r1_2 = D_M2_2*(P1*zt16 - P2*zt17);
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M1_1*(P1*zt22 + P2*zt23);
+        D_r3_2 = D_M2_2*(P2*zt20*zt21 - P1*zt23);
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -14477,7 +13179,8 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -14685,33 +13388,15 @@ void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11;
     const float D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11;
     const float D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -14721,15 +13406,15 @@ void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -14842,8 +13527,9 @@ void att_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12])
  * Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is
  * homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches;
- * Taylor arms with their own derived series).
- * Operations: 131 mul, 74 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
+ * Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the
+ * derivative does not exist there).
+ * Operations: 85 mul, 38 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 8 abs (worst-case path,
  * called functions included).
  */
 void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
@@ -14886,73 +13572,25 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         u3 = q3*zt1;
     }
     float D_u0_0;
-    float D_u0_1;
-    float D_u0_2;
-    float D_u0_3;
-    float D_u1_0;
     float D_u1_1;
-    float D_u1_2;
-    float D_u1_3;
-    float D_u2_0;
-    float D_u2_1;
     float D_u2_2;
-    float D_u2_3;
-    float D_u3_0;
-    float D_u3_1;
-    float D_u3_2;
     float D_u3_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_u0_0 = 1.0F;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = 1.0F;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = 1.0F;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = 1.0F;
     } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
         const float zt2 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
         D_u0_0 = zt2;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt2;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt2;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt2;
     } else {  /* huge (also NaN, inf): x / m */
         const float zt3 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
         D_u0_0 = zt3;
-        D_u0_1 = 0.0F;
-        D_u0_2 = 0.0F;
-        D_u0_3 = 0.0F;
-        D_u1_0 = 0.0F;
         D_u1_1 = zt3;
-        D_u1_2 = 0.0F;
-        D_u1_3 = 0.0F;
-        D_u2_0 = 0.0F;
-        D_u2_1 = 0.0F;
         D_u2_2 = zt3;
-        D_u2_3 = 0.0F;
-        D_u3_0 = 0.0F;
-        D_u3_1 = 0.0F;
-        D_u3_2 = 0.0F;
         D_u3_3 = zt3;
     }
     float P1;
@@ -14977,103 +13615,47 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         sM = u1*u1 + u2*u2;
     }
     float D_P1_0;
-    float D_P1_1;
-    float D_P1_2;
-    float D_P1_3;
-    float D_P2_0;
-    float D_P2_1;
-    float D_P2_2;
     float D_P2_3;
-    float D_M1_0;
-    float D_M1_1;
     float D_M1_2;
-    float D_M1_3;
-    float D_M2_0;
     float D_M2_1;
-    float D_M2_2;
-    float D_M2_3;
     float D_sP_0;
-    float D_sP_1;
-    float D_sP_2;
     float D_sP_3;
-    float D_sM_0;
     float D_sM_1;
     float D_sM_2;
-    float D_sM_3;
     if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
         D_P1_0 = 1.0F;
-        D_P1_1 = 0.0F;
-        D_P1_2 = 0.0F;
-        D_P1_3 = 0.0F;
-        D_P2_0 = 0.0F;
-        D_P2_1 = 0.0F;
-        D_P2_2 = 0.0F;
         D_P2_3 = 1.0F;
-        D_M1_0 = 0.0F;
-        D_M1_1 = 0.0F;
         D_M1_2 = 1.0F;
-        D_M1_3 = 0.0F;
-        D_M2_0 = 0.0F;
         D_M2_1 = -1.0F;
-        D_M2_2 = 0.0F;
-        D_M2_3 = 0.0F;
         D_sP_0 = D_sPr_0;
-        D_sP_1 = 0.0F;
-        D_sP_2 = 0.0F;
         D_sP_3 = D_sPr_3;
-        D_sM_0 = 0.0F;
         D_sM_1 = D_sMr_1;
         D_sM_2 = D_sMr_2;
-        D_sM_3 = 0.0F;
     } else {  /* from the rescaled x */
-        const float zt4 = 2.0F*u0;
-        const float zt5 = 2.0F*u3;
-        const float zt6 = 2.0F*u1;
-        const float zt7 = 2.0F*u2;
         D_P1_0 = D_u0_0;
-        D_P1_1 = D_u0_1;
-        D_P1_2 = D_u0_2;
-        D_P1_3 = D_u0_3;
-        D_P2_0 = D_u3_0;
-        D_P2_1 = D_u3_1;
-        D_P2_2 = D_u3_2;
         D_P2_3 = D_u3_3;
-        D_M1_0 = D_u2_0;
-        D_M1_1 = D_u2_1;
         D_M1_2 = D_u2_2;
-        D_M1_3 = D_u2_3;
-        D_M2_0 = -D_u1_0;
         D_M2_1 = -D_u1_1;
-        D_M2_2 = -D_u1_2;
-        D_M2_3 = -D_u1_3;
-        D_sP_0 = D_u0_0*zt4 + D_u3_0*zt5;
-        D_sP_1 = D_u0_1*zt4 + D_u3_1*zt5;
-        D_sP_2 = D_u0_2*zt4 + D_u3_2*zt5;
-        D_sP_3 = D_u0_3*zt4 + D_u3_3*zt5;
-        D_sM_0 = D_u1_0*zt6 + D_u2_0*zt7;
-        D_sM_1 = D_u1_1*zt6 + D_u2_1*zt7;
-        D_sM_2 = D_u1_2*zt6 + D_u2_2*zt7;
-        D_sM_3 = D_u1_3*zt6 + D_u2_3*zt7;
+        D_sP_0 = 2.0F*D_u0_0*u0;
+        D_sP_3 = 2.0F*D_u3_3*u3;
+        D_sM_1 = 2.0F*D_u1_1*u1;
+        D_sM_2 = 2.0F*D_u2_2*u2;
     }
     const float nP = sqrtf(sP);
-    const float zt8 = 0.5F*nP/sP;
+    const float zt4 = 0.5F*nP/sP;
     const float nM = sqrtf(sM);
-    const float zt9 = 0.5F*nM/sM;
-    const float zt10 = 2.0F/(nM*nM + nP*nP);
-    const float zt11 = nP*zt10;
-    const float zt12 = nM*zt10;
-    const float D_nP_0 = D_sP_0*zt8;
-    const float D_nP_1 = D_sP_1*zt8;
-    const float D_nP_2 = D_sP_2*zt8;
-    const float D_nP_3 = D_sP_3*zt8;
-    const float D_nM_0 = D_sM_0*zt9;
-    const float D_nM_1 = D_sM_1*zt9;
-    const float D_nM_2 = D_sM_2*zt9;
-    const float D_nM_3 = D_sM_3*zt9;
-    const float D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12;
-    const float D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12;
-    const float D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12;
-    const float D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12;
+    const float zt5 = 0.5F*nM/sM;
+    const float zt6 = 2.0F/(nM*nM + nP*nP);
+    const float zt7 = nM*zt6;
+    const float zt8 = nP*zt6;
+    const float D_nP_0 = D_sP_0*zt4;
+    const float D_nP_3 = D_sP_3*zt4;
+    const float D_nM_1 = D_sM_1*zt5;
+    const float D_nM_2 = D_sM_2*zt5;
+    const float D_e2_0 = -D_nP_0*zt7;
+    const float D_e2_1 = D_nM_1*zt8;
+    const float D_e2_2 = D_nM_2*zt8;
+    const float D_e2_3 = -D_nP_3*zt7;
     float D_r1_0;
     float D_r1_1;
     float D_r1_2;
@@ -15104,62 +13686,43 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
         D_r3_3 = NAN;
         D_lock0 = NAN;
     } else {  /* regular */
-        const float zt13 = M1*P1;
-        const float zt14 = M2*P2;
-        const float zt15 = zt13 - zt14;
-        const float zt16 = M1*P2;
-        const float zt17 = M2*P1;
-        const float zt18 = zt16 + zt17;
-        const float zt19 = 1.0F/(zt15*zt15 + zt18*zt18);
-        const float zt20 = P2*zt19;
-        const float zt21 = -zt18;
-        const float zt22 = P1*zt19;
-        const float zt23 = zt15*zt20 + zt21*zt22;
-        const float zt24 = M2*zt19;
-        const float zt25 = M1*zt19;
-        const float zt26 = zt15*zt24 + zt21*zt25;
-        const float zt27 = zt15*zt22 - zt20*zt21;
-        const float zt28 = zt15*zt25 - zt21*zt24;
-        const float zt29 = zt13 + zt14;
-        const float zt30 = zt16 - zt17;
-        const float zt31 = 1.0F/(zt29*zt29 + zt30*zt30);
-        const float zt32 = zt29*zt31;
-        const float zt33 = -zt30;
-        const float zt34 = zt31*zt33;
-        const float zt35 = P1*zt34 + P2*zt32;
-        const float zt36 = M1*zt32 + M2*zt34;
-        const float zt37 = P2*zt31*zt33 - P1*zt32;
-        const float zt38 = M1*zt34 - M2*zt32;
-        D_r1_0 = D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28;
-        D_r1_1 = D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28;
-        D_r1_2 = D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28;
-        D_r1_3 = D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28;
-        D_r3_0 = D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36;
-        D_r3_1 = D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36;
-        D_r3_2 = D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36;
-        D_r3_3 = D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36;
+        const float zt9 = M1*P2;
+        const float zt10 = M2*P1;
+        const float zt11 = zt10 + zt9;
+        const float zt12 = M1*P1;
+        const float zt13 = M2*P2;
+        const float zt14 = zt12 - zt13;
+        const float zt15 = 1.0F/(zt11*zt11 + zt14*zt14);
+        const float zt16 = zt14*zt15;
+        const float zt17 = -zt11*zt15;
+        const float zt18 = zt12 + zt13;
+        const float zt19 = zt9 - zt10;
+        const float zt20 = 1.0F/(zt18*zt18 + zt19*zt19);
+        const float zt21 = -zt19;
+        const float zt22 = zt20*zt21;
+        const float zt23 = zt18*zt20;
+        D_r1_0 = D_P1_0*(M1*zt17 + M2*zt16);
+        D_r1_1 = D_M2_1*(P1*zt16 - P2*zt17);
+        D_r1_2 = D_M1_2*(P1*zt17 + P2*zt16);
+        D_r1_3 = D_P2_3*(M1*zt16 - M2*zt17);
+        D_r3_0 = D_P1_0*(M1*zt22 - M2*zt23);
+        D_r3_1 = D_M2_1*(P2*zt20*zt21 - P1*zt23);
+        D_r3_2 = D_M1_2*(P1*zt22 + P2*zt23);
+        D_r3_3 = D_P2_3*(M1*zt23 + M2*zt22);
         D_lock0 = 0.0F;
     }
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
     J[4] = D_e2_0 + D_lock0;
     J[5] = D_e2_1 + D_lock0;
     J[6] = D_e2_2 + D_lock0;
     J[7] = D_e2_3 + D_lock0;
-    J[8] = D_e3_0 + D_lock0;
-    J[9] = D_e3_1 + D_lock0;
-    J[10] = D_e3_2 + D_lock0;
-    J[11] = D_e3_3 + D_lock0;
+    J[8] = D_lock0 + D_r3_0;
+    J[9] = D_lock0 + D_r3_1;
+    J[10] = D_lock0 + D_r3_2;
+    J[11] = D_lock0 + D_r3_3;
 }
 
 /*
@@ -15167,7 +13730,8 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12])
  * flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R [e_i]x) is independent of that extension. Derived from
- * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+ * dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at
+ * gimbal lock (within one ulp of it; the derivative does not exist there).
  * Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs (worst-case path,
  * called functions included).
  */
@@ -15375,33 +13939,15 @@ void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27])
     const float D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10;
     const float D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10;
     const float D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10;
-    const float D_e1_0 = D_r1_0;
-    const float D_e1_1 = D_r1_1;
-    const float D_e1_2 = D_r1_2;
-    const float D_e1_3 = D_r1_3;
-    const float D_e1_4 = D_r1_4;
-    const float D_e1_5 = D_r1_5;
-    const float D_e1_6 = D_r1_6;
-    const float D_e1_7 = D_r1_7;
-    const float D_e1_8 = D_r1_8;
-    const float D_e3_0 = D_r3_0;
-    const float D_e3_1 = D_r3_1;
-    const float D_e3_2 = D_r3_2;
-    const float D_e3_3 = D_r3_3;
-    const float D_e3_4 = D_r3_4;
-    const float D_e3_5 = D_r3_5;
-    const float D_e3_6 = D_r3_6;
-    const float D_e3_7 = D_r3_7;
-    const float D_e3_8 = D_r3_8;
-    J[0] = D_e1_0 + D_lock0;
-    J[1] = D_e1_1 + D_lock0;
-    J[2] = D_e1_2 + D_lock0;
-    J[3] = D_e1_3 + D_lock0;
-    J[4] = D_e1_4 + D_lock0;
-    J[5] = D_e1_5 + D_lock0;
-    J[6] = D_e1_6 + D_lock0;
-    J[7] = D_e1_7 + D_lock0;
-    J[8] = D_e1_8 + D_lock0;
+    J[0] = D_lock0 + D_r1_0;
+    J[1] = D_lock0 + D_r1_1;
+    J[2] = D_lock0 + D_r1_2;
+    J[3] = D_lock0 + D_r1_3;
+    J[4] = D_lock0 + D_r1_4;
+    J[5] = D_lock0 + D_r1_5;
+    J[6] = D_lock0 + D_r1_6;
+    J[7] = D_lock0 + D_r1_7;
+    J[8] = D_lock0 + D_r1_8;
     J[9] = D_e2_0 + D_lock0;
     J[10] = D_e2_1 + D_lock0;
     J[11] = D_e2_2 + D_lock0;
@@ -15411,15 +13957,15 @@ void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27])
     J[15] = D_e2_6 + D_lock0;
     J[16] = D_e2_7 + D_lock0;
     J[17] = D_e2_8 + D_lock0;
-    J[18] = D_e3_0 + D_lock0;
-    J[19] = D_e3_1 + D_lock0;
-    J[20] = D_e3_2 + D_lock0;
-    J[21] = D_e3_3 + D_lock0;
-    J[22] = D_e3_4 + D_lock0;
-    J[23] = D_e3_5 + D_lock0;
-    J[24] = D_e3_6 + D_lock0;
-    J[25] = D_e3_7 + D_lock0;
-    J[26] = D_e3_8 + D_lock0;
+    J[18] = D_lock0 + D_r3_0;
+    J[19] = D_lock0 + D_r3_1;
+    J[20] = D_lock0 + D_r3_2;
+    J[21] = D_lock0 + D_r3_3;
+    J[22] = D_lock0 + D_r3_4;
+    J[23] = D_lock0 + D_r3_5;
+    J[24] = D_lock0 + D_r3_6;
+    J[25] = D_lock0 + D_r3_7;
+    J[26] = D_lock0 + D_r3_8;
 }
 
 /*
@@ -15500,8 +14046,8 @@ void att_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12])
  * row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of
  * degree 0, so J q = 0. Derived from quat_to_rpy's steps (same branches; Taylor arms with their
  * own derived series).
- * Operations: 157 mul, 118 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * Operations: 113 mul, 62 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12])
 {
@@ -15869,7 +14415,7 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
  * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
  * (same branches; Taylor arms with their own derived series).
- * Operations: 183 mul, 110 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
+ * Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
  * (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16])
@@ -15927,7 +14473,7 @@ void att_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], f
  * Jacobian of quat_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = q_next
  * (4) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
  * quat_integrate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 310 mul, 179 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * Operations: 262 mul, 131 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
  * abs (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12])
@@ -16004,7 +14550,7 @@ void att_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3
  * Jacobian of quat_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = q_next (4)
  * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from quat_integrate's
  * steps (same branches; Taylor arms with their own derived series).
- * Operations: 246 mul, 139 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
+ * Operations: 198 mul, 91 add, 10 neg, 11 div, 3 sqrt, 4 trans, 19 cmp, 15 branch, 5 call, 17
  * abs (worst-case path, called functions included).
  */
 void att_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4])
@@ -16153,7 +14699,7 @@ void att_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], fl
  * Jacobian of dcm_integrate with respect to omega: J[i, j] = d out_i / d omega_j, rows = R_next
  * (9) flattened row-major, columns = omega flattened row-major; d/domega in R^3. Derived from
  * dcm_integrate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 328 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * Operations: 304 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27])
@@ -16236,7 +14782,7 @@ void att_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3]
  * Jacobian of dcm_integrate with respect to dt: J[i, j] = d out_i / d dt_j, rows = R_next (9)
  * flattened row-major, columns = dt flattened row-major; d/ddt. Derived from dcm_integrate's
  * steps (same branches; Taylor arms with their own derived series).
- * Operations: 274 mul, 175 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * Operations: 250 mul, 151 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9])
@@ -20653,7 +19199,7 @@ void att_quat_boxplus_jacobian_q_f32(const float q[4], const float dtheta[3], fl
  * Jacobian of quat_boxplus with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = qp (4)
  * flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived from
  * quat_boxplus's steps (same branches; Taylor arms with their own derived series).
- * Operations: 150 mul, 91 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
+ * Operations: 126 mul, 67 add, 6 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 3 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_quat_boxplus_jacobian_dtheta_f32(const float q[4], const float dtheta[3], float J[12])
@@ -20791,7 +19337,7 @@ void att_dcm_boxplus_jacobian_R_f32(const float R[9], const float dtheta[3], flo
  * Jacobian of dcm_boxplus with respect to dtheta: J[i, j] = d out_i / d dtheta_j, rows = Rp (9)
  * flattened row-major, columns = dtheta flattened row-major; d/ddtheta in R^3. Derived from
  * dcm_boxplus's steps (same branches; Taylor arms with their own derived series).
- * Operations: 298 mul, 193 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
+ * Operations: 274 mul, 169 add, 9 neg, 7 div, 2 sqrt, 4 trans, 9 cmp, 9 branch, 4 call, 9 abs
  * (worst-case path, called functions included).
  */
 void att_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3], float J[27])
@@ -20842,7 +19388,7 @@ void att_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3]
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from
  * dcm_boxminus's steps (same branches; Taylor arms with their own derived series).
- * Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call, 12
+ * Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call, 12
  * abs (worst-case path, called functions included).
  */
 void att_dcm_boxminus_jacobian_R1_f32(const float R1[9], const float R0[9], float J[27])
@@ -20939,7 +19485,7 @@ void att_dcm_boxminus_jacobian_R1_f32(const float R1[9], const float R0[9], floa
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from
  * dcm_boxminus's steps (same branches; Taylor arms with their own derived series).
- * Operations: 369 mul, 244 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call, 12
+ * Operations: 305 mul, 212 add, 49 neg, 12 div, 3 sqrt, 2 trans, 38 cmp, 23 branch, 4 call, 12
  * abs (worst-case path, called functions included).
  */
 void att_dcm_boxminus_jacobian_R0_f32(const float R1[9], const float R0[9], float J[27])
@@ -21100,7 +19646,7 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
  * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
  * branches; Taylor arms with their own derived series).
- * Operations: 46 mul, 30 add, 18 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs (worst-case
+ * Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float J[4])
@@ -21124,6 +19670,9 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
     const float zt1 = 2.0F*out_r[1];
     const float zt2 = 2.0F*out_r[2];
     const float zt3 = 2.0F*out_r[3];
+    const float D_d0_1 = -out_J[1];
+    const float D_d0_2 = -out_J[2];
+    const float D_d0_3 = -out_J[3];
     const float D_d1_1 = -out_J[5];
     const float D_d1_2 = -out_J[6];
     const float D_d1_3 = -out_J[7];
@@ -21143,12 +19692,23 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
     float D_ang_1;
     float D_ang_2;
     float D_ang_3;
-    if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt5 = 2.0F*fabsf(out_r[0])/(out_r[0]*out_r[0] + s*s);
-        D_ang_0 = D_s_0*zt5;
-        D_ang_1 = D_s_1*zt5;
-        D_ang_2 = D_s_2*zt5;
-        D_ang_3 = D_s_3*zt5;
+    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt5 = 1.0F/(out_r[0]*out_r[0] + s*s);
+        const float zt6 = 2.0F*zt5;
+        const float zt7 = out_r[0]*zt6;
+        const float zt8 = s*zt6;
+        D_ang_0 = 2.0F*out_J[0]*s*zt5 - D_s_0*zt7;
+        D_ang_1 = D_d0_1*zt8 - D_s_1*zt7;
+        D_ang_2 = D_d0_2*zt8 - D_s_2*zt7;
+        D_ang_3 = D_d0_3*zt8 - D_s_3*zt7;
+    } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
+        const float zt9 = 1.0F/(out_r[0]*out_r[0] + s*s);
+        const float zt10 = 2.0F*zt9;
+        const float zt11 = s*zt10;
+        D_ang_0 = D_s_0*out_r[0]*zt10 - out_J[0]*zt11;
+        D_ang_1 = 2.0F*D_s_1*out_r[0]*zt9 - D_d0_1*zt11;
+        D_ang_2 = 2.0F*D_s_2*out_r[0]*zt9 - D_d0_2*zt11;
+        D_ang_3 = 2.0F*D_s_3*out_r[0]*zt9 - D_d0_3*zt11;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
@@ -21166,7 +19726,7 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
  * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
  * branches; Taylor arms with their own derived series).
- * Operations: 46 mul, 30 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 2 call, 2 abs (worst-case
+ * Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float J[4])
@@ -21200,12 +19760,21 @@ void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float 
     float D_ang_1;
     float D_ang_2;
     float D_ang_3;
-    if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt5 = 2.0F*fabsf(out_r[0])/(out_r[0]*out_r[0] + s*s);
-        D_ang_0 = D_s_0*zt5;
-        D_ang_1 = D_s_1*zt5;
-        D_ang_2 = D_s_2*zt5;
-        D_ang_3 = D_s_3*zt5;
+    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt5 = 1.0F/(out_r[0]*out_r[0] + s*s);
+        const float zt6 = 2.0F*out_r[0]*zt5;
+        D_ang_0 = 2.0F*out_J[0]*s*zt5 - D_s_0*zt6;
+        D_ang_1 = 2.0F*out_J[1]*s*zt5 - D_s_1*zt6;
+        D_ang_2 = 2.0F*out_J[2]*s*zt5 - D_s_2*zt6;
+        D_ang_3 = 2.0F*out_J[3]*s*zt5 - D_s_3*zt6;
+    } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
+        const float zt7 = 2.0F/(out_r[0]*out_r[0] + s*s);
+        const float zt8 = out_r[0]*zt7;
+        const float zt9 = s*zt7;
+        D_ang_0 = D_s_0*zt8 - out_J[0]*zt9;
+        D_ang_1 = D_s_1*zt8 - out_J[1]*zt9;
+        D_ang_2 = D_s_2*zt8 - out_J[2]*zt9;
+        D_ang_3 = D_s_3*zt8 - out_J[3]*zt9;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
@@ -21424,9 +19993,10 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
 
 /*
  * Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened
- * row-major, columns = q0 flattened row-major; d/dq0 in R^4. Derived from quat_slerp's steps
- * (same branches; Taylor arms with their own derived series).
- * Operations: 460 mul, 263 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call, 21
+ * row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form
+ * extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
+ * Operations: 372 mul, 207 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call, 21
  * abs (worst-case path, called functions included).
  */
 void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float t, float J[16])
@@ -21543,9 +20113,10 @@ void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 
 /*
  * Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened
- * row-major, columns = q1 flattened row-major; d/dq1 in R^4. Derived from quat_slerp's steps
- * (same branches; Taylor arms with their own derived series).
- * Operations: 460 mul, 247 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call, 21
+ * row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form
+ * extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
+ * branches; Taylor arms with their own derived series).
+ * Operations: 372 mul, 191 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call, 21
  * abs (worst-case path, called functions included).
  */
 void att_quat_slerp_jacobian_q1_f32(const float q0[4], const float q1[4], float t, float J[16])
@@ -21650,7 +20221,7 @@ void att_quat_slerp_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  * Jacobian of quat_slerp with respect to t: J[i, j] = d out_i / d t_j, rows = q (4) flattened
  * row-major, columns = t flattened row-major; d/dt. Derived from quat_slerp's steps (same
  * branches; Taylor arms with their own derived series).
- * Operations: 175 mul, 97 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
+ * Operations: 151 mul, 73 add, 13 neg, 10 div, 3 sqrt, 5 trans, 16 cmp, 14 branch, 5 call, 13
  * abs (worst-case path, called functions included).
  */
 void att_quat_slerp_jacobian_t_f32(const float q0[4], const float q1[4], float t, float J[4])
@@ -22074,6 +20645,2108 @@ void att_quat_from_two_vectors_jacobian_b_f32(const float a[3], const float b[3]
 }
 
 /*
+ * Jacobian of dcm_orthonormalize with respect to R: J[i, j] = d out_i / d R_j, rows = Q (9)
+ * flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from
+ * dcm_orthonormalize's steps (same branches; Taylor arms with their own derived series).
+ * Operations: 5470 mul, 3773 add, 82 neg, 17 div, 1 sqrt, 2 cmp, 2 branch (worst-case path,
+ * called functions included).
+ */
+void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float zt0 = 1.7320508F;
+    const float nf2 = R00*R00 + R01*R01 + R02*R02 + R10*R10 + R11*R11 + R12*R12 + R20*R20 + R21*R21 + R22*R22;
+    const float zt1 = 1.0F/nf2;
+    const float zt2 = sqrtf(zt1);
+    const float zt24 = zt0*zt2;
+    const float zt3 = zt24;
+    const float zt4 = R00*zt3;
+    const float zt5 = R01*zt3;
+    const float zt6 = R02*zt3;
+    const float zt7 = R10*zt3;
+    const float zt8 = R11*zt3;
+    const float zt9 = R12*zt3;
+    const float zt10 = R20*zt3;
+    const float zt11 = R21*zt3;
+    const float zt12 = R22*zt3;
+    const float zt13 = -zt24;
+    const float zt14 = 0.5F*zt1;
+    const float zt15 = zt14*zt4;
+    const float zt16 = zt14*zt5;
+    const float zt17 = zt14*zt6;
+    const float zt18 = zt14*zt7;
+    const float zt19 = zt14*zt8;
+    const float zt20 = zt14*zt9;
+    const float zt21 = zt10*zt14;
+    const float zt22 = zt11*zt14;
+    const float zt23 = zt12*zt14;
+    const float D_nf2_0 = 2.0F*R00;
+    const float D_nf2_1 = 2.0F*R01;
+    const float D_nf2_2 = 2.0F*R02;
+    const float D_nf2_3 = 2.0F*R10;
+    const float D_nf2_4 = 2.0F*R11;
+    const float D_nf2_5 = 2.0F*R12;
+    const float D_nf2_6 = 2.0F*R20;
+    const float D_nf2_7 = 2.0F*R21;
+    const float D_nf2_8 = 2.0F*R22;
+    const float xr0 = zt4;
+    const float xr1 = zt5;
+    const float xr2 = zt6;
+    const float xr3 = zt7;
+    const float xr4 = zt8;
+    const float xr5 = zt9;
+    const float xr6 = zt10;
+    const float xr7 = zt11;
+    const float xr8 = zt12;
+    const float D_xr0_0 = -D_nf2_0*zt15 - zt13;
+    const float D_xr0_1 = -D_nf2_1*zt15;
+    const float D_xr0_2 = -D_nf2_2*zt15;
+    const float D_xr0_3 = -D_nf2_3*zt15;
+    const float D_xr0_4 = -D_nf2_4*zt15;
+    const float D_xr0_5 = -D_nf2_5*zt15;
+    const float D_xr0_6 = -D_nf2_6*zt15;
+    const float D_xr0_7 = -D_nf2_7*zt15;
+    const float D_xr0_8 = -D_nf2_8*zt15;
+    const float D_xr1_0 = -D_nf2_0*zt16;
+    const float D_xr1_1 = -D_nf2_1*zt16 - zt13;
+    const float D_xr1_2 = -D_nf2_2*zt16;
+    const float D_xr1_3 = -D_nf2_3*zt16;
+    const float D_xr1_4 = -D_nf2_4*zt16;
+    const float D_xr1_5 = -D_nf2_5*zt16;
+    const float D_xr1_6 = -D_nf2_6*zt16;
+    const float D_xr1_7 = -D_nf2_7*zt16;
+    const float D_xr1_8 = -D_nf2_8*zt16;
+    const float D_xr2_0 = -D_nf2_0*zt17;
+    const float D_xr2_1 = -D_nf2_1*zt17;
+    const float D_xr2_2 = -D_nf2_2*zt17 - zt13;
+    const float D_xr2_3 = -D_nf2_3*zt17;
+    const float D_xr2_4 = -D_nf2_4*zt17;
+    const float D_xr2_5 = -D_nf2_5*zt17;
+    const float D_xr2_6 = -D_nf2_6*zt17;
+    const float D_xr2_7 = -D_nf2_7*zt17;
+    const float D_xr2_8 = -D_nf2_8*zt17;
+    const float D_xr3_0 = -D_nf2_0*zt18;
+    const float D_xr3_1 = -D_nf2_1*zt18;
+    const float D_xr3_2 = -D_nf2_2*zt18;
+    const float D_xr3_3 = -D_nf2_3*zt18 - zt13;
+    const float D_xr3_4 = -D_nf2_4*zt18;
+    const float D_xr3_5 = -D_nf2_5*zt18;
+    const float D_xr3_6 = -D_nf2_6*zt18;
+    const float D_xr3_7 = -D_nf2_7*zt18;
+    const float D_xr3_8 = -D_nf2_8*zt18;
+    const float D_xr4_0 = -D_nf2_0*zt19;
+    const float D_xr4_1 = -D_nf2_1*zt19;
+    const float D_xr4_2 = -D_nf2_2*zt19;
+    const float D_xr4_3 = -D_nf2_3*zt19;
+    const float D_xr4_4 = -D_nf2_4*zt19 - zt13;
+    const float D_xr4_5 = -D_nf2_5*zt19;
+    const float D_xr4_6 = -D_nf2_6*zt19;
+    const float D_xr4_7 = -D_nf2_7*zt19;
+    const float D_xr4_8 = -D_nf2_8*zt19;
+    const float D_xr5_0 = -D_nf2_0*zt20;
+    const float D_xr5_1 = -D_nf2_1*zt20;
+    const float D_xr5_2 = -D_nf2_2*zt20;
+    const float D_xr5_3 = -D_nf2_3*zt20;
+    const float D_xr5_4 = -D_nf2_4*zt20;
+    const float D_xr5_5 = -D_nf2_5*zt20 - zt13;
+    const float D_xr5_6 = -D_nf2_6*zt20;
+    const float D_xr5_7 = -D_nf2_7*zt20;
+    const float D_xr5_8 = -D_nf2_8*zt20;
+    const float D_xr6_0 = -D_nf2_0*zt21;
+    const float D_xr6_1 = -D_nf2_1*zt21;
+    const float D_xr6_2 = -D_nf2_2*zt21;
+    const float D_xr6_3 = -D_nf2_3*zt21;
+    const float D_xr6_4 = -D_nf2_4*zt21;
+    const float D_xr6_5 = -D_nf2_5*zt21;
+    const float D_xr6_6 = -D_nf2_6*zt21 - zt13;
+    const float D_xr6_7 = -D_nf2_7*zt21;
+    const float D_xr6_8 = -D_nf2_8*zt21;
+    const float D_xr7_0 = -D_nf2_0*zt22;
+    const float D_xr7_1 = -D_nf2_1*zt22;
+    const float D_xr7_2 = -D_nf2_2*zt22;
+    const float D_xr7_3 = -D_nf2_3*zt22;
+    const float D_xr7_4 = -D_nf2_4*zt22;
+    const float D_xr7_5 = -D_nf2_5*zt22;
+    const float D_xr7_6 = -D_nf2_6*zt22;
+    const float D_xr7_7 = -D_nf2_7*zt22 - zt13;
+    const float D_xr7_8 = -D_nf2_8*zt22;
+    const float D_xr8_0 = -D_nf2_0*zt23;
+    const float D_xr8_1 = -D_nf2_1*zt23;
+    const float D_xr8_2 = -D_nf2_2*zt23;
+    const float D_xr8_3 = -D_nf2_3*zt23;
+    const float D_xr8_4 = -D_nf2_4*zt23;
+    const float D_xr8_5 = -D_nf2_5*zt23;
+    const float D_xr8_6 = -D_nf2_6*zt23;
+    const float D_xr8_7 = -D_nf2_7*zt23;
+    const float D_xr8_8 = -D_nf2_8*zt23 - zt13;
+    const float det0 = xr0*(xr4*xr8 - xr5*xr7) + xr1*(xr5*xr6 - xr3*xr8) + xr2*(xr3*xr7 - xr4*xr6);
+    float x0_0;
+    float x0_1;
+    float x0_2;
+    float x0_3;
+    float x0_4;
+    float x0_5;
+    float x0_6;
+    float x0_7;
+    float x0_8;
+    if (det0 > 0.0F) {  /* det R > 0 */
+        x0_0 = xr0;
+        x0_1 = xr1;
+        x0_2 = xr2;
+        x0_3 = xr3;
+        x0_4 = xr4;
+        x0_5 = xr5;
+        x0_6 = xr6;
+        x0_7 = xr7;
+        x0_8 = xr8;
+    } else {  /* det R <= 0 (or non-finite): NaN */
+        x0_0 = NAN;
+        x0_1 = NAN;
+        x0_2 = NAN;
+        x0_3 = NAN;
+        x0_4 = NAN;
+        x0_5 = NAN;
+        x0_6 = NAN;
+        x0_7 = NAN;
+        x0_8 = NAN;
+    }
+    float D_x0_0_0;
+    float D_x0_0_1;
+    float D_x0_0_2;
+    float D_x0_0_3;
+    float D_x0_0_4;
+    float D_x0_0_5;
+    float D_x0_0_6;
+    float D_x0_0_7;
+    float D_x0_0_8;
+    float D_x0_1_0;
+    float D_x0_1_1;
+    float D_x0_1_2;
+    float D_x0_1_3;
+    float D_x0_1_4;
+    float D_x0_1_5;
+    float D_x0_1_6;
+    float D_x0_1_7;
+    float D_x0_1_8;
+    float D_x0_2_0;
+    float D_x0_2_1;
+    float D_x0_2_2;
+    float D_x0_2_3;
+    float D_x0_2_4;
+    float D_x0_2_5;
+    float D_x0_2_6;
+    float D_x0_2_7;
+    float D_x0_2_8;
+    float D_x0_3_0;
+    float D_x0_3_1;
+    float D_x0_3_2;
+    float D_x0_3_3;
+    float D_x0_3_4;
+    float D_x0_3_5;
+    float D_x0_3_6;
+    float D_x0_3_7;
+    float D_x0_3_8;
+    float D_x0_4_0;
+    float D_x0_4_1;
+    float D_x0_4_2;
+    float D_x0_4_3;
+    float D_x0_4_4;
+    float D_x0_4_5;
+    float D_x0_4_6;
+    float D_x0_4_7;
+    float D_x0_4_8;
+    float D_x0_5_0;
+    float D_x0_5_1;
+    float D_x0_5_2;
+    float D_x0_5_3;
+    float D_x0_5_4;
+    float D_x0_5_5;
+    float D_x0_5_6;
+    float D_x0_5_7;
+    float D_x0_5_8;
+    float D_x0_6_0;
+    float D_x0_6_1;
+    float D_x0_6_2;
+    float D_x0_6_3;
+    float D_x0_6_4;
+    float D_x0_6_5;
+    float D_x0_6_6;
+    float D_x0_6_7;
+    float D_x0_6_8;
+    float D_x0_7_0;
+    float D_x0_7_1;
+    float D_x0_7_2;
+    float D_x0_7_3;
+    float D_x0_7_4;
+    float D_x0_7_5;
+    float D_x0_7_6;
+    float D_x0_7_7;
+    float D_x0_7_8;
+    float D_x0_8_0;
+    float D_x0_8_1;
+    float D_x0_8_2;
+    float D_x0_8_3;
+    float D_x0_8_4;
+    float D_x0_8_5;
+    float D_x0_8_6;
+    float D_x0_8_7;
+    float D_x0_8_8;
+    if (det0 > 0.0F) {  /* det R > 0 */
+        D_x0_0_0 = D_xr0_0;
+        D_x0_0_1 = D_xr0_1;
+        D_x0_0_2 = D_xr0_2;
+        D_x0_0_3 = D_xr0_3;
+        D_x0_0_4 = D_xr0_4;
+        D_x0_0_5 = D_xr0_5;
+        D_x0_0_6 = D_xr0_6;
+        D_x0_0_7 = D_xr0_7;
+        D_x0_0_8 = D_xr0_8;
+        D_x0_1_0 = D_xr1_0;
+        D_x0_1_1 = D_xr1_1;
+        D_x0_1_2 = D_xr1_2;
+        D_x0_1_3 = D_xr1_3;
+        D_x0_1_4 = D_xr1_4;
+        D_x0_1_5 = D_xr1_5;
+        D_x0_1_6 = D_xr1_6;
+        D_x0_1_7 = D_xr1_7;
+        D_x0_1_8 = D_xr1_8;
+        D_x0_2_0 = D_xr2_0;
+        D_x0_2_1 = D_xr2_1;
+        D_x0_2_2 = D_xr2_2;
+        D_x0_2_3 = D_xr2_3;
+        D_x0_2_4 = D_xr2_4;
+        D_x0_2_5 = D_xr2_5;
+        D_x0_2_6 = D_xr2_6;
+        D_x0_2_7 = D_xr2_7;
+        D_x0_2_8 = D_xr2_8;
+        D_x0_3_0 = D_xr3_0;
+        D_x0_3_1 = D_xr3_1;
+        D_x0_3_2 = D_xr3_2;
+        D_x0_3_3 = D_xr3_3;
+        D_x0_3_4 = D_xr3_4;
+        D_x0_3_5 = D_xr3_5;
+        D_x0_3_6 = D_xr3_6;
+        D_x0_3_7 = D_xr3_7;
+        D_x0_3_8 = D_xr3_8;
+        D_x0_4_0 = D_xr4_0;
+        D_x0_4_1 = D_xr4_1;
+        D_x0_4_2 = D_xr4_2;
+        D_x0_4_3 = D_xr4_3;
+        D_x0_4_4 = D_xr4_4;
+        D_x0_4_5 = D_xr4_5;
+        D_x0_4_6 = D_xr4_6;
+        D_x0_4_7 = D_xr4_7;
+        D_x0_4_8 = D_xr4_8;
+        D_x0_5_0 = D_xr5_0;
+        D_x0_5_1 = D_xr5_1;
+        D_x0_5_2 = D_xr5_2;
+        D_x0_5_3 = D_xr5_3;
+        D_x0_5_4 = D_xr5_4;
+        D_x0_5_5 = D_xr5_5;
+        D_x0_5_6 = D_xr5_6;
+        D_x0_5_7 = D_xr5_7;
+        D_x0_5_8 = D_xr5_8;
+        D_x0_6_0 = D_xr6_0;
+        D_x0_6_1 = D_xr6_1;
+        D_x0_6_2 = D_xr6_2;
+        D_x0_6_3 = D_xr6_3;
+        D_x0_6_4 = D_xr6_4;
+        D_x0_6_5 = D_xr6_5;
+        D_x0_6_6 = D_xr6_6;
+        D_x0_6_7 = D_xr6_7;
+        D_x0_6_8 = D_xr6_8;
+        D_x0_7_0 = D_xr7_0;
+        D_x0_7_1 = D_xr7_1;
+        D_x0_7_2 = D_xr7_2;
+        D_x0_7_3 = D_xr7_3;
+        D_x0_7_4 = D_xr7_4;
+        D_x0_7_5 = D_xr7_5;
+        D_x0_7_6 = D_xr7_6;
+        D_x0_7_7 = D_xr7_7;
+        D_x0_7_8 = D_xr7_8;
+        D_x0_8_0 = D_xr8_0;
+        D_x0_8_1 = D_xr8_1;
+        D_x0_8_2 = D_xr8_2;
+        D_x0_8_3 = D_xr8_3;
+        D_x0_8_4 = D_xr8_4;
+        D_x0_8_5 = D_xr8_5;
+        D_x0_8_6 = D_xr8_6;
+        D_x0_8_7 = D_xr8_7;
+        D_x0_8_8 = D_xr8_8;
+    } else {  /* det R <= 0 (or non-finite): NaN */
+        D_x0_0_0 = NAN;
+        D_x0_0_1 = NAN;
+        D_x0_0_2 = NAN;
+        D_x0_0_3 = NAN;
+        D_x0_0_4 = NAN;
+        D_x0_0_5 = NAN;
+        D_x0_0_6 = NAN;
+        D_x0_0_7 = NAN;
+        D_x0_0_8 = NAN;
+        D_x0_1_0 = NAN;
+        D_x0_1_1 = NAN;
+        D_x0_1_2 = NAN;
+        D_x0_1_3 = NAN;
+        D_x0_1_4 = NAN;
+        D_x0_1_5 = NAN;
+        D_x0_1_6 = NAN;
+        D_x0_1_7 = NAN;
+        D_x0_1_8 = NAN;
+        D_x0_2_0 = NAN;
+        D_x0_2_1 = NAN;
+        D_x0_2_2 = NAN;
+        D_x0_2_3 = NAN;
+        D_x0_2_4 = NAN;
+        D_x0_2_5 = NAN;
+        D_x0_2_6 = NAN;
+        D_x0_2_7 = NAN;
+        D_x0_2_8 = NAN;
+        D_x0_3_0 = NAN;
+        D_x0_3_1 = NAN;
+        D_x0_3_2 = NAN;
+        D_x0_3_3 = NAN;
+        D_x0_3_4 = NAN;
+        D_x0_3_5 = NAN;
+        D_x0_3_6 = NAN;
+        D_x0_3_7 = NAN;
+        D_x0_3_8 = NAN;
+        D_x0_4_0 = NAN;
+        D_x0_4_1 = NAN;
+        D_x0_4_2 = NAN;
+        D_x0_4_3 = NAN;
+        D_x0_4_4 = NAN;
+        D_x0_4_5 = NAN;
+        D_x0_4_6 = NAN;
+        D_x0_4_7 = NAN;
+        D_x0_4_8 = NAN;
+        D_x0_5_0 = NAN;
+        D_x0_5_1 = NAN;
+        D_x0_5_2 = NAN;
+        D_x0_5_3 = NAN;
+        D_x0_5_4 = NAN;
+        D_x0_5_5 = NAN;
+        D_x0_5_6 = NAN;
+        D_x0_5_7 = NAN;
+        D_x0_5_8 = NAN;
+        D_x0_6_0 = NAN;
+        D_x0_6_1 = NAN;
+        D_x0_6_2 = NAN;
+        D_x0_6_3 = NAN;
+        D_x0_6_4 = NAN;
+        D_x0_6_5 = NAN;
+        D_x0_6_6 = NAN;
+        D_x0_6_7 = NAN;
+        D_x0_6_8 = NAN;
+        D_x0_7_0 = NAN;
+        D_x0_7_1 = NAN;
+        D_x0_7_2 = NAN;
+        D_x0_7_3 = NAN;
+        D_x0_7_4 = NAN;
+        D_x0_7_5 = NAN;
+        D_x0_7_6 = NAN;
+        D_x0_7_7 = NAN;
+        D_x0_7_8 = NAN;
+        D_x0_8_0 = NAN;
+        D_x0_8_1 = NAN;
+        D_x0_8_2 = NAN;
+        D_x0_8_3 = NAN;
+        D_x0_8_4 = NAN;
+        D_x0_8_5 = NAN;
+        D_x0_8_6 = NAN;
+        D_x0_8_7 = NAN;
+        D_x0_8_8 = NAN;
+    }
+    const float c0_0 = x0_4*x0_8 - x0_5*x0_7;
+    const float c0_1 = x0_5*x0_6 - x0_3*x0_8;
+    const float c0_2 = x0_3*x0_7 - x0_4*x0_6;
+    const float c0_3 = x0_2*x0_7 - x0_1*x0_8;
+    const float c0_4 = x0_0*x0_8 - x0_2*x0_6;
+    const float c0_5 = x0_1*x0_6 - x0_0*x0_7;
+    const float c0_6 = x0_1*x0_5 - x0_2*x0_4;
+    const float c0_7 = x0_2*x0_3 - x0_0*x0_5;
+    const float c0_8 = x0_0*x0_4 - x0_1*x0_3;
+    const float D_c0_0_0 = D_x0_4_0*x0_8 + D_x0_8_0*x0_4 - D_x0_5_0*x0_7 - D_x0_7_0*x0_5;
+    const float D_c0_0_1 = D_x0_4_1*x0_8 + D_x0_8_1*x0_4 - D_x0_5_1*x0_7 - D_x0_7_1*x0_5;
+    const float D_c0_0_2 = D_x0_4_2*x0_8 + D_x0_8_2*x0_4 - D_x0_5_2*x0_7 - D_x0_7_2*x0_5;
+    const float D_c0_0_3 = D_x0_4_3*x0_8 + D_x0_8_3*x0_4 - D_x0_5_3*x0_7 - D_x0_7_3*x0_5;
+    const float D_c0_0_4 = D_x0_4_4*x0_8 + D_x0_8_4*x0_4 - D_x0_5_4*x0_7 - D_x0_7_4*x0_5;
+    const float D_c0_0_5 = D_x0_4_5*x0_8 + D_x0_8_5*x0_4 - D_x0_5_5*x0_7 - D_x0_7_5*x0_5;
+    const float D_c0_0_6 = D_x0_4_6*x0_8 + D_x0_8_6*x0_4 - D_x0_5_6*x0_7 - D_x0_7_6*x0_5;
+    const float D_c0_0_7 = D_x0_4_7*x0_8 + D_x0_8_7*x0_4 - D_x0_5_7*x0_7 - D_x0_7_7*x0_5;
+    const float D_c0_0_8 = D_x0_4_8*x0_8 + D_x0_8_8*x0_4 - D_x0_5_8*x0_7 - D_x0_7_8*x0_5;
+    const float D_c0_1_0 = D_x0_5_0*x0_6 + D_x0_6_0*x0_5 - D_x0_3_0*x0_8 - D_x0_8_0*x0_3;
+    const float D_c0_1_1 = D_x0_5_1*x0_6 + D_x0_6_1*x0_5 - D_x0_3_1*x0_8 - D_x0_8_1*x0_3;
+    const float D_c0_1_2 = D_x0_5_2*x0_6 + D_x0_6_2*x0_5 - D_x0_3_2*x0_8 - D_x0_8_2*x0_3;
+    const float D_c0_1_3 = D_x0_5_3*x0_6 + D_x0_6_3*x0_5 - D_x0_3_3*x0_8 - D_x0_8_3*x0_3;
+    const float D_c0_1_4 = D_x0_5_4*x0_6 + D_x0_6_4*x0_5 - D_x0_3_4*x0_8 - D_x0_8_4*x0_3;
+    const float D_c0_1_5 = D_x0_5_5*x0_6 + D_x0_6_5*x0_5 - D_x0_3_5*x0_8 - D_x0_8_5*x0_3;
+    const float D_c0_1_6 = D_x0_5_6*x0_6 + D_x0_6_6*x0_5 - D_x0_3_6*x0_8 - D_x0_8_6*x0_3;
+    const float D_c0_1_7 = D_x0_5_7*x0_6 + D_x0_6_7*x0_5 - D_x0_3_7*x0_8 - D_x0_8_7*x0_3;
+    const float D_c0_1_8 = D_x0_5_8*x0_6 + D_x0_6_8*x0_5 - D_x0_3_8*x0_8 - D_x0_8_8*x0_3;
+    const float D_c0_2_0 = D_x0_3_0*x0_7 + D_x0_7_0*x0_3 - D_x0_4_0*x0_6 - D_x0_6_0*x0_4;
+    const float D_c0_2_1 = D_x0_3_1*x0_7 + D_x0_7_1*x0_3 - D_x0_4_1*x0_6 - D_x0_6_1*x0_4;
+    const float D_c0_2_2 = D_x0_3_2*x0_7 + D_x0_7_2*x0_3 - D_x0_4_2*x0_6 - D_x0_6_2*x0_4;
+    const float D_c0_2_3 = D_x0_3_3*x0_7 + D_x0_7_3*x0_3 - D_x0_4_3*x0_6 - D_x0_6_3*x0_4;
+    const float D_c0_2_4 = D_x0_3_4*x0_7 + D_x0_7_4*x0_3 - D_x0_4_4*x0_6 - D_x0_6_4*x0_4;
+    const float D_c0_2_5 = D_x0_3_5*x0_7 + D_x0_7_5*x0_3 - D_x0_4_5*x0_6 - D_x0_6_5*x0_4;
+    const float D_c0_2_6 = D_x0_3_6*x0_7 + D_x0_7_6*x0_3 - D_x0_4_6*x0_6 - D_x0_6_6*x0_4;
+    const float D_c0_2_7 = D_x0_3_7*x0_7 + D_x0_7_7*x0_3 - D_x0_4_7*x0_6 - D_x0_6_7*x0_4;
+    const float D_c0_2_8 = D_x0_3_8*x0_7 + D_x0_7_8*x0_3 - D_x0_4_8*x0_6 - D_x0_6_8*x0_4;
+    const float D_c0_3_0 = D_x0_2_0*x0_7 + D_x0_7_0*x0_2 - D_x0_1_0*x0_8 - D_x0_8_0*x0_1;
+    const float D_c0_3_1 = D_x0_2_1*x0_7 + D_x0_7_1*x0_2 - D_x0_1_1*x0_8 - D_x0_8_1*x0_1;
+    const float D_c0_3_2 = D_x0_2_2*x0_7 + D_x0_7_2*x0_2 - D_x0_1_2*x0_8 - D_x0_8_2*x0_1;
+    const float D_c0_3_3 = D_x0_2_3*x0_7 + D_x0_7_3*x0_2 - D_x0_1_3*x0_8 - D_x0_8_3*x0_1;
+    const float D_c0_3_4 = D_x0_2_4*x0_7 + D_x0_7_4*x0_2 - D_x0_1_4*x0_8 - D_x0_8_4*x0_1;
+    const float D_c0_3_5 = D_x0_2_5*x0_7 + D_x0_7_5*x0_2 - D_x0_1_5*x0_8 - D_x0_8_5*x0_1;
+    const float D_c0_3_6 = D_x0_2_6*x0_7 + D_x0_7_6*x0_2 - D_x0_1_6*x0_8 - D_x0_8_6*x0_1;
+    const float D_c0_3_7 = D_x0_2_7*x0_7 + D_x0_7_7*x0_2 - D_x0_1_7*x0_8 - D_x0_8_7*x0_1;
+    const float D_c0_3_8 = D_x0_2_8*x0_7 + D_x0_7_8*x0_2 - D_x0_1_8*x0_8 - D_x0_8_8*x0_1;
+    const float D_c0_4_0 = D_x0_0_0*x0_8 + D_x0_8_0*x0_0 - D_x0_2_0*x0_6 - D_x0_6_0*x0_2;
+    const float D_c0_4_1 = D_x0_0_1*x0_8 + D_x0_8_1*x0_0 - D_x0_2_1*x0_6 - D_x0_6_1*x0_2;
+    const float D_c0_4_2 = D_x0_0_2*x0_8 + D_x0_8_2*x0_0 - D_x0_2_2*x0_6 - D_x0_6_2*x0_2;
+    const float D_c0_4_3 = D_x0_0_3*x0_8 + D_x0_8_3*x0_0 - D_x0_2_3*x0_6 - D_x0_6_3*x0_2;
+    const float D_c0_4_4 = D_x0_0_4*x0_8 + D_x0_8_4*x0_0 - D_x0_2_4*x0_6 - D_x0_6_4*x0_2;
+    const float D_c0_4_5 = D_x0_0_5*x0_8 + D_x0_8_5*x0_0 - D_x0_2_5*x0_6 - D_x0_6_5*x0_2;
+    const float D_c0_4_6 = D_x0_0_6*x0_8 + D_x0_8_6*x0_0 - D_x0_2_6*x0_6 - D_x0_6_6*x0_2;
+    const float D_c0_4_7 = D_x0_0_7*x0_8 + D_x0_8_7*x0_0 - D_x0_2_7*x0_6 - D_x0_6_7*x0_2;
+    const float D_c0_4_8 = D_x0_0_8*x0_8 + D_x0_8_8*x0_0 - D_x0_2_8*x0_6 - D_x0_6_8*x0_2;
+    const float D_c0_5_0 = D_x0_1_0*x0_6 + D_x0_6_0*x0_1 - D_x0_0_0*x0_7 - D_x0_7_0*x0_0;
+    const float D_c0_5_1 = D_x0_1_1*x0_6 + D_x0_6_1*x0_1 - D_x0_0_1*x0_7 - D_x0_7_1*x0_0;
+    const float D_c0_5_2 = D_x0_1_2*x0_6 + D_x0_6_2*x0_1 - D_x0_0_2*x0_7 - D_x0_7_2*x0_0;
+    const float D_c0_5_3 = D_x0_1_3*x0_6 + D_x0_6_3*x0_1 - D_x0_0_3*x0_7 - D_x0_7_3*x0_0;
+    const float D_c0_5_4 = D_x0_1_4*x0_6 + D_x0_6_4*x0_1 - D_x0_0_4*x0_7 - D_x0_7_4*x0_0;
+    const float D_c0_5_5 = D_x0_1_5*x0_6 + D_x0_6_5*x0_1 - D_x0_0_5*x0_7 - D_x0_7_5*x0_0;
+    const float D_c0_5_6 = D_x0_1_6*x0_6 + D_x0_6_6*x0_1 - D_x0_0_6*x0_7 - D_x0_7_6*x0_0;
+    const float D_c0_5_7 = D_x0_1_7*x0_6 + D_x0_6_7*x0_1 - D_x0_0_7*x0_7 - D_x0_7_7*x0_0;
+    const float D_c0_5_8 = D_x0_1_8*x0_6 + D_x0_6_8*x0_1 - D_x0_0_8*x0_7 - D_x0_7_8*x0_0;
+    const float D_c0_6_0 = D_x0_1_0*x0_5 + D_x0_5_0*x0_1 - D_x0_2_0*x0_4 - D_x0_4_0*x0_2;
+    const float D_c0_6_1 = D_x0_1_1*x0_5 + D_x0_5_1*x0_1 - D_x0_2_1*x0_4 - D_x0_4_1*x0_2;
+    const float D_c0_6_2 = D_x0_1_2*x0_5 + D_x0_5_2*x0_1 - D_x0_2_2*x0_4 - D_x0_4_2*x0_2;
+    const float D_c0_6_3 = D_x0_1_3*x0_5 + D_x0_5_3*x0_1 - D_x0_2_3*x0_4 - D_x0_4_3*x0_2;
+    const float D_c0_6_4 = D_x0_1_4*x0_5 + D_x0_5_4*x0_1 - D_x0_2_4*x0_4 - D_x0_4_4*x0_2;
+    const float D_c0_6_5 = D_x0_1_5*x0_5 + D_x0_5_5*x0_1 - D_x0_2_5*x0_4 - D_x0_4_5*x0_2;
+    const float D_c0_6_6 = D_x0_1_6*x0_5 + D_x0_5_6*x0_1 - D_x0_2_6*x0_4 - D_x0_4_6*x0_2;
+    const float D_c0_6_7 = D_x0_1_7*x0_5 + D_x0_5_7*x0_1 - D_x0_2_7*x0_4 - D_x0_4_7*x0_2;
+    const float D_c0_6_8 = D_x0_1_8*x0_5 + D_x0_5_8*x0_1 - D_x0_2_8*x0_4 - D_x0_4_8*x0_2;
+    const float D_c0_7_0 = D_x0_2_0*x0_3 + D_x0_3_0*x0_2 - D_x0_0_0*x0_5 - D_x0_5_0*x0_0;
+    const float D_c0_7_1 = D_x0_2_1*x0_3 + D_x0_3_1*x0_2 - D_x0_0_1*x0_5 - D_x0_5_1*x0_0;
+    const float D_c0_7_2 = D_x0_2_2*x0_3 + D_x0_3_2*x0_2 - D_x0_0_2*x0_5 - D_x0_5_2*x0_0;
+    const float D_c0_7_3 = D_x0_2_3*x0_3 + D_x0_3_3*x0_2 - D_x0_0_3*x0_5 - D_x0_5_3*x0_0;
+    const float D_c0_7_4 = D_x0_2_4*x0_3 + D_x0_3_4*x0_2 - D_x0_0_4*x0_5 - D_x0_5_4*x0_0;
+    const float D_c0_7_5 = D_x0_2_5*x0_3 + D_x0_3_5*x0_2 - D_x0_0_5*x0_5 - D_x0_5_5*x0_0;
+    const float D_c0_7_6 = D_x0_2_6*x0_3 + D_x0_3_6*x0_2 - D_x0_0_6*x0_5 - D_x0_5_6*x0_0;
+    const float D_c0_7_7 = D_x0_2_7*x0_3 + D_x0_3_7*x0_2 - D_x0_0_7*x0_5 - D_x0_5_7*x0_0;
+    const float D_c0_7_8 = D_x0_2_8*x0_3 + D_x0_3_8*x0_2 - D_x0_0_8*x0_5 - D_x0_5_8*x0_0;
+    const float D_c0_8_0 = D_x0_0_0*x0_4 + D_x0_4_0*x0_0 - D_x0_1_0*x0_3 - D_x0_3_0*x0_1;
+    const float D_c0_8_1 = D_x0_0_1*x0_4 + D_x0_4_1*x0_0 - D_x0_1_1*x0_3 - D_x0_3_1*x0_1;
+    const float D_c0_8_2 = D_x0_0_2*x0_4 + D_x0_4_2*x0_0 - D_x0_1_2*x0_3 - D_x0_3_2*x0_1;
+    const float D_c0_8_3 = D_x0_0_3*x0_4 + D_x0_4_3*x0_0 - D_x0_1_3*x0_3 - D_x0_3_3*x0_1;
+    const float D_c0_8_4 = D_x0_0_4*x0_4 + D_x0_4_4*x0_0 - D_x0_1_4*x0_3 - D_x0_3_4*x0_1;
+    const float D_c0_8_5 = D_x0_0_5*x0_4 + D_x0_4_5*x0_0 - D_x0_1_5*x0_3 - D_x0_3_5*x0_1;
+    const float D_c0_8_6 = D_x0_0_6*x0_4 + D_x0_4_6*x0_0 - D_x0_1_6*x0_3 - D_x0_3_6*x0_1;
+    const float D_c0_8_7 = D_x0_0_7*x0_4 + D_x0_4_7*x0_0 - D_x0_1_7*x0_3 - D_x0_3_7*x0_1;
+    const float D_c0_8_8 = D_x0_0_8*x0_4 + D_x0_4_8*x0_0 - D_x0_1_8*x0_3 - D_x0_3_8*x0_1;
+    const float d0 = c0_0*x0_0 + c0_1*x0_1 + c0_2*x0_2;
+    const float zt25 = 0.5F/d0;
+    const float zt26 = 0.5F/(d0*d0);
+    const float zt27 = c0_0*zt26;
+    const float zt28 = c0_1*zt26;
+    const float zt29 = c0_2*zt26;
+    const float zt30 = c0_3*zt26;
+    const float zt31 = c0_4*zt26;
+    const float zt32 = c0_5*zt26;
+    const float zt33 = c0_6*zt26;
+    const float zt34 = c0_7*zt26;
+    const float zt35 = c0_8*zt26;
+    const float D_d0_0 = D_c0_0_0*x0_0 + D_c0_1_0*x0_1 + D_c0_2_0*x0_2 + D_x0_0_0*c0_0 + D_x0_1_0*c0_1 + D_x0_2_0*c0_2;
+    const float D_d0_1 = D_c0_0_1*x0_0 + D_c0_1_1*x0_1 + D_c0_2_1*x0_2 + D_x0_0_1*c0_0 + D_x0_1_1*c0_1 + D_x0_2_1*c0_2;
+    const float D_d0_2 = D_c0_0_2*x0_0 + D_c0_1_2*x0_1 + D_c0_2_2*x0_2 + D_x0_0_2*c0_0 + D_x0_1_2*c0_1 + D_x0_2_2*c0_2;
+    const float D_d0_3 = D_c0_0_3*x0_0 + D_c0_1_3*x0_1 + D_c0_2_3*x0_2 + D_x0_0_3*c0_0 + D_x0_1_3*c0_1 + D_x0_2_3*c0_2;
+    const float D_d0_4 = D_c0_0_4*x0_0 + D_c0_1_4*x0_1 + D_c0_2_4*x0_2 + D_x0_0_4*c0_0 + D_x0_1_4*c0_1 + D_x0_2_4*c0_2;
+    const float D_d0_5 = D_c0_0_5*x0_0 + D_c0_1_5*x0_1 + D_c0_2_5*x0_2 + D_x0_0_5*c0_0 + D_x0_1_5*c0_1 + D_x0_2_5*c0_2;
+    const float D_d0_6 = D_c0_0_6*x0_0 + D_c0_1_6*x0_1 + D_c0_2_6*x0_2 + D_x0_0_6*c0_0 + D_x0_1_6*c0_1 + D_x0_2_6*c0_2;
+    const float D_d0_7 = D_c0_0_7*x0_0 + D_c0_1_7*x0_1 + D_c0_2_7*x0_2 + D_x0_0_7*c0_0 + D_x0_1_7*c0_1 + D_x0_2_7*c0_2;
+    const float D_d0_8 = D_c0_0_8*x0_0 + D_c0_1_8*x0_1 + D_c0_2_8*x0_2 + D_x0_0_8*c0_0 + D_x0_1_8*c0_1 + D_x0_2_8*c0_2;
+    const float x1_0 = c0_0*zt25 + 0.5F*x0_0;
+    const float x1_1 = c0_1*zt25 + 0.5F*x0_1;
+    const float x1_2 = c0_2*zt25 + 0.5F*x0_2;
+    const float x1_3 = c0_3*zt25 + 0.5F*x0_3;
+    const float x1_4 = c0_4*zt25 + 0.5F*x0_4;
+    const float x1_5 = c0_5*zt25 + 0.5F*x0_5;
+    const float x1_6 = c0_6*zt25 + 0.5F*x0_6;
+    const float x1_7 = c0_7*zt25 + 0.5F*x0_7;
+    const float x1_8 = c0_8*zt25 + 0.5F*x0_8;
+    const float D_x1_0_0 = D_c0_0_0*zt25 + 0.5F*D_x0_0_0 - D_d0_0*zt27;
+    const float D_x1_0_1 = D_c0_0_1*zt25 + 0.5F*D_x0_0_1 - D_d0_1*zt27;
+    const float D_x1_0_2 = D_c0_0_2*zt25 + 0.5F*D_x0_0_2 - D_d0_2*zt27;
+    const float D_x1_0_3 = D_c0_0_3*zt25 + 0.5F*D_x0_0_3 - D_d0_3*zt27;
+    const float D_x1_0_4 = D_c0_0_4*zt25 + 0.5F*D_x0_0_4 - D_d0_4*zt27;
+    const float D_x1_0_5 = D_c0_0_5*zt25 + 0.5F*D_x0_0_5 - D_d0_5*zt27;
+    const float D_x1_0_6 = D_c0_0_6*zt25 + 0.5F*D_x0_0_6 - D_d0_6*zt27;
+    const float D_x1_0_7 = D_c0_0_7*zt25 + 0.5F*D_x0_0_7 - D_d0_7*zt27;
+    const float D_x1_0_8 = D_c0_0_8*zt25 + 0.5F*D_x0_0_8 - D_d0_8*zt27;
+    const float D_x1_1_0 = D_c0_1_0*zt25 + 0.5F*D_x0_1_0 - D_d0_0*zt28;
+    const float D_x1_1_1 = D_c0_1_1*zt25 + 0.5F*D_x0_1_1 - D_d0_1*zt28;
+    const float D_x1_1_2 = D_c0_1_2*zt25 + 0.5F*D_x0_1_2 - D_d0_2*zt28;
+    const float D_x1_1_3 = D_c0_1_3*zt25 + 0.5F*D_x0_1_3 - D_d0_3*zt28;
+    const float D_x1_1_4 = D_c0_1_4*zt25 + 0.5F*D_x0_1_4 - D_d0_4*zt28;
+    const float D_x1_1_5 = D_c0_1_5*zt25 + 0.5F*D_x0_1_5 - D_d0_5*zt28;
+    const float D_x1_1_6 = D_c0_1_6*zt25 + 0.5F*D_x0_1_6 - D_d0_6*zt28;
+    const float D_x1_1_7 = D_c0_1_7*zt25 + 0.5F*D_x0_1_7 - D_d0_7*zt28;
+    const float D_x1_1_8 = D_c0_1_8*zt25 + 0.5F*D_x0_1_8 - D_d0_8*zt28;
+    const float D_x1_2_0 = D_c0_2_0*zt25 + 0.5F*D_x0_2_0 - D_d0_0*zt29;
+    const float D_x1_2_1 = D_c0_2_1*zt25 + 0.5F*D_x0_2_1 - D_d0_1*zt29;
+    const float D_x1_2_2 = D_c0_2_2*zt25 + 0.5F*D_x0_2_2 - D_d0_2*zt29;
+    const float D_x1_2_3 = D_c0_2_3*zt25 + 0.5F*D_x0_2_3 - D_d0_3*zt29;
+    const float D_x1_2_4 = D_c0_2_4*zt25 + 0.5F*D_x0_2_4 - D_d0_4*zt29;
+    const float D_x1_2_5 = D_c0_2_5*zt25 + 0.5F*D_x0_2_5 - D_d0_5*zt29;
+    const float D_x1_2_6 = D_c0_2_6*zt25 + 0.5F*D_x0_2_6 - D_d0_6*zt29;
+    const float D_x1_2_7 = D_c0_2_7*zt25 + 0.5F*D_x0_2_7 - D_d0_7*zt29;
+    const float D_x1_2_8 = D_c0_2_8*zt25 + 0.5F*D_x0_2_8 - D_d0_8*zt29;
+    const float D_x1_3_0 = D_c0_3_0*zt25 + 0.5F*D_x0_3_0 - D_d0_0*zt30;
+    const float D_x1_3_1 = D_c0_3_1*zt25 + 0.5F*D_x0_3_1 - D_d0_1*zt30;
+    const float D_x1_3_2 = D_c0_3_2*zt25 + 0.5F*D_x0_3_2 - D_d0_2*zt30;
+    const float D_x1_3_3 = D_c0_3_3*zt25 + 0.5F*D_x0_3_3 - D_d0_3*zt30;
+    const float D_x1_3_4 = D_c0_3_4*zt25 + 0.5F*D_x0_3_4 - D_d0_4*zt30;
+    const float D_x1_3_5 = D_c0_3_5*zt25 + 0.5F*D_x0_3_5 - D_d0_5*zt30;
+    const float D_x1_3_6 = D_c0_3_6*zt25 + 0.5F*D_x0_3_6 - D_d0_6*zt30;
+    const float D_x1_3_7 = D_c0_3_7*zt25 + 0.5F*D_x0_3_7 - D_d0_7*zt30;
+    const float D_x1_3_8 = D_c0_3_8*zt25 + 0.5F*D_x0_3_8 - D_d0_8*zt30;
+    const float D_x1_4_0 = D_c0_4_0*zt25 + 0.5F*D_x0_4_0 - D_d0_0*zt31;
+    const float D_x1_4_1 = D_c0_4_1*zt25 + 0.5F*D_x0_4_1 - D_d0_1*zt31;
+    const float D_x1_4_2 = D_c0_4_2*zt25 + 0.5F*D_x0_4_2 - D_d0_2*zt31;
+    const float D_x1_4_3 = D_c0_4_3*zt25 + 0.5F*D_x0_4_3 - D_d0_3*zt31;
+    const float D_x1_4_4 = D_c0_4_4*zt25 + 0.5F*D_x0_4_4 - D_d0_4*zt31;
+    const float D_x1_4_5 = D_c0_4_5*zt25 + 0.5F*D_x0_4_5 - D_d0_5*zt31;
+    const float D_x1_4_6 = D_c0_4_6*zt25 + 0.5F*D_x0_4_6 - D_d0_6*zt31;
+    const float D_x1_4_7 = D_c0_4_7*zt25 + 0.5F*D_x0_4_7 - D_d0_7*zt31;
+    const float D_x1_4_8 = D_c0_4_8*zt25 + 0.5F*D_x0_4_8 - D_d0_8*zt31;
+    const float D_x1_5_0 = D_c0_5_0*zt25 + 0.5F*D_x0_5_0 - D_d0_0*zt32;
+    const float D_x1_5_1 = D_c0_5_1*zt25 + 0.5F*D_x0_5_1 - D_d0_1*zt32;
+    const float D_x1_5_2 = D_c0_5_2*zt25 + 0.5F*D_x0_5_2 - D_d0_2*zt32;
+    const float D_x1_5_3 = D_c0_5_3*zt25 + 0.5F*D_x0_5_3 - D_d0_3*zt32;
+    const float D_x1_5_4 = D_c0_5_4*zt25 + 0.5F*D_x0_5_4 - D_d0_4*zt32;
+    const float D_x1_5_5 = D_c0_5_5*zt25 + 0.5F*D_x0_5_5 - D_d0_5*zt32;
+    const float D_x1_5_6 = D_c0_5_6*zt25 + 0.5F*D_x0_5_6 - D_d0_6*zt32;
+    const float D_x1_5_7 = D_c0_5_7*zt25 + 0.5F*D_x0_5_7 - D_d0_7*zt32;
+    const float D_x1_5_8 = D_c0_5_8*zt25 + 0.5F*D_x0_5_8 - D_d0_8*zt32;
+    const float D_x1_6_0 = D_c0_6_0*zt25 + 0.5F*D_x0_6_0 - D_d0_0*zt33;
+    const float D_x1_6_1 = D_c0_6_1*zt25 + 0.5F*D_x0_6_1 - D_d0_1*zt33;
+    const float D_x1_6_2 = D_c0_6_2*zt25 + 0.5F*D_x0_6_2 - D_d0_2*zt33;
+    const float D_x1_6_3 = D_c0_6_3*zt25 + 0.5F*D_x0_6_3 - D_d0_3*zt33;
+    const float D_x1_6_4 = D_c0_6_4*zt25 + 0.5F*D_x0_6_4 - D_d0_4*zt33;
+    const float D_x1_6_5 = D_c0_6_5*zt25 + 0.5F*D_x0_6_5 - D_d0_5*zt33;
+    const float D_x1_6_6 = D_c0_6_6*zt25 + 0.5F*D_x0_6_6 - D_d0_6*zt33;
+    const float D_x1_6_7 = D_c0_6_7*zt25 + 0.5F*D_x0_6_7 - D_d0_7*zt33;
+    const float D_x1_6_8 = D_c0_6_8*zt25 + 0.5F*D_x0_6_8 - D_d0_8*zt33;
+    const float D_x1_7_0 = D_c0_7_0*zt25 + 0.5F*D_x0_7_0 - D_d0_0*zt34;
+    const float D_x1_7_1 = D_c0_7_1*zt25 + 0.5F*D_x0_7_1 - D_d0_1*zt34;
+    const float D_x1_7_2 = D_c0_7_2*zt25 + 0.5F*D_x0_7_2 - D_d0_2*zt34;
+    const float D_x1_7_3 = D_c0_7_3*zt25 + 0.5F*D_x0_7_3 - D_d0_3*zt34;
+    const float D_x1_7_4 = D_c0_7_4*zt25 + 0.5F*D_x0_7_4 - D_d0_4*zt34;
+    const float D_x1_7_5 = D_c0_7_5*zt25 + 0.5F*D_x0_7_5 - D_d0_5*zt34;
+    const float D_x1_7_6 = D_c0_7_6*zt25 + 0.5F*D_x0_7_6 - D_d0_6*zt34;
+    const float D_x1_7_7 = D_c0_7_7*zt25 + 0.5F*D_x0_7_7 - D_d0_7*zt34;
+    const float D_x1_7_8 = D_c0_7_8*zt25 + 0.5F*D_x0_7_8 - D_d0_8*zt34;
+    const float D_x1_8_0 = D_c0_8_0*zt25 + 0.5F*D_x0_8_0 - D_d0_0*zt35;
+    const float D_x1_8_1 = D_c0_8_1*zt25 + 0.5F*D_x0_8_1 - D_d0_1*zt35;
+    const float D_x1_8_2 = D_c0_8_2*zt25 + 0.5F*D_x0_8_2 - D_d0_2*zt35;
+    const float D_x1_8_3 = D_c0_8_3*zt25 + 0.5F*D_x0_8_3 - D_d0_3*zt35;
+    const float D_x1_8_4 = D_c0_8_4*zt25 + 0.5F*D_x0_8_4 - D_d0_4*zt35;
+    const float D_x1_8_5 = D_c0_8_5*zt25 + 0.5F*D_x0_8_5 - D_d0_5*zt35;
+    const float D_x1_8_6 = D_c0_8_6*zt25 + 0.5F*D_x0_8_6 - D_d0_6*zt35;
+    const float D_x1_8_7 = D_c0_8_7*zt25 + 0.5F*D_x0_8_7 - D_d0_7*zt35;
+    const float D_x1_8_8 = D_c0_8_8*zt25 + 0.5F*D_x0_8_8 - D_d0_8*zt35;
+    const float c1_0 = x1_4*x1_8 - x1_5*x1_7;
+    const float c1_1 = x1_5*x1_6 - x1_3*x1_8;
+    const float c1_2 = x1_3*x1_7 - x1_4*x1_6;
+    const float c1_3 = x1_2*x1_7 - x1_1*x1_8;
+    const float c1_4 = x1_0*x1_8 - x1_2*x1_6;
+    const float c1_5 = x1_1*x1_6 - x1_0*x1_7;
+    const float c1_6 = x1_1*x1_5 - x1_2*x1_4;
+    const float c1_7 = x1_2*x1_3 - x1_0*x1_5;
+    const float c1_8 = x1_0*x1_4 - x1_1*x1_3;
+    const float D_c1_0_0 = D_x1_4_0*x1_8 + D_x1_8_0*x1_4 - D_x1_5_0*x1_7 - D_x1_7_0*x1_5;
+    const float D_c1_0_1 = D_x1_4_1*x1_8 + D_x1_8_1*x1_4 - D_x1_5_1*x1_7 - D_x1_7_1*x1_5;
+    const float D_c1_0_2 = D_x1_4_2*x1_8 + D_x1_8_2*x1_4 - D_x1_5_2*x1_7 - D_x1_7_2*x1_5;
+    const float D_c1_0_3 = D_x1_4_3*x1_8 + D_x1_8_3*x1_4 - D_x1_5_3*x1_7 - D_x1_7_3*x1_5;
+    const float D_c1_0_4 = D_x1_4_4*x1_8 + D_x1_8_4*x1_4 - D_x1_5_4*x1_7 - D_x1_7_4*x1_5;
+    const float D_c1_0_5 = D_x1_4_5*x1_8 + D_x1_8_5*x1_4 - D_x1_5_5*x1_7 - D_x1_7_5*x1_5;
+    const float D_c1_0_6 = D_x1_4_6*x1_8 + D_x1_8_6*x1_4 - D_x1_5_6*x1_7 - D_x1_7_6*x1_5;
+    const float D_c1_0_7 = D_x1_4_7*x1_8 + D_x1_8_7*x1_4 - D_x1_5_7*x1_7 - D_x1_7_7*x1_5;
+    const float D_c1_0_8 = D_x1_4_8*x1_8 + D_x1_8_8*x1_4 - D_x1_5_8*x1_7 - D_x1_7_8*x1_5;
+    const float D_c1_1_0 = D_x1_5_0*x1_6 + D_x1_6_0*x1_5 - D_x1_3_0*x1_8 - D_x1_8_0*x1_3;
+    const float D_c1_1_1 = D_x1_5_1*x1_6 + D_x1_6_1*x1_5 - D_x1_3_1*x1_8 - D_x1_8_1*x1_3;
+    const float D_c1_1_2 = D_x1_5_2*x1_6 + D_x1_6_2*x1_5 - D_x1_3_2*x1_8 - D_x1_8_2*x1_3;
+    const float D_c1_1_3 = D_x1_5_3*x1_6 + D_x1_6_3*x1_5 - D_x1_3_3*x1_8 - D_x1_8_3*x1_3;
+    const float D_c1_1_4 = D_x1_5_4*x1_6 + D_x1_6_4*x1_5 - D_x1_3_4*x1_8 - D_x1_8_4*x1_3;
+    const float D_c1_1_5 = D_x1_5_5*x1_6 + D_x1_6_5*x1_5 - D_x1_3_5*x1_8 - D_x1_8_5*x1_3;
+    const float D_c1_1_6 = D_x1_5_6*x1_6 + D_x1_6_6*x1_5 - D_x1_3_6*x1_8 - D_x1_8_6*x1_3;
+    const float D_c1_1_7 = D_x1_5_7*x1_6 + D_x1_6_7*x1_5 - D_x1_3_7*x1_8 - D_x1_8_7*x1_3;
+    const float D_c1_1_8 = D_x1_5_8*x1_6 + D_x1_6_8*x1_5 - D_x1_3_8*x1_8 - D_x1_8_8*x1_3;
+    const float D_c1_2_0 = D_x1_3_0*x1_7 + D_x1_7_0*x1_3 - D_x1_4_0*x1_6 - D_x1_6_0*x1_4;
+    const float D_c1_2_1 = D_x1_3_1*x1_7 + D_x1_7_1*x1_3 - D_x1_4_1*x1_6 - D_x1_6_1*x1_4;
+    const float D_c1_2_2 = D_x1_3_2*x1_7 + D_x1_7_2*x1_3 - D_x1_4_2*x1_6 - D_x1_6_2*x1_4;
+    const float D_c1_2_3 = D_x1_3_3*x1_7 + D_x1_7_3*x1_3 - D_x1_4_3*x1_6 - D_x1_6_3*x1_4;
+    const float D_c1_2_4 = D_x1_3_4*x1_7 + D_x1_7_4*x1_3 - D_x1_4_4*x1_6 - D_x1_6_4*x1_4;
+    const float D_c1_2_5 = D_x1_3_5*x1_7 + D_x1_7_5*x1_3 - D_x1_4_5*x1_6 - D_x1_6_5*x1_4;
+    const float D_c1_2_6 = D_x1_3_6*x1_7 + D_x1_7_6*x1_3 - D_x1_4_6*x1_6 - D_x1_6_6*x1_4;
+    const float D_c1_2_7 = D_x1_3_7*x1_7 + D_x1_7_7*x1_3 - D_x1_4_7*x1_6 - D_x1_6_7*x1_4;
+    const float D_c1_2_8 = D_x1_3_8*x1_7 + D_x1_7_8*x1_3 - D_x1_4_8*x1_6 - D_x1_6_8*x1_4;
+    const float D_c1_3_0 = D_x1_2_0*x1_7 + D_x1_7_0*x1_2 - D_x1_1_0*x1_8 - D_x1_8_0*x1_1;
+    const float D_c1_3_1 = D_x1_2_1*x1_7 + D_x1_7_1*x1_2 - D_x1_1_1*x1_8 - D_x1_8_1*x1_1;
+    const float D_c1_3_2 = D_x1_2_2*x1_7 + D_x1_7_2*x1_2 - D_x1_1_2*x1_8 - D_x1_8_2*x1_1;
+    const float D_c1_3_3 = D_x1_2_3*x1_7 + D_x1_7_3*x1_2 - D_x1_1_3*x1_8 - D_x1_8_3*x1_1;
+    const float D_c1_3_4 = D_x1_2_4*x1_7 + D_x1_7_4*x1_2 - D_x1_1_4*x1_8 - D_x1_8_4*x1_1;
+    const float D_c1_3_5 = D_x1_2_5*x1_7 + D_x1_7_5*x1_2 - D_x1_1_5*x1_8 - D_x1_8_5*x1_1;
+    const float D_c1_3_6 = D_x1_2_6*x1_7 + D_x1_7_6*x1_2 - D_x1_1_6*x1_8 - D_x1_8_6*x1_1;
+    const float D_c1_3_7 = D_x1_2_7*x1_7 + D_x1_7_7*x1_2 - D_x1_1_7*x1_8 - D_x1_8_7*x1_1;
+    const float D_c1_3_8 = D_x1_2_8*x1_7 + D_x1_7_8*x1_2 - D_x1_1_8*x1_8 - D_x1_8_8*x1_1;
+    const float D_c1_4_0 = D_x1_0_0*x1_8 + D_x1_8_0*x1_0 - D_x1_2_0*x1_6 - D_x1_6_0*x1_2;
+    const float D_c1_4_1 = D_x1_0_1*x1_8 + D_x1_8_1*x1_0 - D_x1_2_1*x1_6 - D_x1_6_1*x1_2;
+    const float D_c1_4_2 = D_x1_0_2*x1_8 + D_x1_8_2*x1_0 - D_x1_2_2*x1_6 - D_x1_6_2*x1_2;
+    const float D_c1_4_3 = D_x1_0_3*x1_8 + D_x1_8_3*x1_0 - D_x1_2_3*x1_6 - D_x1_6_3*x1_2;
+    const float D_c1_4_4 = D_x1_0_4*x1_8 + D_x1_8_4*x1_0 - D_x1_2_4*x1_6 - D_x1_6_4*x1_2;
+    const float D_c1_4_5 = D_x1_0_5*x1_8 + D_x1_8_5*x1_0 - D_x1_2_5*x1_6 - D_x1_6_5*x1_2;
+    const float D_c1_4_6 = D_x1_0_6*x1_8 + D_x1_8_6*x1_0 - D_x1_2_6*x1_6 - D_x1_6_6*x1_2;
+    const float D_c1_4_7 = D_x1_0_7*x1_8 + D_x1_8_7*x1_0 - D_x1_2_7*x1_6 - D_x1_6_7*x1_2;
+    const float D_c1_4_8 = D_x1_0_8*x1_8 + D_x1_8_8*x1_0 - D_x1_2_8*x1_6 - D_x1_6_8*x1_2;
+    const float D_c1_5_0 = D_x1_1_0*x1_6 + D_x1_6_0*x1_1 - D_x1_0_0*x1_7 - D_x1_7_0*x1_0;
+    const float D_c1_5_1 = D_x1_1_1*x1_6 + D_x1_6_1*x1_1 - D_x1_0_1*x1_7 - D_x1_7_1*x1_0;
+    const float D_c1_5_2 = D_x1_1_2*x1_6 + D_x1_6_2*x1_1 - D_x1_0_2*x1_7 - D_x1_7_2*x1_0;
+    const float D_c1_5_3 = D_x1_1_3*x1_6 + D_x1_6_3*x1_1 - D_x1_0_3*x1_7 - D_x1_7_3*x1_0;
+    const float D_c1_5_4 = D_x1_1_4*x1_6 + D_x1_6_4*x1_1 - D_x1_0_4*x1_7 - D_x1_7_4*x1_0;
+    const float D_c1_5_5 = D_x1_1_5*x1_6 + D_x1_6_5*x1_1 - D_x1_0_5*x1_7 - D_x1_7_5*x1_0;
+    const float D_c1_5_6 = D_x1_1_6*x1_6 + D_x1_6_6*x1_1 - D_x1_0_6*x1_7 - D_x1_7_6*x1_0;
+    const float D_c1_5_7 = D_x1_1_7*x1_6 + D_x1_6_7*x1_1 - D_x1_0_7*x1_7 - D_x1_7_7*x1_0;
+    const float D_c1_5_8 = D_x1_1_8*x1_6 + D_x1_6_8*x1_1 - D_x1_0_8*x1_7 - D_x1_7_8*x1_0;
+    const float D_c1_6_0 = D_x1_1_0*x1_5 + D_x1_5_0*x1_1 - D_x1_2_0*x1_4 - D_x1_4_0*x1_2;
+    const float D_c1_6_1 = D_x1_1_1*x1_5 + D_x1_5_1*x1_1 - D_x1_2_1*x1_4 - D_x1_4_1*x1_2;
+    const float D_c1_6_2 = D_x1_1_2*x1_5 + D_x1_5_2*x1_1 - D_x1_2_2*x1_4 - D_x1_4_2*x1_2;
+    const float D_c1_6_3 = D_x1_1_3*x1_5 + D_x1_5_3*x1_1 - D_x1_2_3*x1_4 - D_x1_4_3*x1_2;
+    const float D_c1_6_4 = D_x1_1_4*x1_5 + D_x1_5_4*x1_1 - D_x1_2_4*x1_4 - D_x1_4_4*x1_2;
+    const float D_c1_6_5 = D_x1_1_5*x1_5 + D_x1_5_5*x1_1 - D_x1_2_5*x1_4 - D_x1_4_5*x1_2;
+    const float D_c1_6_6 = D_x1_1_6*x1_5 + D_x1_5_6*x1_1 - D_x1_2_6*x1_4 - D_x1_4_6*x1_2;
+    const float D_c1_6_7 = D_x1_1_7*x1_5 + D_x1_5_7*x1_1 - D_x1_2_7*x1_4 - D_x1_4_7*x1_2;
+    const float D_c1_6_8 = D_x1_1_8*x1_5 + D_x1_5_8*x1_1 - D_x1_2_8*x1_4 - D_x1_4_8*x1_2;
+    const float D_c1_7_0 = D_x1_2_0*x1_3 + D_x1_3_0*x1_2 - D_x1_0_0*x1_5 - D_x1_5_0*x1_0;
+    const float D_c1_7_1 = D_x1_2_1*x1_3 + D_x1_3_1*x1_2 - D_x1_0_1*x1_5 - D_x1_5_1*x1_0;
+    const float D_c1_7_2 = D_x1_2_2*x1_3 + D_x1_3_2*x1_2 - D_x1_0_2*x1_5 - D_x1_5_2*x1_0;
+    const float D_c1_7_3 = D_x1_2_3*x1_3 + D_x1_3_3*x1_2 - D_x1_0_3*x1_5 - D_x1_5_3*x1_0;
+    const float D_c1_7_4 = D_x1_2_4*x1_3 + D_x1_3_4*x1_2 - D_x1_0_4*x1_5 - D_x1_5_4*x1_0;
+    const float D_c1_7_5 = D_x1_2_5*x1_3 + D_x1_3_5*x1_2 - D_x1_0_5*x1_5 - D_x1_5_5*x1_0;
+    const float D_c1_7_6 = D_x1_2_6*x1_3 + D_x1_3_6*x1_2 - D_x1_0_6*x1_5 - D_x1_5_6*x1_0;
+    const float D_c1_7_7 = D_x1_2_7*x1_3 + D_x1_3_7*x1_2 - D_x1_0_7*x1_5 - D_x1_5_7*x1_0;
+    const float D_c1_7_8 = D_x1_2_8*x1_3 + D_x1_3_8*x1_2 - D_x1_0_8*x1_5 - D_x1_5_8*x1_0;
+    const float D_c1_8_0 = D_x1_0_0*x1_4 + D_x1_4_0*x1_0 - D_x1_1_0*x1_3 - D_x1_3_0*x1_1;
+    const float D_c1_8_1 = D_x1_0_1*x1_4 + D_x1_4_1*x1_0 - D_x1_1_1*x1_3 - D_x1_3_1*x1_1;
+    const float D_c1_8_2 = D_x1_0_2*x1_4 + D_x1_4_2*x1_0 - D_x1_1_2*x1_3 - D_x1_3_2*x1_1;
+    const float D_c1_8_3 = D_x1_0_3*x1_4 + D_x1_4_3*x1_0 - D_x1_1_3*x1_3 - D_x1_3_3*x1_1;
+    const float D_c1_8_4 = D_x1_0_4*x1_4 + D_x1_4_4*x1_0 - D_x1_1_4*x1_3 - D_x1_3_4*x1_1;
+    const float D_c1_8_5 = D_x1_0_5*x1_4 + D_x1_4_5*x1_0 - D_x1_1_5*x1_3 - D_x1_3_5*x1_1;
+    const float D_c1_8_6 = D_x1_0_6*x1_4 + D_x1_4_6*x1_0 - D_x1_1_6*x1_3 - D_x1_3_6*x1_1;
+    const float D_c1_8_7 = D_x1_0_7*x1_4 + D_x1_4_7*x1_0 - D_x1_1_7*x1_3 - D_x1_3_7*x1_1;
+    const float D_c1_8_8 = D_x1_0_8*x1_4 + D_x1_4_8*x1_0 - D_x1_1_8*x1_3 - D_x1_3_8*x1_1;
+    const float d1 = c1_0*x1_0 + c1_1*x1_1 + c1_2*x1_2;
+    const float zt36 = 0.5F/d1;
+    const float zt37 = 0.5F/(d1*d1);
+    const float zt38 = c1_0*zt37;
+    const float zt39 = c1_1*zt37;
+    const float zt40 = c1_2*zt37;
+    const float zt41 = c1_3*zt37;
+    const float zt42 = c1_4*zt37;
+    const float zt43 = c1_5*zt37;
+    const float zt44 = c1_6*zt37;
+    const float zt45 = c1_7*zt37;
+    const float zt46 = c1_8*zt37;
+    const float D_d1_0 = D_c1_0_0*x1_0 + D_c1_1_0*x1_1 + D_c1_2_0*x1_2 + D_x1_0_0*c1_0 + D_x1_1_0*c1_1 + D_x1_2_0*c1_2;
+    const float D_d1_1 = D_c1_0_1*x1_0 + D_c1_1_1*x1_1 + D_c1_2_1*x1_2 + D_x1_0_1*c1_0 + D_x1_1_1*c1_1 + D_x1_2_1*c1_2;
+    const float D_d1_2 = D_c1_0_2*x1_0 + D_c1_1_2*x1_1 + D_c1_2_2*x1_2 + D_x1_0_2*c1_0 + D_x1_1_2*c1_1 + D_x1_2_2*c1_2;
+    const float D_d1_3 = D_c1_0_3*x1_0 + D_c1_1_3*x1_1 + D_c1_2_3*x1_2 + D_x1_0_3*c1_0 + D_x1_1_3*c1_1 + D_x1_2_3*c1_2;
+    const float D_d1_4 = D_c1_0_4*x1_0 + D_c1_1_4*x1_1 + D_c1_2_4*x1_2 + D_x1_0_4*c1_0 + D_x1_1_4*c1_1 + D_x1_2_4*c1_2;
+    const float D_d1_5 = D_c1_0_5*x1_0 + D_c1_1_5*x1_1 + D_c1_2_5*x1_2 + D_x1_0_5*c1_0 + D_x1_1_5*c1_1 + D_x1_2_5*c1_2;
+    const float D_d1_6 = D_c1_0_6*x1_0 + D_c1_1_6*x1_1 + D_c1_2_6*x1_2 + D_x1_0_6*c1_0 + D_x1_1_6*c1_1 + D_x1_2_6*c1_2;
+    const float D_d1_7 = D_c1_0_7*x1_0 + D_c1_1_7*x1_1 + D_c1_2_7*x1_2 + D_x1_0_7*c1_0 + D_x1_1_7*c1_1 + D_x1_2_7*c1_2;
+    const float D_d1_8 = D_c1_0_8*x1_0 + D_c1_1_8*x1_1 + D_c1_2_8*x1_2 + D_x1_0_8*c1_0 + D_x1_1_8*c1_1 + D_x1_2_8*c1_2;
+    const float x2_0 = c1_0*zt36 + 0.5F*x1_0;
+    const float x2_1 = c1_1*zt36 + 0.5F*x1_1;
+    const float x2_2 = c1_2*zt36 + 0.5F*x1_2;
+    const float x2_3 = c1_3*zt36 + 0.5F*x1_3;
+    const float x2_4 = c1_4*zt36 + 0.5F*x1_4;
+    const float x2_5 = c1_5*zt36 + 0.5F*x1_5;
+    const float x2_6 = c1_6*zt36 + 0.5F*x1_6;
+    const float x2_7 = c1_7*zt36 + 0.5F*x1_7;
+    const float x2_8 = c1_8*zt36 + 0.5F*x1_8;
+    const float D_x2_0_0 = D_c1_0_0*zt36 + 0.5F*D_x1_0_0 - D_d1_0*zt38;
+    const float D_x2_0_1 = D_c1_0_1*zt36 + 0.5F*D_x1_0_1 - D_d1_1*zt38;
+    const float D_x2_0_2 = D_c1_0_2*zt36 + 0.5F*D_x1_0_2 - D_d1_2*zt38;
+    const float D_x2_0_3 = D_c1_0_3*zt36 + 0.5F*D_x1_0_3 - D_d1_3*zt38;
+    const float D_x2_0_4 = D_c1_0_4*zt36 + 0.5F*D_x1_0_4 - D_d1_4*zt38;
+    const float D_x2_0_5 = D_c1_0_5*zt36 + 0.5F*D_x1_0_5 - D_d1_5*zt38;
+    const float D_x2_0_6 = D_c1_0_6*zt36 + 0.5F*D_x1_0_6 - D_d1_6*zt38;
+    const float D_x2_0_7 = D_c1_0_7*zt36 + 0.5F*D_x1_0_7 - D_d1_7*zt38;
+    const float D_x2_0_8 = D_c1_0_8*zt36 + 0.5F*D_x1_0_8 - D_d1_8*zt38;
+    const float D_x2_1_0 = D_c1_1_0*zt36 + 0.5F*D_x1_1_0 - D_d1_0*zt39;
+    const float D_x2_1_1 = D_c1_1_1*zt36 + 0.5F*D_x1_1_1 - D_d1_1*zt39;
+    const float D_x2_1_2 = D_c1_1_2*zt36 + 0.5F*D_x1_1_2 - D_d1_2*zt39;
+    const float D_x2_1_3 = D_c1_1_3*zt36 + 0.5F*D_x1_1_3 - D_d1_3*zt39;
+    const float D_x2_1_4 = D_c1_1_4*zt36 + 0.5F*D_x1_1_4 - D_d1_4*zt39;
+    const float D_x2_1_5 = D_c1_1_5*zt36 + 0.5F*D_x1_1_5 - D_d1_5*zt39;
+    const float D_x2_1_6 = D_c1_1_6*zt36 + 0.5F*D_x1_1_6 - D_d1_6*zt39;
+    const float D_x2_1_7 = D_c1_1_7*zt36 + 0.5F*D_x1_1_7 - D_d1_7*zt39;
+    const float D_x2_1_8 = D_c1_1_8*zt36 + 0.5F*D_x1_1_8 - D_d1_8*zt39;
+    const float D_x2_2_0 = D_c1_2_0*zt36 + 0.5F*D_x1_2_0 - D_d1_0*zt40;
+    const float D_x2_2_1 = D_c1_2_1*zt36 + 0.5F*D_x1_2_1 - D_d1_1*zt40;
+    const float D_x2_2_2 = D_c1_2_2*zt36 + 0.5F*D_x1_2_2 - D_d1_2*zt40;
+    const float D_x2_2_3 = D_c1_2_3*zt36 + 0.5F*D_x1_2_3 - D_d1_3*zt40;
+    const float D_x2_2_4 = D_c1_2_4*zt36 + 0.5F*D_x1_2_4 - D_d1_4*zt40;
+    const float D_x2_2_5 = D_c1_2_5*zt36 + 0.5F*D_x1_2_5 - D_d1_5*zt40;
+    const float D_x2_2_6 = D_c1_2_6*zt36 + 0.5F*D_x1_2_6 - D_d1_6*zt40;
+    const float D_x2_2_7 = D_c1_2_7*zt36 + 0.5F*D_x1_2_7 - D_d1_7*zt40;
+    const float D_x2_2_8 = D_c1_2_8*zt36 + 0.5F*D_x1_2_8 - D_d1_8*zt40;
+    const float D_x2_3_0 = D_c1_3_0*zt36 + 0.5F*D_x1_3_0 - D_d1_0*zt41;
+    const float D_x2_3_1 = D_c1_3_1*zt36 + 0.5F*D_x1_3_1 - D_d1_1*zt41;
+    const float D_x2_3_2 = D_c1_3_2*zt36 + 0.5F*D_x1_3_2 - D_d1_2*zt41;
+    const float D_x2_3_3 = D_c1_3_3*zt36 + 0.5F*D_x1_3_3 - D_d1_3*zt41;
+    const float D_x2_3_4 = D_c1_3_4*zt36 + 0.5F*D_x1_3_4 - D_d1_4*zt41;
+    const float D_x2_3_5 = D_c1_3_5*zt36 + 0.5F*D_x1_3_5 - D_d1_5*zt41;
+    const float D_x2_3_6 = D_c1_3_6*zt36 + 0.5F*D_x1_3_6 - D_d1_6*zt41;
+    const float D_x2_3_7 = D_c1_3_7*zt36 + 0.5F*D_x1_3_7 - D_d1_7*zt41;
+    const float D_x2_3_8 = D_c1_3_8*zt36 + 0.5F*D_x1_3_8 - D_d1_8*zt41;
+    const float D_x2_4_0 = D_c1_4_0*zt36 + 0.5F*D_x1_4_0 - D_d1_0*zt42;
+    const float D_x2_4_1 = D_c1_4_1*zt36 + 0.5F*D_x1_4_1 - D_d1_1*zt42;
+    const float D_x2_4_2 = D_c1_4_2*zt36 + 0.5F*D_x1_4_2 - D_d1_2*zt42;
+    const float D_x2_4_3 = D_c1_4_3*zt36 + 0.5F*D_x1_4_3 - D_d1_3*zt42;
+    const float D_x2_4_4 = D_c1_4_4*zt36 + 0.5F*D_x1_4_4 - D_d1_4*zt42;
+    const float D_x2_4_5 = D_c1_4_5*zt36 + 0.5F*D_x1_4_5 - D_d1_5*zt42;
+    const float D_x2_4_6 = D_c1_4_6*zt36 + 0.5F*D_x1_4_6 - D_d1_6*zt42;
+    const float D_x2_4_7 = D_c1_4_7*zt36 + 0.5F*D_x1_4_7 - D_d1_7*zt42;
+    const float D_x2_4_8 = D_c1_4_8*zt36 + 0.5F*D_x1_4_8 - D_d1_8*zt42;
+    const float D_x2_5_0 = D_c1_5_0*zt36 + 0.5F*D_x1_5_0 - D_d1_0*zt43;
+    const float D_x2_5_1 = D_c1_5_1*zt36 + 0.5F*D_x1_5_1 - D_d1_1*zt43;
+    const float D_x2_5_2 = D_c1_5_2*zt36 + 0.5F*D_x1_5_2 - D_d1_2*zt43;
+    const float D_x2_5_3 = D_c1_5_3*zt36 + 0.5F*D_x1_5_3 - D_d1_3*zt43;
+    const float D_x2_5_4 = D_c1_5_4*zt36 + 0.5F*D_x1_5_4 - D_d1_4*zt43;
+    const float D_x2_5_5 = D_c1_5_5*zt36 + 0.5F*D_x1_5_5 - D_d1_5*zt43;
+    const float D_x2_5_6 = D_c1_5_6*zt36 + 0.5F*D_x1_5_6 - D_d1_6*zt43;
+    const float D_x2_5_7 = D_c1_5_7*zt36 + 0.5F*D_x1_5_7 - D_d1_7*zt43;
+    const float D_x2_5_8 = D_c1_5_8*zt36 + 0.5F*D_x1_5_8 - D_d1_8*zt43;
+    const float D_x2_6_0 = D_c1_6_0*zt36 + 0.5F*D_x1_6_0 - D_d1_0*zt44;
+    const float D_x2_6_1 = D_c1_6_1*zt36 + 0.5F*D_x1_6_1 - D_d1_1*zt44;
+    const float D_x2_6_2 = D_c1_6_2*zt36 + 0.5F*D_x1_6_2 - D_d1_2*zt44;
+    const float D_x2_6_3 = D_c1_6_3*zt36 + 0.5F*D_x1_6_3 - D_d1_3*zt44;
+    const float D_x2_6_4 = D_c1_6_4*zt36 + 0.5F*D_x1_6_4 - D_d1_4*zt44;
+    const float D_x2_6_5 = D_c1_6_5*zt36 + 0.5F*D_x1_6_5 - D_d1_5*zt44;
+    const float D_x2_6_6 = D_c1_6_6*zt36 + 0.5F*D_x1_6_6 - D_d1_6*zt44;
+    const float D_x2_6_7 = D_c1_6_7*zt36 + 0.5F*D_x1_6_7 - D_d1_7*zt44;
+    const float D_x2_6_8 = D_c1_6_8*zt36 + 0.5F*D_x1_6_8 - D_d1_8*zt44;
+    const float D_x2_7_0 = D_c1_7_0*zt36 + 0.5F*D_x1_7_0 - D_d1_0*zt45;
+    const float D_x2_7_1 = D_c1_7_1*zt36 + 0.5F*D_x1_7_1 - D_d1_1*zt45;
+    const float D_x2_7_2 = D_c1_7_2*zt36 + 0.5F*D_x1_7_2 - D_d1_2*zt45;
+    const float D_x2_7_3 = D_c1_7_3*zt36 + 0.5F*D_x1_7_3 - D_d1_3*zt45;
+    const float D_x2_7_4 = D_c1_7_4*zt36 + 0.5F*D_x1_7_4 - D_d1_4*zt45;
+    const float D_x2_7_5 = D_c1_7_5*zt36 + 0.5F*D_x1_7_5 - D_d1_5*zt45;
+    const float D_x2_7_6 = D_c1_7_6*zt36 + 0.5F*D_x1_7_6 - D_d1_6*zt45;
+    const float D_x2_7_7 = D_c1_7_7*zt36 + 0.5F*D_x1_7_7 - D_d1_7*zt45;
+    const float D_x2_7_8 = D_c1_7_8*zt36 + 0.5F*D_x1_7_8 - D_d1_8*zt45;
+    const float D_x2_8_0 = D_c1_8_0*zt36 + 0.5F*D_x1_8_0 - D_d1_0*zt46;
+    const float D_x2_8_1 = D_c1_8_1*zt36 + 0.5F*D_x1_8_1 - D_d1_1*zt46;
+    const float D_x2_8_2 = D_c1_8_2*zt36 + 0.5F*D_x1_8_2 - D_d1_2*zt46;
+    const float D_x2_8_3 = D_c1_8_3*zt36 + 0.5F*D_x1_8_3 - D_d1_3*zt46;
+    const float D_x2_8_4 = D_c1_8_4*zt36 + 0.5F*D_x1_8_4 - D_d1_4*zt46;
+    const float D_x2_8_5 = D_c1_8_5*zt36 + 0.5F*D_x1_8_5 - D_d1_5*zt46;
+    const float D_x2_8_6 = D_c1_8_6*zt36 + 0.5F*D_x1_8_6 - D_d1_6*zt46;
+    const float D_x2_8_7 = D_c1_8_7*zt36 + 0.5F*D_x1_8_7 - D_d1_7*zt46;
+    const float D_x2_8_8 = D_c1_8_8*zt36 + 0.5F*D_x1_8_8 - D_d1_8*zt46;
+    const float c2_0 = x2_4*x2_8 - x2_5*x2_7;
+    const float c2_1 = x2_5*x2_6 - x2_3*x2_8;
+    const float c2_2 = x2_3*x2_7 - x2_4*x2_6;
+    const float c2_3 = x2_2*x2_7 - x2_1*x2_8;
+    const float c2_4 = x2_0*x2_8 - x2_2*x2_6;
+    const float c2_5 = x2_1*x2_6 - x2_0*x2_7;
+    const float c2_6 = x2_1*x2_5 - x2_2*x2_4;
+    const float c2_7 = x2_2*x2_3 - x2_0*x2_5;
+    const float c2_8 = x2_0*x2_4 - x2_1*x2_3;
+    const float D_c2_0_0 = D_x2_4_0*x2_8 + D_x2_8_0*x2_4 - D_x2_5_0*x2_7 - D_x2_7_0*x2_5;
+    const float D_c2_0_1 = D_x2_4_1*x2_8 + D_x2_8_1*x2_4 - D_x2_5_1*x2_7 - D_x2_7_1*x2_5;
+    const float D_c2_0_2 = D_x2_4_2*x2_8 + D_x2_8_2*x2_4 - D_x2_5_2*x2_7 - D_x2_7_2*x2_5;
+    const float D_c2_0_3 = D_x2_4_3*x2_8 + D_x2_8_3*x2_4 - D_x2_5_3*x2_7 - D_x2_7_3*x2_5;
+    const float D_c2_0_4 = D_x2_4_4*x2_8 + D_x2_8_4*x2_4 - D_x2_5_4*x2_7 - D_x2_7_4*x2_5;
+    const float D_c2_0_5 = D_x2_4_5*x2_8 + D_x2_8_5*x2_4 - D_x2_5_5*x2_7 - D_x2_7_5*x2_5;
+    const float D_c2_0_6 = D_x2_4_6*x2_8 + D_x2_8_6*x2_4 - D_x2_5_6*x2_7 - D_x2_7_6*x2_5;
+    const float D_c2_0_7 = D_x2_4_7*x2_8 + D_x2_8_7*x2_4 - D_x2_5_7*x2_7 - D_x2_7_7*x2_5;
+    const float D_c2_0_8 = D_x2_4_8*x2_8 + D_x2_8_8*x2_4 - D_x2_5_8*x2_7 - D_x2_7_8*x2_5;
+    const float D_c2_1_0 = D_x2_5_0*x2_6 + D_x2_6_0*x2_5 - D_x2_3_0*x2_8 - D_x2_8_0*x2_3;
+    const float D_c2_1_1 = D_x2_5_1*x2_6 + D_x2_6_1*x2_5 - D_x2_3_1*x2_8 - D_x2_8_1*x2_3;
+    const float D_c2_1_2 = D_x2_5_2*x2_6 + D_x2_6_2*x2_5 - D_x2_3_2*x2_8 - D_x2_8_2*x2_3;
+    const float D_c2_1_3 = D_x2_5_3*x2_6 + D_x2_6_3*x2_5 - D_x2_3_3*x2_8 - D_x2_8_3*x2_3;
+    const float D_c2_1_4 = D_x2_5_4*x2_6 + D_x2_6_4*x2_5 - D_x2_3_4*x2_8 - D_x2_8_4*x2_3;
+    const float D_c2_1_5 = D_x2_5_5*x2_6 + D_x2_6_5*x2_5 - D_x2_3_5*x2_8 - D_x2_8_5*x2_3;
+    const float D_c2_1_6 = D_x2_5_6*x2_6 + D_x2_6_6*x2_5 - D_x2_3_6*x2_8 - D_x2_8_6*x2_3;
+    const float D_c2_1_7 = D_x2_5_7*x2_6 + D_x2_6_7*x2_5 - D_x2_3_7*x2_8 - D_x2_8_7*x2_3;
+    const float D_c2_1_8 = D_x2_5_8*x2_6 + D_x2_6_8*x2_5 - D_x2_3_8*x2_8 - D_x2_8_8*x2_3;
+    const float D_c2_2_0 = D_x2_3_0*x2_7 + D_x2_7_0*x2_3 - D_x2_4_0*x2_6 - D_x2_6_0*x2_4;
+    const float D_c2_2_1 = D_x2_3_1*x2_7 + D_x2_7_1*x2_3 - D_x2_4_1*x2_6 - D_x2_6_1*x2_4;
+    const float D_c2_2_2 = D_x2_3_2*x2_7 + D_x2_7_2*x2_3 - D_x2_4_2*x2_6 - D_x2_6_2*x2_4;
+    const float D_c2_2_3 = D_x2_3_3*x2_7 + D_x2_7_3*x2_3 - D_x2_4_3*x2_6 - D_x2_6_3*x2_4;
+    const float D_c2_2_4 = D_x2_3_4*x2_7 + D_x2_7_4*x2_3 - D_x2_4_4*x2_6 - D_x2_6_4*x2_4;
+    const float D_c2_2_5 = D_x2_3_5*x2_7 + D_x2_7_5*x2_3 - D_x2_4_5*x2_6 - D_x2_6_5*x2_4;
+    const float D_c2_2_6 = D_x2_3_6*x2_7 + D_x2_7_6*x2_3 - D_x2_4_6*x2_6 - D_x2_6_6*x2_4;
+    const float D_c2_2_7 = D_x2_3_7*x2_7 + D_x2_7_7*x2_3 - D_x2_4_7*x2_6 - D_x2_6_7*x2_4;
+    const float D_c2_2_8 = D_x2_3_8*x2_7 + D_x2_7_8*x2_3 - D_x2_4_8*x2_6 - D_x2_6_8*x2_4;
+    const float D_c2_3_0 = D_x2_2_0*x2_7 + D_x2_7_0*x2_2 - D_x2_1_0*x2_8 - D_x2_8_0*x2_1;
+    const float D_c2_3_1 = D_x2_2_1*x2_7 + D_x2_7_1*x2_2 - D_x2_1_1*x2_8 - D_x2_8_1*x2_1;
+    const float D_c2_3_2 = D_x2_2_2*x2_7 + D_x2_7_2*x2_2 - D_x2_1_2*x2_8 - D_x2_8_2*x2_1;
+    const float D_c2_3_3 = D_x2_2_3*x2_7 + D_x2_7_3*x2_2 - D_x2_1_3*x2_8 - D_x2_8_3*x2_1;
+    const float D_c2_3_4 = D_x2_2_4*x2_7 + D_x2_7_4*x2_2 - D_x2_1_4*x2_8 - D_x2_8_4*x2_1;
+    const float D_c2_3_5 = D_x2_2_5*x2_7 + D_x2_7_5*x2_2 - D_x2_1_5*x2_8 - D_x2_8_5*x2_1;
+    const float D_c2_3_6 = D_x2_2_6*x2_7 + D_x2_7_6*x2_2 - D_x2_1_6*x2_8 - D_x2_8_6*x2_1;
+    const float D_c2_3_7 = D_x2_2_7*x2_7 + D_x2_7_7*x2_2 - D_x2_1_7*x2_8 - D_x2_8_7*x2_1;
+    const float D_c2_3_8 = D_x2_2_8*x2_7 + D_x2_7_8*x2_2 - D_x2_1_8*x2_8 - D_x2_8_8*x2_1;
+    const float D_c2_4_0 = D_x2_0_0*x2_8 + D_x2_8_0*x2_0 - D_x2_2_0*x2_6 - D_x2_6_0*x2_2;
+    const float D_c2_4_1 = D_x2_0_1*x2_8 + D_x2_8_1*x2_0 - D_x2_2_1*x2_6 - D_x2_6_1*x2_2;
+    const float D_c2_4_2 = D_x2_0_2*x2_8 + D_x2_8_2*x2_0 - D_x2_2_2*x2_6 - D_x2_6_2*x2_2;
+    const float D_c2_4_3 = D_x2_0_3*x2_8 + D_x2_8_3*x2_0 - D_x2_2_3*x2_6 - D_x2_6_3*x2_2;
+    const float D_c2_4_4 = D_x2_0_4*x2_8 + D_x2_8_4*x2_0 - D_x2_2_4*x2_6 - D_x2_6_4*x2_2;
+    const float D_c2_4_5 = D_x2_0_5*x2_8 + D_x2_8_5*x2_0 - D_x2_2_5*x2_6 - D_x2_6_5*x2_2;
+    const float D_c2_4_6 = D_x2_0_6*x2_8 + D_x2_8_6*x2_0 - D_x2_2_6*x2_6 - D_x2_6_6*x2_2;
+    const float D_c2_4_7 = D_x2_0_7*x2_8 + D_x2_8_7*x2_0 - D_x2_2_7*x2_6 - D_x2_6_7*x2_2;
+    const float D_c2_4_8 = D_x2_0_8*x2_8 + D_x2_8_8*x2_0 - D_x2_2_8*x2_6 - D_x2_6_8*x2_2;
+    const float D_c2_5_0 = D_x2_1_0*x2_6 + D_x2_6_0*x2_1 - D_x2_0_0*x2_7 - D_x2_7_0*x2_0;
+    const float D_c2_5_1 = D_x2_1_1*x2_6 + D_x2_6_1*x2_1 - D_x2_0_1*x2_7 - D_x2_7_1*x2_0;
+    const float D_c2_5_2 = D_x2_1_2*x2_6 + D_x2_6_2*x2_1 - D_x2_0_2*x2_7 - D_x2_7_2*x2_0;
+    const float D_c2_5_3 = D_x2_1_3*x2_6 + D_x2_6_3*x2_1 - D_x2_0_3*x2_7 - D_x2_7_3*x2_0;
+    const float D_c2_5_4 = D_x2_1_4*x2_6 + D_x2_6_4*x2_1 - D_x2_0_4*x2_7 - D_x2_7_4*x2_0;
+    const float D_c2_5_5 = D_x2_1_5*x2_6 + D_x2_6_5*x2_1 - D_x2_0_5*x2_7 - D_x2_7_5*x2_0;
+    const float D_c2_5_6 = D_x2_1_6*x2_6 + D_x2_6_6*x2_1 - D_x2_0_6*x2_7 - D_x2_7_6*x2_0;
+    const float D_c2_5_7 = D_x2_1_7*x2_6 + D_x2_6_7*x2_1 - D_x2_0_7*x2_7 - D_x2_7_7*x2_0;
+    const float D_c2_5_8 = D_x2_1_8*x2_6 + D_x2_6_8*x2_1 - D_x2_0_8*x2_7 - D_x2_7_8*x2_0;
+    const float D_c2_6_0 = D_x2_1_0*x2_5 + D_x2_5_0*x2_1 - D_x2_2_0*x2_4 - D_x2_4_0*x2_2;
+    const float D_c2_6_1 = D_x2_1_1*x2_5 + D_x2_5_1*x2_1 - D_x2_2_1*x2_4 - D_x2_4_1*x2_2;
+    const float D_c2_6_2 = D_x2_1_2*x2_5 + D_x2_5_2*x2_1 - D_x2_2_2*x2_4 - D_x2_4_2*x2_2;
+    const float D_c2_6_3 = D_x2_1_3*x2_5 + D_x2_5_3*x2_1 - D_x2_2_3*x2_4 - D_x2_4_3*x2_2;
+    const float D_c2_6_4 = D_x2_1_4*x2_5 + D_x2_5_4*x2_1 - D_x2_2_4*x2_4 - D_x2_4_4*x2_2;
+    const float D_c2_6_5 = D_x2_1_5*x2_5 + D_x2_5_5*x2_1 - D_x2_2_5*x2_4 - D_x2_4_5*x2_2;
+    const float D_c2_6_6 = D_x2_1_6*x2_5 + D_x2_5_6*x2_1 - D_x2_2_6*x2_4 - D_x2_4_6*x2_2;
+    const float D_c2_6_7 = D_x2_1_7*x2_5 + D_x2_5_7*x2_1 - D_x2_2_7*x2_4 - D_x2_4_7*x2_2;
+    const float D_c2_6_8 = D_x2_1_8*x2_5 + D_x2_5_8*x2_1 - D_x2_2_8*x2_4 - D_x2_4_8*x2_2;
+    const float D_c2_7_0 = D_x2_2_0*x2_3 + D_x2_3_0*x2_2 - D_x2_0_0*x2_5 - D_x2_5_0*x2_0;
+    const float D_c2_7_1 = D_x2_2_1*x2_3 + D_x2_3_1*x2_2 - D_x2_0_1*x2_5 - D_x2_5_1*x2_0;
+    const float D_c2_7_2 = D_x2_2_2*x2_3 + D_x2_3_2*x2_2 - D_x2_0_2*x2_5 - D_x2_5_2*x2_0;
+    const float D_c2_7_3 = D_x2_2_3*x2_3 + D_x2_3_3*x2_2 - D_x2_0_3*x2_5 - D_x2_5_3*x2_0;
+    const float D_c2_7_4 = D_x2_2_4*x2_3 + D_x2_3_4*x2_2 - D_x2_0_4*x2_5 - D_x2_5_4*x2_0;
+    const float D_c2_7_5 = D_x2_2_5*x2_3 + D_x2_3_5*x2_2 - D_x2_0_5*x2_5 - D_x2_5_5*x2_0;
+    const float D_c2_7_6 = D_x2_2_6*x2_3 + D_x2_3_6*x2_2 - D_x2_0_6*x2_5 - D_x2_5_6*x2_0;
+    const float D_c2_7_7 = D_x2_2_7*x2_3 + D_x2_3_7*x2_2 - D_x2_0_7*x2_5 - D_x2_5_7*x2_0;
+    const float D_c2_7_8 = D_x2_2_8*x2_3 + D_x2_3_8*x2_2 - D_x2_0_8*x2_5 - D_x2_5_8*x2_0;
+    const float D_c2_8_0 = D_x2_0_0*x2_4 + D_x2_4_0*x2_0 - D_x2_1_0*x2_3 - D_x2_3_0*x2_1;
+    const float D_c2_8_1 = D_x2_0_1*x2_4 + D_x2_4_1*x2_0 - D_x2_1_1*x2_3 - D_x2_3_1*x2_1;
+    const float D_c2_8_2 = D_x2_0_2*x2_4 + D_x2_4_2*x2_0 - D_x2_1_2*x2_3 - D_x2_3_2*x2_1;
+    const float D_c2_8_3 = D_x2_0_3*x2_4 + D_x2_4_3*x2_0 - D_x2_1_3*x2_3 - D_x2_3_3*x2_1;
+    const float D_c2_8_4 = D_x2_0_4*x2_4 + D_x2_4_4*x2_0 - D_x2_1_4*x2_3 - D_x2_3_4*x2_1;
+    const float D_c2_8_5 = D_x2_0_5*x2_4 + D_x2_4_5*x2_0 - D_x2_1_5*x2_3 - D_x2_3_5*x2_1;
+    const float D_c2_8_6 = D_x2_0_6*x2_4 + D_x2_4_6*x2_0 - D_x2_1_6*x2_3 - D_x2_3_6*x2_1;
+    const float D_c2_8_7 = D_x2_0_7*x2_4 + D_x2_4_7*x2_0 - D_x2_1_7*x2_3 - D_x2_3_7*x2_1;
+    const float D_c2_8_8 = D_x2_0_8*x2_4 + D_x2_4_8*x2_0 - D_x2_1_8*x2_3 - D_x2_3_8*x2_1;
+    const float d2 = c2_0*x2_0 + c2_1*x2_1 + c2_2*x2_2;
+    const float zt47 = 0.5F/d2;
+    const float zt48 = 0.5F/(d2*d2);
+    const float zt49 = c2_0*zt48;
+    const float zt50 = c2_1*zt48;
+    const float zt51 = c2_2*zt48;
+    const float zt52 = c2_3*zt48;
+    const float zt53 = c2_4*zt48;
+    const float zt54 = c2_5*zt48;
+    const float zt55 = c2_6*zt48;
+    const float zt56 = c2_7*zt48;
+    const float zt57 = c2_8*zt48;
+    const float D_d2_0 = D_c2_0_0*x2_0 + D_c2_1_0*x2_1 + D_c2_2_0*x2_2 + D_x2_0_0*c2_0 + D_x2_1_0*c2_1 + D_x2_2_0*c2_2;
+    const float D_d2_1 = D_c2_0_1*x2_0 + D_c2_1_1*x2_1 + D_c2_2_1*x2_2 + D_x2_0_1*c2_0 + D_x2_1_1*c2_1 + D_x2_2_1*c2_2;
+    const float D_d2_2 = D_c2_0_2*x2_0 + D_c2_1_2*x2_1 + D_c2_2_2*x2_2 + D_x2_0_2*c2_0 + D_x2_1_2*c2_1 + D_x2_2_2*c2_2;
+    const float D_d2_3 = D_c2_0_3*x2_0 + D_c2_1_3*x2_1 + D_c2_2_3*x2_2 + D_x2_0_3*c2_0 + D_x2_1_3*c2_1 + D_x2_2_3*c2_2;
+    const float D_d2_4 = D_c2_0_4*x2_0 + D_c2_1_4*x2_1 + D_c2_2_4*x2_2 + D_x2_0_4*c2_0 + D_x2_1_4*c2_1 + D_x2_2_4*c2_2;
+    const float D_d2_5 = D_c2_0_5*x2_0 + D_c2_1_5*x2_1 + D_c2_2_5*x2_2 + D_x2_0_5*c2_0 + D_x2_1_5*c2_1 + D_x2_2_5*c2_2;
+    const float D_d2_6 = D_c2_0_6*x2_0 + D_c2_1_6*x2_1 + D_c2_2_6*x2_2 + D_x2_0_6*c2_0 + D_x2_1_6*c2_1 + D_x2_2_6*c2_2;
+    const float D_d2_7 = D_c2_0_7*x2_0 + D_c2_1_7*x2_1 + D_c2_2_7*x2_2 + D_x2_0_7*c2_0 + D_x2_1_7*c2_1 + D_x2_2_7*c2_2;
+    const float D_d2_8 = D_c2_0_8*x2_0 + D_c2_1_8*x2_1 + D_c2_2_8*x2_2 + D_x2_0_8*c2_0 + D_x2_1_8*c2_1 + D_x2_2_8*c2_2;
+    const float x3_0 = c2_0*zt47 + 0.5F*x2_0;
+    const float x3_1 = c2_1*zt47 + 0.5F*x2_1;
+    const float x3_2 = c2_2*zt47 + 0.5F*x2_2;
+    const float x3_3 = c2_3*zt47 + 0.5F*x2_3;
+    const float x3_4 = c2_4*zt47 + 0.5F*x2_4;
+    const float x3_5 = c2_5*zt47 + 0.5F*x2_5;
+    const float x3_6 = c2_6*zt47 + 0.5F*x2_6;
+    const float x3_7 = c2_7*zt47 + 0.5F*x2_7;
+    const float x3_8 = c2_8*zt47 + 0.5F*x2_8;
+    const float D_x3_0_0 = D_c2_0_0*zt47 + 0.5F*D_x2_0_0 - D_d2_0*zt49;
+    const float D_x3_0_1 = D_c2_0_1*zt47 + 0.5F*D_x2_0_1 - D_d2_1*zt49;
+    const float D_x3_0_2 = D_c2_0_2*zt47 + 0.5F*D_x2_0_2 - D_d2_2*zt49;
+    const float D_x3_0_3 = D_c2_0_3*zt47 + 0.5F*D_x2_0_3 - D_d2_3*zt49;
+    const float D_x3_0_4 = D_c2_0_4*zt47 + 0.5F*D_x2_0_4 - D_d2_4*zt49;
+    const float D_x3_0_5 = D_c2_0_5*zt47 + 0.5F*D_x2_0_5 - D_d2_5*zt49;
+    const float D_x3_0_6 = D_c2_0_6*zt47 + 0.5F*D_x2_0_6 - D_d2_6*zt49;
+    const float D_x3_0_7 = D_c2_0_7*zt47 + 0.5F*D_x2_0_7 - D_d2_7*zt49;
+    const float D_x3_0_8 = D_c2_0_8*zt47 + 0.5F*D_x2_0_8 - D_d2_8*zt49;
+    const float D_x3_1_0 = D_c2_1_0*zt47 + 0.5F*D_x2_1_0 - D_d2_0*zt50;
+    const float D_x3_1_1 = D_c2_1_1*zt47 + 0.5F*D_x2_1_1 - D_d2_1*zt50;
+    const float D_x3_1_2 = D_c2_1_2*zt47 + 0.5F*D_x2_1_2 - D_d2_2*zt50;
+    const float D_x3_1_3 = D_c2_1_3*zt47 + 0.5F*D_x2_1_3 - D_d2_3*zt50;
+    const float D_x3_1_4 = D_c2_1_4*zt47 + 0.5F*D_x2_1_4 - D_d2_4*zt50;
+    const float D_x3_1_5 = D_c2_1_5*zt47 + 0.5F*D_x2_1_5 - D_d2_5*zt50;
+    const float D_x3_1_6 = D_c2_1_6*zt47 + 0.5F*D_x2_1_6 - D_d2_6*zt50;
+    const float D_x3_1_7 = D_c2_1_7*zt47 + 0.5F*D_x2_1_7 - D_d2_7*zt50;
+    const float D_x3_1_8 = D_c2_1_8*zt47 + 0.5F*D_x2_1_8 - D_d2_8*zt50;
+    const float D_x3_2_0 = D_c2_2_0*zt47 + 0.5F*D_x2_2_0 - D_d2_0*zt51;
+    const float D_x3_2_1 = D_c2_2_1*zt47 + 0.5F*D_x2_2_1 - D_d2_1*zt51;
+    const float D_x3_2_2 = D_c2_2_2*zt47 + 0.5F*D_x2_2_2 - D_d2_2*zt51;
+    const float D_x3_2_3 = D_c2_2_3*zt47 + 0.5F*D_x2_2_3 - D_d2_3*zt51;
+    const float D_x3_2_4 = D_c2_2_4*zt47 + 0.5F*D_x2_2_4 - D_d2_4*zt51;
+    const float D_x3_2_5 = D_c2_2_5*zt47 + 0.5F*D_x2_2_5 - D_d2_5*zt51;
+    const float D_x3_2_6 = D_c2_2_6*zt47 + 0.5F*D_x2_2_6 - D_d2_6*zt51;
+    const float D_x3_2_7 = D_c2_2_7*zt47 + 0.5F*D_x2_2_7 - D_d2_7*zt51;
+    const float D_x3_2_8 = D_c2_2_8*zt47 + 0.5F*D_x2_2_8 - D_d2_8*zt51;
+    const float D_x3_3_0 = D_c2_3_0*zt47 + 0.5F*D_x2_3_0 - D_d2_0*zt52;
+    const float D_x3_3_1 = D_c2_3_1*zt47 + 0.5F*D_x2_3_1 - D_d2_1*zt52;
+    const float D_x3_3_2 = D_c2_3_2*zt47 + 0.5F*D_x2_3_2 - D_d2_2*zt52;
+    const float D_x3_3_3 = D_c2_3_3*zt47 + 0.5F*D_x2_3_3 - D_d2_3*zt52;
+    const float D_x3_3_4 = D_c2_3_4*zt47 + 0.5F*D_x2_3_4 - D_d2_4*zt52;
+    const float D_x3_3_5 = D_c2_3_5*zt47 + 0.5F*D_x2_3_5 - D_d2_5*zt52;
+    const float D_x3_3_6 = D_c2_3_6*zt47 + 0.5F*D_x2_3_6 - D_d2_6*zt52;
+    const float D_x3_3_7 = D_c2_3_7*zt47 + 0.5F*D_x2_3_7 - D_d2_7*zt52;
+    const float D_x3_3_8 = D_c2_3_8*zt47 + 0.5F*D_x2_3_8 - D_d2_8*zt52;
+    const float D_x3_4_0 = D_c2_4_0*zt47 + 0.5F*D_x2_4_0 - D_d2_0*zt53;
+    const float D_x3_4_1 = D_c2_4_1*zt47 + 0.5F*D_x2_4_1 - D_d2_1*zt53;
+    const float D_x3_4_2 = D_c2_4_2*zt47 + 0.5F*D_x2_4_2 - D_d2_2*zt53;
+    const float D_x3_4_3 = D_c2_4_3*zt47 + 0.5F*D_x2_4_3 - D_d2_3*zt53;
+    const float D_x3_4_4 = D_c2_4_4*zt47 + 0.5F*D_x2_4_4 - D_d2_4*zt53;
+    const float D_x3_4_5 = D_c2_4_5*zt47 + 0.5F*D_x2_4_5 - D_d2_5*zt53;
+    const float D_x3_4_6 = D_c2_4_6*zt47 + 0.5F*D_x2_4_6 - D_d2_6*zt53;
+    const float D_x3_4_7 = D_c2_4_7*zt47 + 0.5F*D_x2_4_7 - D_d2_7*zt53;
+    const float D_x3_4_8 = D_c2_4_8*zt47 + 0.5F*D_x2_4_8 - D_d2_8*zt53;
+    const float D_x3_5_0 = D_c2_5_0*zt47 + 0.5F*D_x2_5_0 - D_d2_0*zt54;
+    const float D_x3_5_1 = D_c2_5_1*zt47 + 0.5F*D_x2_5_1 - D_d2_1*zt54;
+    const float D_x3_5_2 = D_c2_5_2*zt47 + 0.5F*D_x2_5_2 - D_d2_2*zt54;
+    const float D_x3_5_3 = D_c2_5_3*zt47 + 0.5F*D_x2_5_3 - D_d2_3*zt54;
+    const float D_x3_5_4 = D_c2_5_4*zt47 + 0.5F*D_x2_5_4 - D_d2_4*zt54;
+    const float D_x3_5_5 = D_c2_5_5*zt47 + 0.5F*D_x2_5_5 - D_d2_5*zt54;
+    const float D_x3_5_6 = D_c2_5_6*zt47 + 0.5F*D_x2_5_6 - D_d2_6*zt54;
+    const float D_x3_5_7 = D_c2_5_7*zt47 + 0.5F*D_x2_5_7 - D_d2_7*zt54;
+    const float D_x3_5_8 = D_c2_5_8*zt47 + 0.5F*D_x2_5_8 - D_d2_8*zt54;
+    const float D_x3_6_0 = D_c2_6_0*zt47 + 0.5F*D_x2_6_0 - D_d2_0*zt55;
+    const float D_x3_6_1 = D_c2_6_1*zt47 + 0.5F*D_x2_6_1 - D_d2_1*zt55;
+    const float D_x3_6_2 = D_c2_6_2*zt47 + 0.5F*D_x2_6_2 - D_d2_2*zt55;
+    const float D_x3_6_3 = D_c2_6_3*zt47 + 0.5F*D_x2_6_3 - D_d2_3*zt55;
+    const float D_x3_6_4 = D_c2_6_4*zt47 + 0.5F*D_x2_6_4 - D_d2_4*zt55;
+    const float D_x3_6_5 = D_c2_6_5*zt47 + 0.5F*D_x2_6_5 - D_d2_5*zt55;
+    const float D_x3_6_6 = D_c2_6_6*zt47 + 0.5F*D_x2_6_6 - D_d2_6*zt55;
+    const float D_x3_6_7 = D_c2_6_7*zt47 + 0.5F*D_x2_6_7 - D_d2_7*zt55;
+    const float D_x3_6_8 = D_c2_6_8*zt47 + 0.5F*D_x2_6_8 - D_d2_8*zt55;
+    const float D_x3_7_0 = D_c2_7_0*zt47 + 0.5F*D_x2_7_0 - D_d2_0*zt56;
+    const float D_x3_7_1 = D_c2_7_1*zt47 + 0.5F*D_x2_7_1 - D_d2_1*zt56;
+    const float D_x3_7_2 = D_c2_7_2*zt47 + 0.5F*D_x2_7_2 - D_d2_2*zt56;
+    const float D_x3_7_3 = D_c2_7_3*zt47 + 0.5F*D_x2_7_3 - D_d2_3*zt56;
+    const float D_x3_7_4 = D_c2_7_4*zt47 + 0.5F*D_x2_7_4 - D_d2_4*zt56;
+    const float D_x3_7_5 = D_c2_7_5*zt47 + 0.5F*D_x2_7_5 - D_d2_5*zt56;
+    const float D_x3_7_6 = D_c2_7_6*zt47 + 0.5F*D_x2_7_6 - D_d2_6*zt56;
+    const float D_x3_7_7 = D_c2_7_7*zt47 + 0.5F*D_x2_7_7 - D_d2_7*zt56;
+    const float D_x3_7_8 = D_c2_7_8*zt47 + 0.5F*D_x2_7_8 - D_d2_8*zt56;
+    const float D_x3_8_0 = D_c2_8_0*zt47 + 0.5F*D_x2_8_0 - D_d2_0*zt57;
+    const float D_x3_8_1 = D_c2_8_1*zt47 + 0.5F*D_x2_8_1 - D_d2_1*zt57;
+    const float D_x3_8_2 = D_c2_8_2*zt47 + 0.5F*D_x2_8_2 - D_d2_2*zt57;
+    const float D_x3_8_3 = D_c2_8_3*zt47 + 0.5F*D_x2_8_3 - D_d2_3*zt57;
+    const float D_x3_8_4 = D_c2_8_4*zt47 + 0.5F*D_x2_8_4 - D_d2_4*zt57;
+    const float D_x3_8_5 = D_c2_8_5*zt47 + 0.5F*D_x2_8_5 - D_d2_5*zt57;
+    const float D_x3_8_6 = D_c2_8_6*zt47 + 0.5F*D_x2_8_6 - D_d2_6*zt57;
+    const float D_x3_8_7 = D_c2_8_7*zt47 + 0.5F*D_x2_8_7 - D_d2_7*zt57;
+    const float D_x3_8_8 = D_c2_8_8*zt47 + 0.5F*D_x2_8_8 - D_d2_8*zt57;
+    const float c3_0 = x3_4*x3_8 - x3_5*x3_7;
+    const float c3_1 = x3_5*x3_6 - x3_3*x3_8;
+    const float c3_2 = x3_3*x3_7 - x3_4*x3_6;
+    const float c3_3 = x3_2*x3_7 - x3_1*x3_8;
+    const float c3_4 = x3_0*x3_8 - x3_2*x3_6;
+    const float c3_5 = x3_1*x3_6 - x3_0*x3_7;
+    const float c3_6 = x3_1*x3_5 - x3_2*x3_4;
+    const float c3_7 = x3_2*x3_3 - x3_0*x3_5;
+    const float c3_8 = x3_0*x3_4 - x3_1*x3_3;
+    const float D_c3_0_0 = D_x3_4_0*x3_8 + D_x3_8_0*x3_4 - D_x3_5_0*x3_7 - D_x3_7_0*x3_5;
+    const float D_c3_0_1 = D_x3_4_1*x3_8 + D_x3_8_1*x3_4 - D_x3_5_1*x3_7 - D_x3_7_1*x3_5;
+    const float D_c3_0_2 = D_x3_4_2*x3_8 + D_x3_8_2*x3_4 - D_x3_5_2*x3_7 - D_x3_7_2*x3_5;
+    const float D_c3_0_3 = D_x3_4_3*x3_8 + D_x3_8_3*x3_4 - D_x3_5_3*x3_7 - D_x3_7_3*x3_5;
+    const float D_c3_0_4 = D_x3_4_4*x3_8 + D_x3_8_4*x3_4 - D_x3_5_4*x3_7 - D_x3_7_4*x3_5;
+    const float D_c3_0_5 = D_x3_4_5*x3_8 + D_x3_8_5*x3_4 - D_x3_5_5*x3_7 - D_x3_7_5*x3_5;
+    const float D_c3_0_6 = D_x3_4_6*x3_8 + D_x3_8_6*x3_4 - D_x3_5_6*x3_7 - D_x3_7_6*x3_5;
+    const float D_c3_0_7 = D_x3_4_7*x3_8 + D_x3_8_7*x3_4 - D_x3_5_7*x3_7 - D_x3_7_7*x3_5;
+    const float D_c3_0_8 = D_x3_4_8*x3_8 + D_x3_8_8*x3_4 - D_x3_5_8*x3_7 - D_x3_7_8*x3_5;
+    const float D_c3_1_0 = D_x3_5_0*x3_6 + D_x3_6_0*x3_5 - D_x3_3_0*x3_8 - D_x3_8_0*x3_3;
+    const float D_c3_1_1 = D_x3_5_1*x3_6 + D_x3_6_1*x3_5 - D_x3_3_1*x3_8 - D_x3_8_1*x3_3;
+    const float D_c3_1_2 = D_x3_5_2*x3_6 + D_x3_6_2*x3_5 - D_x3_3_2*x3_8 - D_x3_8_2*x3_3;
+    const float D_c3_1_3 = D_x3_5_3*x3_6 + D_x3_6_3*x3_5 - D_x3_3_3*x3_8 - D_x3_8_3*x3_3;
+    const float D_c3_1_4 = D_x3_5_4*x3_6 + D_x3_6_4*x3_5 - D_x3_3_4*x3_8 - D_x3_8_4*x3_3;
+    const float D_c3_1_5 = D_x3_5_5*x3_6 + D_x3_6_5*x3_5 - D_x3_3_5*x3_8 - D_x3_8_5*x3_3;
+    const float D_c3_1_6 = D_x3_5_6*x3_6 + D_x3_6_6*x3_5 - D_x3_3_6*x3_8 - D_x3_8_6*x3_3;
+    const float D_c3_1_7 = D_x3_5_7*x3_6 + D_x3_6_7*x3_5 - D_x3_3_7*x3_8 - D_x3_8_7*x3_3;
+    const float D_c3_1_8 = D_x3_5_8*x3_6 + D_x3_6_8*x3_5 - D_x3_3_8*x3_8 - D_x3_8_8*x3_3;
+    const float D_c3_2_0 = D_x3_3_0*x3_7 + D_x3_7_0*x3_3 - D_x3_4_0*x3_6 - D_x3_6_0*x3_4;
+    const float D_c3_2_1 = D_x3_3_1*x3_7 + D_x3_7_1*x3_3 - D_x3_4_1*x3_6 - D_x3_6_1*x3_4;
+    const float D_c3_2_2 = D_x3_3_2*x3_7 + D_x3_7_2*x3_3 - D_x3_4_2*x3_6 - D_x3_6_2*x3_4;
+    const float D_c3_2_3 = D_x3_3_3*x3_7 + D_x3_7_3*x3_3 - D_x3_4_3*x3_6 - D_x3_6_3*x3_4;
+    const float D_c3_2_4 = D_x3_3_4*x3_7 + D_x3_7_4*x3_3 - D_x3_4_4*x3_6 - D_x3_6_4*x3_4;
+    const float D_c3_2_5 = D_x3_3_5*x3_7 + D_x3_7_5*x3_3 - D_x3_4_5*x3_6 - D_x3_6_5*x3_4;
+    const float D_c3_2_6 = D_x3_3_6*x3_7 + D_x3_7_6*x3_3 - D_x3_4_6*x3_6 - D_x3_6_6*x3_4;
+    const float D_c3_2_7 = D_x3_3_7*x3_7 + D_x3_7_7*x3_3 - D_x3_4_7*x3_6 - D_x3_6_7*x3_4;
+    const float D_c3_2_8 = D_x3_3_8*x3_7 + D_x3_7_8*x3_3 - D_x3_4_8*x3_6 - D_x3_6_8*x3_4;
+    const float D_c3_3_0 = D_x3_2_0*x3_7 + D_x3_7_0*x3_2 - D_x3_1_0*x3_8 - D_x3_8_0*x3_1;
+    const float D_c3_3_1 = D_x3_2_1*x3_7 + D_x3_7_1*x3_2 - D_x3_1_1*x3_8 - D_x3_8_1*x3_1;
+    const float D_c3_3_2 = D_x3_2_2*x3_7 + D_x3_7_2*x3_2 - D_x3_1_2*x3_8 - D_x3_8_2*x3_1;
+    const float D_c3_3_3 = D_x3_2_3*x3_7 + D_x3_7_3*x3_2 - D_x3_1_3*x3_8 - D_x3_8_3*x3_1;
+    const float D_c3_3_4 = D_x3_2_4*x3_7 + D_x3_7_4*x3_2 - D_x3_1_4*x3_8 - D_x3_8_4*x3_1;
+    const float D_c3_3_5 = D_x3_2_5*x3_7 + D_x3_7_5*x3_2 - D_x3_1_5*x3_8 - D_x3_8_5*x3_1;
+    const float D_c3_3_6 = D_x3_2_6*x3_7 + D_x3_7_6*x3_2 - D_x3_1_6*x3_8 - D_x3_8_6*x3_1;
+    const float D_c3_3_7 = D_x3_2_7*x3_7 + D_x3_7_7*x3_2 - D_x3_1_7*x3_8 - D_x3_8_7*x3_1;
+    const float D_c3_3_8 = D_x3_2_8*x3_7 + D_x3_7_8*x3_2 - D_x3_1_8*x3_8 - D_x3_8_8*x3_1;
+    const float D_c3_4_0 = D_x3_0_0*x3_8 + D_x3_8_0*x3_0 - D_x3_2_0*x3_6 - D_x3_6_0*x3_2;
+    const float D_c3_4_1 = D_x3_0_1*x3_8 + D_x3_8_1*x3_0 - D_x3_2_1*x3_6 - D_x3_6_1*x3_2;
+    const float D_c3_4_2 = D_x3_0_2*x3_8 + D_x3_8_2*x3_0 - D_x3_2_2*x3_6 - D_x3_6_2*x3_2;
+    const float D_c3_4_3 = D_x3_0_3*x3_8 + D_x3_8_3*x3_0 - D_x3_2_3*x3_6 - D_x3_6_3*x3_2;
+    const float D_c3_4_4 = D_x3_0_4*x3_8 + D_x3_8_4*x3_0 - D_x3_2_4*x3_6 - D_x3_6_4*x3_2;
+    const float D_c3_4_5 = D_x3_0_5*x3_8 + D_x3_8_5*x3_0 - D_x3_2_5*x3_6 - D_x3_6_5*x3_2;
+    const float D_c3_4_6 = D_x3_0_6*x3_8 + D_x3_8_6*x3_0 - D_x3_2_6*x3_6 - D_x3_6_6*x3_2;
+    const float D_c3_4_7 = D_x3_0_7*x3_8 + D_x3_8_7*x3_0 - D_x3_2_7*x3_6 - D_x3_6_7*x3_2;
+    const float D_c3_4_8 = D_x3_0_8*x3_8 + D_x3_8_8*x3_0 - D_x3_2_8*x3_6 - D_x3_6_8*x3_2;
+    const float D_c3_5_0 = D_x3_1_0*x3_6 + D_x3_6_0*x3_1 - D_x3_0_0*x3_7 - D_x3_7_0*x3_0;
+    const float D_c3_5_1 = D_x3_1_1*x3_6 + D_x3_6_1*x3_1 - D_x3_0_1*x3_7 - D_x3_7_1*x3_0;
+    const float D_c3_5_2 = D_x3_1_2*x3_6 + D_x3_6_2*x3_1 - D_x3_0_2*x3_7 - D_x3_7_2*x3_0;
+    const float D_c3_5_3 = D_x3_1_3*x3_6 + D_x3_6_3*x3_1 - D_x3_0_3*x3_7 - D_x3_7_3*x3_0;
+    const float D_c3_5_4 = D_x3_1_4*x3_6 + D_x3_6_4*x3_1 - D_x3_0_4*x3_7 - D_x3_7_4*x3_0;
+    const float D_c3_5_5 = D_x3_1_5*x3_6 + D_x3_6_5*x3_1 - D_x3_0_5*x3_7 - D_x3_7_5*x3_0;
+    const float D_c3_5_6 = D_x3_1_6*x3_6 + D_x3_6_6*x3_1 - D_x3_0_6*x3_7 - D_x3_7_6*x3_0;
+    const float D_c3_5_7 = D_x3_1_7*x3_6 + D_x3_6_7*x3_1 - D_x3_0_7*x3_7 - D_x3_7_7*x3_0;
+    const float D_c3_5_8 = D_x3_1_8*x3_6 + D_x3_6_8*x3_1 - D_x3_0_8*x3_7 - D_x3_7_8*x3_0;
+    const float D_c3_6_0 = D_x3_1_0*x3_5 + D_x3_5_0*x3_1 - D_x3_2_0*x3_4 - D_x3_4_0*x3_2;
+    const float D_c3_6_1 = D_x3_1_1*x3_5 + D_x3_5_1*x3_1 - D_x3_2_1*x3_4 - D_x3_4_1*x3_2;
+    const float D_c3_6_2 = D_x3_1_2*x3_5 + D_x3_5_2*x3_1 - D_x3_2_2*x3_4 - D_x3_4_2*x3_2;
+    const float D_c3_6_3 = D_x3_1_3*x3_5 + D_x3_5_3*x3_1 - D_x3_2_3*x3_4 - D_x3_4_3*x3_2;
+    const float D_c3_6_4 = D_x3_1_4*x3_5 + D_x3_5_4*x3_1 - D_x3_2_4*x3_4 - D_x3_4_4*x3_2;
+    const float D_c3_6_5 = D_x3_1_5*x3_5 + D_x3_5_5*x3_1 - D_x3_2_5*x3_4 - D_x3_4_5*x3_2;
+    const float D_c3_6_6 = D_x3_1_6*x3_5 + D_x3_5_6*x3_1 - D_x3_2_6*x3_4 - D_x3_4_6*x3_2;
+    const float D_c3_6_7 = D_x3_1_7*x3_5 + D_x3_5_7*x3_1 - D_x3_2_7*x3_4 - D_x3_4_7*x3_2;
+    const float D_c3_6_8 = D_x3_1_8*x3_5 + D_x3_5_8*x3_1 - D_x3_2_8*x3_4 - D_x3_4_8*x3_2;
+    const float D_c3_7_0 = D_x3_2_0*x3_3 + D_x3_3_0*x3_2 - D_x3_0_0*x3_5 - D_x3_5_0*x3_0;
+    const float D_c3_7_1 = D_x3_2_1*x3_3 + D_x3_3_1*x3_2 - D_x3_0_1*x3_5 - D_x3_5_1*x3_0;
+    const float D_c3_7_2 = D_x3_2_2*x3_3 + D_x3_3_2*x3_2 - D_x3_0_2*x3_5 - D_x3_5_2*x3_0;
+    const float D_c3_7_3 = D_x3_2_3*x3_3 + D_x3_3_3*x3_2 - D_x3_0_3*x3_5 - D_x3_5_3*x3_0;
+    const float D_c3_7_4 = D_x3_2_4*x3_3 + D_x3_3_4*x3_2 - D_x3_0_4*x3_5 - D_x3_5_4*x3_0;
+    const float D_c3_7_5 = D_x3_2_5*x3_3 + D_x3_3_5*x3_2 - D_x3_0_5*x3_5 - D_x3_5_5*x3_0;
+    const float D_c3_7_6 = D_x3_2_6*x3_3 + D_x3_3_6*x3_2 - D_x3_0_6*x3_5 - D_x3_5_6*x3_0;
+    const float D_c3_7_7 = D_x3_2_7*x3_3 + D_x3_3_7*x3_2 - D_x3_0_7*x3_5 - D_x3_5_7*x3_0;
+    const float D_c3_7_8 = D_x3_2_8*x3_3 + D_x3_3_8*x3_2 - D_x3_0_8*x3_5 - D_x3_5_8*x3_0;
+    const float D_c3_8_0 = D_x3_0_0*x3_4 + D_x3_4_0*x3_0 - D_x3_1_0*x3_3 - D_x3_3_0*x3_1;
+    const float D_c3_8_1 = D_x3_0_1*x3_4 + D_x3_4_1*x3_0 - D_x3_1_1*x3_3 - D_x3_3_1*x3_1;
+    const float D_c3_8_2 = D_x3_0_2*x3_4 + D_x3_4_2*x3_0 - D_x3_1_2*x3_3 - D_x3_3_2*x3_1;
+    const float D_c3_8_3 = D_x3_0_3*x3_4 + D_x3_4_3*x3_0 - D_x3_1_3*x3_3 - D_x3_3_3*x3_1;
+    const float D_c3_8_4 = D_x3_0_4*x3_4 + D_x3_4_4*x3_0 - D_x3_1_4*x3_3 - D_x3_3_4*x3_1;
+    const float D_c3_8_5 = D_x3_0_5*x3_4 + D_x3_4_5*x3_0 - D_x3_1_5*x3_3 - D_x3_3_5*x3_1;
+    const float D_c3_8_6 = D_x3_0_6*x3_4 + D_x3_4_6*x3_0 - D_x3_1_6*x3_3 - D_x3_3_6*x3_1;
+    const float D_c3_8_7 = D_x3_0_7*x3_4 + D_x3_4_7*x3_0 - D_x3_1_7*x3_3 - D_x3_3_7*x3_1;
+    const float D_c3_8_8 = D_x3_0_8*x3_4 + D_x3_4_8*x3_0 - D_x3_1_8*x3_3 - D_x3_3_8*x3_1;
+    const float d3 = c3_0*x3_0 + c3_1*x3_1 + c3_2*x3_2;
+    const float zt58 = 0.5F/d3;
+    const float zt59 = 0.5F/(d3*d3);
+    const float zt60 = c3_0*zt59;
+    const float zt61 = c3_1*zt59;
+    const float zt62 = c3_2*zt59;
+    const float zt63 = c3_3*zt59;
+    const float zt64 = c3_4*zt59;
+    const float zt65 = c3_5*zt59;
+    const float zt66 = c3_6*zt59;
+    const float zt67 = c3_7*zt59;
+    const float zt68 = c3_8*zt59;
+    const float D_d3_0 = D_c3_0_0*x3_0 + D_c3_1_0*x3_1 + D_c3_2_0*x3_2 + D_x3_0_0*c3_0 + D_x3_1_0*c3_1 + D_x3_2_0*c3_2;
+    const float D_d3_1 = D_c3_0_1*x3_0 + D_c3_1_1*x3_1 + D_c3_2_1*x3_2 + D_x3_0_1*c3_0 + D_x3_1_1*c3_1 + D_x3_2_1*c3_2;
+    const float D_d3_2 = D_c3_0_2*x3_0 + D_c3_1_2*x3_1 + D_c3_2_2*x3_2 + D_x3_0_2*c3_0 + D_x3_1_2*c3_1 + D_x3_2_2*c3_2;
+    const float D_d3_3 = D_c3_0_3*x3_0 + D_c3_1_3*x3_1 + D_c3_2_3*x3_2 + D_x3_0_3*c3_0 + D_x3_1_3*c3_1 + D_x3_2_3*c3_2;
+    const float D_d3_4 = D_c3_0_4*x3_0 + D_c3_1_4*x3_1 + D_c3_2_4*x3_2 + D_x3_0_4*c3_0 + D_x3_1_4*c3_1 + D_x3_2_4*c3_2;
+    const float D_d3_5 = D_c3_0_5*x3_0 + D_c3_1_5*x3_1 + D_c3_2_5*x3_2 + D_x3_0_5*c3_0 + D_x3_1_5*c3_1 + D_x3_2_5*c3_2;
+    const float D_d3_6 = D_c3_0_6*x3_0 + D_c3_1_6*x3_1 + D_c3_2_6*x3_2 + D_x3_0_6*c3_0 + D_x3_1_6*c3_1 + D_x3_2_6*c3_2;
+    const float D_d3_7 = D_c3_0_7*x3_0 + D_c3_1_7*x3_1 + D_c3_2_7*x3_2 + D_x3_0_7*c3_0 + D_x3_1_7*c3_1 + D_x3_2_7*c3_2;
+    const float D_d3_8 = D_c3_0_8*x3_0 + D_c3_1_8*x3_1 + D_c3_2_8*x3_2 + D_x3_0_8*c3_0 + D_x3_1_8*c3_1 + D_x3_2_8*c3_2;
+    const float x4_0 = c3_0*zt58 + 0.5F*x3_0;
+    const float x4_1 = c3_1*zt58 + 0.5F*x3_1;
+    const float x4_2 = c3_2*zt58 + 0.5F*x3_2;
+    const float x4_3 = c3_3*zt58 + 0.5F*x3_3;
+    const float x4_4 = c3_4*zt58 + 0.5F*x3_4;
+    const float x4_5 = c3_5*zt58 + 0.5F*x3_5;
+    const float x4_6 = c3_6*zt58 + 0.5F*x3_6;
+    const float x4_7 = c3_7*zt58 + 0.5F*x3_7;
+    const float x4_8 = c3_8*zt58 + 0.5F*x3_8;
+    const float D_x4_0_0 = D_c3_0_0*zt58 + 0.5F*D_x3_0_0 - D_d3_0*zt60;
+    const float D_x4_0_1 = D_c3_0_1*zt58 + 0.5F*D_x3_0_1 - D_d3_1*zt60;
+    const float D_x4_0_2 = D_c3_0_2*zt58 + 0.5F*D_x3_0_2 - D_d3_2*zt60;
+    const float D_x4_0_3 = D_c3_0_3*zt58 + 0.5F*D_x3_0_3 - D_d3_3*zt60;
+    const float D_x4_0_4 = D_c3_0_4*zt58 + 0.5F*D_x3_0_4 - D_d3_4*zt60;
+    const float D_x4_0_5 = D_c3_0_5*zt58 + 0.5F*D_x3_0_5 - D_d3_5*zt60;
+    const float D_x4_0_6 = D_c3_0_6*zt58 + 0.5F*D_x3_0_6 - D_d3_6*zt60;
+    const float D_x4_0_7 = D_c3_0_7*zt58 + 0.5F*D_x3_0_7 - D_d3_7*zt60;
+    const float D_x4_0_8 = D_c3_0_8*zt58 + 0.5F*D_x3_0_8 - D_d3_8*zt60;
+    const float D_x4_1_0 = D_c3_1_0*zt58 + 0.5F*D_x3_1_0 - D_d3_0*zt61;
+    const float D_x4_1_1 = D_c3_1_1*zt58 + 0.5F*D_x3_1_1 - D_d3_1*zt61;
+    const float D_x4_1_2 = D_c3_1_2*zt58 + 0.5F*D_x3_1_2 - D_d3_2*zt61;
+    const float D_x4_1_3 = D_c3_1_3*zt58 + 0.5F*D_x3_1_3 - D_d3_3*zt61;
+    const float D_x4_1_4 = D_c3_1_4*zt58 + 0.5F*D_x3_1_4 - D_d3_4*zt61;
+    const float D_x4_1_5 = D_c3_1_5*zt58 + 0.5F*D_x3_1_5 - D_d3_5*zt61;
+    const float D_x4_1_6 = D_c3_1_6*zt58 + 0.5F*D_x3_1_6 - D_d3_6*zt61;
+    const float D_x4_1_7 = D_c3_1_7*zt58 + 0.5F*D_x3_1_7 - D_d3_7*zt61;
+    const float D_x4_1_8 = D_c3_1_8*zt58 + 0.5F*D_x3_1_8 - D_d3_8*zt61;
+    const float D_x4_2_0 = D_c3_2_0*zt58 + 0.5F*D_x3_2_0 - D_d3_0*zt62;
+    const float D_x4_2_1 = D_c3_2_1*zt58 + 0.5F*D_x3_2_1 - D_d3_1*zt62;
+    const float D_x4_2_2 = D_c3_2_2*zt58 + 0.5F*D_x3_2_2 - D_d3_2*zt62;
+    const float D_x4_2_3 = D_c3_2_3*zt58 + 0.5F*D_x3_2_3 - D_d3_3*zt62;
+    const float D_x4_2_4 = D_c3_2_4*zt58 + 0.5F*D_x3_2_4 - D_d3_4*zt62;
+    const float D_x4_2_5 = D_c3_2_5*zt58 + 0.5F*D_x3_2_5 - D_d3_5*zt62;
+    const float D_x4_2_6 = D_c3_2_6*zt58 + 0.5F*D_x3_2_6 - D_d3_6*zt62;
+    const float D_x4_2_7 = D_c3_2_7*zt58 + 0.5F*D_x3_2_7 - D_d3_7*zt62;
+    const float D_x4_2_8 = D_c3_2_8*zt58 + 0.5F*D_x3_2_8 - D_d3_8*zt62;
+    const float D_x4_3_0 = D_c3_3_0*zt58 + 0.5F*D_x3_3_0 - D_d3_0*zt63;
+    const float D_x4_3_1 = D_c3_3_1*zt58 + 0.5F*D_x3_3_1 - D_d3_1*zt63;
+    const float D_x4_3_2 = D_c3_3_2*zt58 + 0.5F*D_x3_3_2 - D_d3_2*zt63;
+    const float D_x4_3_3 = D_c3_3_3*zt58 + 0.5F*D_x3_3_3 - D_d3_3*zt63;
+    const float D_x4_3_4 = D_c3_3_4*zt58 + 0.5F*D_x3_3_4 - D_d3_4*zt63;
+    const float D_x4_3_5 = D_c3_3_5*zt58 + 0.5F*D_x3_3_5 - D_d3_5*zt63;
+    const float D_x4_3_6 = D_c3_3_6*zt58 + 0.5F*D_x3_3_6 - D_d3_6*zt63;
+    const float D_x4_3_7 = D_c3_3_7*zt58 + 0.5F*D_x3_3_7 - D_d3_7*zt63;
+    const float D_x4_3_8 = D_c3_3_8*zt58 + 0.5F*D_x3_3_8 - D_d3_8*zt63;
+    const float D_x4_4_0 = D_c3_4_0*zt58 + 0.5F*D_x3_4_0 - D_d3_0*zt64;
+    const float D_x4_4_1 = D_c3_4_1*zt58 + 0.5F*D_x3_4_1 - D_d3_1*zt64;
+    const float D_x4_4_2 = D_c3_4_2*zt58 + 0.5F*D_x3_4_2 - D_d3_2*zt64;
+    const float D_x4_4_3 = D_c3_4_3*zt58 + 0.5F*D_x3_4_3 - D_d3_3*zt64;
+    const float D_x4_4_4 = D_c3_4_4*zt58 + 0.5F*D_x3_4_4 - D_d3_4*zt64;
+    const float D_x4_4_5 = D_c3_4_5*zt58 + 0.5F*D_x3_4_5 - D_d3_5*zt64;
+    const float D_x4_4_6 = D_c3_4_6*zt58 + 0.5F*D_x3_4_6 - D_d3_6*zt64;
+    const float D_x4_4_7 = D_c3_4_7*zt58 + 0.5F*D_x3_4_7 - D_d3_7*zt64;
+    const float D_x4_4_8 = D_c3_4_8*zt58 + 0.5F*D_x3_4_8 - D_d3_8*zt64;
+    const float D_x4_5_0 = D_c3_5_0*zt58 + 0.5F*D_x3_5_0 - D_d3_0*zt65;
+    const float D_x4_5_1 = D_c3_5_1*zt58 + 0.5F*D_x3_5_1 - D_d3_1*zt65;
+    const float D_x4_5_2 = D_c3_5_2*zt58 + 0.5F*D_x3_5_2 - D_d3_2*zt65;
+    const float D_x4_5_3 = D_c3_5_3*zt58 + 0.5F*D_x3_5_3 - D_d3_3*zt65;
+    const float D_x4_5_4 = D_c3_5_4*zt58 + 0.5F*D_x3_5_4 - D_d3_4*zt65;
+    const float D_x4_5_5 = D_c3_5_5*zt58 + 0.5F*D_x3_5_5 - D_d3_5*zt65;
+    const float D_x4_5_6 = D_c3_5_6*zt58 + 0.5F*D_x3_5_6 - D_d3_6*zt65;
+    const float D_x4_5_7 = D_c3_5_7*zt58 + 0.5F*D_x3_5_7 - D_d3_7*zt65;
+    const float D_x4_5_8 = D_c3_5_8*zt58 + 0.5F*D_x3_5_8 - D_d3_8*zt65;
+    const float D_x4_6_0 = D_c3_6_0*zt58 + 0.5F*D_x3_6_0 - D_d3_0*zt66;
+    const float D_x4_6_1 = D_c3_6_1*zt58 + 0.5F*D_x3_6_1 - D_d3_1*zt66;
+    const float D_x4_6_2 = D_c3_6_2*zt58 + 0.5F*D_x3_6_2 - D_d3_2*zt66;
+    const float D_x4_6_3 = D_c3_6_3*zt58 + 0.5F*D_x3_6_3 - D_d3_3*zt66;
+    const float D_x4_6_4 = D_c3_6_4*zt58 + 0.5F*D_x3_6_4 - D_d3_4*zt66;
+    const float D_x4_6_5 = D_c3_6_5*zt58 + 0.5F*D_x3_6_5 - D_d3_5*zt66;
+    const float D_x4_6_6 = D_c3_6_6*zt58 + 0.5F*D_x3_6_6 - D_d3_6*zt66;
+    const float D_x4_6_7 = D_c3_6_7*zt58 + 0.5F*D_x3_6_7 - D_d3_7*zt66;
+    const float D_x4_6_8 = D_c3_6_8*zt58 + 0.5F*D_x3_6_8 - D_d3_8*zt66;
+    const float D_x4_7_0 = D_c3_7_0*zt58 + 0.5F*D_x3_7_0 - D_d3_0*zt67;
+    const float D_x4_7_1 = D_c3_7_1*zt58 + 0.5F*D_x3_7_1 - D_d3_1*zt67;
+    const float D_x4_7_2 = D_c3_7_2*zt58 + 0.5F*D_x3_7_2 - D_d3_2*zt67;
+    const float D_x4_7_3 = D_c3_7_3*zt58 + 0.5F*D_x3_7_3 - D_d3_3*zt67;
+    const float D_x4_7_4 = D_c3_7_4*zt58 + 0.5F*D_x3_7_4 - D_d3_4*zt67;
+    const float D_x4_7_5 = D_c3_7_5*zt58 + 0.5F*D_x3_7_5 - D_d3_5*zt67;
+    const float D_x4_7_6 = D_c3_7_6*zt58 + 0.5F*D_x3_7_6 - D_d3_6*zt67;
+    const float D_x4_7_7 = D_c3_7_7*zt58 + 0.5F*D_x3_7_7 - D_d3_7*zt67;
+    const float D_x4_7_8 = D_c3_7_8*zt58 + 0.5F*D_x3_7_8 - D_d3_8*zt67;
+    const float D_x4_8_0 = D_c3_8_0*zt58 + 0.5F*D_x3_8_0 - D_d3_0*zt68;
+    const float D_x4_8_1 = D_c3_8_1*zt58 + 0.5F*D_x3_8_1 - D_d3_1*zt68;
+    const float D_x4_8_2 = D_c3_8_2*zt58 + 0.5F*D_x3_8_2 - D_d3_2*zt68;
+    const float D_x4_8_3 = D_c3_8_3*zt58 + 0.5F*D_x3_8_3 - D_d3_3*zt68;
+    const float D_x4_8_4 = D_c3_8_4*zt58 + 0.5F*D_x3_8_4 - D_d3_4*zt68;
+    const float D_x4_8_5 = D_c3_8_5*zt58 + 0.5F*D_x3_8_5 - D_d3_5*zt68;
+    const float D_x4_8_6 = D_c3_8_6*zt58 + 0.5F*D_x3_8_6 - D_d3_6*zt68;
+    const float D_x4_8_7 = D_c3_8_7*zt58 + 0.5F*D_x3_8_7 - D_d3_7*zt68;
+    const float D_x4_8_8 = D_c3_8_8*zt58 + 0.5F*D_x3_8_8 - D_d3_8*zt68;
+    const float c4_0 = x4_4*x4_8 - x4_5*x4_7;
+    const float c4_1 = x4_5*x4_6 - x4_3*x4_8;
+    const float c4_2 = x4_3*x4_7 - x4_4*x4_6;
+    const float c4_3 = x4_2*x4_7 - x4_1*x4_8;
+    const float c4_4 = x4_0*x4_8 - x4_2*x4_6;
+    const float c4_5 = x4_1*x4_6 - x4_0*x4_7;
+    const float c4_6 = x4_1*x4_5 - x4_2*x4_4;
+    const float c4_7 = x4_2*x4_3 - x4_0*x4_5;
+    const float c4_8 = x4_0*x4_4 - x4_1*x4_3;
+    const float D_c4_0_0 = D_x4_4_0*x4_8 + D_x4_8_0*x4_4 - D_x4_5_0*x4_7 - D_x4_7_0*x4_5;
+    const float D_c4_0_1 = D_x4_4_1*x4_8 + D_x4_8_1*x4_4 - D_x4_5_1*x4_7 - D_x4_7_1*x4_5;
+    const float D_c4_0_2 = D_x4_4_2*x4_8 + D_x4_8_2*x4_4 - D_x4_5_2*x4_7 - D_x4_7_2*x4_5;
+    const float D_c4_0_3 = D_x4_4_3*x4_8 + D_x4_8_3*x4_4 - D_x4_5_3*x4_7 - D_x4_7_3*x4_5;
+    const float D_c4_0_4 = D_x4_4_4*x4_8 + D_x4_8_4*x4_4 - D_x4_5_4*x4_7 - D_x4_7_4*x4_5;
+    const float D_c4_0_5 = D_x4_4_5*x4_8 + D_x4_8_5*x4_4 - D_x4_5_5*x4_7 - D_x4_7_5*x4_5;
+    const float D_c4_0_6 = D_x4_4_6*x4_8 + D_x4_8_6*x4_4 - D_x4_5_6*x4_7 - D_x4_7_6*x4_5;
+    const float D_c4_0_7 = D_x4_4_7*x4_8 + D_x4_8_7*x4_4 - D_x4_5_7*x4_7 - D_x4_7_7*x4_5;
+    const float D_c4_0_8 = D_x4_4_8*x4_8 + D_x4_8_8*x4_4 - D_x4_5_8*x4_7 - D_x4_7_8*x4_5;
+    const float D_c4_1_0 = D_x4_5_0*x4_6 + D_x4_6_0*x4_5 - D_x4_3_0*x4_8 - D_x4_8_0*x4_3;
+    const float D_c4_1_1 = D_x4_5_1*x4_6 + D_x4_6_1*x4_5 - D_x4_3_1*x4_8 - D_x4_8_1*x4_3;
+    const float D_c4_1_2 = D_x4_5_2*x4_6 + D_x4_6_2*x4_5 - D_x4_3_2*x4_8 - D_x4_8_2*x4_3;
+    const float D_c4_1_3 = D_x4_5_3*x4_6 + D_x4_6_3*x4_5 - D_x4_3_3*x4_8 - D_x4_8_3*x4_3;
+    const float D_c4_1_4 = D_x4_5_4*x4_6 + D_x4_6_4*x4_5 - D_x4_3_4*x4_8 - D_x4_8_4*x4_3;
+    const float D_c4_1_5 = D_x4_5_5*x4_6 + D_x4_6_5*x4_5 - D_x4_3_5*x4_8 - D_x4_8_5*x4_3;
+    const float D_c4_1_6 = D_x4_5_6*x4_6 + D_x4_6_6*x4_5 - D_x4_3_6*x4_8 - D_x4_8_6*x4_3;
+    const float D_c4_1_7 = D_x4_5_7*x4_6 + D_x4_6_7*x4_5 - D_x4_3_7*x4_8 - D_x4_8_7*x4_3;
+    const float D_c4_1_8 = D_x4_5_8*x4_6 + D_x4_6_8*x4_5 - D_x4_3_8*x4_8 - D_x4_8_8*x4_3;
+    const float D_c4_2_0 = D_x4_3_0*x4_7 + D_x4_7_0*x4_3 - D_x4_4_0*x4_6 - D_x4_6_0*x4_4;
+    const float D_c4_2_1 = D_x4_3_1*x4_7 + D_x4_7_1*x4_3 - D_x4_4_1*x4_6 - D_x4_6_1*x4_4;
+    const float D_c4_2_2 = D_x4_3_2*x4_7 + D_x4_7_2*x4_3 - D_x4_4_2*x4_6 - D_x4_6_2*x4_4;
+    const float D_c4_2_3 = D_x4_3_3*x4_7 + D_x4_7_3*x4_3 - D_x4_4_3*x4_6 - D_x4_6_3*x4_4;
+    const float D_c4_2_4 = D_x4_3_4*x4_7 + D_x4_7_4*x4_3 - D_x4_4_4*x4_6 - D_x4_6_4*x4_4;
+    const float D_c4_2_5 = D_x4_3_5*x4_7 + D_x4_7_5*x4_3 - D_x4_4_5*x4_6 - D_x4_6_5*x4_4;
+    const float D_c4_2_6 = D_x4_3_6*x4_7 + D_x4_7_6*x4_3 - D_x4_4_6*x4_6 - D_x4_6_6*x4_4;
+    const float D_c4_2_7 = D_x4_3_7*x4_7 + D_x4_7_7*x4_3 - D_x4_4_7*x4_6 - D_x4_6_7*x4_4;
+    const float D_c4_2_8 = D_x4_3_8*x4_7 + D_x4_7_8*x4_3 - D_x4_4_8*x4_6 - D_x4_6_8*x4_4;
+    const float D_c4_3_0 = D_x4_2_0*x4_7 + D_x4_7_0*x4_2 - D_x4_1_0*x4_8 - D_x4_8_0*x4_1;
+    const float D_c4_3_1 = D_x4_2_1*x4_7 + D_x4_7_1*x4_2 - D_x4_1_1*x4_8 - D_x4_8_1*x4_1;
+    const float D_c4_3_2 = D_x4_2_2*x4_7 + D_x4_7_2*x4_2 - D_x4_1_2*x4_8 - D_x4_8_2*x4_1;
+    const float D_c4_3_3 = D_x4_2_3*x4_7 + D_x4_7_3*x4_2 - D_x4_1_3*x4_8 - D_x4_8_3*x4_1;
+    const float D_c4_3_4 = D_x4_2_4*x4_7 + D_x4_7_4*x4_2 - D_x4_1_4*x4_8 - D_x4_8_4*x4_1;
+    const float D_c4_3_5 = D_x4_2_5*x4_7 + D_x4_7_5*x4_2 - D_x4_1_5*x4_8 - D_x4_8_5*x4_1;
+    const float D_c4_3_6 = D_x4_2_6*x4_7 + D_x4_7_6*x4_2 - D_x4_1_6*x4_8 - D_x4_8_6*x4_1;
+    const float D_c4_3_7 = D_x4_2_7*x4_7 + D_x4_7_7*x4_2 - D_x4_1_7*x4_8 - D_x4_8_7*x4_1;
+    const float D_c4_3_8 = D_x4_2_8*x4_7 + D_x4_7_8*x4_2 - D_x4_1_8*x4_8 - D_x4_8_8*x4_1;
+    const float D_c4_4_0 = D_x4_0_0*x4_8 + D_x4_8_0*x4_0 - D_x4_2_0*x4_6 - D_x4_6_0*x4_2;
+    const float D_c4_4_1 = D_x4_0_1*x4_8 + D_x4_8_1*x4_0 - D_x4_2_1*x4_6 - D_x4_6_1*x4_2;
+    const float D_c4_4_2 = D_x4_0_2*x4_8 + D_x4_8_2*x4_0 - D_x4_2_2*x4_6 - D_x4_6_2*x4_2;
+    const float D_c4_4_3 = D_x4_0_3*x4_8 + D_x4_8_3*x4_0 - D_x4_2_3*x4_6 - D_x4_6_3*x4_2;
+    const float D_c4_4_4 = D_x4_0_4*x4_8 + D_x4_8_4*x4_0 - D_x4_2_4*x4_6 - D_x4_6_4*x4_2;
+    const float D_c4_4_5 = D_x4_0_5*x4_8 + D_x4_8_5*x4_0 - D_x4_2_5*x4_6 - D_x4_6_5*x4_2;
+    const float D_c4_4_6 = D_x4_0_6*x4_8 + D_x4_8_6*x4_0 - D_x4_2_6*x4_6 - D_x4_6_6*x4_2;
+    const float D_c4_4_7 = D_x4_0_7*x4_8 + D_x4_8_7*x4_0 - D_x4_2_7*x4_6 - D_x4_6_7*x4_2;
+    const float D_c4_4_8 = D_x4_0_8*x4_8 + D_x4_8_8*x4_0 - D_x4_2_8*x4_6 - D_x4_6_8*x4_2;
+    const float D_c4_5_0 = D_x4_1_0*x4_6 + D_x4_6_0*x4_1 - D_x4_0_0*x4_7 - D_x4_7_0*x4_0;
+    const float D_c4_5_1 = D_x4_1_1*x4_6 + D_x4_6_1*x4_1 - D_x4_0_1*x4_7 - D_x4_7_1*x4_0;
+    const float D_c4_5_2 = D_x4_1_2*x4_6 + D_x4_6_2*x4_1 - D_x4_0_2*x4_7 - D_x4_7_2*x4_0;
+    const float D_c4_5_3 = D_x4_1_3*x4_6 + D_x4_6_3*x4_1 - D_x4_0_3*x4_7 - D_x4_7_3*x4_0;
+    const float D_c4_5_4 = D_x4_1_4*x4_6 + D_x4_6_4*x4_1 - D_x4_0_4*x4_7 - D_x4_7_4*x4_0;
+    const float D_c4_5_5 = D_x4_1_5*x4_6 + D_x4_6_5*x4_1 - D_x4_0_5*x4_7 - D_x4_7_5*x4_0;
+    const float D_c4_5_6 = D_x4_1_6*x4_6 + D_x4_6_6*x4_1 - D_x4_0_6*x4_7 - D_x4_7_6*x4_0;
+    const float D_c4_5_7 = D_x4_1_7*x4_6 + D_x4_6_7*x4_1 - D_x4_0_7*x4_7 - D_x4_7_7*x4_0;
+    const float D_c4_5_8 = D_x4_1_8*x4_6 + D_x4_6_8*x4_1 - D_x4_0_8*x4_7 - D_x4_7_8*x4_0;
+    const float D_c4_6_0 = D_x4_1_0*x4_5 + D_x4_5_0*x4_1 - D_x4_2_0*x4_4 - D_x4_4_0*x4_2;
+    const float D_c4_6_1 = D_x4_1_1*x4_5 + D_x4_5_1*x4_1 - D_x4_2_1*x4_4 - D_x4_4_1*x4_2;
+    const float D_c4_6_2 = D_x4_1_2*x4_5 + D_x4_5_2*x4_1 - D_x4_2_2*x4_4 - D_x4_4_2*x4_2;
+    const float D_c4_6_3 = D_x4_1_3*x4_5 + D_x4_5_3*x4_1 - D_x4_2_3*x4_4 - D_x4_4_3*x4_2;
+    const float D_c4_6_4 = D_x4_1_4*x4_5 + D_x4_5_4*x4_1 - D_x4_2_4*x4_4 - D_x4_4_4*x4_2;
+    const float D_c4_6_5 = D_x4_1_5*x4_5 + D_x4_5_5*x4_1 - D_x4_2_5*x4_4 - D_x4_4_5*x4_2;
+    const float D_c4_6_6 = D_x4_1_6*x4_5 + D_x4_5_6*x4_1 - D_x4_2_6*x4_4 - D_x4_4_6*x4_2;
+    const float D_c4_6_7 = D_x4_1_7*x4_5 + D_x4_5_7*x4_1 - D_x4_2_7*x4_4 - D_x4_4_7*x4_2;
+    const float D_c4_6_8 = D_x4_1_8*x4_5 + D_x4_5_8*x4_1 - D_x4_2_8*x4_4 - D_x4_4_8*x4_2;
+    const float D_c4_7_0 = D_x4_2_0*x4_3 + D_x4_3_0*x4_2 - D_x4_0_0*x4_5 - D_x4_5_0*x4_0;
+    const float D_c4_7_1 = D_x4_2_1*x4_3 + D_x4_3_1*x4_2 - D_x4_0_1*x4_5 - D_x4_5_1*x4_0;
+    const float D_c4_7_2 = D_x4_2_2*x4_3 + D_x4_3_2*x4_2 - D_x4_0_2*x4_5 - D_x4_5_2*x4_0;
+    const float D_c4_7_3 = D_x4_2_3*x4_3 + D_x4_3_3*x4_2 - D_x4_0_3*x4_5 - D_x4_5_3*x4_0;
+    const float D_c4_7_4 = D_x4_2_4*x4_3 + D_x4_3_4*x4_2 - D_x4_0_4*x4_5 - D_x4_5_4*x4_0;
+    const float D_c4_7_5 = D_x4_2_5*x4_3 + D_x4_3_5*x4_2 - D_x4_0_5*x4_5 - D_x4_5_5*x4_0;
+    const float D_c4_7_6 = D_x4_2_6*x4_3 + D_x4_3_6*x4_2 - D_x4_0_6*x4_5 - D_x4_5_6*x4_0;
+    const float D_c4_7_7 = D_x4_2_7*x4_3 + D_x4_3_7*x4_2 - D_x4_0_7*x4_5 - D_x4_5_7*x4_0;
+    const float D_c4_7_8 = D_x4_2_8*x4_3 + D_x4_3_8*x4_2 - D_x4_0_8*x4_5 - D_x4_5_8*x4_0;
+    const float D_c4_8_0 = D_x4_0_0*x4_4 + D_x4_4_0*x4_0 - D_x4_1_0*x4_3 - D_x4_3_0*x4_1;
+    const float D_c4_8_1 = D_x4_0_1*x4_4 + D_x4_4_1*x4_0 - D_x4_1_1*x4_3 - D_x4_3_1*x4_1;
+    const float D_c4_8_2 = D_x4_0_2*x4_4 + D_x4_4_2*x4_0 - D_x4_1_2*x4_3 - D_x4_3_2*x4_1;
+    const float D_c4_8_3 = D_x4_0_3*x4_4 + D_x4_4_3*x4_0 - D_x4_1_3*x4_3 - D_x4_3_3*x4_1;
+    const float D_c4_8_4 = D_x4_0_4*x4_4 + D_x4_4_4*x4_0 - D_x4_1_4*x4_3 - D_x4_3_4*x4_1;
+    const float D_c4_8_5 = D_x4_0_5*x4_4 + D_x4_4_5*x4_0 - D_x4_1_5*x4_3 - D_x4_3_5*x4_1;
+    const float D_c4_8_6 = D_x4_0_6*x4_4 + D_x4_4_6*x4_0 - D_x4_1_6*x4_3 - D_x4_3_6*x4_1;
+    const float D_c4_8_7 = D_x4_0_7*x4_4 + D_x4_4_7*x4_0 - D_x4_1_7*x4_3 - D_x4_3_7*x4_1;
+    const float D_c4_8_8 = D_x4_0_8*x4_4 + D_x4_4_8*x4_0 - D_x4_1_8*x4_3 - D_x4_3_8*x4_1;
+    const float d4 = c4_0*x4_0 + c4_1*x4_1 + c4_2*x4_2;
+    const float zt69 = 0.5F/d4;
+    const float zt70 = 0.5F/(d4*d4);
+    const float zt71 = c4_0*zt70;
+    const float zt72 = c4_1*zt70;
+    const float zt73 = c4_2*zt70;
+    const float zt74 = c4_3*zt70;
+    const float zt75 = c4_4*zt70;
+    const float zt76 = c4_5*zt70;
+    const float zt77 = c4_6*zt70;
+    const float zt78 = c4_7*zt70;
+    const float zt79 = c4_8*zt70;
+    const float D_d4_0 = D_c4_0_0*x4_0 + D_c4_1_0*x4_1 + D_c4_2_0*x4_2 + D_x4_0_0*c4_0 + D_x4_1_0*c4_1 + D_x4_2_0*c4_2;
+    const float D_d4_1 = D_c4_0_1*x4_0 + D_c4_1_1*x4_1 + D_c4_2_1*x4_2 + D_x4_0_1*c4_0 + D_x4_1_1*c4_1 + D_x4_2_1*c4_2;
+    const float D_d4_2 = D_c4_0_2*x4_0 + D_c4_1_2*x4_1 + D_c4_2_2*x4_2 + D_x4_0_2*c4_0 + D_x4_1_2*c4_1 + D_x4_2_2*c4_2;
+    const float D_d4_3 = D_c4_0_3*x4_0 + D_c4_1_3*x4_1 + D_c4_2_3*x4_2 + D_x4_0_3*c4_0 + D_x4_1_3*c4_1 + D_x4_2_3*c4_2;
+    const float D_d4_4 = D_c4_0_4*x4_0 + D_c4_1_4*x4_1 + D_c4_2_4*x4_2 + D_x4_0_4*c4_0 + D_x4_1_4*c4_1 + D_x4_2_4*c4_2;
+    const float D_d4_5 = D_c4_0_5*x4_0 + D_c4_1_5*x4_1 + D_c4_2_5*x4_2 + D_x4_0_5*c4_0 + D_x4_1_5*c4_1 + D_x4_2_5*c4_2;
+    const float D_d4_6 = D_c4_0_6*x4_0 + D_c4_1_6*x4_1 + D_c4_2_6*x4_2 + D_x4_0_6*c4_0 + D_x4_1_6*c4_1 + D_x4_2_6*c4_2;
+    const float D_d4_7 = D_c4_0_7*x4_0 + D_c4_1_7*x4_1 + D_c4_2_7*x4_2 + D_x4_0_7*c4_0 + D_x4_1_7*c4_1 + D_x4_2_7*c4_2;
+    const float D_d4_8 = D_c4_0_8*x4_0 + D_c4_1_8*x4_1 + D_c4_2_8*x4_2 + D_x4_0_8*c4_0 + D_x4_1_8*c4_1 + D_x4_2_8*c4_2;
+    const float x5_0 = c4_0*zt69 + 0.5F*x4_0;
+    const float x5_1 = c4_1*zt69 + 0.5F*x4_1;
+    const float x5_2 = c4_2*zt69 + 0.5F*x4_2;
+    const float x5_3 = c4_3*zt69 + 0.5F*x4_3;
+    const float x5_4 = c4_4*zt69 + 0.5F*x4_4;
+    const float x5_5 = c4_5*zt69 + 0.5F*x4_5;
+    const float x5_6 = c4_6*zt69 + 0.5F*x4_6;
+    const float x5_7 = c4_7*zt69 + 0.5F*x4_7;
+    const float x5_8 = c4_8*zt69 + 0.5F*x4_8;
+    const float D_x5_0_0 = D_c4_0_0*zt69 + 0.5F*D_x4_0_0 - D_d4_0*zt71;
+    const float D_x5_0_1 = D_c4_0_1*zt69 + 0.5F*D_x4_0_1 - D_d4_1*zt71;
+    const float D_x5_0_2 = D_c4_0_2*zt69 + 0.5F*D_x4_0_2 - D_d4_2*zt71;
+    const float D_x5_0_3 = D_c4_0_3*zt69 + 0.5F*D_x4_0_3 - D_d4_3*zt71;
+    const float D_x5_0_4 = D_c4_0_4*zt69 + 0.5F*D_x4_0_4 - D_d4_4*zt71;
+    const float D_x5_0_5 = D_c4_0_5*zt69 + 0.5F*D_x4_0_5 - D_d4_5*zt71;
+    const float D_x5_0_6 = D_c4_0_6*zt69 + 0.5F*D_x4_0_6 - D_d4_6*zt71;
+    const float D_x5_0_7 = D_c4_0_7*zt69 + 0.5F*D_x4_0_7 - D_d4_7*zt71;
+    const float D_x5_0_8 = D_c4_0_8*zt69 + 0.5F*D_x4_0_8 - D_d4_8*zt71;
+    const float D_x5_1_0 = D_c4_1_0*zt69 + 0.5F*D_x4_1_0 - D_d4_0*zt72;
+    const float D_x5_1_1 = D_c4_1_1*zt69 + 0.5F*D_x4_1_1 - D_d4_1*zt72;
+    const float D_x5_1_2 = D_c4_1_2*zt69 + 0.5F*D_x4_1_2 - D_d4_2*zt72;
+    const float D_x5_1_3 = D_c4_1_3*zt69 + 0.5F*D_x4_1_3 - D_d4_3*zt72;
+    const float D_x5_1_4 = D_c4_1_4*zt69 + 0.5F*D_x4_1_4 - D_d4_4*zt72;
+    const float D_x5_1_5 = D_c4_1_5*zt69 + 0.5F*D_x4_1_5 - D_d4_5*zt72;
+    const float D_x5_1_6 = D_c4_1_6*zt69 + 0.5F*D_x4_1_6 - D_d4_6*zt72;
+    const float D_x5_1_7 = D_c4_1_7*zt69 + 0.5F*D_x4_1_7 - D_d4_7*zt72;
+    const float D_x5_1_8 = D_c4_1_8*zt69 + 0.5F*D_x4_1_8 - D_d4_8*zt72;
+    const float D_x5_2_0 = D_c4_2_0*zt69 + 0.5F*D_x4_2_0 - D_d4_0*zt73;
+    const float D_x5_2_1 = D_c4_2_1*zt69 + 0.5F*D_x4_2_1 - D_d4_1*zt73;
+    const float D_x5_2_2 = D_c4_2_2*zt69 + 0.5F*D_x4_2_2 - D_d4_2*zt73;
+    const float D_x5_2_3 = D_c4_2_3*zt69 + 0.5F*D_x4_2_3 - D_d4_3*zt73;
+    const float D_x5_2_4 = D_c4_2_4*zt69 + 0.5F*D_x4_2_4 - D_d4_4*zt73;
+    const float D_x5_2_5 = D_c4_2_5*zt69 + 0.5F*D_x4_2_5 - D_d4_5*zt73;
+    const float D_x5_2_6 = D_c4_2_6*zt69 + 0.5F*D_x4_2_6 - D_d4_6*zt73;
+    const float D_x5_2_7 = D_c4_2_7*zt69 + 0.5F*D_x4_2_7 - D_d4_7*zt73;
+    const float D_x5_2_8 = D_c4_2_8*zt69 + 0.5F*D_x4_2_8 - D_d4_8*zt73;
+    const float D_x5_3_0 = D_c4_3_0*zt69 + 0.5F*D_x4_3_0 - D_d4_0*zt74;
+    const float D_x5_3_1 = D_c4_3_1*zt69 + 0.5F*D_x4_3_1 - D_d4_1*zt74;
+    const float D_x5_3_2 = D_c4_3_2*zt69 + 0.5F*D_x4_3_2 - D_d4_2*zt74;
+    const float D_x5_3_3 = D_c4_3_3*zt69 + 0.5F*D_x4_3_3 - D_d4_3*zt74;
+    const float D_x5_3_4 = D_c4_3_4*zt69 + 0.5F*D_x4_3_4 - D_d4_4*zt74;
+    const float D_x5_3_5 = D_c4_3_5*zt69 + 0.5F*D_x4_3_5 - D_d4_5*zt74;
+    const float D_x5_3_6 = D_c4_3_6*zt69 + 0.5F*D_x4_3_6 - D_d4_6*zt74;
+    const float D_x5_3_7 = D_c4_3_7*zt69 + 0.5F*D_x4_3_7 - D_d4_7*zt74;
+    const float D_x5_3_8 = D_c4_3_8*zt69 + 0.5F*D_x4_3_8 - D_d4_8*zt74;
+    const float D_x5_4_0 = D_c4_4_0*zt69 + 0.5F*D_x4_4_0 - D_d4_0*zt75;
+    const float D_x5_4_1 = D_c4_4_1*zt69 + 0.5F*D_x4_4_1 - D_d4_1*zt75;
+    const float D_x5_4_2 = D_c4_4_2*zt69 + 0.5F*D_x4_4_2 - D_d4_2*zt75;
+    const float D_x5_4_3 = D_c4_4_3*zt69 + 0.5F*D_x4_4_3 - D_d4_3*zt75;
+    const float D_x5_4_4 = D_c4_4_4*zt69 + 0.5F*D_x4_4_4 - D_d4_4*zt75;
+    const float D_x5_4_5 = D_c4_4_5*zt69 + 0.5F*D_x4_4_5 - D_d4_5*zt75;
+    const float D_x5_4_6 = D_c4_4_6*zt69 + 0.5F*D_x4_4_6 - D_d4_6*zt75;
+    const float D_x5_4_7 = D_c4_4_7*zt69 + 0.5F*D_x4_4_7 - D_d4_7*zt75;
+    const float D_x5_4_8 = D_c4_4_8*zt69 + 0.5F*D_x4_4_8 - D_d4_8*zt75;
+    const float D_x5_5_0 = D_c4_5_0*zt69 + 0.5F*D_x4_5_0 - D_d4_0*zt76;
+    const float D_x5_5_1 = D_c4_5_1*zt69 + 0.5F*D_x4_5_1 - D_d4_1*zt76;
+    const float D_x5_5_2 = D_c4_5_2*zt69 + 0.5F*D_x4_5_2 - D_d4_2*zt76;
+    const float D_x5_5_3 = D_c4_5_3*zt69 + 0.5F*D_x4_5_3 - D_d4_3*zt76;
+    const float D_x5_5_4 = D_c4_5_4*zt69 + 0.5F*D_x4_5_4 - D_d4_4*zt76;
+    const float D_x5_5_5 = D_c4_5_5*zt69 + 0.5F*D_x4_5_5 - D_d4_5*zt76;
+    const float D_x5_5_6 = D_c4_5_6*zt69 + 0.5F*D_x4_5_6 - D_d4_6*zt76;
+    const float D_x5_5_7 = D_c4_5_7*zt69 + 0.5F*D_x4_5_7 - D_d4_7*zt76;
+    const float D_x5_5_8 = D_c4_5_8*zt69 + 0.5F*D_x4_5_8 - D_d4_8*zt76;
+    const float D_x5_6_0 = D_c4_6_0*zt69 + 0.5F*D_x4_6_0 - D_d4_0*zt77;
+    const float D_x5_6_1 = D_c4_6_1*zt69 + 0.5F*D_x4_6_1 - D_d4_1*zt77;
+    const float D_x5_6_2 = D_c4_6_2*zt69 + 0.5F*D_x4_6_2 - D_d4_2*zt77;
+    const float D_x5_6_3 = D_c4_6_3*zt69 + 0.5F*D_x4_6_3 - D_d4_3*zt77;
+    const float D_x5_6_4 = D_c4_6_4*zt69 + 0.5F*D_x4_6_4 - D_d4_4*zt77;
+    const float D_x5_6_5 = D_c4_6_5*zt69 + 0.5F*D_x4_6_5 - D_d4_5*zt77;
+    const float D_x5_6_6 = D_c4_6_6*zt69 + 0.5F*D_x4_6_6 - D_d4_6*zt77;
+    const float D_x5_6_7 = D_c4_6_7*zt69 + 0.5F*D_x4_6_7 - D_d4_7*zt77;
+    const float D_x5_6_8 = D_c4_6_8*zt69 + 0.5F*D_x4_6_8 - D_d4_8*zt77;
+    const float D_x5_7_0 = D_c4_7_0*zt69 + 0.5F*D_x4_7_0 - D_d4_0*zt78;
+    const float D_x5_7_1 = D_c4_7_1*zt69 + 0.5F*D_x4_7_1 - D_d4_1*zt78;
+    const float D_x5_7_2 = D_c4_7_2*zt69 + 0.5F*D_x4_7_2 - D_d4_2*zt78;
+    const float D_x5_7_3 = D_c4_7_3*zt69 + 0.5F*D_x4_7_3 - D_d4_3*zt78;
+    const float D_x5_7_4 = D_c4_7_4*zt69 + 0.5F*D_x4_7_4 - D_d4_4*zt78;
+    const float D_x5_7_5 = D_c4_7_5*zt69 + 0.5F*D_x4_7_5 - D_d4_5*zt78;
+    const float D_x5_7_6 = D_c4_7_6*zt69 + 0.5F*D_x4_7_6 - D_d4_6*zt78;
+    const float D_x5_7_7 = D_c4_7_7*zt69 + 0.5F*D_x4_7_7 - D_d4_7*zt78;
+    const float D_x5_7_8 = D_c4_7_8*zt69 + 0.5F*D_x4_7_8 - D_d4_8*zt78;
+    const float D_x5_8_0 = D_c4_8_0*zt69 + 0.5F*D_x4_8_0 - D_d4_0*zt79;
+    const float D_x5_8_1 = D_c4_8_1*zt69 + 0.5F*D_x4_8_1 - D_d4_1*zt79;
+    const float D_x5_8_2 = D_c4_8_2*zt69 + 0.5F*D_x4_8_2 - D_d4_2*zt79;
+    const float D_x5_8_3 = D_c4_8_3*zt69 + 0.5F*D_x4_8_3 - D_d4_3*zt79;
+    const float D_x5_8_4 = D_c4_8_4*zt69 + 0.5F*D_x4_8_4 - D_d4_4*zt79;
+    const float D_x5_8_5 = D_c4_8_5*zt69 + 0.5F*D_x4_8_5 - D_d4_5*zt79;
+    const float D_x5_8_6 = D_c4_8_6*zt69 + 0.5F*D_x4_8_6 - D_d4_6*zt79;
+    const float D_x5_8_7 = D_c4_8_7*zt69 + 0.5F*D_x4_8_7 - D_d4_7*zt79;
+    const float D_x5_8_8 = D_c4_8_8*zt69 + 0.5F*D_x4_8_8 - D_d4_8*zt79;
+    const float c5_0 = x5_4*x5_8 - x5_5*x5_7;
+    const float c5_1 = x5_5*x5_6 - x5_3*x5_8;
+    const float c5_2 = x5_3*x5_7 - x5_4*x5_6;
+    const float c5_3 = x5_2*x5_7 - x5_1*x5_8;
+    const float c5_4 = x5_0*x5_8 - x5_2*x5_6;
+    const float c5_5 = x5_1*x5_6 - x5_0*x5_7;
+    const float c5_6 = x5_1*x5_5 - x5_2*x5_4;
+    const float c5_7 = x5_2*x5_3 - x5_0*x5_5;
+    const float c5_8 = x5_0*x5_4 - x5_1*x5_3;
+    const float D_c5_0_0 = D_x5_4_0*x5_8 + D_x5_8_0*x5_4 - D_x5_5_0*x5_7 - D_x5_7_0*x5_5;
+    const float D_c5_0_1 = D_x5_4_1*x5_8 + D_x5_8_1*x5_4 - D_x5_5_1*x5_7 - D_x5_7_1*x5_5;
+    const float D_c5_0_2 = D_x5_4_2*x5_8 + D_x5_8_2*x5_4 - D_x5_5_2*x5_7 - D_x5_7_2*x5_5;
+    const float D_c5_0_3 = D_x5_4_3*x5_8 + D_x5_8_3*x5_4 - D_x5_5_3*x5_7 - D_x5_7_3*x5_5;
+    const float D_c5_0_4 = D_x5_4_4*x5_8 + D_x5_8_4*x5_4 - D_x5_5_4*x5_7 - D_x5_7_4*x5_5;
+    const float D_c5_0_5 = D_x5_4_5*x5_8 + D_x5_8_5*x5_4 - D_x5_5_5*x5_7 - D_x5_7_5*x5_5;
+    const float D_c5_0_6 = D_x5_4_6*x5_8 + D_x5_8_6*x5_4 - D_x5_5_6*x5_7 - D_x5_7_6*x5_5;
+    const float D_c5_0_7 = D_x5_4_7*x5_8 + D_x5_8_7*x5_4 - D_x5_5_7*x5_7 - D_x5_7_7*x5_5;
+    const float D_c5_0_8 = D_x5_4_8*x5_8 + D_x5_8_8*x5_4 - D_x5_5_8*x5_7 - D_x5_7_8*x5_5;
+    const float D_c5_1_0 = D_x5_5_0*x5_6 + D_x5_6_0*x5_5 - D_x5_3_0*x5_8 - D_x5_8_0*x5_3;
+    const float D_c5_1_1 = D_x5_5_1*x5_6 + D_x5_6_1*x5_5 - D_x5_3_1*x5_8 - D_x5_8_1*x5_3;
+    const float D_c5_1_2 = D_x5_5_2*x5_6 + D_x5_6_2*x5_5 - D_x5_3_2*x5_8 - D_x5_8_2*x5_3;
+    const float D_c5_1_3 = D_x5_5_3*x5_6 + D_x5_6_3*x5_5 - D_x5_3_3*x5_8 - D_x5_8_3*x5_3;
+    const float D_c5_1_4 = D_x5_5_4*x5_6 + D_x5_6_4*x5_5 - D_x5_3_4*x5_8 - D_x5_8_4*x5_3;
+    const float D_c5_1_5 = D_x5_5_5*x5_6 + D_x5_6_5*x5_5 - D_x5_3_5*x5_8 - D_x5_8_5*x5_3;
+    const float D_c5_1_6 = D_x5_5_6*x5_6 + D_x5_6_6*x5_5 - D_x5_3_6*x5_8 - D_x5_8_6*x5_3;
+    const float D_c5_1_7 = D_x5_5_7*x5_6 + D_x5_6_7*x5_5 - D_x5_3_7*x5_8 - D_x5_8_7*x5_3;
+    const float D_c5_1_8 = D_x5_5_8*x5_6 + D_x5_6_8*x5_5 - D_x5_3_8*x5_8 - D_x5_8_8*x5_3;
+    const float D_c5_2_0 = D_x5_3_0*x5_7 + D_x5_7_0*x5_3 - D_x5_4_0*x5_6 - D_x5_6_0*x5_4;
+    const float D_c5_2_1 = D_x5_3_1*x5_7 + D_x5_7_1*x5_3 - D_x5_4_1*x5_6 - D_x5_6_1*x5_4;
+    const float D_c5_2_2 = D_x5_3_2*x5_7 + D_x5_7_2*x5_3 - D_x5_4_2*x5_6 - D_x5_6_2*x5_4;
+    const float D_c5_2_3 = D_x5_3_3*x5_7 + D_x5_7_3*x5_3 - D_x5_4_3*x5_6 - D_x5_6_3*x5_4;
+    const float D_c5_2_4 = D_x5_3_4*x5_7 + D_x5_7_4*x5_3 - D_x5_4_4*x5_6 - D_x5_6_4*x5_4;
+    const float D_c5_2_5 = D_x5_3_5*x5_7 + D_x5_7_5*x5_3 - D_x5_4_5*x5_6 - D_x5_6_5*x5_4;
+    const float D_c5_2_6 = D_x5_3_6*x5_7 + D_x5_7_6*x5_3 - D_x5_4_6*x5_6 - D_x5_6_6*x5_4;
+    const float D_c5_2_7 = D_x5_3_7*x5_7 + D_x5_7_7*x5_3 - D_x5_4_7*x5_6 - D_x5_6_7*x5_4;
+    const float D_c5_2_8 = D_x5_3_8*x5_7 + D_x5_7_8*x5_3 - D_x5_4_8*x5_6 - D_x5_6_8*x5_4;
+    const float D_c5_3_0 = D_x5_2_0*x5_7 + D_x5_7_0*x5_2 - D_x5_1_0*x5_8 - D_x5_8_0*x5_1;
+    const float D_c5_3_1 = D_x5_2_1*x5_7 + D_x5_7_1*x5_2 - D_x5_1_1*x5_8 - D_x5_8_1*x5_1;
+    const float D_c5_3_2 = D_x5_2_2*x5_7 + D_x5_7_2*x5_2 - D_x5_1_2*x5_8 - D_x5_8_2*x5_1;
+    const float D_c5_3_3 = D_x5_2_3*x5_7 + D_x5_7_3*x5_2 - D_x5_1_3*x5_8 - D_x5_8_3*x5_1;
+    const float D_c5_3_4 = D_x5_2_4*x5_7 + D_x5_7_4*x5_2 - D_x5_1_4*x5_8 - D_x5_8_4*x5_1;
+    const float D_c5_3_5 = D_x5_2_5*x5_7 + D_x5_7_5*x5_2 - D_x5_1_5*x5_8 - D_x5_8_5*x5_1;
+    const float D_c5_3_6 = D_x5_2_6*x5_7 + D_x5_7_6*x5_2 - D_x5_1_6*x5_8 - D_x5_8_6*x5_1;
+    const float D_c5_3_7 = D_x5_2_7*x5_7 + D_x5_7_7*x5_2 - D_x5_1_7*x5_8 - D_x5_8_7*x5_1;
+    const float D_c5_3_8 = D_x5_2_8*x5_7 + D_x5_7_8*x5_2 - D_x5_1_8*x5_8 - D_x5_8_8*x5_1;
+    const float D_c5_4_0 = D_x5_0_0*x5_8 + D_x5_8_0*x5_0 - D_x5_2_0*x5_6 - D_x5_6_0*x5_2;
+    const float D_c5_4_1 = D_x5_0_1*x5_8 + D_x5_8_1*x5_0 - D_x5_2_1*x5_6 - D_x5_6_1*x5_2;
+    const float D_c5_4_2 = D_x5_0_2*x5_8 + D_x5_8_2*x5_0 - D_x5_2_2*x5_6 - D_x5_6_2*x5_2;
+    const float D_c5_4_3 = D_x5_0_3*x5_8 + D_x5_8_3*x5_0 - D_x5_2_3*x5_6 - D_x5_6_3*x5_2;
+    const float D_c5_4_4 = D_x5_0_4*x5_8 + D_x5_8_4*x5_0 - D_x5_2_4*x5_6 - D_x5_6_4*x5_2;
+    const float D_c5_4_5 = D_x5_0_5*x5_8 + D_x5_8_5*x5_0 - D_x5_2_5*x5_6 - D_x5_6_5*x5_2;
+    const float D_c5_4_6 = D_x5_0_6*x5_8 + D_x5_8_6*x5_0 - D_x5_2_6*x5_6 - D_x5_6_6*x5_2;
+    const float D_c5_4_7 = D_x5_0_7*x5_8 + D_x5_8_7*x5_0 - D_x5_2_7*x5_6 - D_x5_6_7*x5_2;
+    const float D_c5_4_8 = D_x5_0_8*x5_8 + D_x5_8_8*x5_0 - D_x5_2_8*x5_6 - D_x5_6_8*x5_2;
+    const float D_c5_5_0 = D_x5_1_0*x5_6 + D_x5_6_0*x5_1 - D_x5_0_0*x5_7 - D_x5_7_0*x5_0;
+    const float D_c5_5_1 = D_x5_1_1*x5_6 + D_x5_6_1*x5_1 - D_x5_0_1*x5_7 - D_x5_7_1*x5_0;
+    const float D_c5_5_2 = D_x5_1_2*x5_6 + D_x5_6_2*x5_1 - D_x5_0_2*x5_7 - D_x5_7_2*x5_0;
+    const float D_c5_5_3 = D_x5_1_3*x5_6 + D_x5_6_3*x5_1 - D_x5_0_3*x5_7 - D_x5_7_3*x5_0;
+    const float D_c5_5_4 = D_x5_1_4*x5_6 + D_x5_6_4*x5_1 - D_x5_0_4*x5_7 - D_x5_7_4*x5_0;
+    const float D_c5_5_5 = D_x5_1_5*x5_6 + D_x5_6_5*x5_1 - D_x5_0_5*x5_7 - D_x5_7_5*x5_0;
+    const float D_c5_5_6 = D_x5_1_6*x5_6 + D_x5_6_6*x5_1 - D_x5_0_6*x5_7 - D_x5_7_6*x5_0;
+    const float D_c5_5_7 = D_x5_1_7*x5_6 + D_x5_6_7*x5_1 - D_x5_0_7*x5_7 - D_x5_7_7*x5_0;
+    const float D_c5_5_8 = D_x5_1_8*x5_6 + D_x5_6_8*x5_1 - D_x5_0_8*x5_7 - D_x5_7_8*x5_0;
+    const float D_c5_6_0 = D_x5_1_0*x5_5 + D_x5_5_0*x5_1 - D_x5_2_0*x5_4 - D_x5_4_0*x5_2;
+    const float D_c5_6_1 = D_x5_1_1*x5_5 + D_x5_5_1*x5_1 - D_x5_2_1*x5_4 - D_x5_4_1*x5_2;
+    const float D_c5_6_2 = D_x5_1_2*x5_5 + D_x5_5_2*x5_1 - D_x5_2_2*x5_4 - D_x5_4_2*x5_2;
+    const float D_c5_6_3 = D_x5_1_3*x5_5 + D_x5_5_3*x5_1 - D_x5_2_3*x5_4 - D_x5_4_3*x5_2;
+    const float D_c5_6_4 = D_x5_1_4*x5_5 + D_x5_5_4*x5_1 - D_x5_2_4*x5_4 - D_x5_4_4*x5_2;
+    const float D_c5_6_5 = D_x5_1_5*x5_5 + D_x5_5_5*x5_1 - D_x5_2_5*x5_4 - D_x5_4_5*x5_2;
+    const float D_c5_6_6 = D_x5_1_6*x5_5 + D_x5_5_6*x5_1 - D_x5_2_6*x5_4 - D_x5_4_6*x5_2;
+    const float D_c5_6_7 = D_x5_1_7*x5_5 + D_x5_5_7*x5_1 - D_x5_2_7*x5_4 - D_x5_4_7*x5_2;
+    const float D_c5_6_8 = D_x5_1_8*x5_5 + D_x5_5_8*x5_1 - D_x5_2_8*x5_4 - D_x5_4_8*x5_2;
+    const float D_c5_7_0 = D_x5_2_0*x5_3 + D_x5_3_0*x5_2 - D_x5_0_0*x5_5 - D_x5_5_0*x5_0;
+    const float D_c5_7_1 = D_x5_2_1*x5_3 + D_x5_3_1*x5_2 - D_x5_0_1*x5_5 - D_x5_5_1*x5_0;
+    const float D_c5_7_2 = D_x5_2_2*x5_3 + D_x5_3_2*x5_2 - D_x5_0_2*x5_5 - D_x5_5_2*x5_0;
+    const float D_c5_7_3 = D_x5_2_3*x5_3 + D_x5_3_3*x5_2 - D_x5_0_3*x5_5 - D_x5_5_3*x5_0;
+    const float D_c5_7_4 = D_x5_2_4*x5_3 + D_x5_3_4*x5_2 - D_x5_0_4*x5_5 - D_x5_5_4*x5_0;
+    const float D_c5_7_5 = D_x5_2_5*x5_3 + D_x5_3_5*x5_2 - D_x5_0_5*x5_5 - D_x5_5_5*x5_0;
+    const float D_c5_7_6 = D_x5_2_6*x5_3 + D_x5_3_6*x5_2 - D_x5_0_6*x5_5 - D_x5_5_6*x5_0;
+    const float D_c5_7_7 = D_x5_2_7*x5_3 + D_x5_3_7*x5_2 - D_x5_0_7*x5_5 - D_x5_5_7*x5_0;
+    const float D_c5_7_8 = D_x5_2_8*x5_3 + D_x5_3_8*x5_2 - D_x5_0_8*x5_5 - D_x5_5_8*x5_0;
+    const float D_c5_8_0 = D_x5_0_0*x5_4 + D_x5_4_0*x5_0 - D_x5_1_0*x5_3 - D_x5_3_0*x5_1;
+    const float D_c5_8_1 = D_x5_0_1*x5_4 + D_x5_4_1*x5_0 - D_x5_1_1*x5_3 - D_x5_3_1*x5_1;
+    const float D_c5_8_2 = D_x5_0_2*x5_4 + D_x5_4_2*x5_0 - D_x5_1_2*x5_3 - D_x5_3_2*x5_1;
+    const float D_c5_8_3 = D_x5_0_3*x5_4 + D_x5_4_3*x5_0 - D_x5_1_3*x5_3 - D_x5_3_3*x5_1;
+    const float D_c5_8_4 = D_x5_0_4*x5_4 + D_x5_4_4*x5_0 - D_x5_1_4*x5_3 - D_x5_3_4*x5_1;
+    const float D_c5_8_5 = D_x5_0_5*x5_4 + D_x5_4_5*x5_0 - D_x5_1_5*x5_3 - D_x5_3_5*x5_1;
+    const float D_c5_8_6 = D_x5_0_6*x5_4 + D_x5_4_6*x5_0 - D_x5_1_6*x5_3 - D_x5_3_6*x5_1;
+    const float D_c5_8_7 = D_x5_0_7*x5_4 + D_x5_4_7*x5_0 - D_x5_1_7*x5_3 - D_x5_3_7*x5_1;
+    const float D_c5_8_8 = D_x5_0_8*x5_4 + D_x5_4_8*x5_0 - D_x5_1_8*x5_3 - D_x5_3_8*x5_1;
+    const float d5 = c5_0*x5_0 + c5_1*x5_1 + c5_2*x5_2;
+    const float zt80 = 0.5F/d5;
+    const float zt81 = 0.5F/(d5*d5);
+    const float zt82 = c5_0*zt81;
+    const float zt83 = c5_1*zt81;
+    const float zt84 = c5_2*zt81;
+    const float zt85 = c5_3*zt81;
+    const float zt86 = c5_4*zt81;
+    const float zt87 = c5_5*zt81;
+    const float zt88 = c5_6*zt81;
+    const float zt89 = c5_7*zt81;
+    const float zt90 = c5_8*zt81;
+    const float D_d5_0 = D_c5_0_0*x5_0 + D_c5_1_0*x5_1 + D_c5_2_0*x5_2 + D_x5_0_0*c5_0 + D_x5_1_0*c5_1 + D_x5_2_0*c5_2;
+    const float D_d5_1 = D_c5_0_1*x5_0 + D_c5_1_1*x5_1 + D_c5_2_1*x5_2 + D_x5_0_1*c5_0 + D_x5_1_1*c5_1 + D_x5_2_1*c5_2;
+    const float D_d5_2 = D_c5_0_2*x5_0 + D_c5_1_2*x5_1 + D_c5_2_2*x5_2 + D_x5_0_2*c5_0 + D_x5_1_2*c5_1 + D_x5_2_2*c5_2;
+    const float D_d5_3 = D_c5_0_3*x5_0 + D_c5_1_3*x5_1 + D_c5_2_3*x5_2 + D_x5_0_3*c5_0 + D_x5_1_3*c5_1 + D_x5_2_3*c5_2;
+    const float D_d5_4 = D_c5_0_4*x5_0 + D_c5_1_4*x5_1 + D_c5_2_4*x5_2 + D_x5_0_4*c5_0 + D_x5_1_4*c5_1 + D_x5_2_4*c5_2;
+    const float D_d5_5 = D_c5_0_5*x5_0 + D_c5_1_5*x5_1 + D_c5_2_5*x5_2 + D_x5_0_5*c5_0 + D_x5_1_5*c5_1 + D_x5_2_5*c5_2;
+    const float D_d5_6 = D_c5_0_6*x5_0 + D_c5_1_6*x5_1 + D_c5_2_6*x5_2 + D_x5_0_6*c5_0 + D_x5_1_6*c5_1 + D_x5_2_6*c5_2;
+    const float D_d5_7 = D_c5_0_7*x5_0 + D_c5_1_7*x5_1 + D_c5_2_7*x5_2 + D_x5_0_7*c5_0 + D_x5_1_7*c5_1 + D_x5_2_7*c5_2;
+    const float D_d5_8 = D_c5_0_8*x5_0 + D_c5_1_8*x5_1 + D_c5_2_8*x5_2 + D_x5_0_8*c5_0 + D_x5_1_8*c5_1 + D_x5_2_8*c5_2;
+    const float x6_0 = c5_0*zt80 + 0.5F*x5_0;
+    const float x6_1 = c5_1*zt80 + 0.5F*x5_1;
+    const float x6_2 = c5_2*zt80 + 0.5F*x5_2;
+    const float x6_3 = c5_3*zt80 + 0.5F*x5_3;
+    const float x6_4 = c5_4*zt80 + 0.5F*x5_4;
+    const float x6_5 = c5_5*zt80 + 0.5F*x5_5;
+    const float x6_6 = c5_6*zt80 + 0.5F*x5_6;
+    const float x6_7 = c5_7*zt80 + 0.5F*x5_7;
+    const float x6_8 = c5_8*zt80 + 0.5F*x5_8;
+    const float D_x6_0_0 = D_c5_0_0*zt80 + 0.5F*D_x5_0_0 - D_d5_0*zt82;
+    const float D_x6_0_1 = D_c5_0_1*zt80 + 0.5F*D_x5_0_1 - D_d5_1*zt82;
+    const float D_x6_0_2 = D_c5_0_2*zt80 + 0.5F*D_x5_0_2 - D_d5_2*zt82;
+    const float D_x6_0_3 = D_c5_0_3*zt80 + 0.5F*D_x5_0_3 - D_d5_3*zt82;
+    const float D_x6_0_4 = D_c5_0_4*zt80 + 0.5F*D_x5_0_4 - D_d5_4*zt82;
+    const float D_x6_0_5 = D_c5_0_5*zt80 + 0.5F*D_x5_0_5 - D_d5_5*zt82;
+    const float D_x6_0_6 = D_c5_0_6*zt80 + 0.5F*D_x5_0_6 - D_d5_6*zt82;
+    const float D_x6_0_7 = D_c5_0_7*zt80 + 0.5F*D_x5_0_7 - D_d5_7*zt82;
+    const float D_x6_0_8 = D_c5_0_8*zt80 + 0.5F*D_x5_0_8 - D_d5_8*zt82;
+    const float D_x6_1_0 = D_c5_1_0*zt80 + 0.5F*D_x5_1_0 - D_d5_0*zt83;
+    const float D_x6_1_1 = D_c5_1_1*zt80 + 0.5F*D_x5_1_1 - D_d5_1*zt83;
+    const float D_x6_1_2 = D_c5_1_2*zt80 + 0.5F*D_x5_1_2 - D_d5_2*zt83;
+    const float D_x6_1_3 = D_c5_1_3*zt80 + 0.5F*D_x5_1_3 - D_d5_3*zt83;
+    const float D_x6_1_4 = D_c5_1_4*zt80 + 0.5F*D_x5_1_4 - D_d5_4*zt83;
+    const float D_x6_1_5 = D_c5_1_5*zt80 + 0.5F*D_x5_1_5 - D_d5_5*zt83;
+    const float D_x6_1_6 = D_c5_1_6*zt80 + 0.5F*D_x5_1_6 - D_d5_6*zt83;
+    const float D_x6_1_7 = D_c5_1_7*zt80 + 0.5F*D_x5_1_7 - D_d5_7*zt83;
+    const float D_x6_1_8 = D_c5_1_8*zt80 + 0.5F*D_x5_1_8 - D_d5_8*zt83;
+    const float D_x6_2_0 = D_c5_2_0*zt80 + 0.5F*D_x5_2_0 - D_d5_0*zt84;
+    const float D_x6_2_1 = D_c5_2_1*zt80 + 0.5F*D_x5_2_1 - D_d5_1*zt84;
+    const float D_x6_2_2 = D_c5_2_2*zt80 + 0.5F*D_x5_2_2 - D_d5_2*zt84;
+    const float D_x6_2_3 = D_c5_2_3*zt80 + 0.5F*D_x5_2_3 - D_d5_3*zt84;
+    const float D_x6_2_4 = D_c5_2_4*zt80 + 0.5F*D_x5_2_4 - D_d5_4*zt84;
+    const float D_x6_2_5 = D_c5_2_5*zt80 + 0.5F*D_x5_2_5 - D_d5_5*zt84;
+    const float D_x6_2_6 = D_c5_2_6*zt80 + 0.5F*D_x5_2_6 - D_d5_6*zt84;
+    const float D_x6_2_7 = D_c5_2_7*zt80 + 0.5F*D_x5_2_7 - D_d5_7*zt84;
+    const float D_x6_2_8 = D_c5_2_8*zt80 + 0.5F*D_x5_2_8 - D_d5_8*zt84;
+    const float D_x6_3_0 = D_c5_3_0*zt80 + 0.5F*D_x5_3_0 - D_d5_0*zt85;
+    const float D_x6_3_1 = D_c5_3_1*zt80 + 0.5F*D_x5_3_1 - D_d5_1*zt85;
+    const float D_x6_3_2 = D_c5_3_2*zt80 + 0.5F*D_x5_3_2 - D_d5_2*zt85;
+    const float D_x6_3_3 = D_c5_3_3*zt80 + 0.5F*D_x5_3_3 - D_d5_3*zt85;
+    const float D_x6_3_4 = D_c5_3_4*zt80 + 0.5F*D_x5_3_4 - D_d5_4*zt85;
+    const float D_x6_3_5 = D_c5_3_5*zt80 + 0.5F*D_x5_3_5 - D_d5_5*zt85;
+    const float D_x6_3_6 = D_c5_3_6*zt80 + 0.5F*D_x5_3_6 - D_d5_6*zt85;
+    const float D_x6_3_7 = D_c5_3_7*zt80 + 0.5F*D_x5_3_7 - D_d5_7*zt85;
+    const float D_x6_3_8 = D_c5_3_8*zt80 + 0.5F*D_x5_3_8 - D_d5_8*zt85;
+    const float D_x6_4_0 = D_c5_4_0*zt80 + 0.5F*D_x5_4_0 - D_d5_0*zt86;
+    const float D_x6_4_1 = D_c5_4_1*zt80 + 0.5F*D_x5_4_1 - D_d5_1*zt86;
+    const float D_x6_4_2 = D_c5_4_2*zt80 + 0.5F*D_x5_4_2 - D_d5_2*zt86;
+    const float D_x6_4_3 = D_c5_4_3*zt80 + 0.5F*D_x5_4_3 - D_d5_3*zt86;
+    const float D_x6_4_4 = D_c5_4_4*zt80 + 0.5F*D_x5_4_4 - D_d5_4*zt86;
+    const float D_x6_4_5 = D_c5_4_5*zt80 + 0.5F*D_x5_4_5 - D_d5_5*zt86;
+    const float D_x6_4_6 = D_c5_4_6*zt80 + 0.5F*D_x5_4_6 - D_d5_6*zt86;
+    const float D_x6_4_7 = D_c5_4_7*zt80 + 0.5F*D_x5_4_7 - D_d5_7*zt86;
+    const float D_x6_4_8 = D_c5_4_8*zt80 + 0.5F*D_x5_4_8 - D_d5_8*zt86;
+    const float D_x6_5_0 = D_c5_5_0*zt80 + 0.5F*D_x5_5_0 - D_d5_0*zt87;
+    const float D_x6_5_1 = D_c5_5_1*zt80 + 0.5F*D_x5_5_1 - D_d5_1*zt87;
+    const float D_x6_5_2 = D_c5_5_2*zt80 + 0.5F*D_x5_5_2 - D_d5_2*zt87;
+    const float D_x6_5_3 = D_c5_5_3*zt80 + 0.5F*D_x5_5_3 - D_d5_3*zt87;
+    const float D_x6_5_4 = D_c5_5_4*zt80 + 0.5F*D_x5_5_4 - D_d5_4*zt87;
+    const float D_x6_5_5 = D_c5_5_5*zt80 + 0.5F*D_x5_5_5 - D_d5_5*zt87;
+    const float D_x6_5_6 = D_c5_5_6*zt80 + 0.5F*D_x5_5_6 - D_d5_6*zt87;
+    const float D_x6_5_7 = D_c5_5_7*zt80 + 0.5F*D_x5_5_7 - D_d5_7*zt87;
+    const float D_x6_5_8 = D_c5_5_8*zt80 + 0.5F*D_x5_5_8 - D_d5_8*zt87;
+    const float D_x6_6_0 = D_c5_6_0*zt80 + 0.5F*D_x5_6_0 - D_d5_0*zt88;
+    const float D_x6_6_1 = D_c5_6_1*zt80 + 0.5F*D_x5_6_1 - D_d5_1*zt88;
+    const float D_x6_6_2 = D_c5_6_2*zt80 + 0.5F*D_x5_6_2 - D_d5_2*zt88;
+    const float D_x6_6_3 = D_c5_6_3*zt80 + 0.5F*D_x5_6_3 - D_d5_3*zt88;
+    const float D_x6_6_4 = D_c5_6_4*zt80 + 0.5F*D_x5_6_4 - D_d5_4*zt88;
+    const float D_x6_6_5 = D_c5_6_5*zt80 + 0.5F*D_x5_6_5 - D_d5_5*zt88;
+    const float D_x6_6_6 = D_c5_6_6*zt80 + 0.5F*D_x5_6_6 - D_d5_6*zt88;
+    const float D_x6_6_7 = D_c5_6_7*zt80 + 0.5F*D_x5_6_7 - D_d5_7*zt88;
+    const float D_x6_6_8 = D_c5_6_8*zt80 + 0.5F*D_x5_6_8 - D_d5_8*zt88;
+    const float D_x6_7_0 = D_c5_7_0*zt80 + 0.5F*D_x5_7_0 - D_d5_0*zt89;
+    const float D_x6_7_1 = D_c5_7_1*zt80 + 0.5F*D_x5_7_1 - D_d5_1*zt89;
+    const float D_x6_7_2 = D_c5_7_2*zt80 + 0.5F*D_x5_7_2 - D_d5_2*zt89;
+    const float D_x6_7_3 = D_c5_7_3*zt80 + 0.5F*D_x5_7_3 - D_d5_3*zt89;
+    const float D_x6_7_4 = D_c5_7_4*zt80 + 0.5F*D_x5_7_4 - D_d5_4*zt89;
+    const float D_x6_7_5 = D_c5_7_5*zt80 + 0.5F*D_x5_7_5 - D_d5_5*zt89;
+    const float D_x6_7_6 = D_c5_7_6*zt80 + 0.5F*D_x5_7_6 - D_d5_6*zt89;
+    const float D_x6_7_7 = D_c5_7_7*zt80 + 0.5F*D_x5_7_7 - D_d5_7*zt89;
+    const float D_x6_7_8 = D_c5_7_8*zt80 + 0.5F*D_x5_7_8 - D_d5_8*zt89;
+    const float D_x6_8_0 = D_c5_8_0*zt80 + 0.5F*D_x5_8_0 - D_d5_0*zt90;
+    const float D_x6_8_1 = D_c5_8_1*zt80 + 0.5F*D_x5_8_1 - D_d5_1*zt90;
+    const float D_x6_8_2 = D_c5_8_2*zt80 + 0.5F*D_x5_8_2 - D_d5_2*zt90;
+    const float D_x6_8_3 = D_c5_8_3*zt80 + 0.5F*D_x5_8_3 - D_d5_3*zt90;
+    const float D_x6_8_4 = D_c5_8_4*zt80 + 0.5F*D_x5_8_4 - D_d5_4*zt90;
+    const float D_x6_8_5 = D_c5_8_5*zt80 + 0.5F*D_x5_8_5 - D_d5_5*zt90;
+    const float D_x6_8_6 = D_c5_8_6*zt80 + 0.5F*D_x5_8_6 - D_d5_6*zt90;
+    const float D_x6_8_7 = D_c5_8_7*zt80 + 0.5F*D_x5_8_7 - D_d5_7*zt90;
+    const float D_x6_8_8 = D_c5_8_8*zt80 + 0.5F*D_x5_8_8 - D_d5_8*zt90;
+    const float c6_0 = x6_4*x6_8 - x6_5*x6_7;
+    const float c6_1 = x6_5*x6_6 - x6_3*x6_8;
+    const float c6_2 = x6_3*x6_7 - x6_4*x6_6;
+    const float c6_3 = x6_2*x6_7 - x6_1*x6_8;
+    const float c6_4 = x6_0*x6_8 - x6_2*x6_6;
+    const float c6_5 = x6_1*x6_6 - x6_0*x6_7;
+    const float c6_6 = x6_1*x6_5 - x6_2*x6_4;
+    const float c6_7 = x6_2*x6_3 - x6_0*x6_5;
+    const float c6_8 = x6_0*x6_4 - x6_1*x6_3;
+    const float D_c6_0_0 = D_x6_4_0*x6_8 + D_x6_8_0*x6_4 - D_x6_5_0*x6_7 - D_x6_7_0*x6_5;
+    const float D_c6_0_1 = D_x6_4_1*x6_8 + D_x6_8_1*x6_4 - D_x6_5_1*x6_7 - D_x6_7_1*x6_5;
+    const float D_c6_0_2 = D_x6_4_2*x6_8 + D_x6_8_2*x6_4 - D_x6_5_2*x6_7 - D_x6_7_2*x6_5;
+    const float D_c6_0_3 = D_x6_4_3*x6_8 + D_x6_8_3*x6_4 - D_x6_5_3*x6_7 - D_x6_7_3*x6_5;
+    const float D_c6_0_4 = D_x6_4_4*x6_8 + D_x6_8_4*x6_4 - D_x6_5_4*x6_7 - D_x6_7_4*x6_5;
+    const float D_c6_0_5 = D_x6_4_5*x6_8 + D_x6_8_5*x6_4 - D_x6_5_5*x6_7 - D_x6_7_5*x6_5;
+    const float D_c6_0_6 = D_x6_4_6*x6_8 + D_x6_8_6*x6_4 - D_x6_5_6*x6_7 - D_x6_7_6*x6_5;
+    const float D_c6_0_7 = D_x6_4_7*x6_8 + D_x6_8_7*x6_4 - D_x6_5_7*x6_7 - D_x6_7_7*x6_5;
+    const float D_c6_0_8 = D_x6_4_8*x6_8 + D_x6_8_8*x6_4 - D_x6_5_8*x6_7 - D_x6_7_8*x6_5;
+    const float D_c6_1_0 = D_x6_5_0*x6_6 + D_x6_6_0*x6_5 - D_x6_3_0*x6_8 - D_x6_8_0*x6_3;
+    const float D_c6_1_1 = D_x6_5_1*x6_6 + D_x6_6_1*x6_5 - D_x6_3_1*x6_8 - D_x6_8_1*x6_3;
+    const float D_c6_1_2 = D_x6_5_2*x6_6 + D_x6_6_2*x6_5 - D_x6_3_2*x6_8 - D_x6_8_2*x6_3;
+    const float D_c6_1_3 = D_x6_5_3*x6_6 + D_x6_6_3*x6_5 - D_x6_3_3*x6_8 - D_x6_8_3*x6_3;
+    const float D_c6_1_4 = D_x6_5_4*x6_6 + D_x6_6_4*x6_5 - D_x6_3_4*x6_8 - D_x6_8_4*x6_3;
+    const float D_c6_1_5 = D_x6_5_5*x6_6 + D_x6_6_5*x6_5 - D_x6_3_5*x6_8 - D_x6_8_5*x6_3;
+    const float D_c6_1_6 = D_x6_5_6*x6_6 + D_x6_6_6*x6_5 - D_x6_3_6*x6_8 - D_x6_8_6*x6_3;
+    const float D_c6_1_7 = D_x6_5_7*x6_6 + D_x6_6_7*x6_5 - D_x6_3_7*x6_8 - D_x6_8_7*x6_3;
+    const float D_c6_1_8 = D_x6_5_8*x6_6 + D_x6_6_8*x6_5 - D_x6_3_8*x6_8 - D_x6_8_8*x6_3;
+    const float D_c6_2_0 = D_x6_3_0*x6_7 + D_x6_7_0*x6_3 - D_x6_4_0*x6_6 - D_x6_6_0*x6_4;
+    const float D_c6_2_1 = D_x6_3_1*x6_7 + D_x6_7_1*x6_3 - D_x6_4_1*x6_6 - D_x6_6_1*x6_4;
+    const float D_c6_2_2 = D_x6_3_2*x6_7 + D_x6_7_2*x6_3 - D_x6_4_2*x6_6 - D_x6_6_2*x6_4;
+    const float D_c6_2_3 = D_x6_3_3*x6_7 + D_x6_7_3*x6_3 - D_x6_4_3*x6_6 - D_x6_6_3*x6_4;
+    const float D_c6_2_4 = D_x6_3_4*x6_7 + D_x6_7_4*x6_3 - D_x6_4_4*x6_6 - D_x6_6_4*x6_4;
+    const float D_c6_2_5 = D_x6_3_5*x6_7 + D_x6_7_5*x6_3 - D_x6_4_5*x6_6 - D_x6_6_5*x6_4;
+    const float D_c6_2_6 = D_x6_3_6*x6_7 + D_x6_7_6*x6_3 - D_x6_4_6*x6_6 - D_x6_6_6*x6_4;
+    const float D_c6_2_7 = D_x6_3_7*x6_7 + D_x6_7_7*x6_3 - D_x6_4_7*x6_6 - D_x6_6_7*x6_4;
+    const float D_c6_2_8 = D_x6_3_8*x6_7 + D_x6_7_8*x6_3 - D_x6_4_8*x6_6 - D_x6_6_8*x6_4;
+    const float D_c6_3_0 = D_x6_2_0*x6_7 + D_x6_7_0*x6_2 - D_x6_1_0*x6_8 - D_x6_8_0*x6_1;
+    const float D_c6_3_1 = D_x6_2_1*x6_7 + D_x6_7_1*x6_2 - D_x6_1_1*x6_8 - D_x6_8_1*x6_1;
+    const float D_c6_3_2 = D_x6_2_2*x6_7 + D_x6_7_2*x6_2 - D_x6_1_2*x6_8 - D_x6_8_2*x6_1;
+    const float D_c6_3_3 = D_x6_2_3*x6_7 + D_x6_7_3*x6_2 - D_x6_1_3*x6_8 - D_x6_8_3*x6_1;
+    const float D_c6_3_4 = D_x6_2_4*x6_7 + D_x6_7_4*x6_2 - D_x6_1_4*x6_8 - D_x6_8_4*x6_1;
+    const float D_c6_3_5 = D_x6_2_5*x6_7 + D_x6_7_5*x6_2 - D_x6_1_5*x6_8 - D_x6_8_5*x6_1;
+    const float D_c6_3_6 = D_x6_2_6*x6_7 + D_x6_7_6*x6_2 - D_x6_1_6*x6_8 - D_x6_8_6*x6_1;
+    const float D_c6_3_7 = D_x6_2_7*x6_7 + D_x6_7_7*x6_2 - D_x6_1_7*x6_8 - D_x6_8_7*x6_1;
+    const float D_c6_3_8 = D_x6_2_8*x6_7 + D_x6_7_8*x6_2 - D_x6_1_8*x6_8 - D_x6_8_8*x6_1;
+    const float D_c6_4_0 = D_x6_0_0*x6_8 + D_x6_8_0*x6_0 - D_x6_2_0*x6_6 - D_x6_6_0*x6_2;
+    const float D_c6_4_1 = D_x6_0_1*x6_8 + D_x6_8_1*x6_0 - D_x6_2_1*x6_6 - D_x6_6_1*x6_2;
+    const float D_c6_4_2 = D_x6_0_2*x6_8 + D_x6_8_2*x6_0 - D_x6_2_2*x6_6 - D_x6_6_2*x6_2;
+    const float D_c6_4_3 = D_x6_0_3*x6_8 + D_x6_8_3*x6_0 - D_x6_2_3*x6_6 - D_x6_6_3*x6_2;
+    const float D_c6_4_4 = D_x6_0_4*x6_8 + D_x6_8_4*x6_0 - D_x6_2_4*x6_6 - D_x6_6_4*x6_2;
+    const float D_c6_4_5 = D_x6_0_5*x6_8 + D_x6_8_5*x6_0 - D_x6_2_5*x6_6 - D_x6_6_5*x6_2;
+    const float D_c6_4_6 = D_x6_0_6*x6_8 + D_x6_8_6*x6_0 - D_x6_2_6*x6_6 - D_x6_6_6*x6_2;
+    const float D_c6_4_7 = D_x6_0_7*x6_8 + D_x6_8_7*x6_0 - D_x6_2_7*x6_6 - D_x6_6_7*x6_2;
+    const float D_c6_4_8 = D_x6_0_8*x6_8 + D_x6_8_8*x6_0 - D_x6_2_8*x6_6 - D_x6_6_8*x6_2;
+    const float D_c6_5_0 = D_x6_1_0*x6_6 + D_x6_6_0*x6_1 - D_x6_0_0*x6_7 - D_x6_7_0*x6_0;
+    const float D_c6_5_1 = D_x6_1_1*x6_6 + D_x6_6_1*x6_1 - D_x6_0_1*x6_7 - D_x6_7_1*x6_0;
+    const float D_c6_5_2 = D_x6_1_2*x6_6 + D_x6_6_2*x6_1 - D_x6_0_2*x6_7 - D_x6_7_2*x6_0;
+    const float D_c6_5_3 = D_x6_1_3*x6_6 + D_x6_6_3*x6_1 - D_x6_0_3*x6_7 - D_x6_7_3*x6_0;
+    const float D_c6_5_4 = D_x6_1_4*x6_6 + D_x6_6_4*x6_1 - D_x6_0_4*x6_7 - D_x6_7_4*x6_0;
+    const float D_c6_5_5 = D_x6_1_5*x6_6 + D_x6_6_5*x6_1 - D_x6_0_5*x6_7 - D_x6_7_5*x6_0;
+    const float D_c6_5_6 = D_x6_1_6*x6_6 + D_x6_6_6*x6_1 - D_x6_0_6*x6_7 - D_x6_7_6*x6_0;
+    const float D_c6_5_7 = D_x6_1_7*x6_6 + D_x6_6_7*x6_1 - D_x6_0_7*x6_7 - D_x6_7_7*x6_0;
+    const float D_c6_5_8 = D_x6_1_8*x6_6 + D_x6_6_8*x6_1 - D_x6_0_8*x6_7 - D_x6_7_8*x6_0;
+    const float D_c6_6_0 = D_x6_1_0*x6_5 + D_x6_5_0*x6_1 - D_x6_2_0*x6_4 - D_x6_4_0*x6_2;
+    const float D_c6_6_1 = D_x6_1_1*x6_5 + D_x6_5_1*x6_1 - D_x6_2_1*x6_4 - D_x6_4_1*x6_2;
+    const float D_c6_6_2 = D_x6_1_2*x6_5 + D_x6_5_2*x6_1 - D_x6_2_2*x6_4 - D_x6_4_2*x6_2;
+    const float D_c6_6_3 = D_x6_1_3*x6_5 + D_x6_5_3*x6_1 - D_x6_2_3*x6_4 - D_x6_4_3*x6_2;
+    const float D_c6_6_4 = D_x6_1_4*x6_5 + D_x6_5_4*x6_1 - D_x6_2_4*x6_4 - D_x6_4_4*x6_2;
+    const float D_c6_6_5 = D_x6_1_5*x6_5 + D_x6_5_5*x6_1 - D_x6_2_5*x6_4 - D_x6_4_5*x6_2;
+    const float D_c6_6_6 = D_x6_1_6*x6_5 + D_x6_5_6*x6_1 - D_x6_2_6*x6_4 - D_x6_4_6*x6_2;
+    const float D_c6_6_7 = D_x6_1_7*x6_5 + D_x6_5_7*x6_1 - D_x6_2_7*x6_4 - D_x6_4_7*x6_2;
+    const float D_c6_6_8 = D_x6_1_8*x6_5 + D_x6_5_8*x6_1 - D_x6_2_8*x6_4 - D_x6_4_8*x6_2;
+    const float D_c6_7_0 = D_x6_2_0*x6_3 + D_x6_3_0*x6_2 - D_x6_0_0*x6_5 - D_x6_5_0*x6_0;
+    const float D_c6_7_1 = D_x6_2_1*x6_3 + D_x6_3_1*x6_2 - D_x6_0_1*x6_5 - D_x6_5_1*x6_0;
+    const float D_c6_7_2 = D_x6_2_2*x6_3 + D_x6_3_2*x6_2 - D_x6_0_2*x6_5 - D_x6_5_2*x6_0;
+    const float D_c6_7_3 = D_x6_2_3*x6_3 + D_x6_3_3*x6_2 - D_x6_0_3*x6_5 - D_x6_5_3*x6_0;
+    const float D_c6_7_4 = D_x6_2_4*x6_3 + D_x6_3_4*x6_2 - D_x6_0_4*x6_5 - D_x6_5_4*x6_0;
+    const float D_c6_7_5 = D_x6_2_5*x6_3 + D_x6_3_5*x6_2 - D_x6_0_5*x6_5 - D_x6_5_5*x6_0;
+    const float D_c6_7_6 = D_x6_2_6*x6_3 + D_x6_3_6*x6_2 - D_x6_0_6*x6_5 - D_x6_5_6*x6_0;
+    const float D_c6_7_7 = D_x6_2_7*x6_3 + D_x6_3_7*x6_2 - D_x6_0_7*x6_5 - D_x6_5_7*x6_0;
+    const float D_c6_7_8 = D_x6_2_8*x6_3 + D_x6_3_8*x6_2 - D_x6_0_8*x6_5 - D_x6_5_8*x6_0;
+    const float D_c6_8_0 = D_x6_0_0*x6_4 + D_x6_4_0*x6_0 - D_x6_1_0*x6_3 - D_x6_3_0*x6_1;
+    const float D_c6_8_1 = D_x6_0_1*x6_4 + D_x6_4_1*x6_0 - D_x6_1_1*x6_3 - D_x6_3_1*x6_1;
+    const float D_c6_8_2 = D_x6_0_2*x6_4 + D_x6_4_2*x6_0 - D_x6_1_2*x6_3 - D_x6_3_2*x6_1;
+    const float D_c6_8_3 = D_x6_0_3*x6_4 + D_x6_4_3*x6_0 - D_x6_1_3*x6_3 - D_x6_3_3*x6_1;
+    const float D_c6_8_4 = D_x6_0_4*x6_4 + D_x6_4_4*x6_0 - D_x6_1_4*x6_3 - D_x6_3_4*x6_1;
+    const float D_c6_8_5 = D_x6_0_5*x6_4 + D_x6_4_5*x6_0 - D_x6_1_5*x6_3 - D_x6_3_5*x6_1;
+    const float D_c6_8_6 = D_x6_0_6*x6_4 + D_x6_4_6*x6_0 - D_x6_1_6*x6_3 - D_x6_3_6*x6_1;
+    const float D_c6_8_7 = D_x6_0_7*x6_4 + D_x6_4_7*x6_0 - D_x6_1_7*x6_3 - D_x6_3_7*x6_1;
+    const float D_c6_8_8 = D_x6_0_8*x6_4 + D_x6_4_8*x6_0 - D_x6_1_8*x6_3 - D_x6_3_8*x6_1;
+    const float d6 = c6_0*x6_0 + c6_1*x6_1 + c6_2*x6_2;
+    const float zt91 = 0.5F/d6;
+    const float zt92 = 0.5F/(d6*d6);
+    const float zt93 = c6_0*zt92;
+    const float zt94 = c6_1*zt92;
+    const float zt95 = c6_2*zt92;
+    const float zt96 = c6_3*zt92;
+    const float zt97 = c6_4*zt92;
+    const float zt98 = c6_5*zt92;
+    const float zt99 = c6_6*zt92;
+    const float zt100 = c6_7*zt92;
+    const float zt101 = c6_8*zt92;
+    const float D_d6_0 = D_c6_0_0*x6_0 + D_c6_1_0*x6_1 + D_c6_2_0*x6_2 + D_x6_0_0*c6_0 + D_x6_1_0*c6_1 + D_x6_2_0*c6_2;
+    const float D_d6_1 = D_c6_0_1*x6_0 + D_c6_1_1*x6_1 + D_c6_2_1*x6_2 + D_x6_0_1*c6_0 + D_x6_1_1*c6_1 + D_x6_2_1*c6_2;
+    const float D_d6_2 = D_c6_0_2*x6_0 + D_c6_1_2*x6_1 + D_c6_2_2*x6_2 + D_x6_0_2*c6_0 + D_x6_1_2*c6_1 + D_x6_2_2*c6_2;
+    const float D_d6_3 = D_c6_0_3*x6_0 + D_c6_1_3*x6_1 + D_c6_2_3*x6_2 + D_x6_0_3*c6_0 + D_x6_1_3*c6_1 + D_x6_2_3*c6_2;
+    const float D_d6_4 = D_c6_0_4*x6_0 + D_c6_1_4*x6_1 + D_c6_2_4*x6_2 + D_x6_0_4*c6_0 + D_x6_1_4*c6_1 + D_x6_2_4*c6_2;
+    const float D_d6_5 = D_c6_0_5*x6_0 + D_c6_1_5*x6_1 + D_c6_2_5*x6_2 + D_x6_0_5*c6_0 + D_x6_1_5*c6_1 + D_x6_2_5*c6_2;
+    const float D_d6_6 = D_c6_0_6*x6_0 + D_c6_1_6*x6_1 + D_c6_2_6*x6_2 + D_x6_0_6*c6_0 + D_x6_1_6*c6_1 + D_x6_2_6*c6_2;
+    const float D_d6_7 = D_c6_0_7*x6_0 + D_c6_1_7*x6_1 + D_c6_2_7*x6_2 + D_x6_0_7*c6_0 + D_x6_1_7*c6_1 + D_x6_2_7*c6_2;
+    const float D_d6_8 = D_c6_0_8*x6_0 + D_c6_1_8*x6_1 + D_c6_2_8*x6_2 + D_x6_0_8*c6_0 + D_x6_1_8*c6_1 + D_x6_2_8*c6_2;
+    const float x7_0 = c6_0*zt91 + 0.5F*x6_0;
+    const float x7_1 = c6_1*zt91 + 0.5F*x6_1;
+    const float x7_2 = c6_2*zt91 + 0.5F*x6_2;
+    const float x7_3 = c6_3*zt91 + 0.5F*x6_3;
+    const float x7_4 = c6_4*zt91 + 0.5F*x6_4;
+    const float x7_5 = c6_5*zt91 + 0.5F*x6_5;
+    const float x7_6 = c6_6*zt91 + 0.5F*x6_6;
+    const float x7_7 = c6_7*zt91 + 0.5F*x6_7;
+    const float x7_8 = c6_8*zt91 + 0.5F*x6_8;
+    const float D_x7_0_0 = D_c6_0_0*zt91 + 0.5F*D_x6_0_0 - D_d6_0*zt93;
+    const float D_x7_0_1 = D_c6_0_1*zt91 + 0.5F*D_x6_0_1 - D_d6_1*zt93;
+    const float D_x7_0_2 = D_c6_0_2*zt91 + 0.5F*D_x6_0_2 - D_d6_2*zt93;
+    const float D_x7_0_3 = D_c6_0_3*zt91 + 0.5F*D_x6_0_3 - D_d6_3*zt93;
+    const float D_x7_0_4 = D_c6_0_4*zt91 + 0.5F*D_x6_0_4 - D_d6_4*zt93;
+    const float D_x7_0_5 = D_c6_0_5*zt91 + 0.5F*D_x6_0_5 - D_d6_5*zt93;
+    const float D_x7_0_6 = D_c6_0_6*zt91 + 0.5F*D_x6_0_6 - D_d6_6*zt93;
+    const float D_x7_0_7 = D_c6_0_7*zt91 + 0.5F*D_x6_0_7 - D_d6_7*zt93;
+    const float D_x7_0_8 = D_c6_0_8*zt91 + 0.5F*D_x6_0_8 - D_d6_8*zt93;
+    const float D_x7_1_0 = D_c6_1_0*zt91 + 0.5F*D_x6_1_0 - D_d6_0*zt94;
+    const float D_x7_1_1 = D_c6_1_1*zt91 + 0.5F*D_x6_1_1 - D_d6_1*zt94;
+    const float D_x7_1_2 = D_c6_1_2*zt91 + 0.5F*D_x6_1_2 - D_d6_2*zt94;
+    const float D_x7_1_3 = D_c6_1_3*zt91 + 0.5F*D_x6_1_3 - D_d6_3*zt94;
+    const float D_x7_1_4 = D_c6_1_4*zt91 + 0.5F*D_x6_1_4 - D_d6_4*zt94;
+    const float D_x7_1_5 = D_c6_1_5*zt91 + 0.5F*D_x6_1_5 - D_d6_5*zt94;
+    const float D_x7_1_6 = D_c6_1_6*zt91 + 0.5F*D_x6_1_6 - D_d6_6*zt94;
+    const float D_x7_1_7 = D_c6_1_7*zt91 + 0.5F*D_x6_1_7 - D_d6_7*zt94;
+    const float D_x7_1_8 = D_c6_1_8*zt91 + 0.5F*D_x6_1_8 - D_d6_8*zt94;
+    const float D_x7_2_0 = D_c6_2_0*zt91 + 0.5F*D_x6_2_0 - D_d6_0*zt95;
+    const float D_x7_2_1 = D_c6_2_1*zt91 + 0.5F*D_x6_2_1 - D_d6_1*zt95;
+    const float D_x7_2_2 = D_c6_2_2*zt91 + 0.5F*D_x6_2_2 - D_d6_2*zt95;
+    const float D_x7_2_3 = D_c6_2_3*zt91 + 0.5F*D_x6_2_3 - D_d6_3*zt95;
+    const float D_x7_2_4 = D_c6_2_4*zt91 + 0.5F*D_x6_2_4 - D_d6_4*zt95;
+    const float D_x7_2_5 = D_c6_2_5*zt91 + 0.5F*D_x6_2_5 - D_d6_5*zt95;
+    const float D_x7_2_6 = D_c6_2_6*zt91 + 0.5F*D_x6_2_6 - D_d6_6*zt95;
+    const float D_x7_2_7 = D_c6_2_7*zt91 + 0.5F*D_x6_2_7 - D_d6_7*zt95;
+    const float D_x7_2_8 = D_c6_2_8*zt91 + 0.5F*D_x6_2_8 - D_d6_8*zt95;
+    const float D_x7_3_0 = D_c6_3_0*zt91 + 0.5F*D_x6_3_0 - D_d6_0*zt96;
+    const float D_x7_3_1 = D_c6_3_1*zt91 + 0.5F*D_x6_3_1 - D_d6_1*zt96;
+    const float D_x7_3_2 = D_c6_3_2*zt91 + 0.5F*D_x6_3_2 - D_d6_2*zt96;
+    const float D_x7_3_3 = D_c6_3_3*zt91 + 0.5F*D_x6_3_3 - D_d6_3*zt96;
+    const float D_x7_3_4 = D_c6_3_4*zt91 + 0.5F*D_x6_3_4 - D_d6_4*zt96;
+    const float D_x7_3_5 = D_c6_3_5*zt91 + 0.5F*D_x6_3_5 - D_d6_5*zt96;
+    const float D_x7_3_6 = D_c6_3_6*zt91 + 0.5F*D_x6_3_6 - D_d6_6*zt96;
+    const float D_x7_3_7 = D_c6_3_7*zt91 + 0.5F*D_x6_3_7 - D_d6_7*zt96;
+    const float D_x7_3_8 = D_c6_3_8*zt91 + 0.5F*D_x6_3_8 - D_d6_8*zt96;
+    const float D_x7_4_0 = D_c6_4_0*zt91 + 0.5F*D_x6_4_0 - D_d6_0*zt97;
+    const float D_x7_4_1 = D_c6_4_1*zt91 + 0.5F*D_x6_4_1 - D_d6_1*zt97;
+    const float D_x7_4_2 = D_c6_4_2*zt91 + 0.5F*D_x6_4_2 - D_d6_2*zt97;
+    const float D_x7_4_3 = D_c6_4_3*zt91 + 0.5F*D_x6_4_3 - D_d6_3*zt97;
+    const float D_x7_4_4 = D_c6_4_4*zt91 + 0.5F*D_x6_4_4 - D_d6_4*zt97;
+    const float D_x7_4_5 = D_c6_4_5*zt91 + 0.5F*D_x6_4_5 - D_d6_5*zt97;
+    const float D_x7_4_6 = D_c6_4_6*zt91 + 0.5F*D_x6_4_6 - D_d6_6*zt97;
+    const float D_x7_4_7 = D_c6_4_7*zt91 + 0.5F*D_x6_4_7 - D_d6_7*zt97;
+    const float D_x7_4_8 = D_c6_4_8*zt91 + 0.5F*D_x6_4_8 - D_d6_8*zt97;
+    const float D_x7_5_0 = D_c6_5_0*zt91 + 0.5F*D_x6_5_0 - D_d6_0*zt98;
+    const float D_x7_5_1 = D_c6_5_1*zt91 + 0.5F*D_x6_5_1 - D_d6_1*zt98;
+    const float D_x7_5_2 = D_c6_5_2*zt91 + 0.5F*D_x6_5_2 - D_d6_2*zt98;
+    const float D_x7_5_3 = D_c6_5_3*zt91 + 0.5F*D_x6_5_3 - D_d6_3*zt98;
+    const float D_x7_5_4 = D_c6_5_4*zt91 + 0.5F*D_x6_5_4 - D_d6_4*zt98;
+    const float D_x7_5_5 = D_c6_5_5*zt91 + 0.5F*D_x6_5_5 - D_d6_5*zt98;
+    const float D_x7_5_6 = D_c6_5_6*zt91 + 0.5F*D_x6_5_6 - D_d6_6*zt98;
+    const float D_x7_5_7 = D_c6_5_7*zt91 + 0.5F*D_x6_5_7 - D_d6_7*zt98;
+    const float D_x7_5_8 = D_c6_5_8*zt91 + 0.5F*D_x6_5_8 - D_d6_8*zt98;
+    const float D_x7_6_0 = D_c6_6_0*zt91 + 0.5F*D_x6_6_0 - D_d6_0*zt99;
+    const float D_x7_6_1 = D_c6_6_1*zt91 + 0.5F*D_x6_6_1 - D_d6_1*zt99;
+    const float D_x7_6_2 = D_c6_6_2*zt91 + 0.5F*D_x6_6_2 - D_d6_2*zt99;
+    const float D_x7_6_3 = D_c6_6_3*zt91 + 0.5F*D_x6_6_3 - D_d6_3*zt99;
+    const float D_x7_6_4 = D_c6_6_4*zt91 + 0.5F*D_x6_6_4 - D_d6_4*zt99;
+    const float D_x7_6_5 = D_c6_6_5*zt91 + 0.5F*D_x6_6_5 - D_d6_5*zt99;
+    const float D_x7_6_6 = D_c6_6_6*zt91 + 0.5F*D_x6_6_6 - D_d6_6*zt99;
+    const float D_x7_6_7 = D_c6_6_7*zt91 + 0.5F*D_x6_6_7 - D_d6_7*zt99;
+    const float D_x7_6_8 = D_c6_6_8*zt91 + 0.5F*D_x6_6_8 - D_d6_8*zt99;
+    const float D_x7_7_0 = D_c6_7_0*zt91 + 0.5F*D_x6_7_0 - D_d6_0*zt100;
+    const float D_x7_7_1 = D_c6_7_1*zt91 + 0.5F*D_x6_7_1 - D_d6_1*zt100;
+    const float D_x7_7_2 = D_c6_7_2*zt91 + 0.5F*D_x6_7_2 - D_d6_2*zt100;
+    const float D_x7_7_3 = D_c6_7_3*zt91 + 0.5F*D_x6_7_3 - D_d6_3*zt100;
+    const float D_x7_7_4 = D_c6_7_4*zt91 + 0.5F*D_x6_7_4 - D_d6_4*zt100;
+    const float D_x7_7_5 = D_c6_7_5*zt91 + 0.5F*D_x6_7_5 - D_d6_5*zt100;
+    const float D_x7_7_6 = D_c6_7_6*zt91 + 0.5F*D_x6_7_6 - D_d6_6*zt100;
+    const float D_x7_7_7 = D_c6_7_7*zt91 + 0.5F*D_x6_7_7 - D_d6_7*zt100;
+    const float D_x7_7_8 = D_c6_7_8*zt91 + 0.5F*D_x6_7_8 - D_d6_8*zt100;
+    const float D_x7_8_0 = D_c6_8_0*zt91 + 0.5F*D_x6_8_0 - D_d6_0*zt101;
+    const float D_x7_8_1 = D_c6_8_1*zt91 + 0.5F*D_x6_8_1 - D_d6_1*zt101;
+    const float D_x7_8_2 = D_c6_8_2*zt91 + 0.5F*D_x6_8_2 - D_d6_2*zt101;
+    const float D_x7_8_3 = D_c6_8_3*zt91 + 0.5F*D_x6_8_3 - D_d6_3*zt101;
+    const float D_x7_8_4 = D_c6_8_4*zt91 + 0.5F*D_x6_8_4 - D_d6_4*zt101;
+    const float D_x7_8_5 = D_c6_8_5*zt91 + 0.5F*D_x6_8_5 - D_d6_5*zt101;
+    const float D_x7_8_6 = D_c6_8_6*zt91 + 0.5F*D_x6_8_6 - D_d6_6*zt101;
+    const float D_x7_8_7 = D_c6_8_7*zt91 + 0.5F*D_x6_8_7 - D_d6_7*zt101;
+    const float D_x7_8_8 = D_c6_8_8*zt91 + 0.5F*D_x6_8_8 - D_d6_8*zt101;
+    const float c7_0 = x7_4*x7_8 - x7_5*x7_7;
+    const float c7_1 = x7_5*x7_6 - x7_3*x7_8;
+    const float c7_2 = x7_3*x7_7 - x7_4*x7_6;
+    const float c7_3 = x7_2*x7_7 - x7_1*x7_8;
+    const float c7_4 = x7_0*x7_8 - x7_2*x7_6;
+    const float c7_5 = x7_1*x7_6 - x7_0*x7_7;
+    const float c7_6 = x7_1*x7_5 - x7_2*x7_4;
+    const float c7_7 = x7_2*x7_3 - x7_0*x7_5;
+    const float c7_8 = x7_0*x7_4 - x7_1*x7_3;
+    const float D_c7_0_0 = D_x7_4_0*x7_8 + D_x7_8_0*x7_4 - D_x7_5_0*x7_7 - D_x7_7_0*x7_5;
+    const float D_c7_0_1 = D_x7_4_1*x7_8 + D_x7_8_1*x7_4 - D_x7_5_1*x7_7 - D_x7_7_1*x7_5;
+    const float D_c7_0_2 = D_x7_4_2*x7_8 + D_x7_8_2*x7_4 - D_x7_5_2*x7_7 - D_x7_7_2*x7_5;
+    const float D_c7_0_3 = D_x7_4_3*x7_8 + D_x7_8_3*x7_4 - D_x7_5_3*x7_7 - D_x7_7_3*x7_5;
+    const float D_c7_0_4 = D_x7_4_4*x7_8 + D_x7_8_4*x7_4 - D_x7_5_4*x7_7 - D_x7_7_4*x7_5;
+    const float D_c7_0_5 = D_x7_4_5*x7_8 + D_x7_8_5*x7_4 - D_x7_5_5*x7_7 - D_x7_7_5*x7_5;
+    const float D_c7_0_6 = D_x7_4_6*x7_8 + D_x7_8_6*x7_4 - D_x7_5_6*x7_7 - D_x7_7_6*x7_5;
+    const float D_c7_0_7 = D_x7_4_7*x7_8 + D_x7_8_7*x7_4 - D_x7_5_7*x7_7 - D_x7_7_7*x7_5;
+    const float D_c7_0_8 = D_x7_4_8*x7_8 + D_x7_8_8*x7_4 - D_x7_5_8*x7_7 - D_x7_7_8*x7_5;
+    const float D_c7_1_0 = D_x7_5_0*x7_6 + D_x7_6_0*x7_5 - D_x7_3_0*x7_8 - D_x7_8_0*x7_3;
+    const float D_c7_1_1 = D_x7_5_1*x7_6 + D_x7_6_1*x7_5 - D_x7_3_1*x7_8 - D_x7_8_1*x7_3;
+    const float D_c7_1_2 = D_x7_5_2*x7_6 + D_x7_6_2*x7_5 - D_x7_3_2*x7_8 - D_x7_8_2*x7_3;
+    const float D_c7_1_3 = D_x7_5_3*x7_6 + D_x7_6_3*x7_5 - D_x7_3_3*x7_8 - D_x7_8_3*x7_3;
+    const float D_c7_1_4 = D_x7_5_4*x7_6 + D_x7_6_4*x7_5 - D_x7_3_4*x7_8 - D_x7_8_4*x7_3;
+    const float D_c7_1_5 = D_x7_5_5*x7_6 + D_x7_6_5*x7_5 - D_x7_3_5*x7_8 - D_x7_8_5*x7_3;
+    const float D_c7_1_6 = D_x7_5_6*x7_6 + D_x7_6_6*x7_5 - D_x7_3_6*x7_8 - D_x7_8_6*x7_3;
+    const float D_c7_1_7 = D_x7_5_7*x7_6 + D_x7_6_7*x7_5 - D_x7_3_7*x7_8 - D_x7_8_7*x7_3;
+    const float D_c7_1_8 = D_x7_5_8*x7_6 + D_x7_6_8*x7_5 - D_x7_3_8*x7_8 - D_x7_8_8*x7_3;
+    const float D_c7_2_0 = D_x7_3_0*x7_7 + D_x7_7_0*x7_3 - D_x7_4_0*x7_6 - D_x7_6_0*x7_4;
+    const float D_c7_2_1 = D_x7_3_1*x7_7 + D_x7_7_1*x7_3 - D_x7_4_1*x7_6 - D_x7_6_1*x7_4;
+    const float D_c7_2_2 = D_x7_3_2*x7_7 + D_x7_7_2*x7_3 - D_x7_4_2*x7_6 - D_x7_6_2*x7_4;
+    const float D_c7_2_3 = D_x7_3_3*x7_7 + D_x7_7_3*x7_3 - D_x7_4_3*x7_6 - D_x7_6_3*x7_4;
+    const float D_c7_2_4 = D_x7_3_4*x7_7 + D_x7_7_4*x7_3 - D_x7_4_4*x7_6 - D_x7_6_4*x7_4;
+    const float D_c7_2_5 = D_x7_3_5*x7_7 + D_x7_7_5*x7_3 - D_x7_4_5*x7_6 - D_x7_6_5*x7_4;
+    const float D_c7_2_6 = D_x7_3_6*x7_7 + D_x7_7_6*x7_3 - D_x7_4_6*x7_6 - D_x7_6_6*x7_4;
+    const float D_c7_2_7 = D_x7_3_7*x7_7 + D_x7_7_7*x7_3 - D_x7_4_7*x7_6 - D_x7_6_7*x7_4;
+    const float D_c7_2_8 = D_x7_3_8*x7_7 + D_x7_7_8*x7_3 - D_x7_4_8*x7_6 - D_x7_6_8*x7_4;
+    const float D_c7_3_0 = D_x7_2_0*x7_7 + D_x7_7_0*x7_2 - D_x7_1_0*x7_8 - D_x7_8_0*x7_1;
+    const float D_c7_3_1 = D_x7_2_1*x7_7 + D_x7_7_1*x7_2 - D_x7_1_1*x7_8 - D_x7_8_1*x7_1;
+    const float D_c7_3_2 = D_x7_2_2*x7_7 + D_x7_7_2*x7_2 - D_x7_1_2*x7_8 - D_x7_8_2*x7_1;
+    const float D_c7_3_3 = D_x7_2_3*x7_7 + D_x7_7_3*x7_2 - D_x7_1_3*x7_8 - D_x7_8_3*x7_1;
+    const float D_c7_3_4 = D_x7_2_4*x7_7 + D_x7_7_4*x7_2 - D_x7_1_4*x7_8 - D_x7_8_4*x7_1;
+    const float D_c7_3_5 = D_x7_2_5*x7_7 + D_x7_7_5*x7_2 - D_x7_1_5*x7_8 - D_x7_8_5*x7_1;
+    const float D_c7_3_6 = D_x7_2_6*x7_7 + D_x7_7_6*x7_2 - D_x7_1_6*x7_8 - D_x7_8_6*x7_1;
+    const float D_c7_3_7 = D_x7_2_7*x7_7 + D_x7_7_7*x7_2 - D_x7_1_7*x7_8 - D_x7_8_7*x7_1;
+    const float D_c7_3_8 = D_x7_2_8*x7_7 + D_x7_7_8*x7_2 - D_x7_1_8*x7_8 - D_x7_8_8*x7_1;
+    const float D_c7_4_0 = D_x7_0_0*x7_8 + D_x7_8_0*x7_0 - D_x7_2_0*x7_6 - D_x7_6_0*x7_2;
+    const float D_c7_4_1 = D_x7_0_1*x7_8 + D_x7_8_1*x7_0 - D_x7_2_1*x7_6 - D_x7_6_1*x7_2;
+    const float D_c7_4_2 = D_x7_0_2*x7_8 + D_x7_8_2*x7_0 - D_x7_2_2*x7_6 - D_x7_6_2*x7_2;
+    const float D_c7_4_3 = D_x7_0_3*x7_8 + D_x7_8_3*x7_0 - D_x7_2_3*x7_6 - D_x7_6_3*x7_2;
+    const float D_c7_4_4 = D_x7_0_4*x7_8 + D_x7_8_4*x7_0 - D_x7_2_4*x7_6 - D_x7_6_4*x7_2;
+    const float D_c7_4_5 = D_x7_0_5*x7_8 + D_x7_8_5*x7_0 - D_x7_2_5*x7_6 - D_x7_6_5*x7_2;
+    const float D_c7_4_6 = D_x7_0_6*x7_8 + D_x7_8_6*x7_0 - D_x7_2_6*x7_6 - D_x7_6_6*x7_2;
+    const float D_c7_4_7 = D_x7_0_7*x7_8 + D_x7_8_7*x7_0 - D_x7_2_7*x7_6 - D_x7_6_7*x7_2;
+    const float D_c7_4_8 = D_x7_0_8*x7_8 + D_x7_8_8*x7_0 - D_x7_2_8*x7_6 - D_x7_6_8*x7_2;
+    const float D_c7_5_0 = D_x7_1_0*x7_6 + D_x7_6_0*x7_1 - D_x7_0_0*x7_7 - D_x7_7_0*x7_0;
+    const float D_c7_5_1 = D_x7_1_1*x7_6 + D_x7_6_1*x7_1 - D_x7_0_1*x7_7 - D_x7_7_1*x7_0;
+    const float D_c7_5_2 = D_x7_1_2*x7_6 + D_x7_6_2*x7_1 - D_x7_0_2*x7_7 - D_x7_7_2*x7_0;
+    const float D_c7_5_3 = D_x7_1_3*x7_6 + D_x7_6_3*x7_1 - D_x7_0_3*x7_7 - D_x7_7_3*x7_0;
+    const float D_c7_5_4 = D_x7_1_4*x7_6 + D_x7_6_4*x7_1 - D_x7_0_4*x7_7 - D_x7_7_4*x7_0;
+    const float D_c7_5_5 = D_x7_1_5*x7_6 + D_x7_6_5*x7_1 - D_x7_0_5*x7_7 - D_x7_7_5*x7_0;
+    const float D_c7_5_6 = D_x7_1_6*x7_6 + D_x7_6_6*x7_1 - D_x7_0_6*x7_7 - D_x7_7_6*x7_0;
+    const float D_c7_5_7 = D_x7_1_7*x7_6 + D_x7_6_7*x7_1 - D_x7_0_7*x7_7 - D_x7_7_7*x7_0;
+    const float D_c7_5_8 = D_x7_1_8*x7_6 + D_x7_6_8*x7_1 - D_x7_0_8*x7_7 - D_x7_7_8*x7_0;
+    const float D_c7_6_0 = D_x7_1_0*x7_5 + D_x7_5_0*x7_1 - D_x7_2_0*x7_4 - D_x7_4_0*x7_2;
+    const float D_c7_6_1 = D_x7_1_1*x7_5 + D_x7_5_1*x7_1 - D_x7_2_1*x7_4 - D_x7_4_1*x7_2;
+    const float D_c7_6_2 = D_x7_1_2*x7_5 + D_x7_5_2*x7_1 - D_x7_2_2*x7_4 - D_x7_4_2*x7_2;
+    const float D_c7_6_3 = D_x7_1_3*x7_5 + D_x7_5_3*x7_1 - D_x7_2_3*x7_4 - D_x7_4_3*x7_2;
+    const float D_c7_6_4 = D_x7_1_4*x7_5 + D_x7_5_4*x7_1 - D_x7_2_4*x7_4 - D_x7_4_4*x7_2;
+    const float D_c7_6_5 = D_x7_1_5*x7_5 + D_x7_5_5*x7_1 - D_x7_2_5*x7_4 - D_x7_4_5*x7_2;
+    const float D_c7_6_6 = D_x7_1_6*x7_5 + D_x7_5_6*x7_1 - D_x7_2_6*x7_4 - D_x7_4_6*x7_2;
+    const float D_c7_6_7 = D_x7_1_7*x7_5 + D_x7_5_7*x7_1 - D_x7_2_7*x7_4 - D_x7_4_7*x7_2;
+    const float D_c7_6_8 = D_x7_1_8*x7_5 + D_x7_5_8*x7_1 - D_x7_2_8*x7_4 - D_x7_4_8*x7_2;
+    const float D_c7_7_0 = D_x7_2_0*x7_3 + D_x7_3_0*x7_2 - D_x7_0_0*x7_5 - D_x7_5_0*x7_0;
+    const float D_c7_7_1 = D_x7_2_1*x7_3 + D_x7_3_1*x7_2 - D_x7_0_1*x7_5 - D_x7_5_1*x7_0;
+    const float D_c7_7_2 = D_x7_2_2*x7_3 + D_x7_3_2*x7_2 - D_x7_0_2*x7_5 - D_x7_5_2*x7_0;
+    const float D_c7_7_3 = D_x7_2_3*x7_3 + D_x7_3_3*x7_2 - D_x7_0_3*x7_5 - D_x7_5_3*x7_0;
+    const float D_c7_7_4 = D_x7_2_4*x7_3 + D_x7_3_4*x7_2 - D_x7_0_4*x7_5 - D_x7_5_4*x7_0;
+    const float D_c7_7_5 = D_x7_2_5*x7_3 + D_x7_3_5*x7_2 - D_x7_0_5*x7_5 - D_x7_5_5*x7_0;
+    const float D_c7_7_6 = D_x7_2_6*x7_3 + D_x7_3_6*x7_2 - D_x7_0_6*x7_5 - D_x7_5_6*x7_0;
+    const float D_c7_7_7 = D_x7_2_7*x7_3 + D_x7_3_7*x7_2 - D_x7_0_7*x7_5 - D_x7_5_7*x7_0;
+    const float D_c7_7_8 = D_x7_2_8*x7_3 + D_x7_3_8*x7_2 - D_x7_0_8*x7_5 - D_x7_5_8*x7_0;
+    const float D_c7_8_0 = D_x7_0_0*x7_4 + D_x7_4_0*x7_0 - D_x7_1_0*x7_3 - D_x7_3_0*x7_1;
+    const float D_c7_8_1 = D_x7_0_1*x7_4 + D_x7_4_1*x7_0 - D_x7_1_1*x7_3 - D_x7_3_1*x7_1;
+    const float D_c7_8_2 = D_x7_0_2*x7_4 + D_x7_4_2*x7_0 - D_x7_1_2*x7_3 - D_x7_3_2*x7_1;
+    const float D_c7_8_3 = D_x7_0_3*x7_4 + D_x7_4_3*x7_0 - D_x7_1_3*x7_3 - D_x7_3_3*x7_1;
+    const float D_c7_8_4 = D_x7_0_4*x7_4 + D_x7_4_4*x7_0 - D_x7_1_4*x7_3 - D_x7_3_4*x7_1;
+    const float D_c7_8_5 = D_x7_0_5*x7_4 + D_x7_4_5*x7_0 - D_x7_1_5*x7_3 - D_x7_3_5*x7_1;
+    const float D_c7_8_6 = D_x7_0_6*x7_4 + D_x7_4_6*x7_0 - D_x7_1_6*x7_3 - D_x7_3_6*x7_1;
+    const float D_c7_8_7 = D_x7_0_7*x7_4 + D_x7_4_7*x7_0 - D_x7_1_7*x7_3 - D_x7_3_7*x7_1;
+    const float D_c7_8_8 = D_x7_0_8*x7_4 + D_x7_4_8*x7_0 - D_x7_1_8*x7_3 - D_x7_3_8*x7_1;
+    const float d7 = c7_0*x7_0 + c7_1*x7_1 + c7_2*x7_2;
+    const float zt102 = 0.5F/d7;
+    const float zt103 = 0.5F/(d7*d7);
+    const float zt104 = c7_0*zt103;
+    const float zt105 = c7_1*zt103;
+    const float zt106 = c7_2*zt103;
+    const float zt107 = c7_3*zt103;
+    const float zt108 = c7_4*zt103;
+    const float zt109 = c7_5*zt103;
+    const float zt110 = c7_6*zt103;
+    const float zt111 = c7_7*zt103;
+    const float zt112 = c7_8*zt103;
+    const float D_d7_0 = D_c7_0_0*x7_0 + D_c7_1_0*x7_1 + D_c7_2_0*x7_2 + D_x7_0_0*c7_0 + D_x7_1_0*c7_1 + D_x7_2_0*c7_2;
+    const float D_d7_1 = D_c7_0_1*x7_0 + D_c7_1_1*x7_1 + D_c7_2_1*x7_2 + D_x7_0_1*c7_0 + D_x7_1_1*c7_1 + D_x7_2_1*c7_2;
+    const float D_d7_2 = D_c7_0_2*x7_0 + D_c7_1_2*x7_1 + D_c7_2_2*x7_2 + D_x7_0_2*c7_0 + D_x7_1_2*c7_1 + D_x7_2_2*c7_2;
+    const float D_d7_3 = D_c7_0_3*x7_0 + D_c7_1_3*x7_1 + D_c7_2_3*x7_2 + D_x7_0_3*c7_0 + D_x7_1_3*c7_1 + D_x7_2_3*c7_2;
+    const float D_d7_4 = D_c7_0_4*x7_0 + D_c7_1_4*x7_1 + D_c7_2_4*x7_2 + D_x7_0_4*c7_0 + D_x7_1_4*c7_1 + D_x7_2_4*c7_2;
+    const float D_d7_5 = D_c7_0_5*x7_0 + D_c7_1_5*x7_1 + D_c7_2_5*x7_2 + D_x7_0_5*c7_0 + D_x7_1_5*c7_1 + D_x7_2_5*c7_2;
+    const float D_d7_6 = D_c7_0_6*x7_0 + D_c7_1_6*x7_1 + D_c7_2_6*x7_2 + D_x7_0_6*c7_0 + D_x7_1_6*c7_1 + D_x7_2_6*c7_2;
+    const float D_d7_7 = D_c7_0_7*x7_0 + D_c7_1_7*x7_1 + D_c7_2_7*x7_2 + D_x7_0_7*c7_0 + D_x7_1_7*c7_1 + D_x7_2_7*c7_2;
+    const float D_d7_8 = D_c7_0_8*x7_0 + D_c7_1_8*x7_1 + D_c7_2_8*x7_2 + D_x7_0_8*c7_0 + D_x7_1_8*c7_1 + D_x7_2_8*c7_2;
+    const float D_x8_0_0 = D_c7_0_0*zt102 + 0.5F*D_x7_0_0 - D_d7_0*zt104;
+    const float D_x8_0_1 = D_c7_0_1*zt102 + 0.5F*D_x7_0_1 - D_d7_1*zt104;
+    const float D_x8_0_2 = D_c7_0_2*zt102 + 0.5F*D_x7_0_2 - D_d7_2*zt104;
+    const float D_x8_0_3 = D_c7_0_3*zt102 + 0.5F*D_x7_0_3 - D_d7_3*zt104;
+    const float D_x8_0_4 = D_c7_0_4*zt102 + 0.5F*D_x7_0_4 - D_d7_4*zt104;
+    const float D_x8_0_5 = D_c7_0_5*zt102 + 0.5F*D_x7_0_5 - D_d7_5*zt104;
+    const float D_x8_0_6 = D_c7_0_6*zt102 + 0.5F*D_x7_0_6 - D_d7_6*zt104;
+    const float D_x8_0_7 = D_c7_0_7*zt102 + 0.5F*D_x7_0_7 - D_d7_7*zt104;
+    const float D_x8_0_8 = D_c7_0_8*zt102 + 0.5F*D_x7_0_8 - D_d7_8*zt104;
+    const float D_x8_1_0 = D_c7_1_0*zt102 + 0.5F*D_x7_1_0 - D_d7_0*zt105;
+    const float D_x8_1_1 = D_c7_1_1*zt102 + 0.5F*D_x7_1_1 - D_d7_1*zt105;
+    const float D_x8_1_2 = D_c7_1_2*zt102 + 0.5F*D_x7_1_2 - D_d7_2*zt105;
+    const float D_x8_1_3 = D_c7_1_3*zt102 + 0.5F*D_x7_1_3 - D_d7_3*zt105;
+    const float D_x8_1_4 = D_c7_1_4*zt102 + 0.5F*D_x7_1_4 - D_d7_4*zt105;
+    const float D_x8_1_5 = D_c7_1_5*zt102 + 0.5F*D_x7_1_5 - D_d7_5*zt105;
+    const float D_x8_1_6 = D_c7_1_6*zt102 + 0.5F*D_x7_1_6 - D_d7_6*zt105;
+    const float D_x8_1_7 = D_c7_1_7*zt102 + 0.5F*D_x7_1_7 - D_d7_7*zt105;
+    const float D_x8_1_8 = D_c7_1_8*zt102 + 0.5F*D_x7_1_8 - D_d7_8*zt105;
+    const float D_x8_2_0 = D_c7_2_0*zt102 + 0.5F*D_x7_2_0 - D_d7_0*zt106;
+    const float D_x8_2_1 = D_c7_2_1*zt102 + 0.5F*D_x7_2_1 - D_d7_1*zt106;
+    const float D_x8_2_2 = D_c7_2_2*zt102 + 0.5F*D_x7_2_2 - D_d7_2*zt106;
+    const float D_x8_2_3 = D_c7_2_3*zt102 + 0.5F*D_x7_2_3 - D_d7_3*zt106;
+    const float D_x8_2_4 = D_c7_2_4*zt102 + 0.5F*D_x7_2_4 - D_d7_4*zt106;
+    const float D_x8_2_5 = D_c7_2_5*zt102 + 0.5F*D_x7_2_5 - D_d7_5*zt106;
+    const float D_x8_2_6 = D_c7_2_6*zt102 + 0.5F*D_x7_2_6 - D_d7_6*zt106;
+    const float D_x8_2_7 = D_c7_2_7*zt102 + 0.5F*D_x7_2_7 - D_d7_7*zt106;
+    const float D_x8_2_8 = D_c7_2_8*zt102 + 0.5F*D_x7_2_8 - D_d7_8*zt106;
+    const float D_x8_3_0 = D_c7_3_0*zt102 + 0.5F*D_x7_3_0 - D_d7_0*zt107;
+    const float D_x8_3_1 = D_c7_3_1*zt102 + 0.5F*D_x7_3_1 - D_d7_1*zt107;
+    const float D_x8_3_2 = D_c7_3_2*zt102 + 0.5F*D_x7_3_2 - D_d7_2*zt107;
+    const float D_x8_3_3 = D_c7_3_3*zt102 + 0.5F*D_x7_3_3 - D_d7_3*zt107;
+    const float D_x8_3_4 = D_c7_3_4*zt102 + 0.5F*D_x7_3_4 - D_d7_4*zt107;
+    const float D_x8_3_5 = D_c7_3_5*zt102 + 0.5F*D_x7_3_5 - D_d7_5*zt107;
+    const float D_x8_3_6 = D_c7_3_6*zt102 + 0.5F*D_x7_3_6 - D_d7_6*zt107;
+    const float D_x8_3_7 = D_c7_3_7*zt102 + 0.5F*D_x7_3_7 - D_d7_7*zt107;
+    const float D_x8_3_8 = D_c7_3_8*zt102 + 0.5F*D_x7_3_8 - D_d7_8*zt107;
+    const float D_x8_4_0 = D_c7_4_0*zt102 + 0.5F*D_x7_4_0 - D_d7_0*zt108;
+    const float D_x8_4_1 = D_c7_4_1*zt102 + 0.5F*D_x7_4_1 - D_d7_1*zt108;
+    const float D_x8_4_2 = D_c7_4_2*zt102 + 0.5F*D_x7_4_2 - D_d7_2*zt108;
+    const float D_x8_4_3 = D_c7_4_3*zt102 + 0.5F*D_x7_4_3 - D_d7_3*zt108;
+    const float D_x8_4_4 = D_c7_4_4*zt102 + 0.5F*D_x7_4_4 - D_d7_4*zt108;
+    const float D_x8_4_5 = D_c7_4_5*zt102 + 0.5F*D_x7_4_5 - D_d7_5*zt108;
+    const float D_x8_4_6 = D_c7_4_6*zt102 + 0.5F*D_x7_4_6 - D_d7_6*zt108;
+    const float D_x8_4_7 = D_c7_4_7*zt102 + 0.5F*D_x7_4_7 - D_d7_7*zt108;
+    const float D_x8_4_8 = D_c7_4_8*zt102 + 0.5F*D_x7_4_8 - D_d7_8*zt108;
+    const float D_x8_5_0 = D_c7_5_0*zt102 + 0.5F*D_x7_5_0 - D_d7_0*zt109;
+    const float D_x8_5_1 = D_c7_5_1*zt102 + 0.5F*D_x7_5_1 - D_d7_1*zt109;
+    const float D_x8_5_2 = D_c7_5_2*zt102 + 0.5F*D_x7_5_2 - D_d7_2*zt109;
+    const float D_x8_5_3 = D_c7_5_3*zt102 + 0.5F*D_x7_5_3 - D_d7_3*zt109;
+    const float D_x8_5_4 = D_c7_5_4*zt102 + 0.5F*D_x7_5_4 - D_d7_4*zt109;
+    const float D_x8_5_5 = D_c7_5_5*zt102 + 0.5F*D_x7_5_5 - D_d7_5*zt109;
+    const float D_x8_5_6 = D_c7_5_6*zt102 + 0.5F*D_x7_5_6 - D_d7_6*zt109;
+    const float D_x8_5_7 = D_c7_5_7*zt102 + 0.5F*D_x7_5_7 - D_d7_7*zt109;
+    const float D_x8_5_8 = D_c7_5_8*zt102 + 0.5F*D_x7_5_8 - D_d7_8*zt109;
+    const float D_x8_6_0 = D_c7_6_0*zt102 + 0.5F*D_x7_6_0 - D_d7_0*zt110;
+    const float D_x8_6_1 = D_c7_6_1*zt102 + 0.5F*D_x7_6_1 - D_d7_1*zt110;
+    const float D_x8_6_2 = D_c7_6_2*zt102 + 0.5F*D_x7_6_2 - D_d7_2*zt110;
+    const float D_x8_6_3 = D_c7_6_3*zt102 + 0.5F*D_x7_6_3 - D_d7_3*zt110;
+    const float D_x8_6_4 = D_c7_6_4*zt102 + 0.5F*D_x7_6_4 - D_d7_4*zt110;
+    const float D_x8_6_5 = D_c7_6_5*zt102 + 0.5F*D_x7_6_5 - D_d7_5*zt110;
+    const float D_x8_6_6 = D_c7_6_6*zt102 + 0.5F*D_x7_6_6 - D_d7_6*zt110;
+    const float D_x8_6_7 = D_c7_6_7*zt102 + 0.5F*D_x7_6_7 - D_d7_7*zt110;
+    const float D_x8_6_8 = D_c7_6_8*zt102 + 0.5F*D_x7_6_8 - D_d7_8*zt110;
+    const float D_x8_7_0 = D_c7_7_0*zt102 + 0.5F*D_x7_7_0 - D_d7_0*zt111;
+    const float D_x8_7_1 = D_c7_7_1*zt102 + 0.5F*D_x7_7_1 - D_d7_1*zt111;
+    const float D_x8_7_2 = D_c7_7_2*zt102 + 0.5F*D_x7_7_2 - D_d7_2*zt111;
+    const float D_x8_7_3 = D_c7_7_3*zt102 + 0.5F*D_x7_7_3 - D_d7_3*zt111;
+    const float D_x8_7_4 = D_c7_7_4*zt102 + 0.5F*D_x7_7_4 - D_d7_4*zt111;
+    const float D_x8_7_5 = D_c7_7_5*zt102 + 0.5F*D_x7_7_5 - D_d7_5*zt111;
+    const float D_x8_7_6 = D_c7_7_6*zt102 + 0.5F*D_x7_7_6 - D_d7_6*zt111;
+    const float D_x8_7_7 = D_c7_7_7*zt102 + 0.5F*D_x7_7_7 - D_d7_7*zt111;
+    const float D_x8_7_8 = D_c7_7_8*zt102 + 0.5F*D_x7_7_8 - D_d7_8*zt111;
+    const float D_x8_8_0 = D_c7_8_0*zt102 + 0.5F*D_x7_8_0 - D_d7_0*zt112;
+    const float D_x8_8_1 = D_c7_8_1*zt102 + 0.5F*D_x7_8_1 - D_d7_1*zt112;
+    const float D_x8_8_2 = D_c7_8_2*zt102 + 0.5F*D_x7_8_2 - D_d7_2*zt112;
+    const float D_x8_8_3 = D_c7_8_3*zt102 + 0.5F*D_x7_8_3 - D_d7_3*zt112;
+    const float D_x8_8_4 = D_c7_8_4*zt102 + 0.5F*D_x7_8_4 - D_d7_4*zt112;
+    const float D_x8_8_5 = D_c7_8_5*zt102 + 0.5F*D_x7_8_5 - D_d7_5*zt112;
+    const float D_x8_8_6 = D_c7_8_6*zt102 + 0.5F*D_x7_8_6 - D_d7_6*zt112;
+    const float D_x8_8_7 = D_c7_8_7*zt102 + 0.5F*D_x7_8_7 - D_d7_7*zt112;
+    const float D_x8_8_8 = D_c7_8_8*zt102 + 0.5F*D_x7_8_8 - D_d7_8*zt112;
+    J[0] = D_x8_0_0;
+    J[1] = D_x8_0_1;
+    J[2] = D_x8_0_2;
+    J[3] = D_x8_0_3;
+    J[4] = D_x8_0_4;
+    J[5] = D_x8_0_5;
+    J[6] = D_x8_0_6;
+    J[7] = D_x8_0_7;
+    J[8] = D_x8_0_8;
+    J[9] = D_x8_1_0;
+    J[10] = D_x8_1_1;
+    J[11] = D_x8_1_2;
+    J[12] = D_x8_1_3;
+    J[13] = D_x8_1_4;
+    J[14] = D_x8_1_5;
+    J[15] = D_x8_1_6;
+    J[16] = D_x8_1_7;
+    J[17] = D_x8_1_8;
+    J[18] = D_x8_2_0;
+    J[19] = D_x8_2_1;
+    J[20] = D_x8_2_2;
+    J[21] = D_x8_2_3;
+    J[22] = D_x8_2_4;
+    J[23] = D_x8_2_5;
+    J[24] = D_x8_2_6;
+    J[25] = D_x8_2_7;
+    J[26] = D_x8_2_8;
+    J[27] = D_x8_3_0;
+    J[28] = D_x8_3_1;
+    J[29] = D_x8_3_2;
+    J[30] = D_x8_3_3;
+    J[31] = D_x8_3_4;
+    J[32] = D_x8_3_5;
+    J[33] = D_x8_3_6;
+    J[34] = D_x8_3_7;
+    J[35] = D_x8_3_8;
+    J[36] = D_x8_4_0;
+    J[37] = D_x8_4_1;
+    J[38] = D_x8_4_2;
+    J[39] = D_x8_4_3;
+    J[40] = D_x8_4_4;
+    J[41] = D_x8_4_5;
+    J[42] = D_x8_4_6;
+    J[43] = D_x8_4_7;
+    J[44] = D_x8_4_8;
+    J[45] = D_x8_5_0;
+    J[46] = D_x8_5_1;
+    J[47] = D_x8_5_2;
+    J[48] = D_x8_5_3;
+    J[49] = D_x8_5_4;
+    J[50] = D_x8_5_5;
+    J[51] = D_x8_5_6;
+    J[52] = D_x8_5_7;
+    J[53] = D_x8_5_8;
+    J[54] = D_x8_6_0;
+    J[55] = D_x8_6_1;
+    J[56] = D_x8_6_2;
+    J[57] = D_x8_6_3;
+    J[58] = D_x8_6_4;
+    J[59] = D_x8_6_5;
+    J[60] = D_x8_6_6;
+    J[61] = D_x8_6_7;
+    J[62] = D_x8_6_8;
+    J[63] = D_x8_7_0;
+    J[64] = D_x8_7_1;
+    J[65] = D_x8_7_2;
+    J[66] = D_x8_7_3;
+    J[67] = D_x8_7_4;
+    J[68] = D_x8_7_5;
+    J[69] = D_x8_7_6;
+    J[70] = D_x8_7_7;
+    J[71] = D_x8_7_8;
+    J[72] = D_x8_8_0;
+    J[73] = D_x8_8_1;
+    J[74] = D_x8_8_2;
+    J[75] = D_x8_8_3;
+    J[76] = D_x8_8_4;
+    J[77] = D_x8_8_5;
+    J[78] = D_x8_8_6;
+    J[79] = D_x8_8_7;
+    J[80] = D_x8_8_8;
+}
+
+/*
  * Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0
  * of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E =
@@ -22156,7 +22829,7 @@ void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], 
  * = 0 of quat_to_rotvec(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = phi (3) flattened row-major. Evaluated as quat_to_rotvec_jacobian times
  * E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 195 mul, 81 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8 abs
+ * Operations: 131 mul, 49 add, 4 neg, 8 div, 1 sqrt, 2 trans, 14 cmp, 10 branch, 1 call, 8 abs
  * (worst-case path, called functions included).
  */
 void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
@@ -22187,9 +22860,9 @@ void att_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22219,9 +22892,9 @@ void att_quat_to_euler_xyz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22251,9 +22924,9 @@ void att_quat_to_euler_xzy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22283,9 +22956,9 @@ void att_quat_to_euler_yxz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22315,9 +22988,9 @@ void att_quat_to_euler_yzx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 209 mul, 145 add, 6 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22347,9 +23020,9 @@ void att_quat_to_euler_zxy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22379,9 +23052,9 @@ void att_quat_to_euler_zyx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 143 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22411,9 +23084,9 @@ void att_quat_to_euler_xyx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 143 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22443,9 +23116,9 @@ void att_quat_to_euler_xzx_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22475,9 +23148,9 @@ void att_quat_to_euler_yxy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22507,9 +23180,9 @@ void att_quat_to_euler_yzy_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 2 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 4 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22539,9 +23212,9 @@ void att_quat_to_euler_zxz_tangent_jacobian_f32(const float q[4], float J[9])
  * dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector
  * (right perturbation); rows = angles (3) flattened row-major. Evaluated as
  * quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 185 mul, 101 add, 8 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs
- * (worst-case path, called functions included).
+ * quat_multiply and rotvec_to_quat). NaN at gimbal lock.
+ * Operations: 139 mul, 65 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 1 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9])
 {
@@ -22570,9 +23243,10 @@ void att_quat_to_euler_zyz_tangent_jacobian_f32(const float q[4], float J[9])
  * Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0
  * of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
  * perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 211 mul, 145 add, 5 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs
- * (worst-case path, called functions included).
+ * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal
+ * lock.
+ * Operations: 167 mul, 89 add, 7 neg, 7 div, 2 sqrt, 12 cmp, 8 branch, 2 call, 8 abs (worst-case
+ * path, called functions included).
  */
 void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9])
 {

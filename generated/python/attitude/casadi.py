@@ -4413,9 +4413,10 @@ def _quat_angle(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     s = ca.sqrt(d1**2 + d2**2 + d3**2)
-    # select ang: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    ang = ca.if_else(cond0_0, 2*ca.atan2(s, ca.fabs(d0)), float("nan"))
+    # select ang: finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    ang = ca.if_else(cond0_0, 2*ca.atan2(s, -d0), ca.if_else(cond0_1, 2*ca.atan2(s, d0), float("nan")))
     return (ang,)
 
 
@@ -4477,10 +4478,10 @@ def _quat_slerp(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp(q0, q1, t):
-    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates.
+    """Spherical linear interpolation on the shortest path: q0 (x) exp(t log(q0* (x) q1)), the log taken with w >= 0 (quat_to_rotvec, atan2 and Taylor branches: accurate for tiny and near-180 degree separations); t = 1 gives q1 or -q1 (the same attitude), t outside [0, 1] extrapolates (the error grows with |t|).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.  Seed equation: -.
+    Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
 
     Args:
         q0: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -4559,6 +4560,210 @@ def quat_from_two_vectors(a, b):
         q: 4x1 column vector, unit quaternion [w, x, y, z], w >= 0, R(q) a/|a| = b/|b|.
     """
     return _run("quat_from_two_vectors", (a, b,))
+
+
+# ---------------------------------------------------------------- dcm_orthonormalize
+def _dcm_orthonormalize(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_orthonormalize: row-major input entries -> row-major outputs."""
+    nf2 = R00**2 + R01**2 + R02**2 + R10**2 + R11**2 + R12**2 + R20**2 + R21**2 + R22**2
+    zt0 = ca.sqrt(3)*ca.sqrt(1/nf2)
+    xr0 = R00*zt0
+    xr1 = R01*zt0
+    xr2 = R02*zt0
+    xr3 = R10*zt0
+    xr4 = R11*zt0
+    xr5 = R12*zt0
+    xr6 = R20*zt0
+    xr7 = R21*zt0
+    xr8 = R22*zt0
+    det0 = xr0*(xr4*xr8 - xr5*xr7) + xr1*(-xr3*xr8 + xr5*xr6) + xr2*(xr3*xr7 - xr4*xr6)
+    # select x0_0, x0_1, x0_2, x0_3, x0_4, x0_5, x0_6, x0_7, x0_8: det R > 0 | det R <= 0 (or non-finite): NaN
+    cond0_0 = (det0 > 0)  # det R > 0
+    x0_0 = ca.if_else(cond0_0, xr0, float("nan"))
+    x0_1 = ca.if_else(cond0_0, xr1, float("nan"))
+    x0_2 = ca.if_else(cond0_0, xr2, float("nan"))
+    x0_3 = ca.if_else(cond0_0, xr3, float("nan"))
+    x0_4 = ca.if_else(cond0_0, xr4, float("nan"))
+    x0_5 = ca.if_else(cond0_0, xr5, float("nan"))
+    x0_6 = ca.if_else(cond0_0, xr6, float("nan"))
+    x0_7 = ca.if_else(cond0_0, xr7, float("nan"))
+    x0_8 = ca.if_else(cond0_0, xr8, float("nan"))
+    c0_0 = x0_4*x0_8 - x0_5*x0_7
+    c0_1 = -x0_3*x0_8 + x0_5*x0_6
+    c0_2 = x0_3*x0_7 - x0_4*x0_6
+    c0_3 = -x0_1*x0_8 + x0_2*x0_7
+    c0_4 = x0_0*x0_8 - x0_2*x0_6
+    c0_5 = -x0_0*x0_7 + x0_1*x0_6
+    c0_6 = x0_1*x0_5 - x0_2*x0_4
+    c0_7 = -x0_0*x0_5 + x0_2*x0_3
+    c0_8 = x0_0*x0_4 - x0_1*x0_3
+    d0 = c0_0*x0_0 + c0_1*x0_1 + c0_2*x0_2
+    zt1 = 1/(2*d0)
+    x1_0 = c0_0*zt1 + x0_0/2
+    x1_1 = c0_1*zt1 + x0_1/2
+    x1_2 = c0_2*zt1 + x0_2/2
+    x1_3 = c0_3*zt1 + x0_3/2
+    x1_4 = c0_4*zt1 + x0_4/2
+    x1_5 = c0_5*zt1 + x0_5/2
+    x1_6 = c0_6*zt1 + x0_6/2
+    x1_7 = c0_7*zt1 + x0_7/2
+    x1_8 = c0_8*zt1 + x0_8/2
+    c1_0 = x1_4*x1_8 - x1_5*x1_7
+    c1_1 = -x1_3*x1_8 + x1_5*x1_6
+    c1_2 = x1_3*x1_7 - x1_4*x1_6
+    c1_3 = -x1_1*x1_8 + x1_2*x1_7
+    c1_4 = x1_0*x1_8 - x1_2*x1_6
+    c1_5 = -x1_0*x1_7 + x1_1*x1_6
+    c1_6 = x1_1*x1_5 - x1_2*x1_4
+    c1_7 = -x1_0*x1_5 + x1_2*x1_3
+    c1_8 = x1_0*x1_4 - x1_1*x1_3
+    d1 = c1_0*x1_0 + c1_1*x1_1 + c1_2*x1_2
+    zt2 = 1/(2*d1)
+    x2_0 = c1_0*zt2 + x1_0/2
+    x2_1 = c1_1*zt2 + x1_1/2
+    x2_2 = c1_2*zt2 + x1_2/2
+    x2_3 = c1_3*zt2 + x1_3/2
+    x2_4 = c1_4*zt2 + x1_4/2
+    x2_5 = c1_5*zt2 + x1_5/2
+    x2_6 = c1_6*zt2 + x1_6/2
+    x2_7 = c1_7*zt2 + x1_7/2
+    x2_8 = c1_8*zt2 + x1_8/2
+    c2_0 = x2_4*x2_8 - x2_5*x2_7
+    c2_1 = -x2_3*x2_8 + x2_5*x2_6
+    c2_2 = x2_3*x2_7 - x2_4*x2_6
+    c2_3 = -x2_1*x2_8 + x2_2*x2_7
+    c2_4 = x2_0*x2_8 - x2_2*x2_6
+    c2_5 = -x2_0*x2_7 + x2_1*x2_6
+    c2_6 = x2_1*x2_5 - x2_2*x2_4
+    c2_7 = -x2_0*x2_5 + x2_2*x2_3
+    c2_8 = x2_0*x2_4 - x2_1*x2_3
+    d2 = c2_0*x2_0 + c2_1*x2_1 + c2_2*x2_2
+    zt3 = 1/(2*d2)
+    x3_0 = c2_0*zt3 + x2_0/2
+    x3_1 = c2_1*zt3 + x2_1/2
+    x3_2 = c2_2*zt3 + x2_2/2
+    x3_3 = c2_3*zt3 + x2_3/2
+    x3_4 = c2_4*zt3 + x2_4/2
+    x3_5 = c2_5*zt3 + x2_5/2
+    x3_6 = c2_6*zt3 + x2_6/2
+    x3_7 = c2_7*zt3 + x2_7/2
+    x3_8 = c2_8*zt3 + x2_8/2
+    c3_0 = x3_4*x3_8 - x3_5*x3_7
+    c3_1 = -x3_3*x3_8 + x3_5*x3_6
+    c3_2 = x3_3*x3_7 - x3_4*x3_6
+    c3_3 = -x3_1*x3_8 + x3_2*x3_7
+    c3_4 = x3_0*x3_8 - x3_2*x3_6
+    c3_5 = -x3_0*x3_7 + x3_1*x3_6
+    c3_6 = x3_1*x3_5 - x3_2*x3_4
+    c3_7 = -x3_0*x3_5 + x3_2*x3_3
+    c3_8 = x3_0*x3_4 - x3_1*x3_3
+    d3 = c3_0*x3_0 + c3_1*x3_1 + c3_2*x3_2
+    zt4 = 1/(2*d3)
+    x4_0 = c3_0*zt4 + x3_0/2
+    x4_1 = c3_1*zt4 + x3_1/2
+    x4_2 = c3_2*zt4 + x3_2/2
+    x4_3 = c3_3*zt4 + x3_3/2
+    x4_4 = c3_4*zt4 + x3_4/2
+    x4_5 = c3_5*zt4 + x3_5/2
+    x4_6 = c3_6*zt4 + x3_6/2
+    x4_7 = c3_7*zt4 + x3_7/2
+    x4_8 = c3_8*zt4 + x3_8/2
+    c4_0 = x4_4*x4_8 - x4_5*x4_7
+    c4_1 = -x4_3*x4_8 + x4_5*x4_6
+    c4_2 = x4_3*x4_7 - x4_4*x4_6
+    c4_3 = -x4_1*x4_8 + x4_2*x4_7
+    c4_4 = x4_0*x4_8 - x4_2*x4_6
+    c4_5 = -x4_0*x4_7 + x4_1*x4_6
+    c4_6 = x4_1*x4_5 - x4_2*x4_4
+    c4_7 = -x4_0*x4_5 + x4_2*x4_3
+    c4_8 = x4_0*x4_4 - x4_1*x4_3
+    d4 = c4_0*x4_0 + c4_1*x4_1 + c4_2*x4_2
+    zt5 = 1/(2*d4)
+    x5_0 = c4_0*zt5 + x4_0/2
+    x5_1 = c4_1*zt5 + x4_1/2
+    x5_2 = c4_2*zt5 + x4_2/2
+    x5_3 = c4_3*zt5 + x4_3/2
+    x5_4 = c4_4*zt5 + x4_4/2
+    x5_5 = c4_5*zt5 + x4_5/2
+    x5_6 = c4_6*zt5 + x4_6/2
+    x5_7 = c4_7*zt5 + x4_7/2
+    x5_8 = c4_8*zt5 + x4_8/2
+    c5_0 = x5_4*x5_8 - x5_5*x5_7
+    c5_1 = -x5_3*x5_8 + x5_5*x5_6
+    c5_2 = x5_3*x5_7 - x5_4*x5_6
+    c5_3 = -x5_1*x5_8 + x5_2*x5_7
+    c5_4 = x5_0*x5_8 - x5_2*x5_6
+    c5_5 = -x5_0*x5_7 + x5_1*x5_6
+    c5_6 = x5_1*x5_5 - x5_2*x5_4
+    c5_7 = -x5_0*x5_5 + x5_2*x5_3
+    c5_8 = x5_0*x5_4 - x5_1*x5_3
+    d5 = c5_0*x5_0 + c5_1*x5_1 + c5_2*x5_2
+    zt6 = 1/(2*d5)
+    x6_0 = c5_0*zt6 + x5_0/2
+    x6_1 = c5_1*zt6 + x5_1/2
+    x6_2 = c5_2*zt6 + x5_2/2
+    x6_3 = c5_3*zt6 + x5_3/2
+    x6_4 = c5_4*zt6 + x5_4/2
+    x6_5 = c5_5*zt6 + x5_5/2
+    x6_6 = c5_6*zt6 + x5_6/2
+    x6_7 = c5_7*zt6 + x5_7/2
+    x6_8 = c5_8*zt6 + x5_8/2
+    c6_0 = x6_4*x6_8 - x6_5*x6_7
+    c6_1 = -x6_3*x6_8 + x6_5*x6_6
+    c6_2 = x6_3*x6_7 - x6_4*x6_6
+    c6_3 = -x6_1*x6_8 + x6_2*x6_7
+    c6_4 = x6_0*x6_8 - x6_2*x6_6
+    c6_5 = -x6_0*x6_7 + x6_1*x6_6
+    c6_6 = x6_1*x6_5 - x6_2*x6_4
+    c6_7 = -x6_0*x6_5 + x6_2*x6_3
+    c6_8 = x6_0*x6_4 - x6_1*x6_3
+    d6 = c6_0*x6_0 + c6_1*x6_1 + c6_2*x6_2
+    zt7 = 1/(2*d6)
+    x7_0 = c6_0*zt7 + x6_0/2
+    x7_1 = c6_1*zt7 + x6_1/2
+    x7_2 = c6_2*zt7 + x6_2/2
+    x7_3 = c6_3*zt7 + x6_3/2
+    x7_4 = c6_4*zt7 + x6_4/2
+    x7_5 = c6_5*zt7 + x6_5/2
+    x7_6 = c6_6*zt7 + x6_6/2
+    x7_7 = c6_7*zt7 + x6_7/2
+    x7_8 = c6_8*zt7 + x6_8/2
+    c7_0 = x7_4*x7_8 - x7_5*x7_7
+    c7_1 = -x7_3*x7_8 + x7_5*x7_6
+    c7_2 = x7_3*x7_7 - x7_4*x7_6
+    c7_3 = -x7_1*x7_8 + x7_2*x7_7
+    c7_4 = x7_0*x7_8 - x7_2*x7_6
+    c7_5 = -x7_0*x7_7 + x7_1*x7_6
+    c7_6 = x7_1*x7_5 - x7_2*x7_4
+    c7_7 = -x7_0*x7_5 + x7_2*x7_3
+    c7_8 = x7_0*x7_4 - x7_1*x7_3
+    d7 = c7_0*x7_0 + c7_1*x7_1 + c7_2*x7_2
+    zt8 = 1/(2*d7)
+    x8_0 = c7_0*zt8 + x7_0/2
+    x8_1 = c7_1*zt8 + x7_1/2
+    x8_2 = c7_2*zt8 + x7_2/2
+    x8_3 = c7_3*zt8 + x7_3/2
+    x8_4 = c7_4*zt8 + x7_4/2
+    x8_5 = c7_5*zt8 + x7_5/2
+    x8_6 = c7_6*zt8 + x7_6/2
+    x8_7 = c7_7*zt8 + x7_7/2
+    x8_8 = c7_8*zt8 + x7_8/2
+    return (x8_0, x8_1, x8_2, x8_3, x8_4, x8_5, x8_6, x8_7, x8_8)
+
+
+def dcm_orthonormalize(R):
+    """Nearest rotation to R in the Frobenius norm: the orthogonal polar factor Q of R = Q H (U V^T of the SVD). Method: X0 = sqrt(3) R / ||R||_F, then 8 Newton steps X <- (X + cof(X) / det X) / 2 (= (X + X^-T) / 2), the count derived so that every R with sigma_max / sigma_min <= 10 converges to 2^-60 (quadratic: an error e of a singular value becomes e^2 / (2 (1 + e))); a drifted or rounded DCM converges in 4. Scale-invariant; the nearest rotation of R^T is Q^T. det R <= 0 (a reflection or singular matrix has no nearby rotation) and non-finite R are rejected: NaN in C and CasADi, ValueError in NumPy (attitude.dcm_orthonormalize checks det R in float64 first, computes in float64 and rounds once for float32 input). ||R||_F^2 must not overflow or underflow.
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite R with det R > 0.  Seed equation: -.
+
+    Args:
+        R: 3x3 matrix, row-major semantics, matrix near a rotation, row-major, det R > 0.
+
+    Returns:
+        Q: 3x3 matrix, row-major semantics, nearest rotation matrix, row-major.
+    """
+    return _run("dcm_orthonormalize", (R,))
 
 
 # ---------------------------------------------------------------- skew_jacobian
@@ -4898,23 +5103,11 @@ def _quat_normalize_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select b0, b1, b2, b3, n2: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -4923,39 +5116,23 @@ def _quat_normalize_jacobian(q0, q1, q2, q3):
     b2 = ca.if_else(cond2_0, q2, u2)
     b3 = ca.if_else(cond2_0, q3, u3)
     n2 = ca.if_else(cond2_0, n2r, u0**2 + u1**2 + u2**2 + u3**2)
-    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
+    # select D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_n2_0, D_n2_1, D_n2_2, D_n2_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_b0_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_b0_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_b0_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_b0_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_b1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_b1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_b1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_b1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_b2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_b2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_b2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_b2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_b3_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_b3_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_b3_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_b3_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_n2_0 = ca.if_else(cond3_0, D_n2r_0, D_u0_0*zt4 + D_u1_0*zt5 + D_u2_0*zt6 + D_u3_0*zt7)
-    D_n2_1 = ca.if_else(cond3_0, D_n2r_1, D_u0_1*zt4 + D_u1_1*zt5 + D_u2_1*zt6 + D_u3_1*zt7)
-    D_n2_2 = ca.if_else(cond3_0, D_n2r_2, D_u0_2*zt4 + D_u1_2*zt5 + D_u2_2*zt6 + D_u3_2*zt7)
-    D_n2_3 = ca.if_else(cond3_0, D_n2r_3, D_u0_3*zt4 + D_u1_3*zt5 + D_u2_3*zt6 + D_u3_3*zt7)
+    D_n2_0 = ca.if_else(cond3_0, D_n2r_0, 2*D_u0_0*u0)
+    D_n2_1 = ca.if_else(cond3_0, D_n2r_1, 2*D_u1_1*u1)
+    D_n2_2 = ca.if_else(cond3_0, D_n2r_2, 2*D_u2_2*u2)
+    D_n2_3 = ca.if_else(cond3_0, D_n2r_3, 2*D_u3_3*u3)
     inv = 1/ca.sqrt(n2)
-    zt8 = inv/(2*n2)
-    D_inv_0 = -D_n2_0*zt8
-    D_inv_1 = -D_n2_1*zt8
-    D_inv_2 = -D_n2_2*zt8
-    D_inv_3 = -D_n2_3*zt8
-    return (D_b0_0*inv + D_inv_0*b0, D_b0_1*inv + D_inv_1*b0, D_b0_2*inv + D_inv_2*b0, D_b0_3*inv + D_inv_3*b0, D_b1_0*inv + D_inv_0*b1, D_b1_1*inv + D_inv_1*b1, D_b1_2*inv + D_inv_2*b1, D_b1_3*inv + D_inv_3*b1, D_b2_0*inv + D_inv_0*b2, D_b2_1*inv + D_inv_1*b2, D_b2_2*inv + D_inv_2*b2, D_b2_3*inv + D_inv_3*b2, D_b3_0*inv + D_inv_0*b3, D_b3_1*inv + D_inv_1*b3, D_b3_2*inv + D_inv_2*b3, D_b3_3*inv + D_inv_3*b3)
+    zt4 = inv/(2*n2)
+    D_inv_0 = -D_n2_0*zt4
+    D_inv_1 = -D_n2_1*zt4
+    D_inv_2 = -D_n2_2*zt4
+    D_inv_3 = -D_n2_3*zt4
+    return (D_b0_0*inv + D_inv_0*b0, D_inv_1*b0, D_inv_2*b0, D_inv_3*b0, D_inv_0*b1, D_b1_1*inv + D_inv_1*b1, D_inv_2*b1, D_inv_3*b1, D_inv_0*b2, D_inv_1*b2, D_b2_2*inv + D_inv_2*b2, D_inv_3*b2, D_inv_0*b3, D_inv_1*b3, D_inv_2*b3, D_b3_3*inv + D_inv_3*b3)
 
 
 def quat_normalize_jacobian(q):
@@ -5224,15 +5401,9 @@ def _rotvec_to_quat_jacobian(phi0, phi1, phi2):
     u1 = 0
     u2 = 0
     mh = 0
-    # select D_u0_0, D_u0_1, D_u0_2, D_u1_0, D_u1_1, D_u1_2, D_u2_0, D_u2_1, D_u2_2: |phi|^2 finite: unused
+    # select D_u0_0, D_u1_1, D_u2_2: |phi|^2 finite: unused
     D_u0_0 = 0
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u1_0 = 0
     D_u1_1 = 0
-    D_u1_2 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = 0
     # select D_root0, D_root1: Taylor | closed form
     cond2_0 = (t2 < _ROTVEC_SMALL_F64)  # Taylor
@@ -5370,63 +5541,31 @@ def _quat_to_rotvec_jacobian(q0, q1, q2, q3):
     a1 = ca.if_else(cond0_0, -q1, q1)
     a2 = ca.if_else(cond0_0, -q2, q2)
     a3 = ca.if_else(cond0_0, -q3, q3)
-    # select D_a0_0, D_a0_1, D_a0_2, D_a0_3, D_a1_0, D_a1_1, D_a1_2, D_a1_3, D_a2_0, D_a2_1, D_a2_2, D_a2_3, D_a3_0, D_a3_1, D_a3_2, D_a3_3: w < 0 | w >= 0
+    # select D_a0_0, D_a1_1, D_a2_2, D_a3_3: w < 0 | w >= 0
     cond1_0 = (q0 < 0)  # w < 0
     D_a0_0 = ca.if_else(cond1_0, -1, 1)
-    D_a0_1 = ca.if_else(cond1_0, 0, 0)
-    D_a0_2 = ca.if_else(cond1_0, 0, 0)
-    D_a0_3 = ca.if_else(cond1_0, 0, 0)
-    D_a1_0 = ca.if_else(cond1_0, 0, 0)
     D_a1_1 = ca.if_else(cond1_0, -1, 1)
-    D_a1_2 = ca.if_else(cond1_0, 0, 0)
-    D_a1_3 = ca.if_else(cond1_0, 0, 0)
-    D_a2_0 = ca.if_else(cond1_0, 0, 0)
-    D_a2_1 = ca.if_else(cond1_0, 0, 0)
     D_a2_2 = ca.if_else(cond1_0, -1, 1)
-    D_a2_3 = ca.if_else(cond1_0, 0, 0)
-    D_a3_0 = ca.if_else(cond1_0, 0, 0)
-    D_a3_1 = ca.if_else(cond1_0, 0, 0)
-    D_a3_2 = ca.if_else(cond1_0, 0, 0)
     D_a3_3 = ca.if_else(cond1_0, -1, 1)
-    zt0 = 2*a0
-    zt1 = 2*a1
-    zt2 = 2*a2
-    zt3 = 2*a3
     ww = a0**2
     vv = a1**2 + a2**2 + a3**2
-    D_ww_0 = D_a0_0*zt0
-    D_ww_1 = D_a0_1*zt0
-    D_ww_2 = D_a0_2*zt0
-    D_ww_3 = D_a0_3*zt0
-    D_vv_0 = D_a1_0*zt1 + D_a2_0*zt2 + D_a3_0*zt3
-    D_vv_1 = D_a1_1*zt1 + D_a2_1*zt2 + D_a3_1*zt3
-    D_vv_2 = D_a1_2*zt1 + D_a2_2*zt2 + D_a3_2*zt3
-    D_vv_3 = D_a1_3*zt1 + D_a2_3*zt2 + D_a3_3*zt3
+    D_ww_0 = 2*D_a0_0*a0
+    D_vv_1 = 2*D_a1_1*a1
+    D_vv_2 = 2*D_a2_2*a2
+    D_vv_3 = 2*D_a3_3*a3
     n2r = vv + ww
     # select u0, u1, u2, u3: huge (also NaN, inf): x / m
-    zt5 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
-    u0 = a0*zt5
-    u1 = a1*zt5
-    u2 = a2*zt5
-    u3 = a3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
-    zt7 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
-    D_u0_0 = D_a0_0*zt7
-    D_u0_1 = D_a0_1*zt7
-    D_u0_2 = D_a0_2*zt7
-    D_u0_3 = D_a0_3*zt7
-    D_u1_0 = D_a1_0*zt7
-    D_u1_1 = D_a1_1*zt7
-    D_u1_2 = D_a1_2*zt7
-    D_u1_3 = D_a1_3*zt7
-    D_u2_0 = D_a2_0*zt7
-    D_u2_1 = D_a2_1*zt7
-    D_u2_2 = D_a2_2*zt7
-    D_u2_3 = D_a2_3*zt7
-    D_u3_0 = D_a3_0*zt7
-    D_u3_1 = D_a3_1*zt7
-    D_u3_2 = D_a3_2*zt7
-    D_u3_3 = D_a3_3*zt7
+    zt1 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    u0 = a0*zt1
+    u1 = a1*zt1
+    u2 = a2*zt1
+    u3 = a3*zt1
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
+    zt3 = 1/(ca.fabs(a0)/4 + ca.fabs(a1)/4 + ca.fabs(a2)/4 + ca.fabs(a3)/4)
+    D_u0_0 = D_a0_0*zt3
+    D_u1_1 = D_a1_1*zt3
+    D_u2_2 = D_a2_2*zt3
+    D_u3_3 = D_a3_3*zt3
     # select b0, b1, b2, b3, w2, s2: |x|^2 in range | from the rescaled x
     cond4_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     b0 = ca.if_else(cond4_0, a0, u0)
@@ -5435,66 +5574,43 @@ def _quat_to_rotvec_jacobian(q0, q1, q2, q3):
     b3 = ca.if_else(cond4_0, a3, u3)
     w2 = ca.if_else(cond4_0, ww, u0**2)
     s2 = ca.if_else(cond4_0, vv, u1**2 + u2**2 + u3**2)
-    # select D_b0_0, D_b0_1, D_b0_2, D_b0_3, D_b1_0, D_b1_1, D_b1_2, D_b1_3, D_b2_0, D_b2_1, D_b2_2, D_b2_3, D_b3_0, D_b3_1, D_b3_2, D_b3_3, D_w2_0, D_w2_1, D_w2_2, D_w2_3, D_s2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
+    # select D_b0_0, D_b1_1, D_b2_2, D_b3_3, D_w2_0, D_s2_1, D_s2_2, D_s2_3: |x|^2 in range | from the rescaled x
     cond5_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt8 = 2*u0
-    zt9 = 2*u1
-    zt10 = 2*u2
-    zt11 = 2*u3
     D_b0_0 = ca.if_else(cond5_0, D_a0_0, D_u0_0)
-    D_b0_1 = ca.if_else(cond5_0, D_a0_1, D_u0_1)
-    D_b0_2 = ca.if_else(cond5_0, D_a0_2, D_u0_2)
-    D_b0_3 = ca.if_else(cond5_0, D_a0_3, D_u0_3)
-    D_b1_0 = ca.if_else(cond5_0, D_a1_0, D_u1_0)
     D_b1_1 = ca.if_else(cond5_0, D_a1_1, D_u1_1)
-    D_b1_2 = ca.if_else(cond5_0, D_a1_2, D_u1_2)
-    D_b1_3 = ca.if_else(cond5_0, D_a1_3, D_u1_3)
-    D_b2_0 = ca.if_else(cond5_0, D_a2_0, D_u2_0)
-    D_b2_1 = ca.if_else(cond5_0, D_a2_1, D_u2_1)
     D_b2_2 = ca.if_else(cond5_0, D_a2_2, D_u2_2)
-    D_b2_3 = ca.if_else(cond5_0, D_a2_3, D_u2_3)
-    D_b3_0 = ca.if_else(cond5_0, D_a3_0, D_u3_0)
-    D_b3_1 = ca.if_else(cond5_0, D_a3_1, D_u3_1)
-    D_b3_2 = ca.if_else(cond5_0, D_a3_2, D_u3_2)
     D_b3_3 = ca.if_else(cond5_0, D_a3_3, D_u3_3)
-    D_w2_0 = ca.if_else(cond5_0, D_ww_0, D_u0_0*zt8)
-    D_w2_1 = ca.if_else(cond5_0, D_ww_1, D_u0_1*zt8)
-    D_w2_2 = ca.if_else(cond5_0, D_ww_2, D_u0_2*zt8)
-    D_w2_3 = ca.if_else(cond5_0, D_ww_3, D_u0_3*zt8)
-    D_s2_0 = ca.if_else(cond5_0, D_vv_0, D_u1_0*zt9 + D_u2_0*zt10 + D_u3_0*zt11)
-    D_s2_1 = ca.if_else(cond5_0, D_vv_1, D_u1_1*zt9 + D_u2_1*zt10 + D_u3_1*zt11)
-    D_s2_2 = ca.if_else(cond5_0, D_vv_2, D_u1_2*zt9 + D_u2_2*zt10 + D_u3_2*zt11)
-    D_s2_3 = ca.if_else(cond5_0, D_vv_3, D_u1_3*zt9 + D_u2_3*zt10 + D_u3_3*zt11)
+    D_w2_0 = ca.if_else(cond5_0, D_ww_0, 2*D_u0_0*u0)
+    D_s2_1 = ca.if_else(cond5_0, D_vv_1, 2*D_u1_1*u1)
+    D_s2_2 = ca.if_else(cond5_0, D_vv_2, 2*D_u2_2*u2)
+    D_s2_3 = ca.if_else(cond5_0, D_vv_3, 2*D_u3_3*u3)
     # select f, D_root0: Taylor | closed form
     cond6_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
     b0_safe6_0 = ca.if_else(cond6_0, b0, 1)
     w2_safe6_0 = ca.if_else(cond6_0, w2, 1)
-    zt12 = s2/w2_safe6_0
+    zt4 = s2/w2_safe6_0
     taken6_1 = ca.logic_not(cond6_0)  # closed form
     s2_safe6_1 = ca.if_else(taken6_1, s2, 1)
-    zt13 = ca.sqrt(s2_safe6_1)
-    f = ca.if_else(cond6_0, 2*(zt12*(zt12/5 - 1/3) + 1)/b0_safe6_0, 2*ca.atan2(zt13, b0)/zt13)
-    D_root0 = ca.if_else(cond6_0, 1, zt13)
+    zt5 = ca.sqrt(s2_safe6_1)
+    f = ca.if_else(cond6_0, 2*(zt4*(zt4/5 - 1/3) + 1)/b0_safe6_0, 2*ca.atan2(zt5, b0)/zt5)
+    D_root0 = ca.if_else(cond6_0, 1, zt5)
     # select D_f_0, D_f_1, D_f_2, D_f_3: Taylor | closed form
     cond7_0 = (s2 < _ATAN_SMALL_F64*w2)  # Taylor
     b0_safe7_0 = ca.if_else(cond7_0, b0, 1)
     w2_safe7_0 = ca.if_else(cond7_0, w2, 1)
-    zt14 = 1/w2_safe7_0
-    zt15 = s2*zt14
-    zt16 = 2*(zt15*(zt15/5 - 1/3) + 1)/b0_safe7_0**2
-    zt17 = 1/b0_safe7_0
-    zt18 = zt15*(zt15*(4*zt15/9 - 3/7) + 2/5) - 1/3
-    zt19 = 2*s2*zt17*zt18/w2_safe7_0**2
+    zt6 = 1/w2_safe7_0
+    zt7 = s2*zt6
+    zt8 = 2*(zt7*(zt7*(4*zt7/9 - 3/7) + 2/5) - 1/3)/b0_safe7_0
+    zt9 = zt6*zt8
     taken7_1 = ca.logic_not(cond7_0)  # closed form
     s2_safe7_1 = ca.if_else(taken7_1, s2, 1)
-    zt20 = 1/(b0**2 + s2_safe7_1)
-    zt21 = 2*zt20
-    zt22 = b0*zt20/s2_safe7_1 - ca.atan2(D_root0, b0)/D_root0**3
-    D_f_0 = ca.if_else(cond7_0, -D_b0_0*zt16 + 2*D_s2_0*zt14*zt17*zt18 - D_w2_0*zt19, -D_b0_0*zt21 + D_s2_0*zt22)
-    D_f_1 = ca.if_else(cond7_0, -D_b0_1*zt16 + 2*D_s2_1*zt14*zt17*zt18 - D_w2_1*zt19, -D_b0_1*zt21 + D_s2_1*zt22)
-    D_f_2 = ca.if_else(cond7_0, -D_b0_2*zt16 + 2*D_s2_2*zt14*zt17*zt18 - D_w2_2*zt19, -D_b0_2*zt21 + D_s2_2*zt22)
-    D_f_3 = ca.if_else(cond7_0, -D_b0_3*zt16 + 2*D_s2_3*zt14*zt17*zt18 - D_w2_3*zt19, -D_b0_3*zt21 + D_s2_3*zt22)
-    return (D_b1_0*f + D_f_0*b1, D_b1_1*f + D_f_1*b1, D_b1_2*f + D_f_2*b1, D_b1_3*f + D_f_3*b1, D_b2_0*f + D_f_0*b2, D_b2_1*f + D_f_1*b2, D_b2_2*f + D_f_2*b2, D_b2_3*f + D_f_3*b2, D_b3_0*f + D_f_0*b3, D_b3_1*f + D_f_1*b3, D_b3_2*f + D_f_2*b3, D_b3_3*f + D_f_3*b3)
+    zt10 = 1/(b0**2 + s2_safe7_1)
+    zt11 = b0*zt10/s2_safe7_1 - ca.atan2(D_root0, b0)/D_root0**3
+    D_f_0 = ca.if_else(cond7_0, -2*D_b0_0*(zt7*(zt7/5 - 1/3) + 1)/b0_safe7_0**2 - D_w2_0*s2*zt8/w2_safe7_0**2, -2*D_b0_0*zt10)
+    D_f_1 = ca.if_else(cond7_0, D_s2_1*zt9, D_s2_1*zt11)
+    D_f_2 = ca.if_else(cond7_0, D_s2_2*zt9, D_s2_2*zt11)
+    D_f_3 = ca.if_else(cond7_0, D_s2_3*zt9, D_s2_3*zt11)
+    return (D_f_0*b1, D_b1_1*f + D_f_1*b1, D_f_2*b1, D_f_3*b1, D_f_0*b2, D_f_1*b2, D_b2_2*f + D_f_2*b2, D_f_3*b2, D_f_0*b3, D_f_1*b3, D_f_2*b3, D_b3_3*f + D_f_3*b3)
 
 
 def quat_to_rotvec_jacobian(q):
@@ -5675,23 +5791,11 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -5705,7 +5809,7 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u2
@@ -5715,50 +5819,40 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
     zt19 = zt15 - zt16
-    zt20 = -zt18
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
-    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
-    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 - D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, -1, D_u1_3 - D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt17)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt17)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt17)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt17)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt18)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -5767,54 +5861,43 @@ def _quat_to_euler_xyz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt33 + D_P1_2*zt34))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt46 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt43 + D_P1_2*zt44))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt46 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xyz_jacobian(q):
-    """Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -5911,29 +5994,11 @@ def _dcm_to_euler_xyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 + s3*zt8
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt8
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xyz_jacobian(R):
-    """Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -6058,23 +6123,11 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6088,7 +6141,7 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u3
@@ -6096,52 +6149,42 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     zt15 = 2*u1
     zt16 = 2*u2
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = zt15 + zt16
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
-    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 - D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 - D_u2_1)
-    D_P2_2 = ca.if_else(cond3_0, -1, D_u1_2 - D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 - D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
-    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt18 + D_u3_0*zt14)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt18 + D_u3_1*zt14)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt18 + D_u3_2*zt14)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt18 + D_u3_3*zt14)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt20 + D_u3_3*zt21)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, -D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt18)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6150,54 +6193,42 @@ def _quat_to_euler_xzy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt33 + D_P1_3*zt34))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt44 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt44 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt43 + D_P1_3*zt42))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xzy_jacobian(q):
-    """Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -6295,29 +6326,11 @@ def _dcm_to_euler_xzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt12 - s3*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt12
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt12 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xzy_jacobian(R):
-    """Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -6443,23 +6456,11 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6473,7 +6474,7 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u1
@@ -6481,52 +6482,42 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     zt15 = 2*u2
     zt16 = 2*u3
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = -zt19
-    zt21 = zt15 + zt16
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
-    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 - D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 - D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 - D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, -1, D_u2_3 - D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
-    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt18)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt18)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt18)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt18)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt21)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, -D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, -D_u1_1*zt18)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6535,54 +6526,42 @@ def _quat_to_euler_yxz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt33 + D_P1_1*zt34))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt43 + D_P1_1*zt42))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt44 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt44 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yxz_jacobian(q):
-    """Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -6679,29 +6658,11 @@ def _dcm_to_euler_yxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yxz_jacobian(R):
-    """Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -6827,23 +6788,11 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -6857,7 +6806,7 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_3, D_P2_1, D_P2_2, D_M1_0, D_M1_3, D_M2_1, D_M2_2, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u3
@@ -6867,50 +6816,40 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
     zt19 = zt15 - zt16
-    zt20 = -zt19
-    zt21 = -zt18
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u3_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u3_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u3_2)
-    D_P1_3 = ca.if_else(cond3_0, 1, D_u0_3 + D_u3_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u2_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u1_2 + D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3 + D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u3_2)
-    D_M1_3 = ca.if_else(cond3_0, -1, D_u0_3 - D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u2_1)
-    D_M2_2 = ca.if_else(cond3_0, 1, -D_u1_2 + D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3 + D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt17 + D_u3_0*zt14)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt17 + D_u3_1*zt14)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt17 + D_u3_2*zt14)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt17 + D_u3_3*zt14)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_3 = ca.if_else(cond3_0, -1, -D_u3_3)
+    D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt14)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt18)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -6919,54 +6858,43 @@ def _quat_to_euler_yzx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt33 + D_P1_3*zt34))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt46 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt46 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt43 + D_P1_3*zt44))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yzx_jacobian(q):
-    """Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -7063,29 +6991,11 @@ def _dcm_to_euler_yzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + s3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yzx_jacobian(R):
-    """Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -7212,23 +7122,11 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7242,7 +7140,7 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u1
@@ -7251,51 +7149,41 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     zt16 = 2*u3
     zt17 = zt15 + zt16
     zt18 = zt12 - zt13
-    zt19 = -zt18
-    zt20 = zt15 - zt16
-    zt21 = -zt20
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u1_0)
-    D_P1_1 = ca.if_else(cond3_0, 1, D_u0_1 + D_u1_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2 + D_u1_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u1_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, D_u2_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u1_0)
-    D_M1_1 = ca.if_else(cond3_0, -1, D_u0_1 - D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u0_2 - D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, -D_u2_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt14 + D_u2_0*zt17 + D_u3_0*zt17)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt14 + D_u2_1*zt17 + D_u3_1*zt17)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt14 + D_u2_2*zt17 + D_u3_2*zt17)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt14 + D_u2_3*zt17 + D_u3_3*zt17)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18 + D_u1_0*zt19 + D_u2_0*zt20 + D_u3_0*zt21)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt18 + D_u1_1*zt19 + D_u2_1*zt20 + D_u3_1*zt21)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt18 + D_u1_2*zt19 + D_u2_2*zt20 + D_u3_2*zt21)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt18 + D_u1_3*zt19 + D_u2_3*zt20 + D_u3_3*zt21)
+    zt19 = zt15 - zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt14)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt17)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, -D_u1_1*zt18)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt19)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, -D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -7304,54 +7192,43 @@ def _quat_to_euler_zxy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = zt42*zt44
-    zt46 = -zt43
-    zt47 = zt44*zt46
-    zt48 = P1_safe4_2*zt47 + P2_safe4_2*zt45
-    zt49 = M1_safe4_2*zt45 + M2_safe4_2*zt47
-    zt50 = -P1_safe4_2*zt45 + P2_safe4_2*zt44*zt46
-    zt51 = M1_safe4_2*zt47 - M2_safe4_2*zt45
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt48 + D_M2_0*zt50 + D_P1_0*zt51 + D_P2_0*zt49))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt48 + D_M2_1*zt50 + D_P1_1*zt51 + D_P2_1*zt49))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt48 + D_M2_2*zt50 + D_P1_2*zt51 + D_P2_2*zt49))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt48 + D_M2_3*zt50 + D_P1_3*zt51 + D_P2_3*zt49))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = -zt38
+    zt42 = zt39*zt41
+    zt43 = P1_safe4_2*zt42 + P2_safe4_2*zt40
+    zt44 = M1_safe4_2*zt42 - M2_safe4_2*zt40
+    zt45 = M1_safe4_2*zt40 + M2_safe4_2*zt42
+    zt46 = -P1_safe4_2*zt40 + P2_safe4_2*zt39*zt41
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt33 + D_P1_1*zt34))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt35 + D_P2_2*zt36))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt44))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt43 + D_P1_1*zt44))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*zt46 + D_P2_2*zt45))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt46 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zxy_jacobian(q):
-    """Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -7448,29 +7325,11 @@ def _dcm_to_euler_zxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zxy_jacobian(R):
-    """Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: 35 (inverted).
@@ -7597,23 +7456,11 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt5
     u2 = q2*zt5
     u3 = q3*zt5
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt7 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt7
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt7
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt7
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt7
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7627,7 +7474,7 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, zt11)
     sP = ca.if_else(cond2_0, sPr, zt8**2 + zt9**2)
     sM = ca.if_else(cond2_0, sMr, zt10**2 + zt11**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P1_2, D_P2_1, D_P2_3, D_M1_0, D_M1_2, D_M2_1, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
     zt12 = 2*u0
     zt13 = 2*u2
@@ -7635,52 +7482,42 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     zt15 = 2*u1
     zt16 = 2*u3
     zt17 = zt15 - zt16
-    zt18 = -zt17
-    zt19 = zt12 - zt13
-    zt20 = zt15 + zt16
-    zt21 = -zt19
-    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0 + D_u2_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1 + D_u2_1)
-    D_P1_2 = ca.if_else(cond3_0, 1, D_u0_2 + D_u2_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3 + D_u2_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, -D_u1_0 + D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, -1, -D_u1_1 + D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, -D_u1_2 + D_u3_2)
-    D_P2_3 = ca.if_else(cond3_0, 1, -D_u1_3 + D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0 - D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u0_1 - D_u2_1)
-    D_M1_2 = ca.if_else(cond3_0, -1, D_u0_2 - D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u0_3 - D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0 + D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1 + D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2 + D_u3_2)
-    D_M2_3 = ca.if_else(cond3_0, 1, D_u1_3 + D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14 + D_u1_0*zt17 + D_u2_0*zt14 + D_u3_0*zt18)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt14 + D_u1_1*zt17 + D_u2_1*zt14 + D_u3_1*zt18)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt14 + D_u1_2*zt17 + D_u2_2*zt14 + D_u3_2*zt18)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt14 + D_u1_3*zt17 + D_u2_3*zt14 + D_u3_3*zt18)
-    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt19 + D_u1_0*zt20 + D_u2_0*zt21 + D_u3_0*zt20)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u0_1*zt19 + D_u1_1*zt20 + D_u2_1*zt21 + D_u3_1*zt20)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u0_2*zt19 + D_u1_2*zt20 + D_u2_2*zt21 + D_u3_2*zt20)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u0_3*zt19 + D_u1_3*zt20 + D_u2_3*zt21 + D_u3_3*zt20)
+    zt18 = zt12 - zt13
+    zt19 = zt15 + zt16
+    D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_P1_2 = ca.if_else(cond3_0, 1, D_u2_2)
+    D_P2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
+    D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_M1_0 = ca.if_else(cond3_0, 1, D_u0_0)
+    D_M1_2 = ca.if_else(cond3_0, -1, -D_u2_2)
+    D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
+    D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt14)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u1_1*zt17)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u2_2*zt14)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, -D_u3_3*zt17)
+    D_sM_0 = ca.if_else(cond3_0, D_sMr_0, D_u0_0*zt18)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt19)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, -D_u2_2*zt18)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u3_3*zt19)
     nP = ca.sqrt(sP)
-    zt22 = nP/(2*sP)
+    zt20 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt23 = nM/(2*sM)
-    zt24 = 1/(nM**2 + nP**2)
-    zt25 = 2*nP*zt24
-    D_nP_0 = D_sP_0*zt22
-    D_nP_1 = D_sP_1*zt22
-    D_nP_2 = D_sP_2*zt22
-    D_nP_3 = D_sP_3*zt22
-    D_nM_0 = D_sM_0*zt23
-    D_nM_1 = D_sM_1*zt23
-    D_nM_2 = D_sM_2*zt23
-    D_nM_3 = D_sM_3*zt23
-    D_e2_0 = -D_nM_0*zt25 + 2*D_nP_0*nM*zt24
-    D_e2_1 = -D_nM_1*zt25 + 2*D_nP_1*nM*zt24
-    D_e2_2 = -D_nM_2*zt25 + 2*D_nP_2*nM*zt24
-    D_e2_3 = -D_nM_3*zt25 + 2*D_nP_3*nM*zt24
+    zt21 = nM/(2*sM)
+    zt22 = 1/(nM**2 + nP**2)
+    zt23 = 2*nP*zt22
+    D_nP_0 = D_sP_0*zt20
+    D_nP_1 = D_sP_1*zt20
+    D_nP_2 = D_sP_2*zt20
+    D_nP_3 = D_sP_3*zt20
+    D_nM_0 = D_sM_0*zt21
+    D_nM_1 = D_sM_1*zt21
+    D_nM_2 = D_sM_2*zt21
+    D_nM_3 = D_sM_3*zt21
+    D_e2_0 = -D_nM_0*zt23 + 2*D_nP_0*nM*zt22
+    D_e2_1 = -D_nM_1*zt23 + 2*D_nP_1*nM*zt22
+    D_e2_2 = -D_nM_2*zt23 + 2*D_nP_2*nM*zt22
+    D_e2_3 = -D_nM_3*zt23 + 2*D_nP_3*nM*zt22
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -7689,54 +7526,42 @@ def _quat_to_euler_zyx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt26 = M1_safe4_2*P1_safe4_2
-    zt27 = M2_safe4_2*P2_safe4_2
-    zt28 = zt26 - zt27
-    zt29 = M1_safe4_2*P2_safe4_2
-    zt30 = M2_safe4_2*P1_safe4_2
-    zt31 = zt29 + zt30
-    zt32 = 1/(zt28**2 + zt31**2)
-    zt33 = P2_safe4_2*zt32
-    zt34 = -zt31
-    zt35 = P1_safe4_2*zt32
-    zt36 = zt28*zt33 + zt34*zt35
-    zt37 = M2_safe4_2*zt32
-    zt38 = M1_safe4_2*zt32
-    zt39 = zt28*zt37 + zt34*zt38
-    zt40 = zt28*zt35 - zt33*zt34
-    zt41 = zt28*zt38 - zt34*zt37
-    zt42 = zt26 + zt27
-    zt43 = zt29 - zt30
-    zt44 = 1/(zt42**2 + zt43**2)
-    zt45 = P1_safe4_2*zt44
-    zt46 = P2_safe4_2*zt44
-    zt47 = zt42*zt45 + zt43*zt46
-    zt48 = zt42*zt44
-    zt49 = M1_safe4_2*zt43*zt44 + M2_safe4_2*zt48
-    zt50 = -zt42*zt46 + zt43*zt45
-    zt51 = -M1_safe4_2*zt48 + M2_safe4_2*zt43*zt44
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt36 + D_M2_0*zt40 + D_P1_0*zt39 + D_P2_0*zt41))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt36 + D_M2_1*zt40 + D_P1_1*zt39 + D_P2_1*zt41))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt36 + D_M2_2*zt40 + D_P1_2*zt39 + D_P2_2*zt41))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt36 + D_M2_3*zt40 + D_P1_3*zt39 + D_P2_3*zt41))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt50 + D_M2_0*zt47 + D_P1_0*zt49 + D_P2_0*zt51))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt50 + D_M2_1*zt47 + D_P1_1*zt49 + D_P2_1*zt51))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt50 + D_M2_2*zt47 + D_P1_2*zt49 + D_P2_2*zt51))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt50 + D_M2_3*zt47 + D_P1_3*zt49 + D_P2_3*zt51))
+    zt24 = M1_safe4_2*P2_safe4_2
+    zt25 = M2_safe4_2*P1_safe4_2
+    zt26 = zt24 + zt25
+    zt27 = M1_safe4_2*P1_safe4_2
+    zt28 = M2_safe4_2*P2_safe4_2
+    zt29 = zt27 - zt28
+    zt30 = 1/(zt26**2 + zt29**2)
+    zt31 = zt29*zt30
+    zt32 = -zt26*zt30
+    zt33 = P1_safe4_2*zt32 + P2_safe4_2*zt31
+    zt34 = M1_safe4_2*zt32 + M2_safe4_2*zt31
+    zt35 = P1_safe4_2*zt31 - P2_safe4_2*zt32
+    zt36 = M1_safe4_2*zt31 - M2_safe4_2*zt32
+    zt37 = zt27 + zt28
+    zt38 = zt24 - zt25
+    zt39 = 1/(zt37**2 + zt38**2)
+    zt40 = zt37*zt39
+    zt41 = zt38*zt39
+    zt42 = M1_safe4_2*zt41 + M2_safe4_2*zt40
+    zt43 = P1_safe4_2*zt41 - P2_safe4_2*zt40
+    zt44 = P1_safe4_2*zt40 + P2_safe4_2*zt41
+    zt45 = -M1_safe4_2*zt40 + M2_safe4_2*zt38*zt39
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt33 + D_P1_0*zt34))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt35 + D_P2_1*zt36))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt33 + D_P1_2*zt34))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt35 + D_P2_3*zt36))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt43 + D_P1_0*zt42))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*zt44 + D_P2_1*zt45))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt43 + D_P1_2*zt42))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*zt44 + D_P2_3*zt45))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zyx_jacobian(q):
-    """Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
@@ -7833,29 +7658,11 @@ def _dcm_to_euler_zyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zyx_jacobian(R):
-    """Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -7971,23 +7778,11 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -7997,55 +7792,31 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u3)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
     sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_1, D_M1_2, D_M2_3, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -8054,54 +7825,39 @@ def _quat_to_euler_xyx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P1_safe4_2
+    zt10 = M2_safe4_2*P2_safe4_2
+    zt11 = -zt10 + zt9
+    zt12 = M1_safe4_2*P2_safe4_2
+    zt13 = M2_safe4_2*P1_safe4_2
+    zt14 = zt12 + zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = M2_safe4_2*zt15
+    zt17 = -zt14
+    zt18 = M1_safe4_2*zt15
+    zt19 = P2_safe4_2*zt15
+    zt20 = P1_safe4_2*zt15
+    zt21 = zt12 - zt13
+    zt22 = -zt21
+    zt23 = zt10 + zt9
+    zt24 = 1/(zt21**2 + zt23**2)
+    zt25 = M1_safe4_2*zt24
+    zt26 = M2_safe4_2*zt24
+    zt27 = zt23*zt24
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt11*zt16 + zt17*zt18)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt11*zt18 - zt16*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(zt11*zt19 + zt17*zt20)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(zt11*zt20 - zt17*zt19)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt22*zt25 - zt23*zt26)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt22*zt26 + zt23*zt25)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt22*zt24 + P2_safe4_2*zt27)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(-P1_safe4_2*zt27 + P2_safe4_2*zt22*zt24)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xyx_jacobian(q):
-    """Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xyx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8198,29 +7954,11 @@ def _dcm_to_euler_xyx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11 + c3*zt9
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xyx_jacobian(R):
-    """Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xyx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xyx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -8336,23 +8074,11 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -8362,55 +8088,31 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u2)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u1**2)
     sM = ca.if_else(cond2_0, sMr, u2**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_1, D_M1_3, D_M2_2, D_sP_0, D_sP_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u1
-    zt6 = 2*u2
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_P2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u2_1)
     D_M2_2 = ca.if_else(cond3_0, -1, -D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u1_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, D_u0_1*zt4 + D_u1_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u1_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u1_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u2_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, 0, D_u2_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u2_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u2_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_1 = ca.if_else(cond3_0, D_sPr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_1 = D_sP_1*zt4
+    D_nM_2 = D_sM_2*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = -D_nP_1*zt7
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -8419,54 +8121,39 @@ def _quat_to_euler_xzx_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P1_safe4_2
+    zt10 = M2_safe4_2*P2_safe4_2
+    zt11 = -zt10 + zt9
+    zt12 = M1_safe4_2*P2_safe4_2
+    zt13 = M2_safe4_2*P1_safe4_2
+    zt14 = zt12 + zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = M2_safe4_2*zt15
+    zt17 = -zt14
+    zt18 = M1_safe4_2*zt15
+    zt19 = P1_safe4_2*zt15
+    zt20 = P2_safe4_2*zt15
+    zt21 = zt12 - zt13
+    zt22 = -zt21
+    zt23 = zt10 + zt9
+    zt24 = 1/(zt21**2 + zt23**2)
+    zt25 = M1_safe4_2*zt24
+    zt26 = M2_safe4_2*zt24
+    zt27 = zt23*zt24
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt11*zt16 + zt17*zt18)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt11*zt18 - zt16*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(zt11*zt19 - zt17*zt20)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(zt11*zt20 + zt17*zt19)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(zt22*zt25 - zt23*zt26)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_1*(zt22*zt26 + zt23*zt25)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(-P1_safe4_2*zt27 + P2_safe4_2*zt22*zt24)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt22*zt24 + P2_safe4_2*zt27)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_xzx_jacobian(q):
-    """Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_xzx with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8563,29 +8250,11 @@ def _dcm_to_euler_xzx_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10 + s3*zt11
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10 + c3*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_xzx_jacobian(R):
-    """Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_xzx with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_xzx's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -8704,23 +8373,11 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -8730,55 +8387,31 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u3)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_2, D_M1_1, D_M2_3, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u2
-    zt6 = 2*u1
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u3_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, -D_u3_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, -D_u3_2)
     D_M2_3 = ca.if_else(cond3_0, -1, -D_u3_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, 2*D_u2_2*u2)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -8787,54 +8420,35 @@ def _quat_to_euler_yxy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_3*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yxy_jacobian(q):
-    """Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yxy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -8931,29 +8545,11 @@ def _dcm_to_euler_yxy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - c3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 - s3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yxy_jacobian(R):
-    """Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yxy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yxy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -9070,23 +8666,11 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -9096,55 +8680,31 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u1)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u2**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u3**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_2, D_M1_3, D_M2_1, D_sP_0, D_sP_2, D_sM_1, D_sM_3: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u2
-    zt6 = 2*u1
-    zt7 = 2*u3
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_P2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_P2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_M1_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M2_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u2_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u2_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, D_u0_2*zt4 + D_u2_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, 0, D_u0_3*zt4 + D_u2_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u3_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u3_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, 0, D_u1_2*zt6 + D_u3_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, D_u1_3*zt6 + D_u3_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_2 = ca.if_else(cond3_0, D_sPr_2, 2*D_u2_2*u2)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_3 = ca.if_else(cond3_0, D_sMr_3, 2*D_u3_3*u3)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_2 = D_sP_2*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_3 = D_sM_3*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = -D_nP_2*zt7
+    D_e2_3 = D_nM_3*zt8
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -9153,54 +8713,35 @@ def _quat_to_euler_yzy_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_2*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_yzy_jacobian(q):
-    """Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_yzy with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -9297,29 +8838,11 @@ def _dcm_to_euler_yzy_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11 - s3*zt9
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11 + c3*zt9
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_yzy_jacobian(R):
-    """Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_yzy with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_yzy's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -9436,23 +8959,11 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -9462,55 +8973,31 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, u2)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_3, D_M1_1, D_M2_2, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u3
-    zt6 = 2*u1
-    zt7 = 2*u2
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u1_0)
     D_M1_1 = ca.if_else(cond3_0, 1, D_u1_1)
-    D_M1_2 = ca.if_else(cond3_0, 0, D_u1_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u1_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M2_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M2_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, 2*D_u3_3*u3)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -9519,54 +9006,35 @@ def _quat_to_euler_zxz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_2*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zxz_jacobian(q):
-    """Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zxz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -9663,29 +9131,11 @@ def _dcm_to_euler_zxz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt10 + D_s3_6*zt11
     D_r1_7 = D_c3_7*zt10 + D_s3_7*zt11
     D_r1_8 = D_c3_8*zt10 + D_s3_8*zt11
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zxz_jacobian(R):
-    """Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zxz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zxz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -9802,23 +9252,11 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     u1 = q1*zt1
     u2 = q2*zt1
     u3 = q3*zt1
-    # select D_u0_0, D_u0_1, D_u0_2, D_u0_3, D_u1_0, D_u1_1, D_u1_2, D_u1_3, D_u2_0, D_u2_1, D_u2_2, D_u2_3, D_u3_0, D_u3_1, D_u3_2, D_u3_3: huge (also NaN, inf): x / m
+    # select D_u0_0, D_u1_1, D_u2_2, D_u3_3: huge (also NaN, inf): x / m
     zt3 = 1/(ca.fabs(q0)/4 + ca.fabs(q1)/4 + ca.fabs(q2)/4 + ca.fabs(q3)/4)
     D_u0_0 = zt3
-    D_u0_1 = 0
-    D_u0_2 = 0
-    D_u0_3 = 0
-    D_u1_0 = 0
     D_u1_1 = zt3
-    D_u1_2 = 0
-    D_u1_3 = 0
-    D_u2_0 = 0
-    D_u2_1 = 0
     D_u2_2 = zt3
-    D_u2_3 = 0
-    D_u3_0 = 0
-    D_u3_1 = 0
-    D_u3_2 = 0
     D_u3_3 = zt3
     # select P1, P2, M1, M2, sP, sM: |x|^2 in range | from the rescaled x
     cond2_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
@@ -9828,55 +9266,31 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     M2 = ca.if_else(cond2_0, m2, -u1)
     sP = ca.if_else(cond2_0, sPr, u0**2 + u3**2)
     sM = ca.if_else(cond2_0, sMr, u1**2 + u2**2)
-    # select D_P1_0, D_P1_1, D_P1_2, D_P1_3, D_P2_0, D_P2_1, D_P2_2, D_P2_3, D_M1_0, D_M1_1, D_M1_2, D_M1_3, D_M2_0, D_M2_1, D_M2_2, D_M2_3, D_sP_0, D_sP_1, D_sP_2, D_sP_3, D_sM_0, D_sM_1, D_sM_2, D_sM_3: |x|^2 in range | from the rescaled x
+    # select D_P1_0, D_P2_3, D_M1_2, D_M2_1, D_sP_0, D_sP_3, D_sM_1, D_sM_2: |x|^2 in range | from the rescaled x
     cond3_0 = ca.logic_and((n2r >= _SQ_LO_F64), (n2r <= _SQ_HI_F64))  # |x|^2 in range
-    zt4 = 2*u0
-    zt5 = 2*u3
-    zt6 = 2*u1
-    zt7 = 2*u2
     D_P1_0 = ca.if_else(cond3_0, 1, D_u0_0)
-    D_P1_1 = ca.if_else(cond3_0, 0, D_u0_1)
-    D_P1_2 = ca.if_else(cond3_0, 0, D_u0_2)
-    D_P1_3 = ca.if_else(cond3_0, 0, D_u0_3)
-    D_P2_0 = ca.if_else(cond3_0, 0, D_u3_0)
-    D_P2_1 = ca.if_else(cond3_0, 0, D_u3_1)
-    D_P2_2 = ca.if_else(cond3_0, 0, D_u3_2)
     D_P2_3 = ca.if_else(cond3_0, 1, D_u3_3)
-    D_M1_0 = ca.if_else(cond3_0, 0, D_u2_0)
-    D_M1_1 = ca.if_else(cond3_0, 0, D_u2_1)
     D_M1_2 = ca.if_else(cond3_0, 1, D_u2_2)
-    D_M1_3 = ca.if_else(cond3_0, 0, D_u2_3)
-    D_M2_0 = ca.if_else(cond3_0, 0, -D_u1_0)
     D_M2_1 = ca.if_else(cond3_0, -1, -D_u1_1)
-    D_M2_2 = ca.if_else(cond3_0, 0, -D_u1_2)
-    D_M2_3 = ca.if_else(cond3_0, 0, -D_u1_3)
-    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, D_u0_0*zt4 + D_u3_0*zt5)
-    D_sP_1 = ca.if_else(cond3_0, 0, D_u0_1*zt4 + D_u3_1*zt5)
-    D_sP_2 = ca.if_else(cond3_0, 0, D_u0_2*zt4 + D_u3_2*zt5)
-    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, D_u0_3*zt4 + D_u3_3*zt5)
-    D_sM_0 = ca.if_else(cond3_0, 0, D_u1_0*zt6 + D_u2_0*zt7)
-    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, D_u1_1*zt6 + D_u2_1*zt7)
-    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, D_u1_2*zt6 + D_u2_2*zt7)
-    D_sM_3 = ca.if_else(cond3_0, 0, D_u1_3*zt6 + D_u2_3*zt7)
+    D_sP_0 = ca.if_else(cond3_0, D_sPr_0, 2*D_u0_0*u0)
+    D_sP_3 = ca.if_else(cond3_0, D_sPr_3, 2*D_u3_3*u3)
+    D_sM_1 = ca.if_else(cond3_0, D_sMr_1, 2*D_u1_1*u1)
+    D_sM_2 = ca.if_else(cond3_0, D_sMr_2, 2*D_u2_2*u2)
     nP = ca.sqrt(sP)
-    zt8 = nP/(2*sP)
+    zt4 = nP/(2*sP)
     nM = ca.sqrt(sM)
-    zt9 = nM/(2*sM)
-    zt10 = 2/(nM**2 + nP**2)
-    zt11 = nP*zt10
-    zt12 = nM*zt10
-    D_nP_0 = D_sP_0*zt8
-    D_nP_1 = D_sP_1*zt8
-    D_nP_2 = D_sP_2*zt8
-    D_nP_3 = D_sP_3*zt8
-    D_nM_0 = D_sM_0*zt9
-    D_nM_1 = D_sM_1*zt9
-    D_nM_2 = D_sM_2*zt9
-    D_nM_3 = D_sM_3*zt9
-    D_e2_0 = D_nM_0*zt11 - D_nP_0*zt12
-    D_e2_1 = D_nM_1*zt11 - D_nP_1*zt12
-    D_e2_2 = D_nM_2*zt11 - D_nP_2*zt12
-    D_e2_3 = D_nM_3*zt11 - D_nP_3*zt12
+    zt5 = nM/(2*sM)
+    zt6 = 2/(nM**2 + nP**2)
+    zt7 = nM*zt6
+    zt8 = nP*zt6
+    D_nP_0 = D_sP_0*zt4
+    D_nP_3 = D_sP_3*zt4
+    D_nM_1 = D_sM_1*zt5
+    D_nM_2 = D_sM_2*zt5
+    D_e2_0 = -D_nP_0*zt7
+    D_e2_1 = D_nM_1*zt8
+    D_e2_2 = D_nM_2*zt8
+    D_e2_3 = -D_nP_3*zt7
     # select D_r1_0, D_r1_1, D_r1_2, D_r1_3, D_r3_0, D_r3_1, D_r3_2, D_r3_3, D_lock0: lock: |M| = 0, first = 2 sigma, third 0 | lock: |P| = 0, first = 2 delta, third 0 | regular
     cond4_0 = (nM <= _GIMBAL_LOCK_F64*nP)  # lock: |M| = 0, first = 2 sigma, third 0
     cond4_1 = (nP <= _GIMBAL_LOCK_F64*nM)  # lock: |P| = 0, first = 2 delta, third 0
@@ -9885,54 +9299,35 @@ def _quat_to_euler_zyz_jacobian(q0, q1, q2, q3):
     P2_safe4_2 = ca.if_else(taken4_2, P2, 0)
     M1_safe4_2 = ca.if_else(taken4_2, M1, 1)
     M2_safe4_2 = ca.if_else(taken4_2, M2, 0)
-    zt13 = M1_safe4_2*P1_safe4_2
-    zt14 = M2_safe4_2*P2_safe4_2
-    zt15 = zt13 - zt14
-    zt16 = M1_safe4_2*P2_safe4_2
-    zt17 = M2_safe4_2*P1_safe4_2
-    zt18 = zt16 + zt17
-    zt19 = 1/(zt15**2 + zt18**2)
-    zt20 = P2_safe4_2*zt19
-    zt21 = -zt18
-    zt22 = P1_safe4_2*zt19
-    zt23 = zt15*zt20 + zt21*zt22
-    zt24 = M2_safe4_2*zt19
-    zt25 = M1_safe4_2*zt19
-    zt26 = zt15*zt24 + zt21*zt25
-    zt27 = zt15*zt22 - zt20*zt21
-    zt28 = zt15*zt25 - zt21*zt24
-    zt29 = zt13 + zt14
-    zt30 = zt16 - zt17
-    zt31 = 1/(zt29**2 + zt30**2)
-    zt32 = zt29*zt31
-    zt33 = -zt30
-    zt34 = zt31*zt33
-    zt35 = P1_safe4_2*zt34 + P2_safe4_2*zt32
-    zt36 = M1_safe4_2*zt32 + M2_safe4_2*zt34
-    zt37 = -P1_safe4_2*zt32 + P2_safe4_2*zt31*zt33
-    zt38 = M1_safe4_2*zt34 - M2_safe4_2*zt32
-    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt23 + D_M2_0*zt27 + D_P1_0*zt26 + D_P2_0*zt28))
-    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt23 + D_M2_1*zt27 + D_P1_1*zt26 + D_P2_1*zt28))
-    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt23 + D_M2_2*zt27 + D_P1_2*zt26 + D_P2_2*zt28))
-    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt23 + D_M2_3*zt27 + D_P1_3*zt26 + D_P2_3*zt28))
-    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_0*zt35 + D_M2_0*zt37 + D_P1_0*zt38 + D_P2_0*zt36))
-    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_1*zt35 + D_M2_1*zt37 + D_P1_1*zt38 + D_P2_1*zt36))
-    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*zt35 + D_M2_2*zt37 + D_P1_2*zt38 + D_P2_2*zt36))
-    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_3*zt35 + D_M2_3*zt37 + D_P1_3*zt38 + D_P2_3*zt36))
+    zt9 = M1_safe4_2*P2_safe4_2
+    zt10 = M2_safe4_2*P1_safe4_2
+    zt11 = zt10 + zt9
+    zt12 = M1_safe4_2*P1_safe4_2
+    zt13 = M2_safe4_2*P2_safe4_2
+    zt14 = zt12 - zt13
+    zt15 = 1/(zt11**2 + zt14**2)
+    zt16 = zt14*zt15
+    zt17 = -zt11*zt15
+    zt18 = zt12 + zt13
+    zt19 = -zt10 + zt9
+    zt20 = 1/(zt18**2 + zt19**2)
+    zt21 = -zt19
+    zt22 = zt20*zt21
+    zt23 = zt18*zt20
+    D_r1_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt17 + M2_safe4_2*zt16)))
+    D_r1_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(P1_safe4_2*zt16 - P2_safe4_2*zt17)))
+    D_r1_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt17 + P2_safe4_2*zt16)))
+    D_r1_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt16 - M2_safe4_2*zt17)))
+    D_r3_0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P1_0*(M1_safe4_2*zt22 - M2_safe4_2*zt23)))
+    D_r3_1 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M2_1*(-P1_safe4_2*zt23 + P2_safe4_2*zt20*zt21)))
+    D_r3_2 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_M1_2*(P1_safe4_2*zt22 + P2_safe4_2*zt23)))
+    D_r3_3 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), D_P2_3*(M1_safe4_2*zt23 + M2_safe4_2*zt22)))
     D_lock0 = ca.if_else(cond4_0, float("nan"), ca.if_else(cond4_1, float("nan"), 0))
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3)
 
 
 def quat_to_euler_zyz_jacobian(q):
-    """Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_to_euler_zyz with respect to q: J[i, j] = d out_i / d q_j, rows = angles (3) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4; the result is homogeneous of degree 0, so J q = 0. Derived from quat_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -10029,29 +9424,11 @@ def _dcm_to_euler_zyz_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
     D_r1_6 = D_c3_6*zt9 + D_s3_6*zt10
     D_r1_7 = D_c3_7*zt9 + D_s3_7*zt10
     D_r1_8 = D_c3_8*zt9 + D_s3_8*zt10
-    D_e1_0 = D_r1_0
-    D_e1_1 = D_r1_1
-    D_e1_2 = D_r1_2
-    D_e1_3 = D_r1_3
-    D_e1_4 = D_r1_4
-    D_e1_5 = D_r1_5
-    D_e1_6 = D_r1_6
-    D_e1_7 = D_r1_7
-    D_e1_8 = D_r1_8
-    D_e3_0 = D_r3_0
-    D_e3_1 = D_r3_1
-    D_e3_2 = D_r3_2
-    D_e3_3 = D_r3_3
-    D_e3_4 = D_r3_4
-    D_e3_5 = D_r3_5
-    D_e3_6 = D_r3_6
-    D_e3_7 = D_r3_7
-    D_e3_8 = D_r3_8
-    return (D_e1_0 + D_lock0, D_e1_1 + D_lock0, D_e1_2 + D_lock0, D_e1_3 + D_lock0, D_e1_4 + D_lock0, D_e1_5 + D_lock0, D_e1_6 + D_lock0, D_e1_7 + D_lock0, D_e1_8 + D_lock0, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_e3_0 + D_lock0, D_e3_1 + D_lock0, D_e3_2 + D_lock0, D_e3_3 + D_lock0, D_e3_4 + D_lock0, D_e3_5 + D_lock0, D_e3_6 + D_lock0, D_e3_7 + D_lock0, D_e3_8 + D_lock0)
+    return (D_lock0 + D_r1_0, D_lock0 + D_r1_1, D_lock0 + D_r1_2, D_lock0 + D_r1_3, D_lock0 + D_r1_4, D_lock0 + D_r1_5, D_lock0 + D_r1_6, D_lock0 + D_r1_7, D_lock0 + D_r1_8, D_e2_0 + D_lock0, D_e2_1 + D_lock0, D_e2_2 + D_lock0, D_e2_3 + D_lock0, D_e2_4 + D_lock0, D_e2_5 + D_lock0, D_e2_6 + D_lock0, D_e2_7 + D_lock0, D_e2_8 + D_lock0, D_lock0 + D_r3_0, D_lock0 + D_r3_1, D_lock0 + D_r3_2, D_lock0 + D_r3_3, D_lock0 + D_r3_4, D_lock0 + D_r3_5, D_lock0 + D_r3_6, D_lock0 + D_r3_7, D_lock0 + D_r3_8)
 
 
 def dcm_to_euler_zyz_jacobian(R):
-    """Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_to_euler_zyz with respect to R: J[i, j] = d out_i / d R_j, rows = angles (3) flattened row-major, columns = R flattened row-major; ambient: d/dR in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R [e_i]x) is independent of that extension. Derived from dcm_to_euler_zyz's steps (same branches; Taylor arms with their own derived series). NaN at gimbal lock (within one ulp of it; the derivative does not exist there).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: R orthonormal, det R = 1.  Seed equation: - (IV).
@@ -13786,6 +13163,9 @@ def _quat_angle_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13):
     zt1 = 2*d1
     zt2 = 2*d2
     zt3 = 2*d3
+    D_d0_1 = -J2p_0_1
+    D_d0_2 = -J2p_0_2
+    D_d0_3 = -J2p_0_3
     D_d1_1 = -J2p_1_1
     D_d1_2 = -J2p_1_2
     D_d1_3 = -J2p_1_3
@@ -13801,13 +13181,20 @@ def _quat_angle_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13):
     D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
     D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
     D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    zt5 = 2*ca.fabs(d0)/(d0**2 + s**2)
-    D_ang_0 = ca.if_else(cond0_0, D_s_0*zt5, float("nan"))
-    D_ang_1 = ca.if_else(cond0_0, D_s_1*zt5, float("nan"))
-    D_ang_2 = ca.if_else(cond0_0, D_s_2*zt5, float("nan"))
-    D_ang_3 = ca.if_else(cond0_0, D_s_3*zt5, float("nan"))
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    zt5 = 1/(d0**2 + s**2)
+    zt6 = 2*zt5
+    zt7 = d0*zt6
+    zt8 = s*zt6
+    zt9 = 1/(d0**2 + s**2)
+    zt10 = 2*zt9
+    zt11 = s*zt10
+    D_ang_0 = ca.if_else(cond0_0, -D_s_0*zt7 + 2*J2p_0_0*s*zt5, ca.if_else(cond0_1, D_s_0*d0*zt10 - J2p_0_0*zt11, float("nan")))
+    D_ang_1 = ca.if_else(cond0_0, D_d0_1*zt8 - D_s_1*zt7, ca.if_else(cond0_1, -D_d0_1*zt11 + 2*D_s_1*d0*zt9, float("nan")))
+    D_ang_2 = ca.if_else(cond0_0, D_d0_2*zt8 - D_s_2*zt7, ca.if_else(cond0_1, -D_d0_2*zt11 + 2*D_s_2*d0*zt9, float("nan")))
+    D_ang_3 = ca.if_else(cond0_0, D_d0_3*zt8 - D_s_3*zt7, ca.if_else(cond0_1, -D_d0_3*zt11 + 2*D_s_3*d0*zt9, float("nan")))
     return (D_ang_0, D_ang_1, D_ang_2, D_ang_3)
 
 
@@ -13843,13 +13230,18 @@ def _quat_angle_jacobian_q1(q00, q01, q02, q03, q10, q11, q12, q13):
     D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
     D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
     D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    zt5 = 2*ca.fabs(d0)/(d0**2 + s**2)
-    D_ang_0 = ca.if_else(cond0_0, D_s_0*zt5, float("nan"))
-    D_ang_1 = ca.if_else(cond0_0, D_s_1*zt5, float("nan"))
-    D_ang_2 = ca.if_else(cond0_0, D_s_2*zt5, float("nan"))
-    D_ang_3 = ca.if_else(cond0_0, D_s_3*zt5, float("nan"))
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    zt5 = 1/(d0**2 + s**2)
+    zt6 = 2*d0*zt5
+    zt7 = 2/(d0**2 + s**2)
+    zt8 = d0*zt7
+    zt9 = s*zt7
+    D_ang_0 = ca.if_else(cond0_0, -D_s_0*zt6 + 2*J2q_0_0*s*zt5, ca.if_else(cond0_1, D_s_0*zt8 - J2q_0_0*zt9, float("nan")))
+    D_ang_1 = ca.if_else(cond0_0, -D_s_1*zt6 + 2*J2q_0_1*s*zt5, ca.if_else(cond0_1, D_s_1*zt8 - J2q_0_1*zt9, float("nan")))
+    D_ang_2 = ca.if_else(cond0_0, -D_s_2*zt6 + 2*J2q_0_2*s*zt5, ca.if_else(cond0_1, D_s_2*zt8 - J2q_0_2*zt9, float("nan")))
+    D_ang_3 = ca.if_else(cond0_0, -D_s_3*zt6 + 2*J2q_0_3*s*zt5, ca.if_else(cond0_1, D_s_3*zt8 - J2q_0_3*zt9, float("nan")))
     return (D_ang_0, D_ang_1, D_ang_2, D_ang_3)
 
 
@@ -14082,10 +13474,10 @@ def _quat_slerp_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp_jacobian_q0(q0, q1, t):
-    """Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; d/dq0 in R^4. Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.  Seed equation: -.
+    Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
 
     Args:
         q0: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -14168,10 +13560,10 @@ def _quat_slerp_jacobian_q1(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp_jacobian_q1(q0, q1, t):
-    """Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; d/dq1 in R^4. Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.  Seed equation: -.
+    Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
 
     Args:
         q0: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -14207,7 +13599,7 @@ def quat_slerp_jacobian_t(q0, q1, t):
     """Jacobian of quat_slerp with respect to t: J[i, j] = d out_i / d t_j, rows = q (4) flattened row-major, columns = t flattened row-major; d/dt. Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
-    Domain: all q1, all q0, all finite t.  Seed equation: -.
+    Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
 
     Args:
         q0: 4x1 column vector, unit quaternion [w, x, y, z].
@@ -14497,6 +13889,1846 @@ def quat_from_two_vectors_jacobian_b(a, b):
     return _run("quat_from_two_vectors_jacobian_b", (a, b,))
 
 
+# ---------------------------------------------------------------- dcm_orthonormalize_jacobian
+def _dcm_orthonormalize_jacobian(R00, R01, R02, R10, R11, R12, R20, R21, R22):
+    """Scalar body of dcm_orthonormalize_jacobian: row-major input entries -> row-major outputs."""
+    zt0 = ca.sqrt(3)
+    nf2 = R00**2 + R01**2 + R02**2 + R10**2 + R11**2 + R12**2 + R20**2 + R21**2 + R22**2
+    zt1 = 1/nf2
+    zt2 = ca.sqrt(zt1)
+    zt24 = zt0*zt2
+    zt3 = zt24
+    zt4 = R00*zt3
+    zt5 = R01*zt3
+    zt6 = R02*zt3
+    zt7 = R10*zt3
+    zt8 = R11*zt3
+    zt9 = R12*zt3
+    zt10 = R20*zt3
+    zt11 = R21*zt3
+    zt12 = R22*zt3
+    zt13 = -zt24
+    zt14 = zt1/2
+    zt15 = zt14*zt4
+    zt16 = zt14*zt5
+    zt17 = zt14*zt6
+    zt18 = zt14*zt7
+    zt19 = zt14*zt8
+    zt20 = zt14*zt9
+    zt21 = zt10*zt14
+    zt22 = zt11*zt14
+    zt23 = zt12*zt14
+    D_nf2_0 = 2*R00
+    D_nf2_1 = 2*R01
+    D_nf2_2 = 2*R02
+    D_nf2_3 = 2*R10
+    D_nf2_4 = 2*R11
+    D_nf2_5 = 2*R12
+    D_nf2_6 = 2*R20
+    D_nf2_7 = 2*R21
+    D_nf2_8 = 2*R22
+    xr0 = zt4
+    xr1 = zt5
+    xr2 = zt6
+    xr3 = zt7
+    xr4 = zt8
+    xr5 = zt9
+    xr6 = zt10
+    xr7 = zt11
+    xr8 = zt12
+    D_xr0_0 = -D_nf2_0*zt15 - zt13
+    D_xr0_1 = -D_nf2_1*zt15
+    D_xr0_2 = -D_nf2_2*zt15
+    D_xr0_3 = -D_nf2_3*zt15
+    D_xr0_4 = -D_nf2_4*zt15
+    D_xr0_5 = -D_nf2_5*zt15
+    D_xr0_6 = -D_nf2_6*zt15
+    D_xr0_7 = -D_nf2_7*zt15
+    D_xr0_8 = -D_nf2_8*zt15
+    D_xr1_0 = -D_nf2_0*zt16
+    D_xr1_1 = -D_nf2_1*zt16 - zt13
+    D_xr1_2 = -D_nf2_2*zt16
+    D_xr1_3 = -D_nf2_3*zt16
+    D_xr1_4 = -D_nf2_4*zt16
+    D_xr1_5 = -D_nf2_5*zt16
+    D_xr1_6 = -D_nf2_6*zt16
+    D_xr1_7 = -D_nf2_7*zt16
+    D_xr1_8 = -D_nf2_8*zt16
+    D_xr2_0 = -D_nf2_0*zt17
+    D_xr2_1 = -D_nf2_1*zt17
+    D_xr2_2 = -D_nf2_2*zt17 - zt13
+    D_xr2_3 = -D_nf2_3*zt17
+    D_xr2_4 = -D_nf2_4*zt17
+    D_xr2_5 = -D_nf2_5*zt17
+    D_xr2_6 = -D_nf2_6*zt17
+    D_xr2_7 = -D_nf2_7*zt17
+    D_xr2_8 = -D_nf2_8*zt17
+    D_xr3_0 = -D_nf2_0*zt18
+    D_xr3_1 = -D_nf2_1*zt18
+    D_xr3_2 = -D_nf2_2*zt18
+    D_xr3_3 = -D_nf2_3*zt18 - zt13
+    D_xr3_4 = -D_nf2_4*zt18
+    D_xr3_5 = -D_nf2_5*zt18
+    D_xr3_6 = -D_nf2_6*zt18
+    D_xr3_7 = -D_nf2_7*zt18
+    D_xr3_8 = -D_nf2_8*zt18
+    D_xr4_0 = -D_nf2_0*zt19
+    D_xr4_1 = -D_nf2_1*zt19
+    D_xr4_2 = -D_nf2_2*zt19
+    D_xr4_3 = -D_nf2_3*zt19
+    D_xr4_4 = -D_nf2_4*zt19 - zt13
+    D_xr4_5 = -D_nf2_5*zt19
+    D_xr4_6 = -D_nf2_6*zt19
+    D_xr4_7 = -D_nf2_7*zt19
+    D_xr4_8 = -D_nf2_8*zt19
+    D_xr5_0 = -D_nf2_0*zt20
+    D_xr5_1 = -D_nf2_1*zt20
+    D_xr5_2 = -D_nf2_2*zt20
+    D_xr5_3 = -D_nf2_3*zt20
+    D_xr5_4 = -D_nf2_4*zt20
+    D_xr5_5 = -D_nf2_5*zt20 - zt13
+    D_xr5_6 = -D_nf2_6*zt20
+    D_xr5_7 = -D_nf2_7*zt20
+    D_xr5_8 = -D_nf2_8*zt20
+    D_xr6_0 = -D_nf2_0*zt21
+    D_xr6_1 = -D_nf2_1*zt21
+    D_xr6_2 = -D_nf2_2*zt21
+    D_xr6_3 = -D_nf2_3*zt21
+    D_xr6_4 = -D_nf2_4*zt21
+    D_xr6_5 = -D_nf2_5*zt21
+    D_xr6_6 = -D_nf2_6*zt21 - zt13
+    D_xr6_7 = -D_nf2_7*zt21
+    D_xr6_8 = -D_nf2_8*zt21
+    D_xr7_0 = -D_nf2_0*zt22
+    D_xr7_1 = -D_nf2_1*zt22
+    D_xr7_2 = -D_nf2_2*zt22
+    D_xr7_3 = -D_nf2_3*zt22
+    D_xr7_4 = -D_nf2_4*zt22
+    D_xr7_5 = -D_nf2_5*zt22
+    D_xr7_6 = -D_nf2_6*zt22
+    D_xr7_7 = -D_nf2_7*zt22 - zt13
+    D_xr7_8 = -D_nf2_8*zt22
+    D_xr8_0 = -D_nf2_0*zt23
+    D_xr8_1 = -D_nf2_1*zt23
+    D_xr8_2 = -D_nf2_2*zt23
+    D_xr8_3 = -D_nf2_3*zt23
+    D_xr8_4 = -D_nf2_4*zt23
+    D_xr8_5 = -D_nf2_5*zt23
+    D_xr8_6 = -D_nf2_6*zt23
+    D_xr8_7 = -D_nf2_7*zt23
+    D_xr8_8 = -D_nf2_8*zt23 - zt13
+    det0 = xr0*(xr4*xr8 - xr5*xr7) + xr1*(-xr3*xr8 + xr5*xr6) + xr2*(xr3*xr7 - xr4*xr6)
+    # select x0_0, x0_1, x0_2, x0_3, x0_4, x0_5, x0_6, x0_7, x0_8: det R > 0 | det R <= 0 (or non-finite): NaN
+    cond0_0 = (det0 > 0)  # det R > 0
+    x0_0 = ca.if_else(cond0_0, xr0, float("nan"))
+    x0_1 = ca.if_else(cond0_0, xr1, float("nan"))
+    x0_2 = ca.if_else(cond0_0, xr2, float("nan"))
+    x0_3 = ca.if_else(cond0_0, xr3, float("nan"))
+    x0_4 = ca.if_else(cond0_0, xr4, float("nan"))
+    x0_5 = ca.if_else(cond0_0, xr5, float("nan"))
+    x0_6 = ca.if_else(cond0_0, xr6, float("nan"))
+    x0_7 = ca.if_else(cond0_0, xr7, float("nan"))
+    x0_8 = ca.if_else(cond0_0, xr8, float("nan"))
+    # select D_x0_0_0, D_x0_0_1, D_x0_0_2, D_x0_0_3, D_x0_0_4, D_x0_0_5, D_x0_0_6, D_x0_0_7, D_x0_0_8, D_x0_1_0, D_x0_1_1, D_x0_1_2, D_x0_1_3, D_x0_1_4, D_x0_1_5, D_x0_1_6, D_x0_1_7, D_x0_1_8, D_x0_2_0, D_x0_2_1, D_x0_2_2, D_x0_2_3, D_x0_2_4, D_x0_2_5, D_x0_2_6, D_x0_2_7, D_x0_2_8, D_x0_3_0, D_x0_3_1, D_x0_3_2, D_x0_3_3, D_x0_3_4, D_x0_3_5, D_x0_3_6, D_x0_3_7, D_x0_3_8, D_x0_4_0, D_x0_4_1, D_x0_4_2, D_x0_4_3, D_x0_4_4, D_x0_4_5, D_x0_4_6, D_x0_4_7, D_x0_4_8, D_x0_5_0, D_x0_5_1, D_x0_5_2, D_x0_5_3, D_x0_5_4, D_x0_5_5, D_x0_5_6, D_x0_5_7, D_x0_5_8, D_x0_6_0, D_x0_6_1, D_x0_6_2, D_x0_6_3, D_x0_6_4, D_x0_6_5, D_x0_6_6, D_x0_6_7, D_x0_6_8, D_x0_7_0, D_x0_7_1, D_x0_7_2, D_x0_7_3, D_x0_7_4, D_x0_7_5, D_x0_7_6, D_x0_7_7, D_x0_7_8, D_x0_8_0, D_x0_8_1, D_x0_8_2, D_x0_8_3, D_x0_8_4, D_x0_8_5, D_x0_8_6, D_x0_8_7, D_x0_8_8: det R > 0 | det R <= 0 (or non-finite): NaN
+    cond1_0 = (det0 > 0)  # det R > 0
+    D_x0_0_0 = ca.if_else(cond1_0, D_xr0_0, float("nan"))
+    D_x0_0_1 = ca.if_else(cond1_0, D_xr0_1, float("nan"))
+    D_x0_0_2 = ca.if_else(cond1_0, D_xr0_2, float("nan"))
+    D_x0_0_3 = ca.if_else(cond1_0, D_xr0_3, float("nan"))
+    D_x0_0_4 = ca.if_else(cond1_0, D_xr0_4, float("nan"))
+    D_x0_0_5 = ca.if_else(cond1_0, D_xr0_5, float("nan"))
+    D_x0_0_6 = ca.if_else(cond1_0, D_xr0_6, float("nan"))
+    D_x0_0_7 = ca.if_else(cond1_0, D_xr0_7, float("nan"))
+    D_x0_0_8 = ca.if_else(cond1_0, D_xr0_8, float("nan"))
+    D_x0_1_0 = ca.if_else(cond1_0, D_xr1_0, float("nan"))
+    D_x0_1_1 = ca.if_else(cond1_0, D_xr1_1, float("nan"))
+    D_x0_1_2 = ca.if_else(cond1_0, D_xr1_2, float("nan"))
+    D_x0_1_3 = ca.if_else(cond1_0, D_xr1_3, float("nan"))
+    D_x0_1_4 = ca.if_else(cond1_0, D_xr1_4, float("nan"))
+    D_x0_1_5 = ca.if_else(cond1_0, D_xr1_5, float("nan"))
+    D_x0_1_6 = ca.if_else(cond1_0, D_xr1_6, float("nan"))
+    D_x0_1_7 = ca.if_else(cond1_0, D_xr1_7, float("nan"))
+    D_x0_1_8 = ca.if_else(cond1_0, D_xr1_8, float("nan"))
+    D_x0_2_0 = ca.if_else(cond1_0, D_xr2_0, float("nan"))
+    D_x0_2_1 = ca.if_else(cond1_0, D_xr2_1, float("nan"))
+    D_x0_2_2 = ca.if_else(cond1_0, D_xr2_2, float("nan"))
+    D_x0_2_3 = ca.if_else(cond1_0, D_xr2_3, float("nan"))
+    D_x0_2_4 = ca.if_else(cond1_0, D_xr2_4, float("nan"))
+    D_x0_2_5 = ca.if_else(cond1_0, D_xr2_5, float("nan"))
+    D_x0_2_6 = ca.if_else(cond1_0, D_xr2_6, float("nan"))
+    D_x0_2_7 = ca.if_else(cond1_0, D_xr2_7, float("nan"))
+    D_x0_2_8 = ca.if_else(cond1_0, D_xr2_8, float("nan"))
+    D_x0_3_0 = ca.if_else(cond1_0, D_xr3_0, float("nan"))
+    D_x0_3_1 = ca.if_else(cond1_0, D_xr3_1, float("nan"))
+    D_x0_3_2 = ca.if_else(cond1_0, D_xr3_2, float("nan"))
+    D_x0_3_3 = ca.if_else(cond1_0, D_xr3_3, float("nan"))
+    D_x0_3_4 = ca.if_else(cond1_0, D_xr3_4, float("nan"))
+    D_x0_3_5 = ca.if_else(cond1_0, D_xr3_5, float("nan"))
+    D_x0_3_6 = ca.if_else(cond1_0, D_xr3_6, float("nan"))
+    D_x0_3_7 = ca.if_else(cond1_0, D_xr3_7, float("nan"))
+    D_x0_3_8 = ca.if_else(cond1_0, D_xr3_8, float("nan"))
+    D_x0_4_0 = ca.if_else(cond1_0, D_xr4_0, float("nan"))
+    D_x0_4_1 = ca.if_else(cond1_0, D_xr4_1, float("nan"))
+    D_x0_4_2 = ca.if_else(cond1_0, D_xr4_2, float("nan"))
+    D_x0_4_3 = ca.if_else(cond1_0, D_xr4_3, float("nan"))
+    D_x0_4_4 = ca.if_else(cond1_0, D_xr4_4, float("nan"))
+    D_x0_4_5 = ca.if_else(cond1_0, D_xr4_5, float("nan"))
+    D_x0_4_6 = ca.if_else(cond1_0, D_xr4_6, float("nan"))
+    D_x0_4_7 = ca.if_else(cond1_0, D_xr4_7, float("nan"))
+    D_x0_4_8 = ca.if_else(cond1_0, D_xr4_8, float("nan"))
+    D_x0_5_0 = ca.if_else(cond1_0, D_xr5_0, float("nan"))
+    D_x0_5_1 = ca.if_else(cond1_0, D_xr5_1, float("nan"))
+    D_x0_5_2 = ca.if_else(cond1_0, D_xr5_2, float("nan"))
+    D_x0_5_3 = ca.if_else(cond1_0, D_xr5_3, float("nan"))
+    D_x0_5_4 = ca.if_else(cond1_0, D_xr5_4, float("nan"))
+    D_x0_5_5 = ca.if_else(cond1_0, D_xr5_5, float("nan"))
+    D_x0_5_6 = ca.if_else(cond1_0, D_xr5_6, float("nan"))
+    D_x0_5_7 = ca.if_else(cond1_0, D_xr5_7, float("nan"))
+    D_x0_5_8 = ca.if_else(cond1_0, D_xr5_8, float("nan"))
+    D_x0_6_0 = ca.if_else(cond1_0, D_xr6_0, float("nan"))
+    D_x0_6_1 = ca.if_else(cond1_0, D_xr6_1, float("nan"))
+    D_x0_6_2 = ca.if_else(cond1_0, D_xr6_2, float("nan"))
+    D_x0_6_3 = ca.if_else(cond1_0, D_xr6_3, float("nan"))
+    D_x0_6_4 = ca.if_else(cond1_0, D_xr6_4, float("nan"))
+    D_x0_6_5 = ca.if_else(cond1_0, D_xr6_5, float("nan"))
+    D_x0_6_6 = ca.if_else(cond1_0, D_xr6_6, float("nan"))
+    D_x0_6_7 = ca.if_else(cond1_0, D_xr6_7, float("nan"))
+    D_x0_6_8 = ca.if_else(cond1_0, D_xr6_8, float("nan"))
+    D_x0_7_0 = ca.if_else(cond1_0, D_xr7_0, float("nan"))
+    D_x0_7_1 = ca.if_else(cond1_0, D_xr7_1, float("nan"))
+    D_x0_7_2 = ca.if_else(cond1_0, D_xr7_2, float("nan"))
+    D_x0_7_3 = ca.if_else(cond1_0, D_xr7_3, float("nan"))
+    D_x0_7_4 = ca.if_else(cond1_0, D_xr7_4, float("nan"))
+    D_x0_7_5 = ca.if_else(cond1_0, D_xr7_5, float("nan"))
+    D_x0_7_6 = ca.if_else(cond1_0, D_xr7_6, float("nan"))
+    D_x0_7_7 = ca.if_else(cond1_0, D_xr7_7, float("nan"))
+    D_x0_7_8 = ca.if_else(cond1_0, D_xr7_8, float("nan"))
+    D_x0_8_0 = ca.if_else(cond1_0, D_xr8_0, float("nan"))
+    D_x0_8_1 = ca.if_else(cond1_0, D_xr8_1, float("nan"))
+    D_x0_8_2 = ca.if_else(cond1_0, D_xr8_2, float("nan"))
+    D_x0_8_3 = ca.if_else(cond1_0, D_xr8_3, float("nan"))
+    D_x0_8_4 = ca.if_else(cond1_0, D_xr8_4, float("nan"))
+    D_x0_8_5 = ca.if_else(cond1_0, D_xr8_5, float("nan"))
+    D_x0_8_6 = ca.if_else(cond1_0, D_xr8_6, float("nan"))
+    D_x0_8_7 = ca.if_else(cond1_0, D_xr8_7, float("nan"))
+    D_x0_8_8 = ca.if_else(cond1_0, D_xr8_8, float("nan"))
+    c0_0 = x0_4*x0_8 - x0_5*x0_7
+    c0_1 = -x0_3*x0_8 + x0_5*x0_6
+    c0_2 = x0_3*x0_7 - x0_4*x0_6
+    c0_3 = -x0_1*x0_8 + x0_2*x0_7
+    c0_4 = x0_0*x0_8 - x0_2*x0_6
+    c0_5 = -x0_0*x0_7 + x0_1*x0_6
+    c0_6 = x0_1*x0_5 - x0_2*x0_4
+    c0_7 = -x0_0*x0_5 + x0_2*x0_3
+    c0_8 = x0_0*x0_4 - x0_1*x0_3
+    D_c0_0_0 = D_x0_4_0*x0_8 - D_x0_5_0*x0_7 - D_x0_7_0*x0_5 + D_x0_8_0*x0_4
+    D_c0_0_1 = D_x0_4_1*x0_8 - D_x0_5_1*x0_7 - D_x0_7_1*x0_5 + D_x0_8_1*x0_4
+    D_c0_0_2 = D_x0_4_2*x0_8 - D_x0_5_2*x0_7 - D_x0_7_2*x0_5 + D_x0_8_2*x0_4
+    D_c0_0_3 = D_x0_4_3*x0_8 - D_x0_5_3*x0_7 - D_x0_7_3*x0_5 + D_x0_8_3*x0_4
+    D_c0_0_4 = D_x0_4_4*x0_8 - D_x0_5_4*x0_7 - D_x0_7_4*x0_5 + D_x0_8_4*x0_4
+    D_c0_0_5 = D_x0_4_5*x0_8 - D_x0_5_5*x0_7 - D_x0_7_5*x0_5 + D_x0_8_5*x0_4
+    D_c0_0_6 = D_x0_4_6*x0_8 - D_x0_5_6*x0_7 - D_x0_7_6*x0_5 + D_x0_8_6*x0_4
+    D_c0_0_7 = D_x0_4_7*x0_8 - D_x0_5_7*x0_7 - D_x0_7_7*x0_5 + D_x0_8_7*x0_4
+    D_c0_0_8 = D_x0_4_8*x0_8 - D_x0_5_8*x0_7 - D_x0_7_8*x0_5 + D_x0_8_8*x0_4
+    D_c0_1_0 = -D_x0_3_0*x0_8 + D_x0_5_0*x0_6 + D_x0_6_0*x0_5 - D_x0_8_0*x0_3
+    D_c0_1_1 = -D_x0_3_1*x0_8 + D_x0_5_1*x0_6 + D_x0_6_1*x0_5 - D_x0_8_1*x0_3
+    D_c0_1_2 = -D_x0_3_2*x0_8 + D_x0_5_2*x0_6 + D_x0_6_2*x0_5 - D_x0_8_2*x0_3
+    D_c0_1_3 = -D_x0_3_3*x0_8 + D_x0_5_3*x0_6 + D_x0_6_3*x0_5 - D_x0_8_3*x0_3
+    D_c0_1_4 = -D_x0_3_4*x0_8 + D_x0_5_4*x0_6 + D_x0_6_4*x0_5 - D_x0_8_4*x0_3
+    D_c0_1_5 = -D_x0_3_5*x0_8 + D_x0_5_5*x0_6 + D_x0_6_5*x0_5 - D_x0_8_5*x0_3
+    D_c0_1_6 = -D_x0_3_6*x0_8 + D_x0_5_6*x0_6 + D_x0_6_6*x0_5 - D_x0_8_6*x0_3
+    D_c0_1_7 = -D_x0_3_7*x0_8 + D_x0_5_7*x0_6 + D_x0_6_7*x0_5 - D_x0_8_7*x0_3
+    D_c0_1_8 = -D_x0_3_8*x0_8 + D_x0_5_8*x0_6 + D_x0_6_8*x0_5 - D_x0_8_8*x0_3
+    D_c0_2_0 = D_x0_3_0*x0_7 - D_x0_4_0*x0_6 - D_x0_6_0*x0_4 + D_x0_7_0*x0_3
+    D_c0_2_1 = D_x0_3_1*x0_7 - D_x0_4_1*x0_6 - D_x0_6_1*x0_4 + D_x0_7_1*x0_3
+    D_c0_2_2 = D_x0_3_2*x0_7 - D_x0_4_2*x0_6 - D_x0_6_2*x0_4 + D_x0_7_2*x0_3
+    D_c0_2_3 = D_x0_3_3*x0_7 - D_x0_4_3*x0_6 - D_x0_6_3*x0_4 + D_x0_7_3*x0_3
+    D_c0_2_4 = D_x0_3_4*x0_7 - D_x0_4_4*x0_6 - D_x0_6_4*x0_4 + D_x0_7_4*x0_3
+    D_c0_2_5 = D_x0_3_5*x0_7 - D_x0_4_5*x0_6 - D_x0_6_5*x0_4 + D_x0_7_5*x0_3
+    D_c0_2_6 = D_x0_3_6*x0_7 - D_x0_4_6*x0_6 - D_x0_6_6*x0_4 + D_x0_7_6*x0_3
+    D_c0_2_7 = D_x0_3_7*x0_7 - D_x0_4_7*x0_6 - D_x0_6_7*x0_4 + D_x0_7_7*x0_3
+    D_c0_2_8 = D_x0_3_8*x0_7 - D_x0_4_8*x0_6 - D_x0_6_8*x0_4 + D_x0_7_8*x0_3
+    D_c0_3_0 = -D_x0_1_0*x0_8 + D_x0_2_0*x0_7 + D_x0_7_0*x0_2 - D_x0_8_0*x0_1
+    D_c0_3_1 = -D_x0_1_1*x0_8 + D_x0_2_1*x0_7 + D_x0_7_1*x0_2 - D_x0_8_1*x0_1
+    D_c0_3_2 = -D_x0_1_2*x0_8 + D_x0_2_2*x0_7 + D_x0_7_2*x0_2 - D_x0_8_2*x0_1
+    D_c0_3_3 = -D_x0_1_3*x0_8 + D_x0_2_3*x0_7 + D_x0_7_3*x0_2 - D_x0_8_3*x0_1
+    D_c0_3_4 = -D_x0_1_4*x0_8 + D_x0_2_4*x0_7 + D_x0_7_4*x0_2 - D_x0_8_4*x0_1
+    D_c0_3_5 = -D_x0_1_5*x0_8 + D_x0_2_5*x0_7 + D_x0_7_5*x0_2 - D_x0_8_5*x0_1
+    D_c0_3_6 = -D_x0_1_6*x0_8 + D_x0_2_6*x0_7 + D_x0_7_6*x0_2 - D_x0_8_6*x0_1
+    D_c0_3_7 = -D_x0_1_7*x0_8 + D_x0_2_7*x0_7 + D_x0_7_7*x0_2 - D_x0_8_7*x0_1
+    D_c0_3_8 = -D_x0_1_8*x0_8 + D_x0_2_8*x0_7 + D_x0_7_8*x0_2 - D_x0_8_8*x0_1
+    D_c0_4_0 = D_x0_0_0*x0_8 - D_x0_2_0*x0_6 - D_x0_6_0*x0_2 + D_x0_8_0*x0_0
+    D_c0_4_1 = D_x0_0_1*x0_8 - D_x0_2_1*x0_6 - D_x0_6_1*x0_2 + D_x0_8_1*x0_0
+    D_c0_4_2 = D_x0_0_2*x0_8 - D_x0_2_2*x0_6 - D_x0_6_2*x0_2 + D_x0_8_2*x0_0
+    D_c0_4_3 = D_x0_0_3*x0_8 - D_x0_2_3*x0_6 - D_x0_6_3*x0_2 + D_x0_8_3*x0_0
+    D_c0_4_4 = D_x0_0_4*x0_8 - D_x0_2_4*x0_6 - D_x0_6_4*x0_2 + D_x0_8_4*x0_0
+    D_c0_4_5 = D_x0_0_5*x0_8 - D_x0_2_5*x0_6 - D_x0_6_5*x0_2 + D_x0_8_5*x0_0
+    D_c0_4_6 = D_x0_0_6*x0_8 - D_x0_2_6*x0_6 - D_x0_6_6*x0_2 + D_x0_8_6*x0_0
+    D_c0_4_7 = D_x0_0_7*x0_8 - D_x0_2_7*x0_6 - D_x0_6_7*x0_2 + D_x0_8_7*x0_0
+    D_c0_4_8 = D_x0_0_8*x0_8 - D_x0_2_8*x0_6 - D_x0_6_8*x0_2 + D_x0_8_8*x0_0
+    D_c0_5_0 = -D_x0_0_0*x0_7 + D_x0_1_0*x0_6 + D_x0_6_0*x0_1 - D_x0_7_0*x0_0
+    D_c0_5_1 = -D_x0_0_1*x0_7 + D_x0_1_1*x0_6 + D_x0_6_1*x0_1 - D_x0_7_1*x0_0
+    D_c0_5_2 = -D_x0_0_2*x0_7 + D_x0_1_2*x0_6 + D_x0_6_2*x0_1 - D_x0_7_2*x0_0
+    D_c0_5_3 = -D_x0_0_3*x0_7 + D_x0_1_3*x0_6 + D_x0_6_3*x0_1 - D_x0_7_3*x0_0
+    D_c0_5_4 = -D_x0_0_4*x0_7 + D_x0_1_4*x0_6 + D_x0_6_4*x0_1 - D_x0_7_4*x0_0
+    D_c0_5_5 = -D_x0_0_5*x0_7 + D_x0_1_5*x0_6 + D_x0_6_5*x0_1 - D_x0_7_5*x0_0
+    D_c0_5_6 = -D_x0_0_6*x0_7 + D_x0_1_6*x0_6 + D_x0_6_6*x0_1 - D_x0_7_6*x0_0
+    D_c0_5_7 = -D_x0_0_7*x0_7 + D_x0_1_7*x0_6 + D_x0_6_7*x0_1 - D_x0_7_7*x0_0
+    D_c0_5_8 = -D_x0_0_8*x0_7 + D_x0_1_8*x0_6 + D_x0_6_8*x0_1 - D_x0_7_8*x0_0
+    D_c0_6_0 = D_x0_1_0*x0_5 - D_x0_2_0*x0_4 - D_x0_4_0*x0_2 + D_x0_5_0*x0_1
+    D_c0_6_1 = D_x0_1_1*x0_5 - D_x0_2_1*x0_4 - D_x0_4_1*x0_2 + D_x0_5_1*x0_1
+    D_c0_6_2 = D_x0_1_2*x0_5 - D_x0_2_2*x0_4 - D_x0_4_2*x0_2 + D_x0_5_2*x0_1
+    D_c0_6_3 = D_x0_1_3*x0_5 - D_x0_2_3*x0_4 - D_x0_4_3*x0_2 + D_x0_5_3*x0_1
+    D_c0_6_4 = D_x0_1_4*x0_5 - D_x0_2_4*x0_4 - D_x0_4_4*x0_2 + D_x0_5_4*x0_1
+    D_c0_6_5 = D_x0_1_5*x0_5 - D_x0_2_5*x0_4 - D_x0_4_5*x0_2 + D_x0_5_5*x0_1
+    D_c0_6_6 = D_x0_1_6*x0_5 - D_x0_2_6*x0_4 - D_x0_4_6*x0_2 + D_x0_5_6*x0_1
+    D_c0_6_7 = D_x0_1_7*x0_5 - D_x0_2_7*x0_4 - D_x0_4_7*x0_2 + D_x0_5_7*x0_1
+    D_c0_6_8 = D_x0_1_8*x0_5 - D_x0_2_8*x0_4 - D_x0_4_8*x0_2 + D_x0_5_8*x0_1
+    D_c0_7_0 = -D_x0_0_0*x0_5 + D_x0_2_0*x0_3 + D_x0_3_0*x0_2 - D_x0_5_0*x0_0
+    D_c0_7_1 = -D_x0_0_1*x0_5 + D_x0_2_1*x0_3 + D_x0_3_1*x0_2 - D_x0_5_1*x0_0
+    D_c0_7_2 = -D_x0_0_2*x0_5 + D_x0_2_2*x0_3 + D_x0_3_2*x0_2 - D_x0_5_2*x0_0
+    D_c0_7_3 = -D_x0_0_3*x0_5 + D_x0_2_3*x0_3 + D_x0_3_3*x0_2 - D_x0_5_3*x0_0
+    D_c0_7_4 = -D_x0_0_4*x0_5 + D_x0_2_4*x0_3 + D_x0_3_4*x0_2 - D_x0_5_4*x0_0
+    D_c0_7_5 = -D_x0_0_5*x0_5 + D_x0_2_5*x0_3 + D_x0_3_5*x0_2 - D_x0_5_5*x0_0
+    D_c0_7_6 = -D_x0_0_6*x0_5 + D_x0_2_6*x0_3 + D_x0_3_6*x0_2 - D_x0_5_6*x0_0
+    D_c0_7_7 = -D_x0_0_7*x0_5 + D_x0_2_7*x0_3 + D_x0_3_7*x0_2 - D_x0_5_7*x0_0
+    D_c0_7_8 = -D_x0_0_8*x0_5 + D_x0_2_8*x0_3 + D_x0_3_8*x0_2 - D_x0_5_8*x0_0
+    D_c0_8_0 = D_x0_0_0*x0_4 - D_x0_1_0*x0_3 - D_x0_3_0*x0_1 + D_x0_4_0*x0_0
+    D_c0_8_1 = D_x0_0_1*x0_4 - D_x0_1_1*x0_3 - D_x0_3_1*x0_1 + D_x0_4_1*x0_0
+    D_c0_8_2 = D_x0_0_2*x0_4 - D_x0_1_2*x0_3 - D_x0_3_2*x0_1 + D_x0_4_2*x0_0
+    D_c0_8_3 = D_x0_0_3*x0_4 - D_x0_1_3*x0_3 - D_x0_3_3*x0_1 + D_x0_4_3*x0_0
+    D_c0_8_4 = D_x0_0_4*x0_4 - D_x0_1_4*x0_3 - D_x0_3_4*x0_1 + D_x0_4_4*x0_0
+    D_c0_8_5 = D_x0_0_5*x0_4 - D_x0_1_5*x0_3 - D_x0_3_5*x0_1 + D_x0_4_5*x0_0
+    D_c0_8_6 = D_x0_0_6*x0_4 - D_x0_1_6*x0_3 - D_x0_3_6*x0_1 + D_x0_4_6*x0_0
+    D_c0_8_7 = D_x0_0_7*x0_4 - D_x0_1_7*x0_3 - D_x0_3_7*x0_1 + D_x0_4_7*x0_0
+    D_c0_8_8 = D_x0_0_8*x0_4 - D_x0_1_8*x0_3 - D_x0_3_8*x0_1 + D_x0_4_8*x0_0
+    d0 = c0_0*x0_0 + c0_1*x0_1 + c0_2*x0_2
+    zt25 = 1/(2*d0)
+    zt26 = 1/(2*d0**2)
+    zt27 = c0_0*zt26
+    zt28 = c0_1*zt26
+    zt29 = c0_2*zt26
+    zt30 = c0_3*zt26
+    zt31 = c0_4*zt26
+    zt32 = c0_5*zt26
+    zt33 = c0_6*zt26
+    zt34 = c0_7*zt26
+    zt35 = c0_8*zt26
+    D_d0_0 = D_c0_0_0*x0_0 + D_c0_1_0*x0_1 + D_c0_2_0*x0_2 + D_x0_0_0*c0_0 + D_x0_1_0*c0_1 + D_x0_2_0*c0_2
+    D_d0_1 = D_c0_0_1*x0_0 + D_c0_1_1*x0_1 + D_c0_2_1*x0_2 + D_x0_0_1*c0_0 + D_x0_1_1*c0_1 + D_x0_2_1*c0_2
+    D_d0_2 = D_c0_0_2*x0_0 + D_c0_1_2*x0_1 + D_c0_2_2*x0_2 + D_x0_0_2*c0_0 + D_x0_1_2*c0_1 + D_x0_2_2*c0_2
+    D_d0_3 = D_c0_0_3*x0_0 + D_c0_1_3*x0_1 + D_c0_2_3*x0_2 + D_x0_0_3*c0_0 + D_x0_1_3*c0_1 + D_x0_2_3*c0_2
+    D_d0_4 = D_c0_0_4*x0_0 + D_c0_1_4*x0_1 + D_c0_2_4*x0_2 + D_x0_0_4*c0_0 + D_x0_1_4*c0_1 + D_x0_2_4*c0_2
+    D_d0_5 = D_c0_0_5*x0_0 + D_c0_1_5*x0_1 + D_c0_2_5*x0_2 + D_x0_0_5*c0_0 + D_x0_1_5*c0_1 + D_x0_2_5*c0_2
+    D_d0_6 = D_c0_0_6*x0_0 + D_c0_1_6*x0_1 + D_c0_2_6*x0_2 + D_x0_0_6*c0_0 + D_x0_1_6*c0_1 + D_x0_2_6*c0_2
+    D_d0_7 = D_c0_0_7*x0_0 + D_c0_1_7*x0_1 + D_c0_2_7*x0_2 + D_x0_0_7*c0_0 + D_x0_1_7*c0_1 + D_x0_2_7*c0_2
+    D_d0_8 = D_c0_0_8*x0_0 + D_c0_1_8*x0_1 + D_c0_2_8*x0_2 + D_x0_0_8*c0_0 + D_x0_1_8*c0_1 + D_x0_2_8*c0_2
+    x1_0 = c0_0*zt25 + x0_0/2
+    x1_1 = c0_1*zt25 + x0_1/2
+    x1_2 = c0_2*zt25 + x0_2/2
+    x1_3 = c0_3*zt25 + x0_3/2
+    x1_4 = c0_4*zt25 + x0_4/2
+    x1_5 = c0_5*zt25 + x0_5/2
+    x1_6 = c0_6*zt25 + x0_6/2
+    x1_7 = c0_7*zt25 + x0_7/2
+    x1_8 = c0_8*zt25 + x0_8/2
+    D_x1_0_0 = D_c0_0_0*zt25 - D_d0_0*zt27 + D_x0_0_0/2
+    D_x1_0_1 = D_c0_0_1*zt25 - D_d0_1*zt27 + D_x0_0_1/2
+    D_x1_0_2 = D_c0_0_2*zt25 - D_d0_2*zt27 + D_x0_0_2/2
+    D_x1_0_3 = D_c0_0_3*zt25 - D_d0_3*zt27 + D_x0_0_3/2
+    D_x1_0_4 = D_c0_0_4*zt25 - D_d0_4*zt27 + D_x0_0_4/2
+    D_x1_0_5 = D_c0_0_5*zt25 - D_d0_5*zt27 + D_x0_0_5/2
+    D_x1_0_6 = D_c0_0_6*zt25 - D_d0_6*zt27 + D_x0_0_6/2
+    D_x1_0_7 = D_c0_0_7*zt25 - D_d0_7*zt27 + D_x0_0_7/2
+    D_x1_0_8 = D_c0_0_8*zt25 - D_d0_8*zt27 + D_x0_0_8/2
+    D_x1_1_0 = D_c0_1_0*zt25 - D_d0_0*zt28 + D_x0_1_0/2
+    D_x1_1_1 = D_c0_1_1*zt25 - D_d0_1*zt28 + D_x0_1_1/2
+    D_x1_1_2 = D_c0_1_2*zt25 - D_d0_2*zt28 + D_x0_1_2/2
+    D_x1_1_3 = D_c0_1_3*zt25 - D_d0_3*zt28 + D_x0_1_3/2
+    D_x1_1_4 = D_c0_1_4*zt25 - D_d0_4*zt28 + D_x0_1_4/2
+    D_x1_1_5 = D_c0_1_5*zt25 - D_d0_5*zt28 + D_x0_1_5/2
+    D_x1_1_6 = D_c0_1_6*zt25 - D_d0_6*zt28 + D_x0_1_6/2
+    D_x1_1_7 = D_c0_1_7*zt25 - D_d0_7*zt28 + D_x0_1_7/2
+    D_x1_1_8 = D_c0_1_8*zt25 - D_d0_8*zt28 + D_x0_1_8/2
+    D_x1_2_0 = D_c0_2_0*zt25 - D_d0_0*zt29 + D_x0_2_0/2
+    D_x1_2_1 = D_c0_2_1*zt25 - D_d0_1*zt29 + D_x0_2_1/2
+    D_x1_2_2 = D_c0_2_2*zt25 - D_d0_2*zt29 + D_x0_2_2/2
+    D_x1_2_3 = D_c0_2_3*zt25 - D_d0_3*zt29 + D_x0_2_3/2
+    D_x1_2_4 = D_c0_2_4*zt25 - D_d0_4*zt29 + D_x0_2_4/2
+    D_x1_2_5 = D_c0_2_5*zt25 - D_d0_5*zt29 + D_x0_2_5/2
+    D_x1_2_6 = D_c0_2_6*zt25 - D_d0_6*zt29 + D_x0_2_6/2
+    D_x1_2_7 = D_c0_2_7*zt25 - D_d0_7*zt29 + D_x0_2_7/2
+    D_x1_2_8 = D_c0_2_8*zt25 - D_d0_8*zt29 + D_x0_2_8/2
+    D_x1_3_0 = D_c0_3_0*zt25 - D_d0_0*zt30 + D_x0_3_0/2
+    D_x1_3_1 = D_c0_3_1*zt25 - D_d0_1*zt30 + D_x0_3_1/2
+    D_x1_3_2 = D_c0_3_2*zt25 - D_d0_2*zt30 + D_x0_3_2/2
+    D_x1_3_3 = D_c0_3_3*zt25 - D_d0_3*zt30 + D_x0_3_3/2
+    D_x1_3_4 = D_c0_3_4*zt25 - D_d0_4*zt30 + D_x0_3_4/2
+    D_x1_3_5 = D_c0_3_5*zt25 - D_d0_5*zt30 + D_x0_3_5/2
+    D_x1_3_6 = D_c0_3_6*zt25 - D_d0_6*zt30 + D_x0_3_6/2
+    D_x1_3_7 = D_c0_3_7*zt25 - D_d0_7*zt30 + D_x0_3_7/2
+    D_x1_3_8 = D_c0_3_8*zt25 - D_d0_8*zt30 + D_x0_3_8/2
+    D_x1_4_0 = D_c0_4_0*zt25 - D_d0_0*zt31 + D_x0_4_0/2
+    D_x1_4_1 = D_c0_4_1*zt25 - D_d0_1*zt31 + D_x0_4_1/2
+    D_x1_4_2 = D_c0_4_2*zt25 - D_d0_2*zt31 + D_x0_4_2/2
+    D_x1_4_3 = D_c0_4_3*zt25 - D_d0_3*zt31 + D_x0_4_3/2
+    D_x1_4_4 = D_c0_4_4*zt25 - D_d0_4*zt31 + D_x0_4_4/2
+    D_x1_4_5 = D_c0_4_5*zt25 - D_d0_5*zt31 + D_x0_4_5/2
+    D_x1_4_6 = D_c0_4_6*zt25 - D_d0_6*zt31 + D_x0_4_6/2
+    D_x1_4_7 = D_c0_4_7*zt25 - D_d0_7*zt31 + D_x0_4_7/2
+    D_x1_4_8 = D_c0_4_8*zt25 - D_d0_8*zt31 + D_x0_4_8/2
+    D_x1_5_0 = D_c0_5_0*zt25 - D_d0_0*zt32 + D_x0_5_0/2
+    D_x1_5_1 = D_c0_5_1*zt25 - D_d0_1*zt32 + D_x0_5_1/2
+    D_x1_5_2 = D_c0_5_2*zt25 - D_d0_2*zt32 + D_x0_5_2/2
+    D_x1_5_3 = D_c0_5_3*zt25 - D_d0_3*zt32 + D_x0_5_3/2
+    D_x1_5_4 = D_c0_5_4*zt25 - D_d0_4*zt32 + D_x0_5_4/2
+    D_x1_5_5 = D_c0_5_5*zt25 - D_d0_5*zt32 + D_x0_5_5/2
+    D_x1_5_6 = D_c0_5_6*zt25 - D_d0_6*zt32 + D_x0_5_6/2
+    D_x1_5_7 = D_c0_5_7*zt25 - D_d0_7*zt32 + D_x0_5_7/2
+    D_x1_5_8 = D_c0_5_8*zt25 - D_d0_8*zt32 + D_x0_5_8/2
+    D_x1_6_0 = D_c0_6_0*zt25 - D_d0_0*zt33 + D_x0_6_0/2
+    D_x1_6_1 = D_c0_6_1*zt25 - D_d0_1*zt33 + D_x0_6_1/2
+    D_x1_6_2 = D_c0_6_2*zt25 - D_d0_2*zt33 + D_x0_6_2/2
+    D_x1_6_3 = D_c0_6_3*zt25 - D_d0_3*zt33 + D_x0_6_3/2
+    D_x1_6_4 = D_c0_6_4*zt25 - D_d0_4*zt33 + D_x0_6_4/2
+    D_x1_6_5 = D_c0_6_5*zt25 - D_d0_5*zt33 + D_x0_6_5/2
+    D_x1_6_6 = D_c0_6_6*zt25 - D_d0_6*zt33 + D_x0_6_6/2
+    D_x1_6_7 = D_c0_6_7*zt25 - D_d0_7*zt33 + D_x0_6_7/2
+    D_x1_6_8 = D_c0_6_8*zt25 - D_d0_8*zt33 + D_x0_6_8/2
+    D_x1_7_0 = D_c0_7_0*zt25 - D_d0_0*zt34 + D_x0_7_0/2
+    D_x1_7_1 = D_c0_7_1*zt25 - D_d0_1*zt34 + D_x0_7_1/2
+    D_x1_7_2 = D_c0_7_2*zt25 - D_d0_2*zt34 + D_x0_7_2/2
+    D_x1_7_3 = D_c0_7_3*zt25 - D_d0_3*zt34 + D_x0_7_3/2
+    D_x1_7_4 = D_c0_7_4*zt25 - D_d0_4*zt34 + D_x0_7_4/2
+    D_x1_7_5 = D_c0_7_5*zt25 - D_d0_5*zt34 + D_x0_7_5/2
+    D_x1_7_6 = D_c0_7_6*zt25 - D_d0_6*zt34 + D_x0_7_6/2
+    D_x1_7_7 = D_c0_7_7*zt25 - D_d0_7*zt34 + D_x0_7_7/2
+    D_x1_7_8 = D_c0_7_8*zt25 - D_d0_8*zt34 + D_x0_7_8/2
+    D_x1_8_0 = D_c0_8_0*zt25 - D_d0_0*zt35 + D_x0_8_0/2
+    D_x1_8_1 = D_c0_8_1*zt25 - D_d0_1*zt35 + D_x0_8_1/2
+    D_x1_8_2 = D_c0_8_2*zt25 - D_d0_2*zt35 + D_x0_8_2/2
+    D_x1_8_3 = D_c0_8_3*zt25 - D_d0_3*zt35 + D_x0_8_3/2
+    D_x1_8_4 = D_c0_8_4*zt25 - D_d0_4*zt35 + D_x0_8_4/2
+    D_x1_8_5 = D_c0_8_5*zt25 - D_d0_5*zt35 + D_x0_8_5/2
+    D_x1_8_6 = D_c0_8_6*zt25 - D_d0_6*zt35 + D_x0_8_6/2
+    D_x1_8_7 = D_c0_8_7*zt25 - D_d0_7*zt35 + D_x0_8_7/2
+    D_x1_8_8 = D_c0_8_8*zt25 - D_d0_8*zt35 + D_x0_8_8/2
+    c1_0 = x1_4*x1_8 - x1_5*x1_7
+    c1_1 = -x1_3*x1_8 + x1_5*x1_6
+    c1_2 = x1_3*x1_7 - x1_4*x1_6
+    c1_3 = -x1_1*x1_8 + x1_2*x1_7
+    c1_4 = x1_0*x1_8 - x1_2*x1_6
+    c1_5 = -x1_0*x1_7 + x1_1*x1_6
+    c1_6 = x1_1*x1_5 - x1_2*x1_4
+    c1_7 = -x1_0*x1_5 + x1_2*x1_3
+    c1_8 = x1_0*x1_4 - x1_1*x1_3
+    D_c1_0_0 = D_x1_4_0*x1_8 - D_x1_5_0*x1_7 - D_x1_7_0*x1_5 + D_x1_8_0*x1_4
+    D_c1_0_1 = D_x1_4_1*x1_8 - D_x1_5_1*x1_7 - D_x1_7_1*x1_5 + D_x1_8_1*x1_4
+    D_c1_0_2 = D_x1_4_2*x1_8 - D_x1_5_2*x1_7 - D_x1_7_2*x1_5 + D_x1_8_2*x1_4
+    D_c1_0_3 = D_x1_4_3*x1_8 - D_x1_5_3*x1_7 - D_x1_7_3*x1_5 + D_x1_8_3*x1_4
+    D_c1_0_4 = D_x1_4_4*x1_8 - D_x1_5_4*x1_7 - D_x1_7_4*x1_5 + D_x1_8_4*x1_4
+    D_c1_0_5 = D_x1_4_5*x1_8 - D_x1_5_5*x1_7 - D_x1_7_5*x1_5 + D_x1_8_5*x1_4
+    D_c1_0_6 = D_x1_4_6*x1_8 - D_x1_5_6*x1_7 - D_x1_7_6*x1_5 + D_x1_8_6*x1_4
+    D_c1_0_7 = D_x1_4_7*x1_8 - D_x1_5_7*x1_7 - D_x1_7_7*x1_5 + D_x1_8_7*x1_4
+    D_c1_0_8 = D_x1_4_8*x1_8 - D_x1_5_8*x1_7 - D_x1_7_8*x1_5 + D_x1_8_8*x1_4
+    D_c1_1_0 = -D_x1_3_0*x1_8 + D_x1_5_0*x1_6 + D_x1_6_0*x1_5 - D_x1_8_0*x1_3
+    D_c1_1_1 = -D_x1_3_1*x1_8 + D_x1_5_1*x1_6 + D_x1_6_1*x1_5 - D_x1_8_1*x1_3
+    D_c1_1_2 = -D_x1_3_2*x1_8 + D_x1_5_2*x1_6 + D_x1_6_2*x1_5 - D_x1_8_2*x1_3
+    D_c1_1_3 = -D_x1_3_3*x1_8 + D_x1_5_3*x1_6 + D_x1_6_3*x1_5 - D_x1_8_3*x1_3
+    D_c1_1_4 = -D_x1_3_4*x1_8 + D_x1_5_4*x1_6 + D_x1_6_4*x1_5 - D_x1_8_4*x1_3
+    D_c1_1_5 = -D_x1_3_5*x1_8 + D_x1_5_5*x1_6 + D_x1_6_5*x1_5 - D_x1_8_5*x1_3
+    D_c1_1_6 = -D_x1_3_6*x1_8 + D_x1_5_6*x1_6 + D_x1_6_6*x1_5 - D_x1_8_6*x1_3
+    D_c1_1_7 = -D_x1_3_7*x1_8 + D_x1_5_7*x1_6 + D_x1_6_7*x1_5 - D_x1_8_7*x1_3
+    D_c1_1_8 = -D_x1_3_8*x1_8 + D_x1_5_8*x1_6 + D_x1_6_8*x1_5 - D_x1_8_8*x1_3
+    D_c1_2_0 = D_x1_3_0*x1_7 - D_x1_4_0*x1_6 - D_x1_6_0*x1_4 + D_x1_7_0*x1_3
+    D_c1_2_1 = D_x1_3_1*x1_7 - D_x1_4_1*x1_6 - D_x1_6_1*x1_4 + D_x1_7_1*x1_3
+    D_c1_2_2 = D_x1_3_2*x1_7 - D_x1_4_2*x1_6 - D_x1_6_2*x1_4 + D_x1_7_2*x1_3
+    D_c1_2_3 = D_x1_3_3*x1_7 - D_x1_4_3*x1_6 - D_x1_6_3*x1_4 + D_x1_7_3*x1_3
+    D_c1_2_4 = D_x1_3_4*x1_7 - D_x1_4_4*x1_6 - D_x1_6_4*x1_4 + D_x1_7_4*x1_3
+    D_c1_2_5 = D_x1_3_5*x1_7 - D_x1_4_5*x1_6 - D_x1_6_5*x1_4 + D_x1_7_5*x1_3
+    D_c1_2_6 = D_x1_3_6*x1_7 - D_x1_4_6*x1_6 - D_x1_6_6*x1_4 + D_x1_7_6*x1_3
+    D_c1_2_7 = D_x1_3_7*x1_7 - D_x1_4_7*x1_6 - D_x1_6_7*x1_4 + D_x1_7_7*x1_3
+    D_c1_2_8 = D_x1_3_8*x1_7 - D_x1_4_8*x1_6 - D_x1_6_8*x1_4 + D_x1_7_8*x1_3
+    D_c1_3_0 = -D_x1_1_0*x1_8 + D_x1_2_0*x1_7 + D_x1_7_0*x1_2 - D_x1_8_0*x1_1
+    D_c1_3_1 = -D_x1_1_1*x1_8 + D_x1_2_1*x1_7 + D_x1_7_1*x1_2 - D_x1_8_1*x1_1
+    D_c1_3_2 = -D_x1_1_2*x1_8 + D_x1_2_2*x1_7 + D_x1_7_2*x1_2 - D_x1_8_2*x1_1
+    D_c1_3_3 = -D_x1_1_3*x1_8 + D_x1_2_3*x1_7 + D_x1_7_3*x1_2 - D_x1_8_3*x1_1
+    D_c1_3_4 = -D_x1_1_4*x1_8 + D_x1_2_4*x1_7 + D_x1_7_4*x1_2 - D_x1_8_4*x1_1
+    D_c1_3_5 = -D_x1_1_5*x1_8 + D_x1_2_5*x1_7 + D_x1_7_5*x1_2 - D_x1_8_5*x1_1
+    D_c1_3_6 = -D_x1_1_6*x1_8 + D_x1_2_6*x1_7 + D_x1_7_6*x1_2 - D_x1_8_6*x1_1
+    D_c1_3_7 = -D_x1_1_7*x1_8 + D_x1_2_7*x1_7 + D_x1_7_7*x1_2 - D_x1_8_7*x1_1
+    D_c1_3_8 = -D_x1_1_8*x1_8 + D_x1_2_8*x1_7 + D_x1_7_8*x1_2 - D_x1_8_8*x1_1
+    D_c1_4_0 = D_x1_0_0*x1_8 - D_x1_2_0*x1_6 - D_x1_6_0*x1_2 + D_x1_8_0*x1_0
+    D_c1_4_1 = D_x1_0_1*x1_8 - D_x1_2_1*x1_6 - D_x1_6_1*x1_2 + D_x1_8_1*x1_0
+    D_c1_4_2 = D_x1_0_2*x1_8 - D_x1_2_2*x1_6 - D_x1_6_2*x1_2 + D_x1_8_2*x1_0
+    D_c1_4_3 = D_x1_0_3*x1_8 - D_x1_2_3*x1_6 - D_x1_6_3*x1_2 + D_x1_8_3*x1_0
+    D_c1_4_4 = D_x1_0_4*x1_8 - D_x1_2_4*x1_6 - D_x1_6_4*x1_2 + D_x1_8_4*x1_0
+    D_c1_4_5 = D_x1_0_5*x1_8 - D_x1_2_5*x1_6 - D_x1_6_5*x1_2 + D_x1_8_5*x1_0
+    D_c1_4_6 = D_x1_0_6*x1_8 - D_x1_2_6*x1_6 - D_x1_6_6*x1_2 + D_x1_8_6*x1_0
+    D_c1_4_7 = D_x1_0_7*x1_8 - D_x1_2_7*x1_6 - D_x1_6_7*x1_2 + D_x1_8_7*x1_0
+    D_c1_4_8 = D_x1_0_8*x1_8 - D_x1_2_8*x1_6 - D_x1_6_8*x1_2 + D_x1_8_8*x1_0
+    D_c1_5_0 = -D_x1_0_0*x1_7 + D_x1_1_0*x1_6 + D_x1_6_0*x1_1 - D_x1_7_0*x1_0
+    D_c1_5_1 = -D_x1_0_1*x1_7 + D_x1_1_1*x1_6 + D_x1_6_1*x1_1 - D_x1_7_1*x1_0
+    D_c1_5_2 = -D_x1_0_2*x1_7 + D_x1_1_2*x1_6 + D_x1_6_2*x1_1 - D_x1_7_2*x1_0
+    D_c1_5_3 = -D_x1_0_3*x1_7 + D_x1_1_3*x1_6 + D_x1_6_3*x1_1 - D_x1_7_3*x1_0
+    D_c1_5_4 = -D_x1_0_4*x1_7 + D_x1_1_4*x1_6 + D_x1_6_4*x1_1 - D_x1_7_4*x1_0
+    D_c1_5_5 = -D_x1_0_5*x1_7 + D_x1_1_5*x1_6 + D_x1_6_5*x1_1 - D_x1_7_5*x1_0
+    D_c1_5_6 = -D_x1_0_6*x1_7 + D_x1_1_6*x1_6 + D_x1_6_6*x1_1 - D_x1_7_6*x1_0
+    D_c1_5_7 = -D_x1_0_7*x1_7 + D_x1_1_7*x1_6 + D_x1_6_7*x1_1 - D_x1_7_7*x1_0
+    D_c1_5_8 = -D_x1_0_8*x1_7 + D_x1_1_8*x1_6 + D_x1_6_8*x1_1 - D_x1_7_8*x1_0
+    D_c1_6_0 = D_x1_1_0*x1_5 - D_x1_2_0*x1_4 - D_x1_4_0*x1_2 + D_x1_5_0*x1_1
+    D_c1_6_1 = D_x1_1_1*x1_5 - D_x1_2_1*x1_4 - D_x1_4_1*x1_2 + D_x1_5_1*x1_1
+    D_c1_6_2 = D_x1_1_2*x1_5 - D_x1_2_2*x1_4 - D_x1_4_2*x1_2 + D_x1_5_2*x1_1
+    D_c1_6_3 = D_x1_1_3*x1_5 - D_x1_2_3*x1_4 - D_x1_4_3*x1_2 + D_x1_5_3*x1_1
+    D_c1_6_4 = D_x1_1_4*x1_5 - D_x1_2_4*x1_4 - D_x1_4_4*x1_2 + D_x1_5_4*x1_1
+    D_c1_6_5 = D_x1_1_5*x1_5 - D_x1_2_5*x1_4 - D_x1_4_5*x1_2 + D_x1_5_5*x1_1
+    D_c1_6_6 = D_x1_1_6*x1_5 - D_x1_2_6*x1_4 - D_x1_4_6*x1_2 + D_x1_5_6*x1_1
+    D_c1_6_7 = D_x1_1_7*x1_5 - D_x1_2_7*x1_4 - D_x1_4_7*x1_2 + D_x1_5_7*x1_1
+    D_c1_6_8 = D_x1_1_8*x1_5 - D_x1_2_8*x1_4 - D_x1_4_8*x1_2 + D_x1_5_8*x1_1
+    D_c1_7_0 = -D_x1_0_0*x1_5 + D_x1_2_0*x1_3 + D_x1_3_0*x1_2 - D_x1_5_0*x1_0
+    D_c1_7_1 = -D_x1_0_1*x1_5 + D_x1_2_1*x1_3 + D_x1_3_1*x1_2 - D_x1_5_1*x1_0
+    D_c1_7_2 = -D_x1_0_2*x1_5 + D_x1_2_2*x1_3 + D_x1_3_2*x1_2 - D_x1_5_2*x1_0
+    D_c1_7_3 = -D_x1_0_3*x1_5 + D_x1_2_3*x1_3 + D_x1_3_3*x1_2 - D_x1_5_3*x1_0
+    D_c1_7_4 = -D_x1_0_4*x1_5 + D_x1_2_4*x1_3 + D_x1_3_4*x1_2 - D_x1_5_4*x1_0
+    D_c1_7_5 = -D_x1_0_5*x1_5 + D_x1_2_5*x1_3 + D_x1_3_5*x1_2 - D_x1_5_5*x1_0
+    D_c1_7_6 = -D_x1_0_6*x1_5 + D_x1_2_6*x1_3 + D_x1_3_6*x1_2 - D_x1_5_6*x1_0
+    D_c1_7_7 = -D_x1_0_7*x1_5 + D_x1_2_7*x1_3 + D_x1_3_7*x1_2 - D_x1_5_7*x1_0
+    D_c1_7_8 = -D_x1_0_8*x1_5 + D_x1_2_8*x1_3 + D_x1_3_8*x1_2 - D_x1_5_8*x1_0
+    D_c1_8_0 = D_x1_0_0*x1_4 - D_x1_1_0*x1_3 - D_x1_3_0*x1_1 + D_x1_4_0*x1_0
+    D_c1_8_1 = D_x1_0_1*x1_4 - D_x1_1_1*x1_3 - D_x1_3_1*x1_1 + D_x1_4_1*x1_0
+    D_c1_8_2 = D_x1_0_2*x1_4 - D_x1_1_2*x1_3 - D_x1_3_2*x1_1 + D_x1_4_2*x1_0
+    D_c1_8_3 = D_x1_0_3*x1_4 - D_x1_1_3*x1_3 - D_x1_3_3*x1_1 + D_x1_4_3*x1_0
+    D_c1_8_4 = D_x1_0_4*x1_4 - D_x1_1_4*x1_3 - D_x1_3_4*x1_1 + D_x1_4_4*x1_0
+    D_c1_8_5 = D_x1_0_5*x1_4 - D_x1_1_5*x1_3 - D_x1_3_5*x1_1 + D_x1_4_5*x1_0
+    D_c1_8_6 = D_x1_0_6*x1_4 - D_x1_1_6*x1_3 - D_x1_3_6*x1_1 + D_x1_4_6*x1_0
+    D_c1_8_7 = D_x1_0_7*x1_4 - D_x1_1_7*x1_3 - D_x1_3_7*x1_1 + D_x1_4_7*x1_0
+    D_c1_8_8 = D_x1_0_8*x1_4 - D_x1_1_8*x1_3 - D_x1_3_8*x1_1 + D_x1_4_8*x1_0
+    d1 = c1_0*x1_0 + c1_1*x1_1 + c1_2*x1_2
+    zt36 = 1/(2*d1)
+    zt37 = 1/(2*d1**2)
+    zt38 = c1_0*zt37
+    zt39 = c1_1*zt37
+    zt40 = c1_2*zt37
+    zt41 = c1_3*zt37
+    zt42 = c1_4*zt37
+    zt43 = c1_5*zt37
+    zt44 = c1_6*zt37
+    zt45 = c1_7*zt37
+    zt46 = c1_8*zt37
+    D_d1_0 = D_c1_0_0*x1_0 + D_c1_1_0*x1_1 + D_c1_2_0*x1_2 + D_x1_0_0*c1_0 + D_x1_1_0*c1_1 + D_x1_2_0*c1_2
+    D_d1_1 = D_c1_0_1*x1_0 + D_c1_1_1*x1_1 + D_c1_2_1*x1_2 + D_x1_0_1*c1_0 + D_x1_1_1*c1_1 + D_x1_2_1*c1_2
+    D_d1_2 = D_c1_0_2*x1_0 + D_c1_1_2*x1_1 + D_c1_2_2*x1_2 + D_x1_0_2*c1_0 + D_x1_1_2*c1_1 + D_x1_2_2*c1_2
+    D_d1_3 = D_c1_0_3*x1_0 + D_c1_1_3*x1_1 + D_c1_2_3*x1_2 + D_x1_0_3*c1_0 + D_x1_1_3*c1_1 + D_x1_2_3*c1_2
+    D_d1_4 = D_c1_0_4*x1_0 + D_c1_1_4*x1_1 + D_c1_2_4*x1_2 + D_x1_0_4*c1_0 + D_x1_1_4*c1_1 + D_x1_2_4*c1_2
+    D_d1_5 = D_c1_0_5*x1_0 + D_c1_1_5*x1_1 + D_c1_2_5*x1_2 + D_x1_0_5*c1_0 + D_x1_1_5*c1_1 + D_x1_2_5*c1_2
+    D_d1_6 = D_c1_0_6*x1_0 + D_c1_1_6*x1_1 + D_c1_2_6*x1_2 + D_x1_0_6*c1_0 + D_x1_1_6*c1_1 + D_x1_2_6*c1_2
+    D_d1_7 = D_c1_0_7*x1_0 + D_c1_1_7*x1_1 + D_c1_2_7*x1_2 + D_x1_0_7*c1_0 + D_x1_1_7*c1_1 + D_x1_2_7*c1_2
+    D_d1_8 = D_c1_0_8*x1_0 + D_c1_1_8*x1_1 + D_c1_2_8*x1_2 + D_x1_0_8*c1_0 + D_x1_1_8*c1_1 + D_x1_2_8*c1_2
+    x2_0 = c1_0*zt36 + x1_0/2
+    x2_1 = c1_1*zt36 + x1_1/2
+    x2_2 = c1_2*zt36 + x1_2/2
+    x2_3 = c1_3*zt36 + x1_3/2
+    x2_4 = c1_4*zt36 + x1_4/2
+    x2_5 = c1_5*zt36 + x1_5/2
+    x2_6 = c1_6*zt36 + x1_6/2
+    x2_7 = c1_7*zt36 + x1_7/2
+    x2_8 = c1_8*zt36 + x1_8/2
+    D_x2_0_0 = D_c1_0_0*zt36 - D_d1_0*zt38 + D_x1_0_0/2
+    D_x2_0_1 = D_c1_0_1*zt36 - D_d1_1*zt38 + D_x1_0_1/2
+    D_x2_0_2 = D_c1_0_2*zt36 - D_d1_2*zt38 + D_x1_0_2/2
+    D_x2_0_3 = D_c1_0_3*zt36 - D_d1_3*zt38 + D_x1_0_3/2
+    D_x2_0_4 = D_c1_0_4*zt36 - D_d1_4*zt38 + D_x1_0_4/2
+    D_x2_0_5 = D_c1_0_5*zt36 - D_d1_5*zt38 + D_x1_0_5/2
+    D_x2_0_6 = D_c1_0_6*zt36 - D_d1_6*zt38 + D_x1_0_6/2
+    D_x2_0_7 = D_c1_0_7*zt36 - D_d1_7*zt38 + D_x1_0_7/2
+    D_x2_0_8 = D_c1_0_8*zt36 - D_d1_8*zt38 + D_x1_0_8/2
+    D_x2_1_0 = D_c1_1_0*zt36 - D_d1_0*zt39 + D_x1_1_0/2
+    D_x2_1_1 = D_c1_1_1*zt36 - D_d1_1*zt39 + D_x1_1_1/2
+    D_x2_1_2 = D_c1_1_2*zt36 - D_d1_2*zt39 + D_x1_1_2/2
+    D_x2_1_3 = D_c1_1_3*zt36 - D_d1_3*zt39 + D_x1_1_3/2
+    D_x2_1_4 = D_c1_1_4*zt36 - D_d1_4*zt39 + D_x1_1_4/2
+    D_x2_1_5 = D_c1_1_5*zt36 - D_d1_5*zt39 + D_x1_1_5/2
+    D_x2_1_6 = D_c1_1_6*zt36 - D_d1_6*zt39 + D_x1_1_6/2
+    D_x2_1_7 = D_c1_1_7*zt36 - D_d1_7*zt39 + D_x1_1_7/2
+    D_x2_1_8 = D_c1_1_8*zt36 - D_d1_8*zt39 + D_x1_1_8/2
+    D_x2_2_0 = D_c1_2_0*zt36 - D_d1_0*zt40 + D_x1_2_0/2
+    D_x2_2_1 = D_c1_2_1*zt36 - D_d1_1*zt40 + D_x1_2_1/2
+    D_x2_2_2 = D_c1_2_2*zt36 - D_d1_2*zt40 + D_x1_2_2/2
+    D_x2_2_3 = D_c1_2_3*zt36 - D_d1_3*zt40 + D_x1_2_3/2
+    D_x2_2_4 = D_c1_2_4*zt36 - D_d1_4*zt40 + D_x1_2_4/2
+    D_x2_2_5 = D_c1_2_5*zt36 - D_d1_5*zt40 + D_x1_2_5/2
+    D_x2_2_6 = D_c1_2_6*zt36 - D_d1_6*zt40 + D_x1_2_6/2
+    D_x2_2_7 = D_c1_2_7*zt36 - D_d1_7*zt40 + D_x1_2_7/2
+    D_x2_2_8 = D_c1_2_8*zt36 - D_d1_8*zt40 + D_x1_2_8/2
+    D_x2_3_0 = D_c1_3_0*zt36 - D_d1_0*zt41 + D_x1_3_0/2
+    D_x2_3_1 = D_c1_3_1*zt36 - D_d1_1*zt41 + D_x1_3_1/2
+    D_x2_3_2 = D_c1_3_2*zt36 - D_d1_2*zt41 + D_x1_3_2/2
+    D_x2_3_3 = D_c1_3_3*zt36 - D_d1_3*zt41 + D_x1_3_3/2
+    D_x2_3_4 = D_c1_3_4*zt36 - D_d1_4*zt41 + D_x1_3_4/2
+    D_x2_3_5 = D_c1_3_5*zt36 - D_d1_5*zt41 + D_x1_3_5/2
+    D_x2_3_6 = D_c1_3_6*zt36 - D_d1_6*zt41 + D_x1_3_6/2
+    D_x2_3_7 = D_c1_3_7*zt36 - D_d1_7*zt41 + D_x1_3_7/2
+    D_x2_3_8 = D_c1_3_8*zt36 - D_d1_8*zt41 + D_x1_3_8/2
+    D_x2_4_0 = D_c1_4_0*zt36 - D_d1_0*zt42 + D_x1_4_0/2
+    D_x2_4_1 = D_c1_4_1*zt36 - D_d1_1*zt42 + D_x1_4_1/2
+    D_x2_4_2 = D_c1_4_2*zt36 - D_d1_2*zt42 + D_x1_4_2/2
+    D_x2_4_3 = D_c1_4_3*zt36 - D_d1_3*zt42 + D_x1_4_3/2
+    D_x2_4_4 = D_c1_4_4*zt36 - D_d1_4*zt42 + D_x1_4_4/2
+    D_x2_4_5 = D_c1_4_5*zt36 - D_d1_5*zt42 + D_x1_4_5/2
+    D_x2_4_6 = D_c1_4_6*zt36 - D_d1_6*zt42 + D_x1_4_6/2
+    D_x2_4_7 = D_c1_4_7*zt36 - D_d1_7*zt42 + D_x1_4_7/2
+    D_x2_4_8 = D_c1_4_8*zt36 - D_d1_8*zt42 + D_x1_4_8/2
+    D_x2_5_0 = D_c1_5_0*zt36 - D_d1_0*zt43 + D_x1_5_0/2
+    D_x2_5_1 = D_c1_5_1*zt36 - D_d1_1*zt43 + D_x1_5_1/2
+    D_x2_5_2 = D_c1_5_2*zt36 - D_d1_2*zt43 + D_x1_5_2/2
+    D_x2_5_3 = D_c1_5_3*zt36 - D_d1_3*zt43 + D_x1_5_3/2
+    D_x2_5_4 = D_c1_5_4*zt36 - D_d1_4*zt43 + D_x1_5_4/2
+    D_x2_5_5 = D_c1_5_5*zt36 - D_d1_5*zt43 + D_x1_5_5/2
+    D_x2_5_6 = D_c1_5_6*zt36 - D_d1_6*zt43 + D_x1_5_6/2
+    D_x2_5_7 = D_c1_5_7*zt36 - D_d1_7*zt43 + D_x1_5_7/2
+    D_x2_5_8 = D_c1_5_8*zt36 - D_d1_8*zt43 + D_x1_5_8/2
+    D_x2_6_0 = D_c1_6_0*zt36 - D_d1_0*zt44 + D_x1_6_0/2
+    D_x2_6_1 = D_c1_6_1*zt36 - D_d1_1*zt44 + D_x1_6_1/2
+    D_x2_6_2 = D_c1_6_2*zt36 - D_d1_2*zt44 + D_x1_6_2/2
+    D_x2_6_3 = D_c1_6_3*zt36 - D_d1_3*zt44 + D_x1_6_3/2
+    D_x2_6_4 = D_c1_6_4*zt36 - D_d1_4*zt44 + D_x1_6_4/2
+    D_x2_6_5 = D_c1_6_5*zt36 - D_d1_5*zt44 + D_x1_6_5/2
+    D_x2_6_6 = D_c1_6_6*zt36 - D_d1_6*zt44 + D_x1_6_6/2
+    D_x2_6_7 = D_c1_6_7*zt36 - D_d1_7*zt44 + D_x1_6_7/2
+    D_x2_6_8 = D_c1_6_8*zt36 - D_d1_8*zt44 + D_x1_6_8/2
+    D_x2_7_0 = D_c1_7_0*zt36 - D_d1_0*zt45 + D_x1_7_0/2
+    D_x2_7_1 = D_c1_7_1*zt36 - D_d1_1*zt45 + D_x1_7_1/2
+    D_x2_7_2 = D_c1_7_2*zt36 - D_d1_2*zt45 + D_x1_7_2/2
+    D_x2_7_3 = D_c1_7_3*zt36 - D_d1_3*zt45 + D_x1_7_3/2
+    D_x2_7_4 = D_c1_7_4*zt36 - D_d1_4*zt45 + D_x1_7_4/2
+    D_x2_7_5 = D_c1_7_5*zt36 - D_d1_5*zt45 + D_x1_7_5/2
+    D_x2_7_6 = D_c1_7_6*zt36 - D_d1_6*zt45 + D_x1_7_6/2
+    D_x2_7_7 = D_c1_7_7*zt36 - D_d1_7*zt45 + D_x1_7_7/2
+    D_x2_7_8 = D_c1_7_8*zt36 - D_d1_8*zt45 + D_x1_7_8/2
+    D_x2_8_0 = D_c1_8_0*zt36 - D_d1_0*zt46 + D_x1_8_0/2
+    D_x2_8_1 = D_c1_8_1*zt36 - D_d1_1*zt46 + D_x1_8_1/2
+    D_x2_8_2 = D_c1_8_2*zt36 - D_d1_2*zt46 + D_x1_8_2/2
+    D_x2_8_3 = D_c1_8_3*zt36 - D_d1_3*zt46 + D_x1_8_3/2
+    D_x2_8_4 = D_c1_8_4*zt36 - D_d1_4*zt46 + D_x1_8_4/2
+    D_x2_8_5 = D_c1_8_5*zt36 - D_d1_5*zt46 + D_x1_8_5/2
+    D_x2_8_6 = D_c1_8_6*zt36 - D_d1_6*zt46 + D_x1_8_6/2
+    D_x2_8_7 = D_c1_8_7*zt36 - D_d1_7*zt46 + D_x1_8_7/2
+    D_x2_8_8 = D_c1_8_8*zt36 - D_d1_8*zt46 + D_x1_8_8/2
+    c2_0 = x2_4*x2_8 - x2_5*x2_7
+    c2_1 = -x2_3*x2_8 + x2_5*x2_6
+    c2_2 = x2_3*x2_7 - x2_4*x2_6
+    c2_3 = -x2_1*x2_8 + x2_2*x2_7
+    c2_4 = x2_0*x2_8 - x2_2*x2_6
+    c2_5 = -x2_0*x2_7 + x2_1*x2_6
+    c2_6 = x2_1*x2_5 - x2_2*x2_4
+    c2_7 = -x2_0*x2_5 + x2_2*x2_3
+    c2_8 = x2_0*x2_4 - x2_1*x2_3
+    D_c2_0_0 = D_x2_4_0*x2_8 - D_x2_5_0*x2_7 - D_x2_7_0*x2_5 + D_x2_8_0*x2_4
+    D_c2_0_1 = D_x2_4_1*x2_8 - D_x2_5_1*x2_7 - D_x2_7_1*x2_5 + D_x2_8_1*x2_4
+    D_c2_0_2 = D_x2_4_2*x2_8 - D_x2_5_2*x2_7 - D_x2_7_2*x2_5 + D_x2_8_2*x2_4
+    D_c2_0_3 = D_x2_4_3*x2_8 - D_x2_5_3*x2_7 - D_x2_7_3*x2_5 + D_x2_8_3*x2_4
+    D_c2_0_4 = D_x2_4_4*x2_8 - D_x2_5_4*x2_7 - D_x2_7_4*x2_5 + D_x2_8_4*x2_4
+    D_c2_0_5 = D_x2_4_5*x2_8 - D_x2_5_5*x2_7 - D_x2_7_5*x2_5 + D_x2_8_5*x2_4
+    D_c2_0_6 = D_x2_4_6*x2_8 - D_x2_5_6*x2_7 - D_x2_7_6*x2_5 + D_x2_8_6*x2_4
+    D_c2_0_7 = D_x2_4_7*x2_8 - D_x2_5_7*x2_7 - D_x2_7_7*x2_5 + D_x2_8_7*x2_4
+    D_c2_0_8 = D_x2_4_8*x2_8 - D_x2_5_8*x2_7 - D_x2_7_8*x2_5 + D_x2_8_8*x2_4
+    D_c2_1_0 = -D_x2_3_0*x2_8 + D_x2_5_0*x2_6 + D_x2_6_0*x2_5 - D_x2_8_0*x2_3
+    D_c2_1_1 = -D_x2_3_1*x2_8 + D_x2_5_1*x2_6 + D_x2_6_1*x2_5 - D_x2_8_1*x2_3
+    D_c2_1_2 = -D_x2_3_2*x2_8 + D_x2_5_2*x2_6 + D_x2_6_2*x2_5 - D_x2_8_2*x2_3
+    D_c2_1_3 = -D_x2_3_3*x2_8 + D_x2_5_3*x2_6 + D_x2_6_3*x2_5 - D_x2_8_3*x2_3
+    D_c2_1_4 = -D_x2_3_4*x2_8 + D_x2_5_4*x2_6 + D_x2_6_4*x2_5 - D_x2_8_4*x2_3
+    D_c2_1_5 = -D_x2_3_5*x2_8 + D_x2_5_5*x2_6 + D_x2_6_5*x2_5 - D_x2_8_5*x2_3
+    D_c2_1_6 = -D_x2_3_6*x2_8 + D_x2_5_6*x2_6 + D_x2_6_6*x2_5 - D_x2_8_6*x2_3
+    D_c2_1_7 = -D_x2_3_7*x2_8 + D_x2_5_7*x2_6 + D_x2_6_7*x2_5 - D_x2_8_7*x2_3
+    D_c2_1_8 = -D_x2_3_8*x2_8 + D_x2_5_8*x2_6 + D_x2_6_8*x2_5 - D_x2_8_8*x2_3
+    D_c2_2_0 = D_x2_3_0*x2_7 - D_x2_4_0*x2_6 - D_x2_6_0*x2_4 + D_x2_7_0*x2_3
+    D_c2_2_1 = D_x2_3_1*x2_7 - D_x2_4_1*x2_6 - D_x2_6_1*x2_4 + D_x2_7_1*x2_3
+    D_c2_2_2 = D_x2_3_2*x2_7 - D_x2_4_2*x2_6 - D_x2_6_2*x2_4 + D_x2_7_2*x2_3
+    D_c2_2_3 = D_x2_3_3*x2_7 - D_x2_4_3*x2_6 - D_x2_6_3*x2_4 + D_x2_7_3*x2_3
+    D_c2_2_4 = D_x2_3_4*x2_7 - D_x2_4_4*x2_6 - D_x2_6_4*x2_4 + D_x2_7_4*x2_3
+    D_c2_2_5 = D_x2_3_5*x2_7 - D_x2_4_5*x2_6 - D_x2_6_5*x2_4 + D_x2_7_5*x2_3
+    D_c2_2_6 = D_x2_3_6*x2_7 - D_x2_4_6*x2_6 - D_x2_6_6*x2_4 + D_x2_7_6*x2_3
+    D_c2_2_7 = D_x2_3_7*x2_7 - D_x2_4_7*x2_6 - D_x2_6_7*x2_4 + D_x2_7_7*x2_3
+    D_c2_2_8 = D_x2_3_8*x2_7 - D_x2_4_8*x2_6 - D_x2_6_8*x2_4 + D_x2_7_8*x2_3
+    D_c2_3_0 = -D_x2_1_0*x2_8 + D_x2_2_0*x2_7 + D_x2_7_0*x2_2 - D_x2_8_0*x2_1
+    D_c2_3_1 = -D_x2_1_1*x2_8 + D_x2_2_1*x2_7 + D_x2_7_1*x2_2 - D_x2_8_1*x2_1
+    D_c2_3_2 = -D_x2_1_2*x2_8 + D_x2_2_2*x2_7 + D_x2_7_2*x2_2 - D_x2_8_2*x2_1
+    D_c2_3_3 = -D_x2_1_3*x2_8 + D_x2_2_3*x2_7 + D_x2_7_3*x2_2 - D_x2_8_3*x2_1
+    D_c2_3_4 = -D_x2_1_4*x2_8 + D_x2_2_4*x2_7 + D_x2_7_4*x2_2 - D_x2_8_4*x2_1
+    D_c2_3_5 = -D_x2_1_5*x2_8 + D_x2_2_5*x2_7 + D_x2_7_5*x2_2 - D_x2_8_5*x2_1
+    D_c2_3_6 = -D_x2_1_6*x2_8 + D_x2_2_6*x2_7 + D_x2_7_6*x2_2 - D_x2_8_6*x2_1
+    D_c2_3_7 = -D_x2_1_7*x2_8 + D_x2_2_7*x2_7 + D_x2_7_7*x2_2 - D_x2_8_7*x2_1
+    D_c2_3_8 = -D_x2_1_8*x2_8 + D_x2_2_8*x2_7 + D_x2_7_8*x2_2 - D_x2_8_8*x2_1
+    D_c2_4_0 = D_x2_0_0*x2_8 - D_x2_2_0*x2_6 - D_x2_6_0*x2_2 + D_x2_8_0*x2_0
+    D_c2_4_1 = D_x2_0_1*x2_8 - D_x2_2_1*x2_6 - D_x2_6_1*x2_2 + D_x2_8_1*x2_0
+    D_c2_4_2 = D_x2_0_2*x2_8 - D_x2_2_2*x2_6 - D_x2_6_2*x2_2 + D_x2_8_2*x2_0
+    D_c2_4_3 = D_x2_0_3*x2_8 - D_x2_2_3*x2_6 - D_x2_6_3*x2_2 + D_x2_8_3*x2_0
+    D_c2_4_4 = D_x2_0_4*x2_8 - D_x2_2_4*x2_6 - D_x2_6_4*x2_2 + D_x2_8_4*x2_0
+    D_c2_4_5 = D_x2_0_5*x2_8 - D_x2_2_5*x2_6 - D_x2_6_5*x2_2 + D_x2_8_5*x2_0
+    D_c2_4_6 = D_x2_0_6*x2_8 - D_x2_2_6*x2_6 - D_x2_6_6*x2_2 + D_x2_8_6*x2_0
+    D_c2_4_7 = D_x2_0_7*x2_8 - D_x2_2_7*x2_6 - D_x2_6_7*x2_2 + D_x2_8_7*x2_0
+    D_c2_4_8 = D_x2_0_8*x2_8 - D_x2_2_8*x2_6 - D_x2_6_8*x2_2 + D_x2_8_8*x2_0
+    D_c2_5_0 = -D_x2_0_0*x2_7 + D_x2_1_0*x2_6 + D_x2_6_0*x2_1 - D_x2_7_0*x2_0
+    D_c2_5_1 = -D_x2_0_1*x2_7 + D_x2_1_1*x2_6 + D_x2_6_1*x2_1 - D_x2_7_1*x2_0
+    D_c2_5_2 = -D_x2_0_2*x2_7 + D_x2_1_2*x2_6 + D_x2_6_2*x2_1 - D_x2_7_2*x2_0
+    D_c2_5_3 = -D_x2_0_3*x2_7 + D_x2_1_3*x2_6 + D_x2_6_3*x2_1 - D_x2_7_3*x2_0
+    D_c2_5_4 = -D_x2_0_4*x2_7 + D_x2_1_4*x2_6 + D_x2_6_4*x2_1 - D_x2_7_4*x2_0
+    D_c2_5_5 = -D_x2_0_5*x2_7 + D_x2_1_5*x2_6 + D_x2_6_5*x2_1 - D_x2_7_5*x2_0
+    D_c2_5_6 = -D_x2_0_6*x2_7 + D_x2_1_6*x2_6 + D_x2_6_6*x2_1 - D_x2_7_6*x2_0
+    D_c2_5_7 = -D_x2_0_7*x2_7 + D_x2_1_7*x2_6 + D_x2_6_7*x2_1 - D_x2_7_7*x2_0
+    D_c2_5_8 = -D_x2_0_8*x2_7 + D_x2_1_8*x2_6 + D_x2_6_8*x2_1 - D_x2_7_8*x2_0
+    D_c2_6_0 = D_x2_1_0*x2_5 - D_x2_2_0*x2_4 - D_x2_4_0*x2_2 + D_x2_5_0*x2_1
+    D_c2_6_1 = D_x2_1_1*x2_5 - D_x2_2_1*x2_4 - D_x2_4_1*x2_2 + D_x2_5_1*x2_1
+    D_c2_6_2 = D_x2_1_2*x2_5 - D_x2_2_2*x2_4 - D_x2_4_2*x2_2 + D_x2_5_2*x2_1
+    D_c2_6_3 = D_x2_1_3*x2_5 - D_x2_2_3*x2_4 - D_x2_4_3*x2_2 + D_x2_5_3*x2_1
+    D_c2_6_4 = D_x2_1_4*x2_5 - D_x2_2_4*x2_4 - D_x2_4_4*x2_2 + D_x2_5_4*x2_1
+    D_c2_6_5 = D_x2_1_5*x2_5 - D_x2_2_5*x2_4 - D_x2_4_5*x2_2 + D_x2_5_5*x2_1
+    D_c2_6_6 = D_x2_1_6*x2_5 - D_x2_2_6*x2_4 - D_x2_4_6*x2_2 + D_x2_5_6*x2_1
+    D_c2_6_7 = D_x2_1_7*x2_5 - D_x2_2_7*x2_4 - D_x2_4_7*x2_2 + D_x2_5_7*x2_1
+    D_c2_6_8 = D_x2_1_8*x2_5 - D_x2_2_8*x2_4 - D_x2_4_8*x2_2 + D_x2_5_8*x2_1
+    D_c2_7_0 = -D_x2_0_0*x2_5 + D_x2_2_0*x2_3 + D_x2_3_0*x2_2 - D_x2_5_0*x2_0
+    D_c2_7_1 = -D_x2_0_1*x2_5 + D_x2_2_1*x2_3 + D_x2_3_1*x2_2 - D_x2_5_1*x2_0
+    D_c2_7_2 = -D_x2_0_2*x2_5 + D_x2_2_2*x2_3 + D_x2_3_2*x2_2 - D_x2_5_2*x2_0
+    D_c2_7_3 = -D_x2_0_3*x2_5 + D_x2_2_3*x2_3 + D_x2_3_3*x2_2 - D_x2_5_3*x2_0
+    D_c2_7_4 = -D_x2_0_4*x2_5 + D_x2_2_4*x2_3 + D_x2_3_4*x2_2 - D_x2_5_4*x2_0
+    D_c2_7_5 = -D_x2_0_5*x2_5 + D_x2_2_5*x2_3 + D_x2_3_5*x2_2 - D_x2_5_5*x2_0
+    D_c2_7_6 = -D_x2_0_6*x2_5 + D_x2_2_6*x2_3 + D_x2_3_6*x2_2 - D_x2_5_6*x2_0
+    D_c2_7_7 = -D_x2_0_7*x2_5 + D_x2_2_7*x2_3 + D_x2_3_7*x2_2 - D_x2_5_7*x2_0
+    D_c2_7_8 = -D_x2_0_8*x2_5 + D_x2_2_8*x2_3 + D_x2_3_8*x2_2 - D_x2_5_8*x2_0
+    D_c2_8_0 = D_x2_0_0*x2_4 - D_x2_1_0*x2_3 - D_x2_3_0*x2_1 + D_x2_4_0*x2_0
+    D_c2_8_1 = D_x2_0_1*x2_4 - D_x2_1_1*x2_3 - D_x2_3_1*x2_1 + D_x2_4_1*x2_0
+    D_c2_8_2 = D_x2_0_2*x2_4 - D_x2_1_2*x2_3 - D_x2_3_2*x2_1 + D_x2_4_2*x2_0
+    D_c2_8_3 = D_x2_0_3*x2_4 - D_x2_1_3*x2_3 - D_x2_3_3*x2_1 + D_x2_4_3*x2_0
+    D_c2_8_4 = D_x2_0_4*x2_4 - D_x2_1_4*x2_3 - D_x2_3_4*x2_1 + D_x2_4_4*x2_0
+    D_c2_8_5 = D_x2_0_5*x2_4 - D_x2_1_5*x2_3 - D_x2_3_5*x2_1 + D_x2_4_5*x2_0
+    D_c2_8_6 = D_x2_0_6*x2_4 - D_x2_1_6*x2_3 - D_x2_3_6*x2_1 + D_x2_4_6*x2_0
+    D_c2_8_7 = D_x2_0_7*x2_4 - D_x2_1_7*x2_3 - D_x2_3_7*x2_1 + D_x2_4_7*x2_0
+    D_c2_8_8 = D_x2_0_8*x2_4 - D_x2_1_8*x2_3 - D_x2_3_8*x2_1 + D_x2_4_8*x2_0
+    d2 = c2_0*x2_0 + c2_1*x2_1 + c2_2*x2_2
+    zt47 = 1/(2*d2)
+    zt48 = 1/(2*d2**2)
+    zt49 = c2_0*zt48
+    zt50 = c2_1*zt48
+    zt51 = c2_2*zt48
+    zt52 = c2_3*zt48
+    zt53 = c2_4*zt48
+    zt54 = c2_5*zt48
+    zt55 = c2_6*zt48
+    zt56 = c2_7*zt48
+    zt57 = c2_8*zt48
+    D_d2_0 = D_c2_0_0*x2_0 + D_c2_1_0*x2_1 + D_c2_2_0*x2_2 + D_x2_0_0*c2_0 + D_x2_1_0*c2_1 + D_x2_2_0*c2_2
+    D_d2_1 = D_c2_0_1*x2_0 + D_c2_1_1*x2_1 + D_c2_2_1*x2_2 + D_x2_0_1*c2_0 + D_x2_1_1*c2_1 + D_x2_2_1*c2_2
+    D_d2_2 = D_c2_0_2*x2_0 + D_c2_1_2*x2_1 + D_c2_2_2*x2_2 + D_x2_0_2*c2_0 + D_x2_1_2*c2_1 + D_x2_2_2*c2_2
+    D_d2_3 = D_c2_0_3*x2_0 + D_c2_1_3*x2_1 + D_c2_2_3*x2_2 + D_x2_0_3*c2_0 + D_x2_1_3*c2_1 + D_x2_2_3*c2_2
+    D_d2_4 = D_c2_0_4*x2_0 + D_c2_1_4*x2_1 + D_c2_2_4*x2_2 + D_x2_0_4*c2_0 + D_x2_1_4*c2_1 + D_x2_2_4*c2_2
+    D_d2_5 = D_c2_0_5*x2_0 + D_c2_1_5*x2_1 + D_c2_2_5*x2_2 + D_x2_0_5*c2_0 + D_x2_1_5*c2_1 + D_x2_2_5*c2_2
+    D_d2_6 = D_c2_0_6*x2_0 + D_c2_1_6*x2_1 + D_c2_2_6*x2_2 + D_x2_0_6*c2_0 + D_x2_1_6*c2_1 + D_x2_2_6*c2_2
+    D_d2_7 = D_c2_0_7*x2_0 + D_c2_1_7*x2_1 + D_c2_2_7*x2_2 + D_x2_0_7*c2_0 + D_x2_1_7*c2_1 + D_x2_2_7*c2_2
+    D_d2_8 = D_c2_0_8*x2_0 + D_c2_1_8*x2_1 + D_c2_2_8*x2_2 + D_x2_0_8*c2_0 + D_x2_1_8*c2_1 + D_x2_2_8*c2_2
+    x3_0 = c2_0*zt47 + x2_0/2
+    x3_1 = c2_1*zt47 + x2_1/2
+    x3_2 = c2_2*zt47 + x2_2/2
+    x3_3 = c2_3*zt47 + x2_3/2
+    x3_4 = c2_4*zt47 + x2_4/2
+    x3_5 = c2_5*zt47 + x2_5/2
+    x3_6 = c2_6*zt47 + x2_6/2
+    x3_7 = c2_7*zt47 + x2_7/2
+    x3_8 = c2_8*zt47 + x2_8/2
+    D_x3_0_0 = D_c2_0_0*zt47 - D_d2_0*zt49 + D_x2_0_0/2
+    D_x3_0_1 = D_c2_0_1*zt47 - D_d2_1*zt49 + D_x2_0_1/2
+    D_x3_0_2 = D_c2_0_2*zt47 - D_d2_2*zt49 + D_x2_0_2/2
+    D_x3_0_3 = D_c2_0_3*zt47 - D_d2_3*zt49 + D_x2_0_3/2
+    D_x3_0_4 = D_c2_0_4*zt47 - D_d2_4*zt49 + D_x2_0_4/2
+    D_x3_0_5 = D_c2_0_5*zt47 - D_d2_5*zt49 + D_x2_0_5/2
+    D_x3_0_6 = D_c2_0_6*zt47 - D_d2_6*zt49 + D_x2_0_6/2
+    D_x3_0_7 = D_c2_0_7*zt47 - D_d2_7*zt49 + D_x2_0_7/2
+    D_x3_0_8 = D_c2_0_8*zt47 - D_d2_8*zt49 + D_x2_0_8/2
+    D_x3_1_0 = D_c2_1_0*zt47 - D_d2_0*zt50 + D_x2_1_0/2
+    D_x3_1_1 = D_c2_1_1*zt47 - D_d2_1*zt50 + D_x2_1_1/2
+    D_x3_1_2 = D_c2_1_2*zt47 - D_d2_2*zt50 + D_x2_1_2/2
+    D_x3_1_3 = D_c2_1_3*zt47 - D_d2_3*zt50 + D_x2_1_3/2
+    D_x3_1_4 = D_c2_1_4*zt47 - D_d2_4*zt50 + D_x2_1_4/2
+    D_x3_1_5 = D_c2_1_5*zt47 - D_d2_5*zt50 + D_x2_1_5/2
+    D_x3_1_6 = D_c2_1_6*zt47 - D_d2_6*zt50 + D_x2_1_6/2
+    D_x3_1_7 = D_c2_1_7*zt47 - D_d2_7*zt50 + D_x2_1_7/2
+    D_x3_1_8 = D_c2_1_8*zt47 - D_d2_8*zt50 + D_x2_1_8/2
+    D_x3_2_0 = D_c2_2_0*zt47 - D_d2_0*zt51 + D_x2_2_0/2
+    D_x3_2_1 = D_c2_2_1*zt47 - D_d2_1*zt51 + D_x2_2_1/2
+    D_x3_2_2 = D_c2_2_2*zt47 - D_d2_2*zt51 + D_x2_2_2/2
+    D_x3_2_3 = D_c2_2_3*zt47 - D_d2_3*zt51 + D_x2_2_3/2
+    D_x3_2_4 = D_c2_2_4*zt47 - D_d2_4*zt51 + D_x2_2_4/2
+    D_x3_2_5 = D_c2_2_5*zt47 - D_d2_5*zt51 + D_x2_2_5/2
+    D_x3_2_6 = D_c2_2_6*zt47 - D_d2_6*zt51 + D_x2_2_6/2
+    D_x3_2_7 = D_c2_2_7*zt47 - D_d2_7*zt51 + D_x2_2_7/2
+    D_x3_2_8 = D_c2_2_8*zt47 - D_d2_8*zt51 + D_x2_2_8/2
+    D_x3_3_0 = D_c2_3_0*zt47 - D_d2_0*zt52 + D_x2_3_0/2
+    D_x3_3_1 = D_c2_3_1*zt47 - D_d2_1*zt52 + D_x2_3_1/2
+    D_x3_3_2 = D_c2_3_2*zt47 - D_d2_2*zt52 + D_x2_3_2/2
+    D_x3_3_3 = D_c2_3_3*zt47 - D_d2_3*zt52 + D_x2_3_3/2
+    D_x3_3_4 = D_c2_3_4*zt47 - D_d2_4*zt52 + D_x2_3_4/2
+    D_x3_3_5 = D_c2_3_5*zt47 - D_d2_5*zt52 + D_x2_3_5/2
+    D_x3_3_6 = D_c2_3_6*zt47 - D_d2_6*zt52 + D_x2_3_6/2
+    D_x3_3_7 = D_c2_3_7*zt47 - D_d2_7*zt52 + D_x2_3_7/2
+    D_x3_3_8 = D_c2_3_8*zt47 - D_d2_8*zt52 + D_x2_3_8/2
+    D_x3_4_0 = D_c2_4_0*zt47 - D_d2_0*zt53 + D_x2_4_0/2
+    D_x3_4_1 = D_c2_4_1*zt47 - D_d2_1*zt53 + D_x2_4_1/2
+    D_x3_4_2 = D_c2_4_2*zt47 - D_d2_2*zt53 + D_x2_4_2/2
+    D_x3_4_3 = D_c2_4_3*zt47 - D_d2_3*zt53 + D_x2_4_3/2
+    D_x3_4_4 = D_c2_4_4*zt47 - D_d2_4*zt53 + D_x2_4_4/2
+    D_x3_4_5 = D_c2_4_5*zt47 - D_d2_5*zt53 + D_x2_4_5/2
+    D_x3_4_6 = D_c2_4_6*zt47 - D_d2_6*zt53 + D_x2_4_6/2
+    D_x3_4_7 = D_c2_4_7*zt47 - D_d2_7*zt53 + D_x2_4_7/2
+    D_x3_4_8 = D_c2_4_8*zt47 - D_d2_8*zt53 + D_x2_4_8/2
+    D_x3_5_0 = D_c2_5_0*zt47 - D_d2_0*zt54 + D_x2_5_0/2
+    D_x3_5_1 = D_c2_5_1*zt47 - D_d2_1*zt54 + D_x2_5_1/2
+    D_x3_5_2 = D_c2_5_2*zt47 - D_d2_2*zt54 + D_x2_5_2/2
+    D_x3_5_3 = D_c2_5_3*zt47 - D_d2_3*zt54 + D_x2_5_3/2
+    D_x3_5_4 = D_c2_5_4*zt47 - D_d2_4*zt54 + D_x2_5_4/2
+    D_x3_5_5 = D_c2_5_5*zt47 - D_d2_5*zt54 + D_x2_5_5/2
+    D_x3_5_6 = D_c2_5_6*zt47 - D_d2_6*zt54 + D_x2_5_6/2
+    D_x3_5_7 = D_c2_5_7*zt47 - D_d2_7*zt54 + D_x2_5_7/2
+    D_x3_5_8 = D_c2_5_8*zt47 - D_d2_8*zt54 + D_x2_5_8/2
+    D_x3_6_0 = D_c2_6_0*zt47 - D_d2_0*zt55 + D_x2_6_0/2
+    D_x3_6_1 = D_c2_6_1*zt47 - D_d2_1*zt55 + D_x2_6_1/2
+    D_x3_6_2 = D_c2_6_2*zt47 - D_d2_2*zt55 + D_x2_6_2/2
+    D_x3_6_3 = D_c2_6_3*zt47 - D_d2_3*zt55 + D_x2_6_3/2
+    D_x3_6_4 = D_c2_6_4*zt47 - D_d2_4*zt55 + D_x2_6_4/2
+    D_x3_6_5 = D_c2_6_5*zt47 - D_d2_5*zt55 + D_x2_6_5/2
+    D_x3_6_6 = D_c2_6_6*zt47 - D_d2_6*zt55 + D_x2_6_6/2
+    D_x3_6_7 = D_c2_6_7*zt47 - D_d2_7*zt55 + D_x2_6_7/2
+    D_x3_6_8 = D_c2_6_8*zt47 - D_d2_8*zt55 + D_x2_6_8/2
+    D_x3_7_0 = D_c2_7_0*zt47 - D_d2_0*zt56 + D_x2_7_0/2
+    D_x3_7_1 = D_c2_7_1*zt47 - D_d2_1*zt56 + D_x2_7_1/2
+    D_x3_7_2 = D_c2_7_2*zt47 - D_d2_2*zt56 + D_x2_7_2/2
+    D_x3_7_3 = D_c2_7_3*zt47 - D_d2_3*zt56 + D_x2_7_3/2
+    D_x3_7_4 = D_c2_7_4*zt47 - D_d2_4*zt56 + D_x2_7_4/2
+    D_x3_7_5 = D_c2_7_5*zt47 - D_d2_5*zt56 + D_x2_7_5/2
+    D_x3_7_6 = D_c2_7_6*zt47 - D_d2_6*zt56 + D_x2_7_6/2
+    D_x3_7_7 = D_c2_7_7*zt47 - D_d2_7*zt56 + D_x2_7_7/2
+    D_x3_7_8 = D_c2_7_8*zt47 - D_d2_8*zt56 + D_x2_7_8/2
+    D_x3_8_0 = D_c2_8_0*zt47 - D_d2_0*zt57 + D_x2_8_0/2
+    D_x3_8_1 = D_c2_8_1*zt47 - D_d2_1*zt57 + D_x2_8_1/2
+    D_x3_8_2 = D_c2_8_2*zt47 - D_d2_2*zt57 + D_x2_8_2/2
+    D_x3_8_3 = D_c2_8_3*zt47 - D_d2_3*zt57 + D_x2_8_3/2
+    D_x3_8_4 = D_c2_8_4*zt47 - D_d2_4*zt57 + D_x2_8_4/2
+    D_x3_8_5 = D_c2_8_5*zt47 - D_d2_5*zt57 + D_x2_8_5/2
+    D_x3_8_6 = D_c2_8_6*zt47 - D_d2_6*zt57 + D_x2_8_6/2
+    D_x3_8_7 = D_c2_8_7*zt47 - D_d2_7*zt57 + D_x2_8_7/2
+    D_x3_8_8 = D_c2_8_8*zt47 - D_d2_8*zt57 + D_x2_8_8/2
+    c3_0 = x3_4*x3_8 - x3_5*x3_7
+    c3_1 = -x3_3*x3_8 + x3_5*x3_6
+    c3_2 = x3_3*x3_7 - x3_4*x3_6
+    c3_3 = -x3_1*x3_8 + x3_2*x3_7
+    c3_4 = x3_0*x3_8 - x3_2*x3_6
+    c3_5 = -x3_0*x3_7 + x3_1*x3_6
+    c3_6 = x3_1*x3_5 - x3_2*x3_4
+    c3_7 = -x3_0*x3_5 + x3_2*x3_3
+    c3_8 = x3_0*x3_4 - x3_1*x3_3
+    D_c3_0_0 = D_x3_4_0*x3_8 - D_x3_5_0*x3_7 - D_x3_7_0*x3_5 + D_x3_8_0*x3_4
+    D_c3_0_1 = D_x3_4_1*x3_8 - D_x3_5_1*x3_7 - D_x3_7_1*x3_5 + D_x3_8_1*x3_4
+    D_c3_0_2 = D_x3_4_2*x3_8 - D_x3_5_2*x3_7 - D_x3_7_2*x3_5 + D_x3_8_2*x3_4
+    D_c3_0_3 = D_x3_4_3*x3_8 - D_x3_5_3*x3_7 - D_x3_7_3*x3_5 + D_x3_8_3*x3_4
+    D_c3_0_4 = D_x3_4_4*x3_8 - D_x3_5_4*x3_7 - D_x3_7_4*x3_5 + D_x3_8_4*x3_4
+    D_c3_0_5 = D_x3_4_5*x3_8 - D_x3_5_5*x3_7 - D_x3_7_5*x3_5 + D_x3_8_5*x3_4
+    D_c3_0_6 = D_x3_4_6*x3_8 - D_x3_5_6*x3_7 - D_x3_7_6*x3_5 + D_x3_8_6*x3_4
+    D_c3_0_7 = D_x3_4_7*x3_8 - D_x3_5_7*x3_7 - D_x3_7_7*x3_5 + D_x3_8_7*x3_4
+    D_c3_0_8 = D_x3_4_8*x3_8 - D_x3_5_8*x3_7 - D_x3_7_8*x3_5 + D_x3_8_8*x3_4
+    D_c3_1_0 = -D_x3_3_0*x3_8 + D_x3_5_0*x3_6 + D_x3_6_0*x3_5 - D_x3_8_0*x3_3
+    D_c3_1_1 = -D_x3_3_1*x3_8 + D_x3_5_1*x3_6 + D_x3_6_1*x3_5 - D_x3_8_1*x3_3
+    D_c3_1_2 = -D_x3_3_2*x3_8 + D_x3_5_2*x3_6 + D_x3_6_2*x3_5 - D_x3_8_2*x3_3
+    D_c3_1_3 = -D_x3_3_3*x3_8 + D_x3_5_3*x3_6 + D_x3_6_3*x3_5 - D_x3_8_3*x3_3
+    D_c3_1_4 = -D_x3_3_4*x3_8 + D_x3_5_4*x3_6 + D_x3_6_4*x3_5 - D_x3_8_4*x3_3
+    D_c3_1_5 = -D_x3_3_5*x3_8 + D_x3_5_5*x3_6 + D_x3_6_5*x3_5 - D_x3_8_5*x3_3
+    D_c3_1_6 = -D_x3_3_6*x3_8 + D_x3_5_6*x3_6 + D_x3_6_6*x3_5 - D_x3_8_6*x3_3
+    D_c3_1_7 = -D_x3_3_7*x3_8 + D_x3_5_7*x3_6 + D_x3_6_7*x3_5 - D_x3_8_7*x3_3
+    D_c3_1_8 = -D_x3_3_8*x3_8 + D_x3_5_8*x3_6 + D_x3_6_8*x3_5 - D_x3_8_8*x3_3
+    D_c3_2_0 = D_x3_3_0*x3_7 - D_x3_4_0*x3_6 - D_x3_6_0*x3_4 + D_x3_7_0*x3_3
+    D_c3_2_1 = D_x3_3_1*x3_7 - D_x3_4_1*x3_6 - D_x3_6_1*x3_4 + D_x3_7_1*x3_3
+    D_c3_2_2 = D_x3_3_2*x3_7 - D_x3_4_2*x3_6 - D_x3_6_2*x3_4 + D_x3_7_2*x3_3
+    D_c3_2_3 = D_x3_3_3*x3_7 - D_x3_4_3*x3_6 - D_x3_6_3*x3_4 + D_x3_7_3*x3_3
+    D_c3_2_4 = D_x3_3_4*x3_7 - D_x3_4_4*x3_6 - D_x3_6_4*x3_4 + D_x3_7_4*x3_3
+    D_c3_2_5 = D_x3_3_5*x3_7 - D_x3_4_5*x3_6 - D_x3_6_5*x3_4 + D_x3_7_5*x3_3
+    D_c3_2_6 = D_x3_3_6*x3_7 - D_x3_4_6*x3_6 - D_x3_6_6*x3_4 + D_x3_7_6*x3_3
+    D_c3_2_7 = D_x3_3_7*x3_7 - D_x3_4_7*x3_6 - D_x3_6_7*x3_4 + D_x3_7_7*x3_3
+    D_c3_2_8 = D_x3_3_8*x3_7 - D_x3_4_8*x3_6 - D_x3_6_8*x3_4 + D_x3_7_8*x3_3
+    D_c3_3_0 = -D_x3_1_0*x3_8 + D_x3_2_0*x3_7 + D_x3_7_0*x3_2 - D_x3_8_0*x3_1
+    D_c3_3_1 = -D_x3_1_1*x3_8 + D_x3_2_1*x3_7 + D_x3_7_1*x3_2 - D_x3_8_1*x3_1
+    D_c3_3_2 = -D_x3_1_2*x3_8 + D_x3_2_2*x3_7 + D_x3_7_2*x3_2 - D_x3_8_2*x3_1
+    D_c3_3_3 = -D_x3_1_3*x3_8 + D_x3_2_3*x3_7 + D_x3_7_3*x3_2 - D_x3_8_3*x3_1
+    D_c3_3_4 = -D_x3_1_4*x3_8 + D_x3_2_4*x3_7 + D_x3_7_4*x3_2 - D_x3_8_4*x3_1
+    D_c3_3_5 = -D_x3_1_5*x3_8 + D_x3_2_5*x3_7 + D_x3_7_5*x3_2 - D_x3_8_5*x3_1
+    D_c3_3_6 = -D_x3_1_6*x3_8 + D_x3_2_6*x3_7 + D_x3_7_6*x3_2 - D_x3_8_6*x3_1
+    D_c3_3_7 = -D_x3_1_7*x3_8 + D_x3_2_7*x3_7 + D_x3_7_7*x3_2 - D_x3_8_7*x3_1
+    D_c3_3_8 = -D_x3_1_8*x3_8 + D_x3_2_8*x3_7 + D_x3_7_8*x3_2 - D_x3_8_8*x3_1
+    D_c3_4_0 = D_x3_0_0*x3_8 - D_x3_2_0*x3_6 - D_x3_6_0*x3_2 + D_x3_8_0*x3_0
+    D_c3_4_1 = D_x3_0_1*x3_8 - D_x3_2_1*x3_6 - D_x3_6_1*x3_2 + D_x3_8_1*x3_0
+    D_c3_4_2 = D_x3_0_2*x3_8 - D_x3_2_2*x3_6 - D_x3_6_2*x3_2 + D_x3_8_2*x3_0
+    D_c3_4_3 = D_x3_0_3*x3_8 - D_x3_2_3*x3_6 - D_x3_6_3*x3_2 + D_x3_8_3*x3_0
+    D_c3_4_4 = D_x3_0_4*x3_8 - D_x3_2_4*x3_6 - D_x3_6_4*x3_2 + D_x3_8_4*x3_0
+    D_c3_4_5 = D_x3_0_5*x3_8 - D_x3_2_5*x3_6 - D_x3_6_5*x3_2 + D_x3_8_5*x3_0
+    D_c3_4_6 = D_x3_0_6*x3_8 - D_x3_2_6*x3_6 - D_x3_6_6*x3_2 + D_x3_8_6*x3_0
+    D_c3_4_7 = D_x3_0_7*x3_8 - D_x3_2_7*x3_6 - D_x3_6_7*x3_2 + D_x3_8_7*x3_0
+    D_c3_4_8 = D_x3_0_8*x3_8 - D_x3_2_8*x3_6 - D_x3_6_8*x3_2 + D_x3_8_8*x3_0
+    D_c3_5_0 = -D_x3_0_0*x3_7 + D_x3_1_0*x3_6 + D_x3_6_0*x3_1 - D_x3_7_0*x3_0
+    D_c3_5_1 = -D_x3_0_1*x3_7 + D_x3_1_1*x3_6 + D_x3_6_1*x3_1 - D_x3_7_1*x3_0
+    D_c3_5_2 = -D_x3_0_2*x3_7 + D_x3_1_2*x3_6 + D_x3_6_2*x3_1 - D_x3_7_2*x3_0
+    D_c3_5_3 = -D_x3_0_3*x3_7 + D_x3_1_3*x3_6 + D_x3_6_3*x3_1 - D_x3_7_3*x3_0
+    D_c3_5_4 = -D_x3_0_4*x3_7 + D_x3_1_4*x3_6 + D_x3_6_4*x3_1 - D_x3_7_4*x3_0
+    D_c3_5_5 = -D_x3_0_5*x3_7 + D_x3_1_5*x3_6 + D_x3_6_5*x3_1 - D_x3_7_5*x3_0
+    D_c3_5_6 = -D_x3_0_6*x3_7 + D_x3_1_6*x3_6 + D_x3_6_6*x3_1 - D_x3_7_6*x3_0
+    D_c3_5_7 = -D_x3_0_7*x3_7 + D_x3_1_7*x3_6 + D_x3_6_7*x3_1 - D_x3_7_7*x3_0
+    D_c3_5_8 = -D_x3_0_8*x3_7 + D_x3_1_8*x3_6 + D_x3_6_8*x3_1 - D_x3_7_8*x3_0
+    D_c3_6_0 = D_x3_1_0*x3_5 - D_x3_2_0*x3_4 - D_x3_4_0*x3_2 + D_x3_5_0*x3_1
+    D_c3_6_1 = D_x3_1_1*x3_5 - D_x3_2_1*x3_4 - D_x3_4_1*x3_2 + D_x3_5_1*x3_1
+    D_c3_6_2 = D_x3_1_2*x3_5 - D_x3_2_2*x3_4 - D_x3_4_2*x3_2 + D_x3_5_2*x3_1
+    D_c3_6_3 = D_x3_1_3*x3_5 - D_x3_2_3*x3_4 - D_x3_4_3*x3_2 + D_x3_5_3*x3_1
+    D_c3_6_4 = D_x3_1_4*x3_5 - D_x3_2_4*x3_4 - D_x3_4_4*x3_2 + D_x3_5_4*x3_1
+    D_c3_6_5 = D_x3_1_5*x3_5 - D_x3_2_5*x3_4 - D_x3_4_5*x3_2 + D_x3_5_5*x3_1
+    D_c3_6_6 = D_x3_1_6*x3_5 - D_x3_2_6*x3_4 - D_x3_4_6*x3_2 + D_x3_5_6*x3_1
+    D_c3_6_7 = D_x3_1_7*x3_5 - D_x3_2_7*x3_4 - D_x3_4_7*x3_2 + D_x3_5_7*x3_1
+    D_c3_6_8 = D_x3_1_8*x3_5 - D_x3_2_8*x3_4 - D_x3_4_8*x3_2 + D_x3_5_8*x3_1
+    D_c3_7_0 = -D_x3_0_0*x3_5 + D_x3_2_0*x3_3 + D_x3_3_0*x3_2 - D_x3_5_0*x3_0
+    D_c3_7_1 = -D_x3_0_1*x3_5 + D_x3_2_1*x3_3 + D_x3_3_1*x3_2 - D_x3_5_1*x3_0
+    D_c3_7_2 = -D_x3_0_2*x3_5 + D_x3_2_2*x3_3 + D_x3_3_2*x3_2 - D_x3_5_2*x3_0
+    D_c3_7_3 = -D_x3_0_3*x3_5 + D_x3_2_3*x3_3 + D_x3_3_3*x3_2 - D_x3_5_3*x3_0
+    D_c3_7_4 = -D_x3_0_4*x3_5 + D_x3_2_4*x3_3 + D_x3_3_4*x3_2 - D_x3_5_4*x3_0
+    D_c3_7_5 = -D_x3_0_5*x3_5 + D_x3_2_5*x3_3 + D_x3_3_5*x3_2 - D_x3_5_5*x3_0
+    D_c3_7_6 = -D_x3_0_6*x3_5 + D_x3_2_6*x3_3 + D_x3_3_6*x3_2 - D_x3_5_6*x3_0
+    D_c3_7_7 = -D_x3_0_7*x3_5 + D_x3_2_7*x3_3 + D_x3_3_7*x3_2 - D_x3_5_7*x3_0
+    D_c3_7_8 = -D_x3_0_8*x3_5 + D_x3_2_8*x3_3 + D_x3_3_8*x3_2 - D_x3_5_8*x3_0
+    D_c3_8_0 = D_x3_0_0*x3_4 - D_x3_1_0*x3_3 - D_x3_3_0*x3_1 + D_x3_4_0*x3_0
+    D_c3_8_1 = D_x3_0_1*x3_4 - D_x3_1_1*x3_3 - D_x3_3_1*x3_1 + D_x3_4_1*x3_0
+    D_c3_8_2 = D_x3_0_2*x3_4 - D_x3_1_2*x3_3 - D_x3_3_2*x3_1 + D_x3_4_2*x3_0
+    D_c3_8_3 = D_x3_0_3*x3_4 - D_x3_1_3*x3_3 - D_x3_3_3*x3_1 + D_x3_4_3*x3_0
+    D_c3_8_4 = D_x3_0_4*x3_4 - D_x3_1_4*x3_3 - D_x3_3_4*x3_1 + D_x3_4_4*x3_0
+    D_c3_8_5 = D_x3_0_5*x3_4 - D_x3_1_5*x3_3 - D_x3_3_5*x3_1 + D_x3_4_5*x3_0
+    D_c3_8_6 = D_x3_0_6*x3_4 - D_x3_1_6*x3_3 - D_x3_3_6*x3_1 + D_x3_4_6*x3_0
+    D_c3_8_7 = D_x3_0_7*x3_4 - D_x3_1_7*x3_3 - D_x3_3_7*x3_1 + D_x3_4_7*x3_0
+    D_c3_8_8 = D_x3_0_8*x3_4 - D_x3_1_8*x3_3 - D_x3_3_8*x3_1 + D_x3_4_8*x3_0
+    d3 = c3_0*x3_0 + c3_1*x3_1 + c3_2*x3_2
+    zt58 = 1/(2*d3)
+    zt59 = 1/(2*d3**2)
+    zt60 = c3_0*zt59
+    zt61 = c3_1*zt59
+    zt62 = c3_2*zt59
+    zt63 = c3_3*zt59
+    zt64 = c3_4*zt59
+    zt65 = c3_5*zt59
+    zt66 = c3_6*zt59
+    zt67 = c3_7*zt59
+    zt68 = c3_8*zt59
+    D_d3_0 = D_c3_0_0*x3_0 + D_c3_1_0*x3_1 + D_c3_2_0*x3_2 + D_x3_0_0*c3_0 + D_x3_1_0*c3_1 + D_x3_2_0*c3_2
+    D_d3_1 = D_c3_0_1*x3_0 + D_c3_1_1*x3_1 + D_c3_2_1*x3_2 + D_x3_0_1*c3_0 + D_x3_1_1*c3_1 + D_x3_2_1*c3_2
+    D_d3_2 = D_c3_0_2*x3_0 + D_c3_1_2*x3_1 + D_c3_2_2*x3_2 + D_x3_0_2*c3_0 + D_x3_1_2*c3_1 + D_x3_2_2*c3_2
+    D_d3_3 = D_c3_0_3*x3_0 + D_c3_1_3*x3_1 + D_c3_2_3*x3_2 + D_x3_0_3*c3_0 + D_x3_1_3*c3_1 + D_x3_2_3*c3_2
+    D_d3_4 = D_c3_0_4*x3_0 + D_c3_1_4*x3_1 + D_c3_2_4*x3_2 + D_x3_0_4*c3_0 + D_x3_1_4*c3_1 + D_x3_2_4*c3_2
+    D_d3_5 = D_c3_0_5*x3_0 + D_c3_1_5*x3_1 + D_c3_2_5*x3_2 + D_x3_0_5*c3_0 + D_x3_1_5*c3_1 + D_x3_2_5*c3_2
+    D_d3_6 = D_c3_0_6*x3_0 + D_c3_1_6*x3_1 + D_c3_2_6*x3_2 + D_x3_0_6*c3_0 + D_x3_1_6*c3_1 + D_x3_2_6*c3_2
+    D_d3_7 = D_c3_0_7*x3_0 + D_c3_1_7*x3_1 + D_c3_2_7*x3_2 + D_x3_0_7*c3_0 + D_x3_1_7*c3_1 + D_x3_2_7*c3_2
+    D_d3_8 = D_c3_0_8*x3_0 + D_c3_1_8*x3_1 + D_c3_2_8*x3_2 + D_x3_0_8*c3_0 + D_x3_1_8*c3_1 + D_x3_2_8*c3_2
+    x4_0 = c3_0*zt58 + x3_0/2
+    x4_1 = c3_1*zt58 + x3_1/2
+    x4_2 = c3_2*zt58 + x3_2/2
+    x4_3 = c3_3*zt58 + x3_3/2
+    x4_4 = c3_4*zt58 + x3_4/2
+    x4_5 = c3_5*zt58 + x3_5/2
+    x4_6 = c3_6*zt58 + x3_6/2
+    x4_7 = c3_7*zt58 + x3_7/2
+    x4_8 = c3_8*zt58 + x3_8/2
+    D_x4_0_0 = D_c3_0_0*zt58 - D_d3_0*zt60 + D_x3_0_0/2
+    D_x4_0_1 = D_c3_0_1*zt58 - D_d3_1*zt60 + D_x3_0_1/2
+    D_x4_0_2 = D_c3_0_2*zt58 - D_d3_2*zt60 + D_x3_0_2/2
+    D_x4_0_3 = D_c3_0_3*zt58 - D_d3_3*zt60 + D_x3_0_3/2
+    D_x4_0_4 = D_c3_0_4*zt58 - D_d3_4*zt60 + D_x3_0_4/2
+    D_x4_0_5 = D_c3_0_5*zt58 - D_d3_5*zt60 + D_x3_0_5/2
+    D_x4_0_6 = D_c3_0_6*zt58 - D_d3_6*zt60 + D_x3_0_6/2
+    D_x4_0_7 = D_c3_0_7*zt58 - D_d3_7*zt60 + D_x3_0_7/2
+    D_x4_0_8 = D_c3_0_8*zt58 - D_d3_8*zt60 + D_x3_0_8/2
+    D_x4_1_0 = D_c3_1_0*zt58 - D_d3_0*zt61 + D_x3_1_0/2
+    D_x4_1_1 = D_c3_1_1*zt58 - D_d3_1*zt61 + D_x3_1_1/2
+    D_x4_1_2 = D_c3_1_2*zt58 - D_d3_2*zt61 + D_x3_1_2/2
+    D_x4_1_3 = D_c3_1_3*zt58 - D_d3_3*zt61 + D_x3_1_3/2
+    D_x4_1_4 = D_c3_1_4*zt58 - D_d3_4*zt61 + D_x3_1_4/2
+    D_x4_1_5 = D_c3_1_5*zt58 - D_d3_5*zt61 + D_x3_1_5/2
+    D_x4_1_6 = D_c3_1_6*zt58 - D_d3_6*zt61 + D_x3_1_6/2
+    D_x4_1_7 = D_c3_1_7*zt58 - D_d3_7*zt61 + D_x3_1_7/2
+    D_x4_1_8 = D_c3_1_8*zt58 - D_d3_8*zt61 + D_x3_1_8/2
+    D_x4_2_0 = D_c3_2_0*zt58 - D_d3_0*zt62 + D_x3_2_0/2
+    D_x4_2_1 = D_c3_2_1*zt58 - D_d3_1*zt62 + D_x3_2_1/2
+    D_x4_2_2 = D_c3_2_2*zt58 - D_d3_2*zt62 + D_x3_2_2/2
+    D_x4_2_3 = D_c3_2_3*zt58 - D_d3_3*zt62 + D_x3_2_3/2
+    D_x4_2_4 = D_c3_2_4*zt58 - D_d3_4*zt62 + D_x3_2_4/2
+    D_x4_2_5 = D_c3_2_5*zt58 - D_d3_5*zt62 + D_x3_2_5/2
+    D_x4_2_6 = D_c3_2_6*zt58 - D_d3_6*zt62 + D_x3_2_6/2
+    D_x4_2_7 = D_c3_2_7*zt58 - D_d3_7*zt62 + D_x3_2_7/2
+    D_x4_2_8 = D_c3_2_8*zt58 - D_d3_8*zt62 + D_x3_2_8/2
+    D_x4_3_0 = D_c3_3_0*zt58 - D_d3_0*zt63 + D_x3_3_0/2
+    D_x4_3_1 = D_c3_3_1*zt58 - D_d3_1*zt63 + D_x3_3_1/2
+    D_x4_3_2 = D_c3_3_2*zt58 - D_d3_2*zt63 + D_x3_3_2/2
+    D_x4_3_3 = D_c3_3_3*zt58 - D_d3_3*zt63 + D_x3_3_3/2
+    D_x4_3_4 = D_c3_3_4*zt58 - D_d3_4*zt63 + D_x3_3_4/2
+    D_x4_3_5 = D_c3_3_5*zt58 - D_d3_5*zt63 + D_x3_3_5/2
+    D_x4_3_6 = D_c3_3_6*zt58 - D_d3_6*zt63 + D_x3_3_6/2
+    D_x4_3_7 = D_c3_3_7*zt58 - D_d3_7*zt63 + D_x3_3_7/2
+    D_x4_3_8 = D_c3_3_8*zt58 - D_d3_8*zt63 + D_x3_3_8/2
+    D_x4_4_0 = D_c3_4_0*zt58 - D_d3_0*zt64 + D_x3_4_0/2
+    D_x4_4_1 = D_c3_4_1*zt58 - D_d3_1*zt64 + D_x3_4_1/2
+    D_x4_4_2 = D_c3_4_2*zt58 - D_d3_2*zt64 + D_x3_4_2/2
+    D_x4_4_3 = D_c3_4_3*zt58 - D_d3_3*zt64 + D_x3_4_3/2
+    D_x4_4_4 = D_c3_4_4*zt58 - D_d3_4*zt64 + D_x3_4_4/2
+    D_x4_4_5 = D_c3_4_5*zt58 - D_d3_5*zt64 + D_x3_4_5/2
+    D_x4_4_6 = D_c3_4_6*zt58 - D_d3_6*zt64 + D_x3_4_6/2
+    D_x4_4_7 = D_c3_4_7*zt58 - D_d3_7*zt64 + D_x3_4_7/2
+    D_x4_4_8 = D_c3_4_8*zt58 - D_d3_8*zt64 + D_x3_4_8/2
+    D_x4_5_0 = D_c3_5_0*zt58 - D_d3_0*zt65 + D_x3_5_0/2
+    D_x4_5_1 = D_c3_5_1*zt58 - D_d3_1*zt65 + D_x3_5_1/2
+    D_x4_5_2 = D_c3_5_2*zt58 - D_d3_2*zt65 + D_x3_5_2/2
+    D_x4_5_3 = D_c3_5_3*zt58 - D_d3_3*zt65 + D_x3_5_3/2
+    D_x4_5_4 = D_c3_5_4*zt58 - D_d3_4*zt65 + D_x3_5_4/2
+    D_x4_5_5 = D_c3_5_5*zt58 - D_d3_5*zt65 + D_x3_5_5/2
+    D_x4_5_6 = D_c3_5_6*zt58 - D_d3_6*zt65 + D_x3_5_6/2
+    D_x4_5_7 = D_c3_5_7*zt58 - D_d3_7*zt65 + D_x3_5_7/2
+    D_x4_5_8 = D_c3_5_8*zt58 - D_d3_8*zt65 + D_x3_5_8/2
+    D_x4_6_0 = D_c3_6_0*zt58 - D_d3_0*zt66 + D_x3_6_0/2
+    D_x4_6_1 = D_c3_6_1*zt58 - D_d3_1*zt66 + D_x3_6_1/2
+    D_x4_6_2 = D_c3_6_2*zt58 - D_d3_2*zt66 + D_x3_6_2/2
+    D_x4_6_3 = D_c3_6_3*zt58 - D_d3_3*zt66 + D_x3_6_3/2
+    D_x4_6_4 = D_c3_6_4*zt58 - D_d3_4*zt66 + D_x3_6_4/2
+    D_x4_6_5 = D_c3_6_5*zt58 - D_d3_5*zt66 + D_x3_6_5/2
+    D_x4_6_6 = D_c3_6_6*zt58 - D_d3_6*zt66 + D_x3_6_6/2
+    D_x4_6_7 = D_c3_6_7*zt58 - D_d3_7*zt66 + D_x3_6_7/2
+    D_x4_6_8 = D_c3_6_8*zt58 - D_d3_8*zt66 + D_x3_6_8/2
+    D_x4_7_0 = D_c3_7_0*zt58 - D_d3_0*zt67 + D_x3_7_0/2
+    D_x4_7_1 = D_c3_7_1*zt58 - D_d3_1*zt67 + D_x3_7_1/2
+    D_x4_7_2 = D_c3_7_2*zt58 - D_d3_2*zt67 + D_x3_7_2/2
+    D_x4_7_3 = D_c3_7_3*zt58 - D_d3_3*zt67 + D_x3_7_3/2
+    D_x4_7_4 = D_c3_7_4*zt58 - D_d3_4*zt67 + D_x3_7_4/2
+    D_x4_7_5 = D_c3_7_5*zt58 - D_d3_5*zt67 + D_x3_7_5/2
+    D_x4_7_6 = D_c3_7_6*zt58 - D_d3_6*zt67 + D_x3_7_6/2
+    D_x4_7_7 = D_c3_7_7*zt58 - D_d3_7*zt67 + D_x3_7_7/2
+    D_x4_7_8 = D_c3_7_8*zt58 - D_d3_8*zt67 + D_x3_7_8/2
+    D_x4_8_0 = D_c3_8_0*zt58 - D_d3_0*zt68 + D_x3_8_0/2
+    D_x4_8_1 = D_c3_8_1*zt58 - D_d3_1*zt68 + D_x3_8_1/2
+    D_x4_8_2 = D_c3_8_2*zt58 - D_d3_2*zt68 + D_x3_8_2/2
+    D_x4_8_3 = D_c3_8_3*zt58 - D_d3_3*zt68 + D_x3_8_3/2
+    D_x4_8_4 = D_c3_8_4*zt58 - D_d3_4*zt68 + D_x3_8_4/2
+    D_x4_8_5 = D_c3_8_5*zt58 - D_d3_5*zt68 + D_x3_8_5/2
+    D_x4_8_6 = D_c3_8_6*zt58 - D_d3_6*zt68 + D_x3_8_6/2
+    D_x4_8_7 = D_c3_8_7*zt58 - D_d3_7*zt68 + D_x3_8_7/2
+    D_x4_8_8 = D_c3_8_8*zt58 - D_d3_8*zt68 + D_x3_8_8/2
+    c4_0 = x4_4*x4_8 - x4_5*x4_7
+    c4_1 = -x4_3*x4_8 + x4_5*x4_6
+    c4_2 = x4_3*x4_7 - x4_4*x4_6
+    c4_3 = -x4_1*x4_8 + x4_2*x4_7
+    c4_4 = x4_0*x4_8 - x4_2*x4_6
+    c4_5 = -x4_0*x4_7 + x4_1*x4_6
+    c4_6 = x4_1*x4_5 - x4_2*x4_4
+    c4_7 = -x4_0*x4_5 + x4_2*x4_3
+    c4_8 = x4_0*x4_4 - x4_1*x4_3
+    D_c4_0_0 = D_x4_4_0*x4_8 - D_x4_5_0*x4_7 - D_x4_7_0*x4_5 + D_x4_8_0*x4_4
+    D_c4_0_1 = D_x4_4_1*x4_8 - D_x4_5_1*x4_7 - D_x4_7_1*x4_5 + D_x4_8_1*x4_4
+    D_c4_0_2 = D_x4_4_2*x4_8 - D_x4_5_2*x4_7 - D_x4_7_2*x4_5 + D_x4_8_2*x4_4
+    D_c4_0_3 = D_x4_4_3*x4_8 - D_x4_5_3*x4_7 - D_x4_7_3*x4_5 + D_x4_8_3*x4_4
+    D_c4_0_4 = D_x4_4_4*x4_8 - D_x4_5_4*x4_7 - D_x4_7_4*x4_5 + D_x4_8_4*x4_4
+    D_c4_0_5 = D_x4_4_5*x4_8 - D_x4_5_5*x4_7 - D_x4_7_5*x4_5 + D_x4_8_5*x4_4
+    D_c4_0_6 = D_x4_4_6*x4_8 - D_x4_5_6*x4_7 - D_x4_7_6*x4_5 + D_x4_8_6*x4_4
+    D_c4_0_7 = D_x4_4_7*x4_8 - D_x4_5_7*x4_7 - D_x4_7_7*x4_5 + D_x4_8_7*x4_4
+    D_c4_0_8 = D_x4_4_8*x4_8 - D_x4_5_8*x4_7 - D_x4_7_8*x4_5 + D_x4_8_8*x4_4
+    D_c4_1_0 = -D_x4_3_0*x4_8 + D_x4_5_0*x4_6 + D_x4_6_0*x4_5 - D_x4_8_0*x4_3
+    D_c4_1_1 = -D_x4_3_1*x4_8 + D_x4_5_1*x4_6 + D_x4_6_1*x4_5 - D_x4_8_1*x4_3
+    D_c4_1_2 = -D_x4_3_2*x4_8 + D_x4_5_2*x4_6 + D_x4_6_2*x4_5 - D_x4_8_2*x4_3
+    D_c4_1_3 = -D_x4_3_3*x4_8 + D_x4_5_3*x4_6 + D_x4_6_3*x4_5 - D_x4_8_3*x4_3
+    D_c4_1_4 = -D_x4_3_4*x4_8 + D_x4_5_4*x4_6 + D_x4_6_4*x4_5 - D_x4_8_4*x4_3
+    D_c4_1_5 = -D_x4_3_5*x4_8 + D_x4_5_5*x4_6 + D_x4_6_5*x4_5 - D_x4_8_5*x4_3
+    D_c4_1_6 = -D_x4_3_6*x4_8 + D_x4_5_6*x4_6 + D_x4_6_6*x4_5 - D_x4_8_6*x4_3
+    D_c4_1_7 = -D_x4_3_7*x4_8 + D_x4_5_7*x4_6 + D_x4_6_7*x4_5 - D_x4_8_7*x4_3
+    D_c4_1_8 = -D_x4_3_8*x4_8 + D_x4_5_8*x4_6 + D_x4_6_8*x4_5 - D_x4_8_8*x4_3
+    D_c4_2_0 = D_x4_3_0*x4_7 - D_x4_4_0*x4_6 - D_x4_6_0*x4_4 + D_x4_7_0*x4_3
+    D_c4_2_1 = D_x4_3_1*x4_7 - D_x4_4_1*x4_6 - D_x4_6_1*x4_4 + D_x4_7_1*x4_3
+    D_c4_2_2 = D_x4_3_2*x4_7 - D_x4_4_2*x4_6 - D_x4_6_2*x4_4 + D_x4_7_2*x4_3
+    D_c4_2_3 = D_x4_3_3*x4_7 - D_x4_4_3*x4_6 - D_x4_6_3*x4_4 + D_x4_7_3*x4_3
+    D_c4_2_4 = D_x4_3_4*x4_7 - D_x4_4_4*x4_6 - D_x4_6_4*x4_4 + D_x4_7_4*x4_3
+    D_c4_2_5 = D_x4_3_5*x4_7 - D_x4_4_5*x4_6 - D_x4_6_5*x4_4 + D_x4_7_5*x4_3
+    D_c4_2_6 = D_x4_3_6*x4_7 - D_x4_4_6*x4_6 - D_x4_6_6*x4_4 + D_x4_7_6*x4_3
+    D_c4_2_7 = D_x4_3_7*x4_7 - D_x4_4_7*x4_6 - D_x4_6_7*x4_4 + D_x4_7_7*x4_3
+    D_c4_2_8 = D_x4_3_8*x4_7 - D_x4_4_8*x4_6 - D_x4_6_8*x4_4 + D_x4_7_8*x4_3
+    D_c4_3_0 = -D_x4_1_0*x4_8 + D_x4_2_0*x4_7 + D_x4_7_0*x4_2 - D_x4_8_0*x4_1
+    D_c4_3_1 = -D_x4_1_1*x4_8 + D_x4_2_1*x4_7 + D_x4_7_1*x4_2 - D_x4_8_1*x4_1
+    D_c4_3_2 = -D_x4_1_2*x4_8 + D_x4_2_2*x4_7 + D_x4_7_2*x4_2 - D_x4_8_2*x4_1
+    D_c4_3_3 = -D_x4_1_3*x4_8 + D_x4_2_3*x4_7 + D_x4_7_3*x4_2 - D_x4_8_3*x4_1
+    D_c4_3_4 = -D_x4_1_4*x4_8 + D_x4_2_4*x4_7 + D_x4_7_4*x4_2 - D_x4_8_4*x4_1
+    D_c4_3_5 = -D_x4_1_5*x4_8 + D_x4_2_5*x4_7 + D_x4_7_5*x4_2 - D_x4_8_5*x4_1
+    D_c4_3_6 = -D_x4_1_6*x4_8 + D_x4_2_6*x4_7 + D_x4_7_6*x4_2 - D_x4_8_6*x4_1
+    D_c4_3_7 = -D_x4_1_7*x4_8 + D_x4_2_7*x4_7 + D_x4_7_7*x4_2 - D_x4_8_7*x4_1
+    D_c4_3_8 = -D_x4_1_8*x4_8 + D_x4_2_8*x4_7 + D_x4_7_8*x4_2 - D_x4_8_8*x4_1
+    D_c4_4_0 = D_x4_0_0*x4_8 - D_x4_2_0*x4_6 - D_x4_6_0*x4_2 + D_x4_8_0*x4_0
+    D_c4_4_1 = D_x4_0_1*x4_8 - D_x4_2_1*x4_6 - D_x4_6_1*x4_2 + D_x4_8_1*x4_0
+    D_c4_4_2 = D_x4_0_2*x4_8 - D_x4_2_2*x4_6 - D_x4_6_2*x4_2 + D_x4_8_2*x4_0
+    D_c4_4_3 = D_x4_0_3*x4_8 - D_x4_2_3*x4_6 - D_x4_6_3*x4_2 + D_x4_8_3*x4_0
+    D_c4_4_4 = D_x4_0_4*x4_8 - D_x4_2_4*x4_6 - D_x4_6_4*x4_2 + D_x4_8_4*x4_0
+    D_c4_4_5 = D_x4_0_5*x4_8 - D_x4_2_5*x4_6 - D_x4_6_5*x4_2 + D_x4_8_5*x4_0
+    D_c4_4_6 = D_x4_0_6*x4_8 - D_x4_2_6*x4_6 - D_x4_6_6*x4_2 + D_x4_8_6*x4_0
+    D_c4_4_7 = D_x4_0_7*x4_8 - D_x4_2_7*x4_6 - D_x4_6_7*x4_2 + D_x4_8_7*x4_0
+    D_c4_4_8 = D_x4_0_8*x4_8 - D_x4_2_8*x4_6 - D_x4_6_8*x4_2 + D_x4_8_8*x4_0
+    D_c4_5_0 = -D_x4_0_0*x4_7 + D_x4_1_0*x4_6 + D_x4_6_0*x4_1 - D_x4_7_0*x4_0
+    D_c4_5_1 = -D_x4_0_1*x4_7 + D_x4_1_1*x4_6 + D_x4_6_1*x4_1 - D_x4_7_1*x4_0
+    D_c4_5_2 = -D_x4_0_2*x4_7 + D_x4_1_2*x4_6 + D_x4_6_2*x4_1 - D_x4_7_2*x4_0
+    D_c4_5_3 = -D_x4_0_3*x4_7 + D_x4_1_3*x4_6 + D_x4_6_3*x4_1 - D_x4_7_3*x4_0
+    D_c4_5_4 = -D_x4_0_4*x4_7 + D_x4_1_4*x4_6 + D_x4_6_4*x4_1 - D_x4_7_4*x4_0
+    D_c4_5_5 = -D_x4_0_5*x4_7 + D_x4_1_5*x4_6 + D_x4_6_5*x4_1 - D_x4_7_5*x4_0
+    D_c4_5_6 = -D_x4_0_6*x4_7 + D_x4_1_6*x4_6 + D_x4_6_6*x4_1 - D_x4_7_6*x4_0
+    D_c4_5_7 = -D_x4_0_7*x4_7 + D_x4_1_7*x4_6 + D_x4_6_7*x4_1 - D_x4_7_7*x4_0
+    D_c4_5_8 = -D_x4_0_8*x4_7 + D_x4_1_8*x4_6 + D_x4_6_8*x4_1 - D_x4_7_8*x4_0
+    D_c4_6_0 = D_x4_1_0*x4_5 - D_x4_2_0*x4_4 - D_x4_4_0*x4_2 + D_x4_5_0*x4_1
+    D_c4_6_1 = D_x4_1_1*x4_5 - D_x4_2_1*x4_4 - D_x4_4_1*x4_2 + D_x4_5_1*x4_1
+    D_c4_6_2 = D_x4_1_2*x4_5 - D_x4_2_2*x4_4 - D_x4_4_2*x4_2 + D_x4_5_2*x4_1
+    D_c4_6_3 = D_x4_1_3*x4_5 - D_x4_2_3*x4_4 - D_x4_4_3*x4_2 + D_x4_5_3*x4_1
+    D_c4_6_4 = D_x4_1_4*x4_5 - D_x4_2_4*x4_4 - D_x4_4_4*x4_2 + D_x4_5_4*x4_1
+    D_c4_6_5 = D_x4_1_5*x4_5 - D_x4_2_5*x4_4 - D_x4_4_5*x4_2 + D_x4_5_5*x4_1
+    D_c4_6_6 = D_x4_1_6*x4_5 - D_x4_2_6*x4_4 - D_x4_4_6*x4_2 + D_x4_5_6*x4_1
+    D_c4_6_7 = D_x4_1_7*x4_5 - D_x4_2_7*x4_4 - D_x4_4_7*x4_2 + D_x4_5_7*x4_1
+    D_c4_6_8 = D_x4_1_8*x4_5 - D_x4_2_8*x4_4 - D_x4_4_8*x4_2 + D_x4_5_8*x4_1
+    D_c4_7_0 = -D_x4_0_0*x4_5 + D_x4_2_0*x4_3 + D_x4_3_0*x4_2 - D_x4_5_0*x4_0
+    D_c4_7_1 = -D_x4_0_1*x4_5 + D_x4_2_1*x4_3 + D_x4_3_1*x4_2 - D_x4_5_1*x4_0
+    D_c4_7_2 = -D_x4_0_2*x4_5 + D_x4_2_2*x4_3 + D_x4_3_2*x4_2 - D_x4_5_2*x4_0
+    D_c4_7_3 = -D_x4_0_3*x4_5 + D_x4_2_3*x4_3 + D_x4_3_3*x4_2 - D_x4_5_3*x4_0
+    D_c4_7_4 = -D_x4_0_4*x4_5 + D_x4_2_4*x4_3 + D_x4_3_4*x4_2 - D_x4_5_4*x4_0
+    D_c4_7_5 = -D_x4_0_5*x4_5 + D_x4_2_5*x4_3 + D_x4_3_5*x4_2 - D_x4_5_5*x4_0
+    D_c4_7_6 = -D_x4_0_6*x4_5 + D_x4_2_6*x4_3 + D_x4_3_6*x4_2 - D_x4_5_6*x4_0
+    D_c4_7_7 = -D_x4_0_7*x4_5 + D_x4_2_7*x4_3 + D_x4_3_7*x4_2 - D_x4_5_7*x4_0
+    D_c4_7_8 = -D_x4_0_8*x4_5 + D_x4_2_8*x4_3 + D_x4_3_8*x4_2 - D_x4_5_8*x4_0
+    D_c4_8_0 = D_x4_0_0*x4_4 - D_x4_1_0*x4_3 - D_x4_3_0*x4_1 + D_x4_4_0*x4_0
+    D_c4_8_1 = D_x4_0_1*x4_4 - D_x4_1_1*x4_3 - D_x4_3_1*x4_1 + D_x4_4_1*x4_0
+    D_c4_8_2 = D_x4_0_2*x4_4 - D_x4_1_2*x4_3 - D_x4_3_2*x4_1 + D_x4_4_2*x4_0
+    D_c4_8_3 = D_x4_0_3*x4_4 - D_x4_1_3*x4_3 - D_x4_3_3*x4_1 + D_x4_4_3*x4_0
+    D_c4_8_4 = D_x4_0_4*x4_4 - D_x4_1_4*x4_3 - D_x4_3_4*x4_1 + D_x4_4_4*x4_0
+    D_c4_8_5 = D_x4_0_5*x4_4 - D_x4_1_5*x4_3 - D_x4_3_5*x4_1 + D_x4_4_5*x4_0
+    D_c4_8_6 = D_x4_0_6*x4_4 - D_x4_1_6*x4_3 - D_x4_3_6*x4_1 + D_x4_4_6*x4_0
+    D_c4_8_7 = D_x4_0_7*x4_4 - D_x4_1_7*x4_3 - D_x4_3_7*x4_1 + D_x4_4_7*x4_0
+    D_c4_8_8 = D_x4_0_8*x4_4 - D_x4_1_8*x4_3 - D_x4_3_8*x4_1 + D_x4_4_8*x4_0
+    d4 = c4_0*x4_0 + c4_1*x4_1 + c4_2*x4_2
+    zt69 = 1/(2*d4)
+    zt70 = 1/(2*d4**2)
+    zt71 = c4_0*zt70
+    zt72 = c4_1*zt70
+    zt73 = c4_2*zt70
+    zt74 = c4_3*zt70
+    zt75 = c4_4*zt70
+    zt76 = c4_5*zt70
+    zt77 = c4_6*zt70
+    zt78 = c4_7*zt70
+    zt79 = c4_8*zt70
+    D_d4_0 = D_c4_0_0*x4_0 + D_c4_1_0*x4_1 + D_c4_2_0*x4_2 + D_x4_0_0*c4_0 + D_x4_1_0*c4_1 + D_x4_2_0*c4_2
+    D_d4_1 = D_c4_0_1*x4_0 + D_c4_1_1*x4_1 + D_c4_2_1*x4_2 + D_x4_0_1*c4_0 + D_x4_1_1*c4_1 + D_x4_2_1*c4_2
+    D_d4_2 = D_c4_0_2*x4_0 + D_c4_1_2*x4_1 + D_c4_2_2*x4_2 + D_x4_0_2*c4_0 + D_x4_1_2*c4_1 + D_x4_2_2*c4_2
+    D_d4_3 = D_c4_0_3*x4_0 + D_c4_1_3*x4_1 + D_c4_2_3*x4_2 + D_x4_0_3*c4_0 + D_x4_1_3*c4_1 + D_x4_2_3*c4_2
+    D_d4_4 = D_c4_0_4*x4_0 + D_c4_1_4*x4_1 + D_c4_2_4*x4_2 + D_x4_0_4*c4_0 + D_x4_1_4*c4_1 + D_x4_2_4*c4_2
+    D_d4_5 = D_c4_0_5*x4_0 + D_c4_1_5*x4_1 + D_c4_2_5*x4_2 + D_x4_0_5*c4_0 + D_x4_1_5*c4_1 + D_x4_2_5*c4_2
+    D_d4_6 = D_c4_0_6*x4_0 + D_c4_1_6*x4_1 + D_c4_2_6*x4_2 + D_x4_0_6*c4_0 + D_x4_1_6*c4_1 + D_x4_2_6*c4_2
+    D_d4_7 = D_c4_0_7*x4_0 + D_c4_1_7*x4_1 + D_c4_2_7*x4_2 + D_x4_0_7*c4_0 + D_x4_1_7*c4_1 + D_x4_2_7*c4_2
+    D_d4_8 = D_c4_0_8*x4_0 + D_c4_1_8*x4_1 + D_c4_2_8*x4_2 + D_x4_0_8*c4_0 + D_x4_1_8*c4_1 + D_x4_2_8*c4_2
+    x5_0 = c4_0*zt69 + x4_0/2
+    x5_1 = c4_1*zt69 + x4_1/2
+    x5_2 = c4_2*zt69 + x4_2/2
+    x5_3 = c4_3*zt69 + x4_3/2
+    x5_4 = c4_4*zt69 + x4_4/2
+    x5_5 = c4_5*zt69 + x4_5/2
+    x5_6 = c4_6*zt69 + x4_6/2
+    x5_7 = c4_7*zt69 + x4_7/2
+    x5_8 = c4_8*zt69 + x4_8/2
+    D_x5_0_0 = D_c4_0_0*zt69 - D_d4_0*zt71 + D_x4_0_0/2
+    D_x5_0_1 = D_c4_0_1*zt69 - D_d4_1*zt71 + D_x4_0_1/2
+    D_x5_0_2 = D_c4_0_2*zt69 - D_d4_2*zt71 + D_x4_0_2/2
+    D_x5_0_3 = D_c4_0_3*zt69 - D_d4_3*zt71 + D_x4_0_3/2
+    D_x5_0_4 = D_c4_0_4*zt69 - D_d4_4*zt71 + D_x4_0_4/2
+    D_x5_0_5 = D_c4_0_5*zt69 - D_d4_5*zt71 + D_x4_0_5/2
+    D_x5_0_6 = D_c4_0_6*zt69 - D_d4_6*zt71 + D_x4_0_6/2
+    D_x5_0_7 = D_c4_0_7*zt69 - D_d4_7*zt71 + D_x4_0_7/2
+    D_x5_0_8 = D_c4_0_8*zt69 - D_d4_8*zt71 + D_x4_0_8/2
+    D_x5_1_0 = D_c4_1_0*zt69 - D_d4_0*zt72 + D_x4_1_0/2
+    D_x5_1_1 = D_c4_1_1*zt69 - D_d4_1*zt72 + D_x4_1_1/2
+    D_x5_1_2 = D_c4_1_2*zt69 - D_d4_2*zt72 + D_x4_1_2/2
+    D_x5_1_3 = D_c4_1_3*zt69 - D_d4_3*zt72 + D_x4_1_3/2
+    D_x5_1_4 = D_c4_1_4*zt69 - D_d4_4*zt72 + D_x4_1_4/2
+    D_x5_1_5 = D_c4_1_5*zt69 - D_d4_5*zt72 + D_x4_1_5/2
+    D_x5_1_6 = D_c4_1_6*zt69 - D_d4_6*zt72 + D_x4_1_6/2
+    D_x5_1_7 = D_c4_1_7*zt69 - D_d4_7*zt72 + D_x4_1_7/2
+    D_x5_1_8 = D_c4_1_8*zt69 - D_d4_8*zt72 + D_x4_1_8/2
+    D_x5_2_0 = D_c4_2_0*zt69 - D_d4_0*zt73 + D_x4_2_0/2
+    D_x5_2_1 = D_c4_2_1*zt69 - D_d4_1*zt73 + D_x4_2_1/2
+    D_x5_2_2 = D_c4_2_2*zt69 - D_d4_2*zt73 + D_x4_2_2/2
+    D_x5_2_3 = D_c4_2_3*zt69 - D_d4_3*zt73 + D_x4_2_3/2
+    D_x5_2_4 = D_c4_2_4*zt69 - D_d4_4*zt73 + D_x4_2_4/2
+    D_x5_2_5 = D_c4_2_5*zt69 - D_d4_5*zt73 + D_x4_2_5/2
+    D_x5_2_6 = D_c4_2_6*zt69 - D_d4_6*zt73 + D_x4_2_6/2
+    D_x5_2_7 = D_c4_2_7*zt69 - D_d4_7*zt73 + D_x4_2_7/2
+    D_x5_2_8 = D_c4_2_8*zt69 - D_d4_8*zt73 + D_x4_2_8/2
+    D_x5_3_0 = D_c4_3_0*zt69 - D_d4_0*zt74 + D_x4_3_0/2
+    D_x5_3_1 = D_c4_3_1*zt69 - D_d4_1*zt74 + D_x4_3_1/2
+    D_x5_3_2 = D_c4_3_2*zt69 - D_d4_2*zt74 + D_x4_3_2/2
+    D_x5_3_3 = D_c4_3_3*zt69 - D_d4_3*zt74 + D_x4_3_3/2
+    D_x5_3_4 = D_c4_3_4*zt69 - D_d4_4*zt74 + D_x4_3_4/2
+    D_x5_3_5 = D_c4_3_5*zt69 - D_d4_5*zt74 + D_x4_3_5/2
+    D_x5_3_6 = D_c4_3_6*zt69 - D_d4_6*zt74 + D_x4_3_6/2
+    D_x5_3_7 = D_c4_3_7*zt69 - D_d4_7*zt74 + D_x4_3_7/2
+    D_x5_3_8 = D_c4_3_8*zt69 - D_d4_8*zt74 + D_x4_3_8/2
+    D_x5_4_0 = D_c4_4_0*zt69 - D_d4_0*zt75 + D_x4_4_0/2
+    D_x5_4_1 = D_c4_4_1*zt69 - D_d4_1*zt75 + D_x4_4_1/2
+    D_x5_4_2 = D_c4_4_2*zt69 - D_d4_2*zt75 + D_x4_4_2/2
+    D_x5_4_3 = D_c4_4_3*zt69 - D_d4_3*zt75 + D_x4_4_3/2
+    D_x5_4_4 = D_c4_4_4*zt69 - D_d4_4*zt75 + D_x4_4_4/2
+    D_x5_4_5 = D_c4_4_5*zt69 - D_d4_5*zt75 + D_x4_4_5/2
+    D_x5_4_6 = D_c4_4_6*zt69 - D_d4_6*zt75 + D_x4_4_6/2
+    D_x5_4_7 = D_c4_4_7*zt69 - D_d4_7*zt75 + D_x4_4_7/2
+    D_x5_4_8 = D_c4_4_8*zt69 - D_d4_8*zt75 + D_x4_4_8/2
+    D_x5_5_0 = D_c4_5_0*zt69 - D_d4_0*zt76 + D_x4_5_0/2
+    D_x5_5_1 = D_c4_5_1*zt69 - D_d4_1*zt76 + D_x4_5_1/2
+    D_x5_5_2 = D_c4_5_2*zt69 - D_d4_2*zt76 + D_x4_5_2/2
+    D_x5_5_3 = D_c4_5_3*zt69 - D_d4_3*zt76 + D_x4_5_3/2
+    D_x5_5_4 = D_c4_5_4*zt69 - D_d4_4*zt76 + D_x4_5_4/2
+    D_x5_5_5 = D_c4_5_5*zt69 - D_d4_5*zt76 + D_x4_5_5/2
+    D_x5_5_6 = D_c4_5_6*zt69 - D_d4_6*zt76 + D_x4_5_6/2
+    D_x5_5_7 = D_c4_5_7*zt69 - D_d4_7*zt76 + D_x4_5_7/2
+    D_x5_5_8 = D_c4_5_8*zt69 - D_d4_8*zt76 + D_x4_5_8/2
+    D_x5_6_0 = D_c4_6_0*zt69 - D_d4_0*zt77 + D_x4_6_0/2
+    D_x5_6_1 = D_c4_6_1*zt69 - D_d4_1*zt77 + D_x4_6_1/2
+    D_x5_6_2 = D_c4_6_2*zt69 - D_d4_2*zt77 + D_x4_6_2/2
+    D_x5_6_3 = D_c4_6_3*zt69 - D_d4_3*zt77 + D_x4_6_3/2
+    D_x5_6_4 = D_c4_6_4*zt69 - D_d4_4*zt77 + D_x4_6_4/2
+    D_x5_6_5 = D_c4_6_5*zt69 - D_d4_5*zt77 + D_x4_6_5/2
+    D_x5_6_6 = D_c4_6_6*zt69 - D_d4_6*zt77 + D_x4_6_6/2
+    D_x5_6_7 = D_c4_6_7*zt69 - D_d4_7*zt77 + D_x4_6_7/2
+    D_x5_6_8 = D_c4_6_8*zt69 - D_d4_8*zt77 + D_x4_6_8/2
+    D_x5_7_0 = D_c4_7_0*zt69 - D_d4_0*zt78 + D_x4_7_0/2
+    D_x5_7_1 = D_c4_7_1*zt69 - D_d4_1*zt78 + D_x4_7_1/2
+    D_x5_7_2 = D_c4_7_2*zt69 - D_d4_2*zt78 + D_x4_7_2/2
+    D_x5_7_3 = D_c4_7_3*zt69 - D_d4_3*zt78 + D_x4_7_3/2
+    D_x5_7_4 = D_c4_7_4*zt69 - D_d4_4*zt78 + D_x4_7_4/2
+    D_x5_7_5 = D_c4_7_5*zt69 - D_d4_5*zt78 + D_x4_7_5/2
+    D_x5_7_6 = D_c4_7_6*zt69 - D_d4_6*zt78 + D_x4_7_6/2
+    D_x5_7_7 = D_c4_7_7*zt69 - D_d4_7*zt78 + D_x4_7_7/2
+    D_x5_7_8 = D_c4_7_8*zt69 - D_d4_8*zt78 + D_x4_7_8/2
+    D_x5_8_0 = D_c4_8_0*zt69 - D_d4_0*zt79 + D_x4_8_0/2
+    D_x5_8_1 = D_c4_8_1*zt69 - D_d4_1*zt79 + D_x4_8_1/2
+    D_x5_8_2 = D_c4_8_2*zt69 - D_d4_2*zt79 + D_x4_8_2/2
+    D_x5_8_3 = D_c4_8_3*zt69 - D_d4_3*zt79 + D_x4_8_3/2
+    D_x5_8_4 = D_c4_8_4*zt69 - D_d4_4*zt79 + D_x4_8_4/2
+    D_x5_8_5 = D_c4_8_5*zt69 - D_d4_5*zt79 + D_x4_8_5/2
+    D_x5_8_6 = D_c4_8_6*zt69 - D_d4_6*zt79 + D_x4_8_6/2
+    D_x5_8_7 = D_c4_8_7*zt69 - D_d4_7*zt79 + D_x4_8_7/2
+    D_x5_8_8 = D_c4_8_8*zt69 - D_d4_8*zt79 + D_x4_8_8/2
+    c5_0 = x5_4*x5_8 - x5_5*x5_7
+    c5_1 = -x5_3*x5_8 + x5_5*x5_6
+    c5_2 = x5_3*x5_7 - x5_4*x5_6
+    c5_3 = -x5_1*x5_8 + x5_2*x5_7
+    c5_4 = x5_0*x5_8 - x5_2*x5_6
+    c5_5 = -x5_0*x5_7 + x5_1*x5_6
+    c5_6 = x5_1*x5_5 - x5_2*x5_4
+    c5_7 = -x5_0*x5_5 + x5_2*x5_3
+    c5_8 = x5_0*x5_4 - x5_1*x5_3
+    D_c5_0_0 = D_x5_4_0*x5_8 - D_x5_5_0*x5_7 - D_x5_7_0*x5_5 + D_x5_8_0*x5_4
+    D_c5_0_1 = D_x5_4_1*x5_8 - D_x5_5_1*x5_7 - D_x5_7_1*x5_5 + D_x5_8_1*x5_4
+    D_c5_0_2 = D_x5_4_2*x5_8 - D_x5_5_2*x5_7 - D_x5_7_2*x5_5 + D_x5_8_2*x5_4
+    D_c5_0_3 = D_x5_4_3*x5_8 - D_x5_5_3*x5_7 - D_x5_7_3*x5_5 + D_x5_8_3*x5_4
+    D_c5_0_4 = D_x5_4_4*x5_8 - D_x5_5_4*x5_7 - D_x5_7_4*x5_5 + D_x5_8_4*x5_4
+    D_c5_0_5 = D_x5_4_5*x5_8 - D_x5_5_5*x5_7 - D_x5_7_5*x5_5 + D_x5_8_5*x5_4
+    D_c5_0_6 = D_x5_4_6*x5_8 - D_x5_5_6*x5_7 - D_x5_7_6*x5_5 + D_x5_8_6*x5_4
+    D_c5_0_7 = D_x5_4_7*x5_8 - D_x5_5_7*x5_7 - D_x5_7_7*x5_5 + D_x5_8_7*x5_4
+    D_c5_0_8 = D_x5_4_8*x5_8 - D_x5_5_8*x5_7 - D_x5_7_8*x5_5 + D_x5_8_8*x5_4
+    D_c5_1_0 = -D_x5_3_0*x5_8 + D_x5_5_0*x5_6 + D_x5_6_0*x5_5 - D_x5_8_0*x5_3
+    D_c5_1_1 = -D_x5_3_1*x5_8 + D_x5_5_1*x5_6 + D_x5_6_1*x5_5 - D_x5_8_1*x5_3
+    D_c5_1_2 = -D_x5_3_2*x5_8 + D_x5_5_2*x5_6 + D_x5_6_2*x5_5 - D_x5_8_2*x5_3
+    D_c5_1_3 = -D_x5_3_3*x5_8 + D_x5_5_3*x5_6 + D_x5_6_3*x5_5 - D_x5_8_3*x5_3
+    D_c5_1_4 = -D_x5_3_4*x5_8 + D_x5_5_4*x5_6 + D_x5_6_4*x5_5 - D_x5_8_4*x5_3
+    D_c5_1_5 = -D_x5_3_5*x5_8 + D_x5_5_5*x5_6 + D_x5_6_5*x5_5 - D_x5_8_5*x5_3
+    D_c5_1_6 = -D_x5_3_6*x5_8 + D_x5_5_6*x5_6 + D_x5_6_6*x5_5 - D_x5_8_6*x5_3
+    D_c5_1_7 = -D_x5_3_7*x5_8 + D_x5_5_7*x5_6 + D_x5_6_7*x5_5 - D_x5_8_7*x5_3
+    D_c5_1_8 = -D_x5_3_8*x5_8 + D_x5_5_8*x5_6 + D_x5_6_8*x5_5 - D_x5_8_8*x5_3
+    D_c5_2_0 = D_x5_3_0*x5_7 - D_x5_4_0*x5_6 - D_x5_6_0*x5_4 + D_x5_7_0*x5_3
+    D_c5_2_1 = D_x5_3_1*x5_7 - D_x5_4_1*x5_6 - D_x5_6_1*x5_4 + D_x5_7_1*x5_3
+    D_c5_2_2 = D_x5_3_2*x5_7 - D_x5_4_2*x5_6 - D_x5_6_2*x5_4 + D_x5_7_2*x5_3
+    D_c5_2_3 = D_x5_3_3*x5_7 - D_x5_4_3*x5_6 - D_x5_6_3*x5_4 + D_x5_7_3*x5_3
+    D_c5_2_4 = D_x5_3_4*x5_7 - D_x5_4_4*x5_6 - D_x5_6_4*x5_4 + D_x5_7_4*x5_3
+    D_c5_2_5 = D_x5_3_5*x5_7 - D_x5_4_5*x5_6 - D_x5_6_5*x5_4 + D_x5_7_5*x5_3
+    D_c5_2_6 = D_x5_3_6*x5_7 - D_x5_4_6*x5_6 - D_x5_6_6*x5_4 + D_x5_7_6*x5_3
+    D_c5_2_7 = D_x5_3_7*x5_7 - D_x5_4_7*x5_6 - D_x5_6_7*x5_4 + D_x5_7_7*x5_3
+    D_c5_2_8 = D_x5_3_8*x5_7 - D_x5_4_8*x5_6 - D_x5_6_8*x5_4 + D_x5_7_8*x5_3
+    D_c5_3_0 = -D_x5_1_0*x5_8 + D_x5_2_0*x5_7 + D_x5_7_0*x5_2 - D_x5_8_0*x5_1
+    D_c5_3_1 = -D_x5_1_1*x5_8 + D_x5_2_1*x5_7 + D_x5_7_1*x5_2 - D_x5_8_1*x5_1
+    D_c5_3_2 = -D_x5_1_2*x5_8 + D_x5_2_2*x5_7 + D_x5_7_2*x5_2 - D_x5_8_2*x5_1
+    D_c5_3_3 = -D_x5_1_3*x5_8 + D_x5_2_3*x5_7 + D_x5_7_3*x5_2 - D_x5_8_3*x5_1
+    D_c5_3_4 = -D_x5_1_4*x5_8 + D_x5_2_4*x5_7 + D_x5_7_4*x5_2 - D_x5_8_4*x5_1
+    D_c5_3_5 = -D_x5_1_5*x5_8 + D_x5_2_5*x5_7 + D_x5_7_5*x5_2 - D_x5_8_5*x5_1
+    D_c5_3_6 = -D_x5_1_6*x5_8 + D_x5_2_6*x5_7 + D_x5_7_6*x5_2 - D_x5_8_6*x5_1
+    D_c5_3_7 = -D_x5_1_7*x5_8 + D_x5_2_7*x5_7 + D_x5_7_7*x5_2 - D_x5_8_7*x5_1
+    D_c5_3_8 = -D_x5_1_8*x5_8 + D_x5_2_8*x5_7 + D_x5_7_8*x5_2 - D_x5_8_8*x5_1
+    D_c5_4_0 = D_x5_0_0*x5_8 - D_x5_2_0*x5_6 - D_x5_6_0*x5_2 + D_x5_8_0*x5_0
+    D_c5_4_1 = D_x5_0_1*x5_8 - D_x5_2_1*x5_6 - D_x5_6_1*x5_2 + D_x5_8_1*x5_0
+    D_c5_4_2 = D_x5_0_2*x5_8 - D_x5_2_2*x5_6 - D_x5_6_2*x5_2 + D_x5_8_2*x5_0
+    D_c5_4_3 = D_x5_0_3*x5_8 - D_x5_2_3*x5_6 - D_x5_6_3*x5_2 + D_x5_8_3*x5_0
+    D_c5_4_4 = D_x5_0_4*x5_8 - D_x5_2_4*x5_6 - D_x5_6_4*x5_2 + D_x5_8_4*x5_0
+    D_c5_4_5 = D_x5_0_5*x5_8 - D_x5_2_5*x5_6 - D_x5_6_5*x5_2 + D_x5_8_5*x5_0
+    D_c5_4_6 = D_x5_0_6*x5_8 - D_x5_2_6*x5_6 - D_x5_6_6*x5_2 + D_x5_8_6*x5_0
+    D_c5_4_7 = D_x5_0_7*x5_8 - D_x5_2_7*x5_6 - D_x5_6_7*x5_2 + D_x5_8_7*x5_0
+    D_c5_4_8 = D_x5_0_8*x5_8 - D_x5_2_8*x5_6 - D_x5_6_8*x5_2 + D_x5_8_8*x5_0
+    D_c5_5_0 = -D_x5_0_0*x5_7 + D_x5_1_0*x5_6 + D_x5_6_0*x5_1 - D_x5_7_0*x5_0
+    D_c5_5_1 = -D_x5_0_1*x5_7 + D_x5_1_1*x5_6 + D_x5_6_1*x5_1 - D_x5_7_1*x5_0
+    D_c5_5_2 = -D_x5_0_2*x5_7 + D_x5_1_2*x5_6 + D_x5_6_2*x5_1 - D_x5_7_2*x5_0
+    D_c5_5_3 = -D_x5_0_3*x5_7 + D_x5_1_3*x5_6 + D_x5_6_3*x5_1 - D_x5_7_3*x5_0
+    D_c5_5_4 = -D_x5_0_4*x5_7 + D_x5_1_4*x5_6 + D_x5_6_4*x5_1 - D_x5_7_4*x5_0
+    D_c5_5_5 = -D_x5_0_5*x5_7 + D_x5_1_5*x5_6 + D_x5_6_5*x5_1 - D_x5_7_5*x5_0
+    D_c5_5_6 = -D_x5_0_6*x5_7 + D_x5_1_6*x5_6 + D_x5_6_6*x5_1 - D_x5_7_6*x5_0
+    D_c5_5_7 = -D_x5_0_7*x5_7 + D_x5_1_7*x5_6 + D_x5_6_7*x5_1 - D_x5_7_7*x5_0
+    D_c5_5_8 = -D_x5_0_8*x5_7 + D_x5_1_8*x5_6 + D_x5_6_8*x5_1 - D_x5_7_8*x5_0
+    D_c5_6_0 = D_x5_1_0*x5_5 - D_x5_2_0*x5_4 - D_x5_4_0*x5_2 + D_x5_5_0*x5_1
+    D_c5_6_1 = D_x5_1_1*x5_5 - D_x5_2_1*x5_4 - D_x5_4_1*x5_2 + D_x5_5_1*x5_1
+    D_c5_6_2 = D_x5_1_2*x5_5 - D_x5_2_2*x5_4 - D_x5_4_2*x5_2 + D_x5_5_2*x5_1
+    D_c5_6_3 = D_x5_1_3*x5_5 - D_x5_2_3*x5_4 - D_x5_4_3*x5_2 + D_x5_5_3*x5_1
+    D_c5_6_4 = D_x5_1_4*x5_5 - D_x5_2_4*x5_4 - D_x5_4_4*x5_2 + D_x5_5_4*x5_1
+    D_c5_6_5 = D_x5_1_5*x5_5 - D_x5_2_5*x5_4 - D_x5_4_5*x5_2 + D_x5_5_5*x5_1
+    D_c5_6_6 = D_x5_1_6*x5_5 - D_x5_2_6*x5_4 - D_x5_4_6*x5_2 + D_x5_5_6*x5_1
+    D_c5_6_7 = D_x5_1_7*x5_5 - D_x5_2_7*x5_4 - D_x5_4_7*x5_2 + D_x5_5_7*x5_1
+    D_c5_6_8 = D_x5_1_8*x5_5 - D_x5_2_8*x5_4 - D_x5_4_8*x5_2 + D_x5_5_8*x5_1
+    D_c5_7_0 = -D_x5_0_0*x5_5 + D_x5_2_0*x5_3 + D_x5_3_0*x5_2 - D_x5_5_0*x5_0
+    D_c5_7_1 = -D_x5_0_1*x5_5 + D_x5_2_1*x5_3 + D_x5_3_1*x5_2 - D_x5_5_1*x5_0
+    D_c5_7_2 = -D_x5_0_2*x5_5 + D_x5_2_2*x5_3 + D_x5_3_2*x5_2 - D_x5_5_2*x5_0
+    D_c5_7_3 = -D_x5_0_3*x5_5 + D_x5_2_3*x5_3 + D_x5_3_3*x5_2 - D_x5_5_3*x5_0
+    D_c5_7_4 = -D_x5_0_4*x5_5 + D_x5_2_4*x5_3 + D_x5_3_4*x5_2 - D_x5_5_4*x5_0
+    D_c5_7_5 = -D_x5_0_5*x5_5 + D_x5_2_5*x5_3 + D_x5_3_5*x5_2 - D_x5_5_5*x5_0
+    D_c5_7_6 = -D_x5_0_6*x5_5 + D_x5_2_6*x5_3 + D_x5_3_6*x5_2 - D_x5_5_6*x5_0
+    D_c5_7_7 = -D_x5_0_7*x5_5 + D_x5_2_7*x5_3 + D_x5_3_7*x5_2 - D_x5_5_7*x5_0
+    D_c5_7_8 = -D_x5_0_8*x5_5 + D_x5_2_8*x5_3 + D_x5_3_8*x5_2 - D_x5_5_8*x5_0
+    D_c5_8_0 = D_x5_0_0*x5_4 - D_x5_1_0*x5_3 - D_x5_3_0*x5_1 + D_x5_4_0*x5_0
+    D_c5_8_1 = D_x5_0_1*x5_4 - D_x5_1_1*x5_3 - D_x5_3_1*x5_1 + D_x5_4_1*x5_0
+    D_c5_8_2 = D_x5_0_2*x5_4 - D_x5_1_2*x5_3 - D_x5_3_2*x5_1 + D_x5_4_2*x5_0
+    D_c5_8_3 = D_x5_0_3*x5_4 - D_x5_1_3*x5_3 - D_x5_3_3*x5_1 + D_x5_4_3*x5_0
+    D_c5_8_4 = D_x5_0_4*x5_4 - D_x5_1_4*x5_3 - D_x5_3_4*x5_1 + D_x5_4_4*x5_0
+    D_c5_8_5 = D_x5_0_5*x5_4 - D_x5_1_5*x5_3 - D_x5_3_5*x5_1 + D_x5_4_5*x5_0
+    D_c5_8_6 = D_x5_0_6*x5_4 - D_x5_1_6*x5_3 - D_x5_3_6*x5_1 + D_x5_4_6*x5_0
+    D_c5_8_7 = D_x5_0_7*x5_4 - D_x5_1_7*x5_3 - D_x5_3_7*x5_1 + D_x5_4_7*x5_0
+    D_c5_8_8 = D_x5_0_8*x5_4 - D_x5_1_8*x5_3 - D_x5_3_8*x5_1 + D_x5_4_8*x5_0
+    d5 = c5_0*x5_0 + c5_1*x5_1 + c5_2*x5_2
+    zt80 = 1/(2*d5)
+    zt81 = 1/(2*d5**2)
+    zt82 = c5_0*zt81
+    zt83 = c5_1*zt81
+    zt84 = c5_2*zt81
+    zt85 = c5_3*zt81
+    zt86 = c5_4*zt81
+    zt87 = c5_5*zt81
+    zt88 = c5_6*zt81
+    zt89 = c5_7*zt81
+    zt90 = c5_8*zt81
+    D_d5_0 = D_c5_0_0*x5_0 + D_c5_1_0*x5_1 + D_c5_2_0*x5_2 + D_x5_0_0*c5_0 + D_x5_1_0*c5_1 + D_x5_2_0*c5_2
+    D_d5_1 = D_c5_0_1*x5_0 + D_c5_1_1*x5_1 + D_c5_2_1*x5_2 + D_x5_0_1*c5_0 + D_x5_1_1*c5_1 + D_x5_2_1*c5_2
+    D_d5_2 = D_c5_0_2*x5_0 + D_c5_1_2*x5_1 + D_c5_2_2*x5_2 + D_x5_0_2*c5_0 + D_x5_1_2*c5_1 + D_x5_2_2*c5_2
+    D_d5_3 = D_c5_0_3*x5_0 + D_c5_1_3*x5_1 + D_c5_2_3*x5_2 + D_x5_0_3*c5_0 + D_x5_1_3*c5_1 + D_x5_2_3*c5_2
+    D_d5_4 = D_c5_0_4*x5_0 + D_c5_1_4*x5_1 + D_c5_2_4*x5_2 + D_x5_0_4*c5_0 + D_x5_1_4*c5_1 + D_x5_2_4*c5_2
+    D_d5_5 = D_c5_0_5*x5_0 + D_c5_1_5*x5_1 + D_c5_2_5*x5_2 + D_x5_0_5*c5_0 + D_x5_1_5*c5_1 + D_x5_2_5*c5_2
+    D_d5_6 = D_c5_0_6*x5_0 + D_c5_1_6*x5_1 + D_c5_2_6*x5_2 + D_x5_0_6*c5_0 + D_x5_1_6*c5_1 + D_x5_2_6*c5_2
+    D_d5_7 = D_c5_0_7*x5_0 + D_c5_1_7*x5_1 + D_c5_2_7*x5_2 + D_x5_0_7*c5_0 + D_x5_1_7*c5_1 + D_x5_2_7*c5_2
+    D_d5_8 = D_c5_0_8*x5_0 + D_c5_1_8*x5_1 + D_c5_2_8*x5_2 + D_x5_0_8*c5_0 + D_x5_1_8*c5_1 + D_x5_2_8*c5_2
+    x6_0 = c5_0*zt80 + x5_0/2
+    x6_1 = c5_1*zt80 + x5_1/2
+    x6_2 = c5_2*zt80 + x5_2/2
+    x6_3 = c5_3*zt80 + x5_3/2
+    x6_4 = c5_4*zt80 + x5_4/2
+    x6_5 = c5_5*zt80 + x5_5/2
+    x6_6 = c5_6*zt80 + x5_6/2
+    x6_7 = c5_7*zt80 + x5_7/2
+    x6_8 = c5_8*zt80 + x5_8/2
+    D_x6_0_0 = D_c5_0_0*zt80 - D_d5_0*zt82 + D_x5_0_0/2
+    D_x6_0_1 = D_c5_0_1*zt80 - D_d5_1*zt82 + D_x5_0_1/2
+    D_x6_0_2 = D_c5_0_2*zt80 - D_d5_2*zt82 + D_x5_0_2/2
+    D_x6_0_3 = D_c5_0_3*zt80 - D_d5_3*zt82 + D_x5_0_3/2
+    D_x6_0_4 = D_c5_0_4*zt80 - D_d5_4*zt82 + D_x5_0_4/2
+    D_x6_0_5 = D_c5_0_5*zt80 - D_d5_5*zt82 + D_x5_0_5/2
+    D_x6_0_6 = D_c5_0_6*zt80 - D_d5_6*zt82 + D_x5_0_6/2
+    D_x6_0_7 = D_c5_0_7*zt80 - D_d5_7*zt82 + D_x5_0_7/2
+    D_x6_0_8 = D_c5_0_8*zt80 - D_d5_8*zt82 + D_x5_0_8/2
+    D_x6_1_0 = D_c5_1_0*zt80 - D_d5_0*zt83 + D_x5_1_0/2
+    D_x6_1_1 = D_c5_1_1*zt80 - D_d5_1*zt83 + D_x5_1_1/2
+    D_x6_1_2 = D_c5_1_2*zt80 - D_d5_2*zt83 + D_x5_1_2/2
+    D_x6_1_3 = D_c5_1_3*zt80 - D_d5_3*zt83 + D_x5_1_3/2
+    D_x6_1_4 = D_c5_1_4*zt80 - D_d5_4*zt83 + D_x5_1_4/2
+    D_x6_1_5 = D_c5_1_5*zt80 - D_d5_5*zt83 + D_x5_1_5/2
+    D_x6_1_6 = D_c5_1_6*zt80 - D_d5_6*zt83 + D_x5_1_6/2
+    D_x6_1_7 = D_c5_1_7*zt80 - D_d5_7*zt83 + D_x5_1_7/2
+    D_x6_1_8 = D_c5_1_8*zt80 - D_d5_8*zt83 + D_x5_1_8/2
+    D_x6_2_0 = D_c5_2_0*zt80 - D_d5_0*zt84 + D_x5_2_0/2
+    D_x6_2_1 = D_c5_2_1*zt80 - D_d5_1*zt84 + D_x5_2_1/2
+    D_x6_2_2 = D_c5_2_2*zt80 - D_d5_2*zt84 + D_x5_2_2/2
+    D_x6_2_3 = D_c5_2_3*zt80 - D_d5_3*zt84 + D_x5_2_3/2
+    D_x6_2_4 = D_c5_2_4*zt80 - D_d5_4*zt84 + D_x5_2_4/2
+    D_x6_2_5 = D_c5_2_5*zt80 - D_d5_5*zt84 + D_x5_2_5/2
+    D_x6_2_6 = D_c5_2_6*zt80 - D_d5_6*zt84 + D_x5_2_6/2
+    D_x6_2_7 = D_c5_2_7*zt80 - D_d5_7*zt84 + D_x5_2_7/2
+    D_x6_2_8 = D_c5_2_8*zt80 - D_d5_8*zt84 + D_x5_2_8/2
+    D_x6_3_0 = D_c5_3_0*zt80 - D_d5_0*zt85 + D_x5_3_0/2
+    D_x6_3_1 = D_c5_3_1*zt80 - D_d5_1*zt85 + D_x5_3_1/2
+    D_x6_3_2 = D_c5_3_2*zt80 - D_d5_2*zt85 + D_x5_3_2/2
+    D_x6_3_3 = D_c5_3_3*zt80 - D_d5_3*zt85 + D_x5_3_3/2
+    D_x6_3_4 = D_c5_3_4*zt80 - D_d5_4*zt85 + D_x5_3_4/2
+    D_x6_3_5 = D_c5_3_5*zt80 - D_d5_5*zt85 + D_x5_3_5/2
+    D_x6_3_6 = D_c5_3_6*zt80 - D_d5_6*zt85 + D_x5_3_6/2
+    D_x6_3_7 = D_c5_3_7*zt80 - D_d5_7*zt85 + D_x5_3_7/2
+    D_x6_3_8 = D_c5_3_8*zt80 - D_d5_8*zt85 + D_x5_3_8/2
+    D_x6_4_0 = D_c5_4_0*zt80 - D_d5_0*zt86 + D_x5_4_0/2
+    D_x6_4_1 = D_c5_4_1*zt80 - D_d5_1*zt86 + D_x5_4_1/2
+    D_x6_4_2 = D_c5_4_2*zt80 - D_d5_2*zt86 + D_x5_4_2/2
+    D_x6_4_3 = D_c5_4_3*zt80 - D_d5_3*zt86 + D_x5_4_3/2
+    D_x6_4_4 = D_c5_4_4*zt80 - D_d5_4*zt86 + D_x5_4_4/2
+    D_x6_4_5 = D_c5_4_5*zt80 - D_d5_5*zt86 + D_x5_4_5/2
+    D_x6_4_6 = D_c5_4_6*zt80 - D_d5_6*zt86 + D_x5_4_6/2
+    D_x6_4_7 = D_c5_4_7*zt80 - D_d5_7*zt86 + D_x5_4_7/2
+    D_x6_4_8 = D_c5_4_8*zt80 - D_d5_8*zt86 + D_x5_4_8/2
+    D_x6_5_0 = D_c5_5_0*zt80 - D_d5_0*zt87 + D_x5_5_0/2
+    D_x6_5_1 = D_c5_5_1*zt80 - D_d5_1*zt87 + D_x5_5_1/2
+    D_x6_5_2 = D_c5_5_2*zt80 - D_d5_2*zt87 + D_x5_5_2/2
+    D_x6_5_3 = D_c5_5_3*zt80 - D_d5_3*zt87 + D_x5_5_3/2
+    D_x6_5_4 = D_c5_5_4*zt80 - D_d5_4*zt87 + D_x5_5_4/2
+    D_x6_5_5 = D_c5_5_5*zt80 - D_d5_5*zt87 + D_x5_5_5/2
+    D_x6_5_6 = D_c5_5_6*zt80 - D_d5_6*zt87 + D_x5_5_6/2
+    D_x6_5_7 = D_c5_5_7*zt80 - D_d5_7*zt87 + D_x5_5_7/2
+    D_x6_5_8 = D_c5_5_8*zt80 - D_d5_8*zt87 + D_x5_5_8/2
+    D_x6_6_0 = D_c5_6_0*zt80 - D_d5_0*zt88 + D_x5_6_0/2
+    D_x6_6_1 = D_c5_6_1*zt80 - D_d5_1*zt88 + D_x5_6_1/2
+    D_x6_6_2 = D_c5_6_2*zt80 - D_d5_2*zt88 + D_x5_6_2/2
+    D_x6_6_3 = D_c5_6_3*zt80 - D_d5_3*zt88 + D_x5_6_3/2
+    D_x6_6_4 = D_c5_6_4*zt80 - D_d5_4*zt88 + D_x5_6_4/2
+    D_x6_6_5 = D_c5_6_5*zt80 - D_d5_5*zt88 + D_x5_6_5/2
+    D_x6_6_6 = D_c5_6_6*zt80 - D_d5_6*zt88 + D_x5_6_6/2
+    D_x6_6_7 = D_c5_6_7*zt80 - D_d5_7*zt88 + D_x5_6_7/2
+    D_x6_6_8 = D_c5_6_8*zt80 - D_d5_8*zt88 + D_x5_6_8/2
+    D_x6_7_0 = D_c5_7_0*zt80 - D_d5_0*zt89 + D_x5_7_0/2
+    D_x6_7_1 = D_c5_7_1*zt80 - D_d5_1*zt89 + D_x5_7_1/2
+    D_x6_7_2 = D_c5_7_2*zt80 - D_d5_2*zt89 + D_x5_7_2/2
+    D_x6_7_3 = D_c5_7_3*zt80 - D_d5_3*zt89 + D_x5_7_3/2
+    D_x6_7_4 = D_c5_7_4*zt80 - D_d5_4*zt89 + D_x5_7_4/2
+    D_x6_7_5 = D_c5_7_5*zt80 - D_d5_5*zt89 + D_x5_7_5/2
+    D_x6_7_6 = D_c5_7_6*zt80 - D_d5_6*zt89 + D_x5_7_6/2
+    D_x6_7_7 = D_c5_7_7*zt80 - D_d5_7*zt89 + D_x5_7_7/2
+    D_x6_7_8 = D_c5_7_8*zt80 - D_d5_8*zt89 + D_x5_7_8/2
+    D_x6_8_0 = D_c5_8_0*zt80 - D_d5_0*zt90 + D_x5_8_0/2
+    D_x6_8_1 = D_c5_8_1*zt80 - D_d5_1*zt90 + D_x5_8_1/2
+    D_x6_8_2 = D_c5_8_2*zt80 - D_d5_2*zt90 + D_x5_8_2/2
+    D_x6_8_3 = D_c5_8_3*zt80 - D_d5_3*zt90 + D_x5_8_3/2
+    D_x6_8_4 = D_c5_8_4*zt80 - D_d5_4*zt90 + D_x5_8_4/2
+    D_x6_8_5 = D_c5_8_5*zt80 - D_d5_5*zt90 + D_x5_8_5/2
+    D_x6_8_6 = D_c5_8_6*zt80 - D_d5_6*zt90 + D_x5_8_6/2
+    D_x6_8_7 = D_c5_8_7*zt80 - D_d5_7*zt90 + D_x5_8_7/2
+    D_x6_8_8 = D_c5_8_8*zt80 - D_d5_8*zt90 + D_x5_8_8/2
+    c6_0 = x6_4*x6_8 - x6_5*x6_7
+    c6_1 = -x6_3*x6_8 + x6_5*x6_6
+    c6_2 = x6_3*x6_7 - x6_4*x6_6
+    c6_3 = -x6_1*x6_8 + x6_2*x6_7
+    c6_4 = x6_0*x6_8 - x6_2*x6_6
+    c6_5 = -x6_0*x6_7 + x6_1*x6_6
+    c6_6 = x6_1*x6_5 - x6_2*x6_4
+    c6_7 = -x6_0*x6_5 + x6_2*x6_3
+    c6_8 = x6_0*x6_4 - x6_1*x6_3
+    D_c6_0_0 = D_x6_4_0*x6_8 - D_x6_5_0*x6_7 - D_x6_7_0*x6_5 + D_x6_8_0*x6_4
+    D_c6_0_1 = D_x6_4_1*x6_8 - D_x6_5_1*x6_7 - D_x6_7_1*x6_5 + D_x6_8_1*x6_4
+    D_c6_0_2 = D_x6_4_2*x6_8 - D_x6_5_2*x6_7 - D_x6_7_2*x6_5 + D_x6_8_2*x6_4
+    D_c6_0_3 = D_x6_4_3*x6_8 - D_x6_5_3*x6_7 - D_x6_7_3*x6_5 + D_x6_8_3*x6_4
+    D_c6_0_4 = D_x6_4_4*x6_8 - D_x6_5_4*x6_7 - D_x6_7_4*x6_5 + D_x6_8_4*x6_4
+    D_c6_0_5 = D_x6_4_5*x6_8 - D_x6_5_5*x6_7 - D_x6_7_5*x6_5 + D_x6_8_5*x6_4
+    D_c6_0_6 = D_x6_4_6*x6_8 - D_x6_5_6*x6_7 - D_x6_7_6*x6_5 + D_x6_8_6*x6_4
+    D_c6_0_7 = D_x6_4_7*x6_8 - D_x6_5_7*x6_7 - D_x6_7_7*x6_5 + D_x6_8_7*x6_4
+    D_c6_0_8 = D_x6_4_8*x6_8 - D_x6_5_8*x6_7 - D_x6_7_8*x6_5 + D_x6_8_8*x6_4
+    D_c6_1_0 = -D_x6_3_0*x6_8 + D_x6_5_0*x6_6 + D_x6_6_0*x6_5 - D_x6_8_0*x6_3
+    D_c6_1_1 = -D_x6_3_1*x6_8 + D_x6_5_1*x6_6 + D_x6_6_1*x6_5 - D_x6_8_1*x6_3
+    D_c6_1_2 = -D_x6_3_2*x6_8 + D_x6_5_2*x6_6 + D_x6_6_2*x6_5 - D_x6_8_2*x6_3
+    D_c6_1_3 = -D_x6_3_3*x6_8 + D_x6_5_3*x6_6 + D_x6_6_3*x6_5 - D_x6_8_3*x6_3
+    D_c6_1_4 = -D_x6_3_4*x6_8 + D_x6_5_4*x6_6 + D_x6_6_4*x6_5 - D_x6_8_4*x6_3
+    D_c6_1_5 = -D_x6_3_5*x6_8 + D_x6_5_5*x6_6 + D_x6_6_5*x6_5 - D_x6_8_5*x6_3
+    D_c6_1_6 = -D_x6_3_6*x6_8 + D_x6_5_6*x6_6 + D_x6_6_6*x6_5 - D_x6_8_6*x6_3
+    D_c6_1_7 = -D_x6_3_7*x6_8 + D_x6_5_7*x6_6 + D_x6_6_7*x6_5 - D_x6_8_7*x6_3
+    D_c6_1_8 = -D_x6_3_8*x6_8 + D_x6_5_8*x6_6 + D_x6_6_8*x6_5 - D_x6_8_8*x6_3
+    D_c6_2_0 = D_x6_3_0*x6_7 - D_x6_4_0*x6_6 - D_x6_6_0*x6_4 + D_x6_7_0*x6_3
+    D_c6_2_1 = D_x6_3_1*x6_7 - D_x6_4_1*x6_6 - D_x6_6_1*x6_4 + D_x6_7_1*x6_3
+    D_c6_2_2 = D_x6_3_2*x6_7 - D_x6_4_2*x6_6 - D_x6_6_2*x6_4 + D_x6_7_2*x6_3
+    D_c6_2_3 = D_x6_3_3*x6_7 - D_x6_4_3*x6_6 - D_x6_6_3*x6_4 + D_x6_7_3*x6_3
+    D_c6_2_4 = D_x6_3_4*x6_7 - D_x6_4_4*x6_6 - D_x6_6_4*x6_4 + D_x6_7_4*x6_3
+    D_c6_2_5 = D_x6_3_5*x6_7 - D_x6_4_5*x6_6 - D_x6_6_5*x6_4 + D_x6_7_5*x6_3
+    D_c6_2_6 = D_x6_3_6*x6_7 - D_x6_4_6*x6_6 - D_x6_6_6*x6_4 + D_x6_7_6*x6_3
+    D_c6_2_7 = D_x6_3_7*x6_7 - D_x6_4_7*x6_6 - D_x6_6_7*x6_4 + D_x6_7_7*x6_3
+    D_c6_2_8 = D_x6_3_8*x6_7 - D_x6_4_8*x6_6 - D_x6_6_8*x6_4 + D_x6_7_8*x6_3
+    D_c6_3_0 = -D_x6_1_0*x6_8 + D_x6_2_0*x6_7 + D_x6_7_0*x6_2 - D_x6_8_0*x6_1
+    D_c6_3_1 = -D_x6_1_1*x6_8 + D_x6_2_1*x6_7 + D_x6_7_1*x6_2 - D_x6_8_1*x6_1
+    D_c6_3_2 = -D_x6_1_2*x6_8 + D_x6_2_2*x6_7 + D_x6_7_2*x6_2 - D_x6_8_2*x6_1
+    D_c6_3_3 = -D_x6_1_3*x6_8 + D_x6_2_3*x6_7 + D_x6_7_3*x6_2 - D_x6_8_3*x6_1
+    D_c6_3_4 = -D_x6_1_4*x6_8 + D_x6_2_4*x6_7 + D_x6_7_4*x6_2 - D_x6_8_4*x6_1
+    D_c6_3_5 = -D_x6_1_5*x6_8 + D_x6_2_5*x6_7 + D_x6_7_5*x6_2 - D_x6_8_5*x6_1
+    D_c6_3_6 = -D_x6_1_6*x6_8 + D_x6_2_6*x6_7 + D_x6_7_6*x6_2 - D_x6_8_6*x6_1
+    D_c6_3_7 = -D_x6_1_7*x6_8 + D_x6_2_7*x6_7 + D_x6_7_7*x6_2 - D_x6_8_7*x6_1
+    D_c6_3_8 = -D_x6_1_8*x6_8 + D_x6_2_8*x6_7 + D_x6_7_8*x6_2 - D_x6_8_8*x6_1
+    D_c6_4_0 = D_x6_0_0*x6_8 - D_x6_2_0*x6_6 - D_x6_6_0*x6_2 + D_x6_8_0*x6_0
+    D_c6_4_1 = D_x6_0_1*x6_8 - D_x6_2_1*x6_6 - D_x6_6_1*x6_2 + D_x6_8_1*x6_0
+    D_c6_4_2 = D_x6_0_2*x6_8 - D_x6_2_2*x6_6 - D_x6_6_2*x6_2 + D_x6_8_2*x6_0
+    D_c6_4_3 = D_x6_0_3*x6_8 - D_x6_2_3*x6_6 - D_x6_6_3*x6_2 + D_x6_8_3*x6_0
+    D_c6_4_4 = D_x6_0_4*x6_8 - D_x6_2_4*x6_6 - D_x6_6_4*x6_2 + D_x6_8_4*x6_0
+    D_c6_4_5 = D_x6_0_5*x6_8 - D_x6_2_5*x6_6 - D_x6_6_5*x6_2 + D_x6_8_5*x6_0
+    D_c6_4_6 = D_x6_0_6*x6_8 - D_x6_2_6*x6_6 - D_x6_6_6*x6_2 + D_x6_8_6*x6_0
+    D_c6_4_7 = D_x6_0_7*x6_8 - D_x6_2_7*x6_6 - D_x6_6_7*x6_2 + D_x6_8_7*x6_0
+    D_c6_4_8 = D_x6_0_8*x6_8 - D_x6_2_8*x6_6 - D_x6_6_8*x6_2 + D_x6_8_8*x6_0
+    D_c6_5_0 = -D_x6_0_0*x6_7 + D_x6_1_0*x6_6 + D_x6_6_0*x6_1 - D_x6_7_0*x6_0
+    D_c6_5_1 = -D_x6_0_1*x6_7 + D_x6_1_1*x6_6 + D_x6_6_1*x6_1 - D_x6_7_1*x6_0
+    D_c6_5_2 = -D_x6_0_2*x6_7 + D_x6_1_2*x6_6 + D_x6_6_2*x6_1 - D_x6_7_2*x6_0
+    D_c6_5_3 = -D_x6_0_3*x6_7 + D_x6_1_3*x6_6 + D_x6_6_3*x6_1 - D_x6_7_3*x6_0
+    D_c6_5_4 = -D_x6_0_4*x6_7 + D_x6_1_4*x6_6 + D_x6_6_4*x6_1 - D_x6_7_4*x6_0
+    D_c6_5_5 = -D_x6_0_5*x6_7 + D_x6_1_5*x6_6 + D_x6_6_5*x6_1 - D_x6_7_5*x6_0
+    D_c6_5_6 = -D_x6_0_6*x6_7 + D_x6_1_6*x6_6 + D_x6_6_6*x6_1 - D_x6_7_6*x6_0
+    D_c6_5_7 = -D_x6_0_7*x6_7 + D_x6_1_7*x6_6 + D_x6_6_7*x6_1 - D_x6_7_7*x6_0
+    D_c6_5_8 = -D_x6_0_8*x6_7 + D_x6_1_8*x6_6 + D_x6_6_8*x6_1 - D_x6_7_8*x6_0
+    D_c6_6_0 = D_x6_1_0*x6_5 - D_x6_2_0*x6_4 - D_x6_4_0*x6_2 + D_x6_5_0*x6_1
+    D_c6_6_1 = D_x6_1_1*x6_5 - D_x6_2_1*x6_4 - D_x6_4_1*x6_2 + D_x6_5_1*x6_1
+    D_c6_6_2 = D_x6_1_2*x6_5 - D_x6_2_2*x6_4 - D_x6_4_2*x6_2 + D_x6_5_2*x6_1
+    D_c6_6_3 = D_x6_1_3*x6_5 - D_x6_2_3*x6_4 - D_x6_4_3*x6_2 + D_x6_5_3*x6_1
+    D_c6_6_4 = D_x6_1_4*x6_5 - D_x6_2_4*x6_4 - D_x6_4_4*x6_2 + D_x6_5_4*x6_1
+    D_c6_6_5 = D_x6_1_5*x6_5 - D_x6_2_5*x6_4 - D_x6_4_5*x6_2 + D_x6_5_5*x6_1
+    D_c6_6_6 = D_x6_1_6*x6_5 - D_x6_2_6*x6_4 - D_x6_4_6*x6_2 + D_x6_5_6*x6_1
+    D_c6_6_7 = D_x6_1_7*x6_5 - D_x6_2_7*x6_4 - D_x6_4_7*x6_2 + D_x6_5_7*x6_1
+    D_c6_6_8 = D_x6_1_8*x6_5 - D_x6_2_8*x6_4 - D_x6_4_8*x6_2 + D_x6_5_8*x6_1
+    D_c6_7_0 = -D_x6_0_0*x6_5 + D_x6_2_0*x6_3 + D_x6_3_0*x6_2 - D_x6_5_0*x6_0
+    D_c6_7_1 = -D_x6_0_1*x6_5 + D_x6_2_1*x6_3 + D_x6_3_1*x6_2 - D_x6_5_1*x6_0
+    D_c6_7_2 = -D_x6_0_2*x6_5 + D_x6_2_2*x6_3 + D_x6_3_2*x6_2 - D_x6_5_2*x6_0
+    D_c6_7_3 = -D_x6_0_3*x6_5 + D_x6_2_3*x6_3 + D_x6_3_3*x6_2 - D_x6_5_3*x6_0
+    D_c6_7_4 = -D_x6_0_4*x6_5 + D_x6_2_4*x6_3 + D_x6_3_4*x6_2 - D_x6_5_4*x6_0
+    D_c6_7_5 = -D_x6_0_5*x6_5 + D_x6_2_5*x6_3 + D_x6_3_5*x6_2 - D_x6_5_5*x6_0
+    D_c6_7_6 = -D_x6_0_6*x6_5 + D_x6_2_6*x6_3 + D_x6_3_6*x6_2 - D_x6_5_6*x6_0
+    D_c6_7_7 = -D_x6_0_7*x6_5 + D_x6_2_7*x6_3 + D_x6_3_7*x6_2 - D_x6_5_7*x6_0
+    D_c6_7_8 = -D_x6_0_8*x6_5 + D_x6_2_8*x6_3 + D_x6_3_8*x6_2 - D_x6_5_8*x6_0
+    D_c6_8_0 = D_x6_0_0*x6_4 - D_x6_1_0*x6_3 - D_x6_3_0*x6_1 + D_x6_4_0*x6_0
+    D_c6_8_1 = D_x6_0_1*x6_4 - D_x6_1_1*x6_3 - D_x6_3_1*x6_1 + D_x6_4_1*x6_0
+    D_c6_8_2 = D_x6_0_2*x6_4 - D_x6_1_2*x6_3 - D_x6_3_2*x6_1 + D_x6_4_2*x6_0
+    D_c6_8_3 = D_x6_0_3*x6_4 - D_x6_1_3*x6_3 - D_x6_3_3*x6_1 + D_x6_4_3*x6_0
+    D_c6_8_4 = D_x6_0_4*x6_4 - D_x6_1_4*x6_3 - D_x6_3_4*x6_1 + D_x6_4_4*x6_0
+    D_c6_8_5 = D_x6_0_5*x6_4 - D_x6_1_5*x6_3 - D_x6_3_5*x6_1 + D_x6_4_5*x6_0
+    D_c6_8_6 = D_x6_0_6*x6_4 - D_x6_1_6*x6_3 - D_x6_3_6*x6_1 + D_x6_4_6*x6_0
+    D_c6_8_7 = D_x6_0_7*x6_4 - D_x6_1_7*x6_3 - D_x6_3_7*x6_1 + D_x6_4_7*x6_0
+    D_c6_8_8 = D_x6_0_8*x6_4 - D_x6_1_8*x6_3 - D_x6_3_8*x6_1 + D_x6_4_8*x6_0
+    d6 = c6_0*x6_0 + c6_1*x6_1 + c6_2*x6_2
+    zt91 = 1/(2*d6)
+    zt92 = 1/(2*d6**2)
+    zt93 = c6_0*zt92
+    zt94 = c6_1*zt92
+    zt95 = c6_2*zt92
+    zt96 = c6_3*zt92
+    zt97 = c6_4*zt92
+    zt98 = c6_5*zt92
+    zt99 = c6_6*zt92
+    zt100 = c6_7*zt92
+    zt101 = c6_8*zt92
+    D_d6_0 = D_c6_0_0*x6_0 + D_c6_1_0*x6_1 + D_c6_2_0*x6_2 + D_x6_0_0*c6_0 + D_x6_1_0*c6_1 + D_x6_2_0*c6_2
+    D_d6_1 = D_c6_0_1*x6_0 + D_c6_1_1*x6_1 + D_c6_2_1*x6_2 + D_x6_0_1*c6_0 + D_x6_1_1*c6_1 + D_x6_2_1*c6_2
+    D_d6_2 = D_c6_0_2*x6_0 + D_c6_1_2*x6_1 + D_c6_2_2*x6_2 + D_x6_0_2*c6_0 + D_x6_1_2*c6_1 + D_x6_2_2*c6_2
+    D_d6_3 = D_c6_0_3*x6_0 + D_c6_1_3*x6_1 + D_c6_2_3*x6_2 + D_x6_0_3*c6_0 + D_x6_1_3*c6_1 + D_x6_2_3*c6_2
+    D_d6_4 = D_c6_0_4*x6_0 + D_c6_1_4*x6_1 + D_c6_2_4*x6_2 + D_x6_0_4*c6_0 + D_x6_1_4*c6_1 + D_x6_2_4*c6_2
+    D_d6_5 = D_c6_0_5*x6_0 + D_c6_1_5*x6_1 + D_c6_2_5*x6_2 + D_x6_0_5*c6_0 + D_x6_1_5*c6_1 + D_x6_2_5*c6_2
+    D_d6_6 = D_c6_0_6*x6_0 + D_c6_1_6*x6_1 + D_c6_2_6*x6_2 + D_x6_0_6*c6_0 + D_x6_1_6*c6_1 + D_x6_2_6*c6_2
+    D_d6_7 = D_c6_0_7*x6_0 + D_c6_1_7*x6_1 + D_c6_2_7*x6_2 + D_x6_0_7*c6_0 + D_x6_1_7*c6_1 + D_x6_2_7*c6_2
+    D_d6_8 = D_c6_0_8*x6_0 + D_c6_1_8*x6_1 + D_c6_2_8*x6_2 + D_x6_0_8*c6_0 + D_x6_1_8*c6_1 + D_x6_2_8*c6_2
+    x7_0 = c6_0*zt91 + x6_0/2
+    x7_1 = c6_1*zt91 + x6_1/2
+    x7_2 = c6_2*zt91 + x6_2/2
+    x7_3 = c6_3*zt91 + x6_3/2
+    x7_4 = c6_4*zt91 + x6_4/2
+    x7_5 = c6_5*zt91 + x6_5/2
+    x7_6 = c6_6*zt91 + x6_6/2
+    x7_7 = c6_7*zt91 + x6_7/2
+    x7_8 = c6_8*zt91 + x6_8/2
+    D_x7_0_0 = D_c6_0_0*zt91 - D_d6_0*zt93 + D_x6_0_0/2
+    D_x7_0_1 = D_c6_0_1*zt91 - D_d6_1*zt93 + D_x6_0_1/2
+    D_x7_0_2 = D_c6_0_2*zt91 - D_d6_2*zt93 + D_x6_0_2/2
+    D_x7_0_3 = D_c6_0_3*zt91 - D_d6_3*zt93 + D_x6_0_3/2
+    D_x7_0_4 = D_c6_0_4*zt91 - D_d6_4*zt93 + D_x6_0_4/2
+    D_x7_0_5 = D_c6_0_5*zt91 - D_d6_5*zt93 + D_x6_0_5/2
+    D_x7_0_6 = D_c6_0_6*zt91 - D_d6_6*zt93 + D_x6_0_6/2
+    D_x7_0_7 = D_c6_0_7*zt91 - D_d6_7*zt93 + D_x6_0_7/2
+    D_x7_0_8 = D_c6_0_8*zt91 - D_d6_8*zt93 + D_x6_0_8/2
+    D_x7_1_0 = D_c6_1_0*zt91 - D_d6_0*zt94 + D_x6_1_0/2
+    D_x7_1_1 = D_c6_1_1*zt91 - D_d6_1*zt94 + D_x6_1_1/2
+    D_x7_1_2 = D_c6_1_2*zt91 - D_d6_2*zt94 + D_x6_1_2/2
+    D_x7_1_3 = D_c6_1_3*zt91 - D_d6_3*zt94 + D_x6_1_3/2
+    D_x7_1_4 = D_c6_1_4*zt91 - D_d6_4*zt94 + D_x6_1_4/2
+    D_x7_1_5 = D_c6_1_5*zt91 - D_d6_5*zt94 + D_x6_1_5/2
+    D_x7_1_6 = D_c6_1_6*zt91 - D_d6_6*zt94 + D_x6_1_6/2
+    D_x7_1_7 = D_c6_1_7*zt91 - D_d6_7*zt94 + D_x6_1_7/2
+    D_x7_1_8 = D_c6_1_8*zt91 - D_d6_8*zt94 + D_x6_1_8/2
+    D_x7_2_0 = D_c6_2_0*zt91 - D_d6_0*zt95 + D_x6_2_0/2
+    D_x7_2_1 = D_c6_2_1*zt91 - D_d6_1*zt95 + D_x6_2_1/2
+    D_x7_2_2 = D_c6_2_2*zt91 - D_d6_2*zt95 + D_x6_2_2/2
+    D_x7_2_3 = D_c6_2_3*zt91 - D_d6_3*zt95 + D_x6_2_3/2
+    D_x7_2_4 = D_c6_2_4*zt91 - D_d6_4*zt95 + D_x6_2_4/2
+    D_x7_2_5 = D_c6_2_5*zt91 - D_d6_5*zt95 + D_x6_2_5/2
+    D_x7_2_6 = D_c6_2_6*zt91 - D_d6_6*zt95 + D_x6_2_6/2
+    D_x7_2_7 = D_c6_2_7*zt91 - D_d6_7*zt95 + D_x6_2_7/2
+    D_x7_2_8 = D_c6_2_8*zt91 - D_d6_8*zt95 + D_x6_2_8/2
+    D_x7_3_0 = D_c6_3_0*zt91 - D_d6_0*zt96 + D_x6_3_0/2
+    D_x7_3_1 = D_c6_3_1*zt91 - D_d6_1*zt96 + D_x6_3_1/2
+    D_x7_3_2 = D_c6_3_2*zt91 - D_d6_2*zt96 + D_x6_3_2/2
+    D_x7_3_3 = D_c6_3_3*zt91 - D_d6_3*zt96 + D_x6_3_3/2
+    D_x7_3_4 = D_c6_3_4*zt91 - D_d6_4*zt96 + D_x6_3_4/2
+    D_x7_3_5 = D_c6_3_5*zt91 - D_d6_5*zt96 + D_x6_3_5/2
+    D_x7_3_6 = D_c6_3_6*zt91 - D_d6_6*zt96 + D_x6_3_6/2
+    D_x7_3_7 = D_c6_3_7*zt91 - D_d6_7*zt96 + D_x6_3_7/2
+    D_x7_3_8 = D_c6_3_8*zt91 - D_d6_8*zt96 + D_x6_3_8/2
+    D_x7_4_0 = D_c6_4_0*zt91 - D_d6_0*zt97 + D_x6_4_0/2
+    D_x7_4_1 = D_c6_4_1*zt91 - D_d6_1*zt97 + D_x6_4_1/2
+    D_x7_4_2 = D_c6_4_2*zt91 - D_d6_2*zt97 + D_x6_4_2/2
+    D_x7_4_3 = D_c6_4_3*zt91 - D_d6_3*zt97 + D_x6_4_3/2
+    D_x7_4_4 = D_c6_4_4*zt91 - D_d6_4*zt97 + D_x6_4_4/2
+    D_x7_4_5 = D_c6_4_5*zt91 - D_d6_5*zt97 + D_x6_4_5/2
+    D_x7_4_6 = D_c6_4_6*zt91 - D_d6_6*zt97 + D_x6_4_6/2
+    D_x7_4_7 = D_c6_4_7*zt91 - D_d6_7*zt97 + D_x6_4_7/2
+    D_x7_4_8 = D_c6_4_8*zt91 - D_d6_8*zt97 + D_x6_4_8/2
+    D_x7_5_0 = D_c6_5_0*zt91 - D_d6_0*zt98 + D_x6_5_0/2
+    D_x7_5_1 = D_c6_5_1*zt91 - D_d6_1*zt98 + D_x6_5_1/2
+    D_x7_5_2 = D_c6_5_2*zt91 - D_d6_2*zt98 + D_x6_5_2/2
+    D_x7_5_3 = D_c6_5_3*zt91 - D_d6_3*zt98 + D_x6_5_3/2
+    D_x7_5_4 = D_c6_5_4*zt91 - D_d6_4*zt98 + D_x6_5_4/2
+    D_x7_5_5 = D_c6_5_5*zt91 - D_d6_5*zt98 + D_x6_5_5/2
+    D_x7_5_6 = D_c6_5_6*zt91 - D_d6_6*zt98 + D_x6_5_6/2
+    D_x7_5_7 = D_c6_5_7*zt91 - D_d6_7*zt98 + D_x6_5_7/2
+    D_x7_5_8 = D_c6_5_8*zt91 - D_d6_8*zt98 + D_x6_5_8/2
+    D_x7_6_0 = D_c6_6_0*zt91 - D_d6_0*zt99 + D_x6_6_0/2
+    D_x7_6_1 = D_c6_6_1*zt91 - D_d6_1*zt99 + D_x6_6_1/2
+    D_x7_6_2 = D_c6_6_2*zt91 - D_d6_2*zt99 + D_x6_6_2/2
+    D_x7_6_3 = D_c6_6_3*zt91 - D_d6_3*zt99 + D_x6_6_3/2
+    D_x7_6_4 = D_c6_6_4*zt91 - D_d6_4*zt99 + D_x6_6_4/2
+    D_x7_6_5 = D_c6_6_5*zt91 - D_d6_5*zt99 + D_x6_6_5/2
+    D_x7_6_6 = D_c6_6_6*zt91 - D_d6_6*zt99 + D_x6_6_6/2
+    D_x7_6_7 = D_c6_6_7*zt91 - D_d6_7*zt99 + D_x6_6_7/2
+    D_x7_6_8 = D_c6_6_8*zt91 - D_d6_8*zt99 + D_x6_6_8/2
+    D_x7_7_0 = D_c6_7_0*zt91 - D_d6_0*zt100 + D_x6_7_0/2
+    D_x7_7_1 = D_c6_7_1*zt91 - D_d6_1*zt100 + D_x6_7_1/2
+    D_x7_7_2 = D_c6_7_2*zt91 - D_d6_2*zt100 + D_x6_7_2/2
+    D_x7_7_3 = D_c6_7_3*zt91 - D_d6_3*zt100 + D_x6_7_3/2
+    D_x7_7_4 = D_c6_7_4*zt91 - D_d6_4*zt100 + D_x6_7_4/2
+    D_x7_7_5 = D_c6_7_5*zt91 - D_d6_5*zt100 + D_x6_7_5/2
+    D_x7_7_6 = D_c6_7_6*zt91 - D_d6_6*zt100 + D_x6_7_6/2
+    D_x7_7_7 = D_c6_7_7*zt91 - D_d6_7*zt100 + D_x6_7_7/2
+    D_x7_7_8 = D_c6_7_8*zt91 - D_d6_8*zt100 + D_x6_7_8/2
+    D_x7_8_0 = D_c6_8_0*zt91 - D_d6_0*zt101 + D_x6_8_0/2
+    D_x7_8_1 = D_c6_8_1*zt91 - D_d6_1*zt101 + D_x6_8_1/2
+    D_x7_8_2 = D_c6_8_2*zt91 - D_d6_2*zt101 + D_x6_8_2/2
+    D_x7_8_3 = D_c6_8_3*zt91 - D_d6_3*zt101 + D_x6_8_3/2
+    D_x7_8_4 = D_c6_8_4*zt91 - D_d6_4*zt101 + D_x6_8_4/2
+    D_x7_8_5 = D_c6_8_5*zt91 - D_d6_5*zt101 + D_x6_8_5/2
+    D_x7_8_6 = D_c6_8_6*zt91 - D_d6_6*zt101 + D_x6_8_6/2
+    D_x7_8_7 = D_c6_8_7*zt91 - D_d6_7*zt101 + D_x6_8_7/2
+    D_x7_8_8 = D_c6_8_8*zt91 - D_d6_8*zt101 + D_x6_8_8/2
+    c7_0 = x7_4*x7_8 - x7_5*x7_7
+    c7_1 = -x7_3*x7_8 + x7_5*x7_6
+    c7_2 = x7_3*x7_7 - x7_4*x7_6
+    c7_3 = -x7_1*x7_8 + x7_2*x7_7
+    c7_4 = x7_0*x7_8 - x7_2*x7_6
+    c7_5 = -x7_0*x7_7 + x7_1*x7_6
+    c7_6 = x7_1*x7_5 - x7_2*x7_4
+    c7_7 = -x7_0*x7_5 + x7_2*x7_3
+    c7_8 = x7_0*x7_4 - x7_1*x7_3
+    D_c7_0_0 = D_x7_4_0*x7_8 - D_x7_5_0*x7_7 - D_x7_7_0*x7_5 + D_x7_8_0*x7_4
+    D_c7_0_1 = D_x7_4_1*x7_8 - D_x7_5_1*x7_7 - D_x7_7_1*x7_5 + D_x7_8_1*x7_4
+    D_c7_0_2 = D_x7_4_2*x7_8 - D_x7_5_2*x7_7 - D_x7_7_2*x7_5 + D_x7_8_2*x7_4
+    D_c7_0_3 = D_x7_4_3*x7_8 - D_x7_5_3*x7_7 - D_x7_7_3*x7_5 + D_x7_8_3*x7_4
+    D_c7_0_4 = D_x7_4_4*x7_8 - D_x7_5_4*x7_7 - D_x7_7_4*x7_5 + D_x7_8_4*x7_4
+    D_c7_0_5 = D_x7_4_5*x7_8 - D_x7_5_5*x7_7 - D_x7_7_5*x7_5 + D_x7_8_5*x7_4
+    D_c7_0_6 = D_x7_4_6*x7_8 - D_x7_5_6*x7_7 - D_x7_7_6*x7_5 + D_x7_8_6*x7_4
+    D_c7_0_7 = D_x7_4_7*x7_8 - D_x7_5_7*x7_7 - D_x7_7_7*x7_5 + D_x7_8_7*x7_4
+    D_c7_0_8 = D_x7_4_8*x7_8 - D_x7_5_8*x7_7 - D_x7_7_8*x7_5 + D_x7_8_8*x7_4
+    D_c7_1_0 = -D_x7_3_0*x7_8 + D_x7_5_0*x7_6 + D_x7_6_0*x7_5 - D_x7_8_0*x7_3
+    D_c7_1_1 = -D_x7_3_1*x7_8 + D_x7_5_1*x7_6 + D_x7_6_1*x7_5 - D_x7_8_1*x7_3
+    D_c7_1_2 = -D_x7_3_2*x7_8 + D_x7_5_2*x7_6 + D_x7_6_2*x7_5 - D_x7_8_2*x7_3
+    D_c7_1_3 = -D_x7_3_3*x7_8 + D_x7_5_3*x7_6 + D_x7_6_3*x7_5 - D_x7_8_3*x7_3
+    D_c7_1_4 = -D_x7_3_4*x7_8 + D_x7_5_4*x7_6 + D_x7_6_4*x7_5 - D_x7_8_4*x7_3
+    D_c7_1_5 = -D_x7_3_5*x7_8 + D_x7_5_5*x7_6 + D_x7_6_5*x7_5 - D_x7_8_5*x7_3
+    D_c7_1_6 = -D_x7_3_6*x7_8 + D_x7_5_6*x7_6 + D_x7_6_6*x7_5 - D_x7_8_6*x7_3
+    D_c7_1_7 = -D_x7_3_7*x7_8 + D_x7_5_7*x7_6 + D_x7_6_7*x7_5 - D_x7_8_7*x7_3
+    D_c7_1_8 = -D_x7_3_8*x7_8 + D_x7_5_8*x7_6 + D_x7_6_8*x7_5 - D_x7_8_8*x7_3
+    D_c7_2_0 = D_x7_3_0*x7_7 - D_x7_4_0*x7_6 - D_x7_6_0*x7_4 + D_x7_7_0*x7_3
+    D_c7_2_1 = D_x7_3_1*x7_7 - D_x7_4_1*x7_6 - D_x7_6_1*x7_4 + D_x7_7_1*x7_3
+    D_c7_2_2 = D_x7_3_2*x7_7 - D_x7_4_2*x7_6 - D_x7_6_2*x7_4 + D_x7_7_2*x7_3
+    D_c7_2_3 = D_x7_3_3*x7_7 - D_x7_4_3*x7_6 - D_x7_6_3*x7_4 + D_x7_7_3*x7_3
+    D_c7_2_4 = D_x7_3_4*x7_7 - D_x7_4_4*x7_6 - D_x7_6_4*x7_4 + D_x7_7_4*x7_3
+    D_c7_2_5 = D_x7_3_5*x7_7 - D_x7_4_5*x7_6 - D_x7_6_5*x7_4 + D_x7_7_5*x7_3
+    D_c7_2_6 = D_x7_3_6*x7_7 - D_x7_4_6*x7_6 - D_x7_6_6*x7_4 + D_x7_7_6*x7_3
+    D_c7_2_7 = D_x7_3_7*x7_7 - D_x7_4_7*x7_6 - D_x7_6_7*x7_4 + D_x7_7_7*x7_3
+    D_c7_2_8 = D_x7_3_8*x7_7 - D_x7_4_8*x7_6 - D_x7_6_8*x7_4 + D_x7_7_8*x7_3
+    D_c7_3_0 = -D_x7_1_0*x7_8 + D_x7_2_0*x7_7 + D_x7_7_0*x7_2 - D_x7_8_0*x7_1
+    D_c7_3_1 = -D_x7_1_1*x7_8 + D_x7_2_1*x7_7 + D_x7_7_1*x7_2 - D_x7_8_1*x7_1
+    D_c7_3_2 = -D_x7_1_2*x7_8 + D_x7_2_2*x7_7 + D_x7_7_2*x7_2 - D_x7_8_2*x7_1
+    D_c7_3_3 = -D_x7_1_3*x7_8 + D_x7_2_3*x7_7 + D_x7_7_3*x7_2 - D_x7_8_3*x7_1
+    D_c7_3_4 = -D_x7_1_4*x7_8 + D_x7_2_4*x7_7 + D_x7_7_4*x7_2 - D_x7_8_4*x7_1
+    D_c7_3_5 = -D_x7_1_5*x7_8 + D_x7_2_5*x7_7 + D_x7_7_5*x7_2 - D_x7_8_5*x7_1
+    D_c7_3_6 = -D_x7_1_6*x7_8 + D_x7_2_6*x7_7 + D_x7_7_6*x7_2 - D_x7_8_6*x7_1
+    D_c7_3_7 = -D_x7_1_7*x7_8 + D_x7_2_7*x7_7 + D_x7_7_7*x7_2 - D_x7_8_7*x7_1
+    D_c7_3_8 = -D_x7_1_8*x7_8 + D_x7_2_8*x7_7 + D_x7_7_8*x7_2 - D_x7_8_8*x7_1
+    D_c7_4_0 = D_x7_0_0*x7_8 - D_x7_2_0*x7_6 - D_x7_6_0*x7_2 + D_x7_8_0*x7_0
+    D_c7_4_1 = D_x7_0_1*x7_8 - D_x7_2_1*x7_6 - D_x7_6_1*x7_2 + D_x7_8_1*x7_0
+    D_c7_4_2 = D_x7_0_2*x7_8 - D_x7_2_2*x7_6 - D_x7_6_2*x7_2 + D_x7_8_2*x7_0
+    D_c7_4_3 = D_x7_0_3*x7_8 - D_x7_2_3*x7_6 - D_x7_6_3*x7_2 + D_x7_8_3*x7_0
+    D_c7_4_4 = D_x7_0_4*x7_8 - D_x7_2_4*x7_6 - D_x7_6_4*x7_2 + D_x7_8_4*x7_0
+    D_c7_4_5 = D_x7_0_5*x7_8 - D_x7_2_5*x7_6 - D_x7_6_5*x7_2 + D_x7_8_5*x7_0
+    D_c7_4_6 = D_x7_0_6*x7_8 - D_x7_2_6*x7_6 - D_x7_6_6*x7_2 + D_x7_8_6*x7_0
+    D_c7_4_7 = D_x7_0_7*x7_8 - D_x7_2_7*x7_6 - D_x7_6_7*x7_2 + D_x7_8_7*x7_0
+    D_c7_4_8 = D_x7_0_8*x7_8 - D_x7_2_8*x7_6 - D_x7_6_8*x7_2 + D_x7_8_8*x7_0
+    D_c7_5_0 = -D_x7_0_0*x7_7 + D_x7_1_0*x7_6 + D_x7_6_0*x7_1 - D_x7_7_0*x7_0
+    D_c7_5_1 = -D_x7_0_1*x7_7 + D_x7_1_1*x7_6 + D_x7_6_1*x7_1 - D_x7_7_1*x7_0
+    D_c7_5_2 = -D_x7_0_2*x7_7 + D_x7_1_2*x7_6 + D_x7_6_2*x7_1 - D_x7_7_2*x7_0
+    D_c7_5_3 = -D_x7_0_3*x7_7 + D_x7_1_3*x7_6 + D_x7_6_3*x7_1 - D_x7_7_3*x7_0
+    D_c7_5_4 = -D_x7_0_4*x7_7 + D_x7_1_4*x7_6 + D_x7_6_4*x7_1 - D_x7_7_4*x7_0
+    D_c7_5_5 = -D_x7_0_5*x7_7 + D_x7_1_5*x7_6 + D_x7_6_5*x7_1 - D_x7_7_5*x7_0
+    D_c7_5_6 = -D_x7_0_6*x7_7 + D_x7_1_6*x7_6 + D_x7_6_6*x7_1 - D_x7_7_6*x7_0
+    D_c7_5_7 = -D_x7_0_7*x7_7 + D_x7_1_7*x7_6 + D_x7_6_7*x7_1 - D_x7_7_7*x7_0
+    D_c7_5_8 = -D_x7_0_8*x7_7 + D_x7_1_8*x7_6 + D_x7_6_8*x7_1 - D_x7_7_8*x7_0
+    D_c7_6_0 = D_x7_1_0*x7_5 - D_x7_2_0*x7_4 - D_x7_4_0*x7_2 + D_x7_5_0*x7_1
+    D_c7_6_1 = D_x7_1_1*x7_5 - D_x7_2_1*x7_4 - D_x7_4_1*x7_2 + D_x7_5_1*x7_1
+    D_c7_6_2 = D_x7_1_2*x7_5 - D_x7_2_2*x7_4 - D_x7_4_2*x7_2 + D_x7_5_2*x7_1
+    D_c7_6_3 = D_x7_1_3*x7_5 - D_x7_2_3*x7_4 - D_x7_4_3*x7_2 + D_x7_5_3*x7_1
+    D_c7_6_4 = D_x7_1_4*x7_5 - D_x7_2_4*x7_4 - D_x7_4_4*x7_2 + D_x7_5_4*x7_1
+    D_c7_6_5 = D_x7_1_5*x7_5 - D_x7_2_5*x7_4 - D_x7_4_5*x7_2 + D_x7_5_5*x7_1
+    D_c7_6_6 = D_x7_1_6*x7_5 - D_x7_2_6*x7_4 - D_x7_4_6*x7_2 + D_x7_5_6*x7_1
+    D_c7_6_7 = D_x7_1_7*x7_5 - D_x7_2_7*x7_4 - D_x7_4_7*x7_2 + D_x7_5_7*x7_1
+    D_c7_6_8 = D_x7_1_8*x7_5 - D_x7_2_8*x7_4 - D_x7_4_8*x7_2 + D_x7_5_8*x7_1
+    D_c7_7_0 = -D_x7_0_0*x7_5 + D_x7_2_0*x7_3 + D_x7_3_0*x7_2 - D_x7_5_0*x7_0
+    D_c7_7_1 = -D_x7_0_1*x7_5 + D_x7_2_1*x7_3 + D_x7_3_1*x7_2 - D_x7_5_1*x7_0
+    D_c7_7_2 = -D_x7_0_2*x7_5 + D_x7_2_2*x7_3 + D_x7_3_2*x7_2 - D_x7_5_2*x7_0
+    D_c7_7_3 = -D_x7_0_3*x7_5 + D_x7_2_3*x7_3 + D_x7_3_3*x7_2 - D_x7_5_3*x7_0
+    D_c7_7_4 = -D_x7_0_4*x7_5 + D_x7_2_4*x7_3 + D_x7_3_4*x7_2 - D_x7_5_4*x7_0
+    D_c7_7_5 = -D_x7_0_5*x7_5 + D_x7_2_5*x7_3 + D_x7_3_5*x7_2 - D_x7_5_5*x7_0
+    D_c7_7_6 = -D_x7_0_6*x7_5 + D_x7_2_6*x7_3 + D_x7_3_6*x7_2 - D_x7_5_6*x7_0
+    D_c7_7_7 = -D_x7_0_7*x7_5 + D_x7_2_7*x7_3 + D_x7_3_7*x7_2 - D_x7_5_7*x7_0
+    D_c7_7_8 = -D_x7_0_8*x7_5 + D_x7_2_8*x7_3 + D_x7_3_8*x7_2 - D_x7_5_8*x7_0
+    D_c7_8_0 = D_x7_0_0*x7_4 - D_x7_1_0*x7_3 - D_x7_3_0*x7_1 + D_x7_4_0*x7_0
+    D_c7_8_1 = D_x7_0_1*x7_4 - D_x7_1_1*x7_3 - D_x7_3_1*x7_1 + D_x7_4_1*x7_0
+    D_c7_8_2 = D_x7_0_2*x7_4 - D_x7_1_2*x7_3 - D_x7_3_2*x7_1 + D_x7_4_2*x7_0
+    D_c7_8_3 = D_x7_0_3*x7_4 - D_x7_1_3*x7_3 - D_x7_3_3*x7_1 + D_x7_4_3*x7_0
+    D_c7_8_4 = D_x7_0_4*x7_4 - D_x7_1_4*x7_3 - D_x7_3_4*x7_1 + D_x7_4_4*x7_0
+    D_c7_8_5 = D_x7_0_5*x7_4 - D_x7_1_5*x7_3 - D_x7_3_5*x7_1 + D_x7_4_5*x7_0
+    D_c7_8_6 = D_x7_0_6*x7_4 - D_x7_1_6*x7_3 - D_x7_3_6*x7_1 + D_x7_4_6*x7_0
+    D_c7_8_7 = D_x7_0_7*x7_4 - D_x7_1_7*x7_3 - D_x7_3_7*x7_1 + D_x7_4_7*x7_0
+    D_c7_8_8 = D_x7_0_8*x7_4 - D_x7_1_8*x7_3 - D_x7_3_8*x7_1 + D_x7_4_8*x7_0
+    d7 = c7_0*x7_0 + c7_1*x7_1 + c7_2*x7_2
+    zt102 = 1/(2*d7)
+    zt103 = 1/(2*d7**2)
+    zt104 = c7_0*zt103
+    zt105 = c7_1*zt103
+    zt106 = c7_2*zt103
+    zt107 = c7_3*zt103
+    zt108 = c7_4*zt103
+    zt109 = c7_5*zt103
+    zt110 = c7_6*zt103
+    zt111 = c7_7*zt103
+    zt112 = c7_8*zt103
+    D_d7_0 = D_c7_0_0*x7_0 + D_c7_1_0*x7_1 + D_c7_2_0*x7_2 + D_x7_0_0*c7_0 + D_x7_1_0*c7_1 + D_x7_2_0*c7_2
+    D_d7_1 = D_c7_0_1*x7_0 + D_c7_1_1*x7_1 + D_c7_2_1*x7_2 + D_x7_0_1*c7_0 + D_x7_1_1*c7_1 + D_x7_2_1*c7_2
+    D_d7_2 = D_c7_0_2*x7_0 + D_c7_1_2*x7_1 + D_c7_2_2*x7_2 + D_x7_0_2*c7_0 + D_x7_1_2*c7_1 + D_x7_2_2*c7_2
+    D_d7_3 = D_c7_0_3*x7_0 + D_c7_1_3*x7_1 + D_c7_2_3*x7_2 + D_x7_0_3*c7_0 + D_x7_1_3*c7_1 + D_x7_2_3*c7_2
+    D_d7_4 = D_c7_0_4*x7_0 + D_c7_1_4*x7_1 + D_c7_2_4*x7_2 + D_x7_0_4*c7_0 + D_x7_1_4*c7_1 + D_x7_2_4*c7_2
+    D_d7_5 = D_c7_0_5*x7_0 + D_c7_1_5*x7_1 + D_c7_2_5*x7_2 + D_x7_0_5*c7_0 + D_x7_1_5*c7_1 + D_x7_2_5*c7_2
+    D_d7_6 = D_c7_0_6*x7_0 + D_c7_1_6*x7_1 + D_c7_2_6*x7_2 + D_x7_0_6*c7_0 + D_x7_1_6*c7_1 + D_x7_2_6*c7_2
+    D_d7_7 = D_c7_0_7*x7_0 + D_c7_1_7*x7_1 + D_c7_2_7*x7_2 + D_x7_0_7*c7_0 + D_x7_1_7*c7_1 + D_x7_2_7*c7_2
+    D_d7_8 = D_c7_0_8*x7_0 + D_c7_1_8*x7_1 + D_c7_2_8*x7_2 + D_x7_0_8*c7_0 + D_x7_1_8*c7_1 + D_x7_2_8*c7_2
+    D_x8_0_0 = D_c7_0_0*zt102 - D_d7_0*zt104 + D_x7_0_0/2
+    D_x8_0_1 = D_c7_0_1*zt102 - D_d7_1*zt104 + D_x7_0_1/2
+    D_x8_0_2 = D_c7_0_2*zt102 - D_d7_2*zt104 + D_x7_0_2/2
+    D_x8_0_3 = D_c7_0_3*zt102 - D_d7_3*zt104 + D_x7_0_3/2
+    D_x8_0_4 = D_c7_0_4*zt102 - D_d7_4*zt104 + D_x7_0_4/2
+    D_x8_0_5 = D_c7_0_5*zt102 - D_d7_5*zt104 + D_x7_0_5/2
+    D_x8_0_6 = D_c7_0_6*zt102 - D_d7_6*zt104 + D_x7_0_6/2
+    D_x8_0_7 = D_c7_0_7*zt102 - D_d7_7*zt104 + D_x7_0_7/2
+    D_x8_0_8 = D_c7_0_8*zt102 - D_d7_8*zt104 + D_x7_0_8/2
+    D_x8_1_0 = D_c7_1_0*zt102 - D_d7_0*zt105 + D_x7_1_0/2
+    D_x8_1_1 = D_c7_1_1*zt102 - D_d7_1*zt105 + D_x7_1_1/2
+    D_x8_1_2 = D_c7_1_2*zt102 - D_d7_2*zt105 + D_x7_1_2/2
+    D_x8_1_3 = D_c7_1_3*zt102 - D_d7_3*zt105 + D_x7_1_3/2
+    D_x8_1_4 = D_c7_1_4*zt102 - D_d7_4*zt105 + D_x7_1_4/2
+    D_x8_1_5 = D_c7_1_5*zt102 - D_d7_5*zt105 + D_x7_1_5/2
+    D_x8_1_6 = D_c7_1_6*zt102 - D_d7_6*zt105 + D_x7_1_6/2
+    D_x8_1_7 = D_c7_1_7*zt102 - D_d7_7*zt105 + D_x7_1_7/2
+    D_x8_1_8 = D_c7_1_8*zt102 - D_d7_8*zt105 + D_x7_1_8/2
+    D_x8_2_0 = D_c7_2_0*zt102 - D_d7_0*zt106 + D_x7_2_0/2
+    D_x8_2_1 = D_c7_2_1*zt102 - D_d7_1*zt106 + D_x7_2_1/2
+    D_x8_2_2 = D_c7_2_2*zt102 - D_d7_2*zt106 + D_x7_2_2/2
+    D_x8_2_3 = D_c7_2_3*zt102 - D_d7_3*zt106 + D_x7_2_3/2
+    D_x8_2_4 = D_c7_2_4*zt102 - D_d7_4*zt106 + D_x7_2_4/2
+    D_x8_2_5 = D_c7_2_5*zt102 - D_d7_5*zt106 + D_x7_2_5/2
+    D_x8_2_6 = D_c7_2_6*zt102 - D_d7_6*zt106 + D_x7_2_6/2
+    D_x8_2_7 = D_c7_2_7*zt102 - D_d7_7*zt106 + D_x7_2_7/2
+    D_x8_2_8 = D_c7_2_8*zt102 - D_d7_8*zt106 + D_x7_2_8/2
+    D_x8_3_0 = D_c7_3_0*zt102 - D_d7_0*zt107 + D_x7_3_0/2
+    D_x8_3_1 = D_c7_3_1*zt102 - D_d7_1*zt107 + D_x7_3_1/2
+    D_x8_3_2 = D_c7_3_2*zt102 - D_d7_2*zt107 + D_x7_3_2/2
+    D_x8_3_3 = D_c7_3_3*zt102 - D_d7_3*zt107 + D_x7_3_3/2
+    D_x8_3_4 = D_c7_3_4*zt102 - D_d7_4*zt107 + D_x7_3_4/2
+    D_x8_3_5 = D_c7_3_5*zt102 - D_d7_5*zt107 + D_x7_3_5/2
+    D_x8_3_6 = D_c7_3_6*zt102 - D_d7_6*zt107 + D_x7_3_6/2
+    D_x8_3_7 = D_c7_3_7*zt102 - D_d7_7*zt107 + D_x7_3_7/2
+    D_x8_3_8 = D_c7_3_8*zt102 - D_d7_8*zt107 + D_x7_3_8/2
+    D_x8_4_0 = D_c7_4_0*zt102 - D_d7_0*zt108 + D_x7_4_0/2
+    D_x8_4_1 = D_c7_4_1*zt102 - D_d7_1*zt108 + D_x7_4_1/2
+    D_x8_4_2 = D_c7_4_2*zt102 - D_d7_2*zt108 + D_x7_4_2/2
+    D_x8_4_3 = D_c7_4_3*zt102 - D_d7_3*zt108 + D_x7_4_3/2
+    D_x8_4_4 = D_c7_4_4*zt102 - D_d7_4*zt108 + D_x7_4_4/2
+    D_x8_4_5 = D_c7_4_5*zt102 - D_d7_5*zt108 + D_x7_4_5/2
+    D_x8_4_6 = D_c7_4_6*zt102 - D_d7_6*zt108 + D_x7_4_6/2
+    D_x8_4_7 = D_c7_4_7*zt102 - D_d7_7*zt108 + D_x7_4_7/2
+    D_x8_4_8 = D_c7_4_8*zt102 - D_d7_8*zt108 + D_x7_4_8/2
+    D_x8_5_0 = D_c7_5_0*zt102 - D_d7_0*zt109 + D_x7_5_0/2
+    D_x8_5_1 = D_c7_5_1*zt102 - D_d7_1*zt109 + D_x7_5_1/2
+    D_x8_5_2 = D_c7_5_2*zt102 - D_d7_2*zt109 + D_x7_5_2/2
+    D_x8_5_3 = D_c7_5_3*zt102 - D_d7_3*zt109 + D_x7_5_3/2
+    D_x8_5_4 = D_c7_5_4*zt102 - D_d7_4*zt109 + D_x7_5_4/2
+    D_x8_5_5 = D_c7_5_5*zt102 - D_d7_5*zt109 + D_x7_5_5/2
+    D_x8_5_6 = D_c7_5_6*zt102 - D_d7_6*zt109 + D_x7_5_6/2
+    D_x8_5_7 = D_c7_5_7*zt102 - D_d7_7*zt109 + D_x7_5_7/2
+    D_x8_5_8 = D_c7_5_8*zt102 - D_d7_8*zt109 + D_x7_5_8/2
+    D_x8_6_0 = D_c7_6_0*zt102 - D_d7_0*zt110 + D_x7_6_0/2
+    D_x8_6_1 = D_c7_6_1*zt102 - D_d7_1*zt110 + D_x7_6_1/2
+    D_x8_6_2 = D_c7_6_2*zt102 - D_d7_2*zt110 + D_x7_6_2/2
+    D_x8_6_3 = D_c7_6_3*zt102 - D_d7_3*zt110 + D_x7_6_3/2
+    D_x8_6_4 = D_c7_6_4*zt102 - D_d7_4*zt110 + D_x7_6_4/2
+    D_x8_6_5 = D_c7_6_5*zt102 - D_d7_5*zt110 + D_x7_6_5/2
+    D_x8_6_6 = D_c7_6_6*zt102 - D_d7_6*zt110 + D_x7_6_6/2
+    D_x8_6_7 = D_c7_6_7*zt102 - D_d7_7*zt110 + D_x7_6_7/2
+    D_x8_6_8 = D_c7_6_8*zt102 - D_d7_8*zt110 + D_x7_6_8/2
+    D_x8_7_0 = D_c7_7_0*zt102 - D_d7_0*zt111 + D_x7_7_0/2
+    D_x8_7_1 = D_c7_7_1*zt102 - D_d7_1*zt111 + D_x7_7_1/2
+    D_x8_7_2 = D_c7_7_2*zt102 - D_d7_2*zt111 + D_x7_7_2/2
+    D_x8_7_3 = D_c7_7_3*zt102 - D_d7_3*zt111 + D_x7_7_3/2
+    D_x8_7_4 = D_c7_7_4*zt102 - D_d7_4*zt111 + D_x7_7_4/2
+    D_x8_7_5 = D_c7_7_5*zt102 - D_d7_5*zt111 + D_x7_7_5/2
+    D_x8_7_6 = D_c7_7_6*zt102 - D_d7_6*zt111 + D_x7_7_6/2
+    D_x8_7_7 = D_c7_7_7*zt102 - D_d7_7*zt111 + D_x7_7_7/2
+    D_x8_7_8 = D_c7_7_8*zt102 - D_d7_8*zt111 + D_x7_7_8/2
+    D_x8_8_0 = D_c7_8_0*zt102 - D_d7_0*zt112 + D_x7_8_0/2
+    D_x8_8_1 = D_c7_8_1*zt102 - D_d7_1*zt112 + D_x7_8_1/2
+    D_x8_8_2 = D_c7_8_2*zt102 - D_d7_2*zt112 + D_x7_8_2/2
+    D_x8_8_3 = D_c7_8_3*zt102 - D_d7_3*zt112 + D_x7_8_3/2
+    D_x8_8_4 = D_c7_8_4*zt102 - D_d7_4*zt112 + D_x7_8_4/2
+    D_x8_8_5 = D_c7_8_5*zt102 - D_d7_5*zt112 + D_x7_8_5/2
+    D_x8_8_6 = D_c7_8_6*zt102 - D_d7_6*zt112 + D_x7_8_6/2
+    D_x8_8_7 = D_c7_8_7*zt102 - D_d7_7*zt112 + D_x7_8_7/2
+    D_x8_8_8 = D_c7_8_8*zt102 - D_d7_8*zt112 + D_x7_8_8/2
+    return (D_x8_0_0, D_x8_0_1, D_x8_0_2, D_x8_0_3, D_x8_0_4, D_x8_0_5, D_x8_0_6, D_x8_0_7, D_x8_0_8, D_x8_1_0, D_x8_1_1, D_x8_1_2, D_x8_1_3, D_x8_1_4, D_x8_1_5, D_x8_1_6, D_x8_1_7, D_x8_1_8, D_x8_2_0, D_x8_2_1, D_x8_2_2, D_x8_2_3, D_x8_2_4, D_x8_2_5, D_x8_2_6, D_x8_2_7, D_x8_2_8, D_x8_3_0, D_x8_3_1, D_x8_3_2, D_x8_3_3, D_x8_3_4, D_x8_3_5, D_x8_3_6, D_x8_3_7, D_x8_3_8, D_x8_4_0, D_x8_4_1, D_x8_4_2, D_x8_4_3, D_x8_4_4, D_x8_4_5, D_x8_4_6, D_x8_4_7, D_x8_4_8, D_x8_5_0, D_x8_5_1, D_x8_5_2, D_x8_5_3, D_x8_5_4, D_x8_5_5, D_x8_5_6, D_x8_5_7, D_x8_5_8, D_x8_6_0, D_x8_6_1, D_x8_6_2, D_x8_6_3, D_x8_6_4, D_x8_6_5, D_x8_6_6, D_x8_6_7, D_x8_6_8, D_x8_7_0, D_x8_7_1, D_x8_7_2, D_x8_7_3, D_x8_7_4, D_x8_7_5, D_x8_7_6, D_x8_7_7, D_x8_7_8, D_x8_8_0, D_x8_8_1, D_x8_8_2, D_x8_8_3, D_x8_8_4, D_x8_8_5, D_x8_8_6, D_x8_8_7, D_x8_8_8)
+
+
+def dcm_orthonormalize_jacobian(R):
+    """Jacobian of dcm_orthonormalize with respect to R: J[i, j] = d out_i / d R_j, rows = Q (9) flattened row-major, columns = R flattened row-major; d/dR in R^9. Derived from dcm_orthonormalize's steps (same branches; Taylor arms with their own derived series).
+
+    Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
+    Domain: all finite R with det R > 0.  Seed equation: -.
+
+    Args:
+        R: 3x3 matrix, row-major semantics, matrix near a rotation, row-major, det R > 0.
+
+    Returns:
+        J: 9x9 matrix, row-major semantics, d(Q) / dR, row-major (9 outputs x 9 inputs).
+    """
+    return _run("dcm_orthonormalize_jacobian", (R,))
+
+
 # ---------------------------------------------------------------- quat_to_dcm_tangent_jacobian
 def _quat_to_dcm_tangent_jacobian(q0, q1, q2, q3):
     """Scalar body of quat_to_dcm_tangent_jacobian: row-major input entries -> row-major outputs."""
@@ -14588,7 +15820,7 @@ def _quat_to_euler_xyz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xyz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14614,7 +15846,7 @@ def _quat_to_euler_xzy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xzy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14640,7 +15872,7 @@ def _quat_to_euler_yxz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yxz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14666,7 +15898,7 @@ def _quat_to_euler_yzx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yzx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14692,7 +15924,7 @@ def _quat_to_euler_zxy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zxy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14718,7 +15950,7 @@ def _quat_to_euler_zyx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zyx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (generalised).
@@ -14744,7 +15976,7 @@ def _quat_to_euler_xyx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xyx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xyx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xyx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xyx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14770,7 +16002,7 @@ def _quat_to_euler_xzx_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_xzx_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_xzx: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_xzx(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_xzx_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14796,7 +16028,7 @@ def _quat_to_euler_yxy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yxy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yxy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yxy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yxy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14822,7 +16054,7 @@ def _quat_to_euler_yzy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_yzy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_yzy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_yzy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_yzy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14848,7 +16080,7 @@ def _quat_to_euler_zxz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zxz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zxz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zxz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zxz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14874,7 +16106,7 @@ def _quat_to_euler_zyz_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_euler_zyz_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_euler_zyz: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_euler_zyz(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = angles (3) flattened row-major. Evaluated as quat_to_euler_zyz_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: - (IV).
@@ -14900,7 +16132,7 @@ def _quat_to_rpy_tangent_jacobian(q0, q1, q2, q3):
 
 
 def quat_to_rpy_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_rpy: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_rpy(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = rpy (3) flattened row-major. Evaluated as quat_to_rpy_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat). NaN at gimbal lock.
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: q != 0 (any finite scale).  Seed equation: 34 (corrected: atan2).
@@ -15065,6 +16297,7 @@ _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...
     "dcm_angle": (_dcm_angle, (("R0", (3, 3)), ("R1", (3, 3)),), (("angle", (1, 1)),)),
     "quat_slerp": (_quat_slerp, (("q0", (4, 1)), ("q1", (4, 1)), ("t", (1, 1)),), (("q", (4, 1)),)),
     "quat_from_two_vectors": (_quat_from_two_vectors, (("a", (3, 1)), ("b", (3, 1)),), (("q", (4, 1)),)),
+    "dcm_orthonormalize": (_dcm_orthonormalize, (("R", (3, 3)),), (("Q", (3, 3)),)),
     "skew_jacobian": (_skew_jacobian, (("v", (3, 1)),), (("J", (9, 3)),)),
     "rodrigues_rotate_jacobian_k": (_rodrigues_rotate_jacobian_k, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
     "rodrigues_rotate_jacobian_theta": (_rodrigues_rotate_jacobian_theta, (("k", (3, 1)), ("theta", (1, 1)), ("v", (3, 1)),), (("J", (3, 1)),)),
@@ -15235,6 +16468,7 @@ _SPECS = {  # name -> (scalar body, ((input, shape), ...), ((output, shape), ...
     "quat_slerp_jacobian_t": (_quat_slerp_jacobian_t, (("q0", (4, 1)), ("q1", (4, 1)), ("t", (1, 1)),), (("J", (4, 1)),)),
     "quat_from_two_vectors_jacobian_a": (_quat_from_two_vectors_jacobian_a, (("a", (3, 1)), ("b", (3, 1)),), (("J", (4, 3)),)),
     "quat_from_two_vectors_jacobian_b": (_quat_from_two_vectors_jacobian_b, (("a", (3, 1)), ("b", (3, 1)),), (("J", (4, 3)),)),
+    "dcm_orthonormalize_jacobian": (_dcm_orthonormalize_jacobian, (("R", (3, 3)),), (("J", (9, 9)),)),
     "quat_to_dcm_tangent_jacobian": (_quat_to_dcm_tangent_jacobian, (("q", (4, 1)),), (("J", (9, 3)),)),
     "quat_rotate_tangent_jacobian_q": (_quat_rotate_tangent_jacobian_q, (("q", (4, 1)), ("v", (3, 1)),), (("J", (3, 3)),)),
     "quat_to_rotvec_tangent_jacobian": (_quat_to_rotvec_tangent_jacobian, (("q", (4, 1)),), (("J", (3, 3)),)),

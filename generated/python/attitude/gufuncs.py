@@ -144,6 +144,7 @@ quat_angle = _ext.quat_angle
 dcm_angle = _ext.dcm_angle
 quat_slerp = _ext.quat_slerp
 quat_from_two_vectors = _ext.quat_from_two_vectors
+dcm_orthonormalize = _ext.dcm_orthonormalize
 skew_jacobian = _ext.skew_jacobian
 rodrigues_rotate_jacobian_k = _ext.rodrigues_rotate_jacobian_k
 rodrigues_rotate_jacobian_theta = _ext.rodrigues_rotate_jacobian_theta
@@ -314,6 +315,7 @@ quat_slerp_jacobian_q1 = _ext.quat_slerp_jacobian_q1
 quat_slerp_jacobian_t = _ext.quat_slerp_jacobian_t
 quat_from_two_vectors_jacobian_a = _ext.quat_from_two_vectors_jacobian_a
 quat_from_two_vectors_jacobian_b = _ext.quat_from_two_vectors_jacobian_b
+dcm_orthonormalize_jacobian = _ext.dcm_orthonormalize_jacobian
 quat_to_dcm_tangent_jacobian = _ext.quat_to_dcm_tangent_jacobian
 quat_rotate_tangent_jacobian_q = _ext.quat_rotate_tangent_jacobian_q
 quat_to_rotvec_tangent_jacobian = _ext.quat_to_rotvec_tangent_jacobian
@@ -456,6 +458,7 @@ __all__ = ["DomainError", "SIGNATURES",
            "dcm_angle",
            "quat_slerp",
            "quat_from_two_vectors",
+           "dcm_orthonormalize",
            "skew_jacobian",
            "rodrigues_rotate_jacobian_k",
            "rodrigues_rotate_jacobian_theta",
@@ -626,6 +629,7 @@ __all__ = ["DomainError", "SIGNATURES",
            "quat_slerp_jacobian_t",
            "quat_from_two_vectors_jacobian_a",
            "quat_from_two_vectors_jacobian_b",
+           "dcm_orthonormalize_jacobian",
            "quat_to_dcm_tangent_jacobian",
            "quat_rotate_tangent_jacobian_q",
            "quat_to_rotvec_tangent_jacobian",
