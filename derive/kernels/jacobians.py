@@ -19,6 +19,7 @@ from ..evaluate import Interpreter
 from ..jacobian import jacobian, jacobian_name, out_size
 from ..proof import LEDGER as L, prove
 from ..registry import Arg, Call, Cases, Domain, Kernel, Kind, Let
+from ..tangent_forms import cheaper_tangent
 
 TANGENT = ("quat_rotate", "quat_inverse_rotate", "quat_to_dcm", "quat_to_rotvec", "quat_to_rpy")
 TANGENT_PREFIX = ("quat_to_euler_",)
@@ -191,7 +192,7 @@ def add_jacobians(reg):
     if tangents:
         E = tangent_factor(reg, sp.symbols("q0:4", real=True))
         for k in tangents:
-            reg.add(tangent(reg, k, E))
+            reg.add(cheaper_tangent(reg, tangent(reg, k, E)))
         _prove_tangents(reg)
     from .. import jacobian_series as TS
     L.step("-", "Taylor arms: the derivative of the N-term polynomial would truncate N c_N u^(N-1), about N/u_s "

@@ -11712,8 +11712,8 @@ void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81]);
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q
- * (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * perturbation); rows = R (9) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear
+ * combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11724,7 +11724,7 @@ void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81]);
  * @param[out] J  d(R) / d dtheta, row-major (9 outputs x 3); double[27], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 169 mul, 84 add, 6 neg, 1 call
+ * @par Operations: 12 mul, 11 add, 11 neg, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_to_dcm_tangent_jacobian_f64(const double q[4], double J[27]);
@@ -11732,8 +11732,8 @@ void att_quat_to_dcm_tangent_jacobian_f64(const double q[4], double J[27]);
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q
- * (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * perturbation); rows = R (9) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear
+ * combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11744,7 +11744,7 @@ void att_quat_to_dcm_tangent_jacobian_f64(const double q[4], double J[27]);
  * @param[out] J  d(R) / d dtheta, row-major (9 outputs x 3); float[27], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 169 mul, 84 add, 6 neg, 1 call
+ * @par Operations: 12 mul, 11 add, 11 neg, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27]);
@@ -11752,8 +11752,8 @@ void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27]);
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E
- * = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_to_dcm's outputs (a
+ * linear combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11765,7 +11765,7 @@ void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27]);
  * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 87 mul, 45 add, 3 neg, 1 call
+ * @par Operations: 30 mul, 20 add, 2 neg, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9]);
@@ -11773,8 +11773,8 @@ void att_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3]
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E
- * = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_to_dcm's outputs (a
+ * linear combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
@@ -11786,7 +11786,7 @@ void att_quat_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3]
  * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 87 mul, 45 add, 3 neg, 1 call
+ * @par Operations: 30 mul, 20 add, 2 neg, 1 call
  * (worst-case path, called functions included)
  */
 void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9]);
@@ -12382,9 +12382,8 @@ void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9]);
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j
  * at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
- * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as
- * quat_inverse_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
+ * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from
+ * quat_inverse_rotate's outputs (a linear combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -12396,7 +12395,7 @@ void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9]);
  * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); double[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 135 mul, 81 add, 6 neg, 4 call
+ * @par Operations: 18 mul, 15 add, 6 neg, 3 call
  * (worst-case path, called functions included)
  */
 void att_quat_inverse_rotate_tangent_jacobian_q_f64(const double q[4], const double v[3], double J[9]);
@@ -12404,9 +12403,8 @@ void att_quat_inverse_rotate_tangent_jacobian_q_f64(const double q[4], const dou
 /**
  * @brief Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j
  * at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
- * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as
- * quat_inverse_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
+ * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from
+ * quat_inverse_rotate's outputs (a linear combination found and proven equal to J_q E on |q| = 1).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -12418,7 +12416,7 @@ void att_quat_inverse_rotate_tangent_jacobian_q_f64(const double q[4], const dou
  * @param[out] J  d(v_rot) / d dtheta, row-major (3 outputs x 3); float[9], element (i, j) at [3*i
  *                + j]
  *
- * @par Operations: 135 mul, 81 add, 6 neg, 4 call
+ * @par Operations: 18 mul, 15 add, 6 neg, 3 call
  * (worst-case path, called functions included)
  */
 void att_quat_inverse_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9]);

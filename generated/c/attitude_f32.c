@@ -22749,79 +22749,66 @@ void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81])
 /*
  * Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0
  * of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E =
- * d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 169 mul, 84 add, 6 neg, 1 call (worst-case path, called functions included).
+ * perturbation); rows = R (9) flattened row-major. Evaluated from quat_to_dcm's outputs (a
+ * linear combination found and proven equal to J_q E on |q| = 1).
+ * Operations: 12 mul, 11 add, 11 neg, 1 call (worst-case path, called functions included).
  */
 void att_quat_to_dcm_tangent_jacobian_f32(const float q[4], float J[27])
 {
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    float out_J[36];
-    att_quat_to_dcm_jacobian_f32(q, out_J);
-    const float zt0 = 0.5F*q1;
-    const float zt1 = 0.5F*q2;
-    const float zt2 = 0.5F*q3;
-    const float zt3 = 0.5F*q0;
-    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
-    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
-    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
-    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
-    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
-    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
-    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
-    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
-    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
-    J[9] = 0.5F*out_J[13]*q0 + 0.5F*out_J[14]*q3 - out_J[12]*zt0 - out_J[15]*zt1;
-    J[10] = 0.5F*out_J[14]*q0 + 0.5F*out_J[15]*q1 - out_J[12]*zt1 - out_J[13]*zt2;
-    J[11] = 0.5F*out_J[13]*q2 + 0.5F*out_J[15]*q0 - out_J[12]*zt2 - out_J[14]*zt0;
-    J[12] = 0.5F*out_J[17]*q0 + 0.5F*out_J[18]*q3 - out_J[16]*zt0 - out_J[19]*zt1;
-    J[13] = 0.5F*out_J[18]*q0 + 0.5F*out_J[19]*q1 - out_J[16]*zt1 - out_J[17]*zt2;
-    J[14] = 0.5F*out_J[17]*q2 + 0.5F*out_J[19]*q0 - out_J[16]*zt2 - out_J[18]*zt0;
-    J[15] = 0.5F*out_J[21]*q0 + 0.5F*out_J[22]*q3 - out_J[20]*zt0 - out_J[23]*zt1;
-    J[16] = 0.5F*out_J[22]*q0 + 0.5F*out_J[23]*q1 - out_J[20]*zt1 - out_J[21]*zt2;
-    J[17] = 0.5F*out_J[21]*q2 + 0.5F*out_J[23]*q0 - out_J[20]*zt2 - out_J[22]*zt0;
-    J[18] = 0.5F*out_J[25]*q0 + 0.5F*out_J[26]*q3 - out_J[24]*zt0 - out_J[27]*zt1;
-    J[19] = 0.5F*out_J[26]*q0 + 0.5F*out_J[27]*q1 - out_J[24]*zt1 - out_J[25]*zt2;
-    J[20] = 0.5F*out_J[25]*q2 + 0.5F*out_J[27]*q0 - out_J[24]*zt2 - out_J[26]*zt0;
-    J[21] = 0.5F*out_J[29]*q0 + 0.5F*out_J[30]*q3 - out_J[28]*zt0 - out_J[31]*zt1;
-    J[22] = 0.5F*out_J[30]*q0 + 0.5F*out_J[31]*q1 - out_J[28]*zt1 - out_J[29]*zt2;
-    J[23] = 0.5F*out_J[29]*q2 + 0.5F*out_J[31]*q0 - out_J[28]*zt2 - out_J[30]*zt0;
-    J[24] = 0.5F*out_J[33]*q0 + 0.5F*out_J[34]*q3 - out_J[32]*zt0 - out_J[35]*zt1;
-    J[25] = 0.5F*out_J[34]*q0 + 0.5F*out_J[35]*q1 - out_J[32]*zt1 - out_J[33]*zt2;
-    J[26] = 0.5F*out_J[33]*q2 + 0.5F*out_J[35]*q0 - out_J[32]*zt2 - out_J[34]*zt0;
+    float out_R[9];
+    att_quat_to_dcm_f32(q, out_R);
+    J[0] = 0.0F;
+    J[1] = -out_R[2];
+    J[2] = out_R[1];
+    J[3] = out_R[2];
+    J[4] = 0.0F;
+    J[5] = -out_R[0];
+    J[6] = -out_R[1];
+    J[7] = out_R[0];
+    J[8] = 0.0F;
+    J[9] = 0.0F;
+    J[10] = -out_R[5];
+    J[11] = out_R[4];
+    J[12] = out_R[5];
+    J[13] = 0.0F;
+    J[14] = -out_R[3];
+    J[15] = -out_R[4];
+    J[16] = out_R[3];
+    J[17] = 0.0F;
+    J[18] = 0.0F;
+    J[19] = -out_R[8];
+    J[20] = out_R[7];
+    J[21] = out_R[8];
+    J[22] = 0.0F;
+    J[23] = -out_R[6];
+    J[24] = -out_R[7];
+    J[25] = out_R[6];
+    J[26] = 0.0F;
 }
 
 /*
  * Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0
  * of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right
- * perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times
- * E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
- * Operations: 87 mul, 45 add, 3 neg, 1 call (worst-case path, called functions included).
+ * perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_to_dcm's outputs (a
+ * linear combination found and proven equal to J_q E on |q| = 1).
+ * Operations: 30 mul, 20 add, 2 neg, 1 call (worst-case path, called functions included).
  */
 void att_quat_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9])
 {
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    float out_J[12];
-    att_quat_rotate_jacobian_q_f32(q, v, out_J);
-    const float zt0 = 0.5F*q1;
-    const float zt1 = 0.5F*q2;
-    const float zt2 = 0.5F*q3;
-    const float zt3 = 0.5F*q0;
-    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
-    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
-    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
-    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
-    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
-    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
-    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
-    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
-    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+    const float v0 = v[0];
+    const float v1 = v[1];
+    const float v2 = v[2];
+    float out_R[9];
+    att_quat_to_dcm_f32(q, out_R);
+    J[0] = out_R[2]*v1 - out_R[1]*v2;
+    J[1] = out_R[0]*v2 - out_R[2]*v0;
+    J[2] = out_R[1]*v0 - out_R[0]*v1;
+    J[3] = out_R[5]*v1 - out_R[4]*v2;
+    J[4] = out_R[3]*v2 - out_R[5]*v0;
+    J[5] = out_R[4]*v0 - out_R[3]*v1;
+    J[6] = out_R[8]*v1 - out_R[7]*v2;
+    J[7] = out_R[6]*v2 - out_R[8]*v0;
+    J[8] = out_R[7]*v0 - out_R[6]*v1;
 }
 
 /*
@@ -23274,30 +23261,22 @@ void att_quat_to_rpy_tangent_jacobian_f32(const float q[4], float J[9])
 /*
  * Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j at
  * dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
- * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as
- * quat_inverse_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
- * quat_multiply and rotvec_to_quat).
- * Operations: 135 mul, 81 add, 6 neg, 4 call (worst-case path, called functions included).
+ * vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from
+ * quat_inverse_rotate's outputs (a linear combination found and proven equal to J_q E on |q| =
+ * 1).
+ * Operations: 18 mul, 15 add, 6 neg, 3 call (worst-case path, called functions included).
  */
 void att_quat_inverse_rotate_tangent_jacobian_q_f32(const float q[4], const float v[3], float J[9])
 {
-    const float q0 = q[0];
-    const float q1 = q[1];
-    const float q2 = q[2];
-    const float q3 = q[3];
-    float out_J[12];
-    att_quat_inverse_rotate_jacobian_q_f32(q, v, out_J);
-    const float zt0 = 0.5F*q1;
-    const float zt1 = 0.5F*q2;
-    const float zt2 = 0.5F*q3;
-    const float zt3 = 0.5F*q0;
-    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
-    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
-    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
-    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
-    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
-    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
-    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
-    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
-    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+    float out_v_rot[3];
+    att_quat_inverse_rotate_f32(q, v, out_v_rot);
+    J[0] = 0.0F;
+    J[1] = -out_v_rot[2];
+    J[2] = out_v_rot[1];
+    J[3] = out_v_rot[2];
+    J[4] = 0.0F;
+    J[5] = -out_v_rot[0];
+    J[6] = -out_v_rot[1];
+    J[7] = out_v_rot[0];
+    J[8] = 0.0F;
 }

@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 39958cab6877e23e
+ * Source hash (checked by attitude/_compiled.py): 050f334da57189b4
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "39958cab6877e23e"
+#define ATT_SOURCE_HASH "050f334da57189b4"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -45467,11 +45467,11 @@ static const att_kernel KERNELS[] = {
      1, { 2, }, { { 3, 3 }, },
      { 9, }, 2, { 9, 9 },
      {loop_dcm_orthonormalize_jacobian_f64, loop_dcm_orthonormalize_jacobian_f32}, one_dcm_orthonormalize_jacobian_f64, one_dcm_orthonormalize_jacobian_f32},
-    {"quat_to_dcm_tangent_jacobian", "(4)->(9,3)", "Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).",
+    {"quat_to_dcm_tangent_jacobian", "(4)->(9,3)", "Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = R (9) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| = 1).",
      1, { 1, }, { { 4 }, },
      { 4, }, 2, { 9, 3 },
      {loop_quat_to_dcm_tangent_jacobian_f64, loop_quat_to_dcm_tangent_jacobian_f32}, one_quat_to_dcm_tangent_jacobian_f64, one_quat_to_dcm_tangent_jacobian_f32},
-    {"quat_rotate_tangent_jacobian_q", "(4),(3)->(3,3)", "Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).",
+    {"quat_rotate_tangent_jacobian_q", "(4),(3)->(3,3)", "Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| = 1).",
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 2, { 3, 3 },
      {loop_quat_rotate_tangent_jacobian_q_f64, loop_quat_rotate_tangent_jacobian_q_f32}, one_quat_rotate_tangent_jacobian_q_f64, one_quat_rotate_tangent_jacobian_q_f32},
@@ -45531,7 +45531,7 @@ static const att_kernel KERNELS[] = {
      1, { 1, }, { { 4 }, },
      { 4, }, 2, { 3, 3 },
      {loop_quat_to_rpy_tangent_jacobian_f64, loop_quat_to_rpy_tangent_jacobian_f32}, one_quat_to_rpy_tangent_jacobian_f64, one_quat_to_rpy_tangent_jacobian_f32},
-    {"quat_inverse_rotate_tangent_jacobian_q", "(4),(3)->(3,3)", "Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_inverse_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).",
+    {"quat_inverse_rotate_tangent_jacobian_q", "(4),(3)->(3,3)", "Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_inverse_rotate's outputs (a linear combination found and proven equal to J_q E on |q| = 1).",
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 2, { 3, 3 },
      {loop_quat_inverse_rotate_tangent_jacobian_q_f64, loop_quat_inverse_rotate_tangent_jacobian_q_f32}, one_quat_inverse_rotate_tangent_jacobian_q_f64, one_quat_inverse_rotate_tangent_jacobian_q_f32},

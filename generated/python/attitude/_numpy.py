@@ -83480,39 +83480,35 @@ def dcm_orthonormalize_jacobian(R):
 
 
 def _quat_to_dcm_tangent_jacobian_f64(q0, q1, q2, q3):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11, Ja12, Ja13, Ja14, Ja15, Ja16, Ja17, Ja18, Ja19, Ja20, Ja21, Ja22, Ja23, Ja24, Ja25, Ja26, Ja27, Ja28, Ja29, Ja30, Ja31, Ja32, Ja33, Ja34, Ja35 = _quat_to_dcm_jacobian_f64(q0, q1, q2, q3)
-    zt0 = 0.5*q1
-    zt1 = 0.5*q2
-    zt2 = 0.5*q3
-    zt3 = 0.5*q0
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm_f64(q0, q1, q2, q3)
     return (
-        -Ja0*zt0 + 0.5*Ja1*q0 + 0.5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + 0.5*Ja2*q0 + 0.5*Ja3*q1,
-        -Ja0*zt2 + 0.5*Ja1*q2 - Ja2*zt0 + 0.5*Ja3*q0,
-        -Ja4*zt0 + 0.5*Ja5*q0 + 0.5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + 0.5*Ja6*q0 + 0.5*Ja7*q1,
-        -Ja4*zt2 + 0.5*Ja5*q2 - Ja6*zt0 + 0.5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + 0.5*Ja11*q0 - Ja8*zt2 + 0.5*Ja9*q2,
-        -Ja12*zt0 + 0.5*Ja13*q0 + 0.5*Ja14*q3 - Ja15*zt1,
-        -Ja12*zt1 - Ja13*zt2 + 0.5*Ja14*q0 + 0.5*Ja15*q1,
-        -Ja12*zt2 + 0.5*Ja13*q2 - Ja14*zt0 + 0.5*Ja15*q0,
-        -Ja16*zt0 + 0.5*Ja17*q0 + 0.5*Ja18*q3 - Ja19*zt1,
-        -Ja16*zt1 - Ja17*zt2 + 0.5*Ja18*q0 + 0.5*Ja19*q1,
-        -Ja16*zt2 + 0.5*Ja17*q2 - Ja18*zt0 + 0.5*Ja19*q0,
-        -Ja20*zt0 + 0.5*Ja21*q0 + 0.5*Ja22*q3 - Ja23*zt1,
-        -Ja20*zt1 - Ja21*zt2 + 0.5*Ja22*q0 + 0.5*Ja23*q1,
-        -Ja20*zt2 + 0.5*Ja21*q2 - Ja22*zt0 + 0.5*Ja23*q0,
-        -Ja24*zt0 + 0.5*Ja25*q0 + 0.5*Ja26*q3 - Ja27*zt1,
-        -Ja24*zt1 - Ja25*zt2 + 0.5*Ja26*q0 + 0.5*Ja27*q1,
-        -Ja24*zt2 + 0.5*Ja25*q2 - Ja26*zt0 + 0.5*Ja27*q0,
-        -Ja28*zt0 + 0.5*Ja29*q0 + 0.5*Ja30*q3 - Ja31*zt1,
-        -Ja28*zt1 - Ja29*zt2 + 0.5*Ja30*q0 + 0.5*Ja31*q1,
-        -Ja28*zt2 + 0.5*Ja29*q2 - Ja30*zt0 + 0.5*Ja31*q0,
-        -Ja32*zt0 + 0.5*Ja33*q0 + 0.5*Ja34*q3 - Ja35*zt1,
-        -Ja32*zt1 - Ja33*zt2 + 0.5*Ja34*q0 + 0.5*Ja35*q1,
-        -Ja32*zt2 + 0.5*Ja33*q2 - Ja34*zt0 + 0.5*Ja35*q0,
+        np.full_like(q0, 0),
+        -Y2,
+        Y1,
+        Y2,
+        np.full_like(q0, 0),
+        -Y0,
+        -Y1,
+        Y0,
+        np.full_like(q0, 0),
+        np.full_like(q0, 0),
+        -Y5,
+        Y4,
+        Y5,
+        np.full_like(q0, 0),
+        -Y3,
+        -Y4,
+        Y3,
+        np.full_like(q0, 0),
+        np.full_like(q0, 0),
+        -Y8,
+        Y7,
+        Y8,
+        np.full_like(q0, 0),
+        -Y6,
+        -Y7,
+        Y6,
+        np.full_like(q0, 0),
     )
 
 
@@ -83520,76 +83516,68 @@ _quat_to_dcm_tangent_jacobian_f32 = _quat_to_dcm_tangent_jacobian_f64
 
 
 def _quat_to_dcm_tangent_jacobian_py(q0, q1, q2, q3):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11, Ja12, Ja13, Ja14, Ja15, Ja16, Ja17, Ja18, Ja19, Ja20, Ja21, Ja22, Ja23, Ja24, Ja25, Ja26, Ja27, Ja28, Ja29, Ja30, Ja31, Ja32, Ja33, Ja34, Ja35 = _quat_to_dcm_jacobian_py(q0, q1, q2, q3)
-    zt0 = 0.5*q1
-    zt1 = 0.5*q2
-    zt2 = 0.5*q3
-    zt3 = 0.5*q0
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm_f64(q0, q1, q2, q3)
     return (
-        -Ja0*zt0 + 0.5*Ja1*q0 + 0.5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + 0.5*Ja2*q0 + 0.5*Ja3*q1,
-        -Ja0*zt2 + 0.5*Ja1*q2 - Ja2*zt0 + 0.5*Ja3*q0,
-        -Ja4*zt0 + 0.5*Ja5*q0 + 0.5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + 0.5*Ja6*q0 + 0.5*Ja7*q1,
-        -Ja4*zt2 + 0.5*Ja5*q2 - Ja6*zt0 + 0.5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + 0.5*Ja11*q0 - Ja8*zt2 + 0.5*Ja9*q2,
-        -Ja12*zt0 + 0.5*Ja13*q0 + 0.5*Ja14*q3 - Ja15*zt1,
-        -Ja12*zt1 - Ja13*zt2 + 0.5*Ja14*q0 + 0.5*Ja15*q1,
-        -Ja12*zt2 + 0.5*Ja13*q2 - Ja14*zt0 + 0.5*Ja15*q0,
-        -Ja16*zt0 + 0.5*Ja17*q0 + 0.5*Ja18*q3 - Ja19*zt1,
-        -Ja16*zt1 - Ja17*zt2 + 0.5*Ja18*q0 + 0.5*Ja19*q1,
-        -Ja16*zt2 + 0.5*Ja17*q2 - Ja18*zt0 + 0.5*Ja19*q0,
-        -Ja20*zt0 + 0.5*Ja21*q0 + 0.5*Ja22*q3 - Ja23*zt1,
-        -Ja20*zt1 - Ja21*zt2 + 0.5*Ja22*q0 + 0.5*Ja23*q1,
-        -Ja20*zt2 + 0.5*Ja21*q2 - Ja22*zt0 + 0.5*Ja23*q0,
-        -Ja24*zt0 + 0.5*Ja25*q0 + 0.5*Ja26*q3 - Ja27*zt1,
-        -Ja24*zt1 - Ja25*zt2 + 0.5*Ja26*q0 + 0.5*Ja27*q1,
-        -Ja24*zt2 + 0.5*Ja25*q2 - Ja26*zt0 + 0.5*Ja27*q0,
-        -Ja28*zt0 + 0.5*Ja29*q0 + 0.5*Ja30*q3 - Ja31*zt1,
-        -Ja28*zt1 - Ja29*zt2 + 0.5*Ja30*q0 + 0.5*Ja31*q1,
-        -Ja28*zt2 + 0.5*Ja29*q2 - Ja30*zt0 + 0.5*Ja31*q0,
-        -Ja32*zt0 + 0.5*Ja33*q0 + 0.5*Ja34*q3 - Ja35*zt1,
-        -Ja32*zt1 - Ja33*zt2 + 0.5*Ja34*q0 + 0.5*Ja35*q1,
-        -Ja32*zt2 + 0.5*Ja33*q2 - Ja34*zt0 + 0.5*Ja35*q0,
+        0,
+        -Y2,
+        Y1,
+        Y2,
+        0,
+        -Y0,
+        -Y1,
+        Y0,
+        0,
+        0,
+        -Y5,
+        Y4,
+        Y5,
+        0,
+        -Y3,
+        -Y4,
+        Y3,
+        0,
+        0,
+        -Y8,
+        Y7,
+        Y8,
+        0,
+        -Y6,
+        -Y7,
+        Y6,
+        0,
     )
 
 
 def _quat_to_dcm_tangent_jacobian_py32(q0, q1, q2, q3):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11, Ja12, Ja13, Ja14, Ja15, Ja16, Ja17, Ja18, Ja19, Ja20, Ja21, Ja22, Ja23, Ja24, Ja25, Ja26, Ja27, Ja28, Ja29, Ja30, Ja31, Ja32, Ja33, Ja34, Ja35 = _quat_to_dcm_jacobian_py32(q0, q1, q2, q3)
-    zt0 = _K_0_5*q1
-    zt1 = _K_0_5*q2
-    zt2 = _K_0_5*q3
-    zt3 = _K_0_5*q0
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm_py32(q0, q1, q2, q3)
     return (
-        -Ja0*zt0 + _K_0_5*Ja1*q0 + _K_0_5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + _K_0_5*Ja2*q0 + _K_0_5*Ja3*q1,
-        -Ja0*zt2 + _K_0_5*Ja1*q2 - Ja2*zt0 + _K_0_5*Ja3*q0,
-        -Ja4*zt0 + _K_0_5*Ja5*q0 + _K_0_5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + _K_0_5*Ja6*q0 + _K_0_5*Ja7*q1,
-        -Ja4*zt2 + _K_0_5*Ja5*q2 - Ja6*zt0 + _K_0_5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + _K_0_5*Ja11*q0 - Ja8*zt2 + _K_0_5*Ja9*q2,
-        -Ja12*zt0 + _K_0_5*Ja13*q0 + _K_0_5*Ja14*q3 - Ja15*zt1,
-        -Ja12*zt1 - Ja13*zt2 + _K_0_5*Ja14*q0 + _K_0_5*Ja15*q1,
-        -Ja12*zt2 + _K_0_5*Ja13*q2 - Ja14*zt0 + _K_0_5*Ja15*q0,
-        -Ja16*zt0 + _K_0_5*Ja17*q0 + _K_0_5*Ja18*q3 - Ja19*zt1,
-        -Ja16*zt1 - Ja17*zt2 + _K_0_5*Ja18*q0 + _K_0_5*Ja19*q1,
-        -Ja16*zt2 + _K_0_5*Ja17*q2 - Ja18*zt0 + _K_0_5*Ja19*q0,
-        -Ja20*zt0 + _K_0_5*Ja21*q0 + _K_0_5*Ja22*q3 - Ja23*zt1,
-        -Ja20*zt1 - Ja21*zt2 + _K_0_5*Ja22*q0 + _K_0_5*Ja23*q1,
-        -Ja20*zt2 + _K_0_5*Ja21*q2 - Ja22*zt0 + _K_0_5*Ja23*q0,
-        -Ja24*zt0 + _K_0_5*Ja25*q0 + _K_0_5*Ja26*q3 - Ja27*zt1,
-        -Ja24*zt1 - Ja25*zt2 + _K_0_5*Ja26*q0 + _K_0_5*Ja27*q1,
-        -Ja24*zt2 + _K_0_5*Ja25*q2 - Ja26*zt0 + _K_0_5*Ja27*q0,
-        -Ja28*zt0 + _K_0_5*Ja29*q0 + _K_0_5*Ja30*q3 - Ja31*zt1,
-        -Ja28*zt1 - Ja29*zt2 + _K_0_5*Ja30*q0 + _K_0_5*Ja31*q1,
-        -Ja28*zt2 + _K_0_5*Ja29*q2 - Ja30*zt0 + _K_0_5*Ja31*q0,
-        -Ja32*zt0 + _K_0_5*Ja33*q0 + _K_0_5*Ja34*q3 - Ja35*zt1,
-        -Ja32*zt1 - Ja33*zt2 + _K_0_5*Ja34*q0 + _K_0_5*Ja35*q1,
-        -Ja32*zt2 + _K_0_5*Ja33*q2 - Ja34*zt0 + _K_0_5*Ja35*q0,
+        _K_0_0,
+        -Y2,
+        Y1,
+        Y2,
+        _K_0_0,
+        -Y0,
+        -Y1,
+        Y0,
+        _K_0_0,
+        _K_0_0,
+        -Y5,
+        Y4,
+        Y5,
+        _K_0_0,
+        -Y3,
+        -Y4,
+        Y3,
+        _K_0_0,
+        _K_0_0,
+        -Y8,
+        Y7,
+        Y8,
+        _K_0_0,
+        -Y6,
+        -Y7,
+        Y6,
+        _K_0_0,
     )
 
 
@@ -83603,9 +83591,9 @@ _SPEC_quat_to_dcm_tangent_jacobian = _Spec(
 def quat_to_dcm_tangent_jacobian(q, *, tol=None):
     """Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at
     dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
-    vector (right perturbation); rows = R (9) flattened row-major. Evaluated as
-    quat_to_dcm_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
-    quat_multiply and rotvec_to_quat).
+    vector (right perturbation); rows = R (9) flattened row-major. Evaluated from
+    quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| =
+    1).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1 (||q| - 1| <= tol, then normalised checked).
@@ -83642,21 +83630,17 @@ def quat_to_dcm_tangent_jacobian(q, *, tol=None):
 
 
 def _quat_rotate_tangent_jacobian_q_f64(q0, q1, q2, q3, v0, v1, v2):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_rotate_jacobian_q_f64(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = 0.5*q1
-    zt1 = 0.5*q2
-    zt2 = 0.5*q3
-    zt3 = 0.5*q0
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm_f64(q0, q1, q2, q3)
     return (
-        -Ja0*zt0 + 0.5*Ja1*q0 + 0.5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + 0.5*Ja2*q0 + 0.5*Ja3*q1,
-        -Ja0*zt2 + 0.5*Ja1*q2 - Ja2*zt0 + 0.5*Ja3*q0,
-        -Ja4*zt0 + 0.5*Ja5*q0 + 0.5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + 0.5*Ja6*q0 + 0.5*Ja7*q1,
-        -Ja4*zt2 + 0.5*Ja5*q2 - Ja6*zt0 + 0.5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + 0.5*Ja11*q0 - Ja8*zt2 + 0.5*Ja9*q2,
+        -Y1*v2 + Y2*v1,
+        Y0*v2 - Y2*v0,
+        -Y0*v1 + Y1*v0,
+        -Y4*v2 + Y5*v1,
+        Y3*v2 - Y5*v0,
+        -Y3*v1 + Y4*v0,
+        -Y7*v2 + Y8*v1,
+        Y6*v2 - Y8*v0,
+        -Y6*v1 + Y7*v0,
     )
 
 
@@ -83667,21 +83651,17 @@ _quat_rotate_tangent_jacobian_q_py = _quat_rotate_tangent_jacobian_q_f64
 
 
 def _quat_rotate_tangent_jacobian_q_py32(q0, q1, q2, q3, v0, v1, v2):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_rotate_jacobian_q_py32(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = _K_0_5*q1
-    zt1 = _K_0_5*q2
-    zt2 = _K_0_5*q3
-    zt3 = _K_0_5*q0
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm_py32(q0, q1, q2, q3)
     return (
-        -Ja0*zt0 + _K_0_5*Ja1*q0 + _K_0_5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + _K_0_5*Ja2*q0 + _K_0_5*Ja3*q1,
-        -Ja0*zt2 + _K_0_5*Ja1*q2 - Ja2*zt0 + _K_0_5*Ja3*q0,
-        -Ja4*zt0 + _K_0_5*Ja5*q0 + _K_0_5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + _K_0_5*Ja6*q0 + _K_0_5*Ja7*q1,
-        -Ja4*zt2 + _K_0_5*Ja5*q2 - Ja6*zt0 + _K_0_5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + _K_0_5*Ja11*q0 - Ja8*zt2 + _K_0_5*Ja9*q2,
+        -Y1*v2 + Y2*v1,
+        Y0*v2 - Y2*v0,
+        -Y0*v1 + Y1*v0,
+        -Y4*v2 + Y5*v1,
+        Y3*v2 - Y5*v0,
+        -Y3*v1 + Y4*v0,
+        -Y7*v2 + Y8*v1,
+        Y6*v2 - Y8*v0,
+        -Y6*v1 + Y7*v0,
     )
 
 
@@ -83695,9 +83675,9 @@ _SPEC_quat_rotate_tangent_jacobian_q = _Spec(
 def quat_rotate_tangent_jacobian_q(q, v, *, tol=None):
     """Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at
     dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation
-    vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as
-    quat_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from
-    quat_multiply and rotvec_to_quat).
+    vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from
+    quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| =
+    1).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1 (||q| - 1| <= tol, then normalised checked).
@@ -85414,21 +85394,17 @@ def quat_to_rpy_tangent_jacobian(q):
 
 
 def _quat_inverse_rotate_tangent_jacobian_q_f64(q0, q1, q2, q3, v0, v1, v2):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_inverse_rotate_jacobian_q_f64(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = 0.5*q1
-    zt1 = 0.5*q2
-    zt2 = 0.5*q3
-    zt3 = 0.5*q0
+    Y0, Y1, Y2 = _quat_inverse_rotate_f64(q0, q1, q2, q3, v0, v1, v2)
     return (
-        -Ja0*zt0 + 0.5*Ja1*q0 + 0.5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + 0.5*Ja2*q0 + 0.5*Ja3*q1,
-        -Ja0*zt2 + 0.5*Ja1*q2 - Ja2*zt0 + 0.5*Ja3*q0,
-        -Ja4*zt0 + 0.5*Ja5*q0 + 0.5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + 0.5*Ja6*q0 + 0.5*Ja7*q1,
-        -Ja4*zt2 + 0.5*Ja5*q2 - Ja6*zt0 + 0.5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + 0.5*Ja11*q0 - Ja8*zt2 + 0.5*Ja9*q2,
+        np.full_like(q0, 0),
+        -Y2,
+        Y1,
+        Y2,
+        np.full_like(q0, 0),
+        -Y0,
+        -Y1,
+        Y0,
+        np.full_like(q0, 0),
     )
 
 
@@ -85436,41 +85412,13 @@ _quat_inverse_rotate_tangent_jacobian_q_f32 = _quat_inverse_rotate_tangent_jacob
 
 
 def _quat_inverse_rotate_tangent_jacobian_q_py(q0, q1, q2, q3, v0, v1, v2):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_inverse_rotate_jacobian_q_py(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = 0.5*q1
-    zt1 = 0.5*q2
-    zt2 = 0.5*q3
-    zt3 = 0.5*q0
-    return (
-        -Ja0*zt0 + 0.5*Ja1*q0 + 0.5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + 0.5*Ja2*q0 + 0.5*Ja3*q1,
-        -Ja0*zt2 + 0.5*Ja1*q2 - Ja2*zt0 + 0.5*Ja3*q0,
-        -Ja4*zt0 + 0.5*Ja5*q0 + 0.5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + 0.5*Ja6*q0 + 0.5*Ja7*q1,
-        -Ja4*zt2 + 0.5*Ja5*q2 - Ja6*zt0 + 0.5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + 0.5*Ja11*q0 - Ja8*zt2 + 0.5*Ja9*q2,
-    )
+    Y0, Y1, Y2 = _quat_inverse_rotate_f64(q0, q1, q2, q3, v0, v1, v2)
+    return (0, -Y2, Y1, Y2, 0, -Y0, -Y1, Y0, 0,)
 
 
 def _quat_inverse_rotate_tangent_jacobian_q_py32(q0, q1, q2, q3, v0, v1, v2):
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_inverse_rotate_jacobian_q_py32(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = _K_0_5*q1
-    zt1 = _K_0_5*q2
-    zt2 = _K_0_5*q3
-    zt3 = _K_0_5*q0
-    return (
-        -Ja0*zt0 + _K_0_5*Ja1*q0 + _K_0_5*Ja2*q3 - Ja3*zt1,
-        -Ja0*zt1 - Ja1*zt2 + _K_0_5*Ja2*q0 + _K_0_5*Ja3*q1,
-        -Ja0*zt2 + _K_0_5*Ja1*q2 - Ja2*zt0 + _K_0_5*Ja3*q0,
-        -Ja4*zt0 + _K_0_5*Ja5*q0 + _K_0_5*Ja6*q3 - Ja7*zt1,
-        -Ja4*zt1 - Ja5*zt2 + _K_0_5*Ja6*q0 + _K_0_5*Ja7*q1,
-        -Ja4*zt2 + _K_0_5*Ja5*q2 - Ja6*zt0 + _K_0_5*Ja7*q0,
-        Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3,
-        Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2,
-        -Ja10*zt0 + _K_0_5*Ja11*q0 - Ja8*zt2 + _K_0_5*Ja9*q2,
-    )
+    Y0, Y1, Y2 = _quat_inverse_rotate_py32(q0, q1, q2, q3, v0, v1, v2)
+    return (_K_0_0, -Y2, Y1, Y2, _K_0_0, -Y0, -Y1, Y0, _K_0_0,)
 
 
 _SPEC_quat_inverse_rotate_tangent_jacobian_q = _Spec(
@@ -85484,8 +85432,8 @@ def quat_inverse_rotate_tangent_jacobian_q(q, v, *, tol=None):
     """Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d
     dtheta_j at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a
     body-frame rotation vector (right perturbation); rows = v_rot (3) flattened
-    row-major. Evaluated as quat_inverse_rotate_jacobian_q times E = d(q (x)
-    exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    row-major. Evaluated from quat_inverse_rotate's outputs (a linear combination found
+    and proven equal to J_q E on |q| = 1).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q| = 1 (||q| - 1| <= tol, then normalised checked).

@@ -15732,16 +15732,12 @@ def dcm_orthonormalize_jacobian(R):
 # ---------------------------------------------------------------- quat_to_dcm_tangent_jacobian
 def _quat_to_dcm_tangent_jacobian(q0, q1, q2, q3):
     """Scalar body of quat_to_dcm_tangent_jacobian: row-major input entries -> row-major outputs."""
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11, Ja12, Ja13, Ja14, Ja15, Ja16, Ja17, Ja18, Ja19, Ja20, Ja21, Ja22, Ja23, Ja24, Ja25, Ja26, Ja27, Ja28, Ja29, Ja30, Ja31, Ja32, Ja33, Ja34, Ja35 = _quat_to_dcm_jacobian(q0, q1, q2, q3)
-    zt0 = q1/2
-    zt1 = q2/2
-    zt2 = q3/2
-    zt3 = q0/2
-    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2, -Ja12*zt0 + Ja13*q0/2 + Ja14*q3/2 - Ja15*zt1, -Ja12*zt1 - Ja13*zt2 + Ja14*q0/2 + Ja15*q1/2, -Ja12*zt2 + Ja13*q2/2 - Ja14*zt0 + Ja15*q0/2, -Ja16*zt0 + Ja17*q0/2 + Ja18*q3/2 - Ja19*zt1, -Ja16*zt1 - Ja17*zt2 + Ja18*q0/2 + Ja19*q1/2, -Ja16*zt2 + Ja17*q2/2 - Ja18*zt0 + Ja19*q0/2, -Ja20*zt0 + Ja21*q0/2 + Ja22*q3/2 - Ja23*zt1, -Ja20*zt1 - Ja21*zt2 + Ja22*q0/2 + Ja23*q1/2, -Ja20*zt2 + Ja21*q2/2 - Ja22*zt0 + Ja23*q0/2, -Ja24*zt0 + Ja25*q0/2 + Ja26*q3/2 - Ja27*zt1, -Ja24*zt1 - Ja25*zt2 + Ja26*q0/2 + Ja27*q1/2, -Ja24*zt2 + Ja25*q2/2 - Ja26*zt0 + Ja27*q0/2, -Ja28*zt0 + Ja29*q0/2 + Ja30*q3/2 - Ja31*zt1, -Ja28*zt1 - Ja29*zt2 + Ja30*q0/2 + Ja31*q1/2, -Ja28*zt2 + Ja29*q2/2 - Ja30*zt0 + Ja31*q0/2, -Ja32*zt0 + Ja33*q0/2 + Ja34*q3/2 - Ja35*zt1, -Ja32*zt1 - Ja33*zt2 + Ja34*q0/2 + Ja35*q1/2, -Ja32*zt2 + Ja33*q2/2 - Ja34*zt0 + Ja35*q0/2)
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm(q0, q1, q2, q3)
+    return (0, -Y2, Y1, Y2, 0, -Y0, -Y1, Y0, 0, 0, -Y5, Y4, Y5, 0, -Y3, -Y4, Y3, 0, 0, -Y8, Y7, Y8, 0, -Y6, -Y7, Y6, 0)
 
 
 def quat_to_dcm_tangent_jacobian(q):
-    """Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = R (9) flattened row-major. Evaluated as quat_to_dcm_jacobian times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_to_dcm: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_to_dcm(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = R (9) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| = 1).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1.  Seed equation: 31, 36 (corrected: entry (2,3) is 2(q2 q3 - q0 q1)).
@@ -15758,16 +15754,12 @@ def quat_to_dcm_tangent_jacobian(q):
 # ---------------------------------------------------------------- quat_rotate_tangent_jacobian_q
 def _quat_rotate_tangent_jacobian_q(q0, q1, q2, q3, v0, v1, v2):
     """Scalar body of quat_rotate_tangent_jacobian_q: row-major input entries -> row-major outputs."""
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_rotate_jacobian_q(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = q1/2
-    zt1 = q2/2
-    zt2 = q3/2
-    zt3 = q0/2
-    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+    Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8 = _quat_to_dcm(q0, q1, q2, q3)
+    return (-Y1*v2 + Y2*v1, Y0*v2 - Y2*v0, -Y0*v1 + Y1*v0, -Y4*v2 + Y5*v1, Y3*v2 - Y5*v0, -Y3*v1 + Y4*v0, -Y7*v2 + Y8*v1, Y6*v2 - Y8*v0, -Y6*v1 + Y7*v0)
 
 
 def quat_rotate_tangent_jacobian_q(q, v):
-    """Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_to_dcm's outputs (a linear combination found and proven equal to J_q E on |q| = 1).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; active rotation R = C_b^n.
     Domain: |q| = 1.  Seed equation: 33.
@@ -16149,16 +16141,12 @@ def quat_to_rpy_tangent_jacobian(q):
 # ---------------------------------------------------------------- quat_inverse_rotate_tangent_jacobian_q
 def _quat_inverse_rotate_tangent_jacobian_q(q0, q1, q2, q3, v0, v1, v2):
     """Scalar body of quat_inverse_rotate_tangent_jacobian_q: row-major input entries -> row-major outputs."""
-    Ja0, Ja1, Ja2, Ja3, Ja4, Ja5, Ja6, Ja7, Ja8, Ja9, Ja10, Ja11 = _quat_inverse_rotate_jacobian_q(q0, q1, q2, q3, v0, v1, v2)
-    zt0 = q1/2
-    zt1 = q2/2
-    zt2 = q3/2
-    zt3 = q0/2
-    return (-Ja0*zt0 + Ja1*q0/2 + Ja2*q3/2 - Ja3*zt1, -Ja0*zt1 - Ja1*zt2 + Ja2*q0/2 + Ja3*q1/2, -Ja0*zt2 + Ja1*q2/2 - Ja2*zt0 + Ja3*q0/2, -Ja4*zt0 + Ja5*q0/2 + Ja6*q3/2 - Ja7*zt1, -Ja4*zt1 - Ja5*zt2 + Ja6*q0/2 + Ja7*q1/2, -Ja4*zt2 + Ja5*q2/2 - Ja6*zt0 + Ja7*q0/2, Ja10*zt2 - Ja11*zt1 - Ja8*zt0 + Ja9*zt3, Ja10*zt3 + Ja11*zt0 - Ja8*zt1 - Ja9*zt2, -Ja10*zt0 + Ja11*q0/2 - Ja8*zt2 + Ja9*q2/2)
+    Y0, Y1, Y2 = _quat_inverse_rotate(q0, q1, q2, q3, v0, v1, v2)
+    return (0, -Y2, Y1, Y2, 0, -Y0, -Y1, Y0, 0)
 
 
 def quat_inverse_rotate_tangent_jacobian_q(q, v):
-    """Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated as quat_inverse_rotate_jacobian_q times E = d(q (x) exp(dtheta/2))/d dtheta (derived from quat_multiply and rotvec_to_quat).
+    """Tangent (attitude-error) Jacobian of quat_inverse_rotate: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of quat_inverse_rotate(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); rows = v_rot (3) flattened row-major. Evaluated from quat_inverse_rotate's outputs (a linear combination found and proven equal to J_q E on |q| = 1).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q| = 1.  Seed equation: 33 (inverse).
