@@ -315,6 +315,9 @@ def test_every_kernel_has_its_jacobians(registry):
         for a in k.inputs:
             jk = registry[jacobian_name(k, a)]
             m = sum(o.size for o in k.outputs)
+            if jk.jacobian_of[2] == "tangent":      # the toolkit's boxminus J: tangent in and out (a 3x3 matrix)
+                assert jk.outputs[0].shape == (m, 3) and jk.name.startswith("quat_boxminus"), jk.name
+                continue
             assert jk.outputs[0].shape == (m, a.size) and jk.outputs[0].kind is Kind.JACOBIAN, jk.name
             assert jk.domain.text == k.domain.text, (jk.name, jk.domain.text, k.domain.text)
             assert jk.nan_at == k.nan_at or not k.nan_at, jk.name
