@@ -14,6 +14,7 @@ from scipy.spatial.transform import Rotation
 
 import attitude.casadi as C
 from derive import kinds
+from derive.registry import Kind
 from derive.euler import SEQUENCES, is_proper
 from toolchain import run, which
 
@@ -60,8 +61,9 @@ def test_domain_table_matches_registry(registry):
     assert set(table) == set(DOMAIN_ROWS)
     for row, names in table.items():
         assert {registry[n].domain.text for n in names} <= set(DOMAIN_ROWS[row]), row
+    derived = {k.name for k in registry if k.jacobian_of and k.outputs[0].kind is Kind.JACOBIAN}  # the pass's
     assert sorted(n for names in table.values() for n in names) == sorted(k.name for k in registry
-                                                                          if not k.jacobian_of)
+                                                                          if k.name not in derived)
     for k in registry:           # "every Jacobian has the domain of its function" (the table's note)
         if k.jacobian_of:
             assert k.domain.text == registry[k.jacobian_of[0]].domain.text, k.name
