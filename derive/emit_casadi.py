@@ -25,7 +25,7 @@ import sympy as sp
 from sympy.printing.str import StrPrinter
 
 from . import sourceload
-from .emit_common import (ProgramWalker, comment_lines, constant_base, constants, describe,
+from .emit_common import (OrderedTerms, ProgramWalker, comment_lines, constant_base, constants, describe,
                           render as render_template, runtime)
 from .lower import lower_all
 
@@ -37,7 +37,7 @@ RESERVED = {"ca", "np", "sys", "resources", "lru_cache"}   # module-level names 
 GENERATED = re.compile(r"^(cond|taken)\d+_\d+$|_safe\d+_\d+$")  # names _select_lines makes
 
 
-class CasadiPrinter(StrPrinter):
+class CasadiPrinter(OrderedTerms, StrPrinter):
     """SymPy -> Python source over casadi scalars (SX, MX or DM elements);
     thresholds print as their module constants (const_name)."""
 

@@ -78,6 +78,31 @@ def runtime(path):
     return body
 
 
+# ---------------------------------------------------------------- printing
+_TERMS = {}
+
+
+def ordered_terms(expr):
+    """expr.as_ordered_terms() (SymPy's print order of a sum), memoised: every
+    target prints, and the op counter counts, the same sums of the lowered
+    programs (both precisions, four NumPy kinds), and SymPy sorts them anew each
+    time.  Equal keys are structurally equal sums (Floats of equal value), so
+    the terms print alike."""
+    terms = _TERMS.get(expr)
+    if terms is None:
+        terms = _TERMS[expr] = tuple(expr.as_ordered_terms())
+    return terms
+
+
+class OrderedTerms:
+    """Printer mixin: the default term order of sums from `ordered_terms`."""
+
+    def _as_ordered_terms(self, expr, order=None):
+        if (order or self.order) is None:
+            return list(ordered_terms(expr))
+        return super()._as_ordered_terms(expr, order=order)
+
+
 # ---------------------------------------------------------------- doc fields
 @dataclass(frozen=True)
 class Param:

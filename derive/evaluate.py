@@ -2,15 +2,44 @@
 the emitters do, in mpmath at any precision (tests use 50 digits)."""
 import mpmath
 import sympy as sp
+from sympy.printing.pycode import MpmathPrinter
 
 from .registry import Call, Cases, Let
 
 
+class _Printer(MpmathPrinter):
+    """lambdify's mpmath printer (its settings for modules="mpmath") with each
+    sub-expression printed once: the unexpanded derivative expressions repeat
+    large sub-trees, which SymPy would print (and sort the terms of) anew at
+    every occurrence.  A sub-expression prints the same wherever it occurs."""
+
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": False, "inline": True, "allow_unknown_functions": True,
+                          "user_functions": {}})
+        self._memo = {}
+
+    def _print(self, expr, **kwargs):
+        if kwargs or not isinstance(expr, sp.Basic):
+            return super()._print(expr, **kwargs)
+        text = self._memo.get(expr)
+        if text is None:
+            text = self._memo[expr] = super()._print(expr)
+        return text
+
+
+_PRINTER = _Printer()
+
+
 def _compile(args, expr):
-    return sp.lambdify(args, expr, modules="mpmath")
+    return sp.lambdify(args, expr, modules="mpmath", printer=_PRINTER)
 
 
 CLOSED_SWITCH = 1e-60   # thresholds="closed": every switch point moved here
+# expression(s) -> (sorted free symbols, lambdified function), shared by every
+# Interpreter: the function does not depend on the precision, the digits or the
+# thresholds (those are values in the environment), and a Jacobian kernel
+# repeats its base kernel's steps
+_COMPILED = {}
 
 
 class Interpreter:
@@ -29,13 +58,13 @@ class Interpreter:
         if unknown:
             raise ValueError(f"no registered thresholds {sorted(unknown)}; "
                              f"known: {sorted(registry.thresholds())}")
-        self._cache = {}
+        self._cache = _COMPILED
 
     def threshold(self, thr):
         return self.overrides[thr.name] if thr.name in self.overrides else thr[self.precision]
 
     def _fn(self, kernel, expr):
-        key = (kernel.name, expr)
+        key = expr
         if key not in self._cache:
             syms = sorted(sp.sympify(expr).free_symbols, key=str)
             self._cache[key] = (syms, _compile(syms, expr))
@@ -50,7 +79,7 @@ class Interpreter:
         exprs = tuple(exprs)
         if len(exprs) < 2:
             return [self._eval(kernel, e, env) for e in exprs]
-        key = (kernel.name, exprs)
+        key = exprs
         if key not in self._cache:
             syms = sorted(set().union(*[sp.sympify(e).free_symbols for e in exprs]), key=str)
             self._cache[key] = (syms, _compile(syms, list(exprs)))

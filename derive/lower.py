@@ -165,6 +165,37 @@ def lower(kernel, precision):
     return Program(kernel.name, stmts, outputs, precision, constants)
 
 
+def _values_used(kernel):
+    """Do threshold values enter the kernel's expressions (not only its conditions)?"""
+    thr = set(kernel.thresholds)
+    if not thr:
+        return False
+    exprs = [e for a in kernel.outputs for e in kernel.results[a.name]]
+    for st in kernel.steps:
+        if isinstance(st, Let):
+            exprs += st.exprs
+        elif isinstance(st, Call):
+            exprs += st.args
+        else:
+            exprs += [e for b in st.branches for e in b.exprs]
+    return any(thr & sp.sympify(e).free_symbols for e in exprs)
+
+
+def _at_precision(program, kernel, precision):
+    """`program` (lowered at another precision) at `precision`: the same
+    statements when threshold values enter only conditions (named symbols)."""
+    constants = {s: float(sp.Float(kernel.thresholds[s][precision], 17)) for s in program.constants}
+    return Program(program.name, list(program.stmts), dict(program.outputs), precision, constants)
+
+
 def lower_all(registry, precisions=PRECISIONS):
-    """{(kernel name, precision): Program} for every kernel and precision."""
-    return {(k.name, p): lower(k, p) for k in registry for p in precisions}
+    """{(kernel name, precision): Program} for every kernel and precision (each
+    kernel lowered once when its programs differ only in the switch points'
+    values: CSE of the same expressions gives the same program)."""
+    out = {}
+    for k in registry:
+        first = out[(k.name, precisions[0])] = lower(k, precisions[0])
+        same = not _values_used(k)
+        for p in precisions[1:]:
+            out[(k.name, p)] = _at_precision(first, k, p) if same else lower(k, p)
+    return out

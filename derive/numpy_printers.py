@@ -18,8 +18,10 @@ from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import PythonCodePrinter
 
+from .emit_common import OrderedTerms
 
-class _Numbers:
+
+class _Numbers(OrderedTerms):
     """Shared by the printers: float literals, x**2 as x*x, infix comparisons,
     thresholds by their module constant names (`constants`: Symbol -> name)."""
     double_as_add = False
@@ -167,10 +169,21 @@ def check_float32_source(name, text):
         raise ValueError(f"{name}: bare literals {bare} in a float32 scalar implementation")
 
 
+_FOLDED = {}
+
+
 def fold(e):
     """Constants -> float literals: pi/2, 2*pi, 1/384 each become one Float
-    (exponents stay exact, so x**(1/2) still prints as sqrt)."""
+    (exponents stay exact, so x**(1/2) still prints as sqrt).  Memoised: each
+    expression is printed by four printers, mostly in both precisions."""
     e = sp.sympify(e)
+    out = _FOLDED.get(e)
+    if out is None:
+        out = _FOLDED[e] = _fold(e)
+    return out
+
+
+def _fold(e):
     if isinstance(e, sp.Expr) and e.is_number:
         return e if e.is_Integer or e is sp.nan else sp.Float(e.evalf(30), 30)
     if isinstance(e, sp.Pow):

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .emit_common import ProgramWalker
+from .emit_common import ProgramWalker, ordered_terms
 from .lower import lower
 
 KEYS = ("mul", "add", "neg", "div", "sqrt", "trans", "cmp", "branch", "call", "abs")
@@ -58,7 +58,7 @@ class Sum:
 
 def c_sum(expr):
     """The printed order of a sum: first term, then (+/-, |term|) pairs."""
-    terms = list(expr.as_ordered_terms())
+    terms = list(ordered_terms(expr))
     pos = [t for t in terms if not is_negative(t)]
     neg = [t for t in terms if is_negative(t)]
     if not pos:
