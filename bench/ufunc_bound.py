@@ -3,8 +3,8 @@
 over the same contiguous random rows, both timed in C (no Python, no output
 allocation: the output buffer is written once before timing).
 
-A harness translation unit #includes generated/ext/_attitude_ufunc.c (so the
-static loops and the inlined att_* are those of the extension, compiled with
+A harness translation unit #includes the extension's units generated/ext/_attitude_ufunc.c,
+_attitude_ufunc_f64.c and _f32.c (so the loops and the inlined att_* are those of the extension, compiled with
 the extension's flags, COMPILE_FLAGS below = setup.py's) and exports one
 function per (kernel, precision); it is built as a shared object and called
 through ctypes from the running interpreter (its Python symbols resolve
@@ -119,7 +119,7 @@ def build(names, signatures):
     cc = env.c_compiler()
     if cc is None:
         return None
-    src = ["#include \"_attitude_ufunc.c\"", "#include <time.h>",
+    src = [*(f"#include \"_attitude_ufunc{unit}.c\"" for unit in ("", "_f64", "_f32")), "#include <time.h>",
            "static double bound_now(void) { struct timespec t; clock_gettime(CLOCK_MONOTONIC, &t); "
            "return t.tv_sec + 1e-9 * t.tv_nsec; }"]
     src += [_LIBM] + [_function(n, _shapes(signatures[n]), p) for n in names for p in ("f64", "f32")]

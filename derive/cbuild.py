@@ -53,12 +53,22 @@ def compile_shared(gen_dir, out_dir, compiler=None):
     if not sources:
         raise CompileError(f"no C sources in {Path(gen_dir) / 'c'}")
     lib = Path(out_dir) / "libattitude.so"
-    cmd = [*cc, *STRICT, *SHARED, "-I", str(Path(gen_dir) / "c"), "-o", str(lib), *map(str, sources), "-lm"]
-    res = subprocess.run(cmd, capture_output=True, text=True)
-    if res.returncode != 0:
+    objects = [Path(out_dir) / f"{s.stem}.o" for s in sources]
+    inc = ["-I", str(Path(gen_dir) / "c")]
+    # one compiler process per source, all at once (f64 and f32 build in parallel), then the link
+    jobs = [subprocess.Popen([*cc, *STRICT, *SHARED[:2], *inc, "-c", "-o", str(o), str(s)], text=True,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE) for s, o in zip(sources, objects)]
+    errors = [err for job in jobs for out, err in [job.communicate()] if job.returncode != 0]
+    if not errors:
+        res = subprocess.run([*cc, *SHARED, "-o", str(lib), *map(str, objects), "-lm"], capture_output=True,
+                             text=True)
+        errors = [res.stderr] if res.returncode != 0 else []
+    for o in objects:
+        o.unlink(missing_ok=True)
+    if errors:
         names = ", ".join(s.name for s in sources)
         raise CompileError(f"the emitted C ({names}) does not compile with {' '.join(cc)} "
-                           f"{' '.join(STRICT)}:\n{res.stderr.strip()}")
+                           f"{' '.join(STRICT)}:\n{chr(10).join(e.strip() for e in errors)}")
     return lib
 
 

@@ -4,7 +4,10 @@ its Python side (generated/python/attitude/_compiled.py, gufuncs.py).
 Every kernel becomes a NumPy generalized ufunc with a float64 and a float32
 loop (signature from the kernel's Arg shapes, e.g. `(4)->(3,3)`,
 `(3),(),(3)->(3)`) whose inner loop calls att_NAME_f64 / att_NAME_f32 of the
-generated C, #included into the same translation unit so the calls inline.
+generated C, #included into the loops' translation unit so the calls inline.
+Three units: _attitude_ufunc.c (module, tables, single-rotation entry) and one
+per precision, _attitude_ufunc_f64.c / _f32.c (a parallel build compiles those
+at the same time), sharing _attitude_ufunc.h.
 Each row goes through one fused check (finite, non-zero, unit norm -> x/|x|,
 rotation: det and ||R^T R - I||^2) with the NumPy package's criteria and
 arithmetic (emit_numpy._domain says which input needs which); a bad row raises
@@ -81,7 +84,8 @@ def kernels_context(registry):
 
 
 def source_hash(c_dir, ext_text):
-    """sha256 over the C library the extension includes and its own text (hash mark blank)."""
+    """sha256 over the C library the extension includes and its own text (its units
+    concatenated, hash mark blank)."""
     h = hashlib.sha256()
     for name in ("attitude.h", "attitude_f64.c", "attitude_f32.c"):
         h.update((Path(c_dir) / name).read_bytes())
@@ -96,10 +100,12 @@ def render(registry, c_dir):
            "max_in_size": max(a.size for k in registry for a in k.inputs), "module": MODULE, "ctype": CTYPE, "npy": NPY,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "rounding": ROUNDING, "hash": HASH_MARK}
-    c_text = render_template("ext/ufunc.c.j2", **ctx)
-    digest = source_hash(c_dir, c_text)
+    units = {f"ext/{MODULE}.h": render_template("ext/ufunc.h.j2", **ctx),
+             f"ext/{MODULE}.c": render_template("ext/ufunc.c.j2", **ctx),
+             **{f"ext/{MODULE}_{p}.c": render_template("ext/ufunc_prec.c.j2", p=p, **ctx) for p in CTYPE}}
+    digest = source_hash(c_dir, "".join(units.values()))
     ctx["hash"] = digest
-    return {f"ext/{MODULE}.c": c_text.replace(HASH_MARK, digest),
+    return {**{rel: text.replace(HASH_MARK, digest) for rel, text in units.items()},
             "python/attitude/_compiled.py": render_template("ext/compiled.py.j2", **ctx),
             "python/attitude/gufuncs.py": render_template("ext/gufuncs.py.j2", **ctx),
             "python/attitude/_backend.py": render_template("ext/backend.py.j2", **ctx)}
@@ -112,5 +118,5 @@ def emit(registry, out_dir):
         (out_dir / rel).parent.mkdir(parents=True, exist_ok=True)
         (out_dir / rel).write_text(text)
     return {"files": list(files), "gufuncs": len(registry.names()) * 2,
-            "lines": files[f"ext/{MODULE}.c"].count("\n")}
+            "lines": sum(t.count("\n") for rel, t in files.items() if rel.startswith("ext/"))}
 
