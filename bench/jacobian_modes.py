@@ -127,8 +127,22 @@ def _tangent_out(ca, kind, y0, y, side):
     return _vee_skew(ca, Y0.T @ Y if side == "right" else Y @ Y0.T)
 
 
+_FUNCTIONS = {}     # (base, input, rows, cols) -> casadi_function, built once per process
+
+
+def _key(spec):
+    return spec.base.name, spec.arg, spec.rows, spec.cols
+
+
 def casadi_function(spec):
-    """casadi.Function(flat inputs..., d, y0) -> J (m x n) of attitude.casadi's SX Function."""
+    """casadi.Function(flat inputs..., d, y0) -> J (m x n) of attitude.casadi's SX Function
+    (built once per mode: the tests ask for the same modes several times)."""
+    if _key(spec) not in _FUNCTIONS:
+        _FUNCTIONS[_key(spec)] = _casadi_function(spec)
+    return _FUNCTIONS[_key(spec)]
+
+
+def _casadi_function(spec):
     import casadi as ca
     import attitude.casadi as C
     base, arg = spec.base, spec.input
@@ -162,7 +176,10 @@ def casadi_jacobian(spec, xs):
     """(N, m, n) Jacobians at the rows of xs (one (N, *shape) array per base input)."""
     n_pts, (m, n) = len(xs[0]), spec.shape()
     cols = [np.asarray(x, float).reshape(n_pts, -1).T for x in xs]
-    F = casadi_function(spec).map(n_pts)
+    key = (*_key(spec), "map", n_pts)
+    if key not in _FUNCTIONS:
+        _FUNCTIONS[key] = casadi_function(spec).map(n_pts)
+    F = _FUNCTIONS[key]
     size = sum(a.size for a in spec.base.outputs)
     J, y = F(*cols, np.zeros((3, n_pts)), np.zeros((size, n_pts)))
     if spec.rows != "ambient":

@@ -29,17 +29,34 @@ def find_compiler():
     return host_cc()
 
 
+_BUILT = {}     # (compiler, sources with their size and mtime) -> (library, compiler output)
+
+
 def compile_library(sources, out_dir, compiler=None):
     """Compile `sources` (a path or paths) into out_dir/libattitude.so; returns
-    (path, compiler output)."""
+    (path, compiler output).  The sources compile in parallel (one process each,
+    then the link); the same unchanged sources with the same compiler are built
+    once per test session (the conftest's `clib` and tests/test_c.py's library)."""
     cc = compiler or find_compiler()
     sources = [sources] if isinstance(sources, (str, Path)) else list(sources)
+    key = (tuple(cc), tuple((str(s), Path(s).stat().st_size, Path(s).stat().st_mtime_ns) for s in sources))
+    if key in _BUILT and _BUILT[key][0].exists():
+        return _BUILT[key]
     lib = Path(out_dir) / "libattitude.so"
-    cmd = [*cc, *CFLAGS, "-o", str(lib), *map(str, sources), "-lm"]
+    compile_flags = [f for f in CFLAGS if f != "-shared"]
+    objects = [Path(out_dir) / f"{i}_{Path(s).stem}.o" for i, s in enumerate(sources)]
+    cmds = [[*cc, *compile_flags, "-c", "-o", str(o), str(s)] for s, o in zip(sources, objects)]
+    jobs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in cmds]
+    outputs = [job.communicate()[1] for job in jobs]
+    for cmd, job, err in zip(cmds, jobs, outputs):
+        if job.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed:\n{err}")
+    cmd = [*cc, "-shared", "-o", str(lib), *map(str, objects), "-lm"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr}")
-    return lib, res.stderr
+    _BUILT[key] = lib, "".join(outputs) + res.stderr
+    return _BUILT[key]
 
 
 _TOKEN = re.compile(r"""

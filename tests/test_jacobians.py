@@ -227,14 +227,24 @@ def tiny(jk, row, precision):
                for a, x in zip(jk.inputs, row))
 
 
+def curves(base, jk):
+    """What the reference columns of a Jacobian kernel depend on: its base, the input and
+    whether that input moves along tangent curves (`directions`): NAME_jacobian of a unit
+    quaternion and NAME_tangent_jacobian share them."""
+    arg = next(a for a in base.inputs if a.name == jk.jacobian_of[1])
+    along = arg.kind in (Kind.UNIT_QUAT, Kind.QUAT) and (arg.name in base.domain.unit_names
+                                                         or jk.jacobian_of[2] == "tangent")
+    return base.name, arg.name, along
+
+
 @pytest.fixture(scope="module")
 def cases(registry):
     store = {}
 
     def get(jk, precision):
-        key = (jk.name, precision)
+        base = registry[jk.jacobian_of[0]]
+        key = (*curves(base, jk), precision)
         if key not in store:
-            base = registry[jk.jacobian_of[0]]
             xs = [kinds.rounded(a, precision) for a in rows_for(base, precision)]
             data = []
             import attitude
@@ -321,40 +331,30 @@ def test_every_kernel_has_its_jacobians(registry):
 
 
 # ---------------------------------------------------------------- CasADi AD, float64 differences
-def _rowmajor(ca, x):
-    return ca.vec(x.T)
-
-
 def test_against_casadi_ad(registry):
     """Ambient Jacobians = casadi.jacobian of the generated CasADi function (SX AD,
-    every arm through if_else) at random domain points, to 1e-10 of J's scale."""
-    import casadi as ca
+    every arm through if_else; bench/jacobian_modes.casadi_jacobian, the one of
+    tests/test_jacobians_casadi.py, mapped over the points) at random domain
+    points, to 1e-10 of J's scale."""
+    from bench import jacobian_modes as jm
     import attitude as A
-    import attitude.casadi as C
     bad = []
     for jk in jacobians(registry):
         base_name, arg_name, how = jk.jacobian_of
         if how != "ambient":
             continue
         base = registry[base_name]
-        f = C.build_function(base_name)
-        syms = [ca.SX.sym(a.name, *(a.shape if len(a.shape) == 2 else (a.shape[0], 1) if a.shape else (1, 1)))
-                for a in base.inputs]
-        outs = f(*syms)
-        outs = outs if isinstance(outs, (list, tuple)) else [outs]
-        i = [a.name for a in base.inputs].index(arg_name)
-        J = ca.Function("J", syms, [ca.jacobian(ca.vertcat(*[_rowmajor(ca, o) for o in outs]),
-                                                _rowmajor(ca, syms[i]))])
         xs = kinds.kernel_inputs(base, n=3, seed=9, edges=False)
+        keep = [r for r in range(len(xs[0])) if not tiny(jk, [x[r] for x in xs], "f64")]
+        if not keep:
+            continue
+        xs = [x[keep] for x in xs]
+        cas = jm.casadi_jacobian(jm.Spec(jk, base, arg_name, "ambient", "ambient"), xs)
         for r in range(len(xs[0])):
             row = [x[r] for x in xs]
-            if tiny(jk, row, "f64"):
-                continue
-            cas = np.array(J(*[np.asarray(v, float).reshape(a.shape) if a.shape else float(v)
-                               for a, v in zip(base.inputs, row)]), float)
-            ours = getattr(A, jk.name)(*row).reshape(cas.shape)
-            if not np.abs(ours - cas).max() <= 1e-10 * max(1.0, np.abs(cas).max()):
-                bad.append((jk.name, [v.tolist() for v in row], np.abs(ours - cas).max()))
+            ours = getattr(A, jk.name)(*row).reshape(cas[r].shape)
+            if not np.abs(ours - cas[r]).max() <= 1e-10 * max(1.0, np.abs(cas[r]).max()):
+                bad.append((jk.name, [v.tolist() for v in row], np.abs(ours - cas[r]).max()))
     assert not bad, bad[:5]
 
 

@@ -1,5 +1,5 @@
 """The compiled backend of attitude.NAME: the gufuncs of the extension module
-_attitude_ufunc (generated C, one translation unit) behind the NumPy package's
+_attitude_ufunc (generated C, a unit per precision) behind the NumPy package's
 input handling.
 
 GENERATED FILE: written by `python -m derive` from
