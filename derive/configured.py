@@ -173,11 +173,11 @@ def check_python(reg, pkg_dir):
             cas = importlib.import_module(name + ".casadi")
             for k in reg:
                 for x64, r64, _, _ in points[k.name]:
-                    selfcheck._compare("NumPy", k.name, x64, getattr(pkg, k.name)(*x64), r64, "f64", worst)
+                    selfcheck._compare("NumPy", k, x64, getattr(pkg, k.name)(*x64), r64, "f64", worst, reg)
                     res = cas.function(k.name)(*[ca.DM(np.asarray(x, dtype=float)) for x in x64])
                     res = res if isinstance(res, (list, tuple)) else [res]
-                    selfcheck._compare("CasADi", k.name, x64, np.concatenate([np.asarray(r).ravel() for r in res]),
-                                       r64, "f64", worst)
+                    selfcheck._compare("CasADi", k, x64, np.concatenate([np.asarray(r).ravel() for r in res]),
+                                       r64, "f64", worst, reg)
     finally:
         for m in [m for m in sys.modules if m == name or m.startswith(name + ".")]:
             del sys.modules[m]

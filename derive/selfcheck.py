@@ -54,9 +54,26 @@ def _run(interp, k, xs):
     return np.array([float(v) for a in k.outputs for v in res[a.name]])
 
 
-def _compare(target, name, xs, got, exp, precision, worst):
+def _scale(registry, k, exp):
+    """Per entry: max(1, |exp|); a Jacobian's entries relative to the largest of
+    their block, the rows of one output of the differentiated function (the
+    Kind.JACOBIAN metric of tests/test_jacobians.py: an entry that cancels
+    block-sized terms carries the block's rounding)."""
+    if not k.jacobian_of:
+        return np.maximum(1.0, np.abs(exp))
+    n = k.outputs[0].shape[1]
+    scale, r0 = np.empty_like(exp), 0
+    for a in registry[k.jacobian_of[0]].outputs:
+        block = slice(r0 * n, (r0 + a.size) * n)
+        scale[block] = np.max(np.abs(exp[block])) or 1.0
+        r0 += a.size
+    return scale
+
+
+def _compare(target, k, xs, got, exp, precision, worst, registry):
+    name = k.name
     got = np.ravel(np.asarray(got, dtype=float))
-    err = float(np.max(np.abs(got - exp) / np.maximum(1.0, np.abs(exp))) / EPS[precision]) \
+    err = float(np.max(np.abs(got - exp) / _scale(registry, k, exp)) / EPS[precision]) \
         if got.shape == exp.shape else np.inf
     worst[(target, name)] = max(worst.get((target, name), 0.0), err)
     if not np.all(np.isfinite(got)) or not err <= TOL_EPS:
@@ -78,7 +95,7 @@ def check_numpy(registry, gen_dir, points, worst):
     pkg = load_package(gen_dir)
     for k in registry:
         for x64, r64, _, _ in points[k.name]:
-            _compare("NumPy", k.name, x64, getattr(pkg, k.name)(*x64), r64, "f64", worst)
+            _compare("NumPy", k, x64, getattr(pkg, k.name)(*x64), r64, "f64", worst, registry)
     rng = np.random.default_rng(7)
     q, v = kinds.random_quats(1, 7)[0], rng.normal(size=3)       # independent: R(q) v = q (x) v (x) q*
     qv = pkg.quat_multiply(pkg.quat_multiply(q, np.r_[0.0, v]), pkg.quat_conjugate(q))[1:]
@@ -96,7 +113,8 @@ def check_c(registry, gen_dir, points, worst):
             for x64, r64, x32, r32 in points[k.name]:
                 for p, xs, ref in (("f64", x64, r64), ("f32", x32, r32)):
                     out = fns[p](*xs)
-                    _compare(f"C {p}", k.name, xs, np.concatenate([out[a.name] for a in k.outputs]), ref, p, worst)
+                    _compare(f"C {p}", k, xs, np.concatenate([out[a.name] for a in k.outputs]), ref, p, worst,
+                             registry)
 
 
 @_quiet
@@ -109,9 +127,9 @@ def check_casadi(registry, gen_dir, points, worst):
         for x64, r64, _, _ in points[k.name]:
             res = saved(*[ca.DM(np.asarray(x, dtype=float)) for x in x64])
             res = res if isinstance(res, (list, tuple)) else [res]
-            _compare("CasADi saved Function", k.name, x64, np.concatenate([np.asarray(r).ravel() for r in res]),
-                     r64, "f64", worst)
-            _compare("CasADi", k.name, x64, np.asarray(getattr(mod, k.name)(*x64)), r64, "f64", worst)
+            _compare("CasADi saved Function", k, x64, np.concatenate([np.asarray(r).ravel() for r in res]),
+                     r64, "f64", worst, registry)
+            _compare("CasADi", k, x64, np.asarray(getattr(mod, k.name)(*x64)), r64, "f64", worst, registry)
 
 
 def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a)):
@@ -123,7 +141,14 @@ def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a)):
     finally:
         for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
             del sys.modules[name]
-    target, fname = max(worst, key=worst.get)
     print(f"[derive] check: {len({f for _, f in worst})} functions x {len({t for t, _ in worst})} targets vs mpmath, "
-          f"worst {worst[(target, fname)]:.1f} eps ({target} {fname})")
+          f"worst {worst_text(worst)}")
     return worst
+
+
+def worst_text(worst):
+    """'X eps (NAME: every target at that error)', so a tie names them all."""
+    top = max(worst.values())
+    names = sorted({f for (t, f), v in worst.items() if v == top})
+    return f"{top:.1f} eps (" + "; ".join(
+        f"{f}: {', '.join(t for (t, g), v in worst.items() if g == f and v == top)}" for f in names) + ")"

@@ -14,6 +14,23 @@ formula is extended off it: there J is applied to the tangent directions,
 q (x) [0, e_j/2], k x e_j, R [e_j]x, and compared with the derivative along
 the curves q (x) exp(h e_j / 2), (k + h u) / |k + h u|, R exp(h [e_j]x).
 
+Rotation-matrix inputs: a float R is off SO(3) by its rounding (up to ~4 eps for
+the computed edge samples), and there J of the formula as evaluated and J of the
+closed form at the nearest rotation differ by J' (R - polar(R)): ~1/lock^2 near
+gimbal lock, a few eps at Shepperd's branch ties.  That is the extension, not
+rounding, so for those kernels J may match either reference: the closed form at
+polar(R), or the exact (mpmath) evaluation of the kernel's own steps at the same
+R (the smaller error counts; at a tie of branches the latter can jump on both
+sides of R, then the former holds).  The own steps' derivative is checked equal
+to the closed form's at polar(R) (to 1e-30: test_own_rotation_reference_is_the_closed_form).
+
+Conditioning (CONDITION): where the primal's own account of its error grows with
+the input, the Jacobian error is measured in the same units: integration of a
+rotation vector omega dt carries the rounding of |omega dt| (~|phi| eps/2;
+docs/conventions.md: "for |phi| <= 3 pi the usual bounds hold"), so in units of
+max(1, |omega dt| / (3 pi)) eps; the Bortz coefficient's pole at 2 pi amplifies
+the rounding of |phi|^2 by 2 pi / |2 pi - theta| (test_kinematics_rv's primal bound).
+
 Metric (Kind.JACOBIAN): per output block (the rows of one output argument, e.g.
 the 9 rows of dR/dq) max |got - ref| / max |ref| of that block, in eps of the
 precision: as vectors and matrices are measured relative to their largest
@@ -23,6 +40,8 @@ to itself, the rounding of the input alone moves it by that much.)  NaN is
 required where the kernel is NaN by design (nan_at: gimbal lock) and the
 point is within 1e-6 of lock; everywhere else J must be finite.
 """
+import os
+
 import mpmath
 import numpy as np
 import pytest
@@ -37,13 +56,24 @@ mpf = mpmath.mpf
 DPS = 60
 N_RANDOM, N_ROWS = 4, 14
 BOUND = {"f64": 4.0, "f32": 4.0}     # eps (goal of issue 12); the misses, measured, in LOOSE
-LOOSE = {   # base kernel prefix -> (f64, f32) bound: measured maxima with headroom, reasons in the report
-    "quat_integrate": (4, 12),       # f32: |omega dt| up to 57 rad, |phi| carries |phi| eps/2 (as the primal)
-    "dcm_integrate": (4, 5),
-    "rotvec_derivative": (5, 7),     # 1/(2 pi - theta) of the Bortz coefficient near 2 pi
-    "dcm_to_euler": (6.5, 4),        # dcm_to_euler_xzy / yzx: 5.9 eps f64
-    "dcm_to_quat": (5.5, 4),
+LOOSE = {}   # base kernel prefix -> (f64, f32) bound: measured misses with headroom (none left)
+
+
+def _turn(row):            # |omega dt| of an integration step (q or R, omega, dt)
+    return float(np.linalg.norm(np.asarray(row[1], float) * float(row[2])))
+
+
+def _pole(row):            # the Bortz coefficient's 2 pi / |2 pi - theta|
+    gap = abs(2 * np.pi - float(np.linalg.norm(np.asarray(row[0], float))))
+    return 2 * np.pi / max(gap, 1e-300)
+
+
+CONDITION = {   # base kernel -> the primal's conditioning factor (>= 1) at a row of inputs
+    "quat_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
+    "dcm_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
+    "rotvec_derivative": lambda row: max(1.0, _pole(row)),
 }
+MANIFOLD_TOL = 1e-30    # own steps vs closed form at polar(R), relative to the block's scale
 # 1 - cos(theta) (axis_angle_to_dcm, rodrigues_rotate) cancels: harmless for R (scale 1), but the
 # k-derivative has scale theta: measured relative to the output scale there (error x min(1, theta))
 VERSINE = ("axis_angle_to_dcm", "rodrigues_rotate")
@@ -51,7 +81,6 @@ MEASURED = {}
 
 
 def jacobians(registry):
-    import os
     only = os.environ.get("JAC_ONLY")       # development: a name substring
     return [k for k in registry if k.jacobian_of and (not only or only in k.name)]
 
@@ -60,9 +89,9 @@ def jacobians(registry):
 class Ref:
     """mpmath values of a base kernel at mpf inputs (closed form or interpreter)."""
 
-    def __init__(self, registry, base, align=None):
+    def __init__(self, registry, base, align=None, own=False):
         self.k, self.align = base, align
-        self.closed = closed_forms.has(base)
+        self.closed = closed_forms.has(base) and not own
         # 400 digits: a derivative of 1e-300 (dt = 1e-300) must survive the difference of O(1) values
         # series switches at 1e-60 (closed forms, no truncation of our own); guards (finite, locks) kept
         small = {n: 1e-60 for n in registry.thresholds() if n.endswith("_small")}
@@ -149,12 +178,17 @@ def _derivative(f, y0, step):
     return out
 
 
+def _mp(x):
+    return x if isinstance(x, mpf) else mpf(float(x))
+
+
 def reference_columns(ref, jk, base, xs):
-    """(D (n x d) directions, columns (m x d) of d out / d direction) in mpmath."""
+    """(D (n x d) directions, columns (m x d) of d out / d direction) in mpmath
+    (xs: floats, or mpf lists as on_manifold gives)."""
     i = [a.name for a in base.inputs].index(jk.jacobian_of[1])
     arg = base.inputs[i]
     with mpmath.workdps(DPS):
-        mp = [[mpf(float(v)) for v in np.ravel(x)] if arg_.shape else mpf(float(x))
+        mp = [[_mp(v) for v in (x if isinstance(x, list) else np.ravel(x))] if arg_.shape else _mp(x)
               for arg_, x in zip(base.inputs, xs)]
         x = mp[i] if arg.shape else [mp[i]]
         scale = max([abs(v) for v in x] + [mpf(0)]) or mpf(1)
@@ -193,6 +227,29 @@ def tangent_check(jk, got_row, dirs, cols, blocks):
             diff = max(abs(proj[r][j] - cols[j][r]) for r in rows for j in range(len(dirs)))
             errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
         return float(max(errs))
+
+
+def on_manifold(base, row):
+    """The row in mpmath with each rotation-matrix input replaced by its polar factor."""
+    with mpmath.workdps(DPS):
+        out = []
+        for a, x in zip(base.inputs, row):
+            if a.kind is Kind.ROTATION:
+                R = mpmath.matrix([[mpf(float(v)) for v in r] for r in np.reshape(x, (3, 3))])
+                x = closed_forms.flat(closed_forms.nearest_rotation(R))
+            out.append(x)
+        return out
+
+
+def block_difference(a, b, blocks):
+    """max over output blocks of max |a - b| / max |b| (columns a, b: d x m)."""
+    worst, r0 = mpf(0), 0
+    for size in blocks:
+        rows = range(r0, r0 + size)
+        r0 += size
+        scale = max(abs(c[r]) for c in b for r in rows) or mpf(1)
+        worst = max(worst, max(abs(x[r] - y[r]) for x, y in zip(a, b) for r in rows) / scale)
+    return float(worst)
 
 
 # ---------------------------------------------------------------- sampling
@@ -239,13 +296,24 @@ def cases(registry):
             data = []
             import attitude
             ref = Ref(registry, base)
+            rot = ref.closed and any(a.kind is Kind.ROTATION for a in base.inputs)
+            own = Ref(registry, base, own=True) if rot else None
+            blocks = [a.size for a in base.outputs]
             for r in range(len(xs[0])):
                 row = [x[r] for x in xs]
                 with np.errstate(all="ignore"):
                     y = np.ravel(getattr(attitude, base.name)(*row))
                 ref.align = y if all(a.kind is Kind.UNIT_QUAT for a in base.outputs) else None
                 dirs, cols, y0 = reference_columns(ref, jk, base, row)
-                data.append((dirs, cols, lock_distance(base, row, y0)))
+                lock, manifold, own_cols = lock_distance(base, row, y0), None, None
+                if own is not None:
+                    own.align = ref.align
+                    if precision == "f64" and not (lock is not None and lock < 1e-6):
+                        exact = on_manifold(base, row)
+                        manifold = block_difference(reference_columns(own, jk, base, exact)[1],
+                                                    reference_columns(ref, jk, base, exact)[1], blocks)
+                    own_cols = reference_columns(own, jk, base, row)[1]      # the same extension at R
+                data.append((dirs, cols, lock, manifold, own_cols))
             store[key] = xs, data
         return store[key]
     return get
@@ -273,7 +341,7 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
         xs, data = cases(jk, precision)
         got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
-        for r, (dirs, cols, lock) in enumerate(data):
+        for r, (dirs, cols, lock, _, own_cols) in enumerate(data):
             near_lock = lock is not None and lock < 1e-6
             big = max(abs(v) for c in cols for v in c)
             if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, [x[r] for x in xs], precision):
@@ -288,14 +356,19 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
             if not np.isfinite(got[r]).all():
                 failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
                 continue
-            err = tangent_check(jk, got[r], dirs, cols, [a.size for a in registry[jk.jacobian_of[0]].outputs]) / eps
+            blocks = [a.size for a in registry[jk.jacobian_of[0]].outputs]
+            err = tangent_check(jk, got[r], dirs, cols, blocks) / eps
+            if own_cols is not None:        # a rotation-matrix input off SO(3): either extension
+                err = min(err, tangent_check(jk, got[r], dirs, own_cols, blocks) / eps)
             if not np.isfinite(err):
                 failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")
                 continue
             if near_lock or lock is not None and lock < 1e-3:
                 err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
-            worst = max(worst, err)
             base_name = jk.jacobian_of[0]
+            if base_name in CONDITION:
+                err /= CONDITION[base_name]([x[r] for x in xs])
+            worst = max(worst, err)
             if base_name in VERSINE and jk.jacobian_of[1] == "k":
                 err *= min(1.0, abs(float(xs[1][r])))
             bound = next((b for p, b in LOOSE.items() if base_name.startswith(p)),
@@ -304,6 +377,23 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
                 failures.append(f"{jk.name}: {err:.2f} eps at {[x[r].tolist() for x in xs]}")
         MEASURED[(target, precision, jk.name)] = worst
     assert not failures, f"{target} {precision}: {len(failures)} failures\n" + "\n".join(failures[:60])
+
+
+def test_own_rotation_reference_is_the_closed_form(registry, cases):
+    """The kernels with a rotation-matrix input are measured against their own steps
+    at R (off SO(3) by rounding); on SO(3) (polar(R), mpmath) those steps' derivative
+    is the independent closed form's, so the measure is not of a wrong formula."""
+    bad, seen = [], 0
+    for jk in jacobians(registry):
+        for diff in (d[3] for d in cases(jk, "f64")[1]):
+            if diff is None:
+                continue
+            seen += 1
+            if not diff <= MANIFOLD_TOL:
+                bad.append((jk.name, diff))
+    assert not bad, bad[:10]
+    if not os.environ.get("JAC_ONLY"):
+        assert seen > 200, seen
 
 
 def test_every_kernel_has_its_jacobians(registry):
