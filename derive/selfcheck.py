@@ -61,12 +61,14 @@ def _scale(registry, k, exp):
     block-sized terms carries the block's rounding)."""
     if not k.jacobian_of:
         return np.maximum(1.0, np.abs(exp))
-    n = k.outputs[0].shape[1]
+    m, n = k.outputs[0].shape
+    base = registry[k.jacobian_of[0]].outputs if k.jacobian_of[0] in registry else []
+    sizes = [a.size for a in base] if sum(a.size for a in base) == m else [m]   # (a subset without the base)
     scale, r0 = np.empty_like(exp), 0
-    for a in registry[k.jacobian_of[0]].outputs:
-        block = slice(r0 * n, (r0 + a.size) * n)
+    for size in sizes:
+        block = slice(r0 * n, (r0 + size) * n)
         scale[block] = np.max(np.abs(exp[block])) or 1.0
-        r0 += a.size
+        r0 += size
     return scale
 
 
