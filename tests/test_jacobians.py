@@ -241,6 +241,19 @@ def on_manifold(base, row):
         return out
 
 
+def at_wrap(base, y0):
+    """An angle output at +-pi or a rotation vector at |phi| = pi: there the two
+    references may take their one-sided derivatives on different sides of the jump."""
+    r0, near = 0, lambda v: abs(abs(float(v)) - np.pi) < 1e-9
+    for a in base.outputs:
+        y = y0[r0:r0 + a.size]
+        r0 += a.size
+        if a.kind in (Kind.EULER, Kind.ANGLE) and any(near(v) for v in y) or \
+                a.kind is Kind.ROTVEC and near(mpmath.sqrt(sum(v * v for v in y))):
+            return True
+    return False
+
+
 def block_difference(a, b, blocks):
     """max over output blocks of max |a - b| / max |b| (columns a, b: d x m)."""
     worst, r0 = mpf(0), 0
@@ -308,7 +321,7 @@ def cases(registry):
                 lock, manifold, own_cols = lock_distance(base, row, y0), None, None
                 if own is not None:
                     own.align = ref.align
-                    if precision == "f64" and not (lock is not None and lock < 1e-6):
+                    if precision == "f64" and not (lock is not None and lock < 1e-6) and not at_wrap(base, y0):
                         exact = on_manifold(base, row)
                         manifold = block_difference(reference_columns(own, jk, base, exact)[1],
                                                     reference_columns(ref, jk, base, exact)[1], blocks)
