@@ -12,19 +12,21 @@ It is the kernel's own program with, after each step, the tangent step:
                   cover the primal symbols the derivative uses; derivative
                   symbols come from earlier steps and are finite); an arm
                   whose value is NaN has NaN derivatives; an arm marked
-                  `singular` (gimbal lock) gives NaN for the whole J; Taylor
+                  `singular` (gimbal lock, or a text naming the point where
+                  the derivative does not exist) gives NaN for the whole J; Taylor
                   arms get their own derived series (derive/jacobian_series.py);
 * Call callee:    chain rule through the callee's Jacobian kernels (called,
                   so registered first): dT = sum_a J_a dA.
 
 Tangent seeds: one column per element of `arg` (d arg_j / d arg_k = delta_jk),
-zero for the other inputs.  |x| in a Cases arm is the rescaling factor m of
+zero for the other inputs.  |x| in a Cases arm must be the rescaling factor m of
 derive/scaling.rescale / rotvec_scaled; the result is homogeneous of degree 0
 proven there to give the unscaled result for every m > 0, so the result does
 not depend on m and its m-derivative term vanishes (for rescale: F'(u) u dm / m
 = 0 by Euler's theorem, F of degree 0): m is differentiated as a constant
-(exact, and no sign()).  |x| in a Let step is refused (it would need sign) unless
-the step binds the kernel's `scale_factors` (proven not to change its results).  Dead
+(exact, and no sign()); any other |x| is refused (write its two signs as
+arms).  |x| in a Let step is refused (it would need sign) unless the step
+binds the kernel's `scale_factors` (proven not to change its results).  Dead
 primal steps are removed, and a Cases whose remaining arms agree becomes a Let.
 
 Limitation: the Jacobians of any-scale inputs are reliable for SQ_LO <= |x|^2
@@ -33,15 +35,14 @@ below, the tiny arm's u = x / (2^p m) has components ~2^-p and the derivative
 chain forms products beyond the range (1/u^2 times dx / (2^p m)); above, the
 |x|^-3 of e.g. d(x / |x|) underflows (or 1/|x|^2 overflows elsewhere), so J may
 be inf, NaN or lose a term although J ~ 1/|x| is representable.  Normalise
-such inputs first.  Known accuracy miss: the k-Jacobians of axis_angle_to_dcm and
-rodrigues_rotate inherit the kernels' 1 - cos(theta) (absolute error eps, but
-their scale is theta): ~eps / theta relative for small theta; evaluating the
-versine as 2 sin^2(theta/2) in those kernels would fix it.
+such inputs first.  (The versine of axis_angle_to_dcm / rodrigues_rotate is
+2 sin^2(theta/2), not 1 - cos(theta): their k-Jacobians have scale theta.)
 """
 import sympy as sp
 
 from . import jacobian_series as TS
 from .registry import Branch, Call, Cases, Kernel, Kind, Let
+from .scaling import is_scale_factor
 
 NAN = sp.nan
 
@@ -60,7 +61,7 @@ class _Forward:
     def __init__(self, kernel, n, used):
         self.k, self.n, self.d = kernel, n, {}
         self.used = set(used)
-        self.steps, self.nan_flags, self.root_names = [], [], []
+        self.steps, self.nan_flags, self.root_names, self.nan_texts = [], [], [], []
 
     def fresh(self, name):
         s = sp.Symbol(name, real=True)
@@ -81,6 +82,7 @@ class _Forward:
         free = sorted((s for s in expr.free_symbols if self.d.get(s)), key=str)
         if not free:
             return None
+        self.refuse_abs(expr)
         consts = {a: sp.Dummy() for a in expr.atoms(sp.Abs)}       # the rescaling factor m: constant
         marked = TS.mark(expr.xreplace(consts)) if taylor else expr.xreplace(consts)
         back = {v: k for k, v in consts.items()}
@@ -94,6 +96,14 @@ class _Forward:
                 p = p.xreplace({expr: itself})
             out = [o + p * ds for o, ds in zip(out, self.d[s])]
         return out if any(o != 0 for o in out) else None
+
+    def refuse_abs(self, expr):
+        """|x| is differentiated as a constant only inside a rescaling factor
+        m = abs_scale(xs) (derive/scaling.py); any other |x| would lose its sign(x)."""
+        rest = expr.replace(is_scale_factor, lambda e: sp.Dummy())
+        if rest.has(sp.Abs):
+            raise ValueError(f"{self.k.name}: |x| outside a rescaling factor in {sp.sstr(expr)[:120]}: its "
+                             "derivative sign(x) dx would be lost; write the two signs as Cases arms")
 
     def bind(self, target, exprs, into):
         """Tangent of `target`: atoms inline, others as fresh symbols in the Let lists `into`."""
@@ -179,6 +189,8 @@ class _Forward:
         if singular:
             flag = self.fresh(f"D_lock{len(self.nan_flags)}")
             self.nan_flags.append(flag)
+            self.nan_texts += [b.singular if isinstance(b.singular, str) else "gimbal lock"
+                               for b in st.branches if b.singular]
             targets.append(flag)
         arm_vals, roots = [], {}
         for bi, b in enumerate(st.branches):
@@ -288,11 +300,12 @@ def jacobian(registry, kernel, arg, doc, domain_of):
     jk = Kernel(name=jacobian_name(kernel, arg), inputs=list(kernel.inputs), outputs=[out],
                 steps=_prune(fw.steps, flat), results={"J": flat}, doc=doc, seed_eq=kernel.seed_eq,
                 conventions=kernel.conventions, thresholds=dict(kernel.thresholds),
-                nan_at=kernel.nan_at or ("gimbal lock" if fw.nan_flags else ""),
+                nan_at=kernel.nan_at or " and ".join(dict.fromkeys(fw.nan_texts)),
                 jacobian_of=(kernel.name, arg.name, "ambient"))
     jk.domain = domain_of(jk)
     if jk.nan_at and "NaN at" not in doc:
-        jk.doc += f" NaN at {jk.nan_at} (within one ulp of it; the derivative does not exist there)."
+        why = " (within one ulp of it; the derivative does not exist there)" if jk.nan_at == "gimbal lock" else ""
+        jk.doc += f" NaN at {jk.nan_at}{why}."
     return jk
 
 

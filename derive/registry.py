@@ -201,6 +201,7 @@ class Branch:
     label: str = ""
     safe: tuple = ()      # ((symbol, safe value), ...) used when not taken
     singular: bool = False   # a true singularity (gimbal lock): derivatives are NaN in this arm
+    #                          (a str names the point, e.g. "angle 0": the Jacobian's nan_at text)
 
 
 @dataclass(frozen=True)

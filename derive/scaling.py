@@ -72,7 +72,27 @@ def abs_scale(xs, factor=sp.Rational(1, 4)):
     factor 1/4: between max|x_i| / 4 and max|x_i| (n <= 4).  NaN if an x_i is
     NaN, inf if one is infinite, 0 only for x = 0."""
     assert len(xs) <= 4
+    SCALE_FACTORS.add(frozenset(sp.Abs(x) for x in xs))
     return sum(factor * sp.Abs(x) for x in xs)
+
+
+SCALE_FACTORS = set()   # the |x_i| of every m made by abs_scale (derive/jacobian.py: constants)
+
+
+def is_scale_factor(e):
+    """e is c m (c > 0) for an m = abs_scale(xs, factor): positive multiples of
+    the |x_i| of one scale factor (sympy distributes m / 2 over the sum)."""
+    if not isinstance(e, sp.Add):
+        return False
+    found = set()
+    for term in e.args:
+        coeff, rest = term.as_coeff_Mul()
+        absx = [f for f in sp.Mul.make_args(rest) if isinstance(f, sp.Abs)]
+        others = [f for f in sp.Mul.make_args(rest) if not isinstance(f, sp.Abs)]
+        if coeff <= 0 or len(absx) != 1 or not all(o.is_positive for o in others):
+            return False
+        found.add(absx[0])
+    return frozenset(found) in SCALE_FACTORS
 
 
 def rescale(targets, xs, raw, quantities, n2):

@@ -21,8 +21,11 @@ entry.  (An entry that is a cancellation of block-sized terms, e.g. 1e-11 in a
 block of size 1, carries the block's absolute rounding: it cannot be relative
 to itself, the rounding of the input alone moves it by that much.)  NaN is
 required where the kernel is NaN by design (nan_at: gimbal lock) and the
-point is within 1e-6 of lock; everywhere else J must be finite.
+point is within 1e-6 of lock; everywhere else J must be finite (the geodesic
+angles: NaN allowed within 1e-6 of angle 0 and pi, where they have no derivative).
 """
+import os
+
 import mpmath
 import numpy as np
 import pytest
@@ -43,17 +46,23 @@ LOOSE = {   # base kernel prefix -> (f64, f32) bound: measured maxima with headr
     "rotvec_derivative": (5, 7),     # 1/(2 pi - theta) of the Bortz coefficient near 2 pi
     "dcm_to_euler": (6.5, 4),        # dcm_to_euler_xzy / yzx: 5.9 eps f64
     "dcm_to_quat": (5.5, 4),
+    # f32 5.5 eps at |phi| 5.5 .. 7: (t/2) cot(t/2) towards its 2 pi pole amplifies the rounding of |phi|
+    "so3_right_jacobian_inv": (4, 6),
+    "so3_left_jacobian_inv": (4, 6),
 }
-# 1 - cos(theta) (axis_angle_to_dcm, rodrigues_rotate) cancels: harmless for R (scale 1), but the
-# k-derivative has scale theta: measured relative to the output scale there (error x min(1, theta))
-VERSINE = ("axis_angle_to_dcm", "rodrigues_rotate")
+# quat_slerp: t multiplies the rounding of the angle (error / max(1, |t|), as the primal slerp test);
+# d/dq0 at t = 1 is 0 (q1 does not depend on q0): a cancellation of terms of the size of the tangent
+# directions (1/2), so its blocks are measured relative to at least 1/2
+SLERP = "quat_slerp"
+# quat_angle / dcm_angle: NaN exactly at angle 0 and pi (Kernel.nan_at); near 0 the direction of the
+# tiny relative rotation carries the rounding of its vector part: error x angle (as near gimbal lock)
+ANGLES = ("quat_angle", "dcm_angle")
 MEASURED = {}
 
 
 def jacobians(registry):
-    import os
-    only = os.environ.get("JAC_ONLY")       # development: a name substring
-    return [k for k in registry if k.jacobian_of and (not only or only in k.name)]
+    only = os.environ.get("JAC_ONLY")       # development: name substrings, comma-separated
+    return [k for k in registry if k.jacobian_of and (not only or any(o in k.name for o in only.split(",")))]
 
 
 # ---------------------------------------------------------------- reference
@@ -173,9 +182,10 @@ def reference_columns(ref, jk, base, xs):
         return dirs, cols, y0
 
 
-def tangent_check(jk, got_row, dirs, cols, blocks):
+def tangent_check(jk, got_row, dirs, cols, blocks, floor=0.0):
     """Error of got (flat J) against the reference columns, per output block
-    (the rows of one output argument) relative to the block's largest entry."""
+    (the rows of one output argument) relative to the block's largest entry
+    (at least `floor`)."""
     m = len(cols[0])
     n = len(got_row) // m
     with mpmath.workdps(DPS):
@@ -188,7 +198,7 @@ def tangent_check(jk, got_row, dirs, cols, blocks):
         for size in blocks:
             rows = range(r0, r0 + size)
             r0 += size
-            scale = max(abs(cols[j][r]) for r in rows for j in range(len(dirs)))
+            scale = max([abs(cols[j][r]) for r in rows for j in range(len(dirs))] + [mpf(floor)])
             whole = max(abs(v) for c in cols for v in c) or mpf(1)     # a zero block: relative to J
             diff = max(abs(proj[r][j] - cols[j][r]) for r in rows for j in range(len(dirs)))
             errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
@@ -205,6 +215,8 @@ def rows_for(base, precision):
 
 
 def lock_distance(base, xs, y0):
+    if base.name in ANGLES:                   # (angle, distance to 0 or pi)
+        return float(y0[0]), min(float(y0[0]), np.pi - float(y0[0]))
     seq = kinds.sequence_of(base)
     if seq is None or not base.nan_at and not any(a.kind is Kind.EULER for a in base.outputs):
         return None
@@ -259,7 +271,7 @@ def report():
     yield
     fam = {}
     for (t, p, name), v in MEASURED.items():
-        key = (t, p, name.split("_jacobian")[0].split("_tangent")[0])
+        key = (t, p, name if os.environ.get("JAC_ONLY") else name.split("_jacobian")[0].split("_tangent")[0])
         fam[key] = max(fam.get(key, 0.0), v)
     for (t, p, n), v in sorted(fam.items()):
         print(f"\n  {t:<5} {p} {n:<28} max {v:8.2f} eps", end="")
@@ -270,10 +282,15 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
     failures = []
     eps = kinds.EPS[precision]
     for jk in jacobians(registry):
+        base_name = jk.jacobian_of[0]
+        base = registry[base_name]
         xs, data = cases(jk, precision)
         got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
         for r, (dirs, cols, lock) in enumerate(data):
+            cone = None
+            if base_name in ANGLES:           # NaN allowed next to 0 and pi; error x angle near 0 only
+                cone, lock = lock
             near_lock = lock is not None and lock < 1e-6
             big = max(abs(v) for c in cols for v in c)
             if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, [x[r] for x in xs], precision):
@@ -282,22 +299,24 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
                 if not (jk.nan_at and near_lock and np.isnan(got[r]).all()):
                     failures.append(f"{jk.name}: NaN at {[x[r].tolist() for x in xs]}")
                 continue
-            if jk.nan_at and lock is not None and lock == 0:
+            if jk.nan_at and lock is not None and lock == 0 and base_name not in ANGLES:
                 failures.append(f"{jk.name}: finite at exact lock {[x[r].tolist() for x in xs]}")
                 continue
             if not np.isfinite(got[r]).all():
                 failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
                 continue
-            err = tangent_check(jk, got[r], dirs, cols, [a.size for a in registry[jk.jacobian_of[0]].outputs]) / eps
+            floor = 0.5 if base_name == SLERP and jk.jacobian_of[1] != "t" else 0.0
+            err = tangent_check(jk, got[r], dirs, cols, [a.size for a in base.outputs], floor) / eps
             if not np.isfinite(err):
                 failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")
                 continue
-            if near_lock or lock is not None and lock < 1e-3:
+            if cone is not None:
+                err *= min(1.0, cone)
+            elif near_lock or lock is not None and lock < 1e-3:
                 err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
+            if base_name == SLERP:
+                err /= max(1.0, abs(float(xs[2][r])))
             worst = max(worst, err)
-            base_name = jk.jacobian_of[0]
-            if base_name in VERSINE and jk.jacobian_of[1] == "k":
-                err *= min(1.0, abs(float(xs[1][r])))
             bound = next((b for p, b in LOOSE.items() if base_name.startswith(p)),
                          (BOUND["f64"], BOUND["f32"]))[precision == "f32"]
             if err > bound:

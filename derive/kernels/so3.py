@@ -22,16 +22,22 @@ FINITE_PHI = Domain.of("finite", "phi")
 def _coefficient_cases(targets, small, large, t2, tn, names):
     """Two coefficient groups as one Cases: `small` (tiny switch) and `large`
     (switch near 1): both Taylor / small closed, large Taylor / both closed.
-    t2 = |phi|^2, tn = |phi| (the evaluation forms are in tn)."""
+    t2 = |phi|^2, tn = |phi| (the evaluation forms are in tn).  In the middle arm
+    the coefficient of I (first of `small`) is 1 - t^2 (first of `large`), proven:
+    its derivative is free of the cancellation of the closed
+    form's (cos t / t - sin t / t^2 ~ -t/3 from terms ~1/t), which would enter
+    J unscaled, since I has no factor phi."""
     ts, tl = switch(names[0], "|phi|^2", *small), switch(names[1], "|phi|^2", *large)
     if not all(ts[p] < tl[p] for p in ts.values):
         raise ValueError(f"switch points out of order: {ts.values} {tl.values}")
     closed = lambda c: c.evaluation_form.subs(SJ.t, tn)
+    prove(f"{small[0].name} = 1 - t^2 {large[0].name}", small[0].closed, 1 - SJ.t**2 * large[0].closed)
     closed_s = [closed(c) for c in small]
+    middle = [1 - t2 * large[0].poly(t2), *closed_s[1:]]
     safe = ((t2, sp.Integer(1)), (tn, sp.Integer(1)))
     cases = Cases(tuple(targets), (
         Branch(t2 < ts.symbol, (*[c.poly(t2) for c in small], *[c.poly(t2) for c in large]), "Taylor"),
-        Branch(t2 < tl.symbol, (*closed_s, *[c.poly(t2) for c in large]), "closed form, Taylor", safe),
+        Branch(t2 < tl.symbol, (*middle, *[c.poly(t2) for c in large]), "closed form, Taylor", safe),
         Branch(sp.true, (*closed_s, *[closed(c) for c in large]), "closed form", safe)))
     return cases, (ts, tl)
 

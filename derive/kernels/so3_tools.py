@@ -8,7 +8,6 @@ from ..polar import cofactor
 from ..proof import prove
 from ..registry import Arg, Branch, Call, Cases, Domain, Kernel, Kind, let, threshold
 from ..scaling import FINITE, FORMAT, abs_scale, finite_guard, one_ulp
-from ..so3_toolkit import vee_of_skew_part
 from .args import HAMILTON, QUAT_DOC, R_in, flat
 
 EQ = "-"
@@ -25,15 +24,25 @@ def _conj(q):
     return (q[0], -q[1], -q[2], -q[3])
 
 
-def _nan_unless_finite(xs, value, flipped=None):
+def _nan_unless_finite(xs, value, flipped=None, singular=(), safe=()):
     """(sum step, Cases): `value`, or NaN when an input is NaN or infinite
     (atan2(inf, inf) would be a finite angle).  flipped: (condition, value) of
-    an arm before it (|w| as w or -w: differentiable branches, no |x|)."""
+    an arm before it (|w| as w or -w: differentiable branches, no |x|);
+    singular: (condition, value, point) arms first, where the angle has no
+    derivative (its Jacobian is NaN there, Branch.singular); safe: the CasADi
+    safe values of the other arms (CasADi evaluates every arm)."""
     st, finite = finite_guard(xs, FINITE.symbol, f"sum{len(xs)}")
     out = sp.Symbol("ang", real=True)
-    arms = [Branch(sp.And(finite, flipped[0]), (flipped[1],), "finite input, w < 0")] if flipped else []
-    return st, Cases((out,), (*arms, Branch(finite, (value,), "finite input"),
+    arms = [Branch(sp.And(finite, c), (v,), f"{point}: no derivative", safe if v.free_symbols else (), point)
+            for c, v, point in singular]
+    arms += [Branch(sp.And(finite, flipped[0]), (flipped[1],), "finite input, w < 0", safe)] if flipped else []
+    return st, Cases((out,), (*arms, Branch(finite, (value,), "finite input", safe),
                               Branch(sp.true, (sp.nan,), "non-finite input: NaN")))
+
+
+NO_DERIVATIVE = ("The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink "
+                 "of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the "
+                 "derivative of the computed relative rotation, everywhere else.")
 
 
 def k_quat_inverse_rotate():
@@ -47,32 +56,46 @@ def k_quat_inverse_rotate():
                       "v_b = C_n^b v_n).", seed_eq="33 (inverse)", domain=Domain.of("unit", "q"), conventions=HAMILTON)
 
 
+def _geodesic(xs, d):
+    """(steps, Cases) of the angle 2 atan2(|v|, |w|) of the relative rotation d:
+    |v| = sqrt(vv) inside the arms (its derivative vv' / (2 |v|) is formed only
+    where it exists), NaN Jacobian exactly at angle 0 (vv = 0) and pi (w = 0)."""
+    st, (vv,) = let(["vv"], [d[1]**2 + d[2]**2 + d[3]**2])
+    s = sp.sqrt(vv)
+    st_fin, guard = _nan_unless_finite(xs, 2 * sp.atan2(s, d[0]), flipped=(d[0] < 0, 2 * sp.atan2(s, -d[0])),
+                                       singular=((vv <= 0, sp.Integer(0), "angle 0"),
+                                                 (sp.Abs(d[0]) <= 0, 2 * sp.atan2(s, d[0]), "angle pi")),
+                                       safe=((vv, sp.Integer(1)),))
+    return st_fin, st, guard
+
+
 def k_quat_angle():
     q0, q1 = _unit("q0"), _unit("q1")
     d = sp.symbols("d0:4", real=True)
-    st, (s,) = let(["s"], [sp.sqrt(d[1]**2 + d[2]**2 + d[3]**2)])
-    st_fin, guard = _nan_unless_finite([*q0.symbols(), *q1.symbols()], 2 * sp.atan2(s, d[0]),
-                                       flipped=(d[0] < 0, 2 * sp.atan2(s, -d[0])))
+    st_fin, st, guard = _geodesic([*q0.symbols(), *q1.symbols()], d)
     return Kernel(name="quat_angle", inputs=[q0, q1],
                   outputs=[Arg("angle", (), Kind.ANGLE, "geodesic distance [rad], in [0, pi]")],
                   steps=[st_fin, Call("quat_multiply", (*_conj(q0.symbols()), *q1.symbols()), d), st, guard],
                   results={"angle": list(guard.targets)},
                   doc="Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a "
-                      "dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.",
+                      "dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input. "
+                      + NO_DERIVATIVE,
                   seed_eq=EQ, domain=UNIT01, conventions=HAMILTON, thresholds=(FINITE,))
 
 
 def k_dcm_angle():
     R0, R1 = (Arg(n, (3, 3), Kind.ROTATION, R_in.doc) for n in ("R0", "R1"))
     M = sp.Matrix(3, 3, R0.symbols()).T * sp.Matrix(3, 3, R1.symbols())
-    st, (y0, y1, y2, x) = let(["y0", "y1", "y2", "x"], [*vee_of_skew_part(M), M.trace() - 1])
-    st2, (y,) = let(["y"], [sp.sqrt(y0**2 + y1**2 + y2**2)])
-    st_fin, guard = _nan_unless_finite([*R0.symbols(), *R1.symbols()], sp.atan2(y, x))
+    st_m, m = let([f"m{i}" for i in range(9)], flat(M))
+    d = sp.symbols("d0:4", real=True)
+    st_fin, st, guard = _geodesic([*R0.symbols(), *R1.symbols()], d)
     return Kernel(name="dcm_angle", inputs=[R0, R1],
                   outputs=[Arg("angle", (), Kind.ANGLE, "geodesic distance [rad], in [0, pi]")],
-                  steps=[st_fin, st, st2, guard], results={"angle": list(guard.targets)},
-                  doc="Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and "
-                      "2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.",
+                  steps=[st_fin, st_m, Call("dcm_to_quat", m, d), st, guard], results={"angle": list(guard.targets)},
+                  doc="Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat, Shepperd's "
+                      "branches: not acos of the trace, and near pi the axis comes from the largest diagonal entry, "
+                      "not from the vanishing skew part, so the Jacobian stays accurate there). NaN for non-finite input. "
+                      + NO_DERIVATIVE.replace("|w|, q and -q being one attitude", "the angle as a function of R"),
                   seed_eq=EQ, domain=Domain.of("rotation", "R0") & Domain.of("rotation", "R1"),
                   conventions=("dcm",), thresholds=(FINITE,))
 

@@ -70,7 +70,7 @@ void att_skew_f32(const float v[3], float S[9]);
  * @param[in]  v      vector; double[3]
  * @param[out] v_rot  rotated vector; double[3]
  *
- * @par Operations: 19 mul, 12 add, 2 trans
+ * @par Operations: 22 mul, 11 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_f64(const double k[3], double theta, const double v[3], double v_rot[3]);
@@ -88,7 +88,7 @@ void att_rodrigues_rotate_f64(const double k[3], double theta, const double v[3]
  * @param[in]  v      vector; float[3]
  * @param[out] v_rot  rotated vector; float[3]
  *
- * @par Operations: 19 mul, 12 add, 2 trans
+ * @par Operations: 22 mul, 11 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], float v_rot[3]);
@@ -105,7 +105,7 @@ void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], f
  * @param[in]  theta  rotation angle [rad]; double
  * @param[out] R      rotation matrix; double[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 14 mul, 11 add, 2 trans
+ * @par Operations: 17 mul, 10 add, 2 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_f64(const double k[3], double theta, double R[9]);
@@ -122,7 +122,7 @@ void att_axis_angle_to_dcm_f64(const double k[3], double theta, double R[9]);
  * @param[in]  theta  rotation angle [rad]; float
  * @param[out] R      rotation matrix; float[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 14 mul, 11 add, 2 trans
+ * @par Operations: 17 mul, 10 add, 2 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_f32(const float k[3], float theta, float R[9]);
@@ -3896,7 +3896,7 @@ void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3]);
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] Jr   right Jacobian, row-major; double[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
+ * @par Operations: 33 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_f64(const double phi[3], double Jr[9]);
@@ -3916,7 +3916,7 @@ void att_so3_right_jacobian_f64(const double phi[3], double Jr[9]);
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] Jr   right Jacobian, row-major; float[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
+ * @par Operations: 33 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_f32(const float phi[3], float Jr[9]);
@@ -3933,7 +3933,7 @@ void att_so3_right_jacobian_f32(const float phi[3], float Jr[9]);
  * @param[in]  phi  rotation vector theta*axis; double[3]
  * @param[out] Jl   Left Jacobian of SO(3), row-major; double[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
+ * @par Operations: 33 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_f64(const double phi[3], double Jl[9]);
@@ -3950,7 +3950,7 @@ void att_so3_left_jacobian_f64(const double phi[3], double Jl[9]);
  * @param[in]  phi  rotation vector theta*axis; float[3]
  * @param[out] Jl   Left Jacobian of SO(3), row-major; float[9], element (i, j) at [3*i + j]
  *
- * @par Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
+ * @par Operations: 33 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_f32(const float phi[3], float Jl[9]);
@@ -4286,6 +4286,9 @@ void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot
 /**
  * @brief Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a
  * dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ * The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink
+ * of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the
+ * derivative of the computed relative rotation, everywhere else.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -4296,7 +4299,7 @@ void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot
  * @param[in]  q1     unit quaternion [w, x, y, z]; double[4]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; double
  *
- * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs
+ * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 7 cmp, 4 branch, 1 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
@@ -4304,6 +4307,9 @@ void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
 /**
  * @brief Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a
  * dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+ * The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink
+ * of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the
+ * derivative of the computed relative rotation, everywhere else.
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -4314,14 +4320,18 @@ void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle);
  * @param[in]  q1     unit quaternion [w, x, y, z]; float[4]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; float
  *
- * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs
+ * @par Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 7 cmp, 4 branch, 1 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle);
 
 /**
- * @brief Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and
- * 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ * @brief Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat,
+ * Shepperd's branches: not acos of the trace, and near pi the axis comes from the largest diagonal
+ * entry, not from the vanishing skew part, so the Jacobian stays accurate there). NaN for
+ * non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation)
+ * and at pi (a kink of the angle as a function of R); its Jacobians are NaN exactly there and
+ * finite, the derivative of the computed relative rotation, everywhere else.
  *
  * Precision: double.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -4332,14 +4342,18 @@ void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle);
  * @param[in]  R1     rotation matrix, row-major; double[9], element (i, j) at [3*i + j]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; double
  *
- * @par Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 35 mul, 55 add, 5 neg, 1 div, 2 sqrt, 1 trans, 16 cmp, 9 branch, 1 call, 7 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle);
 
 /**
- * @brief Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and
- * 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+ * @brief Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat,
+ * Shepperd's branches: not acos of the trace, and near pi the axis comes from the largest diagonal
+ * entry, not from the vanishing skew part, so the Jacobian stays accurate there). NaN for
+ * non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation)
+ * and at pi (a kink of the angle as a function of R); its Jacobians are NaN exactly there and
+ * finite, the derivative of the computed relative rotation, everywhere else.
  *
  * Precision: float; switch points derived for float.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -4350,7 +4364,7 @@ void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle);
  * @param[in]  R1     rotation matrix, row-major; float[9], element (i, j) at [3*i + j]
  * @param[out] angle  geodesic distance [rad], in [0, pi]; float
  *
- * @par Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 35 mul, 55 add, 5 neg, 1 div, 2 sqrt, 1 trans, 16 cmp, 9 branch, 1 call, 7 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle);
@@ -4544,7 +4558,7 @@ void att_skew_jacobian_f32(const float v[3], float J[27]);
  * @param[out] J      d(v_rot) / dk, row-major (3 outputs x 3 inputs); double[9], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 19 mul, 12 add, 2 trans
+ * @par Operations: 22 mul, 11 add, 2 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_k_f64(const double k[3], double theta, const double v[3], double J[9]);
@@ -4566,7 +4580,7 @@ void att_rodrigues_rotate_jacobian_k_f64(const double k[3], double theta, const 
  * @param[out] J      d(v_rot) / dk, row-major (3 outputs x 3 inputs); float[9], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 19 mul, 12 add, 2 trans
+ * @par Operations: 22 mul, 11 add, 2 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const float v[3], float J[9]);
@@ -4587,7 +4601,7 @@ void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const fl
  * @param[out] J      d(v_rot) / dtheta, row-major (3 outputs x 1 inputs); double[3], element (i,
  *                    j) at [1*i + j]
  *
- * @par Operations: 19 mul, 11 add, 2 neg, 2 trans
+ * @par Operations: 23 mul, 11 add, 1 neg, 4 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_theta_f64(const double k[3], double theta, const double v[3], double J[3]);
@@ -4608,7 +4622,7 @@ void att_rodrigues_rotate_jacobian_theta_f64(const double k[3], double theta, co
  * @param[out] J      d(v_rot) / dtheta, row-major (3 outputs x 1 inputs); float[3], element (i, j)
  *                    at [1*i + j]
  *
- * @par Operations: 19 mul, 11 add, 2 neg, 2 trans
+ * @par Operations: 23 mul, 11 add, 1 neg, 4 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, const float v[3], float J[3]);
@@ -4629,7 +4643,7 @@ void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, cons
  * @param[out] J      d(v_rot) / dv, row-major (3 outputs x 3 inputs); double[9], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 15 mul, 10 add, 2 trans
+ * @par Operations: 18 mul, 9 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_v_f64(const double k[3], double theta, const double v[3], double J[9]);
@@ -4650,7 +4664,7 @@ void att_rodrigues_rotate_jacobian_v_f64(const double k[3], double theta, const 
  * @param[out] J      d(v_rot) / dv, row-major (3 outputs x 3 inputs); float[9], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 15 mul, 10 add, 2 trans
+ * @par Operations: 18 mul, 9 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const float v[3], float J[9]);
@@ -4671,7 +4685,7 @@ void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const fl
  * @param[out] J      d(R) / dk, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 6 mul, 1 add, 1 neg, 2 trans
+ * @par Operations: 9 mul, 1 neg, 2 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_jacobian_k_f64(const double k[3], double theta, double J[27]);
@@ -4692,7 +4706,7 @@ void att_axis_angle_to_dcm_jacobian_k_f64(const double k[3], double theta, doubl
  * @param[out] J      d(R) / dk, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                    [3*i + j]
  *
- * @par Operations: 6 mul, 1 add, 1 neg, 2 trans
+ * @par Operations: 9 mul, 1 neg, 2 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J[27]);
@@ -4712,7 +4726,7 @@ void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J
  * @param[out] J      d(R) / dtheta, row-major (9 outputs x 1 inputs); double[9], element (i, j) at
  *                    [1*i + j]
  *
- * @par Operations: 14 mul, 9 add, 2 neg, 2 trans
+ * @par Operations: 18 mul, 9 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_jacobian_theta_f64(const double k[3], double theta, double J[9]);
@@ -4732,7 +4746,7 @@ void att_axis_angle_to_dcm_jacobian_theta_f64(const double k[3], double theta, d
  * @param[out] J      d(R) / dtheta, row-major (9 outputs x 1 inputs); float[9], element (i, j) at
  *                    [1*i + j]
  *
- * @par Operations: 14 mul, 9 add, 2 neg, 2 trans
+ * @par Operations: 18 mul, 9 add, 3 trans
  * (worst-case path, called functions included)
  */
 void att_axis_angle_to_dcm_jacobian_theta_f32(const float k[3], float theta, float J[9]);
@@ -10797,7 +10811,7 @@ void att_coning_rotvec_n6_jacobian_f32(const float dtheta[18], float J[54]);
  * @param[out] J    d(Jr) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 92 mul, 63 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
+ * @par Operations: 99 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_jacobian_f64(const double phi[3], double J[27]);
@@ -10816,7 +10830,7 @@ void att_so3_right_jacobian_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jr) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 92 mul, 63 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
+ * @par Operations: 99 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27]);
@@ -10835,7 +10849,7 @@ void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jl) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 92 mul, 63 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 99 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_jacobian_f64(const double phi[3], double J[27]);
@@ -10854,7 +10868,7 @@ void att_so3_left_jacobian_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jl) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 92 mul, 63 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 99 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27]);
@@ -10873,7 +10887,7 @@ void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jr_inv) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 84 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
+ * @par Operations: 82 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
@@ -10892,7 +10906,7 @@ void att_so3_right_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jr_inv) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 84 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
+ * @par Operations: 82 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
@@ -10911,7 +10925,7 @@ void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jl_inv) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 84 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 82 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
@@ -10930,7 +10944,7 @@ void att_so3_left_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jl_inv) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 84 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 82 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
@@ -11281,7 +11295,7 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
  * @brief Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
  * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11293,7 +11307,7 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
  * @param[out] J   d(angle) / dq0, row-major (1 outputs x 4 inputs); double[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
+ * @par Operations: 53 mul, 38 add, 21 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], double J[4]);
@@ -11302,7 +11316,7 @@ void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], doub
  * @brief Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
  * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11314,7 +11328,7 @@ void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(angle) / dq0, row-major (1 outputs x 4 inputs); float[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
+ * @par Operations: 53 mul, 38 add, 21 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float J[4]);
@@ -11323,7 +11337,7 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
  * @brief Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
  * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11335,7 +11349,7 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
  * @param[out] J   d(angle) / dq1, row-major (1 outputs x 4 inputs); double[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
+ * @par Operations: 52 mul, 38 add, 9 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], double J[4]);
@@ -11344,7 +11358,7 @@ void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], doub
  * @brief Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
  * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11356,7 +11370,7 @@ void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], doub
  * @param[out] J   d(angle) / dq1, row-major (1 outputs x 4 inputs); float[4], element (i, j) at
  *                 [4*i + j]
  *
- * @par Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs
+ * @par Operations: 52 mul, 38 add, 9 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs
  * (worst-case path, called functions included)
  */
 void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float J[4]);
@@ -11366,7 +11380,7 @@ void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  * flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -11378,7 +11392,7 @@ void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  * @param[out] J   d(angle) / dR0, row-major (1 outputs x 9 inputs); double[9], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_jacobian_R0_f64(const double R0[9], const double R1[9], double J[9]);
@@ -11388,7 +11402,7 @@ void att_dcm_angle_jacobian_R0_f64(const double R0[9], const double R1[9], doubl
  * flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -11400,7 +11414,7 @@ void att_dcm_angle_jacobian_R0_f64(const double R0[9], const double R1[9], doubl
  * @param[out] J   d(angle) / dR0, row-major (1 outputs x 9 inputs); float[9], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J[9]);
@@ -11410,7 +11424,7 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
  * flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -11422,7 +11436,7 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
  * @param[out] J   d(angle) / dR1, row-major (1 outputs x 9 inputs); double[9], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_jacobian_R1_f64(const double R0[9], const double R1[9], double J[9]);
@@ -11432,7 +11446,7 @@ void att_dcm_angle_jacobian_R1_f64(const double R0[9], const double R1[9], doubl
  * flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
@@ -11444,7 +11458,7 @@ void att_dcm_angle_jacobian_R1_f64(const double R0[9], const double R1[9], doubl
  * @param[out] J   d(angle) / dR1, row-major (1 outputs x 9 inputs); float[9], element (i, j) at
  *                 [9*i + j]
  *
- * @par Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs
+ * @par Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J[9]);

@@ -75,7 +75,7 @@ void att_skew_f32(const float v[3], float S[9])
 
 /*
  * Rotate v by theta about the unit axis k (Rodrigues).
- * Operations: 19 mul, 12 add, 2 trans (worst-case path, called functions included).
+ * Operations: 22 mul, 11 add, 3 trans (worst-case path, called functions included).
  */
 void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], float v_rot[3])
 {
@@ -87,7 +87,9 @@ void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], f
     const float v2 = v[2];
     const float c = cosf(theta);
     const float s = sinf(theta);
-    const float d = (1.0F - c)*(k0*v0 + k1*v1 + k2*v2);
+    const float h = sinf(0.5F*theta);
+    const float oc = 2.0F*h*h;
+    const float d = oc*(k0*v0 + k1*v1 + k2*v2);
     v_rot[0] = c*v0 + d*k0 + s*(k1*v2 - k2*v1);
     v_rot[1] = c*v1 + d*k1 + s*(k2*v0 - k0*v2);
     v_rot[2] = c*v2 + d*k2 + s*(k0*v1 - k1*v0);
@@ -95,16 +97,16 @@ void att_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], f
 
 /*
  * DCM of the rotation by theta about the unit axis k.
- * Operations: 14 mul, 11 add, 2 trans (worst-case path, called functions included).
+ * Operations: 17 mul, 10 add, 2 trans (worst-case path, called functions included).
  */
 void att_axis_angle_to_dcm_f32(const float k[3], float theta, float R[9])
 {
     const float k0 = k[0];
     const float k1 = k[1];
     const float k2 = k[2];
-    const float c = cosf(theta);
     const float s = sinf(theta);
-    const float oc = 1.0F - c;
+    const float h = sinf(0.5F*theta);
+    const float oc = 2.0F*h*h;
     const float zt7 = k1*k2*oc;
     const float zt0 = 1.0F - oc;
     const float zt1 = k2*s;
@@ -4646,7 +4648,7 @@ void att_coning_rotvec_n6_f32(const float dtheta[18], float phi[3])
  * + (t-sin t)/t^3 phi phi^T - (1-cos t)/t^2 [phi]x with derived Taylor branches. Jr(dtheta) is
  * the tangent Jacobian of q boxplus dtheta w.r.t. dtheta (that w.r.t. q is
  * rotvec_to_dcm(-dtheta)).
- * Operations: 32 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch (worst-case path, called
+ * Operations: 33 mul, 23 add, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch (worst-case path, called
  * functions included).
  */
 void att_so3_right_jacobian_f32(const float phi[3], float Jr[9])
@@ -4664,36 +4666,37 @@ void att_so3_right_jacobian_f32(const float phi[3], float Jr[9])
         a = t2*(0.0013888889F*t2 - 0.041666668F) + 0.5F;
         b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F) + 0.16666667F;
     } else if (t2 < ATT_JR_SERIES_F32) {  /* closed form, Taylor */
-        s = sinf(tn)/tn;
+        const float zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F) + 0.16666667F;
+        s = 1.0F - t2*zt0;
         a = 2.0F*sinf(0.5F*tn)*sinf(0.5F*tn)/(tn*tn);
-        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F) + 0.16666667F;
+        b = zt0;
     } else {  /* closed form */
-        const float zt0 = sinf(tn);
-        s = zt0/tn;
+        const float zt1 = sinf(tn);
+        s = zt1/tn;
         a = 2.0F*sinf(0.5F*tn)*sinf(0.5F*tn)/(tn*tn);
-        b = (tn - zt0)/(tn*tn*tn);
+        b = (tn - zt1)/(tn*tn*tn);
     }
-    const float zt5 = b*phi0;
-    const float zt6 = b*phi1*phi2;
-    const float zt1 = a*phi2;
-    const float zt2 = zt5;
-    const float zt3 = a*phi1;
-    const float zt4 = a*phi0;
+    const float zt6 = b*phi0;
+    const float zt7 = b*phi1*phi2;
+    const float zt2 = a*phi2;
+    const float zt3 = zt6;
+    const float zt4 = a*phi1;
+    const float zt5 = a*phi0;
     Jr[0] = b*phi0*phi0 + s;
-    Jr[1] = phi1*zt2 + zt1;
-    Jr[2] = phi2*zt5 - zt3;
-    Jr[3] = phi1*zt5 - zt1;
+    Jr[1] = phi1*zt3 + zt2;
+    Jr[2] = phi2*zt6 - zt4;
+    Jr[3] = phi1*zt6 - zt2;
     Jr[4] = b*phi1*phi1 + s;
-    Jr[5] = zt4 + zt6;
-    Jr[6] = phi2*zt2 + zt3;
-    Jr[7] = zt6 - zt4;
+    Jr[5] = zt5 + zt7;
+    Jr[6] = phi2*zt3 + zt4;
+    Jr[7] = zt7 - zt5;
     Jr[8] = b*phi2*phi2 + s;
 }
 
 /*
  * Left Jacobian of SO(3), Jl(phi) = sum [phi]x^n/(n+1)! = Jr(-phi) (proven); exp(phi + d) =
  * exp(Jl d) exp(phi) + O(d^2).
- * Operations: 32 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call (worst-case
+ * Operations: 33 mul, 23 add, 3 neg, 3 div, 1 sqrt, 3 trans, 2 cmp, 2 branch, 1 call (worst-case
  * path, called functions included).
  */
 void att_so3_left_jacobian_f32(const float phi[3], float Jl[9])
@@ -4737,9 +4740,9 @@ void att_so3_right_jacobian_inv_f32(const float phi[3], float Jr_inv[9])
         g = t2*(-0.083333336F - 0.0013888889F*t2) + 1.0F;
         c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
     } else if (t2 < ATT_JRINV_SERIES_F32) {  /* closed form, Taylor */
-        const float zt0 = 0.5F*tn;
-        g = zt0/tanf(zt0);
-        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+        const float zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+        g = 1.0F - t2*zt0;
+        c = zt0;
     } else {  /* closed form */
         const float zt1 = 0.5F*tn;
         const float zt2 = zt1/tanf(zt1);
@@ -4967,7 +4970,10 @@ void att_quat_inverse_rotate_f32(const float q[4], const float v[3], float v_rot
 /*
  * Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot
  * product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
- * Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 3 cmp, 2 branch, 1 call, 2 abs (worst-case
+ * The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a
+ * kink of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the
+ * derivative of the computed relative rotation, everywhere else.
+ * Operations: 20 mul, 21 add, 4 neg, 1 sqrt, 1 trans, 7 cmp, 4 branch, 1 call, 5 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
@@ -4984,12 +4990,16 @@ void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
     const float in_p[4] = {q00, -q01, -q02, -q03};
     float out_r[4];
     att_quat_multiply_f32(in_p, q1, out_r);
-    const float s = sqrtf(out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3]);
+    const float vv = out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3];
     float ang;
-    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
-        ang = 2.0F*atan2f(s, -out_r[0]);
+    if ((vv <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        ang = 0.0F;
+    } else if ((fabsf(out_r[0]) <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        ang = 2.0F*atan2f(sqrtf(vv), out_r[0]);
+    } else if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        ang = 2.0F*atan2f(sqrtf(vv), -out_r[0]);
     } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        ang = 2.0F*atan2f(s, out_r[0]);
+        ang = 2.0F*atan2f(sqrtf(vv), out_r[0]);
     } else {  /* non-finite input: NaN */
         ang = NAN;
     }
@@ -4997,10 +5007,14 @@ void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
 }
 
 /*
- * Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2
- * cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
- * Operations: 30 mul, 43 add, 1 sqrt, 1 trans, 1 cmp, 1 branch, 1 abs (worst-case path, called
- * functions included).
+ * Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat, Shepperd's
+ * branches: not acos of the trace, and near pi the axis comes from the largest diagonal entry,
+ * not from the vanishing skew part, so the Jacobian stays accurate there). NaN for non-finite
+ * input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi
+ * (a kink of the angle as a function of R); its Jacobians are NaN exactly there and finite, the
+ * derivative of the computed relative rotation, everywhere else.
+ * Operations: 35 mul, 55 add, 5 neg, 1 div, 2 sqrt, 1 trans, 16 cmp, 9 branch, 1 call, 7 abs
+ * (worst-case path, called functions included).
  */
 void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle)
 {
@@ -5023,14 +5037,28 @@ void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle)
     const float R121 = R1[7];
     const float R122 = R1[8];
     const float sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122;
-    const float y0_ = R002*R101 + R012*R111 + R022*R121 - R001*R102 - R011*R112 - R021*R122;
-    const float y1_ = R000*R102 + R010*R112 + R020*R122 - R002*R100 - R012*R110 - R022*R120;
-    const float y2 = R001*R100 + R011*R110 + R021*R120 - R000*R101 - R010*R111 - R020*R121;
-    const float x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1.0F;
-    const float y = sqrtf(y0_*y0_ + y1_*y1_ + y2*y2);
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_q[4];
+    att_dcm_to_quat_f32(in_R, out_q);
+    const float vv = out_q[1]*out_q[1] + out_q[2]*out_q[2] + out_q[3]*out_q[3];
     float ang;
-    if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
-        ang = atan2f(y, x);
+    if ((vv <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        ang = 0.0F;
+    } else if ((fabsf(out_q[0]) <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        ang = 2.0F*atan2f(sqrtf(vv), out_q[0]);
+    } else if ((out_q[0] < 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        ang = 2.0F*atan2f(sqrtf(vv), -out_q[0]);
+    } else if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
+        ang = 2.0F*atan2f(sqrtf(vv), out_q[0]);
     } else {  /* non-finite input: NaN */
         ang = NAN;
     }
@@ -5432,7 +5460,7 @@ void att_skew_jacobian_f32(const float v[3], float J[27])
  * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
  * form extended off |k| = 1 as written (not homogeneous). Derived from rodrigues_rotate's steps
  * (same branches; Taylor arms with their own derived series).
- * Operations: 19 mul, 12 add, 2 trans (worst-case path, called functions included).
+ * Operations: 22 mul, 11 add, 2 trans (worst-case path, called functions included).
  */
 void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const float v[3], float J[9])
 {
@@ -5442,24 +5470,24 @@ void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const fl
     const float v0 = v[0];
     const float v1 = v[1];
     const float v2 = v[2];
-    const float c = cosf(theta);
-    const float zt0 = 1.0F - c;
     const float s = sinf(theta);
-    const float d = zt0*(k0*v0 + k1*v1 + k2*v2);
-    const float D_d_0 = v0*zt0;
-    const float D_d_1 = v1*zt0;
-    const float D_d_2 = v2*zt0;
-    const float zt1 = s*v2;
-    const float zt2 = s*v1;
-    const float zt3 = s*v0;
+    const float h = sinf(0.5F*theta);
+    const float oc = 2.0F*h*h;
+    const float d = oc*(k0*v0 + k1*v1 + k2*v2);
+    const float D_d_0 = oc*v0;
+    const float D_d_1 = oc*v1;
+    const float D_d_2 = oc*v2;
+    const float zt0 = s*v2;
+    const float zt1 = s*v1;
+    const float zt2 = s*v0;
     J[0] = D_d_0*k0 + d;
-    J[1] = D_d_1*k0 + zt1;
-    J[2] = D_d_2*k0 - zt2;
-    J[3] = D_d_0*k1 - zt1;
+    J[1] = D_d_1*k0 + zt0;
+    J[2] = D_d_2*k0 - zt1;
+    J[3] = D_d_0*k1 - zt0;
     J[4] = D_d_1*k1 + d;
-    J[5] = D_d_2*k1 + zt3;
-    J[6] = D_d_0*k2 + zt2;
-    J[7] = D_d_1*k2 - zt3;
+    J[5] = D_d_2*k1 + zt2;
+    J[6] = D_d_0*k2 + zt1;
+    J[7] = D_d_1*k2 - zt2;
     J[8] = D_d_2*k2 + d;
 }
 
@@ -5467,7 +5495,7 @@ void att_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const fl
  * Jacobian of rodrigues_rotate with respect to theta: J[i, j] = d out_i / d theta_j, rows =
  * v_rot (3) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
  * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 19 mul, 11 add, 2 neg, 2 trans (worst-case path, called functions included).
+ * Operations: 23 mul, 11 add, 1 neg, 4 trans (worst-case path, called functions included).
  */
 void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, const float v[3], float J[3])
 {
@@ -5477,9 +5505,13 @@ void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, cons
     const float v0 = v[0];
     const float v1 = v[1];
     const float v2 = v[2];
+    const float zt0 = 0.5F*theta;
+    const float h = sinf(zt0);
     const float D_c_0 = -sinf(theta);
     const float D_s_0 = cosf(theta);
-    const float D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2);
+    const float D_h_0 = 0.5F*cosf(zt0);
+    const float D_oc_0 = 4.0F*D_h_0*h;
+    const float D_d_0 = D_oc_0*(k0*v0 + k1*v1 + k2*v2);
     J[0] = D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1);
     J[1] = D_c_0*v1 + D_d_0*k1 + D_s_0*(k2*v0 - k0*v2);
     J[2] = D_c_0*v2 + D_d_0*k2 + D_s_0*(k0*v1 - k1*v0);
@@ -5489,7 +5521,7 @@ void att_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, cons
  * Jacobian of rodrigues_rotate with respect to v: J[i, j] = d out_i / d v_j, rows = v_rot (3)
  * flattened row-major, columns = v flattened row-major; d/dv in R^3. Derived from
  * rodrigues_rotate's steps (same branches; Taylor arms with their own derived series).
- * Operations: 15 mul, 10 add, 2 trans (worst-case path, called functions included).
+ * Operations: 18 mul, 9 add, 3 trans (worst-case path, called functions included).
  */
 void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const float v[3], float J[9])
 {
@@ -5498,22 +5530,23 @@ void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const fl
     const float k1 = k[1];
     const float k2 = k[2];
     const float c = cosf(theta);
-    const float zt0 = 1.0F - c;
     const float s = sinf(theta);
-    const float D_d_0 = k0*zt0;
-    const float D_d_1 = k1*zt0;
-    const float D_d_2 = k2*zt0;
-    const float zt1 = k2*s;
-    const float zt2 = k1*s;
-    const float zt3 = k0*s;
+    const float h = sinf(0.5F*theta);
+    const float oc = 2.0F*h*h;
+    const float D_d_0 = k0*oc;
+    const float D_d_1 = k1*oc;
+    const float D_d_2 = k2*oc;
+    const float zt0 = k2*s;
+    const float zt1 = k1*s;
+    const float zt2 = k0*s;
     J[0] = D_d_0*k0 + c;
-    J[1] = D_d_1*k0 - zt1;
-    J[2] = D_d_2*k0 + zt2;
-    J[3] = D_d_0*k1 + zt1;
+    J[1] = D_d_1*k0 - zt0;
+    J[2] = D_d_2*k0 + zt1;
+    J[3] = D_d_0*k1 + zt0;
     J[4] = D_d_1*k1 + c;
-    J[5] = D_d_2*k1 - zt3;
-    J[6] = D_d_0*k2 - zt2;
-    J[7] = D_d_1*k2 + zt3;
+    J[5] = D_d_2*k1 - zt2;
+    J[6] = D_d_0*k2 - zt1;
+    J[7] = D_d_1*k2 + zt2;
     J[8] = D_d_2*k2 + c;
 }
 
@@ -5522,16 +5555,16 @@ void att_rodrigues_rotate_jacobian_v_f32(const float k[3], float theta, const fl
  * flattened row-major, columns = k flattened row-major; ambient: d/dk in R^3 of the evaluation
  * form extended off |k| = 1 as written (not homogeneous). Derived from axis_angle_to_dcm's steps
  * (same branches; Taylor arms with their own derived series).
- * Operations: 6 mul, 1 add, 1 neg, 2 trans (worst-case path, called functions included).
+ * Operations: 9 mul, 1 neg, 2 trans (worst-case path, called functions included).
  */
 void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J[27])
 {
     const float k0 = k[0];
     const float k1 = k[1];
     const float k2 = k[2];
-    const float c = cosf(theta);
     const float s = sinf(theta);
-    const float oc = 1.0F - c;
+    const float h = sinf(0.5F*theta);
+    const float oc = 2.0F*h*h;
     const float zt0 = k0*oc;
     const float zt1 = k1*oc;
     const float zt2 = -s;
@@ -5569,31 +5602,33 @@ void att_axis_angle_to_dcm_jacobian_k_f32(const float k[3], float theta, float J
  * Jacobian of axis_angle_to_dcm with respect to theta: J[i, j] = d out_i / d theta_j, rows = R
  * (9) flattened row-major, columns = theta flattened row-major; d/dtheta. Derived from
  * axis_angle_to_dcm's steps (same branches; Taylor arms with their own derived series).
- * Operations: 14 mul, 9 add, 2 neg, 2 trans (worst-case path, called functions included).
+ * Operations: 18 mul, 9 add, 3 trans (worst-case path, called functions included).
  */
 void att_axis_angle_to_dcm_jacobian_theta_f32(const float k[3], float theta, float J[9])
 {
     const float k0 = k[0];
     const float k1 = k[1];
     const float k2 = k[2];
-    const float D_c_0 = -sinf(theta);
+    const float zt0 = 0.5F*theta;
+    const float h = sinf(zt0);
     const float D_s_0 = cosf(theta);
-    const float D_oc_0 = -D_c_0;
-    const float zt0 = D_s_0*k2;
-    const float zt1 = D_oc_0*k0;
-    const float zt2 = k1*zt1;
-    const float zt3 = D_s_0*k1;
-    const float zt4 = k2*zt1;
-    const float zt5 = D_s_0*k0;
-    const float zt6 = D_oc_0*k1*k2;
+    const float D_h_0 = 0.5F*cosf(zt0);
+    const float D_oc_0 = 4.0F*D_h_0*h;
+    const float zt1 = D_s_0*k2;
+    const float zt2 = D_oc_0*k0;
+    const float zt3 = k1*zt2;
+    const float zt4 = D_s_0*k1;
+    const float zt5 = k2*zt2;
+    const float zt6 = D_s_0*k0;
+    const float zt7 = D_oc_0*k1*k2;
     J[0] = D_oc_0*(k0*k0 - 1.0F);
-    J[1] = zt2 - zt0;
-    J[2] = zt3 + zt4;
-    J[3] = zt0 + zt2;
+    J[1] = zt3 - zt1;
+    J[2] = zt4 + zt5;
+    J[3] = zt1 + zt3;
     J[4] = D_oc_0*(k1*k1 - 1.0F);
-    J[5] = zt6 - zt5;
-    J[6] = zt4 - zt3;
-    J[7] = zt5 + zt6;
+    J[5] = zt7 - zt6;
+    J[6] = zt5 - zt4;
+    J[7] = zt6 + zt7;
     J[8] = D_oc_0*(k2*k2 - 1.0F);
 }
 
@@ -18742,7 +18777,7 @@ void att_coning_rotvec_n6_jacobian_f32(const float dtheta[18], float J[54])
  * Jacobian of so3_right_jacobian with respect to phi: J[i, j] = d out_i / d phi_j, rows = Jr (9)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * so3_right_jacobian's steps (same branches; Taylor arms with their own derived series).
- * Operations: 92 mul, 63 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch (worst-case path, called
+ * Operations: 99 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch (worst-case path, called
  * functions included).
  */
 void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27])
@@ -18794,102 +18829,101 @@ void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27])
         D_b_1 = D_t2_1*zt3;
         D_b_2 = D_t2_2*zt3;
     } else if (t2 < ATT_JR_SERIES_F32) {  /* closed form, Taylor */
-        const float zt4 = 1.0F/(tn*tn);
-        const float zt5 = cosf(tn)/tn - zt4*sinf(tn);
+        const float zt4 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(6.576508e-17F - 1.7615647e-19F*t2) - 1.96802e-14F) + 4.588298e-12F) - 8.029522e-10F) + 1.0020843e-07F) - 8.267196e-06F) + 0.0003968254F) - 0.008333334F;
+        const float zt5 = -0.16666667F - t2*zt4 - t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.220635e-18F*t2 - 2.8114574e-15F) + 7.6471636e-13F) - 1.6059044e-10F) + 2.5052108e-08F) - 2.7557319e-06F) + 0.0001984127F) - 0.008333334F);
         const float zt6 = 0.5F*tn;
         const float zt7 = sinf(zt6);
-        const float zt8 = 2.0F*zt4*zt7*cosf(zt6) - 4.0F*zt7*zt7/(tn*tn*tn);
-        const float zt9 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(6.576508e-17F - 1.7615647e-19F*t2) - 1.96802e-14F) + 4.588298e-12F) - 8.029522e-10F) + 1.0020843e-07F) - 8.267196e-06F) + 0.0003968254F) - 0.008333334F;
-        D_s_0 = D_tn_0*zt5;
-        D_s_1 = D_tn_1*zt5;
-        D_s_2 = D_tn_2*zt5;
+        const float zt8 = 2.0F*zt7*cosf(zt6)/(tn*tn) - 4.0F*zt7*zt7/(tn*tn*tn);
+        D_s_0 = D_t2_0*zt5;
+        D_s_1 = D_t2_1*zt5;
+        D_s_2 = D_t2_2*zt5;
         D_a_0 = D_tn_0*zt8;
         D_a_1 = D_tn_1*zt8;
         D_a_2 = D_tn_2*zt8;
-        D_b_0 = D_t2_0*zt9;
-        D_b_1 = D_t2_1*zt9;
-        D_b_2 = D_t2_2*zt9;
+        D_b_0 = D_t2_0*zt4;
+        D_b_1 = D_t2_1*zt4;
+        D_b_2 = D_t2_2*zt4;
     } else {  /* closed form */
-        const float zt10 = cosf(tn);
-        const float zt11 = sinf(tn);
-        const float zt12 = 1.0F/(tn*tn);
-        const float zt13 = zt10/tn - zt11*zt12;
-        const float zt14 = 1.0F/(tn*tn*tn);
-        const float zt15 = 0.5F*tn;
-        const float zt16 = sinf(zt15);
-        const float zt17 = 2.0F*zt12*zt16*cosf(zt15) - 4.0F*zt14*zt16*zt16;
-        const float zt18 = zt14*(1.0F - zt10) - 3.0F*(tn - zt11)/(tn*tn*tn*tn);
-        D_s_0 = D_tn_0*zt13;
-        D_s_1 = D_tn_1*zt13;
-        D_s_2 = D_tn_2*zt13;
-        D_a_0 = D_tn_0*zt17;
-        D_a_1 = D_tn_1*zt17;
-        D_a_2 = D_tn_2*zt17;
-        D_b_0 = D_tn_0*zt18;
-        D_b_1 = D_tn_1*zt18;
-        D_b_2 = D_tn_2*zt18;
+        const float zt9 = cosf(tn);
+        const float zt10 = sinf(tn);
+        const float zt11 = 1.0F/(tn*tn);
+        const float zt12 = zt9/tn - zt10*zt11;
+        const float zt13 = 1.0F/(tn*tn*tn);
+        const float zt14 = 0.5F*tn;
+        const float zt15 = sinf(zt14);
+        const float zt16 = 2.0F*zt11*zt15*cosf(zt14) - 4.0F*zt13*zt15*zt15;
+        const float zt17 = zt13*(1.0F - zt9) - 3.0F*(tn - zt10)/(tn*tn*tn*tn);
+        D_s_0 = D_tn_0*zt12;
+        D_s_1 = D_tn_1*zt12;
+        D_s_2 = D_tn_2*zt12;
+        D_a_0 = D_tn_0*zt16;
+        D_a_1 = D_tn_1*zt16;
+        D_a_2 = D_tn_2*zt16;
+        D_b_0 = D_tn_0*zt17;
+        D_b_1 = D_tn_1*zt17;
+        D_b_2 = D_tn_2*zt17;
     }
-    const float zt43 = phi0*phi1;
-    const float zt44 = phi0*phi2;
-    const float zt45 = phi1*phi2;
-    const float zt19 = b*phi0;
-    const float zt20 = phi0*phi0;
-    const float zt21 = D_a_0*phi2;
-    const float zt22 = b*phi1;
-    const float zt23 = zt43;
-    const float zt24 = D_b_0*zt23 + zt22;
-    const float zt25 = D_a_1*phi2;
-    const float zt26 = D_b_1*zt23 + zt19;
-    const float zt27 = D_a_2*phi2 + a;
-    const float zt28 = D_a_0*phi1;
-    const float zt29 = b*phi2;
-    const float zt30 = zt44;
-    const float zt31 = D_b_0*zt30 + zt29;
-    const float zt32 = D_a_1*phi1 + a;
-    const float zt33 = D_a_2*phi1;
-    const float zt34 = D_b_2*zt30 + zt19;
-    const float zt35 = phi1*phi1;
-    const float zt36 = zt45;
-    const float zt37 = D_a_0*phi0 + a;
-    const float zt38 = D_a_1*phi0;
-    const float zt39 = D_b_1*zt36 + zt29;
-    const float zt40 = D_a_2*phi0;
-    const float zt41 = D_b_2*zt36 + zt22;
-    const float zt42 = phi2*phi2;
-    J[0] = D_b_0*zt20 + D_s_0 + 2.0F*zt19;
-    J[1] = D_b_1*zt20 + D_s_1;
-    J[2] = D_b_2*zt20 + D_s_2;
-    J[3] = zt21 + zt24;
-    J[4] = zt25 + zt26;
-    J[5] = D_b_2*zt23 + zt27;
-    J[6] = zt31 - zt28;
-    J[7] = D_b_1*zt44 - zt32;
-    J[8] = zt34 - zt33;
-    J[9] = zt24 - zt21;
-    J[10] = zt26 - zt25;
-    J[11] = D_b_2*zt43 - zt27;
-    J[12] = D_b_0*zt35 + D_s_0;
-    J[13] = D_b_1*zt35 + D_s_1 + 2.0F*zt22;
-    J[14] = D_b_2*zt35 + D_s_2;
-    J[15] = D_b_0*zt36 + zt37;
-    J[16] = zt38 + zt39;
-    J[17] = zt40 + zt41;
-    J[18] = zt28 + zt31;
-    J[19] = D_b_1*zt30 + zt32;
-    J[20] = zt33 + zt34;
-    J[21] = D_b_0*zt45 - zt37;
-    J[22] = zt39 - zt38;
-    J[23] = zt41 - zt40;
-    J[24] = D_b_0*zt42 + D_s_0;
-    J[25] = D_b_1*zt42 + D_s_1;
-    J[26] = D_b_2*zt42 + D_s_2 + 2.0F*zt29;
+    const float zt42 = phi0*phi1;
+    const float zt43 = phi0*phi2;
+    const float zt44 = phi1*phi2;
+    const float zt18 = b*phi0;
+    const float zt19 = phi0*phi0;
+    const float zt20 = D_a_0*phi2;
+    const float zt21 = b*phi1;
+    const float zt22 = zt42;
+    const float zt23 = D_b_0*zt22 + zt21;
+    const float zt24 = D_a_1*phi2;
+    const float zt25 = D_b_1*zt22 + zt18;
+    const float zt26 = D_a_2*phi2 + a;
+    const float zt27 = D_a_0*phi1;
+    const float zt28 = b*phi2;
+    const float zt29 = zt43;
+    const float zt30 = D_b_0*zt29 + zt28;
+    const float zt31 = D_a_1*phi1 + a;
+    const float zt32 = D_a_2*phi1;
+    const float zt33 = D_b_2*zt29 + zt18;
+    const float zt34 = phi1*phi1;
+    const float zt35 = zt44;
+    const float zt36 = D_a_0*phi0 + a;
+    const float zt37 = D_a_1*phi0;
+    const float zt38 = D_b_1*zt35 + zt28;
+    const float zt39 = D_a_2*phi0;
+    const float zt40 = D_b_2*zt35 + zt21;
+    const float zt41 = phi2*phi2;
+    J[0] = D_b_0*zt19 + D_s_0 + 2.0F*zt18;
+    J[1] = D_b_1*zt19 + D_s_1;
+    J[2] = D_b_2*zt19 + D_s_2;
+    J[3] = zt20 + zt23;
+    J[4] = zt24 + zt25;
+    J[5] = D_b_2*zt22 + zt26;
+    J[6] = zt30 - zt27;
+    J[7] = D_b_1*zt43 - zt31;
+    J[8] = zt33 - zt32;
+    J[9] = zt23 - zt20;
+    J[10] = zt25 - zt24;
+    J[11] = D_b_2*zt42 - zt26;
+    J[12] = D_b_0*zt34 + D_s_0;
+    J[13] = D_b_1*zt34 + D_s_1 + 2.0F*zt21;
+    J[14] = D_b_2*zt34 + D_s_2;
+    J[15] = D_b_0*zt35 + zt36;
+    J[16] = zt37 + zt38;
+    J[17] = zt39 + zt40;
+    J[18] = zt27 + zt30;
+    J[19] = D_b_1*zt29 + zt31;
+    J[20] = zt32 + zt33;
+    J[21] = D_b_0*zt44 - zt36;
+    J[22] = zt38 - zt37;
+    J[23] = zt40 - zt39;
+    J[24] = D_b_0*zt41 + D_s_0;
+    J[25] = D_b_1*zt41 + D_s_1;
+    J[26] = D_b_2*zt41 + D_s_2 + 2.0F*zt28;
 }
 
 /*
  * Jacobian of so3_left_jacobian with respect to phi: J[i, j] = d out_i / d phi_j, rows = Jl (9)
  * flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * so3_left_jacobian's steps (same branches; Taylor arms with their own derived series).
- * Operations: 92 mul, 63 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
+ * Operations: 99 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included).
  */
 void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27])
@@ -18960,7 +18994,7 @@ void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27])
  * Jacobian of so3_right_jacobian_inv with respect to phi: J[i, j] = d out_i / d phi_j, rows =
  * Jr_inv (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * so3_right_jacobian_inv's steps (same branches; Taylor arms with their own derived series).
- * Operations: 84 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch (worst-case path,
+ * Operations: 82 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch (worst-case path,
  * called functions included).
  */
 void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27])
@@ -19011,92 +19045,90 @@ void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27])
         D_c_1 = D_t2_1*zt12;
         D_c_2 = D_t2_2*zt12;
     } else if (t2 < ATT_JRINV_SERIES_F32) {  /* closed form, Taylor */
-        const float zt13 = 0.5F*tn;
-        const float zt14 = tanf(zt13);
-        const float zt15 = zt14*zt14;
-        const float zt16 = zt13*(-0.5F - 0.5F*zt15)/zt15 + 0.5F/zt14;
-        const float zt17 = t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F;
-        const float zt18 = t2*zt17 + 2.1748687e-16F;
-        const float zt19 = t2*zt18 + 8.586062e-15F;
-        const float zt20 = t2*zt19 + 3.3896803e-13F;
-        const float zt21 = t2*zt20 + 1.3382536e-11F;
-        const float zt22 = t2*zt21 + 5.2841903e-10F;
-        const float zt23 = t2*zt22 + 2.0876756e-08F;
-        const float zt24 = t2*zt23 + 8.267196e-07F;
-        const float zt25 = t2*zt24 + 3.3068784e-05F;
-        const float zt26 = t2*zt25 + t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(7.069414e-21F*t2 + 1.3954465e-19F) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + 0.0013888889F;
-        D_g_0 = D_tn_0*zt16;
-        D_g_1 = D_tn_1*zt16;
-        D_g_2 = D_tn_2*zt16;
-        D_c_0 = D_t2_0*zt26;
-        D_c_1 = D_t2_1*zt26;
-        D_c_2 = D_t2_2*zt26;
+        const float zt13 = t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F;
+        const float zt14 = t2*zt13 + 2.1748687e-16F;
+        const float zt15 = t2*zt14 + 8.586062e-15F;
+        const float zt16 = t2*zt15 + 3.3896803e-13F;
+        const float zt17 = t2*zt16 + 1.3382536e-11F;
+        const float zt18 = t2*zt17 + 5.2841903e-10F;
+        const float zt19 = t2*zt18 + 2.0876756e-08F;
+        const float zt20 = t2*zt19 + 8.267196e-07F;
+        const float zt21 = t2*zt20 + 3.3068784e-05F;
+        const float zt22 = t2*zt21 + 0.0013888889F;
+        const float zt23 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(7.069414e-21F*t2 + 1.3954465e-19F) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22;
+        const float zt24 = -0.083333336F - t2*zt22 - t2*zt23;
+        D_g_0 = D_t2_0*zt24;
+        D_g_1 = D_t2_1*zt24;
+        D_g_2 = D_t2_2*zt24;
+        D_c_0 = D_t2_0*zt23;
+        D_c_1 = D_t2_1*zt23;
+        D_c_2 = D_t2_2*zt23;
     } else {  /* closed form */
-        const float zt27 = 0.5F*tn;
-        const float zt28 = tanf(zt27);
-        const float zt29 = 1.0F/zt28;
-        const float zt30 = zt28*zt28;
-        const float zt31 = zt27*(-0.5F - 0.5F*zt30)/zt30 + 0.5F*zt29;
-        const float zt32 = -zt31/(tn*tn) - 2.0F*(1.0F - zt27*zt29)/(tn*tn*tn);
-        D_g_0 = D_tn_0*zt31;
-        D_g_1 = D_tn_1*zt31;
-        D_g_2 = D_tn_2*zt31;
-        D_c_0 = D_tn_0*zt32;
-        D_c_1 = D_tn_1*zt32;
-        D_c_2 = D_tn_2*zt32;
+        const float zt25 = 0.5F*tn;
+        const float zt26 = tanf(zt25);
+        const float zt27 = 1.0F/zt26;
+        const float zt28 = zt26*zt26;
+        const float zt29 = zt25*(-0.5F - 0.5F*zt28)/zt28 + 0.5F*zt27;
+        const float zt30 = -zt29/(tn*tn) - 2.0F*(1.0F - zt25*zt27)/(tn*tn*tn);
+        D_g_0 = D_tn_0*zt29;
+        D_g_1 = D_tn_1*zt29;
+        D_g_2 = D_tn_2*zt29;
+        D_c_0 = D_tn_0*zt30;
+        D_c_1 = D_tn_1*zt30;
+        D_c_2 = D_tn_2*zt30;
     }
-    const float zt33 = c*phi0;
-    const float zt34 = phi0*phi0;
-    const float zt35 = c*phi1;
-    const float zt36 = phi0*phi1;
-    const float zt37 = D_c_0*zt36 + zt35;
-    const float zt38 = D_c_1*zt36 + zt33;
-    const float zt39 = D_c_2*zt36;
-    const float zt40 = c*phi2;
-    const float zt41 = phi0*phi2;
-    const float zt42 = D_c_0*zt41 + zt40;
-    const float zt43 = D_c_1*zt41;
-    const float zt44 = D_c_2*zt41 + zt33;
-    const float zt45 = phi1*phi1;
-    const float zt46 = phi1*phi2;
-    const float zt47 = D_c_0*zt46;
-    const float zt48 = D_c_1*zt46 + zt40;
-    const float zt49 = D_c_2*zt46 + zt35;
-    const float zt50 = phi2*phi2;
-    J[0] = D_c_0*zt34 + D_g_0 + 2.0F*zt33;
-    J[1] = D_c_1*zt34 + D_g_1;
-    J[2] = D_c_2*zt34 + D_g_2;
-    J[3] = zt37;
-    J[4] = zt38;
-    J[5] = zt39 - 0.5F;
-    J[6] = zt42;
-    J[7] = zt43 + 0.5F;
-    J[8] = zt44;
-    J[9] = zt37;
-    J[10] = zt38;
-    J[11] = zt39 + 0.5F;
-    J[12] = D_c_0*zt45 + D_g_0;
-    J[13] = D_c_1*zt45 + D_g_1 + 2.0F*zt35;
-    J[14] = D_c_2*zt45 + D_g_2;
-    J[15] = zt47 - 0.5F;
-    J[16] = zt48;
-    J[17] = zt49;
-    J[18] = zt42;
-    J[19] = zt43 - 0.5F;
-    J[20] = zt44;
-    J[21] = zt47 + 0.5F;
-    J[22] = zt48;
-    J[23] = zt49;
-    J[24] = D_c_0*zt50 + D_g_0;
-    J[25] = D_c_1*zt50 + D_g_1;
-    J[26] = D_c_2*zt50 + D_g_2 + 2.0F*zt40;
+    const float zt31 = c*phi0;
+    const float zt32 = phi0*phi0;
+    const float zt33 = c*phi1;
+    const float zt34 = phi0*phi1;
+    const float zt35 = D_c_0*zt34 + zt33;
+    const float zt36 = D_c_1*zt34 + zt31;
+    const float zt37 = D_c_2*zt34;
+    const float zt38 = c*phi2;
+    const float zt39 = phi0*phi2;
+    const float zt40 = D_c_0*zt39 + zt38;
+    const float zt41 = D_c_1*zt39;
+    const float zt42 = D_c_2*zt39 + zt31;
+    const float zt43 = phi1*phi1;
+    const float zt44 = phi1*phi2;
+    const float zt45 = D_c_0*zt44;
+    const float zt46 = D_c_1*zt44 + zt38;
+    const float zt47 = D_c_2*zt44 + zt33;
+    const float zt48 = phi2*phi2;
+    J[0] = D_c_0*zt32 + D_g_0 + 2.0F*zt31;
+    J[1] = D_c_1*zt32 + D_g_1;
+    J[2] = D_c_2*zt32 + D_g_2;
+    J[3] = zt35;
+    J[4] = zt36;
+    J[5] = zt37 - 0.5F;
+    J[6] = zt40;
+    J[7] = zt41 + 0.5F;
+    J[8] = zt42;
+    J[9] = zt35;
+    J[10] = zt36;
+    J[11] = zt37 + 0.5F;
+    J[12] = D_c_0*zt43 + D_g_0;
+    J[13] = D_c_1*zt43 + D_g_1 + 2.0F*zt33;
+    J[14] = D_c_2*zt43 + D_g_2;
+    J[15] = zt45 - 0.5F;
+    J[16] = zt46;
+    J[17] = zt47;
+    J[18] = zt40;
+    J[19] = zt41 - 0.5F;
+    J[20] = zt42;
+    J[21] = zt45 + 0.5F;
+    J[22] = zt46;
+    J[23] = zt47;
+    J[24] = D_c_0*zt48 + D_g_0;
+    J[25] = D_c_1*zt48 + D_g_1;
+    J[26] = D_c_2*zt48 + D_g_2 + 2.0F*zt38;
 }
 
 /*
  * Jacobian of so3_left_jacobian_inv with respect to phi: J[i, j] = d out_i / d phi_j, rows =
  * Jl_inv (9) flattened row-major, columns = phi flattened row-major; d/dphi in R^3. Derived from
  * so3_left_jacobian_inv's steps (same branches; Taylor arms with their own derived series).
- * Operations: 84 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
+ * Operations: 82 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included).
  */
 void att_so3_left_jacobian_inv_jacobian_f32(const float phi[3], float J[27])
@@ -19645,8 +19677,8 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
  * Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
  * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
- * Operations: 58 mul, 34 add, 21 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs (worst-case
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * Operations: 53 mul, 38 add, 21 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float J[4])
@@ -19666,10 +19698,9 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
     const float in_p2[4] = {q00, -q01, -q02, -q03};
     float out_J[16];
     att_quat_multiply_jacobian_p_f32(in_p2, q1, out_J);
-    const float zt0 = out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3];
-    const float zt1 = 2.0F*out_r[1];
-    const float zt2 = 2.0F*out_r[2];
-    const float zt3 = 2.0F*out_r[3];
+    const float zt0 = 2.0F*out_r[1];
+    const float zt1 = 2.0F*out_r[2];
+    const float zt2 = 2.0F*out_r[3];
     const float D_d0_1 = -out_J[1];
     const float D_d0_2 = -out_J[2];
     const float D_d0_3 = -out_J[3];
@@ -19682,51 +19713,67 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
     const float D_d3_1 = -out_J[13];
     const float D_d3_2 = -out_J[14];
     const float D_d3_3 = -out_J[15];
-    const float s = sqrtf(zt0);
-    const float zt4 = 0.5F*s/zt0;
-    const float D_s_0 = zt4*(out_J[4]*zt1 + out_J[8]*zt2 + out_J[12]*zt3);
-    const float D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3);
-    const float D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3);
-    const float D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3);
+    const float vv = out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3];
+    const float D_vv_0 = out_J[4]*zt0 + out_J[8]*zt1 + out_J[12]*zt2;
+    const float D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2;
+    const float D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2;
+    const float D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2;
     float D_ang_0;
     float D_ang_1;
     float D_ang_2;
     float D_ang_3;
-    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
-        const float zt5 = 1.0F/(out_r[0]*out_r[0] + s*s);
-        const float zt6 = 2.0F*zt5;
-        const float zt7 = out_r[0]*zt6;
-        const float zt8 = s*zt6;
-        D_ang_0 = 2.0F*out_J[0]*s*zt5 - D_s_0*zt7;
-        D_ang_1 = D_d0_1*zt8 - D_s_1*zt7;
-        D_ang_2 = D_d0_2*zt8 - D_s_2*zt7;
-        D_ang_3 = D_d0_3*zt8 - D_s_3*zt7;
+    float D_lock0;
+    if ((vv <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_lock0 = NAN;
+    } else if ((fabsf(out_r[0]) <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_lock0 = NAN;
+    } else if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt3 = sqrtf(vv);
+        const float zt4 = 1.0F/(out_r[0]*out_r[0] + vv);
+        const float zt5 = out_r[0]*zt4/zt3;
+        const float zt6 = 2.0F*zt3*zt4;
+        D_ang_0 = 2.0F*out_J[0]*zt3*zt4 - D_vv_0*zt5;
+        D_ang_1 = D_d0_1*zt6 - D_vv_1*zt5;
+        D_ang_2 = D_d0_2*zt6 - D_vv_2*zt5;
+        D_ang_3 = D_d0_3*zt6 - D_vv_3*zt5;
+        D_lock0 = 0.0F;
     } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt9 = 1.0F/(out_r[0]*out_r[0] + s*s);
-        const float zt10 = 2.0F*zt9;
-        const float zt11 = s*zt10;
-        D_ang_0 = D_s_0*out_r[0]*zt10 - out_J[0]*zt11;
-        D_ang_1 = 2.0F*D_s_1*out_r[0]*zt9 - D_d0_1*zt11;
-        D_ang_2 = 2.0F*D_s_2*out_r[0]*zt9 - D_d0_2*zt11;
-        D_ang_3 = 2.0F*D_s_3*out_r[0]*zt9 - D_d0_3*zt11;
+        const float zt7 = sqrtf(vv);
+        const float zt8 = 1.0F/(out_r[0]*out_r[0] + vv);
+        const float zt9 = 2.0F*zt7*zt8;
+        const float zt10 = 1.0F/zt7;
+        D_ang_0 = D_vv_0*out_r[0]*zt10*zt8 - out_J[0]*zt9;
+        D_ang_1 = D_vv_1*out_r[0]*zt10*zt8 - D_d0_1*zt9;
+        D_ang_2 = D_vv_2*out_r[0]*zt10*zt8 - D_d0_2*zt9;
+        D_ang_3 = D_vv_3*out_r[0]*zt10*zt8 - D_d0_3*zt9;
+        D_lock0 = 0.0F;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
         D_ang_2 = NAN;
         D_ang_3 = NAN;
+        D_lock0 = 0.0F;
     }
-    J[0] = D_ang_0;
-    J[1] = D_ang_1;
-    J[2] = D_ang_2;
-    J[3] = D_ang_3;
+    J[0] = D_ang_0 + D_lock0;
+    J[1] = D_ang_1 + D_lock0;
+    J[2] = D_ang_2 + D_lock0;
+    J[3] = D_ang_3 + D_lock0;
 }
 
 /*
  * Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
  * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series).
- * Operations: 59 mul, 34 add, 9 neg, 2 div, 1 sqrt, 3 cmp, 2 branch, 2 call, 2 abs (worst-case
+ * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * Operations: 52 mul, 38 add, 9 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs (worst-case
  * path, called functions included).
  */
 void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float J[4])
@@ -19746,45 +19793,61 @@ void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float 
     const float in_p2[4] = {q00, -q01, -q02, -q03};
     float out_J[16];
     att_quat_multiply_jacobian_q_f32(in_p2, q1, out_J);
-    const float zt0 = out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3];
-    const float zt1 = 2.0F*out_r[1];
-    const float zt2 = 2.0F*out_r[2];
-    const float zt3 = 2.0F*out_r[3];
-    const float s = sqrtf(zt0);
-    const float zt4 = 0.5F*s/zt0;
-    const float D_s_0 = zt4*(out_J[4]*zt1 + out_J[8]*zt2 + out_J[12]*zt3);
-    const float D_s_1 = zt4*(out_J[5]*zt1 + out_J[9]*zt2 + out_J[13]*zt3);
-    const float D_s_2 = zt4*(out_J[6]*zt1 + out_J[10]*zt2 + out_J[14]*zt3);
-    const float D_s_3 = zt4*(out_J[7]*zt1 + out_J[11]*zt2 + out_J[15]*zt3);
+    const float zt0 = 2.0F*out_r[1];
+    const float zt1 = 2.0F*out_r[2];
+    const float zt2 = 2.0F*out_r[3];
+    const float vv = out_r[1]*out_r[1] + out_r[2]*out_r[2] + out_r[3]*out_r[3];
+    const float D_vv_0 = out_J[4]*zt0 + out_J[8]*zt1 + out_J[12]*zt2;
+    const float D_vv_1 = out_J[5]*zt0 + out_J[9]*zt1 + out_J[13]*zt2;
+    const float D_vv_2 = out_J[6]*zt0 + out_J[10]*zt1 + out_J[14]*zt2;
+    const float D_vv_3 = out_J[7]*zt0 + out_J[11]*zt1 + out_J[15]*zt2;
     float D_ang_0;
     float D_ang_1;
     float D_ang_2;
     float D_ang_3;
-    if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
-        const float zt5 = 1.0F/(out_r[0]*out_r[0] + s*s);
-        const float zt6 = 2.0F*out_r[0]*zt5;
-        D_ang_0 = 2.0F*out_J[0]*s*zt5 - D_s_0*zt6;
-        D_ang_1 = 2.0F*out_J[1]*s*zt5 - D_s_1*zt6;
-        D_ang_2 = 2.0F*out_J[2]*s*zt5 - D_s_2*zt6;
-        D_ang_3 = 2.0F*out_J[3]*s*zt5 - D_s_3*zt6;
+    float D_lock0;
+    if ((vv <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_lock0 = NAN;
+    } else if ((fabsf(out_r[0]) <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_lock0 = NAN;
+    } else if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt3 = sqrtf(vv);
+        const float zt4 = 1.0F/(out_r[0]*out_r[0] + vv);
+        const float zt5 = out_r[0]*zt4/zt3;
+        D_ang_0 = 2.0F*out_J[0]*zt3*zt4 - D_vv_0*zt5;
+        D_ang_1 = 2.0F*out_J[1]*zt3*zt4 - D_vv_1*zt5;
+        D_ang_2 = 2.0F*out_J[2]*zt3*zt4 - D_vv_2*zt5;
+        D_ang_3 = 2.0F*out_J[3]*zt3*zt4 - D_vv_3*zt5;
+        D_lock0 = 0.0F;
     } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt7 = 2.0F/(out_r[0]*out_r[0] + s*s);
-        const float zt8 = out_r[0]*zt7;
-        const float zt9 = s*zt7;
-        D_ang_0 = D_s_0*zt8 - out_J[0]*zt9;
-        D_ang_1 = D_s_1*zt8 - out_J[1]*zt9;
-        D_ang_2 = D_s_2*zt8 - out_J[2]*zt9;
-        D_ang_3 = D_s_3*zt8 - out_J[3]*zt9;
+        const float zt6 = sqrtf(vv);
+        const float zt7 = 1.0F/(out_r[0]*out_r[0] + vv);
+        const float zt8 = 2.0F*zt6*zt7;
+        const float zt9 = out_r[0]*zt7/zt6;
+        D_ang_0 = D_vv_0*zt9 - out_J[0]*zt8;
+        D_ang_1 = D_vv_1*zt9 - out_J[1]*zt8;
+        D_ang_2 = D_vv_2*zt9 - out_J[2]*zt8;
+        D_ang_3 = D_vv_3*zt9 - out_J[3]*zt8;
+        D_lock0 = 0.0F;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
         D_ang_2 = NAN;
         D_ang_3 = NAN;
+        D_lock0 = 0.0F;
     }
-    J[0] = D_ang_0;
-    J[1] = D_ang_1;
-    J[2] = D_ang_2;
-    J[3] = D_ang_3;
+    J[0] = D_ang_0 + D_lock0;
+    J[1] = D_ang_1 + D_lock0;
+    J[2] = D_ang_2 + D_lock0;
+    J[3] = D_ang_3 + D_lock0;
 }
 
 /*
@@ -19792,9 +19855,9 @@ void att_quat_angle_jacobian_q1_f32(const float q0[4], const float q1[4], float 
  * flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
- * Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs (worst-case path,
- * called functions included).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
+ * (worst-case path, called functions included).
  */
 void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J[9])
 {
@@ -19817,34 +19880,70 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
     const float R121 = R1[7];
     const float R122 = R1[8];
     const float sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122;
-    const float y0_ = R002*R101 + R012*R111 + R022*R121 - R001*R102 - R011*R112 - R021*R122;
-    const float zt4 = 2.0F*y0_;
-    const float y1_ = R000*R102 + R010*R112 + R020*R122 - R002*R100 - R012*R110 - R022*R120;
-    const float zt2 = 2.0F*y1_;
-    const float y2 = R001*R100 + R011*R110 + R021*R120 - R000*R101 - R010*R111 - R020*R121;
-    const float zt0 = y0_*y0_ + y1_*y1_ + y2*y2;
-    const float zt1 = 2.0F*y2;
-    const float x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1.0F;
-    const float D_y0_1 = -R102;
-    const float D_y0_4 = -R112;
-    const float D_y0_7 = -R122;
-    const float D_y1_2 = -R100;
-    const float D_y1_5 = -R110;
-    const float D_y1_8 = -R120;
-    const float D_y2_0 = -R101;
-    const float D_y2_3 = -R111;
-    const float D_y2_6 = -R121;
-    const float y = sqrtf(zt0);
-    const float zt3 = 0.5F*y/zt0;
-    const float D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2);
-    const float D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1);
-    const float D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4);
-    const float D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2);
-    const float D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1);
-    const float D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4);
-    const float D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2);
-    const float D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1);
-    const float D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4);
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_q[4];
+    att_dcm_to_quat_f32(in_R, out_q);
+    const float in_R2[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_J[36];
+    att_dcm_to_quat_jacobian_f32(in_R2, out_J);
+    const float zt0 = 2.0F*out_q[1];
+    const float zt1 = 2.0F*out_q[2];
+    const float zt2 = 2.0F*out_q[3];
+    const float D_d0_0 = out_J[0]*R100 + out_J[1]*R101 + out_J[2]*R102;
+    const float D_d0_1 = out_J[3]*R100 + out_J[4]*R101 + out_J[5]*R102;
+    const float D_d0_2 = out_J[6]*R100 + out_J[7]*R101 + out_J[8]*R102;
+    const float D_d0_3 = out_J[0]*R110 + out_J[1]*R111 + out_J[2]*R112;
+    const float D_d0_4 = out_J[3]*R110 + out_J[4]*R111 + out_J[5]*R112;
+    const float D_d0_5 = out_J[6]*R110 + out_J[7]*R111 + out_J[8]*R112;
+    const float D_d0_6 = out_J[0]*R120 + out_J[1]*R121 + out_J[2]*R122;
+    const float D_d0_7 = out_J[3]*R120 + out_J[4]*R121 + out_J[5]*R122;
+    const float D_d0_8 = out_J[6]*R120 + out_J[7]*R121 + out_J[8]*R122;
+    const float D_d1_0 = out_J[9]*R100 + out_J[10]*R101 + out_J[11]*R102;
+    const float D_d1_1 = out_J[12]*R100 + out_J[13]*R101 + out_J[14]*R102;
+    const float D_d1_2 = out_J[15]*R100 + out_J[16]*R101 + out_J[17]*R102;
+    const float D_d1_3 = out_J[9]*R110 + out_J[10]*R111 + out_J[11]*R112;
+    const float D_d1_4 = out_J[12]*R110 + out_J[13]*R111 + out_J[14]*R112;
+    const float D_d1_5 = out_J[15]*R110 + out_J[16]*R111 + out_J[17]*R112;
+    const float D_d1_6 = out_J[9]*R120 + out_J[10]*R121 + out_J[11]*R122;
+    const float D_d1_7 = out_J[12]*R120 + out_J[13]*R121 + out_J[14]*R122;
+    const float D_d1_8 = out_J[15]*R120 + out_J[16]*R121 + out_J[17]*R122;
+    const float D_d2_0 = out_J[18]*R100 + out_J[19]*R101 + out_J[20]*R102;
+    const float D_d2_1 = out_J[21]*R100 + out_J[22]*R101 + out_J[23]*R102;
+    const float D_d2_2 = out_J[24]*R100 + out_J[25]*R101 + out_J[26]*R102;
+    const float D_d2_3 = out_J[18]*R110 + out_J[19]*R111 + out_J[20]*R112;
+    const float D_d2_4 = out_J[21]*R110 + out_J[22]*R111 + out_J[23]*R112;
+    const float D_d2_5 = out_J[24]*R110 + out_J[25]*R111 + out_J[26]*R112;
+    const float D_d2_6 = out_J[18]*R120 + out_J[19]*R121 + out_J[20]*R122;
+    const float D_d2_7 = out_J[21]*R120 + out_J[22]*R121 + out_J[23]*R122;
+    const float D_d2_8 = out_J[24]*R120 + out_J[25]*R121 + out_J[26]*R122;
+    const float D_d3_0 = out_J[27]*R100 + out_J[28]*R101 + out_J[29]*R102;
+    const float D_d3_1 = out_J[30]*R100 + out_J[31]*R101 + out_J[32]*R102;
+    const float D_d3_2 = out_J[33]*R100 + out_J[34]*R101 + out_J[35]*R102;
+    const float D_d3_3 = out_J[27]*R110 + out_J[28]*R111 + out_J[29]*R112;
+    const float D_d3_4 = out_J[30]*R110 + out_J[31]*R111 + out_J[32]*R112;
+    const float D_d3_5 = out_J[33]*R110 + out_J[34]*R111 + out_J[35]*R112;
+    const float D_d3_6 = out_J[27]*R120 + out_J[28]*R121 + out_J[29]*R122;
+    const float D_d3_7 = out_J[30]*R120 + out_J[31]*R121 + out_J[32]*R122;
+    const float D_d3_8 = out_J[33]*R120 + out_J[34]*R121 + out_J[35]*R122;
+    const float vv = out_q[1]*out_q[1] + out_q[2]*out_q[2] + out_q[3]*out_q[3];
+    const float D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2;
+    const float D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2;
+    const float D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2;
+    const float D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2;
+    const float D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2;
+    const float D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2;
+    const float D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2;
+    const float D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2;
+    const float D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2;
     float D_ang_0;
     float D_ang_1;
     float D_ang_2;
@@ -19854,19 +19953,59 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
     float D_ang_6;
     float D_ang_7;
     float D_ang_8;
-    if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt5 = 1.0F/(x*x + y*y);
-        const float zt6 = x*zt5;
-        const float zt7 = y*zt5;
-        D_ang_0 = D_y_0*zt6 - R100*zt7;
-        D_ang_1 = D_y_1*zt6 - R101*zt7;
-        D_ang_2 = D_y_2*zt6 - R102*zt7;
-        D_ang_3 = D_y_3*zt6 - R110*zt7;
-        D_ang_4 = D_y_4*zt6 - R111*zt7;
-        D_ang_5 = D_y_5*zt6 - R112*zt7;
-        D_ang_6 = D_y_6*zt6 - R120*zt7;
-        D_ang_7 = D_y_7*zt6 - R121*zt7;
-        D_ang_8 = D_y_8*zt6 - R122*zt7;
+    float D_lock0;
+    if ((vv <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_ang_4 = NAN;
+        D_ang_5 = NAN;
+        D_ang_6 = NAN;
+        D_ang_7 = NAN;
+        D_ang_8 = NAN;
+        D_lock0 = NAN;
+    } else if ((fabsf(out_q[0]) <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_ang_4 = NAN;
+        D_ang_5 = NAN;
+        D_ang_6 = NAN;
+        D_ang_7 = NAN;
+        D_ang_8 = NAN;
+        D_lock0 = NAN;
+    } else if ((out_q[0] < 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt3 = sqrtf(vv);
+        const float zt4 = 1.0F/(out_q[0]*out_q[0] + vv);
+        const float zt5 = 2.0F*zt3*zt4;
+        const float zt6 = out_q[0]*zt4/zt3;
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6;
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6;
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6;
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6;
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6;
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6;
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6;
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6;
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6;
+        D_lock0 = 0.0F;
+    } else if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
+        const float zt7 = sqrtf(vv);
+        const float zt8 = 1.0F/(out_q[0]*out_q[0] + vv);
+        const float zt9 = 2.0F*zt7*zt8;
+        const float zt10 = 1.0F/zt7;
+        D_ang_0 = D_vv_0*out_q[0]*zt10*zt8 - D_d0_0*zt9;
+        D_ang_1 = D_vv_1*out_q[0]*zt10*zt8 - D_d0_1*zt9;
+        D_ang_2 = D_vv_2*out_q[0]*zt10*zt8 - D_d0_2*zt9;
+        D_ang_3 = D_vv_3*out_q[0]*zt10*zt8 - D_d0_3*zt9;
+        D_ang_4 = D_vv_4*out_q[0]*zt10*zt8 - D_d0_4*zt9;
+        D_ang_5 = D_vv_5*out_q[0]*zt10*zt8 - D_d0_5*zt9;
+        D_ang_6 = D_vv_6*out_q[0]*zt10*zt8 - D_d0_6*zt9;
+        D_ang_7 = D_vv_7*out_q[0]*zt10*zt8 - D_d0_7*zt9;
+        D_ang_8 = D_vv_8*out_q[0]*zt10*zt8 - D_d0_8*zt9;
+        D_lock0 = 0.0F;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
@@ -19877,16 +20016,17 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
         D_ang_6 = NAN;
         D_ang_7 = NAN;
         D_ang_8 = NAN;
+        D_lock0 = 0.0F;
     }
-    J[0] = D_ang_0;
-    J[1] = D_ang_1;
-    J[2] = D_ang_2;
-    J[3] = D_ang_3;
-    J[4] = D_ang_4;
-    J[5] = D_ang_5;
-    J[6] = D_ang_6;
-    J[7] = D_ang_7;
-    J[8] = D_ang_8;
+    J[0] = D_ang_0 + D_lock0;
+    J[1] = D_ang_1 + D_lock0;
+    J[2] = D_ang_2 + D_lock0;
+    J[3] = D_ang_3 + D_lock0;
+    J[4] = D_ang_4 + D_lock0;
+    J[5] = D_ang_5 + D_lock0;
+    J[6] = D_ang_6 + D_lock0;
+    J[7] = D_ang_7 + D_lock0;
+    J[8] = D_ang_8 + D_lock0;
 }
 
 /*
@@ -19894,9 +20034,9 @@ void att_dcm_angle_jacobian_R0_f32(const float R0[9], const float R1[9], float J
  * flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation
  * form as written off the rotations (it depends on the branch taken there); only J applied to
  * tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's
- * steps (same branches; Taylor arms with their own derived series).
- * Operations: 83 mul, 62 add, 9 neg, 2 div, 1 sqrt, 1 cmp, 1 branch, 1 abs (worst-case path,
- * called functions included).
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * Operations: 219 mul, 183 add, 45 neg, 6 div, 3 sqrt, 31 cmp, 17 branch, 2 call, 9 abs
+ * (worst-case path, called functions included).
  */
 void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J[9])
 {
@@ -19919,34 +20059,70 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
     const float R121 = R1[7];
     const float R122 = R1[8];
     const float sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122;
-    const float y0_ = R002*R101 + R012*R111 + R022*R121 - R001*R102 - R011*R112 - R021*R122;
-    const float zt4 = 2.0F*y0_;
-    const float y1_ = R000*R102 + R010*R112 + R020*R122 - R002*R100 - R012*R110 - R022*R120;
-    const float zt1 = 2.0F*y1_;
-    const float y2 = R001*R100 + R011*R110 + R021*R120 - R000*R101 - R010*R111 - R020*R121;
-    const float zt0 = y0_*y0_ + y1_*y1_ + y2*y2;
-    const float zt2 = 2.0F*y2;
-    const float x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1.0F;
-    const float D_y0_2 = -R001;
-    const float D_y0_5 = -R011;
-    const float D_y0_8 = -R021;
-    const float D_y1_0 = -R002;
-    const float D_y1_3 = -R012;
-    const float D_y1_6 = -R022;
-    const float D_y2_1 = -R000;
-    const float D_y2_4 = -R010;
-    const float D_y2_7 = -R020;
-    const float y = sqrtf(zt0);
-    const float zt3 = 0.5F*y/zt0;
-    const float D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2);
-    const float D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4);
-    const float D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1);
-    const float D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2);
-    const float D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4);
-    const float D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1);
-    const float D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2);
-    const float D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4);
-    const float D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1);
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_q[4];
+    att_dcm_to_quat_f32(in_R, out_q);
+    const float in_R2[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_J[36];
+    att_dcm_to_quat_jacobian_f32(in_R2, out_J);
+    const float zt0 = 2.0F*out_q[1];
+    const float zt1 = 2.0F*out_q[2];
+    const float zt2 = 2.0F*out_q[3];
+    const float D_d0_0 = out_J[0]*R000 + out_J[3]*R001 + out_J[6]*R002;
+    const float D_d0_1 = out_J[1]*R000 + out_J[4]*R001 + out_J[7]*R002;
+    const float D_d0_2 = out_J[2]*R000 + out_J[5]*R001 + out_J[8]*R002;
+    const float D_d0_3 = out_J[0]*R010 + out_J[3]*R011 + out_J[6]*R012;
+    const float D_d0_4 = out_J[1]*R010 + out_J[4]*R011 + out_J[7]*R012;
+    const float D_d0_5 = out_J[2]*R010 + out_J[5]*R011 + out_J[8]*R012;
+    const float D_d0_6 = out_J[0]*R020 + out_J[3]*R021 + out_J[6]*R022;
+    const float D_d0_7 = out_J[1]*R020 + out_J[4]*R021 + out_J[7]*R022;
+    const float D_d0_8 = out_J[2]*R020 + out_J[5]*R021 + out_J[8]*R022;
+    const float D_d1_0 = out_J[9]*R000 + out_J[12]*R001 + out_J[15]*R002;
+    const float D_d1_1 = out_J[10]*R000 + out_J[13]*R001 + out_J[16]*R002;
+    const float D_d1_2 = out_J[11]*R000 + out_J[14]*R001 + out_J[17]*R002;
+    const float D_d1_3 = out_J[9]*R010 + out_J[12]*R011 + out_J[15]*R012;
+    const float D_d1_4 = out_J[10]*R010 + out_J[13]*R011 + out_J[16]*R012;
+    const float D_d1_5 = out_J[11]*R010 + out_J[14]*R011 + out_J[17]*R012;
+    const float D_d1_6 = out_J[9]*R020 + out_J[12]*R021 + out_J[15]*R022;
+    const float D_d1_7 = out_J[10]*R020 + out_J[13]*R021 + out_J[16]*R022;
+    const float D_d1_8 = out_J[11]*R020 + out_J[14]*R021 + out_J[17]*R022;
+    const float D_d2_0 = out_J[18]*R000 + out_J[21]*R001 + out_J[24]*R002;
+    const float D_d2_1 = out_J[19]*R000 + out_J[22]*R001 + out_J[25]*R002;
+    const float D_d2_2 = out_J[20]*R000 + out_J[23]*R001 + out_J[26]*R002;
+    const float D_d2_3 = out_J[18]*R010 + out_J[21]*R011 + out_J[24]*R012;
+    const float D_d2_4 = out_J[19]*R010 + out_J[22]*R011 + out_J[25]*R012;
+    const float D_d2_5 = out_J[20]*R010 + out_J[23]*R011 + out_J[26]*R012;
+    const float D_d2_6 = out_J[18]*R020 + out_J[21]*R021 + out_J[24]*R022;
+    const float D_d2_7 = out_J[19]*R020 + out_J[22]*R021 + out_J[25]*R022;
+    const float D_d2_8 = out_J[20]*R020 + out_J[23]*R021 + out_J[26]*R022;
+    const float D_d3_0 = out_J[27]*R000 + out_J[30]*R001 + out_J[33]*R002;
+    const float D_d3_1 = out_J[28]*R000 + out_J[31]*R001 + out_J[34]*R002;
+    const float D_d3_2 = out_J[29]*R000 + out_J[32]*R001 + out_J[35]*R002;
+    const float D_d3_3 = out_J[27]*R010 + out_J[30]*R011 + out_J[33]*R012;
+    const float D_d3_4 = out_J[28]*R010 + out_J[31]*R011 + out_J[34]*R012;
+    const float D_d3_5 = out_J[29]*R010 + out_J[32]*R011 + out_J[35]*R012;
+    const float D_d3_6 = out_J[27]*R020 + out_J[30]*R021 + out_J[33]*R022;
+    const float D_d3_7 = out_J[28]*R020 + out_J[31]*R021 + out_J[34]*R022;
+    const float D_d3_8 = out_J[29]*R020 + out_J[32]*R021 + out_J[35]*R022;
+    const float vv = out_q[1]*out_q[1] + out_q[2]*out_q[2] + out_q[3]*out_q[3];
+    const float D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2;
+    const float D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2;
+    const float D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2;
+    const float D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2;
+    const float D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2;
+    const float D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2;
+    const float D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2;
+    const float D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2;
+    const float D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2;
     float D_ang_0;
     float D_ang_1;
     float D_ang_2;
@@ -19956,19 +20132,59 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
     float D_ang_6;
     float D_ang_7;
     float D_ang_8;
-    if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
-        const float zt5 = 1.0F/(x*x + y*y);
-        const float zt6 = x*zt5;
-        const float zt7 = y*zt5;
-        D_ang_0 = D_y_0*zt6 - R000*zt7;
-        D_ang_1 = D_y_1*zt6 - R001*zt7;
-        D_ang_2 = D_y_2*zt6 - R002*zt7;
-        D_ang_3 = D_y_3*zt6 - R010*zt7;
-        D_ang_4 = D_y_4*zt6 - R011*zt7;
-        D_ang_5 = D_y_5*zt6 - R012*zt7;
-        D_ang_6 = D_y_6*zt6 - R020*zt7;
-        D_ang_7 = D_y_7*zt6 - R021*zt7;
-        D_ang_8 = D_y_8*zt6 - R022*zt7;
+    float D_lock0;
+    if ((vv <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_ang_4 = NAN;
+        D_ang_5 = NAN;
+        D_ang_6 = NAN;
+        D_ang_7 = NAN;
+        D_ang_8 = NAN;
+        D_lock0 = NAN;
+    } else if ((fabsf(out_q[0]) <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
+        D_ang_0 = NAN;
+        D_ang_1 = NAN;
+        D_ang_2 = NAN;
+        D_ang_3 = NAN;
+        D_ang_4 = NAN;
+        D_ang_5 = NAN;
+        D_ang_6 = NAN;
+        D_ang_7 = NAN;
+        D_ang_8 = NAN;
+        D_lock0 = NAN;
+    } else if ((out_q[0] < 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
+        const float zt3 = sqrtf(vv);
+        const float zt4 = 1.0F/(out_q[0]*out_q[0] + vv);
+        const float zt5 = 2.0F*zt3*zt4;
+        const float zt6 = out_q[0]*zt4/zt3;
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6;
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6;
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6;
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6;
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6;
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6;
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6;
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6;
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6;
+        D_lock0 = 0.0F;
+    } else if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
+        const float zt7 = sqrtf(vv);
+        const float zt8 = 1.0F/(out_q[0]*out_q[0] + vv);
+        const float zt9 = 2.0F*zt7*zt8;
+        const float zt10 = 1.0F/zt7;
+        D_ang_0 = D_vv_0*out_q[0]*zt10*zt8 - D_d0_0*zt9;
+        D_ang_1 = D_vv_1*out_q[0]*zt10*zt8 - D_d0_1*zt9;
+        D_ang_2 = D_vv_2*out_q[0]*zt10*zt8 - D_d0_2*zt9;
+        D_ang_3 = D_vv_3*out_q[0]*zt10*zt8 - D_d0_3*zt9;
+        D_ang_4 = D_vv_4*out_q[0]*zt10*zt8 - D_d0_4*zt9;
+        D_ang_5 = D_vv_5*out_q[0]*zt10*zt8 - D_d0_5*zt9;
+        D_ang_6 = D_vv_6*out_q[0]*zt10*zt8 - D_d0_6*zt9;
+        D_ang_7 = D_vv_7*out_q[0]*zt10*zt8 - D_d0_7*zt9;
+        D_ang_8 = D_vv_8*out_q[0]*zt10*zt8 - D_d0_8*zt9;
+        D_lock0 = 0.0F;
     } else {  /* non-finite input: NaN */
         D_ang_0 = NAN;
         D_ang_1 = NAN;
@@ -19979,16 +20195,17 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
         D_ang_6 = NAN;
         D_ang_7 = NAN;
         D_ang_8 = NAN;
+        D_lock0 = 0.0F;
     }
-    J[0] = D_ang_0;
-    J[1] = D_ang_1;
-    J[2] = D_ang_2;
-    J[3] = D_ang_3;
-    J[4] = D_ang_4;
-    J[5] = D_ang_5;
-    J[6] = D_ang_6;
-    J[7] = D_ang_7;
-    J[8] = D_ang_8;
+    J[0] = D_ang_0 + D_lock0;
+    J[1] = D_ang_1 + D_lock0;
+    J[2] = D_ang_2 + D_lock0;
+    J[3] = D_ang_3 + D_lock0;
+    J[4] = D_ang_4 + D_lock0;
+    J[5] = D_ang_5 + D_lock0;
+    J[6] = D_ang_6 + D_lock0;
+    J[7] = D_ang_7 + D_lock0;
+    J[8] = D_ang_8 + D_lock0;
 }
 
 /*

@@ -11,7 +11,7 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 39958cab6877e23e
+ * Source hash (checked by attitude/_compiled.py): 4eb9e5d9c1f6b229
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -37,7 +37,7 @@
 #pragma GCC visibility pop
 #endif
 
-#define ATT_SOURCE_HASH "39958cab6877e23e"
+#define ATT_SOURCE_HASH "4eb9e5d9c1f6b229"
 
 #if defined(_MSC_VER)
 #define ATT_TLS __declspec(thread)
@@ -44763,11 +44763,11 @@ static const att_kernel KERNELS[] = {
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 1, { 3 },
      {loop_quat_inverse_rotate_f64, loop_quat_inverse_rotate_f32}, one_quat_inverse_rotate_f64, one_quat_inverse_rotate_f32},
-    {"quat_angle", "(4),(4)->()", "Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.",
+    {"quat_angle", "(4),(4)->()", "Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the derivative of the computed relative rotation, everywhere else.",
      2, { 1, 1, }, { { 4 }, { 4 }, },
      { 4, 4, }, 0, { 1 },
      {loop_quat_angle_f64, loop_quat_angle_f32}, one_quat_angle_f64, one_quat_angle_f32},
-    {"dcm_angle", "(3,3),(3,3)->()", "Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.",
+    {"dcm_angle", "(3,3),(3,3)->()", "Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat, Shepperd's branches: not acos of the trace, and near pi the axis comes from the largest diagonal entry, not from the vanishing skew part, so the Jacobian stays accurate there). NaN for non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink of the angle as a function of R); its Jacobians are NaN exactly there and finite, the derivative of the computed relative rotation, everywhere else.",
      2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
      { 9, 9, }, 0, { 1 },
      {loop_dcm_angle_f64, loop_dcm_angle_f32}, one_dcm_angle_f64, one_dcm_angle_f32},
@@ -45427,19 +45427,19 @@ static const att_kernel KERNELS[] = {
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 2, { 3, 3 },
      {loop_quat_inverse_rotate_jacobian_v_f64, loop_quat_inverse_rotate_jacobian_v_f32}, one_quat_inverse_rotate_jacobian_v_f64, one_quat_inverse_rotate_jacobian_v_f32},
-    {"quat_angle_jacobian_q0", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_angle_jacobian_q0", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 1, 1, }, { { 4 }, { 4 }, },
      { 4, 4, }, 2, { 1, 4 },
      {loop_quat_angle_jacobian_q0_f64, loop_quat_angle_jacobian_q0_f32}, one_quat_angle_jacobian_q0_f64, one_quat_angle_jacobian_q0_f32},
-    {"quat_angle_jacobian_q1", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_angle_jacobian_q1", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 1, 1, }, { { 4 }, { 4 }, },
      { 4, 4, }, 2, { 1, 4 },
      {loop_quat_angle_jacobian_q1_f64, loop_quat_angle_jacobian_q1_f32}, one_quat_angle_jacobian_q1_f64, one_quat_angle_jacobian_q1_f32},
-    {"dcm_angle_jacobian_R0", "(3,3),(3,3)->(1,9)", "Jacobian of dcm_angle with respect to R0: J[i, j] = d out_i / d R0_j, rows = angle (1) flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series).",
+    {"dcm_angle_jacobian_R0", "(3,3),(3,3)->(1,9)", "Jacobian of dcm_angle with respect to R0: J[i, j] = d out_i / d R0_j, rows = angle (1) flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
      { 9, 9, }, 2, { 1, 9 },
      {loop_dcm_angle_jacobian_R0_f64, loop_dcm_angle_jacobian_R0_f32}, one_dcm_angle_jacobian_R0_f64, one_dcm_angle_jacobian_R0_f32},
-    {"dcm_angle_jacobian_R1", "(3,3),(3,3)->(1,9)", "Jacobian of dcm_angle with respect to R1: J[i, j] = d out_i / d R1_j, rows = angle (1) flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series).",
+    {"dcm_angle_jacobian_R1", "(3,3),(3,3)->(1,9)", "Jacobian of dcm_angle with respect to R1: J[i, j] = d out_i / d R1_j, rows = angle (1) flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
      { 9, 9, }, 2, { 1, 9 },
      {loop_dcm_angle_jacobian_R1_f64, loop_dcm_angle_jacobian_R1_f32}, one_dcm_angle_jacobian_R1_f64, one_dcm_angle_jacobian_R1_f32},

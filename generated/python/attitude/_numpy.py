@@ -550,7 +550,9 @@ def skew(v):
 def _rodrigues_rotate_f64(k0, k1, k2, theta, v0, v1, v2):
     c = np.cos(theta)
     s = np.sin(theta)
-    d = (1 - c)*(k0*v0 + k1*v1 + k2*v2)
+    h = np.sin(0.5*theta)
+    oc = 2*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
     return (
         c*v0 + d*k0 + s*(k1*v2 - k2*v1),
         c*v1 + d*k1 + s*(-k0*v2 + k2*v0),
@@ -564,7 +566,9 @@ _rodrigues_rotate_f32 = _rodrigues_rotate_f64
 def _rodrigues_rotate_py(k0, k1, k2, theta, v0, v1, v2):
     c = math.cos(theta)
     s = math.sin(theta)
-    d = (1 - c)*(k0*v0 + k1*v1 + k2*v2)
+    h = math.sin(0.5*theta)
+    oc = 2*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
     return (
         c*v0 + d*k0 + s*(k1*v2 - k2*v1),
         c*v1 + d*k1 + s*(-k0*v2 + k2*v0),
@@ -575,7 +579,9 @@ def _rodrigues_rotate_py(k0, k1, k2, theta, v0, v1, v2):
 def _rodrigues_rotate_py32(k0, k1, k2, theta, v0, v1, v2):
     c = _f32(math.cos(theta))
     s = _f32(math.sin(theta))
-    d = (_K_1_0 - c)*(k0*v0 + k1*v1 + k2*v2)
+    h = _f32(math.sin(_K_0_5*theta))
+    oc = _K_2_0*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
     return (
         c*v0 + d*k0 + s*(k1*v2 - k2*v1),
         c*v1 + d*k1 + s*(-k0*v2 + k2*v0),
@@ -632,9 +638,9 @@ def rodrigues_rotate(k, theta, v, *, tol=None):
 
 
 def _axis_angle_to_dcm_f64(k0, k1, k2, theta):
-    c = np.cos(theta)
     s = np.sin(theta)
-    oc = 1 - c
+    h = np.sin(0.5*theta)
+    oc = 2*(h*h)
     zt7 = k1*k2*oc
     zt0 = 1 - oc
     zt1 = k2*s
@@ -660,9 +666,9 @@ _axis_angle_to_dcm_f32 = _axis_angle_to_dcm_f64
 
 
 def _axis_angle_to_dcm_py(k0, k1, k2, theta):
-    c = math.cos(theta)
     s = math.sin(theta)
-    oc = 1 - c
+    h = math.sin(0.5*theta)
+    oc = 2*(h*h)
     zt7 = k1*k2*oc
     zt0 = 1 - oc
     zt1 = k2*s
@@ -685,9 +691,9 @@ def _axis_angle_to_dcm_py(k0, k1, k2, theta):
 
 
 def _axis_angle_to_dcm_py32(k0, k1, k2, theta):
-    c = _f32(math.cos(theta))
     s = _f32(math.sin(theta))
-    oc = _K_1_0 - c
+    h = _f32(math.sin(_K_0_5*theta))
+    oc = _K_2_0*(h*h)
     zt7 = k1*k2*oc
     zt0 = _K_1_0 - oc
     zt1 = k2*s
@@ -18457,31 +18463,32 @@ def _so3_right_jacobian_f64(phi0, phi1, phi2):
     if _m is not None:
         t2_s = t2[_m]
         tn_s = tn[_m]
-        s[_m] = np.sin(tn_s)/tn_s
+        zt0 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        s[_m] = -t2_s*zt0 + 1
         a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
-        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        b[_m] = zt0
     _m = _arm[2]  # closed form
     if _m is not None:
         tn_s = tn[_m]
-        zt0 = np.sin(tn_s)
-        s[_m] = zt0/tn_s
+        zt1 = np.sin(tn_s)
+        s[_m] = zt1/tn_s
         a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
-        b[_m] = (tn_s - zt0)/(tn_s*tn_s*tn_s)
-    zt5 = b*phi0
-    zt6 = b*phi1*phi2
-    zt1 = a*phi2
-    zt2 = zt5
-    zt3 = a*phi1
-    zt4 = a*phi0
+        b[_m] = (tn_s - zt1)/(tn_s*tn_s*tn_s)
+    zt6 = b*phi0
+    zt7 = b*phi1*phi2
+    zt2 = a*phi2
+    zt3 = zt6
+    zt4 = a*phi1
+    zt5 = a*phi0
     return (
         b*(phi0*phi0) + s,
-        phi1*zt2 + zt1,
-        phi2*zt5 - zt3,
-        phi1*zt5 - zt1,
+        phi1*zt3 + zt2,
+        phi2*zt6 - zt4,
+        phi1*zt6 - zt2,
         b*(phi1*phi1) + s,
-        zt4 + zt6,
-        phi2*zt2 + zt3,
-        -zt4 + zt6,
+        zt5 + zt7,
+        phi2*zt3 + zt4,
+        -zt5 + zt7,
         b*(phi2*phi2) + s,
     )
 
@@ -18504,31 +18511,32 @@ def _so3_right_jacobian_f32(phi0, phi1, phi2):
     if _m is not None:
         t2_s = t2[_m]
         tn_s = tn[_m]
-        s[_m] = np.sin(tn_s)/tn_s
+        zt0 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        s[_m] = -t2_s*zt0 + 1
         a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
-        b[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        b[_m] = zt0
     _m = _arm[2]  # closed form
     if _m is not None:
         tn_s = tn[_m]
-        zt0 = np.sin(tn_s)
-        s[_m] = zt0/tn_s
+        zt1 = np.sin(tn_s)
+        s[_m] = zt1/tn_s
         a[_m] = 2*(np.sin(0.5*tn_s)*np.sin(0.5*tn_s))/(tn_s*tn_s)
-        b[_m] = (tn_s - zt0)/(tn_s*tn_s*tn_s)
-    zt5 = b*phi0
-    zt6 = b*phi1*phi2
-    zt1 = a*phi2
-    zt2 = zt5
-    zt3 = a*phi1
-    zt4 = a*phi0
+        b[_m] = (tn_s - zt1)/(tn_s*tn_s*tn_s)
+    zt6 = b*phi0
+    zt7 = b*phi1*phi2
+    zt2 = a*phi2
+    zt3 = zt6
+    zt4 = a*phi1
+    zt5 = a*phi0
     return (
         b*(phi0*phi0) + s,
-        phi1*zt2 + zt1,
-        phi2*zt5 - zt3,
-        phi1*zt5 - zt1,
+        phi1*zt3 + zt2,
+        phi2*zt6 - zt4,
+        phi1*zt6 - zt2,
         b*(phi1*phi1) + s,
-        zt4 + zt6,
-        phi2*zt2 + zt3,
-        -zt4 + zt6,
+        zt5 + zt7,
+        phi2*zt3 + zt4,
+        -zt5 + zt7,
         b*(phi2*phi2) + s,
     )
 
@@ -18541,29 +18549,30 @@ def _so3_right_jacobian_py(phi0, phi1, phi2):
         a = t2*(0.001388888888888889*t2 - 0.041666666666666664) + 0.5
         b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
     elif (t2 < _JR_SERIES_F64):  # closed form, Taylor
-        s = math.sin(tn)/tn
+        zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        s = -t2*zt0 + 1
         a = 2*(math.sin(0.5*tn)*math.sin(0.5*tn))/(tn*tn)
-        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) + 0.16666666666666666
+        b = zt0
     else:  # closed form
-        zt0 = math.sin(tn)
-        s = zt0/tn
+        zt1 = math.sin(tn)
+        s = zt1/tn
         a = 2*(math.sin(0.5*tn)*math.sin(0.5*tn))/(tn*tn)
-        b = (tn - zt0)/(tn*tn*tn)
-    zt5 = b*phi0
-    zt6 = b*phi1*phi2
-    zt1 = a*phi2
-    zt2 = zt5
-    zt3 = a*phi1
-    zt4 = a*phi0
+        b = (tn - zt1)/(tn*tn*tn)
+    zt6 = b*phi0
+    zt7 = b*phi1*phi2
+    zt2 = a*phi2
+    zt3 = zt6
+    zt4 = a*phi1
+    zt5 = a*phi0
     return (
         b*(phi0*phi0) + s,
-        phi1*zt2 + zt1,
-        phi2*zt5 - zt3,
-        phi1*zt5 - zt1,
+        phi1*zt3 + zt2,
+        phi2*zt6 - zt4,
+        phi1*zt6 - zt2,
         b*(phi1*phi1) + s,
-        zt4 + zt6,
-        phi2*zt2 + zt3,
-        -zt4 + zt6,
+        zt5 + zt7,
+        phi2*zt3 + zt4,
+        -zt5 + zt7,
         b*(phi2*phi2) + s,
     )
 
@@ -18576,29 +18585,30 @@ def _so3_right_jacobian_py32(phi0, phi1, phi2):
         a = t2*(_K_0_001388888888888889*t2 + _K_m0_041666666666666664) + _K_0_5
         b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_0_16666666666666666
     elif (t2 < _JR_SERIES_F32):  # closed form, Taylor
-        s = _f32(math.sin(tn))/tn
+        zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_0_16666666666666666
+        s = -t2*zt0 + _K_1_0
         a = _K_2_0*(_f32(math.sin(_K_0_5*tn))*_f32(math.sin(_K_0_5*tn)))/(tn*tn)
-        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_0_16666666666666666
+        b = zt0
     else:  # closed form
-        zt0 = _f32(math.sin(tn))
-        s = zt0/tn
+        zt1 = _f32(math.sin(tn))
+        s = zt1/tn
         a = _K_2_0*(_f32(math.sin(_K_0_5*tn))*_f32(math.sin(_K_0_5*tn)))/(tn*tn)
-        b = (tn - zt0)/(tn*tn*tn)
-    zt5 = b*phi0
-    zt6 = b*phi1*phi2
-    zt1 = a*phi2
-    zt2 = zt5
-    zt3 = a*phi1
-    zt4 = a*phi0
+        b = (tn - zt1)/(tn*tn*tn)
+    zt6 = b*phi0
+    zt7 = b*phi1*phi2
+    zt2 = a*phi2
+    zt3 = zt6
+    zt4 = a*phi1
+    zt5 = a*phi0
     return (
         b*(phi0*phi0) + s,
-        phi1*zt2 + zt1,
-        phi2*zt5 - zt3,
-        phi1*zt5 - zt1,
+        phi1*zt3 + zt2,
+        phi2*zt6 - zt4,
+        phi1*zt6 - zt2,
         b*(phi1*phi1) + s,
-        zt4 + zt6,
-        phi2*zt2 + zt3,
-        -zt4 + zt6,
+        zt5 + zt7,
+        phi2*zt3 + zt4,
+        -zt5 + zt7,
         b*(phi2*phi2) + s,
     )
 
@@ -18721,10 +18731,9 @@ def _so3_right_jacobian_inv_f64(phi0, phi1, phi2):
     _m = _arm[1]  # closed form, Taylor
     if _m is not None:
         t2_s = t2[_m]
-        tn_s = tn[_m]
-        zt0 = 0.5*tn_s
-        g[_m] = zt0/np.tan(zt0)
-        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        zt0 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        g[_m] = -t2_s*zt0 + 1
+        c[_m] = zt0
     _m = _arm[2]  # closed form
     if _m is not None:
         tn_s = tn[_m]
@@ -18767,10 +18776,9 @@ def _so3_right_jacobian_inv_f32(phi0, phi1, phi2):
     _m = _arm[1]  # closed form, Taylor
     if _m is not None:
         t2_s = t2[_m]
-        tn_s = tn[_m]
-        zt0 = 0.5*tn_s
-        g[_m] = zt0/np.tan(zt0)
-        c[_m] = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        zt0 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        g[_m] = -t2_s*zt0 + 1
+        c[_m] = zt0
     _m = _arm[2]  # closed form
     if _m is not None:
         tn_s = tn[_m]
@@ -18805,9 +18813,9 @@ def _so3_right_jacobian_inv_py(phi0, phi1, phi2):
         g = t2*(-0.001388888888888889*t2 - 0.08333333333333333) + 1
         c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
     elif (t2 < _JRINV_SERIES_F64):  # closed form, Taylor
-        zt0 = 0.5*tn
-        g = zt0/math.tan(zt0)
-        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18) + 2.174868698558062e-16) + 8.586062056277845e-15) + 3.3896802963225827e-13) + 1.3382536530684679e-11) + 5.284190138687493e-10) + 2.08767569878681e-08) + 8.267195767195768e-07) + 3.306878306878307e-05) + 0.001388888888888889) + 0.08333333333333333
+        g = -t2*zt0 + 1
+        c = zt0
     else:  # closed form
         zt1 = 0.5*tn
         zt2 = zt1/math.tan(zt1)
@@ -18840,9 +18848,9 @@ def _so3_right_jacobian_inv_py32(phi0, phi1, phi2):
         g = t2*(-_K_0_001388888888888889*t2 + _K_m0_08333333333333333) + _K_1_0
         c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18) + _K_2_174868698558062em16) + _K_8_586062056277845em15) + _K_3_3896802963225827em13) + _K_1_3382536530684679em11) + _K_5_284190138687493em10) + _K_2_08767569878681em08) + _K_8_267195767195768em07) + _K_3_306878306878307em05) + _K_0_001388888888888889) + _K_0_08333333333333333
     elif (t2 < _JRINV_SERIES_F32):  # closed form, Taylor
-        zt0 = _K_0_5*tn
-        g = zt0/_f32(math.tan(zt0))
-        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18) + _K_2_174868698558062em16) + _K_8_586062056277845em15) + _K_3_3896802963225827em13) + _K_1_3382536530684679em11) + _K_5_284190138687493em10) + _K_2_08767569878681em08) + _K_8_267195767195768em07) + _K_3_306878306878307em05) + _K_0_001388888888888889) + _K_0_08333333333333333
+        zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18) + _K_2_174868698558062em16) + _K_8_586062056277845em15) + _K_3_3896802963225827em13) + _K_1_3382536530684679em11) + _K_5_284190138687493em10) + _K_2_08767569878681em08) + _K_8_267195767195768em07) + _K_3_306878306878307em05) + _K_0_001388888888888889) + _K_0_08333333333333333
+        g = -t2*zt0 + _K_1_0
+        c = zt0
     else:  # closed form
         zt1 = _K_0_5*tn
         zt2 = zt1/_f32(math.tan(zt1))
@@ -19554,21 +19562,29 @@ def quat_inverse_rotate(q, v, *, tol=None):
 def _quat_angle_f64(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    s = np.sqrt((d1*d1) + (d2*d2) + (d3*d3))
-    # ang: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    # ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F64), (d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
     ang = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
+    _m = _arm[0]  # angle 0: no derivative
+    if _m is not None:
+        ang[_m] = 0
+    _m = _arm[1]  # angle pi: no derivative
     if _m is not None:
         d0_s = d0[_m]
-        s_s = s[_m]
-        ang[_m] = 2*np.arctan2(s_s, -d0_s)
-    _m = _arm[1]  # finite input
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s)
+    _m = _arm[2]  # finite input, w < 0
     if _m is not None:
         d0_s = d0[_m]
-        s_s = s[_m]
-        ang[_m] = 2*np.arctan2(s_s, d0_s)
-    _m = _arm[2]  # non-finite input: NaN
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), -d0_s)
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s)
+    _m = _arm[4]  # non-finite input: NaN
     if _m is not None:
         ang[_m] = np.nan
     return (ang,)
@@ -19577,21 +19593,29 @@ def _quat_angle_f64(q00, q01, q02, q03, q10, q11, q12, q13):
 def _quat_angle_f32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    s = np.sqrt((d1*d1) + (d2*d2) + (d3*d3))
-    # ang: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    # ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F32), (d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
     ang = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
+    _m = _arm[0]  # angle 0: no derivative
+    if _m is not None:
+        ang[_m] = 0
+    _m = _arm[1]  # angle pi: no derivative
     if _m is not None:
         d0_s = d0[_m]
-        s_s = s[_m]
-        ang[_m] = 2*np.arctan2(s_s, -d0_s, dtype=_F64).astype(_F32)
-    _m = _arm[1]  # finite input
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # finite input, w < 0
     if _m is not None:
         d0_s = d0[_m]
-        s_s = s[_m]
-        ang[_m] = 2*np.arctan2(s_s, d0_s, dtype=_F64).astype(_F32)
-    _m = _arm[2]  # non-finite input: NaN
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), -d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[4]  # non-finite input: NaN
     if _m is not None:
         ang[_m] = np.nan
     return (ang,)
@@ -19600,11 +19624,15 @@ def _quat_angle_f32(q00, q01, q02, q03, q10, q11, q12, q13):
 def _quat_angle_py(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    s = math.sqrt((d1*d1) + (d2*d2) + (d3*d3))
-    if (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
-        ang = 2*math.atan2(s, -d0)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    if (vv <= 0) and (abs(sum8) <= _FINITE_F64):  # angle 0: no derivative
+        ang = 0
+    elif (abs(d0) <= 0) and (abs(sum8) <= _FINITE_F64):  # angle pi: no derivative
+        ang = 2*math.atan2(math.sqrt(vv), d0)
+    elif (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        ang = 2*math.atan2(math.sqrt(vv), -d0)
     elif (abs(sum8) <= _FINITE_F64):  # finite input
-        ang = 2*math.atan2(s, d0)
+        ang = 2*math.atan2(math.sqrt(vv), d0)
     else:  # non-finite input: NaN
         ang = math.nan
     return (ang,)
@@ -19613,11 +19641,15 @@ def _quat_angle_py(q00, q01, q02, q03, q10, q11, q12, q13):
 def _quat_angle_py32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    s = _f32(math.sqrt((d1*d1) + (d2*d2) + (d3*d3)))
-    if (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
-        ang = _K_2_0*_f32(math.atan2(s, -d0))
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    if (vv <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle 0: no derivative
+        ang = _K_0_0
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle pi: no derivative
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), d0))
+    elif (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), -d0))
     elif (_f32(abs(sum8)) <= _FINITE_F32):  # finite input
-        ang = _K_2_0*_f32(math.atan2(s, d0))
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), d0))
     else:  # non-finite input: NaN
         ang = math.nan
     return (ang,)
@@ -19633,7 +19665,10 @@ _SPEC_quat_angle = _Spec(
 def quat_angle(q0, q1, *, tol=None):
     """Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos
     of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for
-    non-finite input.
+    non-finite input. The angle has no derivative at 0 (a cone point: |v| of the
+    relative rotation) and at pi (a kink of |w|, q and -q being one attitude); its
+    Jacobians are NaN exactly there and finite, the derivative of the computed relative
+    rotation, everywhere else.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
@@ -19677,20 +19712,39 @@ def quat_angle(q0, q1, *, tol=None):
 
 def _dcm_angle_f64(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    y = np.sqrt((y0*y0) + (y1*y1) + (y2*y2))
-    # ang: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F64),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    # ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F64), (d0 < 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(sum18) <= _FINITE_F64),)
     ang = np.empty_like(R000)
-    _m = _arm[0]  # finite input
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
-        x_s = x[_m]
-        y_s = y[_m]
-        ang[_m] = np.arctan2(y_s, x_s)
-    _m = _arm[1]  # non-finite input: NaN
+        ang[_m] = 0
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s)
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), -d0_s)
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s)
+    _m = _arm[4]  # non-finite input: NaN
     if _m is not None:
         ang[_m] = np.nan
     return (ang,)
@@ -19698,20 +19752,39 @@ def _dcm_angle_f64(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R
 
 def _dcm_angle_f32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    y = np.sqrt((y0*y0) + (y1*y1) + (y2*y2))
-    # ang: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F32),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    # ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F32), (d0 < 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(sum18) <= _FINITE_F32),)
     ang = np.empty_like(R000)
-    _m = _arm[0]  # finite input
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
-        x_s = x[_m]
-        y_s = y[_m]
-        ang[_m] = np.arctan2(y_s, x_s, dtype=_F64).astype(_F32)
-    _m = _arm[1]  # non-finite input: NaN
+        ang[_m] = 0
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), -d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        ang[_m] = 2*np.arctan2(np.sqrt(vv_s), d0_s, dtype=_F64).astype(_F32)
+    _m = _arm[4]  # non-finite input: NaN
     if _m is not None:
         ang[_m] = np.nan
     return (ang,)
@@ -19719,13 +19792,25 @@ def _dcm_angle_f32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R
 
 def _dcm_angle_py(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    y = math.sqrt((y0*y0) + (y1*y1) + (y2*y2))
-    if (abs(sum18) <= _FINITE_F64):  # finite input
-        ang = math.atan2(y, x)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    if (vv <= 0) and (abs(sum18) <= _FINITE_F64):  # angle 0: no derivative
+        ang = 0
+    elif (abs(d0) <= 0) and (abs(sum18) <= _FINITE_F64):  # angle pi: no derivative
+        ang = 2*math.atan2(math.sqrt(vv), d0)
+    elif (abs(sum18) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        ang = 2*math.atan2(math.sqrt(vv), -d0)
+    elif (abs(sum18) <= _FINITE_F64):  # finite input
+        ang = 2*math.atan2(math.sqrt(vv), d0)
     else:  # non-finite input: NaN
         ang = math.nan
     return (ang,)
@@ -19733,13 +19818,25 @@ def _dcm_angle_py(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R1
 
 def _dcm_angle_py32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 + _K_m1_0
-    y = _f32(math.sqrt((y0*y0) + (y1*y1) + (y2*y2)))
-    if (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
-        ang = _f32(math.atan2(y, x))
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    if (vv <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle 0: no derivative
+        ang = _K_0_0
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle pi: no derivative
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), d0))
+    elif (_f32(abs(sum18)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), -d0))
+    elif (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
+        ang = _K_2_0*_f32(math.atan2(_f32(math.sqrt(vv)), d0))
     else:  # non-finite input: NaN
         ang = math.nan
     return (ang,)
@@ -19753,9 +19850,13 @@ _SPEC_dcm_angle = _Spec(
 
 
 def dcm_angle(R0, R1, *, tol=None):
-    """Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2
-    sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for
-    non-finite input.
+    """Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat,
+    Shepperd's branches: not acos of the trace, and near pi the axis comes from the
+    largest diagonal entry, not from the vanishing skew part, so the Jacobian stays
+    accurate there). NaN for non-finite input. The angle has no derivative at 0 (a cone
+    point: |v| of the relative rotation) and at pi (a kink of the angle as a function of
+    R); its Jacobians are NaN exactly there and finite, the derivative of the computed
+    relative rotation, everywhere else.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1 (R0 a rotation, to
@@ -21004,25 +21105,25 @@ def skew_jacobian(v):
 
 
 def _rodrigues_rotate_jacobian_k_f64(k0, k1, k2, theta, v0, v1, v2):
-    c = np.cos(theta)
-    zt0 = 1 - c
     s = np.sin(theta)
-    d = zt0*(k0*v0 + k1*v1 + k2*v2)
-    D_d_0 = v0*zt0
-    D_d_1 = v1*zt0
-    D_d_2 = v2*zt0
-    zt1 = s*v2
-    zt2 = s*v1
-    zt3 = s*v0
+    h = np.sin(0.5*theta)
+    oc = 2*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
+    D_d_0 = oc*v0
+    D_d_1 = oc*v1
+    D_d_2 = oc*v2
+    zt0 = s*v2
+    zt1 = s*v1
+    zt2 = s*v0
     return (
         D_d_0*k0 + d,
-        D_d_1*k0 + zt1,
-        D_d_2*k0 - zt2,
-        D_d_0*k1 - zt1,
+        D_d_1*k0 + zt0,
+        D_d_2*k0 - zt1,
+        D_d_0*k1 - zt0,
         D_d_1*k1 + d,
-        D_d_2*k1 + zt3,
-        D_d_0*k2 + zt2,
-        D_d_1*k2 - zt3,
+        D_d_2*k1 + zt2,
+        D_d_0*k2 + zt1,
+        D_d_1*k2 - zt2,
         D_d_2*k2 + d,
     )
 
@@ -21031,49 +21132,49 @@ _rodrigues_rotate_jacobian_k_f32 = _rodrigues_rotate_jacobian_k_f64
 
 
 def _rodrigues_rotate_jacobian_k_py(k0, k1, k2, theta, v0, v1, v2):
-    c = math.cos(theta)
-    zt0 = 1 - c
     s = math.sin(theta)
-    d = zt0*(k0*v0 + k1*v1 + k2*v2)
-    D_d_0 = v0*zt0
-    D_d_1 = v1*zt0
-    D_d_2 = v2*zt0
-    zt1 = s*v2
-    zt2 = s*v1
-    zt3 = s*v0
+    h = math.sin(0.5*theta)
+    oc = 2*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
+    D_d_0 = oc*v0
+    D_d_1 = oc*v1
+    D_d_2 = oc*v2
+    zt0 = s*v2
+    zt1 = s*v1
+    zt2 = s*v0
     return (
         D_d_0*k0 + d,
-        D_d_1*k0 + zt1,
-        D_d_2*k0 - zt2,
-        D_d_0*k1 - zt1,
+        D_d_1*k0 + zt0,
+        D_d_2*k0 - zt1,
+        D_d_0*k1 - zt0,
         D_d_1*k1 + d,
-        D_d_2*k1 + zt3,
-        D_d_0*k2 + zt2,
-        D_d_1*k2 - zt3,
+        D_d_2*k1 + zt2,
+        D_d_0*k2 + zt1,
+        D_d_1*k2 - zt2,
         D_d_2*k2 + d,
     )
 
 
 def _rodrigues_rotate_jacobian_k_py32(k0, k1, k2, theta, v0, v1, v2):
-    c = _f32(math.cos(theta))
-    zt0 = _K_1_0 - c
     s = _f32(math.sin(theta))
-    d = zt0*(k0*v0 + k1*v1 + k2*v2)
-    D_d_0 = v0*zt0
-    D_d_1 = v1*zt0
-    D_d_2 = v2*zt0
-    zt1 = s*v2
-    zt2 = s*v1
-    zt3 = s*v0
+    h = _f32(math.sin(_K_0_5*theta))
+    oc = _K_2_0*(h*h)
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
+    D_d_0 = oc*v0
+    D_d_1 = oc*v1
+    D_d_2 = oc*v2
+    zt0 = s*v2
+    zt1 = s*v1
+    zt2 = s*v0
     return (
         D_d_0*k0 + d,
-        D_d_1*k0 + zt1,
-        D_d_2*k0 - zt2,
-        D_d_0*k1 - zt1,
+        D_d_1*k0 + zt0,
+        D_d_2*k0 - zt1,
+        D_d_0*k1 - zt0,
         D_d_1*k1 + d,
-        D_d_2*k1 + zt3,
-        D_d_0*k2 + zt2,
-        D_d_1*k2 - zt3,
+        D_d_2*k1 + zt2,
+        D_d_0*k2 + zt1,
+        D_d_1*k2 - zt2,
         D_d_2*k2 + d,
     )
 
@@ -21131,9 +21232,13 @@ def rodrigues_rotate_jacobian_k(k, theta, v, *, tol=None):
 
 
 def _rodrigues_rotate_jacobian_theta_f64(k0, k1, k2, theta, v0, v1, v2):
+    zt0 = 0.5*theta
+    h = np.sin(zt0)
     D_c_0 = -np.sin(theta)
     D_s_0 = np.cos(theta)
-    D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2)
+    D_h_0 = 0.5*np.cos(zt0)
+    D_oc_0 = 4*D_h_0*h
+    D_d_0 = D_oc_0*(k0*v0 + k1*v1 + k2*v2)
     return (
         D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1),
         D_c_0*v1 + D_d_0*k1 + D_s_0*(-k0*v2 + k2*v0),
@@ -21145,9 +21250,13 @@ _rodrigues_rotate_jacobian_theta_f32 = _rodrigues_rotate_jacobian_theta_f64
 
 
 def _rodrigues_rotate_jacobian_theta_py(k0, k1, k2, theta, v0, v1, v2):
+    zt0 = 0.5*theta
+    h = math.sin(zt0)
     D_c_0 = -math.sin(theta)
     D_s_0 = math.cos(theta)
-    D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2)
+    D_h_0 = 0.5*math.cos(zt0)
+    D_oc_0 = 4*D_h_0*h
+    D_d_0 = D_oc_0*(k0*v0 + k1*v1 + k2*v2)
     return (
         D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1),
         D_c_0*v1 + D_d_0*k1 + D_s_0*(-k0*v2 + k2*v0),
@@ -21156,9 +21265,13 @@ def _rodrigues_rotate_jacobian_theta_py(k0, k1, k2, theta, v0, v1, v2):
 
 
 def _rodrigues_rotate_jacobian_theta_py32(k0, k1, k2, theta, v0, v1, v2):
+    zt0 = _K_0_5*theta
+    h = _f32(math.sin(zt0))
     D_c_0 = -_f32(math.sin(theta))
     D_s_0 = _f32(math.cos(theta))
-    D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2)
+    D_h_0 = _K_0_5*_f32(math.cos(zt0))
+    D_oc_0 = _K_4_0*D_h_0*h
+    D_d_0 = D_oc_0*(k0*v0 + k1*v1 + k2*v2)
     return (
         D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1),
         D_c_0*v1 + D_d_0*k1 + D_s_0*(-k0*v2 + k2*v0),
@@ -21219,23 +21332,24 @@ def rodrigues_rotate_jacobian_theta(k, theta, v, *, tol=None):
 
 def _rodrigues_rotate_jacobian_v_f64(k0, k1, k2, theta, v0, v1, v2):
     c = np.cos(theta)
-    zt0 = 1 - c
     s = np.sin(theta)
-    D_d_0 = k0*zt0
-    D_d_1 = k1*zt0
-    D_d_2 = k2*zt0
-    zt1 = k2*s
-    zt2 = k1*s
-    zt3 = k0*s
+    h = np.sin(0.5*theta)
+    oc = 2*(h*h)
+    D_d_0 = k0*oc
+    D_d_1 = k1*oc
+    D_d_2 = k2*oc
+    zt0 = k2*s
+    zt1 = k1*s
+    zt2 = k0*s
     return (
         D_d_0*k0 + c,
-        D_d_1*k0 - zt1,
-        D_d_2*k0 + zt2,
-        D_d_0*k1 + zt1,
+        D_d_1*k0 - zt0,
+        D_d_2*k0 + zt1,
+        D_d_0*k1 + zt0,
         D_d_1*k1 + c,
-        D_d_2*k1 - zt3,
-        D_d_0*k2 - zt2,
-        D_d_1*k2 + zt3,
+        D_d_2*k1 - zt2,
+        D_d_0*k2 - zt1,
+        D_d_1*k2 + zt2,
         D_d_2*k2 + c,
     )
 
@@ -21245,46 +21359,48 @@ _rodrigues_rotate_jacobian_v_f32 = _rodrigues_rotate_jacobian_v_f64
 
 def _rodrigues_rotate_jacobian_v_py(k0, k1, k2, theta, v0, v1, v2):
     c = math.cos(theta)
-    zt0 = 1 - c
     s = math.sin(theta)
-    D_d_0 = k0*zt0
-    D_d_1 = k1*zt0
-    D_d_2 = k2*zt0
-    zt1 = k2*s
-    zt2 = k1*s
-    zt3 = k0*s
+    h = math.sin(0.5*theta)
+    oc = 2*(h*h)
+    D_d_0 = k0*oc
+    D_d_1 = k1*oc
+    D_d_2 = k2*oc
+    zt0 = k2*s
+    zt1 = k1*s
+    zt2 = k0*s
     return (
         D_d_0*k0 + c,
-        D_d_1*k0 - zt1,
-        D_d_2*k0 + zt2,
-        D_d_0*k1 + zt1,
+        D_d_1*k0 - zt0,
+        D_d_2*k0 + zt1,
+        D_d_0*k1 + zt0,
         D_d_1*k1 + c,
-        D_d_2*k1 - zt3,
-        D_d_0*k2 - zt2,
-        D_d_1*k2 + zt3,
+        D_d_2*k1 - zt2,
+        D_d_0*k2 - zt1,
+        D_d_1*k2 + zt2,
         D_d_2*k2 + c,
     )
 
 
 def _rodrigues_rotate_jacobian_v_py32(k0, k1, k2, theta, v0, v1, v2):
     c = _f32(math.cos(theta))
-    zt0 = _K_1_0 - c
     s = _f32(math.sin(theta))
-    D_d_0 = k0*zt0
-    D_d_1 = k1*zt0
-    D_d_2 = k2*zt0
-    zt1 = k2*s
-    zt2 = k1*s
-    zt3 = k0*s
+    h = _f32(math.sin(_K_0_5*theta))
+    oc = _K_2_0*(h*h)
+    D_d_0 = k0*oc
+    D_d_1 = k1*oc
+    D_d_2 = k2*oc
+    zt0 = k2*s
+    zt1 = k1*s
+    zt2 = k0*s
     return (
         D_d_0*k0 + c,
-        D_d_1*k0 - zt1,
-        D_d_2*k0 + zt2,
-        D_d_0*k1 + zt1,
+        D_d_1*k0 - zt0,
+        D_d_2*k0 + zt1,
+        D_d_0*k1 + zt0,
         D_d_1*k1 + c,
-        D_d_2*k1 - zt3,
-        D_d_0*k2 - zt2,
-        D_d_1*k2 + zt3,
+        D_d_2*k1 - zt2,
+        D_d_0*k2 - zt1,
+        D_d_1*k2 + zt2,
         D_d_2*k2 + c,
     )
 
@@ -21341,9 +21457,9 @@ def rodrigues_rotate_jacobian_v(k, theta, v, *, tol=None):
 
 
 def _axis_angle_to_dcm_jacobian_k_f64(k0, k1, k2, theta):
-    c = np.cos(theta)
     s = np.sin(theta)
-    oc = 1 - c
+    h = np.sin(0.5*theta)
+    oc = 2*(h*h)
     zt0 = k0*oc
     zt1 = k1*oc
     zt2 = -s
@@ -21383,9 +21499,9 @@ _axis_angle_to_dcm_jacobian_k_f32 = _axis_angle_to_dcm_jacobian_k_f64
 
 
 def _axis_angle_to_dcm_jacobian_k_py(k0, k1, k2, theta):
-    c = math.cos(theta)
     s = math.sin(theta)
-    oc = 1 - c
+    h = math.sin(0.5*theta)
+    oc = 2*(h*h)
     zt0 = k0*oc
     zt1 = k1*oc
     zt2 = -s
@@ -21422,9 +21538,9 @@ def _axis_angle_to_dcm_jacobian_k_py(k0, k1, k2, theta):
 
 
 def _axis_angle_to_dcm_jacobian_k_py32(k0, k1, k2, theta):
-    c = _f32(math.cos(theta))
     s = _f32(math.sin(theta))
-    oc = _K_1_0 - c
+    h = _f32(math.sin(_K_0_5*theta))
+    oc = _K_2_0*(h*h)
     zt0 = k0*oc
     zt1 = k1*oc
     zt2 = -s
@@ -21511,25 +21627,27 @@ def axis_angle_to_dcm_jacobian_k(k, theta, *, tol=None):
 
 
 def _axis_angle_to_dcm_jacobian_theta_f64(k0, k1, k2, theta):
-    D_c_0 = -np.sin(theta)
+    zt0 = 0.5*theta
+    h = np.sin(zt0)
     D_s_0 = np.cos(theta)
-    D_oc_0 = -D_c_0
-    zt0 = D_s_0*k2
-    zt1 = D_oc_0*k0
-    zt2 = k1*zt1
-    zt3 = D_s_0*k1
-    zt4 = k2*zt1
-    zt5 = D_s_0*k0
-    zt6 = D_oc_0*k1*k2
+    D_h_0 = 0.5*np.cos(zt0)
+    D_oc_0 = 4*D_h_0*h
+    zt1 = D_s_0*k2
+    zt2 = D_oc_0*k0
+    zt3 = k1*zt2
+    zt4 = D_s_0*k1
+    zt5 = k2*zt2
+    zt6 = D_s_0*k0
+    zt7 = D_oc_0*k1*k2
     return (
         D_oc_0*((k0*k0) - 1),
-        -zt0 + zt2,
-        zt3 + zt4,
-        zt0 + zt2,
+        -zt1 + zt3,
+        zt4 + zt5,
+        zt1 + zt3,
         D_oc_0*((k1*k1) - 1),
-        -zt5 + zt6,
-        -zt3 + zt4,
-        zt5 + zt6,
+        -zt6 + zt7,
+        -zt4 + zt5,
+        zt6 + zt7,
         D_oc_0*((k2*k2) - 1),
     )
 
@@ -21538,49 +21656,53 @@ _axis_angle_to_dcm_jacobian_theta_f32 = _axis_angle_to_dcm_jacobian_theta_f64
 
 
 def _axis_angle_to_dcm_jacobian_theta_py(k0, k1, k2, theta):
-    D_c_0 = -math.sin(theta)
+    zt0 = 0.5*theta
+    h = math.sin(zt0)
     D_s_0 = math.cos(theta)
-    D_oc_0 = -D_c_0
-    zt0 = D_s_0*k2
-    zt1 = D_oc_0*k0
-    zt2 = k1*zt1
-    zt3 = D_s_0*k1
-    zt4 = k2*zt1
-    zt5 = D_s_0*k0
-    zt6 = D_oc_0*k1*k2
+    D_h_0 = 0.5*math.cos(zt0)
+    D_oc_0 = 4*D_h_0*h
+    zt1 = D_s_0*k2
+    zt2 = D_oc_0*k0
+    zt3 = k1*zt2
+    zt4 = D_s_0*k1
+    zt5 = k2*zt2
+    zt6 = D_s_0*k0
+    zt7 = D_oc_0*k1*k2
     return (
         D_oc_0*((k0*k0) - 1),
-        -zt0 + zt2,
-        zt3 + zt4,
-        zt0 + zt2,
+        -zt1 + zt3,
+        zt4 + zt5,
+        zt1 + zt3,
         D_oc_0*((k1*k1) - 1),
-        -zt5 + zt6,
-        -zt3 + zt4,
-        zt5 + zt6,
+        -zt6 + zt7,
+        -zt4 + zt5,
+        zt6 + zt7,
         D_oc_0*((k2*k2) - 1),
     )
 
 
 def _axis_angle_to_dcm_jacobian_theta_py32(k0, k1, k2, theta):
-    D_c_0 = -_f32(math.sin(theta))
+    zt0 = _K_0_5*theta
+    h = _f32(math.sin(zt0))
     D_s_0 = _f32(math.cos(theta))
-    D_oc_0 = -D_c_0
-    zt0 = D_s_0*k2
-    zt1 = D_oc_0*k0
-    zt2 = k1*zt1
-    zt3 = D_s_0*k1
-    zt4 = k2*zt1
-    zt5 = D_s_0*k0
-    zt6 = D_oc_0*k1*k2
+    D_h_0 = _K_0_5*_f32(math.cos(zt0))
+    D_oc_0 = _K_4_0*D_h_0*h
+    zt1 = D_s_0*k2
+    zt2 = D_oc_0*k0
+    zt3 = k1*zt2
+    zt4 = D_s_0*k1
+    zt5 = k2*zt2
+    zt6 = D_s_0*k0
+    zt7 = D_oc_0*k1*k2
     return (
         D_oc_0*((k0*k0) + _K_m1_0),
-        -zt0 + zt2,
-        zt3 + zt4,
-        zt0 + zt2,
+        -zt1 + zt3,
+        zt4 + zt5,
+        zt1 + zt3,
         D_oc_0*((k1*k1) + _K_m1_0),
-        -zt5 + zt6,
-        -zt3 + zt4,
-        zt5 + zt6,
+        -zt6 + zt7,
+        -zt4 + zt5,
+        zt6 + zt7,
         D_oc_0*((k2*k2) + _K_m1_0),
     )
 
@@ -69857,100 +69979,99 @@ def _so3_right_jacobian_jacobian_f64(phi0, phi1, phi2):
         D_tn_2_s = D_tn_2[_m]
         t2_s = t2[_m]
         tn_s = tn[_m]
-        zt4 = (1/(tn_s*tn_s))
-        zt5 = -zt4*np.sin(tn_s) + np.cos(tn_s)/tn_s
+        zt4 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(6.576508197299464e-17 - 1.7615646957052136e-19*t2_s) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
+        zt5 = -t2_s*zt4 - t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) - 0.16666666666666666
         zt6 = 0.5*tn_s
         zt7 = np.sin(zt6)
-        zt8 = 2*zt4*zt7*np.cos(zt6) - 4*(zt7*zt7)/(tn_s*tn_s*tn_s)
-        zt9 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(6.576508197299464e-17 - 1.7615646957052136e-19*t2_s) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
-        D_s_0[_m] = D_tn_0_s*zt5
-        D_s_1[_m] = D_tn_1_s*zt5
-        D_s_2[_m] = D_tn_2_s*zt5
+        zt8 = 2*zt7*np.cos(zt6)/(tn_s*tn_s) - 4*(zt7*zt7)/(tn_s*tn_s*tn_s)
+        D_s_0[_m] = D_t2_0_s*zt5
+        D_s_1[_m] = D_t2_1_s*zt5
+        D_s_2[_m] = D_t2_2_s*zt5
         D_a_0[_m] = D_tn_0_s*zt8
         D_a_1[_m] = D_tn_1_s*zt8
         D_a_2[_m] = D_tn_2_s*zt8
-        D_b_0[_m] = D_t2_0_s*zt9
-        D_b_1[_m] = D_t2_1_s*zt9
-        D_b_2[_m] = D_t2_2_s*zt9
+        D_b_0[_m] = D_t2_0_s*zt4
+        D_b_1[_m] = D_t2_1_s*zt4
+        D_b_2[_m] = D_t2_2_s*zt4
     _m = _arm[2]  # closed form
     if _m is not None:
         D_tn_0_s = D_tn_0[_m]
         D_tn_1_s = D_tn_1[_m]
         D_tn_2_s = D_tn_2[_m]
         tn_s = tn[_m]
-        zt10 = np.cos(tn_s)
-        zt11 = np.sin(tn_s)
-        zt12 = (1/(tn_s*tn_s))
-        zt13 = -zt11*zt12 + zt10/tn_s
-        zt14 = (1/(tn_s*tn_s*tn_s))
-        zt15 = 0.5*tn_s
-        zt16 = np.sin(zt15)
-        zt17 = 2*zt12*zt16*np.cos(zt15) - 4*zt14*(zt16*zt16)
-        zt18 = zt14*(1 - zt10) - 3*(tn_s - zt11)/(tn_s*tn_s*tn_s*tn_s)
-        D_s_0[_m] = D_tn_0_s*zt13
-        D_s_1[_m] = D_tn_1_s*zt13
-        D_s_2[_m] = D_tn_2_s*zt13
-        D_a_0[_m] = D_tn_0_s*zt17
-        D_a_1[_m] = D_tn_1_s*zt17
-        D_a_2[_m] = D_tn_2_s*zt17
-        D_b_0[_m] = D_tn_0_s*zt18
-        D_b_1[_m] = D_tn_1_s*zt18
-        D_b_2[_m] = D_tn_2_s*zt18
-    zt43 = phi0*phi1
-    zt44 = phi0*phi2
-    zt45 = phi1*phi2
-    zt19 = b*phi0
-    zt20 = (phi0*phi0)
-    zt21 = D_a_0*phi2
-    zt22 = b*phi1
-    zt23 = zt43
-    zt24 = D_b_0*zt23 + zt22
-    zt25 = D_a_1*phi2
-    zt26 = D_b_1*zt23 + zt19
-    zt27 = D_a_2*phi2 + a
-    zt28 = D_a_0*phi1
-    zt29 = b*phi2
-    zt30 = zt44
-    zt31 = D_b_0*zt30 + zt29
-    zt32 = D_a_1*phi1 + a
-    zt33 = D_a_2*phi1
-    zt34 = D_b_2*zt30 + zt19
-    zt35 = (phi1*phi1)
-    zt36 = zt45
-    zt37 = D_a_0*phi0 + a
-    zt38 = D_a_1*phi0
-    zt39 = D_b_1*zt36 + zt29
-    zt40 = D_a_2*phi0
-    zt41 = D_b_2*zt36 + zt22
-    zt42 = (phi2*phi2)
+        zt9 = np.cos(tn_s)
+        zt10 = np.sin(tn_s)
+        zt11 = (1/(tn_s*tn_s))
+        zt12 = -zt10*zt11 + zt9/tn_s
+        zt13 = (1/(tn_s*tn_s*tn_s))
+        zt14 = 0.5*tn_s
+        zt15 = np.sin(zt14)
+        zt16 = 2*zt11*zt15*np.cos(zt14) - 4*zt13*(zt15*zt15)
+        zt17 = zt13*(1 - zt9) - 3*(tn_s - zt10)/(tn_s*tn_s*tn_s*tn_s)
+        D_s_0[_m] = D_tn_0_s*zt12
+        D_s_1[_m] = D_tn_1_s*zt12
+        D_s_2[_m] = D_tn_2_s*zt12
+        D_a_0[_m] = D_tn_0_s*zt16
+        D_a_1[_m] = D_tn_1_s*zt16
+        D_a_2[_m] = D_tn_2_s*zt16
+        D_b_0[_m] = D_tn_0_s*zt17
+        D_b_1[_m] = D_tn_1_s*zt17
+        D_b_2[_m] = D_tn_2_s*zt17
+    zt42 = phi0*phi1
+    zt43 = phi0*phi2
+    zt44 = phi1*phi2
+    zt18 = b*phi0
+    zt19 = (phi0*phi0)
+    zt20 = D_a_0*phi2
+    zt21 = b*phi1
+    zt22 = zt42
+    zt23 = D_b_0*zt22 + zt21
+    zt24 = D_a_1*phi2
+    zt25 = D_b_1*zt22 + zt18
+    zt26 = D_a_2*phi2 + a
+    zt27 = D_a_0*phi1
+    zt28 = b*phi2
+    zt29 = zt43
+    zt30 = D_b_0*zt29 + zt28
+    zt31 = D_a_1*phi1 + a
+    zt32 = D_a_2*phi1
+    zt33 = D_b_2*zt29 + zt18
+    zt34 = (phi1*phi1)
+    zt35 = zt44
+    zt36 = D_a_0*phi0 + a
+    zt37 = D_a_1*phi0
+    zt38 = D_b_1*zt35 + zt28
+    zt39 = D_a_2*phi0
+    zt40 = D_b_2*zt35 + zt21
+    zt41 = (phi2*phi2)
     return (
-        D_b_0*zt20 + D_s_0 + 2*zt19,
-        D_b_1*zt20 + D_s_1,
-        D_b_2*zt20 + D_s_2,
-        zt21 + zt24,
-        zt25 + zt26,
-        D_b_2*zt23 + zt27,
-        -zt28 + zt31,
-        D_b_1*zt44 - zt32,
-        -zt33 + zt34,
-        -zt21 + zt24,
-        -zt25 + zt26,
-        D_b_2*zt43 - zt27,
-        D_b_0*zt35 + D_s_0,
-        D_b_1*zt35 + D_s_1 + 2*zt22,
-        D_b_2*zt35 + D_s_2,
-        D_b_0*zt36 + zt37,
-        zt38 + zt39,
-        zt40 + zt41,
-        zt28 + zt31,
-        D_b_1*zt30 + zt32,
-        zt33 + zt34,
-        D_b_0*zt45 - zt37,
-        -zt38 + zt39,
-        -zt40 + zt41,
-        D_b_0*zt42 + D_s_0,
-        D_b_1*zt42 + D_s_1,
-        D_b_2*zt42 + D_s_2 + 2*zt29,
+        D_b_0*zt19 + D_s_0 + 2*zt18,
+        D_b_1*zt19 + D_s_1,
+        D_b_2*zt19 + D_s_2,
+        zt20 + zt23,
+        zt24 + zt25,
+        D_b_2*zt22 + zt26,
+        -zt27 + zt30,
+        D_b_1*zt43 - zt31,
+        -zt32 + zt33,
+        -zt20 + zt23,
+        -zt24 + zt25,
+        D_b_2*zt42 - zt26,
+        D_b_0*zt34 + D_s_0,
+        D_b_1*zt34 + D_s_1 + 2*zt21,
+        D_b_2*zt34 + D_s_2,
+        D_b_0*zt35 + zt36,
+        zt37 + zt38,
+        zt39 + zt40,
+        zt27 + zt30,
+        D_b_1*zt29 + zt31,
+        zt32 + zt33,
+        D_b_0*zt44 - zt36,
+        -zt37 + zt38,
+        -zt39 + zt40,
+        D_b_0*zt41 + D_s_0,
+        D_b_1*zt41 + D_s_1,
+        D_b_2*zt41 + D_s_2 + 2*zt28,
     )
 
 
@@ -70023,100 +70144,99 @@ def _so3_right_jacobian_jacobian_f32(phi0, phi1, phi2):
         D_tn_2_s = D_tn_2[_m]
         t2_s = t2[_m]
         tn_s = tn[_m]
-        zt4 = (1/(tn_s*tn_s))
-        zt5 = -zt4*np.sin(tn_s) + np.cos(tn_s)/tn_s
+        zt4 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(6.576508197299464e-17 - 1.7615646957052136e-19*t2_s) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
+        zt5 = -t2_s*zt4 - t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(8.22063524662433e-18*t2_s - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) - 0.16666666666666666
         zt6 = 0.5*tn_s
         zt7 = np.sin(zt6)
-        zt8 = 2*zt4*zt7*np.cos(zt6) - 4*(zt7*zt7)/(tn_s*tn_s*tn_s)
-        zt9 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(6.576508197299464e-17 - 1.7615646957052136e-19*t2_s) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
-        D_s_0[_m] = D_tn_0_s*zt5
-        D_s_1[_m] = D_tn_1_s*zt5
-        D_s_2[_m] = D_tn_2_s*zt5
+        zt8 = 2*zt7*np.cos(zt6)/(tn_s*tn_s) - 4*(zt7*zt7)/(tn_s*tn_s*tn_s)
+        D_s_0[_m] = D_t2_0_s*zt5
+        D_s_1[_m] = D_t2_1_s*zt5
+        D_s_2[_m] = D_t2_2_s*zt5
         D_a_0[_m] = D_tn_0_s*zt8
         D_a_1[_m] = D_tn_1_s*zt8
         D_a_2[_m] = D_tn_2_s*zt8
-        D_b_0[_m] = D_t2_0_s*zt9
-        D_b_1[_m] = D_t2_1_s*zt9
-        D_b_2[_m] = D_t2_2_s*zt9
+        D_b_0[_m] = D_t2_0_s*zt4
+        D_b_1[_m] = D_t2_1_s*zt4
+        D_b_2[_m] = D_t2_2_s*zt4
     _m = _arm[2]  # closed form
     if _m is not None:
         D_tn_0_s = D_tn_0[_m]
         D_tn_1_s = D_tn_1[_m]
         D_tn_2_s = D_tn_2[_m]
         tn_s = tn[_m]
-        zt10 = np.cos(tn_s)
-        zt11 = np.sin(tn_s)
-        zt12 = (1/(tn_s*tn_s))
-        zt13 = -zt11*zt12 + zt10/tn_s
-        zt14 = (1/(tn_s*tn_s*tn_s))
-        zt15 = 0.5*tn_s
-        zt16 = np.sin(zt15)
-        zt17 = 2*zt12*zt16*np.cos(zt15) - 4*zt14*(zt16*zt16)
-        zt18 = zt14*(1 - zt10) - 3*(tn_s - zt11)/(tn_s*tn_s*tn_s*tn_s)
-        D_s_0[_m] = D_tn_0_s*zt13
-        D_s_1[_m] = D_tn_1_s*zt13
-        D_s_2[_m] = D_tn_2_s*zt13
-        D_a_0[_m] = D_tn_0_s*zt17
-        D_a_1[_m] = D_tn_1_s*zt17
-        D_a_2[_m] = D_tn_2_s*zt17
-        D_b_0[_m] = D_tn_0_s*zt18
-        D_b_1[_m] = D_tn_1_s*zt18
-        D_b_2[_m] = D_tn_2_s*zt18
-    zt43 = phi0*phi1
-    zt44 = phi0*phi2
-    zt45 = phi1*phi2
-    zt19 = b*phi0
-    zt20 = (phi0*phi0)
-    zt21 = D_a_0*phi2
-    zt22 = b*phi1
-    zt23 = zt43
-    zt24 = D_b_0*zt23 + zt22
-    zt25 = D_a_1*phi2
-    zt26 = D_b_1*zt23 + zt19
-    zt27 = D_a_2*phi2 + a
-    zt28 = D_a_0*phi1
-    zt29 = b*phi2
-    zt30 = zt44
-    zt31 = D_b_0*zt30 + zt29
-    zt32 = D_a_1*phi1 + a
-    zt33 = D_a_2*phi1
-    zt34 = D_b_2*zt30 + zt19
-    zt35 = (phi1*phi1)
-    zt36 = zt45
-    zt37 = D_a_0*phi0 + a
-    zt38 = D_a_1*phi0
-    zt39 = D_b_1*zt36 + zt29
-    zt40 = D_a_2*phi0
-    zt41 = D_b_2*zt36 + zt22
-    zt42 = (phi2*phi2)
+        zt9 = np.cos(tn_s)
+        zt10 = np.sin(tn_s)
+        zt11 = (1/(tn_s*tn_s))
+        zt12 = -zt10*zt11 + zt9/tn_s
+        zt13 = (1/(tn_s*tn_s*tn_s))
+        zt14 = 0.5*tn_s
+        zt15 = np.sin(zt14)
+        zt16 = 2*zt11*zt15*np.cos(zt14) - 4*zt13*(zt15*zt15)
+        zt17 = zt13*(1 - zt9) - 3*(tn_s - zt10)/(tn_s*tn_s*tn_s*tn_s)
+        D_s_0[_m] = D_tn_0_s*zt12
+        D_s_1[_m] = D_tn_1_s*zt12
+        D_s_2[_m] = D_tn_2_s*zt12
+        D_a_0[_m] = D_tn_0_s*zt16
+        D_a_1[_m] = D_tn_1_s*zt16
+        D_a_2[_m] = D_tn_2_s*zt16
+        D_b_0[_m] = D_tn_0_s*zt17
+        D_b_1[_m] = D_tn_1_s*zt17
+        D_b_2[_m] = D_tn_2_s*zt17
+    zt42 = phi0*phi1
+    zt43 = phi0*phi2
+    zt44 = phi1*phi2
+    zt18 = b*phi0
+    zt19 = (phi0*phi0)
+    zt20 = D_a_0*phi2
+    zt21 = b*phi1
+    zt22 = zt42
+    zt23 = D_b_0*zt22 + zt21
+    zt24 = D_a_1*phi2
+    zt25 = D_b_1*zt22 + zt18
+    zt26 = D_a_2*phi2 + a
+    zt27 = D_a_0*phi1
+    zt28 = b*phi2
+    zt29 = zt43
+    zt30 = D_b_0*zt29 + zt28
+    zt31 = D_a_1*phi1 + a
+    zt32 = D_a_2*phi1
+    zt33 = D_b_2*zt29 + zt18
+    zt34 = (phi1*phi1)
+    zt35 = zt44
+    zt36 = D_a_0*phi0 + a
+    zt37 = D_a_1*phi0
+    zt38 = D_b_1*zt35 + zt28
+    zt39 = D_a_2*phi0
+    zt40 = D_b_2*zt35 + zt21
+    zt41 = (phi2*phi2)
     return (
-        D_b_0*zt20 + D_s_0 + 2*zt19,
-        D_b_1*zt20 + D_s_1,
-        D_b_2*zt20 + D_s_2,
-        zt21 + zt24,
-        zt25 + zt26,
-        D_b_2*zt23 + zt27,
-        -zt28 + zt31,
-        D_b_1*zt44 - zt32,
-        -zt33 + zt34,
-        -zt21 + zt24,
-        -zt25 + zt26,
-        D_b_2*zt43 - zt27,
-        D_b_0*zt35 + D_s_0,
-        D_b_1*zt35 + D_s_1 + 2*zt22,
-        D_b_2*zt35 + D_s_2,
-        D_b_0*zt36 + zt37,
-        zt38 + zt39,
-        zt40 + zt41,
-        zt28 + zt31,
-        D_b_1*zt30 + zt32,
-        zt33 + zt34,
-        D_b_0*zt45 - zt37,
-        -zt38 + zt39,
-        -zt40 + zt41,
-        D_b_0*zt42 + D_s_0,
-        D_b_1*zt42 + D_s_1,
-        D_b_2*zt42 + D_s_2 + 2*zt29,
+        D_b_0*zt19 + D_s_0 + 2*zt18,
+        D_b_1*zt19 + D_s_1,
+        D_b_2*zt19 + D_s_2,
+        zt20 + zt23,
+        zt24 + zt25,
+        D_b_2*zt22 + zt26,
+        -zt27 + zt30,
+        D_b_1*zt43 - zt31,
+        -zt32 + zt33,
+        -zt20 + zt23,
+        -zt24 + zt25,
+        D_b_2*zt42 - zt26,
+        D_b_0*zt34 + D_s_0,
+        D_b_1*zt34 + D_s_1 + 2*zt21,
+        D_b_2*zt34 + D_s_2,
+        D_b_0*zt35 + zt36,
+        zt37 + zt38,
+        zt39 + zt40,
+        zt27 + zt30,
+        D_b_1*zt29 + zt31,
+        zt32 + zt33,
+        D_b_0*zt44 - zt36,
+        -zt37 + zt38,
+        -zt39 + zt40,
+        D_b_0*zt41 + D_s_0,
+        D_b_1*zt41 + D_s_1,
+        D_b_2*zt41 + D_s_2 + 2*zt28,
     )
 
 
@@ -70153,95 +70273,94 @@ def _so3_right_jacobian_jacobian_py(phi0, phi1, phi2):
         D_b_1 = D_t2_1*zt3
         D_b_2 = D_t2_2*zt3
     elif (t2 < _JR_SERIES_F64):  # closed form, Taylor
-        zt4 = (1/(tn*tn))
-        zt5 = -zt4*math.sin(tn) + math.cos(tn)/tn
+        zt4 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(6.576508197299464e-17 - 1.7615646957052136e-19*t2) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
+        zt5 = -t2*zt4 - t2*(t2*(t2*(t2*(t2*(t2*(t2*(8.22063524662433e-18*t2 - 2.8114572543455206e-15) + 7.647163731819816e-13) - 1.6059043836821613e-10) + 2.505210838544172e-08) - 2.7557319223985893e-06) + 0.0001984126984126984) - 0.008333333333333333) - 0.16666666666666666
         zt6 = 0.5*tn
         zt7 = math.sin(zt6)
-        zt8 = 2*zt4*zt7*math.cos(zt6) - 4*(zt7*zt7)/(tn*tn*tn)
-        zt9 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(6.576508197299464e-17 - 1.7615646957052136e-19*t2) - 1.9680200780418645e-14) + 4.58829823909189e-12) - 8.029521918410807e-10) + 1.0020843354176688e-07) - 8.267195767195768e-06) + 0.0003968253968253968) - 0.008333333333333333
-        D_s_0 = D_tn_0*zt5
-        D_s_1 = D_tn_1*zt5
-        D_s_2 = D_tn_2*zt5
+        zt8 = 2*zt7*math.cos(zt6)/(tn*tn) - 4*(zt7*zt7)/(tn*tn*tn)
+        D_s_0 = D_t2_0*zt5
+        D_s_1 = D_t2_1*zt5
+        D_s_2 = D_t2_2*zt5
         D_a_0 = D_tn_0*zt8
         D_a_1 = D_tn_1*zt8
         D_a_2 = D_tn_2*zt8
-        D_b_0 = D_t2_0*zt9
-        D_b_1 = D_t2_1*zt9
-        D_b_2 = D_t2_2*zt9
+        D_b_0 = D_t2_0*zt4
+        D_b_1 = D_t2_1*zt4
+        D_b_2 = D_t2_2*zt4
     else:  # closed form
-        zt10 = math.cos(tn)
-        zt11 = math.sin(tn)
-        zt12 = (1/(tn*tn))
-        zt13 = -zt11*zt12 + zt10/tn
-        zt14 = (1/(tn*tn*tn))
-        zt15 = 0.5*tn
-        zt16 = math.sin(zt15)
-        zt17 = 2*zt12*zt16*math.cos(zt15) - 4*zt14*(zt16*zt16)
-        zt18 = zt14*(1 - zt10) - 3*(tn - zt11)/(tn*tn*tn*tn)
-        D_s_0 = D_tn_0*zt13
-        D_s_1 = D_tn_1*zt13
-        D_s_2 = D_tn_2*zt13
-        D_a_0 = D_tn_0*zt17
-        D_a_1 = D_tn_1*zt17
-        D_a_2 = D_tn_2*zt17
-        D_b_0 = D_tn_0*zt18
-        D_b_1 = D_tn_1*zt18
-        D_b_2 = D_tn_2*zt18
-    zt43 = phi0*phi1
-    zt44 = phi0*phi2
-    zt45 = phi1*phi2
-    zt19 = b*phi0
-    zt20 = (phi0*phi0)
-    zt21 = D_a_0*phi2
-    zt22 = b*phi1
-    zt23 = zt43
-    zt24 = D_b_0*zt23 + zt22
-    zt25 = D_a_1*phi2
-    zt26 = D_b_1*zt23 + zt19
-    zt27 = D_a_2*phi2 + a
-    zt28 = D_a_0*phi1
-    zt29 = b*phi2
-    zt30 = zt44
-    zt31 = D_b_0*zt30 + zt29
-    zt32 = D_a_1*phi1 + a
-    zt33 = D_a_2*phi1
-    zt34 = D_b_2*zt30 + zt19
-    zt35 = (phi1*phi1)
-    zt36 = zt45
-    zt37 = D_a_0*phi0 + a
-    zt38 = D_a_1*phi0
-    zt39 = D_b_1*zt36 + zt29
-    zt40 = D_a_2*phi0
-    zt41 = D_b_2*zt36 + zt22
-    zt42 = (phi2*phi2)
+        zt9 = math.cos(tn)
+        zt10 = math.sin(tn)
+        zt11 = (1/(tn*tn))
+        zt12 = -zt10*zt11 + zt9/tn
+        zt13 = (1/(tn*tn*tn))
+        zt14 = 0.5*tn
+        zt15 = math.sin(zt14)
+        zt16 = 2*zt11*zt15*math.cos(zt14) - 4*zt13*(zt15*zt15)
+        zt17 = zt13*(1 - zt9) - 3*(tn - zt10)/(tn*tn*tn*tn)
+        D_s_0 = D_tn_0*zt12
+        D_s_1 = D_tn_1*zt12
+        D_s_2 = D_tn_2*zt12
+        D_a_0 = D_tn_0*zt16
+        D_a_1 = D_tn_1*zt16
+        D_a_2 = D_tn_2*zt16
+        D_b_0 = D_tn_0*zt17
+        D_b_1 = D_tn_1*zt17
+        D_b_2 = D_tn_2*zt17
+    zt42 = phi0*phi1
+    zt43 = phi0*phi2
+    zt44 = phi1*phi2
+    zt18 = b*phi0
+    zt19 = (phi0*phi0)
+    zt20 = D_a_0*phi2
+    zt21 = b*phi1
+    zt22 = zt42
+    zt23 = D_b_0*zt22 + zt21
+    zt24 = D_a_1*phi2
+    zt25 = D_b_1*zt22 + zt18
+    zt26 = D_a_2*phi2 + a
+    zt27 = D_a_0*phi1
+    zt28 = b*phi2
+    zt29 = zt43
+    zt30 = D_b_0*zt29 + zt28
+    zt31 = D_a_1*phi1 + a
+    zt32 = D_a_2*phi1
+    zt33 = D_b_2*zt29 + zt18
+    zt34 = (phi1*phi1)
+    zt35 = zt44
+    zt36 = D_a_0*phi0 + a
+    zt37 = D_a_1*phi0
+    zt38 = D_b_1*zt35 + zt28
+    zt39 = D_a_2*phi0
+    zt40 = D_b_2*zt35 + zt21
+    zt41 = (phi2*phi2)
     return (
-        D_b_0*zt20 + D_s_0 + 2*zt19,
-        D_b_1*zt20 + D_s_1,
-        D_b_2*zt20 + D_s_2,
-        zt21 + zt24,
-        zt25 + zt26,
-        D_b_2*zt23 + zt27,
-        -zt28 + zt31,
-        D_b_1*zt44 - zt32,
-        -zt33 + zt34,
-        -zt21 + zt24,
-        -zt25 + zt26,
-        D_b_2*zt43 - zt27,
-        D_b_0*zt35 + D_s_0,
-        D_b_1*zt35 + D_s_1 + 2*zt22,
-        D_b_2*zt35 + D_s_2,
-        D_b_0*zt36 + zt37,
-        zt38 + zt39,
-        zt40 + zt41,
-        zt28 + zt31,
-        D_b_1*zt30 + zt32,
-        zt33 + zt34,
-        D_b_0*zt45 - zt37,
-        -zt38 + zt39,
-        -zt40 + zt41,
-        D_b_0*zt42 + D_s_0,
-        D_b_1*zt42 + D_s_1,
-        D_b_2*zt42 + D_s_2 + 2*zt29,
+        D_b_0*zt19 + D_s_0 + 2*zt18,
+        D_b_1*zt19 + D_s_1,
+        D_b_2*zt19 + D_s_2,
+        zt20 + zt23,
+        zt24 + zt25,
+        D_b_2*zt22 + zt26,
+        -zt27 + zt30,
+        D_b_1*zt43 - zt31,
+        -zt32 + zt33,
+        -zt20 + zt23,
+        -zt24 + zt25,
+        D_b_2*zt42 - zt26,
+        D_b_0*zt34 + D_s_0,
+        D_b_1*zt34 + D_s_1 + 2*zt21,
+        D_b_2*zt34 + D_s_2,
+        D_b_0*zt35 + zt36,
+        zt37 + zt38,
+        zt39 + zt40,
+        zt27 + zt30,
+        D_b_1*zt29 + zt31,
+        zt32 + zt33,
+        D_b_0*zt44 - zt36,
+        -zt37 + zt38,
+        -zt39 + zt40,
+        D_b_0*zt41 + D_s_0,
+        D_b_1*zt41 + D_s_1,
+        D_b_2*zt41 + D_s_2 + 2*zt28,
     )
 
 
@@ -70278,95 +70397,94 @@ def _so3_right_jacobian_jacobian_py32(phi0, phi1, phi2):
         D_b_1 = D_t2_1*zt3
         D_b_2 = D_t2_2*zt3
     elif (t2 < _JR_SERIES_F32):  # closed form, Taylor
-        zt4 = (_K_1_0/(tn*tn))
-        zt5 = -zt4*_f32(math.sin(tn)) + _f32(math.cos(tn))/tn
+        zt4 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_6_576508197299464em17 - _K_1_7615646957052136em19*t2) + _K_m1_9680200780418645em14) + _K_4_58829823909189em12) + _K_m8_029521918410807em10) + _K_1_0020843354176688em07) + _K_m8_267195767195768em06) + _K_0_0003968253968253968) + _K_m0_008333333333333333
+        zt5 = -t2*zt4 - t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_8_22063524662433em18*t2 + _K_m2_8114572543455206em15) + _K_7_647163731819816em13) + _K_m1_6059043836821613em10) + _K_2_505210838544172em08) + _K_m2_7557319223985893em06) + _K_0_0001984126984126984) + _K_m0_008333333333333333) + _K_m0_16666666666666666
         zt6 = _K_0_5*tn
         zt7 = _f32(math.sin(zt6))
-        zt8 = _K_2_0*zt4*zt7*_f32(math.cos(zt6)) - _K_4_0*(zt7*zt7)/(tn*tn*tn)
-        zt9 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_6_576508197299464em17 - _K_1_7615646957052136em19*t2) + _K_m1_9680200780418645em14) + _K_4_58829823909189em12) + _K_m8_029521918410807em10) + _K_1_0020843354176688em07) + _K_m8_267195767195768em06) + _K_0_0003968253968253968) + _K_m0_008333333333333333
-        D_s_0 = D_tn_0*zt5
-        D_s_1 = D_tn_1*zt5
-        D_s_2 = D_tn_2*zt5
+        zt8 = _K_2_0*zt7*_f32(math.cos(zt6))/(tn*tn) - _K_4_0*(zt7*zt7)/(tn*tn*tn)
+        D_s_0 = D_t2_0*zt5
+        D_s_1 = D_t2_1*zt5
+        D_s_2 = D_t2_2*zt5
         D_a_0 = D_tn_0*zt8
         D_a_1 = D_tn_1*zt8
         D_a_2 = D_tn_2*zt8
-        D_b_0 = D_t2_0*zt9
-        D_b_1 = D_t2_1*zt9
-        D_b_2 = D_t2_2*zt9
+        D_b_0 = D_t2_0*zt4
+        D_b_1 = D_t2_1*zt4
+        D_b_2 = D_t2_2*zt4
     else:  # closed form
-        zt10 = _f32(math.cos(tn))
-        zt11 = _f32(math.sin(tn))
-        zt12 = (_K_1_0/(tn*tn))
-        zt13 = -zt11*zt12 + zt10/tn
-        zt14 = (_K_1_0/(tn*tn*tn))
-        zt15 = _K_0_5*tn
-        zt16 = _f32(math.sin(zt15))
-        zt17 = _K_2_0*zt12*zt16*_f32(math.cos(zt15)) - _K_4_0*zt14*(zt16*zt16)
-        zt18 = zt14*(_K_1_0 - zt10) - _K_3_0*(tn - zt11)/(tn*tn*tn*tn)
-        D_s_0 = D_tn_0*zt13
-        D_s_1 = D_tn_1*zt13
-        D_s_2 = D_tn_2*zt13
-        D_a_0 = D_tn_0*zt17
-        D_a_1 = D_tn_1*zt17
-        D_a_2 = D_tn_2*zt17
-        D_b_0 = D_tn_0*zt18
-        D_b_1 = D_tn_1*zt18
-        D_b_2 = D_tn_2*zt18
-    zt43 = phi0*phi1
-    zt44 = phi0*phi2
-    zt45 = phi1*phi2
-    zt19 = b*phi0
-    zt20 = (phi0*phi0)
-    zt21 = D_a_0*phi2
-    zt22 = b*phi1
-    zt23 = zt43
-    zt24 = D_b_0*zt23 + zt22
-    zt25 = D_a_1*phi2
-    zt26 = D_b_1*zt23 + zt19
-    zt27 = D_a_2*phi2 + a
-    zt28 = D_a_0*phi1
-    zt29 = b*phi2
-    zt30 = zt44
-    zt31 = D_b_0*zt30 + zt29
-    zt32 = D_a_1*phi1 + a
-    zt33 = D_a_2*phi1
-    zt34 = D_b_2*zt30 + zt19
-    zt35 = (phi1*phi1)
-    zt36 = zt45
-    zt37 = D_a_0*phi0 + a
-    zt38 = D_a_1*phi0
-    zt39 = D_b_1*zt36 + zt29
-    zt40 = D_a_2*phi0
-    zt41 = D_b_2*zt36 + zt22
-    zt42 = (phi2*phi2)
+        zt9 = _f32(math.cos(tn))
+        zt10 = _f32(math.sin(tn))
+        zt11 = (_K_1_0/(tn*tn))
+        zt12 = -zt10*zt11 + zt9/tn
+        zt13 = (_K_1_0/(tn*tn*tn))
+        zt14 = _K_0_5*tn
+        zt15 = _f32(math.sin(zt14))
+        zt16 = _K_2_0*zt11*zt15*_f32(math.cos(zt14)) - _K_4_0*zt13*(zt15*zt15)
+        zt17 = zt13*(_K_1_0 - zt9) - _K_3_0*(tn - zt10)/(tn*tn*tn*tn)
+        D_s_0 = D_tn_0*zt12
+        D_s_1 = D_tn_1*zt12
+        D_s_2 = D_tn_2*zt12
+        D_a_0 = D_tn_0*zt16
+        D_a_1 = D_tn_1*zt16
+        D_a_2 = D_tn_2*zt16
+        D_b_0 = D_tn_0*zt17
+        D_b_1 = D_tn_1*zt17
+        D_b_2 = D_tn_2*zt17
+    zt42 = phi0*phi1
+    zt43 = phi0*phi2
+    zt44 = phi1*phi2
+    zt18 = b*phi0
+    zt19 = (phi0*phi0)
+    zt20 = D_a_0*phi2
+    zt21 = b*phi1
+    zt22 = zt42
+    zt23 = D_b_0*zt22 + zt21
+    zt24 = D_a_1*phi2
+    zt25 = D_b_1*zt22 + zt18
+    zt26 = D_a_2*phi2 + a
+    zt27 = D_a_0*phi1
+    zt28 = b*phi2
+    zt29 = zt43
+    zt30 = D_b_0*zt29 + zt28
+    zt31 = D_a_1*phi1 + a
+    zt32 = D_a_2*phi1
+    zt33 = D_b_2*zt29 + zt18
+    zt34 = (phi1*phi1)
+    zt35 = zt44
+    zt36 = D_a_0*phi0 + a
+    zt37 = D_a_1*phi0
+    zt38 = D_b_1*zt35 + zt28
+    zt39 = D_a_2*phi0
+    zt40 = D_b_2*zt35 + zt21
+    zt41 = (phi2*phi2)
     return (
-        D_b_0*zt20 + D_s_0 + _K_2_0*zt19,
-        D_b_1*zt20 + D_s_1,
-        D_b_2*zt20 + D_s_2,
-        zt21 + zt24,
-        zt25 + zt26,
-        D_b_2*zt23 + zt27,
-        -zt28 + zt31,
-        D_b_1*zt44 - zt32,
-        -zt33 + zt34,
-        -zt21 + zt24,
-        -zt25 + zt26,
-        D_b_2*zt43 - zt27,
-        D_b_0*zt35 + D_s_0,
-        D_b_1*zt35 + D_s_1 + _K_2_0*zt22,
-        D_b_2*zt35 + D_s_2,
-        D_b_0*zt36 + zt37,
-        zt38 + zt39,
-        zt40 + zt41,
-        zt28 + zt31,
-        D_b_1*zt30 + zt32,
-        zt33 + zt34,
-        D_b_0*zt45 - zt37,
-        -zt38 + zt39,
-        -zt40 + zt41,
-        D_b_0*zt42 + D_s_0,
-        D_b_1*zt42 + D_s_1,
-        D_b_2*zt42 + D_s_2 + _K_2_0*zt29,
+        D_b_0*zt19 + D_s_0 + _K_2_0*zt18,
+        D_b_1*zt19 + D_s_1,
+        D_b_2*zt19 + D_s_2,
+        zt20 + zt23,
+        zt24 + zt25,
+        D_b_2*zt22 + zt26,
+        -zt27 + zt30,
+        D_b_1*zt43 - zt31,
+        -zt32 + zt33,
+        -zt20 + zt23,
+        -zt24 + zt25,
+        D_b_2*zt42 - zt26,
+        D_b_0*zt34 + D_s_0,
+        D_b_1*zt34 + D_s_1 + _K_2_0*zt21,
+        D_b_2*zt34 + D_s_2,
+        D_b_0*zt35 + zt36,
+        zt37 + zt38,
+        zt39 + zt40,
+        zt27 + zt30,
+        D_b_1*zt29 + zt31,
+        zt32 + zt33,
+        D_b_0*zt44 - zt36,
+        -zt37 + zt38,
+        -zt39 + zt40,
+        D_b_0*zt41 + D_s_0,
+        D_b_1*zt41 + D_s_1,
+        D_b_2*zt41 + D_s_2 + _K_2_0*zt28,
     )
 
 
@@ -70756,95 +70874,89 @@ def _so3_right_jacobian_inv_jacobian_f64(phi0, phi1, phi2):
         D_t2_0_s = D_t2_0[_m]
         D_t2_1_s = D_t2_1[_m]
         D_t2_2_s = D_t2_2[_m]
-        D_tn_0_s = D_tn_0[_m]
-        D_tn_1_s = D_tn_1[_m]
-        D_tn_2_s = D_tn_2[_m]
         t2_s = t2[_m]
-        tn_s = tn[_m]
-        zt13 = 0.5*tn_s
-        zt14 = np.tan(zt13)
-        zt15 = (zt14*zt14)
-        zt16 = zt13*(-0.5*zt15 - 0.5)/zt15 + 0.5/zt14
-        zt17 = t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18
-        zt18 = t2_s*zt17 + 2.174868698558062e-16
-        zt19 = t2_s*zt18 + 8.586062056277845e-15
-        zt20 = t2_s*zt19 + 3.3896802963225827e-13
-        zt21 = t2_s*zt20 + 1.3382536530684679e-11
-        zt22 = t2_s*zt21 + 5.284190138687493e-10
-        zt23 = t2_s*zt22 + 2.08767569878681e-08
-        zt24 = t2_s*zt23 + 8.267195767195768e-07
-        zt25 = t2_s*zt24 + 3.306878306878307e-05
-        zt26 = t2_s*zt25 + t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(7.069414079258935e-21*t2_s + 1.3954464685812522e-19) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + 0.001388888888888889
-        D_g_0[_m] = D_tn_0_s*zt16
-        D_g_1[_m] = D_tn_1_s*zt16
-        D_g_2[_m] = D_tn_2_s*zt16
-        D_c_0[_m] = D_t2_0_s*zt26
-        D_c_1[_m] = D_t2_1_s*zt26
-        D_c_2[_m] = D_t2_2_s*zt26
+        zt13 = t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18
+        zt14 = t2_s*zt13 + 2.174868698558062e-16
+        zt15 = t2_s*zt14 + 8.586062056277845e-15
+        zt16 = t2_s*zt15 + 3.3896802963225827e-13
+        zt17 = t2_s*zt16 + 1.3382536530684679e-11
+        zt18 = t2_s*zt17 + 5.284190138687493e-10
+        zt19 = t2_s*zt18 + 2.08767569878681e-08
+        zt20 = t2_s*zt19 + 8.267195767195768e-07
+        zt21 = t2_s*zt20 + 3.306878306878307e-05
+        zt22 = t2_s*zt21 + 0.001388888888888889
+        zt23 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(7.069414079258935e-21*t2_s + 1.3954464685812522e-19) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22
+        zt24 = -t2_s*zt22 - t2_s*zt23 - 0.08333333333333333
+        D_g_0[_m] = D_t2_0_s*zt24
+        D_g_1[_m] = D_t2_1_s*zt24
+        D_g_2[_m] = D_t2_2_s*zt24
+        D_c_0[_m] = D_t2_0_s*zt23
+        D_c_1[_m] = D_t2_1_s*zt23
+        D_c_2[_m] = D_t2_2_s*zt23
     _m = _arm[2]  # closed form
     if _m is not None:
         D_tn_0_s = D_tn_0[_m]
         D_tn_1_s = D_tn_1[_m]
         D_tn_2_s = D_tn_2[_m]
         tn_s = tn[_m]
-        zt27 = 0.5*tn_s
-        zt28 = np.tan(zt27)
-        zt29 = (1/(zt28))
-        zt30 = (zt28*zt28)
-        zt31 = zt27*(-0.5*zt30 - 0.5)/zt30 + 0.5*zt29
-        zt32 = -zt31/(tn_s*tn_s) - 2*(-zt27*zt29 + 1)/(tn_s*tn_s*tn_s)
-        D_g_0[_m] = D_tn_0_s*zt31
-        D_g_1[_m] = D_tn_1_s*zt31
-        D_g_2[_m] = D_tn_2_s*zt31
-        D_c_0[_m] = D_tn_0_s*zt32
-        D_c_1[_m] = D_tn_1_s*zt32
-        D_c_2[_m] = D_tn_2_s*zt32
-    zt33 = c*phi0
-    zt34 = (phi0*phi0)
-    zt35 = c*phi1
-    zt36 = phi0*phi1
-    zt37 = D_c_0*zt36 + zt35
-    zt38 = D_c_1*zt36 + zt33
-    zt39 = D_c_2*zt36
-    zt40 = c*phi2
-    zt41 = phi0*phi2
-    zt42 = D_c_0*zt41 + zt40
-    zt43 = D_c_1*zt41
-    zt44 = D_c_2*zt41 + zt33
-    zt45 = (phi1*phi1)
-    zt46 = phi1*phi2
-    zt47 = D_c_0*zt46
-    zt48 = D_c_1*zt46 + zt40
-    zt49 = D_c_2*zt46 + zt35
-    zt50 = (phi2*phi2)
+        zt25 = 0.5*tn_s
+        zt26 = np.tan(zt25)
+        zt27 = (1/(zt26))
+        zt28 = (zt26*zt26)
+        zt29 = zt25*(-0.5*zt28 - 0.5)/zt28 + 0.5*zt27
+        zt30 = -zt29/(tn_s*tn_s) - 2*(-zt25*zt27 + 1)/(tn_s*tn_s*tn_s)
+        D_g_0[_m] = D_tn_0_s*zt29
+        D_g_1[_m] = D_tn_1_s*zt29
+        D_g_2[_m] = D_tn_2_s*zt29
+        D_c_0[_m] = D_tn_0_s*zt30
+        D_c_1[_m] = D_tn_1_s*zt30
+        D_c_2[_m] = D_tn_2_s*zt30
+    zt31 = c*phi0
+    zt32 = (phi0*phi0)
+    zt33 = c*phi1
+    zt34 = phi0*phi1
+    zt35 = D_c_0*zt34 + zt33
+    zt36 = D_c_1*zt34 + zt31
+    zt37 = D_c_2*zt34
+    zt38 = c*phi2
+    zt39 = phi0*phi2
+    zt40 = D_c_0*zt39 + zt38
+    zt41 = D_c_1*zt39
+    zt42 = D_c_2*zt39 + zt31
+    zt43 = (phi1*phi1)
+    zt44 = phi1*phi2
+    zt45 = D_c_0*zt44
+    zt46 = D_c_1*zt44 + zt38
+    zt47 = D_c_2*zt44 + zt33
+    zt48 = (phi2*phi2)
     return (
-        D_c_0*zt34 + D_g_0 + 2*zt33,
-        D_c_1*zt34 + D_g_1,
-        D_c_2*zt34 + D_g_2,
-        zt37,
-        zt38,
-        zt39 - 0.5,
+        D_c_0*zt32 + D_g_0 + 2*zt31,
+        D_c_1*zt32 + D_g_1,
+        D_c_2*zt32 + D_g_2,
+        zt35,
+        zt36,
+        zt37 - 0.5,
+        zt40,
+        zt41 + 0.5,
         zt42,
-        zt43 + 0.5,
-        zt44,
-        zt37,
-        zt38,
-        zt39 + 0.5,
-        D_c_0*zt45 + D_g_0,
-        D_c_1*zt45 + D_g_1 + 2*zt35,
-        D_c_2*zt45 + D_g_2,
-        zt47 - 0.5,
-        zt48,
-        zt49,
+        zt35,
+        zt36,
+        zt37 + 0.5,
+        D_c_0*zt43 + D_g_0,
+        D_c_1*zt43 + D_g_1 + 2*zt33,
+        D_c_2*zt43 + D_g_2,
+        zt45 - 0.5,
+        zt46,
+        zt47,
+        zt40,
+        zt41 - 0.5,
         zt42,
-        zt43 - 0.5,
-        zt44,
-        zt47 + 0.5,
-        zt48,
-        zt49,
-        D_c_0*zt50 + D_g_0,
-        D_c_1*zt50 + D_g_1,
-        D_c_2*zt50 + D_g_2 + 2*zt40,
+        zt45 + 0.5,
+        zt46,
+        zt47,
+        D_c_0*zt48 + D_g_0,
+        D_c_1*zt48 + D_g_1,
+        D_c_2*zt48 + D_g_2 + 2*zt38,
     )
 
 
@@ -70910,95 +71022,89 @@ def _so3_right_jacobian_inv_jacobian_f32(phi0, phi1, phi2):
         D_t2_0_s = D_t2_0[_m]
         D_t2_1_s = D_t2_1[_m]
         D_t2_2_s = D_t2_2[_m]
-        D_tn_0_s = D_tn_0[_m]
-        D_tn_1_s = D_tn_1[_m]
-        D_tn_2_s = D_tn_2[_m]
         t2_s = t2[_m]
-        tn_s = tn[_m]
-        zt13 = 0.5*tn_s
-        zt14 = np.tan(zt13)
-        zt15 = (zt14*zt14)
-        zt16 = zt13*(-0.5*zt15 - 0.5)/zt15 + 0.5/zt14
-        zt17 = t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18
-        zt18 = t2_s*zt17 + 2.174868698558062e-16
-        zt19 = t2_s*zt18 + 8.586062056277845e-15
-        zt20 = t2_s*zt19 + 3.3896802963225827e-13
-        zt21 = t2_s*zt20 + 1.3382536530684679e-11
-        zt22 = t2_s*zt21 + 5.284190138687493e-10
-        zt23 = t2_s*zt22 + 2.08767569878681e-08
-        zt24 = t2_s*zt23 + 8.267195767195768e-07
-        zt25 = t2_s*zt24 + 3.306878306878307e-05
-        zt26 = t2_s*zt25 + t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(7.069414079258935e-21*t2_s + 1.3954464685812522e-19) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + 0.001388888888888889
-        D_g_0[_m] = D_tn_0_s*zt16
-        D_g_1[_m] = D_tn_1_s*zt16
-        D_g_2[_m] = D_tn_2_s*zt16
-        D_c_0[_m] = D_t2_0_s*zt26
-        D_c_1[_m] = D_t2_1_s*zt26
-        D_c_2[_m] = D_t2_2_s*zt26
+        zt13 = t2_s*(3.534707039629467e-21*t2_s + 1.3954464685812522e-19) + 5.5090028283602295e-18
+        zt14 = t2_s*zt13 + 2.174868698558062e-16
+        zt15 = t2_s*zt14 + 8.586062056277845e-15
+        zt16 = t2_s*zt15 + 3.3896802963225827e-13
+        zt17 = t2_s*zt16 + 1.3382536530684679e-11
+        zt18 = t2_s*zt17 + 5.284190138687493e-10
+        zt19 = t2_s*zt18 + 2.08767569878681e-08
+        zt20 = t2_s*zt19 + 8.267195767195768e-07
+        zt21 = t2_s*zt20 + 3.306878306878307e-05
+        zt22 = t2_s*zt21 + 0.001388888888888889
+        zt23 = t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(t2_s*(7.069414079258935e-21*t2_s + 1.3954464685812522e-19) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22
+        zt24 = -t2_s*zt22 - t2_s*zt23 - 0.08333333333333333
+        D_g_0[_m] = D_t2_0_s*zt24
+        D_g_1[_m] = D_t2_1_s*zt24
+        D_g_2[_m] = D_t2_2_s*zt24
+        D_c_0[_m] = D_t2_0_s*zt23
+        D_c_1[_m] = D_t2_1_s*zt23
+        D_c_2[_m] = D_t2_2_s*zt23
     _m = _arm[2]  # closed form
     if _m is not None:
         D_tn_0_s = D_tn_0[_m]
         D_tn_1_s = D_tn_1[_m]
         D_tn_2_s = D_tn_2[_m]
         tn_s = tn[_m]
-        zt27 = 0.5*tn_s
-        zt28 = np.tan(zt27)
-        zt29 = (1/(zt28))
-        zt30 = (zt28*zt28)
-        zt31 = zt27*(-0.5*zt30 - 0.5)/zt30 + 0.5*zt29
-        zt32 = -zt31/(tn_s*tn_s) - 2*(-zt27*zt29 + 1)/(tn_s*tn_s*tn_s)
-        D_g_0[_m] = D_tn_0_s*zt31
-        D_g_1[_m] = D_tn_1_s*zt31
-        D_g_2[_m] = D_tn_2_s*zt31
-        D_c_0[_m] = D_tn_0_s*zt32
-        D_c_1[_m] = D_tn_1_s*zt32
-        D_c_2[_m] = D_tn_2_s*zt32
-    zt33 = c*phi0
-    zt34 = (phi0*phi0)
-    zt35 = c*phi1
-    zt36 = phi0*phi1
-    zt37 = D_c_0*zt36 + zt35
-    zt38 = D_c_1*zt36 + zt33
-    zt39 = D_c_2*zt36
-    zt40 = c*phi2
-    zt41 = phi0*phi2
-    zt42 = D_c_0*zt41 + zt40
-    zt43 = D_c_1*zt41
-    zt44 = D_c_2*zt41 + zt33
-    zt45 = (phi1*phi1)
-    zt46 = phi1*phi2
-    zt47 = D_c_0*zt46
-    zt48 = D_c_1*zt46 + zt40
-    zt49 = D_c_2*zt46 + zt35
-    zt50 = (phi2*phi2)
+        zt25 = 0.5*tn_s
+        zt26 = np.tan(zt25)
+        zt27 = (1/(zt26))
+        zt28 = (zt26*zt26)
+        zt29 = zt25*(-0.5*zt28 - 0.5)/zt28 + 0.5*zt27
+        zt30 = -zt29/(tn_s*tn_s) - 2*(-zt25*zt27 + 1)/(tn_s*tn_s*tn_s)
+        D_g_0[_m] = D_tn_0_s*zt29
+        D_g_1[_m] = D_tn_1_s*zt29
+        D_g_2[_m] = D_tn_2_s*zt29
+        D_c_0[_m] = D_tn_0_s*zt30
+        D_c_1[_m] = D_tn_1_s*zt30
+        D_c_2[_m] = D_tn_2_s*zt30
+    zt31 = c*phi0
+    zt32 = (phi0*phi0)
+    zt33 = c*phi1
+    zt34 = phi0*phi1
+    zt35 = D_c_0*zt34 + zt33
+    zt36 = D_c_1*zt34 + zt31
+    zt37 = D_c_2*zt34
+    zt38 = c*phi2
+    zt39 = phi0*phi2
+    zt40 = D_c_0*zt39 + zt38
+    zt41 = D_c_1*zt39
+    zt42 = D_c_2*zt39 + zt31
+    zt43 = (phi1*phi1)
+    zt44 = phi1*phi2
+    zt45 = D_c_0*zt44
+    zt46 = D_c_1*zt44 + zt38
+    zt47 = D_c_2*zt44 + zt33
+    zt48 = (phi2*phi2)
     return (
-        D_c_0*zt34 + D_g_0 + 2*zt33,
-        D_c_1*zt34 + D_g_1,
-        D_c_2*zt34 + D_g_2,
-        zt37,
-        zt38,
-        zt39 - 0.5,
+        D_c_0*zt32 + D_g_0 + 2*zt31,
+        D_c_1*zt32 + D_g_1,
+        D_c_2*zt32 + D_g_2,
+        zt35,
+        zt36,
+        zt37 - 0.5,
+        zt40,
+        zt41 + 0.5,
         zt42,
-        zt43 + 0.5,
-        zt44,
-        zt37,
-        zt38,
-        zt39 + 0.5,
-        D_c_0*zt45 + D_g_0,
-        D_c_1*zt45 + D_g_1 + 2*zt35,
-        D_c_2*zt45 + D_g_2,
-        zt47 - 0.5,
-        zt48,
-        zt49,
+        zt35,
+        zt36,
+        zt37 + 0.5,
+        D_c_0*zt43 + D_g_0,
+        D_c_1*zt43 + D_g_1 + 2*zt33,
+        D_c_2*zt43 + D_g_2,
+        zt45 - 0.5,
+        zt46,
+        zt47,
+        zt40,
+        zt41 - 0.5,
         zt42,
-        zt43 - 0.5,
-        zt44,
-        zt47 + 0.5,
-        zt48,
-        zt49,
-        D_c_0*zt50 + D_g_0,
-        D_c_1*zt50 + D_g_1,
-        D_c_2*zt50 + D_g_2 + 2*zt40,
+        zt45 + 0.5,
+        zt46,
+        zt47,
+        D_c_0*zt48 + D_g_0,
+        D_c_1*zt48 + D_g_1,
+        D_c_2*zt48 + D_g_2 + 2*zt38,
     )
 
 
@@ -71038,85 +71144,83 @@ def _so3_right_jacobian_inv_jacobian_py(phi0, phi1, phi2):
         D_c_1 = D_t2_1*zt12
         D_c_2 = D_t2_2*zt12
     elif (t2 < _JRINV_SERIES_F64):  # closed form, Taylor
-        zt13 = 0.5*tn
-        zt14 = math.tan(zt13)
-        zt15 = (zt14*zt14)
-        zt16 = zt13*(-0.5*zt15 - 0.5)/zt15 + 0.5/zt14
-        zt17 = t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18
-        zt18 = t2*zt17 + 2.174868698558062e-16
-        zt19 = t2*zt18 + 8.586062056277845e-15
-        zt20 = t2*zt19 + 3.3896802963225827e-13
-        zt21 = t2*zt20 + 1.3382536530684679e-11
-        zt22 = t2*zt21 + 5.284190138687493e-10
-        zt23 = t2*zt22 + 2.08767569878681e-08
-        zt24 = t2*zt23 + 8.267195767195768e-07
-        zt25 = t2*zt24 + 3.306878306878307e-05
-        zt26 = t2*zt25 + t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(7.069414079258935e-21*t2 + 1.3954464685812522e-19) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + 0.001388888888888889
-        D_g_0 = D_tn_0*zt16
-        D_g_1 = D_tn_1*zt16
-        D_g_2 = D_tn_2*zt16
-        D_c_0 = D_t2_0*zt26
-        D_c_1 = D_t2_1*zt26
-        D_c_2 = D_t2_2*zt26
+        zt13 = t2*(3.534707039629467e-21*t2 + 1.3954464685812522e-19) + 5.5090028283602295e-18
+        zt14 = t2*zt13 + 2.174868698558062e-16
+        zt15 = t2*zt14 + 8.586062056277845e-15
+        zt16 = t2*zt15 + 3.3896802963225827e-13
+        zt17 = t2*zt16 + 1.3382536530684679e-11
+        zt18 = t2*zt17 + 5.284190138687493e-10
+        zt19 = t2*zt18 + 2.08767569878681e-08
+        zt20 = t2*zt19 + 8.267195767195768e-07
+        zt21 = t2*zt20 + 3.306878306878307e-05
+        zt22 = t2*zt21 + 0.001388888888888889
+        zt23 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(7.069414079258935e-21*t2 + 1.3954464685812522e-19) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22
+        zt24 = -t2*zt22 - t2*zt23 - 0.08333333333333333
+        D_g_0 = D_t2_0*zt24
+        D_g_1 = D_t2_1*zt24
+        D_g_2 = D_t2_2*zt24
+        D_c_0 = D_t2_0*zt23
+        D_c_1 = D_t2_1*zt23
+        D_c_2 = D_t2_2*zt23
     else:  # closed form
-        zt27 = 0.5*tn
-        zt28 = math.tan(zt27)
-        zt29 = (1/(zt28))
-        zt30 = (zt28*zt28)
-        zt31 = zt27*(-0.5*zt30 - 0.5)/zt30 + 0.5*zt29
-        zt32 = -zt31/(tn*tn) - 2*(-zt27*zt29 + 1)/(tn*tn*tn)
-        D_g_0 = D_tn_0*zt31
-        D_g_1 = D_tn_1*zt31
-        D_g_2 = D_tn_2*zt31
-        D_c_0 = D_tn_0*zt32
-        D_c_1 = D_tn_1*zt32
-        D_c_2 = D_tn_2*zt32
-    zt33 = c*phi0
-    zt34 = (phi0*phi0)
-    zt35 = c*phi1
-    zt36 = phi0*phi1
-    zt37 = D_c_0*zt36 + zt35
-    zt38 = D_c_1*zt36 + zt33
-    zt39 = D_c_2*zt36
-    zt40 = c*phi2
-    zt41 = phi0*phi2
-    zt42 = D_c_0*zt41 + zt40
-    zt43 = D_c_1*zt41
-    zt44 = D_c_2*zt41 + zt33
-    zt45 = (phi1*phi1)
-    zt46 = phi1*phi2
-    zt47 = D_c_0*zt46
-    zt48 = D_c_1*zt46 + zt40
-    zt49 = D_c_2*zt46 + zt35
-    zt50 = (phi2*phi2)
+        zt25 = 0.5*tn
+        zt26 = math.tan(zt25)
+        zt27 = (1/(zt26))
+        zt28 = (zt26*zt26)
+        zt29 = zt25*(-0.5*zt28 - 0.5)/zt28 + 0.5*zt27
+        zt30 = -zt29/(tn*tn) - 2*(-zt25*zt27 + 1)/(tn*tn*tn)
+        D_g_0 = D_tn_0*zt29
+        D_g_1 = D_tn_1*zt29
+        D_g_2 = D_tn_2*zt29
+        D_c_0 = D_tn_0*zt30
+        D_c_1 = D_tn_1*zt30
+        D_c_2 = D_tn_2*zt30
+    zt31 = c*phi0
+    zt32 = (phi0*phi0)
+    zt33 = c*phi1
+    zt34 = phi0*phi1
+    zt35 = D_c_0*zt34 + zt33
+    zt36 = D_c_1*zt34 + zt31
+    zt37 = D_c_2*zt34
+    zt38 = c*phi2
+    zt39 = phi0*phi2
+    zt40 = D_c_0*zt39 + zt38
+    zt41 = D_c_1*zt39
+    zt42 = D_c_2*zt39 + zt31
+    zt43 = (phi1*phi1)
+    zt44 = phi1*phi2
+    zt45 = D_c_0*zt44
+    zt46 = D_c_1*zt44 + zt38
+    zt47 = D_c_2*zt44 + zt33
+    zt48 = (phi2*phi2)
     return (
-        D_c_0*zt34 + D_g_0 + 2*zt33,
-        D_c_1*zt34 + D_g_1,
-        D_c_2*zt34 + D_g_2,
-        zt37,
-        zt38,
-        zt39 - 0.5,
+        D_c_0*zt32 + D_g_0 + 2*zt31,
+        D_c_1*zt32 + D_g_1,
+        D_c_2*zt32 + D_g_2,
+        zt35,
+        zt36,
+        zt37 - 0.5,
+        zt40,
+        zt41 + 0.5,
         zt42,
-        zt43 + 0.5,
-        zt44,
-        zt37,
-        zt38,
-        zt39 + 0.5,
-        D_c_0*zt45 + D_g_0,
-        D_c_1*zt45 + D_g_1 + 2*zt35,
-        D_c_2*zt45 + D_g_2,
-        zt47 - 0.5,
-        zt48,
-        zt49,
+        zt35,
+        zt36,
+        zt37 + 0.5,
+        D_c_0*zt43 + D_g_0,
+        D_c_1*zt43 + D_g_1 + 2*zt33,
+        D_c_2*zt43 + D_g_2,
+        zt45 - 0.5,
+        zt46,
+        zt47,
+        zt40,
+        zt41 - 0.5,
         zt42,
-        zt43 - 0.5,
-        zt44,
-        zt47 + 0.5,
-        zt48,
-        zt49,
-        D_c_0*zt50 + D_g_0,
-        D_c_1*zt50 + D_g_1,
-        D_c_2*zt50 + D_g_2 + 2*zt40,
+        zt45 + 0.5,
+        zt46,
+        zt47,
+        D_c_0*zt48 + D_g_0,
+        D_c_1*zt48 + D_g_1,
+        D_c_2*zt48 + D_g_2 + 2*zt38,
     )
 
 
@@ -71156,85 +71260,83 @@ def _so3_right_jacobian_inv_jacobian_py32(phi0, phi1, phi2):
         D_c_1 = D_t2_1*zt12
         D_c_2 = D_t2_2*zt12
     elif (t2 < _JRINV_SERIES_F32):  # closed form, Taylor
-        zt13 = _K_0_5*tn
-        zt14 = _f32(math.tan(zt13))
-        zt15 = (zt14*zt14)
-        zt16 = zt13*(-_K_0_5*zt15 + _K_m0_5)/zt15 + _K_0_5/zt14
-        zt17 = t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18
-        zt18 = t2*zt17 + _K_2_174868698558062em16
-        zt19 = t2*zt18 + _K_8_586062056277845em15
-        zt20 = t2*zt19 + _K_3_3896802963225827em13
-        zt21 = t2*zt20 + _K_1_3382536530684679em11
-        zt22 = t2*zt21 + _K_5_284190138687493em10
-        zt23 = t2*zt22 + _K_2_08767569878681em08
-        zt24 = t2*zt23 + _K_8_267195767195768em07
-        zt25 = t2*zt24 + _K_3_306878306878307em05
-        zt26 = t2*zt25 + t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_7_069414079258935em21*t2 + _K_1_3954464685812522em19) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + _K_0_001388888888888889
-        D_g_0 = D_tn_0*zt16
-        D_g_1 = D_tn_1*zt16
-        D_g_2 = D_tn_2*zt16
-        D_c_0 = D_t2_0*zt26
-        D_c_1 = D_t2_1*zt26
-        D_c_2 = D_t2_2*zt26
+        zt13 = t2*(_K_3_534707039629467em21*t2 + _K_1_3954464685812522em19) + _K_5_5090028283602295em18
+        zt14 = t2*zt13 + _K_2_174868698558062em16
+        zt15 = t2*zt14 + _K_8_586062056277845em15
+        zt16 = t2*zt15 + _K_3_3896802963225827em13
+        zt17 = t2*zt16 + _K_1_3382536530684679em11
+        zt18 = t2*zt17 + _K_5_284190138687493em10
+        zt19 = t2*zt18 + _K_2_08767569878681em08
+        zt20 = t2*zt19 + _K_8_267195767195768em07
+        zt21 = t2*zt20 + _K_3_306878306878307em05
+        zt22 = t2*zt21 + _K_0_001388888888888889
+        zt23 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(_K_7_069414079258935em21*t2 + _K_1_3954464685812522em19) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22
+        zt24 = -t2*zt22 - t2*zt23 + _K_m0_08333333333333333
+        D_g_0 = D_t2_0*zt24
+        D_g_1 = D_t2_1*zt24
+        D_g_2 = D_t2_2*zt24
+        D_c_0 = D_t2_0*zt23
+        D_c_1 = D_t2_1*zt23
+        D_c_2 = D_t2_2*zt23
     else:  # closed form
-        zt27 = _K_0_5*tn
-        zt28 = _f32(math.tan(zt27))
-        zt29 = (_K_1_0/(zt28))
-        zt30 = (zt28*zt28)
-        zt31 = zt27*(-_K_0_5*zt30 + _K_m0_5)/zt30 + _K_0_5*zt29
-        zt32 = -zt31/(tn*tn) - _K_2_0*(-zt27*zt29 + _K_1_0)/(tn*tn*tn)
-        D_g_0 = D_tn_0*zt31
-        D_g_1 = D_tn_1*zt31
-        D_g_2 = D_tn_2*zt31
-        D_c_0 = D_tn_0*zt32
-        D_c_1 = D_tn_1*zt32
-        D_c_2 = D_tn_2*zt32
-    zt33 = c*phi0
-    zt34 = (phi0*phi0)
-    zt35 = c*phi1
-    zt36 = phi0*phi1
-    zt37 = D_c_0*zt36 + zt35
-    zt38 = D_c_1*zt36 + zt33
-    zt39 = D_c_2*zt36
-    zt40 = c*phi2
-    zt41 = phi0*phi2
-    zt42 = D_c_0*zt41 + zt40
-    zt43 = D_c_1*zt41
-    zt44 = D_c_2*zt41 + zt33
-    zt45 = (phi1*phi1)
-    zt46 = phi1*phi2
-    zt47 = D_c_0*zt46
-    zt48 = D_c_1*zt46 + zt40
-    zt49 = D_c_2*zt46 + zt35
-    zt50 = (phi2*phi2)
+        zt25 = _K_0_5*tn
+        zt26 = _f32(math.tan(zt25))
+        zt27 = (_K_1_0/(zt26))
+        zt28 = (zt26*zt26)
+        zt29 = zt25*(-_K_0_5*zt28 + _K_m0_5)/zt28 + _K_0_5*zt27
+        zt30 = -zt29/(tn*tn) - _K_2_0*(-zt25*zt27 + _K_1_0)/(tn*tn*tn)
+        D_g_0 = D_tn_0*zt29
+        D_g_1 = D_tn_1*zt29
+        D_g_2 = D_tn_2*zt29
+        D_c_0 = D_tn_0*zt30
+        D_c_1 = D_tn_1*zt30
+        D_c_2 = D_tn_2*zt30
+    zt31 = c*phi0
+    zt32 = (phi0*phi0)
+    zt33 = c*phi1
+    zt34 = phi0*phi1
+    zt35 = D_c_0*zt34 + zt33
+    zt36 = D_c_1*zt34 + zt31
+    zt37 = D_c_2*zt34
+    zt38 = c*phi2
+    zt39 = phi0*phi2
+    zt40 = D_c_0*zt39 + zt38
+    zt41 = D_c_1*zt39
+    zt42 = D_c_2*zt39 + zt31
+    zt43 = (phi1*phi1)
+    zt44 = phi1*phi2
+    zt45 = D_c_0*zt44
+    zt46 = D_c_1*zt44 + zt38
+    zt47 = D_c_2*zt44 + zt33
+    zt48 = (phi2*phi2)
     return (
-        D_c_0*zt34 + D_g_0 + _K_2_0*zt33,
-        D_c_1*zt34 + D_g_1,
-        D_c_2*zt34 + D_g_2,
-        zt37,
-        zt38,
-        zt39 + _K_m0_5,
+        D_c_0*zt32 + D_g_0 + _K_2_0*zt31,
+        D_c_1*zt32 + D_g_1,
+        D_c_2*zt32 + D_g_2,
+        zt35,
+        zt36,
+        zt37 + _K_m0_5,
+        zt40,
+        zt41 + _K_0_5,
         zt42,
-        zt43 + _K_0_5,
-        zt44,
-        zt37,
-        zt38,
-        zt39 + _K_0_5,
-        D_c_0*zt45 + D_g_0,
-        D_c_1*zt45 + D_g_1 + _K_2_0*zt35,
-        D_c_2*zt45 + D_g_2,
-        zt47 + _K_m0_5,
-        zt48,
-        zt49,
+        zt35,
+        zt36,
+        zt37 + _K_0_5,
+        D_c_0*zt43 + D_g_0,
+        D_c_1*zt43 + D_g_1 + _K_2_0*zt33,
+        D_c_2*zt43 + D_g_2,
+        zt45 + _K_m0_5,
+        zt46,
+        zt47,
+        zt40,
+        zt41 + _K_m0_5,
         zt42,
-        zt43 + _K_m0_5,
-        zt44,
-        zt47 + _K_0_5,
-        zt48,
-        zt49,
-        D_c_0*zt50 + D_g_0,
-        D_c_1*zt50 + D_g_1,
-        D_c_2*zt50 + D_g_2 + _K_2_0*zt40,
+        zt45 + _K_0_5,
+        zt46,
+        zt47,
+        D_c_0*zt48 + D_g_0,
+        D_c_1*zt48 + D_g_1,
+        D_c_2*zt48 + D_g_2 + _K_2_0*zt38,
     )
 
 
@@ -73351,10 +73453,9 @@ def _quat_angle_jacobian_q0_f64(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2p_0_0, J2p_0_1, J2p_0_2, J2p_0_3, J2p_1_0, J2p_1_1, J2p_1_2, J2p_1_3, J2p_2_0, J2p_2_1, J2p_2_2, J2p_2_3, J2p_3_0, J2p_3_1, J2p_3_2, J2p_3_3 = _quat_multiply_jacobian_p_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
     D_d0_1 = -J2p_0_1
     D_d0_2 = -J2p_0_2
     D_d0_3 = -J2p_0_3
@@ -73367,74 +73468,91 @@ def _quat_angle_jacobian_q0_f64(q00, q01, q02, q03, q10, q11, q12, q13):
     D_d3_1 = -J2p_3_1
     D_d3_2 = -J2p_3_2
     D_d3_3 = -J2p_3_3
-    s = np.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2p_1_0*zt1 + J2p_2_0*zt2 + J2p_3_0*zt3)
-    D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
-    D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
-    D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2p_1_0*zt0 + J2p_2_0*zt1 + J2p_3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F64), (d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
     D_ang_0 = np.empty_like(q00)
     D_ang_1 = np.empty_like(q00)
     D_ang_2 = np.empty_like(q00)
     D_ang_3 = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
-    if _m is not None:
-        D_d0_1_s = D_d0_1[_m]
-        D_d0_2_s = D_d0_2[_m]
-        D_d0_3_s = D_d0_3[_m]
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2p_0_0_s = J2p_0_0[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt5 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt6 = 2*zt5
-        zt7 = d0_s*zt6
-        zt8 = s_s*zt6
-        D_ang_0[_m] = -D_s_0_s*zt7 + 2*J2p_0_0_s*s_s*zt5
-        D_ang_1[_m] = D_d0_1_s*zt8 - D_s_1_s*zt7
-        D_ang_2[_m] = D_d0_2_s*zt8 - D_s_2_s*zt7
-        D_ang_3[_m] = D_d0_3_s*zt8 - D_s_3_s*zt7
-    _m = _arm[1]  # finite input
-    if _m is not None:
-        D_d0_1_s = D_d0_1[_m]
-        D_d0_2_s = D_d0_2[_m]
-        D_d0_3_s = D_d0_3[_m]
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2p_0_0_s = J2p_0_0[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt9 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt10 = 2*zt9
-        zt11 = s_s*zt10
-        D_ang_0[_m] = D_s_0_s*d0_s*zt10 - J2p_0_0_s*zt11
-        D_ang_1[_m] = -D_d0_1_s*zt11 + 2*D_s_1_s*d0_s*zt9
-        D_ang_2[_m] = -D_d0_2_s*zt11 + 2*D_s_2_s*d0_s*zt9
-        D_ang_3[_m] = -D_d0_3_s*zt11 + 2*D_s_3_s*d0_s*zt9
-    _m = _arm[2]  # non-finite input: NaN
+    D_lock0 = np.empty_like(q00)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
         D_ang_2[_m] = np.nan
         D_ang_3[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2p_0_0_s = J2p_0_0[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = d0_s*zt4/zt3
+        zt6 = 2*zt3*zt4
+        D_ang_0[_m] = -D_vv_0_s*zt5 + 2*J2p_0_0_s*zt3*zt4
+        D_ang_1[_m] = D_d0_1_s*zt6 - D_vv_1_s*zt5
+        D_ang_2[_m] = D_d0_2_s*zt6 - D_vv_2_s*zt5
+        D_ang_3[_m] = D_d0_3_s*zt6 - D_vv_3_s*zt5
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2p_0_0_s = J2p_0_0[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = D_vv_0_s*d0_s*zt10*zt8 - J2p_0_0_s*zt9
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q0_f32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2p_0_0, J2p_0_1, J2p_0_2, J2p_0_3, J2p_1_0, J2p_1_1, J2p_1_2, J2p_1_3, J2p_2_0, J2p_2_1, J2p_2_2, J2p_2_3, J2p_3_0, J2p_3_1, J2p_3_2, J2p_3_3 = _quat_multiply_jacobian_p_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
     D_d0_1 = -J2p_0_1
     D_d0_2 = -J2p_0_2
     D_d0_3 = -J2p_0_3
@@ -73447,74 +73565,91 @@ def _quat_angle_jacobian_q0_f32(q00, q01, q02, q03, q10, q11, q12, q13):
     D_d3_1 = -J2p_3_1
     D_d3_2 = -J2p_3_2
     D_d3_3 = -J2p_3_3
-    s = np.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2p_1_0*zt1 + J2p_2_0*zt2 + J2p_3_0*zt3)
-    D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
-    D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
-    D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2p_1_0*zt0 + J2p_2_0*zt1 + J2p_3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F32), (d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
     D_ang_0 = np.empty_like(q00)
     D_ang_1 = np.empty_like(q00)
     D_ang_2 = np.empty_like(q00)
     D_ang_3 = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
-    if _m is not None:
-        D_d0_1_s = D_d0_1[_m]
-        D_d0_2_s = D_d0_2[_m]
-        D_d0_3_s = D_d0_3[_m]
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2p_0_0_s = J2p_0_0[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt5 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt6 = 2*zt5
-        zt7 = d0_s*zt6
-        zt8 = s_s*zt6
-        D_ang_0[_m] = -D_s_0_s*zt7 + 2*J2p_0_0_s*s_s*zt5
-        D_ang_1[_m] = D_d0_1_s*zt8 - D_s_1_s*zt7
-        D_ang_2[_m] = D_d0_2_s*zt8 - D_s_2_s*zt7
-        D_ang_3[_m] = D_d0_3_s*zt8 - D_s_3_s*zt7
-    _m = _arm[1]  # finite input
-    if _m is not None:
-        D_d0_1_s = D_d0_1[_m]
-        D_d0_2_s = D_d0_2[_m]
-        D_d0_3_s = D_d0_3[_m]
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2p_0_0_s = J2p_0_0[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt9 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt10 = 2*zt9
-        zt11 = s_s*zt10
-        D_ang_0[_m] = D_s_0_s*d0_s*zt10 - J2p_0_0_s*zt11
-        D_ang_1[_m] = -D_d0_1_s*zt11 + 2*D_s_1_s*d0_s*zt9
-        D_ang_2[_m] = -D_d0_2_s*zt11 + 2*D_s_2_s*d0_s*zt9
-        D_ang_3[_m] = -D_d0_3_s*zt11 + 2*D_s_3_s*d0_s*zt9
-    _m = _arm[2]  # non-finite input: NaN
+    D_lock0 = np.empty_like(q00)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
         D_ang_2[_m] = np.nan
         D_ang_3[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2p_0_0_s = J2p_0_0[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = d0_s*zt4/zt3
+        zt6 = 2*zt3*zt4
+        D_ang_0[_m] = -D_vv_0_s*zt5 + 2*J2p_0_0_s*zt3*zt4
+        D_ang_1[_m] = D_d0_1_s*zt6 - D_vv_1_s*zt5
+        D_ang_2[_m] = D_d0_2_s*zt6 - D_vv_2_s*zt5
+        D_ang_3[_m] = D_d0_3_s*zt6 - D_vv_3_s*zt5
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2p_0_0_s = J2p_0_0[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = D_vv_0_s*d0_s*zt10*zt8 - J2p_0_0_s*zt9
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q0_py(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2p_0_0, J2p_0_1, J2p_0_2, J2p_0_3, J2p_1_0, J2p_1_1, J2p_1_2, J2p_1_3, J2p_2_0, J2p_2_1, J2p_2_2, J2p_2_3, J2p_3_0, J2p_3_1, J2p_3_2, J2p_3_3 = _quat_multiply_jacobian_p_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
     D_d0_1 = -J2p_0_1
     D_d0_2 = -J2p_0_2
     D_d0_3 = -J2p_0_3
@@ -73527,45 +73662,59 @@ def _quat_angle_jacobian_q0_py(q00, q01, q02, q03, q10, q11, q12, q13):
     D_d3_1 = -J2p_3_1
     D_d3_2 = -J2p_3_2
     D_d3_3 = -J2p_3_3
-    s = math.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2p_1_0*zt1 + J2p_2_0*zt2 + J2p_3_0*zt3)
-    D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
-    D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
-    D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    if (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
-        zt5 = (1/(((d0*d0) + (s*s))))
-        zt6 = 2*zt5
-        zt7 = d0*zt6
-        zt8 = s*zt6
-        D_ang_0 = -D_s_0*zt7 + 2*J2p_0_0*s*zt5
-        D_ang_1 = D_d0_1*zt8 - D_s_1*zt7
-        D_ang_2 = D_d0_2*zt8 - D_s_2*zt7
-        D_ang_3 = D_d0_3*zt8 - D_s_3*zt7
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2p_1_0*zt0 + J2p_2_0*zt1 + J2p_3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    if (vv <= 0) and (abs(sum8) <= _FINITE_F64):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (abs(d0) <= 0) and (abs(sum8) <= _FINITE_F64):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        zt3 = math.sqrt(vv)
+        zt4 = (1/(((d0*d0) + vv)))
+        zt5 = d0*zt4/zt3
+        zt6 = 2*zt3*zt4
+        D_ang_0 = -D_vv_0*zt5 + 2*J2p_0_0*zt3*zt4
+        D_ang_1 = D_d0_1*zt6 - D_vv_1*zt5
+        D_ang_2 = D_d0_2*zt6 - D_vv_2*zt5
+        D_ang_3 = D_d0_3*zt6 - D_vv_3*zt5
+        D_lock0 = 0
     elif (abs(sum8) <= _FINITE_F64):  # finite input
-        zt9 = (1/(((d0*d0) + (s*s))))
-        zt10 = 2*zt9
-        zt11 = s*zt10
-        D_ang_0 = D_s_0*d0*zt10 - J2p_0_0*zt11
-        D_ang_1 = -D_d0_1*zt11 + 2*D_s_1*d0*zt9
-        D_ang_2 = -D_d0_2*zt11 + 2*D_s_2*d0*zt9
-        D_ang_3 = -D_d0_3*zt11 + 2*D_s_3*d0*zt9
+        zt7 = math.sqrt(vv)
+        zt8 = (1/(((d0*d0) + vv)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0 = D_vv_0*d0*zt10*zt8 - J2p_0_0*zt9
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_lock0 = 0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
         D_ang_2 = math.nan
         D_ang_3 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0 = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q0_py32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2p_0_0, J2p_0_1, J2p_0_2, J2p_0_3, J2p_1_0, J2p_1_1, J2p_1_2, J2p_1_3, J2p_2_0, J2p_2_1, J2p_2_2, J2p_2_3, J2p_3_0, J2p_3_1, J2p_3_2, J2p_3_3 = _quat_multiply_jacobian_p_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = _K_2_0*d1
-    zt2 = _K_2_0*d2
-    zt3 = _K_2_0*d3
+    zt0 = _K_2_0*d1
+    zt1 = _K_2_0*d2
+    zt2 = _K_2_0*d3
     D_d0_1 = -J2p_0_1
     D_d0_2 = -J2p_0_2
     D_d0_3 = -J2p_0_3
@@ -73578,35 +73727,50 @@ def _quat_angle_jacobian_q0_py32(q00, q01, q02, q03, q10, q11, q12, q13):
     D_d3_1 = -J2p_3_1
     D_d3_2 = -J2p_3_2
     D_d3_3 = -J2p_3_3
-    s = _f32(math.sqrt(zt0))
-    zt4 = _K_0_5*s/zt0
-    D_s_0 = zt4*(J2p_1_0*zt1 + J2p_2_0*zt2 + J2p_3_0*zt3)
-    D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
-    D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
-    D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    if (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
-        zt5 = (_K_1_0/(((d0*d0) + (s*s))))
-        zt6 = _K_2_0*zt5
-        zt7 = d0*zt6
-        zt8 = s*zt6
-        D_ang_0 = -D_s_0*zt7 + _K_2_0*J2p_0_0*s*zt5
-        D_ang_1 = D_d0_1*zt8 - D_s_1*zt7
-        D_ang_2 = D_d0_2*zt8 - D_s_2*zt7
-        D_ang_3 = D_d0_3*zt8 - D_s_3*zt7
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2p_1_0*zt0 + J2p_2_0*zt1 + J2p_3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    if (vv <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        zt3 = _f32(math.sqrt(vv))
+        zt4 = (_K_1_0/(((d0*d0) + vv)))
+        zt5 = d0*zt4/zt3
+        zt6 = _K_2_0*zt3*zt4
+        D_ang_0 = -D_vv_0*zt5 + _K_2_0*J2p_0_0*zt3*zt4
+        D_ang_1 = D_d0_1*zt6 - D_vv_1*zt5
+        D_ang_2 = D_d0_2*zt6 - D_vv_2*zt5
+        D_ang_3 = D_d0_3*zt6 - D_vv_3*zt5
+        D_lock0 = _K_0_0
     elif (_f32(abs(sum8)) <= _FINITE_F32):  # finite input
-        zt9 = (_K_1_0/(((d0*d0) + (s*s))))
-        zt10 = _K_2_0*zt9
-        zt11 = s*zt10
-        D_ang_0 = D_s_0*d0*zt10 - J2p_0_0*zt11
-        D_ang_1 = -D_d0_1*zt11 + _K_2_0*D_s_1*d0*zt9
-        D_ang_2 = -D_d0_2*zt11 + _K_2_0*D_s_2*d0*zt9
-        D_ang_3 = -D_d0_3*zt11 + _K_2_0*D_s_3*d0*zt9
+        zt7 = _f32(math.sqrt(vv))
+        zt8 = (_K_1_0/(((d0*d0) + vv)))
+        zt9 = _K_2_0*zt7*zt8
+        zt10 = (_K_1_0/(zt7))
+        D_ang_0 = D_vv_0*d0*zt10*zt8 - J2p_0_0*zt9
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_lock0 = _K_0_0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
         D_ang_2 = math.nan
         D_ang_3 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0 = _K_0_0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 _SPEC_quat_angle_jacobian_q0 = _Spec(
@@ -73620,7 +73784,8 @@ def quat_angle_jacobian_q0(q0, q1, *, tol=None):
     """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle
     (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of
     the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from
-    quat_angle's steps (same branches; Taylor arms with their own derived series).
+    quat_angle's steps (same branches; Taylor arms with their own derived series). NaN
+    at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
@@ -73666,206 +73831,272 @@ def _quat_angle_jacobian_q1_f64(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2q_0_0, J2q_0_1, J2q_0_2, J2q_0_3, J2q_1_0, J2q_1_1, J2q_1_2, J2q_1_3, J2q_2_0, J2q_2_1, J2q_2_2, J2q_2_3, J2q_3_0, J2q_3_1, J2q_3_2, J2q_3_3 = _quat_multiply_jacobian_q_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
-    s = np.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2q_1_0*zt1 + J2q_2_0*zt2 + J2q_3_0*zt3)
-    D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
-    D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
-    D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2q_1_0*zt0 + J2q_2_0*zt1 + J2q_3_0*zt2
+    D_vv_1 = J2q_1_1*zt0 + J2q_2_1*zt1 + J2q_3_1*zt2
+    D_vv_2 = J2q_1_2*zt0 + J2q_2_2*zt1 + J2q_3_2*zt2
+    D_vv_3 = J2q_1_3*zt0 + J2q_2_3*zt1 + J2q_3_3*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F64), (d0 < 0) & (np.abs(sum8) <= _FINITE_F64), (np.abs(sum8) <= _FINITE_F64),)
     D_ang_0 = np.empty_like(q00)
     D_ang_1 = np.empty_like(q00)
     D_ang_2 = np.empty_like(q00)
     D_ang_3 = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
-    if _m is not None:
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2q_0_0_s = J2q_0_0[_m]
-        J2q_0_1_s = J2q_0_1[_m]
-        J2q_0_2_s = J2q_0_2[_m]
-        J2q_0_3_s = J2q_0_3[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt5 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt6 = 2*d0_s*zt5
-        D_ang_0[_m] = -D_s_0_s*zt6 + 2*J2q_0_0_s*s_s*zt5
-        D_ang_1[_m] = -D_s_1_s*zt6 + 2*J2q_0_1_s*s_s*zt5
-        D_ang_2[_m] = -D_s_2_s*zt6 + 2*J2q_0_2_s*s_s*zt5
-        D_ang_3[_m] = -D_s_3_s*zt6 + 2*J2q_0_3_s*s_s*zt5
-    _m = _arm[1]  # finite input
-    if _m is not None:
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2q_0_0_s = J2q_0_0[_m]
-        J2q_0_1_s = J2q_0_1[_m]
-        J2q_0_2_s = J2q_0_2[_m]
-        J2q_0_3_s = J2q_0_3[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt7 = 2/((d0_s*d0_s) + (s_s*s_s))
-        zt8 = d0_s*zt7
-        zt9 = s_s*zt7
-        D_ang_0[_m] = D_s_0_s*zt8 - J2q_0_0_s*zt9
-        D_ang_1[_m] = D_s_1_s*zt8 - J2q_0_1_s*zt9
-        D_ang_2[_m] = D_s_2_s*zt8 - J2q_0_2_s*zt9
-        D_ang_3[_m] = D_s_3_s*zt8 - J2q_0_3_s*zt9
-    _m = _arm[2]  # non-finite input: NaN
+    D_lock0 = np.empty_like(q00)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
         D_ang_2[_m] = np.nan
         D_ang_3[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2q_0_0_s = J2q_0_0[_m]
+        J2q_0_1_s = J2q_0_1[_m]
+        J2q_0_2_s = J2q_0_2[_m]
+        J2q_0_3_s = J2q_0_3[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = d0_s*zt4/zt3
+        D_ang_0[_m] = -D_vv_0_s*zt5 + 2*J2q_0_0_s*zt3*zt4
+        D_ang_1[_m] = -D_vv_1_s*zt5 + 2*J2q_0_1_s*zt3*zt4
+        D_ang_2[_m] = -D_vv_2_s*zt5 + 2*J2q_0_2_s*zt3*zt4
+        D_ang_3[_m] = -D_vv_3_s*zt5 + 2*J2q_0_3_s*zt3*zt4
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2q_0_0_s = J2q_0_0[_m]
+        J2q_0_1_s = J2q_0_1[_m]
+        J2q_0_2_s = J2q_0_2[_m]
+        J2q_0_3_s = J2q_0_3[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt6 = np.sqrt(vv_s)
+        zt7 = (1/(((d0_s*d0_s) + vv_s)))
+        zt8 = 2*zt6*zt7
+        zt9 = d0_s*zt7/zt6
+        D_ang_0[_m] = D_vv_0_s*zt9 - J2q_0_0_s*zt8
+        D_ang_1[_m] = D_vv_1_s*zt9 - J2q_0_1_s*zt8
+        D_ang_2[_m] = D_vv_2_s*zt9 - J2q_0_2_s*zt8
+        D_ang_3[_m] = D_vv_3_s*zt9 - J2q_0_3_s*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q1_f32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2q_0_0, J2q_0_1, J2q_0_2, J2q_0_3, J2q_1_0, J2q_1_1, J2q_1_2, J2q_1_3, J2q_2_0, J2q_2_1, J2q_2_2, J2q_2_3, J2q_3_0, J2q_3_1, J2q_3_2, J2q_3_3 = _quat_multiply_jacobian_q_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
-    s = np.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2q_1_0*zt1 + J2q_2_0*zt2 + J2q_3_0*zt3)
-    D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
-    D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
-    D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    _arm = _arms((d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2q_1_0*zt0 + J2q_2_0*zt1 + J2q_3_0*zt2
+    D_vv_1 = J2q_1_1*zt0 + J2q_2_1*zt1 + J2q_3_1*zt2
+    D_vv_2 = J2q_1_2*zt0 + J2q_2_2*zt1 + J2q_3_2*zt2
+    D_vv_3 = J2q_1_3*zt0 + J2q_2_3*zt1 + J2q_3_3*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum8) <= _FINITE_F32), (d0 < 0) & (np.abs(sum8) <= _FINITE_F32), (np.abs(sum8) <= _FINITE_F32),)
     D_ang_0 = np.empty_like(q00)
     D_ang_1 = np.empty_like(q00)
     D_ang_2 = np.empty_like(q00)
     D_ang_3 = np.empty_like(q00)
-    _m = _arm[0]  # finite input, w < 0
-    if _m is not None:
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2q_0_0_s = J2q_0_0[_m]
-        J2q_0_1_s = J2q_0_1[_m]
-        J2q_0_2_s = J2q_0_2[_m]
-        J2q_0_3_s = J2q_0_3[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt5 = (1/(((d0_s*d0_s) + (s_s*s_s))))
-        zt6 = 2*d0_s*zt5
-        D_ang_0[_m] = -D_s_0_s*zt6 + 2*J2q_0_0_s*s_s*zt5
-        D_ang_1[_m] = -D_s_1_s*zt6 + 2*J2q_0_1_s*s_s*zt5
-        D_ang_2[_m] = -D_s_2_s*zt6 + 2*J2q_0_2_s*s_s*zt5
-        D_ang_3[_m] = -D_s_3_s*zt6 + 2*J2q_0_3_s*s_s*zt5
-    _m = _arm[1]  # finite input
-    if _m is not None:
-        D_s_0_s = D_s_0[_m]
-        D_s_1_s = D_s_1[_m]
-        D_s_2_s = D_s_2[_m]
-        D_s_3_s = D_s_3[_m]
-        J2q_0_0_s = J2q_0_0[_m]
-        J2q_0_1_s = J2q_0_1[_m]
-        J2q_0_2_s = J2q_0_2[_m]
-        J2q_0_3_s = J2q_0_3[_m]
-        d0_s = d0[_m]
-        s_s = s[_m]
-        zt7 = 2/((d0_s*d0_s) + (s_s*s_s))
-        zt8 = d0_s*zt7
-        zt9 = s_s*zt7
-        D_ang_0[_m] = D_s_0_s*zt8 - J2q_0_0_s*zt9
-        D_ang_1[_m] = D_s_1_s*zt8 - J2q_0_1_s*zt9
-        D_ang_2[_m] = D_s_2_s*zt8 - J2q_0_2_s*zt9
-        D_ang_3[_m] = D_s_3_s*zt8 - J2q_0_3_s*zt9
-    _m = _arm[2]  # non-finite input: NaN
+    D_lock0 = np.empty_like(q00)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
         D_ang_2[_m] = np.nan
         D_ang_3[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2q_0_0_s = J2q_0_0[_m]
+        J2q_0_1_s = J2q_0_1[_m]
+        J2q_0_2_s = J2q_0_2[_m]
+        J2q_0_3_s = J2q_0_3[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = d0_s*zt4/zt3
+        D_ang_0[_m] = -D_vv_0_s*zt5 + 2*J2q_0_0_s*zt3*zt4
+        D_ang_1[_m] = -D_vv_1_s*zt5 + 2*J2q_0_1_s*zt3*zt4
+        D_ang_2[_m] = -D_vv_2_s*zt5 + 2*J2q_0_2_s*zt3*zt4
+        D_ang_3[_m] = -D_vv_3_s*zt5 + 2*J2q_0_3_s*zt3*zt4
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        J2q_0_0_s = J2q_0_0[_m]
+        J2q_0_1_s = J2q_0_1[_m]
+        J2q_0_2_s = J2q_0_2[_m]
+        J2q_0_3_s = J2q_0_3[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt6 = np.sqrt(vv_s)
+        zt7 = (1/(((d0_s*d0_s) + vv_s)))
+        zt8 = 2*zt6*zt7
+        zt9 = d0_s*zt7/zt6
+        D_ang_0[_m] = D_vv_0_s*zt9 - J2q_0_0_s*zt8
+        D_ang_1[_m] = D_vv_1_s*zt9 - J2q_0_1_s*zt8
+        D_ang_2[_m] = D_vv_2_s*zt9 - J2q_0_2_s*zt8
+        D_ang_3[_m] = D_vv_3_s*zt9 - J2q_0_3_s*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_lock0[_m] = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q1_py(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2q_0_0, J2q_0_1, J2q_0_2, J2q_0_3, J2q_1_0, J2q_1_1, J2q_1_2, J2q_1_3, J2q_2_0, J2q_2_1, J2q_2_2, J2q_2_3, J2q_3_0, J2q_3_1, J2q_3_2, J2q_3_3 = _quat_multiply_jacobian_q_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
-    s = math.sqrt(zt0)
-    zt4 = 0.5*s/zt0
-    D_s_0 = zt4*(J2q_1_0*zt1 + J2q_2_0*zt2 + J2q_3_0*zt3)
-    D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
-    D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
-    D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    if (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
-        zt5 = (1/(((d0*d0) + (s*s))))
-        zt6 = 2*d0*zt5
-        D_ang_0 = -D_s_0*zt6 + 2*J2q_0_0*s*zt5
-        D_ang_1 = -D_s_1*zt6 + 2*J2q_0_1*s*zt5
-        D_ang_2 = -D_s_2*zt6 + 2*J2q_0_2*s*zt5
-        D_ang_3 = -D_s_3*zt6 + 2*J2q_0_3*s*zt5
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2q_1_0*zt0 + J2q_2_0*zt1 + J2q_3_0*zt2
+    D_vv_1 = J2q_1_1*zt0 + J2q_2_1*zt1 + J2q_3_1*zt2
+    D_vv_2 = J2q_1_2*zt0 + J2q_2_2*zt1 + J2q_3_2*zt2
+    D_vv_3 = J2q_1_3*zt0 + J2q_2_3*zt1 + J2q_3_3*zt2
+    if (vv <= 0) and (abs(sum8) <= _FINITE_F64):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (abs(d0) <= 0) and (abs(sum8) <= _FINITE_F64):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (abs(sum8) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        zt3 = math.sqrt(vv)
+        zt4 = (1/(((d0*d0) + vv)))
+        zt5 = d0*zt4/zt3
+        D_ang_0 = -D_vv_0*zt5 + 2*J2q_0_0*zt3*zt4
+        D_ang_1 = -D_vv_1*zt5 + 2*J2q_0_1*zt3*zt4
+        D_ang_2 = -D_vv_2*zt5 + 2*J2q_0_2*zt3*zt4
+        D_ang_3 = -D_vv_3*zt5 + 2*J2q_0_3*zt3*zt4
+        D_lock0 = 0
     elif (abs(sum8) <= _FINITE_F64):  # finite input
-        zt7 = 2/((d0*d0) + (s*s))
-        zt8 = d0*zt7
-        zt9 = s*zt7
-        D_ang_0 = D_s_0*zt8 - J2q_0_0*zt9
-        D_ang_1 = D_s_1*zt8 - J2q_0_1*zt9
-        D_ang_2 = D_s_2*zt8 - J2q_0_2*zt9
-        D_ang_3 = D_s_3*zt8 - J2q_0_3*zt9
+        zt6 = math.sqrt(vv)
+        zt7 = (1/(((d0*d0) + vv)))
+        zt8 = 2*zt6*zt7
+        zt9 = d0*zt7/zt6
+        D_ang_0 = D_vv_0*zt9 - J2q_0_0*zt8
+        D_ang_1 = D_vv_1*zt9 - J2q_0_1*zt8
+        D_ang_2 = D_vv_2*zt9 - J2q_0_2*zt8
+        D_ang_3 = D_vv_3*zt9 - J2q_0_3*zt8
+        D_lock0 = 0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
         D_ang_2 = math.nan
         D_ang_3 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0 = 0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 def _quat_angle_jacobian_q1_py32(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2q_0_0, J2q_0_1, J2q_0_2, J2q_0_3, J2q_1_0, J2q_1_1, J2q_1_2, J2q_1_3, J2q_2_0, J2q_2_1, J2q_2_2, J2q_2_3, J2q_3_0, J2q_3_1, J2q_3_2, J2q_3_3 = _quat_multiply_jacobian_q_f64(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = (d1*d1) + (d2*d2) + (d3*d3)
-    zt1 = _K_2_0*d1
-    zt2 = _K_2_0*d2
-    zt3 = _K_2_0*d3
-    s = _f32(math.sqrt(zt0))
-    zt4 = _K_0_5*s/zt0
-    D_s_0 = zt4*(J2q_1_0*zt1 + J2q_2_0*zt2 + J2q_3_0*zt3)
-    D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
-    D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
-    D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    if (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
-        zt5 = (_K_1_0/(((d0*d0) + (s*s))))
-        zt6 = _K_2_0*d0*zt5
-        D_ang_0 = -D_s_0*zt6 + _K_2_0*J2q_0_0*s*zt5
-        D_ang_1 = -D_s_1*zt6 + _K_2_0*J2q_0_1*s*zt5
-        D_ang_2 = -D_s_2*zt6 + _K_2_0*J2q_0_2*s*zt5
-        D_ang_3 = -D_s_3*zt6 + _K_2_0*J2q_0_3*s*zt5
+    zt0 = _K_2_0*d1
+    zt1 = _K_2_0*d2
+    zt2 = _K_2_0*d3
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = J2q_1_0*zt0 + J2q_2_0*zt1 + J2q_3_0*zt2
+    D_vv_1 = J2q_1_1*zt0 + J2q_2_1*zt1 + J2q_3_1*zt2
+    D_vv_2 = J2q_1_2*zt0 + J2q_2_2*zt1 + J2q_3_2*zt2
+    D_vv_3 = J2q_1_3*zt0 + J2q_2_3*zt1 + J2q_3_3*zt2
+    if (vv <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum8)) <= _FINITE_F32):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(sum8)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        zt3 = _f32(math.sqrt(vv))
+        zt4 = (_K_1_0/(((d0*d0) + vv)))
+        zt5 = d0*zt4/zt3
+        D_ang_0 = -D_vv_0*zt5 + _K_2_0*J2q_0_0*zt3*zt4
+        D_ang_1 = -D_vv_1*zt5 + _K_2_0*J2q_0_1*zt3*zt4
+        D_ang_2 = -D_vv_2*zt5 + _K_2_0*J2q_0_2*zt3*zt4
+        D_ang_3 = -D_vv_3*zt5 + _K_2_0*J2q_0_3*zt3*zt4
+        D_lock0 = _K_0_0
     elif (_f32(abs(sum8)) <= _FINITE_F32):  # finite input
-        zt7 = _K_2_0/((d0*d0) + (s*s))
-        zt8 = d0*zt7
-        zt9 = s*zt7
-        D_ang_0 = D_s_0*zt8 - J2q_0_0*zt9
-        D_ang_1 = D_s_1*zt8 - J2q_0_1*zt9
-        D_ang_2 = D_s_2*zt8 - J2q_0_2*zt9
-        D_ang_3 = D_s_3*zt8 - J2q_0_3*zt9
+        zt6 = _f32(math.sqrt(vv))
+        zt7 = (_K_1_0/(((d0*d0) + vv)))
+        zt8 = _K_2_0*zt6*zt7
+        zt9 = d0*zt7/zt6
+        D_ang_0 = D_vv_0*zt9 - J2q_0_0*zt8
+        D_ang_1 = D_vv_1*zt9 - J2q_0_1*zt8
+        D_ang_2 = D_vv_2*zt9 - J2q_0_2*zt8
+        D_ang_3 = D_vv_3*zt9 - J2q_0_3*zt8
+        D_lock0 = _K_0_0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
         D_ang_2 = math.nan
         D_ang_3 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3,)
+        D_lock0 = _K_0_0
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0,)
 
 
 _SPEC_quat_angle_jacobian_q1 = _Spec(
@@ -73879,7 +74110,8 @@ def quat_angle_jacobian_q1(q0, q1, *, tol=None):
     """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle
     (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of
     the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from
-    quat_angle's steps (same branches; Taylor arms with their own derived series).
+    quat_angle's steps (same branches; Taylor arms with their own derived series). NaN
+    at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
@@ -73923,36 +74155,68 @@ def quat_angle_jacobian_q1(q0, q1, *, tol=None):
 
 def _dcm_angle_jacobian_R0_f64(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt2 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt1 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_1 = -R102
-    D_y0_4 = -R112
-    D_y0_7 = -R122
-    D_y1_2 = -R100
-    D_y1_5 = -R110
-    D_y1_8 = -R120
-    D_y2_0 = -R101
-    D_y2_3 = -R111
-    D_y2_6 = -R121
-    y = np.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2)
-    D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1)
-    D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4)
-    D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2)
-    D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1)
-    D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4)
-    D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2)
-    D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1)
-    D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F64),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R100 + J3R_0_1*R101 + J3R_0_2*R102
+    D_d0_1 = J3R_0_3*R100 + J3R_0_4*R101 + J3R_0_5*R102
+    D_d0_2 = J3R_0_6*R100 + J3R_0_7*R101 + J3R_0_8*R102
+    D_d0_3 = J3R_0_0*R110 + J3R_0_1*R111 + J3R_0_2*R112
+    D_d0_4 = J3R_0_3*R110 + J3R_0_4*R111 + J3R_0_5*R112
+    D_d0_5 = J3R_0_6*R110 + J3R_0_7*R111 + J3R_0_8*R112
+    D_d0_6 = J3R_0_0*R120 + J3R_0_1*R121 + J3R_0_2*R122
+    D_d0_7 = J3R_0_3*R120 + J3R_0_4*R121 + J3R_0_5*R122
+    D_d0_8 = J3R_0_6*R120 + J3R_0_7*R121 + J3R_0_8*R122
+    D_d1_0 = J3R_1_0*R100 + J3R_1_1*R101 + J3R_1_2*R102
+    D_d1_1 = J3R_1_3*R100 + J3R_1_4*R101 + J3R_1_5*R102
+    D_d1_2 = J3R_1_6*R100 + J3R_1_7*R101 + J3R_1_8*R102
+    D_d1_3 = J3R_1_0*R110 + J3R_1_1*R111 + J3R_1_2*R112
+    D_d1_4 = J3R_1_3*R110 + J3R_1_4*R111 + J3R_1_5*R112
+    D_d1_5 = J3R_1_6*R110 + J3R_1_7*R111 + J3R_1_8*R112
+    D_d1_6 = J3R_1_0*R120 + J3R_1_1*R121 + J3R_1_2*R122
+    D_d1_7 = J3R_1_3*R120 + J3R_1_4*R121 + J3R_1_5*R122
+    D_d1_8 = J3R_1_6*R120 + J3R_1_7*R121 + J3R_1_8*R122
+    D_d2_0 = J3R_2_0*R100 + J3R_2_1*R101 + J3R_2_2*R102
+    D_d2_1 = J3R_2_3*R100 + J3R_2_4*R101 + J3R_2_5*R102
+    D_d2_2 = J3R_2_6*R100 + J3R_2_7*R101 + J3R_2_8*R102
+    D_d2_3 = J3R_2_0*R110 + J3R_2_1*R111 + J3R_2_2*R112
+    D_d2_4 = J3R_2_3*R110 + J3R_2_4*R111 + J3R_2_5*R112
+    D_d2_5 = J3R_2_6*R110 + J3R_2_7*R111 + J3R_2_8*R112
+    D_d2_6 = J3R_2_0*R120 + J3R_2_1*R121 + J3R_2_2*R122
+    D_d2_7 = J3R_2_3*R120 + J3R_2_4*R121 + J3R_2_5*R122
+    D_d2_8 = J3R_2_6*R120 + J3R_2_7*R121 + J3R_2_8*R122
+    D_d3_0 = J3R_3_0*R100 + J3R_3_1*R101 + J3R_3_2*R102
+    D_d3_1 = J3R_3_3*R100 + J3R_3_4*R101 + J3R_3_5*R102
+    D_d3_2 = J3R_3_6*R100 + J3R_3_7*R101 + J3R_3_8*R102
+    D_d3_3 = J3R_3_0*R110 + J3R_3_1*R111 + J3R_3_2*R112
+    D_d3_4 = J3R_3_3*R110 + J3R_3_4*R111 + J3R_3_5*R112
+    D_d3_5 = J3R_3_6*R110 + J3R_3_7*R111 + J3R_3_8*R112
+    D_d3_6 = J3R_3_0*R120 + J3R_3_1*R121 + J3R_3_2*R122
+    D_d3_7 = J3R_3_3*R120 + J3R_3_4*R121 + J3R_3_5*R122
+    D_d3_8 = J3R_3_6*R120 + J3R_3_7*R121 + J3R_3_8*R122
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F64), (d0 < 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(sum18) <= _FINITE_F64),)
     D_ang_0 = np.empty_like(R000)
     D_ang_1 = np.empty_like(R000)
     D_ang_2 = np.empty_like(R000)
@@ -73962,41 +74226,8 @@ def _dcm_angle_jacobian_R0_f64(R000, R001, R002, R010, R011, R012, R020, R021, R
     D_ang_6 = np.empty_like(R000)
     D_ang_7 = np.empty_like(R000)
     D_ang_8 = np.empty_like(R000)
-    _m = _arm[0]  # finite input
-    if _m is not None:
-        D_y_0_s = D_y_0[_m]
-        D_y_1_s = D_y_1[_m]
-        D_y_2_s = D_y_2[_m]
-        D_y_3_s = D_y_3[_m]
-        D_y_4_s = D_y_4[_m]
-        D_y_5_s = D_y_5[_m]
-        D_y_6_s = D_y_6[_m]
-        D_y_7_s = D_y_7[_m]
-        D_y_8_s = D_y_8[_m]
-        R100_s = R100[_m]
-        R101_s = R101[_m]
-        R102_s = R102[_m]
-        R110_s = R110[_m]
-        R111_s = R111[_m]
-        R112_s = R112[_m]
-        R120_s = R120[_m]
-        R121_s = R121[_m]
-        R122_s = R122[_m]
-        x_s = x[_m]
-        y_s = y[_m]
-        zt5 = (1/(((x_s*x_s) + (y_s*y_s))))
-        zt6 = x_s*zt5
-        zt7 = y_s*zt5
-        D_ang_0[_m] = D_y_0_s*zt6 - R100_s*zt7
-        D_ang_1[_m] = D_y_1_s*zt6 - R101_s*zt7
-        D_ang_2[_m] = D_y_2_s*zt6 - R102_s*zt7
-        D_ang_3[_m] = D_y_3_s*zt6 - R110_s*zt7
-        D_ang_4[_m] = D_y_4_s*zt6 - R111_s*zt7
-        D_ang_5[_m] = D_y_5_s*zt6 - R112_s*zt7
-        D_ang_6[_m] = D_y_6_s*zt6 - R120_s*zt7
-        D_ang_7[_m] = D_y_7_s*zt6 - R121_s*zt7
-        D_ang_8[_m] = D_y_8_s*zt6 - R122_s*zt7
-    _m = _arm[1]  # non-finite input: NaN
+    D_lock0 = np.empty_like(R000)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
@@ -74007,41 +74238,180 @@ def _dcm_angle_jacobian_R0_f64(R000, R001, R002, R010, R011, R012, R020, R021, R
         D_ang_6[_m] = np.nan
         D_ang_7[_m] = np.nan
         D_ang_8[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0_s*zt4/zt3
+        D_ang_0[_m] = D_d0_0_s*zt5 - D_vv_0_s*zt6
+        D_ang_1[_m] = D_d0_1_s*zt5 - D_vv_1_s*zt6
+        D_ang_2[_m] = D_d0_2_s*zt5 - D_vv_2_s*zt6
+        D_ang_3[_m] = D_d0_3_s*zt5 - D_vv_3_s*zt6
+        D_ang_4[_m] = D_d0_4_s*zt5 - D_vv_4_s*zt6
+        D_ang_5[_m] = D_d0_5_s*zt5 - D_vv_5_s*zt6
+        D_ang_6[_m] = D_d0_6_s*zt5 - D_vv_6_s*zt6
+        D_ang_7[_m] = D_d0_7_s*zt5 - D_vv_7_s*zt6
+        D_ang_8[_m] = D_d0_8_s*zt5 - D_vv_8_s*zt6
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = -D_d0_0_s*zt9 + D_vv_0_s*d0_s*zt10*zt8
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_ang_4[_m] = -D_d0_4_s*zt9 + D_vv_4_s*d0_s*zt10*zt8
+        D_ang_5[_m] = -D_d0_5_s*zt9 + D_vv_5_s*d0_s*zt10*zt8
+        D_ang_6[_m] = -D_d0_6_s*zt9 + D_vv_6_s*d0_s*zt10*zt8
+        D_ang_7[_m] = -D_d0_7_s*zt9 + D_vv_7_s*d0_s*zt10*zt8
+        D_ang_8[_m] = -D_d0_8_s*zt9 + D_vv_8_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R0_f32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt2 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt1 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_1 = -R102
-    D_y0_4 = -R112
-    D_y0_7 = -R122
-    D_y1_2 = -R100
-    D_y1_5 = -R110
-    D_y1_8 = -R120
-    D_y2_0 = -R101
-    D_y2_3 = -R111
-    D_y2_6 = -R121
-    y = np.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2)
-    D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1)
-    D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4)
-    D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2)
-    D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1)
-    D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4)
-    D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2)
-    D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1)
-    D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F32),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R100 + J3R_0_1*R101 + J3R_0_2*R102
+    D_d0_1 = J3R_0_3*R100 + J3R_0_4*R101 + J3R_0_5*R102
+    D_d0_2 = J3R_0_6*R100 + J3R_0_7*R101 + J3R_0_8*R102
+    D_d0_3 = J3R_0_0*R110 + J3R_0_1*R111 + J3R_0_2*R112
+    D_d0_4 = J3R_0_3*R110 + J3R_0_4*R111 + J3R_0_5*R112
+    D_d0_5 = J3R_0_6*R110 + J3R_0_7*R111 + J3R_0_8*R112
+    D_d0_6 = J3R_0_0*R120 + J3R_0_1*R121 + J3R_0_2*R122
+    D_d0_7 = J3R_0_3*R120 + J3R_0_4*R121 + J3R_0_5*R122
+    D_d0_8 = J3R_0_6*R120 + J3R_0_7*R121 + J3R_0_8*R122
+    D_d1_0 = J3R_1_0*R100 + J3R_1_1*R101 + J3R_1_2*R102
+    D_d1_1 = J3R_1_3*R100 + J3R_1_4*R101 + J3R_1_5*R102
+    D_d1_2 = J3R_1_6*R100 + J3R_1_7*R101 + J3R_1_8*R102
+    D_d1_3 = J3R_1_0*R110 + J3R_1_1*R111 + J3R_1_2*R112
+    D_d1_4 = J3R_1_3*R110 + J3R_1_4*R111 + J3R_1_5*R112
+    D_d1_5 = J3R_1_6*R110 + J3R_1_7*R111 + J3R_1_8*R112
+    D_d1_6 = J3R_1_0*R120 + J3R_1_1*R121 + J3R_1_2*R122
+    D_d1_7 = J3R_1_3*R120 + J3R_1_4*R121 + J3R_1_5*R122
+    D_d1_8 = J3R_1_6*R120 + J3R_1_7*R121 + J3R_1_8*R122
+    D_d2_0 = J3R_2_0*R100 + J3R_2_1*R101 + J3R_2_2*R102
+    D_d2_1 = J3R_2_3*R100 + J3R_2_4*R101 + J3R_2_5*R102
+    D_d2_2 = J3R_2_6*R100 + J3R_2_7*R101 + J3R_2_8*R102
+    D_d2_3 = J3R_2_0*R110 + J3R_2_1*R111 + J3R_2_2*R112
+    D_d2_4 = J3R_2_3*R110 + J3R_2_4*R111 + J3R_2_5*R112
+    D_d2_5 = J3R_2_6*R110 + J3R_2_7*R111 + J3R_2_8*R112
+    D_d2_6 = J3R_2_0*R120 + J3R_2_1*R121 + J3R_2_2*R122
+    D_d2_7 = J3R_2_3*R120 + J3R_2_4*R121 + J3R_2_5*R122
+    D_d2_8 = J3R_2_6*R120 + J3R_2_7*R121 + J3R_2_8*R122
+    D_d3_0 = J3R_3_0*R100 + J3R_3_1*R101 + J3R_3_2*R102
+    D_d3_1 = J3R_3_3*R100 + J3R_3_4*R101 + J3R_3_5*R102
+    D_d3_2 = J3R_3_6*R100 + J3R_3_7*R101 + J3R_3_8*R102
+    D_d3_3 = J3R_3_0*R110 + J3R_3_1*R111 + J3R_3_2*R112
+    D_d3_4 = J3R_3_3*R110 + J3R_3_4*R111 + J3R_3_5*R112
+    D_d3_5 = J3R_3_6*R110 + J3R_3_7*R111 + J3R_3_8*R112
+    D_d3_6 = J3R_3_0*R120 + J3R_3_1*R121 + J3R_3_2*R122
+    D_d3_7 = J3R_3_3*R120 + J3R_3_4*R121 + J3R_3_5*R122
+    D_d3_8 = J3R_3_6*R120 + J3R_3_7*R121 + J3R_3_8*R122
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F32), (d0 < 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(sum18) <= _FINITE_F32),)
     D_ang_0 = np.empty_like(R000)
     D_ang_1 = np.empty_like(R000)
     D_ang_2 = np.empty_like(R000)
@@ -74051,41 +74421,8 @@ def _dcm_angle_jacobian_R0_f32(R000, R001, R002, R010, R011, R012, R020, R021, R
     D_ang_6 = np.empty_like(R000)
     D_ang_7 = np.empty_like(R000)
     D_ang_8 = np.empty_like(R000)
-    _m = _arm[0]  # finite input
-    if _m is not None:
-        D_y_0_s = D_y_0[_m]
-        D_y_1_s = D_y_1[_m]
-        D_y_2_s = D_y_2[_m]
-        D_y_3_s = D_y_3[_m]
-        D_y_4_s = D_y_4[_m]
-        D_y_5_s = D_y_5[_m]
-        D_y_6_s = D_y_6[_m]
-        D_y_7_s = D_y_7[_m]
-        D_y_8_s = D_y_8[_m]
-        R100_s = R100[_m]
-        R101_s = R101[_m]
-        R102_s = R102[_m]
-        R110_s = R110[_m]
-        R111_s = R111[_m]
-        R112_s = R112[_m]
-        R120_s = R120[_m]
-        R121_s = R121[_m]
-        R122_s = R122[_m]
-        x_s = x[_m]
-        y_s = y[_m]
-        zt5 = (1/(((x_s*x_s) + (y_s*y_s))))
-        zt6 = x_s*zt5
-        zt7 = y_s*zt5
-        D_ang_0[_m] = D_y_0_s*zt6 - R100_s*zt7
-        D_ang_1[_m] = D_y_1_s*zt6 - R101_s*zt7
-        D_ang_2[_m] = D_y_2_s*zt6 - R102_s*zt7
-        D_ang_3[_m] = D_y_3_s*zt6 - R110_s*zt7
-        D_ang_4[_m] = D_y_4_s*zt6 - R111_s*zt7
-        D_ang_5[_m] = D_y_5_s*zt6 - R112_s*zt7
-        D_ang_6[_m] = D_y_6_s*zt6 - R120_s*zt7
-        D_ang_7[_m] = D_y_7_s*zt6 - R121_s*zt7
-        D_ang_8[_m] = D_y_8_s*zt6 - R122_s*zt7
-    _m = _arm[1]  # non-finite input: NaN
+    D_lock0 = np.empty_like(R000)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
@@ -74096,52 +74433,230 @@ def _dcm_angle_jacobian_R0_f32(R000, R001, R002, R010, R011, R012, R020, R021, R
         D_ang_6[_m] = np.nan
         D_ang_7[_m] = np.nan
         D_ang_8[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0_s*zt4/zt3
+        D_ang_0[_m] = D_d0_0_s*zt5 - D_vv_0_s*zt6
+        D_ang_1[_m] = D_d0_1_s*zt5 - D_vv_1_s*zt6
+        D_ang_2[_m] = D_d0_2_s*zt5 - D_vv_2_s*zt6
+        D_ang_3[_m] = D_d0_3_s*zt5 - D_vv_3_s*zt6
+        D_ang_4[_m] = D_d0_4_s*zt5 - D_vv_4_s*zt6
+        D_ang_5[_m] = D_d0_5_s*zt5 - D_vv_5_s*zt6
+        D_ang_6[_m] = D_d0_6_s*zt5 - D_vv_6_s*zt6
+        D_ang_7[_m] = D_d0_7_s*zt5 - D_vv_7_s*zt6
+        D_ang_8[_m] = D_d0_8_s*zt5 - D_vv_8_s*zt6
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = -D_d0_0_s*zt9 + D_vv_0_s*d0_s*zt10*zt8
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_ang_4[_m] = -D_d0_4_s*zt9 + D_vv_4_s*d0_s*zt10*zt8
+        D_ang_5[_m] = -D_d0_5_s*zt9 + D_vv_5_s*d0_s*zt10*zt8
+        D_ang_6[_m] = -D_d0_6_s*zt9 + D_vv_6_s*d0_s*zt10*zt8
+        D_ang_7[_m] = -D_d0_7_s*zt9 + D_vv_7_s*d0_s*zt10*zt8
+        D_ang_8[_m] = -D_d0_8_s*zt9 + D_vv_8_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R0_py(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt2 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt1 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_1 = -R102
-    D_y0_4 = -R112
-    D_y0_7 = -R122
-    D_y1_2 = -R100
-    D_y1_5 = -R110
-    D_y1_8 = -R120
-    D_y2_0 = -R101
-    D_y2_3 = -R111
-    D_y2_6 = -R121
-    y = math.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2)
-    D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1)
-    D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4)
-    D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2)
-    D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1)
-    D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4)
-    D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2)
-    D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1)
-    D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4)
-    if (abs(sum18) <= _FINITE_F64):  # finite input
-        zt5 = (1/(((x*x) + (y*y))))
-        zt6 = x*zt5
-        zt7 = y*zt5
-        D_ang_0 = D_y_0*zt6 - R100*zt7
-        D_ang_1 = D_y_1*zt6 - R101*zt7
-        D_ang_2 = D_y_2*zt6 - R102*zt7
-        D_ang_3 = D_y_3*zt6 - R110*zt7
-        D_ang_4 = D_y_4*zt6 - R111*zt7
-        D_ang_5 = D_y_5*zt6 - R112*zt7
-        D_ang_6 = D_y_6*zt6 - R120*zt7
-        D_ang_7 = D_y_7*zt6 - R121*zt7
-        D_ang_8 = D_y_8*zt6 - R122*zt7
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R100 + J3R_0_1*R101 + J3R_0_2*R102
+    D_d0_1 = J3R_0_3*R100 + J3R_0_4*R101 + J3R_0_5*R102
+    D_d0_2 = J3R_0_6*R100 + J3R_0_7*R101 + J3R_0_8*R102
+    D_d0_3 = J3R_0_0*R110 + J3R_0_1*R111 + J3R_0_2*R112
+    D_d0_4 = J3R_0_3*R110 + J3R_0_4*R111 + J3R_0_5*R112
+    D_d0_5 = J3R_0_6*R110 + J3R_0_7*R111 + J3R_0_8*R112
+    D_d0_6 = J3R_0_0*R120 + J3R_0_1*R121 + J3R_0_2*R122
+    D_d0_7 = J3R_0_3*R120 + J3R_0_4*R121 + J3R_0_5*R122
+    D_d0_8 = J3R_0_6*R120 + J3R_0_7*R121 + J3R_0_8*R122
+    D_d1_0 = J3R_1_0*R100 + J3R_1_1*R101 + J3R_1_2*R102
+    D_d1_1 = J3R_1_3*R100 + J3R_1_4*R101 + J3R_1_5*R102
+    D_d1_2 = J3R_1_6*R100 + J3R_1_7*R101 + J3R_1_8*R102
+    D_d1_3 = J3R_1_0*R110 + J3R_1_1*R111 + J3R_1_2*R112
+    D_d1_4 = J3R_1_3*R110 + J3R_1_4*R111 + J3R_1_5*R112
+    D_d1_5 = J3R_1_6*R110 + J3R_1_7*R111 + J3R_1_8*R112
+    D_d1_6 = J3R_1_0*R120 + J3R_1_1*R121 + J3R_1_2*R122
+    D_d1_7 = J3R_1_3*R120 + J3R_1_4*R121 + J3R_1_5*R122
+    D_d1_8 = J3R_1_6*R120 + J3R_1_7*R121 + J3R_1_8*R122
+    D_d2_0 = J3R_2_0*R100 + J3R_2_1*R101 + J3R_2_2*R102
+    D_d2_1 = J3R_2_3*R100 + J3R_2_4*R101 + J3R_2_5*R102
+    D_d2_2 = J3R_2_6*R100 + J3R_2_7*R101 + J3R_2_8*R102
+    D_d2_3 = J3R_2_0*R110 + J3R_2_1*R111 + J3R_2_2*R112
+    D_d2_4 = J3R_2_3*R110 + J3R_2_4*R111 + J3R_2_5*R112
+    D_d2_5 = J3R_2_6*R110 + J3R_2_7*R111 + J3R_2_8*R112
+    D_d2_6 = J3R_2_0*R120 + J3R_2_1*R121 + J3R_2_2*R122
+    D_d2_7 = J3R_2_3*R120 + J3R_2_4*R121 + J3R_2_5*R122
+    D_d2_8 = J3R_2_6*R120 + J3R_2_7*R121 + J3R_2_8*R122
+    D_d3_0 = J3R_3_0*R100 + J3R_3_1*R101 + J3R_3_2*R102
+    D_d3_1 = J3R_3_3*R100 + J3R_3_4*R101 + J3R_3_5*R102
+    D_d3_2 = J3R_3_6*R100 + J3R_3_7*R101 + J3R_3_8*R102
+    D_d3_3 = J3R_3_0*R110 + J3R_3_1*R111 + J3R_3_2*R112
+    D_d3_4 = J3R_3_3*R110 + J3R_3_4*R111 + J3R_3_5*R112
+    D_d3_5 = J3R_3_6*R110 + J3R_3_7*R111 + J3R_3_8*R112
+    D_d3_6 = J3R_3_0*R120 + J3R_3_1*R121 + J3R_3_2*R122
+    D_d3_7 = J3R_3_3*R120 + J3R_3_4*R121 + J3R_3_5*R122
+    D_d3_8 = J3R_3_6*R120 + J3R_3_7*R121 + J3R_3_8*R122
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    if (vv <= 0) and (abs(sum18) <= _FINITE_F64):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (abs(d0) <= 0) and (abs(sum18) <= _FINITE_F64):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (abs(sum18) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        zt3 = math.sqrt(vv)
+        zt4 = (1/(((d0*d0) + vv)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0*zt4/zt3
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6
+        D_lock0 = 0
+    elif (abs(sum18) <= _FINITE_F64):  # finite input
+        zt7 = math.sqrt(vv)
+        zt8 = (1/(((d0*d0) + vv)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0 = -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_ang_4 = -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8
+        D_ang_5 = -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8
+        D_ang_6 = -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8
+        D_ang_7 = -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8
+        D_ang_8 = -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8
+        D_lock0 = 0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
@@ -74152,52 +74667,134 @@ def _dcm_angle_jacobian_R0_py(R000, R001, R002, R010, R011, R012, R020, R021, R0
         D_ang_6 = math.nan
         D_ang_7 = math.nan
         D_ang_8 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0 = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R0_py32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = _K_2_0*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt2 = _K_2_0*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt1 = _K_2_0*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 + _K_m1_0
-    D_y0_1 = -R102
-    D_y0_4 = -R112
-    D_y0_7 = -R122
-    D_y1_2 = -R100
-    D_y1_5 = -R110
-    D_y1_8 = -R120
-    D_y2_0 = -R101
-    D_y2_3 = -R111
-    D_y2_6 = -R121
-    y = _f32(math.sqrt(zt0))
-    zt3 = _K_0_5*y/zt0
-    D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2)
-    D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1)
-    D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4)
-    D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2)
-    D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1)
-    D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4)
-    D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2)
-    D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1)
-    D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4)
-    if (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
-        zt5 = (_K_1_0/(((x*x) + (y*y))))
-        zt6 = x*zt5
-        zt7 = y*zt5
-        D_ang_0 = D_y_0*zt6 - R100*zt7
-        D_ang_1 = D_y_1*zt6 - R101*zt7
-        D_ang_2 = D_y_2*zt6 - R102*zt7
-        D_ang_3 = D_y_3*zt6 - R110*zt7
-        D_ang_4 = D_y_4*zt6 - R111*zt7
-        D_ang_5 = D_y_5*zt6 - R112*zt7
-        D_ang_6 = D_y_6*zt6 - R120*zt7
-        D_ang_7 = D_y_7*zt6 - R121*zt7
-        D_ang_8 = D_y_8*zt6 - R122*zt7
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = _K_2_0*d1
+    zt1 = _K_2_0*d2
+    zt2 = _K_2_0*d3
+    D_d0_0 = J3R_0_0*R100 + J3R_0_1*R101 + J3R_0_2*R102
+    D_d0_1 = J3R_0_3*R100 + J3R_0_4*R101 + J3R_0_5*R102
+    D_d0_2 = J3R_0_6*R100 + J3R_0_7*R101 + J3R_0_8*R102
+    D_d0_3 = J3R_0_0*R110 + J3R_0_1*R111 + J3R_0_2*R112
+    D_d0_4 = J3R_0_3*R110 + J3R_0_4*R111 + J3R_0_5*R112
+    D_d0_5 = J3R_0_6*R110 + J3R_0_7*R111 + J3R_0_8*R112
+    D_d0_6 = J3R_0_0*R120 + J3R_0_1*R121 + J3R_0_2*R122
+    D_d0_7 = J3R_0_3*R120 + J3R_0_4*R121 + J3R_0_5*R122
+    D_d0_8 = J3R_0_6*R120 + J3R_0_7*R121 + J3R_0_8*R122
+    D_d1_0 = J3R_1_0*R100 + J3R_1_1*R101 + J3R_1_2*R102
+    D_d1_1 = J3R_1_3*R100 + J3R_1_4*R101 + J3R_1_5*R102
+    D_d1_2 = J3R_1_6*R100 + J3R_1_7*R101 + J3R_1_8*R102
+    D_d1_3 = J3R_1_0*R110 + J3R_1_1*R111 + J3R_1_2*R112
+    D_d1_4 = J3R_1_3*R110 + J3R_1_4*R111 + J3R_1_5*R112
+    D_d1_5 = J3R_1_6*R110 + J3R_1_7*R111 + J3R_1_8*R112
+    D_d1_6 = J3R_1_0*R120 + J3R_1_1*R121 + J3R_1_2*R122
+    D_d1_7 = J3R_1_3*R120 + J3R_1_4*R121 + J3R_1_5*R122
+    D_d1_8 = J3R_1_6*R120 + J3R_1_7*R121 + J3R_1_8*R122
+    D_d2_0 = J3R_2_0*R100 + J3R_2_1*R101 + J3R_2_2*R102
+    D_d2_1 = J3R_2_3*R100 + J3R_2_4*R101 + J3R_2_5*R102
+    D_d2_2 = J3R_2_6*R100 + J3R_2_7*R101 + J3R_2_8*R102
+    D_d2_3 = J3R_2_0*R110 + J3R_2_1*R111 + J3R_2_2*R112
+    D_d2_4 = J3R_2_3*R110 + J3R_2_4*R111 + J3R_2_5*R112
+    D_d2_5 = J3R_2_6*R110 + J3R_2_7*R111 + J3R_2_8*R112
+    D_d2_6 = J3R_2_0*R120 + J3R_2_1*R121 + J3R_2_2*R122
+    D_d2_7 = J3R_2_3*R120 + J3R_2_4*R121 + J3R_2_5*R122
+    D_d2_8 = J3R_2_6*R120 + J3R_2_7*R121 + J3R_2_8*R122
+    D_d3_0 = J3R_3_0*R100 + J3R_3_1*R101 + J3R_3_2*R102
+    D_d3_1 = J3R_3_3*R100 + J3R_3_4*R101 + J3R_3_5*R102
+    D_d3_2 = J3R_3_6*R100 + J3R_3_7*R101 + J3R_3_8*R102
+    D_d3_3 = J3R_3_0*R110 + J3R_3_1*R111 + J3R_3_2*R112
+    D_d3_4 = J3R_3_3*R110 + J3R_3_4*R111 + J3R_3_5*R112
+    D_d3_5 = J3R_3_6*R110 + J3R_3_7*R111 + J3R_3_8*R112
+    D_d3_6 = J3R_3_0*R120 + J3R_3_1*R121 + J3R_3_2*R122
+    D_d3_7 = J3R_3_3*R120 + J3R_3_4*R121 + J3R_3_5*R122
+    D_d3_8 = J3R_3_6*R120 + J3R_3_7*R121 + J3R_3_8*R122
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    if (vv <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(sum18)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        zt3 = _f32(math.sqrt(vv))
+        zt4 = (_K_1_0/(((d0*d0) + vv)))
+        zt5 = _K_2_0*zt3*zt4
+        zt6 = d0*zt4/zt3
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6
+        D_lock0 = _K_0_0
+    elif (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
+        zt7 = _f32(math.sqrt(vv))
+        zt8 = (_K_1_0/(((d0*d0) + vv)))
+        zt9 = _K_2_0*zt7*zt8
+        zt10 = (_K_1_0/(zt7))
+        D_ang_0 = -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_ang_4 = -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8
+        D_ang_5 = -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8
+        D_ang_6 = -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8
+        D_ang_7 = -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8
+        D_ang_8 = -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8
+        D_lock0 = _K_0_0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
@@ -74208,7 +74805,18 @@ def _dcm_angle_jacobian_R0_py32(R000, R001, R002, R010, R011, R012, R020, R021, 
         D_ang_6 = math.nan
         D_ang_7 = math.nan
         D_ang_8 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0 = _K_0_0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 _SPEC_dcm_angle_jacobian_R0 = _Spec(
@@ -74224,7 +74832,7 @@ def dcm_angle_jacobian_R0(R0, R1, *, tol=None):
     the evaluation form as written off the rotations (it depends on the branch taken
     there); only J applied to tangent directions vec(R0 [e_i]x) is independent of that
     extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own
-    derived series).
+    derived series). NaN at angle 0 and angle pi.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1 (R0 a rotation, to
@@ -74271,36 +74879,68 @@ def dcm_angle_jacobian_R0(R0, R1, *, tol=None):
 
 def _dcm_angle_jacobian_R1_f64(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt1 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt2 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_2 = -R001
-    D_y0_5 = -R011
-    D_y0_8 = -R021
-    D_y1_0 = -R002
-    D_y1_3 = -R012
-    D_y1_6 = -R022
-    D_y2_1 = -R000
-    D_y2_4 = -R010
-    D_y2_7 = -R020
-    y = np.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2)
-    D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4)
-    D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1)
-    D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2)
-    D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4)
-    D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1)
-    D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2)
-    D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4)
-    D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F64),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R000 + J3R_0_3*R001 + J3R_0_6*R002
+    D_d0_1 = J3R_0_1*R000 + J3R_0_4*R001 + J3R_0_7*R002
+    D_d0_2 = J3R_0_2*R000 + J3R_0_5*R001 + J3R_0_8*R002
+    D_d0_3 = J3R_0_0*R010 + J3R_0_3*R011 + J3R_0_6*R012
+    D_d0_4 = J3R_0_1*R010 + J3R_0_4*R011 + J3R_0_7*R012
+    D_d0_5 = J3R_0_2*R010 + J3R_0_5*R011 + J3R_0_8*R012
+    D_d0_6 = J3R_0_0*R020 + J3R_0_3*R021 + J3R_0_6*R022
+    D_d0_7 = J3R_0_1*R020 + J3R_0_4*R021 + J3R_0_7*R022
+    D_d0_8 = J3R_0_2*R020 + J3R_0_5*R021 + J3R_0_8*R022
+    D_d1_0 = J3R_1_0*R000 + J3R_1_3*R001 + J3R_1_6*R002
+    D_d1_1 = J3R_1_1*R000 + J3R_1_4*R001 + J3R_1_7*R002
+    D_d1_2 = J3R_1_2*R000 + J3R_1_5*R001 + J3R_1_8*R002
+    D_d1_3 = J3R_1_0*R010 + J3R_1_3*R011 + J3R_1_6*R012
+    D_d1_4 = J3R_1_1*R010 + J3R_1_4*R011 + J3R_1_7*R012
+    D_d1_5 = J3R_1_2*R010 + J3R_1_5*R011 + J3R_1_8*R012
+    D_d1_6 = J3R_1_0*R020 + J3R_1_3*R021 + J3R_1_6*R022
+    D_d1_7 = J3R_1_1*R020 + J3R_1_4*R021 + J3R_1_7*R022
+    D_d1_8 = J3R_1_2*R020 + J3R_1_5*R021 + J3R_1_8*R022
+    D_d2_0 = J3R_2_0*R000 + J3R_2_3*R001 + J3R_2_6*R002
+    D_d2_1 = J3R_2_1*R000 + J3R_2_4*R001 + J3R_2_7*R002
+    D_d2_2 = J3R_2_2*R000 + J3R_2_5*R001 + J3R_2_8*R002
+    D_d2_3 = J3R_2_0*R010 + J3R_2_3*R011 + J3R_2_6*R012
+    D_d2_4 = J3R_2_1*R010 + J3R_2_4*R011 + J3R_2_7*R012
+    D_d2_5 = J3R_2_2*R010 + J3R_2_5*R011 + J3R_2_8*R012
+    D_d2_6 = J3R_2_0*R020 + J3R_2_3*R021 + J3R_2_6*R022
+    D_d2_7 = J3R_2_1*R020 + J3R_2_4*R021 + J3R_2_7*R022
+    D_d2_8 = J3R_2_2*R020 + J3R_2_5*R021 + J3R_2_8*R022
+    D_d3_0 = J3R_3_0*R000 + J3R_3_3*R001 + J3R_3_6*R002
+    D_d3_1 = J3R_3_1*R000 + J3R_3_4*R001 + J3R_3_7*R002
+    D_d3_2 = J3R_3_2*R000 + J3R_3_5*R001 + J3R_3_8*R002
+    D_d3_3 = J3R_3_0*R010 + J3R_3_3*R011 + J3R_3_6*R012
+    D_d3_4 = J3R_3_1*R010 + J3R_3_4*R011 + J3R_3_7*R012
+    D_d3_5 = J3R_3_2*R010 + J3R_3_5*R011 + J3R_3_8*R012
+    D_d3_6 = J3R_3_0*R020 + J3R_3_3*R021 + J3R_3_6*R022
+    D_d3_7 = J3R_3_1*R020 + J3R_3_4*R021 + J3R_3_7*R022
+    D_d3_8 = J3R_3_2*R020 + J3R_3_5*R021 + J3R_3_8*R022
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F64), (d0 < 0) & (np.abs(sum18) <= _FINITE_F64), (np.abs(sum18) <= _FINITE_F64),)
     D_ang_0 = np.empty_like(R000)
     D_ang_1 = np.empty_like(R000)
     D_ang_2 = np.empty_like(R000)
@@ -74310,41 +74950,8 @@ def _dcm_angle_jacobian_R1_f64(R000, R001, R002, R010, R011, R012, R020, R021, R
     D_ang_6 = np.empty_like(R000)
     D_ang_7 = np.empty_like(R000)
     D_ang_8 = np.empty_like(R000)
-    _m = _arm[0]  # finite input
-    if _m is not None:
-        D_y_0_s = D_y_0[_m]
-        D_y_1_s = D_y_1[_m]
-        D_y_2_s = D_y_2[_m]
-        D_y_3_s = D_y_3[_m]
-        D_y_4_s = D_y_4[_m]
-        D_y_5_s = D_y_5[_m]
-        D_y_6_s = D_y_6[_m]
-        D_y_7_s = D_y_7[_m]
-        D_y_8_s = D_y_8[_m]
-        R000_s = R000[_m]
-        R001_s = R001[_m]
-        R002_s = R002[_m]
-        R010_s = R010[_m]
-        R011_s = R011[_m]
-        R012_s = R012[_m]
-        R020_s = R020[_m]
-        R021_s = R021[_m]
-        R022_s = R022[_m]
-        x_s = x[_m]
-        y_s = y[_m]
-        zt5 = (1/(((x_s*x_s) + (y_s*y_s))))
-        zt6 = x_s*zt5
-        zt7 = y_s*zt5
-        D_ang_0[_m] = D_y_0_s*zt6 - R000_s*zt7
-        D_ang_1[_m] = D_y_1_s*zt6 - R001_s*zt7
-        D_ang_2[_m] = D_y_2_s*zt6 - R002_s*zt7
-        D_ang_3[_m] = D_y_3_s*zt6 - R010_s*zt7
-        D_ang_4[_m] = D_y_4_s*zt6 - R011_s*zt7
-        D_ang_5[_m] = D_y_5_s*zt6 - R012_s*zt7
-        D_ang_6[_m] = D_y_6_s*zt6 - R020_s*zt7
-        D_ang_7[_m] = D_y_7_s*zt6 - R021_s*zt7
-        D_ang_8[_m] = D_y_8_s*zt6 - R022_s*zt7
-    _m = _arm[1]  # non-finite input: NaN
+    D_lock0 = np.empty_like(R000)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
@@ -74355,41 +74962,180 @@ def _dcm_angle_jacobian_R1_f64(R000, R001, R002, R010, R011, R012, R020, R021, R
         D_ang_6[_m] = np.nan
         D_ang_7[_m] = np.nan
         D_ang_8[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0_s*zt4/zt3
+        D_ang_0[_m] = D_d0_0_s*zt5 - D_vv_0_s*zt6
+        D_ang_1[_m] = D_d0_1_s*zt5 - D_vv_1_s*zt6
+        D_ang_2[_m] = D_d0_2_s*zt5 - D_vv_2_s*zt6
+        D_ang_3[_m] = D_d0_3_s*zt5 - D_vv_3_s*zt6
+        D_ang_4[_m] = D_d0_4_s*zt5 - D_vv_4_s*zt6
+        D_ang_5[_m] = D_d0_5_s*zt5 - D_vv_5_s*zt6
+        D_ang_6[_m] = D_d0_6_s*zt5 - D_vv_6_s*zt6
+        D_ang_7[_m] = D_d0_7_s*zt5 - D_vv_7_s*zt6
+        D_ang_8[_m] = D_d0_8_s*zt5 - D_vv_8_s*zt6
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = -D_d0_0_s*zt9 + D_vv_0_s*d0_s*zt10*zt8
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_ang_4[_m] = -D_d0_4_s*zt9 + D_vv_4_s*d0_s*zt10*zt8
+        D_ang_5[_m] = -D_d0_5_s*zt9 + D_vv_5_s*d0_s*zt10*zt8
+        D_ang_6[_m] = -D_d0_6_s*zt9 + D_vv_6_s*d0_s*zt10*zt8
+        D_ang_7[_m] = -D_d0_7_s*zt9 + D_vv_7_s*d0_s*zt10*zt8
+        D_ang_8[_m] = -D_d0_8_s*zt9 + D_vv_8_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R1_f32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt1 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt2 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_2 = -R001
-    D_y0_5 = -R011
-    D_y0_8 = -R021
-    D_y1_0 = -R002
-    D_y1_3 = -R012
-    D_y1_6 = -R022
-    D_y2_1 = -R000
-    D_y2_4 = -R010
-    D_y2_7 = -R020
-    y = np.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2)
-    D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4)
-    D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1)
-    D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2)
-    D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4)
-    D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1)
-    D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2)
-    D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4)
-    D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1)
-    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    _arm = _arms((np.abs(sum18) <= _FINITE_F32),)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_f64(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R000 + J3R_0_3*R001 + J3R_0_6*R002
+    D_d0_1 = J3R_0_1*R000 + J3R_0_4*R001 + J3R_0_7*R002
+    D_d0_2 = J3R_0_2*R000 + J3R_0_5*R001 + J3R_0_8*R002
+    D_d0_3 = J3R_0_0*R010 + J3R_0_3*R011 + J3R_0_6*R012
+    D_d0_4 = J3R_0_1*R010 + J3R_0_4*R011 + J3R_0_7*R012
+    D_d0_5 = J3R_0_2*R010 + J3R_0_5*R011 + J3R_0_8*R012
+    D_d0_6 = J3R_0_0*R020 + J3R_0_3*R021 + J3R_0_6*R022
+    D_d0_7 = J3R_0_1*R020 + J3R_0_4*R021 + J3R_0_7*R022
+    D_d0_8 = J3R_0_2*R020 + J3R_0_5*R021 + J3R_0_8*R022
+    D_d1_0 = J3R_1_0*R000 + J3R_1_3*R001 + J3R_1_6*R002
+    D_d1_1 = J3R_1_1*R000 + J3R_1_4*R001 + J3R_1_7*R002
+    D_d1_2 = J3R_1_2*R000 + J3R_1_5*R001 + J3R_1_8*R002
+    D_d1_3 = J3R_1_0*R010 + J3R_1_3*R011 + J3R_1_6*R012
+    D_d1_4 = J3R_1_1*R010 + J3R_1_4*R011 + J3R_1_7*R012
+    D_d1_5 = J3R_1_2*R010 + J3R_1_5*R011 + J3R_1_8*R012
+    D_d1_6 = J3R_1_0*R020 + J3R_1_3*R021 + J3R_1_6*R022
+    D_d1_7 = J3R_1_1*R020 + J3R_1_4*R021 + J3R_1_7*R022
+    D_d1_8 = J3R_1_2*R020 + J3R_1_5*R021 + J3R_1_8*R022
+    D_d2_0 = J3R_2_0*R000 + J3R_2_3*R001 + J3R_2_6*R002
+    D_d2_1 = J3R_2_1*R000 + J3R_2_4*R001 + J3R_2_7*R002
+    D_d2_2 = J3R_2_2*R000 + J3R_2_5*R001 + J3R_2_8*R002
+    D_d2_3 = J3R_2_0*R010 + J3R_2_3*R011 + J3R_2_6*R012
+    D_d2_4 = J3R_2_1*R010 + J3R_2_4*R011 + J3R_2_7*R012
+    D_d2_5 = J3R_2_2*R010 + J3R_2_5*R011 + J3R_2_8*R012
+    D_d2_6 = J3R_2_0*R020 + J3R_2_3*R021 + J3R_2_6*R022
+    D_d2_7 = J3R_2_1*R020 + J3R_2_4*R021 + J3R_2_7*R022
+    D_d2_8 = J3R_2_2*R020 + J3R_2_5*R021 + J3R_2_8*R022
+    D_d3_0 = J3R_3_0*R000 + J3R_3_3*R001 + J3R_3_6*R002
+    D_d3_1 = J3R_3_1*R000 + J3R_3_4*R001 + J3R_3_7*R002
+    D_d3_2 = J3R_3_2*R000 + J3R_3_5*R001 + J3R_3_8*R002
+    D_d3_3 = J3R_3_0*R010 + J3R_3_3*R011 + J3R_3_6*R012
+    D_d3_4 = J3R_3_1*R010 + J3R_3_4*R011 + J3R_3_7*R012
+    D_d3_5 = J3R_3_2*R010 + J3R_3_5*R011 + J3R_3_8*R012
+    D_d3_6 = J3R_3_0*R020 + J3R_3_3*R021 + J3R_3_6*R022
+    D_d3_7 = J3R_3_1*R020 + J3R_3_4*R021 + J3R_3_7*R022
+    D_d3_8 = J3R_3_2*R020 + J3R_3_5*R021 + J3R_3_8*R022
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    _arm = _arms((vv <= 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(d0) <= 0) & (np.abs(sum18) <= _FINITE_F32), (d0 < 0) & (np.abs(sum18) <= _FINITE_F32), (np.abs(sum18) <= _FINITE_F32),)
     D_ang_0 = np.empty_like(R000)
     D_ang_1 = np.empty_like(R000)
     D_ang_2 = np.empty_like(R000)
@@ -74399,41 +75145,8 @@ def _dcm_angle_jacobian_R1_f32(R000, R001, R002, R010, R011, R012, R020, R021, R
     D_ang_6 = np.empty_like(R000)
     D_ang_7 = np.empty_like(R000)
     D_ang_8 = np.empty_like(R000)
-    _m = _arm[0]  # finite input
-    if _m is not None:
-        D_y_0_s = D_y_0[_m]
-        D_y_1_s = D_y_1[_m]
-        D_y_2_s = D_y_2[_m]
-        D_y_3_s = D_y_3[_m]
-        D_y_4_s = D_y_4[_m]
-        D_y_5_s = D_y_5[_m]
-        D_y_6_s = D_y_6[_m]
-        D_y_7_s = D_y_7[_m]
-        D_y_8_s = D_y_8[_m]
-        R000_s = R000[_m]
-        R001_s = R001[_m]
-        R002_s = R002[_m]
-        R010_s = R010[_m]
-        R011_s = R011[_m]
-        R012_s = R012[_m]
-        R020_s = R020[_m]
-        R021_s = R021[_m]
-        R022_s = R022[_m]
-        x_s = x[_m]
-        y_s = y[_m]
-        zt5 = (1/(((x_s*x_s) + (y_s*y_s))))
-        zt6 = x_s*zt5
-        zt7 = y_s*zt5
-        D_ang_0[_m] = D_y_0_s*zt6 - R000_s*zt7
-        D_ang_1[_m] = D_y_1_s*zt6 - R001_s*zt7
-        D_ang_2[_m] = D_y_2_s*zt6 - R002_s*zt7
-        D_ang_3[_m] = D_y_3_s*zt6 - R010_s*zt7
-        D_ang_4[_m] = D_y_4_s*zt6 - R011_s*zt7
-        D_ang_5[_m] = D_y_5_s*zt6 - R012_s*zt7
-        D_ang_6[_m] = D_y_6_s*zt6 - R020_s*zt7
-        D_ang_7[_m] = D_y_7_s*zt6 - R021_s*zt7
-        D_ang_8[_m] = D_y_8_s*zt6 - R022_s*zt7
-    _m = _arm[1]  # non-finite input: NaN
+    D_lock0 = np.empty_like(R000)
+    _m = _arm[0]  # angle 0: no derivative
     if _m is not None:
         D_ang_0[_m] = np.nan
         D_ang_1[_m] = np.nan
@@ -74444,52 +75157,230 @@ def _dcm_angle_jacobian_R1_f32(R000, R001, R002, R010, R011, R012, R020, R021, R
         D_ang_6[_m] = np.nan
         D_ang_7[_m] = np.nan
         D_ang_8[_m] = np.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0[_m] = np.nan
+    _m = _arm[1]  # angle pi: no derivative
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = np.nan
+    _m = _arm[2]  # finite input, w < 0
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt3 = np.sqrt(vv_s)
+        zt4 = (1/(((d0_s*d0_s) + vv_s)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0_s*zt4/zt3
+        D_ang_0[_m] = D_d0_0_s*zt5 - D_vv_0_s*zt6
+        D_ang_1[_m] = D_d0_1_s*zt5 - D_vv_1_s*zt6
+        D_ang_2[_m] = D_d0_2_s*zt5 - D_vv_2_s*zt6
+        D_ang_3[_m] = D_d0_3_s*zt5 - D_vv_3_s*zt6
+        D_ang_4[_m] = D_d0_4_s*zt5 - D_vv_4_s*zt6
+        D_ang_5[_m] = D_d0_5_s*zt5 - D_vv_5_s*zt6
+        D_ang_6[_m] = D_d0_6_s*zt5 - D_vv_6_s*zt6
+        D_ang_7[_m] = D_d0_7_s*zt5 - D_vv_7_s*zt6
+        D_ang_8[_m] = D_d0_8_s*zt5 - D_vv_8_s*zt6
+        D_lock0[_m] = 0
+    _m = _arm[3]  # finite input
+    if _m is not None:
+        D_d0_0_s = D_d0_0[_m]
+        D_d0_1_s = D_d0_1[_m]
+        D_d0_2_s = D_d0_2[_m]
+        D_d0_3_s = D_d0_3[_m]
+        D_d0_4_s = D_d0_4[_m]
+        D_d0_5_s = D_d0_5[_m]
+        D_d0_6_s = D_d0_6[_m]
+        D_d0_7_s = D_d0_7[_m]
+        D_d0_8_s = D_d0_8[_m]
+        D_vv_0_s = D_vv_0[_m]
+        D_vv_1_s = D_vv_1[_m]
+        D_vv_2_s = D_vv_2[_m]
+        D_vv_3_s = D_vv_3[_m]
+        D_vv_4_s = D_vv_4[_m]
+        D_vv_5_s = D_vv_5[_m]
+        D_vv_6_s = D_vv_6[_m]
+        D_vv_7_s = D_vv_7[_m]
+        D_vv_8_s = D_vv_8[_m]
+        d0_s = d0[_m]
+        vv_s = vv[_m]
+        zt7 = np.sqrt(vv_s)
+        zt8 = (1/(((d0_s*d0_s) + vv_s)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0[_m] = -D_d0_0_s*zt9 + D_vv_0_s*d0_s*zt10*zt8
+        D_ang_1[_m] = -D_d0_1_s*zt9 + D_vv_1_s*d0_s*zt10*zt8
+        D_ang_2[_m] = -D_d0_2_s*zt9 + D_vv_2_s*d0_s*zt10*zt8
+        D_ang_3[_m] = -D_d0_3_s*zt9 + D_vv_3_s*d0_s*zt10*zt8
+        D_ang_4[_m] = -D_d0_4_s*zt9 + D_vv_4_s*d0_s*zt10*zt8
+        D_ang_5[_m] = -D_d0_5_s*zt9 + D_vv_5_s*d0_s*zt10*zt8
+        D_ang_6[_m] = -D_d0_6_s*zt9 + D_vv_6_s*d0_s*zt10*zt8
+        D_ang_7[_m] = -D_d0_7_s*zt9 + D_vv_7_s*d0_s*zt10*zt8
+        D_ang_8[_m] = -D_d0_8_s*zt9 + D_vv_8_s*d0_s*zt10*zt8
+        D_lock0[_m] = 0
+    _m = _arm[4]  # non-finite input: NaN
+    if _m is not None:
+        D_ang_0[_m] = np.nan
+        D_ang_1[_m] = np.nan
+        D_ang_2[_m] = np.nan
+        D_ang_3[_m] = np.nan
+        D_ang_4[_m] = np.nan
+        D_ang_5[_m] = np.nan
+        D_ang_6[_m] = np.nan
+        D_ang_7[_m] = np.nan
+        D_ang_8[_m] = np.nan
+        D_lock0[_m] = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R1_py(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt1 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt2 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_2 = -R001
-    D_y0_5 = -R011
-    D_y0_8 = -R021
-    D_y1_0 = -R002
-    D_y1_3 = -R012
-    D_y1_6 = -R022
-    D_y2_1 = -R000
-    D_y2_4 = -R010
-    D_y2_7 = -R020
-    y = math.sqrt(zt0)
-    zt3 = 0.5*y/zt0
-    D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2)
-    D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4)
-    D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1)
-    D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2)
-    D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4)
-    D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1)
-    D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2)
-    D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4)
-    D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1)
-    if (abs(sum18) <= _FINITE_F64):  # finite input
-        zt5 = (1/(((x*x) + (y*y))))
-        zt6 = x*zt5
-        zt7 = y*zt5
-        D_ang_0 = D_y_0*zt6 - R000*zt7
-        D_ang_1 = D_y_1*zt6 - R001*zt7
-        D_ang_2 = D_y_2*zt6 - R002*zt7
-        D_ang_3 = D_y_3*zt6 - R010*zt7
-        D_ang_4 = D_y_4*zt6 - R011*zt7
-        D_ang_5 = D_y_5*zt6 - R012*zt7
-        D_ang_6 = D_y_6*zt6 - R020*zt7
-        D_ang_7 = D_y_7*zt6 - R021*zt7
-        D_ang_8 = D_y_8*zt6 - R022*zt7
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_py(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R000 + J3R_0_3*R001 + J3R_0_6*R002
+    D_d0_1 = J3R_0_1*R000 + J3R_0_4*R001 + J3R_0_7*R002
+    D_d0_2 = J3R_0_2*R000 + J3R_0_5*R001 + J3R_0_8*R002
+    D_d0_3 = J3R_0_0*R010 + J3R_0_3*R011 + J3R_0_6*R012
+    D_d0_4 = J3R_0_1*R010 + J3R_0_4*R011 + J3R_0_7*R012
+    D_d0_5 = J3R_0_2*R010 + J3R_0_5*R011 + J3R_0_8*R012
+    D_d0_6 = J3R_0_0*R020 + J3R_0_3*R021 + J3R_0_6*R022
+    D_d0_7 = J3R_0_1*R020 + J3R_0_4*R021 + J3R_0_7*R022
+    D_d0_8 = J3R_0_2*R020 + J3R_0_5*R021 + J3R_0_8*R022
+    D_d1_0 = J3R_1_0*R000 + J3R_1_3*R001 + J3R_1_6*R002
+    D_d1_1 = J3R_1_1*R000 + J3R_1_4*R001 + J3R_1_7*R002
+    D_d1_2 = J3R_1_2*R000 + J3R_1_5*R001 + J3R_1_8*R002
+    D_d1_3 = J3R_1_0*R010 + J3R_1_3*R011 + J3R_1_6*R012
+    D_d1_4 = J3R_1_1*R010 + J3R_1_4*R011 + J3R_1_7*R012
+    D_d1_5 = J3R_1_2*R010 + J3R_1_5*R011 + J3R_1_8*R012
+    D_d1_6 = J3R_1_0*R020 + J3R_1_3*R021 + J3R_1_6*R022
+    D_d1_7 = J3R_1_1*R020 + J3R_1_4*R021 + J3R_1_7*R022
+    D_d1_8 = J3R_1_2*R020 + J3R_1_5*R021 + J3R_1_8*R022
+    D_d2_0 = J3R_2_0*R000 + J3R_2_3*R001 + J3R_2_6*R002
+    D_d2_1 = J3R_2_1*R000 + J3R_2_4*R001 + J3R_2_7*R002
+    D_d2_2 = J3R_2_2*R000 + J3R_2_5*R001 + J3R_2_8*R002
+    D_d2_3 = J3R_2_0*R010 + J3R_2_3*R011 + J3R_2_6*R012
+    D_d2_4 = J3R_2_1*R010 + J3R_2_4*R011 + J3R_2_7*R012
+    D_d2_5 = J3R_2_2*R010 + J3R_2_5*R011 + J3R_2_8*R012
+    D_d2_6 = J3R_2_0*R020 + J3R_2_3*R021 + J3R_2_6*R022
+    D_d2_7 = J3R_2_1*R020 + J3R_2_4*R021 + J3R_2_7*R022
+    D_d2_8 = J3R_2_2*R020 + J3R_2_5*R021 + J3R_2_8*R022
+    D_d3_0 = J3R_3_0*R000 + J3R_3_3*R001 + J3R_3_6*R002
+    D_d3_1 = J3R_3_1*R000 + J3R_3_4*R001 + J3R_3_7*R002
+    D_d3_2 = J3R_3_2*R000 + J3R_3_5*R001 + J3R_3_8*R002
+    D_d3_3 = J3R_3_0*R010 + J3R_3_3*R011 + J3R_3_6*R012
+    D_d3_4 = J3R_3_1*R010 + J3R_3_4*R011 + J3R_3_7*R012
+    D_d3_5 = J3R_3_2*R010 + J3R_3_5*R011 + J3R_3_8*R012
+    D_d3_6 = J3R_3_0*R020 + J3R_3_3*R021 + J3R_3_6*R022
+    D_d3_7 = J3R_3_1*R020 + J3R_3_4*R021 + J3R_3_7*R022
+    D_d3_8 = J3R_3_2*R020 + J3R_3_5*R021 + J3R_3_8*R022
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    if (vv <= 0) and (abs(sum18) <= _FINITE_F64):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (abs(d0) <= 0) and (abs(sum18) <= _FINITE_F64):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (abs(sum18) <= _FINITE_F64) and (d0 < 0):  # finite input, w < 0
+        zt3 = math.sqrt(vv)
+        zt4 = (1/(((d0*d0) + vv)))
+        zt5 = 2*zt3*zt4
+        zt6 = d0*zt4/zt3
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6
+        D_lock0 = 0
+    elif (abs(sum18) <= _FINITE_F64):  # finite input
+        zt7 = math.sqrt(vv)
+        zt8 = (1/(((d0*d0) + vv)))
+        zt9 = 2*zt7*zt8
+        zt10 = (1/(zt7))
+        D_ang_0 = -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_ang_4 = -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8
+        D_ang_5 = -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8
+        D_ang_6 = -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8
+        D_ang_7 = -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8
+        D_ang_8 = -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8
+        D_lock0 = 0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
@@ -74500,52 +75391,134 @@ def _dcm_angle_jacobian_R1_py(R000, R001, R002, R010, R011, R012, R020, R021, R0
         D_ang_6 = math.nan
         D_ang_7 = math.nan
         D_ang_8 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0 = 0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 def _dcm_angle_jacobian_R1_py32(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = _K_2_0*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt1 = _K_2_0*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = (y0*y0) + (y1*y1) + (y2*y2)
-    zt2 = _K_2_0*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 + _K_m1_0
-    D_y0_2 = -R001
-    D_y0_5 = -R011
-    D_y0_8 = -R021
-    D_y1_0 = -R002
-    D_y1_3 = -R012
-    D_y1_6 = -R022
-    D_y2_1 = -R000
-    D_y2_4 = -R010
-    D_y2_7 = -R020
-    y = _f32(math.sqrt(zt0))
-    zt3 = _K_0_5*y/zt0
-    D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2)
-    D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4)
-    D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1)
-    D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2)
-    D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4)
-    D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1)
-    D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2)
-    D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4)
-    D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1)
-    if (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
-        zt5 = (_K_1_0/(((x*x) + (y*y))))
-        zt6 = x*zt5
-        zt7 = y*zt5
-        D_ang_0 = D_y_0*zt6 - R000*zt7
-        D_ang_1 = D_y_1*zt6 - R001*zt7
-        D_ang_2 = D_y_2*zt6 - R002*zt7
-        D_ang_3 = D_y_3*zt6 - R010*zt7
-        D_ang_4 = D_y_4*zt6 - R011*zt7
-        D_ang_5 = D_y_5*zt6 - R012*zt7
-        D_ang_6 = D_y_6*zt6 - R020*zt7
-        D_ang_7 = D_y_7*zt6 - R021*zt7
-        D_ang_8 = D_y_8*zt6 - R022*zt7
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian_py32(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = _K_2_0*d1
+    zt1 = _K_2_0*d2
+    zt2 = _K_2_0*d3
+    D_d0_0 = J3R_0_0*R000 + J3R_0_3*R001 + J3R_0_6*R002
+    D_d0_1 = J3R_0_1*R000 + J3R_0_4*R001 + J3R_0_7*R002
+    D_d0_2 = J3R_0_2*R000 + J3R_0_5*R001 + J3R_0_8*R002
+    D_d0_3 = J3R_0_0*R010 + J3R_0_3*R011 + J3R_0_6*R012
+    D_d0_4 = J3R_0_1*R010 + J3R_0_4*R011 + J3R_0_7*R012
+    D_d0_5 = J3R_0_2*R010 + J3R_0_5*R011 + J3R_0_8*R012
+    D_d0_6 = J3R_0_0*R020 + J3R_0_3*R021 + J3R_0_6*R022
+    D_d0_7 = J3R_0_1*R020 + J3R_0_4*R021 + J3R_0_7*R022
+    D_d0_8 = J3R_0_2*R020 + J3R_0_5*R021 + J3R_0_8*R022
+    D_d1_0 = J3R_1_0*R000 + J3R_1_3*R001 + J3R_1_6*R002
+    D_d1_1 = J3R_1_1*R000 + J3R_1_4*R001 + J3R_1_7*R002
+    D_d1_2 = J3R_1_2*R000 + J3R_1_5*R001 + J3R_1_8*R002
+    D_d1_3 = J3R_1_0*R010 + J3R_1_3*R011 + J3R_1_6*R012
+    D_d1_4 = J3R_1_1*R010 + J3R_1_4*R011 + J3R_1_7*R012
+    D_d1_5 = J3R_1_2*R010 + J3R_1_5*R011 + J3R_1_8*R012
+    D_d1_6 = J3R_1_0*R020 + J3R_1_3*R021 + J3R_1_6*R022
+    D_d1_7 = J3R_1_1*R020 + J3R_1_4*R021 + J3R_1_7*R022
+    D_d1_8 = J3R_1_2*R020 + J3R_1_5*R021 + J3R_1_8*R022
+    D_d2_0 = J3R_2_0*R000 + J3R_2_3*R001 + J3R_2_6*R002
+    D_d2_1 = J3R_2_1*R000 + J3R_2_4*R001 + J3R_2_7*R002
+    D_d2_2 = J3R_2_2*R000 + J3R_2_5*R001 + J3R_2_8*R002
+    D_d2_3 = J3R_2_0*R010 + J3R_2_3*R011 + J3R_2_6*R012
+    D_d2_4 = J3R_2_1*R010 + J3R_2_4*R011 + J3R_2_7*R012
+    D_d2_5 = J3R_2_2*R010 + J3R_2_5*R011 + J3R_2_8*R012
+    D_d2_6 = J3R_2_0*R020 + J3R_2_3*R021 + J3R_2_6*R022
+    D_d2_7 = J3R_2_1*R020 + J3R_2_4*R021 + J3R_2_7*R022
+    D_d2_8 = J3R_2_2*R020 + J3R_2_5*R021 + J3R_2_8*R022
+    D_d3_0 = J3R_3_0*R000 + J3R_3_3*R001 + J3R_3_6*R002
+    D_d3_1 = J3R_3_1*R000 + J3R_3_4*R001 + J3R_3_7*R002
+    D_d3_2 = J3R_3_2*R000 + J3R_3_5*R001 + J3R_3_8*R002
+    D_d3_3 = J3R_3_0*R010 + J3R_3_3*R011 + J3R_3_6*R012
+    D_d3_4 = J3R_3_1*R010 + J3R_3_4*R011 + J3R_3_7*R012
+    D_d3_5 = J3R_3_2*R010 + J3R_3_5*R011 + J3R_3_8*R012
+    D_d3_6 = J3R_3_0*R020 + J3R_3_3*R021 + J3R_3_6*R022
+    D_d3_7 = J3R_3_1*R020 + J3R_3_4*R021 + J3R_3_7*R022
+    D_d3_8 = J3R_3_2*R020 + J3R_3_5*R021 + J3R_3_8*R022
+    vv = (d1*d1) + (d2*d2) + (d3*d3)
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    if (vv <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle 0: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(d0)) <= _K_0_0) and (_f32(abs(sum18)) <= _FINITE_F32):  # angle pi: no derivative
+        D_ang_0 = math.nan
+        D_ang_1 = math.nan
+        D_ang_2 = math.nan
+        D_ang_3 = math.nan
+        D_ang_4 = math.nan
+        D_ang_5 = math.nan
+        D_ang_6 = math.nan
+        D_ang_7 = math.nan
+        D_ang_8 = math.nan
+        D_lock0 = math.nan
+    elif (_f32(abs(sum18)) <= _FINITE_F32) and (d0 < _K_0_0):  # finite input, w < 0
+        zt3 = _f32(math.sqrt(vv))
+        zt4 = (_K_1_0/(((d0*d0) + vv)))
+        zt5 = _K_2_0*zt3*zt4
+        zt6 = d0*zt4/zt3
+        D_ang_0 = D_d0_0*zt5 - D_vv_0*zt6
+        D_ang_1 = D_d0_1*zt5 - D_vv_1*zt6
+        D_ang_2 = D_d0_2*zt5 - D_vv_2*zt6
+        D_ang_3 = D_d0_3*zt5 - D_vv_3*zt6
+        D_ang_4 = D_d0_4*zt5 - D_vv_4*zt6
+        D_ang_5 = D_d0_5*zt5 - D_vv_5*zt6
+        D_ang_6 = D_d0_6*zt5 - D_vv_6*zt6
+        D_ang_7 = D_d0_7*zt5 - D_vv_7*zt6
+        D_ang_8 = D_d0_8*zt5 - D_vv_8*zt6
+        D_lock0 = _K_0_0
+    elif (_f32(abs(sum18)) <= _FINITE_F32):  # finite input
+        zt7 = _f32(math.sqrt(vv))
+        zt8 = (_K_1_0/(((d0*d0) + vv)))
+        zt9 = _K_2_0*zt7*zt8
+        zt10 = (_K_1_0/(zt7))
+        D_ang_0 = -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8
+        D_ang_1 = -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8
+        D_ang_2 = -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8
+        D_ang_3 = -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8
+        D_ang_4 = -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8
+        D_ang_5 = -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8
+        D_ang_6 = -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8
+        D_ang_7 = -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8
+        D_ang_8 = -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8
+        D_lock0 = _K_0_0
     else:  # non-finite input: NaN
         D_ang_0 = math.nan
         D_ang_1 = math.nan
@@ -74556,7 +75529,18 @@ def _dcm_angle_jacobian_R1_py32(R000, R001, R002, R010, R011, R012, R020, R021, 
         D_ang_6 = math.nan
         D_ang_7 = math.nan
         D_ang_8 = math.nan
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8,)
+        D_lock0 = _K_0_0
+    return (
+        D_ang_0 + D_lock0,
+        D_ang_1 + D_lock0,
+        D_ang_2 + D_lock0,
+        D_ang_3 + D_lock0,
+        D_ang_4 + D_lock0,
+        D_ang_5 + D_lock0,
+        D_ang_6 + D_lock0,
+        D_ang_7 + D_lock0,
+        D_ang_8 + D_lock0,
+    )
 
 
 _SPEC_dcm_angle_jacobian_R1 = _Spec(
@@ -74572,7 +75556,7 @@ def dcm_angle_jacobian_R1(R0, R1, *, tol=None):
     the evaluation form as written off the rotations (it depends on the branch taken
     there); only J applied to tangent directions vec(R1 [e_i]x) is independent of that
     extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own
-    derived series).
+    derived series). NaN at angle 0 and angle pi.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1 (R0 a rotation, to

@@ -191,7 +191,9 @@ def _rodrigues_rotate(k0, k1, k2, theta, v0, v1, v2):
     """Scalar body of rodrigues_rotate: row-major input entries -> row-major outputs."""
     c = ca.cos(theta)
     s = ca.sin(theta)
-    d = (1 - c)*(k0*v0 + k1*v1 + k2*v2)
+    h = ca.sin(theta/2)
+    oc = 2*h**2
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
     return (c*v0 + d*k0 + s*(k1*v2 - k2*v1), c*v1 + d*k1 + s*(-k0*v2 + k2*v0), c*v2 + d*k2 + s*(k0*v1 - k1*v0))
 
 
@@ -215,9 +217,9 @@ def rodrigues_rotate(k, theta, v):
 # ---------------------------------------------------------------- axis_angle_to_dcm
 def _axis_angle_to_dcm(k0, k1, k2, theta):
     """Scalar body of axis_angle_to_dcm: row-major input entries -> row-major outputs."""
-    c = ca.cos(theta)
     s = ca.sin(theta)
-    oc = 1 - c
+    h = ca.sin(theta/2)
+    oc = 2*h**2
     zt7 = k1*k2*oc
     zt0 = 1 - oc
     zt1 = k2*s
@@ -4113,20 +4115,21 @@ def _so3_right_jacobian(phi0, phi1, phi2):
     taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # closed form, Taylor
     t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
     tn_safe0_1 = ca.if_else(taken0_1, tn, 1)
+    zt0 = t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # closed form
     t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
     tn_safe0_2 = ca.if_else(taken0_2, tn, 1)
-    zt0 = ca.sin(tn_safe0_2)
-    s = ca.if_else(cond0_0, t2*(t2/120 - 1/6) + 1, ca.if_else(cond0_1, ca.sin(tn_safe0_1)/tn_safe0_1, zt0/tn_safe0_2))
+    zt1 = ca.sin(tn_safe0_2)
+    s = ca.if_else(cond0_0, t2*(t2/120 - 1/6) + 1, ca.if_else(cond0_1, -t2_safe0_1*zt0 + 1, zt1/tn_safe0_2))
     a = ca.if_else(cond0_0, t2*(t2/720 - 1/24) + 1/2, ca.if_else(cond0_1, 2*ca.sin(tn_safe0_1/2)**2/tn_safe0_1**2, 2*ca.sin(tn_safe0_2/2)**2/tn_safe0_2**2))
-    b = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6, ca.if_else(cond0_1, t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6, (tn_safe0_2 - zt0)/tn_safe0_2**3))
-    zt5 = b*phi0
-    zt6 = b*phi1*phi2
-    zt1 = a*phi2
-    zt2 = zt5
-    zt3 = a*phi1
-    zt4 = a*phi0
-    return (b*phi0**2 + s, phi1*zt2 + zt1, phi2*zt5 - zt3, phi1*zt5 - zt1, b*phi1**2 + s, zt4 + zt6, phi2*zt2 + zt3, -zt4 + zt6, b*phi2**2 + s)
+    b = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6, ca.if_else(cond0_1, zt0, (tn_safe0_2 - zt1)/tn_safe0_2**3))
+    zt6 = b*phi0
+    zt7 = b*phi1*phi2
+    zt2 = a*phi2
+    zt3 = zt6
+    zt4 = a*phi1
+    zt5 = a*phi0
+    return (b*phi0**2 + s, phi1*zt3 + zt2, phi2*zt6 - zt4, phi1*zt6 - zt2, b*phi1**2 + s, zt5 + zt7, phi2*zt3 + zt4, -zt5 + zt7, b*phi2**2 + s)
 
 
 def so3_right_jacobian(phi):
@@ -4177,14 +4180,14 @@ def _so3_right_jacobian_inv(phi0, phi1, phi2):
     taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # closed form, Taylor
     t2_safe0_1 = ca.if_else(taken0_1, t2, 1)
     tn_safe0_1 = ca.if_else(taken0_1, tn, 1)
-    zt0 = tn_safe0_1/2
+    zt0 = t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(657931*t2_safe0_1/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12
     taken0_2 = ca.logic_not(ca.logic_or(cond0_0, cond0_1))  # closed form
     t2_safe0_2 = ca.if_else(taken0_2, t2, 1)
     tn_safe0_2 = ca.if_else(taken0_2, tn, 1)
     zt1 = tn_safe0_2/2
     zt2 = zt1/ca.tan(zt1)
-    g = ca.if_else(cond0_0, t2*(-t2/720 - 1/12) + 1, ca.if_else(cond0_1, zt0/ca.tan(zt0), zt2))
-    c = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(657931*t2/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, ca.if_else(cond0_1, t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(t2_safe0_1*(657931*t2_safe0_1/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, (1 - zt2)/tn_safe0_2**2))
+    g = ca.if_else(cond0_0, t2*(-t2/720 - 1/12) + 1, ca.if_else(cond0_1, -t2_safe0_1*zt0 + 1, zt2))
+    c = ca.if_else(cond0_0, t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(657931*t2/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000) + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12, ca.if_else(cond0_1, zt0, (1 - zt2)/tn_safe0_2**2))
     zt3 = phi2/2
     zt4 = c*phi0
     zt5 = phi1*zt4
@@ -4412,16 +4415,24 @@ def _quat_angle(q00, q01, q02, q03, q10, q11, q12, q13):
     """Scalar body of quat_angle: row-major input entries -> row-major outputs."""
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    s = ca.sqrt(d1**2 + d2**2 + d3**2)
-    # select ang: finite input, w < 0 | finite input | non-finite input: NaN
-    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
-    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    ang = ca.if_else(cond0_0, 2*ca.atan2(s, -d0), ca.if_else(cond0_1, 2*ca.atan2(s, d0), float("nan")))
+    vv = d1**2 + d2**2 + d3**2
+    # select ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # angle pi: no derivative
+    vv_safe0_1 = ca.if_else(taken0_1, vv, 1)
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    ang = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 2*ca.atan2(ca.sqrt(vv_safe0_1), d0), ca.if_else(cond0_2, 2*ca.atan2(ca.sqrt(vv_safe0_2), -d0), ca.if_else(cond0_3, 2*ca.atan2(ca.sqrt(vv_safe0_3), d0), float("nan")))))
     return (ang,)
 
 
 def quat_angle(q0, q1):
-    """Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input.
+    """Angle of the rotation between q0 and q1: 2 atan2(|v|, |w|) of q0* (x) q1 (not acos of a dot product: accurate near 0 and pi; q and -q are the same attitude). NaN for non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink of |w|, q and -q being one attitude); its Jacobians are NaN exactly there and finite, the derivative of the computed relative rotation, everywhere else.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
@@ -4440,19 +4451,34 @@ def quat_angle(q0, q1):
 def _dcm_angle(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     """Scalar body of dcm_angle: row-major input entries -> row-major outputs."""
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    y = ca.sqrt(y0**2 + y1**2 + y2**2)
-    # select ang: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
-    ang = ca.if_else(cond0_0, ca.atan2(y, x), float("nan"))
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    vv = d1**2 + d2**2 + d3**2
+    # select ang: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum18) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
+    taken0_1 = ca.logic_and(cond0_1, ca.logic_not(cond0_0))  # angle pi: no derivative
+    vv_safe0_1 = ca.if_else(taken0_1, vv, 1)
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    ang = ca.if_else(cond0_0, 0, ca.if_else(cond0_1, 2*ca.atan2(ca.sqrt(vv_safe0_1), d0), ca.if_else(cond0_2, 2*ca.atan2(ca.sqrt(vv_safe0_2), -d0), ca.if_else(cond0_3, 2*ca.atan2(ca.sqrt(vv_safe0_3), d0), float("nan")))))
     return (ang,)
 
 
 def dcm_angle(R0, R1):
-    """Angle of the rotation R0^T R1: atan2(|vee(M - M^T)|, trace M - 1), M = R0^T R1 (2 sin and 2 cos of the angle; not acos of the trace: accurate near 0 and pi). NaN for non-finite input.
+    """Angle of the rotation M = R0^T R1: 2 atan2(|v|, w) of its quaternion (dcm_to_quat, Shepperd's branches: not acos of the trace, and near pi the axis comes from the largest diagonal entry, not from the vanishing skew part, so the Jacobian stays accurate there). NaN for non-finite input. The angle has no derivative at 0 (a cone point: |v| of the relative rotation) and at pi (a kink of the angle as a function of R); its Jacobians are NaN exactly there and finite, the derivative of the computed relative rotation, everywhere else.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.  Seed equation: -.
@@ -4790,17 +4816,17 @@ def skew_jacobian(v):
 # ---------------------------------------------------------------- rodrigues_rotate_jacobian_k
 def _rodrigues_rotate_jacobian_k(k0, k1, k2, theta, v0, v1, v2):
     """Scalar body of rodrigues_rotate_jacobian_k: row-major input entries -> row-major outputs."""
-    c = ca.cos(theta)
-    zt0 = 1 - c
     s = ca.sin(theta)
-    d = zt0*(k0*v0 + k1*v1 + k2*v2)
-    D_d_0 = v0*zt0
-    D_d_1 = v1*zt0
-    D_d_2 = v2*zt0
-    zt1 = s*v2
-    zt2 = s*v1
-    zt3 = s*v0
-    return (D_d_0*k0 + d, D_d_1*k0 + zt1, D_d_2*k0 - zt2, D_d_0*k1 - zt1, D_d_1*k1 + d, D_d_2*k1 + zt3, D_d_0*k2 + zt2, D_d_1*k2 - zt3, D_d_2*k2 + d)
+    h = ca.sin(theta/2)
+    oc = 2*h**2
+    d = oc*(k0*v0 + k1*v1 + k2*v2)
+    D_d_0 = oc*v0
+    D_d_1 = oc*v1
+    D_d_2 = oc*v2
+    zt0 = s*v2
+    zt1 = s*v1
+    zt2 = s*v0
+    return (D_d_0*k0 + d, D_d_1*k0 + zt0, D_d_2*k0 - zt1, D_d_0*k1 - zt0, D_d_1*k1 + d, D_d_2*k1 + zt2, D_d_0*k2 + zt1, D_d_1*k2 - zt2, D_d_2*k2 + d)
 
 
 def rodrigues_rotate_jacobian_k(k, theta, v):
@@ -4823,9 +4849,13 @@ def rodrigues_rotate_jacobian_k(k, theta, v):
 # ---------------------------------------------------------------- rodrigues_rotate_jacobian_theta
 def _rodrigues_rotate_jacobian_theta(k0, k1, k2, theta, v0, v1, v2):
     """Scalar body of rodrigues_rotate_jacobian_theta: row-major input entries -> row-major outputs."""
+    zt0 = theta/2
+    h = ca.sin(zt0)
     D_c_0 = -ca.sin(theta)
     D_s_0 = ca.cos(theta)
-    D_d_0 = D_c_0*(-k0*v0 - k1*v1 - k2*v2)
+    D_h_0 = ca.cos(zt0)/2
+    D_oc_0 = 4*D_h_0*h
+    D_d_0 = D_oc_0*(k0*v0 + k1*v1 + k2*v2)
     return (D_c_0*v0 + D_d_0*k0 + D_s_0*(k1*v2 - k2*v1), D_c_0*v1 + D_d_0*k1 + D_s_0*(-k0*v2 + k2*v0), D_c_0*v2 + D_d_0*k2 + D_s_0*(k0*v1 - k1*v0))
 
 
@@ -4850,15 +4880,16 @@ def rodrigues_rotate_jacobian_theta(k, theta, v):
 def _rodrigues_rotate_jacobian_v(k0, k1, k2, theta, v0, v1, v2):
     """Scalar body of rodrigues_rotate_jacobian_v: row-major input entries -> row-major outputs."""
     c = ca.cos(theta)
-    zt0 = 1 - c
     s = ca.sin(theta)
-    D_d_0 = k0*zt0
-    D_d_1 = k1*zt0
-    D_d_2 = k2*zt0
-    zt1 = k2*s
-    zt2 = k1*s
-    zt3 = k0*s
-    return (D_d_0*k0 + c, D_d_1*k0 - zt1, D_d_2*k0 + zt2, D_d_0*k1 + zt1, D_d_1*k1 + c, D_d_2*k1 - zt3, D_d_0*k2 - zt2, D_d_1*k2 + zt3, D_d_2*k2 + c)
+    h = ca.sin(theta/2)
+    oc = 2*h**2
+    D_d_0 = k0*oc
+    D_d_1 = k1*oc
+    D_d_2 = k2*oc
+    zt0 = k2*s
+    zt1 = k1*s
+    zt2 = k0*s
+    return (D_d_0*k0 + c, D_d_1*k0 - zt0, D_d_2*k0 + zt1, D_d_0*k1 + zt0, D_d_1*k1 + c, D_d_2*k1 - zt2, D_d_0*k2 - zt1, D_d_1*k2 + zt2, D_d_2*k2 + c)
 
 
 def rodrigues_rotate_jacobian_v(k, theta, v):
@@ -4881,9 +4912,9 @@ def rodrigues_rotate_jacobian_v(k, theta, v):
 # ---------------------------------------------------------------- axis_angle_to_dcm_jacobian_k
 def _axis_angle_to_dcm_jacobian_k(k0, k1, k2, theta):
     """Scalar body of axis_angle_to_dcm_jacobian_k: row-major input entries -> row-major outputs."""
-    c = ca.cos(theta)
     s = ca.sin(theta)
-    oc = 1 - c
+    h = ca.sin(theta/2)
+    oc = 2*h**2
     zt0 = k0*oc
     zt1 = k1*oc
     zt2 = -s
@@ -4910,17 +4941,19 @@ def axis_angle_to_dcm_jacobian_k(k, theta):
 # ---------------------------------------------------------------- axis_angle_to_dcm_jacobian_theta
 def _axis_angle_to_dcm_jacobian_theta(k0, k1, k2, theta):
     """Scalar body of axis_angle_to_dcm_jacobian_theta: row-major input entries -> row-major outputs."""
-    D_c_0 = -ca.sin(theta)
+    zt0 = theta/2
+    h = ca.sin(zt0)
     D_s_0 = ca.cos(theta)
-    D_oc_0 = -D_c_0
-    zt0 = D_s_0*k2
-    zt1 = D_oc_0*k0
-    zt2 = k1*zt1
-    zt3 = D_s_0*k1
-    zt4 = k2*zt1
-    zt5 = D_s_0*k0
-    zt6 = D_oc_0*k1*k2
-    return (D_oc_0*(k0**2 - 1), -zt0 + zt2, zt3 + zt4, zt0 + zt2, D_oc_0*(k1**2 - 1), -zt5 + zt6, -zt3 + zt4, zt5 + zt6, D_oc_0*(k2**2 - 1))
+    D_h_0 = ca.cos(zt0)/2
+    D_oc_0 = 4*D_h_0*h
+    zt1 = D_s_0*k2
+    zt2 = D_oc_0*k0
+    zt3 = k1*zt2
+    zt4 = D_s_0*k1
+    zt5 = k2*zt2
+    zt6 = D_s_0*k0
+    zt7 = D_oc_0*k1*k2
+    return (D_oc_0*(k0**2 - 1), -zt1 + zt3, zt4 + zt5, zt1 + zt3, D_oc_0*(k1**2 - 1), -zt6 + zt7, -zt4 + zt5, zt6 + zt7, D_oc_0*(k2**2 - 1))
 
 
 def axis_angle_to_dcm_jacobian_theta(k, theta):
@@ -12596,60 +12629,59 @@ def _so3_right_jacobian_jacobian(phi0, phi1, phi2):
     taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # closed form, Taylor
     t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
     tn_safe1_1 = ca.if_else(taken1_1, tn, 1)
-    zt4 = tn_safe1_1**(-2)
-    zt5 = -zt4*ca.sin(tn_safe1_1) + ca.cos(tn_safe1_1)/tn_safe1_1
+    zt4 = t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(1/15205637551104000 - t2_safe1_1/5676771352412160000) - 1/50812489728000) + 1/217945728000) - 1/1245404160) + 1/9979200) - 1/120960) + 1/2520) - 1/120
+    zt5 = -t2_safe1_1*zt4 - t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1/121645100408832000 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) - 1/6
     zt6 = tn_safe1_1/2
     zt7 = ca.sin(zt6)
-    zt8 = 2*zt4*zt7*ca.cos(zt6) - 4*zt7**2/tn_safe1_1**3
-    zt9 = t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(1/15205637551104000 - t2_safe1_1/5676771352412160000) - 1/50812489728000) + 1/217945728000) - 1/1245404160) + 1/9979200) - 1/120960) + 1/2520) - 1/120
+    zt8 = 2*zt7*ca.cos(zt6)/tn_safe1_1**2 - 4*zt7**2/tn_safe1_1**3
     taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # closed form
     tn_safe1_2 = ca.if_else(taken1_2, tn, 1)
-    zt10 = ca.cos(tn_safe1_2)
-    zt11 = ca.sin(tn_safe1_2)
-    zt12 = tn_safe1_2**(-2)
-    zt13 = -zt11*zt12 + zt10/tn_safe1_2
-    zt14 = tn_safe1_2**(-3)
-    zt15 = tn_safe1_2/2
-    zt16 = ca.sin(zt15)
-    zt17 = 2*zt12*zt16*ca.cos(zt15) - 4*zt14*zt16**2
-    zt18 = zt14*(1 - zt10) - 3*(tn_safe1_2 - zt11)/tn_safe1_2**4
-    D_s_0 = ca.if_else(cond1_0, D_t2_0*zt1, ca.if_else(cond1_1, D_tn_0*zt5, D_tn_0*zt13))
-    D_s_1 = ca.if_else(cond1_0, D_t2_1*zt1, ca.if_else(cond1_1, D_tn_1*zt5, D_tn_1*zt13))
-    D_s_2 = ca.if_else(cond1_0, D_t2_2*zt1, ca.if_else(cond1_1, D_tn_2*zt5, D_tn_2*zt13))
-    D_a_0 = ca.if_else(cond1_0, D_t2_0*zt2, ca.if_else(cond1_1, D_tn_0*zt8, D_tn_0*zt17))
-    D_a_1 = ca.if_else(cond1_0, D_t2_1*zt2, ca.if_else(cond1_1, D_tn_1*zt8, D_tn_1*zt17))
-    D_a_2 = ca.if_else(cond1_0, D_t2_2*zt2, ca.if_else(cond1_1, D_tn_2*zt8, D_tn_2*zt17))
-    D_b_0 = ca.if_else(cond1_0, D_t2_0*zt3, ca.if_else(cond1_1, D_t2_0*zt9, D_tn_0*zt18))
-    D_b_1 = ca.if_else(cond1_0, D_t2_1*zt3, ca.if_else(cond1_1, D_t2_1*zt9, D_tn_1*zt18))
-    D_b_2 = ca.if_else(cond1_0, D_t2_2*zt3, ca.if_else(cond1_1, D_t2_2*zt9, D_tn_2*zt18))
-    zt43 = phi0*phi1
-    zt44 = phi0*phi2
-    zt45 = phi1*phi2
-    zt19 = b*phi0
-    zt20 = phi0**2
-    zt21 = D_a_0*phi2
-    zt22 = b*phi1
-    zt23 = zt43
-    zt24 = D_b_0*zt23 + zt22
-    zt25 = D_a_1*phi2
-    zt26 = D_b_1*zt23 + zt19
-    zt27 = D_a_2*phi2 + a
-    zt28 = D_a_0*phi1
-    zt29 = b*phi2
-    zt30 = zt44
-    zt31 = D_b_0*zt30 + zt29
-    zt32 = D_a_1*phi1 + a
-    zt33 = D_a_2*phi1
-    zt34 = D_b_2*zt30 + zt19
-    zt35 = phi1**2
-    zt36 = zt45
-    zt37 = D_a_0*phi0 + a
-    zt38 = D_a_1*phi0
-    zt39 = D_b_1*zt36 + zt29
-    zt40 = D_a_2*phi0
-    zt41 = D_b_2*zt36 + zt22
-    zt42 = phi2**2
-    return (D_b_0*zt20 + D_s_0 + 2*zt19, D_b_1*zt20 + D_s_1, D_b_2*zt20 + D_s_2, zt21 + zt24, zt25 + zt26, D_b_2*zt23 + zt27, -zt28 + zt31, D_b_1*zt44 - zt32, -zt33 + zt34, -zt21 + zt24, -zt25 + zt26, D_b_2*zt43 - zt27, D_b_0*zt35 + D_s_0, D_b_1*zt35 + D_s_1 + 2*zt22, D_b_2*zt35 + D_s_2, D_b_0*zt36 + zt37, zt38 + zt39, zt40 + zt41, zt28 + zt31, D_b_1*zt30 + zt32, zt33 + zt34, D_b_0*zt45 - zt37, -zt38 + zt39, -zt40 + zt41, D_b_0*zt42 + D_s_0, D_b_1*zt42 + D_s_1, D_b_2*zt42 + D_s_2 + 2*zt29)
+    zt9 = ca.cos(tn_safe1_2)
+    zt10 = ca.sin(tn_safe1_2)
+    zt11 = tn_safe1_2**(-2)
+    zt12 = -zt10*zt11 + zt9/tn_safe1_2
+    zt13 = tn_safe1_2**(-3)
+    zt14 = tn_safe1_2/2
+    zt15 = ca.sin(zt14)
+    zt16 = 2*zt11*zt15*ca.cos(zt14) - 4*zt13*zt15**2
+    zt17 = zt13*(1 - zt9) - 3*(tn_safe1_2 - zt10)/tn_safe1_2**4
+    D_s_0 = ca.if_else(cond1_0, D_t2_0*zt1, ca.if_else(cond1_1, D_t2_0*zt5, D_tn_0*zt12))
+    D_s_1 = ca.if_else(cond1_0, D_t2_1*zt1, ca.if_else(cond1_1, D_t2_1*zt5, D_tn_1*zt12))
+    D_s_2 = ca.if_else(cond1_0, D_t2_2*zt1, ca.if_else(cond1_1, D_t2_2*zt5, D_tn_2*zt12))
+    D_a_0 = ca.if_else(cond1_0, D_t2_0*zt2, ca.if_else(cond1_1, D_tn_0*zt8, D_tn_0*zt16))
+    D_a_1 = ca.if_else(cond1_0, D_t2_1*zt2, ca.if_else(cond1_1, D_tn_1*zt8, D_tn_1*zt16))
+    D_a_2 = ca.if_else(cond1_0, D_t2_2*zt2, ca.if_else(cond1_1, D_tn_2*zt8, D_tn_2*zt16))
+    D_b_0 = ca.if_else(cond1_0, D_t2_0*zt3, ca.if_else(cond1_1, D_t2_0*zt4, D_tn_0*zt17))
+    D_b_1 = ca.if_else(cond1_0, D_t2_1*zt3, ca.if_else(cond1_1, D_t2_1*zt4, D_tn_1*zt17))
+    D_b_2 = ca.if_else(cond1_0, D_t2_2*zt3, ca.if_else(cond1_1, D_t2_2*zt4, D_tn_2*zt17))
+    zt42 = phi0*phi1
+    zt43 = phi0*phi2
+    zt44 = phi1*phi2
+    zt18 = b*phi0
+    zt19 = phi0**2
+    zt20 = D_a_0*phi2
+    zt21 = b*phi1
+    zt22 = zt42
+    zt23 = D_b_0*zt22 + zt21
+    zt24 = D_a_1*phi2
+    zt25 = D_b_1*zt22 + zt18
+    zt26 = D_a_2*phi2 + a
+    zt27 = D_a_0*phi1
+    zt28 = b*phi2
+    zt29 = zt43
+    zt30 = D_b_0*zt29 + zt28
+    zt31 = D_a_1*phi1 + a
+    zt32 = D_a_2*phi1
+    zt33 = D_b_2*zt29 + zt18
+    zt34 = phi1**2
+    zt35 = zt44
+    zt36 = D_a_0*phi0 + a
+    zt37 = D_a_1*phi0
+    zt38 = D_b_1*zt35 + zt28
+    zt39 = D_a_2*phi0
+    zt40 = D_b_2*zt35 + zt21
+    zt41 = phi2**2
+    return (D_b_0*zt19 + D_s_0 + 2*zt18, D_b_1*zt19 + D_s_1, D_b_2*zt19 + D_s_2, zt20 + zt23, zt24 + zt25, D_b_2*zt22 + zt26, -zt27 + zt30, D_b_1*zt43 - zt31, -zt32 + zt33, -zt20 + zt23, -zt24 + zt25, D_b_2*zt42 - zt26, D_b_0*zt34 + D_s_0, D_b_1*zt34 + D_s_1 + 2*zt21, D_b_2*zt34 + D_s_2, D_b_0*zt35 + zt36, zt37 + zt38, zt39 + zt40, zt27 + zt30, D_b_1*zt29 + zt31, zt32 + zt33, D_b_0*zt44 - zt36, -zt37 + zt38, -zt39 + zt40, D_b_0*zt41 + D_s_0, D_b_1*zt41 + D_s_1, D_b_2*zt41 + D_s_2 + 2*zt28)
 
 
 def so3_right_jacobian_jacobian(phi):
@@ -12753,54 +12785,51 @@ def _so3_right_jacobian_inv_jacobian(phi0, phi1, phi2):
     zt12 = t2*zt11 + t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(657931*t2/93067260259985915904000000 + 236364091/1693824136731743669452800000) + zt3) + zt4) + zt5) + zt6) + zt7) + zt8) + zt9) + zt10) + zt11) + 1/720
     taken1_1 = ca.logic_and(cond1_1, ca.logic_not(cond1_0))  # closed form, Taylor
     t2_safe1_1 = ca.if_else(taken1_1, t2, 1)
-    tn_safe1_1 = ca.if_else(taken1_1, tn, 1)
-    zt13 = tn_safe1_1/2
-    zt14 = ca.tan(zt13)
-    zt15 = zt14**2
-    zt16 = zt13*(-zt15/2 - 1/2)/zt15 + 1/(2*zt14)
-    zt17 = t2_safe1_1*(657931*t2_safe1_1/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000
-    zt18 = t2_safe1_1*zt17 + 174611/802857662698291200000
-    zt19 = t2_safe1_1*zt18 + 43867/5109094217170944000
-    zt20 = t2_safe1_1*zt19 + 3617/10670622842880000
-    zt21 = t2_safe1_1*zt20 + 1/74724249600
-    zt22 = t2_safe1_1*zt21 + 691/1307674368000
-    zt23 = t2_safe1_1*zt22 + 1/47900160
-    zt24 = t2_safe1_1*zt23 + 1/1209600
-    zt25 = t2_safe1_1*zt24 + 1/30240
-    zt26 = t2_safe1_1*zt25 + t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(657931*t2_safe1_1/93067260259985915904000000 + 236364091/1693824136731743669452800000) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22) + zt23) + zt24) + zt25) + 1/720
+    zt13 = t2_safe1_1*(657931*t2_safe1_1/186134520519971831808000000 + 236364091/1693824136731743669452800000) + 77683/14101100039391805440000
+    zt14 = t2_safe1_1*zt13 + 174611/802857662698291200000
+    zt15 = t2_safe1_1*zt14 + 43867/5109094217170944000
+    zt16 = t2_safe1_1*zt15 + 3617/10670622842880000
+    zt17 = t2_safe1_1*zt16 + 1/74724249600
+    zt18 = t2_safe1_1*zt17 + 691/1307674368000
+    zt19 = t2_safe1_1*zt18 + 1/47900160
+    zt20 = t2_safe1_1*zt19 + 1/1209600
+    zt21 = t2_safe1_1*zt20 + 1/30240
+    zt22 = t2_safe1_1*zt21 + 1/720
+    zt23 = t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(t2_safe1_1*(657931*t2_safe1_1/93067260259985915904000000 + 236364091/1693824136731743669452800000) + zt13) + zt14) + zt15) + zt16) + zt17) + zt18) + zt19) + zt20) + zt21) + zt22
+    zt24 = -t2_safe1_1*zt22 - t2_safe1_1*zt23 - 1/12
     taken1_2 = ca.logic_not(ca.logic_or(cond1_0, cond1_1))  # closed form
     tn_safe1_2 = ca.if_else(taken1_2, tn, 1)
-    zt27 = tn_safe1_2/2
-    zt28 = ca.tan(zt27)
-    zt29 = 1/zt28
-    zt30 = zt28**2
-    zt31 = zt27*(-zt30/2 - 1/2)/zt30 + zt29/2
-    zt32 = -zt31/tn_safe1_2**2 - 2*(-zt27*zt29 + 1)/tn_safe1_2**3
-    D_g_0 = ca.if_else(cond1_0, D_t2_0*zt2, ca.if_else(cond1_1, D_tn_0*zt16, D_tn_0*zt31))
-    D_g_1 = ca.if_else(cond1_0, D_t2_1*zt2, ca.if_else(cond1_1, D_tn_1*zt16, D_tn_1*zt31))
-    D_g_2 = ca.if_else(cond1_0, D_t2_2*zt2, ca.if_else(cond1_1, D_tn_2*zt16, D_tn_2*zt31))
-    D_c_0 = ca.if_else(cond1_0, D_t2_0*zt12, ca.if_else(cond1_1, D_t2_0*zt26, D_tn_0*zt32))
-    D_c_1 = ca.if_else(cond1_0, D_t2_1*zt12, ca.if_else(cond1_1, D_t2_1*zt26, D_tn_1*zt32))
-    D_c_2 = ca.if_else(cond1_0, D_t2_2*zt12, ca.if_else(cond1_1, D_t2_2*zt26, D_tn_2*zt32))
-    zt33 = c*phi0
-    zt34 = phi0**2
-    zt35 = c*phi1
-    zt36 = phi0*phi1
-    zt37 = D_c_0*zt36 + zt35
-    zt38 = D_c_1*zt36 + zt33
-    zt39 = D_c_2*zt36
-    zt40 = c*phi2
-    zt41 = phi0*phi2
-    zt42 = D_c_0*zt41 + zt40
-    zt43 = D_c_1*zt41
-    zt44 = D_c_2*zt41 + zt33
-    zt45 = phi1**2
-    zt46 = phi1*phi2
-    zt47 = D_c_0*zt46
-    zt48 = D_c_1*zt46 + zt40
-    zt49 = D_c_2*zt46 + zt35
-    zt50 = phi2**2
-    return (D_c_0*zt34 + D_g_0 + 2*zt33, D_c_1*zt34 + D_g_1, D_c_2*zt34 + D_g_2, zt37, zt38, zt39 - 1/2, zt42, zt43 + 1/2, zt44, zt37, zt38, zt39 + 1/2, D_c_0*zt45 + D_g_0, D_c_1*zt45 + D_g_1 + 2*zt35, D_c_2*zt45 + D_g_2, zt47 - 1/2, zt48, zt49, zt42, zt43 - 1/2, zt44, zt47 + 1/2, zt48, zt49, D_c_0*zt50 + D_g_0, D_c_1*zt50 + D_g_1, D_c_2*zt50 + D_g_2 + 2*zt40)
+    zt25 = tn_safe1_2/2
+    zt26 = ca.tan(zt25)
+    zt27 = 1/zt26
+    zt28 = zt26**2
+    zt29 = zt25*(-zt28/2 - 1/2)/zt28 + zt27/2
+    zt30 = -zt29/tn_safe1_2**2 - 2*(-zt25*zt27 + 1)/tn_safe1_2**3
+    D_g_0 = ca.if_else(cond1_0, D_t2_0*zt2, ca.if_else(cond1_1, D_t2_0*zt24, D_tn_0*zt29))
+    D_g_1 = ca.if_else(cond1_0, D_t2_1*zt2, ca.if_else(cond1_1, D_t2_1*zt24, D_tn_1*zt29))
+    D_g_2 = ca.if_else(cond1_0, D_t2_2*zt2, ca.if_else(cond1_1, D_t2_2*zt24, D_tn_2*zt29))
+    D_c_0 = ca.if_else(cond1_0, D_t2_0*zt12, ca.if_else(cond1_1, D_t2_0*zt23, D_tn_0*zt30))
+    D_c_1 = ca.if_else(cond1_0, D_t2_1*zt12, ca.if_else(cond1_1, D_t2_1*zt23, D_tn_1*zt30))
+    D_c_2 = ca.if_else(cond1_0, D_t2_2*zt12, ca.if_else(cond1_1, D_t2_2*zt23, D_tn_2*zt30))
+    zt31 = c*phi0
+    zt32 = phi0**2
+    zt33 = c*phi1
+    zt34 = phi0*phi1
+    zt35 = D_c_0*zt34 + zt33
+    zt36 = D_c_1*zt34 + zt31
+    zt37 = D_c_2*zt34
+    zt38 = c*phi2
+    zt39 = phi0*phi2
+    zt40 = D_c_0*zt39 + zt38
+    zt41 = D_c_1*zt39
+    zt42 = D_c_2*zt39 + zt31
+    zt43 = phi1**2
+    zt44 = phi1*phi2
+    zt45 = D_c_0*zt44
+    zt46 = D_c_1*zt44 + zt38
+    zt47 = D_c_2*zt44 + zt33
+    zt48 = phi2**2
+    return (D_c_0*zt32 + D_g_0 + 2*zt31, D_c_1*zt32 + D_g_1, D_c_2*zt32 + D_g_2, zt35, zt36, zt37 - 1/2, zt40, zt41 + 1/2, zt42, zt35, zt36, zt37 + 1/2, D_c_0*zt43 + D_g_0, D_c_1*zt43 + D_g_1 + 2*zt33, D_c_2*zt43 + D_g_2, zt45 - 1/2, zt46, zt47, zt40, zt41 - 1/2, zt42, zt45 + 1/2, zt46, zt47, D_c_0*zt48 + D_g_0, D_c_1*zt48 + D_g_1, D_c_2*zt48 + D_g_2 + 2*zt38)
 
 
 def so3_right_jacobian_inv_jacobian(phi):
@@ -13159,10 +13188,9 @@ def _quat_angle_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2p_0_0, J2p_0_1, J2p_0_2, J2p_0_3, J2p_1_0, J2p_1_1, J2p_1_2, J2p_1_3, J2p_2_0, J2p_2_1, J2p_2_2, J2p_2_3, J2p_3_0, J2p_3_1, J2p_3_2, J2p_3_3 = _quat_multiply_jacobian_p(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = d1**2 + d2**2 + d3**2
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
     D_d0_1 = -J2p_0_1
     D_d0_2 = -J2p_0_2
     D_d0_3 = -J2p_0_3
@@ -13175,31 +13203,38 @@ def _quat_angle_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13):
     D_d3_1 = -J2p_3_1
     D_d3_2 = -J2p_3_2
     D_d3_3 = -J2p_3_3
-    s = ca.sqrt(zt0)
-    zt4 = s/(2*zt0)
-    D_s_0 = zt4*(J2p_1_0*zt1 + J2p_2_0*zt2 + J2p_3_0*zt3)
-    D_s_1 = zt4*(D_d1_1*zt1 + D_d2_1*zt2 + D_d3_1*zt3)
-    D_s_2 = zt4*(D_d1_2*zt1 + D_d2_2*zt2 + D_d3_2*zt3)
-    D_s_3 = zt4*(D_d1_3*zt1 + D_d2_3*zt2 + D_d3_3*zt3)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
-    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    zt5 = 1/(d0**2 + s**2)
-    zt6 = 2*zt5
-    zt7 = d0*zt6
-    zt8 = s*zt6
-    zt9 = 1/(d0**2 + s**2)
-    zt10 = 2*zt9
-    zt11 = s*zt10
-    D_ang_0 = ca.if_else(cond0_0, -D_s_0*zt7 + 2*J2p_0_0*s*zt5, ca.if_else(cond0_1, D_s_0*d0*zt10 - J2p_0_0*zt11, float("nan")))
-    D_ang_1 = ca.if_else(cond0_0, D_d0_1*zt8 - D_s_1*zt7, ca.if_else(cond0_1, -D_d0_1*zt11 + 2*D_s_1*d0*zt9, float("nan")))
-    D_ang_2 = ca.if_else(cond0_0, D_d0_2*zt8 - D_s_2*zt7, ca.if_else(cond0_1, -D_d0_2*zt11 + 2*D_s_2*d0*zt9, float("nan")))
-    D_ang_3 = ca.if_else(cond0_0, D_d0_3*zt8 - D_s_3*zt7, ca.if_else(cond0_1, -D_d0_3*zt11 + 2*D_s_3*d0*zt9, float("nan")))
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3)
+    vv = d1**2 + d2**2 + d3**2
+    D_vv_0 = J2p_1_0*zt0 + J2p_2_0*zt1 + J2p_3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    zt3 = ca.sqrt(vv_safe0_2)
+    zt4 = 1/(d0**2 + vv_safe0_2)
+    zt5 = d0*zt4/zt3
+    zt6 = 2*zt3*zt4
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    zt7 = ca.sqrt(vv_safe0_3)
+    zt8 = 1/(d0**2 + vv_safe0_3)
+    zt9 = 2*zt7*zt8
+    zt10 = 1/zt7
+    D_ang_0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, -D_vv_0*zt5 + 2*J2p_0_0*zt3*zt4, ca.if_else(cond0_3, D_vv_0*d0*zt10*zt8 - J2p_0_0*zt9, float("nan")))))
+    D_ang_1 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_1*zt6 - D_vv_1*zt5, ca.if_else(cond0_3, -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8, float("nan")))))
+    D_ang_2 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_2*zt6 - D_vv_2*zt5, ca.if_else(cond0_3, -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8, float("nan")))))
+    D_ang_3 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_3*zt6 - D_vv_3*zt5, ca.if_else(cond0_3, -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8, float("nan")))))
+    D_lock0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, 0, ca.if_else(cond0_3, 0, 0))))
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0)
 
 
 def quat_angle_jacobian_q0(q0, q1):
-    """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
@@ -13220,33 +13255,40 @@ def _quat_angle_jacobian_q1(q00, q01, q02, q03, q10, q11, q12, q13):
     sum8 = q00 + q01 + q02 + q03 + q10 + q11 + q12 + q13
     d0, d1, d2, d3 = _quat_multiply(q00, -q01, -q02, -q03, q10, q11, q12, q13)
     J2q_0_0, J2q_0_1, J2q_0_2, J2q_0_3, J2q_1_0, J2q_1_1, J2q_1_2, J2q_1_3, J2q_2_0, J2q_2_1, J2q_2_2, J2q_2_3, J2q_3_0, J2q_3_1, J2q_3_2, J2q_3_3 = _quat_multiply_jacobian_q(q00, -q01, -q02, -q03, q10, q11, q12, q13)
-    zt0 = d1**2 + d2**2 + d3**2
-    zt1 = 2*d1
-    zt2 = 2*d2
-    zt3 = 2*d3
-    s = ca.sqrt(zt0)
-    zt4 = s/(2*zt0)
-    D_s_0 = zt4*(J2q_1_0*zt1 + J2q_2_0*zt2 + J2q_3_0*zt3)
-    D_s_1 = zt4*(J2q_1_1*zt1 + J2q_2_1*zt2 + J2q_3_1*zt3)
-    D_s_2 = zt4*(J2q_1_2*zt1 + J2q_2_2*zt2 + J2q_3_2*zt3)
-    D_s_3 = zt4*(J2q_1_3*zt1 + J2q_2_3*zt2 + J2q_3_3*zt3)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3: finite input, w < 0 | finite input | non-finite input: NaN
-    cond0_0 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
-    cond0_1 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
-    zt5 = 1/(d0**2 + s**2)
-    zt6 = 2*d0*zt5
-    zt7 = 2/(d0**2 + s**2)
-    zt8 = d0*zt7
-    zt9 = s*zt7
-    D_ang_0 = ca.if_else(cond0_0, -D_s_0*zt6 + 2*J2q_0_0*s*zt5, ca.if_else(cond0_1, D_s_0*zt8 - J2q_0_0*zt9, float("nan")))
-    D_ang_1 = ca.if_else(cond0_0, -D_s_1*zt6 + 2*J2q_0_1*s*zt5, ca.if_else(cond0_1, D_s_1*zt8 - J2q_0_1*zt9, float("nan")))
-    D_ang_2 = ca.if_else(cond0_0, -D_s_2*zt6 + 2*J2q_0_2*s*zt5, ca.if_else(cond0_1, D_s_2*zt8 - J2q_0_2*zt9, float("nan")))
-    D_ang_3 = ca.if_else(cond0_0, -D_s_3*zt6 + 2*J2q_0_3*s*zt5, ca.if_else(cond0_1, D_s_3*zt8 - J2q_0_3*zt9, float("nan")))
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    vv = d1**2 + d2**2 + d3**2
+    D_vv_0 = J2q_1_0*zt0 + J2q_2_0*zt1 + J2q_3_0*zt2
+    D_vv_1 = J2q_1_1*zt0 + J2q_2_1*zt1 + J2q_3_1*zt2
+    D_vv_2 = J2q_1_2*zt0 + J2q_2_2*zt1 + J2q_3_2*zt2
+    D_vv_3 = J2q_1_3*zt0 + J2q_2_3*zt1 + J2q_3_3*zt2
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum8) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum8) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum8) <= _FINITE_F64)  # finite input
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    zt3 = ca.sqrt(vv_safe0_2)
+    zt4 = 1/(d0**2 + vv_safe0_2)
+    zt5 = d0*zt4/zt3
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    zt6 = ca.sqrt(vv_safe0_3)
+    zt7 = 1/(d0**2 + vv_safe0_3)
+    zt8 = 2*zt6*zt7
+    zt9 = d0*zt7/zt6
+    D_ang_0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, -D_vv_0*zt5 + 2*J2q_0_0*zt3*zt4, ca.if_else(cond0_3, D_vv_0*zt9 - J2q_0_0*zt8, float("nan")))))
+    D_ang_1 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, -D_vv_1*zt5 + 2*J2q_0_1*zt3*zt4, ca.if_else(cond0_3, D_vv_1*zt9 - J2q_0_1*zt8, float("nan")))))
+    D_ang_2 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, -D_vv_2*zt5 + 2*J2q_0_2*zt3*zt4, ca.if_else(cond0_3, D_vv_2*zt9 - J2q_0_2*zt8, float("nan")))))
+    D_ang_3 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, -D_vv_3*zt5 + 2*J2q_0_3*zt3*zt4, ca.if_else(cond0_3, D_vv_3*zt9 - J2q_0_3*zt8, float("nan")))))
+    D_lock0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, 0, ca.if_else(cond0_3, 0, 0))))
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0)
 
 
 def quat_angle_jacobian_q1(q0, q1):
-    """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
@@ -13265,53 +13307,98 @@ def quat_angle_jacobian_q1(q0, q1):
 def _dcm_angle_jacobian_R0(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     """Scalar body of dcm_angle_jacobian_R0: row-major input entries -> row-major outputs."""
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt2 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = y0**2 + y1**2 + y2**2
-    zt1 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_1 = -R102
-    D_y0_4 = -R112
-    D_y0_7 = -R122
-    D_y1_2 = -R100
-    D_y1_5 = -R110
-    D_y1_8 = -R120
-    D_y2_0 = -R101
-    D_y2_3 = -R111
-    D_y2_6 = -R121
-    y = ca.sqrt(zt0)
-    zt3 = y/(2*zt0)
-    D_y_0 = zt3*(D_y2_0*zt1 + R102*zt2)
-    D_y_1 = zt3*(D_y0_1*zt4 + R100*zt1)
-    D_y_2 = zt3*(D_y1_2*zt2 + R101*zt4)
-    D_y_3 = zt3*(D_y2_3*zt1 + R112*zt2)
-    D_y_4 = zt3*(D_y0_4*zt4 + R110*zt1)
-    D_y_5 = zt3*(D_y1_5*zt2 + R111*zt4)
-    D_y_6 = zt3*(D_y2_6*zt1 + R122*zt2)
-    D_y_7 = zt3*(D_y0_7*zt4 + R120*zt1)
-    D_y_8 = zt3*(D_y1_8*zt2 + R121*zt4)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
-    zt5 = 1/(x**2 + y**2)
-    zt6 = x*zt5
-    zt7 = y*zt5
-    D_ang_0 = ca.if_else(cond0_0, D_y_0*zt6 - R100*zt7, float("nan"))
-    D_ang_1 = ca.if_else(cond0_0, D_y_1*zt6 - R101*zt7, float("nan"))
-    D_ang_2 = ca.if_else(cond0_0, D_y_2*zt6 - R102*zt7, float("nan"))
-    D_ang_3 = ca.if_else(cond0_0, D_y_3*zt6 - R110*zt7, float("nan"))
-    D_ang_4 = ca.if_else(cond0_0, D_y_4*zt6 - R111*zt7, float("nan"))
-    D_ang_5 = ca.if_else(cond0_0, D_y_5*zt6 - R112*zt7, float("nan"))
-    D_ang_6 = ca.if_else(cond0_0, D_y_6*zt6 - R120*zt7, float("nan"))
-    D_ang_7 = ca.if_else(cond0_0, D_y_7*zt6 - R121*zt7, float("nan"))
-    D_ang_8 = ca.if_else(cond0_0, D_y_8*zt6 - R122*zt7, float("nan"))
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R100 + J3R_0_1*R101 + J3R_0_2*R102
+    D_d0_1 = J3R_0_3*R100 + J3R_0_4*R101 + J3R_0_5*R102
+    D_d0_2 = J3R_0_6*R100 + J3R_0_7*R101 + J3R_0_8*R102
+    D_d0_3 = J3R_0_0*R110 + J3R_0_1*R111 + J3R_0_2*R112
+    D_d0_4 = J3R_0_3*R110 + J3R_0_4*R111 + J3R_0_5*R112
+    D_d0_5 = J3R_0_6*R110 + J3R_0_7*R111 + J3R_0_8*R112
+    D_d0_6 = J3R_0_0*R120 + J3R_0_1*R121 + J3R_0_2*R122
+    D_d0_7 = J3R_0_3*R120 + J3R_0_4*R121 + J3R_0_5*R122
+    D_d0_8 = J3R_0_6*R120 + J3R_0_7*R121 + J3R_0_8*R122
+    D_d1_0 = J3R_1_0*R100 + J3R_1_1*R101 + J3R_1_2*R102
+    D_d1_1 = J3R_1_3*R100 + J3R_1_4*R101 + J3R_1_5*R102
+    D_d1_2 = J3R_1_6*R100 + J3R_1_7*R101 + J3R_1_8*R102
+    D_d1_3 = J3R_1_0*R110 + J3R_1_1*R111 + J3R_1_2*R112
+    D_d1_4 = J3R_1_3*R110 + J3R_1_4*R111 + J3R_1_5*R112
+    D_d1_5 = J3R_1_6*R110 + J3R_1_7*R111 + J3R_1_8*R112
+    D_d1_6 = J3R_1_0*R120 + J3R_1_1*R121 + J3R_1_2*R122
+    D_d1_7 = J3R_1_3*R120 + J3R_1_4*R121 + J3R_1_5*R122
+    D_d1_8 = J3R_1_6*R120 + J3R_1_7*R121 + J3R_1_8*R122
+    D_d2_0 = J3R_2_0*R100 + J3R_2_1*R101 + J3R_2_2*R102
+    D_d2_1 = J3R_2_3*R100 + J3R_2_4*R101 + J3R_2_5*R102
+    D_d2_2 = J3R_2_6*R100 + J3R_2_7*R101 + J3R_2_8*R102
+    D_d2_3 = J3R_2_0*R110 + J3R_2_1*R111 + J3R_2_2*R112
+    D_d2_4 = J3R_2_3*R110 + J3R_2_4*R111 + J3R_2_5*R112
+    D_d2_5 = J3R_2_6*R110 + J3R_2_7*R111 + J3R_2_8*R112
+    D_d2_6 = J3R_2_0*R120 + J3R_2_1*R121 + J3R_2_2*R122
+    D_d2_7 = J3R_2_3*R120 + J3R_2_4*R121 + J3R_2_5*R122
+    D_d2_8 = J3R_2_6*R120 + J3R_2_7*R121 + J3R_2_8*R122
+    D_d3_0 = J3R_3_0*R100 + J3R_3_1*R101 + J3R_3_2*R102
+    D_d3_1 = J3R_3_3*R100 + J3R_3_4*R101 + J3R_3_5*R102
+    D_d3_2 = J3R_3_6*R100 + J3R_3_7*R101 + J3R_3_8*R102
+    D_d3_3 = J3R_3_0*R110 + J3R_3_1*R111 + J3R_3_2*R112
+    D_d3_4 = J3R_3_3*R110 + J3R_3_4*R111 + J3R_3_5*R112
+    D_d3_5 = J3R_3_6*R110 + J3R_3_7*R111 + J3R_3_8*R112
+    D_d3_6 = J3R_3_0*R120 + J3R_3_1*R121 + J3R_3_2*R122
+    D_d3_7 = J3R_3_3*R120 + J3R_3_4*R121 + J3R_3_5*R122
+    D_d3_8 = J3R_3_6*R120 + J3R_3_7*R121 + J3R_3_8*R122
+    vv = d1**2 + d2**2 + d3**2
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum18) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    zt3 = ca.sqrt(vv_safe0_2)
+    zt4 = 1/(d0**2 + vv_safe0_2)
+    zt5 = 2*zt3*zt4
+    zt6 = d0*zt4/zt3
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    zt7 = ca.sqrt(vv_safe0_3)
+    zt8 = 1/(d0**2 + vv_safe0_3)
+    zt9 = 2*zt7*zt8
+    zt10 = 1/zt7
+    D_ang_0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_0*zt5 - D_vv_0*zt6, ca.if_else(cond0_3, -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8, float("nan")))))
+    D_ang_1 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_1*zt5 - D_vv_1*zt6, ca.if_else(cond0_3, -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8, float("nan")))))
+    D_ang_2 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_2*zt5 - D_vv_2*zt6, ca.if_else(cond0_3, -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8, float("nan")))))
+    D_ang_3 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_3*zt5 - D_vv_3*zt6, ca.if_else(cond0_3, -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8, float("nan")))))
+    D_ang_4 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_4*zt5 - D_vv_4*zt6, ca.if_else(cond0_3, -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8, float("nan")))))
+    D_ang_5 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_5*zt5 - D_vv_5*zt6, ca.if_else(cond0_3, -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8, float("nan")))))
+    D_ang_6 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_6*zt5 - D_vv_6*zt6, ca.if_else(cond0_3, -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8, float("nan")))))
+    D_ang_7 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_7*zt5 - D_vv_7*zt6, ca.if_else(cond0_3, -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8, float("nan")))))
+    D_ang_8 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_8*zt5 - D_vv_8*zt6, ca.if_else(cond0_3, -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8, float("nan")))))
+    D_lock0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, 0, ca.if_else(cond0_3, 0, 0))))
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0, D_ang_4 + D_lock0, D_ang_5 + D_lock0, D_ang_6 + D_lock0, D_ang_7 + D_lock0, D_ang_8 + D_lock0)
 
 
 def dcm_angle_jacobian_R0(R0, R1):
-    """Jacobian of dcm_angle with respect to R0: J[i, j] = d out_i / d R0_j, rows = angle (1) flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_angle with respect to R0: J[i, j] = d out_i / d R0_j, rows = angle (1) flattened row-major, columns = R0 flattened row-major; ambient: d/dR0 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R0 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.  Seed equation: -.
@@ -13330,53 +13417,98 @@ def dcm_angle_jacobian_R0(R0, R1):
 def _dcm_angle_jacobian_R1(R000, R001, R002, R010, R011, R012, R020, R021, R022, R100, R101, R102, R110, R111, R112, R120, R121, R122):
     """Scalar body of dcm_angle_jacobian_R1: row-major input entries -> row-major outputs."""
     sum18 = R000 + R001 + R002 + R010 + R011 + R012 + R020 + R021 + R022 + R100 + R101 + R102 + R110 + R111 + R112 + R120 + R121 + R122
-    y0 = -R001*R102 + R002*R101 - R011*R112 + R012*R111 - R021*R122 + R022*R121
-    zt4 = 2*y0
-    y1 = R000*R102 - R002*R100 + R010*R112 - R012*R110 + R020*R122 - R022*R120
-    zt1 = 2*y1
-    y2 = -R000*R101 + R001*R100 - R010*R111 + R011*R110 - R020*R121 + R021*R120
-    zt0 = y0**2 + y1**2 + y2**2
-    zt2 = 2*y2
-    x = R000*R100 + R001*R101 + R002*R102 + R010*R110 + R011*R111 + R012*R112 + R020*R120 + R021*R121 + R022*R122 - 1
-    D_y0_2 = -R001
-    D_y0_5 = -R011
-    D_y0_8 = -R021
-    D_y1_0 = -R002
-    D_y1_3 = -R012
-    D_y1_6 = -R022
-    D_y2_1 = -R000
-    D_y2_4 = -R010
-    D_y2_7 = -R020
-    y = ca.sqrt(zt0)
-    zt3 = y/(2*zt0)
-    D_y_0 = zt3*(D_y1_0*zt1 + R001*zt2)
-    D_y_1 = zt3*(D_y2_1*zt2 + R002*zt4)
-    D_y_2 = zt3*(D_y0_2*zt4 + R000*zt1)
-    D_y_3 = zt3*(D_y1_3*zt1 + R011*zt2)
-    D_y_4 = zt3*(D_y2_4*zt2 + R012*zt4)
-    D_y_5 = zt3*(D_y0_5*zt4 + R010*zt1)
-    D_y_6 = zt3*(D_y1_6*zt1 + R021*zt2)
-    D_y_7 = zt3*(D_y2_7*zt2 + R022*zt4)
-    D_y_8 = zt3*(D_y0_8*zt4 + R020*zt1)
-    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8: finite input | non-finite input: NaN
-    cond0_0 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
-    zt5 = 1/(x**2 + y**2)
-    zt6 = x*zt5
-    zt7 = y*zt5
-    D_ang_0 = ca.if_else(cond0_0, D_y_0*zt6 - R000*zt7, float("nan"))
-    D_ang_1 = ca.if_else(cond0_0, D_y_1*zt6 - R001*zt7, float("nan"))
-    D_ang_2 = ca.if_else(cond0_0, D_y_2*zt6 - R002*zt7, float("nan"))
-    D_ang_3 = ca.if_else(cond0_0, D_y_3*zt6 - R010*zt7, float("nan"))
-    D_ang_4 = ca.if_else(cond0_0, D_y_4*zt6 - R011*zt7, float("nan"))
-    D_ang_5 = ca.if_else(cond0_0, D_y_5*zt6 - R012*zt7, float("nan"))
-    D_ang_6 = ca.if_else(cond0_0, D_y_6*zt6 - R020*zt7, float("nan"))
-    D_ang_7 = ca.if_else(cond0_0, D_y_7*zt6 - R021*zt7, float("nan"))
-    D_ang_8 = ca.if_else(cond0_0, D_y_8*zt6 - R022*zt7, float("nan"))
-    return (D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8)
+    m0 = R000*R100 + R010*R110 + R020*R120
+    m1 = R000*R101 + R010*R111 + R020*R121
+    m2 = R000*R102 + R010*R112 + R020*R122
+    m3 = R001*R100 + R011*R110 + R021*R120
+    m4 = R001*R101 + R011*R111 + R021*R121
+    m5 = R001*R102 + R011*R112 + R021*R122
+    m6 = R002*R100 + R012*R110 + R022*R120
+    m7 = R002*R101 + R012*R111 + R022*R121
+    m8 = R002*R102 + R012*R112 + R022*R122
+    d0, d1, d2, d3 = _dcm_to_quat(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    J3R_0_0, J3R_0_1, J3R_0_2, J3R_0_3, J3R_0_4, J3R_0_5, J3R_0_6, J3R_0_7, J3R_0_8, J3R_1_0, J3R_1_1, J3R_1_2, J3R_1_3, J3R_1_4, J3R_1_5, J3R_1_6, J3R_1_7, J3R_1_8, J3R_2_0, J3R_2_1, J3R_2_2, J3R_2_3, J3R_2_4, J3R_2_5, J3R_2_6, J3R_2_7, J3R_2_8, J3R_3_0, J3R_3_1, J3R_3_2, J3R_3_3, J3R_3_4, J3R_3_5, J3R_3_6, J3R_3_7, J3R_3_8 = _dcm_to_quat_jacobian(m0, m1, m2, m3, m4, m5, m6, m7, m8)
+    zt0 = 2*d1
+    zt1 = 2*d2
+    zt2 = 2*d3
+    D_d0_0 = J3R_0_0*R000 + J3R_0_3*R001 + J3R_0_6*R002
+    D_d0_1 = J3R_0_1*R000 + J3R_0_4*R001 + J3R_0_7*R002
+    D_d0_2 = J3R_0_2*R000 + J3R_0_5*R001 + J3R_0_8*R002
+    D_d0_3 = J3R_0_0*R010 + J3R_0_3*R011 + J3R_0_6*R012
+    D_d0_4 = J3R_0_1*R010 + J3R_0_4*R011 + J3R_0_7*R012
+    D_d0_5 = J3R_0_2*R010 + J3R_0_5*R011 + J3R_0_8*R012
+    D_d0_6 = J3R_0_0*R020 + J3R_0_3*R021 + J3R_0_6*R022
+    D_d0_7 = J3R_0_1*R020 + J3R_0_4*R021 + J3R_0_7*R022
+    D_d0_8 = J3R_0_2*R020 + J3R_0_5*R021 + J3R_0_8*R022
+    D_d1_0 = J3R_1_0*R000 + J3R_1_3*R001 + J3R_1_6*R002
+    D_d1_1 = J3R_1_1*R000 + J3R_1_4*R001 + J3R_1_7*R002
+    D_d1_2 = J3R_1_2*R000 + J3R_1_5*R001 + J3R_1_8*R002
+    D_d1_3 = J3R_1_0*R010 + J3R_1_3*R011 + J3R_1_6*R012
+    D_d1_4 = J3R_1_1*R010 + J3R_1_4*R011 + J3R_1_7*R012
+    D_d1_5 = J3R_1_2*R010 + J3R_1_5*R011 + J3R_1_8*R012
+    D_d1_6 = J3R_1_0*R020 + J3R_1_3*R021 + J3R_1_6*R022
+    D_d1_7 = J3R_1_1*R020 + J3R_1_4*R021 + J3R_1_7*R022
+    D_d1_8 = J3R_1_2*R020 + J3R_1_5*R021 + J3R_1_8*R022
+    D_d2_0 = J3R_2_0*R000 + J3R_2_3*R001 + J3R_2_6*R002
+    D_d2_1 = J3R_2_1*R000 + J3R_2_4*R001 + J3R_2_7*R002
+    D_d2_2 = J3R_2_2*R000 + J3R_2_5*R001 + J3R_2_8*R002
+    D_d2_3 = J3R_2_0*R010 + J3R_2_3*R011 + J3R_2_6*R012
+    D_d2_4 = J3R_2_1*R010 + J3R_2_4*R011 + J3R_2_7*R012
+    D_d2_5 = J3R_2_2*R010 + J3R_2_5*R011 + J3R_2_8*R012
+    D_d2_6 = J3R_2_0*R020 + J3R_2_3*R021 + J3R_2_6*R022
+    D_d2_7 = J3R_2_1*R020 + J3R_2_4*R021 + J3R_2_7*R022
+    D_d2_8 = J3R_2_2*R020 + J3R_2_5*R021 + J3R_2_8*R022
+    D_d3_0 = J3R_3_0*R000 + J3R_3_3*R001 + J3R_3_6*R002
+    D_d3_1 = J3R_3_1*R000 + J3R_3_4*R001 + J3R_3_7*R002
+    D_d3_2 = J3R_3_2*R000 + J3R_3_5*R001 + J3R_3_8*R002
+    D_d3_3 = J3R_3_0*R010 + J3R_3_3*R011 + J3R_3_6*R012
+    D_d3_4 = J3R_3_1*R010 + J3R_3_4*R011 + J3R_3_7*R012
+    D_d3_5 = J3R_3_2*R010 + J3R_3_5*R011 + J3R_3_8*R012
+    D_d3_6 = J3R_3_0*R020 + J3R_3_3*R021 + J3R_3_6*R022
+    D_d3_7 = J3R_3_1*R020 + J3R_3_4*R021 + J3R_3_7*R022
+    D_d3_8 = J3R_3_2*R020 + J3R_3_5*R021 + J3R_3_8*R022
+    vv = d1**2 + d2**2 + d3**2
+    D_vv_0 = D_d1_0*zt0 + D_d2_0*zt1 + D_d3_0*zt2
+    D_vv_1 = D_d1_1*zt0 + D_d2_1*zt1 + D_d3_1*zt2
+    D_vv_2 = D_d1_2*zt0 + D_d2_2*zt1 + D_d3_2*zt2
+    D_vv_3 = D_d1_3*zt0 + D_d2_3*zt1 + D_d3_3*zt2
+    D_vv_4 = D_d1_4*zt0 + D_d2_4*zt1 + D_d3_4*zt2
+    D_vv_5 = D_d1_5*zt0 + D_d2_5*zt1 + D_d3_5*zt2
+    D_vv_6 = D_d1_6*zt0 + D_d2_6*zt1 + D_d3_6*zt2
+    D_vv_7 = D_d1_7*zt0 + D_d2_7*zt1 + D_d3_7*zt2
+    D_vv_8 = D_d1_8*zt0 + D_d2_8*zt1 + D_d3_8*zt2
+    # select D_ang_0, D_ang_1, D_ang_2, D_ang_3, D_ang_4, D_ang_5, D_ang_6, D_ang_7, D_ang_8, D_lock0: angle 0: no derivative | angle pi: no derivative | finite input, w < 0 | finite input | non-finite input: NaN
+    cond0_0 = ca.logic_and((vv <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle 0: no derivative
+    cond0_1 = ca.logic_and((ca.fabs(d0) <= 0), (ca.fabs(sum18) <= _FINITE_F64))  # angle pi: no derivative
+    cond0_2 = ca.logic_and((d0 < 0), (ca.fabs(sum18) <= _FINITE_F64))  # finite input, w < 0
+    cond0_3 = (ca.fabs(sum18) <= _FINITE_F64)  # finite input
+    taken0_2 = ca.logic_and(cond0_2, ca.logic_not(ca.logic_or(cond0_0, cond0_1)))  # finite input, w < 0
+    vv_safe0_2 = ca.if_else(taken0_2, vv, 1)
+    zt3 = ca.sqrt(vv_safe0_2)
+    zt4 = 1/(d0**2 + vv_safe0_2)
+    zt5 = 2*zt3*zt4
+    zt6 = d0*zt4/zt3
+    taken0_3 = ca.logic_and(cond0_3, ca.logic_not(ca.logic_or(cond0_0, ca.logic_or(cond0_1, cond0_2))))  # finite input
+    vv_safe0_3 = ca.if_else(taken0_3, vv, 1)
+    zt7 = ca.sqrt(vv_safe0_3)
+    zt8 = 1/(d0**2 + vv_safe0_3)
+    zt9 = 2*zt7*zt8
+    zt10 = 1/zt7
+    D_ang_0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_0*zt5 - D_vv_0*zt6, ca.if_else(cond0_3, -D_d0_0*zt9 + D_vv_0*d0*zt10*zt8, float("nan")))))
+    D_ang_1 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_1*zt5 - D_vv_1*zt6, ca.if_else(cond0_3, -D_d0_1*zt9 + D_vv_1*d0*zt10*zt8, float("nan")))))
+    D_ang_2 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_2*zt5 - D_vv_2*zt6, ca.if_else(cond0_3, -D_d0_2*zt9 + D_vv_2*d0*zt10*zt8, float("nan")))))
+    D_ang_3 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_3*zt5 - D_vv_3*zt6, ca.if_else(cond0_3, -D_d0_3*zt9 + D_vv_3*d0*zt10*zt8, float("nan")))))
+    D_ang_4 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_4*zt5 - D_vv_4*zt6, ca.if_else(cond0_3, -D_d0_4*zt9 + D_vv_4*d0*zt10*zt8, float("nan")))))
+    D_ang_5 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_5*zt5 - D_vv_5*zt6, ca.if_else(cond0_3, -D_d0_5*zt9 + D_vv_5*d0*zt10*zt8, float("nan")))))
+    D_ang_6 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_6*zt5 - D_vv_6*zt6, ca.if_else(cond0_3, -D_d0_6*zt9 + D_vv_6*d0*zt10*zt8, float("nan")))))
+    D_ang_7 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_7*zt5 - D_vv_7*zt6, ca.if_else(cond0_3, -D_d0_7*zt9 + D_vv_7*d0*zt10*zt8, float("nan")))))
+    D_ang_8 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, D_d0_8*zt5 - D_vv_8*zt6, ca.if_else(cond0_3, -D_d0_8*zt9 + D_vv_8*d0*zt10*zt8, float("nan")))))
+    D_lock0 = ca.if_else(cond0_0, float("nan"), ca.if_else(cond0_1, float("nan"), ca.if_else(cond0_2, 0, ca.if_else(cond0_3, 0, 0))))
+    return (D_ang_0 + D_lock0, D_ang_1 + D_lock0, D_ang_2 + D_lock0, D_ang_3 + D_lock0, D_ang_4 + D_lock0, D_ang_5 + D_lock0, D_ang_6 + D_lock0, D_ang_7 + D_lock0, D_ang_8 + D_lock0)
 
 
 def dcm_angle_jacobian_R1(R0, R1):
-    """Jacobian of dcm_angle with respect to R1: J[i, j] = d out_i / d R1_j, rows = angle (1) flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of dcm_angle with respect to R1: J[i, j] = d out_i / d R1_j, rows = angle (1) flattened row-major, columns = R1 flattened row-major; ambient: d/dR1 in R^9 of the evaluation form as written off the rotations (it depends on the branch taken there); only J applied to tangent directions vec(R1 [e_i]x) is independent of that extension. Derived from dcm_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: active rotation, R = C_b^n (v_n = R v_b), row-major.
     Domain: R0 orthonormal, det R0 = 1, R1 orthonormal, det R1 = 1.  Seed equation: -.
