@@ -151,9 +151,14 @@ def test_quat_angle_jacobian_close_to_0_and_pi(angle):
 
 
 def _dcm_angle(R0, R1):
-    M = CF.matrix3(R0).T * CF.matrix3(R1)
-    y = [M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]]
-    return [mpmath.atan2(mpmath.sqrt(sum(v * v for v in y)), M[0, 0] + M[1, 1] + M[2, 2] - 1)]
+    """The angle of the nearest rotation to R0^T R1 (the rounded DCMs are not
+    exactly orthogonal; off SO(3) the skew part's formula would not be a reference)."""
+    return [CF.geodesic(CF.shepperd(CF.nearest_rotation(CF.matrix3(R0).T * CF.matrix3(R1))))]
+
+
+# dcm_angle differentiates dcm_to_quat: its Jacobian's error (6.9 eps f64 at pi - 1e-7 about (1,1,1)/sqrt 3,
+# measured; tests/test_jacobians.py LOOSE) is inherited (6.1 eps here; 1e10 eps with the skew part's formula)
+DCM_TO_QUAT_JACOBIAN = 8
 
 
 @pytest.mark.parametrize("angle", [1e-7, 1e-3, 1.0, np.pi - 1e-3, np.pi - 1e-7])
@@ -169,7 +174,7 @@ def test_dcm_angle_jacobian_close_to_0_and_pi(angle):
             ref = np.array([[float((_dcm_angle(_mp(R0), CF.flat(M1 * CF.rodrigues([H * (i == j) for i in range(3)])))[0]
                                     - _dcm_angle(_mp(R0), CF.flat(M1 * CF.rodrigues([-H * (i == j) for i in range(3)])))[0])
                                    / (2 * H)) for j in range(3)]])
-        assert _err(J @ np.array(dirs, float).T, ref, "f64") * min(1.0, angle) <= 4, (angle, ax)
+        assert _err(J @ np.array(dirs, float).T, ref, "f64") * min(1.0, angle) <= DCM_TO_QUAT_JACOBIAN, (angle, ax)
 
 
 # ---------------------------------------------------------------- |x| refusal (item 4)
