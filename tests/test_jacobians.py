@@ -51,8 +51,10 @@ LOOSE = {   # base kernel prefix -> (f64, f32) bound: measured maxima with headr
     "so3_left_jacobian_inv": (4, 6),
 }
 # quat_slerp: t multiplies the rounding of the angle (error / max(1, |t|), as the primal slerp test);
-# d/dq0 at t = 1 is 0 (q1 does not depend on q0): a cancellation of terms of the size of the tangent
-# directions (1/2), so its blocks are measured relative to at least 1/2
+# its blocks are measured relative to at least 1/2: d/dq0 at t = 1 is 0 (q1 does not depend on q0), a
+# cancellation of terms of the size of the tangent directions (1/2), and d/dt = q(t) (x) [0, phi/2] has
+# scale |phi|/2, but phi = log(q0* (x) q1) of close attitudes carries the absolute rounding of q0* (x) q1
+# (as slerp itself: measured absolutely); C 8.6 eps of |phi|/2 at |phi| = 0.01 (test_jacobians_casadi)
 SLERP = "quat_slerp"
 # quat_angle / dcm_angle: NaN exactly at angle 0 and pi (Kernel.nan_at); near 0 the direction of the
 # tiny relative rotation carries the rounding of its vector part: error x angle (as near gimbal lock)
@@ -305,7 +307,7 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
             if not np.isfinite(got[r]).all():
                 failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
                 continue
-            floor = 0.5 if base_name == SLERP and jk.jacobian_of[1] != "t" else 0.0
+            floor = 0.5 if base_name == SLERP else 0.0
             err = tangent_check(jk, got[r], dirs, cols, [a.size for a in base.outputs], floor) / eps
             if not np.isfinite(err):
                 failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")

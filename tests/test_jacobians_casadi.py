@@ -158,7 +158,7 @@ def compare(spec, clib, interp, extreme=False):
             UNDEFINED[name] = UNDEFINED.get(name, 0) + 1      # the function divides by zero next to the point
             continue
         if exact is None or not np.isfinite(exact).all():   # no reference: C and AD agree to rounding
-            if err[i] <= NO_REFERENCE_EPS:
+            if err[i] * conditioning(spec, row, ref[i]) <= NO_REFERENCE_EPS:
                 continue
             out.append(f"{name}: C {err[i]:.3g} eps from CasADi, no 50-digit derivative at {[r.tolist() for r in row]}")
             continue
@@ -167,6 +167,7 @@ def compare(spec, clib, interp, extreme=False):
             NAN_DOCUMENTED[name] = NAN_DOCUMENTED.get(name, 0) + 1      # the derivative does not exist
             continue
         e = float(jm.error_eps(got[i:i + 1], exact)[0]) if fin_got[i] and np.isfinite(exact).all() else np.inf
+        e *= conditioning(spec, row, exact)
         if e <= BOUND_EPS:
             CASADI_OFF[name] = max(CASADI_OFF.get(name, 0.0), float(jm.error_eps(ref[i:i + 1], exact)[0]))
             continue
@@ -174,6 +175,22 @@ def compare(spec, clib, interp, extreme=False):
                    f"at {[r.tolist() for r in row]}")
     MEASURED[name] = max(MEASURED.get(name, 0.0), float(err[both].max(initial=0.0)))
     return out
+
+
+def conditioning(spec, row, exact):
+    """Factor on the error against the 50-digit derivative, as in tests/test_jacobians.py:
+    the relative rotation of two close attitudes (q0* (x) q1, R0^T R1) carries an absolute
+    rounding, so the geodesic angles' Jacobians are measured x min(1, angle) (the direction of
+    a tiny rotation) and quat_slerp's relative to at least 1/2 (its J_t = q(t) (x) [0, phi/2]
+    has scale |phi|/2) and / max(1, |t|) (t multiplies the angle's rounding)."""
+    base = spec.base.name
+    if base in ("quat_angle", "dcm_angle"):
+        from closed_forms import reference
+        return min(1.0, float(reference(spec.base, row)["angle"][0]))
+    if base == "quat_slerp":
+        scale = max(np.abs(exact).max(), np.finfo(float).tiny)
+        return scale / max(scale, 0.5) / max(1.0, abs(float(row[2])))
+    return 1.0
 
 
 @pytest.fixture(scope="module")
