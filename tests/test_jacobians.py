@@ -38,7 +38,8 @@ entry.  (An entry that is a cancellation of block-sized terms, e.g. 1e-11 in a
 block of size 1, carries the block's absolute rounding: it cannot be relative
 to itself, the rounding of the input alone moves it by that much.)  NaN is
 required where the kernel is NaN by design (nan_at: gimbal lock) and the
-point is within 1e-6 of lock; everywhere else J must be finite.
+point is within 1e-6 of lock; everywhere else J must be finite (the geodesic
+angles: NaN allowed within 1e-6 of angle 0 and pi, where they have no derivative).
 """
 import os
 
@@ -72,17 +73,26 @@ CONDITION = {   # base kernel -> the primal's conditioning factor (>= 1) at a ro
     "quat_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
     "dcm_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
     "rotvec_derivative": lambda row: max(1.0, _pole(row)),
+    # f32 5.5 eps at |phi| 5.5 .. 7: (t/2) cot(t/2) towards its 2 pi pole amplifies the rounding of |phi|
+    "so3_right_jacobian_inv": lambda row: max(1.0, _pole(row)),
+    "so3_left_jacobian_inv": lambda row: max(1.0, _pole(row)),
 }
 MANIFOLD_TOL = 1e-30    # own steps vs closed form at polar(R), relative to the block's scale
-# 1 - cos(theta) (axis_angle_to_dcm, rodrigues_rotate) cancels: harmless for R (scale 1), but the
-# k-derivative has scale theta: measured relative to the output scale there (error x min(1, theta))
-VERSINE = ("axis_angle_to_dcm", "rodrigues_rotate")
+# quat_slerp: t multiplies the rounding of the angle (error / max(1, |t|), as the primal slerp test);
+# its blocks are measured relative to at least 1/2: d/dq0 at t = 1 is 0 (q1 does not depend on q0), a
+# cancellation of terms of the size of the tangent directions (1/2), and d/dt = q(t) (x) [0, phi/2] has
+# scale |phi|/2, but phi = log(q0* (x) q1) of close attitudes carries the absolute rounding of q0* (x) q1
+# (as slerp itself: measured absolutely); C 8.6 eps of |phi|/2 at |phi| = 0.01 (test_jacobians_casadi)
+SLERP = "quat_slerp"
+# quat_angle / dcm_angle: NaN exactly at angle 0 and pi (Kernel.nan_at); near 0 the direction of the
+# tiny relative rotation carries the rounding of its vector part: error x angle (as near gimbal lock)
+ANGLES = ("quat_angle", "dcm_angle")
 MEASURED = {}
 
 
 def jacobians(registry):
-    only = os.environ.get("JAC_ONLY")       # development: a name substring
-    return [k for k in registry if k.jacobian_of and (not only or only in k.name)]
+    only = os.environ.get("JAC_ONLY")       # development: name substrings, comma-separated
+    return [k for k in registry if k.jacobian_of and (not only or any(o in k.name for o in only.split(",")))]
 
 
 # ---------------------------------------------------------------- reference
@@ -207,9 +217,10 @@ def reference_columns(ref, jk, base, xs):
         return dirs, cols, y0
 
 
-def tangent_check(jk, got_row, dirs, cols, blocks):
+def tangent_check(jk, got_row, dirs, cols, blocks, floor=0.0):
     """Error of got (flat J) against the reference columns, per output block
-    (the rows of one output argument) relative to the block's largest entry."""
+    (the rows of one output argument) relative to the block's largest entry
+    (at least `floor`)."""
     m = len(cols[0])
     n = len(got_row) // m
     with mpmath.workdps(DPS):
@@ -222,7 +233,7 @@ def tangent_check(jk, got_row, dirs, cols, blocks):
         for size in blocks:
             rows = range(r0, r0 + size)
             r0 += size
-            scale = max(abs(cols[j][r]) for r in rows for j in range(len(dirs)))
+            scale = max([abs(cols[j][r]) for r in rows for j in range(len(dirs))] + [mpf(floor)])
             whole = max(abs(v) for c in cols for v in c) or mpf(1)     # a zero block: relative to J
             diff = max(abs(proj[r][j] - cols[j][r]) for r in rows for j in range(len(dirs)))
             errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
@@ -275,6 +286,8 @@ def rows_for(base, precision):
 
 
 def lock_distance(base, xs, y0):
+    if base.name in ANGLES:                   # (angle, distance to 0 or pi)
+        return float(y0[0]), min(float(y0[0]), np.pi - float(y0[0]))
     seq = kinds.sequence_of(base)
     if seq is None or not base.nan_at and not any(a.kind is Kind.EULER for a in base.outputs):
         return None
@@ -331,7 +344,8 @@ def cases(registry):
                 lock, manifold, own_cols = lock_distance(base, row, y0), None, None
                 if own is not None:
                     own.align = ref.align
-                    if precision == "f64" and not (lock is not None and lock < 1e-6) and not at_wrap(base, y0):
+                    near = lock[1] if isinstance(lock, tuple) else lock      # ANGLES: (angle, distance)
+                    if precision == "f64" and not (near is not None and near < 1e-6) and not at_wrap(base, y0):
                         exact = on_manifold(base, row)
                         manifold = block_difference(reference_columns(own, jk, base, exact)[1],
                                                     reference_columns(ref, jk, base, exact)[1], blocks)
@@ -350,7 +364,7 @@ def report():
     yield
     fam = {}
     for (t, p, name), v in MEASURED.items():
-        key = (t, p, name.split("_jacobian")[0].split("_tangent")[0])
+        key = (t, p, name if os.environ.get("JAC_ONLY") else name.split("_jacobian")[0].split("_tangent")[0])
         fam[key] = max(fam.get(key, 0.0), v)
     for (t, p, n), v in sorted(fam.items()):
         print(f"\n  {t:<5} {p} {n:<28} max {v:8.2f} eps", end="")
@@ -361,10 +375,15 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
     failures = []
     eps = kinds.EPS[precision]
     for jk in jacobians(registry):
+        base_name = jk.jacobian_of[0]
+        base = registry[base_name]
         xs, data = cases(jk, precision)
         got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
         for r, (dirs, cols, lock, _, own_cols) in enumerate(data):
+            cone = None
+            if base_name in ANGLES:           # NaN allowed next to 0 and pi; error x angle near 0 only
+                cone, lock = lock
             near_lock = lock is not None and lock < 1e-6
             big = max(abs(v) for c in cols for v in c)
             if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, [x[r] for x in xs], precision):
@@ -373,27 +392,29 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
                 if not (jk.nan_at and near_lock and np.isnan(got[r]).all()):
                     failures.append(f"{jk.name}: NaN at {[x[r].tolist() for x in xs]}")
                 continue
-            if jk.nan_at and lock is not None and lock == 0:
+            if jk.nan_at and lock is not None and lock == 0 and base_name not in ANGLES:
                 failures.append(f"{jk.name}: finite at exact lock {[x[r].tolist() for x in xs]}")
                 continue
             if not np.isfinite(got[r]).all():
                 failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
                 continue
-            blocks = [a.size for a in registry[jk.jacobian_of[0]].outputs]
-            err = tangent_check(jk, got[r], dirs, cols, blocks) / eps
+            blocks = [a.size for a in base.outputs]
+            floor = 0.5 if base_name == SLERP else 0.0
+            err = tangent_check(jk, got[r], dirs, cols, blocks, floor) / eps
             if own_cols is not None:        # a rotation-matrix input off SO(3): either extension
-                err = min(err, tangent_check(jk, got[r], dirs, own_cols, blocks) / eps)
+                err = min(err, tangent_check(jk, got[r], dirs, own_cols, blocks, floor) / eps)
             if not np.isfinite(err):
                 failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")
                 continue
-            if near_lock or lock is not None and lock < 1e-3:
+            if cone is not None:
+                err *= min(1.0, cone)
+            elif near_lock or lock is not None and lock < 1e-3:
                 err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
-            base_name = jk.jacobian_of[0]
             if base_name in CONDITION:
                 err /= CONDITION[base_name]([x[r] for x in xs])
+            if base_name == SLERP:
+                err /= max(1.0, abs(float(xs[2][r])))
             worst = max(worst, err)
-            if base_name in VERSINE and jk.jacobian_of[1] == "k":
-                err *= min(1.0, abs(float(xs[1][r])))
             bound = next((b for p, b in LOOSE.items() if base_name.startswith(p)),
                          (BOUND["f64"], BOUND["f32"]))[precision == "f32"]
             if err > bound:
