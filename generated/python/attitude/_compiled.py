@@ -1,5 +1,5 @@
 """The compiled backend of attitude.NAME: the gufuncs of the extension module
-_attitude_ufunc (generated C, one translation unit) behind the NumPy package's
+_attitude_ufunc (generated C, a unit per precision) behind the NumPy package's
 input handling.
 
 GENERATED FILE: written by `python -m derive` from
@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "4eb9e5d9c1f6b229"
+SOURCE_HASH = "943f1e5579ae95b7"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
