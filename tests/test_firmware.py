@@ -229,11 +229,11 @@ def test_doc_example_compiles_and_prints_documented_output(tmp_path):
     cc = host_cc()
     if cc is None:
         pytest.skip(why_missing("gcc", "ziglang"))
-    (tmp_path / "example.c").write_text(_doc_block("c", "## Example"))
+    (tmp_path / "example.c").write_text(_doc_block("c", "\n## Example"))
     exe = tmp_path / "example"
     run([*cc, *TEST_PROGRAM_FLAGS, "-Wfloat-conversion", "-I", C_DIR, tmp_path / "example.c",
          *SOURCES, "-lm", "-o", exe])
-    assert run([exe]).stdout == _doc_block("text", "## Example")
+    assert run([exe]).stdout == _doc_block("text", "\n## Example")
 
 
 def test_doc_function_table_lists_every_function():
@@ -243,7 +243,9 @@ def test_doc_function_table_lists_every_function():
         documented |= {name.replace("SEQ", s) for s in SEQUENCES} if "SEQ" in name else {name}
     declared = set(re.findall(r"^void att_(\w+)_f64\(", HEADER.read_text(), flags=re.M))
     # the Jacobians section: every NAME has NAME_jacobian[_ARG] (and some NAME_tangent_jacobian[_q])
-    documented |= {n for n in NAMES if re.sub(r"_(tangent_)?jacobian(_\w+)?$", "", n) in documented}
+    bases = set(documented)
+    documented |= {n for n in NAMES if any(n == f"{b}_jacobian" or n.startswith((f"{b}_jacobian_", f"{b}_tangent_jacobian"))
+                                           for b in bases)}
     assert documented == set(NAMES) == declared
     prose = " ".join(DOC.read_text().split())
     assert f"{len(NAMES)} attitude functions" in prose and f"{2 * len(NAMES)} in all" in prose
