@@ -12,7 +12,18 @@ convention, so an empty file is this project's library:
     euler_angle_order   "sequence" | "reversed"      angles of euler_SEQ_*, their rates
     precisions          non-empty subset of ["f64", "f32"]
     functions           names or fnmatch globs; callees follow; default all
+    jacobians           true | false | "tangent"     Jacobians of the selected functions
     c_style             "source" | "header_only"     static inline in the header
+
+Jacobians (derive/kernels/jacobians.py, derive/convention_jacobians.py):
+`jacobians = true` (default) adds every Jacobian of each function a
+`functions` pattern matched (NAME_jacobian[_ARG] and, where offered,
+NAME_tangent_jacobian[_q]), "tangent" only the tangent ones, false none.
+Jacobian kernels are matched only by patterns containing "jacobian"
+(e.g. "quat_rotate_tangent_jacobian_q", "*_jacobian*"): such a name selects
+that Jacobian and its base function (with the base's callees and the
+Jacobians it calls), not the base's other Jacobians.  "*" and "quat_*"
+select base functions only, so `jacobians` alone decides their Jacobians.
 
 `load(path)` / `parse(text)` return a frozen Config or raise ConfigError
 naming the key (unknown keys, values, wrong types, contradictions).
@@ -88,17 +99,18 @@ class Config:
     precisions: tuple = PRECISIONS
     functions: tuple = ()          # patterns; () = every function
     c_style: str = "source"
+    jacobians: object = True       # True | False | "tangent"
 
     def as_dict(self):
         """Every key, resolved (the config.toml written next to the library)."""
         out = asdict(self.convention)
         out.update(prefix=self.prefix, python_package=self.python_package,
                    precisions=list(self.precisions), functions=list(self.functions) or ["*"],
-                   c_style=self.c_style)
+                   c_style=self.c_style, jacobians=self.jacobians)
         return out
 
 
-KEYS = ("prefix", "python_package", *(f.name for f in fields(Convention)), "precisions", "functions", "c_style")
+KEYS = ("prefix", "python_package", *(f.name for f in fields(Convention)), "precisions", "functions", "c_style", "jacobians")
 
 
 def _string(data, key):
@@ -154,6 +166,13 @@ def _precisions(data):
     return tuple(p for p in PRECISIONS if p in v)
 
 
+def _jacobians(data):
+    v = data["jacobians"]
+    if v is not True and v is not False and v != "tangent":
+        raise ConfigError(f"jacobians = {v!r}: choose true, false or \"tangent\"")
+    return v
+
+
 def parse(text, source="config"):
     """The Config of a TOML text (ConfigError naming the key, or the TOML error)."""
     try:
@@ -176,6 +195,8 @@ def parse(text, source="config"):
         kw["functions"] = tuple(_string_list(data, "functions"))
     if "c_style" in data:
         kw["c_style"] = _choice(data, "c_style")
+    if "jacobians" in data:
+        kw["jacobians"] = _jacobians(data)
     return Config(**kw)
 
 
@@ -191,7 +212,8 @@ def to_toml(cfg):
     """config.toml text of a Config (all keys, resolved)."""
     lines = ["# resolved configuration of this library (python -m derive --config)"]
     for key, v in cfg.as_dict().items():
-        val = "[" + ", ".join(f'"{x}"' for x in v) + "]" if isinstance(v, list) else f'"{v}"'
+        val = "[" + ", ".join(f'"{x}"' for x in v) + "]" if isinstance(v, list) else \
+            str(v).lower() if isinstance(v, bool) else f'"{v}"'
         lines.append(f"{key} = {val}")
     return "\n".join(lines) + "\n"
 
@@ -199,20 +221,32 @@ def to_toml(cfg):
 def select(registry, patterns):
     """Names of the kernels matched by `patterns` (names or fnmatch globs) and
     everything they call, in registry order; a pattern matching nothing is an error."""
+    return select_functions(registry, patterns, False, [])[0]
+
+
+def select_functions(registry, patterns, jacobians, plan):
+    """(kernel names, Jacobian names) of a configuration: `registry` without Jacobians, `plan`
+    its planned Jacobians [(name, base, input, form)] (kernels/jacobians.planned); the kernel
+    names are closed under calls and in registry order (the Jacobians' own callees follow
+    when they are derived: convention_jacobians.add)."""
     import fnmatch
     names = registry.names()
-    if not patterns:
-        return names
-    chosen = set()
+    jac = [n for n, *_ in plan]
+    base_of = {n: b for n, b, _, _ in plan}
+    direct, explicit = (set(names), set()) if not patterns else (set(), set())
     for pat in patterns:
-        hit = fnmatch.filter(names, pat)
+        hit = fnmatch.filter(names, pat) + (fnmatch.filter(jac, pat) if "jacobian" in pat else [])
         if not hit:
             raise ConfigError(f"functions: {pat!r} matches no function")
-        chosen.update(hit)
+        for h in hit:
+            (explicit if h in base_of else direct).add(h)
+    forms = {True: ("ambient", "tangent"), "tangent": ("tangent",), False: ()}[jacobians]
+    wanted = explicit | {n for n, b, _, f in plan if b in direct and f in forms}
+    chosen = direct | {base_of[n] for n in wanted}
     todo = list(chosen)
     while todo:
         for dep in registry[todo.pop()].called():
             if dep not in chosen:
                 chosen.add(dep)
                 todo.append(dep)
-    return [n for n in names if n in chosen]
+    return [n for n in names if n in chosen], [n for n in jac if n in wanted]

@@ -29,9 +29,17 @@ from . import convention_text as T
 from .install import exchange
 
 MARKER = "config.toml"
-# registry -> registry passes run on the mapped registry before emission (e.g. Jacobians of every
-# kernel, issue 12): each sees the kernels in the user's convention
-POST_PASSES = []
+
+
+def _jacobian_pass(reg, conv, sym):
+    from . import convention_jacobians
+    return convention_jacobians.add(reg, conv, sym["jacobians"])
+
+
+# registry -> registry passes run on the mapped, subset registry before emission, as
+# p(registry, convention, symbolic()'s dict): each sees the kernels in the user's convention.
+# The Jacobians of issue 12 (derive/convention_jacobians.py) are derived here, from the mapped kernels.
+POST_PASSES = [_jacobian_pass]
 
 
 class OutError(RuntimeError):
@@ -92,12 +100,13 @@ def select():
 
 
 def canonical(st):
-    """(results, registry) of the canonical derivation (derive -> verify -> kernels)."""
+    """(results, registry) of the canonical derivation (derive -> verify -> kernels), without
+    the Jacobians: they are derived on the mapped registry (POST_PASSES)."""
     from .kernels import build as build_kernels
     from .pipeline import derive_all, verify
     results = st.run("derive", derive_all)
     st.run("verify", verify, results)
-    return results, st.run("registry", build_kernels, results)
+    return results, st.run("registry", build_kernels, results, False)
 
 
 def symbolic(st, cfg, base=None):
@@ -105,22 +114,26 @@ def symbolic(st, cfg, base=None):
     from . import convention_proofs as CP
     from .convention_map import convention_registry, subset
 
+    from .kernels.jacobians import planned
+
     conv = cfg.convention
     results, reg = base or canonical(st)
-    names = cfgmod.select(reg, cfg.functions)
+    names, jacobians = cfgmod.select_functions(reg, cfg.functions, cfg.jacobians, planned(reg))
     ledger, native = st.run("convention", CP.derive, results, conv)
     reg_c = subset(convention_registry(reg, conv), names)
     py_conv = replace(conv, matrix_storage="row_major")
-    reg_py = subset(convention_registry(reg, py_conv), names)
+    reg_py = subset(convention_registry(reg, py_conv), names) if py_conv != conv else reg_c
     st.run("prove map", CC.symbolic, reg_c, conv, native, ledger)
     checked = st.run("check map", CC.numeric, reg_c, reg, conv, native, names)
     if py_conv != conv:
         checked += CC.numeric(reg_py, reg, py_conv, native, names)
     trips = CC.round_trip(reg_c, conv)
+    sym = {"ledger": ledger, "native": native, "checked": checked, "trips": trips, "jacobians": jacobians}
+    same = reg_py is reg_c
     for p in POST_PASSES:
-        reg_c, reg_py = p(reg_c), p(reg_py)
-    return {"reg_c": reg_c, "reg_py": reg_py, "ledger": ledger, "native": native, "checked": checked,
-            "trips": trips, "names": names}
+        reg_c = st.run("Jacobians", p, reg_c, conv, sym)
+        reg_py = reg_c if same else p(reg_py, py_conv, sym)
+    return {**sym, "reg_c": reg_c, "reg_py": reg_py, "names": reg_c.names()}
 
 
 def build(staging, cfg, st, base=None):
@@ -144,7 +157,7 @@ def build(staging, cfg, st, base=None):
     for cache in staging.rglob("__pycache__"):
         shutil.rmtree(cache)
     st.run("check Python", check_python, reg_py, staging / "python" / pkg)
-    vecs = st.run("test ref", ctest.vectors, reg_c, cfg.precisions)
+    vecs = st.run("test ref", ctest.vectors, reg_c, cfg.precisions, cfg.convention)
     ctest.write(staging / "test", reg_c, style, vecs)
     outs = st.run("test C", ctest.compile_and_run, staging / "test", staging / "c", style)
     worst = ctest.check(reg_c, vecs, outs)

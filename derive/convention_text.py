@@ -155,3 +155,12 @@ def kernel_doc(kernel, conv):
 def is_dcm_arg(kernel, arg):
     from .convention_map import is_dcm
     return is_dcm(kernel, arg)
+
+
+def jacobian_doc(doc, conv):
+    """A Jacobian kernel's doc (derive/kernels/jacobians.py) in the convention: rows and columns
+    are the arguments as stored; J itself row-major."""
+    if conv.column_major:
+        doc = doc.replace("flattened row-major", "in their stored order (matrices column-major)")
+    return doc + (" Rows and columns follow the arguments as this library stores them "
+                  "(docs/conventions.md); J itself is row-major, J[n i + j], whatever matrix_storage.")

@@ -23,6 +23,7 @@ import subprocess
 import mpmath
 import numpy as np
 
+from . import ctest_jacobians as CJ
 from . import kind_metrics, kinds
 from .cbuild import find_compiler
 from .emit_c import CTYPE, c_name
@@ -36,7 +37,8 @@ DPS = 40
 # eps per output kind: tests/test_accuracy.py's bounds (independent closed forms), with
 # room for the kinematics kernels it does not cover (their mpmath tests: test_kinematics*)
 BOUNDS = {Kind.UNIT_QUAT: 4, Kind.QUAT: 2, Kind.ROTATION: 7.5, Kind.MATRIX: 4, Kind.ROTVEC: 2,
-          Kind.EULER: 3.5, Kind.VECTOR: 16, Kind.SCALAR: 4, Kind.ANGLE: 4}
+          Kind.EULER: 3.5, Kind.VECTOR: 16, Kind.SCALAR: 4, Kind.ANGLE: 4,
+          Kind.JACOBIAN: CJ.BOUND}     # per base kernel: ctest_jacobians.bound
 
 
 def _rows(k, precision):
@@ -67,18 +69,27 @@ def _mp(x):
     return mpmath.nstr(x, 25) if mpmath.isfinite(x) else ("nan" if mpmath.isnan(x) else ("inf" if x > 0 else "-inf"))
 
 
-def vectors(reg, precisions):
-    """{precision: {name: [(flat inputs per arg, {output: [mpf]})]}}"""
+def vectors(reg, precisions, conv=None):
+    """{precision: {name: [(flat inputs per arg, {output: [mpf]})]}}; a Jacobian kernel's
+    reference is ctest_jacobians' (a central difference of its base kernel, `conv`: the
+    library's Convention for the tangent perturbation's storage)."""
+    from .config import Convention
     out = {}
     for p in precisions:
         interp = Interpreter(reg, p, DPS)
-        out[p] = {}
+        jref = CJ.Reference(reg, p, conv or Convention())
+        out[p], base_rows = {}, {}
         for k in reg:
+            if k.jacobian_of:
+                base = k.jacobian_of[0]
+                out[p][k.name] = [(xs, jref(k, xs)) for xs in CJ.rows(reg, k, p, base_rows[base])]
+                continue
             rows = []
             for xs in _rows(k, p):
                 args = [x if a.shape else x[0] for a, x in zip(k.inputs, xs)]
                 rows.append((xs, interp.run(k.name, *args)))
             out[p][k.name] = rows
+            base_rows[k.name] = [xs for xs, _ in rows]
     return out
 
 
@@ -214,11 +225,13 @@ def check(reg, vecs, outputs):
             for (xs, ref), got in zip(rows, got_rows):
                 i = 0
                 for a in k.outputs:
-                    err = _error(a, got[i:i + a.size], ref[a.name], p, k)
+                    jac = k.jacobian_of is not None
+                    err = CJ.error(k, got, ref, p) if jac else _error(a, got[i:i + a.size], ref[a.name], p, k)
+                    limit = CJ.bound(k, p) if jac else BOUNDS[a.kind]
                     i += a.size
                     worst[(name, p)] = max(worst.get((name, p), 0.0), err)
-                    if not err <= BOUNDS[a.kind]:
+                    if not err <= limit:
                         raise DerivationError(
-                            f"test: {name} ({p}) output {a.name}: {err:.2f} eps > {BOUNDS[a.kind]} at inputs "
+                            f"test: {name} ({p}) output {a.name}: {err:.2f} eps > {limit} at inputs "
                             f"{xs}: C {got[i - a.size:i]}, mpmath {[float(x) for x in ref[a.name]]}")
     return worst

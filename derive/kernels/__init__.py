@@ -36,8 +36,9 @@ LISTED = (axis_angle, quaternion, rotvec)
 FAMILIES = (*LISTED, euler, kinematics, coning, so3, so3_tools)
 
 
-def build(results):
-    """results: dict from the derivation stage. Returns the filled Registry."""
+def build(results, jacobians_pass=True):
+    """results: dict from the derivation stage. Returns the filled Registry (without the
+    Jacobians when not `jacobians_pass`: derive/configured.py adds them to the mapped registry)."""
     L.section("Evaluation forms of the generated functions",
               "Each rewrite below is proven equal to the derived formula before it is registered.")
     reg = Registry()
@@ -48,4 +49,4 @@ def build(results):
     for family in FAMILIES[len(LISTED):]:
         for k in family.kernels(results):
             reg.add(k)
-    return jacobians.add_jacobians(reg)     # after every family (also those merged later)
+    return jacobians.add_jacobians(reg) if jacobians_pass else reg     # after every family

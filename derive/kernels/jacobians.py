@@ -119,40 +119,77 @@ def _wants_tangent(k):
         (k.name in TANGENT or k.name.startswith(TANGENT_PREFIX))
 
 
-def tangent_factor(reg, q):
-    """E (4 x 3) = d(q (x) exp(dtheta/2)) / d dtheta at dtheta = 0, from the
-    registered quat_multiply and the Taylor arm of rotvec_to_quat."""
+def tangent_factor(reg, q, left=False):
+    """E (4 x 3) = d(q (x) exp(dtheta/2)) / d dtheta at dtheta = 0 (`left`: of exp(dtheta/2) (x) q,
+    the body-frame error quaternion of the JPL algebra), from the registered quat_multiply and
+    the Taylor arm of rotvec_to_quat: in the registry's own algebra and storage."""
     rv = reg["rotvec_to_quat"]
     d = rv.input_symbols()
     cases = next(st for st in rv.steps if isinstance(st, Cases) and st.branches[0].label == "Taylor")
     t2 = next(st for st in rv.steps if isinstance(st, Let)).targets[0]
-    exp_q = [e.xreplace({t2: sum(x * x for x in d)}) for e in cases.branches[0].exprs]
+    arm = dict(zip(cases.targets, cases.branches[0].exprs))        # results in the registry's storage
+    exp_q = [sp.sympify(e).xreplace(arm).xreplace({t2: sum(x * x for x in d)}) for e in rv.results["q"]]
     mul = reg["quat_multiply"]
+    first, second = (exp_q, q) if left else (q, exp_q)
     p_sym, q_sym = mul.inputs[0].symbols(), mul.inputs[1].symbols()
-    r = [e.xreplace({**dict(zip(p_sym, q)), **dict(zip(q_sym, exp_q))}) for e in mul.results["r"]]
+    r = [sp.sympify(e).xreplace({**dict(zip(p_sym, first)), **dict(zip(q_sym, second))}) for e in mul.results["r"]]
     E = sp.Matrix(4, 3, lambda i, j: sp.diff(r[i], d[j]).xreplace(dict.fromkeys(d, 0)))
     return E
 
 
-def tangent(reg, k, E):
+def tangent_name(k):
+    return f"{k.name}_tangent_jacobian" + ("" if len(k.inputs) == 1 else "_q")
+
+
+def tangent(reg, k, E, left=False):
+    """E: tangent_factor over k's own q symbols."""
     q = k.inputs[0]
     jname = jacobian_name(k, q)
     m = out_size(k)
     J = sp.Matrix(m, 4, sp.symbols(f"Ja0:{4 * m}", real=True))
-    Jt = J * E.xreplace(dict(zip(reg["quat_multiply"].inputs[0].symbols(), q.symbols())))
-    name = f"{k.name}_tangent_jacobian" + ("" if len(k.inputs) == 1 else "_q")
+    Jt = J * E
+    seed = "exp(dtheta/2) (x) q" if left else "q (x) exp(dtheta/2)"
+    side = ("the body-frame error quaternion of the JPL algebra, left factor: "
+            "C_b^n(true) = C_b^n(q) exp([dtheta]x)" if left else "right perturbation")
     outs = " then ".join(f"{a.name} ({a.size})" for a in k.outputs)
     nan = f" NaN at {reg[jname].nan_at}." if reg[jname].nan_at else ""
     return Kernel(
-        name=name, inputs=list(k.inputs),
+        name=tangent_name(k), inputs=list(k.inputs),
         outputs=[Arg("J", (m, 3), Kind.JACOBIAN, f"d({', '.join(a.name for a in k.outputs)}) / d dtheta, "
                                                f"row-major ({m} outputs x 3)")],
         steps=[Call(jname, tuple(k.input_symbols()), tuple(J))], results={"J": list(Jt)},
         doc=f"Tangent (attitude-error) Jacobian of {k.name}: J[i, j] = d out_i / d dtheta_j at dtheta = 0 of "
-            f"{k.name}(q (x) exp(dtheta/2), ...), dtheta a body-frame rotation vector (right perturbation); "
-            f"rows = {outs} flattened row-major. Evaluated as {jname} times E = d(q (x) exp(dtheta/2))/d dtheta "
+            f"{k.name}({seed}, ...), dtheta a body-frame rotation vector ({side}); "
+            f"rows = {outs} flattened row-major. Evaluated as {jname} times E = d({seed})/d dtheta "
             f"(derived from quat_multiply and rotvec_to_quat).{nan}",
         seed_eq=k.seed_eq, conventions=k.conventions, jacobian_of=(k.name, q.name, "tangent"))
+
+
+def planned(reg):
+    """[(Jacobian kernel name, base name, input name, form)] that add_jacobians registers, in its
+    order, without deriving anything (configuration: which names exist)."""
+    done = {k.jacobian_of[0] for k in reg if k.jacobian_of}
+    base = [k for k in reg if not k.jacobian_of and k.name not in done]
+    out = [(jacobian_name(k, a), k.name, a.name, "ambient") for k in base for a in k.inputs]
+    return out + [(tangent_name(k), k.name, k.inputs[0].name, "tangent") for k in base if _wants_tangent(k)]
+
+
+def needed(reg, wanted):
+    """`wanted` Jacobian names plus the Jacobians their derivation may call (the ambient ones
+    of every callee, transitively, and the ambient q-Jacobian of a tangent one)."""
+    plan = {n: (b, a, f) for n, b, a, f in planned(reg)}
+    out, todo = set(), list(wanted)
+    while todo:
+        n = todo.pop()
+        if n in out:
+            continue
+        out.add(n)
+        b, a, form = plan[n]
+        k = reg[b]
+        more = [jacobian_name(k, k.inputs[0])] if form == "tangent" else \
+            [jacobian_name(reg[c], x) for c in k.called() for x in reg[c].inputs]
+        todo += [m for m in more if m not in out]
+    return out
 
 
 def _prove_tangents(reg):
@@ -173,26 +210,35 @@ def _prove_tangents(reg):
               want.applyfunc(sp.expand), **unit)
 
 
-def add_jacobians(reg):
-    """Register the Jacobians of every kernel not yet differentiated (callees first)."""
+def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents):
+    """Register the Jacobians of every kernel not yet differentiated (callees first); `want`: only
+    these Jacobian names (closed with `needed`); `left`: the tangent seed exp(dtheta/2) (x) q in the
+    registry's product (JPL) instead of q (x) exp(dtheta/2); `prove_tangents(reg)` proves the
+    tangent forms in the registry's convention."""
     L.section("Jacobians", "Forward-mode differentiation of each kernel's steps (derive/jacobian.py): "
               "Let steps by SymPy's diff, each Cases arm on its own, Call steps by the chain rule through "
               "the callee's Jacobian; Taylor arms get a derived series of the derivative (derive/jacobian_series.py).")
     done = {k.jacobian_of[0] for k in reg if k.jacobian_of}
     base = [k for k in reg if not k.jacobian_of and k.name not in done]
+    keep = (lambda name: True) if want is None else needed(reg, want).__contains__
     proven, tangents = 0, []
     for k in base:
         for arg in k.inputs:
+            if not keep(jacobian_name(k, arg)):
+                continue
             jk = jacobian(reg, k, arg, _doc(reg, k, arg), _domain_of(reg, k))
             reg.add(jk)
             proven += _prove_straight(reg, k, arg, jk)
-        if _wants_tangent(k):
+        if _wants_tangent(k) and keep(tangent_name(k)):
             tangents.append(k)
+    E = None
     if tangents:
-        E = tangent_factor(reg, sp.symbols("q0:4", real=True))
+        factors = {}
         for k in tangents:
-            reg.add(tangent(reg, k, E))
-        _prove_tangents(reg)
+            q = tuple(k.inputs[0].symbols())
+            E = factors[q] = factors.get(q) or tangent_factor(reg, q, left)
+            reg.add(tangent(reg, k, E, left))
+        prove_tangents(reg)
     from .. import jacobian_series as TS
     L.step("-", "Taylor arms: the derivative of the N-term polynomial would truncate N c_N u^(N-1), about N/u_s "
                 "half-ulps of g = df/du at the switch u_s; the derivative arm uses SymPy's series of f "
@@ -200,7 +246,6 @@ def add_jacobians(reg):
                 "(both precisions) to half an ulp of g (checked in mpmath)", TS.table())
     L.step("-", f"Jacobians of {len(base)} kernels registered ({proven} straight-line ones proven equal to "
                 f"SymPy's diff of the flattened result); tangent Jacobians of {len(tangents)} "
-                "(d/d dtheta of NAME(q (x) exp(dtheta/2)) = J_q E)",
-           sp.Matrix(tangent_factor(reg, sp.symbols("q0:4", real=True))) if tangents else None,
-           sp.Symbol("E") if tangents else None)
+                f"(d/d dtheta of NAME({'exp(dtheta/2) (x) q' if left else 'q (x) exp(dtheta/2)'}) = J_q E)",
+           sp.Matrix(E) if tangents else None, sp.Symbol("E") if tangents else None)
     return reg
