@@ -72,7 +72,7 @@ def prover(conv):
 def _in_convention(jk, base, conv):
     """A Jacobian kernel of a mapped base kernel: its Convention line and doc in the convention."""
     own = {f.name: getattr(jk, f.name) for f in fields(Kernel)}
-    own["doc"] = T.jacobian_doc(jk.doc, conv)
+    own["doc"] = T.jacobian_doc(jk, conv)
     mk = MappedKernel(**own, convention_text=base.convention_text, canonical=None)
     mk.domain = jk.domain
     return mk

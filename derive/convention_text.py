@@ -157,9 +157,15 @@ def is_dcm_arg(kernel, arg):
     return is_dcm(kernel, arg)
 
 
-def jacobian_doc(doc, conv):
+def jacobian_doc(jk, conv):
     """A Jacobian kernel's doc (derive/kernels/jacobians.py) in the convention: rows and columns
-    are the arguments as stored; J itself row-major."""
+    are the arguments as stored; J itself row-major; the tangent seed as its users write it."""
+    doc = jk.doc
+    if jk.jacobian_of[2] == "tangent":
+        small = "[dtheta/2, 1]" if conv.scalar_last else "[1, dtheta/2]"
+        doc += (f" In this algebra q_true = delta q (x) q_hat with delta q = {small} to first order (the MSCKF "
+                "error quaternion of Trawny & Roumeliotis), C_n^b(true) = (I - [dtheta]x) C_n^b(q_hat)."
+                if conv.jpl else f" delta q = {small} to first order: q_true = q_hat (x) delta q.")
     if conv.column_major:
         doc = doc.replace("flattened row-major", "in their stored order (matrices column-major)")
     return doc + (" Rows and columns follow the arguments as this library stores them "

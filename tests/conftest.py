@@ -10,10 +10,16 @@ for p in (ROOT, ROOT / "generated" / "python"):
 
 
 @pytest.fixture(scope="session")
-def registry():
-    """The registry as `python -m derive` builds it (derive -> verify -> kernels)."""
+def derivation():
+    """(registry, results) as `python -m derive` builds them (derive -> verify -> kernels)."""
     from derive.pipeline import build_registry
-    return build_registry()[0]
+    return build_registry()
+
+
+@pytest.fixture(scope="session")
+def registry(derivation):
+    """The registry as `python -m derive` builds it (derive -> verify -> kernels)."""
+    return derivation[0]
 
 
 @pytest.fixture(scope="session")

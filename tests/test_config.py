@@ -57,7 +57,8 @@ def test_wrong_type_names_the_key(key):
     ("precisions", '["f64", "f64"]'), ("functions", "[]"), ("functions", '["skew", 1]'),
     ("prefix", '"1att_"'), ("prefix", '"att-"'), ("prefix", '""'), ("prefix", '"__att"'), ("prefix", '"_Att"'),
     ("python_package", '"my-lib"'), ("python_package", '"class"'), ("python_package", '"2lib"'),
-    ("quaternion_order", '"WXYZ"'), ("dcm", '"C_b^n"')])
+    ("quaternion_order", '"WXYZ"'), ("dcm", '"C_b^n"'), ("jacobians", '"ambient"'), ("jacobians", "[true]"),
+    ("jacobians", '"true"')])
 def test_wrong_value_names_the_key(key, value):
     with pytest.raises(ConfigError, match=key):
         parse(f"{key} = {value}")
@@ -77,6 +78,62 @@ def test_functions_closure_and_unmatched_pattern(registry):
     assert names == [n for n in registry.names() if n in names]          # callees first
     with pytest.raises(ConfigError, match="'quat_to_nothing\\*' matches no function"):
         C.select(registry, ["skew", "quat_to_nothing*"])
+
+
+# ---------------------------------------------------------------- which Jacobians (issue 12 x 14)
+@pytest.fixture(scope="module")
+def canonical_base(derivation):
+    """The canonical kernels without the Jacobian pass (what --config maps: configured.canonical)."""
+    from derive.kernels import build
+    from derive.proof import LEDGER
+    n_sections, n_ids = len(LEDGER.sections), len(LEDGER.identities)
+    try:
+        return build(derivation[1], False)
+    finally:
+        del LEDGER.sections[n_sections:], LEDGER.identities[n_ids:]
+
+
+@pytest.fixture(scope="module")
+def base_and_plan(canonical_base):
+    """The registry without the Jacobian pass and the names it plans."""
+    from derive.kernels.jacobians import planned
+    return canonical_base, planned(canonical_base)
+
+
+def test_planned_jacobians_are_the_registered_ones(registry, base_and_plan):
+    base, plan = base_and_plan       # (the toolkit's boxminus Jacobians are functions of their family)
+    assert [n for n, *_ in plan] == [k.name for k in registry if k.jacobian_of and k.name not in base]
+
+
+ROTATE = {"quat_rotate_jacobian_q", "quat_rotate_jacobian_v", "quat_rotate_tangent_jacobian_q"}
+
+
+@pytest.mark.parametrize("jacobians, want", [(True, ROTATE), ("tangent", {"quat_rotate_tangent_jacobian_q"}),
+                                             (False, set())])
+def test_jacobians_key_selects_the_jacobians_of_the_functions(base_and_plan, jacobians, want):
+    base, plan = base_and_plan
+    names, jacs = C.select_functions(base, ["quat_rotate"], jacobians, plan)
+    assert names == ["quat_rotate"] and set(jacs) == want
+
+
+def test_jacobian_patterns(base_and_plan):
+    base, plan = base_and_plan
+    names, jacs = C.select_functions(base, ["quat_to_euler_zyx_tangent_jacobian"], True, plan)
+    assert names == ["quat_to_euler_zyx"] and jacs == ["quat_to_euler_zyx_tangent_jacobian"]   # not the others
+    names, jacs = C.select_functions(base, ["quat_*"], False, plan)      # no 'jacobian': base functions only
+    assert jacs == [] and "quat_rotate" in names
+    _, jacs = C.select_functions(base, ["*_jacobian*"], False, plan)
+    assert jacs == [n for n, *_ in plan]
+    _, jacs = C.select_functions(base, [], True, plan)                   # default: everything
+    assert jacs == [n for n, *_ in plan]
+    with pytest.raises(ConfigError, match="'quat_rotate_jacobian_w' matches no function"):
+        C.select_functions(base, ["quat_rotate_jacobian_w"], True, plan)
+
+
+def test_jacobians_key_round_trips():
+    for text, value in (("", True), ("jacobians = false", False), ('jacobians = "tangent"', "tangent")):
+        cfg = parse(text)
+        assert cfg.jacobians == value and parse(C.to_toml(cfg)).jacobians == value
 
 
 def _cli(*args, cwd=None):
@@ -106,18 +163,42 @@ def test_cli_refuses_to_replace_a_foreign_directory(tmp_path):
 
 
 # ---------------------------------------------------------------- default = generated/
-def test_default_config_emits_generated(registry, tmp_path):
+class _SkipMapChecks:
+    """configured.symbolic's stage runner without the (identity) map's proofs and checks."""
+    def run(self, name, fn, *args):
+        return 0 if name in ("prove map", "check map") else fn(*args)
+
+
+@pytest.fixture(scope="module")
+def default_path(derivation, canonical_base):
+    """The registry of the default configuration through --config's path: the canonical kernels
+    without Jacobians, mapped (identity), subset, then the Jacobian pass (configured.POST_PASSES)."""
+    from derive import configured
+    return configured.symbolic(_SkipMapChecks(), parse(""), (derivation[1], canonical_base))["reg_c"]
+
+
+def test_default_config_path_builds_the_same_kernels(registry, default_path):
+    """Issue 12 x 14: the Jacobians derived after the map equal those of kernels.build, in order."""
+    assert default_path.names() == registry.names()
+    for k in registry:
+        got = default_path[k.name]
+        assert (got.doc, got.jacobian_of, got.nan_at, got.results) == (k.doc, k.jacobian_of, k.nan_at, k.results), \
+            k.name
+        assert [repr(s) for s in got.steps] == [repr(s) for s in k.steps], k.name
+
+
+def test_default_config_emits_generated(registry, default_path, tmp_path):
     from derive import configured, emit_c, emit_numpy
     from derive.convention_map import convention_registry
     assert convention_registry(registry, Convention()) is registry
     cfg = parse("")
-    emit_c.emit(registry, tmp_path, style=configured._c_style(cfg))
+    emit_c.emit(default_path, tmp_path, style=configured._c_style(cfg))
     gen = ROOT / "generated"
     for f in ("attitude.h", "attitude_f64.c", "attitude_f32.c"):      # the file names (not the templates')
         want = re.sub(r"(?<![\w/])attitude(?=(\.h|_f32\.c|_f64\.c)(?!\.j2))", "att_attitude",
                       (gen / "c" / f).read_text()).replace("ATTITUDE_H", "ATT_ATTITUDE_H")
         assert (tmp_path / "c" / f"att_{f}").read_text() == want, f
-    files = emit_numpy.render(registry, package="attitude",
+    files = emit_numpy.render(default_path, package="attitude",
                               package_conventions=configured._package_conventions(cfg.convention))
     for name, text in files.items():
         assert text == (gen / "python" / "attitude" / name).read_text(), name
