@@ -81,19 +81,22 @@ def _in_convention(jk, base, conv):
 def add(reg, conv, want):
     """reg (mapped, closed under calls) with the Jacobians `want` and what they call."""
     if not want:
+        reg.jacobian_proofs = []
         return reg
     n_sections, n_ids = len(LEDGER.sections), len(LEDGER.identities)
     try:
         KJ.add_jacobians(reg, left=conv.jpl, want=set(want),
                          prove_tangents=KJ._prove_tangents if conv.is_default else prover(conv))
     finally:
-        reg.jacobian_proofs = LEDGER.identities[n_ids:]
+        proofs = LEDGER.identities[n_ids:]
         del LEDGER.sections[n_sections:], LEDGER.identities[n_ids:]
     if not conv.is_default:
         for k in list(reg):
             if k.jacobian_of and not isinstance(k, MappedKernel):
                 reg._kernels[k.name] = _in_convention(k, reg[k.jacobian_of[0]], conv)
-    return subset(reg, closure(reg, [k.name for k in reg if not k.jacobian_of] + list(want)))
+    out = subset(reg, closure(reg, [k.name for k in reg if not k.jacobian_of] + list(want)))
+    out.jacobian_proofs = proofs
+    return out
 
 
 def closure(reg, names):

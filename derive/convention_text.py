@@ -170,3 +170,20 @@ def jacobian_doc(jk, conv):
         doc = doc.replace("flattened row-major", "in their stored order (matrices column-major)")
     return doc + (" Rows and columns follow the arguments as this library stores them "
                   "(docs/conventions.md); J itself is row-major, J[n i + j], whatever matrix_storage.")
+
+
+def jacobian_sentences(conv):
+    """The Jacobians of a configured library (docs/conventions.md of DIR)."""
+    small = "[dtheta/2, 1]" if conv.scalar_last else "[1, dtheta/2]"
+    seed = ("q_true = delta q (x) q_hat in the JPL product (the MSCKF error quaternion of Trawny & "
+            "Roumeliotis; q_hat (x) delta q in Hamilton terms)" if conv.jpl else "q_true = q_hat (x) delta q")
+    return [
+        "Ambient `NAME_jacobian[_ARG]`: J[i, j] = d out_i / d in_j over the flat arguments as this library "
+        "stores them (the storage table above); J is stored row-major, J[n i + j] for n inputs, whatever "
+        "matrix_storage (NumPy / CasADi: an (m, n) array).",
+        f"Tangent `NAME_tangent_jacobian[_q]`: d/d dtheta at 0 of NAME(q_true, ...) with {seed}, delta q = "
+        f"exp(dtheta/2) = {small} to first order: C_b^n(true) = C_b^n(q_hat) exp([dtheta]x), "
+        "C_n^b(true) = exp(-[dtheta]x) C_n^b(q_hat); dtheta is the attitude error in the body frame.",
+        "Derived from this library's own (mapped) functions, so they are the Jacobians in this convention "
+        "by construction; the C test compares them with mpmath central differences of those functions.",
+    ]

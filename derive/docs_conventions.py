@@ -52,7 +52,11 @@ def render(cfg, sym, worst):
               f"({', '.join(cfg.precisions)}); Python: `{cfg.python_package}.NAME`; "
               f"CasADi: `{cfg.python_package}.casadi.NAME`. Functions ({len(sym['names'])}): "
               + ", ".join(f"`{n}`" for n in sym["names"]) + ".", "",
-              "## Proven in this convention", ""]
+              "## Jacobians", ""]
+    lines += [f"* {t}" for t in T.jacobian_sentences(conv)]
+    proofs = getattr(sym["reg_c"], "jacobian_proofs", [])
+    lines += ["", f"Proven for the tangent forms: {'; '.join(i.name for i in proofs if 'tangent' in i.name)}."
+              if any("tangent" in i.name for i in proofs) else "", "## Proven in this convention", ""]
     for sec in sym["ledger"].sections:
         lines.append(f"* **{sec.title}**")
     lines += ["", "Identities (each decided by SymPy / the ideal-membership procedure of derive/ideal.py):", ""]

@@ -365,12 +365,14 @@ class Convention:
             raise KeyError(kind)
         return euler_dcm(sequence_of(kind)[0], v)
 
-    def expected(self, name, *stored):
-        """The stored result (list of mpf) of `name` on stored float inputs."""
+    def expected(self, name, *stored, exact=False):
+        """The stored result (list of mpf) of `name` on stored float inputs (`exact`: mpf inputs
+        taken as they are, for differences: tests/jacobian_oracle.py)."""
         ins, out = SIGNATURES[name]
         assert len(stored) == len(ins), (name, len(stored))
-        with mpmath.workdps(cf.DPS):
-            args = [self.read(k, [mpf(float(c)) for c in x]) if k != "scalar" else mpf(float(x))
+        num = (lambda c: +c) if exact else (lambda c: mpf(float(c)))
+        with mpmath.workdps(max(cf.DPS, mpmath.mp.dps)):
+            args = [self.read(k, [num(c) for c in x]) if k != "scalar" else num(x)
                     for k, x in zip(ins, stored)]
             return [+c for c in self.write(out, self.canonical(name, ins, args))]
 

@@ -12,7 +12,11 @@ convention applied by the test, not by the generator).
   (globs, callees follow), euler_angle_order = "reversed", c_style =
   "header_only" (two translation units, no duplicate symbols); bad keys;
 * the JPL facts of the issue: i (x) j = -k, C(q (x) p) = C(q) C(p) with
-  reference_to_body, reversed composition for the mixed pairs.
+  reference_to_body, reversed composition for the mixed pairs;
+* the Jacobian kernels (issue 12) against tests/jacobian_oracle.py (central
+  differences of the oracle, the tangent perturbation applied by the test):
+  those of quat_rotate / quat_to_dcm / quat_to_euler_zyx in the 16
+  combinations, every Jacobian of the MSCKF configuration.
 
 Each configuration is generated once per session (the `generated` fixture)."""
 import itertools
@@ -25,25 +29,28 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import jacobian_oracle as JO
 from config_harness import EPS, CLib, stored_rows
 from convention_oracle import SIGNATURES, Convention
 
 ROOT = Path(__file__).resolve().parents[1]
 SUBSET = ["quat_multiply", "quat_rotate", "quat_to_dcm", "dcm_to_quat", "rotvec_to_quat", "quat_to_rotvec",
           "euler_zyx_to_dcm", "quat_to_euler_zyx", "quat_derivative", "dcm_derivative"]
+# their Jacobians (patterns naming Jacobians select them; jacobians = false: no others)
+JSUB = ["quat_rotate_*jacobian*", "quat_to_dcm_*jacobian*", "quat_to_euler_zyx_*jacobian*"]
 KEYS = ("quaternion_order", "quaternion_algebra", "dcm", "matrix_storage")
 COMBOS = list(itertools.product(("wxyz", "xyzw"), ("hamilton", "jpl"), ("body_to_reference", "reference_to_body"),
                                 ("row_major", "column_major")))
 EXAMPLES = ROOT / "examples" / "config"          # the configurations of docs/conventions-guide.md
-FULL = {
-    "default": {"prefix": "dflt_", "python_package": "attitude_dflt"},
-    "ros": tomllib.loads((EXAMPLES / "ros_eigen.toml").read_text()),
+FULL = {     # every Jacobian in the MSCKF configuration (the others: the base functions, test time)
+    "default": {"prefix": "dflt_", "python_package": "attitude_dflt", "jacobians": False},
+    "ros": {**tomllib.loads((EXAMPLES / "ros_eigen.toml").read_text()), "jacobians": False},
     "msckf": tomllib.loads((EXAMPLES / "msckf.toml").read_text()),
 }
 BOUND = 8      # eps: the conversions are within 4 eps of mpmath in the default convention
 # combo{i}: i = 8 order + 4 algebra + 2 dcm + storage (0: wxyz, hamilton, body_to_reference, row_major)
-CONFIGS = {f"combo{i}": {"prefix": f"c{i}_", "python_package": f"attitude_c{i}", "functions": SUBSET,
-                         **dict(zip(KEYS, combo))} for i, combo in enumerate(COMBOS)}
+CONFIGS = {f"combo{i}": {"prefix": f"c{i}_", "python_package": f"attitude_c{i}", "functions": SUBSET + JSUB,
+                         "jacobians": False, **dict(zip(KEYS, combo))} for i, combo in enumerate(COMBOS)}
 CONFIGS.update(FULL)
 CONFIGS.update({
     "f32": {"prefix": "s_", "python_package": "attitude_s", "precisions": ["f32"], "quaternion_order": "xyzw",
@@ -59,6 +66,8 @@ CONFIGS.update({
 
 def toml(config):
     def value(v):
+        if isinstance(v, bool):
+            return str(v).lower()
         return "[" + ", ".join(f'"{x}"' for x in v) + "]" if isinstance(v, list) else f'"{v}"'
     return "".join(f"{k} = {value(v)}\n" for k, v in config.items())
 
@@ -169,13 +178,56 @@ def test_combination(clibs, name):
     print(f"\n[{name}] max {max(worst.values()):.2f} eps")
 
 
+def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
+    """Worst error (eps) per Jacobian kernel of the library against tests/jacobian_oracle.py."""
+    rng, worst, bad = np.random.default_rng(seed), {}, []
+    jacs = JO.jacobians_of(lib.protos["f64"])
+    assert jacs, "no Jacobian kernels"
+    for prec in precisions:
+        for name, (base, index, tangent) in jacs.items():
+            out_kind = SIGNATURES[base][1]
+            for row in stored_rows(conv, base, prec, rng, n=2)[rows]:
+                y, got = lib.call(base, prec, row)[0], lib.call(name, prec, row)[0]
+                dirs, cols = JO.reference(conv, base, index, tangent, row, align=y)
+                big = max(abs(float(v)) for c in cols for v in c)
+                if out_kind.startswith(("euler", "rpy", "att")) and (not np.isfinite(big) or big > 1e6):
+                    assert np.isnan(got).all() or np.isfinite(got).all(), (name, row)
+                    continue                       # gimbal lock: NaN by design (or J ~ 1 / distance)
+                err = JO.error(got, dirs, cols, EPS[prec], versine=base in JO.VERSINE and index == 0)
+                worst[name, prec] = max(worst.get((name, prec), 0.0), err)
+                if not err <= BOUND:
+                    bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))
+    assert not bad, f"{len(bad)} rows over {BOUND} eps, first: {bad[:3]}"
+    return worst
+
+
+@pytest.mark.parametrize("name", [n for n in CONFIGS if n.startswith("combo")],
+                         ids=lambda n: "-".join(CONFIGS[n][k] for k in KEYS))
+def test_jacobians_in_every_combination(clibs, name):
+    lib, conv = clibs(name), Convention(CONFIGS[name])
+    jacs = set(JO.jacobians_of(lib.protos["f64"]))
+    assert jacs == {"quat_rotate_jacobian_q", "quat_rotate_jacobian_v", "quat_rotate_tangent_jacobian_q",
+                    "quat_to_dcm_jacobian", "quat_to_dcm_tangent_jacobian", "quat_to_euler_zyx_jacobian",
+                    "quat_to_euler_zyx_tangent_jacobian"}, sorted(jacs)      # and no other Jacobian
+    worst = check_jacobians(lib, conv)
+    print(f"\n[{name}] Jacobians max {max(worst.values()):.2f} eps")
+
+
+def test_msckf_every_jacobian(clibs):
+    lib, conv = clibs("msckf"), Convention(CONFIGS["msckf"])
+    worst = check_jacobians(lib, conv, rows=slice(None, None, 2))
+    print(f"\n[msckf] {len(worst)} Jacobians, max {max(worst.values()):.2f} eps")
+
+
 @pytest.mark.parametrize("name", list(FULL))
 def test_all_functions(clibs, name):
     lib, conv = clibs(name), Convention(CONFIGS[name])
     names = sorted(functions_of(lib))
     assert set(SIGNATURES) - {"quat_inverse_rotate"} <= set(names), "not every function was generated"
-    known = [n for n in names if n in SIGNATURES]
+    jacs = JO.jacobians_of(lib.protos["f64"])
+    known = [n for n in names if n in SIGNATURES or n in jacs]
     assert known == names, f"functions the oracle does not know: {set(names) - set(known)}"
+    names = [n for n in names if n not in jacs]
     worst = check_c(lib, conv, names)
     print(f"\n[{name}] {len(names)} functions, max {max(worst.values()):.2f} eps")
 
@@ -399,8 +451,23 @@ def test_guide_msckf_example_runs(generated, tmp_path):
     from toolchain import host_cc
     out = generated("msckf") / "c"
     src = tmp_path / "msckf.c"
-    src.write_text(guide_block("c", "msckf_attitude.h"))
+    src.write_text(guide_block("c", "JPL: i j = -k"))
     exe = tmp_path / "msckf"
+    res = subprocess.run([*host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{out}",
+                          str(src), str(out / "msckf_attitude_f64.c"), "-o", str(exe), "-lm"], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_guide_msckf_gravity_update_runs(generated, tmp_path):
+    """The guide's EKF gravity update: H from the tangent Jacobian equals [C(q_hat) g]x and one update
+    with the JPL error quaternion on the left corrects the tilt."""
+    from toolchain import host_cc
+    out = generated("msckf") / "c"
+    src = tmp_path / "ekf.c"
+    src.write_text(guide_block("c", "gravity measurement update"))
+    exe = tmp_path / "ekf"
     res = subprocess.run([*host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{out}",
                           str(src), str(out / "msckf_attitude_f64.c"), "-o", str(exe), "-lm"], capture_output=True,
                          text=True)
