@@ -83,6 +83,7 @@ def add(reg, conv, want):
     if not want:
         reg.jacobian_proofs = []
         return reg
+    before = reg.names()          # (the SO(3) toolkit registers its boxminus Jacobians itself)
     n_sections, n_ids = len(LEDGER.sections), len(LEDGER.identities)
     try:
         KJ.add_jacobians(reg, left=conv.jpl, want=set(want),
@@ -94,7 +95,7 @@ def add(reg, conv, want):
         for k in list(reg):
             if k.jacobian_of and not isinstance(k, MappedKernel):
                 reg._kernels[k.name] = _in_convention(k, reg[k.jacobian_of[0]], conv)
-    out = subset(reg, closure(reg, [k.name for k in reg if not k.jacobian_of] + list(want)))
+    out = subset(reg, closure(reg, before + list(want)))
     out.jacobian_proofs = proofs
     return out
 

@@ -23,7 +23,7 @@ Metric: per output block of the base kernel (the rows of one output) max |got
 D - ref| / max |ref| in eps; near gimbal lock (kernels NaN there by design)
 times min(1, lock distance), J ~ 1 / distance being the extraction's own
 conditioning; where the kernel is NaN by design (its own interpretation is
-NaN) the C result must be all NaN.  Rows whose any-scale input is outside the
+NaN) the C result must be all NaN; within 1e-6 of lock NaN entries are accepted.  Rows whose any-scale input is outside the
 Jacobians' documented range (derive/jacobian.py) are not generated.
 """
 import math
@@ -85,7 +85,7 @@ class Reference:
         with mpmath.workdps(DPS):
             mp = [[mpf(v) for v in x] for x in xs]
             y0 = self.base_values(base, mp)
-            out = {"blocks": [a.size for a in base.outputs], "lock": _lock(base, mp, y0)}
+            out = {"blocks": [a.size for a in base.outputs], "lock": _lock(base, jk, mp, y0)}
             if (base.nan_at or jk.nan_at) and _is_nan(self.own.run(jk.name, *[
                     x if a.shape else x[0] for a, x in zip(jk.inputs, xs)])):
                 return {**out, "J": [mpmath.nan] * m * arg.size, "dirs": None}
@@ -102,10 +102,9 @@ def _is_nan(out):
     return any(mpmath.isnan(v) for vs in out.values() for v in vs)
 
 
-def _lock(base, mp, y0):
-    """|cos| (|sin| for proper sequences) of the middle angle, for kernels NaN at gimbal lock."""
-    if not base.nan_at:
-        return None
+def _lock(base, jk, mp, y0):
+    """|cos| (|sin| for proper sequences) of the middle angle of the kernel's Euler angles (the
+    extractions have no derivative at lock, whether or not nan_at says so)."""
     seq = kinds.sequence_of(base)
     if seq is None:
         return None
@@ -214,6 +213,8 @@ def error(jk, got, ref, precision):
     """Error (eps) of one C row of J against its reference (module doc); inf when C is NaN where
     the reference is not, or finite where the kernel is NaN by design."""
     nan = [math.isnan(g) for g in got]
+    if any(nan) and ref["lock"] is not None and ref["lock"] < 1e-6:
+        return 0.0                                  # NaN by design within reach of gimbal lock
     if ref["dirs"] is None:
         return 0.0 if all(nan) else math.inf
     if any(nan) or not all(math.isfinite(g) for g in got):
