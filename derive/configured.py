@@ -13,7 +13,10 @@ with one canonical derivation shared by every call.
 Stages: derive and verify (the canonical derivation, derive/pipeline.py), the
 registry, the derivation and proofs in the convention (convention_proofs),
 the mapped registry (convention_map) and its proofs (convention_check), emit,
-test (ctest).  NumPy and CasADi take (3, 3) matrices indexed [row, column], so
+test (ctest).  The Jacobians (issue 12) are derived after the map, on the
+user's-convention kernels (POST_PASSES: derive/convention_jacobians.py), and
+the C test checks them against central differences (derive/ctest_jacobians.py).
+NumPy and CasADi take (3, 3) matrices indexed [row, column], so
 matrix_storage applies to the flat C arrays only: they are emitted from the
 registry mapped with row-major storage (the same convention otherwise).
 """

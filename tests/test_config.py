@@ -329,3 +329,31 @@ def test_c_check_names_the_function(registry):
     bad[1][2] += 1e-12
     with pytest.raises(DerivationError, match="quat_conjugate \\(f64\\) output qc"):
         ctest.check(reg, vecs, {"quat_conjugate_f64": bad})
+
+
+def test_c_check_of_jacobians_uses_differences(registry):
+    """The C test's Jacobian reference (ctest_jacobians: central differences of the base kernel,
+    the tangent ones along the error quaternion) accepts the kernel's own values and rejects a
+    wrong entry and the tangent Jacobian of the other perturbation side (q (x) dq vs dq (x) q)."""
+    from derive import ctest
+    from derive.convention_map import subset
+    from derive.evaluate import Interpreter
+    from derive.proof import DerivationError
+    names = ["quat_rotate", "quat_rotate_jacobian_q", "quat_rotate_tangent_jacobian_q"]
+    reg = subset(registry, names)
+    vecs = ctest.vectors(reg, ("f64",))
+    ip = Interpreter(reg, "f64", 40)
+    out = {f"{n}_f64": [[float(v) for a in reg[n].outputs for v in ip.run(n, *xs)[a.name]]
+                        for xs, _ in vecs["f64"][n]] for n in names}
+    worst = ctest.check(reg, vecs, out)
+    assert max(worst[n, "f64"] for n in names[1:]) < 2
+    bad = {**out, "quat_rotate_jacobian_q_f64": [list(r) for r in out["quat_rotate_jacobian_q_f64"]]}
+    bad["quat_rotate_jacobian_q_f64"][0][5] += 1e-9
+    with pytest.raises(DerivationError, match="quat_rotate_jacobian_q \\(f64\\)"):
+        ctest.check(reg, vecs, bad)
+    left = []          # d/d dtheta of R(exp(dtheta/2) (x) q) v = [R v]x, the other side's Jacobian
+    for xs, _ in vecs["f64"]["quat_rotate_tangent_jacobian_q"]:
+        w = [float(x) for x in ip.run("quat_rotate", *xs)["v_rot"]]
+        left.append([0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0])
+    with pytest.raises(DerivationError, match="quat_rotate_tangent_jacobian_q \\(f64\\)"):
+        ctest.check(reg, vecs, {**out, "quat_rotate_tangent_jacobian_q_f64": left})
