@@ -231,6 +231,9 @@ def error(jk, got, ref, precision):
                                                  for r in range(m)]
         want = [[ref["J"][r * d + j] for j in range(d)] for r in range(m)]
         whole = max(abs(v) for r in want for v in r) or mpf(1)
+        mag = max(abs(v) for r in J for v in r)
+        # a block whose derivative vanishes against J's own entries (slerp at t = 1 in q0): absolute at J's size
+        whole = max(whole, mag) if whole < mpf("1e-12") * mag else whole
         errs, r0 = [], 0
         for size in ref["blocks"]:
             rs = range(r0, r0 + size)
@@ -239,6 +242,7 @@ def error(jk, got, ref, precision):
             if jk.jacobian_of[0] in VERSINE and jk.jacobian_of[1] == "k":
                 scale = max(scale, mpf(1))
             diff = max(abs(proj[r][j] - want[r][j]) for r in rs for j in range(d))
+            scale = scale if scale >= mpf("1e-12") * mag else whole
             errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
         err = float(max(errs)) / kinds.EPS[precision]
     if ref["lock"] is not None and ref["lock"] < 1e-3:
