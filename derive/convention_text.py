@@ -155,3 +155,35 @@ def kernel_doc(kernel, conv):
 def is_dcm_arg(kernel, arg):
     from .convention_map import is_dcm
     return is_dcm(kernel, arg)
+
+
+def jacobian_doc(jk, conv):
+    """A Jacobian kernel's doc (derive/kernels/jacobians.py) in the convention: rows and columns
+    are the arguments as stored; J itself row-major; the tangent seed as its users write it."""
+    doc = jk.doc
+    if jk.jacobian_of[2] == "tangent":
+        small = "[dtheta/2, 1]" if conv.scalar_last else "[1, dtheta/2]"
+        doc += (f" In this algebra q_true = delta q (x) q_hat with delta q = {small} to first order (the MSCKF "
+                "error quaternion of Trawny & Roumeliotis), C_n^b(true) = (I - [dtheta]x) C_n^b(q_hat)."
+                if conv.jpl else f" delta q = {small} to first order: q_true = q_hat (x) delta q.")
+    if conv.column_major:
+        doc = doc.replace("flattened row-major", "in their stored order (matrices column-major)")
+    return doc + (" Rows and columns follow the arguments as this library stores them "
+                  "(docs/conventions.md); J itself is row-major, J[n i + j], whatever matrix_storage.")
+
+
+def jacobian_sentences(conv):
+    """The Jacobians of a configured library (docs/conventions.md of DIR)."""
+    small = "[dtheta/2, 1]" if conv.scalar_last else "[1, dtheta/2]"
+    seed = ("q_true = delta q (x) q_hat in the JPL product (the MSCKF error quaternion of Trawny & "
+            "Roumeliotis; q_hat (x) delta q in Hamilton terms)" if conv.jpl else "q_true = q_hat (x) delta q")
+    return [
+        "Ambient `NAME_jacobian[_ARG]`: J[i, j] = d out_i / d in_j over the flat arguments as this library "
+        "stores them (the storage table above); J is stored row-major, J[n i + j] for n inputs, whatever "
+        "matrix_storage (NumPy / CasADi: an (m, n) array).",
+        f"Tangent `NAME_tangent_jacobian[_q]`: d/d dtheta at 0 of NAME(q_true, ...) with {seed}, delta q = "
+        f"exp(dtheta/2) = {small} to first order: C_b^n(true) = C_b^n(q_hat) exp([dtheta]x), "
+        "C_n^b(true) = exp(-[dtheta]x) C_n^b(q_hat); dtheta is the attitude error in the body frame.",
+        "Derived from this library's own (mapped) functions, so they are the Jacobians in this convention "
+        "by construction; the C test compares them with mpmath central differences of those functions.",
+    ]
