@@ -44,10 +44,10 @@ BOUND = 4.5
 LOOSE = {"quat_integrate": (4.5, 12), "dcm_integrate": (4.5, 5.5), "rotvec_derivative": (5.5, 7.5),
          "dcm_to_euler": (7, 4.5), "dcm_to_quat": (6, 4.5),
          # 1 / (2 pi - |phi|) near the pole (rows up to |phi| = 1.8 pi): 6.34 eps measured at |phi| = 5.5
-         "so3_right_jacobian_inv": (8, 8), "so3_left_jacobian_inv": (8, 8),
-         "quat_slerp": (10, 18)}     # 8.81 / 15.30 eps measured (q0, t = 0.95, MSCKF build): not investigated
-# 1 - cos(theta) of the base kernels: the k-derivative has scale theta (docs/c.md), relative to max(scale, 1)
-VERSINE = ("axis_angle_to_dcm", "rodrigues_rotate")
+         "so3_right_jacobian_inv": (8, 8), "so3_left_jacobian_inv": (8, 8)}
+# quat_slerp as in tests/test_jacobians.py: blocks relative to at least 1/2 (d/dq0 near t = 1 is a
+# cancellation of terms of the tangent directions' size), the error / max(1, |t|) as for slerp itself
+SLERP, SLERP_FLOOR = "quat_slerp", mpmath.mpf("0.5")
 mpf = mpmath.mpf
 
 
@@ -88,7 +88,8 @@ class Reference:
         with mpmath.workdps(DPS):
             mp = [[mpf(v) for v in x] for x in xs]
             y0 = self.base_values(base, mp)
-            out = {"blocks": [a.size for a in base.outputs], "lock": _lock(base, jk, mp, y0)}
+            out = {"blocks": [a.size for a in base.outputs], "lock": _lock(base, jk, mp, y0),
+                   "t": float(xs[2][0]) if base.name == SLERP else None}
             if (base.nan_at or jk.nan_at) and _is_nan(self.own.run(jk.name, *[
                     x if a.shape else x[0] for a, x in zip(jk.inputs, xs)])):
                 return {**out, "J": [mpmath.nan] * m * arg.size, "dirs": None}
@@ -239,12 +240,14 @@ def error(jk, got, ref, precision):
             rs = range(r0, r0 + size)
             r0 += size
             scale = max(abs(want[r][j]) for r in rs for j in range(d))
-            if jk.jacobian_of[0] in VERSINE and jk.jacobian_of[1] == "k":
-                scale = max(scale, mpf(1))
+            if ref.get("t") is not None:
+                scale = max(scale, SLERP_FLOOR)
             diff = max(abs(proj[r][j] - want[r][j]) for r in rs for j in range(d))
             scale = scale if scale >= mpf("1e-12") * mag else whole
             errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
         err = float(max(errs)) / kinds.EPS[precision]
+    if ref.get("t") is not None:
+        err /= max(1.0, abs(ref["t"]))
     if ref["lock"] is not None and ref["lock"] < 1e-3:
         err *= ref["lock"]
     return err
