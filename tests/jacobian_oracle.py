@@ -23,7 +23,6 @@ from convention_oracle import SIGNATURES
 
 mpf = mpmath.mpf
 STEP = mpf("1e-20")
-VERSINE = ("axis_angle_to_dcm", "rodrigues_rotate")    # k-Jacobians of scale theta (docs/c.md)
 
 
 def jacobians_of(protos):
@@ -140,7 +139,7 @@ def reference(conv, base, index, tangent, row, align=None):
         return dirs, cols
 
 
-def error(got, dirs, cols, eps, versine=False):
+def error(got, dirs, cols, eps):
     """max |J D - ref| / max |ref| in eps (J: the flat row-major C result)."""
     m = len(cols[0])
     n = len(got) // m
@@ -151,6 +150,6 @@ def error(got, dirs, cols, eps, versine=False):
         proj = [[J[r][j] for j in range(len(cols))] if dirs[0] is None else
                 [sum(J[r][c] * d[c] for c in range(n)) for d in dirs] for r in range(m)]
         scale = max(abs(v) for c in cols for v in c)
-        scale = max(scale, mpf(1)) if versine else scale or mpf(1)
+        scale = scale or mpf(1)
         diff = max(abs(proj[r][j] - cols[j][r]) for r in range(m) for j in range(len(cols)))
         return float(diff / scale / eps)

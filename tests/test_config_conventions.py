@@ -192,7 +192,7 @@ def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
                 big = max(abs(float(v)) for c in cols for v in c)
                 if out_kind.startswith(("euler", "rpy", "att")) and (not np.isfinite(big) or big > 1e6):
                     continue                       # gimbal lock: no derivative (NaN entries), or J ~ 1 / distance
-                err = JO.error(got, dirs, cols, EPS[prec], versine=base in JO.VERSINE and index == 0)
+                err = JO.error(got, dirs, cols, EPS[prec])
                 worst[name, prec] = max(worst.get((name, prec), 0.0), err)
                 if not err <= BOUND:
                     bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))
