@@ -71,9 +71,10 @@ def _degree(reg, k, arg):
     a = [v for o in k.outputs for v in y1[o.name]]
     b = [v for o in k.outputs for v in y2[o.name]]
     j = max(range(len(a)), key=lambda j: abs(a[j]))
-    d = mpmath.log(abs(b[j] / a[j]), 2)
-    deg = int(mpmath.nint(d))
-    ok = abs(d - deg) < 1e-20 and all(abs(y - x * 2**deg) <= 1e-20 * max(1, abs(x)) for x, y in zip(a, b))
+    with mpmath.workdps(30):       # the interpreter's precision, whatever mpmath.mp.dps the caller has set
+        d = mpmath.log(abs(b[j] / a[j]), 2)
+        deg = int(mpmath.nint(d))
+        ok = abs(d - deg) < 1e-20 and all(abs(y - x * 2**deg) <= 1e-20 * max(1, abs(x)) for x, y in zip(a, b))
     return deg if ok else None
 
 
@@ -196,6 +197,8 @@ def needed(reg, wanted):
 def _prove_tangents(reg):
     """quat_rotate: J_t = -R(q) [v]x; quat_to_dcm: column j = vec(R [e_j]x), on |q| = 1."""
     from ..so3 import skew
+    if "quat_to_dcm" not in reg:        # a configured subset without it
+        return
     q = sp.Matrix(reg["quat_to_dcm"].input_symbols())
     R = sp.Matrix(3, 3, flat_results(reg, reg["quat_to_dcm"]))
     unit = dict(constraints=[q.dot(q) - 1], gens=list(q))

@@ -7736,8 +7736,8 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
 /**
  * @brief Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next
  * (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
- * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
- * (same branches; Taylor arms with their own derived series).
+ * form extended off |q| = 1 as written (homogeneous of degree 0 in q). Derived from
+ * quat_integrate's steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
@@ -7760,8 +7760,8 @@ void att_quat_integrate_jacobian_q_f64(const double q[4], const double omega[3],
 /**
  * @brief Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next
  * (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
- * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
- * (same branches; Taylor arms with their own derived series).
+ * form extended off |q| = 1 as written (homogeneous of degree 0 in q). Derived from
+ * quat_integrate's steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame)
@@ -10952,8 +10952,8 @@ void att_so3_left_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
 /**
  * @brief Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
- * form extended off |q| = 1 as written (not homogeneous). Derived from quat_boxplus's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q| = 1 as written (homogeneous of degree 1 in q). Derived from quat_boxplus's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -10973,8 +10973,8 @@ void att_quat_boxplus_jacobian_q_f64(const double q[4], const double dtheta[3], 
 /**
  * @brief Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
- * form extended off |q| = 1 as written (not homogeneous). Derived from quat_boxplus's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q| = 1 as written (homogeneous of degree 1 in q). Derived from quat_boxplus's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11294,8 +11294,8 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
 /**
  * @brief Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
- * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q0| = 1 as written (homogeneous of degree 0 in q0). Derived from quat_angle's
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11315,8 +11315,8 @@ void att_quat_angle_jacobian_q0_f64(const double q0[4], const double q1[4], doub
 /**
  * @brief Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
- * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q0| = 1 as written (homogeneous of degree 0 in q0). Derived from quat_angle's
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11336,8 +11336,8 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 /**
  * @brief Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
- * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_angle's
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11357,8 +11357,8 @@ void att_quat_angle_jacobian_q1_f64(const double q0[4], const double q1[4], doub
 /**
  * @brief Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
- * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_angle's
+ * steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
  *
  * Precision: float; switch points derived for float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11466,8 +11466,8 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
 /**
  * @brief Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
- * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q0| = 1 as written (homogeneous of degree 1 in q0). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11489,8 +11489,8 @@ void att_quat_slerp_jacobian_q0_f64(const double q0[4], const double q1[4], doub
 /**
  * @brief Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
- * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q0| = 1 as written (homogeneous of degree 1 in q0). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11512,8 +11512,8 @@ void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 /**
  * @brief Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
- * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: double.
  * Convention: Hamilton, scalar-first [w, x, y, z].
@@ -11535,8 +11535,8 @@ void att_quat_slerp_jacobian_q1_f64(const double q0[4], const double q1[4], doub
 /**
  * @brief Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
- * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  *
  * Precision: float.
  * Convention: Hamilton, scalar-first [w, x, y, z].

@@ -14448,8 +14448,8 @@ void att_dcm_derivative_jacobian_omega_f32(const float R[9], const float omega[3
 /*
  * Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4)
  * flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation
- * form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps
- * (same branches; Taylor arms with their own derived series).
+ * form extended off |q| = 1 as written (homogeneous of degree 0 in q). Derived from
+ * quat_integrate's steps (same branches; Taylor arms with their own derived series).
  * Operations: 159 mul, 86 add, 7 neg, 6 div, 2 sqrt, 2 trans, 13 cmp, 9 branch, 4 call, 11 abs
  * (worst-case path, called functions included).
  */
@@ -19198,8 +19198,8 @@ void att_so3_left_jacobian_inv_jacobian_f32(const float phi[3], float J[27])
 /*
  * Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4) flattened
  * row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form
- * extended off |q| = 1 as written (not homogeneous). Derived from quat_boxplus's steps (same
- * branches; Taylor arms with their own derived series).
+ * extended off |q| = 1 as written (homogeneous of degree 1 in q). Derived from quat_boxplus's
+ * steps (same branches; Taylor arms with their own derived series).
  * Operations: 19 mul, 10 add, 3 neg, 2 div, 1 sqrt, 2 trans, 3 cmp, 3 branch, 2 call, 3 abs
  * (worst-case path, called functions included).
  */
@@ -19676,8 +19676,9 @@ void att_quat_inverse_rotate_jacobian_v_f32(const float q[4], const float v[3], 
 /*
  * Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1)
  * flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation
- * form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q0| = 1 as written (homogeneous of degree 0 in q0). Derived from
+ * quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0
+ * and angle pi.
  * Operations: 53 mul, 38 add, 21 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs (worst-case
  * path, called functions included).
  */
@@ -19771,8 +19772,9 @@ void att_quat_angle_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 /*
  * Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1)
  * flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation
- * form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same
- * branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+ * form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from
+ * quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0
+ * and angle pi.
  * Operations: 52 mul, 38 add, 9 neg, 2 div, 1 sqrt, 7 cmp, 4 branch, 2 call, 5 abs (worst-case
  * path, called functions included).
  */
@@ -20211,8 +20213,8 @@ void att_dcm_angle_jacobian_R1_f32(const float R0[9], const float R1[9], float J
 /*
  * Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened
  * row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form
- * extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * extended off |q0| = 1 as written (homogeneous of degree 1 in q0). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  * Operations: 372 mul, 207 add, 38 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 8 call, 21
  * abs (worst-case path, called functions included).
  */
@@ -20331,8 +20333,8 @@ void att_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float 
 /*
  * Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened
  * row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form
- * extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same
- * branches; Taylor arms with their own derived series).
+ * extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_slerp's
+ * steps (same branches; Taylor arms with their own derived series).
  * Operations: 372 mul, 191 add, 23 neg, 18 div, 4 sqrt, 7 trans, 30 cmp, 24 branch, 7 call, 21
  * abs (worst-case path, called functions included).
  */

@@ -12,12 +12,12 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 943f1e5579ae95b7
+ * Source hash (checked by attitude/_compiled.py): 4f1981cd77316fe8
  */
 #define ATT_MAIN_UNIT
 #include "_attitude_ufunc.h"
 
-#define ATT_SOURCE_HASH "943f1e5579ae95b7"
+#define ATT_SOURCE_HASH "4f1981cd77316fe8"
 
 ATT_TLS double att_tol_override = -1.0;
 
@@ -885,7 +885,7 @@ static const att_kernel KERNELS[] = {
      2, { 2, 1, }, { { 3, 3 }, { 3 }, },
      { 9, 3, }, 2, { 9, 3 },
      {loop_dcm_derivative_jacobian_omega_f64, loop_dcm_derivative_jacobian_omega_f32}, one_dcm_derivative_jacobian_omega_f64, one_dcm_derivative_jacobian_omega_f32},
-    {"quat_integrate_jacobian_q", "(4),(3),()->(4,4)", "Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_integrate_jacobian_q", "(4),(3),()->(4,4)", "Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (homogeneous of degree 0 in q). Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).",
      3, { 1, 1, 0, }, { { 4 }, { 3 }, { 1 }, },
      { 4, 3, 1, }, 2, { 4, 4 },
      {loop_quat_integrate_jacobian_q_f64, loop_quat_integrate_jacobian_q_f32}, one_quat_integrate_jacobian_q_f64, one_quat_integrate_jacobian_q_f32},
@@ -1181,7 +1181,7 @@ static const att_kernel KERNELS[] = {
      1, { 1, }, { { 3 }, },
      { 3, }, 2, { 9, 3 },
      {loop_so3_left_jacobian_inv_jacobian_f64, loop_so3_left_jacobian_inv_jacobian_f32}, one_so3_left_jacobian_inv_jacobian_f64, one_so3_left_jacobian_inv_jacobian_f32},
-    {"quat_boxplus_jacobian_q", "(4),(3)->(4,4)", "Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous). Derived from quat_boxplus's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_boxplus_jacobian_q", "(4),(3)->(4,4)", "Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (homogeneous of degree 1 in q). Derived from quat_boxplus's steps (same branches; Taylor arms with their own derived series).",
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 2, { 4, 4 },
      {loop_quat_boxplus_jacobian_q_f64, loop_quat_boxplus_jacobian_q_f32}, one_quat_boxplus_jacobian_q_f64, one_quat_boxplus_jacobian_q_f32},
@@ -1213,11 +1213,11 @@ static const att_kernel KERNELS[] = {
      2, { 1, 1, }, { { 4 }, { 3 }, },
      { 4, 3, }, 2, { 3, 3 },
      {loop_quat_inverse_rotate_jacobian_v_f64, loop_quat_inverse_rotate_jacobian_v_f32}, one_quat_inverse_rotate_jacobian_v_f64, one_quat_inverse_rotate_jacobian_v_f32},
-    {"quat_angle_jacobian_q0", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
+    {"quat_angle_jacobian_q0", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (homogeneous of degree 0 in q0). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 1, 1, }, { { 4 }, { 4 }, },
      { 4, 4, }, 2, { 1, 4 },
      {loop_quat_angle_jacobian_q0_f64, loop_quat_angle_jacobian_q0_f32}, one_quat_angle_jacobian_q0_f64, one_quat_angle_jacobian_q0_f32},
-    {"quat_angle_jacobian_q1", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
+    {"quat_angle_jacobian_q1", "(4),(4)->(1,4)", "Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.",
      2, { 1, 1, }, { { 4 }, { 4 }, },
      { 4, 4, }, 2, { 1, 4 },
      {loop_quat_angle_jacobian_q1_f64, loop_quat_angle_jacobian_q1_f32}, one_quat_angle_jacobian_q1_f64, one_quat_angle_jacobian_q1_f32},
@@ -1229,11 +1229,11 @@ static const att_kernel KERNELS[] = {
      2, { 2, 2, }, { { 3, 3 }, { 3, 3 }, },
      { 9, 9, }, 2, { 1, 9 },
      {loop_dcm_angle_jacobian_R1_f64, loop_dcm_angle_jacobian_R1_f32}, one_dcm_angle_jacobian_R1_f64, one_dcm_angle_jacobian_R1_f32},
-    {"quat_slerp_jacobian_q0", "(4),(4),()->(4,4)", "Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_slerp_jacobian_q0", "(4),(4),()->(4,4)", "Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (homogeneous of degree 1 in q0). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).",
      3, { 1, 1, 0, }, { { 4 }, { 4 }, { 1 }, },
      { 4, 4, 1, }, 2, { 4, 4 },
      {loop_quat_slerp_jacobian_q0_f64, loop_quat_slerp_jacobian_q0_f32}, one_quat_slerp_jacobian_q0_f64, one_quat_slerp_jacobian_q0_f32},
-    {"quat_slerp_jacobian_q1", "(4),(4),()->(4,4)", "Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).",
+    {"quat_slerp_jacobian_q1", "(4),(4),()->(4,4)", "Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).",
      3, { 1, 1, 0, }, { { 4 }, { 4 }, { 1 }, },
      { 4, 4, 1, }, 2, { 4, 4 },
      {loop_quat_slerp_jacobian_q1_f64, loop_quat_slerp_jacobian_q1_f32}, one_quat_slerp_jacobian_q1_f64, one_quat_slerp_jacobian_q1_f32},

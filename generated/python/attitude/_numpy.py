@@ -55320,9 +55320,9 @@ _SPEC_quat_integrate_jacobian_q = _Spec(
 def quat_integrate_jacobian_q(q, omega, dt, *, tol=None):
     """Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows =
     q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in
-    R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous).
-    Derived from quat_integrate's steps (same branches; Taylor arms with their own
-    derived series).
+    R^4 of the evaluation form extended off |q| = 1 as written (homogeneous of degree 0
+    in q). Derived from quat_integrate's steps (same branches; Taylor arms with their
+    own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body
     frame) [rad/s].
@@ -71773,8 +71773,9 @@ _SPEC_quat_boxplus_jacobian_q = _Spec(
 def quat_boxplus_jacobian_q(q, dtheta, *, tol=None):
     """Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4)
     flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the
-    evaluation form extended off |q| = 1 as written (not homogeneous). Derived from
-    quat_boxplus's steps (same branches; Taylor arms with their own derived series).
+    evaluation form extended off |q| = 1 as written (homogeneous of degree 1 in q).
+    Derived from quat_boxplus's steps (same branches; Taylor arms with their own derived
+    series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: all finite dtheta, |q| = 1 (||q| - 1| <= tol, then normalised checked).
@@ -73790,9 +73791,9 @@ _SPEC_quat_angle_jacobian_q0 = _Spec(
 def quat_angle_jacobian_q0(q0, q1, *, tol=None):
     """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle
     (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of
-    the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from
-    quat_angle's steps (same branches; Taylor arms with their own derived series). NaN
-    at angle 0 and angle pi.
+    the evaluation form extended off |q0| = 1 as written (homogeneous of degree 0 in
+    q0). Derived from quat_angle's steps (same branches; Taylor arms with their own
+    derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
@@ -74116,9 +74117,9 @@ _SPEC_quat_angle_jacobian_q1 = _Spec(
 def quat_angle_jacobian_q1(q0, q1, *, tol=None):
     """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle
     (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of
-    the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from
-    quat_angle's steps (same branches; Taylor arms with their own derived series). NaN
-    at angle 0 and angle pi.
+    the evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in
+    q1). Derived from quat_angle's steps (same branches; Taylor arms with their own
+    derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1 (||q0| - 1| <= tol, then normalised, ||q1| - 1| <= tol,
@@ -76006,8 +76007,9 @@ _SPEC_quat_slerp_jacobian_q0 = _Spec(
 def quat_slerp_jacobian_q0(q0, q1, t, *, tol=None):
     """Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4)
     flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the
-    evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from
-    quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    evaluation form extended off |q0| = 1 as written (homogeneous of degree 1 in q0).
+    Derived from quat_slerp's steps (same branches; Taylor arms with their own derived
+    series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1, all finite t (||q0| - 1| <= tol, then normalised, ||q1|
@@ -76397,8 +76399,9 @@ _SPEC_quat_slerp_jacobian_q1 = _Spec(
 def quat_slerp_jacobian_q1(q0, q1, t, *, tol=None):
     """Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4)
     flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the
-    evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from
-    quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in q1).
+    Derived from quat_slerp's steps (same branches; Taylor arms with their own derived
+    series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1, all finite t (||q0| - 1| <= tol, then normalised, ||q1|

@@ -9741,7 +9741,7 @@ def _quat_integrate_jacobian_q(q0, q1, q2, q3, omega0, omega1, omega2, dt):
 
 
 def quat_integrate_jacobian_q(q, omega, dt):
-    """Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous). Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_integrate with respect to q: J[i, j] = d out_i / d q_j, rows = q_next (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (homogeneous of degree 0 in q). Derived from quat_integrate's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z]; omega: body angular velocity (body frame) [rad/s].
     Domain: |q| = 1, all finite omega, dt.  Seed equation: 25 (extension: exact, not first order).
@@ -12905,7 +12905,7 @@ def _quat_boxplus_jacobian_q(q0, q1, q2, q3, dtheta0, dtheta1, dtheta2):
 
 
 def quat_boxplus_jacobian_q(q, dtheta):
-    """Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (not homogeneous). Derived from quat_boxplus's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_boxplus with respect to q: J[i, j] = d out_i / d q_j, rows = qp (4) flattened row-major, columns = q flattened row-major; ambient: d/dq in R^4 of the evaluation form extended off |q| = 1 as written (homogeneous of degree 1 in q). Derived from quat_boxplus's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: all finite dtheta, |q| = 1.  Seed equation: -.
@@ -13234,7 +13234,7 @@ def _quat_angle_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13):
 
 
 def quat_angle_jacobian_q0(q0, q1):
-    """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+    """Jacobian of quat_angle with respect to q0: J[i, j] = d out_i / d q0_j, rows = angle (1) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (homogeneous of degree 0 in q0). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
@@ -13288,7 +13288,7 @@ def _quat_angle_jacobian_q1(q00, q01, q02, q03, q10, q11, q12, q13):
 
 
 def quat_angle_jacobian_q1(q0, q1):
-    """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
+    """Jacobian of quat_angle with respect to q1: J[i, j] = d out_i / d q1_j, rows = angle (1) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_angle's steps (same branches; Taylor arms with their own derived series). NaN at angle 0 and angle pi.
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1.  Seed equation: -.
@@ -13606,7 +13606,7 @@ def _quat_slerp_jacobian_q0(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp_jacobian_q0(q0, q1, t):
-    """Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_slerp with respect to q0: J[i, j] = d out_i / d q0_j, rows = q (4) flattened row-major, columns = q0 flattened row-major; ambient: d/dq0 in R^4 of the evaluation form extended off |q0| = 1 as written (homogeneous of degree 1 in q0). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
@@ -13692,7 +13692,7 @@ def _quat_slerp_jacobian_q1(q00, q01, q02, q03, q10, q11, q12, q13, t):
 
 
 def quat_slerp_jacobian_q1(q0, q1, t):
-    """Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (not homogeneous). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
+    """Jacobian of quat_slerp with respect to q1: J[i, j] = d out_i / d q1_j, rows = q (4) flattened row-major, columns = q1 flattened row-major; ambient: d/dq1 in R^4 of the evaluation form extended off |q1| = 1 as written (homogeneous of degree 0 in q1). Derived from quat_slerp's steps (same branches; Taylor arms with their own derived series).
 
     Convention: Hamilton, scalar-first [w, x, y, z].
     Domain: |q0| = 1, |q1| = 1, all finite t.  Seed equation: -.
