@@ -244,9 +244,12 @@ def test_layout_and_resolved_config(jpl_lib):
     assert sorted(p.name for p in (jpl_lib / "c").iterdir()) == ["msckf_attitude.h"]     # header only
     pkg = jpl_lib / "python" / "msckf_att"
     assert {"__init__.py", "_numpy.py", "casadi.py"} <= {p.name for p in pkg.iterdir()}
-    assert sorted(p.stem for p in (pkg / "casadi_functions").iterdir()) == sorted(
-        ["quat_integrate", "rotvec_to_quat", "quat_multiply", "quat_normalize", "quat_to_dcm", "quat_rotate",
-         "euler_zyx_to_dcm"])
+    stems = {p.stem for p in (pkg / "casadi_functions").iterdir()}
+    functions = {"quat_integrate", "rotvec_to_quat", "quat_multiply", "quat_normalize", "quat_to_dcm", "quat_rotate",
+                 "euler_zyx_to_dcm"}
+    assert {s for s in stems if "jacobian" not in s} == functions
+    assert {"quat_rotate_jacobian_q", "quat_rotate_tangent_jacobian_q", "quat_multiply_jacobian_p"} <= stems
+    assert all(any(s.startswith(f + "_") for f in functions) for s in stems - functions)   # their Jacobians
     assert {"attitude_test.c", "vectors_f64.txt", "reference_f32.txt"} <= {p.name for p in (jpl_lib / "test").iterdir()}
     resolved = parse((jpl_lib / "config.toml").read_text())
     assert resolved == parse(JPL) and resolved.precisions == ("f64", "f32")
