@@ -36,7 +36,8 @@ MARKER = "config.toml"
 
 def _jacobian_pass(reg, conv, sym):
     from . import convention_jacobians
-    return convention_jacobians.add(reg, conv, sym["jacobians"])
+    source = next(full for c, full in sym["full"] if c == conv)     # E's kernels, even if not selected
+    return convention_jacobians.add(reg, conv, sym["jacobians"], source)
 
 
 # registry -> registry passes run on the mapped, subset registry before emission, as
@@ -123,15 +124,18 @@ def symbolic(st, cfg, base=None):
     results, reg = base or canonical(st)
     names, jacobians = cfgmod.select_functions(reg, cfg.functions, cfg.jacobians, planned(reg))
     ledger, native = st.run("convention", CP.derive, results, conv)
-    reg_c = subset(convention_registry(reg, conv), names)
+    full_c = convention_registry(reg, conv)
+    reg_c = subset(full_c, names)
     py_conv = replace(conv, matrix_storage="row_major")
-    reg_py = subset(convention_registry(reg, py_conv), names) if py_conv != conv else reg_c
+    full_py = convention_registry(reg, py_conv) if py_conv != conv else full_c
+    reg_py = subset(full_py, names) if py_conv != conv else reg_c
     st.run("prove map", CC.symbolic, reg_c, conv, native, ledger)
     checked = st.run("check map", CC.numeric, reg_c, reg, conv, native, names)
     if py_conv != conv:
         checked += CC.numeric(reg_py, reg, py_conv, native, names)
     trips = CC.round_trip(reg_c, conv)
-    sym = {"ledger": ledger, "native": native, "checked": checked, "trips": trips, "jacobians": jacobians}
+    sym = {"ledger": ledger, "native": native, "checked": checked, "trips": trips, "jacobians": jacobians,
+           "full": [(conv, full_c), (py_conv, full_py)]}
     same = reg_py is reg_c
     for p in POST_PASSES:
         reg_c = st.run("Jacobians", p, reg_c, conv, sym)

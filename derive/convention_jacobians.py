@@ -78,15 +78,16 @@ def _in_convention(jk, base, conv):
     return mk
 
 
-def add(reg, conv, want):
-    """reg (mapped, closed under calls) with the Jacobians `want` and what they call."""
+def add(reg, conv, want, source=None):
+    """reg (mapped, closed under calls) with the Jacobians `want` and what they call; `source`:
+    the whole mapped registry, whose quat_multiply / rotvec_to_quat give the tangent factor E."""
     if not want:
         reg.jacobian_proofs = []
         return reg
     before = reg.names()          # (the SO(3) toolkit registers its boxminus Jacobians itself)
     n_sections, n_ids = len(LEDGER.sections), len(LEDGER.identities)
     try:
-        KJ.add_jacobians(reg, left=conv.jpl, want=set(want),
+        KJ.add_jacobians(reg, left=conv.jpl, want=set(want), source=source,
                          prove_tangents=KJ._prove_tangents if conv.is_default else prover(conv))
     finally:
         proofs = LEDGER.identities[n_ids:]

@@ -41,6 +41,12 @@ BOUNDS = {Kind.UNIT_QUAT: 4, Kind.QUAT: 2, Kind.ROTATION: 7.5, Kind.MATRIX: 4, K
           Kind.JACOBIAN: CJ.BOUND}     # per base kernel: ctest_jacobians.bound
 
 
+
+def derived_jacobian(k):
+    """A Jacobian of the Jacobian pass (checked against differences of its base); the SO(3)
+    toolkit's boxminus Jacobians (tangent in and out, a matrix) are checked as functions."""
+    return k.jacobian_of is not None and k.outputs[0].kind is Kind.JACOBIAN
+
 def _rows(k, precision):
     """Inputs (one list of flat rows per argument): N_RANDOM random points, N_EDGE edge rows."""
     rand = kinds.kernel_inputs(k, n=N_RANDOM, edges=False, precision=precision)
@@ -80,7 +86,7 @@ def vectors(reg, precisions, conv=None):
         jref = CJ.Reference(reg, p, conv or Convention())
         out[p], base_rows = {}, {}
         for k in reg:
-            if k.jacobian_of:
+            if derived_jacobian(k):
                 base = k.jacobian_of[0]
                 out[p][k.name] = [(xs, jref(k, xs)) for xs in CJ.rows(reg, k, p, base_rows[base])]
                 continue
@@ -225,7 +231,7 @@ def check(reg, vecs, outputs):
             for (xs, ref), got in zip(rows, got_rows):
                 i = 0
                 for a in k.outputs:
-                    jac = k.jacobian_of is not None
+                    jac = derived_jacobian(k)
                     err = CJ.error(k, got, ref, p) if jac else _error(a, got[i:i + a.size], ref[a.name], p, k)
                     limit = CJ.bound(k, p) if jac else BOUNDS[a.kind]
                     i += a.size

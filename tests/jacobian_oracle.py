@@ -139,8 +139,8 @@ def reference(conv, base, index, tangent, row, align=None):
         return dirs, cols
 
 
-def error(got, dirs, cols, eps):
-    """max |J D - ref| / max |ref| in eps (J: the flat row-major C result)."""
+def error(got, dirs, cols, eps, floor=0.0):
+    """max |J D - ref| / max(|ref|, floor) in eps (J: the flat row-major C result)."""
     m = len(cols[0])
     n = len(got) // m
     if not all(math.isfinite(g) for g in got):
@@ -150,6 +150,6 @@ def error(got, dirs, cols, eps):
         proj = [[J[r][j] for j in range(len(cols))] if dirs[0] is None else
                 [sum(J[r][c] * d[c] for c in range(n)) for d in dirs] for r in range(m)]
         scale = max(abs(v) for c in cols for v in c)
-        scale = scale or mpf(1)
+        scale = max(scale, mpf(floor)) or mpf(1)
         diff = max(abs(proj[r][j] - cols[j][r]) for r in range(m) for j in range(len(cols)))
         return float(diff / scale / eps)

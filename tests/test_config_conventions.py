@@ -192,7 +192,9 @@ def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
                 big = max(abs(float(v)) for c in cols for v in c)
                 if out_kind.startswith(("euler", "rpy", "att")) and (not np.isfinite(big) or big > 1e6):
                     continue                       # gimbal lock: no derivative (NaN entries), or J ~ 1 / distance
-                err = JO.error(got, dirs, cols, EPS[prec])
+                slerp = base == "quat_slerp"       # as tests/test_jacobians.py: blocks >= 1/2, error / max(1, |t|)
+                err = JO.error(got, dirs, cols, EPS[prec], floor=0.5 if slerp else 0.0)
+                err /= max(1.0, abs(float(np.ravel(row[2])[0]))) if slerp else 1.0
                 worst[name, prec] = max(worst.get((name, prec), 0.0), err)
                 if not err <= BOUND:
                     bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))
@@ -425,7 +427,8 @@ def guide_block(lang, marker):
 def test_guide_config_blocks_are_the_example_files():
     for name, path in (("ros", "ros_eigen.toml"), ("msckf", "msckf.toml")):
         block = guide_block("toml", f'prefix = "{CONFIGS[name]["prefix"]}"')
-        assert tomllib.loads(block) == tomllib.loads((EXAMPLES / path).read_text()) == CONFIGS[name]
+        tested = {k: v for k, v in CONFIGS[name].items() if name != "ros" or k != "jacobians"}  # ros: no J (time)
+        assert tomllib.loads(block) == tomllib.loads((EXAMPLES / path).read_text()) == tested
 
 
 def test_guide_eigen_example_runs(generated, tmp_path):

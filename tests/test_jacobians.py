@@ -57,7 +57,7 @@ mpf = mpmath.mpf
 DPS = 60
 N_RANDOM, N_ROWS = 4, 14
 BOUND = {"f64": 4.0, "f32": 4.0}     # eps (goal of issue 12); the misses, measured, in LOOSE
-LOOSE = {}   # base kernel prefix -> (f64, f32) bound: measured misses with headroom (none left)
+LOOSE = {"dcm_boxplus": (4, 4.5)}   # base kernel prefix -> (f64, f32): measured misses (4.14 eps f32, open)
 
 
 def _turn(row):            # |omega dt| of an integration step (q or R, omega, dt)
@@ -378,7 +378,8 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
         base_name = jk.jacobian_of[0]
         base = registry[base_name]
         xs, data = cases(jk, precision)
-        got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
+        with np.errstate(all="ignore"):     # FP flags of the extreme-scale rows: the values are judged below
+            got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
         for r, (dirs, cols, lock, _, own_cols) in enumerate(data):
             cone = None

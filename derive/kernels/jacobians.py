@@ -214,7 +214,7 @@ def _prove_tangents(reg):
               want.applyfunc(sp.expand), **unit)
 
 
-def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents):
+def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents, source=None):
     """Register the Jacobians of every kernel not yet differentiated (callees first); `want`: only
     these Jacobian names (closed with `needed`); `left`: the tangent seed exp(dtheta/2) (x) q in the
     registry's product (JPL) instead of q (x) exp(dtheta/2); `prove_tangents(reg)` proves the
@@ -240,7 +240,7 @@ def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents):
         factors = {}
         for k in tangents:
             q = tuple(k.inputs[0].symbols())
-            E = factors[q] = factors.get(q) or tangent_factor(reg, q, left)
+            E = factors[q] = factors.get(q) or tangent_factor(source or reg, q, left)
             reg.add(cheaper_tangent(reg, tangent(reg, k, E, left)))
         prove_tangents(reg)
     from .. import jacobian_series as TS

@@ -12,12 +12,12 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 4f1981cd77316fe8
+ * Source hash (checked by attitude/_compiled.py): 45202a8e9a28f9bd
  */
 #define ATT_MAIN_UNIT
 #include "_attitude_ufunc.h"
 
-#define ATT_SOURCE_HASH "4f1981cd77316fe8"
+#define ATT_SOURCE_HASH "45202a8e9a28f9bd"
 
 ATT_TLS double att_tol_override = -1.0;
 
@@ -26,6 +26,9 @@ static PyObject *DomainError;
 void att_raise(const char *kernel, const char *arg, int code, double tol)
 {
     PyGILState_STATE st = PyGILState_Ensure();
+    /* the rows computed before the bad one may have raised FP flags: NumPy would turn them into a
+       RuntimeWarning (an error under -W error) on top of this exception (SystemError) */
+    feclearexcept(FE_ALL_EXCEPT);
     switch (code) {
     case ATT_NONFINITE:
         PyErr_Format(DomainError, "%s: %s must be finite (a row holds nan or inf); "
