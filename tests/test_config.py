@@ -342,12 +342,13 @@ def test_c_check_of_jacobians_uses_differences(registry):
     from derive.convention_map import subset
     from derive.evaluate import Interpreter
     from derive.proof import DerivationError
+    from derive.convention_jacobians import closure
     names = ["quat_rotate", "quat_rotate_jacobian_q", "quat_rotate_tangent_jacobian_q"]
-    reg = subset(registry, names)
+    reg = subset(registry, closure(registry, names))     # the tangent J calls quat_to_dcm (tangent_forms)
     vecs = ctest.vectors(reg, ("f64",))
     ip = Interpreter(reg, "f64", 40)
     out = {f"{n}_f64": [[float(v) for a in reg[n].outputs for v in ip.run(n, *xs)[a.name]]
-                        for xs, _ in vecs["f64"][n]] for n in names}
+                        for xs, _ in vecs["f64"][n]] for n in reg.names()}
     worst = ctest.check(reg, vecs, out)
     assert max(worst[n, "f64"] for n in names[1:]) < 2
     bad = {**out, "quat_rotate_jacobian_q_f64": [list(r) for r in out["quat_rotate_jacobian_q_f64"]]}
