@@ -199,9 +199,9 @@ def _square_norm32(vals):
     return sq
 
 
-def _unit_row32(vals):
-    """The same in float32 arithmetic on np.float32 scalars (as the batches)."""
-    sq = _square_norm32(vals)
+def _unit_row32(vals, sq):
+    """The same in float32 arithmetic on np.float32 scalars (as the batches); sq =
+    _square_norm32(vals)."""
     if abs(float(sq) - 1) <= _ROUNDING[_F32]:
         return vals
     n = _f32(math.sqrt(sq))
@@ -252,7 +252,7 @@ def _run_one(spec, arrays, lead, tol, dt):
         for i in spec.unit:
             sq = sum(v * v for v in flat[i]) if dt is _F64 else _square_norm32(args[i])
             _check_unit(spec.inputs[i][0], sq, (), unit_tol)
-            args[i] = _unit_row(args[i], sq) if dt is _F64 else _unit_row32(args[i])
+            args[i] = _unit_row(args[i], sq) if dt is _F64 else _unit_row32(args[i], sq)
         for i in spec.rotation:
             _check_rotation(spec.inputs[i][0], flat[i], (), rotation_tol)
     impl = spec.py if dt is _F64 else spec.py32
