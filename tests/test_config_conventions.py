@@ -54,11 +54,12 @@ CONFIGS = {f"combo{i}": {"prefix": f"c{i}_", "python_package": f"attitude_c{i}",
 CONFIGS.update(FULL)
 CONFIGS.update({
     "f32": {"prefix": "s_", "python_package": "attitude_s", "precisions": ["f32"], "quaternion_order": "xyzw",
-            "functions": ["quat_to_dcm", "dcm_to_quat", "quat_multiply"]},
-    "glob": {"prefix": "g_", "python_package": "attitude_g", "functions": ["rpy_*", "quat_to_euler_z?x"]},
+            "functions": ["quat_to_dcm", "dcm_to_quat", "quat_multiply"], "jacobians": False},
+    "glob": {"prefix": "g_", "python_package": "attitude_g", "functions": ["rpy_*", "quat_to_euler_z?x"],
+             "jacobians": False},
     "reversed": {"prefix": "r_", "python_package": "attitude_r", "euler_angle_order": "reversed",
                  "dcm": "reference_to_body", "functions": ["*euler_zyx*", "*euler_zxz*", "rpy_to_dcm", "dcm_to_att",
-                                                           "omega_to_rpy_rates"]},
+                                                           "omega_to_rpy_rates"], "jacobians": False},
     "header_only": {"prefix": "h_", "python_package": "attitude_h", "c_style": "header_only", "dcm": "reference_to_body",
                     "quaternion_algebra": "jpl", "functions": ["quat_multiply", "quat_to_dcm", "euler_zyx_to_quat"]},
 })

@@ -171,20 +171,24 @@ def directions(base, arg, x, tangent=False):
 
 
 def _derivative(f, y0, step):
-    """d/dh f(h) at 0 per component: central, or one-sided where it jumps."""
+    """d/dh f(h) at 0 per component: central where both one-sided slopes agree, else
+    one-sided (second order) on the side that continues y0.  A jump can be of the
+    size of rounding: a rotation matrix off SO(3) by 1e-16 at a tie of two branches
+    (Shepperd's equal diagonal entries) that agree on SO(3) only."""
     yp, ym = f(step), f(-step)
-    far = mpf("1e-12")
     out, more = [], {}
     for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
-        up, down = abs(a - c) > far, abs(b - c) > far
-        if not up and not down:
+        fwd, bwd = a - c, c - b
+        if abs(fwd - bwd) <= mpf("1e-8") * max(abs(fwd), abs(bwd)) + mpf(10) ** (-mpmath.mp.dps // 2):
             out.append((a - b) / (2 * step))
             continue
-        s = -1 if up else 1
-        if s not in more:
-            more[s] = f(2 * s * step)
-        y1 = b if s < 0 else a
-        out.append(s * (-3 * c + 4 * y1 - more[s][i]) / (2 * step))
+        for s in (1, -1):
+            if s not in more:
+                more[s] = f(2 * s * step)
+        y1 = {1: a, -1: b}
+        bend = {s: abs((more[s][i] - y1[s]) - (y1[s] - c)) for s in (1, -1)}
+        s = 1 if bend[1] <= bend[-1] else -1          # the side without the jump
+        out.append(s * (-3 * c + 4 * y1[s] - more[s][i]) / (2 * step))
     return out
 
 
