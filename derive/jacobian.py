@@ -275,6 +275,46 @@ def _prune(steps, results):
     return list(reversed(out))
 
 
+def _hazardous(expr):
+    """A division (negative power): it may be 0/0 or x/0 on rows of another arm."""
+    return any(p.exp.is_negative for p in sp.sympify(expr).atoms(sp.Pow))
+
+
+def _sink(steps, results):
+    """Derivative Lets that divide and are used only inside Cases arms are inlined
+    into those arms: then they run only on the arms' own rows (d sqrt(t2) =
+    dt2 / (2 sqrt(t2)) is 0/0 at t2 = 0, where the Taylor arm does not use it;
+    computed for every row it raised FP flags and, in the NumPy single-row path,
+    ZeroDivisionError)."""
+    out = list(steps)
+    for i in range(len(out) - 1, -1, -1):
+        st = out[i]
+        if not isinstance(st, Let):
+            continue
+        later = out[i + 1:]
+        outside = set().union(*[sp.sympify(e).free_symbols for e in results])
+        for s2 in later:
+            if isinstance(s2, Let):
+                outside |= set().union(*[sp.sympify(e).free_symbols for e in s2.exprs])
+            elif isinstance(s2, Call):
+                outside |= set().union(*[sp.sympify(a).free_symbols for a in s2.args])
+            else:
+                outside |= set().union(*[sp.sympify(b.cond).free_symbols for b in s2.branches])
+        sink = {t: e for t, e in zip(st.targets, st.exprs)
+                if t.name.startswith("D_") and t not in outside and _hazardous(e)}
+        if not sink:
+            continue
+        keep = [(t, e) for t, e in zip(st.targets, st.exprs) if t not in sink]
+        out[i] = Let(tuple(t for t, _ in keep), tuple(e for _, e in keep)) if keep else None
+        for j, s2 in enumerate(later, i + 1):
+            if isinstance(s2, Cases):
+                out[j] = Cases(s2.targets, tuple(
+                    Branch(b.cond, tuple(sp.sympify(e).xreplace(sink) for e in b.exprs), b.label, b.safe,
+                           b.singular) for b in s2.branches), s2.casadi_arms)
+        out = [x for x in out if x is not None] if not keep else out
+    return out
+
+
 def jacobian(registry, kernel, arg, doc, domain_of):
     """The Jacobian kernel d(outputs)/d(arg); `doc` its documentation text;
     `domain_of(jk)` the own domain clauses it needs (None when inherited)."""
@@ -298,7 +338,7 @@ def jacobian(registry, kernel, arg, doc, domain_of):
     m = out_size(kernel)
     out = Arg_J(m, n, kernel, arg)
     jk = Kernel(name=jacobian_name(kernel, arg), inputs=list(kernel.inputs), outputs=[out],
-                steps=_prune(fw.steps, flat), results={"J": flat}, doc=doc, seed_eq=kernel.seed_eq,
+                steps=_sink(_prune(fw.steps, flat), flat), results={"J": flat}, doc=doc, seed_eq=kernel.seed_eq,
                 conventions=kernel.conventions, thresholds=dict(kernel.thresholds),
                 nan_at=kernel.nan_at or " and ".join(dict.fromkeys(fw.nan_texts)),
                 jacobian_of=(kernel.name, arg.name, "ambient"))

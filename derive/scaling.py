@@ -42,13 +42,6 @@ def square_range(precision):
     return 2.0 ** (emin + 2 * p), 2.0 ** (emax - 3)
 
 
-def jacobian_square_range(precision):
-    """[LO, HI] of |x|^2 of an any-scale input on which its Jacobians are reliable:
-    from square_range's LO to 2^(2 emax / 3) (beyond, |x|^-3 and 1/u^2 of the
-    derivative chain leave the range; documented in derive/jacobian.py)."""
-    return square_range(precision)[0], 2.0 ** (2 * FORMAT[precision][2] / 3)
-
-
 def largest_finite(precision):
     p, _, emax = FORMAT[precision]
     return (2.0 - 2.0 ** (1 - p)) * 2.0 ** emax

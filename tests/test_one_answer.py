@@ -9,8 +9,6 @@ Inputs: the edge and random sets of derive/kinds.py, the issue's
 quaternion, quaternions whose first angle is within 1e-12 of +-pi, and the
 PX4-style Euler -> DCM -> Euler round trip at pitch +-90 deg in float32."""
 
-import contextlib
-
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -21,7 +19,6 @@ from derive import kinds
 from c_harness import CFunction
 from derive.euler import SEQUENCES, is_proper
 from derive.registry import Kind
-from derive.scaling import jacobian_square_range
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -35,9 +32,8 @@ def _three_ways(clib, k, prec, arrays):
     """(single-rotation calls, one batch call, C calls), each (n, output size)."""
     arrays = [np.asarray(a, DTYPE[prec]) for a in arrays]
     n, fn = len(arrays[0]), getattr(A, k.name)
-    with np.errstate(invalid="ignore") if k.nan_at else contextlib.nullcontext():   # documented NaN (lock)
-        batch = np.asarray(fn(*arrays)).reshape(n, -1)
-        single = np.array([np.asarray(fn(*[a[i] for a in arrays])).ravel() for i in range(n)])
+    batch = np.asarray(fn(*arrays)).reshape(n, -1)
+    single = np.array([np.asarray(fn(*[a[i] for a in arrays])).ravel() for i in range(n)])
     c = CFunction(clib, k, prec)
     cout = np.array([c(*[a[i] for a in arrays])[k.outputs[0].name] for i in range(n)])
     return single, batch, cout
@@ -46,10 +42,7 @@ def _three_ways(clib, k, prec, arrays):
 def _ulps(a, b, prec, gain=1):
     """gain (per row): a scalar input multiplying an angle (slerp's t) multiplies
     a 1-ulp difference of that angle (libm sin/cos/atan2 differ by an ulp)."""
-    if not np.array_equal(np.isnan(a), np.isnan(b)):
-        return np.inf                       # NaN in one answer only
-    d = np.where(np.isnan(a), 0, np.abs(a - b) / np.maximum(1, np.abs(a)) / gain)
-    return float(np.max(d, initial=0)) / EPS[prec]
+    return float(np.max(np.abs(a - b) / np.maximum(1, np.abs(a)) / gain, initial=0)) / EPS[prec]
 
 
 def _gain(k, arrays):
@@ -112,28 +105,15 @@ def test_px4_roundtrip_at_gimbal_lock_float32(clib, registry, pitch):
         _assert_in_range(registry["dcm_to_rpy"].outputs[0], "f32", got)
 
 
-def _reliable_rows(k, xs, prec):
-    """The rows of a Jacobian kernel whose any-scale inputs are inside the range its
-    Jacobians are documented for (outside, J may be inf or NaN: derive/jacobian.py)."""
-    if not k.jacobian_of:
-        return xs
-    lo, hi = jacobian_square_range(prec)
-    keep = np.ones(len(xs[0]), bool)
-    for a, x in zip(k.inputs, xs):
-        if k.domain.any_scale(a.name):
-            with np.errstate(over="ignore"):
-                sq = np.sum(np.square(np.reshape(np.asarray(x, np.float64), (len(x), -1))), axis=1)
-            keep &= (lo <= sq) & (sq <= hi)
-    return [np.asarray(x)[keep] for x in xs]
-
-
 @pytest.mark.parametrize("prec", ["f32", "f64"])
 def test_single_batch_and_c_agree(clib, registry, prec):
     """Every function on the edge and random sets: same branch (values compared
     directly, so a 2 pi jump at the wrap fails) and a few ulp."""
     worst = {}
     for k in registry:
-        xs = _reliable_rows(k, kinds.kernel_inputs(k, precision=prec), prec)
+        if k.jacobian_of:
+            continue    # judged per backend against mpmath in units of their conditioning (test_jacobians)
+        xs = kinds.kernel_inputs(k, precision=prec)
         single, batch, c = _three_ways(clib, k, prec, xs)
         worst[k.name] = (_ulps(batch, single, prec), _ulps(batch, c, prec, _gain(k, xs)))
     bad = {n: w for n, w in worst.items() if max(w) > AGREE_EPS}

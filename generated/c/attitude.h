@@ -5494,7 +5494,7 @@ void att_quat_to_euler_xyz_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_jacobian_f64(const double R[9], double J[27]);
@@ -5516,7 +5516,7 @@ void att_dcm_to_euler_xyz_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyz_jacobian_f32(const float R[9], float J[27]);
@@ -5658,7 +5658,7 @@ void att_quat_to_euler_xzy_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_jacobian_f64(const double R[9], double J[27]);
@@ -5680,7 +5680,7 @@ void att_dcm_to_euler_xzy_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 3 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzy_jacobian_f32(const float R[9], float J[27]);
@@ -5822,7 +5822,7 @@ void att_quat_to_euler_yxz_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_jacobian_f64(const double R[9], double J[27]);
@@ -5844,7 +5844,7 @@ void att_dcm_to_euler_yxz_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxz_jacobian_f32(const float R[9], float J[27]);
@@ -5986,7 +5986,7 @@ void att_quat_to_euler_yzx_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_jacobian_f64(const double R[9], double J[27]);
@@ -6008,7 +6008,7 @@ void att_dcm_to_euler_yzx_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzx_jacobian_f32(const float R[9], float J[27]);
@@ -6150,7 +6150,7 @@ void att_quat_to_euler_zxy_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_jacobian_f64(const double R[9], double J[27]);
@@ -6172,7 +6172,7 @@ void att_dcm_to_euler_zxy_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxy_jacobian_f32(const float R[9], float J[27]);
@@ -6314,7 +6314,7 @@ void att_quat_to_euler_zyx_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_jacobian_f64(const double R[9], double J[27]);
@@ -6336,7 +6336,7 @@ void att_dcm_to_euler_zyx_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyx_jacobian_f32(const float R[9], float J[27]);
@@ -6478,7 +6478,7 @@ void att_quat_to_euler_xyx_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_jacobian_f64(const double R[9], double J[27]);
@@ -6500,7 +6500,7 @@ void att_dcm_to_euler_xyx_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xyx_jacobian_f32(const float R[9], float J[27]);
@@ -6642,7 +6642,7 @@ void att_quat_to_euler_xzx_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 53 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_jacobian_f64(const double R[9], double J[27]);
@@ -6664,7 +6664,7 @@ void att_dcm_to_euler_xzx_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 53 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_xzx_jacobian_f32(const float R[9], float J[27]);
@@ -6806,7 +6806,7 @@ void att_quat_to_euler_yxy_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_jacobian_f64(const double R[9], double J[27]);
@@ -6828,7 +6828,7 @@ void att_dcm_to_euler_yxy_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yxy_jacobian_f32(const float R[9], float J[27]);
@@ -6970,7 +6970,7 @@ void att_quat_to_euler_yzy_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_jacobian_f64(const double R[9], double J[27]);
@@ -6992,7 +6992,7 @@ void att_dcm_to_euler_yzy_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 5 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_yzy_jacobian_f32(const float R[9], float J[27]);
@@ -7134,7 +7134,7 @@ void att_quat_to_euler_zxz_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_jacobian_f64(const double R[9], double J[27]);
@@ -7156,7 +7156,7 @@ void att_dcm_to_euler_zxz_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 52 mul, 58 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zxz_jacobian_f32(const float R[9], float J[27]);
@@ -7298,7 +7298,7 @@ void att_quat_to_euler_zyz_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 53 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_jacobian_f64(const double R[9], double J[27]);
@@ -7320,7 +7320,7 @@ void att_dcm_to_euler_zyz_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(angles) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at
  *                [9*i + j]
  *
- * @par Operations: 54 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
+ * @par Operations: 53 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_euler_zyz_jacobian_f32(const float R[9], float J[27]);
@@ -7457,7 +7457,7 @@ void att_quat_to_rpy_jacobian_f32(const float q[4], float J[12]);
  * @param[out] J  d(rpy) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_jacobian_f64(const double R[9], double J[27]);
@@ -7478,7 +7478,7 @@ void att_dcm_to_rpy_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(rpy) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 53 mul, 58 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * @par Operations: 52 mul, 59 add, 2 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_rpy_jacobian_f32(const float R[9], float J[27]);
@@ -7539,7 +7539,7 @@ void att_att_to_dcm_jacobian_f32(const float att[3], float J[27]);
  * @param[out] J  d(att) / dR, row-major (3 outputs x 9 inputs); double[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_jacobian_f64(const double R[9], double J[27]);
@@ -7560,7 +7560,7 @@ void att_dcm_to_att_jacobian_f64(const double R[9], double J[27]);
  * @param[out] J  d(att) / dR, row-major (3 outputs x 9 inputs); float[27], element (i, j) at [9*i
  *                + j]
  *
- * @par Operations: 52 mul, 58 add, 8 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
+ * @par Operations: 51 mul, 59 add, 6 neg, 4 div, 1 sqrt, 6 cmp, 4 branch, 1 call, 4 abs
  * (worst-case path, called functions included)
  */
 void att_dcm_to_att_jacobian_f32(const float R[9], float J[27]);
@@ -10811,7 +10811,7 @@ void att_coning_rotvec_n6_jacobian_f32(const float dtheta[18], float J[54]);
  * @param[out] J    d(Jr) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 99 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
+ * @par Operations: 96 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_jacobian_f64(const double phi[3], double J[27]);
@@ -10830,7 +10830,7 @@ void att_so3_right_jacobian_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jr) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 99 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
+ * @par Operations: 96 mul, 69 add, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27]);
@@ -10849,7 +10849,7 @@ void att_so3_right_jacobian_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jl) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 99 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 96 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_jacobian_f64(const double phi[3], double J[27]);
@@ -10868,7 +10868,7 @@ void att_so3_left_jacobian_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jl) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j) at
  *                  [3*i + j]
  *
- * @par Operations: 99 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 96 mul, 69 add, 30 neg, 7 div, 1 sqrt, 7 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27]);
@@ -10887,7 +10887,7 @@ void att_so3_left_jacobian_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jr_inv) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 82 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
+ * @par Operations: 78 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
@@ -10906,7 +10906,7 @@ void att_so3_right_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jr_inv) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 82 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
+ * @par Operations: 78 mul, 62 add, 1 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch
  * (worst-case path, called functions included)
  */
 void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
@@ -10925,7 +10925,7 @@ void att_so3_right_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
  * @param[out] J    d(Jl_inv) / dphi, row-major (9 outputs x 3 inputs); double[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 82 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 78 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
@@ -10944,7 +10944,7 @@ void att_so3_left_jacobian_inv_jacobian_f64(const double phi[3], double J[27]);
  * @param[out] J    d(Jl_inv) / dphi, row-major (9 outputs x 3 inputs); float[27], element (i, j)
  *                  at [3*i + j]
  *
- * @par Operations: 82 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
+ * @par Operations: 78 mul, 62 add, 31 neg, 7 div, 1 sqrt, 2 trans, 4 cmp, 4 branch, 1 call
  * (worst-case path, called functions included)
  */
 void att_so3_left_jacobian_inv_jacobian_f32(const float phi[3], float J[27]);
@@ -11615,7 +11615,7 @@ void att_quat_slerp_jacobian_t_f32(const float q0[4], const float q1[4], float t
  * @param[out] J  d(q) / da, row-major (4 outputs x 3 inputs); double[12], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 153 mul, 60 add, 10 neg, 12 div, 6 sqrt, 10 cmp, 7 branch, 18 abs
+ * @par Operations: 143 mul, 62 add, 7 neg, 11 div, 6 sqrt, 10 cmp, 7 branch, 18 abs
  * (worst-case path, called functions included)
  */
 void att_quat_from_two_vectors_jacobian_a_f64(const double a[3], const double b[3], double J[12]);
@@ -11636,7 +11636,7 @@ void att_quat_from_two_vectors_jacobian_a_f64(const double a[3], const double b[
  * @param[out] J  d(q) / da, row-major (4 outputs x 3 inputs); float[12], element (i, j) at [3*i +
  *                j]
  *
- * @par Operations: 153 mul, 60 add, 10 neg, 12 div, 6 sqrt, 10 cmp, 7 branch, 18 abs
+ * @par Operations: 143 mul, 62 add, 7 neg, 11 div, 6 sqrt, 10 cmp, 7 branch, 18 abs
  * (worst-case path, called functions included)
  */
 void att_quat_from_two_vectors_jacobian_a_f32(const float a[3], const float b[3], float J[12]);
@@ -11698,7 +11698,7 @@ void att_quat_from_two_vectors_jacobian_b_f32(const float a[3], const float b[3]
  * @param[out] J  d(Q) / dR, row-major (9 outputs x 9 inputs); double[81], element (i, j) at [9*i +
  *                j]
  *
- * @par Operations: 5470 mul, 3773 add, 82 neg, 17 div, 1 sqrt, 2 cmp, 2 branch
+ * @par Operations: 5472 mul, 3773 add, 82 neg, 18 div, 2 sqrt, 2 cmp, 2 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_orthonormalize_jacobian_f64(const double R[9], double J[81]);
@@ -11718,7 +11718,7 @@ void att_dcm_orthonormalize_jacobian_f64(const double R[9], double J[81]);
  * @param[out] J  d(Q) / dR, row-major (9 outputs x 9 inputs); float[81], element (i, j) at [9*i +
  *                j]
  *
- * @par Operations: 5470 mul, 3773 add, 82 neg, 17 div, 1 sqrt, 2 cmp, 2 branch
+ * @par Operations: 5472 mul, 3773 add, 82 neg, 18 div, 2 sqrt, 2 cmp, 2 branch
  * (worst-case path, called functions included)
  */
 void att_dcm_orthonormalize_jacobian_f32(const float R[9], float J[81]);

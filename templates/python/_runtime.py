@@ -256,8 +256,11 @@ def _run_one(spec, arrays, lead, tol, dt):
         for i in spec.rotation:
             _check_rotation(spec.inputs[i][0], flat[i], (), rotation_tol)
     impl = spec.py if dt is _F64 else spec.py32
-    with np.errstate(over="ignore", under="ignore"):   # float32 scalars: the kernels rescale
-        res = np.array(impl(*[v for vals in args for v in vals]), dt)
+    try:
+        with np.errstate(over="ignore", under="ignore"):   # float32 scalars: the kernels rescale
+            res = np.array(impl(*[v for vals in args for v in vals]), dt)
+    except ZeroDivisionError:       # Python floats raise where IEEE gives inf / NaN: a Jacobian's
+        return _run_many(spec, arrays, dt, lead, tol)     # NaN at gimbal lock, as in the batch and C
     if len(spec.outputs) == 1:
         return res.reshape(lead + spec.outputs[0][1])
     parts, i = [], 0
