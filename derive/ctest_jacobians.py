@@ -19,11 +19,12 @@ user's storage:
 * at a jump of the output (a rotation vector at pi, an angle at +-pi) the
   one-sided second-order difference on the continuous side.
 
-Metric: per output block of the base kernel (the rows of one output) max |got
-D - ref| / max |ref| in eps; near gimbal lock (kernels NaN there by design)
-times min(1, lock distance), J ~ 1 / distance being the extraction's own
-conditioning; where the kernel is NaN by design (its own interpretation is
-NaN) the C result must be all NaN; within 1e-6 of lock NaN entries are accepted.  Rows whose any-scale input is outside the
+Metric: derive/jacobian_metrics.py, the one of tests/test_jacobians.py (per
+output block relative to the block's scale, in eps, with the primal's
+conditioning: gimbal lock, the geodesic angles, CONDITION, the slerp rules),
+every Jacobian at the 4-eps goal (JM.GOAL); where the kernel is NaN by design
+(its own interpretation is NaN) the C result must be all NaN; within 1e-6 of
+lock NaN entries are accepted.  Rows whose any-scale input is outside the
 Jacobians' documented range (derive/jacobian.py) are not generated.
 """
 import math
@@ -31,6 +32,7 @@ import math
 import mpmath
 import numpy as np
 
+from . import jacobian_metrics as JM
 from . import kinds
 from .evaluate import Interpreter
 from .registry import Kind
@@ -39,21 +41,12 @@ from .scaling import FORMAT, square_range
 DPS = 100
 STEP = mpmath.mpf("1e-30")
 N_RANDOM, N_EDGE = 3, 5
-# eps: the 4-eps goal of issue 12, the measured misses of tests/test_jacobians.py (LOOSE) with headroom
-BOUND = 4.5
-LOOSE = {"quat_integrate": (4.5, 12), "dcm_integrate": (4.5, 5.5), "rotvec_derivative": (5.5, 7.5),
-         "dcm_to_euler": (7, 4.5), "dcm_to_quat": (6, 4.5),
-         # 1 / (2 pi - |phi|) near the pole (rows up to |phi| = 1.8 pi): 6.34 eps measured at |phi| = 5.5
-         "so3_right_jacobian_inv": (8, 8), "so3_left_jacobian_inv": (8, 8)}
-# quat_slerp as in tests/test_jacobians.py: blocks relative to at least 1/2 (d/dq0 near t = 1 is a
-# cancellation of terms of the tangent directions' size), the error / max(1, |t|) as for slerp itself
-SLERP, SLERP_FLOOR = "quat_slerp", mpmath.mpf("0.5")
+BOUND = JM.GOAL     # eps, every Jacobian (issue 12)
 mpf = mpmath.mpf
 
 
 def bound(jk, precision):
-    base = jk.jacobian_of[0]
-    return next((b for p, b in LOOSE.items() if base.startswith(p)), (BOUND, BOUND))[precision == "f32"]
+    return BOUND
 
 
 def rows(reg, jk, precision, all_rows):
@@ -72,7 +65,8 @@ class Reference:
     def __init__(self, reg, precision, conv):
         small = {n: 1e-60 for n in reg.thresholds() if n.endswith("_small")}
         self.reg, self.precision, self.conv = reg, precision, conv
-        self.ip = Interpreter(reg, precision, DPS, thresholds=small)
+        # 400 digits: a derivative of 1e-300 (omega = 1e-300) must survive the difference of O(1) values
+        self.ip = Interpreter(reg, precision, 400, thresholds=small)
         self.own = Interpreter(reg, precision, 40)
 
     def base_values(self, base, xs):
@@ -88,40 +82,28 @@ class Reference:
         with mpmath.workdps(DPS):
             mp = [[mpf(v) for v in x] for x in xs]
             y0 = self.base_values(base, mp)
-            out = {"blocks": [a.size for a in base.outputs], "lock": _lock(base, jk, mp, y0),
-                   "t": float(xs[2][0]) if base.name == SLERP else None}
+            lock, cone = JM.lock(base, mp, y0)
+            out = {"blocks": [a.size for a in base.outputs], "lock": lock, "cone": cone, "row": xs}
             if (base.nan_at or jk.nan_at) and _is_nan(self.own.run(jk.name, *[
                     x if a.shape else x[0] for a, x in zip(jk.inputs, xs)])):
                 return {**out, "J": [mpmath.nan] * m * arg.size, "dirs": None}
             curves = _curves(base, arg, mp[i], jk.jacobian_of[2] == "tangent", self.conv)
-            cols = []
-            for d, curve, step in curves:
-                f = lambda h, curve=curve: self.base_values(base, [curve(h) if j == i else x for j, x in enumerate(mp)])
-                cols.append(_derivative(f, y0, step))
+            cols = self._columns(base, curves, mp, i, y0)
+            if arg.kind is Kind.ROTATION:   # J's own entries too: d out / d N_k of the own steps at N
+                out["ambient"] = self._columns(base, _ambient(mp[i], STEP), mp, i, y0)
         J = [cols[j][r] for r in range(m) for j in range(len(curves))]
         return {**out, "J": J, "dirs": [d for d, _, _ in curves]}
+
+    def _columns(self, base, curves, mp, i, y0):
+        cols = []
+        for _, curve, step in curves:
+            f = lambda h, curve=curve: self.base_values(base, [curve(h) if j == i else x for j, x in enumerate(mp)])
+            cols.append(_derivative(f, y0, step))
+        return cols
 
 
 def _is_nan(out):
     return any(mpmath.isnan(v) for vs in out.values() for v in vs)
-
-
-def _lock(base, jk, mp, y0):
-    """|cos| (|sin| for proper sequences) of the middle angle of the kernel's Euler angles (the
-    extractions have no derivative at lock, whether or not nan_at says so)."""
-    seq = kinds.sequence_of(base)
-    if seq is None:
-        return None
-    ins = [a for a in base.inputs if a.kind is Kind.EULER]
-    if ins:
-        a = kinds.sequence_order(ins[0], mp[base.inputs.index(ins[0])])
-    else:
-        outs = [a for a in base.outputs if a.kind is Kind.EULER]
-        if not outs:
-            return None
-        a = kinds.sequence_order(outs[0], y0[:3])
-    mid = float(a[1])
-    return abs(math.sin(mid)) if kinds.is_proper(seq) else abs(math.cos(mid))
 
 
 def _qmul(p, q):
@@ -169,9 +151,13 @@ def _curves(base, arg, x, tangent, conv):
             dirs = _orthogonal(x)
         dirs = [d for d in dirs if mpmath.sqrt(sum(v * v for v in d)) >= mpf("1e-3")]
         return [(d, lambda h, d=d: _renorm([a + h * b for a, b in zip(x, d)], norm), STEP) for d in dirs]
-    step = STEP * (norm if dom.any_scale(arg.name) else max(norm, 1))
-    return [([mpf(int(i == j)) for i in range(arg.size)],
-             lambda h, j=j: [v + h * (i == j) for i, v in enumerate(x)], step) for j in range(arg.size)]
+    return _ambient(x, STEP * (norm if dom.any_scale(arg.name) else max(norm, 1)))
+
+
+def _ambient(x, step):
+    """The unit directions e_j of R^n."""
+    return [([mpf(int(i == j)) for i in range(len(x))], lambda h, j=j: [v + h * (i == j) for i, v in enumerate(x)], step)
+            for j in range(len(x))]
 
 
 def _cross(a, b):
@@ -214,8 +200,8 @@ def _derivative(f, y0, step):
 
 
 def error(jk, got, ref, precision):
-    """Error (eps) of one C row of J against its reference (module doc); inf when C is NaN where
-    the reference is not, or finite where the kernel is NaN by design."""
+    """Error (eps, derive/jacobian_metrics) of one C row of J against its reference; inf when C
+    is NaN where the reference is not, or finite where the kernel is NaN by design."""
     nan = [math.isnan(g) for g in got]
     if any(nan) and ref["lock"] is not None and ref["lock"] < 1e-6:
         return 0.0                                  # NaN by design within reach of gimbal lock
@@ -224,30 +210,11 @@ def error(jk, got, ref, precision):
     if any(nan) or not all(math.isfinite(g) for g in got):
         return math.inf
     d = len(ref["dirs"])
-    m = len(ref["J"]) // d
-    n = len(got) // m
-    with mpmath.workdps(DPS):
-        J = [[mpf(got[r * n + c]) for c in range(n)] for r in range(m)]
-        proj = J if ref["dirs"][0] is None else [[sum(J[r][c] * D[c] for c in range(n)) for D in ref["dirs"]]
-                                                 for r in range(m)]
-        want = [[ref["J"][r * d + j] for j in range(d)] for r in range(m)]
-        whole = max(abs(v) for r in want for v in r) or mpf(1)
-        mag = max(abs(v) for r in J for v in r)
-        # a block whose derivative vanishes against J's own entries (slerp at t = 1 in q0): absolute at J's size
-        whole = max(whole, mag) if whole < mpf("1e-12") * mag else whole
-        errs, r0 = [], 0
-        for size in ref["blocks"]:
-            rs = range(r0, r0 + size)
-            r0 += size
-            scale = max(abs(want[r][j]) for r in rs for j in range(d))
-            if ref.get("t") is not None:
-                scale = max(scale, SLERP_FLOOR)
-            diff = max(abs(proj[r][j] - want[r][j]) for r in rs for j in range(d))
-            scale = scale if scale >= mpf("1e-12") * mag else whole
-            errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
-        err = float(max(errs)) / kinds.EPS[precision]
-    if ref.get("t") is not None:
-        err /= max(1.0, abs(ref["t"]))
-    if ref["lock"] is not None and ref["lock"] < 1e-3:
-        err *= ref["lock"]
-    return err
+    cols = [ref["J"][j::d] for j in range(d)]
+    base = jk.jacobian_of[0]
+    err = JM.error(got, ref["dirs"], cols, kinds.EPS[precision], ref["blocks"], JM.floor(base))
+    if ref.get("ambient"):                          # a rotation-matrix input: J's entries (JM.error)
+        n = len(ref["ambient"])
+        eye = [[int(i == j) for i in range(n)] for j in range(n)]
+        err = min(err, JM.error(got, eye, ref["ambient"], kinds.EPS[precision], ref["blocks"], JM.floor(base)))
+    return JM.judged(base, err, ref["row"], ref["lock"], ref["cone"])

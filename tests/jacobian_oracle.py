@@ -20,6 +20,7 @@ import mpmath
 import numpy as np
 
 from convention_oracle import SIGNATURES
+from derive import jacobian_metrics as JM
 
 mpf = mpmath.mpf
 STEP = mpf("1e-20")
@@ -139,17 +140,10 @@ def reference(conv, base, index, tangent, row, align=None):
         return dirs, cols
 
 
-def error(got, dirs, cols, eps, floor=0.0):
-    """max |J D - ref| / max(|ref|, floor) in eps (J: the flat row-major C result)."""
-    m = len(cols[0])
-    n = len(got) // m
+def error(got, dirs, cols, eps, base=None, row=None):
+    """Error (eps) of the flat row-major C result J against the columns (derive/jacobian_metrics:
+    relative to the output's scale, with the conditioning of `base` at the stored `row`)."""
     if not all(math.isfinite(g) for g in got):
         return math.inf
-    with mpmath.workdps(60):
-        J = [[mpf(float(got[r * n + c])) for c in range(n)] for r in range(m)]
-        proj = [[J[r][j] for j in range(len(cols))] if dirs[0] is None else
-                [sum(J[r][c] * d[c] for c in range(n)) for d in dirs] for r in range(m)]
-        scale = max(abs(v) for c in cols for v in c)
-        scale = max(scale, mpf(floor)) or mpf(1)
-        diff = max(abs(proj[r][j] - cols[j][r]) for r in range(m) for j in range(len(cols)))
-        return float(diff / scale / eps)
+    err = JM.error(got, dirs, cols, eps, floor=JM.floor(base))
+    return err if base is None else JM.judged(base, err, row)

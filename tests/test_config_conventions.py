@@ -192,9 +192,7 @@ def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
                 big = max(abs(float(v)) for c in cols for v in c)
                 if out_kind.startswith(("euler", "rpy", "att")) and (not np.isfinite(big) or big > 1e6):
                     continue                       # gimbal lock: no derivative (NaN entries), or J ~ 1 / distance
-                slerp = base == "quat_slerp"       # as tests/test_jacobians.py: blocks >= 1/2, error / max(1, |t|)
-                err = JO.error(got, dirs, cols, EPS[prec], floor=0.5 if slerp else 0.0)
-                err /= max(1.0, abs(float(np.ravel(row[2])[0]))) if slerp else 1.0
+                err = JO.error(got, dirs, cols, EPS[prec], base, row)     # derive/jacobian_metrics
                 worst[name, prec] = max(worst.get((name, prec), 0.0), err)
                 if not err <= BOUND:
                     bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))

@@ -24,19 +24,10 @@ R (the smaller error counts; at a tie of branches the latter can jump on both
 sides of R, then the former holds).  The own steps' derivative is checked equal
 to the closed form's at polar(R) (to 1e-30: test_own_rotation_reference_is_the_closed_form).
 
-Conditioning (CONDITION): where the primal's own account of its error grows with
-the input, the Jacobian error is measured in the same units: integration of a
-rotation vector omega dt carries the rounding of |omega dt| (~|phi| eps/2;
-docs/conventions.md: "for |phi| <= 3 pi the usual bounds hold"), so in units of
-max(1, |omega dt| / (3 pi)) eps; the Bortz coefficient's pole at 2 pi amplifies
-the rounding of |phi|^2 by 2 pi / |2 pi - theta| (test_kinematics_rv's primal bound).
-
-Metric (Kind.JACOBIAN): per output block (the rows of one output argument, e.g.
-the 9 rows of dR/dq) max |got - ref| / max |ref| of that block, in eps of the
-precision: as vectors and matrices are measured relative to their largest
-entry.  (An entry that is a cancellation of block-sized terms, e.g. 1e-11 in a
-block of size 1, carries the block's absolute rounding: it cannot be relative
-to itself, the rounding of the input alone moves it by that much.)  NaN is
+Metric: derive/jacobian_metrics.py (shared with the C test of a configured library
+and the configured-convention oracle): per output block error relative to the
+block's scale, in eps, scaled by the primal's conditioning (gimbal lock, the
+geodesic angles' cone, CONDITION, the slerp rules).  NaN is
 required where the kernel is NaN by design (nan_at: gimbal lock) and the
 point is within 1e-6 of lock; everywhere else J must be finite (the geodesic
 angles: NaN allowed within 1e-6 of angle 0 and pi, where they have no derivative).
@@ -48,6 +39,7 @@ import numpy as np
 import pytest
 
 import closed_forms
+from derive import jacobian_metrics as JM
 from derive import kinds
 from derive.evaluate import Interpreter
 from derive.registry import Kind
@@ -56,37 +48,7 @@ from targets import run_c, run_numpy
 mpf = mpmath.mpf
 DPS = 60
 N_RANDOM, N_ROWS = 4, 14
-BOUND = {"f64": 4.0, "f32": 4.0}     # eps (goal of issue 12); the misses, measured, in LOOSE
-LOOSE = {"dcm_boxplus": (4, 4.5)}   # base kernel prefix -> (f64, f32): measured misses (4.14 eps f32, open)
-
-
-def _turn(row):            # |omega dt| of an integration step (q or R, omega, dt)
-    return float(np.linalg.norm(np.asarray(row[1], float) * float(row[2])))
-
-
-def _pole(row):            # the Bortz coefficient's 2 pi / |2 pi - theta|
-    gap = abs(2 * np.pi - float(np.linalg.norm(np.asarray(row[0], float))))
-    return 2 * np.pi / max(gap, 1e-300)
-
-
-CONDITION = {   # base kernel -> the primal's conditioning factor (>= 1) at a row of inputs
-    "quat_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
-    "dcm_integrate": lambda row: max(1.0, _turn(row) / (3 * np.pi)),
-    "rotvec_derivative": lambda row: max(1.0, _pole(row)),
-    # f32 5.5 eps at |phi| 5.5 .. 7: (t/2) cot(t/2) towards its 2 pi pole amplifies the rounding of |phi|
-    "so3_right_jacobian_inv": lambda row: max(1.0, _pole(row)),
-    "so3_left_jacobian_inv": lambda row: max(1.0, _pole(row)),
-}
 MANIFOLD_TOL = 1e-30    # own steps vs closed form at polar(R), relative to the block's scale
-# quat_slerp: t multiplies the rounding of the angle (error / max(1, |t|), as the primal slerp test);
-# its blocks are measured relative to at least 1/2: d/dq0 at t = 1 is 0 (q1 does not depend on q0), a
-# cancellation of terms of the size of the tangent directions (1/2), and d/dt = q(t) (x) [0, phi/2] has
-# scale |phi|/2, but phi = log(q0* (x) q1) of close attitudes carries the absolute rounding of q0* (x) q1
-# (as slerp itself: measured absolutely); C 8.6 eps of |phi|/2 at |phi| = 0.01 (test_jacobians_casadi)
-SLERP = "quat_slerp"
-# quat_angle / dcm_angle: NaN exactly at angle 0 and pi (Kernel.nan_at); near 0 the direction of the
-# tiny relative rotation carries the rounding of its vector part: error x angle (as near gimbal lock)
-ANGLES = ("quat_angle", "dcm_angle")
 MEASURED = {}
 
 
@@ -218,26 +180,10 @@ def reference_columns(ref, jk, base, xs):
 
 
 def tangent_check(jk, got_row, dirs, cols, blocks, floor=0.0):
-    """Error of got (flat J) against the reference columns, per output block
-    (the rows of one output argument) relative to the block's largest entry
-    (at least `floor`)."""
-    m = len(cols[0])
-    n = len(got_row) // m
-    with mpmath.workdps(DPS):
-        J = [[mpf(float(got_row[r * n + c])) for c in range(n)] for r in range(m)]
-        if jk.jacobian_of[2] == "tangent":       # the tangent J is already per direction
-            proj = J
-        else:
-            proj = [[sum(J[r][c] * d[c] for c in range(n)) for d in dirs] for r in range(m)]
-        errs, r0 = [], 0
-        for size in blocks:
-            rows = range(r0, r0 + size)
-            r0 += size
-            scale = max([abs(cols[j][r]) for r in rows for j in range(len(dirs))] + [mpf(floor)])
-            whole = max(abs(v) for c in cols for v in c) or mpf(1)     # a zero block: relative to J
-            diff = max(abs(proj[r][j] - cols[j][r]) for r in rows for j in range(len(dirs)))
-            errs.append(mpf(0) if diff == 0 else diff / (scale or whole))
-        return float(max(errs))
+    """Error (relative, not eps) of got (flat J) against the reference columns
+    (derive/jacobian_metrics.error: per output block)."""
+    tangent = jk.jacobian_of[2] == "tangent"         # the tangent J is already per direction
+    return JM.error(got_row, None if tangent else dirs, cols, 1.0, blocks, floor)
 
 
 def on_manifold(base, row):
@@ -285,21 +231,6 @@ def rows_for(base, precision):
     return [x[idx] for x in xs]
 
 
-def lock_distance(base, xs, y0):
-    if base.name in ANGLES:                   # (angle, distance to 0 or pi)
-        return float(y0[0]), min(float(y0[0]), np.pi - float(y0[0]))
-    seq = kinds.sequence_of(base)
-    if seq is None or not base.nan_at and not any(a.kind is Kind.EULER for a in base.outputs):
-        return None
-    if any(a.kind is Kind.EULER for a in base.inputs):
-        a = kinds.sequence_order(base.inputs[0], list(np.ravel(xs[0])))
-    else:
-        out = next(a for a in base.outputs if a.kind is Kind.EULER)
-        a = kinds.sequence_order(out, [float(v) for v in y0[:3]])
-    mid = float(a[1])
-    return abs(np.sin(mid)) if kinds.is_proper(seq) else abs(np.cos(mid))
-
-
 def tiny(jk, row, precision):
     """An any-scale input outside SQ_LO <= |x|^2 <= 2^(2 emax / 3), where the
     Jacobian's intermediates (1/u^2 in the rescaled arm, |x|^-3) leave the range
@@ -341,11 +272,10 @@ def cases(registry):
                     y = np.ravel(getattr(attitude, base.name)(*row))
                 ref.align = y if all(a.kind is Kind.UNIT_QUAT for a in base.outputs) else None
                 dirs, cols, y0 = reference_columns(ref, jk, base, row)
-                lock, manifold, own_cols = lock_distance(base, row, y0), None, None
+                lock, manifold, own_cols = JM.lock(base, [np.ravel(x) for x in row], y0), None, None
                 if own is not None:
                     own.align = ref.align
-                    near = lock[1] if isinstance(lock, tuple) else lock      # ANGLES: (angle, distance)
-                    if precision == "f64" and not (near is not None and near < 1e-6) and not at_wrap(base, y0):
+                    if precision == "f64" and not (lock[0] is not None and lock[0] < 1e-6) and not at_wrap(base, y0):
                         exact = on_manifold(base, row)
                         manifold = block_difference(reference_columns(own, jk, base, exact)[1],
                                                     reference_columns(ref, jk, base, exact)[1], blocks)
@@ -381,45 +311,33 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
         with np.errstate(all="ignore"):     # FP flags of the extreme-scale rows: the values are judged below
             got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
-        for r, (dirs, cols, lock, _, own_cols) in enumerate(data):
-            cone = None
-            if base_name in ANGLES:           # NaN allowed next to 0 and pi; error x angle near 0 only
-                cone, lock = lock
-            near_lock = lock is not None and lock < 1e-6
+        for r, (dirs, cols, (lock, cone), _, own_cols) in enumerate(data):
+            near_lock = lock is not None and lock < 1e-6     # ANGLES: NaN allowed next to 0 and pi
+            row = [x[r] for x in xs]
             big = max(abs(v) for c in cols for v in c)
-            if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, [x[r] for x in xs], precision):
+            if big > 0.01 * np.finfo(kinds.DTYPE[precision]).max or tiny(jk, row, precision):
                 continue            # J not representable, or the tiny-scale arm (documented limitation)
             if np.isnan(got[r]).any():
                 if not (jk.nan_at and near_lock and np.isnan(got[r]).all()):
-                    failures.append(f"{jk.name}: NaN at {[x[r].tolist() for x in xs]}")
+                    failures.append(f"{jk.name}: NaN at {[x.tolist() for x in row]}")
                 continue
-            if jk.nan_at and lock is not None and lock == 0 and base_name not in ANGLES:
-                failures.append(f"{jk.name}: finite at exact lock {[x[r].tolist() for x in xs]}")
+            if jk.nan_at and lock is not None and lock == 0 and cone is None:
+                failures.append(f"{jk.name}: finite at exact lock {[x.tolist() for x in row]}")
                 continue
             if not np.isfinite(got[r]).all():
-                failures.append(f"{jk.name}: non-finite at {[x[r].tolist() for x in xs]}")
+                failures.append(f"{jk.name}: non-finite at {[x.tolist() for x in row]}")
                 continue
-            blocks = [a.size for a in base.outputs]
-            floor = 0.5 if base_name == SLERP else 0.0
+            blocks, floor = [a.size for a in base.outputs], JM.floor(base_name)
             err = tangent_check(jk, got[r], dirs, cols, blocks, floor) / eps
             if own_cols is not None:        # a rotation-matrix input off SO(3): either extension
                 err = min(err, tangent_check(jk, got[r], dirs, own_cols, blocks, floor) / eps)
             if not np.isfinite(err):
-                failures.append(f"{jk.name}: reference not finite at {[x[r].tolist() for x in xs]}")
+                failures.append(f"{jk.name}: reference not finite at {[x.tolist() for x in row]}")
                 continue
-            if cone is not None:
-                err *= min(1.0, cone)
-            elif near_lock or lock is not None and lock < 1e-3:
-                err *= lock         # near lock J ~ 1/lock: the extraction's own conditioning
-            if base_name in CONDITION:
-                err /= CONDITION[base_name]([x[r] for x in xs])
-            if base_name == SLERP:
-                err /= max(1.0, abs(float(xs[2][r])))
+            err = JM.judged(base_name, err, row, lock, cone)
             worst = max(worst, err)
-            bound = next((b for p, b in LOOSE.items() if base_name.startswith(p)),
-                         (BOUND["f64"], BOUND["f32"]))[precision == "f32"]
-            if err > bound:
-                failures.append(f"{jk.name}: {err:.2f} eps at {[x[r].tolist() for x in xs]}")
+            if err > JM.GOAL:
+                failures.append(f"{jk.name}: {err:.2f} eps at {[x.tolist() for x in row]}")
         MEASURED[(target, precision, jk.name)] = worst
     assert not failures, f"{target} {precision}: {len(failures)} failures\n" + "\n".join(failures[:60])
 

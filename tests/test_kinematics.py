@@ -15,10 +15,16 @@ from c_harness import CFunction
 from derive.euler import SEQUENCES, is_proper
 from derive.kinds import mp_euler_dcm, random_angles, random_quats
 
-mp.mp.dps = 40
 EPS = {"f64": np.finfo(np.float64).eps, "f32": float(np.finfo(np.float32).eps)}
 DT = np.float32(1 / 400)
 TWO_PI_NEAR = [2 * np.pi - 1e-3, 2 * np.pi - 1e-9, 2 * np.pi, 2 * np.pi + 1e-7]
+
+
+@pytest.fixture(autouse=True)
+def _digits():
+    """The mpmath references at 40 digits, locally (not mpmath's global precision at import)."""
+    with mp.workdps(40):
+        yield
 
 
 # ---------------------------------------------------------------- references (mpmath)

@@ -13,7 +13,12 @@ from derive import so3_jacobians as SJ
 from derive.proof import DerivationError
 from derive.registry import Arg, Kernel, Kind, Domain, let
 
-mpmath.mp.dps = 50
+
+@pytest.fixture(autouse=True)
+def _digits():
+    """The mpmath references at 50 digits, locally (not mpmath's global precision at import)."""
+    with mpmath.workdps(50):
+        yield
 
 
 def _skew(v):
