@@ -6,8 +6,9 @@ Reference: the closed forms of tests/closed_forms.py (kernels without one, the
 kinematics family, by the 50-digit mpmath interpretation of the kernel's own
 steps with every switch at its closed form), differentiated by mpmath central
 differences at 60 digits (step 1e-20 |x|: truncation ~1e-40; at a jump of the
-output, e.g. a rotation vector at |phi| = pi or an angle at +-pi, the
-second-order one-sided difference on the side the function is continuous).
+output, e.g. a rotation vector at |phi| = pi, an angle at +-pi or a branch
+switch of the own steps next to R (the arms differ by R's rounding off SO(3),
+~1e-16), the second-order one-sided difference on a side where it is smooth).
 Directions: ambient unit vectors, except for inputs on a manifold (|q| = 1,
 unit axes, rotation matrices), whose ambient Jacobian depends on how the
 formula is extended off it: there J is applied to the tangent directions,
@@ -23,6 +24,14 @@ polar(R), or the exact (mpmath) evaluation of the kernel's own steps at the same
 R (the smaller error counts; at a tie of branches the latter can jump on both
 sides of R, then the former holds).  The own steps' derivative is checked equal
 to the closed form's at polar(R) (to 1e-30: test_own_rotation_reference_is_the_closed_form).
+The issue's metric is J's entries relative to their scale: the ambient J of a
+rotation-matrix input (d out / d R_k, the 9 unit directions of R^9) is also
+measured entry by entry against the own steps' derivative at R, and the goal
+holds for the smallest of the three errors.  The tangent projections sum
+products of several entries (vec(R [e_j]x) has up to 6 non-zero entries), so
+they amplify the per-entry rounding by up to sqrt(2): dcm_boxplus_jacobian_R,
+whose entries are those of rotvec_to_dcm(dtheta) (3.5 f32 eps), measured
+4.14 eps along the tangents and 3.50 eps entry by entry.
 
 Metric: derive/jacobian_metrics.py (shared with the C test of a configured library
 and the configured-convention oracle): per output block error relative to the
@@ -93,11 +102,12 @@ def _rodrigues(axis_vec, h):
     return closed_forms.rodrigues([h * c for c in axis_vec])
 
 
-def directions(base, arg, x, tangent=False):
+def directions(base, arg, x, tangent=False, ambient=False):
     """[(direction in R^n (mp), curve(h) -> point)] for one input value x (mp
-    list); curves on a manifold take an angle h, ambient ones a step h |x|."""
+    list); curves on a manifold take an angle h, ambient ones a step h |x|
+    (ambient: the unit directions of R^n even for an input on a manifold)."""
     n = arg.size
-    unit = arg.name in base.domain.unit_names
+    unit = arg.name in base.domain.unit_names and not ambient
     if arg.kind in (Kind.UNIT_QUAT, Kind.QUAT) and (unit or tangent):
         out = []
         for j in range(3):
@@ -106,7 +116,7 @@ def directions(base, arg, x, tangent=False):
             out.append((_qmul(x, e), lambda h, j=j: _qmul(x, [mpmath.cos(h / 2)] +
                                                            [mpmath.sin(h / 2) * (i == j) for i in range(3)])))
         return out
-    if arg.kind is Kind.ROTATION:
+    if arg.kind is Kind.ROTATION and not ambient:
         R = mpmath.matrix([x[0:3], x[3:6], x[6:9]])
         out = []
         for j in range(3):
@@ -132,29 +142,47 @@ def directions(base, arg, x, tangent=False):
     return out
 
 
+def _smooth(d1, d2, c):
+    """Two successive differences d1, d2 of a component of value c agree as those of a smooth
+    function do (to O(h^2)); a jump between them (a branch switch of the own steps: the arms
+    differ by the input's rounding off SO(3), ~1e-16) does not."""
+    return abs(d1 - d2) <= mpf("1e-6") * (abs(d1) + abs(d2)) or abs(d1 - d2) <= mpf("1e-28") * abs(c)
+
+
 def _derivative(f, y0, step):
-    """d/dh f(h) at 0 per component: central, or one-sided where it jumps."""
+    """d/dh f(h) at 0 per component: central, or, where f jumps next to 0, the second-order
+    one-sided difference on a side where it is smooth (else on the side without a jump
+    beyond 1e-12: a rotation vector at |phi| = pi, an angle at +-pi)."""
     yp, ym = f(step), f(-step)
     far = mpf("1e-12")
     out, more = [], {}
     for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
         up, down = abs(a - c) > far, abs(b - c) > far
-        if not up and not down:
+        if not up and not down and _smooth(a - c, c - b, c):
             out.append((a - b) / (2 * step))
             continue
-        s = -1 if up else 1
-        if s not in more:
-            more[s] = f(2 * s * step)
+        sides = [s for s in ((1, -1) if abs(a - c) <= abs(b - c) else (-1, 1))
+                 if _smooth(_far(f, more, s, step)[i] - (a if s > 0 else b), (a if s > 0 else b) - c, c)]
+        if not sides and not up and not down:
+            out.append((a - b) / (2 * step))
+            continue
+        s = sides[0] if sides else (-1 if up else 1)
         y1 = b if s < 0 else a
-        out.append(s * (-3 * c + 4 * y1 - more[s][i]) / (2 * step))
+        out.append(s * (-3 * c + 4 * y1 - _far(f, more, s, step)[i]) / (2 * step))
     return out
+
+
+def _far(f, more, s, step):
+    if s not in more:
+        more[s] = f(2 * s * step)
+    return more[s]
 
 
 def _mp(x):
     return x if isinstance(x, mpf) else mpf(float(x))
 
 
-def reference_columns(ref, jk, base, xs):
+def reference_columns(ref, jk, base, xs, ambient=False):
     """(D (n x d) directions, columns (m x d) of d out / d direction) in mpmath
     (xs: floats, or mpf lists as on_manifold gives)."""
     i = [a.name for a in base.inputs].index(jk.jacobian_of[1])
@@ -167,7 +195,7 @@ def reference_columns(ref, jk, base, xs):
         step = mpf("1e-20") * (scale if base.domain.any_scale(arg.name) else max(scale, mpf(1)))
         y0 = ref(mp)
         dirs, cols = [], []
-        dirs_curves = directions(base, arg, x, jk.jacobian_of[2] == "tangent")
+        dirs_curves = directions(base, arg, x, jk.jacobian_of[2] == "tangent", ambient)
         if len(dirs_curves) != arg.size or arg.kind is Kind.ROTATION:
             step = mpf("1e-20")                  # an angle along the manifold
         for d, curve in dirs_curves:
@@ -280,7 +308,11 @@ def cases(registry):
                         manifold = block_difference(reference_columns(own, jk, base, exact)[1],
                                                     reference_columns(ref, jk, base, exact)[1], blocks)
                     own_cols = reference_columns(own, jk, base, row)[1]      # the same extension at R
-                data.append((dirs, cols, lock, manifold, own_cols))
+                entries = None          # J's own entries: d out / d R_k of the own steps at R
+                if own is not None and next(a for a in base.inputs if a.name == jk.jacobian_of[1]).kind \
+                        is Kind.ROTATION:
+                    entries = reference_columns(own, jk, base, row, ambient=True)[:2]
+                data.append((dirs, cols, lock, manifold, own_cols, entries))
             store[key] = xs, data
         return store[key]
     return get
@@ -311,7 +343,7 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
         with np.errstate(all="ignore"):     # FP flags of the extreme-scale rows: the values are judged below
             got = (run_c(clib, jk, precision, xs) if target == "C" else run_numpy(jk, precision, xs))["J"]
         worst = 0.0
-        for r, (dirs, cols, (lock, cone), _, own_cols) in enumerate(data):
+        for r, (dirs, cols, (lock, cone), _, own_cols, entries) in enumerate(data):
             near_lock = lock is not None and lock < 1e-6     # ANGLES: NaN allowed next to 0 and pi
             row = [x[r] for x in xs]
             big = max(abs(v) for c in cols for v in c)
@@ -331,6 +363,8 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
             err = tangent_check(jk, got[r], dirs, cols, blocks, floor) / eps
             if own_cols is not None:        # a rotation-matrix input off SO(3): either extension
                 err = min(err, tangent_check(jk, got[r], dirs, own_cols, blocks, floor) / eps)
+            if entries is not None:         # the ambient J of a rotation-matrix input: its entries
+                err = min(err, JM.error(got[r], *entries, eps, blocks, floor))
             if not np.isfinite(err):
                 failures.append(f"{jk.name}: reference not finite at {[x.tolist() for x in row]}")
                 continue
