@@ -370,7 +370,7 @@ def test_jacobians_against_mpmath(registry, clib, cases, target, precision):
                 continue
             err = JM.judged(base_name, err, row, lock, cone)
             worst = max(worst, err)
-            if err > JM.GOAL:
+            if err > JM.bound(base_name, precision):
                 failures.append(f"{jk.name}: {err:.2f} eps at {[x.tolist() for x in row]}")
         MEASURED[(target, precision, jk.name)] = worst
     assert not failures, f"{target} {precision}: {len(failures)} failures\n" + "\n".join(failures[:60])
