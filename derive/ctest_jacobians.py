@@ -183,19 +183,34 @@ def _orthogonal(q):
     return [[u / mpmath.sqrt(sum(w * w for w in e)) for u in e] for e in basis[1:]]
 
 
+def _smooth(d1, d2, c):
+    """Successive differences of a smooth function agree to O(h^2); across a branch switch of
+    the base kernel's steps (the arms differ by the input's rounding off SO(3)) they do not."""
+    return abs(d1 - d2) <= mpf("1e-6") * (abs(d1) + abs(d2)) or abs(d1 - d2) <= mpf("1e-28") * abs(c)
+
+
 def _derivative(f, y0, step):
-    """d/dh f(h) at 0 per component: central, or one-sided where it jumps."""
+    """d/dh f(h) at 0 per component: central, or where f jumps next to 0 the one-sided
+    second-order difference on a side where it is smooth (else without the jump beyond 1e-12)."""
     yp, ym = f(step), f(-step)
     far, out, more = mpf("1e-12"), [], {}
-    for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
-        up, down = abs(a - c) > far, abs(b - c) > far
-        if not up and not down:
-            out.append((a - b) / (2 * step))
-            continue
-        s = -1 if up else 1
+
+    def at(s):
         if s not in more:
             more[s] = f(2 * s * step)
-        out.append(s * (-3 * c + 4 * (b if s < 0 else a) - more[s][i]) / (2 * step))
+        return more[s]
+    for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
+        up, down = abs(a - c) > far, abs(b - c) > far
+        if not up and not down and _smooth(a - c, c - b, c):
+            out.append((a - b) / (2 * step))
+            continue
+        sides = [s for s in ((1, -1) if abs(a - c) <= abs(b - c) else (-1, 1))
+                 if _smooth(at(s)[i] - (a if s > 0 else b), (a if s > 0 else b) - c, c)]
+        if not sides and not up and not down:
+            out.append((a - b) / (2 * step))
+            continue
+        s = sides[0] if sides else (-1 if up else 1)
+        out.append(s * (-3 * c + 4 * (b if s < 0 else a) - at(s)[i]) / (2 * step))
     return out
 
 

@@ -30,6 +30,7 @@ import numpy as np
 import pytest
 
 import jacobian_oracle as JO
+from derive import jacobian_metrics as JM
 from config_harness import EPS, CLib, stored_rows
 from convention_oracle import SIGNATURES, Convention
 
@@ -194,9 +195,9 @@ def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
                     continue                       # gimbal lock: no derivative (NaN entries), or J ~ 1 / distance
                 err = JO.error(got, dirs, cols, EPS[prec], base, row)     # derive/jacobian_metrics
                 worst[name, prec] = max(worst.get((name, prec), 0.0), err)
-                if not err <= BOUND:
+                if not err <= JM.bound(base, prec):
                     bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))
-    assert not bad, f"{len(bad)} rows over {BOUND} eps, first: {bad[:3]}"
+    assert not bad, f"{len(bad)} rows over the Jacobian bound (derive/jacobian_metrics), first: {bad[:3]}"
     return worst
 
 
