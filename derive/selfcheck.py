@@ -16,6 +16,7 @@ import tempfile
 
 import numpy as np
 
+from . import jacobian_metrics as JM
 from . import kinds, sourceload
 from .cbuild import CFunction, compile_shared
 from .evaluate import Interpreter
@@ -57,8 +58,9 @@ def _run(interp, k, xs):
 def _scale(registry, k, exp):
     """Per entry: max(1, |exp|); a Jacobian's entries relative to the largest of
     their block, the rows of one output of the differentiated function (the
-    Kind.JACOBIAN metric of tests/test_jacobians.py: an entry that cancels
-    block-sized terms carries the block's rounding)."""
+    Kind.JACOBIAN metric of derive/jacobian_metrics.py: an entry that cancels
+    block-sized terms carries the block's rounding; the error is then divided by
+    the primal's conditioning, JM.judged)."""
     if not k.jacobian_of:
         return np.maximum(1.0, np.abs(exp))
     m, n = k.outputs[0].shape
@@ -77,6 +79,8 @@ def _compare(target, k, xs, got, exp, precision, worst, registry):
     got = np.ravel(np.asarray(got, dtype=float))
     err = float(np.max(np.abs(got - exp) / _scale(registry, k, exp)) / EPS[precision]) \
         if got.shape == exp.shape else np.inf
+    if k.jacobian_of and np.isfinite(err):      # in the units of the primal's conditioning
+        err = JM.judged(k.jacobian_of[0], err, xs)
     worst[(target, name)] = max(worst.get((target, name), 0.0), err)
     if not np.all(np.isfinite(got)) or not err <= TOL_EPS:
         raise DerivationError(f"check {target} '{name}' at {[np.asarray(x).tolist() for x in xs]}: "
