@@ -47,11 +47,12 @@ RESOLUTION = 1e-35          # a block this small against the whole reference: ze
 # Measured misses of the goal that are neither the metric nor the reference (each judge's bound
 # for them is the measured value, rounded up to 0.1 eps): (base kernel, precision) -> (eps, why)
 MISSES = {
-    ("dcm_integrate", "f32"): (5.21, "5.21 eps (d/domega; d/ddt 4.78) in the C test of examples/config/msckf.toml "
-                               "at |omega dt| = 1.96 pi, where dcm_integrate itself is 4.35 eps (test_kinematics "
-                               "bounds it by 8): R exp([omega dt]x) in float carries the rounding of omega dt "
-                               "(~3 eps of angle at 2 pi) through rotvec_to_dcm's entries and the 3-term products "
-                               "with R; the f64 rows and tests/test_jacobians.py's f32 rows are within 4 eps"),
+    ("dcm_integrate", "f32"): (5.41, "at |omega dt| = 1.96 pi (a C-test row): 5.41 eps (d/ddt; d/domega 5.21, "
+                               "d/dR along the tangents 5.35) in the default convention, 5.21 in "
+                               "examples/config/msckf.toml; with omega dt rounded first (omega = fl(omega dt), "
+                               "dt = 1) 3.6 eps: the excess is the rounding of the product omega dt (~3 eps of "
+                               "angle at 2 pi) through rotvec_to_dcm's entries, which CONDITION counts only "
+                               "beyond 3 pi; dcm_integrate itself is 4.35 eps there (test_kinematics: < 8)"),
 }
 SLERP, SLERP_FLOOR = "quat_slerp", 0.5
 ANGLES = ("quat_angle", "dcm_angle")

@@ -28,7 +28,7 @@ mpf = mpmath.mpf
 def test_no_judge_has_a_table_of_bounds(registry):
     assert not hasattr(CJ, "LOOSE") and not hasattr(T, "LOOSE")
     assert JM.GOAL == 4.0 and set(JM.MISSES) == {("dcm_integrate", "f32")}       # listed, measured
-    assert all(CJ.bound(k, p) == (JM.GOAL if (k.jacobian_of[0], p) not in JM.MISSES else 5.3)
+    assert all(CJ.bound(k, p) == (JM.GOAL if (k.jacobian_of[0], p) not in JM.MISSES else 5.5)
                for k in registry if k.jacobian_of for p in ("f64", "f32"))
 
 
@@ -72,6 +72,29 @@ def test_dcm_boxplus_f32_entries_within_the_goal(registry, clib):
         tangent = max(tangent, min(T.tangent_check(jk, got[r], dirs, c, [9]) for c in (cols, own_cols)) / eps)
         entries = max(entries, JM.error(got[r], amb_dirs, amb_cols, eps, [9]))
     assert tangent > 4.0 > entries, (tangent, entries)        # 4.14 / 3.50 measured
+
+
+INTEGRATE_2PI = (   # a C-test row of dcm_integrate in f32 (default convention), |omega dt| = 1.96 pi
+    [[0.5378836393356323, -0.7789620161056519, 0.3223342299461365], [-0.7051903009414673, -0.62526935338974,
+     -0.3342825770378113], [0.46193915605545044, -0.04750185087323189, -0.8856386542320251]],
+    [-2.431701183319092, -2.6164679527282715, -0.6659085154533386], 1.699165940284729)
+
+
+def test_dcm_integrate_f32_miss_is_the_rounding_of_omega_dt(registry, clib):
+    """JM.MISSES: over 4 eps with (omega, dt), within it with the product omega dt rounded
+    first (omega' = fl(omega dt), dt = 1: the same rotation vector, exact products)."""
+    base = registry["dcm_integrate"]
+    R, w, dt = (np.asarray(v, np.float32) for v in INTEGRATE_2PI)
+    errs = {}
+    for name in ("dcm_integrate_jacobian_omega", "dcm_integrate_jacobian_dt"):
+        jk = registry[name]
+        for key, (om, t) in {"omega, dt": (w, dt), "fl(omega dt), 1": (w * dt, np.float32(1))}.items():
+            xs = [R[None], om[None], np.array([t], np.float32)]
+            dirs, cols, _ = T.reference_columns(T.Ref(registry, base), jk, base, [x[0] for x in xs])
+            errs[name, key] = JM.error(run_c(clib, jk, "f32", xs)["J"][0], dirs, cols, kinds.EPS["f32"], [9])
+    assert max(v for (_, k), v in errs.items() if k == "omega, dt") > JM.GOAL, errs
+    assert max(v for (_, k), v in errs.items() if k != "omega, dt") < JM.GOAL, errs
+    assert max(errs.values()) <= JM.bound("dcm_integrate", "f32") == 5.5, errs
 
 
 def test_ctest_reference_resolves_a_tiny_rate(registry):
