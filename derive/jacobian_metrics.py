@@ -14,6 +14,12 @@ only the judging is here.
   q0: q(1) = q1 does not depend on q0) is measured at the size of those
   entries; a block that is zero to the reference's resolution (an output that
   does not depend on the input) at the size of the whole reference.
+  The goal is on J's entries: for the ambient J of a rotation-matrix input the
+  callers also compare the entries one by one (the 9 unit directions) with the
+  derivative of the kernel's own steps at R, whose extension off SO(3) J is,
+  and the smaller error counts (along the tangent directions R [e_j]x several
+  entries add up, up to sqrt(2) times their rounding).
+* `bound`: GOAL, or for a listed miss (MISSES) its measured value.
 * `judged`: the primal's conditioning, which the Jacobian error inherits:
   - gimbal lock (`lock`): J ~ 1 / distance, so within 1e-3 of lock the error
     times the distance (the extraction's own conditioning);
