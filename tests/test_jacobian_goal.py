@@ -112,8 +112,8 @@ def test_ctest_reference_resolves_a_tiny_rate(registry):
 def test_difference_steps_over_a_branch_switch():
     step = mpf("1e-20")
     jump = lambda h: [h + (mpf("1e-16") if h > step / 2 else 0), 3 * h]     # an arm switch in (0, step)
-    d = T._derivative(jump, jump(mpf(0)), step)
-    assert abs(d[0] - 1) < 1e-15 and abs(d[1] - 3) < 1e-15
     wrap = lambda h: [mpmath.pi - h if h < 0 else -mpmath.pi - h]          # an angle at +-pi
-    with mpmath.workdps(T.DPS):
+    with mpmath.workdps(T.DPS):                                             # as reference_columns
+        d = T._derivative(jump, jump(mpf(0)), step)
+        assert abs(d[0] - 1) < 1e-15 and abs(d[1] - 3) < 1e-15
         assert abs(T._derivative(wrap, wrap(mpf(0)), step)[0] + 1) < 1e-15

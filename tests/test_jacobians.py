@@ -142,40 +142,26 @@ def directions(base, arg, x, tangent=False, ambient=False):
     return out
 
 
-def _smooth(d1, d2, c):
-    """Two successive differences d1, d2 of a component of value c agree as those of a smooth
-    function do (to O(h^2)); a jump between them (a branch switch of the own steps: the arms
-    differ by the input's rounding off SO(3), ~1e-16) does not."""
-    return abs(d1 - d2) <= mpf("1e-6") * (abs(d1) + abs(d2)) or abs(d1 - d2) <= mpf("1e-28") * abs(c)
-
-
 def _derivative(f, y0, step):
-    """d/dh f(h) at 0 per component: central, or, where f jumps next to 0, the second-order
-    one-sided difference on a side where it is smooth (else on the side without a jump
-    beyond 1e-12: a rotation vector at |phi| = pi, an angle at +-pi)."""
+    """d/dh f(h) at 0 per component: central where both one-sided slopes agree, else
+    one-sided (second order) on the side that continues y0.  A jump can be of the
+    size of rounding: a rotation matrix off SO(3) by 1e-16 at a tie of two branches
+    (Shepperd's equal diagonal entries) that agree on SO(3) only."""
     yp, ym = f(step), f(-step)
-    far = mpf("1e-12")
     out, more = [], {}
     for i, (a, b, c) in enumerate(zip(yp, ym, y0)):
-        up, down = abs(a - c) > far, abs(b - c) > far
-        if not up and not down and _smooth(a - c, c - b, c):
+        fwd, bwd = a - c, c - b
+        if abs(fwd - bwd) <= mpf("1e-8") * max(abs(fwd), abs(bwd)) + mpf(10) ** (-mpmath.mp.dps // 2):
             out.append((a - b) / (2 * step))
             continue
-        sides = [s for s in ((1, -1) if abs(a - c) <= abs(b - c) else (-1, 1))
-                 if _smooth(_far(f, more, s, step)[i] - (a if s > 0 else b), (a if s > 0 else b) - c, c)]
-        if not sides and not up and not down:
-            out.append((a - b) / (2 * step))
-            continue
-        s = sides[0] if sides else (-1 if up else 1)
-        y1 = b if s < 0 else a
-        out.append(s * (-3 * c + 4 * y1 - _far(f, more, s, step)[i]) / (2 * step))
+        for s in (1, -1):
+            if s not in more:
+                more[s] = f(2 * s * step)
+        y1 = {1: a, -1: b}
+        bend = {s: abs((more[s][i] - y1[s]) - (y1[s] - c)) for s in (1, -1)}
+        s = 1 if bend[1] <= bend[-1] else -1          # the side without the jump
+        out.append(s * (-3 * c + 4 * y1[s] - more[s][i]) / (2 * step))
     return out
-
-
-def _far(f, more, s, step):
-    if s not in more:
-        more[s] = f(2 * s * step)
-    return more[s]
 
 
 def _mp(x):
