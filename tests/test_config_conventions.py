@@ -30,6 +30,7 @@ import numpy as np
 import pytest
 
 import jacobian_oracle as JO
+from derive import jacobian_metrics as JM
 from config_harness import EPS, CLib, stored_rows
 from convention_oracle import SIGNATURES, Convention
 
@@ -193,13 +194,11 @@ def check_jacobians(lib, conv, precisions=("f64",), rows=slice(None), seed=12):
                 big = max(abs(float(v)) for c in cols for v in c)
                 if out_kind.startswith(("euler", "rpy", "att")) and (not np.isfinite(big) or big > 1e6):
                     continue                       # gimbal lock: no derivative (NaN entries), or J ~ 1 / distance
-                slerp = base == "quat_slerp"       # as tests/test_jacobians.py: blocks >= 1/2, error / max(1, |t|)
-                err = JO.error(got, dirs, cols, EPS[prec], floor=0.5 if slerp else 0.0)
-                err /= max(1.0, abs(float(np.ravel(row[2])[0]))) if slerp else 1.0
+                err = JO.error(got, dirs, cols, EPS[prec], base, row)     # derive/jacobian_metrics
                 worst[name, prec] = max(worst.get((name, prec), 0.0), err)
-                if not err <= BOUND:
+                if not err <= JM.bound(base, prec):
                     bad.append((name, prec, [list(x) if np.ndim(x) else x for x in row], err))
-    assert not bad, f"{len(bad)} rows over {BOUND} eps, first: {bad[:3]}"
+    assert not bad, f"{len(bad)} rows over the Jacobian bound (derive/jacobian_metrics), first: {bad[:3]}"
     return worst
 
 
