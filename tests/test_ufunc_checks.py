@@ -6,9 +6,8 @@ agree), and the C floor harness of the benchmark computes what the gufunc
 computes (it times the extension's own loop and the bare kernel).
 
 Compared with the NumPy package's batch path, which computes |x|^2 in the
-input's precision as the C does; its single-row path sums the squares of
-float32 inputs in double, so exactly at the float32 bound (q = [fl32(1.001),
-0, 0, 0]) it rejects what its batch path and the extension accept."""
+input's precision as the C does (its single-row path decides as its batch:
+tests/test_numpy_single_row.py)."""
 import numpy as np
 import pytest
 
@@ -19,8 +18,7 @@ DT = {"f64": np.float64, "f32": np.float32}
 
 
 def _accepts_numpy(name, x):
-    """The NumPy package's batch path (two rows; a single row takes its scalar
-    path, which sums float32 squares in double: see the module docstring)."""
+    """The NumPy package's batch path (two rows; a single row takes its scalar path)."""
     try:
         getattr(_numpy, name)(np.stack([x, x]))
         return True

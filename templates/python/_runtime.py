@@ -190,11 +190,18 @@ def _unit_row(vals, sq):
     return [v / n for v in vals]
 
 
-def _unit_row32(vals):
-    """The same in float32 arithmetic on np.float32 scalars (as the batches)."""
+def _square_norm32(vals):
+    """|x|^2 of np.float32 scalars in float32, summed in the order of the batch's
+    einsum (so a single row is accepted or rejected exactly as in a batch)."""
     sq = vals[0] * vals[0]
     for v in vals[1:]:
         sq = sq + v * v
+    return sq
+
+
+def _unit_row32(vals):
+    """The same in float32 arithmetic on np.float32 scalars (as the batches)."""
+    sq = _square_norm32(vals)
     if abs(float(sq) - 1) <= _ROUNDING[_F32]:
         return vals
     n = _f32(math.sqrt(sq))
@@ -243,7 +250,7 @@ def _run_one(spec, arrays, lead, tol, dt):
     if spec.rotation or spec.unit:
         unit_tol, rotation_tol = _tols(tol, dt)
         for i in spec.unit:
-            sq = sum(v * v for v in flat[i])
+            sq = sum(v * v for v in flat[i]) if dt is _F64 else _square_norm32(args[i])
             _check_unit(spec.inputs[i][0], sq, (), unit_tol)
             args[i] = _unit_row(args[i], sq) if dt is _F64 else _unit_row32(args[i])
         for i in spec.rotation:
