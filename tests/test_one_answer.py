@@ -42,13 +42,31 @@ def _three_ways(clib, k, prec, arrays):
 def _ulps(a, b, prec, gain=1):
     """gain (per row): a scalar input multiplying an angle (slerp's t) multiplies
     a 1-ulp difference of that angle (libm sin/cos/atan2 differ by an ulp)."""
-    return float(np.max(np.abs(a - b) / np.maximum(1, np.abs(a)) / gain, initial=0)) / EPS[prec]
+    if not np.array_equal(np.isnan(a), np.isnan(b)):
+        return np.inf                       # NaN in one answer only (np.max would hide it)
+    d = np.where(np.isnan(a), 0, np.abs(a - b) / np.maximum(1, np.abs(a)) / gain)
+    return float(np.max(d, initial=0)) / EPS[prec]
 
 
 def _gain(k, arrays):
-    """max(1, |t|) per row for kernels with a scalar multiplier input (slerp's t)."""
-    scalars = [np.abs(np.asarray(a, float)) for a, arg in zip(arrays, k.inputs) if arg.kind is Kind.SCALAR]
-    return np.maximum(1, np.max(scalars, axis=0))[:, None] if scalars else 1
+    """Per row: max(1, |t|) for kernels with a scalar multiplier input (slerp's t);
+    for the Euler-rate inverses max(1, |omega| / distance to lock): their terms
+    are omega / cos(middle) (Tait-Bryan; sin for proper sequences), which cancel,
+    so a 1-ulp difference of sin / cos (NumPy's SIMD loops against libm) becomes
+    that many ulp of the result."""
+    n = len(arrays[0])
+    gain = np.ones((n, 1))
+    for a, arg in zip(arrays, k.inputs):
+        if arg.kind is Kind.SCALAR:
+            gain = np.maximum(gain, np.abs(np.asarray(a, float))[:, None])
+    if k.nan_at and any(arg.kind is Kind.EULER for arg in k.inputs) and len(k.inputs) == 2:
+        angles, omega = (np.reshape(np.asarray(a, float), (n, 3)) for a in arrays)
+        arg = k.inputs[0]
+        mid = angles[:, list(arg.order or (0, 1, 2)).index(1)]
+        dist = np.abs(np.sin(mid) if is_proper(arg.sequence) else np.cos(mid))
+        with np.errstate(divide="ignore"):
+            gain = np.maximum(gain, (np.abs(omega).max(axis=1) / dist)[:, None])
+    return gain
 
 
 def _ranges(arg, prec):
@@ -115,7 +133,8 @@ def test_single_batch_and_c_agree(clib, registry, prec):
             continue    # judged per backend against mpmath in units of their conditioning (test_jacobians)
         xs = kinds.kernel_inputs(k, precision=prec)
         single, batch, c = _three_ways(clib, k, prec, xs)
-        worst[k.name] = (_ulps(batch, single, prec), _ulps(batch, c, prec, _gain(k, xs)))
+        gain = _gain(k, xs)
+        worst[k.name] = (_ulps(batch, single, prec, gain), _ulps(batch, c, prec, gain))
     bad = {n: w for n, w in worst.items() if max(w) > AGREE_EPS}
     assert not bad, bad
 
@@ -158,3 +177,14 @@ def test_casadi_agrees_with_c_near_gimbal_lock(clib, registry, seq):
         got = np.array(getattr(C, f"quat_to_euler_{seq}")(q)).ravel()
         worst = max(worst, float(np.max(np.abs(got - want))))
     assert worst <= 1e-13, worst
+
+
+def test_agreement_measure_sees_nan_in_one_answer_only(registry):
+    """NaN in one answer only is a disagreement; a NaN in both (lock) is not; the
+    Euler-rate gain is |omega| / distance to lock (|omega| / cos(middle), Tait-Bryan)."""
+    a, b = np.array([[np.nan, 1.0]]), np.array([[0.0, 1.0]])
+    assert _ulps(a, b, "f64") > AGREE_EPS and _ulps(b, a, "f64") > AGREE_EPS
+    assert _ulps(a, a.copy(), "f64") == 0
+    k = registry["omega_to_euler_zyx_rates"]
+    g = _gain(k, [np.array([[0.1, np.pi / 2 - 1e-3, 0.2]]), np.array([[0.0, 2.0, 0.0]])])
+    assert np.isclose(g[0, 0], 2.0 / np.sin(1e-3), rtol=1e-9)
