@@ -6,7 +6,9 @@ the build warns and the package installs without it; attitude.backend is then
 "numpy".  Contraction of a*b + c into FMA is off so the results are bitwise
 those of the C library built with -std=c99 (ISO mode, no contraction);
 -fno-math-errno only stops sqrt & co. from setting errno (same values, sqrt inlined
-without the errno fallback call).
+without the errno fallback call); -fno-trapping-math lets the compiler compute both
+arms of a branch and select, which vectorising the block loops needs (same values; the
+loops keep the floating-point flags NumPy reports: docs/compiled.md).
 
 The extension is three translation units (generated/ext/: the module and one per
 precision, each of those #including the generated C of its precision); BuildExt
@@ -42,7 +44,7 @@ def _extensions():
         depends=["generated/ext/_attitude_ufunc.h", "generated/c/attitude.h", "generated/c/attitude_f64.c",
                  "generated/c/attitude_f32.c"],
         define_macros=[("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
-        extra_compile_args=["-ffp-contract=off", "-fno-fast-math", "-fno-math-errno", "-g0"] if unix else ["/fp:precise"],
+        extra_compile_args=["-ffp-contract=off", "-fno-fast-math", "-fno-math-errno", "-fno-trapping-math", "-g0"] if unix else ["/fp:precise"],
         libraries=["m"] if unix else [],
         optional=True,
     )]

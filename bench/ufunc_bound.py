@@ -22,7 +22,7 @@ from . import env
 
 # setup.py's extra_compile_args after Python's own -O3 -fwrapv (kept equal by hand)
 COMPILE_FLAGS = ["-O3", "-fwrapv", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math",
-                 "-fno-math-errno", "-g0"]
+                 "-fno-math-errno", "-fno-trapping-math", "-g0"]
 CTYPE = {"f64": "double", "f32": "float"}
 
 _FUNC = """

@@ -21,9 +21,9 @@ _compiled.py carry one hash of the C they were generated from, so a stale
 build is detected and the package falls back to NumPy.
 """
 import hashlib
+import math
 import re
 from pathlib import Path
-
 
 from .emit_common import render as render_template
 from .emit_numpy import ROUNDING as NUMPY_ROUNDING, _domain
@@ -58,8 +58,10 @@ def _operands(k):
             terms = [f"{i}*s{s}" if i > 1 else f"s{s}" for i, s in zip(reversed(idx), strides) if i]
             addrs.append(" + ".join([f"p{j}", *terms]))
         used = [s for s in strides if any(re.search(rf"\bs{s}\b", ad) for ad in addrs)]    # a length-1 axis: none
+        elem = {s: math.prod(a.shape[d + 1:]) for d, s in enumerate(strides)}
         ops.append({"name": a.name, "size": a.size, "ndim": len(a.shape), "shape": list(a.shape) or [1],
-                    "strides": used, "addrs": addrs, "scalar": not a.shape, "index": j})
+                    "strides": used, "addrs": addrs, "scalar": not a.shape, "index": j,
+                    "contiguous": [(j, a.size)] + [(s, elem[s]) for s in used]})
     return ops
 
 

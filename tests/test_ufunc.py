@@ -69,13 +69,13 @@ def _unit_as_is(x, dt):
     return np.abs(sq - dt(1)) <= dt(_numpy._ROUNDING[np.dtype(dt)])
 
 
-def _batch(k, prec, seed=0):
-    """ROWS valid inputs per argument in precision prec (unit inputs that need
+def _batch(k, prec, seed=0, rows=ROWS):
+    """`rows` valid inputs per argument in precision prec (unit inputs that need
     no renormalisation, so the C function sees exactly the same numbers)."""
     spec = getattr(_numpy, f"_SPEC_{k.name}")
     rng = np.random.default_rng(seed)
     cols = [[] for _ in k.inputs]
-    while len(cols[0]) < ROWS:
+    while len(cols[0]) < rows:
         row = [np.asarray(sample(k, a, rng), DT[prec]) for a in k.inputs]
         if all(_unit_as_is(row[i], DT[prec]) for i in spec.unit):
             for c, x in zip(cols, row):

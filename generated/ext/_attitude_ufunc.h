@@ -112,7 +112,33 @@ static int att_rotation_##P(const T *r, const att_lim_##P *lim)                 
     const T g12 = r[1] * r[2] + r[4] * r[5] + r[7] * r[8];                            \
     const T sq = g00 * g00 + g11 * g11 + g22 * g22                                    \
                + (T)2 * (g01 * g01 + g02 * g02 + g12 * g12);                          \
-    return !(det > 0 && sq <= lim->rot2);                                             \
+    return !((det > 0) & (sq <= lim->rot2));      /* & : no branch (vectorises) */     \
+}                                                                                     \
+/* the same criteria without early exits, for the block loops: 1 if x passes     */ \
+static inline int att_vfinite_##P(const T *x, int n)                                  \
+{                                                                                     \
+    int i, ok = 1;                                                                    \
+    for (i = 0; i < n; i++) ok &= isfinite(x[i]) != 0;                                \
+    return ok;                                                                        \
+}                                                                                     \
+static inline int att_vnonzero_##P(const T *x, int n)                                 \
+{                                                                                     \
+    int i, nz = 0;                                                                    \
+    for (i = 0; i < n; i++) nz |= x[i] != 0;                                          \
+    return nz;                                                                        \
+}                                                                                     \
+/* att_unit_P's test and x / |x| as selects (the same operations where it divides) */ \
+static inline int att_vunit_##P(T *x, int n, const att_lim_##P *lim)                  \
+{                                                                                     \
+    int i;                                                                            \
+    T sq = x[0] * x[0];                                                               \
+    for (i = 1; i < n; i++) sq = sq + x[i] * x[i];                                    \
+    {                                                                                 \
+        const int scale = FABS(sq - (T)1) > (T)ROUNDING;                              \
+        const T nrm = SQRT(sq);                                                       \
+        for (i = 0; i < n; i++) x[i] = scale ? x[i] / nrm : x[i];                     \
+    }                                                                                 \
+    return (sq >= lim->lo2) & (sq <= lim->hi2);                                       \
 }
 
 
@@ -129,6 +155,29 @@ static inline att_tols att_tols_f32(void)
     if (att_tol_override >= 0) t.unit = t.rotation = att_tol_override;
     return t;
 }
+
+/* block loops (contiguous operands): rows per block; their functions are
+ * flattened (every call inlined, so the compiler vectorises across the rows:
+ * the same IEEE operations per row, so the same bits) and, where GCC and glibc
+ * provide ifuncs on x86-64, cloned for AVX2 (FMA stays off: -ffp-contract=off) */
+#define ATT_BLOCK 32
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
+#define ATT_VEC __attribute__((flatten, target_clones("avx2", "default")))
+#elif defined(__GNUC__)
+#define ATT_VEC __attribute__((flatten))
+#else
+#define ATT_VEC
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define ATT_ROWS __attribute__((noinline, optimize("no-tree-vectorize")))
+#elif defined(__GNUC__)
+#define ATT_ROWS __attribute__((noinline))
+#else
+#define ATT_ROWS
+#endif
+/* the flags NumPy reports after a loop (over/underflow are cleared: the kernels rescale) */
+#define ATT_FE_REPORTED (FE_INVALID | FE_DIVBYZERO)
 
 #define ATT_LD(T, p) (*(const T *)(p))
 #define ATT_ST(T, p, v) (*(T *)(p) = (v))

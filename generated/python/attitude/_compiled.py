@@ -19,7 +19,7 @@ import importlib
 
 from . import _numpy
 
-SOURCE_HASH = "7c32047960630e6b"
+SOURCE_HASH = "bb2ccfc4f23c5f09"
 SIGNATURES = {
     "skew": "(3)->(3,3)",
     "rodrigues_rotate": "(3),(),(3)->(3)",
