@@ -44,9 +44,12 @@ class Stages:
     def run(self, name, fn, *a):
         t = time.perf_counter()
         out = fn(*a)
-        self.times[name] = time.perf_counter() - t
-        print(f"[derive] {name:<11} {self.times[name]:6.2f} s", flush=True)
+        self.report(name, time.perf_counter() - t)
         return out
+
+    def report(self, name, seconds, note=""):
+        self.times[name] = seconds
+        print(f"[derive] {name:<11} {seconds:6.2f} s{note}", flush=True)
 
 
 def source_root():
@@ -58,42 +61,86 @@ def source_root():
 
 
 def symbolic(st):
-    """The symbolic half: (registry, audit entries, derivations.md text)."""
+    """The symbolic half: (registry, audit entries, derivations.md text); the seed
+    audit (independent of the derivations) runs beside them (derive/parallel.py)."""
     from . import audit, docs
     from .kernels import build as build_kernels
+    from .parallel import Background
     from .pipeline import derive_all, verify
     from .proof import LEDGER
 
-    results = st.run("derive", derive_all)
-    st.run("verify", verify, results)
-    registry = st.run("registry", build_kernels, results)
-    derivations = docs.derivations_md(LEDGER, registry)
-    entries = st.run("audit", audit.run_audit)
+    with Background(audit.run_audit) as audit_job:
+        results = st.run("derive", derive_all)
+        st.run("verify", verify, results)
+        registry = st.run("registry", build_kernels, results)
+        derivations = docs.derivations_md(LEDGER, registry)
+        entries = st.run("audit", lambda: audit_job.result()[0])
     return registry, entries, derivations
 
 
 def build(out_root, st=None):
     """Everything into out_root/generated and out_root/docs. Returns stage times."""
-    from . import audit, emit_c, emit_casadi, emit_ext, emit_numpy, selfcheck
-    from .lower import lower_all
+    from . import proof
+    from .parallel import Background
 
     st = st or Stages()
-    registry, entries, derivations = symbolic(st)
+    with proof.deferring() as pending:              # decided beside everything after them
+        try:
+            registry, entries, derivations = symbolic(st)
+        except Exception as e:
+            raise _root_cause(lambda: proof.decide_all(pending), e) from e
+    with Background(proof.decide_all, pending) as proofs:
+        try:
+            _emit_and_check(out_root, st, registry, entries, derivations)
+            n, seconds = proofs.result()
+        except Exception as e:
+            raise _root_cause(proofs.result, e) from e
+    st.report("proofs", seconds, f" ({n} identities, beside the stages after 'registry')")
+    return st.times
+
+
+def _root_cause(decide, e):
+    """A failed proof queued before the failure e, else e: a wrong identity is named,
+    not what failed downstream of it."""
+    from .proof import DerivationError
+    try:
+        decide()
+    except DerivationError as proof_failure:
+        return proof_failure
+    return e
+
+
+def _emit_and_check(out_root, st, registry, entries, derivations):
+    from . import audit, emit_c, emit_casadi, emit_ext, selfcheck
+    from .lower import lower_all
+    from .parallel import Background
+
     gen, doc = out_root / "generated", out_root / "docs"
     gen.mkdir(parents=True)
     doc.mkdir(parents=True)
     (gen / "seed_audit.json").write_text(json.dumps(entries, indent=1, sort_keys=True) + "\n")
     (doc / "seed-audit.md").write_text(audit.render_markdown(entries))
     lowered = st.run("lower", lower_all, registry)      # once per (kernel, precision), for every target
-    st.run("emit C", emit_c.emit, registry, gen, lowered)
-    st.run("emit NumPy", emit_numpy.emit, registry, gen, lowered)
-    st.run("emit CasADi", emit_casadi.emit, registry, gen, lowered)
-    st.run("emit ext", emit_ext.emit, registry, gen)
-    selfcheck.run(registry, gen, st.run)
+    with Background(_emit_numpy, registry, gen, lowered) as numpy_job:     # beside the others
+        st.run("emit C", emit_c.emit, registry, gen, lowered)
+        st.run("emit CasADi", emit_casadi.emit, registry, gen, lowered)
+        st.run("emit ext", emit_ext.emit, registry, gen)
+        selfcheck.run(registry, gen, st.run, lambda: _joined(st, "emit NumPy", numpy_job))
     for cache in gen.rglob("__pycache__"):        # only the generator's files are installed
         shutil.rmtree(cache)
     (doc / "derivations.md").write_text(derivations)
-    return st.times
+
+
+def _emit_numpy(registry, gen, lowered):
+    from . import emit_numpy
+    return emit_numpy.emit(registry, gen, lowered)
+
+
+def _joined(st, name, job):
+    """Wait for a background stage; report its time."""
+    value, seconds = job.result()
+    st.report(name, seconds, " (beside the C and CasADi stages)")
+    return value
 
 
 def _tree(d):

@@ -5,6 +5,7 @@ lhs - rhs = 0 (optionally modulo polynomial side conditions such as |k| = 1)
 with the decision procedure of derive/ideal.py, the one the seed audit uses,
 and raises DerivationError, naming the identity, when it does not hold.
 """
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -114,10 +115,58 @@ def prove(name, lhs, rhs, *, eq="-", constraints=(), gens=(), ledger=LEDGER):
     rhs_m = rhs if isinstance(rhs, sp.MatrixBase) else sp.Matrix([rhs])
     if lhs_m.shape != rhs_m.shape:
         raise DerivationError(f"identity '{name}' (eq. {eq}): shapes {lhs_m.shape} and {rhs_m.shape} differ")
-    for idx, d in enumerate(lhs_m - rhs_m):
-        if not _is_zero(d, list(constraints), list(gens)):
+    obligation = (name, str(eq), list(lhs_m - rhs_m), list(constraints), list(gens))
+    if _deferred is None:
+        decide(obligation)
+    else:
+        _deferred.append(obligation)
+    ledger.identities.append(Identity(name, str(eq), f"{sp.latex(lhs)} = {sp.latex(rhs)}"))
+    return True
+
+
+def decide(obligation):
+    """Raise DerivationError naming the identity unless every entry of lhs - rhs is 0."""
+    name, eq, diffs, constraints, gens = obligation
+    for idx, d in enumerate(diffs):
+        if not _is_zero(d, constraints, gens):
             raise DerivationError(
                 f"identity '{name}' (eq. {eq}) does not hold: entry {idx} of lhs - rhs "
                 f"simplifies to {sp.simplify(d)}")
-    ledger.identities.append(Identity(name, str(eq), f"{sp.latex(lhs)} = {sp.latex(rhs)}"))
-    return True
+
+
+def decide_all(obligations):
+    """decide() each, in order (the first that fails raises); their number."""
+    for ob in obligations:
+        decide(ob)
+    return len(obligations)
+
+
+# While deferred (derive/__main__.py), prove() records the identity and queues its
+# decision, which then runs in a second process beside the rest of the build: a
+# derivation never branches on a proof, it only fails, and the build fails as well,
+# naming the identity, before anything is installed.
+_deferred = None
+
+
+def defer():
+    """Start queueing decisions (prove() still checks shapes and records at once)."""
+    global _deferred
+    _deferred = []
+
+
+def take_deferred():
+    """Stop queueing; the queued obligations."""
+    global _deferred
+    out, _deferred = _deferred or [], None
+    return out
+
+
+@contextmanager
+def deferring():
+    """with deferring() as pending: prove() inside queues into `pending`."""
+    defer()
+    pending = _deferred
+    try:
+        yield pending
+    finally:
+        take_deferred()

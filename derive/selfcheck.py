@@ -138,15 +138,27 @@ def check_casadi(registry, gen_dir, points, worst):
             _compare("CasADi", k, x64, np.asarray(getattr(mod, k.name)(*x64)), r64, "f64", worst, registry)
 
 
-def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a)):
-    points = stage("check ref", _reference, registry, np.random.default_rng(20261212))
+def _points(registry):
+    return _reference(registry, np.random.default_rng(20261212))
+
+
+def _unload():
+    for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
+        del sys.modules[name]
+
+
+def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a), numpy_written=lambda: None):
+    """Every target against the mpmath reference; `numpy_written()` returns once the NumPy
+    package is in gen_dir (derive/__main__.py emits it beside the C check)."""
+    points = stage("check ref", _points, registry)
     worst = {}
     try:
-        for name, fn in (("check NumPy", check_numpy), ("check C", check_c), ("check CasADi", check_casadi)):
+        stage("check C", check_c, registry, gen_dir, points, worst)
+        numpy_written()
+        for name, fn in (("check NumPy", check_numpy), ("check CasADi", check_casadi)):
             stage(name, fn, registry, gen_dir, points, worst)
     finally:
-        for name in [m for m in sys.modules if m == PKG or m.startswith(PKG + ".")]:
-            del sys.modules[name]
+        _unload()
     print(f"[derive] check: {len({f for _, f in worst})} functions x {len({t for t, _ in worst})} targets vs mpmath, "
           f"worst {worst_text(worst)}")
     return worst

@@ -93,6 +93,15 @@ def test_out_writes_the_committed_tree_and_check_compares_it(tmp_path, cached_sy
     assert "stale: generated/" in capsys.readouterr().err
 
 
+def test_serial_build_writes_the_same_tree(tmp_path, cached_symbolic, monkeypatch):
+    """ATTITUDE_DERIVE_SERIAL=1 (one process: what platforms without fork get) writes
+    the same bytes as the build whose NumPy face runs beside the C (derive/parallel.py)."""
+    monkeypatch.setenv("ATTITUDE_DERIVE_SERIAL", "1")
+    out = tmp_path / "out"
+    assert cli.main(["--out", str(out)]) == 0
+    assert cli.differences(out, ROOT) == []
+
+
 @pytest.mark.parametrize("args", [[], ["--check"]])
 def test_refuses_outside_a_source_tree(tmp_path, args):
     site = _copy_tree(tmp_path / "site-packages", ("derive", "templates"))
