@@ -111,7 +111,7 @@ def _root_cause(decide, e):
 
 
 def _emit_and_check(out_root, st, registry, entries, derivations):
-    from . import audit, emit_c, emit_casadi, emit_ext, selfcheck
+    from . import audit, emit_c, emit_casadi, emit_ext, emit_numpy, selfcheck
     from .lower import lower_all
     from .parallel import Background
 
@@ -121,7 +121,7 @@ def _emit_and_check(out_root, st, registry, entries, derivations):
     (gen / "seed_audit.json").write_text(json.dumps(entries, indent=1, sort_keys=True) + "\n")
     (doc / "seed-audit.md").write_text(audit.render_markdown(entries))
     lowered = st.run("lower", lower_all, registry)      # once per (kernel, precision), for every target
-    with Background(_emit_numpy, registry, gen, lowered) as numpy_job:     # beside the others
+    with Background(emit_numpy.emit, registry, gen, lowered) as numpy_job:     # beside the others
         st.run("emit C", emit_c.emit, registry, gen, lowered)
         st.run("emit CasADi", emit_casadi.emit, registry, gen, lowered)
         st.run("emit ext", emit_ext.emit, registry, gen)
@@ -129,11 +129,6 @@ def _emit_and_check(out_root, st, registry, entries, derivations):
     for cache in gen.rglob("__pycache__"):        # only the generator's files are installed
         shutil.rmtree(cache)
     (doc / "derivations.md").write_text(derivations)
-
-
-def _emit_numpy(registry, gen, lowered):
-    from . import emit_numpy
-    return emit_numpy.emit(registry, gen, lowered)
 
 
 def _joined(st, name, job):

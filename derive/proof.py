@@ -148,12 +148,6 @@ def decide_all(obligations):
 _deferred = None
 
 
-def defer():
-    """Start queueing decisions (prove() still checks shapes and records at once)."""
-    global _deferred
-    _deferred = []
-
-
 def take_deferred():
     """Stop queueing; the queued obligations."""
     global _deferred
@@ -163,9 +157,10 @@ def take_deferred():
 
 @contextmanager
 def deferring():
-    """with deferring() as pending: prove() inside queues into `pending`."""
-    defer()
-    pending = _deferred
+    """with deferring() as pending: prove() inside queues its decisions into `pending`
+    (it still checks shapes and records the identity at once)."""
+    global _deferred
+    pending = _deferred = []
     try:
         yield pending
     finally:

@@ -12,12 +12,12 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): bb2ccfc4f23c5f09
+ * Source hash (checked by attitude/_compiled.py): 8cc09715201737ff
  */
 #define ATT_MAIN_UNIT
 #include "_attitude_ufunc.h"
 
-#define ATT_SOURCE_HASH "bb2ccfc4f23c5f09"
+#define ATT_SOURCE_HASH "8cc09715201737ff"
 
 ATT_TLS double att_tol_override = -1.0;
 

@@ -58,87 +58,59 @@ void att_clear_range_flags(void);
 /* ------------------------------------------------------------ fused checks */
 typedef struct { double unit, rotation; } att_tols;
 
-#define ATT_CHECKS(T, P, SQRT, FABS, ROUNDING)                                        \
-static int att_finite_##P(const T *x, int n)                                          \
-{                                                                                     \
-    int i;                                                                            \
-    for (i = 0; i < n; i++)                                                           \
-        if (!isfinite(x[i])) return 0;                                                \
-    return 1;                                                                         \
-}                                                                                     \
-static int att_zero_##P(const T *x, int n)                                            \
-{                                                                                     \
-    int i;                                                                            \
-    for (i = 0; i < n; i++)                                                           \
-        if (x[i] != 0) return 0;                                                      \
-    return 1;                                                                         \
-}                                                                                     \
-/* the bounds below in T, rounded once per loop (not per row, where the FP    */ \
-/* operations could not be hoisted past the branches)                          */ \
-typedef struct { T lo2, hi2, rot2; } att_lim_##P;                                     \
-static att_lim_##P att_lim_of_##P(att_tols tol)                                       \
-{                                                                                     \
-    att_lim_##P lim;                                                                  \
-    lim.lo2 = (T)((1.0 - tol.unit) * (1.0 - tol.unit));                               \
-    lim.hi2 = (T)((1.0 + tol.unit) * (1.0 + tol.unit));                               \
-    lim.rot2 = (T)(tol.rotation * tol.rotation);                                      \
-    return lim;                                                                       \
-}                                                                                     \
-/* 0 if (1 - tol)^2 <= |x|^2 <= (1 + tol)^2, then x / |x| unless |x|^2 is 1 to    */ \
-/* rounding (the NumPy package's _check_unit and _unit_block)                     */ \
-static int att_unit_##P(T *x, int n, const att_lim_##P *lim)                          \
-{                                                                                     \
-    int i;                                                                            \
-    T sq = x[0] * x[0];                                                               \
-    for (i = 1; i < n; i++) sq = sq + x[i] * x[i];                                    \
-    if (!(sq >= lim->lo2 && sq <= lim->hi2))                                          \
-        return 1;                                                                     \
-    if (FABS(sq - (T)1) > (T)ROUNDING) {                                              \
-        const T nrm = SQRT(sq);                                                       \
-        for (i = 0; i < n; i++) x[i] = x[i] / nrm;                                    \
-    }                                                                                 \
-    return 0;                                                                         \
-}                                                                                     \
-/* 0 if det R > 0 and ||R^T R - I||_F^2 <= tol^2 (_rotation_errors, same order)   */ \
-static int att_rotation_##P(const T *r, const att_lim_##P *lim)                       \
-{                                                                                     \
+#define ATT_CHECKS(T, P, SQRT, FABS, ROUNDING)                                            \
+/* each criterion: 1 if x passes; no early exits, so the block loops vectorise */         \
+static int att_finite_##P(const T *x, int n)                                              \
+{                                                                                         \
+    int i, ok = 1;                                                                        \
+    for (i = 0; i < n; i++) ok &= isfinite(x[i]) != 0;                                    \
+    return ok;                                                                            \
+}                                                                                         \
+static int att_nonzero_##P(const T *x, int n)                                             \
+{                                                                                         \
+    int i, nz = 0;                                                                        \
+    for (i = 0; i < n; i++) nz |= x[i] != 0;                                              \
+    return nz;                                                                            \
+}                                                                                         \
+/* the bounds below in T, rounded once per loop (not per row, where the FP                \
+   operations could not be hoisted past the branches) */                                  \
+typedef struct { T lo2, hi2, rot2; } att_lim_##P;                                         \
+static att_lim_##P att_lim_of_##P(att_tols tol)                                           \
+{                                                                                         \
+    att_lim_##P lim;                                                                      \
+    lim.lo2 = (T)((1.0 - tol.unit) * (1.0 - tol.unit));                                   \
+    lim.hi2 = (T)((1.0 + tol.unit) * (1.0 + tol.unit));                                   \
+    lim.rot2 = (T)(tol.rotation * tol.rotation);                                          \
+    return lim;                                                                           \
+}                                                                                         \
+/* (1 - tol)^2 <= |x|^2 <= (1 + tol)^2, and x / |x| (a select) unless |x|^2 is 1 to       \
+   rounding (the NumPy package's _check_unit and _unit_block); x is the caller's copy */  \
+static int att_unit_##P(T *x, int n, const att_lim_##P *lim)                              \
+{                                                                                         \
+    int i;                                                                                \
+    T sq = x[0] * x[0];                                                                   \
+    for (i = 1; i < n; i++) sq = sq + x[i] * x[i];                                        \
+    {                                                                                     \
+        const int scale = FABS(sq - (T)1) > (T)ROUNDING;                                  \
+        const T nrm = SQRT(sq);                                                           \
+        for (i = 0; i < n; i++) x[i] = scale ? x[i] / nrm : x[i];                         \
+    }                                                                                     \
+    return (sq >= lim->lo2) & (sq <= lim->hi2);                                           \
+}                                                                                         \
+/* det R > 0 and ||R^T R - I||_F^2 <= tol^2 (_rotation_errors, same order) */             \
+static int att_rotation_##P(const T *r, const att_lim_##P *lim)                           \
+{                                                                                         \
     const T det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) \
-                + r[2] * (r[3] * r[7] - r[4] * r[6]);                                 \
-    const T g00 = r[0] * r[0] + r[3] * r[3] + r[6] * r[6] - (T)1;                     \
-    const T g11 = r[1] * r[1] + r[4] * r[4] + r[7] * r[7] - (T)1;                     \
-    const T g22 = r[2] * r[2] + r[5] * r[5] + r[8] * r[8] - (T)1;                     \
-    const T g01 = r[0] * r[1] + r[3] * r[4] + r[6] * r[7];                            \
-    const T g02 = r[0] * r[2] + r[3] * r[5] + r[6] * r[8];                            \
-    const T g12 = r[1] * r[2] + r[4] * r[5] + r[7] * r[8];                            \
-    const T sq = g00 * g00 + g11 * g11 + g22 * g22                                    \
-               + (T)2 * (g01 * g01 + g02 * g02 + g12 * g12);                          \
-    return !((det > 0) & (sq <= lim->rot2));      /* & : no branch (vectorises) */     \
-}                                                                                     \
-/* the same criteria without early exits, for the block loops: 1 if x passes     */ \
-static inline int att_vfinite_##P(const T *x, int n)                                  \
-{                                                                                     \
-    int i, ok = 1;                                                                    \
-    for (i = 0; i < n; i++) ok &= isfinite(x[i]) != 0;                                \
-    return ok;                                                                        \
-}                                                                                     \
-static inline int att_vnonzero_##P(const T *x, int n)                                 \
-{                                                                                     \
-    int i, nz = 0;                                                                    \
-    for (i = 0; i < n; i++) nz |= x[i] != 0;                                          \
-    return nz;                                                                        \
-}                                                                                     \
-/* att_unit_P's test and x / |x| as selects (the same operations where it divides) */ \
-static inline int att_vunit_##P(T *x, int n, const att_lim_##P *lim)                  \
-{                                                                                     \
-    int i;                                                                            \
-    T sq = x[0] * x[0];                                                               \
-    for (i = 1; i < n; i++) sq = sq + x[i] * x[i];                                    \
-    {                                                                                 \
-        const int scale = FABS(sq - (T)1) > (T)ROUNDING;                              \
-        const T nrm = SQRT(sq);                                                       \
-        for (i = 0; i < n; i++) x[i] = scale ? x[i] / nrm : x[i];                     \
-    }                                                                                 \
-    return (sq >= lim->lo2) & (sq <= lim->hi2);                                       \
+                + r[2] * (r[3] * r[7] - r[4] * r[6]);                                     \
+    const T g00 = r[0] * r[0] + r[3] * r[3] + r[6] * r[6] - (T)1;                         \
+    const T g11 = r[1] * r[1] + r[4] * r[4] + r[7] * r[7] - (T)1;                         \
+    const T g22 = r[2] * r[2] + r[5] * r[5] + r[8] * r[8] - (T)1;                         \
+    const T g01 = r[0] * r[1] + r[3] * r[4] + r[6] * r[7];                                \
+    const T g02 = r[0] * r[2] + r[3] * r[5] + r[6] * r[8];                                \
+    const T g12 = r[1] * r[2] + r[4] * r[5] + r[7] * r[8];                                \
+    const T sq = g00 * g00 + g11 * g11 + g22 * g22                                        \
+               + (T)2 * (g01 * g01 + g02 * g02 + g12 * g12);                              \
+    return (det > 0) & (sq <= lim->rot2);                                                 \
 }
 
 

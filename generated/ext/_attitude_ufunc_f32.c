@@ -67,7 +67,7 @@ static ATT_VEC npy_intp blk_skew_f32(char **args, npy_intp n, const att_lim_f32 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -85,7 +85,7 @@ static ATT_VEC npy_intp blk_skew_f32(char **args, npy_intp n, const att_lim_f32 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_skew_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -164,7 +164,7 @@ static inline int chk_rodrigues_rotate_f32(float *x0, float *x1, float *x2, cons
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -209,10 +209,10 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f32(char **args, npy_intp n, const 
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
             for (e = 0; e < 3; e++) x2[e] = in2[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vfinite_f32(x2, 3);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_finite_f32(x2, 3);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 3; e++) xs2[e][i] = x2[e];
@@ -236,7 +236,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_rodrigues_rotate_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -320,7 +320,7 @@ static inline int chk_axis_angle_to_dcm_f32(float *x0, float *x1, const att_lim_
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -359,9 +359,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f32(char **args, npy_intp n, const
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -382,7 +382,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_dcm_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -465,7 +465,7 @@ static inline int chk_axis_angle_to_quat_f32(float *x0, float *x1, const att_lim
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -504,9 +504,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f32(char **args, npy_intp n, cons
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -527,7 +527,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_quat_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -603,7 +603,7 @@ static void att_fail_quat_to_dcm_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_dcm_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -636,8 +636,8 @@ static ATT_VEC npy_intp blk_quat_to_dcm_f32(char **args, npy_intp n, const att_l
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -655,7 +655,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -772,8 +772,8 @@ static ATT_VEC npy_intp blk_quat_multiply_f32(char **args, npy_intp n, const att
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -794,7 +794,7 @@ static ATT_VEC npy_intp blk_quat_multiply_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_multiply_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -907,7 +907,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_f32(char **args, npy_intp n, const at
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -925,7 +925,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_conjugate_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -997,7 +997,7 @@ static void att_fail_quat_normalize_f32(int code, int which, att_tols tol)
 static inline int chk_quat_normalize_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -1030,8 +1030,8 @@ static ATT_VEC npy_intp blk_quat_normalize_f32(char **args, npy_intp n, const at
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1049,7 +1049,7 @@ static ATT_VEC npy_intp blk_quat_normalize_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_normalize_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1122,7 +1122,7 @@ static inline int chk_quat_rotate_f32(float *x0, float *x1, const att_lim_f32 *l
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -1161,9 +1161,9 @@ static ATT_VEC npy_intp blk_quat_rotate_f32(char **args, npy_intp n, const att_l
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -1184,7 +1184,7 @@ static ATT_VEC npy_intp blk_quat_rotate_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_rotate_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1263,7 +1263,7 @@ static void att_fail_dcm_to_quat_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_quat_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -1296,8 +1296,8 @@ static ATT_VEC npy_intp blk_dcm_to_quat_f32(char **args, npy_intp n, const att_l
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1315,7 +1315,7 @@ static ATT_VEC npy_intp blk_dcm_to_quat_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_dcm_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1425,7 +1425,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f32(char **args, npy_intp n, const at
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1443,7 +1443,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_rotvec_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1546,7 +1546,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f32(char **args, npy_intp n, const att
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1564,7 +1564,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rotvec_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1673,7 +1673,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_f32(char **args, npy_intp n, con
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1691,7 +1691,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rotvec_to_dcm_small_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1768,7 +1768,7 @@ static void att_fail_quat_to_rotvec_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_rotvec_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -1801,8 +1801,8 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f32(char **args, npy_intp n, const at
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1820,7 +1820,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_rotvec_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -1891,7 +1891,7 @@ static void att_fail_dcm_to_rotvec_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_rotvec_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -1924,8 +1924,8 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f32(char **args, npy_intp n, const att
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -1943,7 +1943,7 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_rotvec_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2052,7 +2052,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2070,7 +2070,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyz_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2179,7 +2179,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2197,7 +2197,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_xyz_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2268,7 +2268,7 @@ static void att_fail_quat_to_euler_xyz_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_xyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -2301,8 +2301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2320,7 +2320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2391,7 +2391,7 @@ static void att_fail_dcm_to_euler_xyz_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_xyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -2424,8 +2424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2443,7 +2443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xyz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2552,7 +2552,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2570,7 +2570,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzy_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2679,7 +2679,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2697,7 +2697,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_xzy_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2768,7 +2768,7 @@ static void att_fail_quat_to_euler_xzy_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_xzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -2801,8 +2801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2820,7 +2820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -2891,7 +2891,7 @@ static void att_fail_dcm_to_euler_xzy_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_xzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -2924,8 +2924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -2943,7 +2943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xzy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3052,7 +3052,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3070,7 +3070,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxz_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3179,7 +3179,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3197,7 +3197,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_yxz_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3268,7 +3268,7 @@ static void att_fail_quat_to_euler_yxz_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_yxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -3301,8 +3301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3320,7 +3320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3391,7 +3391,7 @@ static void att_fail_dcm_to_euler_yxz_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_yxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -3424,8 +3424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3443,7 +3443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yxz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3552,7 +3552,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3570,7 +3570,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzx_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3679,7 +3679,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3697,7 +3697,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_yzx_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3768,7 +3768,7 @@ static void att_fail_quat_to_euler_yzx_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_yzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -3801,8 +3801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3820,7 +3820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -3891,7 +3891,7 @@ static void att_fail_dcm_to_euler_yzx_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_yzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -3924,8 +3924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -3943,7 +3943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yzx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4052,7 +4052,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4070,7 +4070,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxy_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4179,7 +4179,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4197,7 +4197,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_zxy_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4268,7 +4268,7 @@ static void att_fail_quat_to_euler_zxy_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_zxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -4301,8 +4301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4320,7 +4320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4391,7 +4391,7 @@ static void att_fail_dcm_to_euler_zxy_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_zxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -4424,8 +4424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4443,7 +4443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zxy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4552,7 +4552,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4570,7 +4570,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyx_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4679,7 +4679,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4697,7 +4697,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_zyx_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4768,7 +4768,7 @@ static void att_fail_quat_to_euler_zyx_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_zyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -4801,8 +4801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4820,7 +4820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -4891,7 +4891,7 @@ static void att_fail_dcm_to_euler_zyx_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_zyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -4924,8 +4924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -4943,7 +4943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zyx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5052,7 +5052,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5070,7 +5070,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyx_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5179,7 +5179,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5197,7 +5197,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_xyx_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5268,7 +5268,7 @@ static void att_fail_quat_to_euler_xyx_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_xyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -5301,8 +5301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5320,7 +5320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5391,7 +5391,7 @@ static void att_fail_dcm_to_euler_xyx_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_xyx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -5424,8 +5424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5443,7 +5443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xyx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5552,7 +5552,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5570,7 +5570,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzx_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5679,7 +5679,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5697,7 +5697,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_xzx_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5768,7 +5768,7 @@ static void att_fail_quat_to_euler_xzx_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_xzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -5801,8 +5801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5820,7 +5820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -5891,7 +5891,7 @@ static void att_fail_dcm_to_euler_xzx_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_xzx_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -5924,8 +5924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -5943,7 +5943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xzx_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6052,7 +6052,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6070,7 +6070,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxy_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6179,7 +6179,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6197,7 +6197,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_yxy_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6268,7 +6268,7 @@ static void att_fail_quat_to_euler_yxy_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_yxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -6301,8 +6301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6320,7 +6320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6391,7 +6391,7 @@ static void att_fail_dcm_to_euler_yxy_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_yxy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -6424,8 +6424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6443,7 +6443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yxy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6552,7 +6552,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6570,7 +6570,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzy_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6679,7 +6679,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6697,7 +6697,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_yzy_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6768,7 +6768,7 @@ static void att_fail_quat_to_euler_yzy_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_yzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -6801,8 +6801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6820,7 +6820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -6891,7 +6891,7 @@ static void att_fail_dcm_to_euler_yzy_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_yzy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -6924,8 +6924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -6943,7 +6943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yzy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7052,7 +7052,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7070,7 +7070,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxz_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7179,7 +7179,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7197,7 +7197,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_zxz_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7268,7 +7268,7 @@ static void att_fail_quat_to_euler_zxz_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_zxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -7301,8 +7301,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7320,7 +7320,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7391,7 +7391,7 @@ static void att_fail_dcm_to_euler_zxz_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_zxz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -7424,8 +7424,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7443,7 +7443,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zxz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7552,7 +7552,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7570,7 +7570,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyz_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7679,7 +7679,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7697,7 +7697,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_euler_zyz_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7768,7 +7768,7 @@ static void att_fail_quat_to_euler_zyz_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_euler_zyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -7801,8 +7801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7820,7 +7820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -7891,7 +7891,7 @@ static void att_fail_dcm_to_euler_zyz_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_euler_zyz_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -7924,8 +7924,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -7943,7 +7943,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zyz_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8052,7 +8052,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f32(char **args, npy_intp n, const att_li
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8070,7 +8070,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rpy_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8179,7 +8179,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f32(char **args, npy_intp n, const att_l
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8197,7 +8197,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_rpy_to_quat_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8268,7 +8268,7 @@ static void att_fail_quat_to_rpy_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_rpy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -8301,8 +8301,8 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f32(char **args, npy_intp n, const att_l
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8320,7 +8320,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_to_rpy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8391,7 +8391,7 @@ static void att_fail_dcm_to_rpy_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_rpy_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -8424,8 +8424,8 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_f32(char **args, npy_intp n, const att_li
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8443,7 +8443,7 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_rpy_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8552,7 +8552,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_f32(char **args, npy_intp n, const att_li
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8570,7 +8570,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_att_to_dcm_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8647,7 +8647,7 @@ static void att_fail_dcm_to_att_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_att_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -8680,8 +8680,8 @@ static ATT_VEC npy_intp blk_dcm_to_att_f32(char **args, npy_intp n, const att_li
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -8699,7 +8699,7 @@ static ATT_VEC npy_intp blk_dcm_to_att_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_to_att_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8815,8 +8815,8 @@ static ATT_VEC npy_intp blk_quat_derivative_f32(char **args, npy_intp n, const a
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -8837,7 +8837,7 @@ static ATT_VEC npy_intp blk_quat_derivative_f32(char **args, npy_intp n, const a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_derivative_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8956,8 +8956,8 @@ static ATT_VEC npy_intp blk_dcm_derivative_f32(char **args, npy_intp n, const at
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -8978,7 +8978,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_derivative_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9072,7 +9072,7 @@ static inline int chk_quat_integrate_f32(float *x0, float *x1, float *x2, const 
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -9117,10 +9117,10 @@ static ATT_VEC npy_intp blk_quat_integrate_f32(char **args, npy_intp n, const at
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -9144,7 +9144,7 @@ static ATT_VEC npy_intp blk_quat_integrate_f32(char **args, npy_intp n, const at
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_integrate_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9231,7 +9231,7 @@ static inline int chk_dcm_integrate_f32(float *x0, float *x1, float *x2, const a
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -9276,10 +9276,10 @@ static ATT_VEC npy_intp blk_dcm_integrate_f32(char **args, npy_intp n, const att
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -9303,7 +9303,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_integrate_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9439,8 +9439,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -9461,7 +9461,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_xyz_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9578,8 +9578,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -9600,7 +9600,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyz_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9717,8 +9717,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -9739,7 +9739,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_xzy_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9856,8 +9856,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -9878,7 +9878,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9995,8 +9995,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10017,7 +10017,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_yxz_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10134,8 +10134,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10156,7 +10156,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxz_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10273,8 +10273,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10295,7 +10295,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_yzx_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10412,8 +10412,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10434,7 +10434,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzx_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10551,8 +10551,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10573,7 +10573,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_zxy_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10690,8 +10690,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10712,7 +10712,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10829,8 +10829,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10851,7 +10851,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_zyx_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10968,8 +10968,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -10990,7 +10990,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyx_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11107,8 +11107,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11129,7 +11129,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_xyx_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11246,8 +11246,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11268,7 +11268,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyx_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11385,8 +11385,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11407,7 +11407,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_xzx_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11524,8 +11524,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11546,7 +11546,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzx_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11663,8 +11663,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11685,7 +11685,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_yxy_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11802,8 +11802,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11824,7 +11824,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11941,8 +11941,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -11963,7 +11963,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_yzy_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12080,8 +12080,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12102,7 +12102,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12219,8 +12219,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12241,7 +12241,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_zxz_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12358,8 +12358,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12380,7 +12380,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxz_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12497,8 +12497,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12519,7 +12519,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_euler_zyz_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12636,8 +12636,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_f32(char **args, npy_intp n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12658,7 +12658,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyz_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12775,8 +12775,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f32(char **args, npy_intp n, cons
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12797,7 +12797,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_rpy_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12914,8 +12914,8 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_f32(char **args, npy_intp n, cons
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -12936,7 +12936,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_rpy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13053,8 +13053,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f32(char **args, npy_intp n, cons
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -13075,7 +13075,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_att_rates_to_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13192,8 +13192,8 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_f32(char **args, npy_intp n, cons
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -13214,7 +13214,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_omega_to_att_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13331,8 +13331,8 @@ static ATT_VEC npy_intp blk_rotvec_derivative_f32(char **args, npy_intp n, const
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -13353,7 +13353,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_rotvec_derivative_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13463,7 +13463,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -13481,7 +13481,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n1_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13583,7 +13583,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[6];
             for (e = 0; e < 6; e++) x0[e] = in0[(b + i) * 6 + e];
-            ok &= att_vfinite_f32(x0, 6);
+            ok &= att_finite_f32(x0, 6);
             for (e = 0; e < 6; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -13601,7 +13601,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n2_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13707,7 +13707,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
+            ok &= att_finite_f32(x0, 9);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -13725,7 +13725,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n3_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13834,7 +13834,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[12];
             for (e = 0; e < 12; e++) x0[e] = in0[(b + i) * 12 + e];
-            ok &= att_vfinite_f32(x0, 12);
+            ok &= att_finite_f32(x0, 12);
             for (e = 0; e < 12; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -13852,7 +13852,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n4_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13964,7 +13964,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[15];
             for (e = 0; e < 15; e++) x0[e] = in0[(b + i) * 15 + e];
-            ok &= att_vfinite_f32(x0, 15);
+            ok &= att_finite_f32(x0, 15);
             for (e = 0; e < 15; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -13982,7 +13982,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n5_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14097,7 +14097,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_f32(char **args, npy_intp n, const 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[18];
             for (e = 0; e < 18; e++) x0[e] = in0[(b + i) * 18 + e];
-            ok &= att_vfinite_f32(x0, 18);
+            ok &= att_finite_f32(x0, 18);
             for (e = 0; e < 18; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -14115,7 +14115,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_f32(char **args, npy_intp n, const 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n6_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14233,7 +14233,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f32(char **args, npy_intp n, cons
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -14251,7 +14251,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_so3_right_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14360,7 +14360,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f32(char **args, npy_intp n, const
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -14378,7 +14378,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f32(char **args, npy_intp n, const
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_so3_left_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14487,7 +14487,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_f32(char **args, npy_intp n, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -14505,7 +14505,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_so3_right_jacobian_inv_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14614,7 +14614,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_f32(char **args, npy_intp n, c
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -14632,7 +14632,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_f32(char **args, npy_intp n, c
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_so3_left_jacobian_inv_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14710,7 +14710,7 @@ static inline int chk_quat_boxplus_f32(float *x0, float *x1, const att_lim_f32 *
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -14749,9 +14749,9 @@ static ATT_VEC npy_intp blk_quat_boxplus_f32(char **args, npy_intp n, const att_
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -14772,7 +14772,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_f32(char **args, npy_intp n, const att_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_boxplus_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14853,8 +14853,8 @@ static inline int chk_quat_boxminus_f32(float *x0, float *x1, const att_lim_f32 
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -14893,10 +14893,10 @@ static ATT_VEC npy_intp blk_quat_boxminus_f32(char **args, npy_intp n, const att
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -14917,7 +14917,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_boxminus_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14998,7 +14998,7 @@ static inline int chk_dcm_boxplus_f32(float *x0, float *x1, const att_lim_f32 *l
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -15037,9 +15037,9 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f32(char **args, npy_intp n, const att_l
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -15060,7 +15060,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f32(char **args, npy_intp n, const att_l
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_boxplus_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15153,8 +15153,8 @@ static inline int chk_dcm_boxminus_f32(float *x0, float *x1, const att_lim_f32 *
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -15193,10 +15193,10 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f32(char **args, npy_intp n, const att_
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -15217,7 +15217,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f32(char **args, npy_intp n, const att_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_dcm_boxminus_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15310,8 +15310,8 @@ static inline int chk_quat_boxminus_jacobian_q1_f32(float *x0, float *x1, const 
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -15350,10 +15350,10 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f32(char **args, npy_intp 
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -15374,7 +15374,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_boxminus_jacobian_q1_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15462,8 +15462,8 @@ static inline int chk_quat_boxminus_jacobian_q0_f32(float *x0, float *x1, const 
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -15502,10 +15502,10 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f32(char **args, npy_intp 
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -15526,7 +15526,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_boxminus_jacobian_q0_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15614,7 +15614,7 @@ static inline int chk_quat_inverse_rotate_f32(float *x0, float *x1, const att_li
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -15653,9 +15653,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_f32(char **args, npy_intp n, con
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -15676,7 +15676,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_quat_inverse_rotate_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15756,8 +15756,8 @@ static inline int chk_quat_angle_f32(float *x0, float *x1, const att_lim_f32 *li
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -15796,10 +15796,10 @@ static ATT_VEC npy_intp blk_quat_angle_f32(char **args, npy_intp n, const att_li
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -15820,7 +15820,7 @@ static ATT_VEC npy_intp blk_quat_angle_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 1 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 1 * ATT_BLOCK)))
                 blk_rows_quat_angle_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15898,8 +15898,8 @@ static inline int chk_dcm_angle_f32(float *x0, float *x1, const att_lim_f32 *lim
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -15938,10 +15938,10 @@ static ATT_VEC npy_intp blk_dcm_angle_f32(char **args, npy_intp n, const att_lim
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -15962,7 +15962,7 @@ static ATT_VEC npy_intp blk_dcm_angle_f32(char **args, npy_intp n, const att_lim
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 1 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 1 * ATT_BLOCK)))
                 blk_rows_dcm_angle_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16053,8 +16053,8 @@ static inline int chk_quat_slerp_f32(float *x0, float *x1, float *x2, const att_
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -16099,11 +16099,11 @@ static ATT_VEC npy_intp blk_quat_slerp_f32(char **args, npy_intp n, const att_li
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -16127,7 +16127,7 @@ static ATT_VEC npy_intp blk_quat_slerp_f32(char **args, npy_intp n, const att_li
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_slerp_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16214,8 +16214,8 @@ static inline int chk_quat_from_two_vectors_f32(float *x0, float *x1, const att_
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
-    if (att_zero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -16254,10 +16254,10 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_f32(char **args, npy_intp n, c
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vnonzero_f32(x0, 3);
-            ok &= att_vnonzero_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_nonzero_f32(x0, 3);
+            ok &= att_nonzero_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -16278,7 +16278,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_f32(char **args, npy_intp n, c
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_from_two_vectors_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16389,7 +16389,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_f32(char **args, npy_intp n, cons
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
+            ok &= att_finite_f32(x0, 9);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -16407,7 +16407,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_f32(char **args, npy_intp n, cons
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_orthonormalize_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16523,7 +16523,7 @@ static ATT_VEC npy_intp blk_skew_jacobian_f32(char **args, npy_intp n, const att
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -16541,7 +16541,7 @@ static ATT_VEC npy_intp blk_skew_jacobian_f32(char **args, npy_intp n, const att
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_skew_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16638,7 +16638,7 @@ static inline int chk_rodrigues_rotate_jacobian_k_f32(float *x0, float *x1, floa
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -16683,10 +16683,10 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f32(char **args, npy_int
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
             for (e = 0; e < 3; e++) x2[e] = in2[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vfinite_f32(x2, 3);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_finite_f32(x2, 3);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 3; e++) xs2[e][i] = x2[e];
@@ -16710,7 +16710,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f32(char **args, npy_int
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rodrigues_rotate_jacobian_k_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16802,7 +16802,7 @@ static inline int chk_rodrigues_rotate_jacobian_theta_f32(float *x0, float *x1, 
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -16847,10 +16847,10 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f32(char **args, npy
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
             for (e = 0; e < 3; e++) x2[e] = in2[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vfinite_f32(x2, 3);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_finite_f32(x2, 3);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 3; e++) xs2[e][i] = x2[e];
@@ -16874,7 +16874,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
                 blk_rows_rodrigues_rotate_jacobian_theta_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16959,7 +16959,7 @@ static inline int chk_rodrigues_rotate_jacobian_v_f32(float *x0, float *x1, floa
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 3)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17004,10 +17004,10 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f32(char **args, npy_int
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
             for (e = 0; e < 3; e++) x2[e] = in2[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vfinite_f32(x2, 3);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_finite_f32(x2, 3);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 3; e++) xs2[e][i] = x2[e];
@@ -17031,7 +17031,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f32(char **args, npy_int
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rodrigues_rotate_jacobian_v_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17122,7 +17122,7 @@ static inline int chk_axis_angle_to_dcm_jacobian_k_f32(float *x0, float *x1, con
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17161,9 +17161,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f32(char **args, npy_in
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -17184,7 +17184,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_dcm_jacobian_k_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17285,7 +17285,7 @@ static inline int chk_axis_angle_to_dcm_jacobian_theta_f32(float *x0, float *x1,
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17324,9 +17324,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f32(char **args, np
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -17347,7 +17347,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f32(char **args, np
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_dcm_jacobian_theta_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17429,7 +17429,7 @@ static inline int chk_axis_angle_to_quat_jacobian_k_f32(float *x0, float *x1, co
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17468,9 +17468,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f32(char **args, npy_i
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -17491,7 +17491,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f32(char **args, npy_i
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_quat_jacobian_k_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17577,7 +17577,7 @@ static inline int chk_axis_angle_to_quat_jacobian_theta_f32(float *x0, float *x1
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 1)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 3, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17616,9 +17616,9 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f32(char **args, n
             float x1[1];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x1[e] = in1[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 1);
-            ok &= att_vunit_f32(x0, 3, lim);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 1);
+            ok &= att_unit_f32(x0, 3, lim);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 1; e++) xs1[e][i] = x1[e];
         }
@@ -17639,7 +17639,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f32(char **args, n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_axis_angle_to_quat_jacobian_theta_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17715,7 +17715,7 @@ static void att_fail_quat_to_dcm_jacobian_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_dcm_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -17748,8 +17748,8 @@ static ATT_VEC npy_intp blk_quat_to_dcm_jacobian_f32(char **args, npy_intp n, co
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -17767,7 +17767,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_jacobian_f32(char **args, npy_intp n, co
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
                 blk_rows_quat_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17911,8 +17911,8 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_p_f32(char **args, npy_intp n
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -17933,7 +17933,7 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_p_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_multiply_jacobian_p_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18066,8 +18066,8 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_q_f32(char **args, npy_intp n
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -18088,7 +18088,7 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_q_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_multiply_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18214,7 +18214,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_jacobian_f32(char **args, npy_intp n,
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -18232,7 +18232,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_jacobian_f32(char **args, npy_intp n,
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_conjugate_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18317,7 +18317,7 @@ static void att_fail_quat_normalize_jacobian_f32(int code, int which, att_tols t
 static inline int chk_quat_normalize_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -18350,8 +18350,8 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f32(char **args, npy_intp n,
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -18369,7 +18369,7 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f32(char **args, npy_intp n,
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_normalize_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18455,7 +18455,7 @@ static inline int chk_quat_rotate_jacobian_q_f32(float *x0, float *x1, const att
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -18494,9 +18494,9 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_q_f32(char **args, npy_intp n, 
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -18517,7 +18517,7 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_q_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_rotate_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18607,7 +18607,7 @@ static inline int chk_quat_rotate_jacobian_v_f32(float *x0, float *x1, const att
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -18646,9 +18646,9 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_v_f32(char **args, npy_intp n, 
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -18669,7 +18669,7 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_v_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_rotate_jacobian_v_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18755,7 +18755,7 @@ static void att_fail_dcm_to_quat_jacobian_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_quat_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -18788,8 +18788,8 @@ static ATT_VEC npy_intp blk_dcm_to_quat_jacobian_f32(char **args, npy_intp n, co
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -18807,7 +18807,7 @@ static ATT_VEC npy_intp blk_dcm_to_quat_jacobian_f32(char **args, npy_intp n, co
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
                 blk_rows_dcm_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18950,7 +18950,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f32(char **args, npy_intp n,
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -18968,7 +18968,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f32(char **args, npy_intp n,
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_rotvec_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19080,7 +19080,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f32(char **args, npy_intp n, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19098,7 +19098,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_rotvec_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19225,7 +19225,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_jacobian_f32(char **args, npy_in
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19243,7 +19243,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_jacobian_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_rotvec_to_dcm_small_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19338,7 +19338,7 @@ static void att_fail_quat_to_rotvec_jacobian_f32(int code, int which, att_tols t
 static inline int chk_quat_to_rotvec_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -19371,8 +19371,8 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f32(char **args, npy_intp n,
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19390,7 +19390,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f32(char **args, npy_intp n,
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_rotvec_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19471,7 +19471,7 @@ static void att_fail_dcm_to_rotvec_jacobian_f32(int code, int which, att_tols to
 static inline int chk_dcm_to_rotvec_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -19504,8 +19504,8 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f32(char **args, npy_intp n, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19523,7 +19523,7 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_rotvec_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19657,7 +19657,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19675,7 +19675,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_xyz_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19802,7 +19802,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19820,7 +19820,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_xyz_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19900,7 +19900,7 @@ static void att_fail_quat_to_euler_xyz_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_xyz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -19933,8 +19933,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -19952,7 +19952,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20033,7 +20033,7 @@ static void att_fail_dcm_to_euler_xyz_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_xyz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -20066,8 +20066,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20085,7 +20085,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xyz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20219,7 +20219,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20237,7 +20237,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_xzy_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20364,7 +20364,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20382,7 +20382,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_xzy_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20462,7 +20462,7 @@ static void att_fail_quat_to_euler_xzy_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_xzy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -20495,8 +20495,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20514,7 +20514,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20595,7 +20595,7 @@ static void att_fail_dcm_to_euler_xzy_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_xzy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -20628,8 +20628,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20647,7 +20647,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xzy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20781,7 +20781,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20799,7 +20799,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_yxz_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20926,7 +20926,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -20944,7 +20944,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_yxz_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21024,7 +21024,7 @@ static void att_fail_quat_to_euler_yxz_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_yxz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -21057,8 +21057,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21076,7 +21076,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21157,7 +21157,7 @@ static void att_fail_dcm_to_euler_yxz_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_yxz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -21190,8 +21190,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21209,7 +21209,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yxz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21343,7 +21343,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21361,7 +21361,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_yzx_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21488,7 +21488,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21506,7 +21506,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_yzx_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21586,7 +21586,7 @@ static void att_fail_quat_to_euler_yzx_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_yzx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -21619,8 +21619,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21638,7 +21638,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21719,7 +21719,7 @@ static void att_fail_dcm_to_euler_yzx_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_yzx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -21752,8 +21752,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21771,7 +21771,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yzx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21905,7 +21905,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -21923,7 +21923,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_zxy_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22050,7 +22050,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22068,7 +22068,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_zxy_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22148,7 +22148,7 @@ static void att_fail_quat_to_euler_zxy_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_zxy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -22181,8 +22181,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22200,7 +22200,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22281,7 +22281,7 @@ static void att_fail_dcm_to_euler_zxy_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_zxy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -22314,8 +22314,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22333,7 +22333,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zxy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22467,7 +22467,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22485,7 +22485,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_zyx_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22612,7 +22612,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22630,7 +22630,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_zyx_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22710,7 +22710,7 @@ static void att_fail_quat_to_euler_zyx_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_zyx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -22743,8 +22743,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22762,7 +22762,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22843,7 +22843,7 @@ static void att_fail_dcm_to_euler_zyx_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_zyx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -22876,8 +22876,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -22895,7 +22895,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zyx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23029,7 +23029,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23047,7 +23047,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_xyx_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23174,7 +23174,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23192,7 +23192,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_xyx_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23272,7 +23272,7 @@ static void att_fail_quat_to_euler_xyx_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_xyx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -23305,8 +23305,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23324,7 +23324,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23405,7 +23405,7 @@ static void att_fail_dcm_to_euler_xyx_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_xyx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -23438,8 +23438,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23457,7 +23457,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xyx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23591,7 +23591,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23609,7 +23609,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_xzx_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23736,7 +23736,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23754,7 +23754,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_xzx_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23834,7 +23834,7 @@ static void att_fail_quat_to_euler_xzx_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_xzx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -23867,8 +23867,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -23886,7 +23886,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23967,7 +23967,7 @@ static void att_fail_dcm_to_euler_xzx_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_xzx_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -24000,8 +24000,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24019,7 +24019,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_xzx_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24153,7 +24153,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24171,7 +24171,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_yxy_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24298,7 +24298,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24316,7 +24316,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_yxy_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24396,7 +24396,7 @@ static void att_fail_quat_to_euler_yxy_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_yxy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -24429,8 +24429,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24448,7 +24448,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24529,7 +24529,7 @@ static void att_fail_dcm_to_euler_yxy_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_yxy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -24562,8 +24562,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24581,7 +24581,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yxy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24715,7 +24715,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24733,7 +24733,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_yzy_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24860,7 +24860,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -24878,7 +24878,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_yzy_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24958,7 +24958,7 @@ static void att_fail_quat_to_euler_yzy_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_yzy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -24991,8 +24991,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25010,7 +25010,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25091,7 +25091,7 @@ static void att_fail_dcm_to_euler_yzy_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_yzy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -25124,8 +25124,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25143,7 +25143,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_yzy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25277,7 +25277,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25295,7 +25295,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_zxz_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25422,7 +25422,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25440,7 +25440,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_zxz_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25520,7 +25520,7 @@ static void att_fail_quat_to_euler_zxz_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_zxz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -25553,8 +25553,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25572,7 +25572,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25653,7 +25653,7 @@ static void att_fail_dcm_to_euler_zxz_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_zxz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -25686,8 +25686,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25705,7 +25705,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zxz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25839,7 +25839,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -25857,7 +25857,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_euler_zyz_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -25984,7 +25984,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26002,7 +26002,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_euler_zyz_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26082,7 +26082,7 @@ static void att_fail_quat_to_euler_zyz_jacobian_f32(int code, int which, att_tol
 static inline int chk_quat_to_euler_zyz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -26115,8 +26115,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26134,7 +26134,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26215,7 +26215,7 @@ static void att_fail_dcm_to_euler_zyz_jacobian_f32(int code, int which, att_tols
 static inline int chk_dcm_to_euler_zyz_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -26248,8 +26248,8 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26267,7 +26267,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_euler_zyz_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26401,7 +26401,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f32(char **args, npy_intp n, con
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26419,7 +26419,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_rpy_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26546,7 +26546,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f32(char **args, npy_intp n, co
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26564,7 +26564,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f32(char **args, npy_intp n, co
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_rpy_to_quat_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26644,7 +26644,7 @@ static void att_fail_quat_to_rpy_jacobian_f32(int code, int which, att_tols tol)
 static inline int chk_quat_to_rpy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -26677,8 +26677,8 @@ static ATT_VEC npy_intp blk_quat_to_rpy_jacobian_f32(char **args, npy_intp n, co
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26696,7 +26696,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_jacobian_f32(char **args, npy_intp n, co
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_to_rpy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26777,7 +26777,7 @@ static void att_fail_dcm_to_rpy_jacobian_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_rpy_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -26810,8 +26810,8 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_jacobian_f32(char **args, npy_intp n, con
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26829,7 +26829,7 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_jacobian_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_rpy_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26963,7 +26963,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f32(char **args, npy_intp n, con
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -26981,7 +26981,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_att_to_dcm_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27076,7 +27076,7 @@ static void att_fail_dcm_to_att_jacobian_f32(int code, int which, att_tols tol)
 static inline int chk_dcm_to_att_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -27109,8 +27109,8 @@ static ATT_VEC npy_intp blk_dcm_to_att_jacobian_f32(char **args, npy_intp n, con
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -27128,7 +27128,7 @@ static ATT_VEC npy_intp blk_dcm_to_att_jacobian_f32(char **args, npy_intp n, con
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_to_att_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27269,8 +27269,8 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_q_f32(char **args, npy_intp
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -27291,7 +27291,7 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_q_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_derivative_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27423,8 +27423,8 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_omega_f32(char **args, npy_
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -27445,7 +27445,7 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_omega_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_derivative_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27573,8 +27573,8 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_R_f32(char **args, npy_intp 
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -27595,7 +27595,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_R_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
                 blk_rows_dcm_derivative_jacobian_R_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27798,8 +27798,8 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_omega_f32(char **args, npy_i
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -27820,7 +27820,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_omega_f32(char **args, npy_i
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_derivative_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27932,7 +27932,7 @@ static inline int chk_quat_integrate_jacobian_q_f32(float *x0, float *x1, float 
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -27977,10 +27977,10 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f32(char **args, npy_intp 
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28004,7 +28004,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_integrate_jacobian_q_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28104,7 +28104,7 @@ static inline int chk_quat_integrate_jacobian_omega_f32(float *x0, float *x1, fl
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -28149,10 +28149,10 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f32(char **args, npy_i
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28176,7 +28176,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f32(char **args, npy_i
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_integrate_jacobian_omega_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28272,7 +28272,7 @@ static inline int chk_quat_integrate_jacobian_dt_f32(float *x0, float *x1, float
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -28317,10 +28317,10 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f32(char **args, npy_intp
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28344,7 +28344,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_integrate_jacobian_dt_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28431,7 +28431,7 @@ static inline int chk_dcm_integrate_jacobian_R_f32(float *x0, float *x1, float *
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -28476,10 +28476,10 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f32(char **args, npy_intp n
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28503,7 +28503,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
                 blk_rows_dcm_integrate_jacobian_R_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28674,7 +28674,7 @@ static inline int chk_dcm_integrate_jacobian_omega_f32(float *x0, float *x1, flo
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -28719,10 +28719,10 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f32(char **args, npy_in
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28746,7 +28746,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_integrate_jacobian_omega_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28863,7 +28863,7 @@ static inline int chk_dcm_integrate_jacobian_dt_f32(float *x0, float *x1, float 
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -28908,10 +28908,10 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f32(char **args, npy_intp 
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -28935,7 +28935,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_integrate_jacobian_dt_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29070,8 +29070,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29092,7 +29092,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyz_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29216,8 +29216,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29238,7 +29238,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyz_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29362,8 +29362,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29384,7 +29384,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyz_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29508,8 +29508,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29530,7 +29530,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyz_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29654,8 +29654,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29676,7 +29676,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzy_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29800,8 +29800,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29822,7 +29822,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzy_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29946,8 +29946,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -29968,7 +29968,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzy_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30092,8 +30092,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30114,7 +30114,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzy_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30238,8 +30238,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30260,7 +30260,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxz_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30384,8 +30384,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30406,7 +30406,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxz_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30530,8 +30530,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30552,7 +30552,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxz_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30676,8 +30676,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30698,7 +30698,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxz_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30822,8 +30822,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30844,7 +30844,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzx_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30968,8 +30968,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -30990,7 +30990,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzx_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31114,8 +31114,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31136,7 +31136,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzx_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31260,8 +31260,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31282,7 +31282,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzx_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31406,8 +31406,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31428,7 +31428,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxy_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31552,8 +31552,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31574,7 +31574,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxy_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31698,8 +31698,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31720,7 +31720,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxy_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31844,8 +31844,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -31866,7 +31866,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxy_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31990,8 +31990,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32012,7 +32012,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyx_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32136,8 +32136,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32158,7 +32158,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyx_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32282,8 +32282,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32304,7 +32304,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyx_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32428,8 +32428,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32450,7 +32450,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyx_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32574,8 +32574,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32596,7 +32596,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyx_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32720,8 +32720,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32742,7 +32742,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xyx_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32866,8 +32866,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -32888,7 +32888,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyx_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33012,8 +33012,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33034,7 +33034,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xyx_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33158,8 +33158,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33180,7 +33180,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzx_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33304,8 +33304,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33326,7 +33326,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_xzx_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33450,8 +33450,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33472,7 +33472,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzx_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33596,8 +33596,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33618,7 +33618,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_xzx_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33742,8 +33742,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33764,7 +33764,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxy_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33888,8 +33888,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -33910,7 +33910,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yxy_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34034,8 +34034,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34056,7 +34056,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxy_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34180,8 +34180,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34202,7 +34202,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yxy_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34326,8 +34326,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34348,7 +34348,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzy_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34472,8 +34472,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34494,7 +34494,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_yzy_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34618,8 +34618,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34640,7 +34640,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzy_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34764,8 +34764,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34786,7 +34786,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_yzy_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34910,8 +34910,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -34932,7 +34932,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxz_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35056,8 +35056,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35078,7 +35078,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zxz_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35202,8 +35202,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35224,7 +35224,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxz_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35348,8 +35348,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35370,7 +35370,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zxz_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35494,8 +35494,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35516,7 +35516,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyz_rates_to_omega_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35640,8 +35640,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35662,7 +35662,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_euler_zyz_rates_to_omega_jacobian_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35786,8 +35786,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_angles_f32(char **
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35808,7 +35808,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_angles_f32(char **
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyz_rates_jacobian_angles_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35932,8 +35932,8 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_omega_f32(char **a
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -35954,7 +35954,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_omega_f32(char **a
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_euler_zyz_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36078,8 +36078,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f32(char **args, npy
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36100,7 +36100,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rpy_rates_to_omega_jacobian_rpy_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36224,8 +36224,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f32(char **arg
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36246,7 +36246,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f32(char **arg
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rpy_rates_to_omega_jacobian_rpy_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36370,8 +36370,8 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_rpy_f32(char **args, npy
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36392,7 +36392,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_rpy_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_rpy_rates_jacobian_rpy_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36516,8 +36516,8 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_omega_f32(char **args, n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36538,7 +36538,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_omega_f32(char **args, n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_rpy_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36662,8 +36662,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f32(char **args, npy
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36684,7 +36684,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_att_rates_to_omega_jacobian_att_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36808,8 +36808,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f32(char **arg
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36830,7 +36830,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f32(char **arg
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_att_rates_to_omega_jacobian_att_rates_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36954,8 +36954,8 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_att_f32(char **args, npy
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -36976,7 +36976,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_att_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_att_rates_jacobian_att_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37100,8 +37100,8 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_omega_f32(char **args, n
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -37122,7 +37122,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_omega_f32(char **args, n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_omega_to_att_rates_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37246,8 +37246,8 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_phi_f32(char **args, npy_
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -37268,7 +37268,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_phi_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rotvec_derivative_jacobian_phi_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37392,8 +37392,8 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_omega_f32(char **args, np
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -37414,7 +37414,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_omega_f32(char **args, np
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_rotvec_derivative_jacobian_omega_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37531,7 +37531,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -37549,7 +37549,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n1_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37658,7 +37658,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[6];
             for (e = 0; e < 6; e++) x0[e] = in0[(b + i) * 6 + e];
-            ok &= att_vfinite_f32(x0, 6);
+            ok &= att_finite_f32(x0, 6);
             for (e = 0; e < 6; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -37676,7 +37676,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 18 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 18 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n2_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37798,7 +37798,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
+            ok &= att_finite_f32(x0, 9);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -37816,7 +37816,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n3_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37950,7 +37950,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[12];
             for (e = 0; e < 12; e++) x0[e] = in0[(b + i) * 12 + e];
-            ok &= att_vfinite_f32(x0, 12);
+            ok &= att_finite_f32(x0, 12);
             for (e = 0; e < 12; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -37968,7 +37968,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 36 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n4_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38114,7 +38114,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[15];
             for (e = 0; e < 15; e++) x0[e] = in0[(b + i) * 15 + e];
-            ok &= att_vfinite_f32(x0, 15);
+            ok &= att_finite_f32(x0, 15);
             for (e = 0; e < 15; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38132,7 +38132,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 45 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 45 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n5_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38290,7 +38290,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_jacobian_f32(char **args, npy_intp 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[18];
             for (e = 0; e < 18; e++) x0[e] = in0[(b + i) * 18 + e];
-            ok &= att_vfinite_f32(x0, 18);
+            ok &= att_finite_f32(x0, 18);
             for (e = 0; e < 18; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38308,7 +38308,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_jacobian_f32(char **args, npy_intp 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 54 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 54 * ATT_BLOCK)))
                 blk_rows_coning_rotvec_n6_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38478,7 +38478,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f32(char **args, npy_int
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38496,7 +38496,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f32(char **args, npy_int
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_so3_right_jacobian_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38623,7 +38623,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f32(char **args, npy_intp
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38641,7 +38641,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f32(char **args, npy_intp
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_so3_left_jacobian_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38768,7 +38768,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_jacobian_f32(char **args, npy
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38786,7 +38786,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_jacobian_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_so3_right_jacobian_inv_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38913,7 +38913,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_jacobian_f32(char **args, npy_
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
+            ok &= att_finite_f32(x0, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -38931,7 +38931,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_jacobian_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_so3_left_jacobian_inv_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39027,7 +39027,7 @@ static inline int chk_quat_boxplus_jacobian_q_f32(float *x0, float *x1, const at
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -39066,9 +39066,9 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f32(char **args, npy_intp n,
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -39089,7 +39089,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f32(char **args, npy_intp n,
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_boxplus_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39183,7 +39183,7 @@ static inline int chk_quat_boxplus_jacobian_dtheta_f32(float *x0, float *x1, con
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -39222,9 +39222,9 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f32(char **args, npy_in
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -39245,7 +39245,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_boxplus_jacobian_dtheta_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39335,7 +39335,7 @@ static inline int chk_dcm_boxplus_jacobian_R_f32(float *x0, float *x1, const att
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -39374,9 +39374,9 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f32(char **args, npy_intp n, 
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -39397,7 +39397,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
                 blk_rows_dcm_boxplus_jacobian_R_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39562,7 +39562,7 @@ static inline int chk_dcm_boxplus_jacobian_dtheta_f32(float *x0, float *x1, cons
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -39601,9 +39601,9 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f32(char **args, npy_int
             float x1[3];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= !att_rotation_f32(x0, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_rotation_f32(x0, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -39624,7 +39624,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f32(char **args, npy_int
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_boxplus_jacobian_dtheta_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39735,8 +39735,8 @@ static inline int chk_dcm_boxminus_jacobian_R1_f32(float *x0, float *x1, const a
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -39775,10 +39775,10 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f32(char **args, npy_intp n
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -39799,7 +39799,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_boxminus_jacobian_R1_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39917,8 +39917,8 @@ static inline int chk_dcm_boxminus_jacobian_R0_f32(float *x0, float *x1, const a
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -39957,10 +39957,10 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f32(char **args, npy_intp n
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -39981,7 +39981,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f32(char **args, npy_intp n
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_dcm_boxminus_jacobian_R0_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40099,7 +40099,7 @@ static inline int chk_quat_inverse_rotate_jacobian_q_f32(float *x0, float *x1, c
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -40138,9 +40138,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_q_f32(char **args, npy_
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -40161,7 +40161,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_q_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_inverse_rotate_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40251,7 +40251,7 @@ static inline int chk_quat_inverse_rotate_jacobian_v_f32(float *x0, float *x1, c
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -40290,9 +40290,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_v_f32(char **args, npy_
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -40313,7 +40313,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_v_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_inverse_rotate_jacobian_v_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40400,8 +40400,8 @@ static inline int chk_quat_angle_jacobian_q0_f32(float *x0, float *x1, const att
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -40440,10 +40440,10 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q0_f32(char **args, npy_intp n, 
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -40464,7 +40464,7 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q0_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_angle_jacobian_q0_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40546,8 +40546,8 @@ static inline int chk_quat_angle_jacobian_q1_f32(float *x0, float *x1, const att
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -40586,10 +40586,10 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q1_f32(char **args, npy_intp n, 
             float x1[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
         }
@@ -40610,7 +40610,7 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q1_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_angle_jacobian_q1_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40692,8 +40692,8 @@ static inline int chk_dcm_angle_jacobian_R0_f32(float *x0, float *x1, const att_
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -40732,10 +40732,10 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R0_f32(char **args, npy_intp n, c
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -40756,7 +40756,7 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R0_f32(char **args, npy_intp n, c
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_angle_jacobian_R0_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40855,8 +40855,8 @@ static inline int chk_dcm_angle_jacobian_R1_f32(float *x0, float *x1, const att_
 {
     if (!att_finite_f32(x0, 9)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 9)) { *which = 1; return ATT_NONFINITE; }
-    if (att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
-    if (att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x0, lim)) { *which = 0; return ATT_NOT_ROTATION; }
+    if (!att_rotation_f32(x1, lim)) { *which = 1; return ATT_NOT_ROTATION; }
     (void)lim;
     return ATT_OK;
 }
@@ -40895,10 +40895,10 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R1_f32(char **args, npy_intp n, c
             float x1[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
             for (e = 0; e < 9; e++) x1[e] = in1[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
-            ok &= att_vfinite_f32(x1, 9);
-            ok &= !att_rotation_f32(x0, lim);
-            ok &= !att_rotation_f32(x1, lim);
+            ok &= att_finite_f32(x0, 9);
+            ok &= att_finite_f32(x1, 9);
+            ok &= att_rotation_f32(x0, lim);
+            ok &= att_rotation_f32(x1, lim);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 9; e++) xs1[e][i] = x1[e];
         }
@@ -40919,7 +40919,7 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R1_f32(char **args, npy_intp n, c
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_dcm_angle_jacobian_R1_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41019,8 +41019,8 @@ static inline int chk_quat_slerp_jacobian_q0_f32(float *x0, float *x1, float *x2
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -41065,11 +41065,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f32(char **args, npy_intp n, 
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -41093,7 +41093,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_slerp_jacobian_q0_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41194,8 +41194,8 @@ static inline int chk_quat_slerp_jacobian_q1_f32(float *x0, float *x1, float *x2
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -41240,11 +41240,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f32(char **args, npy_intp n, 
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -41268,7 +41268,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f32(char **args, npy_intp n, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
                 blk_rows_quat_slerp_jacobian_q1_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41369,8 +41369,8 @@ static inline int chk_quat_slerp_jacobian_t_f32(float *x0, float *x1, float *x2,
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 4)) { *which = 1; return ATT_NONFINITE; }
     if (!att_finite_f32(x2, 1)) { *which = 2; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
-    if (att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x1, 4, lim)) { *which = 1; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -41415,11 +41415,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f32(char **args, npy_intp n, c
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 4; e++) x1[e] = in1[(b + i) * 4 + e];
             for (e = 0; e < 1; e++) x2[e] = in2[(b + i) * 1 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 4);
-            ok &= att_vfinite_f32(x2, 1);
-            ok &= att_vunit_f32(x0, 4, lim);
-            ok &= att_vunit_f32(x1, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 4);
+            ok &= att_finite_f32(x2, 1);
+            ok &= att_unit_f32(x0, 4, lim);
+            ok &= att_unit_f32(x1, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 4; e++) xs1[e][i] = x1[e];
             for (e = 0; e < 1; e++) xs2[e][i] = x2[e];
@@ -41443,7 +41443,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f32(char **args, npy_intp n, c
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
                 blk_rows_quat_slerp_jacobian_t_f32(xs0, xs1, xs2, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41530,8 +41530,8 @@ static inline int chk_quat_from_two_vectors_jacobian_a_f32(float *x0, float *x1,
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
-    if (att_zero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -41570,10 +41570,10 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_a_f32(char **args, np
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vnonzero_f32(x0, 3);
-            ok &= att_vnonzero_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_nonzero_f32(x0, 3);
+            ok &= att_nonzero_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -41594,7 +41594,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_a_f32(char **args, np
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_from_two_vectors_jacobian_a_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41683,8 +41683,8 @@ static inline int chk_quat_from_two_vectors_jacobian_b_f32(float *x0, float *x1,
 {
     if (!att_finite_f32(x0, 3)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
-    if (att_zero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 3)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x1, 3)) { *which = 1; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -41723,10 +41723,10 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_b_f32(char **args, np
             float x1[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 3);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vnonzero_f32(x0, 3);
-            ok &= att_vnonzero_f32(x1, 3);
+            ok &= att_finite_f32(x0, 3);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_nonzero_f32(x0, 3);
+            ok &= att_nonzero_f32(x1, 3);
             for (e = 0; e < 3; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -41747,7 +41747,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_b_f32(char **args, np
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
                 blk_rows_quat_from_two_vectors_jacobian_b_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41867,7 +41867,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_jacobian_f32(char **args, npy_int
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
-            ok &= att_vfinite_f32(x0, 9);
+            ok &= att_finite_f32(x0, 9);
             for (e = 0; e < 9; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -41885,7 +41885,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_jacobian_f32(char **args, npy_int
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 81 * ATT_BLOCK)))
                 blk_rows_dcm_orthonormalize_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42041,7 +42041,7 @@ static void att_fail_quat_to_dcm_tangent_jacobian_f32(int code, int which, att_t
 static inline int chk_quat_to_dcm_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -42074,8 +42074,8 @@ static ATT_VEC npy_intp blk_quat_to_dcm_tangent_jacobian_f32(char **args, npy_in
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42093,7 +42093,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_tangent_jacobian_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
                 blk_rows_quat_to_dcm_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42190,7 +42190,7 @@ static inline int chk_quat_rotate_tangent_jacobian_q_f32(float *x0, float *x1, c
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -42229,9 +42229,9 @@ static ATT_VEC npy_intp blk_quat_rotate_tangent_jacobian_q_f32(char **args, npy_
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -42252,7 +42252,7 @@ static ATT_VEC npy_intp blk_quat_rotate_tangent_jacobian_q_f32(char **args, npy_
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_rotate_tangent_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42338,7 +42338,7 @@ static void att_fail_quat_to_rotvec_tangent_jacobian_f32(int code, int which, at
 static inline int chk_quat_to_rotvec_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -42371,8 +42371,8 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f32(char **args, npy
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42390,7 +42390,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f32(char **args, npy
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_rotvec_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42468,7 +42468,7 @@ static void att_fail_quat_to_euler_xyz_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_xyz_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -42501,8 +42501,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42520,7 +42520,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyz_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42598,7 +42598,7 @@ static void att_fail_quat_to_euler_xzy_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_xzy_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -42631,8 +42631,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42650,7 +42650,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzy_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42728,7 +42728,7 @@ static void att_fail_quat_to_euler_yxz_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_yxz_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -42761,8 +42761,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42780,7 +42780,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxz_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42858,7 +42858,7 @@ static void att_fail_quat_to_euler_yzx_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_yzx_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -42891,8 +42891,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -42910,7 +42910,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzx_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42988,7 +42988,7 @@ static void att_fail_quat_to_euler_zxy_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_zxy_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43021,8 +43021,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43040,7 +43040,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxy_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43118,7 +43118,7 @@ static void att_fail_quat_to_euler_zyx_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_zyx_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43151,8 +43151,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43170,7 +43170,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyx_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43248,7 +43248,7 @@ static void att_fail_quat_to_euler_xyx_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_xyx_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43281,8 +43281,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43300,7 +43300,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xyx_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43378,7 +43378,7 @@ static void att_fail_quat_to_euler_xzx_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_xzx_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43411,8 +43411,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43430,7 +43430,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_xzx_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43508,7 +43508,7 @@ static void att_fail_quat_to_euler_yxy_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_yxy_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43541,8 +43541,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43560,7 +43560,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yxy_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43638,7 +43638,7 @@ static void att_fail_quat_to_euler_yzy_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_yzy_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43671,8 +43671,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43690,7 +43690,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_yzy_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43768,7 +43768,7 @@ static void att_fail_quat_to_euler_zxz_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_zxz_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43801,8 +43801,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43820,7 +43820,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zxz_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43898,7 +43898,7 @@ static void att_fail_quat_to_euler_zyz_tangent_jacobian_f32(int code, int which,
 static inline int chk_quat_to_euler_zyz_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -43931,8 +43931,8 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_tangent_jacobian_f32(char **args, 
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -43950,7 +43950,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_tangent_jacobian_f32(char **args, 
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_euler_zyz_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44028,7 +44028,7 @@ static void att_fail_quat_to_rpy_tangent_jacobian_f32(int code, int which, att_t
 static inline int chk_quat_to_rpy_tangent_jacobian_f32(float *x0, const att_lim_f32 *lim, int *which)
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
-    if (att_zero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
+    if (!att_nonzero_f32(x0, 4)) { *which = 0; return ATT_ZERO; }
     (void)lim;
     return ATT_OK;
 }
@@ -44061,8 +44061,8 @@ static ATT_VEC npy_intp blk_quat_to_rpy_tangent_jacobian_f32(char **args, npy_in
         for (i = 0; i < ATT_BLOCK; i++) {
             float x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vnonzero_f32(x0, 4);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_nonzero_f32(x0, 4);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
         }
         if (!ok) break;
@@ -44080,7 +44080,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_tangent_jacobian_f32(char **args, npy_in
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_to_rpy_tangent_jacobian_f32(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44159,7 +44159,7 @@ static inline int chk_quat_inverse_rotate_tangent_jacobian_q_f32(float *x0, floa
 {
     if (!att_finite_f32(x0, 4)) { *which = 0; return ATT_NONFINITE; }
     if (!att_finite_f32(x1, 3)) { *which = 1; return ATT_NONFINITE; }
-    if (att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
+    if (!att_unit_f32(x0, 4, lim)) { *which = 0; return ATT_NOT_UNIT; }
     (void)lim;
     return ATT_OK;
 }
@@ -44198,9 +44198,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_tangent_jacobian_q_f32(char **ar
             float x1[3];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
             for (e = 0; e < 3; e++) x1[e] = in1[(b + i) * 3 + e];
-            ok &= att_vfinite_f32(x0, 4);
-            ok &= att_vfinite_f32(x1, 3);
-            ok &= att_vunit_f32(x0, 4, lim);
+            ok &= att_finite_f32(x0, 4);
+            ok &= att_finite_f32(x1, 3);
+            ok &= att_unit_f32(x0, 4, lim);
             for (e = 0; e < 4; e++) xs0[e][i] = x0[e];
             for (e = 0; e < 3; e++) xs1[e][i] = x1[e];
         }
@@ -44221,7 +44221,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_tangent_jacobian_q_f32(char **ar
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
             feclearexcept(fresh);
-            if (!(att_vfinite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
                 blk_rows_quat_inverse_rotate_tangent_jacobian_q_f32(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
