@@ -137,6 +137,8 @@ class AttitudeCPrinter(C99CodePrinter):
         name = expr.func.__name__
         if name not in FUNCS:
             raise ValueError(f"no C function for {expr}")
+        if name == "atan2":               # ours: libm-independent, vectorises (templates/c/elementary.c.j2)
+            return f"att__atan2_{self.precision}({', '.join(self._print(a) for a in expr.args)})"
         return f"{name}{self.suffix}({', '.join(self._print(a) for a in expr.args)})"
 
     def _print_Abs(self, expr):

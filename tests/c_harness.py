@@ -93,6 +93,7 @@ def count_ops(text):
             counts["cmp"] += 1
         elif kind == "id" and nxt[1] == "(":
             base = tok[:-1] if tok.endswith("f") and tok[:-1] in _FUNCS | {"sqrt"} else tok
+            base = "atan2" if re.fullmatch(r"att__atan2_f(64|32)", base) else base   # ours, not libm's
             if base.rstrip("f") == "fabs":
                 counts["abs"] += 1
             elif base == "sqrt":

@@ -114,14 +114,19 @@ def test_header_is_self_contained_and_marked_generated():
     for text in (H_TEXT, C_TEXT):
         assert "python -m derive" in text and "Do not edit" in text
     for p, text in C_TEXTS.items():
-        assert re.findall(r"#include\s+(\S+)", text) == ['"attitude.h"', "<math.h>"]
+        assert re.findall(r"#include\s+(\S+)", text) == ['"attitude.h"', "<math.h>", "<float.h>", "<stdint.h>",
+                                                           "<string.h>"]   # C99 only (the last two: atan2's blends)
         other = "f32" if p == "f64" else "f64"
         defined = set(re.findall(r"^void (att_\w+)\(", text, flags=re.M))
         assert defined and all(n.endswith(f"_{p}") for n in defined), f"attitude_{p}.c: {p} functions only"
         assert f"_{other}(" not in text and f"_{other}[" not in text, f"attitude_{p}.c refers to {other} code"
     assert "#include" not in H_TEXT
-    for banned in ("pow(", "pow" + "f(", "M_PI", "malloc", "static "):
+    for banned in ("pow(", "pow" + "f(", "M_PI", "malloc"):
         assert banned not in C_TEXT, banned
+    statics = set(re.findall(r"^static inline \w+ (\w+)\(", C_TEXT, flags=re.M))   # internal: atan2 and its blends
+    assert statics == {f"att__{f}{b}" for f in ("zero_if", "sel", "pick", "resid") for b in (64, 32)} | {
+        "att__atan2_f64", "att__atan2_f32"}
+    assert len(re.findall(r"^static ", C_TEXT, flags=re.M)) == len(statics)          # each defined once
 
 
 CPP_MAIN = """#include "attitude.h"

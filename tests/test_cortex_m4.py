@@ -50,7 +50,8 @@ def m4_objects(tmp_path_factory):
 def test_cortex_m4_compiles_cleanly(m4_objects):
     assert m4_objects["diagnostics"] == ""
     expected = {f"att_{n}_{p}" for n in NAMES for p in ("f64", "f32")}
-    assert set(m4_objects["sizes"]) == expected     # one section per function: the scan covers all
+    helpers = {f"att__atan2_{p}" for p in ("f64", "f32")}      # static, kept out of line by GCC -O2
+    assert expected <= set(m4_objects["sizes"]) <= expected | helpers   # one section per function
 
 
 def test_cortex_m4_f32_uses_no_double(m4_objects):
@@ -60,8 +61,8 @@ def test_cortex_m4_f32_uses_no_double(m4_objects):
     # the scan sees real calls: float libm in f32 code, soft-double helpers in f64 code
     f32_calls = {s for n, syms in refs.items() if n.endswith("_f32") for s in syms}
     f64_calls = {s for n, syms in refs.items() if n.endswith("_f64") for s in syms}
-    assert {"sinf", "cosf", "atan2f"} <= f32_calls
-    assert {"__aeabi_dmul", "__aeabi_dadd", "atan2"} <= f64_calls
+    assert {"sinf", "cosf"} <= f32_calls and "atan2f" not in f32_calls       # atan2 is the library's own
+    assert {"__aeabi_dmul", "__aeabi_dadd", "sin"} <= f64_calls and "atan2" not in f64_calls
     assert all(report.is_double_symbol(s) for s in ("__aeabi_dmul", "__aeabi_f2d", "__aeabi_d2f",
                                                     "sin", "atan2", "sqrt", "att_skew_f64"))
 
@@ -115,7 +116,7 @@ def test_gyro_loop_objects_of_an_f32_only_build(files, tmp_path):
     if files == ["attitude_f32.c"]:
         assert double == []
     else:
-        assert {"__aeabi_dmul", "__aeabi_dadd", "atan2", "sin"} <= set(double)
+        assert {"__aeabi_dmul", "__aeabi_dadd", "cos", "sin"} <= set(double)
 
 
 # ---------------------------------------------------------------- linked (arm-none-eabi-gcc, newlib)

@@ -61,9 +61,13 @@ class Zig:
     """Cortex-M4F clang of the `ziglang` Python package (`python -m ziglang cc`):
     thumbv7em, FPv4-SP-D16, hard-float ABI, freestanding (no libc: <math.h> is a
     stub with the C99 prototypes, so objects compile but do not link)."""
-    MATH_H = ("double sin(double);\ndouble cos(double);\ndouble atan2(double, double);\n"
-              "double sqrt(double);\nfloat sinf(float);\nfloat cosf(float);\n"
-              "float atan2f(float, float);\nfloat sqrtf(float);\n")
+    MATH_H = ("double sin(double);\ndouble cos(double);\ndouble tan(double);\ndouble sqrt(double);\n"
+              "double exp(double);\ndouble log(double);\ndouble atan(double);\ndouble fabs(double);\n"
+              "double copysign(double, double);\ndouble fma(double, double, double);\n"
+              "float sinf(float);\nfloat cosf(float);\nfloat tanf(float);\nfloat sqrtf(float);\n"
+              "float fabsf(float);\nfloat copysignf(float, float);\nfloat fmaf(float, float, float);\n"
+              "#define INFINITY __builtin_inff()\n#define NAN __builtin_nanf(\"\")\n")
+    STRING_H = "#include <stddef.h>\nvoid *memcpy(void *, const void *, size_t);\n"
     FLAGS = ["-target", "thumb-freestanding-eabihf", "-mcpu=cortex_m4+vfp4d16sp", "-O2", "-std=c99",
              "-ffunction-sections", "-fno-unwind-tables", "-fno-asynchronous-unwind-tables"]
 
@@ -76,6 +80,7 @@ class Zig:
         stub = Path(obj).parent / "zig-include"
         stub.mkdir(exist_ok=True)
         (stub / "math.h").write_text(cls.MATH_H)
+        (stub / "string.h").write_text(cls.STRING_H)
         inc = ["-I", include_dir] if include_dir else []
         return run([sys.executable, "-m", "ziglang", "cc", *cls.FLAGS, *WARNINGS, *extra, "-isystem", stub,
                     *inc, "-c", source, "-o", obj])
@@ -315,9 +320,16 @@ def _external(refs, precision):
                    for s in syms if not s.startswith("att_")})
 
 
+def internal_helpers(sizes):
+    """The library's own static helpers that GCC kept out of line (att__atan2_PREC)."""
+    return sorted(n for n in sizes if n.startswith("att__"))
+
+
 def render(a):
     order, sizes, refs, bad = a["order"], a["sizes"], a["refs"], a["bad"]
-    total = {p: sum(sizes.get(f"att_{n}_{p}", 0) for n in order) for p in PRECISIONS}
+    helpers = internal_helpers(sizes)
+    total = {p: sum(sizes.get(f"att_{n}_{p}", 0) for n in order) + sum(sizes[h] for h in helpers if h.endswith(p))
+             for p in PRECISIONS}
     stack = {p: max(v for k, v in a["stack"].items() if k.endswith(p)) for p in PRECISIONS}
     lines = [
         "# C code size on a Cortex-M4F",
@@ -339,7 +351,7 @@ def render(a):
         "## Double-precision check",
         "",
     ]
-    n32 = sum(1 for n in sizes if n.endswith("_f32"))
+    n32 = sum(1 for n in order if f"att_{n}_f32" in sizes)
     if bad:
         lines.append(f"**FAIL**: {len(bad)} `att_*_f32` functions reference double-precision code:")
         lines.append("")
@@ -372,6 +384,11 @@ def render(a):
     ]
     lines += [f"| `{n}` | {sizes.get(f'att_{n}_f64', 0)} | {sizes.get(f'att_{n}_f32', 0)} |"
               for n in order]
+    for base in sorted({h.rsplit("_", 1)[0] for h in helpers}):
+        callers = {p: sum(1 for syms in refs.values() if f"{base}_{p}" in syms) for p in PRECISIONS}
+        lines.append(f"| `{base}_PREC` (internal, static: the library's atan2, called by "
+                     f"{callers['f64']} / {callers['f32']} functions) | {sizes.get(base + '_f64', 0)} "
+                     f"| {sizes.get(base + '_f32', 0)} |")
     lines += [f"| **total** | **{total['f64']}** | **{total['f32']}** |", ""]
     return "\n".join(lines[:lines.index("## Per function")] + render_loop(a["loop"])
                      + lines[lines.index("## Per function"):])

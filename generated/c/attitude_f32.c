@@ -7,13 +7,21 @@
  * derivations in derive/.
  * Do not edit; change the derivation or the template and regenerate.
  *
- * Self-contained: the functions here call only each other and <math.h>, so a
- * build that needs one precision compiles this file alone (attitude_f64.c holds
- * the other precision).
+ * Self-contained: the functions here call only each other, <math.h> and
+ * att__atan2_f32 (defined below), so a build that needs one precision
+ * compiles this file alone (attitude_f64.c holds the other precision).
  */
 #include "attitude.h"
 
 #include <math.h>
+#include <float.h>
+#include <stdint.h>
+#include <string.h>
+
+/* The atan2 below is exact only with IEEE arithmetic in the declared type. */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ATT_ALLOW_EXCESS_PRECISION)
+#error "attitude: needs FLT_EVAL_METHOD == 0 (on x87 compile with -msse2 -mfpmath=sse)"
+#endif
 
 /* Switch points: the derived thresholds of the functions below, float values. */
 /* smallest |x|^2 with every term >= eps^2 |x|^2 normal: 2^(emin + 2p) (derive/scaling.py) */
@@ -52,6 +60,139 @@
 #define ATT_JRINV_SERIES_F32 10.7F
 /* two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data */
 #define ATT_ANTIPARALLEL_F32 1.4210855e-14F
+
+/*
+ * att__atan2_f32: atan2 for the functions below, instead of <math.h>'s, so
+ * that the result does not depend on the C library and a loop over rows
+ * vectorises (no branch, no call: every selection is a bit-mask blend, an
+ * exact arithmetic blend or a 0/1 factor; GCC and clang if-convert nothing
+ * else when floating-point traps are assumed).  Method:
+ *   num = min(|x|,|y|), den = max (a NaN argument goes to den and propagates);
+ *   den == inf -> num = (num == inf), den = 1; den == 0 -> den = 1 (C99 F.9.1.4);
+ *   num, den scaled by exact powers of two so den is in [2^8, 2^112], and
+ *   num by 2^40 more when the result is below 2^-80 (scaled back and rounded
+ *   once onto the subnormal grid at the end);
+ *   t = num/den > tan(pi/8): u = (num-den)/(num+den) and offset pi/4, else
+ *   u = num/den, so |u| <= tan(pi/8); the rounding errors of num -+ den (Fast2Sum)
+ *   and of the one division (exact residual: fmaf() where the FPU has it,
+ *   else a Dekker product) give du, u + du = (num-+den)/(den+-num) to ~2^-45;
+ *   atan(u + du) = u + u z P(z) + du (1 - z + z^2), z = u^2, P the minimax
+ *   polynomial of degree 4 in z (tools/fit_atan2.py, relative error 2^-30.4);
+ *   result = k pi/4 + s atan(u), k in 0..4, s = +-1 (k pi/4 a hi + lo pair,
+ *   k hi exact), copysign(result, y).
+ * Error (tests/test_elementary.py against mpmath): at most 0.67 ulp
+ * (measured 0.656; glibc's atan2f 1.417); every special value of C99
+ * F.9.1.4 exact, signed zeros included; NaN in, NaN out.  Not provided: errno,
+ * libm's floating-point exception flags (inexact/underflow may be raised by
+ * intermediates).  Needs IEEE binary32, round to nearest, FLT_EVAL_METHOD
+ * 0, no -ffast-math (it breaks the error-free transforms and the inf/NaN blends).
+ */
+#if !defined(ATT_NO_FMA) && (defined(__FP_FAST_FMAF) || defined(__aarch64__) || \
+    (defined(__FMA__) && (defined(__x86_64__) || defined(__i386__))) || (defined(__arm__) && defined(__ARM_FEATURE_FMA)))
+#define ATT__FMA32 1
+#endif
+
+/* a, or +0 if c (bit mask: also for a = inf or NaN). */
+static inline float att__zero_if32(float a, int c)
+{
+    uint32_t b;
+    memcpy(&b, &a, sizeof b);
+    b &= (uint32_t)(c != 0) - 1u;
+    memcpy(&a, &b, sizeof b);
+    return a;
+}
+
+#if defined(__arm__) && !defined(__aarch64__)
+/* 32-bit ARM: a ternary becomes an IT block (conditional vmov), not a branch */
+#define att__sel32(c, a, b) ((c) ? (a) : (b))
+#else
+/* c ? a : b as a bit-mask blend: never a branch, vectorises. */
+static inline float att__sel32(int c, float a, float b)
+{
+    uint32_t ua, ub;
+    const uint32_t m = (uint32_t)0 - (uint32_t)(c != 0);
+    memcpy(&ua, &a, sizeof ua);
+    memcpy(&ub, &b, sizeof ub);
+    ua = (ua & m) | (ub & ~m);
+    memcpy(&a, &ua, sizeof ua);
+    return a;
+}
+#endif
+
+/* One of two constants by a 0/1 factor (no conditional floating-point operation). */
+static inline float att__pick32(int c, float a, float b)
+{
+    return (float)c * a + (float)!c * b;
+}
+
+/* n - u d, error-free (to a relative 2^-24 of itself). */
+static inline float att__resid32(float n, float u, float d)
+{
+#if defined(ATT__FMA32)
+    return fmaf(-u, d, n);
+#else
+    const float split = 4097.0f;   /* Veltkamp: 2^12 + 1 */
+    const float cu = split*u, uh = cu - (cu - u), ul = u - uh;
+    const float cd = split*d, dh = cd - (cd - d), dl = d - dh;
+    const float p = u*d;
+    const float pl = ((uh*dh - p) + uh*dl + ul*dh) + ul*dl;
+    return (n - p) - pl;
+#endif
+}
+
+static inline float att__atan2_f32(float y, float x)
+{
+    const float ax = fabsf(x), ay = fabsf(y);
+    const int swap = (ay > ax) | (y != y);
+    const float num0 = att__sel32(swap, ax, ay), den0 = att__sel32(swap, ay, ax);
+    const int xneg = copysignf(1.0f, x) < 0.0f;
+    /* every decision on the unscaled num0, den0 (short dependency chain) */
+    const int dinf = den0 == (float)INFINITY;
+    const int dfix = dinf | (den0 == 0.0f);
+    const int kbs = dinf & (num0 == den0);                                /* both infinite: pi/4 */
+    const int tn = (num0*0x1p80f < den0) & (!swap) & (!xneg);            /* result < 2^-80 */
+    const int lob = den0 < 0x1p-100f;
+    const int bigA = num0*0x1.3504f4p+1f > den0;             /* t > tan(pi/8) */
+    const int bigB = (num0*0x1p50f)*0x1.3504f4p+1f > den0*0x1p50f;
+    const int big = (lob & bigB) | ((!lob) & bigA) | kbs;
+    const int lo1 = den0 < 0x1p8f, hi1 = den0 > 0x1p112f;
+    const int lo2 = (den0 < 0x1p-92f) & (den0 != 0.0f);
+    const float s1 = (float)lo1*0x1p100f + (float)hi1*0x1p-20f + (float)!(lo1 | hi1);
+    const float s2 = att__pick32(lo2, 0x1p60f, 1.0f);
+    const float s2n = s2*att__pick32(tn, 0x1p40f, 1.0f);
+    const float num = (att__zero_if32(num0, dinf) + (float)kbs)*s1*s2n;
+    const float den = (att__zero_if32(den0, dinf) + (float)dfix)*s1*s2;
+    /* reduction, Fast2Sum errors (|den| >= |num|), one division, exact residual */
+    const float fb = (float)big;
+    const float n = num - fb*den, nl = fb*(num - (n + den));
+    const float d = den + fb*num, dl = fb*(num - (d - den));
+    const float q = 1.0f/d;
+    const float u = n*q;
+    /* the correction matters only where the result is ~u or |u| is not tiny (gated:
+       no subnormal intermediates, slow on x86) */
+    const float g = (float)(((!swap) & (!xneg)) | (fabsf(u) >= 0x1p-16f));
+    const float du = (((att__resid32(n, u, d) + nl) - u*dl)*g)*q;
+    /* atan(u + du); polynomial off where u^3/3 is below the last bit (z stays normal) */
+    const float up = u*(float)((!tn) & (fabsf(u) >= 0x1p-16f));
+    const float z = up*up;
+    const float z2 = z*z;
+    const float p = (-0x1.55554ap-2f + z*0x1.9991e2p-3f) + z2*((-0x1.23b9a2p-3f + z*0x1.b22456p-4f) + z2*-0x1.f2e5a8p-5f);
+    const float tail = (u*z)*p + du*(1.0f - z*(1.0f - z));
+    /* quadrant: k pi/4 + sg (u + tail), pi/4 = hi + lo, hi of 21 bits (k hi exact) */
+    const int sgi = 1 - 2*(swap ^ xneg);
+    const float sg = (float)sgi;
+    const float k = (float)(2*swap + 4*((!swap) & xneg) + big*sgi);
+    const float chi = k*0x1.921fap-1f, clo = k*0x1.54442ep-21f;
+    const float v = sg*u;
+    const float h = chi + v, hl = (chi - h) + v;                      /* Fast2Sum: chi = 0 or > |v| */
+    const float l = hl + (clo + sg*tail);
+    /* (h + l) sc, rounded once onto the subnormal grid when subnormal */
+    const float sc = att__pick32(tn, 0x1p-40f, 1.0f), isc = att__pick32(tn, 0x1p40f, 1.0f);
+    const float hs = h*sc, es = h - hs*isc;
+    const float fs = (float)(fabsf(hs) < 0x1p-126f);
+    const float rsub = hs + ((es + l)*fs)*sc, rnrm = (h + l)*sc;
+    return copysignf(rnrm + fs*(rsub - rnrm), y);
+}
 
 /*
  * Skew-symmetric cross-product matrix, [v]x b = v x b.
@@ -572,7 +713,7 @@ void att_quat_to_rotvec_f32(const float q[4], float phi[3])
         f = 2.0F*(zt2*(0.2F*zt2 - 0.33333334F) + 1.0F)/b0;
     } else {  /* closed form */
         const float zt3 = sqrtf(s2);
-        f = 2.0F*atan2f(zt3, b0)/zt3;
+        f = 2.0F*att__atan2_f32(zt3, b0)/zt3;
     }
     phi[0] = b1*f;
     phi[1] = b2*f;
@@ -719,22 +860,22 @@ void att_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt6 = M1*P2;
         const float zt7 = M2*P1;
         const float zt8 = M1*P1;
         const float zt9 = M2*P2;
-        r1 = atan2f(zt6 + zt7, zt8 - zt9);
-        r3 = atan2f(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f32(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -785,19 +926,19 @@ void att_dcm_to_euler_xyz_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(R02, n1);
+        e2 = att__atan2_f32(R02, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(R02, n1);
+        e2 = att__atan2_f32(R02, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R20*s3 + R21*c3, R10*s3 + R11*c3);
+    const float r1 = att__atan2_f32(R20*s3 + R21*c3, R10*s3 + R11*c3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -940,22 +1081,22 @@ void att_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt9 = M2*P1;
         const float zt6 = M1*P2;
         const float zt7 = M1*P1;
         const float zt8 = M2*P2;
-        r1 = atan2f(zt6 + zt9, zt7 - zt8);
-        r3 = atan2f(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f32(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -1006,19 +1147,19 @@ void att_dcm_to_euler_xzy_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(-R01, n1);
+        e2 = att__atan2_f32(-R01, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(-R01, n1);
+        e2 = att__atan2_f32(-R01, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R10*s3 - R12*c3, R22*c3 - R20*s3);
+    const float r1 = att__atan2_f32(R10*s3 - R12*c3, R22*c3 - R20*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -1161,22 +1302,22 @@ void att_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt9 = M2*P1;
         const float zt6 = M1*P2;
         const float zt7 = M1*P1;
         const float zt8 = M2*P2;
-        r1 = atan2f(zt6 + zt9, zt7 - zt8);
-        r3 = atan2f(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f32(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -1227,19 +1368,19 @@ void att_dcm_to_euler_yxz_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(-R12, n1);
+        e2 = att__atan2_f32(-R12, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(-R12, n1);
+        e2 = att__atan2_f32(-R12, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R21*s3 - R20*c3, R00*c3 - R01*s3);
+    const float r1 = att__atan2_f32(R21*s3 - R20*c3, R00*c3 - R01*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -1381,22 +1522,22 @@ void att_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt6 = M1*P2;
         const float zt7 = M2*P1;
         const float zt8 = M1*P1;
         const float zt9 = M2*P2;
-        r1 = atan2f(zt6 + zt7, zt8 - zt9);
-        r3 = atan2f(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f32(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -1447,19 +1588,19 @@ void att_dcm_to_euler_yzx_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(R10, n1);
+        e2 = att__atan2_f32(R10, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(R10, n1);
+        e2 = att__atan2_f32(R10, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R01*s3 + R02*c3, R21*s3 + R22*c3);
+    const float r1 = att__atan2_f32(R01*s3 + R02*c3, R21*s3 + R22*c3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -1602,22 +1743,22 @@ void att_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt6 = M1*P2;
         const float zt7 = M2*P1;
         const float zt8 = M1*P1;
         const float zt9 = M2*P2;
-        r1 = atan2f(zt6 + zt7, zt8 - zt9);
-        r3 = atan2f(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f32(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -1668,19 +1809,19 @@ void att_dcm_to_euler_zxy_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(R21, n1);
+        e2 = att__atan2_f32(R21, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(R21, n1);
+        e2 = att__atan2_f32(R21, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R10*c3 + R12*s3, R00*c3 + R02*s3);
+    const float r1 = att__atan2_f32(R10*c3 + R12*s3, R00*c3 + R02*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -1824,22 +1965,22 @@ void att_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nP, nM) - 1.5707964F;
+    const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt9 = M2*P1;
         const float zt6 = M1*P2;
         const float zt7 = M1*P1;
         const float zt8 = M2*P2;
-        r1 = atan2f(zt6 + zt9, zt7 - zt8);
-        r3 = atan2f(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f32(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -1890,19 +2031,19 @@ void att_dcm_to_euler_zyx_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(-R20, n1);
+        e2 = att__atan2_f32(-R20, n1);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(-R20, n1);
+        e2 = att__atan2_f32(-R20, n1);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R02*s3 - R01*c3, R11*c3 - R12*s3);
+    const float r1 = att__atan2_f32(R02*s3 - R01*c3, R11*c3 - R12*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -2040,22 +2181,22 @@ void att_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -2106,19 +2247,19 @@ void att_dcm_to_euler_xyx_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R00);
+        e2 = att__atan2_f32(n1, R00);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R00);
+        e2 = att__atan2_f32(n1, R00);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R21*c3 - R22*s3, R11*c3 - R12*s3);
+    const float r1 = att__atan2_f32(R21*c3 - R22*s3, R11*c3 - R12*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -2256,22 +2397,22 @@ void att_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -2322,19 +2463,19 @@ void att_dcm_to_euler_xzx_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R00);
+        e2 = att__atan2_f32(n1, R00);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R00);
+        e2 = att__atan2_f32(n1, R00);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(-R11*s3 - R12*c3, R21*s3 + R22*c3);
+    const float r1 = att__atan2_f32(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -2472,22 +2613,22 @@ void att_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -2538,19 +2679,19 @@ void att_dcm_to_euler_yxy_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R11);
+        e2 = att__atan2_f32(n1, R11);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R11);
+        e2 = att__atan2_f32(n1, R11);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(-R20*c3 - R22*s3, R00*c3 + R02*s3);
+    const float r1 = att__atan2_f32(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -2688,22 +2829,22 @@ void att_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -2754,19 +2895,19 @@ void att_dcm_to_euler_yzy_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R11);
+        e2 = att__atan2_f32(n1, R11);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R11);
+        e2 = att__atan2_f32(n1, R11);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R02*c3 - R00*s3, R22*c3 - R20*s3);
+    const float r1 = att__atan2_f32(R02*c3 - R00*s3, R22*c3 - R20*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -2905,22 +3046,22 @@ void att_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -2971,19 +3112,19 @@ void att_dcm_to_euler_zxz_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R22);
+        e2 = att__atan2_f32(n1, R22);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R22);
+        e2 = att__atan2_f32(n1, R22);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(R10*c3 - R11*s3, R00*c3 - R01*s3);
+    const float r1 = att__atan2_f32(R10*c3 - R11*s3, R00*c3 - R01*s3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -3120,22 +3261,22 @@ void att_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     }
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
-    const float e2 = 2.0F*atan2f(nM, nP);
+    const float e2 = 2.0F*att__atan2_f32(nM, nP);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2f(2.0F*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f32(2.0F*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2f(2.0F*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f32(2.0F*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0F;
     } else {  /* regular */
         const float zt2 = M1*P2;
         const float zt3 = M2*P1;
         const float zt4 = M1*P1;
         const float zt5 = M2*P2;
-        r1 = atan2f(zt2 + zt3, zt4 - zt5);
-        r3 = atan2f(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f32(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
@@ -3186,19 +3327,19 @@ void att_dcm_to_euler_zyz_f32(const float R[9], float angles[3])
         r3 = 0.0F;
         c3 = 1.0F;
         s3 = 0.0F;
-        e2 = atan2f(n1, R22);
+        e2 = att__atan2_f32(n1, R22);
     } else if (fabsf(sum9) <= 9.0F) {  /* regular */
-        r3 = atan2f(y3, x3);
+        r3 = att__atan2_f32(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2f(n1, R22);
+        e2 = att__atan2_f32(n1, R22);
     } else {  /* non-finite entry: NaN */
         r3 = NAN;
         c3 = NAN;
         s3 = NAN;
         e2 = NAN;
     }
-    const float r1 = atan2f(-R00*s3 - R01*c3, R10*s3 + R11*c3);
+    const float r1 = att__atan2_f32(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     float e1;
     if (r1 <= -3.1415927F) {  /* -pi -> pi */
         e1 = r1 + 6.2831855F;
@@ -4995,11 +5136,11 @@ void att_quat_angle_f32(const float q0[4], const float q1[4], float *angle)
     if ((vv <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
         ang = 0.0F;
     } else if ((fabsf(out_r[0]) <= 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
-        ang = 2.0F*atan2f(sqrtf(vv), out_r[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), out_r[0]);
     } else if ((out_r[0] < 0.0F) && (fabsf(sum8) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
-        ang = 2.0F*atan2f(sqrtf(vv), -out_r[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), -out_r[0]);
     } else if (fabsf(sum8) <= ATT_FINITE_F32) {  /* finite input */
-        ang = 2.0F*atan2f(sqrtf(vv), out_r[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), out_r[0]);
     } else {  /* non-finite input: NaN */
         ang = NAN;
     }
@@ -5054,11 +5195,11 @@ void att_dcm_angle_f32(const float R0[9], const float R1[9], float *angle)
     if ((vv <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle 0: no derivative */
         ang = 0.0F;
     } else if ((fabsf(out_q[0]) <= 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* angle pi: no derivative */
-        ang = 2.0F*atan2f(sqrtf(vv), out_q[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), out_q[0]);
     } else if ((out_q[0] < 0.0F) && (fabsf(sum18) <= ATT_FINITE_F32)) {  /* finite input, w < 0 */
-        ang = 2.0F*atan2f(sqrtf(vv), -out_q[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), -out_q[0]);
     } else if (fabsf(sum18) <= ATT_FINITE_F32) {  /* finite input */
-        ang = 2.0F*atan2f(sqrtf(vv), out_q[0]);
+        ang = 2.0F*att__atan2_f32(sqrtf(vv), out_q[0]);
     } else {  /* non-finite input: NaN */
         ang = NAN;
     }
@@ -6937,7 +7078,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         D_root0 = 1.0F;
     } else {  /* closed form */
         const float zt5 = sqrtf(s2);
-        f = 2.0F*atan2f(zt5, b0)/zt5;
+        f = 2.0F*att__atan2_f32(zt5, b0)/zt5;
         D_root0 = zt5;
     }
     float D_f_0;
@@ -6955,7 +7096,7 @@ void att_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         D_f_3 = D_s2_3*zt9;
     } else {  /* closed form */
         const float zt10 = 1.0F/(b0*b0 + s2);
-        const float zt11 = b0*zt10/s2 - atan2f(D_root0, b0)/(D_root0*D_root0*D_root0);
+        const float zt11 = b0*zt10/s2 - att__atan2_f32(D_root0, b0)/(D_root0*D_root0*D_root0);
         D_f_0 = -2.0F*D_b0_0*zt10;
         D_f_1 = D_s2_1*zt11;
         D_f_2 = D_s2_2*zt11;

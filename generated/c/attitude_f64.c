@@ -7,13 +7,21 @@
  * derivations in derive/.
  * Do not edit; change the derivation or the template and regenerate.
  *
- * Self-contained: the functions here call only each other and <math.h>, so a
- * build that needs one precision compiles this file alone (attitude_f32.c holds
- * the other precision).
+ * Self-contained: the functions here call only each other, <math.h> and
+ * att__atan2_f64 (defined below), so a build that needs one precision
+ * compiles this file alone (attitude_f32.c holds the other precision).
  */
 #include "attitude.h"
 
 #include <math.h>
+#include <float.h>
+#include <stdint.h>
+#include <string.h>
+
+/* The atan2 below is exact only with IEEE arithmetic in the declared type. */
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(ATT_ALLOW_EXCESS_PRECISION)
+#error "attitude: needs FLT_EVAL_METHOD == 0 (on x87 compile with -msse2 -mfpmath=sse)"
+#endif
 
 /* Switch points: the derived thresholds of the functions below, double values. */
 /* smallest |x|^2 with every term >= eps^2 |x|^2 normal: 2^(emin + 2p) (derive/scaling.py) */
@@ -52,6 +60,140 @@
 #define ATT_JRINV_SERIES_F64 2.34
 /* two vectors: |u x w|^2 at most one ulp of 1 squared, 2^(2-2p): no axis in the data */
 #define ATT_ANTIPARALLEL_F64 4.930380657631324e-32
+
+/*
+ * att__atan2_f64: atan2 for the functions below, instead of <math.h>'s, so
+ * that the result does not depend on the C library and a loop over rows
+ * vectorises (no branch, no call: every selection is a bit-mask blend, an
+ * exact arithmetic blend or a 0/1 factor; GCC and clang if-convert nothing
+ * else when floating-point traps are assumed).  Method:
+ *   num = min(|x|,|y|), den = max (a NaN argument goes to den and propagates);
+ *   den == inf -> num = (num == inf), den = 1; den == 0 -> den = 1 (C99 F.9.1.4);
+ *   num, den scaled by exact powers of two so den is in [2^100, 2^950], and
+ *   num by 2^80 more when the result is below 2^-900 (scaled back and rounded
+ *   once onto the subnormal grid at the end);
+ *   t = num/den > tan(pi/8): u = (num-den)/(num+den) and offset pi/4, else
+ *   u = num/den, so |u| <= tan(pi/8); the rounding errors of num -+ den (Fast2Sum)
+ *   and of the one division (exact residual: fma() where the FPU has it,
+ *   else a Dekker product) give du, u + du = (num-+den)/(den+-num) to ~2^-100;
+ *   atan(u + du) = u + u z P(z) + du (1 - z + z^2), z = u^2, P the minimax
+ *   polynomial of degree 10 (Estrin) in z (tools/fit_atan2.py, relative error 2^-59.4);
+ *   result = k pi/4 + s atan(u), k in 0..4, s = +-1 (k pi/4 a hi + lo pair,
+ *   k hi exact), copysign(result, y).
+ * Error (tests/test_elementary.py against mpmath): at most 0.67 ulp
+ * (measured 0.661; glibc's atan2 0.517); every special value of C99
+ * F.9.1.4 exact, signed zeros included; NaN in, NaN out.  Not provided: errno,
+ * libm's floating-point exception flags (inexact/underflow may be raised by
+ * intermediates).  Needs IEEE binary64, round to nearest, FLT_EVAL_METHOD
+ * 0, no -ffast-math (it breaks the error-free transforms and the inf/NaN blends).
+ */
+#if !defined(ATT_NO_FMA) && (defined(__FP_FAST_FMA) || defined(__aarch64__) || \
+    (defined(__FMA__) && (defined(__x86_64__) || defined(__i386__))))
+#define ATT__FMA64 1
+#endif
+
+/* a, or +0 if c (bit mask: also for a = inf or NaN). */
+static inline double att__zero_if64(double a, int c)
+{
+    uint64_t b;
+    memcpy(&b, &a, sizeof b);
+    b &= (uint64_t)(c != 0) - 1u;
+    memcpy(&a, &b, sizeof b);
+    return a;
+}
+
+/* c ? a : b as a bit-mask blend: never a branch, vectorises. */
+static inline double att__sel64(int c, double a, double b)
+{
+    uint64_t ua, ub;
+    const uint64_t m = (uint64_t)0 - (uint64_t)(c != 0);
+    memcpy(&ua, &a, sizeof ua);
+    memcpy(&ub, &b, sizeof ub);
+    ua = (ua & m) | (ub & ~m);
+    memcpy(&a, &ua, sizeof ua);
+    return a;
+}
+
+/* One of two constants by a 0/1 factor (no conditional floating-point operation). */
+static inline double att__pick64(int c, double a, double b)
+{
+    return (double)c * a + (double)!c * b;
+}
+
+/* n - u d, error-free (to a relative 2^-53 of itself). */
+static inline double att__resid64(double n, double u, double d)
+{
+#if defined(ATT__FMA64)
+    return fma(-u, d, n);
+#else
+    const double split = 134217729.0;   /* Veltkamp: 2^27 + 1 */
+    const double cu = split*u, uh = cu - (cu - u), ul = u - uh;
+    const double cd = split*d, dh = cd - (cd - d), dl = d - dh;
+    const double p = u*d;
+    const double pl = ((uh*dh - p) + uh*dl + ul*dh) + ul*dl;
+    return (n - p) - pl;
+#endif
+}
+
+static inline double att__atan2_f64(double y, double x)
+{
+    const double ax = fabs(x), ay = fabs(y);
+    const int swap = (ay > ax) | (y != y);
+    const double num0 = att__sel64(swap, ax, ay), den0 = att__sel64(swap, ay, ax);
+    const int xneg = copysign(1.0, x) < 0.0;
+    /* every decision on the unscaled num0, den0 (short dependency chain) */
+    const int dinf = den0 == (double)INFINITY;
+    const int dfix = dinf | (den0 == 0.0);
+    const int kbs = dinf & (num0 == den0);                                /* both infinite: pi/4 */
+    const int tn = (num0*0x1p900 < den0) & (!swap) & (!xneg);            /* result < 2^-900 */
+    const int lob = den0 < 0x1p-900;
+    const int bigA = num0*0x1.3504f333f9de6p+1 > den0;             /* t > tan(pi/8) */
+    const int bigB = (num0*0x1p200)*0x1.3504f333f9de6p+1 > den0*0x1p200;
+    const int big = (lob & bigB) | ((!lob) & bigA) | kbs;
+    const int lo1 = den0 < 0x1p100, hi1 = den0 > 0x1p950;
+    const int lo2 = (den0 < 0x1p-700) & (den0 != 0.0);
+    const double s1 = (double)lo1*0x1p800 + (double)hi1*0x1p-100 + (double)!(lo1 | hi1);
+    const double s2 = att__pick64(lo2, 0x1p500, 1.0);
+    const double s2n = s2*att__pick64(tn, 0x1p80, 1.0);
+    const double num = (att__zero_if64(num0, dinf) + (double)kbs)*s1*s2n;
+    const double den = (att__zero_if64(den0, dinf) + (double)dfix)*s1*s2;
+    /* reduction, Fast2Sum errors (|den| >= |num|), one division, exact residual */
+    const double fb = (double)big;
+    const double n = num - fb*den, nl = fb*(num - (n + den));
+    const double d = den + fb*num, dl = fb*(num - (d - den));
+    const double q = 1.0/d;
+    const double u = n*q;
+    /* the correction matters only where the result is ~u or |u| is not tiny (gated:
+       no subnormal intermediates, slow on x86) */
+    const double g = (double)(((!swap) & (!xneg)) | (fabs(u) >= 0x1p-32));
+    const double du = (((att__resid64(n, u, d) + nl) - u*dl)*g)*q;
+    /* atan(u + du); polynomial off where u^3/3 is below the last bit (z stays normal) */
+    const double up = u*(double)((!tn) & (fabs(u) >= 0x1p-32));
+    const double z = up*up;
+    const double z2 = z*z, z4 = z2*z2, z8 = z4*z4;
+    const double a0 = -0x1.555555555553dp-2 + z*0x1.9999999995867p-3;
+    const double a1 = -0x1.24924922ad3d9p-3 + z*0x1.c71c70e5fec44p-4;
+    const double a2 = -0x1.745cf8da5e320p-4 + z*0x1.3b1118f73f78cp-4;
+    const double a3 = -0x1.10ebb6aeb0f44p-4 + z*0x1.df0f355d08103p-5;
+    const double a4 = -0x1.9cd261ea3f723p-5 + z*0x1.37d4d183b086bp-5;
+    const double b0 = a0 + z2*a1, b1 = a2 + z2*a3, b2 = a4 + z2*-0x1.2568b78b7a85dp-6;
+    const double p = (b0 + z4*b1) + z8*b2;
+    const double tail = (u*z)*p + du*(1.0 - z*(1.0 - z));
+    /* quadrant: k pi/4 + sg (u + tail), pi/4 = hi + lo, hi of 49 bits (k hi exact) */
+    const int sgi = 1 - 2*(swap ^ xneg);
+    const double sg = (double)sgi;
+    const double k = (double)(2*swap + 4*((!swap) & xneg) + big*sgi);
+    const double chi = k*0x1.921fb54442d10p-1, clo = k*0x1.08d313198a2e0p-50;
+    const double v = sg*u;
+    const double h = chi + v, hl = (chi - h) + v;                      /* Fast2Sum: chi = 0 or > |v| */
+    const double l = hl + (clo + sg*tail);
+    /* (h + l) sc, rounded once onto the subnormal grid when subnormal */
+    const double sc = att__pick64(tn, 0x1p-80, 1.0), isc = att__pick64(tn, 0x1p80, 1.0);
+    const double hs = h*sc, es = h - hs*isc;
+    const double fs = (double)(fabs(hs) < 0x1p-1022);
+    const double rsub = hs + ((es + l)*fs)*sc, rnrm = (h + l)*sc;
+    return copysign(rnrm + fs*(rsub - rnrm), y);
+}
 
 /*
  * Skew-symmetric cross-product matrix, [v]x b = v x b.
@@ -572,7 +714,7 @@ void att_quat_to_rotvec_f64(const double q[4], double phi[3])
         f = 2.0*(zt2*(0.2*zt2 - 0.3333333333333333) + 1.0)/b0;
     } else {  /* closed form */
         const double zt3 = sqrt(s2);
-        f = 2.0*atan2(zt3, b0)/zt3;
+        f = 2.0*att__atan2_f64(zt3, b0)/zt3;
     }
     phi[0] = b1*f;
     phi[1] = b2*f;
@@ -719,22 +861,22 @@ void att_quat_to_euler_xyz_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt6 = M1*P2;
         const double zt7 = M2*P1;
         const double zt8 = M1*P1;
         const double zt9 = M2*P2;
-        r1 = atan2(zt6 + zt7, zt8 - zt9);
-        r3 = atan2(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f64(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f64(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -785,19 +927,19 @@ void att_dcm_to_euler_xyz_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(R02, n1);
+        e2 = att__atan2_f64(R02, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(R02, n1);
+        e2 = att__atan2_f64(R02, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R20*s3 + R21*c3, R10*s3 + R11*c3);
+    const double r1 = att__atan2_f64(R20*s3 + R21*c3, R10*s3 + R11*c3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -940,22 +1082,22 @@ void att_quat_to_euler_xzy_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt9 = M2*P1;
         const double zt6 = M1*P2;
         const double zt7 = M1*P1;
         const double zt8 = M2*P2;
-        r1 = atan2(zt6 + zt9, zt7 - zt8);
-        r3 = atan2(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f64(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f64(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -1006,19 +1148,19 @@ void att_dcm_to_euler_xzy_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(-R01, n1);
+        e2 = att__atan2_f64(-R01, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(-R01, n1);
+        e2 = att__atan2_f64(-R01, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R10*s3 - R12*c3, R22*c3 - R20*s3);
+    const double r1 = att__atan2_f64(R10*s3 - R12*c3, R22*c3 - R20*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -1161,22 +1303,22 @@ void att_quat_to_euler_yxz_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt9 = M2*P1;
         const double zt6 = M1*P2;
         const double zt7 = M1*P1;
         const double zt8 = M2*P2;
-        r1 = atan2(zt6 + zt9, zt7 - zt8);
-        r3 = atan2(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f64(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f64(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -1227,19 +1369,19 @@ void att_dcm_to_euler_yxz_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(-R12, n1);
+        e2 = att__atan2_f64(-R12, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(-R12, n1);
+        e2 = att__atan2_f64(-R12, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R21*s3 - R20*c3, R00*c3 - R01*s3);
+    const double r1 = att__atan2_f64(R21*s3 - R20*c3, R00*c3 - R01*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -1381,22 +1523,22 @@ void att_quat_to_euler_yzx_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt6 = M1*P2;
         const double zt7 = M2*P1;
         const double zt8 = M1*P1;
         const double zt9 = M2*P2;
-        r1 = atan2(zt6 + zt7, zt8 - zt9);
-        r3 = atan2(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f64(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f64(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -1447,19 +1589,19 @@ void att_dcm_to_euler_yzx_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(R10, n1);
+        e2 = att__atan2_f64(R10, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(R10, n1);
+        e2 = att__atan2_f64(R10, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R01*s3 + R02*c3, R21*s3 + R22*c3);
+    const double r1 = att__atan2_f64(R01*s3 + R02*c3, R21*s3 + R22*c3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -1602,22 +1744,22 @@ void att_quat_to_euler_zxy_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt6 = M1*P2;
         const double zt7 = M2*P1;
         const double zt8 = M1*P1;
         const double zt9 = M2*P2;
-        r1 = atan2(zt6 + zt7, zt8 - zt9);
-        r3 = atan2(zt6 - zt7, zt8 + zt9);
+        r1 = att__atan2_f64(zt6 + zt7, zt8 - zt9);
+        r3 = att__atan2_f64(zt6 - zt7, zt8 + zt9);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -1668,19 +1810,19 @@ void att_dcm_to_euler_zxy_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(R21, n1);
+        e2 = att__atan2_f64(R21, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(R21, n1);
+        e2 = att__atan2_f64(R21, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R10*c3 + R12*s3, R00*c3 + R02*s3);
+    const double r1 = att__atan2_f64(R10*c3 + R12*s3, R00*c3 + R02*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -1824,22 +1966,22 @@ void att_quat_to_euler_zyx_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nP, nM) - 1.5707963267948966;
+    const double e2 = 2.0*att__atan2_f64(nP, nM) - 1.5707963267948966;
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt9 = M2*P1;
         const double zt6 = M1*P2;
         const double zt7 = M1*P1;
         const double zt8 = M2*P2;
-        r1 = atan2(zt6 + zt9, zt7 - zt8);
-        r3 = atan2(zt9 - zt6, zt7 + zt8);
+        r1 = att__atan2_f64(zt6 + zt9, zt7 - zt8);
+        r3 = att__atan2_f64(zt9 - zt6, zt7 + zt8);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -1890,19 +2032,19 @@ void att_dcm_to_euler_zyx_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(-R20, n1);
+        e2 = att__atan2_f64(-R20, n1);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(-R20, n1);
+        e2 = att__atan2_f64(-R20, n1);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R02*s3 - R01*c3, R11*c3 - R12*s3);
+    const double r1 = att__atan2_f64(R02*s3 - R01*c3, R11*c3 - R12*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -2040,22 +2182,22 @@ void att_quat_to_euler_xyx_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -2106,19 +2248,19 @@ void att_dcm_to_euler_xyx_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R00);
+        e2 = att__atan2_f64(n1, R00);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R00);
+        e2 = att__atan2_f64(n1, R00);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R21*c3 - R22*s3, R11*c3 - R12*s3);
+    const double r1 = att__atan2_f64(R21*c3 - R22*s3, R11*c3 - R12*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -2256,22 +2398,22 @@ void att_quat_to_euler_xzx_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -2322,19 +2464,19 @@ void att_dcm_to_euler_xzx_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R00);
+        e2 = att__atan2_f64(n1, R00);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R00);
+        e2 = att__atan2_f64(n1, R00);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(-R11*s3 - R12*c3, R21*s3 + R22*c3);
+    const double r1 = att__atan2_f64(-R11*s3 - R12*c3, R21*s3 + R22*c3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -2472,22 +2614,22 @@ void att_quat_to_euler_yxy_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -2538,19 +2680,19 @@ void att_dcm_to_euler_yxy_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R11);
+        e2 = att__atan2_f64(n1, R11);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R11);
+        e2 = att__atan2_f64(n1, R11);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(-R20*c3 - R22*s3, R00*c3 + R02*s3);
+    const double r1 = att__atan2_f64(-R20*c3 - R22*s3, R00*c3 + R02*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -2688,22 +2830,22 @@ void att_quat_to_euler_yzy_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -2754,19 +2896,19 @@ void att_dcm_to_euler_yzy_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R11);
+        e2 = att__atan2_f64(n1, R11);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R11);
+        e2 = att__atan2_f64(n1, R11);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R02*c3 - R00*s3, R22*c3 - R20*s3);
+    const double r1 = att__atan2_f64(R02*c3 - R00*s3, R22*c3 - R20*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -2905,22 +3047,22 @@ void att_quat_to_euler_zxz_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -2971,19 +3113,19 @@ void att_dcm_to_euler_zxz_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R22);
+        e2 = att__atan2_f64(n1, R22);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R22);
+        e2 = att__atan2_f64(n1, R22);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(R10*c3 - R11*s3, R00*c3 - R01*s3);
+    const double r1 = att__atan2_f64(R10*c3 - R11*s3, R00*c3 - R01*s3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -3120,22 +3262,22 @@ void att_quat_to_euler_zyz_f64(const double q[4], double angles[3])
     }
     const double nP = sqrt(sP);
     const double nM = sqrt(sM);
-    const double e2 = 2.0*atan2(nM, nP);
+    const double e2 = 2.0*att__atan2_f64(nM, nP);
     double r1;
     double r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F64) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = atan2(2.0*P1*P2, P1*P1 - P2*P2);
+        r1 = att__atan2_f64(2.0*P1*P2, P1*P1 - P2*P2);
         r3 = 0.0;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F64) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = atan2(2.0*M1*M2, M1*M1 - M2*M2);
+        r1 = att__atan2_f64(2.0*M1*M2, M1*M1 - M2*M2);
         r3 = 0.0;
     } else {  /* regular */
         const double zt2 = M1*P2;
         const double zt3 = M2*P1;
         const double zt4 = M1*P1;
         const double zt5 = M2*P2;
-        r1 = atan2(zt2 + zt3, zt4 - zt5);
-        r3 = atan2(zt2 - zt3, zt4 + zt5);
+        r1 = att__atan2_f64(zt2 + zt3, zt4 - zt5);
+        r3 = att__atan2_f64(zt2 - zt3, zt4 + zt5);
     }
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
@@ -3186,19 +3328,19 @@ void att_dcm_to_euler_zyz_f64(const double R[9], double angles[3])
         r3 = 0.0;
         c3 = 1.0;
         s3 = 0.0;
-        e2 = atan2(n1, R22);
+        e2 = att__atan2_f64(n1, R22);
     } else if (fabs(sum9) <= 9.0) {  /* regular */
-        r3 = atan2(y3, x3);
+        r3 = att__atan2_f64(y3, x3);
         c3 = x3;
         s3 = y3;
-        e2 = atan2(n1, R22);
+        e2 = att__atan2_f64(n1, R22);
     } else {  /* non-finite entry: NaN */
         r3 = (double)NAN;
         c3 = (double)NAN;
         s3 = (double)NAN;
         e2 = (double)NAN;
     }
-    const double r1 = atan2(-R00*s3 - R01*c3, R10*s3 + R11*c3);
+    const double r1 = att__atan2_f64(-R00*s3 - R01*c3, R10*s3 + R11*c3);
     double e1;
     if (r1 <= -3.141592653589793) {  /* -pi -> pi */
         e1 = r1 + 6.283185307179586;
@@ -4995,11 +5137,11 @@ void att_quat_angle_f64(const double q0[4], const double q1[4], double *angle)
     if ((vv <= 0.0) && (fabs(sum8) <= ATT_FINITE_F64)) {  /* angle 0: no derivative */
         ang = 0.0;
     } else if ((fabs(out_r[0]) <= 0.0) && (fabs(sum8) <= ATT_FINITE_F64)) {  /* angle pi: no derivative */
-        ang = 2.0*atan2(sqrt(vv), out_r[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), out_r[0]);
     } else if ((out_r[0] < 0.0) && (fabs(sum8) <= ATT_FINITE_F64)) {  /* finite input, w < 0 */
-        ang = 2.0*atan2(sqrt(vv), -out_r[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), -out_r[0]);
     } else if (fabs(sum8) <= ATT_FINITE_F64) {  /* finite input */
-        ang = 2.0*atan2(sqrt(vv), out_r[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), out_r[0]);
     } else {  /* non-finite input: NaN */
         ang = (double)NAN;
     }
@@ -5054,11 +5196,11 @@ void att_dcm_angle_f64(const double R0[9], const double R1[9], double *angle)
     if ((vv <= 0.0) && (fabs(sum18) <= ATT_FINITE_F64)) {  /* angle 0: no derivative */
         ang = 0.0;
     } else if ((fabs(out_q[0]) <= 0.0) && (fabs(sum18) <= ATT_FINITE_F64)) {  /* angle pi: no derivative */
-        ang = 2.0*atan2(sqrt(vv), out_q[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), out_q[0]);
     } else if ((out_q[0] < 0.0) && (fabs(sum18) <= ATT_FINITE_F64)) {  /* finite input, w < 0 */
-        ang = 2.0*atan2(sqrt(vv), -out_q[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), -out_q[0]);
     } else if (fabs(sum18) <= ATT_FINITE_F64) {  /* finite input */
-        ang = 2.0*atan2(sqrt(vv), out_q[0]);
+        ang = 2.0*att__atan2_f64(sqrt(vv), out_q[0]);
     } else {  /* non-finite input: NaN */
         ang = (double)NAN;
     }
@@ -6937,7 +7079,7 @@ void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12])
         D_root0 = 1.0;
     } else {  /* closed form */
         const double zt5 = sqrt(s2);
-        f = 2.0*atan2(zt5, b0)/zt5;
+        f = 2.0*att__atan2_f64(zt5, b0)/zt5;
         D_root0 = zt5;
     }
     double D_f_0;
@@ -6955,7 +7097,7 @@ void att_quat_to_rotvec_jacobian_f64(const double q[4], double J[12])
         D_f_3 = D_s2_3*zt9;
     } else {  /* closed form */
         const double zt10 = 1.0/(b0*b0 + s2);
-        const double zt11 = b0*zt10/s2 - atan2(D_root0, b0)/(D_root0*D_root0*D_root0);
+        const double zt11 = b0*zt10/s2 - att__atan2_f64(D_root0, b0)/(D_root0*D_root0*D_root0);
         D_f_0 = -2.0*D_b0_0*zt10;
         D_f_1 = D_s2_1*zt11;
         D_f_2 = D_s2_2*zt11;
