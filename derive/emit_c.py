@@ -51,6 +51,7 @@ MATH_NAMES = set("""acos asin atan atan2 cos sin tan cosh sinh tanh acosh asinh 
     remquo copysign nan nextafter nexttoward fdim fmax fmin fma j0 j1 jn y0 y1 yn gamma signgam
     isnan isinf isfinite isnormal signbit fpclassify float_t double_t errno""".split())
 FUNCS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log"}
+OWN = {"sin", "cos", "atan2"}     # printed as the library's own att__NAME_PREC
 
 
 def literal(value, precision):
@@ -137,8 +138,8 @@ class AttitudeCPrinter(C99CodePrinter):
         name = expr.func.__name__
         if name not in FUNCS:
             raise ValueError(f"no C function for {expr}")
-        if name == "atan2":               # ours: libm-independent, vectorises (templates/c/elementary.c.j2)
-            return f"att__atan2_{self.precision}({', '.join(self._print(a) for a in expr.args)})"
+        if name in OWN:                   # ours: libm-independent, vectorises (templates/c/elementary.c.j2)
+            return f"att__{name}_{self.precision}({', '.join(self._print(a) for a in expr.args)})"
         return f"{name}{self.suffix}({', '.join(self._print(a) for a in expr.args)})"
 
     def _print_Abs(self, expr):
@@ -421,6 +422,13 @@ def functions(registry, lowered, style=None):
     return out, counts
 
 
+def own_functions(funcs, precision):
+    """The library's own elementary functions (OWN) that these function bodies call:
+    only those are emitted (an unused static function is a warning)."""
+    text = "\n".join(line for f in funcs for line in f["body"])
+    return sorted(n for n in OWN if f"att__{n}_{precision}(" in text)
+
+
 def emit(registry, out_dir, lowered=None, style=None):
     style = style or DEFAULT
     out_dir = Path(out_dir)
@@ -428,13 +436,14 @@ def emit(registry, out_dir, lowered=None, style=None):
     lowered = lowered or lower_all(registry, style.precisions)
     funcs, counts = functions(registry, lowered, style)
     defines = {p: switch_point_defines(registry, lowered, p, style) for p in style.precisions}
-    files = {style.header: render("c/attitude.h.j2", functions=funcs, style=style, ctype=CTYPE,
+    own = {p: own_functions([f for f in funcs if f["precision"] == p], p) for p in style.precisions}
+    files = {style.header: render("c/attitude.h.j2", functions=funcs, style=style, ctype=CTYPE, own=own,
                                   defines=defines if style.header_only else {},
                                   sources=[style.source(p) for p in style.precisions])}
     for p in ([] if style.header_only else style.precisions):
         files[style.source(p)] = render(
             "c/attitude_prec.c.j2", functions=[f for f in funcs if f["precision"] == p], precision=p, style=style,
-            ctype=CTYPE[p], file=style.source(p), defines=defines[p],
+            ctype=CTYPE[p], file=style.source(p), defines=defines[p], own=own[p],
             other=" and ".join(style.source(o) for o in PRECISIONS if o != p))
     for name, text in files.items():
         (out_dir / "c" / name).write_text(text)

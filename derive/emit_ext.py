@@ -25,7 +25,10 @@ import math
 import re
 from pathlib import Path
 
+import sympy as sp
+
 from .emit_common import render as render_template
+from .registry import Call, Cases, Let
 from .emit_numpy import ROUNDING as NUMPY_ROUNDING, _domain
 
 MODULE = "_attitude_ufunc"
@@ -71,8 +74,74 @@ def _check_fits(k):
         raise ValueError(f"{k.name}: the extension takes at most 3 inputs, not {len(k.inputs)}")
 
 
+def vector_sincos(registry):
+    """{kernel name: True} where the block loops may call the kernel's attv_ twin, whose
+    sin / cos are the branch-free cores (NaN beyond their own range; the block is then
+    recomputed row by row): the kernel uses sin or cos (itself or in a callee), and a
+    NaN of any one of them cannot change a result without making some result NaN.
+    Arithmetic carries a NaN; it could act otherwise only through a Max / Min, or
+    through a branch condition, which is allowed when every arm's value of every
+    target of that branch carries the same NaN (whichever arm a NaN condition picks).
+    A NaN that reaches no result changes nothing."""
+    memo = {}
+
+    def analyse(k, sourced_inputs):
+        key = (k.name, sourced_inputs)
+        if key not in memo:
+            memo[key] = _nan_flow(k, sourced_inputs, analyse, registry)
+        return memo[key]
+    out = {}
+    for k in registry:
+        uses, safe, _ = analyse(k, frozenset())
+        out[k.name] = uses and safe
+    return out
+
+
+def _nan_flow(k, sourced_inputs, analyse, registry):
+    """(uses sin / cos, NaN-safe, per result element: the NaN sources it carries) of
+    kernel k, where the inputs at positions `sourced_inputs` are sources too.  Sources:
+    ("in", i), ("trig", argument) for a sin / cos (sin x and cos x: one core), and
+    (callee, call index, source) for a callee's own."""
+    inputs = k.input_symbols()
+    dep = {inputs[i]: frozenset({("in", i)}) for i in sourced_inputs}
+    uses, safe = False, True
+
+    def deps(e):
+        e = sp.sympify(e)
+        own = {("trig", str(a.args[0])) for a in e.atoms(sp.sin, sp.cos)}
+        return frozenset(own).union(*(dep.get(x, frozenset()) for x in e.free_symbols))
+
+    def lossless(e):
+        lossy = sp.sympify(e).atoms(sp.Max, sp.Min, sp.Piecewise, sp.sign, sp.Heaviside, sp.floor, sp.ceiling)
+        return not any(deps(a) for m in lossy for a in m.args)
+
+    for n, st in enumerate(k.steps):
+        if isinstance(st, Call):
+            arg_deps = [deps(a) for a in st.args]
+            c_uses, c_safe, c_out = analyse(registry[st.kernel], frozenset(i for i, d in enumerate(arg_deps) if d))
+            uses, safe = uses or c_uses, safe and c_safe
+            for t, srcs in zip(st.targets, c_out):
+                dep[t] = frozenset().union(*(arg_deps[s[1]] if s[0] == "in" else {(st.kernel, n, s)} for s in srcs))
+            continue
+        arms = [list(st.exprs)] if isinstance(st, Let) else [list(b.exprs) for b in st.branches]
+        flat = [e for arm in arms for e in arm]
+        uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)
+        safe = safe and all(lossless(e) for e in flat)
+        arm_deps = [[deps(e) for e in arm] for arm in arms]
+        if isinstance(st, Cases):
+            cond = frozenset().union(*(deps(b.cond) for b in st.branches))
+            safe = safe and all(cond <= d for arm in arm_deps for d in arm)
+        for j, t in enumerate(st.targets):
+            dep[t] = frozenset().union(*(arm[j] for arm in arm_deps))
+    results = [e for a in k.outputs for e in k.results[a.name]]
+    uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in results)
+    safe = safe and all(lossless(e) for e in results)
+    return uses, safe, tuple(deps(e) for e in results)
+
+
 def kernels_context(registry):
     out = []
+    vector = vector_sincos(registry)
     for n, k in enumerate(registry):
         _check_fits(k)
         _, nonzero, unit, rotation = _domain(k)
@@ -80,7 +149,7 @@ def kernels_context(registry):
         out.append({"name": k.name, "index": n, "signature": _signature(k), "doc": k.doc,
                     "ins": ops[:len(k.inputs)], "outs": ops[len(k.inputs):],
                     "nonzero": nonzero, "unit": unit, "rotation": rotation,
-                    "tol": bool(unit or rotation),
+                    "tol": bool(unit or rotation), "vector": vector[k.name],
                     "nsteps": len(k.inputs) + len(k.outputs) + sum(len(a.shape) for a in [*k.inputs, *k.outputs])})
     return out
 
@@ -98,7 +167,9 @@ def source_hash(c_dir, ext_text):
 def render(registry, c_dir):
     """-> {relative path under generated/: text}."""
     from .emit_numpy import F32_TOL, F64_TOL, UNIT_TOL
-    ctx = {"kernels": kernels_context(registry),
+    own = {p: [f for f in ("sin", "cos") if f"att__{f}_{p}(" in (Path(c_dir) / f"attitude_{p}.c").read_text()]
+           for p in CTYPE}
+    ctx = {"kernels": kernels_context(registry), "own": own,
            "max_in_size": max(a.size for k in registry for a in k.inputs), "module": MODULE, "ctype": CTYPE, "npy": NPY,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "rounding": ROUNDING, "hash": HASH_MARK}

@@ -16,7 +16,7 @@ import mpmath
 import sympy as sp
 
 BITS = {"f64": 53, "f32": 24}
-LIBM_ULP = 1                 # glibc's documented bound for sin, cos, atan, atan2
+LIBM_ULP = 1                 # sin, cos, atan, atan2 of every target (the C library's own: <= 0.75, elementary.c.j2)
 CANCELLATION_LIMIT = 4
 LIBM = (sp.sin, sp.cos, sp.tan, sp.atan, sp.atan2, sp.asin, sp.acos)
 DPS = 60

@@ -93,7 +93,8 @@ def count_ops(text):
             counts["cmp"] += 1
         elif kind == "id" and nxt[1] == "(":
             base = tok[:-1] if tok.endswith("f") and tok[:-1] in _FUNCS | {"sqrt"} else tok
-            base = "atan2" if re.fullmatch(r"att__atan2_f(64|32)", base) else base   # ours, not libm's
+            own = re.fullmatch(r"att__(atan2|sin|cos)_f(64|32)", base)          # ours, not libm's
+            base = own.group(1) if own else base
             if base.rstrip("f") == "fabs":
                 counts["abs"] += 1
             elif base == "sqrt":

@@ -79,3 +79,29 @@ def test_untaken_arms_raise_no_warning_at_the_singular_point(ext):
     np.testing.assert_array_equal(fast, ext.so3_right_jacobian_jacobian(_strided(phi)))
     skew = np.array([[[0, -e[2], e[1]], [e[2], 0, -e[0]], [-e[1], e[0], 0]] for e in np.eye(3)])
     np.testing.assert_array_equal(fast[0].reshape(3, 3, 3), -0.5 * np.moveaxis(skew, 0, -1))
+
+
+@pytest.mark.parametrize("prec", ["f64", "f32"])
+def test_sin_cos_beyond_the_cores_range_in_a_block(registry, ext, prec):
+    """Kernels whose block loops call the attv_ twins (sin / cos the branch-free cores,
+    NaN beyond |x| <= 2^25 / 4096): one row of a block with its free inputs scaled far
+    beyond that range; the block is computed again row by row, so contiguous ==
+    strided bitwise, every row."""
+    from derive.emit_ext import vector_sincos
+    vector = [n for n, v in vector_sincos(registry).items() if v]
+    assert len(vector) > 100 and {"rotvec_to_dcm", "rotvec_to_quat", "euler_zyx_to_quat"} <= set(vector)
+    scale = DT[prec](1e9 if prec == "f64" else 1e5)
+    for name in vector:
+        k, xs = _batch(registry[name], prec, seed=6, rows=ROWS)
+        spec = getattr(_numpy, f"_SPEC_{name}")
+        free = [i for i in range(len(xs)) if i not in spec.unit and i not in spec.rotation and xs[i].ndim]
+        if not free:
+            continue
+        for i in free:
+            xs[i][BLOCK + 3] *= scale
+        gufunc = getattr(ext, name)
+        with np.errstate(all="ignore"):
+            fast = gufunc(*xs)
+            slow = gufunc(*[_strided(x) for x in xs])
+        np.testing.assert_array_equal(fast.view(np.uint8), np.ascontiguousarray(slow).view(np.uint8),
+                                      err_msg=f"{name} {prec}")

@@ -320,6 +320,9 @@ def _external(refs, precision):
                    for s in syms if not s.startswith("att_")})
 
 
+HELPERS = {"att__atan2": "atan2", "att__sincos_core": "sin and cos"}   # what the static helpers are
+
+
 def internal_helpers(sizes):
     """The library's own static helpers that GCC kept out of line (att__atan2_PREC)."""
     return sorted(n for n in sizes if n.startswith("att__"))
@@ -386,7 +389,7 @@ def render(a):
               for n in order]
     for base in sorted({h.rsplit("_", 1)[0] for h in helpers}):
         callers = {p: sum(1 for syms in refs.values() if f"{base}_{p}" in syms) for p in PRECISIONS}
-        lines.append(f"| `{base}_PREC` (internal, static: the library's atan2, called by "
+        lines.append(f"| `{base}_PREC` (internal, static: the library's own {HELPERS.get(base, base)}, called by "
                      f"{callers['f64']} / {callers['f32']} functions) | {sizes.get(base + '_f64', 0)} "
                      f"| {sizes.get(base + '_f32', 0)} |")
     lines += [f"| **total** | **{total['f64']}** | **{total['f32']}** |", ""]
