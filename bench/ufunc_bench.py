@@ -222,10 +222,11 @@ def _libm_lines(rows):
     ns = next((r["libm_ns"] for r in rows if "libm_ns" in r), None)
     if ns is None:
         return []
-    return ["The C library's elementary functions, ns per call in the same harness (4096 arguments in "
-            "[-1, 1), best of 200 passes): " + ", ".join(f"`{k}` {v:.1f}" for k, v in ns.items()) +
-            ". `att_quat_to_euler_*` and `att_dcm_to_euler_*` call `atan2` three times per row; where "
-            "`atan2f` costs as much as `atan2`, their float32 loops cannot be 1.5x faster than the float64 ones.",
+    return ["Elementary functions, ns per call in the same harness (4096 arguments in [-1, 1), best of 200 "
+            "passes, one call per row in a loop compiled with the flags above): glibc's "
+            + ", ".join(f"`{k}` {v:.1f}" for k, v in ns.items() if not k.startswith("att__")) +
+            "; the generated C library's own (what the kernels call; in this loop GCC vectorises "
+            "`att__atan2_f32` with SSE2, the others run one call per row as in the bare kernels) " + ", ".join(f"`{k}` {v:.1f}" for k, v in ns.items() if k.startswith("att__")) + ".",
             ""]
 
 

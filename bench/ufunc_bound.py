@@ -50,8 +50,9 @@ double bound_{name}_{p}(int bare, int reps, npy_intp n, {params}char *y)
 
 
 _LIBM = """
-/* best seconds of n calls of libm function f (0 atan2, 1 atan2f, 2 sin, 3 sinf, 4 cos,
-   5 cosf, 6 sqrt, 7 sqrtf) over arguments a, b in [-1, 1) */
+/* best seconds of n calls of elementary function f (libm: 0 atan2, 1 atan2f, 2 sin, 3 sinf,
+   4 cos, 5 cosf, 6 sqrt, 7 sqrtf; the generated C library's own: 8 atan2, 9 atan2f, 10 sin,
+   11 sinf) over arguments a, b in [-1, 1) */
 double bound_libm(int f, int reps, npy_intp n, const double *a, const double *b, double *o, float *of)
 {
     double best = 1e30;
@@ -67,7 +68,11 @@ double bound_libm(int f, int reps, npy_intp n, const double *a, const double *b,
         case 4: for (i = 0; i < n; i++) o[i] = cos(3 * a[i]); break;
         case 5: for (i = 0; i < n; i++) of[i] = cosf(3 * (float)a[i]); break;
         case 6: for (i = 0; i < n; i++) o[i] = sqrt(a[i] * a[i]); break;
-        default: for (i = 0; i < n; i++) of[i] = sqrtf((float)a[i] * (float)a[i]);
+        case 7: for (i = 0; i < n; i++) of[i] = sqrtf((float)a[i] * (float)a[i]); break;
+        case 8: for (i = 0; i < n; i++) o[i] = att__atan2_f64(a[i], b[i]); break;
+        case 9: for (i = 0; i < n; i++) of[i] = att__atan2_f32((float)a[i], (float)b[i]); break;
+        case 10: for (i = 0; i < n; i++) o[i] = att__sin_f64(3 * a[i]); break;
+        default: for (i = 0; i < n; i++) of[i] = att__sin_f32(3 * (float)a[i]);
         }
         {
             const double t = bound_now() - t0;
@@ -77,7 +82,8 @@ double bound_libm(int f, int reps, npy_intp n, const double *a, const double *b,
     return best;
 }
 """
-LIBM = ("atan2", "atan2f", "sin", "sinf", "cos", "cosf", "sqrt", "sqrtf")
+LIBM = ("atan2", "atan2f", "sin", "sinf", "cos", "cosf", "sqrt", "sqrtf",
+        "att__atan2_f64", "att__atan2_f32", "att__sin_f64", "att__sin_f32")
 
 
 def libm(lib, n=4096, rounds=200):

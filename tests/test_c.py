@@ -125,7 +125,7 @@ def test_header_is_self_contained_and_marked_generated():
         assert banned not in C_TEXT, banned
     statics = set(re.findall(r"^static inline \w+ (\w+)\(", C_TEXT, flags=re.M))   # internal: the elementary functions
     assert statics == {f"att__{f}{b}" for f in ("zero_if", "sel", "pick", "resid") for b in (64, 32)} | {
-        f"att__{f}_{p}" for f in ("atan2", "sincos_core", "sin", "cos") for p in ("f64", "f32")}
+        f"att__{f}_{p}" for f in ("atan2", "sincos_core", "sincos", "sin", "cos") for p in ("f64", "f32")}
     assert len(re.findall(r"^static ", C_TEXT, flags=re.M)) == len(statics)          # each defined once
 
 

@@ -50,7 +50,7 @@ def m4_objects(tmp_path_factory):
 def test_cortex_m4_compiles_cleanly(m4_objects):
     assert m4_objects["diagnostics"] == ""
     expected = {f"att_{n}_{p}" for n in NAMES for p in ("f64", "f32")}
-    helpers = {f"att__{f}_{p}" for f in ("atan2", "sincos_core") for p in ("f64", "f32")}   # static, out of line
+    helpers = {f"att__{f}_{p}" for f in ("atan2", "sincos_core", "sincos", "sin", "cos") for p in ("f64", "f32")}
     assert expected <= set(m4_objects["sizes"]) <= expected | helpers   # one section per function
 
 

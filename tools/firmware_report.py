@@ -320,7 +320,8 @@ def _external(refs, precision):
                    for s in syms if not s.startswith("att_")})
 
 
-HELPERS = {"att__atan2": "atan2", "att__sincos_core": "sin and cos"}   # what the static helpers are
+HELPERS = {"att__atan2": "atan2", "att__sincos": "sin and cos", "att__sin": "sin", "att__cos": "cos",
+           "att__sincos_core": "sin and cos (the branch-free part)"}            # what the static helpers are
 
 
 def internal_helpers(sizes):

@@ -249,22 +249,33 @@ static inline void att__sincos_core_f32(float x, float *s, float *c)
     *c = att__sel32(ok, cx, (float)NAN);
 }
 
+/* sin and cos of x together: the own core for |x| <= 4096, libm beyond (and for inf,
+ * NaN); declared const for GCC and clang (a pure function of x) */
+typedef struct { float s, c; } att__sc32;
+
+#if defined(__GNUC__)
+__attribute__((const))
+#endif
+static inline att__sc32 att__sincos_f32(float x)
+{
+    att__sc32 r;
+    if (fabsf(x) <= 4096.0f) {
+        att__sincos_core_f32(x, &r.s, &r.c);
+    } else {
+        r.s = sinf(x);
+        r.c = cosf(x);
+    }
+    return r;
+}
+
 static inline float att__sin_f32(float x)
 {
-    float s, c;
-    if (!(fabsf(x) <= 4096.0f))
-        return sinf(x);
-    att__sincos_core_f32(x, &s, &c);
-    return s;
+    return att__sincos_f32(x).s;
 }
 
 static inline float att__cos_f32(float x)
 {
-    float s, c;
-    if (!(fabsf(x) <= 4096.0f))
-        return cosf(x);
-    att__sincos_core_f32(x, &s, &c);
-    return c;
+    return att__sincos_f32(x).c;
 }
 #endif
 

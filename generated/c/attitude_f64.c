@@ -252,22 +252,33 @@ static inline void att__sincos_core_f64(double x, double *s, double *c)
     *c = att__sel64(ok, cx, (double)NAN);
 }
 
+/* sin and cos of x together: the own core for |x| <= 2^25, libm beyond (and for inf,
+ * NaN); declared const for GCC and clang (a pure function of x) */
+typedef struct { double s, c; } att__sc64;
+
+#if defined(__GNUC__)
+__attribute__((const))
+#endif
+static inline att__sc64 att__sincos_f64(double x)
+{
+    att__sc64 r;
+    if (fabs(x) <= 0x1p25) {
+        att__sincos_core_f64(x, &r.s, &r.c);
+    } else {
+        r.s = sin(x);
+        r.c = cos(x);
+    }
+    return r;
+}
+
 static inline double att__sin_f64(double x)
 {
-    double s, c;
-    if (!(fabs(x) <= 0x1p25))
-        return sin(x);
-    att__sincos_core_f64(x, &s, &c);
-    return s;
+    return att__sincos_f64(x).s;
 }
 
 static inline double att__cos_f64(double x)
 {
-    double s, c;
-    if (!(fabs(x) <= 0x1p25))
-        return cos(x);
-    att__sincos_core_f64(x, &s, &c);
-    return c;
+    return att__sincos_f64(x).c;
 }
 #endif
 
