@@ -124,7 +124,7 @@ def _emit_and_check(out_root, st, registry, entries, derivations):
     with Background(emit_numpy.emit, registry, gen, lowered) as numpy_job:     # beside the others
         st.run("emit C", emit_c.emit, registry, gen, lowered)
         st.run("emit CasADi", emit_casadi.emit, registry, gen, lowered)
-        st.run("emit ext", emit_ext.emit, registry, gen)
+        st.run("emit ext", emit_ext.emit, registry, gen, lowered)
         selfcheck.run(registry, gen, st.run, lambda: _joined(st, "emit NumPy", numpy_job))
     for cache in gen.rglob("__pycache__"):        # only the generator's files are installed
         shutil.rmtree(cache)

@@ -21,6 +21,7 @@ from sympy.printing.c import C99CodePrinter
 
 from . import opcount
 from .emit_common import ProgramWalker, comment_lines, constant_base, constants, describe, render
+from .hoist import Hoisted, hoist
 from .lower import lower_all
 from .registry import PRECISIONS
 
@@ -90,8 +91,12 @@ class AttitudeCPrinter(C99CodePrinter):
         self.precision, self.names, self.double_as_add = precision, names, double_as_add
         self.suffix = "f" if precision == "f32" else ""
         self.printed = set()      # symbols that occur in the printed text
+        self.hoisted = {}         # expression -> the symbol holding its value (derive/hoist.py)
+        self.vector = False       # sin / cos as the branch-free cores (the extension's twins)
 
     def _print(self, expr, **kw):
+        if expr in self.hoisted:
+            return self._print(self.hoisted[expr])
         if expr is sp.nan:                # <math.h> NAN is a float constant expression (C99 7.12)
             return "NAN" if self.precision == "f32" else "(double)NAN"
         if opcount.is_literal(expr):
@@ -139,6 +144,7 @@ class AttitudeCPrinter(C99CodePrinter):
         if name not in FUNCS:
             raise ValueError(f"no C function for {expr}")
         if name in OWN:                   # ours: libm-independent, vectorises (templates/c/elementary.c.j2)
+            name += "v" if self.vector and name in ("sin", "cos") else ""
             return f"att__{name}_{self.precision}({', '.join(self._print(a) for a in expr.args)})"
         return f"{name}{self.suffix}({', '.join(self._print(a) for a in expr.args)})"
 
@@ -249,12 +255,12 @@ def _wrap(line, width=96):
     return textwrap.wrap(line, width, subsequent_indent=indent, break_on_hyphens=False)
 
 
-def signature(kernel, precision, style=None):
+def signature(kernel, precision, style=None, name=None):
     t = CTYPE[precision]
     params = [f"const {t} {a.name}[{a.size}]" if a.shape else f"{t} {a.name}" for a in kernel.inputs]
     params += [f"{t} {a.name}[{a.size}]" if a.shape else f"{t} *{a.name}" for a in kernel.outputs]
     static = "static inline " if style is not None and style.header_only else ""
-    return f"{static}void {c_name(kernel.name, precision, style)}({', '.join(params)})"
+    return f"{static}void {name or c_name(kernel.name, precision, style)}({', '.join(params)})"
 
 
 class FunctionBody(ProgramWalker):
@@ -379,8 +385,78 @@ class FunctionBody(ProgramWalker):
                 self.bind(s, f"{name}[{j}]")
             self.arrays[chunk] = name
             args.append(name)
-        out.append(f"{c_name(callee.name, self.precision, self.style)}({', '.join(args)});")
+        out.append(f"{self.callee_name(callee.name)}({', '.join(args)});")
         return out
+
+    def callee_name(self, name):
+        return c_name(name, self.precision, self.style)
+
+
+TWIN_PREFIX = "attv_"
+
+
+class TwinBody(FunctionBody):
+    """The body of a kernel's vectorised twin attv_NAME_PREC (the extension's block
+    loops): the Program after derive/hoist.py, calling twins, sin / cos the cores."""
+
+    def __init__(self, *args, **kw):
+        super().__init__(*args, **kw)
+        self.printer.vector = True
+
+    def callee_name(self, name):
+        return f"{TWIN_PREFIX}{name}_{self.precision}"
+
+    def statement(self, st, *ctx):
+        if isinstance(st, Hoisted):
+            return self.hoisted(st)
+        return super().statement(st, *ctx)
+
+    def _arm_head(self, i, arm):
+        label = f"  /* {_comment(arm.label)} */" if arm.label else ""
+        if arm.cond is sp.true:
+            return ("} else {" if i else "{") + label
+        return f"{'} else ' if i else ''}if ({self.expr(arm.cond)}) {{" + label
+
+    def hoisted(self, st):
+        out, arms = [], st.select.arms
+        for stage in st.stages:
+            zero = literal(0, self.precision)     # a carried value is set by its own arm only
+            out += [f"{self.t} {self.local(s)} = {zero};" for s in stage.carried]
+            out += [f"{self.t} {self.local(s)};" for s in stage.args]
+            for i, (arm, (body, values)) in enumerate(zip(arms, stage.pre)):
+                self.printer.hoisted = st.replaced[i]
+                out.append(self._arm_head(i, arm))
+                for a in body:
+                    if a.target in stage.carried:
+                        out.append(f"    {self.names[a.target]} = {self.expr(a.expr)};")
+                    else:
+                        out.extend(self.assign(a, "    "))
+                out.extend(f"    {self.names[s]} = {self.expr(v)};" for s, v in zip(stage.args, values))
+            self.printer.hoisted = {}
+            out.append("}")
+            out += [f"const {self.t} {self.local(h)} = {self.expr(call)};" for h, call in stage.calls]
+        out += [f"{self.t} {self.local(s)};" for s in st.select.targets]
+        for i, (arm, body) in enumerate(zip(arms, st.post)):
+            self.printer.hoisted = st.replaced[i]
+            out.append(self._arm_head(i, arm))
+            for a in body:
+                out.extend(self.assign(a, "    "))
+            out.extend(f"    {self.names[t]} = {self.expr(v)};" for t, v in zip(st.select.targets, arm.values))
+        self.printer.hoisted = {}
+        out.append("}")
+        return out
+
+
+def twins(registry, lowered, precision, names):
+    """[{name, signature, body}] of the twins attv_NAME_PREC of the kernels `names`."""
+    out = []
+    for k in registry:
+        if k.name in names:
+            prog = hoist(lowered[(k.name, precision)])
+            name = f"{TWIN_PREFIX}{k.name}_{precision}"
+            out.append({"name": name, "signature": signature(k, precision, name=name),
+                        "body": TwinBody(k, prog, registry, precision).build()})
+    return out
 
 
 def doc_comment(kernel, precision, counts):
@@ -423,10 +499,10 @@ def functions(registry, lowered, style=None):
 
 
 def own_functions(funcs, precision):
-    """The library's own elementary functions (OWN) that these function bodies call:
-    only those are emitted (an unused static function is a warning)."""
+    """The library's own elementary functions (OWN) that these function bodies call
+    (a twin's att__sinv / att__cosv counted as sin / cos): only those are emitted (an unused static function is a warning)."""
     text = "\n".join(line for f in funcs for line in f["body"])
-    return sorted(n for n in OWN if f"att__{n}_{precision}(" in text)
+    return sorted(n for n in OWN if re.search(rf"\batt__{n}v?_{precision}\(", text))
 
 
 def emit(registry, out_dir, lowered=None, style=None):

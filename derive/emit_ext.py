@@ -8,7 +8,11 @@ generated C, #included into the loops' translation unit so the calls inline.
 Three units: _attitude_ufunc.c (module, tables, single-rotation entry) and one
 per precision, _attitude_ufunc_f64.c / _f32.c (a parallel build compiles those
 at the same time), sharing _attitude_ufunc.h.
-Each row goes through one fused check (finite, non-zero, unit norm -> x/|x|,
+The block loops (whole blocks of contiguous rows, vectorised) call a kernel's
+twin attv_NAME where that pays (twin_users): printed from the Program after
+derive/hoist.py (an atan2 that branch arms call differently often runs once),
+sin / cos the branch-free cores where a NaN of theirs shows in a result
+(sincos_use).  Each row goes through one fused check (finite, non-zero, unit norm -> x/|x|,
 rotation: det and ||R^T R - I||^2) with the NumPy package's criteria and
 arithmetic (emit_numpy._domain says which input needs which); a bad row raises
 DomainError.  A per-kernel single-rotation entry point does the same without
@@ -27,7 +31,9 @@ from pathlib import Path
 
 import sympy as sp
 
+from . import emit_c, hoist
 from .emit_common import render as render_template
+from .lower import CallK, lower_all
 from .registry import Call, Cases, Let
 from .emit_numpy import ROUNDING as NUMPY_ROUNDING, _domain
 
@@ -74,15 +80,15 @@ def _check_fits(k):
         raise ValueError(f"{k.name}: the extension takes at most 3 inputs, not {len(k.inputs)}")
 
 
-def vector_sincos(registry):
-    """{kernel name: True} where the block loops may call the kernel's attv_ twin, whose
-    sin / cos are the branch-free cores (NaN beyond their own range; the block is then
-    recomputed row by row): the kernel uses sin or cos (itself or in a callee), and a
-    NaN of any one of them cannot change a result without making some result NaN.
-    Arithmetic carries a NaN; it could act otherwise only through a Max / Min, or
-    through a branch condition, which is allowed when every arm's value of every
-    target of that branch carries the same NaN (whichever arm a NaN condition picks).
-    A NaN that reaches no result changes nothing."""
+def sincos_use(registry):
+    """{kernel name: (uses sin / cos, itself or in a callee; its block loops may call the
+    kernel's attv_ twin, whose sin / cos are the branch-free cores)}.  The second is
+    true when a NaN of any one sin / cos (the cores' NaN beyond their own range: the
+    block is then recomputed row by row) cannot change a result without making some
+    result NaN.  Arithmetic carries a NaN; it could act otherwise only through a
+    Max / Min, or through a branch condition, which is allowed when every arm's value
+    of every target of that branch carries the same NaN (whichever arm a NaN
+    condition picks).  A NaN that reaches no result changes nothing."""
     memo = {}
 
     def analyse(k, sourced_inputs):
@@ -93,8 +99,42 @@ def vector_sincos(registry):
     out = {}
     for k in registry:
         uses, safe, _ = analyse(k, frozenset())
-        out[k.name] = uses and safe
+        out[k.name] = (uses, uses and safe)
     return out
+
+
+def vector_sincos(registry):
+    """{kernel name: True} where the block loops may call the twin with the sin / cos
+    cores (sincos_use)."""
+    return {name: vec for name, (_, vec) in sincos_use(registry).items()}
+
+
+def merged_calls(registry, lowered):
+    """{kernel name: calls the twin merges per row (derive/hoist.py), callees included}."""
+    out = {}
+    for k in registry:      # callees come first (Registry order)
+        prog = lowered[(k.name, "f64")]
+        out[k.name] = hoist.merged_calls(hoist.hoist(prog)) + sum(
+            out[st.kernel] for st in prog.stmts if isinstance(st, CallK))
+    return out
+
+
+def twin_users(registry, lowered, use):
+    """{kernel name: its block loops call attv_NAME}: the sin / cos cores are sound
+    there (`use`: sincos_use), or the kernel uses no sin / cos and its twin merges calls."""
+    merged = merged_calls(registry, lowered)
+    return {k.name: use[k.name][1] or (not use[k.name][0] and merged[k.name] > 0) for k in registry}
+
+
+def twin_closure(registry, users):
+    """The kernels whose twins are emitted: the users and every callee of a twin."""
+    need, todo = set(), [n for n, u in users.items() if u]
+    while todo:
+        n = todo.pop()
+        if n not in need:
+            need.add(n)
+            todo += [st.kernel for st in registry[n].steps if isinstance(st, Call)]
+    return need
 
 
 def _nan_flow(k, sourced_inputs, analyse, registry):
@@ -139,9 +179,11 @@ def _nan_flow(k, sourced_inputs, analyse, registry):
     return uses, safe, tuple(deps(e) for e in results)
 
 
-def kernels_context(registry):
+def kernels_context(registry, lowered):
     out = []
-    vector = vector_sincos(registry)
+    use = sincos_use(registry)
+    vector = {name: vec for name, (_, vec) in use.items()}
+    twin = twin_users(registry, lowered, use)
     for n, k in enumerate(registry):
         _check_fits(k)
         _, nonzero, unit, rotation = _domain(k)
@@ -149,7 +191,7 @@ def kernels_context(registry):
         out.append({"name": k.name, "index": n, "signature": _signature(k), "doc": k.doc,
                     "ins": ops[:len(k.inputs)], "outs": ops[len(k.inputs):],
                     "nonzero": nonzero, "unit": unit, "rotation": rotation,
-                    "tol": bool(unit or rotation), "vector": vector[k.name],
+                    "tol": bool(unit or rotation), "vector": vector[k.name], "twin": twin[k.name],
                     "nsteps": len(k.inputs) + len(k.outputs) + sum(len(a.shape) for a in [*k.inputs, *k.outputs])})
     return out
 
@@ -164,12 +206,15 @@ def source_hash(c_dir, ext_text):
     return h.hexdigest()[:16]
 
 
-def render(registry, c_dir):
+def render(registry, c_dir, lowered=None):
     """-> {relative path under generated/: text}."""
     from .emit_numpy import F32_TOL, F64_TOL, UNIT_TOL
-    own = {p: [f for f in ("sin", "cos") if f"att__{f}_{p}(" in (Path(c_dir) / f"attitude_{p}.c").read_text()]
-           for p in CTYPE}
-    ctx = {"kernels": kernels_context(registry), "own": own,
+    lowered = lowered or lower_all(registry)
+    kernels = kernels_context(registry, lowered)
+    names = twin_closure(registry, {k["name"]: k["twin"] for k in kernels})
+    twins = {p: emit_c.twins(registry, lowered, p, names) for p in CTYPE}
+    own = {p: emit_c.own_functions(twins[p], p) for p in CTYPE}
+    ctx = {"kernels": kernels, "own": own, "twins": twins,
            "max_in_size": max(a.size for k in registry for a in k.inputs), "module": MODULE, "ctype": CTYPE, "npy": NPY,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "rounding": ROUNDING, "hash": HASH_MARK}
@@ -184,9 +229,9 @@ def render(registry, c_dir):
             "python/attitude/_backend.py": render_template("ext/backend.py.j2", **ctx)}
 
 
-def emit(registry, out_dir):
+def emit(registry, out_dir, lowered=None):
     out_dir = Path(out_dir)
-    files = render(registry, out_dir / "c")
+    files = render(registry, out_dir / "c", lowered)
     for rel, text in files.items():
         (out_dir / rel).parent.mkdir(parents=True, exist_ok=True)
         (out_dir / rel).write_text(text)

@@ -27,6 +27,14 @@ def _strided(x):
     return view
 
 
+def _assert_blocks_match_rows(gufunc, xs, what):
+    """Contiguous operands (blocks and tail) give the bits of strided ones (row by row)."""
+    with np.errstate(all="ignore"):
+        fast = gufunc(*xs)
+        slow = gufunc(*[_strided(x) for x in xs])
+    np.testing.assert_array_equal(fast.view(np.uint8), np.ascontiguousarray(slow).view(np.uint8), err_msg=what)
+
+
 def _off_unit(k, xs, prec):
     """Every other row of each unit input scaled by 1 + 1e-6 (within tolerance: renormalised)."""
     spec = getattr(_numpy, f"_SPEC_{k.name}")
@@ -99,9 +107,18 @@ def test_sin_cos_beyond_the_cores_range_in_a_block(registry, ext, prec):
             continue
         for i in free:
             xs[i][BLOCK + 3] *= scale
-        gufunc = getattr(ext, name)
-        with np.errstate(all="ignore"):
-            fast = gufunc(*xs)
-            slow = gufunc(*[_strided(x) for x in xs])
-        np.testing.assert_array_equal(fast.view(np.uint8), np.ascontiguousarray(slow).view(np.uint8),
-                                      err_msg=f"{name} {prec}")
+        _assert_blocks_match_rows(getattr(ext, name), xs, f"{name} {prec}")
+
+
+@pytest.mark.parametrize("prec", ["f64", "f32"])
+def test_block_path_on_the_edge_sets(registry, ext, prec):
+    """Every kernel on its kinds' edge sets (zero angle, pi, gimbal lock, quarter turns,
+    tiny and huge scales: every arm of the branches the twins rewrite, derive/hoist.py),
+    cycled to fill two blocks and a tail: contiguous == strided, bitwise."""
+    from derive.kinds import kernel_inputs
+    for name in NAMES:
+        k = registry[name]
+        cols = kernel_inputs(k, n=16, seed=8, precision=prec)
+        take = np.arange(max(ROWS, len(cols[0]) + BLOCK + 5)) % len(cols[0])     # every row, two blocks or more
+        xs = [np.ascontiguousarray(c[take], DT[prec]) for c in cols]
+        _assert_blocks_match_rows(getattr(ext, name), xs, f"{name} {prec}")
