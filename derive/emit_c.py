@@ -21,7 +21,7 @@ from sympy.printing.c import C99CodePrinter
 
 from . import opcount
 from .emit_common import ProgramWalker, comment_lines, constant_base, constants, describe, render
-from .hoist import Hoisted, hoist
+from .hoist import Hoisted
 from .lower import lower_all
 from .registry import PRECISIONS
 
@@ -343,12 +343,7 @@ class FunctionBody(ProgramWalker):
     def select(self, st):
         out = [f"{self.t} {self.local(s)};" for s in st.targets]
         for i, arm in enumerate(st.arms):
-            label = f"  /* {_comment(arm.label)} */" if arm.label else ""
-            if arm.cond is sp.true:
-                head = "} else {" if i else "{"
-            else:
-                head = f"{'} else ' if i else ''}if ({self.expr(arm.cond)}) {{"
-            out.append(head + label)
+            out.append(self.arm_head(i, arm))
             for a in arm.body:
                 out.extend(self.statement(a, "    "))
             out.extend(f"    {self.names[t]} = {self.expr(v)};" for t, v in zip(st.targets, arm.values))
@@ -391,6 +386,13 @@ class FunctionBody(ProgramWalker):
     def callee_name(self, name):
         return c_name(name, self.precision, self.style)
 
+    def arm_head(self, i, arm):
+        """`if (cond) {`, `} else if (cond) {` or `} else {` of arm i, with its label."""
+        label = f"  /* {_comment(arm.label)} */" if arm.label else ""
+        if arm.cond is sp.true:
+            return ("} else {" if i else "{") + label
+        return f"{'} else ' if i else ''}if ({self.expr(arm.cond)}) {{" + label
+
 
 TWIN_PREFIX = "attv_"
 
@@ -411,12 +413,6 @@ class TwinBody(FunctionBody):
             return self.hoisted(st)
         return super().statement(st, *ctx)
 
-    def _arm_head(self, i, arm):
-        label = f"  /* {_comment(arm.label)} */" if arm.label else ""
-        if arm.cond is sp.true:
-            return ("} else {" if i else "{") + label
-        return f"{'} else ' if i else ''}if ({self.expr(arm.cond)}) {{" + label
-
     def hoisted(self, st):
         out, arms = [], st.select.arms
         for stage in st.stages:
@@ -425,7 +421,7 @@ class TwinBody(FunctionBody):
             out += [f"{self.t} {self.local(s)};" for s in stage.args]
             for i, (arm, (body, values)) in enumerate(zip(arms, stage.pre)):
                 self.printer.hoisted = st.replaced[i]
-                out.append(self._arm_head(i, arm))
+                out.append(self.arm_head(i, arm))
                 for a in body:
                     if a.target in stage.carried:
                         out.append(f"    {self.names[a.target]} = {self.expr(a.expr)};")
@@ -438,7 +434,7 @@ class TwinBody(FunctionBody):
         out += [f"{self.t} {self.local(s)};" for s in st.select.targets]
         for i, (arm, body) in enumerate(zip(arms, st.post)):
             self.printer.hoisted = st.replaced[i]
-            out.append(self._arm_head(i, arm))
+            out.append(self.arm_head(i, arm))
             for a in body:
                 out.extend(self.assign(a, "    "))
             out.extend(f"    {self.names[t]} = {self.expr(v)};" for t, v in zip(st.select.targets, arm.values))
@@ -447,12 +443,13 @@ class TwinBody(FunctionBody):
         return out
 
 
-def twins(registry, lowered, precision, names):
-    """[{name, signature, body}] of the twins attv_NAME_PREC of the kernels `names`."""
+def twins(registry, hoisted, precision, names):
+    """[{name, signature, body}] of the twins attv_NAME_PREC of the kernels `names`
+    (`hoisted`: {(name, precision): Program after derive/hoist.py})."""
     out = []
     for k in registry:
         if k.name in names:
-            prog = hoist(lowered[(k.name, precision)])
+            prog = hoisted[(k.name, precision)]
             name = f"{TWIN_PREFIX}{k.name}_{precision}"
             out.append({"name": name, "signature": signature(k, precision, name=name),
                         "body": TwinBody(k, prog, registry, precision).build()})
@@ -500,7 +497,8 @@ def functions(registry, lowered, style=None):
 
 def own_functions(funcs, precision):
     """The library's own elementary functions (OWN) that these function bodies call
-    (a twin's att__sinv / att__cosv counted as sin / cos): only those are emitted (an unused static function is a warning)."""
+    (a twin's att__sinv / att__cosv counted as sin / cos): only those are emitted
+    (an unused static function is a warning)."""
     text = "\n".join(line for f in funcs for line in f["body"])
     return sorted(n for n in OWN if re.search(rf"\batt__{n}v?_{precision}\(", text))
 

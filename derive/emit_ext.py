@@ -103,26 +103,20 @@ def sincos_use(registry):
     return out
 
 
-def vector_sincos(registry):
-    """{kernel name: True} where the block loops may call the twin with the sin / cos
-    cores (sincos_use)."""
-    return {name: vec for name, (_, vec) in sincos_use(registry).items()}
-
-
-def merged_calls(registry, lowered):
+def merged_calls(registry, hoisted):
     """{kernel name: calls the twin merges per row (derive/hoist.py), callees included}."""
     out = {}
     for k in registry:      # callees come first (Registry order)
-        prog = lowered[(k.name, "f64")]
-        out[k.name] = hoist.merged_calls(hoist.hoist(prog)) + sum(
+        prog = hoisted[(k.name, "f64")]
+        out[k.name] = hoist.merged_calls(prog) + sum(
             out[st.kernel] for st in prog.stmts if isinstance(st, CallK))
     return out
 
 
-def twin_users(registry, lowered, use):
+def twin_users(registry, hoisted, use):
     """{kernel name: its block loops call attv_NAME}: the sin / cos cores are sound
     there (`use`: sincos_use), or the kernel uses no sin / cos and its twin merges calls."""
-    merged = merged_calls(registry, lowered)
+    merged = merged_calls(registry, hoisted)
     return {k.name: use[k.name][1] or (not use[k.name][0] and merged[k.name] > 0) for k in registry}
 
 
@@ -179,11 +173,11 @@ def _nan_flow(k, sourced_inputs, analyse, registry):
     return uses, safe, tuple(deps(e) for e in results)
 
 
-def kernels_context(registry, lowered):
+def kernels_context(registry, hoisted):
     out = []
     use = sincos_use(registry)
     vector = {name: vec for name, (_, vec) in use.items()}
-    twin = twin_users(registry, lowered, use)
+    twin = twin_users(registry, hoisted, use)
     for n, k in enumerate(registry):
         _check_fits(k)
         _, nonzero, unit, rotation = _domain(k)
@@ -210,9 +204,10 @@ def render(registry, c_dir, lowered=None):
     """-> {relative path under generated/: text}."""
     from .emit_numpy import F32_TOL, F64_TOL, UNIT_TOL
     lowered = lowered or lower_all(registry)
-    kernels = kernels_context(registry, lowered)
+    hoisted = {key: hoist.hoist(prog) for key, prog in lowered.items()}
+    kernels = kernels_context(registry, hoisted)
     names = twin_closure(registry, {k["name"]: k["twin"] for k in kernels})
-    twins = {p: emit_c.twins(registry, lowered, p, names) for p in CTYPE}
+    twins = {p: emit_c.twins(registry, hoisted, p, names) for p in CTYPE}
     own = {p: emit_c.own_functions(twins[p], p) for p in CTYPE}
     ctx = {"kernels": kernels, "own": own, "twins": twins,
            "max_in_size": max(a.size for k in registry for a in k.inputs), "module": MODULE, "ctype": CTYPE, "npy": NPY,

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .lower import Assign, Program, Select
+from .lower import Program, Select
 
 # the merged functions, each with harmless arguments for an arm that does not call it
 # (sin and cos measured slower merged: see above)
@@ -97,7 +97,7 @@ class _Arm:
                     todo.append(self.local[s].expr)
         return [a for a in self.body if a.target in need]
 
-    def leaf(self, site, kind):
+    def leaf(self, site):
         """The call's arguments need no other mergeable call."""
         exprs = list(site.args)
         exprs += [a.expr for a in self.closure(exprs)]
@@ -109,7 +109,7 @@ class _Arm:
         for e in self.items():
             for n in _walk(e, self.done):
                 kind = _kind(n)
-                if kind and n not in out.get(kind, []) and self.leaf(n, kind):
+                if kind and n not in out.get(kind, []) and self.leaf(n):
                     out.setdefault(kind, []).append(n)
         return out
 
@@ -219,5 +219,3 @@ def merged_calls(program):
             out += sum(len(d) for d in st.replaced) - sum(len(s.calls) for s in st.stages)
     return out
 
-
-__all__ = ["Hoisted", "Stage", "hoist", "merged_calls", "Assign"]

@@ -18,7 +18,7 @@ def test_euler_extraction_twins_call_atan2_three_times(registry):
         for p in ("f64", "f32"):
             prog = lower(registry[name], p)
             lib = FunctionBody(registry[name], prog, registry, p).build()
-            twin = twins(registry, {(name, p): prog}, p, {name})[0]["body"]
+            twin = twins(registry, {(name, p): hoist(prog)}, p, {name})[0]["body"]
             assert (_atan2_calls(lib, p), _atan2_calls(twin, p)) == (5, 3), (name, p)
             assert merged_calls(hoist(prog)) == 2
 
@@ -39,6 +39,5 @@ def test_every_merged_call_is_printed_once_per_stage(registry):
     st = next(s for s in prog.stmts if isinstance(s, Hoisted))
     assert len(st.stages) == 1 and len(st.stages[0].calls) == 1
     assert [len(d) for d in st.replaced] == [1, 1, 1]
-    body = "\n".join(twins(registry, {("quat_to_euler_zyx", "f64"): lower(registry["quat_to_euler_zyx"], "f64")},
-                           "f64", {"quat_to_euler_zyx"})[0]["body"])
+    body = "\n".join(twins(registry, {("quat_to_euler_zyx", "f64"): prog}, "f64", {"quat_to_euler_zyx"})[0]["body"])
     assert "att__atan2_f64(2.0*P1*P2" not in body and "v2s0a0 = 2.0*P1*P2;" in body

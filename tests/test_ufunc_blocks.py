@@ -95,8 +95,8 @@ def test_sin_cos_beyond_the_cores_range_in_a_block(registry, ext, prec):
     NaN beyond |x| <= 2^25 / 4096): one row of a block with its free inputs scaled far
     beyond that range; the block is computed again row by row, so contiguous ==
     strided bitwise, every row."""
-    from derive.emit_ext import vector_sincos
-    vector = [n for n, v in vector_sincos(registry).items() if v]
+    from derive.emit_ext import sincos_use
+    vector = [n for n, (_, v) in sincos_use(registry).items() if v]
     assert len(vector) > 100 and {"rotvec_to_dcm", "rotvec_to_quat", "euler_zyx_to_quat"} <= set(vector)
     scale = DT[prec](1e9 if prec == "f64" else 1e5)
     for name in vector:
