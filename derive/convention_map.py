@@ -34,7 +34,7 @@ from dataclasses import dataclass, fields, replace
 import sympy as sp
 
 from . import convention_text as T
-from .registry import Branch, Call, Cases, Kernel, Kind, Let, Registry, _check_kernel
+from .registry import Call, Cases, Kernel, Kind, Let, Registry, _check_kernel
 
 QUAT_KINDS = (Kind.UNIT_QUAT, Kind.QUAT)
 WXYZ_TO_XYZW = (3, 0, 1, 2)          # canonical component i is stored at user index WXYZ_TO_XYZW[i]
@@ -161,8 +161,8 @@ def _sub_step(st, sub, maps):
         return Let(st.targets, tuple(x(e) for e in st.exprs))
     if isinstance(st, Cases):
         return replace(st, branches=tuple(
-            Branch(x(b.cond), tuple(x(e) for e in b.exprs), b.label,
-                   tuple((_safe_key(s, x), x(v)) for s, v in b.safe)) for b in st.branches))
+            replace(b, cond=x(b.cond), exprs=tuple(x(e) for e in b.exprs), singular=False,
+                    safe=tuple((_safe_key(s, x), x(v)) for s, v in b.safe)) for b in st.branches))
     if isinstance(st, Call):
         cmap = maps[st.kernel]
         return Call(st.kernel, tuple(to_user(cmap, [x(a) for a in st.args])), tuple(_permute_out(cmap, st.targets)))

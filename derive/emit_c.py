@@ -11,7 +11,7 @@ outputs.  Expressions print in the operation-counted form of derive/opcount.py.
 import json
 import re
 import textwrap
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import mpmath
@@ -407,6 +407,27 @@ class TwinBody(FunctionBody):
 
     def callee_name(self, name):
         return f"{TWIN_PREFIX}{name}_{self.precision}"
+
+    def select(self, st):
+        """A Select whose arms left out (Arm.nan) give NaN: the other arms as a Select
+        (the last one its else), then each target blended with NaN by a bit mask where a
+        left-out arm is taken (an if / else with constants in an arm does not vectorise)."""
+        if not any(a.nan for a in st.arms):
+            return super().select(st)
+        kept = [a for a in st.arms if not a.nan]
+        if kept:
+            out = super().select(replace(st, arms=(*kept[:-1], replace(kept[-1], cond=sp.true))))
+        else:
+            out = [f"{self.t} {self.local(s)} = ({self.t})NAN;" for s in st.targets]
+        flag = self.fresh("left_out")
+        out.append(f"const int {flag} = {' | '.join(self.left_out(st.arms, i) for i, a in enumerate(st.arms) if a.nan)};")
+        return out + [f"{self.names[t]} = att__nan_if_{self.precision}({flag}, {self.names[t]});" for t in st.targets]
+
+    def left_out(self, arms, i):
+        """C condition (ints, no short circuit) of `if / else if` arm i being taken."""
+        conds = [f"!({self.expr(a.cond)})" for a in arms[:i]]
+        conds += [] if arms[i].cond is sp.true else [f"({self.expr(arms[i].cond)})"]
+        return "(" + " & ".join(conds or ["1"]) + ")"
 
     def statement(self, st, *ctx):
         if isinstance(st, Hoisted):

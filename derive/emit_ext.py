@@ -12,10 +12,12 @@ The block loops (whole blocks of contiguous rows, vectorised) call a kernel's
 twin attv_NAME where that pays (twin_users): printed from the Program after
 derive/hoist.py (an atan2 that branch arms call differently often runs once),
 sin / cos the branch-free cores where a NaN of theirs shows in a result
-(sincos_use).  Each row goes through one fused check (finite, non-zero, unit norm -> x/|x|,
-rotation: det and ||R^T R - I||^2) with the NumPy package's criteria and
-arithmetic (emit_numpy._domain says which input needs which); a bad row raises
-DomainError.  A per-kernel single-rotation entry point does the same without
+(sincos_use), the rare arms (registry.Branch.rare: |x|^2 out of range) left out as
+NaN where that NaN shows too (plan_twins, rare_use); a block with a NaN result is
+computed again row by row by att_NAME.  Each row goes through one fused check
+(finite, non-zero, unit norm -> x/|x|, rotation: det and ||R^T R - I||^2) with
+the NumPy package's criteria and arithmetic (emit_numpy._domain says which input
+needs which); a bad row raises DomainError.  A per-kernel single-rotation entry point does the same without
 the ufunc machinery (the < 1 us path of attitude.NAME).
 
 _compiled.py wraps each gufunc as attitude.NAME with the NumPy functions'
@@ -27,13 +29,14 @@ build is detected and the package falls back to NumPy.
 import hashlib
 import math
 import re
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import sympy as sp
 
 from . import emit_c, hoist
 from .emit_common import render as render_template
-from .lower import CallK, lower_all
+from .lower import Assign, CallK, Select, lower_all
 from .registry import Call, Cases, Let
 from .emit_numpy import ROUNDING as NUMPY_ROUNDING, _domain
 
@@ -89,18 +92,28 @@ def sincos_use(registry):
     Max / Min, or through a branch condition, which is allowed when every arm's value
     of every target of that branch carries the same NaN (whichever arm a NaN
     condition picks).  A NaN that reaches no result changes nothing."""
+    return {name: (uses, uses and safe) for name, (uses, _, safe) in _nan_sources(registry, False).items()}
+
+
+def rare_use(registry):
+    """{kernel name: (has rare arms, itself or in a callee (registry.Branch.rare), NaN-sound)}:
+    sound when a twin whose rare arms are NaN (and sin / cos the cores) cannot change a
+    result without making some result NaN (sincos_use's rules; a NaN arm carries every
+    NaN its branch's conditions may carry)."""
+    return {name: (rare, safe) for name, (_, rare, safe) in _nan_sources(registry, True).items()}
+
+
+def _nan_sources(registry, rare):
+    """{kernel name: (uses sin / cos, has rare arms, NaN-safe)} with the rare arms NaN
+    sources (rare) or not."""
     memo = {}
 
     def analyse(k, sourced_inputs):
         key = (k.name, sourced_inputs)
         if key not in memo:
-            memo[key] = _nan_flow(k, sourced_inputs, analyse, registry)
+            memo[key] = _nan_flow(k, sourced_inputs, analyse, registry, rare)
         return memo[key]
-    out = {}
-    for k in registry:
-        uses, safe, _ = analyse(k, frozenset())
-        out[k.name] = (uses, uses and safe)
-    return out
+    return {k.name: analyse(k, frozenset())[:3] for k in registry}
 
 
 def merged_calls(registry, hoisted):
@@ -113,11 +126,100 @@ def merged_calls(registry, hoisted):
     return out
 
 
-def twin_users(registry, hoisted, use):
+def twin_users(registry, hoisted, use, nan_arms=frozenset()):
     """{kernel name: its block loops call attv_NAME}: the sin / cos cores are sound
-    there (`use`: sincos_use), or the kernel uses no sin / cos and its twin merges calls."""
+    there (`use`: sincos_use), or the kernel uses no sin / cos and its twin merges
+    calls, or its twin leaves rare arms out (`nan_arms`)."""
     merged = merged_calls(registry, hoisted)
-    return {k.name: use[k.name][1] or (not use[k.name][0] and merged[k.name] > 0) for k in registry}
+    return {k.name: use[k.name][1] or (not use[k.name][0] and merged[k.name] > 0) or k.name in nan_arms
+            for k in registry}
+
+
+@dataclass
+class TwinPlan:
+    """What the block loops call: `twin` {name: they call attv_NAME}, `vector` {name:
+    they check every block's results for NaN (sin / cos cores or NaN arms in the twin)},
+    `names` the twins emitted, `programs` {(name, precision): the twin's Program}."""
+    twin: dict
+    vector: dict
+    names: set
+    programs: dict
+
+
+def plan_twins(registry, lowered):
+    """The twins, with every rare arm (registry.Branch.rare) NaN where that is sound
+    (rare_use) for the twin and for every twin that calls it, so a block holding such a
+    row is recomputed row by row; then derive/hoist.py."""
+    use, rare = sincos_use(registry), rare_use(registry)
+    plain = {key: hoist.hoist(prog) for key, prog in lowered.items()}
+    sound = {name for name, (has, safe) in rare.items() if has and safe}
+    wanted = sound
+    for _ in range(len(registry.names())):
+        twin = twin_users(registry, plain, use, wanted)
+        names = twin_closure(registry, twin)
+        without = _rare_out(registry, names, sound)
+        arms = _nan_arms(registry, without)
+        if {n for n in sound if arms[n]} == wanted:
+            break
+        wanted = {n for n in sound if arms[n]}
+    else:
+        raise RuntimeError("plan_twins: no fixed point")
+    programs = {key: hoist.hoist(_without_rare(lowered[key])) if key[0] in without else prog
+                for key, prog in plain.items()}
+    vector = {name: twin[name] and (use[name][0] or arms[name]) for name in twin}
+    return TwinPlan(twin, vector, names, programs)
+
+
+def _callees(registry, name):
+    return [st.kernel for st in registry[name].steps if isinstance(st, Call)]
+
+
+def _rare_out(registry, names, sound):
+    """The emitted twins (names) that leave their rare arms out: sound ones not called,
+    directly or not, by an emitted twin that keeps its own."""
+    keep, todo = set(), [n for n in names if n not in sound]
+    while todo:
+        n = todo.pop()
+        if n not in keep:
+            keep.add(n)
+            todo += _callees(registry, n)
+    return (names & sound) - keep
+
+
+def _nan_arms(registry, without):
+    """{name: the twin has a NaN arm, itself or in a callee} (callees come first)."""
+    out = {}
+    for k in registry:
+        own = k.name in without and any(b.rare for st in k.steps if isinstance(st, Cases) for b in st.branches)
+        out[k.name] = own or any(out[c] for c in _callees(registry, k.name))
+    return out
+
+
+def _without_rare(program):
+    """The Program with every rare arm's values NaN (its body gone), then without the
+    statements no result needs any more."""
+    stmts = [replace(st, arms=tuple(replace(a, body=(), values=(sp.nan,) * len(st.targets), nan=True) if a.rare
+                                    else a for a in st.arms)) if isinstance(st, Select) else st
+             for st in program.stmts]
+    return replace(program, stmts=_live(stmts, program.outputs))
+
+
+def _live(stmts, outputs):
+    """stmts without those whose targets nothing after them (nor `outputs`) uses."""
+    free = lambda es: set().union(*(sp.sympify(e).free_symbols for e in es))
+    need, out = free(e for es in outputs.values() for e in es), []
+    for st in reversed(stmts):
+        if isinstance(st, Assign):
+            targets, uses = (st.target,), free([st.expr])
+        elif isinstance(st, Select):
+            targets = st.targets
+            uses = free([e for a in st.arms for e in (a.cond, *a.values, *(b.expr for b in a.body))])
+        else:
+            targets, uses = st.targets, free(st.args)
+        if need & set(targets):
+            out.append(st)
+            need |= uses
+    return list(reversed(out))
 
 
 def twin_closure(registry, users):
@@ -131,14 +233,15 @@ def twin_closure(registry, users):
     return need
 
 
-def _nan_flow(k, sourced_inputs, analyse, registry):
-    """(uses sin / cos, NaN-safe, per result element: the NaN sources it carries) of
-    kernel k, where the inputs at positions `sourced_inputs` are sources too.  Sources:
-    ("in", i), ("trig", argument) for a sin / cos (sin x and cos x: one core), and
-    (callee, call index, source) for a callee's own."""
+def _nan_flow(k, sourced_inputs, analyse, registry, rare=False):
+    """(uses sin / cos, has rare arms, NaN-safe, per result element: the NaN sources it
+    carries) of kernel k, where the inputs at positions `sourced_inputs` are sources too.
+    Sources: ("in", i), ("trig", argument) for a sin / cos (sin x and cos x: one core),
+    ("rare", step) for a rare arm (if `rare`: it is NaN), and (callee, call index,
+    source) for a callee's own."""
     inputs = k.input_symbols()
     dep = {inputs[i]: frozenset({("in", i)}) for i in sourced_inputs}
-    uses, safe = False, True
+    uses, has_rare, safe = False, False, True
 
     def deps(e):
         e = sp.sympify(e)
@@ -152,32 +255,55 @@ def _nan_flow(k, sourced_inputs, analyse, registry):
     for n, st in enumerate(k.steps):
         if isinstance(st, Call):
             arg_deps = [deps(a) for a in st.args]
-            c_uses, c_safe, c_out = analyse(registry[st.kernel], frozenset(i for i, d in enumerate(arg_deps) if d))
-            uses, safe = uses or c_uses, safe and c_safe
+            c_uses, c_rare, c_safe, c_out = analyse(registry[st.kernel], frozenset(i for i, d in enumerate(arg_deps) if d))
+            uses, has_rare, safe = uses or c_uses, has_rare or c_rare, safe and c_safe
             for t, srcs in zip(st.targets, c_out):
                 dep[t] = frozenset().union(*(arg_deps[s[1]] if s[0] == "in" else {(st.kernel, n, s)} for s in srcs))
             continue
-        arms = [list(st.exprs)] if isinstance(st, Let) else [list(b.exprs) for b in st.branches]
-        flat = [e for arm in arms for e in arm]
-        uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)
-        safe = safe and all(lossless(e) for e in flat)
-        arm_deps = [[deps(e) for e in arm] for arm in arms]
-        if isinstance(st, Cases):
-            cond = frozenset().union(*(deps(b.cond) for b in st.branches))
-            safe = safe and all(cond <= d for arm in arm_deps for d in arm)
+        if isinstance(st, Let):
+            uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in st.exprs)
+            safe = safe and all(lossless(e) for e in st.exprs)
+            dep.update((t, deps(e)) for t, e in zip(st.targets, st.exprs))
+            continue
+        nan = [rare and b.rare for b in st.branches]
+        has_rare = has_rare or any(nan)
+        kept = [e for b, x in zip(st.branches, nan) if not x for e in b.exprs]
+        uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in kept)
+        safe = safe and all(lossless(e) for e in kept)
+        cond = frozenset().union(*(deps(b.cond) for b in st.branches))
+        arm_deps = [[cond | {("rare", n)}] * len(st.targets) if x else [deps(e) for e in b.exprs]
+                    for b, x in zip(st.branches, nan)]
+        safe = safe and _nan_picks_carry(st, arm_deps, deps, lossless)
         for j, t in enumerate(st.targets):
             dep[t] = frozenset().union(*(arm[j] for arm in arm_deps))
     results = [e for a in k.outputs for e in k.results[a.name]]
     uses = uses or any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in results)
     safe = safe and all(lossless(e) for e in results)
-    return uses, safe, tuple(deps(e) for e in results)
+    return uses, has_rare, safe, tuple(deps(e) for e in results)
 
 
-def kernels_context(registry, hoisted):
+def _nan_picks_carry(st, arm_deps, deps, lossless):
+    """Whichever arm of Cases st a NaN in its conditions lets it take, every target's
+    value there carries that NaN (arm_deps: per arm, per target, the sources carried).
+    A comparison with a NaN operand is false, != true (IEEE), so for each source the
+    arms whose condition is then false are not taken, and none after one then true."""
+    for s in frozenset().union(*(deps(b.cond) for b in st.branches)):
+        for b, arm in zip(st.branches, arm_deps):
+            cond = sp.sympify(b.cond)
+            nan = {a: sp.true if isinstance(a, sp.Ne) else sp.false
+                   for a in cond.atoms(sp.core.relational.Relational) if s in deps(a) and lossless(a)}
+            cond = cond.xreplace(nan)
+            if cond is sp.false:
+                continue
+            if not all(s in d for d in arm):
+                return False
+            if cond is sp.true:
+                break
+    return True
+
+
+def kernels_context(registry, plan):
     out = []
-    use = sincos_use(registry)
-    vector = {name: vec for name, (_, vec) in use.items()}
-    twin = twin_users(registry, hoisted, use)
     for n, k in enumerate(registry):
         _check_fits(k)
         _, nonzero, unit, rotation = _domain(k)
@@ -185,7 +311,7 @@ def kernels_context(registry, hoisted):
         out.append({"name": k.name, "index": n, "signature": _signature(k), "doc": k.doc,
                     "ins": ops[:len(k.inputs)], "outs": ops[len(k.inputs):],
                     "nonzero": nonzero, "unit": unit, "rotation": rotation,
-                    "tol": bool(unit or rotation), "vector": vector[k.name], "twin": twin[k.name],
+                    "tol": bool(unit or rotation), "vector": plan.vector[k.name], "twin": plan.twin[k.name],
                     "nsteps": len(k.inputs) + len(k.outputs) + sum(len(a.shape) for a in [*k.inputs, *k.outputs])})
     return out
 
@@ -204,12 +330,12 @@ def render(registry, c_dir, lowered=None):
     """-> {relative path under generated/: text}."""
     from .emit_numpy import F32_TOL, F64_TOL, UNIT_TOL
     lowered = lowered or lower_all(registry)
-    hoisted = {key: hoist.hoist(prog) for key, prog in lowered.items()}
-    kernels = kernels_context(registry, hoisted)
-    names = twin_closure(registry, {k["name"]: k["twin"] for k in kernels})
-    twins = {p: emit_c.twins(registry, hoisted, p, names) for p in CTYPE}
+    plan = plan_twins(registry, lowered)
+    kernels = kernels_context(registry, plan)
+    twins = {p: emit_c.twins(registry, plan.programs, p, plan.names) for p in CTYPE}
     own = {p: emit_c.own_functions(twins[p], p) for p in CTYPE}
-    ctx = {"kernels": kernels, "own": own, "twins": twins,
+    nan_if = {p: any("att__nan_if_" in line for f in twins[p] for line in f["body"]) for p in CTYPE}
+    ctx = {"kernels": kernels, "own": own, "twins": twins, "nan_if": nan_if,
            "max_in_size": max(a.size for k in registry for a in k.inputs), "module": MODULE, "ctype": CTYPE, "npy": NPY,
            "f64_tol": repr(F64_TOL), "f32_tol": repr(F32_TOL), "unit_tol": repr(UNIT_TOL),
            "rounding": ROUNDING, "hash": HASH_MARK}

@@ -187,6 +187,8 @@ def _carried(stages, post, arms):
 
 
 def hoist_select(st, prefix):
+    if any(a.nan for a in st.arms):       # printed as a blend (emit_c.TwinBody.select)
+        return st
     arms = [_Arm(a) for a in st.arms]
     stages = []
     while len(arms) > 1:

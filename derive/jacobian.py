@@ -38,10 +38,12 @@ be inf, NaN or lose a term although J ~ 1/|x| is representable.  Normalise
 such inputs first.  (The versine of axis_angle_to_dcm / rodrigues_rotate is
 2 sin^2(theta/2), not 1 - cos(theta): their k-Jacobians have scale theta.)
 """
+from dataclasses import replace
+
 import sympy as sp
 
 from . import jacobian_series as TS
-from .registry import Branch, Call, Cases, Kernel, Kind, Let
+from .registry import Call, Cases, Kernel, Kind, Let
 from .scaling import is_scale_factor
 
 NAN = sp.nan
@@ -205,9 +207,9 @@ class _Forward:
             extra = [tuple(sp.sqrt(roots[r][1]) if roots[r][0] == bi else sp.Integer(1) for r in rs)
                      for bi in range(len(st.branches))]
             self.steps[-1] = Cases(
-                st.targets + rs, tuple(Branch(b.cond, b.exprs + x, b.label, b.safe, b.singular)
+                st.targets + rs, tuple(replace(b, exprs=b.exprs + x)
                                        for b, x in zip(st.branches, extra)), st.casadi_arms)
-        branches = [Branch(b.cond, tuple(v), b.label, b.safe) for b, v in zip(st.branches, arm_vals)]
+        branches = [replace(b, exprs=tuple(v), singular=False) for b, v in zip(st.branches, arm_vals)]
         self.steps.append(Cases(tuple(targets), tuple(branches), st.casadi_arms))
         if post[0]:
             self.steps.append(Let(tuple(post[0]), tuple(self.let_roots(post[1]))))
@@ -269,7 +271,7 @@ def _prune(steps, results):
         for b, es in zip(st.branches, arms):
             used = set().union(*[sp.sympify(e).free_symbols for e in es])
             safe = tuple((s, v) for s, v in b.safe if s in used)
-            branches.append(Branch(b.cond, es, b.label, safe, b.singular))
+            branches.append(replace(b, exprs=es, safe=safe))
             live |= used | sp.sympify(b.cond).free_symbols
         out.append(Cases(ts, tuple(branches), st.casadi_arms))
     return list(reversed(out))
@@ -309,8 +311,8 @@ def _sink(steps, results):
         for j, s2 in enumerate(later, i + 1):
             if isinstance(s2, Cases):
                 out[j] = Cases(s2.targets, tuple(
-                    Branch(b.cond, tuple(sp.sympify(e).xreplace(sink) for e in b.exprs), b.label, b.safe,
-                           b.singular) for b in s2.branches), s2.casadi_arms)
+                    replace(b, exprs=tuple(sp.sympify(e).xreplace(sink) for e in b.exprs))
+                    for b in s2.branches), s2.casadi_arms)
         out = [x for x in out if x is not None] if not keep else out
     return out
 

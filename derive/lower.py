@@ -38,6 +38,8 @@ class Arm:
     values: tuple
     safe: tuple
     label: str
+    rare: bool = False     # registry.Branch.rare
+    nan: bool = False      # left out of the extension's twin (derive/emit_ext.py): NaN where taken
 
 
 @dataclass(frozen=True)
@@ -152,7 +154,7 @@ def lower(kernel, precision):
             arms = []
             for b in st.branches:
                 body, vals = _cse([sub(e) for e in b.exprs], names)
-                arms.append(Arm(named(b.cond), tuple(body), tuple(vals), b.safe, b.label))
+                arms.append(Arm(named(b.cond), tuple(body), tuple(vals), b.safe, b.label, b.rare))
             stmts.append(Select(st.targets, tuple(arms), st.casadi_arms))
     flush()
     flat = [sub(e) for a in kernel.outputs for e in kernel.results[a.name]]

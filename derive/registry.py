@@ -202,6 +202,9 @@ class Branch:
     safe: tuple = ()      # ((symbol, safe value), ...) used when not taken
     singular: bool = False   # a true singularity (gimbal lock): derivatives are NaN in this arm
     #                          (a str names the point, e.g. "angle 0": the Jacobian's nan_at text)
+    rare: bool = False    # taken only where |x|^2 leaves the format's range (over/underflow; inputs
+    #                       of ~1e154 and beyond, ~1e-154 and below): the extension's vectorised twins
+    #                       leave it out (NaN) and recompute such a row by the library's code
 
 
 @dataclass(frozen=True)

@@ -106,17 +106,19 @@ def rescale(targets, xs, raw, quantities, n2):
     uses the raw quantities (x / m is rounded, and near gimbal lock the small
     differences of those rounded components would lose their accuracy), out of
     range the rescaled ones, right for every q except one whose entries are all
-    subnormal (1/m overflows; the result then contains NaN)."""
+    subnormal (1/m overflows; the result then contains NaN).  The out-of-range
+    arms are `rare` (registry.Branch): the users' inputs are non-zero, so only
+    |x| beyond ~2^(+-emax/2) takes them."""
     u = tuple(sp.Symbol(f"u{i}", real=True) for i in range(len(xs)))
     in_range = sp.And(n2 >= LO, n2 <= HI)
     safe = tuple((x, sp.Integer(1 if i == 0 else 0)) for i, x in enumerate(xs))
     tiny, huge = abs_scale(xs, TINY_SCALE / 4), abs_scale(xs)
     scaled = Cases(u, (Branch(in_range, tuple(xs), "|x|^2 in range"),
-                       Branch(n2 < LO, tuple(x / tiny for x in xs), "tiny (also 0): x / (2^p m)", safe),
-                       Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe)),
+                       Branch(n2 < LO, tuple(x / tiny for x in xs), "tiny (also 0): x / (2^p m)", safe, rare=True),
+                       Branch(sp.true, tuple(x / huge for x in xs), "huge (also NaN, inf): x / m", safe, rare=True)),
                    casadi_arms=(2,))
     picked = Cases(tuple(targets), (Branch(in_range, tuple(raw), "|x|^2 in range"),
-                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x")))
+                                    Branch(sp.true, tuple(quantities(u)), "from the rescaled x", rare=True)))
     return [scaled, picked], (SQ_LO, SQ_HI, TINY)
 
 
@@ -187,7 +189,7 @@ def rotvec_scaled(phi, t2):
     safe = tuple(zip(phi, (sp.Integer(1), sp.Integer(0), sp.Integer(0))))
     zero = (sp.Integer(0),) * 4
     step = Cases((*u, mh), (Branch(t2 <= FINITE.symbol, zero, "|phi|^2 finite: unused"),
-                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe)),
+                            Branch(sp.true, (*[x / m for x in phi], m / 2), "|phi|^2 overflows", safe, rare=True)),
                  casadi_arms=(0,))
     return step, u, mh
 

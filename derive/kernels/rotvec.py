@@ -24,7 +24,7 @@ def k_rotvec_to_quat():
         Branch(t2 < ROTVEC_SMALL.symbol, quat(HALF_COS.poly(t2), HALF_SINC.poly(t2)), "Taylor"),
         Branch(t2 <= FINITE.symbol, closed, "closed form", ((t2, sp.Integer(1)),)),
         Branch(sp.true, rotvec_huge_arm(phi, u, mh, closed), "|phi|^2 overflows (also NaN, inf)",
-               ((u[0], sp.Integer(1)), (mh, sp.Integer(1))))),
+               ((u[0], sp.Integer(1)), (mh, sp.Integer(1))), rare=True)),
         casadi_arms=(0, 1))    # CasADi: no overflow arm (|phi| > 1.3e154 gives NaN there)
     q_rv = Arg("q", (4,), Kind.UNIT_QUAT, "unit quaternion [w, x, y, z], w = cos(|phi|/2)")
     return Kernel(

@@ -27,8 +27,21 @@
  * arms first choose its arguments and it runs once (a vectorised loop computes
  * every arm); sin and cos are their branch-free cores (att__sinv / att__cosv: NaN
  * beyond their own range), where a NaN shows in a result (derive/emit_ext.py
- * sincos_use): a block with a NaN result is computed again by the att_* functions
- * above, one row at a time.  Every row performs the operations of att_*. */
+ * sincos_use); an arm only rows out of the format's range take (|x|^2 over- or
+ * underflows) is left out, NaN where taken (plan_twins): a block with a NaN result
+ * is computed again by the att_* functions above, one row at a time.  Every row
+ * performs the operations of att_*. */
+/* a quiet NaN where c, else a (bit mask: vectorises): a twin's arm left out */
+static inline float att__nan_if_f32(int c, float a)
+{
+    const uint32_t m = (uint32_t)0 - (uint32_t)(c != 0);
+    uint32_t b;
+    memcpy(&b, &a, sizeof b);
+    b = (b & ~m) | (m & 0x7fc00000u);
+    memcpy(&a, &b, sizeof b);
+    return a;
+}
+
 static inline float att__cosv_f32(float x)
 {
     float s, c;
@@ -48,9 +61,12 @@ void attv_axis_angle_to_dcm_f32(const float k[3], float theta, float R[9]);
 void attv_axis_angle_to_quat_f32(const float k[3], float theta, float q[4]);
 void attv_quat_to_dcm_f32(const float q[4], float R[9]);
 void attv_quat_multiply_f32(const float p[4], const float q[4], float r[4]);
+void attv_quat_normalize_f32(const float q[4], float qn[4]);
+void attv_dcm_to_quat_f32(const float R[9], float q[4]);
 void attv_rotvec_to_quat_f32(const float phi[3], float q[4]);
 void attv_rotvec_to_dcm_f32(const float phi[3], float R[9]);
 void attv_quat_to_rotvec_f32(const float q[4], float phi[3]);
+void attv_dcm_to_rotvec_f32(const float R[9], float phi[3]);
 void attv_euler_xyz_to_dcm_f32(const float angles[3], float R[9]);
 void attv_euler_xyz_to_quat_f32(const float angles[3], float q[4]);
 void attv_quat_to_euler_xyz_f32(const float q[4], float angles[3]);
@@ -91,6 +107,7 @@ void attv_rpy_to_dcm_f32(const float rpy[3], float R[9]);
 void attv_rpy_to_quat_f32(const float rpy[3], float q[4]);
 void attv_quat_to_rpy_f32(const float q[4], float rpy[3]);
 void attv_att_to_dcm_f32(const float att[3], float R[9]);
+void attv_quat_integrate_f32(const float q[4], const float omega[3], float dt, float q_next[4]);
 void attv_dcm_integrate_f32(const float R[9], const float omega[3], float dt, float R_next[9]);
 void attv_euler_xyz_rates_to_omega_f32(const float angles[3], const float rates[3], float omega[3]);
 void attv_euler_xzy_rates_to_omega_f32(const float angles[3], const float rates[3], float omega[3]);
@@ -108,8 +125,14 @@ void attv_rpy_rates_to_omega_f32(const float rpy[3], const float rpy_rates[3], f
 void attv_att_rates_to_omega_f32(const float att[3], const float att_rates[3], float omega[3]);
 void attv_so3_right_jacobian_f32(const float phi[3], float Jr[9]);
 void attv_so3_left_jacobian_f32(const float phi[3], float Jl[9]);
+void attv_so3_right_jacobian_inv_f32(const float phi[3], float Jr_inv[9]);
+void attv_so3_left_jacobian_inv_f32(const float phi[3], float Jl_inv[9]);
 void attv_quat_boxplus_f32(const float q[4], const float dtheta[3], float qp[4]);
+void attv_quat_boxminus_f32(const float q1[4], const float q0[4], float dtheta[3]);
 void attv_dcm_boxplus_f32(const float R[9], const float dtheta[3], float Rp[9]);
+void attv_dcm_boxminus_f32(const float R1[9], const float R0[9], float dtheta[3]);
+void attv_quat_boxminus_jacobian_q1_f32(const float q1[4], const float q0[4], float J[9]);
+void attv_quat_boxminus_jacobian_q0_f32(const float q1[4], const float q0[4], float J[9]);
 void attv_quat_slerp_f32(const float q0[4], const float q1[4], float t, float q[4]);
 void attv_rodrigues_rotate_jacobian_k_f32(const float k[3], float theta, const float v[3], float J[9]);
 void attv_rodrigues_rotate_jacobian_theta_f32(const float k[3], float theta, const float v[3], float J[3]);
@@ -121,9 +144,12 @@ void attv_axis_angle_to_quat_jacobian_theta_f32(const float k[3], float theta, f
 void attv_quat_to_dcm_jacobian_f32(const float q[4], float J[36]);
 void attv_quat_multiply_jacobian_p_f32(const float p[4], const float q[4], float J[16]);
 void attv_quat_multiply_jacobian_q_f32(const float p[4], const float q[4], float J[16]);
+void attv_quat_normalize_jacobian_f32(const float q[4], float J[16]);
+void attv_dcm_to_quat_jacobian_f32(const float R[9], float J[36]);
 void attv_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12]);
 void attv_rotvec_to_dcm_jacobian_f32(const float phi[3], float J[27]);
 void attv_quat_to_rotvec_jacobian_f32(const float q[4], float J[12]);
+void attv_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27]);
 void attv_euler_xyz_to_dcm_jacobian_f32(const float angles[3], float J[27]);
 void attv_euler_xyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
 void attv_euler_xzy_to_dcm_jacobian_f32(const float angles[3], float J[27]);
@@ -151,6 +177,9 @@ void attv_euler_zyz_to_quat_jacobian_f32(const float angles[3], float J[12]);
 void attv_rpy_to_dcm_jacobian_f32(const float rpy[3], float J[27]);
 void attv_rpy_to_quat_jacobian_f32(const float rpy[3], float J[12]);
 void attv_att_to_dcm_jacobian_f32(const float att[3], float J[27]);
+void attv_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16]);
+void attv_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12]);
+void attv_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4]);
 void attv_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], float dt, float J[81]);
 void attv_dcm_integrate_jacobian_omega_f32(const float R[9], const float omega[3], float dt, float J[27]);
 void attv_dcm_integrate_jacobian_dt_f32(const float R[9], const float omega[3], float dt, float J[9]);
@@ -188,9 +217,12 @@ void attv_quat_boxplus_jacobian_q_f32(const float q[4], const float dtheta[3], f
 void attv_quat_boxplus_jacobian_dtheta_f32(const float q[4], const float dtheta[3], float J[12]);
 void attv_dcm_boxplus_jacobian_R_f32(const float R[9], const float dtheta[3], float J[81]);
 void attv_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3], float J[27]);
+void attv_dcm_boxminus_jacobian_R1_f32(const float R1[9], const float R0[9], float J[27]);
+void attv_dcm_boxminus_jacobian_R0_f32(const float R1[9], const float R0[9], float J[27]);
 void attv_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float t, float J[16]);
 void attv_quat_slerp_jacobian_q1_f32(const float q0[4], const float q1[4], float t, float J[16]);
 void attv_quat_slerp_jacobian_t_f32(const float q0[4], const float q1[4], float t, float J[4]);
+void attv_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9]);
 
 void attv_rodrigues_rotate_f32(const float k[3], float theta, const float v[3], float v_rot[3])
 {
@@ -296,31 +328,124 @@ void attv_quat_multiply_f32(const float p[4], const float q[4], float r[4])
     r[3] = p0*q3 + p1*q2 + p3*q0 - p2*q1;
 }
 
+void attv_quat_normalize_f32(const float q[4], float qn[4])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float n2;
+    {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    b0 = att__nan_if_f32(left_out, b0);
+    b1 = att__nan_if_f32(left_out, b1);
+    b2 = att__nan_if_f32(left_out, b2);
+    b3 = att__nan_if_f32(left_out, b3);
+    n2 = att__nan_if_f32(left_out, n2);
+    const float inv = 1.0F/sqrtf(n2);
+    qn[0] = b0*inv;
+    qn[1] = b1*inv;
+    qn[2] = b2*inv;
+    qn[3] = b3*inv;
+}
+
+void attv_dcm_to_quat_f32(const float R[9], float q[4])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float zt0 = R11 + R22;
+    const float sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0;
+    const float hp = R00 + 1.0F;
+    const float hs = zt0;
+    const float hm = 1.0F - R00;
+    const float hd = R11 - R22;
+    const float t0 = hp + hs;
+    const float t1 = hp - hs;
+    const float t2 = hd + hm;
+    const float t3 = hm - hd;
+    float qw;
+    float qx;
+    float qy;
+    float qz;
+    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
+        const float zt1 = sqrtf(t0);
+        const float zt2 = 0.5F/zt1;
+        qw = 0.5F*zt1;
+        qx = zt2*(R21 - R12);
+        qy = zt2*(R02 - R20);
+        qz = zt2*(R10 - R01);
+    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
+        const float zt3 = sqrtf(t1);
+        const float zt4 = 0.5F/zt3;
+        qw = zt4*(R21 - R12);
+        qx = 0.5F*zt3;
+        qy = zt4*(R01 + R10);
+        qz = zt4*(R02 + R20);
+    } else if (t2 >= t3) {  /* q2 largest */
+        const float zt5 = sqrtf(t2);
+        const float zt6 = 0.5F/zt5;
+        qw = zt6*(R02 - R20);
+        qx = zt6*(R01 + R10);
+        qy = 0.5F*zt5;
+        qz = zt6*(R12 + R21);
+    } else {  /* q3 largest */
+        const float zt7 = sqrtf(t3);
+        const float zt8 = 0.5F/zt7;
+        qw = zt8*(R10 - R01);
+        qx = zt8*(R02 + R20);
+        qy = zt8*(R12 + R21);
+        qz = 0.5F*zt7;
+    }
+    float w;
+    float x;
+    float y;
+    float z;
+    if ((qw < 0.0F) && (fabsf(sum9) <= 9.0F)) {  /* w < 0 */
+        w = -qw;
+        x = -qx;
+        y = -qy;
+        z = -qz;
+    } else if (fabsf(sum9) <= 9.0F) {  /* w >= 0 */
+        w = qw;
+        x = qx;
+        y = qy;
+        z = qz;
+    } else {  /* non-finite entry: NaN */
+        w = NAN;
+        x = NAN;
+        y = NAN;
+        z = NAN;
+    }
+    q[0] = w;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
+}
+
 void attv_rotvec_to_quat_f32(const float phi[3], float q[4])
 {
     const float phi0 = phi[0];
     const float phi1 = phi[1];
     const float phi2 = phi[2];
     const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
-    float u0;
-    float u1;
-    float u2;
-    float mh;
-    if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
-        u0 = 0.0F;
-        u1 = 0.0F;
-        u2 = 0.0F;
-        mh = 0.0F;
-    } else {  /* |phi|^2 overflows */
-        const float zt0 = fabsf(phi0);
-        const float zt1 = fabsf(phi1);
-        const float zt2 = fabsf(phi2);
-        const float zt3 = 1.0F/(0.25F*zt0 + 0.25F*zt1 + 0.25F*zt2);
-        u0 = phi0*zt3;
-        u1 = phi1*zt3;
-        u2 = phi2*zt3;
-        mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
-    }
     float w;
     float x;
     float y;
@@ -331,7 +456,7 @@ void attv_rotvec_to_quat_f32(const float phi[3], float q[4])
         x = phi0*zt4;
         y = phi1*zt4;
         z = phi2*zt4;
-    } else if (t2 <= ATT_FINITE_F32) {  /* closed form */
+    } else {  /* closed form */
         const float zt5 = sqrtf(t2);
         const float zt6 = 0.5F*zt5;
         const float zt7 = att__sinv_f32(zt6)/zt5;
@@ -339,15 +464,12 @@ void attv_rotvec_to_quat_f32(const float phi[3], float q[4])
         x = phi0*zt7;
         y = phi1*zt7;
         z = phi2*zt7;
-    } else {  /* |phi|^2 overflows (also NaN, inf) */
-        const float zt8 = sqrtf(u0*u0 + u1*u1 + u2*u2);
-        const float zt9 = mh*zt8;
-        const float zt10 = att__sinv_f32(zt9)/zt8;
-        w = att__cosv_f32(zt9);
-        x = u0*zt10;
-        y = u1*zt10;
-        z = u2*zt10;
     }
+    const int left_out = (!(t2 < ATT_ROTVEC_SMALL_F32) & !(t2 <= ATT_FINITE_F32));
+    w = att__nan_if_f32(left_out, w);
+    x = att__nan_if_f32(left_out, x);
+    y = att__nan_if_f32(left_out, y);
+    z = att__nan_if_f32(left_out, z);
     q[0] = w;
     q[1] = x;
     q[2] = y;
@@ -395,49 +517,27 @@ void attv_quat_to_rotvec_f32(const float q[4], float phi[3])
     const float ww = a0*a0;
     const float vv = a1*a1 + a2*a2 + a3*a3;
     const float n2r = vv + ww;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = a0;
-        u1 = a1;
-        u2 = a2;
-        u3 = a3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        u0 = a0*zt0;
-        u1 = a1*zt0;
-        u2 = a2*zt0;
-        u3 = a3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        u0 = a0*zt1;
-        u1 = a1*zt1;
-        u2 = a2*zt1;
-        u3 = a3*zt1;
-    }
     float b0;
     float b1;
     float b2;
     float b3;
     float w2;
     float s2;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         b0 = a0;
         b1 = a1;
         b2 = a2;
         b3 = a3;
         w2 = ww;
         s2 = vv;
-    } else {  /* from the rescaled x */
-        b0 = u0;
-        b1 = u1;
-        b2 = u2;
-        b3 = u3;
-        w2 = u0*u0;
-        s2 = u1*u1 + u2*u2 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    b0 = att__nan_if_f32(left_out, b0);
+    b1 = att__nan_if_f32(left_out, b1);
+    b2 = att__nan_if_f32(left_out, b2);
+    b3 = att__nan_if_f32(left_out, b3);
+    w2 = att__nan_if_f32(left_out, w2);
+    s2 = att__nan_if_f32(left_out, s2);
     float f;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
         const float zt2 = s2/w2;
@@ -449,6 +549,17 @@ void attv_quat_to_rotvec_f32(const float q[4], float phi[3])
     phi[0] = b1*f;
     phi[1] = b2*f;
     phi[2] = b3*f;
+}
+
+void attv_dcm_to_rotvec_f32(const float R[9], float phi[3])
+{
+    float out_q[4];
+    attv_dcm_to_quat_f32(R, out_q);
+    float out_phi[3];
+    attv_quat_to_rotvec_f32(out_q, out_phi);
+    phi[0] = out_phi[0];
+    phi[1] = out_phi[1];
+    phi[2] = out_phi[2];
 }
 
 void attv_euler_xyz_to_dcm_f32(const float angles[3], float R[9])
@@ -512,53 +623,27 @@ void attv_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u2;
-        const float zt3 = u1 + u3;
-        const float zt4 = u0 - u2;
-        const float zt5 = u1 - u3;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -566,33 +651,33 @@ void attv_quat_to_euler_xyz_f32(const float q[4], float angles[3])
     float zt7 = 0.0F;
     float zt8 = 0.0F;
     float zt9 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt6 = M1*P2;
         zt7 = M2*P1;
         zt8 = M1*P1;
         zt9 = M2*P2;
-        v2s0a0 = zt6 + zt7;
-        v2s0a1 = zt8 - zt9;
+        v1s0a0 = zt6 + zt7;
+        v1s0a1 = zt8 - zt9;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
@@ -674,53 +759,27 @@ void attv_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u3;
-        const float zt3 = u1 - u2;
-        const float zt4 = u0 - u3;
-        const float zt5 = u1 + u2;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -728,33 +787,33 @@ void attv_quat_to_euler_xzy_f32(const float q[4], float angles[3])
     float zt6 = 0.0F;
     float zt7 = 0.0F;
     float zt8 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt9 = M2*P1;
         zt6 = M1*P2;
         zt7 = M1*P1;
         zt8 = M2*P2;
-        v2s0a0 = zt6 + zt9;
-        v2s0a1 = zt7 - zt8;
+        v1s0a0 = zt6 + zt9;
+        v1s0a1 = zt7 - zt8;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
@@ -836,53 +895,27 @@ void attv_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u1;
-        const float zt3 = u2 - u3;
-        const float zt4 = u0 - u1;
-        const float zt5 = u2 + u3;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -890,33 +923,33 @@ void attv_quat_to_euler_yxz_f32(const float q[4], float angles[3])
     float zt6 = 0.0F;
     float zt7 = 0.0F;
     float zt8 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt9 = M2*P1;
         zt6 = M1*P2;
         zt7 = M1*P1;
         zt8 = M2*P2;
-        v2s0a0 = zt6 + zt9;
-        v2s0a1 = zt7 - zt8;
+        v1s0a0 = zt6 + zt9;
+        v1s0a1 = zt7 - zt8;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
@@ -997,53 +1030,27 @@ void attv_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u3;
-        const float zt3 = u1 + u2;
-        const float zt4 = u0 - u3;
-        const float zt5 = u2 - u1;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -1051,33 +1058,33 @@ void attv_quat_to_euler_yzx_f32(const float q[4], float angles[3])
     float zt7 = 0.0F;
     float zt8 = 0.0F;
     float zt9 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt6 = M1*P2;
         zt7 = M2*P1;
         zt8 = M1*P1;
         zt9 = M2*P2;
-        v2s0a0 = zt6 + zt7;
-        v2s0a1 = zt8 - zt9;
+        v1s0a0 = zt6 + zt7;
+        v1s0a1 = zt8 - zt9;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
@@ -1159,53 +1166,27 @@ void attv_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u1;
-        const float zt3 = u2 + u3;
-        const float zt4 = u0 - u1;
-        const float zt5 = u3 - u2;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -1213,33 +1194,33 @@ void attv_quat_to_euler_zxy_f32(const float q[4], float angles[3])
     float zt7 = 0.0F;
     float zt8 = 0.0F;
     float zt9 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt6 = M1*P2;
         zt7 = M2*P1;
         zt8 = M1*P1;
         zt9 = M2*P2;
-        v2s0a0 = zt6 + zt7;
-        v2s0a1 = zt8 - zt9;
+        v1s0a0 = zt6 + zt7;
+        v1s0a1 = zt8 - zt9;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt6 - zt7, zt8 + zt9);
     }
     float e1;
@@ -1322,53 +1303,27 @@ void attv_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        const float zt2 = u0 + u2;
-        const float zt3 = u3 - u1;
-        const float zt4 = u0 - u2;
-        const float zt5 = u1 + u3;
-        P1 = zt2;
-        P2 = zt3;
-        M1 = zt4;
-        M2 = zt5;
-        sP = zt2*zt2 + zt3*zt3;
-        sM = zt4*zt4 + zt5*zt5;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nP, nM) - 1.5707964F;
@@ -1376,33 +1331,33 @@ void attv_quat_to_euler_zyx_f32(const float q[4], float angles[3])
     float zt6 = 0.0F;
     float zt7 = 0.0F;
     float zt8 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt9 = M2*P1;
         zt6 = M1*P2;
         zt7 = M1*P1;
         zt8 = M2*P2;
-        v2s0a0 = zt6 + zt9;
-        v2s0a1 = zt7 - zt8;
+        v1s0a0 = zt6 + zt9;
+        v1s0a1 = zt7 - zt8;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt9 - zt6, zt7 + zt8);
     }
     float e1;
@@ -1483,49 +1438,27 @@ void attv_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u1;
-        M1 = u2;
-        M2 = u3;
-        sP = u0*u0 + u1*u1;
-        sM = u2*u2 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -1533,33 +1466,33 @@ void attv_quat_to_euler_xyx_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -1640,49 +1573,27 @@ void attv_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u1;
-        M1 = u3;
-        M2 = -u2;
-        sP = u0*u0 + u1*u1;
-        sM = u2*u2 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -1690,33 +1601,33 @@ void attv_quat_to_euler_xzx_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -1797,49 +1708,27 @@ void attv_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u2;
-        M1 = u1;
-        M2 = -u3;
-        sP = u0*u0 + u2*u2;
-        sM = u1*u1 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -1847,33 +1736,33 @@ void attv_quat_to_euler_yxy_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -1954,49 +1843,27 @@ void attv_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u2;
-        M1 = u3;
-        M2 = u1;
-        sP = u0*u0 + u2*u2;
-        sM = u1*u1 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -2004,33 +1871,33 @@ void attv_quat_to_euler_yzy_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -2112,49 +1979,27 @@ void attv_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u3;
-        M1 = u1;
-        M2 = u2;
-        sP = u0*u0 + u3*u3;
-        sM = u1*u1 + u2*u2;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -2162,33 +2007,33 @@ void attv_quat_to_euler_zxz_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -2268,49 +2113,27 @@ void attv_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     const float sPr = p1*p1 + p2*p2;
     const float sMr = m1*m1 + m2*m2;
     const float n2r = sMr + sPr;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = q0;
-        u1 = q1;
-        u2 = q2;
-        u3 = q3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(q0) + 4194304.0F*fabsf(q1) + 4194304.0F*fabsf(q2) + 4194304.0F*fabsf(q3));
-        u0 = q0*zt0;
-        u1 = q1*zt0;
-        u2 = q2*zt0;
-        u3 = q3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(q0) + 0.25F*fabsf(q1) + 0.25F*fabsf(q2) + 0.25F*fabsf(q3));
-        u0 = q0*zt1;
-        u1 = q1*zt1;
-        u2 = q2*zt1;
-        u3 = q3*zt1;
-    }
     float P1;
     float P2;
     float M1;
     float M2;
     float sP;
     float sM;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         P1 = p1;
         P2 = p2;
         M1 = m1;
         M2 = m2;
         sP = sPr;
         sM = sMr;
-    } else {  /* from the rescaled x */
-        P1 = u0;
-        P2 = u3;
-        M1 = u2;
-        M2 = -u1;
-        sP = u0*u0 + u3*u3;
-        sM = u1*u1 + u2*u2;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    P1 = att__nan_if_f32(left_out, P1);
+    P2 = att__nan_if_f32(left_out, P2);
+    M1 = att__nan_if_f32(left_out, M1);
+    M2 = att__nan_if_f32(left_out, M2);
+    sP = att__nan_if_f32(left_out, sP);
+    sM = att__nan_if_f32(left_out, sM);
     const float nP = sqrtf(sP);
     const float nM = sqrtf(sM);
     const float e2 = 2.0F*att__atan2_f32(nM, nP);
@@ -2318,33 +2141,33 @@ void attv_quat_to_euler_zyz_f32(const float q[4], float angles[3])
     float zt3 = 0.0F;
     float zt4 = 0.0F;
     float zt5 = 0.0F;
-    float v2s0a0;
-    float v2s0a1;
+    float v1s0a0;
+    float v1s0a1;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        v2s0a0 = 2.0F*P1*P2;
-        v2s0a1 = P1*P1 - P2*P2;
+        v1s0a0 = 2.0F*P1*P2;
+        v1s0a1 = P1*P1 - P2*P2;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        v2s0a0 = 2.0F*M1*M2;
-        v2s0a1 = M1*M1 - M2*M2;
+        v1s0a0 = 2.0F*M1*M2;
+        v1s0a1 = M1*M1 - M2*M2;
     } else {  /* regular */
         zt2 = M1*P2;
         zt3 = M2*P1;
         zt4 = M1*P1;
         zt5 = M2*P2;
-        v2s0a0 = zt2 + zt3;
-        v2s0a1 = zt4 - zt5;
+        v1s0a0 = zt2 + zt3;
+        v1s0a1 = zt4 - zt5;
     }
-    const float v2s0h0 = att__atan2_f32(v2s0a0, v2s0a1);
+    const float v1s0h0 = att__atan2_f32(v1s0a0, v1s0a1);
     float r1;
     float r3;
     if (nM <= nP*ATT_GIMBAL_LOCK_F32) {  /* lock: |M| = 0, first = 2 sigma, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else if (nP <= nM*ATT_GIMBAL_LOCK_F32) {  /* lock: |P| = 0, first = 2 delta, third 0 */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = 0.0F;
     } else {  /* regular */
-        r1 = v2s0h0;
+        r1 = v1s0h0;
         r3 = att__atan2_f32(zt2 - zt3, zt4 + zt5);
     }
     float e1;
@@ -2423,6 +2246,27 @@ void attv_att_to_dcm_f32(const float att[3], float R[9])
     R[6] = out_R[6];
     R[7] = out_R[7];
     R[8] = out_R[8];
+}
+
+void attv_quat_integrate_f32(const float q[4], const float omega[3], float dt, float q_next[4])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    attv_rotvec_to_quat_f32(in_phi, out_q);
+    float out_r[4];
+    attv_quat_multiply_f32(q, out_q, out_r);
+    float out_qn[4];
+    attv_quat_normalize_f32(out_r, out_qn);
+    q_next[0] = out_qn[0];
+    q_next[1] = out_qn[1];
+    q_next[2] = out_qn[2];
+    q_next[3] = out_qn[3];
 }
 
 void attv_dcm_integrate_f32(const float R[9], const float omega[3], float dt, float R_next[9])
@@ -2911,6 +2755,65 @@ void attv_so3_left_jacobian_f32(const float phi[3], float Jl[9])
     Jl[8] = out_Jr[8];
 }
 
+void attv_so3_right_jacobian_inv_f32(const float phi[3], float Jr_inv[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float t2 = phi0*phi0 + phi1*phi1 + phi2*phi2;
+    const float tn = sqrtf(t2);
+    float g;
+    float c;
+    if (t2 < ATT_JRINV_SMALL_F32) {  /* Taylor */
+        g = t2*(-0.083333336F - 0.0013888889F*t2) + 1.0F;
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+    } else if (t2 < ATT_JRINV_SERIES_F32) {  /* closed form, Taylor */
+        const float zt0 = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(3.534707e-21F*t2 + 1.3954465e-19F) + 5.509003e-18F) + 2.1748687e-16F) + 8.586062e-15F) + 3.3896803e-13F) + 1.3382536e-11F) + 5.2841903e-10F) + 2.0876756e-08F) + 8.267196e-07F) + 3.3068784e-05F) + 0.0013888889F) + 0.083333336F;
+        g = 1.0F - t2*zt0;
+        c = zt0;
+    } else {  /* closed form */
+        const float zt1 = 0.5F*tn;
+        const float zt2 = zt1/tanf(zt1);
+        g = zt2;
+        c = (1.0F - zt2)/(tn*tn);
+    }
+    const float zt3 = 0.5F*phi2;
+    const float zt4 = c*phi0;
+    const float zt5 = phi1*zt4;
+    const float zt6 = 0.5F*phi1;
+    const float zt7 = phi2*zt4;
+    const float zt8 = 0.5F*phi0;
+    const float zt9 = c*phi1*phi2;
+    Jr_inv[0] = c*phi0*phi0 + g;
+    Jr_inv[1] = zt5 - zt3;
+    Jr_inv[2] = zt6 + zt7;
+    Jr_inv[3] = zt3 + zt5;
+    Jr_inv[4] = c*phi1*phi1 + g;
+    Jr_inv[5] = zt9 - zt8;
+    Jr_inv[6] = zt7 - zt6;
+    Jr_inv[7] = zt8 + zt9;
+    Jr_inv[8] = c*phi2*phi2 + g;
+}
+
+void attv_so3_left_jacobian_inv_f32(const float phi[3], float Jl_inv[9])
+{
+    const float phi0 = phi[0];
+    const float phi1 = phi[1];
+    const float phi2 = phi[2];
+    const float in_phi[3] = {-phi0, -phi1, -phi2};
+    float out_Jr_inv[9];
+    attv_so3_right_jacobian_inv_f32(in_phi, out_Jr_inv);
+    Jl_inv[0] = out_Jr_inv[0];
+    Jl_inv[1] = out_Jr_inv[1];
+    Jl_inv[2] = out_Jr_inv[2];
+    Jl_inv[3] = out_Jr_inv[3];
+    Jl_inv[4] = out_Jr_inv[4];
+    Jl_inv[5] = out_Jr_inv[5];
+    Jl_inv[6] = out_Jr_inv[6];
+    Jl_inv[7] = out_Jr_inv[7];
+    Jl_inv[8] = out_Jr_inv[8];
+}
+
 void attv_quat_boxplus_f32(const float q[4], const float dtheta[3], float qp[4])
 {
     float out_q[4];
@@ -2921,6 +2824,22 @@ void attv_quat_boxplus_f32(const float q[4], const float dtheta[3], float qp[4])
     qp[1] = out_r[1];
     qp[2] = out_r[2];
     qp[3] = out_r[3];
+}
+
+void attv_quat_boxminus_f32(const float q1[4], const float q0[4], float dtheta[3])
+{
+    const float q00 = q0[0];
+    const float q01 = q0[1];
+    const float q02 = q0[2];
+    const float q03 = q0[3];
+    const float in_p[4] = {q00, -q01, -q02, -q03};
+    float out_r[4];
+    attv_quat_multiply_f32(in_p, q1, out_r);
+    float out_phi[3];
+    attv_quat_to_rotvec_f32(out_r, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
 }
 
 void attv_dcm_boxplus_f32(const float R[9], const float dtheta[3], float Rp[9])
@@ -2945,6 +2864,77 @@ void attv_dcm_boxplus_f32(const float R[9], const float dtheta[3], float Rp[9])
     Rp[6] = R20*out_R[0] + R21*out_R[3] + R22*out_R[6];
     Rp[7] = R20*out_R[1] + R21*out_R[4] + R22*out_R[7];
     Rp[8] = R20*out_R[2] + R21*out_R[5] + R22*out_R[8];
+}
+
+void attv_dcm_boxminus_f32(const float R1[9], const float R0[9], float dtheta[3])
+{
+    const float R100 = R1[0];
+    const float R101 = R1[1];
+    const float R102 = R1[2];
+    const float R110 = R1[3];
+    const float R111 = R1[4];
+    const float R112 = R1[5];
+    const float R120 = R1[6];
+    const float R121 = R1[7];
+    const float R122 = R1[8];
+    const float R000 = R0[0];
+    const float R001 = R0[1];
+    const float R002 = R0[2];
+    const float R010 = R0[3];
+    const float R011 = R0[4];
+    const float R012 = R0[5];
+    const float R020 = R0[6];
+    const float R021 = R0[7];
+    const float R022 = R0[8];
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_phi[3];
+    attv_dcm_to_rotvec_f32(in_R, out_phi);
+    dtheta[0] = out_phi[0];
+    dtheta[1] = out_phi[1];
+    dtheta[2] = out_phi[2];
+}
+
+void attv_quat_boxminus_jacobian_q1_f32(const float q1[4], const float q0[4], float J[9])
+{
+    float out_dtheta[3];
+    attv_quat_boxminus_f32(q1, q0, out_dtheta);
+    float out_Jr_inv[9];
+    attv_so3_right_jacobian_inv_f32(out_dtheta, out_Jr_inv);
+    J[0] = out_Jr_inv[0];
+    J[1] = out_Jr_inv[1];
+    J[2] = out_Jr_inv[2];
+    J[3] = out_Jr_inv[3];
+    J[4] = out_Jr_inv[4];
+    J[5] = out_Jr_inv[5];
+    J[6] = out_Jr_inv[6];
+    J[7] = out_Jr_inv[7];
+    J[8] = out_Jr_inv[8];
+}
+
+void attv_quat_boxminus_jacobian_q0_f32(const float q1[4], const float q0[4], float J[9])
+{
+    float out_dtheta[3];
+    attv_quat_boxminus_f32(q1, q0, out_dtheta);
+    float out_Jl_inv[9];
+    attv_so3_left_jacobian_inv_f32(out_dtheta, out_Jl_inv);
+    J[0] = -out_Jl_inv[0];
+    J[1] = -out_Jl_inv[1];
+    J[2] = -out_Jl_inv[2];
+    J[3] = -out_Jl_inv[3];
+    J[4] = -out_Jl_inv[4];
+    J[5] = -out_Jl_inv[5];
+    J[6] = -out_Jl_inv[6];
+    J[7] = -out_Jl_inv[7];
+    J[8] = -out_Jl_inv[8];
 }
 
 void attv_quat_slerp_f32(const float q0[4], const float q1[4], float t, float q[4])
@@ -3256,6 +3246,544 @@ void attv_quat_multiply_jacobian_q_f32(const float p[4], const float q[4], float
     J[15] = p0;
 }
 
+void attv_quat_normalize_jacobian_f32(const float q[4], float J[16])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    const float n2r = q0*q0 + q1*q1 + q2*q2 + q3*q3;
+    const float D_n2r_0 = 2.0F*q0;
+    const float D_n2r_1 = 2.0F*q1;
+    const float D_n2r_2 = 2.0F*q2;
+    const float D_n2r_3 = 2.0F*q3;
+    float b0;
+    float b1;
+    float b2;
+    float b3;
+    float n2;
+    {  /* |x|^2 in range */
+        b0 = q0;
+        b1 = q1;
+        b2 = q2;
+        b3 = q3;
+        n2 = n2r;
+    }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    b0 = att__nan_if_f32(left_out, b0);
+    b1 = att__nan_if_f32(left_out, b1);
+    b2 = att__nan_if_f32(left_out, b2);
+    b3 = att__nan_if_f32(left_out, b3);
+    n2 = att__nan_if_f32(left_out, n2);
+    float D_b0_0;
+    float D_b1_1;
+    float D_b2_2;
+    float D_b3_3;
+    float D_n2_0;
+    float D_n2_1;
+    float D_n2_2;
+    float D_n2_3;
+    {  /* |x|^2 in range */
+        D_b0_0 = 1.0F;
+        D_b1_1 = 1.0F;
+        D_b2_2 = 1.0F;
+        D_b3_3 = 1.0F;
+        D_n2_0 = D_n2r_0;
+        D_n2_1 = D_n2r_1;
+        D_n2_2 = D_n2r_2;
+        D_n2_3 = D_n2r_3;
+    }
+    const int left_out2 = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    D_b0_0 = att__nan_if_f32(left_out2, D_b0_0);
+    D_b1_1 = att__nan_if_f32(left_out2, D_b1_1);
+    D_b2_2 = att__nan_if_f32(left_out2, D_b2_2);
+    D_b3_3 = att__nan_if_f32(left_out2, D_b3_3);
+    D_n2_0 = att__nan_if_f32(left_out2, D_n2_0);
+    D_n2_1 = att__nan_if_f32(left_out2, D_n2_1);
+    D_n2_2 = att__nan_if_f32(left_out2, D_n2_2);
+    D_n2_3 = att__nan_if_f32(left_out2, D_n2_3);
+    const float inv = 1.0F/sqrtf(n2);
+    const float zt4 = 0.5F*inv/n2;
+    const float D_inv_0 = -D_n2_0*zt4;
+    const float D_inv_1 = -D_n2_1*zt4;
+    const float D_inv_2 = -D_n2_2*zt4;
+    const float D_inv_3 = -D_n2_3*zt4;
+    J[0] = D_b0_0*inv + D_inv_0*b0;
+    J[1] = D_inv_1*b0;
+    J[2] = D_inv_2*b0;
+    J[3] = D_inv_3*b0;
+    J[4] = D_inv_0*b1;
+    J[5] = D_b1_1*inv + D_inv_1*b1;
+    J[6] = D_inv_2*b1;
+    J[7] = D_inv_3*b1;
+    J[8] = D_inv_0*b2;
+    J[9] = D_inv_1*b2;
+    J[10] = D_b2_2*inv + D_inv_2*b2;
+    J[11] = D_inv_3*b2;
+    J[12] = D_inv_0*b3;
+    J[13] = D_inv_1*b3;
+    J[14] = D_inv_2*b3;
+    J[15] = D_b3_3*inv + D_inv_3*b3;
+}
+
+void attv_dcm_to_quat_jacobian_f32(const float R[9], float J[36])
+{
+    const float R00 = R[0];
+    const float R01 = R[1];
+    const float R02 = R[2];
+    const float R10 = R[3];
+    const float R11 = R[4];
+    const float R12 = R[5];
+    const float R20 = R[6];
+    const float R21 = R[7];
+    const float R22 = R[8];
+    const float zt0 = R11 + R22;
+    const float sum9 = R00 + R01 + R02 + R10 + R12 + R20 + R21 + zt0;
+    const float hp = R00 + 1.0F;
+    const float hs = zt0;
+    const float hm = 1.0F - R00;
+    const float hd = R11 - R22;
+    const float t0 = hp + hs;
+    const float t1 = hp - hs;
+    const float t2 = hd + hm;
+    const float t3 = hm - hd;
+    float qw;
+    float D_root0;
+    float D_root1;
+    float D_root2;
+    float D_root3;
+    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
+        const float zt1 = sqrtf(t0);
+        qw = 0.5F*zt1;
+        D_root0 = zt1;
+        D_root1 = 1.0F;
+        D_root2 = 1.0F;
+        D_root3 = 1.0F;
+    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
+        const float zt2 = sqrtf(t1);
+        qw = 0.5F*(R21 - R12)/zt2;
+        D_root0 = 1.0F;
+        D_root1 = zt2;
+        D_root2 = 1.0F;
+        D_root3 = 1.0F;
+    } else if (t2 >= t3) {  /* q2 largest */
+        const float zt3 = sqrtf(t2);
+        qw = 0.5F*(R02 - R20)/zt3;
+        D_root0 = 1.0F;
+        D_root1 = 1.0F;
+        D_root2 = zt3;
+        D_root3 = 1.0F;
+    } else {  /* q3 largest */
+        const float zt4 = sqrtf(t3);
+        qw = 0.5F*(R10 - R01)/zt4;
+        D_root0 = 1.0F;
+        D_root1 = 1.0F;
+        D_root2 = 1.0F;
+        D_root3 = zt4;
+    }
+    float D_qw_0;
+    float D_qw_1;
+    float D_qw_2;
+    float D_qw_3;
+    float D_qw_4;
+    float D_qw_5;
+    float D_qw_6;
+    float D_qw_7;
+    float D_qw_8;
+    float D_qx_0;
+    float D_qx_1;
+    float D_qx_2;
+    float D_qx_3;
+    float D_qx_4;
+    float D_qx_5;
+    float D_qx_6;
+    float D_qx_7;
+    float D_qx_8;
+    float D_qy_0;
+    float D_qy_1;
+    float D_qy_2;
+    float D_qy_3;
+    float D_qy_4;
+    float D_qy_5;
+    float D_qy_6;
+    float D_qy_7;
+    float D_qy_8;
+    float D_qz_0;
+    float D_qz_1;
+    float D_qz_2;
+    float D_qz_3;
+    float D_qz_4;
+    float D_qz_5;
+    float D_qz_6;
+    float D_qz_7;
+    float D_qz_8;
+    if ((t0 >= t1) && (t0 >= t2) && (t0 >= t3)) {  /* q0 largest */
+        const float zt5 = 1.0F/D_root0;
+        const float zt6 = 0.25F*zt5;
+        const float zt7 = 0.25F/(D_root0*D_root0*D_root0);
+        const float zt8 = -zt7*(R21 - R12);
+        const float zt9 = 0.5F*zt5;
+        const float zt10 = -zt9;
+        const float zt11 = -zt7*(R02 - R20);
+        const float zt12 = -zt7*(R10 - R01);
+        D_qw_0 = zt6;
+        D_qw_1 = 0.0F;
+        D_qw_2 = 0.0F;
+        D_qw_3 = 0.0F;
+        D_qw_4 = zt6;
+        D_qw_5 = 0.0F;
+        D_qw_6 = 0.0F;
+        D_qw_7 = 0.0F;
+        D_qw_8 = zt6;
+        D_qx_0 = zt8;
+        D_qx_1 = 0.0F;
+        D_qx_2 = 0.0F;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt8;
+        D_qx_5 = zt10;
+        D_qx_6 = 0.0F;
+        D_qx_7 = zt9;
+        D_qx_8 = zt8;
+        D_qy_0 = zt11;
+        D_qy_1 = 0.0F;
+        D_qy_2 = zt9;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt11;
+        D_qy_5 = 0.0F;
+        D_qy_6 = zt10;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt11;
+        D_qz_0 = zt12;
+        D_qz_1 = zt10;
+        D_qz_2 = 0.0F;
+        D_qz_3 = zt9;
+        D_qz_4 = zt12;
+        D_qz_5 = 0.0F;
+        D_qz_6 = 0.0F;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt12;
+    } else if ((t1 >= t2) && (t1 >= t3)) {  /* q1 largest */
+        const float zt13 = 0.25F/(D_root1*D_root1*D_root1);
+        const float zt14 = zt13*(R21 - R12);
+        const float zt15 = 1.0F/D_root1;
+        const float zt16 = 0.5F*zt15;
+        const float zt17 = 0.25F*zt15;
+        const float zt18 = -zt17;
+        const float zt19 = zt13*(R01 + R10);
+        const float zt20 = zt13*(R02 + R20);
+        D_qw_0 = -zt14;
+        D_qw_1 = 0.0F;
+        D_qw_2 = 0.0F;
+        D_qw_3 = 0.0F;
+        D_qw_4 = zt14;
+        D_qw_5 = -zt16;
+        D_qw_6 = 0.0F;
+        D_qw_7 = zt16;
+        D_qw_8 = zt14;
+        D_qx_0 = zt17;
+        D_qx_1 = 0.0F;
+        D_qx_2 = 0.0F;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt18;
+        D_qx_5 = 0.0F;
+        D_qx_6 = 0.0F;
+        D_qx_7 = 0.0F;
+        D_qx_8 = zt18;
+        D_qy_0 = -zt19;
+        D_qy_1 = zt16;
+        D_qy_2 = 0.0F;
+        D_qy_3 = zt16;
+        D_qy_4 = zt19;
+        D_qy_5 = 0.0F;
+        D_qy_6 = 0.0F;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt19;
+        D_qz_0 = -zt20;
+        D_qz_1 = 0.0F;
+        D_qz_2 = zt16;
+        D_qz_3 = 0.0F;
+        D_qz_4 = zt20;
+        D_qz_5 = 0.0F;
+        D_qz_6 = zt16;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt20;
+    } else if (t2 >= t3) {  /* q2 largest */
+        const float zt21 = 0.25F/(D_root2*D_root2*D_root2);
+        const float zt22 = zt21*(R02 - R20);
+        const float zt23 = 1.0F/D_root2;
+        const float zt24 = 0.5F*zt23;
+        const float zt25 = zt21*(R01 + R10);
+        const float zt26 = 0.25F*zt23;
+        const float zt27 = -zt26;
+        const float zt28 = zt21*(R12 + R21);
+        D_qw_0 = zt22;
+        D_qw_1 = 0.0F;
+        D_qw_2 = zt24;
+        D_qw_3 = 0.0F;
+        D_qw_4 = -zt22;
+        D_qw_5 = 0.0F;
+        D_qw_6 = -zt24;
+        D_qw_7 = 0.0F;
+        D_qw_8 = zt22;
+        D_qx_0 = zt25;
+        D_qx_1 = zt24;
+        D_qx_2 = 0.0F;
+        D_qx_3 = zt24;
+        D_qx_4 = -zt25;
+        D_qx_5 = 0.0F;
+        D_qx_6 = 0.0F;
+        D_qx_7 = 0.0F;
+        D_qx_8 = zt25;
+        D_qy_0 = zt27;
+        D_qy_1 = 0.0F;
+        D_qy_2 = 0.0F;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt26;
+        D_qy_5 = 0.0F;
+        D_qy_6 = 0.0F;
+        D_qy_7 = 0.0F;
+        D_qy_8 = zt27;
+        D_qz_0 = zt28;
+        D_qz_1 = 0.0F;
+        D_qz_2 = 0.0F;
+        D_qz_3 = 0.0F;
+        D_qz_4 = -zt28;
+        D_qz_5 = zt24;
+        D_qz_6 = 0.0F;
+        D_qz_7 = zt24;
+        D_qz_8 = zt28;
+    } else {  /* q3 largest */
+        const float zt29 = 0.25F/(D_root3*D_root3*D_root3);
+        const float zt30 = zt29*(R10 - R01);
+        const float zt31 = 1.0F/D_root3;
+        const float zt32 = 0.5F*zt31;
+        const float zt33 = zt29*(R02 + R20);
+        const float zt34 = zt29*(R12 + R21);
+        const float zt35 = 0.25F*zt31;
+        const float zt36 = -zt35;
+        D_qw_0 = zt30;
+        D_qw_1 = -zt32;
+        D_qw_2 = 0.0F;
+        D_qw_3 = zt32;
+        D_qw_4 = zt30;
+        D_qw_5 = 0.0F;
+        D_qw_6 = 0.0F;
+        D_qw_7 = 0.0F;
+        D_qw_8 = -zt30;
+        D_qx_0 = zt33;
+        D_qx_1 = 0.0F;
+        D_qx_2 = zt32;
+        D_qx_3 = 0.0F;
+        D_qx_4 = zt33;
+        D_qx_5 = 0.0F;
+        D_qx_6 = zt32;
+        D_qx_7 = 0.0F;
+        D_qx_8 = -zt33;
+        D_qy_0 = zt34;
+        D_qy_1 = 0.0F;
+        D_qy_2 = 0.0F;
+        D_qy_3 = 0.0F;
+        D_qy_4 = zt34;
+        D_qy_5 = zt32;
+        D_qy_6 = 0.0F;
+        D_qy_7 = zt32;
+        D_qy_8 = -zt34;
+        D_qz_0 = zt36;
+        D_qz_1 = 0.0F;
+        D_qz_2 = 0.0F;
+        D_qz_3 = 0.0F;
+        D_qz_4 = zt36;
+        D_qz_5 = 0.0F;
+        D_qz_6 = 0.0F;
+        D_qz_7 = 0.0F;
+        D_qz_8 = zt35;
+    }
+    float D_w_0;
+    float D_w_1;
+    float D_w_2;
+    float D_w_3;
+    float D_w_4;
+    float D_w_5;
+    float D_w_6;
+    float D_w_7;
+    float D_w_8;
+    float D_x_0;
+    float D_x_1;
+    float D_x_2;
+    float D_x_3;
+    float D_x_4;
+    float D_x_5;
+    float D_x_6;
+    float D_x_7;
+    float D_x_8;
+    float D_y_0;
+    float D_y_1;
+    float D_y_2;
+    float D_y_3;
+    float D_y_4;
+    float D_y_5;
+    float D_y_6;
+    float D_y_7;
+    float D_y_8;
+    float D_z_0;
+    float D_z_1;
+    float D_z_2;
+    float D_z_3;
+    float D_z_4;
+    float D_z_5;
+    float D_z_6;
+    float D_z_7;
+    float D_z_8;
+    if ((qw < 0.0F) && (fabsf(sum9) <= 9.0F)) {  /* w < 0 */
+        D_w_0 = -D_qw_0;
+        D_w_1 = -D_qw_1;
+        D_w_2 = -D_qw_2;
+        D_w_3 = -D_qw_3;
+        D_w_4 = -D_qw_4;
+        D_w_5 = -D_qw_5;
+        D_w_6 = -D_qw_6;
+        D_w_7 = -D_qw_7;
+        D_w_8 = -D_qw_8;
+        D_x_0 = -D_qx_0;
+        D_x_1 = -D_qx_1;
+        D_x_2 = -D_qx_2;
+        D_x_3 = -D_qx_3;
+        D_x_4 = -D_qx_4;
+        D_x_5 = -D_qx_5;
+        D_x_6 = -D_qx_6;
+        D_x_7 = -D_qx_7;
+        D_x_8 = -D_qx_8;
+        D_y_0 = -D_qy_0;
+        D_y_1 = -D_qy_1;
+        D_y_2 = -D_qy_2;
+        D_y_3 = -D_qy_3;
+        D_y_4 = -D_qy_4;
+        D_y_5 = -D_qy_5;
+        D_y_6 = -D_qy_6;
+        D_y_7 = -D_qy_7;
+        D_y_8 = -D_qy_8;
+        D_z_0 = -D_qz_0;
+        D_z_1 = -D_qz_1;
+        D_z_2 = -D_qz_2;
+        D_z_3 = -D_qz_3;
+        D_z_4 = -D_qz_4;
+        D_z_5 = -D_qz_5;
+        D_z_6 = -D_qz_6;
+        D_z_7 = -D_qz_7;
+        D_z_8 = -D_qz_8;
+    } else if (fabsf(sum9) <= 9.0F) {  /* w >= 0 */
+        D_w_0 = D_qw_0;
+        D_w_1 = D_qw_1;
+        D_w_2 = D_qw_2;
+        D_w_3 = D_qw_3;
+        D_w_4 = D_qw_4;
+        D_w_5 = D_qw_5;
+        D_w_6 = D_qw_6;
+        D_w_7 = D_qw_7;
+        D_w_8 = D_qw_8;
+        D_x_0 = D_qx_0;
+        D_x_1 = D_qx_1;
+        D_x_2 = D_qx_2;
+        D_x_3 = D_qx_3;
+        D_x_4 = D_qx_4;
+        D_x_5 = D_qx_5;
+        D_x_6 = D_qx_6;
+        D_x_7 = D_qx_7;
+        D_x_8 = D_qx_8;
+        D_y_0 = D_qy_0;
+        D_y_1 = D_qy_1;
+        D_y_2 = D_qy_2;
+        D_y_3 = D_qy_3;
+        D_y_4 = D_qy_4;
+        D_y_5 = D_qy_5;
+        D_y_6 = D_qy_6;
+        D_y_7 = D_qy_7;
+        D_y_8 = D_qy_8;
+        D_z_0 = D_qz_0;
+        D_z_1 = D_qz_1;
+        D_z_2 = D_qz_2;
+        D_z_3 = D_qz_3;
+        D_z_4 = D_qz_4;
+        D_z_5 = D_qz_5;
+        D_z_6 = D_qz_6;
+        D_z_7 = D_qz_7;
+        D_z_8 = D_qz_8;
+    } else {  /* non-finite entry: NaN */
+        D_w_0 = NAN;
+        D_w_1 = NAN;
+        D_w_2 = NAN;
+        D_w_3 = NAN;
+        D_w_4 = NAN;
+        D_w_5 = NAN;
+        D_w_6 = NAN;
+        D_w_7 = NAN;
+        D_w_8 = NAN;
+        D_x_0 = NAN;
+        D_x_1 = NAN;
+        D_x_2 = NAN;
+        D_x_3 = NAN;
+        D_x_4 = NAN;
+        D_x_5 = NAN;
+        D_x_6 = NAN;
+        D_x_7 = NAN;
+        D_x_8 = NAN;
+        D_y_0 = NAN;
+        D_y_1 = NAN;
+        D_y_2 = NAN;
+        D_y_3 = NAN;
+        D_y_4 = NAN;
+        D_y_5 = NAN;
+        D_y_6 = NAN;
+        D_y_7 = NAN;
+        D_y_8 = NAN;
+        D_z_0 = NAN;
+        D_z_1 = NAN;
+        D_z_2 = NAN;
+        D_z_3 = NAN;
+        D_z_4 = NAN;
+        D_z_5 = NAN;
+        D_z_6 = NAN;
+        D_z_7 = NAN;
+        D_z_8 = NAN;
+    }
+    J[0] = D_w_0;
+    J[1] = D_w_1;
+    J[2] = D_w_2;
+    J[3] = D_w_3;
+    J[4] = D_w_4;
+    J[5] = D_w_5;
+    J[6] = D_w_6;
+    J[7] = D_w_7;
+    J[8] = D_w_8;
+    J[9] = D_x_0;
+    J[10] = D_x_1;
+    J[11] = D_x_2;
+    J[12] = D_x_3;
+    J[13] = D_x_4;
+    J[14] = D_x_5;
+    J[15] = D_x_6;
+    J[16] = D_x_7;
+    J[17] = D_x_8;
+    J[18] = D_y_0;
+    J[19] = D_y_1;
+    J[20] = D_y_2;
+    J[21] = D_y_3;
+    J[22] = D_y_4;
+    J[23] = D_y_5;
+    J[24] = D_y_6;
+    J[25] = D_y_7;
+    J[26] = D_y_8;
+    J[27] = D_z_0;
+    J[28] = D_z_1;
+    J[29] = D_z_2;
+    J[30] = D_z_3;
+    J[31] = D_z_4;
+    J[32] = D_z_5;
+    J[33] = D_z_6;
+    J[34] = D_z_7;
+    J[35] = D_z_8;
+}
+
 void attv_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
 {
     const float phi0 = phi[0];
@@ -3265,50 +3793,18 @@ void attv_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
     const float D_t2_0 = 2.0F*phi0;
     const float D_t2_1 = 2.0F*phi1;
     const float D_t2_2 = 2.0F*phi2;
-    float u0;
-    float u1;
-    float u2;
-    float mh;
-    if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
-        u0 = 0.0F;
-        u1 = 0.0F;
-        u2 = 0.0F;
-        mh = 0.0F;
-    } else {  /* |phi|^2 overflows */
-        const float zt0 = fabsf(phi0);
-        const float zt1 = fabsf(phi1);
-        const float zt2 = fabsf(phi2);
-        const float zt3 = 1.0F/(0.25F*zt0 + 0.25F*zt1 + 0.25F*zt2);
-        u0 = phi0*zt3;
-        u1 = phi1*zt3;
-        u2 = phi2*zt3;
-        mh = 0.125F*zt0 + 0.125F*zt1 + 0.125F*zt2;
-    }
-    float D_u0_0;
-    float D_u1_1;
-    float D_u2_2;
-    if (t2 <= ATT_FINITE_F32) {  /* |phi|^2 finite: unused */
-        D_u0_0 = 0.0F;
-        D_u1_1 = 0.0F;
-        D_u2_2 = 0.0F;
-    } else {  /* |phi|^2 overflows */
-        const float zt4 = 1.0F/(0.25F*fabsf(phi0) + 0.25F*fabsf(phi1) + 0.25F*fabsf(phi2));
-        D_u0_0 = zt4;
-        D_u1_1 = zt4;
-        D_u2_2 = zt4;
-    }
     float D_root0;
     float D_root1;
     if (t2 < ATT_ROTVEC_SMALL_F32) {  /* Taylor */
         D_root0 = 1.0F;
         D_root1 = 1.0F;
-    } else if (t2 <= ATT_FINITE_F32) {  /* closed form */
+    } else {  /* closed form */
         D_root0 = sqrtf(t2);
         D_root1 = 1.0F;
-    } else {  /* |phi|^2 overflows (also NaN, inf) */
-        D_root0 = 1.0F;
-        D_root1 = sqrtf(u0*u0 + u1*u1 + u2*u2);
     }
+    const int left_out = (!(t2 < ATT_ROTVEC_SMALL_F32) & !(t2 <= ATT_FINITE_F32));
+    D_root0 = att__nan_if_f32(left_out, D_root0);
+    D_root1 = att__nan_if_f32(left_out, D_root1);
     float D_w_0;
     float D_w_1;
     float D_w_2;
@@ -3340,7 +3836,7 @@ void attv_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         D_z_0 = D_t2_0*zt10;
         D_z_1 = D_t2_1*zt10;
         D_z_2 = D_t2_2*zt10 + zt8;
-    } else if (t2 <= ATT_FINITE_F32) {  /* closed form */
+    } else {  /* closed form */
         const float zt11 = 0.5F*D_root0;
         const float zt12 = att__sinv_f32(zt11);
         const float zt13 = zt12/D_root0;
@@ -3362,35 +3858,20 @@ void attv_rotvec_to_quat_jacobian_f32(const float phi[3], float J[12])
         D_z_0 = D_t2_0*zt19;
         D_z_1 = D_t2_1*zt19;
         D_z_2 = D_t2_2*zt19 + zt13;
-    } else {  /* |phi|^2 overflows (also NaN, inf) */
-        const float zt20 = D_root1*mh;
-        const float zt21 = att__sinv_f32(zt20);
-        const float zt22 = zt21/D_root1;
-        const float zt23 = mh*zt22;
-        const float zt24 = u0*u0;
-        const float zt25 = zt21/(D_root1*D_root1*D_root1);
-        const float zt26 = u1*u1;
-        const float zt27 = u2*u2;
-        const float zt28 = mh*att__cosv_f32(zt20)/(zt24 + zt26 + zt27);
-        const float zt29 = u0*zt25;
-        const float zt30 = u0*zt28;
-        const float zt31 = u1*zt30 - u1*zt29;
-        const float zt32 = u2*zt30 - u2*zt29;
-        const float zt33 = u1*u2;
-        const float zt34 = zt28*zt33 - zt25*zt33;
-        D_w_0 = -D_u0_0*u0*zt23;
-        D_w_1 = -D_u1_1*u1*zt23;
-        D_w_2 = -D_u2_2*u2*zt23;
-        D_x_0 = D_u0_0*(zt22 + zt24*zt28 - zt24*zt25);
-        D_x_1 = D_u1_1*zt31;
-        D_x_2 = D_u2_2*zt32;
-        D_y_0 = D_u0_0*zt31;
-        D_y_1 = D_u1_1*(zt22 + zt26*zt28 - zt25*zt26);
-        D_y_2 = D_u2_2*zt34;
-        D_z_0 = D_u0_0*zt32;
-        D_z_1 = D_u1_1*zt34;
-        D_z_2 = D_u2_2*(zt22 + zt27*zt28 - zt25*zt27);
     }
+    const int left_out2 = (!(t2 < ATT_ROTVEC_SMALL_F32) & !(t2 <= ATT_FINITE_F32));
+    D_w_0 = att__nan_if_f32(left_out2, D_w_0);
+    D_w_1 = att__nan_if_f32(left_out2, D_w_1);
+    D_w_2 = att__nan_if_f32(left_out2, D_w_2);
+    D_x_0 = att__nan_if_f32(left_out2, D_x_0);
+    D_x_1 = att__nan_if_f32(left_out2, D_x_1);
+    D_x_2 = att__nan_if_f32(left_out2, D_x_2);
+    D_y_0 = att__nan_if_f32(left_out2, D_y_0);
+    D_y_1 = att__nan_if_f32(left_out2, D_y_1);
+    D_y_2 = att__nan_if_f32(left_out2, D_y_2);
+    D_z_0 = att__nan_if_f32(left_out2, D_z_0);
+    D_z_1 = att__nan_if_f32(left_out2, D_z_1);
+    D_z_2 = att__nan_if_f32(left_out2, D_z_2);
     J[0] = D_w_0;
     J[1] = D_w_1;
     J[2] = D_w_2;
@@ -3512,71 +3993,27 @@ void attv_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
     const float D_vv_2 = 2.0F*D_a2_2*a2;
     const float D_vv_3 = 2.0F*D_a3_3*a3;
     const float n2r = vv + ww;
-    float u0;
-    float u1;
-    float u2;
-    float u3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        u0 = a0;
-        u1 = a1;
-        u2 = a2;
-        u3 = a3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt0 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        u0 = a0*zt0;
-        u1 = a1*zt0;
-        u2 = a2*zt0;
-        u3 = a3*zt0;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt1 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        u0 = a0*zt1;
-        u1 = a1*zt1;
-        u2 = a2*zt1;
-        u3 = a3*zt1;
-    }
-    float D_u0_0;
-    float D_u1_1;
-    float D_u2_2;
-    float D_u3_3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
-        D_u0_0 = D_a0_0;
-        D_u1_1 = D_a1_1;
-        D_u2_2 = D_a2_2;
-        D_u3_3 = D_a3_3;
-    } else if (n2r < ATT_SQ_LO_F32) {  /* tiny (also 0): x / (2^p m) */
-        const float zt2 = 1.0F/(4194304.0F*fabsf(a0) + 4194304.0F*fabsf(a1) + 4194304.0F*fabsf(a2) + 4194304.0F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt2;
-        D_u1_1 = D_a1_1*zt2;
-        D_u2_2 = D_a2_2*zt2;
-        D_u3_3 = D_a3_3*zt2;
-    } else {  /* huge (also NaN, inf): x / m */
-        const float zt3 = 1.0F/(0.25F*fabsf(a0) + 0.25F*fabsf(a1) + 0.25F*fabsf(a2) + 0.25F*fabsf(a3));
-        D_u0_0 = D_a0_0*zt3;
-        D_u1_1 = D_a1_1*zt3;
-        D_u2_2 = D_a2_2*zt3;
-        D_u3_3 = D_a3_3*zt3;
-    }
     float b0;
     float b1;
     float b2;
     float b3;
     float w2;
     float s2;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         b0 = a0;
         b1 = a1;
         b2 = a2;
         b3 = a3;
         w2 = ww;
         s2 = vv;
-    } else {  /* from the rescaled x */
-        b0 = u0;
-        b1 = u1;
-        b2 = u2;
-        b3 = u3;
-        w2 = u0*u0;
-        s2 = u1*u1 + u2*u2 + u3*u3;
     }
+    const int left_out = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    b0 = att__nan_if_f32(left_out, b0);
+    b1 = att__nan_if_f32(left_out, b1);
+    b2 = att__nan_if_f32(left_out, b2);
+    b3 = att__nan_if_f32(left_out, b3);
+    w2 = att__nan_if_f32(left_out, w2);
+    s2 = att__nan_if_f32(left_out, s2);
     float D_b0_0;
     float D_b1_1;
     float D_b2_2;
@@ -3585,7 +4022,7 @@ void attv_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
     float D_s2_1;
     float D_s2_2;
     float D_s2_3;
-    if ((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)) {  /* |x|^2 in range */
+    {  /* |x|^2 in range */
         D_b0_0 = D_a0_0;
         D_b1_1 = D_a1_1;
         D_b2_2 = D_a2_2;
@@ -3594,16 +4031,16 @@ void attv_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
         D_s2_1 = D_vv_1;
         D_s2_2 = D_vv_2;
         D_s2_3 = D_vv_3;
-    } else {  /* from the rescaled x */
-        D_b0_0 = D_u0_0;
-        D_b1_1 = D_u1_1;
-        D_b2_2 = D_u2_2;
-        D_b3_3 = D_u3_3;
-        D_w2_0 = 2.0F*D_u0_0*u0;
-        D_s2_1 = 2.0F*D_u1_1*u1;
-        D_s2_2 = 2.0F*D_u2_2*u2;
-        D_s2_3 = 2.0F*D_u3_3*u3;
     }
+    const int left_out2 = (!((n2r >= ATT_SQ_LO_F32) && (n2r <= ATT_SQ_HI_F32)));
+    D_b0_0 = att__nan_if_f32(left_out2, D_b0_0);
+    D_b1_1 = att__nan_if_f32(left_out2, D_b1_1);
+    D_b2_2 = att__nan_if_f32(left_out2, D_b2_2);
+    D_b3_3 = att__nan_if_f32(left_out2, D_b3_3);
+    D_w2_0 = att__nan_if_f32(left_out2, D_w2_0);
+    D_s2_1 = att__nan_if_f32(left_out2, D_s2_1);
+    D_s2_2 = att__nan_if_f32(left_out2, D_s2_2);
+    D_s2_3 = att__nan_if_f32(left_out2, D_s2_3);
     float f;
     float D_root0;
     if (s2 < w2*ATT_ATAN_SMALL_F32) {  /* Taylor */
@@ -3648,6 +4085,70 @@ void attv_quat_to_rotvec_jacobian_f32(const float q[4], float J[12])
     J[9] = D_f_1*b3;
     J[10] = D_f_2*b3;
     J[11] = D_b3_3*f + D_f_3*b3;
+}
+
+void attv_dcm_to_rotvec_jacobian_f32(const float R[9], float J[27])
+{
+    float out_q[4];
+    attv_dcm_to_quat_f32(R, out_q);
+    float out_J[36];
+    attv_dcm_to_quat_jacobian_f32(R, out_J);
+    float out_J2[12];
+    attv_quat_to_rotvec_jacobian_f32(out_q, out_J2);
+    const float D_p0_0 = out_J[0]*out_J2[0] + out_J[9]*out_J2[1] + out_J[18]*out_J2[2] + out_J[27]*out_J2[3];
+    const float D_p0_1 = out_J[1]*out_J2[0] + out_J[10]*out_J2[1] + out_J[19]*out_J2[2] + out_J[28]*out_J2[3];
+    const float D_p0_2 = out_J[2]*out_J2[0] + out_J[11]*out_J2[1] + out_J[20]*out_J2[2] + out_J[29]*out_J2[3];
+    const float D_p0_3 = out_J[3]*out_J2[0] + out_J[12]*out_J2[1] + out_J[21]*out_J2[2] + out_J[30]*out_J2[3];
+    const float D_p0_4 = out_J[4]*out_J2[0] + out_J[13]*out_J2[1] + out_J[22]*out_J2[2] + out_J[31]*out_J2[3];
+    const float D_p0_5 = out_J[5]*out_J2[0] + out_J[14]*out_J2[1] + out_J[23]*out_J2[2] + out_J[32]*out_J2[3];
+    const float D_p0_6 = out_J[6]*out_J2[0] + out_J[15]*out_J2[1] + out_J[24]*out_J2[2] + out_J[33]*out_J2[3];
+    const float D_p0_7 = out_J[7]*out_J2[0] + out_J[16]*out_J2[1] + out_J[25]*out_J2[2] + out_J[34]*out_J2[3];
+    const float D_p0_8 = out_J[8]*out_J2[0] + out_J[17]*out_J2[1] + out_J[26]*out_J2[2] + out_J[35]*out_J2[3];
+    const float D_p1_0 = out_J[0]*out_J2[4] + out_J[9]*out_J2[5] + out_J[18]*out_J2[6] + out_J[27]*out_J2[7];
+    const float D_p1_1 = out_J[1]*out_J2[4] + out_J[10]*out_J2[5] + out_J[19]*out_J2[6] + out_J[28]*out_J2[7];
+    const float D_p1_2 = out_J[2]*out_J2[4] + out_J[11]*out_J2[5] + out_J[20]*out_J2[6] + out_J[29]*out_J2[7];
+    const float D_p1_3 = out_J[3]*out_J2[4] + out_J[12]*out_J2[5] + out_J[21]*out_J2[6] + out_J[30]*out_J2[7];
+    const float D_p1_4 = out_J[4]*out_J2[4] + out_J[13]*out_J2[5] + out_J[22]*out_J2[6] + out_J[31]*out_J2[7];
+    const float D_p1_5 = out_J[5]*out_J2[4] + out_J[14]*out_J2[5] + out_J[23]*out_J2[6] + out_J[32]*out_J2[7];
+    const float D_p1_6 = out_J[6]*out_J2[4] + out_J[15]*out_J2[5] + out_J[24]*out_J2[6] + out_J[33]*out_J2[7];
+    const float D_p1_7 = out_J[7]*out_J2[4] + out_J[16]*out_J2[5] + out_J[25]*out_J2[6] + out_J[34]*out_J2[7];
+    const float D_p1_8 = out_J[8]*out_J2[4] + out_J[17]*out_J2[5] + out_J[26]*out_J2[6] + out_J[35]*out_J2[7];
+    const float D_p2_0 = out_J[0]*out_J2[8] + out_J[9]*out_J2[9] + out_J[18]*out_J2[10] + out_J[27]*out_J2[11];
+    const float D_p2_1 = out_J[1]*out_J2[8] + out_J[10]*out_J2[9] + out_J[19]*out_J2[10] + out_J[28]*out_J2[11];
+    const float D_p2_2 = out_J[2]*out_J2[8] + out_J[11]*out_J2[9] + out_J[20]*out_J2[10] + out_J[29]*out_J2[11];
+    const float D_p2_3 = out_J[3]*out_J2[8] + out_J[12]*out_J2[9] + out_J[21]*out_J2[10] + out_J[30]*out_J2[11];
+    const float D_p2_4 = out_J[4]*out_J2[8] + out_J[13]*out_J2[9] + out_J[22]*out_J2[10] + out_J[31]*out_J2[11];
+    const float D_p2_5 = out_J[5]*out_J2[8] + out_J[14]*out_J2[9] + out_J[23]*out_J2[10] + out_J[32]*out_J2[11];
+    const float D_p2_6 = out_J[6]*out_J2[8] + out_J[15]*out_J2[9] + out_J[24]*out_J2[10] + out_J[33]*out_J2[11];
+    const float D_p2_7 = out_J[7]*out_J2[8] + out_J[16]*out_J2[9] + out_J[25]*out_J2[10] + out_J[34]*out_J2[11];
+    const float D_p2_8 = out_J[8]*out_J2[8] + out_J[17]*out_J2[9] + out_J[26]*out_J2[10] + out_J[35]*out_J2[11];
+    J[0] = D_p0_0;
+    J[1] = D_p0_1;
+    J[2] = D_p0_2;
+    J[3] = D_p0_3;
+    J[4] = D_p0_4;
+    J[5] = D_p0_5;
+    J[6] = D_p0_6;
+    J[7] = D_p0_7;
+    J[8] = D_p0_8;
+    J[9] = D_p1_0;
+    J[10] = D_p1_1;
+    J[11] = D_p1_2;
+    J[12] = D_p1_3;
+    J[13] = D_p1_4;
+    J[14] = D_p1_5;
+    J[15] = D_p1_6;
+    J[16] = D_p1_7;
+    J[17] = D_p1_8;
+    J[18] = D_p2_0;
+    J[19] = D_p2_1;
+    J[20] = D_p2_2;
+    J[21] = D_p2_3;
+    J[22] = D_p2_4;
+    J[23] = D_p2_5;
+    J[24] = D_p2_6;
+    J[25] = D_p2_7;
+    J[26] = D_p2_8;
 }
 
 void attv_euler_xyz_to_dcm_jacobian_f32(const float angles[3], float J[27])
@@ -4879,6 +5380,165 @@ void attv_att_to_dcm_jacobian_f32(const float att[3], float J[27])
     J[24] = out_J[25];
     J[25] = out_J[26];
     J[26] = out_J[24];
+}
+
+void attv_quat_integrate_jacobian_q_f32(const float q[4], const float omega[3], float dt, float J[16])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    attv_rotvec_to_quat_f32(in_phi, out_q);
+    float out_r[4];
+    attv_quat_multiply_f32(q, out_q, out_r);
+    float out_J[16];
+    attv_quat_multiply_jacobian_p_f32(q, out_q, out_J);
+    float out_J2[16];
+    attv_quat_normalize_jacobian_f32(out_r, out_J2);
+    const float D_qn0_0 = out_J[0]*out_J2[0] + out_J[4]*out_J2[1] + out_J[8]*out_J2[2] + out_J[12]*out_J2[3];
+    const float D_qn0_1 = out_J[1]*out_J2[0] + out_J[5]*out_J2[1] + out_J[9]*out_J2[2] + out_J[13]*out_J2[3];
+    const float D_qn0_2 = out_J[2]*out_J2[0] + out_J[6]*out_J2[1] + out_J[10]*out_J2[2] + out_J[14]*out_J2[3];
+    const float D_qn0_3 = out_J[3]*out_J2[0] + out_J[7]*out_J2[1] + out_J[11]*out_J2[2] + out_J[15]*out_J2[3];
+    const float D_qn1_0 = out_J[0]*out_J2[4] + out_J[4]*out_J2[5] + out_J[8]*out_J2[6] + out_J[12]*out_J2[7];
+    const float D_qn1_1 = out_J[1]*out_J2[4] + out_J[5]*out_J2[5] + out_J[9]*out_J2[6] + out_J[13]*out_J2[7];
+    const float D_qn1_2 = out_J[2]*out_J2[4] + out_J[6]*out_J2[5] + out_J[10]*out_J2[6] + out_J[14]*out_J2[7];
+    const float D_qn1_3 = out_J[3]*out_J2[4] + out_J[7]*out_J2[5] + out_J[11]*out_J2[6] + out_J[15]*out_J2[7];
+    const float D_qn2_0 = out_J[0]*out_J2[8] + out_J[4]*out_J2[9] + out_J[8]*out_J2[10] + out_J[12]*out_J2[11];
+    const float D_qn2_1 = out_J[1]*out_J2[8] + out_J[5]*out_J2[9] + out_J[9]*out_J2[10] + out_J[13]*out_J2[11];
+    const float D_qn2_2 = out_J[2]*out_J2[8] + out_J[6]*out_J2[9] + out_J[10]*out_J2[10] + out_J[14]*out_J2[11];
+    const float D_qn2_3 = out_J[3]*out_J2[8] + out_J[7]*out_J2[9] + out_J[11]*out_J2[10] + out_J[15]*out_J2[11];
+    const float D_qn3_0 = out_J[0]*out_J2[12] + out_J[4]*out_J2[13] + out_J[8]*out_J2[14] + out_J[12]*out_J2[15];
+    const float D_qn3_1 = out_J[1]*out_J2[12] + out_J[5]*out_J2[13] + out_J[9]*out_J2[14] + out_J[13]*out_J2[15];
+    const float D_qn3_2 = out_J[2]*out_J2[12] + out_J[6]*out_J2[13] + out_J[10]*out_J2[14] + out_J[14]*out_J2[15];
+    const float D_qn3_3 = out_J[3]*out_J2[12] + out_J[7]*out_J2[13] + out_J[11]*out_J2[14] + out_J[15]*out_J2[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn0_1;
+    J[2] = D_qn0_2;
+    J[3] = D_qn0_3;
+    J[4] = D_qn1_0;
+    J[5] = D_qn1_1;
+    J[6] = D_qn1_2;
+    J[7] = D_qn1_3;
+    J[8] = D_qn2_0;
+    J[9] = D_qn2_1;
+    J[10] = D_qn2_2;
+    J[11] = D_qn2_3;
+    J[12] = D_qn3_0;
+    J[13] = D_qn3_1;
+    J[14] = D_qn3_2;
+    J[15] = D_qn3_3;
+}
+
+void attv_quat_integrate_jacobian_omega_f32(const float q[4], const float omega[3], float dt, float J[12])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    attv_rotvec_to_quat_f32(in_phi, out_q);
+    const float in_phi2[3] = {phi0, phi1, phi2};
+    float out_J[12];
+    attv_rotvec_to_quat_jacobian_f32(in_phi2, out_J);
+    const float D_d0_0 = out_J[0]*dt;
+    const float D_d0_1 = out_J[1]*dt;
+    const float D_d0_2 = out_J[2]*dt;
+    const float D_d1_0 = out_J[3]*dt;
+    const float D_d1_1 = out_J[4]*dt;
+    const float D_d1_2 = out_J[5]*dt;
+    const float D_d2_0 = out_J[6]*dt;
+    const float D_d2_1 = out_J[7]*dt;
+    const float D_d2_2 = out_J[8]*dt;
+    const float D_d3_0 = out_J[9]*dt;
+    const float D_d3_1 = out_J[10]*dt;
+    const float D_d3_2 = out_J[11]*dt;
+    float out_r[4];
+    attv_quat_multiply_f32(q, out_q, out_r);
+    float out_J2[16];
+    attv_quat_multiply_jacobian_q_f32(q, out_q, out_J2);
+    const float D_r0_0 = D_d0_0*out_J2[0] + D_d1_0*out_J2[1] + D_d2_0*out_J2[2] + D_d3_0*out_J2[3];
+    const float D_r0_1 = D_d0_1*out_J2[0] + D_d1_1*out_J2[1] + D_d2_1*out_J2[2] + D_d3_1*out_J2[3];
+    const float D_r0_2 = D_d0_2*out_J2[0] + D_d1_2*out_J2[1] + D_d2_2*out_J2[2] + D_d3_2*out_J2[3];
+    const float D_r1_0 = D_d0_0*out_J2[4] + D_d1_0*out_J2[5] + D_d2_0*out_J2[6] + D_d3_0*out_J2[7];
+    const float D_r1_1 = D_d0_1*out_J2[4] + D_d1_1*out_J2[5] + D_d2_1*out_J2[6] + D_d3_1*out_J2[7];
+    const float D_r1_2 = D_d0_2*out_J2[4] + D_d1_2*out_J2[5] + D_d2_2*out_J2[6] + D_d3_2*out_J2[7];
+    const float D_r2_0 = D_d0_0*out_J2[8] + D_d1_0*out_J2[9] + D_d2_0*out_J2[10] + D_d3_0*out_J2[11];
+    const float D_r2_1 = D_d0_1*out_J2[8] + D_d1_1*out_J2[9] + D_d2_1*out_J2[10] + D_d3_1*out_J2[11];
+    const float D_r2_2 = D_d0_2*out_J2[8] + D_d1_2*out_J2[9] + D_d2_2*out_J2[10] + D_d3_2*out_J2[11];
+    const float D_r3_0 = D_d0_0*out_J2[12] + D_d1_0*out_J2[13] + D_d2_0*out_J2[14] + D_d3_0*out_J2[15];
+    const float D_r3_1 = D_d0_1*out_J2[12] + D_d1_1*out_J2[13] + D_d2_1*out_J2[14] + D_d3_1*out_J2[15];
+    const float D_r3_2 = D_d0_2*out_J2[12] + D_d1_2*out_J2[13] + D_d2_2*out_J2[14] + D_d3_2*out_J2[15];
+    float out_J3[16];
+    attv_quat_normalize_jacobian_f32(out_r, out_J3);
+    const float D_qn0_0 = D_r0_0*out_J3[0] + D_r1_0*out_J3[1] + D_r2_0*out_J3[2] + D_r3_0*out_J3[3];
+    const float D_qn0_1 = D_r0_1*out_J3[0] + D_r1_1*out_J3[1] + D_r2_1*out_J3[2] + D_r3_1*out_J3[3];
+    const float D_qn0_2 = D_r0_2*out_J3[0] + D_r1_2*out_J3[1] + D_r2_2*out_J3[2] + D_r3_2*out_J3[3];
+    const float D_qn1_0 = D_r0_0*out_J3[4] + D_r1_0*out_J3[5] + D_r2_0*out_J3[6] + D_r3_0*out_J3[7];
+    const float D_qn1_1 = D_r0_1*out_J3[4] + D_r1_1*out_J3[5] + D_r2_1*out_J3[6] + D_r3_1*out_J3[7];
+    const float D_qn1_2 = D_r0_2*out_J3[4] + D_r1_2*out_J3[5] + D_r2_2*out_J3[6] + D_r3_2*out_J3[7];
+    const float D_qn2_0 = D_r0_0*out_J3[8] + D_r1_0*out_J3[9] + D_r2_0*out_J3[10] + D_r3_0*out_J3[11];
+    const float D_qn2_1 = D_r0_1*out_J3[8] + D_r1_1*out_J3[9] + D_r2_1*out_J3[10] + D_r3_1*out_J3[11];
+    const float D_qn2_2 = D_r0_2*out_J3[8] + D_r1_2*out_J3[9] + D_r2_2*out_J3[10] + D_r3_2*out_J3[11];
+    const float D_qn3_0 = D_r0_0*out_J3[12] + D_r1_0*out_J3[13] + D_r2_0*out_J3[14] + D_r3_0*out_J3[15];
+    const float D_qn3_1 = D_r0_1*out_J3[12] + D_r1_1*out_J3[13] + D_r2_1*out_J3[14] + D_r3_1*out_J3[15];
+    const float D_qn3_2 = D_r0_2*out_J3[12] + D_r1_2*out_J3[13] + D_r2_2*out_J3[14] + D_r3_2*out_J3[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn0_1;
+    J[2] = D_qn0_2;
+    J[3] = D_qn1_0;
+    J[4] = D_qn1_1;
+    J[5] = D_qn1_2;
+    J[6] = D_qn2_0;
+    J[7] = D_qn2_1;
+    J[8] = D_qn2_2;
+    J[9] = D_qn3_0;
+    J[10] = D_qn3_1;
+    J[11] = D_qn3_2;
+}
+
+void attv_quat_integrate_jacobian_dt_f32(const float q[4], const float omega[3], float dt, float J[4])
+{
+    const float omega0 = omega[0];
+    const float omega1 = omega[1];
+    const float omega2 = omega[2];
+    const float phi0 = dt*omega0;
+    const float phi1 = dt*omega1;
+    const float phi2 = dt*omega2;
+    const float in_phi[3] = {phi0, phi1, phi2};
+    float out_q[4];
+    attv_rotvec_to_quat_f32(in_phi, out_q);
+    const float in_phi2[3] = {phi0, phi1, phi2};
+    float out_J[12];
+    attv_rotvec_to_quat_jacobian_f32(in_phi2, out_J);
+    const float D_d0_0 = out_J[0]*omega0 + out_J[1]*omega1 + out_J[2]*omega2;
+    const float D_d1_0 = out_J[3]*omega0 + out_J[4]*omega1 + out_J[5]*omega2;
+    const float D_d2_0 = out_J[6]*omega0 + out_J[7]*omega1 + out_J[8]*omega2;
+    const float D_d3_0 = out_J[9]*omega0 + out_J[10]*omega1 + out_J[11]*omega2;
+    float out_r[4];
+    attv_quat_multiply_f32(q, out_q, out_r);
+    float out_J2[16];
+    attv_quat_multiply_jacobian_q_f32(q, out_q, out_J2);
+    const float D_r0_0 = D_d0_0*out_J2[0] + D_d1_0*out_J2[1] + D_d2_0*out_J2[2] + D_d3_0*out_J2[3];
+    const float D_r1_0 = D_d0_0*out_J2[4] + D_d1_0*out_J2[5] + D_d2_0*out_J2[6] + D_d3_0*out_J2[7];
+    const float D_r2_0 = D_d0_0*out_J2[8] + D_d1_0*out_J2[9] + D_d2_0*out_J2[10] + D_d3_0*out_J2[11];
+    const float D_r3_0 = D_d0_0*out_J2[12] + D_d1_0*out_J2[13] + D_d2_0*out_J2[14] + D_d3_0*out_J2[15];
+    float out_J3[16];
+    attv_quat_normalize_jacobian_f32(out_r, out_J3);
+    const float D_qn0_0 = D_r0_0*out_J3[0] + D_r1_0*out_J3[1] + D_r2_0*out_J3[2] + D_r3_0*out_J3[3];
+    const float D_qn1_0 = D_r0_0*out_J3[4] + D_r1_0*out_J3[5] + D_r2_0*out_J3[6] + D_r3_0*out_J3[7];
+    const float D_qn2_0 = D_r0_0*out_J3[8] + D_r1_0*out_J3[9] + D_r2_0*out_J3[10] + D_r3_0*out_J3[11];
+    const float D_qn3_0 = D_r0_0*out_J3[12] + D_r1_0*out_J3[13] + D_r2_0*out_J3[14] + D_r3_0*out_J3[15];
+    J[0] = D_qn0_0;
+    J[1] = D_qn1_0;
+    J[2] = D_qn2_0;
+    J[3] = D_qn3_0;
 }
 
 void attv_dcm_integrate_jacobian_R_f32(const float R[9], const float omega[3], float dt, float J[81])
@@ -6904,6 +7564,182 @@ void attv_dcm_boxplus_jacobian_dtheta_f32(const float R[9], const float dtheta[3
     J[26] = out_J[8]*R20 + out_J[17]*R21 + out_J[26]*R22;
 }
 
+void attv_dcm_boxminus_jacobian_R1_f32(const float R1[9], const float R0[9], float J[27])
+{
+    const float R100 = R1[0];
+    const float R101 = R1[1];
+    const float R102 = R1[2];
+    const float R110 = R1[3];
+    const float R111 = R1[4];
+    const float R112 = R1[5];
+    const float R120 = R1[6];
+    const float R121 = R1[7];
+    const float R122 = R1[8];
+    const float R000 = R0[0];
+    const float R001 = R0[1];
+    const float R002 = R0[2];
+    const float R010 = R0[3];
+    const float R011 = R0[4];
+    const float R012 = R0[5];
+    const float R020 = R0[6];
+    const float R021 = R0[7];
+    const float R022 = R0[8];
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_J[27];
+    attv_dcm_to_rotvec_jacobian_f32(in_R, out_J);
+    const float D_p0_0 = out_J[0]*R000 + out_J[3]*R001 + out_J[6]*R002;
+    const float D_p0_1 = out_J[1]*R000 + out_J[4]*R001 + out_J[7]*R002;
+    const float D_p0_2 = out_J[2]*R000 + out_J[5]*R001 + out_J[8]*R002;
+    const float D_p0_3 = out_J[0]*R010 + out_J[3]*R011 + out_J[6]*R012;
+    const float D_p0_4 = out_J[1]*R010 + out_J[4]*R011 + out_J[7]*R012;
+    const float D_p0_5 = out_J[2]*R010 + out_J[5]*R011 + out_J[8]*R012;
+    const float D_p0_6 = out_J[0]*R020 + out_J[3]*R021 + out_J[6]*R022;
+    const float D_p0_7 = out_J[1]*R020 + out_J[4]*R021 + out_J[7]*R022;
+    const float D_p0_8 = out_J[2]*R020 + out_J[5]*R021 + out_J[8]*R022;
+    const float D_p1_0 = out_J[9]*R000 + out_J[12]*R001 + out_J[15]*R002;
+    const float D_p1_1 = out_J[10]*R000 + out_J[13]*R001 + out_J[16]*R002;
+    const float D_p1_2 = out_J[11]*R000 + out_J[14]*R001 + out_J[17]*R002;
+    const float D_p1_3 = out_J[9]*R010 + out_J[12]*R011 + out_J[15]*R012;
+    const float D_p1_4 = out_J[10]*R010 + out_J[13]*R011 + out_J[16]*R012;
+    const float D_p1_5 = out_J[11]*R010 + out_J[14]*R011 + out_J[17]*R012;
+    const float D_p1_6 = out_J[9]*R020 + out_J[12]*R021 + out_J[15]*R022;
+    const float D_p1_7 = out_J[10]*R020 + out_J[13]*R021 + out_J[16]*R022;
+    const float D_p1_8 = out_J[11]*R020 + out_J[14]*R021 + out_J[17]*R022;
+    const float D_p2_0 = out_J[18]*R000 + out_J[21]*R001 + out_J[24]*R002;
+    const float D_p2_1 = out_J[19]*R000 + out_J[22]*R001 + out_J[25]*R002;
+    const float D_p2_2 = out_J[20]*R000 + out_J[23]*R001 + out_J[26]*R002;
+    const float D_p2_3 = out_J[18]*R010 + out_J[21]*R011 + out_J[24]*R012;
+    const float D_p2_4 = out_J[19]*R010 + out_J[22]*R011 + out_J[25]*R012;
+    const float D_p2_5 = out_J[20]*R010 + out_J[23]*R011 + out_J[26]*R012;
+    const float D_p2_6 = out_J[18]*R020 + out_J[21]*R021 + out_J[24]*R022;
+    const float D_p2_7 = out_J[19]*R020 + out_J[22]*R021 + out_J[25]*R022;
+    const float D_p2_8 = out_J[20]*R020 + out_J[23]*R021 + out_J[26]*R022;
+    J[0] = D_p0_0;
+    J[1] = D_p0_1;
+    J[2] = D_p0_2;
+    J[3] = D_p0_3;
+    J[4] = D_p0_4;
+    J[5] = D_p0_5;
+    J[6] = D_p0_6;
+    J[7] = D_p0_7;
+    J[8] = D_p0_8;
+    J[9] = D_p1_0;
+    J[10] = D_p1_1;
+    J[11] = D_p1_2;
+    J[12] = D_p1_3;
+    J[13] = D_p1_4;
+    J[14] = D_p1_5;
+    J[15] = D_p1_6;
+    J[16] = D_p1_7;
+    J[17] = D_p1_8;
+    J[18] = D_p2_0;
+    J[19] = D_p2_1;
+    J[20] = D_p2_2;
+    J[21] = D_p2_3;
+    J[22] = D_p2_4;
+    J[23] = D_p2_5;
+    J[24] = D_p2_6;
+    J[25] = D_p2_7;
+    J[26] = D_p2_8;
+}
+
+void attv_dcm_boxminus_jacobian_R0_f32(const float R1[9], const float R0[9], float J[27])
+{
+    const float R100 = R1[0];
+    const float R101 = R1[1];
+    const float R102 = R1[2];
+    const float R110 = R1[3];
+    const float R111 = R1[4];
+    const float R112 = R1[5];
+    const float R120 = R1[6];
+    const float R121 = R1[7];
+    const float R122 = R1[8];
+    const float R000 = R0[0];
+    const float R001 = R0[1];
+    const float R002 = R0[2];
+    const float R010 = R0[3];
+    const float R011 = R0[4];
+    const float R012 = R0[5];
+    const float R020 = R0[6];
+    const float R021 = R0[7];
+    const float R022 = R0[8];
+    const float m0 = R000*R100 + R010*R110 + R020*R120;
+    const float m1 = R000*R101 + R010*R111 + R020*R121;
+    const float m2 = R000*R102 + R010*R112 + R020*R122;
+    const float m3 = R001*R100 + R011*R110 + R021*R120;
+    const float m4 = R001*R101 + R011*R111 + R021*R121;
+    const float m5 = R001*R102 + R011*R112 + R021*R122;
+    const float m6 = R002*R100 + R012*R110 + R022*R120;
+    const float m7 = R002*R101 + R012*R111 + R022*R121;
+    const float m8 = R002*R102 + R012*R112 + R022*R122;
+    const float in_R[9] = {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+    float out_J[27];
+    attv_dcm_to_rotvec_jacobian_f32(in_R, out_J);
+    const float D_p0_0 = out_J[0]*R100 + out_J[1]*R101 + out_J[2]*R102;
+    const float D_p0_1 = out_J[3]*R100 + out_J[4]*R101 + out_J[5]*R102;
+    const float D_p0_2 = out_J[6]*R100 + out_J[7]*R101 + out_J[8]*R102;
+    const float D_p0_3 = out_J[0]*R110 + out_J[1]*R111 + out_J[2]*R112;
+    const float D_p0_4 = out_J[3]*R110 + out_J[4]*R111 + out_J[5]*R112;
+    const float D_p0_5 = out_J[6]*R110 + out_J[7]*R111 + out_J[8]*R112;
+    const float D_p0_6 = out_J[0]*R120 + out_J[1]*R121 + out_J[2]*R122;
+    const float D_p0_7 = out_J[3]*R120 + out_J[4]*R121 + out_J[5]*R122;
+    const float D_p0_8 = out_J[6]*R120 + out_J[7]*R121 + out_J[8]*R122;
+    const float D_p1_0 = out_J[9]*R100 + out_J[10]*R101 + out_J[11]*R102;
+    const float D_p1_1 = out_J[12]*R100 + out_J[13]*R101 + out_J[14]*R102;
+    const float D_p1_2 = out_J[15]*R100 + out_J[16]*R101 + out_J[17]*R102;
+    const float D_p1_3 = out_J[9]*R110 + out_J[10]*R111 + out_J[11]*R112;
+    const float D_p1_4 = out_J[12]*R110 + out_J[13]*R111 + out_J[14]*R112;
+    const float D_p1_5 = out_J[15]*R110 + out_J[16]*R111 + out_J[17]*R112;
+    const float D_p1_6 = out_J[9]*R120 + out_J[10]*R121 + out_J[11]*R122;
+    const float D_p1_7 = out_J[12]*R120 + out_J[13]*R121 + out_J[14]*R122;
+    const float D_p1_8 = out_J[15]*R120 + out_J[16]*R121 + out_J[17]*R122;
+    const float D_p2_0 = out_J[18]*R100 + out_J[19]*R101 + out_J[20]*R102;
+    const float D_p2_1 = out_J[21]*R100 + out_J[22]*R101 + out_J[23]*R102;
+    const float D_p2_2 = out_J[24]*R100 + out_J[25]*R101 + out_J[26]*R102;
+    const float D_p2_3 = out_J[18]*R110 + out_J[19]*R111 + out_J[20]*R112;
+    const float D_p2_4 = out_J[21]*R110 + out_J[22]*R111 + out_J[23]*R112;
+    const float D_p2_5 = out_J[24]*R110 + out_J[25]*R111 + out_J[26]*R112;
+    const float D_p2_6 = out_J[18]*R120 + out_J[19]*R121 + out_J[20]*R122;
+    const float D_p2_7 = out_J[21]*R120 + out_J[22]*R121 + out_J[23]*R122;
+    const float D_p2_8 = out_J[24]*R120 + out_J[25]*R121 + out_J[26]*R122;
+    J[0] = D_p0_0;
+    J[1] = D_p0_1;
+    J[2] = D_p0_2;
+    J[3] = D_p0_3;
+    J[4] = D_p0_4;
+    J[5] = D_p0_5;
+    J[6] = D_p0_6;
+    J[7] = D_p0_7;
+    J[8] = D_p0_8;
+    J[9] = D_p1_0;
+    J[10] = D_p1_1;
+    J[11] = D_p1_2;
+    J[12] = D_p1_3;
+    J[13] = D_p1_4;
+    J[14] = D_p1_5;
+    J[15] = D_p1_6;
+    J[16] = D_p1_7;
+    J[17] = D_p1_8;
+    J[18] = D_p2_0;
+    J[19] = D_p2_1;
+    J[20] = D_p2_2;
+    J[21] = D_p2_3;
+    J[22] = D_p2_4;
+    J[23] = D_p2_5;
+    J[24] = D_p2_6;
+    J[25] = D_p2_7;
+    J[26] = D_p2_8;
+}
+
 void attv_quat_slerp_jacobian_q0_f32(const float q0[4], const float q1[4], float t, float J[16])
 {
     const float q00 = q0[0];
@@ -7147,6 +7983,29 @@ void attv_quat_slerp_jacobian_t_f32(const float q0[4], const float q1[4], float 
     J[3] = D_r3_0;
 }
 
+void attv_quat_to_rotvec_tangent_jacobian_f32(const float q[4], float J[9])
+{
+    const float q0 = q[0];
+    const float q1 = q[1];
+    const float q2 = q[2];
+    const float q3 = q[3];
+    float out_J[12];
+    attv_quat_to_rotvec_jacobian_f32(q, out_J);
+    const float zt0 = 0.5F*q1;
+    const float zt1 = 0.5F*q2;
+    const float zt2 = 0.5F*q3;
+    const float zt3 = 0.5F*q0;
+    J[0] = 0.5F*out_J[1]*q0 + 0.5F*out_J[2]*q3 - out_J[0]*zt0 - out_J[3]*zt1;
+    J[1] = 0.5F*out_J[2]*q0 + 0.5F*out_J[3]*q1 - out_J[0]*zt1 - out_J[1]*zt2;
+    J[2] = 0.5F*out_J[1]*q2 + 0.5F*out_J[3]*q0 - out_J[0]*zt2 - out_J[2]*zt0;
+    J[3] = 0.5F*out_J[5]*q0 + 0.5F*out_J[6]*q3 - out_J[4]*zt0 - out_J[7]*zt1;
+    J[4] = 0.5F*out_J[6]*q0 + 0.5F*out_J[7]*q1 - out_J[4]*zt1 - out_J[5]*zt2;
+    J[5] = 0.5F*out_J[5]*q2 + 0.5F*out_J[7]*q0 - out_J[4]*zt2 - out_J[6]*zt0;
+    J[6] = out_J[10]*zt2 + out_J[9]*zt3 - out_J[11]*zt1 - out_J[8]*zt0;
+    J[7] = out_J[10]*zt3 + out_J[11]*zt0 - out_J[8]*zt1 - out_J[9]*zt2;
+    J[8] = 0.5F*out_J[11]*q0 + 0.5F*out_J[9]*q2 - out_J[10]*zt0 - out_J[8]*zt2;
+}
+
 ATT_CHECKS(float, f32, sqrtf, fabsf, 0x1.0000000000000p-21f)
 
 /* ------------------------------------------------------------ kernels */
@@ -7359,7 +8218,8 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -7505,7 +8365,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -7650,7 +8511,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f32(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8169,19 +9031,19 @@ static ATT_VEC npy_intp blk_quat_normalize_f32(char **args, npy_intp n, const at
             float x0[4];
             float y0[4];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
-            att_quat_normalize_f32(x0, y0);
+            attv_quat_normalize_f32(x0, y0);
             for (e = 0; e < 4; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
-                blk_rows_quat_normalize_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            blk_rows_quat_normalize_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -8572,7 +9434,8 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f32(char **args, npy_intp n, const at
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8693,7 +9556,8 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f32(char **args, npy_intp n, const att
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8944,19 +9808,19 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f32(char **args, npy_intp n, const at
             float x0[4];
             float y0[3];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
-            att_quat_to_rotvec_f32(x0, y0);
+            attv_quat_to_rotvec_f32(x0, y0);
             for (e = 0; e < 3; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_rotvec_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_rotvec_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -9068,19 +9932,19 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f32(char **args, npy_intp n, const att
             float x0[9];
             float y0[3];
             for (e = 0; e < 9; e++) x0[e] = xs0[e][i];
-            att_dcm_to_rotvec_f32(x0, y0);
+            attv_dcm_to_rotvec_f32(x0, y0);
             for (e = 0; e < 3; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_dcm_to_rotvec_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_dcm_to_rotvec_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -9202,7 +10066,8 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9329,7 +10194,8 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9451,14 +10317,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_xyz_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_xyz_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -9704,7 +10570,8 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9831,7 +10698,8 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9953,14 +10821,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_xzy_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_xzy_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -10206,7 +11074,8 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10333,7 +11202,8 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10455,14 +11325,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_yxz_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_yxz_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -10708,7 +11578,8 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10835,7 +11706,8 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10957,14 +11829,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_yzx_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_yzx_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -11210,7 +12082,8 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11337,7 +12210,8 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11459,14 +12333,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_zxy_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_zxy_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -11712,7 +12586,8 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11839,7 +12714,8 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11961,14 +12837,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_zyx_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_zyx_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -12214,7 +13090,8 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12341,7 +13218,8 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12463,14 +13341,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_xyx_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_xyx_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -12716,7 +13594,8 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12843,7 +13722,8 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12965,14 +13845,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_xzx_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_xzx_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -13218,7 +14098,8 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13345,7 +14226,8 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13467,14 +14349,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_yxy_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_yxy_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -13720,7 +14602,8 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13847,7 +14730,8 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13969,14 +14853,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_yzy_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_yzy_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -14222,7 +15106,8 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14349,7 +15234,8 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14471,14 +15357,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_zxz_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_zxz_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -14724,7 +15610,8 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f32(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14851,7 +15738,8 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14973,14 +15861,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f32(char **args, npy_intp n, const
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_euler_zyz_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_euler_zyz_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -15226,7 +16114,8 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f32(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15353,7 +16242,8 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f32(char **args, npy_intp n, const att_l
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15475,14 +16365,14 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f32(char **args, npy_intp n, const att_l
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_to_rpy_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_to_rpy_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -15728,7 +16618,8 @@ static ATT_VEC npy_intp blk_att_to_dcm_f32(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16299,19 +17190,19 @@ static ATT_VEC npy_intp blk_quat_integrate_f32(char **args, npy_intp n, const at
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 3; e++) x1[e] = xs1[e][i];
             for (e = 0; e < 1; e++) x2[e] = xs2[e][i];
-            att_quat_integrate_f32(x0, x1, *x2, y0);
+            attv_quat_integrate_f32(x0, x1, *x2, y0);
             for (e = 0; e < 4; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
-                blk_rows_quat_integrate_f32(xs0, xs1, xs2, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            blk_rows_quat_integrate_f32(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -16465,7 +17356,8 @@ static ATT_VEC npy_intp blk_dcm_integrate_f32(char **args, npy_intp n, const att
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16623,7 +17515,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16902,7 +17795,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17181,7 +18075,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17460,7 +18355,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17739,7 +18635,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18018,7 +18915,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18297,7 +19195,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18576,7 +19475,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18855,7 +19755,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19134,7 +20035,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19413,7 +20315,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19692,7 +20595,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19971,7 +20875,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f32(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -20250,7 +21155,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f32(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -21434,7 +22340,8 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f32(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -21561,7 +22468,8 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f32(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -21957,7 +22865,8 @@ static ATT_VEC npy_intp blk_quat_boxplus_f32(char **args, npy_intp n, const att_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -22096,19 +23005,19 @@ static ATT_VEC npy_intp blk_quat_boxminus_f32(char **args, npy_intp n, const att
             float y0[3];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 4; e++) x1[e] = xs1[e][i];
-            att_quat_boxminus_f32(x0, x1, y0);
+            attv_quat_boxminus_f32(x0, x1, y0);
             for (e = 0; e < 3; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_quat_boxminus_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_quat_boxminus_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22246,7 +23155,8 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f32(char **args, npy_intp n, const att_l
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -22397,19 +23307,19 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f32(char **args, npy_intp n, const att_
             float y0[3];
             for (e = 0; e < 9; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 9; e++) x1[e] = xs1[e][i];
-            att_dcm_boxminus_f32(x0, x1, y0);
+            attv_dcm_boxminus_f32(x0, x1, y0);
             for (e = 0; e < 3; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
-                blk_rows_dcm_boxminus_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 3 * ATT_BLOCK)))
+            blk_rows_dcm_boxminus_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22555,19 +23465,19 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f32(char **args, npy_intp 
             float y0[9];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 4; e++) x1[e] = xs1[e][i];
-            att_quat_boxminus_jacobian_q1_f32(x0, x1, y0);
+            attv_quat_boxminus_jacobian_q1_f32(x0, x1, y0);
             for (e = 0; e < 9; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
-                blk_rows_quat_boxminus_jacobian_q1_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            blk_rows_quat_boxminus_jacobian_q1_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -22708,19 +23618,19 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f32(char **args, npy_intp 
             float y0[9];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 4; e++) x1[e] = xs1[e][i];
-            att_quat_boxminus_jacobian_q0_f32(x0, x1, y0);
+            attv_quat_boxminus_jacobian_q0_f32(x0, x1, y0);
             for (e = 0; e < 9; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
-                blk_rows_quat_boxminus_jacobian_q0_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            blk_rows_quat_boxminus_jacobian_q0_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -23319,7 +24229,8 @@ static ATT_VEC npy_intp blk_quat_slerp_f32(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23905,7 +24816,8 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f32(char **args, npy_int
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24069,7 +24981,8 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f32(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24226,7 +25139,8 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f32(char **args, npy_int
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24379,7 +25293,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f32(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24542,7 +25457,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f32(char **args, np
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24686,7 +25602,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f32(char **args, npy_i
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24834,7 +25751,8 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f32(char **args, n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25562,19 +26480,19 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f32(char **args, npy_intp n,
             float x0[4];
             float y0[16];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
-            att_quat_normalize_jacobian_f32(x0, y0);
+            attv_quat_normalize_jacobian_f32(x0, y0);
             for (e = 0; e < 16; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
-                blk_rows_quat_normalize_jacobian_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            blk_rows_quat_normalize_jacobian_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -26171,7 +27089,8 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f32(char **args, npy_intp n,
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -26301,7 +27220,8 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f32(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -26588,19 +27508,19 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f32(char **args, npy_intp n,
             float x0[4];
             float y0[12];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
-            att_quat_to_rotvec_jacobian_f32(x0, y0);
+            attv_quat_to_rotvec_jacobian_f32(x0, y0);
             for (e = 0; e < 12; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
-                blk_rows_quat_to_rotvec_jacobian_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            blk_rows_quat_to_rotvec_jacobian_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -26722,19 +27642,19 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f32(char **args, npy_intp n, 
             float x0[9];
             float y0[27];
             for (e = 0; e < 9; e++) x0[e] = xs0[e][i];
-            att_dcm_to_rotvec_jacobian_f32(x0, y0);
+            attv_dcm_to_rotvec_jacobian_f32(x0, y0);
             for (e = 0; e < 27; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
-                blk_rows_dcm_to_rotvec_jacobian_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            blk_rows_dcm_to_rotvec_jacobian_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -26881,7 +27801,8 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27026,7 +27947,8 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27445,7 +28367,8 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27590,7 +28513,8 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28009,7 +28933,8 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28154,7 +29079,8 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28573,7 +29499,8 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28718,7 +29645,8 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29137,7 +30065,8 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29282,7 +30211,8 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29701,7 +30631,8 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29846,7 +30777,8 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30265,7 +31197,8 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30410,7 +31343,8 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30829,7 +31763,8 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30974,7 +31909,8 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31393,7 +32329,8 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31538,7 +32475,8 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31957,7 +32895,8 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32102,7 +33041,8 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32521,7 +33461,8 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32666,7 +33607,8 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33085,7 +34027,8 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33230,7 +34173,8 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33649,7 +34593,8 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f32(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33794,7 +34739,8 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f32(char **args, npy_intp n, co
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -34213,7 +35159,8 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f32(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -35235,19 +36182,19 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f32(char **args, npy_intp 
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 3; e++) x1[e] = xs1[e][i];
             for (e = 0; e < 1; e++) x2[e] = xs2[e][i];
-            att_quat_integrate_jacobian_q_f32(x0, x1, *x2, y0);
+            attv_quat_integrate_jacobian_q_f32(x0, x1, *x2, y0);
             for (e = 0; e < 16; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
-                blk_rows_quat_integrate_jacobian_q_f32(xs0, xs1, xs2, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 16 * ATT_BLOCK)))
+            blk_rows_quat_integrate_jacobian_q_f32(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -35408,19 +36355,19 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f32(char **args, npy_i
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 3; e++) x1[e] = xs1[e][i];
             for (e = 0; e < 1; e++) x2[e] = xs2[e][i];
-            att_quat_integrate_jacobian_omega_f32(x0, x1, *x2, y0);
+            attv_quat_integrate_jacobian_omega_f32(x0, x1, *x2, y0);
             for (e = 0; e < 12; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
-                blk_rows_quat_integrate_jacobian_omega_f32(xs0, xs1, xs2, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 12 * ATT_BLOCK)))
+            blk_rows_quat_integrate_jacobian_omega_f32(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -35577,19 +36524,19 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f32(char **args, npy_intp
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 3; e++) x1[e] = xs1[e][i];
             for (e = 0; e < 1; e++) x2[e] = xs2[e][i];
-            att_quat_integrate_jacobian_dt_f32(x0, x1, *x2, y0);
+            attv_quat_integrate_jacobian_dt_f32(x0, x1, *x2, y0);
             for (e = 0; e < 4; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
-                blk_rows_quat_integrate_jacobian_dt_f32(xs0, xs1, xs2, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 4 * ATT_BLOCK)))
+            blk_rows_quat_integrate_jacobian_dt_f32(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -35743,7 +36690,8 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f32(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -35986,7 +36934,8 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f32(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36175,7 +37124,8 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f32(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36332,7 +37282,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36478,7 +37429,8 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36918,7 +37870,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37064,7 +38017,8 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37504,7 +38458,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37650,7 +38605,8 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38090,7 +39046,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38236,7 +39193,8 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38676,7 +39634,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38822,7 +39781,8 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39262,7 +40222,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39408,7 +40369,8 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39848,7 +40810,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39994,7 +40957,8 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -40434,7 +41398,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -40580,7 +41545,8 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41020,7 +41986,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41166,7 +42133,8 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41606,7 +42574,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41752,7 +42721,8 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42192,7 +43162,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42338,7 +43309,8 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42778,7 +43750,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f32(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42924,7 +43897,8 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f32(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43364,7 +44338,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f32(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43510,7 +44485,8 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f32(char **arg
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43950,7 +44926,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f32(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -44096,7 +45073,8 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f32(char **arg
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45772,7 +46750,8 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f32(char **args, npy_int
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45917,7 +46896,8 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f32(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -46367,7 +47347,8 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f32(char **args, npy_intp n,
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -46523,7 +47504,8 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f32(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -46675,7 +47657,8 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f32(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -46902,7 +47885,8 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f32(char **args, npy_int
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -47071,19 +48055,19 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f32(char **args, npy_intp n
             float y0[27];
             for (e = 0; e < 9; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 9; e++) x1[e] = xs1[e][i];
-            att_dcm_boxminus_jacobian_R1_f32(x0, x1, y0);
+            attv_dcm_boxminus_jacobian_R1_f32(x0, x1, y0);
             for (e = 0; e < 27; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
-                blk_rows_dcm_boxminus_jacobian_R1_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            blk_rows_dcm_boxminus_jacobian_R1_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -47254,19 +48238,19 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f32(char **args, npy_intp n
             float y0[27];
             for (e = 0; e < 9; e++) x0[e] = xs0[e][i];
             for (e = 0; e < 9; e++) x1[e] = xs1[e][i];
-            att_dcm_boxminus_jacobian_R0_f32(x0, x1, y0);
+            attv_dcm_boxminus_jacobian_R0_f32(x0, x1, y0);
             for (e = 0; e < 27; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
-                blk_rows_dcm_boxminus_jacobian_R0_f32(xs0, xs1, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 27 * ATT_BLOCK)))
+            blk_rows_dcm_boxminus_jacobian_R0_f32(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -48379,7 +49363,8 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f32(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48554,7 +49539,8 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f32(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48729,7 +49715,8 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f32(char **args, npy_intp n, c
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
-         * a sin / cos argument beyond the cores' range also shows as a NaN result */
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -49675,19 +50662,19 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f32(char **args, npy
             float x0[4];
             float y0[9];
             for (e = 0; e < 4; e++) x0[e] = xs0[e][i];
-            att_quat_to_rotvec_tangent_jacobian_f32(x0, y0);
+            attv_quat_to_rotvec_tangent_jacobian_f32(x0, y0);
             for (e = 0; e < 9; e++) ys0[e][i] = y0[e];
         }
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
-         * computed again row by row, raising the flags of the taken arms
-         */
+         * computed again row by row, raising the flags of the taken arms;
+         * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
+         * format's range (an arm the twin leaves out), also show as a NaN result */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
+        if (fresh)
             feclearexcept(fresh);
-            if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
-                blk_rows_quat_to_rotvec_tangent_jacobian_f32(xs0, ys0);
-        }
+        if (!(att_finite_f32(&ys0[0][0], 9 * ATT_BLOCK)))
+            blk_rows_quat_to_rotvec_tangent_jacobian_f32(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
