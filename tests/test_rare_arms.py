@@ -119,3 +119,18 @@ def test_nan_flow_refuses_a_lost_nan():
     assert _kernel([(U < 1, sp.Integer(0)), (sp.true, U)], None) == (True, True)
     assert _kernel([(U < 1, U), (sp.true, sp.Integer(0))], None) == (True, False)
     assert _kernel([(sp.Ne(U, 1), sp.Integer(0)), (sp.true, U)], None) == (True, False)   # != is true
+
+
+def test_a_recomputed_block_raises_no_warning(ext):
+    """A block recomputed row by row (a huge angle beyond the sin / cos cores, an
+    out-of-range magnitude) reports the flags of the rows only, as the row path does:
+    none here (the finiteness test of the block's results may raise 'invalid' on
+    their NaN; it is cleared with the block's own flags)."""
+    rng = np.random.default_rng(3)
+    phi, q = rng.normal(size=(ROWS, 3)), rng.normal(size=(ROWS, 4))
+    phi[3] *= 1e9
+    phi[BLOCK + 1] *= 1e160
+    q[5] *= 1e-160
+    with np.errstate(all="raise", under="ignore"):
+        ext.rotvec_to_quat(phi)
+        ext.quat_normalize(q)

@@ -8047,7 +8047,7 @@ static ATT_VEC npy_intp blk_skew_f64(char **args, npy_intp n, const att_lim_f64 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -8069,8 +8069,9 @@ static ATT_VEC npy_intp blk_skew_f64(char **args, npy_intp n, const att_lim_f64 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_skew_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8186,7 +8187,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f64(char **args, npy_intp n, const 
         double xs1[1][ATT_BLOCK];
         double xs2[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -8219,11 +8220,14 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rodrigues_rotate_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -8339,7 +8343,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f64(char **args, npy_intp n, const
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -8366,11 +8370,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_dcm_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -8485,7 +8492,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f64(char **args, npy_intp n, cons
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -8512,11 +8519,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_quat_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -8620,7 +8630,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_f64(char **args, npy_intp n, const att_l
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -8643,8 +8653,9 @@ static ATT_VEC npy_intp blk_quat_to_dcm_f64(char **args, npy_intp n, const att_l
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_dcm_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8755,7 +8766,7 @@ static ATT_VEC npy_intp blk_quat_multiply_f64(char **args, npy_intp n, const att
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -8783,8 +8794,9 @@ static ATT_VEC npy_intp blk_quat_multiply_f64(char **args, npy_intp n, const att
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_multiply_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -8893,7 +8905,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_f64(char **args, npy_intp n, const at
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -8915,8 +8927,9 @@ static ATT_VEC npy_intp blk_quat_conjugate_f64(char **args, npy_intp n, const at
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_conjugate_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9017,7 +9030,7 @@ static ATT_VEC npy_intp blk_quat_normalize_f64(char **args, npy_intp n, const at
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -9038,11 +9051,14 @@ static ATT_VEC npy_intp blk_quat_normalize_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_normalize_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -9147,7 +9163,7 @@ static ATT_VEC npy_intp blk_quat_rotate_f64(char **args, npy_intp n, const att_l
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -9176,8 +9192,9 @@ static ATT_VEC npy_intp blk_quat_rotate_f64(char **args, npy_intp n, const att_l
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_rotate_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9285,7 +9302,7 @@ static ATT_VEC npy_intp blk_dcm_to_quat_f64(char **args, npy_intp n, const att_l
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -9308,8 +9325,9 @@ static ATT_VEC npy_intp blk_dcm_to_quat_f64(char **args, npy_intp n, const att_l
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_quat_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9415,7 +9433,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f64(char **args, npy_intp n, const at
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -9435,11 +9453,14 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rotvec_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -9537,7 +9558,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f64(char **args, npy_intp n, const att
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -9557,11 +9578,14 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rotvec_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -9665,7 +9689,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_f64(char **args, npy_intp n, con
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -9687,8 +9711,9 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_f64(char **args, npy_intp n, con
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_rotvec_to_dcm_small_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -9794,7 +9819,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f64(char **args, npy_intp n, const at
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -9815,11 +9840,14 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_rotvec_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -9918,7 +9946,7 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f64(char **args, npy_intp n, const att
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -9939,11 +9967,14 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_to_rotvec_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -10047,7 +10078,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -10067,11 +10098,14 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -10175,7 +10209,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -10195,11 +10229,14 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -10298,7 +10335,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -10319,11 +10356,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_xyz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -10422,7 +10462,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -10445,8 +10485,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xyz_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -10551,7 +10592,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -10571,11 +10612,14 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -10679,7 +10723,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -10699,11 +10743,14 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -10802,7 +10849,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -10823,11 +10870,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_xzy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -10926,7 +10976,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -10949,8 +10999,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xzy_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11055,7 +11106,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -11075,11 +11126,14 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -11183,7 +11237,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -11203,11 +11257,14 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -11306,7 +11363,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -11327,11 +11384,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_yxz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -11430,7 +11490,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -11453,8 +11513,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yxz_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -11559,7 +11620,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -11579,11 +11640,14 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -11687,7 +11751,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -11707,11 +11771,14 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -11810,7 +11877,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -11831,11 +11898,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_yzx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -11934,7 +12004,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -11957,8 +12027,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yzx_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12063,7 +12134,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -12083,11 +12154,14 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -12191,7 +12265,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -12211,11 +12285,14 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -12314,7 +12391,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -12335,11 +12412,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_zxy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -12438,7 +12518,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -12461,8 +12541,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zxy_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -12567,7 +12648,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -12587,11 +12668,14 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -12695,7 +12779,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -12715,11 +12799,14 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -12818,7 +12905,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -12839,11 +12926,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_zyx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -12942,7 +13032,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -12965,8 +13055,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zyx_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13071,7 +13162,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -13091,11 +13182,14 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -13199,7 +13293,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -13219,11 +13313,14 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -13322,7 +13419,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -13343,11 +13440,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_xyx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -13446,7 +13546,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -13469,8 +13569,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xyx_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -13575,7 +13676,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -13595,11 +13696,14 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -13703,7 +13807,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -13723,11 +13827,14 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -13826,7 +13933,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -13847,11 +13954,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_xzx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -13950,7 +14060,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -13973,8 +14083,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xzx_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14079,7 +14190,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -14099,11 +14210,14 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -14207,7 +14321,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -14227,11 +14341,14 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -14330,7 +14447,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -14351,11 +14468,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_yxy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -14454,7 +14574,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -14477,8 +14597,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yxy_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -14583,7 +14704,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -14603,11 +14724,14 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -14711,7 +14835,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -14731,11 +14855,14 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -14834,7 +14961,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -14855,11 +14982,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_yzy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -14958,7 +15088,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -14981,8 +15111,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yzy_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15087,7 +15218,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -15107,11 +15238,14 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -15215,7 +15349,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -15235,11 +15369,14 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -15338,7 +15475,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -15359,11 +15496,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_zxz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -15462,7 +15602,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -15485,8 +15625,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zxz_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -15591,7 +15732,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -15611,11 +15752,14 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -15719,7 +15863,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -15739,11 +15883,14 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -15842,7 +15989,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -15863,11 +16010,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_euler_zyz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -15966,7 +16116,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -15989,8 +16139,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zyz_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16095,7 +16246,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f64(char **args, npy_intp n, const att_li
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -16115,11 +16266,14 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -16223,7 +16377,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f64(char **args, npy_intp n, const att_l
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -16243,11 +16397,14 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -16346,7 +16503,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f64(char **args, npy_intp n, const att_l
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -16367,11 +16524,14 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_rpy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -16470,7 +16630,7 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_f64(char **args, npy_intp n, const att_li
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -16493,8 +16653,9 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_f64(char **args, npy_intp n, const att_li
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_rpy_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16599,7 +16760,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_f64(char **args, npy_intp n, const att_li
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -16619,11 +16780,14 @@ static ATT_VEC npy_intp blk_att_to_dcm_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_att_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -16728,7 +16892,7 @@ static ATT_VEC npy_intp blk_dcm_to_att_f64(char **args, npy_intp n, const att_li
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -16751,8 +16915,9 @@ static ATT_VEC npy_intp blk_dcm_to_att_f64(char **args, npy_intp n, const att_li
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_att_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -16862,7 +17027,7 @@ static ATT_VEC npy_intp blk_quat_derivative_f64(char **args, npy_intp n, const a
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -16890,8 +17055,9 @@ static ATT_VEC npy_intp blk_quat_derivative_f64(char **args, npy_intp n, const a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_derivative_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17004,7 +17170,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_f64(char **args, npy_intp n, const at
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -17032,8 +17198,9 @@ static ATT_VEC npy_intp blk_dcm_derivative_f64(char **args, npy_intp n, const at
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_derivative_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17164,7 +17331,7 @@ static ATT_VEC npy_intp blk_quat_integrate_f64(char **args, npy_intp n, const at
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -17197,11 +17364,14 @@ static ATT_VEC npy_intp blk_quat_integrate_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_integrate_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -17324,7 +17494,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_f64(char **args, npy_intp n, const att
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -17357,11 +17527,14 @@ static ATT_VEC npy_intp blk_dcm_integrate_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_integrate_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -17490,7 +17663,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -17516,11 +17689,14 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -17630,7 +17806,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -17658,8 +17834,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyz_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -17770,7 +17947,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -17796,11 +17973,14 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -17910,7 +18090,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -17938,8 +18118,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzy_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18050,7 +18231,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18076,11 +18257,14 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -18190,7 +18374,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18218,8 +18402,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxz_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18330,7 +18515,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18356,11 +18541,14 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -18470,7 +18658,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18498,8 +18686,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzx_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18610,7 +18799,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18636,11 +18825,14 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -18750,7 +18942,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18778,8 +18970,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxy_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -18890,7 +19083,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -18916,11 +19109,14 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -19030,7 +19226,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19058,8 +19254,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyx_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19170,7 +19367,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19196,11 +19393,14 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -19310,7 +19510,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19338,8 +19538,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyx_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19450,7 +19651,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19476,11 +19677,14 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -19590,7 +19794,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19618,8 +19822,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzx_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -19730,7 +19935,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19756,11 +19961,14 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -19870,7 +20078,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -19898,8 +20106,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxy_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20010,7 +20219,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20036,11 +20245,14 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -20150,7 +20362,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20178,8 +20390,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzy_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20290,7 +20503,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20316,11 +20529,14 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -20430,7 +20646,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20458,8 +20674,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxz_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20570,7 +20787,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20596,11 +20813,14 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -20710,7 +20930,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_f64(char **args, npy_intp n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20738,8 +20958,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyz_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -20850,7 +21071,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f64(char **args, npy_intp n, cons
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -20876,11 +21097,14 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -20990,7 +21214,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_f64(char **args, npy_intp n, cons
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -21018,8 +21242,9 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_f64(char **args, npy_intp n, cons
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_rpy_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21130,7 +21355,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f64(char **args, npy_intp n, cons
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -21156,11 +21381,14 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_att_rates_to_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -21270,7 +21498,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_f64(char **args, npy_intp n, cons
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -21298,8 +21526,9 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_f64(char **args, npy_intp n, cons
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_att_rates_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21410,7 +21639,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_f64(char **args, npy_intp n, const
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -21438,8 +21667,9 @@ static ATT_VEC npy_intp blk_rotvec_derivative_f64(char **args, npy_intp n, const
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_rotvec_derivative_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21545,7 +21775,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -21567,8 +21797,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n1_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21666,7 +21897,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[6][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[6];
             for (e = 0; e < 6; e++) x0[e] = in0[(b + i) * 6 + e];
@@ -21688,8 +21919,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n2_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21791,7 +22023,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -21813,8 +22045,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n3_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -21919,7 +22152,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[12][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[12];
             for (e = 0; e < 12; e++) x0[e] = in0[(b + i) * 12 + e];
@@ -21941,8 +22174,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n4_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22050,7 +22284,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[15][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[15];
             for (e = 0; e < 15; e++) x0[e] = in0[(b + i) * 15 + e];
@@ -22072,8 +22306,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n5_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22184,7 +22419,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_f64(char **args, npy_intp n, const 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[18][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[18];
             for (e = 0; e < 18; e++) x0[e] = in0[(b + i) * 18 + e];
@@ -22206,8 +22441,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_f64(char **args, npy_intp n, const 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n6_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22321,7 +22557,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f64(char **args, npy_intp n, cons
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -22341,11 +22577,14 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_so3_right_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -22449,7 +22688,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f64(char **args, npy_intp n, const
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -22469,11 +22708,14 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_so3_left_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -22577,7 +22819,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_f64(char **args, npy_intp n, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -22599,8 +22841,9 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_f64(char **args, npy_intp n, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_so3_right_jacobian_inv_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22705,7 +22948,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_f64(char **args, npy_intp n, c
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -22727,8 +22970,9 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_f64(char **args, npy_intp n, c
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_so3_left_jacobian_inv_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -22839,7 +23083,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_f64(char **args, npy_intp n, const att_
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -22866,11 +23110,14 @@ static ATT_VEC npy_intp blk_quat_boxplus_f64(char **args, npy_intp n, const att_
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxplus_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -22984,7 +23231,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_f64(char **args, npy_intp n, const att
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -23012,11 +23259,14 @@ static ATT_VEC npy_intp blk_quat_boxminus_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxminus_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -23129,7 +23379,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f64(char **args, npy_intp n, const att_l
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -23156,11 +23406,14 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxplus_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -23286,7 +23539,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f64(char **args, npy_intp n, const att_
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -23314,11 +23567,14 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f64(char **args, npy_intp n, const att_
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxminus_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -23444,7 +23700,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f64(char **args, npy_intp 
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -23472,11 +23728,14 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxminus_jacobian_q1_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -23597,7 +23856,7 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f64(char **args, npy_intp 
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -23625,11 +23884,14 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxminus_jacobian_q0_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -23749,7 +24011,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_f64(char **args, npy_intp n, con
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -23778,8 +24040,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_f64(char **args, npy_intp n, con
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_inverse_rotate_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -23893,7 +24156,7 @@ static ATT_VEC npy_intp blk_quat_angle_f64(char **args, npy_intp n, const att_li
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[1][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -23923,8 +24186,9 @@ static ATT_VEC npy_intp blk_quat_angle_f64(char **args, npy_intp n, const att_li
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_angle_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24036,7 +24300,7 @@ static ATT_VEC npy_intp blk_dcm_angle_f64(char **args, npy_intp n, const att_lim
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[1][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -24066,8 +24330,9 @@ static ATT_VEC npy_intp blk_dcm_angle_f64(char **args, npy_intp n, const att_lim
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_angle_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24196,7 +24461,7 @@ static ATT_VEC npy_intp blk_quat_slerp_f64(char **args, npy_intp n, const att_li
         double xs1[4][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -24230,11 +24495,14 @@ static ATT_VEC npy_intp blk_quat_slerp_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_slerp_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -24354,7 +24622,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_f64(char **args, npy_intp n, c
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -24384,8 +24652,9 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_f64(char **args, npy_intp n, c
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_from_two_vectors_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24492,7 +24761,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_f64(char **args, npy_intp n, cons
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -24514,8 +24783,9 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_f64(char **args, npy_intp n, cons
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_orthonormalize_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24627,7 +24897,7 @@ static ATT_VEC npy_intp blk_skew_jacobian_f64(char **args, npy_intp n, const att
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -24649,8 +24919,9 @@ static ATT_VEC npy_intp blk_skew_jacobian_f64(char **args, npy_intp n, const att
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_skew_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -24784,7 +25055,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f64(char **args, npy_int
         double xs1[1][ATT_BLOCK];
         double xs2[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -24817,11 +25088,14 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rodrigues_rotate_jacobian_k_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -24949,7 +25223,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f64(char **args, npy
         double xs1[1][ATT_BLOCK];
         double xs2[3][ATT_BLOCK];
         double ys0[3][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -24982,11 +25256,14 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rodrigues_rotate_jacobian_theta_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
@@ -25107,7 +25384,7 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f64(char **args, npy_int
         double xs1[1][ATT_BLOCK];
         double xs2[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -25140,11 +25417,14 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rodrigues_rotate_jacobian_v_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -25267,7 +25547,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f64(char **args, npy_in
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -25294,11 +25574,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_dcm_jacobian_k_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -25431,7 +25714,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f64(char **args, np
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -25458,11 +25741,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f64(char **args, np
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_dcm_jacobian_theta_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -25576,7 +25862,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f64(char **args, npy_i
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -25603,11 +25889,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f64(char **args, npy_i
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_quat_jacobian_k_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -25725,7 +26014,7 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f64(char **args, n
         double xs0[3][ATT_BLOCK];
         double xs1[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[1];
@@ -25752,11 +26041,14 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f64(char **args, n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_axis_angle_to_quat_jacobian_theta_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -25860,7 +26152,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_jacobian_f64(char **args, npy_intp n, co
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[36][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -25883,8 +26175,9 @@ static ATT_VEC npy_intp blk_quat_to_dcm_jacobian_f64(char **args, npy_intp n, co
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_dcm_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26022,7 +26315,7 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_p_f64(char **args, npy_intp n
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -26050,8 +26343,9 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_p_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_multiply_jacobian_p_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26178,7 +26472,7 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_q_f64(char **args, npy_intp n
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -26206,8 +26500,9 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_q_f64(char **args, npy_intp n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_multiply_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26329,7 +26624,7 @@ static ATT_VEC npy_intp blk_quat_conjugate_jacobian_f64(char **args, npy_intp n,
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -26351,8 +26646,9 @@ static ATT_VEC npy_intp blk_quat_conjugate_jacobian_f64(char **args, npy_intp n,
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_conjugate_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26466,7 +26762,7 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f64(char **args, npy_intp n,
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -26487,11 +26783,14 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_normalize_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
@@ -26609,7 +26908,7 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_q_f64(char **args, npy_intp n, 
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -26638,8 +26937,9 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_q_f64(char **args, npy_intp n, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_rotate_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26762,7 +27062,7 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_v_f64(char **args, npy_intp n, 
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -26791,8 +27091,9 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_v_f64(char **args, npy_intp n, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_rotate_jacobian_v_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -26907,7 +27208,7 @@ static ATT_VEC npy_intp blk_dcm_to_quat_jacobian_f64(char **args, npy_intp n, co
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[36][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -26930,8 +27231,9 @@ static ATT_VEC npy_intp blk_dcm_to_quat_jacobian_f64(char **args, npy_intp n, co
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_quat_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27070,7 +27372,7 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f64(char **args, npy_intp n,
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -27090,11 +27392,14 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rotvec_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -27201,7 +27506,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f64(char **args, npy_intp n, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -27221,11 +27526,14 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rotvec_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -27347,7 +27655,7 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_jacobian_f64(char **args, npy_in
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -27369,8 +27677,9 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_jacobian_f64(char **args, npy_in
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_rotvec_to_dcm_small_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -27494,7 +27803,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f64(char **args, npy_intp n,
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -27515,11 +27824,14 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_rotvec_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -27628,7 +27940,7 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f64(char **args, npy_intp n, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -27649,11 +27961,14 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_to_rotvec_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -27782,7 +28097,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -27802,11 +28117,14 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -27928,7 +28246,7 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -27948,11 +28266,14 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -28060,7 +28381,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -28083,8 +28404,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xyz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28194,7 +28516,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -28217,8 +28539,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xyz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28348,7 +28671,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -28368,11 +28691,14 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -28494,7 +28820,7 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -28514,11 +28840,14 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -28626,7 +28955,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -28649,8 +28978,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xzy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28760,7 +29090,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -28783,8 +29113,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xzy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -28914,7 +29245,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -28934,11 +29265,14 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -29060,7 +29394,7 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -29080,11 +29414,14 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -29192,7 +29529,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -29215,8 +29552,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yxz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29326,7 +29664,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -29349,8 +29687,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yxz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29480,7 +29819,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -29500,11 +29839,14 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -29626,7 +29968,7 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -29646,11 +29988,14 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -29758,7 +30103,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -29781,8 +30126,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yzx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -29892,7 +30238,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -29915,8 +30261,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yzx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30046,7 +30393,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -30066,11 +30413,14 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -30192,7 +30542,7 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -30212,11 +30562,14 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -30324,7 +30677,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -30347,8 +30700,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zxy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30458,7 +30812,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -30481,8 +30835,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zxy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -30612,7 +30967,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -30632,11 +30987,14 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -30758,7 +31116,7 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -30778,11 +31136,14 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -30890,7 +31251,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -30913,8 +31274,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zyx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31024,7 +31386,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -31047,8 +31409,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zyx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31178,7 +31541,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -31198,11 +31561,14 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -31324,7 +31690,7 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -31344,11 +31710,14 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -31456,7 +31825,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -31479,8 +31848,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xyx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31590,7 +31960,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -31613,8 +31983,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xyx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -31744,7 +32115,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -31764,11 +32135,14 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -31890,7 +32264,7 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -31910,11 +32284,14 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -32022,7 +32399,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -32045,8 +32422,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xzx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32156,7 +32534,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -32179,8 +32557,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_xzx_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32310,7 +32689,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -32330,11 +32709,14 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -32456,7 +32838,7 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -32476,11 +32858,14 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -32588,7 +32973,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -32611,8 +32996,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yxy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32722,7 +33108,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -32745,8 +33131,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yxy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -32876,7 +33263,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -32896,11 +33283,14 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -33022,7 +33412,7 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -33042,11 +33432,14 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -33154,7 +33547,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -33177,8 +33570,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yzy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33288,7 +33682,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -33311,8 +33705,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_yzy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33442,7 +33837,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -33462,11 +33857,14 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -33588,7 +33986,7 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -33608,11 +34006,14 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -33720,7 +34121,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -33743,8 +34144,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zxz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -33854,7 +34256,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -33877,8 +34279,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zxz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34008,7 +34411,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -34028,11 +34431,14 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -34154,7 +34560,7 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -34174,11 +34580,14 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -34286,7 +34695,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -34309,8 +34718,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_jacobian_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zyz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34420,7 +34830,7 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -34443,8 +34853,9 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_euler_zyz_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34574,7 +34985,7 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f64(char **args, npy_intp n, con
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -34594,11 +35005,14 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f64(char **args, npy_intp n, con
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -34720,7 +35134,7 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f64(char **args, npy_intp n, co
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -34740,11 +35154,14 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f64(char **args, npy_intp n, co
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -34852,7 +35269,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_jacobian_f64(char **args, npy_intp n, co
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -34875,8 +35292,9 @@ static ATT_VEC npy_intp blk_quat_to_rpy_jacobian_f64(char **args, npy_intp n, co
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_rpy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -34986,7 +35404,7 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_jacobian_f64(char **args, npy_intp n, con
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -35009,8 +35427,9 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_jacobian_f64(char **args, npy_intp n, con
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_rpy_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35140,7 +35559,7 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f64(char **args, npy_intp n, con
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -35160,11 +35579,14 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f64(char **args, npy_intp n, con
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_att_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -35287,7 +35709,7 @@ static ATT_VEC npy_intp blk_dcm_to_att_jacobian_f64(char **args, npy_intp n, con
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -35310,8 +35732,9 @@ static ATT_VEC npy_intp blk_dcm_to_att_jacobian_f64(char **args, npy_intp n, con
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_to_att_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35446,7 +35869,7 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_q_f64(char **args, npy_intp
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -35474,8 +35897,9 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_q_f64(char **args, npy_intp
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_derivative_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35601,7 +36025,7 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_omega_f64(char **args, npy_
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -35629,8 +36053,9 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_omega_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35752,7 +36177,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_R_f64(char **args, npy_intp 
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[81][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -35780,8 +36205,9 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_R_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_derivative_jacobian_R_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -35978,7 +36404,7 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_omega_f64(char **args, npy_i
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -36006,8 +36432,9 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_omega_f64(char **args, npy_i
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -36156,7 +36583,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f64(char **args, npy_intp 
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -36189,11 +36616,14 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_integrate_jacobian_q_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
@@ -36329,7 +36759,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f64(char **args, npy_i
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -36362,11 +36792,14 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f64(char **args, npy_i
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_integrate_jacobian_omega_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -36498,7 +36931,7 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f64(char **args, npy_intp
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -36531,11 +36964,14 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_integrate_jacobian_dt_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -36658,7 +37094,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f64(char **args, npy_intp n
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[81][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -36691,11 +37127,14 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_integrate_jacobian_R_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 81; e++) out0[(b + i) * 81 + e] = ys0[e][i];
@@ -36902,7 +37341,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f64(char **args, npy_in
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -36935,11 +37374,14 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_integrate_jacobian_omega_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -37092,7 +37534,7 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f64(char **args, npy_intp 
         double xs1[3][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -37125,11 +37567,14 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_integrate_jacobian_dt_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -37257,7 +37702,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -37283,11 +37728,14 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -37404,7 +37852,7 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -37430,11 +37878,14 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyz_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -37551,7 +38002,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -37579,8 +38030,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37698,7 +38150,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -37726,8 +38178,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -37845,7 +38298,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -37871,11 +38324,14 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -37992,7 +38448,7 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38018,11 +38474,14 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzy_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -38139,7 +38598,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38167,8 +38626,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38286,7 +38746,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38314,8 +38774,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38433,7 +38894,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38459,11 +38920,14 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -38580,7 +39044,7 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38606,11 +39070,14 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxz_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -38727,7 +39194,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38755,8 +39222,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -38874,7 +39342,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -38902,8 +39370,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39021,7 +39490,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39047,11 +39516,14 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -39168,7 +39640,7 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39194,11 +39666,14 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzx_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -39315,7 +39790,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39343,8 +39818,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39462,7 +39938,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39490,8 +39966,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -39609,7 +40086,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39635,11 +40112,14 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -39756,7 +40236,7 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39782,11 +40262,14 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxy_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -39903,7 +40386,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -39931,8 +40414,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40050,7 +40534,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40078,8 +40562,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40197,7 +40682,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40223,11 +40708,14 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -40344,7 +40832,7 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40370,11 +40858,14 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyx_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -40491,7 +40982,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40519,8 +41010,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40638,7 +41130,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40666,8 +41158,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -40785,7 +41278,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40811,11 +41304,14 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -40932,7 +41428,7 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -40958,11 +41454,14 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xyx_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -41079,7 +41578,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41107,8 +41606,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41226,7 +41726,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41254,8 +41754,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41373,7 +41874,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41399,11 +41900,14 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -41520,7 +42024,7 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41546,11 +42050,14 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_xzx_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -41667,7 +42174,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41695,8 +42202,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41814,7 +42322,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41842,8 +42350,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_xzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -41961,7 +42470,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -41987,11 +42496,14 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -42108,7 +42620,7 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42134,11 +42646,14 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yxy_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -42255,7 +42770,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42283,8 +42798,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42402,7 +42918,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42430,8 +42946,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42549,7 +43066,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42575,11 +43092,14 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -42696,7 +43216,7 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42722,11 +43242,14 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_yzy_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -42843,7 +43366,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -42871,8 +43394,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -42990,7 +43514,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43018,8 +43542,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_yzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43137,7 +43662,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43163,11 +43688,14 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -43284,7 +43812,7 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43310,11 +43838,14 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zxz_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -43431,7 +43962,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43459,8 +43990,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43578,7 +44110,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43606,8 +44138,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -43725,7 +44258,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43751,11 +44284,14 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_rates_to_omega_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -43872,7 +44408,7 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -43898,11 +44434,14 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_euler_zyz_rates_to_omega_jacobian_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -44019,7 +44558,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_angles_f64(char **
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44047,8 +44586,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_angles_f64(char **
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44166,7 +44706,7 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_omega_f64(char **a
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44194,8 +44734,9 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_omega_f64(char **a
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_euler_zyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44313,7 +44854,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f64(char **args, npy
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44339,11 +44880,14 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_rates_to_omega_jacobian_rpy_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -44460,7 +45004,7 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f64(char **arg
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44486,11 +45030,14 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f64(char **arg
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_rpy_rates_to_omega_jacobian_rpy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -44607,7 +45154,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_rpy_f64(char **args, npy
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44635,8 +45182,9 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_rpy_f64(char **args, npy
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_rpy_rates_jacobian_rpy_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44754,7 +45302,7 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_omega_f64(char **args, n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44782,8 +45330,9 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_omega_f64(char **args, n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_rpy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -44901,7 +45450,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f64(char **args, npy
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -44927,11 +45476,14 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_att_rates_to_omega_jacobian_att_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -45048,7 +45600,7 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f64(char **arg
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -45074,11 +45626,14 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f64(char **arg
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_att_rates_to_omega_jacobian_att_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -45195,7 +45750,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_att_f64(char **args, npy
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -45223,8 +45778,9 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_att_f64(char **args, npy
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_att_rates_jacobian_att_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -45342,7 +45898,7 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_omega_f64(char **args, n
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -45370,8 +45926,9 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_omega_f64(char **args, n
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_omega_to_att_rates_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -45489,7 +46046,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_phi_f64(char **args, npy_
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -45517,8 +46074,9 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_phi_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_rotvec_derivative_jacobian_phi_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -45636,7 +46194,7 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_omega_f64(char **args, np
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -45664,8 +46222,9 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_omega_f64(char **args, np
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_rotvec_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -45778,7 +46337,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -45800,8 +46359,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n1_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -45906,7 +46466,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[6][ATT_BLOCK];
         double ys0[18][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[6];
             for (e = 0; e < 6; e++) x0[e] = in0[(b + i) * 6 + e];
@@ -45928,8 +46488,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 18 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 18 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n2_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -46047,7 +46608,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -46069,8 +46630,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n3_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -46200,7 +46762,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[12][ATT_BLOCK];
         double ys0[36][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[12];
             for (e = 0; e < 12; e++) x0[e] = in0[(b + i) * 12 + e];
@@ -46222,8 +46784,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n4_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -46365,7 +46928,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[15][ATT_BLOCK];
         double ys0[45][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[15];
             for (e = 0; e < 15; e++) x0[e] = in0[(b + i) * 15 + e];
@@ -46387,8 +46950,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 45 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 45 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n5_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -46542,7 +47106,7 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_jacobian_f64(char **args, npy_intp 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[18][ATT_BLOCK];
         double ys0[54][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[18];
             for (e = 0; e < 18; e++) x0[e] = in0[(b + i) * 18 + e];
@@ -46564,8 +47128,9 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_jacobian_f64(char **args, npy_intp 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 54 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 54 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_coning_rotvec_n6_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -46731,7 +47296,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f64(char **args, npy_int
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -46751,11 +47316,14 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_so3_right_jacobian_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -46877,7 +47445,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f64(char **args, npy_intp
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -46897,11 +47465,14 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_so3_left_jacobian_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -47023,7 +47594,7 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_jacobian_f64(char **args, npy
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -47045,8 +47616,9 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_jacobian_f64(char **args, npy
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_so3_right_jacobian_inv_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -47169,7 +47741,7 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_jacobian_f64(char **args, npy_
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             for (e = 0; e < 3; e++) x0[e] = in0[(b + i) * 3 + e];
@@ -47191,8 +47763,9 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_jacobian_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_so3_left_jacobian_inv_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -47321,7 +47894,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f64(char **args, npy_intp n,
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -47348,11 +47921,14 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxplus_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
@@ -47478,7 +48054,7 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f64(char **args, npy_in
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -47505,11 +48081,14 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_boxplus_jacobian_dtheta_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
@@ -47631,7 +48210,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f64(char **args, npy_intp n, 
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[81][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -47658,11 +48237,14 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxplus_jacobian_R_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 81; e++) out0[(b + i) * 81 + e] = ys0[e][i];
@@ -47859,7 +48441,7 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f64(char **args, npy_int
         double xs0[9][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[3];
@@ -47886,11 +48468,14 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxplus_jacobian_dtheta_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -48034,7 +48619,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f64(char **args, npy_intp n
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -48062,11 +48647,14 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxminus_jacobian_R1_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -48217,7 +48805,7 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f64(char **args, npy_intp n
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -48245,11 +48833,14 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_dcm_boxminus_jacobian_R0_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
@@ -48399,7 +48990,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_q_f64(char **args, npy_
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -48428,8 +49019,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_q_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_inverse_rotate_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -48552,7 +49144,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_v_f64(char **args, npy_
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -48581,8 +49173,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_v_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_inverse_rotate_jacobian_v_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -48703,7 +49296,7 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q0_f64(char **args, npy_intp n, 
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -48733,8 +49326,9 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q0_f64(char **args, npy_intp n, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_angle_jacobian_q0_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -48850,7 +49444,7 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q1_f64(char **args, npy_intp n, 
         double xs0[4][ATT_BLOCK];
         double xs1[4][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -48880,8 +49474,9 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q1_f64(char **args, npy_intp n, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_angle_jacobian_q1_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -48997,7 +49592,7 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R0_f64(char **args, npy_intp n, c
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -49027,8 +49622,9 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R0_f64(char **args, npy_intp n, c
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_angle_jacobian_R0_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -49161,7 +49757,7 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R1_f64(char **args, npy_intp n, c
         double xs0[9][ATT_BLOCK];
         double xs1[9][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             double x1[9];
@@ -49191,8 +49787,9 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R1_f64(char **args, npy_intp n, c
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_angle_jacobian_R1_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -49330,7 +49927,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f64(char **args, npy_intp n, 
         double xs1[4][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -49364,11 +49961,14 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_slerp_jacobian_q0_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
@@ -49506,7 +50106,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f64(char **args, npy_intp n, 
         double xs1[4][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[16][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -49540,11 +50140,14 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_slerp_jacobian_q1_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
@@ -49682,7 +50285,7 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f64(char **args, npy_intp n, c
         double xs1[4][ATT_BLOCK];
         double xs2[1][ATT_BLOCK];
         double ys0[4][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[4];
@@ -49716,11 +50319,14 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f64(char **args, npy_intp n, c
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_slerp_jacobian_t_f64(xs0, xs1, xs2, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
@@ -49840,7 +50446,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_a_f64(char **args, np
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -49870,8 +50476,9 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_a_f64(char **args, np
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_from_two_vectors_jacobian_a_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -49994,7 +50601,7 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_b_f64(char **args, np
         double xs0[3][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[12][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[3];
             double x1[3];
@@ -50024,8 +50631,9 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_b_f64(char **args, np
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_from_two_vectors_jacobian_b_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -50141,7 +50749,7 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_jacobian_f64(char **args, npy_int
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[9][ATT_BLOCK];
         double ys0[81][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[9];
             for (e = 0; e < 9; e++) x0[e] = in0[(b + i) * 9 + e];
@@ -50163,8 +50771,9 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_jacobian_f64(char **args, npy_int
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_dcm_orthonormalize_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -50349,7 +50958,7 @@ static ATT_VEC npy_intp blk_quat_to_dcm_tangent_jacobian_f64(char **args, npy_in
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[27][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -50372,8 +50981,9 @@ static ATT_VEC npy_intp blk_quat_to_dcm_tangent_jacobian_f64(char **args, npy_in
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_dcm_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -50503,7 +51113,7 @@ static ATT_VEC npy_intp blk_quat_rotate_tangent_jacobian_q_f64(char **args, npy_
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -50532,8 +51142,9 @@ static ATT_VEC npy_intp blk_quat_rotate_tangent_jacobian_q_f64(char **args, npy_
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -50648,7 +51259,7 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f64(char **args, npy
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -50669,11 +51280,14 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result */
+         * format's range (an arm the twin leaves out), also show as a NaN result
+         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
+         * 'invalid' on a NaN, which is then cleared with the others) */
+        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
-        if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+        if (!finite)
             blk_rows_quat_to_rotvec_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
@@ -50779,7 +51393,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -50802,8 +51416,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xyz_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -50910,7 +51525,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -50933,8 +51548,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xzy_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51041,7 +51657,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51064,8 +51680,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yxz_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51172,7 +51789,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51195,8 +51812,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yzx_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51303,7 +51921,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51326,8 +51944,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zxy_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51434,7 +52053,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51457,8 +52076,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zyx_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51565,7 +52185,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51588,8 +52208,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xyx_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51696,7 +52317,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51719,8 +52340,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_xzx_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51827,7 +52449,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51850,8 +52472,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yxy_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -51958,7 +52581,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -51981,8 +52604,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_yzy_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -52089,7 +52713,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -52112,8 +52736,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zxz_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -52220,7 +52845,7 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_tangent_jacobian_f64(char **args, 
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -52243,8 +52868,9 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_tangent_jacobian_f64(char **args, 
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_euler_zyz_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -52351,7 +52977,7 @@ static ATT_VEC npy_intp blk_quat_to_rpy_tangent_jacobian_f64(char **args, npy_in
     for (b = 0; b + ATT_BLOCK <= n; b += ATT_BLOCK) {
         double xs0[4][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             for (e = 0; e < 4; e++) x0[e] = in0[(b + i) * 4 + e];
@@ -52374,8 +53000,9 @@ static ATT_VEC npy_intp blk_quat_to_rpy_tangent_jacobian_f64(char **args, npy_in
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_to_rpy_tangent_jacobian_f64(xs0, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
@@ -52487,7 +53114,7 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_tangent_jacobian_q_f64(char **ar
         double xs0[4][ATT_BLOCK];
         double xs1[3][ATT_BLOCK];
         double ys0[9][ATT_BLOCK];
-        int i, e, ok = 1, had, fresh;
+        int i, e, ok = 1, had, fresh, finite;
         for (i = 0; i < ATT_BLOCK; i++) {
             double x0[4];
             double x1[3];
@@ -52516,8 +53143,9 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_tangent_jacobian_q_f64(char **ar
          */
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh) {
-            feclearexcept(fresh);
-            if (!(att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK)))
+            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
+            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
+            if (!finite)
                 blk_rows_quat_inverse_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
         }
         for (i = 0; i < ATT_BLOCK; i++) {
