@@ -414,11 +414,8 @@ class TwinBody(FunctionBody):
         left-out arm is taken (an if / else with constants in an arm does not vectorise)."""
         if not any(a.nan for a in st.arms):
             return super().select(st)
-        kept = [a for a in st.arms if not a.nan]
-        if kept:
-            out = super().select(replace(st, arms=(*kept[:-1], replace(kept[-1], cond=sp.true))))
-        else:
-            out = [f"{self.t} {self.local(s)} = ({self.t})NAN;" for s in st.targets]
+        kept = [a for a in st.arms if not a.nan]      # one at least: a rare arm is never the only one
+        out = super().select(replace(st, arms=(*kept[:-1], replace(kept[-1], cond=sp.true))))
         flag = self.fresh("left_out")
         out.append(f"const int {flag} = {' | '.join(self.left_out(st.arms, i) for i, a in enumerate(st.arms) if a.nan)};")
         return out + [f"{self.names[t]} = att__nan_if_{self.precision}({flag}, {self.names[t]});" for t in st.targets]

@@ -17,8 +17,8 @@ NaN where that NaN shows too (plan_twins, rare_use); a block with a NaN result i
 computed again row by row by att_NAME.  Each row goes through one fused check
 (finite, non-zero, unit norm -> x/|x|, rotation: det and ||R^T R - I||^2) with
 the NumPy package's criteria and arithmetic (emit_numpy._domain says which input
-needs which); a bad row raises DomainError.  A per-kernel single-rotation entry point does the same without
-the ufunc machinery (the < 1 us path of attitude.NAME).
+needs which); a bad row raises DomainError.  A per-kernel single-rotation entry
+point does the same without the ufunc machinery (the < 1 us path of attitude.NAME).
 
 _compiled.py wraps each gufunc as attitude.NAME with the NumPy functions'
 type/shape handling (their _load/_tols) and, on any domain error, re-runs the
@@ -177,12 +177,7 @@ def _callees(registry, name):
 def _rare_out(registry, names, sound):
     """The emitted twins (names) that leave their rare arms out: sound ones not called,
     directly or not, by an emitted twin that keeps its own."""
-    keep, todo = set(), [n for n in names if n not in sound]
-    while todo:
-        n = todo.pop()
-        if n not in keep:
-            keep.add(n)
-            todo += _callees(registry, n)
+    keep = twin_closure(registry, {n: n not in sound for n in names})
     return (names & sound) - keep
 
 
@@ -223,13 +218,14 @@ def _live(stmts, outputs):
 
 
 def twin_closure(registry, users):
-    """The kernels whose twins are emitted: the users and every callee of a twin."""
+    """The kernels whose twins are emitted: the users and every callee of a twin
+    (`users`: {name: bool}), directly or not."""
     need, todo = set(), [n for n, u in users.items() if u]
     while todo:
         n = todo.pop()
         if n not in need:
             need.add(n)
-            todo += [st.kernel for st in registry[n].steps if isinstance(st, Call)]
+            todo += _callees(registry, n)
     return need
 
 

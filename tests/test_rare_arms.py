@@ -30,8 +30,7 @@ def plan(registry):
 
 def _left_out(plan):
     """Kernels whose block loops call a twin with an arm left out (itself or a callee)."""
-    return sorted(name for (name, p), prog in plan.programs.items() if p == "f64" and plan.twin[name]
-                  and name in _with_nan(plan))
+    return sorted(name for name in _with_nan(plan) if plan.twin[name])
 
 
 def _with_nan(plan):

@@ -12,12 +12,12 @@
  * rotation: det > 0 and ||R^T R - I||_F^2 <= tol^2) with the criteria and
  * arithmetic of the NumPy package; a bad row raises DomainError (attitude.NAME
  * then names the row).  NumPy releases the GIL around the loops.
- * Source hash (checked by attitude/_compiled.py): 193928d3f4feed9d
+ * Source hash (checked by attitude/_compiled.py): b3dc227e6e4d8955
  */
 #define ATT_MAIN_UNIT
 #include "_attitude_ufunc.h"
 
-#define ATT_SOURCE_HASH "193928d3f4feed9d"
+#define ATT_SOURCE_HASH "b3dc227e6e4d8955"
 
 ATT_TLS double att_tol_override = -1.0;
 

@@ -8066,14 +8066,14 @@ static ATT_VEC npy_intp blk_skew_f64(char **args, npy_intp n, const att_lim_f64 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_skew_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_skew_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -8220,10 +8220,11 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8370,10 +8371,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8519,10 +8521,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -8650,14 +8653,14 @@ static ATT_VEC npy_intp blk_quat_to_dcm_f64(char **args, npy_intp n, const att_l
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_dcm_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_dcm_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -8791,14 +8794,14 @@ static ATT_VEC npy_intp blk_quat_multiply_f64(char **args, npy_intp n, const att
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_multiply_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_multiply_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -8924,14 +8927,14 @@ static ATT_VEC npy_intp blk_quat_conjugate_f64(char **args, npy_intp n, const at
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_conjugate_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_conjugate_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -9051,10 +9054,11 @@ static ATT_VEC npy_intp blk_quat_normalize_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9189,14 +9193,14 @@ static ATT_VEC npy_intp blk_quat_rotate_f64(char **args, npy_intp n, const att_l
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_rotate_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_rotate_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -9322,14 +9326,14 @@ static ATT_VEC npy_intp blk_dcm_to_quat_f64(char **args, npy_intp n, const att_l
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_quat_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_quat_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -9453,10 +9457,11 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9578,10 +9583,11 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9708,14 +9714,14 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_f64(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_rotvec_to_dcm_small_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_rotvec_to_dcm_small_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -9840,10 +9846,11 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -9967,10 +9974,11 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10098,10 +10106,11 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10229,10 +10238,11 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10356,10 +10366,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10482,14 +10493,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xyz_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xyz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -10612,10 +10623,11 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10743,10 +10755,11 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10870,10 +10883,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -10996,14 +11010,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xzy_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xzy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -11126,10 +11140,11 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11257,10 +11272,11 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11384,10 +11400,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11510,14 +11527,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yxz_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yxz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -11640,10 +11657,11 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11771,10 +11789,11 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -11898,10 +11917,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12024,14 +12044,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yzx_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yzx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -12154,10 +12174,11 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12285,10 +12306,11 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12412,10 +12434,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12538,14 +12561,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zxy_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zxy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -12668,10 +12691,11 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12799,10 +12823,11 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -12926,10 +12951,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13052,14 +13078,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zyx_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zyx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -13182,10 +13208,11 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13313,10 +13340,11 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13440,10 +13468,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13566,14 +13595,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xyx_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xyx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -13696,10 +13725,11 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13827,10 +13857,11 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -13954,10 +13985,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14080,14 +14112,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xzx_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xzx_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -14210,10 +14242,11 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14341,10 +14374,11 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14468,10 +14502,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14594,14 +14629,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yxy_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yxy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -14724,10 +14759,11 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14855,10 +14891,11 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -14982,10 +15019,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15108,14 +15146,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yzy_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yzy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -15238,10 +15276,11 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15369,10 +15408,11 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15496,10 +15536,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15622,14 +15663,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zxz_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zxz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -15752,10 +15793,11 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_f64(char **args, npy_intp n, const 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -15883,10 +15925,11 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16010,10 +16053,11 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16136,14 +16180,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zyz_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zyz_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -16266,10 +16310,11 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16397,10 +16442,11 @@ static ATT_VEC npy_intp blk_rpy_to_quat_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16524,10 +16570,11 @@ static ATT_VEC npy_intp blk_quat_to_rpy_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16650,14 +16697,14 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_f64(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_rpy_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_rpy_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -16780,10 +16827,11 @@ static ATT_VEC npy_intp blk_att_to_dcm_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -16912,14 +16960,14 @@ static ATT_VEC npy_intp blk_dcm_to_att_f64(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_att_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_att_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -17052,14 +17100,14 @@ static ATT_VEC npy_intp blk_quat_derivative_f64(char **args, npy_intp n, const a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_derivative_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_derivative_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -17195,14 +17243,14 @@ static ATT_VEC npy_intp blk_dcm_derivative_f64(char **args, npy_intp n, const at
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_derivative_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_derivative_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -17364,10 +17412,11 @@ static ATT_VEC npy_intp blk_quat_integrate_f64(char **args, npy_intp n, const at
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17527,10 +17576,11 @@ static ATT_VEC npy_intp blk_dcm_integrate_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17689,10 +17739,11 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -17831,14 +17882,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyz_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyz_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -17973,10 +18024,11 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18115,14 +18167,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzy_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -18257,10 +18309,11 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18399,14 +18452,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxz_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxz_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -18541,10 +18594,11 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18683,14 +18737,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzx_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzx_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -18825,10 +18879,11 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -18967,14 +19022,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxy_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -19109,10 +19164,11 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19251,14 +19307,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyx_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyx_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -19393,10 +19449,11 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19535,14 +19592,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyx_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyx_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -19677,10 +19734,11 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -19819,14 +19877,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzx_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzx_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -19961,10 +20019,11 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -20103,14 +20162,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxy_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -20245,10 +20304,11 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -20387,14 +20447,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzy_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -20529,10 +20589,11 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -20671,14 +20732,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxz_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxz_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -20813,10 +20874,11 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -20955,14 +21017,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyz_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyz_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -21097,10 +21159,11 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -21239,14 +21302,14 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_f64(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_rpy_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_rpy_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -21381,10 +21444,11 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -21523,14 +21587,14 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_f64(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_att_rates_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_att_rates_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -21664,14 +21728,14 @@ static ATT_VEC npy_intp blk_rotvec_derivative_f64(char **args, npy_intp n, const
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_rotvec_derivative_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_rotvec_derivative_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -21794,14 +21858,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n1_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n1_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -21916,14 +21980,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n2_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n2_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22042,14 +22106,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n3_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n3_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22171,14 +22235,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n4_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n4_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22303,14 +22367,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n5_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n5_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22438,14 +22502,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_f64(char **args, npy_intp n, const 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n6_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n6_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -22577,10 +22641,11 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_f64(char **args, npy_intp n, cons
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -22708,10 +22773,11 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_f64(char **args, npy_intp n, const
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -22838,14 +22904,14 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_f64(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_so3_right_jacobian_inv_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_so3_right_jacobian_inv_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -22967,14 +23033,14 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_f64(char **args, npy_intp n, c
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_so3_left_jacobian_inv_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_so3_left_jacobian_inv_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -23110,10 +23176,11 @@ static ATT_VEC npy_intp blk_quat_boxplus_f64(char **args, npy_intp n, const att_
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23259,10 +23326,11 @@ static ATT_VEC npy_intp blk_quat_boxminus_f64(char **args, npy_intp n, const att
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23406,10 +23474,11 @@ static ATT_VEC npy_intp blk_dcm_boxplus_f64(char **args, npy_intp n, const att_l
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23567,10 +23636,11 @@ static ATT_VEC npy_intp blk_dcm_boxminus_f64(char **args, npy_intp n, const att_
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23728,10 +23798,11 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q1_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -23884,10 +23955,11 @@ static ATT_VEC npy_intp blk_quat_boxminus_jacobian_q0_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24037,14 +24109,14 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_f64(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_inverse_rotate_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_inverse_rotate_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 3; e++) out0[(b + i) * 3 + e] = ys0[e][i];
         }
@@ -24183,14 +24255,14 @@ static ATT_VEC npy_intp blk_quat_angle_f64(char **args, npy_intp n, const att_li
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_angle_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_angle_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 1; e++) out0[(b + i) * 1 + e] = ys0[e][i];
         }
@@ -24327,14 +24399,14 @@ static ATT_VEC npy_intp blk_dcm_angle_f64(char **args, npy_intp n, const att_lim
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 1 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_angle_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_angle_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 1; e++) out0[(b + i) * 1 + e] = ys0[e][i];
         }
@@ -24495,10 +24567,11 @@ static ATT_VEC npy_intp blk_quat_slerp_f64(char **args, npy_intp n, const att_li
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -24649,14 +24722,14 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_f64(char **args, npy_intp n, c
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_from_two_vectors_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_from_two_vectors_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -24780,14 +24853,14 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_f64(char **args, npy_intp n, cons
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_orthonormalize_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_orthonormalize_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -24916,14 +24989,14 @@ static ATT_VEC npy_intp blk_skew_jacobian_f64(char **args, npy_intp n, const att
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_skew_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_skew_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -25088,10 +25161,11 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_k_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25256,10 +25330,11 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_theta_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 3 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25417,10 +25492,11 @@ static ATT_VEC npy_intp blk_rodrigues_rotate_jacobian_v_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25574,10 +25650,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_k_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25741,10 +25818,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_dcm_jacobian_theta_f64(char **args, np
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -25889,10 +25967,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_k_f64(char **args, npy_i
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -26041,10 +26120,11 @@ static ATT_VEC npy_intp blk_axis_angle_to_quat_jacobian_theta_f64(char **args, n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -26172,14 +26252,14 @@ static ATT_VEC npy_intp blk_quat_to_dcm_jacobian_f64(char **args, npy_intp n, co
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_dcm_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_dcm_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 36; e++) out0[(b + i) * 36 + e] = ys0[e][i];
         }
@@ -26340,14 +26420,14 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_p_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_multiply_jacobian_p_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_multiply_jacobian_p_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -26497,14 +26577,14 @@ static ATT_VEC npy_intp blk_quat_multiply_jacobian_q_f64(char **args, npy_intp n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_multiply_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_multiply_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -26643,14 +26723,14 @@ static ATT_VEC npy_intp blk_quat_conjugate_jacobian_f64(char **args, npy_intp n,
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_conjugate_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_conjugate_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -26783,10 +26863,11 @@ static ATT_VEC npy_intp blk_quat_normalize_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -26934,14 +27015,14 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_q_f64(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_rotate_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_rotate_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -27088,14 +27169,14 @@ static ATT_VEC npy_intp blk_quat_rotate_jacobian_v_f64(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_rotate_jacobian_v_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_rotate_jacobian_v_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -27228,14 +27309,14 @@ static ATT_VEC npy_intp blk_dcm_to_quat_jacobian_f64(char **args, npy_intp n, co
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_quat_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_quat_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 36; e++) out0[(b + i) * 36 + e] = ys0[e][i];
         }
@@ -27392,10 +27473,11 @@ static ATT_VEC npy_intp blk_rotvec_to_quat_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27526,10 +27608,11 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_jacobian_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27674,14 +27757,14 @@ static ATT_VEC npy_intp blk_rotvec_to_dcm_small_jacobian_f64(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_rotvec_to_dcm_small_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_rotvec_to_dcm_small_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -27824,10 +27907,11 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_jacobian_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -27961,10 +28045,11 @@ static ATT_VEC npy_intp blk_dcm_to_rotvec_jacobian_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28117,10 +28202,11 @@ static ATT_VEC npy_intp blk_euler_xyz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28266,10 +28352,11 @@ static ATT_VEC npy_intp blk_euler_xyz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28401,14 +28488,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xyz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xyz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -28536,14 +28623,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyz_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xyz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xyz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -28691,10 +28778,11 @@ static ATT_VEC npy_intp blk_euler_xzy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28840,10 +28928,11 @@ static ATT_VEC npy_intp blk_euler_xzy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -28975,14 +29064,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xzy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xzy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -29110,14 +29199,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzy_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xzy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xzy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -29265,10 +29354,11 @@ static ATT_VEC npy_intp blk_euler_yxz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29414,10 +29504,11 @@ static ATT_VEC npy_intp blk_euler_yxz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29549,14 +29640,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yxz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yxz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -29684,14 +29775,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxz_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yxz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yxz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -29839,10 +29930,11 @@ static ATT_VEC npy_intp blk_euler_yzx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -29988,10 +30080,11 @@ static ATT_VEC npy_intp blk_euler_yzx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30123,14 +30216,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yzx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yzx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -30258,14 +30351,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzx_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yzx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yzx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -30413,10 +30506,11 @@ static ATT_VEC npy_intp blk_euler_zxy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30562,10 +30656,11 @@ static ATT_VEC npy_intp blk_euler_zxy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -30697,14 +30792,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zxy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zxy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -30832,14 +30927,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxy_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zxy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zxy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -30987,10 +31082,11 @@ static ATT_VEC npy_intp blk_euler_zyx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31136,10 +31232,11 @@ static ATT_VEC npy_intp blk_euler_zyx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31271,14 +31368,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zyx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zyx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -31406,14 +31503,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyx_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zyx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zyx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -31561,10 +31658,11 @@ static ATT_VEC npy_intp blk_euler_xyx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31710,10 +31808,11 @@ static ATT_VEC npy_intp blk_euler_xyx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -31845,14 +31944,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xyx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xyx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -31980,14 +32079,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xyx_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xyx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xyx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -32135,10 +32234,11 @@ static ATT_VEC npy_intp blk_euler_xzx_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32284,10 +32384,11 @@ static ATT_VEC npy_intp blk_euler_xzx_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32419,14 +32520,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xzx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xzx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -32554,14 +32655,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_xzx_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_xzx_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_xzx_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -32709,10 +32810,11 @@ static ATT_VEC npy_intp blk_euler_yxy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32858,10 +32960,11 @@ static ATT_VEC npy_intp blk_euler_yxy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -32993,14 +33096,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yxy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yxy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -33128,14 +33231,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yxy_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yxy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yxy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -33283,10 +33386,11 @@ static ATT_VEC npy_intp blk_euler_yzy_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33432,10 +33536,11 @@ static ATT_VEC npy_intp blk_euler_yzy_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -33567,14 +33672,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yzy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yzy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -33702,14 +33807,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_yzy_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_yzy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_yzy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -33857,10 +33962,11 @@ static ATT_VEC npy_intp blk_euler_zxz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -34006,10 +34112,11 @@ static ATT_VEC npy_intp blk_euler_zxz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -34141,14 +34248,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zxz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zxz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -34276,14 +34383,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zxz_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zxz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zxz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -34431,10 +34538,11 @@ static ATT_VEC npy_intp blk_euler_zyz_to_dcm_jacobian_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -34580,10 +34688,11 @@ static ATT_VEC npy_intp blk_euler_zyz_to_quat_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -34715,14 +34824,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_jacobian_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zyz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zyz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -34850,14 +34959,14 @@ static ATT_VEC npy_intp blk_dcm_to_euler_zyz_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_euler_zyz_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_euler_zyz_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -35005,10 +35114,11 @@ static ATT_VEC npy_intp blk_rpy_to_dcm_jacobian_f64(char **args, npy_intp n, con
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -35154,10 +35264,11 @@ static ATT_VEC npy_intp blk_rpy_to_quat_jacobian_f64(char **args, npy_intp n, co
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -35289,14 +35400,14 @@ static ATT_VEC npy_intp blk_quat_to_rpy_jacobian_f64(char **args, npy_intp n, co
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_rpy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_rpy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -35424,14 +35535,14 @@ static ATT_VEC npy_intp blk_dcm_to_rpy_jacobian_f64(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_rpy_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_rpy_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -35579,10 +35690,11 @@ static ATT_VEC npy_intp blk_att_to_dcm_jacobian_f64(char **args, npy_intp n, con
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -35729,14 +35841,14 @@ static ATT_VEC npy_intp blk_dcm_to_att_jacobian_f64(char **args, npy_intp n, con
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_to_att_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_to_att_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -35894,14 +36006,14 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_q_f64(char **args, npy_intp
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_derivative_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_derivative_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 16; e++) out0[(b + i) * 16 + e] = ys0[e][i];
         }
@@ -36050,14 +36162,14 @@ static ATT_VEC npy_intp blk_quat_derivative_jacobian_omega_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_derivative_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -36202,14 +36314,14 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_R_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_derivative_jacobian_R_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_derivative_jacobian_R_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 81; e++) out0[(b + i) * 81 + e] = ys0[e][i];
         }
@@ -36429,14 +36541,14 @@ static ATT_VEC npy_intp blk_dcm_derivative_jacobian_omega_f64(char **args, npy_i
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_derivative_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -36616,10 +36728,11 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_q_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36792,10 +36905,11 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_omega_f64(char **args, npy_i
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -36964,10 +37078,11 @@ static ATT_VEC npy_intp blk_quat_integrate_jacobian_dt_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37127,10 +37242,11 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_R_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37374,10 +37490,11 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_omega_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37567,10 +37684,11 @@ static ATT_VEC npy_intp blk_dcm_integrate_jacobian_dt_f64(char **args, npy_intp 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37728,10 +37846,11 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -37878,10 +37997,11 @@ static ATT_VEC npy_intp blk_euler_xyz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38027,14 +38147,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -38175,14 +38295,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyz_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -38324,10 +38444,11 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38474,10 +38595,11 @@ static ATT_VEC npy_intp blk_euler_xzy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -38623,14 +38745,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -38771,14 +38893,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzy_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -38920,10 +39042,11 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39070,10 +39193,11 @@ static ATT_VEC npy_intp blk_euler_yxz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39219,14 +39343,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -39367,14 +39491,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxz_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -39516,10 +39640,11 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39666,10 +39791,11 @@ static ATT_VEC npy_intp blk_euler_yzx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -39815,14 +39941,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -39963,14 +40089,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzx_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -40112,10 +40238,11 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -40262,10 +40389,11 @@ static ATT_VEC npy_intp blk_euler_zxy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -40411,14 +40539,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -40559,14 +40687,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxy_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -40708,10 +40836,11 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -40858,10 +40987,11 @@ static ATT_VEC npy_intp blk_euler_zyx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41007,14 +41137,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -41155,14 +41285,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyx_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -41304,10 +41434,11 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41454,10 +41585,11 @@ static ATT_VEC npy_intp blk_euler_xyx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -41603,14 +41735,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -41751,14 +41883,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xyx_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xyx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -41900,10 +42032,11 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42050,10 +42183,11 @@ static ATT_VEC npy_intp blk_euler_xzx_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42199,14 +42333,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzx_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -42347,14 +42481,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_xzx_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_xzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_xzx_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -42496,10 +42630,11 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42646,10 +42781,11 @@ static ATT_VEC npy_intp blk_euler_yxy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -42795,14 +42931,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -42943,14 +43079,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yxy_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yxy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -43092,10 +43228,11 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43242,10 +43379,11 @@ static ATT_VEC npy_intp blk_euler_yzy_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43391,14 +43529,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzy_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -43539,14 +43677,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_yzy_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_yzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_yzy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -43688,10 +43826,11 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43838,10 +43977,11 @@ static ATT_VEC npy_intp blk_euler_zxz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -43987,14 +44127,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -44135,14 +44275,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zxz_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zxz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -44284,10 +44424,11 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_angles_f64(char **
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -44434,10 +44575,11 @@ static ATT_VEC npy_intp blk_euler_zyz_rates_to_omega_jacobian_rates_f64(char **a
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -44583,14 +44725,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_angles_f64(char **
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyz_rates_jacobian_angles_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -44731,14 +44873,14 @@ static ATT_VEC npy_intp blk_omega_to_euler_zyz_rates_jacobian_omega_f64(char **a
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_euler_zyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_euler_zyz_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -44880,10 +45022,11 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45030,10 +45173,11 @@ static ATT_VEC npy_intp blk_rpy_rates_to_omega_jacobian_rpy_rates_f64(char **arg
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45179,14 +45323,14 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_rpy_f64(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_rpy_rates_jacobian_rpy_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_rpy_rates_jacobian_rpy_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -45327,14 +45471,14 @@ static ATT_VEC npy_intp blk_omega_to_rpy_rates_jacobian_omega_f64(char **args, n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_rpy_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_rpy_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -45476,10 +45620,11 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45626,10 +45771,11 @@ static ATT_VEC npy_intp blk_att_rates_to_omega_jacobian_att_rates_f64(char **arg
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -45775,14 +45921,14 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_att_f64(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_att_rates_jacobian_att_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_att_rates_jacobian_att_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -45923,14 +46069,14 @@ static ATT_VEC npy_intp blk_omega_to_att_rates_jacobian_omega_f64(char **args, n
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_omega_to_att_rates_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_omega_to_att_rates_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -46071,14 +46217,14 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_phi_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_rotvec_derivative_jacobian_phi_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_rotvec_derivative_jacobian_phi_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -46219,14 +46365,14 @@ static ATT_VEC npy_intp blk_rotvec_derivative_jacobian_omega_f64(char **args, np
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_rotvec_derivative_jacobian_omega_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_rotvec_derivative_jacobian_omega_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -46356,14 +46502,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n1_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n1_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n1_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -46485,14 +46631,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n2_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 18 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 18 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n2_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n2_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 18; e++) out0[(b + i) * 18 + e] = ys0[e][i];
         }
@@ -46627,14 +46773,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n3_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n3_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n3_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -46781,14 +46927,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n4_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 36 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n4_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n4_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 36; e++) out0[(b + i) * 36 + e] = ys0[e][i];
         }
@@ -46947,14 +47093,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n5_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 45 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 45 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n5_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n5_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 45; e++) out0[(b + i) * 45 + e] = ys0[e][i];
         }
@@ -47125,14 +47271,14 @@ static ATT_VEC npy_intp blk_coning_rotvec_n6_jacobian_f64(char **args, npy_intp 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 54 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 54 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_coning_rotvec_n6_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_coning_rotvec_n6_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 54; e++) out0[(b + i) * 54 + e] = ys0[e][i];
         }
@@ -47316,10 +47462,11 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_jacobian_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -47465,10 +47612,11 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_jacobian_f64(char **args, npy_intp
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -47613,14 +47761,14 @@ static ATT_VEC npy_intp blk_so3_right_jacobian_inv_jacobian_f64(char **args, npy
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_so3_right_jacobian_inv_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_so3_right_jacobian_inv_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -47760,14 +47908,14 @@ static ATT_VEC npy_intp blk_so3_left_jacobian_inv_jacobian_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_so3_left_jacobian_inv_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_so3_left_jacobian_inv_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -47921,10 +48069,11 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_q_f64(char **args, npy_intp n,
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48081,10 +48230,11 @@ static ATT_VEC npy_intp blk_quat_boxplus_jacobian_dtheta_f64(char **args, npy_in
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48237,10 +48387,11 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_R_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48468,10 +48619,11 @@ static ATT_VEC npy_intp blk_dcm_boxplus_jacobian_dtheta_f64(char **args, npy_int
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48647,10 +48799,11 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R1_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -48833,10 +48986,11 @@ static ATT_VEC npy_intp blk_dcm_boxminus_jacobian_R0_f64(char **args, npy_intp n
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -49016,14 +49170,14 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_q_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_inverse_rotate_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_inverse_rotate_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -49170,14 +49324,14 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_jacobian_v_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_inverse_rotate_jacobian_v_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_inverse_rotate_jacobian_v_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -49323,14 +49477,14 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q0_f64(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_angle_jacobian_q0_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_angle_jacobian_q0_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -49471,14 +49625,14 @@ static ATT_VEC npy_intp blk_quat_angle_jacobian_q1_f64(char **args, npy_intp n, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_angle_jacobian_q1_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_angle_jacobian_q1_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 4; e++) out0[(b + i) * 4 + e] = ys0[e][i];
         }
@@ -49619,14 +49773,14 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R0_f64(char **args, npy_intp n, c
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_angle_jacobian_R0_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_angle_jacobian_R0_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -49784,14 +49938,14 @@ static ATT_VEC npy_intp blk_dcm_angle_jacobian_R1_f64(char **args, npy_intp n, c
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_angle_jacobian_R1_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_angle_jacobian_R1_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -49961,10 +50115,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q0_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -50140,10 +50295,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_q1_f64(char **args, npy_intp n, 
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 16 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -50319,10 +50475,11 @@ static ATT_VEC npy_intp blk_quat_slerp_jacobian_t_f64(char **args, npy_intp n, c
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 4 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -50473,14 +50630,14 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_a_f64(char **args, np
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_from_two_vectors_jacobian_a_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_from_two_vectors_jacobian_a_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -50628,14 +50785,14 @@ static ATT_VEC npy_intp blk_quat_from_two_vectors_jacobian_b_f64(char **args, np
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 12 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_from_two_vectors_jacobian_b_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_from_two_vectors_jacobian_b_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 12; e++) out0[(b + i) * 12 + e] = ys0[e][i];
         }
@@ -50768,14 +50925,14 @@ static ATT_VEC npy_intp blk_dcm_orthonormalize_jacobian_f64(char **args, npy_int
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 81 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_dcm_orthonormalize_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_dcm_orthonormalize_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 81; e++) out0[(b + i) * 81 + e] = ys0[e][i];
         }
@@ -50978,14 +51135,14 @@ static ATT_VEC npy_intp blk_quat_to_dcm_tangent_jacobian_f64(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 27 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_dcm_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_dcm_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 27; e++) out0[(b + i) * 27 + e] = ys0[e][i];
         }
@@ -51139,14 +51296,14 @@ static ATT_VEC npy_intp blk_quat_rotate_tangent_jacobian_q_f64(char **args, npy_
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -51280,10 +51437,11 @@ static ATT_VEC npy_intp blk_quat_to_rotvec_tangent_jacobian_f64(char **args, npy
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms;
          * a sin / cos argument beyond the cores' range, and a row whose |x|^2 leaves the
-         * format's range (an arm the twin leaves out), also show as a NaN result
-         * (the finiteness test comes first: compiled with -fno-trapping-math, it may raise
-         * 'invalid' on a NaN, which is then cleared with the others) */
-        finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);
+         * format's range (an arm the twin leaves out), also show as a NaN result, so the
+         * results are tested always, not only after a flag
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
         if (fresh)
             feclearexcept(fresh);
@@ -51413,14 +51571,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyz_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xyz_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xyz_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -51545,14 +51703,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzy_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xzy_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xzy_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -51677,14 +51835,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxz_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yxz_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yxz_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -51809,14 +51967,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzx_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yzx_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yzx_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -51941,14 +52099,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxy_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zxy_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zxy_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52073,14 +52231,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyx_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zyx_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zyx_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52205,14 +52363,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xyx_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xyx_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xyx_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52337,14 +52495,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_xzx_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_xzx_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_xzx_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52469,14 +52627,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yxy_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yxy_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yxy_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52601,14 +52759,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_yzy_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_yzy_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_yzy_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52733,14 +52891,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zxz_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zxz_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zxz_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52865,14 +53023,14 @@ static ATT_VEC npy_intp blk_quat_to_euler_zyz_tangent_jacobian_f64(char **args, 
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_euler_zyz_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_euler_zyz_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -52997,14 +53155,14 @@ static ATT_VEC npy_intp blk_quat_to_rpy_tangent_jacobian_f64(char **args, npy_in
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_to_rpy_tangent_jacobian_f64(xs0, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_to_rpy_tangent_jacobian_f64(xs0, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
@@ -53140,14 +53298,14 @@ static ATT_VEC npy_intp blk_quat_inverse_rotate_tangent_jacobian_q_f64(char **ar
         /* the vectorised kernel evaluates every arm of its branches: a flag it
          * raised stands only where a result is not finite, and then the block is
          * computed again row by row, raising the flags of the taken arms
-         */
+         * (the test comes before the flags are cleared: compiled with -fno-trapping-math,
+         * it may raise 'invalid' on a NaN) */
+        finite = !(fetestexcept(ATT_FE_REPORTED) & ~had) || (att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK));
         fresh = fetestexcept(ATT_FE_REPORTED) & ~had;
-        if (fresh) {
-            finite = att_finite_f64(&ys0[0][0], 9 * ATT_BLOCK);    /* may raise 'invalid' on a NaN: cleared next */
-            feclearexcept(fetestexcept(ATT_FE_REPORTED) & ~had);
-            if (!finite)
-                blk_rows_quat_inverse_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
-        }
+        if (fresh)
+            feclearexcept(fresh);
+        if (!finite)
+            blk_rows_quat_inverse_rotate_tangent_jacobian_q_f64(xs0, xs1, ys0);
         for (i = 0; i < ATT_BLOCK; i++) {
             for (e = 0; e < 9; e++) out0[(b + i) * 9 + e] = ys0[e][i];
         }
