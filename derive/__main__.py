@@ -25,6 +25,7 @@ import traceback
 from pathlib import Path
 
 from . import install as inst
+from .parallel import _forking
 
 ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "generated"
@@ -95,7 +96,8 @@ def build(out_root, st=None):
             n, seconds = proofs.result()
         except Exception as e:
             raise _root_cause(proofs.result, e) from e
-    st.report("proofs", seconds, f" ({n} identities, beside the stages after 'registry')")
+    beside = ", beside the stages after 'registry'" if _forking() else ""
+    st.report("proofs", seconds, f" ({n} identities{beside})")
     return st.times
 
 
@@ -111,7 +113,7 @@ def _root_cause(decide, e):
 
 
 def _emit_and_check(out_root, st, registry, entries, derivations):
-    from . import audit, emit_c, emit_casadi, emit_ext, emit_numpy, selfcheck
+    from . import audit, emit_c, emit_ext, selfcheck
     from .lower import lower_all
     from .parallel import Background
 
@@ -121,21 +123,31 @@ def _emit_and_check(out_root, st, registry, entries, derivations):
     (gen / "seed_audit.json").write_text(json.dumps(entries, indent=1, sort_keys=True) + "\n")
     (doc / "seed-audit.md").write_text(audit.render_markdown(entries))
     lowered = st.run("lower", lower_all, registry)      # once per (kernel, precision), for every target
-    with Background(emit_numpy.emit, registry, gen, lowered) as numpy_job:     # beside the others
+    with Background(_emit_beside, registry, gen, lowered) as beside:     # beside the C stages
         st.run("emit C", emit_c.emit, registry, gen, lowered)
-        st.run("emit CasADi", emit_casadi.emit, registry, gen, lowered)
         st.run("emit ext", emit_ext.emit, registry, gen, lowered)
-        selfcheck.run(registry, gen, st.run, lambda: _joined(st, "emit NumPy", numpy_job))
+        selfcheck.run(registry, gen, st.run, lambda: _joined(st, beside))
     for cache in gen.rglob("__pycache__"):        # only the generator's files are installed
         shutil.rmtree(cache)
     (doc / "derivations.md").write_text(derivations)
 
 
-def _joined(st, name, job):
-    """Wait for a background stage; report its time."""
-    value, seconds = job.result()
-    st.report(name, seconds, " (beside the C and CasADi stages)")
-    return value
+def _emit_beside(registry, gen, lowered):
+    """The NumPy package, then the CasADi module and Functions: {stage: seconds}."""
+    from . import emit_casadi, emit_numpy
+    times = {}
+    for name, emit in (("emit NumPy", emit_numpy.emit), ("emit CasADi", emit_casadi.emit)):
+        t = time.perf_counter()
+        emit(registry, gen, lowered)
+        times[name] = time.perf_counter() - t
+    return times
+
+
+def _joined(st, job):
+    """Wait for the background emitters; report their times."""
+    for name, seconds in job.result()[0].items():
+        st.report(name, seconds, " (beside the C stages)" if _forking() else "")
+
 
 
 def _tree(d):

@@ -24,6 +24,7 @@ from functools import lru_cache
 import mpmath
 import sympy as sp
 
+from .parallel import table
 from .proof import DerivationError
 from .rounding import BITS, half_ulp
 from .series import DPS, KNOWN, _even_coeffs, t
@@ -74,7 +75,7 @@ def _classes(name):
     return _CLASSES[name]
 
 
-_CLASSES = {}
+_CLASSES = table("Taylor classes", {}, carried=False)   # classes made at run time: they do not pickle
 
 
 def _argument(add):

@@ -78,3 +78,52 @@ class Background:
             self._proc.join()
             self._proc = None
         return False
+
+
+# Module-level tables the derivations fill as they go (name -> (set or dict, carried)): what
+# work run beside (Recorded) adds to a carried one comes back with its value; a table that
+# is not carried (its entries do not pickle) must not grow there.
+TABLES = {}
+
+
+def table(name, empty, carried=True):
+    """Register a module's append-only table (a set or dict) and return it."""
+    TABLES[name] = (empty, carried)
+    return empty
+
+
+def _tabled(fn, *args):
+    """(fn(*args), {table name: the entries fn added or replaced})."""
+    before = {name: t.copy() for name, (t, _) in TABLES.items()}
+    value = fn(*args)
+    added = {}
+    for name, (t, carried) in TABLES.items():
+        old = before[name]
+        if isinstance(t, dict):
+            new = {k: v for k, v in t.items() if k not in old or old[k] is not v}
+        else:
+            new = t - old
+        if new and not carried:
+            raise RuntimeError(f"{getattr(fn, '__name__', fn)} added to the table '{name}', which does not "
+                               "come back from a second process: run it in the parent")
+        added[name] = new
+    return value, added
+
+
+class Recorded(Background):
+    """A Background for work that comes later in the serial order than what the parent
+    does meanwhile: fn's ledger entries and queued proofs (proof.recorded) and what it
+    added to the TABLES come back with its value, and `replayed()` adds them in the
+    parent, in the serial order."""
+
+    def __init__(self, fn, *args):
+        from . import proof
+        super().__init__(proof.recorded, _tabled, fn, *args)
+        self.name = getattr(fn, "__name__", "stage")
+
+    def replayed(self):
+        from . import proof
+        value, added = proof.replay(self.result()[0])
+        for name, entries in added.items():
+            TABLES[name][0].update(entries)
+        return value

@@ -165,3 +165,48 @@ def deferring():
         yield pending
     finally:
         take_deferred()
+
+
+@dataclass
+class Record:
+    """What `recorded(fn)` took out of LEDGER and the proof queue, with fn's value."""
+    value: object
+    steps: list         # appended to the section open when fn started
+    sections: list      # opened by fn
+    identities: list
+    obligations: list   # queued by fn's prove() calls
+
+
+def recorded(fn, *args, ledger=LEDGER):
+    """fn(*args), its ledger entries and queued proofs taken out into a Record, to be
+    `replay`ed where fn runs in the serial order: derive/parallel.py runs it in a child
+    process beside work that comes before it, and the parent replays after that work."""
+    global _deferred
+    n_sec, n_id = len(ledger.sections), len(ledger.identities)
+    n_steps = len(ledger.sections[-1].steps) if n_sec else 0
+    outer, _deferred = _deferred, []
+    try:
+        value = fn(*args)
+        queued = _deferred
+    finally:
+        _deferred = outer
+    rec = Record(value, ledger.sections[n_sec - 1].steps[n_steps:] if n_sec else [], ledger.sections[n_sec:],
+                 ledger.identities[n_id:], queued)
+    if n_sec:
+        del ledger.sections[n_sec - 1].steps[n_steps:]
+    del ledger.sections[n_sec:]
+    del ledger.identities[n_id:]
+    return rec
+
+
+def replay(rec, ledger=LEDGER):
+    """Add a Record's entries here, as if its fn ran now; its value."""
+    if rec.steps:
+        ledger.sections[-1].steps.extend(rec.steps)
+    ledger.sections.extend(rec.sections)
+    ledger.identities.extend(rec.identities)
+    if _deferred is not None:
+        _deferred.extend(rec.obligations)
+    else:
+        decide_all(rec.obligations)
+    return rec.value

@@ -26,6 +26,7 @@ usual path too.)
 import sympy as sp
 
 from . import euler as E
+from .parallel import table
 from .proof import LEDGER as L, prove
 from .registry import Branch, Cases, let, threshold
 
@@ -76,7 +77,7 @@ def abs_scale(xs, factor=sp.Rational(1, 4)):
     return sum(factor * sp.Abs(x) for x in xs)
 
 
-SCALE_FACTORS = set()   # the |x_i| of every m made by abs_scale (derive/jacobian.py: constants)
+SCALE_FACTORS = table("scale factors", set())   # the |x_i| of every m made by abs_scale (derive/jacobian.py: constants)
 
 
 def is_scale_factor(e):

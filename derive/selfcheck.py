@@ -147,14 +147,15 @@ def _unload():
         del sys.modules[name]
 
 
-def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a), numpy_written=lambda: None):
-    """Every target against the mpmath reference; `numpy_written()` returns once the NumPy
-    package is in gen_dir (derive/__main__.py emits it beside the C check)."""
+def run(registry, gen_dir, stage=lambda name, fn, *a: fn(*a), written=lambda: None):
+    """Every target against the mpmath reference; `written()` returns once the NumPy
+    package and the CasADi module are in gen_dir (derive/__main__.py emits them beside
+    the C check)."""
     points = stage("check ref", _points, registry)
     worst = {}
     try:
         stage("check C", check_c, registry, gen_dir, points, worst)
-        numpy_written()
+        written()
         for name, fn in (("check NumPy", check_numpy), ("check CasADi", check_casadi)):
             stage(name, fn, registry, gen_dir, points, worst)
     finally:

@@ -19,6 +19,7 @@ from fractions import Fraction
 import mpmath
 import sympy as sp
 
+from .parallel import table
 from .proof import DerivationError
 from .registry import threshold
 from .rounding import BITS, CANCELLATION_LIMIT, RoundingModel, half_ulp, ulp
@@ -40,7 +41,8 @@ class SwitchBounds:
     closed_amplification: float
 
 
-KNOWN = {}   # name -> SafeCoefficient, every one made (derive/jacobian_series.py finds their polynomials)
+KNOWN = table("series coefficients", {})   # name -> SafeCoefficient, every one made (derive/jacobian_series.py
+#                                             finds their polynomials)
 
 
 @dataclass(frozen=True)
@@ -55,6 +57,9 @@ class SafeCoefficient:
 
     def __post_init__(self):
         KNOWN[self.name] = self
+
+    def __getstate__(self):     # pickled without its caches (lambdified functions do not pickle)
+        return {**self.__dict__, "_bounds": {}, "_mpmath": {}}
 
     def _mp(self, which):
         """f (closed form in t) or its Taylor polynomial (in u), as an mpmath function."""

@@ -25,6 +25,7 @@ derive/<topic>.py, its argument kinds in registry.Kind, its convention sentence
 in derive/conventions.py.  Nothing downstream (emitters, tests, bench) lists
 kernels by name.
 """
+from ..parallel import Recorded
 from ..proof import LEDGER as L
 from ..registry import Registry
 from . import axis_angle, coning, euler, jacobians, kinematics, quaternion, rotvec, so3, so3_tools
@@ -34,6 +35,9 @@ from . import axis_angle, coning, euler, jacobians, kinematics, quaternion, rotv
 LISTED = (axis_angle, quaternion, rotvec)
 # Every family, in registration order: append a new family module here.
 FAMILIES = (*LISTED, euler, kinematics, coning, so3, so3_tools)
+# FAMILIES[LATE:] are made in a second process beside the others (derive/parallel.py):
+# coning's Bortz series take about as long as every family before it
+LATE = FAMILIES.index(coning)
 
 
 def build(results, jacobians_pass=True):
@@ -42,11 +46,15 @@ def build(results, jacobians_pass=True):
     L.section("Evaluation forms of the generated functions",
               "Each rewrite below is proven equal to the derived formula before it is registered.")
     reg = Registry()
-    listed = [k for family in LISTED for k in family.kernels(results)]
-    for k in listed:
-        reg.add(k)
-        L.step(k.seed_eq, f"`{k.name}` registered")
-    for family in FAMILIES[len(LISTED):]:
-        for k in family.kernels(results):
+    with Recorded(_family_kernels, FAMILIES[LATE:], results) as late:    # beside the earlier families
+        listed = [k for family in LISTED for k in family.kernels(results)]
+        for k in listed:
+            reg.add(k)
+            L.step(k.seed_eq, f"`{k.name}` registered")
+        for k in _family_kernels(FAMILIES[len(LISTED):LATE], results) + late.replayed():
             reg.add(k)
     return jacobians.add_jacobians(reg) if jacobians_pass else reg     # after every family
+
+
+def _family_kernels(families, results):
+    return [k for family in families for k in family.kernels(results)]

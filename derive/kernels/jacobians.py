@@ -12,11 +12,14 @@ tests/test_jacobians.py (and by the 40-digit self-check of python -m derive).
 The tangent factor E = d(q (x) exp(dtheta/2))/d dtheta at 0 is derived from
 the registered quat_multiply and rotvec_to_quat (its Taylor arm), not typed in.
 """
+from contextlib import ExitStack
+
 import mpmath
 import sympy as sp
 
 from ..evaluate import Interpreter
 from ..jacobian import jacobian, jacobian_name, out_size
+from ..parallel import Recorded
 from ..proof import LEDGER as L, prove
 from ..registry import Arg, Call, Cases, Domain, Kernel, Kind, Let
 from ..tangent_forms import cheaper_tangent
@@ -214,6 +217,23 @@ def _prove_tangents(reg):
               want.applyfunc(sp.expand), **unit)
 
 
+def _tangent_split(base, tangents):
+    """How many of `tangents` (in `base` order) a second process derives: those before
+    the longest run of straight Jacobians up to the next tangent base (or the end)."""
+    at = [base.index(k) for k in tangents] + [len(base)]
+    return max(range(1, len(at)), key=lambda i: at[i] - at[i - 1]) if tangents else 0
+
+
+def _tangents(reg, ks, left, source, factors):
+    """([the cheapest proven tangent Jacobian of each of ks], factors): E per q, filled in."""
+    out = []
+    for k in ks:
+        q = tuple(k.inputs[0].symbols())
+        E = factors[q] = factors.get(q) or tangent_factor(source or reg, q, left)
+        out.append(cheaper_tangent(reg, tangent(reg, k, E, left)))
+    return out, factors
+
+
 def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents, source=None):
     """Register the Jacobians of every kernel not yet differentiated (callees first); `want`: only
     these Jacobian names (closed with `needed`); `left`: the tangent seed exp(dtheta/2) (x) q in the
@@ -225,23 +245,25 @@ def add_jacobians(reg, left=False, want=None, prove_tangents=_prove_tangents, so
     done = {k.jacobian_of[0] for k in reg if k.jacobian_of}
     base = [k for k in reg if not k.jacobian_of and k.name not in done]
     keep = (lambda name: True) if want is None else needed(reg, want).__contains__
-    proven, tangents = 0, []
-    for k in base:
-        for arg in k.inputs:
-            if not keep(jacobian_name(k, arg)):
-                continue
-            jk = jacobian(reg, k, arg, _doc(reg, k, arg), _domain_of(reg, k))
-            reg.add(jk)
-            proven += _prove_straight(reg, k, arg, jk)
-        if _wants_tangent(k) and keep(tangent_name(k)):
-            tangents.append(k)
-    E = None
+    proven = 0
+    tangents = [k for k in base if _wants_tangent(k) and keep(tangent_name(k))]
+    early = _tangent_split(base, tangents)
+    fork_after = base.index(tangents[early - 1]) if early else -1
+    with ExitStack() as stack:
+        for i, k in enumerate(base):
+            for arg in k.inputs:
+                if not keep(jacobian_name(k, arg)):
+                    continue
+                jk = jacobian(reg, k, arg, _doc(reg, k, arg), _domain_of(reg, k))
+                reg.add(jk)
+                proven += _prove_straight(reg, k, arg, jk)
+            if i == fork_after:      # their straight Jacobians are in: the first tangents beside the rest
+                job = stack.enter_context(Recorded(_tangents, reg, tangents[:early], left, source, {}))
+        firsts, factors = job.replayed() if early else ([], {})
+    for tk in firsts + _tangents(reg, tangents[early:], left, source, factors)[0]:
+        reg.add(tk)
+    E = factors[tuple(tangents[-1].inputs[0].symbols())] if tangents else None
     if tangents:
-        factors = {}
-        for k in tangents:
-            q = tuple(k.inputs[0].symbols())
-            E = factors[q] = factors.get(q) or tangent_factor(source or reg, q, left)
-            reg.add(cheaper_tangent(reg, tangent(reg, k, E, left)))
         prove_tangents(reg)
     from .. import jacobian_series as TS
     L.step("-", "Taylor arms: the derivative of the N-term polynomial would truncate N c_N u^(N-1), about N/u_s "
