@@ -106,7 +106,9 @@ def test_registered_thresholds_are_named_constants_with_origins(registry):
     by_name = registry.thresholds()
     for k in registry:
         for sym, thr in k.thresholds.items():
-            assert isinstance(thr, Threshold) and thr.symbol == sym and by_name[thr.name] is thr, k.name
+            # one name, one constant (equal: kernels built in derive/parallel.py's second process
+            # come back as copies)
+            assert isinstance(thr, Threshold) and thr.symbol == sym and by_name[thr.name] == thr, k.name
             assert set(thr.values) == set(PRECISIONS) and thr.origin and "\n" not in thr.origin
             assert all(v > 0 for v in thr.values.values())
     assert {"THR_rotvec_small", "THR_atan_small", "THR_gimbal_lock", "THR_sq_hi"} <= set(by_name)
